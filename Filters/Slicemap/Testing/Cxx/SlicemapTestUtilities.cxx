@@ -1,0 +1,198 @@
+#include "SlicemapTestUtilities.h"
+
+#include "vtkCleanPolyData.h"
+#include "vtkImageData.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapOFFReader.h"
+#include "vtkSlicemapVoxelizer.h"
+#include "vtkSphereSource.h"
+#include "vtkTestUtilities.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <iostream>
+#include <vector>
+
+namespace SlicemapTest
+{
+vtkSmartPointer<vtkPolyData> ReadCGALMesh(int argc, char* argv[], const std::string& name)
+{
+  const std::string file = "meshes/" + name + ".off";
+  char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, file.c_str());
+  vtkNew<vtkSlicemapOFFReader> reader;
+  reader->SetFileName(path);
+  reader->Update();
+  delete[] path;
+  vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
+  if (mesh->GetNumberOfCells() == 0)
+  {
+    std::cerr << "Could not read the test mesh " << file << "\n";
+  }
+  return mesh;
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Weld(vtkAlgorithmOutput* port)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(port);
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->SetTolerance(1e-7);
+  clean->ConvertPolysToLinesOff(); // keep the seams' degenerate triangles: no holes
+  clean->ConvertLinesToPointsOff();
+  clean->Update();
+  return clean->GetOutput();
+}
+}
+
+vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(2 * resolution);
+  sphere->SetPhiResolution(resolution);
+  return Weld(sphere->GetOutputPort());
+}
+
+vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution)
+{
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(ring);
+  torus->SetCrossSectionRadius(tube);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(torus);
+  source->SetUResolution(2 * resolution);
+  source->SetVResolution(resolution);
+  source->GenerateNormalsOff();
+  source->GenerateTextureCoordinatesOff();
+  return Weld(source->GetOutputPort());
+}
+
+vtkSmartPointer<vtkPolyData> RandomlyPlaced(vtkPolyData* mesh, unsigned int seed)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&](double lo, double hi) {
+    random->Next();
+    return random->GetRangeValue(lo, hi);
+  };
+  vtkNew<vtkTransform> transform;
+  transform->Translate(next(-2, 2), next(-2, 2), next(-2, 2));
+  transform->RotateWXYZ(next(0, 360), next(-1, 1), next(-1, 1), next(0.1, 1));
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(transform);
+  move->Update();
+  return move->GetOutput();
+}
+
+vtkIdType CountOccupied(vtkImageData* image)
+{
+  auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; scalars && i < scalars->GetNumberOfValues(); ++i)
+  {
+    count += scalars->GetValue(i) != 0;
+  }
+  return count;
+}
+
+namespace
+{
+std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizer* like, const double bounds[6])
+{
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputData(mesh);
+  exact->SetDimensions(like->GetDimensions());
+  exact->SetMode(like->GetMode());
+  exact->SetSlicingAxis(like->GetSlicingAxis());
+  exact->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  exact->Update();
+  auto* scalars =
+    vtkUnsignedCharArray::SafeDownCast(exact->GetOutput()->GetPointData()->GetScalars());
+  if (!scalars)
+  {
+    return {};
+  }
+  return std::vector<unsigned char>(
+    scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
+}
+}
+
+Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction)
+{
+  Comparison result;
+  gpu->SetInputData(mesh);
+  gpu->Update();
+  auto* scalars =
+    vtkUnsignedCharArray::SafeDownCast(gpu->GetOutput()->GetPointData()->GetScalars());
+  if (!scalars)
+  {
+    result.Disagreements = -1;
+    return result;
+  }
+  double bounds[6];
+  gpu->GetGridBounds(bounds);
+  const std::vector<unsigned char> exact = Exact(mesh, gpu, bounds);
+  const unsigned char* mine = scalars->GetPointer(0);
+  result.Voxels = scalars->GetNumberOfValues();
+  if (static_cast<vtkIdType>(exact.size()) != result.Voxels)
+  {
+    result.Disagreements = -1;
+    return result;
+  }
+  std::vector<vtkIdType> differing;
+  for (vtkIdType i = 0; i < result.Voxels; ++i)
+  {
+    result.ExactOccupied += exact[i] != 0;
+    result.GPUOccupied += mine[i] != 0;
+    if ((exact[i] != 0) != (mine[i] != 0))
+    {
+      differing.push_back(i);
+    }
+  }
+  result.Disagreements = static_cast<vtkIdType>(differing.size());
+  if (differing.empty())
+  {
+    return result;
+  }
+  // A voxel is a tie if the exact answer on a slightly moved grid is the GPU's.
+  const int* dims = gpu->GetDimensions();
+  std::vector<char> excused(differing.size(), 0);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double shift = tieFraction * (bounds[2 * axis + 1] - bounds[2 * axis]) / dims[axis];
+    for (double sign : { -1.0, 1.0 })
+    {
+      double moved[6];
+      std::copy(bounds, bounds + 6, moved);
+      moved[2 * axis] += sign * shift;
+      moved[2 * axis + 1] += sign * shift;
+      const std::vector<unsigned char> other = Exact(mesh, gpu, moved);
+      for (size_t d = 0; d < differing.size(); ++d)
+      {
+        const vtkIdType i = differing[d];
+        if (!other.empty() && (other[i] != 0) == (mine[i] != 0))
+        {
+          excused[d] = 1;
+        }
+      }
+    }
+  }
+  for (char e : excused)
+  {
+    result.Ties += e;
+  }
+  return result;
+}
+}

@@ -1,0 +1,48 @@
+// Shared by the C++ tests: test meshes, and the GPU-against-exact comparison
+// with its tie rule.
+#ifndef SlicemapTestUtilities_h
+#define SlicemapTestUtilities_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkImageData;
+class vtkPolyData;
+class vtkSlicemapVoxelizer;
+
+namespace SlicemapTest
+{
+// A CGAL mesh from the test data folder (-D): "bunny00", "lion", ...
+vtkSmartPointer<vtkPolyData> ReadCGALMesh(int argc, char* argv[], const std::string& name);
+
+// Closed generated shapes, triangulated, with watertight (welded) seams.
+vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution);
+vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution);
+// Closed shapes moved by a rotation and translation drawn from `seed`.
+vtkSmartPointer<vtkPolyData> RandomlyPlaced(vtkPolyData* mesh, unsigned int seed);
+
+struct Comparison
+{
+  vtkIdType Voxels = 0;
+  vtkIdType ExactOccupied = 0;
+  vtkIdType GPUOccupied = 0;
+  vtkIdType Disagreements = 0; // all voxels where GPU and exact differ
+  vtkIdType Ties = 0;          // of those, the ones the tie rule excuses
+  vtkIdType NonTies() const { return this->Disagreements - this->Ties; }
+};
+
+/**
+ * Voxelize `mesh` with `gpu` (its options already set: dims, mode, axis,
+ * bounds) and with the exact reference on the same grid. A disagreement is a
+ * tie when the exact value on some grid moved by `tieFraction` of a voxel
+ * along one axis (6 moves) equals the GPU's.
+ */
+Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction);
+
+// Number of voxels set in an "Occupancy" volume.
+vtkIdType CountOccupied(vtkImageData* image);
+}
+
+#endif

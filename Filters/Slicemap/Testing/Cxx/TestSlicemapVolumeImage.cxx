@@ -1,0 +1,66 @@
+// Image baseline: bunny00 voxelized solid at 96^3 on the GPU, its occupancy
+// contoured and rendered, compared with Testing/Data/Baseline.
+#include "SlicemapTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSlicemapOffscreenWindow.h"
+#include "vtkSlicemapVoxelizer.h"
+
+#include <iostream>
+#include <string>
+
+int TestSlicemapVolumeImage(int argc, char* argv[])
+{
+  const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  if (!window)
+  {
+    std::cerr << error << "\n";
+    return EXIT_FAILURE;
+  }
+  window->SetSize(400, 400);
+  window->SetMultiSamples(0);
+
+  // voxelize in the window that renders the result: the shared-window path
+  vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetRenderWindow(window);
+  voxelizer->SetInputData(bunny);
+  voxelizer->SetDimensions(96, 96, 96);
+  voxelizer->SetModeToSolid();
+
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputConnection(voxelizer->GetOutputPort());
+  contour->SetValue(0, 0.5);
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(contour->GetOutputPort());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.86, 0.62, 0.32);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(0.15, 0.17, 0.2);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->ResetCamera();
+  window->Render();
+
+  const int result = vtkRegressionTestImageThreshold(window, 0.05);
+  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,120 @@
+"""The command line: the default scene, real meshes on both backends, bad input."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
+BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
+
+
+def slicemap(*args, env=None):
+    """Run `python3 -m slicemap ARGS`; return (exit code, stdout, stderr)."""
+    run = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
+                         text=True, env=env or os.environ.copy(), timeout=300)
+    return run.returncode, run.stdout, run.stderr
+
+
+def last_json(stdout):
+    return json.loads(stdout.strip().splitlines()[-1])
+
+
+class TestCommandLine(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def test_default_scene(self):
+        out, png = self.path("demo.vti"), self.path("demo.png")
+        code, stdout, stderr = slicemap("voxelize", "-o", out, "--picture", png, "--stats")
+        self.assertEqual(code, 0, stderr)
+        stats = last_json(stdout)
+        for key in ("triangles", "dims", "bounds", "occupied_voxels", "seconds"):
+            self.assertIn(key, stats)
+        self.assertIn("context", stats["seconds"])
+        self.assertIn("voxelize", stats["seconds"])
+        self.assertGreater(stats["occupied_voxels"], 0)
+        self.assertEqual(max(stats["dims"]), 256)
+        self.assertTrue(os.path.getsize(out) > 0 and os.path.getsize(png) > 0)
+        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
+
+    def test_gpu_equals_exact_on_bunny(self):
+        counts = {}
+        for backend in ("gpu", "exact"):
+            out = self.path(f"bunny-{backend}.vti")
+            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "97", "64",
+                                            "80", "--mode", "solid", "--axis", "y",
+                                            "--backend", backend, "--stats")
+            self.assertEqual(code, 0, stderr)
+            stats = last_json(stdout)
+            self.assertEqual(stats["dims"], [97, 64, 80])
+            self.assertEqual(stats["triangles"], 75408)
+            counts[backend] = stats["occupied_voxels"]
+        self.assertEqual(counts["gpu"], counts["exact"])
+        self.assertGreater(counts["gpu"], 0)
+
+    def test_user_bounds_clip(self):
+        out = self.path("clip.vti")
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32", "32",
+                                        "--bounds", "0", "1", "-1", "1", "-1", "1", "--stats")
+        self.assertEqual(code, 0, stderr)
+        self.assertEqual(last_json(stdout)["bounds"], [0, 1, -1, 1, -1, 1])
+
+    def test_headless_without_display(self):
+        env = os.environ.copy()
+        env.pop("DISPLAY", None)
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("headless.vti"),
+                                        "--dims", "32", "32", "32", "--stats", env=env)
+        self.assertEqual(code, 0, stderr)
+        self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
+
+    def test_bad_input(self):
+        empty = self.path("empty.off")
+        open(empty, "w").close()
+        garbage = self.path("garbage.off")
+        with open(garbage, "w") as f:
+            f.write("this is not a mesh\n")
+        truncated = self.path("truncated.off")
+        with open(truncated, "w") as f:
+            f.write("OFF\n4 2 0\n0 0 0\n1 0 0\n")
+        existing = self.path("existing.vti")
+        with open(existing, "w") as f:
+            f.write("keep me")
+        cases = [
+            (["voxelize", self.path("missing.stl"), "-o", existing], "no such file"),
+            (["voxelize", empty, "-o", existing], "empty"),
+            (["voxelize", garbage, "-o", existing], "cannot read"),
+            (["voxelize", truncated, "-o", existing], "cannot read"),
+            (["voxelize", self.path("mesh.xyz"), "-o", existing], "unsupported format"),
+            (["voxelize", BUNNY, "-o", existing, "--dims", "0", "4", "4"], "must be positive"),
+            (["voxelize", BUNNY, "-o", existing, "--bounds", "1", "0", "0", "1", "0", "1"],
+             "less than"),
+            (["voxelize", BUNNY, "-o", existing, "--bounds", "0", "nan", "0", "1", "0", "1"],
+             "not finite"),
+            (["voxelize", BUNNY, "-o", existing, "--mode", "fluffy"], "invalid choice"),
+            (["voxelize", BUNNY, "-o", self.path("no/such/dir/out.vti")], "does not exist"),
+            (["voxelize", BUNNY, "-o", self.path("out.png")], "must end in .vti"),
+            (["voxelize", BUNNY, "-o", existing, "--dims", "2000000", "4", "4"],
+             "exceeds"),
+            (["voxelize", BUNNY, "-o", existing, "--dims", "20000", "20000", "20000"], "memory"),
+        ]
+        for args, message in cases:
+            code, stdout, stderr = slicemap(*args)
+            self.assertNotEqual(code, 0, f"{args} should fail")
+            self.assertIn(message, stderr.lower() if message.islower() else stderr, f"{args}")
+            self.assertNotIn("Traceback", stderr, f"{args}")
+        with open(existing) as f:
+            self.assertEqual(f.read(), "keep me")
+        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])

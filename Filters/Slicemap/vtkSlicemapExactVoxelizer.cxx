@@ -1,0 +1,697 @@
+#include "vtkSlicemapExactVoxelizer.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkTimerLog.h"
+
+// CGAL stays in this translation unit (see CMakeLists.txt).
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkSlicemapExactVoxelizer);
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point2 = Kernel::Point_2;
+using Point3 = Kernel::Point_3;
+
+/**
+ * Sign (-1, +1) of orientation_2(x, y, p) after moving p to p + (e, e^2) for
+ * an infinitely small e > 0. Never 0 for x != y. This is the tie rule: exact
+ * point-in-triangle for a point in general position.
+ */
+inline int PerturbedSide(const Point2& x, const Point2& y, const Point2& p)
+{
+  const int s = static_cast<int>(CGAL::orientation(x, y, p));
+  if (s != 0)
+  {
+    return s;
+  }
+  // p on line xy: cross((y - x), (e, e^2)) = dx e^2 - dy e.
+  const double dy = y.y() - x.y();
+  if (dy != 0)
+  {
+    return dy > 0 ? -1 : 1;
+  }
+  return y.x() - x.x() > 0 ? 1 : -1;
+}
+
+/**
+ * Columns i in [0, n) with lo <= center[i] <= hi, as [first, last]
+ * (first > last when none). Exact for the stored centers.
+ */
+inline void ColumnRange(
+  const std::vector<double>& center, double origin, double spacing, double lo, double hi,
+  int& first, int& last)
+{
+  const int n = static_cast<int>(center.size());
+  double f = std::floor((lo - origin) / spacing - 0.5);
+  double l = std::floor((hi - origin) / spacing - 0.5) + 1;
+  f = std::max(0.0, std::min(static_cast<double>(n - 1), f));
+  l = std::max(0.0, std::min(static_cast<double>(n - 1), l));
+  first = static_cast<int>(f);
+  last = static_cast<int>(l);
+  while (first > 0 && center[first - 1] >= lo)
+  {
+    --first;
+  }
+  while (first < n && center[first] < lo)
+  {
+    ++first;
+  }
+  while (last < n - 1 && center[last + 1] <= hi)
+  {
+    ++last;
+  }
+  while (last >= 0 && center[last] > hi)
+  {
+    --last;
+  }
+}
+
+struct TriangleInfo
+{
+  int U0, U1, V0, V1; // columns whose centers lie in the projected bounding box
+  int Orientation;    // orientation_2 of the projected triangle; 0 = skipped
+};
+
+/**
+ * The parity/surface algorithm. Points are stored permuted to (u, v, axis).
+ */
+struct ParityVoxelizer
+{
+  const std::vector<double>* P = nullptr; // permuted points, 3 a point
+  const std::vector<vtkIdType>* Tris = nullptr;
+  std::vector<TriangleInfo> Info;
+  std::vector<double> CU, CV; // column centers
+  std::vector<double> Pos;    // faces (surface, NS + 1) or centers (solid, NS)
+  double PosOrigin = 0, PosSpacing = 1;
+  double OriginU = 0, OriginV = 0, SpacingU = 1, SpacingV = 1;
+  int NU = 0, NV = 0, NS = 0;
+  bool Solid = false;
+  int RowsPerBand = 4;
+  std::vector<vtkIdType> BandOffsets; // NumberOfBands + 1
+  std::vector<vtkIdType> BandTriangles;
+  uint32_t* Planes = nullptr;
+  mutable std::vector<unsigned char> Beyond; // solid: parity of crossings past the last center
+  mutable std::vector<vtkIdType> OddColumns; // solid: per row, columns of odd total parity
+  std::atomic<bool> BadId{ false };
+
+  Point3 Vertex(vtkIdType id) const
+  {
+    const double* x = this->P->data() + 3 * id;
+    return Point3(x[0], x[1], x[2]);
+  }
+
+  // Pass 1: projected orientation and column ranges of triangles [begin, end).
+  void Classify(vtkIdType begin, vtkIdType end)
+  {
+    const vtkIdType npts = static_cast<vtkIdType>(this->P->size() / 3);
+    const vtkIdType* ids = this->Tris->data();
+    const double* p = this->P->data();
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      TriangleInfo& info = this->Info[t];
+      info.Orientation = 0;
+      info.U0 = info.V0 = 0;
+      info.U1 = info.V1 = -1;
+      const vtkIdType i0 = ids[3 * t], i1 = ids[3 * t + 1], i2 = ids[3 * t + 2];
+      if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= npts || i1 >= npts || i2 >= npts)
+      {
+        this->BadId = true;
+        continue;
+      }
+      const double* a = p + 3 * i0;
+      const double* b = p + 3 * i1;
+      const double* c = p + 3 * i2;
+      const double umin = std::min(a[0], std::min(b[0], c[0]));
+      const double umax = std::max(a[0], std::max(b[0], c[0]));
+      const double vmin = std::min(a[1], std::min(b[1], c[1]));
+      const double vmax = std::max(a[1], std::max(b[1], c[1]));
+      ColumnRange(this->CU, this->OriginU, this->SpacingU, umin, umax, info.U0, info.U1);
+      if (info.U0 > info.U1)
+      {
+        continue;
+      }
+      ColumnRange(this->CV, this->OriginV, this->SpacingV, vmin, vmax, info.V0, info.V1);
+      if (info.V0 > info.V1)
+      {
+        continue;
+      }
+      info.Orientation = static_cast<int>(
+        CGAL::orientation(Point2(a[0], a[1]), Point2(b[0], b[1]), Point2(c[0], c[1])));
+    }
+  }
+
+  // Counting sort of the triangles into bands of rows.
+  void Bin()
+  {
+    const vtkIdType ntri = static_cast<vtkIdType>(this->Info.size());
+    const int nbands = (this->NV + this->RowsPerBand - 1) / this->RowsPerBand;
+    this->BandOffsets.assign(nbands + 1, 0);
+    for (vtkIdType t = 0; t < ntri; ++t)
+    {
+      const TriangleInfo& info = this->Info[t];
+      if (info.Orientation == 0)
+      {
+        continue;
+      }
+      const int b0 = info.V0 / this->RowsPerBand, b1 = info.V1 / this->RowsPerBand;
+      for (int b = b0; b <= b1; ++b)
+      {
+        ++this->BandOffsets[b + 1];
+      }
+    }
+    for (int b = 0; b < nbands; ++b)
+    {
+      this->BandOffsets[b + 1] += this->BandOffsets[b];
+    }
+    this->BandTriangles.resize(this->BandOffsets[nbands]);
+    std::vector<vtkIdType> fill(this->BandOffsets.begin(), this->BandOffsets.end() - 1);
+    for (vtkIdType t = 0; t < ntri; ++t)
+    {
+      const TriangleInfo& info = this->Info[t];
+      if (info.Orientation == 0)
+      {
+        continue;
+      }
+      const int b0 = info.V0 / this->RowsPerBand, b1 = info.V1 / this->RowsPerBand;
+      for (int b = b0; b <= b1; ++b)
+      {
+        this->BandTriangles[fill[b]++] = t;
+      }
+    }
+  }
+
+  /**
+   * Number of positions Pos[j] with Pos[j] <= d, where d is the depth at
+   * which the plane of (a, b, c) crosses the column (uc, vc). `above` is the
+   * orientation_3 sign of points beyond the crossing. `guess` seeds the search.
+   */
+  int CountAtOrBelow(const Point3& a, const Point3& b, const Point3& c, int above, double uc,
+    double vc, int guess) const
+  {
+    const int n = static_cast<int>(this->Pos.size());
+    const double* pos = this->Pos.data();
+    auto atOrBelow = [&](int j) {
+      return static_cast<int>(CGAL::orientation(a, b, c, Point3(uc, vc, pos[j]))) != above;
+    };
+    int lo, hi; // the count lies in [lo, hi]
+    if (guess > 0 && !atOrBelow(guess - 1))
+    {
+      // count <= guess - 1: gallop down.
+      hi = guess - 1;
+      lo = 0;
+      int step = 1;
+      for (;;)
+      {
+        const int j = hi - step;
+        if (j < 0)
+        {
+          break;
+        }
+        if (atOrBelow(j))
+        {
+          lo = j + 1;
+          break;
+        }
+        hi = j;
+        step *= 2;
+      }
+    }
+    else
+    {
+      // count >= guess: gallop up.
+      lo = guess;
+      hi = n;
+      int step = 1;
+      int j = lo;
+      while (j < n)
+      {
+        if (!atOrBelow(j))
+        {
+          hi = j;
+          break;
+        }
+        lo = j + 1;
+        j = lo + step - 1;
+        step *= 2;
+      }
+    }
+    while (lo < hi)
+    {
+      const int mid = lo + (hi - lo) / 2;
+      if (atOrBelow(mid))
+      {
+        lo = mid + 1;
+      }
+      else
+      {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
+
+  // Pass 2: crossings of the triangles of bands [begin, end).
+  void Crossings(vtkIdType begin, vtkIdType end) const
+  {
+    const vtkIdType* ids = this->Tris->data();
+    const int n = static_cast<int>(this->Pos.size());
+    for (vtkIdType band = begin; band < end; ++band)
+    {
+      const int rowBegin = static_cast<int>(band) * this->RowsPerBand;
+      const int rowEnd = std::min(this->NV, rowBegin + this->RowsPerBand) - 1;
+      for (vtkIdType k = this->BandOffsets[band]; k < this->BandOffsets[band + 1]; ++k)
+      {
+        const vtkIdType t = this->BandTriangles[k];
+        const TriangleInfo& info = this->Info[t];
+        const int o = info.Orientation;
+        const Point3 a = this->Vertex(ids[3 * t]);
+        const Point3 b = this->Vertex(ids[3 * t + 1]);
+        const Point3 c = this->Vertex(ids[3 * t + 2]);
+        const Point2 a2(a.x(), a.y()), b2(b.x(), b.y()), c2(c.x(), c.y());
+        // Plane normal, for the floating-point guess of the crossing depth only.
+        const double e1[3] = { b.x() - a.x(), b.y() - a.y(), b.z() - a.z() };
+        const double e2[3] = { c.x() - a.x(), c.y() - a.y(), c.z() - a.z() };
+        const double nx = e1[1] * e2[2] - e1[2] * e2[1];
+        const double ny = e1[2] * e2[0] - e1[0] * e2[2];
+        const double nz = e1[0] * e2[1] - e1[1] * e2[0];
+        const int v0 = std::max(info.V0, rowBegin), v1 = std::min(info.V1, rowEnd);
+        for (int v = v0; v <= v1; ++v)
+        {
+          const double vc = this->CV[v];
+          for (int u = info.U0; u <= info.U1; ++u)
+          {
+            const double uc = this->CU[u];
+            const Point2 p(uc, vc);
+            if (PerturbedSide(a2, b2, p) != o || PerturbedSide(b2, c2, p) != o ||
+              PerturbedSide(c2, a2, p) != o)
+            {
+              continue;
+            }
+            // Seed: the count of positions <= the (rounded) depth.
+            const double d = a.z() - (nx * (uc - a.x()) + ny * (vc - a.y())) / nz;
+            double g = std::floor((d - this->PosOrigin) / this->PosSpacing) + 1;
+            int guess = n / 2;
+            if (std::isfinite(g))
+            {
+              guess = static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), g)));
+            }
+            // Beyond the crossing, orientation_3 has the sign of the projection.
+            const int count = this->CountAtOrBelow(a, b, c, o, uc, vc, guess);
+            int slice;
+            if (this->Solid)
+            {
+              slice = count; // first center strictly beyond the crossing
+              if (slice >= this->NS)
+              {
+                this->Beyond[static_cast<vtkIdType>(v) * this->NU + u] ^= 1;
+                continue;
+              }
+              uint32_t& word =
+                this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
+              word ^= 1u << (slice & 31);
+            }
+            else
+            {
+              slice = count - 1; // faces[slice] <= d < faces[slice + 1]
+              if (slice < 0 || slice >= this->NS)
+              {
+                continue;
+              }
+              uint32_t& word =
+                this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
+              word |= 1u << (slice & 31);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  // Pass 3 (solid): turn toggle bits into parity, rows [begin, end). Also
+  // count the columns crossed an odd number of times in all (open meshes).
+  void Scan(vtkIdType begin, vtkIdType end) const
+  {
+    const int words = (this->NS + 31) / 32;
+    const int rest = this->NS - 32 * (words - 1);
+    const uint32_t lastMask = rest >= 32 ? 0xffffffffu : ((1u << rest) - 1u);
+    std::vector<uint32_t> carry(this->NU);
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      std::fill(carry.begin(), carry.end(), 0u);
+      for (int w = 0; w < words; ++w)
+      {
+        uint32_t* row = this->Planes + (static_cast<vtkIdType>(w) * this->NV + v) * this->NU;
+        for (int u = 0; u < this->NU; ++u)
+        {
+          uint32_t x = row[u];
+          x ^= x << 1;
+          x ^= x << 2;
+          x ^= x << 4;
+          x ^= x << 8;
+          x ^= x << 16;
+          x ^= 0u - carry[u];
+          carry[u] = x >> 31;
+          row[u] = w == words - 1 ? (x & lastMask) : x;
+        }
+      }
+      vtkIdType odd = 0;
+      const unsigned char* beyond = this->Beyond.data() + v * this->NU;
+      for (int u = 0; u < this->NU; ++u)
+      {
+        odd += (carry[u] ^ beyond[u]) & 1u;
+      }
+      this->OddColumns[v] = odd;
+    }
+  }
+};
+
+// Gather points as doubles, permuted so that index 2 is the slicing axis.
+bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>& out)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  out.resize(3 * static_cast<size_t>(n));
+  vtkDataArray* data = points->GetData();
+  if (!data || data->GetNumberOfComponents() != 3)
+  {
+    return false;
+  }
+  double* dst = out.data();
+  if (auto* fa = vtkFloatArray::SafeDownCast(data))
+  {
+    const float* src = fa->GetPointer(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        dst[3 * i] = src[3 * i + au];
+        dst[3 * i + 1] = src[3 * i + av];
+        dst[3 * i + 2] = src[3 * i + aa];
+      }
+    });
+  }
+  else if (auto* da = vtkDoubleArray::SafeDownCast(data))
+  {
+    const double* src = da->GetPointer(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        dst[3 * i] = src[3 * i + au];
+        dst[3 * i + 1] = src[3 * i + av];
+        dst[3 * i + 2] = src[3 * i + aa];
+      }
+    });
+  }
+  else
+  {
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      double x[3];
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        data->GetTuple(i, x);
+        dst[3 * i] = x[au];
+        dst[3 * i + 1] = x[av];
+        dst[3 * i + 2] = x[aa];
+      }
+    });
+  }
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkSlicemapExactVoxelizer::vtkSlicemapExactVoxelizer()
+{
+  // Crossing parity is exact and fast; Side_of_triangle_mesh is a slower,
+  // independent check.
+  this->UseSideOfTriangleMesh = 0;
+}
+
+//------------------------------------------------------------------------------
+vtkSlicemapExactVoxelizer::~vtkSlicemapExactVoxelizer() = default;
+
+//------------------------------------------------------------------------------
+void vtkSlicemapExactVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UseSideOfTriangleMesh: " << (this->UseSideOfTriangleMesh ? "On" : "Off")
+     << "\n";
+  os << indent << "NumberOfOddColumns: " << this->NumberOfOddColumns << "\n";
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  if (!points || !planes)
+  {
+    vtkErrorMacro("ComputeSlicemap: no points or no output buffer.");
+    return false;
+  }
+  if (triangles.size() % 3 != 0)
+  {
+    vtkErrorMacro("ComputeSlicemap: triangle list size " << triangles.size()
+                                                         << " is not a multiple of 3.");
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    if (grid.Dims[i] < 1 || !(grid.Bounds[2 * i + 1] > grid.Bounds[2 * i]))
+    {
+      vtkErrorMacro("ComputeSlicemap: invalid grid on axis " << i << ".");
+      return false;
+    }
+  }
+  if (grid.Axis < 0 || grid.Axis > 2)
+  {
+    vtkErrorMacro("ComputeSlicemap: invalid slicing axis " << grid.Axis << ".");
+    return false;
+  }
+  this->NumberOfOddColumns = -1;
+  if (this->UseSideOfTriangleMesh)
+  {
+    if (this->Mode == SOLID)
+    {
+      return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
+    }
+    vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in surface mode.");
+  }
+  return this->ComputeByParity(points, triangles, grid, planes);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  double t0 = vtkTimerLog::GetUniversalTime();
+  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
+
+  std::vector<double> pts;
+  if (!GatherPoints(points, au, av, aa, pts))
+  {
+    vtkErrorMacro("Points must have 3 components.");
+    return false;
+  }
+
+  ParityVoxelizer vox;
+  vox.P = &pts;
+  vox.Tris = &triangles;
+  vox.NU = grid.NU();
+  vox.NV = grid.NV();
+  vox.NS = grid.NS();
+  vox.Solid = this->Mode == SOLID;
+  vox.Planes = planes;
+  if (vox.Solid)
+  {
+    vox.Beyond.assign(static_cast<size_t>(vox.NU) * vox.NV, 0);
+    vox.OddColumns.assign(vox.NV, 0);
+  }
+  vox.OriginU = grid.Bounds[2 * au];
+  vox.OriginV = grid.Bounds[2 * av];
+  vox.SpacingU = grid.Spacing(au);
+  vox.SpacingV = grid.Spacing(av);
+  vox.CU.resize(vox.NU);
+  for (int u = 0; u < vox.NU; ++u)
+  {
+    vox.CU[u] = grid.Center(au, u);
+  }
+  vox.CV.resize(vox.NV);
+  for (int v = 0; v < vox.NV; ++v)
+  {
+    vox.CV[v] = grid.Center(av, v);
+  }
+  const double s = grid.Spacing(aa);
+  vox.PosSpacing = s;
+  if (vox.Solid)
+  {
+    vox.Pos.resize(vox.NS);
+    for (int k = 0; k < vox.NS; ++k)
+    {
+      vox.Pos[k] = grid.Center(aa, k);
+    }
+    vox.PosOrigin = grid.Bounds[2 * aa] + 0.5 * s;
+  }
+  else
+  {
+    vox.Pos.resize(vox.NS + 1);
+    for (int k = 0; k <= vox.NS; ++k)
+    {
+      vox.Pos[k] = grid.Bounds[2 * aa] + k * s;
+    }
+    vox.PosOrigin = grid.Bounds[2 * aa];
+  }
+
+  const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
+  vox.Info.resize(ntri);
+  vtkSMPTools::For(0, ntri, 4096, [&](vtkIdType b, vtkIdType e) { vox.Classify(b, e); });
+  if (vox.BadId)
+  {
+    vtkErrorMacro("Triangle point ids out of range (" << points->GetNumberOfPoints()
+                                                      << " points).");
+    return false;
+  }
+  vox.Bin();
+  double t1 = vtkTimerLog::GetUniversalTime();
+  this->AddStage("build", t1 - t0);
+
+  const vtkIdType nbands = static_cast<vtkIdType>(vox.BandOffsets.size()) - 1;
+  vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
+  if (vox.Solid)
+  {
+    vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
+    this->NumberOfOddColumns = 0;
+    for (vtkIdType odd : vox.OddColumns)
+    {
+      this->NumberOfOddColumns += odd;
+    }
+  }
+  this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
+  if (this->NumberOfOddColumns > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfOddColumns << " of "
+                    << static_cast<vtkIdType>(vox.NU) * vox.NV
+                    << " columns cross the surface an odd number of times: the mesh is not "
+                       "closed and the solid result is undefined.");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeBySideOfTriangleMesh(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  using Mesh = CGAL::Surface_mesh<Point3>;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Traits = CGAL::AABB_traits<Kernel, Primitive>;
+  using Tree = CGAL::AABB_tree<Traits>;
+  using Side = CGAL::Side_of_triangle_mesh<Mesh, Kernel, CGAL::Default, Tree>;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+
+  double t0 = vtkTimerLog::GetUniversalTime();
+  const vtkIdType npts = points->GetNumberOfPoints();
+  std::vector<Point3> soupPoints(npts);
+  vtkSMPTools::For(0, npts, [&](vtkIdType b, vtkIdType e) {
+    double x[3];
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      points->GetPoint(i, x);
+      soupPoints[i] = Point3(x[0], x[1], x[2]);
+    }
+  });
+  // Degenerate triangles bound no volume; they would only confuse the soup repair.
+  std::vector<std::array<std::size_t, 3>> soup;
+  soup.reserve(triangles.size() / 3);
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    const vtkIdType i0 = triangles[t], i1 = triangles[t + 1], i2 = triangles[t + 2];
+    if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= npts || i1 >= npts || i2 >= npts)
+    {
+      vtkErrorMacro("Triangle point ids out of range (" << npts << " points).");
+      return false;
+    }
+    if (i0 == i1 || i1 == i2 || i2 == i0 ||
+      CGAL::collinear(soupPoints[i0], soupPoints[i1], soupPoints[i2]))
+    {
+      continue;
+    }
+    soup.push_back({ { static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
+      static_cast<std::size_t>(i2) } });
+  }
+  if (soup.empty())
+  {
+    this->AddStage("build", vtkTimerLog::GetUniversalTime() - t0);
+    this->AddStage("query", 0.0);
+    return true;
+  }
+  // Duplicates points where the soup is not manifold, so it becomes a mesh.
+  PMP::orient_polygon_soup(soupPoints, soup);
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(soupPoints, soup, mesh);
+  if (!CGAL::is_closed(mesh))
+  {
+    vtkWarningMacro("Input mesh is not closed: Side_of_triangle_mesh (and solid mode) "
+                    "are undefined for open meshes.");
+  }
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.build();
+  const Side side(tree);
+  double t1 = vtkTimerLog::GetUniversalTime();
+  this->AddStage("build", t1 - t0);
+
+  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
+  const int nu = grid.NU(), nv = grid.NV(), ns = grid.NS();
+  std::vector<double> cu(nu), cv(nv), cs(ns);
+  for (int u = 0; u < nu; ++u)
+  {
+    cu[u] = grid.Center(au, u);
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    cv[v] = grid.Center(av, v);
+  }
+  for (int k = 0; k < ns; ++k)
+  {
+    cs[k] = grid.Center(aa, k);
+  }
+  vtkSMPTools::For(0, nv, 1, [&](vtkIdType vb, vtkIdType ve) {
+    double x[3];
+    for (vtkIdType v = vb; v < ve; ++v)
+    {
+      x[av] = cv[v];
+      for (int u = 0; u < nu; ++u)
+      {
+        x[au] = cu[u];
+        for (int k = 0; k < ns; ++k)
+        {
+          x[aa] = cs[k];
+          if (side(Point3(x[0], x[1], x[2])) != CGAL::ON_UNBOUNDED_SIDE)
+          {
+            planes[(static_cast<vtkIdType>(k >> 5) * nv + v) * nu + u] |= 1u << (k & 31);
+          }
+        }
+      }
+    }
+  });
+  this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
+  return true;
+}

@@ -1,0 +1,115 @@
+/**
+ * @class   vtkSlicemapExactVoxelizer
+ * @brief   Exact CPU voxelizer with the slicemap semantics (CGAL predicates).
+ *
+ * The reference backend of Slicemap: the same grid, options and output as
+ * vtkSlicemapVoxelizer (see vtkSlicemapVoxelizerBase and vtkSlicemapGrid),
+ * computed on the CPU with CGAL's exact predicates. Its answer is exact for
+ * the double values of the grid: column (u, v) is the line through
+ * (grid.Center(U, u), grid.Center(V, v)) along the slicing axis a, slice k is
+ * [f_k, f_k+1) with f_k = Bounds[2a] + k * Spacing(a), and the center of slice
+ * k is grid.Center(a, k), each evaluated in double exactly so. No intersection
+ * depth is ever rounded: which triangles a column pierces is decided by
+ * orientation_2 on the projected triangle, and on which side of the crossing
+ * a face or center lies by orientation_3 of the triangle against the point.
+ *
+ * - Surface: voxel (u, v, k) is set iff some triangle crosses column (u, v)
+ *   at a depth d with f_k <= d < f_k+1.
+ * - Solid: voxel (u, v, k) is set iff the number of crossings of column (u, v)
+ *   strictly before the voxel's center (d < center, along increasing axis
+ *   coordinate) is odd. Crossings before the grid count: they flip the whole
+ *   column. For a closed mesh this is inside/outside of the center; a center
+ *   exactly on the surface is inside where the column leaves the solid and
+ *   outside where it enters (half-open (enter, leave]). For an open mesh it
+ *   is undefined.
+ *
+ * Ties. A column exactly through an edge or vertex of a projected triangle is
+ * decided by symbolic perturbation: the column is moved to
+ * (uc + e, vc + e^2) for an infinitely small e > 0 (a top-left-like rule).
+ * This is exact point-in-triangle for a point in general position, so a
+ * column through an edge or vertex shared by the triangles of a closed mesh
+ * counts once where the surface passes through the column and 0 or 2 times
+ * where it folds back (a silhouette), so parity stays consistent.
+ * The depth of such a crossing is that of the unperturbed column. Triangles
+ * whose projection is degenerate (parallel to the column) contribute nothing.
+ *
+ * Cost: per triangle, only the columns inside its projected bounding box are
+ * visited; the slice of each crossing is found by an exact search seeded by a
+ * floating-point guess (usually two orientation_3 tests). Work is split over
+ * bands of grid rows with vtkSMPTools, so no two threads write the same
+ * column. Solid mode toggles one bit per crossing and converts the toggles to
+ * parity with a prefix-XOR scan per column.
+ *
+ * With UseSideOfTriangleMesh on (solid mode only), every voxel center is
+ * classified with CGAL::Side_of_triangle_mesh instead (a CGAL Surface_mesh
+ * and AABB tree of the input; ON_BOUNDARY counts as inside). That is an
+ * independent check of the parity method, for small grids: it costs one ray
+ * query per voxel.
+ *
+ * In solid mode the total parity of each column (crossings beyond the grid
+ * included) is checked: an odd column proves the mesh open, and is reported
+ * with a warning and by GetNumberOfOddColumns().
+ *
+ * Stages reported: "build" (point gathering, triangle binning, or mesh and
+ * tree building) and "query" (crossings and bit filling).
+ *
+ * @warning Solid results on open or self-intersecting meshes are undefined.
+ * Side_of_triangle_mesh expects a closed mesh; a warning is given when the
+ * input is not closed.
+ *
+ * @sa vtkSlicemapVoxelizerBase vtkSlicemapVoxelizer vtkSlicemapGrid
+ */
+#ifndef vtkSlicemapExactVoxelizer_h
+#define vtkSlicemapExactVoxelizer_h
+
+#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkSlicemapVoxelizerBase.h"
+
+class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapExactVoxelizer : public vtkSlicemapVoxelizerBase
+{
+public:
+  static vtkSlicemapExactVoxelizer* New();
+  vtkTypeMacro(vtkSlicemapExactVoxelizer, vtkSlicemapVoxelizerBase);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * In solid mode, classify each voxel center with CGAL::Side_of_triangle_mesh
+   * (ON_BOUNDARY counts as inside) instead of crossing parity (default off).
+   * For validation on small grids; ignored, with a warning, in surface mode.
+   */
+  vtkSetMacro(UseSideOfTriangleMesh, vtkTypeBool);
+  vtkGetMacro(UseSideOfTriangleMesh, vtkTypeBool);
+  vtkBooleanMacro(UseSideOfTriangleMesh, vtkTypeBool);
+  ///@}
+
+  /**
+   * Columns that the last solid parity run found crossed an odd number of
+   * times in all (crossings beyond both ends of the grid included): 0 for a
+   * closed mesh, and a warning is given when it is not. Any such column proves
+   * the mesh open (the converse does not hold). -1 when not computed (surface
+   * mode, UseSideOfTriangleMesh, or before the first update).
+   */
+  vtkGetMacro(NumberOfOddColumns, vtkIdType);
+
+protected:
+  vtkSlicemapExactVoxelizer();
+  ~vtkSlicemapExactVoxelizer() override;
+
+  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* planes) override;
+
+  bool ComputeByParity(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* planes);
+  bool ComputeBySideOfTriangleMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* planes);
+
+  vtkTypeBool UseSideOfTriangleMesh;
+  vtkIdType NumberOfOddColumns = -1;
+
+private:
+  vtkSlicemapExactVoxelizer(const vtkSlicemapExactVoxelizer&) = delete;
+  void operator=(const vtkSlicemapExactVoxelizer&) = delete;
+};
+
+#endif

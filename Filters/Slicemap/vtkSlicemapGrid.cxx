@@ -1,0 +1,108 @@
+#include "vtkSlicemapGrid.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace
+{
+// Byte b expanded to eight 0/1 bytes, lowest bit first in memory.
+struct ByteExpansion
+{
+  uint64_t Table[256];
+  ByteExpansion()
+  {
+    for (int b = 0; b < 256; ++b)
+    {
+      uint64_t bytes = 0;
+      for (int i = 0; i < 8; ++i)
+      {
+        bytes |= static_cast<uint64_t>((b >> i) & 1) << (8 * i);
+      }
+      this->Table[b] = bytes;
+    }
+  }
+};
+const ByteExpansion Expansion;
+}
+
+void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) const
+{
+  const vtkIdType nu = this->NU(), nv = this->NV(), ns = this->NS();
+  const vtkIdType words = this->WordsPerColumn();
+  const vtkIdType planeSize = nu * nv;
+  // voxel (u, v, s) lands at u * su + v * sv + s * ss of the x-fastest image
+  vtkIdType su, sv, ss;
+  if (this->Axis == 2)
+  {
+    su = 1, sv = nu, ss = nu * nv;
+  }
+  else if (this->Axis == 1)
+  {
+    su = 1, sv = nu * ns, ss = nu;
+  }
+  else
+  {
+    su = ns, sv = ns * nu, ss = 1;
+  }
+
+  if (ss == 1)
+  {
+    // slices are contiguous in the image: expand each word to 32 bytes
+    vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
+      for (vtkIdType v = vBegin; v < vEnd; ++v)
+      {
+        for (vtkIdType u = 0; u < nu; ++u)
+        {
+          unsigned char* dst = voxels + v * sv + u * su;
+          for (vtkIdType w = 0; w < words; ++w)
+          {
+            const uint32_t word = planes[w * planeSize + v * nu + u];
+            uint64_t expanded[4];
+            for (int byte = 0; byte < 4; ++byte)
+            {
+              expanded[byte] = Expansion.Table[(word >> (8 * byte)) & 0xFFu];
+            }
+            const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
+            std::memcpy(dst + 32 * w, expanded, count);
+          }
+        }
+      }
+    });
+    return;
+  }
+
+  // rows of u are contiguous in both the planes and the image
+  vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
+    for (vtkIdType v = vBegin; v < vEnd; ++v)
+    {
+      for (vtkIdType s = 0; s < ns; ++s)
+      {
+        const uint32_t* src = planes + (s / 32) * planeSize + v * nu;
+        const unsigned int bit = static_cast<unsigned int>(s % 32);
+        unsigned char* dst = voxels + v * sv + s * ss;
+        for (vtkIdType u = 0; u < nu; ++u)
+        {
+          dst[u] = static_cast<unsigned char>((src[u] >> bit) & 1u);
+        }
+      }
+    }
+  });
+}
+
+void vtkSlicemapGrid::ClearPadding(uint32_t* planes) const
+{
+  const int used = this->NS() % 32;
+  if (used == 0)
+  {
+    return;
+  }
+  const uint32_t keep = (1u << used) - 1u;
+  const vtkIdType planeSize = static_cast<vtkIdType>(this->NU()) * this->NV();
+  uint32_t* top = planes + (this->WordsPerColumn() - 1) * planeSize;
+  for (vtkIdType i = 0; i < planeSize; ++i)
+  {
+    top[i] &= keep;
+  }
+}

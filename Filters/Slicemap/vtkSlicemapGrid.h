@@ -1,0 +1,58 @@
+/**
+ * @class   vtkSlicemapGrid
+ * @brief   The voxel grid every Slicemap backend and test shares.
+ *
+ * Dims (nx, ny, nz) over Bounds: spacing = (max - min) / n and the center of
+ * voxel i is min + (i + 0.5) * spacing, on each axis. The slicing axis is the
+ * column direction; the two others are the image (column) axes U and V:
+ * Z slices use (u, v) = (x, y), Y slices (x, z), X slices (y, z).
+ *
+ * The packed slicemap of a grid is a stack of "word planes":
+ * planes[(w * nv + v) * nu + u] holds slices 32w .. 32w + 31 of column (u, v),
+ * bit b being slice 32w + b. Bits past the last slice are zero.
+ */
+#ifndef vtkSlicemapGrid_h
+#define vtkSlicemapGrid_h
+
+#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkType.h"                  // for vtkIdType
+
+#include <cstdint> // for uint32_t
+
+class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapGrid
+{
+public:
+  int Dims[3] = { 1, 1, 1 };
+  double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  int Axis = 2; // slicing axis: 0 x, 1 y, 2 z
+
+  double Spacing(int a) const { return (this->Bounds[2 * a + 1] - this->Bounds[2 * a]) / this->Dims[a]; }
+  double Center(int a, vtkIdType i) const { return this->Bounds[2 * a] + (i + 0.5) * this->Spacing(a); }
+  int AxisU() const { return this->Axis == 0 ? 1 : 0; }
+  int AxisV() const { return this->Axis == 2 ? 1 : 2; }
+  int NU() const { return this->Dims[this->AxisU()]; }
+  int NV() const { return this->Dims[this->AxisV()]; }
+  int NS() const { return this->Dims[this->Axis]; }
+  vtkIdType WordsPerColumn() const { return (this->NS() + 31) / 32; }
+  vtkIdType NumberOfPlaneWords() const
+  {
+    return this->WordsPerColumn() * static_cast<vtkIdType>(this->NU()) * this->NV();
+  }
+  vtkIdType NumberOfVoxels() const
+  {
+    return static_cast<vtkIdType>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  }
+
+  /**
+   * Expand word planes into one byte a voxel (0/1), x fastest, as VTK images
+   * store point scalars. Vectorizable loops; threads over planes.
+   */
+  void Unpack(const uint32_t* planes, unsigned char* voxels) const;
+
+  /**
+   * Zero the bits past the last slice in the top word plane.
+   */
+  void ClearPadding(uint32_t* planes) const;
+};
+
+#endif

@@ -1,0 +1,129 @@
+#include "vtkSlicemapVoxelizer.h"
+
+#include "vtkDataArrayRange.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkSMPTools.h"
+#include "vtkSlicemapGPUVoxelizer.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkSlicemapOffscreenWindow.h"
+#include "vtkTimerLog.h"
+
+#include <limits>
+
+vtkStandardNewMacro(vtkSlicemapVoxelizer);
+
+vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
+  : GPU(vtkSmartPointer<vtkSlicemapGPUVoxelizer>::New())
+{
+}
+
+vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
+{
+  this->ReleaseGraphicsResources();
+}
+
+void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
+{
+  if (window == this->RenderWindow)
+  {
+    return;
+  }
+  this->ReleaseGraphicsResources();
+  this->RenderWindow = window;
+  this->OwnsRenderWindow = false;
+  this->GPU->SetRenderWindow(window);
+  this->Modified();
+}
+
+vtkRenderWindow* vtkSlicemapVoxelizer::GetRenderWindow()
+{
+  return this->RenderWindow;
+}
+
+vtkSlicemapGPUVoxelizer* vtkSlicemapVoxelizer::GetGPUVoxelizer()
+{
+  return this->GPU;
+}
+
+void vtkSlicemapVoxelizer::ReleaseGraphicsResources()
+{
+  if (this->RenderWindow)
+  {
+    this->GPU->ReleaseGraphicsResources(this->RenderWindow);
+  }
+}
+
+bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  double windowSeconds = 0.0;
+  if (!this->RenderWindow)
+  {
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    std::string error;
+    vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+    if (!window)
+    {
+      vtkErrorMacro("Cannot voxelize on the GPU: " << error);
+      return false;
+    }
+    this->RenderWindow = window;
+    this->OwnsRenderWindow = true;
+    this->GPU->SetRenderWindow(window);
+    windowSeconds = vtkTimerLog::GetUniversalTime() - t0;
+  }
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  if (numPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
+  {
+    vtkErrorMacro("The GPU voxelizer takes at most 2^32 - 1 points, the input has " << numPoints
+                                                                                    << ".");
+    return false;
+  }
+
+  // Column space in double, then float: u, v in pixels, z in slices from the
+  // grid's corner, so precision does not depend on where the grid sits.
+  const double t1 = vtkTimerLog::GetUniversalTime();
+  const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
+  double scale[3], shift[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    scale[c] = 1.0 / grid.Spacing(axes[c]);
+    shift[c] = grid.Bounds[2 * axes[c]];
+  }
+  std::vector<float> columnPoints(3 * numPoints);
+  std::vector<unsigned int> indices(triangles.begin(), triangles.end());
+  auto coords = vtk::DataArrayTupleRange<3>(points->GetData());
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const auto p = coords[i];
+      for (int c = 0; c < 3; ++c)
+      {
+        columnPoints[3 * i + c] =
+          static_cast<float>((static_cast<double>(p[axes[c]]) - shift[c]) * scale[c]);
+      }
+    }
+  });
+  const double transformSeconds = vtkTimerLog::GetUniversalTime() - t1;
+
+  const bool ok = this->GPU->Voxelize(columnPoints.data(), numPoints, indices.data(),
+    static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
+    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE, planes);
+  this->AddStage("context", windowSeconds + this->GPU->GetContextSeconds(), true);
+  this->AddStage("transform", transformSeconds);
+  this->AddStage("upload", this->GPU->GetUploadSeconds());
+  this->AddStage("render", this->GPU->GetRenderSeconds());
+  this->AddStage("readback", this->GPU->GetReadbackSeconds());
+  return ok;
+}
+
+void vtkSlicemapVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RenderWindow: " << this->RenderWindow.Get() << "\n";
+  os << indent << "OwnsRenderWindow: " << this->OwnsRenderWindow << "\n";
+  os << indent << "GPUVoxelizer:\n";
+  this->GPU->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,75 @@
+/**
+ * @class   vtkSlicemapVoxelizer
+ * @brief   Voxelizes polygonal data on the GPU with a slicemap, in one pass per 1024 slices.
+ *
+ * The triangles are rasterized once along the slicing axis into integer
+ * render targets whose bits are the voxels of each column, combined by the
+ * framebuffer's logic op: OR for Surface, XOR for Solid (no flood fill). See
+ * vtkSlicemapVoxelizerBase for options, output and voxel semantics, which the
+ * exact reference (vtkSlicemapExactVoxelizer) shares.
+ *
+ * The filter uses the render window given with SetRenderWindow(), or owns a
+ * hidden offscreen one, created on the first update and reused: a GLX window
+ * when $DISPLAY opens, else a surfaceless EGL context, so it runs on servers
+ * without a screen. Geometry is re-centred into grid coordinates in double
+ * before the float upload, so far-from-origin input keeps its precision.
+ *
+ * @warning Disagreements with the exact reference are limited to ties: voxels
+ * whose exact value changes when the grid moves by about 1/100 voxel
+ * (rasterizers snap vertices to 1/256 pixel and interpolate depth in float).
+ *
+ * @sa vtkSlicemapGPUVoxelizer vtkSlicemapExactVoxelizer vtkPolyDataToImageStencil
+ */
+#ifndef vtkSlicemapVoxelizer_h
+#define vtkSlicemapVoxelizer_h
+
+#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkSlicemapVoxelizerBase.h"
+#include "vtkSmartPointer.h" // for ivars
+
+class vtkRenderWindow;
+class vtkSlicemapGPUVoxelizer;
+
+class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapVoxelizer : public vtkSlicemapVoxelizerBase
+{
+public:
+  static vtkSlicemapVoxelizer* New();
+  vtkTypeMacro(vtkSlicemapVoxelizer, vtkSlicemapVoxelizerBase);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Share a render window (its context is used and its GL state restored).
+   * Without one the filter owns a hidden offscreen window.
+   */
+  void SetRenderWindow(vtkRenderWindow* window);
+  vtkRenderWindow* GetRenderWindow();
+  ///@}
+
+  /**
+   * The GPU core (for its limits and per-stage times).
+   */
+  vtkSlicemapGPUVoxelizer* GetGPUVoxelizer();
+
+  /**
+   * Free the GL objects the filter made in its window.
+   */
+  void ReleaseGraphicsResources();
+
+protected:
+  vtkSlicemapVoxelizer();
+  ~vtkSlicemapVoxelizer() override;
+
+  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* planes) override;
+
+  vtkSmartPointer<vtkRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkSlicemapGPUVoxelizer> GPU;
+  bool OwnsRenderWindow = false;
+
+private:
+  vtkSlicemapVoxelizer(const vtkSlicemapVoxelizer&) = delete;
+  void operator=(const vtkSlicemapVoxelizer&) = delete;
+};
+
+#endif

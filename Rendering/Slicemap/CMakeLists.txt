@@ -1,0 +1,10 @@
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(X11 REQUIRED)
+
+vtk_module_add_module(Slicemap::RenderingSlicemap
+  CLASSES
+    vtkSlicemapEGLRenderWindow
+    vtkSlicemapGPUVoxelizer
+  NOWRAP_CLASSES
+    vtkSlicemapOffscreenWindow)
+vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

@@ -1,0 +1,235 @@
+#include "vtkSlicemapEGLRenderWindow.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLState.h"
+#include "vtk_glew.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <vector>
+
+vtkStandardNewMacro(vtkSlicemapEGLRenderWindow);
+
+vtkSlicemapEGLRenderWindow::vtkSlicemapEGLRenderWindow()
+{
+  this->SetOffScreenRendering(1);
+  this->Size[0] = this->Size[1] = 1;
+  this->ReadyForRendering = true;
+}
+
+vtkSlicemapEGLRenderWindow::~vtkSlicemapEGLRenderWindow()
+{
+  this->Finalize();
+}
+
+namespace
+{
+EGLDisplay OpenDisplay(std::string& platform)
+{
+  auto getPlatformDisplay =
+    reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  const std::string extensions = clientExtensions ? clientExtensions : "";
+  auto tryInitialize = [](EGLDisplay display) {
+    EGLint major = 0, minor = 0;
+    return display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE;
+  };
+  if (getPlatformDisplay && extensions.find("EGL_MESA_platform_surfaceless") != std::string::npos)
+  {
+    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (tryInitialize(display))
+    {
+      platform = "surfaceless";
+      return display;
+    }
+  }
+  auto queryDevices =
+    reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  if (getPlatformDisplay && queryDevices &&
+    extensions.find("EGL_EXT_platform_device") != std::string::npos)
+  {
+    EGLint count = 0;
+    if (queryDevices(0, nullptr, &count) == EGL_TRUE && count > 0)
+    {
+      std::vector<EGLDeviceEXT> devices(count);
+      queryDevices(count, devices.data(), &count);
+      for (EGLDeviceEXT device : devices)
+      {
+        EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+        if (tryInitialize(display))
+        {
+          platform = "device";
+          return display;
+        }
+      }
+    }
+  }
+  EGLDisplay display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+  if (tryInitialize(display))
+  {
+    platform = "default";
+    return display;
+  }
+  return EGL_NO_DISPLAY;
+}
+}
+
+bool vtkSlicemapEGLRenderWindow::CreateContext()
+{
+  EGLDisplay display = OpenDisplay(this->Platform);
+  if (display == EGL_NO_DISPLAY)
+  {
+    this->LastError = "no EGL display could be initialized (tried Mesa surfaceless, EGL devices "
+                      "and the default display); install Mesa's libegl1 and libgl1-mesa-dri";
+    return false;
+  }
+  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE)
+  {
+    this->LastError = "the EGL display does not offer desktop OpenGL";
+    eglTerminate(display);
+    return false;
+  }
+  const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8,
+    EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE };
+  EGLConfig config = nullptr;
+  EGLint numConfigs = 0;
+  if (eglChooseConfig(display, configAttributes, &config, 1, &numConfigs) != EGL_TRUE ||
+    numConfigs < 1)
+  {
+    config = nullptr; // EGL_KHR_no_config_context: the surfaceless platform may need none
+  }
+  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT)
+  {
+    this->LastError = "EGL could not create an OpenGL 3.3 core context";
+    eglTerminate(display);
+    return false;
+  }
+  if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE)
+  {
+    this->LastError = "EGL could not make a surfaceless context current";
+    eglDestroyContext(display, context);
+    eglTerminate(display);
+    return false;
+  }
+  this->DisplayHandle = display;
+  this->ContextHandle = context;
+  return true;
+}
+
+void vtkSlicemapEGLRenderWindow::Initialize()
+{
+  if (this->Initialized)
+  {
+    return;
+  }
+  this->LastError.clear();
+  if (!this->ContextHandle && !this->CreateContext())
+  {
+    return;
+  }
+  this->MakeCurrent();
+  this->OwnContext = 1;
+  this->OpenGLInit();
+  if (!this->Initialized && this->LastError.empty())
+  {
+    this->LastError = "VTK could not initialize OpenGL on the EGL context";
+  }
+  if (this->Initialized)
+  {
+    this->CreateFramebuffers(this->Size[0], this->Size[1]);
+  }
+}
+
+void vtkSlicemapEGLRenderWindow::Start()
+{
+  this->Initialize();
+  if (this->Initialized)
+  {
+    this->Superclass::Start();
+  }
+}
+
+void vtkSlicemapEGLRenderWindow::Render()
+{
+  this->Initialize();
+  if (!this->Initialized)
+  {
+    vtkErrorMacro("Cannot render: " << this->LastError);
+    return;
+  }
+  this->Superclass::Render();
+}
+
+void vtkSlicemapEGLRenderWindow::OpenGLInitContext()
+{
+#ifdef GLEW_OK
+  if (!this->Initialized)
+  {
+    this->ContextCreationTime.Modified();
+    GLenum result = glewInit();
+    if (result != GLEW_OK && result != GLEW_ERROR_NO_GLX_DISPLAY)
+    {
+      this->LastError = std::string("GLEW could not load OpenGL: ") +
+        reinterpret_cast<const char*>(glewGetErrorString(result));
+      return;
+    }
+    if (!GLEW_VERSION_3_2)
+    {
+      this->LastError = "the EGL context offers less than OpenGL 3.2";
+      return;
+    }
+    this->GlewInitValid = true;
+    this->Initialized = true;
+    this->MaximumHardwareLineWidth = 1.0;
+  }
+#else
+  this->Superclass::OpenGLInitContext();
+#endif
+}
+
+void vtkSlicemapEGLRenderWindow::Finalize()
+{
+  if (!this->ContextHandle)
+  {
+    return;
+  }
+  this->MakeCurrent();
+  this->ReleaseGraphicsResources(this);
+  auto display = static_cast<EGLDisplay>(this->DisplayHandle);
+  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(display, static_cast<EGLContext>(this->ContextHandle));
+  eglTerminate(display);
+  this->ContextHandle = nullptr;
+  this->DisplayHandle = nullptr;
+  this->Initialized = false;
+}
+
+void vtkSlicemapEGLRenderWindow::MakeCurrent()
+{
+  if (this->ContextHandle && !this->IsCurrent())
+  {
+    eglMakeCurrent(static_cast<EGLDisplay>(this->DisplayHandle), EGL_NO_SURFACE, EGL_NO_SURFACE,
+      static_cast<EGLContext>(this->ContextHandle));
+  }
+}
+
+bool vtkSlicemapEGLRenderWindow::IsCurrent()
+{
+  return this->ContextHandle && eglGetCurrentContext() == this->ContextHandle;
+}
+
+int vtkSlicemapEGLRenderWindow::SupportsOpenGL()
+{
+  return this->Initialized ? 1 : 0;
+}
+
+void vtkSlicemapEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Platform: " << this->Platform << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,84 @@
+/**
+ * @class   vtkSlicemapEGLRenderWindow
+ * @brief   A render window with its own surfaceless EGL context, for servers without a display.
+ *
+ * Debian's VTK 9.1 builds X (GLX) windows only. This subclass of
+ * vtkGenericOpenGLRenderWindow creates an EGL context itself — Mesa's
+ * surfaceless platform first, then the EGL device platform (headless NVIDIA),
+ * then the default display — and hands it to VTK. It renders into VTK's own
+ * framebuffer objects; there is no on-screen surface.
+ *
+ * VTK 9.1 initializes GL entry points with GLEW, whose glewInit() reports
+ * GLEW_ERROR_NO_GLX_DISPLAY under EGL after it has loaded every GL entry point;
+ * OpenGLInitContext() accepts that one error.
+ *
+ * @warning Linux only. Initialize() fails with an error naming what was
+ * missing when no EGL display or OpenGL context can be had.
+ *
+ * @sa vtkSlicemapOffscreenWindow
+ */
+#ifndef vtkSlicemapEGLRenderWindow_h
+#define vtkSlicemapEGLRenderWindow_h
+
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkRenderingSlicemapModule.h" // for export macro
+
+#include <string> // for std::string
+
+class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapEGLRenderWindow : public vtkGenericOpenGLRenderWindow
+{
+public:
+  static vtkSlicemapEGLRenderWindow* New();
+  vtkTypeMacro(vtkSlicemapEGLRenderWindow, vtkGenericOpenGLRenderWindow);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Create the EGL context and initialize VTK's GL state on it. Safe to call
+   * again. On failure GetInitialized() stays false and GetLastError() says why.
+   */
+  void Initialize() override;
+  void Finalize() override;
+
+  /**
+   * Initialize on first use, as X windows do; refuse to render without a context.
+   */
+  void Start() override;
+  void Render() override;
+  void MakeCurrent() override;
+  bool IsCurrent() override;
+  int SupportsOpenGL() override;
+  vtkTypeBool IsDirect() override { return 1; }
+
+  /**
+   * Whether Initialize() gave a context VTK can render with.
+   */
+  bool IsInitialized() { return this->Initialized; }
+
+  /**
+   * Why the last Initialize() failed, empty when it did not.
+   */
+  const char* GetLastError() { return this->LastError.c_str(); }
+
+  /**
+   * The EGL platform the context came from ("surfaceless", "device", "default").
+   */
+  const char* GetPlatform() { return this->Platform.c_str(); }
+
+protected:
+  vtkSlicemapEGLRenderWindow();
+  ~vtkSlicemapEGLRenderWindow() override;
+
+  void OpenGLInitContext() override;
+  bool CreateContext();
+
+  void* DisplayHandle = nullptr; // EGLDisplay
+  void* ContextHandle = nullptr; // EGLContext
+  std::string LastError;
+  std::string Platform;
+
+private:
+  vtkSlicemapEGLRenderWindow(const vtkSlicemapEGLRenderWindow&) = delete;
+  void operator=(const vtkSlicemapEGLRenderWindow&) = delete;
+};
+
+#endif

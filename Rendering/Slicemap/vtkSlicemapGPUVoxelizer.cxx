@@ -1,0 +1,508 @@
+#include "vtkSlicemapGPUVoxelizer.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+constexpr int MaxTargets = 8;         // GL_RGBA32UI render targets a pass can use
+constexpr int SlicesPerTarget = 128;  // 4 channels x 32 bits
+
+// The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
+// add columns near edges, where steep triangles move the crossing by whole
+// slices. Instead each triangle is drawn as its pixel bounding box and the
+// fragment shader decides coverage exactly as the CGAL reference does: edge
+// functions from the unsnapped vertices, each edge evaluated in one canonical
+// direction so that neighbours agree bit for bit, and points on an edge moved
+// symbolically by (e, e^2). Depth is the triangle's plane at the pixel center.
+const char* VertexShader = R"(#version 330 core
+in vec3 position;
+uniform vec2 tileOrigin; // lower-left pixel of this tile
+out vec3 tilePosition;
+void main()
+{
+  tilePosition = vec3(position.xy - tileOrigin, position.z);
+  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
+)";
+
+const char* GeometryShader = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 4) out;
+in vec3 tilePosition[];
+uniform vec2 tileSize;
+flat out vec3 p0;
+flat out vec3 p1;
+flat out vec3 p2;
+void main()
+{
+  vec3 a = tilePosition[0], b = tilePosition[1], c = tilePosition[2];
+  if (cross(b - a, c - a).z == 0.0)
+  {
+    return; // parallel to the columns (or degenerate): no crossing
+  }
+  vec2 lo = max(min(min(a.xy, b.xy), c.xy) - 1.0, vec2(-1.0));
+  vec2 hi = min(max(max(a.xy, b.xy), c.xy) + 1.0, tileSize + 1.0);
+  if (any(greaterThanEqual(lo, hi)))
+  {
+    return;
+  }
+  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
+  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
+  for (int i = 0; i < 4; ++i)
+  {
+    p0 = a;
+    p1 = b;
+    p2 = c;
+    gl_Position = vec4(corners[i], 0.0, 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
+// Each fragment writes a 1024-bit mask; the framebuffer's logic op (OR for
+// surface, XOR for solid) combines the masks of all fragments of a column.
+const char* FragmentShader = R"(#version 330 core
+flat in vec3 p0;
+flat in vec3 p1;
+flat in vec3 p2;
+uniform float sliceShift; // first slice of this pass
+uniform int solid;
+uniform int passSlices;
+layout(location = 0) out uvec4 mask0;
+layout(location = 1) out uvec4 mask1;
+layout(location = 2) out uvec4 mask2;
+layout(location = 3) out uvec4 mask3;
+layout(location = 4) out uvec4 mask4;
+layout(location = 5) out uvec4 mask5;
+layout(location = 6) out uvec4 mask6;
+layout(location = 7) out uvec4 mask7;
+
+uint word(int first, int lo)
+{
+  int local = first - lo;
+  if (solid != 0)
+  {
+    // every slice from 'first' on
+    if (local <= 0) return 0xFFFFFFFFu;
+    if (local >= 32) return 0u;
+    return 0xFFFFFFFFu << uint(local);
+  }
+  if (local < 0 || local >= 32) return 0u;
+  return 1u << uint(local);
+}
+
+uvec4 target(int first, int t)
+{
+  int lo = t * 128;
+  return uvec4(word(first, lo), word(first, lo + 32), word(first, lo + 64), word(first, lo + 96));
+}
+
+// Side of the point on the edge from 'from' to 'to': +1 or -1, never 0.
+// The value is computed along the edge's canonical (lexicographic) direction,
+// so the two triangles sharing an edge get exactly opposite answers.
+float side(vec2 from, vec2 to, vec2 p)
+{
+  bool flip = to.x < from.x || (to.x == from.x && to.y < from.y);
+  vec2 a = flip ? to : from;
+  vec2 b = flip ? from : to;
+  vec2 e = b - a;
+  float s = e.x * (p.y - a.y) - e.y * (p.x - a.x);
+  if (s == 0.0)
+  {
+    s = (e.y != 0.0) ? -e.y : e.x; // the point moved by (eps, eps^2)
+  }
+  return flip ? -sign(s) : sign(s);
+}
+
+void main()
+{
+  vec2 p = gl_FragCoord.xy; // the column through this pixel center
+  float s0 = side(p0.xy, p1.xy, p);
+  float s1 = side(p1.xy, p2.xy, p);
+  float s2 = side(p2.xy, p0.xy, p);
+  if (s0 == 0.0 || s0 != s1 || s1 != s2)
+  {
+    discard;
+  }
+  vec3 n = cross(p1 - p0, p2 - p0);
+  vec2 d = p - p0.xy;
+  float sliceCoord = p0.z - (n.x * d.x + n.y * d.y) / n.z - sliceShift;
+  // surface: the slice containing the crossing, [k, k+1);
+  // solid: the first slice whose center k + 0.5 lies beyond the crossing.
+  float f = (solid != 0) ? floor(sliceCoord + 0.5) : floor(sliceCoord);
+  if (f >= float(passSlices) || (solid == 0 && f < 0.0))
+  {
+    discard;
+  }
+  int first = int(max(f, 0.0));
+  mask0 = target(first, 0);
+  mask1 = target(first, 1);
+  mask2 = target(first, 2);
+  mask3 = target(first, 3);
+  mask4 = target(first, 4);
+  mask5 = target(first, 5);
+  mask6 = target(first, 6);
+  mask7 = target(first, 7);
+}
+)";
+}
+
+struct vtkSlicemapGPUVoxelizer::Internals
+{
+  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  GLuint VAO = 0;
+  GLuint VBO = 0;
+  GLuint IBO = 0;
+  GLuint FBO = 0;
+  GLuint Textures[MaxTargets] = {};
+  int TextureSize[2] = { 0, 0 };
+  int NumberOfTextures = 0;
+  std::vector<uint32_t> Readback;
+
+  void Release()
+  {
+    if (this->VAO)
+    {
+      glDeleteVertexArrays(1, &this->VAO);
+    }
+    if (this->VBO)
+    {
+      glDeleteBuffers(1, &this->VBO);
+    }
+    if (this->IBO)
+    {
+      glDeleteBuffers(1, &this->IBO);
+    }
+    if (this->FBO)
+    {
+      glDeleteFramebuffers(1, &this->FBO);
+    }
+    this->ReleaseTextures();
+    this->VAO = this->VBO = this->IBO = this->FBO = 0;
+  }
+
+  void ReleaseTextures()
+  {
+    if (this->NumberOfTextures)
+    {
+      glDeleteTextures(this->NumberOfTextures, this->Textures);
+    }
+    std::fill(this->Textures, this->Textures + MaxTargets, 0);
+    this->NumberOfTextures = 0;
+    this->TextureSize[0] = this->TextureSize[1] = 0;
+  }
+
+  // Keep textures across calls; reallocate only when the tile grows or more
+  // targets are needed.
+  void EnsureTextures(int width, int height, int count)
+  {
+    if (width <= this->TextureSize[0] && height <= this->TextureSize[1] &&
+      count <= this->NumberOfTextures)
+    {
+      return;
+    }
+    width = std::max(width, this->TextureSize[0]);
+    height = std::max(height, this->TextureSize[1]);
+    count = std::max(count, this->NumberOfTextures);
+    this->ReleaseTextures();
+    glGenTextures(count, this->Textures);
+    for (int t = 0; t < count; ++t)
+    {
+      glBindTexture(GL_TEXTURE_2D, this->Textures[t]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexImage2D(
+        GL_TEXTURE_2D, 0, GL_RGBA32UI, width, height, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    this->NumberOfTextures = count;
+    this->TextureSize[0] = width;
+    this->TextureSize[1] = height;
+  }
+};
+
+vtkStandardNewMacro(vtkSlicemapGPUVoxelizer);
+
+vtkSlicemapGPUVoxelizer::vtkSlicemapGPUVoxelizer()
+  : Internal(new Internals)
+{
+}
+
+vtkSlicemapGPUVoxelizer::~vtkSlicemapGPUVoxelizer()
+{
+  if (this->Internal->Window)
+  {
+    this->ReleaseGraphicsResources(this->Internal->Window);
+  }
+}
+
+void vtkSlicemapGPUVoxelizer::SetRenderWindow(vtkRenderWindow* window)
+{
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (window && !glWindow)
+  {
+    vtkErrorMacro("The render window must be a vtkOpenGLRenderWindow, not a "
+      << window->GetClassName() << ".");
+    return;
+  }
+  if (glWindow == this->Internal->Window)
+  {
+    return;
+  }
+  if (this->Internal->Window)
+  {
+    this->ReleaseGraphicsResources(this->Internal->Window);
+  }
+  this->Internal->Window = glWindow;
+  this->Modified();
+}
+
+vtkRenderWindow* vtkSlicemapGPUVoxelizer::GetRenderWindow()
+{
+  return this->Internal->Window;
+}
+
+void vtkSlicemapGPUVoxelizer::ReleaseGraphicsResources(vtkWindow* window)
+{
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!glWindow || glWindow != this->Internal->Window || !this->Internal->VAO)
+  {
+    return;
+  }
+  glWindow->MakeCurrent();
+  if (glWindow->IsCurrent())
+  {
+    this->Internal->Release();
+  }
+}
+
+bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  uint32_t* planes)
+{
+  Internals& in = *this->Internal;
+  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  if (!in.Window)
+  {
+    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    return false;
+  }
+  if (nu <= 0 || nv <= 0 || ns <= 0)
+  {
+    vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
+    return false;
+  }
+  const vtkIdType wordsPerColumn = (ns + 31) / 32;
+  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
+  std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
+  if (numTriangles == 0)
+  {
+    return true;
+  }
+
+  double t0 = vtkTimerLog::GetUniversalTime();
+  vtkOpenGLRenderWindow* win = in.Window;
+  win->Initialize(); // creates the context if the window has none yet
+  win->MakeCurrent();
+  if (!win->IsCurrent())
+  {
+    vtkErrorMacro("Could not make an OpenGL context current on " << win->GetClassName() << ".");
+    return false;
+  }
+  int major = 0, minor = 0;
+  win->GetOpenGLVersion(major, minor);
+  if (major * 10 + minor < 33)
+  {
+    vtkErrorMacro("The slicemap needs OpenGL 3.3 (integer render targets and logic ops); "
+      << "this context offers " << major << "." << minor << ".");
+    return false;
+  }
+  GLint maxTexture = 0, maxDrawBuffers = 0, maxAttachments = 0, maxViewport[2] = { 0, 0 };
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDrawBuffers);
+  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  this->MaximumTileSize = std::min<int>({ maxTexture, maxViewport[0], maxViewport[1] });
+  int tileSize = this->MaximumTileSize;
+  if (this->TileSizeLimit > 0)
+  {
+    tileSize = std::min(tileSize, this->TileSizeLimit);
+  }
+  const int targetsPerPass = std::min<int>({ MaxTargets, maxDrawBuffers, maxAttachments });
+  if (tileSize <= 0 || targetsPerPass <= 0)
+  {
+    vtkErrorMacro("The OpenGL context reports no usable render targets.");
+    return false;
+  }
+
+  vtkShaderProgram* program =
+    win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, GeometryShader);
+  if (!program || !program->GetCompiled())
+  {
+    vtkErrorMacro("Could not build the slicemap shader program.");
+    return false;
+  }
+  if (!in.VAO)
+  {
+    glGenVertexArrays(1, &in.VAO);
+    glGenBuffers(1, &in.VBO);
+    glGenBuffers(1, &in.IBO);
+    glGenFramebuffers(1, &in.FBO);
+  }
+  vtkOpenGLClearErrorMacro();
+  double t1 = vtkTimerLog::GetUniversalTime();
+  this->ContextSeconds = t1 - t0;
+
+  glBindVertexArray(in.VAO);
+  glBindBuffer(GL_ARRAY_BUFFER, in.VBO);
+  glBufferData(GL_ARRAY_BUFFER, numPoints * 3 * sizeof(float), points, GL_STREAM_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, in.IBO);
+  glBufferData(
+    GL_ELEMENT_ARRAY_BUFFER, numTriangles * 3 * sizeof(unsigned int), triangles, GL_STREAM_DRAW);
+  GLint location = glGetAttribLocation(program->GetHandle(), "position");
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  double t2 = vtkTimerLog::GetUniversalTime();
+  this->UploadSeconds = t2 - t1;
+
+  vtkOpenGLState* state = win->GetState();
+  state->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST); // VTK may leave it on: every bit would read 0
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
+  glEnable(GL_COLOR_LOGIC_OP);
+  glLogicOp(mode == SOLID ? GL_XOR : GL_OR);
+  program->SetUniformi("solid", mode == SOLID ? 1 : 0);
+
+  const int slicesPerPass = targetsPerPass * SlicesPerTarget;
+  const int numPasses = (ns + slicesPerPass - 1) / slicesPerPass;
+  const int tileW = std::min(nu, tileSize);
+  const int tileH = std::min(nv, tileSize);
+  in.EnsureTextures(tileW, tileH, std::min(targetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget));
+  bool ok = true;
+  double renderSeconds = 0, readbackSeconds = 0;
+  for (int v0 = 0; v0 < nv && ok; v0 += tileH)
+  {
+    for (int u0 = 0; u0 < nu && ok; u0 += tileW)
+    {
+      const int w = std::min(tileW, nu - u0);
+      const int h = std::min(tileH, nv - v0);
+      for (int pass = 0; pass < numPasses && ok; ++pass)
+      {
+        double r0 = vtkTimerLog::GetUniversalTime();
+        const int passSlices = std::min(slicesPerPass, ns - pass * slicesPerPass);
+        const int passWords = (passSlices + 31) / 32;
+        const int passTargets = (passWords + 3) / 4; // only the targets these slices need
+        GLenum buffers[MaxTargets];
+        for (int t = 0; t < passTargets; ++t)
+        {
+          glFramebufferTexture2D(
+            GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + t, GL_TEXTURE_2D, in.Textures[t], 0);
+          buffers[t] = GL_COLOR_ATTACHMENT0 + t;
+        }
+        for (int t = passTargets; t < MaxTargets && t < maxAttachments; ++t)
+        {
+          glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + t, GL_TEXTURE_2D, 0, 0);
+        }
+        state->vtkglDrawBuffers(passTargets, buffers);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        {
+          vtkErrorMacro("The integer slicemap framebuffer is incomplete on this GL implementation.");
+          ok = false;
+          break;
+        }
+        const GLuint zero[4] = { 0, 0, 0, 0 };
+        for (int t = 0; t < passTargets; ++t)
+        {
+          glClearBufferuiv(GL_COLOR, t, zero);
+        }
+        state->vtkglViewport(0, 0, w, h);
+        float tile[4] = { static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(w),
+          static_cast<float>(h) };
+        program->SetUniform2f("tileOrigin", tile);
+        program->SetUniform2f("tileSize", tile + 2);
+        program->SetUniformf("sliceShift", static_cast<float>(pass * slicesPerPass));
+        program->SetUniformi("passSlices", passSlices);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(numTriangles * 3), GL_UNSIGNED_INT, nullptr);
+        glFinish();
+        double r1 = vtkTimerLog::GetUniversalTime();
+        renderSeconds += r1 - r0;
+
+        // Read each target back and scatter its 4 channels into word planes.
+        in.Readback.resize(static_cast<size_t>(w) * h * 4);
+        for (int t = 0; t < passTargets; ++t)
+        {
+          state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0 + t);
+          glReadPixels(0, 0, w, h, GL_RGBA_INTEGER, GL_UNSIGNED_INT, in.Readback.data());
+          for (int c = 0; c < 4; ++c)
+          {
+            const vtkIdType word = pass * (slicesPerPass / 32) + t * 4 + c;
+            if (word >= wordsPerColumn)
+            {
+              break;
+            }
+            uint32_t* plane = planes + word * planeSize;
+            const uint32_t* src = in.Readback.data() + c;
+            for (int y = 0; y < h; ++y)
+            {
+              uint32_t* dst = plane + static_cast<vtkIdType>(v0 + y) * nu + u0;
+              const uint32_t* row = src + static_cast<size_t>(y) * w * 4;
+              for (int x = 0; x < w; ++x)
+              {
+                dst[x] = row[4 * x];
+              }
+            }
+          }
+        }
+        readbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
+        GLenum error = glGetError();
+        if (error != GL_NO_ERROR)
+        {
+          vtkErrorMacro("OpenGL error " << error << " while voxelizing.");
+          ok = false;
+        }
+      }
+    }
+  }
+  glDisable(GL_COLOR_LOGIC_OP);
+  glBindVertexArray(0);
+  state->PopFramebufferBindings();
+  this->RenderSeconds = renderSeconds;
+  this->ReadbackSeconds = readbackSeconds;
+  return ok;
+}
+
+void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RenderWindow: " << this->Internal->Window.Get() << "\n";
+  os << indent << "TileSizeLimit: " << this->TileSizeLimit << "\n";
+  os << indent << "MaximumTileSize: " << this->MaximumTileSize << "\n";
+  os << indent << "ContextSeconds: " << this->ContextSeconds << "\n";
+  os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";
+  os << indent << "RenderSeconds: " << this->RenderSeconds << "\n";
+  os << indent << "ReadbackSeconds: " << this->ReadbackSeconds << "\n";
+}

@@ -1,0 +1,41 @@
+"""Slicemap: GPU scene voxelization with slicemaps, as VTK filters.
+
+Filters (VTK-wrapped C++):
+
+- ``vtkSlicemapVoxelizer``: GPU voxelizer (surface OR / solid XOR slicemaps).
+- ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
+- ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
+
+Example
+-------
+>>> import vtk, slicemap
+>>> sphere = vtk.vtkSphereSource()
+>>> vox = slicemap.vtkSlicemapVoxelizer()
+>>> vox.SetInputConnection(sphere.GetOutputPort())
+>>> vox.SetDimensions(64, 64, 64)
+>>> vox.SetModeToSolid()
+>>> vox.Update()
+>>> vox.GetOutput().GetPointData().GetArray("Occupancy").GetName()
+'Occupancy'
+"""
+# The GL implementation and the modules our classes derive from must be
+# loaded first, as `import vtk` does.
+import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow, vtkSlicemapGPUVoxelizer  # noqa: F401
+from .vtkFiltersSlicemap import (  # noqa: F401
+    vtkSlicemapExactVoxelizer,
+    vtkSlicemapVoxelizer,
+    vtkSlicemapVoxelizerBase,
+)
+from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
+
+__all__ = [
+    "vtkSlicemapEGLRenderWindow",
+    "vtkSlicemapGPUVoxelizer",
+    "vtkSlicemapExactVoxelizer",
+    "vtkSlicemapVoxelizer",
+    "vtkSlicemapVoxelizerBase",
+    "vtkSlicemapOFFReader",
+]

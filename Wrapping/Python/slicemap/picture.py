@@ -1,0 +1,67 @@
+"""Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
+import os
+
+from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (
+    vtkActor,
+    vtkPolyDataMapper,
+    vtkRenderer,
+    vtkRenderWindow,
+    vtkWindowToImageFilter,
+)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+
+def offscreen_window(width, height):
+    """A hidden render window: X (or Xvfb) when $DISPLAY is set, else surfaceless EGL."""
+    if os.environ.get("DISPLAY"):
+        window = vtkRenderWindow()
+    else:
+        from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow
+
+        window = vtkSlicemapEGLRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(width, height)
+    return window
+
+
+def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
+    """Contour the "Occupancy" scalars at 0.5 and write a shaded picture to `path`."""
+    contour = vtkFlyingEdges3D()
+    contour.SetInputData(image)
+    contour.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
+    contour.SetValue(0, 0.5)
+    normals = vtkPolyDataNormals()
+    normals.SetInputConnection(contour.GetOutputPort())
+    normals.SetFeatureAngle(60.0)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(normals.GetOutputPort())
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.86, 0.62, 0.32)
+    actor.GetProperty().SetSpecular(0.3)
+    renderer = vtkRenderer()
+    renderer.AddActor(actor)
+    renderer.SetBackground(0.12, 0.14, 0.18)
+    renderer.SetBackground2(0.32, 0.36, 0.42)
+    renderer.GradientBackgroundOn()
+    window = offscreen_window(*size)
+    window.AddRenderer(renderer)
+    renderer.ResetCamera()
+    camera = renderer.GetActiveCamera()
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCamera()
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    window.Finalize()

@@ -1,0 +1,116 @@
+"""Mesh input for Slicemap: readers by file extension and the built-in scene."""
+import os
+
+from vtkmodules.vtkCommonCore import VTK_STRING
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkParametricFunctionSource, vtkSphereSource
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
+from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
+
+READERS = {
+    ".stl": vtkSTLReader,
+    ".obj": vtkOBJReader,
+    ".ply": vtkPLYReader,
+    ".vtp": vtkXMLPolyDataReader,
+    ".off": vtkSlicemapOFFReader,
+}
+
+
+class MeshError(ValueError):
+    """The input mesh cannot be read."""
+
+
+def read_mesh(path):
+    """Read a surface mesh (.stl, .obj, .ply, .vtp, .off) into vtkPolyData.
+
+    Raises MeshError naming the file and the problem.
+    """
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in READERS:
+        raise MeshError(
+            f"{path}: unsupported format '{ext or '(none)'}'; use one of "
+            + ", ".join(sorted(READERS))
+        )
+    if not os.path.isfile(path):
+        raise MeshError(f"{path}: no such file")
+    if os.path.getsize(path) == 0:
+        raise MeshError(f"{path}: the file is empty")
+    reader = READERS[ext]()
+    reader.SetFileName(path)
+    errors = ErrorCollector(reader)
+    reader.Update()
+    if errors.messages or reader.GetErrorCode():
+        detail = errors.messages[0] if errors.messages else "read error"
+        raise MeshError(f"{path}: cannot read it as {ext}: {detail}")
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(reader.GetOutput())
+    return mesh
+
+
+class ErrorCollector:
+    """Collects the ErrorEvents of a VTK algorithm (and its executive) instead of
+    printing them; `messages` holds their text without VTK's file/line prefix."""
+
+    def __init__(self, algorithm):
+        self.messages = []
+        algorithm.AddObserver("ErrorEvent", self._on_error)
+        algorithm.GetExecutive().AddObserver("ErrorEvent", self._on_error)
+
+    def _on_error(self, caller, event, calldata=None):
+        text = str(calldata) if calldata else event
+        # "ERROR: In file, line N\nvtkClass (0x...): message"
+        self.messages.append(text.strip().split("): ", 1)[-1].strip())
+
+    _on_error.CallDataType = VTK_STRING
+
+
+def default_scene():
+    """The built-in scene: a torus, a sphere and a box, disjoint closed surfaces (1 unit ~ 1 m)."""
+    parts = vtkAppendPolyData()
+
+    torus = vtkParametricFunctionSource()
+    shape = vtkParametricTorus()
+    shape.SetRingRadius(1.0)
+    shape.SetCrossSectionRadius(0.3)
+    torus.SetParametricFunction(shape)
+    torus.SetUResolution(96)
+    torus.SetVResolution(48)
+    torus.GenerateTextureCoordinatesOff()
+    torus.GenerateNormalsOff()
+    weld = vtkCleanPolyData()  # the parametric seams become shared vertices: watertight
+    weld.SetInputConnection(torus.GetOutputPort())
+    weld.SetTolerance(1e-6)
+    weld.ConvertPolysToLinesOff()  # collapsed seam triangles stay (zero area), no holes
+    weld.ConvertLinesToPointsOff()
+    tilt = vtkTransform()
+    tilt.RotateX(90)
+    tilt.Translate(1.0, 0.0, 0.0)
+    moved = vtkTransformPolyDataFilter()
+    moved.SetTransform(tilt)
+    moved.SetInputConnection(weld.GetOutputPort())
+    parts.AddInputConnection(moved.GetOutputPort())
+
+    sphere = vtkSphereSource()
+    sphere.SetRadius(0.5)
+    sphere.SetCenter(-0.9, 0.0, 0.0)
+    sphere.SetThetaResolution(64)
+    sphere.SetPhiResolution(32)
+    parts.AddInputConnection(sphere.GetOutputPort())
+
+    box = vtkCubeSource()
+    box.SetBounds(-2.6, -1.6, -0.5, 0.5, -0.9, 0.9)
+    boxTriangles = vtkTriangleFilter()
+    boxTriangles.SetInputConnection(box.GetOutputPort())
+    parts.AddInputConnection(boxTriangles.GetOutputPort())
+
+    parts.Update()
+    scene = vtkPolyData()
+    scene.ShallowCopy(parts.GetOutput())
+    return scene
