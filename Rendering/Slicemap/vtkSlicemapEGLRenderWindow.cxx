@@ -81,7 +81,7 @@ bool vtkSlicemapEGLRenderWindow::CreateContext()
   if (display == EGL_NO_DISPLAY)
   {
     this->LastError = "no EGL display could be initialized (tried Mesa surfaceless, EGL devices "
-                      "and the default display); install Mesa's libegl1 and libgl1-mesa-dri";
+                      "and the default display)";
     return false;
   }
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE)

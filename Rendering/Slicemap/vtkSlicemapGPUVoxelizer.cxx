@@ -52,12 +52,15 @@ void main()
   {
     return; // parallel to the columns (or degenerate): no crossing
   }
-  vec2 lo = max(min(min(a.xy, b.xy), c.xy) - 1.0, vec2(-1.0));
-  vec2 hi = min(max(max(a.xy, b.xy), c.xy) + 1.0, tileSize + 1.0);
-  if (any(greaterThanEqual(lo, hi)))
+  // the pixels whose centers (i + 0.5) lie in the triangle's bounding box;
+  // most triangles of a dense mesh contain none and stop here
+  vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 0.5), vec2(0.0));
+  vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) - 0.5), tileSize - 1.0);
+  if (any(greaterThan(first, last)))
   {
     return;
   }
+  vec2 lo = first, hi = last + 1.0;
   vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
   vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
   for (int i = 0; i < 4; ++i)
@@ -443,7 +446,7 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
         float tile[4] = { static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(w),
           static_cast<float>(h) };
         program->SetUniform2f("tileOrigin", tile);
-        program->SetUniform2f("tileSize", tile + 2);
+        program->SetUniform2f("tileSize", tile + 2); // width, height
         program->SetUniformf("sliceShift", static_cast<float>(pass * slicesPerPass));
         program->SetUniformi("passSlices", passSlices);
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(numTriangles * 3), GL_UNSIGNED_INT, nullptr);

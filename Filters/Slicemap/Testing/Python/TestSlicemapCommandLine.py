@@ -76,6 +76,16 @@ class TestCommandLine(unittest.TestCase):
         self.assertEqual(code, 0, stderr)
         self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
 
+    def test_no_gl_context(self):
+        env = os.environ.copy()
+        env.pop("DISPLAY", None)
+        env["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent/egl_vendor.json"  # glvnd: no EGL
+        out = self.path("none.vti")
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, env=env)
+        self.assertNotEqual(code, 0)
+        self.assertIn("no OpenGL context", stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_bad_input(self):
         empty = self.path("empty.off")
         open(empty, "w").close()
