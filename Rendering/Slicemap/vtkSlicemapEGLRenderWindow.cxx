@@ -2,7 +2,11 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLState.h"
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h" // VTK >= 9.3
+#else
 #include "vtk_glew.h"
+#endif
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -133,6 +137,12 @@ void vtkSlicemapEGLRenderWindow::Initialize()
   }
   this->MakeCurrent();
   this->OwnContext = 1;
+#ifndef GLEW_OK
+  // VTK >= 9.3 loads GL through glad with a symbol loader (untested here: Debian 12 has 9.1)
+  this->SetOpenGLSymbolLoader(
+    [](void*, const char* name) { return reinterpret_cast<VTKOpenGLAPIProc>(eglGetProcAddress(name)); },
+    nullptr);
+#endif
   this->OpenGLInit();
   if (!this->Initialized && this->LastError.empty())
   {

@@ -8,7 +8,11 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h" // VTK >= 9.3
+#else
 #include "vtk_glew.h"
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -18,6 +22,7 @@ namespace
 {
 constexpr int MaxTargets = 8;         // GL_RGBA32UI render targets a pass can use
 constexpr int SlicesPerTarget = 128;  // 4 channels x 32 bits
+constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
 // The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
 // add columns near edges, where steep triangles move the crossing by whole
@@ -402,9 +407,16 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
 
   const int slicesPerPass = targetsPerPass * SlicesPerTarget;
   const int numPasses = (ns + slicesPerPass - 1) / slicesPerPass;
-  const int tileW = std::min(nu, tileSize);
-  const int tileH = std::min(nv, tileSize);
-  in.EnsureTextures(tileW, tileH, std::min(targetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget));
+  const int numTargets = std::min(targetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget);
+  int tileW = std::min(nu, tileSize);
+  int tileH = std::min(nv, tileSize);
+  // Keep the render targets within MaxTargetBytes: smaller tiles, more of them.
+  while (static_cast<double>(tileW) * tileH * 16.0 * numTargets > MaxTargetBytes &&
+    std::max(tileW, tileH) > 1)
+  {
+    (tileW >= tileH ? tileW : tileH) = (std::max(tileW, tileH) + 1) / 2;
+  }
+  in.EnsureTextures(tileW, tileH, numTargets);
   bool ok = true;
   double renderSeconds = 0, readbackSeconds = 0;
   for (int v0 = 0; v0 < nv && ok; v0 += tileH)
