@@ -7,6 +7,7 @@
 // vertices to 1/256 pixel). Every other disagreement fails the test.
 #include "SlicemapTestUtilities.h"
 
+#include "vtkLoopSubdivisionFilter.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapGPUVoxelizer.h"
@@ -39,6 +40,11 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
   const auto dragon = SlicemapTest::ReadCGALMesh(argc, argv, "ChineseDragon-10kv");
   const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
   const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 7);
+  vtkNew<vtkLoopSubdivisionFilter> subdivide; // 1.2 million triangles
+  subdivide->SetInputData(bunny);
+  subdivide->SetNumberOfSubdivisions(2);
+  subdivide->Update();
+  vtkSmartPointer<vtkPolyData> denseBunny = subdivide->GetOutput();
   if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
     lion->GetNumberOfCells() == 0 || dragon->GetNumberOfCells() == 0)
   {
@@ -62,6 +68,10 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
     { "sphere", sphere, { 33, 47, 61 }, 2, S },
     { "torus", torus, { 64, 64, 64 }, 2, V },
     { "torus", torus, { 64, 64, 64 }, 0, S },
+    { "bunny00", bunny, { 512, 512, 512 }, 2, V },
+    { "bunny00", bunny, { 384, 300, 256 }, 1, S },
+    { "bunny00 x16", denseBunny, { 256, 256, 256 }, 0, V },
+    { "bunny00 x16", denseBunny, { 200, 256, 180 }, 2, S },
     // more than 1024 slices: two passes, the second partial
     { "sphere", sphere, { 24, 20, 1100 }, 2, V },
     { "bunny00", bunny, { 1500, 24, 20 }, 0, V },
