@@ -44,6 +44,20 @@ public:
   }
 
   /**
+   * The vtkImageData geometry of the grid: points at voxel centers.
+   */
+  void GetImageGeometry(int extent[6], double origin[3], double spacing[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a] = 0;
+      extent[2 * a + 1] = this->Dims[a] - 1;
+      origin[a] = this->Center(a, 0);
+      spacing[a] = this->Spacing(a);
+    }
+  }
+
+  /**
    * Expand word planes into one byte a voxel (0/1), x fastest, as VTK images
    * store point scalars. Vectorizable loops; threads over planes.
    */

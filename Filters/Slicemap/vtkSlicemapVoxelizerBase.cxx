@@ -181,13 +181,9 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
       grid.Dims[a] = std::max(1, this->Dimensions[a]);
     }
   }
-  int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
+  int extent[6];
   double origin[3], spacing[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    origin[a] = grid.Center(a, 0);
-    spacing[a] = grid.Spacing(a);
-  }
+  grid.GetImageGeometry(extent, origin, spacing);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
@@ -378,13 +374,9 @@ int vtkSlicemapVoxelizerBase::RequestData(
     });
     this->NumberOfOccupiedVoxels = occupied;
   }
-  int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
+  int extent[6];
   double origin[3], spacing[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    origin[a] = grid.Center(a, 0);
-    spacing[a] = grid.Spacing(a);
-  }
+  grid.GetImageGeometry(extent, origin, spacing);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
