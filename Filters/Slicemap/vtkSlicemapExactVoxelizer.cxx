@@ -6,6 +6,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
+#include "vtkSlicemapExactConservative.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkTimerLog.h"
 
@@ -488,13 +489,30 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
     return false;
   }
   this->NumberOfOddColumns = -1;
+  if (this->Mode == CONSERVATIVE)
+  {
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const vtkIdType npts = points->GetNumberOfPoints();
+    for (vtkIdType id : triangles)
+    {
+      if (id < 0 || id >= npts)
+      {
+        vtkErrorMacro("Triangle point ids out of range (" << npts << " points).");
+        return false;
+      }
+    }
+    vtkSlicemapExactConservative::Compute(points, triangles, grid, planes);
+    this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
+    return true;
+  }
   if (this->UseSideOfTriangleMesh)
   {
     if (this->Mode == SOLID)
     {
       return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
     }
-    vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in surface mode.");
+    vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in "
+      << this->GetModeAsString() << " mode.");
   }
   return this->ComputeByParity(points, triangles, grid, planes);
 }

@@ -40,6 +40,10 @@
  * column. Solid mode toggles one bit per crossing and converts the toggles to
  * parity with a prefix-XOR scan per column.
  *
+ * - Conservative: voxel (i, j, k) is set iff some triangle touches its closed
+ *   box, decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3) (degenerate
+ *   triangles as segments or points); see vtkSlicemapExactConservative.h.
+ *
  * With UseSideOfTriangleMesh on (solid mode only), every voxel center is
  * classified with CGAL::Side_of_triangle_mesh instead (a CGAL Surface_mesh
  * and AABB tree of the input; ON_BOUNDARY counts as inside). That is an

@@ -91,6 +91,45 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   });
 }
 
+void vtkSlicemapGrid::Pack(const unsigned char* voxels, uint32_t* planes) const
+{
+  const vtkIdType nu = this->NU(), nv = this->NV(), ns = this->NS();
+  const vtkIdType planeSize = nu * nv;
+  vtkIdType su, sv, ss; // as in Unpack
+  if (this->Axis == 2)
+  {
+    su = 1, sv = nu, ss = nu * nv;
+  }
+  else if (this->Axis == 1)
+  {
+    su = 1, sv = nu * ns, ss = nu;
+  }
+  else
+  {
+    su = ns, sv = ns * nu, ss = 1;
+  }
+  // each thread owns whole rows v: no two write the same word
+  vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
+    for (vtkIdType v = vBegin; v < vEnd; ++v)
+    {
+      for (vtkIdType w = 0; w * 32 < ns; ++w)
+      {
+        uint32_t* row = planes + w * planeSize + v * nu;
+        std::fill(row, row + nu, 0u);
+        const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
+        for (vtkIdType b = 0; b < count; ++b)
+        {
+          const unsigned char* src = voxels + v * sv + (32 * w + b) * ss;
+          for (vtkIdType u = 0; u < nu; ++u)
+          {
+            row[u] |= static_cast<uint32_t>(src[u * su] != 0) << b;
+          }
+        }
+      }
+    }
+  });
+}
+
 void vtkSlicemapGrid::ClearPadding(uint32_t* planes) const
 {
   const int used = this->NS() % 32;

@@ -50,6 +50,12 @@ public:
   void Unpack(const uint32_t* planes, unsigned char* voxels) const;
 
   /**
+   * The inverse of Unpack: word planes (overwritten) from one byte a voxel
+   * (nonzero = set), x fastest.
+   */
+  void Pack(const unsigned char* voxels, uint32_t* planes) const;
+
+  /**
    * Zero the bits past the last slice in the top word plane.
    */
   void ClearPadding(uint32_t* planes) const;

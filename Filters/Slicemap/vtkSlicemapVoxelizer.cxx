@@ -110,7 +110,10 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
 
   const bool ok = this->GPU->Voxelize(columnPoints.data(), numPoints, indices.data(),
     static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE, planes);
+    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID
+                        : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
+                                                      : vtkSlicemapGPUVoxelizer::SURFACE),
+    planes);
   this->AddStage("context", windowSeconds + this->GPU->GetContextSeconds(), true);
   this->AddStage("transform", transformSeconds);
   this->AddStage("upload", this->GPU->GetUploadSeconds());

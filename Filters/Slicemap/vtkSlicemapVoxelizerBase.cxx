@@ -23,6 +23,7 @@
 #include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -41,6 +42,8 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
   this->SlicingAxis = 2;
   this->GenerateOccupancy = 1;
   this->GeneratePackedSlicemap = 0;
+  this->FuseAxes = 0;
+  this->CheckClosed = 1;
   this->SetNumberOfOutputPorts(2);
 }
 
@@ -59,7 +62,7 @@ vtkImageData* vtkSlicemapVoxelizerBase::GetPackedOutput()
 
 const char* vtkSlicemapVoxelizerBase::GetModeAsString()
 {
-  return this->Mode == SOLID ? "Solid" : "Surface";
+  return this->Mode == SOLID ? "Solid" : (this->Mode == CONSERVATIVE ? "Conservative" : "Surface");
 }
 
 const char* vtkSlicemapVoxelizerBase::GetStageName(int i)
@@ -86,6 +89,18 @@ double vtkSlicemapVoxelizerBase::GetStageSeconds(const char* name)
 
 void vtkSlicemapVoxelizerBase::AddStage(const char* name, double seconds, bool excludeFromTotal)
 {
+  for (auto& stage : this->Stages)
+  {
+    if (stage.first == name)
+    {
+      stage.second += seconds;
+      if (excludeFromTotal)
+      {
+        this->ExcludedSeconds += seconds;
+      }
+      return;
+    }
+  }
   this->Stages.emplace_back(name, seconds);
   if (excludeFromTotal)
   {
@@ -232,6 +247,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->ExcludedSeconds = 0.0;
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
+  this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
@@ -266,7 +282,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
     return 0;
   }
   const double needed = static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0) +
-    4.0 * grid.NumberOfPlaneWords();
+    4.0 * grid.NumberOfPlaneWords() +
+    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0);
   vtksys::SystemInformation system;
   system.RunMemoryCheck();
   double available = 1024.0 * 1024.0 * static_cast<double>(system.GetAvailablePhysicalMemory());
@@ -345,6 +362,12 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
+  if (this->Mode == SOLID && this->CheckClosed && this->NumberOfTriangles > 0)
+  {
+    const double checkStart = vtkTimerLog::GetUniversalTime();
+    this->CheckClosedSurface(surface->GetPoints(), triangles);
+    this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
+  }
   this->UpdateProgress(0.1);
 
   // The packed planes: kept as output 1 when asked for.
@@ -357,7 +380,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   {
     vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
   }
-  else if (!this->ComputeSlicemap(surface->GetPoints(), triangles, grid, words))
+  else if (!this->ComputeFusedSlicemap(surface->GetPoints(), triangles, grid, words))
   {
     return 0;
   }
@@ -416,6 +439,115 @@ int vtkSlicemapVoxelizerBase::RequestData(
   return 1;
 }
 
+bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  if (!this->FuseAxes)
+  {
+    return this->ComputeSlicemap(points, triangles, grid, planes);
+  }
+  // Votes per voxel, x fastest; one axis's slicemap at a time.
+  const vtkIdType numVoxels = grid.NumberOfVoxels();
+  std::vector<unsigned char> votes(numVoxels, 0), one(numVoxels);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    vtkSlicemapGrid axisGrid = grid;
+    axisGrid.Axis = axis;
+    std::vector<uint32_t> axisPlanes(axisGrid.NumberOfPlaneWords(), 0u);
+    if (!this->ComputeSlicemap(points, triangles, axisGrid, axisPlanes.data()))
+    {
+      return false;
+    }
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    axisGrid.ClearPadding(axisPlanes.data());
+    axisGrid.Unpack(axisPlanes.data(), one.data());
+    vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        votes[i] += one[i];
+      }
+    });
+    this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
+  }
+  const double t0 = vtkTimerLog::GetUniversalTime();
+  const unsigned char needed = this->Mode == SOLID ? 2 : 1;
+  vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      votes[i] = votes[i] >= needed ? 1 : 0;
+    }
+  });
+  grid.Pack(votes.data(), planes);
+  this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::CheckClosedSurface(
+  vtkPoints* points, const std::vector<vtkIdType>& triangles)
+{
+  // Weld by exact coordinates: readers and sources often duplicate points
+  // along seams and face borders (vtkCubeSource), which closes nothing.
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> xyz(numPoints);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      points->GetPoint(i, xyz[i].data());
+    }
+  });
+  std::vector<vtkIdType> order(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    order[i] = i;
+  }
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b] || (xyz[a] == xyz[b] && a < b); });
+  std::vector<vtkIdType> canonical(numPoints);
+  for (vtkIdType k = 0; k < numPoints; ++k)
+  {
+    const vtkIdType i = order[k];
+    canonical[i] = (k > 0 && xyz[order[k - 1]] == xyz[i]) ? canonical[order[k - 1]] : i;
+  }
+  std::vector<uint64_t> edges;
+  edges.reserve(triangles.size());
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    const vtkIdType ids[3] = { canonical[triangles[t]], canonical[triangles[t + 1]],
+      canonical[triangles[t + 2]] };
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    {
+      continue; // a collapsed triangle bounds nothing
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const uint64_t a = static_cast<uint64_t>(ids[k]), b = static_cast<uint64_t>(ids[(k + 1) % 3]);
+      edges.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
+    }
+  }
+  vtkSMPTools::Sort(edges.begin(), edges.end());
+  vtkIdType open = 0, nonManifold = 0;
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    open += (j - i) % 2;
+    nonManifold += (j - i) > 2;
+    i = j;
+  }
+  this->NumberOfOpenEdges = open;
+  this->NumberOfNonManifoldEdges = nonManifold;
+  if (open > 0 || nonManifold > 0)
+  {
+    vtkWarningMacro("The input is not a closed manifold surface: "
+      << open << " open edges (shared by an odd number of triangles) and " << nonManifold
+      << " non-manifold edges (more than two triangles). Solid parity is undefined where "
+         "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
+  }
+}
+
 void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -428,6 +560,10 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";
   os << indent << "GenerateOccupancy: " << this->GenerateOccupancy << "\n";
   os << indent << "GeneratePackedSlicemap: " << this->GeneratePackedSlicemap << "\n";
+  os << indent << "FuseAxes: " << this->FuseAxes << "\n";
+  os << indent << "CheckClosed: " << this->CheckClosed << "\n";
+  os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
+  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
   for (const auto& stage : this->Stages)

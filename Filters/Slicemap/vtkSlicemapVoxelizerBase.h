@@ -15,6 +15,20 @@
  *   [lower face, upper face).
  * - Solid: a voxel is set iff its center is inside by crossing parity along its
  *   column (CGAL's Side_of_triangle_mesh for closed meshes).
+ * - Conservative: a voxel is set iff some triangle touches its closed box
+ *   (CGAL::do_intersect of the triangle and the voxel's Iso_cuboid_3); no thin
+ *   part or surface parallel to the column is missed. The GPU dilates boxes by
+ *   about 1e-3 voxel against float rounding: it has no false negatives, and
+ *   its false positives are voxels within that margin of a triangle.
+ *
+ * FuseAxes voxelizes along x, y and z and combines the three: OR in surface
+ * and conservative mode, a 2-of-3 vote in solid mode (robust where a mesh is
+ * not watertight: a hole spoils the columns of one axis through it, rarely two).
+ *
+ * In solid mode the input is checked up front (CheckClosed): points are
+ * welded by coordinates and edges shared by an odd number of triangles (open
+ * edges: holes, cracks) or by more than two (non-manifold) are counted and
+ * named in a warning; parity is undefined for an open mesh.
  *
  * Bounds default to the input's bounds grown by one voxel on every side, so
  * nothing touches the border; user bounds clip what lies outside. All grid
@@ -51,7 +65,8 @@ public:
   enum Modes
   {
     SURFACE = 0,
-    SOLID = 1
+    SOLID = 1,
+    CONSERVATIVE = 2
   };
 
   ///@{
@@ -75,13 +90,46 @@ public:
 
   ///@{
   /**
-   * Surface (OR of crossings, default) or Solid (parity, for closed meshes).
+   * Surface (OR of crossings, default), Solid (parity, for closed meshes) or
+   * Conservative (every voxel a triangle touches).
    */
-  vtkSetClampMacro(Mode, int, SURFACE, SOLID);
+  vtkSetClampMacro(Mode, int, SURFACE, CONSERVATIVE);
   vtkGetMacro(Mode, int);
   void SetModeToSurface() { this->SetMode(SURFACE); }
   void SetModeToSolid() { this->SetMode(SOLID); }
+  void SetModeToConservative() { this->SetMode(CONSERVATIVE); }
   const char* GetModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Voxelize along all three axes and combine (default off): OR for surface
+   * and conservative, majority vote (at least 2 of 3) for solid. Costs three
+   * slicemaps. SlicingAxis then only sets the layout of the packed output.
+   */
+  vtkSetMacro(FuseAxes, vtkTypeBool);
+  vtkGetMacro(FuseAxes, vtkTypeBool);
+  vtkBooleanMacro(FuseAxes, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * In solid mode, count open and non-manifold edges before voxelizing and
+   * warn when there are any (default on). See GetNumberOfOpenEdges().
+   */
+  vtkSetMacro(CheckClosed, vtkTypeBool);
+  vtkGetMacro(CheckClosed, vtkTypeBool);
+  vtkBooleanMacro(CheckClosed, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Edges of the last solid update's input (points welded by exact
+   * coordinates; triangles with a repeated point ignored) shared by an odd
+   * number of triangles, and by more than two. -1 when not checked.
+   */
+  vtkGetMacro(NumberOfOpenEdges, vtkIdType);
+  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
   ///@}
 
   ///@{
@@ -162,7 +210,19 @@ protected:
     const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
 
   /**
+   * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
+   */
+  bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* planes);
+
+  /**
+   * Count open and non-manifold edges (CheckClosed) and warn.
+   */
+  void CheckClosedSurface(vtkPoints* points, const std::vector<vtkIdType>& triangles);
+
+  /**
    * Seconds excluded from "voxelize" (creating a GL context, for instance).
+   * A stage added twice (FuseAxes) accumulates.
    */
   void AddStage(const char* name, double seconds, bool excludeFromTotal = false);
 
@@ -177,6 +237,10 @@ protected:
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;
   vtkTypeBool GeneratePackedSlicemap;
+  vtkTypeBool FuseAxes;
+  vtkTypeBool CheckClosed;
+  vtkIdType NumberOfOpenEdges = -1;
+  vtkIdType NumberOfNonManifoldEdges = -1;
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };

@@ -22,6 +22,7 @@ namespace
 {
 constexpr int MaxTargets = 8;         // GL_RGBA32UI render targets a pass can use
 constexpr int SlicesPerTarget = 128;  // 4 channels x 32 bits
+constexpr double ConservativeMargin = 1e-3; // box dilation, pixels and slices
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
 // The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
@@ -164,6 +165,169 @@ void main()
   mask5 = target(first, 5);
   mask6 = target(first, 6);
   mask7 = target(first, 7);
+}
+)";
+
+// Conservative coverage (mode CONSERVATIVE): a voxel is set when the triangle
+// touches its closed box. The geometry shader emits the rectangle of pixels
+// whose (slightly dilated) squares meet the triangle's bounding box, parallel
+// and degenerate triangles included; the fragment shader clips the triangle
+// to its pixel's prism in 3D (Sutherland-Hodgman, z carried along the edges)
+// and sets every slice between the clipped polygon's lowest and highest point.
+// 'eps' (in pixels and slices) dilates the box so that float rounding never
+// loses a touching triangle: false positives are possible, false negatives not.
+const char* ConservativeGeometryShader = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 4) out;
+in vec3 tilePosition[];
+uniform vec2 tileSize;
+uniform float eps;
+flat out vec3 p0;
+flat out vec3 p1;
+flat out vec3 p2;
+void main()
+{
+  vec3 a = tilePosition[0], b = tilePosition[1], c = tilePosition[2];
+  // pixels x whose square [x - eps, x + 1 + eps] meets [min, max]
+  vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 1.0 - eps), vec2(0.0));
+  vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) + eps), tileSize - 1.0);
+  if (any(greaterThan(first, last)))
+  {
+    return;
+  }
+  vec2 lo = first, hi = last + 1.0;
+  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
+  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
+  for (int i = 0; i < 4; ++i)
+  {
+    p0 = a;
+    p1 = b;
+    p2 = c;
+    gl_Position = vec4(corners[i], 0.0, 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
+const char* ConservativeFragmentShader = R"(#version 330 core
+flat in vec3 p0;
+flat in vec3 p1;
+flat in vec3 p2;
+uniform float sliceShift; // first slice of this pass
+uniform int passSlices;
+uniform float eps;
+layout(location = 0) out uvec4 mask0;
+layout(location = 1) out uvec4 mask1;
+layout(location = 2) out uvec4 mask2;
+layout(location = 3) out uvec4 mask3;
+layout(location = 4) out uvec4 mask4;
+layout(location = 5) out uvec4 mask5;
+layout(location = 6) out uvec4 mask6;
+layout(location = 7) out uvec4 mask7;
+
+// bits first .. last (inclusive) of the word holding slices lo .. lo + 31
+uint rangeWord(int first, int last, int lo)
+{
+  int a = max(first - lo, 0);
+  int b = min(last - lo, 31);
+  if (a > b) return 0u;
+  uint upTo = (b == 31) ? 0xFFFFFFFFu : ((1u << uint(b + 1)) - 1u);
+  return upTo & (0xFFFFFFFFu << uint(a));
+}
+
+uvec4 target(int first, int last, int t)
+{
+  int lo = t * 128;
+  return uvec4(rangeWord(first, last, lo), rangeWord(first, last, lo + 32),
+    rangeWord(first, last, lo + 64), rangeWord(first, last, lo + 96));
+}
+
+float zmin;
+float zmax;
+
+// The part of edge a-b inside the square lo-hi (Liang-Barsky) widens [zmin, zmax].
+void clipEdge(vec3 a, vec3 b, vec2 lo, vec2 hi)
+{
+  vec3 d = b - a;
+  float t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 2; ++k)
+  {
+    if (d[k] == 0.0)
+    {
+      if (a[k] < lo[k] || a[k] > hi[k]) return;
+    }
+    else
+    {
+      float ta = (lo[k] - a[k]) / d[k];
+      float tb = (hi[k] - a[k]) / d[k];
+      t0 = max(t0, min(ta, tb));
+      t1 = min(t1, max(ta, tb));
+    }
+  }
+  if (t0 > t1) return;
+  float za = a.z + t0 * d.z, zb = a.z + t1 * d.z;
+  zmin = min(zmin, min(za, zb));
+  zmax = max(zmax, max(za, zb));
+}
+
+float edgeFunction(vec2 a, vec2 b, vec2 p)
+{
+  return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+}
+
+// A square corner inside the projected triangle widens [zmin, zmax] by the
+// plane's depth there (clamped to the triangle's depth range).
+void corner(vec2 p, vec3 n, float lowest, float highest)
+{
+  float w0 = edgeFunction(p0.xy, p1.xy, p);
+  float w1 = edgeFunction(p1.xy, p2.xy, p);
+  float w2 = edgeFunction(p2.xy, p0.xy, p);
+  bool inside = (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0) || (w0 <= 0.0 && w1 <= 0.0 && w2 <= 0.0);
+  if (!inside || n.z == 0.0) return;
+  vec2 d = p - p0.xy;
+  float z = clamp(p0.z - (n.x * d.x + n.y * d.y) / n.z, lowest, highest);
+  zmin = min(zmin, z);
+  zmax = max(zmax, z);
+}
+
+void main()
+{
+  vec2 lo = floor(gl_FragCoord.xy) - eps;
+  vec2 hi = floor(gl_FragCoord.xy) + 1.0 + eps;
+  // the triangle meets the prism over the square in a convex polygon whose
+  // vertices are edge points inside the square or square corners inside it
+  zmin = 3.0e38;
+  zmax = -3.0e38;
+  clipEdge(p0, p1, lo, hi);
+  clipEdge(p1, p2, lo, hi);
+  clipEdge(p2, p0, lo, hi);
+  vec3 n = cross(p1 - p0, p2 - p0);
+  float lowest = min(min(p0.z, p1.z), p2.z), highest = max(max(p0.z, p1.z), p2.z);
+  corner(lo, n, lowest, highest);
+  corner(vec2(hi.x, lo.y), n, lowest, highest);
+  corner(vec2(lo.x, hi.y), n, lowest, highest);
+  corner(hi, n, lowest, highest);
+  if (zmin > zmax)
+  {
+    discard;
+  }
+  // slices k whose closed [k - eps, k + 1 + eps] meets [zmin, zmax]
+  float f = max(ceil(zmin - sliceShift - 1.0 - eps), 0.0);
+  float l = min(floor(zmax - sliceShift + eps), float(passSlices - 1));
+  if (f > l)
+  {
+    discard;
+  }
+  int first = int(f), last = int(l);
+  mask0 = target(first, last, 0);
+  mask1 = target(first, last, 1);
+  mask2 = target(first, last, 2);
+  mask3 = target(first, last, 3);
+  mask4 = target(first, last, 4);
+  mask5 = target(first, last, 5);
+  mask6 = target(first, last, 6);
+  mask7 = target(first, last, 7);
 }
 )";
 }
@@ -356,8 +520,11 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
     return false;
   }
 
-  vtkShaderProgram* program =
-    win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, GeometryShader);
+  const bool conservative = mode == CONSERVATIVE;
+  vtkShaderProgram* program = conservative
+    ? win->GetShaderCache()->ReadyShaderProgram(
+        VertexShader, ConservativeFragmentShader, ConservativeGeometryShader)
+    : win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, GeometryShader);
   if (!program || !program->GetCompiled())
   {
     vtkErrorMacro("Could not build the slicemap shader program.");
@@ -403,7 +570,16 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
   glEnable(GL_COLOR_LOGIC_OP);
   glLogicOp(mode == SOLID ? GL_XOR : GL_OR);
-  program->SetUniformi("solid", mode == SOLID ? 1 : 0);
+  if (conservative)
+  {
+    // float rounding of column coordinates grows with the grid's size
+    const double largest = std::max({ nu, nv, ns });
+    program->SetUniformf("eps", static_cast<float>(ConservativeMargin + 8.0 * largest * 0x1p-24));
+  }
+  else
+  {
+    program->SetUniformi("solid", mode == SOLID ? 1 : 0);
+  }
 
   const int slicesPerPass = targetsPerPass * SlicesPerTarget;
   const int numPasses = (ns + slicesPerPass - 1) / slicesPerPass;

@@ -13,6 +13,10 @@
  *  - Solid mode (XOR): a fragment flips every slice whose center k + 0.5 lies
  *    beyond z, so a voxel ends up set iff an odd number of crossings lie before
  *    its center (inside a closed surface).
+ *  - Conservative mode (OR): a triangle sets every voxel whose closed box
+ *    [u, u+1] x [v, v+1] x [k, k+1] it touches, found by clipping it to each
+ *    pixel's prism; the box is dilated by 1e-3 (plus the float rounding of the
+ *    grid's size) so that no touching triangle is lost to rounding.
  *  - Output layout ("word planes"): planes[(w * nv + v) * nu + u] holds slices
  *    32w .. 32w + 31 of column (u, v), bit b being slice 32w + b.
  *
@@ -49,7 +53,8 @@ public:
   enum Modes
   {
     SURFACE = 0,
-    SOLID = 1
+    SOLID = 1,
+    CONSERVATIVE = 2
   };
 
   ///@{
