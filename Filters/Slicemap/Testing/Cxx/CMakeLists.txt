@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapAgainstExact.cxx,NO_VALID
   TestSlicemapBadInput.cxx,NO_VALID
+  TestSlicemapConservative.cxx,NO_VALID
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)

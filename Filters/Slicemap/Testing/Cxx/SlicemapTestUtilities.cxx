@@ -107,19 +107,9 @@ vtkIdType CountOccupied(vtkImageData* image)
   return count;
 }
 
-namespace
+std::vector<unsigned char> Occupancy(vtkImageData* image)
 {
-std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizer* like, const double bounds[6])
-{
-  vtkNew<vtkSlicemapExactVoxelizer> exact;
-  exact->SetInputData(mesh);
-  exact->SetDimensions(like->GetDimensions());
-  exact->SetMode(like->GetMode());
-  exact->SetSlicingAxis(like->GetSlicingAxis());
-  exact->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
-  exact->Update();
-  auto* scalars =
-    vtkUnsignedCharArray::SafeDownCast(exact->GetOutput()->GetPointData()->GetScalars());
+  auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   if (!scalars)
   {
     return {};
@@ -127,6 +117,20 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizer* like, 
   return std::vector<unsigned char>(
     scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
 }
+
+std::vector<unsigned char> Exact(
+  vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like, const double bounds[6])
+{
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputData(mesh);
+  exact->SetDimensions(like->GetDimensions());
+  exact->SetMode(like->GetMode());
+  exact->SetSlicingAxis(like->GetSlicingAxis());
+  exact->SetFuseAxes(like->GetFuseAxes());
+  exact->SetCheckClosed(like->GetCheckClosed());
+  exact->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  exact->Update();
+  return Occupancy(exact->GetOutput());
 }
 
 Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction)

@@ -7,10 +7,12 @@
 #include "vtkType.h"
 
 #include <string>
+#include <vector>
 
 class vtkImageData;
 class vtkPolyData;
 class vtkSlicemapVoxelizer;
+class vtkSlicemapVoxelizerBase;
 
 namespace SlicemapTest
 {
@@ -40,6 +42,13 @@ struct Comparison
  * along one axis (6 moves) equals the GPU's.
  */
 Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction);
+
+// The "Occupancy" scalars of a volume (empty when it has none).
+std::vector<unsigned char> Occupancy(vtkImageData* image);
+
+// The exact reference with `like`'s dims, mode, axis, FuseAxes, CheckClosed on `bounds`.
+std::vector<unsigned char> Exact(
+  vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like, const double bounds[6]);
 
 // Number of voxels set in an "Occupancy" volume.
 vtkIdType CountOccupied(vtkImageData* image);
