@@ -11,6 +11,7 @@ import tempfile
 import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
+MODES = {"surface": 0, "solid": 1, "conservative": 2}
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -58,10 +59,14 @@ def build_parser():
     vox.add_argument("--bounds", nargs=6, type=_finite, default=None,
                      metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
                      help="grid bounds (default: the input's, grown by one voxel a side)")
-    vox.add_argument("--mode", choices=["surface", "solid"], default=None,
-                     help="surface (OR) or solid (XOR parity); default solid for the built-in "
-                          "scene, surface otherwise")
+    vox.add_argument("--mode", choices=["surface", "solid", "conservative"], default=None,
+                     help="surface (OR), solid (XOR parity) or conservative (every voxel a "
+                          "triangle touches); default solid for the built-in scene, surface "
+                          "otherwise")
     vox.add_argument("--axis", choices=sorted(AXES), default="z", help="slicing axis")
+    vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
+                     help="xyz: voxelize along x, y and z and combine (OR for surface and "
+                          "conservative, 2-of-3 vote for solid); a single letter is --axis")
     vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
                      help="gpu slicemap or the exact CGAL reference")
     vox.add_argument("--picture", metavar="PNG", default=None,
@@ -142,7 +147,7 @@ def _write_atomically(image, path):
 
 def voxelize(args):
     import slicemap
-    from .scenes import ErrorCollector, MeshError, default_scene, read_mesh
+    from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
 
     if not args.output.lower().endswith(".vti"):
         raise UsageError(f"{args.output}: the output must end in .vti")
@@ -167,8 +172,11 @@ def voxelize(args):
     filt.SetDimensions(*(args.dims or default_dims(args.bounds or mesh.GetBounds())))
     if args.bounds:
         filt.SetModelBounds(*args.bounds)
-    filt.SetMode(filt.SOLID if mode == "solid" else filt.SURFACE)
-    filt.SetSlicingAxis(AXES[args.axis])
+    filt.SetMode(MODES[mode])
+    axis = args.axis if args.axes in (None, "xyz") else args.axes
+    filt.SetSlicingAxis(AXES[axis])
+    filt.SetFuseAxes(args.axes == "xyz")
+    warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
     errors = ErrorCollector(filt)
     filt.Update()
@@ -197,7 +205,10 @@ def voxelize(args):
             "output": args.output,
             "backend": args.backend,
             "mode": mode,
-            "axis": args.axis,
+            "axis": axis,
+            "axes": "xyz" if args.axes == "xyz" else axis,
+            "open_edges": filt.GetNumberOfOpenEdges(),
+            "warnings": warnings.messages,
             "triangles": filt.GetNumberOfTriangles(),
             "dims": list(image.GetDimensions()),
             "bounds": bounds,

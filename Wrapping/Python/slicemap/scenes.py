@@ -71,6 +71,25 @@ class ErrorCollector:
     _on_error.CallDataType = VTK_STRING
 
 
+class WarningCollector(ErrorCollector):
+    """Collects the WarningEvents of a VTK algorithm and prints each to stderr
+    once, as "slicemap: warning: ..."; `messages` holds their text."""
+
+    def __init__(self, algorithm, echo=True):
+        self.messages = []
+        self.echo = echo
+        algorithm.AddObserver("WarningEvent", self._on_warning)
+
+    def _on_warning(self, caller, event, calldata=None):
+        self._on_error(caller, event, calldata)
+        if self.echo:
+            import sys
+
+            print(f"slicemap: warning: {self.messages[-1]}", file=sys.stderr)
+
+    _on_warning.CallDataType = VTK_STRING
+
+
 def default_scene():
     """The built-in scene: a torus, a sphere and a box, disjoint closed surfaces (1 unit ~ 1 m)."""
     parts = vtkAppendPolyData()

@@ -5,6 +5,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapFusion.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
+  TestSlicemapStability.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests
   SlicemapTestUtilities.cxx)
