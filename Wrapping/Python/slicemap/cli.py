@@ -1,4 +1,5 @@
-"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]``.
+"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]`` and
+``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--stats]``.
 
 With no INPUT the built-in default scene is voxelized (solid, unless --mode
 says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
@@ -74,7 +75,90 @@ def build_parser():
     vox.add_argument("--stats", action="store_true",
                      help="print a JSON object of counts and per-stage seconds last")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
+    vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a guaranteed "
+                                        "bracket")
+    vol.add_argument("input", metavar="INPUT", help=".stl, .obj, .ply, .vtp or .off (closed)")
+    vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
+                     default=None, help="voxels along x, y, z (default: 256 along the longest "
+                                        "side, cubic voxels)")
+    vol.add_argument("--grid", choices=["uniform"], default="uniform",
+                     help="grid kind (uniform; the adaptive grid is not available yet)")
+    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
+    vol.add_argument("--stats", action="store_true",
+                     help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
     return parser
+
+
+def estimate_volume(mesh, dims, backend="gpu"):
+    """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
+
+    The estimate counts voxels whose center is inside (solid mode). A voxel that
+    no triangle touches (conservative mode) lies wholly inside or outside, so
+    the true volume lies in [lower, upper]: lower = solid voxels no triangle
+    touches, upper = lower + every touched voxel. Returns a dict.
+    """
+    import numpy as np
+    import slicemap
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    from .scenes import ErrorCollector
+
+    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
+    volumes, bounds, seconds = {}, None, 0.0
+    for mode in ("solid", "conservative"):
+        filt = cls()
+        filt.SetInputData(mesh)
+        filt.SetDimensions(*dims)
+        filt.SetMode(MODES[mode])
+        if bounds is not None:
+            filt.SetModelBounds(*bounds)
+        errors = ErrorCollector(filt)
+        filt.Update()
+        scalars = filt.GetOutput().GetPointData().GetScalars()
+        if errors.messages or scalars is None:
+            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
+                                                        else "no output"))
+        volumes[mode] = vtk_to_numpy(scalars).astype(bool)
+        seconds += filt.GetStageSeconds("voxelize")
+        if bounds is None:
+            bounds = [0.0] * 6
+            filt.GetGridBounds(bounds)
+            open_edges = filt.GetNumberOfOpenEdges()
+    voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
+    inside, shell = volumes["solid"], volumes["conservative"]
+    estimate = float(inside.sum()) * voxel
+    lower = float((inside & ~shell).sum()) * voxel
+    upper = lower + float(shell.sum()) * voxel
+    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate),
+            "lower": lower, "upper": upper, "voxel_volume": voxel, "dims": list(dims),
+            "bounds": bounds, "open_edges": open_edges, "voxelize_seconds": seconds}
+
+
+def volume(args):
+    from .scenes import MeshError, read_mesh
+
+    t0 = time.perf_counter()
+    try:
+        mesh = read_mesh(args.input)
+    except MeshError as error:
+        raise UsageError(str(error))
+    dims = args.dims or default_dims(mesh.GetBounds())
+    result = estimate_volume(mesh, dims, args.backend)
+    if result["open_edges"] > 0:
+        print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
+              "volume of an open mesh is undefined", file=sys.stderr)
+    result["input"] = args.input
+    result["grid"] = args.grid
+    result["backend"] = args.backend
+    result["seconds"] = time.perf_counter() - t0
+    if args.stats:
+        print(json.dumps(result))
+    else:
+        print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
+              f"(in [{result['lower']:.6g}, {result['upper']:.6g}])")
+        print(json.dumps({"volume": result["volume"], "error_bound": result["error_bound"],
+                          "seconds": result["seconds"]}))
+    return 0
 
 
 class Progress:
@@ -228,7 +312,7 @@ def main(argv=None):
         parser.print_help()
         return 2
     try:
-        return voxelize(args)
+        return voxelize(args) if args.command == "voxelize" else volume(args)
     except UsageError as error:
         print(f"slicemap: error: {error}", file=sys.stderr)
         return 1

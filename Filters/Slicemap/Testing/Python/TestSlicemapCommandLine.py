@@ -86,6 +86,53 @@ class TestCommandLine(unittest.TestCase):
         self.assertIn("no OpenGL context", stderr)
         self.assertFalse(os.path.exists(out))
 
+    def test_conservative_and_fused(self):
+        counts = {}
+        for mode, axes in (("surface", "z"), ("conservative", "z"), ("surface", "xyz")):
+            out = self.path(f"bunny-{mode}-{axes}.vti")
+            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "64", "64",
+                                            "64", "--mode", mode, "--axes", axes, "--stats")
+            self.assertEqual(code, 0, stderr)
+            stats = last_json(stdout)
+            self.assertEqual(stats["axes"], axes)
+            counts[(mode, axes)] = stats["occupied_voxels"]
+        # one axis misses steep walls; three axes see more; conservative sees all
+        self.assertLess(counts[("surface", "z")], counts[("surface", "xyz")])
+        self.assertLess(counts[("surface", "xyz")], counts[("conservative", "z")])
+
+    def test_open_mesh_warns(self):
+        holes = os.path.join(DATA, "meshes", "holes.off")
+        code, stdout, stderr = slicemap("voxelize", holes, "-o", self.path("holes.vti"),
+                                        "--mode", "solid", "--dims", "32", "32", "32", "--stats")
+        self.assertEqual(code, 0, stderr)
+        self.assertIn("304 open edges", stderr)
+        self.assertEqual(last_json(stdout)["open_edges"], 304)
+
+    def test_volume(self):
+        from vtkmodules.vtkFiltersCore import vtkMassProperties
+        from slicemap import vtkSlicemapOFFReader
+
+        for name in ("bunny00", "armadillo"):
+            path = os.path.join(DATA, "meshes", f"{name}.off")
+            reader = vtkSlicemapOFFReader()
+            reader.SetFileName(path)
+            mass = vtkMassProperties()
+            mass.SetInputConnection(reader.GetOutputPort())
+            mass.Update()
+            true_volume = mass.GetVolume()
+            code, stdout, stderr = slicemap("volume", path, "--dims", "96", "96", "96", "--stats")
+            self.assertEqual(code, 0, stderr)
+            result = last_json(stdout)
+            self.assertIn("seconds", result)
+            # the bracket is guaranteed; the estimate is within 1% on these meshes
+            self.assertLessEqual(result["lower"], true_volume)
+            self.assertGreaterEqual(result["upper"], true_volume)
+            self.assertLess(abs(result["volume"] - true_volume), 0.01 * true_volume)
+            self.assertLessEqual(abs(result["volume"] - true_volume), result["error_bound"])
+        code, stdout, stderr = slicemap("volume", os.path.join(self.dir, "none.off"))
+        self.assertEqual(code, 1)
+        self.assertIn("no such file", stderr)
+
     def test_bad_input(self):
         empty = self.path("empty.off")
         open(empty, "w").close()
