@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Accuracy against speed: resolution x mode x mesh, GPU slicemap against the
+exact CGAL reference on the same grid.
+
+Modes: surface (one axis), surface fused over x, y, z (OR), conservative;
+solid (one axis) and solid fused (2-of-3 vote). For the surface family the
+reference is the exact conservative shell (every voxel a triangle touches):
+"missed" is the fraction of it a mode does not set, "extra" the fraction it
+sets outside it, IoU their overlap. For the solid family the reference is the
+exact solid on the same grid (IoU, FP, FN) and the volume error is the solid
+count times the voxel volume against vtkMassProperties' volume of the mesh.
+Seconds are medians of --repeat runs of the "voxelize" stage (GL context
+excluded); memory is the peak RSS the run added (MiB).
+
+    /usr/bin/python3 Testing/Benchmarks/benchmark_tradeoffs.py --data build/Data/meshes \\
+        --table docs/tradeoffs.md --plot docs/tradeoffs.png
+"""
+import argparse
+import os
+import platform
+import statistics
+import sys
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import slicemap
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_voxelize import gl_renderer, reset_peak, rss_mib  # noqa: E402
+
+MODES = [  # name, filter mode, fuse
+    ("surface", 0, False),
+    ("surface xyz", 0, True),
+    ("conservative", 2, False),
+    ("solid", 1, False),
+    ("solid xyz", 1, True),
+]
+
+
+def occupancy(filt):
+    return vtk_to_numpy(filt.GetOutput().GetPointData().GetScalars()).astype(bool)
+
+
+def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1):
+    filt = cls()
+    filt.SetInputData(mesh)
+    filt.SetDimensions(*dims)
+    filt.SetMode(mode)
+    filt.SetFuseAxes(fuse)
+    filt.CheckClosedOff()
+    if bounds:
+        filt.SetModelBounds(*bounds)
+    times, memory = [], 0.0
+    for _ in range(repeat):
+        filt.Modified()
+        reset_peak()
+        before = rss_mib("VmRSS")
+        filt.Update()
+        memory = max(memory, rss_mib("VmHWM") - before)
+        times.append(filt.GetStageSeconds("voxelize"))
+    grid = [0.0] * 6
+    filt.GetGridBounds(grid)
+    return filt, statistics.median(times), memory, grid
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--data", required=True, help="folder of CGAL's .off meshes")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[64, 128, 256])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--table", default=None, help="write the Markdown table here too")
+    parser.add_argument("--plot", default=None, help="write the PNG plot here")
+    args = parser.parse_args()
+
+    meshes = []
+    for name in ("bunny00", "armadillo"):
+        reader = slicemap.vtkSlicemapOFFReader()
+        reader.SetFileName(os.path.join(args.data, name + ".off"))
+        reader.Update()
+        meshes.append((name, reader.GetOutput()))
+    dense = vtk.vtkLoopSubdivisionFilter()
+    dense.SetInputData(meshes[0][1])
+    dense.SetNumberOfSubdivisions(2)
+    dense.Update()
+    meshes.append(("bunny00 x16 (Loop 2)", dense.GetOutput()))
+
+    warm = slicemap.vtkSlicemapVoxelizer()  # create the GL context and shaders once
+    warm.SetInputData(meshes[0][1])
+    for mode in (0, 1, 2):
+        warm.SetMode(mode)
+        warm.Update()
+
+    rows, curves = [], {}
+    for name, mesh in meshes:
+        mass = vtk.vtkMassProperties()
+        mass.SetInputData(mesh)
+        mass.Update()
+        true_volume = mass.GetVolume()
+        for n in args.sizes:
+            dims = (n, n, n)
+            _, _, _, bounds = run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 2, False)
+            shell = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 2, False,
+                                  bounds)[0])
+            voxel = np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / n for a in range(3)])
+            for label, mode, fuse in MODES:
+                filt, seconds, memory, _ = run(slicemap.vtkSlicemapVoxelizer, mesh, dims, mode,
+                                               fuse, bounds, args.repeat)
+                mine = occupancy(filt)
+                if mode == 1:
+                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 1, fuse,
+                                        bounds)[0])
+                else:
+                    ref = shell
+                fn = int((ref & ~mine).sum())
+                fp = int((mine & ~ref).sum())
+                iou = (mine & ref).sum() / max(1, (mine | ref).sum())
+                volume_error = (abs(mine.sum() * voxel - true_volume) / true_volume
+                                if mode == 1 else None)
+                error = volume_error if mode == 1 else fn / max(1, ref.sum())
+                rows.append((name, mesh.GetNumberOfCells(), f"{n}^3", label, seconds, memory,
+                             iou, fn, fp, volume_error))
+                curves.setdefault((name, label), []).append((seconds, error))
+
+    lines = [
+        f"Machine: {os.cpu_count()} cores ({platform.machine()}); GL renderer: {gl_renderer()}.",
+        "",
+        "| mesh | triangles | grid | mode | seconds | memory MiB | IoU | FN | FP | volume error |",
+        "|---|---:|---|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name, tris, grid, label, seconds, memory, iou, fn, fp, verr in rows:
+        lines.append(f"| {name} | {tris} | {grid} | {label} | {seconds:.3f} | {memory:.0f} | "
+                     f"{iou:.4f} | {fn} | {fp} | "
+                     f"{'' if verr is None else f'{100 * verr:.3f}%'} |")
+    text = "\n".join(lines)
+    print(text)
+    if args.table:
+        with open(args.table, "w") as out:
+            out.write("<!-- generated by Testing/Benchmarks/benchmark_tradeoffs.py -->\n")
+            out.write(text + "\n")
+    if args.plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+        styles = {"surface": "o-", "surface xyz": "s-", "conservative": "^-", "solid": "o-",
+                  "solid xyz": "s-"}
+        colors = {m[0]: c for m, c in zip(meshes, ("C0", "C1", "C2"))}
+        for (name, label), points in curves.items():
+            ax = right if label.startswith("solid") else left
+            xs = [p[0] for p in points]
+            ys = [max(p[1], 1e-6) for p in points]
+            ax.plot(xs, ys, styles[label], color=colors[name], label=f"{label}, {name}",
+                    alpha=0.85, markersize=4)
+        left.set_title("surface modes: missed fraction of the exact conservative shell")
+        right.set_title("solid modes: volume error against the mesh volume")
+        for ax in (left, right):
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel(f"seconds (voxelize; sizes {', '.join(map(str, args.sizes))} cubed)")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=6)
+        left.set_ylabel("error (1e-6 = none)")
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+
+
+if __name__ == "__main__":
+    main()
