@@ -1,4 +1,5 @@
-"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]``.
+"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]`` and
+``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--stats]``.
 
 With no INPUT the built-in default scene is voxelized (solid, unless --mode
 says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
@@ -11,6 +12,7 @@ import tempfile
 import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
+MODES = {"surface": 0, "solid": 1, "conservative": 2}
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -58,10 +60,14 @@ def build_parser():
     vox.add_argument("--bounds", nargs=6, type=_finite, default=None,
                      metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
                      help="grid bounds (default: the input's, grown by one voxel a side)")
-    vox.add_argument("--mode", choices=["surface", "solid"], default=None,
-                     help="surface (OR) or solid (XOR parity); default solid for the built-in "
-                          "scene, surface otherwise")
+    vox.add_argument("--mode", choices=["surface", "solid", "conservative"], default=None,
+                     help="surface (OR), solid (XOR parity) or conservative (every voxel a "
+                          "triangle touches); default solid for the built-in scene, surface "
+                          "otherwise")
     vox.add_argument("--axis", choices=sorted(AXES), default="z", help="slicing axis")
+    vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
+                     help="xyz: voxelize along x, y and z and combine (OR for surface and "
+                          "conservative, 2-of-3 vote for solid); a single letter is --axis")
     vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
                      help="gpu slicemap or the exact CGAL reference")
     vox.add_argument("--picture", metavar="PNG", default=None,
@@ -69,7 +75,90 @@ def build_parser():
     vox.add_argument("--stats", action="store_true",
                      help="print a JSON object of counts and per-stage seconds last")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
+    vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a guaranteed "
+                                        "bracket")
+    vol.add_argument("input", metavar="INPUT", help=".stl, .obj, .ply, .vtp or .off (closed)")
+    vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
+                     default=None, help="voxels along x, y, z (default: 256 along the longest "
+                                        "side, cubic voxels)")
+    vol.add_argument("--grid", choices=["uniform"], default="uniform",
+                     help="grid kind (uniform; the adaptive grid is not available yet)")
+    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
+    vol.add_argument("--stats", action="store_true",
+                     help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
     return parser
+
+
+def estimate_volume(mesh, dims, backend="gpu"):
+    """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
+
+    The estimate counts voxels whose center is inside (solid mode). A voxel that
+    no triangle touches (conservative mode) lies wholly inside or outside, so
+    the true volume lies in [lower, upper]: lower = solid voxels no triangle
+    touches, upper = lower + every touched voxel. Returns a dict.
+    """
+    import numpy as np
+    import slicemap
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    from .scenes import ErrorCollector
+
+    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
+    volumes, bounds, seconds = {}, None, 0.0
+    for mode in ("solid", "conservative"):
+        filt = cls()
+        filt.SetInputData(mesh)
+        filt.SetDimensions(*dims)
+        filt.SetMode(MODES[mode])
+        if bounds is not None:
+            filt.SetModelBounds(*bounds)
+        errors = ErrorCollector(filt)
+        filt.Update()
+        scalars = filt.GetOutput().GetPointData().GetScalars()
+        if errors.messages or scalars is None:
+            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
+                                                        else "no output"))
+        volumes[mode] = vtk_to_numpy(scalars).astype(bool)
+        seconds += filt.GetStageSeconds("voxelize")
+        if bounds is None:
+            bounds = [0.0] * 6
+            filt.GetGridBounds(bounds)
+            open_edges = filt.GetNumberOfOpenEdges()
+    voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
+    inside, shell = volumes["solid"], volumes["conservative"]
+    estimate = float(inside.sum()) * voxel
+    lower = float((inside & ~shell).sum()) * voxel
+    upper = lower + float(shell.sum()) * voxel
+    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate),
+            "lower": lower, "upper": upper, "voxel_volume": voxel, "dims": list(dims),
+            "bounds": bounds, "open_edges": open_edges, "voxelize_seconds": seconds}
+
+
+def volume(args):
+    from .scenes import MeshError, read_mesh
+
+    t0 = time.perf_counter()
+    try:
+        mesh = read_mesh(args.input)
+    except MeshError as error:
+        raise UsageError(str(error))
+    dims = args.dims or default_dims(mesh.GetBounds())
+    result = estimate_volume(mesh, dims, args.backend)
+    if result["open_edges"] > 0:
+        print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
+              "volume of an open mesh is undefined", file=sys.stderr)
+    result["input"] = args.input
+    result["grid"] = args.grid
+    result["backend"] = args.backend
+    result["seconds"] = time.perf_counter() - t0
+    if args.stats:
+        print(json.dumps(result))
+    else:
+        print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
+              f"(in [{result['lower']:.6g}, {result['upper']:.6g}])")
+        print(json.dumps({"volume": result["volume"], "error_bound": result["error_bound"],
+                          "seconds": result["seconds"]}))
+    return 0
 
 
 class Progress:
@@ -142,7 +231,7 @@ def _write_atomically(image, path):
 
 def voxelize(args):
     import slicemap
-    from .scenes import ErrorCollector, MeshError, default_scene, read_mesh
+    from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
 
     if not args.output.lower().endswith(".vti"):
         raise UsageError(f"{args.output}: the output must end in .vti")
@@ -167,8 +256,11 @@ def voxelize(args):
     filt.SetDimensions(*(args.dims or default_dims(args.bounds or mesh.GetBounds())))
     if args.bounds:
         filt.SetModelBounds(*args.bounds)
-    filt.SetMode(filt.SOLID if mode == "solid" else filt.SURFACE)
-    filt.SetSlicingAxis(AXES[args.axis])
+    filt.SetMode(MODES[mode])
+    axis = args.axis if args.axes in (None, "xyz") else args.axes
+    filt.SetSlicingAxis(AXES[axis])
+    filt.SetFuseAxes(args.axes == "xyz")
+    warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
     errors = ErrorCollector(filt)
     filt.Update()
@@ -197,7 +289,10 @@ def voxelize(args):
             "output": args.output,
             "backend": args.backend,
             "mode": mode,
-            "axis": args.axis,
+            "axis": axis,
+            "axes": "xyz" if args.axes == "xyz" else axis,
+            "open_edges": filt.GetNumberOfOpenEdges(),
+            "warnings": warnings.messages,
             "triangles": filt.GetNumberOfTriangles(),
             "dims": list(image.GetDimensions()),
             "bounds": bounds,
@@ -217,7 +312,7 @@ def main(argv=None):
         parser.print_help()
         return 2
     try:
-        return voxelize(args)
+        return voxelize(args) if args.command == "voxelize" else volume(args)
     except UsageError as error:
         print(f"slicemap: error: {error}", file=sys.stderr)
         return 1
