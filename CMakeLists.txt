@@ -16,7 +16,7 @@ option(SLICEMAP_WRAP_PYTHON "Wrap Slicemap for Python" ON)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersModeling ImagingStencil
-  IOGeometry IOPLY IOXML IOImage IOLegacy
+  IOCore IOGeometry IOPLY IOXML IOImage IOLegacy
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle TestingRendering
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
@@ -36,6 +36,7 @@ vtk_module_find_modules(slicemap_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${slicemap_module_files}
   REQUEST_MODULES   Slicemap::RenderingSlicemap Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry
+                    Slicemap::IOSlicemapOpenVDB
   PROVIDES_MODULES  slicemap_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 

@@ -1,0 +1,272 @@
+// OpenVDB writer and reader: voxelized real meshes and synthetic volumes come
+// back as the same vtkImageData (extent, origin, spacing, direction, array
+// name, type and every value), in both grid types; bad input gives errors.
+#include "SlicemapTestUtilities.h"
+
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkShortArray.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapOpenVDBReader.h"
+#include "vtkSlicemapOpenVDBWriter.h"
+#include "vtkSlicemapVoxelizer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkTestUtilities.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int failures = 0;
+
+void Expect(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+bool Contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+// Write `image` and read it back; compare everything bit for bit.
+void RoundTrip(vtkImageData* image, const std::string& path, int gridType,
+  vtkIdType expectedActive, const std::string& what)
+{
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  writer->SetGridType(gridType);
+  Expect(writer->Write() == 1, what + ": Write() succeeds");
+  Expect(writer->GetNumberOfActiveVoxels() == expectedActive,
+    what + ": writer's active voxels " + std::to_string(writer->GetNumberOfActiveVoxels()) +
+      " == " + std::to_string(expectedActive));
+
+  vtkNew<vtkSlicemapOpenVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* back = reader->GetOutput();
+  Expect(reader->GetWrittenBySlicemap(), what + ": metadata found");
+  Expect(reader->GetNumberOfActiveVoxels() == expectedActive, what + ": reader's active voxels");
+  Expect(std::string(reader->GetGridValueType()) == (gridType ? "float" : "bool"),
+    what + ": grid value type " + reader->GetGridValueType());
+  int e0[6], e1[6];
+  image->GetExtent(e0);
+  back->GetExtent(e1);
+  Expect(std::memcmp(e0, e1, sizeof(e0)) == 0, what + ": extent");
+  for (int a = 0; a < 3; ++a)
+  {
+    Expect(image->GetOrigin()[a] == back->GetOrigin()[a], what + ": origin bit for bit");
+    Expect(image->GetSpacing()[a] == back->GetSpacing()[a], what + ": spacing bit for bit");
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    Expect(std::fabs(image->GetDirectionMatrix()->GetData()[i] -
+             back->GetDirectionMatrix()->GetData()[i]) < 1e-15,
+      what + ": direction");
+  }
+  vtkDataArray* a0 = image->GetPointData()->GetScalars();
+  vtkDataArray* a1 = back->GetPointData()->GetScalars();
+  Expect(a1 != nullptr, what + ": scalars read");
+  if (!a1)
+  {
+    return;
+  }
+  Expect(std::string(a0->GetName()) == a1->GetName(), what + ": array name " + a1->GetName());
+  Expect(a0->GetDataType() == a1->GetDataType(),
+    what + ": array type " + a1->GetDataTypeAsString());
+  Expect(a0->GetNumberOfTuples() == a1->GetNumberOfTuples(), what + ": value count");
+  if (a0->GetDataType() == a1->GetDataType() && a0->GetNumberOfTuples() == a1->GetNumberOfTuples())
+  {
+    Expect(std::memcmp(a0->GetVoidPointer(0), a1->GetVoidPointer(0),
+             a0->GetNumberOfTuples() * a0->GetDataTypeSize()) == 0,
+      what + ": every value");
+  }
+  // World positions survive: the same point of both images is at the same place.
+  double p0[3], p1[3];
+  const vtkIdType last = image->GetNumberOfPoints() - 1;
+  image->GetPoint(last, p0);
+  back->GetPoint(last, p1);
+  Expect(p0[0] == p1[0] && p0[1] == p1[1] && p0[2] == p1[2], what + ": world position of a point");
+}
+
+std::string ReadError(const std::string& file, const char* grid = nullptr)
+{
+  vtkNew<vtkSlicemapOpenVDBReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->SetGridName(grid);
+  vtkNew<vtkTest::ErrorObserver> observer;
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->Update();
+  Expect(reader->GetOutput()->GetNumberOfPoints() == 0, file + ": output left empty");
+  return observer->GetErrorMessage();
+}
+
+std::string WriteError(vtkImageData* image, const std::string& file)
+{
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(image);
+  vtkNew<vtkTest::ErrorObserver> observer;
+  writer->AddObserver(vtkCommand::ErrorEvent, observer);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  Expect(writer->Write() == 0, file + ": Write() reports failure");
+  return observer->GetErrorMessage();
+}
+}
+
+int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
+{
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string dir = tempDir;
+  delete[] tempDir;
+
+  // Voxelized real meshes: the GPU's solid bunny on an odd grid with
+  // clipping user bounds (the volume touches the border), the exact surface
+  // of the lion with default bounds.
+  vtkSmartPointer<vtkPolyData> bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  vtkSmartPointer<vtkPolyData> lion = SlicemapTest::ReadCGALMesh(argc, argv, "lion");
+  if (!bunny || !lion)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetInputData(bunny);
+  gpu->SetDimensions(61, 47, 53);
+  double b[6];
+  bunny->GetBounds(b);
+  gpu->SetModelBounds(b[0] + 0.1 * (b[1] - b[0]), b[1], b[2], b[3], b[4], b[5] + 0.01);
+  gpu->SetModeToSolid();
+  gpu->Update();
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputData(lion);
+  exact->SetDimensions(72, 40, 56);
+  exact->SetModeToSurface();
+  exact->Update();
+  for (auto* filter : { static_cast<vtkSlicemapVoxelizerBase*>(gpu.Get()),
+         static_cast<vtkSlicemapVoxelizerBase*>(exact.Get()) })
+  {
+    vtkImageData* image = filter->GetOutput();
+    const vtkIdType occupied = SlicemapTest::CountOccupied(image);
+    Expect(occupied > 1000 && occupied == filter->GetNumberOfOccupiedVoxels(),
+      "voxelized volume is not trivial");
+    const std::string name = filter == gpu.Get() ? "bunny-solid" : "lion-surface";
+    RoundTrip(image, dir + "/" + name + "-bool.vdb", vtkSlicemapOpenVDBWriter::BOOL_GRID,
+      occupied, name + " bool");
+    RoundTrip(image, dir + "/" + name + "-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID,
+      occupied, name + " fog");
+  }
+
+  // Synthetic: a shifted extent, uneven spacing, a far origin, random shorts
+  // (a third of them 0, some negative), an empty slab at the border.
+  vtkNew<vtkImageData> synthetic;
+  synthetic->SetExtent(-3, 20, 5, 17, 2, 9);
+  synthetic->SetSpacing(0.25, 0.5, 1.5);
+  synthetic->SetOrigin(-10.125, 3.3, 1e6 + 0.1);
+  vtkNew<vtkShortArray> values;
+  values->SetName("label");
+  values->SetNumberOfTuples(synthetic->GetNumberOfPoints());
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(5);
+  vtkIdType nonzero = 0;
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    random->Next();
+    const double r = random->GetValue();
+    short v = r < 1.0 / 3.0 ? 0 : static_cast<short>(std::floor((r - 0.5) * 2000.0));
+    if (i < 24 * 13)
+    {
+      v = 0; // the first z slab is empty
+    }
+    values->SetValue(i, v);
+    nonzero += v != 0;
+  }
+  synthetic->GetPointData()->SetScalars(values);
+  RoundTrip(synthetic, dir + "/synthetic-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID, nonzero,
+    "synthetic fog");
+
+  // A rotated image: world positions survive through an affine map.
+  vtkNew<vtkImageData> rotated;
+  rotated->DeepCopy(synthetic);
+  const double c = 0.6, s = 0.8;
+  const double direction[9] = { c, -s, 0, s, c, 0, 0, 0, 1 };
+  rotated->SetDirectionMatrix(direction);
+  {
+    const std::string path = dir + "/rotated.vdb";
+    vtkNew<vtkSlicemapOpenVDBWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(rotated);
+    writer->SetGridTypeToFog();
+    Expect(writer->Write() == 1, "rotated: written");
+    vtkNew<vtkSlicemapOpenVDBReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkImageData* back = reader->GetOutput();
+    double worst = 0;
+    for (vtkIdType i = 0; i < rotated->GetNumberOfPoints(); i += 97)
+    {
+      double p0[3], p1[3];
+      rotated->GetPoint(i, p0);
+      back->GetPoint(i, p1);
+      for (int a = 0; a < 3; ++a)
+      {
+        worst = std::max(worst, std::fabs(p0[a] - p1[a]) / (1.0 + std::fabs(p0[a])));
+      }
+    }
+    Expect(worst < 1e-14, "rotated: world positions within 1e-14 relative, got " +
+        std::to_string(worst));
+    Expect(back->GetPointData()->GetScalars() &&
+        std::memcmp(back->GetPointData()->GetScalars()->GetVoidPointer(0),
+          values->GetVoidPointer(0), values->GetNumberOfTuples() * sizeof(short)) == 0,
+      "rotated: every value");
+  }
+
+  // Bad input: clear errors, no crash, nothing half-read.
+  Expect(Contains(ReadError(dir + "/no-such-file.vdb"), "no-such-file.vdb"), "missing file");
+  {
+    const std::string text = dir + "/not-a-vdb.vdb";
+    std::ofstream(text) << "this is not an OpenVDB file\n";
+    Expect(Contains(ReadError(text), "Cannot read"), "not an OpenVDB file");
+  }
+  Expect(Contains(ReadError(dir + "/synthetic-fog.vdb", "nope"), "no grid named 'nope'"),
+    "unknown grid name lists the grids");
+  {
+    vtkNew<vtkImageData> vectors;
+    vectors->SetDimensions(4, 4, 4);
+    vtkNew<vtkFloatArray> v3;
+    v3->SetName("v");
+    v3->SetNumberOfComponents(3);
+    v3->SetNumberOfTuples(64);
+    v3->Fill(1.0);
+    vectors->GetPointData()->SetScalars(v3);
+    Expect(Contains(WriteError(vectors, dir + "/vectors.vdb"), "3 components"),
+      "multi-component array refused");
+    vtkNew<vtkImageData> flat;
+    flat->DeepCopy(synthetic);
+    flat->SetSpacing(1, 0, 1);
+    Expect(Contains(WriteError(flat, dir + "/flat.vdb"), "spacing"), "zero spacing refused");
+    vtkNew<vtkImageData> bare;
+    bare->SetDimensions(4, 4, 4);
+    Expect(Contains(WriteError(bare, dir + "/bare.vdb"), "no point scalars"), "no scalars");
+    Expect(Contains(WriteError(synthetic, dir + "/no-such-folder/x.vdb"), "Cannot write"),
+      "unwritable path");
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

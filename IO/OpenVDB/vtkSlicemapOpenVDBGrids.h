@@ -1,0 +1,80 @@
+/**
+ * @file    vtkSlicemapOpenVDBGrids.h
+ * @brief   The one place that sees OpenVDB: conversions between vtkImageData
+ *          point scalars and sparse OpenVDB grids (private to IOSlicemapOpenVDB).
+ *
+ * Index coordinate (i, j, k) of the grid is structured point (i, j, k) of the
+ * image (its extent indices), and the grid's linear transform maps it to the
+ * point's world position: origin + direction * (index * spacing). For an
+ * axis-aligned image (identity direction, what the voxelizers produce) the
+ * transform is a ScaleTranslateMap whose scale is the spacing and whose
+ * translation is the origin, so both come back bit for bit.
+ *
+ * A voxel is active iff its value is not 0. Grids carry metadata
+ * "slicemap_extent_min", "slicemap_extent_max" (the image extent, so that an
+ * empty border survives) and "slicemap_vtk_scalar_type" (the VTK type of the
+ * written array, restored on reading).
+ */
+#ifndef vtkSlicemapOpenVDBGrids_h
+#define vtkSlicemapOpenVDBGrids_h
+
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkType.h"         // for vtkIdType
+
+#include <memory> // for std::shared_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkImageData;
+
+namespace vtkSlicemapOpenVDBGrids
+{
+enum GridKind
+{
+  BOOL_GRID = 0, ///< openvdb::BoolGrid, value true where active
+  FOG_GRID = 1   ///< openvdb::FloatGrid of class fog volume, the value itself where active
+};
+
+/**
+ * Write `scalars` (one component, one value a point of `image`) as one grid
+ * named `gridName` into a new file. Returns false with `error` set.
+ */
+bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
+  const std::string& gridName, int kind, vtkIdType& activeVoxels, std::string& error);
+
+/**
+ * A grid read from a file, described as a vtkImageData.
+ */
+struct Volume
+{
+  int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  std::string Name;                ///< the grid's name, used as the array name
+  std::string GridType;            ///< OpenVDB's value type name ("bool", "float", ...)
+  int ScalarType = 0;              ///< VTK type of the array to produce
+  bool WrittenBySlicemap = false;  ///< the grid carries Slicemap's metadata
+  vtkIdType ActiveVoxels = 0;      ///< active voxels (tiles counted voxel by voxel)
+  std::vector<std::string> GridNames; ///< every grid in the file
+  std::shared_ptr<void> Grid;      ///< the loaded openvdb::GridBase
+};
+
+/**
+ * Load grid `gridName` of a file (the first one when empty) and describe it.
+ * Supported value types: bool, float, double, int32, int64. Returns false
+ * with `error` set.
+ */
+bool Read(const std::string& fileName, const std::string& gridName, Volume& volume,
+  std::string& error);
+
+/**
+ * The values of the loaded grid over the extent, x fastest, as a new array
+ * of volume.ScalarType named after the grid; null with `error` set.
+ */
+vtkSmartPointer<vtkDataArray> Values(const Volume& volume, std::string& error);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkSlicemapOpenVDBGrids.h
