@@ -2,9 +2,12 @@
 set(slicemap_python_files
   slicemap/__init__.py
   slicemap/__main__.py
+  slicemap/arrays.py
   slicemap/cli.py
+  slicemap/formats.py
   slicemap/picture.py
-  slicemap/scenes.py)
+  slicemap/scenes.py
+  slicemap/simple.py)
 foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)
 endforeach ()

@@ -5,6 +5,13 @@ Filters (VTK-wrapped C++):
 - ``vtkSlicemapVoxelizer``: GPU voxelizer (surface OR / solid XOR slicemaps).
 - ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
 - ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
+- ``vtkSlicemapOpenVDBWriter`` / ``vtkSlicemapOpenVDBReader``: volumes as
+  sparse OpenVDB grids (.vdb).
+
+Pure Python: ``slicemap.simple`` (ParaView-style functions such as
+``Voxelize(Input=..., Dimensions=[...], Mode='Solid')``), ``slicemap.arrays``
+(numpy views without copies), ``slicemap.formats`` (.vti, .vdb, .npy, .raw
+volumes by extension), ``slicemap.cli`` (the ``slicemap`` command).
 
 Example
 -------
@@ -21,6 +28,7 @@ Example
 # The GL implementation and the modules our classes derive from must be
 # loaded first, as `import vtk` does.
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import vtkmodules.vtkIOCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow, vtkSlicemapGPUVoxelizer  # noqa: F401
@@ -30,6 +38,7 @@ from .vtkFiltersSlicemap import (  # noqa: F401
     vtkSlicemapVoxelizerBase,
 )
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
+from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
 
 __all__ = [
     "vtkSlicemapEGLRenderWindow",
@@ -38,4 +47,6 @@ __all__ = [
     "vtkSlicemapVoxelizer",
     "vtkSlicemapVoxelizerBase",
     "vtkSlicemapOFFReader",
+    "vtkSlicemapOpenVDBReader",
+    "vtkSlicemapOpenVDBWriter",
 ]

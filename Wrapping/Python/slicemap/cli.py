@@ -1,13 +1,13 @@
-"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]``.
+"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]``.
+
+OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats).
 
 With no INPUT the built-in default scene is voxelized (solid, unless --mode
 says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
 """
 import argparse
 import json
-import os
 import sys
-import tempfile
 import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -49,8 +49,12 @@ def build_parser():
     vox = sub.add_parser("voxelize", help="voxelize a mesh into a .vti volume")
     vox.add_argument("input", nargs="?", metavar="INPUT",
                      help=".stl, .obj, .ply, .vtp or .off; omitted: the built-in default scene")
-    vox.add_argument("-o", "--output", required=True, metavar="OUTPUT.vti",
-                     help="volume to write (VTK XML image data)")
+    vox.add_argument("-o", "--output", required=True, metavar="OUTPUT",
+                     help="volume to write, by extension: .vti (VTK XML image data), .vdb "
+                          "(OpenVDB grid), .npy (numpy, shape nx ny nz) or .raw (bytes, x "
+                          "fastest, with an OUTPUT.json sidecar)")
+    vox.add_argument("--vdb-grid", choices=["bool", "fog"], default="bool",
+                     help="for .vdb: a BoolGrid (default) or a fog FloatGrid")
     vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None,
                      help="voxels along x, y, z (default: cubic voxels, 256 along the longest "
@@ -114,38 +118,15 @@ def _check_bounds(bounds):
             )
 
 
-def _write_atomically(image, path):
-    """Write .vti through a temporary next to `path`, then rename: a failed run
-    never leaves a partial file nor clobbers an existing one."""
-    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
-
-    directory = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(directory):
-        raise UsageError(f"{path}: the folder {directory} does not exist")
-    if not os.access(directory, os.W_OK):
-        raise UsageError(f"{path}: the folder {directory} is not writable")
-    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=".vti", dir=directory)
-    os.close(fd)
-    try:
-        writer = vtkXMLImageDataWriter()
-        writer.SetFileName(temporary)
-        writer.SetInputData(image)
-        writer.SetDataModeToAppended()
-        writer.SetCompressorTypeToZLib()
-        if writer.Write() != 1:
-            raise UsageError(f"{path}: writing failed")
-        os.replace(temporary, path)
-    finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-
-
 def voxelize(args):
     import slicemap
+    from .formats import FormatError, extension, write_volume
     from .scenes import ErrorCollector, MeshError, default_scene, read_mesh
 
-    if not args.output.lower().endswith(".vti"):
-        raise UsageError(f"{args.output}: the output must end in .vti")
+    try:
+        extension(args.output)
+    except FormatError as error:
+        raise UsageError(str(error))
     _check_bounds(args.bounds)
     t0 = time.perf_counter()
     if args.input is None:
@@ -177,7 +158,11 @@ def voxelize(args):
     image = filt.GetOutput()
 
     t1 = time.perf_counter()
-    _write_atomically(image, args.output)
+    try:
+        write_volume(image, args.output, grid_type=args.vdb_grid,
+                     metadata={"mode": mode, "axis": args.axis, "backend": args.backend})
+    except FormatError as error:
+        raise UsageError(str(error))
     write_seconds = time.perf_counter() - t1
     if args.picture:
         from .picture import render_volume

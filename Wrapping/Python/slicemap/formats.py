@@ -1,0 +1,260 @@
+"""Volume files by extension: .vti, .vdb, .npy and .raw (+ a .json sidecar).
+
+Every format keeps the grid: voxel ``(i, j, k)`` of the volume is array
+element ``[i, j, k]`` (numpy) or value ``i + nx * (j + ny * k)`` (raw bytes,
+x fastest, as VTK stores it), its center at ``origin + (i, j, k) * spacing``.
+
+- ``.vti``: VTK XML image data (zlib-compressed), geometry included.
+- ``.vdb``: an OpenVDB grid (``BoolGrid``, or a fog ``FloatGrid`` with
+  ``grid_type="fog"``); the grid's transform carries spacing and origin.
+- ``.npy``: the scalars as a numpy array of shape ``(nx, ny, nz)``
+  (Fortran order, so the file holds VTK's bytes unchanged); geometry is not
+  kept, use a sidecar-carrying format for that.
+- ``.raw``: the bare values, plus ``OUTPUT.raw.json`` with ``dims``,
+  ``spacing``, ``origin``, ``bounds``, ``dtype``, ``order`` and how to load it.
+
+Writes go through a temporary file next to the target, then a rename: a
+failed write never leaves a partial file nor clobbers an existing one.
+"""
+import json
+import os
+import tempfile
+
+FORMATS = (".vti", ".vdb", ".npy", ".raw")
+
+
+class FormatError(ValueError):
+    """A volume file cannot be written or read."""
+
+
+def extension(path):
+    """The volume format of `path` (".vti", ...); FormatError if there is none."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in FORMATS:
+        raise FormatError(f"{path}: the volume must end in one of " + ", ".join(FORMATS))
+    return ext
+
+
+def sidecar_path(path):
+    """The JSON description written next to a .raw volume."""
+    return path + ".json"
+
+
+def _check_folder(path):
+    directory = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(directory):
+        raise FormatError(f"{path}: the folder {directory} does not exist")
+    if not os.access(directory, os.W_OK):
+        raise FormatError(f"{path}: the folder {directory} is not writable")
+    return directory
+
+
+def _scalars(image):
+    scalars = image.GetPointData().GetScalars()
+    if scalars is None:
+        raise FormatError("the volume has no point scalars to write")
+    return scalars
+
+
+def describe(image, extra=None):
+    """The sidecar's content for `image` (a dict that json can write)."""
+    from vtkmodules.util.numpy_support import get_numpy_array_type
+
+    import numpy
+
+    scalars = _scalars(image)
+    dims = list(image.GetDimensions())
+    spacing = list(image.GetSpacing())
+    origin = list(image.GetOrigin())
+    info = {
+        "dims": dims,
+        "spacing": spacing,
+        "origin": origin,
+        "bounds": [v for a in range(3) for v in (origin[a] - 0.5 * spacing[a],
+                                                 origin[a] + (dims[a] - 0.5) * spacing[a])],
+        "array": scalars.GetName() or "",
+        "dtype": numpy.dtype(get_numpy_array_type(scalars.GetDataType())).str,
+        "components": scalars.GetNumberOfComponents(),
+        "order": "x fastest: value (i, j, k) at i + nx * (j + ny * k)",
+        "numpy": "numpy.fromfile(path, dtype).reshape(dims, order='F')",
+    }
+    info.update(extra or {})
+    return info
+
+
+def _write_vti(image, path):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+    writer = vtkXMLImageDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.SetDataModeToAppended()
+    writer.SetCompressorTypeToZLib()
+    if writer.Write() != 1:
+        raise FormatError(f"{path}: writing failed")
+
+
+def _write_vdb(image, path, grid_type):
+    from .scenes import ErrorCollector
+    from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
+
+    writer = vtkSlicemapOpenVDBWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.SetGridType(writer.FOG_GRID if grid_type == "fog" else writer.BOOL_GRID)
+    errors = ErrorCollector(writer)
+    if writer.Write() != 1 or errors.messages:
+        raise FormatError(errors.messages[0] if errors.messages else f"{path}: writing failed")
+
+
+def _write_npy(image, path):
+    import numpy
+
+    from .arrays import volume_array
+
+    with open(path, "wb") as stream:
+        numpy.save(stream, volume_array(image))
+
+
+def _write_raw(image, path):
+    from .arrays import volume_array
+
+    with open(path, "wb") as stream:
+        volume_array(image).ravel(order="F").tofile(stream)
+
+
+def _atomic(path, write):
+    """Run write(temporary) next to `path`, then rename it over `path`."""
+    directory = _check_folder(path)
+    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=os.path.splitext(path)[1],
+                                     dir=directory)
+    os.close(fd)
+    try:
+        write(temporary)
+        # mkstemp makes the file private (0600): give it the usual permissions.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+
+
+def write_volume(image, path, grid_type="bool", metadata=None):
+    """Write `image` (vtkImageData with point scalars) to `path` by its extension.
+
+    Parameters
+    ----------
+    image : vtkImageData
+        The volume, e.g. a voxelizer's output.
+    path : str
+        Ends in .vti, .vdb, .npy or .raw.
+    grid_type : {"bool", "fog"}
+        For .vdb: a BoolGrid (default) or a fog FloatGrid.
+    metadata : dict, optional
+        Extra entries for the .raw sidecar (mode, backend, ...).
+
+    Raises
+    ------
+    FormatError
+        Unknown extension, missing or unwritable folder, no scalars, or a
+        failed write; raised before anything is written where it can be.
+
+    Examples
+    --------
+    >>> import os, tempfile, vtk, slicemap
+    >>> from slicemap.formats import write_volume, read_volume
+    >>> vox = slicemap.vtkSlicemapExactVoxelizer()
+    >>> sphere = vtk.vtkSphereSource()   # keep the source referenced
+    >>> vox.SetInputConnection(sphere.GetOutputPort())
+    >>> vox.SetDimensions(16, 16, 16)
+    >>> vox.SetModeToSolid()
+    >>> vox.Update()
+    >>> folder = tempfile.mkdtemp()
+    >>> write_volume(vox.GetOutput(), os.path.join(folder, "ball.vdb"))
+    >>> back = read_volume(os.path.join(folder, "ball.vdb"))
+    >>> back.GetDimensions(), back.GetPointData().GetScalars().GetName()
+    ((16, 16, 16), 'Occupancy')
+    """
+    ext = extension(path)
+    if grid_type not in ("bool", "fog"):
+        raise FormatError(f"grid type '{grid_type}' is not 'bool' or 'fog'")
+    _check_folder(path)
+    _scalars(image)
+    if ext == ".vti":
+        _atomic(path, lambda tmp: _write_vti(image, tmp))
+    elif ext == ".vdb":
+        _atomic(path, lambda tmp: _write_vdb(image, tmp, grid_type))
+    elif ext == ".npy":
+        _atomic(path, lambda tmp: _write_npy(image, tmp))
+    else:
+        info = describe(image, metadata)
+        _atomic(path, lambda tmp: _write_raw(image, tmp))
+
+        def write_json(tmp):
+            with open(tmp, "w") as stream:
+                json.dump(info, stream, indent=1)
+                stream.write("\n")
+
+        _atomic(sidecar_path(path), write_json)
+
+
+def read_volume(path, grid_name=None):
+    """Read a volume written by write_volume (or any .vti/.vdb) into vtkImageData.
+
+    .npy files carry no geometry: spacing 1 and origin 0 unless a .json
+    sidecar is next to them. .raw needs its sidecar.
+    """
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    from .scenes import ErrorCollector
+
+    ext = extension(path)
+    if not os.path.isfile(path):
+        raise FormatError(f"{path}: no such file")
+    if ext in (".vti", ".vdb"):
+        if ext == ".vti":
+            from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+            reader = vtkXMLImageDataReader()
+        else:
+            from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader
+
+            reader = vtkSlicemapOpenVDBReader()
+            if grid_name:
+                reader.SetGridName(grid_name)
+        reader.SetFileName(path)
+        errors = ErrorCollector(reader)
+        reader.Update()
+        if errors.messages or reader.GetOutput().GetPointData().GetScalars() is None:
+            detail = errors.messages[0] if errors.messages else "no point scalars"
+            raise FormatError(f"{path}: cannot read it as {ext}: {detail}")
+        image = vtkImageData()
+        image.ShallowCopy(reader.GetOutput())
+        return image
+
+    import numpy
+
+    from .arrays import image_from_array
+
+    info = None
+    if os.path.isfile(sidecar_path(path)):
+        with open(sidecar_path(path)) as stream:
+            info = json.load(stream)
+    if ext == ".npy":
+        array = numpy.load(path)
+        if array.ndim != 3:
+            raise FormatError(f"{path}: a volume needs 3 dimensions, the array has {array.ndim}")
+    else:
+        if info is None:
+            raise FormatError(f"{path}: its sidecar {sidecar_path(path)} is missing")
+        dims = tuple(int(n) for n in info["dims"])
+        array = numpy.fromfile(path, dtype=numpy.dtype(info["dtype"]))
+        if array.size != dims[0] * dims[1] * dims[2]:
+            raise FormatError(f"{path}: {array.size} values, but the sidecar says dims {dims}")
+        array = array.reshape(dims, order="F")
+    spacing = info["spacing"] if info else (1.0, 1.0, 1.0)
+    origin = info["origin"] if info else (0.0, 0.0, 0.0)
+    name = info.get("array", "Occupancy") if info else "Occupancy"
+    return image_from_array(array, spacing=spacing, origin=origin, name=name or "Occupancy")

@@ -1,0 +1,290 @@
+"""ParaView-style scripting: functions that build VTK pipelines.
+
+As in ``paraview.simple``, each function takes keyword arguments named like
+the filter's properties, returns a pipeline object (here a plain VTK
+algorithm, not yet updated) and makes it the *active source*, which is the
+default ``Input`` of the next function. ``Input`` may be a VTK algorithm, an
+output port, a data object, or a file name. Arguments are checked, and a
+typed error (``TypeError``, ``ValueError``, ``FileNotFoundError``) raised,
+before any work starts; pipeline errors raise ``RuntimeError`` with VTK's
+message. The returned objects keep their inputs alive, so chained calls are
+safe to write inline.
+
+Examples
+--------
+Voxelize a mesh, fetch the volume, save it as OpenVDB:
+
+>>> import os, tempfile
+>>> from slicemap.simple import Sphere, Voxelize, Fetch, SaveData
+>>> ball = Sphere(Radius=1.0, Resolution=48)
+>>> volume = Voxelize(Input=ball, Dimensions=[32, 32, 32], Mode='Solid')
+>>> image = Fetch(volume)                      # updates; a vtkImageData
+>>> image.GetDimensions()
+(32, 32, 32)
+>>> volume.GetNumberOfOccupiedVoxels() > 0.45 * 32 ** 3 * 3.14159 / 6
+True
+>>> path = os.path.join(tempfile.mkdtemp(), 'ball.vdb')
+>>> SaveData(path, Input=volume, GridType='Fog')
+
+The active source threads through a script:
+
+>>> Sphere(Radius=0.5)                             # doctest: +ELLIPSIS
+<...vtkTrivialProducer...>
+>>> surface = Voxelize(Dimensions=[16, 16, 16])    # Input: the sphere above
+>>> GetActiveSource() is surface
+True
+>>> from slicemap.arrays import volume_array
+>>> volume_array(Fetch()).shape
+(16, 16, 16)
+"""
+import os
+
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
+
+from . import formats
+from .scenes import READERS, ErrorCollector, default_scene
+
+MODES = {"surface": 0, "solid": 1}
+AXES = {"x": 0, "y": 1, "z": 2}
+BACKENDS = ("gpu", "exact")
+VOLUME_READERS = (".vti", ".vdb")
+
+_active = None
+
+
+def GetActiveSource():
+    """The pipeline object made or set last (None at first)."""
+    return _active
+
+
+def SetActiveSource(source):
+    """Make `source` (a VTK algorithm, or None) the default Input."""
+    global _active
+    if source is not None and not isinstance(source, vtkAlgorithm):
+        raise TypeError(f"an active source is a VTK algorithm, not {type(source).__name__}")
+    _active = source
+
+
+def _activate(algorithm):
+    SetActiveSource(algorithm)
+    return algorithm
+
+
+def _producer(data):
+    producer = vtkTrivialProducer()
+    producer.SetOutput(data)
+    producer._slicemap_data = data
+    return producer
+
+
+def _input(Input, what):
+    """(algorithm output port, object to keep alive) for an Input argument."""
+    if Input is None:
+        Input = _active
+        if Input is None:
+            raise ValueError(f"{what}: no Input given and no active source")
+    if isinstance(Input, (str, os.PathLike)):
+        Input = OpenDataFile(os.fspath(Input))
+    if isinstance(Input, vtkAlgorithm):
+        if Input.GetNumberOfOutputPorts() < 1:
+            raise TypeError(f"{what}: Input {Input.GetClassName()} has no output")
+        return Input.GetOutputPort(), Input
+    if isinstance(Input, vtkAlgorithmOutput):
+        return Input, Input
+    if isinstance(Input, vtkDataObject):
+        producer = _producer(Input)
+        return producer.GetOutputPort(), producer
+    raise TypeError(f"{what}: Input must be a VTK algorithm, output port, data object or "
+                    f"file name, not {type(Input).__name__}")
+
+
+def _choice(value, choices, name):
+    if not isinstance(value, str) or value.lower() not in choices:
+        raise ValueError(f"{name} must be one of " + ", ".join(repr(c.capitalize() if len(c) > 1
+                         else c.upper()) for c in choices) + f", not {value!r}")
+    return value.lower()
+
+
+def _triple(value, name, kind, positive):
+    try:
+        items = list(value)
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of 3 numbers, not {type(value).__name__}")
+    if len(items) != 3:
+        raise ValueError(f"{name} must have 3 values, not {len(items)}")
+    out = []
+    for item in items:
+        if kind is int and (isinstance(item, bool) or not float(item).is_integer()):
+            raise TypeError(f"{name} values must be integers, not {item!r}")
+        number = kind(item)
+        if positive and not number > 0:
+            raise ValueError(f"{name} values must be positive, not {item!r}")
+        out.append(number)
+    return out
+
+
+def _update(algorithm, port=0):
+    errors = ErrorCollector(algorithm)
+    algorithm.Update(port)
+    if errors.messages:
+        raise RuntimeError(f"{algorithm.GetClassName()}: " + errors.messages[0])
+    return algorithm.GetOutputDataObject(port)
+
+
+def OpenDataFile(FileName):
+    """A reader for a mesh (.stl, .obj, .ply, .vtp, .off) or volume (.vti, .vdb) file.
+
+    Raises FileNotFoundError or ValueError (unknown extension) at once; read
+    errors surface as RuntimeError when the pipeline updates (Fetch).
+    """
+    path = os.fspath(FileName)
+    ext = os.path.splitext(path)[1].lower()
+    if ext in READERS:
+        reader = READERS[ext]()
+    elif ext == ".vti":
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+        reader = vtkXMLImageDataReader()
+    elif ext == ".vdb":
+        from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader
+
+        reader = vtkSlicemapOpenVDBReader()
+    else:
+        raise ValueError(f"{path}: unsupported extension {ext or '(none)'!r}; use one of "
+                         + ", ".join(sorted(list(READERS) + list(VOLUME_READERS))))
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    reader.SetFileName(path)
+    return _activate(reader)
+
+
+def Sphere(Radius=0.5, Center=(0.0, 0.0, 0.0), Resolution=32):
+    """A closed triangulated sphere (vtkSphereSource) as a source."""
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    if not float(Radius) > 0:
+        raise ValueError(f"Radius must be positive, not {Radius!r}")
+    center = _triple(Center, "Center", float, False)
+    if isinstance(Resolution, bool) or int(Resolution) != Resolution or Resolution < 3:
+        raise ValueError(f"Resolution must be an integer of at least 3, not {Resolution!r}")
+    source = vtkSphereSource()
+    source.SetRadius(float(Radius))
+    source.SetCenter(*center)
+    source.SetThetaResolution(int(Resolution))
+    source.SetPhiResolution(int(Resolution))
+    source.Update()
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(source.GetOutput())
+    return _activate(_producer(mesh))
+
+
+def DefaultScene():
+    """The built-in scene (a torus, a sphere and a box; closed) as a source."""
+    return _activate(_producer(default_scene()))
+
+
+def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
+             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False):
+    """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
+    vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated.
+
+    Parameters
+    ----------
+    Input : algorithm, output port, vtkPolyData or file name, optional
+        The mesh; default the active source.
+    Dimensions : 3 positive ints
+        Voxels along x, y, z.
+    ModelBounds : 6 floats, optional
+        (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
+    Mode : 'Surface' or 'Solid'
+    SlicingAxis : 'X', 'Y' or 'Z'
+    Backend : 'GPU' or 'Exact'
+    GeneratePackedSlicemap : bool
+        Also produce the packed slicemap on output port 1.
+
+    Returns
+    -------
+    vtkSlicemapVoxelizerBase
+        Its output 0 is a vtkImageData with "Occupancy" point scalars; after
+        an update GetNumberOfOccupiedVoxels() and GetStageSeconds(name) report.
+
+    Examples
+    --------
+    >>> from slicemap.simple import Sphere, Voxelize, Fetch
+    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid')
+    >>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
+    ...                  Mode='Solid', Backend='Exact')
+    >>> _ = Fetch(gpu), Fetch(exact)
+    >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
+    True
+    """
+    import slicemap
+
+    mode = _choice(Mode, MODES, "Mode")
+    axis = _choice(SlicingAxis, AXES, "SlicingAxis")
+    backend = _choice(Backend, BACKENDS, "Backend")
+    dims = _triple(Dimensions, "Dimensions", int, True)
+    bounds = None
+    if ModelBounds is not None:
+        bounds = [float(v) for v in ModelBounds]
+        if len(bounds) != 6:
+            raise ValueError(f"ModelBounds must have 6 values, not {len(bounds)}")
+        for a, name in enumerate("xyz"):
+            if not bounds[2 * a] < bounds[2 * a + 1]:
+                raise ValueError(f"ModelBounds: {name}min {bounds[2 * a]} must be less than "
+                                 f"{name}max {bounds[2 * a + 1]}")
+    port, keep = _input(Input, "Voxelize")
+    if backend == "gpu":
+        filt = slicemap.vtkSlicemapVoxelizer()
+    else:
+        filt = slicemap.vtkSlicemapExactVoxelizer()
+    filt.SetInputConnection(port)
+    filt._slicemap_input = keep
+    filt.SetDimensions(*dims)
+    if bounds:
+        filt.SetModelBounds(*bounds)
+    filt.SetMode(MODES[mode])
+    filt.SetSlicingAxis(AXES[axis])
+    filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
+    return _activate(filt)
+
+
+def Fetch(Input=None, OutputPort=0):
+    """Update Input (default the active source) and return its output data object.
+
+    Raises RuntimeError with VTK's message when the pipeline reports an error.
+    """
+    port, keep = _input(Input, "Fetch")
+    algorithm = port.GetProducer()
+    return _update(algorithm, port.GetIndex() if OutputPort == 0 else OutputPort)
+
+
+def SaveData(FileName, Input=None, GridType="Bool"):
+    """Update Input (default the active source) and write its volume to
+    FileName by extension: .vti, .vdb (GridType 'Bool' or 'Fog'), .npy or .raw
+    (+ FileName.json). See slicemap.formats.
+    """
+    grid = _choice(GridType, ("bool", "fog"), "GridType")
+    try:
+        formats.extension(os.fspath(FileName))
+    except formats.FormatError as error:
+        raise ValueError(str(error))
+    data = Fetch(Input)
+    if not isinstance(data, vtkImageData):
+        raise TypeError(f"SaveData writes volumes (vtkImageData), not {data.GetClassName()}")
+    formats.write_volume(data, os.fspath(FileName), grid_type=grid)
+
+
+def SaveScreenshot(FileName, Input=None, ImageResolution=(800, 600)):
+    """Render the volume of Input (its "Occupancy" contoured at 0.5) to a PNG."""
+    from .picture import render_volume
+
+    data = Fetch(Input)
+    if not isinstance(data, vtkImageData):
+        raise TypeError(f"SaveScreenshot renders volumes (vtkImageData), not {data.GetClassName()}")
+    render_volume(data, os.fspath(FileName), size=tuple(int(v) for v in ImageResolution))
+
+
+__all__ = ["GetActiveSource", "SetActiveSource", "OpenDataFile", "Sphere", "DefaultScene",
+           "Voxelize", "Fetch", "SaveData", "SaveScreenshot"]
