@@ -124,11 +124,32 @@ def _triple(value, name, kind, positive):
     return out
 
 
+def _upstream(algorithm):
+    """`algorithm` and every algorithm feeding it, each once."""
+    seen, stack = [], [algorithm]
+    while stack:
+        current = stack.pop()
+        if any(current is other for other in seen):
+            continue
+        seen.append(current)
+        for port in range(current.GetNumberOfInputPorts()):
+            for connection in range(current.GetNumberOfInputConnections(port)):
+                stack.append(current.GetInputAlgorithm(port, connection))
+    return seen
+
+
 def _update(algorithm, port=0):
-    errors = ErrorCollector(algorithm)
-    algorithm.Update(port)
-    if errors.messages:
-        raise RuntimeError(f"{algorithm.GetClassName()}: " + errors.messages[0])
+    """Update; raise RuntimeError with the first error any stage reported."""
+    collectors = [(a, ErrorCollector(a)) for a in _upstream(algorithm)]
+    try:
+        algorithm.Update(port)
+    finally:
+        for a, _ in collectors:
+            a.RemoveObservers("ErrorEvent")
+            a.GetExecutive().RemoveObservers("ErrorEvent")
+    for a, errors in reversed(collectors):  # the most upstream error is the cause
+        if errors.messages:
+            raise RuntimeError(f"{a.GetClassName()}: " + errors.messages[0])
     return algorithm.GetOutputDataObject(port)
 
 
