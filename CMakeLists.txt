@@ -8,6 +8,9 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
+# Installed libraries and Python modules find each other relative to
+# themselves, so any prefix works (a temporary one, a virtual environment).
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 option(BUILD_TESTING "Build Slicemap's tests" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries (the Python modules need them)" ON)
 option(SLICEMAP_WRAP_PYTHON "Wrap Slicemap for Python" ON)
@@ -45,6 +48,9 @@ if (SLICEMAP_WRAP_PYTHON)
   vtk_module_python_default_destination(slicemap_python_destination)
   set(SLICEMAP_PYTHON_DESTINATION "${slicemap_python_destination}" CACHE STRING
     "Where the slicemap Python package is installed, relative to the prefix")
+  file(RELATIVE_PATH slicemap_python_to_lib "/prefix/${SLICEMAP_PYTHON_DESTINATION}/slicemap"
+    "/prefix/${CMAKE_INSTALL_LIBDIR}")
+  list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/${slicemap_python_to_lib}")
 endif ()
 
 set(slicemap_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -60,6 +66,22 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing"
   TEST_DATA_TARGET    SlicemapData
   TEST_OUTPUT_DIRECTORY "${slicemap_test_output}")
+
+# The CMake package: find_package(Slicemap) after `cmake --install`.
+include(CMakePackageConfigHelpers)
+set(slicemap_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/Slicemap")
+file(RELATIVE_PATH slicemap_config_to_prefix "/prefix/${slicemap_cmake_destination}" "/prefix")
+if (NOT SLICEMAP_PYTHON_DESTINATION)
+  set(SLICEMAP_PYTHON_DESTINATION "")
+endif ()
+configure_file(CMake/SlicemapConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfig.cmake"
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfigVersion.cmake"
+  DESTINATION "${slicemap_cmake_destination}")
 
 if (SLICEMAP_WRAP_PYTHON)
   if (NOT TARGET VTK::WrappingPythonCore)
@@ -79,4 +101,5 @@ endif ()
 
 if (BUILD_TESTING)
   ExternalData_add_target(SlicemapData)
+  add_subdirectory(Testing/Install)
 endif ()
