@@ -99,6 +99,22 @@ if (SLICEMAP_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
 endif ()
 
+# API documentation from the headers: `cmake --build build --target doc`.
+find_program(SLICEMAP_DOXYGEN doxygen)
+if (SLICEMAP_DOXYGEN)
+  set(SLICEMAP_DOC_OUTPUT "${CMAKE_BINARY_DIR}/docs")
+  configure_file(docs/Doxyfile.in "${CMAKE_BINARY_DIR}/docs/Doxyfile" @ONLY)
+  file(GLOB slicemap_doc_pictures "${CMAKE_SOURCE_DIR}/docs/*.png")
+  add_custom_target(doc
+    COMMAND "${SLICEMAP_DOXYGEN}" "${CMAKE_BINARY_DIR}/docs/Doxyfile"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${SLICEMAP_DOC_OUTPUT}/html/docs"
+    COMMAND "${CMAKE_COMMAND}" -E copy ${slicemap_doc_pictures} "${SLICEMAP_DOC_OUTPUT}/html/docs"
+    COMMAND "${CMAKE_COMMAND}" -E echo "API documentation: ${SLICEMAP_DOC_OUTPUT}/html/index.html"
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+    COMMENT "Doxygen: API documentation from the headers"
+    VERBATIM)
+endif ()
+
 if (BUILD_TESTING)
   ExternalData_add_target(SlicemapData)
   add_subdirectory(Testing/Install)

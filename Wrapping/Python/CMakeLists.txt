@@ -12,4 +12,6 @@ foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)
 endforeach ()
 install(FILES ${slicemap_python_files} DESTINATION "${SLICEMAP_PYTHON_DESTINATION}/slicemap")
-install(PROGRAMS slicemap-command DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME slicemap)
+if (NOT SKBUILD) # pip makes the `slicemap` command from pyproject.toml's entry point
+  install(PROGRAMS slicemap-command DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME slicemap)
+endif ()

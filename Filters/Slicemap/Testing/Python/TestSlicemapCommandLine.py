@@ -111,7 +111,7 @@ class TestCommandLine(unittest.TestCase):
              "not finite"),
             (["voxelize", BUNNY, "-o", existing, "--mode", "fluffy"], "invalid choice"),
             (["voxelize", BUNNY, "-o", self.path("no/such/dir/out.vti")], "does not exist"),
-            (["voxelize", BUNNY, "-o", self.path("out.png")], "must end in .vti"),
+            (["voxelize", BUNNY, "-o", self.path("out.png")], "must end in one of .vti, .vdb, .npy, .raw"),
             (["voxelize", BUNNY, "-o", existing, "--dims", "2000000", "4", "4"],
              "exceeds"),
             (["voxelize", BUNNY, "-o", existing, "--dims", "20000", "20000", "20000"], "memory"),
