@@ -113,6 +113,14 @@ if (SLICEMAP_DOXYGEN)
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
     COMMENT "Doxygen: API documentation from the headers"
     VERBATIM)
+  if (BUILD_TESTING)
+    # The one command works, and the pages document the options (macros expanded).
+    add_test(NAME Slicemap::Documentation-Doxygen
+      COMMAND /bin/sh -c "\"$0\" --build \"$1\" --target doc && grep -q SetGridTypeToFog \"$2/classvtkSlicemapOpenVDBWriter.html\" && grep -q SetDimensions \"$2/classvtkSlicemapVoxelizerBase.html\" && grep -q slicemap-demo.png \"$2/index.html\" && test -f \"$2/docs/slicemap-demo.png\""
+        "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SLICEMAP_DOC_OUTPUT}/html")
+    set_tests_properties(Slicemap::Documentation-Doxygen PROPERTIES
+      LABELS "Slicemap::Documentation")
+  endif ()
 endif ()
 
 if (BUILD_TESTING)
