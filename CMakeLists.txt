@@ -8,6 +8,9 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
+# Installed libraries and Python modules find each other relative to
+# themselves, so any prefix works (a temporary one, a virtual environment).
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 option(BUILD_TESTING "Build Slicemap's tests" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries (the Python modules need them)" ON)
 option(SLICEMAP_WRAP_PYTHON "Wrap Slicemap for Python" ON)
@@ -16,7 +19,7 @@ option(SLICEMAP_WRAP_PYTHON "Wrap Slicemap for Python" ON)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersModeling ImagingStencil
-  IOGeometry IOPLY IOXML IOImage IOLegacy
+  IOCore IOGeometry IOPLY IOXML IOImage IOLegacy
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle TestingRendering
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
@@ -36,6 +39,7 @@ vtk_module_find_modules(slicemap_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${slicemap_module_files}
   REQUEST_MODULES   Slicemap::RenderingSlicemap Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry
+                    Slicemap::IOSlicemapOpenVDB
   PROVIDES_MODULES  slicemap_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
@@ -44,6 +48,9 @@ if (SLICEMAP_WRAP_PYTHON)
   vtk_module_python_default_destination(slicemap_python_destination)
   set(SLICEMAP_PYTHON_DESTINATION "${slicemap_python_destination}" CACHE STRING
     "Where the slicemap Python package is installed, relative to the prefix")
+  file(RELATIVE_PATH slicemap_python_to_lib "/prefix/${SLICEMAP_PYTHON_DESTINATION}/slicemap"
+    "/prefix/${CMAKE_INSTALL_LIBDIR}")
+  list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/${slicemap_python_to_lib}")
 endif ()
 
 set(slicemap_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -59,6 +66,22 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing"
   TEST_DATA_TARGET    SlicemapData
   TEST_OUTPUT_DIRECTORY "${slicemap_test_output}")
+
+# The CMake package: find_package(Slicemap) after `cmake --install`.
+include(CMakePackageConfigHelpers)
+set(slicemap_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/Slicemap")
+file(RELATIVE_PATH slicemap_config_to_prefix "/prefix/${slicemap_cmake_destination}" "/prefix")
+if (NOT SLICEMAP_PYTHON_DESTINATION)
+  set(SLICEMAP_PYTHON_DESTINATION "")
+endif ()
+configure_file(CMake/SlicemapConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfig.cmake"
+  "${CMAKE_BINARY_DIR}/CMakeFiles/SlicemapConfigVersion.cmake"
+  DESTINATION "${slicemap_cmake_destination}")
 
 if (SLICEMAP_WRAP_PYTHON)
   if (NOT TARGET VTK::WrappingPythonCore)
@@ -76,6 +99,31 @@ if (SLICEMAP_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
 endif ()
 
+# API documentation from the headers: `cmake --build build --target doc`.
+find_program(SLICEMAP_DOXYGEN doxygen)
+if (SLICEMAP_DOXYGEN)
+  set(SLICEMAP_DOC_OUTPUT "${CMAKE_BINARY_DIR}/docs")
+  configure_file(docs/Doxyfile.in "${CMAKE_BINARY_DIR}/docs/Doxyfile" @ONLY)
+  file(GLOB slicemap_doc_pictures "${CMAKE_SOURCE_DIR}/docs/*.png")
+  add_custom_target(doc
+    COMMAND "${SLICEMAP_DOXYGEN}" "${CMAKE_BINARY_DIR}/docs/Doxyfile"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${SLICEMAP_DOC_OUTPUT}/html/docs"
+    COMMAND "${CMAKE_COMMAND}" -E copy ${slicemap_doc_pictures} "${SLICEMAP_DOC_OUTPUT}/html/docs"
+    COMMAND "${CMAKE_COMMAND}" -E echo "API documentation: ${SLICEMAP_DOC_OUTPUT}/html/index.html"
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+    COMMENT "Doxygen: API documentation from the headers"
+    VERBATIM)
+  if (BUILD_TESTING)
+    # The one command works, and the pages document the options (macros expanded).
+    add_test(NAME Slicemap::Documentation-Doxygen
+      COMMAND /bin/sh -c "\"$0\" --build \"$1\" --target doc && grep -q SetGridTypeToFog \"$2/classvtkSlicemapOpenVDBWriter.html\" && grep -q SetDimensions \"$2/classvtkSlicemapVoxelizerBase.html\" && grep -q slicemap-demo.png \"$2/index.html\" && test -f \"$2/docs/slicemap-demo.png\""
+        "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SLICEMAP_DOC_OUTPUT}/html")
+    set_tests_properties(Slicemap::Documentation-Doxygen PROPERTIES
+      LABELS "Slicemap::Documentation")
+  endif ()
+endif ()
+
 if (BUILD_TESTING)
   ExternalData_add_target(SlicemapData)
+  add_subdirectory(Testing/Install)
 endif ()
