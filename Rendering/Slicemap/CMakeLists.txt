@@ -5,6 +5,7 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
     vtkSlicemapEGLRenderWindow
     vtkSlicemapGPUVoxelizer
+    vtkSlicemapTransmittancePass
   NOWRAP_CLASSES
     vtkSlicemapOffscreenWindow)
 vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

@@ -521,3 +521,13 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderSeconds: " << this->RenderSeconds << "\n";
   os << indent << "ReadbackSeconds: " << this->ReadbackSeconds << "\n";
 }
+
+const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
+{
+  return GeometryShader;
+}
+
+const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
+{
+  return FragmentShader;
+}

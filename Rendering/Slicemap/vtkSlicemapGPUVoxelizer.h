@@ -99,6 +99,19 @@ public:
    */
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  ///@{
+  /**
+   * The GLSL 3.30 geometry and fragment shaders that Voxelize() draws with,
+   * for callers that build slicemaps into textures of their own (the render
+   * passes). They expect a vertex shader that writes `out vec3 tilePosition`
+   * (column space, relative to the tile) and uniforms `tileSize` (vec2),
+   * `sliceShift` (float), `solid` (int) and `passSlices` (int); the masks go
+   * to outputs 0..7, slices 128 t .. 128 t + 127 to output t.
+   */
+  static const char* GetGeometryShaderSource();
+  static const char* GetFragmentShaderSource();
+  ///@}
+
 protected:
   vtkSlicemapGPUVoxelizer();
   ~vtkSlicemapGPUVoxelizer() override;

@@ -23,7 +23,11 @@ Example
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow, vtkSlicemapGPUVoxelizer  # noqa: F401
+from .vtkRenderingSlicemap import (  # noqa: F401
+    vtkSlicemapEGLRenderWindow,
+    vtkSlicemapGPUVoxelizer,
+    vtkSlicemapTransmittancePass,
+)
 from .vtkFiltersSlicemap import (  # noqa: F401
     vtkSlicemapExactVoxelizer,
     vtkSlicemapVoxelizer,
