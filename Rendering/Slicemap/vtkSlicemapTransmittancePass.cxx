@@ -1157,6 +1157,10 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   }
   vtkOpenGLRenderWindow* win = in.Window;
   win->MakeCurrent();
+  while (glGetError() != GL_NO_ERROR)
+  {
+    // errors of earlier GL work are not ours to report
+  }
   std::string fragment = std::string("#version 330 core\n") + CountGLSL + QueryFragmentShaderBody;
   vtkShaderProgram* program =
     win->GetShaderCache()->ReadyShaderProgram(QueryVertexShader, fragment.c_str(), "");
@@ -1280,9 +1284,10 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   {
     counts->SetValue(i, total[i]);
   }
-  if (glGetError() != GL_NO_ERROR)
+  const GLenum glError = glGetError();
+  if (glError != GL_NO_ERROR)
   {
-    vtkErrorMacro("OpenGL error while counting blockers.");
+    vtkErrorMacro("OpenGL error " << glError << " while counting blockers.");
     ok = false;
   }
   return ok;

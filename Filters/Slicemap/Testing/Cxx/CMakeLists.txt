@@ -3,6 +3,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapBadInput.cxx,NO_VALID
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
+  TestSlicemapTransmittanceCounts.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests
   SlicemapTestUtilities.cxx)

@@ -1,0 +1,335 @@
+// The blocker counts the transmittance shading uses, evaluated on the GPU by
+// the shader's own function (vtkSlicemapTransmittancePass::ComputeBlockerCounts),
+// against exact ray crossings (double-precision ray-triangle tests on a
+// vtkCellLocator's candidates; vtkOBBTree misses hits on large triangles) from the light to sample points on
+// CGAL's lion and bunny over a ground plane, for a directional and a spot
+// light. The shader counts the set bits in the slices before K = floor(z - Bias)
+// of the point's column; the exact count is the number of distinct slices
+// holding a crossing along that column before K (a surface slicemap merges
+// crossings within one slice: the quantization). Ties (excused): a crossing
+// within 1/100 slice of a slice face, or a count that changes when the column
+// moves by 1/100 column. Every other sample must agree exactly, and ties must be rare.
+#include "SlicemapTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCamera.h"
+#include "vtkCellLocator.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkCommand.h"
+#include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkSlicemapOffscreenWindow.h"
+#include "vtkSlicemapTransmittancePass.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+// world point of column-space (u, v, s)
+void ColumnToWorld(vtkMatrix4x4* inverse, double u, double v, double s, double world[3])
+{
+  const double h[4] = { u, v, s, 1.0 };
+  double p[4];
+  inverse->MultiplyPoint(h, p);
+  for (int k = 0; k < 3; ++k)
+  {
+    world[k] = p[k] / p[3];
+  }
+}
+
+// Slice coordinates of the crossings of the column through (u, v) between
+// slice coordinates -1 and ns + 1, exactly (double Moller-Trumbore on the
+// candidate triangles of a cell locator).
+std::vector<double> Crossings(vtkCellLocator* locator, vtkPolyData* mesh, vtkMatrix4x4* toColumn,
+  vtkMatrix4x4* inverse, double u, double v, double ns)
+{
+  double a[3], b[3], dir[3];
+  ColumnToWorld(inverse, u, v, -1.0, a);
+  ColumnToWorld(inverse, u, v, ns + 1.0, b);
+  for (int k = 0; k < 3; ++k)
+  {
+    dir[k] = b[k] - a[k];
+  }
+  vtkNew<vtkIdList> cells;
+  locator->FindCellsAlongLine(a, b, 1e-6, cells);
+  std::vector<double> result;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells->GetNumberOfIds(); ++c)
+  {
+    mesh->GetCellPoints(cells->GetId(c), ids);
+    double p0[3], p1[3], p2[3];
+    mesh->GetPoint(ids->GetId(0), p0);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      mesh->GetPoint(ids->GetId(k), p1);
+      mesh->GetPoint(ids->GetId(k + 1), p2);
+      double e1[3], e2[3], pv[3], tv[3], qv[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        e1[i] = p1[i] - p0[i];
+        e2[i] = p2[i] - p0[i];
+        tv[i] = a[i] - p0[i];
+      }
+      vtkMath::Cross(dir, e2, pv);
+      const double det = vtkMath::Dot(e1, pv);
+      if (det == 0.0)
+      {
+        continue; // parallel to the column
+      }
+      const double bu = vtkMath::Dot(tv, pv) / det;
+      vtkMath::Cross(tv, e1, qv);
+      const double bv = vtkMath::Dot(dir, qv) / det;
+      const double t = vtkMath::Dot(e2, qv) / det;
+      if (bu < 0 || bv < 0 || bu + bv > 1 || t < 0 || t > 1)
+      {
+        continue;
+      }
+      double x[4] = { a[0] + t * dir[0], a[1] + t * dir[1], a[2] + t * dir[2], 1.0 }, h[4];
+      toColumn->MultiplyPoint(x, h);
+      result.push_back(h[2] / h[3]);
+    }
+  }
+  return result;
+}
+
+// What a surface slicemap holds before slice k: the distinct slices with a
+// crossing (crossings in one slice set one bit).
+int DistinctSlicesBefore(const std::vector<double>& crossings, double k)
+{
+  std::set<long> slices;
+  for (double s : crossings)
+  {
+    if (s < k)
+    {
+      slices.insert(static_cast<long>(std::floor(s)));
+    }
+  }
+  return static_cast<int>(slices.size());
+}
+
+bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int index,
+  vtkCellLocator* locator, vtkPolyData* mesh, const std::string& name, int samples,
+  unsigned int seed)
+{
+  vtkNew<vtkMatrix4x4> toColumn, inverse;
+  if (!pass->GetWorldToColumnMatrix(index, toColumn))
+  {
+    std::cerr << name << ": no slicemap\n";
+    return false;
+  }
+  vtkMatrix4x4::Invert(toColumn, inverse);
+  const int res = pass->GetResolution(), ns = pass->GetNumberOfSlices();
+  const double bias = pass->GetBias();
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&random]() {
+    random->Next();
+    return random->GetValue();
+  };
+  vtkNew<vtkPoints> points;
+  std::vector<double> cu, cv, cs;
+  for (int i = 0; i < samples; ++i)
+  {
+    // the middle half of the map, where the casters are; slice coordinates
+    // a quarter slice or more from the integers
+    const double u = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
+    const double v = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
+    const double s = std::floor(ns * next()) + 0.25 + 0.5 * next();
+    double p[3];
+    ColumnToWorld(inverse, u, v, s, p);
+    points->InsertNextPoint(p);
+    cu.push_back(u);
+    cv.push_back(v);
+    cs.push_back(s);
+  }
+  vtkNew<vtkIntArray> counts;
+  if (!pass->ComputeBlockerCounts(window, index, points, counts))
+  {
+    std::cerr << name << ": ComputeBlockerCounts failed\n";
+    return false;
+  }
+  int agree = 0, ties = 0, wrong = 0, blocked = 0, maxCount = 0;
+  for (int i = 0; i < samples; ++i)
+  {
+    const double k = std::min<double>(ns, std::max(0.0, std::floor(cs[i] - bias)));
+    const auto crossings = Crossings(locator, mesh, toColumn, inverse, cu[i], cv[i], ns);
+    const int exact = DistinctSlicesBefore(crossings, k);
+    const int gpu = counts->GetValue(i);
+    blocked += exact > 0;
+    maxCount = std::max(maxCount, exact);
+    if (gpu == exact)
+    {
+      ++agree;
+      continue;
+    }
+    // a tie: a crossing within 1/100 slice of a slice face, or a count that
+    // changes when the column moves by 1/100 column
+    bool tie = false;
+    for (double s : crossings)
+    {
+      tie = tie || std::abs(s - std::round(s)) < 0.01;
+    }
+    const double d = 0.01;
+    const double moves[4][2] = { { d, 0 }, { -d, 0 }, { 0, d }, { 0, -d } };
+    for (const auto& m : moves)
+    {
+      tie = tie ||
+        DistinctSlicesBefore(
+          Crossings(locator, mesh, toColumn, inverse, cu[i] + m[0], cv[i] + m[1], ns), k) != exact;
+    }
+    if (tie)
+    {
+      ++ties;
+    }
+    else
+    {
+      if (wrong < 10)
+      {
+        std::cerr << name << ": column (" << cu[i] << ", " << cv[i] << ") slice " << cs[i]
+                  << ": shader counts " << gpu << ", exact " << exact << "\n";
+      }
+      ++wrong;
+    }
+  }
+  std::cout << name << ": " << samples << " samples, " << agree << " agree, " << ties
+            << " ties, " << wrong << " wrong; " << blocked << " behind blockers, up to "
+            << maxCount << " crossings\n";
+  if (wrong > 0 || ties > samples / 50 || blocked < samples / 10 || maxCount < 4)
+  {
+    std::cerr << name << ": FAILED (wrong samples, too many ties, or too few blockers to "
+              << "test)\n";
+    return false;
+  }
+  return true;
+}
+}
+
+int TestSlicemapTransmittanceCounts(int argc, char* argv[])
+{
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  if (!window)
+  {
+    std::cerr << error << "\n";
+    return EXIT_FAILURE;
+  }
+  window->SetSize(200, 200);
+
+  // lion and bunny side by side over a ground plane: CGAL's meshes, scaled
+  // to about one unit and placed by hand
+  vtkNew<vtkAppendPolyData> everything;
+  vtkNew<vtkRenderer> renderer;
+  const char* names[2] = { "lion", "bunny00" };
+  for (int m = 0; m < 2; ++m)
+  {
+    auto mesh = SlicemapTest::ReadCGALMesh(argc, argv, names[m]);
+    if (mesh->GetNumberOfCells() == 0)
+    {
+      return EXIT_FAILURE;
+    }
+    double b[6];
+    mesh->GetBounds(b);
+    const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+    vtkNew<vtkTransform> place;
+    place->Translate(m == 0 ? -0.6 : 0.6, 0.0, 0.0);
+    place->Scale(1.0 / size, 1.0 / size, 1.0 / size);
+    place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -b[4]);
+    vtkNew<vtkTransformPolyDataFilter> move;
+    move->SetInputData(mesh);
+    move->SetTransform(place);
+    move->Update();
+    everything->AddInputData(move->GetOutput());
+  }
+  vtkNew<vtkPlaneSource> ground;
+  ground->SetOrigin(-2, -2, -0.05);
+  ground->SetPoint1(2, -2, -0.05);
+  ground->SetPoint2(-2, 2, -0.05);
+  vtkNew<vtkTriangleFilter> groundTriangles;
+  groundTriangles->SetInputConnection(ground->GetOutputPort());
+  groundTriangles->Update();
+  everything->AddInputData(groundTriangles->GetOutput());
+  everything->Update();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(everything->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+
+  vtkNew<vtkLight> sun; // directional: orthographic slicemap
+  sun->SetLightTypeToSceneLight();
+  sun->SetPositional(false);
+  sun->SetPosition(0.7, -0.4, 2.0);
+  sun->SetFocalPoint(0, 0, 0);
+  renderer->AddLight(sun);
+  vtkNew<vtkLight> spot; // spot: perspective slicemap
+  spot->SetLightTypeToSceneLight();
+  spot->SetPositional(true);
+  spot->SetPosition(-1.5, -2.0, 2.5);
+  spot->SetFocalPoint(0, 0, 0.3);
+  spot->SetConeAngle(35);
+  renderer->AddLight(spot);
+
+  vtkNew<vtkSlicemapTransmittancePass> pass;
+  pass->SetResolution(256);
+  pass->SetNumberOfSlices(300); // three layers, the last one partly used
+  pass->SetBias(1.0);
+  renderer->SetPass(pass);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render();
+  if (pass->GetNumberOfShadowingLights() != 2 || pass->GetNumberOfOpacityGroups() != 1)
+  {
+    std::cerr << "Expected 2 shadowing lights and 1 opacity group, got "
+              << pass->GetNumberOfShadowingLights() << " and " << pass->GetNumberOfOpacityGroups()
+              << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "casters: " << pass->GetNumberOfCasterTriangles() << " triangles\n";
+
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(everything->GetOutput());
+  locator->BuildLocator();
+  bool ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional", 3000, 7);
+  ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot", 3000, 11) && ok;
+
+  // bad input: a clear error, no crash
+  vtkNew<vtkIntArray> counts;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  vtkNew<vtkTest::ErrorObserver> observer;
+  pass->AddObserver(vtkCommand::ErrorEvent, observer);
+  const bool badIndex = pass->ComputeBlockerCounts(window, 5, points, counts);
+  const std::string indexError = observer->GetErrorMessage();
+  observer->Clear();
+  const bool badWindow = pass->ComputeBlockerCounts(nullptr, 0, points, counts);
+  const std::string windowError = observer->GetErrorMessage();
+  pass->RemoveObservers(vtkCommand::ErrorEvent);
+  if (badIndex || badWindow || indexError.find("No slicemap 5") == std::string::npos ||
+    windowError.find("render window") == std::string::npos)
+  {
+    std::cerr << "ComputeBlockerCounts accepted a bad light index or window: '" << indexError
+              << "', '" << windowError << "'\n";
+    ok = false;
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
