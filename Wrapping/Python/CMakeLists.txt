@@ -4,7 +4,8 @@ set(slicemap_python_files
   slicemap/__main__.py
   slicemap/cli.py
   slicemap/picture.py
-  slicemap/scenes.py)
+  slicemap/scenes.py
+  slicemap/shadows.py)
 foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)
 endforeach ()

@@ -1,0 +1,33 @@
+"""Transmittance shadows of a procedural tree (as in Eisemann & Decoret's Figure 1)
+and of a grass patch: thousands of half-transparent leaf quads or blades whose
+soft, layered shadows come from slicemaps built from the sun.
+
+    /usr/bin/python3 Examples/Python/transmittance_tree.py [--leaves N] [-o tree.png] [--grass grass.png]
+"""
+import argparse
+
+import slicemap  # noqa: F401  (loads the GL modules first)
+from slicemap import shadows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--leaves", type=int, default=4000)
+    parser.add_argument("--blades", type=int, default=3000)
+    parser.add_argument("-o", "--output", default="transmittance-tree.png")
+    parser.add_argument("--grass", default="transmittance-grass.png")
+    parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
+    args = parser.parse_args()
+    for build, count, path in ((shadows.tree_scene, args.leaves, args.output),
+                               (shadows.grass_scene, args.blades, args.grass)):
+        renderer, window = build(tuple(args.size), count)
+        window.Render()
+        shadows.write_png(window, path)
+        p = shadows.transmittance_pass(renderer)
+        print(f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
+              f"{p.GetNumberOfOpacityGroups()} opacity groups")
+        window.Finalize()
+
+
+if __name__ == "__main__":
+    main()

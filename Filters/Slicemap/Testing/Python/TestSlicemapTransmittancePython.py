@@ -1,0 +1,63 @@
+"""Transmittance shadows from Python: the demo tree and grass scenes against
+image baselines (VTK's regression comparison), and the pass's options."""
+import os
+import sys
+import unittest
+
+import vtk  # noqa: F401
+import slicemap
+from slicemap import shadows
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
+OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
+
+
+def compare(window, name, threshold=0.05):
+    """VTK's image regression test of `window` against Baseline/<name>.png."""
+    testing = vtkTesting()
+    for arg in ("-V", os.path.join(BASELINES, name + ".png"), "-T", OUTPUT):
+        testing.AddArgument(arg)
+    testing.SetRenderWindow(window)
+    return testing.RegressionTest(threshold) == vtkTesting.PASSED
+
+
+class TestSlicemapTransmittancePython(unittest.TestCase):
+    def test_tree(self):
+        renderer, window = shadows.tree_scene(size=(320, 240), leaves=1500, resolution=512,
+                                              slices=128)
+        window.Render()
+        p = shadows.transmittance_pass(renderer)
+        self.assertIsInstance(p, slicemap.vtkSlicemapTransmittancePass)
+        self.assertEqual(p.GetNumberOfShadowingLights(), 1)
+        # opaque branches and ground, half-transparent leaves: two opacity groups
+        self.assertEqual(p.GetNumberOfOpacityGroups(), 2)
+        self.assertAlmostEqual(p.GetOpacityGroupOpacity(1), 35 / 64)  # 0.55 in 1/64 steps
+        self.assertGreater(p.GetNumberOfCasterTriangles(), 1500 * 2)
+        self.assertTrue(compare(window, "TestSlicemapTransmittanceTree"))
+        window.Finalize()
+
+    def test_grass(self):
+        renderer, window = shadows.grass_scene(size=(320, 240), blades=1500, resolution=512,
+                                               slices=128)
+        window.Render()
+        self.assertTrue(compare(window, "TestSlicemapTransmittanceGrass"))
+        window.Finalize()
+
+    def test_options_are_clamped(self):
+        p = slicemap.vtkSlicemapTransmittancePass()
+        p.SetNumberOfSlices(5000)
+        self.assertEqual(p.GetNumberOfSlices(), 1024)
+        p.SetResolution(1)
+        self.assertEqual(p.GetResolution(), 16)
+        p.SetBlockerOpacity(3.0)
+        self.assertEqual(p.GetBlockerOpacity(), 1.0)
+        p.SetAttenuationModeToExtinction()
+        self.assertEqual(p.GetAttenuationMode(), p.EXTINCTION)
+        self.assertEqual(p.GetNumberOfShadowingLights(), 0)  # nothing rendered yet
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False).result
+    sys.exit(0 if result.wasSuccessful() else 1)

@@ -1,0 +1,244 @@
+"""Transmittance-shadow scenes: a procedural tree of leaf quads, a grass patch.
+
+Both are ordinary VTK scenes (vtkRenderer, vtkActor, vtkLight); the shadows
+come from ``vtkSlicemapTransmittancePass`` set on the renderer.
+
+Example
+-------
+>>> from slicemap import shadows
+>>> renderer, window = shadows.tree_scene(size=(320, 240), leaves=500)
+>>> window.Render()
+>>> shadows.transmittance_pass(renderer).GetNumberOfShadowingLights()
+1
+"""
+import math
+import random
+
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkTubeFilter
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (
+    vtkActor,
+    vtkLight,
+    vtkPolyDataMapper,
+    vtkRenderer,
+    vtkWindowToImageFilter,
+)
+
+from .picture import offscreen_window
+from .vtkRenderingSlicemap import vtkSlicemapTransmittancePass
+
+
+def _actor(polydata, color, opacity=1.0, ambient=0.25):
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputData(polydata)
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    prop = actor.GetProperty()
+    prop.SetColor(*color)
+    prop.SetOpacity(opacity)
+    prop.SetAmbient(ambient)
+    prop.SetDiffuse(0.9)
+    return actor
+
+
+def _ground(half):
+    plane = vtkPlaneSource()
+    plane.SetOrigin(-half, -half, 0.0)
+    plane.SetPoint1(half, -half, 0.0)
+    plane.SetPoint2(-half, half, 0.0)
+    plane.Update()
+    return plane.GetOutput()
+
+
+def _quads(centers_normals_sizes, rng):
+    """Quads (as polygons) centred at c, facing n, of side s, randomly spun."""
+    points = vtkPoints()
+    polys = vtkCellArray()
+    for (c, n, s) in centers_normals_sizes:
+        # two unit vectors orthogonal to n
+        a = (1.0, 0.0, 0.0) if abs(n[0]) < 0.9 else (0.0, 1.0, 0.0)
+        u = _normalize(_cross(n, a))
+        v = _cross(n, u)
+        spin = rng.uniform(0.0, 2.0 * math.pi)
+        cu, su = math.cos(spin), math.sin(spin)
+        e1 = [s * 0.5 * (cu * u[k] + su * v[k]) for k in range(3)]
+        e2 = [s * 0.5 * (-su * u[k] + cu * v[k]) for k in range(3)]
+        first = points.GetNumberOfPoints()
+        for (i, j) in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            points.InsertNextPoint([c[k] + i * e1[k] + j * e2[k] for k in range(3)])
+        polys.InsertNextCell(4, [first, first + 1, first + 2, first + 3])
+    out = vtkPolyData()
+    out.SetPoints(points)
+    out.SetPolys(polys)
+    return out
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _normalize(a):
+    n = math.sqrt(sum(x * x for x in a)) or 1.0
+    return tuple(x / n for x in a)
+
+
+def tree(seed=1, leaves=4000, depth=5):
+    """A procedural tree: (branches as tubes, leaf quads), both vtkPolyData.
+
+    Branches split recursively (``depth`` levels, 3 children each, fixed
+    ``seed``); ``leaves`` quads of side about 0.12 are scattered around the
+    twigs' ends, randomly oriented.
+    """
+    rng = random.Random(seed)
+    points = vtkPoints()
+    lines = vtkCellArray()
+    radii = []
+    tips = []
+
+    def grow(start, direction, length, radius, level):
+        end = [start[k] + direction[k] * length for k in range(3)]
+        i0 = points.InsertNextPoint(start)
+        i1 = points.InsertNextPoint(end)
+        radii.extend([radius, radius * 0.7])
+        lines.InsertNextCell(2, [i0, i1])
+        if level == 0:
+            tips.append(end)
+            return
+        for _ in range(3):
+            d = [direction[k] + rng.uniform(-0.9, 0.9) for k in range(3)]
+            d[2] = abs(d[2]) + 0.3
+            grow(end, _normalize(d), length * rng.uniform(0.6, 0.8), radius * 0.6, level - 1)
+
+    grow((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 1.4, 0.12, depth)
+    skeleton = vtkPolyData()
+    skeleton.SetPoints(points)
+    skeleton.SetLines(lines)
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+    r = vtkDoubleArray()
+    r.SetName("radius")
+    for value in radii:
+        r.InsertNextValue(value)
+    skeleton.GetPointData().SetScalars(r)
+    tubes = vtkTubeFilter()
+    tubes.SetInputData(skeleton)
+    tubes.SetVaryRadiusToVaryRadiusByAbsoluteScalar()
+    tubes.SetNumberOfSides(10)
+    tubes.CappingOn()
+    tubes.Update()
+    branches = vtkPolyData()
+    branches.DeepCopy(tubes.GetOutput())
+    branches.GetPointData().SetScalars(None)
+
+    specs = []
+    for i in range(leaves):
+        tip = tips[i % len(tips)]
+        c = [tip[k] + rng.gauss(0.0, 0.22) for k in range(3)]
+        n = _normalize([rng.gauss(0.0, 1.0) for _ in range(3)])
+        specs.append((c, n, rng.uniform(0.09, 0.15)))
+    return branches, _quads(specs, rng)
+
+
+def grass(seed=2, blades=3000, half=1.0):
+    """A patch of grass: ``blades`` thin, bent blades (triangles) in a square."""
+    rng = random.Random(seed)
+    points = vtkPoints()
+    polys = vtkCellArray()
+    for _ in range(blades):
+        x, y = rng.uniform(-half, half), rng.uniform(-half, half)
+        h = rng.uniform(0.25, 0.5)
+        a = rng.uniform(0.0, 2.0 * math.pi)
+        w = 0.02
+        bend = rng.uniform(0.05, 0.2)
+        dx, dy = math.cos(a), math.sin(a)
+        first = points.GetNumberOfPoints()
+        points.InsertNextPoint(x - w * dy, y + w * dx, 0.0)
+        points.InsertNextPoint(x + w * dy, y - w * dx, 0.0)
+        points.InsertNextPoint(x + bend * dx, y + bend * dy, h)
+        polys.InsertNextCell(3, [first, first + 1, first + 2])
+    out = vtkPolyData()
+    out.SetPoints(points)
+    out.SetPolys(polys)
+    return out
+
+
+def _sun(renderer, position, intensity=1.0):
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(False)
+    light.SetPosition(*position)
+    light.SetFocalPoint(0.0, 0.0, 0.0)
+    light.SetIntensity(intensity)
+    renderer.AddLight(light)
+    return light
+
+
+def _setup(renderer, size, resolution, slices):
+    shadow_pass = vtkSlicemapTransmittancePass()
+    shadow_pass.SetResolution(resolution)
+    shadow_pass.SetNumberOfSlices(slices)
+    renderer.SetPass(shadow_pass)
+    renderer.SetBackground(0.55, 0.68, 0.85)
+    renderer.SetBackground2(0.2, 0.3, 0.5)
+    renderer.GradientBackgroundOn()
+    window = offscreen_window(*size)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    return window
+
+
+def transmittance_pass(renderer):
+    """The vtkSlicemapTransmittancePass set on `renderer` by the scenes here."""
+    return renderer.GetPass()
+
+
+def tree_scene(size=(800, 600), leaves=4000, seed=1, leaf_opacity=0.55, resolution=1024,
+               slices=256):
+    """A tree of `leaves` half-transparent quads over a ground plane, lit by a
+    low sun: (renderer, window), not yet rendered."""
+    branches, foliage = tree(seed=seed, leaves=leaves)
+    renderer = vtkRenderer()
+    renderer.AddActor(_actor(_ground(5.0), (0.85, 0.82, 0.72)))
+    renderer.AddActor(_actor(branches, (0.42, 0.3, 0.2)))
+    renderer.AddActor(_actor(foliage, (0.3, 0.62, 0.25), opacity=leaf_opacity))
+    _sun(renderer, (2.0, 0.6, 2.6))
+    window = _setup(renderer, size, resolution, slices)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(2.5, -11.0, 4.5)
+    camera.SetFocalPoint(-1.0, 0.0, 1.6)
+    camera.SetViewUp(0.0, 0.0, 1.0)
+    renderer.ResetCameraClippingRange()
+    return renderer, window
+
+
+def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolution=1024,
+                slices=256):
+    """A grass patch over a ground plane under a grazing sun: (renderer, window)."""
+    renderer = vtkRenderer()
+    renderer.AddActor(_actor(_ground(1.6), (0.7, 0.6, 0.45)))
+    renderer.AddActor(_actor(grass(seed=seed, blades=blades), (0.35, 0.65, 0.2),
+                             opacity=blade_opacity))
+    _sun(renderer, (-2.0, 1.0, 1.0))
+    window = _setup(renderer, size, resolution, slices)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(1.2, -3.2, 2.0)
+    camera.SetFocalPoint(0.0, 0.0, 0.1)
+    camera.SetViewUp(0.0, 0.0, 1.0)
+    renderer.ResetCameraClippingRange()
+    return renderer, window
+
+
+def write_png(window, path):
+    """Write what `window` shows to a PNG file."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
