@@ -7,5 +7,9 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
     vtkSlicemapGPUVoxelizer
     vtkSlicemapTransmittancePass
   NOWRAP_CLASSES
-    vtkSlicemapOffscreenWindow)
+    vtkSlicemapOffscreenWindow
+  SOURCES
+    vtkSlicemapRenderingInternals.cxx
+  PRIVATE_HEADERS
+    vtkSlicemapRenderingInternals.h)
 vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

@@ -22,7 +22,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
-#include "vtkSlicemapGPUVoxelizer.h"
+#include "vtkSlicemapRenderingInternals.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
@@ -40,79 +40,7 @@
 
 namespace
 {
-constexpr int SlicesPerLayer = 128; // one GL_RGBA32UI texel: 4 x 32 bits
-
-// Column space of a light from world coordinates relative to 'center' (the
-// casters are uploaded re-centred, in float). Then the core's geometry and
-// fragment shaders voxelize as they do for the filters.
-const char* BakeVertexShader = R"(#version 330 core
-in vec3 position;
-uniform mat4 worldToColumn;
-out vec3 tilePosition;
-void main()
-{
-  vec4 h = worldToColumn * vec4(position, 1.0);
-  // behind a positional light: off the map, so its triangles are culled
-  tilePosition = h.w > 0.0 ? h.xyz / h.w : vec3(-1.0e6, -1.0e6, -1.0e6);
-  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
-}
-)";
-
-// Shared by the shading and by ComputeBlockerCounts(): valid GLSL 1.50
-// (VTK's polydata shaders) and 3.30. Slice s of a column is bit s % 32 of
-// channel (s / 32) % 4 of layer s / 128.
-const char* CountGLSL = R"(
-uint smPopCount(uint x)
-{
-  x = x - ((x >> 1u) & 0x55555555u);
-  x = (x & 0x33333333u) + ((x >> 2u) & 0x33333333u);
-  x = (x + (x >> 4u)) & 0x0F0F0F0Fu;
-  return (x * 0x01010101u) >> 24u;
-}
-// set bits of the column 'col' in slices [0, slice)
-uint smCount(usampler2DArray map, ivec2 col, int slice)
-{
-  uint n = 0u;
-  for (int layer = 0; layer * 128 < slice; ++layer)
-  {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      n += smPopCount(w);
-    }
-  }
-  return n;
-}
-// depth (along the light's axis) of the set slices in [0, slice) of a
-// perspective slicemap, whose slice coordinate s lies at depth
-// 1 / (invNear - s * invStep)
-float smFilledDepth(usampler2DArray map, ivec2 col, int slice, float invNear, float invStep)
-{
-  float depth = 0.0;
-  for (int layer = 0; layer * 128 < slice; ++layer)
-  {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      while (w != 0u)
-      {
-        float k = float(lo + int(smPopCount((w & (~w + 1u)) - 1u)));
-        depth += 1.0 / (invNear - (k + 1.0) * invStep) - 1.0 / (invNear - k * invStep);
-        w &= w - 1u;
-      }
-    }
-  }
-  return depth;
-}
-)";
+using namespace vtkSlicemapRendering;
 
 const char* QueryVertexShader = R"(#version 330 core
 in vec3 position;
@@ -149,18 +77,6 @@ void main()
 }
 )";
 
-// row-major double matrix to GL's column-major float
-void ToGL(const double m[16], float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[c * 4 + r] = static_cast<float>(m[r * 4 + c]);
-    }
-  }
-}
-
 double Dot(const double a[3], const double b[3])
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -189,13 +105,6 @@ bool Normalize(double v[3])
 
 struct vtkSlicemapTransmittancePass::Internals
 {
-  struct Group
-  {
-    double Opacity = 1.0;
-    vtkIdType FirstTriangle = 0;
-    vtkIdType NumberOfTriangles = 0;
-  };
-
   struct LightMap
   {
     vtkSmartPointer<vtkLight> Light;
@@ -210,13 +119,7 @@ struct vtkSlicemapTransmittancePass::Internals
   };
 
   vtkSmartPointer<vtkOpenGLRenderWindow> Window;
-  // casters
-  std::vector<double> Signature;
-  double Center[3] = { 0, 0, 0 };
-  double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
-  std::vector<Group> Groups;
-  GLuint VAO = 0, VBO = 0, IBO = 0, FBO = 0;
-  bool AttributeBound = false;
+  GeometryBuffer Geometry;
   // slicemaps
   std::vector<LightMap> Lights;
   int TextureResolution = 0, TextureLayers = 0;
@@ -246,22 +149,19 @@ struct vtkSlicemapTransmittancePass::Internals
   {
     this->ReleaseTextures();
     this->Lights.clear();
-    GLuint buffers[] = { this->VBO, this->IBO, this->QueryVBO };
-    glDeleteBuffers(3, buffers);
-    GLuint arrays[] = { this->VAO, this->QueryVAO };
-    glDeleteVertexArrays(2, arrays);
-    GLuint fbos[] = { this->FBO, this->QueryFBO };
-    glDeleteFramebuffers(2, fbos);
+    this->Geometry.Release();
+    if (this->QueryVAO)
+    {
+      glDeleteBuffers(1, &this->QueryVBO);
+      glDeleteVertexArrays(1, &this->QueryVAO);
+      glDeleteFramebuffers(1, &this->QueryFBO);
+    }
     if (this->QueryTexture)
     {
       glDeleteTextures(1, &this->QueryTexture);
     }
-    this->VAO = this->VBO = this->IBO = this->FBO = 0;
     this->QueryVAO = this->QueryVBO = this->QueryFBO = this->QueryTexture = 0;
     this->QuerySize[0] = this->QuerySize[1] = 0;
-    this->AttributeBound = false;
-    this->Signature.clear();
-    this->Groups.clear();
   }
 };
 
@@ -311,7 +211,7 @@ bool vtkSlicemapTransmittancePass::GetWorldToColumnMatrix(int index, vtkMatrix4x
 
 int vtkSlicemapTransmittancePass::GetNumberOfOpacityGroups()
 {
-  return static_cast<int>(this->Internal->Groups.size());
+  return static_cast<int>(this->Internal->Geometry.Groups.size());
 }
 
 double vtkSlicemapTransmittancePass::GetOpacityGroupOpacity(int group)
@@ -320,46 +220,7 @@ double vtkSlicemapTransmittancePass::GetOpacityGroupOpacity(int group)
   {
     return 0;
   }
-  return this->Internal->Groups[group].Opacity;
-}
-
-namespace
-{
-// Triangles of one polydata (polygons fanned, strips split) appended to
-// 'indices' (offset by 'base').
-void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices)
-{
-  vtkIdType n = 0;
-  const vtkIdType* ids = nullptr;
-  vtkCellArray* polys = pd->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-  {
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      indices.push_back(static_cast<unsigned int>(base + ids[0]));
-      indices.push_back(static_cast<unsigned int>(base + ids[k]));
-      indices.push_back(static_cast<unsigned int>(base + ids[k + 1]));
-    }
-  }
-  vtkCellArray* strips = pd->GetStrips();
-  for (strips->InitTraversal(); strips->GetNextCell(n, ids);)
-  {
-    for (vtkIdType k = 0; k + 2 < n; ++k)
-    {
-      const bool even = (k % 2) == 0;
-      indices.push_back(static_cast<unsigned int>(base + ids[k]));
-      indices.push_back(static_cast<unsigned int>(base + ids[even ? k + 1 : k + 2]));
-      indices.push_back(static_cast<unsigned int>(base + ids[even ? k + 2 : k + 1]));
-    }
-  }
-}
-
-struct Caster
-{
-  vtkActor* Actor;
-  vtkPolyData* Data;
-  double Opacity;
-};
+  return this->Internal->Geometry.Groups[group].Opacity;
 }
 
 void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
@@ -398,163 +259,78 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
   }
 
   // 1. Casters: every visible actor with polydata (the renderer's list, not
-  // the culled one: props out of view still cast into it).
+  // the culled one: props out of view still cast into it), grouped by opacity.
   double t0 = vtkTimerLog::GetUniversalTime();
-  std::vector<Caster> casters;
-  std::vector<double> signature;
+  std::vector<vtkActor*> casters;
+  std::vector<double> opacities;
   vtkPropCollection* props = ren->GetViewProps();
   vtkCollectionSimpleIterator pit;
   props->InitTraversal(pit);
   while (vtkProp* prop = props->GetNextProp(pit))
   {
     auto* actor = vtkActor::SafeDownCast(prop);
-    if (!ok || !actor || !actor->GetVisibility())
+    vtkPolyData* pd = ok ? CasterInput(actor) : nullptr;
+    const double opacity = !pd ? 0.0
+      : this->AttenuationMode == EXTINCTION ? 1.0
+      : this->BlockerOpacity >= 0 ? this->BlockerOpacity
+      : actor->GetProperty()->GetOpacity();
+    if (pd && opacity > 0)
     {
-      continue;
+      casters.push_back(actor);
+      opacities.push_back(std::round(opacity * 64.0) / 64.0);
     }
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    if (!mapper)
-    {
-      continue;
-    }
-    mapper->Update();
-    vtkPolyData* pd = mapper->GetInput();
-    const double opacity =
-      this->BlockerOpacity >= 0 ? this->BlockerOpacity : actor->GetProperty()->GetOpacity();
-    if (!pd || pd->GetNumberOfPoints() == 0 ||
-      (this->AttenuationMode == OPACITY && opacity <= 0))
-    {
-      continue;
-    }
-    casters.push_back({ actor, pd, opacity });
-    vtkMatrix4x4* m = actor->GetMatrix();
-    signature.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(actor)));
-    signature.push_back(static_cast<double>(pd->GetMTime()));
-    signature.push_back(opacity);
-    signature.insert(signature.end(), &m->Element[0][0], &m->Element[0][0] + 16);
   }
-  signature.push_back(this->AttenuationMode);
-  if (ok && signature != in.Signature)
+  // groups of equal opacity (1/64 steps), at most MaximumNumberOfOpacityGroups:
+  // the closest neighbours merged, weighted by cells
+  std::vector<std::pair<double, double>> groups; // opacity, weight
+  std::vector<int> groupOf;
+  for (size_t c = 0; c < casters.size(); ++c)
+  {
+    auto it = std::find_if(groups.begin(), groups.end(),
+      [&](const std::pair<double, double>& g) { return g.first == opacities[c]; });
+    if (it == groups.end())
+    {
+      groups.emplace_back(opacities[c], 0.0);
+      it = groups.end() - 1;
+    }
+    it->second += static_cast<double>(CasterInput(casters[c])->GetNumberOfCells()) + 1;
+    groupOf.push_back(static_cast<int>(it - groups.begin()));
+  }
+  while (groups.size() > static_cast<size_t>(MaximumNumberOfOpacityGroups))
+  {
+    size_t best = 0, other = 1;
+    for (size_t a = 0; a < groups.size(); ++a)
+    {
+      for (size_t b = a + 1; b < groups.size(); ++b)
+      {
+        if (std::abs(groups[a].first - groups[b].first) <
+          std::abs(groups[best].first - groups[other].first))
+        {
+          best = a;
+          other = b;
+        }
+      }
+    }
+    const double w = groups[best].second, v = groups[other].second;
+    groups[best].first = (groups[best].first * w + groups[other].first * v) / (w + v);
+    groups[best].second += v;
+    groups.erase(groups.begin() + other);
+    for (int& g : groupOf)
+    {
+      g = g == static_cast<int>(other) ? static_cast<int>(best)
+                                       : (g > static_cast<int>(other) ? g - 1 : g);
+    }
+  }
+  std::vector<double> groupOpacity;
+  for (const auto& g : groups)
+  {
+    groupOpacity.push_back(g.first);
+  }
+  if (ok)
   {
     win->MakeCurrent();
-    // Groups of equal opacity (1/64 steps), at most MaximumNumberOfOpacityGroups
-    // (the closest neighbours merged, weighted by triangles).
-    std::vector<std::pair<double, vtkIdType>> levels; // opacity, triangles
-    std::vector<int> level(casters.size());
-    for (size_t c = 0; c < casters.size(); ++c)
-    {
-      const double q =
-        this->AttenuationMode == OPACITY ? std::round(casters[c].Opacity * 64.0) / 64.0 : 1.0;
-      auto it = std::find_if(
-        levels.begin(), levels.end(), [q](const std::pair<double, vtkIdType>& l) { return l.first == q; });
-      if (it == levels.end())
-      {
-        levels.emplace_back(q, 0);
-        it = levels.end() - 1;
-      }
-      it->second += casters[c].Data->GetNumberOfCells();
-      level[c] = static_cast<int>(it - levels.begin());
-    }
-    std::vector<int> groupOf(levels.size());
-    std::vector<std::pair<double, vtkIdType>> groups = levels;
-    for (size_t l = 0; l < levels.size(); ++l)
-    {
-      groupOf[l] = static_cast<int>(l);
-    }
-    while (groups.size() > static_cast<size_t>(MaximumNumberOfOpacityGroups))
-    {
-      size_t best = 0, other = 1;
-      double gap = VTK_DOUBLE_MAX;
-      for (size_t a = 0; a < groups.size(); ++a)
-      {
-        for (size_t b = a + 1; b < groups.size(); ++b)
-        {
-          if (std::abs(groups[a].first - groups[b].first) < gap)
-          {
-            gap = std::abs(groups[a].first - groups[b].first);
-            best = a;
-            other = b;
-          }
-        }
-      }
-      const double w = static_cast<double>(std::max<vtkIdType>(1, groups[best].second)),
-                   v = static_cast<double>(std::max<vtkIdType>(1, groups[other].second));
-      groups[best].first = (groups[best].first * w + groups[other].first * v) / (w + v);
-      groups[best].second += groups[other].second;
-      groups.erase(groups.begin() + other);
-      for (auto& g : groupOf)
-      {
-        g = g == static_cast<int>(other) ? static_cast<int>(best) : (g > static_cast<int>(other) ? g - 1 : g);
-      }
-    }
-
-    // World points (double), re-centred and uploaded as float; indices by group.
-    std::vector<double> world;
-    std::vector<std::vector<unsigned int>> indices(groups.size());
-    double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (size_t c = 0; c < casters.size(); ++c)
-    {
-      vtkPolyData* pd = casters[c].Data;
-      vtkMatrix4x4* m = casters[c].Actor->GetMatrix();
-      const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
-      const vtkIdType np = pd->GetNumberOfPoints();
-      for (vtkIdType i = 0; i < np; ++i)
-      {
-        double p[4] = { 0, 0, 0, 1 };
-        pd->GetPoint(i, p);
-        double q[4];
-        m->MultiplyPoint(p, q);
-        for (int k = 0; k < 3; ++k)
-        {
-          world.push_back(q[k] / q[3]);
-          bounds[2 * k] = std::min(bounds[2 * k], q[k] / q[3]);
-          bounds[2 * k + 1] = std::max(bounds[2 * k + 1], q[k] / q[3]);
-        }
-      }
-      AppendTriangles(pd, base, indices[groupOf[level[c]]]);
-    }
-    std::vector<unsigned int> all;
-    in.Groups.clear();
-    for (size_t g = 0; g < groups.size(); ++g)
-    {
-      Internals::Group group;
-      group.Opacity = groups[g].first;
-      group.FirstTriangle = static_cast<vtkIdType>(all.size() / 3);
-      group.NumberOfTriangles = static_cast<vtkIdType>(indices[g].size() / 3);
-      all.insert(all.end(), indices[g].begin(), indices[g].end());
-      if (group.NumberOfTriangles > 0)
-      {
-        in.Groups.push_back(group);
-      }
-    }
-    std::copy(bounds, bounds + 6, in.Bounds);
-    std::vector<float> points(world.size());
-    for (int k = 0; k < 3; ++k)
-    {
-      in.Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-    }
-    for (size_t i = 0; i < world.size(); ++i)
-    {
-      points[i] = static_cast<float>(world[i] - in.Center[i % 3]);
-    }
-    this->NumberOfCasterTriangles = static_cast<vtkIdType>(all.size() / 3);
-    if (!in.VAO)
-    {
-      glGenVertexArrays(1, &in.VAO);
-      glGenBuffers(1, &in.VBO);
-      glGenBuffers(1, &in.IBO);
-      glGenFramebuffers(1, &in.FBO);
-    }
-    glBindVertexArray(in.VAO);
-    glBindBuffer(GL_ARRAY_BUFFER, in.VBO);
-    glBufferData(GL_ARRAY_BUFFER, points.size() * sizeof(float), points.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, in.IBO);
-    glBufferData(
-      GL_ELEMENT_ARRAY_BUFFER, all.size() * sizeof(unsigned int), all.data(), GL_STATIC_DRAW);
-    glBindVertexArray(0);
-    in.AttributeBound = false;
-    in.Signature = signature;
+    in.Geometry.Update(casters, groupOf, groupOpacity);
+    this->NumberOfCasterTriangles = in.Geometry.NumberOfTriangles;
   }
   const double t1 = vtkTimerLog::GetUniversalTime();
   this->UploadSeconds = t1 - t0;
@@ -562,7 +338,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
   // 2. Each light's column space, fitted to the casters.
   std::vector<Internals::LightMap> lights;
   std::vector<int> shadowOfLight;
-  const bool haveCasters = ok && !in.Groups.empty();
+  const bool haveCasters = ok && !in.Geometry.Groups.empty();
   vtkLightCollection* lightList = ren->GetLights();
   vtkCollectionSimpleIterator lit;
   lightList->InitTraversal(lit);
@@ -609,8 +385,8 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     std::array<std::array<double, 3>, 8> corners;
     for (int c = 0; c < 8; ++c)
     {
-      const double p[3] = { in.Bounds[(c & 1) ? 1 : 0] - e[0], in.Bounds[(c & 2) ? 3 : 2] - e[1],
-        in.Bounds[(c & 4) ? 5 : 4] - e[2] };
+      const double p[3] = { in.Geometry.Bounds[(c & 1) ? 1 : 0] - e[0], in.Geometry.Bounds[(c & 2) ? 3 : 2] - e[1],
+        in.Geometry.Bounds[(c & 4) ? 5 : 4] - e[2] };
       corners[c] = { Dot(r, p), Dot(u, p), Dot(d, p) };
     }
     const int res = this->Resolution, ns = this->NumberOfSlices;
@@ -726,170 +502,71 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     lights.push_back(map);
   }
 
-  // 3. Bake: one slicemap a light and opacity group, into 2D-array textures.
+  // 3. Bake: one slicemap a light and opacity group, into 2D-array textures
+  // (kept while their size holds).
   const int layers = (this->NumberOfSlices + SlicesPerLayer - 1) / SlicesPerLayer;
   vtkOpenGLState* state = win->GetState();
   if (!lights.empty())
   {
     win->MakeCurrent();
-    GLint maxDrawBuffers = 0, maxAttachments = 0, maxTexture = 0;
-    glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDrawBuffers);
-    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-    if (std::min(maxDrawBuffers, maxAttachments) < layers || maxTexture < this->Resolution)
-    {
-      vtkErrorMacro("This GL context cannot hold a " << this->Resolution << "^2 slicemap of "
-                                                     << this->NumberOfSlices << " slices.");
-      lights.clear();
-    }
   }
-  vtkShaderProgram* bake = nullptr;
-  if (!lights.empty())
-  {
-    bake = win->GetShaderCache()->ReadyShaderProgram(BakeVertexShader,
-      vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
-      vtkSlicemapGPUVoxelizer::GetGeometryShaderSource());
-    if (!bake || !bake->GetCompiled())
-    {
-      vtkErrorMacro("Could not build the slicemap baking program.");
-      lights.clear();
-    }
-  }
-  // textures: keep the old ones when sizes agree
-  const size_t groupsPerLight = in.Groups.size();
   if (in.TextureResolution != this->Resolution || in.TextureLayers != layers)
   {
     in.ReleaseTextures();
     in.TextureResolution = this->Resolution;
     in.TextureLayers = layers;
   }
-  for (size_t j = 0; j < lights.size(); ++j)
+  for (size_t j = 0; j < lights.size() && j < in.Lights.size(); ++j)
   {
-    if (j < in.Lights.size())
-    {
-      lights[j].Textures.swap(in.Lights[j].Textures);
-    }
+    lights[j].Textures.swap(in.Lights[j].Textures);
   }
   for (size_t j = lights.size(); j < in.Lights.size(); ++j)
   {
     if (!in.Lights[j].Textures.empty())
     {
-      glDeleteTextures(static_cast<GLsizei>(in.Lights[j].Textures.size()), in.Lights[j].Textures.data());
+      glDeleteTextures(
+        static_cast<GLsizei>(in.Lights[j].Textures.size()), in.Lights[j].Textures.data());
     }
   }
   in.Lights.swap(lights);
   in.ShadowOfLight = shadowOfLight;
+  const size_t numberOfGroups = in.Geometry.Groups.size();
   for (auto& map : in.Lights)
   {
-    while (map.Textures.size() > groupsPerLight)
+    while (map.Textures.size() > numberOfGroups)
     {
       glDeleteTextures(1, &map.Textures.back());
       map.Textures.pop_back();
     }
-    while (map.Textures.size() < groupsPerLight)
+    while (map.Textures.size() < numberOfGroups)
     {
-      GLuint texture = 0;
-      glGenTextures(1, &texture);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
-      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32UI, this->Resolution, this->Resolution, layers,
-        0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-      map.Textures.push_back(texture);
+      map.Textures.push_back(
+        CreateSlicemapTexture(this->Resolution, this->Resolution, this->NumberOfSlices));
     }
   }
-  if (bake && !in.Lights.empty())
+  for (size_t j = 0; j < in.Lights.size(); ++j)
   {
-    state->PushFramebufferBindings();
+    std::string error;
+    if (!Bake(win, in.Geometry, in.Lights[j].WorldToColumn, this->Resolution, this->Resolution,
+          this->NumberOfSlices, this->AttenuationMode == EXTINCTION, in.Lights[j].Textures, error))
     {
-      vtkOpenGLState::ScopedglViewport viewportSaver(state);
-      vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
-      vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-      vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-      vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-      vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
-      state->vtkglDisable(GL_SCISSOR_TEST);
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglDisable(GL_BLEND);
-      state->vtkglDisable(GL_CULL_FACE);
-      state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
-      state->vtkglViewport(0, 0, this->Resolution, this->Resolution);
-      glBindVertexArray(in.VAO);
-      if (!in.AttributeBound)
-      {
-        glBindBuffer(GL_ARRAY_BUFFER, in.VBO);
-        const GLint location = glGetAttribLocation(bake->GetHandle(), "position");
-        glEnableVertexAttribArray(location);
-        glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        in.AttributeBound = true;
-      }
-      glEnable(GL_COLOR_LOGIC_OP);
-      const bool solid = this->AttenuationMode == EXTINCTION;
-      glLogicOp(solid ? GL_XOR : GL_OR);
-      const float tileSize[2] = { static_cast<float>(this->Resolution),
-        static_cast<float>(this->Resolution) };
-      bake->SetUniform2f("tileSize", tileSize);
-      bake->SetUniformf("sliceShift", 0.0f);
-      bake->SetUniformi("solid", solid ? 1 : 0);
-      bake->SetUniformi("passSlices", this->NumberOfSlices);
-      GLenum buffers[8];
-      for (int t = 0; t < layers; ++t)
-      {
-        buffers[t] = GL_COLOR_ATTACHMENT0 + t;
-      }
-      for (auto& map : in.Lights)
-      {
-        // the casters are uploaded relative to Center
-        double centered[16];
-        std::copy(map.WorldToColumn, map.WorldToColumn + 16, centered);
-        for (int row = 0; row < 4; ++row)
-        {
-          centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], in.Center);
-        }
-        float m[16];
-        ToGL(centered, m);
-        bake->SetUniformMatrix4x4("worldToColumn", m);
-        for (size_t g = 0; g < in.Groups.size(); ++g)
-        {
-          for (int t = 0; t < layers; ++t)
-          {
-            glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + t, map.Textures[g], 0, t);
-          }
-          state->vtkglDrawBuffers(layers, buffers);
-          if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-          {
-            vtkErrorMacro("The integer slicemap framebuffer is incomplete on this GL implementation.");
-            break;
-          }
-          const GLuint zero[4] = { 0, 0, 0, 0 };
-          for (int t = 0; t < layers; ++t)
-          {
-            glClearBufferuiv(GL_COLOR, t, zero);
-          }
-          glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.Groups[g].NumberOfTriangles * 3),
-            GL_UNSIGNED_INT,
-            reinterpret_cast<const void*>(in.Groups[g].FirstTriangle * 3 * sizeof(unsigned int)));
-        }
-      }
-      glDisable(GL_COLOR_LOGIC_OP);
-      glBindVertexArray(0);
-      if (this->SynchronizeTimings)
-      {
-        glFinish();
-      }
+      vtkErrorMacro("Cannot build the transmittance slicemaps: " << error << ".");
+      in.ReleaseTextures();
+      in.Lights.clear();
+      std::fill(in.ShadowOfLight.begin(), in.ShadowOfLight.end(), -1);
+      break;
     }
-    state->PopFramebufferBindings();
+  }
+  if (this->SynchronizeTimings && !in.Lights.empty())
+  {
+    glFinish();
   }
   const double t2 = vtkTimerLog::GetUniversalTime();
   this->BakeSeconds = t2 - t1;
 
   // 4. Shade: the delegate renders; the mappers take our code and uniforms.
   std::ostringstream key;
-  key << this->AttenuationMode << " " << this->FilterRadius << " " << in.Groups.size() << " |";
+  key << this->AttenuationMode << " " << this->FilterRadius << " " << in.Geometry.Groups.size() << " |";
   for (int j : in.ShadowOfLight)
   {
     key << " " << j << (j >= 0 && in.Lights[j].Perspective ? "p" : "");
@@ -907,7 +584,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
              "uniform float smSigma;\n"
              "float smAttenuate(float alpha, uint n)\n"
              "{\n  return n == 0u ? 1.0 : pow(max(1.0 - alpha, 0.0), float(n));\n}\n";
-      for (size_t g = 0; g < in.Groups.size(); ++g)
+      for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
       {
         dec << "uniform float smAlpha" << g << ";\n";
       }
@@ -920,7 +597,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
             << "uniform float smInvNear" << j << ";\n"
             << "uniform float smInvStep" << j << ";\n"
             << "uniform vec3 smLightPositionVC" << j << ";\n";
-        for (size_t g = 0; g < in.Groups.size(); ++g)
+        for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
         {
           dec << "uniform usampler2DArray smMap" << j << "_" << g << ";\n";
         }
@@ -956,7 +633,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
             << "    {\n";
         if (this->AttenuationMode == OPACITY)
         {
-          for (size_t g = 0; g < in.Groups.size(); ++g)
+          for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
           {
             dec << "      t *= smAttenuate(smAlpha" << g << ", smCount(smMap" << j << "_" << g
                 << ", col, slice));\n";
@@ -1099,10 +776,10 @@ bool vtkSlicemapTransmittancePass::SetShaderParameters(
   program->SetUniformi("smResolution", this->Resolution);
   program->SetUniformf("smBias", static_cast<float>(this->Bias));
   program->SetUniformf("smSigma", static_cast<float>(this->ExtinctionCoefficient));
-  for (size_t g = 0; g < in.Groups.size(); ++g)
+  for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
   {
     const std::string name = "smAlpha" + std::to_string(g);
-    program->SetUniformf(name.c_str(), static_cast<float>(in.Groups[g].Opacity));
+    program->SetUniformf(name.c_str(), static_cast<float>(in.Geometry.Groups[g].Opacity));
   }
   for (size_t j = 0; j < in.Lights.size(); ++j)
   {
@@ -1199,7 +876,7 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
     points->GetPoint(i, p);
     for (int k = 0; k < 3; ++k)
     {
-      xyz[3 * i + k] = static_cast<float>(p[k] - in.Center[k]);
+      xyz[3 * i + k] = static_cast<float>(p[k] - in.Geometry.Center[k]);
     }
   }
   glBindVertexArray(in.QueryVAO);
@@ -1214,7 +891,7 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   std::copy(map.WorldToColumn, map.WorldToColumn + 16, centered);
   for (int row = 0; row < 4; ++row)
   {
-    centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], in.Center);
+    centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], in.Geometry.Center);
   }
   float m[16];
   ToGL(centered, m);

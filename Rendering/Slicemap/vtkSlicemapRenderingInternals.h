@@ -1,0 +1,77 @@
+// Private to the render passes of RenderingSlicemap (not installed): the
+// scene's triangles kept on the GPU, slicemap textures, baking with the core's
+// shaders, and the GLSL that reads slicemaps back in shaders.
+#ifndef vtkSlicemapRenderingInternals_h
+#define vtkSlicemapRenderingInternals_h
+
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkOpenGLRenderWindow;
+class vtkPolyData;
+
+namespace vtkSlicemapRendering
+{
+constexpr int SlicesPerLayer = 128; // one GL_RGBA32UI texel: 4 x 32 bits
+
+/// A slicemap column reader, valid GLSL 1.50 and 3.30: smPopCount(uint),
+/// smCount(map, col, slice) (set bits in [0, slice)), smFilledDepth(...).
+extern const char* CountGLSL;
+
+/// Triangles of a list of actors in world coordinates, re-centred and
+/// uploaded as float, their indices sorted by group.
+struct GeometryBuffer
+{
+  struct Group
+  {
+    double Opacity = 1.0;
+    vtkIdType FirstTriangle = 0;
+    vtkIdType NumberOfTriangles = 0;
+  };
+  unsigned int VAO = 0, VBO = 0, IBO = 0, FBO = 0;
+  bool AttributeBound = false;
+  std::vector<double> Signature;
+  double Center[3] = { 0, 0, 0 };
+  double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  std::vector<Group> Groups; // the non-empty ones
+  vtkIdType NumberOfTriangles = 0;
+
+  /**
+   * Upload the actors' triangles (polygons fanned, strips split; each actor's
+   * matrix applied), actor a into group groupOf[a] of opacity
+   * groupOpacity[groupOf[a]], unless actors, matrices, inputs and groups are
+   * those of the last call. The context must be current.
+   */
+  void Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
+    const std::vector<double>& groupOpacity);
+
+  /// Delete the GL objects (context current).
+  void Release();
+};
+
+/// The actor's mapper input if it is a visible actor with a vtkPolyDataMapper
+/// and points (the mapper updated), else nullptr.
+vtkPolyData* CasterInput(vtkActor* actor);
+
+/// A GL_TEXTURE_2D_ARRAY of GL_RGBA32UI, width x height x ceil(slices / 128).
+unsigned int CreateSlicemapTexture(int width, int height, int slices);
+
+/**
+ * Voxelize the geometry's groups into their textures (textures[g] for
+ * geometry.Groups[g]): world to column space by the projective row-major
+ * `worldToColumn` (x, y columns in [0, width) x [0, height), z slices in
+ * [0, slices)); surface (OR) or solid (XOR) as the GPU core does. Returns
+ * false with `error` set when GL cannot.
+ */
+bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double worldToColumn[16],
+  int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
+  std::string& error);
+
+/// Row-major double to GL's column-major float.
+void ToGL(const double m[16], float out[16]);
+}
+
+#endif
