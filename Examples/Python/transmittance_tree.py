@@ -7,7 +7,7 @@ soft, layered shadows come from slicemaps built from the sun.
 import argparse
 
 import slicemap  # noqa: F401  (loads the GL modules first)
-from slicemap import shadows
+from slicemap import effects
 
 
 def main():
@@ -18,12 +18,12 @@ def main():
     parser.add_argument("--grass", default="transmittance-grass.png")
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
     args = parser.parse_args()
-    for build, count, path in ((shadows.tree_scene, args.leaves, args.output),
-                               (shadows.grass_scene, args.blades, args.grass)):
+    for build, count, path in ((effects.tree_scene, args.leaves, args.output),
+                               (effects.grass_scene, args.blades, args.grass)):
         renderer, window = build(tuple(args.size), count)
         window.Render()
-        shadows.write_png(window, path)
-        p = shadows.transmittance_pass(renderer)
+        effects.write_png(window, path)
+        p = effects.transmittance_pass(renderer)
         print(f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
               f"{p.GetNumberOfOpacityGroups()} opacity groups")
         window.Finalize()

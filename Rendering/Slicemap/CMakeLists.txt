@@ -5,6 +5,7 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
     vtkSlicemapEGLRenderWindow
     vtkSlicemapGPUVoxelizer
+    vtkSlicemapRefractionPass
     vtkSlicemapTransmittancePass
   NOWRAP_CLASSES
     vtkSlicemapOffscreenWindow

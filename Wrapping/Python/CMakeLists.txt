@@ -5,7 +5,7 @@ set(slicemap_python_files
   slicemap/cli.py
   slicemap/picture.py
   slicemap/scenes.py
-  slicemap/shadows.py)
+  slicemap/effects.py)
 foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)
 endforeach ()

@@ -26,6 +26,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapEGLRenderWindow,
     vtkSlicemapGPUVoxelizer,
+    vtkSlicemapRefractionPass,
     vtkSlicemapTransmittancePass,
 )
 from .vtkFiltersSlicemap import (  # noqa: F401

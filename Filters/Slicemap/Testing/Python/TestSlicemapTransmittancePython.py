@@ -6,7 +6,7 @@ import unittest
 
 import vtk  # noqa: F401
 import slicemap
-from slicemap import shadows
+from slicemap import effects
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -25,10 +25,10 @@ def compare(window, name, threshold=0.05):
 
 class TestSlicemapTransmittancePython(unittest.TestCase):
     def test_tree(self):
-        renderer, window = shadows.tree_scene(size=(320, 240), leaves=1500, resolution=512,
+        renderer, window = effects.tree_scene(size=(320, 240), leaves=1500, resolution=512,
                                               slices=128)
         window.Render()
-        p = shadows.transmittance_pass(renderer)
+        p = effects.transmittance_pass(renderer)
         self.assertIsInstance(p, slicemap.vtkSlicemapTransmittancePass)
         self.assertEqual(p.GetNumberOfShadowingLights(), 1)
         # opaque branches and ground, half-transparent leaves: two opacity groups
@@ -39,7 +39,7 @@ class TestSlicemapTransmittancePython(unittest.TestCase):
         window.Finalize()
 
     def test_grass(self):
-        renderer, window = shadows.grass_scene(size=(320, 240), blades=1500, resolution=512,
+        renderer, window = effects.grass_scene(size=(320, 240), blades=1500, resolution=512,
                                                slices=128)
         window.Render()
         self.assertTrue(compare(window, "TestSlicemapTransmittanceGrass"))

@@ -1,14 +1,16 @@
-"""Transmittance-shadow scenes: a procedural tree of leaf quads, a grass patch.
+"""Scenes for the render passes: transmittance shadows of a procedural tree of
+leaf quads and of a grass patch; refraction and absorption of a glass lion.
 
-Both are ordinary VTK scenes (vtkRenderer, vtkActor, vtkLight); the shadows
-come from ``vtkSlicemapTransmittancePass`` set on the renderer.
+All are ordinary VTK scenes (vtkRenderer, vtkActor, vtkLight); the effects
+come from ``vtkSlicemapTransmittancePass`` or ``vtkSlicemapRefractionPass``
+set on the renderer.
 
 Example
 -------
->>> from slicemap import shadows
->>> renderer, window = shadows.tree_scene(size=(320, 240), leaves=500)
+>>> from slicemap import effects
+>>> renderer, window = effects.tree_scene(size=(320, 240), leaves=500)
 >>> window.Render()
->>> shadows.transmittance_pass(renderer).GetNumberOfShadowingLights()
+>>> effects.transmittance_pass(renderer).GetNumberOfShadowingLights()
 1
 """
 import math
@@ -28,7 +30,8 @@ from vtkmodules.vtkRenderingCore import (
 )
 
 from .picture import offscreen_window
-from .vtkRenderingSlicemap import vtkSlicemapTransmittancePass
+from .scenes import read_mesh
+from .vtkRenderingSlicemap import vtkSlicemapRefractionPass, vtkSlicemapTransmittancePass
 
 
 def _actor(polydata, color, opacity=1.0, ambient=0.25):
@@ -242,3 +245,71 @@ def write_png(window, path):
     writer.SetFileName(path)
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
+
+
+def checkerboard_texture(squares=12, pixels=32):
+    """A vtkTexture of `squares` x `squares` colored checks (for backgrounds)."""
+    from vtkmodules.vtkImagingSources import vtkImageCanvasSource2D
+    from vtkmodules.vtkRenderingCore import vtkTexture
+
+    n = squares * pixels
+    canvas = vtkImageCanvasSource2D()
+    canvas.SetScalarTypeToUnsignedChar()
+    canvas.SetNumberOfScalarComponents(3)
+    canvas.SetExtent(0, n - 1, 0, n - 1, 0, 0)
+    colors = ((235, 235, 225), (40, 60, 110), (200, 70, 50), (240, 190, 60))
+    for i in range(squares):
+        for j in range(squares):
+            canvas.SetDrawColor(*colors[(i + j) % 2 if (i // 3 + j // 3) % 2 else 2 + (i + j) % 2])
+            canvas.FillBox(i * pixels, (i + 1) * pixels - 1, j * pixels, (j + 1) * pixels - 1)
+    canvas.Update()
+    texture = vtkTexture()
+    texture.SetInputConnection(canvas.GetOutputPort())
+    texture.InterpolateOn()
+    return texture
+
+
+def glass_scene(mesh_path, size=(800, 600), slices=512, absorption=(0.5, 1.5, 3.0), ior=1.33):
+    """A closed mesh (e.g. CGAL's lion.off) as a refracting, absorbing object in
+    front of a checkered wall: (renderer, window, glass actor), not yet rendered.
+    The mesh is scaled to a height of 1; absorption is per unit of thickness."""
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+
+    mesh = read_mesh(mesh_path)
+    b = mesh.GetBounds()
+    scale = 1.0 / max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+    place = vtkTransform()
+    place.Scale(scale, scale, scale)
+    place.Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -0.5 * (b[4] + b[5]))
+    move = vtkTransformPolyDataFilter()
+    move.SetInputData(mesh)
+    move.SetTransform(place)
+    move.Update()
+    renderer = vtkRenderer()
+    glass = _actor(move.GetOutput(), (0.9, 0.7, 0.3))
+    renderer.AddActor(glass)
+    wall = vtkPlaneSource()
+    wall.SetOrigin(-1.6, -1.2, -1.0)
+    wall.SetPoint1(1.6, -1.2, -1.0)
+    wall.SetPoint2(-1.6, 1.2, -1.0)
+    wall.Update()
+    wall_actor = _actor(wall.GetOutput(), (1.0, 1.0, 1.0), ambient=0.6)
+    wall_actor.SetTexture(checkerboard_texture())
+    renderer.AddActor(wall_actor)
+    refraction = vtkSlicemapRefractionPass()
+    refraction.AddActor(glass)
+    refraction.SetNumberOfSlices(slices)
+    refraction.SetAbsorptionCoefficient(*absorption)
+    refraction.SetIndexOfRefraction(ior)
+    renderer.SetPass(refraction)
+    renderer.SetBackground(0.2, 0.22, 0.25)
+    window = offscreen_window(*size)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0.0, 0.0, 2.6)
+    camera.SetFocalPoint(0.0, 0.0, 0.0)
+    camera.SetViewUp(0.0, 1.0, 0.0)
+    renderer.ResetCameraClippingRange()
+    return renderer, window, glass

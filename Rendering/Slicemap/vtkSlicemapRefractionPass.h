@@ -1,0 +1,145 @@
+/**
+ * @class   vtkSlicemapRefractionPass
+ * @brief   Refraction and absorption of watertight actors from a solid
+ *          slicemap along the view.
+ *
+ * The pass renders the scene without its refractive actors into a texture
+ * (color and depth), voxelizes the refractive actors solid (XOR, with the GPU
+ * core's shaders) into a slicemap whose columns are the viewport's pixels and
+ * whose NumberOfSlices slices span the actors' depth range, and composites:
+ * per pixel, the filled slices in front of the opaque scene give the
+ * thickness T along the view ray (runs of filled slices, each as long as the
+ * ray inside it), the first filled slice the front surface, the front
+ * surfaces of the neighbouring pixels its normal n. The background is looked
+ * up where the ray refracted at the front surface (index IndexOfRefraction)
+ * leaves after T, and attenuated by Beer-Lambert, exp(-AbsorptionCoefficient
+ * * T) per color channel; a Schlick Fresnel term mixes in SurfaceColor.
+ *
+ * With ComputeVolume on, each Render() also sums the filled voxels' volumes
+ * (frusta for a perspective camera) into GetVolume(), in world units cubed.
+ *
+ * Usage: add the actors to the renderer as usual, AddActor() them here too,
+ * and renderer->SetPass(pass). The default delegate is a vtkRenderStepsPass.
+ *
+ * @warning Refractive actors must be closed surfaces (the solid is decided
+ * by crossing parity along each pixel's ray) and vtkActors with a
+ * vtkPolyDataMapper. Refraction is single-surface and image-space: what the
+ * refracted ray meets outside the image is clamped to its border. Needs
+ * OpenGL 3.3.
+ *
+ * @sa vtkSlicemapTransmittancePass vtkSlicemapGPUVoxelizer
+ */
+#ifndef vtkSlicemapRefractionPass_h
+#define vtkSlicemapRefractionPass_h
+
+#include "vtkRenderPass.h"
+#include "vtkRenderingSlicemapModule.h" // for export macro
+
+#include <memory> // for unique_ptr
+
+class vtkActor;
+class vtkActorCollection;
+
+class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapRefractionPass : public vtkRenderPass
+{
+public:
+  static vtkSlicemapRefractionPass* New();
+  vtkTypeMacro(vtkSlicemapRefractionPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The pass that renders the rest of the scene (default: a vtkRenderStepsPass).
+   */
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  ///@}
+
+  ///@{
+  /**
+   * The refractive (glass, liquid) actors. They should be in the renderer
+   * as well; the pass leaves them out of the background.
+   */
+  void AddActor(vtkActor* actor);
+  void RemoveActor(vtkActor* actor);
+  void RemoveAllActors();
+  vtkActorCollection* GetActors();
+  ///@}
+
+  ///@{
+  /**
+   * Slices over the refractive actors' depth range (default 512, at most 1024).
+   */
+  vtkSetClampMacro(NumberOfSlices, int, 1, 1024);
+  vtkGetMacro(NumberOfSlices, int);
+  ///@}
+
+  ///@{
+  /**
+   * Beer-Lambert absorption per world unit of thickness, per color channel
+   * (default 0.5, 1.5, 3.0: a warm amber).
+   */
+  vtkSetVector3Macro(AbsorptionCoefficient, double);
+  vtkGetVector3Macro(AbsorptionCoefficient, double);
+  ///@}
+
+  ///@{
+  /**
+   * Index of refraction of the actors against the surrounding medium
+   * (default 1.33, water; 1 gives absorption only).
+   */
+  vtkSetClampMacro(IndexOfRefraction, double, 1.0, 4.0);
+  vtkGetMacro(IndexOfRefraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Color the Fresnel reflection mixes in (default white).
+   */
+  vtkSetVector3Macro(SurfaceColor, double);
+  vtkGetVector3Macro(SurfaceColor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Also compute the filled voxels' volume each Render() (a readback of one
+   * float a pixel; default off).
+   */
+  vtkSetMacro(ComputeVolume, bool);
+  vtkGetMacro(ComputeVolume, bool);
+  vtkBooleanMacro(ComputeVolume, bool);
+  ///@}
+
+  /// Volume of the refractive actors' solid slicemap after the last Render()
+  /// with ComputeVolume on (world units cubed); 0 before.
+  vtkGetMacro(Volume, double);
+
+  /// Triangles of the refractive actors after the last Render().
+  vtkGetMacro(NumberOfRefractiveTriangles, vtkIdType);
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkSlicemapRefractionPass();
+  ~vtkSlicemapRefractionPass() override;
+
+  vtkRenderPass* DelegatePass = nullptr;
+  vtkActorCollection* Actors = nullptr;
+  int NumberOfSlices = 512;
+  double AbsorptionCoefficient[3] = { 0.5, 1.5, 3.0 };
+  double IndexOfRefraction = 1.33;
+  double SurfaceColor[3] = { 1.0, 1.0, 1.0 };
+  bool ComputeVolume = false;
+  double Volume = 0;
+  vtkIdType NumberOfRefractiveTriangles = 0;
+
+private:
+  vtkSlicemapRefractionPass(const vtkSlicemapRefractionPass&) = delete;
+  void operator=(const vtkSlicemapRefractionPass&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
