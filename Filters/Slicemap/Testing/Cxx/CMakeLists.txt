@@ -4,6 +4,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
   TestSlicemapTransmittanceCounts.cxx,NO_VALID
+  TestSlicemapRefractionImage.cxx
   TestSlicemapTransmittanceImage.cxx
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests

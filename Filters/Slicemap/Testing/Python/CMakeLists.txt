@@ -3,7 +3,7 @@
 set(slicemap_python_tests
   TestSlicemapPython
   TestSlicemapCommandLine
-  TestSlicemapTransmittancePython)
+  TestSlicemapRenderPassesPython)
 foreach (test IN LISTS slicemap_python_tests)
   add_test(NAME "Slicemap::FiltersSlicemapPython-${test}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")

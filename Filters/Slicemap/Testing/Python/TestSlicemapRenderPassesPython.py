@@ -1,5 +1,7 @@
-"""Transmittance shadows from Python: the demo tree and grass scenes against
-image baselines (VTK's regression comparison), and the pass's options."""
+"""The render passes from Python: the demo scenes (transmittance shadows of the
+tree and the grass, refraction of a glass bunny) against image baselines (VTK's
+regression comparison), the refraction volume against vtkMassProperties, and
+the passes' options."""
 import os
 import sys
 import unittest
@@ -12,6 +14,7 @@ from vtkmodules.vtkTestingRendering import vtkTesting
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
 OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
+DATA = os.environ.get("SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build", "Data"))
 
 
 def compare(window, name, threshold=0.05):
@@ -23,7 +26,7 @@ def compare(window, name, threshold=0.05):
     return testing.RegressionTest(threshold) == vtkTesting.PASSED
 
 
-class TestSlicemapTransmittancePython(unittest.TestCase):
+class TestSlicemapRenderPassesPython(unittest.TestCase):
     def test_tree(self):
         renderer, window = effects.tree_scene(size=(320, 240), leaves=1500, resolution=512,
                                               slices=128)
@@ -45,6 +48,22 @@ class TestSlicemapTransmittancePython(unittest.TestCase):
         self.assertTrue(compare(window, "TestSlicemapTransmittanceGrass"))
         window.Finalize()
 
+    def test_glass_bunny(self):
+        from vtkmodules.vtkFiltersCore import vtkMassProperties
+
+        renderer, window, glass = effects.glass_scene(
+            os.path.join(DATA, "meshes", "bunny00.off"), size=(320, 240), slices=256)
+        refraction = renderer.GetPass()
+        self.assertIsInstance(refraction, slicemap.vtkSlicemapRefractionPass)
+        refraction.ComputeVolumeOn()
+        window.Render()
+        mass = vtkMassProperties()
+        mass.SetInputData(glass.GetMapper().GetInput())
+        mass.Update()
+        self.assertAlmostEqual(refraction.GetVolume() / mass.GetVolume(), 1.0, delta=0.005)
+        self.assertTrue(compare(window, "TestSlicemapRefractionBunny"))
+        window.Finalize()
+
     def test_options_are_clamped(self):
         p = slicemap.vtkSlicemapTransmittancePass()
         p.SetNumberOfSlices(5000)
@@ -56,6 +75,12 @@ class TestSlicemapTransmittancePython(unittest.TestCase):
         p.SetAttenuationModeToExtinction()
         self.assertEqual(p.GetAttenuationMode(), p.EXTINCTION)
         self.assertEqual(p.GetNumberOfShadowingLights(), 0)  # nothing rendered yet
+        r = slicemap.vtkSlicemapRefractionPass()
+        r.SetIndexOfRefraction(0.5)
+        self.assertEqual(r.GetIndexOfRefraction(), 1.0)
+        r.SetNumberOfSlices(0)
+        self.assertEqual(r.GetNumberOfSlices(), 1)
+        self.assertEqual(r.GetVolume(), 0.0)
 
 
 if __name__ == "__main__":
