@@ -8,7 +8,9 @@
 // holding a crossing along that column before K (a surface slicemap merges
 // crossings within one slice: the quantization). Ties (excused): a crossing
 // within 1/100 slice of a slice face, or a count that changes when the column
-// moves by 1/100 column. Every other sample must agree exactly, and ties must be rare.
+// moves by 1/100 column. Then the same in extinction mode, where the slicemap
+// is solid and the shader counts filled slices: against the slices whose
+// centers an odd number of exact crossings precede, on the (closed) bunny. Every other sample must agree exactly, and ties must be rare.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
@@ -127,6 +129,23 @@ int DistinctSlicesBefore(const std::vector<double>& crossings, double k)
   return static_cast<int>(slices.size());
 }
 
+// What a solid slicemap holds before slice k: the slices whose centers an odd
+// number of crossings precede (inside a closed surface).
+int FilledSlicesBefore(const std::vector<double>& crossings, double k)
+{
+  int filled = 0;
+  for (int slice = 0; slice < static_cast<int>(k); ++slice)
+  {
+    int before = 0;
+    for (double s : crossings)
+    {
+      before += s < slice + 0.5;
+    }
+    filled += before % 2;
+  }
+  return filled;
+}
+
 bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int index,
   vtkCellLocator* locator, vtkPolyData* mesh, const std::string& name, int samples,
   unsigned int seed)
@@ -173,7 +192,11 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
   {
     const double k = std::min<double>(ns, std::max(0.0, std::floor(cs[i] - bias)));
     const auto crossings = Crossings(locator, mesh, toColumn, inverse, cu[i], cv[i], ns);
-    const int exact = DistinctSlicesBefore(crossings, k);
+    const bool solid = pass->GetAttenuationMode() == vtkSlicemapTransmittancePass::EXTINCTION;
+    auto expected = [solid, k](const std::vector<double>& c) {
+      return solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k);
+    };
+    const int exact = expected(crossings);
     const int gpu = counts->GetValue(i);
     blocked += exact > 0;
     maxCount = std::max(maxCount, exact);
@@ -182,20 +205,21 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
       ++agree;
       continue;
     }
-    // a tie: a crossing within 1/100 slice of a slice face, or a count that
-    // changes when the column moves by 1/100 column
+    // a tie: a crossing within 1/100 slice of a slice face (surface) or
+    // center (solid), or a count that changes when the column moves by 1/100
     bool tie = false;
     for (double s : crossings)
     {
-      tie = tie || std::abs(s - std::round(s)) < 0.01;
+      const double f = solid ? s - 0.5 : s;
+      tie = tie || std::abs(f - std::round(f)) < 0.01;
     }
     const double d = 0.01;
     const double moves[4][2] = { { d, 0 }, { -d, 0 }, { 0, d }, { 0, -d } };
     for (const auto& m : moves)
     {
       tie = tie ||
-        DistinctSlicesBefore(
-          Crossings(locator, mesh, toColumn, inverse, cu[i] + m[0], cv[i] + m[1], ns), k) != exact;
+        expected(Crossings(locator, mesh, toColumn, inverse, cu[i] + m[0], cv[i] + m[1], ns)) !=
+          exact;
     }
     if (tie)
     {
@@ -213,7 +237,7 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
   }
   std::cout << name << ": " << samples << " samples, " << agree << " agree, " << ties
             << " ties, " << wrong << " wrong; " << blocked << " behind blockers, up to "
-            << maxCount << " crossings\n";
+            << maxCount << " blockers\n";
   if (wrong > 0 || ties > samples / 50 || blocked < samples / 10 || maxCount < 4)
   {
     std::cerr << name << ": FAILED (wrong samples, too many ties, or too few blockers to "
@@ -311,6 +335,31 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
   locator->BuildLocator();
   bool ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional", 3000, 7);
   ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot", 3000, 11) && ok;
+
+  // extinction mode: a solid (XOR) slicemap of closed casters, the shader
+  // counting filled slices; the bunny alone (the lion and the ground are open)
+  {
+    auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+    double b[6];
+    bunny->GetBounds(b);
+    const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+    vtkNew<vtkTransform> place;
+    place->Scale(1.0 / size, 1.0 / size, 1.0 / size);
+    place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -b[4]);
+    vtkNew<vtkTransformPolyDataFilter> move;
+    move->SetInputData(bunny);
+    move->SetTransform(place);
+    move->Update();
+    mapper->SetInputConnection(move->GetOutputPort());
+    pass->SetAttenuationModeToExtinction();
+    window->Render();
+    vtkNew<vtkCellLocator> solidLocator;
+    solidLocator->SetDataSet(move->GetOutput());
+    solidLocator->BuildLocator();
+    ok = CheckLight(pass, window, 0, solidLocator, move->GetOutput(), "directional, solid", 1500, 13) &&
+      ok;
+    ok = CheckLight(pass, window, 1, solidLocator, move->GetOutput(), "spot, solid", 1500, 17) && ok;
+  }
 
   // bad input: a clear error, no crash
   vtkNew<vtkIntArray> counts;
