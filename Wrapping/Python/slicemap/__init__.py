@@ -6,6 +6,10 @@ Filters (VTK-wrapped C++):
 - ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
 - ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
 
+Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
+(transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
+absorption of closed actors); demo scenes in ``slicemap.effects``.
+
 Example
 -------
 >>> import vtk, slicemap
