@@ -7,7 +7,8 @@ set(slicemap_python_files
   slicemap/formats.py
   slicemap/picture.py
   slicemap/scenes.py
-  slicemap/simple.py)
+  slicemap/simple.py
+  slicemap/effects.py)
 foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)
 endforeach ()

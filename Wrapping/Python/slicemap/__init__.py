@@ -13,6 +13,10 @@ Pure Python: ``slicemap.simple`` (ParaView-style functions such as
 (numpy views without copies), ``slicemap.formats`` (.vti, .vdb, .npy, .raw
 volumes by extension), ``slicemap.cli`` (the ``slicemap`` command).
 
+Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
+(transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
+absorption of closed actors); demo scenes in ``slicemap.effects``.
+
 Example
 -------
 >>> import vtk, slicemap
@@ -31,7 +35,12 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow, vtkSlicemapGPUVoxelizer  # noqa: F401
+from .vtkRenderingSlicemap import (  # noqa: F401
+    vtkSlicemapEGLRenderWindow,
+    vtkSlicemapGPUVoxelizer,
+    vtkSlicemapRefractionPass,
+    vtkSlicemapTransmittancePass,
+)
 from .vtkFiltersSlicemap import (  # noqa: F401
     vtkSlicemapExactVoxelizer,
     vtkSlicemapVoxelizer,
