@@ -5,10 +5,9 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
     vtkSlicemapEGLRenderWindow
     vtkSlicemapGPUVoxelizer
+    vtkSlicemapOffscreenWindow
     vtkSlicemapRefractionPass
     vtkSlicemapTransmittancePass
-  NOWRAP_CLASSES
-    vtkSlicemapOffscreenWindow
   SOURCES
     vtkSlicemapRenderingInternals.cxx
   PRIVATE_HEADERS

@@ -1,6 +1,7 @@
 #include "vtkSlicemapOffscreenWindow.h"
 
 #include "vtkAutoInit.h"
+#include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkSlicemapEGLRenderWindow.h"
 
@@ -11,21 +12,34 @@
 // vtkRenderWindow::New() must give the OpenGL2 implementation.
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
+vtkStandardNewMacro(vtkSlicemapOffscreenWindow);
+
+namespace
+{
+// The X connection of this process, opened once and never closed: an X server
+// resets when its last client disconnects and refuses connections meanwhile,
+// so closing our probe would make VTK's own XOpenDisplay fail (and VTK 9.1
+// aborts the process when it does).
+Display* SharedDisplay()
+{
+  static Display* display = nullptr;
+  static bool tried = false;
+  if (!tried)
+  {
+    tried = true;
+    const char* name = std::getenv("DISPLAY");
+    if (name && *name)
+    {
+      display = XOpenDisplay(nullptr);
+    }
+  }
+  return display;
+}
+}
+
 bool vtkSlicemapOffscreenWindow::HasUsableDisplay()
 {
-  const char* name = std::getenv("DISPLAY");
-  if (!name || !*name)
-  {
-    return false;
-  }
-  // VTK's X window aborts the process when the server is unreachable: ask first.
-  Display* display = XOpenDisplay(nullptr);
-  if (!display)
-  {
-    return false;
-  }
-  XCloseDisplay(display);
-  return true;
+  return SharedDisplay() != nullptr;
 }
 
 vtkSmartPointer<vtkRenderWindow> vtkSlicemapOffscreenWindow::Create(std::string& error)
@@ -37,6 +51,7 @@ vtkSmartPointer<vtkRenderWindow> vtkSlicemapOffscreenWindow::Create(std::string&
     window->SetOffScreenRendering(1);
     window->SetShowWindow(false);
     window->SetSize(1, 1);
+    window->SetDisplayId(SharedDisplay());
     if (auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window))
     {
       glWindow->Initialize();
@@ -60,4 +75,17 @@ vtkSmartPointer<vtkRenderWindow> vtkSlicemapOffscreenWindow::Create(std::string&
   error += std::string("no OpenGL context: no usable X display ($DISPLAY) and ") + egl->GetLastError() +
     ". Run under xvfb-run, or install Mesa's EGL (libegl1, libgl1-mesa-dri).";
   return nullptr;
+}
+
+vtkRenderWindow* vtkSlicemapOffscreenWindow::NewRenderWindow()
+{
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window = Create(error);
+  if (!window)
+  {
+    vtkGenericWarningMacro("Cannot create a render window: " << error);
+    return nullptr;
+  }
+  window->Register(nullptr);
+  return window;
 }

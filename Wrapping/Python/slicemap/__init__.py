@@ -38,6 +38,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapEGLRenderWindow,
     vtkSlicemapGPUVoxelizer,
+    vtkSlicemapOffscreenWindow,
     vtkSlicemapRefractionPass,
     vtkSlicemapTransmittancePass,
 )
@@ -52,6 +53,9 @@ from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWr
 __all__ = [
     "vtkSlicemapEGLRenderWindow",
     "vtkSlicemapGPUVoxelizer",
+    "vtkSlicemapOffscreenWindow",
+    "vtkSlicemapRefractionPass",
+    "vtkSlicemapTransmittancePass",
     "vtkSlicemapExactVoxelizer",
     "vtkSlicemapVoxelizer",
     "vtkSlicemapVoxelizerBase",

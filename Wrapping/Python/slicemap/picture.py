@@ -1,26 +1,25 @@
 """Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
-import os
-
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
     vtkPolyDataMapper,
     vtkRenderer,
-    vtkRenderWindow,
     vtkWindowToImageFilter,
 )
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 
 def offscreen_window(width, height):
-    """A hidden render window: X (or Xvfb) when $DISPLAY is set, else surfaceless EGL."""
-    if os.environ.get("DISPLAY"):
-        window = vtkRenderWindow()
-    else:
-        from .vtkRenderingSlicemap import vtkSlicemapEGLRenderWindow
+    """A hidden render window: X (or Xvfb) when $DISPLAY opens, else surfaceless EGL.
 
-        window = vtkSlicemapEGLRenderWindow()
+    Raises RuntimeError naming what is missing when no OpenGL context can be had.
+    """
+    from .vtkRenderingSlicemap import vtkSlicemapOffscreenWindow
+
+    window = vtkSlicemapOffscreenWindow.NewRenderWindow()
+    if window is None:
+        raise RuntimeError("no OpenGL context: no usable X display and no EGL display")
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     return window
