@@ -105,6 +105,12 @@ struct ParityVoxelizer
   std::vector<TriangleInfo> Info;
   std::vector<double> CU, CV; // column centers
   std::vector<double> Pos;    // faces (surface, NS + 1) or centers (solid, NS)
+  // Adaptive grid: column c's positions are Near[c] + (j + offset) * (Far[c] - Near[c]) / NS
+  // (offset 0.5 for centers, 0 for faces). RangesOnly: only find Near and Far.
+  bool Adaptive = false;
+  bool RangesOnly = false;
+  double* Near = nullptr;
+  double* Far = nullptr;
   double PosOrigin = 0, PosSpacing = 1;
   double OriginU = 0, OriginV = 0, SpacingU = 1, SpacingV = 1;
   int NU = 0, NV = 0, NS = 0;
@@ -208,13 +214,12 @@ struct ParityVoxelizer
    * which the plane of (a, b, c) crosses the column (uc, vc). `above` is the
    * orientation_3 sign of points beyond the crossing. `guess` seeds the search.
    */
+  template <typename Position>
   int CountAtOrBelow(const Point3& a, const Point3& b, const Point3& c, int above, double uc,
-    double vc, int guess) const
+    double vc, int guess, int n, const Position& pos) const
   {
-    const int n = static_cast<int>(this->Pos.size());
-    const double* pos = this->Pos.data();
     auto atOrBelow = [&](int j) {
-      return static_cast<int>(CGAL::orientation(a, b, c, Point3(uc, vc, pos[j]))) != above;
+      return static_cast<int>(CGAL::orientation(a, b, c, Point3(uc, vc, pos(j)))) != above;
     };
     int lo, hi; // the count lies in [lo, hi]
     if (guess > 0 && !atOrBelow(guess - 1))
@@ -312,14 +317,47 @@ struct ParityVoxelizer
             }
             // Seed: the count of positions <= the (rounded) depth.
             const double d = a.z() - (nx * (uc - a.x()) + ny * (vc - a.y())) / nz;
-            double g = std::floor((d - this->PosOrigin) / this->PosSpacing) + 1;
+            const vtkIdType column = static_cast<vtkIdType>(v) * this->NU + u;
+            if (this->RangesOnly)
+            {
+              this->Near[column] = std::min(this->Near[column], d);
+              this->Far[column] = std::max(this->Far[column], d);
+              continue;
+            }
+            double origin = this->PosOrigin, spacing = this->PosSpacing;
+            if (this->Adaptive)
+            {
+              spacing = (this->Far[column] - this->Near[column]) / this->NS;
+              origin = this->Near[column] + (this->Solid ? 0.5 * spacing : 0.0);
+            }
+            double g = std::floor((d - origin) / spacing) + 1;
             int guess = n / 2;
             if (std::isfinite(g))
             {
               guess = static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), g)));
             }
             // Beyond the crossing, orientation_3 has the sign of the projection.
-            const int count = this->CountAtOrBelow(a, b, c, o, uc, vc, guess);
+            int count;
+            if (this->Adaptive)
+            {
+              const double base = this->Near[column];
+              const double step = (this->Far[column] - base) / this->NS;
+              const double offset = this->Solid ? 0.5 : 0.0;
+              count = this->CountAtOrBelow(a, b, c, o, uc, vc, guess, n,
+                [&](int j) { return base + (j + offset) * step; });
+              if (!this->Solid)
+              {
+                // every crossing of the column lies in [near, far]: the first
+                // and last slices are closed
+                count = std::max(1, std::min(this->NS, count));
+              }
+            }
+            else
+            {
+              const double* pos = this->Pos.data();
+              count = this->CountAtOrBelow(
+                a, b, c, o, uc, vc, guess, n, [pos](int j) { return pos[j]; });
+            }
             int slice;
             if (this->Solid)
             {
@@ -518,8 +556,28 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
 }
 
 //------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, bool computeRanges,
+  double* nearDepths, double* farDepths, uint32_t* planes)
+{
+  if (!points || !planes || !nearDepths || !farDepths || triangles.size() % 3 != 0)
+  {
+    vtkErrorMacro("ComputeAdaptiveSlicemap: bad arguments.");
+    return false;
+  }
+  if (this->UseSideOfTriangleMesh)
+  {
+    vtkWarningMacro("UseSideOfTriangleMesh is ignored on the adaptive grid (crossing parity).");
+  }
+  this->NumberOfOddColumns = -1;
+  return this->ComputeByParity(points, triangles, grid, planes, true, computeRanges, nearDepths,
+    farDepths);
+}
+
+//------------------------------------------------------------------------------
 bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes,
+  bool adaptive, bool computeRanges, double* nearDepths, double* farDepths)
 {
   double t0 = vtkTimerLog::GetUniversalTime();
   const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
@@ -593,6 +651,23 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   this->AddStage("build", t1 - t0);
 
   const vtkIdType nbands = static_cast<vtkIdType>(vox.BandOffsets.size()) - 1;
+  if (adaptive)
+  {
+    // first the columns' depth ranges (bands own their rows: no races), then
+    // the crossings against each column's own slices
+    vox.Near = nearDepths;
+    vox.Far = farDepths;
+    if (computeRanges)
+    {
+      vox.RangesOnly = true;
+      vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
+      vox.RangesOnly = false;
+      const double t2 = vtkTimerLog::GetUniversalTime();
+      this->AddStage("ranges", t2 - t1);
+      t1 = t2;
+    }
+    vox.Adaptive = true;
+  }
   vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
   if (vox.Solid)
   {

@@ -44,6 +44,13 @@
  *   box, decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3) (degenerate
  *   triangles as segments or points); see vtkSlicemapExactConservative.h.
  *
+ * Adaptive grid: each column's near and far are its first and last crossing
+ * depth, computed in double from the triangle's plane (the only rounded
+ * values); the column's faces near + k h and centers near + (k + 1/2) h are
+ * then evaluated in double, and each crossing is placed among them exactly
+ * as above. A surface crossing outside [near, far] (given ranges) lands in
+ * the first or last slice.
+ *
  * With UseSideOfTriangleMesh on (solid mode only), every voxel center is
  * classified with CGAL::Side_of_triangle_mesh instead (a CGAL Surface_mesh
  * and AABB tree of the input; ON_BOUNDARY counts as inside). That is an
@@ -103,8 +110,13 @@ protected:
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) override;
 
+  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
+    uint32_t* planes) override;
+
   bool ComputeByParity(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes);
+    const vtkSlicemapGrid& grid, uint32_t* planes, bool adaptive = false,
+    bool computeRanges = false, double* nearDepths = nullptr, double* farDepths = nullptr);
   bool ComputeBySideOfTriangleMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes);
 

@@ -55,8 +55,9 @@ void vtkSlicemapVoxelizer::ReleaseGraphicsResources()
   }
 }
 
-bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+bool vtkSlicemapVoxelizer::PrepareGeometry(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
+  std::vector<float>& columnPoints, std::vector<unsigned int>& indices)
 {
   double windowSeconds = 0.0;
   if (!this->RenderWindow)
@@ -74,6 +75,7 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
     this->GPU->SetRenderWindow(window);
     windowSeconds = vtkTimerLog::GetUniversalTime() - t0;
   }
+  this->AddStage("context", windowSeconds, true);
   const vtkIdType numPoints = points->GetNumberOfPoints();
   if (numPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
   {
@@ -92,8 +94,8 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
     scale[c] = 1.0 / grid.Spacing(axes[c]);
     shift[c] = grid.Bounds[2 * axes[c]];
   }
-  std::vector<float> columnPoints(3 * numPoints);
-  std::vector<unsigned int> indices(triangles.begin(), triangles.end());
+  columnPoints.resize(3 * numPoints);
+  indices.assign(triangles.begin(), triangles.end());
   auto coords = vtk::DataArrayTupleRange<3>(points->GetData());
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
@@ -106,19 +108,84 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
       }
     }
   });
-  const double transformSeconds = vtkTimerLog::GetUniversalTime() - t1;
+  this->AddStage("transform", vtkTimerLog::GetUniversalTime() - t1);
+  return true;
+}
 
-  const bool ok = this->GPU->Voxelize(columnPoints.data(), numPoints, indices.data(),
-    static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
+void vtkSlicemapVoxelizer::AddGPUStages()
+{
+  this->AddStage("context", this->GPU->GetContextSeconds(), true);
+  this->AddStage("upload", this->GPU->GetUploadSeconds());
+  this->AddStage("render", this->GPU->GetRenderSeconds());
+  this->AddStage("readback", this->GPU->GetReadbackSeconds());
+}
+
+bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  std::vector<float> columnPoints;
+  std::vector<unsigned int> indices;
+  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
+  {
+    return false;
+  }
+  const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
+    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
     this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID
                         : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
                                                       : vtkSlicemapGPUVoxelizer::SURFACE),
     planes);
-  this->AddStage("context", windowSeconds + this->GPU->GetContextSeconds(), true);
-  this->AddStage("transform", transformSeconds);
-  this->AddStage("upload", this->GPU->GetUploadSeconds());
-  this->AddStage("render", this->GPU->GetRenderSeconds());
-  this->AddStage("readback", this->GPU->GetReadbackSeconds());
+  this->AddGPUStages();
+  return ok;
+}
+
+bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, bool computeRanges,
+  double* nearDepths, double* farDepths, uint32_t* planes)
+{
+  std::vector<float> columnPoints;
+  std::vector<unsigned int> indices;
+  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
+  {
+    return false;
+  }
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  const vtkIdType numTriangles = static_cast<vtkIdType>(indices.size() / 3);
+  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
+  const double lower = grid.Bounds[2 * grid.Axis], spacing = grid.Spacing(grid.Axis);
+  // ranges in column space (slices of the uniform grid from its lower face)
+  std::vector<float> ranges(2 * numColumns);
+  if (computeRanges)
+  {
+    if (!this->GPU->ComputeColumnRanges(columnPoints.data(), numPoints, indices.data(),
+          numTriangles, grid.NU(), grid.NV(), ranges.data()))
+    {
+      return false;
+    }
+    this->AddStage("upload", this->GPU->GetUploadSeconds());
+    this->AddStage("ranges", this->GPU->GetRenderSeconds() + this->GPU->GetReadbackSeconds());
+    this->AddStage("context", this->GPU->GetContextSeconds(), true);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (vtkIdType c = 0; c < numColumns; ++c)
+    {
+      const bool crossed = ranges[2 * c] <= ranges[2 * c + 1];
+      nearDepths[c] = crossed ? lower + ranges[2 * c] * spacing : inf;
+      farDepths[c] = crossed ? lower + ranges[2 * c + 1] * spacing : -inf;
+    }
+  }
+  else
+  {
+    for (vtkIdType c = 0; c < numColumns; ++c)
+    {
+      ranges[2 * c] = static_cast<float>((nearDepths[c] - lower) / spacing);
+      ranges[2 * c + 1] = static_cast<float>((farDepths[c] - lower) / spacing);
+    }
+  }
+  const bool ok = this->GPU->VoxelizeAdaptive(columnPoints.data(), numPoints, indices.data(),
+    numTriangles, grid.NU(), grid.NV(), grid.NS(),
+    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE,
+    ranges.data(), planes);
+  this->AddGPUStages();
   return ok;
 }
 

@@ -60,6 +60,14 @@ protected:
   vtkSlicemapVoxelizer();
   ~vtkSlicemapVoxelizer() override;
 
+  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
+    uint32_t* planes) override;
+  // Create the context if needed; points in float column space, indices.
+  bool PrepareGeometry(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, std::vector<float>& columnPoints,
+    std::vector<unsigned int>& indices);
+  void AddGPUStages();
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) override;
 

@@ -3,6 +3,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -15,6 +16,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
@@ -44,7 +46,9 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
   this->GeneratePackedSlicemap = 0;
   this->FuseAxes = 0;
   this->CheckClosed = 1;
-  this->SetNumberOfOutputPorts(2);
+  this->GridType = UNIFORM_GRID;
+  this->GenerateAdaptiveGrid = 1;
+  this->SetNumberOfOutputPorts(3);
 }
 
 vtkSlicemapVoxelizerBase::~vtkSlicemapVoxelizerBase() = default;
@@ -53,6 +57,37 @@ int vtkSlicemapVoxelizerBase::FillInputPortInformation(int, vtkInformation* info
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
+}
+
+int vtkSlicemapVoxelizerBase::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 2)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkStructuredGrid");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+vtkStructuredGrid* vtkSlicemapVoxelizerBase::GetAdaptiveOutput()
+{
+  return vtkStructuredGrid::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+const char* vtkSlicemapVoxelizerBase::GetGridTypeAsString()
+{
+  return this->GridType == ADAPTIVE_GRID ? "Adaptive" : "Uniform";
+}
+
+void vtkSlicemapVoxelizerBase::SetColumnRanges(vtkDataArray* nearDepths, vtkDataArray* farDepths)
+{
+  if (nearDepths == this->ColumnNear && farDepths == this->ColumnFar)
+  {
+    return;
+  }
+  this->ColumnNear = nearDepths;
+  this->ColumnFar = farDepths;
+  this->Modified();
 }
 
 vtkImageData* vtkSlicemapVoxelizerBase::GetPackedOutput()
@@ -213,6 +248,9 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
   packedInfo->Set(vtkDataObject::ORIGIN(), zero, 3);
   packedInfo->Set(vtkDataObject::SPACING(), unit, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(packedInfo, VTK_UNSIGNED_INT, 1);
+
+  vtkInformation* adaptiveInfo = outputVector->GetInformationObject(2);
+  adaptiveInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   return 1;
 }
 
@@ -247,8 +285,13 @@ int vtkSlicemapVoxelizerBase::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
+  vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
   output->Initialize();
   packedOutput->Initialize();
+  if (adaptiveOutput)
+  {
+    adaptiveOutput->Initialize();
+  }
   if (!input)
   {
     vtkErrorMacro("The input is not a vtkPolyData.");
@@ -269,6 +312,46 @@ int vtkSlicemapVoxelizerBase::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  const bool adaptive = this->GridType == ADAPTIVE_GRID;
+  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
+  if (adaptive)
+  {
+    if (this->Mode == CONSERVATIVE || this->FuseAxes)
+    {
+      vtkErrorMacro("The adaptive grid supports surface and solid mode on one slicing axis; "
+        << (this->FuseAxes ? "FuseAxes" : "conservative mode") << " needs the uniform grid.");
+      return 0;
+    }
+    if ((this->ColumnNear == nullptr) != (this->ColumnFar == nullptr))
+    {
+      vtkErrorMacro("SetColumnRanges needs both the near and the far depths.");
+      return 0;
+    }
+    if (this->ColumnNear)
+    {
+      if (this->ColumnNear->GetNumberOfTuples() != numColumns ||
+        this->ColumnFar->GetNumberOfTuples() != numColumns ||
+        this->ColumnNear->GetNumberOfComponents() != 1 ||
+        this->ColumnFar->GetNumberOfComponents() != 1)
+      {
+        vtkErrorMacro("The column ranges must have one value per column ("
+          << grid.NU() << " x " << grid.NV() << " = " << numColumns << "), got "
+          << this->ColumnNear->GetNumberOfTuples() << " and "
+          << this->ColumnFar->GetNumberOfTuples() << ".");
+        return 0;
+      }
+      for (vtkIdType c = 0; c < numColumns; ++c)
+      {
+        const double n = this->ColumnNear->GetTuple1(c), f = this->ColumnFar->GetTuple1(c);
+        if (!std::isfinite(n) || !std::isfinite(f) || n > f)
+        {
+          vtkErrorMacro("Column range " << c << " is [" << n << ", " << f
+                                        << "]: ranges must be finite with near <= far.");
+          return 0;
+        }
+      }
+    }
+  }
   const double voxels = static_cast<double>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2];
   if (voxels > static_cast<double>(std::numeric_limits<vtkIdType>::max()) ||
     std::max({ grid.Dims[0], grid.Dims[1], grid.Dims[2] }) >= std::numeric_limits<int>::max() / 2)
@@ -279,7 +362,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   const double needed = static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0) +
     4.0 * grid.NumberOfPlaneWords() +
-    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0);
+    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0) +
+    (adaptive && this->GenerateAdaptiveGrid ? 12.0 * grid.NumberOfVoxels() : 0.0);
   vtksys::SystemInformation system;
   system.RunMemoryCheck();
   double available = 1024.0 * 1024.0 * static_cast<double>(system.GetAvailablePhysicalMemory());
@@ -376,7 +460,40 @@ int vtkSlicemapVoxelizerBase::RequestData(
   {
     vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
   }
-  else if (!this->ComputeFusedSlicemap(surface->GetPoints(), triangles, grid, words))
+  std::vector<double> nearDepths, farDepths;
+  if (adaptive)
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    nearDepths.assign(numColumns, inf);
+    farDepths.assign(numColumns, -inf);
+    const bool given = this->ColumnNear != nullptr;
+    if (given)
+    {
+      for (vtkIdType c = 0; c < numColumns; ++c)
+      {
+        nearDepths[c] = this->ColumnNear->GetTuple1(c);
+        farDepths[c] = this->ColumnFar->GetTuple1(c);
+      }
+    }
+    if (this->NumberOfTriangles > 0 &&
+      !this->ComputeAdaptiveSlicemap(surface->GetPoints(), triangles, grid, !given,
+        nearDepths.data(), farDepths.data(), words))
+    {
+      return 0;
+    }
+    // columns no triangle crosses span the grid
+    const double lower = grid.Bounds[2 * grid.Axis], upper = grid.Bounds[2 * grid.Axis + 1];
+    for (vtkIdType c = 0; c < numColumns; ++c)
+    {
+      if (!(nearDepths[c] <= farDepths[c]))
+      {
+        nearDepths[c] = lower;
+        farDepths[c] = upper;
+      }
+    }
+  }
+  else if (this->NumberOfTriangles > 0 &&
+    !this->ComputeFusedSlicemap(surface->GetPoints(), triangles, grid, words))
   {
     return 0;
   }
@@ -414,6 +531,25 @@ int vtkSlicemapVoxelizerBase::RequestData(
     grid.Unpack(words, occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }
+  vtkNew<vtkDoubleArray> nearArray, farArray;
+  if (adaptive)
+  {
+    nearArray->SetName("ColumnNear");
+    farArray->SetName("ColumnFar");
+    nearArray->SetNumberOfValues(numColumns);
+    farArray->SetNumberOfValues(numColumns);
+    std::copy(nearDepths.begin(), nearDepths.end(), nearArray->GetPointer(0));
+    std::copy(farDepths.begin(), farDepths.end(), farArray->GetPointer(0));
+    output->GetFieldData()->AddArray(nearArray);
+    output->GetFieldData()->AddArray(farArray);
+    if (this->GenerateAdaptiveGrid && adaptiveOutput)
+    {
+      this->BuildAdaptiveGrid(grid, nearDepths, farDepths,
+        output->GetPointData()->GetScalars(), adaptiveOutput);
+      adaptiveOutput->GetFieldData()->AddArray(nearArray);
+      adaptiveOutput->GetFieldData()->AddArray(farArray);
+    }
+  }
   if (this->GeneratePackedSlicemap)
   {
     packedOutput->SetExtent(0, grid.NU() - 1, 0, grid.NV() - 1, 0,
@@ -423,6 +559,11 @@ int vtkSlicemapVoxelizerBase::RequestData(
     axis->SetName("SlicingAxis");
     axis->InsertNextValue(grid.Axis);
     packedOutput->GetFieldData()->AddArray(axis);
+    if (adaptive)
+    {
+      packedOutput->GetFieldData()->AddArray(nearArray);
+      packedOutput->GetFieldData()->AddArray(farArray);
+    }
   }
   const double end = vtkTimerLog::GetUniversalTime();
   this->AddStage("unpack", end - unpackStart);
@@ -540,6 +681,51 @@ void vtkSlicemapVoxelizerBase::CheckClosedSurface(
   }
 }
 
+void vtkSlicemapVoxelizerBase::BuildAdaptiveGrid(const vtkSlicemapGrid& grid,
+  const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
+  vtkDataArray* occupancy, vtkStructuredGrid* output)
+{
+  output->SetDimensions(grid.Dims);
+  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
+  const int nu = grid.NU(), ns = grid.NS();
+  const vtkIdType nx = grid.Dims[0], ny = grid.Dims[1];
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(grid.NumberOfVoxels());
+  float* xyz = static_cast<float*>(points->GetVoidPointer(0));
+  vtkSMPTools::For(0, grid.Dims[2], [&](vtkIdType kb, vtkIdType ke) {
+    int index[3];
+    double x[3];
+    for (vtkIdType k = kb; k < ke; ++k)
+    {
+      index[2] = static_cast<int>(k);
+      x[2] = grid.Center(2, k);
+      for (int j = 0; j < grid.Dims[1]; ++j)
+      {
+        index[1] = j;
+        x[1] = grid.Center(1, j);
+        for (int i = 0; i < grid.Dims[0]; ++i)
+        {
+          index[0] = i;
+          x[0] = grid.Center(0, i);
+          const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
+          const double n = nearDepths[column];
+          x[aa] = n + (index[aa] + 0.5) * (farDepths[column] - n) / ns;
+          float* p = xyz + 3 * ((k * ny + j) * nx + i);
+          p[0] = static_cast<float>(x[0]);
+          p[1] = static_cast<float>(x[1]);
+          p[2] = static_cast<float>(x[2]);
+        }
+      }
+    }
+  });
+  output->SetPoints(points);
+  if (occupancy)
+  {
+    output->GetPointData()->SetScalars(occupancy);
+  }
+}
+
 void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -554,6 +740,10 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeneratePackedSlicemap: " << this->GeneratePackedSlicemap << "\n";
   os << indent << "FuseAxes: " << this->FuseAxes << "\n";
   os << indent << "CheckClosed: " << this->CheckClosed << "\n";
+  os << indent << "GridType: " << this->GetGridTypeAsString() << "\n";
+  os << indent << "GenerateAdaptiveGrid: " << this->GenerateAdaptiveGrid << "\n";
+  os << indent << "ColumnNear: " << this->ColumnNear.Get() << "\n";
+  os << indent << "ColumnFar: " << this->ColumnFar.Get() << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";

@@ -30,6 +30,21 @@
  * edges: holes, cracks) or by more than two (non-manifold) are counted and
  * named in a warning; parity is undefined for an open mesh.
  *
+ * GridType Adaptive (the paper's deformed grid): the (u, v) columns are the
+ * uniform grid's, but the NS slices of each column are spread evenly between
+ * its own near and far depth, the first and last crossing of its center line
+ * with the surface, so every bit lands inside the object's depth range:
+ * slice k of column c covers near_c + [k, k + 1) h_c, h_c = (far_c - near_c) /
+ * NS (the far crossing lands in the last slice). ModelBounds along the slicing
+ * axis then only place empty columns. Surface and solid keep their meaning on
+ * these slices; conservative mode and FuseAxes are refused. Output 0 holds the
+ * occupancy in index space (voxel (i, j, k) is slice k of its column) with
+ * field data "ColumnNear" and "ColumnFar" (nu nv doubles, u fastest, world
+ * coordinates; empty columns get the grid's bounds); output 2 is a
+ * vtkStructuredGrid of the voxel centers at their true positions with the
+ * same "Occupancy" point scalars and field data (GenerateAdaptiveGrid). The
+ * volume inside is sum_c count_c h_c times the column's cross-section area.
+ *
  * Bounds default to the input's bounds grown by one voxel on every side, so
  * nothing touches the border; user bounds clip what lies outside. All grid
  * arithmetic is done in double. Bad input (NaN or infinite coordinates,
@@ -46,13 +61,16 @@
 
 #include "vtkFiltersSlicemapModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <cstdint> // for uint32_t
 #include <string>  // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkDataArray;
 class vtkPoints;
+class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
 
@@ -100,6 +118,48 @@ public:
   void SetModeToConservative() { this->SetMode(CONSERVATIVE); }
   const char* GetModeAsString();
   ///@}
+
+  enum GridTypes
+  {
+    UNIFORM_GRID = 0,
+    ADAPTIVE_GRID = 1
+  };
+
+  ///@{
+  /**
+   * Uniform (default) or Adaptive: each column's slices spread between its own
+   * near and far crossing (see the class description).
+   */
+  vtkSetClampMacro(GridType, int, UNIFORM_GRID, ADAPTIVE_GRID);
+  vtkGetMacro(GridType, int);
+  void SetGridTypeToUniform() { this->SetGridType(UNIFORM_GRID); }
+  void SetGridTypeToAdaptive() { this->SetGridType(ADAPTIVE_GRID); }
+  const char* GetGridTypeAsString();
+  ///@}
+
+  /**
+   * Adaptive grid: use these per-column depth ranges (world coordinates along
+   * the slicing axis, nu nv tuples each, u fastest; near <= far) instead of
+   * the scene's. Crossings outside a column's range land in its first or last
+   * slice (surface) or flip from before/after it (solid). nullptr for both
+   * (the default) computes them. For comparing backends on the same slices.
+   */
+  void SetColumnRanges(vtkDataArray* nearDepths, vtkDataArray* farDepths);
+
+  ///@{
+  /**
+   * Produce the adaptive grid's vtkStructuredGrid on output 2 (default on;
+   * adaptive grids only). It costs a float point a voxel.
+   */
+  vtkSetMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  vtkGetMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  vtkBooleanMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  ///@}
+
+  /**
+   * The adaptive grid (output 2): empty unless GridType is Adaptive.
+   */
+  vtkStructuredGrid* GetAdaptiveOutput();
 
   ///@{
   /**
@@ -198,6 +258,7 @@ protected:
   ~vtkSlicemapVoxelizerBase() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -210,10 +271,27 @@ protected:
     const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
 
   /**
+   * The adaptive slicemap (surface or solid): when `computeRanges`, first
+   * fill nearDepths and farDepths (grid.NU() * grid.NV() each, world
+   * coordinates) with each column's first and last crossing, +inf and -inf
+   * where none; then fill `planes` with the slices spread between them.
+   */
+  virtual bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
+    uint32_t* planes) = 0;
+
+  /**
    * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
    */
   bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes);
+
+  /**
+   * The adaptive grid's geometry (voxel centers at their columns' depths)
+   * with `occupancy` as point scalars.
+   */
+  void BuildAdaptiveGrid(const vtkSlicemapGrid& grid, const std::vector<double>& nearDepths,
+    const std::vector<double>& farDepths, vtkDataArray* occupancy, vtkStructuredGrid* output);
 
   /**
    * Count open and non-manifold edges (CheckClosed) and warn.
@@ -239,6 +317,10 @@ protected:
   vtkTypeBool GeneratePackedSlicemap;
   vtkTypeBool FuseAxes;
   vtkTypeBool CheckClosed;
+  int GridType;
+  vtkTypeBool GenerateAdaptiveGrid;
+  vtkSmartPointer<vtkDataArray> ColumnNear;
+  vtkSmartPointer<vtkDataArray> ColumnFar;
   vtkIdType NumberOfOpenEdges = -1;
   vtkIdType NumberOfNonManifoldEdges = -1;
   vtkIdType NumberOfTriangles = 0;

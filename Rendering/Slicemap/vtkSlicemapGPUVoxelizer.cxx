@@ -7,6 +7,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
+#include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace
@@ -23,6 +25,7 @@ namespace
 constexpr int MaxTargets = 8;         // GL_RGBA32UI render targets a pass can use
 constexpr int SlicesPerTarget = 128;  // 4 channels x 32 bits
 constexpr double ConservativeMargin = 1e-3; // box dilation, pixels and slices
+constexpr float NoCrossing = 3.0e38f; // range of a column no triangle crosses: (+big, -big)
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
 // The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
@@ -83,10 +86,17 @@ void main()
 
 // Each fragment writes a 1024-bit mask; the framebuffer's logic op (OR for
 // surface, XOR for solid) combines the masks of all fragments of a column.
-const char* FragmentShader = R"(#version 330 core
+// One body, three programs (see FragmentSource): the uniform slicemap, the
+// adaptive one (ADAPTIVE: each column's slices spread between its own near
+// and far depth, read from the columnRanges texture) and the per-column
+// depth range pass (RANGES: writes (depth, -depth), blended with GL_MIN).
+const char* FragmentShaderBody = R"(
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
+#if RANGES
+layout(location = 0) out vec2 range;
+#else
 uniform float sliceShift; // first slice of this pass
 uniform int solid;
 uniform int passSlices;
@@ -98,7 +108,13 @@ layout(location = 4) out uvec4 mask4;
 layout(location = 5) out uvec4 mask5;
 layout(location = 6) out uvec4 mask6;
 layout(location = 7) out uvec4 mask7;
+#endif
+#if ADAPTIVE
+uniform sampler2D columnRanges; // near, far of each pixel of the tile (column space)
+uniform float totalSlices;
+#endif
 
+#if !RANGES
 uint word(int first, int lo)
 {
   int local = first - lo;
@@ -118,6 +134,7 @@ uvec4 target(int first, int t)
   int lo = t * 128;
   return uvec4(word(first, lo), word(first, lo + 32), word(first, lo + 64), word(first, lo + 96));
 }
+#endif
 
 // Side of the point on the edge from 'from' to 'to': +1 or -1, never 0.
 // The value is computed along the edge's canonical (lexicographic) direction,
@@ -148,10 +165,23 @@ void main()
   }
   vec3 n = cross(p1 - p0, p2 - p0);
   vec2 d = p - p0.xy;
-  float sliceCoord = p0.z - (n.x * d.x + n.y * d.y) / n.z - sliceShift;
+  float depth = p0.z - (n.x * d.x + n.y * d.y) / n.z;
+#if RANGES
+  range = vec2(depth, -depth);
+#else
+#if ADAPTIVE
+  // slice k of this column covers near + [k, k + 1) * (far - near) / totalSlices;
+  // every crossing lies in [near, far], the far one in the last slice
+  vec2 r = texelFetch(columnRanges, ivec2(gl_FragCoord.xy), 0).xy;
+  float len = r.y - r.x;
+  float g = len > 0.0 ? (depth - r.x) / len * totalSlices : 0.0;
+  float f = ((solid != 0) ? floor(g + 0.5) : clamp(floor(g), 0.0, totalSlices - 1.0)) - sliceShift;
+#else
+  float sliceCoord = depth - sliceShift;
   // surface: the slice containing the crossing, [k, k+1);
   // solid: the first slice whose center k + 0.5 lies beyond the crossing.
   float f = (solid != 0) ? floor(sliceCoord + 0.5) : floor(sliceCoord);
+#endif
   if (f >= float(passSlices) || (solid == 0 && f < 0.0))
   {
     discard;
@@ -165,8 +195,15 @@ void main()
   mask5 = target(first, 5);
   mask6 = target(first, 6);
   mask7 = target(first, 7);
+#endif
 }
 )";
+
+std::string FragmentSource(bool adaptive, bool ranges)
+{
+  return std::string("#version 330 core\n#define ADAPTIVE ") + (adaptive ? "1" : "0") +
+    "\n#define RANGES " + (ranges ? "1" : "0") + "\n" + FragmentShaderBody;
+}
 
 // Conservative coverage (mode CONSERVATIVE): a voxel is set when the triangle
 // touches its closed box. The geometry shader emits the rectangle of pixels
@@ -342,7 +379,32 @@ struct vtkSlicemapGPUVoxelizer::Internals
   GLuint Textures[MaxTargets] = {};
   int TextureSize[2] = { 0, 0 };
   int NumberOfTextures = 0;
+  // RG32F: 0 the column ranges read by the adaptive pass, 1 the range pass's target
+  GLuint RangeTextures[2] = { 0, 0 };
+  int RangeSize[2][2] = { { 0, 0 }, { 0, 0 } };
   std::vector<uint32_t> Readback;
+
+  void EnsureRangeTexture(int which, int width, int height)
+  {
+    if (this->RangeTextures[which] && width <= this->RangeSize[which][0] &&
+      height <= this->RangeSize[which][1])
+    {
+      glBindTexture(GL_TEXTURE_2D, this->RangeTextures[which]);
+      return;
+    }
+    if (!this->RangeTextures[which])
+    {
+      glGenTextures(1, &this->RangeTextures[which]);
+    }
+    width = std::max(width, this->RangeSize[which][0]);
+    height = std::max(height, this->RangeSize[which][1]);
+    glBindTexture(GL_TEXTURE_2D, this->RangeTextures[which]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, width, height, 0, GL_RG, GL_FLOAT, nullptr);
+    this->RangeSize[which][0] = width;
+    this->RangeSize[which][1] = height;
+  }
 
   void Release()
   {
@@ -363,6 +425,15 @@ struct vtkSlicemapGPUVoxelizer::Internals
       glDeleteFramebuffers(1, &this->FBO);
     }
     this->ReleaseTextures();
+    for (int which = 0; which < 2; ++which)
+    {
+      if (this->RangeTextures[which])
+      {
+        glDeleteTextures(1, &this->RangeTextures[which]);
+      }
+      this->RangeTextures[which] = 0;
+      this->RangeSize[which][0] = this->RangeSize[which][1] = 0;
+    }
     this->VAO = this->VBO = this->IBO = this->FBO = 0;
   }
 
@@ -461,30 +532,12 @@ void vtkSlicemapGPUVoxelizer::ReleaseGraphicsResources(vtkWindow* window)
   }
 }
 
-bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
-  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  uint32_t* planes)
+bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, const char* vertexShader,
+  const char* fragmentShader, const char* geometryShader, vtkShaderProgram*& program,
+  int& tileSize, int& targetsPerPass, int& maxAttachments)
 {
   Internals& in = *this->Internal;
-  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
-  if (!in.Window)
-  {
-    vtkErrorMacro("No render window: call SetRenderWindow() first.");
-    return false;
-  }
-  if (nu <= 0 || nv <= 0 || ns <= 0)
-  {
-    vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
-    return false;
-  }
-  const vtkIdType wordsPerColumn = (ns + 31) / 32;
-  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
-  std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
-  if (numTriangles == 0)
-  {
-    return true;
-  }
-
   double t0 = vtkTimerLog::GetUniversalTime();
   vtkOpenGLRenderWindow* win = in.Window;
   win->Initialize(); // creates the context if the window has none yet
@@ -502,29 +555,25 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
       << "this context offers " << major << "." << minor << ".");
     return false;
   }
-  GLint maxTexture = 0, maxDrawBuffers = 0, maxAttachments = 0, maxViewport[2] = { 0, 0 };
+  GLint maxTexture = 0, maxDrawBuffers = 0, maxColorAttachments = 0, maxViewport[2] = { 0, 0 };
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
   glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDrawBuffers);
-  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);
+  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxColorAttachments);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
   this->MaximumTileSize = std::min<int>({ maxTexture, maxViewport[0], maxViewport[1] });
-  int tileSize = this->MaximumTileSize;
+  tileSize = this->MaximumTileSize;
   if (this->TileSizeLimit > 0)
   {
     tileSize = std::min(tileSize, this->TileSizeLimit);
   }
-  const int targetsPerPass = std::min<int>({ MaxTargets, maxDrawBuffers, maxAttachments });
+  maxAttachments = maxColorAttachments;
+  targetsPerPass = std::min<int>({ MaxTargets, maxDrawBuffers, maxColorAttachments });
   if (tileSize <= 0 || targetsPerPass <= 0)
   {
     vtkErrorMacro("The OpenGL context reports no usable render targets.");
     return false;
   }
-
-  const bool conservative = mode == CONSERVATIVE;
-  vtkShaderProgram* program = conservative
-    ? win->GetShaderCache()->ReadyShaderProgram(
-        VertexShader, ConservativeFragmentShader, ConservativeGeometryShader)
-    : win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, GeometryShader);
+  program = win->GetShaderCache()->ReadyShaderProgram(vertexShader, fragmentShader, geometryShader);
   if (!program || !program->GetCompiled())
   {
     vtkErrorMacro("Could not build the slicemap shader program.");
@@ -550,8 +599,191 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   GLint location = glGetAttribLocation(program->GetHandle(), "position");
   glEnableVertexAttribArray(location);
   glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  double t2 = vtkTimerLog::GetUniversalTime();
-  this->UploadSeconds = t2 - t1;
+  this->UploadSeconds = vtkTimerLog::GetUniversalTime() - t1;
+  return true;
+}
+
+bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  uint32_t* planes)
+{
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, planes);
+}
+
+bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  const float* ranges, uint32_t* planes)
+{
+  if (mode != SURFACE && mode != SOLID)
+  {
+    vtkErrorMacro("The adaptive slicemap supports surface and solid mode, not mode " << mode
+                                                                                     << ".");
+    return false;
+  }
+  if (!ranges)
+  {
+    vtkErrorMacro("VoxelizeAdaptive needs the columns' depth ranges.");
+    return false;
+  }
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes);
+}
+
+bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, float* ranges)
+{
+  Internals& in = *this->Internal;
+  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  if (!in.Window)
+  {
+    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    return false;
+  }
+  if (nu <= 0 || nv <= 0)
+  {
+    vtkErrorMacro("Image sizes must be positive, got " << nu << " x " << nv << ".");
+    return false;
+  }
+  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
+  for (vtkIdType i = 0; i < planeSize; ++i)
+  {
+    ranges[2 * i] = NoCrossing;
+    ranges[2 * i + 1] = -NoCrossing;
+  }
+  if (numTriangles == 0)
+  {
+    return true;
+  }
+  vtkShaderProgram* program = nullptr;
+  int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
+  const std::string fragment = FragmentSource(false, true);
+  if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader, fragment.c_str(),
+        GeometryShader, program, tileSize, targetsPerPass, maxAttachments))
+  {
+    return false;
+  }
+  vtkOpenGLRenderWindow* win = in.Window;
+  vtkOpenGLState* state = win->GetState();
+  state->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendEquation(GL_MIN); // (near, -far): both minimized
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
+  glDisable(GL_COLOR_LOGIC_OP); // the logic op would replace blending
+
+  const int tileW = std::min(nu, tileSize);
+  const int tileH = std::min(nv, tileSize);
+  in.EnsureRangeTexture(1, tileW, tileH);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glFramebufferTexture2D(
+    GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.RangeTextures[1], 0);
+  for (int t = 1; t < MaxTargets && t < maxAttachments; ++t)
+  {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + t, GL_TEXTURE_2D, 0, 0);
+  }
+  GLenum buffer = GL_COLOR_ATTACHMENT0;
+  state->vtkglDrawBuffers(1, &buffer);
+  bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  if (!ok)
+  {
+    vtkErrorMacro("The float depth-range framebuffer is incomplete on this GL implementation.");
+  }
+  double renderSeconds = 0, readbackSeconds = 0;
+  std::vector<float> readback;
+  for (int v0 = 0; v0 < nv && ok; v0 += tileH)
+  {
+    for (int u0 = 0; u0 < nu && ok; u0 += tileW)
+    {
+      const double r0 = vtkTimerLog::GetUniversalTime();
+      const int w = std::min(tileW, nu - u0);
+      const int h = std::min(tileH, nv - v0);
+      const GLfloat far[4] = { NoCrossing, NoCrossing, 0.0f, 0.0f };
+      glClearBufferfv(GL_COLOR, 0, far);
+      state->vtkglViewport(0, 0, w, h);
+      float tile[4] = { static_cast<float>(u0), static_cast<float>(v0), static_cast<float>(w),
+        static_cast<float>(h) };
+      program->SetUniform2f("tileOrigin", tile);
+      program->SetUniform2f("tileSize", tile + 2);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(numTriangles * 3), GL_UNSIGNED_INT, nullptr);
+      glFinish();
+      const double r1 = vtkTimerLog::GetUniversalTime();
+      renderSeconds += r1 - r0;
+      readback.resize(static_cast<size_t>(w) * h * 2);
+      state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+      glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, readback.data());
+      for (int y = 0; y < h; ++y)
+      {
+        float* dst = ranges + 2 * (static_cast<vtkIdType>(v0 + y) * nu + u0);
+        const float* src = readback.data() + static_cast<size_t>(y) * w * 2;
+        for (int x = 0; x < w; ++x)
+        {
+          dst[2 * x] = src[2 * x];
+          dst[2 * x + 1] = -src[2 * x + 1];
+        }
+      }
+      readbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
+      GLenum error = glGetError();
+      if (error != GL_NO_ERROR)
+      {
+        vtkErrorMacro("OpenGL error " << error << " while computing depth ranges.");
+        ok = false;
+      }
+    }
+  }
+  state->vtkglBlendEquation(GL_FUNC_ADD);
+  glBindVertexArray(0);
+  state->PopFramebufferBindings();
+  this->RenderSeconds = renderSeconds;
+  this->ReadbackSeconds = readbackSeconds;
+  return ok;
+}
+
+bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  const float* ranges, uint32_t* planes)
+{
+  Internals& in = *this->Internal;
+  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  if (!in.Window)
+  {
+    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    return false;
+  }
+  if (nu <= 0 || nv <= 0 || ns <= 0)
+  {
+    vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
+    return false;
+  }
+  const vtkIdType wordsPerColumn = (ns + 31) / 32;
+  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
+  std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
+  if (numTriangles == 0)
+  {
+    return true;
+  }
+
+  const bool conservative = mode == CONSERVATIVE;
+  const bool adaptive = ranges != nullptr;
+  const std::string fragment = FragmentSource(adaptive, false);
+  vtkShaderProgram* program = nullptr;
+  int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
+  if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader,
+        conservative ? ConservativeFragmentShader : fragment.c_str(),
+        conservative ? ConservativeGeometryShader : GeometryShader, program, tileSize,
+        targetsPerPass, maxAttachments))
+  {
+    return false;
+  }
+  vtkOpenGLRenderWindow* win = in.Window;
 
   vtkOpenGLState* state = win->GetState();
   state->PushFramebufferBindings();
@@ -567,6 +799,7 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
   glEnable(GL_COLOR_LOGIC_OP);
   glLogicOp(mode == SOLID ? GL_XOR : GL_OR);
@@ -593,6 +826,25 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
     (tileW >= tileH ? tileW : tileH) = (std::max(tileW, tileH) + 1) / 2;
   }
   in.EnsureTextures(tileW, tileH, numTargets);
+  int rangeUnit = -1;
+  std::vector<float> tileRanges;
+  if (adaptive)
+  {
+    in.EnsureRangeTexture(0, tileW, tileH);
+    rangeUnit = win->GetTextureUnitManager()->Allocate();
+    if (rangeUnit < 0)
+    {
+      vtkErrorMacro("No free texture unit for the column depth ranges.");
+      glDisable(GL_COLOR_LOGIC_OP);
+      glBindVertexArray(0);
+      state->PopFramebufferBindings();
+      return false;
+    }
+    state->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit);
+    glBindTexture(GL_TEXTURE_2D, in.RangeTextures[0]);
+    program->SetUniformi("columnRanges", rangeUnit);
+    program->SetUniformf("totalSlices", static_cast<float>(ns));
+  }
   bool ok = true;
   double renderSeconds = 0, readbackSeconds = 0;
   for (int v0 = 0; v0 < nv && ok; v0 += tileH)
@@ -601,6 +853,17 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
     {
       const int w = std::min(tileW, nu - u0);
       const int h = std::min(tileH, nv - v0);
+      if (adaptive)
+      {
+        tileRanges.resize(static_cast<size_t>(w) * h * 2);
+        for (int y = 0; y < h; ++y)
+        {
+          std::copy(ranges + 2 * (static_cast<vtkIdType>(v0 + y) * nu + u0),
+            ranges + 2 * (static_cast<vtkIdType>(v0 + y) * nu + u0 + w),
+            tileRanges.data() + static_cast<size_t>(y) * w * 2);
+        }
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RG, GL_FLOAT, tileRanges.data());
+      }
       for (int pass = 0; pass < numPasses && ok; ++pass)
       {
         double r0 = vtkTimerLog::GetUniversalTime();
@@ -677,6 +940,12 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
         }
       }
     }
+  }
+  if (adaptive)
+  {
+    glBindTexture(GL_TEXTURE_2D, 0);
+    win->GetTextureUnitManager()->Free(rangeUnit);
+    state->vtkglActiveTexture(GL_TEXTURE0);
   }
   glDisable(GL_COLOR_LOGIC_OP);
   glBindVertexArray(0);

@@ -17,6 +17,14 @@
  *    [u, u+1] x [v, v+1] x [k, k+1] it touches, found by clipping it to each
  *    pixel's prism; the box is dilated by 1e-3 (plus the float rounding of the
  *    grid's size) so that no touching triangle is lost to rounding.
+ *  - Adaptive (deformed) grid, as in the paper: ComputeColumnRanges() finds
+ *    each column's near and far crossing depth (a GL_MIN-blended float pass
+ *    with the same coverage and depth as the surface pass), and
+ *    VoxelizeAdaptive() spreads the ns slices of each column evenly between
+ *    them: slice k of column c covers near_c + [k, k + 1) * (far_c - near_c) /
+ *    ns, the far crossing falling in the last slice. Surface and solid modes
+ *    keep their meaning on these slices (solid: the first slice whose center
+ *    lies beyond the crossing flips).
  *  - Output layout ("word planes"): planes[(w * nv + v) * nu + u] holds slices
  *    32w .. 32w + 31 of column (u, v), bit b being slice 32w + b.
  *
@@ -41,6 +49,7 @@
 
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkShaderProgram;
 class vtkWindow;
 
 class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapGPUVoxelizer : public vtkObject
@@ -75,6 +84,27 @@ public:
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, uint32_t* planes);
 
   ///@{
+  /**
+   * The adaptive slicemap (surface or solid mode): like Voxelize(), but the
+   * slices of column (u, v) are spread between ranges[2 (v nu + u)] (near) and
+   * ranges[2 (v nu + u) + 1] (far), in column-space slice units, as
+   * ComputeColumnRanges() gives them. Every crossing is expected to lie in its
+   * column's range: a surface crossing outside it lands in the first or last
+   * slice.
+   */
+  bool VoxelizeAdaptive(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
+    uint32_t* planes);
+
+  /**
+   * Per-column depth range of the triangles: ranges (2 nu nv floats) gets, for
+   * column (u, v), the smallest and the largest depth (z, column space) at
+   * which a triangle crosses the column's center line, with the surface
+   * pass's coverage rule. A column no triangle crosses gets (3e38, -3e38).
+   */
+  bool ComputeColumnRanges(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, int nu, int nv, float* ranges);
+
   /**
    * Seconds spent by the last Voxelize() in each stage: making the context
    * current and building GL objects, uploading geometry, rendering (until the
@@ -118,6 +148,14 @@ protected:
 private:
   vtkSlicemapGPUVoxelizer(const vtkSlicemapGPUVoxelizer&) = delete;
   void operator=(const vtkSlicemapGPUVoxelizer&) = delete;
+
+  bool Prepare(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, const char* vertexShader, const char* fragmentShader,
+    const char* geometryShader, vtkShaderProgram*& program, int& tileSize, int& targetsPerPass,
+    int& maxAttachments);
+  bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
+    uint32_t* planes);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
