@@ -1,5 +1,5 @@
 """Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT.vti [options]`` and
-``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--stats]``.
+``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
 With no INPUT the built-in default scene is voxelized (solid, unless --mode
 says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
@@ -13,6 +13,7 @@ import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
 MODES = {"surface": 0, "solid": 1, "conservative": 2}
+GRIDS = {"uniform": 0, "adaptive": 1}
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -52,7 +53,8 @@ def build_parser():
     vox.add_argument("input", nargs="?", metavar="INPUT",
                      help=".stl, .obj, .ply, .vtp or .off; omitted: the built-in default scene")
     vox.add_argument("-o", "--output", required=True, metavar="OUTPUT.vti",
-                     help="volume to write (VTK XML image data)")
+                     help="volume to write: VTK XML image data (.vti), or for --grid adaptive "
+                          "a structured grid (.vts)")
     vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None,
                      help="voxels along x, y, z (default: cubic voxels, 256 along the longest "
@@ -68,6 +70,9 @@ def build_parser():
     vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
                      help="xyz: voxelize along x, y and z and combine (OR for surface and "
                           "conservative, 2-of-3 vote for solid); a single letter is --axis")
+    vox.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
+                     help="uniform, or adaptive: each column's slices spread between its own "
+                          "near and far surface depth (surface and solid mode; writes .vts)")
     vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
                      help="gpu slicemap or the exact CGAL reference")
     vox.add_argument("--picture", metavar="PNG", default=None,
@@ -81,21 +86,45 @@ def build_parser():
     vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None, help="voxels along x, y, z (default: 256 along the longest "
                                         "side, cubic voxels)")
-    vol.add_argument("--grid", choices=["uniform"], default="uniform",
-                     help="grid kind (uniform; the adaptive grid is not available yet)")
+    vol.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
+                     help="uniform: count solid voxels; adaptive: each column's slices spread "
+                          "between its near and far depth (the bracket still comes from the "
+                          "uniform grid)")
     vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
     vol.add_argument("--stats", action="store_true",
                      help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
     return parser
 
 
-def estimate_volume(mesh, dims, backend="gpu"):
+def adaptive_volume(filt):
+    """Volume inside from an updated adaptive-grid solid voxelizer: each column
+    holds count_c solid slices of thickness (far_c - near_c) / ns, times the
+    column's cross-section area."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    image = filt.GetOutput()
+    nx, ny, nz = image.GetDimensions()
+    axis = filt.GetSlicingAxis()
+    occupancy = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    counts = occupancy.sum(axis=2 - axis, dtype=np.int64).ravel()
+    near = vtk_to_numpy(image.GetFieldData().GetArray("ColumnNear"))
+    far = vtk_to_numpy(image.GetFieldData().GetArray("ColumnFar"))
+    spacing = image.GetSpacing()
+    area = float(np.prod([spacing[a] for a in range(3) if a != axis]))
+    return area * float((counts * (far - near)).sum()) / (nx, ny, nz)[axis]
+
+
+def estimate_volume(mesh, dims, backend="gpu", grid="uniform"):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
-    The estimate counts voxels whose center is inside (solid mode). A voxel that
-    no triangle touches (conservative mode) lies wholly inside or outside, so
-    the true volume lies in [lower, upper]: lower = solid voxels no triangle
-    touches, upper = lower + every touched voxel. Returns a dict.
+    The uniform estimate counts voxels whose center is inside (solid mode); the
+    adaptive one sums each column's solid slices, spread between its near and
+    far crossing. A uniform voxel that no triangle touches (conservative mode)
+    lies wholly inside or outside, so the true volume lies in [lower, upper]:
+    lower = solid voxels no triangle touches, upper = lower + every touched
+    voxel; error_bound = the larger distance from the estimate to either end.
+    Returns a dict.
     """
     import numpy as np
     import slicemap
@@ -126,12 +155,30 @@ def estimate_volume(mesh, dims, backend="gpu"):
             open_edges = filt.GetNumberOfOpenEdges()
     voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
     inside, shell = volumes["solid"], volumes["conservative"]
-    estimate = float(inside.sum()) * voxel
+    uniform = float(inside.sum()) * voxel
+    estimate = uniform
+    if grid == "adaptive":
+        filt = cls()
+        filt.SetInputData(mesh)
+        filt.SetDimensions(*dims)
+        filt.SetModeToSolid()
+        filt.SetGridTypeToAdaptive()
+        filt.GenerateAdaptiveGridOff()
+        filt.CheckClosedOff()
+        filt.SetModelBounds(*bounds)
+        errors = ErrorCollector(filt)
+        filt.Update()
+        if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
+            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
+                                                        else "no output"))
+        estimate = adaptive_volume(filt)
+        seconds += filt.GetStageSeconds("voxelize")
     lower = float((inside & ~shell).sum()) * voxel
     upper = lower + float(shell.sum()) * voxel
-    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate),
-            "lower": lower, "upper": upper, "voxel_volume": voxel, "dims": list(dims),
-            "bounds": bounds, "open_edges": open_edges, "voxelize_seconds": seconds}
+    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
+            "lower": lower, "upper": upper, "uniform_volume": uniform, "voxel_volume": voxel,
+            "dims": list(dims), "bounds": bounds, "open_edges": open_edges,
+            "voxelize_seconds": seconds}
 
 
 def volume(args):
@@ -143,7 +190,7 @@ def volume(args):
     except MeshError as error:
         raise UsageError(str(error))
     dims = args.dims or default_dims(mesh.GetBounds())
-    result = estimate_volume(mesh, dims, args.backend)
+    result = estimate_volume(mesh, dims, args.backend, args.grid)
     if result["open_edges"] > 0:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined", file=sys.stderr)
@@ -204,19 +251,21 @@ def _check_bounds(bounds):
 
 
 def _write_atomically(image, path):
-    """Write .vti through a temporary next to `path`, then rename: a failed run
-    never leaves a partial file nor clobbers an existing one."""
-    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+    """Write .vti (image data) or .vts (structured grid) through a temporary
+    next to `path`, then rename: a failed run never leaves a partial file nor
+    clobbers an existing one."""
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLStructuredGridWriter
 
     directory = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(directory):
         raise UsageError(f"{path}: the folder {directory} does not exist")
     if not os.access(directory, os.W_OK):
         raise UsageError(f"{path}: the folder {directory} is not writable")
-    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=".vti", dir=directory)
+    suffix = os.path.splitext(path)[1].lower()
+    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=suffix, dir=directory)
     os.close(fd)
     try:
-        writer = vtkXMLImageDataWriter()
+        writer = vtkXMLStructuredGridWriter() if suffix == ".vts" else vtkXMLImageDataWriter()
         writer.SetFileName(temporary)
         writer.SetInputData(image)
         writer.SetDataModeToAppended()
@@ -233,7 +282,11 @@ def voxelize(args):
     import slicemap
     from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
 
-    if not args.output.lower().endswith(".vti"):
+    adaptive = args.grid == "adaptive"
+    if adaptive and not args.output.lower().endswith(".vts"):
+        raise UsageError(f"{args.output}: the adaptive grid is a structured grid: the output "
+                         "must end in .vts")
+    if not adaptive and not args.output.lower().endswith(".vti"):
         raise UsageError(f"{args.output}: the output must end in .vti")
     _check_bounds(args.bounds)
     t0 = time.perf_counter()
@@ -247,6 +300,9 @@ def voxelize(args):
             raise UsageError(str(error))
         mode = args.mode or "surface"
     read_seconds = time.perf_counter() - t0
+    if adaptive and (mode == "conservative" or args.axes == "xyz"):
+        raise UsageError("--grid adaptive supports surface and solid mode on one axis "
+                         "(not --mode conservative nor --axes xyz)")
 
     if args.backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -260,6 +316,7 @@ def voxelize(args):
     axis = args.axis if args.axes in (None, "xyz") else args.axes
     filt.SetSlicingAxis(AXES[axis])
     filt.SetFuseAxes(args.axes == "xyz")
+    filt.SetGridType(GRIDS[args.grid])
     warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
     errors = ErrorCollector(filt)
@@ -267,14 +324,15 @@ def voxelize(args):
     if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
         raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages else "no output"))
     image = filt.GetOutput()
+    dataset = filt.GetAdaptiveOutput() if adaptive else image
 
     t1 = time.perf_counter()
-    _write_atomically(image, args.output)
+    _write_atomically(dataset, args.output)
     write_seconds = time.perf_counter() - t1
     if args.picture:
         from .picture import render_volume
 
-        render_volume(image, args.picture)
+        render_volume(dataset, args.picture)
 
     if args.stats:
         seconds = {filt.GetStageName(i): filt.GetStageSeconds(i)
@@ -291,6 +349,7 @@ def voxelize(args):
             "mode": mode,
             "axis": axis,
             "axes": "xyz" if args.axes == "xyz" else axis,
+            "grid": args.grid,
             "open_edges": filt.GetNumberOfOpenEdges(),
             "warnings": warnings.messages,
             "triangles": filt.GetNumberOfTriangles(),
@@ -299,6 +358,7 @@ def voxelize(args):
             "spacing": list(image.GetSpacing()),
             "origin": list(image.GetOrigin()),
             "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
+            **({"volume": adaptive_volume(filt)} if adaptive and mode == "solid" else {}),
             "seconds": seconds,
         }
         print(json.dumps(stats))

@@ -27,18 +27,33 @@ def offscreen_window(width, height):
 
 
 def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
-    """Contour the "Occupancy" scalars at 0.5 and write a shaded picture to `path`."""
-    contour = vtkFlyingEdges3D()
-    contour.SetInputData(image)
-    contour.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
-    contour.SetValue(0, 0.5)
-    normals = vtkPolyDataNormals()
-    normals.SetInputConnection(contour.GetOutputPort())
-    normals.SetFeatureAngle(60.0)
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    mapper.ScalarVisibilityOff()
+    """Contour the "Occupancy" scalars at 0.5 and write a shaded picture to `path`.
+
+    An adaptive grid (a vtkStructuredGrid, whose columns end at the surface so
+    that a contour would stay open) is drawn as its occupied voxel centers."""
     actor = vtkActor()
+    mapper = vtkPolyDataMapper()
+    mapper.ScalarVisibilityOff()
+    if image.IsA("vtkImageData"):
+        contour = vtkFlyingEdges3D()
+        contour.SetInputData(image)
+        contour.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
+        contour.SetValue(0, 0.5)
+        normals = vtkPolyDataNormals()
+        normals.SetInputConnection(contour.GetOutputPort())
+        normals.SetFeatureAngle(60.0)
+        mapper.SetInputConnection(normals.GetOutputPort())
+    else:
+        from vtkmodules.vtkFiltersCore import vtkThresholdPoints
+
+        occupied = vtkThresholdPoints()
+        occupied.SetInputData(image)
+        occupied.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
+        occupied.ThresholdByUpper(0.5)
+        mapper.SetInputConnection(occupied.GetOutputPort())
+        actor.GetProperty().SetRepresentationToPoints()
+        actor.GetProperty().SetPointSize(3)
+        actor.GetProperty().RenderPointsAsSpheresOn()
     actor.SetMapper(mapper)
     actor.GetProperty().SetColor(0.86, 0.62, 0.32)
     actor.GetProperty().SetSpecular(0.3)

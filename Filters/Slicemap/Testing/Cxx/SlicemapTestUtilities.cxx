@@ -1,6 +1,8 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCleanPolyData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
@@ -118,10 +120,12 @@ std::vector<unsigned char> Occupancy(vtkImageData* image)
     scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
 }
 
-std::vector<unsigned char> Exact(
-  vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like, const double bounds[6])
+std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like,
+  const double bounds[6], vtkDataArray* nearDepths, vtkDataArray* farDepths)
 {
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetGridType(like->GetGridType());
+  exact->SetColumnRanges(nearDepths, farDepths);
   exact->SetInputData(mesh);
   exact->SetDimensions(like->GetDimensions());
   exact->SetMode(like->GetMode());
@@ -147,7 +151,15 @@ Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double
   }
   double bounds[6];
   gpu->GetGridBounds(bounds);
-  const std::vector<unsigned char> exact = Exact(mesh, gpu, bounds);
+  // Adaptive grid: the exact reference on the GPU's own column ranges (they
+  // are compared with the exact ranges separately); a depth tie is a crossing
+  // within tieFraction of a slice of a face or center of its column.
+  const bool adaptive = gpu->GetGridType() == vtkSlicemapVoxelizerBase::ADAPTIVE_GRID;
+  vtkDataArray* nearDepths = adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear")
+                                      : nullptr;
+  vtkDataArray* farDepths = adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar")
+                                     : nullptr;
+  const std::vector<unsigned char> exact = Exact(mesh, gpu, bounds, nearDepths, farDepths);
   const unsigned char* mine = scalars->GetPointer(0);
   result.Voxels = scalars->GetNumberOfValues();
   if (static_cast<vtkIdType>(exact.size()) != result.Voxels)
@@ -180,9 +192,30 @@ Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double
     {
       double moved[6];
       std::copy(bounds, bounds + 6, moved);
-      moved[2 * axis] += sign * shift;
-      moved[2 * axis + 1] += sign * shift;
-      const std::vector<unsigned char> other = Exact(mesh, gpu, moved);
+      vtkNew<vtkDoubleArray> movedNear, movedFar;
+      if (adaptive && axis == gpu->GetSlicingAxis())
+      {
+        // move each column's slices by tieFraction of its own slice
+        const vtkIdType columns = nearDepths->GetNumberOfTuples();
+        const int ns = dims[axis];
+        movedNear->SetNumberOfValues(columns);
+        movedFar->SetNumberOfValues(columns);
+        for (vtkIdType c = 0; c < columns; ++c)
+        {
+          const double n = nearDepths->GetTuple1(c), f = farDepths->GetTuple1(c);
+          const double delta = sign * tieFraction * (f - n) / ns;
+          movedNear->SetValue(c, n + delta);
+          movedFar->SetValue(c, f + delta);
+        }
+      }
+      else
+      {
+        moved[2 * axis] += sign * shift;
+        moved[2 * axis + 1] += sign * shift;
+      }
+      const bool movedRanges = adaptive && axis == gpu->GetSlicingAxis();
+      const std::vector<unsigned char> other = Exact(mesh, gpu, moved,
+        movedRanges ? movedNear.Get() : nearDepths, movedRanges ? movedFar.Get() : farDepths);
       for (size_t d = 0; d < differing.size(); ++d)
       {
         const vtkIdType i = differing[d];

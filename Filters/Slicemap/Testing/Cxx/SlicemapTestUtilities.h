@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkImageData;
 class vtkPolyData;
 class vtkSlicemapVoxelizer;
@@ -37,18 +38,22 @@ struct Comparison
 
 /**
  * Voxelize `mesh` with `gpu` (its options already set: dims, mode, axis,
- * bounds) and with the exact reference on the same grid. A disagreement is a
- * tie when the exact value on some grid moved by `tieFraction` of a voxel
- * along one axis (6 moves) equals the GPU's.
+ * bounds, grid type) and with the exact reference on the same grid. A
+ * disagreement is a tie when the exact value on some grid moved by
+ * `tieFraction` of a voxel along one axis (6 moves) equals the GPU's. On the
+ * adaptive grid the exact reference uses the GPU's column ranges and the
+ * moves along the slicing axis shift every column by `tieFraction` of its own
+ * slice.
  */
 Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction);
 
 // The "Occupancy" scalars of a volume (empty when it has none).
 std::vector<unsigned char> Occupancy(vtkImageData* image);
 
-// The exact reference with `like`'s dims, mode, axis, FuseAxes, CheckClosed on `bounds`.
-std::vector<unsigned char> Exact(
-  vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like, const double bounds[6]);
+// The exact reference with `like`'s dims, mode, axis, FuseAxes, CheckClosed,
+// grid type on `bounds` (and, adaptive, on the given column ranges, or its own).
+std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like,
+  const double bounds[6], vtkDataArray* nearDepths = nullptr, vtkDataArray* farDepths = nullptr);
 
 // Number of voxels set in an "Occupancy" volume.
 vtkIdType CountOccupied(vtkImageData* image);

@@ -108,6 +108,70 @@ class TestCommandLine(unittest.TestCase):
         self.assertIn("304 open edges", stderr)
         self.assertEqual(last_json(stdout)["open_edges"], 304)
 
+    def test_adaptive_grid(self):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkIOXML import vtkXMLStructuredGridReader
+
+        results = {}
+        for backend in ("gpu", "exact"):
+            out = self.path(f"adaptive-{backend}.vts")
+            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--mode", "solid",
+                                            "--grid", "adaptive", "--dims", "40", "48", "36",
+                                            "--backend", backend, "--stats")
+            self.assertEqual(code, 0, stderr)
+            stats = last_json(stdout)
+            self.assertEqual(stats["grid"], "adaptive")
+            reader = vtkXMLStructuredGridReader()
+            reader.SetFileName(out)
+            reader.Update()
+            grid = reader.GetOutput()
+            self.assertEqual(grid.GetDimensions(), (40, 48, 36))
+            self.assertEqual(grid.GetNumberOfPoints(), 40 * 48 * 36)
+            near = vtk_to_numpy(grid.GetFieldData().GetArray("ColumnNear"))
+            far = vtk_to_numpy(grid.GetFieldData().GetArray("ColumnFar"))
+            self.assertEqual(len(near), 40 * 48)
+            self.assertTrue((near <= far).all())
+            # every voxel center lies inside its column's depth range
+            z = vtk_to_numpy(grid.GetPoints().GetData())[:, 2].reshape(36, 48 * 40)
+            self.assertTrue(((z >= near - 1e-6) & (z <= far + 1e-6)).all())
+            occupancy = vtk_to_numpy(grid.GetPointData().GetArray("Occupancy"))
+            results[backend] = (occupancy, stats["volume"])
+        # GPU and exact backends agree (the GPU's ranges are floats: ties only)
+        differ = int((results["gpu"][0] != results["exact"][0]).sum())
+        self.assertLessEqual(differ, 2)
+        self.assertAlmostEqual(results["gpu"][1], results["exact"][1],
+                               delta=1e-4 * results["exact"][1])
+        # refused: .vti output, conservative mode, fused axes
+        for extra, message in ((["-o", self.path("a.vti")], "must end in .vts"),
+                               (["-o", self.path("a.vts"), "--mode", "conservative"],
+                                "supports surface and solid"),
+                               (["-o", self.path("a.vts"), "--axes", "xyz"],
+                                "supports surface and solid")):
+            code, stdout, stderr = slicemap("voxelize", BUNNY, "--grid", "adaptive", *extra)
+            self.assertEqual(code, 1)
+            self.assertIn(message, stderr)
+
+    def test_volume_adaptive(self):
+        from vtkmodules.vtkFiltersCore import vtkMassProperties
+        from slicemap import vtkSlicemapOFFReader
+
+        reader = vtkSlicemapOFFReader()
+        reader.SetFileName(BUNNY)
+        mass = vtkMassProperties()
+        mass.SetInputConnection(reader.GetOutputPort())
+        mass.Update()
+        true_volume = mass.GetVolume()
+        code, stdout, stderr = slicemap("volume", BUNNY, "--dims", "80", "80", "80", "--grid",
+                                        "adaptive", "--stats")
+        self.assertEqual(code, 0, stderr)
+        result = last_json(stdout)
+        self.assertEqual(result["grid"], "adaptive")
+        self.assertIn("seconds", result)
+        self.assertLessEqual(result["lower"], true_volume)
+        self.assertGreaterEqual(result["upper"], true_volume)
+        self.assertLessEqual(abs(result["volume"] - true_volume), result["error_bound"])
+        self.assertLess(abs(result["volume"] - true_volume), 0.01 * true_volume)
+
     def test_volume(self):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
         from slicemap import vtkSlicemapOFFReader

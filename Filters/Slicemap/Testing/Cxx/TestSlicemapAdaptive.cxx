@@ -1,0 +1,257 @@
+// The adaptive (deformed) grid against the exact CGAL reference.
+//
+// 1. Column ranges: the GPU's near and far depths (float, column space)
+//    against the exact reference's (double, from each crossing's plane): the
+//    largest difference, in uniform slices, must stay below 64 float ulps of
+//    the largest grid size (column-space coordinates run up to it): 3.8e-6
+//    slices times max(dims); measured 1e-5 to 7e-4 (for 1100 slices).
+// 2. Occupancy: the exact reference on the GPU's own column ranges against
+//    the GPU, with the tie rule of TestSlicemapAgainstExact (1/100 voxel
+//    across the columns, 1/100 of the column's own slice along them); every
+//    other disagreement fails. The exact reference on its own ranges is
+//    reported too (the float ranges move slices by ~1e-6 of a slice).
+// 3. The structured grid (output 2): one point a voxel, at its column's depth,
+//    with the same occupancy; the packed output carries the ranges.
+// 4. Refused combinations give errors: conservative, FuseAxes, bad ranges.
+#include "SlicemapTestUtilities.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapGPUVoxelizer.h"
+#include "vtkSlicemapVoxelizer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double TieFraction = 0.01;
+constexpr double RangeUlps = 64.0 * 0x1p-24; // times the largest grid size, in uniform slices
+
+struct Case
+{
+  std::string Mesh;
+  vtkSmartPointer<vtkPolyData> Data;
+  int Dims[3];
+  int Axis;
+  int Mode;
+  int TileLimit = 0;
+};
+
+std::string ErrorOf(vtkSlicemapVoxelizerBase* filter)
+{
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->Update();
+  filter->RemoveObservers(vtkCommand::ErrorEvent);
+  filter->GetExecutive()->RemoveObservers(vtkCommand::ErrorEvent);
+  return observer->GetErrorMessage();
+}
+}
+
+int TestSlicemapAdaptive(int argc, char* argv[])
+{
+  const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
+  const auto elephant = SlicemapTest::ReadCGALMesh(argc, argv, "elephant");
+  const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
+  const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 11);
+  if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
+    elephant->GetNumberOfCells() == 0)
+  {
+    return EXIT_FAILURE;
+  }
+  const int S = vtkSlicemapVoxelizer::SURFACE, V = vtkSlicemapVoxelizer::SOLID;
+  const std::vector<Case> cases = {
+    { "bunny00", bunny, { 64, 64, 64 }, 2, V },
+    { "bunny00", bunny, { 64, 64, 64 }, 2, S },
+    { "bunny00", bunny, { 128, 96, 32 }, 0, V },
+    { "armadillo", armadillo, { 80, 96, 72 }, 1, V },
+    { "armadillo", armadillo, { 96, 96, 96 }, 2, S },
+    { "elephant", elephant, { 128, 128, 16 }, 2, V },
+    { "sphere", sphere, { 33, 47, 61 }, 0, V },
+    { "sphere", sphere, { 33, 47, 5 }, 2, S },
+    { "torus", torus, { 64, 64, 64 }, 1, V },
+    { "torus", torus, { 64, 64, 1 }, 2, V },
+    // more than 1024 slices a column: two passes
+    { "sphere", sphere, { 20, 24, 1100 }, 2, V },
+    { "torus", torus, { 1300, 20, 24 }, 0, S },
+    // tiles of 16 x 16 pixels: each tile reads its part of the ranges
+    { "bunny00", bunny, { 50, 37, 40 }, 2, V, 16 },
+    { "torus", torus, { 45, 30, 29 }, 1, S, 16 },
+  };
+
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetGridTypeToAdaptive();
+  gpu->CheckClosedOff();
+  gpu->GeneratePackedSlicemapOn();
+  int failures = 0;
+  std::printf("%-10s %-14s %-4s %-8s %12s %10s %10s %8s %6s %10s\n", "mesh", "dims", "axis",
+    "mode", "range err", "exact", "gpu", "differ", "ties", "own-ranges");
+  for (const Case& c : cases)
+  {
+    gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+    gpu->SetSlicingAxis(c.Axis);
+    gpu->SetMode(c.Mode);
+    gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
+    const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
+    double bounds[6];
+    gpu->GetGridBounds(bounds);
+    const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
+
+    // 1. ranges against the exact reference's own
+    vtkNew<vtkSlicemapExactVoxelizer> exact;
+    exact->SetInputData(c.Data);
+    exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+    exact->SetSlicingAxis(c.Axis);
+    exact->SetMode(c.Mode);
+    exact->SetGridTypeToAdaptive();
+    exact->CheckClosedOff();
+    exact->SetModelBounds(bounds);
+    exact->Update();
+    vtkFieldData* gpuFields = gpu->GetOutput()->GetFieldData();
+    vtkFieldData* exactFields = exact->GetOutput()->GetFieldData();
+    vtkDataArray* gpuNear = gpuFields->GetArray("ColumnNear");
+    vtkDataArray* gpuFar = gpuFields->GetArray("ColumnFar");
+    vtkDataArray* exactNear = exactFields->GetArray("ColumnNear");
+    vtkDataArray* exactFar = exactFields->GetArray("ColumnFar");
+    double rangeError = -1;
+    if (gpuNear && gpuFar && exactNear && exactFar &&
+      gpuNear->GetNumberOfTuples() == exactNear->GetNumberOfTuples())
+    {
+      rangeError = 0;
+      for (vtkIdType i = 0; i < gpuNear->GetNumberOfTuples(); ++i)
+      {
+        rangeError = std::max({ rangeError,
+          std::abs(gpuNear->GetTuple1(i) - exactNear->GetTuple1(i)) / spacing,
+          std::abs(gpuFar->GetTuple1(i) - exactFar->GetTuple1(i)) / spacing });
+      }
+    }
+    const std::vector<unsigned char> own = SlicemapTest::Occupancy(exact->GetOutput());
+    const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
+    vtkIdType ownDiffer = own.size() == mine.size() ? 0 : -1;
+    for (size_t i = 0; ownDiffer >= 0 && i < own.size(); ++i)
+    {
+      ownDiffer += (own[i] != 0) != (mine[i] != 0);
+    }
+
+    // 3. the structured grid and the packed output
+    bool gridOk = true;
+    vtkStructuredGrid* structured = gpu->GetAdaptiveOutput();
+    const int au = c.Axis == 0 ? 1 : 0, av = c.Axis == 2 ? 1 : 2;
+    if (structured->GetNumberOfPoints() != static_cast<vtkIdType>(mine.size()) ||
+      !structured->GetPointData()->GetScalars() ||
+      structured->GetPointData()->GetScalars()->GetNumberOfTuples() !=
+        static_cast<vtkIdType>(mine.size()) ||
+      !gpu->GetPackedOutput()->GetFieldData()->GetArray("ColumnNear"))
+    {
+      gridOk = false;
+    }
+    else
+    {
+      // a few voxels: the point is at its column's center line, at the center
+      // of its slice of [near, far]
+      const int nu = c.Dims[au];
+      for (vtkIdType id = 0; id < static_cast<vtkIdType>(mine.size()); id += 997)
+      {
+        const int index[3] = { static_cast<int>(id % c.Dims[0]),
+          static_cast<int>((id / c.Dims[0]) % c.Dims[1]),
+          static_cast<int>(id / (static_cast<vtkIdType>(c.Dims[0]) * c.Dims[1])) };
+        const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
+        const double n = gpuNear->GetTuple1(column), f = gpuFar->GetTuple1(column);
+        double x[3];
+        structured->GetPoint(id, x);
+        double expected[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          expected[a] =
+            bounds[2 * a] + (index[a] + 0.5) * (bounds[2 * a + 1] - bounds[2 * a]) / c.Dims[a];
+        }
+        expected[c.Axis] = n + (index[c.Axis] + 0.5) * (f - n) / c.Dims[c.Axis];
+        for (int a = 0; a < 3; ++a)
+        {
+          const double extent = bounds[2 * a + 1] - bounds[2 * a];
+          gridOk = gridOk && std::abs(x[a] - expected[a]) <= 1e-5 * extent;
+        }
+      }
+    }
+
+    char dims[32];
+    std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
+    const bool bad = r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
+      rangeError < 0 || rangeError > RangeUlps * *std::max_element(c.Dims, c.Dims + 3) || ownDiffer < 0 || !gridOk;
+    std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld%s\n",
+      c.Mesh.c_str(), dims, "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", rangeError,
+      static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
+      static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
+      static_cast<long long>(ownDiffer), bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
+    failures += bad;
+  }
+  gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
+
+  // 4. refused combinations
+  gpu->SetInputData(sphere);
+  gpu->SetDimensions(16, 16, 16);
+  gpu->SetModeToConservative();
+  const std::string conservative = ErrorOf(gpu);
+  gpu->SetModeToSolid();
+  gpu->FuseAxesOn();
+  const std::string fused = ErrorOf(gpu);
+  gpu->FuseAxesOff();
+  vtkNew<vtkDoubleArray> shortNear, shortFar;
+  shortNear->SetNumberOfValues(10);
+  shortFar->SetNumberOfValues(10);
+  gpu->SetColumnRanges(shortNear, shortFar);
+  const std::string wrongSize = ErrorOf(gpu);
+  vtkNew<vtkDoubleArray> inverted, zeros;
+  inverted->SetNumberOfValues(256);
+  zeros->SetNumberOfValues(256);
+  inverted->Fill(1.0);
+  zeros->Fill(0.0);
+  gpu->SetColumnRanges(inverted, zeros);
+  const std::string nearAboveFar = ErrorOf(gpu);
+  gpu->SetColumnRanges(nullptr, zeros);
+  const std::string oneSided = ErrorOf(gpu);
+  gpu->SetColumnRanges(nullptr, nullptr);
+  const std::string fine = ErrorOf(gpu);
+  const struct
+  {
+    const std::string& Text;
+    const char* Expected;
+  } refusals[] = { { conservative, "conservative mode needs the uniform grid" },
+    { fused, "FuseAxes needs the uniform grid" }, { wrongSize, "one value per column" },
+    { nearAboveFar, "near <= far" }, { oneSided, "both the near and the far" } };
+  for (const auto& refusal : refusals)
+  {
+    if (refusal.Text.find(refusal.Expected) == std::string::npos)
+    {
+      std::printf("expected an error containing '%s', got '%s'\n", refusal.Expected,
+        refusal.Text.c_str());
+      ++failures;
+    }
+  }
+  if (!fine.empty() || SlicemapTest::CountOccupied(gpu->GetOutput()) == 0)
+  {
+    std::printf("the sphere after the refusals: '%s'\n", fine.c_str());
+    ++failures;
+  }
+  if (failures)
+  {
+    std::printf("%d adaptive check(s) failed\n", failures);
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
