@@ -40,6 +40,7 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
     this->ModelBounds[2 * i] = 0.0;
     this->ModelBounds[2 * i + 1] = -1.0;
   }
+  this->BoundsPadding = 1.0;
   this->Mode = SURFACE;
   this->SlicingAxis = 2;
   this->GenerateOccupancy = 1;
@@ -184,14 +185,15 @@ bool vtkSlicemapVoxelizerBase::ResolveGrid(
   {
     input->GetPoints()->GetBounds(bounds);
   }
-  // one voxel of padding on each side; flat axes borrow the largest voxel size
+  // BoundsPadding voxels on each side; flat axes borrow the largest voxel size
   double spacing[3];
   double largest = 0.0;
   for (int a = 0; a < 3; ++a)
   {
     const double extent = bounds[2 * a + 1] - bounds[2 * a];
     const int n = grid.Dims[a];
-    spacing[a] = n >= 3 ? extent / (n - 2) : 2.0 * extent / n;
+    const double usable = n - 2.0 * this->BoundsPadding;
+    spacing[a] = usable >= 1.0 ? extent / usable : 2.0 * extent / n;
     largest = std::max(largest, spacing[a]);
   }
   if (!(largest > 0.0) || !std::isfinite(largest))
@@ -734,6 +736,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
      << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
      << ", " << this->ModelBounds[5] << ")\n";
+  os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";
   os << indent << "GenerateOccupancy: " << this->GenerateOccupancy << "\n";

@@ -46,7 +46,7 @@
  * volume inside is sum_c count_c h_c times the column's cross-section area.
  *
  * Bounds default to the input's bounds grown by one voxel on every side, so
- * nothing touches the border; user bounds clip what lies outside. All grid
+ * nothing touches the border (BoundsPadding; 0 for tight bounds); user bounds clip what lies outside. All grid
  * arithmetic is done in double. Bad input (NaN or infinite coordinates,
  * non-positive dims, a grid larger than this machine's memory) is refused with
  * an error before anything is allocated; empty input gives an empty volume
@@ -98,12 +98,26 @@ public:
   ///@{
   /**
    * Grid bounds (xmin, xmax, ymin, ymax, zmin, zmax). When min >= max on any
-   * axis (the default) the input's bounds are used, grown by one voxel on each
-   * side; on an axis where the input is flat its extent is taken from the
-   * largest voxel size of the other axes.
+   * axis (the default) the input's bounds are used, grown by BoundsPadding
+   * voxels on each side; on an axis where the input is flat its extent is
+   * taken from the largest voxel size of the other axes.
    */
   vtkSetVector6Macro(ModelBounds, double);
   vtkGetVector6Macro(ModelBounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Voxels added on each side of the input's bounds when ModelBounds are not
+   * given (default 1, so that nothing touches the border; >= 0). 0 gives the
+   * scene's tight bounds, every voxel inside them: then a surface crossing
+   * exactly on the upper bound of the slicing axis (a flat top face) lies
+   * past the half-open last slice and is not set in surface mode (solid and
+   * conservative mode are unaffected). Axes of fewer than 2 * padding + 1
+   * voxels keep the input in their middle half.
+   */
+  vtkSetClampMacro(BoundsPadding, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BoundsPadding, double);
   ///@}
 
   ///@{
@@ -311,6 +325,7 @@ protected:
 
   int Dimensions[3];
   double ModelBounds[6];
+  double BoundsPadding;
   int Mode;
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;

@@ -235,7 +235,32 @@ void main()
   vec2 lo = first, hi = last + 1.0;
   vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
   vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
-  for (int i = 0; i < 4; ++i)
+  // A single row or column of pixels (most triangles of a dense mesh): one
+  // thin triangle through its pixel centers and no others, instead of two.
+  int count = 4;
+  vec2 size = hi - lo;
+  if (size.y == 1.0)
+  {
+    corners[0] = vec2(lo.x, lo.y + 0.25);
+    corners[1] = vec2(lo.x + 2.0 * size.x, lo.y + 0.25);
+    corners[2] = vec2(lo.x, lo.y + 0.75);
+    count = 3;
+  }
+  else if (size.x == 1.0)
+  {
+    corners[0] = vec2(lo.x + 0.25, lo.y);
+    corners[1] = vec2(lo.x + 0.25, lo.y + 2.0 * size.y);
+    corners[2] = vec2(lo.x + 0.75, lo.y);
+    count = 3;
+  }
+  if (count == 3)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      corners[i] = corners[i] / tileSize * 2.0 - 1.0;
+    }
+  }
+  for (int i = 0; i < count; ++i)
   {
     p0 = a;
     p1 = b;

@@ -3,12 +3,15 @@
 exact CGAL reference on the same grid.
 
 Modes: surface (one axis), surface fused over x, y, z (OR), conservative;
-solid (one axis) and solid fused (2-of-3 vote). For the surface family the
+solid (one axis), solid fused (2-of-3 vote), and solid on the adaptive grid
+(each column's slices spread between its near and far crossing) with the same
+dims and, at the same bit budget, with 2N x 2N x N/4 dims. For the surface family the
 reference is the exact conservative shell (every voxel a triangle touches):
 "missed" is the fraction of it a mode does not set, "extra" the fraction it
 sets outside it, IoU their overlap. For the solid family the reference is the
-exact solid on the same grid (IoU, FP, FN) and the volume error is the solid
-count times the voxel volume against vtkMassProperties' volume of the mesh.
+exact solid on the same grid (IoU, FP, FN; adaptive: the exact adaptive grid)
+and the volume error is the solid count times the voxel volume (adaptive: the
+sum of each column's solid slices) against vtkMassProperties' volume.
 Seconds are medians of --repeat runs of the "voxelize" stage (GL context
 excluded); memory is the peak RSS the run added (MiB).
 
@@ -26,16 +29,19 @@ import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
+from slicemap.cli import adaptive_volume
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchmark_voxelize import gl_renderer, reset_peak, rss_mib  # noqa: E402
 
-MODES = [  # name, filter mode, fuse
-    ("surface", 0, False),
-    ("surface xyz", 0, True),
-    ("conservative", 2, False),
-    ("solid", 1, False),
-    ("solid xyz", 1, True),
+MODES = [  # name, filter mode, fuse, grid (0 uniform, 1 adaptive, 2 adaptive 2N x 2N x N/4)
+    ("surface", 0, False, 0),
+    ("surface xyz", 0, True, 0),
+    ("conservative", 2, False, 0),
+    ("solid", 1, False, 0),
+    ("solid xyz", 1, True, 0),
+    ("solid adaptive", 1, False, 1),
+    ("solid adaptive 2Nx2NxN/4", 1, False, 2),
 ]
 
 
@@ -43,12 +49,14 @@ def occupancy(filt):
     return vtk_to_numpy(filt.GetOutput().GetPointData().GetScalars()).astype(bool)
 
 
-def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1):
+def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1, adaptive=False):
     filt = cls()
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetMode(mode)
     filt.SetFuseAxes(fuse)
+    filt.SetGridType(1 if adaptive else 0)
+    filt.GenerateAdaptiveGridOff()
     filt.CheckClosedOff()
     if bounds:
         filt.SetModelBounds(*bounds)
@@ -91,6 +99,9 @@ def main():
     for mode in (0, 1, 2):
         warm.SetMode(mode)
         warm.Update()
+    warm.SetMode(1)
+    warm.SetGridTypeToAdaptive()
+    warm.Update()
 
     rows, curves = [], {}
     for name, mesh in meshes:
@@ -104,22 +115,27 @@ def main():
             shell = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 2, False,
                                   bounds)[0])
             voxel = np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / n for a in range(3)])
-            for label, mode, fuse in MODES:
-                filt, seconds, memory, _ = run(slicemap.vtkSlicemapVoxelizer, mesh, dims, mode,
-                                               fuse, bounds, args.repeat)
+            for label, mode, fuse, grid in MODES:
+                grid_dims = (2 * n, 2 * n, max(1, n // 4)) if grid == 2 else dims
+                # the 2N x 2N x N/4 grid has the same bounds along z (empty columns only)
+                filt, seconds, memory, _ = run(slicemap.vtkSlicemapVoxelizer, mesh, grid_dims,
+                                               mode, fuse, bounds, args.repeat, grid > 0)
                 mine = occupancy(filt)
                 if mode == 1:
-                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 1, fuse,
-                                        bounds)[0])
+                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, grid_dims, 1,
+                                        fuse, bounds, adaptive=grid > 0)[0])
                 else:
                     ref = shell
                 fn = int((ref & ~mine).sum())
                 fp = int((mine & ~ref).sum())
                 iou = (mine & ref).sum() / max(1, (mine | ref).sum())
-                volume_error = (abs(mine.sum() * voxel - true_volume) / true_volume
+                estimate = adaptive_volume(filt) if grid else mine.sum() * voxel
+                volume_error = (abs(estimate - true_volume) / true_volume
                                 if mode == 1 else None)
                 error = volume_error if mode == 1 else fn / max(1, ref.sum())
-                rows.append((name, mesh.GetNumberOfCells(), f"{n}^3", label, seconds, memory,
+                rows.append((name, mesh.GetNumberOfCells(),
+                             f"{n}^3" + (f" ({'x'.join(map(str, grid_dims))})" if grid == 2
+                                         else ""), label, seconds, memory,
                              iou, fn, fp, volume_error))
                 curves.setdefault((name, label), []).append((seconds, error))
 
@@ -147,7 +163,7 @@ def main():
 
         fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
         styles = {"surface": "o-", "surface xyz": "s-", "conservative": "^-", "solid": "o-",
-                  "solid xyz": "s-"}
+                  "solid xyz": "s-", "solid adaptive": "d--", "solid adaptive 2Nx2NxN/4": "v:"}
         colors = {m[0]: c for m, c in zip(meshes, ("C0", "C1", "C2"))}
         for (name, label), points in curves.items():
             ax = right if label.startswith("solid") else left

@@ -61,7 +61,12 @@ def build_parser():
                           "side of the bounds)")
     vox.add_argument("--bounds", nargs=6, type=_finite, default=None,
                      metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-                     help="grid bounds (default: the input's, grown by one voxel a side)")
+                     help="grid bounds (default: the input's, grown by --padding voxels a "
+                          "side)")
+    vox.add_argument("--padding", type=float, default=1.0, metavar="VOXELS",
+                     help="voxels added on each side of the input's bounds (default 1; 0: "
+                          "tight bounds, where a surface crossing exactly on the upper bound "
+                          "is not set)")
     vox.add_argument("--mode", choices=["surface", "solid", "conservative"], default=None,
                      help="surface (OR), solid (XOR parity) or conservative (every voxel a "
                           "triangle touches); default solid for the built-in scene, surface "
@@ -289,6 +294,8 @@ def voxelize(args):
     if not adaptive and not args.output.lower().endswith(".vti"):
         raise UsageError(f"{args.output}: the output must end in .vti")
     _check_bounds(args.bounds)
+    if not args.padding >= 0.0:
+        raise UsageError(f"--padding {args.padding} must be >= 0")
     t0 = time.perf_counter()
     if args.input is None:
         mesh = default_scene()
@@ -312,6 +319,7 @@ def voxelize(args):
     filt.SetDimensions(*(args.dims or default_dims(args.bounds or mesh.GetBounds())))
     if args.bounds:
         filt.SetModelBounds(*args.bounds)
+    filt.SetBoundsPadding(args.padding)
     filt.SetMode(MODES[mode])
     axis = args.axis if args.axes in (None, "xyz") else args.axes
     filt.SetSlicingAxis(AXES[axis])

@@ -13,6 +13,7 @@
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct Case
   int Axis;
   int Mode;
   int TileLimit = 0;
+  double Padding = 1.0; // BoundsPadding: 0 = the input's tight bounds
 };
 }
 
@@ -79,6 +81,9 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
     // tiles of 16 x 16 pixels, unaligned with the image
     { "bunny00", bunny, { 50, 37, 40 }, 2, V, 16 },
     { "torus", torus, { 45, 30, 29 }, 1, S, 16 },
+    // tight bounds: the grid is the input's bounding box
+    { "bunny00", bunny, { 64, 64, 64 }, 2, V, 0, 0.0 },
+    { "torus", torus, { 40, 50, 30 }, 0, S, 0, 0.0 },
   };
 
   vtkNew<vtkSlicemapVoxelizer> gpu; // one context for every case
@@ -91,7 +96,23 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
     gpu->SetSlicingAxis(c.Axis);
     gpu->SetMode(c.Mode);
     gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
+    gpu->SetBoundsPadding(c.Padding);
     const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
+    if (c.Padding == 0.0)
+    {
+      double grid[6], input[6];
+      gpu->GetGridBounds(grid);
+      c.Data->GetBounds(input);
+      for (int i = 0; i < 6; ++i)
+      {
+        if (std::abs(grid[i] - input[i]) > 1e-12 * (input[2 * (i / 2) + 1] - input[2 * (i / 2)]))
+        {
+          std::printf("tight bounds: grid bound %d is %.17g, the input's %.17g\n", i, grid[i],
+            input[i]);
+          ++failures;
+        }
+      }
+    }
     char dims[32];
     std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
     std::printf("%-20s %-16s %-4c %-8s %10lld %10lld %8lld %6lld%s\n", c.Mesh.c_str(), dims,
