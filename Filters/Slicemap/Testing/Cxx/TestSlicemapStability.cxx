@@ -11,12 +11,23 @@
 // when the grid moves by 1/100 voxel along an axis). Conservative: no false
 // negatives, and every false positive (the GPU dilates boxes by about 1e-3
 // voxel) is a voxel whose exact value changes when the grid moves by 1/200.
+// The adaptive grid (surface and solid, "a-surf" and "a-solid") runs every
+// case too: no disagreement outside ties against the exact reference on the
+// GPU's column ranges, and the GPU's ranges within 64 float ulps of the
+// largest grid size of the exact ones, or within 16 double ulps of the
+// coordinates where those are larger: far from the origin the world
+// coordinates of the ranges are themselves rounded (torus 1e-3 at 1e8:
+// 2e-3 slices). Column "FP" then holds the largest range difference in
+// uniform slices, times 1e6.
 // The table states the measured disagreement of each case.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkSlicemapExactVoxelizer.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -25,6 +36,8 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -162,17 +175,20 @@ int TestSlicemapStability(int, char*[])
 
   vtkNew<vtkSlicemapVoxelizer> gpu;
   gpu->CheckClosedOff(); // the duplicated cases are non-manifold on purpose
-  const char* modes[] = { "surface", "solid", "conserv." };
+  const char* modes[] = { "surface", "solid", "conserv.", "a-surf", "a-solid" };
   int failures = 0;
   std::printf("%-24s %-12s %-4s %-8s %8s %8s %7s %5s %5s\n", "case", "dims", "axis", "mode",
     "exact", "gpu", "differ", "ties", "FP");
   for (const Case& c : cases)
   {
-    for (int mode = 0; mode < 3; ++mode)
+    for (int mode = 0; mode < 5; ++mode)
     {
+      const bool adaptive = mode >= 3;
       gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
       gpu->SetSlicingAxis(c.Axis);
-      gpu->SetMode(mode);
+      gpu->SetMode(adaptive ? mode - 3 : mode);
+      gpu->SetGridType(adaptive ? vtkSlicemapVoxelizer::ADAPTIVE_GRID
+                                : vtkSlicemapVoxelizer::UNIFORM_GRID);
       gpu->SetModelBounds(c.Bounds);
       // conservative: a false positive must be excused by a 1/200-voxel move
       const bool conservative = mode == vtkSlicemapVoxelizer::CONSERVATIVE;
@@ -192,6 +208,38 @@ int TestSlicemapStability(int, char*[])
           fp += mine[i] && !exact[i];
         }
         bad = bad || fn != 0;
+      }
+      if (adaptive && r.Disagreements >= 0)
+      {
+        // the GPU's column ranges against the exact reference's own
+        double bounds[6];
+        gpu->GetGridBounds(bounds);
+        vtkNew<vtkSlicemapExactVoxelizer> exact;
+        exact->SetInputData(c.Mesh);
+        exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+        exact->SetSlicingAxis(c.Axis);
+        exact->SetMode(mode - 3);
+        exact->SetGridTypeToAdaptive();
+        exact->CheckClosedOff();
+        exact->SetModelBounds(bounds);
+        exact->Update();
+        const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
+        double error = 0;
+        for (const char* name : { "ColumnNear", "ColumnFar" })
+        {
+          vtkDataArray* mine = gpu->GetOutput()->GetFieldData()->GetArray(name);
+          vtkDataArray* theirs = exact->GetOutput()->GetFieldData()->GetArray(name);
+          for (vtkIdType i = 0; mine && theirs && i < mine->GetNumberOfTuples(); ++i)
+          {
+            error = std::max(error, std::abs(mine->GetTuple1(i) - theirs->GetTuple1(i)) / spacing);
+          }
+        }
+        fp = static_cast<long long>(std::llround(1e6 * error));
+        const double magnitude =
+          std::max(std::abs(bounds[2 * c.Axis]), std::abs(bounds[2 * c.Axis + 1]));
+        const double tolerance = std::max(64.0 * 0x1p-24 * *std::max_element(c.Dims, c.Dims + 3),
+          16.0 * 0x1p-52 * magnitude / spacing);
+        bad = bad || !(error <= tolerance);
       }
       char dims[32];
       std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
