@@ -16,7 +16,9 @@
  *  - Conservative mode (OR): a triangle sets every voxel whose closed box
  *    [u, u+1] x [v, v+1] x [k, k+1] it touches, found by clipping it to each
  *    pixel's prism; the box is dilated by 1e-3 (plus the float rounding of the
- *    grid's size) so that no touching triangle is lost to rounding.
+ *    grid's size) so that no touching triangle is lost to rounding. A
+ *    triangle whose pixels form one row or column (most of a dense mesh's)
+ *    is drawn as one thin triangle through their centers, not a quad.
  *  - Adaptive (deformed) grid, as in the paper: ComputeColumnRanges() finds
  *    each column's near and far crossing depth (a GL_MIN-blended float pass
  *    with the same coverage and depth as the surface pass), and

@@ -17,6 +17,18 @@ Example
 >>> vox.Update()
 >>> vox.GetOutput().GetPointData().GetArray("Occupancy").GetName()
 'Occupancy'
+
+The adaptive (deformed) grid spreads each column's slices between its near and
+far surface depth; output 2 is a vtkStructuredGrid at the true depths, and
+``slicemap.cli.adaptive_volume`` turns a solid one into a volume:
+
+>>> vox.SetGridTypeToAdaptive()
+>>> vox.Update()
+>>> vox.GetAdaptiveOutput().GetNumberOfPoints()
+262144
+>>> from slicemap.cli import adaptive_volume
+>>> round(adaptive_volume(vox), 2)  # the source's 8 x 8 polyhedron, not 4/3 pi 0.5^3
+0.45
 """
 # The GL implementation and the modules our classes derive from must be
 # loaded first, as `import vtk` does.

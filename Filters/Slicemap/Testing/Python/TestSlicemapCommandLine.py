@@ -151,6 +151,29 @@ class TestCommandLine(unittest.TestCase):
             self.assertEqual(code, 1)
             self.assertIn(message, stderr)
 
+    def test_padding(self):
+        from slicemap import vtkSlicemapOFFReader
+
+        reader = vtkSlicemapOFFReader()
+        reader.SetFileName(BUNNY)
+        reader.Update()
+        tight = reader.GetOutput().GetBounds()
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("tight.vti"),
+                                        "--dims", "30", "31", "32", "--padding", "0", "--stats")
+        self.assertEqual(code, 0, stderr)
+        bounds = last_json(stdout)["bounds"]
+        for mine, theirs in zip(bounds, tight):
+            self.assertAlmostEqual(mine, theirs, delta=1e-12)
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("padded.vti"),
+                                        "--dims", "30", "31", "32", "--padding", "2", "--stats")
+        self.assertEqual(code, 0, stderr)
+        padded = last_json(stdout)["bounds"]
+        self.assertAlmostEqual(padded[1] - padded[0], (tight[1] - tight[0]) * 30 / 26)
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("bad.vti"),
+                                        "--padding", "-1")
+        self.assertEqual(code, 1)
+        self.assertIn("--padding -1.0 must be >= 0", stderr)
+
     def test_volume_adaptive(self):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
         from slicemap import vtkSlicemapOFFReader

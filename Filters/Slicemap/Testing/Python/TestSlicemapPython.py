@@ -42,6 +42,13 @@ class TestSlicemapPython(unittest.TestCase):
         self.assertLess(volume, 4.19)
         self.assertLessEqual(differ, occupied // 2000, f"{differ} voxels differ")
 
+    def test_package_examples(self):
+        import doctest
+
+        result = doctest.testmod(slicemap)
+        self.assertGreater(result.attempted, 0)
+        self.assertEqual(result.failed, 0)
+
     def test_packed_output(self):
         f = slicemap.vtkSlicemapVoxelizer()
         f.SetInputData(sphere_mesh())
