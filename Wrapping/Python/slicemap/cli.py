@@ -93,8 +93,9 @@ def build_parser():
                                         "side, cubic voxels)")
     vol.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
                      help="uniform: count solid voxels; adaptive: each column's slices spread "
-                          "between its near and far depth (the bracket still comes from the "
-                          "uniform grid)")
+                          "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
+                          "same bits, spent on columns); the bracket comes from the uniform "
+                          "grid")
     vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
     vol.add_argument("--stats", action="store_true",
                      help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
@@ -120,7 +121,7 @@ def adaptive_volume(filt):
     return area * float((counts * (far - near)).sum()) / (nx, ny, nz)[axis]
 
 
-def estimate_volume(mesh, dims, backend="gpu", grid="uniform"):
+def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
     The uniform estimate counts voxels whose center is inside (solid mode); the
@@ -129,7 +130,7 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform"):
     lies wholly inside or outside, so the true volume lies in [lower, upper]:
     lower = solid voxels no triangle touches, upper = lower + every touched
     voxel; error_bound = the larger distance from the estimate to either end.
-    Returns a dict.
+    The adaptive estimate uses `adaptive_dims` (default `dims`). Returns a dict.
     """
     import numpy as np
     import slicemap
@@ -162,10 +163,11 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform"):
     inside, shell = volumes["solid"], volumes["conservative"]
     uniform = float(inside.sum()) * voxel
     estimate = uniform
+    adaptive_dims = list(adaptive_dims or dims)
     if grid == "adaptive":
         filt = cls()
         filt.SetInputData(mesh)
-        filt.SetDimensions(*dims)
+        filt.SetDimensions(*adaptive_dims)
         filt.SetModeToSolid()
         filt.SetGridTypeToAdaptive()
         filt.GenerateAdaptiveGridOff()
@@ -182,7 +184,8 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform"):
     upper = lower + float(shell.sum()) * voxel
     return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
             "lower": lower, "upper": upper, "uniform_volume": uniform, "voxel_volume": voxel,
-            "dims": list(dims), "bounds": bounds, "open_edges": open_edges,
+            "dims": list(dims), **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
+            "bounds": bounds, "open_edges": open_edges,
             "voxelize_seconds": seconds}
 
 
@@ -195,7 +198,9 @@ def volume(args):
     except MeshError as error:
         raise UsageError(str(error))
     dims = args.dims or default_dims(mesh.GetBounds())
-    result = estimate_volume(mesh, dims, args.backend, args.grid)
+    # the adaptive default: the uniform grid's bits, on four times the columns
+    adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
+    result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims)
     if result["open_edges"] > 0:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined", file=sys.stderr)

@@ -194,6 +194,14 @@ class TestCommandLine(unittest.TestCase):
         self.assertGreaterEqual(result["upper"], true_volume)
         self.assertLessEqual(abs(result["volume"] - true_volume), result["error_bound"])
         self.assertLess(abs(result["volume"] - true_volume), 0.01 * true_volume)
+        # default: the uniform default's bits on 2NX x 2NY x NZ/4
+        code, stdout, stderr = slicemap("volume", BUNNY, "--grid", "adaptive", "--stats")
+        self.assertEqual(code, 0, stderr)
+        result = last_json(stdout)
+        nx, ny, nz = result["dims"]
+        self.assertEqual(result["adaptive_dims"], [2 * nx, 2 * ny, nz // 4])
+        self.assertLessEqual(abs(result["volume"] - true_volume), result["error_bound"])
+        self.assertLess(abs(result["volume"] - true_volume), 1e-3 * true_volume)
 
     def test_volume(self):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
