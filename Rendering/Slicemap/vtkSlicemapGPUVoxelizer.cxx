@@ -205,6 +205,10 @@ std::string FragmentSource(bool adaptive, bool ranges)
     "\n#define RANGES " + (ranges ? "1" : "0") + "\n" + FragmentShaderBody;
 }
 
+// The uniform slicemap's fragment shader, whole (for callers that want the source).
+const std::string UniformFragmentShader = FragmentSource(false, false);
+const char* const FragmentShader = UniformFragmentShader.c_str();
+
 // Conservative coverage (mode CONSERVATIVE): a voxel is set when the triangle
 // touches its closed box. The geometry shader emits the rectangle of pixels
 // whose (slightly dilated) squares meet the triangle's bounding box, parallel
@@ -798,7 +802,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
 
   const bool conservative = mode == CONSERVATIVE;
   const bool adaptive = ranges != nullptr;
-  const std::string fragment = FragmentSource(adaptive, false);
+  const std::string fragment = adaptive ? FragmentSource(true, false) : std::string(FragmentShader);
   vtkShaderProgram* program = nullptr;
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader,
