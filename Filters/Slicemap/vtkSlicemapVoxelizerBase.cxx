@@ -283,6 +283,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->ExcludedSeconds = 0.0;
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
+  this->SolidVolume = -1.0;
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
@@ -515,6 +516,30 @@ int vtkSlicemapVoxelizerBase::RequestData(
       occupied += count;
     });
     this->NumberOfOccupiedVoxels = occupied;
+  }
+  if (this->Mode == SOLID)
+  {
+    const double area = grid.Spacing(grid.AxisU()) * grid.Spacing(grid.AxisV());
+    if (adaptive)
+    {
+      // each column: its solid slices times its own slice thickness
+      const vtkIdType wordsPerColumn = grid.WordsPerColumn();
+      double sum = 0.0;
+      for (vtkIdType c = 0; c < numColumns; ++c)
+      {
+        vtkIdType count = 0;
+        for (vtkIdType w = 0; w < wordsPerColumn; ++w)
+        {
+          count += __builtin_popcount(words[w * numColumns + c]);
+        }
+        sum += count * (farDepths[c] - nearDepths[c]);
+      }
+      this->SolidVolume = area * sum / grid.NS();
+    }
+    else
+    {
+      this->SolidVolume = area * grid.Spacing(grid.Axis) * this->NumberOfOccupiedVoxels;
+    }
   }
   int extent[6];
   double origin[3], spacing[3];
@@ -751,6 +776,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
+  os << indent << "SolidVolume: " << this->SolidVolume << "\n";
   for (const auto& stage : this->Stages)
   {
     os << indent << "Stage " << stage.first << ": " << stage.second << " s\n";

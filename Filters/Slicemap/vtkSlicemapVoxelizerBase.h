@@ -263,6 +263,15 @@ public:
   ///@}
 
   /**
+   * Volume inside, from the last solid update: the solid voxels times the
+   * voxel volume (uniform grid), or the sum over columns of their solid
+   * slices times the column's slice thickness and cross-section (adaptive
+   * grid). For a guaranteed bracket see `slicemap volume`. -1 after a
+   * surface or conservative update.
+   */
+  vtkGetMacro(SolidVolume, double);
+
+  /**
    * The grid of the last update (bounds resolved).
    */
   void GetGridBounds(double bounds[6]);
@@ -340,6 +349,7 @@ protected:
   vtkIdType NumberOfNonManifoldEdges = -1;
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
+  double SolidVolume = -1.0;
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;

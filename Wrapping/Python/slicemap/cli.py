@@ -103,22 +103,13 @@ def build_parser():
 
 
 def adaptive_volume(filt):
-    """Volume inside from an updated adaptive-grid solid voxelizer: each column
-    holds count_c solid slices of thickness (far_c - near_c) / ns, times the
-    column's cross-section area."""
-    import numpy as np
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    image = filt.GetOutput()
-    nx, ny, nz = image.GetDimensions()
-    axis = filt.GetSlicingAxis()
-    occupancy = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
-    counts = occupancy.sum(axis=2 - axis, dtype=np.int64).ravel()
-    near = vtk_to_numpy(image.GetFieldData().GetArray("ColumnNear"))
-    far = vtk_to_numpy(image.GetFieldData().GetArray("ColumnFar"))
-    spacing = image.GetSpacing()
-    area = float(np.prod([spacing[a] for a in range(3) if a != axis]))
-    return area * float((counts * (far - near)).sum()) / (nx, ny, nz)[axis]
+    """Volume inside from an updated solid voxelizer (GetSolidVolume()): on the
+    adaptive grid each column holds count_c solid slices of thickness
+    (far_c - near_c) / ns, times the column's cross-section area."""
+    volume = filt.GetSolidVolume()
+    if volume < 0:
+        raise UsageError("the volume needs a solid voxelization")
+    return volume
 
 
 def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):

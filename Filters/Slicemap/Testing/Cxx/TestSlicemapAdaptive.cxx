@@ -12,12 +12,20 @@
 //    reported too (the float ranges move slices by ~1e-6 of a slice).
 // 3. The structured grid (output 2): one point a voxel, at its column's depth,
 //    with the same occupancy; the packed output carries the ranges.
-// 4. Refused combinations give errors: conservative, FuseAxes, bad ranges.
+// 4. Solid volume (GetSolidVolume: each column's solid slices times its
+//    slice thickness): the GPU's equals the exact reference's on the same
+//    ranges (relative 1e-9, no voxel differs), and, as a sanity check, within
+//    1% of vtkMassProperties (the columns sample the cross-section: 0.56% on
+//    the 50 x 37-column bunny, 0.34% on the 20 x 24-column sphere, at most
+//    0.07% on the others; column "volume"); the uniform grid's
+//    volume is the voxel count times the voxel volume.
+// 5. Refused combinations give errors: conservative, FuseAxes, bad ranges.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkMassProperties.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -99,8 +107,8 @@ int TestSlicemapAdaptive(int argc, char* argv[])
   gpu->CheckClosedOff();
   gpu->GeneratePackedSlicemapOn();
   int failures = 0;
-  std::printf("%-10s %-14s %-4s %-8s %12s %10s %10s %8s %6s %10s\n", "mesh", "dims", "axis",
-    "mode", "range err", "exact", "gpu", "differ", "ties", "own-ranges");
+  std::printf("%-10s %-14s %-4s %-8s %12s %10s %10s %8s %6s %10s %9s\n", "mesh", "dims", "axis",
+    "mode", "range err", "exact", "gpu", "differ", "ties", "own-ranges", "volume");
   for (const Case& c : cases)
   {
     gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
@@ -189,20 +197,53 @@ int TestSlicemapAdaptive(int argc, char* argv[])
       }
     }
 
+    // 4. volume: GPU against exact on the GPU's ranges, and against the mesh
+    bool volumeOk = true;
+    double volumeError = 0.0; // relative, against the mesh
+    if (c.Mode == V)
+    {
+      vtkNew<vtkSlicemapExactVoxelizer> same;
+      same->SetInputData(c.Data);
+      same->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+      same->SetSlicingAxis(c.Axis);
+      same->SetModeToSolid();
+      same->SetGridTypeToAdaptive();
+      same->CheckClosedOff();
+      same->SetModelBounds(bounds);
+      same->SetColumnRanges(gpuNear, gpuFar);
+      same->Update();
+      vtkNew<vtkMassProperties> mass;
+      mass->SetInputData(c.Data);
+      mass->Update();
+      const double mine = gpu->GetSolidVolume(), theirs = same->GetSolidVolume();
+      volumeError = (mine - mass->GetVolume()) / mass->GetVolume();
+      volumeOk = (r.Disagreements > 0 || std::abs(mine - theirs) <= 1e-9 * theirs) &&
+        std::abs(mine - mass->GetVolume()) <= 0.01 * mass->GetVolume();
+      if (!volumeOk)
+      {
+        std::printf("volume: gpu %.9g, exact %.9g, mesh %.9g\n", mine, theirs, mass->GetVolume());
+      }
+    }
+    else
+    {
+      volumeOk = gpu->GetSolidVolume() == -1.0;
+    }
+
     char dims[32];
     std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
-    const bool bad = r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
+    const bool bad = !volumeOk || r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
       rangeError < 0 || rangeError > RangeUlps * *std::max_element(c.Dims, c.Dims + 3) || ownDiffer < 0 || !gridOk;
-    std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld%s\n",
+    std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld %8.3f%%%s\n",
       c.Mesh.c_str(), dims, "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", rangeError,
       static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
       static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
-      static_cast<long long>(ownDiffer), bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
+      static_cast<long long>(ownDiffer), 100.0 * volumeError,
+      bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
     failures += bad;
   }
   gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
 
-  // 4. refused combinations
+  // 5. refused combinations
   gpu->SetInputData(sphere);
   gpu->SetDimensions(16, 16, 16);
   gpu->SetModeToConservative();
@@ -242,6 +283,20 @@ int TestSlicemapAdaptive(int argc, char* argv[])
         refusal.Text.c_str());
       ++failures;
     }
+  }
+  // the uniform grid's solid volume: voxels times the voxel volume
+  gpu->SetGridTypeToUniform();
+  gpu->Update();
+  double uniformBounds[6];
+  gpu->GetGridBounds(uniformBounds);
+  const double voxel = (uniformBounds[1] - uniformBounds[0]) * (uniformBounds[3] - uniformBounds[2]) *
+    (uniformBounds[5] - uniformBounds[4]) / (16.0 * 16 * 16);
+  if (std::abs(gpu->GetSolidVolume() - voxel * gpu->GetNumberOfOccupiedVoxels()) >
+    1e-12 * gpu->GetSolidVolume())
+  {
+    std::printf("uniform solid volume %.9g, expected %.9g\n", gpu->GetSolidVolume(),
+      voxel * gpu->GetNumberOfOccupiedVoxels());
+    ++failures;
   }
   if (!fine.empty() || SlicemapTest::CountOccupied(gpu->GetOutput()) == 0)
   {
