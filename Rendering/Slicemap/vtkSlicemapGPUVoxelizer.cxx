@@ -709,8 +709,12 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
   state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.FBO);
   glDisable(GL_COLOR_LOGIC_OP); // the logic op would replace blending
 
-  const int tileW = std::min(nu, tileSize);
-  const int tileH = std::min(nv, tileSize);
+  int tileW = std::min(nu, tileSize);
+  int tileH = std::min(nv, tileSize);
+  while (static_cast<double>(tileW) * tileH * 8.0 > MaxTargetBytes && std::max(tileW, tileH) > 1)
+  {
+    (tileW >= tileH ? tileW : tileH) = (std::max(tileW, tileH) + 1) / 2;
+  }
   in.EnsureRangeTexture(1, tileW, tileH);
   glBindTexture(GL_TEXTURE_2D, 0);
   glFramebufferTexture2D(
