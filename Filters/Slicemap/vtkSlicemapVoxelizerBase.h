@@ -30,8 +30,23 @@
  * edges: holes, cracks) or by more than two (non-manifold) are counted and
  * named in a warning; parity is undefined for an open mesh.
  *
+ * GridType Adaptive (the paper's deformed grid): the (u, v) columns are the
+ * uniform grid's, but the NS slices of each column are spread evenly between
+ * its own near and far depth, the first and last crossing of its center line
+ * with the surface, so every bit lands inside the object's depth range:
+ * slice k of column c covers near_c + [k, k + 1) h_c, h_c = (far_c - near_c) /
+ * NS (the far crossing lands in the last slice). ModelBounds along the slicing
+ * axis then only place empty columns. Surface and solid keep their meaning on
+ * these slices; conservative mode and FuseAxes are refused. Output 0 holds the
+ * occupancy in index space (voxel (i, j, k) is slice k of its column) with
+ * field data "ColumnNear" and "ColumnFar" (nu nv doubles, u fastest, world
+ * coordinates; empty columns get the grid's bounds); output 2 is a
+ * vtkStructuredGrid of the voxel centers at their true positions with the
+ * same "Occupancy" point scalars and field data (GenerateAdaptiveGrid). The
+ * volume inside is sum_c count_c h_c times the column's cross-section area.
+ *
  * Bounds default to the input's bounds grown by one voxel on every side, so
- * nothing touches the border; user bounds clip what lies outside. All grid
+ * nothing touches the border (BoundsPadding; 0 for tight bounds); user bounds clip what lies outside. All grid
  * arithmetic is done in double. Bad input (NaN or infinite coordinates,
  * non-positive dims, a grid larger than this machine's memory) is refused with
  * an error before anything is allocated; empty input gives an empty volume
@@ -46,13 +61,16 @@
 
 #include "vtkFiltersSlicemapModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <cstdint> // for uint32_t
 #include <string>  // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkDataArray;
 class vtkPoints;
+class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
 
@@ -80,12 +98,26 @@ public:
   ///@{
   /**
    * Grid bounds (xmin, xmax, ymin, ymax, zmin, zmax). When min >= max on any
-   * axis (the default) the input's bounds are used, grown by one voxel on each
-   * side; on an axis where the input is flat its extent is taken from the
-   * largest voxel size of the other axes.
+   * axis (the default) the input's bounds are used, grown by BoundsPadding
+   * voxels on each side; on an axis where the input is flat its extent is
+   * taken from the largest voxel size of the other axes.
    */
   vtkSetVector6Macro(ModelBounds, double);
   vtkGetVector6Macro(ModelBounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Voxels added on each side of the input's bounds when ModelBounds are not
+   * given (default 1, so that nothing touches the border; >= 0). 0 gives the
+   * scene's tight bounds, every voxel inside them: then a surface crossing
+   * exactly on the upper bound of the slicing axis (a flat top face) lies
+   * past the half-open last slice and is not set in surface mode (solid and
+   * conservative mode are unaffected). Axes of fewer than 2 * padding + 1
+   * voxels keep the input in their middle half.
+   */
+  vtkSetClampMacro(BoundsPadding, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BoundsPadding, double);
   ///@}
 
   ///@{
@@ -100,6 +132,48 @@ public:
   void SetModeToConservative() { this->SetMode(CONSERVATIVE); }
   const char* GetModeAsString();
   ///@}
+
+  enum GridTypes
+  {
+    UNIFORM_GRID = 0,
+    ADAPTIVE_GRID = 1
+  };
+
+  ///@{
+  /**
+   * Uniform (default) or Adaptive: each column's slices spread between its own
+   * near and far crossing (see the class description).
+   */
+  vtkSetClampMacro(GridType, int, UNIFORM_GRID, ADAPTIVE_GRID);
+  vtkGetMacro(GridType, int);
+  void SetGridTypeToUniform() { this->SetGridType(UNIFORM_GRID); }
+  void SetGridTypeToAdaptive() { this->SetGridType(ADAPTIVE_GRID); }
+  const char* GetGridTypeAsString();
+  ///@}
+
+  /**
+   * Adaptive grid: use these per-column depth ranges (world coordinates along
+   * the slicing axis, nu nv tuples each, u fastest; near <= far) instead of
+   * the scene's. Crossings outside a column's range land in its first or last
+   * slice (surface) or flip from before/after it (solid). nullptr for both
+   * (the default) computes them. For comparing backends on the same slices.
+   */
+  void SetColumnRanges(vtkDataArray* nearDepths, vtkDataArray* farDepths);
+
+  ///@{
+  /**
+   * Produce the adaptive grid's vtkStructuredGrid on output 2 (default on;
+   * adaptive grids only). It costs a float point a voxel.
+   */
+  vtkSetMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  vtkGetMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  vtkBooleanMacro(GenerateAdaptiveGrid, vtkTypeBool);
+  ///@}
+
+  /**
+   * The adaptive grid (output 2): empty unless GridType is Adaptive.
+   */
+  vtkStructuredGrid* GetAdaptiveOutput();
 
   ///@{
   /**
@@ -189,6 +263,15 @@ public:
   ///@}
 
   /**
+   * Volume inside, from the last solid update: the solid voxels times the
+   * voxel volume (uniform grid), or the sum over columns of their solid
+   * slices times the column's slice thickness and cross-section (adaptive
+   * grid). For a guaranteed bracket see `slicemap volume`. -1 after a
+   * surface or conservative update.
+   */
+  vtkGetMacro(SolidVolume, double);
+
+  /**
    * The grid of the last update (bounds resolved).
    */
   void GetGridBounds(double bounds[6]);
@@ -198,6 +281,7 @@ protected:
   ~vtkSlicemapVoxelizerBase() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -210,10 +294,27 @@ protected:
     const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
 
   /**
+   * The adaptive slicemap (surface or solid): when `computeRanges`, first
+   * fill nearDepths and farDepths (grid.NU() * grid.NV() each, world
+   * coordinates) with each column's first and last crossing, +inf and -inf
+   * where none; then fill `planes` with the slices spread between them.
+   */
+  virtual bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
+    uint32_t* planes) = 0;
+
+  /**
    * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
    */
   bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes);
+
+  /**
+   * The adaptive grid's geometry (voxel centers at their columns' depths)
+   * with `occupancy` as point scalars.
+   */
+  void BuildAdaptiveGrid(const vtkSlicemapGrid& grid, const std::vector<double>& nearDepths,
+    const std::vector<double>& farDepths, vtkDataArray* occupancy, vtkStructuredGrid* output);
 
   /**
    * Count open and non-manifold edges (CheckClosed) and warn.
@@ -233,16 +334,22 @@ protected:
 
   int Dimensions[3];
   double ModelBounds[6];
+  double BoundsPadding;
   int Mode;
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;
   vtkTypeBool GeneratePackedSlicemap;
   vtkTypeBool FuseAxes;
   vtkTypeBool CheckClosed;
+  int GridType;
+  vtkTypeBool GenerateAdaptiveGrid;
+  vtkSmartPointer<vtkDataArray> ColumnNear;
+  vtkSmartPointer<vtkDataArray> ColumnFar;
   vtkIdType NumberOfOpenEdges = -1;
   vtkIdType NumberOfNonManifoldEdges = -1;
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
+  double SolidVolume = -1.0;
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;

@@ -1,5 +1,5 @@
 """Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]`` and
-``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--stats]``.
+``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
 OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats).
 
@@ -13,6 +13,7 @@ import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
 MODES = {"surface": 0, "solid": 1, "conservative": 2}
+GRIDS = {"uniform": 0, "adaptive": 1}
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -54,7 +55,8 @@ def build_parser():
     vox.add_argument("-o", "--output", required=True, metavar="OUTPUT",
                      help="volume to write, by extension: .vti (VTK XML image data), .vdb "
                           "(OpenVDB grid), .npy (numpy, shape nx ny nz) or .raw (bytes, x "
-                          "fastest, with an OUTPUT.json sidecar)")
+                          "fastest, with an OUTPUT.json sidecar); for --grid adaptive a "
+                          "structured grid (.vts)")
     vox.add_argument("--vdb-grid", choices=["bool", "fog"], default="bool",
                      help="for .vdb: a BoolGrid (default) or a fog FloatGrid")
     vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
@@ -63,7 +65,12 @@ def build_parser():
                           "side of the bounds)")
     vox.add_argument("--bounds", nargs=6, type=_finite, default=None,
                      metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-                     help="grid bounds (default: the input's, grown by one voxel a side)")
+                     help="grid bounds (default: the input's, grown by --padding voxels a "
+                          "side)")
+    vox.add_argument("--padding", type=float, default=1.0, metavar="VOXELS",
+                     help="voxels added on each side of the input's bounds (default 1; 0: "
+                          "tight bounds, where a surface crossing exactly on the upper bound "
+                          "is not set)")
     vox.add_argument("--mode", choices=["surface", "solid", "conservative"], default=None,
                      help="surface (OR), solid (XOR parity) or conservative (every voxel a "
                           "triangle touches); default solid for the built-in scene, surface "
@@ -72,6 +79,9 @@ def build_parser():
     vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
                      help="xyz: voxelize along x, y and z and combine (OR for surface and "
                           "conservative, 2-of-3 vote for solid); a single letter is --axis")
+    vox.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
+                     help="uniform, or adaptive: each column's slices spread between its own "
+                          "near and far surface depth (surface and solid mode; writes .vts)")
     vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
                      help="gpu slicemap or the exact CGAL reference")
     vox.add_argument("--picture", metavar="PNG", default=None,
@@ -85,21 +95,37 @@ def build_parser():
     vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None, help="voxels along x, y, z (default: 256 along the longest "
                                         "side, cubic voxels)")
-    vol.add_argument("--grid", choices=["uniform"], default="uniform",
-                     help="grid kind (uniform; the adaptive grid is not available yet)")
+    vol.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
+                     help="uniform: count solid voxels; adaptive: each column's slices spread "
+                          "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
+                          "same bits, spent on columns); the bracket comes from the uniform "
+                          "grid")
     vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
     vol.add_argument("--stats", action="store_true",
                      help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
     return parser
 
 
-def estimate_volume(mesh, dims, backend="gpu"):
+def adaptive_volume(filt):
+    """Volume inside from an updated solid voxelizer (GetSolidVolume()): on the
+    adaptive grid each column holds count_c solid slices of thickness
+    (far_c - near_c) / ns, times the column's cross-section area."""
+    volume = filt.GetSolidVolume()
+    if volume < 0:
+        raise UsageError("the volume needs a solid voxelization")
+    return volume
+
+
+def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
-    The estimate counts voxels whose center is inside (solid mode). A voxel that
-    no triangle touches (conservative mode) lies wholly inside or outside, so
-    the true volume lies in [lower, upper]: lower = solid voxels no triangle
-    touches, upper = lower + every touched voxel. Returns a dict.
+    The uniform estimate counts voxels whose center is inside (solid mode); the
+    adaptive one sums each column's solid slices, spread between its near and
+    far crossing. A uniform voxel that no triangle touches (conservative mode)
+    lies wholly inside or outside, so the true volume lies in [lower, upper]:
+    lower = solid voxels no triangle touches, upper = lower + every touched
+    voxel; error_bound = the larger distance from the estimate to either end.
+    The adaptive estimate uses `adaptive_dims` (default `dims`). Returns a dict.
     """
     import numpy as np
     import slicemap
@@ -130,12 +156,32 @@ def estimate_volume(mesh, dims, backend="gpu"):
             open_edges = filt.GetNumberOfOpenEdges()
     voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
     inside, shell = volumes["solid"], volumes["conservative"]
-    estimate = float(inside.sum()) * voxel
+    uniform = float(inside.sum()) * voxel
+    estimate = uniform
+    adaptive_dims = list(adaptive_dims or dims)
+    if grid == "adaptive":
+        filt = cls()
+        filt.SetInputData(mesh)
+        filt.SetDimensions(*adaptive_dims)
+        filt.SetModeToSolid()
+        filt.SetGridTypeToAdaptive()
+        filt.GenerateAdaptiveGridOff()
+        filt.CheckClosedOff()
+        filt.SetModelBounds(*bounds)
+        errors = ErrorCollector(filt)
+        filt.Update()
+        if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
+            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
+                                                        else "no output"))
+        estimate = adaptive_volume(filt)
+        seconds += filt.GetStageSeconds("voxelize")
     lower = float((inside & ~shell).sum()) * voxel
     upper = lower + float(shell.sum()) * voxel
-    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate),
-            "lower": lower, "upper": upper, "voxel_volume": voxel, "dims": list(dims),
-            "bounds": bounds, "open_edges": open_edges, "voxelize_seconds": seconds}
+    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
+            "lower": lower, "upper": upper, "uniform_volume": uniform, "voxel_volume": voxel,
+            "dims": list(dims), **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
+            "bounds": bounds, "open_edges": open_edges,
+            "voxelize_seconds": seconds}
 
 
 def volume(args):
@@ -147,7 +193,9 @@ def volume(args):
     except MeshError as error:
         raise UsageError(str(error))
     dims = args.dims or default_dims(mesh.GetBounds())
-    result = estimate_volume(mesh, dims, args.backend)
+    # the adaptive default: the uniform grid's bits, on four times the columns
+    adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
+    result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims)
     if result["open_edges"] > 0:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined", file=sys.stderr)
@@ -209,14 +257,21 @@ def _check_bounds(bounds):
 
 def voxelize(args):
     import slicemap
-    from .formats import FormatError, extension, write_volume
+    from .formats import FormatError, extension, write_structured_grid, write_volume
     from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
 
+    adaptive = args.grid == "adaptive"
     try:
-        extension(args.output)
+        if not adaptive:
+            extension(args.output)
+        elif not args.output.lower().endswith(".vts"):
+            raise FormatError(f"{args.output}: the adaptive grid is a structured grid: the "
+                              "output must end in .vts")
     except FormatError as error:
         raise UsageError(str(error))
     _check_bounds(args.bounds)
+    if not args.padding >= 0.0:
+        raise UsageError(f"--padding {args.padding} must be >= 0")
     t0 = time.perf_counter()
     if args.input is None:
         mesh = default_scene()
@@ -228,6 +283,9 @@ def voxelize(args):
             raise UsageError(str(error))
         mode = args.mode or "surface"
     read_seconds = time.perf_counter() - t0
+    if adaptive and (mode == "conservative" or args.axes == "xyz"):
+        raise UsageError("--grid adaptive supports surface and solid mode on one axis "
+                         "(not --mode conservative nor --axes xyz)")
 
     if args.backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -237,10 +295,12 @@ def voxelize(args):
     filt.SetDimensions(*(args.dims or default_dims(args.bounds or mesh.GetBounds())))
     if args.bounds:
         filt.SetModelBounds(*args.bounds)
+    filt.SetBoundsPadding(args.padding)
     filt.SetMode(MODES[mode])
     axis = args.axis if args.axes in (None, "xyz") else args.axes
     filt.SetSlicingAxis(AXES[axis])
     filt.SetFuseAxes(args.axes == "xyz")
+    filt.SetGridType(GRIDS[args.grid])
     warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
     errors = ErrorCollector(filt)
@@ -248,18 +308,22 @@ def voxelize(args):
     if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
         raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages else "no output"))
     image = filt.GetOutput()
+    dataset = filt.GetAdaptiveOutput() if adaptive else image
 
     t1 = time.perf_counter()
     try:
-        write_volume(image, args.output, grid_type=args.vdb_grid,
-                     metadata={"mode": mode, "axis": args.axis, "backend": args.backend})
+        if adaptive:
+            write_structured_grid(dataset, args.output)
+        else:
+            write_volume(image, args.output, grid_type=args.vdb_grid,
+                         metadata={"mode": mode, "axis": args.axis, "backend": args.backend})
     except FormatError as error:
         raise UsageError(str(error))
     write_seconds = time.perf_counter() - t1
     if args.picture:
         from .picture import render_volume
 
-        render_volume(image, args.picture)
+        render_volume(dataset, args.picture)
 
     if args.stats:
         seconds = {filt.GetStageName(i): filt.GetStageSeconds(i)
@@ -276,6 +340,7 @@ def voxelize(args):
             "mode": mode,
             "axis": axis,
             "axes": "xyz" if args.axes == "xyz" else axis,
+            "grid": args.grid,
             "open_edges": filt.GetNumberOfOpenEdges(),
             "warnings": warnings.messages,
             "triangles": filt.GetNumberOfTriangles(),
@@ -284,6 +349,7 @@ def voxelize(args):
             "spacing": list(image.GetSpacing()),
             "origin": list(image.GetOrigin()),
             "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
+            **({"volume": adaptive_volume(filt)} if adaptive and mode == "solid" else {}),
             "seconds": seconds,
         }
         print(json.dumps(stats))

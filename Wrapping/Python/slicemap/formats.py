@@ -82,16 +82,30 @@ def describe(image, extra=None):
     return info
 
 
-def _write_vti(image, path):
-    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
-
-    writer = vtkXMLImageDataWriter()
+def _write_xml(writer, dataset, path):
     writer.SetFileName(path)
-    writer.SetInputData(image)
+    writer.SetInputData(dataset)
     writer.SetDataModeToAppended()
     writer.SetCompressorTypeToZLib()
     if writer.Write() != 1:
         raise FormatError(f"{path}: writing failed")
+
+
+def _write_vti(image, path):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+    _write_xml(vtkXMLImageDataWriter(), image, path)
+
+
+def write_structured_grid(grid, path):
+    """Write an adaptive (deformed) grid, a vtkStructuredGrid, to `path` (.vts)
+    through a temporary and a rename, like write_volume."""
+    from vtkmodules.vtkIOXML import vtkXMLStructuredGridWriter
+
+    if not path.lower().endswith(".vts"):
+        raise FormatError(f"{path}: the adaptive grid is a structured grid: the output must "
+                          "end in .vts")
+    _atomic(path, lambda tmp: _write_xml(vtkXMLStructuredGridWriter(), grid, tmp))
 
 
 def _write_vdb(image, path, grid_type):
