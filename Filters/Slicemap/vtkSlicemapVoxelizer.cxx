@@ -21,7 +21,10 @@ vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
 
 vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
 {
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
+  this->GPU->SetRenderWindow(nullptr);
+  this->RenderWindow = nullptr; // an owned window is destroyed under the lock
 }
 
 void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
@@ -30,6 +33,7 @@ void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
   this->RenderWindow = window;
   this->OwnsRenderWindow = false;
@@ -58,6 +62,8 @@ void vtkSlicemapVoxelizer::ReleaseGraphicsResources()
 bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
 {
+  // All GL work of the process is serialized (see vtkSlicemapGPUVoxelizer).
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   double windowSeconds = 0.0;
   if (!this->RenderWindow)
   {
@@ -111,6 +117,11 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   const bool ok = this->GPU->Voxelize(columnPoints.data(), numPoints, indices.data(),
     static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
     this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE, planes);
+  if (this->OwnsRenderWindow)
+  {
+    // leave no context current in this thread: the next update may come from another
+    this->RenderWindow->ReleaseCurrent();
+  }
   this->AddStage("context", windowSeconds + this->GPU->GetContextSeconds(), true);
   this->AddStage("transform", transformSeconds);
   this->AddStage("upload", this->GPU->GetUploadSeconds());

@@ -14,6 +14,15 @@
  * without a screen. Geometry is re-centred into grid coordinates in double
  * before the float upload, so far-from-origin input keeps its precision.
  *
+ * Sharing and threads: several filters may share one render window (each
+ * keeps its own GL objects in it; updates may interleave). GL work of all
+ * Slicemap filters in a process is serialized by one lock, so filters may be
+ * updated from several threads at once (their CPU stages run in parallel).
+ * A filter's own window is released from the updating thread after each
+ * update, so any thread may update it next; a shared window's context must be
+ * current-able in the updating thread (not current in another one), else the
+ * update fails with an error.
+ *
  * @warning Disagreements with the exact reference are limited to ties: voxels
  * whose exact value changes when the grid moves by about 1/100 voxel
  * (rasterizers snap vertices to 1/256 pixel and interpolate depth in float).

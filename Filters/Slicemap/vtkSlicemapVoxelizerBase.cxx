@@ -114,7 +114,7 @@ bool vtkSlicemapVoxelizerBase::ResolveGrid(
       return false;
     }
   }
-  bool userBounds = true;
+  int validAxes = 0;
   for (int a = 0; a < 3; ++a)
   {
     if (!std::isfinite(this->ModelBounds[2 * a]) || !std::isfinite(this->ModelBounds[2 * a + 1]))
@@ -122,9 +122,27 @@ bool vtkSlicemapVoxelizerBase::ResolveGrid(
       error = "ModelBounds must be finite.";
       return false;
     }
-    userBounds = userBounds && this->ModelBounds[2 * a] < this->ModelBounds[2 * a + 1];
+    validAxes += this->ModelBounds[2 * a] < this->ModelBounds[2 * a + 1];
   }
-  if (userBounds)
+  if (validAxes != 0 && validAxes != 3)
+  {
+    std::ostringstream msg;
+    msg << "ModelBounds (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
+        << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
+        << ", " << this->ModelBounds[5] << ") have min >= max on";
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(this->ModelBounds[2 * a] < this->ModelBounds[2 * a + 1]))
+      {
+        msg << " " << "xyz"[a];
+      }
+    }
+    msg << " only: give min < max on every axis, or min >= max on every axis to use the "
+           "input's bounds.";
+    error = msg.str();
+    return false;
+  }
+  if (validAxes == 3)
   {
     std::copy(this->ModelBounds, this->ModelBounds + 6, grid.Bounds);
     return true;
@@ -282,6 +300,22 @@ int vtkSlicemapVoxelizerBase::RequestData(
     return 0;
   }
   std::copy(grid.Bounds, grid.Bounds + 6, this->GridBounds);
+  if (points && points->GetNumberOfPoints() > 0)
+  {
+    double inputBounds[6];
+    points->GetBounds(inputBounds);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (inputBounds[2 * a] > grid.Bounds[2 * a + 1] || inputBounds[2 * a + 1] < grid.Bounds[2 * a])
+      {
+        vtkWarningMacro("The grid's bounds miss the input on " << "xyz"[a] << ": the input spans ["
+                          << inputBounds[2 * a] << ", " << inputBounds[2 * a + 1]
+                          << "], the grid [" << grid.Bounds[2 * a] << ", "
+                          << grid.Bounds[2 * a + 1] << "]; the volume is empty.");
+        break;
+      }
+    }
+  }
 
   // Triangulate: triangles as they are, other polygons and strips through
   // vtkTriangleFilter; lines and vertices are not surfaces.

@@ -64,10 +64,11 @@ public:
 
   ///@{
   /**
-   * Grid bounds (xmin, xmax, ymin, ymax, zmin, zmax). When min >= max on any
+   * Grid bounds (xmin, xmax, ymin, ymax, zmin, zmax). When min >= max on every
    * axis (the default) the input's bounds are used, grown by one voxel on each
    * side; on an axis where the input is flat its extent is taken from the
-   * largest voxel size of the other axes.
+   * largest voxel size of the other axes. min >= max on some axes but not all
+   * is an error. Bounds that miss the input give an empty volume and a warning.
    */
   vtkSetVector6Macro(ModelBounds, double);
   vtkGetVector6Macro(ModelBounds, double);

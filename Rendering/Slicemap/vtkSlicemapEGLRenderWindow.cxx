@@ -11,6 +11,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <map>
+#include <mutex>
 #include <vector>
 
 vtkStandardNewMacro(vtkSlicemapEGLRenderWindow);
@@ -29,6 +31,33 @@ vtkSlicemapEGLRenderWindow::~vtkSlicemapEGLRenderWindow()
 
 namespace
 {
+// EGL displays are per platform and process, not per window: eglTerminate
+// destroys every context on the display. Count the windows using each display
+// and terminate it only when the last one finalizes.
+std::mutex DisplayUsersMutex;
+std::map<EGLDisplay, int> DisplayUsers;
+
+void AddDisplayUser(EGLDisplay display)
+{
+  std::lock_guard<std::mutex> lock(DisplayUsersMutex);
+  ++DisplayUsers[display];
+}
+
+void RemoveDisplayUser(EGLDisplay display)
+{
+  std::lock_guard<std::mutex> lock(DisplayUsersMutex);
+  auto it = DisplayUsers.find(display);
+  if (it != DisplayUsers.end() && --it->second > 0)
+  {
+    return;
+  }
+  if (it != DisplayUsers.end())
+  {
+    DisplayUsers.erase(it);
+  }
+  eglTerminate(display);
+}
+
 EGLDisplay OpenDisplay(std::string& platform)
 {
   auto getPlatformDisplay =
@@ -88,10 +117,11 @@ bool vtkSlicemapEGLRenderWindow::CreateContext()
                       "and the default display)";
     return false;
   }
+  AddDisplayUser(display);
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE)
   {
     this->LastError = "the EGL display does not offer desktop OpenGL";
-    eglTerminate(display);
+    RemoveDisplayUser(display);
     return false;
   }
   const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8,
@@ -109,14 +139,14 @@ bool vtkSlicemapEGLRenderWindow::CreateContext()
   if (context == EGL_NO_CONTEXT)
   {
     this->LastError = "EGL could not create an OpenGL 3.3 core context";
-    eglTerminate(display);
+    RemoveDisplayUser(display);
     return false;
   }
   if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE)
   {
     this->LastError = "EGL could not make a surfaceless context current";
     eglDestroyContext(display, context);
-    eglTerminate(display);
+    RemoveDisplayUser(display);
     return false;
   }
   this->DisplayHandle = display;
@@ -212,7 +242,7 @@ void vtkSlicemapEGLRenderWindow::Finalize()
   auto display = static_cast<EGLDisplay>(this->DisplayHandle);
   eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display, static_cast<EGLContext>(this->ContextHandle));
-  eglTerminate(display);
+  RemoveDisplayUser(display);
   this->ContextHandle = nullptr;
   this->DisplayHandle = nullptr;
   this->Initialized = false;
@@ -224,6 +254,15 @@ void vtkSlicemapEGLRenderWindow::MakeCurrent()
   {
     eglMakeCurrent(static_cast<EGLDisplay>(this->DisplayHandle), EGL_NO_SURFACE, EGL_NO_SURFACE,
       static_cast<EGLContext>(this->ContextHandle));
+  }
+}
+
+void vtkSlicemapEGLRenderWindow::ReleaseCurrent()
+{
+  if (this->IsCurrent())
+  {
+    eglMakeCurrent(static_cast<EGLDisplay>(this->DisplayHandle), EGL_NO_SURFACE, EGL_NO_SURFACE,
+      EGL_NO_CONTEXT);
   }
 }
 

@@ -45,6 +45,11 @@ public:
   void Start() override;
   void Render() override;
   void MakeCurrent() override;
+  /**
+   * Make no context current in the calling thread (if this one is), so that
+   * another thread may make it current.
+   */
+  void ReleaseCurrent() override;
   bool IsCurrent() override;
   int SupportsOpenGL() override;
   vtkTypeBool IsDirect() override { return 1; }

@@ -244,6 +244,12 @@ struct vtkSlicemapGPUVoxelizer::Internals
 
 vtkStandardNewMacro(vtkSlicemapGPUVoxelizer);
 
+std::recursive_mutex& vtkSlicemapGPUVoxelizer::GetGraphicsMutex()
+{
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+
 vtkSlicemapGPUVoxelizer::vtkSlicemapGPUVoxelizer()
   : Internal(new Internals)
 {
@@ -290,6 +296,7 @@ void vtkSlicemapGPUVoxelizer::ReleaseGraphicsResources(vtkWindow* window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   glWindow->MakeCurrent();
   if (glWindow->IsCurrent())
   {
@@ -301,6 +308,7 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
   uint32_t* planes)
 {
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
   if (!in.Window)
@@ -327,7 +335,8 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   win->MakeCurrent();
   if (!win->IsCurrent())
   {
-    vtkErrorMacro("Could not make an OpenGL context current on " << win->GetClassName() << ".");
+    vtkErrorMacro("Could not make an OpenGL context current on "
+      << win->GetClassName() << " (is it current in another thread?).");
     return false;
   }
   int major = 0, minor = 0;

@@ -21,6 +21,11 @@
  * the targets a pass needs are attached. Depth is a varying, not gl_Position.z,
  * so geometry in front of the grid is never clipped (it matters for parity).
  *
+ * Threads: Voxelize() and ReleaseGraphicsResources() hold one process-wide
+ * lock (GetGraphicsMutex()), so GL work of all Slicemap voxelizers is
+ * serialized. The window's context must be current-able in the calling thread:
+ * a context current in another thread makes Voxelize() fail with an error.
+ *
  * @warning Needs OpenGL 3.3 with integer logic ops. Keep column-space
  * coordinates small (they are floats): callers re-centre in double first.
  *
@@ -34,6 +39,7 @@
 
 #include <cstdint> // for uint32_t
 #include <memory>  // for unique_ptr
+#include <mutex>   // for recursive_mutex
 
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
@@ -98,6 +104,14 @@ public:
    * Free the GL objects (shader, buffers, framebuffer, textures).
    */
   void ReleaseGraphicsResources(vtkWindow* window);
+
+#ifndef __VTK_WRAP__
+  /**
+   * The lock held by all Slicemap GL work in this process (recursive). Hold it
+   * while creating or destroying a window a voxelizer uses from several threads.
+   */
+  static std::recursive_mutex& GetGraphicsMutex();
+#endif
 
 protected:
   vtkSlicemapGPUVoxelizer();

@@ -3,6 +3,7 @@ set(slicemap_python_files
   slicemap/__init__.py
   slicemap/__main__.py
   slicemap/cli.py
+  slicemap/meshcheck.py
   slicemap/picture.py
   slicemap/scenes.py)
 foreach (file IN LISTS slicemap_python_files)

@@ -98,9 +98,21 @@ def default_dims(bounds, longest=DEFAULT_LONGEST):
     """Dims giving cubic voxels with `longest` of them along the longest side."""
     extents = [max(bounds[2 * a + 1] - bounds[2 * a], 0.0) for a in range(3)]
     top = max(extents)
-    if not top > 0.0:
+    if not (top > 0.0 and top < float("inf")):  # the filter names what is wrong
         return [longest] * 3
     return [max(1, int(round(longest * e / top))) for e in extents]
+
+
+def _check_overlap(bounds, mesh_bounds):
+    """User bounds that miss the mesh give an empty volume: refuse them."""
+    if bounds is None:
+        return
+    for axis, name in enumerate("xyz"):
+        lo, hi = mesh_bounds[2 * axis], mesh_bounds[2 * axis + 1]
+        if lo > bounds[2 * axis + 1] or hi < bounds[2 * axis]:
+            raise UsageError(
+                f"--bounds miss the mesh on {name}: the mesh spans [{lo:g}, {hi:g}], the bounds "
+                f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
 
 def _check_bounds(bounds):
@@ -114,39 +126,78 @@ def _check_bounds(bounds):
             )
 
 
-def _write_atomically(image, path):
-    """Write .vti through a temporary next to `path`, then rename: a failed run
-    never leaves a partial file nor clobbers an existing one."""
-    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+class _Reserved:
+    """An output file written through a temporary next to it and renamed at the
+    end: a failed run never leaves a partial file nor clobbers an existing one.
+    The temporary is made up front, so an unwritable place fails before any work."""
 
-    directory = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(directory):
-        raise UsageError(f"{path}: the folder {directory} does not exist")
-    if not os.access(directory, os.W_OK):
-        raise UsageError(f"{path}: the folder {directory} is not writable")
-    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=".vti", dir=directory)
-    os.close(fd)
-    try:
-        writer = vtkXMLImageDataWriter()
-        writer.SetFileName(temporary)
-        writer.SetInputData(image)
-        writer.SetDataModeToAppended()
-        writer.SetCompressorTypeToZLib()
-        if writer.Write() != 1:
-            raise UsageError(f"{path}: writing failed")
-        os.replace(temporary, path)
-    finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
+    def __init__(self, path, option):
+        self.path = path
+        directory = os.path.dirname(os.path.abspath(path))
+        if os.path.isdir(path):
+            raise UsageError(f"{option} {path}: is a folder")
+        if not os.path.isdir(directory):
+            raise UsageError(f"{option} {path}: the folder {directory} does not exist")
+        suffix = os.path.splitext(path)[1]
+        try:
+            fd, self.temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=suffix,
+                                                  dir=directory)
+            os.close(fd)
+        except OSError as error:
+            raise UsageError(f"{option} {path}: cannot write in {directory}: {error.strerror}")
+
+    def commit(self):
+        if os.path.getsize(self.temporary) == 0:
+            raise UsageError(f"{self.path}: writing failed (nothing was written)")
+        umask = os.umask(0)
+        os.umask(umask)
+        try:
+            os.chmod(self.temporary, 0o666 & ~umask)  # mkstemp made it 0600
+            os.replace(self.temporary, self.path)
+        except OSError as error:
+            raise UsageError(f"{self.path}: cannot replace it: {error.strerror}")
+
+    def discard(self):
+        if os.path.exists(self.temporary):
+            os.unlink(self.temporary)
+
+
+def _write_vti(image, path):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+    from .scenes import ErrorCollector
+
+    writer = vtkXMLImageDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.SetDataModeToAppended()
+    writer.SetCompressorTypeToZLib()
+    errors = ErrorCollector(writer)
+    if writer.Write() != 1 or errors.messages or writer.GetErrorCode():
+        raise UsageError("writing the volume failed: "
+                         + (errors.messages[0] if errors.messages else "write error"))
 
 
 def voxelize(args):
+    if not args.output.lower().endswith(".vti"):
+        raise UsageError(f"{args.output}: the output must end in .vti")
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise UsageError(f"--picture {args.picture}: the picture must end in .png")
+    _check_bounds(args.bounds)
+    reserved = []
+    try:
+        reserved.append(_Reserved(args.output, "-o"))
+        if args.picture:
+            reserved.append(_Reserved(args.picture, "--picture"))
+        return _voxelize(args, *reserved)
+    finally:
+        for output in reserved:
+            output.discard()
+
+
+def _voxelize(args, output, picture=None):
     import slicemap
     from .scenes import ErrorCollector, MeshError, default_scene, read_mesh
 
-    if not args.output.lower().endswith(".vti"):
-        raise UsageError(f"{args.output}: the output must end in .vti")
-    _check_bounds(args.bounds)
     t0 = time.perf_counter()
     if args.input is None:
         mesh = default_scene()
@@ -158,6 +209,7 @@ def voxelize(args):
             raise UsageError(str(error))
         mode = args.mode or "surface"
     read_seconds = time.perf_counter() - t0
+    _check_overlap(args.bounds, mesh.GetBounds())
 
     if args.backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -177,12 +229,17 @@ def voxelize(args):
     image = filt.GetOutput()
 
     t1 = time.perf_counter()
-    _write_atomically(image, args.output)
+    _write_vti(image, output.temporary)
     write_seconds = time.perf_counter() - t1
-    if args.picture:
-        from .picture import render_volume
+    if picture:
+        from .picture import PictureError, render_volume
 
-        render_volume(image, args.picture)
+        try:
+            render_volume(image, picture.temporary)
+        except PictureError as error:
+            raise UsageError(f"--picture {args.picture}: {error}")
+        picture.commit()
+    output.commit()
 
     if args.stats:
         seconds = {filt.GetStageName(i): filt.GetStageSeconds(i)

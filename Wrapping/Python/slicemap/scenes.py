@@ -12,6 +12,7 @@ from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from .meshcheck import MeshCheckError, check_file
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 READERS = {
@@ -30,7 +31,8 @@ class MeshError(ValueError):
 def read_mesh(path):
     """Read a surface mesh (.stl, .obj, .ply, .vtp, .off) into vtkPolyData.
 
-    Raises MeshError naming the file and the problem.
+    Raises MeshError naming the file and the problem: missing, empty,
+    truncated or garbage files, and files without polygons.
     """
     ext = os.path.splitext(path)[1].lower()
     if ext not in READERS:
@@ -42,6 +44,12 @@ def read_mesh(path):
         raise MeshError(f"{path}: no such file")
     if os.path.getsize(path) == 0:
         raise MeshError(f"{path}: the file is empty")
+    try:
+        check_file(path, ext)
+    except MeshCheckError as error:
+        raise MeshError(f"{path}: cannot read it as {ext}: {error}")
+    except OSError as error:
+        raise MeshError(f"{path}: cannot open it: {error.strerror}")
     reader = READERS[ext]()
     reader.SetFileName(path)
     errors = ErrorCollector(reader)
@@ -51,6 +59,10 @@ def read_mesh(path):
         raise MeshError(f"{path}: cannot read it as {ext}: {detail}")
     mesh = vtkPolyData()
     mesh.ShallowCopy(reader.GetOutput())
+    if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
+        raise MeshError(
+            f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
+            f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)")
     return mesh
 
 

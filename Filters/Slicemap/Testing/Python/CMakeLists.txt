@@ -2,7 +2,8 @@
 # vtkpython) against the build tree's slicemap package.
 set(slicemap_python_tests
   TestSlicemapPython
-  TestSlicemapCommandLine)
+  TestSlicemapCommandLine
+  TestSlicemapBadFiles)
 foreach (test IN LISTS slicemap_python_tests)
   add_test(NAME "Slicemap::FiltersSlicemapPython-${test}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")

@@ -1,0 +1,219 @@
+"""Structural checks of mesh files before VTK's readers see them.
+
+VTK 9.1's PLY reader frees invalid pointers (the process aborts) on a
+truncated file, its STL reader silently returns part of a truncated binary
+file, and its OBJ reader reads 'nan' and 'inf' coordinates as other numbers. These checks walk the file's declared structure and raise MeshCheckError
+naming what is wrong, so the readers only ever get files whose sizes and counts
+are consistent. They read the file once and keep no copy of it beyond that.
+"""
+import struct
+
+import numpy
+
+PLY_TYPES = {
+    "char": "b", "int8": "b", "uchar": "B", "uint8": "B",
+    "short": "h", "int16": "h", "ushort": "H", "uint16": "H",
+    "int": "i", "int32": "i", "uint": "I", "uint32": "I",
+    "float": "f", "float32": "f", "double": "d", "float64": "d",
+}
+
+
+class MeshCheckError(ValueError):
+    """The file's structure is inconsistent (truncated, garbage, bad counts)."""
+
+
+def check_file(path, ext):
+    """Check `path` (a mesh file of extension `ext`) where its format is fragile."""
+    if ext == ".ply":
+        with open(path, "rb") as f:
+            check_ply(f.read())
+    elif ext == ".stl":
+        with open(path, "rb") as f:
+            check_stl(f.read())
+    elif ext == ".obj":
+        with open(path, "rb") as f:
+            check_obj(f)
+
+
+def check_obj(lines):
+    """Every vertex ('v x y z') must have three numbers; VTK's reader turns
+    words it cannot parse (nan, inf) into other values without a word."""
+    for number, line in enumerate(lines, 1):
+        if not line.startswith(b"v "):
+            continue
+        words = line.split()[1:4]
+        try:
+            values = [float(w) for w in words]
+        except ValueError:
+            values = []
+        if len(values) != 3 or not all(numpy.isfinite(values)):
+            text = line.decode("latin-1").strip()[:60]
+            raise MeshCheckError(f"line {number}: '{text}' is not a vertex of three finite "
+                                 "numbers (NaN or infinite coordinates are refused)")
+
+
+def check_stl(data):
+    """A binary STL must hold the 50 bytes of each triangle its header declares."""
+    stripped = data.lstrip()
+    head = stripped[:512]
+    looks_ascii = head[:5].lower() == b"solid" and all(
+        32 <= c < 127 or c in (9, 10, 13) for c in head)
+    if len(data) >= 84:
+        (count,) = struct.unpack_from("<I", data, 80)
+        expected = 84 + 50 * count
+        if len(data) >= expected and not (looks_ascii and b"facet" in head):
+            return
+        if not looks_ascii:
+            raise MeshCheckError(
+                f"binary STL declares {count} triangles ({expected} bytes) but the file has "
+                f"{len(data)} bytes: truncated or not an STL file")
+    if not looks_ascii:
+        raise MeshCheckError(
+            f"not an STL file: {len(data)} bytes, neither ASCII ('solid ...') nor a binary "
+            "STL (84-byte header and 50 bytes a triangle)")
+
+
+def _parse_ply_header(data):
+    end = data.find(b"end_header")
+    if not data.startswith(b"ply") or end < 0:
+        raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
+    newline = data.find(b"\n", end)
+    body = len(data) if newline < 0 else newline + 1
+    fmt = None
+    elements = []  # (name, count, [(kind, type, count type)])
+    for number, raw in enumerate(data[:end].decode("latin-1").splitlines(), 1):
+        words = raw.split()
+        if not words or words[0] in ("ply", "comment", "obj_info"):
+            continue
+        if words[0] == "format":
+            if len(words) < 2 or words[1] not in (
+                    "ascii", "binary_little_endian", "binary_big_endian"):
+                raise MeshCheckError(f"PLY header line {number}: unknown format '{raw.strip()}'")
+            fmt = words[1]
+        elif words[0] == "element":
+            if len(words) != 3 or not words[2].isdigit():
+                raise MeshCheckError(f"PLY header line {number}: bad element '{raw.strip()}'")
+            elements.append((words[1], int(words[2]), []))
+        elif words[0] == "property":
+            if not elements:
+                raise MeshCheckError(f"PLY header line {number}: property before any element")
+            if len(words) == 5 and words[1] == "list" and words[2] in PLY_TYPES \
+                    and words[3] in PLY_TYPES:
+                elements[-1][2].append(("list", PLY_TYPES[words[3]], PLY_TYPES[words[2]]))
+            elif len(words) == 3 and words[1] in PLY_TYPES:
+                elements[-1][2].append(("scalar", PLY_TYPES[words[1]], None))
+            else:
+                raise MeshCheckError(f"PLY header line {number}: bad property '{raw.strip()}'")
+        else:
+            raise MeshCheckError(f"PLY header line {number}: unknown keyword '{words[0]}'")
+    if fmt is None:
+        raise MeshCheckError("PLY header has no 'format' line")
+    return fmt, elements, body
+
+
+def check_ply(data):
+    """Every element the PLY header declares must be present in full."""
+    fmt, elements, pos = _parse_ply_header(data)
+    if fmt == "ascii":
+        _check_ply_ascii(data[pos:], elements)
+        return
+    order = "<" if fmt == "binary_little_endian" else ">"
+    for name, count, props in elements:
+        if all(kind == "scalar" for kind, _, _ in props):
+            size = struct.calcsize(order + "".join(t for _, t, _ in props)) * count
+            if pos + size > len(data):
+                raise MeshCheckError(
+                    f"PLY element '{name}' needs {size} bytes for {count} items but only "
+                    f"{len(data) - pos} remain: the file is truncated")
+            pos += size
+            continue
+        pos = _walk_binary_lists(data, pos, order, name, count, props)
+
+
+def _walk_binary_lists(data, pos, order, name, count, props):
+    # Fast path: every item's lists as long as the first item's (triangle meshes).
+    sizes = []
+    start = pos
+    try:
+        for kind, item, ctype in props:
+            if kind == "scalar":
+                sizes.append(struct.calcsize(item))
+                pos += sizes[-1]
+            else:
+                (n,) = struct.unpack_from(order + ctype, data, pos)
+                sizes.append((ctype, n, item))
+                pos += struct.calcsize(ctype) + n * struct.calcsize(item)
+    except struct.error:
+        if count == 0:
+            return start
+        raise MeshCheckError(f"PLY element '{name}' is truncated after its first item")
+    stride = pos - start
+    if count == 0:
+        return start
+    if stride > 0 and start + stride * count <= len(data):
+        uniform = True
+        offset = 0
+        for size in sizes:
+            if isinstance(size, int):
+                offset += size
+                continue
+            ctype, n, item = size
+            view = numpy.frombuffer(data, dtype=numpy.dtype(order + ctype), count=count,
+                                    offset=start + offset) if stride == struct.calcsize(ctype) \
+                else numpy.ndarray((count,), numpy.dtype(order + ctype), data, start + offset,
+                                   (stride,))
+            if not numpy.all(view == n):
+                uniform = False
+                break
+            offset += struct.calcsize(ctype) + n * struct.calcsize(item)
+        if uniform:
+            return start + stride * count
+    pos = start
+    for index in range(count):
+        for kind, item, ctype in props:
+            try:
+                if kind == "scalar":
+                    pos += struct.calcsize(item)
+                else:
+                    (n,) = struct.unpack_from(order + ctype, data, pos)
+                    if n < 0:
+                        raise MeshCheckError(
+                            f"PLY element '{name}' item {index} has a negative list length {n}")
+                    pos += struct.calcsize(ctype) + n * struct.calcsize(item)
+            except struct.error:
+                pos = len(data) + 1
+            if pos > len(data):
+                raise MeshCheckError(
+                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
+    return pos
+
+
+def _check_ply_ascii(body, elements):
+    lines = (line for line in body.decode("latin-1").splitlines() if line.strip())
+    for name, count, props in elements:
+        for index in range(count):
+            line = next(lines, None)
+            if line is None:
+                raise MeshCheckError(
+                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
+            words = line.split()
+            need = 0
+            try:
+                for kind, _, _ in props:
+                    if kind == "scalar":
+                        float(words[need])
+                        need += 1
+                    else:
+                        n = int(words[need])
+                        if n < 0:
+                            raise ValueError
+                        for word in words[need + 1:need + 1 + n]:
+                            float(word)
+                        need += 1 + n
+            except (IndexError, ValueError):
+                raise MeshCheckError(
+                    f"PLY element '{name}' item {index}: '{line.strip()[:60]}' does not match "
+                    "the header's properties")
+            if len(words) < need:
+                raise MeshCheckError(
+                    f"PLY element '{name}' item {index} has {len(words)} values, expected {need}")
