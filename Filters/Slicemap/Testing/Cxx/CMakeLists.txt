@@ -1,8 +1,23 @@
 vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapAgainstExact.cxx,NO_VALID
   TestSlicemapBadInput.cxx,NO_VALID
+  TestSlicemapDeterminism.cxx,NO_VALID
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
+  TestSlicemapRandomShapes.cxx,NO_VALID
+  TestSlicemapResources.cxx,NO_VALID
+  TestSlicemapSharing.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests
+  SlicemapRandomShapes.cxx
   SlicemapTestUtilities.cxx)
+# CGAL (header-only) for the random shapes: corefinement and convex hulls;
+# GL itself for the resource test's probes of GL object names.
+find_package(CGAL REQUIRED)
+find_package(OpenGL REQUIRED)
+if (TARGET OpenGL::OpenGL)
+  set(slicemap_test_gl OpenGL::OpenGL)
+else ()
+  set(slicemap_test_gl OpenGL::GL)
+endif ()
+target_link_libraries(vtkFiltersSlicemapCxxTests PRIVATE CGAL::CGAL ${slicemap_test_gl})
