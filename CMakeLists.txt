@@ -11,6 +11,16 @@ include(GNUInstallDirs)
 option(BUILD_TESTING "Build Slicemap's tests" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries (the Python modules need them)" ON)
 option(SLICEMAP_WRAP_PYTHON "Wrap Slicemap for Python" ON)
+option(SLICEMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (C++ tests only: see scripts/run-sanitizers.sh)" OFF)
+if (SLICEMAP_SANITIZE)
+  if (SLICEMAP_WRAP_PYTHON)
+    message(FATAL_ERROR "SLICEMAP_SANITIZE needs SLICEMAP_WRAP_PYTHON=OFF: Debian's Python cannot load sanitized modules.")
+  endif ()
+  set(slicemap_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_compile_options(${slicemap_sanitize_flags})
+  add_link_options(${slicemap_sanitize_flags})
+endif ()
 
 # VTK 9.1 is the floor; newer releases work through the same module API.
 find_package(VTK 9.1 REQUIRED COMPONENTS

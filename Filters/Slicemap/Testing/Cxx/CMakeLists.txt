@@ -4,6 +4,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapDeterminism.cxx,NO_VALID
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
+  TestSlicemapNoContext.cxx,NO_VALID
   TestSlicemapRandomShapes.cxx,NO_VALID
   TestSlicemapResources.cxx,NO_VALID
   TestSlicemapSharing.cxx,NO_VALID

@@ -1,6 +1,15 @@
 // Bad input gets a clear error (or, for empty input, a warning and an empty
-// volume) before any allocation; nothing crashes.
+// volume) before any allocation; nothing crashes. Files: every format empty,
+// truncated and garbage, through its reader into the filter; flat and
+// degenerate meshes with default bounds; bounds that miss or are inverted.
+#include "SlicemapTestUtilities.h"
+
 #include "vtkExecutive.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkSTLReader.h"
+#include "vtkSlicemapOFFReader.h"
+#include "vtkXMLPolyDataReader.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -9,8 +18,12 @@
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkTestUtilities.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -45,10 +58,43 @@ bool Contains(const std::string& text, const std::string& part)
 {
   return text.find(part) != std::string::npos;
 }
+
+void WriteFile(const std::string& path, const std::string& contents)
+{
+  std::ofstream(path, std::ios::binary) << contents;
 }
 
-int TestSlicemapBadInput(int, char*[])
+// Read `path` with `reader` into a voxelizer; return the reader's error, and
+// the filter's warning (it must get an empty mesh, never a crash).
+template <typename Reader>
+std::string ReadThrough(const std::string& path, std::string& filterWarning)
 {
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkTest::ErrorObserver> readerErrors;
+  reader->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+  reader->AddObserver(vtkCommand::WarningEvent, readerErrors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+  vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->SetDimensions(8, 8, 8);
+  vtkNew<vtkTest::ErrorObserver> filterMessages;
+  filter->AddObserver(vtkCommand::WarningEvent, filterMessages);
+  filter->AddObserver(vtkCommand::ErrorEvent, filterMessages);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, filterMessages);
+  filter->Update();
+  filterWarning = filterMessages->GetWarningMessage() + filterMessages->GetErrorMessage();
+  Expect(filter->GetNumberOfOccupiedVoxels() == 0, path + " gives no voxels");
+  return readerErrors->GetErrorMessage() + readerErrors->GetWarningMessage();
+}
+}
+
+int TestSlicemapBadInput(int argc, char* argv[])
+{
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string tmp = std::string(tempDir) + "/TestSlicemapBadInput-";
+  delete[] tempDir;
   vtkNew<vtkSphereSource> sphere;
   sphere->Update();
 
@@ -114,6 +160,117 @@ int TestSlicemapBadInput(int, char*[])
     const std::string warning = Run(filter, true);
     Expect(Contains(warning, "lines") || Contains(warning, "no polygons"),
       "lines only warns: '" + warning + "'");
+  }
+  {
+    // OFF (Slicemap's reader): empty, truncated, garbage, NaN; the reader names the problem
+    const std::string cases[][2] = {
+      { "empty.off", "" },
+      { "truncated.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n" },
+      { "truncated-face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n" },
+      { "garbage.off", "this is not a mesh\n" },
+      { "binary.off", std::string("\x01\x02\xff\x00\x7f OFF", 10) },
+      { "bad-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n" },
+      { "bad-count.off", "OFF\n-3 1 0\n" },
+    };
+    for (const auto& c : cases)
+    {
+      WriteFile(tmp + c[0], c[1]);
+      std::string warning;
+      const std::string error = ReadThrough<vtkSlicemapOFFReader>(tmp + c[0], warning);
+      Expect(Contains(error, "Cannot read OFF file"), c[0] + ": '" + error + "'");
+    }
+    WriteFile(tmp + "nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
+    vtkNew<vtkSlicemapOFFReader> reader;
+    reader->SetFileName((tmp + "nan.off").c_str());
+    vtkNew<vtkSlicemapVoxelizer> filter;
+    filter->SetInputConnection(reader->GetOutputPort());
+    const std::string error = Run(filter);
+    Expect(Contains(error, "NaN or infinite"), "NaN in an OFF file: '" + error + "'");
+  }
+  {
+    // VTK's readers: garbage and truncated files reach the filter as no
+    // polygons (a warning), or the reader reports an error; nothing crashes.
+    // (VTK 9.1's PLY reader aborts on truncated files: the command line checks
+    // them first, see slicemap/meshcheck.py; only a header-less file is safe.)
+    std::string warning;
+    WriteFile(tmp + "garbage.stl", "this is not a mesh\n");
+    std::string error = ReadThrough<vtkSTLReader>(tmp + "garbage.stl", warning);
+    Expect(!error.empty() || Contains(warning, "no polygons"), "garbage STL: '" + warning + "'");
+    WriteFile(tmp + "empty.obj", "");
+    ReadThrough<vtkOBJReader>(tmp + "empty.obj", warning);
+    Expect(Contains(warning, "no polygons"), "empty OBJ: '" + warning + "'");
+    WriteFile(tmp + "garbage.obj", "this is not a mesh\n");
+    ReadThrough<vtkOBJReader>(tmp + "garbage.obj", warning);
+    Expect(Contains(warning, "no polygons"), "garbage OBJ: '" + warning + "'");
+    WriteFile(tmp + "garbage.ply", "this is not a mesh\n");
+    error = ReadThrough<vtkPLYReader>(tmp + "garbage.ply", warning);
+    Expect(!error.empty() || Contains(warning, "no polygons"), "garbage PLY: '" + warning + "'");
+    WriteFile(tmp + "truncated.vtp",
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n");
+    error = ReadThrough<vtkXMLPolyDataReader>(tmp + "truncated.vtp", warning);
+    Expect(!error.empty(), "truncated VTP: the reader reports it");
+  }
+  {
+    // flat meshes with default bounds: the flat axis borrows a voxel size, and
+    // the GPU matches the exact reference on them (a square, and triangles on a line)
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(2, 0, 0);
+    points->InsertNextPoint(0, 1, 0);
+    points->InsertNextPoint(2, 1, 0);
+    vtkNew<vtkPolyData> square;
+    square->SetPoints(points);
+    square->AllocateEstimate(2, 3);
+    vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 1, 3, 2 };
+    square->InsertNextCell(VTK_TRIANGLE, 3, a);
+    square->InsertNextCell(VTK_TRIANGLE, 3, b);
+    vtkNew<vtkSlicemapVoxelizer> filter;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (const std::array<int, 3>& dims :
+        { std::array<int, 3>{ 20, 10, 1 }, std::array<int, 3>{ 16, 16, 16 } })
+      {
+        filter->SetDimensions(dims[0], dims[1], dims[2]);
+        filter->SetSlicingAxis(axis);
+        const auto r = SlicemapTest::CompareWithExact(filter, square, 0.01);
+        Expect(r.Disagreements >= 0 && r.NonTies() == 0, "flat square agrees with exact");
+        // seen along z it covers every inner column; along x or y it is parallel
+        Expect(axis != 2 || r.ExactOccupied > 0, "flat square seen along z is voxelized");
+      }
+    }
+    vtkNew<vtkPolyData> line; // all points on the x axis: zero area
+    vtkNew<vtkPoints> onLine;
+    for (int i = 0; i < 3; ++i)
+    {
+      onLine->InsertNextPoint(i, 0, 0);
+    }
+    line->SetPoints(onLine);
+    line->AllocateEstimate(1, 3);
+    vtkIdType t[3] = { 0, 1, 2 };
+    line->InsertNextCell(VTK_TRIANGLE, 3, t);
+    filter->SetInputData(line);
+    filter->SetDimensions(8, 8, 8);
+    const std::string error = Run(filter);
+    Expect(error.empty() && filter->GetNumberOfOccupiedVoxels() == 0,
+      "a zero-area mesh gives an empty volume: '" + error + "'");
+  }
+  {
+    // user bounds that miss the mesh: a warning naming the axis, an empty volume
+    vtkNew<vtkSlicemapVoxelizer> filter;
+    filter->SetInputConnection(sphere->GetOutputPort());
+    filter->SetDimensions(8, 8, 8);
+    filter->SetModelBounds(-1, 1, 2, 3, -1, 1);
+    const std::string warning = Run(filter, true);
+    Expect(Contains(warning, "miss the input on y"), "bounds missing the mesh: '" + warning + "'");
+    Expect(filter->GetNumberOfOccupiedVoxels() == 0, "bounds missing the mesh: empty");
+    // inverted on some axes only: refused
+    filter->SetModelBounds(-1, 1, 1, -1, -1, 1);
+    const std::string error = Run(filter);
+    Expect(Contains(error, "min >= max on y only"), "partly inverted bounds: '" + error + "'");
+    // inverted on every axis: the input's bounds (the documented default)
+    filter->SetModelBounds(1, -1, 1, -1, 1, -1);
+    Expect(Run(filter).empty() && filter->GetNumberOfOccupiedVoxels() > 0,
+      "bounds inverted on every axis mean automatic bounds");
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
