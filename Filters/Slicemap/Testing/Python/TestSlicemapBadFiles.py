@@ -137,6 +137,28 @@ class TestBadFiles(unittest.TestCase):
                 cases.append(([garbage], ("cannot read", "no polygons")))
         self.expect_failures(cases)
 
+    def test_absurd_counts(self):
+        """Headers declaring more than the file can hold fail fast, without allocating."""
+        files = {
+            "vertices.off": "OFF\n1000000000000 1 0\n0 0 0\n",
+            "faces.off": "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+            "vertices.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
+                            "property float y\nproperty float z\nend_header\n0 0 0\n",
+            "faces.ply": "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+                         "element face 4000000000\nproperty list uchar int vertex_indices\n"
+                         "end_header\n\x03\x00\x00\x00\x00",
+        }
+        cases = []
+        for name, text in files.items():
+            with open(self.path(name), "w", encoding="latin-1") as f:
+                f.write(text)
+            cases.append(([self.path(name)], ("truncated", "can possibly hold")))
+        stl = self.path("count.stl")
+        with open(stl, "wb") as f:
+            f.write(b"\0" * 80 + (3000000000).to_bytes(4, "little") + b"\0" * 50)
+        cases.append(([stl], "declares 3000000000 triangles"))
+        self.expect_failures(cases)
+
     def test_non_finite_coordinates(self):
         cases = []
         for ext in (".off", ".obj", ".stl", ".ply"):
