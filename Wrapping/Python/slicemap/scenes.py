@@ -40,8 +40,10 @@ def read_mesh(path):
             f"{path}: unsupported format '{ext or '(none)'}'; use one of "
             + ", ".join(sorted(READERS))
         )
-    if not os.path.isfile(path):
+    if not os.path.exists(path):
         raise MeshError(f"{path}: no such file")
+    if not os.path.isfile(path):
+        raise MeshError(f"{path}: not a regular file (a folder, device or pipe)")
     if os.path.getsize(path) == 0:
         raise MeshError(f"{path}: the file is empty")
     try:

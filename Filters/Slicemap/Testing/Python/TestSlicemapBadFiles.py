@@ -233,6 +233,7 @@ class TestBadFiles(unittest.TestCase):
         with open(readonly, "wb") as f:
             f.write(KEEP)
         os.mkdir(self.path("folder.vti"))
+        os.mkfifo(self.path("fifo.stl"))  # reading it would hang
         cases = [
             ([mesh, "--bounds", "5", "6", "-1", "1", "-1", "1"], "miss the mesh on x"),
             ([mesh, "--bounds", "-1", "1", "-1", "1", "0.6", "2"], "miss the mesh on z"),
@@ -254,6 +255,8 @@ class TestBadFiles(unittest.TestCase):
             ([mesh, "--picture", "/proc/slicemap-test.png"], "cannot write in /proc"),
             ([mesh, "--picture", self.path("picture.jpg")], "must end in .png"),
             ([mesh, "-o", self.path("out.vtk")], "must end in .vti"),
+            ([self.path("folder.vti") + "/../folder.off"], "no such file"),
+            ([self.dir + "/fifo.stl"], "not a regular file"),
         ]
         self.expect_failures(cases)
         code, stderr = run_cli(["voxelize"])
