@@ -24,7 +24,8 @@ vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
   std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
   this->GPU->SetRenderWindow(nullptr);
-  this->RenderWindow = nullptr; // an owned window is destroyed under the lock
+  this->RenderWindow = nullptr;
+  this->OwnedRenderWindow = nullptr; // an owned window is destroyed under the lock
 }
 
 void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
@@ -36,6 +37,7 @@ void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
   std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
   this->RenderWindow = window;
+  this->OwnedRenderWindow = nullptr;
   this->OwnsRenderWindow = false;
   this->GPU->SetRenderWindow(window);
   this->Modified();
@@ -75,6 +77,7 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
       vtkErrorMacro("Cannot voxelize on the GPU: " << error);
       return false;
     }
+    this->OwnedRenderWindow = window;
     this->RenderWindow = window;
     this->OwnsRenderWindow = true;
     this->GPU->SetRenderWindow(window);

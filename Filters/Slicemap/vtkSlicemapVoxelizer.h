@@ -35,6 +35,7 @@
 #include "vtkFiltersSlicemapModule.h" // for export macro
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
+#include "vtkWeakPointer.h"  // for ivars
 
 class vtkRenderWindow;
 class vtkSlicemapGPUVoxelizer;
@@ -49,7 +50,9 @@ public:
   ///@{
   /**
    * Share a render window (its context is used and its GL state restored).
-   * Without one the filter owns a hidden offscreen window.
+   * Without one the filter owns a hidden offscreen window. The filter does not
+   * keep a shared window alive: when it is destroyed, the next update makes a
+   * hidden window of its own.
    */
   void SetRenderWindow(vtkRenderWindow* window);
   vtkRenderWindow* GetRenderWindow();
@@ -72,7 +75,11 @@ protected:
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) override;
 
-  vtkSmartPointer<vtkRenderWindow> RenderWindow;
+  // The window in use: weak, since a shared window that renders this filter's
+  // output would otherwise form a reference cycle (window -> renderer -> actor
+  // -> mapper -> ... -> this filter -> window) that nothing frees.
+  vtkWeakPointer<vtkRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderWindow> OwnedRenderWindow; // the hidden one this filter made
   vtkSmartPointer<vtkSlicemapGPUVoxelizer> GPU;
   bool OwnsRenderWindow = false;
 

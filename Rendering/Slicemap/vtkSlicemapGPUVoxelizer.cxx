@@ -8,6 +8,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
+#include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
 #else
@@ -170,7 +171,9 @@ void main()
 
 struct vtkSlicemapGPUVoxelizer::Internals
 {
-  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  // weak: a window that renders what this core voxelized must not be kept
+  // alive by it (reference cycle through the pipeline)
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   GLuint VAO = 0;
   GLuint VBO = 0;
   GLuint IBO = 0;
@@ -200,6 +203,16 @@ struct vtkSlicemapGPUVoxelizer::Internals
     }
     this->ReleaseTextures();
     this->VAO = this->VBO = this->IBO = this->FBO = 0;
+  }
+
+  // The window died with its context, and the context with our objects:
+  // forget their names.
+  void Forget()
+  {
+    this->VAO = this->VBO = this->IBO = this->FBO = 0;
+    std::fill(this->Textures, this->Textures + MaxTargets, 0);
+    this->NumberOfTextures = 0;
+    this->TextureSize[0] = this->TextureSize[1] = 0;
   }
 
   void ReleaseTextures()
@@ -272,14 +285,16 @@ void vtkSlicemapGPUVoxelizer::SetRenderWindow(vtkRenderWindow* window)
       << window->GetClassName() << ".");
     return;
   }
-  if (glWindow == this->Internal->Window)
+  if (glWindow && glWindow == this->Internal->Window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   if (this->Internal->Window)
   {
     this->ReleaseGraphicsResources(this->Internal->Window);
   }
+  this->Internal->Forget(); // released, or gone with a destroyed window
   this->Internal->Window = glWindow;
   this->Modified();
 }
@@ -313,7 +328,8 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
   if (!in.Window)
   {
-    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    in.Forget();
+    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
     return false;
   }
   if (nu <= 0 || nv <= 0 || ns <= 0)

@@ -22,3 +22,9 @@ else ()
   set(slicemap_test_gl OpenGL::GL)
 endif ()
 target_link_libraries(vtkFiltersSlicemapCxxTests PRIVATE CGAL::CGAL ${slicemap_test_gl})
+if (SLICEMAP_SANITIZE)
+  # CGAL's corefinement instantiated for exact constructions takes ~10 minutes
+  # to compile with sanitizers; it only generates test shapes: leave it plain.
+  set_source_files_properties(SlicemapRandomShapes.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-sanitize=address,undefined")
+endif ()

@@ -9,7 +9,6 @@
 #include "vtkPLYReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSlicemapOFFReader.h"
-#include "vtkXMLPolyDataReader.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -205,10 +204,8 @@ int TestSlicemapBadInput(int argc, char* argv[])
     WriteFile(tmp + "garbage.ply", "this is not a mesh\n");
     error = ReadThrough<vtkPLYReader>(tmp + "garbage.ply", warning);
     Expect(!error.empty() || Contains(warning, "no polygons"), "garbage PLY: '" + warning + "'");
-    WriteFile(tmp + "truncated.vtp",
-      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n");
-    error = ReadThrough<vtkXMLPolyDataReader>(tmp + "truncated.vtp", warning);
-    Expect(!error.empty(), "truncated VTP: the reader reports it");
+    // (bad .vtp files: VTK's XML parser prints errors no observer can take, which
+    // fail a C++ test; TestSlicemapBadFiles.py covers them through the command line)
   }
   {
     // flat meshes with default bounds: the flat axis borrows a voxel size, and

@@ -140,6 +140,19 @@ int TestSlicemapSharing(int, char*[])
   }
 
   {
+    // a shared window destroyed before the filter: the filter makes its own
+    vtkNew<vtkSlicemapVoxelizer> filter;
+    filter->SetInputConnection(sphere->GetOutputPort());
+    {
+      vtkNew<vtkSlicemapEGLRenderWindow> window;
+      filter->SetRenderWindow(window);
+      Expect(Run(filter, jobs[7]) == expected[7], "in a shared window");
+    }
+    Expect(filter->GetRenderWindow() == nullptr, "the filter does not keep a shared window");
+    Expect(Run(filter, jobs[8]) == expected[8], "after the shared window is gone");
+  }
+
+  {
     // owned contexts: destroying one leaves the other working
     auto a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
     vtkNew<vtkSlicemapVoxelizer> b;
