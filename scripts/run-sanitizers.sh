@@ -4,10 +4,8 @@
 #
 #   scripts/run-sanitizers.sh [ctest arguments, e.g. -R Random]
 #
-# Any sanitizer report fails the test that triggered it. Leaks inside the GL
-# driver stack (Mesa, LLVM, libglvnd, X11) are suppressed in
-# scripts/sanitizer-suppressions.txt; leaks in Slicemap or VTK code are not.
-# JOBS (default 2) sets the build parallelism.
+# Any sanitizer report fails the test that triggered it; nothing is
+# suppressed. JOBS (default 2) sets the build parallelism.
 set -eu
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -15,8 +13,15 @@ build=${SLICEMAP_SANITIZE_BUILD:-"$root/build-sanitize"}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSLICEMAP_SANITIZE=ON -DSLICEMAP_WRAP_PYTHON=OFF
 ninja -C "$build" -j "${JOBS:-2}"
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1"
+# Mesa unloads its driver at exit, before LeakSanitizer looks: memory only its
+# globals still point to (per-thread GL state) would read as leaked, from an
+# "<unknown module>". Keep the driver loaded so those stay reachable.
+driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
+if [ -n "$driver" ]; then
+  LD_PRELOAD="$driver${LD_PRELOAD:+:$LD_PRELOAD}"
+  export LD_PRELOAD
+fi
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:verify_asan_link_order=0"
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-LSAN_OPTIONS="suppressions=$root/scripts/sanitizer-suppressions.txt:print_suppressions=0"
-export ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
+export ASAN_OPTIONS UBSAN_OPTIONS
 ctest --test-dir "$build" --output-on-failure -R Cxx "$@"

@@ -24,6 +24,14 @@
 
 namespace
 {
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer's quarantine holds freed memory (up to 256 MiB): resident
+// memory is not checked there; LeakSanitizer checks for leaks instead.
+constexpr bool CheckResident = false;
+#else
+constexpr bool CheckResident = true;
+#endif
+
 double ResidentMiB()
 {
   malloc_trim(0); // freed heap given back: what stays is in use
@@ -170,7 +178,7 @@ int TestSlicemapResources(int, char*[])
   std::printf(" (growth after round 1: %.2f MiB)\n", resident.back() - resident[0]);
   Print("after round 1", warmObjects);
   Print("at the end", afterObjects);
-  if (resident.back() - resident[0] > 2.0)
+  if (CheckResident && resident.back() - resident[0] > 2.0)
   {
     std::printf("resident memory grew by %.2f MiB  <-- FAIL\n", resident.back() - resident[0]);
     ++failures;
@@ -205,7 +213,7 @@ int TestSlicemapResources(int, char*[])
   std::printf("%d filters with their own GL context: resident %.1f MiB after 10, %.1f MiB "
               "after %d (growth %.2f MiB)\n",
     filters, contextsWarm, contextsAfter, filters, contextsAfter - contextsWarm);
-  if (contextsAfter - contextsWarm > 4.0)
+  if (CheckResident && contextsAfter - contextsWarm > 4.0)
   {
     std::printf("resident memory grew with each context  <-- FAIL\n");
     ++failures;
