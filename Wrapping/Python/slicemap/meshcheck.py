@@ -6,6 +6,7 @@ file, and its OBJ reader reads 'nan' and 'inf' coordinates as other numbers. The
 naming what is wrong, so the readers only ever get files whose sizes and counts
 are consistent. They read the file once and keep no copy of it beyond that.
 """
+import re
 import struct
 
 import numpy
@@ -32,24 +33,25 @@ def check_file(path, ext):
             check_stl(f.read())
     elif ext == ".obj":
         with open(path, "rb") as f:
-            check_obj(f)
+            check_obj(f.read())
 
 
-def check_obj(lines):
-    """Every vertex ('v x y z') must have three numbers; VTK's reader turns
+_NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+# a vertex line that does not start with three numbers (nan, inf, words, too few)
+_BAD_VERTEX = re.compile(rb"^v[ \t](?![ \t]*%s[ \t]+%s[ \t]+%s(?:[ \t\r]|$))" % ((_NUMBER,) * 3),
+                         re.MULTILINE)
+
+
+def check_obj(data):
+    """Every vertex ('v x y z') must start with three numbers; VTK's reader turns
     words it cannot parse (nan, inf) into other values without a word."""
-    for number, line in enumerate(lines, 1):
-        if not line.startswith(b"v "):
-            continue
-        words = line.split()[1:4]
-        try:
-            values = [float(w) for w in words]
-        except ValueError:
-            values = []
-        if len(values) != 3 or not all(numpy.isfinite(values)):
-            text = line.decode("latin-1").strip()[:60]
-            raise MeshCheckError(f"line {number}: '{text}' is not a vertex of three finite "
-                                 "numbers (NaN or infinite coordinates are refused)")
+    bad = _BAD_VERTEX.search(data)
+    if bad:
+        number = data.count(b"\n", 0, bad.start()) + 1
+        end = data.find(b"\n", bad.start())
+        text = data[bad.start():end if end >= 0 else len(data)].decode("latin-1").strip()[:60]
+        raise MeshCheckError(f"line {number}: '{text}' is not a vertex of three finite "
+                             "numbers (NaN or infinite coordinates are refused)")
 
 
 def check_stl(data):
@@ -189,31 +191,39 @@ def _walk_binary_lists(data, pos, order, name, count, props):
 
 
 def _check_ply_ascii(body, elements):
-    lines = (line for line in body.decode("latin-1").splitlines() if line.strip())
+    """Enough lines, each with as many values as the header's properties need
+    (VTK's ASCII reader reads past the end of short lines and files)."""
+    lines = [line for line in body.split(b"\n") if line.strip()]
+    position = 0
     for name, count, props in elements:
-        for index in range(count):
-            line = next(lines, None)
-            if line is None:
+        if position + count > len(lines):
+            raise MeshCheckError(
+                f"PLY element '{name}' ends at item {len(lines) - position} of {count}: the "
+                "file is truncated")
+        items = lines[position:position + count]
+        position += count
+        if all(kind == "scalar" for kind, _, _ in props):
+            need = len(props)
+            short = next((i for i, line in enumerate(items) if len(line.split()) < need), None)
+            if short is not None:
                 raise MeshCheckError(
-                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
+                    f"PLY element '{name}' item {short} has fewer than {need} values")
+            continue
+        for index, line in enumerate(items):
             words = line.split()
             need = 0
             try:
                 for kind, _, _ in props:
                     if kind == "scalar":
-                        float(words[need])
                         need += 1
                     else:
                         n = int(words[need])
                         if n < 0:
                             raise ValueError
-                        for word in words[need + 1:need + 1 + n]:
-                            float(word)
                         need += 1 + n
             except (IndexError, ValueError):
+                need = -1
+            if need < 0 or len(words) < need:
                 raise MeshCheckError(
-                    f"PLY element '{name}' item {index}: '{line.strip()[:60]}' does not match "
-                    "the header's properties")
-            if len(words) < need:
-                raise MeshCheckError(
-                    f"PLY element '{name}' item {index} has {len(words)} values, expected {need}")
+                    f"PLY element '{name}' item {index}: '{line.decode('latin-1').strip()[:60]}' "
+                    "does not match the header's properties")
