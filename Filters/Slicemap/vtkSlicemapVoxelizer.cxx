@@ -21,7 +21,11 @@ vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
 
 vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
 {
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
+  this->GPU->SetRenderWindow(nullptr);
+  this->RenderWindow = nullptr;
+  this->OwnedRenderWindow = nullptr; // an owned window is destroyed under the lock
 }
 
 void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
@@ -30,8 +34,10 @@ void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   this->ReleaseGraphicsResources();
   this->RenderWindow = window;
+  this->OwnedRenderWindow = nullptr;
   this->OwnsRenderWindow = false;
   this->GPU->SetRenderWindow(window);
   this->Modified();
@@ -70,6 +76,7 @@ bool vtkSlicemapVoxelizer::PrepareGeometry(vtkPoints* points,
       vtkErrorMacro("Cannot voxelize on the GPU: " << error);
       return false;
     }
+    this->OwnedRenderWindow = window;
     this->RenderWindow = window;
     this->OwnsRenderWindow = true;
     this->GPU->SetRenderWindow(window);
@@ -112,8 +119,13 @@ bool vtkSlicemapVoxelizer::PrepareGeometry(vtkPoints* points,
   return true;
 }
 
-void vtkSlicemapVoxelizer::AddGPUStages()
+void vtkSlicemapVoxelizer::FinishGPUWork()
 {
+  if (this->OwnsRenderWindow && this->RenderWindow)
+  {
+    // leave no context current in this thread: the next update may come from another
+    this->RenderWindow->ReleaseCurrent();
+  }
   this->AddStage("context", this->GPU->GetContextSeconds(), true);
   this->AddStage("upload", this->GPU->GetUploadSeconds());
   this->AddStage("render", this->GPU->GetRenderSeconds());
@@ -123,6 +135,8 @@ void vtkSlicemapVoxelizer::AddGPUStages()
 bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
 {
+  // All GL work of the process is serialized (see vtkSlicemapGPUVoxelizer).
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   std::vector<float> columnPoints;
   std::vector<unsigned int> indices;
   if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
@@ -135,7 +149,7 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
                         : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
                                                       : vtkSlicemapGPUVoxelizer::SURFACE),
     planes);
-  this->AddGPUStages();
+  this->FinishGPUWork();
   return ok;
 }
 
@@ -143,6 +157,7 @@ bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, bool computeRanges,
   double* nearDepths, double* farDepths, uint32_t* planes)
 {
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
   std::vector<float> columnPoints;
   std::vector<unsigned int> indices;
   if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
@@ -160,6 +175,7 @@ bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
     if (!this->GPU->ComputeColumnRanges(columnPoints.data(), numPoints, indices.data(),
           numTriangles, grid.NU(), grid.NV(), ranges.data()))
     {
+      this->FinishGPUWork();
       return false;
     }
     this->AddStage("upload", this->GPU->GetUploadSeconds());
@@ -185,7 +201,7 @@ bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
     numTriangles, grid.NU(), grid.NV(), grid.NS(),
     this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE,
     ranges.data(), planes);
-  this->AddGPUStages();
+  this->FinishGPUWork();
   return ok;
 }
 

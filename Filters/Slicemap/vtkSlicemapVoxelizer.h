@@ -14,6 +14,15 @@
  * without a screen. Geometry is re-centred into grid coordinates in double
  * before the float upload, so far-from-origin input keeps its precision.
  *
+ * Sharing and threads: several filters may share one render window (each
+ * keeps its own GL objects in it; updates may interleave). GL work of all
+ * Slicemap filters in a process is serialized by one lock, so filters may be
+ * updated from several threads at once (their CPU stages run in parallel).
+ * A filter's own window is released from the updating thread after each
+ * update, so any thread may update it next; a shared window's context must be
+ * current-able in the updating thread (not current in another one), else the
+ * update fails with an error.
+ *
  * @warning Disagreements with the exact reference are limited to ties: voxels
  * whose exact value changes when the grid moves by about 1/100 voxel
  * (rasterizers snap vertices to 1/256 pixel and interpolate depth in float).
@@ -26,6 +35,7 @@
 #include "vtkFiltersSlicemapModule.h" // for export macro
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
+#include "vtkWeakPointer.h"  // for ivars
 
 class vtkRenderWindow;
 class vtkSlicemapGPUVoxelizer;
@@ -40,7 +50,9 @@ public:
   ///@{
   /**
    * Share a render window (its context is used and its GL state restored).
-   * Without one the filter owns a hidden offscreen window.
+   * Without one the filter owns a hidden offscreen window. The filter does not
+   * keep a shared window alive: when it is destroyed, the next update makes a
+   * hidden window of its own.
    */
   void SetRenderWindow(vtkRenderWindow* window);
   vtkRenderWindow* GetRenderWindow();
@@ -67,11 +79,15 @@ protected:
   bool PrepareGeometry(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, std::vector<float>& columnPoints,
     std::vector<unsigned int>& indices);
-  void AddGPUStages();
+  void FinishGPUWork(); // stage times; release an owned context
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) override;
 
-  vtkSmartPointer<vtkRenderWindow> RenderWindow;
+  // The window in use: weak, since a shared window that renders this filter's
+  // output would otherwise form a reference cycle (window -> renderer -> actor
+  // -> mapper -> ... -> this filter -> window) that nothing frees.
+  vtkWeakPointer<vtkRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderWindow> OwnedRenderWindow; // the hidden one this filter made
   vtkSmartPointer<vtkSlicemapGPUVoxelizer> GPU;
   bool OwnsRenderWindow = false;
 

@@ -9,6 +9,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
+#include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
 #else
@@ -400,7 +401,9 @@ void main()
 
 struct vtkSlicemapGPUVoxelizer::Internals
 {
-  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  // weak: a window that renders what this core voxelized must not be kept
+  // alive by it (reference cycle through the pipeline)
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   GLuint VAO = 0;
   GLuint VBO = 0;
   GLuint IBO = 0;
@@ -466,6 +469,16 @@ struct vtkSlicemapGPUVoxelizer::Internals
     this->VAO = this->VBO = this->IBO = this->FBO = 0;
   }
 
+  // The window died with its context, and the context with our objects:
+  // forget their names.
+  void Forget()
+  {
+    this->VAO = this->VBO = this->IBO = this->FBO = 0;
+    std::fill(this->Textures, this->Textures + MaxTargets, 0);
+    this->NumberOfTextures = 0;
+    this->TextureSize[0] = this->TextureSize[1] = 0;
+  }
+
   void ReleaseTextures()
   {
     if (this->NumberOfTextures)
@@ -508,6 +521,12 @@ struct vtkSlicemapGPUVoxelizer::Internals
 
 vtkStandardNewMacro(vtkSlicemapGPUVoxelizer);
 
+std::recursive_mutex& vtkSlicemapGPUVoxelizer::GetGraphicsMutex()
+{
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+
 vtkSlicemapGPUVoxelizer::vtkSlicemapGPUVoxelizer()
   : Internal(new Internals)
 {
@@ -530,14 +549,16 @@ void vtkSlicemapGPUVoxelizer::SetRenderWindow(vtkRenderWindow* window)
       << window->GetClassName() << ".");
     return;
   }
-  if (glWindow == this->Internal->Window)
+  if (glWindow && glWindow == this->Internal->Window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   if (this->Internal->Window)
   {
     this->ReleaseGraphicsResources(this->Internal->Window);
   }
+  this->Internal->Forget(); // released, or gone with a destroyed window
   this->Internal->Window = glWindow;
   this->Modified();
 }
@@ -554,6 +575,7 @@ void vtkSlicemapGPUVoxelizer::ReleaseGraphicsResources(vtkWindow* window)
   {
     return;
   }
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   glWindow->MakeCurrent();
   if (glWindow->IsCurrent())
   {
@@ -566,6 +588,7 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   const char* fragmentShader, const char* geometryShader, vtkShaderProgram*& program,
   int& tileSize, int& targetsPerPass, int& maxAttachments)
 {
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
   double t0 = vtkTimerLog::GetUniversalTime();
   vtkOpenGLRenderWindow* win = in.Window;
@@ -573,7 +596,8 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   win->MakeCurrent();
   if (!win->IsCurrent())
   {
-    vtkErrorMacro("Could not make an OpenGL context current on " << win->GetClassName() << ".");
+    vtkErrorMacro("Could not make an OpenGL context current on "
+      << win->GetClassName() << " (is it current in another thread?).");
     return false;
   }
   int major = 0, minor = 0;
@@ -660,11 +684,13 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
 bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, float* ranges)
 {
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
   if (!in.Window)
   {
-    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    in.Forget();
+    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
     return false;
   }
   if (nu <= 0 || nv <= 0)
@@ -784,11 +810,13 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
   const float* ranges, uint32_t* planes)
 {
+  std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
   if (!in.Window)
   {
-    vtkErrorMacro("No render window: call SetRenderWindow() first.");
+    in.Forget();
+    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
     return false;
   }
   if (nu <= 0 || nv <= 0 || ns <= 0)

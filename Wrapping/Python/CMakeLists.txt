@@ -5,6 +5,7 @@ set(slicemap_python_files
   slicemap/arrays.py
   slicemap/cli.py
   slicemap/formats.py
+  slicemap/meshcheck.py
   slicemap/picture.py
   slicemap/scenes.py
   slicemap/simple.py

@@ -8,7 +8,9 @@ says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
 """
 import argparse
 import json
+import os
 import sys
+import tempfile
 import time
 
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -239,9 +241,21 @@ def default_dims(bounds, longest=DEFAULT_LONGEST):
     """Dims giving cubic voxels with `longest` of them along the longest side."""
     extents = [max(bounds[2 * a + 1] - bounds[2 * a], 0.0) for a in range(3)]
     top = max(extents)
-    if not top > 0.0:
+    if not (top > 0.0 and top < float("inf")):  # the filter names what is wrong
         return [longest] * 3
     return [max(1, int(round(longest * e / top))) for e in extents]
+
+
+def _check_overlap(bounds, mesh_bounds):
+    """User bounds that miss the mesh give an empty volume: refuse them."""
+    if bounds is None:
+        return
+    for axis, name in enumerate("xyz"):
+        lo, hi = mesh_bounds[2 * axis], mesh_bounds[2 * axis + 1]
+        if lo > bounds[2 * axis + 1] or hi < bounds[2 * axis]:
+            raise UsageError(
+                f"--bounds miss the mesh on {name}: the mesh spans [{lo:g}, {hi:g}], the bounds "
+                f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
 
 def _check_bounds(bounds):
@@ -255,23 +269,76 @@ def _check_bounds(bounds):
             )
 
 
-def voxelize(args):
-    import slicemap
-    from .formats import FormatError, extension, write_structured_grid, write_volume
-    from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
+class _Reserved:
+    """An output file written through a temporary next to it and renamed at the
+    end: a failed run never leaves a partial file nor clobbers an existing one.
+    The temporary is made up front, so an unwritable place fails before any work."""
 
-    adaptive = args.grid == "adaptive"
+    def __init__(self, path, option):
+        self.path = path
+        directory = os.path.dirname(os.path.abspath(path))
+        if os.path.isdir(path):
+            raise UsageError(f"{option} {path}: is a folder")
+        if not os.path.isdir(directory):
+            raise UsageError(f"{option} {path}: the folder {directory} does not exist")
+        suffix = os.path.splitext(path)[1]
+        try:
+            fd, self.temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=suffix,
+                                                  dir=directory)
+            os.close(fd)
+        except OSError as error:
+            raise UsageError(f"{option} {path}: cannot write in {directory}: {error.strerror}")
+
+    def commit(self):
+        if os.path.getsize(self.temporary) == 0:
+            raise UsageError(f"{self.path}: writing failed (nothing was written)")
+        umask = os.umask(0)
+        os.umask(umask)
+        try:
+            os.chmod(self.temporary, 0o666 & ~umask)  # mkstemp made it 0600
+            os.replace(self.temporary, self.path)
+        except OSError as error:
+            raise UsageError(f"{self.path}: cannot replace it: {error.strerror}")
+
+    def discard(self):
+        if os.path.exists(self.temporary):
+            os.unlink(self.temporary)
+
+
+def voxelize(args):
+    from .formats import FormatError, extension
+
     try:
-        if not adaptive:
+        if args.grid != "adaptive":
             extension(args.output)
         elif not args.output.lower().endswith(".vts"):
             raise FormatError(f"{args.output}: the adaptive grid is a structured grid: the "
                               "output must end in .vts")
     except FormatError as error:
         raise UsageError(str(error))
-    _check_bounds(args.bounds)
     if not args.padding >= 0.0:
         raise UsageError(f"--padding {args.padding} must be >= 0")
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise UsageError(f"--picture {args.picture}: the picture must end in .png")
+    _check_bounds(args.bounds)
+    reserved = []
+    try:
+        reserved.append(_Reserved(args.output, "-o"))
+        if args.picture:
+            reserved.append(_Reserved(args.picture, "--picture"))
+        return _voxelize(args, *reserved)
+    finally:
+        for output in reserved:
+            output.discard()
+
+
+def _voxelize(args, output, picture=None):
+    import slicemap
+    from .formats import (FormatError, write_sidecar, write_structured_grid_file,
+                          write_volume_file)
+    from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
+
+    adaptive = args.grid == "adaptive"
     t0 = time.perf_counter()
     if args.input is None:
         mesh = default_scene()
@@ -286,6 +353,7 @@ def voxelize(args):
     if adaptive and (mode == "conservative" or args.axes == "xyz"):
         raise UsageError("--grid adaptive supports surface and solid mode on one axis "
                          "(not --mode conservative nor --axes xyz)")
+    _check_overlap(args.bounds, mesh.GetBounds())
 
     if args.backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -313,17 +381,24 @@ def voxelize(args):
     t1 = time.perf_counter()
     try:
         if adaptive:
-            write_structured_grid(dataset, args.output)
+            write_structured_grid_file(dataset, output.temporary)
         else:
-            write_volume(image, args.output, grid_type=args.vdb_grid,
-                         metadata={"mode": mode, "axis": args.axis, "backend": args.backend})
+            write_volume_file(image, args.output, output.temporary, grid_type=args.vdb_grid)
     except FormatError as error:
         raise UsageError(str(error))
     write_seconds = time.perf_counter() - t1
-    if args.picture:
-        from .picture import render_volume
+    if picture:
+        from .picture import PictureError, render_volume
 
-        render_volume(dataset, args.picture)
+        try:
+            render_volume(dataset, picture.temporary)
+        except PictureError as error:
+            raise UsageError(f"--picture {args.picture}: {error}")
+        picture.commit()
+    output.commit()
+    if not adaptive and args.output.lower().endswith(".raw"):
+        write_sidecar(image, args.output,
+                      {"mode": mode, "axis": args.axis, "backend": args.backend})
 
     if args.stats:
         seconds = {filt.GetStageName(i): filt.GetStageSeconds(i)

@@ -97,15 +97,12 @@ def _write_vti(image, path):
     _write_xml(vtkXMLImageDataWriter(), image, path)
 
 
-def write_structured_grid(grid, path):
-    """Write an adaptive (deformed) grid, a vtkStructuredGrid, to `path` (.vts)
-    through a temporary and a rename, like write_volume."""
+def write_structured_grid_file(grid, target):
+    """Write an adaptive (deformed) grid, a vtkStructuredGrid, into the file
+    `target` as VTK XML (.vts), as is."""
     from vtkmodules.vtkIOXML import vtkXMLStructuredGridWriter
 
-    if not path.lower().endswith(".vts"):
-        raise FormatError(f"{path}: the adaptive grid is a structured grid: the output must "
-                          "end in .vts")
-    _atomic(path, lambda tmp: _write_xml(vtkXMLStructuredGridWriter(), grid, tmp))
+    _write_xml(vtkXMLStructuredGridWriter(), grid, target)
 
 
 def _write_vdb(image, path, grid_type):
@@ -192,26 +189,40 @@ def write_volume(image, path, grid_type="bool", metadata=None):
     ((16, 16, 16), 'Occupancy')
     """
     ext = extension(path)
+    _check_folder(path)
+    _atomic(path, lambda tmp: write_volume_file(image, path, tmp, grid_type))
+    if ext == ".raw":
+        write_sidecar(image, path, metadata)
+
+
+def write_volume_file(image, path, target, grid_type="bool"):
+    """Write `image` in the format of `path`'s extension into the file `target`,
+    as is (no temporary, no rename, no sidecar): for callers that manage the
+    file themselves, like the command line."""
+    ext = extension(path)
     if grid_type not in ("bool", "fog"):
         raise FormatError(f"grid type '{grid_type}' is not 'bool' or 'fog'")
-    _check_folder(path)
     _scalars(image)
     if ext == ".vti":
-        _atomic(path, lambda tmp: _write_vti(image, tmp))
+        _write_vti(image, target)
     elif ext == ".vdb":
-        _atomic(path, lambda tmp: _write_vdb(image, tmp, grid_type))
+        _write_vdb(image, target, grid_type)
     elif ext == ".npy":
-        _atomic(path, lambda tmp: _write_npy(image, tmp))
+        _write_npy(image, target)
     else:
-        info = describe(image, metadata)
-        _atomic(path, lambda tmp: _write_raw(image, tmp))
+        _write_raw(image, target)
 
-        def write_json(tmp):
-            with open(tmp, "w") as stream:
-                json.dump(info, stream, indent=1)
-                stream.write("\n")
 
-        _atomic(sidecar_path(path), write_json)
+def write_sidecar(image, path, metadata=None):
+    """Write the .json sidecar of the .raw volume `path` (atomically)."""
+    info = describe(image, metadata)
+
+    def write_json(tmp):
+        with open(tmp, "w") as stream:
+            json.dump(info, stream, indent=1)
+            stream.write("\n")
+
+    _atomic(sidecar_path(path), write_json)
 
 
 def read_volume(path, grid_name=None):

@@ -1,5 +1,6 @@
 """Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
-from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals
+from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals, vtkThresholdPoints
+from vtkmodules.vtkImagingCore import vtkImageConstantPad
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
@@ -10,49 +11,65 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 
+class PictureError(RuntimeError):
+    """The picture could not be rendered or written."""
+
+
 def offscreen_window(width, height):
     """A hidden render window: X (or Xvfb) when $DISPLAY opens, else surfaceless EGL.
 
-    Raises RuntimeError naming what is missing when no OpenGL context can be had.
+    Raises PictureError naming what is missing when no OpenGL context can be had.
     """
     from .vtkRenderingSlicemap import vtkSlicemapOffscreenWindow
 
     window = vtkSlicemapOffscreenWindow.NewRenderWindow()
     if window is None:
-        raise RuntimeError("no OpenGL context: no usable X display and no EGL display")
+        raise PictureError("no OpenGL context: no usable X display ($DISPLAY) and no EGL "
+                           "display (install Mesa's libegl1 and libgl1-mesa-dri)")
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     return window
 
 
 def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
-    """Contour the "Occupancy" scalars at 0.5 and write a shaded picture to `path`.
+    """Write a shaded picture of the "Occupancy" scalars to `path`.
 
-    An adaptive grid (a vtkStructuredGrid, whose columns end at the surface so
-    that a contour would stay open) is drawn as its occupied voxel centers."""
+    A vtkImageData is contoured at 0.5, with one empty voxel around it so that
+    flat (single-slice) volumes and shapes touching the border close. An
+    adaptive grid (a vtkStructuredGrid, whose columns end at the surface so a
+    contour would stay open) is drawn as its occupied voxel centers.
+    Raises PictureError when no GL context can be had or writing fails.
+    """
+    from .scenes import ErrorCollector
+
     actor = vtkActor()
     mapper = vtkPolyDataMapper()
     mapper.ScalarVisibilityOff()
     if image.IsA("vtkImageData"):
-        contour = vtkFlyingEdges3D()
-        contour.SetInputData(image)
-        contour.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
-        contour.SetValue(0, 0.5)
+        pad = vtkImageConstantPad()
+        pad.SetInputData(image)
+        extent = image.GetExtent()
+        pad.SetOutputWholeExtent(extent[0] - 1, extent[1] + 1, extent[2] - 1, extent[3] + 1,
+                                 extent[4] - 1, extent[5] + 1)
+        pad.SetConstant(0)
+        source = vtkFlyingEdges3D()
+        source.SetInputConnection(pad.GetOutputPort())
+        source.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
+        source.SetValue(0, 0.5)
         normals = vtkPolyDataNormals()
-        normals.SetInputConnection(contour.GetOutputPort())
+        normals.SetInputConnection(source.GetOutputPort())
         normals.SetFeatureAngle(60.0)
         mapper.SetInputConnection(normals.GetOutputPort())
     else:
-        from vtkmodules.vtkFiltersCore import vtkThresholdPoints
-
-        occupied = vtkThresholdPoints()
-        occupied.SetInputData(image)
-        occupied.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
-        occupied.ThresholdByUpper(0.5)
-        mapper.SetInputConnection(occupied.GetOutputPort())
+        source = vtkThresholdPoints()
+        source.SetInputData(image)
+        source.SetInputArrayToProcess(0, 0, 0, 0, "Occupancy")
+        source.ThresholdByUpper(0.5)
+        mapper.SetInputConnection(source.GetOutputPort())
         actor.GetProperty().SetRepresentationToPoints()
         actor.GetProperty().SetPointSize(3)
         actor.GetProperty().RenderPointsAsSpheresOn()
+    failures = ErrorCollector(source)
     actor.SetMapper(mapper)
     actor.GetProperty().SetColor(0.86, 0.62, 0.32)
     actor.GetProperty().SetSpecular(0.3)
@@ -70,6 +87,8 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     camera.OrthogonalizeViewUp()
     renderer.ResetCamera()
     window.Render()
+    if failures.messages:
+        raise PictureError("drawing the volume failed: " + failures.messages[0])
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.ReadFrontBufferOff()
@@ -77,5 +96,9 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     writer = vtkPNGWriter()
     writer.SetFileName(path)
     writer.SetInputConnection(grab.GetOutputPort())
+    errors = ErrorCollector(writer)
     writer.Write()
     window.Finalize()
+    if errors.messages or writer.GetErrorCode():
+        raise PictureError("writing failed: " + (errors.messages[0] if errors.messages
+                                                 else "write error"))
