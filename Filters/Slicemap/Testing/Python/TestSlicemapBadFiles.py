@@ -254,7 +254,7 @@ class TestBadFiles(unittest.TestCase):
             ([mesh, "--picture", self.path("none/out.png")], "does not exist"),
             ([mesh, "--picture", "/proc/slicemap-test.png"], "cannot write in /proc"),
             ([mesh, "--picture", self.path("picture.jpg")], "must end in .png"),
-            ([mesh, "-o", self.path("out.vtk")], "must end in .vti"),
+            ([mesh, "-o", self.path("out.vtk")], "must end in one of .vti"),
             ([self.path("folder.vti") + "/../folder.off"], "no such file"),
             ([self.dir + "/fifo.stl"], "not a regular file"),
         ]
