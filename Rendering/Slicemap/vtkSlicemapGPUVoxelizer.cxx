@@ -85,13 +85,37 @@ void main()
 }
 )";
 
+// The MaxTargets mask outputs of the voxelizing fragment shaders (one
+// GL_RGBA32UI render target each); both programs declare and write them alike.
+const char* const MaskOutputs = R"(layout(location = 0) out uvec4 mask0;
+layout(location = 1) out uvec4 mask1;
+layout(location = 2) out uvec4 mask2;
+layout(location = 3) out uvec4 mask3;
+layout(location = 4) out uvec4 mask4;
+layout(location = 5) out uvec4 mask5;
+layout(location = 6) out uvec4 mask6;
+layout(location = 7) out uvec4 mask7;
+)";
+
+// "maskT = target(args, T);" for every output T
+std::string MaskWrites(const std::string& args)
+{
+  std::string writes;
+  for (int t = 0; t < MaxTargets; ++t)
+  {
+    const std::string index = std::to_string(t);
+    writes += "  mask" + index + " = target(" + args + ", " + index + ");\n";
+  }
+  return writes;
+}
+
 // Each fragment writes a 1024-bit mask; the framebuffer's logic op (OR for
 // surface, XOR for solid) combines the masks of all fragments of a column.
 // One body, three programs (see FragmentSource): the uniform slicemap, the
 // adaptive one (ADAPTIVE: each column's slices spread between its own near
 // and far depth, read from the columnRanges texture) and the per-column
 // depth range pass (RANGES: writes (depth, -depth), blended with GL_MIN).
-const char* FragmentShaderBody = R"(
+const std::string FragmentShaderBody = R"(
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
@@ -101,15 +125,7 @@ layout(location = 0) out vec2 range;
 uniform float sliceShift; // first slice of this pass
 uniform int solid;
 uniform int passSlices;
-layout(location = 0) out uvec4 mask0;
-layout(location = 1) out uvec4 mask1;
-layout(location = 2) out uvec4 mask2;
-layout(location = 3) out uvec4 mask3;
-layout(location = 4) out uvec4 mask4;
-layout(location = 5) out uvec4 mask5;
-layout(location = 6) out uvec4 mask6;
-layout(location = 7) out uvec4 mask7;
-#endif
+)" + std::string(MaskOutputs) + R"(#endif
 #if ADAPTIVE
 uniform sampler2D columnRanges; // near, far of each pixel of the tile (column space)
 uniform float totalSlices;
@@ -188,15 +204,7 @@ void main()
     discard;
   }
   int first = int(max(f, 0.0));
-  mask0 = target(first, 0);
-  mask1 = target(first, 1);
-  mask2 = target(first, 2);
-  mask3 = target(first, 3);
-  mask4 = target(first, 4);
-  mask5 = target(first, 5);
-  mask6 = target(first, 6);
-  mask7 = target(first, 7);
-#endif
+)" + MaskWrites("first") + R"(#endif
 }
 )";
 
@@ -277,22 +285,14 @@ void main()
 }
 )";
 
-const char* ConservativeFragmentShader = R"(#version 330 core
+const std::string ConservativeFragmentShader = R"(#version 330 core
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
 uniform float sliceShift; // first slice of this pass
 uniform int passSlices;
 uniform float eps;
-layout(location = 0) out uvec4 mask0;
-layout(location = 1) out uvec4 mask1;
-layout(location = 2) out uvec4 mask2;
-layout(location = 3) out uvec4 mask3;
-layout(location = 4) out uvec4 mask4;
-layout(location = 5) out uvec4 mask5;
-layout(location = 6) out uvec4 mask6;
-layout(location = 7) out uvec4 mask7;
-
+)" + std::string(MaskOutputs) + R"(
 // bits first .. last (inclusive) of the word holding slices lo .. lo + 31
 uint rangeWord(int first, int last, int lo)
 {
@@ -387,15 +387,7 @@ void main()
     discard;
   }
   int first = int(f), last = int(l);
-  mask0 = target(first, last, 0);
-  mask1 = target(first, last, 1);
-  mask2 = target(first, last, 2);
-  mask3 = target(first, last, 3);
-  mask4 = target(first, last, 4);
-  mask5 = target(first, last, 5);
-  mask6 = target(first, last, 6);
-  mask7 = target(first, last, 7);
-}
+)" + MaskWrites("first, last") + R"(}
 )";
 }
 
@@ -838,7 +830,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   vtkShaderProgram* program = nullptr;
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader,
-        conservative ? ConservativeFragmentShader : fragment.c_str(),
+        conservative ? ConservativeFragmentShader.c_str() : fragment.c_str(),
         conservative ? ConservativeGeometryShader : GeometryShader, program, tileSize,
         targetsPerPass, maxAttachments))
   {
