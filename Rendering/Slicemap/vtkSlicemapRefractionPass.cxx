@@ -287,19 +287,11 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window);
   if (!win)
   {
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return;
-  }
-  if (in.Window != win)
-  {
-    if (in.Window)
-    {
-      this->ReleaseGraphicsResources(in.Window);
-    }
-    in.Window = win;
   }
   int major = 0, minor = 0;
   win->GetOpenGLVersion(major, minor);
@@ -543,16 +535,7 @@ void vtkSlicemapRefractionPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  auto* win = vtkOpenGLRenderWindow::SafeDownCast(w);
-  if (win && win == this->Internal->Window.Get())
-  {
-    win->MakeCurrent();
-    if (win->IsCurrent())
-    {
-      this->Internal->Release(w);
-    }
-    this->Internal->Window = nullptr;
-  }
+  vtkSlicemapRendering::ReleaseInWindow(w, this->Internal->Window, [&] { this->Internal->Release(w); });
 }
 
 void vtkSlicemapRefractionPass::PrintSelf(ostream& os, vtkIndent indent)

@@ -4,10 +4,12 @@
 #include "vtkCellArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkRenderPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #if __has_include("vtk_glad.h")
@@ -388,5 +390,24 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   }
   state->PopFramebufferBindings();
   return ok;
+}
+
+vtkOpenGLRenderWindow* UseRenderWindow(
+  vtkRenderPass* pass, vtkOpenGLRenderer* ren, vtkSmartPointer<vtkOpenGLRenderWindow>& current)
+{
+  auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!win)
+  {
+    return nullptr;
+  }
+  if (current != win)
+  {
+    if (current)
+    {
+      pass->ReleaseGraphicsResources(current);
+    }
+    current = win;
+  }
+  return win;
 }
 }

@@ -4,14 +4,17 @@
 #ifndef vtkSlicemapRenderingInternals_h
 #define vtkSlicemapRenderingInternals_h
 
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
 #include <vector>
 
 class vtkActor;
-class vtkOpenGLRenderWindow;
+class vtkOpenGLRenderer;
 class vtkPolyData;
+class vtkRenderPass;
 
 namespace vtkSlicemapRendering
 {
@@ -72,6 +75,35 @@ bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double 
 
 /// Row-major double to GL's column-major float.
 void ToGL(const double m[16], float out[16]);
+
+/**
+ * The window a pass renders into: ren's, when ren is a vtkOpenGLRenderer in a
+ * vtkOpenGLRenderWindow, else nullptr. A pass's GL objects live in one window
+ * (`current`): on a change of window they are released in the old one first
+ * (pass->ReleaseGraphicsResources) and `current` then holds the new one.
+ */
+vtkOpenGLRenderWindow* UseRenderWindow(
+  vtkRenderPass* pass, vtkOpenGLRenderer* ren, vtkSmartPointer<vtkOpenGLRenderWindow>& current);
+
+/**
+ * For a pass's ReleaseGraphicsResources(w): when w is the window its GL
+ * objects live in (`current`), release() them there if w can be made current,
+ * and forget the window either way.
+ */
+template <typename Release>
+void ReleaseInWindow(vtkWindow* w, vtkSmartPointer<vtkOpenGLRenderWindow>& current, Release release)
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(w);
+  if (win && win == current.Get())
+  {
+    win->MakeCurrent();
+    if (win->IsCurrent())
+    {
+      release();
+    }
+    current = nullptr;
+  }
+}
 }
 
 #endif

@@ -234,19 +234,11 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window);
   if (!win)
   {
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return;
-  }
-  if (in.Window != win)
-  {
-    if (in.Window)
-    {
-      this->ReleaseGraphicsResources(in.Window);
-    }
-    in.Window = win;
   }
   vtkOpenGLClearErrorMacro();
   int major = 0, minor = 0;
@@ -976,16 +968,7 @@ void vtkSlicemapTransmittancePass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  auto* win = vtkOpenGLRenderWindow::SafeDownCast(w);
-  if (win && win == this->Internal->Window.Get())
-  {
-    win->MakeCurrent();
-    if (win->IsCurrent())
-    {
-      this->Internal->Release();
-    }
-    this->Internal->Window = nullptr;
-  }
+  vtkSlicemapRendering::ReleaseInWindow(w, this->Internal->Window, [&] { this->Internal->Release(); });
 }
 
 void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
