@@ -316,12 +316,7 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   vtkOpenGLState* state = win->GetState();
   state->PushFramebufferBindings();
   {
-    vtkOpenGLState::ScopedglViewport viewportSaver(state);
-    vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
-    vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+    ScopedDrawState stateSaver(state);
     state->vtkglDisable(GL_SCISSOR_TEST); // VTK may leave it on
     state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_BLEND);
@@ -390,6 +385,16 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   }
   state->PopFramebufferBindings();
   return ok;
+}
+
+ScopedDrawState::ScopedDrawState(vtkOpenGLState* state)
+  : Viewport(state)
+  , ColorMask(state)
+  , Scissor(state, GL_SCISSOR_TEST)
+  , Depth(state, GL_DEPTH_TEST)
+  , Blend(state, GL_BLEND)
+  , Cull(state, GL_CULL_FACE)
+{
 }
 
 vtkOpenGLRenderWindow* UseRenderWindow(

@@ -5,6 +5,7 @@
 #define vtkSlicemapRenderingInternals_h
 
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -75,6 +76,22 @@ bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double 
 
 /// Row-major double to GL's column-major float.
 void ToGL(const double m[16], float out[16]);
+
+/**
+ * The GL state the voxelizing draws change (viewport, color mask, scissor and
+ * depth tests, blending, culling), saved on construction and restored on
+ * destruction in the reverse order.
+ */
+struct ScopedDrawState
+{
+  explicit ScopedDrawState(vtkOpenGLState* state);
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglColorMask ColorMask;
+  vtkOpenGLState::ScopedglEnableDisable Scissor;
+  vtkOpenGLState::ScopedglEnableDisable Depth;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable Cull;
+};
 
 /**
  * The window a pass renders into: ren's, when ren is a vtkOpenGLRenderer in a
