@@ -17,6 +17,7 @@ import math
 import os
 import platform
 import statistics
+import sys
 import time
 
 import vtk
@@ -24,18 +25,12 @@ import vtk
 import slicemap
 from slicemap.picture import offscreen_window
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_voxelize import load  # noqa: E402
+
 
 def load_scene(path, subdivisions):
-    reader = slicemap.vtkSlicemapOFFReader()
-    reader.SetFileName(path)
-    reader.Update()
-    mesh = reader.GetOutput()
-    if subdivisions:
-        loop = vtk.vtkLoopSubdivisionFilter()
-        loop.SetInputData(mesh)
-        loop.SetNumberOfSubdivisions(subdivisions)
-        loop.Update()
-        mesh = loop.GetOutput()
+    mesh = load(path, subdivisions)
     b = mesh.GetBounds()
     size = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
     place = vtk.vtkTransform()
