@@ -1,37 +1,21 @@
 """The command line: the default scene, real meshes on both backends, bad input."""
 import json
 import os
-import subprocess
 import sys
-import tempfile
 import unittest
+
+from slicemap_test_helpers import TemporaryDirectoryTestCase
+from slicemap_test_helpers import run_slicemap as slicemap
 
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
-
-
-def slicemap(*args, env=None):
-    """Run `python3 -m slicemap ARGS`; return (exit code, stdout, stderr)."""
-    run = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
-                         text=True, env=env or os.environ.copy(), timeout=300)
-    return run.returncode, run.stdout, run.stderr
 
 
 def last_json(stdout):
     return json.loads(stdout.strip().splitlines()[-1])
 
 
-class TestCommandLine(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class TestCommandLine(TemporaryDirectoryTestCase):
     def test_default_scene(self):
         out, png = self.path("demo.vti"), self.path("demo.png")
         code, stdout, stderr = slicemap("voxelize", "-o", out, "--picture", png, "--stats")

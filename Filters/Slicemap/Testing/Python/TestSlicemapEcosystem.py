@@ -7,7 +7,6 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 
@@ -19,16 +18,12 @@ import slicemap.formats
 import slicemap.simple
 from slicemap.arrays import image_from_array, volume_array
 from slicemap.formats import FormatError, read_volume, write_volume
+from slicemap_test_helpers import TemporaryDirectoryTestCase
+from slicemap_test_helpers import run_slicemap as slicemap_cli
 
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
 ELEPHANT = os.path.join(DATA, "meshes", "elephant.off")
-
-
-def slicemap_cli(*args):
-    run = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
-                         text=True, timeout=300)
-    return run.returncode, run.stdout, run.stderr
 
 
 def vdb_active_voxels(path):
@@ -42,17 +37,7 @@ def vdb_active_voxels(path):
     return sum(int(c.replace(",", "")) for c in counts), run.stdout
 
 
-class TestFormats(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class TestFormats(TemporaryDirectoryTestCase):
     def assertSameVolume(self, reference, other, what, geometry=True):
         self.assertEqual(other.GetDimensions(), reference.GetDimensions(), what)
         if geometry:
