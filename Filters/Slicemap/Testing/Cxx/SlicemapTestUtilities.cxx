@@ -232,4 +232,23 @@ Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double
   }
   return result;
 }
+
+namespace
+{
+int failures = 0;
+}
+
+void Expect(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+int Failures()
+{
+  return failures;
+}
 }

@@ -17,6 +17,11 @@ class vtkSlicemapVoxelizerBase;
 
 namespace SlicemapTest
 {
+// "FAILED: what" on std::cerr unless `condition`; the failures are counted.
+void Expect(bool condition, const std::string& what);
+// The number of failed Expect calls so far in this process.
+int Failures();
+
 // A CGAL mesh from the test data folder (-D): "bunny00", "lion", ...
 vtkSmartPointer<vtkPolyData> ReadCGALMesh(int argc, char* argv[], const std::string& name);
 

@@ -29,16 +29,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using SlicemapTest::Expect;
 
 // Update and return the error (or warning) text the filter reported.
 std::string Run(vtkSlicemapVoxelizer* filter, bool warning = false)
@@ -269,5 +260,5 @@ int TestSlicemapBadInput(int argc, char* argv[])
     Expect(Run(filter).empty() && filter->GetNumberOfOccupiedVoxels() > 0,
       "bounds inverted on every axis mean automatic bounds");
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -28,16 +28,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using SlicemapTest::Expect;
 
 bool Contains(const std::string& text, const std::string& part)
 {
@@ -268,5 +259,5 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
     Expect(Contains(WriteError(synthetic, dir + "/no-such-folder/x.vdb"), "Cannot write"),
       "unwritable path");
   }
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
