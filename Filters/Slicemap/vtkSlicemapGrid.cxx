@@ -25,20 +25,17 @@ struct ByteExpansion
   }
 };
 const ByteExpansion Expansion;
-}
 
-void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) const
+// Voxel (u, v, s) of a grid slicing along `axis` lands at u * su + v * sv +
+// s * ss of the x-fastest image.
+void ImageStrides(int axis, vtkIdType nu, vtkIdType nv, vtkIdType ns, vtkIdType& su,
+  vtkIdType& sv, vtkIdType& ss)
 {
-  const vtkIdType nu = this->NU(), nv = this->NV(), ns = this->NS();
-  const vtkIdType words = this->WordsPerColumn();
-  const vtkIdType planeSize = nu * nv;
-  // voxel (u, v, s) lands at u * su + v * sv + s * ss of the x-fastest image
-  vtkIdType su, sv, ss;
-  if (this->Axis == 2)
+  if (axis == 2)
   {
     su = 1, sv = nu, ss = nu * nv;
   }
-  else if (this->Axis == 1)
+  else if (axis == 1)
   {
     su = 1, sv = nu * ns, ss = nu;
   }
@@ -46,6 +43,16 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   {
     su = ns, sv = ns * nu, ss = 1;
   }
+}
+}
+
+void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) const
+{
+  const vtkIdType nu = this->NU(), nv = this->NV(), ns = this->NS();
+  const vtkIdType words = this->WordsPerColumn();
+  const vtkIdType planeSize = nu * nv;
+  vtkIdType su, sv, ss;
+  ImageStrides(this->Axis, nu, nv, ns, su, sv, ss);
 
   if (ss == 1)
   {
@@ -95,19 +102,8 @@ void vtkSlicemapGrid::Pack(const unsigned char* voxels, uint32_t* planes) const
 {
   const vtkIdType nu = this->NU(), nv = this->NV(), ns = this->NS();
   const vtkIdType planeSize = nu * nv;
-  vtkIdType su, sv, ss; // as in Unpack
-  if (this->Axis == 2)
-  {
-    su = 1, sv = nu, ss = nu * nv;
-  }
-  else if (this->Axis == 1)
-  {
-    su = 1, sv = nu * ns, ss = nu;
-  }
-  else
-  {
-    su = ns, sv = ns * nu, ss = 1;
-  }
+  vtkIdType su, sv, ss;
+  ImageStrides(this->Axis, nu, nv, ns, su, sv, ss);
   // each thread owns whole rows v: no two write the same word
   vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
     for (vtkIdType v = vBegin; v < vEnd; ++v)
