@@ -20,16 +20,14 @@ from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkTubeFilter
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
-from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
     vtkLight,
     vtkPolyDataMapper,
     vtkRenderer,
-    vtkWindowToImageFilter,
 )
 
-from .picture import offscreen_window
+from .picture import offscreen_window, png_writer
 from .scenes import read_mesh
 from .vtkRenderingSlicemap import vtkSlicemapRefractionPass, vtkSlicemapTransmittancePass
 
@@ -237,14 +235,7 @@ def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolut
 
 def write_png(window, path):
     """Write what `window` shows to a PNG file."""
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    png_writer(window, path).Write()
 
 
 def checkerboard_texture(squares=12, pixels=32):

@@ -31,6 +31,18 @@ def offscreen_window(width, height):
     return window
 
 
+def png_writer(window, path):
+    """A PNG writer to `path` of what `window` shows (grabbed now); call Write()."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    return writer
+
+
 def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     """Write a shaded picture of the "Occupancy" scalars to `path`.
 
@@ -89,13 +101,7 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     window.Render()
     if failures.messages:
         raise PictureError("drawing the volume failed: " + failures.messages[0])
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
+    writer = png_writer(window, path)
     errors = ErrorCollector(writer)
     writer.Write()
     window.Finalize()
