@@ -174,39 +174,31 @@ struct ParityVoxelizer
   {
     const vtkIdType ntri = static_cast<vtkIdType>(this->Info.size());
     const int nbands = (this->NV + this->RowsPerBand - 1) / this->RowsPerBand;
+    // visit(t, b) for every band b that the rows of a non-flat triangle t reach
+    auto forEachBand = [this, ntri](auto&& visit) {
+      for (vtkIdType t = 0; t < ntri; ++t)
+      {
+        const TriangleInfo& info = this->Info[t];
+        if (info.Orientation == 0)
+        {
+          continue;
+        }
+        const int b0 = info.V0 / this->RowsPerBand, b1 = info.V1 / this->RowsPerBand;
+        for (int b = b0; b <= b1; ++b)
+        {
+          visit(t, b);
+        }
+      }
+    };
     this->BandOffsets.assign(nbands + 1, 0);
-    for (vtkIdType t = 0; t < ntri; ++t)
-    {
-      const TriangleInfo& info = this->Info[t];
-      if (info.Orientation == 0)
-      {
-        continue;
-      }
-      const int b0 = info.V0 / this->RowsPerBand, b1 = info.V1 / this->RowsPerBand;
-      for (int b = b0; b <= b1; ++b)
-      {
-        ++this->BandOffsets[b + 1];
-      }
-    }
+    forEachBand([this](vtkIdType, int b) { ++this->BandOffsets[b + 1]; });
     for (int b = 0; b < nbands; ++b)
     {
       this->BandOffsets[b + 1] += this->BandOffsets[b];
     }
     this->BandTriangles.resize(this->BandOffsets[nbands]);
     std::vector<vtkIdType> fill(this->BandOffsets.begin(), this->BandOffsets.end() - 1);
-    for (vtkIdType t = 0; t < ntri; ++t)
-    {
-      const TriangleInfo& info = this->Info[t];
-      if (info.Orientation == 0)
-      {
-        continue;
-      }
-      const int b0 = info.V0 / this->RowsPerBand, b1 = info.V1 / this->RowsPerBand;
-      for (int b = b0; b <= b1; ++b)
-      {
-        this->BandTriangles[fill[b]++] = t;
-      }
-    }
+    forEachBand([this, &fill](vtkIdType t, int b) { this->BandTriangles[fill[b]++] = t; });
   }
 
   /**
