@@ -30,6 +30,33 @@ constexpr double ConservativeMargin = 1e-3; // box dilation, pixels and slices
 constexpr float NoCrossing = 3.0e38f; // range of a column no triangle crosses: (+big, -big)
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
+// Both geometry shaders draw the bounding rectangle of pixels first .. last
+// (none when empty) as the corners of a triangle strip, each vertex carrying
+// the whole triangle (p0, p1, p2) for the fragment shader.
+const char* const TileRectangle = R"(  if (any(greaterThan(first, last)))
+  {
+    return;
+  }
+  vec2 lo = first, hi = last + 1.0;
+  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
+  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);)";
+
+// The end of a geometry shader's main(): emit corners[0 .. count - 1].
+std::string EmitCorners(const std::string& count)
+{
+  return "  for (int i = 0; i < " + count + R"(; ++i)
+  {
+    p0 = a;
+    p1 = b;
+    p2 = c;
+    gl_Position = vec4(corners[i], 0.0, 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+}
+
 // The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
 // add columns near edges, where steep triangles move the crossing by whole
 // slices. Instead each triangle is drawn as its pixel bounding box and the
@@ -48,7 +75,7 @@ void main()
 }
 )";
 
-const char* GeometryShader = R"(#version 330 core
+const std::string GeometryShader = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 in vec3 tilePosition[];
@@ -67,24 +94,7 @@ void main()
   // most triangles of a dense mesh contain none and stop here
   vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 0.5), vec2(0.0));
   vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) - 0.5), tileSize - 1.0);
-  if (any(greaterThan(first, last)))
-  {
-    return;
-  }
-  vec2 lo = first, hi = last + 1.0;
-  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
-  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
-  for (int i = 0; i < 4; ++i)
-  {
-    p0 = a;
-    p1 = b;
-    p2 = c;
-    gl_Position = vec4(corners[i], 0.0, 1.0);
-    EmitVertex();
-  }
-  EndPrimitive();
-}
-)";
+)" + std::string(TileRectangle) + "\n" + EmitCorners("4");
 
 // The MaxTargets mask outputs of the voxelizing fragment shaders (one
 // GL_RGBA32UI render target each); both programs declare and write them alike.
@@ -227,7 +237,7 @@ const char* const FragmentShader = UniformFragmentShader.c_str();
 // and sets every slice between the clipped polygon's lowest and highest point.
 // 'eps' (in pixels and slices) dilates the box so that float rounding never
 // loses a touching triangle: false positives are possible, false negatives not.
-const char* ConservativeGeometryShader = R"(#version 330 core
+const std::string ConservativeGeometryShader = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 in vec3 tilePosition[];
@@ -242,13 +252,7 @@ void main()
   // pixels x whose square [x - eps, x + 1 + eps] meets [min, max]
   vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 1.0 - eps), vec2(0.0));
   vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) + eps), tileSize - 1.0);
-  if (any(greaterThan(first, last)))
-  {
-    return;
-  }
-  vec2 lo = first, hi = last + 1.0;
-  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
-  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
+)" + std::string(TileRectangle) + R"(
   // A single row or column of pixels (most triangles of a dense mesh): one
   // thin triangle through its pixel centers and no others, instead of two.
   int count = 4;
@@ -274,17 +278,7 @@ void main()
       corners[i] = corners[i] / tileSize * 2.0 - 1.0;
     }
   }
-  for (int i = 0; i < count; ++i)
-  {
-    p0 = a;
-    p1 = b;
-    p2 = c;
-    gl_Position = vec4(corners[i], 0.0, 1.0);
-    EmitVertex();
-  }
-  EndPrimitive();
-}
-)";
+)" + EmitCorners("count");
 
 const std::string ConservativeFragmentShader = R"(#version 330 core
 flat in vec3 p0;
@@ -705,7 +699,7 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   const std::string fragment = FragmentSource(false, true);
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader, fragment.c_str(),
-        GeometryShader, program, tileSize, targetsPerPass, maxAttachments))
+        GeometryShader.c_str(), program, tileSize, targetsPerPass, maxAttachments))
   {
     return false;
   }
@@ -827,8 +821,8 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader,
         conservative ? ConservativeFragmentShader.c_str() : fragment.c_str(),
-        conservative ? ConservativeGeometryShader : GeometryShader, program, tileSize,
-        targetsPerPass, maxAttachments))
+        conservative ? ConservativeGeometryShader.c_str() : GeometryShader.c_str(), program,
+        tileSize, targetsPerPass, maxAttachments))
   {
     return false;
   }
@@ -1013,7 +1007,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
 {
-  return GeometryShader;
+  return GeometryShader.c_str();
 }
 
 const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
