@@ -6,6 +6,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
+#include "vtkSlicemapRenderingInternals.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
@@ -29,6 +30,33 @@ constexpr double ConservativeMargin = 1e-3; // box dilation, pixels and slices
 constexpr float NoCrossing = 3.0e38f; // range of a column no triangle crosses: (+big, -big)
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
+// Both geometry shaders draw the bounding rectangle of pixels first .. last
+// (none when empty) as the corners of a triangle strip, each vertex carrying
+// the whole triangle (p0, p1, p2) for the fragment shader.
+const char* const TileRectangle = R"(  if (any(greaterThan(first, last)))
+  {
+    return;
+  }
+  vec2 lo = first, hi = last + 1.0;
+  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
+  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);)";
+
+// The end of a geometry shader's main(): emit corners[0 .. count - 1].
+std::string EmitCorners(const std::string& count)
+{
+  return "  for (int i = 0; i < " + count + R"(; ++i)
+  {
+    p0 = a;
+    p1 = b;
+    p2 = c;
+    gl_Position = vec4(corners[i], 0.0, 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+}
+
 // The rasterizer would snap vertices (llvmpipe to 1/256 pixel) and so miss or
 // add columns near edges, where steep triangles move the crossing by whole
 // slices. Instead each triangle is drawn as its pixel bounding box and the
@@ -47,7 +75,7 @@ void main()
 }
 )";
 
-const char* GeometryShader = R"(#version 330 core
+const std::string GeometryShader = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 in vec3 tilePosition[];
@@ -66,24 +94,31 @@ void main()
   // most triangles of a dense mesh contain none and stop here
   vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 0.5), vec2(0.0));
   vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) - 0.5), tileSize - 1.0);
-  if (any(greaterThan(first, last)))
-  {
-    return;
-  }
-  vec2 lo = first, hi = last + 1.0;
-  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
-  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
-  for (int i = 0; i < 4; ++i)
-  {
-    p0 = a;
-    p1 = b;
-    p2 = c;
-    gl_Position = vec4(corners[i], 0.0, 1.0);
-    EmitVertex();
-  }
-  EndPrimitive();
-}
+)" + std::string(TileRectangle) + "\n" + EmitCorners("4");
+
+// The MaxTargets mask outputs of the voxelizing fragment shaders (one
+// GL_RGBA32UI render target each); both programs declare and write them alike.
+const char* const MaskOutputs = R"(layout(location = 0) out uvec4 mask0;
+layout(location = 1) out uvec4 mask1;
+layout(location = 2) out uvec4 mask2;
+layout(location = 3) out uvec4 mask3;
+layout(location = 4) out uvec4 mask4;
+layout(location = 5) out uvec4 mask5;
+layout(location = 6) out uvec4 mask6;
+layout(location = 7) out uvec4 mask7;
 )";
+
+// "maskT = target(args, T);" for every output T
+std::string MaskWrites(const std::string& args)
+{
+  std::string writes;
+  for (int t = 0; t < MaxTargets; ++t)
+  {
+    const std::string index = std::to_string(t);
+    writes += "  mask" + index + " = target(" + args + ", " + index + ");\n";
+  }
+  return writes;
+}
 
 // Each fragment writes a 1024-bit mask; the framebuffer's logic op (OR for
 // surface, XOR for solid) combines the masks of all fragments of a column.
@@ -91,7 +126,7 @@ void main()
 // adaptive one (ADAPTIVE: each column's slices spread between its own near
 // and far depth, read from the columnRanges texture) and the per-column
 // depth range pass (RANGES: writes (depth, -depth), blended with GL_MIN).
-const char* FragmentShaderBody = R"(
+const std::string FragmentShaderBody = R"(
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
@@ -101,15 +136,7 @@ layout(location = 0) out vec2 range;
 uniform float sliceShift; // first slice of this pass
 uniform int solid;
 uniform int passSlices;
-layout(location = 0) out uvec4 mask0;
-layout(location = 1) out uvec4 mask1;
-layout(location = 2) out uvec4 mask2;
-layout(location = 3) out uvec4 mask3;
-layout(location = 4) out uvec4 mask4;
-layout(location = 5) out uvec4 mask5;
-layout(location = 6) out uvec4 mask6;
-layout(location = 7) out uvec4 mask7;
-#endif
+)" + std::string(MaskOutputs) + R"(#endif
 #if ADAPTIVE
 uniform sampler2D columnRanges; // near, far of each pixel of the tile (column space)
 uniform float totalSlices;
@@ -188,15 +215,7 @@ void main()
     discard;
   }
   int first = int(max(f, 0.0));
-  mask0 = target(first, 0);
-  mask1 = target(first, 1);
-  mask2 = target(first, 2);
-  mask3 = target(first, 3);
-  mask4 = target(first, 4);
-  mask5 = target(first, 5);
-  mask6 = target(first, 6);
-  mask7 = target(first, 7);
-#endif
+)" + MaskWrites("first") + R"(#endif
 }
 )";
 
@@ -218,7 +237,7 @@ const char* const FragmentShader = UniformFragmentShader.c_str();
 // and sets every slice between the clipped polygon's lowest and highest point.
 // 'eps' (in pixels and slices) dilates the box so that float rounding never
 // loses a touching triangle: false positives are possible, false negatives not.
-const char* ConservativeGeometryShader = R"(#version 330 core
+const std::string ConservativeGeometryShader = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 in vec3 tilePosition[];
@@ -233,13 +252,7 @@ void main()
   // pixels x whose square [x - eps, x + 1 + eps] meets [min, max]
   vec2 first = max(ceil(min(min(a.xy, b.xy), c.xy) - 1.0 - eps), vec2(0.0));
   vec2 last = min(floor(max(max(a.xy, b.xy), c.xy) + eps), tileSize - 1.0);
-  if (any(greaterThan(first, last)))
-  {
-    return;
-  }
-  vec2 lo = first, hi = last + 1.0;
-  vec2 ndcLo = lo / tileSize * 2.0 - 1.0, ndcHi = hi / tileSize * 2.0 - 1.0;
-  vec2 corners[4] = vec2[4](ndcLo, vec2(ndcHi.x, ndcLo.y), vec2(ndcLo.x, ndcHi.y), ndcHi);
+)" + std::string(TileRectangle) + R"(
   // A single row or column of pixels (most triangles of a dense mesh): one
   // thin triangle through its pixel centers and no others, instead of two.
   int count = 4;
@@ -265,34 +278,16 @@ void main()
       corners[i] = corners[i] / tileSize * 2.0 - 1.0;
     }
   }
-  for (int i = 0; i < count; ++i)
-  {
-    p0 = a;
-    p1 = b;
-    p2 = c;
-    gl_Position = vec4(corners[i], 0.0, 1.0);
-    EmitVertex();
-  }
-  EndPrimitive();
-}
-)";
+)" + EmitCorners("count");
 
-const char* ConservativeFragmentShader = R"(#version 330 core
+const std::string ConservativeFragmentShader = R"(#version 330 core
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
 uniform float sliceShift; // first slice of this pass
 uniform int passSlices;
 uniform float eps;
-layout(location = 0) out uvec4 mask0;
-layout(location = 1) out uvec4 mask1;
-layout(location = 2) out uvec4 mask2;
-layout(location = 3) out uvec4 mask3;
-layout(location = 4) out uvec4 mask4;
-layout(location = 5) out uvec4 mask5;
-layout(location = 6) out uvec4 mask6;
-layout(location = 7) out uvec4 mask7;
-
+)" + std::string(MaskOutputs) + R"(
 // bits first .. last (inclusive) of the word holding slices lo .. lo + 31
 uint rangeWord(int first, int last, int lo)
 {
@@ -387,15 +382,7 @@ void main()
     discard;
   }
   int first = int(f), last = int(l);
-  mask0 = target(first, last, 0);
-  mask1 = target(first, last, 1);
-  mask2 = target(first, last, 2);
-  mask3 = target(first, last, 3);
-  mask4 = target(first, last, 4);
-  mask5 = target(first, last, 5);
-  mask6 = target(first, last, 6);
-  mask7 = target(first, last, 7);
-}
+)" + MaskWrites("first, last") + R"(}
 )";
 }
 
@@ -712,19 +699,14 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   const std::string fragment = FragmentSource(false, true);
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader, fragment.c_str(),
-        GeometryShader, program, tileSize, targetsPerPass, maxAttachments))
+        GeometryShader.c_str(), program, tileSize, targetsPerPass, maxAttachments))
   {
     return false;
   }
   vtkOpenGLRenderWindow* win = in.Window;
   vtkOpenGLState* state = win->GetState();
   state->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport viewportSaver(state);
-  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkSlicemapRendering::ScopedDrawState stateSaver(state);
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
@@ -838,9 +820,9 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   vtkShaderProgram* program = nullptr;
   int tileSize = 0, targetsPerPass = 0, maxAttachments = 0;
   if (!this->Prepare(points, numPoints, triangles, numTriangles, VertexShader,
-        conservative ? ConservativeFragmentShader : fragment.c_str(),
-        conservative ? ConservativeGeometryShader : GeometryShader, program, tileSize,
-        targetsPerPass, maxAttachments))
+        conservative ? ConservativeFragmentShader.c_str() : fragment.c_str(),
+        conservative ? ConservativeGeometryShader.c_str() : GeometryShader.c_str(), program,
+        tileSize, targetsPerPass, maxAttachments))
   {
     return false;
   }
@@ -848,12 +830,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
 
   vtkOpenGLState* state = win->GetState();
   state->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport viewportSaver(state);
-  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkSlicemapRendering::ScopedDrawState stateSaver(state);
   state->vtkglDisable(GL_SCISSOR_TEST); // VTK may leave it on: every bit would read 0
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_BLEND);
@@ -1030,7 +1007,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
 {
-  return GeometryShader;
+  return GeometryShader.c_str();
 }
 
 const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
