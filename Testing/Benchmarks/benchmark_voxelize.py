@@ -17,7 +17,6 @@ import argparse
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 
@@ -100,14 +99,14 @@ def load(path, subdivisions):
 
 
 def gl_renderer():
-    try:
-        out = subprocess.run(["glxinfo", "-B"], capture_output=True, text=True, timeout=20).stdout
-        for line in out.splitlines():
-            if "OpenGL renderer string" in line:
-                return line.split(":", 1)[1].strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return "unknown (no glxinfo)"
+    """The OpenGL renderer string of the context the voxelizer gets (names the card)."""
+    window = slicemap.vtkSlicemapOffscreenWindow.NewRenderWindow()
+    if window is None:
+        return "none (no OpenGL context)"
+    for line in window.ReportCapabilities().splitlines():
+        if "renderer string" in line:
+            return line.split(":", 1)[1].strip()
+    return "unknown"
 
 
 def main():
