@@ -676,60 +676,117 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
   return true;
 }
 
+namespace
+{
+// Edges shared by an odd number of triangles (open) and by more than two
+// (non-manifold), point ids mapped through `canonical` when given. Linear:
+// edges are bucketed by their lower point id, each (small) bucket sorted.
+void CountBadEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical,
+  vtkIdType numPoints, vtkIdType& open, vtkIdType& nonManifold)
+{
+  const size_t numTriangles = triangles.size() / 3;
+  auto edgeOf = [&](size_t t, int k, vtkIdType& lo, vtkIdType& hi) {
+    vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
+    if (canonical)
+    {
+      for (vtkIdType& id : ids)
+      {
+        id = (*canonical)[id];
+      }
+    }
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    {
+      return false; // a collapsed triangle bounds nothing
+    }
+    lo = std::min(ids[k], ids[(k + 1) % 3]);
+    hi = std::max(ids[k], ids[(k + 1) % 3]);
+    return true;
+  };
+  std::vector<vtkIdType> offsets(numPoints + 1, 0);
+  for (size_t t = 0; t < numTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkIdType lo, hi;
+      if (edgeOf(t, k, lo, hi))
+      {
+        ++offsets[lo + 1];
+      }
+    }
+  }
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    offsets[p + 1] += offsets[p];
+  }
+  std::vector<vtkIdType> others(offsets[numPoints]);
+  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
+  for (size_t t = 0; t < numTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkIdType lo, hi;
+      if (edgeOf(t, k, lo, hi))
+      {
+        others[cursor[lo]++] = hi;
+      }
+    }
+  }
+  std::atomic<vtkIdType> openCount(0), nonManifoldCount(0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType localOpen = 0, localNonManifold = 0;
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
+      std::sort(first, last);
+      while (first != last)
+      {
+        auto run = std::upper_bound(first, last, *first);
+        const auto count = run - first;
+        localOpen += count % 2;
+        localNonManifold += count > 2;
+        first = run;
+      }
+    }
+    openCount += localOpen;
+    nonManifoldCount += localNonManifold;
+  });
+  open = openCount;
+  nonManifold = nonManifoldCount;
+}
+}
+
 void vtkSlicemapVoxelizerBase::CheckClosedSurface(
   vtkPoints* points, const std::vector<vtkIdType>& triangles)
 {
-  // Weld by exact coordinates: readers and sources often duplicate points
-  // along seams and face borders (vtkCubeSource), which closes nothing.
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> xyz(numPoints);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      points->GetPoint(i, xyz[i].data());
-    }
-  });
-  std::vector<vtkIdType> order(numPoints);
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    order[i] = i;
-  }
-  vtkSMPTools::Sort(order.begin(), order.end(),
-    [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b] || (xyz[a] == xyz[b] && a < b); });
-  std::vector<vtkIdType> canonical(numPoints);
-  for (vtkIdType k = 0; k < numPoints; ++k)
-  {
-    const vtkIdType i = order[k];
-    canonical[i] = (k > 0 && xyz[order[k - 1]] == xyz[i]) ? canonical[order[k - 1]] : i;
-  }
-  std::vector<uint64_t> edges;
-  edges.reserve(triangles.size());
-  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
-  {
-    const vtkIdType ids[3] = { canonical[triangles[t]], canonical[triangles[t + 1]],
-      canonical[triangles[t + 2]] };
-    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
-    {
-      continue; // a collapsed triangle bounds nothing
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      const uint64_t a = static_cast<uint64_t>(ids[k]), b = static_cast<uint64_t>(ids[(k + 1) % 3]);
-      edges.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
-    }
-  }
-  vtkSMPTools::Sort(edges.begin(), edges.end());
   vtkIdType open = 0, nonManifold = 0;
-  for (size_t i = 0; i < edges.size();)
+  // Most meshes share their points: closed by point ids is closed, no welding.
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
+  if (open > 0 || nonManifold > 0)
   {
-    size_t j = i + 1;
-    while (j < edges.size() && edges[j] == edges[i])
+    // Weld by exact coordinates: readers and sources often duplicate points
+    // along seams and face borders (vtkCubeSource), which closes nothing.
+    std::vector<std::array<double, 3>> xyz(numPoints);
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        points->GetPoint(i, xyz[i].data());
+      }
+    });
+    std::vector<vtkIdType> order(numPoints);
+    for (vtkIdType i = 0; i < numPoints; ++i)
     {
-      ++j;
+      order[i] = i;
     }
-    open += (j - i) % 2;
-    nonManifold += (j - i) > 2;
-    i = j;
+    vtkSMPTools::Sort(order.begin(), order.end(),
+      [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b] || (xyz[a] == xyz[b] && a < b); });
+    std::vector<vtkIdType> canonical(numPoints);
+    for (vtkIdType k = 0; k < numPoints; ++k)
+    {
+      const vtkIdType i = order[k];
+      canonical[i] = (k > 0 && xyz[order[k - 1]] == xyz[i]) ? canonical[order[k - 1]] : i;
+    }
+    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
   }
   this->NumberOfOpenEdges = open;
   this->NumberOfNonManifoldEdges = nonManifold;
