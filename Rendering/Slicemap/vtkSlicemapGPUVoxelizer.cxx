@@ -668,16 +668,25 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
   return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes);
 }
 
+bool vtkSlicemapGPUVoxelizer::StartWork()
+{
+  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  if (!this->Internal->Window)
+  {
+    this->Internal->Forget();
+    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
+    return false;
+  }
+  return true;
+}
+
 bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, float* ranges)
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
-  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
-  if (!in.Window)
+  if (!this->StartWork())
   {
-    in.Forget();
-    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
     return false;
   }
   if (nu <= 0 || nv <= 0)
@@ -794,11 +803,8 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
-  this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
-  if (!in.Window)
+  if (!this->StartWork())
   {
-    in.Forget();
-    vtkErrorMacro("No render window (none was set, or it was destroyed): call SetRenderWindow().");
     return false;
   }
   if (nu <= 0 || nv <= 0 || ns <= 0)

@@ -182,6 +182,8 @@ private:
     vtkIdType numTriangles, const char* vertexShader, const char* fragmentShader,
     const char* geometryShader, vtkShaderProgram*& program, int& tileSize, int& targetsPerPass,
     int& maxAttachments);
+  // Reset the stage times; false (with an error) when there is no window.
+  bool StartWork();
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     uint32_t* planes);
