@@ -1,6 +1,25 @@
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(X11 REQUIRED)
 
+# Shaders are GLSL files, turned into C strings at build time as VTK does for
+# its own (glsl/vtkSlicemapX.glsl -> const char* vtkSlicemapX in vtkSlicemapX.h).
+set(slicemap_shader_files
+  glsl/vtkSlicemapBakeVS.glsl
+  glsl/vtkSlicemapCount.glsl
+  glsl/vtkSlicemapVoxelizeFS.glsl
+  glsl/vtkSlicemapVoxelizeGS.glsl
+  glsl/vtkSlicemapVoxelizeVS.glsl)
+set(slicemap_shader_sources)
+set(slicemap_shader_headers)
+foreach (shader_file IN LISTS slicemap_shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    HEADER_OUTPUT shader_header
+    SOURCE_OUTPUT shader_source)
+  list(APPEND slicemap_shader_sources "${shader_source}")
+  list(APPEND slicemap_shader_headers "${shader_header}")
+endforeach ()
+
 vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
     vtkSlicemapEGLRenderWindow
@@ -9,7 +28,11 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
     vtkSlicemapRefractionPass
     vtkSlicemapTransmittancePass
   SOURCES
+    vtkSlicemapRenderTarget.cxx
     vtkSlicemapRenderingInternals.cxx
+    ${slicemap_shader_sources}
   PRIVATE_HEADERS
-    vtkSlicemapRenderingInternals.h)
+    vtkSlicemapRenderTarget.h
+    vtkSlicemapRenderingInternals.h
+    ${slicemap_shader_headers})
 vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

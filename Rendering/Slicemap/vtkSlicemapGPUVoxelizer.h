@@ -54,6 +54,7 @@
 #include <cstdint> // for uint32_t
 #include <memory>  // for unique_ptr
 #include <mutex>   // for recursive_mutex
+#include <string>  // for std::string
 
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
@@ -178,15 +179,20 @@ private:
   vtkSlicemapGPUVoxelizer(const vtkSlicemapGPUVoxelizer&) = delete;
   void operator=(const vtkSlicemapGPUVoxelizer&) = delete;
 
+  // Context current with OpenGL 3.3; false (with an error) if not.
+  bool MakeCurrent();
+  // Context, limits, the program of this shader variant, geometry uploaded.
   bool Prepare(const float* points, vtkIdType numPoints, const unsigned int* triangles,
-    vtkIdType numTriangles, const char* vertexShader, const char* fragmentShader,
-    const char* geometryShader, vtkShaderProgram*& program, int& tileSize, int& targetsPerPass,
-    int& maxAttachments);
+    vtkIdType numTriangles, const std::string& variant, vtkShaderProgram*& program, int& tileSize,
+    int& targetsPerPass);
   // Reset the stage times; false (with an error) when there is no window.
   bool StartWork();
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     uint32_t* planes);
+  void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
+  // The adaptive pass reads the columns' ranges from texture unit `unit`.
+  bool BindColumnRanges(vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -15,6 +15,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
+#include "vtkSlicemapCount.h"
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkTextureObject.h"
 #include "vtkTextureUnitManager.h"
@@ -427,7 +428,7 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(
-      fs, "//VTK::FSQ::Decl", std::string(CountGLSL) + CompositeDeclarations);
+      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + CompositeDeclarations);
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", CompositeImplementation);
     in.Quad.reset(new vtkOpenGLQuadHelper(
       win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));

@@ -11,6 +11,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderPass.h"
 #include "vtkShaderProgram.h"
+#include "vtkSlicemapBakeVS.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
@@ -20,28 +21,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 
 namespace vtkSlicemapRendering
 {
 namespace
 {
-// Column space from world coordinates relative to the geometry's center (the
-// triangles are uploaded re-centred, in float). Then the core's geometry and
-// fragment shaders voxelize as they do for the filters.
-const char* BakeVertexShader = R"(#version 330 core
-in vec3 position;
-uniform mat4 worldToColumn;
-out vec3 tilePosition;
-void main()
-{
-  vec4 h = worldToColumn * vec4(position, 1.0);
-  // behind a positional light: off the map, so its triangles are culled
-  tilePosition = h.w > 0.0 ? h.xyz / h.w : vec3(-1.0e6, -1.0e6, -1.0e6);
-  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
-}
-)";
-
-
 // Triangles of one polydata (polygons fanned, strips split) appended to
 // 'indices' (offset by 'base').
 void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices)
@@ -73,61 +58,34 @@ void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>&
 
 }
 
-// Valid GLSL 1.50 (VTK's polydata shaders) and 3.30. Slice s of a column is
-// bit s % 32 of channel (s / 32) % 4 of layer s / 128.
-const char* CountGLSL = R"(
-uint smPopCount(uint x)
+std::string ShaderSource(const char* glsl, const std::string& defines)
 {
-  x = x - ((x >> 1u) & 0x55555555u);
-  x = (x & 0x33333333u) + ((x >> 2u) & 0x33333333u);
-  x = (x + (x >> 4u)) & 0x0F0F0F0Fu;
-  return (x * 0x01010101u) >> 24u;
-}
-// set bits of the column 'col' in slices [0, slice)
-uint smCount(usampler2DArray map, ivec2 col, int slice)
-{
-  uint n = 0u;
-  for (int layer = 0; layer * 128 < slice; ++layer)
+  static const std::string tag = "//VTK::Slicemap::Dec";
+  std::string source = glsl;
+  const size_t at = source.find(tag);
+  if (at != std::string::npos)
   {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      n += smPopCount(w);
-    }
+    const auto tagLine = 1 + std::count(source.begin(), source.begin() + at, '\n');
+    vtkShaderProgram::Substitute(
+      source, tag, defines + "#line " + std::to_string(tagLine + 1), false);
   }
-  return n;
+  return source;
 }
-// depth (along the light's axis) of the set slices in [0, slice) of a
-// perspective slicemap, whose slice coordinate s lies at depth
-// 1 / (invNear - s * invStep)
-float smFilledDepth(usampler2DArray map, ivec2 col, int slice, float invNear, float invStep)
-{
-  float depth = 0.0;
-  for (int layer = 0; layer * 128 < slice; ++layer)
-  {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      while (w != 0u)
-      {
-        float k = float(lo + int(smPopCount((w & (~w + 1u)) - 1u)));
-        depth += 1.0 / (invNear - (k + 1.0) * invStep) - 1.0 / (invNear - k * invStep);
-        w &= w - 1u;
-      }
-    }
-  }
-  return depth;
-}
-)";
 
+vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const std::string& vertex,
+  const std::string& geometry, const std::string& fragment, const std::string& files,
+  std::string& error)
+{
+  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
+    vertex.c_str(), fragment.c_str(), geometry.c_str());
+  if (!program || !program->GetCompiled())
+  {
+    error = "could not build the shader program of " + files +
+      " (the log above names the failing shader and line)";
+    return nullptr;
+  }
+  return program;
+}
 
 void ToGL(const double m[16], float out[16])
 {
@@ -278,25 +236,78 @@ unsigned int CreateSlicemapTexture(int width, int height, int slices)
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32UI, width, height,
-    (slices + SlicesPerLayer - 1) / SlicesPerLayer, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
+    (slices + SlicesPerTarget - 1) / SlicesPerTarget, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   return texture;
+}
+
+namespace
+{
+// The shader's position attribute reads the geometry's vertex buffer.
+void BindPositions(GeometryBuffer& geometry, vtkShaderProgram* program)
+{
+  glBindVertexArray(geometry.VAO);
+  if (!geometry.AttributeBound)
+  {
+    glBindBuffer(GL_ARRAY_BUFFER, geometry.VBO);
+    const GLint location = glGetAttribLocation(program->GetHandle(), "position");
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    geometry.AttributeBound = true;
+  }
+}
+
+// The bake program's transform: world to column space, for triangles
+// relative to the geometry's center.
+void SetWorldToColumn(vtkShaderProgram* program, const GeometryBuffer& geometry,
+  const double worldToColumn[16])
+{
+  double centered[16];
+  std::copy(worldToColumn, worldToColumn + 16, centered);
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      centered[row * 4 + 3] += worldToColumn[row * 4 + k] * geometry.Center[k];
+    }
+  }
+  float m[16];
+  ToGL(centered, m);
+  program->SetUniformMatrix4x4("worldToColumn", m);
+}
+
+// Empty when GL can hold the maps, else why not.
+std::string CheckBakeLimits(const TargetLimits& limits, int width, int height, int slices)
+{
+  const int layers = (slices + SlicesPerTarget - 1) / SlicesPerTarget;
+  const std::string size =
+    std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(slices);
+  if (std::max(width, height) > limits.MaximumTileSize)
+  {
+    return "a " + size + " slicemap is wider than this GL context's largest texture and viewport (" +
+      std::to_string(limits.MaximumTileSize) + "): a pass samples each map as one texture";
+  }
+  if (layers > limits.MaximumLayers)
+  {
+    return "a " + size + " slicemap needs " + std::to_string(layers) +
+      " texture layers; this GL context has " + std::to_string(limits.MaximumLayers);
+  }
+  if (limits.TargetsPerPass <= 0)
+  {
+    return "this GL context reports no usable render targets";
+  }
+  return std::string();
+}
 }
 
 bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
   std::string& error)
 {
-  const int layers = (slices + SlicesPerLayer - 1) / SlicesPerLayer;
-  GLint maxDrawBuffers = 0, maxAttachments = 0, maxTexture = 0;
-  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDrawBuffers);
-  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-  if (std::min(maxDrawBuffers, maxAttachments) < layers || maxTexture < std::max(width, height) ||
-    layers > 8)
+  const TargetLimits limits = QueryTargetLimits();
+  error = CheckBakeLimits(limits, width, height, slices);
+  if (!error.empty())
   {
-    error = "this GL context cannot hold a " + std::to_string(width) + " x " +
-      std::to_string(height) + " slicemap of " + std::to_string(slices) + " slices";
     return false;
   }
   if (textures.size() < geometry.Groups.size() || !geometry.VAO)
@@ -304,97 +315,39 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
     error = "no textures or no geometry to bake";
     return false;
   }
-  vtkShaderProgram* bake = win->GetShaderCache()->ReadyShaderProgram(BakeVertexShader,
+  static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
+  vtkShaderProgram* bake = ReadyProgram(win, vertex,
+    vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
     vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
-    vtkSlicemapGPUVoxelizer::GetGeometryShaderSource());
-  if (!bake || !bake->GetCompiled())
+    "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl", error);
+  if (!bake)
   {
-    error = "could not build the slicemap baking program";
     return false;
   }
-  bool ok = true;
-  vtkOpenGLState* state = win->GetState();
-  state->PushFramebufferBindings();
+  RenderTarget target(win, geometry.FBO, solid ? Combine::Xor : Combine::Or);
+  BindPositions(geometry, bake);
+  const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
+  bake->SetUniform2f("tileSize", tileSize);
+  bake->SetUniformi("solid", solid ? 1 : 0);
+  SetWorldToColumn(bake, geometry, worldToColumn);
+  const std::vector<SlicePass> passes = SlicePasses(slices, limits.TargetsPerPass);
+  for (size_t g = 0; g < geometry.Groups.size(); ++g)
   {
-    ScopedDrawState stateSaver(state);
-    state->vtkglDisable(GL_SCISSOR_TEST); // VTK may leave it on
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglBindFramebuffer(GL_FRAMEBUFFER, geometry.FBO);
-    state->vtkglViewport(0, 0, width, height);
-    glBindVertexArray(geometry.VAO);
-    if (!geometry.AttributeBound)
+    for (const SlicePass& pass : passes)
     {
-      glBindBuffer(GL_ARRAY_BUFFER, geometry.VBO);
-      const GLint location = glGetAttribLocation(bake->GetHandle(), "position");
-      glEnableVertexAttribArray(location);
-      glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-      geometry.AttributeBound = true;
-    }
-    glEnable(GL_COLOR_LOGIC_OP);
-    glLogicOp(solid ? GL_XOR : GL_OR);
-    const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
-    bake->SetUniform2f("tileSize", tileSize);
-    bake->SetUniformf("sliceShift", 0.0f);
-    bake->SetUniformi("solid", solid ? 1 : 0);
-    bake->SetUniformi("passSlices", slices);
-    // the triangles are relative to Center
-    double centered[16];
-    std::copy(worldToColumn, worldToColumn + 16, centered);
-    for (int row = 0; row < 4; ++row)
-    {
-      for (int k = 0; k < 3; ++k)
+      if (!target.AttachLayers(
+            textures[g], pass.FirstSlice / SlicesPerTarget, pass.Targets, error))
       {
-        centered[row * 4 + 3] += worldToColumn[row * 4 + k] * geometry.Center[k];
+        return false;
       }
+      target.Clear();
+      bake->SetUniformf("sliceShift", static_cast<float>(pass.FirstSlice));
+      bake->SetUniformi("passSlices", pass.Slices);
+      target.DrawTriangles(width, height, geometry.Groups[g].FirstTriangle * 3,
+        geometry.Groups[g].NumberOfTriangles * 3);
     }
-    float m[16];
-    ToGL(centered, m);
-    bake->SetUniformMatrix4x4("worldToColumn", m);
-    GLenum buffers[8];
-    for (int t = 0; t < layers; ++t)
-    {
-      buffers[t] = GL_COLOR_ATTACHMENT0 + t;
-    }
-    for (size_t g = 0; g < geometry.Groups.size() && ok; ++g)
-    {
-      for (int t = 0; t < layers; ++t)
-      {
-        glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + t, textures[g], 0, t);
-      }
-      state->vtkglDrawBuffers(layers, buffers);
-      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      {
-        error = "the integer slicemap framebuffer is incomplete on this GL implementation";
-        ok = false;
-        break;
-      }
-      const GLuint zero[4] = { 0, 0, 0, 0 };
-      for (int t = 0; t < layers; ++t)
-      {
-        glClearBufferuiv(GL_COLOR, t, zero);
-      }
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry.Groups[g].NumberOfTriangles * 3),
-        GL_UNSIGNED_INT,
-        reinterpret_cast<const void*>(geometry.Groups[g].FirstTriangle * 3 * sizeof(unsigned int)));
-    }
-    glDisable(GL_COLOR_LOGIC_OP);
-    glBindVertexArray(0);
   }
-  state->PopFramebufferBindings();
-  return ok;
-}
-
-ScopedDrawState::ScopedDrawState(vtkOpenGLState* state)
-  : Viewport(state)
-  , ColorMask(state)
-  , Scissor(state, GL_SCISSOR_TEST)
-  , Depth(state, GL_DEPTH_TEST)
-  , Blend(state, GL_BLEND)
-  , Cull(state, GL_CULL_FACE)
-{
+  return true;
 }
 
 vtkOpenGLRenderWindow* UseRenderWindow(

@@ -1,11 +1,12 @@
-// Private to the render passes of RenderingSlicemap (not installed): the
-// scene's triangles kept on the GPU, slicemap textures, baking with the core's
-// shaders, and the GLSL that reads slicemaps back in shaders.
+// Private to RenderingSlicemap (not installed): shader sources from the
+// glsl/ files, and for the render passes the scene's triangles kept on the
+// GPU, slicemap textures and baking with the core's shaders.
 #ifndef vtkSlicemapRenderingInternals_h
 #define vtkSlicemapRenderingInternals_h
 
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkSlicemapRenderTarget.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -16,14 +17,25 @@ class vtkActor;
 class vtkOpenGLRenderer;
 class vtkPolyData;
 class vtkRenderPass;
+class vtkShaderProgram;
 
 namespace vtkSlicemapRendering
 {
-constexpr int SlicesPerLayer = 128; // one GL_RGBA32UI texel: 4 x 32 bits
+/**
+ * A shader file's source (glsl/NAME.glsl, a C string since the build) with
+ * its //VTK::Slicemap::Dec line replaced by `defines` (#define lines) and a
+ * #line directive, so that compile errors give the file's own line numbers.
+ */
+std::string ShaderSource(const char* glsl, const std::string& defines = std::string());
 
-/// A slicemap column reader, valid GLSL 1.50 and 3.30: smPopCount(uint),
-/// smCount(map, col, slice) (set bits in [0, slice)), smFilledDepth(...).
-extern const char* CountGLSL;
+/**
+ * The window's program of these shader sources (geometry may be empty), or
+ * nullptr with `error` naming `files` (the glsl/ files they come from) when
+ * it does not compile or link; VTK logs the numbered source and GL's log.
+ */
+vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const std::string& vertex,
+  const std::string& geometry, const std::string& fragment, const std::string& files,
+  std::string& error);
 
 /// Triangles of a list of actors in world coordinates, re-centred and
 /// uploaded as float, their indices sorted by group.
@@ -60,15 +72,18 @@ struct GeometryBuffer
 /// and points (the mapper updated), else nullptr.
 vtkPolyData* CasterInput(vtkActor* actor);
 
-/// A GL_TEXTURE_2D_ARRAY of GL_RGBA32UI, width x height x ceil(slices / 128).
+/// A GL_TEXTURE_2D_ARRAY of GL_RGBA32UI, width x height x ceil(slices / 128) layers.
 unsigned int CreateSlicemapTexture(int width, int height, int slices);
 
 /**
  * Voxelize the geometry's groups into their textures (textures[g] for
  * geometry.Groups[g]): world to column space by the projective row-major
  * `worldToColumn` (x, y columns in [0, width) x [0, height), z slices in
- * [0, slices)); surface (OR) or solid (XOR) as the GPU core does. Returns
- * false with `error` set when GL cannot.
+ * [0, slices)); surface (OR) or solid (XOR) as the GPU core does, 1024
+ * slices a pass as the core takes them. Not tiled: the passes sample each map
+ * as one texture, so width and height are bounded by GL_MAX_TEXTURE_SIZE and
+ * GL_MAX_VIEWPORT_DIMS, the slices by 128 GL_MAX_ARRAY_TEXTURE_LAYERS.
+ * Returns false with `error` set (naming the limit) when GL cannot.
  */
 bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
@@ -76,22 +91,6 @@ bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double 
 
 /// Row-major double to GL's column-major float.
 void ToGL(const double m[16], float out[16]);
-
-/**
- * The GL state the voxelizing draws change (viewport, color mask, scissor and
- * depth tests, blending, culling), saved on construction and restored on
- * destruction in the reverse order.
- */
-struct ScopedDrawState
-{
-  explicit ScopedDrawState(vtkOpenGLState* state);
-  vtkOpenGLState::ScopedglViewport Viewport;
-  vtkOpenGLState::ScopedglColorMask ColorMask;
-  vtkOpenGLState::ScopedglEnableDisable Scissor;
-  vtkOpenGLState::ScopedglEnableDisable Depth;
-  vtkOpenGLState::ScopedglEnableDisable Blend;
-  vtkOpenGLState::ScopedglEnableDisable Cull;
-};
 
 /**
  * The window a pass renders into: ren's, when ren is a vtkOpenGLRenderer in a

@@ -22,6 +22,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
+#include "vtkSlicemapCount.h"
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
@@ -496,7 +497,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
 
   // 3. Bake: one slicemap a light and opacity group, into 2D-array textures
   // (kept while their size holds).
-  const int layers = (this->NumberOfSlices + SlicesPerLayer - 1) / SlicesPerLayer;
+  const int layers = (this->NumberOfSlices + SlicesPerTarget - 1) / SlicesPerTarget;
   vtkOpenGLState* state = win->GetState();
   if (!lights.empty())
   {
@@ -571,7 +572,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     dec << "//VTK::Light::Dec\n";
     if (!in.Lights.empty())
     {
-      dec << CountGLSL
+      dec << vtkSlicemapCount
           << "uniform int smSlices;\nuniform int smResolution;\nuniform float smBias;\n"
              "uniform float smSigma;\n"
              "float smAttenuate(float alpha, uint n)\n"
@@ -830,7 +831,7 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   {
     // errors of earlier GL work are not ours to report
   }
-  std::string fragment = std::string("#version 330 core\n") + CountGLSL + QueryFragmentShaderBody;
+  std::string fragment = std::string("#version 330 core\n") + vtkSlicemapCount + QueryFragmentShaderBody;
   vtkShaderProgram* program =
     win->GetShaderCache()->ReadyShaderProgram(QueryVertexShader, fragment.c_str(), "");
   if (!program || !program->GetCompiled())

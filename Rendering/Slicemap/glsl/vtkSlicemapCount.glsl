@@ -1,0 +1,53 @@
+// vtkSlicemapCount.glsl: reading slicemap columns in the render passes'
+// shaders (valid GLSL 1.50, VTK's polydata shaders, and 3.30). Slice s of a
+// column is bit s % 32 of channel (s / 32) % 4 of layer s / 128.
+uint smPopCount(uint x)
+{
+  x = x - ((x >> 1u) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2u) & 0x33333333u);
+  x = (x + (x >> 4u)) & 0x0F0F0F0Fu;
+  return (x * 0x01010101u) >> 24u;
+}
+// set bits of the column 'col' in slices [0, slice)
+uint smCount(usampler2DArray map, ivec2 col, int slice)
+{
+  uint n = 0u;
+  for (int layer = 0; layer * 128 < slice; ++layer)
+  {
+    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
+    for (int c = 0; c < 4; ++c)
+    {
+      int lo = layer * 128 + c * 32;
+      if (lo >= slice) break;
+      uint w = t[c];
+      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
+      n += smPopCount(w);
+    }
+  }
+  return n;
+}
+// depth (along the light's axis) of the set slices in [0, slice) of a
+// perspective slicemap, whose slice coordinate s lies at depth
+// 1 / (invNear - s * invStep)
+float smFilledDepth(usampler2DArray map, ivec2 col, int slice, float invNear, float invStep)
+{
+  float depth = 0.0;
+  for (int layer = 0; layer * 128 < slice; ++layer)
+  {
+    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
+    for (int c = 0; c < 4; ++c)
+    {
+      int lo = layer * 128 + c * 32;
+      if (lo >= slice) break;
+      uint w = t[c];
+      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
+      while (w != 0u)
+      {
+        float k = float(lo + int(smPopCount((w & (~w + 1u)) - 1u)));
+        depth += 1.0 / (invNear - (k + 1.0) * invStep) - 1.0 / (invNear - k * invStep);
+        w &= w - 1u;
+      }
+    }
+  }
+  return depth;
+}
