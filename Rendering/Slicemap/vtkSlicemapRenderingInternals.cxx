@@ -114,26 +114,60 @@ vtkPolyData* CasterInput(vtkActor* actor)
   return pd && pd->GetNumberOfPoints() > 0 ? pd : nullptr;
 }
 
-void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
+namespace
+{
+// What Update() uploads, to skip an unchanged scene: each caster (actor,
+// input time, group, matrix) and the groups' opacities.
+std::vector<double> UploadSignature(const std::vector<vtkActor*>& actors,
+  const std::vector<vtkPolyData*>& inputs, const std::vector<int>& groupOf,
   const std::vector<double>& groupOpacity)
 {
   std::vector<double> signature;
-  std::vector<vtkPolyData*> inputs;
   for (size_t a = 0; a < actors.size(); ++a)
   {
-    vtkPolyData* pd = CasterInput(actors[a]);
-    inputs.push_back(pd);
-    if (!pd)
+    if (!inputs[a])
     {
       continue;
     }
     vtkMatrix4x4* m = actors[a]->GetMatrix();
     signature.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(actors[a])));
-    signature.push_back(static_cast<double>(pd->GetMTime()));
+    signature.push_back(static_cast<double>(inputs[a]->GetMTime()));
     signature.push_back(groupOf[a]);
     signature.insert(signature.end(), &m->Element[0][0], &m->Element[0][0] + 16);
   }
   signature.insert(signature.end(), groupOpacity.begin(), groupOpacity.end());
+  return signature;
+}
+
+// The points of pd moved by the matrix m, appended to `world` (xyz); `bounds` grown.
+void AppendWorldPoints(vtkPolyData* pd, vtkMatrix4x4* m, std::vector<double>& world, double bounds[6])
+{
+  const vtkIdType np = pd->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 };
+    pd->GetPoint(i, p);
+    double q[4];
+    m->MultiplyPoint(p, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      world.push_back(q[k] / q[3]);
+      bounds[2 * k] = std::min(bounds[2 * k], q[k] / q[3]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], q[k] / q[3]);
+    }
+  }
+}
+}
+
+void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
+  const std::vector<double>& groupOpacity)
+{
+  std::vector<vtkPolyData*> inputs;
+  for (vtkActor* actor : actors)
+  {
+    inputs.push_back(CasterInput(actor));
+  }
+  std::vector<double> signature = UploadSignature(actors, inputs, groupOf, groupOpacity);
   if (signature == this->Signature && this->VAO)
   {
     return;
@@ -145,29 +179,24 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (size_t a = 0; a < actors.size(); ++a)
   {
-    vtkPolyData* pd = inputs[a];
-    if (!pd)
+    if (inputs[a])
     {
-      continue;
+      const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
+      AppendWorldPoints(inputs[a], actors[a]->GetMatrix(), world, bounds);
+      AppendTriangles(inputs[a], base, indices[groupOf[a]]);
     }
-    vtkMatrix4x4* m = actors[a]->GetMatrix();
-    const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
-    const vtkIdType np = pd->GetNumberOfPoints();
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      double p[4] = { 0, 0, 0, 1 };
-      pd->GetPoint(i, p);
-      double q[4];
-      m->MultiplyPoint(p, q);
-      for (int k = 0; k < 3; ++k)
-      {
-        world.push_back(q[k] / q[3]);
-        bounds[2 * k] = std::min(bounds[2 * k], q[k] / q[3]);
-        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], q[k] / q[3]);
-      }
-    }
-    AppendTriangles(pd, base, indices[groupOf[a]]);
   }
+  std::copy(bounds, bounds + 6, this->Bounds);
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  this->Upload(world, this->SortByGroup(indices, groupOpacity));
+}
+
+std::vector<unsigned int> GeometryBuffer::SortByGroup(
+  const std::vector<std::vector<unsigned int>>& indices, const std::vector<double>& groupOpacity)
+{
   std::vector<unsigned int> all;
   this->Groups.clear();
   for (size_t g = 0; g < indices.size(); ++g)
@@ -182,17 +211,17 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
       this->Groups.push_back(group);
     }
   }
-  std::copy(bounds, bounds + 6, this->Bounds);
-  for (int k = 0; k < 3; ++k)
-  {
-    this->Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-  }
+  this->NumberOfTriangles = static_cast<vtkIdType>(all.size() / 3);
+  return all;
+}
+
+void GeometryBuffer::Upload(const std::vector<double>& world, const std::vector<unsigned int>& all)
+{
   std::vector<float> points(world.size());
   for (size_t i = 0; i < world.size(); ++i)
   {
     points[i] = static_cast<float>(world[i] - this->Center[i % 3]);
   }
-  this->NumberOfTriangles = static_cast<vtkIdType>(all.size() / 3);
   if (!this->VAO)
   {
     glGenVertexArrays(1, &this->VAO);

@@ -66,6 +66,13 @@ struct GeometryBuffer
 
   /// Delete the GL objects (context current).
   void Release();
+
+private:
+  // The groups' triangles one after the other; Groups set to the non-empty ones.
+  std::vector<unsigned int> SortByGroup(
+    const std::vector<std::vector<unsigned int>>& indices, const std::vector<double>& groupOpacity);
+  // World points re-centred to float, and the indices, into the GL buffers.
+  void Upload(const std::vector<double>& world, const std::vector<unsigned int>& indices);
 };
 
 /// The actor's mapper input if it is a visible actor with a vtkPolyDataMapper
