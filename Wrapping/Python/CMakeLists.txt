@@ -7,6 +7,7 @@ set(slicemap_python_files
   slicemap/formats.py
   slicemap/meshcheck.py
   slicemap/picture.py
+  slicemap/pipeline.py
   slicemap/scenes.py
   slicemap/simple.py
   slicemap/effects.py)

@@ -133,7 +133,7 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     import slicemap
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    from .scenes import ErrorCollector
+    from .pipeline import ErrorCollector
 
     cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
     volumes, bounds, seconds = {}, None, 0.0
@@ -336,7 +336,8 @@ def _voxelize(args, output, picture=None):
     import slicemap
     from .formats import (FormatError, write_sidecar, write_structured_grid_file,
                           write_volume_file)
-    from .scenes import ErrorCollector, MeshError, WarningCollector, default_scene, read_mesh
+    from .pipeline import ErrorCollector, WarningCollector
+    from .scenes import MeshError, default_scene, read_mesh
 
     adaptive = args.grid == "adaptive"
     t0 = time.perf_counter()

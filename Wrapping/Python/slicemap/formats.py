@@ -106,16 +106,14 @@ def write_structured_grid_file(grid, target):
 
 
 def _write_vdb(image, path, grid_type):
-    from .scenes import ErrorCollector
+    from .pipeline import update
     from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
 
     writer = vtkSlicemapOpenVDBWriter()
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.SetGridType(writer.FOG_GRID if grid_type == "fog" else writer.BOOL_GRID)
-    errors = ErrorCollector(writer)
-    if writer.Write() != 1 or errors.messages:
-        raise FormatError(errors.messages[0] if errors.messages else f"{path}: writing failed")
+    update(writer, run=writer.Write, error=FormatError, fallback=f"{path}: writing failed")
 
 
 def _write_npy(image, path):
@@ -233,7 +231,7 @@ def read_volume(path, grid_name=None):
     """
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
-    from .scenes import ErrorCollector
+    from .pipeline import update
 
     ext = extension(path)
     if not os.path.isfile(path):
@@ -250,13 +248,10 @@ def read_volume(path, grid_name=None):
             if grid_name:
                 reader.SetGridName(grid_name)
         reader.SetFileName(path)
-        errors = ErrorCollector(reader)
-        reader.Update()
-        if errors.messages or reader.GetOutput().GetPointData().GetScalars() is None:
-            detail = errors.messages[0] if errors.messages else "no point scalars"
-            raise FormatError(f"{path}: cannot read it as {ext}: {detail}")
         image = vtkImageData()
-        image.ShallowCopy(reader.GetOutput())
+        image.ShallowCopy(update(reader, error=FormatError, scalars=True,
+                                 prefix=f"{path}: cannot read it as {ext}: ",
+                                 fallback="no point scalars"))
         return image
 
     import numpy

@@ -52,7 +52,7 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     contour would stay open) is drawn as its occupied voxel centers.
     Raises PictureError when no GL context can be had or writing fails.
     """
-    from .scenes import ErrorCollector
+    from .pipeline import update
 
     actor = vtkActor()
     mapper = vtkPolyDataMapper()
@@ -81,7 +81,6 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
         actor.GetProperty().SetRepresentationToPoints()
         actor.GetProperty().SetPointSize(3)
         actor.GetProperty().RenderPointsAsSpheresOn()
-    failures = ErrorCollector(source)
     actor.SetMapper(mapper)
     actor.GetProperty().SetColor(0.86, 0.62, 0.32)
     actor.GetProperty().SetSpecular(0.3)
@@ -98,13 +97,11 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     camera.Elevation(elevation)
     camera.OrthogonalizeViewUp()
     renderer.ResetCamera()
-    window.Render()
-    if failures.messages:
-        raise PictureError("drawing the volume failed: " + failures.messages[0])
-    writer = png_writer(window, path)
-    errors = ErrorCollector(writer)
-    writer.Write()
-    window.Finalize()
-    if errors.messages or writer.GetErrorCode():
-        raise PictureError("writing failed: " + (errors.messages[0] if errors.messages
-                                                 else "write error"))
+    try:
+        update(source, run=window.Render, error=PictureError,
+               prefix="drawing the volume failed: ")
+        writer = png_writer(window, path)
+        update(writer, run=writer.Write, error=PictureError, prefix="writing failed: ",
+               fallback="write error")
+    finally:
+        window.Finalize()

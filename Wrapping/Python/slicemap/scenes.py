@@ -1,7 +1,6 @@
 """Mesh input for Slicemap: readers by file extension and the built-in scene."""
 import os
 
-from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
@@ -13,6 +12,7 @@ from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from .meshcheck import MeshCheckError, check_file
+from .pipeline import update
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 READERS = {
@@ -54,54 +54,14 @@ def read_mesh(path):
         raise MeshError(f"{path}: cannot open it: {error.strerror}")
     reader = READERS[ext]()
     reader.SetFileName(path)
-    errors = ErrorCollector(reader)
-    reader.Update()
-    if errors.messages or reader.GetErrorCode():
-        detail = errors.messages[0] if errors.messages else "read error"
-        raise MeshError(f"{path}: cannot read it as {ext}: {detail}")
     mesh = vtkPolyData()
-    mesh.ShallowCopy(reader.GetOutput())
+    mesh.ShallowCopy(update(reader, error=MeshError, prefix=f"{path}: cannot read it as {ext}: ",
+                            fallback="read error"))
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise MeshError(
             f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
             f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)")
     return mesh
-
-
-class ErrorCollector:
-    """Collects the ErrorEvents of a VTK algorithm (and its executive) instead of
-    printing them; `messages` holds their text without VTK's file/line prefix."""
-
-    def __init__(self, algorithm):
-        self.messages = []
-        algorithm.AddObserver("ErrorEvent", self._on_error)
-        algorithm.GetExecutive().AddObserver("ErrorEvent", self._on_error)
-
-    def _on_error(self, caller, event, calldata=None):
-        text = str(calldata) if calldata else event
-        # "ERROR: In file, line N\nvtkClass (0x...): message"
-        self.messages.append(text.strip().split("): ", 1)[-1].strip())
-
-    _on_error.CallDataType = VTK_STRING
-
-
-class WarningCollector(ErrorCollector):
-    """Collects the WarningEvents of a VTK algorithm and prints each to stderr
-    once, as "slicemap: warning: ..."; `messages` holds their text."""
-
-    def __init__(self, algorithm, echo=True):
-        self.messages = []
-        self.echo = echo
-        algorithm.AddObserver("WarningEvent", self._on_warning)
-
-    def _on_warning(self, caller, event, calldata=None):
-        self._on_error(caller, event, calldata)
-        if self.echo:
-            import sys
-
-            print(f"slicemap: warning: {self.messages[-1]}", file=sys.stderr)
-
-    _on_warning.CallDataType = VTK_STRING
 
 
 def default_scene():

@@ -43,7 +43,8 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .scenes import READERS, ErrorCollector, default_scene
+from .pipeline import update
+from .scenes import READERS, default_scene
 
 MODES = {"surface": 0, "solid": 1}
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -122,35 +123,6 @@ def _triple(value, name, kind, positive):
             raise ValueError(f"{name} values must be positive, not {item!r}")
         out.append(number)
     return out
-
-
-def _upstream(algorithm):
-    """`algorithm` and every algorithm feeding it, each once."""
-    seen, stack = [], [algorithm]
-    while stack:
-        current = stack.pop()
-        if any(current is other for other in seen):
-            continue
-        seen.append(current)
-        for port in range(current.GetNumberOfInputPorts()):
-            for connection in range(current.GetNumberOfInputConnections(port)):
-                stack.append(current.GetInputAlgorithm(port, connection))
-    return seen
-
-
-def _update(algorithm, port=0):
-    """Update; raise RuntimeError with the first error any stage reported."""
-    collectors = [(a, ErrorCollector(a)) for a in _upstream(algorithm)]
-    try:
-        algorithm.Update(port)
-    finally:
-        for a, _ in collectors:
-            a.RemoveObservers("ErrorEvent")
-            a.GetExecutive().RemoveObservers("ErrorEvent")
-    for a, errors in reversed(collectors):  # the most upstream error is the cause
-        if errors.messages:
-            raise RuntimeError(f"{a.GetClassName()}: " + errors.messages[0])
-    return algorithm.GetOutputDataObject(port)
 
 
 def OpenDataFile(FileName):
@@ -278,7 +250,7 @@ def Fetch(Input=None, OutputPort=0):
     """
     port, keep = _input(Input, "Fetch")
     algorithm = port.GetProducer()
-    return _update(algorithm, port.GetIndex() if OutputPort == 0 else OutputPort)
+    return update(algorithm, port.GetIndex() if OutputPort == 0 else OutputPort, name=True)
 
 
 def SaveData(FileName, Input=None, GridType="Bool"):

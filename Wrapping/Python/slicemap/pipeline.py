@@ -1,0 +1,131 @@
+"""What the pure-Python layer shares about the filters.
+
+- ``update``: run a pipeline with VTK's error messages collected instead of
+  printed, and raise them as a typed exception. The C++ filters validate
+  their settings and inputs; Python only turns their messages into errors.
+"""
+from vtkmodules.vtkCommonCore import VTK_STRING
+
+
+class ErrorCollector:
+    """Collects the ErrorEvents of a VTK algorithm (and its executive) instead of
+    printing them; `messages` holds their text without VTK's file/line prefix.
+    `remove()` detaches the observers."""
+
+    event = "ErrorEvent"
+
+    def __init__(self, algorithm, executive=True):
+        self.messages = []
+        self._observed = [(algorithm, algorithm.AddObserver(self.event, self._on_event))]
+        if executive:
+            owner = algorithm.GetExecutive()
+            self._observed.append((owner, owner.AddObserver(self.event, self._on_event)))
+
+    def _on_event(self, caller, event, calldata=None):
+        text = str(calldata) if calldata else event
+        # "ERROR: In file, line N\nvtkClass (0x...): message"
+        self.messages.append(text.strip().split("): ", 1)[-1].strip())
+
+    _on_event.CallDataType = VTK_STRING
+
+    def remove(self):
+        for owner, tag in self._observed:
+            owner.RemoveObserver(tag)
+        self._observed = []
+
+
+class WarningCollector(ErrorCollector):
+    """Collects the WarningEvents of a VTK algorithm and prints each to stderr
+    once, as "slicemap: warning: ..."; `messages` holds their text."""
+
+    event = "WarningEvent"
+
+    def __init__(self, algorithm, echo=True):
+        self.echo = echo
+        super().__init__(algorithm, executive=False)
+
+    def _on_event(self, caller, event, calldata=None):
+        ErrorCollector._on_event(self, caller, event, calldata)
+        if self.echo:
+            import sys
+
+            print(f"slicemap: warning: {self.messages[-1]}", file=sys.stderr)
+
+    _on_event.CallDataType = VTK_STRING
+
+
+def _upstream(algorithm):
+    """`algorithm` and every algorithm feeding it, each once, downstream first."""
+    seen, stack = [], [algorithm]
+    while stack:
+        current = stack.pop()
+        if any(current is other for other in seen):
+            continue
+        seen.append(current)
+        for port in range(current.GetNumberOfInputPorts()):
+            for connection in range(current.GetNumberOfInputConnections(port)):
+                stack.append(current.GetInputAlgorithm(port, connection))
+    return seen
+
+
+def _name(algorithm):
+    # a Python algorithm's VTK class is vtkPythonAlgorithm: name its Python class
+    name = algorithm.GetClassName()
+    return type(algorithm).__name__ if name == "vtkPythonAlgorithm" else name
+
+
+def update(algorithm, port=0, error=RuntimeError, prefix="", run=None, scalars=False,
+           fallback="no output", name=False):
+    """Update `algorithm` (or call `run`) and raise VTK's first error as `error`.
+
+    The ErrorEvents of `algorithm`, of every algorithm upstream of it and of
+    their executives are collected while it runs, not printed.
+
+    Parameters
+    ----------
+    algorithm : vtkAlgorithm
+        What to run.
+    port : int
+        The output port to update and return.
+    error : type or callable
+        Makes the exception raised: ``error(prefix + message)``.
+    prefix : str
+        Put before the message (e.g. ``"voxelization failed: "``).
+    run : callable, optional
+        Called instead of ``algorithm.Update(port)`` (e.g. a writer's
+        ``Write``); a result of 0 is a failure.
+    scalars : bool
+        An output without point scalars is a failure too.
+    fallback : str
+        The message of a failure that VTK reported no error for.
+    name : bool
+        Put the class name of the algorithm that reported the error before
+        its message.
+
+    Returns
+    -------
+    vtkDataObject
+        The output data object of `port`.
+
+    Raises
+    ------
+    error
+        With the first message of the most upstream algorithm that reported
+        one (the cause), else `fallback` when `run` returned 0, the
+        algorithm's error code is set, or (`scalars`) the output has none.
+    """
+    collectors = [(a, ErrorCollector(a)) for a in _upstream(algorithm)]
+    try:
+        result = run() if run is not None else algorithm.Update(port)
+    finally:
+        for _, collector in collectors:
+            collector.remove()
+    for a, collector in reversed(collectors):  # the most upstream error is the cause
+        if collector.messages:
+            raise error(prefix + (f"{_name(a)}: " if name else "") + collector.messages[0])
+    output = algorithm.GetOutputDataObject(port) if algorithm.GetNumberOfOutputPorts() else None
+    if (result == 0 or algorithm.GetErrorCode() or
+            (scalars and (output is None or output.GetPointData().GetScalars() is None))):
+        raise error(prefix + fallback)
+    return output
+
