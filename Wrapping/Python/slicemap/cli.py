@@ -13,9 +13,7 @@ import sys
 import tempfile
 import time
 
-AXES = {"x": 0, "y": 1, "z": 2}
-MODES = {"surface": 0, "solid": 1, "conservative": 2}
-GRIDS = {"uniform": 0, "adaptive": 1}
+from .pipeline import AXES, GRIDS, MODES, check_bounds
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -73,7 +71,7 @@ def build_parser():
                      help="voxels added on each side of the input's bounds (default 1; 0: "
                           "tight bounds, where a surface crossing exactly on the upper bound "
                           "is not set)")
-    vox.add_argument("--mode", choices=["surface", "solid", "conservative"], default=None,
+    vox.add_argument("--mode", choices=list(MODES), default=None,
                      help="surface (OR), solid (XOR parity) or conservative (every voxel a "
                           "triangle touches); default solid for the built-in scene, surface "
                           "otherwise")
@@ -258,17 +256,6 @@ def _check_overlap(bounds, mesh_bounds):
                 f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
 
-def _check_bounds(bounds):
-    if bounds is None:
-        return
-    for axis, name in enumerate("xyz"):
-        if not bounds[2 * axis] < bounds[2 * axis + 1]:
-            raise UsageError(
-                f"--bounds: {name}min {bounds[2 * axis]} must be less than {name}max "
-                f"{bounds[2 * axis + 1]}"
-            )
-
-
 class _Reserved:
     """An output file written through a temporary next to it and renamed at the
     end: a failed run never leaves a partial file nor clobbers an existing one.
@@ -320,7 +307,7 @@ def voxelize(args):
         raise UsageError(f"--padding {args.padding} must be >= 0")
     if args.picture and not args.picture.lower().endswith(".png"):
         raise UsageError(f"--picture {args.picture}: the picture must end in .png")
-    _check_bounds(args.bounds)
+    check_bounds(args.bounds, "--bounds", UsageError)
     reserved = []
     try:
         reserved.append(_Reserved(args.output, "-o"))

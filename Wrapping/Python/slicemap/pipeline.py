@@ -1,10 +1,22 @@
 """What the pure-Python layer shares about the filters.
 
+- The option names users type, mapped to the wrapped classes' own constants
+  (``MODES``, ``GRIDS``, ``AXES``): one mapping for the command line and
+  ``slicemap.simple``.
 - ``update``: run a pipeline with VTK's error messages collected instead of
   printed, and raise them as a typed exception. The C++ filters validate
   their settings and inputs; Python only turns their messages into errors.
+- ``check_bounds``: bounds a user gave explicitly must have min < max on
+  every axis (the filters read min >= max everywhere as "use the input's
+  bounds", so only the caller knows that such bounds were a mistake).
 """
 from vtkmodules.vtkCommonCore import VTK_STRING
+
+from . import vtkSlicemapVoxelizerBase as _Base
+
+MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.CONSERVATIVE}
+GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
+AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 
 
 class ErrorCollector:
@@ -129,3 +141,17 @@ def update(algorithm, port=0, error=RuntimeError, prefix="", run=None, scalars=F
         raise error(prefix + fallback)
     return output
 
+
+def check_bounds(bounds, option="ModelBounds", error=ValueError):
+    """Refuse explicit bounds (xmin, xmax, ymin, ymax, zmin, zmax) without
+    min < max on every axis; return them as 6 floats (None stays None)."""
+    if bounds is None:
+        return None
+    bounds = [float(v) for v in bounds]
+    if len(bounds) != 6:
+        raise error(f"{option} must have 6 values, not {len(bounds)}")
+    for axis, name in enumerate("xyz"):
+        if not bounds[2 * axis] < bounds[2 * axis + 1]:
+            raise error(f"{option}: {name}min {bounds[2 * axis]} must be less than {name}max "
+                        f"{bounds[2 * axis + 1]}")
+    return bounds

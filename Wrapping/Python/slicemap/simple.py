@@ -43,11 +43,9 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import update
+from .pipeline import AXES, MODES, check_bounds, update
 from .scenes import READERS, default_scene
 
-MODES = {"surface": 0, "solid": 1}
-AXES = {"x": 0, "y": 1, "z": 2}
 BACKENDS = ("gpu", "exact")
 VOLUME_READERS = (".vti", ".vdb")
 
@@ -190,7 +188,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
         Voxels along x, y, z.
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
-    Mode : 'Surface' or 'Solid'
+    Mode : 'Surface', 'Solid' or 'Conservative'
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'GPU' or 'Exact'
     GeneratePackedSlicemap : bool
@@ -218,15 +216,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     axis = _choice(SlicingAxis, AXES, "SlicingAxis")
     backend = _choice(Backend, BACKENDS, "Backend")
     dims = _triple(Dimensions, "Dimensions", int, True)
-    bounds = None
-    if ModelBounds is not None:
-        bounds = [float(v) for v in ModelBounds]
-        if len(bounds) != 6:
-            raise ValueError(f"ModelBounds must have 6 values, not {len(bounds)}")
-        for a, name in enumerate("xyz"):
-            if not bounds[2 * a] < bounds[2 * a + 1]:
-                raise ValueError(f"ModelBounds: {name}min {bounds[2 * a]} must be less than "
-                                 f"{name}max {bounds[2 * a + 1]}")
+    bounds = check_bounds(ModelBounds, "ModelBounds")
     port, keep = _input(Input, "Voxelize")
     if backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
