@@ -8,9 +8,7 @@ says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
 """
 import argparse
 import json
-import os
 import sys
-import tempfile
 import time
 
 from .pipeline import AXES, GRIDS, MODES, check_bounds
@@ -256,40 +254,15 @@ def _check_overlap(bounds, mesh_bounds):
                 f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
 
-class _Reserved:
-    """An output file written through a temporary next to it and renamed at the
-    end: a failed run never leaves a partial file nor clobbers an existing one.
-    The temporary is made up front, so an unwritable place fails before any work."""
+def _reserve(path, option):
+    """The AtomicFile of an output option, made up front: an unusable place
+    fails before any work, with UsageError naming the option."""
+    from .formats import AtomicFile, FormatError
 
-    def __init__(self, path, option):
-        self.path = path
-        directory = os.path.dirname(os.path.abspath(path))
-        if os.path.isdir(path):
-            raise UsageError(f"{option} {path}: is a folder")
-        if not os.path.isdir(directory):
-            raise UsageError(f"{option} {path}: the folder {directory} does not exist")
-        suffix = os.path.splitext(path)[1]
-        try:
-            fd, self.temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=suffix,
-                                                  dir=directory)
-            os.close(fd)
-        except OSError as error:
-            raise UsageError(f"{option} {path}: cannot write in {directory}: {error.strerror}")
-
-    def commit(self):
-        if os.path.getsize(self.temporary) == 0:
-            raise UsageError(f"{self.path}: writing failed (nothing was written)")
-        umask = os.umask(0)
-        os.umask(umask)
-        try:
-            os.chmod(self.temporary, 0o666 & ~umask)  # mkstemp made it 0600
-            os.replace(self.temporary, self.path)
-        except OSError as error:
-            raise UsageError(f"{self.path}: cannot replace it: {error.strerror}")
-
-    def discard(self):
-        if os.path.exists(self.temporary):
-            os.unlink(self.temporary)
+    try:
+        return AtomicFile(path)
+    except FormatError as error:
+        raise UsageError(f"{option} {error}")
 
 
 def voxelize(args):
@@ -310,9 +283,9 @@ def voxelize(args):
     check_bounds(args.bounds, "--bounds", UsageError)
     reserved = []
     try:
-        reserved.append(_Reserved(args.output, "-o"))
+        reserved.append(_reserve(args.output, "-o"))
         if args.picture:
-            reserved.append(_Reserved(args.picture, "--picture"))
+            reserved.append(_reserve(args.picture, "--picture"))
         return _voxelize(args, *reserved)
     finally:
         for output in reserved:
@@ -425,8 +398,10 @@ def main(argv=None):
     if args.command is None:
         parser.print_help()
         return 2
+    from .formats import FormatError
+
     try:
         return voxelize(args) if args.command == "voxelize" else volume(args)
-    except UsageError as error:
+    except (UsageError, FormatError) as error:
         print(f"slicemap: error: {error}", file=sys.stderr)
         return 1

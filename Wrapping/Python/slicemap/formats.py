@@ -40,15 +40,6 @@ def sidecar_path(path):
     return path + ".json"
 
 
-def _check_folder(path):
-    directory = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(directory):
-        raise FormatError(f"{path}: the folder {directory} does not exist")
-    if not os.access(directory, os.W_OK):
-        raise FormatError(f"{path}: the folder {directory} is not writable")
-    return directory
-
-
 def _scalars(image):
     scalars = image.GetPointData().GetScalars()
     if scalars is None:
@@ -132,22 +123,61 @@ def _write_raw(image, path):
         volume_array(image).ravel(order="F").tofile(stream)
 
 
-def _atomic(path, write):
-    """Run write(temporary) next to `path`, then rename it over `path`."""
-    directory = _check_folder(path)
-    fd, temporary = tempfile.mkstemp(prefix=".slicemap-", suffix=os.path.splitext(path)[1],
-                                     dir=directory)
-    os.close(fd)
-    try:
-        write(temporary)
-        # mkstemp makes the file private (0600): give it the usual permissions.
+class AtomicFile:
+    """A file written through a temporary next to it, renamed over it by
+    commit(): a failed write never leaves a partial file nor clobbers an
+    existing one. The temporary is made at once, so an unusable place fails
+    before any work.
+
+    Use as ``with AtomicFile(path) as out: write(out.temporary)``, which
+    commits when the block succeeds, or call commit() and discard() (which
+    removes the temporary if it is still there) yourself.
+
+    Raises
+    ------
+    FormatError
+        `path` is a folder, its folder is missing or unwritable; at commit,
+        nothing was written or the rename failed.
+    """
+
+    def __init__(self, path):
+        self.path = path
+        directory = os.path.dirname(os.path.abspath(path))
+        if os.path.isdir(path):
+            raise FormatError(f"{path}: is a folder")
+        if not os.path.isdir(directory):
+            raise FormatError(f"{path}: the folder {directory} does not exist")
+        try:
+            fd, self.temporary = tempfile.mkstemp(prefix=".slicemap-",
+                                                  suffix=os.path.splitext(path)[1], dir=directory)
+            os.close(fd)
+        except OSError as error:
+            raise FormatError(f"{path}: cannot write in {directory}: {error.strerror}")
+
+    def commit(self):
+        if os.path.getsize(self.temporary) == 0:
+            raise FormatError(f"{self.path}: writing failed (nothing was written)")
         umask = os.umask(0)
         os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
+        try:
+            os.chmod(self.temporary, 0o666 & ~umask)  # mkstemp made it 0600
+            os.replace(self.temporary, self.path)
+        except OSError as error:
+            raise FormatError(f"{self.path}: cannot replace it: {error.strerror}")
+
+    def discard(self):
+        if os.path.exists(self.temporary):
+            os.unlink(self.temporary)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        try:
+            if kind is None:
+                self.commit()
+        finally:
+            self.discard()
 
 
 def write_volume(image, path, grid_type="bool", metadata=None):
@@ -187,8 +217,8 @@ def write_volume(image, path, grid_type="bool", metadata=None):
     ((16, 16, 16), 'Occupancy')
     """
     ext = extension(path)
-    _check_folder(path)
-    _atomic(path, lambda tmp: write_volume_file(image, path, tmp, grid_type))
+    with AtomicFile(path) as out:
+        write_volume_file(image, path, out.temporary, grid_type)
     if ext == ".raw":
         write_sidecar(image, path, metadata)
 
@@ -215,12 +245,9 @@ def write_sidecar(image, path, metadata=None):
     """Write the .json sidecar of the .raw volume `path` (atomically)."""
     info = describe(image, metadata)
 
-    def write_json(tmp):
-        with open(tmp, "w") as stream:
-            json.dump(info, stream, indent=1)
-            stream.write("\n")
-
-    _atomic(sidecar_path(path), write_json)
+    with AtomicFile(sidecar_path(path)) as out, open(out.temporary, "w") as stream:
+        json.dump(info, stream, indent=1)
+        stream.write("\n")
 
 
 def read_volume(path, grid_name=None):
