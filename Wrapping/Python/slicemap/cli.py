@@ -8,10 +8,12 @@ says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
 """
 import argparse
 import json
+import re
 import sys
 import time
 
-from .pipeline import AXES, GRIDS, MODES, check_bounds
+from .pipeline import AXES, GRIDS, MODES, check_bounds, update
+
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
 
@@ -114,6 +116,55 @@ def adaptive_volume(filt):
     return volume
 
 
+# The filters' property names in their messages, as the options that set them.
+_OPTIONS = {"Dimensions": "--dims", "ModelBounds": "--bounds", "BoundsPadding": "--padding",
+            "FuseAxes": "--axes xyz"}
+
+
+def _voxelization_failed(message):
+    """The UsageError for a voxelizer's error message (the filters validate
+    every setting; this only names the options the user typed)."""
+    return UsageError("voxelization failed: " + re.sub(
+        r"\b(%s)\b" % "|".join(_OPTIONS), lambda m: _OPTIONS[m.group(1)], message))
+
+
+def _run_voxelizer(filt):
+    """Update `filt`; UsageError with the filter's message when it fails."""
+    update(filt, error=_voxelization_failed, scalars=True)
+
+
+def _voxelizer(backend, mesh, dims, mode, bounds=None):
+    """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES key)."""
+    import slicemap
+
+    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
+    filt = cls()
+    filt.SetInputData(mesh)
+    filt.SetDimensions(*dims)
+    filt.SetMode(MODES[mode])
+    if bounds is not None:
+        filt.SetModelBounds(*bounds)
+    return filt
+
+
+def _uniform_volumes(mesh, dims, backend):
+    """The solid and conservative occupancy (bool arrays) on one grid, the
+    grid's bounds, the mesh's open edges and the voxelizing seconds."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    volumes, bounds, seconds = {}, None, 0.0
+    for mode in ("solid", "conservative"):
+        filt = _voxelizer(backend, mesh, dims, mode, bounds)
+        _run_voxelizer(filt)
+        volumes[mode] = vtk_to_numpy(filt.GetOutput().GetPointData().GetScalars()).astype(bool)
+        seconds += filt.GetStageSeconds("voxelize")
+        if bounds is None:
+            bounds = [0.0] * 6
+            filt.GetGridBounds(bounds)
+            open_edges = filt.GetNumberOfOpenEdges()
+    return volumes, bounds, open_edges, seconds
+
+
 def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
@@ -126,51 +177,19 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     The adaptive estimate uses `adaptive_dims` (default `dims`). Returns a dict.
     """
     import numpy as np
-    import slicemap
-    from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    from .pipeline import ErrorCollector
-
-    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
-    volumes, bounds, seconds = {}, None, 0.0
-    for mode in ("solid", "conservative"):
-        filt = cls()
-        filt.SetInputData(mesh)
-        filt.SetDimensions(*dims)
-        filt.SetMode(MODES[mode])
-        if bounds is not None:
-            filt.SetModelBounds(*bounds)
-        errors = ErrorCollector(filt)
-        filt.Update()
-        scalars = filt.GetOutput().GetPointData().GetScalars()
-        if errors.messages or scalars is None:
-            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
-                                                        else "no output"))
-        volumes[mode] = vtk_to_numpy(scalars).astype(bool)
-        seconds += filt.GetStageSeconds("voxelize")
-        if bounds is None:
-            bounds = [0.0] * 6
-            filt.GetGridBounds(bounds)
-            open_edges = filt.GetNumberOfOpenEdges()
+    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend)
     voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
     inside, shell = volumes["solid"], volumes["conservative"]
     uniform = float(inside.sum()) * voxel
     estimate = uniform
     adaptive_dims = list(adaptive_dims or dims)
     if grid == "adaptive":
-        filt = cls()
-        filt.SetInputData(mesh)
-        filt.SetDimensions(*adaptive_dims)
-        filt.SetModeToSolid()
-        filt.SetGridTypeToAdaptive()
+        filt = _voxelizer(backend, mesh, adaptive_dims, "solid", bounds)
+        filt.SetGridType(GRIDS["adaptive"])
         filt.GenerateAdaptiveGridOff()
         filt.CheckClosedOff()
-        filt.SetModelBounds(*bounds)
-        errors = ErrorCollector(filt)
-        filt.Update()
-        if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
-            raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages
-                                                        else "no output"))
+        _run_voxelizer(filt)
         estimate = adaptive_volume(filt)
         seconds += filt.GetStageSeconds("voxelize")
     lower = float((inside & ~shell).sum()) * voxel
@@ -183,13 +202,10 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
 
 
 def volume(args):
-    from .scenes import MeshError, read_mesh
+    from .scenes import read_mesh
 
     t0 = time.perf_counter()
-    try:
-        mesh = read_mesh(args.input)
-    except MeshError as error:
-        raise UsageError(str(error))
+    mesh = read_mesh(args.input)
     dims = args.dims or default_dims(mesh.GetBounds())
     # the adaptive default: the uniform grid's bits, on four times the columns
     adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
@@ -254,6 +270,23 @@ def _check_overlap(bounds, mesh_bounds):
                 f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
 
+def _check_arguments(args):
+    """What only the command line knows: the output names and that the
+    --padding and --bounds given are usable (the filter validates the rest)."""
+    from .formats import FormatError, extension
+
+    if args.grid != "adaptive":
+        extension(args.output)
+    elif not args.output.lower().endswith(".vts"):
+        raise FormatError(f"{args.output}: the adaptive grid is a structured grid: the "
+                          "output must end in .vts")
+    if not args.padding >= 0.0:  # the filter clamps it to 0
+        raise UsageError(f"--padding {args.padding} must be >= 0")
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise UsageError(f"--picture {args.picture}: the picture must end in .png")
+    check_bounds(args.bounds, "--bounds", UsageError)
+
+
 def _reserve(path, option):
     """The AtomicFile of an output option, made up front: an unusable place
     fails before any work, with UsageError naming the option."""
@@ -266,21 +299,7 @@ def _reserve(path, option):
 
 
 def voxelize(args):
-    from .formats import FormatError, extension
-
-    try:
-        if args.grid != "adaptive":
-            extension(args.output)
-        elif not args.output.lower().endswith(".vts"):
-            raise FormatError(f"{args.output}: the adaptive grid is a structured grid: the "
-                              "output must end in .vts")
-    except FormatError as error:
-        raise UsageError(str(error))
-    if not args.padding >= 0.0:
-        raise UsageError(f"--padding {args.padding} must be >= 0")
-    if args.picture and not args.picture.lower().endswith(".png"):
-        raise UsageError(f"--picture {args.picture}: the picture must end in .png")
-    check_bounds(args.bounds, "--bounds", UsageError)
+    _check_arguments(args)
     reserved = []
     try:
         reserved.append(_reserve(args.output, "-o"))
@@ -292,62 +311,47 @@ def voxelize(args):
             output.discard()
 
 
-def _voxelize(args, output, picture=None):
-    import slicemap
-    from .formats import (FormatError, write_sidecar, write_structured_grid_file,
-                          write_volume_file)
-    from .pipeline import ErrorCollector, WarningCollector
-    from .scenes import MeshError, default_scene, read_mesh
+def _read_input(args):
+    """The mesh (without INPUT the built-in scene), its mode and the seconds
+    reading took."""
+    from .scenes import default_scene, read_mesh
 
-    adaptive = args.grid == "adaptive"
     t0 = time.perf_counter()
     if args.input is None:
-        mesh = default_scene()
-        mode = args.mode or "solid"
+        mesh, mode = default_scene(), args.mode or "solid"
     else:
-        try:
-            mesh = read_mesh(args.input)
-        except MeshError as error:
-            raise UsageError(str(error))
-        mode = args.mode or "surface"
-    read_seconds = time.perf_counter() - t0
-    if adaptive and (mode == "conservative" or args.axes == "xyz"):
-        raise UsageError("--grid adaptive supports surface and solid mode on one axis "
-                         "(not --mode conservative nor --axes xyz)")
+        mesh, mode = read_mesh(args.input), args.mode or "surface"
+    seconds = time.perf_counter() - t0
     _check_overlap(args.bounds, mesh.GetBounds())
+    return mesh, mode, seconds
 
-    if args.backend == "gpu":
-        filt = slicemap.vtkSlicemapVoxelizer()
-    else:
-        filt = slicemap.vtkSlicemapExactVoxelizer()
-    filt.SetInputData(mesh)
-    filt.SetDimensions(*(args.dims or default_dims(args.bounds or mesh.GetBounds())))
-    if args.bounds:
-        filt.SetModelBounds(*args.bounds)
+
+def _axis(args):
+    return args.axis if args.axes in (None, "xyz") else args.axes
+
+
+def _configure(args, mesh, mode):
+    """The voxelizer the options ask for, not yet updated."""
+    dims = args.dims or default_dims(args.bounds or mesh.GetBounds())
+    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds)
     filt.SetBoundsPadding(args.padding)
-    filt.SetMode(MODES[mode])
-    axis = args.axis if args.axes in (None, "xyz") else args.axes
-    filt.SetSlicingAxis(AXES[axis])
+    filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
     filt.SetGridType(GRIDS[args.grid])
-    warnings = WarningCollector(filt)
-    Progress("voxelize", not args.quiet).attach(filt)
-    errors = ErrorCollector(filt)
-    filt.Update()
-    if errors.messages or filt.GetOutput().GetPointData().GetScalars() is None:
-        raise UsageError("voxelization failed: " + (errors.messages[0] if errors.messages else "no output"))
-    image = filt.GetOutput()
-    dataset = filt.GetAdaptiveOutput() if adaptive else image
+    return filt
 
-    t1 = time.perf_counter()
-    try:
-        if adaptive:
-            write_structured_grid_file(dataset, output.temporary)
-        else:
-            write_volume_file(image, args.output, output.temporary, grid_type=args.vdb_grid)
-    except FormatError as error:
-        raise UsageError(str(error))
-    write_seconds = time.perf_counter() - t1
+
+def _write_outputs(args, dataset, output, picture, metadata):
+    """Write the volume (and the picture) into their reserved temporaries,
+    commit them, then the .raw sidecar; return the seconds writing took."""
+    from .formats import write_sidecar, write_structured_grid_file, write_volume_file
+
+    t0 = time.perf_counter()
+    if args.grid == "adaptive":
+        write_structured_grid_file(dataset, output.temporary)
+    else:
+        write_volume_file(dataset, args.output, output.temporary, grid_type=args.vdb_grid)
+    seconds = time.perf_counter() - t0
     if picture:
         from .picture import PictureError, render_volume
 
@@ -357,38 +361,58 @@ def _voxelize(args, output, picture=None):
             raise UsageError(f"--picture {args.picture}: {error}")
         picture.commit()
     output.commit()
-    if not adaptive and args.output.lower().endswith(".raw"):
-        write_sidecar(image, args.output,
-                      {"mode": mode, "axis": args.axis, "backend": args.backend})
+    if args.grid != "adaptive" and args.output.lower().endswith(".raw"):
+        write_sidecar(dataset, args.output, metadata)
+    return seconds
 
+
+def _stats(args, filt, mode, warnings, seconds):
+    """The --stats object of an updated voxelizer; `seconds` adds to its stages."""
+    image = filt.GetOutput()
+    stages = {filt.GetStageName(i): filt.GetStageSeconds(i)
+              for i in range(filt.GetNumberOfStages())}
+    stages.setdefault("context", 0.0)
+    stages.update(seconds)
+    bounds = [0.0] * 6
+    filt.GetGridBounds(bounds)
+    axis = _axis(args)
+    return {
+        "input": args.input or "default-scene",
+        "output": args.output,
+        "backend": args.backend,
+        "mode": mode,
+        "axis": axis,
+        "axes": "xyz" if args.axes == "xyz" else axis,
+        "grid": args.grid,
+        "open_edges": filt.GetNumberOfOpenEdges(),
+        "warnings": warnings.messages,
+        "triangles": filt.GetNumberOfTriangles(),
+        "dims": list(image.GetDimensions()),
+        "bounds": bounds,
+        "spacing": list(image.GetSpacing()),
+        "origin": list(image.GetOrigin()),
+        "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
+        **({"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid"
+           else {}),
+        "seconds": stages,
+    }
+
+
+def _voxelize(args, output, picture=None):
+    """Read, voxelize, write (into the reserved `output` and `picture`), report."""
+    from .pipeline import WarningCollector
+
+    mesh, mode, read_seconds = _read_input(args)
+    filt = _configure(args, mesh, mode)
+    warnings = WarningCollector(filt)
+    Progress("voxelize", not args.quiet).attach(filt)
+    _run_voxelizer(filt)
+    dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
+    write_seconds = _write_outputs(args, dataset, output, picture,
+                                   {"mode": mode, "axis": args.axis, "backend": args.backend})
     if args.stats:
-        seconds = {filt.GetStageName(i): filt.GetStageSeconds(i)
-                   for i in range(filt.GetNumberOfStages())}
-        seconds.setdefault("context", 0.0)
-        seconds["read"] = read_seconds
-        seconds["write"] = write_seconds
-        bounds = [0.0] * 6
-        filt.GetGridBounds(bounds)
-        stats = {
-            "input": args.input or "default-scene",
-            "output": args.output,
-            "backend": args.backend,
-            "mode": mode,
-            "axis": axis,
-            "axes": "xyz" if args.axes == "xyz" else axis,
-            "grid": args.grid,
-            "open_edges": filt.GetNumberOfOpenEdges(),
-            "warnings": warnings.messages,
-            "triangles": filt.GetNumberOfTriangles(),
-            "dims": list(image.GetDimensions()),
-            "bounds": bounds,
-            "spacing": list(image.GetSpacing()),
-            "origin": list(image.GetOrigin()),
-            "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
-            **({"volume": adaptive_volume(filt)} if adaptive and mode == "solid" else {}),
-            "seconds": seconds,
-        }
-        print(json.dumps(stats))
+        print(json.dumps(_stats(args, filt, mode, warnings,
+                                {"read": read_seconds, "write": write_seconds})))
     return 0
 
 
@@ -399,9 +423,10 @@ def main(argv=None):
         parser.print_help()
         return 2
     from .formats import FormatError
+    from .scenes import MeshError
 
     try:
         return voxelize(args) if args.command == "voxelize" else volume(args)
-    except (UsageError, FormatError) as error:
+    except (UsageError, FormatError, MeshError) as error:
         print(f"slicemap: error: {error}", file=sys.stderr)
         return 1
