@@ -11,6 +11,8 @@ from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+
 from .meshcheck import MeshCheckError, check_file
 from .pipeline import update
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
@@ -62,6 +64,44 @@ def read_mesh(path):
             f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
             f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)")
     return mesh
+
+
+class MeshReader(VTKPythonAlgorithmBase):
+    """A pipeline source that reads its FileName with read_mesh when it updates:
+    the checked reading of every mesh format, for pipelines (slicemap.simple).
+    A file read_mesh refuses is an error (an ErrorEvent, as VTK's readers
+    report them) and an empty output."""
+
+    def __init__(self):
+        super().__init__(nInputPorts=0, nOutputPorts=1, outputType="vtkPolyData")
+        self._file_name = None
+
+    def SetFileName(self, path):
+        if path != self._file_name:
+            self._file_name = path
+            self.Modified()
+
+    def GetFileName(self):
+        return self._file_name
+
+    def GetOutput(self, port=0):
+        """The output vtkPolyData (as VTK's readers have it)."""
+        return self.GetOutputDataObject(port)
+
+    def RequestData(self, request, inInfo, outInfo):
+        try:
+            mesh = read_mesh(self._file_name or "")
+        except MeshError as error:
+            from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
+
+            text = f"ERROR: In {__file__}\n{type(self).__name__} (0x0): {error}"
+            if self.HasObserver(vtkCommand.ErrorEvent):
+                self.InvokeEvent(vtkCommand.ErrorEvent, text)
+            else:
+                vtkOutputWindow.GetInstance().DisplayErrorText(text + "\n")
+            return 0
+        vtkPolyData.GetData(outInfo, 0).ShallowCopy(mesh)
+        return 1
 
 
 def default_scene():

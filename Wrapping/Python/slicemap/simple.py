@@ -44,7 +44,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput,
 
 from . import formats
 from .pipeline import AXES, MODES, check_bounds, update
-from .scenes import READERS, default_scene
+from .scenes import READERS, MeshReader, default_scene
 
 BACKENDS = ("gpu", "exact")
 VOLUME_READERS = (".vti", ".vdb")
@@ -127,12 +127,14 @@ def OpenDataFile(FileName):
     """A reader for a mesh (.stl, .obj, .ply, .vtp, .off) or volume (.vti, .vdb) file.
 
     Raises FileNotFoundError or ValueError (unknown extension) at once; read
-    errors surface as RuntimeError when the pipeline updates (Fetch).
+    errors surface as RuntimeError when the pipeline updates (Fetch). Meshes
+    are read by slicemap.scenes.read_mesh (a MeshReader), which checks the
+    file's structure before VTK's reader sees it.
     """
     path = os.fspath(FileName)
     ext = os.path.splitext(path)[1].lower()
     if ext in READERS:
-        reader = READERS[ext]()
+        reader = MeshReader()
     elif ext == ".vti":
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
