@@ -30,18 +30,21 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
 from slicemap.cli import adaptive_volume
+from slicemap.pipeline import GRIDS, MODES
+from slicemap.scenes import read_mesh
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchmark_voxelize import gl_renderer, reset_peak, rss_mib  # noqa: E402
 
-MODES = [  # name, filter mode, fuse, grid (0 uniform, 1 adaptive, 2 adaptive 2N x 2N x N/4)
-    ("surface", 0, False, 0),
-    ("surface xyz", 0, True, 0),
-    ("conservative", 2, False, 0),
-    ("solid", 1, False, 0),
-    ("solid xyz", 1, True, 0),
-    ("solid adaptive", 1, False, 1),
-    ("solid adaptive 2Nx2NxN/4", 1, False, 2),
+SURFACE, SOLID, CONSERVATIVE = MODES["surface"], MODES["solid"], MODES["conservative"]
+RUNS = [  # name, filter mode, fuse, grid (0 uniform, 1 adaptive, 2 adaptive 2N x 2N x N/4)
+    ("surface", SURFACE, False, 0),
+    ("surface xyz", SURFACE, True, 0),
+    ("conservative", CONSERVATIVE, False, 0),
+    ("solid", SOLID, False, 0),
+    ("solid xyz", SOLID, True, 0),
+    ("solid adaptive", SOLID, False, 1),
+    ("solid adaptive 2Nx2NxN/4", SOLID, False, 2),
 ]
 
 
@@ -55,7 +58,7 @@ def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1, adaptive=False):
     filt.SetDimensions(*dims)
     filt.SetMode(mode)
     filt.SetFuseAxes(fuse)
-    filt.SetGridType(1 if adaptive else 0)
+    filt.SetGridType(GRIDS["adaptive" if adaptive else "uniform"])
     filt.GenerateAdaptiveGridOff()
     filt.CheckClosedOff()
     if bounds:
@@ -84,10 +87,7 @@ def main():
 
     meshes = []
     for name in ("bunny00", "armadillo"):
-        reader = slicemap.vtkSlicemapOFFReader()
-        reader.SetFileName(os.path.join(args.data, name + ".off"))
-        reader.Update()
-        meshes.append((name, reader.GetOutput()))
+        meshes.append((name, read_mesh(os.path.join(args.data, name + ".off"))))
     dense = vtk.vtkLoopSubdivisionFilter()
     dense.SetInputData(meshes[0][1])
     dense.SetNumberOfSubdivisions(2)
@@ -96,10 +96,10 @@ def main():
 
     warm = slicemap.vtkSlicemapVoxelizer()  # create the GL context and shaders once
     warm.SetInputData(meshes[0][1])
-    for mode in (0, 1, 2):
+    for mode in MODES.values():
         warm.SetMode(mode)
         warm.Update()
-    warm.SetMode(1)
+    warm.SetMode(SOLID)
     warm.SetGridTypeToAdaptive()
     warm.Update()
 
@@ -111,18 +111,19 @@ def main():
         true_volume = mass.GetVolume()
         for n in args.sizes:
             dims = (n, n, n)
-            _, _, _, bounds = run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 2, False)
-            shell = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, 2, False,
-                                  bounds)[0])
+            _, _, _, bounds = run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE,
+                                  False)
+            shell = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE,
+                                  False, bounds)[0])
             voxel = np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / n for a in range(3)])
-            for label, mode, fuse, grid in MODES:
+            for label, mode, fuse, grid in RUNS:
                 grid_dims = (2 * n, 2 * n, max(1, n // 4)) if grid == 2 else dims
                 # the 2N x 2N x N/4 grid has the same bounds along z (empty columns only)
                 filt, seconds, memory, _ = run(slicemap.vtkSlicemapVoxelizer, mesh, grid_dims,
                                                mode, fuse, bounds, args.repeat, grid > 0)
                 mine = occupancy(filt)
-                if mode == 1:
-                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, grid_dims, 1,
+                if mode == SOLID:
+                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, grid_dims, SOLID,
                                         fuse, bounds, adaptive=grid > 0)[0])
                 else:
                     ref = shell
@@ -131,8 +132,8 @@ def main():
                 iou = (mine & ref).sum() / max(1, (mine | ref).sum())
                 estimate = adaptive_volume(filt) if grid else mine.sum() * voxel
                 volume_error = (abs(estimate - true_volume) / true_volume
-                                if mode == 1 else None)
-                error = volume_error if mode == 1 else fn / max(1, ref.sum())
+                                if mode == SOLID else None)
+                error = volume_error if mode == SOLID else fn / max(1, ref.sum())
                 rows.append((name, mesh.GetNumberOfCells(),
                              f"{n}^3" + (f" ({'x'.join(map(str, grid_dims))})" if grid == 2
                                          else ""), label, seconds, memory,

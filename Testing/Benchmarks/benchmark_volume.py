@@ -26,6 +26,7 @@ import vtk
 
 import slicemap
 from slicemap.cli import adaptive_volume
+from slicemap.scenes import read_mesh
 
 MESHES = ("bunny00", "armadillo", "elephant")  # closed CGAL meshes
 
@@ -87,10 +88,8 @@ def main():
     ]
     ratios = {label: [] for label, _, _ in layouts[1:]}
     for name in MESHES:
-        reader = slicemap.vtkSlicemapOFFReader()
-        reader.SetFileName(os.path.join(args.data, name + ".off"))
-        reader.Update()
-        poses = [placed(reader.GetOutput(), seed) for seed in range(args.poses)]
+        mesh = read_mesh(os.path.join(args.data, name + ".off"))
+        poses = [placed(mesh, seed) for seed in range(args.poses)]
         truths = []
         for pose in poses:
             mass = vtk.vtkMassProperties()

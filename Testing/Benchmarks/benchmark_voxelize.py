@@ -25,6 +25,7 @@ import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
+from slicemap.scenes import read_mesh
 
 
 def rss_mib(field):
@@ -83,10 +84,7 @@ def run_stencil(mesh, n, bounds):
 
 
 def load(path, subdivisions):
-    reader = slicemap.vtkSlicemapOFFReader()
-    reader.SetFileName(path)
-    reader.Update()
-    mesh = reader.GetOutput()
+    mesh = read_mesh(path)
     if subdivisions:
         loop = vtk.vtkLoopSubdivisionFilter()
         loop.SetInputData(mesh)
