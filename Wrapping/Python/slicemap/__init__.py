@@ -11,7 +11,10 @@ Filters (VTK-wrapped C++):
 Pure Python: ``slicemap.simple`` (ParaView-style functions such as
 ``Voxelize(Input=..., Dimensions=[...], Mode='Solid')``), ``slicemap.arrays``
 (numpy views without copies), ``slicemap.formats`` (.vti, .vdb, .npy, .raw
-volumes by extension), ``slicemap.cli`` (the ``slicemap`` command).
+volumes by extension), ``slicemap.cli`` (the ``slicemap`` command),
+``slicemap.pipeline`` (mode and grid names mapped to the filters' constants;
+``update``, which raises the filters' errors as exceptions) and
+``slicemap.scenes`` (``read_mesh``, the checked mesh reader).
 
 Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
 (transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
