@@ -1,7 +1,6 @@
 """Mesh input for Slicemap: readers by file extension and the built-in scene."""
 import os
 
-from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
@@ -12,7 +11,10 @@ from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+
 from .meshcheck import MeshCheckError, check_file
+from .pipeline import update
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 READERS = {
@@ -54,13 +56,9 @@ def read_mesh(path):
         raise MeshError(f"{path}: cannot open it: {error.strerror}")
     reader = READERS[ext]()
     reader.SetFileName(path)
-    errors = ErrorCollector(reader)
-    reader.Update()
-    if errors.messages or reader.GetErrorCode():
-        detail = errors.messages[0] if errors.messages else "read error"
-        raise MeshError(f"{path}: cannot read it as {ext}: {detail}")
     mesh = vtkPolyData()
-    mesh.ShallowCopy(reader.GetOutput())
+    mesh.ShallowCopy(update(reader, error=MeshError, prefix=f"{path}: cannot read it as {ext}: ",
+                            fallback="read error"))
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise MeshError(
             f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
@@ -68,40 +66,42 @@ def read_mesh(path):
     return mesh
 
 
-class ErrorCollector:
-    """Collects the ErrorEvents of a VTK algorithm (and its executive) instead of
-    printing them; `messages` holds their text without VTK's file/line prefix."""
+class MeshReader(VTKPythonAlgorithmBase):
+    """A pipeline source that reads its FileName with read_mesh when it updates:
+    the checked reading of every mesh format, for pipelines (slicemap.simple).
+    A file read_mesh refuses is an error (an ErrorEvent, as VTK's readers
+    report them) and an empty output."""
 
-    def __init__(self, algorithm):
-        self.messages = []
-        algorithm.AddObserver("ErrorEvent", self._on_error)
-        algorithm.GetExecutive().AddObserver("ErrorEvent", self._on_error)
+    def __init__(self):
+        super().__init__(nInputPorts=0, nOutputPorts=1, outputType="vtkPolyData")
+        self._file_name = None
 
-    def _on_error(self, caller, event, calldata=None):
-        text = str(calldata) if calldata else event
-        # "ERROR: In file, line N\nvtkClass (0x...): message"
-        self.messages.append(text.strip().split("): ", 1)[-1].strip())
+    def SetFileName(self, path):
+        if path != self._file_name:
+            self._file_name = path
+            self.Modified()
 
-    _on_error.CallDataType = VTK_STRING
+    def GetFileName(self):
+        return self._file_name
 
+    def GetOutput(self, port=0):
+        """The output vtkPolyData (as VTK's readers have it)."""
+        return self.GetOutputDataObject(port)
 
-class WarningCollector(ErrorCollector):
-    """Collects the WarningEvents of a VTK algorithm and prints each to stderr
-    once, as "slicemap: warning: ..."; `messages` holds their text."""
+    def RequestData(self, request, inInfo, outInfo):
+        try:
+            mesh = read_mesh(self._file_name or "")
+        except MeshError as error:
+            from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 
-    def __init__(self, algorithm, echo=True):
-        self.messages = []
-        self.echo = echo
-        algorithm.AddObserver("WarningEvent", self._on_warning)
-
-    def _on_warning(self, caller, event, calldata=None):
-        self._on_error(caller, event, calldata)
-        if self.echo:
-            import sys
-
-            print(f"slicemap: warning: {self.messages[-1]}", file=sys.stderr)
-
-    _on_warning.CallDataType = VTK_STRING
+            text = f"ERROR: In {__file__}\n{type(self).__name__} (0x0): {error}"
+            if self.HasObserver(vtkCommand.ErrorEvent):
+                self.InvokeEvent(vtkCommand.ErrorEvent, text)
+            else:
+                vtkOutputWindow.GetInstance().DisplayErrorText(text + "\n")
+            return 0
+        vtkPolyData.GetData(outInfo, 0).ShallowCopy(mesh)
+        return 1
 
 
 def default_scene():

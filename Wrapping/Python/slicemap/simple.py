@@ -43,10 +43,9 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .scenes import READERS, ErrorCollector, default_scene
+from .pipeline import AXES, MODES, check_bounds, update
+from .scenes import READERS, MeshReader, default_scene
 
-MODES = {"surface": 0, "solid": 1}
-AXES = {"x": 0, "y": 1, "z": 2}
 BACKENDS = ("gpu", "exact")
 VOLUME_READERS = (".vti", ".vdb")
 
@@ -124,45 +123,18 @@ def _triple(value, name, kind, positive):
     return out
 
 
-def _upstream(algorithm):
-    """`algorithm` and every algorithm feeding it, each once."""
-    seen, stack = [], [algorithm]
-    while stack:
-        current = stack.pop()
-        if any(current is other for other in seen):
-            continue
-        seen.append(current)
-        for port in range(current.GetNumberOfInputPorts()):
-            for connection in range(current.GetNumberOfInputConnections(port)):
-                stack.append(current.GetInputAlgorithm(port, connection))
-    return seen
-
-
-def _update(algorithm, port=0):
-    """Update; raise RuntimeError with the first error any stage reported."""
-    collectors = [(a, ErrorCollector(a)) for a in _upstream(algorithm)]
-    try:
-        algorithm.Update(port)
-    finally:
-        for a, _ in collectors:
-            a.RemoveObservers("ErrorEvent")
-            a.GetExecutive().RemoveObservers("ErrorEvent")
-    for a, errors in reversed(collectors):  # the most upstream error is the cause
-        if errors.messages:
-            raise RuntimeError(f"{a.GetClassName()}: " + errors.messages[0])
-    return algorithm.GetOutputDataObject(port)
-
-
 def OpenDataFile(FileName):
     """A reader for a mesh (.stl, .obj, .ply, .vtp, .off) or volume (.vti, .vdb) file.
 
     Raises FileNotFoundError or ValueError (unknown extension) at once; read
-    errors surface as RuntimeError when the pipeline updates (Fetch).
+    errors surface as RuntimeError when the pipeline updates (Fetch). Meshes
+    are read by slicemap.scenes.read_mesh (a MeshReader), which checks the
+    file's structure before VTK's reader sees it.
     """
     path = os.fspath(FileName)
     ext = os.path.splitext(path)[1].lower()
     if ext in READERS:
-        reader = READERS[ext]()
+        reader = MeshReader()
     elif ext == ".vti":
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
@@ -218,7 +190,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
         Voxels along x, y, z.
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
-    Mode : 'Surface' or 'Solid'
+    Mode : 'Surface', 'Solid' or 'Conservative'
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'GPU' or 'Exact'
     GeneratePackedSlicemap : bool
@@ -246,15 +218,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     axis = _choice(SlicingAxis, AXES, "SlicingAxis")
     backend = _choice(Backend, BACKENDS, "Backend")
     dims = _triple(Dimensions, "Dimensions", int, True)
-    bounds = None
-    if ModelBounds is not None:
-        bounds = [float(v) for v in ModelBounds]
-        if len(bounds) != 6:
-            raise ValueError(f"ModelBounds must have 6 values, not {len(bounds)}")
-        for a, name in enumerate("xyz"):
-            if not bounds[2 * a] < bounds[2 * a + 1]:
-                raise ValueError(f"ModelBounds: {name}min {bounds[2 * a]} must be less than "
-                                 f"{name}max {bounds[2 * a + 1]}")
+    bounds = check_bounds(ModelBounds, "ModelBounds")
     port, keep = _input(Input, "Voxelize")
     if backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -278,7 +242,7 @@ def Fetch(Input=None, OutputPort=0):
     """
     port, keep = _input(Input, "Fetch")
     algorithm = port.GetProducer()
-    return _update(algorithm, port.GetIndex() if OutputPort == 0 else OutputPort)
+    return update(algorithm, port.GetIndex() if OutputPort == 0 else OutputPort, name=True)
 
 
 def SaveData(FileName, Input=None, GridType="Bool"):
