@@ -6,6 +6,8 @@ find_package(X11 REQUIRED)
 set(slicemap_shader_files
   glsl/vtkSlicemapBakeVS.glsl
   glsl/vtkSlicemapCount.glsl
+  glsl/vtkSlicemapRefractionDec.glsl
+  glsl/vtkSlicemapRefractionImpl.glsl
   glsl/vtkSlicemapVoxelizeFS.glsl
   glsl/vtkSlicemapVoxelizeGS.glsl
   glsl/vtkSlicemapVoxelizeVS.glsl)

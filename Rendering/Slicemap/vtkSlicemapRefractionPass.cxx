@@ -16,6 +16,8 @@
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapCount.h"
+#include "vtkSlicemapRefractionDec.h"
+#include "vtkSlicemapRefractionImpl.h"
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkTextureObject.h"
 #include "vtkTextureUnitManager.h"
@@ -30,161 +32,6 @@
 #include <vector>
 
 using namespace vtkSlicemapRendering;
-
-namespace
-{
-// Composite (rfMode 0) and per-pixel volume (rfMode 1), over the viewport.
-const char* CompositeDeclarations = R"(
-uniform sampler2D bgColor;
-uniform sampler2D bgDepth;
-uniform usampler2DArray slicemap;
-uniform int rfMode;
-uniform int rfSlices;
-uniform vec2 rfSize;
-uniform vec2 rfOrigin;
-uniform float rfZn;
-uniform float rfZf;
-uniform mat4 rfClipToWorld;
-uniform mat4 rfWorldToClip;
-uniform vec3 rfEye;
-uniform vec3 rfViewDirection;
-uniform int rfParallel;
-uniform float rfEta;
-uniform vec3 rfSigma;
-uniform vec3 rfSurface;
-uniform float rfPixelArea;
-
-// world point of column pixel (pixel center) at slice coordinate s
-vec3 rfWorld(vec2 pixel, float s)
-{
-  float z = rfZn + (rfZf - rfZn) * s / float(rfSlices);
-  vec4 h = rfClipToWorld * vec4(pixel / rfSize * 2.0 - 1.0, z, 1.0);
-  return h.xyz / h.w;
-}
-
-// first filled slice below 'limit', or -1
-int rfFirst(ivec2 col, int limit)
-{
-  for (int layer = 0; layer * 128 < limit; ++layer)
-  {
-    uvec4 t = texelFetch(slicemap, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= limit) return -1;
-      uint w = t[c];
-      if (limit - lo < 32) w &= (1u << uint(limit - lo)) - 1u;
-      if (w != 0u) return lo + int(smPopCount((w & (~w + 1u)) - 1u));
-    }
-  }
-  return -1;
-}
-
-float rfDepth(vec3 x)
-{
-  return dot(x - rfEye, rfViewDirection);
-}
-
-// thickness along the pixel's ray and volume of the filled slices below
-// 'limit': runs of filled slices, each from its first slice to past its last
-void rfRuns(ivec2 col, int limit, out float thickness, out float volume)
-{
-  vec2 pixel = vec2(col) + 0.5;
-  thickness = 0.0;
-  volume = 0.0;
-  int start = -1;
-  for (int k0 = 0; k0 < limit; k0 += 32)
-  {
-    uvec4 t = texelFetch(slicemap, ivec3(col, k0 / 128), 0);
-    uint w = t[(k0 / 32) % 4];
-    int n = min(32, limit - k0);
-    if (n < 32) w &= (1u << uint(n)) - 1u;
-    if ((w == 0u && start < 0) || (w == 0xFFFFFFFFu && start >= 0)) continue;
-    for (int b = 0; b < n; ++b)
-    {
-      bool filled = ((w >> uint(b)) & 1u) != 0u;
-      if (filled && start < 0)
-      {
-        start = k0 + b;
-      }
-      else if (!filled && start >= 0)
-      {
-        vec3 a = rfWorld(pixel, float(start)), e = rfWorld(pixel, float(k0 + b));
-        thickness += length(e - a);
-        float da = rfDepth(a), de = rfDepth(e);
-        volume += rfParallel != 0 ? rfPixelArea * (de - da)
-                                  : rfPixelArea * (de * de * de - da * da * da) / 3.0;
-        start = -1;
-      }
-    }
-  }
-  if (start >= 0)
-  {
-    vec3 a = rfWorld(pixel, float(start)), e = rfWorld(pixel, float(limit));
-    thickness += length(e - a);
-    float da = rfDepth(a), de = rfDepth(e);
-    volume += rfParallel != 0 ? rfPixelArea * (de - da)
-                              : rfPixelArea * (de * de * de - da * da * da) / 3.0;
-  }
-}
-
-// front surface of a column (its first filled slice), or 'fallback'
-vec3 rfFront(ivec2 col, int limit, vec3 fallback)
-{
-  if (any(lessThan(col, ivec2(0))) || any(greaterThanEqual(vec2(col), rfSize))) return fallback;
-  int first = rfFirst(col, limit);
-  return first < 0 ? fallback : rfWorld(vec2(col) + 0.5, float(first));
-}
-)";
-
-const char* CompositeImplementation = R"(
-  ivec2 col = ivec2(floor(gl_FragCoord.xy - rfOrigin));
-  float depth = texture(bgDepth, texCoord).r;
-  if (rfMode == 1)
-  {
-    float thickness, volume;
-    rfRuns(col, rfSlices, thickness, volume);
-    gl_FragData[0] = vec4(volume, thickness, 0.0, 1.0);
-    return;
-  }
-  // filled slices whose centers lie in front of the opaque scene
-  float sBg = ((depth * 2.0 - 1.0) - rfZn) / (rfZf - rfZn) * float(rfSlices);
-  int limit = int(clamp(ceil(sBg - 0.5), 0.0, float(rfSlices)));
-  int first = rfFirst(col, limit);
-  vec4 background = texture(bgColor, texCoord);
-  gl_FragDepth = depth;
-  if (first < 0)
-  {
-    gl_FragData[0] = background;
-    return;
-  }
-  float thickness, volume;
-  rfRuns(col, limit, thickness, volume);
-  vec3 f = rfWorld(vec2(col) + 0.5, float(first));
-  // normal from the neighbours' front surfaces, 1 to 4 pixels away (the
-  // slices quantize depth: the wider stencils smooth their steps)
-  vec3 v = rfParallel != 0 ? rfViewDirection : normalize(f - rfEye);
-  vec3 n = vec3(0.0);
-  for (int k = 1; k <= 4; ++k)
-  {
-    vec3 dx = rfFront(col + ivec2(k, 0), limit, f) - rfFront(col - ivec2(k, 0), limit, f);
-    vec3 dy = rfFront(col + ivec2(0, k), limit, f) - rfFront(col - ivec2(0, k), limit, f);
-    vec3 nk = cross(dx, dy);
-    if (dot(nk, nk) > 0.0) n += normalize(nk) * (dot(nk, v) > 0.0 ? -1.0 : 1.0);
-  }
-  n = dot(n, n) > 0.0 ? normalize(n) : -v;
-  vec3 r = refract(v, n, rfEta);
-  if (dot(r, r) == 0.0) r = reflect(v, n);
-  vec4 exitClip = rfWorldToClip * vec4(f + r * thickness, 1.0);
-  vec2 uv = clamp((exitClip.xy / exitClip.w) * 0.5 + 0.5, vec2(0.0), vec2(1.0));
-  // the viewport's texture coordinates
-  vec3 seen = texture(bgColor, uv).rgb * exp(-rfSigma * thickness);
-  float f0 = (1.0 - rfEta) / (1.0 + rfEta);
-  f0 *= f0;
-  float fresnel = f0 + (1.0 - f0) * pow(1.0 - clamp(-dot(v, n), 0.0, 1.0), 5.0);
-  gl_FragData[0] = vec4(mix(seen, rfSurface, fresnel), 1.0);
-)";
-}
 
 struct vtkSlicemapRefractionPass::Internals
 {
@@ -428,8 +275,8 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(
-      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + CompositeDeclarations);
-    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", CompositeImplementation);
+      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + vtkSlicemapRefractionDec);
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", vtkSlicemapRefractionImpl);
     in.Quad.reset(new vtkOpenGLQuadHelper(
       win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
   }
@@ -440,7 +287,9 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
   vtkShaderProgram* program = in.Quad->Program;
   if (!program || !program->GetCompiled())
   {
-    vtkErrorMacro("Could not build the refraction composite program.");
+    vtkErrorMacro("Could not build the refraction composite program (glsl/vtkSlicemapCount.glsl, "
+                  "vtkSlicemapRefractionDec.glsl and vtkSlicemapRefractionImpl.glsl in VTK's "
+                  "full-screen-quad shader; the log above names the failing line).");
     return;
   }
   double clipToWorld[16];
