@@ -33,8 +33,78 @@
 
 using namespace vtkSlicemapRendering;
 
+namespace
+{
+// Where the composite program's code comes from, for its error message.
+const char* const CompositeFiles = "glsl/vtkSlicemapCount.glsl, vtkSlicemapRefractionDec.glsl and "
+                                   "vtkSlicemapRefractionImpl.glsl in VTK's full-screen-quad shader";
+
+// The actors that refract: those CasterInput() takes (visible, with a
+// vtkPolyDataMapper and points), closed by the caller's word.
+std::vector<vtkActor*> CollectClosedActors(vtkActorCollection* actors)
+{
+  std::vector<vtkActor*> glass;
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    if (CasterInput(actor))
+    {
+      glass.push_back(actor);
+    }
+  }
+  return glass;
+}
+
+// The props of the render state other than the refractive actors.
+std::vector<vtkProp*> BackgroundProps(const vtkRenderState* s, const std::vector<vtkActor*>& glass)
+{
+  std::vector<vtkProp*> rest;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* p = s->GetPropArray()[i];
+    if (std::find(glass.begin(), glass.end(), p) == glass.end())
+    {
+      rest.push_back(p);
+    }
+  }
+  return rest;
+}
+
+// The normalized device depths [zn, zf] of the bounds' corners (worldToClip
+// row-major), padded; from the near plane on when a corner is behind the eye.
+void DepthRange(const double worldToClip[16], const double bounds[6], double& zn, double& zf)
+{
+  double zlo = VTK_DOUBLE_MAX, zhi = -VTK_DOUBLE_MAX;
+  bool behind = false;
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { bounds[(c & 1) ? 1 : 0], bounds[(c & 2) ? 3 : 2], bounds[(c & 4) ? 5 : 4],
+      1.0 };
+    double q[4];
+    vtkMatrix4x4::MultiplyPoint(worldToClip, p, q);
+    if (q[3] <= 0)
+    {
+      behind = true;
+      continue;
+    }
+    zlo = std::min(zlo, q[2] / q[3]);
+    zhi = std::max(zhi, q[2] / q[3]);
+  }
+  if (behind || zlo > zhi)
+  {
+    zlo = -1.0;
+    zhi = std::max(zhi, -1.0 + 1e-6);
+  }
+  const double pad = 1e-3 * (zhi - zlo) + 1e-7;
+  zn = std::max(-1.0, zlo - pad);
+  zf = std::min(1.0, zhi + pad);
+}
+}
+
 struct vtkSlicemapRefractionPass::Internals
 {
+  // GL objects, all in Window.
   vtkSmartPointer<vtkOpenGLRenderWindow> Window;
   GeometryBuffer Geometry;
   unsigned int Slicemap = 0;
@@ -46,34 +116,279 @@ struct vtkSlicemapRefractionPass::Internals
   vtkSmartPointer<vtkTextureObject> VolumeTexture;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
 
-  void Release(vtkWindow* w)
+  // The slicemap of this Render(), as FitSlicemap() fits it: columns are the
+  // viewport's Width x Height pixels (from X0, Y0), its Slices slices span
+  // the normalized device depths [Zn, Zf].
+  int Width = 0, Height = 0, X0 = 0, Y0 = 0, Slices = 0;
+  double Zn = -1.0, Zf = 1.0;
+  double WorldToClip[16];   // the camera's composite projection, row-major
+  double Projection[16];    // its projection alone
+  double WorldToColumn[16]; // world to (column x, column y, slice)
+
+  // The phases of Render(), in order.
+  void FitSlicemap(vtkOpenGLRenderer* ren, int slices);
+  bool BakeVolume(vtkOpenGLRenderWindow* win, std::string& error);
+  int RenderBackground(vtkOpenGLRenderWindow* win, const vtkRenderState* s,
+    vtkRenderPass* delegate, const std::vector<vtkActor*>& glass);
+  vtkShaderProgram* BuildShaderCode(vtkOpenGLRenderWindow* win);
+  void SetShaderParameters(
+    vtkShaderProgram* program, vtkCamera* camera, const vtkSlicemapRefractionPass& pass);
+  double Composite(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, bool computeVolume);
+
+  void ReadyBackgroundTargets(vtkOpenGLRenderWindow* win);
+  double MeasureVolume(vtkOpenGLRenderWindow* win, vtkShaderProgram* program);
+  void Release(vtkWindow* w);
+};
+
+// The camera's matrices for the viewport, the actors' depth range and the
+// world-to-column transform of NumberOfSlices slices over it.
+void vtkSlicemapRefractionPass::Internals::FitSlicemap(vtkOpenGLRenderer* ren, int slices)
+{
+  int w = 0, h = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &this->X0, &this->Y0);
+  this->Width = w;
+  this->Height = h;
+  this->Slices = slices;
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double aspect = static_cast<double>(w) / h;
+  double* P = this->WorldToClip;
+  vtkMatrix4x4::DeepCopy(P, camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  vtkMatrix4x4::DeepCopy(this->Projection, camera->GetProjectionTransformMatrix(aspect, -1, 1));
+  DepthRange(P, this->Geometry.Bounds, this->Zn, this->Zf);
+  const double zn = this->Zn, zf = this->Zf;
+  for (int k = 0; k < 4; ++k)
   {
-    this->Geometry.Release();
+    this->WorldToColumn[0 * 4 + k] = 0.5 * w * (P[0 * 4 + k] + P[3 * 4 + k]);
+    this->WorldToColumn[1 * 4 + k] = 0.5 * h * (P[1 * 4 + k] + P[3 * 4 + k]);
+    this->WorldToColumn[2 * 4 + k] = slices / (zf - zn) * (P[2 * 4 + k] - zn * P[3 * 4 + k]);
+    this->WorldToColumn[3 * 4 + k] = P[3 * 4 + k];
+  }
+}
+
+// The refractive actors' solid (XOR) slicemap, its texture resized first.
+bool vtkSlicemapRefractionPass::Internals::BakeVolume(
+  vtkOpenGLRenderWindow* win, std::string& error)
+{
+  const int size[3] = { this->Width, this->Height, this->Slices };
+  if (!std::equal(size, size + 3, this->SlicemapSize))
+  {
     if (this->Slicemap)
     {
       glDeleteTextures(1, &this->Slicemap);
     }
-    this->Slicemap = 0;
-    std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
-    for (vtkTextureObject* t : { this->Color.Get(), this->Depth.Get(), this->VolumeTexture.Get() })
-    {
-      if (t)
-      {
-        t->ReleaseGraphicsResources(w);
-      }
-    }
-    for (vtkOpenGLFramebufferObject* f : { this->Framebuffer.Get(), this->VolumeFramebuffer.Get() })
-    {
-      if (f)
-      {
-        f->ReleaseGraphicsResources(w);
-      }
-    }
-    this->Color = this->Depth = this->VolumeTexture = nullptr;
-    this->Framebuffer = this->VolumeFramebuffer = nullptr;
-    this->Quad.reset();
+    this->Slicemap = CreateSlicemapTexture(size[0], size[1], size[2]);
+    std::copy(size, size + 3, this->SlicemapSize);
   }
-};
+  return Bake(win, this->Geometry, this->WorldToColumn, size[0], size[1], size[2], true,
+    { this->Slicemap }, error);
+}
+
+// The background's framebuffer, color and depth textures at the viewport's size.
+void vtkSlicemapRefractionPass::Internals::ReadyBackgroundTargets(vtkOpenGLRenderWindow* win)
+{
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(win);
+    this->Color = vtkSmartPointer<vtkTextureObject>::New();
+    this->Color->SetContext(win);
+    this->Color->SetMinificationFilter(vtkTextureObject::Linear);
+    this->Color->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Color->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Color->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Color->Allocate2D(this->Width, this->Height, 4, VTK_UNSIGNED_CHAR);
+    this->Depth = vtkSmartPointer<vtkTextureObject>::New();
+    this->Depth->SetContext(win);
+    this->Depth->AllocateDepth(this->Width, this->Height, vtkTextureObject::Float32);
+  }
+  this->Color->Resize(this->Width, this->Height);
+  this->Depth->Resize(this->Width, this->Height);
+}
+
+// The scene without the refractive actors into the color and depth
+// textures, by the delegate; returns the props it rendered.
+int vtkSlicemapRefractionPass::Internals::RenderBackground(vtkOpenGLRenderWindow* win,
+  const vtkRenderState* s, vtkRenderPass* delegate, const std::vector<vtkActor*>& glass)
+{
+  this->ReadyBackgroundTargets(win);
+  std::vector<vtkProp*> rest = BackgroundProps(s, glass);
+  vtkRenderState background(s->GetRenderer());
+  background.SetPropArrayAndCount(rest.data(), static_cast<int>(rest.size()));
+  background.SetFrameBuffer(this->Framebuffer);
+  vtkOpenGLState* state = win->GetState();
+  state->PushFramebufferBindings();
+  this->Framebuffer->Bind();
+  this->Framebuffer->AddColorAttachment(0, this->Color);
+  this->Framebuffer->ActivateDrawBuffers(1);
+  this->Framebuffer->AddDepthAttachment(this->Depth);
+  this->Framebuffer->StartNonOrtho(this->Width, this->Height);
+  delegate->Render(&background);
+  const int rendered = delegate->GetNumberOfRenderedProps();
+  state->PopFramebufferBindings();
+  return rendered;
+}
+
+// The composite program (glsl/vtkSlicemapRefractionDec.glsl and
+// vtkSlicemapRefractionImpl.glsl in VTK's full-screen-quad fragment shader),
+// built on the first call, then readied; nullptr when it does not compile.
+vtkShaderProgram* vtkSlicemapRefractionPass::Internals::BuildShaderCode(vtkOpenGLRenderWindow* win)
+{
+  if (!this->Quad)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + vtkSlicemapRefractionDec);
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", vtkSlicemapRefractionImpl);
+    this->Quad.reset(new vtkOpenGLQuadHelper(
+      win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  vtkShaderProgram* program = this->Quad->Program;
+  return program && program->GetCompiled() ? program : nullptr;
+}
+
+// The composite's uniforms but its samplers and mode: the slicemap's
+// geometry, the camera and the pass's optical settings.
+void vtkSlicemapRefractionPass::Internals::SetShaderParameters(
+  vtkShaderProgram* program, vtkCamera* camera, const vtkSlicemapRefractionPass& pass)
+{
+  const int w = this->Width, h = this->Height;
+  double clipToWorld[16];
+  vtkMatrix4x4::Invert(this->WorldToClip, clipToWorld);
+  float m[16];
+  ToGL(clipToWorld, m);
+  program->SetUniformMatrix4x4("rfClipToWorld", m);
+  ToGL(this->WorldToClip, m);
+  program->SetUniformMatrix4x4("rfWorldToClip", m);
+  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  const float origin[2] = { static_cast<float>(this->X0), static_cast<float>(this->Y0) };
+  program->SetUniform2f("rfSize", size);
+  program->SetUniform2f("rfOrigin", origin);
+  program->SetUniformi("rfSlices", this->Slices);
+  program->SetUniformf("rfZn", static_cast<float>(this->Zn));
+  program->SetUniformf("rfZf", static_cast<float>(this->Zf));
+  program->SetUniform3f("rfEye", camera->GetPosition());
+  program->SetUniform3f("rfViewDirection", camera->GetDirectionOfProjection());
+  program->SetUniformi("rfParallel", camera->GetParallelProjection() ? 1 : 0);
+  program->SetUniformf("rfEta", static_cast<float>(1.0 / pass.IndexOfRefraction));
+  program->SetUniform3f("rfSigma", pass.AbsorptionCoefficient);
+  program->SetUniform3f("rfSurface", pass.SurfaceColor);
+  // a pixel's area at unit depth (perspective) or its area (parallel)
+  const double* E = this->Projection;
+  program->SetUniformf("rfPixelArea", static_cast<float>(4.0 / (w * h * E[0] * E[5])));
+}
+
+// The refracted scene over the viewport (rfMode 0), then with computeVolume
+// the slicemap's volume (rfMode 1); returns the volume, 0 without.
+double vtkSlicemapRefractionPass::Internals::Composite(
+  vtkOpenGLRenderWindow* win, vtkShaderProgram* program, bool computeVolume)
+{
+  vtkOpenGLState* state = win->GetState();
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  const int slicemapUnit = units->Allocate();
+  this->Color->Activate();
+  this->Depth->Activate();
+  state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, this->Slicemap);
+  program->SetUniformi("bgColor", this->Color->GetTextureUnit());
+  program->SetUniformi("bgDepth", this->Depth->GetTextureUnit());
+  program->SetUniformi("slicemap", slicemapUnit);
+  double volume = 0;
+  {
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglViewport(this->X0, this->Y0, this->Width, this->Height);
+    state->vtkglScissor(this->X0, this->Y0, this->Width, this->Height);
+    program->SetUniformi("rfMode", 0);
+    this->Quad->Render();
+    if (computeVolume)
+    {
+      volume = this->MeasureVolume(win, program);
+    }
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  units->Free(slicemapUnit);
+  this->Color->Deactivate();
+  this->Depth->Deactivate();
+  return volume;
+}
+
+// The filled voxels' volume: each pixel's (rfMode 1) into a float texture,
+// read back and summed. Called from Composite(), its state set.
+double vtkSlicemapRefractionPass::Internals::MeasureVolume(
+  vtkOpenGLRenderWindow* win, vtkShaderProgram* program)
+{
+  const int w = this->Width, h = this->Height;
+  if (!this->VolumeFramebuffer)
+  {
+    this->VolumeFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->VolumeFramebuffer->SetContext(win);
+    this->VolumeTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->VolumeTexture->SetContext(win);
+    this->VolumeTexture->Allocate2D(w, h, 4, VTK_FLOAT);
+  }
+  this->VolumeTexture->Resize(w, h);
+  vtkOpenGLState* state = win->GetState();
+  state->PushFramebufferBindings();
+  this->VolumeFramebuffer->Bind();
+  this->VolumeFramebuffer->AddColorAttachment(0, this->VolumeTexture);
+  this->VolumeFramebuffer->ActivateDrawBuffers(1);
+  this->VolumeFramebuffer->RemoveDepthAttachment();
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglViewport(0, 0, w, h);
+  state->vtkglScissor(0, 0, w, h);
+  const float zeroOrigin[2] = { 0.0f, 0.0f };
+  program->SetUniform2f("rfOrigin", zeroOrigin);
+  program->SetUniformi("rfMode", 1);
+  this->Quad->Render();
+  std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
+  state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, pixels.data());
+  double volume = 0;
+  for (size_t i = 0; i < pixels.size(); i += 4)
+  {
+    volume += pixels[i];
+  }
+  state->PopFramebufferBindings();
+  return volume;
+}
+
+void vtkSlicemapRefractionPass::Internals::Release(vtkWindow* w)
+{
+  this->Geometry.Release();
+  if (this->Slicemap)
+  {
+    glDeleteTextures(1, &this->Slicemap);
+  }
+  this->Slicemap = 0;
+  std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
+  for (vtkTextureObject* t : { this->Color.Get(), this->Depth.Get(), this->VolumeTexture.Get() })
+  {
+    if (t)
+    {
+      t->ReleaseGraphicsResources(w);
+    }
+  }
+  for (vtkOpenGLFramebufferObject* f : { this->Framebuffer.Get(), this->VolumeFramebuffer.Get() })
+  {
+    if (f)
+    {
+      f->ReleaseGraphicsResources(w);
+    }
+  }
+  this->Color = this->Depth = this->VolumeTexture = nullptr;
+  this->Framebuffer = this->VolumeFramebuffer = nullptr;
+  this->Quad.reset();
+}
 
 vtkStandardNewMacro(vtkSlicemapRefractionPass);
 vtkCxxSetObjectMacro(vtkSlicemapRefractionPass, DelegatePass, vtkRenderPass);
@@ -141,242 +456,50 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return;
   }
+  auto renderWithoutRefraction = [&] {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  };
   int major = 0, minor = 0;
   win->GetOpenGLVersion(major, minor);
-  std::vector<vtkActor*> glass;
-  vtkCollectionSimpleIterator it;
-  this->Actors->InitTraversal(it);
-  while (vtkActor* actor = this->Actors->GetNextActor(it))
+  const std::vector<vtkActor*> glass = CollectClosedActors(this->Actors);
+  if (major * 10 + minor < 33)
   {
-    if (CasterInput(actor))
-    {
-      glass.push_back(actor);
-    }
+    vtkErrorMacro("Refraction needs OpenGL 3.3; this context offers " << major << "." << minor
+                                                                      << ": rendering without it.");
   }
   if (major * 10 + minor < 33 || glass.empty())
   {
-    if (major * 10 + minor < 33)
-    {
-      vtkErrorMacro("Refraction needs OpenGL 3.3; this context offers " << major << "." << minor
-                                                                        << ": rendering without it.");
-    }
-    this->DelegatePass->Render(s);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    renderWithoutRefraction();
     return;
   }
 
-  // 1. The refractive actors' solid slicemap along the view: columns are the
-  // viewport's pixels, slices span the actors' depth range.
+  // 1. The refractive actors' solid slicemap along the view.
   win->MakeCurrent();
-  int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
   in.Geometry.Update(glass, std::vector<int>(glass.size(), 0), std::vector<double>(1, 1.0));
   this->NumberOfRefractiveTriangles = in.Geometry.NumberOfTriangles;
-  vtkCamera* camera = ren->GetActiveCamera();
-  const double aspect = static_cast<double>(w) / h;
-  double P[16], E[16];
-  vtkMatrix4x4::DeepCopy(P, camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
-  vtkMatrix4x4::DeepCopy(E, camera->GetProjectionTransformMatrix(aspect, -1, 1));
-  double zlo = VTK_DOUBLE_MAX, zhi = -VTK_DOUBLE_MAX;
-  bool behind = false;
-  for (int c = 0; c < 8; ++c)
-  {
-    const double p[4] = { in.Geometry.Bounds[(c & 1) ? 1 : 0], in.Geometry.Bounds[(c & 2) ? 3 : 2],
-      in.Geometry.Bounds[(c & 4) ? 5 : 4], 1.0 };
-    double q[4];
-    vtkMatrix4x4::MultiplyPoint(P, p, q);
-    if (q[3] <= 0)
-    {
-      behind = true;
-      continue;
-    }
-    zlo = std::min(zlo, q[2] / q[3]);
-    zhi = std::max(zhi, q[2] / q[3]);
-  }
-  if (behind || zlo > zhi)
-  {
-    zlo = -1.0;
-    zhi = std::max(zhi, -1.0 + 1e-6);
-  }
-  const double pad = 1e-3 * (zhi - zlo) + 1e-7;
-  const double zn = std::max(-1.0, zlo - pad), zf = std::min(1.0, zhi + pad);
-  const int ns = this->NumberOfSlices;
-  double toColumn[16];
-  for (int k = 0; k < 4; ++k)
-  {
-    toColumn[0 * 4 + k] = 0.5 * w * (P[0 * 4 + k] + P[3 * 4 + k]);
-    toColumn[1 * 4 + k] = 0.5 * h * (P[1 * 4 + k] + P[3 * 4 + k]);
-    toColumn[2 * 4 + k] = ns / (zf - zn) * (P[2 * 4 + k] - zn * P[3 * 4 + k]);
-    toColumn[3 * 4 + k] = P[3 * 4 + k];
-  }
-  if (in.SlicemapSize[0] != w || in.SlicemapSize[1] != h || in.SlicemapSize[2] != ns)
-  {
-    if (in.Slicemap)
-    {
-      glDeleteTextures(1, &in.Slicemap);
-    }
-    in.Slicemap = CreateSlicemapTexture(w, h, ns);
-    in.SlicemapSize[0] = w;
-    in.SlicemapSize[1] = h;
-    in.SlicemapSize[2] = ns;
-  }
+  in.FitSlicemap(ren, this->NumberOfSlices);
   std::string error;
-  if (!Bake(win, in.Geometry, toColumn, w, h, ns, true, { in.Slicemap }, error))
+  if (!in.BakeVolume(win, error))
   {
     vtkErrorMacro("Cannot build the refraction slicemap: " << error << ".");
-    this->DelegatePass->Render(s);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    renderWithoutRefraction();
     return;
   }
 
   // 2. The rest of the scene into color and depth textures.
-  if (!in.Framebuffer)
-  {
-    in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    in.Framebuffer->SetContext(win);
-    in.Color = vtkSmartPointer<vtkTextureObject>::New();
-    in.Color->SetContext(win);
-    in.Color->SetMinificationFilter(vtkTextureObject::Linear);
-    in.Color->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.Color->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.Color->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.Color->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
-    in.Depth = vtkSmartPointer<vtkTextureObject>::New();
-    in.Depth->SetContext(win);
-    in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
-  }
-  in.Color->Resize(w, h);
-  in.Depth->Resize(w, h);
-  std::vector<vtkProp*> rest;
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkProp* p = s->GetPropArray()[i];
-    if (std::find(glass.begin(), glass.end(), p) == glass.end())
-    {
-      rest.push_back(p);
-    }
-  }
-  vtkRenderState background(ren);
-  background.SetPropArrayAndCount(rest.data(), static_cast<int>(rest.size()));
-  background.SetFrameBuffer(in.Framebuffer);
-  vtkOpenGLState* state = win->GetState();
-  state->PushFramebufferBindings();
-  in.Framebuffer->Bind();
-  in.Framebuffer->AddColorAttachment(0, in.Color);
-  in.Framebuffer->ActivateDrawBuffers(1);
-  in.Framebuffer->AddDepthAttachment(in.Depth);
-  in.Framebuffer->StartNonOrtho(w, h);
-  this->DelegatePass->Render(&background);
-  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  state->PopFramebufferBindings();
+  this->NumberOfRenderedProps = in.RenderBackground(win, s, this->DelegatePass, glass);
 
   // 3. Composite (and the volume) with one full-viewport program.
-  if (!in.Quad)
+  vtkShaderProgram* program = in.BuildShaderCode(win);
+  if (!program)
   {
-    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + vtkSlicemapRefractionDec);
-    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", vtkSlicemapRefractionImpl);
-    in.Quad.reset(new vtkOpenGLQuadHelper(
-      win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-  }
-  else
-  {
-    win->GetShaderCache()->ReadyShaderProgram(in.Quad->Program);
-  }
-  vtkShaderProgram* program = in.Quad->Program;
-  if (!program || !program->GetCompiled())
-  {
-    vtkErrorMacro("Could not build the refraction composite program (glsl/vtkSlicemapCount.glsl, "
-                  "vtkSlicemapRefractionDec.glsl and vtkSlicemapRefractionImpl.glsl in VTK's "
-                  "full-screen-quad shader; the log above names the failing line).");
+    vtkErrorMacro("Could not build the refraction composite program ("
+      << CompositeFiles << "; the log above names the failing line).");
     return;
   }
-  double clipToWorld[16];
-  vtkMatrix4x4::Invert(P, clipToWorld);
-  float m[16];
-  ToGL(clipToWorld, m);
-  program->SetUniformMatrix4x4("rfClipToWorld", m);
-  ToGL(P, m);
-  program->SetUniformMatrix4x4("rfWorldToClip", m);
-  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
-  const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
-  program->SetUniform2f("rfSize", size);
-  program->SetUniform2f("rfOrigin", origin);
-  program->SetUniformi("rfSlices", ns);
-  program->SetUniformf("rfZn", static_cast<float>(zn));
-  program->SetUniformf("rfZf", static_cast<float>(zf));
-  program->SetUniform3f("rfEye", camera->GetPosition());
-  program->SetUniform3f("rfViewDirection", camera->GetDirectionOfProjection());
-  program->SetUniformi("rfParallel", camera->GetParallelProjection() ? 1 : 0);
-  program->SetUniformf("rfEta", static_cast<float>(1.0 / this->IndexOfRefraction));
-  program->SetUniform3f("rfSigma", this->AbsorptionCoefficient);
-  program->SetUniform3f("rfSurface", this->SurfaceColor);
-  // a pixel's area at unit depth (perspective) or its area (parallel)
-  program->SetUniformf("rfPixelArea", static_cast<float>(4.0 / (w * h * E[0] * E[5])));
-  vtkTextureUnitManager* units = win->GetTextureUnitManager();
-  const int slicemapUnit = units->Allocate();
-  in.Color->Activate();
-  in.Depth->Activate();
-  state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, in.Slicemap);
-  program->SetUniformi("bgColor", in.Color->GetTextureUnit());
-  program->SetUniformi("bgDepth", in.Depth->GetTextureUnit());
-  program->SetUniformi("slicemap", slicemapUnit);
-  {
-    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_ALWAYS);
-    state->vtkglDepthMask(GL_TRUE);
-    state->vtkglViewport(x0, y0, w, h);
-    state->vtkglScissor(x0, y0, w, h);
-    program->SetUniformi("rfMode", 0);
-    in.Quad->Render();
-
-    this->Volume = 0;
-    if (this->ComputeVolume)
-    {
-      if (!in.VolumeFramebuffer)
-      {
-        in.VolumeFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-        in.VolumeFramebuffer->SetContext(win);
-        in.VolumeTexture = vtkSmartPointer<vtkTextureObject>::New();
-        in.VolumeTexture->SetContext(win);
-        in.VolumeTexture->Allocate2D(w, h, 4, VTK_FLOAT);
-      }
-      in.VolumeTexture->Resize(w, h);
-      state->PushFramebufferBindings();
-      in.VolumeFramebuffer->Bind();
-      in.VolumeFramebuffer->AddColorAttachment(0, in.VolumeTexture);
-      in.VolumeFramebuffer->ActivateDrawBuffers(1);
-      in.VolumeFramebuffer->RemoveDepthAttachment();
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglViewport(0, 0, w, h);
-      state->vtkglScissor(0, 0, w, h);
-      const float zeroOrigin[2] = { 0.0f, 0.0f };
-      program->SetUniform2f("rfOrigin", zeroOrigin);
-      program->SetUniformi("rfMode", 1);
-      in.Quad->Render();
-      std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
-      state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-      state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-      glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, pixels.data());
-      double volume = 0;
-      for (size_t i = 0; i < pixels.size(); i += 4)
-      {
-        volume += pixels[i];
-      }
-      this->Volume = volume;
-      state->PopFramebufferBindings();
-    }
-  }
-  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-  units->Free(slicemapUnit);
-  in.Color->Deactivate();
-  in.Depth->Deactivate();
+  in.SetShaderParameters(program, ren->GetActiveCamera(), *this);
+  this->Volume = in.Composite(win, program, this->ComputeVolume);
 }
 
 void vtkSlicemapRefractionPass::ReleaseGraphicsResources(vtkWindow* w)
