@@ -68,9 +68,18 @@ public:
 
   ///@{
   /**
-   * Slices over the refractive actors' depth range (default 512, at most 1024).
+   * Slices over the refractive actors' depth range (default 512), baked 1024
+   * a pass. The slicemap is one GL_RGBA32UI 2D array texture of 128 slices a
+   * layer, sampled whole by the composite (not tiled), so Render() takes at
+   * most 128 x GL_MAX_ARRAY_TEXTURE_LAYERS slices (32768 at GL 3.3's minimum
+   * of 256 layers, 262144 with 2048) and a viewport within
+   * GL_MAX_TEXTURE_SIZE and GL_MAX_VIEWPORT_DIMS; beyond, it reports the limit
+   * and renders the scene without refraction. The texture takes width x
+   * height x ceil(slices / 128) x 16 bytes (not checked ahead of GL).
+   * Clamped to [1, 2^20]: slice coordinates are floats in the shaders, to
+   * 1/8 slice at 2^20.
    */
-  vtkSetClampMacro(NumberOfSlices, int, 1, 1024);
+  vtkSetClampMacro(NumberOfSlices, int, 1, 1 << 20);
   vtkGetMacro(NumberOfSlices, int);
   ///@}
 
