@@ -1,3 +1,7 @@
 vtk_module_add_module(Slicemap::IOSlicemapGeometry
   CLASSES
-    vtkSlicemapOFFReader)
+    vtkSlicemapOFFReader
+  SOURCES
+    vtkSlicemapOFFTokenizer.cxx
+  PRIVATE_HEADERS
+    vtkSlicemapOFFTokenizer.h)

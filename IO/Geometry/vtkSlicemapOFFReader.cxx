@@ -8,14 +8,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSlicemapOFFTokenizer.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <algorithm>    // for std::min, std::max
-#include <charconv>     // for std::from_chars
+#include <algorithm>    // for std::min, std::max, std::copy
 #include <cstdint>      // for uint64_t
-#include <cstdlib>      // for std::strtod
-#include <cstring>      // for std::memcmp
 #include <filesystem>   // for file status and size
 #include <fstream>      // for std::ifstream
 #include <limits>       // for std::numeric_limits
@@ -25,16 +23,13 @@
 #include <string>       // for std::string
 #include <string_view>  // for std::string_view
 #include <system_error> // for std::errc, std::error_code
-#if defined(__has_include)
-#if __has_include(<version>)
-#include <version> // for __cpp_lib_to_chars
-#endif
-#endif
 
 vtkStandardNewMacro(vtkSlicemapOFFReader);
 
 namespace
 {
+using Tokenizer = vtkSlicemapOFFTokenizer;
+
 //------------------------------------------------------------------------------
 // Header keyword: [ST][C][N]OFF.
 struct OFFKeyword
@@ -47,43 +42,49 @@ struct OFFKeyword
 enum class KeywordStatus
 {
   Ok,
-  Homogeneous,    // 4OFF
-  NDimensional,   // nOFF
+  Homogeneous,  // 4OFF
+  NDimensional, // nOFF
   NotOFF
 };
 
-KeywordStatus ParseKeyword(std::string_view tok, OFFKeyword& kw)
+// Strip the ST, C and N prefixes (each at most once, in any order) into kw.
+std::string_view StripKeywordPrefixes(std::string_view tok, OFFKeyword& kw)
 {
-  kw = OFFKeyword();
   for (;;)
   {
-    if (!kw.TextureCoords && tok.size() >= 2 && tok[0] == 'S' && tok[1] == 'T')
+    if (!kw.TextureCoords && tok.substr(0, 2) == "ST")
     {
       kw.TextureCoords = true;
       tok.remove_prefix(2);
     }
-    else if (!kw.Colors && !tok.empty() && tok[0] == 'C')
+    else if (!kw.Colors && tok.substr(0, 1) == "C")
     {
       kw.Colors = true;
       tok.remove_prefix(1);
     }
-    else if (!kw.Normals && !tok.empty() && tok[0] == 'N')
+    else if (!kw.Normals && tok.substr(0, 1) == "N")
     {
       kw.Normals = true;
       tok.remove_prefix(1);
     }
     else
     {
-      break;
+      return tok;
     }
   }
+}
+
+KeywordStatus ParseKeyword(std::string_view tok, OFFKeyword& kw)
+{
+  kw = OFFKeyword();
+  tok = StripKeywordPrefixes(tok, kw);
   if (tok == "OFF")
   {
     return KeywordStatus::Ok;
   }
   if (tok.size() > 3 && tok.substr(tok.size() - 3) == "OFF")
   {
-    std::string_view rest = tok.substr(0, tok.size() - 3);
+    const std::string_view rest = tok.substr(0, tok.size() - 3);
     if (rest.find_first_not_of("4n") == std::string_view::npos)
     {
       return rest.find('n') != std::string_view::npos ? KeywordStatus::NDimensional
@@ -95,254 +96,21 @@ KeywordStatus ParseKeyword(std::string_view tok, OFFKeyword& kw)
 
 std::string KeywordName(const OFFKeyword& kw)
 {
-  std::string s;
-  if (kw.TextureCoords)
-  {
-    s += "ST";
-  }
-  if (kw.Colors)
-  {
-    s += "C";
-  }
-  if (kw.Normals)
-  {
-    s += "N";
-  }
-  return s + "OFF";
+  return std::string(kw.TextureCoords ? "ST" : "") + (kw.Colors ? "C" : "") +
+    (kw.Normals ? "N" : "") + "OFF";
 }
 
-// A token as it can be quoted in an error message: at most 32 characters,
-// anything unprintable shown as '?'.
-std::string Printable(std::string_view tok)
+// True when the tokenizer stands on a supported header keyword (not BINARY).
+bool AtSupportedKeyword(Tokenizer& s, OFFKeyword& kw)
 {
-  std::string s;
-  const size_t n = std::min<size_t>(tok.size(), 32);
-  for (size_t i = 0; i < n; ++i)
+  if (!s.SeekData() || ParseKeyword(s.Token(), kw) != KeywordStatus::Ok)
   {
-    const unsigned char c = static_cast<unsigned char>(tok[i]);
-    s += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+    return false;
   }
-  if (tok.size() > n)
-  {
-    s += "...";
-  }
-  return "'" + s + "'";
+  s.SkipToken();
+  s.SkipBlanks();
+  return s.AtLineEnd() || s.Token() != "BINARY";
 }
-
-//------------------------------------------------------------------------------
-// Line-oriented tokenizer over an in-memory buffer. Lines end at LF, CRLF or a
-// lone CR; '#' starts a comment running to the end of the line. The buffer
-// must be followed by a NUL byte (only needed by the strtod fallbacks).
-class Scanner
-{
-public:
-  enum Status
-  {
-    OK,
-    END_OF_LINE, // no more tokens on this line
-    BAD_TOKEN,   // token is not a number of the requested kind
-    OUT_OF_RANGE // token is a number too large for the requested type
-  };
-
-  Scanner(const char* begin, const char* end)
-    : Begin(begin)
-    , P(begin)
-    , End(end)
-  {
-  }
-
-  static bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
-  bool IsDelimiter(const char* q) const
-  {
-    return q == this->End || IsBlank(*q) || *q == '\n' || *q == '\r' || *q == '#';
-  }
-
-  void SkipBlanks()
-  {
-    while (this->P != this->End && IsBlank(*this->P))
-    {
-      ++this->P;
-    }
-  }
-
-  // True when the current line has no more tokens (P must be past blanks).
-  bool AtLineEnd() const
-  {
-    return this->P == this->End || *this->P == '\n' || *this->P == '\r' || *this->P == '#';
-  }
-
-  // Skip the rest of the current line (comment included) and its terminator.
-  void NextLine()
-  {
-    while (this->P != this->End && *this->P != '\n' && *this->P != '\r')
-    {
-      ++this->P;
-    }
-    if (this->P != this->End)
-    {
-      if (*this->P == '\r')
-      {
-        ++this->P;
-        if (this->P != this->End && *this->P == '\n')
-        {
-          ++this->P;
-        }
-      }
-      else
-      {
-        ++this->P;
-      }
-      ++this->Line;
-    }
-  }
-
-  // Skip blank and comment lines: leaves P on the first token of the next line
-  // that has one (possibly the current line). False at the end of the buffer.
-  bool SeekData()
-  {
-    for (;;)
-    {
-      this->SkipBlanks();
-      if (this->P == this->End)
-      {
-        return false;
-      }
-      const char c = *this->P;
-      if (c == '\n' || c == '\r' || c == '#')
-      {
-        this->NextLine();
-        continue;
-      }
-      return true;
-    }
-  }
-
-  // The token at P (P must be past blanks).
-  std::string_view Token() const
-  {
-    const char* q = this->P;
-    while (!this->IsDelimiter(q))
-    {
-      ++q;
-    }
-    return std::string_view(this->P, static_cast<size_t>(q - this->P));
-  }
-
-  void SkipToken() { this->P += this->Token().size(); }
-
-  Status ReadInt(long long& value)
-  {
-    this->SkipBlanks();
-    if (this->AtLineEnd())
-    {
-      return END_OF_LINE;
-    }
-    // Fast path: a short unsigned integer (every face index).
-    const char* q = this->P;
-    long long v = 0;
-    for (int digits = 0; q != this->End && digits < 18; ++q, ++digits)
-    {
-      const unsigned d = static_cast<unsigned>(*q) - static_cast<unsigned>('0');
-      if (d > 9)
-      {
-        break;
-      }
-      v = 10 * v + static_cast<long long>(d);
-    }
-    if (q != this->P && this->IsDelimiter(q))
-    {
-      value = v;
-      this->P = q;
-      return OK;
-    }
-    const char* s = this->P;
-    if (*s == '+' && s + 1 != this->End && *(s + 1) >= '0' && *(s + 1) <= '9')
-    {
-      ++s;
-    }
-    const std::from_chars_result r = std::from_chars(s, this->End, value);
-    if (r.ptr == s || !this->IsDelimiter(r.ptr))
-    {
-      return BAD_TOKEN;
-    }
-    if (r.ec == std::errc::result_out_of_range)
-    {
-      return OUT_OF_RANGE;
-    }
-    if (r.ec != std::errc())
-    {
-      return BAD_TOKEN;
-    }
-    this->P = r.ptr;
-    return OK;
-  }
-
-  Status ReadDouble(double& value)
-  {
-    this->SkipBlanks();
-    if (this->AtLineEnd())
-    {
-      return END_OF_LINE;
-    }
-    const char* s = this->P;
-    if (*s == '+' && s + 1 != this->End && ((*(s + 1) >= '0' && *(s + 1) <= '9') || *(s + 1) == '.'))
-    {
-      ++s;
-    }
-#if defined(__cpp_lib_to_chars)
-    const std::from_chars_result r = std::from_chars(s, this->End, value);
-    if (r.ptr == s || !this->IsDelimiter(r.ptr))
-    {
-      return BAD_TOKEN;
-    }
-    if (r.ec == std::errc::result_out_of_range)
-    {
-      // Overflow is an error; underflow reads as the nearest representable
-      // value (0 or a denormal), as strtod gives.
-      const std::string tok(s, r.ptr);
-      const double v = std::strtod(tok.c_str(), nullptr);
-      if (v == std::numeric_limits<double>::infinity() ||
-        v == -std::numeric_limits<double>::infinity())
-      {
-        return OUT_OF_RANGE;
-      }
-      value = v;
-    }
-    else if (r.ec != std::errc())
-    {
-      return BAD_TOKEN;
-    }
-    this->P = r.ptr;
-    return OK;
-#else
-    // Fallback for standard libraries without floating-point from_chars.
-    // strtod stops at the first delimiter; the buffer is NUL terminated.
-    char* e = nullptr;
-    const double v = std::strtod(s, &e);
-    if (e == s || !this->IsDelimiter(e))
-    {
-      return BAD_TOKEN;
-    }
-    if (v == std::numeric_limits<double>::infinity() ||
-      v == -std::numeric_limits<double>::infinity())
-    {
-      const std::string_view tok(s, static_cast<size_t>(e - s));
-      if (tok.find_first_of("iI") == std::string_view::npos)
-      {
-        return OUT_OF_RANGE;
-      }
-    }
-    value = v;
-    this->P = e;
-    return OK;
-#endif
-  }
-
-  const char* Begin;
-  const char* P;
-  const char* End;
-  long long Line = 1;
-};
 
 //------------------------------------------------------------------------------
 // A vtkIdTypeArray filled through a raw pointer with amortised growth.
@@ -423,14 +191,14 @@ struct OFFMesh
   std::string Warning;
 };
 
-// Reads whole files into memory. Returns false with a message on failure.
-bool LoadFile(const char* fileName, std::unique_ptr<char[]>& buffer, size_t& size,
-  std::string& error, size_t maxBytes = std::numeric_limits<size_t>::max())
+//------------------------------------------------------------------------------
+// Whole files into memory, NUL terminated. Each returns false with a message.
+namespace fs = std::filesystem;
+
+bool CheckPath(const fs::path& path, fs::file_status& st, std::string& error)
 {
-  namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path path(fileName);
-  const fs::file_status st = fs::status(path, ec);
+  st = fs::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
   {
     error = "cannot access the file (" + ec.message() + ")";
@@ -446,33 +214,36 @@ bool LoadFile(const char* fileName, std::unique_ptr<char[]>& buffer, size_t& siz
     error = "is a directory, not a file";
     return false;
   }
-  std::ifstream in(path, std::ios::in | std::ios::binary);
-  if (!in)
+  return true;
+}
+
+// A pipe or device: size unknown, read until its end.
+bool ReadStream(std::ifstream& in, size_t maxBytes, std::unique_ptr<char[]>& buffer,
+  size_t& size, std::string& error)
+{
+  std::string data;
+  char chunk[65536];
+  while (data.size() < maxBytes && in)
   {
-    error = "cannot open the file for reading";
+    in.read(chunk, static_cast<std::streamsize>(std::min(sizeof(chunk), maxBytes - data.size())));
+    data.append(chunk, static_cast<size_t>(in.gcount()));
+  }
+  if (in.bad())
+  {
+    error = "read error";
     return false;
   }
-  if (!fs::is_regular_file(st))
-  {
-    // A pipe or device: size unknown, read until its end.
-    std::string data;
-    char chunk[65536];
-    while (data.size() < maxBytes && in)
-    {
-      in.read(chunk, static_cast<std::streamsize>(std::min(sizeof(chunk), maxBytes - data.size())));
-      data.append(chunk, static_cast<size_t>(in.gcount()));
-    }
-    if (in.bad())
-    {
-      error = "read error";
-      return false;
-    }
-    size = data.size();
-    buffer.reset(new char[size + 1]);
-    std::copy(data.begin(), data.end(), buffer.get());
-    buffer[size] = '\0';
-    return true;
-  }
+  size = data.size();
+  buffer.reset(new char[size + 1]);
+  std::copy(data.begin(), data.end(), buffer.get());
+  buffer[size] = '\0';
+  return true;
+}
+
+bool ReadRegularFile(const fs::path& path, std::ifstream& in, size_t maxBytes,
+  std::unique_ptr<char[]>& buffer, size_t& size, std::string& error)
+{
+  std::error_code ec;
   const uintmax_t fileSize = fs::file_size(path, ec);
   if (ec)
   {
@@ -498,28 +269,43 @@ bool LoadFile(const char* fileName, std::unique_ptr<char[]>& buffer, size_t& siz
   return true;
 }
 
-// Skip a UTF-8 byte order mark.
-const char* SkipBOM(const char* begin, const char* end)
+bool LoadFile(const char* fileName, std::unique_ptr<char[]>& buffer, size_t& size,
+  std::string& error, size_t maxBytes = std::numeric_limits<size_t>::max())
 {
-  if (end - begin >= 3 && std::memcmp(begin, "\xEF\xBB\xBF", 3) == 0)
+  const fs::path path(fileName);
+  fs::file_status st;
+  if (!CheckPath(path, st, error))
   {
-    return begin + 3;
+    return false;
   }
-  return begin;
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if (!in)
+  {
+    error = "cannot open the file for reading";
+    return false;
+  }
+  return fs::is_regular_file(st) ? ReadRegularFile(path, in, maxBytes, buffer, size, error)
+                                 : ReadStream(in, maxBytes, buffer, size, error);
 }
 
 //------------------------------------------------------------------------------
+// The OFF grammar over the tokenizer: header, counts, vertices, faces.
 class OFFParser
 {
 public:
   OFFParser(const char* begin, const char* end, vtkAlgorithm* progress)
-    : S(SkipBOM(begin, end), end)
+    : S(Tokenizer::SkipBOM(begin, end), end)
     , Progress(progress)
     , TotalBytes(static_cast<double>(end - begin))
   {
   }
 
-  bool Parse(OFFMesh& mesh);
+  bool Parse(OFFMesh& mesh)
+  {
+    return this->ReadHeader() && this->ReadCounts() && this->ReadVertices(mesh) &&
+      this->ReadFaces(mesh);
+  }
+  bool WasAborted() const { return this->Aborted; }
 
   std::string Error;
 
@@ -529,34 +315,43 @@ private:
     this->Error = msg;
     return false;
   }
-  std::string AtLine() const { return " at line " + std::to_string(this->S.Line); }
+  std::string AtLine() const { return " at line " + std::to_string(this->S.GetLine()); }
   std::string TokenHere()
   {
     this->S.SkipBlanks();
-    return Printable(this->S.Token());
+    return Tokenizer::Printable(this->S.Token());
   }
-  bool NumberError(Scanner::Status st, const std::string& what, bool integer = false);
+  // Bytes from the position to the end, plus one for a last line without its terminator.
+  uint64_t BytesLeft() const
+  {
+    return static_cast<uint64_t>(this->S.GetEnd() - this->S.GetPosition()) + 1;
+  }
+  bool NumberError(Tokenizer::Status st, const std::string& what, bool integer = false);
   bool ReadHeader();
   bool ReadCounts();
+  bool ReadCountNumbers(long long counts[3]);
+  bool CheckCountsFit();
   bool ReadVertices(OFFMesh& mesh);
+  bool ReadVertex(vtkIdType i, double* x);
+  bool SkipVertexExtras(vtkIdType i, int minExtra);
+  std::string ExtrasMessage(vtkIdType i, int extra, int minExtra) const;
   bool ReadFaces(OFFMesh& mesh);
+  bool ReadFace(vtkIdType f, CellBuilder& verts, CellBuilder& lines, CellBuilder& polys);
+  bool SkipFaceColor(vtkIdType f);
   bool Report();
 
-  Scanner S;
+  Tokenizer S;
   vtkAlgorithm* Progress;
   double TotalBytes;
   OFFKeyword Keyword;
   long long NumberOfVertices = 0;
   long long NumberOfFaces = 0;
   bool Aborted = false;
-
-public:
-  bool WasAborted() const { return this->Aborted; }
 };
 
-bool OFFParser::NumberError(Scanner::Status st, const std::string& what, bool integer)
+bool OFFParser::NumberError(Tokenizer::Status st, const std::string& what, bool integer)
 {
-  if (st == Scanner::OUT_OF_RANGE)
+  if (st == Tokenizer::OUT_OF_RANGE)
   {
     return this->Fail("number " + this->TokenHere() + " out of range in " + what + this->AtLine());
   }
@@ -572,7 +367,7 @@ bool OFFParser::ReadHeader()
 {
   if (!this->S.SeekData())
   {
-    return this->Fail(this->S.Begin == this->S.End
+    return this->Fail(this->S.GetBegin() == this->S.GetEnd()
         ? "file is empty"
         : "file is empty (it holds only blank lines and comments, no OFF header)");
   }
@@ -582,14 +377,14 @@ bool OFFParser::ReadHeader()
     case KeywordStatus::Ok:
       break;
     case KeywordStatus::Homogeneous:
-      return this->Fail("header " + Printable(tok) +
+      return this->Fail("header " + Tokenizer::Printable(tok) +
         " (homogeneous 4D coordinates, 4OFF) is not supported" + this->AtLine());
     case KeywordStatus::NDimensional:
-      return this->Fail(
-        "header " + Printable(tok) + " (n-dimensional nOFF) is not supported" + this->AtLine());
+      return this->Fail("header " + Tokenizer::Printable(tok) +
+        " (n-dimensional nOFF) is not supported" + this->AtLine());
     default:
       return this->Fail("not an OFF file: expected a header keyword [ST][C][N]OFF, found " +
-        Printable(tok) + this->AtLine());
+        Tokenizer::Printable(tok) + this->AtLine());
   }
   this->S.SkipToken();
   this->S.SkipBlanks();
@@ -616,28 +411,9 @@ bool OFFParser::ReadCounts()
     }
   }
   long long counts[3] = { 0, 0, 0 };
-  static const char* const names[3] = { "vertex count", "face count", "edge count" };
-  for (int k = 0; k < 3; ++k)
+  if (!this->ReadCountNumbers(counts))
   {
-    const Scanner::Status st = this->S.ReadInt(counts[k]);
-    if (st == Scanner::END_OF_LINE)
-    {
-      if (k == 2)
-      {
-        break; // the edge count is optional
-      }
-      return this->Fail("header counts incomplete: expected vertex, face and edge counts, found " +
-        std::to_string(k) + " number(s)" + this->AtLine());
-    }
-    if (st != Scanner::OK)
-    {
-      return this->NumberError(st, std::string("the header ") + names[k], true);
-    }
-    if (counts[k] < 0)
-    {
-      return this->Fail(
-        std::string("negative ") + names[k] + " " + std::to_string(counts[k]) + this->AtLine());
-    }
+    return false;
   }
   this->S.SkipBlanks();
   if (!this->S.AtLineEnd())
@@ -648,14 +424,46 @@ bool OFFParser::ReadCounts()
   this->NumberOfVertices = counts[0];
   this->NumberOfFaces = counts[1];
   this->S.NextLine();
+  return this->CheckCountsFit();
+}
 
-  // Refuse counts the rest of the file cannot hold before allocating anything:
-  // a vertex line takes at least 6 bytes ("0 0 0\n"), a face line at least 2
-  // (even an invalid "0\n", so that the parser can name it), and the last line
-  // may lack its terminator. Within these bounds, memory stays a small
-  // multiple of the file size and truncation is reported, with its line, by
-  // the parser.
-  const uint64_t avail = static_cast<uint64_t>(this->S.End - this->S.P) + 1;
+// vertices faces [edges], none negative.
+bool OFFParser::ReadCountNumbers(long long counts[3])
+{
+  static const char* const names[3] = { "vertex count", "face count", "edge count" };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Tokenizer::Status st = this->S.ReadInt(counts[k]);
+    if (st == Tokenizer::END_OF_LINE)
+    {
+      if (k == 2)
+      {
+        return true; // the edge count is optional
+      }
+      return this->Fail("header counts incomplete: expected vertex, face and edge counts, found " +
+        std::to_string(k) + " number(s)" + this->AtLine());
+    }
+    if (st != Tokenizer::OK)
+    {
+      return this->NumberError(st, std::string("the header ") + names[k], true);
+    }
+    if (counts[k] < 0)
+    {
+      return this->Fail(
+        std::string("negative ") + names[k] + " " + std::to_string(counts[k]) + this->AtLine());
+    }
+  }
+  return true;
+}
+
+// Refuse counts the rest of the file cannot hold before allocating anything:
+// a vertex line takes at least 6 bytes ("0 0 0\n"), a face line at least 2
+// (even an invalid "0\n", so that the parser can name it), and the last line
+// may lack its terminator. Within these bounds, memory stays a small multiple
+// of the file size and truncation is reported, with its line, by the parser.
+bool OFFParser::CheckCountsFit()
+{
+  const uint64_t avail = this->BytesLeft();
   const uint64_t nv = static_cast<uint64_t>(this->NumberOfVertices);
   const uint64_t nf = static_cast<uint64_t>(this->NumberOfFaces);
   if (nv > avail / 6 || nf > avail / 2 || 6 * nv + 2 * nf > avail)
@@ -679,7 +487,8 @@ bool OFFParser::Report()
 {
   if (this->Progress && this->TotalBytes > 0)
   {
-    const double frac = static_cast<double>(this->S.P - this->S.Begin) / this->TotalBytes;
+    const double frac =
+      static_cast<double>(this->S.GetPosition() - this->S.GetBegin()) / this->TotalBytes;
     this->Progress->UpdateProgress(std::min(1.0, frac));
     if (this->Progress->GetAbortExecute())
     {
@@ -696,60 +505,30 @@ bool OFFParser::ReadVertices(OFFMesh& mesh)
   mesh.Points = vtkSmartPointer<vtkPoints>::New();
   mesh.Points->SetDataTypeToDouble();
   mesh.Points->SetNumberOfPoints(nv);
-  double* x = nv > 0 ? vtkDoubleArray::FastDownCast(mesh.Points->GetData())->GetPointer(0) : nullptr;
+  double* x =
+    nv > 0 ? vtkDoubleArray::FastDownCast(mesh.Points->GetData())->GetPointer(0) : nullptr;
 
   // Values expected after x y z: normals (3), colour (1, 3 or 4: as many as
   // there are on the line), texture coordinates (2).
   const int minExtra = (this->Keyword.Normals ? 3 : 0) + (this->Keyword.Colors ? 1 : 0) +
     (this->Keyword.TextureCoords ? 2 : 0);
-  static const char* const axes[3] = { "x", "y", "z" };
   const vtkIdType reportEvery = 1 << 16;
-
   for (vtkIdType i = 0; i < nv; ++i)
   {
     if (!this->S.SeekData())
     {
       return this->Fail("truncated vertex list: the header declares " + std::to_string(nv) +
         " vertices but the file ends after " + std::to_string(i) + " vertices, at line " +
-        std::to_string(this->S.Line));
+        std::to_string(this->S.GetLine()));
     }
-    for (int k = 0; k < 3; ++k)
+    if (!this->ReadVertex(i, x + 3 * i))
     {
-      const Scanner::Status st = this->S.ReadDouble(x[3 * i + k]);
-      if (st == Scanner::END_OF_LINE)
-      {
-        return this->Fail("vertex " + std::to_string(i) + " has only " + std::to_string(k) +
-          " of its 3 coordinates" + this->AtLine());
-      }
-      if (st != Scanner::OK)
-      {
-        return this->NumberError(
-          st, std::string("coordinate ") + axes[k] + " of vertex " + std::to_string(i));
-      }
+      return false;
     }
     this->S.SkipBlanks();
-    if (minExtra > 0 || !this->S.AtLineEnd())
+    if ((minExtra > 0 || !this->S.AtLineEnd()) && !this->SkipVertexExtras(i, minExtra))
     {
-      int extra = 0;
-      double dummy;
-      Scanner::Status st;
-      while ((st = this->S.ReadDouble(dummy)) == Scanner::OK)
-      {
-        ++extra;
-      }
-      if (st != Scanner::END_OF_LINE)
-      {
-        return this->NumberError(st, "vertex " + std::to_string(i));
-      }
-      if (extra < minExtra)
-      {
-        return this->Fail("vertex " + std::to_string(i) + " has " + std::to_string(extra) +
-          " values after x y z, but a " + KeywordName(this->Keyword) + " file needs at least " +
-          std::to_string(minExtra) + " (" + (this->Keyword.Normals ? "normal nx ny nz, " : "") +
-          (this->Keyword.Colors ? "colour, " : "") +
-          (this->Keyword.TextureCoords ? "texture s t, " : "") + "in that order)" +
-          this->AtLine());
-      }
+      return false;
     }
     this->S.NextLine();
     if ((i + 1) % reportEvery == 0 && !this->Report())
@@ -760,75 +539,78 @@ bool OFFParser::ReadVertices(OFFMesh& mesh)
   return true;
 }
 
+// x y z of vertex i.
+bool OFFParser::ReadVertex(vtkIdType i, double* x)
+{
+  static const char* const axes[3] = { "x", "y", "z" };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Tokenizer::Status st = this->S.ReadDouble(x[k]);
+    if (st == Tokenizer::END_OF_LINE)
+    {
+      return this->Fail("vertex " + std::to_string(i) + " has only " + std::to_string(k) +
+        " of its 3 coordinates" + this->AtLine());
+    }
+    if (st != Tokenizer::OK)
+    {
+      return this->NumberError(
+        st, std::string("coordinate ") + axes[k] + " of vertex " + std::to_string(i));
+    }
+  }
+  return true;
+}
+
+// The values after x y z: numeric, at least as many as the keyword announces.
+bool OFFParser::SkipVertexExtras(vtkIdType i, int minExtra)
+{
+  int extra = 0;
+  double dummy;
+  Tokenizer::Status st;
+  while ((st = this->S.ReadDouble(dummy)) == Tokenizer::OK)
+  {
+    ++extra;
+  }
+  if (st != Tokenizer::END_OF_LINE)
+  {
+    return this->NumberError(st, "vertex " + std::to_string(i));
+  }
+  if (extra < minExtra)
+  {
+    return this->Fail(this->ExtrasMessage(i, extra, minExtra));
+  }
+  return true;
+}
+
+std::string OFFParser::ExtrasMessage(vtkIdType i, int extra, int minExtra) const
+{
+  return "vertex " + std::to_string(i) + " has " + std::to_string(extra) +
+    " values after x y z, but a " + KeywordName(this->Keyword) + " file needs at least " +
+    std::to_string(minExtra) + " (" + (this->Keyword.Normals ? "normal nx ny nz, " : "") +
+    (this->Keyword.Colors ? "colour, " : "") +
+    (this->Keyword.TextureCoords ? "texture s t, " : "") + "in that order)" + this->AtLine();
+}
+
 bool OFFParser::ReadFaces(OFFMesh& mesh)
 {
-  const vtkIdType nv = static_cast<vtkIdType>(this->NumberOfVertices);
   const vtkIdType nf = static_cast<vtkIdType>(this->NumberOfFaces);
   CellBuilder verts, lines, polys;
   // Sized for triangle meshes, and never beyond what the file can hold: a
   // triangle line takes at least 8 bytes ("3 0 1 2\n"), an index 2.
-  const vtkIdType avail = static_cast<vtkIdType>(this->S.End - this->S.P) + 1;
+  const vtkIdType avail = static_cast<vtkIdType>(this->BytesLeft());
   polys.Offsets.Reserve(std::min<vtkIdType>(nf, avail / 8) + 1);
   polys.Connectivity.Reserve(std::min<vtkIdType>(3 * nf, avail / 2));
   const vtkIdType reportEvery = 1 << 16;
-
   for (vtkIdType f = 0; f < nf; ++f)
   {
     if (!this->S.SeekData())
     {
       return this->Fail("truncated face list: the header declares " + std::to_string(nf) +
         " faces but the file ends after " + std::to_string(f) + " faces, at line " +
-        std::to_string(this->S.Line));
+        std::to_string(this->S.GetLine()));
     }
-    long long n = 0;
-    Scanner::Status st = this->S.ReadInt(n);
-    if (st != Scanner::OK)
+    if (!this->ReadFace(f, verts, lines, polys) || !this->SkipFaceColor(f))
     {
-      return this->NumberError(st, "the vertex count of face " + std::to_string(f), true);
-    }
-    if (n < 1)
-    {
-      return this->Fail("face " + std::to_string(f) + " has an invalid vertex count " +
-        std::to_string(n) + this->AtLine());
-    }
-    CellBuilder& cells = n >= 3 ? polys : (n == 2 ? lines : verts);
-    for (long long k = 0; k < n; ++k)
-    {
-      long long idx = 0;
-      st = this->S.ReadInt(idx);
-      if (st == Scanner::END_OF_LINE)
-      {
-        return this->Fail("truncated face " + std::to_string(f) + ": it lists " +
-          std::to_string(k) + " of its " + std::to_string(n) + " vertex indices" +
-          this->AtLine());
-      }
-      if (st != Scanner::OK)
-      {
-        return this->NumberError(
-          st, "vertex index " + std::to_string(k) + " of face " + std::to_string(f), true);
-      }
-      if (idx < 0 || idx >= nv)
-      {
-        return this->Fail("face " + std::to_string(f) + ": vertex index " + std::to_string(idx) +
-          " out of range [0, " + std::to_string(nv - 1) + "]" + this->AtLine());
-      }
-      cells.Connectivity.Push(static_cast<vtkIdType>(idx));
-    }
-    cells.Offsets.Push(cells.Connectivity.Size);
-    ++cells.NumberOfCells;
-
-    // Optional per-face colour: checked to be numeric, ignored.
-    this->S.SkipBlanks();
-    if (!this->S.AtLineEnd())
-    {
-      double dummy;
-      while ((st = this->S.ReadDouble(dummy)) == Scanner::OK)
-      {
-      }
-      if (st != Scanner::END_OF_LINE)
-      {
-        return this->NumberError(st, "the colour of face " + std::to_string(f));
-      }
+      return false;
     }
     this->S.NextLine();
     if ((f + 1) % reportEvery == 0 && !this->Report())
@@ -836,22 +618,126 @@ bool OFFParser::ReadFaces(OFFMesh& mesh)
       return false;
     }
   }
-
   if (this->S.SeekData())
   {
-    mesh.Warning = "ignoring data after the last face, from line " + std::to_string(this->S.Line);
+    mesh.Warning =
+      "ignoring data after the last face, from line " + std::to_string(this->S.GetLine());
   }
-
   mesh.Verts = verts.Build();
   mesh.Lines = lines.Build();
   mesh.Polys = polys.Build();
   return true;
 }
 
-bool OFFParser::Parse(OFFMesh& mesh)
+// `n i0 ... i(n-1)` of face f, into the cells its size selects.
+bool OFFParser::ReadFace(vtkIdType f, CellBuilder& verts, CellBuilder& lines, CellBuilder& polys)
 {
-  return this->ReadHeader() && this->ReadCounts() && this->ReadVertices(mesh) &&
-    this->ReadFaces(mesh);
+  long long n = 0;
+  Tokenizer::Status st = this->S.ReadInt(n);
+  if (st != Tokenizer::OK)
+  {
+    return this->NumberError(st, "the vertex count of face " + std::to_string(f), true);
+  }
+  if (n < 1)
+  {
+    return this->Fail("face " + std::to_string(f) + " has an invalid vertex count " +
+      std::to_string(n) + this->AtLine());
+  }
+  const long long nv = this->NumberOfVertices;
+  CellBuilder& cells = n >= 3 ? polys : (n == 2 ? lines : verts);
+  for (long long k = 0; k < n; ++k)
+  {
+    long long idx = 0;
+    st = this->S.ReadInt(idx);
+    if (st == Tokenizer::END_OF_LINE)
+    {
+      return this->Fail("truncated face " + std::to_string(f) + ": it lists " +
+        std::to_string(k) + " of its " + std::to_string(n) + " vertex indices" + this->AtLine());
+    }
+    if (st != Tokenizer::OK)
+    {
+      return this->NumberError(
+        st, "vertex index " + std::to_string(k) + " of face " + std::to_string(f), true);
+    }
+    if (idx < 0 || idx >= nv)
+    {
+      return this->Fail("face " + std::to_string(f) + ": vertex index " + std::to_string(idx) +
+        " out of range [0, " + std::to_string(nv - 1) + "]" + this->AtLine());
+    }
+    cells.Connectivity.Push(static_cast<vtkIdType>(idx));
+  }
+  cells.Offsets.Push(cells.Connectivity.Size);
+  ++cells.NumberOfCells;
+  return true;
+}
+
+// Optional per-face colour: checked to be numeric, ignored.
+bool OFFParser::SkipFaceColor(vtkIdType f)
+{
+  this->S.SkipBlanks();
+  if (this->S.AtLineEnd())
+  {
+    return true;
+  }
+  double dummy;
+  Tokenizer::Status st;
+  while ((st = this->S.ReadDouble(dummy)) == Tokenizer::OK)
+  {
+  }
+  if (st != Tokenizer::END_OF_LINE)
+  {
+    return this->NumberError(st, "the colour of face " + std::to_string(f));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Load and parse the file; false with error set (empty when aborted).
+bool ReadMesh(const char* fileName, vtkAlgorithm* progress, OFFMesh& mesh, std::string& error)
+{
+  try
+  {
+    std::unique_ptr<char[]> buffer;
+    size_t size = 0;
+    if (!LoadFile(fileName, buffer, size, error))
+    {
+      return false;
+    }
+    OFFParser parser(buffer.get(), buffer.get() + size, progress);
+    if (!parser.Parse(mesh))
+    {
+      error = parser.WasAborted() ? std::string() : parser.Error;
+      return false;
+    }
+    return true;
+  }
+  catch (const std::bad_alloc&)
+  {
+    error = "out of memory";
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  return false;
+}
+
+// Points and the non-empty cell arrays.
+void FillOutput(vtkPolyData* output, const OFFMesh& mesh)
+{
+  output->SetPoints(mesh.Points);
+  if (mesh.Verts->GetNumberOfCells() > 0)
+  {
+    output->SetVerts(mesh.Verts);
+  }
+  if (mesh.Lines->GetNumberOfCells() > 0)
+  {
+    output->SetLines(mesh.Lines);
+  }
+  if (mesh.Polys->GetNumberOfCells() > 0)
+  {
+    output->SetPolys(mesh.Polys);
+  }
 }
 
 } // anonymous namespace
@@ -892,24 +778,10 @@ int vtkSlicemapOFFReader::CanReadFile(const char* filename)
   {
     return 0;
   }
-  const char* begin = SkipBOM(buffer.get(), buffer.get() + size);
-  Scanner s(begin, buffer.get() + size);
-  if (!s.SeekData())
-  {
-    return 0;
-  }
+  const char* end = buffer.get() + size;
+  Tokenizer s(Tokenizer::SkipBOM(buffer.get(), end), end);
   OFFKeyword kw;
-  if (ParseKeyword(s.Token(), kw) != KeywordStatus::Ok)
-  {
-    return 0;
-  }
-  s.SkipToken();
-  s.SkipBlanks();
-  if (!s.AtLineEnd() && s.Token() == "BINARY")
-  {
-    return 0;
-  }
-  return 1;
+  return AtSupportedKeyword(s, kw) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -924,13 +796,11 @@ int vtkSlicemapOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
   output->Initialize();
-
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro(<< "A FileName must be specified.");
     return 0;
   }
-
   // The whole mesh goes to piece 0; other pieces are empty.
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
@@ -938,65 +808,27 @@ int vtkSlicemapOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
     return 1;
   }
 
-  std::string error;
-  std::string warning;
-  bool aborted = false;
   OFFMesh mesh;
+  std::string error;
   this->UpdateProgress(0.0);
-  try
+  if (!ReadMesh(this->FileName, this, mesh, error))
   {
-    std::unique_ptr<char[]> buffer;
-    size_t size = 0;
-    if (LoadFile(this->FileName, buffer, size, error))
+    if (error.empty())
     {
-      OFFParser parser(buffer.get(), buffer.get() + size, this);
-      if (!parser.Parse(mesh))
-      {
-        error = parser.Error;
-        aborted = parser.WasAborted();
-      }
-      warning = mesh.Warning;
+      vtkDebugMacro(<< "Reading " << this->FileName << " aborted.");
     }
-  }
-  catch (const std::bad_alloc&)
-  {
-    error = "out of memory";
-  }
-  catch (const std::exception& e)
-  {
-    error = e.what();
-  }
-
-  if (aborted)
-  {
-    vtkDebugMacro(<< "Reading " << this->FileName << " aborted.");
+    else
+    {
+      vtkErrorMacro(<< "Cannot read OFF file '" << this->FileName << "': " << error << ".");
+    }
     output->Initialize();
     return 0;
   }
-  if (!error.empty())
+  if (!mesh.Warning.empty())
   {
-    vtkErrorMacro(<< "Cannot read OFF file '" << this->FileName << "': " << error << ".");
-    output->Initialize();
-    return 0;
+    vtkWarningMacro(<< "OFF file '" << this->FileName << "': " << mesh.Warning << ".");
   }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< "OFF file '" << this->FileName << "': " << warning << ".");
-  }
-
-  output->SetPoints(mesh.Points);
-  if (mesh.Verts->GetNumberOfCells() > 0)
-  {
-    output->SetVerts(mesh.Verts);
-  }
-  if (mesh.Lines->GetNumberOfCells() > 0)
-  {
-    output->SetLines(mesh.Lines);
-  }
-  if (mesh.Polys->GetNumberOfCells() > 0)
-  {
-    output->SetPolys(mesh.Polys);
-  }
+  FillOutput(output, mesh);
   this->UpdateProgress(1.0);
   return 1;
 }

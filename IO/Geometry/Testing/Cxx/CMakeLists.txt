@@ -1,0 +1,3 @@
+vtk_add_test_cxx(vtkIOSlicemapGeometryCxxTests tests
+  TestSlicemapOFFTokenizer.cxx,NO_VALID,NO_DATA)
+vtk_test_cxx_executable(vtkIOSlicemapGeometryCxxTests tests)
