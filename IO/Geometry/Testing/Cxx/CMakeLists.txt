@@ -1,3 +1,4 @@
 vtk_add_test_cxx(vtkIOSlicemapGeometryCxxTests tests
-  TestSlicemapOFFTokenizer.cxx,NO_VALID,NO_DATA)
+  TestSlicemapOFFTokenizer.cxx,NO_VALID,NO_DATA
+  TestSlicemapOFFReader.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkIOSlicemapGeometryCxxTests tests)
