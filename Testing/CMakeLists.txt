@@ -21,3 +21,6 @@ if (NOT EXISTS "${slicemap_mesh_dir}/bunny00.off")
   file(RENAME "${CMAKE_BINARY_DIR}/Data/cgal/data/meshes" "${slicemap_mesh_dir}")
   file(REMOVE_RECURSE "${CMAKE_BINARY_DIR}/Data/cgal")
 endif ()
+
+# Benchmark harnesses built on request only (EXCLUDE_FROM_ALL).
+add_subdirectory(Benchmarks)
