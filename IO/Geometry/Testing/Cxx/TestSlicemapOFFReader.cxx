@@ -3,6 +3,8 @@
 // CR line ends, a byte order mark, faces of one and two vertices), and on the
 // bad-file battery: each malformed file gets an error naming its problem (and
 // its line), an empty output, and no allocation beyond what the file can hold.
+#include "SlicemapIOTestChecks.h"
+
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
@@ -21,16 +23,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures;
-  }
-}
+SlicemapIOTest::Checks Check;
 
 struct Read
 {
@@ -40,14 +33,23 @@ struct Read
   double LastPoint[3] = { 0, 0, 0 };
 };
 
+// Take the reader's errors and warnings, and its executive's errors (VTK's test
+// driver fails a test that prints an error).
+void Observe(vtkSlicemapOFFReader* reader, vtkTest::ErrorObserver* observer)
+{
+  for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent })
+  {
+    reader->AddObserver(event, observer);
+  }
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+}
+
 Read ReadFile(const std::string& path)
 {
   vtkNew<vtkSlicemapOFFReader> reader;
   reader->SetFileName(path.c_str());
   vtkNew<vtkTest::ErrorObserver> observer;
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->AddObserver(vtkCommand::WarningEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  Observe(reader, observer);
   reader->Update();
   Read r;
   r.Error = observer->GetErrorMessage();
@@ -211,8 +213,7 @@ void TestBadFiles(const std::string& dir, const std::string& tmp)
     "CanReadFile refuses garbage, binary OFF, missing files");
   vtkNew<vtkSlicemapOFFReader> unnamed;
   vtkNew<vtkTest::ErrorObserver> observer;
-  unnamed->AddObserver(vtkCommand::ErrorEvent, observer);
-  unnamed->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  Observe(unnamed, observer);
   unnamed->Update();
   Check(Contains(observer->GetErrorMessage(), "A FileName must be specified"), "no file name");
 }
@@ -228,10 +229,5 @@ int TestSlicemapOFFReader(int argc, char* argv[])
   TestRealMesh(argc, argv);
   TestVariants(tmp);
   TestBadFiles(dir, tmp);
-  if (Failures)
-  {
-    std::cerr << Failures << " check(s) failed\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return Check.Report();
 }

@@ -4,6 +4,8 @@
 // quoting of tokens in messages and the UTF-8 byte order mark.
 #include "vtkSlicemapOFFTokenizer.h"
 
+#include "SlicemapIOTestChecks.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -14,16 +16,7 @@
 namespace
 {
 using Tokenizer = vtkSlicemapOFFTokenizer;
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures;
-  }
-}
+SlicemapIOTest::Checks Check;
 
 // A tokenizer over a copy of text that outlives it (std::string is NUL terminated).
 struct Buffer
@@ -215,10 +208,5 @@ int TestSlicemapOFFTokenizer(int, char*[])
   TestDoubles();
   TestCommentsAndLines();
   TestHelpers();
-  if (Failures)
-  {
-    std::cerr << Failures << " check(s) failed\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return Check.Report();
 }
