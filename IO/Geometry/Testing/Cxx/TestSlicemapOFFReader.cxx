@@ -15,11 +15,13 @@
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -141,10 +143,11 @@ void TestVariants(const std::string& tmp)
     "trailing data warns: '" + extra.Warning + "'");
 }
 
-void TestBadFiles(const std::string& dir, const std::string& tmp)
+// The bad-file battery: { name, contents, what the error must say }.
+std::vector<std::array<std::string, 3>> BadFiles()
 {
   const std::string tri = "0 0 0\n1 0 0\n0 1 0\n";
-  const std::string cases[][3] = {
+  return {
     { "empty", "", "file is empty" },
     { "comments-only", "# nothing\n\n", "no OFF header" },
     { "garbage", "this is not a mesh\n",
@@ -195,7 +198,11 @@ void TestBadFiles(const std::string& dir, const std::string& tmp)
     { "bad-face-colour", "OFF\n3 1 0\n" + tri + "3 0 1 2 red\n",
       "non-numeric token 'red' in the colour of face 0" },
   };
-  for (const auto& c : cases)
+}
+
+void TestBadFiles(const std::string& dir, const std::string& tmp)
+{
+  for (const auto& c : BadFiles())
   {
     const std::string path = Write(tmp + "bad-" + c[0] + ".off", c[1]);
     const Read r = ReadFile(path);
