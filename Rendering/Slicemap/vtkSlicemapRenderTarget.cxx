@@ -92,8 +92,15 @@ RenderTarget::RenderTarget(vtkOpenGLRenderWindow* window, unsigned int fbo, Comb
   else
   {
     this->State->vtkglDisable(GL_BLEND);
-    glEnable(GL_COLOR_LOGIC_OP);
-    glLogicOp(combine == Combine::Xor ? GL_XOR : GL_OR);
+    if (combine == Combine::Replace)
+    {
+      glDisable(GL_COLOR_LOGIC_OP);
+    }
+    else
+    {
+      glEnable(GL_COLOR_LOGIC_OP);
+      glLogicOp(combine == Combine::Xor ? GL_XOR : GL_OR);
+    }
   }
 }
 
@@ -176,6 +183,13 @@ void RenderTarget::DrawTriangles(int width, int height, vtkIdType first, vtkIdTy
   this->State->vtkglViewport(0, 0, width, height);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
     reinterpret_cast<const void*>(first * sizeof(unsigned int)));
+}
+
+void RenderTarget::DrawPoints(int width, int height, vtkIdType count)
+{
+  this->State->vtkglViewport(0, 0, width, height);
+  this->State->vtkglPointSize(1.0f);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
 }
 
 void RenderTarget::Read(

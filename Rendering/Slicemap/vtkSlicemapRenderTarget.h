@@ -57,7 +57,8 @@ enum class Combine
 {
   Or,  // surface slicemaps: glLogicOp(GL_OR)
   Xor, // solid slicemaps: glLogicOp(GL_XOR)
-  Min  // depth ranges: blending with GL_MIN
+  Min, // depth ranges: blending with GL_MIN
+  Replace // plain writes, no logic op or blending (float query targets)
 };
 
 /**
@@ -91,6 +92,9 @@ public:
 
   /// Draw `count` triangle indices from `first` over a width x height viewport.
   void DrawTriangles(int width, int height, vtkIdType first, vtkIdType count);
+
+  /// Draw the first `count` vertices as 1-pixel points over a width x height viewport.
+  void DrawPoints(int width, int height, vtkIdType count);
 
   /// Read target `t`'s lower-left width x height texels (GL format and type).
   void Read(int t, int width, int height, unsigned int format, unsigned int type, void* out);
