@@ -6,6 +6,10 @@ find_package(X11 REQUIRED)
 set(slicemap_shader_files
   glsl/vtkSlicemapBakeVS.glsl
   glsl/vtkSlicemapCount.glsl
+  glsl/vtkSlicemapTransmittanceDec.glsl
+  glsl/vtkSlicemapTransmittanceImpl.glsl
+  glsl/vtkSlicemapTransmittanceQueryFS.glsl
+  glsl/vtkSlicemapTransmittanceQueryVS.glsl
   glsl/vtkSlicemapVoxelizeFS.glsl
   glsl/vtkSlicemapVoxelizeGS.glsl
   glsl/vtkSlicemapVoxelizeVS.glsl)

@@ -2,28 +2,31 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
-#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapCount.h"
+#include "vtkSlicemapRenderTarget.h"
 #include "vtkSlicemapRenderingInternals.h"
+#include "vtkSlicemapTransmittanceDec.h"
+#include "vtkSlicemapTransmittanceImpl.h"
+#include "vtkSlicemapTransmittanceQueryFS.h"
+#include "vtkSlicemapTransmittanceQueryVS.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
@@ -37,46 +40,13 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace
 {
 using namespace vtkSlicemapRendering;
-
-const char* QueryVertexShader = R"(#version 330 core
-in vec3 position;
-uniform mat4 worldToColumn;
-uniform int width;
-uniform int height;
-flat out vec3 column;
-void main()
-{
-  vec4 h = worldToColumn * vec4(position, 1.0);
-  column = h.w > 0.0 ? h.xyz / h.w : vec3(-1.0e6);
-  vec2 pixel = vec2(float(gl_VertexID % width), float(gl_VertexID / width)) + 0.5;
-  gl_Position = vec4(pixel / vec2(float(width), float(height)) * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-const char* QueryFragmentShaderBody = R"(
-flat in vec3 column;
-uniform usampler2DArray map;
-uniform int smSlices;
-uniform int smResolution;
-uniform float smBias;
-out vec4 result;
-void main()
-{
-  ivec2 col = ivec2(floor(column.xy));
-  if (any(lessThan(col, ivec2(0))) || any(greaterThanEqual(col, ivec2(smResolution))))
-  {
-    result = vec4(-1.0, -1.0, -1.0, -1.0);
-    return;
-  }
-  int slice = int(clamp(floor(column.z - smBias), 0.0, float(smSlices)));
-  result = vec4(float(smCount(map, col, slice)), float(col.x), float(col.y), float(slice));
-}
-)";
+using Pass = vtkSlicemapTransmittancePass;
 
 double Dot(const double a[3], const double b[3])
 {
@@ -102,23 +72,351 @@ bool Normalize(double v[3])
   v[2] /= n;
   return true;
 }
+
+/// One shadowing light's slicemaps.
+struct LightMap
+{
+  vtkSmartPointer<vtkLight> Light;
+  int LightIndex = -1;       // among the renderer's switched-on lights (the shader's)
+  double WorldToColumn[16];  // row-major, world coordinates
+  bool Perspective = false;
+  double SliceLength = 0;    // orthographic: world length of one slice
+  double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
+  double Position[3] = { 0, 0, 0 };
+  std::vector<GLuint> Textures; // one 2D array a group
+  std::vector<int> Units;
+};
+
+// ---- casters --------------------------------------------------------------
+
+/**
+ * Every visible actor with polydata that blocks light (the renderer's list,
+ * not the culled one: props out of view still cast into it), and its opacity
+ * in 1/64 steps.
+ */
+void CollectCasters(vtkRenderer* ren, int mode, double blockerOpacity,
+  std::vector<vtkActor*>& casters, std::vector<double>& opacities)
+{
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    vtkPolyData* pd = CasterInput(actor);
+    const double opacity = !pd ? 0.0
+      : mode == Pass::EXTINCTION ? 1.0
+      : blockerOpacity >= 0 ? blockerOpacity
+      : actor->GetProperty()->GetOpacity();
+    if (pd && opacity > 0)
+    {
+      casters.push_back(actor);
+      opacities.push_back(std::round(opacity * 64.0) / 64.0);
+    }
+  }
+}
+
+using OpacityGroups = std::vector<std::pair<double, double>>; // opacity, weight
+
+/// Merge the two groups of closest opacities (weighted by their cells).
+void MergeClosestGroups(OpacityGroups& groups, std::vector<int>& groupOf)
+{
+  size_t best = 0, other = 1;
+  for (size_t a = 0; a < groups.size(); ++a)
+  {
+    for (size_t b = a + 1; b < groups.size(); ++b)
+    {
+      if (std::abs(groups[a].first - groups[b].first) <
+        std::abs(groups[best].first - groups[other].first))
+      {
+        best = a;
+        other = b;
+      }
+    }
+  }
+  const double w = groups[best].second, v = groups[other].second;
+  groups[best].first = (groups[best].first * w + groups[other].first * v) / (w + v);
+  groups[best].second += v;
+  groups.erase(groups.begin() + other);
+  for (int& g : groupOf)
+  {
+    g = g == static_cast<int>(other) ? static_cast<int>(best)
+                                     : (g > static_cast<int>(other) ? g - 1 : g);
+  }
+}
+
+/**
+ * The casters' groups of equal opacity (1/64 steps), at most
+ * MaximumNumberOfOpacityGroups: the closest neighbours merged, weighted by
+ * cells. groupOf[c] is caster c's group, groupOpacity[g] group g's opacity.
+ */
+void GroupByOpacity(const std::vector<vtkActor*>& casters, const std::vector<double>& opacities,
+  std::vector<int>& groupOf, std::vector<double>& groupOpacity)
+{
+  OpacityGroups groups;
+  for (size_t c = 0; c < casters.size(); ++c)
+  {
+    auto it = std::find_if(groups.begin(), groups.end(),
+      [&](const std::pair<double, double>& g) { return g.first == opacities[c]; });
+    if (it == groups.end())
+    {
+      groups.emplace_back(opacities[c], 0.0);
+      it = groups.end() - 1;
+    }
+    it->second += static_cast<double>(CasterInput(casters[c])->GetNumberOfCells()) + 1;
+    groupOf.push_back(static_cast<int>(it - groups.begin()));
+  }
+  while (groups.size() > static_cast<size_t>(Pass::MaximumNumberOfOpacityGroups))
+  {
+    MergeClosestGroups(groups, groupOf);
+  }
+  for (const auto& g : groups)
+  {
+    groupOpacity.push_back(g.first);
+  }
+}
+
+// ---- fitting a light's map to the casters ---------------------------------
+
+enum class Fit
+{
+  Fitted,
+  Missed,    // no caster in front of the light or within its cone
+  TooWide,   // a positional light sees the casters over more than 2 x 80 degrees
+  Degenerate // the light's position and focal point coincide
+};
+
+/// A light's frame (eye, unit right, up, direction) and the casters' bounding
+/// box corners in it, relative to the eye.
+struct LightFrame
+{
+  double Eye[3], Right[3], Up[3], Direction[3];
+  std::array<std::array<double, 3>, 8> Corners;
+};
+
+/// False when the light has no direction.
+bool MakeLightFrame(vtkLight* light, const double bounds[6], LightFrame& frame)
+{
+  double* e = frame.Eye;
+  double* d = frame.Direction;
+  double f[3];
+  light->GetTransformedPosition(e);
+  light->GetTransformedFocalPoint(f);
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = f[k] - e[k];
+  }
+  if (!Normalize(d))
+  {
+    return false;
+  }
+  double up[3] = { 0, 0, 1 };
+  if (std::abs(d[2]) > 0.9)
+  {
+    up[0] = 1;
+    up[2] = 0;
+  }
+  Cross(d, up, frame.Right);
+  Normalize(frame.Right);
+  Cross(frame.Right, d, frame.Up);
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[3] = { bounds[(c & 1) ? 1 : 0] - e[0], bounds[(c & 2) ? 3 : 2] - e[1],
+      bounds[(c & 4) ? 5 : 4] - e[2] };
+    frame.Corners[c] = { Dot(frame.Right, p), Dot(frame.Up, p), Dot(d, p) };
+  }
+  return true;
+}
+
+/// An orthographic map (a directional light) around the casters' box: rows
+/// applied to (p - eye, 1).
+void FitOrthographic(const LightFrame& frame, int res, int ns, double rows[4][4], LightMap& map)
+{
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (const auto& c : frame.Corners)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], c[k]);
+      hi[k] = std::max(hi[k], c[k]);
+    }
+  }
+  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double pad = 1e-3 * diag + 1e-12;
+  const double extent = (std::max(hi[0] - lo[0], hi[1] - lo[1]) + 2 * pad) * (1.0 + 2.0 / res);
+  const double z0 = lo[2] - pad, z1 = hi[2] + pad;
+  const double scale = res / extent;
+  for (int k = 0; k < 3; ++k)
+  {
+    rows[0][k] = scale * frame.Right[k];
+    rows[1][k] = scale * frame.Up[k];
+    rows[2][k] = ns / (z1 - z0) * frame.Direction[k];
+  }
+  rows[0][3] = res / 2.0 - scale * 0.5 * (lo[0] + hi[0]);
+  rows[1][3] = res / 2.0 - scale * 0.5 * (lo[1] + hi[1]);
+  rows[2][3] = -ns / (z1 - z0) * z0;
+  rows[3][3] = 1;
+  map.SliceLength = (z1 - z0) / ns;
+}
+
+/// The casters' corners' tangents across the light's right and up axes.
+void TangentBounds(const LightFrame& frame, double lo[2], double hi[2])
+{
+  for (const auto& c : frame.Corners)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], c[k] / c[2]);
+      hi[k] = std::max(hi[k], c[k] / c[2]);
+    }
+  }
+}
+
+/**
+ * A perspective map's window on the casters (tangents lo .. hi across the
+ * light's right and up axes, bounded by a spot light's cone) and its depth
+ * range zNear .. zFar along the light's direction.
+ */
+Fit PerspectiveWindow(
+  const LightFrame& frame, double cone, double lo[2], double hi[2], double& zNear, double& zFar)
+{
+  const bool spot = cone < 90.0;
+  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
+  for (const auto& c : frame.Corners)
+  {
+    zmin = std::min(zmin, c[2]);
+    zmax = std::max(zmax, c[2]);
+  }
+  if (!(zmax > 0))
+  {
+    return Fit::Missed; // every caster behind the light
+  }
+  lo[0] = lo[1] = VTK_DOUBLE_MAX;
+  hi[0] = hi[1] = -VTK_DOUBLE_MAX;
+  const bool allInFront = zmin > 1e-6 * zmax;
+  if (allInFront)
+  {
+    TangentBounds(frame, lo, hi);
+  }
+  const double maxTangent = std::tan(vtkMath::RadiansFromDegrees(80.0));
+  if (spot)
+  {
+    const double t = std::tan(vtkMath::RadiansFromDegrees(std::max(cone, 0.5)));
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = allInFront ? std::max(lo[k], -t) : -t;
+      hi[k] = allInFront ? std::min(hi[k], t) : t;
+    }
+  }
+  if (!spot && (!allInFront || std::max({ -lo[0], -lo[1], hi[0], hi[1] }) > maxTangent))
+  {
+    return Fit::TooWide;
+  }
+  if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
+  {
+    return Fit::Missed; // the cone misses the casters
+  }
+  zNear = allInFront ? 0.999 * zmin : 1e-3 * zmax;
+  zFar = 1.001 * zmax;
+  return Fit::Fitted;
+}
+
+/// A perspective map (a positional or spot light): rows applied to (p - eye, 1).
+Fit FitPerspective(
+  const LightFrame& frame, double cone, int res, int ns, double rows[4][4], LightMap& map)
+{
+  double lo[2], hi[2], n = 0, f = 0;
+  const Fit fit = PerspectiveWindow(frame, cone, lo, hi, n, f);
+  if (fit != Fit::Fitted)
+  {
+    return fit;
+  }
+  const double* r = frame.Right;
+  const double* u = frame.Up;
+  const double* d = frame.Direction;
+  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 / res);
+  const double scale = res / extent;
+  const double ca = 0.5 * (lo[0] + hi[0]), cb = 0.5 * (lo[1] + hi[1]);
+  const double K = ns / (1.0 / n - 1.0 / f);
+  for (int k = 0; k < 3; ++k)
+  {
+    rows[0][k] = scale * (r[k] - ca * d[k]) + res / 2.0 * d[k];
+    rows[1][k] = scale * (u[k] - cb * d[k]) + res / 2.0 * d[k];
+    rows[2][k] = K / n * d[k];
+    rows[3][k] = d[k];
+  }
+  rows[2][3] = -K;
+  map.Perspective = true;
+  map.InvNear = 1.0 / n;
+  map.InvStep = (1.0 / n - 1.0 / f) / ns;
+  return Fit::Fitted;
+}
+
+/// The light's world-to-column map (res x res columns, ns slices) fitted to
+/// the casters' bounds.
+Fit FitLightMap(vtkLight* light, const double bounds[6], int res, int ns, LightMap& map)
+{
+  LightFrame frame;
+  if (!MakeLightFrame(light, bounds, frame))
+  {
+    return Fit::Degenerate;
+  }
+  double rows[4][4] = {}; // applied to (p - e, 1)
+  if (!light->GetPositional())
+  {
+    FitOrthographic(frame, res, ns, rows, map);
+  }
+  else
+  {
+    const Fit fit = FitPerspective(frame, light->GetConeAngle(), res, ns, rows, map);
+    if (fit != Fit::Fitted)
+    {
+      return fit;
+    }
+  }
+  // world = (p - e): fold the translation in
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      map.WorldToColumn[row * 4 + k] = rows[row][k];
+    }
+    map.WorldToColumn[row * 4 + 3] = rows[row][3] - Dot(rows[row], frame.Eye);
+  }
+  std::copy(frame.Eye, frame.Eye + 3, map.Position);
+  return Fit::Fitted;
+}
+
+// ---- blocker counts -------------------------------------------------------
+
+/// Add one slicemap's counts (the query target's first channel, a point a
+/// pixel) to `total`, -1 for points off the map; false when a point was not drawn.
+bool AddCounts(const std::vector<float>& result, std::vector<int>& total, std::string& error)
+{
+  for (size_t i = 0; i < total.size(); ++i)
+  {
+    const float c = result[4 * i];
+    if (c < -1.5f)
+    {
+      error = "the blocker count of point " + std::to_string(i) + " was not rendered";
+      return false;
+    }
+    total[i] = (c < 0 || total[i] < 0) ? -1 : total[i] + static_cast<int>(c);
+  }
+  return true;
+}
 }
 
 struct vtkSlicemapTransmittancePass::Internals
 {
-  struct LightMap
+  explicit Internals(vtkSlicemapTransmittancePass* self)
+    : Self(self)
   {
-    vtkSmartPointer<vtkLight> Light;
-    int LightIndex = -1;       // among the renderer's switched-on lights (the shader's)
-    double WorldToColumn[16];  // row-major, world coordinates
-    bool Perspective = false;
-    double SliceLength = 0;    // orthographic: world length of one slice
-    double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
-    double Position[3] = { 0, 0, 0 };
-    std::vector<GLuint> Textures; // one 2D array a group
-    std::vector<int> Units;
-  };
+  }
 
+  vtkSlicemapTransmittancePass* Self; // for its settings and messages
   vtkSmartPointer<vtkOpenGLRenderWindow> Window;
   GeometryBuffer Geometry;
   // slicemaps
@@ -134,42 +432,337 @@ struct vtkSlicemapTransmittancePass::Internals
   double ViewToColumn[MaximumNumberOfShadowingLights][16];
   double LightPositionVC[MaximumNumberOfShadowingLights][3];
 
-  void ReleaseTextures()
+  // Render's phases, in order
+  void UploadCasters(vtkRenderer* ren, vtkOpenGLRenderWindow* win);
+  std::vector<LightMap> FitLights(vtkRenderer* ren, bool haveCasters);
+  void BakeLights(vtkOpenGLRenderWindow* win, std::vector<LightMap>& lights);
+  void BuildShaderCode();
+  void SetViewTransforms(vtkCamera* camera);
+  void BindSlicemaps(vtkOpenGLRenderWindow* win);
+  void UnbindSlicemaps(vtkOpenGLRenderWindow* win);
+
+  // ComputeBlockerCounts' steps
+  bool CountBlockers(vtkOpenGLRenderWindow* win, const LightMap& map, vtkPoints* points,
+    std::vector<int>& total, std::string& error);
+  void PrepareQuery(int width, int height);
+  void UploadQueryPoints(vtkShaderProgram* program, vtkPoints* points);
+  void SetQueryUniforms(vtkShaderProgram* program, const LightMap& map, int width, int height);
+  bool DrawQueries(vtkOpenGLRenderWindow* win, const LightMap& map, int unit, int width,
+    int height, std::vector<int>& total, std::string& error);
+
+  void KeepTextures(std::vector<LightMap>& lights);
+  std::string LightDeclarations(size_t j) const;
+  void ReleaseTextures();
+  void Release();
+};
+
+void vtkSlicemapTransmittancePass::Internals::ReleaseTextures()
+{
+  for (auto& light : this->Lights)
   {
-    for (auto& light : this->Lights)
+    if (!light.Textures.empty())
     {
-      if (!light.Textures.empty())
-      {
-        glDeleteTextures(static_cast<GLsizei>(light.Textures.size()), light.Textures.data());
-      }
-      light.Textures.clear();
+      glDeleteTextures(static_cast<GLsizei>(light.Textures.size()), light.Textures.data());
+    }
+    light.Textures.clear();
+  }
+}
+
+void vtkSlicemapTransmittancePass::Internals::Release()
+{
+  this->ReleaseTextures();
+  this->Lights.clear();
+  this->Geometry.Release();
+  if (this->QueryVAO)
+  {
+    glDeleteBuffers(1, &this->QueryVBO);
+    glDeleteVertexArrays(1, &this->QueryVAO);
+    glDeleteFramebuffers(1, &this->QueryFBO);
+  }
+  if (this->QueryTexture)
+  {
+    glDeleteTextures(1, &this->QueryTexture);
+  }
+  this->QueryVAO = this->QueryVBO = this->QueryFBO = this->QueryTexture = 0;
+  this->QuerySize[0] = this->QuerySize[1] = 0;
+}
+
+// 1. Casters, grouped by opacity, uploaded (when they changed).
+void vtkSlicemapTransmittancePass::Internals::UploadCasters(
+  vtkRenderer* ren, vtkOpenGLRenderWindow* win)
+{
+  std::vector<vtkActor*> casters;
+  std::vector<double> opacities;
+  CollectCasters(ren, this->Self->AttenuationMode, this->Self->BlockerOpacity, casters, opacities);
+  std::vector<int> groupOf;
+  std::vector<double> groupOpacity;
+  GroupByOpacity(casters, opacities, groupOf, groupOpacity);
+  win->MakeCurrent();
+  this->Geometry.Update(casters, groupOf, groupOpacity);
+  this->Self->NumberOfCasterTriangles = this->Geometry.NumberOfTriangles;
+}
+
+// 2. Each shadowing light's column space, fitted to the casters, for
+// BakeLights; ShadowOfLight gets each switched-on light's index among them, or -1.
+std::vector<LightMap> vtkSlicemapTransmittancePass::Internals::FitLights(
+  vtkRenderer* ren, bool haveCasters)
+{
+  std::vector<LightMap> lights;
+  std::vector<int>& shadowOfLight = this->ShadowOfLight;
+  shadowOfLight.clear();
+  vtkLightCollection* lightList = ren->GetLights();
+  vtkCollectionSimpleIterator lit;
+  lightList->InitTraversal(lit);
+  int lightIndex = 0;
+  while (vtkLight* light = lightList->GetNextLight(lit))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    const int index = lightIndex++;
+    shadowOfLight.push_back(-1);
+    if (!haveCasters || light->LightTypeIsHeadlight() ||
+      lights.size() >= static_cast<size_t>(MaximumNumberOfShadowingLights))
+    {
+      continue;
+    }
+    LightMap map;
+    map.Light = light;
+    map.LightIndex = index;
+    const Fit fit = FitLightMap(
+      light, this->Geometry.Bounds, this->Self->Resolution, this->Self->NumberOfSlices, map);
+    if (fit == Fit::Degenerate)
+    {
+      vtkWarningWithObjectMacro(
+        this->Self, "A light's position and focal point coincide: it casts no shadow.");
+    }
+    else if (fit == Fit::TooWide)
+    {
+      vtkWarningWithObjectMacro(this->Self,
+        "A positional light sees its casters over more than 160 degrees (is it "
+        "among them?): it casts no transmittance shadow. Use a spot light "
+        "(cone angle below 90) or move it away.");
+    }
+    else if (fit == Fit::Fitted)
+    {
+      shadowOfLight.back() = static_cast<int>(lights.size());
+      lights.push_back(map);
     }
   }
+  return lights;
+}
 
-  void Release()
+// The new lights take the old ones' textures (while their size holds), and
+// become this->Lights.
+void vtkSlicemapTransmittancePass::Internals::KeepTextures(std::vector<LightMap>& lights)
+{
+  const int layers = (this->Self->NumberOfSlices + SlicesPerTarget - 1) / SlicesPerTarget;
+  if (this->TextureResolution != this->Self->Resolution || this->TextureLayers != layers)
   {
     this->ReleaseTextures();
-    this->Lights.clear();
-    this->Geometry.Release();
-    if (this->QueryVAO)
-    {
-      glDeleteBuffers(1, &this->QueryVBO);
-      glDeleteVertexArrays(1, &this->QueryVAO);
-      glDeleteFramebuffers(1, &this->QueryFBO);
-    }
-    if (this->QueryTexture)
-    {
-      glDeleteTextures(1, &this->QueryTexture);
-    }
-    this->QueryVAO = this->QueryVBO = this->QueryFBO = this->QueryTexture = 0;
-    this->QuerySize[0] = this->QuerySize[1] = 0;
+    this->TextureResolution = this->Self->Resolution;
+    this->TextureLayers = layers;
   }
-};
+  for (size_t j = 0; j < lights.size() && j < this->Lights.size(); ++j)
+  {
+    lights[j].Textures.swap(this->Lights[j].Textures);
+  }
+  for (size_t j = lights.size(); j < this->Lights.size(); ++j)
+  {
+    if (!this->Lights[j].Textures.empty())
+    {
+      glDeleteTextures(
+        static_cast<GLsizei>(this->Lights[j].Textures.size()), this->Lights[j].Textures.data());
+    }
+  }
+  this->Lights.swap(lights);
+}
+
+// 3. Bake: one slicemap a light and opacity group, into 2D-array textures.
+void vtkSlicemapTransmittancePass::Internals::BakeLights(
+  vtkOpenGLRenderWindow* win, std::vector<LightMap>& lights)
+{
+  if (!lights.empty())
+  {
+    win->MakeCurrent();
+  }
+  this->KeepTextures(lights);
+  const Pass& self = *this->Self;
+  const size_t numberOfGroups = this->Geometry.Groups.size();
+  for (auto& map : this->Lights)
+  {
+    while (map.Textures.size() > numberOfGroups)
+    {
+      glDeleteTextures(1, &map.Textures.back());
+      map.Textures.pop_back();
+    }
+    while (map.Textures.size() < numberOfGroups)
+    {
+      map.Textures.push_back(
+        CreateSlicemapTexture(self.Resolution, self.Resolution, self.NumberOfSlices));
+    }
+  }
+  for (auto& map : this->Lights)
+  {
+    std::string error;
+    if (!Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
+          self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error))
+    {
+      vtkErrorWithObjectMacro(
+        this->Self, "Cannot build the transmittance slicemaps: " << error << ".");
+      this->ReleaseTextures();
+      this->Lights.clear();
+      std::fill(this->ShadowOfLight.begin(), this->ShadowOfLight.end(), -1);
+      break;
+    }
+  }
+}
+
+// Light j's uniforms and smLight<j>(vc) (per-light code, as vtkShadowMapPass
+// generates it; the rest is glsl/vtkSlicemapTransmittanceDec.glsl).
+std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j) const
+{
+  const std::string n = std::to_string(j);
+  const size_t groups = this->Geometry.Groups.size();
+  std::ostringstream dec;
+  dec << "uniform mat4 smTransform" << n << ";\n"
+      << "uniform float smSliceLength" << n << ";\n"
+      << "uniform float smInvNear" << n << ";\n"
+      << "uniform float smInvStep" << n << ";\n"
+      << "uniform vec3 smLightPositionVC" << n << ";\n";
+  std::string maps; // smTransmittance's 4 maps: the groups', then map 0 again
+  for (size_t g = 0; g < static_cast<size_t>(MaximumNumberOfOpacityGroups); ++g)
+  {
+    if (g < groups)
+    {
+      dec << "uniform usampler2DArray smMap" << n << "_" << g << ";\n";
+    }
+    maps += ", smMap" + n + "_" + std::to_string(g < groups ? g : 0);
+  }
+  dec << "float smLight" << n << "(vec4 vc)\n{\n"
+      << "  return smTransmittance(vc, smLightMap(smTransform" << n << ", "
+      << (this->Lights[j].Perspective ? "true" : "false") << ", smSliceLength" << n
+      << ", smInvNear" << n << ", smInvStep" << n << ", smLightPositionVC" << n << ")" << maps
+      << ");\n}\n";
+  return dec.str();
+}
+
+// 4. The code for VTK's polydata fragment shaders (rebuilt when the shading's
+// variant changes): the glsl/ files with the variant's #defines and, per
+// light, its declarations and transmittance.
+void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
+{
+  const Pass& self = *this->Self;
+  std::ostringstream key;
+  key << self.AttenuationMode << " " << self.FilterRadius << " " << this->Geometry.Groups.size()
+      << " |";
+  for (int j : this->ShadowOfLight)
+  {
+    key << " " << j << (j >= 0 && this->Lights[j].Perspective ? "p" : "");
+  }
+  if (key.str() == this->ShaderKey)
+  {
+    return;
+  }
+  this->ShaderKey = key.str();
+  this->ShaderTime.Modified();
+  this->FragmentDeclaration.clear();
+  this->FragmentImplementation.clear();
+  if (this->Lights.empty())
+  {
+    return; // nothing is substituted
+  }
+  std::ostringstream defines;
+  defines << "#define SM_FILTER_RADIUS " << self.FilterRadius << "\n"
+          << "#define SM_OPACITY_GROUPS " << this->Geometry.Groups.size() << "\n"
+          << "#define SM_EXTINCTION " << (self.AttenuationMode == EXTINCTION ? 1 : 0) << "\n";
+  // no #line: the snippets go into the middle of VTK's shaders
+  std::string dec = vtkSlicemapTransmittanceDec;
+  vtkShaderProgram::Substitute(
+    dec, "//VTK::Slicemap::Dec", defines.str() + vtkSlicemapCount, false);
+  for (size_t j = 0; j < this->Lights.size(); ++j)
+  {
+    dec += this->LightDeclarations(j);
+  }
+  std::ostringstream calls;
+  for (size_t i = 0; i < this->ShadowOfLight.size(); ++i)
+  {
+    if (this->ShadowOfLight[i] >= 0)
+    {
+      calls << "  float smT" << i << " = smLight" << this->ShadowOfLight[i] << "(vertexVC);\n";
+    }
+  }
+  std::string impl = vtkSlicemapTransmittanceImpl;
+  vtkShaderProgram::Substitute(impl, "//VTK::Slicemap::Impl", calls.str(), false);
+  this->FragmentDeclaration = dec;
+  this->FragmentImplementation = impl;
+}
+
+// 5. Per-frame uniforms: view coordinates to each light's column space.
+void vtkSlicemapTransmittancePass::Internals::SetViewTransforms(vtkCamera* camera)
+{
+  vtkMatrix4x4* worldToView = camera->GetModelViewTransformMatrix();
+  vtkNew<vtkMatrix4x4> viewToWorld;
+  vtkMatrix4x4::Invert(worldToView, viewToWorld);
+  for (size_t j = 0; j < this->Lights.size(); ++j)
+  {
+    const LightMap& map = this->Lights[j];
+    vtkMatrix4x4::Multiply4x4(
+      map.WorldToColumn, &viewToWorld->Element[0][0], this->ViewToColumn[j]);
+    double p[4] = { map.Position[0], map.Position[1], map.Position[2], 1 };
+    double q[4];
+    worldToView->MultiplyPoint(p, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->LightPositionVC[j][k] = q[k] / q[3];
+    }
+  }
+}
+
+// 6. The slicemaps on texture units for the delegate's draws, and back.
+void vtkSlicemapTransmittancePass::Internals::BindSlicemaps(vtkOpenGLRenderWindow* win)
+{
+  vtkOpenGLState* state = win->GetState();
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  for (auto& map : this->Lights)
+  {
+    map.Units.clear();
+    for (GLuint texture : map.Textures)
+    {
+      const int unit = units->Allocate();
+      if (unit < 0)
+      {
+        vtkErrorWithObjectMacro(this->Self, "No texture unit is free for a slicemap.");
+        break;
+      }
+      state->vtkglActiveTexture(GL_TEXTURE0 + unit);
+      glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
+      map.Units.push_back(unit);
+    }
+  }
+}
+
+void vtkSlicemapTransmittancePass::Internals::UnbindSlicemaps(vtkOpenGLRenderWindow* win)
+{
+  vtkOpenGLState* state = win->GetState();
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  for (auto& map : this->Lights)
+  {
+    for (int unit : map.Units)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + unit);
+      glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+      units->Free(unit);
+    }
+    map.Units.clear();
+  }
+}
 
 vtkStandardNewMacro(vtkSlicemapTransmittancePass);
 
 vtkSlicemapTransmittancePass::vtkSlicemapTransmittancePass()
-  : Internal(new Internals)
+  : Internal(new Internals(this))
 {
   vtkNew<vtkRenderStepsPass> steps;
   this->SetDelegatePass(steps);
@@ -235,7 +828,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window);
+  vtkOpenGLRenderWindow* win = UseRenderWindow(this, ren, in.Window);
   if (!win)
   {
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
@@ -244,312 +837,21 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   int major = 0, minor = 0;
   win->GetOpenGLVersion(major, minor);
-  bool ok = major * 10 + minor >= 33;
+  const bool ok = major * 10 + minor >= 33;
   if (!ok)
   {
     vtkErrorMacro("Transmittance shadows need OpenGL 3.3; this context offers "
       << major << "." << minor << ": rendering without them.");
   }
-
-  // 1. Casters: every visible actor with polydata (the renderer's list, not
-  // the culled one: props out of view still cast into it), grouped by opacity.
-  double t0 = vtkTimerLog::GetUniversalTime();
-  std::vector<vtkActor*> casters;
-  std::vector<double> opacities;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator pit;
-  props->InitTraversal(pit);
-  while (vtkProp* prop = props->GetNextProp(pit))
-  {
-    auto* actor = vtkActor::SafeDownCast(prop);
-    vtkPolyData* pd = ok ? CasterInput(actor) : nullptr;
-    const double opacity = !pd ? 0.0
-      : this->AttenuationMode == EXTINCTION ? 1.0
-      : this->BlockerOpacity >= 0 ? this->BlockerOpacity
-      : actor->GetProperty()->GetOpacity();
-    if (pd && opacity > 0)
-    {
-      casters.push_back(actor);
-      opacities.push_back(std::round(opacity * 64.0) / 64.0);
-    }
-  }
-  // groups of equal opacity (1/64 steps), at most MaximumNumberOfOpacityGroups:
-  // the closest neighbours merged, weighted by cells
-  std::vector<std::pair<double, double>> groups; // opacity, weight
-  std::vector<int> groupOf;
-  for (size_t c = 0; c < casters.size(); ++c)
-  {
-    auto it = std::find_if(groups.begin(), groups.end(),
-      [&](const std::pair<double, double>& g) { return g.first == opacities[c]; });
-    if (it == groups.end())
-    {
-      groups.emplace_back(opacities[c], 0.0);
-      it = groups.end() - 1;
-    }
-    it->second += static_cast<double>(CasterInput(casters[c])->GetNumberOfCells()) + 1;
-    groupOf.push_back(static_cast<int>(it - groups.begin()));
-  }
-  while (groups.size() > static_cast<size_t>(MaximumNumberOfOpacityGroups))
-  {
-    size_t best = 0, other = 1;
-    for (size_t a = 0; a < groups.size(); ++a)
-    {
-      for (size_t b = a + 1; b < groups.size(); ++b)
-      {
-        if (std::abs(groups[a].first - groups[b].first) <
-          std::abs(groups[best].first - groups[other].first))
-        {
-          best = a;
-          other = b;
-        }
-      }
-    }
-    const double w = groups[best].second, v = groups[other].second;
-    groups[best].first = (groups[best].first * w + groups[other].first * v) / (w + v);
-    groups[best].second += v;
-    groups.erase(groups.begin() + other);
-    for (int& g : groupOf)
-    {
-      g = g == static_cast<int>(other) ? static_cast<int>(best)
-                                       : (g > static_cast<int>(other) ? g - 1 : g);
-    }
-  }
-  std::vector<double> groupOpacity;
-  for (const auto& g : groups)
-  {
-    groupOpacity.push_back(g.first);
-  }
+  const double t0 = vtkTimerLog::GetUniversalTime();
   if (ok)
   {
-    win->MakeCurrent();
-    in.Geometry.Update(casters, groupOf, groupOpacity);
-    this->NumberOfCasterTriangles = in.Geometry.NumberOfTriangles;
+    in.UploadCasters(ren, win);
   }
   const double t1 = vtkTimerLog::GetUniversalTime();
   this->UploadSeconds = t1 - t0;
-
-  // 2. Each light's column space, fitted to the casters.
-  std::vector<Internals::LightMap> lights;
-  std::vector<int> shadowOfLight;
-  const bool haveCasters = ok && !in.Geometry.Groups.empty();
-  vtkLightCollection* lightList = ren->GetLights();
-  vtkCollectionSimpleIterator lit;
-  lightList->InitTraversal(lit);
-  int lightIndex = 0;
-  while (vtkLight* light = lightList->GetNextLight(lit))
-  {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
-    const int index = lightIndex++;
-    shadowOfLight.push_back(-1);
-    if (!haveCasters || light->LightTypeIsHeadlight() ||
-      lights.size() >= static_cast<size_t>(MaximumNumberOfShadowingLights))
-    {
-      continue;
-    }
-    Internals::LightMap map;
-    map.Light = light;
-    map.LightIndex = index;
-    double e[3], f[3], d[3];
-    light->GetTransformedPosition(e);
-    light->GetTransformedFocalPoint(f);
-    for (int k = 0; k < 3; ++k)
-    {
-      d[k] = f[k] - e[k];
-    }
-    if (!Normalize(d))
-    {
-      vtkWarningMacro("A light's position and focal point coincide: it casts no shadow.");
-      continue;
-    }
-    double up[3] = { 0, 0, 1 };
-    if (std::abs(d[2]) > 0.9)
-    {
-      up[0] = 1;
-      up[2] = 0;
-    }
-    double r[3], u[3];
-    Cross(d, up, r);
-    Normalize(r);
-    Cross(r, d, u);
-    // casters' corners in the light's frame (relative to e)
-    std::array<std::array<double, 3>, 8> corners;
-    for (int c = 0; c < 8; ++c)
-    {
-      const double p[3] = { in.Geometry.Bounds[(c & 1) ? 1 : 0] - e[0], in.Geometry.Bounds[(c & 2) ? 3 : 2] - e[1],
-        in.Geometry.Bounds[(c & 4) ? 5 : 4] - e[2] };
-      corners[c] = { Dot(r, p), Dot(u, p), Dot(d, p) };
-    }
-    const int res = this->Resolution, ns = this->NumberOfSlices;
-    double rows[4][4] = {}; // applied to (p - e, 1)
-    if (!light->GetPositional())
-    {
-      double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-      double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-      for (const auto& c : corners)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          lo[k] = std::min(lo[k], c[k]);
-          hi[k] = std::max(hi[k], c[k]);
-        }
-      }
-      const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-        (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-      const double pad = 1e-3 * diag + 1e-12;
-      const double extent = (std::max(hi[0] - lo[0], hi[1] - lo[1]) + 2 * pad) * (1.0 + 2.0 / res);
-      const double z0 = lo[2] - pad, z1 = hi[2] + pad;
-      const double scale = res / extent;
-      for (int k = 0; k < 3; ++k)
-      {
-        rows[0][k] = scale * r[k];
-        rows[1][k] = scale * u[k];
-        rows[2][k] = ns / (z1 - z0) * d[k];
-      }
-      rows[0][3] = res / 2.0 - scale * 0.5 * (lo[0] + hi[0]);
-      rows[1][3] = res / 2.0 - scale * 0.5 * (lo[1] + hi[1]);
-      rows[2][3] = -ns / (z1 - z0) * z0;
-      rows[3][3] = 1;
-      map.SliceLength = (z1 - z0) / ns;
-    }
-    else
-    {
-      const double cone = light->GetConeAngle();
-      const bool spot = cone < 90.0;
-      double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-      for (const auto& c : corners)
-      {
-        zmin = std::min(zmin, c[2]);
-        zmax = std::max(zmax, c[2]);
-      }
-      if (!(zmax > 0))
-      {
-        continue; // every caster behind the light
-      }
-      double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-      const bool allInFront = zmin > 1e-6 * zmax;
-      if (allInFront)
-      {
-        for (const auto& c : corners)
-        {
-          for (int k = 0; k < 2; ++k)
-          {
-            lo[k] = std::min(lo[k], c[k] / c[2]);
-            hi[k] = std::max(hi[k], c[k] / c[2]);
-          }
-        }
-      }
-      const double maxTangent = std::tan(vtkMath::RadiansFromDegrees(80.0));
-      if (spot)
-      {
-        const double t = std::tan(vtkMath::RadiansFromDegrees(std::max(cone, 0.5)));
-        for (int k = 0; k < 2; ++k)
-        {
-          lo[k] = allInFront ? std::max(lo[k], -t) : -t;
-          hi[k] = allInFront ? std::min(hi[k], t) : t;
-        }
-      }
-      if (!spot &&
-        (!allInFront ||
-          std::max({ -lo[0], -lo[1], hi[0], hi[1] }) > maxTangent))
-      {
-        vtkWarningMacro("A positional light sees its casters over more than 160 degrees (is it "
-                        "among them?): it casts no transmittance shadow. Use a spot light "
-                        "(cone angle below 90) or move it away.");
-        continue;
-      }
-      if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
-      {
-        continue; // the cone misses the casters
-      }
-      const double n = allInFront ? 0.999 * zmin : 1e-3 * zmax, f = 1.001 * zmax;
-      const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 / res);
-      const double scale = res / extent;
-      const double ca = 0.5 * (lo[0] + hi[0]), cb = 0.5 * (lo[1] + hi[1]);
-      const double K = ns / (1.0 / n - 1.0 / f);
-      for (int k = 0; k < 3; ++k)
-      {
-        rows[0][k] = scale * (r[k] - ca * d[k]) + res / 2.0 * d[k];
-        rows[1][k] = scale * (u[k] - cb * d[k]) + res / 2.0 * d[k];
-        rows[2][k] = K / n * d[k];
-        rows[3][k] = d[k];
-      }
-      rows[2][3] = -K;
-      map.Perspective = true;
-      map.InvNear = 1.0 / n;
-      map.InvStep = (1.0 / n - 1.0 / f) / ns;
-    }
-    // world = (p - e): fold the translation in
-    for (int row = 0; row < 4; ++row)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        map.WorldToColumn[row * 4 + k] = rows[row][k];
-      }
-      map.WorldToColumn[row * 4 + 3] = rows[row][3] - Dot(rows[row], e);
-    }
-    std::copy(e, e + 3, map.Position);
-    shadowOfLight.back() = static_cast<int>(lights.size());
-    lights.push_back(map);
-  }
-
-  // 3. Bake: one slicemap a light and opacity group, into 2D-array textures
-  // (kept while their size holds).
-  const int layers = (this->NumberOfSlices + SlicesPerTarget - 1) / SlicesPerTarget;
-  vtkOpenGLState* state = win->GetState();
-  if (!lights.empty())
-  {
-    win->MakeCurrent();
-  }
-  if (in.TextureResolution != this->Resolution || in.TextureLayers != layers)
-  {
-    in.ReleaseTextures();
-    in.TextureResolution = this->Resolution;
-    in.TextureLayers = layers;
-  }
-  for (size_t j = 0; j < lights.size() && j < in.Lights.size(); ++j)
-  {
-    lights[j].Textures.swap(in.Lights[j].Textures);
-  }
-  for (size_t j = lights.size(); j < in.Lights.size(); ++j)
-  {
-    if (!in.Lights[j].Textures.empty())
-    {
-      glDeleteTextures(
-        static_cast<GLsizei>(in.Lights[j].Textures.size()), in.Lights[j].Textures.data());
-    }
-  }
-  in.Lights.swap(lights);
-  in.ShadowOfLight = shadowOfLight;
-  const size_t numberOfGroups = in.Geometry.Groups.size();
-  for (auto& map : in.Lights)
-  {
-    while (map.Textures.size() > numberOfGroups)
-    {
-      glDeleteTextures(1, &map.Textures.back());
-      map.Textures.pop_back();
-    }
-    while (map.Textures.size() < numberOfGroups)
-    {
-      map.Textures.push_back(
-        CreateSlicemapTexture(this->Resolution, this->Resolution, this->NumberOfSlices));
-    }
-  }
-  for (size_t j = 0; j < in.Lights.size(); ++j)
-  {
-    std::string error;
-    if (!Bake(win, in.Geometry, in.Lights[j].WorldToColumn, this->Resolution, this->Resolution,
-          this->NumberOfSlices, this->AttenuationMode == EXTINCTION, in.Lights[j].Textures, error))
-    {
-      vtkErrorMacro("Cannot build the transmittance slicemaps: " << error << ".");
-      in.ReleaseTextures();
-      in.Lights.clear();
-      std::fill(in.ShadowOfLight.begin(), in.ShadowOfLight.end(), -1);
-      break;
-    }
-  }
+  std::vector<LightMap> lights = in.FitLights(ren, ok && !in.Geometry.Groups.empty());
+  in.BakeLights(win, lights);
   if (this->SynchronizeTimings && !in.Lights.empty())
   {
     glFinish();
@@ -557,156 +859,15 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
   const double t2 = vtkTimerLog::GetUniversalTime();
   this->BakeSeconds = t2 - t1;
 
-  // 4. Shade: the delegate renders; the mappers take our code and uniforms.
-  std::ostringstream key;
-  key << this->AttenuationMode << " " << this->FilterRadius << " " << in.Geometry.Groups.size() << " |";
-  for (int j : in.ShadowOfLight)
-  {
-    key << " " << j << (j >= 0 && in.Lights[j].Perspective ? "p" : "");
-  }
-  if (key.str() != in.ShaderKey)
-  {
-    in.ShaderKey = key.str();
-    in.ShaderTime.Modified();
-    std::ostringstream dec, impl;
-    dec << "//VTK::Light::Dec\n";
-    if (!in.Lights.empty())
-    {
-      dec << vtkSlicemapCount
-          << "uniform int smSlices;\nuniform int smResolution;\nuniform float smBias;\n"
-             "uniform float smSigma;\n"
-             "float smAttenuate(float alpha, uint n)\n"
-             "{\n  return n == 0u ? 1.0 : pow(max(1.0 - alpha, 0.0), float(n));\n}\n";
-      for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
-      {
-        dec << "uniform float smAlpha" << g << ";\n";
-      }
-      const int R = this->FilterRadius;
-      for (size_t j = 0; j < in.Lights.size(); ++j)
-      {
-        const bool perspective = in.Lights[j].Perspective;
-        dec << "uniform mat4 smTransform" << j << ";\n"
-            << "uniform float smSliceLength" << j << ";\n"
-            << "uniform float smInvNear" << j << ";\n"
-            << "uniform float smInvStep" << j << ";\n"
-            << "uniform vec3 smLightPositionVC" << j << ";\n";
-        for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
-        {
-          dec << "uniform usampler2DArray smMap" << j << "_" << g << ";\n";
-        }
-        dec << "float smLight" << j << "(vec4 vc)\n{\n"
-            << "  vec4 h = smTransform" << j << " * vc;\n"
-            << "  if (h.w <= 0.0) return 1.0;\n"
-            << "  vec3 c = h.xyz / h.w;\n"
-            << "  int slice = int(clamp(floor(c.z - smBias), 0.0, float(smSlices)));\n"
-            << "  float sum = 0.0;\n";
-        if (R == 0)
-        {
-          dec << "  ivec2 base = ivec2(floor(c.xy));\n"
-              << "  {\n    ivec2 col = base;\n    float weight = 1.0;\n";
-        }
-        else
-        {
-          // a box of 2R - 1 columns moved smoothly with the fragment: the
-          // end columns weighted by the fragment's fraction (bilinear for R = 1)
-          dec << "  vec2 q = c.xy - 0.5;\n"
-              << "  ivec2 base = ivec2(floor(q));\n"
-              << "  vec2 fr = q - floor(q);\n"
-              << "  for (int dy = " << 1 - R << "; dy <= " << R << "; ++dy)\n"
-              << "  for (int dx = " << 1 - R << "; dx <= " << R << "; ++dx)\n  {\n"
-              << "    ivec2 col = base + ivec2(dx, dy);\n"
-              << "    float wx = dx == " << 1 - R << " ? 1.0 - fr.x : (dx == " << R
-              << " ? fr.x : 1.0);\n"
-              << "    float wy = dy == " << 1 - R << " ? 1.0 - fr.y : (dy == " << R
-              << " ? fr.y : 1.0);\n"
-              << "    float weight = wx * wy;\n";
-        }
-        dec << "    float t = 1.0;\n"
-            << "    if (all(greaterThanEqual(col, ivec2(0))) && all(lessThan(col, ivec2(smResolution))))\n"
-            << "    {\n";
-        if (this->AttenuationMode == OPACITY)
-        {
-          for (size_t g = 0; g < in.Geometry.Groups.size(); ++g)
-          {
-            dec << "      t *= smAttenuate(smAlpha" << g << ", smCount(smMap" << j << "_" << g
-                << ", col, slice));\n";
-          }
-        }
-        else if (perspective)
-        {
-          dec << "      float len = smFilledDepth(smMap" << j << "_0, col, slice, smInvNear" << j
-              << ", smInvStep" << j << ") * length(vc.xyz - smLightPositionVC" << j
-              << ") / h.w;\n"
-              << "      t = exp(-smSigma * len);\n";
-        }
-        else
-        {
-          dec << "      t = exp(-smSigma * float(smCount(smMap" << j << "_0, col, slice)) * "
-              << "smSliceLength" << j << ");\n";
-        }
-        const int width = R == 0 ? 1 : 2 * R - 1;
-        dec << "    }\n    sum += weight * t;\n  }\n"
-            << "  return sum / " << width * width << ".0;\n}\n";
-      }
-      for (size_t i = 0; i < in.ShadowOfLight.size(); ++i)
-      {
-        if (in.ShadowOfLight[i] >= 0)
-        {
-          impl << "  float smT" << i << " = smLight" << in.ShadowOfLight[i] << "(vertexVC);\n";
-        }
-      }
-    }
-    impl << "//VTK::Light::Impl\n";
-    in.FragmentDeclaration = dec.str();
-    in.FragmentImplementation = impl.str();
-  }
-
-  // per-frame uniforms: view to each light's column space
-  vtkMatrix4x4* worldToView = ren->GetActiveCamera()->GetModelViewTransformMatrix();
-  vtkNew<vtkMatrix4x4> viewToWorld;
-  vtkMatrix4x4::Invert(worldToView, viewToWorld);
-  for (size_t j = 0; j < in.Lights.size(); ++j)
-  {
-    vtkMatrix4x4::Multiply4x4(in.Lights[j].WorldToColumn, &viewToWorld->Element[0][0], in.ViewToColumn[j]);
-    double p[4] = { in.Lights[j].Position[0], in.Lights[j].Position[1], in.Lights[j].Position[2], 1 };
-    double q[4];
-    worldToView->MultiplyPoint(p, q);
-    for (int k = 0; k < 3; ++k)
-    {
-      in.LightPositionVC[j][k] = q[k] / q[3];
-    }
-  }
-  vtkTextureUnitManager* units = win->GetTextureUnitManager();
-  for (auto& map : in.Lights)
-  {
-    map.Units.clear();
-    for (GLuint texture : map.Textures)
-    {
-      const int unit = units->Allocate();
-      if (unit < 0)
-      {
-        vtkErrorMacro("No texture unit is free for a slicemap.");
-        break;
-      }
-      state->vtkglActiveTexture(GL_TEXTURE0 + unit);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
-      map.Units.push_back(unit);
-    }
-  }
+  // Shade: the delegate renders; the mappers take our code and uniforms.
+  in.BuildShaderCode();
+  in.SetViewTransforms(ren->GetActiveCamera());
+  in.BindSlicemaps(win);
   this->PreRender(s);
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   this->PostRender(s);
-  for (auto& map : in.Lights)
-  {
-    for (int unit : map.Units)
-    {
-      state->vtkglActiveTexture(GL_TEXTURE0 + unit);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-      units->Free(unit);
-    }
-    map.Units.clear();
-  }
+  in.UnbindSlicemaps(win);
   if (this->SynchronizeTimings)
   {
     glFinish();
@@ -732,6 +893,11 @@ bool vtkSlicemapTransmittancePass::PreReplaceShaderValues(
 bool vtkSlicemapTransmittancePass::PostReplaceShaderValues(
   std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
 {
+  // VTK's light code for light i, before and after "lightColor<i>": the
+  // light's color scaled by its transmittance smT<i> (per-light code, as
+  // vtkShadowMapPass substitutes it)
+  static const char* const uses[][2] = { { "diffuse += (df * ", ");" },
+    { "specular += (sf * ", ");" }, { "radiance = ", ";" } };
   const auto& shadowOf = this->Internal->ShadowOfLight;
   for (size_t i = 0; i < shadowOf.size() && !this->Internal->Lights.empty(); ++i)
   {
@@ -739,20 +905,12 @@ bool vtkSlicemapTransmittancePass::PostReplaceShaderValues(
     {
       continue;
     }
-    std::ostringstream from, to;
-    from << "diffuse += (df * lightColor" << i << ");";
-    to << "diffuse += (df * smT" << i << " * lightColor" << i << ");";
-    vtkShaderProgram::Substitute(fragmentShader, from.str(), to.str(), false);
-    from.str("");
-    to.str("");
-    from << "specular += (sf * lightColor" << i << ");";
-    to << "specular += (sf * smT" << i << " * lightColor" << i << ");";
-    vtkShaderProgram::Substitute(fragmentShader, from.str(), to.str(), false);
-    from.str("");
-    to.str("");
-    from << "radiance = lightColor" << i << ";";
-    to << "radiance = smT" << i << " * lightColor" << i << ";";
-    vtkShaderProgram::Substitute(fragmentShader, from.str(), to.str(), false);
+    const std::string color = "lightColor" + std::to_string(i);
+    for (const auto& use : uses)
+    {
+      vtkShaderProgram::Substitute(fragmentShader, use[0] + color + use[1],
+        use[0] + ("smT" + std::to_string(i) + " * ") + color + use[1], false);
+    }
   }
   return true;
 }
@@ -780,7 +938,8 @@ bool vtkSlicemapTransmittancePass::SetShaderParameters(
     float m[16];
     ToGL(in.ViewToColumn[j], m);
     program->SetUniformMatrix4x4(("smTransform" + n).c_str(), m);
-    program->SetUniformf(("smSliceLength" + n).c_str(), static_cast<float>(in.Lights[j].SliceLength));
+    program->SetUniformf(
+      ("smSliceLength" + n).c_str(), static_cast<float>(in.Lights[j].SliceLength));
     program->SetUniformf(("smInvNear" + n).c_str(), static_cast<float>(in.Lights[j].InvNear));
     program->SetUniformf(("smInvStep" + n).c_str(), static_cast<float>(in.Lights[j].InvStep));
     program->SetUniform3f(("smLightPositionVC" + n).c_str(), in.LightPositionVC[j]);
@@ -831,37 +990,87 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   {
     // errors of earlier GL work are not ours to report
   }
-  std::string fragment = std::string("#version 330 core\n") + vtkSlicemapCount + QueryFragmentShaderBody;
-  vtkShaderProgram* program =
-    win->GetShaderCache()->ReadyShaderProgram(QueryVertexShader, fragment.c_str(), "");
-  if (!program || !program->GetCompiled())
+  std::vector<int> total;
+  std::string error;
+  bool ok = in.CountBlockers(win, in.Lights[index], points, total, error) &&
+    RenderTarget::CheckError("counting blockers", error);
+  if (!ok)
   {
-    vtkErrorMacro("Could not build the blocker count program.");
+    vtkErrorMacro("Cannot count the blockers: " << error << ".");
+  }
+  for (size_t i = 0; i < total.size(); ++i)
+  {
+    counts->SetValue(static_cast<vtkIdType>(i), total[i]);
+  }
+  return ok;
+}
+
+// The counts of each point (`total`, summed over the light's groups): the
+// query program draws a point a pixel, once a group.
+bool vtkSlicemapTransmittancePass::Internals::CountBlockers(vtkOpenGLRenderWindow* win,
+  const LightMap& map, vtkPoints* points, std::vector<int>& total, std::string& error)
+{
+  vtkShaderProgram* program = ReadyProgram(win, ShaderSource(vtkSlicemapTransmittanceQueryVS),
+    std::string(), ShaderSource(vtkSlicemapTransmittanceQueryFS, vtkSlicemapCount),
+    "glsl/vtkSlicemapTransmittanceQueryVS.glsl, vtkSlicemapTransmittanceQueryFS.glsl", error);
+  if (!program)
+  {
     return false;
   }
+  const vtkIdType n = points->GetNumberOfPoints();
   const int width = static_cast<int>(std::min<vtkIdType>(n, 1024));
   const int height = static_cast<int>((n + width - 1) / width);
-  if (!in.QueryVAO)
+  this->PrepareQuery(width, height);
+  this->UploadQueryPoints(program, points);
+  this->SetQueryUniforms(program, map, width, height);
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  const int unit = units->Allocate();
+  if (unit < 0)
   {
-    glGenVertexArrays(1, &in.QueryVAO);
-    glGenBuffers(1, &in.QueryVBO);
-    glGenFramebuffers(1, &in.QueryFBO);
+    error = "no texture unit is free for the blocker count";
+    glBindVertexArray(0);
+    return false;
   }
-  if (in.QuerySize[0] != width || in.QuerySize[1] != height)
+  program->SetUniformi("map", unit);
+  total.assign(static_cast<size_t>(n), 0);
+  const bool ok = this->DrawQueries(win, map, unit, width, height, total, error);
+  units->Free(unit);
+  return ok;
+}
+
+// The query's GL objects, and its float target of width x height pixels.
+void vtkSlicemapTransmittancePass::Internals::PrepareQuery(int width, int height)
+{
+  if (!this->QueryVAO)
   {
-    if (in.QueryTexture)
-    {
-      glDeleteTextures(1, &in.QueryTexture);
-    }
-    glGenTextures(1, &in.QueryTexture);
-    glBindTexture(GL_TEXTURE_2D, in.QueryTexture);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    in.QuerySize[0] = width;
-    in.QuerySize[1] = height;
+    glGenVertexArrays(1, &this->QueryVAO);
+    glGenBuffers(1, &this->QueryVBO);
+    glGenFramebuffers(1, &this->QueryFBO);
   }
+  if (this->QuerySize[0] == width && this->QuerySize[1] == height)
+  {
+    return;
+  }
+  if (this->QueryTexture)
+  {
+    glDeleteTextures(1, &this->QueryTexture);
+  }
+  glGenTextures(1, &this->QueryTexture);
+  glBindTexture(GL_TEXTURE_2D, this->QueryTexture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  this->QuerySize[0] = width;
+  this->QuerySize[1] = height;
+}
+
+// The points relative to the casters' center, as float, bound to the
+// program's `position` (the query's vertex array stays bound).
+void vtkSlicemapTransmittancePass::Internals::UploadQueryPoints(
+  vtkShaderProgram* program, vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
   std::vector<float> xyz(3 * n);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -869,97 +1078,60 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
     points->GetPoint(i, p);
     for (int k = 0; k < 3; ++k)
     {
-      xyz[3 * i + k] = static_cast<float>(p[k] - in.Geometry.Center[k]);
+      xyz[3 * i + k] = static_cast<float>(p[k] - this->Geometry.Center[k]);
     }
   }
-  glBindVertexArray(in.QueryVAO);
-  glBindBuffer(GL_ARRAY_BUFFER, in.QueryVBO);
+  glBindVertexArray(this->QueryVAO);
+  glBindBuffer(GL_ARRAY_BUFFER, this->QueryVBO);
   glBufferData(GL_ARRAY_BUFFER, xyz.size() * sizeof(float), xyz.data(), GL_STREAM_DRAW);
   const GLint location = glGetAttribLocation(program->GetHandle(), "position");
   glEnableVertexAttribArray(location);
   glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+}
 
-  const Internals::LightMap& map = in.Lights[index];
+void vtkSlicemapTransmittancePass::Internals::SetQueryUniforms(
+  vtkShaderProgram* program, const LightMap& map, int width, int height)
+{
   double centered[16];
   std::copy(map.WorldToColumn, map.WorldToColumn + 16, centered);
   for (int row = 0; row < 4; ++row)
   {
-    centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], in.Geometry.Center);
+    centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], this->Geometry.Center);
   }
   float m[16];
   ToGL(centered, m);
   program->SetUniformMatrix4x4("worldToColumn", m);
   program->SetUniformi("width", width);
   program->SetUniformi("height", height);
-  program->SetUniformi("smSlices", this->NumberOfSlices);
-  program->SetUniformi("smResolution", this->Resolution);
-  program->SetUniformf("smBias", static_cast<float>(this->Bias));
+  program->SetUniformi("smSlices", this->Self->NumberOfSlices);
+  program->SetUniformi("smResolution", this->Self->Resolution);
+  program->SetUniformf("smBias", static_cast<float>(this->Self->Bias));
+}
 
-  vtkOpenGLState* state = win->GetState();
-  vtkTextureUnitManager* units = win->GetTextureUnitManager();
-  const int unit = units->Allocate();
-  if (unit < 0)
+// Draw and read back the points' counts in each of the light's maps.
+bool vtkSlicemapTransmittancePass::Internals::DrawQueries(vtkOpenGLRenderWindow* win,
+  const LightMap& map, int unit, int width, int height, std::vector<int>& total,
+  std::string& error)
+{
+  RenderTarget target(win, this->QueryFBO, Combine::Replace);
+  if (!target.Attach(&this->QueryTexture, 1, error))
   {
-    vtkErrorMacro("No texture unit is free for the blocker count.");
-    glBindVertexArray(0);
     return false;
   }
-  program->SetUniformi("map", unit);
+  vtkOpenGLState* state = win->GetState();
   std::vector<float> result(static_cast<size_t>(width) * height * 4);
-  std::vector<int> total(n, 0);
   bool ok = true;
-  state->PushFramebufferBindings();
+  for (size_t g = 0; g < map.Textures.size() && ok; ++g)
   {
-    vtkOpenGLState::ScopedglViewport viewportSaver(state);
-    vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.QueryFBO);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.QueryTexture, 0);
-    GLenum buffer = GL_COLOR_ATTACHMENT0;
-    state->vtkglDrawBuffers(1, &buffer);
-    state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-    state->vtkglViewport(0, 0, width, height);
-    state->vtkglPointSize(1.0f);
-    state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-    for (size_t g = 0; g < map.Textures.size() && ok; ++g)
-    {
-      state->vtkglActiveTexture(GL_TEXTURE0 + unit);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, map.Textures[g]);
-      const float clear[4] = { -2, -2, -2, -2 };
-      glClearBufferfv(GL_COLOR, 0, clear);
-      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
-      glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, result.data());
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const float c = result[4 * i];
-        if (c < -1.5f)
-        {
-          vtkErrorMacro("The blocker count of point " << i << " was not rendered.");
-          ok = false;
-          break;
-        }
-        total[i] = (c < 0 || total[i] < 0) ? -1 : total[i] + static_cast<int>(c);
-      }
-    }
-    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    state->vtkglActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, map.Textures[g]);
+    const float clear[4] = { -2, -2, -2, -2 };
+    target.Clear(clear);
+    target.DrawPoints(width, height, static_cast<vtkIdType>(total.size()));
+    target.Read(0, width, height, GL_RGBA, GL_FLOAT, result.data());
+    ok = AddCounts(result, total, error);
   }
-  state->PopFramebufferBindings();
-  units->Free(unit);
-  glBindVertexArray(0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    counts->SetValue(i, total[i]);
-  }
-  const GLenum glError = glGetError();
-  if (glError != GL_NO_ERROR)
-  {
-    vtkErrorMacro("OpenGL error " << glError << " while counting blockers.");
-    ok = false;
-  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   return ok;
 }
 
