@@ -94,7 +94,12 @@ public:
   ///@{
   /**
    * Slices along each light's rays between the casters' nearest and farthest
-   * points (default 256, at most 1024: one render pass).
+   * points (default 256, at most 1024). The clamp is this option's documented
+   * range, not a limit of the baking any more: the slicemaps are baked 1024
+   * slices a pass, up to 128 x GL_MAX_ARRAY_TEXTURE_LAYERS slices. Each map
+   * takes 16 x Resolution^2 x ceil(slices / 128) bytes (128 MiB at 1024^2 x
+   * 1024, for each light and opacity group), and each shaded fragment reads
+   * up to ceil(slices / 128) texels of every map for every filtered column.
    */
   vtkSetClampMacro(NumberOfSlices, int, 1, 1024);
   vtkGetMacro(NumberOfSlices, int);
