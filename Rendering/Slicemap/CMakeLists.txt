@@ -8,6 +8,10 @@ set(slicemap_shader_files
   glsl/vtkSlicemapCount.glsl
   glsl/vtkSlicemapRefractionDec.glsl
   glsl/vtkSlicemapRefractionImpl.glsl
+  glsl/vtkSlicemapTransmittanceDec.glsl
+  glsl/vtkSlicemapTransmittanceImpl.glsl
+  glsl/vtkSlicemapTransmittanceQueryFS.glsl
+  glsl/vtkSlicemapTransmittanceQueryVS.glsl
   glsl/vtkSlicemapVoxelizeFS.glsl
   glsl/vtkSlicemapVoxelizeGS.glsl
   glsl/vtkSlicemapVoxelizeVS.glsl)
