@@ -39,6 +39,7 @@ if (BUILD_TESTING)
   include(ExternalData)
   # Baselines are ordinary files in the tree; nothing is downloaded.
   set(ExternalData_URL_TEMPLATES "file:///nonexistent/%(algo)/%(hash)")
+  include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/SlicemapTesting.cmake")
 endif ()
 
 if (BUILD_TESTING)
@@ -48,8 +49,9 @@ endif ()
 vtk_module_find_modules(slicemap_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${slicemap_module_files}
-  REQUEST_MODULES   Slicemap::RenderingSlicemap Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry
-                    Slicemap::IOSlicemapOpenVDB
+  REQUEST_MODULES   Slicemap::CommonSlicemap Slicemap::RenderingSlicemap Slicemap::FiltersSlicemapCore
+                    Slicemap::FiltersSlicemap Slicemap::FiltersSlicemapExact
+                    Slicemap::IOSlicemapGeometry Slicemap::IOSlicemapOpenVDB
   PROVIDES_MODULES  slicemap_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
@@ -135,5 +137,7 @@ endif ()
 
 if (BUILD_TESTING)
   ExternalData_add_target(SlicemapData)
+  # The C++ helpers the modules' tests link (SlicemapTestHelpers).
+  add_subdirectory(Testing/Cxx)
   add_subdirectory(Testing/Install)
 endif ()

@@ -1,17 +1,3 @@
-# CGAL is header-only here; keep its headers in vtkSlicemapExactVoxelizer.cxx and
-# vtkSlicemapExactConservative.cxx alone
-# (one such translation unit costs ~30 s and 1.5 GB to compile).
-find_package(CGAL REQUIRED)
-
 vtk_module_add_module(Slicemap::FiltersSlicemap
   CLASSES
-    vtkSlicemapExactVoxelizer
-    vtkSlicemapVoxelizer
-    vtkSlicemapVoxelizerBase
-  NOWRAP_CLASSES
-    vtkSlicemapGrid
-  SOURCES
-    vtkSlicemapExactConservative.cxx
-  PRIVATE_HEADERS
-    vtkSlicemapExactConservative.h)
-vtk_module_link(Slicemap::FiltersSlicemap PRIVATE CGAL::CGAL)
+    vtkSlicemapVoxelizer)

@@ -9,7 +9,8 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingOpenGL2
 
 add_executable(VoxelizeMesh VoxelizeMesh.cxx)
 target_link_libraries(VoxelizeMesh PRIVATE
-  Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry Slicemap::IOSlicemapOpenVDB
+  Slicemap::FiltersSlicemap Slicemap::FiltersSlicemapExact Slicemap::IOSlicemapGeometry
+  Slicemap::IOSlicemapOpenVDB
   VTK::CommonCore VTK::CommonDataModel)
 target_compile_features(VoxelizeMesh PRIVATE cxx_std_17)
 vtk_module_autoinit(TARGETS VoxelizeMesh MODULES VTK::RenderingOpenGL2 Slicemap::FiltersSlicemap)

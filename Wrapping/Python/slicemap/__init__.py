@@ -54,11 +54,9 @@ from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapRefractionPass,
     vtkSlicemapTransmittancePass,
 )
-from .vtkFiltersSlicemap import (  # noqa: F401
-    vtkSlicemapExactVoxelizer,
-    vtkSlicemapVoxelizer,
-    vtkSlicemapVoxelizerBase,
-)
+from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase  # noqa: F401
+from .vtkFiltersSlicemap import vtkSlicemapVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer  # noqa: F401
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
 from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
 

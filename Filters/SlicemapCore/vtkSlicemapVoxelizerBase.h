@@ -59,7 +59,7 @@
 #ifndef vtkSlicemapVoxelizerBase_h
 #define vtkSlicemapVoxelizerBase_h
 
-#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkFiltersSlicemapCoreModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
@@ -74,7 +74,7 @@ class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
 
-class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
+class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkSlicemapVoxelizerBase, vtkImageAlgorithm);

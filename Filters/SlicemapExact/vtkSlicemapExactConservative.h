@@ -1,6 +1,6 @@
 /**
  * @file    vtkSlicemapExactConservative.h
- * @brief   Exact conservative voxelization (private to FiltersSlicemap).
+ * @brief   Exact conservative voxelization (private to FiltersSlicemapExact).
  *
  * Voxel (i, j, k) is set iff some triangle touches its closed box
  * [f_i, f_i+1] x [f_j, f_j+1] x [f_k, f_k+1], with f_k = Bounds[2a] + k * Spacing(a)

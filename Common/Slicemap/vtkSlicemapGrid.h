@@ -14,12 +14,12 @@
 #ifndef vtkSlicemapGrid_h
 #define vtkSlicemapGrid_h
 
-#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkCommonSlicemapModule.h" // for export macro
 #include "vtkType.h"                  // for vtkIdType
 
 #include <cstdint> // for uint32_t
 
-class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapGrid
+class VTKCOMMONSLICEMAP_EXPORT vtkSlicemapGrid
 {
 public:
   int Dims[3] = { 1, 1, 1 };

@@ -12,7 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapOFFReader.h"
-#include "vtkSlicemapVoxelizer.h"
+#include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSphereSource.h"
 #include "vtkTestUtilities.h"
 #include "vtkTransform.h"
@@ -137,7 +137,7 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   return Occupancy(exact->GetOutput());
 }
 
-Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction)
+Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, double tieFraction)
 {
   Comparison result;
   gpu->SetInputData(mesh);

@@ -12,7 +12,6 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkPolyData;
-class vtkSlicemapVoxelizer;
 class vtkSlicemapVoxelizerBase;
 
 namespace SlicemapTest
@@ -50,7 +49,7 @@ struct Comparison
  * moves along the slicing axis shift every column by `tieFraction` of its own
  * slice.
  */
-Comparison CompareWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh, double tieFraction);
+Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, double tieFraction);
 
 // The "Occupancy" scalars of a volume (empty when it has none).
 std::vector<unsigned char> Occupancy(vtkImageData* image);

@@ -73,10 +73,10 @@
 #ifndef vtkSlicemapExactVoxelizer_h
 #define vtkSlicemapExactVoxelizer_h
 
-#include "vtkFiltersSlicemapModule.h" // for export macro
+#include "vtkFiltersSlicemapExactModule.h" // for export macro
 #include "vtkSlicemapVoxelizerBase.h"
 
-class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapExactVoxelizer : public vtkSlicemapVoxelizerBase
+class VTKFILTERSSLICEMAPEXACT_EXPORT vtkSlicemapExactVoxelizer : public vtkSlicemapVoxelizerBase
 {
 public:
   static vtkSlicemapExactVoxelizer* New();

@@ -1,0 +1,4 @@
+add_subdirectory(Cxx)
+if (SLICEMAP_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()

@@ -1,0 +1,2 @@
+slicemap_add_python_tests(Slicemap::RenderingSlicemap
+  TestSlicemapRenderPassesPython)
