@@ -1,3 +1,5 @@
 vtk_module_add_module(Slicemap::CommonSlicemap
   NOWRAP_CLASSES
-    vtkSlicemapGrid)
+    vtkSlicemapGrid
+  HEADERS
+    vtkSlicemapModes.h)

@@ -61,7 +61,8 @@
 
 #include "vtkFiltersSlicemapCoreModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
-#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkSlicemapModes.h" // for vtkSlicemapModes
+#include "vtkSmartPointer.h"  // for vtkSmartPointer
 
 #include <cstdint> // for uint32_t
 #include <string>  // for std::string
@@ -80,12 +81,15 @@ public:
   vtkTypeMacro(vtkSlicemapVoxelizerBase, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Modes
-  {
-    SURFACE = 0,
-    SOLID = 1,
-    CONSERVATIVE = 2
-  };
+  ///@{
+  /**
+   * The modes (see Mode), defined once in vtkSlicemapModes for the GPU core
+   * and the filters alike.
+   */
+  static inline const int SURFACE = vtkSlicemapModes::SURFACE;
+  static inline const int SOLID = vtkSlicemapModes::SOLID;
+  static inline const int CONSERVATIVE = vtkSlicemapModes::CONSERVATIVE;
+  ///@}
 
   ///@{
   /**

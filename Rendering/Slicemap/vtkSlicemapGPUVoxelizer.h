@@ -50,6 +50,7 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingSlicemapModule.h" // for export macro
+#include "vtkSlicemapModes.h"            // for vtkSlicemapModes
 
 #include <cstdint> // for uint32_t
 #include <memory>  // for unique_ptr
@@ -67,12 +68,10 @@ public:
   vtkTypeMacro(vtkSlicemapGPUVoxelizer, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Modes
-  {
-    SURFACE = 0,
-    SOLID = 1,
-    CONSERVATIVE = 2
-  };
+  // The modes, defined once in vtkSlicemapModes (shared with the filters).
+  static inline const int SURFACE = vtkSlicemapModes::SURFACE;
+  static inline const int SOLID = vtkSlicemapModes::SOLID;
+  static inline const int CONSERVATIVE = vtkSlicemapModes::CONSERVATIVE;
 
   ///@{
   /**

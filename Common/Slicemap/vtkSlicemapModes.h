@@ -1,0 +1,29 @@
+/**
+ * @class   vtkSlicemapModes
+ * @brief   The voxelization modes, one definition for every layer.
+ *
+ * The GPU core (vtkSlicemapGPUVoxelizer) and the filters
+ * (vtkSlicemapVoxelizerBase and its subclasses) take a mode as an int; both
+ * name these values as their own class constants (SURFACE, SOLID,
+ * CONSERVATIVE), so that C++ and Python keep writing
+ * vtkSlicemapVoxelizerBase::SOLID. The semantics of each mode are in
+ * vtkSlicemapVoxelizerBase.
+ *
+ * Header only, free of GL, CGAL and the pipeline.
+ *
+ * @sa vtkSlicemapVoxelizerBase vtkSlicemapGPUVoxelizer
+ */
+#ifndef vtkSlicemapModes_h
+#define vtkSlicemapModes_h
+
+struct vtkSlicemapModes
+{
+  enum Modes
+  {
+    SURFACE = 0,
+    SOLID = 1,
+    CONSERVATIVE = 2
+  };
+};
+
+#endif
