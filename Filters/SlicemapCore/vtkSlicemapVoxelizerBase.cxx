@@ -154,6 +154,21 @@ bool vtkSlicemapVoxelizerBase::ResolveGrid(
 {
   std::copy(this->Dimensions, this->Dimensions + 3, grid.Dims);
   grid.Axis = this->SlicingAxis;
+  bool userBounds = false;
+  if (!this->CheckGridOptions(userBounds, error))
+  {
+    return false;
+  }
+  if (userBounds)
+  {
+    std::copy(this->ModelBounds, this->ModelBounds + 6, grid.Bounds);
+    return true;
+  }
+  return this->PadInputBounds(input, grid, error);
+}
+
+bool vtkSlicemapVoxelizerBase::CheckGridOptions(bool& userBounds, std::string& error) const
+{
   for (int a = 0; a < 3; ++a)
   {
     if (this->Dimensions[a] <= 0)
@@ -193,11 +208,13 @@ bool vtkSlicemapVoxelizerBase::ResolveGrid(
     error = msg.str();
     return false;
   }
-  if (validAxes == 3)
-  {
-    std::copy(this->ModelBounds, this->ModelBounds + 6, grid.Bounds);
-    return true;
-  }
+  userBounds = validAxes == 3;
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::PadInputBounds(
+  vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error) const
+{
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   if (input && input->GetNumberOfPoints() > 0)
   {
@@ -291,141 +308,11 @@ bool AllFinite(vtkPoints* points)
   });
   return finite;
 }
-}
 
-int vtkSlicemapVoxelizerBase::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// `input` itself when it holds only triangles; otherwise its polygons and
+// strips through vtkTriangleFilter (lines and vertices dropped).
+vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
 {
-  const double start = vtkTimerLog::GetUniversalTime();
-  this->Stages.clear();
-  this->ExcludedSeconds = 0.0;
-  this->NumberOfTriangles = 0;
-  this->NumberOfOccupiedVoxels = 0;
-  this->SolidVolume = -1.0;
-  this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
-  vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
-  output->Initialize();
-  packedOutput->Initialize();
-  if (adaptiveOutput)
-  {
-    adaptiveOutput->Initialize();
-  }
-  if (!input)
-  {
-    vtkErrorMacro("The input is not a vtkPolyData.");
-    return 0;
-  }
-
-  // Refuse bad input before allocating anything.
-  vtkPoints* points = input->GetPoints();
-  if (points && points->GetNumberOfPoints() > 0 && !AllFinite(points))
-  {
-    vtkErrorMacro("The input has NaN or infinite point coordinates.");
-    return 0;
-  }
-  vtkSlicemapGrid grid;
-  std::string error;
-  if (!this->ResolveGrid(input, grid, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  const bool adaptive = this->GridType == ADAPTIVE_GRID;
-  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
-  if (adaptive)
-  {
-    if (this->Mode == CONSERVATIVE || this->FuseAxes)
-    {
-      vtkErrorMacro("The adaptive grid supports surface and solid mode on one slicing axis; "
-        << (this->FuseAxes ? "FuseAxes" : "conservative mode") << " needs the uniform grid.");
-      return 0;
-    }
-    if ((this->ColumnNear == nullptr) != (this->ColumnFar == nullptr))
-    {
-      vtkErrorMacro("SetColumnRanges needs both the near and the far depths.");
-      return 0;
-    }
-    if (this->ColumnNear)
-    {
-      if (this->ColumnNear->GetNumberOfTuples() != numColumns ||
-        this->ColumnFar->GetNumberOfTuples() != numColumns ||
-        this->ColumnNear->GetNumberOfComponents() != 1 ||
-        this->ColumnFar->GetNumberOfComponents() != 1)
-      {
-        vtkErrorMacro("The column ranges must have one value per column ("
-          << grid.NU() << " x " << grid.NV() << " = " << numColumns << "), got "
-          << this->ColumnNear->GetNumberOfTuples() << " and "
-          << this->ColumnFar->GetNumberOfTuples() << ".");
-        return 0;
-      }
-      for (vtkIdType c = 0; c < numColumns; ++c)
-      {
-        const double n = this->ColumnNear->GetTuple1(c), f = this->ColumnFar->GetTuple1(c);
-        if (!std::isfinite(n) || !std::isfinite(f) || n > f)
-        {
-          vtkErrorMacro("Column range " << c << " is [" << n << ", " << f
-                                        << "]: ranges must be finite with near <= far.");
-          return 0;
-        }
-      }
-    }
-  }
-  const double voxels = static_cast<double>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2];
-  if (voxels > static_cast<double>(std::numeric_limits<vtkIdType>::max()) ||
-    std::max({ grid.Dims[0], grid.Dims[1], grid.Dims[2] }) >= std::numeric_limits<int>::max() / 2)
-  {
-    vtkErrorMacro("Dimensions (" << grid.Dims[0] << ", " << grid.Dims[1] << ", " << grid.Dims[2]
-                                 << ") are too large to index.");
-    return 0;
-  }
-  const double needed = static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0) +
-    4.0 * grid.NumberOfPlaneWords() +
-    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0) +
-    (adaptive && this->GenerateAdaptiveGrid ? 12.0 * grid.NumberOfVoxels() : 0.0);
-  vtksys::SystemInformation system;
-  system.RunMemoryCheck();
-  double available = 1024.0 * 1024.0 * static_cast<double>(system.GetAvailablePhysicalMemory());
-  if (!(available > 0.0))
-  {
-    available = 1024.0 * 1024.0 * static_cast<double>(system.GetTotalPhysicalMemory());
-  }
-  if (needed > available)
-  {
-    vtkErrorMacro("Dimensions (" << grid.Dims[0] << ", " << grid.Dims[1] << ", " << grid.Dims[2]
-                                 << ") need " << needed / (1 << 20) << " MiB but only "
-                                 << available / (1 << 20) << " MiB of memory are available.");
-    return 0;
-  }
-  std::copy(grid.Bounds, grid.Bounds + 6, this->GridBounds);
-  if (points && points->GetNumberOfPoints() > 0)
-  {
-    double inputBounds[6];
-    points->GetBounds(inputBounds);
-    for (int a = 0; a < 3; ++a)
-    {
-      if (inputBounds[2 * a] > grid.Bounds[2 * a + 1] || inputBounds[2 * a + 1] < grid.Bounds[2 * a])
-      {
-        vtkWarningMacro("The grid's bounds miss the input on " << "xyz"[a] << ": the input spans ["
-                          << inputBounds[2 * a] << ", " << inputBounds[2 * a + 1]
-                          << "], the grid [" << grid.Bounds[2 * a] << ", "
-                          << grid.Bounds[2 * a + 1] << "]; the volume is empty.");
-        break;
-      }
-    }
-  }
-
-  // Triangulate: triangles as they are, other polygons and strips through
-  // vtkTriangleFilter; lines and vertices are not surfaces.
-  if (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0)
-  {
-    vtkWarningMacro("Ignoring " << input->GetNumberOfLines() << " lines and "
-                                << input->GetNumberOfVerts() << " vertices: only polygons and "
-                                << "strips are voxelized.");
-  }
-  vtkSmartPointer<vtkPolyData> surface = input;
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
   {
@@ -437,45 +324,54 @@ int vtkSlicemapVoxelizerBase::RequestData(
       onlyTriangles = polys->GetCellSize(c) == 3;
     }
   }
-  if (!onlyTriangles)
+  if (onlyTriangles)
   {
-    vtkNew<vtkPolyData> shallow;
-    shallow->SetPoints(input->GetPoints());
-    shallow->SetPolys(input->GetPolys());
-    shallow->SetStrips(input->GetStrips());
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(shallow);
-    triangulate->PassLinesOff();
-    triangulate->PassVertsOff();
-    triangulate->Update();
-    surface = triangulate->GetOutput();
+    return input;
   }
-  std::vector<vtkIdType> triangles;
-  const vtkIdType numPoints = surface->GetNumberOfPoints();
-  if (vtkCellArray* polys = surface->GetPolys())
+  vtkNew<vtkPolyData> shallow;
+  shallow->SetPoints(input->GetPoints());
+  shallow->SetPolys(input->GetPolys());
+  shallow->SetStrips(input->GetStrips());
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(shallow);
+  triangulate->PassLinesOff();
+  triangulate->PassVertsOff();
+  triangulate->Update();
+  return triangulate->GetOutput();
+}
+
+// A field-data array of per-column depths.
+void DepthArray(const char* name, const std::vector<double>& depths, vtkDoubleArray* array)
+{
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(depths.size()));
+  std::copy(depths.begin(), depths.end(), array->GetPointer(0));
+}
+}
+
+int vtkSlicemapVoxelizerBase::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const double start = vtkTimerLog::GetUniversalTime();
+  this->ResetStatistics();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData::GetData(outputVector, 0)->Initialize();
+  vtkImageData::GetData(outputVector, 1)->Initialize();
+  if (vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2))
   {
-    triangles.reserve(3 * polys->GetNumberOfCells());
-    auto iter = vtk::TakeSmartPointer(polys->NewIterator());
-    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
-    {
-      vtkIdType npts;
-      const vtkIdType* ids;
-      iter->GetCurrentCell(npts, ids);
-      if (npts != 3)
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= numPoints)
-        {
-          vtkErrorMacro("Cell " << iter->GetCurrentCellId() << " refers to point " << ids[k]
-                                << " but the input has " << numPoints << " points.");
-          return 0;
-        }
-        triangles.push_back(ids[k]);
-      }
-    }
+    adaptiveOutput->Initialize();
+  }
+  if (!input)
+  {
+    vtkErrorMacro("The input is not a vtkPolyData.");
+    return 0;
+  }
+  vtkSlicemapGrid grid;
+  vtkSmartPointer<vtkPolyData> surface;
+  std::vector<vtkIdType> triangles;
+  if (!this->ValidateInput(input, grid) || !this->ExtractTriangles(input, surface, triangles))
+  {
+    return 0;
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
@@ -498,39 +394,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
     vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
   }
   std::vector<double> nearDepths, farDepths;
-  if (adaptive)
-  {
-    const double inf = std::numeric_limits<double>::infinity();
-    nearDepths.assign(numColumns, inf);
-    farDepths.assign(numColumns, -inf);
-    const bool given = this->ColumnNear != nullptr;
-    if (given)
-    {
-      for (vtkIdType c = 0; c < numColumns; ++c)
-      {
-        nearDepths[c] = this->ColumnNear->GetTuple1(c);
-        farDepths[c] = this->ColumnFar->GetTuple1(c);
-      }
-    }
-    if (this->NumberOfTriangles > 0 &&
-      !this->ComputeAdaptiveSlicemap(surface->GetPoints(), triangles, grid, !given,
-        nearDepths.data(), farDepths.data(), words))
-    {
-      return 0;
-    }
-    // columns no triangle crosses span the grid
-    const double lower = grid.Bounds[2 * grid.Axis], upper = grid.Bounds[2 * grid.Axis + 1];
-    for (vtkIdType c = 0; c < numColumns; ++c)
-    {
-      if (!(nearDepths[c] <= farDepths[c]))
-      {
-        nearDepths[c] = lower;
-        farDepths[c] = upper;
-      }
-    }
-  }
-  else if (this->NumberOfTriangles > 0 &&
-    !this->ComputeFusedSlicemap(surface->GetPoints(), triangles, grid, words))
+  if (!this->ComputePlanes(surface->GetPoints(), triangles, grid, words, nearDepths, farDepths))
   {
     return 0;
   }
@@ -538,43 +402,277 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->UpdateProgress(0.8);
 
   const double unpackStart = vtkTimerLog::GetUniversalTime();
-  const vtkIdType numWords = grid.NumberOfPlaneWords();
+  this->ComputeStatistics(grid, words, nearDepths, farDepths);
+  this->FillOutputs(grid, planes, nearDepths, farDepths, outputVector);
+  const double end = vtkTimerLog::GetUniversalTime();
+  this->AddStage("unpack", end - unpackStart);
+  this->AddStage("voxelize", end - start - this->ExcludedSeconds);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSlicemapVoxelizerBase::ResetStatistics()
+{
+  this->Stages.clear();
+  this->ExcludedSeconds = 0.0;
+  this->NumberOfTriangles = 0;
+  this->NumberOfOccupiedVoxels = 0;
+  this->SolidVolume = -1.0;
+  this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
+}
+
+bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
+{
+  // Refuse bad input before allocating anything.
+  vtkPoints* points = input->GetPoints();
+  if (points && points->GetNumberOfPoints() > 0 && !AllFinite(points))
   {
-    std::atomic<vtkIdType> occupied(0);
-    vtkSMPTools::For(0, numWords, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType count = 0;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        count += __builtin_popcount(words[i]);
-      }
-      occupied += count;
-    });
-    this->NumberOfOccupiedVoxels = occupied;
+    vtkErrorMacro("The input has NaN or infinite point coordinates.");
+    return false;
   }
-  if (this->Mode == SOLID)
+  std::string error;
+  if (!this->ResolveGrid(input, grid, error))
   {
-    const double area = grid.Spacing(grid.AxisU()) * grid.Spacing(grid.AxisV());
-    if (adaptive)
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
+  {
+    return false;
+  }
+  if (!this->ValidateGridSize(grid))
+  {
+    return false;
+  }
+  std::copy(grid.Bounds, grid.Bounds + 6, this->GridBounds);
+  if (points && points->GetNumberOfPoints() > 0)
+  {
+    this->WarnIfGridMissesInput(points, grid);
+  }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
+{
+  if (this->Mode == CONSERVATIVE || this->FuseAxes)
+  {
+    vtkErrorMacro("The adaptive grid supports surface and solid mode on one slicing axis; "
+      << (this->FuseAxes ? "FuseAxes" : "conservative mode") << " needs the uniform grid.");
+    return false;
+  }
+  if ((this->ColumnNear == nullptr) != (this->ColumnFar == nullptr))
+  {
+    vtkErrorMacro("SetColumnRanges needs both the near and the far depths.");
+    return false;
+  }
+  if (!this->ColumnNear)
+  {
+    return true;
+  }
+  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
+  if (this->ColumnNear->GetNumberOfTuples() != numColumns ||
+    this->ColumnFar->GetNumberOfTuples() != numColumns ||
+    this->ColumnNear->GetNumberOfComponents() != 1 || this->ColumnFar->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The column ranges must have one value per column ("
+      << grid.NU() << " x " << grid.NV() << " = " << numColumns << "), got "
+      << this->ColumnNear->GetNumberOfTuples() << " and " << this->ColumnFar->GetNumberOfTuples()
+      << ".");
+    return false;
+  }
+  for (vtkIdType c = 0; c < numColumns; ++c)
+  {
+    const double n = this->ColumnNear->GetTuple1(c), f = this->ColumnFar->GetTuple1(c);
+    if (!std::isfinite(n) || !std::isfinite(f) || n > f)
     {
-      // each column: its solid slices times its own slice thickness
-      const vtkIdType wordsPerColumn = grid.WordsPerColumn();
-      double sum = 0.0;
-      for (vtkIdType c = 0; c < numColumns; ++c)
-      {
-        vtkIdType count = 0;
-        for (vtkIdType w = 0; w < wordsPerColumn; ++w)
-        {
-          count += __builtin_popcount(words[w * numColumns + c]);
-        }
-        sum += count * (farDepths[c] - nearDepths[c]);
-      }
-      this->SolidVolume = area * sum / grid.NS();
-    }
-    else
-    {
-      this->SolidVolume = area * grid.Spacing(grid.Axis) * this->NumberOfOccupiedVoxels;
+      vtkErrorMacro("Column range " << c << " is [" << n << ", " << f
+                                    << "]: ranges must be finite with near <= far.");
+      return false;
     }
   }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
+{
+  const double voxels = static_cast<double>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2];
+  if (voxels > static_cast<double>(std::numeric_limits<vtkIdType>::max()) ||
+    std::max({ grid.Dims[0], grid.Dims[1], grid.Dims[2] }) >= std::numeric_limits<int>::max() / 2)
+  {
+    vtkErrorMacro("Dimensions (" << grid.Dims[0] << ", " << grid.Dims[1] << ", " << grid.Dims[2]
+                                 << ") are too large to index.");
+    return false;
+  }
+  const bool adaptive = this->GridType == ADAPTIVE_GRID;
+  const double needed = static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0) +
+    4.0 * grid.NumberOfPlaneWords() +
+    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0) +
+    (adaptive && this->GenerateAdaptiveGrid ? 12.0 * grid.NumberOfVoxels() : 0.0);
+  vtksys::SystemInformation system;
+  system.RunMemoryCheck();
+  double available = 1024.0 * 1024.0 * static_cast<double>(system.GetAvailablePhysicalMemory());
+  if (!(available > 0.0))
+  {
+    available = 1024.0 * 1024.0 * static_cast<double>(system.GetTotalPhysicalMemory());
+  }
+  if (needed > available)
+  {
+    vtkErrorMacro("Dimensions (" << grid.Dims[0] << ", " << grid.Dims[1] << ", " << grid.Dims[2]
+                                 << ") need " << needed / (1 << 20) << " MiB but only "
+                                 << available / (1 << 20) << " MiB of memory are available.");
+    return false;
+  }
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid)
+{
+  double inputBounds[6];
+  points->GetBounds(inputBounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (inputBounds[2 * a] > grid.Bounds[2 * a + 1] || inputBounds[2 * a + 1] < grid.Bounds[2 * a])
+    {
+      vtkWarningMacro("The grid's bounds miss the input on " << "xyz"[a] << ": the input spans ["
+                        << inputBounds[2 * a] << ", " << inputBounds[2 * a + 1] << "], the grid ["
+                        << grid.Bounds[2 * a] << ", " << grid.Bounds[2 * a + 1]
+                        << "]; the volume is empty.");
+      return;
+    }
+  }
+}
+
+bool vtkSlicemapVoxelizerBase::ExtractTriangles(
+  vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles)
+{
+  // Triangulate: triangles as they are, other polygons and strips through
+  // vtkTriangleFilter; lines and vertices are not surfaces.
+  if (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0)
+  {
+    vtkWarningMacro("Ignoring " << input->GetNumberOfLines() << " lines and "
+                                << input->GetNumberOfVerts() << " vertices: only polygons and "
+                                << "strips are voxelized.");
+  }
+  surface = Triangulated(input);
+  const vtkIdType numPoints = surface->GetNumberOfPoints();
+  vtkCellArray* polys = surface->GetPolys();
+  if (!polys)
+  {
+    return true;
+  }
+  triangles.reserve(3 * polys->GetNumberOfCells());
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(npts, ids);
+    if (npts != 3)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= numPoints)
+      {
+        vtkErrorMacro("Cell " << iter->GetCurrentCellId() << " refers to point " << ids[k]
+                              << " but the input has " << numPoints << " points.");
+        return false;
+      }
+      triangles.push_back(ids[k]);
+    }
+  }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* words,
+  std::vector<double>& nearDepths, std::vector<double>& farDepths)
+{
+  const bool hasTriangles = !triangles.empty();
+  if (this->GridType != ADAPTIVE_GRID)
+  {
+    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, words);
+  }
+  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
+  const double inf = std::numeric_limits<double>::infinity();
+  nearDepths.assign(numColumns, inf);
+  farDepths.assign(numColumns, -inf);
+  const bool given = this->ColumnNear != nullptr;
+  if (given)
+  {
+    for (vtkIdType c = 0; c < numColumns; ++c)
+    {
+      nearDepths[c] = this->ColumnNear->GetTuple1(c);
+      farDepths[c] = this->ColumnFar->GetTuple1(c);
+    }
+  }
+  if (hasTriangles &&
+    !this->ComputeAdaptiveSlicemap(
+      points, triangles, grid, !given, nearDepths.data(), farDepths.data(), words))
+  {
+    return false;
+  }
+  // columns no triangle crosses span the grid
+  const double lower = grid.Bounds[2 * grid.Axis], upper = grid.Bounds[2 * grid.Axis + 1];
+  for (vtkIdType c = 0; c < numColumns; ++c)
+  {
+    if (!(nearDepths[c] <= farDepths[c]))
+    {
+      nearDepths[c] = lower;
+      farDepths[c] = upper;
+    }
+  }
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
+  const uint32_t* words, const std::vector<double>& nearDepths,
+  const std::vector<double>& farDepths)
+{
+  std::atomic<vtkIdType> occupied(0);
+  vtkSMPTools::For(0, grid.NumberOfPlaneWords(), [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType count = 0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      count += __builtin_popcount(words[i]);
+    }
+    occupied += count;
+  });
+  this->NumberOfOccupiedVoxels = occupied;
+  if (this->Mode != SOLID)
+  {
+    return;
+  }
+  const double area = grid.Spacing(grid.AxisU()) * grid.Spacing(grid.AxisV());
+  if (this->GridType != ADAPTIVE_GRID)
+  {
+    this->SolidVolume = area * grid.Spacing(grid.Axis) * this->NumberOfOccupiedVoxels;
+    return;
+  }
+  // each column: its solid slices times its own slice thickness
+  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
+  const vtkIdType wordsPerColumn = grid.WordsPerColumn();
+  double sum = 0.0;
+  for (vtkIdType c = 0; c < numColumns; ++c)
+  {
+    vtkIdType count = 0;
+    for (vtkIdType w = 0; w < wordsPerColumn; ++w)
+    {
+      count += __builtin_popcount(words[w * numColumns + c]);
+    }
+    sum += count * (farDepths[c] - nearDepths[c]);
+  }
+  this->SolidVolume = area * sum / grid.NS();
+}
+
+void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
+  vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
+  const std::vector<double>& farDepths, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
+  vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
   int extent[6];
   double origin[3], spacing[3];
   grid.GetImageGeometry(extent, origin, spacing);
@@ -589,32 +687,29 @@ int vtkSlicemapVoxelizerBase::RequestData(
     vtkNew<vtkUnsignedCharArray> occupancy;
     occupancy->SetName("Occupancy");
     occupancy->SetNumberOfValues(grid.NumberOfVoxels());
-    grid.Unpack(words, occupancy->GetPointer(0));
+    grid.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }
+  const bool adaptive = this->GridType == ADAPTIVE_GRID;
   vtkNew<vtkDoubleArray> nearArray, farArray;
   if (adaptive)
   {
-    nearArray->SetName("ColumnNear");
-    farArray->SetName("ColumnFar");
-    nearArray->SetNumberOfValues(numColumns);
-    farArray->SetNumberOfValues(numColumns);
-    std::copy(nearDepths.begin(), nearDepths.end(), nearArray->GetPointer(0));
-    std::copy(farDepths.begin(), farDepths.end(), farArray->GetPointer(0));
+    DepthArray("ColumnNear", nearDepths, nearArray);
+    DepthArray("ColumnFar", farDepths, farArray);
     output->GetFieldData()->AddArray(nearArray);
     output->GetFieldData()->AddArray(farArray);
     if (this->GenerateAdaptiveGrid && adaptiveOutput)
     {
-      this->BuildAdaptiveGrid(grid, nearDepths, farDepths,
-        output->GetPointData()->GetScalars(), adaptiveOutput);
+      this->BuildAdaptiveGrid(
+        grid, nearDepths, farDepths, output->GetPointData()->GetScalars(), adaptiveOutput);
       adaptiveOutput->GetFieldData()->AddArray(nearArray);
       adaptiveOutput->GetFieldData()->AddArray(farArray);
     }
   }
   if (this->GeneratePackedSlicemap)
   {
-    packedOutput->SetExtent(0, grid.NU() - 1, 0, grid.NV() - 1, 0,
-      static_cast<int>(grid.WordsPerColumn()) - 1);
+    packedOutput->SetExtent(
+      0, grid.NU() - 1, 0, grid.NV() - 1, 0, static_cast<int>(grid.WordsPerColumn()) - 1);
     packedOutput->GetPointData()->SetScalars(planes);
     vtkNew<vtkIntArray> axis;
     axis->SetName("SlicingAxis");
@@ -626,11 +721,6 @@ int vtkSlicemapVoxelizerBase::RequestData(
       packedOutput->GetFieldData()->AddArray(farArray);
     }
   }
-  const double end = vtkTimerLog::GetUniversalTime();
-  this->AddStage("unpack", end - unpackStart);
-  this->AddStage("voxelize", end - start - this->ExcludedSeconds);
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,

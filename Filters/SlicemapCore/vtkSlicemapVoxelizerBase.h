@@ -74,6 +74,7 @@ class vtkPoints;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
+class vtkUnsignedIntArray;
 
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
 {
@@ -361,6 +362,37 @@ protected:
   double ExcludedSeconds = 0;
 
 private:
+  ///@{
+  /**
+   * RequestData's phases, in order. The checks report their error and return
+   * false before anything is allocated.
+   */
+  void ResetStatistics();
+  bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
+  bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
+  bool ValidateGridSize(const vtkSlicemapGrid& grid);
+  void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
+  bool ExtractTriangles(
+    vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
+  bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, uint32_t* words, std::vector<double>& nearDepths,
+    std::vector<double>& farDepths);
+  void ComputeStatistics(const vtkSlicemapGrid& grid, const uint32_t* words,
+    const std::vector<double>& nearDepths, const std::vector<double>& farDepths);
+  void FillOutputs(const vtkSlicemapGrid& grid, vtkUnsignedIntArray* planes,
+    const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
+    vtkInformationVector* outputVector);
+  ///@}
+
+  ///@{
+  /**
+   * ResolveGrid's phases: the options alone (`userBounds` when ModelBounds
+   * are given on every axis), then the input's bounds grown by BoundsPadding.
+   */
+  bool CheckGridOptions(bool& userBounds, std::string& error) const;
+  bool PadInputBounds(vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error) const;
+  ///@}
+
   vtkSlicemapVoxelizerBase(const vtkSlicemapVoxelizerBase&) = delete;
   void operator=(const vtkSlicemapVoxelizerBase&) = delete;
 };
