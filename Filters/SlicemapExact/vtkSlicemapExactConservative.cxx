@@ -24,25 +24,129 @@ void Range(const std::vector<double>& faces, double lo, double hi, int& first, i
   last = static_cast<int>(std::upper_bound(faces.begin(), faces.end(), hi) - faces.begin()) - 1;
   last = std::min(last, n - 1);
 }
+
+// A triangle, or the segment or point it degenerates to, against boxes.
+struct Shape
+{
+  explicit Shape(const std::array<Point3, 3>& p)
+    : Degenerate(CGAL::collinear(p[0], p[1], p[2]))
+    , Triangle(p[0], p[1], p[2])
+    , PMin(*std::min_element(p.begin(), p.end()))
+    , PMax(*std::max_element(p.begin(), p.end()))
+  {
+  }
+
+  bool Touches(const Box& box) const
+  {
+    if (!this->Degenerate)
+    {
+      return CGAL::do_intersect(this->Triangle, box);
+    }
+    if (this->PMin == this->PMax)
+    {
+      return CGAL::do_intersect(this->PMin, box);
+    }
+    return CGAL::do_intersect(Kernel::Segment_3(this->PMin, this->PMax), box);
+  }
+
+  bool Degenerate;
+  Kernel::Triangle_3 Triangle;
+  Point3 PMin, PMax;
+};
+
+// The grid's voxel faces and word planes, and the marking of one triangle.
+struct ConservativeMarker
+{
+  ConservativeMarker(const vtkSlicemapGrid& grid, uint32_t* planes)
+    : AU(grid.AxisU())
+    , AV(grid.AxisV())
+    , AA(grid.Axis)
+    , NU(grid.NU())
+    , NV(grid.NV())
+    , Planes(planes)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Faces[a].resize(grid.Dims[a] + 1);
+      const double s = grid.Spacing(a);
+      for (int k = 0; k <= grid.Dims[a]; ++k)
+      {
+        this->Faces[a][k] = grid.Bounds[2 * a] + k * s;
+      }
+    }
+  }
+
+  // The closed box from the faces i to the faces j.
+  Box VoxelBox(const int i[3], const int j[3]) const
+  {
+    return Box(Point3(this->Faces[0][i[0]], this->Faces[1][i[1]], this->Faces[2][i[2]]),
+      Point3(this->Faces[0][j[0]], this->Faces[1][j[1]], this->Faces[2][j[2]]));
+  }
+
+  // OR the voxels that triangle `p` (bounding box lo, hi) touches.
+  void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3]) const
+  {
+    int first[3], last[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      Range(this->Faces[a], lo[a], hi[a], first[a], last[a]);
+      if (first[a] > last[a])
+      {
+        return;
+      }
+    }
+    const Shape shape(p);
+    for (int u = first[this->AU]; u <= last[this->AU]; ++u)
+    {
+      for (int v = first[this->AV]; v <= last[this->AV]; ++v)
+      {
+        this->MarkColumn(shape, u, v, first[this->AA], last[this->AA]);
+      }
+    }
+  }
+
+  // Column (u, v), slices [first, last] of the triangle's bounding box.
+  void MarkColumn(const Shape& shape, int u, int v, int first, int last) const
+  {
+    int i0[3], i1[3];
+    i0[this->AU] = u, i1[this->AU] = u + 1;
+    i0[this->AV] = v, i1[this->AV] = v + 1;
+    i0[this->AA] = first, i1[this->AA] = last + 1;
+    if (!shape.Touches(this->VoxelBox(i0, i1)))
+    {
+      return; // the column's prism is missed
+    }
+    // a convex set meets a column in one interval of slices
+    bool inside = false;
+    for (int s = first; s <= last; ++s)
+    {
+      i0[this->AA] = s, i1[this->AA] = s + 1;
+      if (shape.Touches(this->VoxelBox(i0, i1)))
+      {
+        inside = true;
+        uint32_t* word =
+          this->Planes + (static_cast<vtkIdType>(s >> 5) * this->NV + v) * this->NU + u;
+        __atomic_fetch_or(word, 1u << (s & 31), __ATOMIC_RELAXED);
+      }
+      else if (inside)
+      {
+        break;
+      }
+    }
+  }
+
+  std::vector<double> Faces[3];
+  int AU, AV, AA;
+  vtkIdType NU, NV;
+  uint32_t* Planes;
+};
 }
 
 void vtkSlicemapExactConservative::Compute(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
 {
-  std::vector<double> faces[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    faces[a].resize(grid.Dims[a] + 1);
-    const double s = grid.Spacing(a);
-    for (int k = 0; k <= grid.Dims[a]; ++k)
-    {
-      faces[a][k] = grid.Bounds[2 * a] + k * s;
-    }
-  }
-  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
-  const vtkIdType nu = grid.NU(), nv = grid.NV();
+  const ConservativeMarker marker(grid, planes);
   const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
-
   vtkSMPTools::For(0, ntri, 256, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -59,67 +163,7 @@ void vtkSlicemapExactConservative::Compute(vtkPoints* points,
           hi[a] = k == 0 ? x[a] : std::max(hi[a], x[a]);
         }
       }
-      int first[3], last[3];
-      bool empty = false;
-      for (int a = 0; a < 3; ++a)
-      {
-        Range(faces[a], lo[a], hi[a], first[a], last[a]);
-        empty = empty || first[a] > last[a];
-      }
-      if (empty)
-      {
-        continue;
-      }
-      // The triangle, or the segment or point it degenerates to.
-      const bool degenerate = CGAL::collinear(p[0], p[1], p[2]);
-      const Kernel::Triangle_3 triangle(p[0], p[1], p[2]);
-      const Point3 pmin = *std::min_element(p.begin(), p.end());
-      const Point3 pmax = *std::max_element(p.begin(), p.end());
-      auto touches = [&](const Box& box) {
-        if (!degenerate)
-        {
-          return CGAL::do_intersect(triangle, box);
-        }
-        if (pmin == pmax)
-        {
-          return CGAL::do_intersect(pmin, box);
-        }
-        return CGAL::do_intersect(Kernel::Segment_3(pmin, pmax), box);
-      };
-      auto box = [&](const int i[3], const int j[3]) {
-        return Box(Point3(faces[0][i[0]], faces[1][i[1]], faces[2][i[2]]),
-          Point3(faces[0][j[0]], faces[1][j[1]], faces[2][j[2]]));
-      };
-      int i0[3], i1[3];
-      for (int u = first[au]; u <= last[au]; ++u)
-      {
-        for (int v = first[av]; v <= last[av]; ++v)
-        {
-          i0[au] = u, i1[au] = u + 1;
-          i0[av] = v, i1[av] = v + 1;
-          i0[aa] = first[aa], i1[aa] = last[aa] + 1;
-          if (!touches(box(i0, i1)))
-          {
-            continue; // the column's prism is missed
-          }
-          // a convex set meets a column in one interval of slices
-          bool inside = false;
-          for (int s = first[aa]; s <= last[aa]; ++s)
-          {
-            i0[aa] = s, i1[aa] = s + 1;
-            if (touches(box(i0, i1)))
-            {
-              inside = true;
-              uint32_t* word = planes + (static_cast<vtkIdType>(s >> 5) * nv + v) * nu + u;
-              __atomic_fetch_or(word, 1u << (s & 31), __ATOMIC_RELAXED);
-            }
-            else if (inside)
-            {
-              break;
-            }
-          }
-        }
-      }
+      marker.Mark(p, lo, hi);
     }
   });
 }

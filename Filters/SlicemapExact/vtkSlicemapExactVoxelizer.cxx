@@ -123,6 +123,57 @@ struct ParityVoxelizer
   mutable std::vector<vtkIdType> OddColumns; // solid: per row, columns of odd total parity
   std::atomic<bool> BadId{ false };
 
+  // The grid's columns and positions along them (faces for surface, centers
+  // for solid), in the permuted (u, v, axis) frame.
+  void SetGrid(const vtkSlicemapGrid& grid, bool solid, uint32_t* planes)
+  {
+    const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
+    this->NU = grid.NU();
+    this->NV = grid.NV();
+    this->NS = grid.NS();
+    this->Solid = solid;
+    this->Planes = planes;
+    if (this->Solid)
+    {
+      this->Beyond.assign(static_cast<size_t>(this->NU) * this->NV, 0);
+      this->OddColumns.assign(this->NV, 0);
+    }
+    this->OriginU = grid.Bounds[2 * au];
+    this->OriginV = grid.Bounds[2 * av];
+    this->SpacingU = grid.Spacing(au);
+    this->SpacingV = grid.Spacing(av);
+    this->CU.resize(this->NU);
+    for (int u = 0; u < this->NU; ++u)
+    {
+      this->CU[u] = grid.Center(au, u);
+    }
+    this->CV.resize(this->NV);
+    for (int v = 0; v < this->NV; ++v)
+    {
+      this->CV[v] = grid.Center(av, v);
+    }
+    const double s = grid.Spacing(aa);
+    this->PosSpacing = s;
+    if (this->Solid)
+    {
+      this->Pos.resize(this->NS);
+      for (int k = 0; k < this->NS; ++k)
+      {
+        this->Pos[k] = grid.Center(aa, k);
+      }
+      this->PosOrigin = grid.Bounds[2 * aa] + 0.5 * s;
+    }
+    else
+    {
+      this->Pos.resize(this->NS + 1);
+      for (int k = 0; k <= this->NS; ++k)
+      {
+        this->Pos[k] = grid.Bounds[2 * aa] + k * s;
+      }
+      this->PosOrigin = grid.Bounds[2 * aa];
+    }
+  }
+
   Point3 Vertex(vtkIdType id) const
   {
     const double* x = this->P->data() + 3 * id;
@@ -273,110 +324,124 @@ struct ParityVoxelizer
   // Pass 2: crossings of the triangles of bands [begin, end).
   void Crossings(vtkIdType begin, vtkIdType end) const
   {
-    const vtkIdType* ids = this->Tris->data();
-    const int n = static_cast<int>(this->Pos.size());
     for (vtkIdType band = begin; band < end; ++band)
     {
       const int rowBegin = static_cast<int>(band) * this->RowsPerBand;
       const int rowEnd = std::min(this->NV, rowBegin + this->RowsPerBand) - 1;
       for (vtkIdType k = this->BandOffsets[band]; k < this->BandOffsets[band + 1]; ++k)
       {
-        const vtkIdType t = this->BandTriangles[k];
-        const TriangleInfo& info = this->Info[t];
-        const int o = info.Orientation;
-        const Point3 a = this->Vertex(ids[3 * t]);
-        const Point3 b = this->Vertex(ids[3 * t + 1]);
-        const Point3 c = this->Vertex(ids[3 * t + 2]);
-        const Point2 a2(a.x(), a.y()), b2(b.x(), b.y()), c2(c.x(), c.y());
-        // Plane normal, for the floating-point guess of the crossing depth only.
-        const double e1[3] = { b.x() - a.x(), b.y() - a.y(), b.z() - a.z() };
-        const double e2[3] = { c.x() - a.x(), c.y() - a.y(), c.z() - a.z() };
-        const double nx = e1[1] * e2[2] - e1[2] * e2[1];
-        const double ny = e1[2] * e2[0] - e1[0] * e2[2];
-        const double nz = e1[0] * e2[1] - e1[1] * e2[0];
-        const int v0 = std::max(info.V0, rowBegin), v1 = std::min(info.V1, rowEnd);
-        for (int v = v0; v <= v1; ++v)
-        {
-          const double vc = this->CV[v];
-          for (int u = info.U0; u <= info.U1; ++u)
-          {
-            const double uc = this->CU[u];
-            const Point2 p(uc, vc);
-            if (PerturbedSide(a2, b2, p) != o || PerturbedSide(b2, c2, p) != o ||
-              PerturbedSide(c2, a2, p) != o)
-            {
-              continue;
-            }
-            // Seed: the count of positions <= the (rounded) depth.
-            const double d = a.z() - (nx * (uc - a.x()) + ny * (vc - a.y())) / nz;
-            const vtkIdType column = static_cast<vtkIdType>(v) * this->NU + u;
-            if (this->RangesOnly)
-            {
-              this->Near[column] = std::min(this->Near[column], d);
-              this->Far[column] = std::max(this->Far[column], d);
-              continue;
-            }
-            double origin = this->PosOrigin, spacing = this->PosSpacing;
-            if (this->Adaptive)
-            {
-              spacing = (this->Far[column] - this->Near[column]) / this->NS;
-              origin = this->Near[column] + (this->Solid ? 0.5 * spacing : 0.0);
-            }
-            double g = std::floor((d - origin) / spacing) + 1;
-            int guess = n / 2;
-            if (std::isfinite(g))
-            {
-              guess = static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), g)));
-            }
-            // Beyond the crossing, orientation_3 has the sign of the projection.
-            int count;
-            if (this->Adaptive)
-            {
-              const double base = this->Near[column];
-              const double step = (this->Far[column] - base) / this->NS;
-              const double offset = this->Solid ? 0.5 : 0.0;
-              count = this->CountAtOrBelow(a, b, c, o, uc, vc, guess, n,
-                [&](int j) { return base + (j + offset) * step; });
-              if (!this->Solid)
-              {
-                // every crossing of the column lies in [near, far]: the first
-                // and last slices are closed
-                count = std::max(1, std::min(this->NS, count));
-              }
-            }
-            else
-            {
-              const double* pos = this->Pos.data();
-              count = this->CountAtOrBelow(
-                a, b, c, o, uc, vc, guess, n, [pos](int j) { return pos[j]; });
-            }
-            int slice;
-            if (this->Solid)
-            {
-              slice = count; // first center strictly beyond the crossing
-              if (slice >= this->NS)
-              {
-                this->Beyond[static_cast<vtkIdType>(v) * this->NU + u] ^= 1;
-                continue;
-              }
-              uint32_t& word =
-                this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
-              word ^= 1u << (slice & 31);
-            }
-            else
-            {
-              slice = count - 1; // faces[slice] <= d < faces[slice + 1]
-              if (slice < 0 || slice >= this->NS)
-              {
-                continue;
-              }
-              uint32_t& word =
-                this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
-              word |= 1u << (slice & 31);
-            }
-          }
-        }
+        this->TriangleCrossings(this->BandTriangles[k], rowBegin, rowEnd);
       }
+    }
+  }
+
+  // The crossings of triangle t with the columns of rows [rowBegin, rowEnd]
+  // that it covers (point-in-triangle by the perturbed tie rule).
+  void TriangleCrossings(vtkIdType t, int rowBegin, int rowEnd) const
+  {
+    const vtkIdType* ids = this->Tris->data();
+    const TriangleInfo& info = this->Info[t];
+    const int o = info.Orientation;
+    const Point3 a = this->Vertex(ids[3 * t]);
+    const Point3 b = this->Vertex(ids[3 * t + 1]);
+    const Point3 c = this->Vertex(ids[3 * t + 2]);
+    const Point2 a2(a.x(), a.y()), b2(b.x(), b.y()), c2(c.x(), c.y());
+    // Plane normal, for the floating-point guess of the crossing depth only.
+    const double e1[3] = { b.x() - a.x(), b.y() - a.y(), b.z() - a.z() };
+    const double e2[3] = { c.x() - a.x(), c.y() - a.y(), c.z() - a.z() };
+    const double nx = e1[1] * e2[2] - e1[2] * e2[1];
+    const double ny = e1[2] * e2[0] - e1[0] * e2[2];
+    const double nz = e1[0] * e2[1] - e1[1] * e2[0];
+    const int v0 = std::max(info.V0, rowBegin), v1 = std::min(info.V1, rowEnd);
+    for (int v = v0; v <= v1; ++v)
+    {
+      const double vc = this->CV[v];
+      for (int u = info.U0; u <= info.U1; ++u)
+      {
+        const double uc = this->CU[u];
+        const Point2 p(uc, vc);
+        if (PerturbedSide(a2, b2, p) != o || PerturbedSide(b2, c2, p) != o ||
+          PerturbedSide(c2, a2, p) != o)
+        {
+          continue;
+        }
+        // Seed: the count of positions <= the (rounded) depth.
+        const double d = a.z() - (nx * (uc - a.x()) + ny * (vc - a.y())) / nz;
+        const vtkIdType column = static_cast<vtkIdType>(v) * this->NU + u;
+        if (this->RangesOnly)
+        {
+          this->Near[column] = std::min(this->Near[column], d);
+          this->Far[column] = std::max(this->Far[column], d);
+          continue;
+        }
+        this->MarkCrossing(u, v, this->CountPositions(a, b, c, o, u, v, d));
+      }
+    }
+  }
+
+  // The number of positions of column (u, v) at or below the crossing of the
+  // plane of (a, b, c) with orientation `o`; `d` is its rounded depth.
+  int CountPositions(
+    const Point3& a, const Point3& b, const Point3& c, int o, int u, int v, double d) const
+  {
+    const int n = static_cast<int>(this->Pos.size());
+    const double uc = this->CU[u], vc = this->CV[v];
+    const vtkIdType column = static_cast<vtkIdType>(v) * this->NU + u;
+    double origin = this->PosOrigin, spacing = this->PosSpacing;
+    if (this->Adaptive)
+    {
+      spacing = (this->Far[column] - this->Near[column]) / this->NS;
+      origin = this->Near[column] + (this->Solid ? 0.5 * spacing : 0.0);
+    }
+    double g = std::floor((d - origin) / spacing) + 1;
+    int guess = n / 2;
+    if (std::isfinite(g))
+    {
+      guess = static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), g)));
+    }
+    // Beyond the crossing, orientation_3 has the sign of the projection.
+    if (!this->Adaptive)
+    {
+      const double* pos = this->Pos.data();
+      return this->CountAtOrBelow(a, b, c, o, uc, vc, guess, n, [pos](int j) { return pos[j]; });
+    }
+    const double base = this->Near[column];
+    const double step = (this->Far[column] - base) / this->NS;
+    const double offset = this->Solid ? 0.5 : 0.0;
+    const int count = this->CountAtOrBelow(
+      a, b, c, o, uc, vc, guess, n, [&](int j) { return base + (j + offset) * step; });
+    // every crossing of the column lies in [near, far]: the first and last
+    // slices are closed
+    return this->Solid ? count : std::max(1, std::min(this->NS, count));
+  }
+
+  // Toggle (solid) or set (surface) the slice of column (u, v) that `count`
+  // positions at or below its crossing give.
+  void MarkCrossing(int u, int v, int count) const
+  {
+    int slice;
+    if (this->Solid)
+    {
+      slice = count; // first center strictly beyond the crossing
+      if (slice >= this->NS)
+      {
+        this->Beyond[static_cast<vtkIdType>(v) * this->NU + u] ^= 1;
+        return;
+      }
+      uint32_t& word =
+        this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
+      word ^= 1u << (slice & 31);
+    }
+    else
+    {
+      slice = count - 1; // faces[slice] <= d < faces[slice + 1]
+      if (slice < 0 || slice >= this->NS)
+      {
+        return;
+      }
+      uint32_t& word =
+        this->Planes[(static_cast<vtkIdType>(slice >> 5) * this->NV + v) * this->NU + u];
+      word |= 1u << (slice & 31);
     }
   }
 
@@ -467,6 +532,88 @@ bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>
     });
   }
   return true;
+}
+
+using Mesh = CGAL::Surface_mesh<Point3>;
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using Traits = CGAL::AABB_traits<Kernel, Primitive>;
+using Tree = CGAL::AABB_tree<Traits>;
+using Side = CGAL::Side_of_triangle_mesh<Mesh, Kernel, CGAL::Default, Tree>;
+
+/**
+ * The points and the non-degenerate triangles as a polygon soup (degenerate
+ * triangles bound no volume; they would only confuse the soup repair). False
+ * when a point id is out of range.
+ */
+bool TriangleSoup(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  std::vector<Point3>& soupPoints, std::vector<std::array<std::size_t, 3>>& soup)
+{
+  const vtkIdType npts = points->GetNumberOfPoints();
+  soupPoints.resize(npts);
+  vtkSMPTools::For(0, npts, [&](vtkIdType b, vtkIdType e) {
+    double x[3];
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      points->GetPoint(i, x);
+      soupPoints[i] = Point3(x[0], x[1], x[2]);
+    }
+  });
+  soup.reserve(triangles.size() / 3);
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    const vtkIdType i0 = triangles[t], i1 = triangles[t + 1], i2 = triangles[t + 2];
+    if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= npts || i1 >= npts || i2 >= npts)
+    {
+      return false;
+    }
+    if (i0 == i1 || i1 == i2 || i2 == i0 ||
+      CGAL::collinear(soupPoints[i0], soupPoints[i1], soupPoints[i2]))
+    {
+      continue;
+    }
+    soup.push_back({ { static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
+      static_cast<std::size_t>(i2) } });
+  }
+  return true;
+}
+
+// Set the voxels of `grid` whose centers `side` puts inside or on the mesh.
+void MarkInsideCenters(const Side& side, const vtkSlicemapGrid& grid, uint32_t* planes)
+{
+  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
+  const int nu = grid.NU(), nv = grid.NV(), ns = grid.NS();
+  std::vector<double> cu(nu), cv(nv), cs(ns);
+  for (int u = 0; u < nu; ++u)
+  {
+    cu[u] = grid.Center(au, u);
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    cv[v] = grid.Center(av, v);
+  }
+  for (int k = 0; k < ns; ++k)
+  {
+    cs[k] = grid.Center(aa, k);
+  }
+  vtkSMPTools::For(0, nv, 1, [&](vtkIdType vb, vtkIdType ve) {
+    double x[3];
+    for (vtkIdType v = vb; v < ve; ++v)
+    {
+      x[av] = cv[v];
+      for (int u = 0; u < nu; ++u)
+      {
+        x[au] = cu[u];
+        for (int k = 0; k < ns; ++k)
+        {
+          x[aa] = cs[k];
+          if (side(Point3(x[0], x[1], x[2])) != CGAL::ON_UNBOUNDED_SIDE)
+          {
+            planes[(static_cast<vtkIdType>(k >> 5) * nv + v) * nu + u] |= 1u << (k & 31);
+          }
+        }
+      }
+    }
+  });
 }
 } // namespace
 
@@ -572,63 +719,16 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   bool adaptive, bool computeRanges, double* nearDepths, double* farDepths)
 {
   double t0 = vtkTimerLog::GetUniversalTime();
-  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
-
   std::vector<double> pts;
-  if (!GatherPoints(points, au, av, aa, pts))
+  if (!GatherPoints(points, grid.AxisU(), grid.AxisV(), grid.Axis, pts))
   {
     vtkErrorMacro("Points must have 3 components.");
     return false;
   }
-
   ParityVoxelizer vox;
   vox.P = &pts;
   vox.Tris = &triangles;
-  vox.NU = grid.NU();
-  vox.NV = grid.NV();
-  vox.NS = grid.NS();
-  vox.Solid = this->Mode == SOLID;
-  vox.Planes = planes;
-  if (vox.Solid)
-  {
-    vox.Beyond.assign(static_cast<size_t>(vox.NU) * vox.NV, 0);
-    vox.OddColumns.assign(vox.NV, 0);
-  }
-  vox.OriginU = grid.Bounds[2 * au];
-  vox.OriginV = grid.Bounds[2 * av];
-  vox.SpacingU = grid.Spacing(au);
-  vox.SpacingV = grid.Spacing(av);
-  vox.CU.resize(vox.NU);
-  for (int u = 0; u < vox.NU; ++u)
-  {
-    vox.CU[u] = grid.Center(au, u);
-  }
-  vox.CV.resize(vox.NV);
-  for (int v = 0; v < vox.NV; ++v)
-  {
-    vox.CV[v] = grid.Center(av, v);
-  }
-  const double s = grid.Spacing(aa);
-  vox.PosSpacing = s;
-  if (vox.Solid)
-  {
-    vox.Pos.resize(vox.NS);
-    for (int k = 0; k < vox.NS; ++k)
-    {
-      vox.Pos[k] = grid.Center(aa, k);
-    }
-    vox.PosOrigin = grid.Bounds[2 * aa] + 0.5 * s;
-  }
-  else
-  {
-    vox.Pos.resize(vox.NS + 1);
-    for (int k = 0; k <= vox.NS; ++k)
-    {
-      vox.Pos[k] = grid.Bounds[2 * aa] + k * s;
-    }
-    vox.PosOrigin = grid.Bounds[2 * aa];
-  }
-
+  vox.SetGrid(grid, this->Mode == SOLID, planes);
   const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
   vox.Info.resize(ntri);
   vtkSMPTools::For(0, ntri, 4096, [&](vtkIdType b, vtkIdType e) { vox.Classify(b, e); });
@@ -685,42 +785,15 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
 bool vtkSlicemapExactVoxelizer::ComputeBySideOfTriangleMesh(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
 {
-  using Mesh = CGAL::Surface_mesh<Point3>;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Traits = CGAL::AABB_traits<Kernel, Primitive>;
-  using Tree = CGAL::AABB_tree<Traits>;
-  using Side = CGAL::Side_of_triangle_mesh<Mesh, Kernel, CGAL::Default, Tree>;
   namespace PMP = CGAL::Polygon_mesh_processing;
-
   double t0 = vtkTimerLog::GetUniversalTime();
-  const vtkIdType npts = points->GetNumberOfPoints();
-  std::vector<Point3> soupPoints(npts);
-  vtkSMPTools::For(0, npts, [&](vtkIdType b, vtkIdType e) {
-    double x[3];
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      points->GetPoint(i, x);
-      soupPoints[i] = Point3(x[0], x[1], x[2]);
-    }
-  });
-  // Degenerate triangles bound no volume; they would only confuse the soup repair.
+  std::vector<Point3> soupPoints;
   std::vector<std::array<std::size_t, 3>> soup;
-  soup.reserve(triangles.size() / 3);
-  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
+  if (!TriangleSoup(points, triangles, soupPoints, soup))
   {
-    const vtkIdType i0 = triangles[t], i1 = triangles[t + 1], i2 = triangles[t + 2];
-    if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= npts || i1 >= npts || i2 >= npts)
-    {
-      vtkErrorMacro("Triangle point ids out of range (" << npts << " points).");
-      return false;
-    }
-    if (i0 == i1 || i1 == i2 || i2 == i0 ||
-      CGAL::collinear(soupPoints[i0], soupPoints[i1], soupPoints[i2]))
-    {
-      continue;
-    }
-    soup.push_back({ { static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
-      static_cast<std::size_t>(i2) } });
+    vtkErrorMacro("Triangle point ids out of range (" << points->GetNumberOfPoints()
+                                                      << " points).");
+    return false;
   }
   if (soup.empty())
   {
@@ -742,41 +815,7 @@ bool vtkSlicemapExactVoxelizer::ComputeBySideOfTriangleMesh(vtkPoints* points,
   const Side side(tree);
   double t1 = vtkTimerLog::GetUniversalTime();
   this->AddStage("build", t1 - t0);
-
-  const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
-  const int nu = grid.NU(), nv = grid.NV(), ns = grid.NS();
-  std::vector<double> cu(nu), cv(nv), cs(ns);
-  for (int u = 0; u < nu; ++u)
-  {
-    cu[u] = grid.Center(au, u);
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    cv[v] = grid.Center(av, v);
-  }
-  for (int k = 0; k < ns; ++k)
-  {
-    cs[k] = grid.Center(aa, k);
-  }
-  vtkSMPTools::For(0, nv, 1, [&](vtkIdType vb, vtkIdType ve) {
-    double x[3];
-    for (vtkIdType v = vb; v < ve; ++v)
-    {
-      x[av] = cv[v];
-      for (int u = 0; u < nu; ++u)
-      {
-        x[au] = cu[u];
-        for (int k = 0; k < ns; ++k)
-        {
-          x[aa] = cs[k];
-          if (side(Point3(x[0], x[1], x[2])) != CGAL::ON_UNBOUNDED_SIDE)
-          {
-            planes[(static_cast<vtkIdType>(k >> 5) * nv + v) * nu + u] |= 1u << (k & 31);
-          }
-        }
-      }
-    }
-  });
+  MarkInsideCenters(side, grid, planes);
   this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
   return true;
 }
