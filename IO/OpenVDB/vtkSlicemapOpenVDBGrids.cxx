@@ -161,6 +161,112 @@ vtkSmartPointer<vtkDataArray> ToDense(const openvdb::GridBase& base, const openv
   openvdb::tools::copyToDense(static_cast<const GridT&>(base), dense);
   return array;
 }
+
+// The grid `gridName` (the file's first when empty) of `fileName`, as `name`,
+// with the file's grid names in `volume`; null (with `error`) when none.
+openvdb::GridBase::Ptr ReadGrid(const std::string& fileName, const std::string& gridName,
+  vtkSlicemapOpenVDBGrids::Volume& volume, std::string& name, std::string& error)
+{
+  openvdb::io::File file(fileName);
+  file.open();
+  for (auto name = file.beginName(); name != file.endName(); ++name)
+  {
+    volume.GridNames.push_back(name.gridName());
+  }
+  if (volume.GridNames.empty())
+  {
+    error = "the file holds no grids";
+    return nullptr;
+  }
+  name = gridName.empty() ? volume.GridNames.front() : gridName;
+  if (!file.hasGrid(name))
+  {
+    error = "the file has no grid named '" + name + "' (it has:";
+    for (const auto& n : volume.GridNames)
+    {
+      error += " '" + n + "'";
+    }
+    error += ")";
+    return nullptr;
+  }
+  openvdb::GridBase::Ptr grid = file.readGrid(name);
+  file.close();
+  return grid;
+}
+
+// The VTK scalar type of the grid's values; false for an unsupported grid type.
+bool DescribeValues(const openvdb::GridBase& grid, const std::string& name,
+  vtkSlicemapOpenVDBGrids::Volume& volume, std::string& error)
+{
+  if (grid.isType<openvdb::BoolGrid>())
+  {
+    volume.ScalarType = NaturalType<openvdb::BoolGrid>();
+  }
+  else if (grid.isType<openvdb::FloatGrid>())
+  {
+    volume.ScalarType = NaturalType<openvdb::FloatGrid>();
+  }
+  else if (grid.isType<openvdb::DoubleGrid>())
+  {
+    volume.ScalarType = NaturalType<openvdb::DoubleGrid>();
+  }
+  else if (grid.isType<openvdb::Int32Grid>())
+  {
+    volume.ScalarType = NaturalType<openvdb::Int32Grid>();
+  }
+  else if (grid.isType<openvdb::Int64Grid>())
+  {
+    volume.ScalarType = NaturalType<openvdb::Int64Grid>();
+  }
+  else
+  {
+    error = "grid '" + name + "' holds " + grid.valueType() +
+      " values; supported are bool, float, double, int32 and int64";
+    return false;
+  }
+  return true;
+}
+
+// The extent (and scalar type) Slicemap wrote, or the active voxels' bounding
+// box of a grid from elsewhere; false when that is empty.
+bool DescribeExtent(const openvdb::GridBase& grid, const std::string& name,
+  vtkSlicemapOpenVDBGrids::Volume& volume, std::string& error)
+{
+  auto lo = grid.getMetadata<openvdb::Vec3IMetadata>(ExtentMinKey);
+  auto hi = grid.getMetadata<openvdb::Vec3IMetadata>(ExtentMaxKey);
+  auto type = grid.getMetadata<openvdb::Int32Metadata>(ScalarTypeKey);
+  openvdb::CoordBBox box;
+  if (lo && hi)
+  {
+    box = openvdb::CoordBBox(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
+    volume.WrittenBySlicemap = true;
+  }
+  else
+  {
+    box = grid.evalActiveVoxelBoundingBox();
+  }
+  if (box.empty())
+  {
+    error = "grid '" + name + "' has no active voxels, so no extent to read";
+    return false;
+  }
+  if (type)
+  {
+    vtkSmartPointer<vtkDataArray> probe =
+      vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type->value()));
+    if (probe)
+    {
+      volume.ScalarType = type->value();
+    }
+  }
+  volume.Extent[0] = box.min().x();
+  volume.Extent[1] = box.max().x();
+  volume.Extent[2] = box.min().y();
+  volume.Extent[3] = box.max().y();
+  volume.Extent[4] = box.min().z();
+  volume.Extent[5] = box.max().z();
+  return true;
+}
 }
 
 namespace vtkSlicemapOpenVDBGrids
@@ -244,97 +350,20 @@ bool Read(const std::string& fileName, const std::string& gridName, Volume& volu
   try
   {
     openvdb::initialize();
-    openvdb::io::File file(fileName);
-    file.open();
-    for (auto name = file.beginName(); name != file.endName(); ++name)
+    std::string name;
+    openvdb::GridBase::Ptr grid = ReadGrid(fileName, gridName, volume, name, error);
+    if (!grid)
     {
-      volume.GridNames.push_back(name.gridName());
-    }
-    if (volume.GridNames.empty())
-    {
-      error = "the file holds no grids";
       return false;
     }
-    std::string name = gridName.empty() ? volume.GridNames.front() : gridName;
-    if (!file.hasGrid(name))
-    {
-      error = "the file has no grid named '" + name + "' (it has:";
-      for (const auto& n : volume.GridNames)
-      {
-        error += " '" + n + "'";
-      }
-      error += ")";
-      return false;
-    }
-    openvdb::GridBase::Ptr grid = file.readGrid(name);
-    file.close();
-
     volume.Name = grid->getName();
     volume.GridType = grid->valueType();
-    if (grid->isType<openvdb::BoolGrid>())
-    {
-      volume.ScalarType = NaturalType<openvdb::BoolGrid>();
-    }
-    else if (grid->isType<openvdb::FloatGrid>())
-    {
-      volume.ScalarType = NaturalType<openvdb::FloatGrid>();
-    }
-    else if (grid->isType<openvdb::DoubleGrid>())
-    {
-      volume.ScalarType = NaturalType<openvdb::DoubleGrid>();
-    }
-    else if (grid->isType<openvdb::Int32Grid>())
-    {
-      volume.ScalarType = NaturalType<openvdb::Int32Grid>();
-    }
-    else if (grid->isType<openvdb::Int64Grid>())
-    {
-      volume.ScalarType = NaturalType<openvdb::Int64Grid>();
-    }
-    else
-    {
-      error = "grid '" + name + "' holds " + grid->valueType() +
-        " values; supported are bool, float, double, int32 and int64";
-      return false;
-    }
-    if (!DescribeTransform(grid->transform(), volume, error))
+    if (!DescribeValues(*grid, name, volume, error) ||
+      !DescribeTransform(grid->transform(), volume, error) ||
+      !DescribeExtent(*grid, name, volume, error))
     {
       return false;
     }
-
-    auto lo = grid->getMetadata<openvdb::Vec3IMetadata>(ExtentMinKey);
-    auto hi = grid->getMetadata<openvdb::Vec3IMetadata>(ExtentMaxKey);
-    auto type = grid->getMetadata<openvdb::Int32Metadata>(ScalarTypeKey);
-    openvdb::CoordBBox box;
-    if (lo && hi)
-    {
-      box = openvdb::CoordBBox(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
-      volume.WrittenBySlicemap = true;
-    }
-    else
-    {
-      box = grid->evalActiveVoxelBoundingBox();
-    }
-    if (box.empty())
-    {
-      error = "grid '" + name + "' has no active voxels, so no extent to read";
-      return false;
-    }
-    if (type)
-    {
-      vtkSmartPointer<vtkDataArray> probe =
-        vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type->value()));
-      if (probe)
-      {
-        volume.ScalarType = type->value();
-      }
-    }
-    volume.Extent[0] = box.min().x();
-    volume.Extent[1] = box.max().x();
-    volume.Extent[2] = box.min().y();
-    volume.Extent[3] = box.max().y();
-    volume.Extent[4] = box.min().z();
-    volume.Extent[5] = box.max().z();
     volume.ActiveVoxels = static_cast<vtkIdType>(grid->activeVoxelCount());
     volume.Grid = grid;
   }
