@@ -494,9 +494,8 @@ bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>
     return false;
   }
   double* dst = out.data();
-  if (auto* fa = vtkFloatArray::SafeDownCast(data))
-  {
-    const float* src = fa->GetPointer(0);
+  // float and double points directly, any other type through GetTuple
+  auto permute = [&](const auto* src) {
     vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
@@ -505,18 +504,14 @@ bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>
         dst[3 * i + 2] = src[3 * i + aa];
       }
     });
+  };
+  if (auto* fa = vtkFloatArray::SafeDownCast(data))
+  {
+    permute(fa->GetPointer(0));
   }
   else if (auto* da = vtkDoubleArray::SafeDownCast(data))
   {
-    const double* src = da->GetPointer(0);
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        dst[3 * i] = src[3 * i + au];
-        dst[3 * i + 1] = src[3 * i + av];
-        dst[3 * i + 2] = src[3 * i + aa];
-      }
-    });
+    permute(da->GetPointer(0));
   }
   else
   {
