@@ -1,0 +1,5 @@
+vtk_module_add_module(Slicemap::CommonSlicemap
+  NOWRAP_CLASSES
+    vtkSlicemapGrid
+  HEADERS
+    vtkSlicemapModes.h)
