@@ -1,6 +1,6 @@
 /**
  * @class   vtkSlicemapModes
- * @brief   The voxelization modes, one definition for every layer.
+ * @brief   The voxelization modes and solid fill rules, one definition for every layer.
  *
  * The GPU core (vtkSlicemapGPUVoxelizer) and the filters
  * (vtkSlicemapVoxelizerBase and its subclasses) take a mode as an int; both
@@ -23,6 +23,12 @@ struct vtkSlicemapModes
     SURFACE = 0,
     SOLID = 1,
     CONSERVATIVE = 2
+  };
+  // Which voxel centres a solid fills (see vtkSlicemapVoxelizerBase::FillRule).
+  enum FillRules
+  {
+    PARITY = 0,
+    NONZERO = 1
   };
 };
 

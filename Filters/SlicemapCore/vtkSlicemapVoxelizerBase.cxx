@@ -42,6 +42,7 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
   }
   this->BoundsPadding = 1.0;
   this->Mode = SURFACE;
+  this->FillRule = PARITY;
   this->SlicingAxis = 2;
   this->GenerateOccupancy = 1;
   this->GeneratePackedSlicemap = 0;
@@ -94,6 +95,11 @@ void vtkSlicemapVoxelizerBase::SetColumnRanges(vtkDataArray* nearDepths, vtkData
 vtkImageData* vtkSlicemapVoxelizerBase::GetPackedOutput()
 {
   return vtkImageData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+const char* vtkSlicemapVoxelizerBase::GetFillRuleAsString()
+{
+  return this->FillRule == NONZERO ? "NonZero" : "Parity";
 }
 
 const char* vtkSlicemapVoxelizerBase::GetModeAsString()
@@ -434,6 +440,11 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   if (!this->ResolveGrid(input, grid, error))
   {
     vtkErrorMacro(<< error);
+    return false;
+  }
+  if (this->Mode == SOLID && this->FillRule == NONZERO)
+  {
+    vtkErrorMacro("FillRule NonZero is not implemented yet; use Parity.");
     return false;
   }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
@@ -944,6 +955,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
      << ", " << this->ModelBounds[5] << ")\n";
   os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
+  os << indent << "FillRule: " << this->GetFillRuleAsString() << "\n";
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";
   os << indent << "GenerateOccupancy: " << this->GenerateOccupancy << "\n";
   os << indent << "GeneratePackedSlicemap: " << this->GeneratePackedSlicemap << "\n";

@@ -140,6 +140,30 @@ public:
   const char* GetModeAsString();
   ///@}
 
+  ///@{
+  /**
+   * The fill rules of solid mode (see FillRule), defined in vtkSlicemapModes.
+   */
+  static inline const int PARITY = vtkSlicemapModes::PARITY;
+  static inline const int NONZERO = vtkSlicemapModes::NONZERO;
+  ///@}
+
+  ///@{
+  /**
+   * Which voxel centres solid mode fills: PARITY (default; the paper's XOR: a
+   * centre is inside when its column crosses the surface an odd number of
+   * times below it) or NONZERO (inside when the winding number of the mesh
+   * around the centre is not 0: the union of overlapping closed parts, a
+   * cavity whose shell faces inward staying empty). Both agree on closed
+   * meshes without self-overlap. Ignored by surface and conservative mode.
+   */
+  vtkSetClampMacro(FillRule, int, PARITY, NONZERO);
+  vtkGetMacro(FillRule, int);
+  void SetFillRuleToParity() { this->SetFillRule(PARITY); }
+  void SetFillRuleToNonZero() { this->SetFillRule(NONZERO); }
+  const char* GetFillRuleAsString();
+  ///@}
+
   enum GridTypes
   {
     UNIFORM_GRID = 0,
@@ -343,6 +367,7 @@ protected:
   double ModelBounds[6];
   double BoundsPadding;
   int Mode;
+  int FillRule;
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;
   vtkTypeBool GeneratePackedSlicemap;
