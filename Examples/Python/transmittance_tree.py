@@ -11,7 +11,7 @@ from slicemap import effects
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--leaves", type=int, default=4000)
     parser.add_argument("--blades", type=int, default=3000)
     parser.add_argument("-o", "--output", default="transmittance-tree.png")

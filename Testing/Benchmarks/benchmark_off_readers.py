@@ -197,7 +197,7 @@ def bad_file_table(args, folder):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--data", default="build/Data/meshes", help="folder of CGAL's meshes")
     parser.add_argument("--harness", default="build/bin/benchmark_off_readers",
                         help="the C++ harness (cmake --build build --target benchmark_off_readers)")

@@ -121,7 +121,7 @@ def measure(method, meshes, args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--data", default="build/Data/meshes", help="folder of CGAL's meshes")
     parser.add_argument("--mesh", default="bunny00")
     parser.add_argument("--subdivisions", type=int, default=2)

@@ -45,7 +45,11 @@ string(FIND "${output}" "${prefix}" at)
 if (NOT at EQUAL 0)
   message(FATAL_ERROR "slicemap was imported from ${output}, not from ${prefix}")
 endif ()
-run("the installed slicemap command" "${CMAKE_COMMAND}" -E env "PYTHONPATH=${python_path}"
+# The command imports the package installed with it, whatever else is on
+# sys.path: a decoy slicemap package first on PYTHONPATH must not be seen.
+file(WRITE "${WORK_DIR}/decoy/slicemap/__init__.py"
+  "raise ImportError('the decoy slicemap package was imported')\n")
+run("the installed slicemap command" "${CMAKE_COMMAND}" -E env "PYTHONPATH=${WORK_DIR}/decoy"
   "${prefix}/bin/slicemap" voxelize "${MESH}" -o "${WORK_DIR}/bunny-cli.vdb" --dims 97 64 80
   --mode solid --axis y --stats)
 if (NOT output MATCHES "\"occupied_voxels\": ${CMAKE_MATCH_1},")

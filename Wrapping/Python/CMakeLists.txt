@@ -16,5 +16,13 @@ foreach (file IN LISTS slicemap_python_files)
 endforeach ()
 install(FILES ${slicemap_python_files} DESTINATION "${SLICEMAP_PYTHON_DESTINATION}/slicemap")
 if (NOT SKBUILD) # pip makes the `slicemap` command from pyproject.toml's entry point
-  install(PROGRAMS slicemap-command DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME slicemap)
+  # the command finds the package relative to itself (an absolute destination stays absolute)
+  file(RELATIVE_PATH slicemap_command_to_python "/prefix/${CMAKE_INSTALL_BINDIR}"
+    "/prefix/${SLICEMAP_PYTHON_DESTINATION}")
+  if (IS_ABSOLUTE "${SLICEMAP_PYTHON_DESTINATION}")
+    set(slicemap_command_to_python "${SLICEMAP_PYTHON_DESTINATION}")
+  endif ()
+  configure_file(slicemap-command "${CMAKE_CURRENT_BINARY_DIR}/slicemap-command" @ONLY)
+  install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/slicemap-command"
+    DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME slicemap)
 endif ()

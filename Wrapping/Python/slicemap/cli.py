@@ -1,13 +1,21 @@
 """Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]`` and
 ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
-OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats).
+OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats); .vts for --grid adaptive.
 
 With no INPUT the built-in default scene is voxelized (solid, unless --mode
 says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
+
+Exit status, the same for every subcommand: 0 done; 1 the work failed (the
+input cannot be read or voxelized, an output cannot be written, no GL
+context, an open mesh given to ``volume``); 2 a usage error, found from the
+arguments alone before any file is read (an unknown option or value, an
+output extension the mode cannot write, a bad --padding, --bounds or
+--picture).
 """
 import argparse
 import json
+import os
 import re
 import sys
 import time
@@ -19,7 +27,11 @@ DEFAULT_LONGEST = 256
 
 
 class UsageError(ValueError):
-    """A command-line value is unusable."""
+    """A command-line value is unusable (exit status 2)."""
+
+
+class Failure(RuntimeError):
+    """The work the command line asked for failed (exit status 1)."""
 
 
 def _positive_dim(text):
@@ -49,7 +61,8 @@ def build_parser():
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    vox = sub.add_parser("voxelize", help="voxelize a mesh into a .vti volume")
+    vox = sub.add_parser("voxelize", help="voxelize a mesh into a volume file (.vti, .vdb, "
+                                          ".npy, .raw; .vts for --grid adaptive)")
     vox.add_argument("input", nargs="?", metavar="INPUT",
                      help=".stl, .obj, .ply, .vtp or .off; omitted: the built-in default scene")
     vox.add_argument("-o", "--output", required=True, metavar="OUTPUT",
@@ -87,10 +100,12 @@ def build_parser():
     vox.add_argument("--picture", metavar="PNG", default=None,
                      help="also render the volume to this PNG")
     vox.add_argument("--stats", action="store_true",
-                     help="print a JSON object of counts and per-stage seconds last")
+                     help="print a JSON object of counts and per-stage seconds last "
+                          "(open_edges: -1 where the mode does not count them, i.e. surface "
+                          "and conservative)")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
-    vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a guaranteed "
-                                        "bracket")
+    vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
+                                        "guaranteed for closed meshes")
     vol.add_argument("input", metavar="INPUT", help=".stl, .obj, .ply, .vtp or .off (closed)")
     vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None, help="voxels along x, y, z (default: 256 along the longest "
@@ -100,9 +115,16 @@ def build_parser():
                           "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
                           "same bits, spent on columns); the bracket comes from the uniform "
                           "grid")
-    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
+    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
+                     help="gpu slicemap or the exact CGAL reference")
+    vol.add_argument("--allow-open", action="store_true",
+                     help="estimate the volume of an open mesh anyway (refused otherwise): "
+                          "its volume is undefined, so no bracket is guaranteed "
+                          "(\"guaranteed\": false)")
     vol.add_argument("--stats", action="store_true",
-                     help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
+                     help="make the JSON line (always volume, error_bound, lower, upper, "
+                          "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
+                          "uniform_volume, voxel_volume, per-run seconds")
     return parser
 
 
@@ -122,15 +144,23 @@ _OPTIONS = {"Dimensions": "--dims", "ModelBounds": "--bounds", "BoundsPadding": 
 
 
 def _voxelization_failed(message):
-    """The UsageError for a voxelizer's error message (the filters validate
+    """The Failure for a voxelizer's error message (the filters validate
     every setting; this only names the options the user typed)."""
-    return UsageError("voxelization failed: " + re.sub(
+    return Failure("voxelization failed: " + re.sub(
         r"\b(%s)\b" % "|".join(_OPTIONS), lambda m: _OPTIONS[m.group(1)], message))
 
 
 def _run_voxelizer(filt):
-    """Update `filt`; UsageError with the filter's message when it fails."""
-    update(filt, error=_voxelization_failed, scalars=True)
+    """Update `filt`; Failure with the filter's message when it fails. Its
+    warnings are collected, not printed (callers report them once)."""
+    from .pipeline import WarningCollector
+
+    warnings = WarningCollector(filt, echo=False)
+    try:
+        update(filt, error=_voxelization_failed, scalars=True)
+    finally:
+        warnings.remove()
+    return warnings.messages
 
 
 def _voxelizer(backend, mesh, dims, mode, bounds=None):
@@ -147,9 +177,10 @@ def _voxelizer(backend, mesh, dims, mode, bounds=None):
     return filt
 
 
-def _uniform_volumes(mesh, dims, backend):
+def _uniform_volumes(mesh, dims, backend, allow_open=True):
     """The solid and conservative occupancy (bool arrays) on one grid, the
-    grid's bounds, the mesh's open edges and the voxelizing seconds."""
+    grid's bounds, the mesh's open edges and the voxelizing seconds. An open
+    mesh raises Failure after the solid run unless `allow_open`."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     volumes, bounds, seconds = {}, None, 0.0
@@ -162,10 +193,15 @@ def _uniform_volumes(mesh, dims, backend):
             bounds = [0.0] * 6
             filt.GetGridBounds(bounds)
             open_edges = filt.GetNumberOfOpenEdges()
+            if open_edges > 0 and not allow_open:
+                raise Failure(f"the mesh has {open_edges} open or non-manifold edges: the "
+                              "volume of an open mesh is undefined and no bracket holds "
+                              "(--allow-open estimates it anyway, without a guarantee)")
     return volumes, bounds, open_edges, seconds
 
 
-def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):
+def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None,
+                    allow_open=True):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
     The uniform estimate counts voxels whose center is inside (solid mode); the
@@ -174,11 +210,14 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     lies wholly inside or outside, so the true volume lies in [lower, upper]:
     lower = solid voxels no triangle touches, upper = lower + every touched
     voxel; error_bound = the larger distance from the estimate to either end.
-    The adaptive estimate uses `adaptive_dims` (default `dims`). Returns a dict.
+    That holds for closed meshes only ("guaranteed": open_edges == 0): an open
+    mesh has no inside, and its estimates need not even lie in the bracket
+    (with `allow_open` False it raises Failure instead). The adaptive estimate
+    uses `adaptive_dims` (default `dims`). Returns a dict.
     """
     import numpy as np
 
-    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend)
+    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend, allow_open)
     voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
     inside, shell = volumes["solid"], volumes["conservative"]
     uniform = float(inside.sum()) * voxel
@@ -195,7 +234,8 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     lower = float((inside & ~shell).sum()) * voxel
     upper = lower + float(shell.sum()) * voxel
     return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
-            "lower": lower, "upper": upper, "uniform_volume": uniform, "voxel_volume": voxel,
+            "lower": lower, "upper": upper, "guaranteed": open_edges == 0,
+            "uniform_volume": uniform, "voxel_volume": voxel,
             "dims": list(dims), **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
             "bounds": bounds, "open_edges": open_edges,
             "voxelize_seconds": seconds}
@@ -209,21 +249,22 @@ def volume(args):
     dims = args.dims or default_dims(mesh.GetBounds())
     # the adaptive default: the uniform grid's bits, on four times the columns
     adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
-    result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims)
-    if result["open_edges"] > 0:
+    try:
+        result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims,
+                                 args.allow_open)
+    except Failure as error:
+        raise Failure(f"{args.input}: {error}")
+    if not result["guaranteed"]:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
-              "volume of an open mesh is undefined", file=sys.stderr)
-    result["input"] = args.input
-    result["grid"] = args.grid
-    result["backend"] = args.backend
-    result["seconds"] = time.perf_counter() - t0
-    if args.stats:
-        print(json.dumps(result))
-    else:
-        print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
-              f"(in [{result['lower']:.6g}, {result['upper']:.6g}])")
-        print(json.dumps({"volume": result["volume"], "error_bound": result["error_bound"],
-                          "seconds": result["seconds"]}))
+              "volume of an open mesh is undefined; the estimate and its bracket are not "
+              "guaranteed", file=sys.stderr)
+    result.update(input=args.input, grid=args.grid, backend=args.backend,
+                  seconds=time.perf_counter() - t0)
+    bracket = "guaranteed bracket" if result["guaranteed"] else "NOT guaranteed: open mesh"
+    print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
+          f"(in [{result['lower']:.6g}, {result['upper']:.6g}], {bracket})")
+    keys = ("volume", "error_bound", "lower", "upper", "guaranteed", "seconds")
+    print(json.dumps(result if args.stats else {key: result[key] for key in keys}))
     return 0
 
 
@@ -265,7 +306,7 @@ def _check_overlap(bounds, mesh_bounds):
     for axis, name in enumerate("xyz"):
         lo, hi = mesh_bounds[2 * axis], mesh_bounds[2 * axis + 1]
         if lo > bounds[2 * axis + 1] or hi < bounds[2 * axis]:
-            raise UsageError(
+            raise Failure(
                 f"--bounds miss the mesh on {name}: the mesh spans [{lo:g}, {hi:g}], the bounds "
                 f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
 
@@ -275,11 +316,18 @@ def _check_arguments(args):
     --padding and --bounds given are usable (the filter validates the rest)."""
     from .formats import FormatError, extension
 
-    if args.grid != "adaptive":
-        extension(args.output)
-    elif not args.output.lower().endswith(".vts"):
-        raise FormatError(f"{args.output}: the adaptive grid is a structured grid: the "
-                          "output must end in .vts")
+    if args.grid == "adaptive":
+        if not args.output.lower().endswith(".vts"):
+            raise UsageError(f"-o {args.output}: the adaptive grid is a structured grid: the "
+                             "output must end in .vts")
+    elif args.output.lower().endswith(".vts"):
+        raise UsageError(f"-o {args.output}: .vts is the adaptive grid's format (--grid "
+                         "adaptive); a uniform grid is written as one of .vti, .vdb, .npy, .raw")
+    else:
+        try:
+            extension(args.output)
+        except FormatError as error:
+            raise UsageError(f"-o {error}")
     if not args.padding >= 0.0:  # the filter clamps it to 0
         raise UsageError(f"--padding {args.padding} must be >= 0")
     if args.picture and not args.picture.lower().endswith(".png"):
@@ -289,13 +337,13 @@ def _check_arguments(args):
 
 def _reserve(path, option):
     """The AtomicFile of an output option, made up front: an unusable place
-    fails before any work, with UsageError naming the option."""
+    fails before any work, with Failure naming the option."""
     from .formats import AtomicFile, FormatError
 
     try:
         return AtomicFile(path)
     except FormatError as error:
-        raise UsageError(f"{option} {error}")
+        raise Failure(f"{option} {error}")
 
 
 def voxelize(args):
@@ -358,7 +406,7 @@ def _write_outputs(args, dataset, output, picture, metadata):
         try:
             render_volume(dataset, picture.temporary)
         except PictureError as error:
-            raise UsageError(f"--picture {args.picture}: {error}")
+            raise Failure(f"--picture {args.picture}: {error}")
         picture.commit()
     output.commit()
     if args.grid != "adaptive" and args.output.lower().endswith(".raw"):
@@ -416,9 +464,31 @@ def _voxelize(args, output, picture=None):
     return 0
 
 
+def _parse(parser, argv):
+    """The parsed arguments; an option the subcommand does not know is
+    reported with the subcommand's usage (exit status 2), not the top level's."""
+    args, unknown = parser.parse_known_args(argv)
+    if unknown:
+        commands = next(action for action in parser._actions
+                        if isinstance(action, argparse._SubParsersAction))
+        owner = commands.choices.get(args.command, parser)
+        owner.error("unrecognized arguments: " + " ".join(unknown))
+    return args
+
+
+def _closed_stdout():
+    """stdout was closed early (`slicemap ... | head -1`): send what is left
+    to /dev/null, so that Python's exit flush raises nothing; exit status 1."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    os.close(devnull)
+    return 1
+
+
 def main(argv=None):
+    """Run the command line; return its exit status (see the module's docstring)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = _parse(parser, argv)
     if args.command is None:
         parser.print_help()
         return 2
@@ -426,7 +496,14 @@ def main(argv=None):
     from .scenes import MeshError
 
     try:
-        return voxelize(args) if args.command == "voxelize" else volume(args)
-    except (UsageError, FormatError, MeshError) as error:
+        status = voxelize(args) if args.command == "voxelize" else volume(args)
+        sys.stdout.flush()
+        return status
+    except UsageError as error:
+        print(f"slicemap {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except (Failure, FormatError, MeshError) as error:
         print(f"slicemap: error: {error}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        return _closed_stdout()

@@ -37,13 +37,14 @@ True
 >>> volume_array(Fetch()).shape
 (16, 16, 16)
 """
+import numbers
 import os
 
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import AXES, MODES, check_bounds, update
+from .pipeline import AXES, GRIDS, MODES, check_bounds, update
 from .scenes import READERS, MeshReader, default_scene
 
 BACKENDS = ("gpu", "exact")
@@ -106,6 +107,8 @@ def _choice(value, choices, name):
 
 
 def _triple(value, name, kind, positive):
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be a sequence of 3 numbers, not a string ({value!r})")
     try:
         items = list(value)
     except TypeError:
@@ -114,7 +117,9 @@ def _triple(value, name, kind, positive):
         raise ValueError(f"{name} must have 3 values, not {len(items)}")
     out = []
     for item in items:
-        if kind is int and (isinstance(item, bool) or not float(item).is_integer()):
+        if isinstance(item, (str, bytes, bool)) or not isinstance(item, numbers.Real):
+            raise TypeError(f"{name} values must be numbers, not {item!r}")
+        if kind is int and not float(item).is_integer():
             raise TypeError(f"{name} values must be integers, not {item!r}")
         number = kind(item)
         if positive and not number > 0:
@@ -178,7 +183,8 @@ def DefaultScene():
 
 
 def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
-             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False):
+             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False, GridType="Uniform",
+             FuseAxes=False, BoundsPadding=1.0):
     """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
     vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated.
 
@@ -195,6 +201,14 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     Backend : 'GPU' or 'Exact'
     GeneratePackedSlicemap : bool
         Also produce the packed slicemap on output port 1.
+    GridType : 'Uniform' or 'Adaptive'
+        Adaptive: each column's slices spread between its near and far
+        surface depth (surface and solid mode); GetAdaptiveOutput() is the
+        vtkStructuredGrid at the true depths.
+    FuseAxes : bool
+        Voxelize along x, y and z and combine (OR; a 2-of-3 vote for solid).
+    BoundsPadding : float >= 0
+        Voxels added on each side of the input's bounds (without ModelBounds).
 
     Returns
     -------
@@ -219,6 +233,13 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     backend = _choice(Backend, BACKENDS, "Backend")
     dims = _triple(Dimensions, "Dimensions", int, True)
     bounds = check_bounds(ModelBounds, "ModelBounds")
+    grid = _choice(GridType, GRIDS, "GridType")
+    if not isinstance(FuseAxes, (bool, int)):
+        raise TypeError(f"FuseAxes must be True or False, not {FuseAxes!r}")
+    if isinstance(BoundsPadding, bool) or not isinstance(BoundsPadding, numbers.Real):
+        raise TypeError(f"BoundsPadding must be a number of voxels, not {BoundsPadding!r}")
+    if not BoundsPadding >= 0:
+        raise ValueError(f"BoundsPadding must be >= 0, not {BoundsPadding!r}")
     port, keep = _input(Input, "Voxelize")
     if backend == "gpu":
         filt = slicemap.vtkSlicemapVoxelizer()
@@ -232,6 +253,9 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     filt.SetMode(MODES[mode])
     filt.SetSlicingAxis(AXES[axis])
     filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
+    filt.SetGridType(GRIDS[grid])
+    filt.SetFuseAxes(bool(FuseAxes))
+    filt.SetBoundsPadding(float(BoundsPadding))
     return _activate(filt)
 
 
