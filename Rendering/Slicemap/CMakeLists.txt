@@ -30,6 +30,7 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
     vtkSlicemapEGLRenderWindow
     vtkSlicemapGPUVoxelizer
+    vtkSlicemapHeadlessFactory
     vtkSlicemapOffscreenWindow
     vtkSlicemapRefractionPass
     vtkSlicemapTransmittancePass

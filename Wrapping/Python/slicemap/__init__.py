@@ -20,6 +20,12 @@ Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
 (transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
 absorption of closed actors); demo scenes in ``slicemap.effects``.
 
+Without a usable X display, importing slicemap installs
+``vtkSlicemapHeadlessFactory``: ``vtk.vtkRenderWindow()`` then gives a
+``vtkSlicemapEGLRenderWindow`` (surfaceless EGL, offscreen) instead of an X
+window that would abort the process (``vtkSlicemapHeadlessFactory.Uninstall()``
+undoes it).
+
 Example
 -------
 >>> import vtk, slicemap
@@ -53,6 +59,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapEGLRenderWindow,
     vtkSlicemapGPUVoxelizer,
+    vtkSlicemapHeadlessFactory,
     vtkSlicemapOffscreenWindow,
     vtkSlicemapRefractionPass,
     vtkSlicemapTransmittancePass,
@@ -66,6 +73,7 @@ from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWr
 __all__ = [
     "vtkSlicemapEGLRenderWindow",
     "vtkSlicemapGPUVoxelizer",
+    "vtkSlicemapHeadlessFactory",
     "vtkSlicemapOffscreenWindow",
     "vtkSlicemapRefractionPass",
     "vtkSlicemapTransmittancePass",
@@ -76,3 +84,7 @@ __all__ = [
     "vtkSlicemapOpenVDBReader",
     "vtkSlicemapOpenVDBWriter",
 ]
+
+# Without a display, vtkRenderWindow() is an EGL window rather than an X one
+# that aborts the process on its first render.
+vtkSlicemapHeadlessFactory.InstallIfNoDisplay()
