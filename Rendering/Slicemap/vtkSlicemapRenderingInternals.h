@@ -23,8 +23,8 @@ namespace vtkSlicemapRendering
 {
 /**
  * A shader file's source (glsl/NAME.glsl, a C string since the build) with
- * its //VTK::Slicemap::Dec line replaced by `defines` (#define lines) and a
- * #line directive, so that compile errors give the file's own line numbers.
+ * its //%VTK::Slicemap::Dec line replaced by `defines` (`#define` lines) and a
+ * `#line` directive, so that compile errors give the file's own line numbers.
  */
 std::string ShaderSource(const char* glsl, const std::string& defines = std::string());
 

@@ -10,7 +10,7 @@
  * lights, the map fitted to the casters' bounds. The slicemaps stay on the GPU
  * as integer 2D-array textures (128 slices a layer). The delegate pass then
  * renders the scene; the pass substitutes code into VTK's own polydata
- * shaders (at //VTK::Light::Dec and //VTK::Light::Impl, as vtkShadowMapPass
+ * shaders (at //%VTK::Light::Dec and //%VTK::Light::Impl, as vtkShadowMapPass
  * does), so every ordinary actor receives the shadows. Per fragment and light
  * it finds the fragment's column and slice in the light's slicemap and counts
  * the set bits before it (minus Bias slices, against self-shadowing):

@@ -117,7 +117,8 @@ def measure(method, meshes, args):
         writer.Write()
     window.Finalize()
     median = lambda v: statistics.median(v[2:]) if len(v) > 2 else float("nan")  # noqa: E731
-    return median(times), median(bake), median(shade)
+    spread = (min(times[2:]), max(times[2:])) if len(times) > 2 else (float("nan"),) * 2
+    return median(times), median(bake), median(shade), spread
 
 
 def main():
@@ -131,6 +132,7 @@ def main():
     parser.add_argument("--slices", type=int, default=256, help="slicemap slices")
     parser.add_argument("--picture-prefix", default="", help="write each method's last frame")
     args = parser.parse_args()
+    load = os.getloadavg()[0]
     meshes = load_scene(os.path.join(args.data, args.mesh + ".off"), args.subdivisions)
     triangles = sum(m.GetNumberOfCells() for m in meshes)
     methods = ["no shadows", "vtkShadowMapPass", "transmittance", "transmittance split"]
@@ -138,7 +140,8 @@ def main():
     reference = results["vtkShadowMapPass"][0]
     print(f"Scene: {args.mesh} (Loop x{args.subdivisions}) + ground, {triangles} triangles; "
           f"{args.size[0]}x{args.size[1]} window, {args.resolution}^2 maps, "
-          f"{args.slices} slices; {platform.node()}, {os.cpu_count()} CPUs\n")
+          f"{args.slices} slices; {platform.node()}, {os.cpu_count()} CPUs, load average "
+          f"{load:.1f} at the start; seconds: median (min-max) of {args.frames} frames\n")
     print("| method | seconds a frame | vs vtkShadowMapPass | bake (slicemaps) | shade |")
     print("|---|---:|---:|---:|---:|")
     for m in methods[:3]:
@@ -147,7 +150,9 @@ def main():
         if m == "transmittance":
             bake = f"{results['transmittance split'][1]:.3f}"
             shade = f"{results['transmittance split'][2]:.3f}"
-        print(f"| {m} | {seconds:.3f} | {seconds / reference:.2f}x | {bake} | {shade} |")
+        low, high = results[m][3]
+        print(f"| {m} | {seconds:.3f} ({low:.3f}-{high:.3f}) | {seconds / reference:.2f}x | "
+              f"{bake} | {shade} |")
 
 
 if __name__ == "__main__":

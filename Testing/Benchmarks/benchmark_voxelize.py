@@ -122,10 +122,11 @@ def main():
         slicemap.vtkSlicemapVoxelizer.SURFACE
     meshes = [
         ("bunny00", load(os.path.join(args.data, "bunny00.off"), 0)),
-        ("bunny00 x4 (Loop 2)", load(os.path.join(args.data, "bunny00.off"), 2)),
+        ("bunny00 x16 (Loop 2)", load(os.path.join(args.data, "bunny00.off"), 2)),
     ]
     print(f"# Voxelization benchmark ({args.mode}), {time.strftime('%Y-%m-%d')}")
-    print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {gl_renderer()}")
+    print(f"machine: {platform.node()}, {os.cpu_count()} cores, load average "
+          f"{os.getloadavg()[0]:.1f} at the start; GL renderer: {gl_renderer()}")
     print(f"median of {args.repeat} runs, seconds of the 'voxelize' stage; memory = peak RSS "
           "added, MiB; differ = voxels unlike the exact reference\n")
     print("| mesh | triangles | grid | method | seconds | vs stencil | vs exact | "
@@ -152,7 +153,7 @@ def main():
                     seconds, stages, volume, bounds = call()
                     peak = max(peak, rss_mib("VmHWM") - before)
                     times.append(seconds)
-                rows[method] = (statistics.median(times), stages, volume, peak)
+                rows[method] = (statistics.median(times), stages, volume, peak, times)
             if n <= args.stencil_max and args.mode == "solid":
                 times, peak = [], 0.0
                 for _ in range(args.repeat):
@@ -161,12 +162,12 @@ def main():
                     seconds, stages, volume, _ = run_stencil(mesh, n, bounds)
                     peak = max(peak, rss_mib("VmHWM") - before)
                     times.append(seconds)
-                rows["stencil"] = (statistics.median(times), {}, volume, peak)
+                rows["stencil"] = (statistics.median(times), {}, volume, peak, times)
             reference = rows.get("exact", (None, None, None))[2]
             for method in ("gpu", "exact", "stencil"):
                 if method not in rows:
                     continue
-                seconds, stages, volume, peak = rows[method]
+                seconds, stages, volume, peak, times = rows[method]
                 vs_stencil = (f"{rows['stencil'][0] / seconds:.1f}x" if "stencil" in rows
                               else "-")
                 vs_exact = f"{rows['exact'][0] / seconds:.2f}x" if "exact" in rows else "-"
@@ -176,7 +177,9 @@ def main():
                                            ("upload", "render", "readback", "unpack"))
                 differ = (str(int(np.count_nonzero(volume != reference)))
                           if reference is not None else "-")
-                print(f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f} | {vs_stencil}"
+                spread = f" ({min(times):.3f}-{max(times):.3f})" if len(times) > 1 else ""
+                print(f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f}{spread} | "
+                      f"{vs_stencil}"
                       f" | {vs_exact} | {breakdown} | {peak:.0f} | {differ} |")
                 sys.stdout.flush()
             for method in rows:
