@@ -126,13 +126,13 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertAlmostEqual(results["gpu"][1], results["exact"][1],
                                delta=1e-4 * results["exact"][1])
         # refused: .vti output, conservative mode, fused axes
-        for extra, message in ((["-o", self.path("a.vti")], "must end in .vts"),
-                               (["-o", self.path("a.vts"), "--mode", "conservative"],
-                                "supports surface and solid"),
-                               (["-o", self.path("a.vts"), "--axes", "xyz"],
-                                "supports surface and solid")):
+        for extra, message, status in ((["-o", self.path("a.vti")], "must end in .vts", 2),
+                                       (["-o", self.path("a.vts"), "--mode", "conservative"],
+                                        "supports surface and solid", 1),
+                                       (["-o", self.path("a.vts"), "--axes", "xyz"],
+                                        "supports surface and solid", 1)):
             code, stdout, stderr = slicemap("voxelize", BUNNY, "--grid", "adaptive", *extra)
-            self.assertEqual(code, 1)
+            self.assertEqual(code, status, stderr)
             self.assertIn(message, stderr)
 
     def test_padding(self):
@@ -155,7 +155,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertAlmostEqual(padded[1] - padded[0], (tight[1] - tight[0]) * 30 / 26)
         code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("bad.vti"),
                                         "--padding", "-1")
-        self.assertEqual(code, 1)
+        self.assertEqual(code, 2)
         self.assertIn("--padding -1.0 must be >= 0", stderr)
 
     def test_volume_adaptive(self):
@@ -250,6 +250,98 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         with open(existing) as f:
             self.assertEqual(f.read(), "keep me")
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
+
+
+
+class TestExitStatus(TemporaryDirectoryTestCase):
+    """0 done, 1 the work failed, 2 a usage error: the same for every subcommand."""
+
+    def test_each_subcommand(self):
+        lion = os.path.join(DATA, "meshes", "lion.off")
+        small = ["--dims", "24", "24", "24"]
+        out = self.path("out.vti")
+        cases = [
+            # (arguments, status, a piece of stderr)
+            (["voxelize", BUNNY, "-o", out, *small, "--quiet"], 0, ""),
+            (["voxelize", self.path("none.off"), "-o", out], 1, "no such file"),
+            (["voxelize", BUNNY, "-o", self.path("none/out.vti")], 1, "does not exist"),
+            (["voxelize", BUNNY, "-o", out, "--bounds", "5", "6", "5", "6", "5", "6"], 1,
+             "miss the mesh"),
+            (["voxelize", BUNNY, "-o", out, "--dims", "20000", "20000", "20000"], 1, "memory"),
+            (["voxelize", BUNNY, "-o", out, "--bogus"], 2, "usage: slicemap voxelize"),
+            (["voxelize", BUNNY, "-o", self.path("uni.vts")], 2, "--grid adaptive"),
+            (["voxelize", BUNNY, "-o", self.path("x.txt")], 2, "must end in one of"),
+            (["voxelize", BUNNY, "-o", out, "--padding", "-1"], 2, "--padding"),
+            (["voxelize", BUNNY, "-o", out, "--picture", self.path("p.jpg")], 2, ".png"),
+            (["voxelize", BUNNY, "-o", out, "--bounds", "1", "0", "0", "1", "0", "1"], 2,
+             "less than"),
+            (["voxelize", BUNNY, "-o", out, "--dims", "0", "4", "4"], 2, "must be positive"),
+            (["voxelize", BUNNY, "-o", out, "--mode", "fluffy"], 2, "invalid choice"),
+            (["volume", BUNNY, *small], 0, ""),
+            (["volume", self.path("none.off")], 1, "no such file"),
+            (["volume", lion, *small], 1, "open"),
+            (["volume", lion, *small, "--allow-open"], 0, "not guaranteed"),
+            (["volume", BUNNY, "--bogus"], 2, "usage: slicemap volume"),
+            (["volume", BUNNY, "--dims", "a", "b", "c"], 2, "not an integer"),
+            (["volume", BUNNY, "--grid", "deformed"], 2, "invalid choice"),
+            ([], 2, ""),
+            (["frobnicate"], 2, "invalid choice"),
+        ]
+        for args, status, message in cases:
+            with self.subTest(args=args):
+                code, stdout, stderr = slicemap(*args)
+                self.assertEqual(code, status, stderr)
+                self.assertIn(message, stderr)
+                self.assertNotIn("Traceback", stderr)
+
+    def test_volume_output(self):
+        code, stdout, stderr = slicemap("volume", BUNNY, "--dims", "32", "32", "32")
+        self.assertEqual(code, 0, stderr)
+        lines = stdout.strip().splitlines()
+        self.assertEqual(len(lines), 2, stdout)
+        self.assertRegex(lines[0], r"^volume \S+ \+- \S+ \(in \[\S+, \S+\], guaranteed")
+        result = json.loads(lines[1])
+        self.assertEqual(sorted(result), ["error_bound", "guaranteed", "lower", "seconds",
+                                          "upper", "volume"])
+        self.assertTrue(result["guaranteed"])
+        self.assertLessEqual(result["lower"], result["upper"])
+        code, stdout, stderr = slicemap("volume", BUNNY, "--dims", "32", "32", "32", "--stats")
+        self.assertEqual(code, 0, stderr)
+        lines = stdout.strip().splitlines()
+        self.assertTrue(lines[0].startswith("volume "), stdout)  # the line stays with --stats
+        self.assertIn("open_edges", json.loads(lines[-1]))
+
+    def test_open_mesh_warned_once(self):
+        lion = os.path.join(DATA, "meshes", "lion.off")
+        code, stdout, stderr = slicemap("volume", lion, "--dims", "32", "32", "32", "--grid",
+                                        "adaptive", "--allow-open")
+        self.assertEqual(code, 0, stderr)
+        self.assertEqual(stderr.count("open edges"), 1, stderr)
+        self.assertNotIn("\x1b[", stderr)  # no raw VTK log line with colours
+        self.assertNotIn("Warning", stderr)
+        self.assertFalse(last_json(stdout)["guaranteed"])
+        self.assertIn("NOT guaranteed", stdout)
+
+    def test_closed_stdout(self):
+        """`slicemap volume ... | head -1`: no BrokenPipeError traceback."""
+        import subprocess
+
+        read, write = os.pipe()
+        os.close(read)  # the reader is gone before anything is written
+        try:
+            run = subprocess.run([sys.executable, "-m", "slicemap", "volume", BUNNY, "--dims",
+                                  "16", "16", "16"], stdout=write, stderr=subprocess.PIPE,
+                                 text=True, timeout=300)
+        finally:
+            os.close(write)
+        self.assertEqual(run.returncode, 1, run.stderr)
+        self.assertNotIn("Traceback", run.stderr)
+        self.assertNotIn("BrokenPipe", run.stderr)
+        shell = subprocess.run(f"'{sys.executable}' -m slicemap volume '{BUNNY}' --dims 16 16 16"
+                               " | head -1", shell=True, capture_output=True, text=True,
+                               timeout=300)
+        self.assertTrue(shell.stdout.startswith("volume "), shell.stdout)
+        self.assertNotIn("Traceback", shell.stderr)
 
 
 if __name__ == "__main__":

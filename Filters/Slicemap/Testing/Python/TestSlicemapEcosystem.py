@@ -88,7 +88,7 @@ class TestFormats(TemporaryDirectoryTestCase):
 
     def test_bad_outputs(self):
         code, _, stderr = slicemap_cli("voxelize", BUNNY, "-o", self.path("x.txt"))
-        self.assertEqual(code, 1)
+        self.assertEqual(code, 2)
         self.assertIn(".vdb", stderr)
         code, _, stderr = slicemap_cli("voxelize", BUNNY, "-o", self.path("none/x.vdb"))
         self.assertEqual(code, 1)
@@ -174,6 +174,34 @@ class TestSimple(unittest.TestCase):
         with self.assertRaises(TypeError):
             SaveData(os.path.join(tempfile.gettempdir(), "mesh.vdb"), Input=sphere)
 
+    def test_every_filter_property(self):
+        """Voxelize takes the filters' properties as keywords: Conservative mode,
+        GridType, FuseAxes, BoundsPadding, SlicingAxis; bad values are typed errors."""
+        from slicemap.pipeline import GRIDS, MODES
+        from slicemap.simple import Fetch, Sphere, Voxelize
+
+        sphere = Sphere(Radius=1.0, Resolution=24)
+        vox = Voxelize(Input=sphere, Dimensions=[16, 16, 16], Mode="Conservative",
+                       FuseAxes=True, BoundsPadding=2, SlicingAxis="X")
+        self.assertEqual((vox.GetMode(), vox.GetFuseAxes(), vox.GetBoundsPadding(),
+                          vox.GetSlicingAxis()), (MODES["conservative"], 1, 2.0, 0))
+        self.assertGreater(Fetch(vox).GetNumberOfPoints(), 0)
+        adaptive = Voxelize(Input=sphere, Dimensions=[16, 16, 16], Mode="Solid",
+                            GridType="Adaptive")
+        self.assertEqual(adaptive.GetGridType(), GRIDS["adaptive"])
+        Fetch(adaptive)
+        self.assertGreater(adaptive.GetAdaptiveOutput().GetNumberOfPoints(), 0)
+        for keywords, error, message in (
+                ({"Dimensions": "abc"}, TypeError, "not a string"),
+                ({"Dimensions": [8, "8", 8]}, TypeError, "numbers"),
+                ({"GridType": "Deformed"}, ValueError, "GridType"),
+                ({"BoundsPadding": -1}, ValueError, "BoundsPadding"),
+                ({"BoundsPadding": "1"}, TypeError, "BoundsPadding"),
+                ({"FuseAxes": "yes"}, TypeError, "FuseAxes")):
+            with self.subTest(keywords=keywords):
+                with self.assertRaisesRegex(error, message):
+                    Voxelize(Input=sphere, **keywords)
+
     def test_pipeline_errors_raise(self):
         bad = tempfile.NamedTemporaryFile(suffix=".off", delete=False)
         bad.write(b"OFF\n3 1 0\n0 0 0\n1 0 0\n")
@@ -190,6 +218,39 @@ class TestSimple(unittest.TestCase):
             result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
             self.assertGreater(result.attempted, 5, module.__name__)
             self.assertEqual(result.failed, 0, module.__name__)
+
+
+class TestHeadlessWindow(unittest.TestCase):
+    def test_render_window_without_display(self):
+        """Without $DISPLAY, vtk.vtkRenderWindow() after `import slicemap` is an EGL
+        window that renders (VTK's X window would abort the process)."""
+        script = (
+            "import vtk, slicemap\n"
+            "window = vtk.vtkRenderWindow()\n"
+            "renderer = vtk.vtkRenderer()\n"
+            "actor = vtk.vtkActor()\n"
+            "mapper = vtk.vtkPolyDataMapper()\n"
+            "mapper.SetInputConnection(vtk.vtkSphereSource().GetOutputPort())\n"
+            "actor.SetMapper(mapper); renderer.AddActor(actor)\n"
+            "window.SetOffScreenRendering(1); window.SetSize(64, 48)\n"
+            "window.AddRenderer(renderer)\n"
+            "renderer.SetPass(slicemap.vtkSlicemapTransmittancePass())\n"
+            "window.Render()\n"
+            "grab = vtk.vtkWindowToImageFilter(); grab.SetInput(window); grab.Update()\n"
+            "print(window.GetClassName(), slicemap.vtkSlicemapHeadlessFactory.IsInstalled(),\n"
+            "      grab.GetOutput().GetPointData().GetScalars().GetRange(0)[1])\n")
+        env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+        run = subprocess.run(["/usr/bin/python3", "-c", script], env=env, capture_output=True,
+                             text=True, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        name, installed, brightest = run.stdout.split()
+        self.assertEqual((name, installed), ("vtkSlicemapEGLRenderWindow", "True"))
+        self.assertGreater(float(brightest), 0)  # the sphere was drawn
+        if os.environ.get("DISPLAY"):  # with a display nothing changes
+            run = subprocess.run(["/usr/bin/python3", "-c", "import vtk, slicemap\n"
+                                  "print(vtk.vtkRenderWindow().GetClassName())"],
+                                 capture_output=True, text=True, timeout=300)
+            self.assertEqual(run.stdout.strip(), "vtkXOpenGLRenderWindow", run.stderr)
 
 
 if __name__ == "__main__":
