@@ -126,10 +126,12 @@ if (SLICEMAP_DOXYGEN)
     COMMENT "Doxygen: API documentation from the headers"
     VERBATIM)
   if (BUILD_TESTING)
-    # The one command works, and the pages document the options (macros expanded).
+    # The one command works, the pages document the options (macros expanded),
+    # and Doxygen warned of nothing (unresolved links included).
     add_test(NAME Slicemap::Documentation-Doxygen
-      COMMAND /bin/sh -c "\"$0\" --build \"$1\" --target doc && grep -q SetGridTypeToFog \"$2/classvtkSlicemapOpenVDBWriter.html\" && grep -q SetDimensions \"$2/classvtkSlicemapVoxelizerBase.html\" && grep -q slicemap-demo.png \"$2/index.html\" && test -f \"$2/docs/slicemap-demo.png\""
-        "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SLICEMAP_DOC_OUTPUT}/html")
+      COMMAND /bin/sh -c "\"$0\" --build \"$1\" --target doc && grep -q SetGridTypeToFog \"$2/classvtkSlicemapOpenVDBWriter.html\" && grep -q SetDimensions \"$2/classvtkSlicemapVoxelizerBase.html\" && grep -q slicemap-demo.png \"$2/index.html\" && test -f \"$2/docs/slicemap-demo.png\" && { ! test -s \"$3\" || { cat \"$3\"; false; }; }"
+        "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SLICEMAP_DOC_OUTPUT}/html"
+        "${SLICEMAP_DOC_OUTPUT}/doxygen-warnings.txt")
     set_tests_properties(Slicemap::Documentation-Doxygen PROPERTIES
       LABELS "Slicemap::Documentation")
   endif ()
