@@ -107,6 +107,30 @@ def gl_renderer():
     return "unknown"
 
 
+def print_rows(name, triangles, n, rows):
+    """The table's rows of one mesh and size: rows[method] = (median seconds,
+    GPU stages, volume, peak MiB, every run's seconds)."""
+    reference = rows.get("exact", (None, None, None))[2]
+    for method in ("gpu", "exact", "stencil"):
+        if method not in rows:
+            continue
+        seconds, stages, volume, peak, times = rows[method]
+        vs_stencil = (f"{rows['stencil'][0] / seconds:.1f}x" if "stencil" in rows
+                      else "-")
+        vs_exact = f"{rows['exact'][0] / seconds:.2f}x" if "exact" in rows else "-"
+        breakdown = ""
+        if method == "gpu":
+            breakdown = " / ".join(f"{stages.get(s, 0.0):.3f}" for s in
+                                   ("upload", "render", "readback", "unpack"))
+        differ = (str(int(np.count_nonzero(volume != reference)))
+                  if reference is not None else "-")
+        spread = f" ({min(times):.3f}-{max(times):.3f})" if len(times) > 1 else ""
+        print(f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f}{spread} | "
+              f"{vs_stencil}"
+              f" | {vs_exact} | {breakdown} | {peak:.0f} | {differ} |")
+        sys.stdout.flush()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--data", default="build/Data/meshes", help="folder of CGAL's meshes")
@@ -163,28 +187,9 @@ def main():
                     peak = max(peak, rss_mib("VmHWM") - before)
                     times.append(seconds)
                 rows["stencil"] = (statistics.median(times), {}, volume, peak, times)
-            reference = rows.get("exact", (None, None, None))[2]
-            for method in ("gpu", "exact", "stencil"):
-                if method not in rows:
-                    continue
-                seconds, stages, volume, peak, times = rows[method]
-                vs_stencil = (f"{rows['stencil'][0] / seconds:.1f}x" if "stencil" in rows
-                              else "-")
-                vs_exact = f"{rows['exact'][0] / seconds:.2f}x" if "exact" in rows else "-"
-                breakdown = ""
-                if method == "gpu":
-                    breakdown = " / ".join(f"{stages.get(s, 0.0):.3f}" for s in
-                                           ("upload", "render", "readback", "unpack"))
-                differ = (str(int(np.count_nonzero(volume != reference)))
-                          if reference is not None else "-")
-                spread = f" ({min(times):.3f}-{max(times):.3f})" if len(times) > 1 else ""
-                print(f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f}{spread} | "
-                      f"{vs_stencil}"
-                      f" | {vs_exact} | {breakdown} | {peak:.0f} | {differ} |")
-                sys.stdout.flush()
+            print_rows(name, triangles, n, rows)
             for method in rows:
                 rows[method] = None
-            del reference
 
 
 if __name__ == "__main__":
