@@ -1,3 +1,7 @@
 vtk_module_add_module(Slicemap::FiltersSlicemapCore
   CLASSES
-    vtkSlicemapVoxelizerBase)
+    vtkSlicemapVoxelizerBase
+  SOURCES
+    vtkSlicemapComponents.cxx
+  PRIVATE_HEADERS
+    vtkSlicemapComponents.h)

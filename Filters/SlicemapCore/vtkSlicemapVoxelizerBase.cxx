@@ -14,6 +14,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
@@ -381,10 +382,13 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
-  if (this->Mode == SOLID && this->CheckClosed && this->NumberOfTriangles > 0)
+  if (this->Mode == SOLID && (this->CheckClosed || this->FillRule == NONZERO) &&
+    this->NumberOfTriangles > 0)
   {
     const double checkStart = vtkTimerLog::GetUniversalTime();
-    this->CheckClosedSurface(surface->GetPoints(), triangles);
+    std::vector<vtkIdType> canonical;
+    this->CheckClosedSurface(surface->GetPoints(), triangles, canonical);
+    this->CheckOrientation(surface->GetPoints(), triangles, canonical);
     this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
   }
   this->UpdateProgress(0.1);
@@ -425,6 +429,8 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfOccupiedVoxels = 0;
   this->SolidVolume = -1.0;
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
+  this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
+  this->NumberOfInwardComponents = this->NumberOfReversedComponents = -1;
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
@@ -440,11 +446,6 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   if (!this->ResolveGrid(input, grid, error))
   {
     vtkErrorMacro(<< error);
-    return false;
-  }
-  if (this->Mode == SOLID && this->FillRule == NONZERO)
-  {
-    vtkErrorMacro("FillRule NonZero is not implemented yet; use Parity.");
     return false;
   }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
@@ -856,47 +857,91 @@ void CountBadEdges(const std::vector<vtkIdType>& triangles, const std::vector<vt
 }
 }
 
-void vtkSlicemapVoxelizerBase::CheckClosedSurface(
-  vtkPoints* points, const std::vector<vtkIdType>& triangles)
+void vtkSlicemapVoxelizerBase::CheckClosedSurface(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& canonical)
 {
   vtkIdType open = 0, nonManifold = 0;
   // Most meshes share their points: closed by point ids is closed, no welding.
   const vtkIdType numPoints = points->GetNumberOfPoints();
+  canonical.clear();
   CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
   if (open > 0 || nonManifold > 0)
   {
     // Weld by exact coordinates: readers and sources often duplicate points
     // along seams and face borders (vtkCubeSource), which closes nothing.
-    std::vector<std::array<double, 3>> xyz(numPoints);
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        points->GetPoint(i, xyz[i].data());
-      }
-    });
-    std::vector<vtkIdType> order(numPoints);
-    for (vtkIdType i = 0; i < numPoints; ++i)
-    {
-      order[i] = i;
-    }
-    vtkSMPTools::Sort(order.begin(), order.end(),
-      [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b] || (xyz[a] == xyz[b] && a < b); });
-    std::vector<vtkIdType> canonical(numPoints);
-    for (vtkIdType k = 0; k < numPoints; ++k)
-    {
-      const vtkIdType i = order[k];
-      canonical[i] = (k > 0 && xyz[order[k - 1]] == xyz[i]) ? canonical[order[k - 1]] : i;
-    }
+    canonical = vtkSlicemapComponents::WeldedIds(points);
     CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
   }
   this->NumberOfOpenEdges = open;
   this->NumberOfNonManifoldEdges = nonManifold;
-  if (open > 0 || nonManifold > 0)
+  if (this->CheckClosed && (open > 0 || nonManifold > 0))
   {
     vtkWarningMacro("The input is not a closed manifold surface: "
       << open << " open edges (shared by an odd number of triangles) and " << nonManifold
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
+  }
+}
+
+vtkIdType vtkSlicemapVoxelizerBase::CountOpenEdges(vtkPolyData* input)
+{
+  if (!input || !input->GetPoints() || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    return -1;
+  }
+  vtkSmartPointer<vtkPolyData> surface = Triangulated(input);
+  std::vector<vtkIdType> triangles;
+  const vtkIdType numPoints = surface->GetNumberOfPoints();
+  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(npts, ids);
+    if (npts == 3 && std::all_of(ids, ids + 3, [numPoints](vtkIdType id) {
+          return id >= 0 && id < numPoints;
+        }))
+    {
+      triangles.insert(triangles.end(), ids, ids + 3);
+    }
+  }
+  if (triangles.empty())
+  {
+    return -1;
+  }
+  vtkIdType open = 0, nonManifold = 0;
+  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
+  if (open > 0)
+  {
+    const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(surface->GetPoints());
+    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
+  }
+  return open;
+}
+
+void vtkSlicemapVoxelizerBase::CheckOrientation(
+  vtkPoints* points, std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& canonical)
+{
+  const bool nonZero = this->FillRule == NONZERO;
+  const vtkSlicemapComponents::Report report = vtkSlicemapComponents::Analyze(
+    points, triangles, canonical.empty() ? nullptr : &canonical, nonZero);
+  this->NumberOfComponents = report.Components;
+  this->NumberOfInconsistentComponents = report.Inconsistent;
+  this->NumberOfInwardComponents = report.Inward;
+  this->NumberOfReversedComponents = nonZero ? report.Reversed : 0;
+  if (report.Inconsistent > 0)
+  {
+    vtkWarningMacro(<< report.Inconsistent << " of " << report.Components
+                    << " components are inconsistently oriented (neighbouring triangles "
+                       "disagree on which side is out): "
+                    << (nonZero ? "their winding number, and the nonzero solid, are undefined"
+                                : "parity ignores orientation")
+                    << ".");
+  }
+  if (nonZero && report.Reversed > 0)
+  {
+    vtkWarningMacro(<< report.Reversed << " closed components face inward everywhere and lie "
+                                          "in no other component: reversed, so they fill.");
   }
 }
 
@@ -966,6 +1011,11 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColumnNear: " << this->ColumnNear.Get() << "\n";
   os << indent << "ColumnFar: " << this->ColumnFar.Get() << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents
+     << "\n";
+  os << indent << "NumberOfInwardComponents: " << this->NumberOfInwardComponents << "\n";
+  os << indent << "NumberOfReversedComponents: " << this->NumberOfReversedComponents << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";

@@ -13,8 +13,18 @@
  * - Surface: a voxel is set iff the surface crosses its column (the line
  *   through its center along the slicing axis) within the voxel's slice,
  *   [lower face, upper face).
- * - Solid: a voxel is set iff its center is inside by crossing parity along its
- *   column (CGAL's Side_of_triangle_mesh for closed meshes).
+ * - Solid: a voxel is set iff its center is inside, under FillRule. Parity
+ *   (default, the paper's XOR): its column crosses the surface an odd number
+ *   of times below the center (CGAL's Side_of_triangle_mesh for closed meshes
+ *   without self-overlap). NonZero: the winding number of the surface around
+ *   the center is not 0, counted along the column from signed crossings (+1
+ *   where the column enters through a triangle facing against it, -1 where it
+ *   leaves): the union of overlapping closed parts, while a cavity whose shell
+ *   faces inward stays empty. The two agree on clean closed meshes; for open
+ *   meshes neither is defined. Ties as in surface mode: a center exactly on
+ *   the surface is inside where the column leaves the solid, outside where it
+ *   enters; a column through an edge or vertex follows the backends' symbolic
+ *   perturbation, so each crossing is counted once.
  * - Conservative: a voxel is set iff some triangle touches its closed box
  *   (CGAL::do_intersect of the triangle and the voxel's Iso_cuboid_3); no thin
  *   part or surface parallel to the column is missed. The GPU dilates boxes by
@@ -28,7 +38,12 @@
  * In solid mode the input is checked up front (CheckClosed): points are
  * welded by coordinates and edges shared by an odd number of triangles (open
  * edges: holes, cracks) or by more than two (non-manifold) are counted and
- * named in a warning; parity is undefined for an open mesh.
+ * named in a warning; parity is undefined for an open mesh. Its connected
+ * components are counted with their orientation (GetNumberOfComponents() and
+ * the counts beside it): inconsistently oriented ones are named in a warning,
+ * and with FillRule NonZero a closed component that faces inward everywhere
+ * and lies in no other component is reversed before voxelizing (a flipped
+ * STL still fills; both backends see the reversed triangles), with a warning.
  *
  * GridType Adaptive (the paper's deformed grid): the (u, v) columns are the
  * uniform grid's, but the NS slices of each column are spread evenly between
@@ -156,6 +171,10 @@ public:
    * around the centre is not 0: the union of overlapping closed parts, a
    * cavity whose shell faces inward staying empty). Both agree on closed
    * meshes without self-overlap. Ignored by surface and conservative mode.
+   * NONZERO also reverses closed components that face inward and lie in no
+   * other (see GetNumberOfReversedComponents()). The volume of a NONZERO solid
+   * (GetSolidVolume()) is that of the union: vtkMassProperties of the same
+   * mesh counts every overlap once per part.
    */
   vtkSetClampMacro(FillRule, int, PARITY, NONZERO);
   vtkGetMacro(FillRule, int);
@@ -235,6 +254,36 @@ public:
    */
   vtkGetMacro(NumberOfOpenEdges, vtkIdType);
   vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
+  ///@}
+
+  /**
+   * Open edges of `input` as GetNumberOfOpenEdges() counts them (polygons and
+   * strips triangulated, points welded by coordinates), without voxelizing:
+   * 0 for a closed surface, -1 when `input` has no triangles. For choosing a
+   * mode (the command line's default: closed gives a solid).
+   */
+  static vtkIdType CountOpenEdges(vtkPolyData* input);
+
+  ///@{
+  /**
+   * Orientation of the last solid update's input, by connected component
+   * (triangles sharing an edge, points welded as for the open edges); -1 when
+   * not checked. Inconsistent: some edge is not traversed equally often in
+   * each direction by the triangles using it (neighbours disagree on which
+   * side is out; the winding number is then undefined there). Inward: closed,
+   * consistent and of negative signed volume (facing into what it bounds).
+   * Reversed (FillRule NonZero only, else 0): the inward components that lie
+   * in no other component (the winding number of the other triangles at their
+   * first vertex, by solid angles, is below 1/2 in magnitude). Those are parts
+   * whose file faces inward, not cavities: they are reversed before
+   * voxelizing, so a flipped STL still fills, while an inward shell inside an
+   * outward one stays a cavity. Both backends voxelize the same reversed
+   * triangles. Counted whenever CheckClosed is on or the fill rule is NonZero.
+   */
+  vtkGetMacro(NumberOfComponents, vtkIdType);
+  vtkGetMacro(NumberOfInconsistentComponents, vtkIdType);
+  vtkGetMacro(NumberOfInwardComponents, vtkIdType);
+  vtkGetMacro(NumberOfReversedComponents, vtkIdType);
   ///@}
 
   ///@{
@@ -348,9 +397,19 @@ protected:
     const std::vector<double>& farDepths, vtkDataArray* occupancy, vtkStructuredGrid* output);
 
   /**
-   * Count open and non-manifold edges (CheckClosed) and warn.
+   * Count open and non-manifold edges (and warn when CheckClosed); `canonical`
+   * gets the point ids welded by coordinates, or stays empty when the ids
+   * alone close the surface.
    */
-  void CheckClosedSurface(vtkPoints* points, const std::vector<vtkIdType>& triangles);
+  void CheckClosedSurface(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    std::vector<vtkIdType>& canonical);
+
+  /**
+   * Count components and their orientation; with FillRule NonZero, reverse
+   * the closed components that face inward and lie in no other (in place).
+   */
+  void CheckOrientation(vtkPoints* points, std::vector<vtkIdType>& triangles,
+    const std::vector<vtkIdType>& canonical);
 
   /**
    * Seconds excluded from "voxelize" (creating a GL context, for instance).
@@ -379,6 +438,10 @@ protected:
   vtkSmartPointer<vtkDataArray> ColumnFar;
   vtkIdType NumberOfOpenEdges = -1;
   vtkIdType NumberOfNonManifoldEdges = -1;
+  vtkIdType NumberOfComponents = -1;
+  vtkIdType NumberOfInconsistentComponents = -1;
+  vtkIdType NumberOfInwardComponents = -1;
+  vtkIdType NumberOfReversedComponents = -1;
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
   double SolidVolume = -1.0;

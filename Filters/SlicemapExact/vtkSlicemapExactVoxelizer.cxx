@@ -89,6 +89,31 @@ inline void ColumnRange(
   }
 }
 
+/**
+ * A signed crossing (nonzero fill rule): the first slice whose center lies
+ * beyond it (NS when none) and the change of the winding number there.
+ */
+struct Crossing
+{
+  vtkIdType Column;
+  int Slice;
+  int Delta;
+  bool operator<(const Crossing& other) const
+  {
+    return this->Column < other.Column ||
+      (this->Column == other.Column && this->Slice < other.Slice);
+  }
+};
+
+// Set slices [first, last) of column (u, v) in packed planes.
+void SetSlices(uint32_t* planes, int nu, int nv, int u, int v, int first, int last)
+{
+  for (int k = first; k < last; ++k)
+  {
+    planes[(static_cast<vtkIdType>(k >> 5) * nv + v) * nu + u] |= 1u << (k & 31);
+  }
+}
+
 struct TriangleInfo
 {
   int U0, U1, V0, V1; // columns whose centers lie in the projected bounding box
@@ -115,12 +140,20 @@ struct ParityVoxelizer
   double OriginU = 0, OriginV = 0, SpacingU = 1, SpacingV = 1;
   int NU = 0, NV = 0, NS = 0;
   bool Solid = false;
+  bool NonZero = false; // solid: winding number from signed crossings instead of parity
+  // +1 when (u, v, axis) is a right-handed frame (axes z and x), -1 for y
+  // ((x, z, y)): orientation_2 in (u, v) times this is the sign of the normal
+  // along the axis.
+  int Handedness = 1;
   int RowsPerBand = 4;
   std::vector<vtkIdType> BandOffsets; // NumberOfBands + 1
   std::vector<vtkIdType> BandTriangles;
   uint32_t* Planes = nullptr;
   mutable std::vector<unsigned char> Beyond; // solid: parity of crossings past the last center
   mutable std::vector<vtkIdType> OddColumns; // solid: per row, columns of odd total parity
+  // nonzero: per band, the signed crossings of its rows (one thread a band)
+  mutable std::vector<std::vector<Crossing>> BandCrossings;
+  mutable std::vector<vtkIdType> UnbalancedColumns; // nonzero: per band, total winding != 0
   std::atomic<bool> BadId{ false };
 
   // The grid's columns and positions along them (faces for surface, centers
@@ -132,6 +165,7 @@ struct ParityVoxelizer
     this->NV = grid.NV();
     this->NS = grid.NS();
     this->Solid = solid;
+    this->Handedness = aa == 1 ? -1 : 1;
     this->Planes = planes;
     if (this->Solid)
     {
@@ -330,14 +364,14 @@ struct ParityVoxelizer
       const int rowEnd = std::min(this->NV, rowBegin + this->RowsPerBand) - 1;
       for (vtkIdType k = this->BandOffsets[band]; k < this->BandOffsets[band + 1]; ++k)
       {
-        this->TriangleCrossings(this->BandTriangles[k], rowBegin, rowEnd);
+        this->TriangleCrossings(this->BandTriangles[k], band, rowBegin, rowEnd);
       }
     }
   }
 
   // The crossings of triangle t with the columns of rows [rowBegin, rowEnd]
   // that it covers (point-in-triangle by the perturbed tie rule).
-  void TriangleCrossings(vtkIdType t, int rowBegin, int rowEnd) const
+  void TriangleCrossings(vtkIdType t, vtkIdType band, int rowBegin, int rowEnd) const
   {
     const vtkIdType* ids = this->Tris->data();
     const TriangleInfo& info = this->Info[t];
@@ -374,7 +408,15 @@ struct ParityVoxelizer
           this->Far[column] = std::max(this->Far[column], d);
           continue;
         }
-        this->MarkCrossing(u, v, this->CountPositions(a, b, c, o, u, v, d));
+        const int count = this->CountPositions(a, b, c, o, u, v, d);
+        if (this->NonZero)
+        {
+          // Going up the column, a triangle facing down is entered (+1).
+          this->BandCrossings[band].push_back(
+            { column, std::min(count, this->NS), -o * this->Handedness });
+          continue;
+        }
+        this->MarkCrossing(u, v, count);
       }
     }
   }
@@ -482,6 +524,45 @@ struct ParityVoxelizer
     }
   }
 };
+
+/**
+ * Pass 3 (nonzero): the winding number of each center of the columns of
+ * bands [begin, end) is the sum of the deltas of the crossings below it;
+ * set the centers where it is not 0. Count the columns whose total (crossings
+ * beyond the grid included) is not 0: they prove the mesh open.
+ */
+void WindingScan(const ParityVoxelizer& vox, vtkIdType begin, vtkIdType end)
+{
+  for (vtkIdType band = begin; band < end; ++band)
+  {
+    std::vector<Crossing>& crossings = vox.BandCrossings[band];
+    std::sort(crossings.begin(), crossings.end());
+    vtkIdType unbalanced = 0;
+    for (size_t i = 0; i < crossings.size();)
+    {
+      const vtkIdType column = crossings[i].Column;
+      const int u = static_cast<int>(column % vox.NU), v = static_cast<int>(column / vox.NU);
+      int winding = 0, from = 0;
+      for (; i < crossings.size() && crossings[i].Column == column; ++i)
+      {
+        if (winding != 0)
+        {
+          SetSlices(vox.Planes, vox.NU, vox.NV, u, v, from, crossings[i].Slice);
+        }
+        winding += crossings[i].Delta;
+        from = crossings[i].Slice;
+      }
+      if (winding != 0)
+      {
+        // an open column: like parity, the rest of the column keeps the total
+        SetSlices(vox.Planes, vox.NU, vox.NV, u, v, from, vox.NS);
+        ++unbalanced;
+      }
+    }
+    vox.UnbalancedColumns[band] = unbalanced;
+    std::vector<Crossing>().swap(crossings);
+  }
+}
 
 // Gather points as doubles, permuted so that index 2 is the slicing axis.
 bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>& out)
@@ -679,7 +760,12 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
   }
   if (this->UseSideOfTriangleMesh)
   {
-    if (this->Mode == SOLID)
+    if (this->Mode == SOLID && this->FillRule == NONZERO)
+    {
+      vtkWarningMacro("UseSideOfTriangleMesh classifies by parity; ignored with FillRule "
+                      "NonZero (signed crossings).");
+    }
+    else if (this->Mode == SOLID)
     {
       return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
     }
@@ -734,10 +820,16 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
     return false;
   }
   vox.Bin();
+  const vtkIdType nbands = static_cast<vtkIdType>(vox.BandOffsets.size()) - 1;
+  vox.NonZero = vox.Solid && this->FillRule == NONZERO;
+  if (vox.NonZero)
+  {
+    vox.BandCrossings.resize(nbands);
+    vox.UnbalancedColumns.assign(nbands, 0);
+  }
   double t1 = vtkTimerLog::GetUniversalTime();
   this->AddStage("build", t1 - t0);
 
-  const vtkIdType nbands = static_cast<vtkIdType>(vox.BandOffsets.size()) - 1;
   if (adaptive)
   {
     // first the columns' depth ranges (bands own their rows: no races), then
@@ -756,7 +848,16 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
     vox.Adaptive = true;
   }
   vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
-  if (vox.Solid)
+  if (vox.NonZero)
+  {
+    vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { WindingScan(vox, b, e); });
+    this->NumberOfOddColumns = 0;
+    for (vtkIdType n : vox.UnbalancedColumns)
+    {
+      this->NumberOfOddColumns += n;
+    }
+  }
+  else if (vox.Solid)
   {
     vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
     this->NumberOfOddColumns = 0;
@@ -770,8 +871,10 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   {
     vtkWarningMacro(<< this->NumberOfOddColumns << " of "
                     << static_cast<vtkIdType>(vox.NU) * vox.NV
-                    << " columns cross the surface an odd number of times: the mesh is not "
-                       "closed and the solid result is undefined.");
+                    << (vox.NonZero ? " columns have a winding number other than 0 beyond the "
+                                      "mesh"
+                                    : " columns cross the surface an odd number of times")
+                    << ": the mesh is not closed and the solid result is undefined.");
   }
   return true;
 }

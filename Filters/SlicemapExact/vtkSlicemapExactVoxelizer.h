@@ -21,7 +21,13 @@
  *   column. For a closed mesh this is inside/outside of the center; a center
  *   exactly on the surface is inside where the column leaves the solid and
  *   outside where it enters (half-open (enter, leave]). For an open mesh it
- *   is undefined.
+ *   is undefined. That is FillRule Parity; with FillRule NonZero voxel
+ *   (u, v, k) is set iff the sum over the same crossings of -sign(n_a) (n_a:
+ *   the triangle's normal along the slicing axis, from orientation_2 of its
+ *   projection; +1 entering, -1 leaving an outward-oriented solid), the
+ *   winding number of the mesh around the center, is not 0. Same crossings,
+ *   same exact depth tests, same perturbation: the two rules see the same
+ *   set of crossings and differ only in how they combine them.
  *
  * Ties. A column exactly through an edge or vertex of a projected triangle is
  * decided by symbolic perturbation: the column is moved to
@@ -38,7 +44,9 @@
  * floating-point guess (usually two orientation_3 tests). Work is split over
  * bands of grid rows with vtkSMPTools, so no two threads write the same
  * column. Solid mode toggles one bit per crossing and converts the toggles to
- * parity with a prefix-XOR scan per column.
+ * parity with a prefix-XOR scan per column; NonZero instead records each
+ * crossing (column, first center beyond it, +-1) per band, sorts them by
+ * column and depth and sets the runs of centers whose running sum is not 0.
  *
  * - Conservative: voxel (i, j, k) is set iff some triangle touches its closed
  *   box, decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3) (degenerate
@@ -51,7 +59,7 @@
  * as above. A surface crossing outside [near, far] (given ranges) lands in
  * the first or last slice.
  *
- * With UseSideOfTriangleMesh on (solid mode only), every voxel center is
+ * With UseSideOfTriangleMesh on (solid mode, FillRule Parity only), every voxel center is
  * classified with CGAL::Side_of_triangle_mesh instead (a CGAL Surface_mesh
  * and AABB tree of the input; ON_BOUNDARY counts as inside). That is an
  * independent check of the parity method, for small grids: it costs one ray
@@ -59,7 +67,8 @@
  *
  * In solid mode the total parity of each column (crossings beyond the grid
  * included) is checked: an odd column proves the mesh open, and is reported
- * with a warning and by GetNumberOfOddColumns().
+ * with a warning and by GetNumberOfOddColumns() (NonZero: columns whose
+ * signed crossings do not sum to 0).
  *
  * Stages reported: "build" (point gathering, triangle binning, or mesh and
  * tree building) and "query" (crossings and bit filling).
@@ -96,7 +105,8 @@ public:
 
   /**
    * Columns that the last solid parity run found crossed an odd number of
-   * times in all (crossings beyond both ends of the grid included): 0 for a
+   * times in all (crossings beyond both ends of the grid included), or, with
+   * FillRule NonZero, whose signed crossings do not sum to 0: 0 for a
    * closed mesh, and a warning is given when it is not. Any such column proves
    * the mesh open (the converse does not hold). -1 when not computed (surface
    * mode, UseSideOfTriangleMesh, or before the first update).

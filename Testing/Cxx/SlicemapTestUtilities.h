@@ -54,7 +54,7 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
 // The "Occupancy" scalars of a volume (empty when it has none).
 std::vector<unsigned char> Occupancy(vtkImageData* image);
 
-// The exact reference with `like`'s dims, mode, axis, FuseAxes, CheckClosed,
+// The exact reference with `like`'s dims, mode, fill rule, axis, FuseAxes, CheckClosed,
 // grid type on `bounds` (and, adaptive, on the given column ranges, or its own).
 std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like,
   const double bounds[6], vtkDataArray* nearDepths = nullptr, vtkDataArray* farDepths = nullptr);

@@ -1,0 +1,316 @@
+#include "vtkSlicemapComponents.h"
+
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace
+{
+using Vec = std::array<double, 3>;
+
+// Union-find over triangles, path halving.
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  void Join(vtkIdType a, vtkIdType b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+};
+
+// One use of an edge: the triangle, and +1 when it runs from the lower id.
+struct EdgeUse
+{
+  vtkIdType Other; // the higher point id
+  vtkIdType Triangle;
+  int Direction;
+  bool operator<(const EdgeUse& e) const { return this->Other < e.Other; }
+};
+
+struct Component
+{
+  bool Open = false;
+  bool Inconsistent = false;
+  double Volume = 0.0;
+  Vec Reference{ { 0, 0, 0 } };
+  double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
+};
+
+struct Analysis
+{
+  vtkPoints* Points;
+  std::vector<vtkIdType>& Triangles;
+  const std::vector<vtkIdType>* Canonical;
+  vtkIdType NumberOfTriangles;
+  std::vector<vtkIdType> Label; // per non-degenerate triangle: its component; -1 degenerate
+  std::vector<Component> Parts;
+
+  vtkIdType Id(vtkIdType t, int k) const
+  {
+    const vtkIdType id = this->Triangles[3 * t + k];
+    return this->Canonical ? (*this->Canonical)[id] : id;
+  }
+  bool Degenerate(vtkIdType t) const
+  {
+    const vtkIdType a = this->Id(t, 0), b = this->Id(t, 1), c = this->Id(t, 2);
+    return a == b || b == c || c == a;
+  }
+  Vec Point(vtkIdType t, int k) const
+  {
+    Vec x;
+    this->Points->GetPoint(this->Triangles[3 * t + k], x.data());
+    return x;
+  }
+
+  // Edge uses bucketed by their lower point id, each bucket sorted by the higher.
+  void Edges(std::vector<vtkIdType>& offsets, std::vector<EdgeUse>& uses) const
+  {
+    const vtkIdType numPoints = this->Points->GetNumberOfPoints();
+    offsets.assign(numPoints + 1, 0);
+    auto visit = [this](auto&& use) {
+      for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+      {
+        if (this->Degenerate(t))
+        {
+          continue;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType a = this->Id(t, k), b = this->Id(t, (k + 1) % 3);
+          use(std::min(a, b), EdgeUse{ std::max(a, b), t, a < b ? 1 : -1 });
+        }
+      }
+    };
+    visit([&offsets](vtkIdType lo, const EdgeUse&) { ++offsets[lo + 1]; });
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    uses.resize(offsets[numPoints]);
+    std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
+    visit([&](vtkIdType lo, const EdgeUse& e) { uses[cursor[lo]++] = e; });
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType p = b; p < e; ++p)
+      {
+        std::sort(uses.begin() + offsets[p], uses.begin() + offsets[p + 1]);
+      }
+    });
+  }
+
+  // Join the triangles that share an edge; flag (triangle, 1 open / 2
+  // inconsistent) where an edge is used an odd number of times or unevenly.
+  static void Join(const std::vector<vtkIdType>& offsets, const std::vector<EdgeUse>& uses,
+    DisjointSets& sets, std::vector<std::pair<vtkIdType, int>>& flags)
+  {
+    for (size_t p = 0; p + 1 < offsets.size(); ++p)
+    {
+      const size_t end = static_cast<size_t>(offsets[p + 1]);
+      for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
+      {
+        size_t last = first + 1;
+        int balance = uses[first].Direction;
+        for (; last < end && uses[last].Other == uses[first].Other; ++last)
+        {
+          sets.Join(uses[first].Triangle, uses[last].Triangle);
+          balance += uses[last].Direction;
+        }
+        if ((last - first) % 2 == 1)
+        {
+          flags.emplace_back(uses[first].Triangle, 1);
+        }
+        else if (balance != 0)
+        {
+          flags.emplace_back(uses[first].Triangle, 2);
+        }
+        first = last;
+      }
+    }
+  }
+
+  // Components by shared edges; open and inconsistent flags per component.
+  void Connect()
+  {
+    std::vector<vtkIdType> offsets;
+    std::vector<EdgeUse> uses;
+    this->Edges(offsets, uses);
+    DisjointSets sets(this->NumberOfTriangles);
+    std::vector<std::pair<vtkIdType, int>> flags;
+    Join(offsets, uses, sets, flags);
+    this->Label.assign(this->NumberOfTriangles, -1);
+    std::vector<vtkIdType> index(this->NumberOfTriangles, -1);
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if (this->Degenerate(t))
+      {
+        continue;
+      }
+      const vtkIdType root = sets.Find(t);
+      if (index[root] < 0)
+      {
+        index[root] = static_cast<vtkIdType>(this->Parts.size());
+        this->Parts.emplace_back();
+        this->Parts.back().Reference = this->Point(t, 0);
+      }
+      this->Label[t] = index[root];
+    }
+    for (const auto& flag : flags)
+    {
+      Component& part = this->Parts[this->Label[flag.first]];
+      (flag.second == 1 ? part.Open : part.Inconsistent) = true;
+    }
+  }
+
+  // Signed volumes and bounds of the components.
+  void Measure()
+  {
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if (this->Label[t] < 0)
+      {
+        continue;
+      }
+      Component& part = this->Parts[this->Label[t]];
+      Vec x[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = this->Point(t, k);
+        for (int i = 0; i < 3; ++i)
+        {
+          part.Bounds[2 * i] = std::min(part.Bounds[2 * i], x[k][i]);
+          part.Bounds[2 * i + 1] = std::max(part.Bounds[2 * i + 1], x[k][i]);
+          x[k][i] -= part.Reference[i];
+        }
+      }
+      part.Volume += (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+                       x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+                       x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+        6.0;
+    }
+  }
+
+  // The winding number at p of the components other than `self` whose box holds p.
+  double WindingOfOthers(const Vec& p, vtkIdType self) const
+  {
+    std::vector<char> near(this->Parts.size(), 0);
+    for (size_t c = 0; c < this->Parts.size(); ++c)
+    {
+      const double* b = this->Parts[c].Bounds;
+      near[c] = static_cast<vtkIdType>(c) != self && b[0] <= p[0] && p[0] <= b[1] &&
+        b[2] <= p[1] && p[1] <= b[3] && b[4] <= p[2] && p[2] <= b[5];
+    }
+    double sum = 0.0;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if (this->Label[t] < 0 || !near[this->Label[t]])
+      {
+        continue;
+      }
+      sum += SolidAngle(this->Point(t, 0), this->Point(t, 1), this->Point(t, 2), p);
+    }
+    return sum / (4.0 * M_PI);
+  }
+
+  // Signed solid angle of triangle (a, b, c) seen from p (Van Oosterom and Strackee).
+  static double SolidAngle(Vec a, Vec b, Vec c, const Vec& p)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      a[i] -= p[i];
+      b[i] -= p[i];
+      c[i] -= p[i];
+    }
+    auto dot = [](const Vec& x, const Vec& y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+    const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
+    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+      a[2] * (b[0] * c[1] - b[1] * c[0]);
+    const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+    return 2.0 * std::atan2(det, den);
+  }
+};
+}
+
+namespace vtkSlicemapComponents
+{
+Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, bool reverse)
+{
+  Analysis analysis{ points, triangles, canonical,
+    static_cast<vtkIdType>(triangles.size() / 3), {}, {} };
+  analysis.Connect();
+  analysis.Measure();
+  Report report;
+  report.Components = static_cast<vtkIdType>(analysis.Parts.size());
+  std::vector<char> flip(analysis.Parts.size(), 0);
+  for (size_t c = 0; c < analysis.Parts.size(); ++c)
+  {
+    const Component& part = analysis.Parts[c];
+    report.Inconsistent += part.Inconsistent;
+    if (part.Open || part.Inconsistent || !(part.Volume < 0.0))
+    {
+      continue;
+    }
+    ++report.Inward;
+    if (std::abs(analysis.WindingOfOthers(part.Reference, static_cast<vtkIdType>(c))) < 0.5)
+    {
+      flip[c] = 1;
+      ++report.Reversed;
+    }
+  }
+  if (!reverse || report.Reversed == 0)
+  {
+    report.Reversed = reverse ? report.Reversed : 0;
+    return report;
+  }
+  for (vtkIdType t = 0; t < analysis.NumberOfTriangles; ++t)
+  {
+    if (analysis.Label[t] >= 0 && flip[analysis.Label[t]])
+    {
+      std::swap(triangles[3 * t + 1], triangles[3 * t + 2]);
+    }
+  }
+  return report;
+}
+
+std::vector<vtkIdType> WeldedIds(vtkPoints* points)
+{
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> xyz(numPoints);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      points->GetPoint(i, xyz[i].data());
+    }
+  });
+  std::vector<vtkIdType> order(numPoints);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b] || (xyz[a] == xyz[b] && a < b); });
+  std::vector<vtkIdType> canonical(numPoints);
+  for (vtkIdType k = 0; k < numPoints; ++k)
+  {
+    const vtkIdType i = order[k];
+    canonical[i] = (k > 0 && xyz[order[k - 1]] == xyz[i]) ? canonical[order[k - 1]] : i;
+  }
+  return canonical;
+}
+}

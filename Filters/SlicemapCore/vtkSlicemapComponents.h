@@ -1,0 +1,58 @@
+/**
+ * @file    vtkSlicemapComponents.h
+ * @brief   Private: connected components of a triangle list, their orientation,
+ *          and the reversal of closed components that face inward and lie in no other.
+ *
+ * Triangles are connected where they share an edge (point ids through
+ * `canonical`, the ids welded by coordinates, when given). A component is
+ * - open when some edge of it is used by an odd number of its triangles;
+ * - inconsistently oriented when some edge is used by as many triangles as
+ *   it needs to be closed but not traversed equally often in each direction
+ *   (two neighbours that disagree on which side is out);
+ * - inward when it is closed and consistent and its signed volume (the sum of
+ *   det(a, b, c) / 6 over its triangles, in double, relative to one of its
+ *   points) is negative: its triangles face into what they bound.
+ * An inward component *lies in no other* when the winding number of all the
+ * other triangles (as given, before any reversal) at its first vertex, the
+ * sum of their signed solid angles in double, is below 1/2 in magnitude.
+ * Such a component is a part whose file faces inward, not the cavity of an
+ * enclosing shell; Analyze() reverses its triangles when asked (the nonzero
+ * fill rule), so it fills. An inward component inside another stays as it is
+ * (a cavity).
+ */
+#ifndef vtkSlicemapComponents_h
+#define vtkSlicemapComponents_h
+
+#include "vtkType.h" // for vtkIdType
+
+#include <vector> // for std::vector
+
+class vtkPoints;
+
+namespace vtkSlicemapComponents
+{
+struct Report
+{
+  vtkIdType Components = 0;   // connected by shared edges
+  vtkIdType Inconsistent = 0; // orientation disagrees across some edge
+  vtkIdType Inward = 0;       // closed, consistent, negative signed volume
+  vtkIdType Reversed = 0;     // inward and in no other: reversed (when asked)
+};
+
+/**
+ * Analyze the triangles (3 point ids each); with `reverse`, reverse the
+ * inward components that lie in no other (swapping two ids of each of their
+ * triangles in place).
+ */
+Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, bool reverse);
+
+/**
+ * Point ids welded by exact coordinates: canonical[i] is the smallest id of
+ * the points equal to point i.
+ */
+std::vector<vtkIdType> WeldedIds(vtkPoints* points);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkSlicemapComponents.h
