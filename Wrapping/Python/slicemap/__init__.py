@@ -4,6 +4,7 @@ Filters (VTK-wrapped C++):
 
 - ``vtkSlicemapVoxelizer``: GPU voxelizer (surface OR / solid XOR slicemaps).
 - ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
+- ``vtkSlicemapSelfIntersections``: counts intersecting triangle pairs (CGAL).
 - ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
 - ``vtkSlicemapOpenVDBWriter`` / ``vtkSlicemapOpenVDBReader``: volumes as
   sparse OpenVDB grids (.vdb).
@@ -60,6 +61,7 @@ from .vtkRenderingSlicemap import (  # noqa: F401
 from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase  # noqa: F401
 from .vtkFiltersSlicemap import vtkSlicemapVoxelizer  # noqa: F401
 from .vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapExact import vtkSlicemapSelfIntersections  # noqa: F401
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
 from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
 
@@ -70,6 +72,7 @@ __all__ = [
     "vtkSlicemapRefractionPass",
     "vtkSlicemapTransmittancePass",
     "vtkSlicemapExactVoxelizer",
+    "vtkSlicemapSelfIntersections",
     "vtkSlicemapVoxelizer",
     "vtkSlicemapVoxelizerBase",
     "vtkSlicemapOFFReader",

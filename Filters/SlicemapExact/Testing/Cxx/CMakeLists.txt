@@ -1,5 +1,9 @@
 vtk_add_test_cxx(vtkFiltersSlicemapExactCxxTests tests
-  TestSlicemapExactReference.cxx,NO_VALID)
+  TestSlicemapExactReference.cxx,NO_VALID
+  TestSlicemapExactNonZero.cxx,NO_VALID
+  TestSlicemapUnionVolume.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkFiltersSlicemapExactCxxTests tests)
-# The shared test meshes and helpers (Testing/Cxx): no GL in them.
-target_link_libraries(vtkFiltersSlicemapExactCxxTests PRIVATE SlicemapTestHelpers)
+# The shared test meshes and helpers (Testing/Cxx): no GL in them. CGAL for
+# the union reference (corefinement) in TestSlicemapUnionVolume.cxx alone.
+find_package(CGAL REQUIRED)
+target_link_libraries(vtkFiltersSlicemapExactCxxTests PRIVATE SlicemapTestHelpers CGAL::CGAL)
