@@ -3,8 +3,10 @@
 
 OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats).
 
-With no INPUT the built-in default scene is voxelized (solid, unless --mode
-says otherwise). ``--stats`` prints one JSON object on the last line of stdout.
+Without --mode a closed mesh (and the built-in default scene, voxelized when
+there is no INPUT) gives a solid, an open one a conservative surface; a solid
+fills by the nonzero rule unless --fill says otherwise. The mode and fill rule
+chosen are printed (stderr) and in --stats. ``--stats`` prints one JSON object on the last line of stdout.
 """
 import argparse
 import json
@@ -12,10 +14,13 @@ import re
 import sys
 import time
 
-from .pipeline import AXES, GRIDS, MODES, check_bounds, update
+from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
 
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
+# The intersecting-pairs check (CGAL, about 20 us a triangle) runs on solids
+# of at most this many triangles.
+OVERLAP_CHECK_TRIANGLES = 250_000
 
 
 class UsageError(ValueError):
@@ -72,9 +77,13 @@ def build_parser():
                           "tight bounds, where a surface crossing exactly on the upper bound "
                           "is not set)")
     vox.add_argument("--mode", choices=list(MODES), default=None,
-                     help="surface (OR), solid (XOR parity) or conservative (every voxel a "
-                          "triangle touches); default solid for the built-in scene, surface "
-                          "otherwise")
+                     help="surface (OR), solid (centres inside, see --fill) or conservative "
+                          "(every voxel a triangle touches); default solid for a closed mesh "
+                          "and the built-in scene, conservative for an open mesh")
+    vox.add_argument("--fill", choices=list(FILLS), default="nonzero",
+                     help="solid fill rule: nonzero (default; winding number not 0: the union "
+                          "of overlapping closed parts) or parity (the paper's XOR: an odd "
+                          "number of crossings; overlaps come out empty)")
     vox.add_argument("--axis", choices=sorted(AXES), default="z", help="slicing axis")
     vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
                      help="xyz: voxelize along x, y and z and combine (OR for surface and "
@@ -101,6 +110,9 @@ def build_parser():
                           "same bits, spent on columns); the bracket comes from the uniform "
                           "grid")
     vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu")
+    vol.add_argument("--fill", choices=list(FILLS), default="nonzero",
+                     help="solid fill rule (default nonzero: the union of overlapping parts "
+                          "counted once)")
     vol.add_argument("--stats", action="store_true",
                      help="print a JSON object (volume, error_bound, lower, upper, seconds) last")
     return parser
@@ -133,8 +145,9 @@ def _run_voxelizer(filt):
     update(filt, error=_voxelization_failed, scalars=True)
 
 
-def _voxelizer(backend, mesh, dims, mode, bounds=None):
-    """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES key)."""
+def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity"):
+    """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES
+    key), solids filled by `fill` (a FILLS key)."""
     import slicemap
 
     cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
@@ -142,19 +155,20 @@ def _voxelizer(backend, mesh, dims, mode, bounds=None):
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetMode(MODES[mode])
+    filt.SetFillRule(FILLS[fill])
     if bounds is not None:
         filt.SetModelBounds(*bounds)
     return filt
 
 
-def _uniform_volumes(mesh, dims, backend):
+def _uniform_volumes(mesh, dims, backend, fill):
     """The solid and conservative occupancy (bool arrays) on one grid, the
     grid's bounds, the mesh's open edges and the voxelizing seconds."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     volumes, bounds, seconds = {}, None, 0.0
     for mode in ("solid", "conservative"):
-        filt = _voxelizer(backend, mesh, dims, mode, bounds)
+        filt = _voxelizer(backend, mesh, dims, mode, bounds, fill)
         _run_voxelizer(filt)
         volumes[mode] = vtk_to_numpy(filt.GetOutput().GetPointData().GetScalars()).astype(bool)
         seconds += filt.GetStageSeconds("voxelize")
@@ -165,7 +179,8 @@ def _uniform_volumes(mesh, dims, backend):
     return volumes, bounds, open_edges, seconds
 
 
-def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None):
+def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None,
+                    fill="nonzero"):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
     The uniform estimate counts voxels whose center is inside (solid mode); the
@@ -174,18 +189,21 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     lies wholly inside or outside, so the true volume lies in [lower, upper]:
     lower = solid voxels no triangle touches, upper = lower + every touched
     voxel; error_bound = the larger distance from the estimate to either end.
-    The adaptive estimate uses `adaptive_dims` (default `dims`). Returns a dict.
+    The adaptive estimate uses `adaptive_dims` (default `dims`). Solids fill by
+    `fill`: nonzero gives the volume of the union of overlapping closed parts
+    (vtkMassProperties counts an overlap twice), parity drops the overlaps.
+    Returns a dict.
     """
     import numpy as np
 
-    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend)
+    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend, fill)
     voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
     inside, shell = volumes["solid"], volumes["conservative"]
     uniform = float(inside.sum()) * voxel
     estimate = uniform
     adaptive_dims = list(adaptive_dims or dims)
     if grid == "adaptive":
-        filt = _voxelizer(backend, mesh, adaptive_dims, "solid", bounds)
+        filt = _voxelizer(backend, mesh, adaptive_dims, "solid", bounds, fill)
         filt.SetGridType(GRIDS["adaptive"])
         filt.GenerateAdaptiveGridOff()
         filt.CheckClosedOff()
@@ -197,7 +215,7 @@ def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=Non
     return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
             "lower": lower, "upper": upper, "uniform_volume": uniform, "voxel_volume": voxel,
             "dims": list(dims), **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
-            "bounds": bounds, "open_edges": open_edges,
+            "bounds": bounds, "open_edges": open_edges, "fill": fill,
             "voxelize_seconds": seconds}
 
 
@@ -209,7 +227,7 @@ def volume(args):
     dims = args.dims or default_dims(mesh.GetBounds())
     # the adaptive default: the uniform grid's bits, on four times the columns
     adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
-    result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims)
+    result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims, args.fill)
     if result["open_edges"] > 0:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined", file=sys.stderr)
@@ -311,6 +329,27 @@ def voxelize(args):
             output.discard()
 
 
+def default_mode(mesh):
+    """The mode for a mesh without --mode: solid when it is closed (no open
+    edge), else conservative (a solid of an open mesh is undefined; the column
+    surface covers only part of the shell)."""
+    from . import vtkSlicemapVoxelizerBase
+
+    return "solid" if vtkSlicemapVoxelizerBase.CountOpenEdges(mesh) == 0 else "conservative"
+
+
+def _print_mode(args, mode):
+    """Say which mode and fill rule the run uses, and why (stderr)."""
+    if args.mode:
+        how = "--mode"
+    elif args.input is None:
+        how = "default for the built-in scene"
+    else:
+        how = "default for " + ("a closed" if mode == "solid" else "an open") + " mesh"
+    fill = f", fill {args.fill}" if mode == "solid" else ""
+    print(f"slicemap: mode {mode}{fill} ({how})", file=sys.stderr)
+
+
 def _read_input(args):
     """The mesh (without INPUT the built-in scene), its mode and the seconds
     reading took."""
@@ -320,8 +359,11 @@ def _read_input(args):
     if args.input is None:
         mesh, mode = default_scene(), args.mode or "solid"
     else:
-        mesh, mode = read_mesh(args.input), args.mode or "surface"
+        mesh = read_mesh(args.input)
+        mode = args.mode or default_mode(mesh)
     seconds = time.perf_counter() - t0
+    if not args.quiet:
+        _print_mode(args, mode)
     _check_overlap(args.bounds, mesh.GetBounds())
     return mesh, mode, seconds
 
@@ -333,7 +375,7 @@ def _axis(args):
 def _configure(args, mesh, mode):
     """The voxelizer the options ask for, not yet updated."""
     dims = args.dims or default_dims(args.bounds or mesh.GetBounds())
-    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds)
+    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill)
     filt.SetBoundsPadding(args.padding)
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
@@ -366,7 +408,27 @@ def _write_outputs(args, dataset, output, picture, metadata):
     return seconds
 
 
-def _stats(args, filt, mode, warnings, seconds):
+def _count_overlaps(mesh, mode, args, warnings, triangles):
+    """The intersecting triangle pairs of `mesh` (overlapping parts), with a
+    warning (added to `warnings`) when there are any; for solids with --stats
+    or --fill parity, of at most OVERLAP_CHECK_TRIANGLES triangles; else None."""
+    if mode != "solid" or triangles > OVERLAP_CHECK_TRIANGLES or not (
+            args.stats or args.fill == "parity"):
+        return None
+    from . import vtkSlicemapSelfIntersections
+
+    pairs = vtkSlicemapSelfIntersections.CountPairs(mesh)
+    if pairs > 0:
+        effect = ("parity leaves the overlaps empty (--fill nonzero fills them)"
+                  if args.fill == "parity" else "nonzero fills them as their union")
+        message = (f"{pairs} pairs of triangles intersect: the mesh overlaps itself (parts "
+                   f"that are not booleaned); {effect}")
+        warnings.messages.append(message)
+        print(f"slicemap: warning: {message}", file=sys.stderr)
+    return pairs
+
+
+def _stats(args, filt, mode, warnings, seconds, overlaps=None):
     """The --stats object of an updated voxelizer; `seconds` adds to its stages."""
     image = filt.GetOutput()
     stages = {filt.GetStageName(i): filt.GetStageSeconds(i)
@@ -381,10 +443,16 @@ def _stats(args, filt, mode, warnings, seconds):
         "output": args.output,
         "backend": args.backend,
         "mode": mode,
+        "fill": args.fill if mode == "solid" else None,
         "axis": axis,
         "axes": "xyz" if args.axes == "xyz" else axis,
         "grid": args.grid,
         "open_edges": filt.GetNumberOfOpenEdges(),
+        "components": filt.GetNumberOfComponents(),
+        "inconsistent_components": filt.GetNumberOfInconsistentComponents(),
+        "inward_components": filt.GetNumberOfInwardComponents(),
+        "reversed_components": filt.GetNumberOfReversedComponents(),
+        "self_intersections": overlaps,
         "warnings": warnings.messages,
         "triangles": filt.GetNumberOfTriangles(),
         "dims": list(image.GetDimensions()),
@@ -407,12 +475,16 @@ def _voxelize(args, output, picture=None):
     warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
     _run_voxelizer(filt)
+    t0 = time.perf_counter()
+    overlaps = _count_overlaps(mesh, mode, args, warnings, filt.GetNumberOfTriangles())
+    overlap_seconds = time.perf_counter() - t0
     dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
     write_seconds = _write_outputs(args, dataset, output, picture,
                                    {"mode": mode, "axis": args.axis, "backend": args.backend})
     if args.stats:
         print(json.dumps(_stats(args, filt, mode, warnings,
-                                {"read": read_seconds, "write": write_seconds})))
+                                {"read": read_seconds, "write": write_seconds,
+                                 "overlaps": overlap_seconds}, overlaps)))
     return 0
 
 

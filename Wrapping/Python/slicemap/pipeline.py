@@ -1,7 +1,7 @@
 """What the pure-Python layer shares about the filters.
 
 - The option names users type, mapped to the wrapped classes' own constants
-  (``MODES``, ``GRIDS``, ``AXES``): one mapping for the command line and
+  (``MODES``, ``FILLS``, ``GRIDS``, ``AXES``): one mapping for the command line and
   ``slicemap.simple``.
 - ``update``: run a pipeline with VTK's error messages collected instead of
   printed, and raise them as a typed exception. The C++ filters validate
@@ -15,6 +15,7 @@ from vtkmodules.vtkCommonCore import VTK_STRING
 from . import vtkSlicemapVoxelizerBase as _Base
 
 MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.CONSERVATIVE}
+FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 

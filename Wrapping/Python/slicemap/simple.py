@@ -43,7 +43,7 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import AXES, MODES, check_bounds, update
+from .pipeline import AXES, FILLS, MODES, check_bounds, update
 from .scenes import READERS, MeshReader, default_scene
 
 BACKENDS = ("gpu", "exact")
@@ -178,7 +178,7 @@ def DefaultScene():
 
 
 def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
-             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False):
+             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False, FillRule="Parity"):
     """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
     vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated.
 
@@ -195,6 +195,10 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     Backend : 'GPU' or 'Exact'
     GeneratePackedSlicemap : bool
         Also produce the packed slicemap on output port 1.
+    FillRule : 'Parity' or 'NonZero'
+        Which centres a solid fills: an odd number of crossings below them
+        (the paper's XOR; the default) or a winding number other than 0 (the
+        union of overlapping closed parts). Equal on clean closed meshes.
 
     Returns
     -------
@@ -215,6 +219,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     import slicemap
 
     mode = _choice(Mode, MODES, "Mode")
+    fill = _choice(FillRule, FILLS, "FillRule")
     axis = _choice(SlicingAxis, AXES, "SlicingAxis")
     backend = _choice(Backend, BACKENDS, "Backend")
     dims = _triple(Dimensions, "Dimensions", int, True)
@@ -230,6 +235,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     if bounds:
         filt.SetModelBounds(*bounds)
     filt.SetMode(MODES[mode])
+    filt.SetFillRule(FILLS[fill])
     filt.SetSlicingAxis(AXES[axis])
     filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
     return _activate(filt)

@@ -2,4 +2,5 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapPython
   TestSlicemapCommandLine
   TestSlicemapEcosystem
-  TestSlicemapBadFiles)
+  TestSlicemapBadFiles
+  TestSlicemapFillRule)

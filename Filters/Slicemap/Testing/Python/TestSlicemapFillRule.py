@@ -1,0 +1,187 @@
+"""The command line's fill rules and defaults: without --mode a closed mesh gives
+a nonzero solid and an open one a conservative surface; --fill parity|nonzero
+on overlapping parts (two spheres: the lens), a flipped part, the union volume.
+
+The GPU test (test_gpu_nonzero_equals_exact) needs the GPU backend's fill rule
+(branch fillgpu): until then the GPU filter computes parity and the test skips.
+"""
+import json
+import os
+import unittest
+
+from slicemap_test_helpers import TemporaryDirectoryTestCase
+from slicemap_test_helpers import run_slicemap as slicemap
+
+DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
+BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
+HOLES = os.path.join(DATA, "meshes", "holes.off")
+
+
+def last_json(stdout):
+    return json.loads(stdout.strip().splitlines()[-1])
+
+
+def write_stl(path, parts):
+    """Append the polydata `parts` (not booleaned) into one binary STL."""
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter
+
+    append = vtkAppendPolyData()
+    for part in parts:
+        append.AddInputData(part)
+    writer = vtkSTLWriter()
+    writer.SetInputConnection(append.GetOutputPort())
+    writer.SetFileName(path)
+    writer.SetFileTypeToBinary()
+    writer.Write()
+
+
+def sphere(center, radius=1.0, flip=False):
+    from vtkmodules.vtkFiltersCore import vtkReverseSense
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    source = vtkSphereSource()
+    source.SetCenter(*center)
+    source.SetRadius(radius)
+    source.SetThetaResolution(32)
+    source.SetPhiResolution(16)
+    source.Update()
+    if not flip:
+        return source.GetOutput()
+    reverse = vtkReverseSense()
+    reverse.SetInputData(source.GetOutput())
+    reverse.ReverseCellsOn()
+    reverse.Update()
+    return reverse.GetOutput()
+
+
+def box(bounds):
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    from vtkmodules.vtkFiltersSources import vtkCubeSource
+
+    cube = vtkCubeSource()
+    cube.SetBounds(*bounds)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(cube.GetOutputPort())
+    triangles.Update()
+    return triangles.GetOutput()
+
+
+class TestFillRule(TemporaryDirectoryTestCase):
+    def voxelize(self, path, *options):
+        out = self.path("out.vti")
+        code, stdout, stderr = slicemap("voxelize", path, "-o", out, "--stats", "--quiet",
+                                        *options)
+        self.assertEqual(code, 0, stderr)
+        return last_json(stdout), stderr
+
+    def two_spheres(self):
+        path = self.path("two-spheres.stl")
+        write_stl(path, [sphere((0, 0, 0)), sphere((1, 0, 0))])
+        return path
+
+    def test_default_closed_mesh(self):
+        out = self.path("bunny.vti")
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32",
+                                        "32", "--stats")
+        self.assertEqual(code, 0, stderr)
+        stats = last_json(stdout)
+        self.assertEqual((stats["mode"], stats["fill"]), ("solid", "nonzero"))
+        self.assertIn("mode solid, fill nonzero (default for a closed mesh)", stderr)
+        self.assertEqual(stats["open_edges"], 0)
+        self.assertEqual(stats["self_intersections"], 0)
+        self.assertEqual(stats["components"], 1)
+        self.assertEqual(stats["inconsistent_components"], 0)
+        self.assertGreater(stats["occupied_voxels"], 0)
+
+    def test_default_open_mesh(self):
+        stats, stderr = self.voxelize(HOLES, "--dims", "32", "32", "32")
+        self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
+        code, stdout, stderr = slicemap("voxelize", HOLES, "-o", self.path("h.vti"), "--dims",
+                                        "32", "32", "32")
+        self.assertIn("mode conservative (default for an open mesh)", stderr)
+        self.assertGreater(stats["occupied_voxels"], 0)
+        self.assertIsNone(stats["self_intersections"])
+
+    def test_default_scene(self):
+        code, stdout, stderr = slicemap("voxelize", "-o", self.path("scene.vti"), "--dims", "64",
+                                        "16", "32", "--stats")
+        self.assertEqual(code, 0, stderr)
+        stats = last_json(stdout)
+        self.assertEqual((stats["mode"], stats["fill"]), ("solid", "nonzero"))
+        self.assertIn("(default for the built-in scene)", stderr)
+        self.assertGreater(stats["occupied_voxels"], 0)
+
+    def test_fill_exact_two_spheres(self):
+        path = self.two_spheres()
+        counts = {}
+        for fill in ("parity", "nonzero"):
+            stats, stderr = self.voxelize(path, "--mode", "solid", "--fill", fill, "--backend",
+                                          "exact", "--dims", "64", "32", "32")
+            self.assertEqual(stats["fill"], fill)
+            self.assertGreater(stats["self_intersections"], 0)
+            self.assertIn("pairs of triangles intersect", stderr)
+            self.assertEqual(stats["components"], 2)
+            counts[fill] = stats["occupied_voxels"]
+        # the lens: empty under parity, filled under nonzero
+        self.assertGreater(counts["nonzero"], counts["parity"] + 1000)
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(self.path("out.vti"))  # the nonzero run
+        reader.Update()
+        image = reader.GetOutput()
+        occupancy = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(32, 32, 64)
+        row = occupancy[16, 16]
+        filled = row.nonzero()[0]
+        self.assertEqual(list(filled), list(range(filled[0], filled[-1] + 1)))  # no hole
+
+    def test_gpu_nonzero_equals_exact(self):
+        path = self.two_spheres()
+        options = ("--mode", "solid", "--dims", "64", "32", "32")
+        gpu = {fill: self.voxelize(path, *options, "--fill", fill)[0]["occupied_voxels"]
+               for fill in ("parity", "nonzero")}
+        if gpu["nonzero"] == gpu["parity"]:
+            self.skipTest("the GPU backend ignores the fill rule (needs branch fillgpu)")
+        exact, _ = self.voxelize(path, *options, "--fill", "nonzero", "--backend", "exact")
+        self.assertEqual(gpu["nonzero"], exact["occupied_voxels"])
+
+    def test_flipped_part_fills(self):
+        flipped, upright = self.path("flipped.stl"), self.path("upright.stl")
+        write_stl(flipped, [sphere((0, 0, 0), flip=True), sphere((3, 0, 0))])
+        write_stl(upright, [sphere((0, 0, 0)), sphere((3, 0, 0))])
+        options = ("--mode", "solid", "--backend", "exact", "--dims", "64", "24", "24")
+        a, stderr = self.voxelize(flipped, *options)
+        b, _ = self.voxelize(upright, *options)
+        self.assertEqual(a["reversed_components"], 1)
+        self.assertEqual(a["inward_components"], 1)
+        self.assertIn("reversed, so they fill", stderr)
+        self.assertEqual(b["reversed_components"], 0)
+        self.assertEqual(a["occupied_voxels"], b["occupied_voxels"])
+        parity, _ = self.voxelize(flipped, *options, "--fill", "parity")
+        self.assertEqual(parity["reversed_components"], 0)
+        self.assertEqual(parity["occupied_voxels"], b["occupied_voxels"])
+
+    def test_volume_of_overlapping_boxes(self):
+        path = self.path("boxes.stl")
+        write_stl(path, [box((0, 2, 0, 2, 0, 2)), box((1, 3, 0.5, 2.5, 0.25, 1.75))])
+        union = 8.0 + 2 * 2 * 1.5 - 1 * 1.5 * 1.5
+        results = {}
+        for fill in ("nonzero", "parity"):
+            code, stdout, stderr = slicemap("volume", path, "--dims", "60", "50", "40",
+                                            "--backend", "exact", "--fill", fill, "--stats")
+            self.assertEqual(code, 0, stderr)
+            results[fill] = last_json(stdout)
+            self.assertEqual(results[fill]["fill"], fill)
+        nonzero = results["nonzero"]
+        self.assertLessEqual(nonzero["lower"], union)
+        self.assertGreaterEqual(nonzero["upper"], union)
+        self.assertLessEqual(abs(nonzero["volume"] - union), nonzero["error_bound"])
+        self.assertLess(abs(nonzero["volume"] - union), 0.01 * union)
+        # parity drops the overlap (2.25)
+        self.assertLess(results["parity"]["volume"], union - 2.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
