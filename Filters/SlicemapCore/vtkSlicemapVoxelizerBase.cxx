@@ -388,7 +388,11 @@ int vtkSlicemapVoxelizerBase::RequestData(
     const double checkStart = vtkTimerLog::GetUniversalTime();
     std::vector<vtkIdType> canonical;
     this->CheckClosedSurface(surface->GetPoints(), triangles, canonical);
-    this->CheckOrientation(surface->GetPoints(), triangles, canonical);
+    if (this->FillRule == NONZERO)
+    {
+      // parity ignores orientation: its check stays the open-edge count
+      this->CheckOrientation(surface->GetPoints(), triangles, canonical);
+    }
     this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
   }
   this->UpdateProgress(0.1);
@@ -928,7 +932,7 @@ void vtkSlicemapVoxelizerBase::CheckOrientation(
   this->NumberOfComponents = report.Components;
   this->NumberOfInconsistentComponents = report.Inconsistent;
   this->NumberOfInwardComponents = report.Inward;
-  this->NumberOfReversedComponents = nonZero ? report.Reversed : 0;
+  this->NumberOfReversedComponents = report.Reversed;
   if (report.Inconsistent > 0)
   {
     vtkWarningMacro(<< report.Inconsistent << " of " << report.Components

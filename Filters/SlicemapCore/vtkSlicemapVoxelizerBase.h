@@ -38,12 +38,13 @@
  * In solid mode the input is checked up front (CheckClosed): points are
  * welded by coordinates and edges shared by an odd number of triangles (open
  * edges: holes, cracks) or by more than two (non-manifold) are counted and
- * named in a warning; parity is undefined for an open mesh. Its connected
- * components are counted with their orientation (GetNumberOfComponents() and
- * the counts beside it): inconsistently oriented ones are named in a warning,
- * and with FillRule NonZero a closed component that faces inward everywhere
- * and lies in no other component is reversed before voxelizing (a flipped
- * STL still fills; both backends see the reversed triangles), with a warning.
+ * named in a warning; parity is undefined for an open mesh. With FillRule
+ * NonZero its connected components are counted with their orientation
+ * (GetNumberOfComponents() and the counts beside it): inconsistently oriented
+ * ones are named in a warning, and a closed component that faces inward
+ * everywhere and lies in no other component is reversed before voxelizing (a
+ * flipped STL still fills; both backends see the reversed triangles), with a
+ * warning.
  *
  * GridType Adaptive (the paper's deformed grid): the (u, v) columns are the
  * uniform grid's, but the NS slices of each column are spread evenly between
@@ -267,18 +268,19 @@ public:
   ///@{
   /**
    * Orientation of the last solid update's input, by connected component
-   * (triangles sharing an edge, points welded as for the open edges); -1 when
-   * not checked. Inconsistent: some edge is not traversed equally often in
+   * (triangles sharing an edge, points welded as for the open edges), counted
+   * with FillRule NonZero only (parity ignores orientation, and its check
+   * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed equally often in
    * each direction by the triangles using it (neighbours disagree on which
    * side is out; the winding number is then undefined there). Inward: closed,
    * consistent and of negative signed volume (facing into what it bounds).
-   * Reversed (FillRule NonZero only, else 0): the inward components that lie
+   * Reversed: the inward components that lie
    * in no other component (the winding number of the other triangles at their
    * first vertex, by solid angles, is below 1/2 in magnitude). Those are parts
    * whose file faces inward, not cavities: they are reversed before
    * voxelizing, so a flipped STL still fills, while an inward shell inside an
    * outward one stays a cavity. Both backends voxelize the same reversed
-   * triangles. Counted whenever CheckClosed is on or the fill rule is NonZero.
+   * triangles.
    */
   vtkGetMacro(NumberOfComponents, vtkIdType);
   vtkGetMacro(NumberOfInconsistentComponents, vtkIdType);
@@ -405,8 +407,8 @@ protected:
     std::vector<vtkIdType>& canonical);
 
   /**
-   * Count components and their orientation; with FillRule NonZero, reverse
-   * the closed components that face inward and lie in no other (in place).
+   * Count components and their orientation (FillRule NonZero) and reverse the
+   * closed components that face inward and lie in no other (in place).
    */
   void CheckOrientation(vtkPoints* points, std::vector<vtkIdType>& triangles,
     const std::vector<vtkIdType>& canonical);

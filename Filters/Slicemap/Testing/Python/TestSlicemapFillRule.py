@@ -121,7 +121,7 @@ class TestFillRule(TemporaryDirectoryTestCase):
             self.assertEqual(stats["fill"], fill)
             self.assertGreater(stats["self_intersections"], 0)
             self.assertIn("pairs of triangles intersect", stderr)
-            self.assertEqual(stats["components"], 2)
+            self.assertEqual(stats["components"], 2 if fill == "nonzero" else -1)
             counts[fill] = stats["occupied_voxels"]
         # the lens: empty under parity, filled under nonzero
         self.assertGreater(counts["nonzero"], counts["parity"] + 1000)
@@ -160,7 +160,7 @@ class TestFillRule(TemporaryDirectoryTestCase):
         self.assertEqual(b["reversed_components"], 0)
         self.assertEqual(a["occupied_voxels"], b["occupied_voxels"])
         parity, _ = self.voxelize(flipped, *options, "--fill", "parity")
-        self.assertEqual(parity["reversed_components"], 0)
+        self.assertEqual(parity["reversed_components"], -1)  # parity: not counted
         self.assertEqual(parity["occupied_voxels"], b["occupied_voxels"])
 
     def test_volume_of_overlapping_boxes(self):
