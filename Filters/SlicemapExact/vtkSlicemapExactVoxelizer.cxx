@@ -564,6 +564,32 @@ void WindingScan(const ParityVoxelizer& vox, vtkIdType begin, vtkIdType end)
   }
 }
 
+/**
+ * Solid: turn the crossings into the filled centers (parity: prefix XOR of
+ * the toggles; nonzero: the winding scan). Returns the columns that prove the
+ * mesh open (odd, or unbalanced).
+ */
+vtkIdType FillSolid(const ParityVoxelizer& vox)
+{
+  const std::vector<vtkIdType>* counts = &vox.OddColumns;
+  if (vox.NonZero)
+  {
+    const vtkIdType nbands = static_cast<vtkIdType>(vox.BandCrossings.size());
+    vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { WindingScan(vox, b, e); });
+    counts = &vox.UnbalancedColumns;
+  }
+  else
+  {
+    vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
+  }
+  vtkIdType total = 0;
+  for (vtkIdType n : *counts)
+  {
+    total += n;
+  }
+  return total;
+}
+
 // Gather points as doubles, permuted so that index 2 is the slicing axis.
 bool GatherPoints(vtkPoints* points, int au, int av, int aa, std::vector<double>& out)
 {
@@ -758,21 +784,33 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
     this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
     return true;
   }
-  if (this->UseSideOfTriangleMesh)
+  if (this->UseSideOfTriangleMeshHere())
   {
-    if (this->Mode == SOLID && this->FillRule == NONZERO)
-    {
-      vtkWarningMacro("UseSideOfTriangleMesh classifies by parity; ignored with FillRule "
-                      "NonZero (signed crossings).");
-    }
-    else if (this->Mode == SOLID)
-    {
-      return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
-    }
-    vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in "
-      << this->GetModeAsString() << " mode.");
+    return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
   }
   return this->ComputeByParity(points, triangles, grid, planes);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::UseSideOfTriangleMeshHere()
+{
+  if (!this->UseSideOfTriangleMesh)
+  {
+    return false;
+  }
+  if (this->Mode != SOLID)
+  {
+    vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in "
+      << this->GetModeAsString() << " mode.");
+    return false;
+  }
+  if (this->FillRule == NONZERO)
+  {
+    vtkWarningMacro("UseSideOfTriangleMesh classifies by parity; ignored with FillRule "
+                    "NonZero (signed crossings).");
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -848,23 +886,9 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
     vox.Adaptive = true;
   }
   vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
-  if (vox.NonZero)
+  if (vox.Solid)
   {
-    vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { WindingScan(vox, b, e); });
-    this->NumberOfOddColumns = 0;
-    for (vtkIdType n : vox.UnbalancedColumns)
-    {
-      this->NumberOfOddColumns += n;
-    }
-  }
-  else if (vox.Solid)
-  {
-    vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
-    this->NumberOfOddColumns = 0;
-    for (vtkIdType odd : vox.OddColumns)
-    {
-      this->NumberOfOddColumns += odd;
-    }
+    this->NumberOfOddColumns = FillSolid(vox);
   }
   this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
   if (this->NumberOfOddColumns > 0)

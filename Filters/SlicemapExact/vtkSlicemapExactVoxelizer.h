@@ -127,6 +127,8 @@ protected:
   bool ComputeByParity(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes, bool adaptive = false,
     bool computeRanges = false, double* nearDepths = nullptr, double* farDepths = nullptr);
+  // UseSideOfTriangleMesh, where it applies (solid, parity); warns where not.
+  bool UseSideOfTriangleMeshHere();
   bool ComputeBySideOfTriangleMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes);
 

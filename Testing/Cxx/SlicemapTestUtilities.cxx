@@ -1,6 +1,7 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCleanPolyData.h"
+#include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -64,6 +65,18 @@ vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution)
   sphere->SetThetaResolution(2 * resolution);
   sphere->SetPhiResolution(resolution);
   return Weld(sphere->GetOutputPort());
+}
+
+vtkSmartPointer<vtkPolyData> MakeBox(double sx, double sy, double sz)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetXLength(sx);
+  cube->SetYLength(sy);
+  cube->SetZLength(sz);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cube->GetOutputPort());
+  triangles->Update();
+  return triangles->GetOutput();
 }
 
 vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution)

@@ -27,6 +27,8 @@ vtkSmartPointer<vtkPolyData> ReadCGALMesh(int argc, char* argv[], const std::str
 // Closed generated shapes, triangulated, with watertight (welded) seams.
 vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution);
 vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution);
+// A box of vtkCubeSource, triangulated: its faces do not share points.
+vtkSmartPointer<vtkPolyData> MakeBox(double sx, double sy, double sz);
 // Closed shapes moved by a rotation and translation drawn from `seed`.
 vtkSmartPointer<vtkPolyData> RandomlyPlaced(vtkPolyData* mesh, unsigned int seed);
 

@@ -11,7 +11,6 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
-#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -59,19 +58,6 @@ vtkSmartPointer<vtkPolyData> Flipped(vtkPolyData* mesh)
   reverse->ReverseNormalsOff();
   reverse->Update();
   return reverse->GetOutput();
-}
-
-// A box of vtkCubeSource: its faces do not share points (welded by the check).
-vtkSmartPointer<vtkPolyData> Box(double sx, double sy, double sz)
-{
-  vtkNew<vtkCubeSource> cube;
-  cube->SetXLength(sx);
-  cube->SetYLength(sy);
-  cube->SetZLength(sz);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(cube->GetOutputPort());
-  triangles->Update();
-  return triangles->GetOutput();
 }
 
 vtkSmartPointer<vtkPolyData> Append(std::initializer_list<vtkSmartPointer<vtkPolyData>> parts)
@@ -315,7 +301,7 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
 
   // Overlapping boxes (unwelded faces), two tori through them and each other
   // (winding up to 4).
-  const auto box = Box(1.6, 1.0, 0.7);
+  const auto box = SlicemapTest::MakeBox(1.6, 1.0, 0.7);
   const auto torus = SlicemapTest::MakeTorus(0.6, 0.25, 16);
   const auto parts = Append({ box, Moved(box, 0.4, 0.3, 0.2, 35.0), Moved(torus, 0.8, 0.0, 0.0),
     Moved(torus, 0.8, 0.0, 0.0, 70.0) });

@@ -9,7 +9,6 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
-#include "vtkCubeSource.h"
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -22,6 +21,7 @@
 // CGAL's corefinement stays in this test's translation unit.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -63,31 +63,30 @@ Mesh ToMesh(vtkPolyData* polys)
   return mesh;
 }
 
+// A CGAL mesh of triangles as polydata, through its polygon soup.
 vtkSmartPointer<vtkPolyData> ToPolyData(const Mesh& mesh)
 {
-  auto result = vtkSmartPointer<vtkPolyData>::New();
+  std::vector<Kernel::Point_3> soupPoints;
+  std::vector<std::vector<std::size_t>> soup;
+  PMP::polygon_mesh_to_polygon_soup(mesh, soupPoints, soup);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  std::vector<vtkIdType> ids(mesh.number_of_vertices());
-  for (auto v : mesh.vertices())
+  for (const auto& p : soupPoints)
   {
-    const auto& p = mesh.point(v);
-    ids[v] = points->InsertNextPoint(
-      CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    points->InsertNextPoint(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
-  vtkNew<vtkCellArray> triangles;
-  for (auto f : mesh.faces())
+  vtkNew<vtkCellArray> cells;
+  for (const auto& polygon : soup)
   {
-    vtkIdType tri[3];
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    cells->InsertNextCell(static_cast<vtkIdType>(polygon.size()));
+    for (std::size_t id : polygon)
     {
-      tri[k++ % 3] = ids[v];
+      cells->InsertCellPoint(static_cast<vtkIdType>(id));
     }
-    triangles->InsertNextCell(3, tri);
   }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
   result->SetPoints(points);
-  result->SetPolys(triangles);
+  result->SetPolys(cells);
   return result;
 }
 
@@ -109,18 +108,6 @@ vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* mesh, double x, double y, doubl
   move->SetInputData(mesh);
   move->Update();
   return move->GetOutput();
-}
-
-vtkSmartPointer<vtkPolyData> Box(double sx, double sy, double sz)
-{
-  vtkNew<vtkCubeSource> cube;
-  cube->SetXLength(sx);
-  cube->SetYLength(sy);
-  cube->SetZLength(sz);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(cube->GetOutputPort());
-  triangles->Update();
-  return triangles->GetOutput();
 }
 
 // Voxels of `mesh` on a 64^3 grid in `mode` and `fill`; the voxel volume.
@@ -178,7 +165,7 @@ int TestSlicemapUnionVolume(int, char*[])
 {
   const auto sphere = SlicemapTest::MakeSphere(1.0, 24);
   CheckUnion("two spheres", sphere, Placed(sphere, 1.0, 0.0, 0.0, 0.0));
-  const auto box = Box(1.5, 1.0, 0.8);
+  const auto box = SlicemapTest::MakeBox(1.5, 1.0, 0.8);
   CheckUnion("sphere and box", sphere, Placed(box, 0.9, 0.3, 0.1, 30.0));
   CheckUnion("two boxes", box, Placed(box, 0.5, 0.4, 0.2, 50.0));
   CheckUnion("torus and box", Placed(SlicemapTest::MakeTorus(1.0, 0.35, 24), 0, 0, 0, 20.0),
