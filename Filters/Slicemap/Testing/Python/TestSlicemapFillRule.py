@@ -145,7 +145,11 @@ class TestFillRule(TemporaryDirectoryTestCase):
         if gpu["nonzero"] == gpu["parity"]:
             self.skipTest("the GPU backend ignores the fill rule (needs branch fillgpu)")
         exact, _ = self.voxelize(path, *options, "--fill", "nonzero", "--backend", "exact")
-        self.assertEqual(gpu["nonzero"], exact["occupied_voxels"])
+        # equal off ties (counts only here: at most 0.1% of the voxels may be ties;
+        # the property test compares voxel by voxel)
+        self.assertLessEqual(abs(gpu["nonzero"] - exact["occupied_voxels"]),
+                             0.001 * exact["occupied_voxels"])
+        self.assertGreater(gpu["nonzero"], gpu["parity"] + 1000)  # the lens
 
     def test_flipped_part_fills(self):
         flipped, upright = self.path("flipped.stl"), self.path("upright.stl")
@@ -162,6 +166,21 @@ class TestFillRule(TemporaryDirectoryTestCase):
         parity, _ = self.voxelize(flipped, *options, "--fill", "parity")
         self.assertEqual(parity["reversed_components"], -1)  # parity: not counted
         self.assertEqual(parity["occupied_voxels"], b["occupied_voxels"])
+
+    def test_simple_fill_rule(self):
+        from slicemap.simple import Fetch, Voxelize
+
+        path = self.two_spheres()
+        counts = {}
+        for fill in ("Parity", "NonZero"):
+            vox = Voxelize(Input=path, Dimensions=[48, 24, 24], Mode="Solid", Backend="Exact",
+                           FillRule=fill)
+            Fetch(vox)
+            self.assertEqual(vox.GetFillRuleAsString(), fill)
+            counts[fill] = vox.GetNumberOfOccupiedVoxels()
+        self.assertGreater(counts["NonZero"], counts["Parity"])
+        with self.assertRaises(ValueError):
+            Voxelize(Input=path, FillRule="evenodd")
 
     def test_volume_of_overlapping_boxes(self):
         path = self.path("boxes.stl")
