@@ -67,6 +67,19 @@ struct Analysis
   vtkIdType NumberOfTriangles;
   std::vector<vtkIdType> Label; // per non-degenerate triangle: its component; -1 degenerate
   std::vector<Component> Parts;
+  std::vector<double> XYZ; // the points, 3 doubles each (read once, in parallel)
+
+  void GatherPoints()
+  {
+    const vtkIdType n = this->Points->GetNumberOfPoints();
+    this->XYZ.resize(3 * static_cast<size_t>(n));
+    vtkSMPTools::For(0, n, [this](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        this->Points->GetPoint(i, this->XYZ.data() + 3 * i);
+      }
+    });
+  }
 
   vtkIdType Id(vtkIdType t, int k) const
   {
@@ -80,9 +93,8 @@ struct Analysis
   }
   Vec Point(vtkIdType t, int k) const
   {
-    Vec x;
-    this->Points->GetPoint(this->Triangles[3 * t + k], x.data());
-    return x;
+    const double* x = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
+    return Vec{ { x[0], x[1], x[2] } };
   }
 
   // Edge uses bucketed by their lower point id, each bucket sorted by the higher.
@@ -180,9 +192,34 @@ struct Analysis
     }
   }
 
-  // Signed volumes and bounds of the components.
+  // Signed volumes and bounds of the components: the triangles' terms in
+  // parallel, summed per component in order (deterministic).
   void Measure()
   {
+    std::vector<double> terms(this->NumberOfTriangles, 0.0);
+    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        if (this->Label[t] < 0)
+        {
+          continue;
+        }
+        const Vec& r = this->Parts[this->Label[t]].Reference;
+        Vec x[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = this->Point(t, k);
+          for (int i = 0; i < 3; ++i)
+          {
+            x[k][i] -= r[i];
+          }
+        }
+        terms[t] = (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+                     x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+                     x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+          6.0;
+      }
+    });
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
       if (this->Label[t] < 0)
@@ -190,21 +227,16 @@ struct Analysis
         continue;
       }
       Component& part = this->Parts[this->Label[t]];
-      Vec x[3];
+      part.Volume += terms[t];
       for (int k = 0; k < 3; ++k)
       {
-        x[k] = this->Point(t, k);
+        const double* x = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
         for (int i = 0; i < 3; ++i)
         {
-          part.Bounds[2 * i] = std::min(part.Bounds[2 * i], x[k][i]);
-          part.Bounds[2 * i + 1] = std::max(part.Bounds[2 * i + 1], x[k][i]);
-          x[k][i] -= part.Reference[i];
+          part.Bounds[2 * i] = std::min(part.Bounds[2 * i], x[i]);
+          part.Bounds[2 * i + 1] = std::max(part.Bounds[2 * i + 1], x[i]);
         }
       }
-      part.Volume += (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
-                       x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
-                       x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
-        6.0;
     }
   }
 
@@ -255,7 +287,8 @@ Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const std::vector<vtkIdType>* canonical, bool reverse)
 {
   Analysis analysis{ points, triangles, canonical,
-    static_cast<vtkIdType>(triangles.size() / 3), {}, {} };
+    static_cast<vtkIdType>(triangles.size() / 3), {}, {}, {} };
+  analysis.GatherPoints();
   analysis.Connect();
   analysis.Measure();
   Report report;
