@@ -240,43 +240,135 @@ struct Analysis
     }
   }
 
-  // The winding number at p of the components other than `self` whose box holds p.
-  double WindingOfOthers(const Vec& p, vtkIdType self) const
+  // The triangles of each component: component c's are Members[Offsets[c] ..
+  // Offsets[c + 1]) (counting sort by label).
+  std::vector<vtkIdType> Offsets, Members;
+  void GroupByComponent()
   {
-    std::vector<char> near(this->Parts.size(), 0);
+    this->Offsets.assign(this->Parts.size() + 1, 0);
+    for (vtkIdType label : this->Label)
+    {
+      this->Offsets[label + 1] += label >= 0;
+    }
+    std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
+    this->Members.resize(this->Offsets.back());
+    std::vector<vtkIdType> cursor(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if (this->Label[t] >= 0)
+      {
+        this->Members[cursor[this->Label[t]]++] = t;
+      }
+    }
+  }
+
+  // The winding number at p of the components other than `self` whose box
+  // holds p: signed crossings of the ray from p along +z (in double; p is a
+  // vertex of `self`, so ties are rare and only move the decision).
+  int WindingOfOthers(const Vec& p, vtkIdType self)
+  {
+    if (this->Offsets.empty())
+    {
+      this->GroupByComponent();
+    }
+    int winding = 0;
     for (size_t c = 0; c < this->Parts.size(); ++c)
     {
       const double* b = this->Parts[c].Bounds;
-      near[c] = static_cast<vtkIdType>(c) != self && b[0] <= p[0] && p[0] <= b[1] &&
-        b[2] <= p[1] && p[1] <= b[3] && b[4] <= p[2] && p[2] <= b[5];
-    }
-    double sum = 0.0;
-    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
-    {
-      if (this->Label[t] < 0 || !near[this->Label[t]])
+      if (static_cast<vtkIdType>(c) == self || !(b[0] <= p[0] && p[0] <= b[1] && b[2] <= p[1] &&
+                                                  p[1] <= b[3] && b[4] <= p[2] && p[2] <= b[5]))
       {
         continue;
       }
-      sum += SolidAngle(this->Point(t, 0), this->Point(t, 1), this->Point(t, 2), p);
+      for (vtkIdType k = this->Offsets[c]; k < this->Offsets[c + 1]; ++k)
+      {
+        winding += this->Crossing(this->Members[k], p);
+      }
     }
-    return sum / (4.0 * M_PI);
+    return winding;
   }
 
-  // Signed solid angle of triangle (a, b, c) seen from p (Van Oosterom and Strackee).
-  static double SolidAngle(Vec a, Vec b, Vec c, const Vec& p)
+  // The side (+-1) of p of the projected edge ab; a point on the edge goes by
+  // the edge's direction, so that it lies in one of the two triangles sharing it.
+  static int EdgeSide(const double* a, const double* b, const Vec& p)
   {
+    const double d = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    if (d != 0)
+    {
+      return d > 0 ? 1 : -1;
+    }
+    return (b[1] < a[1] || (b[1] == a[1] && b[0] < a[0])) ? 1 : -1;
+  }
+
+  // Sign of the normal's z of triangle t where the ray from p along +z
+  // crosses it above p (point-in-triangle half-open by the sign rule below), else 0.
+  int Crossing(vtkIdType t, const Vec& p) const
+  {
+    const double* x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
+    }
     for (int i = 0; i < 3; ++i)
     {
-      a[i] -= p[i];
-      b[i] -= p[i];
-      c[i] -= p[i];
+      // the box of the triangle misses the ray
+      if (std::max({ x[0][i], x[1][i], x[2][i] }) < p[i] ||
+        (i < 2 && std::min({ x[0][i], x[1][i], x[2][i] }) > p[i]))
+      {
+        return 0;
+      }
     }
-    auto dot = [](const Vec& x, const Vec& y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-    const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
-    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-    const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-    return 2.0 * std::atan2(det, den);
+    const int side = EdgeSide(x[0], x[1], p);
+    if (side != EdgeSide(x[1], x[2], p) || side != EdgeSide(x[2], x[0], p))
+    {
+      return 0;
+    }
+    const double e1[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+    const double e2[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+    const double nx = e1[1] * e2[2] - e1[2] * e2[1];
+    const double ny = e1[2] * e2[0] - e1[0] * e2[2];
+    const double nz = e1[0] * e2[1] - e1[1] * e2[0];
+    if (nz == 0)
+    {
+      return 0;
+    }
+    const double z = x[0][2] - (nx * (p[0] - x[0][0]) + ny * (p[1] - x[0][1])) / nz;
+    return z > p[2] ? (nz > 0 ? 1 : -1) : 0;
+  }
+
+  // Whether component c lies wholly inside the others: the winding number of
+  // the others is not 0 at any of its extreme vertices (lowest and highest
+  // along x, y and z).
+  bool InsideOthers(vtkIdType c)
+  {
+    if (this->Offsets.empty())
+    {
+      this->GroupByComponent();
+    }
+    Vec extremes[6];
+    const double* b = this->Parts[c].Bounds;
+    for (vtkIdType k = this->Offsets[c]; k < this->Offsets[c + 1]; ++k)
+    {
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        const Vec v = this->Point(this->Members[k], corner);
+        for (int i = 0; i < 6; ++i)
+        {
+          if (v[i / 2] == b[i])
+          {
+            extremes[i] = v;
+          }
+        }
+      }
+    }
+    for (const Vec& v : extremes)
+    {
+      if (this->WindingOfOthers(v, c) == 0)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 };
 }
@@ -303,7 +395,7 @@ Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
       continue;
     }
     ++report.Inward;
-    if (std::abs(analysis.WindingOfOthers(part.Reference, static_cast<vtkIdType>(c))) < 0.5)
+    if (!analysis.InsideOthers(static_cast<vtkIdType>(c)))
     {
       flip[c] = 1;
       ++report.Reversed;

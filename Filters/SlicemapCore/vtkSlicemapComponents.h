@@ -1,7 +1,8 @@
 /**
  * @file    vtkSlicemapComponents.h
  * @brief   Private: connected components of a triangle list, their orientation,
- *          and the reversal of closed components that face inward and lie in no other.
+ *          and the reversal of closed components that face inward and do not lie
+ *          inside the others.
  *
  * Triangles are connected where they share an edge (point ids through
  * `canonical`, the ids welded by coordinates, when given). A component is
@@ -12,13 +13,14 @@
  * - inward when it is closed and consistent and its signed volume (the sum of
  *   det(a, b, c) / 6 over its triangles, in double, relative to one of its
  *   points) is negative: its triangles face into what they bound.
- * An inward component *lies in no other* when the winding number of all the
- * other triangles (as given, before any reversal) at its first vertex, the
- * sum of their signed solid angles in double, is below 1/2 in magnitude.
- * Such a component is a part whose file faces inward, not the cavity of an
- * enclosing shell; Analyze() reverses its triangles when asked (the nonzero
- * fill rule), so it fills. An inward component inside another stays as it is
- * (a cavity).
+ * An inward component *lies inside the others* when the winding number of all
+ * the other triangles (as given, before any reversal) is not 0 at each of its
+ * six extreme vertices (its lowest and highest along x, y and z), counted as
+ * signed crossings of a ray along +z in double. One that does not (it lies
+ * in no other, or only partly overlaps others) is a part whose file faces
+ * inward, not the cavity of an enclosing shell; Analyze() reverses its
+ * triangles when asked (the nonzero fill rule), so it fills. An inward
+ * component inside the others stays as it is (a cavity).
  */
 #ifndef vtkSlicemapComponents_h
 #define vtkSlicemapComponents_h
@@ -36,12 +38,12 @@ struct Report
   vtkIdType Components = 0;   // connected by shared edges
   vtkIdType Inconsistent = 0; // orientation disagrees across some edge
   vtkIdType Inward = 0;       // closed, consistent, negative signed volume
-  vtkIdType Reversed = 0;     // inward and in no other: reversed (when asked)
+  vtkIdType Reversed = 0;     // inward, not inside the others: reversed (when asked)
 };
 
 /**
  * Analyze the triangles (3 point ids each); with `reverse`, reverse the
- * inward components that lie in no other (swapping two ids of each of their
+ * inward components that do not lie inside the others (swapping two ids of each of their
  * triangles in place).
  */
 Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,

@@ -944,8 +944,8 @@ void vtkSlicemapVoxelizerBase::CheckOrientation(
   }
   if (nonZero && report.Reversed > 0)
   {
-    vtkWarningMacro(<< report.Reversed << " closed components face inward everywhere and lie "
-                                          "in no other component: reversed, so they fill.");
+    vtkWarningMacro(<< report.Reversed << " closed components face inward everywhere and do not "
+                                          "lie inside the others: reversed, so they fill.");
   }
 }
 

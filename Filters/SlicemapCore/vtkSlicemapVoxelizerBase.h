@@ -42,7 +42,7 @@
  * NonZero its connected components are counted with their orientation
  * (GetNumberOfComponents() and the counts beside it): inconsistently oriented
  * ones are named in a warning, and a closed component that faces inward
- * everywhere and lies in no other component is reversed before voxelizing (a
+ * everywhere and does not lie inside the others is reversed before voxelizing (a
  * flipped STL still fills; both backends see the reversed triangles), with a
  * warning.
  *
@@ -172,8 +172,8 @@ public:
    * around the centre is not 0: the union of overlapping closed parts, a
    * cavity whose shell faces inward staying empty). Both agree on closed
    * meshes without self-overlap. Ignored by surface and conservative mode.
-   * NONZERO also reverses closed components that face inward and lie in no
-   * other (see GetNumberOfReversedComponents()). The volume of a NONZERO solid
+   * NONZERO also reverses closed components that face inward and do not lie
+   * inside the others (see GetNumberOfReversedComponents()). The volume of a NONZERO solid
    * (GetSolidVolume()) is that of the union: vtkMassProperties of the same
    * mesh counts every overlap once per part.
    */
@@ -274,13 +274,14 @@ public:
    * each direction by the triangles using it (neighbours disagree on which
    * side is out; the winding number is then undefined there). Inward: closed,
    * consistent and of negative signed volume (facing into what it bounds).
-   * Reversed: the inward components that lie
-   * in no other component (the winding number of the other triangles at their
-   * first vertex, by solid angles, is below 1/2 in magnitude). Those are parts
+   * Reversed: the inward components that do not
+   * lie inside the others (the winding number of the other triangles is 0 at
+   * one of their six extreme vertices, lowest and highest along x, y, z:
+   * they lie in no other part, or only partly overlap one). Those are parts
    * whose file faces inward, not cavities: they are reversed before
-   * voxelizing, so a flipped STL still fills, while an inward shell inside an
-   * outward one stays a cavity. Both backends voxelize the same reversed
-   * triangles.
+   * voxelizing, so a flipped STL still fills, while an inward shell wholly
+   * inside an outward one stays a cavity. Both backends voxelize the same
+   * reversed triangles.
    */
   vtkGetMacro(NumberOfComponents, vtkIdType);
   vtkGetMacro(NumberOfInconsistentComponents, vtkIdType);
@@ -408,7 +409,7 @@ protected:
 
   /**
    * Count components and their orientation (FillRule NonZero) and reverse the
-   * closed components that face inward and lie in no other (in place).
+   * closed components that face inward and do not lie inside the others (in place).
    */
   void CheckOrientation(vtkPoints* points, std::vector<vtkIdType>& triangles,
     const std::vector<vtkIdType>& canonical);

@@ -307,15 +307,18 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
     Moved(torus, 0.8, 0.0, 0.0, 70.0) });
   CheckOverlap("boxes, tori", parts, parts);
 
-  // A flipped closed component in no other: reversed, so it fills.
-  const auto flipped = Append({ Flipped(sphere), Moved(torus, 2.2, 0.0, 0.0) });
-  const auto fixed = Append({ sphere, Moved(torus, 2.2, 0.0, 0.0) });
+  // Flipped closed components in no other, or partly overlapping an outward
+  // one: reversed, so they fill.
+  const auto small = MakeSphere(0.5, 8);
+  const auto flipped = Append({ Flipped(sphere), Moved(torus, 2.2, 0.0, 0.0),
+    Moved(Flipped(small), 2.2, 0.9, 0.0) });
+  const auto fixed = Append({ sphere, Moved(torus, 2.2, 0.0, 0.0), Moved(small, 2.2, 0.9, 0.0) });
   CheckOverlap("flipped ball", flipped, fixed);
   Configure(exact, flipped, 2, vtkSlicemapExactVoxelizer::NONZERO);
   Run(exact);
-  Expect(exact->GetNumberOfComponents() == 2 && exact->GetNumberOfInwardComponents() == 1 &&
-      exact->GetNumberOfReversedComponents() == 1 &&
+  Expect(exact->GetNumberOfComponents() == 3 && exact->GetNumberOfInwardComponents() == 2 &&
+      exact->GetNumberOfReversedComponents() == 2 &&
       exact->GetNumberOfInconsistentComponents() == 0,
-    "flipped: 1 of 2 components inward and reversed");
+    "flipped: 2 of 3 components inward and reversed");
   return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
