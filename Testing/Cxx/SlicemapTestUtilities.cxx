@@ -1,6 +1,7 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCleanPolyData.h"
+#include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -66,6 +67,18 @@ vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution)
   return Weld(sphere->GetOutputPort());
 }
 
+vtkSmartPointer<vtkPolyData> MakeBox(double sx, double sy, double sz)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetXLength(sx);
+  cube->SetYLength(sy);
+  cube->SetZLength(sz);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cube->GetOutputPort());
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
 vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution)
 {
   vtkNew<vtkParametricTorus> torus;
@@ -129,6 +142,7 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   exact->SetInputData(mesh);
   exact->SetDimensions(like->GetDimensions());
   exact->SetMode(like->GetMode());
+  exact->SetFillRule(like->GetFillRule());
   exact->SetSlicingAxis(like->GetSlicingAxis());
   exact->SetFuseAxes(like->GetFuseAxes());
   exact->SetCheckClosed(like->GetCheckClosed());

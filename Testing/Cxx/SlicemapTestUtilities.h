@@ -27,6 +27,8 @@ vtkSmartPointer<vtkPolyData> ReadCGALMesh(int argc, char* argv[], const std::str
 // Closed generated shapes, triangulated, with watertight (welded) seams.
 vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int resolution);
 vtkSmartPointer<vtkPolyData> MakeTorus(double ring, double tube, int resolution);
+// A box of vtkCubeSource, triangulated: its faces do not share points.
+vtkSmartPointer<vtkPolyData> MakeBox(double sx, double sy, double sz);
 // Closed shapes moved by a rotation and translation drawn from `seed`.
 vtkSmartPointer<vtkPolyData> RandomlyPlaced(vtkPolyData* mesh, unsigned int seed);
 
@@ -54,7 +56,7 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
 // The "Occupancy" scalars of a volume (empty when it has none).
 std::vector<unsigned char> Occupancy(vtkImageData* image);
 
-// The exact reference with `like`'s dims, mode, axis, FuseAxes, CheckClosed,
+// The exact reference with `like`'s dims, mode, fill rule, axis, FuseAxes, CheckClosed,
 // grid type on `bounds` (and, adaptive, on the given column ranges, or its own).
 std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* like,
   const double bounds[6], vtkDataArray* nearDepths = nullptr, vtkDataArray* farDepths = nullptr);

@@ -44,7 +44,7 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import AXES, GRIDS, MODES, check_bounds, update
+from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
 from .scenes import READERS, MeshReader, default_scene
 
 BACKENDS = ("gpu", "exact")
@@ -184,7 +184,7 @@ def DefaultScene():
 
 def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
              SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False, GridType="Uniform",
-             FuseAxes=False, BoundsPadding=1.0):
+             FuseAxes=False, BoundsPadding=1.0, FillRule="Parity"):
     """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
     vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated.
 
@@ -209,6 +209,10 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
         Voxelize along x, y and z and combine (OR; a 2-of-3 vote for solid).
     BoundsPadding : float >= 0
         Voxels added on each side of the input's bounds (without ModelBounds).
+    FillRule : 'Parity' or 'NonZero'
+        Which centres a solid fills: an odd number of crossings below them
+        (the paper's XOR; the default) or a winding number other than 0 (the
+        union of overlapping closed parts). Equal on clean closed meshes.
 
     Returns
     -------
@@ -229,6 +233,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     import slicemap
 
     mode = _choice(Mode, MODES, "Mode")
+    fill = _choice(FillRule, FILLS, "FillRule")
     axis = _choice(SlicingAxis, AXES, "SlicingAxis")
     backend = _choice(Backend, BACKENDS, "Backend")
     dims = _triple(Dimensions, "Dimensions", int, True)
@@ -251,6 +256,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     if bounds:
         filt.SetModelBounds(*bounds)
     filt.SetMode(MODES[mode])
+    filt.SetFillRule(FILLS[fill])
     filt.SetSlicingAxis(AXES[axis])
     filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
     filt.SetGridType(GRIDS[grid])

@@ -3,4 +3,5 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapCommandLine
   TestSlicemapEcosystem
   TestSlicemapBadFiles
-  TestSlicemapReadme)
+  TestSlicemapReadme
+  TestSlicemapFillRule)
