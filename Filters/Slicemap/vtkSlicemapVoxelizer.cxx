@@ -83,6 +83,7 @@ bool vtkSlicemapVoxelizer::PrepareGeometry(vtkPoints* points,
     windowSeconds = vtkTimerLog::GetUniversalTime() - t0;
   }
   this->AddStage("context", windowSeconds, true);
+  this->GPU->SetFillRule(this->FillRule); // used in solid mode only
   const vtkIdType numPoints = points->GetNumberOfPoints();
   if (numPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
   {

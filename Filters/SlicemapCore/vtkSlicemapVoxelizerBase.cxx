@@ -442,11 +442,6 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
     vtkErrorMacro(<< error);
     return false;
   }
-  if (this->Mode == SOLID && this->FillRule == NONZERO)
-  {
-    vtkErrorMacro("FillRule NonZero is not implemented yet; use Parity.");
-    return false;
-  }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
   {
     return false;

@@ -36,9 +36,11 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   SOURCES
     vtkSlicemapRenderTarget.cxx
     vtkSlicemapRenderingInternals.cxx
+    vtkSlicemapWinding.cxx
     ${slicemap_shader_sources}
   PRIVATE_HEADERS
     vtkSlicemapRenderTarget.h
     vtkSlicemapRenderingInternals.h
+    vtkSlicemapWinding.h
     ${slicemap_shader_headers})
 vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

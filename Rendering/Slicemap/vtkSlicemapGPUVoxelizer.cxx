@@ -10,6 +10,7 @@
 #include "vtkSlicemapVoxelizeFS.h"
 #include "vtkSlicemapVoxelizeGS.h"
 #include "vtkSlicemapVoxelizeVS.h"
+#include "vtkSlicemapWinding.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
 #include "vtkWeakPointer.h"
@@ -32,11 +33,11 @@ constexpr float NoCrossing = 3.0e38f; // range of a column no triangle crosses: 
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
 // The shaders' variant (glsl/vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl).
-std::string Variant(bool conservative, bool adaptive, bool ranges)
+std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero = false)
 {
   return std::string("#define CONSERVATIVE ") + (conservative ? "1" : "0") +
     "\n#define ADAPTIVE " + (adaptive ? "1" : "0") + "\n#define RANGES " + (ranges ? "1" : "0") +
-    "\n";
+    "\n#define NONZERO " + (nonzero ? "1" : "0") + "\n";
 }
 
 const char* const ShaderFiles =
@@ -84,6 +85,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
   GLuint RangeTextures[2] = { 0, 0 };
   int RangeSize[2][2] = { { 0, 0 }, { 0, 0 } };
   std::vector<uint32_t> Readback;
+  CrossingBuffer Crossings; // nonzero: the signed crossings of a draw
+  std::vector<uint32_t> CrossingOrder;
   std::vector<float> TileRanges;
   std::vector<float> RangeReadback;
 
@@ -128,6 +131,7 @@ struct vtkSlicemapGPUVoxelizer::Internals
       glDeleteFramebuffers(1, &this->FBO);
     }
     this->ReleaseTextures();
+    this->Crossings.Release();
     for (int which = 0; which < 2; ++which)
     {
       if (this->RangeTextures[which])
@@ -145,6 +149,7 @@ struct vtkSlicemapGPUVoxelizer::Internals
   void Forget()
   {
     this->VAO = this->VBO = this->IBO = this->FBO = 0;
+    this->Crossings.Forget();
     std::fill(this->Textures, this->Textures + MaxTargetsPerPass, 0);
     this->NumberOfTextures = 0;
     this->TextureSize[0] = this->TextureSize[1] = 0;
@@ -553,13 +558,18 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
   std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
   const bool adaptive = ranges != nullptr;
+  const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
   int tileSize = 0, targetsPerPass = 0;
-  if (numTriangles == 0 ||
+  if (numTriangles == 0 || (nonzero && !this->CheckWindingSupport()) ||
     !this->Prepare(points, numPoints, triangles, numTriangles,
-      Variant(mode == CONSERVATIVE, adaptive, false), program, tileSize, targetsPerPass))
+      Variant(mode == CONSERVATIVE, adaptive, false, nonzero), program, tileSize, targetsPerPass))
   {
     return numTriangles == 0;
+  }
+  if (nonzero)
+  {
+    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, planes);
   }
   RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
   this->SetModeUniforms(program, mode, nu, nv, ns);
@@ -603,6 +613,79 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   return ok;
 }
 
+bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
+{
+  if (!this->MakeCurrent())
+  {
+    return false;
+  }
+  int major = 0, minor = 0;
+  this->Internal->Window->GetOpenGLVersion(major, minor);
+  if (major * 10 + minor < 43)
+  {
+    vtkErrorMacro("The nonzero fill rule needs OpenGL 4.3 (shader storage buffers); this "
+      << "context offers " << major << "." << minor << ": use the parity fill rule.");
+    return false;
+  }
+  return true;
+}
+
+bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles,
+  int tileSize, int nu, int nv, int ns, const float* ranges, uint32_t* planes)
+{
+  Internals& in = *this->Internal;
+  RenderTarget target(in.Window, in.FBO, Combine::Replace);
+  program->SetUniformi("solid", 1);
+  program->SetUniformf("sliceShift", 0.0f);
+  program->SetUniformi("passSlices", ns);
+  const std::vector<Tile> tiles = Tiles(nu, nv, tileSize, 0.0, MaxTargetBytes);
+  ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
+  if (ranges &&
+    !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
+  {
+    return false;
+  }
+  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
+  std::string error;
+  bool ok = target.AttachNone(tiles[0].Width, tiles[0].Height, error);
+  for (size_t i = 0; i < tiles.size() && ok; ++i)
+  {
+    if (ranges)
+    {
+      in.UploadTileRanges(ranges, nu, tiles[i]);
+    }
+    const double r0 = vtkTimerLog::GetUniversalTime();
+    // room for a few crossings a column; a draw that overflows is redrawn
+    vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
+    do
+    {
+      in.Crossings.Prepare(std::max<vtkIdType>(count, 1 << 16));
+      program->SetUniformi("capacity", static_cast<int>(std::min<vtkIdType>(
+                                         in.Crossings.Capacity(), VTK_INT_MAX)));
+      Internals::DrawTile(target, program, tiles[i], numTriangles);
+      count = in.Crossings.Count();
+    } while (count > in.Crossings.Capacity() && count < VTK_INT_MAX);
+    const double r1 = vtkTimerLog::GetUniversalTime();
+    this->RenderSeconds += r1 - r0;
+    const uint32_t* crossings = in.Crossings.Map(count);
+    ok = crossings != nullptr && count < VTK_INT_MAX;
+    if (ok)
+    {
+      AddWindingBits(crossings, count, tiles[i], nu, ns, planeSize, in.CrossingOrder, planes);
+    }
+    in.Crossings.Unmap();
+    this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
+    ok = ok && RenderTarget::CheckError("summing signed crossings", error);
+  }
+  in.Crossings.Unbind();
+  if (!ok)
+  {
+    vtkErrorMacro("Could not voxelize with the nonzero rule: "
+      << (error.empty() ? "the crossing buffer could not be read" : error) << ".");
+  }
+  return ok;
+}
+
 bool vtkSlicemapGPUVoxelizer::BindColumnRanges(
   vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns)
 {
@@ -625,6 +708,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RenderWindow: " << this->Internal->Window.Get() << "\n";
   os << indent << "TileSizeLimit: " << this->TileSizeLimit << "\n";
+  os << indent << "FillRule: " << (this->FillRule == NONZERO ? "NonZero" : "Parity") << "\n";
   os << indent << "MaximumTileSize: " << this->MaximumTileSize << "\n";
   os << indent << "ContextSeconds: " << this->ContextSeconds << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";

@@ -73,6 +73,17 @@ public:
   static inline const int SURFACE = vtkSlicemapModes::SURFACE;
   static inline const int SOLID = vtkSlicemapModes::SOLID;
   static inline const int CONSERVATIVE = vtkSlicemapModes::CONSERVATIVE;
+  static inline const int PARITY = vtkSlicemapModes::PARITY;
+  static inline const int NONZERO = vtkSlicemapModes::NONZERO;
+
+  ///@{
+  /**
+   * Fill rule of solid mode (uniform and adaptive): PARITY (default, the XOR
+   * pass) or NONZERO (signed crossings, see above). Ignored by the other modes.
+   */
+  vtkSetClampMacro(FillRule, int, PARITY, NONZERO);
+  vtkGetMacro(FillRule, int);
+  ///@}
 
   ///@{
   /**
@@ -173,6 +184,7 @@ protected:
   double ReadbackSeconds = 0;
   int MaximumTileSize = 0;
   int TileSizeLimit = 0;
+  int FillRule = PARITY;
 
 private:
   vtkSlicemapGPUVoxelizer(const vtkSlicemapGPUVoxelizer&) = delete;
@@ -190,6 +202,11 @@ private:
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     uint32_t* planes);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
+  // Context current with OpenGL 4.3 (nonzero); false (with an error) if not.
+  bool CheckWindingSupport();
+  // Nonzero solid: one draw a tile appending signed crossings, summed on the CPU.
+  bool RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles, int tileSize, int nu,
+    int nv, int ns, const float* ranges, uint32_t* planes);
   // The adaptive pass reads the columns' ranges from texture unit `unit`.
   bool BindColumnRanges(vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns);
 

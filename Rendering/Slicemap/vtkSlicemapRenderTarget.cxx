@@ -138,6 +138,13 @@ bool RenderTarget::AttachLayers(
   return this->Complete(count, error);
 }
 
+bool RenderTarget::AttachNone(int width, int height, std::string& error)
+{
+  glFramebufferParameteri(GL_FRAMEBUFFER, GL_FRAMEBUFFER_DEFAULT_WIDTH, width);
+  glFramebufferParameteri(GL_FRAMEBUFFER, GL_FRAMEBUFFER_DEFAULT_HEIGHT, height);
+  return this->Complete(0, error);
+}
+
 // Detach the targets from `count` on, draw into the first `count`.
 bool RenderTarget::Complete(int count, std::string& error)
 {

@@ -84,6 +84,9 @@ public:
    */
   bool Attach(const unsigned int* textures, int count, std::string& error);
   bool AttachLayers(unsigned int arrayTexture, int firstLayer, int count, std::string& error);
+  /// No targets: a width x height framebuffer whose fragments only have side
+  /// effects (buffer writes); OpenGL 4.3.
+  bool AttachNone(int width, int height, std::string& error);
   ///@}
 
   /// Clear every attached target to 0 (integer targets) or to `value` (float ones).

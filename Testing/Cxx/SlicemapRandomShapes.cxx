@@ -1,13 +1,16 @@
 #include "SlicemapRandomShapes.h"
+#include "SlicemapTestUtilities.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -20,6 +23,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <utility>
@@ -150,8 +155,116 @@ vtkSmartPointer<vtkPolyData> RandomPrimitive(Random& random)
 }
 }
 
+namespace
+{
+// `mesh` moved by `transform`, facing inward when `flip`.
+vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* mesh, vtkTransform* transform, bool flip)
+{
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(transform);
+  move->Update();
+  if (!flip)
+  {
+    return move->GetOutput();
+  }
+  vtkNew<vtkReverseSense> reverse;
+  reverse->SetInputConnection(move->GetOutputPort());
+  reverse->ReverseCellsOn();
+  reverse->ReverseNormalsOff();
+  reverse->Update();
+  return reverse->GetOutput();
+}
+
+// A unit-sized closed part centred near the origin, star-shaped about it
+// unless it is a torus: 0 sphere, 1 box, 2 torus, 3 convex hull.
+vtkSmartPointer<vtkPolyData> ScenePart(Random& random, int kind)
+{
+  if (kind == 0)
+  {
+    return SlicemapTest::MakeSphere(0.5, random.Integer(8, 20));
+  }
+  if (kind == 1)
+  {
+    vtkNew<vtkCubeSource> cube;
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cube->GetOutputPort());
+    vtkNew<vtkCleanPolyData> weld;
+    weld->SetInputConnection(triangles->GetOutputPort());
+    weld->Update();
+    return weld->GetOutput();
+  }
+  if (kind == 2)
+  {
+    return SlicemapTest::MakeTorus(0.4, random(0.08, 0.2), random.Integer(10, 20));
+  }
+  vtkSmartPointer<vtkPolyData> hull = SlicemapTest::RandomConvexHull(random.Integer(1, 1 << 20));
+  double bounds[6], mean[3] = { 0, 0, 0 };
+  hull->GetBounds(bounds);
+  const vtkIdType n = hull->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = hull->GetPoint(i);
+    for (int c = 0; c < 3; ++c)
+    {
+      mean[c] += p[c] / n;
+    }
+  }
+  // about unit size, about the vertices' mean (inside: a shrunk copy stays inside)
+  vtkNew<vtkTransform> centre;
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  centre->Scale(1.0 / size, 1.0 / size, 1.0 / size);
+  centre->Translate(-mean[0], -mean[1], -mean[2]);
+  return Placed(hull, centre, false);
+}
+}
+
 namespace SlicemapTest
 {
+vtkSmartPointer<vtkPolyData> RandomOverlappingScene(unsigned int seed, SceneParts* parts)
+{
+  Random random(seed);
+  SceneParts made;
+  vtkNew<vtkAppendPolyData> append;
+  const int count = random.Integer(2, 5);
+  for (int i = 0; i < count; ++i)
+  {
+    const int kind = random.Integer(0, 3);
+    vtkSmartPointer<vtkPolyData> part = ScenePart(random, kind);
+    vtkNew<vtkTransform> transform;
+    transform->PostMultiply();
+    transform->Scale(random(0.5, 1.6), random(0.5, 1.6), random(0.5, 1.6));
+    RandomRotation(random, transform);
+    transform->Translate(random(-0.6, 0.6), random(-0.6, 0.6), random(-0.6, 0.6));
+    const bool flip = random(0, 1) < 1.0 / 6.0;
+    made.Flipped += flip;
+    append->AddInputData(Placed(part, transform, flip));
+    ++made.Parts;
+    // a nested shell: the part shrunk about its centre (inside it: the hull
+    // is convex and contains its centre, spheres and boxes are), inward or not
+    if (kind != 2 && random(0, 1) < 0.3)
+    {
+      vtkNew<vtkTransform> inner;
+      inner->PostMultiply();
+      const double shrink = random(0.3, 0.7);
+      inner->Scale(shrink, shrink, shrink);
+      inner->Concatenate(transform);
+      const bool cavity = random(0, 1) < 0.7;
+      append->AddInputData(Placed(part, inner, cavity != flip));
+      made.Cavities += cavity;
+      made.Nested += !cavity;
+      ++made.Parts;
+    }
+  }
+  append->Update();
+  if (parts)
+  {
+    *parts = made;
+  }
+  return append->GetOutput();
+}
+
 vtkSmartPointer<vtkPolyData> RandomUnion(unsigned int seed)
 {
   Random random(seed);

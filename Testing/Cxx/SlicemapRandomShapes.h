@@ -24,6 +24,27 @@ vtkSmartPointer<vtkPolyData> RandomUnion(unsigned int seed);
 vtkSmartPointer<vtkPolyData> RandomConvexHull(unsigned int seed);
 
 /**
+ * What RandomOverlappingScene made.
+ */
+struct SceneParts
+{
+  int Parts = 0;    // closed parts appended, cavities included
+  int Flipped = 0;  // parts facing inward (not cavities)
+  int Cavities = 0; // inward shells nested in a part (winding 0 inside)
+  int Nested = 0;   // outward parts nested in a part (winding 2 inside)
+};
+
+/**
+ * A scene of 2 to 7 closed parts appended into one polydata without any
+ * boolean, overlapping: spheres (ellipsoids), boxes, tori and convex hulls,
+ * randomly scaled, rotated and placed in a small region; about one part in
+ * six flipped (facing inward); some parts given a nested shell: a smaller
+ * copy inside, flipped (an inward cavity, winding 0 inside) or not (winding 2).
+ * Every part is closed and consistently oriented; the scene overlaps itself.
+ */
+vtkSmartPointer<vtkPolyData> RandomOverlappingScene(unsigned int seed, SceneParts* parts = nullptr);
+
+/**
  * True when every edge of the triangles has exactly two faces, oppositely
  * oriented (closed, manifold, consistently oriented).
  */

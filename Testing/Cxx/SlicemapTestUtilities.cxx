@@ -129,6 +129,7 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   exact->SetInputData(mesh);
   exact->SetDimensions(like->GetDimensions());
   exact->SetMode(like->GetMode());
+  exact->SetFillRule(like->GetFillRule());
   exact->SetSlicingAxis(like->GetSlicingAxis());
   exact->SetFuseAxes(like->GetFuseAxes());
   exact->SetCheckClosed(like->GetCheckClosed());

@@ -15,13 +15,31 @@
 //   ADAPTIVE: each column's slices spread between its own near and far
 //   depth, read from the columnRanges texture. RANGES: no masks; writes
 //   (depth, -depth), blended with GL_MIN into each column's depth range.
+//   NONZERO (solid, fill rule nonzero): no masks; each fragment appends its
+//   signed crossing (pixel, first slice whose center lies beyond it, the
+//   triangle's orientation in the pixel plane) to the 'Crossings' buffer,
+//   whose columns the C++ sums into winding numbers (same coverage and slice
+//   as the XOR pass, so parity and nonzero share every tie rule).
 //VTK::Slicemap::Dec
+#if NONZERO
+#extension GL_ARB_shader_storage_buffer_object : require
+#endif
 flat in vec3 p0;
 flat in vec3 p1;
 flat in vec3 p2;
 
 #if RANGES
 layout(location = 0) out vec2 range;
+#elif NONZERO
+uniform float sliceShift; // 0: all the slices in one draw
+uniform int passSlices;   // the column's slices
+uniform int capacity;     // crossings the buffer holds; the count goes on past it
+layout(std430, binding = 0) buffer Crossings
+{
+  uint crossingCount;
+  uint unused;
+  uvec2 crossing[]; // (x | y << 16 in the tile, first slice << 1 | counter-clockwise)
+};
 #else
 uniform float sliceShift; // first slice of this pass
 uniform int passSlices;
@@ -207,8 +225,17 @@ void main()
     discard;
   }
   int first = int(max(f, 0.0));
+#if NONZERO
+  uint i = atomicAdd(crossingCount, 1u);
+  if (i < uint(capacity))
+  {
+    uvec2 pixel = uvec2(gl_FragCoord.xy);
+    crossing[i] = uvec2(pixel.x | (pixel.y << 16), (uint(first) << 1) | (s0 > 0.0 ? 1u : 0u));
+  }
+#else
   // surface: the one slice; solid: every slice from 'first' on
   writeMasks(first, solid != 0 ? 0x7FFFFFFF : first);
+#endif
 #endif
 }
 #endif

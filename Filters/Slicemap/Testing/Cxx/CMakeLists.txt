@@ -7,6 +7,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapFusion.cxx,NO_VALID
   TestSlicemapMassProperties.cxx,NO_VALID
   TestSlicemapNoContext.cxx,NO_VALID
+  TestSlicemapNonZero.cxx,NO_VALID
   TestSlicemapRandomShapes.cxx,NO_VALID
   TestSlicemapResources.cxx,NO_VALID
   TestSlicemapSharing.cxx,NO_VALID

@@ -1,0 +1,427 @@
+// Property test of the nonzero fill rule: generated scenes of overlapping
+// closed parts that are not booleaned (SlicemapTest::RandomOverlappingScene:
+// spheres, boxes, tori, convex hulls, randomly placed and rotated, some
+// flipped, some with nested shells, inward cavities among them), voxelized on
+// the GPU with both fill rules on random grids (uniform, adaptive, fused
+// axes), must agree off ties with
+//  - the exact backend (vtkSlicemapExactVoxelizer, same fill rule); and
+//  - an independent reference in this file: signed crossings of each column
+//    with the triangles in double, summed below each voxel centre (winding
+//    number; parity from the same crossings).
+// Ties as everywhere (SlicemapTestUtilities): the reference's value on the
+// grid moved by 1/100 voxel along some axis equals the GPU's.
+//
+// Until the exact backend implements NonZero (branch fillexact) it fills
+// like parity: the test finds that out on two overlapping spheres, says so,
+// and compares nonzero with the reference only. Fixed cases: the two-spheres
+// lens (nonzero fills it, parity does not), a cavity (stays empty), a lone
+// flipped part (nonzero fills it).
+#include "SlicemapRandomShapes.h"
+#include "SlicemapTestUtilities.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkReverseSense.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapVoxelizer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+namespace
+{
+constexpr double TieFraction = 0.01;
+constexpr int NumberOfScenes = 200; // x 2 fill rules
+
+// The grid a reference is computed on: the GPU's dims, bounds and axis; on
+// the adaptive grid its columns' (world) depth ranges.
+struct Grid
+{
+  int Dims[3];
+  double Bounds[6];
+  int Axis;
+  std::vector<double> Near, Far; // adaptive only
+};
+
+// Column-space crossings (depth in slices of the uniform grid, +1 / -1).
+using Crossings = std::vector<std::vector<std::pair<double, int>>>;
+
+Crossings ColumnCrossings(vtkPolyData* mesh, const Grid& grid)
+{
+  const int a[3] = { grid.Axis == 0 ? 1 : 0, grid.Axis == 2 ? 1 : 2, grid.Axis };
+  const int nu = grid.Dims[a[0]], nv = grid.Dims[a[1]];
+  double lo[3], h[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    lo[c] = grid.Bounds[2 * a[c]];
+    h[c] = (grid.Bounds[2 * a[c] + 1] - lo[c]) / grid.Dims[a[c]];
+  }
+  Crossings columns(static_cast<size_t>(nu) * nv);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t)
+  {
+    mesh->GetCellPoints(t, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* x = mesh->GetPoint(ids->GetId(k));
+      for (int c = 0; c < 3; ++c)
+      {
+        p[k][c] = (x[a[c]] - lo[c]) / h[c];
+      }
+    }
+    auto orient = [](const double* q, const double* r, double x, double y) {
+      return (r[0] - q[0]) * (y - q[1]) - (r[1] - q[1]) * (x - q[0]);
+    };
+    const double area = orient(p[0], p[1], p[2][0], p[2][1]);
+    if (area == 0.0)
+    {
+      continue;
+    }
+    const int i0 = std::max(0, static_cast<int>(std::ceil(std::min({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
+    const int i1 = std::min(nu - 1, static_cast<int>(std::floor(std::max({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
+    const int j1 = std::min(nv - 1, static_cast<int>(std::floor(std::max({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
+    for (int j = j0; j <= j1; ++j)
+    {
+      for (int i = i0; i <= i1; ++i)
+      {
+        const double x = i + 0.5, y = j + 0.5;
+        const double w0 = orient(p[1], p[2], x, y), w1 = orient(p[2], p[0], x, y),
+                     w2 = orient(p[0], p[1], x, y);
+        if (!((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0)))
+        {
+          continue; // outside, or on an edge (measure zero for these scenes)
+        }
+        const double z = (w0 * p[0][2] + w1 * p[1][2] + w2 * p[2][2]) / area;
+        // counter-clockwise: the normal points up the column, leaving the part
+        columns[static_cast<size_t>(j) * nu + i].emplace_back(z, area > 0 ? -1 : 1);
+      }
+    }
+  }
+  return columns;
+}
+
+// Solid occupancy (image layout, x fastest) of one slicing axis.
+std::vector<unsigned char> ReferenceAxis(vtkPolyData* mesh, const Grid& grid, bool nonzero)
+{
+  const int a[3] = { grid.Axis == 0 ? 1 : 0, grid.Axis == 2 ? 1 : 2, grid.Axis };
+  const int nu = grid.Dims[a[0]], nv = grid.Dims[a[1]], ns = grid.Dims[a[2]];
+  const double lo = grid.Bounds[2 * grid.Axis];
+  const double h = (grid.Bounds[2 * grid.Axis + 1] - lo) / ns;
+  Crossings columns = ColumnCrossings(mesh, grid);
+  std::vector<unsigned char> out(static_cast<size_t>(nu) * nv * ns, 0);
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      auto& list = columns[static_cast<size_t>(j) * nu + i];
+      std::sort(list.begin(), list.end());
+      const size_t c = static_cast<size_t>(j) * nu + i;
+      double first = 0.0, step = 1.0; // the column's slices, in uniform slices
+      if (!grid.Near.empty())
+      {
+        first = (grid.Near[c] - lo) / h;
+        step = (grid.Far[c] - grid.Near[c]) / h / ns;
+      }
+      size_t next = 0;
+      int winding = 0, count = 0;
+      for (int k = 0; k < ns; ++k)
+      {
+        const double centre = first + (k + 0.5) * step;
+        for (; next < list.size() && list[next].first < centre; ++next)
+        {
+          winding += list[next].second;
+          ++count;
+        }
+        int index[3];
+        index[a[0]] = i;
+        index[a[1]] = j;
+        index[a[2]] = k;
+        out[index[0] + static_cast<size_t>(grid.Dims[0]) * (index[1] + static_cast<size_t>(grid.Dims[1]) * index[2])] =
+          nonzero ? winding != 0 : (count % 2) != 0;
+      }
+    }
+  }
+  return out;
+}
+
+// The reference on `grid`, or the 2-of-3 vote of the three axes (fused).
+std::vector<unsigned char> Reference(vtkPolyData* mesh, Grid grid, bool nonzero, bool fused)
+{
+  if (!fused)
+  {
+    return ReferenceAxis(mesh, grid, nonzero);
+  }
+  std::vector<unsigned char> votes;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    grid.Axis = axis;
+    const std::vector<unsigned char> one = ReferenceAxis(mesh, grid, nonzero);
+    votes.resize(one.size(), 0);
+    for (size_t v = 0; v < one.size(); ++v)
+    {
+      votes[v] += one[v];
+    }
+  }
+  for (unsigned char& v : votes)
+  {
+    v = v >= 2;
+  }
+  return votes;
+}
+
+// The GPU (already updated) against the reference, ties excused as in
+// SlicemapTest::CompareWithExact.
+SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh)
+{
+  SlicemapTest::Comparison result;
+  const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
+  Grid grid;
+  std::copy(gpu->GetDimensions(), gpu->GetDimensions() + 3, grid.Dims);
+  gpu->GetGridBounds(grid.Bounds);
+  grid.Axis = gpu->GetSlicingAxis();
+  const bool adaptive = gpu->GetGridType() == vtkSlicemapVoxelizer::ADAPTIVE_GRID;
+  if (adaptive)
+  {
+    vtkDataArray* n = gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear");
+    vtkDataArray* f = gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar");
+    for (vtkIdType c = 0; c < n->GetNumberOfTuples(); ++c)
+    {
+      grid.Near.push_back(n->GetTuple1(c));
+      grid.Far.push_back(f->GetTuple1(c));
+    }
+  }
+  const bool nonzero = gpu->GetFillRule() == vtkSlicemapVoxelizer::NONZERO;
+  const bool fused = gpu->GetFuseAxes() != 0;
+  const std::vector<unsigned char> exact = Reference(mesh, grid, nonzero, fused);
+  result.Voxels = static_cast<vtkIdType>(mine.size());
+  if (exact.size() != mine.size())
+  {
+    result.Disagreements = -1;
+    return result;
+  }
+  std::vector<size_t> differing;
+  for (size_t v = 0; v < mine.size(); ++v)
+  {
+    result.ExactOccupied += exact[v] != 0;
+    result.GPUOccupied += mine[v] != 0;
+    if ((exact[v] != 0) != (mine[v] != 0))
+    {
+      differing.push_back(v);
+    }
+  }
+  result.Disagreements = static_cast<vtkIdType>(differing.size());
+  std::vector<char> excused(differing.size(), 0);
+  for (int axis = 0; axis < 3 && !differing.empty(); ++axis)
+  {
+    for (double sign : { -1.0, 1.0 })
+    {
+      Grid moved = grid;
+      const double voxel = (grid.Bounds[2 * axis + 1] - grid.Bounds[2 * axis]) / grid.Dims[axis];
+      if (adaptive && axis == grid.Axis)
+      {
+        for (size_t c = 0; c < moved.Near.size(); ++c)
+        {
+          const double delta = sign * TieFraction * (grid.Far[c] - grid.Near[c]) / grid.Dims[axis];
+          moved.Near[c] += delta;
+          moved.Far[c] += delta;
+        }
+      }
+      else
+      {
+        moved.Bounds[2 * axis] += sign * TieFraction * voxel;
+        moved.Bounds[2 * axis + 1] += sign * TieFraction * voxel;
+      }
+      const std::vector<unsigned char> other = Reference(mesh, moved, nonzero, fused);
+      for (size_t d = 0; d < differing.size(); ++d)
+      {
+        excused[d] |= (other[differing[d]] != 0) == (mine[differing[d]] != 0);
+      }
+    }
+  }
+  for (char e : excused)
+  {
+    result.Ties += e;
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* mesh, double dx, double scale, bool flip)
+{
+  vtkNew<vtkTransform> transform;
+  transform->Translate(dx, 0.0, 0.0);
+  transform->Scale(scale, scale, scale);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(transform);
+  vtkNew<vtkReverseSense> reverse;
+  reverse->SetInputConnection(move->GetOutputPort());
+  reverse->SetReverseCells(flip);
+  reverse->ReverseNormalsOff();
+  reverse->Update();
+  return reverse->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> Appended(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(a);
+  append->AddInputData(b);
+  append->Update();
+  return append->GetOutput();
+}
+
+// Occupancy of the voxel whose centre is nearest (x, 0, 0) on a 33^3 grid over [-2, 2]^3.
+int SolidAt(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, int fillRule, double x)
+{
+  filter->SetInputData(mesh);
+  filter->SetDimensions(33, 33, 33);
+  filter->SetModelBounds(-2, 2, -2, 2, -2, 2);
+  filter->SetMode(vtkSlicemapVoxelizerBase::SOLID);
+  filter->SetFillRule(fillRule);
+  filter->Update();
+  const std::vector<unsigned char> occupancy = SlicemapTest::Occupancy(filter->GetOutput());
+  const int i = static_cast<int>(std::lround((x + 2.0) / 4.0 * 33.0 - 0.5));
+  return occupancy.empty() ? -1 : occupancy[i + 33 * (16 + 33 * 16)];
+}
+
+// Fixed cases; returns whether the exact backend implements NonZero (it
+// fills the two spheres' lens).
+bool CheckFixedCases(vtkSlicemapVoxelizer* gpu)
+{
+  using SlicemapTest::Expect;
+  vtkSmartPointer<vtkPolyData> sphere = SlicemapTest::MakeSphere(1.0, 24);
+  vtkSmartPointer<vtkPolyData> lens = Appended(Moved(sphere, -0.5, 1, false), Moved(sphere, 0.5, 1, false));
+  const int parity = vtkSlicemapVoxelizerBase::PARITY, nonzero = vtkSlicemapVoxelizerBase::NONZERO;
+  Expect(SolidAt(gpu, lens, parity, 0.0) == 0, "parity: the two spheres' lens is empty");
+  Expect(SolidAt(gpu, lens, nonzero, 0.0) == 1, "nonzero: the two spheres' lens is filled");
+  Expect(SolidAt(gpu, lens, nonzero, -1.2) == 1, "nonzero: one sphere alone is filled");
+  vtkSmartPointer<vtkPolyData> shell = Appended(sphere, Moved(sphere, 0, 0.5, true));
+  Expect(SolidAt(gpu, shell, nonzero, 0.0) == 0, "nonzero: an inward cavity stays empty");
+  Expect(SolidAt(gpu, shell, nonzero, 0.75) == 1, "nonzero: the shell around the cavity is filled");
+  vtkSmartPointer<vtkPolyData> flipped = Moved(sphere, 0, 1, true);
+  Expect(SolidAt(gpu, flipped, nonzero, 0.0) == 1, "nonzero: a lone flipped sphere is filled");
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  const bool implemented = SolidAt(exact, lens, nonzero, 0.0) == 1;
+  if (!implemented)
+  {
+    std::printf("The exact backend does not implement NonZero yet (it leaves the lens "
+                "empty): nonzero is compared with this test's reference only.\n");
+  }
+  return implemented;
+}
+
+struct Totals
+{
+  long long Cases = 0, Voxels = 0, Occupied = 0, Disagreements = 0, Ties = 0, Failures = 0;
+  void Add(const SlicemapTest::Comparison& r)
+  {
+    ++this->Cases;
+    this->Voxels += r.Voxels;
+    this->Occupied += r.ExactOccupied;
+    this->Disagreements += r.Disagreements;
+    this->Ties += r.Ties;
+    this->Failures += r.Disagreements < 0 || r.NonTies() != 0;
+  }
+  void Print(const char* what) const
+  {
+    std::printf("%-26s %4lld cases, %10lld voxels, %9lld occupied, %6lld differ, %6lld ties, "
+                "%lld failing\n",
+      what, this->Cases, this->Voxels, this->Occupied, this->Disagreements, this->Ties,
+      this->Failures);
+  }
+};
+}
+
+int TestSlicemapNonZero(int, char*[])
+{
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  const bool exactNonZero = CheckFixedCases(gpu);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(20080);
+  auto next = [&](double lo, double hi) {
+    random->Next();
+    return random->GetRangeValue(lo, hi);
+  };
+  Totals reference[2], exact[2];
+  long long overlapVoxels = 0; // where the two rules differ on the GPU
+  for (int s = 0; s < NumberOfScenes; ++s)
+  {
+    SlicemapTest::SceneParts parts;
+    vtkSmartPointer<vtkPolyData> scene = SlicemapTest::RandomOverlappingScene(3000 + s, &parts);
+    const int dims[3] = { static_cast<int>(next(12, 81)), static_cast<int>(next(12, 81)),
+      static_cast<int>(next(12, 81)) };
+    gpu->SetInputData(scene);
+    gpu->SetDimensions(dims[0], dims[1], dims[2]);
+    gpu->SetModelBounds(0, -1, 0, -1, 0, -1);
+    gpu->SetSlicingAxis(static_cast<int>(next(0, 3)) % 3);
+    gpu->SetMode(vtkSlicemapVoxelizer::SOLID);
+    gpu->SetGridType(s % 5 == 4 ? vtkSlicemapVoxelizer::ADAPTIVE_GRID
+                                : vtkSlicemapVoxelizer::UNIFORM_GRID);
+    gpu->SetFuseAxes(s % 7 == 3 && s % 5 != 4);
+    std::vector<unsigned char> result[2];
+    for (int rule = 0; rule < 2; ++rule)
+    {
+      gpu->SetFillRule(rule);
+      gpu->Update();
+      result[rule] = SlicemapTest::Occupancy(gpu->GetOutput());
+      const SlicemapTest::Comparison r = CompareWithReference(gpu, scene);
+      reference[rule].Add(r);
+      SlicemapTest::Comparison e;
+      if (rule == vtkSlicemapVoxelizer::PARITY || exactNonZero)
+      {
+        e = SlicemapTest::CompareWithExact(gpu, scene, TieFraction);
+        exact[rule].Add(e);
+      }
+      if (r.Disagreements < 0 || r.NonTies() != 0 || e.Disagreements < 0 || e.NonTies() != 0)
+      {
+        std::printf("scene %d (%d parts, %d flipped, %d cavities, %d nested; %lld triangles) "
+                    "%dx%dx%d axis %c%s%s %s: reference %lld differ (%lld ties), exact %lld "
+                    "differ (%lld ties)  <-- FAIL\n",
+          3000 + s, parts.Parts, parts.Flipped, parts.Cavities, parts.Nested,
+          static_cast<long long>(scene->GetNumberOfCells()), dims[0], dims[1], dims[2],
+          "xyz"[gpu->GetSlicingAxis()], gpu->GetFuseAxes() ? " fused" : "",
+          gpu->GetGridType() ? " adaptive" : "", rule ? "nonzero" : "parity",
+          static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
+          static_cast<long long>(e.Disagreements), static_cast<long long>(e.Ties));
+      }
+    }
+    for (size_t v = 0; v < result[0].size() && v < result[1].size(); ++v)
+    {
+      overlapVoxels += result[0][v] != result[1][v];
+    }
+  }
+  std::printf("%d scenes of overlapping closed parts; GPU against:\n", NumberOfScenes);
+  reference[0].Print("reference, parity");
+  reference[1].Print("reference, nonzero");
+  exact[0].Print("exact, parity");
+  exact[1].Print(exactNonZero ? "exact, nonzero" : "exact, nonzero (not yet)");
+  std::printf("%lld voxels where parity and nonzero differ (GPU)\n", overlapVoxels);
+  const long long failures = reference[0].Failures + reference[1].Failures + exact[0].Failures +
+    exact[1].Failures + SlicemapTest::Failures();
+  if (overlapVoxels == 0 || reference[1].Occupied == 0)
+  {
+    std::printf("The scenes do not exercise the fill rules  <-- FAIL\n");
+    return EXIT_FAILURE;
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

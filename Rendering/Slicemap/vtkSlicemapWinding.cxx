@@ -1,0 +1,155 @@
+#include "vtkSlicemapWinding.h"
+
+#include "vtkSMPTools.h"
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h" // VTK >= 9.3
+#else
+#include "vtk_glew.h"
+#endif
+
+#include <algorithm>
+
+namespace vtkSlicemapRendering
+{
+namespace
+{
+constexpr GLsizeiptr HeaderBytes = 8; // count and pad, then the pairs
+
+// Set slices [first, last) of column `column` (word planes of planeSize words).
+void SetSlices(uint32_t* planes, vtkIdType planeSize, vtkIdType column, int first, int last)
+{
+  while (first < last)
+  {
+    const int word = first / 32, bit = first % 32;
+    const int bits = std::min(32 - bit, last - first);
+    const uint32_t mask = (bits == 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u)) << bit;
+    planes[word * planeSize + column] |= mask;
+    first += bits;
+  }
+}
+
+// One column's crossings (first slice << 1 | ccw, sorted): its nonzero slices.
+void SweepColumn(const uint32_t* begin, const uint32_t* end, int ns, uint32_t* planes,
+  vtkIdType planeSize, vtkIdType column)
+{
+  int winding = 0;
+  for (const uint32_t* c = begin; c != end;)
+  {
+    const int slice = static_cast<int>(*c >> 1);
+    for (; c != end && static_cast<int>(*c >> 1) == slice; ++c)
+    {
+      // counter-clockwise in (u, v): the normal points up the column, so
+      // going up the column leaves the part there
+      winding += (*c & 1u) ? -1 : 1;
+    }
+    const int next = c == end ? ns : static_cast<int>(*c >> 1);
+    if (winding != 0)
+    {
+      SetSlices(planes, planeSize, column, slice, std::min(next, ns));
+    }
+  }
+}
+}
+
+void CrossingBuffer::Prepare(vtkIdType crossings)
+{
+  if (!this->Buffer)
+  {
+    glGenBuffers(1, &this->Buffer);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Buffer);
+  if (crossings > this->Size)
+  {
+    this->Size = crossings + crossings / 4;
+    glBufferData(GL_SHADER_STORAGE_BUFFER, HeaderBytes + 8 * static_cast<GLsizeiptr>(this->Size),
+      nullptr, GL_DYNAMIC_READ);
+  }
+  const GLuint zero[2] = { 0, 0 };
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, HeaderBytes, zero);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->Buffer);
+}
+
+vtkIdType CrossingBuffer::Count()
+{
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  GLuint count = 0;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Buffer);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+  return static_cast<vtkIdType>(count);
+}
+
+const uint32_t* CrossingBuffer::Map(vtkIdType count)
+{
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Buffer);
+  const void* data = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0,
+    HeaderBytes + 8 * static_cast<GLsizeiptr>(count), GL_MAP_READ_BIT);
+  return data ? static_cast<const uint32_t*>(data) + HeaderBytes / 4 : nullptr;
+}
+
+void CrossingBuffer::Unmap()
+{
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Buffer);
+  glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+void CrossingBuffer::Unbind()
+{
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+void CrossingBuffer::Release()
+{
+  if (this->Buffer)
+  {
+    glDeleteBuffers(1, &this->Buffer);
+  }
+  this->Forget();
+}
+
+void CrossingBuffer::Forget()
+{
+  this->Buffer = 0;
+  this->Size = 0;
+}
+
+void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile, int nu, int ns,
+  vtkIdType planeSize, std::vector<uint32_t>& order, uint32_t* planes)
+{
+  // counting sort of the crossings by column of the tile
+  const vtkIdType columns = static_cast<vtkIdType>(tile.Width) * tile.Height;
+  std::vector<vtkIdType> start(columns + 1, 0);
+  auto columnOf = [&](uint32_t pixel) {
+    return static_cast<vtkIdType>(pixel >> 16) * tile.Width + (pixel & 0xFFFFu);
+  };
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    ++start[columnOf(crossings[2 * i]) + 1];
+  }
+  for (vtkIdType c = 0; c < columns; ++c)
+  {
+    start[c + 1] += start[c];
+  }
+  order.resize(count);
+  std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    order[fill[columnOf(crossings[2 * i])]++] = crossings[2 * i + 1];
+  }
+  vtkSMPTools::For(0, columns, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      uint32_t* first = order.data() + start[c];
+      uint32_t* last = order.data() + start[c + 1];
+      if (first == last)
+      {
+        continue;
+      }
+      std::sort(first, last);
+      const vtkIdType x = c % tile.Width, y = c / tile.Width;
+      SweepColumn(first, last, ns, planes, planeSize, (tile.Y + y) * nu + tile.X + x);
+    }
+  });
+}
+}
