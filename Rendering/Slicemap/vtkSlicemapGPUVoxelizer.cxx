@@ -659,7 +659,7 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
     do
     {
-      in.Crossings.Prepare(std::max<vtkIdType>(count, 1 << 16));
+      in.Crossings.Prepare(std::max<vtkIdType>(count, 1 << 12));
       program->SetUniformi("capacity", static_cast<int>(std::min<vtkIdType>(
                                          in.Crossings.Capacity(), VTK_INT_MAX)));
       Internals::DrawTile(target, program, tiles[i], numTriangles);

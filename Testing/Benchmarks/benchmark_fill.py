@@ -44,9 +44,10 @@ def parts(count, triangles, seed=2006):
     box where they overlap (every part meets several others)."""
     rng = np.random.default_rng(seed)
     sphere = vtk.vtkSphereSource()
-    # 2 theta (phi - 2) + 2 theta triangles a sphere: about triangles / count
-    phi = max(4, int(round((triangles / count / 4.0) ** 0.5)) + 1)
-    sphere.SetThetaResolution(2 * (phi - 1))
+    # 2 theta (phi - 1) triangles a sphere: at least triangles / count
+    each = triangles / count
+    phi = max(4, int((each / 4.0) ** 0.5) + 1)
+    sphere.SetThetaResolution(max(3, int(-(-each // (2 * (phi - 1))))))
     sphere.SetPhiResolution(phi)
     sphere.Update()
     append = vtk.vtkAppendPolyData()

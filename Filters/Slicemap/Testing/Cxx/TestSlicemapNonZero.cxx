@@ -15,7 +15,8 @@
 // like parity: the test finds that out on two overlapping spheres, says so,
 // and compares nonzero with the reference only. Fixed cases: the two-spheres
 // lens (nonzero fills it, parity does not), a cavity (stays empty), a lone
-// flipped part (nonzero fills it).
+// flipped part (nonzero fills it); nested shells on a fresh filter (its
+// crossing buffer overflows once), in 16-pixel tiles and on 1500 slices.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
@@ -30,6 +31,7 @@
 #include "vtkPolyData.h"
 #include "vtkReverseSense.h"
 #include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -39,6 +41,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -330,6 +333,37 @@ bool CheckFixedCases(vtkSlicemapVoxelizer* gpu)
   return implemented;
 }
 
+// Nonzero's crossing buffer and tiles: a fresh filter (the buffer's first,
+// small capacity overflows and the draw is redone), tiles of 16 pixels, and
+// more slices than one parity pass takes, all against the reference.
+void CheckBuffersAndTiles()
+{
+  using SlicemapTest::Expect;
+  vtkNew<vtkAppendPolyData> append; // 24 nested shells, alternately inward: rings
+  for (int i = 0; i < 24; ++i)
+  {
+    append->AddInputData(Moved(SlicemapTest::MakeSphere(1.0, 12), 0, 1.0 - 0.035 * i, i % 3 == 1));
+  }
+  append->Update();
+  vtkPolyData* shells = append->GetOutput();
+  const int cases[3][4] = { { 16, 16, 24, 0 }, { 40, 37, 30, 16 }, { 12, 10, 1500, 0 } };
+  for (const auto& c : cases)
+  {
+    vtkNew<vtkSlicemapVoxelizer> gpu;
+    gpu->GetGPUVoxelizer()->SetTileSizeLimit(c[3]);
+    gpu->SetInputData(shells);
+    gpu->SetDimensions(c[0], c[1], c[2]);
+    gpu->SetMode(vtkSlicemapVoxelizer::SOLID);
+    gpu->SetFillRuleToNonZero();
+    gpu->Update();
+    const SlicemapTest::Comparison r = CompareWithReference(gpu, shells);
+    Expect(r.Disagreements >= 0 && r.NonTies() == 0 && r.ExactOccupied > 0,
+      "nested shells " + std::to_string(c[0]) + "x" + std::to_string(c[1]) + "x" +
+        std::to_string(c[2]) + " (tiles " + std::to_string(c[3]) + "): " +
+        std::to_string(r.Disagreements) + " differ, " + std::to_string(r.Ties) + " ties");
+  }
+}
+
 struct Totals
 {
   long long Cases = 0, Voxels = 0, Occupied = 0, Disagreements = 0, Ties = 0, Failures = 0;
@@ -356,6 +390,7 @@ int TestSlicemapNonZero(int, char*[])
 {
   vtkNew<vtkSlicemapVoxelizer> gpu;
   const bool exactNonZero = CheckFixedCases(gpu);
+  CheckBuffersAndTiles();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(20080);
   auto next = [&](double lo, double hi) {
