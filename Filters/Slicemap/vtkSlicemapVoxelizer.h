@@ -4,7 +4,11 @@
  *
  * The triangles are rasterized once along the slicing axis into integer
  * render targets whose bits are the voxels of each column, combined by the
- * framebuffer's logic op: OR for Surface, XOR for Solid (no flood fill). See
+ * framebuffer's logic op: OR for Surface, XOR for Solid (no flood fill). Solid
+ * with FillRule NonZero draws the same fragments once, each appending its
+ * signed crossing to a GL buffer, and sums each column's crossings into
+ * winding numbers (OpenGL 4.3; as fast as parity on llvmpipe, see
+ * docs/benchmark-fill.md); parity and nonzero share every tie rule. See
  * vtkSlicemapVoxelizerBase for options, output and voxel semantics, which the
  * exact reference (vtkSlicemapExactVoxelizer) shares.
  *

@@ -28,6 +28,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import slicemap
 from slicemap.scenes import read_mesh
 
+from benchmark_voxelize import gl_renderer  # the script's folder is on sys.path
+
 
 def bunny(data):
     loop = vtk.vtkLoopSubdivisionFilter()
@@ -44,10 +46,10 @@ def parts(count, triangles, seed=2006):
     box where they overlap (every part meets several others)."""
     rng = np.random.default_rng(seed)
     sphere = vtk.vtkSphereSource()
-    # 2 theta (phi - 1) triangles a sphere: at least triangles / count
+    # 2 theta (phi - 2) triangles a sphere: at least triangles / count
     each = triangles / count
-    phi = max(4, int((each / 4.0) ** 0.5) + 1)
-    sphere.SetThetaResolution(max(3, int(-(-each // (2 * (phi - 1))))))
+    phi = max(4, int((each / 4.0) ** 0.5) + 2)
+    sphere.SetThetaResolution(max(3, int(-(-each // (2 * (phi - 2))))))
     sphere.SetPhiResolution(phi)
     sphere.Update()
     append = vtk.vtkAppendPolyData()
@@ -83,17 +85,6 @@ def run(voxelizer, mesh, n, rule):
     return stages, volume
 
 
-def gl_renderer():
-    """The OpenGL renderer string of the context the voxelizer gets (names the card)."""
-    window = slicemap.vtkSlicemapOffscreenWindow.NewRenderWindow()
-    if window is None:
-        return "none (no OpenGL context)"
-    for line in window.ReportCapabilities().splitlines():
-        if "renderer string" in line:
-            return line.split(":", 1)[1].strip()
-    return "unknown"
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default="build/Data/meshes", help="folder of CGAL's meshes")
@@ -109,8 +100,9 @@ def main():
                parts(args.parts, args.triangles), 3.0)]
     print(f"# Fill rules on the GPU, {time.strftime('%Y-%m-%d')}")
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {gl_renderer()}")
-    print(f"median of {args.repeat} runs, seconds of the 'voxelize' stage at {args.size}^3; "
-          "stages: render / readback (nonzero: with the CPU sum of the crossings)\n")
+    print(f"median of {args.repeat} runs (the rules alternating), seconds of the 'voxelize' "
+          f"stage at {args.size}^3; stages (of the last run): render / readback (nonzero: with "
+          "the CPU sum of the crossings)\n")
     print("| scene | parts | triangles | parity s | nonzero s | nonzero / parity | goal | "
           "parity stages | nonzero stages | voxels where they differ |")
     print("|---|---:|---:|---:|---:|---:|---:|---|---|---:|")
@@ -118,13 +110,14 @@ def main():
     run(voxelizer, scenes[0][2], 16, voxelizer.PARITY)  # the GL context and shaders, untimed
     run(voxelizer, scenes[0][2], 16, voxelizer.NONZERO)
     for name, count, mesh, goal in scenes:
+        # the rules alternate, so that a change in the machine's load hits both
+        times = {voxelizer.PARITY: [], voxelizer.NONZERO: []}
         rows = {}
-        for rule in (voxelizer.PARITY, voxelizer.NONZERO):
-            times = []
-            for _ in range(args.repeat):
+        for _ in range(args.repeat):
+            for rule in times:
                 stages, volume = run(voxelizer, mesh, args.size, rule)
-                times.append(stages["voxelize"])
-            rows[rule] = (statistics.median(times), stages, volume)
+                times[rule].append(stages["voxelize"])
+                rows[rule] = (statistics.median(times[rule]), stages, volume)
         parity, nonzero = rows[voxelizer.PARITY], rows[voxelizer.NONZERO]
         ratio = nonzero[0] / parity[0]
 
