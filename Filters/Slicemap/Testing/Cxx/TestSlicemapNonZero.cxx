@@ -399,10 +399,15 @@ int TestSlicemapNonZero(int, char*[])
   };
   Totals reference[2], exact[2];
   long long overlapVoxels = 0; // where the two rules differ on the GPU
+  SlicemapTest::SceneParts all;
   for (int s = 0; s < NumberOfScenes; ++s)
   {
     SlicemapTest::SceneParts parts;
     vtkSmartPointer<vtkPolyData> scene = SlicemapTest::RandomOverlappingScene(3000 + s, &parts);
+    all.Parts += parts.Parts;
+    all.Flipped += parts.Flipped;
+    all.Cavities += parts.Cavities;
+    all.Nested += parts.Nested;
     const int dims[3] = { static_cast<int>(next(12, 81)), static_cast<int>(next(12, 81)),
       static_cast<int>(next(12, 81)) };
     gpu->SetInputData(scene);
@@ -445,7 +450,9 @@ int TestSlicemapNonZero(int, char*[])
       overlapVoxels += result[0][v] != result[1][v];
     }
   }
-  std::printf("%d scenes of overlapping closed parts; GPU against:\n", NumberOfScenes);
+  std::printf("%d scenes of overlapping closed parts (%d parts: %d flipped, %d inward "
+              "cavities, %d nested outward shells); GPU against:\n",
+    NumberOfScenes, all.Parts, all.Flipped, all.Cavities, all.Nested);
   reference[0].Print("reference, parity");
   reference[1].Print("reference, nonzero");
   exact[0].Print("exact, parity");
