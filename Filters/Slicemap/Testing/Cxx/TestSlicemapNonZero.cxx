@@ -364,6 +364,21 @@ void CheckBuffersAndTiles()
   }
 }
 
+void ReportFailure(int seed, const SlicemapTest::SceneParts& parts, vtkPolyData* scene,
+  vtkSlicemapVoxelizer* gpu, const SlicemapTest::Comparison& r, const SlicemapTest::Comparison& e)
+{
+  const int* dims = gpu->GetDimensions();
+  std::printf("scene %d (%d parts, %d flipped, %d cavities, %d nested; %lld triangles) "
+              "%dx%dx%d axis %c%s%s %s: reference %lld differ (%lld ties), exact %lld "
+              "differ (%lld ties)  <-- FAIL\n",
+    seed, parts.Parts, parts.Flipped, parts.Cavities, parts.Nested,
+    static_cast<long long>(scene->GetNumberOfCells()), dims[0], dims[1], dims[2],
+    "xyz"[gpu->GetSlicingAxis()], gpu->GetFuseAxes() ? " fused" : "",
+    gpu->GetGridType() ? " adaptive" : "", gpu->GetFillRule() ? "nonzero" : "parity",
+    static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
+    static_cast<long long>(e.Disagreements), static_cast<long long>(e.Ties));
+}
+
 struct Totals
 {
   long long Cases = 0, Voxels = 0, Occupied = 0, Disagreements = 0, Ties = 0, Failures = 0;
@@ -434,15 +449,7 @@ int TestSlicemapNonZero(int, char*[])
       }
       if (r.Disagreements < 0 || r.NonTies() != 0 || e.Disagreements < 0 || e.NonTies() != 0)
       {
-        std::printf("scene %d (%d parts, %d flipped, %d cavities, %d nested; %lld triangles) "
-                    "%dx%dx%d axis %c%s%s %s: reference %lld differ (%lld ties), exact %lld "
-                    "differ (%lld ties)  <-- FAIL\n",
-          3000 + s, parts.Parts, parts.Flipped, parts.Cavities, parts.Nested,
-          static_cast<long long>(scene->GetNumberOfCells()), dims[0], dims[1], dims[2],
-          "xyz"[gpu->GetSlicingAxis()], gpu->GetFuseAxes() ? " fused" : "",
-          gpu->GetGridType() ? " adaptive" : "", rule ? "nonzero" : "parity",
-          static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
-          static_cast<long long>(e.Disagreements), static_cast<long long>(e.Ties));
+        ReportFailure(3000 + s, parts, scene, gpu, r, e);
       }
     }
     for (size_t v = 0; v < result[0].size() && v < result[1].size(); ++v)
