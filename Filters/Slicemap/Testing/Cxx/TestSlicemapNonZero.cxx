@@ -11,9 +11,7 @@
 // Ties as everywhere (SlicemapTestUtilities): the reference's value on the
 // grid moved by 1/100 voxel along some axis equals the GPU's.
 //
-// Until the exact backend implements NonZero (branch fillexact) it fills
-// like parity: the test finds that out on two overlapping spheres, says so,
-// and compares nonzero with the reference only. Fixed cases: the two-spheres
+// Fixed cases: the two-spheres
 // lens (nonzero fills it, parity does not), a cavity (stays empty), a lone
 // flipped part (nonzero fills it); nested shells on a fresh filter (its
 // crossing buffer overflows once), in 16-pixel tiles and on 1500 slices.
@@ -21,6 +19,7 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -30,6 +29,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkReverseSense.h"
+#include "vtkSlicemapComponents.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
@@ -192,6 +192,32 @@ std::vector<unsigned char> Reference(vtkPolyData* mesh, Grid grid, bool nonzero,
   return votes;
 }
 
+// The triangles the filters voxelize under the nonzero rule: closed inward
+// components that lie in no other reversed (vtkSlicemapComponents, the rule the
+// base applies for both backends). The reference then checks the winding
+// numbers of that mesh independently.
+vtkSmartPointer<vtkPolyData> AsFilled(vtkPolyData* mesh)
+{
+  std::vector<vtkIdType> triangles;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    triangles.insert(triangles.end(), ids, ids + n);
+  }
+  vtkSlicemapComponents::Analyze(mesh->GetPoints(), triangles, nullptr, true);
+  vtkNew<vtkCellArray> cells;
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    cells->InsertNextCell(3, triangles.data() + t);
+  }
+  auto filled = vtkSmartPointer<vtkPolyData>::New();
+  filled->SetPoints(mesh->GetPoints());
+  filled->SetPolys(cells);
+  return filled;
+}
+
 // The GPU (already updated) against the reference, ties excused as in
 // SlicemapTest::CompareWithExact.
 SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh)
@@ -215,7 +241,8 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
   }
   const bool nonzero = gpu->GetFillRule() == vtkSlicemapVoxelizer::NONZERO;
   const bool fused = gpu->GetFuseAxes() != 0;
-  const std::vector<unsigned char> exact = Reference(mesh, grid, nonzero, fused);
+  const std::vector<unsigned char> exact =
+    Reference(nonzero ? AsFilled(mesh).Get() : mesh, grid, nonzero, fused);
   result.Voxels = static_cast<vtkIdType>(mine.size());
   if (exact.size() != mine.size())
   {
@@ -307,9 +334,8 @@ int SolidAt(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, int fillRule, d
   return occupancy.empty() ? -1 : occupancy[i + 33 * (16 + 33 * 16)];
 }
 
-// Fixed cases; returns whether the exact backend implements NonZero (it
-// fills the two spheres' lens).
-bool CheckFixedCases(vtkSlicemapVoxelizer* gpu)
+// Fixed cases, on the GPU and (the lens) on the exact backend.
+void CheckFixedCases(vtkSlicemapVoxelizer* gpu)
 {
   using SlicemapTest::Expect;
   vtkSmartPointer<vtkPolyData> sphere = SlicemapTest::MakeSphere(1.0, 24);
@@ -324,13 +350,7 @@ bool CheckFixedCases(vtkSlicemapVoxelizer* gpu)
   vtkSmartPointer<vtkPolyData> flipped = Moved(sphere, 0, 1, true);
   Expect(SolidAt(gpu, flipped, nonzero, 0.0) == 1, "nonzero: a lone flipped sphere is filled");
   vtkNew<vtkSlicemapExactVoxelizer> exact;
-  const bool implemented = SolidAt(exact, lens, nonzero, 0.0) == 1;
-  if (!implemented)
-  {
-    std::printf("The exact backend does not implement NonZero yet (it leaves the lens "
-                "empty): nonzero is compared with this test's reference only.\n");
-  }
-  return implemented;
+  Expect(SolidAt(exact, lens, nonzero, 0.0) == 1, "exact nonzero: the lens is filled");
 }
 
 // Nonzero's crossing buffer and tiles: a fresh filter (the buffer's first,
@@ -404,7 +424,7 @@ struct Totals
 int TestSlicemapNonZero(int, char*[])
 {
   vtkNew<vtkSlicemapVoxelizer> gpu;
-  const bool exactNonZero = CheckFixedCases(gpu);
+  CheckFixedCases(gpu);
   CheckBuffersAndTiles();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(20080);
@@ -441,12 +461,8 @@ int TestSlicemapNonZero(int, char*[])
       result[rule] = SlicemapTest::Occupancy(gpu->GetOutput());
       const SlicemapTest::Comparison r = CompareWithReference(gpu, scene);
       reference[rule].Add(r);
-      SlicemapTest::Comparison e;
-      if (rule == vtkSlicemapVoxelizer::PARITY || exactNonZero)
-      {
-        e = SlicemapTest::CompareWithExact(gpu, scene, TieFraction);
-        exact[rule].Add(e);
-      }
+      const SlicemapTest::Comparison e = SlicemapTest::CompareWithExact(gpu, scene, TieFraction);
+      exact[rule].Add(e);
       if (r.Disagreements < 0 || r.NonTies() != 0 || e.Disagreements < 0 || e.NonTies() != 0)
       {
         ReportFailure(3000 + s, parts, scene, gpu, r, e);
@@ -463,7 +479,7 @@ int TestSlicemapNonZero(int, char*[])
   reference[0].Print("reference, parity");
   reference[1].Print("reference, nonzero");
   exact[0].Print("exact, parity");
-  exact[1].Print(exactNonZero ? "exact, nonzero" : "exact, nonzero (not yet)");
+  exact[1].Print("exact, nonzero");
   std::printf("%lld voxels where parity and nonzero differ (GPU)\n", overlapVoxels);
   const long long failures = reference[0].Failures + reference[1].Failures + exact[0].Failures +
     exact[1].Failures + SlicemapTest::Failures();

@@ -1,9 +1,7 @@
 """The command line's fill rules and defaults: without --mode a closed mesh gives
 a nonzero solid and an open one a conservative surface; --fill parity|nonzero
 on overlapping parts (two spheres: the lens), a flipped part, the union volume.
-
-The GPU test (test_gpu_nonzero_equals_exact) needs the GPU backend's fill rule
-(branch fillgpu): until then the GPU filter computes parity and the test skips.
+test_gpu_nonzero_equals_exact checks the GPU backend against the exact one.
 """
 import json
 import os
@@ -142,8 +140,6 @@ class TestFillRule(TemporaryDirectoryTestCase):
         options = ("--mode", "solid", "--dims", "64", "32", "32")
         gpu = {fill: self.voxelize(path, *options, "--fill", fill)[0]["occupied_voxels"]
                for fill in ("parity", "nonzero")}
-        if gpu["nonzero"] == gpu["parity"]:
-            self.skipTest("the GPU backend ignores the fill rule (needs branch fillgpu)")
         exact, _ = self.voxelize(path, *options, "--fill", "nonzero", "--backend", "exact")
         # equal off ties (counts only here: at most 0.1% of the voxels may be ties;
         # the property test compares voxel by voxel)
