@@ -1,9 +1,9 @@
 #include "vtkSlicemapRefractionPass.h"
 
 #include "vtkActor.h"
-#include "vtkActorCollection.h"
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -19,8 +19,10 @@
 #include "vtkSlicemapRefractionDec.h"
 #include "vtkSlicemapRefractionImpl.h"
 #include "vtkSlicemapRenderingInternals.h"
+#include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTextureUnitManager.h"
+#include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
 #else
@@ -41,12 +43,10 @@ const char* const CompositeFiles = "glsl/vtkSlicemapCount.glsl, vtkSlicemapRefra
 
 // The actors that refract: those CasterInput() takes (visible, with a
 // vtkPolyDataMapper and points), closed by the caller's word.
-std::vector<vtkActor*> CollectClosedActors(vtkActorCollection* actors)
+std::vector<vtkActor*> CollectClosedActors(const std::vector<vtkWeakPointer<vtkActor>>& actors)
 {
   std::vector<vtkActor*> glass;
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
+  for (vtkActor* actor : actors)
   {
     if (CasterInput(actor))
     {
@@ -54,6 +54,12 @@ std::vector<vtkActor*> CollectClosedActors(vtkActorCollection* actors)
     }
   }
   return glass;
+}
+
+// A predicate: the weak pointer refers to `actor`.
+auto Is(vtkActor* actor)
+{
+  return [actor](const vtkWeakPointer<vtkActor>& a) { return a.Get() == actor; };
 }
 
 // The props of the render state other than the refractive actors.
@@ -104,8 +110,14 @@ void DepthRange(const double worldToClip[16], const double bounds[6], double& zn
 
 struct vtkSlicemapRefractionPass::Internals
 {
-  // GL objects, all in Window.
-  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  // The refractive actors, weak: a mapper keeps the vtkOpenGLRenderPasses
+  // that last drew it, so an actor may own a pass that owns this one.
+  std::vector<vtkWeakPointer<vtkActor>> Actors;
+  void PruneActors(); // those deleted elsewhere
+
+  // GL objects, all in Window. Weak: it owns the renderer that owns this
+  // pass (see UseRenderWindow).
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   GeometryBuffer Geometry;
   unsigned int Slicemap = 0;
   int SlicemapSize[3] = { 0, 0, 0 };
@@ -138,6 +150,7 @@ struct vtkSlicemapRefractionPass::Internals
   void ReadyBackgroundTargets(vtkOpenGLRenderWindow* win);
   double MeasureVolume(vtkOpenGLRenderWindow* win, vtkShaderProgram* program);
   void Release(vtkWindow* w);
+  void Forget();
 };
 
 // The camera's matrices for the viewport, the actors' depth range and the
@@ -369,8 +382,6 @@ void vtkSlicemapRefractionPass::Internals::Release(vtkWindow* w)
   {
     glDeleteTextures(1, &this->Slicemap);
   }
-  this->Slicemap = 0;
-  std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
   for (vtkTextureObject* t : { this->Color.Get(), this->Depth.Get(), this->VolumeTexture.Get() })
   {
     if (t)
@@ -385,6 +396,17 @@ void vtkSlicemapRefractionPass::Internals::Release(vtkWindow* w)
       f->ReleaseGraphicsResources(w);
     }
   }
+  this->Forget();
+}
+
+// The GL objects dropped without GL calls of ours: the texture, framebuffer
+// and quad objects were released by their window (VTK's resource callbacks)
+// when its context went away.
+void vtkSlicemapRefractionPass::Internals::Forget()
+{
+  this->Geometry.Forget();
+  this->Slicemap = 0;
+  std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
   this->Color = this->Depth = this->VolumeTexture = nullptr;
   this->Framebuffer = this->VolumeFramebuffer = nullptr;
   this->Quad.reset();
@@ -396,7 +418,6 @@ vtkCxxSetObjectMacro(vtkSlicemapRefractionPass, DelegatePass, vtkRenderPass);
 vtkSlicemapRefractionPass::vtkSlicemapRefractionPass()
   : Internal(new Internals)
 {
-  this->Actors = vtkActorCollection::New();
   vtkNew<vtkRenderStepsPass> steps;
   this->SetDelegatePass(steps);
 }
@@ -408,36 +429,55 @@ vtkSlicemapRefractionPass::~vtkSlicemapRefractionPass()
     this->ReleaseGraphicsResources(this->Internal->Window);
   }
   this->SetDelegatePass(nullptr);
-  this->Actors->Delete();
+}
+
+void vtkSlicemapRefractionPass::Internals::PruneActors()
+{
+  this->Actors.erase(std::remove_if(this->Actors.begin(), this->Actors.end(),
+                       [](const vtkWeakPointer<vtkActor>& a) { return !a.Get(); }),
+    this->Actors.end());
 }
 
 void vtkSlicemapRefractionPass::AddActor(vtkActor* actor)
 {
-  if (actor && !this->Actors->IsItemPresent(actor))
+  auto& actors = this->Internal->Actors;
+  this->Internal->PruneActors();
+  if (actor && std::find_if(actors.begin(), actors.end(), Is(actor)) == actors.end())
   {
-    this->Actors->AddItem(actor);
+    actors.emplace_back(actor);
     this->Modified();
   }
 }
 
 void vtkSlicemapRefractionPass::RemoveActor(vtkActor* actor)
 {
-  if (actor && this->Actors->IsItemPresent(actor))
+  auto& actors = this->Internal->Actors;
+  this->Internal->PruneActors();
+  const auto it = std::find_if(actors.begin(), actors.end(), Is(actor));
+  if (actor && it != actors.end())
   {
-    this->Actors->RemoveItem(actor);
+    actors.erase(it);
     this->Modified();
   }
 }
 
 void vtkSlicemapRefractionPass::RemoveAllActors()
 {
-  this->Actors->RemoveAllItems();
+  this->Internal->Actors.clear();
   this->Modified();
 }
 
-vtkActorCollection* vtkSlicemapRefractionPass::GetActors()
+int vtkSlicemapRefractionPass::GetNumberOfActors()
 {
-  return this->Actors;
+  this->Internal->PruneActors();
+  return static_cast<int>(this->Internal->Actors.size());
+}
+
+vtkActor* vtkSlicemapRefractionPass::GetActor(int index)
+{
+  this->Internal->PruneActors();
+  const auto& actors = this->Internal->Actors;
+  return index >= 0 && index < static_cast<int>(actors.size()) ? actors[index].Get() : nullptr;
 }
 
 void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
@@ -450,7 +490,8 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window);
+  vtkOpenGLRenderWindow* win =
+    vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window, [&] { in.Forget(); });
   if (!win)
   {
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
@@ -462,7 +503,7 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
   };
   int major = 0, minor = 0;
   win->GetOpenGLVersion(major, minor);
-  const std::vector<vtkActor*> glass = CollectClosedActors(this->Actors);
+  const std::vector<vtkActor*> glass = CollectClosedActors(this->Internal->Actors);
   if (major * 10 + minor < 33)
   {
     vtkErrorMacro("Refraction needs OpenGL 3.3; this context offers " << major << "." << minor
@@ -515,7 +556,7 @@ void vtkSlicemapRefractionPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
-  os << indent << "Actors: " << this->Actors->GetNumberOfItems() << "\n";
+  os << indent << "Actors: " << this->GetNumberOfActors() << "\n";
   os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
   os << indent << "AbsorptionCoefficient: " << this->AbsorptionCoefficient[0] << " "
      << this->AbsorptionCoefficient[1] << " " << this->AbsorptionCoefficient[2] << "\n";

@@ -21,11 +21,25 @@
  * Usage: add the actors to the renderer as usual, AddActor() them here too,
  * and renderer->SetPass(pass). The default delegate is a vtkRenderStepsPass.
  *
+ * Ownership: the renderer owns its pass and the render window its
+ * renderers, and VTK's mappers keep the vtkOpenGLRenderPass that last drew
+ * them (this pass may be the delegate of one), so the pass holds the window
+ * it renders into and its refractive actors weakly, and no renderer or mapper.
+ * It owns its delegate and its GL objects (the actors' triangles, the
+ * slicemap, the background's framebuffer and textures) in that window's
+ * context. They are released when the pass is deleted or renders into
+ * another window, and when the window releases its graphics resources (the
+ * renderer removed from it, Finalize()); a window destroyed first takes them
+ * with its context. Dropping the window, renderer and actors thus frees the
+ * whole scene; an actor deleted while the pass lives leaves its list.
+ *
  * @warning Refractive actors must be closed surfaces (the solid is decided
  * by crossing parity along each pixel's ray) and vtkActors with a
- * vtkPolyDataMapper. Refraction is single-surface and image-space: what the
- * refracted ray meets outside the image is clamped to its border. Needs
- * OpenGL 3.3.
+ * vtkPolyDataMapper; the renderer (or the caller) must keep them alive. A
+ * delegate pass must not own the renderer, window or actors either, or it
+ * closes a reference cycle. Refraction is single-surface and image-space:
+ * what the refracted ray meets outside the image is clamped to its border.
+ * Needs OpenGL 3.3.
  *
  * @sa vtkSlicemapTransmittancePass vtkSlicemapGPUVoxelizer
  */
@@ -38,7 +52,6 @@
 #include <memory> // for unique_ptr
 
 class vtkActor;
-class vtkActorCollection;
 
 class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapRefractionPass : public vtkRenderPass
 {
@@ -58,12 +71,15 @@ public:
   ///@{
   /**
    * The refractive (glass, liquid) actors. They should be in the renderer
-   * as well; the pass leaves them out of the background.
+   * as well; the pass leaves them out of the background. The pass refers to
+   * them without keeping them alive (see the ownership rule above): an actor
+   * deleted elsewhere leaves the list.
    */
   void AddActor(vtkActor* actor);
   void RemoveActor(vtkActor* actor);
   void RemoveAllActors();
-  vtkActorCollection* GetActors();
+  int GetNumberOfActors();
+  vtkActor* GetActor(int index);
   ///@}
 
   ///@{
@@ -134,7 +150,6 @@ protected:
   ~vtkSlicemapRefractionPass() override;
 
   vtkRenderPass* DelegatePass = nullptr;
-  vtkActorCollection* Actors = nullptr;
   int NumberOfSlices = 512;
   double AbsorptionCoefficient[3] = { 0.5, 1.5, 3.0 };
   double IndexOfRefraction = 1.33;

@@ -248,6 +248,11 @@ void GeometryBuffer::Release()
     glDeleteVertexArrays(1, &this->VAO);
     glDeleteFramebuffers(1, &this->FBO);
   }
+  this->Forget();
+}
+
+void GeometryBuffer::Forget()
+{
   this->VAO = this->VBO = this->IBO = this->FBO = 0;
   this->AttributeBound = false;
   this->Signature.clear();
@@ -379,22 +384,20 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   return true;
 }
 
-vtkOpenGLRenderWindow* UseRenderWindow(
-  vtkRenderPass* pass, vtkOpenGLRenderer* ren, vtkSmartPointer<vtkOpenGLRenderWindow>& current)
+vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* ren,
+  vtkWeakPointer<vtkOpenGLRenderWindow>& current, const std::function<void()>& forget)
 {
   auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
-  if (!win)
+  if (!win || current == win)
   {
-    return nullptr;
+    return win;
   }
-  if (current != win)
+  if (current)
   {
-    if (current)
-    {
-      pass->ReleaseGraphicsResources(current);
-    }
-    current = win;
+    pass->ReleaseGraphicsResources(current); // clears current
   }
+  forget(); // names left from a context that is gone, or could not be made current
+  current = win;
   return win;
 }
 }

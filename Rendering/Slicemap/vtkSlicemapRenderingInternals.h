@@ -7,9 +7,10 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkSlicemapRenderTarget.h"
-#include "vtkSmartPointer.h"
 #include "vtkType.h"
+#include "vtkWeakPointer.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,8 +65,11 @@ struct GeometryBuffer
   void Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
     const std::vector<double>& groupOpacity);
 
-  /// Delete the GL objects (context current).
+  /// Delete the GL objects (context current), then Forget().
   void Release();
+
+  /// Drop the GL objects' names without GL calls (their context is gone).
+  void Forget();
 
 private:
   // The groups' triangles one after the other; Groups set to the non-empty ones.
@@ -101,23 +105,31 @@ void ToGL(const double m[16], float out[16]);
 
 /**
  * The window a pass renders into: ren's, when ren is a vtkOpenGLRenderer in a
- * vtkOpenGLRenderWindow, else nullptr. A pass's GL objects live in one window
- * (`current`): on a change of window they are released in the old one first
- * (pass->ReleaseGraphicsResources) and `current` then holds the new one.
+ * vtkOpenGLRenderWindow, else nullptr. A pass's GL objects live in one
+ * window, `current`, held weakly: the window owns its renderers and a
+ * renderer its pass, so a pass that held its window would close the cycle
+ * window -> renderer -> pass -> window and keep all of it (actors, mappers,
+ * GL context) alive for ever. On a change of window the objects are released
+ * in the old one first (pass->ReleaseGraphicsResources); whatever is left
+ * then, or when `current` is null (never rendered, released, or its window
+ * was destroyed with the context the objects lived in), is `forget()`ed:
+ * names dropped without GL calls. `current` then holds the new window.
  */
-vtkOpenGLRenderWindow* UseRenderWindow(
-  vtkRenderPass* pass, vtkOpenGLRenderer* ren, vtkSmartPointer<vtkOpenGLRenderWindow>& current);
+vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* ren,
+  vtkWeakPointer<vtkOpenGLRenderWindow>& current, const std::function<void()>& forget);
 
 /**
  * For a pass's ReleaseGraphicsResources(w): when w is the window its GL
  * objects live in (`current`), release() them there if w can be made current,
- * and forget the window either way.
+ * and forget the window either way. A window being destroyed has already
+ * cleared `current` (a weak pointer) when it calls this: its context, and the
+ * objects in it, go with it.
  */
 template <typename Release>
-void ReleaseInWindow(vtkWindow* w, vtkSmartPointer<vtkOpenGLRenderWindow>& current, Release release)
+void ReleaseInWindow(vtkWindow* w, vtkWeakPointer<vtkOpenGLRenderWindow>& current, Release release)
 {
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(w);
-  if (win && win == current.Get())
+  if (win && win == current.GetPointer())
   {
     win->MakeCurrent();
     if (win->IsCurrent())

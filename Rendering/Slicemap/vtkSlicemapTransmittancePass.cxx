@@ -30,6 +30,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
+#include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
 #else
@@ -417,7 +418,9 @@ struct vtkSlicemapTransmittancePass::Internals
   }
 
   vtkSlicemapTransmittancePass* Self; // for its settings and messages
-  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  // The window the GL objects below live in. Weak: it owns the renderer that
+  // owns this pass (see UseRenderWindow).
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   GeometryBuffer Geometry;
   // slicemaps
   std::vector<LightMap> Lights;
@@ -454,6 +457,7 @@ struct vtkSlicemapTransmittancePass::Internals
   std::string LightDeclarations(size_t j) const;
   void ReleaseTextures();
   void Release();
+  void Forget();
 };
 
 void vtkSlicemapTransmittancePass::Internals::ReleaseTextures()
@@ -471,7 +475,6 @@ void vtkSlicemapTransmittancePass::Internals::ReleaseTextures()
 void vtkSlicemapTransmittancePass::Internals::Release()
 {
   this->ReleaseTextures();
-  this->Lights.clear();
   this->Geometry.Release();
   if (this->QueryVAO)
   {
@@ -483,6 +486,15 @@ void vtkSlicemapTransmittancePass::Internals::Release()
   {
     glDeleteTextures(1, &this->QueryTexture);
   }
+  this->Forget();
+}
+
+// The GL objects' names dropped without GL calls (their context is gone).
+void vtkSlicemapTransmittancePass::Internals::Forget()
+{
+  this->Lights.clear();
+  this->TextureResolution = this->TextureLayers = 0;
+  this->Geometry.Forget();
   this->QueryVAO = this->QueryVBO = this->QueryFBO = this->QueryTexture = 0;
   this->QuerySize[0] = this->QuerySize[1] = 0;
 }
@@ -828,7 +840,7 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win = UseRenderWindow(this, ren, in.Window);
+  vtkOpenGLRenderWindow* win = UseRenderWindow(this, ren, in.Window, [&] { in.Forget(); });
   if (!win)
   {
     vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");

@@ -33,6 +33,21 @@
  * vtkRenderStepsPass, so the renderer draws as usual otherwise. Lights:
  * every switched-on scene or camera light casts (headlights do not), up to 4.
  *
+ * Ownership: the renderer owns its pass and the render window its
+ * renderers, and VTK's mappers keep the vtkOpenGLRenderPass that last drew
+ * them, so the pass holds the window it renders into weakly and no renderer,
+ * actor or mapper. It owns its delegate, the shadowing lights of the last
+ * Render() and its GL objects (the casters' triangles, one slicemap a light
+ * and opacity group) in that window's context. They are released when the
+ * pass is deleted or renders into another window, and when the window
+ * releases its graphics resources (the renderer removed from it, Finalize());
+ * a window destroyed first takes them with its context. Dropping the window,
+ * renderer and actors thus frees the whole scene.
+ *
+ * @warning A delegate pass must not own the renderer, window or actors this
+ * pass renders either (VTK's passes do not; a vtkSlicemapRefractionPass
+ * refers to its actors weakly), or it closes a reference cycle.
+ *
  * @warning Casters are the visible vtkActors with a vtkPolyDataMapper whose
  * input is vtkPolyData (polygons are fan-triangulated, so keep them convex;
  * strips are split). A positional light must see all casters within a cone
