@@ -45,6 +45,7 @@ constexpr bool CheckResident = false;
 #else
 constexpr bool CheckResident = true;
 #endif
+const char* const ResidentNote = CheckResident ? "" : " (not checked under AddressSanitizer)";
 
 constexpr int Iterations = 100;
 constexpr int Kinds = 3; // transmittance, refraction, refraction inside transmittance
@@ -254,8 +255,8 @@ int SharedWindow()
   end = LiveObjects(window);
   endMiB = ResidentMiB();
   std::printf("%d scenes in one window: resident %.1f MiB after %d, %.1f MiB at the end "
-              "(growth %.2f MiB)\n  GL objects after %d: %s\n  GL objects at the end: %s\n",
-    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB, 2 * Kinds, Describe(warm).c_str(),
+              "(growth %.2f MiB%s)\n  GL objects after %d: %s\n  GL objects at the end: %s\n",
+    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB, ResidentNote, 2 * Kinds, Describe(warm).c_str(),
     Describe(end).c_str());
   if (end != warm)
   {
@@ -304,8 +305,8 @@ int OwnWindows()
   }
   const double endMiB = ResidentMiB();
   std::printf("%d scenes with a window each: resident %.1f MiB after %d, %.1f MiB at the end "
-              "(growth %.2f MiB)\n",
-    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB);
+              "(growth %.2f MiB%s)\n",
+    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB, ResidentNote);
   if (CheckResident && endMiB - warmMiB > 4.0)
   {
     std::printf("resident memory grew  <-- FAIL\n");
