@@ -4,8 +4,11 @@
 #
 #   scripts/run-sanitizers.sh [ctest arguments, e.g. -R Random]
 #
-# Any sanitizer report fails the test that triggered it; nothing is
-# suppressed. JOBS (default 2) sets the build parallelism.
+# Any sanitizer report fails the test that triggered it (AddressSanitizer and
+# UndefinedBehaviorSanitizer abort, LeakSanitizer exits 23), and the run:
+# a report in the tests' log fails it even if a test's status hid it. Nothing
+# is suppressed. JOBS (default 2) sets the build parallelism;
+# SLICEMAP_SANITIZE_BUILD the build folder (default build-sanitize/).
 set -eu
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,4 +27,13 @@ fi
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:verify_asan_link_order=0"
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export ASAN_OPTIONS UBSAN_OPTIONS
-ctest --test-dir "$build" --output-on-failure -R Cxx "$@"
+status=0
+ctest --test-dir "$build" --output-on-failure -R Cxx "$@" || status=$?
+log="$build/Testing/Temporary/LastTest.log"
+reports="ERROR: (AddressSanitizer|LeakSanitizer)|runtime error: "
+if grep -Eq "$reports" "$log" 2>/dev/null; then
+  echo "run-sanitizers: sanitizer reports in $log:"
+  grep -E "$reports" "$log" | head -n 20
+  status=1
+fi
+exit "$status"
