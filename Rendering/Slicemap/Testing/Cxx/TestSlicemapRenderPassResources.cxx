@@ -45,7 +45,7 @@ constexpr bool CheckResident = false;
 #else
 constexpr bool CheckResident = true;
 #endif
-const char* const ResidentNote = CheckResident ? "" : " (not checked under AddressSanitizer)";
+const char* const ResidentNote = CheckResident ? "" : "; not checked under AddressSanitizer";
 
 constexpr int Iterations = 100;
 constexpr int Kinds = 3; // transmittance, refraction, refraction inside transmittance
