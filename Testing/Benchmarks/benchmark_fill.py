@@ -95,7 +95,7 @@ def main():
                         help="triangles of the parts scene, in all")
     args = parser.parse_args()
 
-    scenes = [("bunny00 x4 (Loop 2)", 1, bunny(args.data), 1.1),
+    scenes = [("bunny00 x16 (Loop 2)", 1, bunny(args.data), 1.1),
               (f"{args.parts} overlapping parts", args.parts,
                parts(args.parts, args.triangles), 3.0)]
     print(f"# Fill rules on the GPU, {time.strftime('%Y-%m-%d')}")
