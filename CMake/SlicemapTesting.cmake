@@ -13,3 +13,16 @@ function (slicemap_add_python_tests module)
       FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;instance(s)? still around")
   endforeach ()
 endfunction ()
+
+# slicemap_link_cxx_tests(<target>): a module's C++ test executable links the
+# shared test helpers (Testing/Cxx) and GL itself, for the resource tests'
+# probes of GL object names.
+function (slicemap_link_cxx_tests target)
+  find_package(OpenGL REQUIRED)
+  if (TARGET OpenGL::OpenGL)
+    set(gl OpenGL::OpenGL)
+  else ()
+    set(gl OpenGL::GL)
+  endif ()
+  target_link_libraries("${target}" PRIVATE SlicemapTestHelpers ${gl})
+endfunction ()

@@ -14,12 +14,4 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapStability.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests)
-# The shared test meshes, random shapes and GPU-against-exact comparison
-# (Testing/Cxx); GL itself for the resource test's probes of GL object names.
-find_package(OpenGL REQUIRED)
-if (TARGET OpenGL::OpenGL)
-  set(slicemap_test_gl OpenGL::OpenGL)
-else ()
-  set(slicemap_test_gl OpenGL::GL)
-endif ()
-target_link_libraries(vtkFiltersSlicemapCxxTests PRIVATE SlicemapTestHelpers ${slicemap_test_gl})
+slicemap_link_cxx_tests(vtkFiltersSlicemapCxxTests)

@@ -2,6 +2,8 @@
 // varying) do not grow resident memory nor the GL objects of the context, and
 // 40 filters each creating and destroying their own GL context do not grow
 // resident memory either. Prints the resident memory it measured.
+#include "SlicemapTestResources.h"
+
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -14,32 +16,14 @@
 #include "vtk_glew.h"
 #endif
 
-#include <malloc.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <vector>
 
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
-// AddressSanitizer's quarantine holds freed memory (up to 256 MiB): resident
-// memory is not checked there; LeakSanitizer checks for leaks instead.
-constexpr bool CheckResident = false;
-#else
-constexpr bool CheckResident = true;
-#endif
-
-double ResidentMiB()
-{
-  malloc_trim(0); // freed heap given back: what stays is in use
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
-}
+using SlicemapTest::CheckResident;
+using SlicemapTest::ResidentMiB;
 
 // Live GL objects of the context: names up to the next one it would hand out
 // (GL names only grow here) that still name an object.

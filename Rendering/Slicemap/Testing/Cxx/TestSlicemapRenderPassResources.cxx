@@ -5,6 +5,8 @@
 // gone once the last reference to them is dropped (no reference cycle), and
 // neither resident memory nor the shared window's live GL objects grow once
 // each kind of scene was seen. Prints what it measured.
+#include "SlicemapTestResources.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
@@ -26,39 +28,21 @@
 #include "vtk_glew.h"
 #endif
 
-#include <malloc.h>
-#include <unistd.h>
-
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
-// AddressSanitizer's quarantine holds freed memory: resident memory is not
-// checked there; LeakSanitizer checks for leaks instead.
-constexpr bool CheckResident = false;
-#else
-constexpr bool CheckResident = true;
-#endif
+using SlicemapTest::CheckResident;
+using SlicemapTest::ResidentMiB;
 const char* const ResidentNote = CheckResident ? "" : "; not checked under AddressSanitizer";
 
 constexpr int Iterations = 100;
 constexpr int Kinds = 3; // transmittance, refraction, refraction inside transmittance
 const char* const KindNames[Kinds] = { "transmittance", "refraction", "both" };
-
-double ResidentMiB()
-{
-  malloc_trim(0); // freed heap given back: what stays is in use
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
-}
 
 // Names below the one glGen* hands out next that still name an object.
 template <typename Gen, typename Is, typename Del>
