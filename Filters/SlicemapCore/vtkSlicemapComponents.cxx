@@ -1,54 +1,145 @@
 #include "vtkSlicemapComponents.h"
 
 #include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 namespace
 {
 using Vec = std::array<double, 3>;
 
-// Union-find over triangles, path halving.
+// Union-find over triangles that threads may join concurrently: a root is
+// linked only under a smaller root, by compare-and-swap, so parents decrease
+// along every path (no cycles) and a set's root is its smallest member.
+// Path halving only ever points a member at one of its ancestors.
 struct DisjointSets
 {
-  std::vector<vtkIdType> Parent;
+  std::unique_ptr<std::atomic<vtkIdType>[]> Parent;
   explicit DisjointSets(vtkIdType n)
-    : Parent(n)
+    : Parent(new std::atomic<vtkIdType>[n])
   {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+    vtkSMPTools::For(0, n, [this](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        this->Parent[i].store(i, std::memory_order_relaxed);
+      }
+    });
   }
-  vtkIdType Find(vtkIdType x)
+  vtkIdType Find(vtkIdType x) const
   {
-    while (this->Parent[x] != x)
+    for (;;)
     {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
+      const vtkIdType p = this->Parent[x].load(std::memory_order_relaxed);
+      if (p == x)
+      {
+        return x;
+      }
+      const vtkIdType g = this->Parent[p].load(std::memory_order_relaxed);
+      this->Parent[x].store(g, std::memory_order_relaxed);
+      x = g;
     }
-    return x;
   }
   void Join(vtkIdType a, vtkIdType b)
   {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
+    for (;;)
     {
-      this->Parent[std::max(a, b)] = std::min(a, b);
+      a = this->Find(a);
+      b = this->Find(b);
+      if (a == b)
+      {
+        return;
+      }
+      if (a < b)
+      {
+        std::swap(a, b);
+      }
+      vtkIdType expected = a;
+      if (this->Parent[a].compare_exchange_strong(expected, b, std::memory_order_relaxed))
+      {
+        return;
+      }
     }
   }
 };
 
-// One use of an edge: the triangle, and +1 when it runs from the lower id.
+// One use of an edge, bucketed by its lower point id: the higher id, and
+// the triangle times 2 plus 1 when the edge runs from the lower id. Sorted by
+// both, so that a bucket's order does not depend on how it was filled.
 struct EdgeUse
 {
-  vtkIdType Other; // the higher point id
-  vtkIdType Triangle;
-  int Direction;
-  bool operator<(const EdgeUse& e) const { return this->Other < e.Other; }
+  vtkIdType Other;
+  vtkIdType TriangleDirection;
+  bool operator<(const EdgeUse& e) const
+  {
+    return this->Other < e.Other ||
+      (this->Other == e.Other && this->TriangleDirection < e.TriangleDirection);
+  }
+  vtkIdType Triangle() const { return this->TriangleDirection >> 1; }
+  int Direction() const { return (this->TriangleDirection & 1) ? 1 : -1; }
 };
+
+// The edges of the non-degenerate triangles (point ids through `canonical`
+// when given), bucketed by their lower point id: bucket p is records[offsets[p]
+// .. offsets[p + 1]), each record made by make(triangle, higher id, +1 when the
+// edge runs from the lower id), each bucket sorted. Counted and filled in
+// parallel; the sort makes the result independent of the threads' order.
+template <typename Record, typename Make>
+void BucketEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical,
+  vtkIdType numPoints, Make make, std::vector<vtkIdType>& offsets, std::vector<Record>& records)
+{
+  const vtkIdType numTriangles = static_cast<vtkIdType>(triangles.size() / 3);
+  std::unique_ptr<std::atomic<vtkIdType>[]> cursor(new std::atomic<vtkIdType>[numPoints]());
+  auto visit = [&](auto&& use) {
+    vtkSMPTools::For(0, numTriangles, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
+        if (canonical)
+        {
+          for (vtkIdType& id : ids)
+          {
+            id = (*canonical)[id];
+          }
+        }
+        if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+        {
+          continue; // a collapsed triangle bounds nothing
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType a = ids[k], b = ids[(k + 1) % 3];
+          use(std::min(a, b), t, std::max(a, b), a < b ? 1 : -1);
+        }
+      }
+    });
+  };
+  visit([&](vtkIdType lo, vtkIdType, vtkIdType, int) {
+    cursor[lo].fetch_add(1, std::memory_order_relaxed);
+  });
+  offsets.assign(numPoints + 1, 0);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    offsets[p + 1] = offsets[p] + cursor[p].load(std::memory_order_relaxed);
+    cursor[p].store(offsets[p], std::memory_order_relaxed);
+  }
+  records.resize(offsets[numPoints]);
+  visit([&](vtkIdType lo, vtkIdType t, vtkIdType hi, int direction) {
+    records[cursor[lo].fetch_add(1, std::memory_order_relaxed)] = make(t, hi, direction);
+  });
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      std::sort(records.begin() + offsets[p], records.begin() + offsets[p + 1]);
+    }
+  });
+}
 
 struct Component
 {
@@ -62,12 +153,13 @@ struct Component
 struct Analysis
 {
   vtkPoints* Points;
-  std::vector<vtkIdType>& Triangles;
+  const std::vector<vtkIdType>& Triangles;
   const std::vector<vtkIdType>* Canonical;
   vtkIdType NumberOfTriangles;
   std::vector<vtkIdType> Label; // per non-degenerate triangle: its component; -1 degenerate
   std::vector<Component> Parts;
   std::vector<double> XYZ; // the points, 3 doubles each (read once, in parallel)
+  vtkSlicemapComponents::Report Result;
 
   void GatherPoints()
   {
@@ -97,94 +189,90 @@ struct Analysis
     return Vec{ { x[0], x[1], x[2] } };
   }
 
-  // Edge uses bucketed by their lower point id, each bucket sorted by the higher.
-  void Edges(std::vector<vtkIdType>& offsets, std::vector<EdgeUse>& uses) const
+  // Join the triangles that share an edge (the points' buckets in parallel);
+  // flag (triangle, 1 open / 2 inconsistent) where an edge is used an odd
+  // number of times or unevenly, and count the open and non-manifold edges.
+  std::vector<std::pair<vtkIdType, int>> Join(
+    const std::vector<vtkIdType>& offsets, const std::vector<EdgeUse>& uses, DisjointSets& sets)
   {
-    const vtkIdType numPoints = this->Points->GetNumberOfPoints();
-    offsets.assign(numPoints + 1, 0);
-    auto visit = [this](auto&& use) {
-      for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
-      {
-        if (this->Degenerate(t))
-        {
-          continue;
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType a = this->Id(t, k), b = this->Id(t, (k + 1) % 3);
-          use(std::min(a, b), EdgeUse{ std::max(a, b), t, a < b ? 1 : -1 });
-        }
-      }
-    };
-    visit([&offsets](vtkIdType lo, const EdgeUse&) { ++offsets[lo + 1]; });
-    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    uses.resize(offsets[numPoints]);
-    std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
-    visit([&](vtkIdType lo, const EdgeUse& e) { uses[cursor[lo]++] = e; });
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+    vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, int>>> localFlags;
+    std::atomic<vtkIdType> open(0), nonManifold(0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(offsets.size()) - 1, [&](vtkIdType b, vtkIdType e) {
+      auto& flags = localFlags.Local();
+      vtkIdType localOpen = 0, localNonManifold = 0;
       for (vtkIdType p = b; p < e; ++p)
       {
-        std::sort(uses.begin() + offsets[p], uses.begin() + offsets[p + 1]);
+        const size_t end = static_cast<size_t>(offsets[p + 1]);
+        for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
+        {
+          size_t last = first + 1;
+          int balance = uses[first].Direction();
+          for (; last < end && uses[last].Other == uses[first].Other; ++last)
+          {
+            sets.Join(uses[first].Triangle(), uses[last].Triangle());
+            balance += uses[last].Direction();
+          }
+          localNonManifold += last - first > 2;
+          if ((last - first) % 2 == 1)
+          {
+            ++localOpen;
+            flags.emplace_back(uses[first].Triangle(), 1);
+          }
+          else if (balance != 0)
+          {
+            flags.emplace_back(uses[first].Triangle(), 2);
+          }
+          first = last;
+        }
       }
+      open += localOpen;
+      nonManifold += localNonManifold;
     });
-  }
-
-  // Join the triangles that share an edge; flag (triangle, 1 open / 2
-  // inconsistent) where an edge is used an odd number of times or unevenly.
-  static void Join(const std::vector<vtkIdType>& offsets, const std::vector<EdgeUse>& uses,
-    DisjointSets& sets, std::vector<std::pair<vtkIdType, int>>& flags)
-  {
-    for (size_t p = 0; p + 1 < offsets.size(); ++p)
+    this->Result.Edges = vtkSlicemapComponents::EdgeCounts{ open, nonManifold };
+    std::vector<std::pair<vtkIdType, int>> flags;
+    for (const auto& local : localFlags)
     {
-      const size_t end = static_cast<size_t>(offsets[p + 1]);
-      for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
-      {
-        size_t last = first + 1;
-        int balance = uses[first].Direction;
-        for (; last < end && uses[last].Other == uses[first].Other; ++last)
-        {
-          sets.Join(uses[first].Triangle, uses[last].Triangle);
-          balance += uses[last].Direction;
-        }
-        if ((last - first) % 2 == 1)
-        {
-          flags.emplace_back(uses[first].Triangle, 1);
-        }
-        else if (balance != 0)
-        {
-          flags.emplace_back(uses[first].Triangle, 2);
-        }
-        first = last;
-      }
+      flags.insert(flags.end(), local.begin(), local.end());
     }
+    return flags;
   }
 
-  // Components by shared edges; open and inconsistent flags per component.
+  // Components by shared edges, numbered in the order of their first
+  // triangle (each set's root); open and inconsistent flags per component.
   void Connect()
   {
     std::vector<vtkIdType> offsets;
     std::vector<EdgeUse> uses;
-    this->Edges(offsets, uses);
+    BucketEdges(this->Triangles, this->Canonical, this->Points->GetNumberOfPoints(),
+      [](vtkIdType t, vtkIdType hi, int direction) {
+        return EdgeUse{ hi, 2 * t + (direction > 0) };
+      },
+      offsets, uses);
     DisjointSets sets(this->NumberOfTriangles);
-    std::vector<std::pair<vtkIdType, int>> flags;
-    Join(offsets, uses, sets, flags);
+    const std::vector<std::pair<vtkIdType, int>> flags = this->Join(offsets, uses, sets);
     this->Label.assign(this->NumberOfTriangles, -1);
+    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        this->Label[t] = this->Degenerate(t) ? -1 : sets.Find(t);
+      }
+    });
     std::vector<vtkIdType> index(this->NumberOfTriangles, -1);
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
-      if (this->Degenerate(t))
+      if (this->Label[t] == t)
       {
-        continue;
-      }
-      const vtkIdType root = sets.Find(t);
-      if (index[root] < 0)
-      {
-        index[root] = static_cast<vtkIdType>(this->Parts.size());
+        index[t] = static_cast<vtkIdType>(this->Parts.size());
         this->Parts.emplace_back();
         this->Parts.back().Reference = this->Point(t, 0);
       }
-      this->Label[t] = index[root];
     }
+    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        this->Label[t] = this->Label[t] < 0 ? -1 : index[this->Label[t]];
+      }
+    });
     for (const auto& flag : flags)
     {
       Component& part = this->Parts[this->Label[flag.first]];
@@ -192,7 +280,7 @@ struct Analysis
     }
   }
 
-  // Signed volumes and bounds of the components: the triangles' terms in
+  // Signed volumes of the components: the triangles' terms in
   // parallel, summed per component in order (deterministic).
   void Measure()
   {
@@ -226,22 +314,13 @@ struct Analysis
       {
         continue;
       }
-      Component& part = this->Parts[this->Label[t]];
-      part.Volume += terms[t];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* x = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
-        for (int i = 0; i < 3; ++i)
-        {
-          part.Bounds[2 * i] = std::min(part.Bounds[2 * i], x[i]);
-          part.Bounds[2 * i + 1] = std::max(part.Bounds[2 * i + 1], x[i]);
-        }
-      }
+      this->Parts[this->Label[t]].Volume += terms[t];
     }
   }
 
-  // The triangles of each component: component c's are Members[Offsets[c] ..
-  // Offsets[c + 1]) (counting sort by label).
+  // The triangles of each component, component c's Members[Offsets[c] ..
+  // Offsets[c + 1]) (counting sort by label), and the components' bounds:
+  // needed only when some component faces inward.
   std::vector<vtkIdType> Offsets, Members;
   void GroupByComponent()
   {
@@ -255,9 +334,20 @@ struct Analysis
     std::vector<vtkIdType> cursor(this->Offsets.begin(), this->Offsets.end() - 1);
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
-      if (this->Label[t] >= 0)
+      if (this->Label[t] < 0)
       {
-        this->Members[cursor[this->Label[t]]++] = t;
+        continue;
+      }
+      Component& part = this->Parts[this->Label[t]];
+      this->Members[cursor[this->Label[t]]++] = t;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* x = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
+        for (int i = 0; i < 3; ++i)
+        {
+          part.Bounds[2 * i] = std::min(part.Bounds[2 * i], x[i]);
+          part.Bounds[2 * i + 1] = std::max(part.Bounds[2 * i + 1], x[i]);
+        }
       }
     }
   }
@@ -375,17 +465,17 @@ struct Analysis
 
 namespace vtkSlicemapComponents
 {
-Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>* canonical, bool reverse)
+Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical)
 {
   Analysis analysis{ points, triangles, canonical,
-    static_cast<vtkIdType>(triangles.size() / 3), {}, {}, {} };
+    static_cast<vtkIdType>(triangles.size() / 3), {}, {}, {}, {} };
   analysis.GatherPoints();
   analysis.Connect();
   analysis.Measure();
-  Report report;
+  Report& report = analysis.Result;
   report.Components = static_cast<vtkIdType>(analysis.Parts.size());
-  std::vector<char> flip(analysis.Parts.size(), 0);
+  std::vector<char> reverse(analysis.Parts.size(), 0);
   for (size_t c = 0; c < analysis.Parts.size(); ++c)
   {
     const Component& part = analysis.Parts[c];
@@ -397,23 +487,52 @@ Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
     ++report.Inward;
     if (!analysis.InsideOthers(static_cast<vtkIdType>(c)))
     {
-      flip[c] = 1;
+      reverse[c] = 1;
       ++report.Reversed;
     }
   }
-  if (!reverse || report.Reversed == 0)
+  for (vtkIdType t = 0; report.Reversed > 0 && t < analysis.NumberOfTriangles; ++t)
   {
-    report.Reversed = reverse ? report.Reversed : 0;
-    return report;
-  }
-  for (vtkIdType t = 0; t < analysis.NumberOfTriangles; ++t)
-  {
-    if (analysis.Label[t] >= 0 && flip[analysis.Label[t]])
+    if (analysis.Label[t] >= 0 && reverse[analysis.Label[t]])
     {
-      std::swap(triangles[3 * t + 1], triangles[3 * t + 2]);
+      report.ToReverse.push_back(t);
     }
   }
   return report;
+}
+
+void Reverse(std::vector<vtkIdType>& triangles, const Report& report)
+{
+  for (vtkIdType t : report.ToReverse)
+  {
+    std::swap(triangles[3 * t + 1], triangles[3 * t + 2]);
+  }
+}
+
+EdgeCounts CountEdges(
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, vtkIdType numPoints)
+{
+  std::vector<vtkIdType> offsets, others;
+  BucketEdges(triangles, canonical, numPoints, [](vtkIdType, vtkIdType hi, int) { return hi; },
+    offsets, others);
+  std::atomic<vtkIdType> open(0), nonManifold(0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType localOpen = 0, localNonManifold = 0;
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
+      while (first != last)
+      {
+        auto run = std::upper_bound(first, last, *first);
+        localOpen += (run - first) % 2;
+        localNonManifold += run - first > 2;
+        first = run;
+      }
+    }
+    open += localOpen;
+    nonManifold += localNonManifold;
+  });
+  return EdgeCounts{ open, nonManifold };
 }
 
 std::vector<vtkIdType> WeldedIds(vtkPoints* points)

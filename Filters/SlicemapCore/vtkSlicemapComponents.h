@@ -18,8 +18,8 @@
  * six extreme vertices (its lowest and highest along x, y and z), counted as
  * signed crossings of a ray along +z in double. One that does not (it lies
  * in no other, or only partly overlaps others) is a part whose file faces
- * inward, not the cavity of an enclosing shell; Analyze() reverses its
- * triangles when asked (the nonzero fill rule), so it fills. An inward
+ * inward, not the cavity of an enclosing shell; Analyze() lists its
+ * triangles and Reverse() reverses them (the nonzero fill rule), so it fills. An inward
  * component inside the others stays as it is (a cavity).
  */
 #ifndef vtkSlicemapComponents_h
@@ -33,21 +33,42 @@ class vtkPoints;
 
 namespace vtkSlicemapComponents
 {
+/// Edges used by an odd number of triangles (open) and by more than two.
+struct EdgeCounts
+{
+  vtkIdType Open = 0;
+  vtkIdType NonManifold = 0;
+};
+
 struct Report
 {
   vtkIdType Components = 0;   // connected by shared edges
   vtkIdType Inconsistent = 0; // orientation disagrees across some edge
   vtkIdType Inward = 0;       // closed, consistent, negative signed volume
-  vtkIdType Reversed = 0;     // inward, not inside the others: reversed (when asked)
+  vtkIdType Reversed = 0;     // inward, not inside the others: to be reversed
+  EdgeCounts Edges;           // as CountEdges() counts them
+  std::vector<vtkIdType> ToReverse; // the triangles of the reversed components
 };
 
 /**
- * Analyze the triangles (3 point ids each); with `reverse`, reverse the
- * inward components that do not lie inside the others (swapping two ids of each of their
- * triangles in place).
+ * Analyze the triangles (3 point ids each, ids through `canonical` when
+ * given). Degenerate triangles (two equal ids) belong to no component.
  */
-Report Analyze(vtkPoints* points, std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>* canonical, bool reverse);
+Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical);
+
+/**
+ * Reverse the report's ToReverse triangles in place (swapping two ids each),
+ * so that the inward components that lie in no other face outward.
+ */
+void Reverse(std::vector<vtkIdType>& triangles, const Report& report);
+
+/**
+ * Only the open and non-manifold edges (what parity needs): the edge pass of
+ * Analyze() without components.
+ */
+EdgeCounts CountEdges(
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, vtkIdType numPoints);
 
 /**
  * Point ids welded by exact coordinates: canonical[i] is the smallest id of

@@ -386,13 +386,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
     this->NumberOfTriangles > 0)
   {
     const double checkStart = vtkTimerLog::GetUniversalTime();
-    std::vector<vtkIdType> canonical;
-    this->CheckClosedSurface(surface->GetPoints(), triangles, canonical);
-    if (this->FillRule == NONZERO)
-    {
-      // parity ignores orientation: its check stays the open-edge count
-      this->CheckOrientation(surface->GetPoints(), triangles, canonical);
-    }
+    this->CheckSurface(surface->GetPoints(), triangles);
     this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
   }
   this->UpdateProgress(0.1);
@@ -782,108 +776,51 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
   return true;
 }
 
-namespace
+void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles)
 {
-// Edges shared by an odd number of triangles (open) and by more than two
-// (non-manifold), point ids mapped through `canonical` when given. Linear:
-// edges are bucketed by their lower point id, each (small) bucket sorted.
-void CountBadEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical,
-  vtkIdType numPoints, vtkIdType& open, vtkIdType& nonManifold)
-{
-  const size_t numTriangles = triangles.size() / 3;
-  auto edgeOf = [&](size_t t, int k, vtkIdType& lo, vtkIdType& hi) {
-    vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
-    if (canonical)
+  // Parity needs the open edges only; nonzero the components and their
+  // orientation as well, found in the same pass over the edges.
+  const bool nonZero = this->FillRule == NONZERO;
+  auto analyze = [&](const std::vector<vtkIdType>* canonical) {
+    vtkSlicemapComponents::Report report;
+    if (nonZero)
     {
-      for (vtkIdType& id : ids)
-      {
-        id = (*canonical)[id];
-      }
+      report = vtkSlicemapComponents::Analyze(points, triangles, canonical);
     }
-    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    else
     {
-      return false; // a collapsed triangle bounds nothing
+      report.Edges =
+        vtkSlicemapComponents::CountEdges(triangles, canonical, points->GetNumberOfPoints());
     }
-    lo = std::min(ids[k], ids[(k + 1) % 3]);
-    hi = std::max(ids[k], ids[(k + 1) % 3]);
-    return true;
+    return report;
   };
-  std::vector<vtkIdType> offsets(numPoints + 1, 0);
-  for (size_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      vtkIdType lo, hi;
-      if (edgeOf(t, k, lo, hi))
-      {
-        ++offsets[lo + 1];
-      }
-    }
-  }
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    offsets[p + 1] += offsets[p];
-  }
-  std::vector<vtkIdType> others(offsets[numPoints]);
-  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
-  for (size_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      vtkIdType lo, hi;
-      if (edgeOf(t, k, lo, hi))
-      {
-        others[cursor[lo]++] = hi;
-      }
-    }
-  }
-  std::atomic<vtkIdType> openCount(0), nonManifoldCount(0);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType localOpen = 0, localNonManifold = 0;
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
-      std::sort(first, last);
-      while (first != last)
-      {
-        auto run = std::upper_bound(first, last, *first);
-        const auto count = run - first;
-        localOpen += count % 2;
-        localNonManifold += count > 2;
-        first = run;
-      }
-    }
-    openCount += localOpen;
-    nonManifoldCount += localNonManifold;
-  });
-  open = openCount;
-  nonManifold = nonManifoldCount;
-}
-}
-
-void vtkSlicemapVoxelizerBase::CheckClosedSurface(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& canonical)
-{
-  vtkIdType open = 0, nonManifold = 0;
   // Most meshes share their points: closed by point ids is closed, no welding.
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  canonical.clear();
-  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
-  if (open > 0 || nonManifold > 0)
+  vtkSlicemapComponents::Report report = analyze(nullptr);
+  if (report.Edges.Open > 0 || report.Edges.NonManifold > 0)
   {
     // Weld by exact coordinates: readers and sources often duplicate points
     // along seams and face borders (vtkCubeSource), which closes nothing.
-    canonical = vtkSlicemapComponents::WeldedIds(points);
-    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
+    const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(points);
+    report = analyze(&canonical);
   }
-  this->NumberOfOpenEdges = open;
-  this->NumberOfNonManifoldEdges = nonManifold;
-  if (this->CheckClosed && (open > 0 || nonManifold > 0))
+  this->NumberOfOpenEdges = report.Edges.Open;
+  this->NumberOfNonManifoldEdges = report.Edges.NonManifold;
+  if (this->CheckClosed && (report.Edges.Open > 0 || report.Edges.NonManifold > 0))
   {
     vtkWarningMacro("The input is not a closed manifold surface: "
-      << open << " open edges (shared by an odd number of triangles) and " << nonManifold
+      << report.Edges.Open << " open edges (shared by an odd number of triangles) and "
+      << report.Edges.NonManifold
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
+  }
+  if (nonZero)
+  {
+    this->NumberOfComponents = report.Components;
+    this->NumberOfInconsistentComponents = report.Inconsistent;
+    this->NumberOfInwardComponents = report.Inward;
+    this->NumberOfReversedComponents = report.Reversed;
+    vtkSlicemapComponents::Reverse(triangles, report);
+    this->WarnOrientation();
   }
 }
 
@@ -913,39 +850,29 @@ vtkIdType vtkSlicemapVoxelizerBase::CountOpenEdges(vtkPolyData* input)
   {
     return -1;
   }
-  vtkIdType open = 0, nonManifold = 0;
-  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
+  vtkIdType open = vtkSlicemapComponents::CountEdges(triangles, nullptr, numPoints).Open;
   if (open > 0)
   {
     const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(surface->GetPoints());
-    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
+    open = vtkSlicemapComponents::CountEdges(triangles, &canonical, numPoints).Open;
   }
   return open;
 }
 
-void vtkSlicemapVoxelizerBase::CheckOrientation(
-  vtkPoints* points, std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& canonical)
+void vtkSlicemapVoxelizerBase::WarnOrientation()
 {
-  const bool nonZero = this->FillRule == NONZERO;
-  const vtkSlicemapComponents::Report report = vtkSlicemapComponents::Analyze(
-    points, triangles, canonical.empty() ? nullptr : &canonical, nonZero);
-  this->NumberOfComponents = report.Components;
-  this->NumberOfInconsistentComponents = report.Inconsistent;
-  this->NumberOfInwardComponents = report.Inward;
-  this->NumberOfReversedComponents = report.Reversed;
-  if (report.Inconsistent > 0)
+  if (this->NumberOfInconsistentComponents > 0)
   {
-    vtkWarningMacro(<< report.Inconsistent << " of " << report.Components
+    vtkWarningMacro(<< this->NumberOfInconsistentComponents << " of " << this->NumberOfComponents
                     << " components are inconsistently oriented (neighbouring triangles "
-                       "disagree on which side is out): "
-                    << (nonZero ? "their winding number, and the nonzero solid, are undefined"
-                                : "parity ignores orientation")
-                    << ".");
+                       "disagree on which side is out): their winding number, and the "
+                       "nonzero solid, are undefined.");
   }
-  if (nonZero && report.Reversed > 0)
+  if (this->NumberOfReversedComponents > 0)
   {
-    vtkWarningMacro(<< report.Reversed << " closed components face inward everywhere and do not "
-                                          "lie inside the others: reversed, so they fill.");
+    vtkWarningMacro(<< this->NumberOfReversedComponents
+                    << " closed components face inward everywhere and do not "
+                       "lie inside the others: reversed, so they fill.");
   }
 }
 

@@ -400,19 +400,15 @@ protected:
     const std::vector<double>& farDepths, vtkDataArray* occupancy, vtkStructuredGrid* output);
 
   /**
-   * Count open and non-manifold edges (and warn when CheckClosed); `canonical`
-   * gets the point ids welded by coordinates, or stays empty when the ids
-   * alone close the surface.
+   * Count open and non-manifold edges (welding points by coordinates when the
+   * ids alone leave edges open; warn when CheckClosed); with FillRule NonZero
+   * also the components and their orientation, reversing (in place) the closed
+   * components that face inward and do not lie inside the others.
    */
-  void CheckClosedSurface(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    std::vector<vtkIdType>& canonical);
+  void CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles);
 
-  /**
-   * Count components and their orientation (FillRule NonZero) and reverse the
-   * closed components that face inward and do not lie inside the others (in place).
-   */
-  void CheckOrientation(vtkPoints* points, std::vector<vtkIdType>& triangles,
-    const std::vector<vtkIdType>& canonical);
+  /// Warn of inconsistent and reversed components (after CheckSurface).
+  void WarnOrientation();
 
   /**
    * Seconds excluded from "voxelize" (creating a GL context, for instance).

@@ -206,7 +206,8 @@ vtkSmartPointer<vtkPolyData> AsFilled(vtkPolyData* mesh)
   {
     triangles.insert(triangles.end(), ids, ids + n);
   }
-  vtkSlicemapComponents::Analyze(mesh->GetPoints(), triangles, nullptr, true);
+  vtkSlicemapComponents::Reverse(
+    triangles, vtkSlicemapComponents::Analyze(mesh->GetPoints(), triangles, nullptr));
   vtkNew<vtkCellArray> cells;
   for (size_t t = 0; t + 2 < triangles.size(); t += 3)
   {
