@@ -15,7 +15,7 @@ namespace
 {
 using Vec = std::array<double, 3>;
 
-// Union-find over triangles that threads may join concurrently: a root is
+// Union-find over point ids that threads may join concurrently: a root is
 // linked only under a smaller root, by compare-and-swap, so parents decrease
 // along every path (no cycles) and a set's root is its smallest member.
 // Path halving only ever points a member at one of its ancestors.
@@ -69,69 +69,46 @@ struct DisjointSets
   }
 };
 
-// One use of an edge, bucketed by its lower point id: the higher id, and
-// the triangle times 2 plus 1 when the edge runs from the lower id. Sorted by
-// both, so that a bucket's order does not depend on how it was filled.
-struct EdgeUse
-{
-  vtkIdType Other;
-  vtkIdType TriangleDirection;
-  bool operator<(const EdgeUse& e) const
-  {
-    return this->Other < e.Other ||
-      (this->Other == e.Other && this->TriangleDirection < e.TriangleDirection);
-  }
-  vtkIdType Triangle() const { return this->TriangleDirection >> 1; }
-  int Direction() const { return (this->TriangleDirection & 1) ? 1 : -1; }
-};
-
 // The edges of the non-degenerate triangles (point ids through `canonical`
 // when given), bucketed by their lower point id: bucket p is records[offsets[p]
 // .. offsets[p + 1]), each record made by make(triangle, higher id, +1 when the
-// edge runs from the lower id), each bucket sorted. Counted and filled in
-// parallel; the sort makes the result independent of the threads' order.
+// edge runs from the lower id), each bucket sorted. Counted and filled in one
+// thread (scattered writes; threads with atomic cursors were slower on a busy
+// machine), the buckets sorted in parallel.
 template <typename Record, typename Make>
 void BucketEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical,
   vtkIdType numPoints, Make make, std::vector<vtkIdType>& offsets, std::vector<Record>& records)
 {
   const vtkIdType numTriangles = static_cast<vtkIdType>(triangles.size() / 3);
-  std::unique_ptr<std::atomic<vtkIdType>[]> cursor(new std::atomic<vtkIdType>[numPoints]());
   auto visit = [&](auto&& use) {
-    vtkSMPTools::For(0, numTriangles, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType t = begin; t < end; ++t)
+    for (vtkIdType t = 0; t < numTriangles; ++t)
+    {
+      vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
+      if (canonical)
       {
-        vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
-        if (canonical)
+        for (vtkIdType& id : ids)
         {
-          for (vtkIdType& id : ids)
-          {
-            id = (*canonical)[id];
-          }
-        }
-        if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
-        {
-          continue; // a collapsed triangle bounds nothing
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType a = ids[k], b = ids[(k + 1) % 3];
-          use(std::min(a, b), t, std::max(a, b), a < b ? 1 : -1);
+          id = (*canonical)[id];
         }
       }
-    });
+      if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+      {
+        continue; // a collapsed triangle bounds nothing
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = ids[k], b = ids[(k + 1) % 3];
+        use(std::min(a, b), t, std::max(a, b), a < b ? 1 : -1);
+      }
+    }
   };
-  visit([&](vtkIdType lo, vtkIdType, vtkIdType, int) {
-    cursor[lo].fetch_add(1, std::memory_order_relaxed);
-  });
   offsets.assign(numPoints + 1, 0);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    offsets[p + 1] = offsets[p] + cursor[p].load(std::memory_order_relaxed);
-    cursor[p].store(offsets[p], std::memory_order_relaxed);
-  }
+  visit([&](vtkIdType lo, vtkIdType, vtkIdType, int) { ++offsets[lo + 1]; });
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   records.resize(offsets[numPoints]);
+  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
   visit([&](vtkIdType lo, vtkIdType t, vtkIdType hi, int direction) {
-    records[cursor[lo].fetch_add(1, std::memory_order_relaxed)] = make(t, hi, direction);
+    records[cursor[lo]++] = make(t, hi, direction);
   });
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
@@ -189,11 +166,12 @@ struct Analysis
     return Vec{ { x[0], x[1], x[2] } };
   }
 
-  // Join the triangles that share an edge (the points' buckets in parallel);
-  // flag (triangle, 1 open / 2 inconsistent) where an edge is used an odd
-  // number of times or unevenly, and count the open and non-manifold edges.
-  std::vector<std::pair<vtkIdType, int>> Join(
-    const std::vector<vtkIdType>& offsets, const std::vector<EdgeUse>& uses, DisjointSets& sets)
+  // Per edge (records: the higher id times 2, plus 1 when the edge runs
+  // from the lower id): flag (lower point, 1 open / 2 inconsistent) where it
+  // is used an odd number of times or unevenly; count the open and
+  // non-manifold edges.
+  std::vector<std::pair<vtkIdType, int>> CheckEdges(
+    const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& uses)
   {
     vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, int>>> localFlags;
     std::atomic<vtkIdType> open(0), nonManifold(0);
@@ -205,22 +183,21 @@ struct Analysis
         const size_t end = static_cast<size_t>(offsets[p + 1]);
         for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
         {
-          size_t last = first + 1;
-          int balance = uses[first].Direction();
-          for (; last < end && uses[last].Other == uses[first].Other; ++last)
+          size_t last = first;
+          int balance = 0;
+          for (; last < end && (uses[last] >> 1) == (uses[first] >> 1); ++last)
           {
-            sets.Join(uses[first].Triangle(), uses[last].Triangle());
-            balance += uses[last].Direction();
+            balance += (uses[last] & 1) ? 1 : -1;
           }
           localNonManifold += last - first > 2;
           if ((last - first) % 2 == 1)
           {
             ++localOpen;
-            flags.emplace_back(uses[first].Triangle(), 1);
+            flags.emplace_back(p, 1);
           }
           else if (balance != 0)
           {
-            flags.emplace_back(uses[first].Triangle(), 2);
+            flags.emplace_back(p, 2);
           }
           first = last;
         }
@@ -237,45 +214,48 @@ struct Analysis
     return flags;
   }
 
-  // Components by shared edges, numbered in the order of their first
-  // triangle (each set's root); open and inconsistent flags per component.
+  // Components: triangles connected through shared points (as
+  // vtkPolyDataConnectivityFilter connects cells), numbered in the order of
+  // their first triangle; open and inconsistent flags per component.
   void Connect()
   {
-    std::vector<vtkIdType> offsets;
-    std::vector<EdgeUse> uses;
-    BucketEdges(this->Triangles, this->Canonical, this->Points->GetNumberOfPoints(),
-      [](vtkIdType t, vtkIdType hi, int direction) {
-        return EdgeUse{ hi, 2 * t + (direction > 0) };
-      },
-      offsets, uses);
-    DisjointSets sets(this->NumberOfTriangles);
-    const std::vector<std::pair<vtkIdType, int>> flags = this->Join(offsets, uses, sets);
-    this->Label.assign(this->NumberOfTriangles, -1);
+    const vtkIdType numPoints = this->Points->GetNumberOfPoints();
+    DisjointSets sets(numPoints);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType t = b; t < e; ++t)
       {
-        this->Label[t] = this->Degenerate(t) ? -1 : sets.Find(t);
+        if (!this->Degenerate(t))
+        {
+          sets.Join(this->Id(t, 0), this->Id(t, 1));
+          sets.Join(this->Id(t, 0), this->Id(t, 2));
+        }
       }
     });
-    std::vector<vtkIdType> index(this->NumberOfTriangles, -1);
+    std::vector<vtkIdType> offsets, uses;
+    BucketEdges(this->Triangles, this->Canonical, numPoints,
+      [](vtkIdType, vtkIdType hi, int direction) { return 2 * hi + (direction > 0); }, offsets,
+      uses);
+    const std::vector<std::pair<vtkIdType, int>> flags = this->CheckEdges(offsets, uses);
+    std::vector<vtkIdType> index(numPoints, -1);
+    this->Label.assign(this->NumberOfTriangles, -1);
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
-      if (this->Label[t] == t)
+      if (this->Degenerate(t))
       {
-        index[t] = static_cast<vtkIdType>(this->Parts.size());
+        continue;
+      }
+      vtkIdType& part = index[sets.Find(this->Id(t, 0))];
+      if (part < 0)
+      {
+        part = static_cast<vtkIdType>(this->Parts.size());
         this->Parts.emplace_back();
         this->Parts.back().Reference = this->Point(t, 0);
       }
+      this->Label[t] = part;
     }
-    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        this->Label[t] = this->Label[t] < 0 ? -1 : index[this->Label[t]];
-      }
-    });
     for (const auto& flag : flags)
     {
-      Component& part = this->Parts[this->Label[flag.first]];
+      Component& part = this->Parts[index[sets.Find(flag.first)]];
       (flag.second == 1 ? part.Open : part.Inconsistent) = true;
     }
   }

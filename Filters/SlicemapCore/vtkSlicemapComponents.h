@@ -4,8 +4,10 @@
  *          and the reversal of closed components that face inward and do not lie
  *          inside the others.
  *
- * Triangles are connected where they share an edge (point ids through
- * `canonical`, the ids welded by coordinates, when given). A component is
+ * Triangles are connected where they share a point (as
+ * vtkPolyDataConnectivityFilter connects cells; point ids through `canonical`,
+ * the ids welded by coordinates, when given), so that one pass of union-find
+ * over the points finds the components. A component is
  * - open when some edge of it is used by an odd number of its triangles;
  * - inconsistently oriented when some edge is used by as many triangles as
  *   it needs to be closed but not traversed equally often in each direction
@@ -42,7 +44,7 @@ struct EdgeCounts
 
 struct Report
 {
-  vtkIdType Components = 0;   // connected by shared edges
+  vtkIdType Components = 0;   // connected by shared points
   vtkIdType Inconsistent = 0; // orientation disagrees across some edge
   vtkIdType Inward = 0;       // closed, consistent, negative signed volume
   vtkIdType Reversed = 0;     // inward, not inside the others: to be reversed

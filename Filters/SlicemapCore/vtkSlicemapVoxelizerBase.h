@@ -268,7 +268,8 @@ public:
   ///@{
   /**
    * Orientation of the last solid update's input, by connected component
-   * (triangles sharing an edge, points welded as for the open edges), counted
+   * (triangles sharing a point, as vtkPolyDataConnectivityFilter connects
+   * cells; points welded as for the open edges), counted
    * with FillRule NonZero only (parity ignores orientation, and its check
    * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed equally often in
    * each direction by the triangles using it (neighbours disagree on which
