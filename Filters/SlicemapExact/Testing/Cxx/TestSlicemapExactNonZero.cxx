@@ -11,12 +11,14 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataConnectivityFilter.h"
 #include "vtkReverseSense.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapExactVoxelizer.h"
@@ -266,6 +268,20 @@ void CheckClean(const std::string& name, vtkPolyData* mesh)
       name + (variant == 0 ? " fused" : " adaptive") + ": nonzero = parity");
   }
 }
+
+// The regions of vtkPolyDataConnectivityFilter after merging coincident points.
+vtkIdType ConnectedRegions(vtkPolyData* mesh)
+{
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(mesh);
+  clean->PointMergingOn();
+  clean->SetTolerance(0.0);
+  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
+  connectivity->SetInputConnection(clean->GetOutputPort());
+  connectivity->SetExtractionModeToAllRegions();
+  connectivity->Update();
+  return connectivity->GetNumberOfExtractedRegions();
+}
 }
 
 int TestSlicemapExactNonZero(int argc, char* argv[])
@@ -320,5 +336,17 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
       exact->GetNumberOfReversedComponents() == 2 &&
       exact->GetNumberOfInconsistentComponents() == 0,
     "flipped: 2 of 3 components inward and reversed");
+
+  // Components are triangles sharing points, welded, as VTK's connectivity
+  // filter finds them after merging coincident points; parts that touch at a
+  // single vertex (a box and its corner's flipped copy) are one component.
+  const auto corner = Append({ box, Flipped(Moved(box, 1.6, 1.0, 0.7)) });
+  for (const auto& scene : { nested, parts, flipped, corner })
+  {
+    Configure(exact, scene, 2, vtkSlicemapExactVoxelizer::NONZERO);
+    Run(exact);
+    Expect(exact->GetNumberOfComponents() == ConnectedRegions(scene),
+      "components: as many as vtkPolyDataConnectivityFilter's regions");
+  }
   return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
