@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
@@ -20,6 +21,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -120,9 +122,9 @@ namespace
 // input time, group, matrix) and the groups' opacities.
 std::vector<double> UploadSignature(const std::vector<vtkActor*>& actors,
   const std::vector<vtkPolyData*>& inputs, const std::vector<int>& groupOf,
-  const std::vector<double>& groupOpacity)
+  const std::vector<double>& groupOpacity, double lineWidth)
 {
-  std::vector<double> signature;
+  std::vector<double> signature(1, lineWidth);
   for (size_t a = 0; a < actors.size(); ++a)
   {
     if (!inputs[a])
@@ -160,21 +162,25 @@ void AppendWorldPoints(vtkPolyData* pd, vtkMatrix4x4* m, std::vector<double>& wo
 }
 
 void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
-  const std::vector<double>& groupOpacity)
+  const std::vector<double>& groupOpacity, double lineWidth)
 {
   std::vector<vtkPolyData*> inputs;
   for (vtkActor* actor : actors)
   {
     inputs.push_back(CasterInput(actor));
   }
-  std::vector<double> signature = UploadSignature(actors, inputs, groupOf, groupOpacity);
+  std::vector<double> signature =
+    UploadSignature(actors, inputs, groupOf, groupOpacity, lineWidth);
   if (signature == this->Signature && this->VAO)
   {
     return;
   }
   this->Signature = signature;
+  this->LineWidth = lineWidth;
+  this->LinePoints.clear();
+  this->LineStarts.assign(1, 0);
   std::vector<double> world;
-  std::vector<std::vector<unsigned int>> indices(groupOpacity.size());
+  std::vector<std::vector<unsigned int>> indices(groupOpacity.size()), ribbons(indices);
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (size_t a = 0; a < actors.size(); ++a)
@@ -184,14 +190,114 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
       const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
       AppendWorldPoints(inputs[a], actors[a]->GetMatrix(), world, bounds);
       AppendTriangles(inputs[a], base, indices[groupOf[a]]);
+      this->AppendRibbons(inputs[a], base, world, ribbons[groupOf[a]]);
     }
   }
-  std::copy(bounds, bounds + 6, this->Bounds);
+  // the ribbons' vertices after the meshes' points, placed by FaceRibbons
+  this->FirstRibbonVertex = static_cast<vtkIdType>(world.size() / 3);
+  for (size_t g = 0; g < ribbons.size(); ++g)
+  {
+    for (unsigned int i : ribbons[g])
+    {
+      indices[g].push_back(static_cast<unsigned int>(this->FirstRibbonVertex + i));
+    }
+  }
+  world.resize(world.size() + 2 * this->LinePoints.size());
+  const double pad = this->LinePoints.empty() ? 0.0 : 0.5 * lineWidth; // the ribbons' reach
+  for (int k = 0; k < 6; ++k)
+  {
+    this->Bounds[k] = bounds[k] + (k % 2 ? pad : -pad);
+  }
   for (int k = 0; k < 3; ++k)
   {
     this->Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
   }
   this->Upload(world, this->SortByGroup(indices, groupOpacity));
+}
+
+void GeometryBuffer::AppendRibbons(vtkPolyData* pd, vtkIdType base,
+  const std::vector<double>& world, std::vector<unsigned int>& indices)
+{
+  vtkCellArray* lines = pd->GetLines();
+  if (!(this->LineWidth > 0) || lines->GetNumberOfCells() == 0)
+  {
+    return;
+  }
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+  {
+    if (n < 2)
+    {
+      continue;
+    }
+    // vertex 2i: point i - width / 2 * s, 2i + 1: point i + width / 2 * s
+    const auto first = static_cast<unsigned int>(2 * (this->LinePoints.size() / 3));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const double* p = &world[3 * (base + ids[k])];
+      this->LinePoints.insert(this->LinePoints.end(), p, p + 3);
+    }
+    for (unsigned int k = 0; k + 1 < static_cast<unsigned int>(n); ++k)
+    {
+      const unsigned int l0 = first + 2 * k, r0 = l0 + 1, l1 = l0 + 2, r1 = l0 + 3;
+      indices.insert(indices.end(), { l0, r0, l1, r0, r1, l1 });
+    }
+    this->LineStarts.push_back(static_cast<vtkIdType>(this->LinePoints.size() / 3));
+  }
+}
+
+namespace
+{
+// Unit normal of the plane through the tangent t and the direction to the
+// light l; a tangent along l (the ribbon seen end on) takes any normal of t.
+void RibbonSide(const double t[3], const double l[3], double side[3])
+{
+  vtkMath::Cross(t, l, side);
+  if (vtkMath::Normalize(side) > 1e-12 * vtkMath::Norm(t) * vtkMath::Norm(l))
+  {
+    return;
+  }
+  const double axis[3] = { std::abs(t[0]) < 0.5 * vtkMath::Norm(t) ? 1.0 : 0.0,
+    std::abs(t[0]) < 0.5 * vtkMath::Norm(t) ? 0.0 : 1.0, 0.0 };
+  vtkMath::Cross(t, axis, side);
+  vtkMath::Normalize(side);
+}
+}
+
+void GeometryBuffer::FaceRibbons(const double eye[3], const double direction[3], bool positional)
+{
+  if (this->LinePoints.empty() || !this->VAO)
+  {
+    return;
+  }
+  const double h = 0.5 * this->LineWidth;
+  const double* p = this->LinePoints.data();
+  std::vector<float> vertices(2 * this->LinePoints.size());
+  for (size_t line = 0; line + 1 < this->LineStarts.size(); ++line)
+  {
+    const vtkIdType first = this->LineStarts[line], last = this->LineStarts[line + 1] - 1;
+    for (vtkIdType i = first; i <= last; ++i)
+    {
+      const double* next = p + 3 * std::min(i + 1, last);
+      const double* prev = p + 3 * std::max(i - 1, first);
+      const double* x = p + 3 * i;
+      const double t[3] = { next[0] - prev[0], next[1] - prev[1], next[2] - prev[2] };
+      const double l[3] = { positional ? eye[0] - x[0] : -direction[0],
+        positional ? eye[1] - x[1] : -direction[1], positional ? eye[2] - x[2] : -direction[2] };
+      double s[3];
+      RibbonSide(t, l, s);
+      for (int k = 0; k < 3; ++k)
+      {
+        vertices[6 * i + k] = static_cast<float>(x[k] - h * s[k] - this->Center[k]);
+        vertices[6 * i + 3 + k] = static_cast<float>(x[k] + h * s[k] - this->Center[k]);
+      }
+    }
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
+  glBufferSubData(GL_ARRAY_BUFFER, this->FirstRibbonVertex * 3 * sizeof(float),
+    vertices.size() * sizeof(float), vertices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 std::vector<unsigned int> GeometryBuffer::SortByGroup(
@@ -258,6 +364,9 @@ void GeometryBuffer::Forget()
   this->Signature.clear();
   this->Groups.clear();
   this->NumberOfTriangles = 0;
+  this->LinePoints.clear();
+  this->LineStarts.clear();
+  this->FirstRibbonVertex = 0;
 }
 
 unsigned int CreateSlicemapTexture(int width, int height, int slices)

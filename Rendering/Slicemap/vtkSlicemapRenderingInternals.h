@@ -38,8 +38,16 @@ vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const std::string&
   const std::string& geometry, const std::string& fragment, const std::string& files,
   std::string& error);
 
-/// Triangles of a list of actors in world coordinates, re-centred and
-/// uploaded as float, their indices sorted by group.
+/**
+ * Triangles of a list of actors in world coordinates, re-centred and
+ * uploaded as float, their indices sorted by group. With a line width > 0
+ * the actors' lines (polylines, strands of hair) are ribbons of that width:
+ * two vertices a line point, p -/+ width / 2 * s, s the unit normal of the
+ * plane through the line's tangent at p (p[i+1] - p[i-1], one-sided at the
+ * ends) and the direction to the light, so each ribbon faces the light it is
+ * baked for (FaceRibbons() places them). Consecutive points' vertices make
+ * two triangles a segment, in the line's group.
+ */
 struct GeometryBuffer
 {
   struct Group
@@ -55,6 +63,12 @@ struct GeometryBuffer
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<Group> Groups; // the non-empty ones
   vtkIdType NumberOfTriangles = 0;
+  // the ribbons' lines: world points (xyz), and where each line's points
+  // start (one entry more than lines); their vertices follow the meshes'
+  double LineWidth = 0;
+  std::vector<double> LinePoints;
+  std::vector<vtkIdType> LineStarts;
+  vtkIdType FirstRibbonVertex = 0;
 
   /**
    * Upload the actors' triangles (polygons fanned, strips split; each actor's
@@ -63,7 +77,14 @@ struct GeometryBuffer
    * those of the last call. The context must be current.
    */
   void Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
-    const std::vector<double>& groupOpacity);
+    const std::vector<double>& groupOpacity, double lineWidth = 0);
+
+  /**
+   * Place the ribbons' vertices facing a light at `eye` (positional) or
+   * shining along the unit `direction` (directional), into the vertex buffer
+   * (context current). Nothing to do without lines.
+   */
+  void FaceRibbons(const double eye[3], const double direction[3], bool positional);
 
   /// Delete the GL objects (context current), then Forget().
   void Release();
@@ -75,6 +96,11 @@ private:
   // The groups' triangles one after the other; Groups set to the non-empty ones.
   std::vector<unsigned int> SortByGroup(
     const std::vector<std::vector<unsigned int>>& indices, const std::vector<double>& groupOpacity);
+  // The lines of pd (points from `base` in the world points) as ribbons:
+  // their points kept, their triangles appended to `indices`, numbered from
+  // the first ribbon vertex.
+  void AppendRibbons(vtkPolyData* pd, vtkIdType base, const std::vector<double>& world,
+    std::vector<unsigned int>& indices);
   // World points re-centred to float, and the indices, into the GL buffers.
   void Upload(const std::vector<double>& world, const std::vector<unsigned int>& indices);
 };

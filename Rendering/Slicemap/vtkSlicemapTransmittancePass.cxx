@@ -84,6 +84,7 @@ struct LightMap
   double SliceLength = 0;    // orthographic: world length of one slice
   double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
   double Position[3] = { 0, 0, 0 };
+  double Direction[3] = { 0, 0, 1 }; // unit, from the light
   std::vector<GLuint> Textures; // one 2D array a group
   std::vector<int> Units;
 };
@@ -387,6 +388,7 @@ Fit FitLightMap(vtkLight* light, const double bounds[6], int res, int ns, LightM
     map.WorldToColumn[row * 4 + 3] = rows[row][3] - Dot(rows[row], frame.Eye);
   }
   std::copy(frame.Eye, frame.Eye + 3, map.Position);
+  std::copy(frame.Direction, frame.Direction + 3, map.Direction);
   return Fit::Fitted;
 }
 
@@ -430,6 +432,7 @@ struct vtkSlicemapTransmittancePass::Internals
   int QuerySize[2] = { 0, 0 };
   // shading
   std::string FragmentDeclaration, FragmentImplementation, ShaderKey;
+  std::string LightCalls; // the smT<i> lines in FragmentImplementation
   vtkTimeStamp ShaderTime;
   std::vector<int> ShadowOfLight; // a switched-on light's slicemap index, or -1
   double ViewToColumn[MaximumNumberOfShadowingLights][16];
@@ -510,7 +513,7 @@ void vtkSlicemapTransmittancePass::Internals::UploadCasters(
   std::vector<double> groupOpacity;
   GroupByOpacity(casters, opacities, groupOf, groupOpacity);
   win->MakeCurrent();
-  this->Geometry.Update(casters, groupOf, groupOpacity);
+  this->Geometry.Update(casters, groupOf, groupOpacity, this->Self->LineWidth);
   this->Self->NumberOfCasterTriangles = this->Geometry.NumberOfTriangles;
 }
 
@@ -618,6 +621,7 @@ void vtkSlicemapTransmittancePass::Internals::BakeLights(
   for (auto& map : this->Lights)
   {
     std::string error;
+    this->Geometry.FaceRibbons(map.Position, map.Direction, map.Perspective);
     if (!Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
           self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error))
     {
@@ -705,8 +709,9 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
       calls << "  float smT" << i << " = smLight" << this->ShadowOfLight[i] << "(vertexVC);\n";
     }
   }
+  this->LightCalls = calls.str();
   std::string impl = vtkSlicemapTransmittanceImpl;
-  vtkShaderProgram::Substitute(impl, "//VTK::Slicemap::Impl", calls.str(), false);
+  vtkShaderProgram::Substitute(impl, "//VTK::Slicemap::Impl", this->LightCalls, false);
   this->FragmentDeclaration = dec;
   this->FragmentImplementation = impl;
 }
@@ -911,6 +916,13 @@ bool vtkSlicemapTransmittancePass::PostReplaceShaderValues(
   static const char* const uses[][2] = { { "diffuse += (df * ", ");" },
     { "specular += (sf * ", ");" }, { "radiance = ", ";" } };
   const auto& shadowOf = this->Internal->ShadowOfLight;
+  if (!this->Internal->Lights.empty() && fragmentShader.find("vertexVC =") == std::string::npos)
+  {
+    // unlit (VTK lights lines and points only with normals): no light to
+    // scale, and no vertexVC for the calls
+    vtkShaderProgram::Substitute(fragmentShader, this->Internal->LightCalls, "", false);
+    return true;
+  }
   for (size_t i = 0; i < shadowOf.size() && !this->Internal->Lights.empty(); ++i)
   {
     if (shadowOf[i] < 0)
@@ -1167,6 +1179,7 @@ void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlockerOpacity: " << this->BlockerOpacity << "\n";
   os << indent << "ExtinctionCoefficient: " << this->ExtinctionCoefficient << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "LineWidth: " << this->LineWidth << "\n";
   os << indent << "FilterRadius: " << this->FilterRadius << "\n";
   os << indent << "SynchronizeTimings: " << this->SynchronizeTimings << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";

@@ -50,7 +50,8 @@
  *
  * @warning Casters are the visible vtkActors with a vtkPolyDataMapper whose
  * input is vtkPolyData (polygons are fan-triangulated, so keep them convex;
- * strips are split). A positional light must see all casters within a cone
+ * strips are split; lines are ribbons of LineWidth, none by default). A
+ * positional light must see all casters within a cone
  * narrower than 2 x 80 degrees (a spot light's cone bounds the map): a light
  * among its casters is skipped with a warning. Triangles behind a positional
  * light's plane do not cast. Needs OpenGL 3.3.
@@ -109,14 +110,15 @@ public:
   ///@{
   /**
    * Slices along each light's rays between the casters' nearest and farthest
-   * points (default 256, at most 1024). The clamp is this option's documented
-   * range, not a limit of the baking any more: the slicemaps are baked 1024
-   * slices a pass, up to 128 x GL_MAX_ARRAY_TEXTURE_LAYERS slices. Each map
-   * takes 16 x Resolution^2 x ceil(slices / 128) bytes (128 MiB at 1024^2 x
-   * 1024, for each light and opacity group), and each shaded fragment reads
-   * up to ceil(slices / 128) texels of every map for every filtered column.
+   * points (default 256, 1 to 16384). The slicemaps are baked 1024 slices a
+   * pass (the core's multi-pass), up to 128 x GL_MAX_ARRAY_TEXTURE_LAYERS
+   * slices (a Render() beyond the context's layers fails with an error
+   * naming the limit). Each map takes 16 x Resolution^2 x ceil(slices / 128)
+   * bytes (128 MiB at 1024^2 x 1024, for each light and opacity group), and
+   * each shaded fragment reads up to ceil(slices / 128) texels of every map
+   * for every filtered column, so the cost grows with the slices.
    */
-  vtkSetClampMacro(NumberOfSlices, int, 1, 1024);
+  vtkSetClampMacro(NumberOfSlices, int, 1, 16384);
   vtkGetMacro(NumberOfSlices, int);
   ///@}
 
@@ -155,6 +157,21 @@ public:
    */
   vtkSetClampMacro(Bias, double, 0.0, 1024.0);
   vtkGetMacro(Bias, double);
+  ///@}
+
+  ///@{
+  /**
+   * Width in world units of the ribbons the actors' lines (vtkPolyData
+   * lines and polylines: strands of hair, grass) cast as (default 0: lines
+   * cast no shadow). Each line becomes a ribbon of this width facing the
+   * light it is baked for: at each line point p, the vertices p -/+ width / 2
+   * * s, s the unit normal of the plane through the line's tangent there
+   * (p[i+1] - p[i-1], one-sided at the ends) and the direction to the light;
+   * two triangles a segment, blocking as the actor's other cells do. Lines
+   * receive the shadows as every rendered primitive does.
+   */
+  vtkSetClampMacro(LineWidth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LineWidth, double);
   ///@}
 
   ///@{
@@ -242,6 +259,7 @@ protected:
   double BlockerOpacity = -1.0;
   double ExtinctionCoefficient = 1.0;
   double Bias = 1.5;
+  double LineWidth = 0.0;
   int FilterRadius = 1;
   bool SynchronizeTimings = false;
   double UploadSeconds = 0;

@@ -10,12 +10,17 @@
 // within 1/100 slice of a slice face, or a count that changes when the column
 // moves by 1/100 column. Then the same in extinction mode, where the slicemap
 // is solid and the shader counts filled slices: against the slices whose
-// centers an odd number of exact crossings precede, on the (closed) bunny. Every other sample must agree exactly, and ties must be rare.
+// centers an odd number of exact crossings precede, on the (closed) bunny.
+// Then hair (polylines, cast as ribbons of the pass's LineWidth facing each
+// light) on a sphere, with 1100 slices (two of the core's passes), against
+// the same ribbons built here. Every other sample must agree exactly, and
+// ties must be rare.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellLocator.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -246,6 +251,162 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
   }
   return true;
 }
+
+// Hair: `strands` polylines of `points` points each, rooted on the upper
+// part of a sphere (center c, radius r) and growing outwards, bent down by
+// gravity and noise (fixed seed).
+vtkSmartPointer<vtkPolyData> MakeHair(const double c[3], double r, int strands, int points,
+  unsigned int seed)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&random]() {
+    random->Next();
+    return random->GetValue();
+  };
+  vtkNew<vtkPoints> xyz;
+  vtkNew<vtkCellArray> lines;
+  for (int s = 0; s < strands; ++s)
+  {
+    const double z = -0.2 + 1.2 * next(), phi = 2 * vtkMath::Pi() * next();
+    const double rho = std::sqrt(std::max(0.0, 1 - std::min(z, 1.0) * std::min(z, 1.0)));
+    double d[3] = { rho * std::cos(phi), rho * std::sin(phi), std::min(z, 1.0) };
+    double p[3] = { c[0] + r * d[0], c[1] + r * d[1], c[2] + r * d[2] };
+    lines->InsertNextCell(points);
+    for (int k = 0; k < points; ++k)
+    {
+      lines->InsertCellPoint(xyz->InsertNextPoint(p));
+      for (int i = 0; i < 3; ++i)
+      {
+        d[i] += 0.3 * (next() - 0.5) - (i == 2 ? 0.12 : 0.0);
+      }
+      vtkMath::Normalize(d);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] += 0.04 * r * d[i];
+      }
+    }
+  }
+  vtkNew<vtkPolyData> hair;
+  hair->SetPoints(xyz);
+  hair->SetLines(lines);
+  return hair;
+}
+
+// The ribbons the pass makes of `lines` for a light at `eye` (positional)
+// or shining along `direction`, as triangles: at point i of a line,
+// p_i -/+ width / 2 * s_i, s_i = unit(t_i x l_i), t_i = p_(i+1) - p_(i-1)
+// (one-sided at the ends), l_i towards the light; two triangles a segment.
+vtkSmartPointer<vtkPolyData> MakeRibbons(
+  vtkPolyData* lines, double width, const double eye[3], const double direction[3], bool positional)
+{
+  vtkNew<vtkPoints> xyz;
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    lines->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3], next[3], prev[3], t[3], l[3], side[3];
+      lines->GetPoint(ids->GetId(i), p);
+      lines->GetPoint(ids->GetId(std::min(i + 1, n - 1)), next);
+      lines->GetPoint(ids->GetId(std::max<vtkIdType>(i - 1, 0)), prev);
+      for (int k = 0; k < 3; ++k)
+      {
+        t[k] = next[k] - prev[k];
+        l[k] = positional ? eye[k] - p[k] : -direction[k];
+      }
+      vtkMath::Cross(t, l, side);
+      vtkMath::Normalize(side);
+      const vtkIdType left = xyz->InsertNextPoint(p[0] - 0.5 * width * side[0],
+        p[1] - 0.5 * width * side[1], p[2] - 0.5 * width * side[2]);
+      xyz->InsertNextPoint(
+        p[0] + 0.5 * width * side[0], p[1] + 0.5 * width * side[1], p[2] + 0.5 * width * side[2]);
+      if (i + 1 < n)
+      {
+        const vtkIdType a[3] = { left, left + 1, left + 2 }, b[3] = { left + 1, left + 3, left + 2 };
+        triangles->InsertNextCell(3, a);
+        triangles->InsertNextCell(3, b);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> ribbons;
+  ribbons->SetPoints(xyz);
+  ribbons->SetPolys(triangles);
+  return ribbons;
+}
+
+// Hair on a head (a sphere), baked with 1100 slices (two passes of the
+// core): the counts against exact crossings of the head and of each
+// light's ribbons.
+bool CheckHair(vtkRenderWindow* window)
+{
+  const double center[3] = { 0, 0, 0.5 };
+  auto head = SlicemapTest::MakeSphere(0.3, 48);
+  vtkNew<vtkTransform> place;
+  place->Translate(center);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(head);
+  move->SetTransform(place);
+  move->Update();
+  auto hair = MakeHair(center, 0.3, 1500, 16, 5);
+  vtkNew<vtkRenderer> renderer;
+  for (vtkPolyData* pd : { static_cast<vtkPolyData*>(move->GetOutput()), hair.Get() })
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(pd);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+  }
+  const double positions[2][3] = { { 0.7, -0.4, 2.0 }, { -1.5, -2.0, 2.5 } };
+  for (int j = 0; j < 2; ++j)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(j == 1);
+    light->SetConeAngle(35);
+    light->SetPosition(positions[j][0], positions[j][1], positions[j][2]);
+    light->SetFocalPoint(center);
+    renderer->AddLight(light);
+  }
+  vtkNew<vtkSlicemapTransmittancePass> pass;
+  const double width = 0.012;
+  pass->SetResolution(256);
+  pass->SetNumberOfSlices(1100);
+  pass->SetBias(1.0);
+  pass->SetLineWidth(width);
+  renderer->SetPass(pass);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render();
+  const vtkIdType ribbonTriangles = 2 * (hair->GetNumberOfPoints() - hair->GetNumberOfCells());
+  std::cout << "hair: " << pass->GetNumberOfCasterTriangles() << " triangles ("
+            << ribbonTriangles << " of ribbons)\n";
+  bool ok = pass->GetNumberOfShadowingLights() == 2 &&
+    pass->GetNumberOfCasterTriangles() == move->GetOutput()->GetNumberOfCells() + ribbonTriangles;
+  for (int j = 0; j < 2 && ok; ++j)
+  {
+    double eye[3], focal[3], direction[3];
+    pass->GetShadowingLight(j)->GetTransformedPosition(eye);
+    pass->GetShadowingLight(j)->GetTransformedFocalPoint(focal);
+    vtkMath::Subtract(focal, eye, direction);
+    vtkMath::Normalize(direction);
+    vtkNew<vtkAppendPolyData> exact;
+    exact->AddInputData(move->GetOutput());
+    exact->AddInputData(MakeRibbons(hair, width, eye, direction, j == 1));
+    exact->Update();
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(exact->GetOutput());
+    locator->BuildLocator();
+    ok = CheckLight(pass, window, j, locator, exact->GetOutput(),
+      j == 0 ? "hair, directional" : "hair, spot", 3000, 19 + j);
+  }
+  window->RemoveRenderer(renderer);
+  return ok;
+}
 }
 
 int TestSlicemapTransmittanceCounts(int argc, char* argv[])
@@ -360,6 +521,8 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
       ok;
     ok = CheckLight(pass, window, 1, solidLocator, move->GetOutput(), "spot, solid", 1500, 17) && ok;
   }
+
+  ok = CheckHair(window) && ok;
 
   // bad input: a clear error, no crash
   vtkNew<vtkIntArray> counts;

@@ -66,8 +66,8 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
 
     def test_options_are_clamped(self):
         p = slicemap.vtkSlicemapTransmittancePass()
-        p.SetNumberOfSlices(5000)
-        self.assertEqual(p.GetNumberOfSlices(), 1024)
+        p.SetNumberOfSlices(20000)
+        self.assertEqual(p.GetNumberOfSlices(), 16384)
         p.SetResolution(1)
         self.assertEqual(p.GetResolution(), 16)
         p.SetBlockerOpacity(3.0)
