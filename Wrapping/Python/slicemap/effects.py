@@ -1,5 +1,5 @@
 """Scenes for the render passes: transmittance shadows of a procedural tree of
-leaf quads and of a grass patch; refraction and absorption of a glass lion.
+leaf quads, of a grass patch and of hair (lines); refraction and absorption of a glass lion.
 
 All are ordinary VTK scenes (vtkRenderer, vtkActor, vtkLight); the effects
 come from ``vtkSlicemapTransmittancePass`` or ``vtkSlicemapRefractionPass``
@@ -167,6 +167,52 @@ def grass(seed=2, blades=3000, half=1.0):
     return out
 
 
+def hair(seed=3, strands=4000, points=24, radius=0.5, length=1.0):
+    """Hair on a head: ``strands`` polylines of ``points`` points, rooted on
+    the top and back of a sphere of ``radius`` around the origin (the face,
+    towards -y, bare), growing out
+    and falling under gravity with some curl (fixed ``seed``), kept outside
+    the head. Point normals (the outward direction across the strand) make VTK
+    light the lines, so that they receive the shadows too."""
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+
+    rng = random.Random(seed)
+    points_out = vtkPoints()
+    normals = vtkFloatArray()
+    normals.SetNumberOfComponents(3)
+    normals.SetName("Normals")
+    lines = vtkCellArray()
+    step = length / (points - 1)
+    while lines.GetNumberOfCells() < strands:
+        z = rng.uniform(-0.1, 1.0)
+        phi = rng.uniform(0.0, 2.0 * math.pi)
+        rho = math.sqrt(max(0.0, 1.0 - z * z))
+        d = [rho * math.cos(phi), rho * math.sin(phi), z]
+        if d[1] < 0.0 and z < 0.9:
+            continue  # the face (towards -y) stays bare
+        p = [radius * x for x in d]
+        curl = rng.uniform(0.03, 0.15)
+        lines.InsertNextCell(points)
+        for _k in range(points):
+            out = _normalize(p)
+            t = _normalize(d)
+            along = sum(o * x for o, x in zip(out, t))
+            normals.InsertNextTuple(_normalize([o - along * x for o, x in zip(out, t)]))
+            lines.InsertCellPoint(points_out.InsertNextPoint(p))
+            d = [x + rng.gauss(0.0, curl) for x in d]
+            d[2] -= 0.3
+            d = _normalize(d)
+            p = [p[i] + step * d[i] for i in range(3)]
+            r = math.sqrt(sum(x * x for x in p))
+            if r < 1.02 * radius:  # slide along the head, not into it
+                p = [x * 1.02 * radius / r for x in p]
+    out = vtkPolyData()
+    out.SetPoints(points_out)
+    out.SetLines(lines)
+    out.GetPointData().SetNormals(normals)
+    return out
+
+
 def _sun(renderer, position, intensity=1.0):
     light = vtkLight()
     light.SetLightTypeToSceneLight()
@@ -228,6 +274,40 @@ def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolut
     camera = renderer.GetActiveCamera()
     camera.SetPosition(1.2, -3.2, 2.0)
     camera.SetFocalPoint(0.0, 0.0, 0.1)
+    camera.SetViewUp(0.0, 0.0, 1.0)
+    renderer.ResetCameraClippingRange()
+    return renderer, window
+
+
+def hair_scene(size=(800, 600), strands=4000, seed=3, hair_opacity=0.3, resolution=1024,
+               slices=512, width=0.004):
+    """A head (a sphere) with ``strands`` of hair over a ground plane under a
+    low sun: the strands are lines, cast as ribbons ``width`` wide (the
+    pass's LineWidth) that shadow each other, the head and the ground:
+    (renderer, window), not yet rendered."""
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    head = vtkSphereSource()
+    head.SetRadius(0.5)
+    head.SetThetaResolution(64)
+    head.SetPhiResolution(48)
+    head.Update()
+    renderer = vtkRenderer()
+    renderer.AddActor(_actor(_ground(3.0), (0.82, 0.8, 0.74)))
+    ground = renderer.GetActors().GetLastActor()
+    ground.SetPosition(0.0, 0.0, -1.1)
+    renderer.AddActor(_actor(head.GetOutput(), (0.92, 0.74, 0.62)))
+    strands_actor = _actor(hair(seed=seed, strands=strands), (0.45, 0.28, 0.12),
+                           opacity=hair_opacity, ambient=0.2)
+    strands_actor.GetProperty().SetLineWidth(1.5)
+    strands_actor.GetProperty().SetSpecular(0.3)
+    renderer.AddActor(strands_actor)
+    _sun(renderer, (2.0, -1.0, 1.6))
+    window = _setup(renderer, size, resolution, slices)
+    renderer.GetPass().SetLineWidth(width)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(1.2, -4.2, 1.0)
+    camera.SetFocalPoint(0.0, 0.0, -0.15)
     camera.SetViewUp(0.0, 0.0, 1.0)
     renderer.ResetCameraClippingRange()
     return renderer, window

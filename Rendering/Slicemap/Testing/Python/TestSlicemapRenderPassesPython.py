@@ -1,5 +1,5 @@
 """The render passes from Python: the demo scenes (transmittance shadows of the
-tree and the grass, refraction of a glass bunny) against image baselines (VTK's
+tree, the grass and hair (lines as ribbons), refraction of a glass bunny) against image baselines (VTK's
 regression comparison), the refraction volume against vtkMassProperties, and
 the passes' options."""
 import os
@@ -41,6 +41,17 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         self.assertTrue(compare(window, "TestSlicemapTransmittanceTree"))
         window.Finalize()
 
+    def test_hair(self):
+        renderer, window = effects.hair_scene(size=(320, 240), strands=1500, resolution=512,
+                                              slices=256, width=0.006)
+        window.Render()
+        p = effects.transmittance_pass(renderer)
+        self.assertEqual(p.GetLineWidth(), 0.006)
+        # each strand of 24 points: 23 segments, two ribbon triangles each
+        self.assertGreater(p.GetNumberOfCasterTriangles(), 1500 * 23 * 2)
+        self.assertTrue(compare(window, "TestSlicemapTransmittanceHair"))
+        window.Finalize()
+
     def test_grass(self):
         renderer, window = effects.grass_scene(size=(320, 240), blades=1500, resolution=512,
                                                slices=128)
@@ -70,6 +81,8 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         self.assertEqual(p.GetNumberOfSlices(), 16384)
         p.SetResolution(1)
         self.assertEqual(p.GetResolution(), 16)
+        p.SetLineWidth(-1.0)
+        self.assertEqual(p.GetLineWidth(), 0.0)
         p.SetBlockerOpacity(3.0)
         self.assertEqual(p.GetBlockerOpacity(), 1.0)
         p.SetAttenuationModeToExtinction()

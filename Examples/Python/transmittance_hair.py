@@ -1,0 +1,32 @@
+"""Transmittance shadows of hair (the paper's other example): a head with a few
+thousand strands, each a vtkPolyData polyline that the transmittance pass casts
+as a thin ribbon facing the sun (LineWidth), so that the strands shadow each
+other, the head and the ground.
+
+    /usr/bin/python3 Examples/Python/transmittance_hair.py [--strands N] [-o hair.png]
+"""
+import argparse
+
+import slicemap  # noqa: F401  (loads the GL modules first)
+from slicemap import effects
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--strands", type=int, default=4000)
+    parser.add_argument("--width", type=float, default=0.004,
+                        help="the ribbons' width in world units (the head's radius is 0.5)")
+    parser.add_argument("-o", "--output", default="transmittance-hair.png")
+    parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
+    args = parser.parse_args()
+    renderer, window = effects.hair_scene(tuple(args.size), args.strands, width=args.width)
+    window.Render()
+    effects.write_png(window, args.output)
+    p = effects.transmittance_pass(renderer)
+    print(f"{args.output}: {p.GetNumberOfCasterTriangles()} caster triangles, "
+          f"{p.GetNumberOfOpacityGroups()} opacity groups")
+    window.Finalize()
+
+
+if __name__ == "__main__":
+    main()
