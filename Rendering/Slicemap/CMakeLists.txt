@@ -8,6 +8,8 @@ set(slicemap_shader_files
   glsl/vtkSlicemapCount.glsl
   glsl/vtkSlicemapRefractionDec.glsl
   glsl/vtkSlicemapRefractionImpl.glsl
+  glsl/vtkSlicemapRefractionSurfaceFS.glsl
+  glsl/vtkSlicemapRefractionSurfaceVS.glsl
   glsl/vtkSlicemapTransmittanceDec.glsl
   glsl/vtkSlicemapTransmittanceImpl.glsl
   glsl/vtkSlicemapTransmittanceQueryFS.glsl

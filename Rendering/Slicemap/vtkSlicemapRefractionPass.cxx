@@ -18,6 +18,8 @@
 #include "vtkSlicemapCount.h"
 #include "vtkSlicemapRefractionDec.h"
 #include "vtkSlicemapRefractionImpl.h"
+#include "vtkSlicemapRefractionSurfaceFS.h"
+#include "vtkSlicemapRefractionSurfaceVS.h"
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -127,6 +129,10 @@ struct vtkSlicemapRefractionPass::Internals
   vtkSmartPointer<vtkOpenGLFramebufferObject> VolumeFramebuffer;
   vtkSmartPointer<vtkTextureObject> VolumeTexture;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  // The surface pass: front (nearest) and back (farthest) surfaces' normals
+  // and window depths, at the viewport's size, and their depth buffer.
+  unsigned int SurfaceFBO = 0, SurfaceDepth = 0, Surfaces[2] = { 0, 0 };
+  int SurfaceSize[2] = { 0, 0 };
 
   // The slicemap of this Render(), as FitSlicemap() fits it: columns are the
   // viewport's Width x Height pixels (from X0, Y0), its Slices slices span
@@ -140,6 +146,7 @@ struct vtkSlicemapRefractionPass::Internals
   // The phases of Render(), in order.
   void FitSlicemap(vtkOpenGLRenderer* ren, int slices);
   bool BakeVolume(vtkOpenGLRenderWindow* win, std::string& error);
+  bool RenderSurfaces(vtkOpenGLRenderWindow* win, std::string& error);
   int RenderBackground(vtkOpenGLRenderWindow* win, const vtkRenderState* s,
     vtkRenderPass* delegate, const std::vector<vtkActor*>& glass);
   vtkShaderProgram* BuildShaderCode(vtkOpenGLRenderWindow* win);
@@ -148,6 +155,7 @@ struct vtkSlicemapRefractionPass::Internals
   double Composite(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, bool computeVolume);
 
   void ReadyBackgroundTargets(vtkOpenGLRenderWindow* win);
+  void ReadySurfaceTargets();
   double MeasureVolume(vtkOpenGLRenderWindow* win, vtkShaderProgram* program);
   void Release(vtkWindow* w);
   void Forget();
@@ -194,6 +202,97 @@ bool vtkSlicemapRefractionPass::Internals::BakeVolume(
   }
   return Bake(win, this->Geometry, this->WorldToColumn, size[0], size[1], size[2], true,
     { this->Slicemap }, error);
+}
+
+// The surface pass's framebuffer, float targets and depth buffer at the
+// viewport's size.
+void vtkSlicemapRefractionPass::Internals::ReadySurfaceTargets()
+{
+  if (!this->SurfaceFBO)
+  {
+    glGenFramebuffers(1, &this->SurfaceFBO);
+    glGenRenderbuffers(1, &this->SurfaceDepth);
+    glGenTextures(2, this->Surfaces);
+  }
+  if (this->SurfaceSize[0] == this->Width && this->SurfaceSize[1] == this->Height)
+  {
+    return;
+  }
+  for (GLuint texture : this->Surfaces)
+  {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(
+      GL_TEXTURE_2D, 0, GL_RGBA32F, this->Width, this->Height, 0, GL_RGBA, GL_FLOAT, nullptr);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, this->SurfaceDepth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, this->Width, this->Height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  this->SurfaceSize[0] = this->Width;
+  this->SurfaceSize[1] = this->Height;
+}
+
+// The surface pass: the refractive actors' interpolated normals and window
+// depths, of the nearest surface (depth test LESS) into Surfaces[0] and of
+// the farthest (GREATER) into Surfaces[1]; 'no surface' is depth 1 and 0.
+bool vtkSlicemapRefractionPass::Internals::RenderSurfaces(
+  vtkOpenGLRenderWindow* win, std::string& error)
+{
+  vtkShaderProgram* program = ReadyProgram(win, ShaderSource(vtkSlicemapRefractionSurfaceVS),
+    std::string(), ShaderSource(vtkSlicemapRefractionSurfaceFS),
+    "glsl/vtkSlicemapRefractionSurfaceVS.glsl, vtkSlicemapRefractionSurfaceFS.glsl", error);
+  if (!program)
+  {
+    return false;
+  }
+  this->ReadySurfaceTargets();
+  double centered[16]; // for points relative to the geometry's center
+  std::copy(this->WorldToClip, this->WorldToClip + 16, centered);
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      centered[row * 4 + 3] += this->WorldToClip[row * 4 + k] * this->Geometry.Center[k];
+    }
+  }
+  float m[16];
+  ToGL(centered, m);
+  program->SetUniformMatrix4x4("worldToClip", m);
+  RenderTarget target(win, this->SurfaceFBO, Combine::Replace);
+  vtkOpenGLState* state = win->GetState();
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  glFramebufferRenderbuffer(
+    GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, this->SurfaceDepth);
+  glBindVertexArray(this->Geometry.VAO);
+  const GLuint buffers[2] = { this->Geometry.VBO, this->Geometry.NBO };
+  for (GLuint location = 0; location < 2; ++location)
+  {
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[location]);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  }
+  this->Geometry.AttributeBound = false; // the bake binds its own position
+  bool ok = true;
+  for (int side = 0; side < 2 && ok; ++side)
+  {
+    if (!(ok = target.Attach(&this->Surfaces[side], 1, error)))
+    {
+      break;
+    }
+    const float none[4] = { 0, 0, 0, side == 0 ? 1.0f : 0.0f };
+    const float depth = none[3];
+    target.Clear(none);
+    glClearBufferfv(GL_DEPTH, 0, &depth);
+    state->vtkglDepthFunc(side == 0 ? GL_LESS : GL_GREATER);
+    target.DrawTriangles(this->Width, this->Height, 0, this->Geometry.NumberOfTriangles * 3);
+  }
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
+  return ok && RenderTarget::CheckError("rendering the refractive surfaces", error);
 }
 
 // The background's framebuffer, color and depth textures at the viewport's size.
@@ -302,13 +401,21 @@ double vtkSlicemapRefractionPass::Internals::Composite(
   vtkOpenGLState* state = win->GetState();
   vtkTextureUnitManager* units = win->GetTextureUnitManager();
   const int slicemapUnit = units->Allocate();
+  const int surfaceUnits[2] = { units->Allocate(), units->Allocate() };
   this->Color->Activate();
   this->Depth->Activate();
   state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, this->Slicemap);
+  for (int side = 0; side < 2; ++side)
+  {
+    state->vtkglActiveTexture(GL_TEXTURE0 + surfaceUnits[side]);
+    glBindTexture(GL_TEXTURE_2D, this->Surfaces[side]);
+  }
   program->SetUniformi("bgColor", this->Color->GetTextureUnit());
   program->SetUniformi("bgDepth", this->Depth->GetTextureUnit());
   program->SetUniformi("slicemap", slicemapUnit);
+  program->SetUniformi("rfFrontSurface", surfaceUnits[0]);
+  program->SetUniformi("rfBackSurface", surfaceUnits[1]);
   double volume = 0;
   {
     vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
@@ -327,6 +434,13 @@ double vtkSlicemapRefractionPass::Internals::Composite(
       volume = this->MeasureVolume(win, program);
     }
   }
+  for (int side = 0; side < 2; ++side)
+  {
+    state->vtkglActiveTexture(GL_TEXTURE0 + surfaceUnits[side]);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    units->Free(surfaceUnits[side]);
+  }
+  state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   units->Free(slicemapUnit);
   this->Color->Deactivate();
@@ -382,6 +496,12 @@ void vtkSlicemapRefractionPass::Internals::Release(vtkWindow* w)
   {
     glDeleteTextures(1, &this->Slicemap);
   }
+  if (this->SurfaceFBO)
+  {
+    glDeleteFramebuffers(1, &this->SurfaceFBO);
+    glDeleteRenderbuffers(1, &this->SurfaceDepth);
+    glDeleteTextures(2, this->Surfaces);
+  }
   for (vtkTextureObject* t : { this->Color.Get(), this->Depth.Get(), this->VolumeTexture.Get() })
   {
     if (t)
@@ -407,6 +527,8 @@ void vtkSlicemapRefractionPass::Internals::Forget()
   this->Geometry.Forget();
   this->Slicemap = 0;
   std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
+  this->SurfaceFBO = this->SurfaceDepth = this->Surfaces[0] = this->Surfaces[1] = 0;
+  this->SurfaceSize[0] = this->SurfaceSize[1] = 0;
   this->Color = this->Depth = this->VolumeTexture = nullptr;
   this->Framebuffer = this->VolumeFramebuffer = nullptr;
   this->Quad.reset();
@@ -418,6 +540,7 @@ vtkCxxSetObjectMacro(vtkSlicemapRefractionPass, DelegatePass, vtkRenderPass);
 vtkSlicemapRefractionPass::vtkSlicemapRefractionPass()
   : Internal(new Internals)
 {
+  this->Internal->Geometry.WithNormals = true; // for the surface pass
   vtkNew<vtkRenderStepsPass> steps;
   this->SetDelegatePass(steps);
 }
@@ -521,9 +644,9 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
   this->NumberOfRefractiveTriangles = in.Geometry.NumberOfTriangles;
   in.FitSlicemap(ren, this->NumberOfSlices);
   std::string error;
-  if (!in.BakeVolume(win, error))
+  if (!in.BakeVolume(win, error) || !in.RenderSurfaces(win, error))
   {
-    vtkErrorMacro("Cannot build the refraction slicemap: " << error << ".");
+    vtkErrorMacro("Cannot build the refraction slicemap or surfaces: " << error << ".");
     renderWithoutRefraction();
     return;
   }

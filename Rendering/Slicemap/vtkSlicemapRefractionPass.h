@@ -6,14 +6,21 @@
  * The pass renders the scene without its refractive actors into a texture
  * (color and depth), voxelizes the refractive actors solid (XOR, with the GPU
  * core's shaders) into a slicemap whose columns are the viewport's pixels and
- * whose NumberOfSlices slices span the actors' depth range, and composites:
- * per pixel, the filled slices in front of the opaque scene give the
- * thickness T along the view ray (runs of filled slices, each as long as the
- * ray inside it), the first filled slice the front surface, the front
- * surfaces of the neighbouring pixels its normal n. The background is looked
- * up where the ray refracted at the front surface (index IndexOfRefraction)
- * leaves after T, and attenuated by Beer-Lambert, exp(-AbsorptionCoefficient
- * * T) per color channel; a Schlick Fresnel term mixes in SurfaceColor.
+ * whose NumberOfSlices slices span the actors' depth range, renders the
+ * actors' surfaces (a surface pass: the nearest and the farthest surface of
+ * each pixel, with the mesh's own normals, each point's the unit sum of its
+ * triangles' area-weighted normals, interpolated across the triangles), and
+ * composites two interfaces: per pixel, the filled slices in front of the
+ * opaque scene give the thickness T along the view ray (runs of filled
+ * slices, each as long as the ray inside it); the ray refracts (index
+ * IndexOfRefraction) into the front surface at the surface pass's depth and
+ * normal, runs T, and refracts out through the back surface with the normal
+ * found where that exit point projects (reflected inside past the critical
+ * angle; straight on where the exit pixel has no back surface). The
+ * background is looked up where the outgoing ray has run as far as the
+ * opaque scene behind the exit point, and attenuated by Beer-Lambert,
+ * exp(-AbsorptionCoefficient * T) per color channel; a Schlick Fresnel term
+ * at the front surface mixes in SurfaceColor.
  *
  * With ComputeVolume on, each Render() also sums the filled voxels' volumes
  * (frusta for a perspective camera) into GetVolume(), in world units cubed.
@@ -37,8 +44,10 @@
  * by crossing parity along each pixel's ray) and vtkActors with a
  * vtkPolyDataMapper; the renderer (or the caller) must keep them alive. A
  * delegate pass must not own the renderer, window or actors either, or it
- * closes a reference cycle. Refraction is single-surface and image-space:
- * what the refracted ray meets outside the image is clamped to its border.
+ * closes a reference cycle. Refraction is image-space, through two
+ * interfaces (the nearest and the farthest surface of a pixel: inner
+ * surfaces between are crossed straight), and what the refracted ray meets
+ * outside the image is clamped to its border.
  * Needs OpenGL 3.3.
  *
  * @sa vtkSlicemapTransmittancePass vtkSlicemapGPUVoxelizer

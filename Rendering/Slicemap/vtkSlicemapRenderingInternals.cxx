@@ -212,7 +212,48 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
   {
     this->Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
   }
-  this->Upload(world, this->SortByGroup(indices, groupOpacity));
+  const std::vector<unsigned int> sorted = this->SortByGroup(indices, groupOpacity);
+  this->Upload(world, sorted);
+  if (this->WithNormals)
+  {
+    this->UploadNormals(world, sorted);
+  }
+}
+
+void GeometryBuffer::UploadNormals(
+  const std::vector<double>& world, const std::vector<unsigned int>& indices)
+{
+  std::vector<double> sum(world.size(), 0.0);
+  for (size_t t = 0; t + 2 < indices.size(); t += 3)
+  {
+    const double* a = &world[3 * indices[t]];
+    const double* b = &world[3 * indices[t + 1]];
+    const double* c = &world[3 * indices[t + 2]];
+    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double n[3]; // twice the triangle's area along its normal
+    vtkMath::Cross(ab, ac, n);
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[3 * indices[t + v] + k] += n[k];
+      }
+    }
+  }
+  std::vector<float> normals(sum.size());
+  for (size_t i = 0; i + 2 < sum.size(); i += 3)
+  {
+    vtkMath::Normalize(&sum[i]);
+    std::copy(&sum[i], &sum[i] + 3, normals.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  if (!this->NBO)
+  {
+    glGenBuffers(1, &this->NBO);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, this->NBO);
+  glBufferData(GL_ARRAY_BUFFER, normals.size() * sizeof(float), normals.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 void GeometryBuffer::AppendRibbons(vtkPolyData* pd, vtkIdType base,
@@ -354,12 +395,16 @@ void GeometryBuffer::Release()
     glDeleteVertexArrays(1, &this->VAO);
     glDeleteFramebuffers(1, &this->FBO);
   }
+  if (this->NBO)
+  {
+    glDeleteBuffers(1, &this->NBO);
+  }
   this->Forget();
 }
 
 void GeometryBuffer::Forget()
 {
-  this->VAO = this->VBO = this->IBO = this->FBO = 0;
+  this->VAO = this->VBO = this->IBO = this->FBO = this->NBO = 0;
   this->AttributeBound = false;
   this->Signature.clear();
   this->Groups.clear();

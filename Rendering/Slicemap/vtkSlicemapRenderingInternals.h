@@ -57,6 +57,10 @@ struct GeometryBuffer
     vtkIdType NumberOfTriangles = 0;
   };
   unsigned int VAO = 0, VBO = 0, IBO = 0, FBO = 0;
+  // With WithNormals set before Update(): each point's normal (the sum of
+  // its triangles' area-weighted normals, unit) in NBO, for surface passes.
+  bool WithNormals = false;
+  unsigned int NBO = 0;
   bool AttributeBound = false;
   std::vector<double> Signature;
   double Center[3] = { 0, 0, 0 };
@@ -101,6 +105,8 @@ private:
   // the first ribbon vertex.
   void AppendRibbons(vtkPolyData* pd, vtkIdType base, const std::vector<double>& world,
     std::vector<unsigned int>& indices);
+  // The points' unit normals from the triangles `indices` into NBO.
+  void UploadNormals(const std::vector<double>& world, const std::vector<unsigned int>& indices);
   // World points re-centred to float, and the indices, into the GL buffers.
   void Upload(const std::vector<double>& world, const std::vector<unsigned int>& indices);
 };

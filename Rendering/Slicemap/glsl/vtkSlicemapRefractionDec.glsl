@@ -5,6 +5,8 @@
 uniform sampler2D bgColor;
 uniform sampler2D bgDepth;
 uniform usampler2DArray slicemap;
+uniform sampler2D rfFrontSurface; // nearest surface: unit normal, window depth (1: none)
+uniform sampler2D rfBackSurface;  // farthest surface: unit normal, window depth (0: none)
 uniform int rfMode;
 uniform int rfSlices;
 uniform vec2 rfSize;
@@ -21,12 +23,24 @@ uniform vec3 rfSigma;
 uniform vec3 rfSurface;
 uniform float rfPixelArea;
 
+// world point of a viewport position (pixels) at normalized device depth z
+vec3 rfWorldAtDepth(vec2 pixel, float z)
+{
+  vec4 h = rfClipToWorld * vec4(pixel / rfSize * 2.0 - 1.0, z, 1.0);
+  return h.xyz / h.w;
+}
+
 // world point of column pixel (pixel center) at slice coordinate s
 vec3 rfWorld(vec2 pixel, float s)
 {
-  float z = rfZn + (rfZf - rfZn) * s / float(rfSlices);
-  vec4 h = rfClipToWorld * vec4(pixel / rfSize * 2.0 - 1.0, z, 1.0);
-  return h.xyz / h.w;
+  return rfWorldAtDepth(pixel, rfZn + (rfZf - rfZn) * s / float(rfSlices));
+}
+
+// the viewport position (pixels) of a world point
+vec2 rfPixel(vec3 x)
+{
+  vec4 h = rfWorldToClip * vec4(x, 1.0);
+  return (h.xy / h.w * 0.5 + 0.5) * rfSize;
 }
 
 // first filled slice below 'limit', or -1
@@ -93,12 +107,4 @@ void rfRuns(ivec2 col, int limit, out float thickness, out float volume)
     volume += rfParallel != 0 ? rfPixelArea * (de - da)
                               : rfPixelArea * (de * de * de - da * da * da) / 3.0;
   }
-}
-
-// front surface of a column (its first filled slice), or 'fallback'
-vec3 rfFront(ivec2 col, int limit, vec3 fallback)
-{
-  if (any(lessThan(col, ivec2(0))) || any(greaterThanEqual(vec2(col), rfSize))) return fallback;
-  int first = rfFirst(col, limit);
-  return first < 0 ? fallback : rfWorld(vec2(col) + 0.5, float(first));
 }

@@ -23,24 +23,35 @@
   }
   float thickness, volume;
   rfRuns(col, limit, thickness, volume);
-  vec3 f = rfWorld(vec2(col) + 0.5, float(first));
-  // normal from the neighbours' front surfaces, 1 to 4 pixels away (the
-  // slices quantize depth: the wider stencils smooth their steps)
+  // enter at the front surface (the surface pass's depth and interpolated
+  // normal; the first filled slice where it has none)
+  vec2 pixel = vec2(col) + 0.5;
+  vec4 front = texelFetch(rfFrontSurface, col, 0);
+  vec3 f = front.w < 1.0 ? rfWorldAtDepth(pixel, front.w * 2.0 - 1.0)
+                         : rfWorld(pixel, float(first));
   vec3 v = rfParallel != 0 ? rfViewDirection : normalize(f - rfEye);
-  vec3 n = vec3(0.0);
-  for (int k = 1; k <= 4; ++k)
-  {
-    vec3 dx = rfFront(col + ivec2(k, 0), limit, f) - rfFront(col - ivec2(k, 0), limit, f);
-    vec3 dy = rfFront(col + ivec2(0, k), limit, f) - rfFront(col - ivec2(0, k), limit, f);
-    vec3 nk = cross(dx, dy);
-    if (dot(nk, nk) > 0.0) n += normalize(nk) * (dot(nk, v) > 0.0 ? -1.0 : 1.0);
-  }
-  n = dot(n, n) > 0.0 ? normalize(n) : -v;
+  vec3 n = front.w < 1.0 ? normalize(front.xyz) : -v;
+  n = dot(n, v) > 0.0 ? -n : n; // against the view ray, whatever the winding
   vec3 r = refract(v, n, rfEta);
   if (dot(r, r) == 0.0) r = reflect(v, n);
-  vec4 exitClip = rfWorldToClip * vec4(f + r * thickness, 1.0);
-  vec2 uv = clamp((exitClip.xy / exitClip.w) * 0.5 + 0.5, vec2(0.0), vec2(1.0));
-  // the viewport's texture coordinates
+  // leave at the back surface where the ray has run the slicemap's thickness,
+  // refracted out (reflected inside past the critical angle)
+  vec3 x = f + r * thickness;
+  ivec2 exitCol = ivec2(clamp(floor(rfPixel(x)), vec2(0.0), rfSize - 1.0));
+  vec4 back = texelFetch(rfBackSurface, exitCol, 0);
+  vec3 exitDir = r;
+  if (back.w > 0.0)
+  {
+    vec3 m = normalize(back.xyz);
+    m = dot(m, r) > 0.0 ? -m : m; // against the ray
+    exitDir = refract(r, m, 1.0 / rfEta);
+    if (dot(exitDir, exitDir) == 0.0) exitDir = reflect(r, m);
+  }
+  // the background where the outgoing ray has run as far as the opaque
+  // scene behind the exit point
+  vec2 exitUV = (vec2(exitCol) + 0.5) / rfSize;
+  vec3 behind = rfWorldAtDepth(vec2(exitCol) + 0.5, texture(bgDepth, exitUV).r * 2.0 - 1.0);
+  vec2 uv = clamp(rfPixel(x + exitDir * length(behind - x)) / rfSize, vec2(0.0), vec2(1.0));
   vec3 seen = texture(bgColor, uv).rgb * exp(-rfSigma * thickness);
   float f0 = (1.0 - rfEta) / (1.0 + rfEta);
   f0 *= f0;
