@@ -42,31 +42,6 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
 
 const char* const ShaderFiles =
   "glsl/vtkSlicemapVoxelizeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl";
-
-// A texture unit of the window's, held while the adaptive pass reads the
-// column ranges from it.
-struct ScopedTextureUnit
-{
-  // none (Unit -1) without a window
-  explicit ScopedTextureUnit(vtkOpenGLRenderWindow* window)
-    : Window(window)
-    , Unit(window ? window->GetTextureUnitManager()->Allocate() : -1)
-  {
-  }
-  ~ScopedTextureUnit()
-  {
-    if (this->Unit >= 0)
-    {
-      glBindTexture(GL_TEXTURE_2D, 0);
-      this->Window->GetTextureUnitManager()->Free(this->Unit);
-      this->Window->GetState()->vtkglActiveTexture(GL_TEXTURE0);
-    }
-  }
-  ScopedTextureUnit(const ScopedTextureUnit&) = delete;
-  ScopedTextureUnit& operator=(const ScopedTextureUnit&) = delete;
-  vtkOpenGLRenderWindow* Window;
-  int Unit;
-};
 }
 
 struct vtkSlicemapGPUVoxelizer::Internals
@@ -725,5 +700,18 @@ const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
 const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
 {
   static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, false));
+  return source.c_str();
+}
+
+const char* vtkSlicemapGPUVoxelizer::GetRangesFragmentShaderSource()
+{
+  static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, true));
+  return source.c_str();
+}
+
+const char* vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
+{
+  static const std::string source =
+    ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, true, false) + "#define FAR_NEGATED 1\n");
   return source.c_str();
 }

@@ -166,6 +166,18 @@ public:
   static const char* GetFragmentShaderSource();
   ///@}
 
+  ///@{
+  /**
+   * The fragment shaders of the adaptive grid for callers that keep it on
+   * the GPU (the render passes): the depth range pass (writes (depth,
+   * -depth) to output 0, to be blended with GL_MIN into each column's
+   * (near, -far)), and the adaptive voxelization that reads that target as
+   * it is (`columnRanges`, a sampler2D of (near, -far); `totalSlices`).
+   */
+  static const char* GetRangesFragmentShaderSource();
+  static const char* GetFittedFragmentShaderSource();
+  ///@}
+
 #ifndef __VTK_WRAP__
   /**
    * The lock held by all Slicemap GL work in this process (recursive). Hold it

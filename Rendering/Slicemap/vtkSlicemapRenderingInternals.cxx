@@ -12,6 +12,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderPass.h"
 #include "vtkShaderProgram.h"
+#include "vtkTextureUnitManager.h"
 #include "vtkSlicemapBakeVS.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #if __has_include("vtk_glad.h")
@@ -488,9 +489,66 @@ std::string CheckBakeLimits(const TargetLimits& limits, int width, int height, i
 }
 }
 
+ScopedTextureUnit::ScopedTextureUnit(vtkOpenGLRenderWindow* window)
+  : Window(window)
+  , Unit(window ? window->GetTextureUnitManager()->Allocate() : -1)
+{
+}
+
+ScopedTextureUnit::~ScopedTextureUnit()
+{
+  if (this->Unit >= 0)
+  {
+    glBindTexture(GL_TEXTURE_2D, 0);
+    this->Window->GetTextureUnitManager()->Free(this->Unit);
+    this->Window->GetState()->vtkglActiveTexture(GL_TEXTURE0);
+  }
+}
+
+unsigned int CreateRangeTexture(int width, int height)
+{
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, width, height, 0, GL_RG, GL_FLOAT, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
+bool BakeRanges(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry,
+  const double worldToColumn[16], int width, int height, unsigned int ranges, std::string& error)
+{
+  static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
+  vtkShaderProgram* program = ReadyProgram(win, vertex,
+    vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
+    vtkSlicemapGPUVoxelizer::GetRangesFragmentShaderSource(),
+    "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl (RANGES)",
+    error);
+  if (!program || !geometry.VAO)
+  {
+    error = program ? "no geometry to bake" : error;
+    return false;
+  }
+  RenderTarget target(win, geometry.FBO, Combine::Min);
+  BindPositions(geometry, program);
+  const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
+  program->SetUniform2f("tileSize", tileSize);
+  SetWorldToColumn(program, geometry, worldToColumn);
+  if (!target.Attach(&ranges, 1, error))
+  {
+    return false;
+  }
+  const float none[4] = { 3.0e38f, 3.0e38f, 0.0f, 0.0f };
+  target.Clear(none);
+  target.DrawTriangles(width, height, 0, geometry.NumberOfTriangles * 3);
+  return RenderTarget::CheckError("computing the columns' depth ranges", error);
+}
+
 bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
-  std::string& error)
+  std::string& error, unsigned int ranges)
 {
   const TargetLimits limits = QueryTargetLimits();
   error = CheckBakeLimits(limits, width, height, slices);
@@ -506,13 +564,27 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
   vtkShaderProgram* bake = ReadyProgram(win, vertex,
     vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
-    vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
+    ranges ? vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
+           : vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
     "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl", error);
   if (!bake)
   {
     return false;
   }
   RenderTarget target(win, geometry.FBO, solid ? Combine::Xor : Combine::Or);
+  ScopedTextureUnit rangeUnit(ranges ? win : nullptr); // the fitted grid's columns
+  if (ranges)
+  {
+    if (rangeUnit.Unit < 0)
+    {
+      error = "no texture unit is free for the columns' depth ranges";
+      return false;
+    }
+    win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
+    glBindTexture(GL_TEXTURE_2D, ranges);
+    bake->SetUniformi("columnRanges", rangeUnit.Unit);
+    bake->SetUniformf("totalSlices", static_cast<float>(slices));
+  }
   BindPositions(geometry, bake);
   const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
   bake->SetUniform2f("tileSize", tileSize);

@@ -119,18 +119,49 @@ vtkPolyData* CasterInput(vtkActor* actor);
 unsigned int CreateSlicemapTexture(int width, int height, int slices);
 
 /**
+ * A texture unit of the window's, held for a scope while a pass reads a 2D
+ * texture (the columns' depth ranges) from it; none (Unit -1) without a
+ * window. The destructor unbinds GL_TEXTURE_2D from the active unit (the
+ * caller leaves this one active) and frees the unit.
+ */
+struct ScopedTextureUnit
+{
+  explicit ScopedTextureUnit(vtkOpenGLRenderWindow* window);
+  ~ScopedTextureUnit();
+  ScopedTextureUnit(const ScopedTextureUnit&) = delete;
+  ScopedTextureUnit& operator=(const ScopedTextureUnit&) = delete;
+  vtkOpenGLRenderWindow* Window;
+  int Unit;
+};
+
+/// A GL_TEXTURE_2D of GL_RG32F, width x height: each column's (near, -far).
+unsigned int CreateRangeTexture(int width, int height);
+
+/**
  * Voxelize the geometry's groups into their textures (textures[g] for
  * geometry.Groups[g]): world to column space by the projective row-major
  * `worldToColumn` (x, y columns in [0, width) x [0, height), z slices in
  * [0, slices)); surface (OR) or solid (XOR) as the GPU core does, 1024
- * slices a pass as the core takes them. Not tiled: the passes sample each map
- * as one texture, so width and height are bounded by GL_MAX_TEXTURE_SIZE and
- * GL_MAX_VIEWPORT_DIMS, the slices by 128 GL_MAX_ARRAY_TEXTURE_LAYERS.
- * Returns false with `error` set (naming the limit) when GL cannot.
+ * slices a pass as the core takes them. With `ranges` (a texture of
+ * BakeRanges()), each column's slices spread between its own near and far
+ * crossing instead (the core's adaptive grid). Not tiled: the passes sample
+ * each map as one texture, so width and height are bounded by
+ * GL_MAX_TEXTURE_SIZE and GL_MAX_VIEWPORT_DIMS, the slices by 128
+ * GL_MAX_ARRAY_TEXTURE_LAYERS. Returns false with `error` set (naming the
+ * limit) when GL cannot.
  */
 bool Bake(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
-  std::string& error);
+  std::string& error, unsigned int ranges = 0);
+
+/**
+ * The core's depth range pass on the GPU: each column's nearest and farthest
+ * crossing of all the geometry's triangles, in slice coordinates of
+ * `worldToColumn`, as (near, -far) into `ranges` (CreateRangeTexture);
+ * (3e38, 3e38) where nothing crosses. False with `error` when GL fails.
+ */
+bool BakeRanges(vtkOpenGLRenderWindow* window, GeometryBuffer& geometry,
+  const double worldToColumn[16], int width, int height, unsigned int ranges, std::string& error);
 
 /// Row-major double to GL's column-major float.
 void ToGL(const double m[16], float out[16]);

@@ -75,6 +75,10 @@ bool Normalize(double v[3])
 }
 
 /// One shadowing light's slicemaps.
+struct LightMap;
+void DeleteTextures(LightMap& map);
+
+/// One shadowing light's slicemaps.
 struct LightMap
 {
   vtkSmartPointer<vtkLight> Light;
@@ -87,7 +91,24 @@ struct LightMap
   double Direction[3] = { 0, 0, 1 }; // unit, from the light
   std::vector<GLuint> Textures; // one 2D array a group
   std::vector<int> Units;
+  GLuint Ranges = 0;  // AdaptiveSlices: each column's (near, -far)
+  int RangeUnit = -1;
 };
+
+/// Delete the map's textures (context current).
+void DeleteTextures(LightMap& map)
+{
+  if (!map.Textures.empty())
+  {
+    glDeleteTextures(static_cast<GLsizei>(map.Textures.size()), map.Textures.data());
+  }
+  map.Textures.clear();
+  if (map.Ranges)
+  {
+    glDeleteTextures(1, &map.Ranges);
+  }
+  map.Ranges = 0;
+}
 
 // ---- casters --------------------------------------------------------------
 
@@ -467,11 +488,7 @@ void vtkSlicemapTransmittancePass::Internals::ReleaseTextures()
 {
   for (auto& light : this->Lights)
   {
-    if (!light.Textures.empty())
-    {
-      glDeleteTextures(static_cast<GLsizei>(light.Textures.size()), light.Textures.data());
-    }
-    light.Textures.clear();
+    DeleteTextures(light);
   }
 }
 
@@ -582,14 +599,11 @@ void vtkSlicemapTransmittancePass::Internals::KeepTextures(std::vector<LightMap>
   for (size_t j = 0; j < lights.size() && j < this->Lights.size(); ++j)
   {
     lights[j].Textures.swap(this->Lights[j].Textures);
+    std::swap(lights[j].Ranges, this->Lights[j].Ranges);
   }
   for (size_t j = lights.size(); j < this->Lights.size(); ++j)
   {
-    if (!this->Lights[j].Textures.empty())
-    {
-      glDeleteTextures(
-        static_cast<GLsizei>(this->Lights[j].Textures.size()), this->Lights[j].Textures.data());
-    }
+    DeleteTextures(this->Lights[j]);
   }
   this->Lights.swap(lights);
 }
@@ -617,13 +631,21 @@ void vtkSlicemapTransmittancePass::Internals::BakeLights(
       map.Textures.push_back(
         CreateSlicemapTexture(self.Resolution, self.Resolution, self.NumberOfSlices));
     }
+    if (self.AdaptiveSlices && !map.Ranges)
+    {
+      map.Ranges = CreateRangeTexture(self.Resolution, self.Resolution);
+    }
   }
   for (auto& map : this->Lights)
   {
     std::string error;
     this->Geometry.FaceRibbons(map.Position, map.Direction, map.Perspective);
-    if (!Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
-          self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error))
+    const GLuint ranges = self.AdaptiveSlices ? map.Ranges : 0;
+    if ((ranges &&
+          !BakeRanges(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
+            ranges, error)) ||
+      !Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
+        self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error, ranges))
     {
       vtkErrorWithObjectMacro(
         this->Self, "Cannot build the transmittance slicemaps: " << error << ".");
@@ -647,7 +669,7 @@ std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j)
       << "uniform float smInvNear" << n << ";\n"
       << "uniform float smInvStep" << n << ";\n"
       << "uniform vec3 smLightPositionVC" << n << ";\n";
-  std::string maps; // smTransmittance's 4 maps: the groups', then map 0 again
+  std::string maps; // smTransmittance's 4 maps: the groups', then map 0 again; ranges
   for (size_t g = 0; g < static_cast<size_t>(MaximumNumberOfOpacityGroups); ++g)
   {
     if (g < groups)
@@ -655,6 +677,11 @@ std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j)
       dec << "uniform usampler2DArray smMap" << n << "_" << g << ";\n";
     }
     maps += ", smMap" + n + "_" + std::to_string(g < groups ? g : 0);
+  }
+  if (this->Self->AdaptiveSlices)
+  {
+    dec << "uniform sampler2D smRanges" << n << ";\n";
+    maps += ", smRanges" + n;
   }
   dec << "float smLight" << n << "(vec4 vc)\n{\n"
       << "  return smTransmittance(vc, smLightMap(smTransform" << n << ", "
@@ -672,7 +699,7 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
   const Pass& self = *this->Self;
   std::ostringstream key;
   key << self.AttenuationMode << " " << self.FilterRadius << " " << this->Geometry.Groups.size()
-      << " |";
+      << " " << self.AdaptiveSlices << " |";
   for (int j : this->ShadowOfLight)
   {
     key << " " << j << (j >= 0 && this->Lights[j].Perspective ? "p" : "");
@@ -692,7 +719,8 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
   std::ostringstream defines;
   defines << "#define SM_FILTER_RADIUS " << self.FilterRadius << "\n"
           << "#define SM_OPACITY_GROUPS " << this->Geometry.Groups.size() << "\n"
-          << "#define SM_EXTINCTION " << (self.AttenuationMode == EXTINCTION ? 1 : 0) << "\n";
+          << "#define SM_EXTINCTION " << (self.AttenuationMode == EXTINCTION ? 1 : 0) << "\n"
+          << "#define SM_ADAPTIVE " << (self.AdaptiveSlices ? 1 : 0) << "\n";
   // no #line: the snippets go into the middle of VTK's shaders
   std::string dec = vtkSlicemapTransmittanceDec;
   vtkShaderProgram::Substitute(
@@ -757,6 +785,12 @@ void vtkSlicemapTransmittancePass::Internals::BindSlicemaps(vtkOpenGLRenderWindo
       glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
       map.Units.push_back(unit);
     }
+    map.RangeUnit = this->Self->AdaptiveSlices ? units->Allocate() : -1;
+    if (map.RangeUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + map.RangeUnit);
+      glBindTexture(GL_TEXTURE_2D, map.Ranges);
+    }
   }
 }
 
@@ -773,6 +807,13 @@ void vtkSlicemapTransmittancePass::Internals::UnbindSlicemaps(vtkOpenGLRenderWin
       units->Free(unit);
     }
     map.Units.clear();
+    if (map.RangeUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + map.RangeUnit);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      units->Free(map.RangeUnit);
+    }
+    map.RangeUnit = -1;
   }
 }
 
@@ -972,6 +1013,10 @@ bool vtkSlicemapTransmittancePass::SetShaderParameters(
       program->SetUniformi(
         ("smMap" + n + "_" + std::to_string(g)).c_str(), in.Lights[j].Units[g]);
     }
+    if (in.Lights[j].RangeUnit >= 0)
+    {
+      program->SetUniformi(("smRanges" + n).c_str(), in.Lights[j].RangeUnit);
+    }
   }
   return true;
 }
@@ -1056,9 +1101,24 @@ bool vtkSlicemapTransmittancePass::Internals::CountBlockers(vtkOpenGLRenderWindo
     return false;
   }
   program->SetUniformi("map", unit);
+  // the ranges on a unit of their own, even unfitted (samplers of two types
+  // must not share one)
+  ScopedTextureUnit rangeUnit(win);
+  if (rangeUnit.Unit < 0)
+  {
+    error = "no texture unit is free for the columns' depth ranges";
+    units->Free(unit);
+    glBindVertexArray(0);
+    return false;
+  }
+  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
+  glBindTexture(GL_TEXTURE_2D, this->Self->AdaptiveSlices ? map.Ranges : 0);
+  program->SetUniformi("ranges", rangeUnit.Unit);
+  program->SetUniformi("fitted", this->Self->AdaptiveSlices && map.Ranges ? 1 : 0);
   total.assign(static_cast<size_t>(n), 0);
   const bool ok = this->DrawQueries(win, map, unit, width, height, total, error);
   units->Free(unit);
+  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
   return ok;
 }
 
@@ -1180,6 +1240,7 @@ void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtinctionCoefficient: " << this->ExtinctionCoefficient << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
   os << indent << "LineWidth: " << this->LineWidth << "\n";
+  os << indent << "AdaptiveSlices: " << this->AdaptiveSlices << "\n";
   os << indent << "FilterRadius: " << this->FilterRadius << "\n";
   os << indent << "SynchronizeTimings: " << this->SynchronizeTimings << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";

@@ -153,10 +153,28 @@ public:
   ///@{
   /**
    * Slices before its own that a fragment ignores, so that a surface does
-   * not shadow itself (default 1.5).
+   * not shadow itself (default 1.5), in slices of the casters' whole depth
+   * range (with AdaptiveSlices too).
    */
   vtkSetClampMacro(Bias, double, 0.0, 1024.0);
   vtkGetMacro(Bias, double);
+  ///@}
+
+  ///@{
+  /**
+   * Per-texel slice fitting (default off): each column of a light's map
+   * spreads its NumberOfSlices slices between its own nearest and farthest
+   * caster crossing (the GPU core's near/far range pass, as
+   * vtkSlicemapGPUVoxelizer's adaptive grid, kept on the GPU: one more
+   * Resolution^2 RG32F texture and range pass a light) instead of the
+   * casters' whole depth range, so that close blockers fall in separate
+   * slices. Bias stays in slices of the whole range (the same distance to the
+   * fragment either way). docs/benchmark-shadows.md measures its accuracy
+   * and cost.
+   */
+  vtkSetMacro(AdaptiveSlices, bool);
+  vtkGetMacro(AdaptiveSlices, bool);
+  vtkBooleanMacro(AdaptiveSlices, bool);
   ///@}
 
   ///@{
@@ -260,6 +278,7 @@ protected:
   double ExtinctionCoefficient = 1.0;
   double Bias = 1.5;
   double LineWidth = 0.0;
+  bool AdaptiveSlices = false;
   int FilterRadius = 1;
   bool SynchronizeTimings = false;
   double UploadSeconds = 0;

@@ -8,6 +8,23 @@ uint smPopCount(uint x)
   x = (x + (x >> 4u)) & 0x0F0F0F0Fu;
   return (x * 0x01010101u) >> 24u;
 }
+// The slice before which a point at slice coordinate z counts the blockers
+// of its column, 'bias' slices of the map before it: floor(z - bias), in the
+// map's slices [0, slices].
+int smSliceBefore(float z, float bias, int slices)
+{
+  return int(clamp(floor(z - bias), 0.0, float(slices)));
+}
+// The same in a fitted column, whose slices spread between its nearest and
+// farthest crossing: 'range' is the range pass's (near, -far), in the map's
+// slice coordinates (a column with one crossing: all or none; none crosses:
+// (3e38, 3e38)).
+int smFittedSliceBefore(vec2 range, float z, float bias, int slices)
+{
+  float near = range.x, far = -range.y, t = z - bias;
+  if (!(far > near)) return t > near ? slices : 0;
+  return int(clamp(floor((t - near) / (far - near) * float(slices)), 0.0, float(slices)));
+}
 // set bits of the column 'col' in slices [0, slice)
 uint smCount(usampler2DArray map, ivec2 col, int slice)
 {

@@ -9,7 +9,10 @@
 // - SM_OPACITY_GROUPS: slicemaps a light, one an opacity group (1 to 4);
 // - SM_EXTINCTION 1: Beer-Lambert along the length inside the casters (one
 //   solid slicemap a light); 0: each blocker of group g lets 1 - smAlpha<g>
-//   through.
+//   through;
+// - SM_ADAPTIVE 1: each column's slices are fitted between its nearest and
+//   farthest crossing, read from the light's range texture (the functions
+//   below take it as one more argument, 'ranges').
 // After this file the pass declares, for each shadowing light j, its
 // uniforms smTransform<j>, ..., smMap<j>_<g> and smLight<j>(vc), which calls
 // smTransmittance() with them.
@@ -28,6 +31,14 @@ uniform float smAlpha2;
 #endif
 #if SM_OPACITY_GROUPS > 3
 uniform float smAlpha3;
+#endif
+
+#if SM_ADAPTIVE
+#define SM_RANGES_PARAM , sampler2D ranges
+#define SM_RANGES_ARG , ranges
+#else
+#define SM_RANGES_PARAM
+#define SM_RANGES_ARG
 #endif
 
 float smAttenuate(float alpha, uint n)
@@ -49,25 +60,37 @@ struct smLightMap
   vec3 positionVC;
 };
 
-// The transmittance of the light's column 'col' before slice 'slice' for the
-// fragment at vc (w: its column-space w); maps 1 to 3 are read only when
-// there are that many opacity groups (the pass repeats map0 otherwise).
-float smColumn(ivec2 col, int slice, vec4 vc, float w, smLightMap light,
-  usampler2DArray map0, usampler2DArray map1, usampler2DArray map2, usampler2DArray map3)
+// The transmittance of the light's column 'col' before the slice of the
+// fragment at vc (z: its slice coordinate, w: its column-space w); maps 1 to
+// 3 are read only when there are that many opacity groups (the pass repeats
+// map0 otherwise).
+float smColumn(ivec2 col, float z, vec4 vc, float w, smLightMap light,
+  usampler2DArray map0, usampler2DArray map1, usampler2DArray map2, usampler2DArray map3
+  SM_RANGES_PARAM)
 {
   float t = 1.0;
   if (all(greaterThanEqual(col, ivec2(0))) && all(lessThan(col, ivec2(smResolution))))
   {
+#if SM_ADAPTIVE
+    // the column's slice k: the map's slice coordinates near + k * scale
+    vec2 range = texelFetch(ranges, col, 0).xy;
+    int slice = smFittedSliceBefore(range, z, smBias, smSlices);
+    float near = range.x;
+    float scale = -range.y > near ? (-range.y - near) / float(smSlices) : 0.0;
+#else
+    int slice = smSliceBefore(z, smBias, smSlices);
+    float near = 0.0, scale = 1.0;
+#endif
 #if SM_EXTINCTION
     if (light.perspective)
     {
-      float len = smFilledDepth(map0, col, slice, light.invNear, light.invStep) *
-        length(vc.xyz - light.positionVC) / w;
+      float len = smFilledDepth(map0, col, slice, light.invNear - near * light.invStep,
+        light.invStep * scale) * length(vc.xyz - light.positionVC) / w;
       t = exp(-smSigma * len);
     }
     else
     {
-      t = exp(-smSigma * float(smCount(map0, col, slice)) * light.sliceLength);
+      t = exp(-smSigma * float(smCount(map0, col, slice)) * light.sliceLength * scale);
     }
 #else
     t *= smAttenuate(smAlpha0, smCount(map0, col, slice));
@@ -98,12 +121,12 @@ float smColumn(ivec2 col, int slice, vec4 vc, float w, smLightMap light,
 // The light's transmittance at the fragment vc (view coordinates), filtered
 // over SM_FILTER_WIDTH^2 columns.
 float smTransmittance(vec4 vc, smLightMap light,
-  usampler2DArray map0, usampler2DArray map1, usampler2DArray map2, usampler2DArray map3)
+  usampler2DArray map0, usampler2DArray map1, usampler2DArray map2, usampler2DArray map3
+  SM_RANGES_PARAM)
 {
   vec4 h = light.transform * vc;
   if (h.w <= 0.0) return 1.0;
   vec3 c = h.xyz / h.w;
-  int slice = int(clamp(floor(c.z - smBias), 0.0, float(smSlices)));
 #if SM_FILTER_RADIUS == 0
   ivec2 base = ivec2(floor(c.xy));
 #else
@@ -125,7 +148,7 @@ float smTransmittance(vec4 vc, smLightMap light,
     float wy = dy == SM_FILTER_FIRST ? 1.0 - fr.y : (dy == SM_FILTER_LAST ? fr.y : 1.0);
     float weight = wx * wy;
 #endif
-    sum += weight * smColumn(col, slice, vc, h.w, light, map0, map1, map2, map3);
+    sum += weight * smColumn(col, c.z, vc, h.w, light, map0, map1, map2, map3 SM_RANGES_ARG);
   }
   return sum / float(SM_FILTER_WIDTH * SM_FILTER_WIDTH);
 }

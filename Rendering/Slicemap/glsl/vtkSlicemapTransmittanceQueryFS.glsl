@@ -10,6 +10,8 @@ uniform usampler2DArray map;
 uniform int smSlices;
 uniform int smResolution;
 uniform float smBias;
+uniform int fitted;        // 1: the map's columns are fitted to their ranges
+uniform sampler2D ranges;  // then each column's (near, -far)
 out vec4 result;
 void main()
 {
@@ -19,6 +21,8 @@ void main()
     result = vec4(-1.0, -1.0, -1.0, -1.0);
     return;
   }
-  int slice = int(clamp(floor(column.z - smBias), 0.0, float(smSlices)));
+  int slice = fitted != 0
+    ? smFittedSliceBefore(texelFetch(ranges, col, 0).xy, column.z, smBias, smSlices)
+    : smSliceBefore(column.z, smBias, smSlices);
   result = vec4(float(smCount(map, col, slice)), float(col.x), float(col.y), float(slice));
 }

@@ -13,7 +13,8 @@
 //   that neighbours agree bit for bit, points on an edge moved symbolically
 //   by (e, e^2); the depth is the triangle's plane at the pixel center.
 //   ADAPTIVE: each column's slices spread between its own near and far
-//   depth, read from the columnRanges texture. RANGES: no masks; writes
+//   depth, read from the columnRanges texture ((near, -far) with
+//   FAR_NEGATED defined: the RANGES target as it is). RANGES: no masks; writes
 //   (depth, -depth), blended with GL_MIN into each column's depth range.
 //   NONZERO (solid, fill rule nonzero): no masks; each fragment appends its
 //   signed crossing (pixel, first slice whose center lies beyond it, the
@@ -211,6 +212,9 @@ void main()
   // slice k of this column covers near + [k, k + 1) * (far - near) / totalSlices;
   // every crossing lies in [near, far], the far one in the last slice
   vec2 r = texelFetch(columnRanges, ivec2(gl_FragCoord.xy), 0).xy;
+#ifdef FAR_NEGATED
+  r.y = -r.y; // the range pass's own target, (near, -far), read on the GPU
+#endif
   float len = r.y - r.x;
   float g = len > 0.0 ? (depth - r.x) / len * totalSlices : 0.0;
   float f = ((solid != 0) ? floor(g + 0.5) : clamp(floor(g), 0.0, totalSlices - 1.0)) - sliceShift;

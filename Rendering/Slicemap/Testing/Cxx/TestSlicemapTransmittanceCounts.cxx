@@ -13,8 +13,11 @@
 // centers an odd number of exact crossings precede, on the (closed) bunny.
 // Then hair (polylines, cast as ribbons of the pass's LineWidth facing each
 // light) on a sphere, with 1100 slices (two of the core's passes), against
-// the same ribbons built here. Every other sample must agree exactly, and
-// ties must be rare.
+// the same ribbons built here. And with per-texel slice fitting
+// (AdaptiveSlices, surface): against the distinct slices of each column's own
+// grid between its nearest and farthest exact crossing (ties: within 1/100 of
+// those slices, widened by the GPU's float range). Every other sample must
+// agree exactly, and ties must be rare.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
@@ -44,6 +47,7 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -151,6 +155,78 @@ int FilledSlicesBefore(const std::vector<double>& crossings, double k)
   return filled;
 }
 
+// A fitted column (AdaptiveSlices): its slice coordinates s mapped to the
+// column's own slices between its nearest and farthest crossing, as the
+// range pass and the adaptive bake place them.
+struct FittedColumn
+{
+  double Near = 0, Length = 0;
+  int Slices = 0;
+  explicit FittedColumn(const std::vector<double>& crossings, int ns)
+    : Slices(ns)
+  {
+    if (!crossings.empty())
+    {
+      Near = *std::min_element(crossings.begin(), crossings.end());
+      Length = *std::max_element(crossings.begin(), crossings.end()) - Near;
+    }
+  }
+  double Local(double s) const { return Length > 0 ? (s - Near) / Length * Slices : 0.0; }
+  // the slice of a crossing, [0, ns)
+  long SliceOf(double s) const
+  {
+    return static_cast<long>(std::min<double>(Slices - 1, std::max(0.0, std::floor(Local(s)))));
+  }
+  // the slice before which a point at s counts, 'bias' slices of the whole map before it
+  double Before(double s, double bias) const
+  {
+    const double t = s - bias;
+    if (!(Length > 0))
+    {
+      return t > Near ? Slices : 0;
+    }
+    return std::min<double>(Slices, std::max(0.0, std::floor(Local(t))));
+  }
+};
+
+// What a fitted surface slicemap holds before the slice of a point at s.
+int FittedSlicesBefore(const std::vector<double>& crossings, double s, double bias, int ns)
+{
+  if (crossings.empty())
+  {
+    return 0;
+  }
+  const FittedColumn column(crossings, ns);
+  const double k = column.Before(s, bias);
+  std::set<long> slices;
+  for (double c : crossings)
+  {
+    if (column.SliceOf(c) < k)
+    {
+      slices.insert(column.SliceOf(c));
+    }
+  }
+  return static_cast<int>(slices.size());
+}
+
+// Within 1/100 slice of a slice face in a fitted column (its slices are
+// shorter: the GPU's float near and far, good to about 1e-4 of the map's
+// slices, move the faces by up to 1e-4 ns / length of its own).
+bool FittedTie(const std::vector<double>& crossings, double s, double bias, int ns)
+{
+  const FittedColumn column(crossings, ns);
+  const double tolerance = 0.01 + (column.Length > 0 ? 1e-4 * ns / column.Length : 0.0);
+  bool tie = false;
+  for (double x : crossings)
+  {
+    const double u = column.Local(x);
+    tie = tie || (std::abs(u - std::round(u)) < tolerance && u > 0.5 && u < ns - 0.5);
+  }
+  const double t = column.Local(s - bias);
+  return tie || std::abs(t - std::round(t)) < tolerance ||
+    (!(column.Length > 0) && std::abs(s - bias - column.Near) < 0.01);
+}
+
 bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int index,
   vtkCellLocator* locator, vtkPolyData* mesh, const std::string& name, int samples,
   unsigned int seed)
@@ -198,8 +274,11 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     const double k = std::min<double>(ns, std::max(0.0, std::floor(cs[i] - bias)));
     const auto crossings = Crossings(locator, mesh, toColumn, inverse, cu[i], cv[i], ns);
     const bool solid = pass->GetAttenuationMode() == vtkSlicemapTransmittancePass::EXTINCTION;
-    auto expected = [solid, k](const std::vector<double>& c) {
-      return solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k);
+    const bool fitted = pass->GetAdaptiveSlices();
+    const double z = cs[i];
+    auto expected = [solid, fitted, k, z, bias, ns](const std::vector<double>& c) {
+      return fitted ? FittedSlicesBefore(c, z, bias, ns)
+                    : (solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k));
     };
     const int exact = expected(crossings);
     const int gpu = counts->GetValue(i);
@@ -212,11 +291,11 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     }
     // a tie: a crossing within 1/100 slice of a slice face (surface) or
     // center (solid), or a count that changes when the column moves by 1/100
-    bool tie = false;
+    bool tie = fitted && FittedTie(crossings, z, bias, ns);
     for (double s : crossings)
     {
       const double f = solid ? s - 0.5 : s;
-      tie = tie || std::abs(f - std::round(f)) < 0.01;
+      tie = tie || (!fitted && std::abs(f - std::round(f)) < 0.01);
     }
     const double d = 0.01;
     const double moves[4][2] = { { d, 0 }, { -d, 0 }, { 0, d }, { 0, -d } };
@@ -496,6 +575,16 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
   locator->BuildLocator();
   bool ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional", 3000, 7);
   ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot", 3000, 11) && ok;
+
+  // per-texel slice fitting: each column's slices between its own nearest
+  // and farthest crossing (the range pass on the GPU)
+  pass->AdaptiveSlicesOn();
+  window->Render();
+  ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional, fitted", 3000,
+         23) && ok;
+  ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot, fitted", 3000, 29) &&
+    ok;
+  pass->AdaptiveSlicesOff();
 
   // extinction mode: a solid (XOR) slicemap of closed casters, the shader
   // counting filled slices; the bunny alone (the lion and the ground are open)
