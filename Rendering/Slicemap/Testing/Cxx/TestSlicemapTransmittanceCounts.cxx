@@ -227,6 +227,58 @@ bool FittedTie(const std::vector<double>& crossings, double s, double bias, int 
     (!(column.Length > 0) && std::abs(s - bias - column.Near) < 0.01);
 }
 
+// `samples` column-space points (cu, cv, cs) in the middle half of a map of
+// res^2 columns (where the casters are), on column centers, their slice
+// coordinates a quarter slice or more from the integers; `points` in world.
+void SamplePoints(vtkMatrix4x4* inverse, int res, int ns, int samples, unsigned int seed,
+  vtkPoints* points, std::vector<double>& cu, std::vector<double>& cv, std::vector<double>& cs)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&random]() {
+    random->Next();
+    return random->GetValue();
+  };
+  for (int i = 0; i < samples; ++i)
+  {
+    cu.push_back(std::floor(res * (0.25 + 0.5 * next())) + 0.5);
+    cv.push_back(std::floor(res * (0.25 + 0.5 * next())) + 0.5);
+    cs.push_back(std::floor(ns * next()) + 0.25 + 0.5 * next());
+    double p[3];
+    ColumnToWorld(inverse, cu.back(), cv.back(), cs.back(), p);
+    points->InsertNextPoint(p);
+  }
+}
+
+// The count the slicemap should hold before a point at slice coordinate z
+// of a column with these crossings: surface, solid or fitted.
+int ExpectedCount(
+  const std::vector<double>& c, bool solid, bool fitted, double z, double bias, int ns)
+{
+  const double k = std::min<double>(ns, std::max(0.0, std::floor(z - bias)));
+  return fitted ? FittedSlicesBefore(c, z, bias, ns)
+                : (solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k));
+}
+
+// A crossing within 1/100 slice of a slice face (surface) or center (solid).
+bool CrossingTie(
+  const std::vector<double>& crossings, bool solid, bool fitted, double z, double bias, int ns)
+{
+  if (fitted)
+  {
+    return FittedTie(crossings, z, bias, ns);
+  }
+  for (double s : crossings)
+  {
+    const double f = solid ? s - 0.5 : s;
+    if (std::abs(f - std::round(f)) < 0.01)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int index,
   vtkCellLocator* locator, vtkPolyData* mesh, const std::string& name, int samples,
   unsigned int seed)
@@ -238,30 +290,11 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     return false;
   }
   vtkMatrix4x4::Invert(toColumn, inverse);
-  const int res = pass->GetResolution(), ns = pass->GetNumberOfSlices();
+  const int ns = pass->GetNumberOfSlices();
   const double bias = pass->GetBias();
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(seed);
-  auto next = [&random]() {
-    random->Next();
-    return random->GetValue();
-  };
   vtkNew<vtkPoints> points;
   std::vector<double> cu, cv, cs;
-  for (int i = 0; i < samples; ++i)
-  {
-    // the middle half of the map, where the casters are; slice coordinates
-    // a quarter slice or more from the integers
-    const double u = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
-    const double v = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
-    const double s = std::floor(ns * next()) + 0.25 + 0.5 * next();
-    double p[3];
-    ColumnToWorld(inverse, u, v, s, p);
-    points->InsertNextPoint(p);
-    cu.push_back(u);
-    cv.push_back(v);
-    cs.push_back(s);
-  }
+  SamplePoints(inverse, pass->GetResolution(), ns, samples, seed, points, cu, cv, cs);
   vtkNew<vtkIntArray> counts;
   if (!pass->ComputeBlockerCounts(window, index, points, counts))
   {
@@ -271,14 +304,12 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
   int agree = 0, ties = 0, wrong = 0, blocked = 0, maxCount = 0;
   for (int i = 0; i < samples; ++i)
   {
-    const double k = std::min<double>(ns, std::max(0.0, std::floor(cs[i] - bias)));
     const auto crossings = Crossings(locator, mesh, toColumn, inverse, cu[i], cv[i], ns);
     const bool solid = pass->GetAttenuationMode() == vtkSlicemapTransmittancePass::EXTINCTION;
     const bool fitted = pass->GetAdaptiveSlices();
     const double z = cs[i];
-    auto expected = [solid, fitted, k, z, bias, ns](const std::vector<double>& c) {
-      return fitted ? FittedSlicesBefore(c, z, bias, ns)
-                    : (solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k));
+    auto expected = [solid, fitted, z, bias, ns](const std::vector<double>& c) {
+      return ExpectedCount(c, solid, fitted, z, bias, ns);
     };
     const int exact = expected(crossings);
     const int gpu = counts->GetValue(i);
@@ -289,14 +320,9 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
       ++agree;
       continue;
     }
-    // a tie: a crossing within 1/100 slice of a slice face (surface) or
-    // center (solid), or a count that changes when the column moves by 1/100
-    bool tie = fitted && FittedTie(crossings, z, bias, ns);
-    for (double s : crossings)
-    {
-      const double f = solid ? s - 0.5 : s;
-      tie = tie || (!fitted && std::abs(f - std::round(f)) < 0.01);
-    }
+    // a tie: a crossing on a slice face, or a count that changes when the
+    // column moves by 1/100
+    bool tie = CrossingTie(crossings, solid, fitted, z, bias, ns);
     const double d = 0.01;
     const double moves[4][2] = { { d, 0 }, { -d, 0 }, { 0, d }, { 0, -d } };
     for (const auto& m : moves)
@@ -329,6 +355,19 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     return false;
   }
   return true;
+}
+
+// Per-texel slice fitting: each column's slices between its own nearest and
+// farthest crossing (the range pass on the GPU), both lights.
+bool CheckFitted(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window,
+  vtkCellLocator* locator, vtkPolyData* mesh)
+{
+  pass->AdaptiveSlicesOn();
+  window->Render();
+  bool ok = CheckLight(pass, window, 0, locator, mesh, "directional, fitted", 3000, 23);
+  ok = CheckLight(pass, window, 1, locator, mesh, "spot, fitted", 3000, 29) && ok;
+  pass->AdaptiveSlicesOff();
+  return ok;
 }
 
 // Hair: `strands` polylines of `points` points each, rooted on the upper
@@ -576,15 +615,7 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
   bool ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional", 3000, 7);
   ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot", 3000, 11) && ok;
 
-  // per-texel slice fitting: each column's slices between its own nearest
-  // and farthest crossing (the range pass on the GPU)
-  pass->AdaptiveSlicesOn();
-  window->Render();
-  ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional, fitted", 3000,
-         23) && ok;
-  ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot, fitted", 3000, 29) &&
-    ok;
-  pass->AdaptiveSlicesOff();
+  ok = CheckFitted(pass, window, locator, everything->GetOutput()) && ok;
 
   // extinction mode: a solid (XOR) slicemap of closed casters, the shader
   // counting filled slices; the bunny alone (the lion and the ground are open)

@@ -83,6 +83,7 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         self.assertEqual(p.GetResolution(), 16)
         p.SetLineWidth(-1.0)
         self.assertEqual(p.GetLineWidth(), 0.0)
+        self.assertFalse(p.GetAdaptiveSlices())  # per-texel fitting is opt-in
         p.SetBlockerOpacity(3.0)
         self.assertEqual(p.GetBlockerOpacity(), 1.0)
         p.SetAttenuationModeToExtinction()
