@@ -20,12 +20,7 @@ def main():
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
     args = parser.parse_args()
     renderer, window = effects.hair_scene(tuple(args.size), args.strands, width=args.width)
-    window.Render()
-    effects.write_png(window, args.output)
-    p = effects.transmittance_pass(renderer)
-    print(f"{args.output}: {p.GetNumberOfCasterTriangles()} caster triangles, "
-          f"{p.GetNumberOfOpacityGroups()} opacity groups")
-    window.Finalize()
+    print(effects.render_shadows_png(renderer, window, args.output))
 
 
 if __name__ == "__main__":

@@ -21,12 +21,7 @@ def main():
     for build, count, path in ((effects.tree_scene, args.leaves, args.output),
                                (effects.grass_scene, args.blades, args.grass)):
         renderer, window = build(tuple(args.size), count)
-        window.Render()
-        effects.write_png(window, path)
-        p = effects.transmittance_pass(renderer)
-        print(f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
-              f"{p.GetNumberOfOpacityGroups()} opacity groups")
-        window.Finalize()
+        print(effects.render_shadows_png(renderer, window, path))
 
 
 if __name__ == "__main__":

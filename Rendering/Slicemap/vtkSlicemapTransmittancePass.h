@@ -247,7 +247,8 @@ public:
   /**
    * For each world point, the number of blockers the shading counts between
    * light `index` and the point (set bits, summed over the opacity groups,
-   * in the slices before floor(z - Bias) of the point's column), evaluated
+   * in the slices before floor(z - Bias) of the point's column, or with
+   * AdaptiveSlices before the column's own slice of z - Bias), evaluated
    * on the GPU by the same GLSL function the shading uses. Points outside the
    * map get -1. Needs a Render() with this pass first. Returns false (with
    * an error) when there is no such slicemap or GL fails.

@@ -1,5 +1,6 @@
 """Scenes for the render passes: transmittance shadows of a procedural tree of
-leaf quads, of a grass patch and of hair (lines); refraction and absorption of a glass lion.
+leaf quads, of a grass patch and of hair (lines); refraction and absorption of a
+glass bunny.
 
 All are ordinary VTK scenes (vtkRenderer, vtkActor, vtkLight); the effects
 come from ``vtkSlicemapTransmittancePass`` or ``vtkSlicemapRefractionPass``
@@ -318,6 +319,17 @@ def write_png(window, path):
     png_writer(window, path).Write()
 
 
+def render_shadows_png(renderer, window, path):
+    """Render a transmittance scene of this module into a PNG file and
+    finalize its window; returns a line about its casters."""
+    window.Render()
+    write_png(window, path)
+    p = transmittance_pass(renderer)
+    window.Finalize()
+    return (f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
+            f"{p.GetNumberOfOpacityGroups()} opacity groups")
+
+
 def checkerboard_texture(squares=12, pixels=32):
     """A vtkTexture of `squares` x `squares` colored checks (for backgrounds)."""
     from vtkmodules.vtkImagingSources import vtkImageCanvasSource2D
@@ -341,7 +353,7 @@ def checkerboard_texture(squares=12, pixels=32):
 
 
 def glass_scene(mesh_path, size=(800, 600), slices=512, absorption=(0.5, 1.5, 3.0), ior=1.33):
-    """A closed mesh (e.g. CGAL's lion.off) as a refracting, absorbing object in
+    """A closed mesh (e.g. CGAL's bunny00.off) as a refracting, absorbing object in
     front of a checkered wall: (renderer, window, glass actor), not yet rendered.
     The mesh is scaled to a height of 1; absorption is per unit of thickness."""
     from vtkmodules.vtkCommonTransforms import vtkTransform
