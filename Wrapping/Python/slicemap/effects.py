@@ -325,9 +325,10 @@ def render_shadows_png(renderer, window, path):
     window.Render()
     write_png(window, path)
     p = transmittance_pass(renderer)
-    window.Finalize()
-    return (f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
-            f"{p.GetNumberOfOpacityGroups()} opacity groups")
+    summary = (f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
+               f"{p.GetNumberOfOpacityGroups()} opacity groups")
+    window.Finalize()  # releases the pass's GL objects, its groups among them
+    return summary
 
 
 def checkerboard_texture(squares=12, pixels=32):
