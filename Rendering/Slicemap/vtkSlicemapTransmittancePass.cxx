@@ -92,6 +92,7 @@ struct LightMap
   std::vector<GLuint> Textures; // one 2D array a group
   std::vector<int> Units;
   GLuint Ranges = 0;  // AdaptiveSlices: each column's (near, -far)
+  bool Fitted = false; // baked with the ranges (the last Render()'s AdaptiveSlices)
   int RangeUnit = -1;
 };
 
@@ -641,6 +642,7 @@ void vtkSlicemapTransmittancePass::Internals::BakeLights(
     std::string error;
     this->Geometry.FaceRibbons(map.Position, map.Direction, map.Perspective);
     const GLuint ranges = self.AdaptiveSlices ? map.Ranges : 0;
+    map.Fitted = ranges != 0;
     if ((ranges &&
           !BakeRanges(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
             ranges, error)) ||
@@ -1112,9 +1114,9 @@ bool vtkSlicemapTransmittancePass::Internals::CountBlockers(vtkOpenGLRenderWindo
     return false;
   }
   win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
-  glBindTexture(GL_TEXTURE_2D, this->Self->AdaptiveSlices ? map.Ranges : 0);
+  glBindTexture(GL_TEXTURE_2D, map.Fitted ? map.Ranges : 0);
   program->SetUniformi("ranges", rangeUnit.Unit);
-  program->SetUniformi("fitted", this->Self->AdaptiveSlices && map.Ranges ? 1 : 0);
+  program->SetUniformi("fitted", map.Fitted ? 1 : 0);
   total.assign(static_cast<size_t>(n), 0);
   const bool ok = this->DrawQueries(win, map, unit, width, height, total, error);
   units->Free(unit);
