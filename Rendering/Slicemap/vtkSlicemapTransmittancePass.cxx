@@ -75,6 +75,10 @@ bool Normalize(double v[3])
 }
 
 /// One shadowing light's slicemaps.
+struct LightMap;
+void DeleteTextures(LightMap& map);
+
+/// One shadowing light's slicemaps.
 struct LightMap
 {
   vtkSmartPointer<vtkLight> Light;
@@ -84,9 +88,28 @@ struct LightMap
   double SliceLength = 0;    // orthographic: world length of one slice
   double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
   double Position[3] = { 0, 0, 0 };
+  double Direction[3] = { 0, 0, 1 }; // unit, from the light
   std::vector<GLuint> Textures; // one 2D array a group
   std::vector<int> Units;
+  GLuint Ranges = 0;  // AdaptiveSlices: each column's (near, -far)
+  bool Fitted = false; // baked with the ranges (the last Render()'s AdaptiveSlices)
+  int RangeUnit = -1;
 };
+
+/// Delete the map's textures (context current).
+void DeleteTextures(LightMap& map)
+{
+  if (!map.Textures.empty())
+  {
+    glDeleteTextures(static_cast<GLsizei>(map.Textures.size()), map.Textures.data());
+  }
+  map.Textures.clear();
+  if (map.Ranges)
+  {
+    glDeleteTextures(1, &map.Ranges);
+  }
+  map.Ranges = 0;
+}
 
 // ---- casters --------------------------------------------------------------
 
@@ -387,6 +410,7 @@ Fit FitLightMap(vtkLight* light, const double bounds[6], int res, int ns, LightM
     map.WorldToColumn[row * 4 + 3] = rows[row][3] - Dot(rows[row], frame.Eye);
   }
   std::copy(frame.Eye, frame.Eye + 3, map.Position);
+  std::copy(frame.Direction, frame.Direction + 3, map.Direction);
   return Fit::Fitted;
 }
 
@@ -430,6 +454,7 @@ struct vtkSlicemapTransmittancePass::Internals
   int QuerySize[2] = { 0, 0 };
   // shading
   std::string FragmentDeclaration, FragmentImplementation, ShaderKey;
+  std::string LightCalls; // the smT<i> lines in FragmentImplementation
   vtkTimeStamp ShaderTime;
   std::vector<int> ShadowOfLight; // a switched-on light's slicemap index, or -1
   double ViewToColumn[MaximumNumberOfShadowingLights][16];
@@ -464,11 +489,7 @@ void vtkSlicemapTransmittancePass::Internals::ReleaseTextures()
 {
   for (auto& light : this->Lights)
   {
-    if (!light.Textures.empty())
-    {
-      glDeleteTextures(static_cast<GLsizei>(light.Textures.size()), light.Textures.data());
-    }
-    light.Textures.clear();
+    DeleteTextures(light);
   }
 }
 
@@ -510,7 +531,7 @@ void vtkSlicemapTransmittancePass::Internals::UploadCasters(
   std::vector<double> groupOpacity;
   GroupByOpacity(casters, opacities, groupOf, groupOpacity);
   win->MakeCurrent();
-  this->Geometry.Update(casters, groupOf, groupOpacity);
+  this->Geometry.Update(casters, groupOf, groupOpacity, this->Self->LineWidth);
   this->Self->NumberOfCasterTriangles = this->Geometry.NumberOfTriangles;
 }
 
@@ -579,14 +600,11 @@ void vtkSlicemapTransmittancePass::Internals::KeepTextures(std::vector<LightMap>
   for (size_t j = 0; j < lights.size() && j < this->Lights.size(); ++j)
   {
     lights[j].Textures.swap(this->Lights[j].Textures);
+    std::swap(lights[j].Ranges, this->Lights[j].Ranges);
   }
   for (size_t j = lights.size(); j < this->Lights.size(); ++j)
   {
-    if (!this->Lights[j].Textures.empty())
-    {
-      glDeleteTextures(
-        static_cast<GLsizei>(this->Lights[j].Textures.size()), this->Lights[j].Textures.data());
-    }
+    DeleteTextures(this->Lights[j]);
   }
   this->Lights.swap(lights);
 }
@@ -614,12 +632,22 @@ void vtkSlicemapTransmittancePass::Internals::BakeLights(
       map.Textures.push_back(
         CreateSlicemapTexture(self.Resolution, self.Resolution, self.NumberOfSlices));
     }
+    if (self.AdaptiveSlices && !map.Ranges)
+    {
+      map.Ranges = CreateRangeTexture(self.Resolution, self.Resolution);
+    }
   }
   for (auto& map : this->Lights)
   {
     std::string error;
-    if (!Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
-          self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error))
+    this->Geometry.FaceRibbons(map.Position, map.Direction, map.Perspective);
+    const GLuint ranges = self.AdaptiveSlices ? map.Ranges : 0;
+    map.Fitted = ranges != 0;
+    if ((ranges &&
+          !BakeRanges(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
+            ranges, error)) ||
+      !Bake(win, this->Geometry, map.WorldToColumn, self.Resolution, self.Resolution,
+        self.NumberOfSlices, self.AttenuationMode == EXTINCTION, map.Textures, error, ranges))
     {
       vtkErrorWithObjectMacro(
         this->Self, "Cannot build the transmittance slicemaps: " << error << ".");
@@ -643,7 +671,7 @@ std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j)
       << "uniform float smInvNear" << n << ";\n"
       << "uniform float smInvStep" << n << ";\n"
       << "uniform vec3 smLightPositionVC" << n << ";\n";
-  std::string maps; // smTransmittance's 4 maps: the groups', then map 0 again
+  std::string maps; // smTransmittance's 4 maps: the groups', then map 0 again; ranges
   for (size_t g = 0; g < static_cast<size_t>(MaximumNumberOfOpacityGroups); ++g)
   {
     if (g < groups)
@@ -651,6 +679,11 @@ std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j)
       dec << "uniform usampler2DArray smMap" << n << "_" << g << ";\n";
     }
     maps += ", smMap" + n + "_" + std::to_string(g < groups ? g : 0);
+  }
+  if (this->Self->AdaptiveSlices)
+  {
+    dec << "uniform sampler2D smRanges" << n << ";\n";
+    maps += ", smRanges" + n;
   }
   dec << "float smLight" << n << "(vec4 vc)\n{\n"
       << "  return smTransmittance(vc, smLightMap(smTransform" << n << ", "
@@ -668,7 +701,7 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
   const Pass& self = *this->Self;
   std::ostringstream key;
   key << self.AttenuationMode << " " << self.FilterRadius << " " << this->Geometry.Groups.size()
-      << " |";
+      << " " << self.AdaptiveSlices << " |";
   for (int j : this->ShadowOfLight)
   {
     key << " " << j << (j >= 0 && this->Lights[j].Perspective ? "p" : "");
@@ -688,7 +721,8 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
   std::ostringstream defines;
   defines << "#define SM_FILTER_RADIUS " << self.FilterRadius << "\n"
           << "#define SM_OPACITY_GROUPS " << this->Geometry.Groups.size() << "\n"
-          << "#define SM_EXTINCTION " << (self.AttenuationMode == EXTINCTION ? 1 : 0) << "\n";
+          << "#define SM_EXTINCTION " << (self.AttenuationMode == EXTINCTION ? 1 : 0) << "\n"
+          << "#define SM_ADAPTIVE " << (self.AdaptiveSlices ? 1 : 0) << "\n";
   // no #line: the snippets go into the middle of VTK's shaders
   std::string dec = vtkSlicemapTransmittanceDec;
   vtkShaderProgram::Substitute(
@@ -705,8 +739,9 @@ void vtkSlicemapTransmittancePass::Internals::BuildShaderCode()
       calls << "  float smT" << i << " = smLight" << this->ShadowOfLight[i] << "(vertexVC);\n";
     }
   }
+  this->LightCalls = calls.str();
   std::string impl = vtkSlicemapTransmittanceImpl;
-  vtkShaderProgram::Substitute(impl, "//VTK::Slicemap::Impl", calls.str(), false);
+  vtkShaderProgram::Substitute(impl, "//VTK::Slicemap::Impl", this->LightCalls, false);
   this->FragmentDeclaration = dec;
   this->FragmentImplementation = impl;
 }
@@ -752,6 +787,12 @@ void vtkSlicemapTransmittancePass::Internals::BindSlicemaps(vtkOpenGLRenderWindo
       glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
       map.Units.push_back(unit);
     }
+    map.RangeUnit = this->Self->AdaptiveSlices ? units->Allocate() : -1;
+    if (map.RangeUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + map.RangeUnit);
+      glBindTexture(GL_TEXTURE_2D, map.Ranges);
+    }
   }
 }
 
@@ -768,6 +809,13 @@ void vtkSlicemapTransmittancePass::Internals::UnbindSlicemaps(vtkOpenGLRenderWin
       units->Free(unit);
     }
     map.Units.clear();
+    if (map.RangeUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + map.RangeUnit);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      units->Free(map.RangeUnit);
+    }
+    map.RangeUnit = -1;
   }
 }
 
@@ -911,6 +959,13 @@ bool vtkSlicemapTransmittancePass::PostReplaceShaderValues(
   static const char* const uses[][2] = { { "diffuse += (df * ", ");" },
     { "specular += (sf * ", ");" }, { "radiance = ", ";" } };
   const auto& shadowOf = this->Internal->ShadowOfLight;
+  if (!this->Internal->Lights.empty() && fragmentShader.find("vertexVC =") == std::string::npos)
+  {
+    // unlit (VTK lights lines and points only with normals): no light to
+    // scale, and no vertexVC for the calls
+    vtkShaderProgram::Substitute(fragmentShader, this->Internal->LightCalls, "", false);
+    return true;
+  }
   for (size_t i = 0; i < shadowOf.size() && !this->Internal->Lights.empty(); ++i)
   {
     if (shadowOf[i] < 0)
@@ -959,6 +1014,10 @@ bool vtkSlicemapTransmittancePass::SetShaderParameters(
     {
       program->SetUniformi(
         ("smMap" + n + "_" + std::to_string(g)).c_str(), in.Lights[j].Units[g]);
+    }
+    if (in.Lights[j].RangeUnit >= 0)
+    {
+      program->SetUniformi(("smRanges" + n).c_str(), in.Lights[j].RangeUnit);
     }
   }
   return true;
@@ -1044,9 +1103,24 @@ bool vtkSlicemapTransmittancePass::Internals::CountBlockers(vtkOpenGLRenderWindo
     return false;
   }
   program->SetUniformi("map", unit);
+  // the ranges on a unit of their own, even unfitted (samplers of two types
+  // must not share one)
+  ScopedTextureUnit rangeUnit(win);
+  if (rangeUnit.Unit < 0)
+  {
+    error = "no texture unit is free for the columns' depth ranges";
+    units->Free(unit);
+    glBindVertexArray(0);
+    return false;
+  }
+  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
+  glBindTexture(GL_TEXTURE_2D, map.Fitted ? map.Ranges : 0);
+  program->SetUniformi("ranges", rangeUnit.Unit);
+  program->SetUniformi("fitted", map.Fitted ? 1 : 0);
   total.assign(static_cast<size_t>(n), 0);
   const bool ok = this->DrawQueries(win, map, unit, width, height, total, error);
   units->Free(unit);
+  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
   return ok;
 }
 
@@ -1167,6 +1241,8 @@ void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlockerOpacity: " << this->BlockerOpacity << "\n";
   os << indent << "ExtinctionCoefficient: " << this->ExtinctionCoefficient << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "LineWidth: " << this->LineWidth << "\n";
+  os << indent << "AdaptiveSlices: " << this->AdaptiveSlices << "\n";
   os << indent << "FilterRadius: " << this->FilterRadius << "\n";
   os << indent << "SynchronizeTimings: " << this->SynchronizeTimings << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";
