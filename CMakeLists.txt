@@ -142,4 +142,7 @@ if (BUILD_TESTING)
   # The C++ helpers the modules' tests link (SlicemapTestHelpers).
   add_subdirectory(Testing/Cxx)
   add_subdirectory(Testing/Install)
+  if (SLICEMAP_WRAP_PYTHON)
+    add_subdirectory(Testing/Bundle)
+  endif ()
 endif ()

@@ -11,6 +11,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -58,48 +60,105 @@ void RemoveDisplayUser(EGLDisplay display)
   eglTerminate(display);
 }
 
+bool TryInitialize(EGLDisplay display)
+{
+  EGLint major = 0, minor = 0;
+  return display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE;
+}
+
+// Sort the EGL devices (EGL_EXT_device_enumeration) into hardware and software
+// ones: Mesa lists a software device (EGL_MESA_device_software) beside any GPU,
+// and a machine with NVIDIA's driver may have Mesa's vendor library too.
+void QueryDevices(std::vector<EGLDeviceEXT>& hardware, std::vector<EGLDeviceEXT>& software)
+{
+  auto queryDevices =
+    reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto queryDeviceString =
+    reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+  EGLint count = 0;
+  if (!queryDevices || queryDevices(0, nullptr, &count) != EGL_TRUE || count <= 0)
+  {
+    return;
+  }
+  std::vector<EGLDeviceEXT> devices(count);
+  if (queryDevices(count, devices.data(), &count) != EGL_TRUE)
+  {
+    return;
+  }
+  devices.resize(count);
+  for (EGLDeviceEXT device : devices)
+  {
+    const char* extensions = queryDeviceString ? queryDeviceString(device, EGL_EXTENSIONS) : nullptr;
+    if (extensions && std::strstr(extensions, "EGL_MESA_device_software"))
+    {
+      software.push_back(device);
+    }
+    else
+    {
+      hardware.push_back(device);
+    }
+  }
+}
+
+EGLDisplay OpenDevice(
+  PFNEGLGETPLATFORMDISPLAYEXTPROC getPlatformDisplay, const std::vector<EGLDeviceEXT>& devices)
+{
+  for (EGLDeviceEXT device : devices)
+  {
+    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+    if (TryInitialize(display))
+    {
+      return display;
+    }
+  }
+  return EGL_NO_DISPLAY;
+}
+
+// Hardware EGL devices first (headless NVIDIA: EGL_EXT_platform_device, no X
+// server), then Mesa's surfaceless platform, then software devices, then the
+// default display. SLICEMAP_EGL_PLATFORM (surfaceless, device or default)
+// restricts the choice to one platform, e.g. to test the device path on Mesa.
 EGLDisplay OpenDisplay(std::string& platform)
 {
   auto getPlatformDisplay =
     reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   const std::string extensions = clientExtensions ? clientExtensions : "";
-  auto tryInitialize = [](EGLDisplay display) {
-    EGLint major = 0, minor = 0;
-    return display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE;
-  };
-  if (getPlatformDisplay && extensions.find("EGL_MESA_platform_surfaceless") != std::string::npos)
+  const char* only = std::getenv("SLICEMAP_EGL_PLATFORM");
+  const std::string wanted = only ? only : "";
+  auto allowed = [&wanted](const char* name) { return wanted.empty() || wanted == name; };
+  std::vector<EGLDeviceEXT> hardware;
+  std::vector<EGLDeviceEXT> software;
+  const bool devicePlatform =
+    getPlatformDisplay && extensions.find("EGL_EXT_platform_device") != std::string::npos;
+  if (devicePlatform && allowed("device"))
   {
-    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (tryInitialize(display))
+    QueryDevices(hardware, software);
+  }
+  EGLDisplay display = OpenDevice(getPlatformDisplay, hardware);
+  if (display != EGL_NO_DISPLAY)
+  {
+    platform = "device";
+    return display;
+  }
+  if (getPlatformDisplay && allowed("surfaceless") &&
+    extensions.find("EGL_MESA_platform_surfaceless") != std::string::npos)
+  {
+    display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (TryInitialize(display))
     {
       platform = "surfaceless";
       return display;
     }
   }
-  auto queryDevices =
-    reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  if (getPlatformDisplay && queryDevices &&
-    extensions.find("EGL_EXT_platform_device") != std::string::npos)
+  display = OpenDevice(getPlatformDisplay, software);
+  if (display != EGL_NO_DISPLAY)
   {
-    EGLint count = 0;
-    if (queryDevices(0, nullptr, &count) == EGL_TRUE && count > 0)
-    {
-      std::vector<EGLDeviceEXT> devices(count);
-      queryDevices(count, devices.data(), &count);
-      for (EGLDeviceEXT device : devices)
-      {
-        EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-        if (tryInitialize(display))
-        {
-          platform = "device";
-          return display;
-        }
-      }
-    }
+    platform = "device";
+    return display;
   }
-  EGLDisplay display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-  if (tryInitialize(display))
+  display = allowed("default") ? eglGetDisplay(EGL_DEFAULT_DISPLAY) : EGL_NO_DISPLAY;
+  if (TryInitialize(display))
   {
     platform = "default";
     return display;
@@ -113,8 +172,12 @@ bool vtkSlicemapEGLRenderWindow::CreateContext()
   EGLDisplay display = OpenDisplay(this->Platform);
   if (display == EGL_NO_DISPLAY)
   {
-    this->LastError = "no EGL display could be initialized (tried Mesa surfaceless, EGL devices "
-                      "and the default display)";
+    const char* only = std::getenv("SLICEMAP_EGL_PLATFORM");
+    this->LastError = only && *only
+      ? std::string("no EGL display could be initialized on the platform SLICEMAP_EGL_PLATFORM=") +
+        only
+      : std::string("no EGL display could be initialized (tried EGL devices, Mesa surfaceless "
+                    "and the default display)");
     return false;
   }
   AddDisplayUser(display);
@@ -126,10 +189,17 @@ bool vtkSlicemapEGLRenderWindow::CreateContext()
   }
   const EGLint configAttributes[] = { EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8,
     EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE };
+  // NVIDIA's device displays have no window configs (eglChooseConfig's default
+  // surface type): ask for a pbuffer one there.
+  const EGLint pbufferAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+    EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
+    EGL_DEPTH_SIZE, 24, EGL_NONE };
   EGLConfig config = nullptr;
   EGLint numConfigs = 0;
-  if (eglChooseConfig(display, configAttributes, &config, 1, &numConfigs) != EGL_TRUE ||
-    numConfigs < 1)
+  if ((eglChooseConfig(display, configAttributes, &config, 1, &numConfigs) != EGL_TRUE ||
+        numConfigs < 1) &&
+    (eglChooseConfig(display, pbufferAttributes, &config, 1, &numConfigs) != EGL_TRUE ||
+      numConfigs < 1))
   {
     config = nullptr; // EGL_KHR_no_config_context: the surfaceless platform may need none
   }

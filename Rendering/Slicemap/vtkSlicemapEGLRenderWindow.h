@@ -3,10 +3,13 @@
  * @brief   A render window with its own surfaceless EGL context, for servers without a display.
  *
  * Debian's VTK 9.1 builds X (GLX) windows only. This subclass of
- * vtkGenericOpenGLRenderWindow creates an EGL context itself — Mesa's
- * surfaceless platform first, then the EGL device platform (headless NVIDIA),
- * then the default display — and hands it to VTK. It renders into VTK's own
- * framebuffer objects; there is no on-screen surface.
+ * vtkGenericOpenGLRenderWindow creates an EGL context itself — a hardware EGL
+ * device first (EGL_EXT_platform_device: headless NVIDIA, no X server), then
+ * Mesa's surfaceless platform, then Mesa's software device, then the default
+ * display — and hands it to VTK. It renders into VTK's own framebuffer
+ * objects; there is no on-screen surface. The environment variable
+ * SLICEMAP_EGL_PLATFORM (surfaceless, device or default) restricts the
+ * choice to one platform.
  *
  * VTK 9.1 initializes GL entry points with GLEW, whose glewInit() reports
  * GLEW_ERROR_NO_GLX_DISPLAY under EGL after it has loaded every GL entry point;
