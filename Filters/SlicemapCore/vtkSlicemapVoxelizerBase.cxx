@@ -316,6 +316,39 @@ bool AllFinite(vtkPoints* points)
   return finite;
 }
 
+// Whether `cells` refers to a point outside [0, numberOfPoints), and which
+// (a reader that takes any index, such as VTK 9.1's PLY reader, passes such
+// indices on: every later step would read out of bounds).
+bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& badId)
+{
+  std::atomic<bool> found(false);
+  std::atomic<vtkIdType> bad(0);
+  auto check = [&](auto* connectivity) {
+    auto range = vtk::DataArrayValueRange<1>(connectivity);
+    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end && !found; ++i)
+      {
+        const vtkIdType id = static_cast<vtkIdType>(range[i]);
+        if (id < 0 || id >= numberOfPoints)
+        {
+          bad = id;
+          found = true;
+        }
+      }
+    });
+  };
+  if (cells && cells->IsStorage64Bit())
+  {
+    check(cells->GetConnectivityArray64());
+  }
+  else if (cells)
+  {
+    check(cells->GetConnectivityArray32());
+  }
+  badId = bad;
+  return found;
+}
+
 // `input` itself when it holds only triangles; otherwise its polygons and
 // strips through vtkTriangleFilter (lines and vertices dropped).
 vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
@@ -445,6 +478,17 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     vtkErrorMacro("The input has NaN or infinite point coordinates.");
     return false;
+  }
+  const vtkIdType numberOfPoints = points ? points->GetNumberOfPoints() : 0;
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    vtkIdType bad = 0;
+    if (HasBadPointId(cells, numberOfPoints, bad))
+    {
+      vtkErrorMacro("The input's polygons refer to point " << bad << " but it has "
+                                                           << numberOfPoints << " points.");
+      return false;
+    }
   }
   std::string error;
   if (!this->ResolveGrid(input, grid, error))

@@ -19,6 +19,10 @@ PLY_TYPES = {
 }
 
 
+# the face lists VTK's PLY reader takes as vertex indices
+INDEX_LISTS = ("vertex_indices", "vertex_index")
+
+
 class MeshCheckError(ValueError):
     """The file's structure is inconsistent (truncated, garbage, bad counts)."""
 
@@ -75,52 +79,102 @@ def check_stl(data):
             "STL (84-byte header and 50 bytes a triangle)")
 
 
+# VTK's PLY reader reads lines of at most this many bytes (fgets into 4096)
+PLY_LINE_MAX = 4093
+
+
+def _vtk_words(line):
+    """The words VTK 9.1's PLY reader sees in one line (vtkPLY::get_words): the
+    line ends at a NUL byte, 'vertex_index' becomes 'vertex_indices' (and ends
+    the line), tabs and carriage returns are spaces, and only spaces part words."""
+    line = line.split(b"\0", 1)[0]
+    at = line.find(b"vertex_index")
+    if at >= 0:
+        line = line[:at] + b"vertex_indices"
+    words = line.replace(b"\t", b" ").replace(b"\r", b" ").split(b" ")
+    return [w.decode("latin-1") for w in words if w]
+
+
+def _ply_lines(data, start, number):
+    """(number, start, end) of each line from `start` (line `number`), as VTK
+    reads them: at '\n' only; refused when longer than VTK's reader takes."""
+    while start < len(data):
+        end = data.find(b"\n", start)
+        end = len(data) if end < 0 else end
+        if end - start > PLY_LINE_MAX:
+            raise MeshCheckError(f"PLY line {number} is longer than VTK's reader takes "
+                                 f"({PLY_LINE_MAX} bytes)")
+        yield number, start, end
+        start = end + 1
+        number += 1
+
+
 def _parse_ply_header(data):
-    end = data.find(b"end_header")
-    if not data.startswith(b"ply") or end < 0:
+    """The header as VTK's reader parses it, line by line up to 'end_header'."""
+    if _vtk_words(data[:data.find(b"\n")])[:1] != ["ply"]:
         raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
-    newline = data.find(b"\n", end)
-    body = len(data) if newline < 0 else newline + 1
     fmt = None
+    body = None
     elements = []  # (name, count, [(kind, type, count type)])
-    for number, raw in enumerate(data[:end].decode("latin-1").splitlines(), 1):
-        words = raw.split()
-        if not words or words[0] in ("ply", "comment", "obj_info"):
+    indices = []  # (element, property) of the faces' vertex index lists
+    for number, start, end in _ply_lines(data, data.find(b"\n") + 1, 2):
+        words = _vtk_words(data[start:end])
+        raw = " ".join(words)
+        if not words:
+            raise MeshCheckError(f"PLY header line {number} is blank")
+        if words[0] == "end_header":
+            body = (end + 1, number + 1)
+            break
+        if words[0] in ("comment", "obj_info"):
             continue
         if words[0] == "format":
             if len(words) < 2 or words[1] not in (
                     "ascii", "binary_little_endian", "binary_big_endian"):
-                raise MeshCheckError(f"PLY header line {number}: unknown format '{raw.strip()}'")
+                raise MeshCheckError(f"PLY header line {number}: unknown format '{raw}'")
             fmt = words[1]
         elif words[0] == "element":
             if len(words) != 3 or not words[2].isdigit():
-                raise MeshCheckError(f"PLY header line {number}: bad element '{raw.strip()}'")
+                raise MeshCheckError(f"PLY header line {number}: bad element '{raw}'")
             elements.append((words[1], int(words[2]), []))
         elif words[0] == "property":
-            if not elements:
-                raise MeshCheckError(f"PLY header line {number}: property before any element")
-            if len(words) == 5 and words[1] == "list" and words[2] in PLY_TYPES \
-                    and words[3] in PLY_TYPES:
-                elements[-1][2].append(("list", PLY_TYPES[words[3]], PLY_TYPES[words[2]]))
-            elif len(words) == 3 and words[1] in PLY_TYPES:
-                elements[-1][2].append(("scalar", PLY_TYPES[words[1]], None))
-            else:
-                raise MeshCheckError(f"PLY header line {number}: bad property '{raw.strip()}'")
+            _add_ply_property(words, number, elements, indices)
         else:
             raise MeshCheckError(f"PLY header line {number}: unknown keyword '{words[0]}'")
+    if body is None:
+        raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
     if fmt is None:
         raise MeshCheckError("PLY header has no 'format' line")
-    return fmt, elements, body
+    return fmt, elements, body, indices
+
+
+def _add_ply_property(words, number, elements, indices):
+    raw = " ".join(words)
+    if not elements:
+        raise MeshCheckError(f"PLY header line {number}: property before any element")
+    if len(words) == 5 and words[1] == "list" and words[2] in PLY_TYPES \
+            and words[3] in PLY_TYPES:
+        if elements[-1][0] == "face" and words[4] in INDEX_LISTS:
+            indices.append((len(elements) - 1, len(elements[-1][2])))
+        elements[-1][2].append(("list", PLY_TYPES[words[3]], PLY_TYPES[words[2]]))
+    elif len(words) == 3 and words[1] in PLY_TYPES:
+        elements[-1][2].append(("scalar", PLY_TYPES[words[1]], None))
+    else:
+        raise MeshCheckError(f"PLY header line {number}: bad property '{raw}'")
 
 
 def check_ply(data):
-    """Every element the PLY header declares must be present in full."""
-    fmt, elements, pos = _parse_ply_header(data)
+    """Every element the PLY header declares must be present in full, and every
+    face's vertex indices must name one of its vertices (VTK's reader takes any
+    index and crashes on some)."""
+    fmt, elements, (pos, line), indices = _parse_ply_header(data)
+    vertices = sum(count for name, count, _ in elements if name == "vertex")
     if fmt == "ascii":
-        _check_ply_ascii(data[pos:], elements)
+        _check_ply_ascii(_ply_lines(data, pos, line), data, elements, indices, vertices)
         return
+    pos = min(pos, len(data))
     order = "<" if fmt == "binary_little_endian" else ">"
-    for name, count, props in elements:
+    for number, (name, count, props) in enumerate(elements):
+        wanted = [prop for element, prop in indices if element == number]
         if all(kind == "scalar" for kind, _, _ in props):
             size = struct.calcsize(order + "".join(t for _, t, _ in props)) * count
             if pos + size > len(data):
@@ -129,10 +183,25 @@ def check_ply(data):
                     f"{len(data) - pos} remain: the file is truncated")
             pos += size
             continue
-        pos = _walk_binary_lists(data, pos, order, name, count, props)
+        pos = _walk_binary_lists(data, pos, order, (name, count, props), wanted, vertices)
 
 
-def _walk_binary_lists(data, pos, order, name, count, props):
+def _check_indices(values, name, vertices):
+    """values: one item's (or every item's) vertex indices, a numpy array (of
+    floats too, NaN included, where the header says so)."""
+    bad = values[~((values >= 0) & (values < vertices))]
+    if bad.size:
+        value = bad[0].item()
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        raise MeshCheckError(f"PLY element '{name}' refers to vertex {value} but the file "
+                             f"declares {vertices} vertices")
+
+
+def _walk_binary_lists(data, pos, order, element, wanted, vertices):
+    """Past a binary element with lists; wanted: its properties that are vertex
+    index lists, checked against the number of vertices."""
+    name, count, props = element
     # Fast path: every item's lists as long as the first item's (triangle meshes).
     sizes = []
     start = pos
@@ -169,61 +238,88 @@ def _walk_binary_lists(data, pos, order, name, count, props):
                 break
             offset += struct.calcsize(ctype) + n * struct.calcsize(item)
         if uniform:
+            _check_uniform_indices(data, start, order, element, sizes, stride, wanted, vertices)
             return start + stride * count
-    pos = start
+    return _walk_items(data, start, order, element, wanted, vertices)
+
+
+def _check_uniform_indices(data, start, order, element, sizes, stride, wanted, vertices):
+    """The index lists of an element whose items all have the first one's
+    sizes, through one strided view each."""
+    name, count, _ = element
+    offset = 0
+    for number, size in enumerate(sizes):
+        if isinstance(size, int):
+            offset += size
+            continue
+        ctype, n, item = size
+        if number in wanted and n > 0:
+            itemsize = struct.calcsize(item)
+            _check_indices(numpy.ndarray((count, n), numpy.dtype(order + item), data,
+                                         start + offset + struct.calcsize(ctype),
+                                         (stride, itemsize)), name, vertices)
+        offset += struct.calcsize(ctype) + n * struct.calcsize(item)
+
+
+def _walk_items(data, pos, order, element, wanted, vertices):
+    """Past a binary element item by item (lists of varying lengths)."""
+    name, count, props = element
     for index in range(count):
-        for kind, item, ctype in props:
-            try:
-                if kind == "scalar":
-                    pos += struct.calcsize(item)
-                else:
-                    (n,) = struct.unpack_from(order + ctype, data, pos)
-                    if n < 0:
-                        raise MeshCheckError(
-                            f"PLY element '{name}' item {index} has a negative list length {n}")
-                    pos += struct.calcsize(ctype) + n * struct.calcsize(item)
-            except struct.error:
+        for number, (kind, item, ctype) in enumerate(props):
+            if kind == "scalar":
+                pos += struct.calcsize(item)
+            elif pos + struct.calcsize(ctype) > len(data):
                 pos = len(data) + 1
+            else:
+                (n,) = struct.unpack_from(order + ctype, data, pos)
+                if n < 0:
+                    raise MeshCheckError(
+                        f"PLY element '{name}' item {index} has a negative list length {n}")
+                first = pos + struct.calcsize(ctype)
+                pos = first + n * struct.calcsize(item)
+                if number in wanted and pos <= len(data):
+                    _check_indices(numpy.frombuffer(data, numpy.dtype(order + item), n, first),
+                                   name, vertices)
             if pos > len(data):
                 raise MeshCheckError(
                     f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
     return pos
 
 
-def _check_ply_ascii(body, elements):
+def _check_ply_ascii(lines, data, elements, indices, vertices):
     """Enough lines, each with as many values as the header's properties need
-    (VTK's ASCII reader reads past the end of short lines and files)."""
-    lines = [line for line in body.split(b"\n") if line.strip()]
-    position = 0
-    for name, count, props in elements:
-        if position + count > len(lines):
-            raise MeshCheckError(
-                f"PLY element '{name}' ends at item {len(lines) - position} of {count}: the "
-                "file is truncated")
-        items = lines[position:position + count]
-        position += count
-        if all(kind == "scalar" for kind, _, _ in props):
-            need = len(props)
-            short = next((i for i, line in enumerate(items) if len(line.split()) < need), None)
-            if short is not None:
+    (VTK's ASCII reader reads past the end of short lines and files, and takes
+    a blank line for an item), and vertex indices that name vertices."""
+    for number, (name, count, props) in enumerate(elements):
+        wanted = [prop for element, prop in indices if element == number]
+        for index in range(count):
+            line = next(lines, None)
+            if line is None:
                 raise MeshCheckError(
-                    f"PLY element '{name}' item {short} has fewer than {need} values")
-            continue
-        for index, line in enumerate(items):
-            words = line.split()
-            need = 0
-            try:
-                for kind, _, _ in props:
-                    if kind == "scalar":
-                        need += 1
-                    else:
-                        n = int(words[need])
-                        if n < 0:
-                            raise ValueError
-                        need += 1 + n
-            except (IndexError, ValueError):
-                need = -1
-            if need < 0 or len(words) < need:
-                raise MeshCheckError(
-                    f"PLY element '{name}' item {index}: '{line.decode('latin-1').strip()[:60]}' "
-                    "does not match the header's properties")
+                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
+            _check_ascii_item(data[line[1]:line[2]], index, (name, props), wanted, vertices)
+
+
+def _check_ascii_item(line, index, element, wanted, vertices):
+    name, props = element
+    words = _vtk_words(line)
+    need = 0
+    listed = []  # the item's vertex indices
+    try:
+        for prop, (kind, _, _) in enumerate(props):
+            if kind == "scalar":
+                need += 1
+                continue
+            n = int(words[need])
+            if n < 0 or len(words) < need + 1 + n:
+                raise ValueError
+            if prop in wanted:
+                listed += [float(w) for w in words[need + 1:need + 1 + n]]
+            need += 1 + n
+    except (IndexError, ValueError):
+        need = -1
+    if need < 0 or len(words) < need:
+        raise MeshCheckError(
+            f"PLY element '{name}' item {index}: '{' '.join(words)[:60]}' "
+            "does not match the header's properties")
+    _check_indices(numpy.array(listed), name, vertices)

@@ -7,6 +7,7 @@ Each failure must exit non-zero with a message naming the problem, print no
 traceback, leave an existing output untouched and leave no temporary behind.
 """
 import os
+import struct
 import subprocess
 import sys
 import tempfile
@@ -22,6 +23,25 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 FORMATS = (".stl", ".obj", ".ply", ".vtp", ".off")
 KEEP = b"an existing output: a failed run must not touch it"
+# Headers declaring more than the file holds (also seeds of scripts/fuzz.sh).
+ABSURD_COUNTS = {
+    "vertices.off": "OFF\n1000000000000 1 0\n0 0 0\n",
+    "faces.off": "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+    "vertices.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
+                    "property float y\nproperty float z\nend_header\n0 0 0\n",
+    "faces.ply": "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+                 "element face 4000000000\nproperty list uchar int vertex_indices\n"
+                 "end_header\n\x03\x00\x00\x00\x00",
+}
+
+# Files that once crashed a reader or the voxelizer (found by scripts/fuzz.sh),
+# each with what its refusal must say.
+BAD_FILES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "BadFiles")
+REGRESSIONS = {
+    "face-index-past-vertices.ply": "refers to vertex 25856 but the file declares 242",
+    "point-id-past-points.vtp": "refer to point 900 but it has 4 points",
+    "nul-in-ascii-vertex.ply": "'vertex' item 238",
+}
 
 
 def run_cli(args, env=None):
@@ -139,17 +159,8 @@ class TestBadFiles(unittest.TestCase):
 
     def test_absurd_counts(self):
         """Headers declaring more than the file can hold fail fast, without allocating."""
-        files = {
-            "vertices.off": "OFF\n1000000000000 1 0\n0 0 0\n",
-            "faces.off": "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
-            "vertices.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
-                            "property float y\nproperty float z\nend_header\n0 0 0\n",
-            "faces.ply": "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-                         "element face 4000000000\nproperty list uchar int vertex_indices\n"
-                         "end_header\n\x03\x00\x00\x00\x00",
-        }
         cases = []
-        for name, text in files.items():
+        for name, text in ABSURD_COUNTS.items():
             with open(self.path(name), "w", encoding="latin-1") as f:
                 f.write(text)
             cases.append(([self.path(name)], ("truncated", "can possibly hold")))
@@ -157,6 +168,44 @@ class TestBadFiles(unittest.TestCase):
         with open(stl, "wb") as f:
             f.write(b"\0" * 80 + (3000000000).to_bytes(4, "little") + b"\0" * 50)
         cases.append(([stl], "declares 3000000000 triangles"))
+        self.expect_failures(cases)
+
+    def test_fuzz_regressions(self):
+        self.assertEqual(sorted(os.listdir(BAD_FILES)), sorted(REGRESSIONS))
+        self.expect_failures([([os.path.join(BAD_FILES, name)], message)
+                              for name, message in REGRESSIONS.items()])
+
+    def test_face_indices_past_the_vertices(self):
+        """VTK's PLY reader takes any face index (and crashes on some): refused,
+        binary (every face a triangle, or of varying sizes) and ASCII."""
+        header = ("ply\nformat {}\nelement vertex 4\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face {}\nproperty list uchar {} vertex_indices\n"
+                  "end_header\n")
+        points = struct.pack("<12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1)
+        triangles = struct.pack("<B3iB3iB3iB3i", 3, 0, 1, 2, 3, 0, 1, 3, 3, 0, 2, 3, 3, 1, 2, 4)
+        mixed = struct.pack("<B3iB4iB3i", 3, 0, 1, 2, 4, 0, 1, 3, 2, 3, 1, 2, -1)
+        files = {
+            "uniform.ply": header.format("binary_little_endian 1.0", 4, "int").encode()
+            + points + triangles,
+            "mixed.ply": header.format("binary_little_endian 1.0", 3, "int").encode()
+            + points + mixed,
+            "ascii.ply": (header.format("ascii 1.0", 2, "int") + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                          "3 0 1 2\n3 0 1 7\n").encode(),
+            "float.ply": header.format("binary_little_endian 1.0", 1, "float").encode()
+            + points + struct.pack("<B3f", 3, 0, 1, float("nan")),
+        }
+        cases = []
+        for name, data in files.items():
+            with open(self.path(name), "wb") as f:
+                f.write(data)
+            cases.append(([self.path(name)], "refers to vertex"))
+        # what VTK's ASCII reader reads otherwise than Python would: a blank line
+        # is an item, only spaces and tabs part words (a vertical tab crashed it)
+        ascii = header.format("ascii 1.0", 1, "int") + "0 0 0\n{}\n0 1 0\n0 0 1\n3 0 1 2\n"
+        for name, line in (("blank.ply", ""), ("vtab.ply", "1\v0 0")):
+            with open(self.path(name), "w") as f:
+                f.write(ascii.format(line))
+            cases.append(([self.path(name)], "'vertex' item 1"))
         self.expect_failures(cases)
 
     def test_non_finite_coordinates(self):
