@@ -27,6 +27,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -262,8 +263,12 @@ int main(int argc, char* argv[])
   voxelizer->GenerateAdaptiveGridOff(); // a float point a voxel: 12 GiB at 1024^3
   Configure(voxelizer, "solid", 16);
   voxelizer->Update(); // warm-up: shaders and buffers
+  double load[1] = { -1.0 };
+  getloadavg(load, 1); // the machine's load: llvmpipe's figures move with it
   std::cout << "# Voxelizer benchmark (benchmark_device)\n\n"
             << DescribeContext(window) << "\n\n"
+            << std::thread::hardware_concurrency() << " CPU cores, load average " << load[0]
+            << " at the start\n\n"
             << "mesh: " << options.Mesh << ", Loop-subdivided " << options.Subdivisions
             << " times: " << mesh->GetNumberOfPolys() << " triangles; median of "
             << options.Repeat << " runs (min-max) of the 'voxelize' stage, seconds; the other "

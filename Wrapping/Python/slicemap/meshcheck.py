@@ -142,9 +142,21 @@ def _parse_ply_header(data):
             raise MeshCheckError(f"PLY header line {number}: unknown keyword '{words[0]}'")
     if body is None:
         raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
+    _check_ply_elements(elements, indices)
     if fmt is None:
         raise MeshCheckError("PLY header has no 'format' line")
     return fmt, elements, body, indices
+
+
+def _check_ply_elements(elements, indices):
+    """What VTK's reader needs of the elements it reads (it crashes otherwise):
+    one 'vertex' and one 'face' element at most, faces with a vertex index list."""
+    names = [name for name, _, _ in elements]
+    for name in ("vertex", "face"):
+        if names.count(name) > 1:
+            raise MeshCheckError(f"PLY header declares the element '{name}' twice")
+    if "face" in names and not any(elements[e][0] == "face" for e, _ in indices):
+        raise MeshCheckError("PLY element 'face' has no 'vertex_indices' list property")
 
 
 def _add_ply_property(words, number, elements, indices):
@@ -157,6 +169,8 @@ def _add_ply_property(words, number, elements, indices):
             indices.append((len(elements) - 1, len(elements[-1][2])))
         elements[-1][2].append(("list", PLY_TYPES[words[3]], PLY_TYPES[words[2]]))
     elif len(words) == 3 and words[1] in PLY_TYPES:
+        if elements[-1][0] == "face" and words[2] in INDEX_LISTS:
+            raise MeshCheckError(f"PLY header line {number}: '{words[2]}' must be a list")
         elements[-1][2].append(("scalar", PLY_TYPES[words[1]], None))
     else:
         raise MeshCheckError(f"PLY header line {number}: bad property '{raw}'")

@@ -34,13 +34,15 @@ ABSURD_COUNTS = {
                  "end_header\n\x03\x00\x00\x00\x00",
 }
 
-# Files that once crashed a reader or the voxelizer (found by scripts/fuzz.sh),
-# each with what its refusal must say.
+# Files that once crashed a reader or the voxelizer (found by scripts/fuzz.sh,
+# or made for the kind of fault it found), each with what its refusal must say.
 BAD_FILES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "BadFiles")
 REGRESSIONS = {
     "face-index-past-vertices.ply": "refers to vertex 25856 but the file declares 242",
     "point-id-past-points.vtp": "refer to point 900 but it has 4 points",
     "nul-in-ascii-vertex.ply": "'vertex' item 238",
+    "face-index-past-vertices.obj": "refer to point 998 but it has 3 points",
+    "face-without-index-list.ply": "has no 'vertex_indices' list",
 }
 
 
@@ -206,6 +208,14 @@ class TestBadFiles(unittest.TestCase):
             with open(self.path(name), "w") as f:
                 f.write(ascii.format(line))
             cases.append(([self.path(name)], "'vertex' item 1"))
+        # indices VTK's reader cannot find (it crashed on both)
+        scalar = ascii.replace("property list uchar int", "property int").format("1 0 0")
+        for name, text, message in (
+                ("scalar.ply", scalar, "'vertex_indices' must be a list"),
+                ("twice.ply", ascii.replace("element face", "element vertex"), "twice")):
+            with open(self.path(name), "w") as f:
+                f.write(text.format("1 0 0") if "{}" in text else text)
+            cases.append(([self.path(name)], message))
         self.expect_failures(cases)
 
     def test_non_finite_coordinates(self):
