@@ -53,14 +53,17 @@ if ! "$venv/bin/python" -c "import atheris" 2> /dev/null; then
 fi
 
 mkdir -p "$work"
-echo "fuzz: building fuzz_off_reader"
-# The reader's sources compiled in, instrumented; VTK itself is Debian's.
-clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I/usr/include/vtk-9.1 -IIO/Geometry -I"$build/IO/Geometry" \
-  Testing/Fuzz/fuzz_off_reader.cxx IO/Geometry/vtkSlicemapOFFReader.cxx \
-  IO/Geometry/vtkSlicemapOFFTokenizer.cxx -o "$work/fuzz_off_reader" \
-  -lvtkCommonCore-9.1 -lvtkCommonDataModel-9.1 -lvtkCommonExecutionModel-9.1 \
-  -lvtkCommonMisc-9.1 -lvtksys-9.1
+case " $targets " in
+  *" off "*)
+    echo "fuzz: building fuzz_off_reader"
+    # The reader's sources compiled in, instrumented; VTK itself is Debian's.
+    clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined \
+      -fno-sanitize-recover=undefined -I/usr/include/vtk-9.1 -IIO/Geometry -I"$build/IO/Geometry" \
+      Testing/Fuzz/fuzz_off_reader.cxx IO/Geometry/vtkSlicemapOFFReader.cxx \
+      IO/Geometry/vtkSlicemapOFFTokenizer.cxx -o "$work/fuzz_off_reader" \
+      -lvtkCommonCore-9.1 -lvtkCommonDataModel-9.1 -lvtkCommonExecutionModel-9.1 \
+      -lvtkCommonMisc-9.1 -lvtksys-9.1 ;;
+esac
 rm -rf "$work/seeds"
 "$python" Testing/Fuzz/make_seeds.py "$work/seeds" --meshes "$build/Data/meshes"
 

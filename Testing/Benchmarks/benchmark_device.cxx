@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -267,8 +268,8 @@ int main(int argc, char* argv[])
   getloadavg(load, 1); // the machine's load: llvmpipe's figures move with it
   std::cout << "# Voxelizer benchmark (benchmark_device)\n\n"
             << DescribeContext(window) << "\n\n"
-            << std::thread::hardware_concurrency() << " CPU cores, load average " << load[0]
-            << " at the start\n\n"
+            << std::thread::hardware_concurrency() << " CPU cores, load average "
+            << std::fixed << std::setprecision(1) << load[0] << " at the start\n\n"
             << "mesh: " << options.Mesh << ", Loop-subdivided " << options.Subdivisions
             << " times: " << mesh->GetNumberOfPolys() << " triangles; median of "
             << options.Repeat << " runs (min-max) of the 'voxelize' stage, seconds; the other "

@@ -133,7 +133,7 @@ def _parse_ply_header(data):
                 raise MeshCheckError(f"PLY header line {number}: unknown format '{raw}'")
             fmt = words[1]
         elif words[0] == "element":
-            if len(words) != 3 or not words[2].isdigit():
+            if len(words) != 3 or not (words[2].isascii() and words[2].isdigit()):
                 raise MeshCheckError(f"PLY header line {number}: bad element '{raw}'")
             elements.append((words[1], int(words[2]), []))
         elif words[0] == "property":

@@ -43,6 +43,7 @@ REGRESSIONS = {
     "nul-in-ascii-vertex.ply": "'vertex' item 238",
     "face-index-past-vertices.obj": "refer to point 998 but it has 3 points",
     "face-without-index-list.ply": "has no 'vertex_indices' list",
+    "non-ascii-digit-count.ply": "bad element 'element vertex 100000",
 }
 
 
