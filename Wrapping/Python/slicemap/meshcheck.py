@@ -117,6 +117,7 @@ def _parse_ply_header(data):
     body = None
     elements = []  # (name, count, [(kind, type, count type)])
     indices = []  # (element, property) of the faces' vertex index lists
+    scalars = set()  # (element, name) of the scalar properties
     for number, start, end in _ply_lines(data, data.find(b"\n") + 1, 2):
         words = _vtk_words(data[start:end])
         raw = " ".join(words)
@@ -138,23 +139,31 @@ def _parse_ply_header(data):
             elements.append((words[1], int(words[2]), []))
         elif words[0] == "property":
             _add_ply_property(words, number, elements, indices)
+            if len(words) == 3:
+                scalars.add((len(elements) - 1, words[2]))
         else:
             raise MeshCheckError(f"PLY header line {number}: unknown keyword '{words[0]}'")
     if body is None:
         raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
-    _check_ply_elements(elements, indices)
+    _check_ply_elements(elements, indices, scalars)
     if fmt is None:
         raise MeshCheckError("PLY header has no 'format' line")
     return fmt, elements, body, indices
 
 
-def _check_ply_elements(elements, indices):
-    """What VTK's reader needs of the elements it reads (it crashes otherwise):
-    one 'vertex' and one 'face' element at most, faces with a vertex index list."""
+def _check_ply_elements(elements, indices, scalars):
+    """What VTK's reader needs of the elements it reads (it crashes otherwise,
+    on its way out of "Cannot read geometry" too): one 'vertex' element with
+    x, y and z, one 'face' element at most, with a vertex index list."""
     names = [name for name, _, _ in elements]
     for name in ("vertex", "face"):
         if names.count(name) > 1:
             raise MeshCheckError(f"PLY header declares the element '{name}' twice")
+    if "vertex" not in names:
+        raise MeshCheckError("PLY header declares no 'vertex' element")
+    for axis in "xyz":
+        if (names.index("vertex"), axis) not in scalars:
+            raise MeshCheckError(f"PLY element 'vertex' has no scalar property '{axis}'")
     if "face" in names and not any(elements[e][0] == "face" for e, _ in indices):
         raise MeshCheckError("PLY element 'face' has no 'vertex_indices' list property")
 

@@ -30,6 +30,7 @@ ABSURD_COUNTS = {
     "vertices.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
                     "property float y\nproperty float z\nend_header\n0 0 0\n",
     "faces.ply": "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+                 "property float y\nproperty float z\n"
                  "element face 4000000000\nproperty list uchar int vertex_indices\n"
                  "end_header\n\x03\x00\x00\x00\x00",
 }
@@ -44,6 +45,7 @@ REGRESSIONS = {
     "face-index-past-vertices.obj": "refer to point 998 but it has 3 points",
     "face-without-index-list.ply": "has no 'vertex_indices' list",
     "non-ascii-digit-count.ply": "bad element 'element vertex 100000",
+    "vertex-without-coordinates.ply": "'vertex' has no scalar property 'x'",
 }
 
 
@@ -213,7 +215,8 @@ class TestBadFiles(unittest.TestCase):
         scalar = ascii.replace("property list uchar int", "property int").format("1 0 0")
         for name, text, message in (
                 ("scalar.ply", scalar, "'vertex_indices' must be a list"),
-                ("twice.ply", ascii.replace("element face", "element vertex"), "twice")):
+                ("twice.ply", ascii.replace("element face", "element vertex"), "twice"),
+                ("no-z.ply", ascii.replace("property float z\n", ""), "no scalar property 'z'")):
             with open(self.path(name), "w") as f:
                 f.write(text.format("1 0 0") if "{}" in text else text)
             cases.append(([self.path(name)], message))
