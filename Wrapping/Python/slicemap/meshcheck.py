@@ -111,14 +111,16 @@ def _ply_lines(data, start, number):
 
 def _parse_ply_header(data):
     """The header as VTK's reader parses it, line by line up to 'end_header'."""
-    if _vtk_words(data[:data.find(b"\n")])[:1] != ["ply"]:
+    lines = _ply_lines(data, 0, 1)
+    first = next(lines, None)
+    if first is None or _vtk_words(data[first[1]:first[2]])[:1] != ["ply"]:
         raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
     fmt = None
     body = None
     elements = []  # (name, count, [(kind, type, count type)])
     indices = []  # (element, property) of the faces' vertex index lists
     scalars = set()  # (element, name) of the scalar properties
-    for number, start, end in _ply_lines(data, data.find(b"\n") + 1, 2):
+    for number, start, end in lines:
         words = _vtk_words(data[start:end])
         raw = " ".join(words)
         if not words:
