@@ -177,8 +177,12 @@ class TestBadFiles(unittest.TestCase):
 
     def test_fuzz_regressions(self):
         self.assertEqual(sorted(os.listdir(BAD_FILES)), sorted(REGRESSIONS))
-        self.expect_failures([([os.path.join(BAD_FILES, name)], message)
-                              for name, message in REGRESSIONS.items()])
+        cases = [([os.path.join(BAD_FILES, name)], message)
+                 for name, message in REGRESSIONS.items()]
+        # the exact backend refuses point ids past the points too
+        cases.append(([os.path.join(BAD_FILES, "face-index-past-vertices.obj"), "--backend",
+                       "exact"], REGRESSIONS["face-index-past-vertices.obj"]))
+        self.expect_failures(cases)
 
     def test_face_indices_past_the_vertices(self):
         """VTK's PLY reader takes any face index (and crashes on some): refused,
