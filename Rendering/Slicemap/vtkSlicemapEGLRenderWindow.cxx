@@ -88,7 +88,8 @@ void QueryDevices(std::vector<EGLDeviceEXT>& hardware, std::vector<EGLDeviceEXT>
   devices.resize(count);
   for (EGLDeviceEXT device : devices)
   {
-    const char* extensions = queryDeviceString ? queryDeviceString(device, EGL_EXTENSIONS) : nullptr;
+    const char* extensions =
+      queryDeviceString ? queryDeviceString(device, EGL_EXTENSIONS) : nullptr;
     if (extensions && std::strstr(extensions, "EGL_MESA_device_software"))
     {
       software.push_back(device);

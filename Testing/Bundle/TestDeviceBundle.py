@@ -94,8 +94,8 @@ class TestDeviceBundle(unittest.TestCase):
         self.assertLessEqual(size, 50 * 2**20, self.summary)
         libraries = os.listdir(os.path.join(self.bundle, "lib"))
         self.assertIn("libvtkCommonCore-9.1.so.1", libraries)
-        for system in ("libc.so.6", "libGL.so.1", "libEGL.so.1", "libGLX.so.0", "libGLdispatch.so.0",
-                       "libOpenGL.so.0", "libstdc++.so.6"):
+        for system in ("libc.so.6", "libGL.so.1", "libEGL.so.1", "libGLX.so.0",
+                       "libGLdispatch.so.0", "libOpenGL.so.0", "libstdc++.so.6"):
             self.assertNotIn(system, libraries)
 
     def check_run(self, platform):
@@ -107,7 +107,8 @@ class TestDeviceBundle(unittest.TestCase):
         self.assertRegex(done.stdout, r"renderer: llvmpipe")
         loaded = set(re.findall(r"calling init: (\S+)", logs))
         bundled = set(os.listdir(os.path.join(bundle, "lib")))
-        mine = [p for p in loaded if "libvtk" in os.path.basename(p) or os.path.basename(p) in bundled]
+        mine = [p for p in loaded
+                if "libvtk" in os.path.basename(p) or os.path.basename(p) in bundled]
         self.assertTrue(any(p.endswith("libvtkCommonCore-9.1.so.1") for p in mine), sorted(loaded))
         outside = [p for p in mine if not os.path.realpath(p).startswith(bundle + "/")]
         self.assertEqual(outside, [], "VTK or bundled libraries loaded from outside the bundle")
