@@ -8,6 +8,9 @@ set(slicemap_shader_files
   glsl/vtkSlicemapCount.glsl
   glsl/vtkSlicemapRefractionDec.glsl
   glsl/vtkSlicemapRefractionImpl.glsl
+  glsl/vtkSlicemapShadowVolumeCopyFS.glsl
+  glsl/vtkSlicemapShadowVolumeFS.glsl
+  glsl/vtkSlicemapShadowVolumeVS.glsl
   glsl/vtkSlicemapTransmittanceDec.glsl
   glsl/vtkSlicemapTransmittanceImpl.glsl
   glsl/vtkSlicemapTransmittanceQueryFS.glsl
@@ -33,15 +36,18 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
     vtkSlicemapHeadlessFactory
     vtkSlicemapOffscreenWindow
     vtkSlicemapRefractionPass
+    vtkSlicemapShadowVolumePass
     vtkSlicemapTransmittancePass
   SOURCES
     vtkSlicemapRenderTarget.cxx
     vtkSlicemapRenderingInternals.cxx
+    vtkSlicemapShadowVolumes.cxx
     vtkSlicemapWinding.cxx
     ${slicemap_shader_sources}
   PRIVATE_HEADERS
     vtkSlicemapRenderTarget.h
     vtkSlicemapRenderingInternals.h
+    vtkSlicemapShadowVolumes.h
     vtkSlicemapWinding.h
     ${slicemap_shader_headers})
 vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

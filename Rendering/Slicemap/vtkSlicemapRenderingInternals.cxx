@@ -25,10 +25,6 @@
 
 namespace vtkSlicemapRendering
 {
-namespace
-{
-// Triangles of one polydata (polygons fanned, strips split) appended to
-// 'indices' (offset by 'base').
 void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices)
 {
   vtkIdType n = 0;
@@ -54,8 +50,6 @@ void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>&
       indices.push_back(static_cast<unsigned int>(base + ids[even ? k + 2 : k + 1]));
     }
   }
-}
-
 }
 
 std::string ShaderSource(const char* glsl, const std::string& defines)

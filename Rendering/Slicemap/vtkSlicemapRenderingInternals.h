@@ -79,6 +79,10 @@ private:
   void Upload(const std::vector<double>& world, const std::vector<unsigned int>& indices);
 };
 
+/// Triangles of one polydata (polygons fanned, strips split) appended to
+/// `indices` (offset by `base`).
+void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices);
+
 /// The actor's mapper input if it is a visible actor with a vtkPolyDataMapper
 /// and points (the mapper updated), else nullptr.
 vtkPolyData* CasterInput(vtkActor* actor);

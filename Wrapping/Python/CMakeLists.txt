@@ -4,6 +4,7 @@ set(slicemap_python_files
   slicemap/__main__.py
   slicemap/arrays.py
   slicemap/cli.py
+  slicemap/forest.py
   slicemap/formats.py
   slicemap/meshcheck.py
   slicemap/picture.py

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkRenderingSlicemapCxxTests tests
   TestSlicemapRefractionImage.cxx
   TestSlicemapRenderPassResources.cxx,NO_VALID
+  TestSlicemapShadowVolumeImage.cxx
   TestSlicemapTransmittanceCounts.cxx,NO_VALID
   TestSlicemapTransmittanceImage.cxx)
 vtk_test_cxx_executable(vtkRenderingSlicemapCxxTests tests)
