@@ -19,7 +19,9 @@ volumes by extension), ``slicemap.cli`` (the ``slicemap`` command),
 
 Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
 (transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
-absorption of closed actors); demo scenes in ``slicemap.effects``.
+absorption of closed actors), ``vtkSlicemapShadowVolumePass`` (stencil shadow
+volumes, culled and clamped with the receivers' slicemap); demo scenes in
+``slicemap.effects`` and ``slicemap.forest``.
 
 Without a usable X display, importing slicemap installs
 ``vtkSlicemapHeadlessFactory``: ``vtk.vtkRenderWindow()`` then gives a
@@ -63,6 +65,7 @@ from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapHeadlessFactory,
     vtkSlicemapOffscreenWindow,
     vtkSlicemapRefractionPass,
+    vtkSlicemapShadowVolumePass,
     vtkSlicemapTransmittancePass,
 )
 from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase  # noqa: F401
@@ -78,6 +81,7 @@ __all__ = [
     "vtkSlicemapHeadlessFactory",
     "vtkSlicemapOffscreenWindow",
     "vtkSlicemapRefractionPass",
+    "vtkSlicemapShadowVolumePass",
     "vtkSlicemapTransmittancePass",
     "vtkSlicemapExactVoxelizer",
     "vtkSlicemapSelfIntersections",

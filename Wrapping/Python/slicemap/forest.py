@@ -22,17 +22,18 @@ from vtkmodules.vtkFiltersSources import vtkConeSource, vtkCylinderSource, vtkSp
 from vtkmodules.vtkRenderingCore import vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import (
     vtkCameraPass,
-    vtkRenderStepsPass,
+    vtkRenderPassCollection,
     vtkSequencePass,
     vtkShadowMapPass,
 )
-from vtkmodules.vtkRenderingOpenGL2 import vtkRenderPassCollection
 
 from .effects import _actor, _ground, _sun
 from .picture import offscreen_window
 from .vtkRenderingSlicemap import vtkSlicemapShadowVolumePass
 
 SHADOWS = ("volumes", "map", "none")
+SUN = (-1.0, -0.6, 1.1)  # where the sun is seen from, for a light to the origin
+SUN_DISTANCE = 40.0
 
 
 def tree():
@@ -86,13 +87,11 @@ def _keys(actor, cast, receive):
 
 
 def shadow_map_pass(resolution=2048):
-    """VTK's own shadow map pass (every opaque prop casts and receives), in
-    the sequence VTK's examples give it."""
-    opaque = vtkRenderStepsPass()
+    """VTK's own shadow map pass (every opaque prop casts and receives),
+    after its baker in a sequence under a camera pass, as VTK's
+    TestShadowMapPass sets it up."""
     shadows = vtkShadowMapPass()
     shadows.GetShadowMapBakerPass().SetResolution(resolution)
-    shadows.GetShadowMapBakerPass().SetOpaqueSequence(opaque)
-    shadows.SetOpaqueSequence(opaque)
     passes = vtkRenderPassCollection()
     passes.AddItem(shadows.GetShadowMapBakerPass())
     passes.AddItem(shadows)
@@ -129,7 +128,8 @@ def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes"
         actor.SetPosition(rng.uniform(-2 * half, 2 * half), rng.uniform(-2 * half, 2 * half),
                           rng.uniform(3.0, 6.0))
         renderer.AddActor(_keys(actor, True, False))
-    _sun(renderer, (-1.0, -0.6, 1.1))
+    # far off: vtkShadowMapPass places its light camera at the light's position
+    _sun(renderer, tuple(SUN_DISTANCE * c for c in SUN))
     renderer.SetBackground(0.55, 0.68, 0.85)
     window = offscreen_window(*size)
     window.SetMultiSamples(0)

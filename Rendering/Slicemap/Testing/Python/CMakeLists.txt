@@ -1,2 +1,3 @@
 slicemap_add_python_tests(Slicemap::RenderingSlicemap
-  TestSlicemapRenderPassesPython)
+  TestSlicemapRenderPassesPython
+  TestSlicemapShadowVolumesPython)
