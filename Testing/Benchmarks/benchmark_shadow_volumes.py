@@ -31,13 +31,12 @@ plain volumes.
 """
 import argparse
 import math
+import os
 import platform
 import statistics
 import time
 
 import numpy
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 from slicemap import effects, forest
 
@@ -80,21 +79,11 @@ def timings(args, options, turn):
     return statistics.median(seconds), counts
 
 
-def pixels(window):
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    image = grab.GetOutput()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).astype(numpy.int32)[:, :3]
-
-
 def image(args, sun=1.0, **options):
     renderer, window = forest.forest_scene(size=args.size, rows=args.rows, balloons=0, **options)
     renderer.GetLights().GetItemAsObject(0).SetIntensity(sun)
     window.Render()
-    out = pixels(window)
+    out = forest.pixels(window).astype(numpy.int32)
     window.Finalize()
     return out
 
@@ -134,6 +123,7 @@ def main():
     args = parser.parse_args()
     if args.picture:
         picture(args, args.picture)
+    load = os.getloadavg()[0]
     results = []
     for name, options in MODES:
         still, counts = timings(args, options, turn=False)
@@ -143,7 +133,7 @@ def main():
     smap = next(r for r in results if r[0].startswith("vtkShadowMapPass"))
     print(f"{args.rows * args.rows} trees, {args.balloons} balloons, {args.size[0]}x{args.size[1]},"
           f" median of {args.frames} frames; {platform.node()}, Mesa llvmpipe, "
-          "2 shared cores (noisy)\n")
+          f"{os.cpu_count()} shared cores, load average {load:.1f} at the start\n")
     print("| method | s/frame, still sun | s/frame, turning sun | still: x plain volumes | "
           "still: x shadow map | samples passed | fragment shader invocations | "
           "volume triangles | culled / casters | volumes from receivers |")

@@ -36,6 +36,20 @@ SUN = (-1.0, -0.6, 1.1)  # where the sun is seen from, for a light to the origin
 SUN_DISTANCE = 40.0
 
 
+def pixels(window):
+    """What `window` shows, without rendering again: a numpy (pixels, 3)
+    uint8 array of RGB, rows from the bottom."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())[:, :3].copy()
+
+
 def tree():
     """One closed tree at the origin, 1.5 tall: a cone crown on a trunk."""
     crown = vtkConeSource()

@@ -36,6 +36,9 @@ namespace
 {
 const double Sun[3] = { -2.0, -1.0, 2.5 }; // position; the focal point is the origin
 const double GroundHalf = 3.0;
+const double BalloonRadius = 0.4;
+const double Balloons[4][3] = { { 0.4, -0.9, 2.6 }, { -1.0, 1.2, 3.2 }, { -9.0, 0.0, 2.0 },
+  { 7.0, 8.0, 2.5 } };
 
 void AddActor(vtkRenderer* renderer, vtkAlgorithm* source, const double color[3],
   const double position[3], bool cast, bool receive)
@@ -93,19 +96,17 @@ vtkSmartPointer<vtkUnsignedCharArray> Pixels(vtkRenderWindow* window)
 int CountDifferences(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkUnsignedCharArray* lit,
   int width, int height)
 {
-  auto shadowed = [&](int x, int y) {
+  auto differ = [width](vtkUnsignedCharArray* p, vtkUnsignedCharArray* q, int x, int y) {
     const vtkIdType i = 3 * (static_cast<vtkIdType>(y) * width + x);
-    return a->GetValue(i) != lit->GetValue(i) || a->GetValue(i + 1) != lit->GetValue(i + 1) ||
-      a->GetValue(i + 2) != lit->GetValue(i + 2);
+    return p->GetValue(i) != q->GetValue(i) || p->GetValue(i + 1) != q->GetValue(i + 1) ||
+      p->GetValue(i + 2) != q->GetValue(i + 2);
   };
   int count = 0;
   for (int y = 0; y < height; ++y)
   {
     for (int x = 0; x < width; ++x)
     {
-      const vtkIdType i = 3 * (static_cast<vtkIdType>(y) * width + x);
-      if (a->GetValue(i) == b->GetValue(i) && a->GetValue(i + 1) == b->GetValue(i + 1) &&
-        a->GetValue(i + 2) == b->GetValue(i + 2))
+      if (!differ(a, b, x, y))
       {
         continue;
       }
@@ -116,7 +117,7 @@ int CountDifferences(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkUnsign
       int inShadow = 0;
       for (int k = 0; k < 9; ++k)
       {
-        inShadow += shadowed(x + k % 3 - 1, y + k / 3 - 1) ? 1 : 0;
+        inShadow += differ(a, lit, x + k % 3 - 1, y + k / 3 - 1) ? 1 : 0;
       }
       if (inShadow == 0 || inShadow == 9)
       {
@@ -143,19 +144,9 @@ int ExpectedCulled(const double balloons[][3], int n, double radius)
 }
 }
 
-int TestSlicemapShadowVolumeImage(int argc, char* argv[])
+// The ground, the cones, the balloons (at Balloons) and the sun.
+void AddScene(vtkRenderer* renderer)
 {
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
-  if (!window)
-  {
-    std::cerr << error << "\n";
-    return EXIT_FAILURE;
-  }
-  window->SetSize(400, 300);
-  window->SetMultiSamples(0);
-
-  vtkNew<vtkRenderer> renderer;
   vtkNew<vtkPlaneSource> ground;
   ground->SetOrigin(-GroundHalf, -GroundHalf, 0);
   ground->SetPoint1(GroundHalf, -GroundHalf, 0);
@@ -174,14 +165,11 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
     const double at[3] = { -1.8 + 1.8 * (i % 3), -1.8 + 1.8 * (i / 3), 0.0 };
     AddActor(renderer, cone, green, at, true, true);
   }
-  const double radius = 0.4;
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(radius);
+  sphere->SetRadius(BalloonRadius);
   sphere->SetThetaResolution(16);
   sphere->SetPhiResolution(10);
-  const double balloons[4][3] = { { 0.4, -0.9, 2.6 }, { -1.0, 1.2, 3.2 }, { -9.0, 0.0, 2.0 },
-    { 7.0, 8.0, 2.5 } };
-  for (const auto& at : balloons)
+  for (const auto& at : Balloons)
   {
     AddActor(renderer, sphere, red, at, true, false);
   }
@@ -192,6 +180,22 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
   sun->SetFocalPoint(0, 0, 0);
   renderer->AddLight(sun);
 
+}
+
+int TestSlicemapShadowVolumeImage(int argc, char* argv[])
+{
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  if (!window)
+  {
+    std::cerr << error << "\n";
+    return EXIT_FAILURE;
+  }
+  window->SetSize(400, 300);
+  window->SetMultiSamples(0);
+
+  vtkNew<vtkRenderer> renderer;
+  AddScene(renderer);
   vtkNew<vtkSlicemapShadowVolumePass> pass;
   renderer->SetPass(pass);
   window->AddRenderer(renderer);
@@ -204,7 +208,7 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
 
   window->Render();
   vtkSmartPointer<vtkUnsignedCharArray> culledClamped = Pixels(window);
-  const int expected = ExpectedCulled(balloons, 4, radius);
+  const int expected = ExpectedCulled(Balloons, 4, BalloonRadius);
   const vtkTypeInt64 ccSamples = pass->GetShadowVolumeSamples();
   const vtkTypeInt64 ccFragments = pass->GetShadowVolumeFragments();
   if (pass->GetNumberOfCasters() != 13 || pass->GetNumberOfCulledCasters() != expected ||

@@ -10,21 +10,10 @@ import unittest
 
 import vtk  # noqa: F401
 import numpy
-from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 import slicemap
 from slicemap import forest
-
-
-def pixels(window):
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).copy()
 
 
 def balloons_off_ground(renderer, half, radius=0.3):
@@ -54,7 +43,7 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         p = renderer.GetPass()
         self.assertIsInstance(p, slicemap.vtkSlicemapShadowVolumePass)
         window.Render()
-        cc = pixels(window)
+        cc = forest.pixels(window)
         casters, culled = p.GetNumberOfCasters(), p.GetNumberOfCulledCasters()
         fragments = p.GetShadowVolumeSamples()
         self.assertEqual(casters, 25 + 16)
@@ -64,7 +53,7 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         p.CullingOff()
         p.ClampingOff()
         window.Render()
-        plain = pixels(window)
+        plain = forest.pixels(window)
         self.assertEqual(p.GetNumberOfCulledCasters(), 0)
         self.assertLess(fragments, p.GetShadowVolumeSamples())
         # a few pixels on shadow edges may round either way (see the C++ test)
@@ -72,7 +61,7 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         self.assertLessEqual(differing, 0.0005 * len(cc))
         p.SetShadowFactor(1.0)
         window.Render()
-        self.assertGreater(numpy.count_nonzero((pixels(window) != plain).any(axis=1)),
+        self.assertGreater(numpy.count_nonzero((forest.pixels(window) != plain).any(axis=1)),
                            0.05 * len(cc), "the forest has shadows")
         window.Finalize()
 
