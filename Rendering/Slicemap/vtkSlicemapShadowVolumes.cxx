@@ -251,14 +251,14 @@ bool ReceiverMap::ColumnRange(int x, int y, int first, int& lo, int& hi) const
 bool ReceiverMap::DepthRange(const double uv[4], double from, double& near, double& far) const
 {
   // one column of margin around the rectangle, a slice before `from`: what
-  // the conservative voxels and rounding could put just outside
-  const int x0 = std::max(0, static_cast<int>(std::floor((uv[0] - Origin[0]) / Spacing[0])) - 1);
-  const int x1 = std::min(Width - 1, static_cast<int>(std::floor((uv[1] - Origin[0]) / Spacing[0])) + 1);
-  const int y0 = std::max(0, static_cast<int>(std::floor((uv[2] - Origin[1]) / Spacing[1])) - 1);
-  const int y1 =
-    std::min(Height - 1, static_cast<int>(std::floor((uv[3] - Origin[1]) / Spacing[1])) + 1);
-  const double slice = std::floor((from - Origin[2]) / Spacing[2]) - 1;
-  const int first = static_cast<int>(std::max(0.0, std::min(slice, double(Slices))));
+  // the conservative voxels and rounding could put just outside (clamped in
+  // double first: a caster far off the grid must not overflow an int)
+  auto cell = [](double v, int n) { return static_cast<int>(std::max(-2.0, std::min(v, n + 1.0))); };
+  const int x0 = std::max(0, cell(std::floor((uv[0] - Origin[0]) / Spacing[0]), Width) - 1);
+  const int x1 = std::min(Width - 1, cell(std::floor((uv[1] - Origin[0]) / Spacing[0]), Width) + 1);
+  const int y0 = std::max(0, cell(std::floor((uv[2] - Origin[1]) / Spacing[1]), Height) - 1);
+  const int y1 = std::min(Height - 1, cell(std::floor((uv[3] - Origin[1]) / Spacing[1]), Height) + 1);
+  const int first = std::max(0, cell(std::floor((from - Origin[2]) / Spacing[2]), Slices) - 1);
   int lo = Slices, hi = -1;
   for (int y = y0; y <= y1 && first < Slices; ++y)
   {
