@@ -1,5 +1,6 @@
 // Render-pass resources: a scene with each pass (transmittance shadows,
-// refraction, refraction as the transmittance pass's delegate) is built,
+// refraction, refraction as the transmittance pass's delegate, shadow
+// volumes) is built,
 // rendered and destroyed 100 times in one render window, and 100 times with
 // a window of its own. Every scene's window, renderer, passes and actors are
 // gone once the last reference to them is dropped (no reference cycle), and
@@ -17,7 +18,9 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSlicemapOffscreenWindow.h"
+#include "vtkInformation.h"
 #include "vtkSlicemapRefractionPass.h"
+#include "vtkSlicemapShadowVolumePass.h"
 #include "vtkSlicemapTransmittancePass.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -41,8 +44,8 @@ using SlicemapTest::ResidentMiB;
 const char* const ResidentNote = CheckResident ? "" : "; not checked under AddressSanitizer";
 
 constexpr int Iterations = 100;
-constexpr int Kinds = 3; // transmittance, refraction, refraction inside transmittance
-const char* const KindNames[Kinds] = { "transmittance", "refraction", "both" };
+constexpr int Kinds = 4; // transmittance, refraction, refraction inside transmittance, volumes
+const char* const KindNames[Kinds] = { "transmittance", "refraction", "both", "shadow volumes" };
 
 // Names below the one glGen* hands out next that still name an object.
 template <typename Gen, typename Is, typename Del>
@@ -136,12 +139,17 @@ vtkSmartPointer<vtkRenderer> MakeScene(int kind, Watch& watch)
   ground->SetOrigin(-2, -2, 0);
   ground->SetPoint1(2, -2, 0);
   ground->SetPoint2(-2, 2, 0);
-  AddActor(renderer, ground, watch);
+  vtkNew<vtkInformation> receives, both;
+  receives->Set(vtkSlicemapShadowVolumePass::RECEIVER(), 1);
+  both->Set(vtkSlicemapShadowVolumePass::RECEIVER(), 1);
+  both->Set(vtkSlicemapShadowVolumePass::CASTER(), 1);
+  AddActor(renderer, ground, watch)->SetPropertyKeys(receives);
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(0, 0, 1);
   sphere->SetThetaResolution(16);
   sphere->SetPhiResolution(8);
   vtkActor* glass = AddActor(renderer, sphere, watch);
+  glass->SetPropertyKeys(both);
   vtkNew<vtkLight> sun;
   sun->SetLightTypeToSceneLight();
   sun->SetPosition(1, 0.5, 3);
@@ -158,9 +166,13 @@ vtkSmartPointer<vtkRenderer> MakeScene(int kind, Watch& watch)
   {
     shadows->SetDelegatePass(refraction);
   }
-  renderer->SetPass(kind == 1 ? static_cast<vtkRenderPass*>(refraction) : shadows);
+  vtkNew<vtkSlicemapShadowVolumePass> volumes;
+  volumes->SetReceiverResolution(32);
+  vtkRenderPass* passes[Kinds] = { shadows, refraction, shadows, volumes };
+  renderer->SetPass(passes[kind]);
   watch.Add(refraction);
   watch.Add(shadows);
+  watch.Add(volumes);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(1, -5, 4);
   camera->SetFocalPoint(0, 0, 0.5);
@@ -172,6 +184,11 @@ vtkSmartPointer<vtkRenderer> MakeScene(int kind, Watch& watch)
 // Whether the scene rendered with its passes' effects.
 bool Rendered(vtkRenderer* renderer, int kind)
 {
+  if (auto* volumes = vtkSlicemapShadowVolumePass::SafeDownCast(renderer->GetPass()))
+  {
+    return kind == 3 && volumes->GetNumberOfCasters() == 1 &&
+      volumes->GetNumberOfShadowVolumeTriangles() > 0;
+  }
   auto* shadows = vtkSlicemapTransmittancePass::SafeDownCast(renderer->GetPass());
   auto* refraction = vtkSlicemapRefractionPass::SafeDownCast(
     shadows ? shadows->GetDelegatePass() : renderer->GetPass());
