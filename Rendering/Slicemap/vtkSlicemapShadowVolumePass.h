@@ -21,10 +21,11 @@
  * consistently oriented surfaces (a caster that is not is skipped with an
  * error naming an open edge).
  *
- * Each caster's volume is its light-facing triangles (near cap), its
- * silhouette edges extruded along the light (found on the CPU each frame),
- * and its other triangles (far cap). Without Culling or Clamping it reaches
- * infinity. With them, the receivers are voxelized conservatively (with the
+ * Each caster's volume is its silhouette edges extruded along the light
+ * (found on the CPU each frame) and its light-averted triangles as the far
+ * cap; z-pass needs no near cap on the caster (the opaque caster hides what
+ * lies behind it, and a cap there would z-fight with it). Without Culling or
+ * Clamping the volume reaches infinity (and the far cap collapses there). With them, the receivers are voxelized conservatively (with the
  * GPU core, vtkSlicemapGPUVoxelizer) into a slicemap across the light,
  * ReceiverResolution² columns of NumberOfSlices slices over the receivers'
  * light-space bounds, rebuilt when the light or a receiver changes. Per
@@ -40,12 +41,17 @@
  * Every receiver point under a caster lies in the clamped slab (the voxels
  * are conservative, with a column and a slice of margin), and only
  * receivers are darkened, so culling and clamping change the work, not the
- * image.
+ * shadows: only pixels where a volume face passes through the visible
+ * surface (shadow edges) may round the other way, the same face's plane
+ * being set up from other vertices (the clamped end, or infinity).
  *
- * The pass needs a stencil buffer: call SetStencilCapable(1) on the render
- * window before its first render; without one it reports an error and
- * renders the scene unshadowed. Receivers are marked in the stencil by
- * rendering them once more (color and depth writes off).
+ * The delegate renders into a framebuffer of the pass's own (color and a
+ * depth-stencil texture: VTK's window framebuffers may have no stencil),
+ * copied onto the renderer's viewport (color and depth) at the end.
+ * Receivers are marked in the stencil by rendering them once more (color
+ * and depth writes off). The props are taken from the renderer's actors,
+ * not the render state's: VTK's frustum culler leaves out casters outside
+ * the view, whose shadows may still fall into it.
  *
  * GetShadowVolumeSamples() gives the samples of the last frame's volume
  * faces that passed the depth test (GL_SAMPLES_PASSED: the stencil updates),

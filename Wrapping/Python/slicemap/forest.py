@@ -147,7 +147,6 @@ def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes"
     renderer.SetBackground(0.55, 0.68, 0.85)
     window = offscreen_window(*size)
     window.SetMultiSamples(0)
-    window.SetStencilCapable(1)  # before the first render: the volumes count there
     window.AddRenderer(renderer)
     if shadows == "volumes":
         volumes = vtkSlicemapShadowVolumePass()

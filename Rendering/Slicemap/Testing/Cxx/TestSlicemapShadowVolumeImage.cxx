@@ -199,7 +199,6 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
   vtkNew<vtkSlicemapShadowVolumePass> pass;
   renderer->SetPass(pass);
   window->AddRenderer(renderer);
-  window->SetStencilCapable(1);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(1.5, -8, 5.5);
   camera->SetFocalPoint(0, 0, 0.5);

@@ -3,7 +3,8 @@ with culled, clamped volumes against plain ones (same shadows, fewer
 fragments; the balloons culled at least those whose shadow lies far off the ground and
 at most those whose shadow's center lies off it, counted here from the sun's
 direction), an open caster reported by name, a
-positional light refused with a warning, and the options' ranges."""
+positional light refused with a warning, slicemap.forest's example, and the
+options' ranges."""
 import math
 import sys
 import unittest
@@ -92,6 +93,13 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         self.assertEqual(len(warnings), 1)
         self.assertEqual(p.GetNumberOfCasters(), 0)
         window.Finalize()
+
+    def test_forest_example(self):
+        import doctest
+
+        result = doctest.testmod(forest)
+        self.assertGreaterEqual(result.attempted, 3)
+        self.assertEqual(result.failed, 0)
 
     def test_options_are_clamped(self):
         p = slicemap.vtkSlicemapShadowVolumePass()
