@@ -141,3 +141,47 @@ void vtkSlicemapGrid::ClearPadding(uint32_t* planes) const
     top[i] &= keep;
   }
 }
+
+vtkSlicemapGrid vtkSlicemapGrid::SubGrid(const int extent[6]) const
+{
+  vtkSlicemapGrid block = *this;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double spacing = this->Spacing(a);
+    block.Dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    block.Bounds[2 * a] = this->Bounds[2 * a] + extent[2 * a] * spacing;
+    block.Bounds[2 * a + 1] = this->Bounds[2 * a] + (extent[2 * a + 1] + 1) * spacing;
+  }
+  return block;
+}
+
+void vtkSlicemapGrid::ColumnExtent(const int extent[6], int columns[6]) const
+{
+  std::copy(extent, extent + 6, columns);
+  columns[2 * this->Axis] = 0;
+  columns[2 * this->Axis + 1] = this->NS() - 1;
+}
+
+void vtkSlicemapGrid::CopySlices(
+  const uint32_t* columns, vtkIdType columnWords, int firstSlice, uint32_t* planes) const
+{
+  const vtkIdType planeSize = static_cast<vtkIdType>(this->NU()) * this->NV();
+  const vtkIdType words = this->WordsPerColumn();
+  const vtkIdType skip = firstSlice / 32;
+  const unsigned int shift = static_cast<unsigned int>(firstSlice % 32);
+  // word w of the block: the bits of source words skip + w and skip + w + 1
+  vtkSMPTools::For(0, words, [&](vtkIdType wBegin, vtkIdType wEnd) {
+    for (vtkIdType w = wBegin; w < wEnd; ++w)
+    {
+      const uint32_t* low = columns + (skip + w) * planeSize;
+      const uint32_t* high = skip + w + 1 < columnWords ? low + planeSize : nullptr;
+      uint32_t* dst = planes + w * planeSize;
+      for (vtkIdType i = 0; i < planeSize; ++i)
+      {
+        const uint32_t above = (shift && high) ? high[i] << (32 - shift) : 0u;
+        dst[i] = (low[i] >> shift) | above;
+      }
+    }
+  });
+  this->ClearPadding(planes);
+}

@@ -73,6 +73,28 @@ public:
    * Zero the bits past the last slice in the top word plane.
    */
   void ClearPadding(uint32_t* planes) const;
+
+  ///@{
+  /**
+   * Blocks (VTK streaming): the voxels of `extent` (inclusive voxel indices
+   * xmin, xmax, ymin, ymax, zmin, zmax of this grid) as a grid of their own:
+   * Dims the extent's sizes, Bounds its faces, the same axis. Its packed
+   * planes describe the block (word planes of its NU() x NV() columns, bit b
+   * of word w being slice extent's first + 32w + b). Compute geometry from
+   * this grid, not from the block: the block's bounds are rounded.
+   * ColumnExtent() widens `extent` to whole columns (every slice).
+   */
+  vtkSlicemapGrid SubGrid(const int extent[6]) const;
+  void ColumnExtent(const int extent[6], int columns[6]) const;
+  ///@}
+
+  /**
+   * Fill `planes` (this block's layout, overwritten) with slices firstSlice ..
+   * firstSlice + NS() - 1 of `columns`: the word planes of the same NU() x
+   * NV() columns, `columnWords` words a column. Bits past NS() are zero.
+   */
+  void CopySlices(const uint32_t* columns, vtkIdType columnWords, int firstSlice,
+    uint32_t* planes) const;
 };
 
 #endif

@@ -1,5 +1,6 @@
 #include "vtkSlicemapVoxelizer.h"
 
+#include "vtkCommand.h"
 #include "vtkDataArrayRange.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -17,6 +18,16 @@ vtkStandardNewMacro(vtkSlicemapVoxelizer);
 vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
   : GPU(vtkSmartPointer<vtkSlicemapGPUVoxelizer>::New())
 {
+  // the core's progress per tile and pass becomes this filter's
+  this->GPU->AddObserver(vtkCommand::ProgressEvent, this, &vtkSlicemapVoxelizer::CoreProgress);
+}
+
+void vtkSlicemapVoxelizer::CoreProgress(vtkObject*, unsigned long, void* done)
+{
+  if (!this->ReportProgress(*static_cast<double*>(done)))
+  {
+    this->GPU->AbortExecuteOn();
+  }
 }
 
 vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
@@ -134,7 +145,8 @@ void vtkSlicemapVoxelizer::FinishGPUWork()
 }
 
 bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
 {
   // All GL work of the process is serialized (see vtkSlicemapGPUVoxelizer).
   std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
@@ -144,12 +156,20 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   {
     return false;
   }
+  // the block in column space: columns u, v and slices
+  const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
+  int window[6];
+  for (int c = 0; c < 3; ++c)
+  {
+    window[2 * c] = extent[2 * axes[c]];
+    window[2 * c + 1] = extent[2 * axes[c] + 1];
+  }
   const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
     indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
     this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID
                         : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
                                                       : vtkSlicemapGPUVoxelizer::SURFACE),
-    planes);
+    planes, window);
   this->FinishGPUWork();
   return ok;
 }

@@ -85,7 +85,9 @@ protected:
     std::vector<unsigned int>& indices);
   void FinishGPUWork(); // stage times; release an owned context
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes) override;
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;
+  // The core's ProgressEvent: this filter's progress; abort the core on AbortExecute.
+  void CoreProgress(vtkObject* caller, unsigned long event, void* done);
 
   // The window in use: weak, since a shared window that renders this filter's
   // output would otherwise form a reference cycle (window -> renderer -> actor

@@ -295,7 +295,60 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
 
   vtkInformation* adaptiveInfo = outputVector->GetInformationObject(2);
   adaptiveInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // Pieces and sub-extents of output 0 (the executive translates pieces with
+  // vtkExtentTranslator); the packed slicemap and the adaptive grid are whole.
+  if (this->CanProduceSubExtent())
+  {
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  }
+  else
+  {
+    outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
+  }
   return 1;
+}
+
+int vtkSlicemapVoxelizerBase::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every piece of the volume needs the whole scene (a column's parity counts
+  // crossings anywhere below it): ask the input for all of it, not a piece.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo)
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
+bool vtkSlicemapVoxelizerBase::CanProduceSubExtent() const
+{
+  return this->GridType == UNIFORM_GRID && !this->GeneratePackedSlicemap;
+}
+
+void vtkSlicemapVoxelizerBase::RequestedExtent(
+  const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const
+{
+  int whole[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(whole, origin, spacing);
+  std::copy(whole, whole + 6, extent);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!this->CanProduceSubExtent() ||
+    !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return;
+  }
+  int requested[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  for (int a = 0; a < 3; ++a)
+  {
+    // within the whole extent; an empty request stays empty
+    extent[2 * a] = std::max(requested[2 * a], whole[2 * a]);
+    extent[2 * a + 1] = std::min(requested[2 * a + 1], whole[2 * a + 1]);
+  }
 }
 
 namespace
@@ -376,7 +429,20 @@ int vtkSlicemapVoxelizerBase::RequestData(
   vtkSlicemapGrid grid;
   vtkSmartPointer<vtkPolyData> surface;
   std::vector<vtkIdType> triangles;
-  if (!this->ValidateInput(input, grid) || !this->ExtractTriangles(input, surface, triangles))
+  if (!this->ValidateInput(input, grid))
+  {
+    return 0;
+  }
+  int extent[6];
+  this->RequestedExtent(grid, outputVector, extent);
+  if (extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5])
+  {
+    // an empty piece (more pieces than voxels): nothing to compute
+    std::copy(extent, extent + 6, this->ComputedExtent);
+    return 1;
+  }
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  if (!this->ValidateGridSize(block) || !this->ExtractTriangles(input, surface, triangles))
   {
     return 0;
   }
@@ -397,27 +463,34 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  // The packed planes: kept as output 1 when asked for.
+  // The packed planes of the block: kept as output 1 when asked for.
   vtkNew<vtkUnsignedIntArray> planes;
   planes->SetName("Slicemap");
-  planes->SetNumberOfValues(grid.NumberOfPlaneWords());
+  planes->SetNumberOfValues(block.NumberOfPlaneWords());
   uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
-  std::fill(words, words + grid.NumberOfPlaneWords(), 0u);
+  std::fill(words, words + block.NumberOfPlaneWords(), 0u);
   if (this->NumberOfTriangles == 0)
   {
     vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
   }
   std::vector<double> nearDepths, farDepths;
-  if (!this->ComputePlanes(surface->GetPoints(), triangles, grid, words, nearDepths, farDepths))
+  if (!this->ComputePlanes(
+        surface->GetPoints(), triangles, grid, extent, words, nearDepths, farDepths))
   {
+    if (this->GetAbortExecute())
+    {
+      vtkErrorMacro("Voxelization aborted (AbortExecute) at "
+        << static_cast<int>(100 * this->GetProgress()) << "%: the output is empty.");
+    }
     return 0;
   }
-  grid.ClearPadding(words);
+  block.ClearPadding(words);
   this->UpdateProgress(0.8);
 
   const double unpackStart = vtkTimerLog::GetUniversalTime();
-  this->ComputeStatistics(grid, words, nearDepths, farDepths);
-  this->FillOutputs(grid, planes, nearDepths, farDepths, outputVector);
+  this->ComputeStatistics(block, words, nearDepths, farDepths);
+  this->FillOutputs(grid, extent, planes, nearDepths, farDepths, outputVector);
+  std::copy(extent, extent + 6, this->ComputedExtent);
   const double end = vtkTimerLog::GetUniversalTime();
   this->AddStage("unpack", end - unpackStart);
   this->AddStage("voxelize", end - start - this->ExcludedSeconds);
@@ -429,6 +502,10 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
 {
   this->Stages.clear();
   this->ExcludedSeconds = 0.0;
+  this->ProgressStart = 0.1;
+  this->ProgressSpan = 0.7;
+  this->ComputedExtent[0] = this->ComputedExtent[2] = this->ComputedExtent[4] = 0;
+  this->ComputedExtent[1] = this->ComputedExtent[3] = this->ComputedExtent[5] = -1;
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
   this->SolidVolume = -1.0;
@@ -453,10 +530,6 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
     return false;
   }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
-  {
-    return false;
-  }
-  if (!this->ValidateGridSize(grid))
   {
     return false;
   }
@@ -602,13 +675,13 @@ bool vtkSlicemapVoxelizerBase::ExtractTriangles(
 }
 
 bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* words,
-  std::vector<double>& nearDepths, std::vector<double>& farDepths)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* words, std::vector<double>& nearDepths, std::vector<double>& farDepths)
 {
   const bool hasTriangles = !triangles.empty();
   if (this->GridType != ADAPTIVE_GRID)
   {
-    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, words);
+    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, extent, words);
   }
   const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
   const double inf = std::numeric_limits<double>::infinity();
@@ -682,28 +755,29 @@ void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
   this->SolidVolume = area * sum / grid.NS();
 }
 
-void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
+void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const int extent[6],
   vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
   const std::vector<double>& farDepths, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
   vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
-  int extent[6];
+  int whole[6];
   double origin[3], spacing[3];
-  grid.GetImageGeometry(extent, origin, spacing);
+  grid.GetImageGeometry(whole, origin, spacing);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  output->SetExtent(extent);
+  output->SetExtent(const_cast<int*>(extent));
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
   if (this->GenerateOccupancy)
   {
+    const vtkSlicemapGrid block = grid.SubGrid(extent);
     vtkNew<vtkUnsignedCharArray> occupancy;
     occupancy->SetName("Occupancy");
-    occupancy->SetNumberOfValues(grid.NumberOfVoxels());
-    grid.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
+    occupancy->SetNumberOfValues(block.NumberOfVoxels());
+    block.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }
   const bool adaptive = this->GridType == ADAPTIVE_GRID;
@@ -739,28 +813,61 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
   }
 }
 
+bool vtkSlicemapVoxelizerBase::ReportProgress(double done)
+{
+  this->UpdateProgress(this->ProgressStart + this->ProgressSpan * std::min(std::max(done, 0.0), 1.0));
+  return !this->GetAbortExecute();
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeBlock(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
+{
+  int columns[6];
+  grid.ColumnExtent(extent, columns);
+  if (std::equal(columns, columns + 6, extent))
+  {
+    return this->ComputeSlicemap(points, triangles, grid, extent, planes);
+  }
+  // whole columns of the block's (u, v), then its slices
+  const vtkSlicemapGrid columnBlock = grid.SubGrid(columns);
+  std::vector<uint32_t> columnPlanes(columnBlock.NumberOfPlaneWords(), 0u);
+  if (!this->ComputeSlicemap(points, triangles, grid, extent, columnPlanes.data()))
+  {
+    return false;
+  }
+  grid.SubGrid(extent).CopySlices(
+    columnPlanes.data(), columnBlock.WordsPerColumn(), extent[2 * grid.Axis], planes);
+  return true;
+}
+
 bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
 {
   if (!this->FuseAxes)
   {
-    return this->ComputeSlicemap(points, triangles, grid, planes);
+    return this->ComputeBlock(points, triangles, grid, extent, planes);
   }
-  // Votes per voxel, x fastest; one axis's slicemap at a time.
-  const vtkIdType numVoxels = grid.NumberOfVoxels();
+  // Votes per voxel of the block, x fastest; one axis's slicemap at a time.
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  const vtkIdType numVoxels = block.NumberOfVoxels();
   std::vector<unsigned char> votes(numVoxels, 0), one(numVoxels);
   for (int axis = 0; axis < 3; ++axis)
   {
     vtkSlicemapGrid axisGrid = grid;
     axisGrid.Axis = axis;
-    std::vector<uint32_t> axisPlanes(axisGrid.NumberOfPlaneWords(), 0u);
-    if (!this->ComputeSlicemap(points, triangles, axisGrid, axisPlanes.data()))
+    const vtkSlicemapGrid axisBlock = axisGrid.SubGrid(extent);
+    std::vector<uint32_t> axisPlanes(axisBlock.NumberOfPlaneWords(), 0u);
+    this->ProgressStart = 0.1 + 0.7 * axis / 3.0;
+    this->ProgressSpan = 0.7 / 3.0;
+    if (!this->ComputeBlock(points, triangles, axisGrid, extent, axisPlanes.data()))
     {
       return false;
     }
     const double t0 = vtkTimerLog::GetUniversalTime();
-    axisGrid.ClearPadding(axisPlanes.data());
-    axisGrid.Unpack(axisPlanes.data(), one.data());
+    axisBlock.ClearPadding(axisPlanes.data());
+    axisBlock.Unpack(axisPlanes.data(), one.data());
     vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
@@ -777,7 +884,7 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
       votes[i] = votes[i] >= needed ? 1 : 0;
     }
   });
-  grid.Pack(votes.data(), planes);
+  block.Pack(votes.data(), planes);
   this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   return true;
 }

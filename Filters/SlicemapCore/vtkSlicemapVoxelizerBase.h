@@ -68,6 +68,34 @@
  * an error before anything is allocated; empty input gives an empty volume
  * and a warning.
  *
+ * Streaming (update extents and pieces): output 0 honours the update
+ * extent requested downstream (vtkImageDataStreamer, vtkXMLImageDataWriter
+ * with SetNumberOfPieces, vtkXMLPImageDataWriter, ParaView's and pvbatch's
+ * piece requests: RequestInformation sets CAN_PRODUCE_SUB_EXTENT, so the
+ * executive turns piece p of n into an extent with vtkExtentTranslator,
+ * BLOCK_MODE unless the request gives another split). Only the voxels of
+ * that extent are computed: the GPU draws only the tiles and slice passes
+ * that meet it, the exact backend visits only its columns; both still count
+ * every crossing beneath the extent's slices, so the piece equals the same
+ * sub-box of the whole volume bit for bit, in every mode, fill rule and
+ * axis, with FuseAxes too. The output's extent is the piece's (origin and
+ * spacing are the whole grid's); GetComputedExtent() tells what was
+ * computed, and NumberOfOccupiedVoxels and SolidVolume count that extent.
+ * The input is always requested whole (piece 0 of 1): every piece needs the
+ * whole scene. A piece costs the scene's upload and the triangles' setup
+ * again (each pass draws all triangles, cut to the piece by the scissor
+ * test), plus its own voxels. Two outputs are whole by nature and make every
+ * request compute the whole extent: the packed slicemap (GeneratePackedSlicemap;
+ * its consumers, the render passes, read whole columns) and the adaptive grid
+ * (GridType Adaptive: output 0's ColumnNear/ColumnFar and output 2 describe
+ * every column). An empty update extent gives an empty output.
+ *
+ * Progress and interruption: a long update reports progress (ProgressEvent)
+ * after every GPU tile and slice pass, and after each of about 32 chunks of
+ * the exact backend's rows or triangles. An observer that sets AbortExecute
+ * stops it at the next one: the update then fails with an error naming the
+ * abort, leaves the outputs empty and restores the GL state.
+ *
  * Subclasses implement ComputeSlicemap().
  *
  * @sa vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkVoxelModeller
@@ -337,9 +365,16 @@ public:
   double GetStageSeconds(const char* name);
   ///@}
 
+  /**
+   * The voxels the last update computed (inclusive extent): the whole
+   * extent, or the update extent requested downstream (see the class
+   * description); empty (min > max) when that was empty or the update failed.
+   */
+  vtkGetVector6Macro(ComputedExtent, int);
+
   ///@{
   /**
-   * Triangles voxelized, and voxels set, by the last update.
+   * Triangles voxelized, and voxels set (in ComputedExtent), by the last update.
    */
   vtkGetMacro(NumberOfTriangles, vtkIdType);
   vtkGetMacro(NumberOfOccupiedVoxels, vtkIdType);
@@ -366,15 +401,30 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /**
-   * Fill `planes` (grid.NumberOfPlaneWords() words, zeroed) with the packed
-   * slicemap of the triangles (3 point ids each) on `grid`, in Mode. Return
-   * false after reporting an error. Stage times go through AddStage().
+   * Fill `planes` (zeroed) with the packed slicemap of the triangles (3 point
+   * ids each) on `grid`, in Mode, for the voxels of `extent` (a block of the
+   * grid, see vtkSlicemapGrid::SubGrid()): `planes` has the layout of the
+   * block's whole columns, grid.SubGrid(columns) with
+   * grid.ColumnExtent(extent, columns); the slices of `extent` must be
+   * right, the others may hold anything (a backend computes what lies
+   * beneath a block's slices as it needs). Report progress through
+   * ReportProgress() and stop when it returns false (AbortExecute). Return
+   * false after reporting an error, or on abort. Stage times go through
+   * AddStage().
    */
   virtual bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) = 0;
+
+  /**
+   * A backend's progress, `done` in [0, 1] of its slicemap (one axis's; the
+   * base maps it into the update's progress and the axes of FuseAxes).
+   * False when AbortExecute is set: the backend stops and returns false.
+   */
+  bool ReportProgress(double done);
 
   /**
    * The adaptive slicemap (surface or solid): when `computeRanges`, first
@@ -387,10 +437,11 @@ protected:
     uint32_t* planes) = 0;
 
   /**
+   * The block `extent` of the slicemap (layout grid.SubGrid(extent)):
    * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
    */
   bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes);
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
 
   /**
    * The adaptive grid's geometry (voxel centers at their columns' depths)
@@ -451,6 +502,9 @@ protected:
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;
+  int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  double ProgressStart = 0.0; // the span of the update's progress that
+  double ProgressSpan = 1.0;  // ReportProgress() fills
 
 private:
   ///@{
@@ -460,17 +514,22 @@ private:
    */
   void ResetStatistics();
   bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
+  bool CanProduceSubExtent() const;
+  void RequestedExtent(
+    const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const;
+  bool ComputeBlock(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
   bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
-  bool ValidateGridSize(const vtkSlicemapGrid& grid);
+  bool ValidateGridSize(const vtkSlicemapGrid& block);
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
   bool ExtractTriangles(
     vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* words, std::vector<double>& nearDepths,
-    std::vector<double>& farDepths);
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
+    std::vector<double>& nearDepths, std::vector<double>& farDepths);
   void ComputeStatistics(const vtkSlicemapGrid& grid, const uint32_t* words,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths);
-  void FillOutputs(const vtkSlicemapGrid& grid, vtkUnsignedIntArray* planes,
+  void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkInformationVector* outputVector);
   ///@}

@@ -57,14 +57,15 @@ struct Shape
 // The grid's voxel faces and word planes, and the marking of one triangle.
 struct ConservativeMarker
 {
-  ConservativeMarker(const vtkSlicemapGrid& grid, uint32_t* planes)
+  ConservativeMarker(const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes)
     : AU(grid.AxisU())
     , AV(grid.AxisV())
     , AA(grid.Axis)
-    , NU(grid.NU())
-    , NV(grid.NV())
+    , NU(extent[2 * grid.AxisU() + 1] - extent[2 * grid.AxisU()] + 1)
+    , NV(extent[2 * grid.AxisV() + 1] - extent[2 * grid.AxisV()] + 1)
     , Planes(planes)
   {
+    std::copy(extent, extent + 6, this->Extent);
     for (int a = 0; a < 3; ++a)
     {
       this->Faces[a].resize(grid.Dims[a] + 1);
@@ -90,6 +91,8 @@ struct ConservativeMarker
     for (int a = 0; a < 3; ++a)
     {
       Range(this->Faces[a], lo[a], hi[a], first[a], last[a]);
+      first[a] = std::max(first[a], this->Extent[2 * a]); // the block's voxels only
+      last[a] = std::min(last[a], this->Extent[2 * a + 1]);
       if (first[a] > last[a])
       {
         return;
@@ -124,8 +127,9 @@ struct ConservativeMarker
       if (shape.Touches(this->VoxelBox(i0, i1)))
       {
         inside = true;
-        uint32_t* word =
-          this->Planes + (static_cast<vtkIdType>(s >> 5) * this->NV + v) * this->NU + u;
+        const vtkIdType column = static_cast<vtkIdType>(v - this->Extent[2 * this->AV]) * this->NU +
+          (u - this->Extent[2 * this->AU]);
+        uint32_t* word = this->Planes + (s >> 5) * this->NU * this->NV + column;
         __atomic_fetch_or(word, 1u << (s & 31), __ATOMIC_RELAXED);
       }
       else if (inside)
@@ -136,6 +140,7 @@ struct ConservativeMarker
   }
 
   std::vector<double> Faces[3];
+  int Extent[6];
   int AU, AV, AA;
   vtkIdType NU, NV;
   uint32_t* Planes;
@@ -143,11 +148,11 @@ struct ConservativeMarker
 }
 
 void vtkSlicemapExactConservative::Compute(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, vtkIdType first, vtkIdType last,
+  const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes)
 {
-  const ConservativeMarker marker(grid, planes);
-  const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
-  vtkSMPTools::For(0, ntri, 256, [&](vtkIdType begin, vtkIdType end) {
+  const ConservativeMarker marker(grid, extent, planes);
+  vtkSMPTools::For(first, last, 256, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       std::array<Point3, 3> p;

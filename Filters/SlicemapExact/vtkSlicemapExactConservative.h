@@ -23,11 +23,13 @@ class vtkSlicemapGrid;
 namespace vtkSlicemapExactConservative
 {
 /**
- * OR the conservative voxels of the triangles (3 point ids each, checked by
- * the caller) into the word planes of `grid`.
+ * OR the conservative voxels of block `extent` of `grid` that triangles
+ * [first, last) (3 point ids each, checked by the caller) touch into
+ * `planes`, the word planes of the block's whole columns
+ * (grid.SubGrid(columns), grid.ColumnExtent(extent, columns)).
  */
-void Compute(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-  const vtkSlicemapGrid& grid, uint32_t* planes);
+void Compute(vtkPoints* points, const std::vector<vtkIdType>& triangles, vtkIdType first,
+  vtkIdType last, const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
 }
 
 #endif

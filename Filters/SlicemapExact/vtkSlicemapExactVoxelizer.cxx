@@ -156,13 +156,15 @@ struct ParityVoxelizer
   mutable std::vector<vtkIdType> UnbalancedColumns; // nonzero: per band, total winding != 0
   std::atomic<bool> BadId{ false };
 
-  // The grid's columns and positions along them (faces for surface, centers
-  // for solid), in the permuted (u, v, axis) frame.
-  void SetGrid(const vtkSlicemapGrid& grid, bool solid, uint32_t* planes)
+  // The columns of `extent` and the positions along them (faces for
+  // surface, centers for solid: the whole column, crossings beneath the
+  // block count), in the permuted (u, v, axis) frame.
+  void SetGrid(const vtkSlicemapGrid& grid, const int extent[6], bool solid, uint32_t* planes)
   {
     const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
-    this->NU = grid.NU();
-    this->NV = grid.NV();
+    const int u0 = extent[2 * au], v0 = extent[2 * av];
+    this->NU = extent[2 * au + 1] - u0 + 1;
+    this->NV = extent[2 * av + 1] - v0 + 1;
     this->NS = grid.NS();
     this->Solid = solid;
     this->Handedness = aa == 1 ? -1 : 1;
@@ -172,19 +174,19 @@ struct ParityVoxelizer
       this->Beyond.assign(static_cast<size_t>(this->NU) * this->NV, 0);
       this->OddColumns.assign(this->NV, 0);
     }
-    this->OriginU = grid.Bounds[2 * au];
-    this->OriginV = grid.Bounds[2 * av];
     this->SpacingU = grid.Spacing(au);
     this->SpacingV = grid.Spacing(av);
+    this->OriginU = grid.Bounds[2 * au] + u0 * this->SpacingU; // for guesses only
+    this->OriginV = grid.Bounds[2 * av] + v0 * this->SpacingV;
     this->CU.resize(this->NU);
     for (int u = 0; u < this->NU; ++u)
     {
-      this->CU[u] = grid.Center(au, u);
+      this->CU[u] = grid.Center(au, u0 + u);
     }
     this->CV.resize(this->NV);
     for (int v = 0; v < this->NV; ++v)
     {
-      this->CV[v] = grid.Center(av, v);
+      this->CV[v] = grid.Center(av, v0 + v);
     }
     const double s = grid.Spacing(aa);
     this->PosSpacing = s;
@@ -679,33 +681,32 @@ bool TriangleSoup(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   return true;
 }
 
-// Set the voxels of `grid` whose centers `side` puts inside or on the mesh.
-void MarkInsideCenters(const Side& side, const vtkSlicemapGrid& grid, uint32_t* planes)
+// Set the voxels of block `extent` of `grid` whose centers `side` puts
+// inside or on the mesh, rows [vb, ve) of the block (planes: its whole columns).
+void MarkInsideCenters(const Side& side, const vtkSlicemapGrid& grid, const int extent[6],
+  vtkIdType vb, vtkIdType ve, uint32_t* planes)
 {
   const int au = grid.AxisU(), av = grid.AxisV(), aa = grid.Axis;
-  const int nu = grid.NU(), nv = grid.NV(), ns = grid.NS();
-  std::vector<double> cu(nu), cv(nv), cs(ns);
+  const int u0 = extent[2 * au], v0 = extent[2 * av];
+  const int nu = extent[2 * au + 1] - u0 + 1, nv = extent[2 * av + 1] - v0 + 1;
+  std::vector<double> cu(nu), cs(grid.NS());
   for (int u = 0; u < nu; ++u)
   {
-    cu[u] = grid.Center(au, u);
+    cu[u] = grid.Center(au, u0 + u);
   }
-  for (int v = 0; v < nv; ++v)
-  {
-    cv[v] = grid.Center(av, v);
-  }
-  for (int k = 0; k < ns; ++k)
+  for (int k = extent[2 * aa]; k <= extent[2 * aa + 1]; ++k)
   {
     cs[k] = grid.Center(aa, k);
   }
-  vtkSMPTools::For(0, nv, 1, [&](vtkIdType vb, vtkIdType ve) {
+  vtkSMPTools::For(vb, ve, 1, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
     double x[3];
-    for (vtkIdType v = vb; v < ve; ++v)
+    for (vtkIdType v = rowBegin; v < rowEnd; ++v)
     {
-      x[av] = cv[v];
+      x[av] = grid.Center(av, v0 + v);
       for (int u = 0; u < nu; ++u)
       {
         x[au] = cu[u];
-        for (int k = 0; k < ns; ++k)
+        for (int k = extent[2 * aa]; k <= extent[2 * aa + 1]; ++k)
         {
           x[aa] = cs[k];
           if (side(Point3(x[0], x[1], x[2])) != CGAL::ON_UNBOUNDED_SIDE)
@@ -716,6 +717,28 @@ void MarkInsideCenters(const Side& side, const vtkSlicemapGrid& grid, uint32_t* 
       }
     }
   });
+}
+
+/**
+ * body(begin, end) over [0, n) in about 32 successive chunks (each body
+ * threads its chunk), calling `progress(fraction done)` between them on this
+ * thread, where observers expect it; false, with the rest skipped, when it
+ * returns false (abort).
+ */
+template <typename Progress, typename Body>
+bool ChunkedFor(vtkIdType n, const Progress& progress, const Body& body)
+{
+  const vtkIdType chunk = std::max<vtkIdType>(1, (n + 31) / 32);
+  for (vtkIdType begin = 0; begin < n; begin += chunk)
+  {
+    const vtkIdType end = std::min(n, begin + chunk);
+    body(begin, end);
+    if (!progress(static_cast<double>(end) / n))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -741,7 +764,8 @@ void vtkSlicemapExactVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
 {
   if (!points || !planes)
   {
@@ -780,15 +804,19 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
         return false;
       }
     }
-    vtkSlicemapExactConservative::Compute(points, triangles, grid, planes);
+    const bool done = ChunkedFor(static_cast<vtkIdType>(triangles.size() / 3),
+      [this](double f) { return this->ReportProgress(f); },
+      [&](vtkIdType b, vtkIdType e) {
+        vtkSlicemapExactConservative::Compute(points, triangles, b, e, grid, extent, planes);
+      });
     this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
-    return true;
+    return done;
   }
   if (this->UseSideOfTriangleMeshHere())
   {
-    return this->ComputeBySideOfTriangleMesh(points, triangles, grid, planes);
+    return this->ComputeBySideOfTriangleMesh(points, triangles, grid, extent, planes);
   }
-  return this->ComputeByParity(points, triangles, grid, planes);
+  return this->ComputeByParity(points, triangles, grid, extent, planes);
 }
 
 //------------------------------------------------------------------------------
@@ -828,14 +856,17 @@ bool vtkSlicemapExactVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
     vtkWarningMacro("UseSideOfTriangleMesh is ignored on the adaptive grid (crossing parity).");
   }
   this->NumberOfOddColumns = -1;
-  return this->ComputeByParity(points, triangles, grid, planes, true, computeRanges, nearDepths,
-    farDepths);
+  int whole[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(whole, origin, spacing);
+  return this->ComputeByParity(points, triangles, grid, whole, planes, true, computeRanges,
+    nearDepths, farDepths);
 }
 
 //------------------------------------------------------------------------------
 bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes,
-  bool adaptive, bool computeRanges, double* nearDepths, double* farDepths)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes, bool adaptive, bool computeRanges, double* nearDepths, double* farDepths)
 {
   double t0 = vtkTimerLog::GetUniversalTime();
   std::vector<double> pts;
@@ -847,7 +878,7 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   ParityVoxelizer vox;
   vox.P = &pts;
   vox.Tris = &triangles;
-  vox.SetGrid(grid, this->Mode == SOLID, planes);
+  vox.SetGrid(grid, extent, this->Mode == SOLID, planes);
   const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
   vox.Info.resize(ntri);
   vtkSMPTools::For(0, ntri, 4096, [&](vtkIdType b, vtkIdType e) { vox.Classify(b, e); });
@@ -885,12 +916,19 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
     }
     vox.Adaptive = true;
   }
-  vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { vox.Crossings(b, e); });
+  if (!ChunkedFor(nbands, [this](double f) { return this->ReportProgress(0.9 * f); },
+        [&](vtkIdType b, vtkIdType e) {
+          vtkSMPTools::For(b, e, 1, [&](vtkIdType bb, vtkIdType ee) { vox.Crossings(bb, ee); });
+        }))
+  {
+    return false;
+  }
   if (vox.Solid)
   {
     this->NumberOfOddColumns = FillSolid(vox);
   }
   this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
+  this->ReportProgress(1.0);
   if (this->NumberOfOddColumns > 0)
   {
     vtkWarningMacro(<< this->NumberOfOddColumns << " of "
@@ -905,7 +943,8 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
 
 //------------------------------------------------------------------------------
 bool vtkSlicemapExactVoxelizer::ComputeBySideOfTriangleMesh(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   double t0 = vtkTimerLog::GetUniversalTime();
@@ -937,7 +976,10 @@ bool vtkSlicemapExactVoxelizer::ComputeBySideOfTriangleMesh(vtkPoints* points,
   const Side side(tree);
   double t1 = vtkTimerLog::GetUniversalTime();
   this->AddStage("build", t1 - t0);
-  MarkInsideCenters(side, grid, planes);
+  const int av = grid.AxisV();
+  const bool done = ChunkedFor(extent[2 * av + 1] - extent[2 * av] + 1,
+    [this](double f) { return this->ReportProgress(f); },
+    [&](vtkIdType b, vtkIdType e) { MarkInsideCenters(side, grid, extent, b, e, planes); });
   this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
-  return true;
+  return done;
 }

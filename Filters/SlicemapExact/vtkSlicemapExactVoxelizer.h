@@ -118,19 +118,19 @@ protected:
   ~vtkSlicemapExactVoxelizer() override;
 
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes) override;
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;
 
   bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
     uint32_t* planes) override;
 
   bool ComputeByParity(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes, bool adaptive = false,
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes, bool adaptive = false,
     bool computeRanges = false, double* nearDepths = nullptr, double* farDepths = nullptr);
   // UseSideOfTriangleMesh, where it applies (solid, parity); warns where not.
   bool UseSideOfTriangleMeshHere();
   bool ComputeBySideOfTriangleMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes);
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
 
   vtkTypeBool UseSideOfTriangleMesh;
   vtkIdType NumberOfOddColumns = -1;

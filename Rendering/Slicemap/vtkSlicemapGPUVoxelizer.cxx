@@ -1,5 +1,6 @@
 #include "vtkSlicemapGPUVoxelizer.h"
 
+#include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -21,6 +22,7 @@
 #endif
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,58 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
   return std::string("#define CONSERVATIVE ") + (conservative ? "1" : "0") +
     "\n#define ADAPTIVE " + (adaptive ? "1" : "0") + "\n#define RANGES " + (ranges ? "1" : "0") +
     "\n#define NONZERO " + (nonzero ? "1" : "0") + "\n";
+}
+
+// The part of `tile` inside the window `box` (u0, u1, v0, v1, ...), in the
+// tile's coordinates; Width 0 when they do not meet.
+Tile Overlap(const Tile& tile, const int box[6])
+{
+  const int x0 = std::max(tile.X, box[0]), x1 = std::min(tile.X + tile.Width - 1, box[1]);
+  const int y0 = std::max(tile.Y, box[2]), y1 = std::min(tile.Y + tile.Height - 1, box[3]);
+  if (x0 > x1 || y0 > y1)
+  {
+    return Tile{};
+  }
+  return { x0 - tile.X, y0 - tile.Y, x1 - x0 + 1, y1 - y0 + 1 };
+}
+
+// The tiles that meet the window `box`.
+std::vector<Tile> TilesMeeting(const std::vector<Tile>& tiles, const int box[6])
+{
+  std::vector<Tile> meeting;
+  std::copy_if(tiles.begin(), tiles.end(), std::back_inserter(meeting),
+    [box](const Tile& tile) { return Overlap(tile, box).Width > 0; });
+  return meeting;
+}
+
+// The passes holding slices first .. last, each with its targets up to
+// `last` only; slice shifts unchanged, so every bit is drawn as in the whole.
+std::vector<SlicePass> PassesMeeting(const std::vector<SlicePass>& passes, int first, int last)
+{
+  std::vector<SlicePass> meeting;
+  for (SlicePass pass : passes)
+  {
+    if (pass.FirstSlice <= last && pass.FirstSlice + pass.Slices > first)
+    {
+      pass.Targets = std::min(pass.Targets, (last - pass.FirstSlice) / SlicesPerTarget + 1);
+      meeting.push_back(pass);
+    }
+  }
+  return meeting;
+}
+
+// A window inside an nu x nv image of ns-slice columns.
+bool ValidWindow(const int box[6], int nu, int nv, int ns)
+{
+  const int sizes[3] = { nu, nv, ns };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (box[2 * a] < 0 || box[2 * a] > box[2 * a + 1] || box[2 * a + 1] >= sizes[a])
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 const char* const ShaderFiles =
@@ -229,14 +283,16 @@ struct vtkSlicemapGPUVoxelizer::Internals
     glFinish();
   }
 
-  // One pass of slices over one tile into the slicemap targets.
+  // One pass of slices over one tile into the slicemap targets, drawn in its
+  // `part` only (tile coordinates).
   bool DrawPass(RenderTarget& target, vtkShaderProgram* program, const Tile& tile,
-    const SlicePass& pass, vtkIdType numTriangles, std::string& error)
+    const Tile& part, const SlicePass& pass, vtkIdType numTriangles, std::string& error)
   {
     if (!target.Attach(this->Textures, pass.Targets, error))
     {
       return false;
     }
+    target.Restrict(part.X, part.Y, part.Width, part.Height);
     target.Clear();
     program->SetUniformf("sliceShift", static_cast<float>(pass.FirstSlice));
     program->SetUniformi("passSlices", pass.Slices);
@@ -244,15 +300,18 @@ struct vtkSlicemapGPUVoxelizer::Internals
     return true;
   }
 
-  // Read each target of the pass back and scatter its 4 channels (32 slices
-  // each) into the word planes of the whole image.
-  void ReadPass(RenderTarget& target, const Tile& tile, const SlicePass& pass, int nu,
-    vtkIdType planeSize, vtkIdType wordsPerColumn, uint32_t* planes)
+  // Read the `part` of the tile (tile coordinates) of each target of the pass
+  // back and scatter its 4 channels (32 slices each) into the word planes of
+  // the window `box`'s columns.
+  void ReadPass(RenderTarget& target, const Tile& tile, const Tile& part, const SlicePass& pass,
+    const int box[6], vtkIdType wordsPerColumn, uint32_t* planes)
   {
-    this->Readback.resize(static_cast<size_t>(tile.Width) * tile.Height * 4);
+    const vtkIdType boxWidth = box[1] - box[0] + 1;
+    const vtkIdType planeSize = boxWidth * (box[3] - box[2] + 1);
+    this->Readback.resize(static_cast<size_t>(part.Width) * part.Height * 4);
     for (int t = 0; t < pass.Targets; ++t)
     {
-      target.Read(t, tile.Width, tile.Height, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+      target.Read(t, part.X, part.Y, part.Width, part.Height, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
         this->Readback.data());
       for (int c = 0; c < 4; ++c)
       {
@@ -263,11 +322,12 @@ struct vtkSlicemapGPUVoxelizer::Internals
         }
         uint32_t* plane = planes + word * planeSize;
         const uint32_t* src = this->Readback.data() + c;
-        for (int y = 0; y < tile.Height; ++y)
+        for (int y = 0; y < part.Height; ++y)
         {
-          uint32_t* dst = plane + static_cast<vtkIdType>(tile.Y + y) * nu + tile.X;
-          const uint32_t* row = src + static_cast<size_t>(y) * tile.Width * 4;
-          for (int x = 0; x < tile.Width; ++x)
+          uint32_t* dst = plane + (tile.Y + part.Y + y - box[2]) * boxWidth +
+            (tile.X + part.X - box[0]);
+          const uint32_t* row = src + static_cast<size_t>(y) * part.Width * 4;
+          for (int x = 0; x < part.Width; ++x)
           {
             dst[x] = row[4 * x];
           }
@@ -295,7 +355,7 @@ struct vtkSlicemapGPUVoxelizer::Internals
   void ReadRanges(RenderTarget& target, const Tile& tile, int nu, float* ranges)
   {
     this->RangeReadback.resize(static_cast<size_t>(tile.Width) * tile.Height * 2);
-    target.Read(0, tile.Width, tile.Height, GL_RG, GL_FLOAT, this->RangeReadback.data());
+    target.Read(0, 0, 0, tile.Width, tile.Height, GL_RG, GL_FLOAT, this->RangeReadback.data());
     for (int y = 0; y < tile.Height; ++y)
     {
       float* dst = ranges + 2 * (static_cast<vtkIdType>(tile.Y + y) * nu + tile.X);
@@ -436,9 +496,16 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
 
 bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  uint32_t* planes)
+  uint32_t* planes, const int window[6])
 {
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, planes);
+  return this->Render(
+    points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, planes, window);
+}
+
+bool vtkSlicemapGPUVoxelizer::Progress(double done)
+{
+  this->InvokeEvent(vtkCommand::ProgressEvent, &done);
+  return !this->AbortExecute;
 }
 
 bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType numPoints,
@@ -456,12 +523,14 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
     vtkErrorMacro("VoxelizeAdaptive needs the columns' depth ranges.");
     return false;
   }
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes);
+  return this->Render(
+    points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes, nullptr);
 }
 
 bool vtkSlicemapGPUVoxelizer::StartWork()
 {
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  this->AbortExecute = 0;
   if (!this->Internal->Window)
   {
     this->Internal->Forget();
@@ -541,7 +610,7 @@ void vtkSlicemapGPUVoxelizer::SetModeUniforms(
 
 bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  const float* ranges, uint32_t* planes)
+  const float* ranges, uint32_t* planes, const int window[6])
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
@@ -549,14 +618,18 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
-  if (nu <= 0 || nv <= 0 || ns <= 0)
+  const int whole[6] = { 0, nu - 1, 0, nv - 1, 0, ns - 1 };
+  const int* box = window ? window : whole;
+  if (nu <= 0 || nv <= 0 || ns <= 0 || !ValidWindow(box, nu, nv, ns))
   {
-    vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
+    vtkErrorMacro("Grid sizes must be positive and the window inside the grid, got "
+      << nu << " x " << nv << " x " << ns << ", window (" << box[0] << ".." << box[1] << ", "
+      << box[2] << ".." << box[3] << ", " << box[4] << ".." << box[5] << ").");
     return false;
   }
   const vtkIdType wordsPerColumn = (ns + 31) / 32;
-  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
-  std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
+  const vtkIdType boxPlane = static_cast<vtkIdType>(box[1] - box[0] + 1) * (box[3] - box[2] + 1);
+  std::fill(planes, planes + wordsPerColumn * boxPlane, 0u);
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
@@ -569,25 +642,30 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   }
   if (nonzero)
   {
-    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, planes);
+    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, box, planes);
   }
   RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
   this->SetModeUniforms(program, mode, nu, nv, ns);
-  const std::vector<SlicePass> passes = SlicePasses(ns, targetsPerPass);
+  const std::vector<SlicePass> allPasses = SlicePasses(ns, targetsPerPass);
   // Keep the render targets within MaxTargetBytes: smaller tiles, more of them.
-  const std::vector<Tile> tiles =
-    Tiles(nu, nv, tileSize, 16.0 * passes[0].Targets, MaxTargetBytes);
-  in.EnsureTextures(tiles[0].Width, tiles[0].Height, passes[0].Targets);
+  const std::vector<Tile> allTiles =
+    Tiles(nu, nv, tileSize, 16.0 * allPasses[0].Targets, MaxTargetBytes);
+  in.EnsureTextures(allTiles[0].Width, allTiles[0].Height, allPasses[0].Targets);
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
+    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
   {
     return false;
   }
+  // only the tiles and passes that the window needs, drawn as in the whole
+  const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
+  const std::vector<SlicePass> passes = PassesMeeting(allPasses, box[4], box[5]);
+  const double steps = static_cast<double>(tiles.size() * passes.size());
   std::string error;
   bool ok = true;
   for (size_t i = 0; i < tiles.size() && ok; ++i)
   {
+    const Tile part = Overlap(tiles[i], box);
     if (adaptive)
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
@@ -595,18 +673,19 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     for (size_t p = 0; p < passes.size() && ok; ++p)
     {
       const double r0 = vtkTimerLog::GetUniversalTime();
-      ok = in.DrawPass(target, program, tiles[i], passes[p], numTriangles, error);
+      ok = in.DrawPass(target, program, tiles[i], part, passes[p], numTriangles, error);
       const double r1 = vtkTimerLog::GetUniversalTime();
       this->RenderSeconds += r1 - r0;
       if (ok)
       {
-        in.ReadPass(target, tiles[i], passes[p], nu, planeSize, wordsPerColumn, planes);
+        in.ReadPass(target, tiles[i], part, passes[p], box, wordsPerColumn, planes);
         this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
-        ok = RenderTarget::CheckError("voxelizing", error);
+        ok = RenderTarget::CheckError("voxelizing", error) &&
+          this->Progress((i * passes.size() + p + 1) / steps);
       }
     }
   }
-  if (!ok)
+  if (!ok && !this->AbortExecute)
   {
     vtkErrorMacro("Could not voxelize: " << error << ".");
   }
@@ -631,29 +710,37 @@ bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
 }
 
 bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles,
-  int tileSize, int nu, int nv, int ns, const float* ranges, uint32_t* planes)
+  int tileSize, int nu, int nv, int ns, const float* ranges, const int box[6], uint32_t* planes)
 {
   Internals& in = *this->Internal;
   RenderTarget target(in.Window, in.FBO, Combine::Replace);
   program->SetUniformi("solid", 1);
   program->SetUniformf("sliceShift", 0.0f);
   program->SetUniformi("passSlices", ns);
-  const std::vector<Tile> tiles = Tiles(nu, nv, tileSize, 0.0, MaxTargetBytes);
+  const std::vector<Tile> allTiles = Tiles(nu, nv, tileSize, 0.0, MaxTargetBytes);
   ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
   if (ranges &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
+    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
   {
     return false;
   }
-  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
+  // the window's columns: whole columns (every crossing counts), its tiles only
+  const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
+  const int boxWidth = box[1] - box[0] + 1;
+  const vtkIdType planeSize = static_cast<vtkIdType>(boxWidth) * (box[3] - box[2] + 1);
   std::string error;
-  bool ok = target.AttachNone(tiles[0].Width, tiles[0].Height, error);
+  bool ok = target.AttachNone(allTiles[0].Width, allTiles[0].Height, error);
   for (size_t i = 0; i < tiles.size() && ok; ++i)
   {
     if (ranges)
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
     }
+    const Tile part = Overlap(tiles[i], box);
+    target.Restrict(part.X, part.Y, part.Width, part.Height);
+    // the tile placed in the window's planes (its crossings lie in `part`)
+    const Tile placed = { tiles[i].X - box[0], tiles[i].Y - box[2], tiles[i].Width,
+      tiles[i].Height };
     const double r0 = vtkTimerLog::GetUniversalTime();
     // room for a few crossings a column; a draw that overflows is redrawn
     vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
@@ -671,14 +758,15 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     ok = crossings != nullptr && count < VTK_INT_MAX;
     if (ok)
     {
-      AddWindingBits(crossings, count, tiles[i], nu, ns, planeSize, in.CrossingOrder, planes);
+      AddWindingBits(crossings, count, placed, boxWidth, ns, planeSize, in.CrossingOrder, planes);
     }
     in.Crossings.Unmap();
     this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
     ok = ok && RenderTarget::CheckError("summing signed crossings", error);
+    ok = ok && this->Progress((i + 1.0) / tiles.size());
   }
   in.Crossings.Unbind();
-  if (!ok)
+  if (!ok && !this->AbortExecute)
   {
     vtkErrorMacro("Could not voxelize with the nonzero rule: "
       << (error.empty() ? "the crossing buffer could not be read" : error) << ".");

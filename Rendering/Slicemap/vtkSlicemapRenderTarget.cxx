@@ -67,6 +67,7 @@ RenderTarget::RenderTarget(vtkOpenGLRenderWindow* window, unsigned int fbo, Comb
   , Viewport(State)
   , ColorMask(State)
   , Scissor(State, GL_SCISSOR_TEST)
+  , ScissorBox(State)
   , Depth(State, GL_DEPTH_TEST)
   , Blend(State, GL_BLEND)
   , Cull(State, GL_CULL_FACE)
@@ -199,11 +200,17 @@ void RenderTarget::DrawPoints(int width, int height, vtkIdType count)
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
 }
 
-void RenderTarget::Read(
-  int t, int width, int height, unsigned int format, unsigned int type, void* out)
+void RenderTarget::Read(int t, int x, int y, int width, int height, unsigned int format,
+  unsigned int type, void* out)
 {
   this->State->vtkglReadBuffer(GL_COLOR_ATTACHMENT0 + t);
-  glReadPixels(0, 0, width, height, format, type, out);
+  glReadPixels(x, y, width, height, format, type, out);
+}
+
+void RenderTarget::Restrict(int x, int y, int width, int height)
+{
+  this->State->vtkglScissor(x, y, width, height);
+  this->State->vtkglEnable(GL_SCISSOR_TEST);
 }
 
 bool RenderTarget::CheckError(const char* what, std::string& error)

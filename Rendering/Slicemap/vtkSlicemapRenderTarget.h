@@ -99,8 +99,13 @@ public:
   /// Draw the first `count` vertices as 1-pixel points over a width x height viewport.
   void DrawPoints(int width, int height, vtkIdType count);
 
-  /// Read target `t`'s lower-left width x height texels (GL format and type).
-  void Read(int t, int width, int height, unsigned int format, unsigned int type, void* out);
+  /// Read target `t`'s width x height texels from (x, y) (GL format and type).
+  void Read(int t, int x, int y, int width, int height, unsigned int format, unsigned int type,
+    void* out);
+
+  /// Clear and draw only the width x height rectangle at (x, y) of the
+  /// viewport (the scissor test; restored with the rest of the state).
+  void Restrict(int x, int y, int width, int height);
 
   /// False (with `error` naming `what`) when GL reported an error since the last call.
   static bool CheckError(const char* what, std::string& error);
@@ -112,6 +117,7 @@ private:
   vtkOpenGLState::ScopedglViewport Viewport;
   vtkOpenGLState::ScopedglColorMask ColorMask;
   vtkOpenGLState::ScopedglEnableDisable Scissor;
+  vtkOpenGLState::ScopedglScissor ScissorBox;
   vtkOpenGLState::ScopedglEnableDisable Depth;
   vtkOpenGLState::ScopedglEnableDisable Blend;
   vtkOpenGLState::ScopedglEnableDisable Cull;

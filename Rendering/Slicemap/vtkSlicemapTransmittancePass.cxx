@@ -1140,7 +1140,7 @@ bool vtkSlicemapTransmittancePass::Internals::DrawQueries(vtkOpenGLRenderWindow*
     const float clear[4] = { -2, -2, -2, -2 };
     target.Clear(clear);
     target.DrawPoints(width, height, static_cast<vtkIdType>(total.size()));
-    target.Read(0, width, height, GL_RGBA, GL_FLOAT, result.data());
+    target.Read(0, 0, 0, width, height, GL_RGBA, GL_FLOAT, result.data());
     ok = AddCounts(result, total, error);
   }
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);

@@ -14,12 +14,15 @@ input cannot be read or voxelized, an output cannot be written, no GL
 context, an open mesh given to ``volume``); 2 a usage error, found from the
 arguments alone before any file is read (an unknown option or value, an
 output extension the mode cannot write, a bad --padding, --bounds or
---picture).
+--picture); 130 interrupted (Ctrl-C, SIGINT): the voxelizer stops at its
+next tile or pass (AbortExecute) and no output file is left (outputs are
+written through temporaries renamed only once complete).
 """
 import argparse
 import json
 import os
 import re
+import signal
 import sys
 import time
 
@@ -38,6 +41,39 @@ class UsageError(ValueError):
 
 class Failure(RuntimeError):
     """The work the command line asked for failed (exit status 1)."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) stopped the work (exit status 130)."""
+
+
+class _AbortOnInterrupt:
+    """While an algorithm updates, SIGINT sets its AbortExecute (Python runs
+    the handler at the algorithm's next ProgressEvent observer, between tiles)
+    instead of raising inside VTK's observer, which would exit at once and
+    leave the reserved temporaries behind; Interrupted is raised on leaving."""
+
+    def __init__(self, algorithm):
+        self.algorithm = algorithm
+        self.interrupted = False
+        self.previous = None
+        self.tag = None
+
+    def _handle(self, signum, frame):
+        self.interrupted = True
+        self.algorithm.AbortExecuteOn()
+
+    def __enter__(self):
+        self.previous = signal.signal(signal.SIGINT, self._handle)
+        # Python code at each ProgressEvent, where the handler gets its turn
+        self.tag = self.algorithm.AddObserver("ProgressEvent", lambda caller, event: None)
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        self.algorithm.RemoveObserver(self.tag)
+        signal.signal(signal.SIGINT, self.previous)
+        if self.interrupted:
+            raise Interrupted()
 
 
 def _positive_dim(text):
@@ -170,7 +206,8 @@ def _run_voxelizer(filt):
 
     warnings = WarningCollector(filt, echo=False)
     try:
-        update(filt, error=_voxelization_failed, scalars=True)
+        with _AbortOnInterrupt(filt):
+            update(filt, error=_voxelization_failed, scalars=True)
     finally:
         warnings.remove()
     return warnings.messages
@@ -578,3 +615,6 @@ def main(argv=None):
         return 1
     except BrokenPipeError:
         return _closed_stdout()
+    except KeyboardInterrupt:
+        print("slicemap: interrupted", file=sys.stderr)
+        return 130

@@ -12,6 +12,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapResources.cxx,NO_VALID
   TestSlicemapSharing.cxx,NO_VALID
   TestSlicemapStability.cxx,NO_VALID
+  TestSlicemapStreaming.cxx,NO_VALID
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests)
 slicemap_link_cxx_tests(vtkFiltersSlicemapCxxTests)

@@ -343,6 +343,34 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         self.assertTrue(shell.stdout.startswith("volume "), shell.stdout)
         self.assertNotIn("Traceback", shell.stderr)
 
+    def test_interrupt(self):
+        """Ctrl-C mid-run: exit status 130, the voxelizer stopped (AbortExecute)
+        within a tile's time, no output and no temporary left."""
+        import signal
+        import subprocess
+        import time
+
+        out = self.path("interrupted.vti")
+        run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o", out,
+                                "--backend", "exact", "--mode", "conservative", "--dims", "400",
+                                "400", "400"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+        # the output is reserved (a temporary beside it) before any work
+        while run.poll() is None and not any(f.startswith(".slicemap-")
+                                             for f in os.listdir(self.dir)):
+            time.sleep(0.05)
+        time.sleep(2.0)  # reading and checking the mesh, then into the slicemap
+        self.assertIsNone(run.poll(), "the job ended before it was interrupted")
+        run.send_signal(signal.SIGINT)
+        sent = time.perf_counter()
+        stdout, stderr = run.communicate(timeout=120)
+        stopped = time.perf_counter() - sent
+        self.assertEqual(run.returncode, 130, stderr)
+        self.assertIn("slicemap: interrupted", stderr)
+        self.assertNotIn("Traceback", stderr)
+        self.assertLess(stopped, 5.0, "the voxelizer did not stop promptly")
+        self.assertEqual(os.listdir(self.dir), [])
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
