@@ -448,19 +448,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
-  if (this->Mode == SOLID && (this->CheckClosed || this->FillRule == NONZERO) &&
-    this->NumberOfTriangles > 0)
-  {
-    const double checkStart = vtkTimerLog::GetUniversalTime();
-    std::vector<vtkIdType> canonical;
-    this->CheckClosedSurface(surface->GetPoints(), triangles, canonical);
-    if (this->FillRule == NONZERO)
-    {
-      // parity ignores orientation: its check stays the open-edge count
-      this->CheckOrientation(surface->GetPoints(), triangles, canonical);
-    }
-    this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
-  }
+  this->CheckSolidInput(surface->GetPoints(), triangles);
   this->UpdateProgress(0.1);
 
   // The packed planes of the block: kept as output 1 when asked for.
@@ -496,6 +484,24 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->AddStage("voxelize", end - start - this->ExcludedSeconds);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles)
+{
+  if (this->Mode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
+    this->NumberOfTriangles == 0)
+  {
+    return;
+  }
+  const double checkStart = vtkTimerLog::GetUniversalTime();
+  std::vector<vtkIdType> canonical;
+  this->CheckClosedSurface(points, triangles, canonical);
+  if (this->FillRule == NONZERO)
+  {
+    // parity ignores orientation: its check stays the open-edge count
+    this->CheckOrientation(points, triangles, canonical);
+  }
+  this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
 }
 
 void vtkSlicemapVoxelizerBase::ResetStatistics()
@@ -1131,6 +1137,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
   os << indent << "SolidVolume: " << this->SolidVolume << "\n";
+  os << indent << "ComputedExtent: (" << this->ComputedExtent[0] << ", " << this->ComputedExtent[1]
+     << ", " << this->ComputedExtent[2] << ", " << this->ComputedExtent[3] << ", "
+     << this->ComputedExtent[4] << ", " << this->ComputedExtent[5] << ")\n";
   for (const auto& stage : this->Stages)
   {
     os << indent << "Stage " << stage.first << ": " << stage.second << " s\n";

@@ -82,9 +82,11 @@
  * spacing are the whole grid's); GetComputedExtent() tells what was
  * computed, and NumberOfOccupiedVoxels and SolidVolume count that extent.
  * The input is always requested whole (piece 0 of 1): every piece needs the
- * whole scene. A piece costs the scene's upload and the triangles' setup
- * again (each pass draws all triangles, cut to the piece by the scissor
- * test), plus its own voxels. Two outputs are whole by nature and make every
+ * whole scene. A piece repeats the work an update does on the whole scene
+ * (triangulation, solid mode's closed-surface check, the GPU upload, every
+ * triangle's setup in each pass drawn, cut to the piece by the scissor
+ * test), plus its own voxels: docs/benchmark-streaming.md measures 8 pieces
+ * of 512^3 against the whole. Two outputs are whole by nature and make every
  * request compute the whole extent: the packed slicemap (GeneratePackedSlicemap;
  * its consumers, the render passes, read whole columns) and the adaptive grid
  * (GridType Adaptive: output 0's ColumnNear/ColumnFar and output 2 describe
@@ -514,6 +516,7 @@ private:
    */
   void ResetStatistics();
   bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
+  void CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles);
   bool CanProduceSubExtent() const;
   void RequestedExtent(
     const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const;

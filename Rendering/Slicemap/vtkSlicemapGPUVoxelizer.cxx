@@ -620,16 +620,12 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   }
   const int whole[6] = { 0, nu - 1, 0, nv - 1, 0, ns - 1 };
   const int* box = window ? window : whole;
-  if (nu <= 0 || nv <= 0 || ns <= 0 || !ValidWindow(box, nu, nv, ns))
+  if (!this->CheckSizes(nu, nv, ns, box))
   {
-    vtkErrorMacro("Grid sizes must be positive and the window inside the grid, got "
-      << nu << " x " << nv << " x " << ns << ", window (" << box[0] << ".." << box[1] << ", "
-      << box[2] << ".." << box[3] << ", " << box[4] << ".." << box[5] << ").");
     return false;
   }
   const vtkIdType wordsPerColumn = (ns + 31) / 32;
-  const vtkIdType boxPlane = static_cast<vtkIdType>(box[1] - box[0] + 1) * (box[3] - box[2] + 1);
-  std::fill(planes, planes + wordsPerColumn * boxPlane, 0u);
+  std::fill(planes, planes + wordsPerColumn * (box[1] - box[0] + 1) * (box[3] - box[2] + 1), 0u);
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
@@ -657,15 +653,14 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
-  // only the tiles and passes that the window needs, drawn as in the whole
-  const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
+  const std::vector<Tile> tiles = TilesMeeting(allTiles, box); // drawn as in the whole
   const std::vector<SlicePass> passes = PassesMeeting(allPasses, box[4], box[5]);
   const double steps = static_cast<double>(tiles.size() * passes.size());
   std::string error;
   bool ok = true;
   for (size_t i = 0; i < tiles.size() && ok; ++i)
   {
-    const Tile part = Overlap(tiles[i], box);
+    const Tile part = Overlap(tiles[i], box); // the window's part of the tile
     if (adaptive)
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
@@ -690,6 +685,18 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     vtkErrorMacro("Could not voxelize: " << error << ".");
   }
   return ok;
+}
+
+bool vtkSlicemapGPUVoxelizer::CheckSizes(int nu, int nv, int ns, const int box[6])
+{
+  if (nu > 0 && nv > 0 && ns > 0 && ValidWindow(box, nu, nv, ns))
+  {
+    return true;
+  }
+  vtkErrorMacro("Grid sizes must be positive and the window inside the grid, got "
+    << nu << " x " << nv << " x " << ns << ", window (" << box[0] << ".." << box[1] << ", "
+    << box[2] << ".." << box[3] << ", " << box[4] << ".." << box[5] << ").");
+  return false;
 }
 
 bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
@@ -797,6 +804,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderWindow: " << this->Internal->Window.Get() << "\n";
   os << indent << "TileSizeLimit: " << this->TileSizeLimit << "\n";
   os << indent << "FillRule: " << (this->FillRule == NONZERO ? "NonZero" : "Parity") << "\n";
+  os << indent << "AbortExecute: " << this->AbortExecute << "\n";
   os << indent << "MaximumTileSize: " << this->MaximumTileSize << "\n";
   os << indent << "ContextSeconds: " << this->ContextSeconds << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";

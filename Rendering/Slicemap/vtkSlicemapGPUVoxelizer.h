@@ -227,6 +227,8 @@ private:
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     uint32_t* planes, const int window[6]);
+  // Positive sizes and a window inside them; false (with an error) if not.
+  bool CheckSizes(int nu, int nv, int ns, const int box[6]);
   // Invoke ProgressEvent with `done`; false when an observer aborted.
   bool Progress(double done);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);

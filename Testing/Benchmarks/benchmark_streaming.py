@@ -6,9 +6,11 @@ and then as P pieces (default 8, UpdatePiece p of P, split by VTK's
 vtkExtentTranslator as writers and ParaView split it), each piece's output
 dropped before the next as a streaming writer would. Every configuration
 runs in a fresh process: seconds are the median of --repeats runs of the
-whole job (all pieces, context creation excluded by warming the filter on a
-tiny grid first), peak memory is the process's maximum resident set
-(ru_maxrss) minus its resident set before the update, median too.
+whole job (the sum of its updates; context creation excluded by warming the
+filter on a tiny grid first), peak memory is the process's maximum resident
+set (ru_maxrss) minus its resident set before the update, median too. The
+last column checks that the pieces' set voxels (each counted once) add up to
+the whole's.
 
     xvfb-run -a /usr/bin/python3 Testing/Benchmarks/benchmark_streaming.py \\
         --data build/Data/meshes --table docs/benchmark-streaming.md
@@ -29,6 +31,19 @@ def resident_mib():
         return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
+def owned_voxels(image, size):
+    """Set voxels of a piece that no later piece repeats: VTK's point extents
+    share their upper boundary layer with the next piece's, so it is left out
+    (but for the grid's last layer)."""
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    x0, x1, y0, y1, z0, z1 = image.GetExtent()
+    voxels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(
+        z1 - z0 + 1, y1 - y0 + 1, x1 - x0 + 1)
+    keep = [slice(None, None if hi == size - 1 else -1) for hi in (z1, y1, x1)]
+    return int(voxels[tuple(keep)].sum(dtype="int64"))
+
+
 def run_one(mesh_path, backend, mode, size, pieces):
     """One configuration in this process: a JSON line of seconds and memory."""
     import slicemap
@@ -43,18 +58,16 @@ def run_one(mesh_path, backend, mode, size, pieces):
     filt.Update()  # the GL context and the shaders, outside the timing
     filt.SetDimensions(size, size, size)
     before = resident_mib()
-    t0 = time.perf_counter()
     occupied, piece_seconds = 0, []
-    if pieces == 1:
-        filt.UpdateWholeExtent()
-        occupied = filt.GetNumberOfOccupiedVoxels()
-    else:
-        for piece in range(pieces):
-            p0 = time.perf_counter()
+    for piece in range(pieces):
+        p0 = time.perf_counter()
+        if pieces == 1:
+            filt.UpdateWholeExtent()
+        else:
             filt.UpdatePiece(piece, pieces, 0)
-            piece_seconds.append(time.perf_counter() - p0)
-            occupied += filt.GetNumberOfOccupiedVoxels()
-    seconds = time.perf_counter() - t0
+        piece_seconds.append(time.perf_counter() - p0)
+        occupied += owned_voxels(filt.GetOutput(), size)
+    seconds = sum(piece_seconds)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(json.dumps({"seconds": seconds, "peak_mib": peak - before, "occupied": occupied,
                       "piece_seconds": piece_seconds}))
@@ -71,8 +84,7 @@ def measure(args, backend, mode, pieces):
         "seconds": statistics.median(r["seconds"] for r in runs),
         "peak_mib": statistics.median(r["peak_mib"] for r in runs),
         "occupied": runs[0]["occupied"],
-        "piece": statistics.median(s for r in runs for s in r["piece_seconds"]) if pieces > 1
-        else None,
+        "piece": statistics.median(s for r in runs for s in r["piece_seconds"]),
     }
 
 
@@ -95,6 +107,10 @@ def main():
 
     n, p = args.size, args.pieces
     lines = [
+        "# Benchmark: streaming (pieces against whole)",
+        "",
+        "Made by `Testing/Benchmarks/benchmark_streaming.py`.",
+        "",
         f"bunny00 at {n}^3, whole against {p} pieces (UpdatePiece, vtkExtentTranslator "
         f"BLOCK_MODE); median of {args.repeats} fresh processes; peak = max resident set "
         "minus resident set before the update.",

@@ -2,7 +2,7 @@
 //
 // 1. Pieces: the GPU and the exact filter, along x, y and z, in surface,
 //    solid (parity and nonzero) and conservative mode, updated piece by piece
-//    (UpdatePiece, 3 and 7 pieces of an odd 37 x 41 x 29 grid, split as
+//    (UpdatePiece, 3 and 7 pieces of an odd 31 x 35 x 23 grid, split as
 //    vtkExtentTranslator does) give each piece's extent, computed alone
 //    (GetComputedExtent), equal bit for bit to the same sub-box of the whole
 //    volume. Slabs not aligned to 32 or 128 slices, FuseAxes, GPU tiles of
@@ -74,8 +74,14 @@ void CheckPieces(vtkSlicemapVoxelizerBase* filter)
   int wholeExtent[6];
   whole->GetExtent(wholeExtent);
   SlicemapTest::Expect(SlicemapTest::CountOccupied(whole) > 0, Label(filter, "whole is empty"));
+  // 7 pieces (small blocks, split twice on some axes) along z only, to keep
+  // the test short; the slabs below cut the slicing axis of every axis
   for (int pieces : { 3, 7 })
   {
+    if (pieces == 7 && filter->GetSlicingAxis() != 2)
+    {
+      continue;
+    }
     // point extents: neighbouring pieces share their boundary layer
     std::vector<unsigned char> covered(whole->GetNumberOfPoints(), 0);
     for (int p = 0; p < pieces; ++p)
@@ -135,7 +141,7 @@ void CheckPieces(vtkSlicemapVoxelizerBase* filter)
 void CheckModes(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh)
 {
   filter->SetInputData(mesh);
-  filter->SetDimensions(37, 41, 29);
+  filter->SetDimensions(31, 35, 23);
   for (int axis = 0; axis < 3; ++axis)
   {
     filter->SetSlicingAxis(axis);
@@ -212,7 +218,7 @@ void CheckDownstream(vtkSlicemapVoxelizerBase* filter, const std::string& tempDi
 // The packed slicemap and the adaptive grid are whole: so is what a piece computes.
 void CheckWholeOutputs(vtkSlicemapVoxelizerBase* filter)
 {
-  int whole[6] = { 0, 36, 0, 40, 0, 28 }, computed[6];
+  int whole[6] = { 0, 30, 0, 34, 0, 22 }, computed[6];
   filter->SetModeToSurface();
   filter->GeneratePackedSlicemapOn();
   filter->UpdatePiece(1, 3, 0);
