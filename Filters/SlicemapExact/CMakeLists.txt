@@ -9,6 +9,8 @@ vtk_module_add_module(Slicemap::FiltersSlicemapExact
     vtkSlicemapSelfIntersections
   SOURCES
     vtkSlicemapExactConservative.cxx
+    vtkSlicemapTriangleBoxFilter.cxx
   PRIVATE_HEADERS
-    vtkSlicemapExactConservative.h)
+    vtkSlicemapExactConservative.h
+    vtkSlicemapTriangleBoxFilter.h)
 vtk_module_link(Slicemap::FiltersSlicemapExact PRIVATE CGAL::CGAL)

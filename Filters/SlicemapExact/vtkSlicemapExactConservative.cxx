@@ -1,14 +1,18 @@
 #include "vtkSlicemapExactConservative.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTriangleBoxFilter.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace
 {
@@ -16,13 +20,38 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point3 = Kernel::Point_3;
 using Box = Kernel::Iso_cuboid_3;
 
-// Voxels k of one axis whose closed [faces[k], faces[k + 1]] meets [lo, hi].
+// The voxel of a uniform axis nearest to holding x, clamped to [0, n - 1]; a
+// guess that Range corrects by exact comparisons.
+int Guess(const std::vector<double>& faces, double x)
+{
+  const int n = static_cast<int>(faces.size()) - 1;
+  const double k = (x - faces[0]) / (faces[n] - faces[0]) * n;
+  return k > 0 ? (k < n - 1 ? static_cast<int>(k) : n - 1) : 0; // NaN: 0
+}
+
+// Voxels k of one axis whose closed [faces[k], faces[k + 1]] meets [lo, hi]:
+// first = the least k with faces[k + 1] >= lo, last = the largest with faces[k] <= hi.
 void Range(const std::vector<double>& faces, double lo, double hi, int& first, int& last)
 {
   const int n = static_cast<int>(faces.size()) - 1;
-  first = static_cast<int>(std::lower_bound(faces.begin() + 1, faces.end(), lo) - faces.begin()) - 1;
-  last = static_cast<int>(std::upper_bound(faces.begin(), faces.end(), hi) - faces.begin()) - 1;
-  last = std::min(last, n - 1);
+  first = Guess(faces, lo);
+  while (first > 0 && faces[first] >= lo)
+  {
+    --first;
+  }
+  while (first < n && !(faces[first + 1] >= lo))
+  {
+    ++first;
+  }
+  last = Guess(faces, hi);
+  while (last < n - 1 && faces[last + 1] <= hi)
+  {
+    ++last;
+  }
+  while (last >= 0 && !(faces[last] <= hi))
+  {
+    --last;
+  }
 }
 
 // A triangle, or the segment or point it degenerates to, against boxes.
@@ -83,8 +112,10 @@ struct ConservativeMarker
       Point3(this->Faces[0][j[0]], this->Faces[1][j[1]], this->Faces[2][j[2]]));
   }
 
-  // OR the voxels that triangle `p` (bounding box lo, hi) touches.
-  void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3]) const
+  // OR the voxels that triangle `p` (bounding box lo, hi) touches: through `filter`
+  // when given and it proves the triangle not degenerate, else by exact predicates alone.
+  void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3],
+    vtkSlicemapTriangleBoxFilter* filter) const
   {
     int first[3], last[3];
     for (int a = 0; a < 3; ++a)
@@ -92,6 +123,16 @@ struct ConservativeMarker
       Range(this->Faces[a], lo[a], hi[a], first[a], last[a]);
       if (first[a] > last[a])
       {
+        return;
+      }
+    }
+    if (filter)
+    {
+      const double v[3][3] = { { p[0].x(), p[0].y(), p[0].z() },
+        { p[1].x(), p[1].y(), p[1].z() }, { p[2].x(), p[2].y(), p[2].z() } };
+      if (filter->SetTriangle(v))
+      {
+        this->MarkFiltered(p, *filter, first, last);
         return;
       }
     }
@@ -103,6 +144,75 @@ struct ConservativeMarker
         this->MarkColumn(shape, u, v, first[this->AA], last[this->AA]);
       }
     }
+  }
+
+  // The voxels [first, last] by the floating-point filter, exact predicates only
+  // where it is uncertain; a box holding a vertex needs no test.
+  void MarkFiltered(const std::array<Point3, 3>& p, const vtkSlicemapTriangleBoxFilter& filter,
+    const int first[3], const int last[3]) const
+  {
+    using Filter = vtkSlicemapTriangleBoxFilter;
+    const Kernel::Triangle_3 triangle(p[0], p[1], p[2]);
+    int i0[3], i1[3];
+    double lo[3], hi[3];
+    for (int u = first[this->AU]; u <= last[this->AU]; ++u)
+    {
+      i0[this->AU] = u, i1[this->AU] = u + 1;
+      lo[this->AU] = this->Faces[this->AU][u], hi[this->AU] = this->Faces[this->AU][u + 1];
+      for (int v = first[this->AV]; v <= last[this->AV]; ++v)
+      {
+        i0[this->AV] = v, i1[this->AV] = v + 1;
+        lo[this->AV] = this->Faces[this->AV][v], hi[this->AV] = this->Faces[this->AV][v + 1];
+        const Filter::Result column = filter.TestAlong(this->AA, lo, hi);
+        if (column == Filter::Disjoint)
+        {
+          continue;
+        }
+        bool inside = false; // one interval of slices a column, as in MarkColumn
+        for (int s = first[this->AA]; s <= last[this->AA]; ++s)
+        {
+          lo[this->AA] = this->Faces[this->AA][s], hi[this->AA] = this->Faces[this->AA][s + 1];
+          Filter::Result result = HoldsVertex(p, lo, hi)
+            ? Filter::Overlap
+            : Filter::Both(column, filter.TestAcross(this->AA, lo, hi));
+          if (result == Filter::Uncertain)
+          {
+            i0[this->AA] = s, i1[this->AA] = s + 1;
+            result = CGAL::do_intersect(triangle, this->VoxelBox(i0, i1)) ? Filter::Overlap
+                                                                          : Filter::Disjoint;
+          }
+          if (result == Filter::Overlap)
+          {
+            inside = true;
+            this->Set(u, v, s);
+          }
+          else if (inside)
+          {
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  // Whether the closed box [lo, hi] holds a vertex of p (exact comparisons).
+  static bool HoldsVertex(const std::array<Point3, 3>& p, const double lo[3], const double hi[3])
+  {
+    for (const Point3& x : p)
+    {
+      if (lo[0] <= x.x() && x.x() <= hi[0] && lo[1] <= x.y() && x.y() <= hi[1] &&
+        lo[2] <= x.z() && x.z() <= hi[2])
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void Set(int u, int v, int s) const
+  {
+    uint32_t* word = this->Planes + (static_cast<vtkIdType>(s >> 5) * this->NV + v) * this->NU + u;
+    __atomic_fetch_or(word, 1u << (s & 31), __ATOMIC_RELAXED);
   }
 
   // Column (u, v), slices [first, last] of the triangle's bounding box.
@@ -124,14 +234,21 @@ struct ConservativeMarker
       if (shape.Touches(this->VoxelBox(i0, i1)))
       {
         inside = true;
-        uint32_t* word =
-          this->Planes + (static_cast<vtkIdType>(s >> 5) * this->NV + v) * this->NU + u;
-        __atomic_fetch_or(word, 1u << (s & 31), __ATOMIC_RELAXED);
+        this->Set(u, v, s);
       }
       else if (inside)
       {
         break;
       }
+    }
+  }
+
+  // The largest absolute face coordinate of each axis, for the filter's bounds.
+  void MaxFaces(double maxFace[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      maxFace[a] = std::max(std::fabs(this->Faces[a].front()), std::fabs(this->Faces[a].back()));
     }
   }
 
@@ -143,19 +260,26 @@ struct ConservativeMarker
 }
 
 void vtkSlicemapExactConservative::Compute(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes,
+  bool useFilter)
 {
   const ConservativeMarker marker(grid, planes);
+  double maxFace[3];
+  marker.MaxFaces(maxFace);
   const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
+  // one contiguous double copy, converted in bulk: no virtual call a vertex
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->DeepCopy(points->GetData());
+  const double* xyz = coordinates->GetPointer(0);
   vtkSMPTools::For(0, ntri, 256, [&](vtkIdType begin, vtkIdType end) {
+    vtkSlicemapTriangleBoxFilter filter(maxFace);
     for (vtkIdType t = begin; t < end; ++t)
     {
       std::array<Point3, 3> p;
       double lo[3], hi[3];
       for (int k = 0; k < 3; ++k)
       {
-        double x[3];
-        points->GetPoint(triangles[3 * t + k], x);
+        const double* x = xyz + 3 * triangles[3 * t + k];
         p[k] = Point3(x[0], x[1], x[2]);
         for (int a = 0; a < 3; ++a)
         {
@@ -163,7 +287,7 @@ void vtkSlicemapExactConservative::Compute(vtkPoints* points,
           hi[a] = k == 0 ? x[a] : std::max(hi[a], x[a]);
         }
       }
-      marker.Mark(p, lo, hi);
+      marker.Mark(p, lo, hi, useFilter ? &filter : nullptr);
     }
   });
 }

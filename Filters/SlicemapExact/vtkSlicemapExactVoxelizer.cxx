@@ -725,6 +725,8 @@ vtkSlicemapExactVoxelizer::vtkSlicemapExactVoxelizer()
   // Crossing parity is exact and fast; Side_of_triangle_mesh is a slower,
   // independent check.
   this->UseSideOfTriangleMesh = 0;
+  // The filter gives the same voxels as CGAL alone, several times faster.
+  this->UseConservativeFilter = 1;
 }
 
 //------------------------------------------------------------------------------
@@ -735,6 +737,8 @@ void vtkSlicemapExactVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "UseSideOfTriangleMesh: " << (this->UseSideOfTriangleMesh ? "On" : "Off")
+     << "\n";
+  os << indent << "UseConservativeFilter: " << (this->UseConservativeFilter ? "On" : "Off")
      << "\n";
   os << indent << "NumberOfOddColumns: " << this->NumberOfOddColumns << "\n";
 }
@@ -780,7 +784,8 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
         return false;
       }
     }
-    vtkSlicemapExactConservative::Compute(points, triangles, grid, planes);
+    vtkSlicemapExactConservative::Compute(
+      points, triangles, grid, planes, this->UseConservativeFilter != 0);
     this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
     return true;
   }

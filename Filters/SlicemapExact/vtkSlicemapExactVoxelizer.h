@@ -50,7 +50,10 @@
  *
  * - Conservative: voxel (i, j, k) is set iff some triangle touches its closed
  *   box, decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3) (degenerate
- *   triangles as segments or points); see vtkSlicemapExactConservative.h.
+ *   triangles as segments or points). With UseConservativeFilter on (the
+ *   default) a double-precision separating-axis test with a proven error
+ *   margin answers first and CGAL only where it is within its margin: the same
+ *   voxels; see vtkSlicemapExactConservative.h and vtkSlicemapTriangleBoxFilter.h.
  *
  * Adaptive grid: each column's near and far are its first and last crossing
  * depth, computed in double from the triangle's plane (the only rounded
@@ -103,6 +106,18 @@ public:
   vtkBooleanMacro(UseSideOfTriangleMesh, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * In conservative mode, test each triangle against each box in double with a
+   * proven error margin first, and with CGAL's exact predicates only where the
+   * result is within the margin (default on). Off: CGAL for every box, the
+   * slower path kept as the check of the filter (same voxels either way).
+   */
+  vtkSetMacro(UseConservativeFilter, vtkTypeBool);
+  vtkGetMacro(UseConservativeFilter, vtkTypeBool);
+  vtkBooleanMacro(UseConservativeFilter, vtkTypeBool);
+  ///@}
+
   /**
    * Columns that the last solid parity run found crossed an odd number of
    * times in all (crossings beyond both ends of the grid included), or, with
@@ -133,6 +148,7 @@ protected:
     const vtkSlicemapGrid& grid, uint32_t* planes);
 
   vtkTypeBool UseSideOfTriangleMesh;
+  vtkTypeBool UseConservativeFilter;
   vtkIdType NumberOfOddColumns = -1;
 
 private:

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(vtkFiltersSlicemapExactCxxTests tests
   TestSlicemapExactReference.cxx,NO_VALID
+  TestSlicemapExactConservativeFilter.cxx,NO_VALID
   TestSlicemapExactNonZero.cxx,NO_VALID
   TestSlicemapUnionVolume.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkFiltersSlicemapExactCxxTests tests)

@@ -1,0 +1,85 @@
+#include "vtkSlicemapTriangleBoxFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// Unit roundoff of double, and an absolute term for products that underflow.
+constexpr double Epsilon = std::numeric_limits<double>::epsilon() / 2;
+constexpr double Tiny = 1e-300;
+
+double Dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSlicemapTriangleBoxFilter::vtkSlicemapTriangleBoxFilter(const double maxFace[3])
+  : Plane()
+  , Edges()
+  , NumberOfEdgeAxes()
+{
+  std::copy(maxFace, maxFace + 3, this->MaxFace);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapTriangleBoxFilter::SetTriangle(const double v[3][3])
+{
+  // |q_k| + |v_k| for any box point q and vertex v: the scale of every error term
+  double scale[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    scale[k] = this->MaxFace[k] +
+      std::max({ std::fabs(v[0][k]), std::fabs(v[1][k]), std::fabs(v[2][k]) });
+  }
+  double margins = 0.0;
+  // Edge e x box axis b. The differences e are rounded, but their signs, hence the box
+  // corners chosen, are exact; v[j] and v[j + 1] project alike on the exact axis.
+  std::fill(this->NumberOfEdgeAxes, this->NumberOfEdgeAxes + 3, 0);
+  for (int j = 0; j < 3; ++j)
+  {
+    const double* p = v[j];
+    const double* q = v[(j + 1) % 3];
+    const double* r = v[(j + 2) % 3];
+    const double e[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+    for (int b = 0; b < 3; ++b)
+    {
+      const int b1 = (b + 1) % 3, b2 = (b + 2) % 3;
+      if (e[b1] == 0.0 && e[b2] == 0.0)
+      {
+        continue; // the edge is parallel to axis b: no axis
+      }
+      Axis& axis = this->Edges[b][this->NumberOfEdgeAxes[b]++];
+      axis.A[b] = 0.0;
+      axis.A[b1] = e[b2];
+      axis.A[b2] = -e[b1];
+      const double tp = Dot(axis.A, p), tr = Dot(axis.A, r);
+      axis.TMin = std::min(tp, tr);
+      axis.TMax = std::max(tp, tr);
+      axis.Margin =
+        16 * Epsilon * (std::fabs(axis.A[b1]) * scale[b1] + std::fabs(axis.A[b2]) * scale[b2]) +
+        Tiny;
+      margins += axis.Margin;
+    }
+  }
+  // The normal (v1 - v0) x (v2 - v0): its components' signs may be wrong where they are
+  // within their error; the margin covers the corner chosen by a wrong sign, too.
+  const double e0[3] = { v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] };
+  const double e1[3] = { v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2] };
+  double magnitude = 0.0;
+  bool proper = false; // a component of the normal certainly not 0
+  for (int k = 0; k < 3; ++k)
+  {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double l = e0[i] * e1[j], r = e0[j] * e1[i];
+    this->Plane.A[k] = l - r;
+    proper |= std::fabs(this->Plane.A[k]) > 8 * Epsilon * (std::fabs(l) + std::fabs(r)) + Tiny;
+    magnitude += (std::fabs(l) + std::fabs(r) + std::fabs(this->Plane.A[k])) * scale[k];
+  }
+  this->Plane.TMin = this->Plane.TMax = Dot(this->Plane.A, v[0]);
+  this->Plane.Margin = 32 * Epsilon * magnitude + Tiny;
+  return proper && std::isfinite(margins + this->Plane.Margin);
+}

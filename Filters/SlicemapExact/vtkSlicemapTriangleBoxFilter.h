@@ -1,0 +1,147 @@
+/**
+ * @class   vtkSlicemapTriangleBoxFilter
+ * @brief   Triangle/box overlap in double with a proven error margin (private to
+ *          FiltersSlicemapExact).
+ *
+ * The separating axis test of Akenine-Möller ("Fast 3D triangle-box overlap
+ * testing", 2001) for one non-degenerate triangle against closed axis-aligned
+ * boxes, evaluated in double. The box normals are left to the caller (an exact
+ * bounding-box range); the triangle normal and the nine edge-by-box-edge axes
+ * are tested here. Each comparison is a polynomial of degree <= 3 in the input
+ * coordinates, decided only where its computed value is farther from zero than a
+ * static bound on its rounding error (Shewchuk's style of bound, taken with a
+ * factor of two or more to spare), so Test answers Overlap or Disjoint only when
+ * that is the exact answer, and Uncertain otherwise: for ties (a vertex or edge
+ * exactly on a face), near-ties and overflow, where the caller asks exact
+ * predicates. The error terms assume box faces whose absolute coordinates are at
+ * most MaxFace.
+ *
+ * @warning Degenerate (collinear) triangles are outside its contract: the SAT's
+ * axes do not cover them. SetTriangle refuses them and near-degenerate ones;
+ * the caller tests those exactly.
+ */
+#ifndef vtkSlicemapTriangleBoxFilter_h
+#define vtkSlicemapTriangleBoxFilter_h
+
+class vtkSlicemapTriangleBoxFilter
+{
+public:
+  enum Result
+  {
+    Disjoint,
+    Overlap,
+    Uncertain
+  };
+
+  /// maxFace[a]: the largest absolute coordinate of any box face on axis a.
+  explicit vtkSlicemapTriangleBoxFilter(const double maxFace[3]);
+
+  /**
+   * Precompute the axes and error bounds of triangle (v[0], v[1], v[2]).
+   * Returns false, and the triangle must be tested exactly, unless its normal is
+   * certainly not null (the triangle is not degenerate) and no bound overflowed.
+   */
+  bool SetTriangle(const double v[3][3]);
+
+  ///@{
+  /**
+   * The closed box [lo, hi], known to meet the triangle's bounding box.
+   * TestAlong(b, ...) tests only the axes edge x b, which do not depend on the
+   * box's extent along b (once a column of boxes along b); TestAcross(b, ...)
+   * all the others. The box overlaps iff both overlap; combine with Both.
+   */
+  Result TestAlong(int b, const double lo[3], const double hi[3]) const;
+  Result TestAcross(int b, const double lo[3], const double hi[3]) const;
+  static Result Both(Result a, Result b)
+  {
+    return (a == Disjoint || b == Disjoint) ? Disjoint : (a == Uncertain ? a : b);
+  }
+  ///@}
+
+private:
+  // One axis a with the triangle's projection [TMin, TMax] on it and the bound
+  // Margin on the error of every difference between a projection of the
+  // triangle and one of a box.
+  struct Axis
+  {
+    double A[3];
+    double TMin, TMax, Margin;
+  };
+
+  static Result Compare(const Axis& axis, double boxMin, double boxMax);
+  static void BoxProjection(
+    const double a[3], const double lo[3], const double hi[3], double& min, double& max);
+
+  double MaxFace[3];
+  Axis Plane;     // the triangle normal, TMin = TMax = n . v0
+  Axis Edges[3][3];       // [b][i]: edge x box axis b, the non-null ones first
+  int NumberOfEdgeAxes[3]; // of each box axis b
+};
+
+// The tests run once a box: inline, where the boxes are visited.
+//------------------------------------------------------------------------------
+// min and max of a . q over the box [lo, hi]; the corners follow the signs of a.
+inline void vtkSlicemapTriangleBoxFilter::BoxProjection(
+  const double a[3], const double lo[3], const double hi[3], double& min, double& max)
+{
+  min = max = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    min += a[k] * (a[k] > 0 ? lo[k] : hi[k]);
+    max += a[k] * (a[k] > 0 ? hi[k] : lo[k]);
+  }
+}
+
+//------------------------------------------------------------------------------
+inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::Compare(
+  const Axis& axis, double boxMin, double boxMax)
+{
+  // separated iff TMax < boxMin or TMin > boxMax (closed sets: touching overlaps)
+  const double below = axis.TMax - boxMin, above = axis.TMin - boxMax;
+  if (below < -axis.Margin || above > axis.Margin)
+  {
+    return Disjoint;
+  }
+  if (below > axis.Margin && above < -axis.Margin)
+  {
+    return Overlap;
+  }
+  return Uncertain;
+}
+
+//------------------------------------------------------------------------------
+inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::TestAlong(
+  int b, const double lo[3], const double hi[3]) const
+{
+  Result result = Overlap;
+  for (int i = 0; i < this->NumberOfEdgeAxes[b]; ++i)
+  {
+    double boxMin, boxMax;
+    BoxProjection(this->Edges[b][i].A, lo, hi, boxMin, boxMax);
+    const Result edge = Compare(this->Edges[b][i], boxMin, boxMax);
+    if (edge == Disjoint)
+    {
+      return Disjoint;
+    }
+    result = edge == Uncertain ? edge : result;
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::TestAcross(
+  int b, const double lo[3], const double hi[3]) const
+{
+  double boxMin, boxMax;
+  BoxProjection(this->Plane.A, lo, hi, boxMin, boxMax);
+  const Result plane = Compare(this->Plane, boxMin, boxMax);
+  if (plane == Disjoint)
+  {
+    return Disjoint;
+  }
+  const Result other = Both(this->TestAlong((b + 1) % 3, lo, hi), this->TestAlong((b + 2) % 3, lo, hi));
+  return Both(plane, other);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkSlicemapTriangleBoxFilter.h
