@@ -8,6 +8,7 @@ set(slicemap_python_files
   slicemap/meshcheck.py
   slicemap/picture.py
   slicemap/pipeline.py
+  slicemap/pyvista.py
   slicemap/scenes.py
   slicemap/simple.py
   slicemap/effects.py)

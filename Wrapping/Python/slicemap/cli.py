@@ -23,7 +23,8 @@ import re
 import sys
 import time
 
-from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
+from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, backend_of, check_bounds,
+                       choose_backend, create_voxelizer, gl_renderer, update)
 
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
@@ -105,8 +106,9 @@ def build_parser():
     vox.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
                      help="uniform, or adaptive: each column's slices spread between its own "
                           "near and far surface depth (surface and solid mode; writes .vts)")
-    vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
-                     help="gpu slicemap or the exact CGAL reference")
+    vox.add_argument("--backend", choices=list(BACKENDS), default="auto",
+                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
     vox.add_argument("--picture", metavar="PNG", default=None,
                      help="also render the volume to this PNG")
     vox.add_argument("--stats", action="store_true",
@@ -125,8 +127,9 @@ def build_parser():
                           "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
                           "same bits, spent on columns); the bracket comes from the uniform "
                           "grid")
-    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
-                     help="gpu slicemap or the exact CGAL reference")
+    vol.add_argument("--backend", choices=list(BACKENDS), default="auto",
+                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
     vol.add_argument("--allow-open", action="store_true",
                      help="estimate the volume of an open mesh anyway (refused otherwise): "
                           "its volume is undefined, so no bracket is guaranteed "
@@ -177,18 +180,10 @@ def _run_voxelizer(filt):
 
 
 def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity"):
-    """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES
-    key), solids filled by `fill` (a FILLS key)."""
-    import slicemap
-
-    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
-    filt = cls()
+    """A voxelizer of `backend` (a pipeline.BACKENDS name) for `mesh` on `dims`
+    voxels in `mode` (a MODES key), solids filled by `fill` (a FILLS key)."""
+    filt = create_voxelizer(backend, dims, mode, fill, bounds)
     filt.SetInputData(mesh)
-    filt.SetDimensions(*dims)
-    filt.SetMode(MODES[mode])
-    filt.SetFillRule(FILLS[fill])
-    if bounds is not None:
-        filt.SetModelBounds(*bounds)
     return filt
 
 
@@ -215,7 +210,7 @@ def _uniform_volumes(mesh, dims, backend, fill, allow_open=True):
     return volumes, bounds, open_edges, seconds
 
 
-def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None,
+def estimate_volume(mesh, dims, backend="auto", grid="uniform", adaptive_dims=None,
                     fill="nonzero", allow_open=True):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
@@ -275,7 +270,7 @@ def volume(args):
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined; the estimate and its bracket are not "
               "guaranteed", file=sys.stderr)
-    result.update(input=args.input, grid=args.grid, backend=args.backend,
+    result.update(input=args.input, grid=args.grid, backend=choose_backend(args.backend),
                   seconds=time.perf_counter() - t0)
     bracket = "guaranteed bracket" if result["guaranteed"] else "NOT guaranteed: open mesh"
     print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
@@ -482,13 +477,18 @@ def _stats(args, filt, mode, warnings, seconds, overlaps=None):
               for i in range(filt.GetNumberOfStages())}
     stages.setdefault("context", 0.0)
     stages.update(seconds)
+    if args.backend == "auto":
+        stages["renderer_query"] = gl_renderer()[1]
     bounds = [0.0] * 6
     filt.GetGridBounds(bounds)
     axis = _axis(args)
     return {
         "input": args.input or "default-scene",
         "output": args.output,
-        "backend": args.backend,
+        "backend": backend_of(filt),
+        "backend_requested": args.backend,
+        # the renderer auto decided by; with gpu asked for, its context's (exact: not asked)
+        "renderer": gl_renderer()[0] if args.backend != "exact" else None,
         "mode": mode,
         "fill": args.fill if mode == "solid" else None,
         "axis": axis,
@@ -527,7 +527,7 @@ def _voxelize(args, output, picture=None):
     overlap_seconds = time.perf_counter() - t0
     dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
     write_seconds = _write_outputs(args, dataset, output, picture,
-                                   {"mode": mode, "axis": args.axis, "backend": args.backend})
+                                   {"mode": mode, "axis": args.axis, "backend": backend_of(filt)})
     if args.stats:
         print(json.dumps(_stats(args, filt, mode, warnings,
                                 {"read": read_seconds, "write": write_seconds,

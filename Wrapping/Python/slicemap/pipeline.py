@@ -9,6 +9,9 @@
 - ``check_bounds``: bounds a user gave explicitly must have min < max on
   every axis (the filters read min >= max everywhere as "use the input's
   bounds", so only the caller knows that such bounds were a mistake).
+- ``create_voxelizer``: the one place a backend name ("auto", "gpu",
+  "exact") becomes a filter; "auto" picks gpu on a hardware OpenGL renderer
+  and exact on a software one (``gl_renderer``, ``choose_backend``).
 """
 from vtkmodules.vtkCommonCore import VTK_STRING
 
@@ -18,6 +21,100 @@ MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.C
 FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
+BACKENDS = ("auto", "gpu", "exact")
+# Mesa's CPU rasterizers: on these the exact CGAL backend is the faster one
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
+
+_renderer = None  # (renderer string, seconds the query took), once per process
+
+
+def gl_renderer():
+    """The OpenGL renderer string of the headless context the GPU voxelizer gets
+    (vtkSlicemapOffscreenWindow), and the seconds it took to make that context;
+    "" when none can be made. Queried once per process, then cached."""
+    global _renderer
+    if _renderer is None:
+        import time
+
+        from . import vtkSlicemapOffscreenWindow
+
+        from vtkmodules.vtkCommonCore import vtkObject
+
+        t0 = time.perf_counter()
+        shown = vtkObject.GetGlobalWarningDisplay()
+        vtkObject.GlobalWarningDisplayOff()  # no context is an answer here, not a problem
+        try:
+            window = vtkSlicemapOffscreenWindow.NewRenderWindow()
+        finally:
+            vtkObject.SetGlobalWarningDisplay(shown)
+        text = window.ReportCapabilities() if window is not None else ""
+        renderer = next((line.split(":", 1)[1].strip() for line in text.splitlines()
+                         if "renderer string" in line), "")
+        _renderer = (renderer, time.perf_counter() - t0)
+    return _renderer
+
+
+def choose_backend(backend="auto"):
+    """"gpu" or "exact" for a BACKENDS name: "auto" is exact on a software
+    renderer (SOFTWARE_RENDERERS) or without any OpenGL context, else gpu."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, not {backend!r}")
+    if backend != "auto":
+        return backend
+    renderer = gl_renderer()[0].lower()
+    software = not renderer or any(name in renderer for name in SOFTWARE_RENDERERS)
+    return "exact" if software else "gpu"
+
+
+def backend_of(voxelizer):
+    """"gpu" or "exact": which backend a voxelizer of create_voxelizer is."""
+    from . import vtkSlicemapExactVoxelizer
+
+    return "exact" if isinstance(voxelizer, vtkSlicemapExactVoxelizer) else "gpu"
+
+
+def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=None):
+    """A voxelizer of the backend asked for, not yet connected nor updated.
+
+    Parameters
+    ----------
+    backend : {"auto", "gpu", "exact"}
+        "gpu": vtkSlicemapVoxelizer; "exact": vtkSlicemapExactVoxelizer (CGAL);
+        "auto": gpu on a hardware OpenGL renderer, exact on a software one
+        (llvmpipe, softpipe, swrast: there the exact backend is faster) or
+        when no context can be made. ``backend_of`` tells which it chose.
+    dims : 3 ints, optional
+        SetDimensions.
+    mode : a MODES key, optional
+    fill : a FILLS key, optional
+    bounds : 6 floats, optional
+        SetModelBounds (check them with ``check_bounds`` first).
+
+    Returns
+    -------
+    vtkSlicemapVoxelizerBase
+
+    Examples
+    --------
+    >>> from slicemap.pipeline import backend_of, create_voxelizer, gl_renderer
+    >>> voxelizer = create_voxelizer("auto", dims=(16, 16, 16), mode="solid")
+    >>> backend_of(voxelizer) == ("exact" if "llvmpipe" in gl_renderer()[0] else "gpu")
+    True
+    """
+    import slicemap
+
+    chosen = choose_backend(backend)
+    voxelizer = (slicemap.vtkSlicemapVoxelizer if chosen == "gpu"
+                 else slicemap.vtkSlicemapExactVoxelizer)()
+    if dims is not None:
+        voxelizer.SetDimensions(*dims)
+    if mode is not None:
+        voxelizer.SetMode(MODES[mode])
+    if fill is not None:
+        voxelizer.SetFillRule(FILLS[fill])
+    if bounds is not None:
+        voxelizer.SetModelBounds(*bounds)
+    return voxelizer
 
 
 class ErrorCollector:

@@ -44,10 +44,9 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
+from .pipeline import AXES, BACKENDS, FILLS, GRIDS, MODES, check_bounds, create_voxelizer, update
 from .scenes import READERS, MeshReader, default_scene
 
-BACKENDS = ("gpu", "exact")
 VOLUME_READERS = (".vti", ".vdb")
 
 _active = None
@@ -183,10 +182,11 @@ def DefaultScene():
 
 
 def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
-             SlicingAxis="Z", Backend="GPU", GeneratePackedSlicemap=False, GridType="Uniform",
+             SlicingAxis="Z", Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform",
              FuseAxes=False, BoundsPadding=1.0, FillRule="Parity"):
     """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
-    vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated.
+    vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated;
+    'Auto' (the default) picks one as slicemap.pipeline.create_voxelizer does.
 
     Parameters
     ----------
@@ -198,7 +198,9 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
     Mode : 'Surface', 'Solid' or 'Conservative'
     SlicingAxis : 'X', 'Y' or 'Z'
-    Backend : 'GPU' or 'Exact'
+    Backend : 'Auto', 'GPU' or 'Exact'
+        Auto: GPU on a hardware OpenGL renderer, Exact on a software one
+        (llvmpipe, softpipe, swrast), where the exact backend is faster.
     GeneratePackedSlicemap : bool
         Also produce the packed slicemap on output port 1.
     GridType : 'Uniform' or 'Adaptive'
@@ -223,14 +225,14 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     Examples
     --------
     >>> from slicemap.simple import Sphere, Voxelize, Fetch
-    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid')
+    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid',
+    ...                Backend='GPU')
     >>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
     ...                  Mode='Solid', Backend='Exact')
     >>> _ = Fetch(gpu), Fetch(exact)
     >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
     True
     """
-    import slicemap
 
     mode = _choice(Mode, MODES, "Mode")
     fill = _choice(FillRule, FILLS, "FillRule")
@@ -246,10 +248,7 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     if not BoundsPadding >= 0:
         raise ValueError(f"BoundsPadding must be >= 0, not {BoundsPadding!r}")
     port, keep = _input(Input, "Voxelize")
-    if backend == "gpu":
-        filt = slicemap.vtkSlicemapVoxelizer()
-    else:
-        filt = slicemap.vtkSlicemapExactVoxelizer()
+    filt = create_voxelizer(backend)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     filt.SetDimensions(*dims)

@@ -4,4 +4,19 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapEcosystem
   TestSlicemapBadFiles
   TestSlicemapReadme
-  TestSlicemapFillRule)
+  TestSlicemapFillRule
+  TestSlicemapPyVista)
+
+# TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
+# (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
+# without PyPI the fixture says so and the test skips with that reason.
+set(slicemap_pyvista_venv "${CMAKE_BINARY_DIR}/pyvista-venv")
+add_test(NAME Slicemap::PyVistaVenv
+  COMMAND sh "${PROJECT_SOURCE_DIR}/scripts/pyvista-venv.sh" "${slicemap_pyvista_venv}")
+set_tests_properties(Slicemap::PyVistaVenv PROPERTIES
+  FIXTURES_SETUP slicemap_pyvista
+  ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
+set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapPyVista APPEND PROPERTY
+  ENVIRONMENT "SLICEMAP_PYVISTA_VENV=${slicemap_pyvista_venv}")
+set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapPyVista PROPERTIES
+  FIXTURES_REQUIRED slicemap_pyvista)

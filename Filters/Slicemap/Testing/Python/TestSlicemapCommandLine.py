@@ -27,6 +27,12 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertIn("voxelize", stats["seconds"])
         self.assertGreater(stats["occupied_voxels"], 0)
         self.assertEqual(max(stats["dims"]), 256)
+        # --backend auto (the default): exact on a software renderer, gpu on a hardware one
+        software = any(name in stats["renderer"].lower()
+                       for name in ("llvmpipe", "softpipe", "swrast"))
+        self.assertEqual((stats["backend_requested"], stats["backend"]),
+                         ("auto", "exact" if software else "gpu"))
+        self.assertIn("renderer_query", stats["seconds"])
         self.assertTrue(os.path.getsize(out) > 0 and os.path.getsize(png) > 0)
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
 
@@ -56,7 +62,8 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         env = os.environ.copy()
         env.pop("DISPLAY", None)
         code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("headless.vti"),
-                                        "--dims", "32", "32", "32", "--stats", env=env)
+                                        "--dims", "32", "32", "32", "--stats", "--backend",
+                                        "gpu", env=env)
         self.assertEqual(code, 0, stderr)
         self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
 
@@ -65,10 +72,18 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         env.pop("DISPLAY", None)
         env["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent/egl_vendor.json"  # glvnd: no EGL
         out = self.path("none.vti")
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, env=env)
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--backend", "gpu", env=env)
         self.assertNotEqual(code, 0)
         self.assertIn("no OpenGL context", stderr)
         self.assertFalse(os.path.exists(out))
+        # auto (the default) takes the exact backend when no context can be made, quietly
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32",
+                                        "32", "--stats", env=env)
+        self.assertEqual(code, 0, stderr)
+        self.assertNotIn("WARN", stderr)
+        stats = last_json(stdout)
+        self.assertEqual((stats["backend"], stats["backend_requested"], stats["renderer"]),
+                         ("exact", "auto", ""))
 
     def test_conservative_and_fused(self):
         counts = {}

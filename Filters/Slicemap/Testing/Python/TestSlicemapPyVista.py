@@ -1,0 +1,192 @@
+"""slicemap.pyvista in PyVista 0.43.10 (the venv of scripts/pyvista-venv.sh, made by the
+ctest fixture): voxelize on pyvista's bundled meshes (ant, airplane, nut) equals the
+exact filter run directly, any dataset or a file as input, typed errors, pv.wrap of
+every filter output, volume() as the CLI computes it, and an off-screen screenshot
+against a baseline (VTK's regression-image comparison)."""
+import os
+import sys
+
+VENV = os.environ.get("SLICEMAP_PYVISTA_VENV", "")
+PYTHON = os.path.join(VENV, "bin", "python")
+if VENV and os.path.exists(PYTHON) and os.path.realpath(sys.prefix) != os.path.realpath(VENV):
+    os.execv(PYTHON, [PYTHON] + sys.argv)  # run again inside the venv
+
+import tempfile  # noqa: E402
+import unittest  # noqa: E402
+
+import numpy as np  # noqa: E402
+import slicemap  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+try:
+    import pyvista as pv
+    from pyvista import examples
+except ImportError:
+    pv = None
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
+OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
+DATA = os.environ.get("SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build",
+                                                         "Data"))
+
+
+def why_skipped():
+    try:
+        with open(VENV + ".unavailable") as reason:
+            return reason.read().strip()
+    except OSError:
+        return f"pyvista does not import (venv {VENV or 'SLICEMAP_PYVISTA_VENV unset'})"
+
+
+def grown(bounds, fraction=0.05):
+    """`bounds` grown by `fraction` of their size on each side."""
+    out = []
+    for a in range(3):
+        pad = fraction * (bounds[2 * a + 1] - bounds[2 * a])
+        out += [bounds[2 * a] - pad, bounds[2 * a + 1] + pad]
+    return out
+
+
+def exact_occupancy(mesh, dims, bounds, mode):
+    """The exact filter on `mesh`, straight."""
+    exact = slicemap.vtkSlicemapExactVoxelizer()
+    exact.SetInputData(mesh)
+    exact.SetDimensions(*dims)
+    exact.SetModelBounds(*bounds)
+    exact.SetMode(slicemap.pipeline.MODES[mode])
+    exact.Update()
+    return vtk_to_numpy(exact.GetOutput().GetPointData().GetScalars())
+
+
+@unittest.skipIf(pv is None, why_skipped())
+class TestSlicemapPyVista(unittest.TestCase):
+    def setUp(self):
+        import slicemap.pyvista as smpv
+
+        self.smpv = smpv
+
+    def test_import_slicemap_alone_does_not_import_pyvista(self):
+        import subprocess
+
+        code = "import sys, slicemap; sys.exit('pyvista' in sys.modules)"
+        self.assertEqual(subprocess.call([sys.executable, "-c", code]), 0)
+
+    def test_bundled_meshes_equal_exact(self):
+        for load in (examples.load_ant, examples.load_airplane, examples.load_nut):
+            mesh = load()
+            dims, bounds = (40, 33, 27), grown(mesh.bounds)
+            for mode in ("conservative", "surface"):
+                grid = self.smpv.voxelize(mesh, dims=dims, mode=mode, backend="exact",
+                                          bounds=bounds)
+                self.assertIsInstance(grid, pv.ImageData)
+                self.assertEqual(grid.dimensions, dims)
+                got = np.asarray(grid["Occupancy"])
+                want = exact_occupancy(mesh, dims, bounds, mode)
+                self.assertGreater(int(got.sum()), 0, load.__name__)
+                self.assertTrue(np.array_equal(got, want), f"{load.__name__} {mode}")
+            # auto, pyvista's default, gives the same grid (exact or gpu: ties apart)
+            auto = self.smpv.voxelize(mesh, dims=dims, mode="conservative", bounds=bounds)
+            self.assertEqual(auto.bounds, grid.bounds)
+
+    def test_inputs_any_dataset_or_path(self):
+        cube = pv.Cube(x_length=2.0, y_length=1.5, z_length=1.0)  # quads, closed
+        solid = self.smpv.voxelize(cube, dims=24)
+        total = int(solid["Occupancy"].sum())
+        self.assertGreater(total, 0)
+        # an unstructured grid: its outer surface
+        ugrid = self.smpv.voxelize(cube.cast_to_unstructured_grid(), dims=24)
+        self.assertEqual(int(ugrid["Occupancy"].sum()), total)
+        path = os.path.join(tempfile.mkdtemp(dir=OUTPUT), "cube.stl")
+        cube.triangulate().save(path)
+        self.assertEqual(int(self.smpv.voxelize(path, dims=24)["Occupancy"].sum()), total)
+        # spacing instead of dims: that voxel size, the padding voxels around
+        spaced = self.smpv.voxelize(cube, spacing=0.1, padding=2)
+        self.assertTrue(np.allclose(spaced.spacing, 0.1))
+        self.assertEqual(spaced.dimensions, (24, 19, 14))
+
+    def test_typed_errors_before_work(self):
+        sphere = pv.Sphere()
+        cases = [(TypeError, "mesh", dict(mesh=42)),
+                 (FileNotFoundError, "mesh", dict(mesh="/nonexistent/x.stl")),
+                 (ValueError, "mesh", dict(mesh=pv.PolyData())),
+                 (TypeError, "dims", dict(mesh=sphere, dims="32")),
+                 (ValueError, "dims", dict(mesh=sphere, dims=(32, 0, 32))),
+                 (ValueError, "dims or spacing", dict(mesh=sphere, dims=8, spacing=0.1)),
+                 (ValueError, "spacing", dict(mesh=sphere, spacing=-1.0)),
+                 (ValueError, "mode", dict(mesh=sphere, mode="fluffy")),
+                 (ValueError, "fill", dict(mesh=sphere, fill="even")),
+                 (ValueError, "backend", dict(mesh=sphere, backend="cuda")),
+                 (ValueError, "bounds", dict(mesh=sphere, bounds=(1, 0, 0, 1, 0, 1))),
+                 (ValueError, "padding", dict(mesh=sphere, padding=-1)),
+                 (TypeError, "progress_bar", dict(mesh=sphere, progress_bar="yes"))]
+        for error, name, kwargs in cases:
+            with self.assertRaises(error, msg=name) as caught:
+                self.smpv.voxelize(**kwargs)
+            self.assertIn(name, str(caught.exception))
+
+    def test_wrap_every_filter_output(self):
+        sphere = slicemap.simple.Sphere(Radius=1.0)
+        for cls in (slicemap.vtkSlicemapVoxelizer, slicemap.vtkSlicemapExactVoxelizer):
+            voxelizer = cls()
+            voxelizer.SetInputConnection(sphere.GetOutputPort())
+            voxelizer.SetDimensions(16, 16, 16)
+            voxelizer.SetModeToSolid()
+            voxelizer.SetGeneratePackedSlicemap(True)
+            voxelizer.Update()
+            self.assertIsInstance(pv.wrap(voxelizer.GetOutput()), pv.ImageData)
+            packed = pv.wrap(voxelizer.GetOutputDataObject(1))
+            self.assertIsInstance(packed, pv.ImageData)
+            self.assertGreater(packed.n_points, 0)
+            voxelizer.SetGridType(voxelizer.ADAPTIVE_GRID)
+            voxelizer.Update()
+            adaptive = pv.wrap(voxelizer.GetAdaptiveOutput())
+            self.assertIsInstance(adaptive, pv.StructuredGrid)
+            self.assertGreater(adaptive.n_points, 0)
+        reader = slicemap.vtkSlicemapOFFReader()
+        reader.SetFileName(os.path.join(DATA, "meshes", "bunny00.off"))
+        reader.Update()
+        bunny = pv.wrap(reader.GetOutput())
+        self.assertIsInstance(bunny, pv.PolyData)
+        self.assertEqual(bunny.n_cells, 75408)
+        path = os.path.join(tempfile.mkdtemp(dir=OUTPUT), "ball.vdb")
+        slicemap.simple.SaveData(path, Input=slicemap.simple.Voxelize(
+            Input=sphere, Dimensions=[16, 16, 16], Mode="Solid", Backend="Exact"))
+        vdb = slicemap.vtkSlicemapOpenVDBReader()
+        vdb.SetFileName(path)
+        vdb.Update()
+        self.assertIsInstance(pv.wrap(vdb.GetOutput()), pv.ImageData)
+
+    def test_volume_as_the_command_line(self):
+        from slicemap.cli import estimate_volume
+
+        cube = pv.Cube(x_length=2.0, y_length=1.5, z_length=1.0).triangulate()
+        result = self.smpv.volume(cube, dims=32, backend="exact")
+        self.assertLessEqual(result["lower"], 3.0)
+        self.assertGreaterEqual(result["upper"], 3.0)
+        self.assertTrue(result["guaranteed"])
+        same = estimate_volume(cube, [32, 32, 32], "exact")
+        self.assertEqual(result["volume"], same["volume"])
+        with self.assertRaises(TypeError):
+            self.smpv.volume(cube, allow_open="no")
+
+    def test_screenshot_baseline(self):
+        from vtkmodules.vtkTestingRendering import vtkTesting
+
+        grid = self.smpv.voxelize(examples.load_nut(), dims=48, mode="conservative",
+                                  backend="exact")
+        voxels = grid.threshold(0.5, scalars="Occupancy")
+        plotter = pv.Plotter(off_screen=True, window_size=(300, 300))
+        plotter.add_mesh(voxels, color="tan", show_edges=False)
+        plotter.camera_position = "iso"
+        plotter.reset_camera()
+        plotter.render()
+        testing = vtkTesting()
+        for arg in ("-V", os.path.join(BASELINES, "TestSlicemapPyVista.png"), "-T", OUTPUT):
+            testing.AddArgument(arg)
+        testing.SetRenderWindow(plotter.ren_win)
+        self.assertEqual(testing.RegressionTest(0.05), vtkTesting.PASSED)
+        plotter.close()
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,200 @@
+"""PyVista entry points: ``voxelize`` returns a ``pyvista.ImageData``, ``volume``
+the enclosed volume of a closed mesh.
+
+Import it explicitly (``import slicemap.pyvista``); ``import slicemap`` does not
+import pyvista. Both take any pyvista (or VTK) dataset, whose outer surface is
+voxelized, or a mesh file name; arguments are checked, and a ``TypeError`` or
+``ValueError`` naming the argument raised, before any work. The work is
+``slicemap.simple.Voxelize`` and the CLI's ``estimate_volume``.
+
+PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
+PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
+made with ``--system-site-packages``.
+"""
+import math
+import numbers
+import os
+
+import pyvista as pv
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPolyData
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+
+from . import simple
+from .cli import Progress, default_dims, default_mode, estimate_volume
+from .pipeline import BACKENDS, FILLS, MODES, check_bounds, update
+from .scenes import read_mesh
+
+
+def _surface(mesh):
+    """`mesh` (a dataset or a file name) as vtkPolyData with cells."""
+    if isinstance(mesh, (str, os.PathLike)):
+        path = os.fspath(mesh)
+        if not os.path.isfile(path):
+            raise FileNotFoundError(f"mesh: no such file: {path!r}")
+        return read_mesh(path)
+    if not isinstance(mesh, vtkDataSet):
+        raise TypeError(f"mesh must be a pyvista or VTK dataset or a file name, not "
+                        f"{type(mesh).__name__}")
+    if mesh.GetNumberOfCells() == 0:
+        raise ValueError("mesh has no cells")
+    if isinstance(mesh, vtkPolyData):
+        return mesh
+    surface = vtkDataSetSurfaceFilter()
+    surface.SetInputData(mesh)
+    return update(surface, error=ValueError, prefix="mesh: its outer surface: ")
+
+
+def _positive(value, name, kind):
+    """One positive number of `kind` or three, as a list of 3."""
+    values = list(value) if isinstance(value, (list, tuple)) else [value] * 3
+    if len(values) != 3 or not all(isinstance(v, kind) and not isinstance(v, bool)
+                                   for v in values):
+        raise TypeError(f"{name} must be a positive {kind.__name__} or 3 of them, "
+                        f"not {value!r}")
+    if not all(v > 0 and math.isfinite(v) for v in values):
+        raise ValueError(f"{name} must be positive, not {value!r}")
+    return values
+
+
+def _grid(surface, dims, spacing, bounds, padding):
+    """Dims, bounds and padding for the voxelizer: `spacing` becomes dims and
+    bounds that give exactly that voxel size (the padding included)."""
+    if dims is not None and spacing is not None:
+        raise ValueError("give dims or spacing, not both")
+    if dims is not None:
+        return _positive(dims, "dims", numbers.Integral), bounds, padding
+    box = bounds or surface.GetBounds()
+    if spacing is None:
+        return default_dims(box), bounds, padding
+    spacing = [float(s) for s in _positive(spacing, "spacing", numbers.Real)]
+    pad = 0 if bounds else padding
+    dims, grown = [], []
+    for a in range(3):
+        n = max(1, math.ceil((box[2 * a + 1] - box[2 * a]) / spacing[a])) + 2 * pad
+        center = 0.5 * (box[2 * a] + box[2 * a + 1])
+        dims.append(int(n))
+        grown += [center - 0.5 * n * spacing[a], center + 0.5 * n * spacing[a]]
+    return dims, grown, 0
+
+
+def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="auto",
+             bounds=None, padding=1, progress_bar=False):
+    """Voxelize a mesh into a ``pyvista.ImageData``.
+
+    Parameters
+    ----------
+    mesh : pyvista.DataSet, vtkDataSet, str or os.PathLike
+        The mesh: a dataset of any type (its outer surface is voxelized,
+        triangulated) or a mesh file (.stl, .obj, .ply, .vtp, .off).
+    dims : int or sequence of 3 ints, optional
+        Voxels along x, y, z. Default: 256 along the longest side, cubic voxels.
+    spacing : float or sequence of 3 floats, optional
+        The voxel size instead of ``dims``: the grid is centred on the mesh
+        (or ``bounds``) and ``padding`` voxels larger on each side.
+    mode : {'solid', 'surface', 'conservative'}, optional
+        Default: solid for a closed mesh, conservative (every voxel a triangle
+        touches) for an open one, as the command line chooses.
+    fill : {'nonzero', 'parity'}
+        The solid fill rule: the winding number is not 0 (the union of
+        overlapping closed parts), or an odd number of crossings.
+    backend : {'auto', 'gpu', 'exact'}
+        auto: gpu on a hardware OpenGL renderer, exact (CGAL) on a software one.
+    bounds : sequence of 6 floats, optional
+        (xmin, xmax, ymin, ymax, zmin, zmax) of the grid; default the mesh's
+        grown by ``padding`` voxels.
+    padding : float
+        Voxels added on each side of the mesh's bounds (without ``bounds``).
+    progress_bar : bool
+        Show a progress bar on stderr (when it is a terminal).
+
+    Returns
+    -------
+    pyvista.ImageData
+        One point a voxel (at its centre) with the uint8 point array
+        "Occupancy" (1 occupied, 0 empty).
+
+    Raises
+    ------
+    TypeError, ValueError
+        A bad argument, named, before any work.
+    FileNotFoundError
+        ``mesh`` names no file.
+    RuntimeError
+        The voxelizer's error (an open mesh in solid mode, too large a grid).
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> from slicemap.pyvista import voxelize
+    >>> grid = voxelize(pv.Sphere(radius=1.0), dims=32, mode='solid')
+    >>> grid.dimensions
+    (32, 32, 32)
+    >>> 13500 < int(grid['Occupancy'].sum()) < 14700
+    True
+    >>> shell = grid.threshold(0.5, scalars='Occupancy')  # a pyvista filter
+    >>> shell.n_cells > 0
+    True
+    """
+    surface = _surface(mesh)
+    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"),
+                                  padding)
+    if mode is not None:
+        simple._choice(mode, MODES, "mode")
+    simple._choice(fill, FILLS, "fill")
+    simple._choice(backend, BACKENDS, "backend")
+    if isinstance(padding, bool) or not isinstance(padding, numbers.Real) or not padding >= 0:
+        raise ValueError(f"padding must be a number of voxels >= 0, not {padding!r}")
+    if not isinstance(progress_bar, bool):
+        raise TypeError(f"progress_bar must be True or False, not {progress_bar!r}")
+    mode = (mode or default_mode(surface)).lower()
+    voxelizer = simple.Voxelize(Input=surface, Dimensions=dims, ModelBounds=bounds,
+                                Mode=mode, FillRule=fill, Backend=backend,
+                                BoundsPadding=padding)
+    if progress_bar:
+        Progress("voxelize", True).attach(voxelizer)
+    image = update(voxelizer, prefix="voxelize: ", scalars=True)
+    return pv.wrap(image)
+
+
+def volume(mesh, dims=None, fill="nonzero", backend="auto", allow_open=False):
+    """The volume a closed mesh encloses, as ``slicemap volume`` computes it.
+
+    Counts the solid voxels of a uniform grid; the voxels no triangle touches
+    bracket the true volume (guaranteed for closed meshes).
+
+    Parameters
+    ----------
+    mesh : pyvista.DataSet, vtkDataSet, str or os.PathLike
+        As for ``voxelize``.
+    dims : int or sequence of 3 ints, optional
+        Default: 256 along the longest side.
+    fill : {'nonzero', 'parity'}
+    backend : {'auto', 'gpu', 'exact'}
+    allow_open : bool
+        Estimate an open mesh too (its bracket is then not guaranteed);
+        refused otherwise.
+
+    Returns
+    -------
+    dict
+        "volume" (the estimate), "error_bound", "lower", "upper",
+        "guaranteed", "open_edges", "dims", "bounds", ... as the command
+        line's --stats.
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> from slicemap.pyvista import volume
+    >>> result = volume(pv.Cube(x_length=2.0, y_length=1.0, z_length=1.0), dims=64)
+    >>> result["lower"] <= 2.0 <= result["upper"]
+    True
+    """
+    surface = _surface(mesh)
+    dims = (default_dims(surface.GetBounds()) if dims is None
+            else _positive(dims, "dims", numbers.Integral))
+    simple._choice(fill, FILLS, "fill")
+    simple._choice(backend, BACKENDS, "backend")
+    if not isinstance(allow_open, bool):
+        raise TypeError(f"allow_open must be True or False, not {allow_open!r}")
+    return estimate_volume(surface, dims, backend.lower(), fill=fill.lower(),
+                           allow_open=allow_open)
