@@ -169,6 +169,21 @@ class TestSlicemapPyVista(unittest.TestCase):
         with self.assertRaises(TypeError):
             self.smpv.volume(cube, allow_open="no")
 
+    def test_readme_example(self):
+        # README's PyVista example, line for line (TestSlicemapReadme checks the excerpt)
+        import pyvista as pv
+        from pyvista import examples
+        from slicemap.pyvista import voxelize, volume
+
+        grid = voxelize(examples.load_nut(), dims=64)  # open: conservative; a pv.ImageData
+        voxels = grid.threshold(0.5, scalars="Occupancy")  # then any pyvista filter
+        ball = volume(pv.Sphere(radius=1.0, theta_resolution=64, phi_resolution=64), dims=64)
+        print(f"{voxels.n_cells} cells; sphere volume {ball['volume']:.3f} "
+              f"in [{ball['lower']:.3f}, {ball['upper']:.3f}]")
+        self.assertGreater(voxels.n_cells, 0)
+        self.assertLess(ball["lower"], 4 / 3 * np.pi)
+        self.assertGreater(ball["upper"], 4.1)
+
     def test_screenshot_baseline(self):
         from vtkmodules.vtkTestingRendering import vtkTesting
 
