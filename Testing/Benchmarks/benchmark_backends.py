@@ -90,7 +90,8 @@ def main():
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {renderer}; "
           f"auto picks: {choose_backend('auto')}")
     print(f"median of {args.repeat} runs (methods alternating), seconds of the 'voxelize' stage; "
-          "conservative: voxels that differ from the exact result\n")
+          "conservative: voxels missed or added against the exact result; CudaVox: its CPU "
+          "path, forced, OMP_NUM_THREADS threads\n")
     print("| scene | triangles | n | mode | gpu s | exact s | exact / gpu | exact, no filter s "
           "| CudaVox CPU s | gpu vs exact | CudaVox vs exact |")
     print("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|")
