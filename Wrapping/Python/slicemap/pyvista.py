@@ -70,7 +70,7 @@ def _grid(surface, dims, spacing, bounds, padding):
     pad = 0 if bounds else padding
     dims, grown = [], []
     for a in range(3):
-        n = max(1, math.ceil((box[2 * a + 1] - box[2 * a]) / spacing[a])) + 2 * pad
+        n = max(1, math.ceil((box[2 * a + 1] - box[2 * a]) / spacing[a] + 2 * pad))
         center = 0.5 * (box[2 * a] + box[2 * a + 1])
         dims.append(int(n))
         grown += [center - 0.5 * n * spacing[a], center + 0.5 * n * spacing[a]]
@@ -135,17 +135,17 @@ def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="
     >>> shell.n_cells > 0
     True
     """
-    surface = _surface(mesh)
-    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"),
-                                  padding)
-    if mode is not None:
-        simple._choice(mode, MODES, "mode")
-    simple._choice(fill, FILLS, "fill")
-    simple._choice(backend, BACKENDS, "backend")
     if isinstance(padding, bool) or not isinstance(padding, numbers.Real) or not padding >= 0:
         raise ValueError(f"padding must be a number of voxels >= 0, not {padding!r}")
     if not isinstance(progress_bar, bool):
         raise TypeError(f"progress_bar must be True or False, not {progress_bar!r}")
+    if mode is not None:
+        simple._choice(mode, MODES, "mode")
+    simple._choice(fill, FILLS, "fill")
+    simple._choice(backend, BACKENDS, "backend")
+    surface = _surface(mesh)
+    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"),
+                                  padding)
     mode = (mode or default_mode(surface)).lower()
     voxelizer = simple.Voxelize(Input=surface, Dimensions=dims, ModelBounds=bounds,
                                 Mode=mode, FillRule=fill, Backend=backend,

@@ -277,10 +277,11 @@ class TestBadFiles(unittest.TestCase):
                                 "16", "16"], env)
         self.assertEqual(code, 0, stderr)
         self.assertTrue(os.path.getsize(png) > 0)
-        # neither a display nor EGL: a clear error, the existing output untouched
+        # neither a display nor EGL: the gpu backend (auto takes exact) and the picture
+        # fail with a clear error, the existing output untouched
         env.pop("DISPLAY")
         env["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent/egl_vendor.json"
-        self.expect_failures([([mesh], "no OpenGL context")], env)
+        self.expect_failures([([mesh, "--backend", "gpu"], "no OpenGL context")], env)
         self.expect_failures([([mesh, "--backend", "exact", "--picture", self.path("p.png")],
                                "no OpenGL context")], env)
 
