@@ -748,6 +748,8 @@ vtkSlicemapExactVoxelizer::vtkSlicemapExactVoxelizer()
   // Crossing parity is exact and fast; Side_of_triangle_mesh is a slower,
   // independent check.
   this->UseSideOfTriangleMesh = 0;
+  // The filter gives the same voxels as CGAL alone, several times faster.
+  this->UseConservativeFilter = 1;
 }
 
 //------------------------------------------------------------------------------
@@ -758,6 +760,8 @@ void vtkSlicemapExactVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "UseSideOfTriangleMesh: " << (this->UseSideOfTriangleMesh ? "On" : "Off")
+     << "\n";
+  os << indent << "UseConservativeFilter: " << (this->UseConservativeFilter ? "On" : "Off")
      << "\n";
   os << indent << "NumberOfOddColumns: " << this->NumberOfOddColumns << "\n";
 }
@@ -804,10 +808,14 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
         return false;
       }
     }
+    // one contiguous double copy, converted in bulk: no virtual call a vertex
+    vtkNew<vtkDoubleArray> coordinates;
+    coordinates->DeepCopy(points->GetData());
     const bool done = ChunkedFor(static_cast<vtkIdType>(triangles.size() / 3),
       [this](double f) { return this->ReportProgress(f); },
       [&](vtkIdType b, vtkIdType e) {
-        vtkSlicemapExactConservative::Compute(points, triangles, b, e, grid, extent, planes);
+        vtkSlicemapExactConservative::Compute(coordinates->GetPointer(0), triangles, b, e, grid,
+          extent, planes, this->UseConservativeFilter != 0);
       });
     this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
     return done;
