@@ -1,7 +1,13 @@
-"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]`` and
-``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
+"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]``,
+``python3 -m slicemap voxelize INPUT... --output-dir DIR [--format EXT] [options]``
+and ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
-OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats); .vts for --grid adaptive.
+INPUT is a mesh (see slicemap.scenes.read_mesh); OUTPUT is .vti, .vdb, .npy,
+.raw, .nii, .nii.gz, .mha or .mhd (see slicemap.formats); .vts for --grid
+adaptive. With --output-dir every INPUT is voxelized in the one process (one
+voxelizer, one GL context) into DIR/NAME.EXT, NAME the input's name without
+its extension; each prints its --stats line; a file that fails is reported
+(stderr, naming it) and skipped, and the exit status is then 1.
 
 Without --mode a closed mesh (and the built-in default scene, voxelized when
 there is no INPUT) gives a solid, an open one a conservative surface; a solid
@@ -24,6 +30,9 @@ import sys
 import time
 
 from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
+
+MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
+VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
 
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
@@ -67,15 +76,24 @@ def build_parser():
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    vox = sub.add_parser("voxelize", help="voxelize a mesh into a volume file (.vti, .vdb, "
-                                          ".npy, .raw; .vts for --grid adaptive)")
-    vox.add_argument("input", nargs="?", metavar="INPUT",
-                     help=".stl, .obj, .ply, .vtp or .off; omitted: the built-in default scene")
-    vox.add_argument("-o", "--output", required=True, metavar="OUTPUT",
+    vox = sub.add_parser("voxelize", help="voxelize meshes into volume files (.vti, .vdb, "
+                                          ".npy, .raw, .nii, .nii.gz, .mha, .mhd; .vts for "
+                                          "--grid adaptive)")
+    vox.add_argument("inputs", nargs="*", metavar="INPUT",
+                     help=MESH_FORMATS + " (any VTK dataset by its outer surface); omitted: "
+                          "the built-in default scene; several: with --output-dir")
+    vox.add_argument("-o", "--output", metavar="OUTPUT",
                      help="volume to write, by extension: .vti (VTK XML image data), .vdb "
-                          "(OpenVDB grid), .npy (numpy, shape nx ny nz) or .raw (bytes, x "
-                          "fastest, with an OUTPUT.json sidecar); for --grid adaptive a "
-                          "structured grid (.vts)")
+                          "(OpenVDB grid), .npy (numpy, shape nx ny nz), .raw (bytes, x "
+                          "fastest, with an OUTPUT.json sidecar), .nii/.nii.gz (NIfTI, world "
+                          "= mesh coordinates as RAS) or .mha/.mhd (MetaImage); for --grid "
+                          "adaptive a structured grid (.vts)")
+    vox.add_argument("--output-dir", metavar="DIR", default=None,
+                     help="batch: write each INPUT to DIR/NAME.EXT (NAME: the input's name "
+                          "without its extension), in one process; one --stats line a file")
+    vox.add_argument("--format", choices=VOLUME_FORMATS + ("vts",), default=None,
+                     help="with --output-dir: the extension EXT of the outputs (default vti; "
+                          "vts for --grid adaptive)")
     vox.add_argument("--vdb-grid", choices=["bool", "fog"], default="bool",
                      help="for .vdb: a BoolGrid (default) or a fog FloatGrid")
     vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
@@ -116,7 +134,7 @@ def build_parser():
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
     vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
                                         "guaranteed for closed meshes")
-    vol.add_argument("input", metavar="INPUT", help=".stl, .obj, .ply, .vtp or .off (closed)")
+    vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
     vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None, help="voxels along x, y, z (default: 256 along the longest "
                                         "side, cubic voxels)")
@@ -176,13 +194,14 @@ def _run_voxelizer(filt):
     return warnings.messages
 
 
-def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity"):
+def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity", filt=None):
     """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES
-    key), solids filled by `fill` (a FILLS key)."""
+    key), solids filled by `fill` (a FILLS key): `filt` set anew if given (a
+    batch reuses one, and the GL context it keeps)."""
     import slicemap
 
     cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
-    filt = cls()
+    filt = filt or cls()
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetMode(MODES[mode])
@@ -294,7 +313,8 @@ class Progress:
         self.last = -1
 
     def attach(self, algorithm):
-        algorithm.AddObserver("ProgressEvent", self._update)
+        """Observe `algorithm`'s progress; returns the observer's tag."""
+        return algorithm.AddObserver("ProgressEvent", self._update)
 
     def _update(self, caller, event):
         percent = int(100 * caller.GetProgress())
@@ -364,6 +384,18 @@ def _reserve(path, option):
 
 
 def voxelize(args):
+    if args.output_dir is not None:
+        return voxelize_batch(args)
+    if args.format is not None:
+        raise UsageError("--format names the outputs of --output-dir; with -o the output's "
+                         "extension is its format")
+    if len(args.inputs) > 1:
+        raise UsageError(f"{len(args.inputs)} inputs need --output-dir DIR (one output a file)"
+                         "; -o writes one")
+    if args.output is None:
+        raise UsageError("the following arguments are required: -o/--output (or --output-dir "
+                         "DIR for a batch)")
+    args.input = args.inputs[0] if args.inputs else None
     _check_arguments(args)
     reserved = []
     try:
@@ -374,6 +406,70 @@ def voxelize(args):
     finally:
         for output in reserved:
             output.discard()
+
+
+def batch_outputs(inputs, folder, extension):
+    """{input: FOLDER/NAME.EXTENSION}, NAME the input's file name without its
+    extension; UsageError when two inputs would get one output (a.stl and
+    a.ply) or an output is one of the inputs."""
+    outputs, owners = {}, {}
+    for path in inputs:
+        name = os.path.splitext(os.path.basename(path))[0]
+        output = os.path.join(folder, f"{name}.{extension}")
+        if output in owners:
+            raise UsageError(f"{owners[output]} and {path} would both be written to {output}: "
+                             "rename one, or voxelize them in separate runs")
+        if path in outputs:
+            raise UsageError(f"{path} is given twice")
+        owners[output] = path
+        outputs[path] = output
+    sources = {os.path.realpath(path) for path in inputs}
+    for output in outputs.values():
+        if os.path.realpath(output) in sources:
+            raise UsageError(f"{output} is an input and would be overwritten: choose another "
+                             "--output-dir or --format")
+    return outputs
+
+
+def voxelize_batch(args):
+    """Voxelize every INPUT into --output-dir with one voxelizer (one GL
+    context); a failing file is reported and skipped (exit status 1)."""
+    from .formats import FormatError
+    from .scenes import MeshError
+
+    if args.output is not None or args.picture is not None:
+        raise UsageError("--output-dir names the outputs itself: -o and --picture are for a "
+                         "single INPUT")
+    if not args.inputs:
+        raise UsageError("--output-dir needs at least one INPUT")
+    extension = args.format or ("vts" if args.grid == "adaptive" else "vti")
+    outputs = batch_outputs(args.inputs, args.output_dir, extension)
+    args.output = next(iter(outputs.values()))
+    try:
+        _check_arguments(args)
+    except UsageError as error:
+        raise UsageError(f"--format {extension}: {error}")
+    if not os.path.isdir(args.output_dir):
+        raise Failure(f"--output-dir {args.output_dir}: no such folder")
+    args.stats = True
+    failed, reused = 0, {}
+    for path, output in outputs.items():
+        args.input, args.output = path, output
+        try:
+            reserved = _reserve(output, "--output-dir")
+            try:
+                _voxelize(args, reserved, reused=reused)
+            finally:
+                reserved.discard()
+            sys.stdout.flush()
+        except (Failure, FormatError, MeshError) as error:
+            failed += 1
+            text = str(error)
+            print(f"slicemap: error: {text if text.startswith(path) else f'{path}: {text}'} "
+                  "(skipped)", file=sys.stderr)
+    if failed:
+        print(f"slicemap: {failed} of {len(outputs)} inputs failed", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def default_mode(mesh):
@@ -419,10 +515,14 @@ def _axis(args):
     return args.axis if args.axes in (None, "xyz") else args.axes
 
 
-def _configure(args, mesh, mode):
-    """The voxelizer the options ask for, not yet updated."""
+def _configure(args, mesh, mode, reused=None):
+    """The voxelizer the options ask for, not yet updated; with `reused` (a
+    dict) the one kept there from the previous call, set anew."""
     dims = args.dims or default_dims(args.bounds or mesh.GetBounds())
-    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill)
+    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill,
+                      (reused or {}).get("voxelizer"))
+    if reused is not None:
+        reused["voxelizer"] = filt
     filt.SetBoundsPadding(args.padding)
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
@@ -513,15 +613,20 @@ def _stats(args, filt, mode, warnings, seconds, overlaps=None):
     }
 
 
-def _voxelize(args, output, picture=None):
-    """Read, voxelize, write (into the reserved `output` and `picture`), report."""
+def _voxelize(args, output, picture=None, reused=None):
+    """Read, voxelize, write (into the reserved `output` and `picture`), report;
+    `reused` keeps the voxelizer for the next call (see _configure)."""
     from .pipeline import WarningCollector
 
     mesh, mode, read_seconds = _read_input(args)
-    filt = _configure(args, mesh, mode)
+    filt = _configure(args, mesh, mode, reused)
     warnings = WarningCollector(filt)
-    Progress("voxelize", not args.quiet).attach(filt)
-    _run_voxelizer(filt)
+    progress = Progress("voxelize", not args.quiet).attach(filt)
+    try:
+        _run_voxelizer(filt)
+    finally:  # a reused voxelizer gets fresh observers next time
+        warnings.remove()
+        filt.RemoveObserver(progress)
     t0 = time.perf_counter()
     overlaps = _count_overlaps(mesh, mode, args, warnings, filt.GetNumberOfTriangles())
     overlap_seconds = time.perf_counter() - t0

@@ -1,4 +1,5 @@
-"""Volume files by extension: .vti, .vdb, .npy and .raw (+ a .json sidecar).
+"""Volume files by extension: .vti, .vdb, .npy, .raw (+ a .json sidecar),
+.nii, .nii.gz, .mha and .mhd (+ its .zraw data file).
 
 Every format keeps the grid: voxel ``(i, j, k)`` of the volume is array
 element ``[i, j, k]`` (numpy) or value ``i + nx * (j + ny * k)`` (raw bytes,
@@ -12,15 +13,26 @@ x fastest, as VTK stores it), its center at ``origin + (i, j, k) * spacing``.
   kept, use a sidecar-carrying format for that.
 - ``.raw``: the bare values, plus ``OUTPUT.raw.json`` with ``dims``,
   ``spacing``, ``origin``, ``bounds``, ``dtype``, ``order`` and how to load it.
+- ``.nii``, ``.nii.gz``: NIfTI-1 (vtkNIFTIImageWriter), uint8, with a qform
+  (code 1) and an sform (code 2) that both map voxel ``(i, j, k)`` to the
+  mesh's own coordinates ``origin + (i, j, k) * spacing``: the mesh's x, y, z
+  are written as NIfTI's world x, y, z, which NIfTI defines as RAS (no flip;
+  nibabel's ``affine`` gives them back; ITK-based readers such as SimpleITK
+  turn NIfTI into LPS, so they report ``(-x, -y, z)``).
+- ``.mha``, ``.mhd``: MetaImage (vtkMetaImageWriter, zlib), ``Offset`` the
+  origin and ``ElementSpacing`` the spacing, in the mesh's coordinates as
+  they are (ITK reads them unchanged); ``.mhd`` keeps its data in
+  ``NAME.zraw`` beside it.
 
-Writes go through a temporary file next to the target, then a rename: a
+Writes go through a temporary folder next to the target, then renames: a
 failed write never leaves a partial file nor clobbers an existing one.
 """
 import json
 import os
+import shutil
 import tempfile
 
-FORMATS = (".vti", ".vdb", ".npy", ".raw")
+FORMATS = (".vti", ".vdb", ".npy", ".raw", ".nii", ".nii.gz", ".mha", ".mhd")
 
 
 class FormatError(ValueError):
@@ -30,6 +42,8 @@ class FormatError(ValueError):
 def extension(path):
     """The volume format of `path` (".vti", ...); FormatError if there is none."""
     ext = os.path.splitext(path)[1].lower()
+    if path.lower().endswith(".nii.gz"):
+        ext = ".nii.gz"
     if ext not in FORMATS:
         raise FormatError(f"{path}: the volume must end in one of " + ", ".join(FORMATS))
     return ext
@@ -107,6 +121,39 @@ def _write_vdb(image, path, grid_type):
     update(writer, run=writer.Write, error=FormatError, fallback=f"{path}: writing failed")
 
 
+def _identity():
+    from vtkmodules.vtkCommonMath import vtkMatrix4x4
+
+    return vtkMatrix4x4()
+
+
+def _write_nifti(image, path):
+    from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
+
+    writer = vtkNIFTIImageWriter()
+    writer.SetFileName(path)  # .nii.gz: gzip-compressed, by the name
+    writer.SetInputData(image)
+    # VTK maps its data coordinates (origin + ijk * spacing) through these
+    # into NIfTI's world: identity keeps the mesh's coordinates.
+    writer.SetQFormMatrix(_identity())
+    writer.SetSFormMatrix(_identity())
+    writer.Write()
+    if writer.GetErrorCode():
+        raise FormatError(f"{path}: writing failed")
+
+
+def _write_metaimage(image, path):
+    from vtkmodules.vtkIOImage import vtkMetaImageWriter
+
+    writer = vtkMetaImageWriter()
+    writer.SetFileName(path)  # .mhd: the data in NAME.zraw beside it
+    writer.SetInputData(image)
+    writer.SetCompression(True)
+    writer.Write()
+    if writer.GetErrorCode():
+        raise FormatError(f"{path}: writing failed")
+
+
 def _write_npy(image, path):
     import numpy
 
@@ -124,20 +171,21 @@ def _write_raw(image, path):
 
 
 class AtomicFile:
-    """A file written through a temporary next to it, renamed over it by
-    commit(): a failed write never leaves a partial file nor clobbers an
-    existing one. The temporary is made at once, so an unusable place fails
-    before any work.
+    """A file written in a temporary folder next to it, under its own name,
+    and moved into place by commit(): a failed write never leaves a partial
+    file nor clobbers an existing one. Files a writer puts beside it (a .mhd's
+    .zraw data) are moved too, before it. The folder is made at once, so an
+    unusable place fails before any work.
 
     Use as ``with AtomicFile(path) as out: write(out.temporary)``, which
     commits when the block succeeds, or call commit() and discard() (which
-    removes the temporary if it is still there) yourself.
+    removes the temporary folder if it is still there) yourself.
 
     Raises
     ------
     FormatError
         `path` is a folder, its folder is missing or unwritable; at commit,
-        nothing was written or the rename failed.
+        nothing was written or a rename failed.
     """
 
     def __init__(self, path):
@@ -148,26 +196,24 @@ class AtomicFile:
         if not os.path.isdir(directory):
             raise FormatError(f"{path}: the folder {directory} does not exist")
         try:
-            fd, self.temporary = tempfile.mkstemp(prefix=".slicemap-",
-                                                  suffix=os.path.splitext(path)[1], dir=directory)
-            os.close(fd)
+            self.folder = tempfile.mkdtemp(prefix=".slicemap-", dir=directory)
         except OSError as error:
             raise FormatError(f"{path}: cannot write in {directory}: {error.strerror}")
+        self.temporary = os.path.join(self.folder, os.path.basename(path))
 
     def commit(self):
-        if os.path.getsize(self.temporary) == 0:
+        if not os.path.isfile(self.temporary) or os.path.getsize(self.temporary) == 0:
             raise FormatError(f"{self.path}: writing failed (nothing was written)")
-        umask = os.umask(0)
-        os.umask(umask)
+        directory = os.path.dirname(os.path.abspath(self.path))
+        companions = sorted(set(os.listdir(self.folder)) - {os.path.basename(self.path)})
         try:
-            os.chmod(self.temporary, 0o666 & ~umask)  # mkstemp made it 0600
-            os.replace(self.temporary, self.path)
+            for name in companions + [os.path.basename(self.path)]:
+                os.replace(os.path.join(self.folder, name), os.path.join(directory, name))
         except OSError as error:
             raise FormatError(f"{self.path}: cannot replace it: {error.strerror}")
 
     def discard(self):
-        if os.path.exists(self.temporary):
-            os.unlink(self.temporary)
+        shutil.rmtree(self.folder, ignore_errors=True)
 
     def __enter__(self):
         return self
@@ -188,7 +234,7 @@ def write_volume(image, path, grid_type="bool", metadata=None):
     image : vtkImageData
         The volume, e.g. a voxelizer's output.
     path : str
-        Ends in .vti, .vdb, .npy or .raw.
+        Ends in .vti, .vdb, .npy, .raw, .nii, .nii.gz, .mha or .mhd.
     grid_type : {"bool", "fog"}
         For .vdb: a BoolGrid (default) or a fog FloatGrid.
     metadata : dict, optional
@@ -225,8 +271,9 @@ def write_volume(image, path, grid_type="bool", metadata=None):
 
 def write_volume_file(image, path, target, grid_type="bool"):
     """Write `image` in the format of `path`'s extension into the file `target`,
-    as is (no temporary, no rename, no sidecar): for callers that manage the
-    file themselves, like the command line."""
+    as is (no temporary, no rename, no sidecar; a .mhd's data file goes beside
+    `target`, named after it): for callers that manage the file themselves,
+    like the command line."""
     ext = extension(path)
     if grid_type not in ("bool", "fog"):
         raise FormatError(f"grid type '{grid_type}' is not 'bool' or 'fog'")
@@ -237,6 +284,10 @@ def write_volume_file(image, path, target, grid_type="bool"):
         _write_vdb(image, target, grid_type)
     elif ext == ".npy":
         _write_npy(image, target)
+    elif ext in (".nii", ".nii.gz"):
+        _write_nifti(image, target)
+    elif ext in (".mha", ".mhd"):
+        _write_metaimage(image, target)
     else:
         _write_raw(image, target)
 
@@ -250,8 +301,42 @@ def write_sidecar(image, path, metadata=None):
         stream.write("\n")
 
 
+def _vtk_volume_reader(path, ext, grid_name):
+    if ext == ".vti":
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+        return vtkXMLImageDataReader()
+    if ext in (".nii", ".nii.gz"):
+        from vtkmodules.vtkIOImage import vtkNIFTIImageReader
+
+        return vtkNIFTIImageReader()
+    if ext in (".mha", ".mhd"):
+        from vtkmodules.vtkIOImage import vtkMetaImageReader
+
+        return vtkMetaImageReader()
+    from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader
+
+    reader = vtkSlicemapOpenVDBReader()
+    if grid_name:
+        reader.SetGridName(grid_name)
+    return reader
+
+
+def _nifti_origin(reader, path):
+    """The world position of voxel (0, 0, 0) of an axis-aligned NIfTI file:
+    VTK's reader gives origin 0 and the offset in the sform (or qform)."""
+    matrix = reader.GetSFormMatrix() or reader.GetQFormMatrix()
+    if matrix is None:
+        return (0.0, 0.0, 0.0)
+    if any(matrix.GetElement(r, c) != float(r == c) for r in range(3) for c in range(3)):
+        raise FormatError(f"{path}: the NIfTI volume is rotated or flipped; only axis-aligned "
+                          "volumes (as write_volume writes them) are read")
+    return tuple(matrix.GetElement(r, 3) for r in range(3))
+
+
 def read_volume(path, grid_name=None):
-    """Read a volume written by write_volume (or any .vti/.vdb) into vtkImageData.
+    """Read a volume written by write_volume (or any .vti/.vdb/.mha/.mhd, or
+    an axis-aligned .nii/.nii.gz) into vtkImageData.
 
     .npy files carry no geometry: spacing 1 and origin 0 unless a .json
     sidecar is next to them. .raw needs its sidecar.
@@ -263,22 +348,17 @@ def read_volume(path, grid_name=None):
     ext = extension(path)
     if not os.path.isfile(path):
         raise FormatError(f"{path}: no such file")
-    if ext in (".vti", ".vdb"):
-        if ext == ".vti":
-            from vtkmodules.vtkIOXML import vtkXMLImageDataReader
-
-            reader = vtkXMLImageDataReader()
-        else:
-            from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader
-
-            reader = vtkSlicemapOpenVDBReader()
-            if grid_name:
-                reader.SetGridName(grid_name)
+    if ext not in (".npy", ".raw"):
+        reader = _vtk_volume_reader(path, ext, grid_name)
         reader.SetFileName(path)
         image = vtkImageData()
         image.ShallowCopy(update(reader, error=FormatError, scalars=True,
                                  prefix=f"{path}: cannot read it as {ext}: ",
                                  fallback="no point scalars"))
+        if ext in (".nii", ".nii.gz"):
+            image.SetOrigin(_nifti_origin(reader, path))
+        if ext not in (".vti", ".vdb"):  # the array name is not kept
+            image.GetPointData().GetScalars().SetName("Occupancy")
         return image
 
     import numpy

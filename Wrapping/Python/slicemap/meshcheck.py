@@ -2,12 +2,18 @@
 
 VTK 9.1's PLY reader frees invalid pointers (the process aborts) on a
 truncated file, its STL reader silently returns part of a truncated binary
-file, and its OBJ reader reads 'nan' and 'inf' coordinates as other numbers. These checks walk the file's declared structure and raise MeshCheckError
+file, its OBJ reader reads 'nan' and 'inf' coordinates as other numbers, and
+its glTF reader crashes (SIGSEGV) on a buffer file that is missing or shorter
+than the JSON says, and reads a short data: URI as zeros. These checks walk the file's declared structure and raise MeshCheckError
 naming what is wrong, so the readers only ever get files whose sizes and counts
 are consistent. They read the file once and keep no copy of it beyond that.
 """
+import base64
+import json
+import os
 import re
 import struct
+from urllib.parse import unquote
 
 import numpy
 
@@ -34,6 +40,9 @@ def check_file(path, ext):
     elif ext == ".obj":
         with open(path, "rb") as f:
             check_obj(f.read())
+    elif ext in (".gltf", ".glb"):
+        with open(path, "rb") as f:
+            (check_glb if ext == ".glb" else check_gltf)(f.read(), os.path.dirname(path))
 
 
 _NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -227,3 +236,118 @@ def _check_ply_ascii(body, elements):
                 raise MeshCheckError(
                     f"PLY element '{name}' item {index}: '{line.decode('latin-1').strip()[:60]}' "
                     "does not match the header's properties")
+
+
+GLTF_COMPONENT_BYTES = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
+GLTF_TYPE_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9,
+                        "MAT4": 16}
+
+
+def check_glb(data, folder):
+    """A binary glTF: the 12-byte header's length is the file's, its JSON chunk
+    is whole, and the JSON's buffers fit the BIN chunk or their files."""
+    if len(data) < 20 or data[:4] != b"glTF":
+        raise MeshCheckError("not a binary glTF file: it must start with 'glTF'")
+    version, length = struct.unpack_from("<II", data, 4)
+    if version != 2:
+        raise MeshCheckError(f"binary glTF version {version}; only version 2 is read")
+    if length != len(data):
+        raise MeshCheckError(f"the header says {length} bytes but the file has {len(data)}: "
+                             "truncated or not a glTF file")
+    json_length, kind = struct.unpack_from("<I4s", data, 12)
+    if kind != b"JSON" or 20 + json_length > len(data):
+        raise MeshCheckError("the first chunk is not a whole JSON chunk")
+    binary, position = None, 20 + json_length
+    if position + 8 <= len(data):
+        bin_length, kind = struct.unpack_from("<I4s", data, position)
+        if kind == b"BIN\0":
+            binary = data[position + 8:position + 8 + bin_length]
+    check_gltf(data[20:position], folder, binary)
+
+
+def _gltf_list(document, key):
+    value = document.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(item, dict) for item in value):
+        raise MeshCheckError(f"'{key}' is not a list of objects")
+    return value
+
+
+def _gltf_size(item, key, what):
+    value = item.get(key, 0)
+    if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+        raise MeshCheckError(f"{what}: {key} {value!r} is not a byte count")
+    return value
+
+
+def _gltf_buffer_size(index, buffer, folder, binary):
+    """The bytes that buffer `index` really has (its file, its data: URI or the
+    GLB's BIN chunk)."""
+    uri = buffer.get("uri")
+    if uri is None:
+        if binary is None or index != 0:
+            raise MeshCheckError(f"buffer {index} has no uri and there is no GLB BIN chunk")
+        return len(binary)
+    if not isinstance(uri, str):
+        raise MeshCheckError(f"buffer {index}: uri {uri!r} is not a string")
+    if uri.startswith("data:"):
+        try:
+            return len(base64.b64decode(uri.split(",", 1)[1], validate=True))
+        except (IndexError, ValueError):
+            raise MeshCheckError(f"buffer {index}: its data: URI is not base64")
+    path = os.path.join(folder, unquote(uri))
+    if not os.path.isfile(path):
+        raise MeshCheckError(f"buffer {index}: its file {uri} is missing")
+    return os.path.getsize(path)
+
+
+def check_gltf(data, folder, binary=None):
+    """The glTF JSON's buffers exist and hold byteLength bytes, and its buffer
+    views and accessors lie inside them (VTK 9.1's reader reads past them).
+    `folder` is where relative URIs point; `binary` a GLB's BIN chunk."""
+    try:
+        document = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as error:
+        raise MeshCheckError(f"not glTF JSON ({error})")
+    if not isinstance(document, dict) or not isinstance(document.get("asset"), dict):
+        raise MeshCheckError("not glTF JSON: no 'asset' object")
+    sizes = []
+    for index, buffer in enumerate(_gltf_list(document, "buffers")):
+        declared = _gltf_size(buffer, "byteLength", f"buffer {index}")
+        actual = _gltf_buffer_size(index, buffer, folder, binary)
+        if actual < declared:
+            raise MeshCheckError(f"buffer {index} declares {declared} bytes but has {actual}: "
+                                 "truncated")
+        sizes.append(declared)
+    views = []
+    for index, view in enumerate(_gltf_list(document, "bufferViews")):
+        what = f"buffer view {index}"
+        buffer = view.get("buffer")
+        if not isinstance(buffer, int) or not 0 <= buffer < len(sizes):
+            raise MeshCheckError(f"{what}: buffer {buffer!r} does not exist")
+        end = _gltf_size(view, "byteOffset", what) + _gltf_size(view, "byteLength", what)
+        if end > sizes[buffer]:
+            raise MeshCheckError(f"{what} ends at byte {end}, past its buffer's "
+                                 f"{sizes[buffer]}")
+        views.append(view)
+    for index, accessor in enumerate(_gltf_list(document, "accessors")):
+        _check_gltf_accessor(index, accessor, views)
+
+
+def _check_gltf_accessor(index, accessor, views):
+    what = f"accessor {index}"
+    element = GLTF_COMPONENT_BYTES.get(accessor.get("componentType"), 0) * \
+        GLTF_TYPE_COMPONENTS.get(accessor.get("type"), 0)
+    if element == 0:
+        raise MeshCheckError(f"{what}: unknown componentType or type")
+    count = _gltf_size(accessor, "count", what)
+    if "bufferView" not in accessor:
+        return  # all zeros (or sparse), nothing is read from a buffer
+    view = accessor["bufferView"]
+    if not isinstance(view, int) or not 0 <= view < len(views):
+        raise MeshCheckError(f"{what}: buffer view {view!r} does not exist")
+    stride = _gltf_size(views[view], "byteStride", f"buffer view {view}") or element
+    end = _gltf_size(accessor, "byteOffset", what) + (stride * (count - 1) + element
+                                                      if count else 0)
+    if end > _gltf_size(views[view], "byteLength", f"buffer view {view}"):
+        raise MeshCheckError(f"{what}: {count} elements need {end} bytes of buffer view "
+                             f"{view}, which has fewer")

@@ -6,6 +6,8 @@
 - ``update``: run a pipeline with VTK's error messages collected instead of
   printed, and raise them as a typed exception. The C++ filters validate
   their settings and inputs; Python only turns their messages into errors.
+- ``CapturedMessages``: the errors and warnings of readers that VTK's own
+  readers make inside themselves (a .vtm's pieces), out of reach of ``update``.
 - ``check_bounds``: bounds a user gave explicitly must have min < max on
   every axis (the filters read min >= max everywhere as "use the input's
   bounds", so only the caller knows that such bounds were a mistake).
@@ -141,6 +143,42 @@ def update(algorithm, port=0, error=RuntimeError, prefix="", run=None, scalars=F
             (scalars and (output is None or output.GetPointData().GetScalars() is None))):
         raise error(prefix + fallback)
     return output
+
+
+class CapturedMessages:
+    """Within ``with CapturedMessages() as captured:`` every VTK error and
+    warning goes into `captured.errors` and `captured.warnings` (their text
+    without VTK's file/line prefix) instead of stderr: the messages of the
+    readers that composite readers make inside themselves, which no observer
+    reaches. It swaps VTK's output window and stderr log for the block."""
+
+    def __enter__(self):
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+
+        self._previous = vtkOutputWindow.GetInstance()
+        self._previous.Register(None)  # kept alive while the string window replaces it
+        self._verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+        self._window = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(self._window)
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+        self.errors, self.warnings = [], []
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow
+
+        vtkOutputWindow.SetInstance(self._previous)
+        self._previous.UnRegister(None)
+        vtkLogger.SetStderrVerbosity(self._verbosity)
+        # each message: "ERROR: In FILE, line N\nvtkClass (0x...): text" (or "Generic
+        # Warning: In ...\ntext"), a blank line after
+        for message in self._window.GetOutput().split("\n\n"):
+            head, _, text = message.strip().partition("\n")
+            text = text.split("): ", 1)[-1].strip()
+            if head.startswith(("ERROR", "Generic Error")):
+                self.errors.append(text)
+            elif head.startswith(("Warning", "Generic Warning")):
+                self.warnings.append(text)
 
 
 def check_bounds(bounds, option="ModelBounds", error=ValueError):

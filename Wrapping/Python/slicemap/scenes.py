@@ -5,16 +5,19 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkParametricFunctionSource, vtkSphereSource
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
-from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOGeometry import vtkGLTFReader, vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataReader, vtkXMLPolyDataReader,
+                                 vtkXMLUnstructuredGridReader)
 
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 
 from .meshcheck import MeshCheckError, check_file
-from .pipeline import update
+from .pipeline import CapturedMessages, update
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 READERS = {
@@ -23,18 +26,77 @@ READERS = {
     ".ply": vtkPLYReader,
     ".vtp": vtkXMLPolyDataReader,
     ".off": vtkSlicemapOFFReader,
+    ".vtk": vtkGenericDataObjectReader,  # legacy VTK: any dataset, or multiblock
+    ".vtu": vtkXMLUnstructuredGridReader,
+    ".vtm": vtkXMLMultiBlockDataReader,
+    ".glb": vtkGLTFReader,
+    ".gltf": vtkGLTFReader,
 }
+# Formats whose datasets are voxelized by their outer surface, and whose
+# readers report some failures only as messages of readers inside them (a
+# .vtm's pieces) or as warnings (a truncated legacy .vtk: "Error reading
+# binary data!", with the cells read so far returned).
+DATASET_FORMATS = (".vtk", ".vtu", ".vtm", ".glb", ".gltf")
 
 
 class MeshError(ValueError):
     """The input mesh cannot be read."""
 
 
+def outer_surface(data):
+    """`data` as one vtkPolyData: polydata as they are, other datasets (an
+    unstructured grid, an image) by their outer surface (vtkDataSetSurfaceFilter,
+    triangulated), a composite dataset's leaves all appended."""
+    if data.IsA("vtkPolyData"):
+        return data
+    leaves = []
+    if data.IsA("vtkCompositeDataSet"):
+        iterator = data.NewIterator()
+        iterator.InitTraversal()
+        while not iterator.IsDoneWithTraversal():
+            leaves.append(iterator.GetCurrentDataObject())
+            iterator.GoToNextItem()
+    else:
+        leaves.append(data)
+    parts = vtkAppendPolyData()
+    for leaf in leaves:
+        if leaf.IsA("vtkPolyData"):
+            parts.AddInputData(leaf)
+        elif leaf.IsA("vtkDataSet"):
+            surface = vtkDataSetSurfaceFilter()
+            surface.SetInputData(leaf)
+            triangles = vtkTriangleFilter()
+            triangles.SetInputConnection(surface.GetOutputPort())
+            triangles.Update()
+            parts.AddInputData(triangles.GetOutput())
+    mesh = vtkPolyData()
+    if parts.GetNumberOfInputConnections(0):
+        parts.Update()
+        mesh.ShallowCopy(parts.GetOutput())
+    return mesh
+
+
+def _read_dataset(reader, prefix):
+    """Run a DATASET_FORMATS reader; its errors, and those of the readers it
+    makes, raise MeshError (a legacy reader's warnings too: they mean data
+    missing)."""
+    legacy = reader.IsA("vtkDataReader")
+    with CapturedMessages() as captured:
+        output = update(reader, error=MeshError, prefix=prefix, fallback="read error")
+    problems = captured.errors + (captured.warnings if legacy else [])
+    if problems:
+        raise MeshError(prefix + problems[0])
+    return outer_surface(output)
+
+
 def read_mesh(path):
-    """Read a surface mesh (.stl, .obj, .ply, .vtp, .off) into vtkPolyData.
+    """Read a mesh into vtkPolyData: a surface (.stl, .obj, .ply, .vtp, .off,
+    .glb, .gltf) or any VTK dataset by its outer surface (legacy .vtk, .vtu,
+    .vtm with all its leaf blocks).
 
     Raises MeshError naming the file and the problem: missing, empty,
-    truncated or garbage files, and files without polygons.
+    truncated or garbage files, missing pieces or buffers, and files without
+    polygons.
     """
     ext = os.path.splitext(path)[1].lower()
     if ext not in READERS:
@@ -56,9 +118,12 @@ def read_mesh(path):
         raise MeshError(f"{path}: cannot open it: {error.strerror}")
     reader = READERS[ext]()
     reader.SetFileName(path)
+    prefix = f"{path}: cannot read it as {ext}: "
     mesh = vtkPolyData()
-    mesh.ShallowCopy(update(reader, error=MeshError, prefix=f"{path}: cannot read it as {ext}: ",
-                            fallback="read error"))
+    if ext in DATASET_FORMATS:
+        mesh.ShallowCopy(_read_dataset(reader, prefix))
+    else:
+        mesh.ShallowCopy(update(reader, error=MeshError, prefix=prefix, fallback="read error"))
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise MeshError(
             f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
