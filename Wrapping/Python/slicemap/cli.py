@@ -451,7 +451,7 @@ def voxelize_batch(args):
         raise UsageError(f"--format {extension}: {error}")
     if not os.path.isdir(args.output_dir):
         raise Failure(f"--output-dir {args.output_dir}: no such folder")
-    args.stats = True
+    args.json_line = True  # the --stats line, without --stats' overlap check
     failed, reused = 0, {}
     for path, output in outputs.items():
         args.input, args.output = path, output
@@ -633,7 +633,7 @@ def _voxelize(args, output, picture=None, reused=None):
     dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
     write_seconds = _write_outputs(args, dataset, output, picture,
                                    {"mode": mode, "axis": args.axis, "backend": args.backend})
-    if args.stats:
+    if args.stats or getattr(args, "json_line", False):
         print(json.dumps(_stats(args, filt, mode, warnings,
                                 {"read": read_seconds, "write": write_seconds,
                                  "overlaps": overlap_seconds}, overlaps)))

@@ -6,6 +6,7 @@ outputs; a display that does not open.
 Each failure must exit non-zero with a message naming the problem, print no
 traceback, leave an existing output untouched and leave no temporary behind.
 """
+import json
 import os
 import subprocess
 import sys
@@ -16,11 +17,10 @@ from concurrent.futures import ThreadPoolExecutor
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
-from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-FORMATS = (".stl", ".obj", ".ply", ".vtp", ".off")
+from slicemap_test_helpers import BINARY_AND_ASCII, write_mesh
+
+FORMATS = (".stl", ".obj", ".ply", ".vtp", ".off", ".vtk", ".vtu", ".vtm", ".glb", ".gltf")
 KEEP = b"an existing output: a failed run must not touch it"
 
 
@@ -29,37 +29,6 @@ def run_cli(args, env=None):
     done = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
                           text=True, env=env or os.environ.copy(), timeout=120)
     return done.returncode, done.stderr
-
-
-def write_off(path, polydata):
-    points = polydata.GetPoints()
-    polys = polydata.GetPolys()
-    with open(path, "w") as f:
-        f.write(f"OFF\n{points.GetNumberOfPoints()} {polys.GetNumberOfCells()} 0\n")
-        for i in range(points.GetNumberOfPoints()):
-            f.write("%r %r %r\n" % points.GetPoint(i))
-        ids = polys.GetConnectivityArray()
-        offsets = polys.GetOffsetsArray()
-        for c in range(polys.GetNumberOfCells()):
-            a, b = int(offsets.GetValue(c)), int(offsets.GetValue(c + 1))
-            f.write(" ".join(str(n) for n in [b - a] + [int(ids.GetValue(k)) for k in range(a, b)]))
-            f.write("\n")
-
-
-def write_mesh(path, polydata, binary=True):
-    ext = os.path.splitext(path)[1]
-    if ext == ".off":
-        write_off(path, polydata)
-        return
-    writer = {".stl": vtkSTLWriter, ".obj": vtkOBJWriter, ".ply": vtkPLYWriter,
-              ".vtp": vtkXMLPolyDataWriter}[ext]()
-    writer.SetFileName(path)
-    writer.SetInputData(polydata)
-    if ext in (".stl", ".ply"):
-        (writer.SetFileTypeToBinary if binary else writer.SetFileTypeToASCII)()
-    if ext == ".vtp":
-        (writer.SetDataModeToAppended if binary else writer.SetDataModeToAscii)()
-    writer.Write()
 
 
 class TestBadFiles(unittest.TestCase):
@@ -103,39 +72,150 @@ class TestBadFiles(unittest.TestCase):
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [],
                          "a failed run left a temporary file")
 
+    def broken_files(self, ext):
+        """Good files of `ext` (binary and ASCII where it has both) and the
+        (path, expected messages) of their truncations, an empty file and
+        garbage. Names carry the extension, so that a batch's outputs differ."""
+        goods, cases = [], []
+        for binary in ((True, False) if ext in BINARY_AND_ASCII else (False,)):
+            kind = ("binary" if binary else "ascii") + ext.replace(".", "-")
+            good = self.path(f"good-{kind}{ext}")
+            write_mesh(good, self.sphere, binary)
+            goods.append(good)
+            with open(good, "rb") as f:
+                data = f.read()
+            for percent in (3, 40, 85):
+                cut = self.path(f"cut{percent}-{kind}{ext}")
+                with open(cut, "wb") as f:
+                    f.write(data[:len(data) * percent // 100])
+                # a cut at a line boundary of an OBJ face block is a smaller,
+                # valid OBJ (the format declares no counts): those may pass
+                if ext != ".obj" or percent < 50:
+                    cases.append((cut, "cannot read" if ext != ".obj" else ("cannot read", "no polygons")))
+        empty = self.path(f"empty{ext.replace('.', '-')}{ext}")
+        open(empty, "wb").close()
+        cases.append((empty, "the file is empty"))
+        text = self.path(f"garbage-text{ext.replace('.', '-')}{ext}")
+        with open(text, "w") as f:
+            f.write("this is not a mesh\n" * 4)
+        noise = self.path(f"garbage-binary{ext.replace('.', '-')}{ext}")
+        with open(noise, "wb") as f:
+            f.write(bytes((i * 7919) % 256 for i in range(3000)))
+        for garbage in (text, noise):
+            cases.append((garbage, ("cannot read", "no polygons")))
+        return goods, cases
+
+    def expect_batch(self, goods, cases):
+        """One batch run (`voxelize FILE... --output-dir`) over `goods`, which
+        must each give a volume and a JSON line, and `cases`, each of which must
+        be reported on stderr with its file named and skipped; exit status 1.
+        A reader crashing or hanging on any file fails the whole run."""
+        out = self.path("batch-out")
+        os.makedirs(out, exist_ok=True)
+        done = subprocess.run([sys.executable, "-m", "slicemap", "voxelize", *goods,
+                               *[path for path, _ in cases], "--output-dir", out, "--dims",
+                               "12", "12", "12", "--backend", "exact", "--quiet"],
+                              capture_output=True, text=True, timeout=300)
+        self.assertEqual(done.returncode, 1 if cases else 0, done.stderr)
+        self.assertNotIn("Traceback", done.stderr)
+        lines = [line for line in done.stderr.splitlines() if line.startswith("slicemap: error: ")]
+        for path, message in cases:
+            with self.subTest(path=os.path.basename(path)):
+                line = next((line for line in lines if line.startswith(f"slicemap: error: {path}:")), "")
+                alternatives = (message,) if isinstance(message, str) else message
+                self.assertTrue(any(m.lower() in line.lower() for m in alternatives),
+                                f"{alternatives} not in the line of {path}:\n{done.stderr}")
+        self.assertEqual(len(done.stdout.splitlines()), len(goods), done.stdout)
+        written = sorted(os.listdir(out))
+        self.assertEqual(written, sorted(os.path.splitext(os.path.basename(good))[0] + ".vti"
+                                         for good in goods), "outputs (and no temporaries)")
+
     def test_each_format_empty_truncated_garbage(self):
         cases = []
-        for ext in FORMATS:
-            for binary in ((True, False) if ext in (".stl", ".ply", ".vtp") else (False,)):
-                kind = "binary" if binary else "ascii"
-                good = self.path(f"good-{kind}{ext}")
-                write_mesh(good, self.sphere, binary)
-                with open(good, "rb") as f:
-                    data = f.read()
-                # good files work: the truncations below are what breaks them
-                code, stderr = run_cli(["voxelize", good, "-o", self.path(f"good-{kind}.vti"),
-                                        "--dims", "12", "12", "12"])
+        for ext in FORMATS[:5]:  # the surface formats, each file in a process of its own
+            goods, broken = self.broken_files(ext)
+            for good in goods:  # good files work: the truncations below are what breaks them
+                code, stderr = run_cli(["voxelize", good, "-o", good + ".vti", "--dims", "12",
+                                        "12", "12"])
                 self.assertEqual(code, 0, f"{good}: {stderr}")
-                for percent in (3, 40, 85):
-                    cut = self.path(f"cut{percent}-{kind}{ext}")
-                    with open(cut, "wb") as f:
-                        f.write(data[:len(data) * percent // 100])
-                    # a cut at a line boundary of an OBJ face block is a smaller,
-                    # valid OBJ (the format declares no counts): those may pass
-                    if ext != ".obj" or percent < 50:
-                        cases.append(([cut], "cannot read" if ext != ".obj" else ("cannot read", "no polygons")))
-            empty = self.path(f"empty{ext}")
-            open(empty, "wb").close()
-            cases.append(([empty], "the file is empty"))
-            text = self.path(f"garbage-text{ext}")
-            with open(text, "w") as f:
-                f.write("this is not a mesh\n" * 4)
-            noise = self.path(f"garbage-binary{ext}")
-            with open(noise, "wb") as f:
-                f.write(bytes((i * 7919) % 256 for i in range(3000)))
-            for garbage in (text, noise):
-                cases.append(([garbage], ("cannot read", "no polygons")))
+            cases += [([path], message) for path, message in broken]
         self.expect_failures(cases)
+
+    def test_dataset_formats_empty_truncated_garbage(self):
+        """The dataset formats (.vtk, .vtu, .vtm, .glb, .gltf) in one batch."""
+        goods, cases = [], []
+        for ext in FORMATS[5:]:
+            more_goods, more_cases = self.broken_files(ext)
+            goods += more_goods
+            cases += more_cases
+        self.expect_batch(goods, cases)
+
+    def test_dataset_formats_broken_references(self):
+        """Pieces and buffers that are missing or short, files of another
+        type, and datasets without polygons, in one batch; a legacy image is
+        voxelized by its outer surface."""
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.vtkIOLegacy import vtkDataSetWriter
+
+        for ext in (".vtm", ".gltf", ".vtu", ".vtk", ".vtp"):
+            write_mesh(self.path(f"sphere{ext}"), self.sphere)
+        with open(self.path("sphere.vtm")) as f:
+            vtm = f.read()
+        with open(self.path("sphere.gltf")) as f:
+            gltf = json.load(f)
+        with open(self.path("sphere.bin"), "rb") as f:
+            buffer = f.read()
+        piece = os.path.join(self.dir, "sphere", "sphere_1.vtu")
+        with open(piece, "rb") as f:
+            data = f.read()
+        with open(self.path("cut-piece.vtu"), "wb") as f:
+            f.write(data[:len(data) // 2])
+        with open(self.path("short.bin"), "wb") as f:
+            f.write(buffer[:len(buffer) // 2])
+        texture = {"images": [{"uri": "missing.png"}], "textures": [{"source": 0}],
+                   "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]}
+        variants = {
+            "missing-piece.vtm": vtm.replace("sphere/sphere_1.vtu", "nowhere/piece.vtu"),
+            "cut-piece.vtm": vtm.replace("sphere/sphere_1.vtu", "cut-piece.vtu"),
+            "missing-buffer.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0], uri="none.bin")]),
+            "short-buffer.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0], uri="short.bin")]),
+            "short-data-uri.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0],
+                                                            uri="data:;base64,AAAA")]),
+            "view-past-buffer.gltf": dict(gltf, bufferViews=[dict(gltf["bufferViews"][0],
+                                                                  byteOffset=len(buffer))]
+                                          + gltf["bufferViews"][1:]),
+            "missing-image.gltf": dict(gltf, **texture, meshes=[{"primitives": [dict(
+                gltf["meshes"][0]["primitives"][0], material=0)]}]),
+            "lines.gltf": dict(gltf, meshes=[{"primitives": [dict(
+                gltf["meshes"][0]["primitives"][0], mode=1)]}]),
+        }
+        for name, content in variants.items():
+            with open(self.path(name), "w") as f:
+                f.write(content if isinstance(content, str) else json.dumps(content))
+        for name, source in (("grid-as.vtk", "sphere.vtu"), ("legacy-as.vtu", "sphere.vtk"),
+                             ("polydata-as.vtu", "sphere.vtp"), ("unstructured-as.vtm", "sphere.vtu"),
+                             ("json-as.glb", "sphere.gltf")):
+            with open(self.path(source), "rb") as f, open(self.path(name), "wb") as g:
+                g.write(f.read())
+        points = vtkPolyData()
+        points.SetPoints(self.sphere.GetPoints())
+        write_mesh(self.path("points-only.vtk"), points)
+        write_mesh(self.path("no-cells.vtu"), points)
+        image = vtkImageData()
+        image.SetDimensions(4, 3, 5)
+        writer = vtkDataSetWriter()
+        writer.SetFileName(self.path("image.vtk"))
+        writer.SetInputData(image)
+        writer.Write()
+        self.expect_batch([self.path("image.vtk")], [(self.path(name), message) for name, message in (
+            ("missing-piece.vtm", "error opening file"), ("cut-piece.vtm", "cannot read"),
+            ("missing-buffer.gltf", "none.bin is missing"), ("short-buffer.gltf", "truncated"),
+            ("short-data-uri.gltf", "truncated"), ("view-past-buffer.gltf", "past its buffer"),
+            ("missing-image.gltf", "cannot read"), ("lines.gltf", "no polygons"),
+            ("grid-as.vtk", "unrecognized file type"), ("legacy-as.vtu", "cannot read"),
+            ("polydata-as.vtu", "cannot read"), ("unstructured-as.vtm", "cannot read"),
+            ("json-as.glb", "not a binary glTF"), ("points-only.vtk", "no polygons"),
+            ("no-cells.vtu", "no polygons"))])
 
     def test_absurd_counts(self):
         """Headers declaring more than the file can hold fail fast, without allocating."""
@@ -247,7 +327,7 @@ class TestBadFiles(unittest.TestCase):
             ([mesh, "--fluffy"], "unrecognized arguments: --fluffy"),
             ([mesh, "--axis", "w"], "invalid choice"),
             ([mesh, "--backend", "cpu"], "invalid choice"),
-            ([mesh, "extra.off"], "unrecognized arguments"),
+            ([mesh, "extra.off"], "2 inputs need --output-dir"),
             ([mesh, "-o", "/proc/slicemap-test.vti"], "cannot write in /proc"),
             ([mesh, "-o", self.path("folder.vti")], "is a folder"),
             ([mesh, "-o", self.path("none/out.vti")], "does not exist"),
