@@ -132,6 +132,7 @@ def build_parser():
                           "(open_edges: -1 where the mode does not count them, i.e. surface "
                           "and conservative)")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
+    vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
     vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
                                         "guaranteed for closed meshes")
     vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
@@ -633,7 +634,7 @@ def _voxelize(args, output, picture=None, reused=None):
     dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
     write_seconds = _write_outputs(args, dataset, output, picture,
                                    {"mode": mode, "axis": args.axis, "backend": args.backend})
-    if args.stats or getattr(args, "json_line", False):
+    if args.stats or args.json_line:
         print(json.dumps(_stats(args, filt, mode, warnings,
                                 {"read": read_seconds, "write": write_seconds,
                                  "overlaps": overlap_seconds}, overlaps)))

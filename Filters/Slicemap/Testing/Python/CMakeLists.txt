@@ -4,4 +4,5 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapEcosystem
   TestSlicemapBadFiles
   TestSlicemapReadme
-  TestSlicemapFillRule)
+  TestSlicemapFillRule
+  TestSlicemapFormats)
