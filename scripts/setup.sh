@@ -10,7 +10,7 @@ PACKAGES="cmake ninja-build g++ pkg-config
   libcgal-dev libcgal-demo libgmp-dev libmpfr-dev
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libtbb-dev
   libglm-dev libgl-dev libegl-dev libegl1 libgl1-mesa-dri libx11-dev
-  xvfb xauth python3-matplotlib doxygen"
+  xvfb xauth python3-matplotlib python3-venv doxygen"
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then

@@ -133,6 +133,11 @@ def build_parser():
                           "and conservative)")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
     vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
+    _add_volume_parser(sub)
+    return parser
+
+
+def _add_volume_parser(sub):
     vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
                                         "guaranteed for closed meshes")
     vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
@@ -157,7 +162,6 @@ def build_parser():
                      help="make the JSON line (always volume, error_bound, lower, upper, "
                           "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
                           "uniform_volume, voxel_volume, per-run seconds")
-    return parser
 
 
 def adaptive_volume(filt):

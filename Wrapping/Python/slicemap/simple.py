@@ -129,7 +129,8 @@ def _triple(value, name, kind, positive):
 
 
 def OpenDataFile(FileName):
-    """A reader for a mesh (.stl, .obj, .ply, .vtp, .off) or volume (.vti, .vdb) file.
+    """A reader for a mesh (.stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb, .gltf)
+    or volume (.vti, .vdb) file.
 
     Raises FileNotFoundError or ValueError (unknown extension) at once; read
     errors surface as RuntimeError when the pipeline updates (Fetch). Meshes
