@@ -88,6 +88,7 @@ def main():
     args = parser.parse_args()
     slicemap = [sys.executable, "-m", "slicemap", "voxelize"]
     common = ["--dims", *[str(args.dims)] * 3, "--backend", args.backend, "--quiet"]
+    load = os.getloadavg()[0]  # the machine is shared: say how busy it was
     with tempfile.TemporaryDirectory() as folder:
         meshes = write_meshes(folder, args.count)
         out = os.path.join(folder, "out")
@@ -106,7 +107,8 @@ def main():
         "",
         f"Machine: {os.cpu_count()} cores ({platform.machine()}), shared with other jobs "
         f"(noisy); backend {args.backend}; {args.count} meshes of about 1000-3000 triangles "
-        f"(binary STL) to {args.dims}^3 .vti; median of {args.repeats} repeats.",
+        f"(binary STL) to {args.dims}^3 .vti; median of {args.repeats} repeats; load average "
+        f"{load:.1f} at the start, {os.getloadavg()[0]:.1f} at the end.",
         "",
         "| way | total seconds | seconds a mesh | separate / this |",
         "|---|---:|---:|---:|",

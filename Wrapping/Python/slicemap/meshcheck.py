@@ -4,7 +4,8 @@ VTK 9.1's PLY reader frees invalid pointers (the process aborts) on a
 truncated file, its STL reader silently returns part of a truncated binary
 file, its OBJ reader reads 'nan' and 'inf' coordinates as other numbers, and
 its glTF reader crashes (SIGSEGV) on a buffer file that is missing or shorter
-than the JSON says, and reads a short data: URI as zeros. These checks walk the file's declared structure and raise MeshCheckError
+than the JSON says, and reads a short data: URI as zeros, and its XML readers
+abort (std::bad_alloc) on a piece that declares absurd counts. These checks walk the file's declared structure and raise MeshCheckError
 naming what is wrong, so the readers only ever get files whose sizes and counts
 are consistent. They read the file once and keep no copy of it beyond that.
 """
@@ -40,6 +41,8 @@ def check_file(path, ext):
     elif ext == ".obj":
         with open(path, "rb") as f:
             check_obj(f.read())
+    elif ext in (".vtp", ".vtu", ".vtm"):
+        check_vtk_xml(path)
     elif ext in (".gltf", ".glb"):
         with open(path, "rb") as f:
             (check_glb if ext == ".glb" else check_gltf)(f.read(), os.path.dirname(path))
@@ -236,6 +239,36 @@ def _check_ply_ascii(body, elements):
                 raise MeshCheckError(
                     f"PLY element '{name}' item {index}: '{line.decode('latin-1').strip()[:60]}' "
                     "does not match the header's properties")
+
+
+# zlib (deflate) packs at most 1032 bytes into one: no value takes less
+DEFLATE_MOST = 1032
+_PIECE = re.compile(rb"<Piece\b([^>]*)>")
+_COUNT = re.compile(rb'\bNumberOf(\w+)\s*=\s*"\s*(\d+)\s*"')
+_PIECE_FILE = re.compile(rb'<DataSet\b[^>]*\bfile\s*=\s*"([^"]*)"')
+
+
+def check_vtk_xml(path):
+    """The counts each <Piece> of a VTK XML file (.vtp, .vtu; a .vtm's piece
+    files) declares must fit the file: a point is 3 values, anything else at
+    least one, and no value takes less than 1/DEFLATE_MOST of a byte."""
+    with open(path, "rb") as f:
+        data = f.read()
+    head = data[:data.find(b"<AppendedData")] if b"<AppendedData" in data else data
+    for attributes in _PIECE.findall(head):
+        for what, count in _COUNT.findall(attributes):
+            values = int(count) * (3 if what == b"Points" else 1)
+            if values > len(data) * DEFLATE_MOST:
+                raise MeshCheckError(
+                    f"a piece declares {int(count)} {what.decode().lower()}, more than the "
+                    f"file's {len(data)} bytes can possibly hold (even compressed)")
+    for name in _PIECE_FILE.findall(head):
+        piece = os.path.join(os.path.dirname(path), name.decode("utf-8", "replace"))
+        if piece.lower().endswith((".vtp", ".vtu")) and os.path.isfile(piece):
+            try:
+                check_vtk_xml(piece)
+            except MeshCheckError as error:
+                raise MeshCheckError(f"its piece {name.decode('utf-8', 'replace')}: {error}")
 
 
 GLTF_COMPONENT_BYTES = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}

@@ -174,7 +174,7 @@ class CapturedMessages:
         # Warning: In ...\ntext"), a blank line after
         for message in self._window.GetOutput().split("\n\n"):
             head, _, text = message.strip().partition("\n")
-            text = text.split("): ", 1)[-1].strip()
+            text = text.split("): ", 1)[-1].strip().split("\n")[0]  # no vtkInformation dump
             if head.startswith(("ERROR", "Generic Error")):
                 self.errors.append(text)
             elif head.startswith(("Warning", "Generic Warning")):

@@ -8,6 +8,7 @@ traceback, leave an existing output untouched and leave no temporary behind.
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -152,8 +153,8 @@ class TestBadFiles(unittest.TestCase):
 
     def test_dataset_formats_broken_references(self):
         """Pieces and buffers that are missing or short, files of another
-        type, and datasets without polygons, in one batch; a legacy image is
-        voxelized by its outer surface."""
+        type, absurd counts, and datasets without polygons, in one batch; a
+        legacy image is voxelized by its outer surface."""
         from vtkmodules.vtkCommonDataModel import vtkImageData
         from vtkmodules.vtkIOLegacy import vtkDataSetWriter
 
@@ -197,6 +198,19 @@ class TestBadFiles(unittest.TestCase):
                              ("json-as.glb", "sphere.gltf")):
             with open(self.path(source), "rb") as f, open(self.path(name), "wb") as g:
                 g.write(f.read())
+        # absurd piece counts (VTK 9.1's XML readers abort on them: std::bad_alloc)
+        for name, source, count in (("vtp-points-absurd.vtp", "sphere.vtp", "NumberOfPoints"),
+                                    ("points-absurd.vtu", "sphere.vtu", "NumberOfPoints"),
+                                    ("cells-absurd.vtu", "sphere.vtu", "NumberOfCells")):
+            with open(self.path(source)) as f:
+                text = f.read()
+            with open(self.path(name), "w") as f:
+                f.write(re.sub(count + r'="\d+"', count + '="100000000000"', text))
+        with open(self.path("absurd-piece.vtm"), "w") as f:
+            f.write(vtm.replace("sphere/sphere_1.vtu", "points-absurd.vtu"))
+        with open(self.path("polygons-absurd.vtk"), "w") as f:
+            f.write("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n")
         points = vtkPolyData()
         points.SetPoints(self.sphere.GetPoints())
         write_mesh(self.path("points-only.vtk"), points)
@@ -215,7 +229,11 @@ class TestBadFiles(unittest.TestCase):
             ("grid-as.vtk", "unrecognized file type"), ("legacy-as.vtu", "cannot read"),
             ("polydata-as.vtu", "cannot read"), ("unstructured-as.vtm", "cannot read"),
             ("json-as.glb", "not a binary glTF"), ("points-only.vtk", "no polygons"),
-            ("no-cells.vtu", "no polygons"))])
+            ("no-cells.vtu", "no polygons"),
+            ("vtp-points-absurd.vtp", "can possibly hold"), ("points-absurd.vtu", "can possibly hold"),
+            ("cells-absurd.vtu", "can possibly hold"),
+            ("absurd-piece.vtm", "its piece points-absurd.vtu"),
+            ("polygons-absurd.vtk", "cannot read"))])
 
     def test_absurd_counts(self):
         """Headers declaring more than the file can hold fail fast, without allocating."""
