@@ -206,7 +206,8 @@ def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity", filt=None)
     import slicemap
 
     cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
-    filt = filt or cls()
+    if filt is None:
+        filt = cls()
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetMode(MODES[mode])
@@ -421,11 +422,11 @@ def batch_outputs(inputs, folder, extension):
     for path in inputs:
         name = os.path.splitext(os.path.basename(path))[0]
         output = os.path.join(folder, f"{name}.{extension}")
+        if path in outputs:
+            raise UsageError(f"{path} is given twice")
         if output in owners:
             raise UsageError(f"{owners[output]} and {path} would both be written to {output}: "
                              "rename one, or voxelize them in separate runs")
-        if path in outputs:
-            raise UsageError(f"{path} is given twice")
         owners[output] = path
         outputs[path] = output
     sources = {os.path.realpath(path) for path in inputs}

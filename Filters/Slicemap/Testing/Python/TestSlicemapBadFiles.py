@@ -151,6 +151,22 @@ class TestBadFiles(unittest.TestCase):
             cases += more_cases
         self.expect_batch(goods, cases)
 
+    def write_absurd_counts(self, vtm):
+        """Pieces declaring absurd counts (VTK 9.1's XML readers abort on
+        them: std::bad_alloc; its legacy reader fails), next to sphere.*."""
+        for name, source, count in (("vtp-points-absurd.vtp", "sphere.vtp", "NumberOfPoints"),
+                                    ("points-absurd.vtu", "sphere.vtu", "NumberOfPoints"),
+                                    ("cells-absurd.vtu", "sphere.vtu", "NumberOfCells")):
+            with open(self.path(source)) as f:
+                text = f.read()
+            with open(self.path(name), "w") as f:
+                f.write(re.sub(count + r'="\d+"', count + '="100000000000"', text))
+        with open(self.path("absurd-piece.vtm"), "w") as f:
+            f.write(vtm.replace("sphere/sphere_1.vtu", "points-absurd.vtu"))
+        with open(self.path("polygons-absurd.vtk"), "w") as f:
+            f.write("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n")
+
     def test_dataset_formats_broken_references(self):
         """Pieces and buffers that are missing or short, files of another
         type, absurd counts, and datasets without polygons, in one batch; a
@@ -198,19 +214,7 @@ class TestBadFiles(unittest.TestCase):
                              ("json-as.glb", "sphere.gltf")):
             with open(self.path(source), "rb") as f, open(self.path(name), "wb") as g:
                 g.write(f.read())
-        # absurd piece counts (VTK 9.1's XML readers abort on them: std::bad_alloc)
-        for name, source, count in (("vtp-points-absurd.vtp", "sphere.vtp", "NumberOfPoints"),
-                                    ("points-absurd.vtu", "sphere.vtu", "NumberOfPoints"),
-                                    ("cells-absurd.vtu", "sphere.vtu", "NumberOfCells")):
-            with open(self.path(source)) as f:
-                text = f.read()
-            with open(self.path(name), "w") as f:
-                f.write(re.sub(count + r'="\d+"', count + '="100000000000"', text))
-        with open(self.path("absurd-piece.vtm"), "w") as f:
-            f.write(vtm.replace("sphere/sphere_1.vtu", "points-absurd.vtu"))
-        with open(self.path("polygons-absurd.vtk"), "w") as f:
-            f.write("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
-                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n")
+        self.write_absurd_counts(vtm)
         points = vtkPolyData()
         points.SetPoints(self.sphere.GetPoints())
         write_mesh(self.path("points-only.vtk"), points)
