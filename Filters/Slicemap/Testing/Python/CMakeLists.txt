@@ -5,7 +5,8 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapBadFiles
   TestSlicemapReadme
   TestSlicemapFillRule
-  TestSlicemapPyVista)
+  TestSlicemapPyVista
+  TestSlicemapFormats)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
 # (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
@@ -20,3 +21,9 @@ set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapPyVista APPEND PRO
   ENVIRONMENT "SLICEMAP_PYVISTA_VENV=${slicemap_pyvista_venv}")
 set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapPyVista PROPERTIES
   FIXTURES_REQUIRED slicemap_pyvista)
+
+# nibabel and SimpleITK from PyPI in a venv of the test's own (made once in
+# Testing/Temporary): skipped (77) only when PyPI cannot be reached.
+slicemap_add_python_tests(Slicemap::FiltersSlicemap TestSlicemapIndependentReaders)
+set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapIndependentReaders PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
