@@ -1,0 +1,185 @@
+<ServerManagerConfiguration>
+  <!-- The voxelizers: vtkSlicemapVoxelizerBase's options (see its Doxygen
+       page for the exact semantics), shared by the GPU filter and, through
+       base_proxyname, by the exact CGAL one. -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="Voxelize" class="vtkSlicemapVoxelizer" label="Voxelize">
+      <Documentation short_help="Voxelize a polygonal mesh on the GPU (slicemaps)."
+                     long_help="Voxelize polygonal data into an image of 0/1 Occupancy point scalars with slicemaps on the GPU.">
+        Rasterizes the input's triangles once into columns of bits (Eisemann and
+        Décoret's slicemaps). Output 0 is an image whose points are the voxel
+        centers, with unsigned char point scalars "Occupancy" (1 set, 0 empty).
+        Surface sets the voxels whose column (the line through the center along
+        the slicing axis) the surface crosses within the voxel; Solid fills the
+        voxels whose center is inside a closed mesh (under the fill rule);
+        Conservative sets every voxel a triangle touches. By default the grid
+        covers the input's bounds grown by one voxel on each side.
+      </Documentation>
+      <OutputPort name="Occupancy" index="0" />
+      <OutputPort name="Packed Slicemap" index="1" />
+      <OutputPort name="Adaptive Grid" index="2" />
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The polygonal mesh or scene. Polygons and strips are triangulated;
+          lines and vertices are ignored.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Dimensions" command="SetDimensions"
+                         number_of_elements="3" default_values="128 128 128">
+        <IntRangeDomain name="range" min="1 1 1" />
+        <Documentation>
+          Voxels along x, y and z. Each must be positive.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Mode" command="SetMode"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Surface" />
+          <Entry value="1" text="Solid" />
+          <Entry value="2" text="Conservative" />
+        </EnumerationDomain>
+        <Documentation>
+          Surface: a voxel is set iff the surface crosses its column within
+          the voxel's slice. Solid: iff its center is inside (closed meshes;
+          see Fill Rule). Conservative: iff some triangle touches its box.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FillRule" command="SetFillRule"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Parity" />
+          <Entry value="1" text="NonZero" />
+        </EnumerationDomain>
+        <Documentation>
+          Solid mode only. Parity: a center is inside when its column crosses
+          the surface an odd number of times below it. NonZero: when the
+          winding number around it is not 0 (the union of overlapping closed
+          parts; inward-facing parts that lie in no other are reversed).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Mode" value="1" />
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="GridType" command="SetGridType"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform" />
+          <Entry value="1" text="Adaptive" />
+        </EnumerationDomain>
+        <Documentation>
+          Uniform, or Adaptive (the paper's deformed grid): each column's
+          slices are spread between its own first and last crossing. The
+          adaptive occupancy is in index space; the Adaptive Grid output
+          places its voxel centers. Not with Conservative or Fuse Axes.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SlicingAxis" command="SetSlicingAxis"
+                         number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="X" />
+          <Entry value="1" text="Y" />
+          <Entry value="2" text="Z" />
+        </EnumerationDomain>
+        <Documentation>
+          The axis of the columns along which the slices are counted.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FuseAxes" command="SetFuseAxes"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Voxelize along x, y and z and combine: OR in surface and
+          conservative mode, a 2-of-3 vote in solid mode (robust where a mesh
+          has holes). Costs three slicemaps.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ModelBounds" command="SetModelBounds"
+                            number_of_elements="6" default_values="0 0 0 0 0 0">
+        <Documentation>
+          Grid bounds (xmin, xmax, ymin, ymax, zmin, zmax). min &gt;= max on
+          every axis (the default): the input's bounds grown by Bounds Padding
+          voxels. Bounds clip what lies outside.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundsPadding" command="SetBoundsPadding"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Voxels added on each side of the input's bounds when Model Bounds
+          are not given (0: tight bounds).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CheckClosed" command="SetCheckClosed"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Solid mode: count open and non-manifold edges first and warn when
+          there are any (a solid is undefined for an open mesh).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GeneratePackedSlicemap" command="SetGeneratePackedSlicemap"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Fill the Packed Slicemap output: one bit a voxel, 32 slices an
+          unsigned int, (nu, nv, words) with field data "SlicingAxis".
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateAdaptiveGrid" command="SetGenerateAdaptiveGrid"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Adaptive grids: fill the Adaptive Grid output (a structured grid of
+          the voxel centers at their true positions; a float point a voxel).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfOccupiedVoxels" command="GetNumberOfOccupiedVoxels"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Set voxels of the last update.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="SolidVolume" command="GetSolidVolume"
+                            information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Volume of the set voxels of the last solid update.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Slicemap" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="VoxelizeExact" class="vtkSlicemapExactVoxelizer"
+                 label="Voxelize (Exact)" base_proxygroup="filters" base_proxyname="Voxelize">
+      <Documentation short_help="Voxelize a polygonal mesh exactly (CGAL), on the GPU filter's grid."
+                     long_help="The exact CGAL reference voxelizer, with the Voxelize filter's grid, options and semantics.">
+        Same options and output as Voxelize, computed with CGAL in exact
+        predicates on the CPU: no GL context is needed, and it is the
+        reference the GPU filter is tested against.
+      </Documentation>
+      <IntVectorProperty name="UseSideOfTriangleMesh" command="SetUseSideOfTriangleMesh"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Solid mode, parity: classify each center with CGAL's
+          Side_of_triangle_mesh instead of counting column crossings
+          (for validation on small grids).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Slicemap" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

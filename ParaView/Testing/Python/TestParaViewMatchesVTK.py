@@ -1,0 +1,84 @@
+"""Debian's python3 with the VTK 9.1 build: voxelize the mesh with each case
+of slicemap_cases through the wrapped filters, and require the volume that
+pvpython wrote with the plugin (TestParaViewVoxelize.py) to be the same bit
+for bit: extent, origin, spacing, every point and field array.
+
+Usage: python3 TestParaViewMatchesVTK.py MESH OUTPUT_DIR"""
+import os
+import sys
+
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
+
+from slicemap import pipeline
+from slicemap.vtkFiltersSlicemap import vtkSlicemapVoxelizer
+from slicemap.vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer
+from slicemap.vtkIOSlicemapGeometry import vtkSlicemapOFFReader
+
+from slicemap_cases import CASES
+
+
+def configure(voxelizer, properties):
+    """ParaView's property names are the setters' (enumerations: SetXToY)."""
+    for key, value in properties.items():
+        if isinstance(value, str):
+            getattr(voxelizer, f"Set{key}To{value}")()
+        else:
+            getattr(voxelizer, f"Set{key}")(value)
+
+
+def read(path):
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(path)
+    pipeline.update(reader)
+    return reader.GetOutput()
+
+
+def arrays(data):
+    """Every array of point and field data by name, as bytes."""
+    found = {}
+    for kind, attributes in (("point", data.GetPointData()), ("field", data.GetFieldData())):
+        for i in range(attributes.GetNumberOfArrays()):
+            array = attributes.GetAbstractArray(i)
+            found[(kind, array.GetName())] = (array.GetDataTypeAsString(),
+                                             bytes(memoryview(array)))
+    return found
+
+
+def compare(name, ours, theirs):
+    for what in ("GetExtent", "GetOrigin", "GetSpacing"):
+        if getattr(ours, what)() != getattr(theirs, what)():
+            raise SystemExit(f"{name}: {what[3:]} {getattr(theirs, what)()} from ParaView, "
+                             f"{getattr(ours, what)()} from VTK 9.1")
+    a, b = arrays(ours), arrays(theirs)
+    if a.keys() != b.keys():
+        raise SystemExit(f"{name}: arrays {sorted(b)} from ParaView, {sorted(a)} from VTK 9.1")
+    for key in a:
+        if a[key] != b[key]:
+            raise SystemExit(f"{name}: {key[0]} array {key[1]} differs")
+    return sum(a[("point", "Occupancy")][1])
+
+
+def main(mesh, output):
+    reader = vtkSlicemapOFFReader()
+    reader.SetFileName(mesh)
+    for name, case in CASES.items():
+        properties = dict(case)
+        backend = properties.pop("Backend", "GPU")
+        voxelizer = vtkSlicemapExactVoxelizer() if backend == "Exact" else vtkSlicemapVoxelizer()
+        voxelizer.SetInputConnection(reader.GetOutputPort())
+        configure(voxelizer, properties)
+        # Through the same writer and reader, so the files' formatting of
+        # the geometry cannot differ.
+        path = os.path.join(output, f"vtk-{name}.vti")
+        writer = vtkXMLImageDataWriter()
+        writer.SetInputConnection(voxelizer.GetOutputPort())
+        writer.SetFileName(path)
+        pipeline.update(writer, run=writer.Write)
+        count = compare(name, read(path), read(os.path.join(output, f"paraview-{name}.vti")))
+        print(f"{name}: the same {count} voxels set")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        raise SystemExit(__doc__)
+    main(*sys.argv[1:])

@@ -1,0 +1,52 @@
+"""pvpython: a picture of the voxelized bunny as ParaView shows it (the
+plugin's Voxelize, then Threshold of Occupancy, shown as surfaces), compared
+with Testing/Data/Baseline/TestParaViewRender.png by VTK's image regression
+test.
+
+Usage: pvpython TestParaViewRender.py PLUGIN MESH OUTPUT_DIR"""
+import os
+import sys
+
+from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show,
+                             Threshold)
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline",
+                        "TestParaViewRender.png")
+
+
+def render(plugin, mesh, picture):
+    LoadPlugin(plugin, ns=globals())
+    reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
+    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid")  # noqa: F821
+    inside = Threshold(Input=voxels, Scalars=["POINTS", "Occupancy"],
+                       LowerThreshold=1, UpperThreshold=1)
+    view = GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    shown = Show(inside, view)
+    shown.Representation = "Surface With Edges"
+    shown.DiffuseColor = [0.85, 0.55, 0.3]
+    shown.AmbientColor = [0.85, 0.55, 0.3]
+    view.CameraPosition = [1.6, -2.2, 1.4]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    view.ResetCamera()
+    Render(view)
+    SaveScreenshot(picture, view, ImageResolution=[400, 320])
+
+
+def main(plugin, mesh, output):
+    picture = os.path.join(output, "TestParaViewRender.png")
+    render(plugin, mesh, picture)
+    testing = vtkTesting()
+    for arg in ("-V", BASELINE, "-T", output):
+        testing.AddArgument(arg)
+    if testing.RegressionTest(picture, 0.15) != vtkTesting.PASSED:
+        raise SystemExit(f"{picture} differs from {BASELINE}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        raise SystemExit(__doc__)
+    main(*sys.argv[1:])

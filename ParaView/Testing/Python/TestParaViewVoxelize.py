@@ -1,0 +1,43 @@
+"""pvpython: load the plugin, voxelize a mesh with each case of
+slicemap_cases through the Voxelize filters, write each volume as
+<output>/paraview-<case>.vti (compared by TestParaViewMatchesVTK.py), and
+check what ParaView itself reports of the result.
+
+Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
+import os
+import sys
+
+from paraview.simple import LoadPlugin, SaveData
+
+from slicemap_cases import CASES
+
+
+def main(plugin, mesh, output):
+    LoadPlugin(plugin, ns=globals())
+    reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
+    for name, case in CASES.items():
+        properties = dict(case)
+        backend = properties.pop("Backend", "GPU")
+        make = VoxelizeExact if backend == "Exact" else Voxelize  # noqa: F821
+        voxels = make(Input=reader, **properties)
+        voxels.UpdatePipeline()
+        info = voxels.GetDataInformation()
+        expected = 1
+        for n in case["Dimensions"]:
+            expected *= n
+        if info.GetNumberOfPoints() != expected:
+            raise SystemExit(f"{name}: {info.GetNumberOfPoints()} voxels, expected {expected}")
+        occupancy = voxels.PointData["Occupancy"].GetRange()
+        if occupancy != (0.0, 1.0):
+            raise SystemExit(f"{name}: Occupancy range {occupancy}, expected (0, 1)")
+        SaveData(os.path.join(output, f"paraview-{name}.vti"), proxy=voxels)
+        # The filter's count, through its information-only property.
+        voxels.SMProxy.UpdatePropertyInformation()
+        count = voxels.SMProxy.GetProperty("NumberOfOccupiedVoxels").GetElement(0)
+        print(f"{name}: {count} of {expected} voxels set")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        raise SystemExit(__doc__)
+    main(*sys.argv[1:])
