@@ -40,7 +40,7 @@ paraview_plugin_build(
 # bin/pvpython, bin/pvbatch and bin/paraview: ParaView's executables from
 # wherever its package lies (a private prefix needs its library folder on the
 # loader's path), with this build's plugin on PV_PLUGIN_PATH, so it loads
-# itself.
+# itself (the GUI; scripts call LoadPlugin).
 get_filename_component(slicemap_paraview_libdir "${ParaView_DIR}/../.." ABSOLUTE)
 get_filename_component(slicemap_paraview_bindir "${slicemap_paraview_libdir}/../../bin" ABSOLUTE)
 set(SLICEMAP_PARAVIEW_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/Slicemap")

@@ -7,8 +7,8 @@ Usage: pvpython TestParaViewRender.py PLUGIN MESH OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show,
-                             Threshold)
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot,
+                             Show, Threshold)
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline",
@@ -23,14 +23,16 @@ def render(plugin, mesh, picture):
                        LowerThreshold=1, UpperThreshold=1)
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
     shown = Show(inside, view)
+    ColorBy(shown, None)
     shown.Representation = "Surface With Edges"
     shown.DiffuseColor = [0.85, 0.55, 0.3]
-    shown.AmbientColor = [0.85, 0.55, 0.3]
-    view.CameraPosition = [1.6, -2.2, 1.4]
+    shown.EdgeColor = [0.45, 0.27, 0.12]
+    view.CameraPosition = [1.2, 0.7, 2.2]
     view.CameraFocalPoint = [0, 0, 0]
-    view.CameraViewUp = [0, 0, 1]
+    view.CameraViewUp = [0, 1, 0]
     view.ResetCamera()
     Render(view)
     SaveScreenshot(picture, view, ImageResolution=[400, 320])
