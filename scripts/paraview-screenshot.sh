@@ -9,7 +9,7 @@ BUILD_DIR=${SLICEMAP_PARAVIEW_BUILD_DIR:-build-paraview}
 OUT=${1:-docs/paraview-gui.png}
 fb=$(mktemp -d)
 display=:$((90 + $$ % 100))
-Xvfb "$display" -screen 0 1400x860x24 -fbdir "$fb" -nolisten tcp &
+Xvfb "$display" -screen 0 1280x800x24 -fbdir "$fb" -nolisten tcp &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; rm -rf "$fb"' EXIT
 sleep 2
@@ -26,7 +26,10 @@ header = numpy.frombuffer(data[:100], ">u4")
 size, width, height, ncolors, line = header[0], header[4], header[5], header[19], header[12]
 pixels = numpy.frombuffer(data, numpy.uint8, offset=size + 12 * ncolors, count=line * height)
 pixels = pixels.reshape(height, line)[:, :width * 4].reshape(height, width, 4)
-Image.fromarray(pixels[:, :, 2::-1].copy()).save(sys.argv[2])
+rgb = pixels[:, :, 2::-1]
+# The window alone: the screen outside it stays black.
+rows, cols = numpy.nonzero(rgb.any(axis=2))
+Image.fromarray(rgb[:rows.max() + 1, :cols.max() + 1].copy()).save(sys.argv[2])
 PY
 kill $gui
 echo "paraview-screenshot: wrote $OUT"
