@@ -19,7 +19,7 @@ include(GNUInstallDirs)
 # development files.
 find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 # ParaView's own VTK (VTK_DIR now points into ParaView's package), with the
-# modules Slicemap's use, so that their packages (GL, X11, GLEW) are found.
+# modules Slicemap's modules use, so that their packages (GL, X11, GLEW) are found.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonTransforms
   CommonMath CommonMisc FiltersCore IOCore RenderingCore RenderingOpenGL2 opengl)
