@@ -26,7 +26,7 @@ JOBS=${SLICEMAP_JOBS:-$(nproc)}
 PARAVIEW_DEBS="paraview paraview-dev python3-paraview"
 # ParaView's dependencies that the VTK 9.1 setup lacks (the rest it shares),
 # the GUI's SVG icons, and MPI's launcher for pvbatch.
-PACKAGES="libqt5help5 libqt5opengl5 libqt5svg5 tclsh libeigen3-dev openmpi-bin libglew-dev"
+PACKAGES="libqt5help5 libqt5opengl5 libqt5svg5 tcl libeigen3-dev openmpi-bin libglew-dev"
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then
