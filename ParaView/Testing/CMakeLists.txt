@@ -24,7 +24,8 @@ function (slicemap_paraview_test name)
     SKIP_RETURN_CODE 77
     # OpenMPI refuses root (a CI container) unless told.
     ENVIRONMENT "PYTHONPATH=${slicemap_vtk_pythonpath};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |Traceback")
+    # VTK errors: "ERROR: " from Debian's VTK, "ERR|" from ParaView's log.
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Traceback")
 endfunction ()
 
 # pvpython and the VTK 9.1 build give the same voxels on bunny00.
