@@ -1,20 +1,39 @@
 """pvpython: load the plugin, voxelize a mesh with each case of
 slicemap_cases through the Voxelize filters, write each volume as
 <output>/paraview-<case>.vti (compared by TestParaViewMatchesVTK.py), and
-check what ParaView itself reports of the result.
+check what ParaView itself reports of the result; then that .off and .vdb
+files open with the plugin's readers and .vdb is saved with its writer.
 
 Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import LoadPlugin, SaveData
+from paraview.simple import LoadPlugin, OpenDataFile, SaveData
 
 from slicemap_cases import CASES
+
+
+def check_formats(mesh, voxels, output):
+    """The readers and the writer are registered for their extensions."""
+    reader = OpenDataFile(mesh)
+    if reader.GetXMLName() != "SlicemapOFFReader":
+        raise SystemExit(f"{mesh} opened with {reader.GetXMLName()}")
+    path = os.path.join(output, "paraview-solid.vdb")
+    SaveData(path, proxy=voxels)
+    back = OpenDataFile(path)
+    back.UpdatePipeline()
+    if back.GetXMLName() != "SlicemapOpenVDBReader":
+        raise SystemExit(f"{path} opened with {back.GetXMLName()}")
+    ours, theirs = voxels.GetDataInformation(), back.GetDataInformation()
+    if (theirs.GetExtent() != ours.GetExtent() or
+            back.PointData["Occupancy"].GetRange() != (0.0, 1.0)):
+        raise SystemExit(f"{path}: extent {theirs.GetExtent()} read back, {ours.GetExtent()} saved")
 
 
 def main(plugin, mesh, output):
     LoadPlugin(plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
+    solid = None
     for name, case in CASES.items():
         properties = dict(case)
         backend = properties.pop("Backend", "GPU")
@@ -35,6 +54,8 @@ def main(plugin, mesh, output):
         voxels.SMProxy.UpdatePropertyInformation()
         count = voxels.SMProxy.GetProperty("NumberOfOccupiedVoxels").GetElement(0)
         print(f"{name}: {count} of {expected} voxels set")
+        solid = voxels if name == "solid" else solid
+    check_formats(mesh, solid, output)
 
 
 if __name__ == "__main__":
