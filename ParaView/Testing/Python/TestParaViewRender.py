@@ -4,6 +4,7 @@ with Testing/Data/Baseline/TestParaViewRender.png by VTK's image regression
 test.
 
 Usage: pvpython TestParaViewRender.py PLUGIN MESH OUTPUT_DIR"""
+import ctypes
 import os
 import sys
 
@@ -38,7 +39,15 @@ def render(plugin, mesh, picture):
     SaveScreenshot(picture, view, ImageResolution=[400, 320])
 
 
+def hold_display():
+    """Keep a connection to the X server for the whole run: ParaView probes
+    OpenGL with a window it closes again, and an X server (xvfb-run's) resets
+    when its last client leaves, refusing the view's connection meanwhile."""
+    return ctypes.CDLL("libX11.so.6").XOpenDisplay(None)
+
+
 def main(plugin, mesh, output):
+    hold_display()
     picture = os.path.join(output, "TestParaViewRender.png")
     render(plugin, mesh, picture)
     testing = vtkTesting()
