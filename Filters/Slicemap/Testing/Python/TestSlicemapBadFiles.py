@@ -53,7 +53,8 @@ REGRESSIONS = {
 def run_cli(args, env=None):
     """`python3 -m slicemap ARGS` -> (exit code, stderr)."""
     done = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
-                          text=True, env=env or os.environ.copy(), timeout=120)
+                          encoding="utf-8", errors="backslashreplace",
+                          env=env or os.environ.copy(), timeout=120)
     return done.returncode, done.stderr
 
 
@@ -141,7 +142,8 @@ class TestBadFiles(unittest.TestCase):
         done = subprocess.run([sys.executable, "-m", "slicemap", "voxelize", *goods,
                                *[path for path, _ in cases], "--output-dir", out, "--dims",
                                "12", "12", "12", "--backend", "exact", "--quiet"],
-                              capture_output=True, text=True, timeout=300)
+                              capture_output=True, encoding="utf-8", errors="backslashreplace",
+                              timeout=300)
         self.assertEqual(done.returncode, 1 if cases else 0, done.stderr)
         self.assertNotIn("Traceback", done.stderr)
         lines = [line for line in done.stderr.splitlines() if line.startswith("slicemap: error: ")]

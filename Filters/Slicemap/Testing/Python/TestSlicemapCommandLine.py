@@ -367,8 +367,8 @@ class TestExitStatus(TemporaryDirectoryTestCase):
 
         out = self.path("interrupted.vti")
         run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o", out,
-                                "--backend", "exact", "--mode", "conservative", "--dims", "400",
-                                "400", "400"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                "--backend", "exact", "--mode", "conservative", "--dims", "1200",
+                                "1200", "1200"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                text=True)
         # the output is reserved (a temporary beside it) before any work
         while run.poll() is None and not any(f.startswith(".slicemap-")
