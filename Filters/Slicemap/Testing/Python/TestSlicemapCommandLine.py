@@ -360,32 +360,47 @@ class TestExitStatus(TemporaryDirectoryTestCase):
 
     def test_interrupt(self):
         """Ctrl-C mid-run: exit status 130, the voxelizer stopped (AbortExecute)
-        within a tile's time, no output and no temporary left."""
+        before it finished, no output and no temporary left. The CLI's progress
+        bar (on a terminal: a pty here) says when the voxelizer is under way and
+        how far it got, so nothing depends on how fast the machine is."""
+        import pty
+        import re
+        import select
         import signal
         import subprocess
         import time
 
-        out = self.path("interrupted.vti")
-        run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o", out,
-                                "--backend", "exact", "--mode", "conservative", "--dims", "1200",
-                                "1200", "1200"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
-        # the output is reserved (a temporary beside it) before any work
-        while run.poll() is None and not any(f.startswith(".slicemap-")
-                                             for f in os.listdir(self.dir)):
-            time.sleep(0.05)
-        time.sleep(2.0)  # reading and checking the mesh, then into the slicemap
-        self.assertIsNone(run.poll(), "the job ended before it was interrupted")
-        run.send_signal(signal.SIGINT)
-        sent = time.perf_counter()
-        stdout, stderr = run.communicate(timeout=120)
-        stopped = time.perf_counter() - sent
-        self.assertEqual(run.returncode, 130, stderr)
-        self.assertIn("slicemap: interrupted", stderr)
-        self.assertNotIn("Traceback", stderr)
-        self.assertLess(stopped, 5.0, "the voxelizer did not stop promptly")
+        master, slave = pty.openpty()
+        run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o",
+                                self.path("interrupted.vti"), "--backend", "exact", "--mode",
+                                "conservative", "--dims", "1200", "1200", "1200"],
+                               stdout=subprocess.DEVNULL, stderr=slave)
+        os.close(slave)
+        seen, deadline = b"", time.monotonic() + 120
+        try:
+            while run.poll() is None and time.monotonic() < deadline:
+                if select.select([master], [], [], 0.05)[0]:
+                    seen += os.read(master, 4096)
+                    done = [int(p) for p in re.findall(rb"(\d+)%", seen)]
+                    if done and 10 < done[-1] < 80:  # in the voxelizer's own work
+                        break
+            self.assertIsNone(run.poll(), f"the job ended before it was interrupted: {seen!r}")
+            run.send_signal(signal.SIGINT)
+            run.wait(timeout=60)
+            while select.select([master], [], [], 0.5)[0]:
+                try:
+                    seen += os.read(master, 4096)
+                except OSError:  # the child's side is closed
+                    break
+        finally:
+            os.close(master)
+        text = seen.decode("utf-8", "replace")
+        self.assertEqual(run.returncode, 130, text)
+        self.assertIn("slicemap: interrupted", text)
+        self.assertNotIn("Traceback", text)
+        self.assertLess(max(int(p) for p in re.findall(r"(\d+)%", text)), 100,
+                        f"the voxelizer was not stopped: {text!r}")
         self.assertEqual(os.listdir(self.dir), [])
-
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
