@@ -28,22 +28,8 @@ PARAVIEW_DEBS="paraview paraview-dev python3-paraview"
 # the GUI's SVG icons, and MPI's launcher for pvbatch.
 PACKAGES="libqt5help5 libqt5opengl5 libqt5svg5 tcl libeigen3-dev openmpi-bin libglew-dev"
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then
-  SUDO="sudo"
-fi
-
-missing=""
-for package in $PACKAGES; do
-  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-    missing="$missing $package"
-  fi
-done
-if [ -n "$missing" ]; then
-  echo "setup-paraview: installing$missing"
-  $SUDO apt-get update
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $missing
-fi
+# shellcheck disable=SC2086 # the list splits into packages
+scripts/apt-install.sh setup-paraview $PACKAGES
 
 mkdir -p "$BUILD_DIR"
 PREFIX=$(cd "$(dirname "$PREFIX")" && pwd)/$(basename "$PREFIX")

@@ -17,17 +17,8 @@ if [ "$(id -u)" -ne 0 ]; then
   SUDO="sudo"
 fi
 
-missing=""
-for package in $PACKAGES; do
-  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-    missing="$missing $package"
-  fi
-done
-if [ -n "$missing" ]; then
-  echo "setup: installing$missing"
-  $SUDO apt-get update
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $missing
-fi
+# shellcheck disable=SC2086 # the list splits into packages
+scripts/apt-install.sh setup $PACKAGES
 
 # Debian's interpreter, which sees Debian's VTK, whatever python3 is first on PATH.
 PYTHON=/usr/bin/python3
