@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cstring>
 
+#if defined(__linux__)
+#include <sys/mman.h> // for madvise
+#endif
+
 namespace
 {
 // Byte b expanded to eight 0/1 bytes, lowest bit first in memory.
@@ -25,6 +29,35 @@ struct ByteExpansion
   }
 };
 const ByteExpansion Expansion;
+
+// Bit `bit` of a row of words to one 0/1 byte each. The restrict pointers let
+// the compiler vectorize it (an unsigned char store may alias the words).
+void ExpandBit(const uint32_t* __restrict src, unsigned int bit, vtkIdType count,
+  unsigned char* __restrict dst)
+{
+  for (vtkIdType u = 0; u < count; ++u)
+  {
+    dst[u] = static_cast<unsigned char>((src[u] >> bit) & 1u);
+  }
+}
+
+// Ask for transparent huge pages on a large fresh buffer: first touching a
+// GiB in 4 KiB pages costs a quarter of a million page faults.
+void AdviseHugePages(void* data, vtkIdType bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const uintptr_t page = 2u << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + static_cast<uintptr_t>(bytes)) & ~(page - 1);
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 // Voxel (u, v, s) of a grid slicing along `axis` lands at u * su + v * sv +
 // s * ss of the x-fastest image.
@@ -54,6 +87,7 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   vtkIdType su, sv, ss;
   ImageStrides(this->Axis, nu, nv, ns, su, sv, ss);
 
+  //AHP
   if (ss == 1)
   {
     // slices are contiguous in the image: expand each word to 32 bytes
@@ -86,13 +120,8 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
     {
       for (vtkIdType s = 0; s < ns; ++s)
       {
-        const uint32_t* src = planes + (s / 32) * planeSize + v * nu;
-        const unsigned int bit = static_cast<unsigned int>(s % 32);
-        unsigned char* dst = voxels + v * sv + s * ss;
-        for (vtkIdType u = 0; u < nu; ++u)
-        {
-          dst[u] = static_cast<unsigned char>((src[u] >> bit) & 1u);
-        }
+        ExpandBit(planes + (s / 32) * planeSize + v * nu, static_cast<unsigned int>(s % 32), nu,
+          voxels + v * sv + s * ss);
       }
     }
   });

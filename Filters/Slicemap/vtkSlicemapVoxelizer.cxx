@@ -10,6 +10,7 @@
 #include "vtkSlicemapOffscreenWindow.h"
 #include "vtkTimerLog.h"
 
+#include <algorithm>
 #include <limits>
 
 vtkStandardNewMacro(vtkSlicemapVoxelizer);
@@ -133,6 +134,17 @@ void vtkSlicemapVoxelizer::FinishGPUWork()
   this->AddStage("readback", this->GPU->GetReadbackSeconds());
 }
 
+namespace
+{
+int CoreMode(int mode)
+{
+  return mode == vtkSlicemapModes::SOLID
+    ? vtkSlicemapGPUVoxelizer::SOLID
+    : (mode == vtkSlicemapModes::CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
+                                              : vtkSlicemapGPUVoxelizer::SURFACE);
+}
+}
+
 bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
 {
@@ -146,12 +158,43 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   }
   const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
     indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID
-                        : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
-                                                      : vtkSlicemapGPUVoxelizer::SURFACE),
-    planes);
+    CoreMode(this->Mode), planes);
   this->FinishGPUWork();
   return ok;
+}
+
+bool vtkSlicemapVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
+{
+  if (this->FuseAxes)
+  {
+    return this->Superclass::ComputeSlicemapTiles(points, triangles, grid, sink);
+  }
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
+  std::vector<float> columnPoints;
+  std::vector<unsigned int> indices;
+  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
+  {
+    return false;
+  }
+  const bool ok = this->GPU->VoxelizeTiles(columnPoints.data(), points->GetNumberOfPoints(),
+    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
+    CoreMode(this->Mode), sink);
+  this->FinishGPUWork();
+  return ok;
+}
+
+double vtkSlicemapVoxelizer::TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
+{
+  const double whole = static_cast<double>(grid.NumberOfPlaneWords());
+  if (this->FuseAxes || maximumTileWords <= 0)
+  {
+    return whole;
+  }
+  // a tile's words, its render targets (at most 8 x 4 words a column; system
+  // memory on a software GL) and the readback of one target (4 words)
+  return std::min(whole, static_cast<double>(maximumTileWords)) *
+    (1.0 + 36.0 / static_cast<double>(grid.WordsPerColumn()));
 }
 
 bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,

@@ -87,6 +87,11 @@ protected:
   bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) override;
 
+  // One axis: the GPU's tiles straight to the sink (FuseAxes: the base's whole slicemap).
+  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
+  double TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
+
   // The window in use: weak, since a shared window that renders this filter's
   // output would otherwise form a reference cycle (window -> renderer -> actor
   // -> mapper -> ... -> this filter -> window) that nothing frees.

@@ -16,6 +16,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
@@ -396,6 +397,20 @@ int vtkSlicemapVoxelizerBase::RequestData(
     this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
   }
   this->UpdateProgress(0.1);
+  if (this->NumberOfTriangles == 0)
+  {
+    vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
+  }
+  if (this->TileSink)
+  {
+    if (!this->StreamTiles(surface->GetPoints(), triangles, grid, outputVector))
+    {
+      return 0;
+    }
+    this->AddStage("voxelize", vtkTimerLog::GetUniversalTime() - start - this->ExcludedSeconds);
+    this->UpdateProgress(1.0);
+    return 1;
+  }
 
   // The packed planes: kept as output 1 when asked for.
   vtkNew<vtkUnsignedIntArray> planes;
@@ -403,10 +418,6 @@ int vtkSlicemapVoxelizerBase::RequestData(
   planes->SetNumberOfValues(grid.NumberOfPlaneWords());
   uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
   std::fill(words, words + grid.NumberOfPlaneWords(), 0u);
-  if (this->NumberOfTriangles == 0)
-  {
-    vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
-  }
   std::vector<double> nearDepths, farDepths;
   if (!this->ComputePlanes(surface->GetPoints(), triangles, grid, words, nearDepths, farDepths))
   {
@@ -450,6 +461,12 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   if (!this->ResolveGrid(input, grid, error))
   {
     vtkErrorMacro(<< error);
+    return false;
+  }
+  if (this->GridType == ADAPTIVE_GRID && this->TileSink)
+  {
+    vtkErrorMacro("Tiles (a TileSink, such as a .vdb writer's) need the uniform grid: the "
+                  "adaptive grid's voxels are not boxes of one grid.");
     return false;
   }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
@@ -519,23 +536,47 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
                                  << ") are too large to index.");
     return false;
   }
-  const bool adaptive = this->GridType == ADAPTIVE_GRID;
-  const double needed = static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0) +
-    4.0 * grid.NumberOfPlaneWords() +
-    (this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0) +
-    (adaptive && this->GenerateAdaptiveGrid ? 12.0 * grid.NumberOfVoxels() : 0.0);
+  // What the chosen output holds at once: the dense volume and the packed
+  // slicemap, or (into a sink) the packed words of the tiles in flight.
+  const double mib = 1024.0 * 1024.0;
+  const double fused =
+    this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0;
+  std::ostringstream what;
+  double needed = 0.0;
+  if (this->TileSink)
+  {
+    const double tiles = 4.0 * this->TileWordsHeld(grid, this->TileSink->MaximumTileWords);
+    needed = tiles + fused;
+    what << "the packed words of the tiles held at once (" << std::llround(tiles / mib)
+         << " MiB)" << (this->FuseAxes ? " and the three axes' volumes" : "");
+  }
+  else
+  {
+    const double occupancy =
+      static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0);
+    const double adaptive = this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid
+      ? 12.0 * grid.NumberOfVoxels()
+      : 0.0;
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive;
+    what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
+         << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
+         << (this->FuseAxes ? ", the three axes' volumes" : "")
+         << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
+         << "; a sparse output (.vdb) needs only a tile's";
+  }
   vtksys::SystemInformation system;
   system.RunMemoryCheck();
-  double available = 1024.0 * 1024.0 * static_cast<double>(system.GetAvailablePhysicalMemory());
+  double available = mib * static_cast<double>(system.GetAvailablePhysicalMemory());
   if (!(available > 0.0))
   {
-    available = 1024.0 * 1024.0 * static_cast<double>(system.GetTotalPhysicalMemory());
+    available = mib * static_cast<double>(system.GetTotalPhysicalMemory());
   }
   if (needed > available)
   {
     vtkErrorMacro("Dimensions (" << grid.Dims[0] << ", " << grid.Dims[1] << ", " << grid.Dims[2]
-                                 << ") need " << needed / (1 << 20) << " MiB but only "
-                                 << available / (1 << 20) << " MiB of memory are available.");
+                                 << ") need " << std::llround(needed / mib) << " MiB but only "
+                                 << std::llround(available / mib)
+                                 << " MiB of memory are available: " << what.str() << ".");
     return false;
   }
   return true;
@@ -682,13 +723,10 @@ void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
   this->SolidVolume = area * sum / grid.NS();
 }
 
-void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
-  vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
-  const std::vector<double>& farDepths, vtkInformationVector* outputVector)
+void vtkSlicemapVoxelizerBase::SetOutputGeometry(
+  const vtkSlicemapGrid& grid, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
-  vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
   int extent[6];
   double origin[3], spacing[3];
   grid.GetImageGeometry(extent, origin, spacing);
@@ -698,6 +736,16 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
   output->SetExtent(extent);
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
+}
+
+void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
+  vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
+  const std::vector<double>& farDepths, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
+  vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
+  this->SetOutputGeometry(grid, outputVector);
   if (this->GenerateOccupancy)
   {
     vtkNew<vtkUnsignedCharArray> occupancy;
@@ -737,6 +785,107 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
       packedOutput->GetFieldData()->AddArray(farArray);
     }
   }
+}
+
+namespace
+{
+// Passes a backend's tiles on to the user's sink, counting their set bits and
+// the seconds the sink takes.
+class CountingSink : public vtkSlicemapTileSink
+{
+public:
+  CountingSink(vtkSlicemapTileSink* target, vtkIdType wordsPerColumn)
+    : Target(target)
+    , WordsPerColumn(wordsPerColumn)
+  {
+    this->MaximumTileWords = target->MaximumTileWords;
+  }
+  bool BeginGrid(const vtkSlicemapGrid& grid, std::string& error) override
+  {
+    return this->Target->BeginGrid(grid, error);
+  }
+  bool AddTile(
+    int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override
+  {
+    const vtkIdType count = this->WordsPerColumn * width * height;
+    std::atomic<vtkIdType> occupied(0);
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType bits = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        bits += __builtin_popcount(words[i]);
+      }
+      occupied += bits;
+    });
+    this->Occupied += occupied;
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const bool ok = this->Target->AddTile(u0, v0, width, height, words, error);
+    this->Seconds += vtkTimerLog::GetUniversalTime() - t0;
+    return ok;
+  }
+  vtkSlicemapTileSink* Target;
+  vtkIdType WordsPerColumn;
+  vtkIdType Occupied = 0;
+  double Seconds = 0.0;
+};
+}
+
+void vtkSlicemapVoxelizerBase::SetTileSink(vtkSlicemapTileSink* sink)
+{
+  if (this->TileSink != sink)
+  {
+    this->TileSink = sink;
+    this->Modified();
+  }
+}
+
+bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
+  vtkInformationVector* outputVector)
+{
+  this->SetOutputGeometry(grid, outputVector);
+  CountingSink counter(this->TileSink, grid.WordsPerColumn());
+  std::string error;
+  if (!counter.BeginGrid(grid, error))
+  {
+    vtkErrorMacro("The tile sink refused the grid: " << error);
+    return false;
+  }
+  if (!this->ComputeSlicemapTiles(points, triangles, grid, &counter))
+  {
+    return false;
+  }
+  this->AddStage("tiles", counter.Seconds);
+  this->NumberOfOccupiedVoxels = counter.Occupied;
+  if (this->Mode == SOLID)
+  {
+    this->SolidVolume =
+      grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2) * this->NumberOfOccupiedVoxels;
+  }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
+{
+  std::vector<uint32_t> planes(grid.NumberOfPlaneWords(), 0u);
+  if (!triangles.empty() && !this->ComputeFusedSlicemap(points, triangles, grid, planes.data()))
+  {
+    return false;
+  }
+  grid.ClearPadding(planes.data());
+  std::string error;
+  if (!sink->AddTile(0, 0, grid.NU(), grid.NV(), planes.data(), error))
+  {
+    vtkErrorMacro("The tile sink failed: " << error);
+    return false;
+  }
+  return true;
+}
+
+double vtkSlicemapVoxelizerBase::TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType)
+{
+  return static_cast<double>(grid.NumberOfPlaneWords());
 }
 
 bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
@@ -1003,6 +1152,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
      << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
      << ", " << this->ModelBounds[5] << ")\n";
   os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
+  os << indent << "TileSink: " << static_cast<void*>(this->TileSink) << "\n";
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
   os << indent << "FillRule: " << this->GetFillRuleAsString() << "\n";
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";

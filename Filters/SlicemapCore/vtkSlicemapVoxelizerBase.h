@@ -90,6 +90,7 @@ class vtkPoints;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
+class vtkSlicemapTileSink;
 class vtkUnsignedIntArray;
 
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
@@ -359,6 +360,24 @@ public:
    */
   void GetGridBounds(double bounds[6]);
 
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * Send the packed slicemap tile by tile to `sink` instead of producing
+   * outputs 0 and 1 (default none; not owned; uniform grid only). Output 0
+   * then has the grid's extent, origin and spacing but no scalars; the
+   * statistics are kept. A backend that voxelizes column tiles (the GPU
+   * filter on one axis) holds one tile's words at a time, within the sink's
+   * MaximumTileWords, so that neither the dense volume nor the whole packed
+   * slicemap is allocated; the others compute the packed slicemap, then hand
+   * it over as one tile. vtkSlicemapOpenVDBWriter sets this on the voxelizer
+   * it is connected to.
+   */
+  void SetTileSink(vtkSlicemapTileSink* sink);
+  vtkSlicemapTileSink* GetTileSink() { return this->TileSink; }
+  ///@}
+#endif
+
 protected:
   vtkSlicemapVoxelizerBase();
   ~vtkSlicemapVoxelizerBase() override;
@@ -375,6 +394,20 @@ protected:
    */
   virtual bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
+
+  /**
+   * The packed slicemap of ComputeFusedSlicemap(), tile by tile into `sink`
+   * (after its BeginGrid). This default computes it whole and sends one tile;
+   * backends that can tile override it, and TileWordsHeld().
+   */
+  virtual bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
+
+  /**
+   * Packed words ComputeSlicemapTiles() holds at once for tiles of at most
+   * `maximumTileWords` (0: no limit): here all of the grid's.
+   */
+  virtual double TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
 
   /**
    * The adaptive slicemap (surface or solid): when `computeRanges`, first
@@ -451,6 +484,7 @@ protected:
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;
+  vtkSlicemapTileSink* TileSink = nullptr;
 
 private:
   ///@{
@@ -473,6 +507,9 @@ private:
   void FillOutputs(const vtkSlicemapGrid& grid, vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkInformationVector* outputVector);
+  bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkInformationVector* outputVector);
+  void SetOutputGeometry(const vtkSlicemapGrid& grid, vtkInformationVector* outputVector);
   ///@}
 
   ///@{

@@ -4,14 +4,21 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkSmartPointer.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/Prune.h>
 
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -69,6 +76,26 @@ openvdb::math::Transform::Ptr TransformOf(vtkImageData* image)
     m(3, r) = origin[r];
   }
   return openvdb::math::Transform::createLinearTransform(m);
+}
+
+// Name, transform, class and Slicemap's metadata on `grid`, then the file.
+void Save(const std::string& fileName, openvdb::GridBase& grid, const std::string& gridName,
+  int kind, vtkImageData* image, int scalarType)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  grid.setName(gridName);
+  grid.setTransform(TransformOf(image));
+  grid.setGridClass(
+    kind == vtkSlicemapOpenVDBGrids::FOG_GRID ? openvdb::GRID_FOG_VOLUME : openvdb::GRID_UNKNOWN);
+  grid.insertMeta(ExtentMinKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[0], extent[2], extent[4])));
+  grid.insertMeta(ExtentMaxKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
+  grid.insertMeta(ScalarTypeKey, openvdb::Int32Metadata(scalarType));
+  openvdb::MetaMap fileMeta;
+  fileMeta.insertMeta("creator", openvdb::StringMetadata("Slicemap"));
+  openvdb::io::File file(fileName);
+  file.write(openvdb::GridCPtrVec{ grid.copyGrid() }, fileMeta);
+  file.close();
 }
 
 // Inverse of TransformOf: exact for scale-and-translate maps.
@@ -140,6 +167,239 @@ int NaturalType<openvdb::Int64Grid>()
 {
   return VTK_LONG_LONG;
 }
+
+// Bits b of `byte` spread to bits 8b (a byte of slices along y, where a
+// leaf's mask keeps z fastest, then y).
+struct BitSpread
+{
+  uint64_t Table[256];
+  BitSpread()
+  {
+    for (int b = 0; b < 256; ++b)
+    {
+      this->Table[b] = 0;
+      for (int i = 0; i < 8; ++i)
+      {
+        this->Table[b] |= static_cast<uint64_t>((b >> i) & 1) << (8 * i);
+      }
+    }
+  }
+};
+const BitSpread Spread;
+
+using LeafMask = openvdb::util::NodeMask<3>;
+
+// One 8^3 block of a tile: the leaf's origin (index space) and its mask.
+struct Block
+{
+  openvdb::Coord Origin;
+  LeafMask Mask;
+};
+
+// The blocks one thread found: partly set (leaves) and wholly set (tiles).
+struct Blocks
+{
+  std::vector<Block> Leaves;
+  std::vector<openvdb::Coord> Full;
+};
+
+// A grid built from packed slicemap tiles (see NewTileGrid). Voxel (u, v, s)
+// of the column space is index (x, y, z) of the grid by the slicing axis, as
+// in vtkSlicemapGrid; a byte of a column's word (8 slices) is one row of a
+// leaf's mask, set with a shift or a table lookup.
+template <typename GridT>
+class TileGrid : public vtkSlicemapTileSink
+{
+public:
+  using ValueT = typename GridT::ValueType;
+  using LeafT = typename GridT::TreeType::LeafNodeType;
+
+  explicit TileGrid(int kind)
+    : Kind(kind)
+  {
+  }
+
+  bool BeginGrid(const vtkSlicemapGrid& grid, std::string&) override
+  {
+    this->Grid = grid;
+    this->Result = GridT::create(ValueT(0));
+    return true;
+  }
+
+  bool AddTile(
+    int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override
+  {
+    try
+    {
+      vtkSMPThreadLocal<Blocks> found;
+      const int rows = (v0 + height + 7) / 8 - v0 / 8;
+      vtkSMPTools::For(0, rows, [&](vtkIdType begin, vtkIdType end) {
+        Blocks& local = found.Local();
+        for (vtkIdType r = begin; r < end; ++r)
+        {
+          this->ScanRow(u0, v0, width, height, words, static_cast<int>(v0 / 8 + r) * 8, local);
+        }
+      });
+      this->Insert(found);
+      openvdb::tools::prune(this->Result->tree());
+    }
+    catch (const std::exception& exception)
+    {
+      error = exception.what();
+      return false;
+    }
+    return true;
+  }
+
+  vtkSlicemapGrid Grid;
+  typename GridT::Ptr Result;
+  int Kind;
+
+private:
+  // Index-space origin of the block at column (u, v), slice s.
+  openvdb::Coord Index(int u, int v, int s) const
+  {
+    const int axis = this->Grid.Axis;
+    return axis == 2 ? openvdb::Coord(u, v, s)
+                     : (axis == 1 ? openvdb::Coord(u, s, v) : openvdb::Coord(s, u, v));
+  }
+
+  // Byte `byte` of slices of column (du, dv) of a block into its mask words
+  // (mask word x & 7 holds bits (y & 7) * 8 + (z & 7)).
+  void Place(uint32_t byte, int du, int dv, uint64_t mask[8]) const
+  {
+    const int axis = this->Grid.Axis;
+    if (axis == 2)
+    {
+      mask[du] |= static_cast<uint64_t>(byte) << (8 * dv);
+    }
+    else if (axis == 1)
+    {
+      mask[du] |= Spread.Table[byte] << dv;
+    }
+    else
+    {
+      for (; byte; byte &= byte - 1)
+      {
+        mask[__builtin_ctz(byte)] |= uint64_t(1) << (8 * du + dv);
+      }
+    }
+  }
+
+  // The blocks of one row of blocks (columns v in [v, v + 8)) of a tile.
+  void ScanRow(int u0, int v0, int width, int height, const uint32_t* words, int vBlock,
+    Blocks& local) const
+  {
+    const vtkIdType planeSize = static_cast<vtkIdType>(width) * height;
+    const vtkIdType wordsPerColumn = this->Grid.WordsPerColumn();
+    const int vLo = std::max(vBlock, v0), vHi = std::min(vBlock + 8, v0 + height);
+    for (int uBlock = u0 / 8 * 8; uBlock < u0 + width; uBlock += 8)
+    {
+      const int uLo = std::max(uBlock, u0), uHi = std::min(uBlock + 8, u0 + width);
+      const bool whole = uHi - uLo == 8 && vHi - vLo == 8;
+      for (vtkIdType w = 0; w < wordsPerColumn; ++w)
+      {
+        uint32_t any = 0, all = ~0u;
+        uint32_t column[8][8] = {};
+        for (int v = vLo; v < vHi; ++v)
+        {
+          const uint32_t* row = words + w * planeSize + static_cast<vtkIdType>(v - v0) * width;
+          for (int u = uLo; u < uHi; ++u)
+          {
+            const uint32_t word = row[u - u0];
+            column[v - vBlock][u - uBlock] = word;
+            any |= word;
+            all &= word;
+          }
+        }
+        if (any != 0)
+        {
+          this->AddBlocks(column, whole ? all : 0u, uBlock, vBlock, static_cast<int>(w), local);
+        }
+      }
+    }
+  }
+
+  // The four blocks of slices of one word of an 8 x 8 block of columns;
+  // `all` has the bytes set in every column.
+  void AddBlocks(const uint32_t column[8][8], uint32_t all, int uBlock, int vBlock, int w,
+    Blocks& local) const
+  {
+    for (int b = 0; b < 4; ++b)
+    {
+      const int s = 32 * w + 8 * b;
+      if (s >= this->Grid.NS())
+      {
+        return;
+      }
+      if (((all >> (8 * b)) & 0xFFu) == 0xFFu && s + 8 <= this->Grid.NS())
+      {
+        local.Full.push_back(this->Index(uBlock, vBlock, s));
+        continue;
+      }
+      uint64_t mask[8] = {};
+      bool set = false;
+      for (int dv = 0; dv < 8; ++dv)
+      {
+        for (int du = 0; du < 8; ++du)
+        {
+          const uint32_t byte = (column[dv][du] >> (8 * b)) & 0xFFu;
+          if (byte)
+          {
+            this->Place(byte, du, dv, mask);
+            set = true;
+          }
+        }
+      }
+      if (set)
+      {
+        Block block;
+        block.Origin = this->Index(uBlock, vBlock, s);
+        for (int x = 0; x < 8; ++x)
+        {
+          block.Mask.getWord<uint64_t>(x) = mask[x];
+        }
+        local.Leaves.push_back(block);
+      }
+    }
+  }
+
+  // The threads' blocks into the tree: leaves OR-ed (a block a tile border
+  // crosses comes in parts), wholly set blocks as active tiles.
+  void Insert(vtkSMPThreadLocal<Blocks>& found)
+  {
+    typename GridT::Accessor access = this->Result->getAccessor();
+    for (Blocks& blocks : found)
+    {
+      for (const openvdb::Coord& origin : blocks.Full)
+      {
+        access.addTile(1, origin, ValueT(1), true);
+      }
+      for (const Block& block : blocks.Leaves)
+      {
+        LeafT* leaf = access.touchLeaf(block.Origin);
+        LeafMask mask = leaf->getValueMask();
+        mask |= block.Mask;
+        leaf->setValueMask(mask);
+        SetValues(*leaf, block.Mask);
+      }
+    }
+  }
+
+  // The value of every voxel a block set: true (a bool leaf's values are its
+  // active voxels), or 1 (fog).
+  static void SetValues(openvdb::BoolTree::LeafNodeType& leaf, const LeafMask&)
+  {
+    leaf.buffer() = openvdb::BoolTree::LeafNodeType::Buffer(leaf.getValueMask());
+  }
+  static void SetValues(openvdb::FloatTree::LeafNodeType& leaf, const LeafMask& added)
+  {
+    for (auto on = added.beginOn(); on; ++on)
+    {
+      leaf.setValueOnly(on.pos(), 1.0f);
+    }
+  }
+};
 
 // Values over the box into a new array of the grid's natural VTK type.
 template <typename GridT>
@@ -321,19 +581,8 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
         error = std::string("unsupported array type ") + scalars->GetDataTypeAsString();
         return false;
     }
-    grid->setName(gridName);
-    grid->setTransform(TransformOf(image));
-    grid->setGridClass(kind == FOG_GRID ? openvdb::GRID_FOG_VOLUME : openvdb::GRID_UNKNOWN);
-    grid->insertMeta(ExtentMinKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[0], extent[2], extent[4])));
-    grid->insertMeta(ExtentMaxKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
-    grid->insertMeta(ScalarTypeKey, openvdb::Int32Metadata(scalars->GetDataType()));
     activeVoxels = static_cast<vtkIdType>(grid->activeVoxelCount());
-
-    openvdb::MetaMap fileMeta;
-    fileMeta.insertMeta("creator", openvdb::StringMetadata("Slicemap"));
-    openvdb::io::File file(fileName);
-    file.write(openvdb::GridCPtrVec{ grid }, fileMeta);
-    file.close();
+    Save(fileName, *grid, gridName, kind, image, scalars->GetDataType());
   }
   catch (const std::exception& exception)
   {
@@ -427,5 +676,63 @@ vtkSmartPointer<vtkDataArray> Values(const Volume& volume, std::string& error)
   }
   values->SetName(volume.Name.c_str());
   return values;
+}
+
+std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind)
+{
+  openvdb::initialize();
+  if (kind == FOG_GRID)
+  {
+    return std::unique_ptr<vtkSlicemapTileSink>(new TileGrid<openvdb::FloatGrid>(kind));
+  }
+  return std::unique_ptr<vtkSlicemapTileSink>(new TileGrid<openvdb::BoolGrid>(kind));
+}
+
+namespace
+{
+template <typename GridT>
+bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::string& gridName,
+  vtkIdType& activeVoxels, std::string& error)
+{
+  if (!built.Result)
+  {
+    error = "no grid was built (the voxelizer sent no tiles)";
+    return false;
+  }
+  vtkNew<vtkImageData> geometry;
+  int extent[6];
+  double origin[3], spacing[3];
+  built.Grid.GetImageGeometry(extent, origin, spacing);
+  geometry->SetExtent(extent);
+  geometry->SetOrigin(origin);
+  geometry->SetSpacing(spacing);
+  try
+  {
+    openvdb::tools::prune(built.Result->tree());
+    activeVoxels = static_cast<vtkIdType>(built.Result->activeVoxelCount());
+    Save(fileName, *built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR);
+  }
+  catch (const std::exception& exception)
+  {
+    error = exception.what();
+    return false;
+  }
+  return true;
+}
+}
+
+bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
+  const std::string& gridName, vtkIdType& activeVoxels, std::string& error)
+{
+  if (auto* fog = dynamic_cast<TileGrid<openvdb::FloatGrid>*>(sink))
+  {
+    return WriteBuilt(*fog, fileName, gridName, activeVoxels, error);
+  }
+  if (auto* mask = dynamic_cast<TileGrid<openvdb::BoolGrid>*>(sink))
+  {
+    return WriteBuilt(*mask, fileName, gridName, activeVoxels, error);
+  }
+  error = "the sink is not a grid of NewTileGrid()";
+  return false;
 }
 }

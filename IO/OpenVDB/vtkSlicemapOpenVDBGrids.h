@@ -27,6 +27,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkSlicemapTileSink;
 
 namespace vtkSlicemapOpenVDBGrids
 {
@@ -42,6 +43,23 @@ enum GridKind
  */
 bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
   const std::string& gridName, int kind, vtkIdType& activeVoxels, std::string& error);
+
+/**
+ * A sink that builds a grid of `kind` from a voxelizer's packed slicemap
+ * tiles (see vtkSlicemapTileSink), never holding the dense volume: each 8^3
+ * block of set bits becomes a leaf whose value mask is filled a byte of
+ * slices at a time, a block wholly set an active tile, and blocks of 128^3
+ * (and larger) wholly set are pruned into tiles of the internal nodes.
+ */
+std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind);
+
+/**
+ * Write the grid a NewTileGrid() sink built (every tile added) as `gridName`
+ * into a new file, with the same transform and metadata as Write() gives the
+ * grid's image. Returns false with `error` set.
+ */
+bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
+  const std::string& gridName, vtkIdType& activeVoxels, std::string& error);
 
 /**
  * A grid read from a file, described as a vtkImageData.

@@ -1,5 +1,6 @@
 #include "vtkSlicemapOpenVDBWriter.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
@@ -7,6 +8,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSlicemapOpenVDBGrids.h"
+#include "vtkSlicemapTileSink.h"
+#include "vtkSlicemapVoxelizerBase.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <memory>
 
 vtkStandardNewMacro(vtkSlicemapOpenVDBWriter);
 
@@ -58,19 +64,7 @@ void vtkSlicemapOpenVDBWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
-  std::string name;
-  if (this->GridName && *this->GridName)
-  {
-    name = this->GridName;
-  }
-  else if (scalars->GetName() && *scalars->GetName())
-  {
-    name = scalars->GetName();
-  }
-  else
-  {
-    name = this->GridType == FOG_GRID ? "density" : "occupancy";
-  }
+  const std::string name = this->ResolveGridName(scalars->GetName());
   std::string error;
   vtkIdType active = 0;
   this->UpdateProgress(0.0);
@@ -85,11 +79,83 @@ void vtkSlicemapOpenVDBWriter::WriteData()
   this->UpdateProgress(1.0);
 }
 
+std::string vtkSlicemapOpenVDBWriter::ResolveGridName(const char* arrayName) const
+{
+  if (this->GridName && *this->GridName)
+  {
+    return this->GridName;
+  }
+  if (arrayName && *arrayName)
+  {
+    return arrayName;
+  }
+  return this->GridType == FOG_GRID ? "density" : "occupancy";
+}
+
+vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
+{
+  if (!this->StreamFromVoxelizer || this->GetNumberOfInputConnections(0) != 1)
+  {
+    return nullptr;
+  }
+  auto* voxelizer = vtkSlicemapVoxelizerBase::SafeDownCast(this->GetInputAlgorithm(0, 0));
+  const int port = this->GetInputConnection(0, 0)->GetIndex();
+  return voxelizer && port <= 1 &&
+      voxelizer->GetGridType() == vtkSlicemapVoxelizerBase::UNIFORM_GRID
+    ? voxelizer
+    : nullptr;
+}
+
+int vtkSlicemapOpenVDBWriter::Write()
+{
+  vtkSlicemapVoxelizerBase* voxelizer = this->GetTileSource();
+  return voxelizer ? this->WriteTiles(voxelizer) : this->Superclass::Write();
+}
+
+int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)
+{
+  this->NumberOfActiveVoxels = 0;
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName is set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 0;
+  }
+  std::unique_ptr<vtkSlicemapTileSink> sink = vtkSlicemapOpenVDBGrids::NewTileGrid(this->GridType);
+  sink->MaximumTileWords = static_cast<vtkIdType>(this->TileMemoryLimit) << 18; // 4-byte words
+  this->UpdateProgress(0.0);
+  voxelizer->SetTileSink(sink.get());
+  const int port = this->GetInputConnection(0, 0)->GetIndex();
+  const bool voxelized = voxelizer->GetExecutive()->Update(port) != 0;
+  voxelizer->SetTileSink(nullptr); // its next update builds its outputs again
+  std::string error;
+  vtkIdType active = 0;
+  if (!voxelized)
+  {
+    vtkErrorMacro("Cannot write " << this->FileName << ": the voxelizer failed.");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return 0;
+  }
+  if (!vtkSlicemapOpenVDBGrids::WriteTileGrid(
+        sink.get(), this->FileName, this->ResolveGridName("Occupancy"), active, error))
+  {
+    vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return 0;
+  }
+  this->NumberOfActiveVoxels = active;
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
 void vtkSlicemapOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "GridName: " << (this->GridName ? this->GridName : "(none)") << "\n";
   os << indent << "GridType: " << (this->GridType == FOG_GRID ? "Fog" : "Bool") << "\n";
+  os << indent << "StreamFromVoxelizer: " << this->StreamFromVoxelizer << "\n";
+  os << indent << "TileMemoryLimit: " << this->TileMemoryLimit << "\n";
   os << indent << "NumberOfActiveVoxels: " << this->NumberOfActiveVoxels << "\n";
 }

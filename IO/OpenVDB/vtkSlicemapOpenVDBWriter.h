@@ -20,6 +20,18 @@
  * vtkSlicemapOpenVDBReader gives back the same vtkImageData exactly, empty
  * border included.
  *
+ * Fed by a voxelizer (the input connection is output 0 or 1 of a
+ * vtkSlicemapVoxelizerBase on the uniform grid) and with StreamFromVoxelizer
+ * on (the default), Write() does not ask for the dense volume: it sets
+ * itself up as the voxelizer's tile sink (vtkSlicemapVoxelizerBase::SetTileSink)
+ * and updates it, so the grid is built tile by tile from the packed slicemap
+ * words (8^3 leaves filled a byte of slices at a time, wholly set 8^3 blocks
+ * as active tiles, wholly set 128^3 blocks as internal-node tiles); with the
+ * GPU filter on one axis only a tile's words (TileMemoryLimit) are held. The
+ * file has the same voxels, transform and metadata as a write of the
+ * voxelizer's occupancy output. The voxelizer's outputs then hold no
+ * scalars; it is marked modified, so its next update computes them again.
+ *
  * Errors (no input, no or multi-component scalars, zero or non-finite
  * spacing, an unwritable file) are reported with vtkErrorMacro; Write()
  * then returns 0.
@@ -32,7 +44,10 @@
 #include "vtkIOSlicemapOpenVDBModule.h" // for export macro
 #include "vtkWriter.h"
 
+#include <string> // for std::string
+
 class vtkImageData;
+class vtkSlicemapVoxelizerBase;
 
 class VTKIOSLICEMAPOPENVDB_EXPORT vtkSlicemapOpenVDBWriter : public vtkWriter
 {
@@ -74,6 +89,31 @@ public:
   vtkGetStringMacro(GridName);
   ///@}
 
+  ///@{
+  /**
+   * Build the grid from the voxelizer's tiles when the input comes from one
+   * (default on; see the class description). Off: write its dense output.
+   */
+  vtkSetMacro(StreamFromVoxelizer, vtkTypeBool);
+  vtkGetMacro(StreamFromVoxelizer, vtkTypeBool);
+  vtkBooleanMacro(StreamFromVoxelizer, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Most MiB of packed words in one tile when streaming from a voxelizer
+   * (default 512: a 4096^3 grid's 4096^2 columns in 16 tiles; >= 1).
+   */
+  vtkSetClampMacro(TileMemoryLimit, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TileMemoryLimit, int);
+  ///@}
+
+  /**
+   * Write the file; from the voxelizer's tiles when StreamFromVoxelizer
+   * applies, else the input's scalars. 1 on success.
+   */
+  int Write() override;
+
   /**
    * Active voxels of the last written grid.
    */
@@ -88,9 +128,16 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
 
+  // The voxelizer the input comes from when its tiles are to be written, or null.
+  vtkSlicemapVoxelizerBase* GetTileSource();
+  int WriteTiles(vtkSlicemapVoxelizerBase* voxelizer);
+  std::string ResolveGridName(const char* arrayName) const;
+
   char* FileName = nullptr;
   char* GridName = nullptr;
   int GridType = BOOL_GRID;
+  vtkTypeBool StreamFromVoxelizer = 1;
+  int TileMemoryLimit = 512;
   vtkIdType NumberOfActiveVoxels = 0;
 
 private:

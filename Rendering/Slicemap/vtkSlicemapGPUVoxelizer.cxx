@@ -7,6 +7,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapRenderTarget.h"
 #include "vtkSlicemapRenderingInternals.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkSlicemapVoxelizeFS.h"
 #include "vtkSlicemapVoxelizeGS.h"
 #include "vtkSlicemapVoxelizeVS.h"
@@ -42,6 +43,19 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
 
 const char* const ShaderFiles =
   "glsl/vtkSlicemapVoxelizeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl";
+
+// The tiles of an nu x nv image whose targets take bytesPerPixel each; with
+// a sink also within its MaximumTileWords.
+std::vector<Tile> OutputTiles(int nu, int nv, int tileSize, double bytesPerPixel,
+  vtkIdType wordsPerColumn, const vtkSlicemapTileSink* sink)
+{
+  double pixels = MaxTargetBytes / std::max(bytesPerPixel, 1.0);
+  if (sink && sink->MaximumTileWords > 0)
+  {
+    pixels = std::min(pixels, static_cast<double>(sink->MaximumTileWords) / wordsPerColumn);
+  }
+  return Tiles(nu, nv, tileSize, 1.0, std::max(pixels, 1.0));
+}
 
 // A texture unit of the window's, held while the adaptive pass reads the
 // column ranges from it.
@@ -245,9 +259,10 @@ struct vtkSlicemapGPUVoxelizer::Internals
   }
 
   // Read each target of the pass back and scatter its 4 channels (32 slices
-  // each) into the word planes of the whole image.
-  void ReadPass(RenderTarget& target, const Tile& tile, const SlicePass& pass, int nu,
-    vtkIdType planeSize, vtkIdType wordsPerColumn, uint32_t* planes)
+  // each) into word planes of rows of `nu` words, where `destination` lies.
+  void ReadPass(RenderTarget& target, const Tile& tile, const Tile& destination,
+    const SlicePass& pass, vtkIdType nu, vtkIdType planeSize, vtkIdType wordsPerColumn,
+    uint32_t* planes)
   {
     this->Readback.resize(static_cast<size_t>(tile.Width) * tile.Height * 4);
     for (int t = 0; t < pass.Targets; ++t)
@@ -265,7 +280,7 @@ struct vtkSlicemapGPUVoxelizer::Internals
         const uint32_t* src = this->Readback.data() + c;
         for (int y = 0; y < tile.Height; ++y)
         {
-          uint32_t* dst = plane + static_cast<vtkIdType>(tile.Y + y) * nu + tile.X;
+          uint32_t* dst = plane + static_cast<vtkIdType>(destination.Y + y) * nu + destination.X;
           const uint32_t* row = src + static_cast<size_t>(y) * tile.Width * 4;
           for (int x = 0; x < tile.Width; ++x)
           {
@@ -434,11 +449,77 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   return true;
 }
 
+// Where the words of a finished tile go: into the planes of the whole image,
+// or, with a sink, into a buffer of the tile alone that the sink then takes
+// (so that only one tile's words exist at a time).
+struct vtkSlicemapGPUVoxelizer::TileOutput
+{
+  uint32_t* Planes = nullptr;
+  vtkIdType RowLength = 0; // of the planes written
+  vtkIdType PlaneSize = 0;
+  vtkIdType WordsPerColumn = 0;
+  int Slices = 0;
+  vtkSlicemapTileSink* Sink = nullptr;
+  std::vector<uint32_t> Buffer;
+
+  // The tile as the readers address it (at its place in the image, or at the
+  // origin of a zeroed buffer of its own) and the planes to write.
+  Tile Begin(const Tile& tile, uint32_t*& planes)
+  {
+    if (!this->Sink)
+    {
+      planes = this->Planes;
+      return tile;
+    }
+    this->RowLength = tile.Width;
+    this->PlaneSize = static_cast<vtkIdType>(tile.Width) * tile.Height;
+    this->Buffer.assign(static_cast<size_t>(this->PlaneSize * this->WordsPerColumn), 0u);
+    planes = this->Buffer.data();
+    return Tile{ 0, 0, tile.Width, tile.Height };
+  }
+
+  // Hand a tile's buffer to the sink, the bits past the last slice cleared
+  // (solid mode flips them too).
+  bool Finish(const Tile& tile, std::string& error)
+  {
+    if (!this->Sink)
+    {
+      return true;
+    }
+    if (this->Slices % 32 != 0)
+    {
+      const uint32_t keep = (1u << (this->Slices % 32)) - 1u;
+      uint32_t* top = this->Buffer.data() + (this->WordsPerColumn - 1) * this->PlaneSize;
+      for (vtkIdType i = 0; i < this->PlaneSize; ++i)
+      {
+        top[i] &= keep;
+      }
+    }
+    return this->Sink->AddTile(tile.X, tile.Y, tile.Width, tile.Height, this->Buffer.data(), error);
+  }
+};
+
 bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
   uint32_t* planes)
 {
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, planes);
+  TileOutput output;
+  output.Planes = planes;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
+}
+
+bool vtkSlicemapGPUVoxelizer::VoxelizeTiles(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  vtkSlicemapTileSink* sink)
+{
+  if (!sink)
+  {
+    vtkErrorMacro("VoxelizeTiles needs a tile sink.");
+    return false;
+  }
+  TileOutput output;
+  output.Sink = sink;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType numPoints,
@@ -456,7 +537,9 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
     vtkErrorMacro("VoxelizeAdaptive needs the columns' depth ranges.");
     return false;
   }
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes);
+  TileOutput output;
+  output.Planes = planes;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::StartWork()
@@ -541,7 +624,7 @@ void vtkSlicemapGPUVoxelizer::SetModeUniforms(
 
 bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  const float* ranges, uint32_t* planes)
+  const float* ranges, TileOutput& output)
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
@@ -554,9 +637,14 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
     return false;
   }
-  const vtkIdType wordsPerColumn = (ns + 31) / 32;
-  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
-  std::fill(planes, planes + wordsPerColumn * planeSize, 0u);
+  output.WordsPerColumn = (ns + 31) / 32;
+  output.Slices = ns;
+  output.RowLength = nu;
+  output.PlaneSize = static_cast<vtkIdType>(nu) * nv;
+  if (output.Planes)
+  {
+    std::fill(output.Planes, output.Planes + output.WordsPerColumn * output.PlaneSize, 0u);
+  }
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
@@ -565,18 +653,18 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     !this->Prepare(points, numPoints, triangles, numTriangles,
       Variant(mode == CONSERVATIVE, adaptive, false, nonzero), program, tileSize, targetsPerPass))
   {
-    return numTriangles == 0;
+    return numTriangles == 0 && this->SendEmptyTiles(nu, nv, output);
   }
   if (nonzero)
   {
-    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, planes);
+    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, output);
   }
-  RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
   this->SetModeUniforms(program, mode, nu, nv, ns);
   const std::vector<SlicePass> passes = SlicePasses(ns, targetsPerPass);
-  // Keep the render targets within MaxTargetBytes: smaller tiles, more of them.
-  const std::vector<Tile> tiles =
-    Tiles(nu, nv, tileSize, 16.0 * passes[0].Targets, MaxTargetBytes);
+  // Keep the render targets within MaxTargetBytes (and a sink's tiles within
+  // its words): smaller tiles, more of them.
+  const std::vector<Tile> tiles = OutputTiles(
+    nu, nv, tileSize, 16.0 * passes[0].Targets, output.WordsPerColumn, output.Sink);
   in.EnsureTextures(tiles[0].Width, tiles[0].Height, passes[0].Targets);
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
@@ -584,6 +672,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
+  RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
   std::string error;
   bool ok = true;
   for (size_t i = 0; i < tiles.size() && ok; ++i)
@@ -592,6 +681,8 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
     }
+    uint32_t* planes = nullptr;
+    const Tile destination = output.Begin(tiles[i], planes);
     for (size_t p = 0; p < passes.size() && ok; ++p)
     {
       const double r0 = vtkTimerLog::GetUniversalTime();
@@ -600,17 +691,38 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
       this->RenderSeconds += r1 - r0;
       if (ok)
       {
-        in.ReadPass(target, tiles[i], passes[p], nu, planeSize, wordsPerColumn, planes);
+        in.ReadPass(target, tiles[i], destination, passes[p], output.RowLength, output.PlaneSize,
+          output.WordsPerColumn, planes);
         this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
         ok = RenderTarget::CheckError("voxelizing", error);
       }
     }
+    ok = ok && output.Finish(tiles[i], error);
   }
   if (!ok)
   {
     vtkErrorMacro("Could not voxelize: " << error << ".");
   }
   return ok;
+}
+
+bool vtkSlicemapGPUVoxelizer::SendEmptyTiles(int nu, int nv, TileOutput& output)
+{
+  // nothing to draw: a sink still gets every column, empty
+  std::string error;
+  const std::vector<Tile> tiles = OutputTiles(nu, nv, nu > nv ? nu : nv, 1.0,
+    output.WordsPerColumn, output.Sink);
+  for (size_t i = 0; i < tiles.size() && output.Sink; ++i)
+  {
+    uint32_t* planes = nullptr;
+    output.Begin(tiles[i], planes);
+    if (!output.Finish(tiles[i], error))
+    {
+      vtkErrorMacro("Could not voxelize: " << error << ".");
+      return false;
+    }
+  }
+  return true;
 }
 
 bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
@@ -631,21 +743,21 @@ bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
 }
 
 bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles,
-  int tileSize, int nu, int nv, int ns, const float* ranges, uint32_t* planes)
+  int tileSize, int nu, int nv, int ns, const float* ranges, TileOutput& output)
 {
   Internals& in = *this->Internal;
   RenderTarget target(in.Window, in.FBO, Combine::Replace);
   program->SetUniformi("solid", 1);
   program->SetUniformf("sliceShift", 0.0f);
   program->SetUniformi("passSlices", ns);
-  const std::vector<Tile> tiles = Tiles(nu, nv, tileSize, 0.0, MaxTargetBytes);
+  const std::vector<Tile> tiles =
+    OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.Sink);
   ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
   if (ranges &&
     !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
   {
     return false;
   }
-  const vtkIdType planeSize = static_cast<vtkIdType>(nu) * nv;
   std::string error;
   bool ok = target.AttachNone(tiles[0].Width, tiles[0].Height, error);
   for (size_t i = 0; i < tiles.size() && ok; ++i)
@@ -671,9 +783,13 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     ok = crossings != nullptr && count < VTK_INT_MAX;
     if (ok)
     {
-      AddWindingBits(crossings, count, tiles[i], nu, ns, planeSize, in.CrossingOrder, planes);
+      uint32_t* planes = nullptr;
+      const Tile destination = output.Begin(tiles[i], planes);
+      AddWindingBits(crossings, count, tiles[i], destination, output.RowLength, ns,
+        output.PlaneSize, in.CrossingOrder, planes);
     }
     in.Crossings.Unmap();
+    ok = ok && output.Finish(tiles[i], error);
     this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
     ok = ok && RenderTarget::CheckError("summing signed crossings", error);
   }

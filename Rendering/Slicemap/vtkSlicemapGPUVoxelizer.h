@@ -60,6 +60,7 @@
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkShaderProgram;
+class vtkSlicemapTileSink;
 class vtkWindow;
 
 class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapGPUVoxelizer : public vtkObject
@@ -101,6 +102,18 @@ public:
    */
   bool Voxelize(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, uint32_t* planes);
+
+#ifndef __VTK_WRAP__
+  /**
+   * Voxelize() tile by tile: each rectangle of columns, once all its slice
+   * passes are read back, goes to `sink` (see vtkSlicemapTileSink for the
+   * layout; its MaximumTileWords bounds the tiles), so that only one tile's
+   * words are held. Columns are drawn exactly as Voxelize() draws them when
+   * its tiles are the same (always, for tiles that fit the sink's limit).
+   */
+  bool VoxelizeTiles(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, int nu, int nv, int ns, int mode, vtkSlicemapTileSink* sink);
+#endif
 
   ///@{
   /**
@@ -198,15 +211,19 @@ private:
     int& targetsPerPass);
   // Reset the stage times; false (with an error) when there is no window.
   bool StartWork();
+  // Where finished tiles go: the whole image's planes or a sink.
+  struct TileOutput;
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
-    uint32_t* planes);
+    TileOutput& output);
+  // Without triangles: every column to the sink, empty.
+  bool SendEmptyTiles(int nu, int nv, TileOutput& output);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
   // Context current with OpenGL 4.3 (nonzero); false (with an error) if not.
   bool CheckWindingSupport();
   // Nonzero solid: one draw a tile appending signed crossings, summed on the CPU.
   bool RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles, int tileSize, int nu,
-    int nv, int ns, const float* ranges, uint32_t* planes);
+    int nv, int ns, const float* ranges, TileOutput& output);
   // The adaptive pass reads the columns' ranges from texture unit `unit`.
   bool BindColumnRanges(vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns);
 

@@ -114,8 +114,9 @@ void CrossingBuffer::Forget()
   this->Size = 0;
 }
 
-void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile, int nu, int ns,
-  vtkIdType planeSize, std::vector<uint32_t>& order, uint32_t* planes)
+void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile,
+  const Tile& destination, vtkIdType nu, int ns, vtkIdType planeSize, std::vector<uint32_t>& order,
+  uint32_t* planes)
 {
   // counting sort of the crossings by column of the tile
   const vtkIdType columns = static_cast<vtkIdType>(tile.Width) * tile.Height;
@@ -148,7 +149,8 @@ void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile
       }
       std::sort(first, last);
       const vtkIdType x = c % tile.Width, y = c / tile.Width;
-      SweepColumn(first, last, ns, planes, planeSize, (tile.Y + y) * nu + tile.X + x);
+      SweepColumn(
+        first, last, ns, planes, planeSize, (destination.Y + y) * nu + destination.X + x);
     }
   });
 }

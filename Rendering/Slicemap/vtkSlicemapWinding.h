@@ -52,12 +52,14 @@ private:
 
 /**
  * Set, in the word planes of an nu-wide image of ns-slice columns, every
- * slice of the tile's columns whose winding number (the sum of the signed
- * crossings whose first slice is at or below it) is not 0. `crossings`
+ * slice of the tile's columns, placed at `destination`, whose winding number
+ * (the sum of the signed crossings whose first slice is at or below it) is
+ * not 0. `crossings`
  * holds `count` pairs as CrossingBuffer gives them; `order` is scratch.
  */
-void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile, int nu, int ns,
-  vtkIdType planeSize, std::vector<uint32_t>& order, uint32_t* planes);
+void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile,
+  const Tile& destination, vtkIdType nu, int ns, vtkIdType planeSize, std::vector<uint32_t>& order,
+  uint32_t* planes);
 }
 
 #endif

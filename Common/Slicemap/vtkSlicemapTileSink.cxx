@@ -1,0 +1,3 @@
+#include "vtkSlicemapTileSink.h"
+
+vtkSlicemapTileSink::~vtkSlicemapTileSink() = default;

@@ -1,0 +1,57 @@
+/**
+ * @class   vtkSlicemapTileSink
+ * @brief   Takes a packed slicemap tile by tile, so that the whole grid's words
+ *          never exist at once.
+ *
+ * A voxelizer given a sink (vtkSlicemapVoxelizerBase::SetTileSink) calls
+ * BeginGrid() once, then AddTile() for each rectangle of columns it has
+ * finished, in any order; every column of the grid comes in exactly one tile.
+ * A tile's words use the word-plane layout of vtkSlicemapGrid restricted to
+ * the tile: words[(w * height + y) * width + x] holds slices 32w .. 32w + 31 of
+ * column (u0 + x, v0 + y), bits past the last slice zero. The words are only
+ * valid during the call.
+ *
+ * MaximumTileWords (0: no limit) bounds the words of one tile: a backend that
+ * can split its work keeps each tile within it, which bounds its memory.
+ *
+ * @sa vtkSlicemapGrid vtkSlicemapVoxelizerBase
+ */
+#ifndef vtkSlicemapTileSink_h
+#define vtkSlicemapTileSink_h
+
+#include "vtkCommonSlicemapModule.h" // for export macro
+#include "vtkType.h"                  // for vtkIdType
+
+#include <cstdint> // for uint32_t
+#include <string>  // for std::string
+
+class vtkSlicemapGrid;
+
+class VTKCOMMONSLICEMAP_EXPORT vtkSlicemapTileSink
+{
+public:
+  vtkSlicemapTileSink() = default;
+  virtual ~vtkSlicemapTileSink();
+  vtkSlicemapTileSink(const vtkSlicemapTileSink&) = delete;
+  vtkSlicemapTileSink& operator=(const vtkSlicemapTileSink&) = delete;
+
+  /**
+   * The grid the tiles belong to (bounds resolved), before the first tile.
+   * Return false with `error` set to stop.
+   */
+  virtual bool BeginGrid(const vtkSlicemapGrid& grid, std::string& error) = 0;
+
+  /**
+   * The words of columns [u0, u0 + width) x [v0, v0 + height). Return false
+   * with `error` set to stop.
+   */
+  virtual bool AddTile(
+    int u0, int v0, int width, int height, const uint32_t* words, std::string& error) = 0;
+
+  /**
+   * Most words one tile may hold; 0 for no limit.
+   */
+  vtkIdType MaximumTileWords = 0;
+};
+
+#endif
