@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PACKAGES="cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 vtk9 python3-numpy python3-pytest
   libcgal-dev libcgal-demo libgmp-dev libmpfr-dev
-  libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libtbb-dev
+  libopenvdb-dev libopenvdb-tools python3-openvdb libboost-iostreams-dev libtbb-dev
   libglm-dev libgl-dev libegl-dev libegl1 libgl1-mesa-dri libx11-dev
   xvfb xauth python3-matplotlib doxygen"
 

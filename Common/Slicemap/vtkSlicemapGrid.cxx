@@ -5,10 +5,6 @@
 #include <algorithm>
 #include <cstring>
 
-#if defined(__linux__)
-#include <sys/mman.h> // for madvise
-#endif
-
 namespace
 {
 // Byte b expanded to eight 0/1 bytes, lowest bit first in memory.
@@ -41,24 +37,6 @@ void ExpandBit(const uint32_t* __restrict src, unsigned int bit, vtkIdType count
   }
 }
 
-// Ask for transparent huge pages on a large fresh buffer: first touching a
-// GiB in 4 KiB pages costs a quarter of a million page faults.
-void AdviseHugePages(void* data, vtkIdType bytes)
-{
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const uintptr_t page = 2u << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + static_cast<uintptr_t>(bytes)) & ~(page - 1);
-  if (end > begin)
-  {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-  }
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
-
 // Voxel (u, v, s) of a grid slicing along `axis` lands at u * su + v * sv +
 // s * ss of the x-fastest image.
 void ImageStrides(int axis, vtkIdType nu, vtkIdType nv, vtkIdType ns, vtkIdType& su,
@@ -87,7 +65,6 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   vtkIdType su, sv, ss;
   ImageStrides(this->Axis, nu, nv, ns, su, sv, ss);
 
-  //AHP
   if (ss == 1)
   {
     // slices are contiguous in the image: expand each word to 32 bytes

@@ -5,7 +5,8 @@
  *
  * A voxelizer given a sink (vtkSlicemapVoxelizerBase::SetTileSink) calls
  * BeginGrid() once, then AddTile() for each rectangle of columns it has
- * finished, in any order; every column of the grid comes in exactly one tile.
+ * finished, in any order; a column comes in one tile at most, and a column
+ * of no tile is empty.
  * A tile's words use the word-plane layout of vtkSlicemapGrid restricted to
  * the tile: words[(w * height + y) * width + x] holds slices 32w .. 32w + 31 of
  * column (u0 + x, v0 + y), bits past the last slice zero. The words are only

@@ -184,17 +184,11 @@ bool vtkSlicemapVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
   return ok;
 }
 
-double vtkSlicemapVoxelizer::TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
+double vtkSlicemapVoxelizer::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
 {
-  const double whole = static_cast<double>(grid.NumberOfPlaneWords());
-  if (this->FuseAxes || maximumTileWords <= 0)
-  {
-    return whole;
-  }
-  // a tile's words, its render targets (at most 8 x 4 words a column; system
-  // memory on a software GL) and the readback of one target (4 words)
-  return std::min(whole, static_cast<double>(maximumTileWords)) *
-    (1.0 + 36.0 / static_cast<double>(grid.WordsPerColumn()));
+  return this->FuseAxes
+    ? this->Superclass::TileBytesHeld(grid, maximumTileWords)
+    : vtkSlicemapGPUVoxelizer::GetTileBytes(grid.NU(), grid.NV(), grid.NS(), maximumTileWords);
 }
 
 bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,

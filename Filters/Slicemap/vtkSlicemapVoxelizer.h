@@ -90,7 +90,7 @@ protected:
   // One axis: the GPU's tiles straight to the sink (FuseAxes: the base's whole slicemap).
   bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
-  double TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
+  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
 
   // The window in use: weak, since a shared window that renders this filter's
   // output would otherwise form a reference cycle (window -> renderer -> actor

@@ -545,10 +545,12 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
   double needed = 0.0;
   if (this->TileSink)
   {
-    const double tiles = 4.0 * this->TileWordsHeld(grid, this->TileSink->MaximumTileWords);
+    const double tiles = this->TileBytesHeld(grid, this->TileSink->MaximumTileWords);
     needed = tiles + fused;
-    what << "the packed words of the tiles held at once (" << std::llround(tiles / mib)
-         << " MiB)" << (this->FuseAxes ? " and the three axes' volumes" : "");
+    what << "the tiles held at once (" << std::llround(tiles / mib)
+         << " MiB: packed words and render targets)"
+         << (this->FuseAxes ? " and the three axes' volumes" : "")
+         << ", besides the sparse grid, which grows with the surface";
   }
   else
   {
@@ -851,7 +853,8 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
     vtkErrorMacro("The tile sink refused the grid: " << error);
     return false;
   }
-  if (!this->ComputeSlicemapTiles(points, triangles, grid, &counter))
+  // no triangles, no tiles: every column is empty
+  if (!triangles.empty() && !this->ComputeSlicemapTiles(points, triangles, grid, &counter))
   {
     return false;
   }
@@ -869,7 +872,7 @@ bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
 {
   std::vector<uint32_t> planes(grid.NumberOfPlaneWords(), 0u);
-  if (!triangles.empty() && !this->ComputeFusedSlicemap(points, triangles, grid, planes.data()))
+  if (!this->ComputeFusedSlicemap(points, triangles, grid, planes.data()))
   {
     return false;
   }
@@ -883,9 +886,9 @@ bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,
   return true;
 }
 
-double vtkSlicemapVoxelizerBase::TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType)
+double vtkSlicemapVoxelizerBase::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType)
 {
-  return static_cast<double>(grid.NumberOfPlaneWords());
+  return 4.0 * static_cast<double>(grid.NumberOfPlaneWords());
 }
 
 bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,

@@ -398,16 +398,16 @@ protected:
   /**
    * The packed slicemap of ComputeFusedSlicemap(), tile by tile into `sink`
    * (after its BeginGrid). This default computes it whole and sends one tile;
-   * backends that can tile override it, and TileWordsHeld().
+   * backends that can tile override it, and TileBytesHeld().
    */
   virtual bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
 
   /**
-   * Packed words ComputeSlicemapTiles() holds at once for tiles of at most
-   * `maximumTileWords` (0: no limit): here all of the grid's.
+   * Bytes ComputeSlicemapTiles() holds at once for tiles of at most
+   * `maximumTileWords` words (0: no limit): here the whole packed slicemap.
    */
-  virtual double TileWordsHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
+  virtual double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
 
   /**
    * The adaptive slicemap (surface or solid): when `computeRanges`, first

@@ -79,9 +79,10 @@ openvdb::math::Transform::Ptr TransformOf(vtkImageData* image)
 }
 
 // Name, transform, class and Slicemap's metadata on `grid`, then the file.
-void Save(const std::string& fileName, openvdb::GridBase& grid, const std::string& gridName,
-  int kind, vtkImageData* image, int scalarType)
+void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
+  const std::string& gridName, int kind, vtkImageData* image, int scalarType)
 {
+  openvdb::GridBase& grid = *written;
   int extent[6];
   image->GetExtent(extent);
   grid.setName(gridName);
@@ -94,7 +95,7 @@ void Save(const std::string& fileName, openvdb::GridBase& grid, const std::strin
   openvdb::MetaMap fileMeta;
   fileMeta.insertMeta("creator", openvdb::StringMetadata("Slicemap"));
   openvdb::io::File file(fileName);
-  file.write(openvdb::GridCPtrVec{ grid.copyGrid() }, fileMeta);
+  file.write(openvdb::GridCPtrVec{ written }, fileMeta); // a copy would re-derive the transform
   file.close();
 }
 
@@ -582,7 +583,7 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
         return false;
     }
     activeVoxels = static_cast<vtkIdType>(grid->activeVoxelCount());
-    Save(fileName, *grid, gridName, kind, image, scalars->GetDataType());
+    Save(fileName, grid, gridName, kind, image, scalars->GetDataType());
   }
   catch (const std::exception& exception)
   {
@@ -710,7 +711,7 @@ bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::
   {
     openvdb::tools::prune(built.Result->tree());
     activeVoxels = static_cast<vtkIdType>(built.Result->activeVoxelCount());
-    Save(fileName, *built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR);
+    Save(fileName, built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR);
   }
   catch (const std::exception& exception)
   {

@@ -44,15 +44,15 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
 const char* const ShaderFiles =
   "glsl/vtkSlicemapVoxelizeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl";
 
-// The tiles of an nu x nv image whose targets take bytesPerPixel each; with
-// a sink also within its MaximumTileWords.
+// The tiles of an nu x nv image whose targets take bytesPerPixel each, and
+// of at most maximumTileWords words (0: any).
 std::vector<Tile> OutputTiles(int nu, int nv, int tileSize, double bytesPerPixel,
-  vtkIdType wordsPerColumn, const vtkSlicemapTileSink* sink)
+  vtkIdType wordsPerColumn, vtkIdType maximumTileWords)
 {
   double pixels = MaxTargetBytes / std::max(bytesPerPixel, 1.0);
-  if (sink && sink->MaximumTileWords > 0)
+  if (maximumTileWords > 0)
   {
-    pixels = std::min(pixels, static_cast<double>(sink->MaximumTileWords) / wordsPerColumn);
+    pixels = std::min(pixels, static_cast<double>(maximumTileWords) / wordsPerColumn);
   }
   return Tiles(nu, nv, tileSize, 1.0, std::max(pixels, 1.0));
 }
@@ -462,6 +462,8 @@ struct vtkSlicemapGPUVoxelizer::TileOutput
   vtkSlicemapTileSink* Sink = nullptr;
   std::vector<uint32_t> Buffer;
 
+  vtkIdType TileWordLimit() const { return this->Sink ? this->Sink->MaximumTileWords : 0; }
+
   // The tile as the readers address it (at its place in the image, or at the
   // origin of a zeroed buffer of its own) and the planes to write.
   Tile Begin(const Tile& tile, uint32_t*& planes)
@@ -653,7 +655,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     !this->Prepare(points, numPoints, triangles, numTriangles,
       Variant(mode == CONSERVATIVE, adaptive, false, nonzero), program, tileSize, targetsPerPass))
   {
-    return numTriangles == 0 && this->SendEmptyTiles(nu, nv, output);
+    return numTriangles == 0; // a sink gets no tile: every column is empty
   }
   if (nonzero)
   {
@@ -664,7 +666,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   // Keep the render targets within MaxTargetBytes (and a sink's tiles within
   // its words): smaller tiles, more of them.
   const std::vector<Tile> tiles = OutputTiles(
-    nu, nv, tileSize, 16.0 * passes[0].Targets, output.WordsPerColumn, output.Sink);
+    nu, nv, tileSize, 16.0 * passes[0].Targets, output.WordsPerColumn, output.TileWordLimit());
   in.EnsureTextures(tiles[0].Width, tiles[0].Height, passes[0].Targets);
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
@@ -706,23 +708,16 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   return ok;
 }
 
-bool vtkSlicemapGPUVoxelizer::SendEmptyTiles(int nu, int nv, TileOutput& output)
+double vtkSlicemapGPUVoxelizer::GetTileBytes(int nu, int nv, int ns, vtkIdType maximumTileWords)
 {
-  // nothing to draw: a sink still gets every column, empty
-  std::string error;
-  const std::vector<Tile> tiles = OutputTiles(nu, nv, nu > nv ? nu : nv, 1.0,
-    output.WordsPerColumn, output.Sink);
-  for (size_t i = 0; i < tiles.size() && output.Sink; ++i)
-  {
-    uint32_t* planes = nullptr;
-    output.Begin(tiles[i], planes);
-    if (!output.Finish(tiles[i], error))
-    {
-      vtkErrorMacro("Could not voxelize: " << error << ".");
-      return false;
-    }
-  }
-  return true;
+  // as Render() tiles, with MaxTargetsPerPass targets (the most a pass attaches)
+  const vtkIdType wordsPerColumn = (ns + 31) / 32;
+  const int targets = std::min(MaxTargetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget);
+  const Tile tile =
+    OutputTiles(nu, nv, std::max(nu, nv), 16.0 * targets, wordsPerColumn, maximumTileWords)
+      .front();
+  // the tile's words, its targets (16 bytes a pixel each) and one target's readback
+  return static_cast<double>(tile.Width) * tile.Height * (4.0 * wordsPerColumn + 16.0 * targets + 16.0);
 }
 
 bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
@@ -751,7 +746,7 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
   program->SetUniformf("sliceShift", 0.0f);
   program->SetUniformi("passSlices", ns);
   const std::vector<Tile> tiles =
-    OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.Sink);
+    OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.TileWordLimit());
   ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
   if (ranges &&
     !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))

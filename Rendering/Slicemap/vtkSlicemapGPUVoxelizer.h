@@ -108,12 +108,20 @@ public:
    * Voxelize() tile by tile: each rectangle of columns, once all its slice
    * passes are read back, goes to `sink` (see vtkSlicemapTileSink for the
    * layout; its MaximumTileWords bounds the tiles), so that only one tile's
-   * words are held. Columns are drawn exactly as Voxelize() draws them when
-   * its tiles are the same (always, for tiles that fit the sink's limit).
+   * words are held; columns no tile covers are empty (no triangles: no tiles).
+   * Columns are drawn exactly as Voxelize() draws them when its tiles are the
+   * same (always, for tiles within the sink's limit).
    */
   bool VoxelizeTiles(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, vtkSlicemapTileSink* sink);
 #endif
+
+  /**
+   * Bytes a VoxelizeTiles() run on an nu x nv x ns grid holds at once for
+   * tiles of at most `maximumTileWords` words (0: any): a tile's words, its
+   * render targets (system memory on a software GL) and their readback.
+   */
+  static double GetTileBytes(int nu, int nv, int ns, vtkIdType maximumTileWords);
 
   ///@{
   /**
@@ -216,8 +224,6 @@ private:
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     TileOutput& output);
-  // Without triangles: every column to the sink, empty.
-  bool SendEmptyTiles(int nu, int nv, TileOutput& output);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
   // Context current with OpenGL 4.3 (nonzero); false (with an error) if not.
   bool CheckWindingSupport();

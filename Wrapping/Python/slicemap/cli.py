@@ -513,6 +513,29 @@ def _stats(args, filt, mode, warnings, seconds, overlaps=None):
     }
 
 
+def _sparse_output(args, picture):
+    """A .vdb of the uniform grid without --picture is built from the
+    voxelizer's packed tiles, never the dense volume."""
+    return args.output.lower().endswith(".vdb") and args.grid == "uniform" and not picture
+
+
+def _write_tiles(args, filt, output):
+    """Voxelize into the reserved .vdb tile by tile (vtkSlicemapOpenVDBWriter
+    as the voxelizer's tile sink), commit it; return the seconds writing took
+    beyond voxelizing."""
+    from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
+
+    writer = vtkSlicemapOpenVDBWriter()
+    writer.SetFileName(output.temporary)
+    writer.SetGridType(writer.FOG_GRID if args.vdb_grid == "fog" else writer.BOOL_GRID)
+    writer.SetInputConnection(filt.GetOutputPort())
+    t0 = time.perf_counter()
+    update(writer, run=writer.Write, error=_voxelization_failed)
+    seconds = time.perf_counter() - t0 - filt.GetStageSeconds("voxelize")
+    output.commit()
+    return max(seconds, 0.0)
+
+
 def _voxelize(args, output, picture=None):
     """Read, voxelize, write (into the reserved `output` and `picture`), report."""
     from .pipeline import WarningCollector
@@ -521,13 +544,17 @@ def _voxelize(args, output, picture=None):
     filt = _configure(args, mesh, mode)
     warnings = WarningCollector(filt)
     Progress("voxelize", not args.quiet).attach(filt)
-    _run_voxelizer(filt)
+    if _sparse_output(args, picture):
+        write_seconds = _write_tiles(args, filt, output)
+    else:
+        _run_voxelizer(filt)
     t0 = time.perf_counter()
     overlaps = _count_overlaps(mesh, mode, args, warnings, filt.GetNumberOfTriangles())
     overlap_seconds = time.perf_counter() - t0
-    dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
-    write_seconds = _write_outputs(args, dataset, output, picture,
-                                   {"mode": mode, "axis": args.axis, "backend": args.backend})
+    if not _sparse_output(args, picture):
+        dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
+        write_seconds = _write_outputs(args, dataset, output, picture,
+                                       {"mode": mode, "axis": args.axis, "backend": args.backend})
     if args.stats:
         print(json.dumps(_stats(args, filt, mode, warnings,
                                 {"read": read_seconds, "write": write_seconds,

@@ -1,0 +1,200 @@
+// The .vdb built from a voxelizer's packed tiles (vtkSlicemapOpenVDBWriter
+// fed by the voxelizer, StreamFromVoxelizer on) holds exactly the voxels of
+// the dense write of its occupancy: real and random meshes, every mode and
+// slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
+// and exact, bool and fog grids, the nonzero fill rule; OpenVDB's vdb_print
+// counts the same active voxels; the memory check judges the output asked for.
+#include "SlicemapRandomShapes.h"
+#include "SlicemapTestUtilities.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapGPUVoxelizer.h"
+#include "vtkSlicemapOpenVDBReader.h"
+#include "vtkSlicemapOpenVDBWriter.h"
+#include "vtkSlicemapVoxelizer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkTestUtilities.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+using SlicemapTest::Expect;
+
+// The values and active count of a written grid.
+std::vector<double> ReadBack(const std::string& path, vtkIdType& active)
+{
+  vtkNew<vtkSlicemapOpenVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  active = reader->GetNumberOfActiveVoxels();
+  std::vector<double> values;
+  vtkDataArray* scalars = reader->GetOutput()->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; scalars && i < scalars->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(scalars->GetTuple1(i));
+  }
+  return values;
+}
+
+// Active voxels as OpenVDB's own vdb_print counts them; -1 without it.
+long long PrintedActiveVoxels(const std::string& path)
+{
+  FILE* pipe = popen(("vdb_print -l '" + path + "' 2>/dev/null").c_str(), "r");
+  if (!pipe)
+  {
+    return -1;
+  }
+  long long count = -1;
+  char line[512];
+  while (std::fgets(line, sizeof(line), pipe))
+  {
+    const std::string text(line);
+    const std::string key = "Number of active voxels:";
+    if (text.find(key) != std::string::npos)
+    {
+      std::string digits;
+      for (char c : text.substr(text.find(key) + key.size()))
+      {
+        if (c >= '0' && c <= '9')
+        {
+          digits += c;
+        }
+      }
+      count = digits.empty() ? -1 : std::stoll(digits);
+    }
+  }
+  pclose(pipe);
+  return count;
+}
+
+// Write `voxelizer` dense and from its tiles; both must read back the same.
+void CompareWrites(vtkSlicemapVoxelizerBase* voxelizer, int gridType, const std::string& dir,
+  const std::string& what)
+{
+  const std::string dense = dir + "/SlicemapTilesDense.vdb", tiles = dir + "/SlicemapTiles.vdb";
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetInputConnection(voxelizer->GetOutputPort());
+  writer->SetGridType(gridType);
+  writer->SetFileName(dense.c_str());
+  writer->StreamFromVoxelizerOff();
+  Expect(writer->Write() == 1, what + ": dense write");
+  const vtkIdType occupied = voxelizer->GetNumberOfOccupiedVoxels();
+  writer->StreamFromVoxelizerOn();
+  writer->SetFileName(tiles.c_str());
+  Expect(writer->Write() == 1, what + ": write from tiles");
+  Expect(voxelizer->GetOutput()->GetPointData()->GetScalars() == nullptr,
+    what + ": no dense volume allocated");
+  Expect(voxelizer->GetNumberOfOccupiedVoxels() == occupied, what + ": occupied voxels counted");
+  vtkIdType denseActive = 0, tilesActive = 0;
+  const std::vector<double> a = ReadBack(dense, denseActive), b = ReadBack(tiles, tilesActive);
+  Expect(!a.empty() && a == b, what + ": same voxels");
+  Expect(denseActive == occupied && tilesActive == occupied,
+    what + ": active voxels " + std::to_string(tilesActive) + " == " + std::to_string(occupied));
+  Expect(writer->GetNumberOfActiveVoxels() == occupied, what + ": writer's count");
+  Expect(PrintedActiveVoxels(tiles) == occupied, what + ": vdb_print's count");
+  voxelizer->Update();
+  Expect(voxelizer->GetOutput()->GetPointData()->GetScalars() != nullptr,
+    what + ": the next update builds the dense output again");
+}
+
+void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const std::string& dir)
+{
+  const char* names[] = { "surface", "solid", "conservative" };
+  for (size_t m = 0; m < meshes.size(); ++m)
+  {
+    for (int backend = 0; backend < 2; ++backend)
+    {
+      for (int mode = 0; mode < 3; ++mode)
+      {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer;
+          if (backend == 0)
+          {
+            vtkNew<vtkSlicemapVoxelizer> gpu;
+            gpu->GetGPUVoxelizer()->SetTileSizeLimit(20);
+            voxelizer = gpu;
+          }
+          else
+          {
+            voxelizer = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+          }
+          voxelizer->SetInputData(meshes[m]);
+          voxelizer->SetDimensions(37, 45, 70);
+          voxelizer->SetMode(mode);
+          voxelizer->SetSlicingAxis(axis);
+          CompareWrites(voxelizer, (mode + axis) % 2, dir,
+            "mesh " + std::to_string(m) + (backend ? " exact " : " GPU ") + names[mode] +
+              " axis " + std::to_string(axis));
+        }
+      }
+    }
+  }
+}
+
+// The refusal names the output's need: a dense 65536^2 x 64 volume is
+// refused, the same grid into tiles is not.
+void CheckMemory(const std::string& dir)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetInputData(empty);
+  voxelizer->SetDimensions(65536, 65536, 64);
+  voxelizer->SetModelBounds(0, 1, 0, 1, 0, 1);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  voxelizer->AddObserver(vtkCommand::ErrorEvent, errors);
+  voxelizer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  voxelizer->AddObserver(vtkCommand::WarningEvent, errors);
+  voxelizer->Update();
+  const std::string message = errors->GetErrorMessage();
+  Expect(message.find("MiB") != std::string::npos &&
+      message.find("the dense volume (262144 MiB)") != std::string::npos,
+    "dense refusal names the dense volume: " + message);
+  errors->Clear();
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetInputConnection(voxelizer->GetOutputPort());
+  writer->SetFileName((dir + "/SlicemapTilesLarge.vdb").c_str());
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
+  Expect(writer->Write() == 1, "the same grid into tiles is not refused");
+  vtkIdType active = -1;
+  ReadBack(dir + "/SlicemapTilesLarge.vdb", active);
+  Expect(active == 0 && PrintedActiveVoxels(dir + "/SlicemapTilesLarge.vdb") == 0,
+    "an empty 65536^2 x 64 grid");
+}
+}
+
+int TestSlicemapOpenVDBTiles(int argc, char* argv[])
+{
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string dir = tempDir;
+  delete[] tempDir;
+  vtkSmartPointer<vtkPolyData> bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  if (!bunny)
+  {
+    return EXIT_FAILURE;
+  }
+  CheckMeshes({ bunny, SlicemapTest::RandomUnion(7) }, dir);
+
+  // the nonzero fill rule's winding path, into tiles
+  vtkNew<vtkSlicemapVoxelizer> nonzero;
+  nonzero->GetGPUVoxelizer()->SetTileSizeLimit(20);
+  nonzero->SetInputData(SlicemapTest::RandomOverlappingScene(3));
+  nonzero->SetDimensions(41, 33, 50);
+  nonzero->SetModeToSolid();
+  nonzero->SetFillRuleToNonZero();
+  CompareWrites(nonzero, vtkSlicemapOpenVDBWriter::BOOL_GRID, dir, "nonzero solid");
+
+  CheckMemory(dir);
+  return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
