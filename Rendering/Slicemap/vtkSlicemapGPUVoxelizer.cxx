@@ -464,6 +464,19 @@ struct vtkSlicemapGPUVoxelizer::TileOutput
 
   vtkIdType TileWordLimit() const { return this->Sink ? this->Sink->MaximumTileWords : 0; }
 
+  // The image's sizes; whole planes start zeroed.
+  void Start(int nu, int nv, int ns)
+  {
+    this->WordsPerColumn = (ns + 31) / 32;
+    this->Slices = ns;
+    this->RowLength = nu;
+    this->PlaneSize = static_cast<vtkIdType>(nu) * nv;
+    if (this->Planes)
+    {
+      std::fill(this->Planes, this->Planes + this->WordsPerColumn * this->PlaneSize, 0u);
+    }
+  }
+
   // The tile as the readers address it (at its place in the image, or at the
   // origin of a zeroed buffer of its own) and the planes to write.
   Tile Begin(const Tile& tile, uint32_t*& planes)
@@ -639,14 +652,7 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
     return false;
   }
-  output.WordsPerColumn = (ns + 31) / 32;
-  output.Slices = ns;
-  output.RowLength = nu;
-  output.PlaneSize = static_cast<vtkIdType>(nu) * nv;
-  if (output.Planes)
-  {
-    std::fill(output.Planes, output.Planes + output.WordsPerColumn * output.PlaneSize, 0u);
-  }
+  output.Start(nu, nv, ns);
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
