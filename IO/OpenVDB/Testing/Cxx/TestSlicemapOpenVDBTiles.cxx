@@ -166,9 +166,9 @@ void CheckMemory(const std::string& dir)
   writer->SetFileName((dir + "/SlicemapTilesLarge.vdb").c_str());
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
   Expect(writer->Write() == 1, "the same grid into tiles is not refused");
-  vtkIdType active = -1;
-  ReadBack(dir + "/SlicemapTilesLarge.vdb", active);
-  Expect(active == 0 && PrintedActiveVoxels(dir + "/SlicemapTilesLarge.vdb") == 0,
+  // (not read back: the reader would build the dense 256 GiB image)
+  Expect(writer->GetNumberOfActiveVoxels() == 0 &&
+      PrintedActiveVoxels(dir + "/SlicemapTilesLarge.vdb") == 0,
     "an empty 65536^2 x 64 grid");
 }
 }
