@@ -296,7 +296,61 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
 
   vtkInformation* adaptiveInfo = outputVector->GetInformationObject(2);
   adaptiveInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // Pieces and sub-extents of output 0 (the executive translates pieces with
+  // vtkExtentTranslator); the packed slicemap and the adaptive grid are whole.
+  if (this->CanProduceSubExtent())
+  {
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  }
+  else
+  {
+    outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
+  }
   return 1;
+}
+
+int vtkSlicemapVoxelizerBase::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every piece of the volume needs the whole scene (a column's parity counts
+  // crossings anywhere below it): ask the input for all of it, not a piece.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo)
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
+bool vtkSlicemapVoxelizerBase::CanProduceSubExtent() const
+{
+  // a tile sink takes the whole grid (see SetTileSink)
+  return this->GridType == UNIFORM_GRID && !this->GeneratePackedSlicemap && !this->TileSink;
+}
+
+void vtkSlicemapVoxelizerBase::RequestedExtent(
+  const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const
+{
+  int whole[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(whole, origin, spacing);
+  std::copy(whole, whole + 6, extent);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!this->CanProduceSubExtent() ||
+    !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return;
+  }
+  int requested[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  for (int a = 0; a < 3; ++a)
+  {
+    // within the whole extent; an empty request stays empty
+    extent[2 * a] = std::max(requested[2 * a], whole[2 * a]);
+    extent[2 * a + 1] = std::min(requested[2 * a + 1], whole[2 * a + 1]);
+  }
 }
 
 namespace
@@ -315,6 +369,39 @@ bool AllFinite(vtkPoints* points)
     }
   });
   return finite;
+}
+
+// Whether `cells` refers to a point outside [0, numberOfPoints), and which
+// (a reader that takes any index, such as VTK 9.1's PLY reader, passes such
+// indices on: every later step would read out of bounds).
+bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& badId)
+{
+  std::atomic<bool> found(false);
+  std::atomic<vtkIdType> bad(0);
+  auto check = [&](auto* connectivity) {
+    auto range = vtk::DataArrayValueRange<1>(connectivity);
+    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end && !found; ++i)
+      {
+        const vtkIdType id = static_cast<vtkIdType>(range[i]);
+        if (id < 0 || id >= numberOfPoints)
+        {
+          bad = id;
+          found = true;
+        }
+      }
+    });
+  };
+  if (cells && cells->IsStorage64Bit())
+  {
+    check(cells->GetConnectivityArray64());
+  }
+  else if (cells)
+  {
+    check(cells->GetConnectivityArray32());
+  }
+  badId = bad;
+  return found;
 }
 
 // `input` itself when it holds only triangles; otherwise its polygons and
@@ -377,69 +464,88 @@ int vtkSlicemapVoxelizerBase::RequestData(
   vtkSlicemapGrid grid;
   vtkSmartPointer<vtkPolyData> surface;
   std::vector<vtkIdType> triangles;
-  if (!this->ValidateInput(input, grid) || !this->ExtractTriangles(input, surface, triangles))
+  if (!this->ValidateInput(input, grid))
+  {
+    return 0;
+  }
+  int extent[6];
+  this->RequestedExtent(grid, outputVector, extent);
+  if (extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5])
+  {
+    // an empty piece (more pieces than voxels): nothing to compute
+    std::copy(extent, extent + 6, this->ComputedExtent);
+    return 1;
+  }
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  if (!this->ValidateGridSize(block) || !this->ExtractTriangles(input, surface, triangles))
   {
     return 0;
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
-  if (this->Mode == SOLID && (this->CheckClosed || this->FillRule == NONZERO) &&
-    this->NumberOfTriangles > 0)
-  {
-    const double checkStart = vtkTimerLog::GetUniversalTime();
-    std::vector<vtkIdType> canonical;
-    this->CheckClosedSurface(surface->GetPoints(), triangles, canonical);
-    if (this->FillRule == NONZERO)
-    {
-      // parity ignores orientation: its check stays the open-edge count
-      this->CheckOrientation(surface->GetPoints(), triangles, canonical);
-    }
-    this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
-  }
+  this->CheckSolidInput(surface->GetPoints(), triangles);
   this->UpdateProgress(0.1);
   if (this->NumberOfTriangles == 0)
   {
     vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
   }
-  if (this->TileSink)
+  if (this->TileSink) // the extent is the whole grid's (see CanProduceSubExtent)
   {
-    if (!this->StreamTiles(surface->GetPoints(), triangles, grid, outputVector))
-    {
-      return 0;
-    }
-    this->AddStage("voxelize", vtkTimerLog::GetUniversalTime() - start - this->ExcludedSeconds);
-    this->UpdateProgress(1.0);
-    return 1;
+    return this->StreamTiles(surface->GetPoints(), triangles, grid, extent, outputVector) &&
+      this->FinishUpdate(start);
   }
 
-  // The packed planes: kept as output 1 when asked for.
+  // The packed planes of the block: kept as output 1 when asked for.
   vtkNew<vtkUnsignedIntArray> planes;
   planes->SetName("Slicemap");
-  planes->SetNumberOfValues(grid.NumberOfPlaneWords());
+  planes->SetNumberOfValues(block.NumberOfPlaneWords());
   uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
-  std::fill(words, words + grid.NumberOfPlaneWords(), 0u);
+  std::fill(words, words + block.NumberOfPlaneWords(), 0u);
   std::vector<double> nearDepths, farDepths;
-  if (!this->ComputePlanes(surface->GetPoints(), triangles, grid, words, nearDepths, farDepths))
+  if (!this->ComputePlanes(
+        surface->GetPoints(), triangles, grid, extent, words, nearDepths, farDepths))
   {
+    this->ReportAbort();
     return 0;
   }
-  grid.ClearPadding(words);
+  block.ClearPadding(words);
   this->UpdateProgress(0.8);
 
   const double unpackStart = vtkTimerLog::GetUniversalTime();
-  this->ComputeStatistics(grid, words, nearDepths, farDepths);
-  this->FillOutputs(grid, planes, nearDepths, farDepths, outputVector);
-  const double end = vtkTimerLog::GetUniversalTime();
-  this->AddStage("unpack", end - unpackStart);
-  this->AddStage("voxelize", end - start - this->ExcludedSeconds);
+  this->ComputeStatistics(block, words, nearDepths, farDepths);
+  this->FillOutputs(grid, extent, planes, nearDepths, farDepths, outputVector);
+  std::copy(extent, extent + 6, this->ComputedExtent);
+  this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
+  return this->FinishUpdate(start);
+}
+
+bool vtkSlicemapVoxelizerBase::FinishUpdate(double start)
+{
+  this->AddStage("voxelize", vtkTimerLog::GetUniversalTime() - start - this->ExcludedSeconds);
   this->UpdateProgress(1.0);
-  return 1;
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles)
+{
+  if (this->Mode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
+    this->NumberOfTriangles == 0)
+  {
+    return;
+  }
+  const double checkStart = vtkTimerLog::GetUniversalTime();
+  this->CheckSurface(points, triangles);
+  this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
 }
 
 void vtkSlicemapVoxelizerBase::ResetStatistics()
 {
   this->Stages.clear();
   this->ExcludedSeconds = 0.0;
+  this->ProgressStart = 0.1;
+  this->ProgressSpan = 0.7;
+  this->ComputedExtent[0] = this->ComputedExtent[2] = this->ComputedExtent[4] = 0;
+  this->ComputedExtent[1] = this->ComputedExtent[3] = this->ComputedExtent[5] = -1;
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
   this->SolidVolume = -1.0;
@@ -457,6 +563,17 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
     vtkErrorMacro("The input has NaN or infinite point coordinates.");
     return false;
   }
+  const vtkIdType numberOfPoints = points ? points->GetNumberOfPoints() : 0;
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    vtkIdType bad = 0;
+    if (HasBadPointId(cells, numberOfPoints, bad))
+    {
+      vtkErrorMacro("The input's polygons refer to point " << bad << " but it has "
+                                                           << numberOfPoints << " points.");
+      return false;
+    }
+  }
   std::string error;
   if (!this->ResolveGrid(input, grid, error))
   {
@@ -470,10 +587,6 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
     return false;
   }
   if (this->GridType == ADAPTIVE_GRID && !this->ValidateAdaptiveOptions(grid))
-  {
-    return false;
-  }
-  if (!this->ValidateGridSize(grid))
   {
     return false;
   }
@@ -645,13 +758,13 @@ bool vtkSlicemapVoxelizerBase::ExtractTriangles(
 }
 
 bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* words,
-  std::vector<double>& nearDepths, std::vector<double>& farDepths)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* words, std::vector<double>& nearDepths, std::vector<double>& farDepths)
 {
   const bool hasTriangles = !triangles.empty();
   if (this->GridType != ADAPTIVE_GRID)
   {
-    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, words);
+    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, extent, words);
   }
   const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
   const double inf = std::numeric_limits<double>::infinity();
@@ -726,34 +839,35 @@ void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
 }
 
 void vtkSlicemapVoxelizerBase::SetOutputGeometry(
-  const vtkSlicemapGrid& grid, vtkInformationVector* outputVector)
+  const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  int extent[6];
+  int whole[6];
   double origin[3], spacing[3];
-  grid.GetImageGeometry(extent, origin, spacing);
+  grid.GetImageGeometry(whole, origin, spacing);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  output->SetExtent(extent);
+  output->SetExtent(const_cast<int*>(extent));
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
 }
 
-void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid,
+void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const int extent[6],
   vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
   const std::vector<double>& farDepths, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
   vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2);
-  this->SetOutputGeometry(grid, outputVector);
+  this->SetOutputGeometry(grid, extent, outputVector);
   if (this->GenerateOccupancy)
   {
+    const vtkSlicemapGrid block = grid.SubGrid(extent);
     vtkNew<vtkUnsignedCharArray> occupancy;
     occupancy->SetName("Occupancy");
-    occupancy->SetNumberOfValues(grid.NumberOfVoxels());
-    grid.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
+    occupancy->SetNumberOfValues(block.NumberOfVoxels());
+    block.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }
   const bool adaptive = this->GridType == ADAPTIVE_GRID;
@@ -842,10 +956,10 @@ void vtkSlicemapVoxelizerBase::SetTileSink(vtkSlicemapTileSink* sink)
 }
 
 bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   vtkInformationVector* outputVector)
 {
-  this->SetOutputGeometry(grid, outputVector);
+  this->SetOutputGeometry(grid, extent, outputVector);
   CountingSink counter(this->TileSink, grid.WordsPerColumn());
   std::string error;
   if (!counter.BeginGrid(grid, error))
@@ -856,8 +970,10 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
   // no triangles, no tiles: every column is empty
   if (!triangles.empty() && !this->ComputeSlicemapTiles(points, triangles, grid, &counter))
   {
+    this->ReportAbort();
     return false;
   }
+  std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("tiles", counter.Seconds);
   this->NumberOfOccupiedVoxels = counter.Occupied;
   if (this->Mode == SOLID)
@@ -871,8 +987,11 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
 bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
 {
+  int whole[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(whole, origin, spacing);
   std::vector<uint32_t> planes(grid.NumberOfPlaneWords(), 0u);
-  if (!this->ComputeFusedSlicemap(points, triangles, grid, planes.data()))
+  if (!this->ComputeFusedSlicemap(points, triangles, grid, whole, planes.data()))
   {
     return false;
   }
@@ -891,28 +1010,70 @@ double vtkSlicemapVoxelizerBase::TileBytesHeld(const vtkSlicemapGrid& grid, vtkI
   return 4.0 * static_cast<double>(grid.NumberOfPlaneWords());
 }
 
+void vtkSlicemapVoxelizerBase::ReportAbort()
+{
+  if (this->GetAbortExecute())
+  {
+    vtkErrorMacro("Voxelization aborted (AbortExecute) at "
+      << static_cast<int>(100 * this->GetProgress()) << "%: the output is empty.");
+  }
+}
+
+bool vtkSlicemapVoxelizerBase::ReportProgress(double done)
+{
+  this->UpdateProgress(this->ProgressStart + this->ProgressSpan * std::min(std::max(done, 0.0), 1.0));
+  return !this->GetAbortExecute();
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeBlock(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
+{
+  int columns[6];
+  grid.ColumnExtent(extent, columns);
+  if (std::equal(columns, columns + 6, extent))
+  {
+    return this->ComputeSlicemap(points, triangles, grid, extent, planes);
+  }
+  // whole columns of the block's (u, v), then its slices
+  const vtkSlicemapGrid columnBlock = grid.SubGrid(columns);
+  std::vector<uint32_t> columnPlanes(columnBlock.NumberOfPlaneWords(), 0u);
+  if (!this->ComputeSlicemap(points, triangles, grid, extent, columnPlanes.data()))
+  {
+    return false;
+  }
+  grid.SubGrid(extent).CopySlices(
+    columnPlanes.data(), columnBlock.WordsPerColumn(), extent[2 * grid.Axis], planes);
+  return true;
+}
+
 bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, uint32_t* planes)
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
 {
   if (!this->FuseAxes)
   {
-    return this->ComputeSlicemap(points, triangles, grid, planes);
+    return this->ComputeBlock(points, triangles, grid, extent, planes);
   }
-  // Votes per voxel, x fastest; one axis's slicemap at a time.
-  const vtkIdType numVoxels = grid.NumberOfVoxels();
+  // Votes per voxel of the block, x fastest; one axis's slicemap at a time.
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  const vtkIdType numVoxels = block.NumberOfVoxels();
   std::vector<unsigned char> votes(numVoxels, 0), one(numVoxels);
   for (int axis = 0; axis < 3; ++axis)
   {
     vtkSlicemapGrid axisGrid = grid;
     axisGrid.Axis = axis;
-    std::vector<uint32_t> axisPlanes(axisGrid.NumberOfPlaneWords(), 0u);
-    if (!this->ComputeSlicemap(points, triangles, axisGrid, axisPlanes.data()))
+    const vtkSlicemapGrid axisBlock = axisGrid.SubGrid(extent);
+    std::vector<uint32_t> axisPlanes(axisBlock.NumberOfPlaneWords(), 0u);
+    this->ProgressStart = 0.1 + 0.7 * axis / 3.0;
+    this->ProgressSpan = 0.7 / 3.0;
+    if (!this->ComputeBlock(points, triangles, axisGrid, extent, axisPlanes.data()))
     {
       return false;
     }
     const double t0 = vtkTimerLog::GetUniversalTime();
-    axisGrid.ClearPadding(axisPlanes.data());
-    axisGrid.Unpack(axisPlanes.data(), one.data());
+    axisBlock.ClearPadding(axisPlanes.data());
+    axisBlock.Unpack(axisPlanes.data(), one.data());
     vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
@@ -929,113 +1090,56 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
       votes[i] = votes[i] >= needed ? 1 : 0;
     }
   });
-  grid.Pack(votes.data(), planes);
+  block.Pack(votes.data(), planes);
   this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   return true;
 }
 
-namespace
+void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles)
 {
-// Edges shared by an odd number of triangles (open) and by more than two
-// (non-manifold), point ids mapped through `canonical` when given. Linear:
-// edges are bucketed by their lower point id, each (small) bucket sorted.
-void CountBadEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical,
-  vtkIdType numPoints, vtkIdType& open, vtkIdType& nonManifold)
-{
-  const size_t numTriangles = triangles.size() / 3;
-  auto edgeOf = [&](size_t t, int k, vtkIdType& lo, vtkIdType& hi) {
-    vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
-    if (canonical)
+  // Parity needs the open edges only; nonzero the components and their
+  // orientation as well, found in the same pass over the edges.
+  const bool nonZero = this->FillRule == NONZERO;
+  auto analyze = [&](const std::vector<vtkIdType>* canonical) {
+    vtkSlicemapComponents::Report report;
+    if (nonZero)
     {
-      for (vtkIdType& id : ids)
-      {
-        id = (*canonical)[id];
-      }
+      report = vtkSlicemapComponents::Analyze(points, triangles, canonical);
     }
-    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    else
     {
-      return false; // a collapsed triangle bounds nothing
+      report.Edges =
+        vtkSlicemapComponents::CountEdges(triangles, canonical, points->GetNumberOfPoints());
     }
-    lo = std::min(ids[k], ids[(k + 1) % 3]);
-    hi = std::max(ids[k], ids[(k + 1) % 3]);
-    return true;
+    return report;
   };
-  std::vector<vtkIdType> offsets(numPoints + 1, 0);
-  for (size_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      vtkIdType lo, hi;
-      if (edgeOf(t, k, lo, hi))
-      {
-        ++offsets[lo + 1];
-      }
-    }
-  }
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    offsets[p + 1] += offsets[p];
-  }
-  std::vector<vtkIdType> others(offsets[numPoints]);
-  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
-  for (size_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      vtkIdType lo, hi;
-      if (edgeOf(t, k, lo, hi))
-      {
-        others[cursor[lo]++] = hi;
-      }
-    }
-  }
-  std::atomic<vtkIdType> openCount(0), nonManifoldCount(0);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType localOpen = 0, localNonManifold = 0;
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
-      std::sort(first, last);
-      while (first != last)
-      {
-        auto run = std::upper_bound(first, last, *first);
-        const auto count = run - first;
-        localOpen += count % 2;
-        localNonManifold += count > 2;
-        first = run;
-      }
-    }
-    openCount += localOpen;
-    nonManifoldCount += localNonManifold;
-  });
-  open = openCount;
-  nonManifold = nonManifoldCount;
-}
-}
-
-void vtkSlicemapVoxelizerBase::CheckClosedSurface(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& canonical)
-{
-  vtkIdType open = 0, nonManifold = 0;
   // Most meshes share their points: closed by point ids is closed, no welding.
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  canonical.clear();
-  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
-  if (open > 0 || nonManifold > 0)
+  vtkSlicemapComponents::Report report = analyze(nullptr);
+  if (report.Edges.Open > 0 || report.Edges.NonManifold > 0)
   {
     // Weld by exact coordinates: readers and sources often duplicate points
     // along seams and face borders (vtkCubeSource), which closes nothing.
-    canonical = vtkSlicemapComponents::WeldedIds(points);
-    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
+    const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(points);
+    report = analyze(&canonical);
   }
-  this->NumberOfOpenEdges = open;
-  this->NumberOfNonManifoldEdges = nonManifold;
-  if (this->CheckClosed && (open > 0 || nonManifold > 0))
+  this->NumberOfOpenEdges = report.Edges.Open;
+  this->NumberOfNonManifoldEdges = report.Edges.NonManifold;
+  if (this->CheckClosed && (report.Edges.Open > 0 || report.Edges.NonManifold > 0))
   {
     vtkWarningMacro("The input is not a closed manifold surface: "
-      << open << " open edges (shared by an odd number of triangles) and " << nonManifold
+      << report.Edges.Open << " open edges (shared by an odd number of triangles) and "
+      << report.Edges.NonManifold
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
+  }
+  if (nonZero)
+  {
+    this->NumberOfComponents = report.Components;
+    this->NumberOfInconsistentComponents = report.Inconsistent;
+    this->NumberOfInwardComponents = report.Inward;
+    this->NumberOfReversedComponents = report.Reversed;
+    vtkSlicemapComponents::Reverse(triangles, report);
+    this->WarnOrientation();
   }
 }
 
@@ -1065,39 +1169,29 @@ vtkIdType vtkSlicemapVoxelizerBase::CountOpenEdges(vtkPolyData* input)
   {
     return -1;
   }
-  vtkIdType open = 0, nonManifold = 0;
-  CountBadEdges(triangles, nullptr, numPoints, open, nonManifold);
+  vtkIdType open = vtkSlicemapComponents::CountEdges(triangles, nullptr, numPoints).Open;
   if (open > 0)
   {
     const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(surface->GetPoints());
-    CountBadEdges(triangles, &canonical, numPoints, open, nonManifold);
+    open = vtkSlicemapComponents::CountEdges(triangles, &canonical, numPoints).Open;
   }
   return open;
 }
 
-void vtkSlicemapVoxelizerBase::CheckOrientation(
-  vtkPoints* points, std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& canonical)
+void vtkSlicemapVoxelizerBase::WarnOrientation()
 {
-  const bool nonZero = this->FillRule == NONZERO;
-  const vtkSlicemapComponents::Report report = vtkSlicemapComponents::Analyze(
-    points, triangles, canonical.empty() ? nullptr : &canonical, nonZero);
-  this->NumberOfComponents = report.Components;
-  this->NumberOfInconsistentComponents = report.Inconsistent;
-  this->NumberOfInwardComponents = report.Inward;
-  this->NumberOfReversedComponents = report.Reversed;
-  if (report.Inconsistent > 0)
+  if (this->NumberOfInconsistentComponents > 0)
   {
-    vtkWarningMacro(<< report.Inconsistent << " of " << report.Components
+    vtkWarningMacro(<< this->NumberOfInconsistentComponents << " of " << this->NumberOfComponents
                     << " components are inconsistently oriented (neighbouring triangles "
-                       "disagree on which side is out): "
-                    << (nonZero ? "their winding number, and the nonzero solid, are undefined"
-                                : "parity ignores orientation")
-                    << ".");
+                       "disagree on which side is out): their winding number, and the "
+                       "nonzero solid, are undefined.");
   }
-  if (nonZero && report.Reversed > 0)
+  if (this->NumberOfReversedComponents > 0)
   {
-    vtkWarningMacro(<< report.Reversed << " closed components face inward everywhere and do not "
-                                          "lie inside the others: reversed, so they fill.");
+    vtkWarningMacro(<< this->NumberOfReversedComponents
+                    << " closed components face inward everywhere and do not "
+                       "lie inside the others: reversed, so they fill.");
   }
 }
 
@@ -1177,6 +1271,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
   os << indent << "SolidVolume: " << this->SolidVolume << "\n";
+  os << indent << "ComputedExtent: (" << this->ComputedExtent[0] << ", " << this->ComputedExtent[1]
+     << ", " << this->ComputedExtent[2] << ", " << this->ComputedExtent[3] << ", "
+     << this->ComputedExtent[4] << ", " << this->ComputedExtent[5] << ")\n";
   for (const auto& stage : this->Stages)
   {
     os << indent << "Stage " << stage.first << ": " << stage.second << " s\n";

@@ -68,6 +68,37 @@
  * an error before anything is allocated; empty input gives an empty volume
  * and a warning.
  *
+ * Streaming (update extents and pieces): output 0 honours the update
+ * extent requested downstream (vtkImageDataStreamer, vtkXMLImageDataWriter
+ * with SetNumberOfPieces, vtkXMLPImageDataWriter, ParaView's and pvbatch's
+ * piece requests: RequestInformation sets CAN_PRODUCE_SUB_EXTENT, so the
+ * executive turns piece p of n into an extent with vtkExtentTranslator,
+ * BLOCK_MODE unless the request gives another split). Only the voxels of
+ * that extent are computed: the GPU draws only the tiles and slice passes
+ * that meet it, the exact backend visits only its columns; both still count
+ * every crossing beneath the extent's slices, so the piece equals the same
+ * sub-box of the whole volume bit for bit, in every mode, fill rule and
+ * axis, with FuseAxes too. The output's extent is the piece's (origin and
+ * spacing are the whole grid's); GetComputedExtent() tells what was
+ * computed, and NumberOfOccupiedVoxels and SolidVolume count that extent.
+ * The input is always requested whole (piece 0 of 1): every piece needs the
+ * whole scene. A piece repeats the work an update does on the whole scene
+ * (triangulation, solid mode's closed-surface check, the GPU upload, every
+ * triangle's setup in each pass drawn, cut to the piece by the scissor
+ * test), plus its own voxels: docs/benchmark-streaming.md measures 8 pieces
+ * of 512^3 against the whole. Two outputs are whole by nature and make every
+ * request compute the whole extent: the packed slicemap (GeneratePackedSlicemap;
+ * its consumers, the render passes, read whole columns) and the adaptive grid
+ * (GridType Adaptive: output 0's ColumnNear/ColumnFar and output 2 describe
+ * every column); so does a tile sink (SetTileSink), which takes the whole
+ * grid. An empty update extent gives an empty output.
+ *
+ * Progress and interruption: a long update reports progress (ProgressEvent)
+ * after every GPU tile and slice pass, and after each of about 32 chunks of
+ * the exact backend's rows or triangles. An observer that sets AbortExecute
+ * stops it at the next one: the update then fails with an error naming the
+ * abort, leaves the outputs empty and restores the GL state.
+ *
  * Subclasses implement ComputeSlicemap().
  *
  * @sa vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkVoxelModeller
@@ -269,7 +300,8 @@ public:
   ///@{
   /**
    * Orientation of the last solid update's input, by connected component
-   * (triangles sharing an edge, points welded as for the open edges), counted
+   * (triangles sharing a point, as vtkPolyDataConnectivityFilter connects
+   * cells; points welded as for the open edges), counted
    * with FillRule NonZero only (parity ignores orientation, and its check
    * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed equally often in
    * each direction by the triangles using it (neighbours disagree on which
@@ -338,9 +370,16 @@ public:
   double GetStageSeconds(const char* name);
   ///@}
 
+  /**
+   * The voxels the last update computed (inclusive extent): the whole
+   * extent, or the update extent requested downstream (see the class
+   * description); empty (min > max) when that was empty or the update failed.
+   */
+  vtkGetVector6Macro(ComputedExtent, int);
+
   ///@{
   /**
-   * Triangles voxelized, and voxels set, by the last update.
+   * Triangles voxelized, and voxels set (in ComputedExtent), by the last update.
    */
   vtkGetMacro(NumberOfTriangles, vtkIdType);
   vtkGetMacro(NumberOfOccupiedVoxels, vtkIdType);
@@ -370,8 +409,11 @@ public:
    * filter on one axis) holds one tile's words at a time, within the sink's
    * MaximumTileWords, so that neither the dense volume nor the whole packed
    * slicemap is allocated; the others compute the packed slicemap, then hand
-   * it over as one tile. vtkSlicemapOpenVDBWriter sets this on the voxelizer
-   * it is connected to.
+   * it over as one tile. The whole grid is sent: while a sink is set, output
+   * 0 offers no sub-extents and an update extent is ignored. Progress and
+   * AbortExecute work as without a sink (ProgressEvent after each GPU tile
+   * pass; an abort fails the update before the next tile is sent).
+   * vtkSlicemapOpenVDBWriter sets this on the voxelizer it is connected to.
    */
   void SetTileSink(vtkSlicemapTileSink* sink);
   vtkSlicemapTileSink* GetTileSink() { return this->TileSink; }
@@ -385,15 +427,30 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /**
-   * Fill `planes` (grid.NumberOfPlaneWords() words, zeroed) with the packed
-   * slicemap of the triangles (3 point ids each) on `grid`, in Mode. Return
-   * false after reporting an error. Stage times go through AddStage().
+   * Fill `planes` (zeroed) with the packed slicemap of the triangles (3 point
+   * ids each) on `grid`, in Mode, for the voxels of `extent` (a block of the
+   * grid, see vtkSlicemapGrid::SubGrid()): `planes` has the layout of the
+   * block's whole columns, grid.SubGrid(columns) with
+   * grid.ColumnExtent(extent, columns); the slices of `extent` must be
+   * right, the others may hold anything (a backend computes what lies
+   * beneath a block's slices as it needs). Report progress through
+   * ReportProgress() and stop when it returns false (AbortExecute). Return
+   * false after reporting an error, or on abort. Stage times go through
+   * AddStage().
    */
   virtual bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes) = 0;
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) = 0;
+
+  /**
+   * A backend's progress, `done` in [0, 1] of its slicemap (one axis's; the
+   * base maps it into the update's progress and the axes of FuseAxes).
+   * False when AbortExecute is set: the backend stops and returns false.
+   */
+  bool ReportProgress(double done);
 
   /**
    * The packed slicemap of ComputeFusedSlicemap(), tile by tile into `sink`
@@ -420,10 +477,11 @@ protected:
     uint32_t* planes) = 0;
 
   /**
+   * The block `extent` of the slicemap (layout grid.SubGrid(extent)):
    * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
    */
   bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* planes);
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
 
   /**
    * The adaptive grid's geometry (voxel centers at their columns' depths)
@@ -433,19 +491,15 @@ protected:
     const std::vector<double>& farDepths, vtkDataArray* occupancy, vtkStructuredGrid* output);
 
   /**
-   * Count open and non-manifold edges (and warn when CheckClosed); `canonical`
-   * gets the point ids welded by coordinates, or stays empty when the ids
-   * alone close the surface.
+   * Count open and non-manifold edges (welding points by coordinates when the
+   * ids alone leave edges open; warn when CheckClosed); with FillRule NonZero
+   * also the components and their orientation, reversing (in place) the closed
+   * components that face inward and do not lie inside the others.
    */
-  void CheckClosedSurface(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    std::vector<vtkIdType>& canonical);
+  void CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles);
 
-  /**
-   * Count components and their orientation (FillRule NonZero) and reverse the
-   * closed components that face inward and do not lie inside the others (in place).
-   */
-  void CheckOrientation(vtkPoints* points, std::vector<vtkIdType>& triangles,
-    const std::vector<vtkIdType>& canonical);
+  /// Warn of inconsistent and reversed components (after CheckSurface).
+  void WarnOrientation();
 
   /**
    * Seconds excluded from "voxelize" (creating a GL context, for instance).
@@ -485,6 +539,9 @@ protected:
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;
   vtkSlicemapTileSink* TileSink = nullptr;
+  int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  double ProgressStart = 0.0; // the span of the update's progress that
+  double ProgressSpan = 1.0;  // ReportProgress() fills
 
 private:
   ///@{
@@ -494,22 +551,33 @@ private:
    */
   void ResetStatistics();
   bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
+  void CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles);
+  bool CanProduceSubExtent() const;
+  void RequestedExtent(
+    const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const;
+  bool ComputeBlock(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
   bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
-  bool ValidateGridSize(const vtkSlicemapGrid& grid);
+  bool ValidateGridSize(const vtkSlicemapGrid& block);
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
   bool ExtractTriangles(
     vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, uint32_t* words, std::vector<double>& nearDepths,
-    std::vector<double>& farDepths);
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
+    std::vector<double>& nearDepths, std::vector<double>& farDepths);
   void ComputeStatistics(const vtkSlicemapGrid& grid, const uint32_t* words,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths);
-  void FillOutputs(const vtkSlicemapGrid& grid, vtkUnsignedIntArray* planes,
+  void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkInformationVector* outputVector);
   bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, vtkInformationVector* outputVector);
-  void SetOutputGeometry(const vtkSlicemapGrid& grid, vtkInformationVector* outputVector);
+    const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  // The update's last stage time and progress; true.
+  bool FinishUpdate(double start);
+  void SetOutputGeometry(
+    const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  // After a failed computation: the error of an abort (AbortExecute).
+  void ReportAbort();
   ///@}
 
   ///@{

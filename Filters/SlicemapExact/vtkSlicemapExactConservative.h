@@ -6,8 +6,10 @@
  * [f_i, f_i+1] x [f_j, f_j+1] x [f_k, f_k+1], with f_k = Bounds[2a] + k * Spacing(a)
  * evaluated in double; decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3)
  * with exact predicates. Degenerate triangles are tested as the segment or
- * point they are. The only translation unit besides vtkSlicemapExactVoxelizer
- * that includes CGAL.
+ * point they are. With the filter on, a triangle that is not degenerate is
+ * first tested in double by vtkSlicemapTriangleBoxFilter, and by CGAL only
+ * where that test is uncertain: the same voxels, faster. One of the translation
+ * units that include CGAL.
  */
 #ifndef vtkSlicemapExactConservative_h
 #define vtkSlicemapExactConservative_h
@@ -17,17 +19,21 @@
 #include <cstdint> // for uint32_t
 #include <vector>  // for std::vector
 
-class vtkPoints;
 class vtkSlicemapGrid;
 
 namespace vtkSlicemapExactConservative
 {
 /**
- * OR the conservative voxels of the triangles (3 point ids each, checked by
- * the caller) into the word planes of `grid`.
+ * OR the conservative voxels of block `extent` of `grid` that triangles
+ * [first, last) (3 point ids each, checked by the caller, into `xyz`, the
+ * points' coordinates as 3 contiguous doubles each) touch into `planes`, the
+ * word planes of the block's whole columns (grid.SubGrid(columns),
+ * grid.ColumnExtent(extent, columns)), through the floating-point filter when
+ * `useFilter`.
  */
-void Compute(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-  const vtkSlicemapGrid& grid, uint32_t* planes);
+void Compute(const double* xyz, const std::vector<vtkIdType>& triangles, vtkIdType first,
+  vtkIdType last, const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes,
+  bool useFilter);
 }
 
 #endif

@@ -1,5 +1,6 @@
 #include "vtkSlicemapGPUVoxelizer.h"
 
+#include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -22,6 +23,7 @@
 #endif
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -41,9 +43,6 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
     "\n#define NONZERO " + (nonzero ? "1" : "0") + "\n";
 }
 
-const char* const ShaderFiles =
-  "glsl/vtkSlicemapVoxelizeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl";
-
 // The tiles of an nu x nv image whose targets take bytesPerPixel each, and
 // of at most maximumTileWords words (0: any).
 std::vector<Tile> OutputTiles(int nu, int nv, int tileSize, double bytesPerPixel,
@@ -57,30 +56,60 @@ std::vector<Tile> OutputTiles(int nu, int nv, int tileSize, double bytesPerPixel
   return Tiles(nu, nv, tileSize, 1.0, std::max(pixels, 1.0));
 }
 
-// A texture unit of the window's, held while the adaptive pass reads the
-// column ranges from it.
-struct ScopedTextureUnit
+// The part of `tile` inside the window `box` (u0, u1, v0, v1, ...), in the
+// tile's coordinates; Width 0 when they do not meet.
+Tile Overlap(const Tile& tile, const int box[6])
 {
-  // none (Unit -1) without a window
-  explicit ScopedTextureUnit(vtkOpenGLRenderWindow* window)
-    : Window(window)
-    , Unit(window ? window->GetTextureUnitManager()->Allocate() : -1)
+  const int x0 = std::max(tile.X, box[0]), x1 = std::min(tile.X + tile.Width - 1, box[1]);
+  const int y0 = std::max(tile.Y, box[2]), y1 = std::min(tile.Y + tile.Height - 1, box[3]);
+  if (x0 > x1 || y0 > y1)
   {
+    return Tile{};
   }
-  ~ScopedTextureUnit()
+  return { x0 - tile.X, y0 - tile.Y, x1 - x0 + 1, y1 - y0 + 1 };
+}
+
+// The tiles that meet the window `box`.
+std::vector<Tile> TilesMeeting(const std::vector<Tile>& tiles, const int box[6])
+{
+  std::vector<Tile> meeting;
+  std::copy_if(tiles.begin(), tiles.end(), std::back_inserter(meeting),
+    [box](const Tile& tile) { return Overlap(tile, box).Width > 0; });
+  return meeting;
+}
+
+// The passes holding slices first .. last, each with its targets up to
+// `last` only; slice shifts unchanged, so every bit is drawn as in the whole.
+std::vector<SlicePass> PassesMeeting(const std::vector<SlicePass>& passes, int first, int last)
+{
+  std::vector<SlicePass> meeting;
+  for (SlicePass pass : passes)
   {
-    if (this->Unit >= 0)
+    if (pass.FirstSlice <= last && pass.FirstSlice + pass.Slices > first)
     {
-      glBindTexture(GL_TEXTURE_2D, 0);
-      this->Window->GetTextureUnitManager()->Free(this->Unit);
-      this->Window->GetState()->vtkglActiveTexture(GL_TEXTURE0);
+      pass.Targets = std::min(pass.Targets, (last - pass.FirstSlice) / SlicesPerTarget + 1);
+      meeting.push_back(pass);
     }
   }
-  ScopedTextureUnit(const ScopedTextureUnit&) = delete;
-  ScopedTextureUnit& operator=(const ScopedTextureUnit&) = delete;
-  vtkOpenGLRenderWindow* Window;
-  int Unit;
-};
+  return meeting;
+}
+
+// A window inside an nu x nv image of ns-slice columns.
+bool ValidWindow(const int box[6], int nu, int nv, int ns)
+{
+  const int sizes[3] = { nu, nv, ns };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (box[2 * a] < 0 || box[2 * a] > box[2 * a + 1] || box[2 * a + 1] >= sizes[a])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+const char* const ShaderFiles =
+  "glsl/vtkSlicemapVoxelizeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl";
 }
 
 struct vtkSlicemapGPUVoxelizer::Internals
@@ -243,14 +272,16 @@ struct vtkSlicemapGPUVoxelizer::Internals
     glFinish();
   }
 
-  // One pass of slices over one tile into the slicemap targets.
+  // One pass of slices over one tile into the slicemap targets, drawn in its
+  // `part` only (tile coordinates).
   bool DrawPass(RenderTarget& target, vtkShaderProgram* program, const Tile& tile,
-    const SlicePass& pass, vtkIdType numTriangles, std::string& error)
+    const Tile& part, const SlicePass& pass, vtkIdType numTriangles, std::string& error)
   {
     if (!target.Attach(this->Textures, pass.Targets, error))
     {
       return false;
     }
+    target.Restrict(part.X, part.Y, part.Width, part.Height);
     target.Clear();
     program->SetUniformf("sliceShift", static_cast<float>(pass.FirstSlice));
     program->SetUniformi("passSlices", pass.Slices);
@@ -258,16 +289,17 @@ struct vtkSlicemapGPUVoxelizer::Internals
     return true;
   }
 
-  // Read each target of the pass back and scatter its 4 channels (32 slices
-  // each) into word planes of rows of `nu` words, where `destination` lies.
-  void ReadPass(RenderTarget& target, const Tile& tile, const Tile& destination,
-    const SlicePass& pass, vtkIdType nu, vtkIdType planeSize, vtkIdType wordsPerColumn,
+  // Read the `part` of the tile (tile coordinates) of each target of the pass
+  // back and scatter its 4 channels (32 slices each) into word planes of rows
+  // of `rowLength` words, where the tile lies at `destination`.
+  void ReadPass(RenderTarget& target, const Tile& part, const Tile& destination,
+    const SlicePass& pass, vtkIdType rowLength, vtkIdType planeSize, vtkIdType wordsPerColumn,
     uint32_t* planes)
   {
-    this->Readback.resize(static_cast<size_t>(tile.Width) * tile.Height * 4);
+    this->Readback.resize(static_cast<size_t>(part.Width) * part.Height * 4);
     for (int t = 0; t < pass.Targets; ++t)
     {
-      target.Read(t, tile.Width, tile.Height, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+      target.Read(t, part.X, part.Y, part.Width, part.Height, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
         this->Readback.data());
       for (int c = 0; c < 4; ++c)
       {
@@ -278,11 +310,12 @@ struct vtkSlicemapGPUVoxelizer::Internals
         }
         uint32_t* plane = planes + word * planeSize;
         const uint32_t* src = this->Readback.data() + c;
-        for (int y = 0; y < tile.Height; ++y)
+        for (int y = 0; y < part.Height; ++y)
         {
-          uint32_t* dst = plane + static_cast<vtkIdType>(destination.Y + y) * nu + destination.X;
-          const uint32_t* row = src + static_cast<size_t>(y) * tile.Width * 4;
-          for (int x = 0; x < tile.Width; ++x)
+          uint32_t* dst = plane +
+            static_cast<vtkIdType>(destination.Y + part.Y + y) * rowLength + destination.X + part.X;
+          const uint32_t* row = src + static_cast<size_t>(y) * part.Width * 4;
+          for (int x = 0; x < part.Width; ++x)
           {
             dst[x] = row[4 * x];
           }
@@ -310,7 +343,7 @@ struct vtkSlicemapGPUVoxelizer::Internals
   void ReadRanges(RenderTarget& target, const Tile& tile, int nu, float* ranges)
   {
     this->RangeReadback.resize(static_cast<size_t>(tile.Width) * tile.Height * 2);
-    target.Read(0, tile.Width, tile.Height, GL_RG, GL_FLOAT, this->RangeReadback.data());
+    target.Read(0, 0, 0, tile.Width, tile.Height, GL_RG, GL_FLOAT, this->RangeReadback.data());
     for (int y = 0; y < tile.Height; ++y)
     {
       float* dst = ranges + 2 * (static_cast<vtkIdType>(tile.Y + y) * nu + tile.X);
@@ -449,13 +482,16 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   return true;
 }
 
-// Where the words of a finished tile go: into the planes of the whole image,
-// or, with a sink, into a buffer of the tile alone that the sink then takes
-// (so that only one tile's words exist at a time).
+// Where the words of a finished tile go: into the planes of the window's
+// columns (the whole image without one), or, with a sink, into a buffer of the
+// tile alone that the sink then takes (so that only one tile's words exist at
+// a time; a sink gets the whole image, tiles never cut by a window).
 struct vtkSlicemapGPUVoxelizer::TileOutput
 {
   uint32_t* Planes = nullptr;
-  vtkIdType RowLength = 0; // of the planes written
+  const int* Window = nullptr; // u0, u1, v0, v1, s0, s1 of Voxelize(), or none
+  int Box[6] = { 0, -1, 0, -1, 0, -1 }; // the columns and slices computed
+  vtkIdType RowLength = 0;              // of the planes written
   vtkIdType PlaneSize = 0;
   vtkIdType WordsPerColumn = 0;
   int Slices = 0;
@@ -464,27 +500,28 @@ struct vtkSlicemapGPUVoxelizer::TileOutput
 
   vtkIdType TileWordLimit() const { return this->Sink ? this->Sink->MaximumTileWords : 0; }
 
-  // The image's sizes; whole planes start zeroed.
-  void Start(int nu, int nv, int ns)
+  // The columns' slice count and the box computed; the planes start zeroed.
+  void Start(int ns, const int box[6])
   {
+    std::copy(box, box + 6, this->Box);
     this->WordsPerColumn = (ns + 31) / 32;
     this->Slices = ns;
-    this->RowLength = nu;
-    this->PlaneSize = static_cast<vtkIdType>(nu) * nv;
+    this->RowLength = box[1] - box[0] + 1;
+    this->PlaneSize = this->RowLength * (box[3] - box[2] + 1);
     if (this->Planes)
     {
       std::fill(this->Planes, this->Planes + this->WordsPerColumn * this->PlaneSize, 0u);
     }
   }
 
-  // The tile as the readers address it (at its place in the image, or at the
-  // origin of a zeroed buffer of its own) and the planes to write.
+  // Where the tile's origin lies in the planes to write (at its place in the
+  // box's columns, or at the origin of a zeroed buffer of its own).
   Tile Begin(const Tile& tile, uint32_t*& planes)
   {
     if (!this->Sink)
     {
       planes = this->Planes;
-      return tile;
+      return Tile{ tile.X - this->Box[0], tile.Y - this->Box[2], tile.Width, tile.Height };
     }
     this->RowLength = tile.Width;
     this->PlaneSize = static_cast<vtkIdType>(tile.Width) * tile.Height;
@@ -516,10 +553,11 @@ struct vtkSlicemapGPUVoxelizer::TileOutput
 
 bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  uint32_t* planes)
+  uint32_t* planes, const int window[6])
 {
   TileOutput output;
   output.Planes = planes;
+  output.Window = window;
   return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
 }
 
@@ -535,6 +573,12 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeTiles(const float* points, vtkIdType numPo
   TileOutput output;
   output.Sink = sink;
   return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
+}
+
+bool vtkSlicemapGPUVoxelizer::Progress(double done)
+{
+  this->InvokeEvent(vtkCommand::ProgressEvent, &done);
+  return !this->AbortExecute;
 }
 
 bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType numPoints,
@@ -560,6 +604,7 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
 bool vtkSlicemapGPUVoxelizer::StartWork()
 {
   this->ContextSeconds = this->UploadSeconds = this->RenderSeconds = this->ReadbackSeconds = 0;
+  this->AbortExecute = 0;
   if (!this->Internal->Window)
   {
     this->Internal->Forget();
@@ -647,12 +692,10 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
-  if (nu <= 0 || nv <= 0 || ns <= 0)
+  if (!this->StartOutput(nu, nv, ns, output))
   {
-    vtkErrorMacro("Grid sizes must be positive, got " << nu << " x " << nv << " x " << ns << ".");
     return false;
   }
-  output.Start(nu, nv, ns);
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
@@ -668,23 +711,28 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, output);
   }
   this->SetModeUniforms(program, mode, nu, nv, ns);
-  const std::vector<SlicePass> passes = SlicePasses(ns, targetsPerPass);
+  const std::vector<SlicePass> allPasses = SlicePasses(ns, targetsPerPass);
   // Keep the render targets within MaxTargetBytes (and a sink's tiles within
   // its words): smaller tiles, more of them.
-  const std::vector<Tile> tiles = OutputTiles(
-    nu, nv, tileSize, 16.0 * passes[0].Targets, output.WordsPerColumn, output.TileWordLimit());
-  in.EnsureTextures(tiles[0].Width, tiles[0].Height, passes[0].Targets);
+  const std::vector<Tile> allTiles = OutputTiles(
+    nu, nv, tileSize, 16.0 * allPasses[0].Targets, output.WordsPerColumn, output.TileWordLimit());
+  in.EnsureTextures(allTiles[0].Width, allTiles[0].Height, allPasses[0].Targets);
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
+    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
   {
     return false;
   }
   RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
+  const int* box = output.Box;
+  const std::vector<Tile> tiles = TilesMeeting(allTiles, box); // drawn as in the whole
+  const std::vector<SlicePass> passes = PassesMeeting(allPasses, box[4], box[5]);
+  const double steps = static_cast<double>(tiles.size() * passes.size());
   std::string error;
   bool ok = true;
   for (size_t i = 0; i < tiles.size() && ok; ++i)
   {
+    const Tile part = Overlap(tiles[i], box); // the window's part of the tile
     if (adaptive)
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
@@ -694,20 +742,21 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     for (size_t p = 0; p < passes.size() && ok; ++p)
     {
       const double r0 = vtkTimerLog::GetUniversalTime();
-      ok = in.DrawPass(target, program, tiles[i], passes[p], numTriangles, error);
+      ok = in.DrawPass(target, program, tiles[i], part, passes[p], numTriangles, error);
       const double r1 = vtkTimerLog::GetUniversalTime();
       this->RenderSeconds += r1 - r0;
       if (ok)
       {
-        in.ReadPass(target, tiles[i], destination, passes[p], output.RowLength, output.PlaneSize,
+        in.ReadPass(target, part, destination, passes[p], output.RowLength, output.PlaneSize,
           output.WordsPerColumn, planes);
         this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
-        ok = RenderTarget::CheckError("voxelizing", error);
+        ok = RenderTarget::CheckError("voxelizing", error) &&
+          this->Progress((i * passes.size() + p + 1) / steps);
       }
     }
     ok = ok && output.Finish(tiles[i], error);
   }
-  if (!ok)
+  if (!ok && !this->AbortExecute)
   {
     vtkErrorMacro("Could not voxelize: " << error << ".");
   }
@@ -724,6 +773,21 @@ double vtkSlicemapGPUVoxelizer::GetTileBytes(int nu, int nv, int ns, vtkIdType m
       .front();
   // the tile's words, its targets (16 bytes a pixel each) and one target's readback
   return static_cast<double>(tile.Width) * tile.Height * (4.0 * wordsPerColumn + 16.0 * targets + 16.0);
+}
+
+bool vtkSlicemapGPUVoxelizer::StartOutput(int nu, int nv, int ns, TileOutput& output)
+{
+  const int whole[6] = { 0, nu - 1, 0, nv - 1, 0, ns - 1 };
+  const int* box = output.Window ? output.Window : whole;
+  if (nu > 0 && nv > 0 && ns > 0 && ValidWindow(box, nu, nv, ns))
+  {
+    output.Start(ns, box);
+    return true;
+  }
+  vtkErrorMacro("Grid sizes must be positive and the window inside the grid, got "
+    << nu << " x " << nv << " x " << ns << ", window (" << box[0] << ".." << box[1] << ", "
+    << box[2] << ".." << box[3] << ", " << box[4] << ".." << box[5] << ").");
+  return false;
 }
 
 bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
@@ -751,22 +815,27 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
   program->SetUniformi("solid", 1);
   program->SetUniformf("sliceShift", 0.0f);
   program->SetUniformi("passSlices", ns);
-  const std::vector<Tile> tiles =
+  const std::vector<Tile> allTiles =
     OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.TileWordLimit());
   ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
   if (ranges &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, tiles[0].Width, tiles[0].Height, ns))
+    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
   {
     return false;
   }
+  // the window's columns: whole columns (every crossing counts), its tiles only
+  const int* box = output.Box;
+  const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
   std::string error;
-  bool ok = target.AttachNone(tiles[0].Width, tiles[0].Height, error);
+  bool ok = target.AttachNone(allTiles[0].Width, allTiles[0].Height, error);
   for (size_t i = 0; i < tiles.size() && ok; ++i)
   {
     if (ranges)
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
     }
+    const Tile part = Overlap(tiles[i], box);
+    target.Restrict(part.X, part.Y, part.Width, part.Height);
     const double r0 = vtkTimerLog::GetUniversalTime();
     // room for a few crossings a column; a draw that overflows is redrawn
     vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
@@ -793,9 +862,10 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     ok = ok && output.Finish(tiles[i], error);
     this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
     ok = ok && RenderTarget::CheckError("summing signed crossings", error);
+    ok = ok && this->Progress((i + 1.0) / tiles.size());
   }
   in.Crossings.Unbind();
-  if (!ok)
+  if (!ok && !this->AbortExecute)
   {
     vtkErrorMacro("Could not voxelize with the nonzero rule: "
       << (error.empty() ? "the crossing buffer could not be read" : error) << ".");
@@ -826,6 +896,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderWindow: " << this->Internal->Window.Get() << "\n";
   os << indent << "TileSizeLimit: " << this->TileSizeLimit << "\n";
   os << indent << "FillRule: " << (this->FillRule == NONZERO ? "NonZero" : "Parity") << "\n";
+  os << indent << "AbortExecute: " << this->AbortExecute << "\n";
   os << indent << "MaximumTileSize: " << this->MaximumTileSize << "\n";
   os << indent << "ContextSeconds: " << this->ContextSeconds << "\n";
   os << indent << "UploadSeconds: " << this->UploadSeconds << "\n";
@@ -842,5 +913,18 @@ const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
 const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
 {
   static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, false));
+  return source.c_str();
+}
+
+const char* vtkSlicemapGPUVoxelizer::GetRangesFragmentShaderSource()
+{
+  static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, true));
+  return source.c_str();
+}
+
+const char* vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
+{
+  static const std::string source =
+    ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, true, false) + "#define FAR_NEGATED 1\n");
   return source.c_str();
 }

@@ -98,10 +98,35 @@ public:
    * Voxelize. `points` holds numPoints xyz float triples in column space,
    * `triangles` 3 indices a triangle. `planes` must hold
    * ceil(ns / 32) * nu * nv words; it is overwritten. Returns false (with an
-   * error) when the context is unusable or GL fails.
+   * error) when the context is unusable or GL fails, and false without one
+   * when aborted (see AbortExecute).
+   *
+   * A `window` (u0, u1, v0, v1, s0, s1, inclusive, within the image) computes
+   * only columns u0..u1 x v0..v1 and slices s0..s1: `planes` then holds
+   * ceil(ns / 32) * (u1 - u0 + 1) * (v1 - v0 + 1) words, the word planes of
+   * the window's whole columns, right in slices s0..s1 (others may be set).
+   * Only the tiles and slice passes that meet the window are drawn, each
+   * exactly as without a window (same tile origins, same slice shifts, the
+   * rest of the tile cut by the scissor test), so the window's bits equal
+   * those of the whole image; solid mode flips a pass's slices for every
+   * crossing beneath it, so the slices below s0 still count.
    */
   bool Voxelize(const float* points, vtkIdType numPoints, const unsigned int* triangles,
-    vtkIdType numTriangles, int nu, int nv, int ns, int mode, uint32_t* planes);
+    vtkIdType numTriangles, int nu, int nv, int ns, int mode, uint32_t* planes,
+    const int window[6] = nullptr);
+
+  ///@{
+  /**
+   * Progress and interruption: Voxelize() invokes vtkCommand::ProgressEvent
+   * (call data: a double, the fraction of its tiles and passes done) after
+   * each tile's pass. An observer may set AbortExecute: Voxelize() then stops
+   * after that pass and returns false, with the GL state restored. Reset
+   * when Voxelize() starts.
+   */
+  vtkSetMacro(AbortExecute, vtkTypeBool);
+  vtkGetMacro(AbortExecute, vtkTypeBool);
+  vtkBooleanMacro(AbortExecute, vtkTypeBool);
+  ///@}
 
 #ifndef __VTK_WRAP__
   /**
@@ -110,7 +135,9 @@ public:
    * layout; its MaximumTileWords bounds the tiles), so that only one tile's
    * words are held; columns no tile covers are empty (no triangles: no tiles).
    * Columns are drawn exactly as Voxelize() draws them when its tiles are the
-   * same (always, for tiles within the sink's limit).
+   * same (always, for tiles within the sink's limit). The whole image, no
+   * window; ProgressEvent and AbortExecute as in Voxelize() (an abort sends
+   * no further tile).
    */
   bool VoxelizeTiles(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, vtkSlicemapTileSink* sink);
@@ -187,6 +214,18 @@ public:
   static const char* GetFragmentShaderSource();
   ///@}
 
+  ///@{
+  /**
+   * The fragment shaders of the adaptive grid for callers that keep it on
+   * the GPU (the render passes): the depth range pass (writes (depth,
+   * -depth) to output 0, to be blended with GL_MIN into each column's
+   * (near, -far)), and the adaptive voxelization that reads that target as
+   * it is (`columnRanges`, a sampler2D of (near, -far); `totalSlices`).
+   */
+  static const char* GetRangesFragmentShaderSource();
+  static const char* GetFittedFragmentShaderSource();
+  ///@}
+
 #ifndef __VTK_WRAP__
   /**
    * The lock held by all Slicemap GL work in this process (recursive). Hold it
@@ -206,6 +245,7 @@ protected:
   int MaximumTileSize = 0;
   int TileSizeLimit = 0;
   int FillRule = PARITY;
+  vtkTypeBool AbortExecute = 0;
 
 private:
   vtkSlicemapGPUVoxelizer(const vtkSlicemapGPUVoxelizer&) = delete;
@@ -224,6 +264,11 @@ private:
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
     TileOutput& output);
+  // Positive sizes and a window (output.Window, or the whole image) inside
+  // them, then output.Start(); false (with an error) if not.
+  bool StartOutput(int nu, int nv, int ns, TileOutput& output);
+  // Invoke ProgressEvent with `done`; false when an observer aborted.
+  bool Progress(double done);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
   // Context current with OpenGL 4.3 (nonzero); false (with an error) if not.
   bool CheckWindingSupport();

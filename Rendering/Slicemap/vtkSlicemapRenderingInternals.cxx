@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
@@ -11,6 +12,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderPass.h"
 #include "vtkShaderProgram.h"
+#include "vtkTextureUnitManager.h"
 #include "vtkSlicemapBakeVS.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #if __has_include("vtk_glad.h")
@@ -20,15 +22,12 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
 namespace vtkSlicemapRendering
 {
-namespace
-{
-// Triangles of one polydata (polygons fanned, strips split) appended to
-// 'indices' (offset by 'base').
 void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices)
 {
   vtkIdType n = 0;
@@ -54,8 +53,6 @@ void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>&
       indices.push_back(static_cast<unsigned int>(base + ids[even ? k + 2 : k + 1]));
     }
   }
-}
-
 }
 
 std::string ShaderSource(const char* glsl, const std::string& defines)
@@ -120,9 +117,9 @@ namespace
 // input time, group, matrix) and the groups' opacities.
 std::vector<double> UploadSignature(const std::vector<vtkActor*>& actors,
   const std::vector<vtkPolyData*>& inputs, const std::vector<int>& groupOf,
-  const std::vector<double>& groupOpacity)
+  const std::vector<double>& groupOpacity, double lineWidth)
 {
-  std::vector<double> signature;
+  std::vector<double> signature(1, lineWidth);
   for (size_t a = 0; a < actors.size(); ++a)
   {
     if (!inputs[a])
@@ -160,21 +157,25 @@ void AppendWorldPoints(vtkPolyData* pd, vtkMatrix4x4* m, std::vector<double>& wo
 }
 
 void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
-  const std::vector<double>& groupOpacity)
+  const std::vector<double>& groupOpacity, double lineWidth)
 {
   std::vector<vtkPolyData*> inputs;
   for (vtkActor* actor : actors)
   {
     inputs.push_back(CasterInput(actor));
   }
-  std::vector<double> signature = UploadSignature(actors, inputs, groupOf, groupOpacity);
+  std::vector<double> signature =
+    UploadSignature(actors, inputs, groupOf, groupOpacity, lineWidth);
   if (signature == this->Signature && this->VAO)
   {
     return;
   }
   this->Signature = signature;
+  this->LineWidth = lineWidth;
+  this->LinePoints.clear();
+  this->LineStarts.assign(1, 0);
   std::vector<double> world;
-  std::vector<std::vector<unsigned int>> indices(groupOpacity.size());
+  std::vector<std::vector<unsigned int>> indices(groupOpacity.size()), ribbons(indices);
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (size_t a = 0; a < actors.size(); ++a)
@@ -184,14 +185,155 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
       const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
       AppendWorldPoints(inputs[a], actors[a]->GetMatrix(), world, bounds);
       AppendTriangles(inputs[a], base, indices[groupOf[a]]);
+      this->AppendRibbons(inputs[a], base, world, ribbons[groupOf[a]]);
     }
   }
-  std::copy(bounds, bounds + 6, this->Bounds);
+  // the ribbons' vertices after the meshes' points, placed by FaceRibbons
+  this->FirstRibbonVertex = static_cast<vtkIdType>(world.size() / 3);
+  for (size_t g = 0; g < ribbons.size(); ++g)
+  {
+    for (unsigned int i : ribbons[g])
+    {
+      indices[g].push_back(static_cast<unsigned int>(this->FirstRibbonVertex + i));
+    }
+  }
+  world.resize(world.size() + 2 * this->LinePoints.size());
+  const double pad = this->LinePoints.empty() ? 0.0 : 0.5 * lineWidth; // the ribbons' reach
+  for (int k = 0; k < 6; ++k)
+  {
+    this->Bounds[k] = bounds[k] + (k % 2 ? pad : -pad);
+  }
   for (int k = 0; k < 3; ++k)
   {
     this->Center[k] = world.empty() ? 0.0 : 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
   }
-  this->Upload(world, this->SortByGroup(indices, groupOpacity));
+  const std::vector<unsigned int> sorted = this->SortByGroup(indices, groupOpacity);
+  this->Upload(world, sorted);
+  if (this->WithNormals)
+  {
+    this->UploadNormals(world, sorted);
+  }
+}
+
+void GeometryBuffer::UploadNormals(
+  const std::vector<double>& world, const std::vector<unsigned int>& indices)
+{
+  std::vector<double> sum(world.size(), 0.0);
+  for (size_t t = 0; t + 2 < indices.size(); t += 3)
+  {
+    const double* a = &world[3 * indices[t]];
+    const double* b = &world[3 * indices[t + 1]];
+    const double* c = &world[3 * indices[t + 2]];
+    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double n[3]; // twice the triangle's area along its normal
+    vtkMath::Cross(ab, ac, n);
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[3 * indices[t + v] + k] += n[k];
+      }
+    }
+  }
+  std::vector<float> normals(sum.size());
+  for (size_t i = 0; i + 2 < sum.size(); i += 3)
+  {
+    vtkMath::Normalize(&sum[i]);
+    std::copy(&sum[i], &sum[i] + 3, normals.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  if (!this->NBO)
+  {
+    glGenBuffers(1, &this->NBO);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, this->NBO);
+  glBufferData(GL_ARRAY_BUFFER, normals.size() * sizeof(float), normals.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void GeometryBuffer::AppendRibbons(vtkPolyData* pd, vtkIdType base,
+  const std::vector<double>& world, std::vector<unsigned int>& indices)
+{
+  vtkCellArray* lines = pd->GetLines();
+  if (!(this->LineWidth > 0) || lines->GetNumberOfCells() == 0)
+  {
+    return;
+  }
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+  {
+    if (n < 2)
+    {
+      continue;
+    }
+    // vertex 2i: point i - width / 2 * s, 2i + 1: point i + width / 2 * s
+    const auto first = static_cast<unsigned int>(2 * (this->LinePoints.size() / 3));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const double* p = &world[3 * (base + ids[k])];
+      this->LinePoints.insert(this->LinePoints.end(), p, p + 3);
+    }
+    for (unsigned int k = 0; k + 1 < static_cast<unsigned int>(n); ++k)
+    {
+      const unsigned int l0 = first + 2 * k, r0 = l0 + 1, l1 = l0 + 2, r1 = l0 + 3;
+      indices.insert(indices.end(), { l0, r0, l1, r0, r1, l1 });
+    }
+    this->LineStarts.push_back(static_cast<vtkIdType>(this->LinePoints.size() / 3));
+  }
+}
+
+namespace
+{
+// Unit normal of the plane through the tangent t and the direction to the
+// light l; a tangent along l (the ribbon seen end on) takes any normal of t.
+void RibbonSide(const double t[3], const double l[3], double side[3])
+{
+  vtkMath::Cross(t, l, side);
+  if (vtkMath::Normalize(side) > 1e-12 * vtkMath::Norm(t) * vtkMath::Norm(l))
+  {
+    return;
+  }
+  const double axis[3] = { std::abs(t[0]) < 0.5 * vtkMath::Norm(t) ? 1.0 : 0.0,
+    std::abs(t[0]) < 0.5 * vtkMath::Norm(t) ? 0.0 : 1.0, 0.0 };
+  vtkMath::Cross(t, axis, side);
+  vtkMath::Normalize(side);
+}
+}
+
+void GeometryBuffer::FaceRibbons(const double eye[3], const double direction[3], bool positional)
+{
+  if (this->LinePoints.empty() || !this->VAO)
+  {
+    return;
+  }
+  const double h = 0.5 * this->LineWidth;
+  const double* p = this->LinePoints.data();
+  std::vector<float> vertices(2 * this->LinePoints.size());
+  for (size_t line = 0; line + 1 < this->LineStarts.size(); ++line)
+  {
+    const vtkIdType first = this->LineStarts[line], last = this->LineStarts[line + 1] - 1;
+    for (vtkIdType i = first; i <= last; ++i)
+    {
+      const double* next = p + 3 * std::min(i + 1, last);
+      const double* prev = p + 3 * std::max(i - 1, first);
+      const double* x = p + 3 * i;
+      const double t[3] = { next[0] - prev[0], next[1] - prev[1], next[2] - prev[2] };
+      const double l[3] = { positional ? eye[0] - x[0] : -direction[0],
+        positional ? eye[1] - x[1] : -direction[1], positional ? eye[2] - x[2] : -direction[2] };
+      double s[3];
+      RibbonSide(t, l, s);
+      for (int k = 0; k < 3; ++k)
+      {
+        vertices[6 * i + k] = static_cast<float>(x[k] - h * s[k] - this->Center[k]);
+        vertices[6 * i + 3 + k] = static_cast<float>(x[k] + h * s[k] - this->Center[k]);
+      }
+    }
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
+  glBufferSubData(GL_ARRAY_BUFFER, this->FirstRibbonVertex * 3 * sizeof(float),
+    vertices.size() * sizeof(float), vertices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 std::vector<unsigned int> GeometryBuffer::SortByGroup(
@@ -248,16 +390,23 @@ void GeometryBuffer::Release()
     glDeleteVertexArrays(1, &this->VAO);
     glDeleteFramebuffers(1, &this->FBO);
   }
+  if (this->NBO)
+  {
+    glDeleteBuffers(1, &this->NBO);
+  }
   this->Forget();
 }
 
 void GeometryBuffer::Forget()
 {
-  this->VAO = this->VBO = this->IBO = this->FBO = 0;
+  this->VAO = this->VBO = this->IBO = this->FBO = this->NBO = 0;
   this->AttributeBound = false;
   this->Signature.clear();
   this->Groups.clear();
   this->NumberOfTriangles = 0;
+  this->LinePoints.clear();
+  this->LineStarts.clear();
+  this->FirstRibbonVertex = 0;
 }
 
 unsigned int CreateSlicemapTexture(int width, int height, int slices)
@@ -334,9 +483,66 @@ std::string CheckBakeLimits(const TargetLimits& limits, int width, int height, i
 }
 }
 
+ScopedTextureUnit::ScopedTextureUnit(vtkOpenGLRenderWindow* window)
+  : Window(window)
+  , Unit(window ? window->GetTextureUnitManager()->Allocate() : -1)
+{
+}
+
+ScopedTextureUnit::~ScopedTextureUnit()
+{
+  if (this->Unit >= 0)
+  {
+    glBindTexture(GL_TEXTURE_2D, 0);
+    this->Window->GetTextureUnitManager()->Free(this->Unit);
+    this->Window->GetState()->vtkglActiveTexture(GL_TEXTURE0);
+  }
+}
+
+unsigned int CreateRangeTexture(int width, int height)
+{
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, width, height, 0, GL_RG, GL_FLOAT, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
+bool BakeRanges(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry,
+  const double worldToColumn[16], int width, int height, unsigned int ranges, std::string& error)
+{
+  static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
+  vtkShaderProgram* program = ReadyProgram(win, vertex,
+    vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
+    vtkSlicemapGPUVoxelizer::GetRangesFragmentShaderSource(),
+    "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl (RANGES)",
+    error);
+  if (!program || !geometry.VAO)
+  {
+    error = program ? "no geometry to bake" : error;
+    return false;
+  }
+  RenderTarget target(win, geometry.FBO, Combine::Min);
+  BindPositions(geometry, program);
+  const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
+  program->SetUniform2f("tileSize", tileSize);
+  SetWorldToColumn(program, geometry, worldToColumn);
+  if (!target.Attach(&ranges, 1, error))
+  {
+    return false;
+  }
+  const float none[4] = { 3.0e38f, 3.0e38f, 0.0f, 0.0f };
+  target.Clear(none);
+  target.DrawTriangles(width, height, 0, geometry.NumberOfTriangles * 3);
+  return RenderTarget::CheckError("computing the columns' depth ranges", error);
+}
+
 bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
-  std::string& error)
+  std::string& error, unsigned int ranges)
 {
   const TargetLimits limits = QueryTargetLimits();
   error = CheckBakeLimits(limits, width, height, slices);
@@ -352,13 +558,27 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
   vtkShaderProgram* bake = ReadyProgram(win, vertex,
     vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
-    vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
+    ranges ? vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
+           : vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
     "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl", error);
   if (!bake)
   {
     return false;
   }
   RenderTarget target(win, geometry.FBO, solid ? Combine::Xor : Combine::Or);
+  ScopedTextureUnit rangeUnit(ranges ? win : nullptr); // the fitted grid's columns
+  if (ranges)
+  {
+    if (rangeUnit.Unit < 0)
+    {
+      error = "no texture unit is free for the columns' depth ranges";
+      return false;
+    }
+    win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
+    glBindTexture(GL_TEXTURE_2D, ranges);
+    bake->SetUniformi("columnRanges", rangeUnit.Unit);
+    bake->SetUniformf("totalSlices", static_cast<float>(slices));
+  }
   BindPositions(geometry, bake);
   const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
   bake->SetUniform2f("tileSize", tileSize);

@@ -4,10 +4,12 @@ set(slicemap_python_files
   slicemap/__main__.py
   slicemap/arrays.py
   slicemap/cli.py
+  slicemap/forest.py
   slicemap/formats.py
   slicemap/meshcheck.py
   slicemap/picture.py
   slicemap/pipeline.py
+  slicemap/pyvista.py
   slicemap/scenes.py
   slicemap/simple.py
   slicemap/effects.py)

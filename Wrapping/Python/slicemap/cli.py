@@ -1,7 +1,13 @@
-"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]`` and
-``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
+"""Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]``,
+``python3 -m slicemap voxelize INPUT... --output-dir DIR [--format EXT] [options]``
+and ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
-OUTPUT is .vti, .vdb, .npy or .raw (see slicemap.formats); .vts for --grid adaptive.
+INPUT is a mesh (see slicemap.scenes.read_mesh); OUTPUT is .vti, .vdb, .npy,
+.raw, .nii, .nii.gz, .mha or .mhd (see slicemap.formats); .vts for --grid
+adaptive. With --output-dir every INPUT is voxelized in the one process (one
+voxelizer, one GL context) into DIR/NAME.EXT, NAME the input's name without
+its extension; each prints its --stats line; a file that fails is reported
+(stderr, naming it) and skipped, and the exit status is then 1.
 
 Without --mode a closed mesh (and the built-in default scene, voxelized when
 there is no INPUT) gives a solid, an open one a conservative surface; a solid
@@ -14,16 +20,24 @@ input cannot be read or voxelized, an output cannot be written, no GL
 context, an open mesh given to ``volume``); 2 a usage error, found from the
 arguments alone before any file is read (an unknown option or value, an
 output extension the mode cannot write, a bad --padding, --bounds or
---picture).
+--picture); 130 interrupted (Ctrl-C, SIGINT): the voxelizer stops at its
+next tile or pass (AbortExecute) and no output file is left (outputs are
+written through temporaries renamed only once complete).
 """
 import argparse
 import json
 import os
 import re
+import signal
 import sys
 import time
 
-from .pipeline import AXES, FILLS, GRIDS, MODES, check_bounds, update
+from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, backend_of, check_bounds,
+                       choose_backend, configure_voxelizer, create_voxelizer, gl_renderer,
+                       update)
+
+MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
+VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
 
 MAX_DIM = 1 << 20
 DEFAULT_LONGEST = 256
@@ -38,6 +52,39 @@ class UsageError(ValueError):
 
 class Failure(RuntimeError):
     """The work the command line asked for failed (exit status 1)."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) stopped the work (exit status 130)."""
+
+
+class _AbortOnInterrupt:
+    """While an algorithm updates, SIGINT sets its AbortExecute (Python runs
+    the handler at the algorithm's next ProgressEvent observer, between tiles)
+    instead of raising inside VTK's observer, which would exit at once and
+    leave the reserved temporaries behind; Interrupted is raised on leaving."""
+
+    def __init__(self, algorithm):
+        self.algorithm = algorithm
+        self.interrupted = False
+        self.previous = None
+        self.tag = None
+
+    def _handle(self, signum, frame):
+        self.interrupted = True
+        self.algorithm.AbortExecuteOn()
+
+    def __enter__(self):
+        self.previous = signal.signal(signal.SIGINT, self._handle)
+        # Python code at each ProgressEvent, where the handler gets its turn
+        self.tag = self.algorithm.AddObserver("ProgressEvent", lambda caller, event: None)
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        self.algorithm.RemoveObserver(self.tag)
+        signal.signal(signal.SIGINT, self.previous)
+        if self.interrupted:
+            raise Interrupted()
 
 
 def _positive_dim(text):
@@ -67,15 +114,24 @@ def build_parser():
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    vox = sub.add_parser("voxelize", help="voxelize a mesh into a volume file (.vti, .vdb, "
-                                          ".npy, .raw; .vts for --grid adaptive)")
-    vox.add_argument("input", nargs="?", metavar="INPUT",
-                     help=".stl, .obj, .ply, .vtp or .off; omitted: the built-in default scene")
-    vox.add_argument("-o", "--output", required=True, metavar="OUTPUT",
+    vox = sub.add_parser("voxelize", help="voxelize meshes into volume files (.vti, .vdb, "
+                                          ".npy, .raw, .nii, .nii.gz, .mha, .mhd; .vts for "
+                                          "--grid adaptive)")
+    vox.add_argument("inputs", nargs="*", metavar="INPUT",
+                     help=MESH_FORMATS + " (any VTK dataset by its outer surface); omitted: "
+                          "the built-in default scene; several: with --output-dir")
+    vox.add_argument("-o", "--output", metavar="OUTPUT",
                      help="volume to write, by extension: .vti (VTK XML image data), .vdb "
-                          "(OpenVDB grid), .npy (numpy, shape nx ny nz) or .raw (bytes, x "
-                          "fastest, with an OUTPUT.json sidecar); for --grid adaptive a "
-                          "structured grid (.vts)")
+                          "(OpenVDB grid), .npy (numpy, shape nx ny nz), .raw (bytes, x "
+                          "fastest, with an OUTPUT.json sidecar), .nii/.nii.gz (NIfTI, world "
+                          "= mesh coordinates as RAS) or .mha/.mhd (MetaImage); for --grid "
+                          "adaptive a structured grid (.vts)")
+    vox.add_argument("--output-dir", metavar="DIR", default=None,
+                     help="batch: write each INPUT to DIR/NAME.EXT (NAME: the input's name "
+                          "without its extension), in one process; one --stats line a file")
+    vox.add_argument("--format", choices=VOLUME_FORMATS + ("vts",), default=None,
+                     help="with --output-dir: the extension EXT of the outputs (default vti; "
+                          "vts for --grid adaptive)")
     vox.add_argument("--vdb-grid", choices=["bool", "fog"], default="bool",
                      help="for .vdb: a BoolGrid (default) or a fog FloatGrid")
     vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
@@ -105,8 +161,9 @@ def build_parser():
     vox.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
                      help="uniform, or adaptive: each column's slices spread between its own "
                           "near and far surface depth (surface and solid mode; writes .vts)")
-    vox.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
-                     help="gpu slicemap or the exact CGAL reference")
+    vox.add_argument("--backend", choices=list(BACKENDS), default="auto",
+                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
     vox.add_argument("--picture", metavar="PNG", default=None,
                      help="also render the volume to this PNG")
     vox.add_argument("--stats", action="store_true",
@@ -114,9 +171,15 @@ def build_parser():
                           "(open_edges: -1 where the mode does not count them, i.e. surface "
                           "and conservative)")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
+    vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
+    _add_volume_parser(sub)
+    return parser
+
+
+def _add_volume_parser(sub):
     vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
                                         "guaranteed for closed meshes")
-    vol.add_argument("input", metavar="INPUT", help=".stl, .obj, .ply, .vtp or .off (closed)")
+    vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
     vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
                      default=None, help="voxels along x, y, z (default: 256 along the longest "
                                         "side, cubic voxels)")
@@ -125,8 +188,9 @@ def build_parser():
                           "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
                           "same bits, spent on columns); the bracket comes from the uniform "
                           "grid")
-    vol.add_argument("--backend", choices=["gpu", "exact"], default="gpu",
-                     help="gpu slicemap or the exact CGAL reference")
+    vol.add_argument("--backend", choices=list(BACKENDS), default="auto",
+                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
     vol.add_argument("--allow-open", action="store_true",
                      help="estimate the volume of an open mesh anyway (refused otherwise): "
                           "its volume is undefined, so no bracket is guaranteed "
@@ -138,7 +202,6 @@ def build_parser():
                      help="make the JSON line (always volume, error_bound, lower, upper, "
                           "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
                           "uniform_volume, voxel_volume, per-run seconds")
-    return parser
 
 
 def adaptive_volume(filt):
@@ -170,25 +233,22 @@ def _run_voxelizer(filt):
 
     warnings = WarningCollector(filt, echo=False)
     try:
-        update(filt, error=_voxelization_failed, scalars=True)
+        with _AbortOnInterrupt(filt):
+            update(filt, error=_voxelization_failed, scalars=True)
     finally:
         warnings.remove()
     return warnings.messages
 
 
-def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity"):
-    """A GPU or exact voxelizer of `mesh` on `dims` voxels in `mode` (a MODES
-    key), solids filled by `fill` (a FILLS key)."""
-    import slicemap
-
-    cls = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
-    filt = cls()
+def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity", filt=None):
+    """A voxelizer of `backend` (a pipeline.BACKENDS name) for `mesh` on `dims`
+    voxels in `mode` (a MODES key), solids filled by `fill` (a FILLS key):
+    `filt` set anew if given (a batch reuses one, and the GL context it keeps)."""
+    if filt is None:
+        filt = create_voxelizer(backend, dims, mode, fill, bounds)
+    else:
+        configure_voxelizer(filt, dims, mode, fill, bounds)
     filt.SetInputData(mesh)
-    filt.SetDimensions(*dims)
-    filt.SetMode(MODES[mode])
-    filt.SetFillRule(FILLS[fill])
-    if bounds is not None:
-        filt.SetModelBounds(*bounds)
     return filt
 
 
@@ -215,7 +275,7 @@ def _uniform_volumes(mesh, dims, backend, fill, allow_open=True):
     return volumes, bounds, open_edges, seconds
 
 
-def estimate_volume(mesh, dims, backend="gpu", grid="uniform", adaptive_dims=None,
+def estimate_volume(mesh, dims, backend="auto", grid="uniform", adaptive_dims=None,
                     fill="nonzero", allow_open=True):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
@@ -275,7 +335,7 @@ def volume(args):
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined; the estimate and its bracket are not "
               "guaranteed", file=sys.stderr)
-    result.update(input=args.input, grid=args.grid, backend=args.backend,
+    result.update(input=args.input, grid=args.grid, backend=choose_backend(args.backend),
                   seconds=time.perf_counter() - t0)
     bracket = "guaranteed bracket" if result["guaranteed"] else "NOT guaranteed: open mesh"
     print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
@@ -294,7 +354,8 @@ class Progress:
         self.last = -1
 
     def attach(self, algorithm):
-        algorithm.AddObserver("ProgressEvent", self._update)
+        """Observe `algorithm`'s progress; returns the observer's tag."""
+        return algorithm.AddObserver("ProgressEvent", self._update)
 
     def _update(self, caller, event):
         percent = int(100 * caller.GetProgress())
@@ -364,6 +425,18 @@ def _reserve(path, option):
 
 
 def voxelize(args):
+    if args.output_dir is not None:
+        return voxelize_batch(args)
+    if args.format is not None:
+        raise UsageError("--format names the outputs of --output-dir; with -o the output's "
+                         "extension is its format")
+    if len(args.inputs) > 1:
+        raise UsageError(f"{len(args.inputs)} inputs need --output-dir DIR (one output a file)"
+                         "; -o writes one")
+    if args.output is None:
+        raise UsageError("the following arguments are required: -o/--output (or --output-dir "
+                         "DIR for a batch)")
+    args.input = args.inputs[0] if args.inputs else None
     _check_arguments(args)
     reserved = []
     try:
@@ -374,6 +447,70 @@ def voxelize(args):
     finally:
         for output in reserved:
             output.discard()
+
+
+def batch_outputs(inputs, folder, extension):
+    """{input: FOLDER/NAME.EXTENSION}, NAME the input's file name without its
+    extension; UsageError when two inputs would get one output (a.stl and
+    a.ply) or an output is one of the inputs."""
+    outputs, owners = {}, {}
+    for path in inputs:
+        name = os.path.splitext(os.path.basename(path))[0]
+        output = os.path.join(folder, f"{name}.{extension}")
+        if path in outputs:
+            raise UsageError(f"{path} is given twice")
+        if output in owners:
+            raise UsageError(f"{owners[output]} and {path} would both be written to {output}: "
+                             "rename one, or voxelize them in separate runs")
+        owners[output] = path
+        outputs[path] = output
+    sources = {os.path.realpath(path) for path in inputs}
+    for output in outputs.values():
+        if os.path.realpath(output) in sources:
+            raise UsageError(f"{output} is an input and would be overwritten: choose another "
+                             "--output-dir or --format")
+    return outputs
+
+
+def voxelize_batch(args):
+    """Voxelize every INPUT into --output-dir with one voxelizer (one GL
+    context); a failing file is reported and skipped (exit status 1)."""
+    from .formats import FormatError
+    from .scenes import MeshError
+
+    if args.output is not None or args.picture is not None:
+        raise UsageError("--output-dir names the outputs itself: -o and --picture are for a "
+                         "single INPUT")
+    if not args.inputs:
+        raise UsageError("--output-dir needs at least one INPUT")
+    extension = args.format or ("vts" if args.grid == "adaptive" else "vti")
+    outputs = batch_outputs(args.inputs, args.output_dir, extension)
+    args.output = next(iter(outputs.values()))
+    try:
+        _check_arguments(args)
+    except UsageError as error:
+        raise UsageError(f"--format {extension}: {error}")
+    if not os.path.isdir(args.output_dir):
+        raise Failure(f"--output-dir {args.output_dir}: no such folder")
+    args.json_line = True  # the --stats line, without --stats' overlap check
+    failed, reused = 0, {}
+    for path, output in outputs.items():
+        args.input, args.output = path, output
+        try:
+            reserved = _reserve(output, "--output-dir")
+            try:
+                _voxelize(args, reserved, reused=reused)
+            finally:
+                reserved.discard()
+            sys.stdout.flush()
+        except (Failure, FormatError, MeshError) as error:
+            failed += 1
+            text = str(error)
+            print(f"slicemap: error: {text if text.startswith(path) else f'{path}: {text}'} "
+                  "(skipped)", file=sys.stderr)
+    if failed:
+        print(f"slicemap: {failed} of {len(outputs)} inputs failed", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def default_mode(mesh):
@@ -419,10 +556,14 @@ def _axis(args):
     return args.axis if args.axes in (None, "xyz") else args.axes
 
 
-def _configure(args, mesh, mode):
-    """The voxelizer the options ask for, not yet updated."""
+def _configure(args, mesh, mode, reused=None):
+    """The voxelizer the options ask for, not yet updated; with `reused` (a
+    dict) the one kept there from the previous call, set anew."""
     dims = args.dims or default_dims(args.bounds or mesh.GetBounds())
-    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill)
+    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill,
+                      (reused or {}).get("voxelizer"))
+    if reused is not None:
+        reused["voxelizer"] = filt
     filt.SetBoundsPadding(args.padding)
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
@@ -482,13 +623,18 @@ def _stats(args, filt, mode, warnings, seconds, overlaps=None):
               for i in range(filt.GetNumberOfStages())}
     stages.setdefault("context", 0.0)
     stages.update(seconds)
+    if args.backend == "auto":
+        stages["renderer_query"] = gl_renderer()[1]
     bounds = [0.0] * 6
     filt.GetGridBounds(bounds)
     axis = _axis(args)
     return {
         "input": args.input or "default-scene",
         "output": args.output,
-        "backend": args.backend,
+        "backend": backend_of(filt),
+        "backend_requested": args.backend,
+        # the renderer auto decided by; with gpu asked for, its context's (exact: not asked)
+        "renderer": gl_renderer()[0] if args.backend != "exact" else None,
         "mode": mode,
         "fill": args.fill if mode == "solid" else None,
         "axis": axis,
@@ -521,8 +667,8 @@ def _sparse_output(args, picture):
 
 def _write_tiles(args, filt, output):
     """Voxelize into the reserved .vdb tile by tile (vtkSlicemapOpenVDBWriter
-    as the voxelizer's tile sink), commit it; return the seconds writing took
-    beyond voxelizing."""
+    as the voxelizer's tile sink; Ctrl-C aborts the voxelizer between tiles),
+    commit it; return the seconds writing took beyond voxelizing."""
     from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
 
     writer = vtkSlicemapOpenVDBWriter()
@@ -530,32 +676,40 @@ def _write_tiles(args, filt, output):
     writer.SetGridType(writer.FOG_GRID if args.vdb_grid == "fog" else writer.BOOL_GRID)
     writer.SetInputConnection(filt.GetOutputPort())
     t0 = time.perf_counter()
-    update(writer, run=writer.Write, error=_voxelization_failed)
+    with _AbortOnInterrupt(filt):
+        update(writer, run=writer.Write, error=_voxelization_failed)
     seconds = time.perf_counter() - t0 - filt.GetStageSeconds("voxelize")
     output.commit()
     return max(seconds, 0.0)
 
 
-def _voxelize(args, output, picture=None):
-    """Read, voxelize, write (into the reserved `output` and `picture`), report."""
+def _voxelize(args, output, picture=None, reused=None):
+    """Read, voxelize, write (into the reserved `output` and `picture`), report;
+    `reused` keeps the voxelizer for the next call (see _configure)."""
     from .pipeline import WarningCollector
 
     mesh, mode, read_seconds = _read_input(args)
-    filt = _configure(args, mesh, mode)
+    filt = _configure(args, mesh, mode, reused)
     warnings = WarningCollector(filt)
-    Progress("voxelize", not args.quiet).attach(filt)
-    if _sparse_output(args, picture):
-        write_seconds = _write_tiles(args, filt, output)
-    else:
-        _run_voxelizer(filt)
+    progress = Progress("voxelize", not args.quiet).attach(filt)
+    sparse = _sparse_output(args, picture)
+    try:
+        if sparse:
+            write_seconds = _write_tiles(args, filt, output)
+        else:
+            _run_voxelizer(filt)
+    finally:  # a reused voxelizer gets fresh observers next time
+        warnings.remove()
+        filt.RemoveObserver(progress)
     t0 = time.perf_counter()
     overlaps = _count_overlaps(mesh, mode, args, warnings, filt.GetNumberOfTriangles())
     overlap_seconds = time.perf_counter() - t0
-    if not _sparse_output(args, picture):
+    if not sparse:
         dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
         write_seconds = _write_outputs(args, dataset, output, picture,
-                                       {"mode": mode, "axis": args.axis, "backend": args.backend})
-    if args.stats:
+                                       {"mode": mode, "axis": args.axis,
+                                        "backend": backend_of(filt)})
+    if args.stats or args.json_line:
         print(json.dumps(_stats(args, filt, mode, warnings,
                                 {"read": read_seconds, "write": write_seconds,
                                  "overlaps": overlap_seconds}, overlaps)))
@@ -605,3 +759,6 @@ def main(argv=None):
         return 1
     except BrokenPipeError:
         return _closed_stdout()
+    except KeyboardInterrupt:
+        print("slicemap: interrupted", file=sys.stderr)
+        return 130

@@ -27,6 +27,12 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertIn("voxelize", stats["seconds"])
         self.assertGreater(stats["occupied_voxels"], 0)
         self.assertEqual(max(stats["dims"]), 256)
+        # --backend auto (the default): exact on a software renderer, gpu on a hardware one
+        software = any(name in stats["renderer"].lower()
+                       for name in ("llvmpipe", "softpipe", "swrast"))
+        self.assertEqual((stats["backend_requested"], stats["backend"]),
+                         ("auto", "exact" if software else "gpu"))
+        self.assertIn("renderer_query", stats["seconds"])
         self.assertTrue(os.path.getsize(out) > 0 and os.path.getsize(png) > 0)
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
 
@@ -56,7 +62,8 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         env = os.environ.copy()
         env.pop("DISPLAY", None)
         code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("headless.vti"),
-                                        "--dims", "32", "32", "32", "--stats", env=env)
+                                        "--dims", "32", "32", "32", "--stats", "--backend",
+                                        "gpu", env=env)
         self.assertEqual(code, 0, stderr)
         self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
 
@@ -65,10 +72,18 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         env.pop("DISPLAY", None)
         env["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent/egl_vendor.json"  # glvnd: no EGL
         out = self.path("none.vti")
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, env=env)
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--backend", "gpu", env=env)
         self.assertNotEqual(code, 0)
         self.assertIn("no OpenGL context", stderr)
         self.assertFalse(os.path.exists(out))
+        # auto (the default) takes the exact backend when no context can be made, quietly
+        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32",
+                                        "32", "--stats", env=env)
+        self.assertEqual(code, 0, stderr)
+        self.assertNotIn("WARN", stderr)
+        stats = last_json(stdout)
+        self.assertEqual((stats["backend"], stats["backend_requested"], stats["renderer"]),
+                         ("exact", "auto", ""))
 
     def test_conservative_and_fused(self):
         counts = {}
@@ -342,6 +357,34 @@ class TestExitStatus(TemporaryDirectoryTestCase):
                                timeout=300)
         self.assertTrue(shell.stdout.startswith("volume "), shell.stdout)
         self.assertNotIn("Traceback", shell.stderr)
+
+    def test_interrupt(self):
+        """Ctrl-C mid-run: exit status 130, the voxelizer stopped (AbortExecute)
+        within a tile's time, no output and no temporary left."""
+        import signal
+        import subprocess
+        import time
+
+        out = self.path("interrupted.vti")
+        run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o", out,
+                                "--backend", "exact", "--mode", "conservative", "--dims", "400",
+                                "400", "400"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+        # the output is reserved (a temporary beside it) before any work
+        while run.poll() is None and not any(f.startswith(".slicemap-")
+                                             for f in os.listdir(self.dir)):
+            time.sleep(0.05)
+        time.sleep(2.0)  # reading and checking the mesh, then into the slicemap
+        self.assertIsNone(run.poll(), "the job ended before it was interrupted")
+        run.send_signal(signal.SIGINT)
+        sent = time.perf_counter()
+        stdout, stderr = run.communicate(timeout=120)
+        stopped = time.perf_counter() - sent
+        self.assertEqual(run.returncode, 130, stderr)
+        self.assertIn("slicemap: interrupted", stderr)
+        self.assertNotIn("Traceback", stderr)
+        self.assertLess(stopped, 5.0, "the voxelizer did not stop promptly")
+        self.assertEqual(os.listdir(self.dir), [])
 
 
 if __name__ == "__main__":

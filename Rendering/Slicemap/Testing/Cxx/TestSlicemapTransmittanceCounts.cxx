@@ -10,12 +10,20 @@
 // within 1/100 slice of a slice face, or a count that changes when the column
 // moves by 1/100 column. Then the same in extinction mode, where the slicemap
 // is solid and the shader counts filled slices: against the slices whose
-// centers an odd number of exact crossings precede, on the (closed) bunny. Every other sample must agree exactly, and ties must be rare.
+// centers an odd number of exact crossings precede, on the (closed) bunny.
+// Then hair (polylines, cast as ribbons of the pass's LineWidth facing each
+// light) on a sphere, with 1100 slices (two of the core's passes), against
+// the same ribbons built here. And with per-texel slice fitting
+// (AdaptiveSlices, surface): against the distinct slices of each column's own
+// grid between its nearest and farthest exact crossing (ties: within 1/100 of
+// those slices, widened by the GPU's float range). Every other sample must
+// agree exactly, and ties must be rare.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellLocator.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -39,6 +47,7 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -146,6 +155,130 @@ int FilledSlicesBefore(const std::vector<double>& crossings, double k)
   return filled;
 }
 
+// A fitted column (AdaptiveSlices): its slice coordinates s mapped to the
+// column's own slices between its nearest and farthest crossing, as the
+// range pass and the adaptive bake place them.
+struct FittedColumn
+{
+  double Near = 0, Length = 0;
+  int Slices = 0;
+  explicit FittedColumn(const std::vector<double>& crossings, int ns)
+    : Slices(ns)
+  {
+    if (!crossings.empty())
+    {
+      Near = *std::min_element(crossings.begin(), crossings.end());
+      Length = *std::max_element(crossings.begin(), crossings.end()) - Near;
+    }
+  }
+  double Local(double s) const { return Length > 0 ? (s - Near) / Length * Slices : 0.0; }
+  // the slice of a crossing, [0, ns)
+  long SliceOf(double s) const
+  {
+    return static_cast<long>(std::min<double>(Slices - 1, std::max(0.0, std::floor(Local(s)))));
+  }
+  // the slice before which a point at s counts, 'bias' slices of the whole map before it
+  double Before(double s, double bias) const
+  {
+    const double t = s - bias;
+    if (!(Length > 0))
+    {
+      return t > Near ? Slices : 0;
+    }
+    return std::min<double>(Slices, std::max(0.0, std::floor(Local(t))));
+  }
+};
+
+// What a fitted surface slicemap holds before the slice of a point at s.
+int FittedSlicesBefore(const std::vector<double>& crossings, double s, double bias, int ns)
+{
+  if (crossings.empty())
+  {
+    return 0;
+  }
+  const FittedColumn column(crossings, ns);
+  const double k = column.Before(s, bias);
+  std::set<long> slices;
+  for (double c : crossings)
+  {
+    if (column.SliceOf(c) < k)
+    {
+      slices.insert(column.SliceOf(c));
+    }
+  }
+  return static_cast<int>(slices.size());
+}
+
+// Within 1/100 slice of a slice face in a fitted column (its slices are
+// shorter: the GPU's float near and far, good to about 1e-4 of the map's
+// slices, move the faces by up to 1e-4 ns / length of its own).
+bool FittedTie(const std::vector<double>& crossings, double s, double bias, int ns)
+{
+  const FittedColumn column(crossings, ns);
+  const double tolerance = 0.01 + (column.Length > 0 ? 1e-4 * ns / column.Length : 0.0);
+  bool tie = false;
+  for (double x : crossings)
+  {
+    const double u = column.Local(x);
+    tie = tie || (std::abs(u - std::round(u)) < tolerance && u > 0.5 && u < ns - 0.5);
+  }
+  const double t = column.Local(s - bias);
+  return tie || std::abs(t - std::round(t)) < tolerance ||
+    (!(column.Length > 0) && std::abs(s - bias - column.Near) < 0.01);
+}
+
+// `samples` column-space points (cu, cv, cs) in the middle half of a map of
+// res^2 columns (where the casters are), on column centers, their slice
+// coordinates a quarter slice or more from the integers; `points` in world.
+void SamplePoints(vtkMatrix4x4* inverse, int res, int ns, int samples, unsigned int seed,
+  vtkPoints* points, std::vector<double>& cu, std::vector<double>& cv, std::vector<double>& cs)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&random]() {
+    random->Next();
+    return random->GetValue();
+  };
+  for (int i = 0; i < samples; ++i)
+  {
+    cu.push_back(std::floor(res * (0.25 + 0.5 * next())) + 0.5);
+    cv.push_back(std::floor(res * (0.25 + 0.5 * next())) + 0.5);
+    cs.push_back(std::floor(ns * next()) + 0.25 + 0.5 * next());
+    double p[3];
+    ColumnToWorld(inverse, cu.back(), cv.back(), cs.back(), p);
+    points->InsertNextPoint(p);
+  }
+}
+
+// The count the slicemap should hold before a point at slice coordinate z
+// of a column with these crossings: surface, solid or fitted.
+int ExpectedCount(
+  const std::vector<double>& c, bool solid, bool fitted, double z, double bias, int ns)
+{
+  const double k = std::min<double>(ns, std::max(0.0, std::floor(z - bias)));
+  return fitted ? FittedSlicesBefore(c, z, bias, ns)
+                : (solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k));
+}
+
+// A crossing within 1/100 slice of a slice face (surface) or center (solid).
+bool CrossingTie(
+  const std::vector<double>& crossings, bool solid, bool fitted, double z, double bias, int ns)
+{
+  if (fitted)
+  {
+    return FittedTie(crossings, z, bias, ns);
+  }
+  for (double s : crossings)
+  {
+    const double f = solid ? s - 0.5 : s;
+    if (std::abs(f - std::round(f)) < 0.01)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int index,
   vtkCellLocator* locator, vtkPolyData* mesh, const std::string& name, int samples,
   unsigned int seed)
@@ -157,30 +290,11 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     return false;
   }
   vtkMatrix4x4::Invert(toColumn, inverse);
-  const int res = pass->GetResolution(), ns = pass->GetNumberOfSlices();
+  const int ns = pass->GetNumberOfSlices();
   const double bias = pass->GetBias();
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(seed);
-  auto next = [&random]() {
-    random->Next();
-    return random->GetValue();
-  };
   vtkNew<vtkPoints> points;
   std::vector<double> cu, cv, cs;
-  for (int i = 0; i < samples; ++i)
-  {
-    // the middle half of the map, where the casters are; slice coordinates
-    // a quarter slice or more from the integers
-    const double u = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
-    const double v = std::floor(res * (0.25 + 0.5 * next())) + 0.5;
-    const double s = std::floor(ns * next()) + 0.25 + 0.5 * next();
-    double p[3];
-    ColumnToWorld(inverse, u, v, s, p);
-    points->InsertNextPoint(p);
-    cu.push_back(u);
-    cv.push_back(v);
-    cs.push_back(s);
-  }
+  SamplePoints(inverse, pass->GetResolution(), ns, samples, seed, points, cu, cv, cs);
   vtkNew<vtkIntArray> counts;
   if (!pass->ComputeBlockerCounts(window, index, points, counts))
   {
@@ -190,11 +304,12 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
   int agree = 0, ties = 0, wrong = 0, blocked = 0, maxCount = 0;
   for (int i = 0; i < samples; ++i)
   {
-    const double k = std::min<double>(ns, std::max(0.0, std::floor(cs[i] - bias)));
     const auto crossings = Crossings(locator, mesh, toColumn, inverse, cu[i], cv[i], ns);
     const bool solid = pass->GetAttenuationMode() == vtkSlicemapTransmittancePass::EXTINCTION;
-    auto expected = [solid, k](const std::vector<double>& c) {
-      return solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k);
+    const bool fitted = pass->GetAdaptiveSlices();
+    const double z = cs[i];
+    auto expected = [solid, fitted, z, bias, ns](const std::vector<double>& c) {
+      return ExpectedCount(c, solid, fitted, z, bias, ns);
     };
     const int exact = expected(crossings);
     const int gpu = counts->GetValue(i);
@@ -205,14 +320,9 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
       ++agree;
       continue;
     }
-    // a tie: a crossing within 1/100 slice of a slice face (surface) or
-    // center (solid), or a count that changes when the column moves by 1/100
-    bool tie = false;
-    for (double s : crossings)
-    {
-      const double f = solid ? s - 0.5 : s;
-      tie = tie || std::abs(f - std::round(f)) < 0.01;
-    }
+    // a tie: a crossing on a slice face, or a count that changes when the
+    // column moves by 1/100
+    bool tie = CrossingTie(crossings, solid, fitted, z, bias, ns);
     const double d = 0.01;
     const double moves[4][2] = { { d, 0 }, { -d, 0 }, { 0, d }, { 0, -d } };
     for (const auto& m : moves)
@@ -245,6 +355,175 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     return false;
   }
   return true;
+}
+
+// Per-texel slice fitting: each column's slices between its own nearest and
+// farthest crossing (the range pass on the GPU), both lights.
+bool CheckFitted(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window,
+  vtkCellLocator* locator, vtkPolyData* mesh)
+{
+  pass->AdaptiveSlicesOn();
+  window->Render();
+  bool ok = CheckLight(pass, window, 0, locator, mesh, "directional, fitted", 3000, 23);
+  ok = CheckLight(pass, window, 1, locator, mesh, "spot, fitted", 3000, 29) && ok;
+  pass->AdaptiveSlicesOff();
+  return ok;
+}
+
+// Hair: `strands` polylines of `points` points each, rooted on the upper
+// part of a sphere (center c, radius r) and growing outwards, bent down by
+// gravity and noise (fixed seed).
+vtkSmartPointer<vtkPolyData> MakeHair(const double c[3], double r, int strands, int points,
+  unsigned int seed)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(seed);
+  auto next = [&random]() {
+    random->Next();
+    return random->GetValue();
+  };
+  vtkNew<vtkPoints> xyz;
+  vtkNew<vtkCellArray> lines;
+  for (int s = 0; s < strands; ++s)
+  {
+    const double z = -0.2 + 1.2 * next(), phi = 2 * vtkMath::Pi() * next();
+    const double rho = std::sqrt(std::max(0.0, 1 - std::min(z, 1.0) * std::min(z, 1.0)));
+    double d[3] = { rho * std::cos(phi), rho * std::sin(phi), std::min(z, 1.0) };
+    double p[3] = { c[0] + r * d[0], c[1] + r * d[1], c[2] + r * d[2] };
+    lines->InsertNextCell(points);
+    for (int k = 0; k < points; ++k)
+    {
+      lines->InsertCellPoint(xyz->InsertNextPoint(p));
+      for (int i = 0; i < 3; ++i)
+      {
+        d[i] += 0.3 * (next() - 0.5) - (i == 2 ? 0.12 : 0.0);
+      }
+      vtkMath::Normalize(d);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] += 0.04 * r * d[i];
+      }
+    }
+  }
+  vtkNew<vtkPolyData> hair;
+  hair->SetPoints(xyz);
+  hair->SetLines(lines);
+  return hair;
+}
+
+// The ribbons the pass makes of `lines` for a light at `eye` (positional)
+// or shining along `direction`, as triangles: at point i of a line,
+// p_i -/+ width / 2 * s_i, s_i = unit(t_i x l_i), t_i = p_(i+1) - p_(i-1)
+// (one-sided at the ends), l_i towards the light; two triangles a segment.
+vtkSmartPointer<vtkPolyData> MakeRibbons(
+  vtkPolyData* lines, double width, const double eye[3], const double direction[3], bool positional)
+{
+  vtkNew<vtkPoints> xyz;
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    lines->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3], next[3], prev[3], t[3], l[3], side[3];
+      lines->GetPoint(ids->GetId(i), p);
+      lines->GetPoint(ids->GetId(std::min(i + 1, n - 1)), next);
+      lines->GetPoint(ids->GetId(std::max<vtkIdType>(i - 1, 0)), prev);
+      for (int k = 0; k < 3; ++k)
+      {
+        t[k] = next[k] - prev[k];
+        l[k] = positional ? eye[k] - p[k] : -direction[k];
+      }
+      vtkMath::Cross(t, l, side);
+      vtkMath::Normalize(side);
+      const vtkIdType left = xyz->InsertNextPoint(p[0] - 0.5 * width * side[0],
+        p[1] - 0.5 * width * side[1], p[2] - 0.5 * width * side[2]);
+      xyz->InsertNextPoint(
+        p[0] + 0.5 * width * side[0], p[1] + 0.5 * width * side[1], p[2] + 0.5 * width * side[2]);
+      if (i + 1 < n)
+      {
+        const vtkIdType a[3] = { left, left + 1, left + 2 }, b[3] = { left + 1, left + 3, left + 2 };
+        triangles->InsertNextCell(3, a);
+        triangles->InsertNextCell(3, b);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> ribbons;
+  ribbons->SetPoints(xyz);
+  ribbons->SetPolys(triangles);
+  return ribbons;
+}
+
+// Hair on a head (a sphere), baked with 1100 slices (two passes of the
+// core): the counts against exact crossings of the head and of each
+// light's ribbons.
+bool CheckHair(vtkRenderWindow* window)
+{
+  const double center[3] = { 0, 0, 0.5 };
+  auto head = SlicemapTest::MakeSphere(0.3, 48);
+  vtkNew<vtkTransform> place;
+  place->Translate(center);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(head);
+  move->SetTransform(place);
+  move->Update();
+  auto hair = MakeHair(center, 0.3, 1500, 16, 5);
+  vtkNew<vtkRenderer> renderer;
+  for (vtkPolyData* pd : { static_cast<vtkPolyData*>(move->GetOutput()), hair.Get() })
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(pd);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+  }
+  const double positions[2][3] = { { 0.7, -0.4, 2.0 }, { -1.5, -2.0, 2.5 } };
+  for (int j = 0; j < 2; ++j)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(j == 1);
+    light->SetConeAngle(35);
+    light->SetPosition(positions[j][0], positions[j][1], positions[j][2]);
+    light->SetFocalPoint(center);
+    renderer->AddLight(light);
+  }
+  vtkNew<vtkSlicemapTransmittancePass> pass;
+  const double width = 0.012;
+  pass->SetResolution(256);
+  pass->SetNumberOfSlices(1100);
+  pass->SetBias(1.0);
+  pass->SetLineWidth(width);
+  renderer->SetPass(pass);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render();
+  const vtkIdType ribbonTriangles = 2 * (hair->GetNumberOfPoints() - hair->GetNumberOfCells());
+  std::cout << "hair: " << pass->GetNumberOfCasterTriangles() << " triangles ("
+            << ribbonTriangles << " of ribbons)\n";
+  bool ok = pass->GetNumberOfShadowingLights() == 2 &&
+    pass->GetNumberOfCasterTriangles() == move->GetOutput()->GetNumberOfCells() + ribbonTriangles;
+  for (int j = 0; j < 2 && ok; ++j)
+  {
+    double eye[3], focal[3], direction[3];
+    pass->GetShadowingLight(j)->GetTransformedPosition(eye);
+    pass->GetShadowingLight(j)->GetTransformedFocalPoint(focal);
+    vtkMath::Subtract(focal, eye, direction);
+    vtkMath::Normalize(direction);
+    vtkNew<vtkAppendPolyData> exact;
+    exact->AddInputData(move->GetOutput());
+    exact->AddInputData(MakeRibbons(hair, width, eye, direction, j == 1));
+    exact->Update();
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(exact->GetOutput());
+    locator->BuildLocator();
+    ok = CheckLight(pass, window, j, locator, exact->GetOutput(),
+      j == 0 ? "hair, directional" : "hair, spot", 3000, 19 + j);
+  }
+  window->RemoveRenderer(renderer);
+  return ok;
 }
 }
 
@@ -336,6 +615,8 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
   bool ok = CheckLight(pass, window, 0, locator, everything->GetOutput(), "directional", 3000, 7);
   ok = CheckLight(pass, window, 1, locator, everything->GetOutput(), "spot", 3000, 11) && ok;
 
+  ok = CheckFitted(pass, window, locator, everything->GetOutput()) && ok;
+
   // extinction mode: a solid (XOR) slicemap of closed casters, the shader
   // counting filled slices; the bunny alone (the lion and the ground are open)
   {
@@ -360,6 +641,8 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
       ok;
     ok = CheckLight(pass, window, 1, solidLocator, move->GetOutput(), "spot, solid", 1500, 17) && ok;
   }
+
+  ok = CheckHair(window) && ok;
 
   // bad input: a clear error, no crash
   vtkNew<vtkIntArray> counts;
