@@ -3,10 +3,12 @@
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
 // and exact, bool and fog grids, the nonzero fill rule; OpenVDB's vdb_print
-// counts the same active voxels; the memory check judges the output asked for.
+// counts the same active voxels; the memory check judges the output asked for;
+// into tiles the voxelizer reports progress per tile and AbortExecute stops it.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
@@ -22,7 +24,9 @@
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -171,6 +175,64 @@ void CheckMemory(const std::string& dir)
       PrintedActiveVoxels(dir + "/SlicemapTilesLarge.vdb") == 0,
     "an empty 65536^2 x 64 grid");
 }
+
+// The voxelizer's progress while it streams tiles, aborted at event AbortAt (0: never).
+struct ProgressLog
+{
+  std::vector<double> Values;
+  size_t AbortAt = 0;
+  static void Record(vtkObject* caller, unsigned long, void* self, void*)
+  {
+    ProgressLog& log = *static_cast<ProgressLog*>(self);
+    vtkAlgorithm* algorithm = vtkAlgorithm::SafeDownCast(caller);
+    log.Values.push_back(algorithm->GetProgress());
+    if (log.Values.size() == log.AbortAt)
+    {
+      algorithm->AbortExecuteOn();
+    }
+  }
+};
+
+// Into tiles, ProgressEvent comes after each tile (6 tiles of at most 20 x 20
+// columns here), rising; AbortExecute fails the write, names the abort and
+// leaves no file.
+void CheckProgressAndAbort(vtkPolyData* mesh, const std::string& dir)
+{
+  vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->GetGPUVoxelizer()->SetTileSizeLimit(20);
+  voxelizer->SetInputData(mesh);
+  voxelizer->SetDimensions(37, 45, 70);
+  voxelizer->SetModeToSolid();
+  ProgressLog log;
+  vtkNew<vtkCallbackCommand> record;
+  record->SetCallback(ProgressLog::Record);
+  record->SetClientData(&log);
+  voxelizer->AddObserver(vtkCommand::ProgressEvent, record);
+  const std::string path = dir + "/SlicemapTilesAborted.vdb";
+  std::remove(path.c_str());
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetInputConnection(voxelizer->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  Expect(writer->Write() == 1, "streamed write with a progress observer");
+  const size_t tileEvents = static_cast<size_t>(std::count_if(log.Values.begin(),
+    log.Values.end(), [](double v) { return v > 0.1 && v < 1.0; }));
+  Expect(tileEvents >= 6 && std::is_sorted(log.Values.begin(), log.Values.end()) &&
+      log.Values.back() == 1.0,
+    "progress per tile, rising to 1: " + std::to_string(tileEvents) + " tile events");
+  std::remove(path.c_str());
+  log.Values.clear();
+  log.AbortAt = 3; // the executive's 0, the base's 0.1, the first tile
+  vtkNew<vtkTest::ErrorObserver> errors;
+  voxelizer->AddObserver(vtkCommand::ErrorEvent, errors);
+  voxelizer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
+  voxelizer->Modified();
+  Expect(writer->Write() == 0, "an aborted stream fails the write");
+  Expect(log.Values.size() == 3, "no progress after the abort: " + std::to_string(log.Values.size()));
+  Expect(errors->GetErrorMessage().find("aborted (AbortExecute)") != std::string::npos,
+    "the error names the abort: " + errors->GetErrorMessage());
+  Expect(!std::ifstream(path).good(), "an aborted write leaves no file");
+}
 }
 
 int TestSlicemapOpenVDBTiles(int argc, char* argv[])
@@ -196,5 +258,6 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
   CompareWrites(nonzero, vtkSlicemapOpenVDBWriter::BOOL_GRID, dir, "nonzero solid");
 
   CheckMemory(dir);
+  CheckProgressAndAbort(bunny, dir);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
