@@ -26,6 +26,17 @@ struct ByteExpansion
 };
 const ByteExpansion Expansion;
 
+// Bit `bit` of a row of words to one 0/1 byte each. The restrict pointers let
+// the compiler vectorize it (an unsigned char store may alias the words).
+void ExpandBit(const uint32_t* __restrict src, unsigned int bit, vtkIdType count,
+  unsigned char* __restrict dst)
+{
+  for (vtkIdType u = 0; u < count; ++u)
+  {
+    dst[u] = static_cast<unsigned char>((src[u] >> bit) & 1u);
+  }
+}
+
 // Voxel (u, v, s) of a grid slicing along `axis` lands at u * su + v * sv +
 // s * ss of the x-fastest image.
 void ImageStrides(int axis, vtkIdType nu, vtkIdType nv, vtkIdType ns, vtkIdType& su,
@@ -86,13 +97,8 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
     {
       for (vtkIdType s = 0; s < ns; ++s)
       {
-        const uint32_t* src = planes + (s / 32) * planeSize + v * nu;
-        const unsigned int bit = static_cast<unsigned int>(s % 32);
-        unsigned char* dst = voxels + v * sv + s * ss;
-        for (vtkIdType u = 0; u < nu; ++u)
-        {
-          dst[u] = static_cast<unsigned char>((src[u] >> bit) & 1u);
-        }
+        ExpandBit(planes + (s / 32) * planeSize + v * nu, static_cast<unsigned int>(s % 32), nu,
+          voxels + v * sv + s * ss);
       }
     }
   });

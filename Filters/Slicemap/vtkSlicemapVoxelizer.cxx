@@ -11,6 +11,7 @@
 #include "vtkSlicemapOffscreenWindow.h"
 #include "vtkTimerLog.h"
 
+#include <algorithm>
 #include <limits>
 
 vtkStandardNewMacro(vtkSlicemapVoxelizer);
@@ -144,6 +145,17 @@ void vtkSlicemapVoxelizer::FinishGPUWork()
   this->AddStage("readback", this->GPU->GetReadbackSeconds());
 }
 
+namespace
+{
+int CoreMode(int mode)
+{
+  return mode == vtkSlicemapModes::SOLID
+    ? vtkSlicemapGPUVoxelizer::SOLID
+    : (mode == vtkSlicemapModes::CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
+                                              : vtkSlicemapGPUVoxelizer::SURFACE);
+}
+}
+
 bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   uint32_t* planes)
@@ -166,12 +178,37 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   }
   const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
     indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID
-                        : (this->Mode == CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
-                                                      : vtkSlicemapGPUVoxelizer::SURFACE),
-    planes, window);
+    CoreMode(this->Mode), planes, window);
   this->FinishGPUWork();
   return ok;
+}
+
+bool vtkSlicemapVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
+{
+  if (this->FuseAxes)
+  {
+    return this->Superclass::ComputeSlicemapTiles(points, triangles, grid, sink);
+  }
+  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
+  std::vector<float> columnPoints;
+  std::vector<unsigned int> indices;
+  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
+  {
+    return false;
+  }
+  const bool ok = this->GPU->VoxelizeTiles(columnPoints.data(), points->GetNumberOfPoints(),
+    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
+    CoreMode(this->Mode), sink);
+  this->FinishGPUWork();
+  return ok;
+}
+
+double vtkSlicemapVoxelizer::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
+{
+  return this->FuseAxes
+    ? this->Superclass::TileBytesHeld(grid, maximumTileWords)
+    : vtkSlicemapGPUVoxelizer::GetTileBytes(grid.NU(), grid.NV(), grid.NS(), maximumTileWords);
 }
 
 bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,

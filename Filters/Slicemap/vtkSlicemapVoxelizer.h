@@ -89,6 +89,11 @@ protected:
   // The core's ProgressEvent: this filter's progress; abort the core on AbortExecute.
   void CoreProgress(vtkObject* caller, unsigned long event, void* done);
 
+  // One axis: the GPU's tiles straight to the sink (FuseAxes: the base's whole slicemap).
+  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
+  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
+
   // The window in use: weak, since a shared window that renders this filter's
   // output would otherwise form a reference cycle (window -> renderer -> actor
   // -> mapper -> ... -> this filter -> window) that nothing frees.

@@ -90,7 +90,8 @@
  * request compute the whole extent: the packed slicemap (GeneratePackedSlicemap;
  * its consumers, the render passes, read whole columns) and the adaptive grid
  * (GridType Adaptive: output 0's ColumnNear/ColumnFar and output 2 describe
- * every column). An empty update extent gives an empty output.
+ * every column); so does a tile sink (SetTileSink), which takes the whole
+ * grid. An empty update extent gives an empty output.
  *
  * Progress and interruption: a long update reports progress (ProgressEvent)
  * after every GPU tile and slice pass, and after each of about 32 chunks of
@@ -120,6 +121,7 @@ class vtkPoints;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
+class vtkSlicemapTileSink;
 class vtkUnsignedIntArray;
 
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
@@ -397,6 +399,27 @@ public:
    */
   void GetGridBounds(double bounds[6]);
 
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * Send the packed slicemap tile by tile to `sink` instead of producing
+   * outputs 0 and 1 (default none; not owned; uniform grid only). Output 0
+   * then has the grid's extent, origin and spacing but no scalars; the
+   * statistics are kept. A backend that voxelizes column tiles (the GPU
+   * filter on one axis) holds one tile's words at a time, within the sink's
+   * MaximumTileWords, so that neither the dense volume nor the whole packed
+   * slicemap is allocated; the others compute the packed slicemap, then hand
+   * it over as one tile. The whole grid is sent: while a sink is set, output
+   * 0 offers no sub-extents and an update extent is ignored. Progress and
+   * AbortExecute work as without a sink (ProgressEvent after each GPU tile
+   * pass; an abort fails the update before the next tile is sent).
+   * vtkSlicemapOpenVDBWriter sets this on the voxelizer it is connected to.
+   */
+  void SetTileSink(vtkSlicemapTileSink* sink);
+  vtkSlicemapTileSink* GetTileSink() { return this->TileSink; }
+  ///@}
+#endif
+
 protected:
   vtkSlicemapVoxelizerBase();
   ~vtkSlicemapVoxelizerBase() override;
@@ -428,6 +451,20 @@ protected:
    * False when AbortExecute is set: the backend stops and returns false.
    */
   bool ReportProgress(double done);
+
+  /**
+   * The packed slicemap of ComputeFusedSlicemap(), tile by tile into `sink`
+   * (after its BeginGrid). This default computes it whole and sends one tile;
+   * backends that can tile override it, and TileBytesHeld().
+   */
+  virtual bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
+
+  /**
+   * Bytes ComputeSlicemapTiles() holds at once for tiles of at most
+   * `maximumTileWords` words (0: no limit): here the whole packed slicemap.
+   */
+  virtual double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
 
   /**
    * The adaptive slicemap (surface or solid): when `computeRanges`, first
@@ -501,6 +538,7 @@ protected:
   double GridBounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;
+  vtkSlicemapTileSink* TileSink = nullptr;
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills
@@ -532,6 +570,14 @@ private:
   void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkInformationVector* outputVector);
+  bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  // The update's last stage time and progress; true.
+  bool FinishUpdate(double start);
+  void SetOutputGeometry(
+    const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  // After a failed computation: the error of an abort (AbortExecute).
+  void ReportAbort();
   ///@}
 
   ///@{

@@ -8,6 +8,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapRenderTarget.h"
 #include "vtkSlicemapRenderingInternals.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkSlicemapVoxelizeFS.h"
 #include "vtkSlicemapVoxelizeGS.h"
 #include "vtkSlicemapVoxelizeVS.h"
@@ -40,6 +41,19 @@ std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero 
   return std::string("#define CONSERVATIVE ") + (conservative ? "1" : "0") +
     "\n#define ADAPTIVE " + (adaptive ? "1" : "0") + "\n#define RANGES " + (ranges ? "1" : "0") +
     "\n#define NONZERO " + (nonzero ? "1" : "0") + "\n";
+}
+
+// The tiles of an nu x nv image whose targets take bytesPerPixel each, and
+// of at most maximumTileWords words (0: any).
+std::vector<Tile> OutputTiles(int nu, int nv, int tileSize, double bytesPerPixel,
+  vtkIdType wordsPerColumn, vtkIdType maximumTileWords)
+{
+  double pixels = MaxTargetBytes / std::max(bytesPerPixel, 1.0);
+  if (maximumTileWords > 0)
+  {
+    pixels = std::min(pixels, static_cast<double>(maximumTileWords) / wordsPerColumn);
+  }
+  return Tiles(nu, nv, tileSize, 1.0, std::max(pixels, 1.0));
 }
 
 // The part of `tile` inside the window `box` (u0, u1, v0, v1, ...), in the
@@ -276,13 +290,12 @@ struct vtkSlicemapGPUVoxelizer::Internals
   }
 
   // Read the `part` of the tile (tile coordinates) of each target of the pass
-  // back and scatter its 4 channels (32 slices each) into the word planes of
-  // the window `box`'s columns.
-  void ReadPass(RenderTarget& target, const Tile& tile, const Tile& part, const SlicePass& pass,
-    const int box[6], vtkIdType wordsPerColumn, uint32_t* planes)
+  // back and scatter its 4 channels (32 slices each) into word planes of rows
+  // of `rowLength` words, where the tile lies at `destination`.
+  void ReadPass(RenderTarget& target, const Tile& part, const Tile& destination,
+    const SlicePass& pass, vtkIdType rowLength, vtkIdType planeSize, vtkIdType wordsPerColumn,
+    uint32_t* planes)
   {
-    const vtkIdType boxWidth = box[1] - box[0] + 1;
-    const vtkIdType planeSize = boxWidth * (box[3] - box[2] + 1);
     this->Readback.resize(static_cast<size_t>(part.Width) * part.Height * 4);
     for (int t = 0; t < pass.Targets; ++t)
     {
@@ -299,8 +312,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
         const uint32_t* src = this->Readback.data() + c;
         for (int y = 0; y < part.Height; ++y)
         {
-          uint32_t* dst = plane + (tile.Y + part.Y + y - box[2]) * boxWidth +
-            (tile.X + part.X - box[0]);
+          uint32_t* dst = plane +
+            static_cast<vtkIdType>(destination.Y + part.Y + y) * rowLength + destination.X + part.X;
           const uint32_t* row = src + static_cast<size_t>(y) * part.Width * 4;
           for (int x = 0; x < part.Width; ++x)
           {
@@ -469,12 +482,97 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   return true;
 }
 
+// Where the words of a finished tile go: into the planes of the window's
+// columns (the whole image without one), or, with a sink, into a buffer of the
+// tile alone that the sink then takes (so that only one tile's words exist at
+// a time; a sink gets the whole image, tiles never cut by a window).
+struct vtkSlicemapGPUVoxelizer::TileOutput
+{
+  uint32_t* Planes = nullptr;
+  const int* Window = nullptr; // u0, u1, v0, v1, s0, s1 of Voxelize(), or none
+  int Box[6] = { 0, -1, 0, -1, 0, -1 }; // the columns and slices computed
+  vtkIdType RowLength = 0;              // of the planes written
+  vtkIdType PlaneSize = 0;
+  vtkIdType WordsPerColumn = 0;
+  int Slices = 0;
+  vtkSlicemapTileSink* Sink = nullptr;
+  std::vector<uint32_t> Buffer;
+
+  vtkIdType TileWordLimit() const { return this->Sink ? this->Sink->MaximumTileWords : 0; }
+
+  // The columns' slice count and the box computed; the planes start zeroed.
+  void Start(int ns, const int box[6])
+  {
+    std::copy(box, box + 6, this->Box);
+    this->WordsPerColumn = (ns + 31) / 32;
+    this->Slices = ns;
+    this->RowLength = box[1] - box[0] + 1;
+    this->PlaneSize = this->RowLength * (box[3] - box[2] + 1);
+    if (this->Planes)
+    {
+      std::fill(this->Planes, this->Planes + this->WordsPerColumn * this->PlaneSize, 0u);
+    }
+  }
+
+  // Where the tile's origin lies in the planes to write (at its place in the
+  // box's columns, or at the origin of a zeroed buffer of its own).
+  Tile Begin(const Tile& tile, uint32_t*& planes)
+  {
+    if (!this->Sink)
+    {
+      planes = this->Planes;
+      return Tile{ tile.X - this->Box[0], tile.Y - this->Box[2], tile.Width, tile.Height };
+    }
+    this->RowLength = tile.Width;
+    this->PlaneSize = static_cast<vtkIdType>(tile.Width) * tile.Height;
+    this->Buffer.assign(static_cast<size_t>(this->PlaneSize * this->WordsPerColumn), 0u);
+    planes = this->Buffer.data();
+    return Tile{ 0, 0, tile.Width, tile.Height };
+  }
+
+  // Hand a tile's buffer to the sink, the bits past the last slice cleared
+  // (solid mode flips them too).
+  bool Finish(const Tile& tile, std::string& error)
+  {
+    if (!this->Sink)
+    {
+      return true;
+    }
+    if (this->Slices % 32 != 0)
+    {
+      const uint32_t keep = (1u << (this->Slices % 32)) - 1u;
+      uint32_t* top = this->Buffer.data() + (this->WordsPerColumn - 1) * this->PlaneSize;
+      for (vtkIdType i = 0; i < this->PlaneSize; ++i)
+      {
+        top[i] &= keep;
+      }
+    }
+    return this->Sink->AddTile(tile.X, tile.Y, tile.Width, tile.Height, this->Buffer.data(), error);
+  }
+};
+
 bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
   uint32_t* planes, const int window[6])
 {
-  return this->Render(
-    points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, planes, window);
+  TileOutput output;
+  output.Planes = planes;
+  output.Window = window;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
+}
+
+bool vtkSlicemapGPUVoxelizer::VoxelizeTiles(const float* points, vtkIdType numPoints,
+  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
+  vtkSlicemapTileSink* sink)
+{
+  if (!sink)
+  {
+    vtkErrorMacro("VoxelizeTiles needs a tile sink.");
+    return false;
+  }
+  TileOutput output;
+  output.Sink = sink;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::Progress(double done)
@@ -498,8 +596,9 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
     vtkErrorMacro("VoxelizeAdaptive needs the columns' depth ranges.");
     return false;
   }
-  return this->Render(
-    points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, planes, nullptr);
+  TileOutput output;
+  output.Planes = planes;
+  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::StartWork()
@@ -585,7 +684,7 @@ void vtkSlicemapGPUVoxelizer::SetModeUniforms(
 
 bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  const float* ranges, uint32_t* planes, const int window[6])
+  const float* ranges, TileOutput& output)
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
   Internals& in = *this->Internal;
@@ -593,14 +692,10 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
-  const int whole[6] = { 0, nu - 1, 0, nv - 1, 0, ns - 1 };
-  const int* box = window ? window : whole;
-  if (!this->CheckSizes(nu, nv, ns, box))
+  if (!this->StartOutput(nu, nv, ns, output))
   {
     return false;
   }
-  const vtkIdType wordsPerColumn = (ns + 31) / 32;
-  std::fill(planes, planes + wordsPerColumn * (box[1] - box[0] + 1) * (box[3] - box[2] + 1), 0u);
   const bool adaptive = ranges != nullptr;
   const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
   vtkShaderProgram* program = nullptr;
@@ -609,18 +704,18 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     !this->Prepare(points, numPoints, triangles, numTriangles,
       Variant(mode == CONSERVATIVE, adaptive, false, nonzero), program, tileSize, targetsPerPass))
   {
-    return numTriangles == 0;
+    return numTriangles == 0; // a sink gets no tile: every column is empty
   }
   if (nonzero)
   {
-    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, box, planes);
+    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, output);
   }
-  RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
   this->SetModeUniforms(program, mode, nu, nv, ns);
   const std::vector<SlicePass> allPasses = SlicePasses(ns, targetsPerPass);
-  // Keep the render targets within MaxTargetBytes: smaller tiles, more of them.
-  const std::vector<Tile> allTiles =
-    Tiles(nu, nv, tileSize, 16.0 * allPasses[0].Targets, MaxTargetBytes);
+  // Keep the render targets within MaxTargetBytes (and a sink's tiles within
+  // its words): smaller tiles, more of them.
+  const std::vector<Tile> allTiles = OutputTiles(
+    nu, nv, tileSize, 16.0 * allPasses[0].Targets, output.WordsPerColumn, output.TileWordLimit());
   in.EnsureTextures(allTiles[0].Width, allTiles[0].Height, allPasses[0].Targets);
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
@@ -628,6 +723,8 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   {
     return false;
   }
+  RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
+  const int* box = output.Box;
   const std::vector<Tile> tiles = TilesMeeting(allTiles, box); // drawn as in the whole
   const std::vector<SlicePass> passes = PassesMeeting(allPasses, box[4], box[5]);
   const double steps = static_cast<double>(tiles.size() * passes.size());
@@ -640,6 +737,8 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
     {
       in.UploadTileRanges(ranges, nu, tiles[i]);
     }
+    uint32_t* planes = nullptr;
+    const Tile destination = output.Begin(tiles[i], planes);
     for (size_t p = 0; p < passes.size() && ok; ++p)
     {
       const double r0 = vtkTimerLog::GetUniversalTime();
@@ -648,12 +747,14 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
       this->RenderSeconds += r1 - r0;
       if (ok)
       {
-        in.ReadPass(target, tiles[i], part, passes[p], box, wordsPerColumn, planes);
+        in.ReadPass(target, part, destination, passes[p], output.RowLength, output.PlaneSize,
+          output.WordsPerColumn, planes);
         this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
         ok = RenderTarget::CheckError("voxelizing", error) &&
           this->Progress((i * passes.size() + p + 1) / steps);
       }
     }
+    ok = ok && output.Finish(tiles[i], error);
   }
   if (!ok && !this->AbortExecute)
   {
@@ -662,10 +763,25 @@ bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
   return ok;
 }
 
-bool vtkSlicemapGPUVoxelizer::CheckSizes(int nu, int nv, int ns, const int box[6])
+double vtkSlicemapGPUVoxelizer::GetTileBytes(int nu, int nv, int ns, vtkIdType maximumTileWords)
 {
+  // as Render() tiles, with MaxTargetsPerPass targets (the most a pass attaches)
+  const vtkIdType wordsPerColumn = (ns + 31) / 32;
+  const int targets = std::min(MaxTargetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget);
+  const Tile tile =
+    OutputTiles(nu, nv, std::max(nu, nv), 16.0 * targets, wordsPerColumn, maximumTileWords)
+      .front();
+  // the tile's words, its targets (16 bytes a pixel each) and one target's readback
+  return static_cast<double>(tile.Width) * tile.Height * (4.0 * wordsPerColumn + 16.0 * targets + 16.0);
+}
+
+bool vtkSlicemapGPUVoxelizer::StartOutput(int nu, int nv, int ns, TileOutput& output)
+{
+  const int whole[6] = { 0, nu - 1, 0, nv - 1, 0, ns - 1 };
+  const int* box = output.Window ? output.Window : whole;
   if (nu > 0 && nv > 0 && ns > 0 && ValidWindow(box, nu, nv, ns))
   {
+    output.Start(ns, box);
     return true;
   }
   vtkErrorMacro("Grid sizes must be positive and the window inside the grid, got "
@@ -692,14 +808,15 @@ bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
 }
 
 bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles,
-  int tileSize, int nu, int nv, int ns, const float* ranges, const int box[6], uint32_t* planes)
+  int tileSize, int nu, int nv, int ns, const float* ranges, TileOutput& output)
 {
   Internals& in = *this->Internal;
   RenderTarget target(in.Window, in.FBO, Combine::Replace);
   program->SetUniformi("solid", 1);
   program->SetUniformf("sliceShift", 0.0f);
   program->SetUniformi("passSlices", ns);
-  const std::vector<Tile> allTiles = Tiles(nu, nv, tileSize, 0.0, MaxTargetBytes);
+  const std::vector<Tile> allTiles =
+    OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.TileWordLimit());
   ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
   if (ranges &&
     !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
@@ -707,9 +824,8 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     return false;
   }
   // the window's columns: whole columns (every crossing counts), its tiles only
+  const int* box = output.Box;
   const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
-  const int boxWidth = box[1] - box[0] + 1;
-  const vtkIdType planeSize = static_cast<vtkIdType>(boxWidth) * (box[3] - box[2] + 1);
   std::string error;
   bool ok = target.AttachNone(allTiles[0].Width, allTiles[0].Height, error);
   for (size_t i = 0; i < tiles.size() && ok; ++i)
@@ -720,9 +836,6 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     }
     const Tile part = Overlap(tiles[i], box);
     target.Restrict(part.X, part.Y, part.Width, part.Height);
-    // the tile placed in the window's planes (its crossings lie in `part`)
-    const Tile placed = { tiles[i].X - box[0], tiles[i].Y - box[2], tiles[i].Width,
-      tiles[i].Height };
     const double r0 = vtkTimerLog::GetUniversalTime();
     // room for a few crossings a column; a draw that overflows is redrawn
     vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
@@ -740,9 +853,13 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
     ok = crossings != nullptr && count < VTK_INT_MAX;
     if (ok)
     {
-      AddWindingBits(crossings, count, placed, boxWidth, ns, planeSize, in.CrossingOrder, planes);
+      uint32_t* planes = nullptr;
+      const Tile destination = output.Begin(tiles[i], planes);
+      AddWindingBits(crossings, count, tiles[i], destination, output.RowLength, ns,
+        output.PlaneSize, in.CrossingOrder, planes);
     }
     in.Crossings.Unmap();
+    ok = ok && output.Finish(tiles[i], error);
     this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
     ok = ok && RenderTarget::CheckError("summing signed crossings", error);
     ok = ok && this->Progress((i + 1.0) / tiles.size());

@@ -60,6 +60,7 @@
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkShaderProgram;
+class vtkSlicemapTileSink;
 class vtkWindow;
 
 class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapGPUVoxelizer : public vtkObject
@@ -126,6 +127,28 @@ public:
   vtkGetMacro(AbortExecute, vtkTypeBool);
   vtkBooleanMacro(AbortExecute, vtkTypeBool);
   ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * Voxelize() tile by tile: each rectangle of columns, once all its slice
+   * passes are read back, goes to `sink` (see vtkSlicemapTileSink for the
+   * layout; its MaximumTileWords bounds the tiles), so that only one tile's
+   * words are held; columns no tile covers are empty (no triangles: no tiles).
+   * Columns are drawn exactly as Voxelize() draws them when its tiles are the
+   * same (always, for tiles within the sink's limit). The whole image, no
+   * window; ProgressEvent and AbortExecute as in Voxelize() (an abort sends
+   * no further tile).
+   */
+  bool VoxelizeTiles(const float* points, vtkIdType numPoints, const unsigned int* triangles,
+    vtkIdType numTriangles, int nu, int nv, int ns, int mode, vtkSlicemapTileSink* sink);
+#endif
+
+  /**
+   * Bytes a VoxelizeTiles() run on an nu x nv x ns grid holds at once for
+   * tiles of at most `maximumTileWords` words (0: any): a tile's words, its
+   * render targets (system memory on a software GL) and their readback.
+   */
+  static double GetTileBytes(int nu, int nv, int ns, vtkIdType maximumTileWords);
 
   ///@{
   /**
@@ -236,11 +259,14 @@ private:
     int& targetsPerPass);
   // Reset the stage times; false (with an error) when there is no window.
   bool StartWork();
+  // Where finished tiles go: the whole image's planes or a sink.
+  struct TileOutput;
   bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
     vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
-    uint32_t* planes, const int window[6]);
-  // Positive sizes and a window inside them; false (with an error) if not.
-  bool CheckSizes(int nu, int nv, int ns, const int box[6]);
+    TileOutput& output);
+  // Positive sizes and a window (output.Window, or the whole image) inside
+  // them, then output.Start(); false (with an error) if not.
+  bool StartOutput(int nu, int nv, int ns, TileOutput& output);
   // Invoke ProgressEvent with `done`; false when an observer aborted.
   bool Progress(double done);
   void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
@@ -248,7 +274,7 @@ private:
   bool CheckWindingSupport();
   // Nonzero solid: one draw a tile appending signed crossings, summed on the CPU.
   bool RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles, int tileSize, int nu,
-    int nv, int ns, const float* ranges, const int box[6], uint32_t* planes);
+    int nv, int ns, const float* ranges, TileOutput& output);
   // The adaptive pass reads the columns' ranges from texture unit `unit`.
   bool BindColumnRanges(vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns);
 
