@@ -91,14 +91,30 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
     return;
   }
 
-  // rows of u are contiguous in both the planes and the image
-  vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
-    for (vtkIdType v = vBegin; v < vEnd; ++v)
+  // Rows of u are contiguous in both the planes and the image. Work goes in
+  // tiles of one word's 32 slices by RowsPerTile rows, rows expanded in the
+  // order that writes the image contiguously: a third faster at 1024^3 than
+  // a row's 1024 slices at once (scattered across the volume).
+  constexpr vtkIdType RowsPerTile = 64;
+  const vtkIdType rowTiles = (nv + RowsPerTile - 1) / RowsPerTile;
+  const bool slicesInner = ss < sv;
+  vtkSMPTools::For(0, words * rowTiles, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
+    for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
     {
-      for (vtkIdType s = 0; s < ns; ++s)
+      const vtkIdType w = tile / rowTiles;
+      const vtkIdType vBegin = (tile % rowTiles) * RowsPerTile;
+      const vtkIdType vEnd = std::min(nv, vBegin + RowsPerTile);
+      const unsigned int bits = static_cast<unsigned int>(std::min<vtkIdType>(32, ns - 32 * w));
+      const uint32_t* wordPlane = planes + w * planeSize;
+      unsigned char* firstSlice = voxels + 32 * w * ss;
+      for (vtkIdType outer = 0; outer < (slicesInner ? vEnd - vBegin : bits); ++outer)
       {
-        ExpandBit(planes + (s / 32) * planeSize + v * nu, static_cast<unsigned int>(s % 32), nu,
-          voxels + v * sv + s * ss);
+        for (vtkIdType inner = 0; inner < (slicesInner ? bits : vEnd - vBegin); ++inner)
+        {
+          const vtkIdType v = vBegin + (slicesInner ? outer : inner);
+          const unsigned int bit = static_cast<unsigned int>(slicesInner ? inner : outer);
+          ExpandBit(wordPlane + v * nu, bit, nu, firstSlice + v * sv + bit * ss);
+        }
       }
     }
   });

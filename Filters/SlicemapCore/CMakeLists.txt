@@ -3,5 +3,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapVoxelizerBase
   SOURCES
     vtkSlicemapComponents.cxx
+    vtkSlicemapOccupancyAllocation.cxx
   PRIVATE_HEADERS
-    vtkSlicemapComponents.h)
+    vtkSlicemapComponents.h
+    vtkSlicemapOccupancyAllocation.h)

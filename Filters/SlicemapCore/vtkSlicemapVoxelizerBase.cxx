@@ -16,6 +16,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapOccupancyAllocation.h"
 #include "vtkSlicemapTileSink.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
@@ -450,6 +451,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   const double start = vtkTimerLog::GetUniversalTime();
   this->ResetStatistics();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   vtkImageData::GetData(outputVector, 0)->Initialize();
   vtkImageData::GetData(outputVector, 1)->Initialize();
   if (vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2))
@@ -495,6 +497,10 @@ int vtkSlicemapVoxelizerBase::RequestData(
       this->FinishUpdate(start);
   }
 
+  if (this->GenerateOccupancy)
+  {
+    occupancy.Start(block.NumberOfVoxels());
+  }
   // The packed planes of the block: kept as output 1 when asked for.
   vtkNew<vtkUnsignedIntArray> planes;
   planes->SetName("Slicemap");
@@ -513,7 +519,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
 
   const double unpackStart = vtkTimerLog::GetUniversalTime();
   this->ComputeStatistics(block, words, nearDepths, farDepths);
-  this->FillOutputs(grid, extent, planes, nearDepths, farDepths, outputVector);
+  this->FillOutputs(
+    grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
   return this->FinishUpdate(start);
@@ -855,7 +862,8 @@ void vtkSlicemapVoxelizerBase::SetOutputGeometry(
 
 void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const int extent[6],
   vtkUnsignedIntArray* planes, const std::vector<double>& nearDepths,
-  const std::vector<double>& farDepths, vtkInformationVector* outputVector)
+  const std::vector<double>& farDepths, vtkUnsignedCharArray* occupancy,
+  vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkImageData* packedOutput = vtkImageData::GetData(outputVector, 1);
@@ -864,9 +872,6 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const in
   if (this->GenerateOccupancy)
   {
     const vtkSlicemapGrid block = grid.SubGrid(extent);
-    vtkNew<vtkUnsignedCharArray> occupancy;
-    occupancy->SetName("Occupancy");
-    occupancy->SetNumberOfValues(block.NumberOfVoxels());
     block.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }

@@ -122,6 +122,7 @@ class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
 class vtkSlicemapTileSink;
+class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
 
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
@@ -569,7 +570,7 @@ private:
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths);
   void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
-    vtkInformationVector* outputVector);
+    vtkUnsignedCharArray* occupancy, vtkInformationVector* outputVector);
   bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
   // The update's last stage time and progress; true.

@@ -8,6 +8,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapMassProperties.cxx,NO_VALID
   TestSlicemapNoContext.cxx,NO_VALID
   TestSlicemapNonZero.cxx,NO_VALID
+  TestSlicemapOutputReuse.cxx,NO_VALID
   TestSlicemapRandomShapes.cxx,NO_VALID
   TestSlicemapResources.cxx,NO_VALID
   TestSlicemapSharing.cxx,NO_VALID
