@@ -2,7 +2,8 @@
 // UseConservativeFilter on) equal those of CGAL's exact triangle-box test alone,
 // voxel for voxel: on CGAL meshes, random shapes, and triangle soups (fixed seeds)
 // of thin, needle and degenerate triangles and of triangles with vertices, edges
-// and faces exactly on voxel faces, along all three slicing axes.
+// and faces exactly on voxel faces, along all three slicing axes; and on a grid
+// fine enough that most triangles lie inside one voxel, cutting the mesh.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
@@ -127,6 +128,11 @@ int TestSlicemapExactConservativeFilter(int argc, char* argv[])
     CompareFilter("hull " + std::to_string(seed), SlicemapTest::RandomConvexHull(seed), dims, nullptr);
     CompareFilter("union " + std::to_string(seed), SlicemapTest::RandomUnion(seed), dims, nullptr);
   }
+  // fine voxels: most triangles inside one voxel (no test), and bounds that cut
+  // the mesh, so that some lie partly outside the grid
+  const int fine[3] = { 150, 170, 140 };
+  const double cut[6] = { -0.3, 0.2, -0.45, 0.5, -0.39, 0.1 };
+  CompareFilter("bunny00 fine", SlicemapTest::ReadCGALMesh(argc, argv, "bunny00"), fine, cut);
   const int lattice[3] = { 20, 20, 20 };
   const double box[6] = { 0, 10, 0, 10, 0, 10 };
   for (unsigned int seed = 1; seed <= 4; ++seed)
