@@ -3,6 +3,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 
 namespace
@@ -146,6 +147,25 @@ void vtkSlicemapGrid::Pack(const unsigned char* voxels, uint32_t* planes) const
       }
     }
   });
+}
+
+vtkIdType vtkSlicemapGrid::CountSetBits(const uint32_t* words, vtkIdType count)
+{
+  std::atomic<vtkIdType> total(0);
+  vtkSMPTools::For(0, count, 1 << 16, [&](vtkIdType begin, vtkIdType end) {
+    uint64_t bits = 0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      uint32_t x = words[i]; // the population count by halves, nibbles, bytes
+      x = x - ((x >> 1) & 0x55555555u);
+      x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+      x = (x + (x >> 4)) & 0x0F0F0F0Fu;
+      x = x + (x >> 8);
+      bits += (x + (x >> 16)) & 0x3Fu;
+    }
+    total += static_cast<vtkIdType>(bits);
+  });
+  return total;
 }
 
 void vtkSlicemapGrid::ClearPadding(uint32_t* planes) const

@@ -74,6 +74,13 @@ public:
    */
   void ClearPadding(uint32_t* planes) const;
 
+  /**
+   * The set bits of `count` words, counted by threads. Bit arithmetic the
+   * compiler vectorizes: x86-64's baseline has no popcount instruction, and
+   * __builtin_popcount's library call was 6% of a 2048^3 run.
+   */
+  static vtkIdType CountSetBits(const uint32_t* words, vtkIdType count);
+
   ///@{
   /**
    * Blocks (VTK streaming): the voxels of `extent` (inclusive voxel indices

@@ -809,16 +809,7 @@ void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
   const uint32_t* words, const std::vector<double>& nearDepths,
   const std::vector<double>& farDepths)
 {
-  std::atomic<vtkIdType> occupied(0);
-  vtkSMPTools::For(0, grid.NumberOfPlaneWords(), [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType count = 0;
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      count += __builtin_popcount(words[i]);
-    }
-    occupied += count;
-  });
-  this->NumberOfOccupiedVoxels = occupied;
+  this->NumberOfOccupiedVoxels = vtkSlicemapGrid::CountSetBits(words, grid.NumberOfPlaneWords());
   if (this->Mode != SOLID)
   {
     return;
@@ -928,17 +919,7 @@ public:
   bool AddTile(
     int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override
   {
-    const vtkIdType count = this->WordsPerColumn * width * height;
-    std::atomic<vtkIdType> occupied(0);
-    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType bits = 0;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        bits += __builtin_popcount(words[i]);
-      }
-      occupied += bits;
-    });
-    this->Occupied += occupied;
+    this->Occupied += vtkSlicemapGrid::CountSetBits(words, this->WordsPerColumn * width * height);
     const double t0 = vtkTimerLog::GetUniversalTime();
     const bool ok = this->Target->AddTile(u0, v0, width, height, words, error);
     this->Seconds += vtkTimerLog::GetUniversalTime() - t0;
