@@ -479,10 +479,11 @@ int vtkSlicemapVoxelizerBase::RequestData(
     return 1;
   }
   const vtkSlicemapGrid block = grid.SubGrid(extent);
-  if (!this->ValidateGridSize(block) || !this->ExtractTriangles(input, surface, triangles))
+  if (!this->ValidateGridSize(block))
   {
     return 0;
   }
+  this->ExtractTriangles(input, surface, triangles);
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   this->CheckSolidInput(surface->GetPoints(), triangles);
@@ -721,7 +722,7 @@ void vtkSlicemapVoxelizerBase::WarnIfGridMissesInput(vtkPoints* points, const vt
   }
 }
 
-bool vtkSlicemapVoxelizerBase::ExtractTriangles(
+void vtkSlicemapVoxelizerBase::ExtractTriangles(
   vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles)
 {
   // Triangulate: triangles as they are, other polygons and strips through
@@ -733,35 +734,28 @@ bool vtkSlicemapVoxelizerBase::ExtractTriangles(
                                 << "strips are voxelized.");
   }
   surface = Triangulated(input);
-  const vtkIdType numPoints = surface->GetNumberOfPoints();
   vtkCellArray* polys = surface->GetPolys();
   if (!polys)
   {
-    return true;
+    return;
   }
-  triangles.reserve(3 * polys->GetNumberOfCells());
-  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  // Triangulated gives triangles only, their point ids checked by ValidateInput:
+  // the connectivity as it is, copied by threads
+  auto copy = [&](auto* connectivity) {
+    const auto* ids = connectivity->GetPointer(0);
+    triangles.resize(static_cast<size_t>(connectivity->GetNumberOfValues()));
+    vtkSMPTools::For(0, connectivity->GetNumberOfValues(), [&](vtkIdType begin, vtkIdType end) {
+      std::copy(ids + begin, ids + end, triangles.begin() + begin);
+    });
+  };
+  if (polys->IsStorage64Bit())
   {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    iter->GetCurrentCell(npts, ids);
-    if (npts != 3)
-    {
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= numPoints)
-      {
-        vtkErrorMacro("Cell " << iter->GetCurrentCellId() << " refers to point " << ids[k]
-                              << " but the input has " << numPoints << " points.");
-        return false;
-      }
-      triangles.push_back(ids[k]);
-    }
+    copy(polys->GetConnectivityArray64());
   }
-  return true;
+  else
+  {
+    copy(polys->GetConnectivityArray32());
+  }
 }
 
 bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,

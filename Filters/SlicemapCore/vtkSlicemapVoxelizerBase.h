@@ -561,7 +561,7 @@ private:
   bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
   bool ValidateGridSize(const vtkSlicemapGrid& block);
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
-  bool ExtractTriangles(
+  void ExtractTriangles(
     vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
