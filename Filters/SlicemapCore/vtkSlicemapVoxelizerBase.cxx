@@ -436,6 +436,17 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
   return triangulate->GetOutput();
 }
 
+// Every output emptied (an update that fails leaves them so).
+void ClearOutputs(vtkInformationVector* outputVector)
+{
+  vtkImageData::GetData(outputVector, 0)->Initialize();
+  vtkImageData::GetData(outputVector, 1)->Initialize();
+  if (vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2))
+  {
+    adaptiveOutput->Initialize();
+  }
+}
+
 // A field-data array of per-column depths.
 void DepthArray(const char* name, const std::vector<double>& depths, vtkDoubleArray* array)
 {
@@ -452,12 +463,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->ResetStatistics();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
-  vtkImageData::GetData(outputVector, 0)->Initialize();
-  vtkImageData::GetData(outputVector, 1)->Initialize();
-  if (vtkStructuredGrid* adaptiveOutput = vtkStructuredGrid::GetData(outputVector, 2))
-  {
-    adaptiveOutput->Initialize();
-  }
+  ClearOutputs(outputVector);
   if (!input)
   {
     vtkErrorMacro("The input is not a vtkPolyData.");
