@@ -277,8 +277,8 @@ def Fetch(Input=None, OutputPort=0):
 
 def SaveData(FileName, Input=None, GridType="Bool"):
     """Update Input (default the active source) and write its volume to
-    FileName by extension: .vti, .vdb (GridType 'Bool' or 'Fog'), .npy or .raw
-    (+ FileName.json). See slicemap.formats.
+    FileName by extension: .vti, .vdb (GridType 'Bool' or 'Fog'), .npy, .raw
+    (+ FileName.json), .nii, .nii.gz, .mha or .mhd. See slicemap.formats.
     """
     grid = _choice(GridType, ("bool", "fog"), "GridType")
     try:
