@@ -41,12 +41,14 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
     vtkSlicemapShadowVolumePass
     vtkSlicemapTransmittancePass
   SOURCES
+    vtkSlicemapDelegateFramebuffer.cxx
     vtkSlicemapRenderTarget.cxx
     vtkSlicemapRenderingInternals.cxx
     vtkSlicemapShadowVolumes.cxx
     vtkSlicemapWinding.cxx
     ${slicemap_shader_sources}
   PRIVATE_HEADERS
+    vtkSlicemapDelegateFramebuffer.h
     vtkSlicemapRenderTarget.h
     vtkSlicemapRenderingInternals.h
     vtkSlicemapShadowVolumes.h

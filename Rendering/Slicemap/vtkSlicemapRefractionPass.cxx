@@ -6,16 +6,15 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
-#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapCount.h"
+#include "vtkSlicemapDelegateFramebuffer.h"
 #include "vtkSlicemapRefractionDec.h"
 #include "vtkSlicemapRefractionImpl.h"
 #include "vtkSlicemapRefractionSurfaceFS.h"
@@ -123,21 +122,20 @@ struct vtkSlicemapRefractionPass::Internals
   GeometryBuffer Geometry;
   unsigned int Slicemap = 0;
   int SlicemapSize[3] = { 0, 0, 0 };
-  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkSmartPointer<vtkTextureObject> Color;
-  vtkSmartPointer<vtkTextureObject> Depth;
+  // the background (the delegate's scene without the refractive actors) and
+  // the composite program over the viewport
+  DelegateFramebuffer Background{ DelegateFramebuffer::DepthFormat::Float, true };
   vtkSmartPointer<vtkOpenGLFramebufferObject> VolumeFramebuffer;
   vtkSmartPointer<vtkTextureObject> VolumeTexture;
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   // The surface pass: front (nearest) and back (farthest) surfaces' normals
   // and window depths, at the viewport's size, and their depth buffer.
   unsigned int SurfaceFBO = 0, SurfaceDepth = 0, Surfaces[2] = { 0, 0 };
   int SurfaceSize[2] = { 0, 0 };
 
   // The slicemap of this Render(), as FitSlicemap() fits it: columns are the
-  // viewport's Width x Height pixels (from X0, Y0), its Slices slices span
-  // the normalized device depths [Zn, Zf].
-  int Width = 0, Height = 0, X0 = 0, Y0 = 0, Slices = 0;
+  // viewport's pixels (Background's Width x Height from X0, Y0), its Slices
+  // slices span the normalized device depths [Zn, Zf].
+  int Slices = 0;
   double Zn = -1.0, Zf = 1.0;
   double WorldToClip[16];   // the camera's composite projection, row-major
   double Projection[16];    // its projection alone
@@ -154,7 +152,6 @@ struct vtkSlicemapRefractionPass::Internals
     vtkShaderProgram* program, vtkCamera* camera, const vtkSlicemapRefractionPass& pass);
   double Composite(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, bool computeVolume);
 
-  void ReadyBackgroundTargets(vtkOpenGLRenderWindow* win);
   void ReadySurfaceTargets();
   double MeasureVolume(vtkOpenGLRenderWindow* win, vtkShaderProgram* program);
   void Release(vtkWindow* w);
@@ -165,10 +162,8 @@ struct vtkSlicemapRefractionPass::Internals
 // world-to-column transform of NumberOfSlices slices over it.
 void vtkSlicemapRefractionPass::Internals::FitSlicemap(vtkOpenGLRenderer* ren, int slices)
 {
-  int w = 0, h = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &this->X0, &this->Y0);
-  this->Width = w;
-  this->Height = h;
+  this->Background.FitViewport(ren);
+  const int w = this->Background.Width, h = this->Background.Height;
   this->Slices = slices;
   vtkCamera* camera = ren->GetActiveCamera();
   const double aspect = static_cast<double>(w) / h;
@@ -190,7 +185,7 @@ void vtkSlicemapRefractionPass::Internals::FitSlicemap(vtkOpenGLRenderer* ren, i
 bool vtkSlicemapRefractionPass::Internals::BakeVolume(
   vtkOpenGLRenderWindow* win, std::string& error)
 {
-  const int size[3] = { this->Width, this->Height, this->Slices };
+  const int size[3] = { this->Background.Width, this->Background.Height, this->Slices };
   if (!std::equal(size, size + 3, this->SlicemapSize))
   {
     if (this->Slicemap)
@@ -214,7 +209,7 @@ void vtkSlicemapRefractionPass::Internals::ReadySurfaceTargets()
     glGenRenderbuffers(1, &this->SurfaceDepth);
     glGenTextures(2, this->Surfaces);
   }
-  if (this->SurfaceSize[0] == this->Width && this->SurfaceSize[1] == this->Height)
+  if (this->SurfaceSize[0] == this->Background.Width && this->SurfaceSize[1] == this->Background.Height)
   {
     return;
   }
@@ -224,14 +219,14 @@ void vtkSlicemapRefractionPass::Internals::ReadySurfaceTargets()
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexImage2D(
-      GL_TEXTURE_2D, 0, GL_RGBA32F, this->Width, this->Height, 0, GL_RGBA, GL_FLOAT, nullptr);
+      GL_TEXTURE_2D, 0, GL_RGBA32F, this->Background.Width, this->Background.Height, 0, GL_RGBA, GL_FLOAT, nullptr);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, this->SurfaceDepth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, this->Width, this->Height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, this->Background.Width, this->Background.Height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  this->SurfaceSize[0] = this->Width;
-  this->SurfaceSize[1] = this->Height;
+  this->SurfaceSize[0] = this->Background.Width;
+  this->SurfaceSize[1] = this->Background.Height;
 }
 
 // The surface pass: the refractive actors' interpolated normals and window
@@ -289,54 +284,21 @@ bool vtkSlicemapRefractionPass::Internals::RenderSurfaces(
     target.Clear(none);
     glClearBufferfv(GL_DEPTH, 0, &depth);
     state->vtkglDepthFunc(side == 0 ? GL_LESS : GL_GREATER);
-    target.DrawTriangles(this->Width, this->Height, 0, this->Geometry.NumberOfTriangles * 3);
+    target.DrawTriangles(this->Background.Width, this->Background.Height, 0, this->Geometry.NumberOfTriangles * 3);
   }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
   return ok && RenderTarget::CheckError("rendering the refractive surfaces", error);
 }
 
-// The background's framebuffer, color and depth textures at the viewport's size.
-void vtkSlicemapRefractionPass::Internals::ReadyBackgroundTargets(vtkOpenGLRenderWindow* win)
-{
-  if (!this->Framebuffer)
-  {
-    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->Framebuffer->SetContext(win);
-    this->Color = vtkSmartPointer<vtkTextureObject>::New();
-    this->Color->SetContext(win);
-    this->Color->SetMinificationFilter(vtkTextureObject::Linear);
-    this->Color->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->Color->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Color->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Color->Allocate2D(this->Width, this->Height, 4, VTK_UNSIGNED_CHAR);
-    this->Depth = vtkSmartPointer<vtkTextureObject>::New();
-    this->Depth->SetContext(win);
-    this->Depth->AllocateDepth(this->Width, this->Height, vtkTextureObject::Float32);
-  }
-  this->Color->Resize(this->Width, this->Height);
-  this->Depth->Resize(this->Width, this->Height);
-}
-
-// The scene without the refractive actors into the color and depth
-// textures, by the delegate; returns the props it rendered.
+// The scene without the refractive actors into the background's color and
+// depth textures, by the delegate; returns the props it rendered.
 int vtkSlicemapRefractionPass::Internals::RenderBackground(vtkOpenGLRenderWindow* win,
   const vtkRenderState* s, vtkRenderPass* delegate, const std::vector<vtkActor*>& glass)
 {
-  this->ReadyBackgroundTargets(win);
   std::vector<vtkProp*> rest = BackgroundProps(s, glass);
-  vtkRenderState background(s->GetRenderer());
-  background.SetPropArrayAndCount(rest.data(), static_cast<int>(rest.size()));
-  background.SetFrameBuffer(this->Framebuffer);
-  vtkOpenGLState* state = win->GetState();
-  state->PushFramebufferBindings();
-  this->Framebuffer->Bind();
-  this->Framebuffer->AddColorAttachment(0, this->Color);
-  this->Framebuffer->ActivateDrawBuffers(1);
-  this->Framebuffer->AddDepthAttachment(this->Depth);
-  this->Framebuffer->StartNonOrtho(this->Width, this->Height);
-  delegate->Render(&background);
-  const int rendered = delegate->GetNumberOfRenderedProps();
-  state->PopFramebufferBindings();
+  const int rendered = this->Background.Render(
+    win, s->GetRenderer(), delegate, rest.data(), static_cast<int>(rest.size()));
+  this->Background.Unbind(win);
   return rendered;
 }
 
@@ -345,21 +307,11 @@ int vtkSlicemapRefractionPass::Internals::RenderBackground(vtkOpenGLRenderWindow
 // built on the first call, then readied; nullptr when it does not compile.
 vtkShaderProgram* vtkSlicemapRefractionPass::Internals::BuildShaderCode(vtkOpenGLRenderWindow* win)
 {
-  if (!this->Quad)
-  {
-    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + vtkSlicemapRefractionDec);
-    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", vtkSlicemapRefractionImpl);
-    this->Quad.reset(new vtkOpenGLQuadHelper(
-      win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-  }
-  else
-  {
-    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
-  }
-  vtkShaderProgram* program = this->Quad->Program;
-  return program && program->GetCompiled() ? program : nullptr;
+  std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::FSQ::Decl", std::string(vtkSlicemapCount) + vtkSlicemapRefractionDec);
+  vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", vtkSlicemapRefractionImpl);
+  return this->Background.ReadyQuad(win, fs);
 }
 
 // The composite's uniforms but its samplers and mode: the slicemap's
@@ -367,7 +319,7 @@ vtkShaderProgram* vtkSlicemapRefractionPass::Internals::BuildShaderCode(vtkOpenG
 void vtkSlicemapRefractionPass::Internals::SetShaderParameters(
   vtkShaderProgram* program, vtkCamera* camera, const vtkSlicemapRefractionPass& pass)
 {
-  const int w = this->Width, h = this->Height;
+  const int w = this->Background.Width, h = this->Background.Height;
   double clipToWorld[16];
   vtkMatrix4x4::Invert(this->WorldToClip, clipToWorld);
   float m[16];
@@ -376,7 +328,7 @@ void vtkSlicemapRefractionPass::Internals::SetShaderParameters(
   ToGL(this->WorldToClip, m);
   program->SetUniformMatrix4x4("rfWorldToClip", m);
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
-  const float origin[2] = { static_cast<float>(this->X0), static_cast<float>(this->Y0) };
+  const float origin[2] = { static_cast<float>(this->Background.X0), static_cast<float>(this->Background.Y0) };
   program->SetUniform2f("rfSize", size);
   program->SetUniform2f("rfOrigin", origin);
   program->SetUniformi("rfSlices", this->Slices);
@@ -402,8 +354,7 @@ double vtkSlicemapRefractionPass::Internals::Composite(
   vtkTextureUnitManager* units = win->GetTextureUnitManager();
   const int slicemapUnit = units->Allocate();
   const int surfaceUnits[2] = { units->Allocate(), units->Allocate() };
-  this->Color->Activate();
-  this->Depth->Activate();
+  this->Background.ActivateTextures(program, "bgColor", "bgDepth");
   state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, this->Slicemap);
   for (int side = 0; side < 2; ++side)
@@ -411,29 +362,12 @@ double vtkSlicemapRefractionPass::Internals::Composite(
     state->vtkglActiveTexture(GL_TEXTURE0 + surfaceUnits[side]);
     glBindTexture(GL_TEXTURE_2D, this->Surfaces[side]);
   }
-  program->SetUniformi("bgColor", this->Color->GetTextureUnit());
-  program->SetUniformi("bgDepth", this->Depth->GetTextureUnit());
   program->SetUniformi("slicemap", slicemapUnit);
   program->SetUniformi("rfFrontSurface", surfaceUnits[0]);
   program->SetUniformi("rfBackSurface", surfaceUnits[1]);
-  double volume = 0;
-  {
-    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_ALWAYS);
-    state->vtkglDepthMask(GL_TRUE);
-    state->vtkglViewport(this->X0, this->Y0, this->Width, this->Height);
-    state->vtkglScissor(this->X0, this->Y0, this->Width, this->Height);
-    program->SetUniformi("rfMode", 0);
-    this->Quad->Render();
-    if (computeVolume)
-    {
-      volume = this->MeasureVolume(win, program);
-    }
-  }
+  program->SetUniformi("rfMode", 0);
+  this->Background.DrawOverViewport(win);
+  const double volume = computeVolume ? this->MeasureVolume(win, program) : 0.0;
   for (int side = 0; side < 2; ++side)
   {
     state->vtkglActiveTexture(GL_TEXTURE0 + surfaceUnits[side]);
@@ -443,17 +377,16 @@ double vtkSlicemapRefractionPass::Internals::Composite(
   state->vtkglActiveTexture(GL_TEXTURE0 + slicemapUnit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   units->Free(slicemapUnit);
-  this->Color->Deactivate();
-  this->Depth->Deactivate();
+  this->Background.DeactivateTextures();
   return volume;
 }
 
 // The filled voxels' volume: each pixel's (rfMode 1) into a float texture,
-// read back and summed. Called from Composite(), its state set.
+// read back and summed. Called from Composite(), its textures bound.
 double vtkSlicemapRefractionPass::Internals::MeasureVolume(
   vtkOpenGLRenderWindow* win, vtkShaderProgram* program)
 {
-  const int w = this->Width, h = this->Height;
+  const int w = this->Background.Width, h = this->Background.Height;
   if (!this->VolumeFramebuffer)
   {
     this->VolumeFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -464,18 +397,21 @@ double vtkSlicemapRefractionPass::Internals::MeasureVolume(
   }
   this->VolumeTexture->Resize(w, h);
   vtkOpenGLState* state = win->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
   state->PushFramebufferBindings();
   this->VolumeFramebuffer->Bind();
   this->VolumeFramebuffer->AddColorAttachment(0, this->VolumeTexture);
   this->VolumeFramebuffer->ActivateDrawBuffers(1);
   this->VolumeFramebuffer->RemoveDepthAttachment();
+  state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglViewport(0, 0, w, h);
   state->vtkglScissor(0, 0, w, h);
   const float zeroOrigin[2] = { 0.0f, 0.0f };
   program->SetUniform2f("rfOrigin", zeroOrigin);
   program->SetUniformi("rfMode", 1);
-  this->Quad->Render();
+  this->Background.DrawQuad();
   std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
   state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
   state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -502,19 +438,11 @@ void vtkSlicemapRefractionPass::Internals::Release(vtkWindow* w)
     glDeleteRenderbuffers(1, &this->SurfaceDepth);
     glDeleteTextures(2, this->Surfaces);
   }
-  for (vtkTextureObject* t : { this->Color.Get(), this->Depth.Get(), this->VolumeTexture.Get() })
+  this->Background.Release(w);
+  if (this->VolumeTexture)
   {
-    if (t)
-    {
-      t->ReleaseGraphicsResources(w);
-    }
-  }
-  for (vtkOpenGLFramebufferObject* f : { this->Framebuffer.Get(), this->VolumeFramebuffer.Get() })
-  {
-    if (f)
-    {
-      f->ReleaseGraphicsResources(w);
-    }
+    this->VolumeTexture->ReleaseGraphicsResources(w);
+    this->VolumeFramebuffer->ReleaseGraphicsResources(w);
   }
   this->Forget();
 }
@@ -529,9 +457,9 @@ void vtkSlicemapRefractionPass::Internals::Forget()
   std::fill(this->SlicemapSize, this->SlicemapSize + 3, 0);
   this->SurfaceFBO = this->SurfaceDepth = this->Surfaces[0] = this->Surfaces[1] = 0;
   this->SurfaceSize[0] = this->SurfaceSize[1] = 0;
-  this->Color = this->Depth = this->VolumeTexture = nullptr;
-  this->Framebuffer = this->VolumeFramebuffer = nullptr;
-  this->Quad.reset();
+  this->Background.Forget();
+  this->VolumeTexture = nullptr;
+  this->VolumeFramebuffer = nullptr;
 }
 
 vtkStandardNewMacro(vtkSlicemapRefractionPass);
@@ -607,32 +535,20 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
 {
   Internals& in = *this->Internal;
   this->NumberOfRenderedProps = 0;
-  if (!this->DelegatePass)
+  vtkOpenGLRenderWindow* win =
+    StartRender(this, this->DelegatePass, s, in.Window, [&] { in.Forget(); });
+  if (!win)
   {
-    vtkWarningMacro("No delegate pass: nothing is rendered.");
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win =
-    vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window, [&] { in.Forget(); });
-  if (!win)
-  {
-    vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
-    return;
-  }
   auto renderWithoutRefraction = [&] {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   };
-  int major = 0, minor = 0;
-  win->GetOpenGLVersion(major, minor);
+  const bool gl33 = CheckOpenGL33(this, win, "Refraction needs", "rendering without it");
   const std::vector<vtkActor*> glass = CollectClosedActors(this->Internal->Actors);
-  if (major * 10 + minor < 33)
-  {
-    vtkErrorMacro("Refraction needs OpenGL 3.3; this context offers " << major << "." << minor
-                                                                      << ": rendering without it.");
-  }
-  if (major * 10 + minor < 33 || glass.empty())
+  if (!gl33 || glass.empty())
   {
     renderWithoutRefraction();
     return;

@@ -11,6 +11,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderPass.h"
+#include "vtkRenderState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkSlicemapBakeVS.h"
@@ -619,5 +620,38 @@ vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* r
   forget(); // names left from a context that is gone, or could not be made current
   current = win;
   return win;
+}
+
+vtkOpenGLRenderWindow* StartRender(vtkRenderPass* pass, vtkRenderPass* delegate,
+  const vtkRenderState* s, vtkWeakPointer<vtkOpenGLRenderWindow>& current,
+  const std::function<void()>& forget)
+{
+  if (!delegate)
+  {
+    vtkWarningWithObjectMacro(pass, "No delegate pass: nothing is rendered.");
+    return nullptr;
+  }
+  auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* win = UseRenderWindow(pass, ren, current, forget);
+  if (!win)
+  {
+    vtkErrorWithObjectMacro(
+      pass, "The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
+  }
+  return win;
+}
+
+bool CheckOpenGL33(
+  vtkRenderPass* pass, vtkOpenGLRenderWindow* win, const char* needs, const char* otherwise)
+{
+  int major = 0, minor = 0;
+  win->GetOpenGLVersion(major, minor);
+  if (major * 10 + minor >= 33)
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(pass, << needs << " OpenGL 3.3; this context offers " << major << "."
+                                << minor << ": " << otherwise << ".");
+  return false;
 }
 }

@@ -18,6 +18,7 @@ class vtkActor;
 class vtkOpenGLRenderer;
 class vtkPolyData;
 class vtkRenderPass;
+class vtkRenderState;
 class vtkShaderProgram;
 
 namespace vtkSlicemapRendering
@@ -184,6 +185,26 @@ void ToGL(const double m[16], float out[16]);
  */
 vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* ren,
   vtkWeakPointer<vtkOpenGLRenderWindow>& current, const std::function<void()>& forget);
+
+/**
+ * The start of the Render() of a pass that draws through `delegate`: the
+ * window to render into (UseRenderWindow() of the render state's renderer),
+ * or nullptr after a warning of `pass` when there is no delegate (nothing is
+ * rendered) or an error when the renderer is not a vtkOpenGLRenderer in a
+ * vtkOpenGLRenderWindow.
+ */
+vtkOpenGLRenderWindow* StartRender(vtkRenderPass* pass, vtkRenderPass* delegate,
+  const vtkRenderState* s, vtkWeakPointer<vtkOpenGLRenderWindow>& current,
+  const std::function<void()>& forget);
+
+/**
+ * Whether the window's context offers OpenGL 3.3, which the passes need;
+ * when not, an error of `pass`: "<needs> OpenGL 3.3; this context offers
+ * M.N: <otherwise>." (`needs`: "Refraction needs", `otherwise`: what is
+ * drawn instead).
+ */
+bool CheckOpenGL33(
+  vtkRenderPass* pass, vtkOpenGLRenderWindow* win, const char* needs, const char* otherwise);
 
 /**
  * For a pass's ReleaseGraphicsResources(w): when w is the window its GL

@@ -9,9 +9,6 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
-#include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
@@ -21,14 +18,13 @@
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkInformationIntegerKey.h"
+#include "vtkSlicemapDelegateFramebuffer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkSlicemapShadowVolumeCopyFS.h"
 #include "vtkSlicemapShadowVolumeFS.h"
 #include "vtkSlicemapShadowVolumeVS.h"
 #include "vtkSlicemapShadowVolumes.h"
-#include "vtkSmartPointer.h"
-#include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
@@ -152,13 +148,10 @@ struct vtkSlicemapShadowVolumePass::Internals
 
   // The scene's own framebuffer: color and a depth-stencil texture
   // (VTK's window framebuffers may have no stencil), and the copy onto the window.
-  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkSmartPointer<vtkTextureObject> Color;
-  vtkSmartPointer<vtkTextureObject> DepthStencil;
-  std::unique_ptr<vtkOpenGLQuadHelper> Copy;
-  int Width = 0, Height = 0, X0 = 0, Y0 = 0;
+  vtkSlicemapRendering::DelegateFramebuffer Scene{
+    vtkSlicemapRendering::DelegateFramebuffer::DepthFormat::WithStencil, false
+  };
 
-  void ReadyTargets(vtkOpenGLRenderWindow* win);
   void RenderShadowed(vtkSlicemapShadowVolumePass& pass, vtkOpenGLRenderWindow* win,
     const vtkRenderState* s, vtkLight* light, const std::vector<vtkActor*>& casters,
     const std::vector<vtkActor*>& receivers);
@@ -270,20 +263,23 @@ bool vtkSlicemapShadowVolumePass::Internals::CastVolume(
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   AddLightBounds(frame, mesh.Points, bounds);
-  double near = 0, far = 0;
-  const bool useMap = pass.Culling || pass.Clamping;
-  const bool receives = !useMap || this->Receivers.DepthRange(bounds, bounds[4], near, far);
+  // every mode cuts the volume where the receivers under it begin and end
+  // (see VolumeCuts): the culled, clamped image is then the plain one's
+  VolumeCuts cuts;
+  const bool receives = this->Receivers.DepthRange(bounds, bounds[4], cuts.Near, cuts.Far);
   if (!receives && pass.Culling)
   {
     ++pass.NumberOfCulledCasters;
     return true;
   }
+  cuts.CutNear = receives && cuts.Near > bounds[5];
+  cuts.CutFar = receives;
+  cuts.Far = std::max(cuts.Far, bounds[5]);
   // no receiver behind a caster that is not culled: nothing to clamp to
-  const bool clampFar = pass.Clamping && receives;
-  const bool clampNear = clampFar && near > bounds[5];
-  pass.NumberOfNearClampedCasters += clampNear ? 1 : 0;
-  pass.NumberOfShadowVolumeTriangles += AppendShadowVolume(
-    mesh, frame, clampNear, near, clampFar, std::max(far, bounds[5]), this->Center, this->Vertices);
+  const bool clamped = pass.Clamping && receives;
+  pass.NumberOfNearClampedCasters += clamped && cuts.CutNear ? 1 : 0;
+  pass.NumberOfShadowVolumeTriangles +=
+    AppendShadowVolume(mesh, frame, cuts, clamped, this->Center, this->Vertices);
   return true;
 }
 
@@ -399,21 +395,7 @@ void vtkSlicemapShadowVolumePass::Internals::Darken(
 void vtkSlicemapShadowVolumePass::Internals::Release(vtkWindow* w)
 {
   this->Voxelizer->ReleaseGraphicsResources(w);
-  for (vtkTextureObject* t : { this->Color.Get(), this->DepthStencil.Get() })
-  {
-    if (t)
-    {
-      t->ReleaseGraphicsResources(w);
-    }
-  }
-  if (this->Framebuffer)
-  {
-    this->Framebuffer->ReleaseGraphicsResources(w);
-  }
-  if (this->Copy)
-  {
-    this->Copy->ReleaseGraphicsResources(w);
-  }
+  this->Scene.Release(w);
   if (this->VAO)
   {
     glDeleteVertexArrays(1, &this->VAO);
@@ -430,9 +412,7 @@ void vtkSlicemapShadowVolumePass::Internals::Forget()
   this->Queries[0] = this->Queries[1] = 0;
   this->PipelineStatistics = -1;
   this->ReceiverSignature.clear();
-  this->Color = this->DepthStencil = nullptr;
-  this->Framebuffer = nullptr;
-  this->Copy.reset();
+  this->Scene.Forget();
 }
 
 // The phases after the delegate: the receivers' slicemap, the volumes
@@ -449,8 +429,7 @@ void vtkSlicemapShadowVolumePass::Internals::DrawShadows(vtkSlicemapShadowVolume
     direction[c] = to[c] - from[c];
   }
   const LightFrame frame = MakeLightFrame(direction);
-  if ((pass.Culling || pass.Clamping) &&
-    !this->UpdateReceivers(win, receivers, frame, pass.ReceiverResolution, pass.NumberOfSlices))
+  if (!this->UpdateReceivers(win, receivers, frame, pass.ReceiverResolution, pass.NumberOfSlices))
   {
     vtkErrorWithObjectMacro(&pass, "Cannot voxelize the receivers: no shadows drawn.");
     return;
@@ -493,24 +472,6 @@ void vtkSlicemapShadowVolumePass::Internals::DrawShadows(vtkSlicemapShadowVolume
   state->vtkglDepthMask(GL_TRUE);
 }
 
-// The framebuffer, its color and depth-stencil textures at the viewport's size.
-void vtkSlicemapShadowVolumePass::Internals::ReadyTargets(vtkOpenGLRenderWindow* win)
-{
-  if (!this->Framebuffer)
-  {
-    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->Framebuffer->SetContext(win);
-    this->Color = vtkSmartPointer<vtkTextureObject>::New();
-    this->Color->SetContext(win);
-    this->Color->Allocate2D(this->Width, this->Height, 4, VTK_UNSIGNED_CHAR);
-    this->DepthStencil = vtkSmartPointer<vtkTextureObject>::New();
-    this->DepthStencil->SetContext(win);
-    this->DepthStencil->AllocateDepthStencil(this->Width, this->Height);
-  }
-  this->Color->Resize(this->Width, this->Height);
-  this->DepthStencil->Resize(this->Width, this->Height);
-}
-
 // The delegate's scene and the shadows into the pass's framebuffer, then
 // onto the window.
 void vtkSlicemapShadowVolumePass::Internals::RenderShadowed(vtkSlicemapShadowVolumePass& pass,
@@ -518,27 +479,11 @@ void vtkSlicemapShadowVolumePass::Internals::RenderShadowed(vtkSlicemapShadowVol
   const std::vector<vtkActor*>& casters, const std::vector<vtkActor*>& receivers)
 {
   vtkRenderer* ren = s->GetRenderer();
-  ren->GetTiledSizeAndOrigin(&this->Width, &this->Height, &this->X0, &this->Y0);
-  this->ReadyTargets(win);
-  vtkRenderState scene(ren);
-  scene.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-  scene.SetFrameBuffer(this->Framebuffer);
-  vtkOpenGLState* state = win->GetState();
-  state->PushFramebufferBindings();
-  this->Framebuffer->Bind();
-  this->Framebuffer->AddColorAttachment(0, this->Color);
-  this->Framebuffer->ActivateDrawBuffers(1);
-  this->Framebuffer->AddDepthAttachment(this->DepthStencil);
-  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
-    this->DepthStencil->GetHandle(), 0);
-  this->Framebuffer->StartNonOrtho(this->Width, this->Height);
-  pass.DelegatePass->Render(&scene);
-  // the delegate may leave another viewport (VTK 9.1 on a first frame)
-  state->vtkglViewport(0, 0, this->Width, this->Height);
-  state->vtkglScissor(0, 0, this->Width, this->Height);
-  pass.NumberOfRenderedProps = pass.DelegatePass->GetNumberOfRenderedProps();
+  this->Scene.FitViewport(ren);
+  pass.NumberOfRenderedProps =
+    this->Scene.Render(win, ren, pass.DelegatePass, s->GetPropArray(), s->GetPropArrayCount());
   this->DrawShadows(pass, win, ren, light, casters, receivers);
-  state->PopFramebufferBindings();
+  this->Scene.Unbind(win);
   if (!this->CopyToWindow(win))
   {
     vtkErrorWithObjectMacro(&pass, "Could not build the copy program ("
@@ -549,38 +494,14 @@ void vtkSlicemapShadowVolumePass::Internals::RenderShadowed(vtkSlicemapShadowVol
 // Color and depth of the pass's framebuffer onto the renderer's viewport.
 bool vtkSlicemapShadowVolumePass::Internals::CopyToWindow(vtkOpenGLRenderWindow* win)
 {
-  if (!this->Copy)
-  {
-    this->Copy.reset(new vtkOpenGLQuadHelper(win,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
-      vtkSlicemapShadowVolumeCopyFS, ""));
-  }
-  else
-  {
-    win->GetShaderCache()->ReadyShaderProgram(this->Copy->Program);
-  }
-  vtkShaderProgram* program = this->Copy->Program;
-  if (!program || !program->GetCompiled())
+  vtkShaderProgram* program = this->Scene.ReadyQuad(win, vtkSlicemapShadowVolumeCopyFS);
+  if (!program)
   {
     return false;
   }
-  vtkOpenGLState* state = win->GetState();
-  this->Color->Activate();
-  this->DepthStencil->Activate();
-  program->SetUniformi("svColor", this->Color->GetTextureUnit());
-  program->SetUniformi("svDepth", this->DepthStencil->GetTextureUnit());
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthFunc(GL_ALWAYS);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglViewport(this->X0, this->Y0, this->Width, this->Height);
-  state->vtkglScissor(this->X0, this->Y0, this->Width, this->Height);
-  this->Copy->Render();
-  this->Color->Deactivate();
-  this->DepthStencil->Deactivate();
+  this->Scene.ActivateTextures(program, "svColor", "svDepth");
+  this->Scene.DrawOverViewport(win);
+  this->Scene.DeactivateTextures();
   return true;
 }
 
@@ -612,36 +533,25 @@ void vtkSlicemapShadowVolumePass::Render(const vtkRenderState* s)
   this->NumberOfCasters = this->NumberOfCulledCasters = this->NumberOfNearClampedCasters = 0;
   this->NumberOfShadowVolumeTriangles = 0;
   this->ShadowVolumeSamples = 0;
-  if (!this->DelegatePass)
-  {
-    vtkWarningMacro("No delegate pass: nothing is rendered.");
-    return;
-  }
-  auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win =
-    vtkSlicemapRendering::UseRenderWindow(this, ren, in.Window, [&] { in.Forget(); });
+  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::StartRender(
+    this, this->DelegatePass, s, in.Window, [&] { in.Forget(); });
   if (!win)
   {
-    vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return;
   }
+  vtkRenderer* ren = s->GetRenderer();
   bool positional = false;
   vtkLight* light = ShadowLight(ren, positional);
   const std::vector<vtkActor*> casters = ActorsWithKey(ren, vtkSlicemapShadowVolumePass::CASTER());
   const std::vector<vtkActor*> receivers = ActorsWithKey(ren, vtkSlicemapShadowVolumePass::RECEIVER());
   in.KeepMeshes(casters, receivers);
-  int major = 0, minor = 0;
-  win->GetOpenGLVersion(major, minor);
-  if (major * 10 + minor < 33)
-  {
-    vtkErrorMacro("Shadow volumes need OpenGL 3.3; this context offers " << major << "." << minor
-                                                                       << ": no shadows drawn.");
-  }
-  else if (!light && positional)
+  const bool gl33 =
+    vtkSlicemapRendering::CheckOpenGL33(this, win, "Shadow volumes need", "no shadows drawn");
+  if (gl33 && !light && positional)
   {
     vtkWarningMacro("Only directional lights cast shadow volumes: no shadows drawn.");
   }
-  if (major * 10 + minor < 33 || !light || casters.empty() || receivers.empty())
+  if (!gl33 || !light || casters.empty() || receivers.empty())
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();

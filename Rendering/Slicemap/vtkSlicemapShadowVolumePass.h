@@ -24,13 +24,12 @@
  * Each caster's volume is its silhouette edges extruded along the light
  * (found on the CPU each frame) and its light-averted triangles as the far
  * cap; z-pass needs no near cap on the caster (the opaque caster hides what
- * lies behind it, and a cap there would z-fight with it). Without Culling or
- * Clamping the volume reaches infinity (and the far cap collapses there). With them, the receivers are voxelized conservatively (with the
- * GPU core, vtkSlicemapGPUVoxelizer) into a slicemap across the light,
- * ReceiverResolution² columns of NumberOfSlices slices over the receivers'
- * light-space bounds, rebuilt when the light or a receiver changes. Per
- * caster (Lloyd et al. 2004, per caster region, with the paper's slicemap
- * for the receiver volume):
+ * lies behind it, and a cap there would z-fight with it). The receivers are
+ * voxelized conservatively (with the GPU core, vtkSlicemapGPUVoxelizer) into
+ * a slicemap across the light, ReceiverResolution² columns of
+ * NumberOfSlices slices over the receivers' light-space bounds, rebuilt when
+ * the light or a receiver changes. Per caster (Lloyd et al. 2004, per caster
+ * region, with the paper's slicemap for the receiver volume):
  *  - Culling: when no voxel of the columns under the caster's light-space
  *    rectangle lies at or beyond the caster's nearest depth, its shadow falls
  *    on no receiver and it draws no volume.
@@ -38,12 +37,15 @@
  *    caster's deepest point if that is farther) and, when the first such
  *    voxel lies beyond the whole caster, starts there instead of at the
  *    caster: the gap between caster and receivers is left out.
- * Every receiver point under a caster lies in the clamped slab (the voxels
- * are conservative, with a column and a slice of margin), and only
- * receivers are darkened, so culling and clamping change the work, not the
- * shadows: only pixels where a volume face passes through the visible
- * surface (shadow edges) may round the other way, the same face's plane
- * being set up from other vertices (the clamped end, or infinity).
+ * Without Clamping the volume reaches infinity (and the far cap collapses
+ * there), but it is cut across at the same two depths, into pieces: every
+ * triangle a clamped volume keeps is then the plain volume's, vertex for
+ * vertex, and rasterizes to the same pixels and depths. What differs (the
+ * pieces beyond the cuts, the caps) lies a slice or a column away from every
+ * receiver point (the voxels are conservative, with that margin), where
+ * float rounding decides no depth test, and only receivers are darkened: culling
+ * and clamping change the work, not the shadows, and the image is the plain
+ * volumes' to the bit (TestSlicemapShadowVolumeImage).
  *
  * The delegate renders into a framebuffer of the pass's own (color and a
  * depth-stencil texture: VTK's window framebuffers may have no stencil),

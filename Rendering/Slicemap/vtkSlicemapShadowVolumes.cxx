@@ -93,7 +93,46 @@ struct VolumeWriter
       this->Vertex(t[k], at);
     }
   }
+
+  // The piece of the side face of edge a-b between two levels: two
+  // triangles, one where the lower level is at infinity (a and b meet there).
+  void Quad(vtkIdType a, vtkIdType b, const Placement& top, const Placement& bottom)
+  {
+    this->Vertex(b, top);
+    this->Vertex(a, top);
+    this->Vertex(a, bottom);
+    if (bottom.Where != Placement::AT_INFINITY)
+    {
+      this->Vertex(b, top);
+      this->Vertex(a, bottom);
+      this->Vertex(b, bottom);
+    }
+  }
 };
+
+// The levels of a volume's side faces, from the caster on: each pair of
+// neighbours a piece, the same in both modes where the clamped volume keeps it.
+std::vector<Placement> SideLevels(const VolumeCuts& cuts, bool clamped)
+{
+  std::vector<Placement> levels;
+  if (!clamped || !cuts.CutNear)
+  {
+    levels.push_back({ Placement::ON_CASTER, 0.0 });
+  }
+  if (cuts.CutNear)
+  {
+    levels.push_back({ Placement::ON_PLANE, cuts.Near });
+  }
+  if (cuts.CutFar)
+  {
+    levels.push_back({ Placement::ON_PLANE, cuts.Far });
+  }
+  if (!clamped)
+  {
+    levels.push_back({ Placement::AT_INFINITY, 0.0 });
+  }
+  return levels;
+}
 }
 
 void BuildWorldMesh(vtkPolyData* pd, vtkMatrix4x4* matrix, WorldMesh& mesh)
@@ -281,14 +320,11 @@ bool ReceiverMap::DepthRange(const double uv[4], double from, double& near, doub
   return true;
 }
 
-vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, bool clampNear,
-  double near, bool clampFar, double far, const double center[3], std::vector<float>& vertices)
+vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame,
+  const VolumeCuts& cuts, bool clamped, const double center[3], std::vector<float>& vertices)
 {
   VolumeWriter out{ mesh, frame, center, vertices };
-  const Placement top = clampNear ? Placement{ Placement::ON_PLANE, near }
-                                  : Placement{ Placement::ON_CASTER, 0.0 };
-  const Placement bottom = clampFar ? Placement{ Placement::ON_PLANE, far }
-                                    : Placement{ Placement::AT_INFINITY, 0.0 };
+  const std::vector<Placement> levels = SideLevels(cuts, clamped);
   const size_t before = vertices.size();
   EdgeBalance silhouette;
   for (size_t t = 0; t < mesh.Triangles.size(); t += 3)
@@ -298,15 +334,15 @@ vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, boo
     {
       // Z-pass never needs a near cap on the caster: an opaque caster hides
       // whatever lies behind it, and a cap there would z-fight with it.
-      if (clampNear)
+      if (clamped && cuts.CutNear)
       {
-        out.Triangle(tri, top);
+        out.Triangle(tri, levels.front());
       }
       AddEdges(tri, silhouette);
     }
-    else if (clampFar)
+    else if (clamped)
     {
-      out.Triangle(tri, bottom); // far cap (it collapses at infinity)
+      out.Triangle(tri, levels.back()); // far cap (it collapses at infinity)
     }
   }
   // Edges of the light-facing triangles that do not cancel out: the
@@ -318,14 +354,9 @@ vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, boo
     const vtkIdType a = edge.second > 0 ? lo : hi, b = edge.second > 0 ? hi : lo;
     for (int k = 0; k < std::abs(edge.second); ++k)
     {
-      out.Vertex(b, top);
-      out.Vertex(a, top);
-      out.Vertex(a, bottom);
-      if (clampFar)
+      for (size_t l = 0; l + 1 < levels.size(); ++l)
       {
-        out.Vertex(b, top);
-        out.Vertex(a, bottom);
-        out.Vertex(b, bottom);
+        out.Quad(a, b, levels[l], levels[l + 1]);
       }
     }
   }

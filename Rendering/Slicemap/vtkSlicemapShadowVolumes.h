@@ -82,22 +82,38 @@ private:
 };
 
 /**
+ * Where a caster's shadow volume is cut across the light: at light depth
+ * Near (CutNear; beyond the whole caster, before every receiver under it)
+ * and at Far (CutFar; beyond every receiver under it and not before the
+ * caster's deepest point), both planes of the receivers' slicemap. A
+ * clamped volume ends at the cuts; a plain one reaches infinity but is cut
+ * there too, into pieces, so that each triangle a clamped volume keeps is
+ * the plain volume's, vertex for vertex: the GPU rasterizes it to the same
+ * pixels and depths in both.
+ */
+struct VolumeCuts
+{
+  bool CutNear = false;
+  double Near = 0;
+  bool CutFar = false;
+  double Far = 0;
+};
+
+/**
  * Append the shadow volume of a closed caster to `vertices` (x, y, z, w a
  * vertex relative to `center`, three vertices a triangle, faces oriented
  * outward) for z-pass counting: the silhouette's edges extruded along the
- * light and the light-averted triangles as the far cap. The near cap (the
- * light-facing triangles) is left out where it would lie on the caster,
- * which hides all behind it anyway.
- * Without clamping (`clampFar` false) the volume reaches infinity (vertices
- * with w = 0; the far cap collapses there and is left out). With clamping,
- * it ends at light depth `far` (which must not lie before the caster's
- * deepest point) and, when `clampNear` is true, starts at light depth `near`
- * (which must lie beyond the caster's deepest point): the caps are then the
- * caster's faces moved along the light onto those planes. Returns the
- * triangles appended.
+ * light, cut across at `cuts`. The near cap (the light-facing triangles) is
+ * left out where it would lie on the caster, which hides all behind it anyway.
+ * Plain (`clamped` false): the side faces from the caster through the cuts
+ * to infinity (vertices with w = 0, where the far cap collapses: left out).
+ * Clamped (needs cuts.CutFar): only the side faces between the cuts (from
+ * the caster when there is no near cut), closed by caps: the caster's faces
+ * moved along the light onto the cut planes, sharing the side faces'
+ * vertices. Returns the triangles appended.
  */
-vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, bool clampNear,
-  double near, bool clampFar, double far, const double center[3], std::vector<float>& vertices);
+vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame,
+  const VolumeCuts& cuts, bool clamped, const double center[3], std::vector<float>& vertices);
 }
 
 #endif

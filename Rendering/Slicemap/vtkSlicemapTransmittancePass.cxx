@@ -882,27 +882,15 @@ void vtkSlicemapTransmittancePass::Render(const vtkRenderState* s)
   Internals& in = *this->Internal;
   this->NumberOfRenderedProps = 0;
   this->UploadSeconds = this->BakeSeconds = this->ShadeSeconds = 0;
-  if (!this->DelegatePass)
+  vtkOpenGLRenderWindow* win =
+    StartRender(this, this->DelegatePass, s, in.Window, [&] { in.Forget(); });
+  if (!win)
   {
-    vtkWarningMacro("No delegate pass: nothing is rendered.");
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win = UseRenderWindow(this, ren, in.Window, [&] { in.Forget(); });
-  if (!win)
-  {
-    vtkErrorMacro("The renderer must be a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
-    return;
-  }
   vtkOpenGLClearErrorMacro();
-  int major = 0, minor = 0;
-  win->GetOpenGLVersion(major, minor);
-  const bool ok = major * 10 + minor >= 33;
-  if (!ok)
-  {
-    vtkErrorMacro("Transmittance shadows need OpenGL 3.3; this context offers "
-      << major << "." << minor << ": rendering without them.");
-  }
+  const bool ok = CheckOpenGL33(this, win, "Transmittance shadows need", "rendering without them");
   const double t0 = vtkTimerLog::GetUniversalTime();
   if (ok)
   {
