@@ -28,3 +28,17 @@ if (SLICEMAP_SANITIZE)
   set_source_files_properties(SlicemapRandomShapes.cxx PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=address,undefined")
 endif ()
+
+# The rendering tests' window, pixels and baseline comparison (GL): a library
+# of its own, linked only by the tests that render (RenderingSlicemap's and
+# the GPU filter's image test).
+add_library(SlicemapRenderTestHelpers STATIC
+  SlicemapRenderTestWindow.cxx)
+target_include_directories(SlicemapRenderTestHelpers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(SlicemapRenderTestHelpers
+  PUBLIC
+    Slicemap::RenderingSlicemap
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::RenderingCore
+    VTK::TestingRendering)

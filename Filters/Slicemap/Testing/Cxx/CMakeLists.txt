@@ -16,3 +16,4 @@ vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapVolumeImage.cxx)
 vtk_test_cxx_executable(vtkFiltersSlicemapCxxTests tests)
 slicemap_link_cxx_tests(vtkFiltersSlicemapCxxTests)
+target_link_libraries(vtkFiltersSlicemapCxxTests PRIVATE SlicemapRenderTestHelpers)

@@ -1,5 +1,6 @@
 // Image baseline: bunny00 voxelized solid at 96^3 on the GPU, its occupancy
 // contoured and rendered, compared with Testing/Data/Baseline.
+#include "SlicemapRenderTestWindow.h"
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
@@ -10,27 +11,18 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkSlicemapVoxelizer.h"
-
-#include <iostream>
-#include <string>
 
 int TestSlicemapVolumeImage(int argc, char* argv[])
 {
   const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(400, 400);
   if (!window)
   {
-    std::cerr << error << "\n";
     return EXIT_FAILURE;
   }
-  window->SetSize(400, 400);
-  window->SetMultiSamples(0);
 
   // voxelize in the window that renders the result: the shared-window path
   vtkNew<vtkSlicemapVoxelizer> voxelizer;
@@ -61,6 +53,5 @@ int TestSlicemapVolumeImage(int argc, char* argv[])
   renderer->ResetCamera();
   window->Render();
 
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return SlicemapRenderTest::CompareWithBaseline(argc, argv, window);
 }

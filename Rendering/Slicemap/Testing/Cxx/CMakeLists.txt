@@ -6,3 +6,4 @@ vtk_add_test_cxx(vtkRenderingSlicemapCxxTests tests
   TestSlicemapTransmittanceImage.cxx)
 vtk_test_cxx_executable(vtkRenderingSlicemapCxxTests tests)
 slicemap_link_cxx_tests(vtkRenderingSlicemapCxxTests)
+target_link_libraries(vtkRenderingSlicemapCxxTests PRIVATE SlicemapRenderTestHelpers)

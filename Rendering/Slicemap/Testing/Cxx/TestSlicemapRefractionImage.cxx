@@ -2,7 +2,9 @@
 // the volume the pass estimates from its solid slicemap along the view agrees
 // with vtkMassProperties (parallel camera: within the discretization bound
 // area * voxel diagonal / 2, as TestSlicemapMassProperties; perspective: 0.5%),
-// and the picture matches its baseline.
+// the first frame in a fresh window is the second's, and the picture
+// matches its baseline.
+#include "SlicemapRenderTestWindow.h"
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
@@ -13,18 +15,114 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkSlicemapRefractionPass.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <string>
+
+namespace
+{
+// A rectangle (origin and two corners) of one color in the renderer.
+void AddPlane(vtkRenderer* renderer, const double origin[3], const double p1[3],
+  const double p2[3], const double color[3], double ambient)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(origin[0], origin[1], origin[2]);
+  plane->SetPoint1(p1[0], p1[1], p1[2]);
+  plane->SetPoint2(p2[0], p2[1], p2[2]);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetAmbient(ambient);
+  renderer->AddActor(actor);
+}
+
+// A background of colored vertical bars behind the bunny, and one bar in front.
+void AddBars(vtkRenderer* renderer)
+{
+  const double colors[4][3] = { { 0.9, 0.25, 0.2 }, { 0.95, 0.85, 0.3 }, { 0.2, 0.35, 0.8 },
+    { 0.95, 0.95, 0.9 } };
+  for (int i = 0; i < 13; ++i)
+  {
+    const double x = -1.3 + 0.2 * i;
+    const double o[3] = { x, -1.0, -0.8 }, p1[3] = { x + 0.2, -1.0, -0.8 },
+                 p2[3] = { x, 1.0, -0.8 };
+    AddPlane(renderer, o, p1, p2, colors[i % 4], 0.5);
+  }
+  const double o[3] = { -0.05, -0.6, 0.6 }, p1[3] = { 0.05, -0.6, 0.6 },
+               p2[3] = { -0.05, -0.1, 0.6 }, green[3] = { 0.1, 0.6, 0.2 };
+  AddPlane(renderer, o, p1, p2, green, 0.0);
+}
+
+// The mesh scaled to one unit across and centred at the origin.
+vtkSmartPointer<vtkPolyData> Centered(vtkPolyData* mesh)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  const double scale = 1.0 / std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  vtkNew<vtkTransform> place;
+  place->Scale(scale, scale, scale);
+  place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -0.5 * (b[4] + b[5]));
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(place);
+  move->Update();
+  return move->GetOutput();
+}
+
+// The pass's volumes against vtkMassProperties, with a parallel camera
+// (twice: the window's first frame, then the second, which must show the
+// same picture) and a perspective one; the number of failed checks.
+int CheckVolumes(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSlicemapRefractionPass* pass, vtkPolyData* mesh)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(mesh);
+  mass->Update();
+  const double exact = mass->GetVolume(), area = mass->GetSurfaceArea();
+  int failures = 0;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  // parallel camera: voxels are boxes of one size
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.6);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  // the window's first frame, where VTK 9.1's camera pass leaves the
+  // viewport it found after the delegate rendered into the pass's framebuffer
+  vtkSmartPointer<vtkUnsignedCharArray> first = SlicemapRenderTest::Pixels(window);
+  {
+    const double pixel = 2 * 0.6 / window->GetSize()[1]; // square pixels
+    // the slices span the bunny's depth range (at most its diagonal)
+    const double slice = std::sqrt(3.0) / pass->GetNumberOfSlices();
+    const double bound = area * std::sqrt(2 * pixel * pixel + slice * slice) / 2;
+    const double v = pass->GetVolume();
+    std::printf("parallel:    volume %.6f, vtkMassProperties %.6f, error %.2e (bound %.2e)\n", v,
+      exact, std::abs(v - exact), bound);
+    failures += !(std::abs(v - exact) <= bound);
+  }
+  window->Render();
+  const int changed =
+    SlicemapRenderTest::CountDifferences(first, SlicemapRenderTest::Pixels(window));
+  std::printf("first frame: %d pixels differ from the second\n", changed);
+  failures += changed != 0;
+  // perspective camera: voxels are frusta
+  camera->ParallelProjectionOff();
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  const double v = pass->GetVolume();
+  std::printf("perspective: volume %.6f, vtkMassProperties %.6f, relative error %.2e\n", v, exact,
+    std::abs(v - exact) / exact);
+  return failures + !(std::abs(v - exact) <= 0.005 * exact);
+}
+}
 
 int TestSlicemapRefractionImage(int argc, char* argv[])
 {
@@ -33,62 +131,19 @@ int TestSlicemapRefractionImage(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(400, 300);
   if (!window)
   {
-    std::cerr << error << "\n";
     return EXIT_FAILURE;
   }
-  const int width = 400, height = 300;
-  window->SetSize(width, height);
-  window->SetMultiSamples(0);
-
-  // the bunny, one unit across, centred at the origin
-  double b[6];
-  bunny->GetBounds(b);
-  const double scale = 1.0 / std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-  vtkNew<vtkTransform> place;
-  place->Scale(scale, scale, scale);
-  place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -0.5 * (b[4] + b[5]));
-  vtkNew<vtkTransformPolyDataFilter> move;
-  move->SetInputData(bunny);
-  move->SetTransform(place);
-  move->Update();
+  vtkSmartPointer<vtkPolyData> centered = Centered(bunny);
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(move->GetOutputPort());
+  mapper->SetInputData(centered);
   vtkNew<vtkActor> glass;
   glass->SetMapper(mapper);
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(glass);
-  // a background of colored vertical bars behind it, and one bar in front
-  const double colors[4][3] = { { 0.9, 0.25, 0.2 }, { 0.95, 0.85, 0.3 }, { 0.2, 0.35, 0.8 },
-    { 0.95, 0.95, 0.9 } };
-  for (int i = 0; i < 13; ++i)
-  {
-    vtkNew<vtkPlaneSource> bar;
-    const double x = -1.3 + 0.2 * i;
-    bar->SetOrigin(x, -1.0, -0.8);
-    bar->SetPoint1(x + 0.2, -1.0, -0.8);
-    bar->SetPoint2(x, 1.0, -0.8);
-    vtkNew<vtkPolyDataMapper> barMapper;
-    barMapper->SetInputConnection(bar->GetOutputPort());
-    vtkNew<vtkActor> barActor;
-    barActor->SetMapper(barMapper);
-    barActor->GetProperty()->SetColor(colors[i % 4][0], colors[i % 4][1], colors[i % 4][2]);
-    barActor->GetProperty()->SetAmbient(0.5);
-    renderer->AddActor(barActor);
-  }
-  vtkNew<vtkPlaneSource> front;
-  front->SetOrigin(-0.05, -0.6, 0.6);
-  front->SetPoint1(0.05, -0.6, 0.6);
-  front->SetPoint2(-0.05, -0.1, 0.6);
-  vtkNew<vtkPolyDataMapper> frontMapper;
-  frontMapper->SetInputConnection(front->GetOutputPort());
-  vtkNew<vtkActor> frontActor;
-  frontActor->SetMapper(frontMapper);
-  frontActor->GetProperty()->SetColor(0.1, 0.6, 0.2);
-  renderer->AddActor(frontActor);
+  AddBars(renderer);
 
   vtkNew<vtkSlicemapRefractionPass> pass;
   pass->AddActor(glass);
@@ -104,37 +159,7 @@ int TestSlicemapRefractionImage(int argc, char* argv[])
   camera->SetViewUp(0, 1, 0);
   renderer->ResetCameraClippingRange();
 
-  vtkNew<vtkMassProperties> mass;
-  mass->SetInputConnection(move->GetOutputPort());
-  mass->Update();
-  const double exact = mass->GetVolume(), area = mass->GetSurfaceArea();
-  int failures = 0;
-
-  // parallel camera: voxels are boxes of one size
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(0.6);
-  renderer->ResetCameraClippingRange();
-  window->Render();
-  {
-    const double pixel = 2 * 0.6 / height; // square pixels
-    // the slices span the bunny's depth range (at most its diagonal)
-    const double slice = std::sqrt(3.0) / pass->GetNumberOfSlices();
-    const double bound = area * std::sqrt(2 * pixel * pixel + slice * slice) / 2;
-    const double v = pass->GetVolume();
-    std::printf("parallel:    volume %.6f, vtkMassProperties %.6f, error %.2e (bound %.2e)\n", v,
-      exact, std::abs(v - exact), bound);
-    failures += !(std::abs(v - exact) <= bound);
-  }
-  // perspective camera: voxels are frusta
-  camera->ParallelProjectionOff();
-  renderer->ResetCameraClippingRange();
-  window->Render();
-  {
-    const double v = pass->GetVolume();
-    std::printf("perspective: volume %.6f, vtkMassProperties %.6f, relative error %.2e\n", v, exact,
-      std::abs(v - exact) / exact);
-    failures += !(std::abs(v - exact) <= 0.005 * exact);
-  }
+  int failures = CheckVolumes(window, renderer, pass, centered);
   if (pass->GetNumberOfRefractiveTriangles() != bunny->GetNumberOfCells())
   {
     std::cerr << "The pass voxelized " << pass->GetNumberOfRefractiveTriangles()
@@ -143,9 +168,8 @@ int TestSlicemapRefractionImage(int argc, char* argv[])
   }
   if (failures)
   {
-    std::cerr << "FAILED: the refraction slicemap's volume\n";
+    std::cerr << "FAILED: the refraction slicemap's volume or the first frame\n";
     return EXIT_FAILURE;
   }
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return SlicemapRenderTest::CompareWithBaseline(argc, argv, window);
 }

@@ -6,6 +6,7 @@
 // gone once the last reference to them is dropped (no reference cycle), and
 // neither resident memory nor the shared window's live GL objects grow once
 // each kind of scene was seen. Prints what it measured.
+#include "SlicemapRenderTestWindow.h"
 #include "SlicemapTestResources.h"
 
 #include "vtkActor.h"
@@ -17,7 +18,6 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkInformation.h"
 #include "vtkSlicemapRefractionPass.h"
 #include "vtkSlicemapShadowVolumePass.h"
@@ -196,20 +196,6 @@ bool Rendered(vtkRenderer* renderer, int kind)
     (kind == 0 || (refraction && refraction->GetNumberOfRefractiveTriangles() > 0));
 }
 
-vtkSmartPointer<vtkRenderWindow> MakeWindow()
-{
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
-  if (!window)
-  {
-    std::printf("no render window: %s  <-- FAIL\n", error.c_str());
-    return nullptr;
-  }
-  window->SetSize(48, 36);
-  window->SetMultiSamples(0);
-  return window;
-}
-
 // One scene in `window`, rendered, its renderer removed (every other time
 // its pass dropped first) and dropped; false after printing why it failed.
 bool SceneInWindow(vtkRenderWindow* window, int i, Watch& watch)
@@ -234,7 +220,7 @@ bool SceneInWindow(vtkRenderWindow* window, int i, Watch& watch)
 // Scenes in one window: live GL objects and resident memory flat.
 int SharedWindow()
 {
-  vtkSmartPointer<vtkRenderWindow> window = MakeWindow();
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(48, 36);
   if (!window)
   {
     return 1;
@@ -282,7 +268,7 @@ int OwnWindows()
   {
     Watch watch;
     {
-      vtkSmartPointer<vtkRenderWindow> window = MakeWindow();
+      vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(48, 36);
       if (!window)
       {
         return 1;

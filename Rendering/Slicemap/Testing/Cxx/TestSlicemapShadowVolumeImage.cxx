@@ -1,36 +1,32 @@
 // Shadow volumes, culled and clamped with the receivers' slicemap, against
 // the same pass without culling and clamping: the two images must be equal
-// but for a few pixels on shadow edges (float rounding, see
-// CountDifferences), the culled casters exactly those whose shadow misses every
+// to the bit, from two cameras (the kept triangles are the plain volumes'
+// own, see vtkSlicemapShadowVolumes::VolumeCuts), the culled casters exactly those whose shadow misses every
 // receiver (two balloons far off the ground, found from the light's
 // direction here), and the culled, clamped volumes must rasterize fewer
 // fragments. Then the image against its baseline. Scene: 3 x 3 cones
 // (casting and receiving) on a ground patch (receiving), four balloons
 // (casting only), a directional sun.
+#include "SlicemapRenderTestWindow.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkConeSource.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
-#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkSlicemapShadowVolumePass.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cmath>
 #include <iostream>
-#include <string>
 
 namespace
 {
@@ -71,62 +67,6 @@ void GroundShadow(const double p[3], double out[2])
   const double t = p[2] / Sun[2]; // the light travels along -Sun
   out[0] = p[0] - t * Sun[0];
   out[1] = p[1] - t * Sun[1];
-}
-
-// The window's pixels, read without rendering again.
-vtkSmartPointer<vtkUnsignedCharArray> Pixels(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ShouldRerenderOff();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto* pixels = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  vtkSmartPointer<vtkUnsignedCharArray> copy = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  copy->DeepCopy(pixels);
-  return copy;
-}
-
-// Pixels (of width x height RGB images) where `a` and `b` differ, or -1 if
-// one of them does not lie on the edge of a's shadow (a pixel of the 3 x 3
-// around it shadowed in `a` while another is not: shadowed meaning unlike
-// `lit`). There, a volume face passes through the visible surface, and the
-// two modes set the same face's plane up from different vertices (the
-// clamped end or infinity), so float rounding may put the pixel on either side.
-int CountDifferences(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkUnsignedCharArray* lit,
-  int width, int height)
-{
-  auto differ = [width](vtkUnsignedCharArray* p, vtkUnsignedCharArray* q, int x, int y) {
-    const vtkIdType i = 3 * (static_cast<vtkIdType>(y) * width + x);
-    return p->GetValue(i) != q->GetValue(i) || p->GetValue(i + 1) != q->GetValue(i + 1) ||
-      p->GetValue(i + 2) != q->GetValue(i + 2);
-  };
-  int count = 0;
-  for (int y = 0; y < height; ++y)
-  {
-    for (int x = 0; x < width; ++x)
-    {
-      if (!differ(a, b, x, y))
-      {
-        continue;
-      }
-      if (x == 0 || y == 0 || x + 1 == width || y + 1 == height)
-      {
-        return -1; // no 3 x 3 around it to tell an edge
-      }
-      int inShadow = 0;
-      for (int k = 0; k < 9; ++k)
-      {
-        inShadow += differ(a, lit, x + k % 3 - 1, y + k / 3 - 1) ? 1 : 0;
-      }
-      if (inShadow == 0 || inShadow == 9)
-      {
-        return -1;
-      }
-      ++count;
-    }
-  }
-  return count;
 }
 
 // Balloons whose shadow (a disc of their radius, padded) misses the ground.
@@ -182,73 +122,96 @@ void AddScene(vtkRenderer* renderer)
 
 }
 
+namespace
+{
+// The GL counts of the volumes' faces in the last frame.
+struct VolumeCounts
+{
+  vtkTypeInt64 Samples = 0;
+  vtkTypeInt64 Fragments = 0;
+};
+
+VolumeCounts Counts(vtkSlicemapShadowVolumePass* pass)
+{
+  return { pass->GetShadowVolumeSamples(), pass->GetShadowVolumeFragments() };
+}
+
+// From the camera at `eye`: the pixels where the culled, clamped image
+// differs from the plain one, with both modes' counts; -1 when the culled
+// casters are not the `expected` balloons (or plain mode culls).
+int CompareModes(vtkRenderWindow* window, vtkRenderer* renderer, vtkSlicemapShadowVolumePass* pass,
+  const double eye[3], int expected, VolumeCounts& cc, VolumeCounts& plain)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(eye[0], eye[1], eye[2]);
+  camera->SetFocalPoint(0, 0, 0.5);
+  camera->SetViewUp(0, 0, 1);
+  renderer->ResetCameraClippingRange();
+  pass->CullingOn();
+  pass->ClampingOn();
+  window->Render();
+  vtkSmartPointer<vtkUnsignedCharArray> culledClamped = SlicemapRenderTest::Pixels(window);
+  cc = Counts(pass);
+  const bool culled = pass->GetNumberOfCasters() == 13 && pass->GetNumberOfCulledCasters() == expected;
+  if (!culled)
+  {
+    std::cerr << "Expected 13 casters, " << expected << " of them culled, got "
+              << pass->GetNumberOfCasters() << " and " << pass->GetNumberOfCulledCasters() << "\n";
+  }
+  pass->CullingOff();
+  pass->ClampingOff();
+  window->Render();
+  plain = Counts(pass);
+  const int differing =
+    SlicemapRenderTest::CountDifferences(SlicemapRenderTest::Pixels(window), culledClamped);
+  return culled && pass->GetNumberOfCulledCasters() == 0 ? differing : -1;
+}
+}
+
 int TestSlicemapShadowVolumeImage(int argc, char* argv[])
 {
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(400, 300);
   if (!window)
   {
-    std::cerr << error << "\n";
     return EXIT_FAILURE;
   }
-  window->SetSize(400, 300);
-  window->SetMultiSamples(0);
 
   vtkNew<vtkRenderer> renderer;
   AddScene(renderer);
   vtkNew<vtkSlicemapShadowVolumePass> pass;
   renderer->SetPass(pass);
   window->AddRenderer(renderer);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(1.5, -8, 5.5);
-  camera->SetFocalPoint(0, 0, 0.5);
-  camera->SetViewUp(0, 0, 1);
-  renderer->ResetCameraClippingRange();
-
-  window->Render();
-  vtkSmartPointer<vtkUnsignedCharArray> culledClamped = Pixels(window);
   const int expected = ExpectedCulled(Balloons, 4, BalloonRadius);
-  const vtkTypeInt64 ccSamples = pass->GetShadowVolumeSamples();
-  const vtkTypeInt64 ccFragments = pass->GetShadowVolumeFragments();
-  if (pass->GetNumberOfCasters() != 13 || pass->GetNumberOfCulledCasters() != expected ||
-    expected != 2)
+  if (expected != 2)
   {
-    std::cerr << "Expected 13 casters, 2 of them culled (independent count: " << expected
-              << "), got " << pass->GetNumberOfCasters() << " and "
-              << pass->GetNumberOfCulledCasters() << "\n";
+    std::cerr << "The scene should have 2 balloons to cull, the independent count says "
+              << expected << "\n";
     return EXIT_FAILURE;
   }
-
-  pass->CullingOff();
-  pass->ClampingOff();
-  window->Render();
-  vtkSmartPointer<vtkUnsignedCharArray> plain = Pixels(window);
-  pass->SetShadowFactor(1.0); // darkens nothing: the unshadowed image
-  window->Render();
-  vtkSmartPointer<vtkUnsignedCharArray> unshadowed = Pixels(window);
-  const int differing = CountDifferences(plain, culledClamped, unshadowed, 400, 300);
-  std::cout << "volume samples passed " << ccSamples << " (culled, clamped) vs "
-            << pass->GetShadowVolumeSamples() << "; fragment shader invocations " << ccFragments
-            << " vs " << pass->GetShadowVolumeFragments() << "; " << differing
-            << " pixels differ, all on shadow edges\n";
-  if (differing < 0 || differing > 60 || pass->GetNumberOfCulledCasters() != 0)
+  // the baseline's camera last; a low one across the shadows' edges first
+  const double eyes[2][3] = { { -6.5, 4.0, 2.2 }, { 1.5, -8, 5.5 } };
+  for (const auto& eye : eyes)
   {
-    std::cerr << "The culled, clamped volumes' image differs from the plain volumes' "
-              << (differing < 0 ? "off a shadow's edge" : "in too many pixels") << "\n";
-    return EXIT_FAILURE;
-  }
-  const bool counted = ccFragments >= 0;
-  if (counted ? ccFragments >= pass->GetShadowVolumeFragments()
-              : ccSamples >= pass->GetShadowVolumeSamples())
-  {
-    std::cerr << "Culling and clamping did not reduce the volumes' fragments\n";
-    return EXIT_FAILURE;
+    VolumeCounts cc, plain;
+    const int differing = CompareModes(window, renderer, pass, eye, expected, cc, plain);
+    std::cout << "camera at " << eye[0] << ", " << eye[1] << ", " << eye[2]
+              << ": volume samples passed " << cc.Samples << " (culled, clamped) vs "
+              << plain.Samples << " (plain); fragment shader invocations " << cc.Fragments
+              << " vs " << plain.Fragments << "; " << differing << " pixels differ\n";
+    if (differing != 0)
+    {
+      std::cerr << "The culled, clamped volumes' image is not the plain volumes' one\n";
+      return EXIT_FAILURE;
+    }
+    if (cc.Fragments >= 0 ? cc.Fragments >= plain.Fragments : cc.Samples >= plain.Samples)
+    {
+      std::cerr << "Culling and clamping did not reduce the volumes' fragments\n";
+      return EXIT_FAILURE;
+    }
   }
 
   pass->CullingOn();
   pass->ClampingOn();
-  pass->SetShadowFactor(0.4);
   window->Render();
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return SlicemapRenderTest::CompareWithBaseline(argc, argv, window);
 }

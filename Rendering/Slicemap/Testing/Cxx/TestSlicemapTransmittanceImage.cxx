@@ -3,6 +3,8 @@
 // lit by a directional light (orthographic slicemap) and a spot light
 // (perspective slicemap): the sphere's shadow is black, the sheets' shadows
 // darken by half for every sheet the light crosses.
+#include "SlicemapRenderTestWindow.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
@@ -10,15 +12,12 @@
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkSlicemapTransmittancePass.h"
 #include "vtkSphereSource.h"
 
 #include <iostream>
-#include <string>
 
 namespace
 {
@@ -38,15 +37,11 @@ void AddActor(vtkRenderer* renderer, vtkAlgorithm* source, double r, double g, d
 
 int TestSlicemapTransmittanceImage(int argc, char* argv[])
 {
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(400, 300);
   if (!window)
   {
-    std::cerr << error << "\n";
     return EXIT_FAILURE;
   }
-  window->SetSize(400, 300);
-  window->SetMultiSamples(0);
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkPlaneSource> ground;
@@ -104,6 +99,5 @@ int TestSlicemapTransmittanceImage(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return SlicemapRenderTest::CompareWithBaseline(argc, argv, window);
 }

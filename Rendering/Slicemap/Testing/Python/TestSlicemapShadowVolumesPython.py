@@ -1,6 +1,6 @@
 """vtkSlicemapShadowVolumePass from Python: the forest scene (slicemap.forest)
-with culled, clamped volumes against plain ones (same shadows, fewer
-fragments; the balloons culled at least those whose shadow lies far off the ground and
+with culled, clamped volumes against plain ones (the same image to the
+bit, fewer fragments; the balloons culled at least those whose shadow lies far off the ground and
 at most those whose shadow's center lies off it, counted here from the sun's
 direction), an open caster reported by name, a
 positional light refused with a warning, slicemap.forest's example, and the
@@ -57,9 +57,8 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         plain = forest.pixels(window)
         self.assertEqual(p.GetNumberOfCulledCasters(), 0)
         self.assertLess(fragments, p.GetShadowVolumeSamples())
-        # a few pixels on shadow edges may round either way (see the C++ test)
-        differing = numpy.count_nonzero((cc != plain).any(axis=1))
-        self.assertLessEqual(differing, 0.0005 * len(cc))
+        # the same image to the bit (the clamped volumes keep the plain ones' triangles)
+        self.assertEqual(numpy.count_nonzero((cc != plain).any(axis=1)), 0)
         p.SetShadowFactor(1.0)
         window.Render()
         self.assertGreater(numpy.count_nonzero((forest.pixels(window) != plain).any(axis=1)),
