@@ -16,8 +16,11 @@
 // the same ribbons built here. And with per-texel slice fitting
 // (AdaptiveSlices, surface): against the distinct slices of each column's own
 // grid between its nearest and farthest exact crossing (ties: within 1/100 of
-// those slices, widened by the GPU's float range). Every other sample must
-// agree exactly, and ties must be rare.
+// those slices, widened by the GPU's float range), and in extinction mode
+// (solid, the bunny) against that grid's slices whose centers an odd number
+// of exact crossings precede. Every other sample must agree exactly, and
+// ties must be rare.
+#include "SlicemapRenderTestWindow.h"
 #include "SlicemapTestUtilities.h"
 
 #include "vtkActor.h"
@@ -41,7 +44,6 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkSlicemapOffscreenWindow.h"
 #include "vtkSlicemapTransmittancePass.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -209,18 +211,37 @@ int FittedSlicesBefore(const std::vector<double>& crossings, double s, double bi
   return static_cast<int>(slices.size());
 }
 
-// Within 1/100 slice of a slice face in a fitted column (its slices are
-// shorter: the GPU's float near and far, good to about 1e-4 of the map's
-// slices, move the faces by up to 1e-4 ns / length of its own).
-bool FittedTie(const std::vector<double>& crossings, double s, double bias, int ns)
+// What a fitted solid slicemap holds before the slice of a point at s: the
+// column's own slices whose centers an odd number of crossings precede.
+int FittedFilledSlicesBefore(const std::vector<double>& crossings, double s, double bias, int ns)
+{
+  if (crossings.empty())
+  {
+    return 0;
+  }
+  const FittedColumn column(crossings, ns);
+  std::vector<double> local;
+  for (double c : crossings)
+  {
+    local.push_back(column.Local(c));
+  }
+  return FilledSlicesBefore(local, column.Before(s, bias));
+}
+
+// Within 1/100 slice of a slice face (surface) or center (solid) in a fitted
+// column (its slices are shorter: the GPU's float near and far, good to
+// about 1e-4 of the map's slices, move them by up to 1e-4 ns / length of its
+// own); the nearest and farthest crossings lie on the end faces by
+// construction.
+bool FittedTie(const std::vector<double>& crossings, bool solid, double s, double bias, int ns)
 {
   const FittedColumn column(crossings, ns);
   const double tolerance = 0.01 + (column.Length > 0 ? 1e-4 * ns / column.Length : 0.0);
   bool tie = false;
   for (double x : crossings)
   {
-    const double u = column.Local(x);
-    tie = tie || (std::abs(u - std::round(u)) < tolerance && u > 0.5 && u < ns - 0.5);
+    const double u = column.Local(x), f = solid ? u - 0.5 : u;
+    tie = tie || (std::abs(f - std::round(f)) < tolerance && (solid || (u > 0.5 && u < ns - 0.5)));
   }
   const double t = column.Local(s - bias);
   return tie || std::abs(t - std::round(t)) < tolerance ||
@@ -256,8 +277,11 @@ int ExpectedCount(
   const std::vector<double>& c, bool solid, bool fitted, double z, double bias, int ns)
 {
   const double k = std::min<double>(ns, std::max(0.0, std::floor(z - bias)));
-  return fitted ? FittedSlicesBefore(c, z, bias, ns)
-                : (solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k));
+  if (fitted)
+  {
+    return solid ? FittedFilledSlicesBefore(c, z, bias, ns) : FittedSlicesBefore(c, z, bias, ns);
+  }
+  return solid ? FilledSlicesBefore(c, k) : DistinctSlicesBefore(c, k);
 }
 
 // A crossing within 1/100 slice of a slice face (surface) or center (solid).
@@ -266,7 +290,7 @@ bool CrossingTie(
 {
   if (fitted)
   {
-    return FittedTie(crossings, z, bias, ns);
+    return FittedTie(crossings, solid, z, bias, ns);
   }
   for (double s : crossings)
   {
@@ -525,18 +549,97 @@ bool CheckHair(vtkRenderWindow* window)
   window->RemoveRenderer(renderer);
   return ok;
 }
+// A CGAL mesh scaled to one unit across, standing on z = 0, centred at (x, 0).
+vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* mesh, double x)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  vtkNew<vtkTransform> place;
+  place->Translate(x, 0.0, 0.0);
+  place->Scale(1.0 / size, 1.0 / size, 1.0 / size);
+  place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -b[4]);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(place);
+  move->Update();
+  return move->GetOutput();
+}
+
+// Extinction mode: a solid (XOR) slicemap of closed casters, the shader
+// counting filled slices, with the map's slices and fitted to each column;
+// the bunny alone (the lion and the ground are open), through `mapper`.
+bool CheckSolid(int argc, char* argv[], vtkSlicemapTransmittancePass* pass,
+  vtkRenderWindow* window, vtkPolyDataMapper* mapper)
+{
+  vtkSmartPointer<vtkPolyData> solid =
+    Placed(SlicemapTest::ReadCGALMesh(argc, argv, "bunny00"), 0.0);
+  mapper->SetInputData(solid);
+  pass->SetAttenuationModeToExtinction();
+  window->Render();
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(solid);
+  locator->BuildLocator();
+  bool ok = CheckLight(pass, window, 0, locator, solid, "directional, solid", 1500, 13);
+  ok = CheckLight(pass, window, 1, locator, solid, "spot, solid", 1500, 17) && ok;
+  pass->AdaptiveSlicesOn();
+  window->Render();
+  ok = CheckLight(pass, window, 0, locator, solid, "directional, solid, fitted", 1500, 31) && ok;
+  ok = CheckLight(pass, window, 1, locator, solid, "spot, solid, fitted", 1500, 37) && ok;
+  pass->AdaptiveSlicesOff();
+  return ok;
+}
+
+// A directional sun (orthographic slicemap) and a spot light (perspective).
+void AddLights(vtkRenderer* renderer)
+{
+  vtkNew<vtkLight> sun; // directional: orthographic slicemap
+  sun->SetLightTypeToSceneLight();
+  sun->SetPositional(false);
+  sun->SetPosition(0.7, -0.4, 2.0);
+  sun->SetFocalPoint(0, 0, 0);
+  renderer->AddLight(sun);
+  vtkNew<vtkLight> spot; // spot: perspective slicemap
+  spot->SetLightTypeToSceneLight();
+  spot->SetPositional(true);
+  spot->SetPosition(-1.5, -2.0, 2.5);
+  spot->SetFocalPoint(0, 0, 0.3);
+  spot->SetConeAngle(35);
+  renderer->AddLight(spot);
+}
+
+// Bad input: a clear error, no crash.
+bool CheckBadInput(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window)
+{
+  vtkNew<vtkIntArray> counts;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  vtkNew<vtkTest::ErrorObserver> observer;
+  pass->AddObserver(vtkCommand::ErrorEvent, observer);
+  const bool badIndex = pass->ComputeBlockerCounts(window, 5, points, counts);
+  const std::string indexError = observer->GetErrorMessage();
+  observer->Clear();
+  const bool badWindow = pass->ComputeBlockerCounts(nullptr, 0, points, counts);
+  const std::string windowError = observer->GetErrorMessage();
+  pass->RemoveObservers(vtkCommand::ErrorEvent);
+  if (badIndex || badWindow || indexError.find("No slicemap 5") == std::string::npos ||
+    windowError.find("render window") == std::string::npos)
+  {
+    std::cerr << "ComputeBlockerCounts accepted a bad light index or window: '" << indexError
+              << "', '" << windowError << "'\n";
+    return false;
+  }
+  return true;
+}
 }
 
 int TestSlicemapTransmittanceCounts(int argc, char* argv[])
 {
-  std::string error;
-  vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
+  vtkSmartPointer<vtkRenderWindow> window = SlicemapRenderTest::MakeWindow(200, 200);
   if (!window)
   {
-    std::cerr << error << "\n";
     return EXIT_FAILURE;
   }
-  window->SetSize(200, 200);
 
   // lion and bunny side by side over a ground plane: CGAL's meshes, scaled
   // to about one unit and placed by hand
@@ -550,18 +653,7 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
     {
       return EXIT_FAILURE;
     }
-    double b[6];
-    mesh->GetBounds(b);
-    const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-    vtkNew<vtkTransform> place;
-    place->Translate(m == 0 ? -0.6 : 0.6, 0.0, 0.0);
-    place->Scale(1.0 / size, 1.0 / size, 1.0 / size);
-    place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -b[4]);
-    vtkNew<vtkTransformPolyDataFilter> move;
-    move->SetInputData(mesh);
-    move->SetTransform(place);
-    move->Update();
-    everything->AddInputData(move->GetOutput());
+    everything->AddInputData(Placed(mesh, m == 0 ? -0.6 : 0.6));
   }
   vtkNew<vtkPlaneSource> ground;
   ground->SetOrigin(-2, -2, -0.05);
@@ -578,19 +670,7 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
 
-  vtkNew<vtkLight> sun; // directional: orthographic slicemap
-  sun->SetLightTypeToSceneLight();
-  sun->SetPositional(false);
-  sun->SetPosition(0.7, -0.4, 2.0);
-  sun->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(sun);
-  vtkNew<vtkLight> spot; // spot: perspective slicemap
-  spot->SetLightTypeToSceneLight();
-  spot->SetPositional(true);
-  spot->SetPosition(-1.5, -2.0, 2.5);
-  spot->SetFocalPoint(0, 0, 0.3);
-  spot->SetConeAngle(35);
-  renderer->AddLight(spot);
+  AddLights(renderer);
 
   vtkNew<vtkSlicemapTransmittancePass> pass;
   pass->SetResolution(256);
@@ -617,51 +697,9 @@ int TestSlicemapTransmittanceCounts(int argc, char* argv[])
 
   ok = CheckFitted(pass, window, locator, everything->GetOutput()) && ok;
 
-  // extinction mode: a solid (XOR) slicemap of closed casters, the shader
-  // counting filled slices; the bunny alone (the lion and the ground are open)
-  {
-    auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
-    double b[6];
-    bunny->GetBounds(b);
-    const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-    vtkNew<vtkTransform> place;
-    place->Scale(1.0 / size, 1.0 / size, 1.0 / size);
-    place->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -b[4]);
-    vtkNew<vtkTransformPolyDataFilter> move;
-    move->SetInputData(bunny);
-    move->SetTransform(place);
-    move->Update();
-    mapper->SetInputConnection(move->GetOutputPort());
-    pass->SetAttenuationModeToExtinction();
-    window->Render();
-    vtkNew<vtkCellLocator> solidLocator;
-    solidLocator->SetDataSet(move->GetOutput());
-    solidLocator->BuildLocator();
-    ok = CheckLight(pass, window, 0, solidLocator, move->GetOutput(), "directional, solid", 1500, 13) &&
-      ok;
-    ok = CheckLight(pass, window, 1, solidLocator, move->GetOutput(), "spot, solid", 1500, 17) && ok;
-  }
-
+  ok = CheckSolid(argc, argv, pass, window, mapper) && ok;
   ok = CheckHair(window) && ok;
 
-  // bad input: a clear error, no crash
-  vtkNew<vtkIntArray> counts;
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  vtkNew<vtkTest::ErrorObserver> observer;
-  pass->AddObserver(vtkCommand::ErrorEvent, observer);
-  const bool badIndex = pass->ComputeBlockerCounts(window, 5, points, counts);
-  const std::string indexError = observer->GetErrorMessage();
-  observer->Clear();
-  const bool badWindow = pass->ComputeBlockerCounts(nullptr, 0, points, counts);
-  const std::string windowError = observer->GetErrorMessage();
-  pass->RemoveObservers(vtkCommand::ErrorEvent);
-  if (badIndex || badWindow || indexError.find("No slicemap 5") == std::string::npos ||
-    windowError.find("render window") == std::string::npos)
-  {
-    std::cerr << "ComputeBlockerCounts accepted a bad light index or window: '" << indexError
-              << "', '" << windowError << "'\n";
-    ok = false;
-  }
+  ok = CheckBadInput(pass, window) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
