@@ -4,6 +4,8 @@ Filters (VTK-wrapped C++):
 
 - ``vtkSlicemapVoxelizer``: GPU voxelizer (surface OR / solid XOR slicemaps).
 - ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
+- ``vtkSlicemapAutoVoxelizer``: either of the two, chosen by ``SetBackend``
+  (auto: exact on a software OpenGL renderer such as llvmpipe, GPU otherwise).
 - ``vtkSlicemapSelfIntersections``: counts intersecting triangle pairs (CGAL).
 - ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
 - ``vtkSlicemapOpenVDBWriter`` / ``vtkSlicemapOpenVDBReader``: volumes as
@@ -72,6 +74,7 @@ from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase  # noqa: F401
 from .vtkFiltersSlicemap import vtkSlicemapVoxelizer  # noqa: F401
 from .vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer  # noqa: F401
 from .vtkFiltersSlicemapExact import vtkSlicemapSelfIntersections  # noqa: F401
+from .vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer  # noqa: F401
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
 from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
 
@@ -83,6 +86,7 @@ __all__ = [
     "vtkSlicemapRefractionPass",
     "vtkSlicemapShadowVolumePass",
     "vtkSlicemapTransmittancePass",
+    "vtkSlicemapAutoVoxelizer",
     "vtkSlicemapExactVoxelizer",
     "vtkSlicemapSelfIntersections",
     "vtkSlicemapVoxelizer",

@@ -24,8 +24,6 @@ FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid 
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 BACKENDS = ("auto", "gpu", "exact")
-# Mesa's CPU rasterizers: on these the exact CGAL backend is the faster one
-SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
 
 _renderer = None  # (renderer string, seconds the query took), once per process
 
@@ -33,45 +31,47 @@ _renderer = None  # (renderer string, seconds the query took), once per process
 def gl_renderer():
     """The OpenGL renderer string of the headless context the GPU voxelizer gets
     (vtkSlicemapOffscreenWindow), and the seconds it took to make that context;
-    "" when none can be made. Queried once per process, then cached."""
+    "" when none can be made. Asked once per process, through
+    vtkSlicemapAutoVoxelizer.GetRendererString (the query the C++ auto backend
+    makes too), then cached."""
     global _renderer
     if _renderer is None:
-        import time
-
-        from . import vtkSlicemapOffscreenWindow
+        from . import vtkSlicemapAutoVoxelizer
 
         from vtkmodules.vtkCommonCore import vtkObject
 
-        t0 = time.perf_counter()
         shown = vtkObject.GetGlobalWarningDisplay()
         vtkObject.GlobalWarningDisplayOff()  # no context is an answer here, not a problem
         try:
-            window = vtkSlicemapOffscreenWindow.NewRenderWindow()
+            renderer = vtkSlicemapAutoVoxelizer.GetRendererString()
         finally:
             vtkObject.SetGlobalWarningDisplay(shown)
-        text = window.ReportCapabilities() if window is not None else ""
-        renderer = next((line.split(":", 1)[1].strip() for line in text.splitlines()
-                         if "renderer string" in line), "")
-        _renderer = (renderer, time.perf_counter() - t0)
+        _renderer = (renderer, vtkSlicemapAutoVoxelizer.GetRendererQuerySeconds())
     return _renderer
 
 
 def choose_backend(backend="auto"):
     """"gpu" or "exact" for a BACKENDS name: "auto" is exact on a software
-    renderer (SOFTWARE_RENDERERS) or without any OpenGL context, else gpu."""
+    renderer (Mesa's llvmpipe, softpipe, swrast) or without any OpenGL
+    context, else gpu: vtkSlicemapAutoVoxelizer.ChooseBackend decides."""
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, not {backend!r}")
     if backend != "auto":
         return backend
-    renderer = gl_renderer()[0].lower()
-    software = not renderer or any(name in renderer for name in SOFTWARE_RENDERERS)
-    return "exact" if software else "gpu"
+    from . import vtkSlicemapAutoVoxelizer as Auto
+
+    gl_renderer()  # the query, with VTK's messages of a failed context silenced
+    return "gpu" if Auto.ChooseBackend(Auto.AUTO) == Auto.GPU else "exact"
 
 
 def backend_of(voxelizer):
-    """"gpu" or "exact": which backend a voxelizer of create_voxelizer is."""
-    from . import vtkSlicemapExactVoxelizer
+    """"gpu" or "exact": which backend a voxelizer computes with (for a
+    vtkSlicemapAutoVoxelizer, the one its next update uses)."""
+    from . import vtkSlicemapAutoVoxelizer, vtkSlicemapExactVoxelizer
 
+    if isinstance(voxelizer, vtkSlicemapAutoVoxelizer):
+        exact = voxelizer.GetResolvedBackend() == vtkSlicemapAutoVoxelizer.EXACT
+        return "exact" if exact else "gpu"
     return "exact" if isinstance(voxelizer, vtkSlicemapExactVoxelizer) else "gpu"
 
 

@@ -2,7 +2,8 @@
 // fed by the voxelizer, StreamFromVoxelizer on) holds exactly the voxels of
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
-// and exact, bool and fog grids, the nonzero fill rule; OpenVDB's vdb_print
+// and exact, bool and fog grids, the nonzero fill rule, vtkSlicemapAutoVoxelizer
+// (the sink passed to its backend); OpenVDB's vdb_print
 // counts the same active voxels; the memory check judges the output asked for;
 // into tiles the voxelizer reports progress per tile and AbortExecute stops it.
 #include "SlicemapRandomShapes.h"
@@ -16,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapOpenVDBReader.h"
@@ -256,6 +258,15 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
   nonzero->SetModeToSolid();
   nonzero->SetFillRuleToNonZero();
   CompareWrites(nonzero, vtkSlicemapOpenVDBWriter::BOOL_GRID, dir, "nonzero solid");
+
+  // the writer's tile sink set on vtkSlicemapAutoVoxelizer reaches the backend it runs
+  vtkNew<vtkSlicemapAutoVoxelizer> chosen;
+  chosen->SetInputData(bunny);
+  chosen->SetDimensions(40, 44, 36);
+  chosen->SetModeToSolid();
+  CompareWrites(chosen, vtkSlicemapOpenVDBWriter::BOOL_GRID, dir,
+    std::string("auto backend (") + (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") +
+      ") solid");
 
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);
