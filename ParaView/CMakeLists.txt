@@ -22,7 +22,10 @@ find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingCore RemotingServerManage
 # modules Slicemap's modules use, so that their packages (GL, X11, GLEW) are found.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonTransforms
-  CommonMath CommonMisc FiltersCore IOCore RenderingCore RenderingOpenGL2 opengl)
+  CommonMath CommonMisc FiltersCore IOCore RenderingCore RenderingOpenGL2 opengl
+  Python WrappingPythonCore)
+# Where the wrapped modules go in this build (package slicemap_paraview).
+set(SLICEMAP_PARAVIEW_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 option(SLICEMAP_PARAVIEW_TESTING "Build the ParaView flavour's tests" ON)
 
 paraview_plugin_scan(
@@ -40,11 +43,13 @@ paraview_plugin_build(
 # bin/pvpython, bin/pvbatch and bin/paraview: ParaView's executables from
 # wherever its package lies (a private prefix needs its library folder on the
 # loader's path), with this build's plugin on PV_PLUGIN_PATH, so it loads
-# itself (the GUI; scripts call LoadPlugin).
+# itself (the GUI; scripts call LoadPlugin), and the wrapped modules on
+# PYTHONPATH (import slicemap_paraview).
 get_filename_component(slicemap_paraview_libdir "${ParaView_DIR}/../.." ABSOLUTE)
 get_filename_component(slicemap_paraview_bindir "${slicemap_paraview_libdir}/../../bin" ABSOLUTE)
 set(SLICEMAP_PARAVIEW_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/Slicemap")
 set(SLICEMAP_PARAVIEW_PLUGIN "${SLICEMAP_PARAVIEW_PLUGIN_DIR}/Slicemap.so")
+set(SLICEMAP_PARAVIEW_PYTHONPATH "${CMAKE_BINARY_DIR}/${SLICEMAP_PARAVIEW_PYTHON_DESTINATION}")
 foreach (tool IN ITEMS pvpython pvbatch paraview)
   set(slicemap_paraview_tool "${tool}")
   configure_file(paraview-tool.sh.in "${CMAKE_BINARY_DIR}/bin/${tool}" @ONLY

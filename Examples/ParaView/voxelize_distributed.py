@@ -24,7 +24,9 @@ def parse():
     parser.add_argument("output", help="the volume to write (.pvti)")
     parser.add_argument("--dimensions", type=int, nargs=3, default=[128, 128, 128])
     parser.add_argument("--mode", default="Solid", choices=["Surface", "Solid", "Conservative"])
-    parser.add_argument("--backend", default="GPU", choices=["GPU", "Exact"])
+    parser.add_argument("--backend", default="Auto", choices=["Auto", "GPU", "Exact"],
+                        help="the Voxelize filter's Backend (Auto: exact on a software "
+                             "OpenGL renderer such as llvmpipe, else GPU)")
     parser.add_argument("--plugin", default=os.environ.get("SLICEMAP_PARAVIEW_PLUGIN"))
     args = parser.parse_args()
     if not args.output.endswith(".pvti"):
@@ -38,8 +40,8 @@ def main():
     args = parse()
     LoadPlugin(args.plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=args.mesh)  # noqa: F821 (the plugin's)
-    make = VoxelizeExact if args.backend == "Exact" else Voxelize  # noqa: F821
-    voxels = make(Input=reader, Dimensions=args.dimensions, Mode=args.mode)
+    voxels = Voxelize(Input=reader, Dimensions=args.dimensions, Mode=args.mode,  # noqa: F821
+                      Backend=args.backend)
     start = time.perf_counter()
     SaveData(args.output, proxy=voxels)
     seconds = time.perf_counter() - start

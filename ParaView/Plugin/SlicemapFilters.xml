@@ -1,13 +1,21 @@
 <ServerManagerConfiguration>
-  <!-- The voxelizers: vtkSlicemapVoxelizerBase's options (see its Doxygen
-       page for the exact semantics), shared by the GPU filter and, through
-       base_proxyname, by the exact CGAL one. -->
+  <!-- The voxelizer: vtkSlicemapAutoVoxelizer, vtkSlicemapVoxelizerBase's
+       options (see its Doxygen page for the exact semantics) and the backend:
+       the GPU filter, the exact CGAL one, or Auto. It replaces the two
+       proxies before it: Voxelize (GPU) and VoxelizeExact, now Voxelize with
+       Backend Exact. VoxelizeExact is not kept as an alias: a derived proxy
+       (base_proxyname) that overrides Backend's default crashes ParaView
+       5.11's proxy merge (vtkSIProxyDefinitionManager::MergeProxyDefinition),
+       and a copy of the whole definition would drift. -->
   <ProxyGroup name="filters">
-    <SourceProxy name="Voxelize" class="vtkSlicemapVoxelizer" label="Voxelize">
-      <Documentation short_help="Voxelize a polygonal mesh on the GPU (slicemaps)."
-                     long_help="Voxelize polygonal data into an image of 0/1 Occupancy point scalars with slicemaps on the GPU.">
+    <SourceProxy name="Voxelize" class="vtkSlicemapAutoVoxelizer" label="Voxelize">
+      <Documentation short_help="Voxelize a polygonal mesh (slicemaps on the GPU, or exactly with CGAL)."
+                     long_help="Voxelize polygonal data into an image of 0/1 Occupancy point scalars, with slicemaps on the GPU or exactly on the CPU.">
         Rasterizes the input's triangles once into columns of bits (Eisemann and
-        Décoret's slicemaps). Output 0 is an image whose points are the voxel
+        Décoret's slicemaps) on the GPU, or computes the same voxels with
+        CGAL's exact predicates on the CPU (Backend; Auto picks the exact one
+        on a software OpenGL renderer such as llvmpipe, where it is faster,
+        and the GPU otherwise). Output 0 is an image whose points are the voxel
         centers, with unsigned char point scalars "Occupancy" (1 set, 0 empty).
         Surface sets the voxels whose column (the line through the center along
         the slicing axis) the surface crosses within the voxel; Solid fills the
@@ -31,6 +39,22 @@
           lines and vertices are ignored.
         </Documentation>
       </InputProperty>
+      <IntVectorProperty name="Backend" command="SetBackend"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="GPU" />
+          <Entry value="2" text="Exact" />
+        </EnumerationDomain>
+        <Documentation>
+          Which voxelizer computes the volume; both give the same voxels up to
+          ties (voxel centers or crossings within about 1/100 voxel of the
+          surface). GPU: slicemaps on the OpenGL context (the render window's
+          GPU). Exact: CGAL's exact predicates on the CPU, no OpenGL needed.
+          Auto: Exact on a software renderer (Mesa's llvmpipe, softpipe,
+          swrast) or without OpenGL, GPU otherwise; Last Backend says which ran.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Dimensions" command="SetDimensions"
                          number_of_elements="3" default_values="128 128 128">
         <IntRangeDomain name="range" min="1 1 1" />
@@ -144,6 +168,32 @@
           the voxel centers at their true positions; a float point a voxel).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UseSideOfTriangleMesh" command="SetUseSideOfTriangleMesh"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Exact backend only (the GPU backend ignores it). Solid mode, parity:
+          classify each center with CGAL's Side_of_triangle_mesh instead of
+          counting column crossings (for validation on small grids).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseConservativeFilter" command="SetUseConservativeFilter"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Exact backend only (the GPU backend ignores it). Conservative mode:
+          test triangles against boxes in double with a proven error margin
+          first, CGAL's exact predicates only near the margin (the same voxels,
+          faster); off: CGAL for every box.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastBackend" command="GetLastBackend"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>The backend of the last update: 1 GPU, 2 Exact (0 before any).</Documentation>
+      </IntVectorProperty>
       <IdTypeVectorProperty name="NumberOfOccupiedVoxels" command="GetNumberOfOccupiedVoxels"
                             information_only="1">
         <SimpleIdTypeInformationHelper />
@@ -154,29 +204,6 @@
         <SimpleDoubleInformationHelper />
         <Documentation>Volume of the set voxels of the last solid update.</Documentation>
       </DoubleVectorProperty>
-      <Hints>
-        <ShowInMenu category="Slicemap" />
-      </Hints>
-    </SourceProxy>
-
-    <SourceProxy name="VoxelizeExact" class="vtkSlicemapExactVoxelizer"
-                 label="Voxelize (Exact)" base_proxygroup="filters" base_proxyname="Voxelize">
-      <Documentation short_help="Voxelize a polygonal mesh exactly (CGAL), on the GPU filter's grid."
-                     long_help="The exact CGAL reference voxelizer, with the Voxelize filter's grid, options and semantics.">
-        Same options and output as Voxelize, computed with CGAL in exact
-        predicates on the CPU: no GL context is needed, and it is the
-        reference the GPU filter is tested against.
-      </Documentation>
-      <IntVectorProperty name="UseSideOfTriangleMesh" command="SetUseSideOfTriangleMesh"
-                         number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>
-          Solid mode, parity: classify each center with CGAL's
-          Side_of_triangle_mesh instead of counting column crossings
-          (for validation on small grids).
-        </Documentation>
-      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Slicemap" />
       </Hints>

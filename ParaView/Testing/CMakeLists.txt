@@ -41,6 +41,11 @@ slicemap_paraview_test(Render COMMAND
   "${slicemap_bin}/pvpython" "${slicemap_scripts}/TestParaViewRender.py"
   "${SLICEMAP_PARAVIEW_PLUGIN}" "${slicemap_mesh}" "${slicemap_output}")
 
+# Transmittance shadows in pvpython: the render pass from slicemap_paraview
+# (the modules wrapped against ParaView's VTK) against its baseline image.
+slicemap_paraview_test(RenderPass COMMAND
+  "${slicemap_bin}/pvpython" "${slicemap_scripts}/TestParaViewRenderPass.py" "${slicemap_output}")
+
 # pvbatch under MPI: one rank, then two, and the two .pvti compared.
 set(slicemap_distributed "${CMAKE_SOURCE_DIR}/../Examples/ParaView/voxelize_distributed.py")
 foreach (ranks IN ITEMS 1 2)

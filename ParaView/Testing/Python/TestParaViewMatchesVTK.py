@@ -1,7 +1,9 @@
 """Debian's python3 with the VTK 9.1 build: voxelize the mesh with each case
-of slicemap_cases through the wrapped filters, and require the volume that
-pvpython wrote with the plugin (TestParaViewVoxelize.py) to be the same bit
-for bit: extent, origin, spacing, every point and field array.
+of slicemap_cases through the wrapped vtkSlicemapAutoVoxelizer (the class
+of the plugin's Voxelize), and require the volume that pvpython wrote with
+the plugin (TestParaViewVoxelize.py) to be the same bit for bit: extent,
+origin, spacing, every point and field array; and the backend that ran in
+pvpython to be the one that ran here (Backend Auto: exact on llvmpipe).
 
 Usage: python3 TestParaViewMatchesVTK.py MESH OUTPUT_DIR"""
 import os
@@ -10,8 +12,7 @@ import sys
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 from slicemap import pipeline
-from slicemap.vtkFiltersSlicemap import vtkSlicemapVoxelizer
-from slicemap.vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer
+from slicemap.vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer
 from slicemap.vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 from slicemap_cases import CASES
@@ -62,11 +63,9 @@ def main(mesh, output):
     reader = vtkSlicemapOFFReader()
     reader.SetFileName(mesh)
     for name, case in CASES.items():
-        properties = dict(case)
-        backend = properties.pop("Backend", "GPU")
-        voxelizer = vtkSlicemapExactVoxelizer() if backend == "Exact" else vtkSlicemapVoxelizer()
+        voxelizer = vtkSlicemapAutoVoxelizer()
         voxelizer.SetInputConnection(reader.GetOutputPort())
-        configure(voxelizer, properties)
+        configure(voxelizer, case)
         # Through the same writer and reader, so the files' formatting of
         # the geometry cannot differ.
         path = os.path.join(output, f"vtk-{name}.vti")
@@ -75,7 +74,13 @@ def main(mesh, output):
         writer.SetFileName(path)
         pipeline.update(writer, run=writer.Write)
         count = compare(name, read(path), read(os.path.join(output, f"paraview-{name}.vti")))
-        print(f"{name}: the same {count} voxels set")
+        with open(os.path.join(output, f"paraview-{name}.backend")) as backend:
+            theirs = int(backend.read())
+        if theirs != voxelizer.GetLastBackend():
+            raise SystemExit(f"{name}: backend {theirs} in ParaView, "
+                             f"{voxelizer.GetLastBackend()} in VTK 9.1")
+        print(f"{name}: the same {count} voxels set, {voxelizer.GetBackendAsString()} backend "
+              f"ran {'GPU' if theirs == vtkSlicemapAutoVoxelizer.GPU else 'Exact'} in both")
 
 
 if __name__ == "__main__":

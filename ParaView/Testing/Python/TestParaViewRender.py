@@ -19,7 +19,8 @@ BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data"
 def render(plugin, mesh, picture):
     LoadPlugin(plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
-    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid")  # noqa: F821
+    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid",  # noqa: F821
+                      Backend="GPU")
     inside = Threshold(Input=voxels, Scalars=["POINTS", "Occupancy"],
                        LowerThreshold=1, UpperThreshold=1)
     view = GetActiveViewOrCreate("RenderView")

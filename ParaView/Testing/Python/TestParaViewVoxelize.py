@@ -1,8 +1,9 @@
 """pvpython: load the plugin, voxelize a mesh with each case of
-slicemap_cases through the Voxelize filters, write each volume as
-<output>/paraview-<case>.vti (compared by TestParaViewMatchesVTK.py), and
-check what ParaView itself reports of the result; then that .off and .vdb
-files open with the plugin's readers and .vdb is saved with its writer.
+slicemap_cases through the Voxelize filter, write each volume as
+<output>/paraview-<case>.vti and the backend that ran (Last Backend) as
+<output>/paraview-<case>.backend (compared by TestParaViewMatchesVTK.py),
+and check what ParaView itself reports of the result; then that .off and
+.vdb files open with the plugin's readers and .vdb is saved with its writer.
 
 Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
 import os
@@ -30,16 +31,21 @@ def check_formats(mesh, voxels, output):
         raise SystemExit(f"{path}: extent {theirs.GetExtent()} read back, {ours.GetExtent()} saved")
 
 
+def last_backend(voxels):
+    """The information property Last Backend: 1 GPU, 2 Exact."""
+    voxels.SMProxy.UpdatePropertyInformation()
+    return voxels.SMProxy.GetProperty("LastBackend").GetElement(0)
+
+
 def main(plugin, mesh, output):
     LoadPlugin(plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
     solid = None
     for name, case in CASES.items():
-        properties = dict(case)
-        backend = properties.pop("Backend", "GPU")
-        make = VoxelizeExact if backend == "Exact" else Voxelize  # noqa: F821
-        voxels = make(Input=reader, **properties)
+        voxels = Voxelize(Input=reader, **case)  # noqa: F821 (the plugin's)
         voxels.UpdatePipeline()
+        with open(os.path.join(output, f"paraview-{name}.backend"), "w") as backend:
+            backend.write(f"{last_backend(voxels)}\n")
         info = voxels.GetDataInformation()
         expected = 1
         for n in case["Dimensions"]:
