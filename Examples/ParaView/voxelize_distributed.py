@@ -7,8 +7,10 @@ puts them together, written by the first rank).
 
 ParaView splits the volume's whole extent among the ranks and each asks the
 Voxelize filter for its own extent; every rank reads the whole mesh (the
-filter asks its input for all of it). Each rank prints its extent and
-seconds. The plugin comes from --plugin, else $SLICEMAP_PARAVIEW_PLUGIN
+filter asks its input for all of it). Rank 0 prints its extent and
+seconds (pvbatch runs the script on rank 0, the other ranks serve it; the
+save is collective, so they cover every piece). The plugin comes from
+--plugin, else $SLICEMAP_PARAVIEW_PLUGIN
 (which build-paraview/bin/pvbatch sets)."""
 import argparse
 import os
