@@ -108,9 +108,12 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
       const unsigned int bits = static_cast<unsigned int>(std::min<vtkIdType>(32, ns - 32 * w));
       const uint32_t* wordPlane = planes + w * planeSize;
       unsigned char* firstSlice = voxels + 32 * w * ss;
-      for (vtkIdType outer = 0; outer < (slicesInner ? vEnd - vBegin : bits); ++outer)
+      const vtkIdType rows = vEnd - vBegin;
+      const vtkIdType outerCount = slicesInner ? rows : bits;
+      const vtkIdType innerCount = slicesInner ? bits : rows;
+      for (vtkIdType outer = 0; outer < outerCount; ++outer)
       {
-        for (vtkIdType inner = 0; inner < (slicesInner ? bits : vEnd - vBegin); ++inner)
+        for (vtkIdType inner = 0; inner < innerCount; ++inner)
         {
           const vtkIdType v = vBegin + (slicesInner ? outer : inner);
           const unsigned int bit = static_cast<unsigned int>(slicesInner ? inner : outer);

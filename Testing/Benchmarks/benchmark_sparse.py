@@ -52,20 +52,6 @@ def reset_peak():
         refs.write("5")
 
 
-def load(path, subdivisions):
-    import vtk
-    from slicemap.scenes import read_mesh
-
-    mesh = read_mesh(path)
-    if subdivisions:
-        loop = vtk.vtkLoopSubdivisionFilter()
-        loop.SetInputData(mesh)
-        loop.SetNumberOfSubdivisions(subdivisions)
-        loop.Update()
-        mesh = loop.GetOutput()
-    return mesh
-
-
 def run_slicemap(mesh, mode, n, path):
     import slicemap
     from slicemap.pipeline import MODES, update
@@ -109,6 +95,8 @@ def run_levelset(mesh, n, path):
 
 
 def worker(args):
+    from benchmark_voxelize import load  # the script's folder is on sys.path
+
     mesh = load(os.path.join(args.data, "bunny00.off"), args.subdivisions)
     triangles = mesh.GetNumberOfPolys()
     with tempfile.TemporaryDirectory(dir=args.temp) as folder:
