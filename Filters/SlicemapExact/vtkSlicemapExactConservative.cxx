@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace
 {
@@ -20,21 +21,22 @@ using Box = Kernel::Iso_cuboid_3;
 // Triangles ahead whose points are fetched into the cache.
 constexpr vtkIdType PrefetchDistance = 16;
 
-// The voxel of a uniform axis nearest to holding x, clamped to [0, n - 1]; a
-// guess that Range corrects by exact comparisons.
-int Guess(const std::vector<double>& faces, double x)
+// The voxel of a uniform axis (`voxels` per unit) nearest to holding x,
+// clamped to [0, n - 1]; a guess that Range corrects by exact comparisons.
+int Guess(const std::vector<double>& faces, double voxels, double x)
 {
   const int n = static_cast<int>(faces.size()) - 1;
-  const double k = (x - faces[0]) / (faces[n] - faces[0]) * n;
+  const double k = (x - faces[0]) * voxels;
   return k > 0 ? (k < n - 1 ? static_cast<int>(k) : n - 1) : 0; // NaN: 0
 }
 
 // Voxels k of one axis whose closed [faces[k], faces[k + 1]] meets [lo, hi]:
 // first = the least k with faces[k + 1] >= lo, last = the largest with faces[k] <= hi.
-void Range(const std::vector<double>& faces, double lo, double hi, int& first, int& last)
+void Range(
+  const std::vector<double>& faces, double voxels, double lo, double hi, int& first, int& last)
 {
   const int n = static_cast<int>(faces.size()) - 1;
-  first = Guess(faces, lo);
+  first = Guess(faces, voxels, lo);
   while (first > 0 && faces[first] >= lo)
   {
     --first;
@@ -43,7 +45,7 @@ void Range(const std::vector<double>& faces, double lo, double hi, int& first, i
   {
     ++first;
   }
-  last = Guess(faces, hi);
+  last = Guess(faces, voxels, hi);
   while (last < n - 1 && faces[last + 1] <= hi)
   {
     ++last;
@@ -83,6 +85,8 @@ struct Shape
   Point3 PMin, PMax;
 };
 
+using Filter = vtkSlicemapTriangleBoxFilter;
+
 // The grid's voxel faces and word planes, and the marking of one triangle.
 struct ConservativeMarker
 {
@@ -103,6 +107,7 @@ struct ConservativeMarker
       {
         this->Faces[a][k] = grid.Bounds[2 * a] + k * s;
       }
+      this->VoxelsPerUnit[a] = 1.0 / s;
     }
   }
 
@@ -114,19 +119,23 @@ struct ConservativeMarker
   }
 
   // OR the voxels that triangle `p` (bounding box lo, hi) touches: through `filter`
-  // when given (no test for a triangle inside one or two voxels) and it proves the
-  // triangle not degenerate, else by exact predicates alone.
+  // when given (no test for a triangle inside one or two voxels, 2-D tests for one
+  // inside a slab of voxels) and it proves the triangle not degenerate, else by
+  // exact predicates alone.
   void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3],
-    vtkSlicemapTriangleBoxFilter* filter) const
+    Filter* filter) const
   {
     int first[3], last[3];
     bool inGrid = true;
     int boxes = 1;
+    int thin = -1; // an axis along which the triangle lies inside one slab of voxels
     for (int a = 0; a < 3; ++a)
     {
-      Range(this->Faces[a], lo[a], hi[a], first[a], last[a]);
-      inGrid = inGrid && this->Faces[a][first[a]] <= lo[a] &&
-        hi[a] <= this->Faces[a][last[a] + 1];
+      Range(this->Faces[a], this->VoxelsPerUnit[a], lo[a], hi[a], first[a], last[a]);
+      const bool inside =
+        this->Faces[a][first[a]] <= lo[a] && hi[a] <= this->Faces[a][last[a] + 1];
+      inGrid = inGrid && inside;
+      thin = inside && first[a] == last[a] ? a : thin;
       boxes *= last[a] - first[a] + 1;
       first[a] = std::max(first[a], this->Extent[2 * a]); // the block's voxels only
       last[a] = std::min(last[a], this->Extent[2 * a + 1]);
@@ -156,6 +165,11 @@ struct ConservativeMarker
     {
       const double v[3][3] = { { p[0].x(), p[0].y(), p[0].z() },
         { p[1].x(), p[1].y(), p[1].z() }, { p[2].x(), p[2].y(), p[2].z() } };
+      if (thin >= 0 && filter->SetEdgeAxes(thin, v))
+      {
+        this->MarkProjected(p, *filter, thin, first, last);
+        return;
+      }
       if (filter->SetTriangle(v))
       {
         this->MarkFiltered(p, *filter, first, last);
@@ -174,21 +188,18 @@ struct ConservativeMarker
 
   // The voxels [first, last] by the floating-point filter, exact predicates only
   // where it is uncertain; a box holding a vertex needs no test.
-  void MarkFiltered(const std::array<Point3, 3>& p, const vtkSlicemapTriangleBoxFilter& filter,
+  void MarkFiltered(const std::array<Point3, 3>& p, const Filter& filter,
     const int first[3], const int last[3]) const
   {
-    using Filter = vtkSlicemapTriangleBoxFilter;
-    const Kernel::Triangle_3 triangle(p[0], p[1], p[2]);
-    int i0[3], i1[3];
+    std::optional<Shape> shape;
+    int i[3];
     double lo[3], hi[3];
     for (int u = first[this->AU]; u <= last[this->AU]; ++u)
     {
-      i0[this->AU] = u, i1[this->AU] = u + 1;
-      lo[this->AU] = this->Faces[this->AU][u], hi[this->AU] = this->Faces[this->AU][u + 1];
+      this->SetVoxel(this->AU, u, i, lo, hi);
       for (int v = first[this->AV]; v <= last[this->AV]; ++v)
       {
-        i0[this->AV] = v, i1[this->AV] = v + 1;
-        lo[this->AV] = this->Faces[this->AV][v], hi[this->AV] = this->Faces[this->AV][v + 1];
+        this->SetVoxel(this->AV, v, i, lo, hi);
         const Filter::Result column = filter.TestAlong(this->AA, lo, hi);
         if (column == Filter::Disjoint)
         {
@@ -197,16 +208,10 @@ struct ConservativeMarker
         bool inside = false; // one interval of slices a column, as in MarkColumn
         for (int s = first[this->AA]; s <= last[this->AA]; ++s)
         {
-          lo[this->AA] = this->Faces[this->AA][s], hi[this->AA] = this->Faces[this->AA][s + 1];
-          Filter::Result result = HoldsVertex(p, lo, hi)
+          this->SetVoxel(this->AA, s, i, lo, hi);
+          const Filter::Result result = HoldsVertex(p, lo, hi)
             ? Filter::Overlap
-            : Filter::Both(column, filter.TestAcross(this->AA, lo, hi));
-          if (result == Filter::Uncertain)
-          {
-            i0[this->AA] = s, i1[this->AA] = s + 1;
-            result = CGAL::do_intersect(triangle, this->VoxelBox(i0, i1)) ? Filter::Overlap
-                                                                          : Filter::Disjoint;
-          }
+            : this->Certain(Filter::Both(column, filter.TestAcross(this->AA, lo, hi)), p, shape, i);
           if (result == Filter::Overlap)
           {
             inside = true;
@@ -219,6 +224,63 @@ struct ConservativeMarker
         }
       }
     }
+  }
+
+  // The voxels [first, last] of a triangle inside one slab along c (filter set by
+  // SetEdgeAxes(c)): the 2-D tests of its projection across c, exact predicates
+  // only where they are uncertain; a voxel holding a vertex needs no test.
+  void MarkProjected(const std::array<Point3, 3>& p, const Filter& filter, int c,
+    const int first[3], const int last[3]) const
+  {
+    const int a = (c + 1) % 3, b = (c + 2) % 3;
+    std::optional<Shape> shape;
+    int i[3];
+    double lo[3], hi[3];
+    this->SetVoxel(c, first[c], i, lo, hi);
+    for (int k = first[b]; k <= last[b]; ++k)
+    {
+      this->SetVoxel(b, k, i, lo, hi);
+      bool inside = false; // a convex set meets a row of voxels in one interval
+      for (int j = first[a]; j <= last[a]; ++j)
+      {
+        this->SetVoxel(a, j, i, lo, hi);
+        if (HoldsVertex(p, lo, hi) ||
+          this->Certain(filter.TestAlong(c, lo, hi), p, shape, i) == Filter::Overlap)
+        {
+          inside = true;
+          this->Set(i[this->AU], i[this->AV], i[this->AA]);
+        }
+        else if (inside)
+        {
+          break;
+        }
+      }
+    }
+  }
+
+  // Voxel k on axis a: its index in i, its faces in lo and hi.
+  void SetVoxel(int a, int k, int i[3], double lo[3], double hi[3]) const
+  {
+    i[a] = k;
+    lo[a] = this->Faces[a][k];
+    hi[a] = this->Faces[a][k + 1];
+  }
+
+  // A voxel's filter result, made certain by exact predicates where it is not
+  // (the shape made once a triangle, when first needed).
+  Filter::Result Certain(Filter::Result result, const std::array<Point3, 3>& p,
+    std::optional<Shape>& shape, const int i[3]) const
+  {
+    if (result != Filter::Uncertain)
+    {
+      return result;
+    }
+    if (!shape)
+    {
+      shape.emplace(p);
+    }
+    const int j[3] = { i[0] + 1, i[1] + 1, i[2] + 1 };
+    return shape->Touches(this->VoxelBox(i, j)) ? Filter::Overlap : Filter::Disjoint;
   }
 
   // Whether the closed box [lo, hi] holds a vertex of p (exact comparisons).
@@ -287,6 +349,7 @@ struct ConservativeMarker
   }
 
   std::vector<double> Faces[3];
+  double VoxelsPerUnit[3];
   int Extent[6];
   int AU, AV, AA;
   vtkIdType NU, NV;
@@ -302,7 +365,7 @@ void vtkSlicemapExactConservative::Compute(const double* xyz,
   double maxFace[3];
   marker.MaxFaces(maxFace);
   vtkSMPTools::For(first, last, 256, [&](vtkIdType begin, vtkIdType end) {
-    vtkSlicemapTriangleBoxFilter filter(maxFace);
+    Filter filter(maxFace);
     for (vtkIdType t = begin; t < end; ++t)
     {
       if (t + PrefetchDistance < end)

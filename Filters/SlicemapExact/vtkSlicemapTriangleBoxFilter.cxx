@@ -26,44 +26,66 @@ vtkSlicemapTriangleBoxFilter::vtkSlicemapTriangleBoxFilter(const double maxFace[
 }
 
 //------------------------------------------------------------------------------
-bool vtkSlicemapTriangleBoxFilter::SetTriangle(const double v[3][3])
+void vtkSlicemapTriangleBoxFilter::Scale(const double v[3][3], double scale[3]) const
 {
   // |q_k| + |v_k| for any box point q and vertex v: the scale of every error term
-  double scale[3];
   for (int k = 0; k < 3; ++k)
   {
     scale[k] = this->MaxFace[k] +
       std::max({ std::fabs(v[0][k]), std::fabs(v[1][k]), std::fabs(v[2][k]) });
   }
-  double margins = 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkSlicemapTriangleBoxFilter::AddEdgeAxes(int b, const double v[3][3], const double scale[3])
+{
   // Edge e x box axis b. The differences e are rounded, but their signs, hence the box
   // corners chosen, are exact; v[j] and v[j + 1] project alike on the exact axis.
-  std::fill(this->NumberOfEdgeAxes, this->NumberOfEdgeAxes + 3, 0);
+  const int b1 = (b + 1) % 3, b2 = (b + 2) % 3;
+  double margins = 0.0;
+  this->NumberOfEdgeAxes[b] = 0;
   for (int j = 0; j < 3; ++j)
   {
     const double* p = v[j];
     const double* q = v[(j + 1) % 3];
     const double* r = v[(j + 2) % 3];
-    const double e[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
-    for (int b = 0; b < 3; ++b)
+    const double e1 = q[b1] - p[b1], e2 = q[b2] - p[b2];
+    if (e1 == 0.0 && e2 == 0.0)
     {
-      const int b1 = (b + 1) % 3, b2 = (b + 2) % 3;
-      if (e[b1] == 0.0 && e[b2] == 0.0)
-      {
-        continue; // the edge is parallel to axis b: no axis
-      }
-      Axis& axis = this->Edges[b][this->NumberOfEdgeAxes[b]++];
-      axis.A[b] = 0.0;
-      axis.A[b1] = e[b2];
-      axis.A[b2] = -e[b1];
-      const double tp = Dot(axis.A, p), tr = Dot(axis.A, r);
-      axis.TMin = std::min(tp, tr);
-      axis.TMax = std::max(tp, tr);
-      axis.Margin =
-        16 * Epsilon * (std::fabs(axis.A[b1]) * scale[b1] + std::fabs(axis.A[b2]) * scale[b2]) +
-        Tiny;
-      margins += axis.Margin;
+      continue; // the edge is parallel to axis b: no axis
     }
+    Axis& axis = this->Edges[b][this->NumberOfEdgeAxes[b]++];
+    axis.A[b] = 0.0;
+    axis.A[b1] = e2;
+    axis.A[b2] = -e1;
+    const double tp = Dot(axis.A, p), tr = Dot(axis.A, r);
+    axis.TMin = std::min(tp, tr);
+    axis.TMax = std::max(tp, tr);
+    axis.Margin =
+      16 * Epsilon * (std::fabs(axis.A[b1]) * scale[b1] + std::fabs(axis.A[b2]) * scale[b2]) +
+      Tiny;
+    margins += axis.Margin;
+  }
+  return margins;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapTriangleBoxFilter::SetEdgeAxes(int b, const double v[3][3])
+{
+  double scale[3];
+  this->Scale(v, scale);
+  return std::isfinite(this->AddEdgeAxes(b, v, scale));
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapTriangleBoxFilter::SetTriangle(const double v[3][3])
+{
+  double scale[3];
+  this->Scale(v, scale);
+  double margins = 0.0;
+  for (int b = 0; b < 3; ++b)
+  {
+    margins += this->AddEdgeAxes(b, v, scale);
   }
   // The normal (v1 - v0) x (v2 - v0): its components' signs may be wrong where they are
   // within their error; the margin covers the corner chosen by a wrong sign, too.

@@ -43,6 +43,14 @@ public:
    */
   bool SetTriangle(const double v[3][3]);
 
+  /**
+   * Precompute only the axes of TestAlong(b), for a triangle that lies in one
+   * slab of the boxes along b: against such a box it is the 2-D test of its
+   * projection across b (complete for any triangle, degenerate ones too).
+   * Returns false, and the triangle must be tested exactly, if a bound overflowed.
+   */
+  bool SetEdgeAxes(int b, const double v[3][3]);
+
   ///@{
   /**
    * The closed box [lo, hi], known to meet the triangle's bounding box.
@@ -68,6 +76,8 @@ private:
     double TMin, TMax, Margin;
   };
 
+  void Scale(const double v[3][3], double scale[3]) const;
+  double AddEdgeAxes(int b, const double v[3][3], const double scale[3]);
   static Result Compare(const Axis& axis, double boxMin, double boxMax);
   static void BoxProjection(
     const double a[3], const double lo[3], const double hi[3], double& min, double& max);
