@@ -5,6 +5,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -31,6 +32,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -356,20 +358,58 @@ void vtkSlicemapVoxelizerBase::RequestedExtent(
 
 namespace
 {
-bool AllFinite(vtkPoints* points)
+// Whether predicate(values[i], i) holds for every i in [0, n): blocks in
+// parallel, each without an early exit, so that its loop vectorizes (these
+// checks see every input once: 3.6M point ids for a 1.2M-triangle mesh).
+template <typename Values, typename Predicate>
+bool AllOf(Values values, vtkIdType n, const Predicate& predicate)
 {
-  std::atomic<bool> finite(true);
-  auto range = vtk::DataArrayValueRange(points->GetData());
-  vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end && finite; ++i)
+  std::atomic<bool> all(true);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    bool ok = true;
+    for (vtkIdType i = begin; i < end; ++i)
     {
-      if (!std::isfinite(static_cast<double>(range[i])))
-      {
-        finite = false;
-      }
+      ok &= predicate(values[i], i);
+    }
+    if (!ok)
+    {
+      all = false;
     }
   });
-  return finite;
+  return all;
+}
+
+// f(pointer, size) on the typed connectivity (which) or offsets array of `cells`.
+template <typename F>
+bool OnCellArray(vtkCellArray* cells, bool offsets, const F& f)
+{
+  if (cells->IsStorage64Bit())
+  {
+    vtkTypeInt64Array* a =
+      offsets ? cells->GetOffsetsArray64() : cells->GetConnectivityArray64();
+    return f(a->GetPointer(0), a->GetNumberOfValues());
+  }
+  vtkTypeInt32Array* a = offsets ? cells->GetOffsetsArray32() : cells->GetConnectivityArray32();
+  return f(a->GetPointer(0), a->GetNumberOfValues());
+}
+
+bool AllFinite(vtkPoints* points)
+{
+  vtkDataArray* data = points->GetData();
+  auto finite = [](auto x, vtkIdType) {
+    return std::fabs(static_cast<double>(x)) <= std::numeric_limits<double>::max();
+  };
+  const vtkIdType n = data->GetNumberOfValues();
+  if (auto* floats = vtkFloatArray::SafeDownCast(data))
+  {
+    return AllOf(floats->GetPointer(0), n, finite);
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(data))
+  {
+    return AllOf(doubles->GetPointer(0), n, finite);
+  }
+  const auto range = vtk::DataArrayValueRange(data); // any other type, virtually
+  return AllOf(range.begin(), n, finite);
 }
 
 // Whether `cells` refers to a point outside [0, numberOfPoints), and which
@@ -377,32 +417,20 @@ bool AllFinite(vtkPoints* points)
 // indices on: every later step would read out of bounds).
 bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& badId)
 {
-  std::atomic<bool> found(false);
-  std::atomic<vtkIdType> bad(0);
-  auto check = [&](auto* connectivity) {
-    auto range = vtk::DataArrayValueRange<1>(connectivity);
-    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end && !found; ++i)
-      {
-        const vtkIdType id = static_cast<vtkIdType>(range[i]);
-        if (id < 0 || id >= numberOfPoints)
-        {
-          bad = id;
-          found = true;
-        }
-      }
-    });
-  };
-  if (cells && cells->IsStorage64Bit())
+  if (!cells)
   {
-    check(cells->GetConnectivityArray64());
+    return false;
   }
-  else if (cells)
-  {
-    check(cells->GetConnectivityArray32());
-  }
-  badId = bad;
-  return found;
+  const auto limit = static_cast<std::uint64_t>(numberOfPoints);
+  auto inRange = [limit](auto id, vtkIdType) { return static_cast<std::uint64_t>(id) < limit; };
+  return !OnCellArray(cells, false, [&](const auto* ids, vtkIdType n) {
+    if (AllOf(ids, n, inRange))
+    {
+      return true;
+    }
+    badId = *std::find_if_not(ids, ids + n, [&](auto id) { return inRange(id, 0); });
+    return false;
+  });
 }
 
 // `input` itself when it holds only triangles; otherwise its polygons and
@@ -412,13 +440,9 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
   {
-    vtkCellArray* polys = input->GetPolys();
-    const vtkIdType numCells = polys->GetNumberOfCells();
-    onlyTriangles = polys->GetNumberOfConnectivityIds() == 3 * numCells;
-    for (vtkIdType c = 0; onlyTriangles && c < numCells; ++c)
-    {
-      onlyTriangles = polys->GetCellSize(c) == 3;
-    }
+    onlyTriangles = OnCellArray(input->GetPolys(), true, [](const auto* offsets, vtkIdType n) {
+      return AllOf(offsets, n, [](auto offset, vtkIdType c) { return offset == 3 * c; });
+    });
   }
   if (onlyTriangles)
   {

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace
@@ -357,13 +359,15 @@ struct ConservativeMarker
 };
 }
 
-void vtkSlicemapExactConservative::Compute(const double* xyz,
+bool vtkSlicemapExactConservative::Compute(const std::vector<double>& xyz,
   const std::vector<vtkIdType>& triangles, vtkIdType first, vtkIdType last,
   const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes, bool useFilter)
 {
   const ConservativeMarker marker(grid, extent, planes);
   double maxFace[3];
   marker.MaxFaces(maxFace);
+  const auto numberOfPoints = static_cast<std::uint64_t>(xyz.size() / 3);
+  std::atomic<bool> idsInRange(true);
   vtkSMPTools::For(first, last, 256, [&](vtkIdType begin, vtkIdType end) {
     Filter filter(maxFace);
     for (vtkIdType t = begin; t < end; ++t)
@@ -374,14 +378,22 @@ void vtkSlicemapExactConservative::Compute(const double* xyz,
         // their loads, not the tests, dominated (a third of the time)
         for (int k = 0; k < 3; ++k)
         {
-          __builtin_prefetch(xyz + 3 * triangles[3 * (t + PrefetchDistance) + k]);
+          __builtin_prefetch(xyz.data() + 3 * triangles[3 * (t + PrefetchDistance) + k]);
         }
+      }
+      const vtkIdType* ids = triangles.data() + 3 * t;
+      if (static_cast<std::uint64_t>(ids[0]) >= numberOfPoints ||
+        static_cast<std::uint64_t>(ids[1]) >= numberOfPoints ||
+        static_cast<std::uint64_t>(ids[2]) >= numberOfPoints)
+      {
+        idsInRange = false;
+        continue;
       }
       std::array<Point3, 3> p;
       double lo[3], hi[3];
       for (int k = 0; k < 3; ++k)
       {
-        const double* x = xyz + 3 * triangles[3 * t + k];
+        const double* x = xyz.data() + 3 * ids[k];
         p[k] = Point3(x[0], x[1], x[2]);
         for (int a = 0; a < 3; ++a)
         {
@@ -392,4 +404,5 @@ void vtkSlicemapExactConservative::Compute(const double* xyz,
       marker.Mark(p, lo, hi, useFilter ? &filter : nullptr);
     }
   });
+  return idsInRange;
 }

@@ -25,15 +25,15 @@ namespace vtkSlicemapExactConservative
 {
 /**
  * OR the conservative voxels of block `extent` of `grid` that triangles
- * [first, last) (3 point ids each, checked by the caller, into `xyz`, the
- * points' coordinates as 3 contiguous doubles each) touch into `planes`, the
- * word planes of the block's whole columns (grid.SubGrid(columns),
- * grid.ColumnExtent(extent, columns)), through the floating-point filter when
- * `useFilter`.
+ * [first, last) (3 point ids each into `xyz`, the points' coordinates as 3
+ * contiguous doubles each) touch into `planes`, the word planes of the block's
+ * whole columns (grid.SubGrid(columns), grid.ColumnExtent(extent, columns)),
+ * through the floating-point filter when `useFilter`. False if a triangle
+ * refers to a point that `xyz` lacks (that triangle is skipped).
  */
-void Compute(const double* xyz, const std::vector<vtkIdType>& triangles, vtkIdType first,
-  vtkIdType last, const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes,
-  bool useFilter);
+bool Compute(const std::vector<double>& xyz, const std::vector<vtkIdType>& triangles,
+  vtkIdType first, vtkIdType last, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes, bool useFilter);
 }
 
 #endif

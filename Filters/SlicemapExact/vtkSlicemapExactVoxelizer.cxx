@@ -799,24 +799,28 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
   if (this->Mode == CONSERVATIVE)
   {
     const double t0 = vtkTimerLog::GetUniversalTime();
-    const vtkIdType npts = points->GetNumberOfPoints();
-    for (vtkIdType id : triangles)
+    std::vector<double> xyz; // contiguous doubles: no virtual call a vertex
+    if (!GatherPoints(points, 0, 1, 2, xyz))
     {
-      if (id < 0 || id >= npts)
-      {
-        vtkErrorMacro("Triangle point ids out of range (" << npts << " points).");
-        return false;
-      }
+      vtkErrorMacro("Points must have 3 components.");
+      return false;
     }
-    // one contiguous double copy, converted in bulk: no virtual call a vertex
-    vtkNew<vtkDoubleArray> coordinates;
-    coordinates->DeepCopy(points->GetData());
+    std::atomic<bool> idsInRange(true);
     const bool done = ChunkedFor(static_cast<vtkIdType>(triangles.size() / 3),
       [this](double f) { return this->ReportProgress(f); },
       [&](vtkIdType b, vtkIdType e) {
-        vtkSlicemapExactConservative::Compute(coordinates->GetPointer(0), triangles, b, e, grid,
-          extent, planes, this->UseConservativeFilter != 0);
+        if (!vtkSlicemapExactConservative::Compute(
+              xyz, triangles, b, e, grid, extent, planes, this->UseConservativeFilter != 0))
+        {
+          idsInRange = false;
+        }
       });
+    if (!idsInRange)
+    {
+      vtkErrorMacro("Triangle point ids out of range (" << points->GetNumberOfPoints()
+                                                        << " points).");
+      return false;
+    }
     this->AddStage("query", vtkTimerLog::GetUniversalTime() - t0);
     return done;
   }
