@@ -6,10 +6,13 @@
  * [f_i, f_i+1] x [f_j, f_j+1] x [f_k, f_k+1], with f_k = Bounds[2a] + k * Spacing(a)
  * evaluated in double; decided by CGAL::do_intersect(Triangle_3, Iso_cuboid_3)
  * with exact predicates. Degenerate triangles are tested as the segment or
- * point they are. With the filter on, a triangle that is not degenerate is
- * first tested in double by vtkSlicemapTriangleBoxFilter, and by CGAL only
- * where that test is uncertain: the same voxels, faster. One of the translation
- * units that include CGAL.
+ * point they are. With the filter on, a triangle is first tested in double by
+ * vtkSlicemapTriangleBoxFilter, and by CGAL only where that test is uncertain:
+ * the same voxels, faster. Inside one or two voxels it needs no test (each holds
+ * a vertex); inside one slab of voxels along an axis, the 2-D test of its
+ * projection across that axis decides (degenerate triangles too); otherwise the
+ * 3-D test, for triangles that are not degenerate. One of the translation units
+ * that include CGAL.
  */
 #ifndef vtkSlicemapExactConservative_h
 #define vtkSlicemapExactConservative_h
