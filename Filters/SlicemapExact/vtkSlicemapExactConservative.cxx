@@ -189,7 +189,7 @@ struct ConservativeMarker
   }
 
   // The voxels [first, last] by the floating-point filter, exact predicates only
-  // where it is uncertain; a box holding a vertex needs no test.
+  // where it is uncertain.
   void MarkFiltered(const std::array<Point3, 3>& p, const Filter& filter,
     const int first[3], const int last[3]) const
   {
@@ -211,9 +211,8 @@ struct ConservativeMarker
         for (int s = first[this->AA]; s <= last[this->AA]; ++s)
         {
           this->SetVoxel(this->AA, s, i, lo, hi);
-          const Filter::Result result = HoldsVertex(p, lo, hi)
-            ? Filter::Overlap
-            : this->Certain(Filter::Both(column, filter.TestAcross(this->AA, lo, hi)), p, shape, i);
+          const Filter::Result result = this->Certain(
+            Filter::Both(column, filter.TestAcross(this->AA, lo, hi)), p, shape, i, lo, hi);
           if (result == Filter::Overlap)
           {
             inside = true;
@@ -230,7 +229,7 @@ struct ConservativeMarker
 
   // The voxels [first, last] of a triangle inside one slab along c (filter set by
   // SetEdgeAxes(c)): the 2-D tests of its projection across c, exact predicates
-  // only where they are uncertain; a voxel holding a vertex needs no test.
+  // only where they are uncertain.
   void MarkProjected(const std::array<Point3, 3>& p, const Filter& filter, int c,
     const int first[3], const int last[3]) const
   {
@@ -246,8 +245,7 @@ struct ConservativeMarker
       for (int j = first[a]; j <= last[a]; ++j)
       {
         this->SetVoxel(a, j, i, lo, hi);
-        if (HoldsVertex(p, lo, hi) ||
-          this->Certain(filter.TestAlong(c, lo, hi), p, shape, i) == Filter::Overlap)
+        if (this->Certain(filter.TestAlong(c, lo, hi), p, shape, i, lo, hi) == Filter::Overlap)
         {
           inside = true;
           this->Set(i[this->AU], i[this->AV], i[this->AA]);
@@ -268,14 +266,19 @@ struct ConservativeMarker
     hi[a] = this->Faces[a][k + 1];
   }
 
-  // A voxel's filter result, made certain by exact predicates where it is not
-  // (the shape made once a triangle, when first needed).
+  // The filter's result for voxel i ([lo, hi]), made certain where it is not: a
+  // voxel holding a vertex overlaps (ties of vertices on faces are common), the
+  // others by exact predicates (the shape made once a triangle, when first needed).
   Filter::Result Certain(Filter::Result result, const std::array<Point3, 3>& p,
-    std::optional<Shape>& shape, const int i[3]) const
+    std::optional<Shape>& shape, const int i[3], const double lo[3], const double hi[3]) const
   {
     if (result != Filter::Uncertain)
     {
       return result;
+    }
+    if (HoldsVertex(p, lo, hi))
+    {
+      return Filter::Overlap;
     }
     if (!shape)
     {
