@@ -23,6 +23,9 @@ using Box = Kernel::Iso_cuboid_3;
 // Triangles ahead whose points are fetched into the cache.
 constexpr vtkIdType PrefetchDistance = 16;
 
+// Columns of more voxels than this have the plane's voxels found by walking.
+constexpr int WalkedColumn = 12;
+
 // The voxel of a uniform axis (`voxels` per unit) nearest to holding x,
 // clamped to [0, n - 1]; a guess that Range corrects by exact comparisons.
 int Guess(const std::vector<double>& faces, double voxels, double x)
@@ -189,42 +192,103 @@ struct ConservativeMarker
   }
 
   // The voxels [first, last] by the floating-point filter, exact predicates only
-  // where it is uncertain.
+  // where it is uncertain; in columns along the normal's largest axis c, which
+  // meet the plane in few voxels (found by walking when the columns are long).
+  // A row of columns, and a column of voxels, meets the triangle in one interval:
+  // each loop ends at the first certain miss after a voxel set.
   void MarkFiltered(const std::array<Point3, 3>& p, const Filter& filter,
     const int first[3], const int last[3]) const
   {
+    const int dominant = filter.DominantAxis();
+    const bool walk = last[dominant] - first[dominant] >= WalkedColumn;
+    const int c = walk ? dominant : this->AA, a = (c + 1) % 3, b = (c + 2) % 3;
     std::optional<Shape> shape;
     int i[3];
     double lo[3], hi[3];
-    for (int u = first[this->AU]; u <= last[this->AU]; ++u)
+    for (int j = first[a]; j <= last[a]; ++j)
     {
-      this->SetVoxel(this->AU, u, i, lo, hi);
-      for (int v = first[this->AV]; v <= last[this->AV]; ++v)
+      this->SetVoxel(a, j, i, lo, hi);
+      bool rowHit = false;
+      for (int k = first[b]; k <= last[b]; ++k)
       {
-        this->SetVoxel(this->AV, v, i, lo, hi);
-        const Filter::Result column = filter.TestAlong(this->AA, lo, hi);
+        this->SetVoxel(b, k, i, lo, hi);
+        const Filter::Result column = filter.TestAlong(c, lo, hi);
         if (column == Filter::Disjoint)
         {
-          continue;
-        }
-        bool inside = false; // one interval of slices a column, as in MarkColumn
-        for (int s = first[this->AA]; s <= last[this->AA]; ++s)
-        {
-          this->SetVoxel(this->AA, s, i, lo, hi);
-          const Filter::Result result = this->Certain(
-            Filter::Both(column, filter.TestAcross(this->AA, lo, hi)), p, shape, i, lo, hi);
-          if (result == Filter::Overlap)
-          {
-            inside = true;
-            this->Set(u, v, s);
-          }
-          else if (inside)
+          if (rowHit)
           {
             break;
           }
+          continue;
+        }
+        int from = first[c], to = last[c];
+        if (!walk || this->PlaneInterval(filter, c, first[c], last[c], i, lo, hi, from, to))
+        {
+          rowHit |= this->MarkAlong(p, filter, shape, column, c, from, to, i, lo, hi);
         }
       }
     }
+  }
+
+  // Voxels [from, to] along c of a column (its other axes set in i, lo, hi)
+  // that column's TestAlong(c) did not reject; whether one was set.
+  bool MarkAlong(const std::array<Point3, 3>& p, const Filter& filter,
+    std::optional<Shape>& shape, Filter::Result column, int c, int from, int to, int i[3],
+    double lo[3], double hi[3]) const
+  {
+    bool hit = false;
+    for (int s = from; s <= to; ++s)
+    {
+      this->SetVoxel(c, s, i, lo, hi);
+      if (this->Certain(Filter::Both(column, filter.TestAcross(c, lo, hi)), p, shape, i, lo, hi) ==
+        Filter::Overlap)
+      {
+        hit = true;
+        this->Set(i[this->AU], i[this->AV], i[this->AA]);
+      }
+      else if (hit)
+      {
+        break;
+      }
+    }
+    return hit;
+  }
+
+  // The voxels [from, to] of a column along c within [first, last] (its other
+  // axes set in i, lo, hi) that the plane test does not reject; false if none.
+  // Walks from the voxel where the plane crosses the column's centre towards the
+  // plane, then to both ends of the interval: the voxels skipped are those the
+  // test rejects (its projections are monotone along the column).
+  bool PlaneInterval(const Filter& filter, int c, int first, int last, int i[3], double lo[3],
+    double hi[3], int& from, int& to) const
+  {
+    auto side = [&](int t) {
+      this->SetVoxel(c, t, i, lo, hi);
+      return filter.PlaneSide(lo, hi);
+    };
+    const double x = filter.PlaneCrossing(c, lo, hi);
+    int s = std::min(std::max(Guess(this->Faces[c], this->VoxelsPerUnit[c], x), first), last);
+    // a voxel beyond the plane moves towards it by -1 if the normal grows along c
+    const int back = filter.PlaneNormal()[c] > 0 ? -1 : 1;
+    for (int at = side(s); at != 0;)
+    {
+      s += at > 0 ? back : -back;
+      const int next = s < first || s > last ? -at : side(s);
+      if (next == -at)
+      {
+        return false; // the plane meets the column outside [first, last]
+      }
+      at = next;
+    }
+    for (from = s; from > first && side(from - 1) == 0;)
+    {
+      --from;
+    }
+    for (to = s; to < last && side(to + 1) == 0;)
+    {
+      ++to;
+    }
+    return true;
   }
 
   // The voxels [first, last] of a triangle inside one slab along c (filter set by

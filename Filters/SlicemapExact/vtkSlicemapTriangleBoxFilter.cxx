@@ -105,3 +105,11 @@ bool vtkSlicemapTriangleBoxFilter::SetTriangle(const double v[3][3])
   this->Plane.Margin = 32 * Epsilon * magnitude + Tiny;
   return proper && std::isfinite(margins + this->Plane.Margin);
 }
+
+//------------------------------------------------------------------------------
+int vtkSlicemapTriangleBoxFilter::DominantAxis() const
+{
+  const double* n = this->Plane.A;
+  const int xy = std::fabs(n[1]) > std::fabs(n[0]) ? 1 : 0;
+  return std::fabs(n[2]) > std::fabs(n[xy]) ? 2 : xy;
+}

@@ -66,6 +66,22 @@ public:
   }
   ///@}
 
+  ///@{
+  /**
+   * The plane test of TestAcross alone (after SetTriangle): PlaneSide is +1 when
+   * it proves the box beyond the triangle's plane (along the normal
+   * PlaneNormal), -1 when before it, 0 otherwise. Its computed projections are
+   * monotone in each box coordinate, so along a column of boxes the ones it
+   * does not reject form one interval. PlaneCrossing estimates (no bound) the
+   * coordinate on axis b where the plane meets the line through the centre of
+   * [lo, hi] along b; DominantAxis is the axis of the normal's largest component.
+   */
+  int PlaneSide(const double lo[3], const double hi[3]) const;
+  double PlaneCrossing(int b, const double lo[3], const double hi[3]) const;
+  const double* PlaneNormal() const { return this->Plane.A; }
+  int DominantAxis() const;
+  ///@}
+
 private:
   // One axis a with the triangle's projection [TMin, TMax] on it and the bound
   // Margin on the error of every difference between a projection of the
@@ -81,6 +97,8 @@ private:
   static Result Compare(const Axis& axis, double boxMin, double boxMax);
   static void BoxProjection(
     const double a[3], const double lo[3], const double hi[3], double& min, double& max);
+  static void BoxProjection(int i, int j, const double a[3], const double lo[3],
+    const double hi[3], double& min, double& max);
 
   double MaxFace[3];
   Axis Plane;     // the triangle normal, TMin = TMax = n . v0
@@ -103,6 +121,16 @@ inline void vtkSlicemapTriangleBoxFilter::BoxProjection(
 }
 
 //------------------------------------------------------------------------------
+// The same for an axis a whose components other than i < j are 0: the same sums
+// (adding the zero term changes no rounding), a third fewer operations.
+inline void vtkSlicemapTriangleBoxFilter::BoxProjection(int i, int j, const double a[3],
+  const double lo[3], const double hi[3], double& min, double& max)
+{
+  min = a[i] * (a[i] > 0 ? lo[i] : hi[i]) + a[j] * (a[j] > 0 ? lo[j] : hi[j]);
+  max = a[i] * (a[i] > 0 ? hi[i] : lo[i]) + a[j] * (a[j] > 0 ? hi[j] : lo[j]);
+}
+
+//------------------------------------------------------------------------------
 inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::Compare(
   const Axis& axis, double boxMin, double boxMax)
 {
@@ -120,15 +148,42 @@ inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::Compar
 }
 
 //------------------------------------------------------------------------------
+inline int vtkSlicemapTriangleBoxFilter::PlaneSide(const double lo[3], const double hi[3]) const
+{
+  // Compare's two Disjoint conditions, told apart
+  double boxMin, boxMax;
+  BoxProjection(this->Plane.A, lo, hi, boxMin, boxMax);
+  if (this->Plane.TMax - boxMin < -this->Plane.Margin)
+  {
+    return 1;
+  }
+  return this->Plane.TMin - boxMax > this->Plane.Margin ? -1 : 0;
+}
+
+//------------------------------------------------------------------------------
+inline double vtkSlicemapTriangleBoxFilter::PlaneCrossing(
+  int b, const double lo[3], const double hi[3]) const
+{
+  double rest = this->Plane.TMin;
+  for (int k = 0; k < 3; ++k)
+  {
+    rest -= k == b ? 0.0 : this->Plane.A[k] * 0.5 * (lo[k] + hi[k]);
+  }
+  return rest / this->Plane.A[b];
+}
+
+//------------------------------------------------------------------------------
 inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::TestAlong(
   int b, const double lo[3], const double hi[3]) const
 {
+  // the axes edge x b lie across b
+  const int i = b == 0 ? 1 : 0, j = b == 2 ? 1 : 2;
   Result result = Overlap;
-  for (int i = 0; i < this->NumberOfEdgeAxes[b]; ++i)
+  for (int e = 0; e < this->NumberOfEdgeAxes[b]; ++e)
   {
     double boxMin, boxMax;
-    BoxProjection(this->Edges[b][i].A, lo, hi, boxMin, boxMax);
-    const Result edge = Compare(this->Edges[b][i], boxMin, boxMax);
+    BoxProjection(i, j, this->Edges[b][e].A, lo, hi, boxMin, boxMax);
+    const Result edge = Compare(this->Edges[b][e], boxMin, boxMax);
     if (edge == Disjoint)
     {
       return Disjoint;
@@ -149,8 +204,12 @@ inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::TestAc
   {
     return Disjoint;
   }
-  const Result other = Both(this->TestAlong((b + 1) % 3, lo, hi), this->TestAlong((b + 2) % 3, lo, hi));
-  return Both(plane, other);
+  const Result first = this->TestAlong((b + 1) % 3, lo, hi);
+  if (first == Disjoint)
+  {
+    return Disjoint;
+  }
+  return Both(Both(plane, first), this->TestAlong((b + 2) % 3, lo, hi));
 }
 
 #endif

@@ -2,8 +2,9 @@
 // UseConservativeFilter on) equal those of CGAL's exact triangle-box test alone,
 // voxel for voxel: on CGAL meshes, random shapes, and triangle soups (fixed seeds)
 // of thin, needle and degenerate triangles and of triangles with vertices, edges
-// and faces exactly on voxel faces, along all three slicing axes; and on a grid
-// fine enough that most triangles lie inside one voxel, cutting the mesh.
+// and faces exactly on voxel faces, small and spanning the grid, along all three
+// slicing axes; and on a grid fine enough that most triangles lie inside one
+// voxel, cutting the mesh.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
@@ -22,13 +23,15 @@
 
 namespace
 {
-// Small triangles on the lattice of a 20^3 grid over [0, 10]^3 (faces at the
+// Triangles on the lattice of a 20^3 grid over [0, 10]^3 (faces at the
 // multiples of 1/2): vertices at multiples of 1/4, so that vertices, edges and
 // whole triangles lie on voxel faces; some are needles, slivers or segments.
-vtkSmartPointer<vtkPolyData> LatticeSoup(unsigned int seed, int count)
+// Edges reach `reach` quarters along each axis: 4 keeps them within about two
+// voxels, 32 spans most of the grid (columns long enough to be walked).
+vtkSmartPointer<vtkPolyData> LatticeSoup(unsigned int seed, int count, int reach = 4)
 {
   std::mt19937 random(seed);
-  std::uniform_int_distribution<int> base(0, 40), step(-4, 4);
+  std::uniform_int_distribution<int> base(0, 40), step(-reach, reach);
   std::uniform_real_distribution<double> tiny(-1e-12, 1e-12);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -138,6 +141,10 @@ int TestSlicemapExactConservativeFilter(int argc, char* argv[])
   for (unsigned int seed = 1; seed <= 4; ++seed)
   {
     CompareFilter("lattice " + std::to_string(seed), LatticeSoup(seed, 400), lattice, box);
+  }
+  for (unsigned int seed = 1; seed <= 2; ++seed)
+  {
+    CompareFilter("lattice big " + std::to_string(seed), LatticeSoup(seed, 60, 32), lattice, box);
   }
   return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
