@@ -4,11 +4,13 @@
 Prints a Markdown table: median seconds of the "voxelize" stage (input polydata
 to finished vtkImageData; the GL context made before, untimed) over --repeat
 runs, the backends alternating, for CGAL's bunny00 (75k triangles) at 128^3 and
-256^3 and bunny00 after two Loop subdivisions (1.2M triangles) at 256^3, in
-solid (nonzero) and conservative mode; conservative also by the exact backend
-without its floating-point filter (UseConservativeFilter off: CGAL for every
-box, the path before it), and by CudaVox (cuda_voxelizer's CPU path, OpenMP)
-when it imports. The conservative columns count the voxels each misses or adds
+256^3, bunny00 after two Loop subdivisions (1.2M triangles) at 256^3, and a
+rotated cube (12 triangles, each spanning hundreds of voxels: a coarse CAD-like
+mesh at high resolution) at 512^3, in solid (nonzero) and conservative mode;
+conservative also by the exact backend without its floating-point filter
+(UseConservativeFilter off: CGAL for every box, the path before it; not for
+the cube, where it takes minutes), and by CudaVox (cuda_voxelizer's CPU path,
+OpenMP) when it imports. The conservative columns count the voxels each misses or adds
 against the exact result. The header names what auto picks on this renderer.
 
     /usr/bin/python3 Testing/Benchmarks/benchmark_backends.py --data build/Data/meshes
@@ -25,6 +27,7 @@ import sys
 import time
 
 import numpy as np
+import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
@@ -62,6 +65,22 @@ def cudavox(mesh, n, bounds):
     return seconds, np.asarray(grid, bool).transpose(2, 1, 0).ravel()  # [x, y, z] -> x fastest
 
 
+def rotated_cube():
+    """A unit cube turned about all three axes: 12 triangles, none along a grid axis."""
+    transform = vtk.vtkTransform()
+    transform.RotateX(23)
+    transform.RotateY(37)
+    transform.RotateZ(11)
+    cube = vtk.vtkCubeSource()  # kept: a port does not hold its producer
+    turn = vtk.vtkTransformPolyDataFilter()
+    turn.SetInputConnection(cube.GetOutputPort())
+    turn.SetTransform(transform)
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputConnection(turn.GetOutputPort())
+    triangles.Update()
+    return triangles.GetOutput()
+
+
 def missed_extra(volume, reference):
     return (f"{int(np.count_nonzero(reference & ~volume))} missed, "
             f"{int(np.count_nonzero(volume & ~reference))} extra")
@@ -84,7 +103,7 @@ def main():
     args = parser.parse_args()
     small = read_mesh(os.path.join(args.data, "bunny00.off"))
     scenes = [("bunny00", small, 128), ("bunny00", small, 256),
-              ("bunny00 x16 (Loop 2)", bunny(args.data), 256)]
+              ("bunny00 x16 (Loop 2)", bunny(args.data), 256), ("cube, rotated", rotated_cube(), 512)]
     renderer = gl_renderer()[0]
     print(f"# Backends, {time.strftime('%Y-%m-%d')}")
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {renderer}; "
@@ -103,14 +122,15 @@ def main():
     for name, mesh, n in scenes:
         for mode in ("solid", "conservative"):
             methods = {"gpu": gpu, "exact": exact}
-            if mode == "conservative":
+            if mode == "conservative" and mesh.GetNumberOfPolys() > 12:
                 methods["unfiltered"] = unfiltered
             rows = median_rows(methods, mesh, n, mode, args.repeat)
             reference = rows["exact"][1]
             cells = ["-"] * 4
-            if mode == "conservative":
+            if "unfiltered" in rows:
                 cells[0] = f"{rows['unfiltered'][0]:.3f}"
                 assert np.array_equal(rows["unfiltered"][1], reference)
+            if mode == "conservative":
                 cells[2] = missed_extra(rows["gpu"][1], reference)
                 bounds = [0.0] * 6
                 exact.GetGridBounds(bounds)
