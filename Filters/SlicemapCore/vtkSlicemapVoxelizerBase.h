@@ -407,10 +407,11 @@ public:
    * outputs 0 and 1 (default none; not owned; uniform grid only). Output 0
    * then has the grid's extent, origin and spacing but no scalars; the
    * statistics are kept. A backend that voxelizes column tiles (the GPU
-   * filter on one axis) holds one tile's words at a time, within the sink's
-   * MaximumTileWords, so that neither the dense volume nor the whole packed
-   * slicemap is allocated; the others compute the packed slicemap, then hand
-   * it over as one tile. The whole grid is sent: while a sink is set, output
+   * filter on one axis; the exact one in bands of rows, except with FuseAxes
+   * or UseSideOfTriangleMesh) holds one tile's words at a time, within the
+   * sink's MaximumTileWords, so that neither the dense volume nor the whole
+   * packed slicemap is allocated; otherwise the packed slicemap is computed,
+   * then handed over as one tile. The whole grid is sent: while a sink is set, output
    * 0 offers no sub-extents and an update extent is ignored. Progress and
    * AbortExecute work as without a sink (ProgressEvent after each GPU tile
    * pass; an abort fails the update before the next tile is sent).

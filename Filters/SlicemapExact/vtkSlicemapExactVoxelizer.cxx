@@ -8,6 +8,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSlicemapExactConservative.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkTimerLog.h"
 
 // CGAL stays in this translation unit (see CMakeLists.txt).
@@ -25,6 +26,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSlicemapExactVoxelizer);
@@ -740,6 +742,51 @@ bool ChunkedFor(vtkIdType n, const Progress& progress, const Body& body)
   }
   return true;
 }
+
+// Rows (along the grid's v axis) of one tile: as many as MaximumTileWords
+// allows (0: all), at least one.
+int TileRows(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
+{
+  const vtkIdType rowWords = grid.WordsPerColumn() * grid.NU();
+  return maximumTileWords <= 0
+    ? grid.NV()
+    : static_cast<int>(std::min<vtkIdType>(grid.NV(), std::max<vtkIdType>(1, maximumTileWords / rowWords)));
+}
+
+// The triangles (3 point ids each) of each band of `rows` rows along v: those
+// whose extent on v meets the band's, widened by a voxel on each side (a
+// superset of the triangles that touch a voxel or cover a column centre there).
+std::vector<std::vector<vtkIdType>> TrianglesByBand(
+  vtkPoints* points, const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, int rows)
+{
+  const int av = grid.AxisV(), nv = grid.NV();
+  const double origin = grid.Bounds[2 * av], spacing = grid.Spacing(av);
+  std::vector<std::vector<vtkIdType>> bands((nv + rows - 1) / rows);
+  for (size_t t = 0; t < triangles.size(); t += 3)
+  {
+    double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = points->GetPoint(triangles[t + k])[av];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    // rows [first, last] with a voxel to spare; compared in double before any cast
+    const double first = std::floor((lo - origin) / spacing) - 1;
+    const double last = std::floor((hi - origin) / spacing) + 1;
+    if (last < 0 || first > nv - 1)
+    {
+      continue;
+    }
+    const int firstBand = static_cast<int>(std::max(first, 0.0)) / rows;
+    const int lastBand = static_cast<int>(std::min(last, nv - 1.0)) / rows;
+    for (int b = firstBand; b <= lastBand; ++b)
+    {
+      bands[b].insert(bands[b].end(), triangles.begin() + t, triangles.begin() + t + 3);
+    }
+  }
+  return bands;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -768,6 +815,21 @@ void vtkSlicemapExactVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 bool vtkSlicemapExactVoxelizer::ComputeSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
+{
+  if (!this->ComputeBlockWords(points, triangles, grid, extent, planes))
+  {
+    return false;
+  }
+  const int au = grid.AxisU(), av = grid.AxisV();
+  this->WarnIfOpen(static_cast<vtkIdType>(extent[2 * au + 1] - extent[2 * au] + 1) *
+    (extent[2 * av + 1] - extent[2 * av] + 1));
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeBlockWords(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   uint32_t* planes)
 {
@@ -871,8 +933,85 @@ bool vtkSlicemapExactVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
   int whole[6];
   double origin[3], spacing[3];
   grid.GetImageGeometry(whole, origin, spacing);
-  return this->ComputeByParity(points, triangles, grid, whole, planes, true, computeRanges,
-    nearDepths, farDepths);
+  if (!this->ComputeByParity(points, triangles, grid, whole, planes, true, computeRanges,
+        nearDepths, farDepths))
+  {
+    return false;
+  }
+  this->WarnIfOpen(static_cast<vtkIdType>(grid.NU()) * grid.NV());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
+{
+  if (this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh))
+  {
+    // the three axes' votes, or a point-in-mesh test that needs the whole mesh
+    return this->Superclass::ComputeSlicemapTiles(points, triangles, grid, sink);
+  }
+  // Bands of whole rows, each computed as a block with the triangles it needs.
+  const int rows = TileRows(grid, sink->MaximumTileWords);
+  const std::vector<std::vector<vtkIdType>> bands = TrianglesByBand(points, triangles, grid, rows);
+  const int av = grid.AxisV();
+  int extent[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(extent, origin, spacing);
+  const double start = this->ProgressStart, span = this->ProgressSpan;
+  vtkIdType odd = -1;
+  std::vector<uint32_t> words;
+  for (size_t b = 0; b < bands.size(); ++b)
+  {
+    extent[2 * av] = static_cast<int>(b) * rows;
+    extent[2 * av + 1] = std::min(grid.NV(), extent[2 * av] + rows) - 1;
+    const vtkSlicemapGrid block = grid.SubGrid(extent);
+    words.assign(block.NumberOfPlaneWords(), 0u);
+    this->ProgressStart = start + span * b / bands.size();
+    this->ProgressSpan = span / bands.size();
+    const bool done = bands[b].empty() ||
+      this->ComputeBlockWords(points, bands[b], grid, extent, words.data());
+    this->ProgressStart = start, this->ProgressSpan = span;
+    if (!done)
+    {
+      return false;
+    }
+    odd = this->NumberOfOddColumns < 0 ? odd : std::max<vtkIdType>(odd, 0) + this->NumberOfOddColumns;
+    block.ClearPadding(words.data());
+    std::string error;
+    if (!sink->AddTile(0, extent[2 * av], block.NU(), block.NV(), words.data(), error))
+    {
+      vtkErrorMacro("The tile sink failed: " << error);
+      return false;
+    }
+  }
+  this->NumberOfOddColumns = odd;
+  this->WarnIfOpen(static_cast<vtkIdType>(grid.NU()) * grid.NV());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkSlicemapExactVoxelizer::TileBytesHeld(
+  const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
+{
+  if (this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh))
+  {
+    return this->Superclass::TileBytesHeld(grid, maximumTileWords);
+  }
+  return 4.0 * grid.WordsPerColumn() * grid.NU() * TileRows(grid, maximumTileWords);
+}
+
+//------------------------------------------------------------------------------
+void vtkSlicemapExactVoxelizer::WarnIfOpen(vtkIdType columns)
+{
+  if (this->NumberOfOddColumns > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfOddColumns << " of " << columns
+                    << (this->FillRule == NONZERO
+                           ? " columns have a winding number other than 0 beyond the mesh"
+                           : " columns cross the surface an odd number of times")
+                    << ": the mesh is not closed and the solid result is undefined.");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -941,15 +1080,6 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   }
   this->AddStage("query", vtkTimerLog::GetUniversalTime() - t1);
   this->ReportProgress(1.0);
-  if (this->NumberOfOddColumns > 0)
-  {
-    vtkWarningMacro(<< this->NumberOfOddColumns << " of "
-                    << static_cast<vtkIdType>(vox.NU) * vox.NV
-                    << (vox.NonZero ? " columns have a winding number other than 0 beyond the "
-                                      "mesh"
-                                    : " columns cross the surface an odd number of times")
-                    << ": the mesh is not closed and the solid result is undefined.");
-  }
   return true;
 }
 

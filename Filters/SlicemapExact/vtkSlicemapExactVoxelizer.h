@@ -139,6 +139,19 @@ protected:
     const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
     uint32_t* planes) override;
 
+  /**
+   * Into a sink, bands of whole rows of at most the sink's MaximumTileWords
+   * words (at least a row), each computed with the triangles that reach it;
+   * FuseAxes and UseSideOfTriangleMesh (solid) compute the whole slicemap.
+   */
+  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
+  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
+
+  // ComputeSlicemap without the warning for an open mesh (NumberOfOddColumns).
+  bool ComputeBlockWords(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
+  void WarnIfOpen(vtkIdType columns);
   bool ComputeByParity(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes, bool adaptive = false,
     bool computeRanges = false, double* nearDepths = nullptr, double* farDepths = nullptr);

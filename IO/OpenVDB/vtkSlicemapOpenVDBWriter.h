@@ -27,7 +27,8 @@
  * and updates it, so the grid is built tile by tile from the packed slicemap
  * words (8^3 leaves filled a byte of slices at a time, wholly set 8^3 blocks
  * as active tiles, wholly set 128^3 blocks as internal-node tiles); with the
- * GPU filter on one axis only a tile's words (TileMemoryLimit) are held. The
+ * GPU filter on one axis and the exact backend (without FuseAxes) only a
+ * tile's words (TileMemoryLimit) are held. The
  * file has the same voxels, transform and metadata as a write of the
  * voxelizer's occupancy output. The voxelizer's outputs then hold no
  * scalars; it is marked modified, so its next update computes them again.

@@ -1,0 +1,209 @@
+// The exact backend into a tile sink (vtkSlicemapExactVoxelizer::ComputeSlicemapTiles)
+// sends bands of whole rows within the sink's MaximumTileWords (at least a row),
+// every column once, whose words equal the packed slicemap of a dense update bit
+// for bit: bunny00 and a random union, surface, solid (parity and nonzero) and
+// conservative, all three slicing axes, bands of one row, of a few rows and one
+// band; an open mesh warns once, with the whole grid's count of odd columns.
+#include "SlicemapRandomShapes.h"
+#include "SlicemapTestUtilities.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTileSink.h"
+#include "vtkTestErrorObserver.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+using SlicemapTest::Expect;
+
+// The tiles put back into the grid's word-plane layout, and what they looked like.
+class CollectingSink : public vtkSlicemapTileSink
+{
+public:
+  bool BeginGrid(const vtkSlicemapGrid& grid, std::string&) override
+  {
+    this->NU = grid.NU();
+    this->NV = grid.NV();
+    this->WordsPerColumn = grid.WordsPerColumn();
+    this->Words.assign(this->WordsPerColumn * this->NU * this->NV, 0u);
+    this->Seen.assign(static_cast<size_t>(this->NU) * this->NV, 0);
+    this->Tiles = 0;
+    this->TooLarge = false;
+    return true;
+  }
+
+  bool AddTile(int u0, int v0, int width, int height, const uint32_t* words, std::string&) override
+  {
+    const vtkIdType tileWords = this->WordsPerColumn * width * height;
+    this->TooLarge |= this->MaximumTileWords > 0 && tileWords > this->MaximumTileWords &&
+      height > 1; // a single row is the smallest band
+    for (vtkIdType w = 0; w < this->WordsPerColumn; ++w)
+    {
+      for (int y = 0; y < height; ++y)
+      {
+        for (int x = 0; x < width; ++x)
+        {
+          this->Words[(w * this->NV + v0 + y) * this->NU + u0 + x] =
+            words[(w * height + y) * width + x];
+        }
+      }
+    }
+    for (int y = 0; y < height; ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        ++this->Seen[static_cast<size_t>(v0 + y) * this->NU + u0 + x];
+      }
+    }
+    ++this->Tiles;
+    return true;
+  }
+
+  int NU = 0, NV = 0;
+  vtkIdType WordsPerColumn = 0;
+  std::vector<uint32_t> Words;
+  std::vector<int> Seen;
+  int Tiles = 0;
+  bool TooLarge = false;
+};
+
+void Configure(vtkSlicemapExactVoxelizer* voxelizer, vtkPolyData* mesh, int mode, int axis,
+  bool nonzero)
+{
+  voxelizer->SetInputData(mesh);
+  voxelizer->SetDimensions(37, 45, 70);
+  voxelizer->SetMode(mode);
+  voxelizer->SetSlicingAxis(axis);
+  voxelizer->SetFillRule(nonzero ? vtkSlicemapExactVoxelizer::NONZERO
+                                 : vtkSlicemapExactVoxelizer::PARITY);
+}
+
+// One configuration: the dense update's packed words against the tiles' for
+// each band size; the words of one row are NU x WordsPerColumn.
+void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis, bool nonzero)
+{
+  vtkNew<vtkSlicemapExactVoxelizer> dense;
+  Configure(dense, mesh, mode, axis, nonzero);
+  dense->GeneratePackedSlicemapOn();
+  dense->Update();
+  vtkDataArray* packed = dense->GetOutput(1)->GetPointData()->GetScalars();
+  Expect(packed != nullptr, name + ": dense packed slicemap");
+  if (!packed)
+  {
+    return;
+  }
+  const int dims[3] = { 37, 45, 70 };
+  const int nu = dims[axis == 0 ? 1 : 0], nv = dims[axis == 2 ? 1 : 2]; // vtkSlicemapGrid's u, v
+  const vtkIdType rowWords = nu * ((dims[axis] + 31) / 32);
+  const vtkIdType limits[3] = { rowWords, 3 * rowWords + rowWords / 2, 0 };
+  const int expectedTiles[3] = { nv, (nv + 2) / 3, 1 };
+  for (int l = 0; l < 3; ++l)
+  {
+    CollectingSink sink;
+    sink.MaximumTileWords = limits[l];
+    vtkNew<vtkSlicemapExactVoxelizer> tiled;
+    Configure(tiled, mesh, mode, axis, nonzero);
+    tiled->SetTileSink(&sink);
+    tiled->Update();
+    vtkIdType differ = static_cast<vtkIdType>(sink.Words.size()) != packed->GetNumberOfValues();
+    for (size_t i = 0; !differ && i < sink.Words.size(); ++i)
+    {
+      differ += sink.Words[i] != static_cast<uint32_t>(packed->GetVariantValue(i).ToUnsignedInt());
+    }
+    const std::string what = name + " limit " + std::to_string(limits[l]) + ": ";
+    std::printf("%-44s %3d tiles, %lld words differ\n", what.c_str(), sink.Tiles,
+      static_cast<long long>(differ));
+    Expect(differ == 0, what + "tiles = dense packed words");
+    Expect(sink.Tiles == expectedTiles[l], what + "bands of the rows the limit allows");
+    Expect(!sink.TooLarge, what + "no band over the limit");
+    Expect(std::count(sink.Seen.begin(), sink.Seen.end(), 1) ==
+        static_cast<std::ptrdiff_t>(sink.Seen.size()),
+      what + "every column once");
+    Expect(tiled->GetNumberOfOccupiedVoxels() == dense->GetNumberOfOccupiedVoxels() &&
+        tiled->GetNumberOfOddColumns() == dense->GetNumberOfOddColumns(),
+      what + "the same statistics");
+  }
+}
+
+// bunny00 without its first 200 triangles: tiles warn once, naming every column.
+void CheckOpenMeshWarning(vtkPolyData* bunny)
+{
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType* ids = nullptr;
+  vtkIdType n = 0;
+  auto iter = vtk::TakeSmartPointer(bunny->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    iter->GetCurrentCell(n, ids);
+    if (iter->GetCurrentCellId() >= 200)
+    {
+      polys->InsertNextCell(n, ids);
+    }
+  }
+  vtkNew<vtkPolyData> open;
+  open->SetPoints(bunny->GetPoints());
+  open->SetPolys(polys);
+  CollectingSink sink;
+  sink.MaximumTileWords = 45 * 2; // one row: 45 columns (y) of 37 slices (x) a row of z
+  vtkNew<vtkSlicemapExactVoxelizer> tiled;
+  Configure(tiled, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
+  tiled->CheckClosedOff();
+  tiled->SetTileSink(&sink);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  tiled->AddObserver(vtkCommand::WarningEvent, warnings);
+  tiled->Update();
+  const std::string message = warnings->GetWarningMessage();
+  int openWarnings = 0; // the observer concatenates the messages
+  for (size_t at = message.find("not closed"); at != std::string::npos;
+       at = message.find("not closed", at + 1))
+  {
+    ++openWarnings;
+  }
+  std::printf("open mesh: %d tiles, %lld odd columns, %d warnings\n", sink.Tiles,
+    static_cast<long long>(tiled->GetNumberOfOddColumns()), openWarnings);
+  Expect(sink.Tiles == 70 && tiled->GetNumberOfOddColumns() > 0, "open mesh: odd columns found");
+  Expect(openWarnings == 1 &&
+      message.find(std::to_string(tiled->GetNumberOfOddColumns()) + " of 3150 columns") !=
+        std::string::npos,
+    "open mesh: one warning for the whole grid: " + message);
+}
+}
+
+int TestSlicemapExactTiles(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkPolyData> bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  if (!bunny)
+  {
+    return EXIT_FAILURE;
+  }
+  const char* modes[] = { "surface", "solid", "conservative" };
+  const vtkSmartPointer<vtkPolyData> meshes[2] = { bunny, SlicemapTest::RandomUnion(7) };
+  for (int m = 0; m < 2; ++m)
+  {
+    for (int mode = 0; mode < 3; ++mode)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        CompareTiles(meshes[m], std::string(m ? "union " : "bunny00 ") + modes[mode] + " axis " +
+            std::to_string(axis), mode, axis, false);
+      }
+    }
+    CompareTiles(meshes[m], std::string(m ? "union" : "bunny00") + " solid nonzero",
+      vtkSlicemapExactVoxelizer::SOLID, 1, true);
+  }
+  CheckOpenMeshWarning(bunny);
+  return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
+}
