@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Sparse .vdb output at high resolution: the GPU slicemap written tile by
+"""Sparse .vdb output at high resolution: the GPU slicemap and the exact
+backend (what --backend auto picks on a software renderer) written tile by
 tile into an OpenVDB grid (vtkSlicemapOpenVDBWriter fed by the voxelizer),
 side by side with OpenVDB's own meshToLevelSet (pyopenvdb's
 FloatGrid.createLevelSetFromPolygons) at the same voxel size.
@@ -26,14 +27,20 @@ import time
 
 ROWS = [  # name, method, mode, n
     ("solid 1024", "slicemap", "solid", 1024),
+    ("exact solid 1024", "exact", "solid", 1024),
     ("conservative 1024", "slicemap", "conservative", 1024),
+    ("exact conservative 1024", "exact", "conservative", 1024),
     ("levelset 1024", "levelset", None, 1024),
     ("solid 2048", "slicemap", "solid", 2048),
+    ("exact solid 2048", "exact", "solid", 2048),
     ("conservative 2048", "slicemap", "conservative", 2048),
+    ("exact conservative 2048", "exact", "conservative", 2048),
     ("surface 2048", "slicemap", "surface", 2048),
     ("levelset 2048", "levelset", None, 2048),
     ("solid 4096", "slicemap", "solid", 4096),
+    ("exact solid 4096", "exact", "solid", 4096),
     ("conservative 4096", "slicemap", "conservative", 4096),
+    ("exact conservative 4096", "exact", "conservative", 4096),
     ("levelset 4096", "levelset", None, 4096),
     ("surface 8192", "slicemap", "surface", 8192),
 ]
@@ -52,12 +59,12 @@ def reset_peak():
         refs.write("5")
 
 
-def run_slicemap(mesh, mode, n, path):
+def run_slicemap(mesh, mode, n, path, exact=False):
     import slicemap
     from slicemap.pipeline import MODES, update
     from slicemap.vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
 
-    voxelizer = slicemap.vtkSlicemapVoxelizer()
+    voxelizer = slicemap.vtkSlicemapExactVoxelizer() if exact else slicemap.vtkSlicemapVoxelizer()
     voxelizer.SetInputData(mesh)
     voxelizer.SetDimensions(n, n, n)
     voxelizer.SetMode(MODES[mode])
@@ -107,7 +114,8 @@ def worker(args):
         if args.worker == "levelset":
             active, stages, _ = run_levelset(mesh, args.n, path)
         else:
-            active, stages, _ = run_slicemap(mesh, args.mode, args.n, path)
+            active, stages, _ = run_slicemap(mesh, args.mode, args.n, path,
+                                             exact=args.worker == "exact")
         seconds = time.perf_counter() - t0
         peak = rss_mib("VmHWM")
         size = os.path.getsize(path)
@@ -142,7 +150,8 @@ def main():
             print(f"| {name} | {method} | failed: {done.stderr.strip().splitlines()[-1:]} |||||")
             continue
         r = json.loads(done.stdout.strip().splitlines()[-1])
-        label = "slicemap tiles" if method == "slicemap" else "meshToLevelSet (band 3)"
+        label = {"slicemap": "slicemap tiles", "exact": "exact tiles"}.get(
+            method, "meshToLevelSet (band 3)")
         print(f"| {name} | {label} | {r['seconds']:.2f} | {r['peak']:.0f} ({r['before']:.0f}) "
               f"| {r['size'] / 2**20:.1f} | {r['active']:,} | {r['stages']} |", flush=True)
 
