@@ -151,6 +151,73 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   return Occupancy(exact->GetOutput());
 }
 
+namespace
+{
+// The exact reference on the grid of `gpu` moved by `sign` * `tieFraction` of
+// a voxel along `axis`. On the adaptive grid (column ranges given) a move
+// along the slicing axis moves each column's slices by that fraction of its
+// own slice.
+std::vector<unsigned char> ExactOnMovedGrid(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh,
+  const double bounds[6], vtkDataArray* nearDepths, vtkDataArray* farDepths, int axis,
+  double sign, double tieFraction)
+{
+  const int* dims = gpu->GetDimensions();
+  double moved[6];
+  std::copy(bounds, bounds + 6, moved);
+  if (!nearDepths || axis != gpu->GetSlicingAxis())
+  {
+    const double shift = tieFraction * (bounds[2 * axis + 1] - bounds[2 * axis]) / dims[axis];
+    moved[2 * axis] += sign * shift;
+    moved[2 * axis + 1] += sign * shift;
+    return Exact(mesh, gpu, moved, nearDepths, farDepths);
+  }
+  vtkNew<vtkDoubleArray> movedNear, movedFar;
+  const vtkIdType columns = nearDepths->GetNumberOfTuples();
+  const int ns = dims[axis];
+  movedNear->SetNumberOfValues(columns);
+  movedFar->SetNumberOfValues(columns);
+  for (vtkIdType c = 0; c < columns; ++c)
+  {
+    const double n = nearDepths->GetTuple1(c), f = farDepths->GetTuple1(c);
+    const double delta = sign * tieFraction * (f - n) / ns;
+    movedNear->SetValue(c, n + delta);
+    movedFar->SetValue(c, f + delta);
+  }
+  return Exact(mesh, gpu, moved, movedNear, movedFar);
+}
+
+// Of the `differing` voxels of `mine`, the number the tie rule excuses: the
+// exact answer on a grid moved along one axis (6 moves) is the GPU's.
+vtkIdType CountTies(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, const double bounds[6],
+  vtkDataArray* nearDepths, vtkDataArray* farDepths, const unsigned char* mine,
+  const std::vector<vtkIdType>& differing, double tieFraction)
+{
+  std::vector<char> excused(differing.size(), 0);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double sign : { -1.0, 1.0 })
+    {
+      const std::vector<unsigned char> other = ExactOnMovedGrid(
+        gpu, mesh, bounds, nearDepths, farDepths, axis, sign, tieFraction);
+      for (size_t d = 0; d < differing.size(); ++d)
+      {
+        const vtkIdType i = differing[d];
+        if (!other.empty() && (other[i] != 0) == (mine[i] != 0))
+        {
+          excused[d] = 1;
+        }
+      }
+    }
+  }
+  vtkIdType ties = 0;
+  for (char e : excused)
+  {
+    ties += e;
+  }
+  return ties;
+}
+}
+
 Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, double tieFraction)
 {
   Comparison result;
@@ -192,57 +259,10 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
     }
   }
   result.Disagreements = static_cast<vtkIdType>(differing.size());
-  if (differing.empty())
+  if (!differing.empty())
   {
-    return result;
-  }
-  // A voxel is a tie if the exact answer on a slightly moved grid is the GPU's.
-  const int* dims = gpu->GetDimensions();
-  std::vector<char> excused(differing.size(), 0);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double shift = tieFraction * (bounds[2 * axis + 1] - bounds[2 * axis]) / dims[axis];
-    for (double sign : { -1.0, 1.0 })
-    {
-      double moved[6];
-      std::copy(bounds, bounds + 6, moved);
-      vtkNew<vtkDoubleArray> movedNear, movedFar;
-      if (adaptive && axis == gpu->GetSlicingAxis())
-      {
-        // move each column's slices by tieFraction of its own slice
-        const vtkIdType columns = nearDepths->GetNumberOfTuples();
-        const int ns = dims[axis];
-        movedNear->SetNumberOfValues(columns);
-        movedFar->SetNumberOfValues(columns);
-        for (vtkIdType c = 0; c < columns; ++c)
-        {
-          const double n = nearDepths->GetTuple1(c), f = farDepths->GetTuple1(c);
-          const double delta = sign * tieFraction * (f - n) / ns;
-          movedNear->SetValue(c, n + delta);
-          movedFar->SetValue(c, f + delta);
-        }
-      }
-      else
-      {
-        moved[2 * axis] += sign * shift;
-        moved[2 * axis + 1] += sign * shift;
-      }
-      const bool movedRanges = adaptive && axis == gpu->GetSlicingAxis();
-      const std::vector<unsigned char> other = Exact(mesh, gpu, moved,
-        movedRanges ? movedNear.Get() : nearDepths, movedRanges ? movedFar.Get() : farDepths);
-      for (size_t d = 0; d < differing.size(); ++d)
-      {
-        const vtkIdType i = differing[d];
-        if (!other.empty() && (other[i] != 0) == (mine[i] != 0))
-        {
-          excused[d] = 1;
-        }
-      }
-    }
-  }
-  for (char e : excused)
-  {
-    result.Ties += e;
+    result.Ties =
+      CountTies(gpu, mesh, bounds, nearDepths, farDepths, mine, differing, tieFraction);
   }
   return result;
 }
