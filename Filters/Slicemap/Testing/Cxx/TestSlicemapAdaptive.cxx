@@ -68,9 +68,9 @@ std::string ErrorOf(vtkSlicemapVoxelizerBase* filter)
   filter->GetExecutive()->RemoveObservers(vtkCommand::ErrorEvent);
   return observer->GetErrorMessage();
 }
-}
 
-int TestSlicemapAdaptive(int argc, char* argv[])
+// Every case of the table; empty when a CGAL mesh could not be read.
+std::vector<Case> MakeCases(int argc, char* argv[])
 {
   const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
   const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
@@ -80,10 +80,10 @@ int TestSlicemapAdaptive(int argc, char* argv[])
   if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
     elephant->GetNumberOfCells() == 0)
   {
-    return EXIT_FAILURE;
+    return {};
   }
   const int S = vtkSlicemapVoxelizer::SURFACE, V = vtkSlicemapVoxelizer::SOLID;
-  const std::vector<Case> cases = {
+  return {
     { "bunny00", bunny, { 64, 64, 64 }, 2, V },
     { "bunny00", bunny, { 64, 64, 64 }, 2, S },
     { "bunny00", bunny, { 128, 96, 32 }, 0, V },
@@ -101,149 +101,168 @@ int TestSlicemapAdaptive(int argc, char* argv[])
     { "bunny00", bunny, { 50, 37, 40 }, 2, V, 16 },
     { "torus", torus, { 45, 30, 29 }, 1, S, 16 },
   };
+}
 
-  vtkNew<vtkSlicemapVoxelizer> gpu;
-  gpu->SetGridTypeToAdaptive();
-  gpu->CheckClosedOff();
-  gpu->GeneratePackedSlicemapOn();
-  int failures = 0;
-  std::printf("%-10s %-14s %-4s %-8s %12s %10s %10s %8s %6s %10s %9s\n", "mesh", "dims", "axis",
-    "mode", "range err", "exact", "gpu", "differ", "ties", "own-ranges", "volume");
-  for (const Case& c : cases)
+// The exact reference on the adaptive grid of `c` within `bounds`, in `mode`,
+// on the given column ranges (or its own where they are null).
+vtkSmartPointer<vtkSlicemapExactVoxelizer> ExactAdaptive(const Case& c, int mode,
+  const double bounds[6], vtkDataArray* nearDepths = nullptr, vtkDataArray* farDepths = nullptr)
+{
+  auto exact = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+  exact->SetInputData(c.Data);
+  exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  exact->SetSlicingAxis(c.Axis);
+  exact->SetMode(mode);
+  exact->SetGridTypeToAdaptive();
+  exact->CheckClosedOff();
+  exact->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  exact->SetColumnRanges(nearDepths, farDepths);
+  exact->Update();
+  return exact;
+}
+
+// 1. The largest difference of the GPU's column ranges from the exact ones,
+// in uniform slices of `spacing`; -1 when either is missing or they differ in size.
+double RangeError(vtkFieldData* gpuFields, vtkFieldData* exactFields, double spacing)
+{
+  vtkDataArray* gpuNear = gpuFields->GetArray("ColumnNear");
+  vtkDataArray* gpuFar = gpuFields->GetArray("ColumnFar");
+  vtkDataArray* exactNear = exactFields->GetArray("ColumnNear");
+  vtkDataArray* exactFar = exactFields->GetArray("ColumnFar");
+  if (!(gpuNear && gpuFar && exactNear && exactFar &&
+        gpuNear->GetNumberOfTuples() == exactNear->GetNumberOfTuples()))
   {
-    gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-    gpu->SetSlicingAxis(c.Axis);
-    gpu->SetMode(c.Mode);
-    gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
-    const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
-    double bounds[6];
-    gpu->GetGridBounds(bounds);
-    const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
-
-    // 1. ranges against the exact reference's own
-    vtkNew<vtkSlicemapExactVoxelizer> exact;
-    exact->SetInputData(c.Data);
-    exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-    exact->SetSlicingAxis(c.Axis);
-    exact->SetMode(c.Mode);
-    exact->SetGridTypeToAdaptive();
-    exact->CheckClosedOff();
-    exact->SetModelBounds(bounds);
-    exact->Update();
-    vtkFieldData* gpuFields = gpu->GetOutput()->GetFieldData();
-    vtkFieldData* exactFields = exact->GetOutput()->GetFieldData();
-    vtkDataArray* gpuNear = gpuFields->GetArray("ColumnNear");
-    vtkDataArray* gpuFar = gpuFields->GetArray("ColumnFar");
-    vtkDataArray* exactNear = exactFields->GetArray("ColumnNear");
-    vtkDataArray* exactFar = exactFields->GetArray("ColumnFar");
-    double rangeError = -1;
-    if (gpuNear && gpuFar && exactNear && exactFar &&
-      gpuNear->GetNumberOfTuples() == exactNear->GetNumberOfTuples())
-    {
-      rangeError = 0;
-      for (vtkIdType i = 0; i < gpuNear->GetNumberOfTuples(); ++i)
-      {
-        rangeError = std::max({ rangeError,
-          std::abs(gpuNear->GetTuple1(i) - exactNear->GetTuple1(i)) / spacing,
-          std::abs(gpuFar->GetTuple1(i) - exactFar->GetTuple1(i)) / spacing });
-      }
-    }
-    const std::vector<unsigned char> own = SlicemapTest::Occupancy(exact->GetOutput());
-    const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
-    vtkIdType ownDiffer = own.size() == mine.size() ? 0 : -1;
-    for (size_t i = 0; ownDiffer >= 0 && i < own.size(); ++i)
-    {
-      ownDiffer += (own[i] != 0) != (mine[i] != 0);
-    }
-
-    // 3. the structured grid and the packed output
-    bool gridOk = true;
-    vtkStructuredGrid* structured = gpu->GetAdaptiveOutput();
-    const int au = c.Axis == 0 ? 1 : 0, av = c.Axis == 2 ? 1 : 2;
-    if (structured->GetNumberOfPoints() != static_cast<vtkIdType>(mine.size()) ||
-      !structured->GetPointData()->GetScalars() ||
-      structured->GetPointData()->GetScalars()->GetNumberOfTuples() !=
-        static_cast<vtkIdType>(mine.size()) ||
-      !gpu->GetPackedOutput()->GetFieldData()->GetArray("ColumnNear"))
-    {
-      gridOk = false;
-    }
-    else
-    {
-      // a few voxels: the point is at its column's center line, at the center
-      // of its slice of [near, far]
-      const int nu = c.Dims[au];
-      for (vtkIdType id = 0; id < static_cast<vtkIdType>(mine.size()); id += 997)
-      {
-        const int index[3] = { static_cast<int>(id % c.Dims[0]),
-          static_cast<int>((id / c.Dims[0]) % c.Dims[1]),
-          static_cast<int>(id / (static_cast<vtkIdType>(c.Dims[0]) * c.Dims[1])) };
-        const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
-        const double n = gpuNear->GetTuple1(column), f = gpuFar->GetTuple1(column);
-        double x[3];
-        structured->GetPoint(id, x);
-        double expected[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          expected[a] =
-            bounds[2 * a] + (index[a] + 0.5) * (bounds[2 * a + 1] - bounds[2 * a]) / c.Dims[a];
-        }
-        expected[c.Axis] = n + (index[c.Axis] + 0.5) * (f - n) / c.Dims[c.Axis];
-        for (int a = 0; a < 3; ++a)
-        {
-          const double extent = bounds[2 * a + 1] - bounds[2 * a];
-          gridOk = gridOk && std::abs(x[a] - expected[a]) <= 1e-5 * extent;
-        }
-      }
-    }
-
-    // 4. volume: GPU against exact on the GPU's ranges, and against the mesh
-    bool volumeOk = true;
-    double volumeError = 0.0; // relative, against the mesh
-    if (c.Mode == V)
-    {
-      vtkNew<vtkSlicemapExactVoxelizer> same;
-      same->SetInputData(c.Data);
-      same->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-      same->SetSlicingAxis(c.Axis);
-      same->SetModeToSolid();
-      same->SetGridTypeToAdaptive();
-      same->CheckClosedOff();
-      same->SetModelBounds(bounds);
-      same->SetColumnRanges(gpuNear, gpuFar);
-      same->Update();
-      vtkNew<vtkMassProperties> mass;
-      mass->SetInputData(c.Data);
-      mass->Update();
-      const double mine = gpu->GetSolidVolume(), theirs = same->GetSolidVolume();
-      volumeError = (mine - mass->GetVolume()) / mass->GetVolume();
-      volumeOk = (r.Disagreements > 0 || std::abs(mine - theirs) <= 1e-9 * theirs) &&
-        std::abs(mine - mass->GetVolume()) <= 0.01 * mass->GetVolume();
-      if (!volumeOk)
-      {
-        std::printf("volume: gpu %.9g, exact %.9g, mesh %.9g\n", mine, theirs, mass->GetVolume());
-      }
-    }
-    else
-    {
-      volumeOk = gpu->GetSolidVolume() == -1.0;
-    }
-
-    char dims[32];
-    std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
-    const bool bad = !volumeOk || r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
-      rangeError < 0 || rangeError > RangeUlps * *std::max_element(c.Dims, c.Dims + 3) || ownDiffer < 0 || !gridOk;
-    std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld %8.3f%%%s\n",
-      c.Mesh.c_str(), dims, "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", rangeError,
-      static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
-      static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
-      static_cast<long long>(ownDiffer), 100.0 * volumeError,
-      bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
-    failures += bad;
+    return -1;
   }
-  gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
+  double rangeError = 0;
+  for (vtkIdType i = 0; i < gpuNear->GetNumberOfTuples(); ++i)
+  {
+    rangeError = std::max({ rangeError,
+      std::abs(gpuNear->GetTuple1(i) - exactNear->GetTuple1(i)) / spacing,
+      std::abs(gpuFar->GetTuple1(i) - exactFar->GetTuple1(i)) / spacing });
+  }
+  return rangeError;
+}
 
-  // 5. refused combinations
+// Voxels set in one volume and not the other; -1 when the sizes differ.
+vtkIdType CountDiffering(const std::vector<unsigned char>& own, const std::vector<unsigned char>& mine)
+{
+  vtkIdType differ = own.size() == mine.size() ? 0 : -1;
+  for (size_t i = 0; differ >= 0 && i < own.size(); ++i)
+  {
+    differ += (own[i] != 0) != (mine[i] != 0);
+  }
+  return differ;
+}
+
+// 3. The structured grid has one point and one scalar a voxel (`voxels`: the
+// occupancy's size), the packed
+// output carries the ranges, and a few voxels' points lie on their column's
+// center line, at the center of their slice of [near, far].
+bool CheckStructuredGrid(
+  vtkSlicemapVoxelizer* gpu, const Case& c, const double bounds[6], vtkIdType voxels)
+{
+  vtkStructuredGrid* structured = gpu->GetAdaptiveOutput();
+  if (structured->GetNumberOfPoints() != voxels || !structured->GetPointData()->GetScalars() ||
+    structured->GetPointData()->GetScalars()->GetNumberOfTuples() != voxels ||
+    !gpu->GetPackedOutput()->GetFieldData()->GetArray("ColumnNear"))
+  {
+    return false;
+  }
+  vtkDataArray* gpuNear = gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear");
+  vtkDataArray* gpuFar = gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar");
+  const int au = c.Axis == 0 ? 1 : 0, av = c.Axis == 2 ? 1 : 2;
+  const int nu = c.Dims[au];
+  bool gridOk = true;
+  for (vtkIdType id = 0; id < voxels; id += 997)
+  {
+    const int index[3] = { static_cast<int>(id % c.Dims[0]),
+      static_cast<int>((id / c.Dims[0]) % c.Dims[1]),
+      static_cast<int>(id / (static_cast<vtkIdType>(c.Dims[0]) * c.Dims[1])) };
+    const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
+    const double n = gpuNear->GetTuple1(column), f = gpuFar->GetTuple1(column);
+    double x[3];
+    structured->GetPoint(id, x);
+    double expected[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      expected[a] =
+        bounds[2 * a] + (index[a] + 0.5) * (bounds[2 * a + 1] - bounds[2 * a]) / c.Dims[a];
+    }
+    expected[c.Axis] = n + (index[c.Axis] + 0.5) * (f - n) / c.Dims[c.Axis];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double extent = bounds[2 * a + 1] - bounds[2 * a];
+      gridOk = gridOk && std::abs(x[a] - expected[a]) <= 1e-5 * extent;
+    }
+  }
+  return gridOk;
+}
+
+// 4. Solid volume: the GPU's against the exact reference's on the GPU's
+// ranges, and against the mesh (`volumeError`, relative); surface mode has none.
+bool CheckVolume(vtkSlicemapVoxelizer* gpu, const Case& c, const double bounds[6],
+  const SlicemapTest::Comparison& r, double& volumeError)
+{
+  volumeError = 0.0;
+  if (c.Mode != vtkSlicemapVoxelizer::SOLID)
+  {
+    return gpu->GetSolidVolume() == -1.0;
+  }
+  vtkFieldData* gpuFields = gpu->GetOutput()->GetFieldData();
+  const auto same = ExactAdaptive(c, vtkSlicemapVoxelizer::SOLID, bounds,
+    gpuFields->GetArray("ColumnNear"), gpuFields->GetArray("ColumnFar"));
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(c.Data);
+  mass->Update();
+  const double mine = gpu->GetSolidVolume(), theirs = same->GetSolidVolume();
+  volumeError = (mine - mass->GetVolume()) / mass->GetVolume();
+  const bool volumeOk = (r.Disagreements > 0 || std::abs(mine - theirs) <= 1e-9 * theirs) &&
+    std::abs(mine - mass->GetVolume()) <= 0.01 * mass->GetVolume();
+  if (!volumeOk)
+  {
+    std::printf("volume: gpu %.9g, exact %.9g, mesh %.9g\n", mine, theirs, mass->GetVolume());
+  }
+  return volumeOk;
+}
+
+// One row of the table (checks 1 to 4); returns whether the case failed.
+bool RunCase(vtkSlicemapVoxelizer* gpu, const Case& c)
+{
+  gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  gpu->SetSlicingAxis(c.Axis);
+  gpu->SetMode(c.Mode);
+  gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
+  const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
+  double bounds[6];
+  gpu->GetGridBounds(bounds);
+  const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
+  const auto exact = ExactAdaptive(c, c.Mode, bounds);
+  const double rangeError =
+    RangeError(gpu->GetOutput()->GetFieldData(), exact->GetOutput()->GetFieldData(), spacing);
+  const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
+  const vtkIdType ownDiffer = CountDiffering(SlicemapTest::Occupancy(exact->GetOutput()), mine);
+  const bool gridOk = CheckStructuredGrid(gpu, c, bounds, static_cast<vtkIdType>(mine.size()));
+  double volumeError = 0.0;
+  const bool volumeOk = CheckVolume(gpu, c, bounds, r, volumeError);
+  char dims[32];
+  std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
+  const bool bad = !volumeOk || r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
+    rangeError < 0 || rangeError > RangeUlps * *std::max_element(c.Dims, c.Dims + 3) ||
+    ownDiffer < 0 || !gridOk;
+  std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld %8.3f%%%s\n",
+    c.Mesh.c_str(), dims, "xyz"[c.Axis], c.Mode == vtkSlicemapVoxelizer::SOLID ? "solid" : "surface",
+    rangeError, static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
+    static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
+    static_cast<long long>(ownDiffer), 100.0 * volumeError,
+    bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
+  return bad;
+}
+
+// 5. Refused combinations on the sphere at 16^3, then the sphere with no
+// refused option (its error text in `fine`). Returns the number of failures.
+int CheckRefusals(vtkSlicemapVoxelizer* gpu, vtkPolyData* sphere, std::string& fine)
+{
   gpu->SetInputData(sphere);
   gpu->SetDimensions(16, 16, 16);
   gpu->SetModeToConservative();
@@ -267,7 +286,7 @@ int TestSlicemapAdaptive(int argc, char* argv[])
   gpu->SetColumnRanges(nullptr, zeros);
   const std::string oneSided = ErrorOf(gpu);
   gpu->SetColumnRanges(nullptr, nullptr);
-  const std::string fine = ErrorOf(gpu);
+  fine = ErrorOf(gpu);
   const struct
   {
     const std::string& Text;
@@ -275,6 +294,7 @@ int TestSlicemapAdaptive(int argc, char* argv[])
   } refusals[] = { { conservative, "conservative mode needs the uniform grid" },
     { fused, "FuseAxes needs the uniform grid" }, { wrongSize, "one value per column" },
     { nearAboveFar, "near <= far" }, { oneSided, "both the near and the far" } };
+  int failures = 0;
   for (const auto& refusal : refusals)
   {
     if (refusal.Text.find(refusal.Expected) == std::string::npos)
@@ -284,7 +304,12 @@ int TestSlicemapAdaptive(int argc, char* argv[])
       ++failures;
     }
   }
-  // the uniform grid's solid volume: voxels times the voxel volume
+  return failures;
+}
+
+// The uniform grid's solid volume: voxels times the voxel volume (16^3 grid).
+int CheckUniformVolume(vtkSlicemapVoxelizer* gpu)
+{
   gpu->SetGridTypeToUniform();
   gpu->Update();
   double uniformBounds[6];
@@ -296,8 +321,34 @@ int TestSlicemapAdaptive(int argc, char* argv[])
   {
     std::printf("uniform solid volume %.9g, expected %.9g\n", gpu->GetSolidVolume(),
       voxel * gpu->GetNumberOfOccupiedVoxels());
-    ++failures;
+    return 1;
   }
+  return 0;
+}
+}
+
+int TestSlicemapAdaptive(int argc, char* argv[])
+{
+  const std::vector<Case> cases = MakeCases(argc, argv);
+  if (cases.empty())
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetGridTypeToAdaptive();
+  gpu->CheckClosedOff();
+  gpu->GeneratePackedSlicemapOn();
+  int failures = 0;
+  std::printf("%-10s %-14s %-4s %-8s %12s %10s %10s %8s %6s %10s %9s\n", "mesh", "dims", "axis",
+    "mode", "range err", "exact", "gpu", "differ", "ties", "own-ranges", "volume");
+  for (const Case& c : cases)
+  {
+    failures += RunCase(gpu, c);
+  }
+  gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
+  std::string fine;
+  failures += CheckRefusals(gpu, SlicemapTest::MakeSphere(1.0, 40), fine);
+  failures += CheckUniformVolume(gpu);
   if (!fine.empty() || SlicemapTest::CountOccupied(gpu->GetOutput()) == 0)
   {
     std::printf("the sphere after the refusals: '%s'\n", fine.c_str());

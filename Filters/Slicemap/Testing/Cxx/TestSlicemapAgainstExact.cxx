@@ -32,9 +32,9 @@ struct Case
   int TileLimit = 0;
   double Padding = 1.0; // BoundsPadding: 0 = the input's tight bounds
 };
-}
 
-int TestSlicemapAgainstExact(int argc, char* argv[])
+// Every case of the table; empty when a CGAL mesh could not be read.
+std::vector<Case> MakeCases(int argc, char* argv[])
 {
   const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
   const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
@@ -50,11 +50,11 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
   if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
     lion->GetNumberOfCells() == 0 || dragon->GetNumberOfCells() == 0)
   {
-    return EXIT_FAILURE;
+    return {};
   }
   const int S = vtkSlicemapVoxelizer::SURFACE, V = vtkSlicemapVoxelizer::SOLID;
   // lion and the dragon have boundary edges: surface mode only.
-  std::vector<Case> cases = {
+  return {
     { "bunny00", bunny, { 64, 64, 64 }, 2, V },
     { "bunny00", bunny, { 64, 64, 64 }, 2, S },
     { "bunny00", bunny, { 97, 64, 300 }, 0, V },
@@ -85,44 +85,67 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
     { "bunny00", bunny, { 64, 64, 64 }, 2, V, 0, 0.0 },
     { "torus", torus, { 40, 50, 30 }, 0, S, 0, 0.0 },
   };
+}
 
+// BoundsPadding 0: the grid bounds are the input's, to 1e-12 of its extent.
+// Returns the number of bounds that are not.
+int CheckTightBounds(vtkSlicemapVoxelizer* gpu, const Case& c)
+{
+  int failures = 0;
+  double grid[6], input[6];
+  gpu->GetGridBounds(grid);
+  c.Data->GetBounds(input);
+  for (int i = 0; i < 6; ++i)
+  {
+    if (std::abs(grid[i] - input[i]) > 1e-12 * (input[2 * (i / 2) + 1] - input[2 * (i / 2)]))
+    {
+      std::printf(
+        "tight bounds: grid bound %d is %.17g, the input's %.17g\n", i, grid[i], input[i]);
+      ++failures;
+    }
+  }
+  return failures;
+}
+
+// One row of the table; returns the number of failed checks of the case.
+int RunCase(vtkSlicemapVoxelizer* gpu, const Case& c)
+{
+  const int V = vtkSlicemapVoxelizer::SOLID;
+  gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  gpu->SetSlicingAxis(c.Axis);
+  gpu->SetMode(c.Mode);
+  gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
+  gpu->SetBoundsPadding(c.Padding);
+  const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
+  int failures = c.Padding == 0.0 ? CheckTightBounds(gpu, c) : 0;
+  char dims[32];
+  std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
+  std::printf("%-20s %-16s %-4c %-8s %10lld %10lld %8lld %6lld%s\n", c.Mesh.c_str(), dims,
+    "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", static_cast<long long>(r.ExactOccupied),
+    static_cast<long long>(r.GPUOccupied), static_cast<long long>(r.Disagreements),
+    static_cast<long long>(r.Ties), r.NonTies() != 0 ? "  <-- FAIL" : "");
+  if (r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0)
+  {
+    ++failures;
+  }
+  return failures;
+}
+}
+
+int TestSlicemapAgainstExact(int argc, char* argv[])
+{
+  const std::vector<Case> cases = MakeCases(argc, argv);
+  if (cases.empty())
+  {
+    return EXIT_FAILURE;
+  }
   vtkNew<vtkSlicemapVoxelizer> gpu; // one context for every case
   int failures = 0;
   std::printf("%-20s %-16s %-4s %-8s %10s %10s %8s %6s\n", "mesh", "dims", "axis", "mode",
     "exact", "gpu", "differ", "ties");
   for (const Case& c : cases)
   {
-    gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-    gpu->SetSlicingAxis(c.Axis);
-    gpu->SetMode(c.Mode);
-    gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
-    gpu->SetBoundsPadding(c.Padding);
-    const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, c.Data, TieFraction);
-    if (c.Padding == 0.0)
-    {
-      double grid[6], input[6];
-      gpu->GetGridBounds(grid);
-      c.Data->GetBounds(input);
-      for (int i = 0; i < 6; ++i)
-      {
-        if (std::abs(grid[i] - input[i]) > 1e-12 * (input[2 * (i / 2) + 1] - input[2 * (i / 2)]))
-        {
-          std::printf("tight bounds: grid bound %d is %.17g, the input's %.17g\n", i, grid[i],
-            input[i]);
-          ++failures;
-        }
-      }
-    }
-    char dims[32];
-    std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
-    std::printf("%-20s %-16s %-4c %-8s %10lld %10lld %8lld %6lld%s\n", c.Mesh.c_str(), dims,
-      "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", static_cast<long long>(r.ExactOccupied),
-      static_cast<long long>(r.GPUOccupied), static_cast<long long>(r.Disagreements),
-      static_cast<long long>(r.Ties), r.NonTies() != 0 ? "  <-- FAIL" : "");
-    if (r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0)
-    {
-      ++failures;
-    }
+    failures += RunCase(gpu, c);
   }
   if (failures)
   {

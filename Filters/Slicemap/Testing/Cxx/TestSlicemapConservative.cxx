@@ -33,9 +33,9 @@ struct Case
   int TileLimit = 0;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
 };
-}
 
-int TestSlicemapConservative(int argc, char* argv[])
+// Every case of the table; empty when a CGAL mesh could not be read.
+std::vector<Case> MakeCases(int argc, char* argv[])
 {
   const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
   const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
@@ -47,7 +47,7 @@ int TestSlicemapConservative(int argc, char* argv[])
     lion->GetNumberOfCells() == 0 || dragon->GetNumberOfCells() == 0 ||
     elephant->GetNumberOfCells() == 0 || holes->GetNumberOfCells() == 0)
   {
-    return EXIT_FAILURE;
+    return {};
   }
   const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
   const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 11);
@@ -59,8 +59,7 @@ int TestSlicemapConservative(int argc, char* argv[])
   cubeTriangles->SetInputConnection(cubeSource->GetOutputPort());
   cubeTriangles->Update();
   vtkSmartPointer<vtkPolyData> cube = cubeTriangles->GetOutput();
-
-  std::vector<Case> cases = {
+  return {
     { "bunny00", bunny, { 128, 128, 128 }, 2 },
     { "bunny00", bunny, { 97, 64, 80 }, 0 },
     { "armadillo", armadillo, { 96, 80, 72 }, 1 },
@@ -76,59 +75,79 @@ int TestSlicemapConservative(int argc, char* argv[])
     { "grid-aligned box", cube, { 16, 16, 16 }, 2, 0, { -1, 1, -1, 1, -1, 1 } },
     { "grid-aligned box", cube, { 16, 16, 16 }, 0, 0, { -1, 1, -1, 1, -1, 1 } },
   };
+}
 
-  vtkNew<vtkSlicemapVoxelizer> gpu;
-  gpu->SetModeToConservative();
+// The exact surface (one axis) of `c` on the grid `bounds`.
+std::vector<unsigned char> ExactSurface(const Case& c, const double bounds[6])
+{
   vtkNew<vtkSlicemapExactVoxelizer> exactSurface;
   exactSurface->SetModeToSurface();
+  exactSurface->SetInputData(c.Data);
+  exactSurface->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  exactSurface->SetSlicingAxis(c.Axis);
+  exactSurface->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  exactSurface->Update();
+  return SlicemapTest::Occupancy(exactSurface->GetOutput());
+}
+
+// One row of the table; returns whether the case failed.
+bool RunCase(vtkSlicemapVoxelizer* gpu, const Case& c)
+{
+  gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  gpu->SetSlicingAxis(c.Axis);
+  gpu->SetModelBounds(c.Bounds[0], c.Bounds[1], c.Bounds[2], c.Bounds[3], c.Bounds[4], c.Bounds[5]);
+  gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
+  gpu->SetInputData(c.Data);
+  gpu->Update();
+  const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
+  double bounds[6];
+  gpu->GetGridBounds(bounds);
+  const std::vector<unsigned char> exact = SlicemapTest::Exact(c.Data, gpu, bounds);
+  const std::vector<unsigned char> surface = ExactSurface(c, bounds);
+  if (mine.empty() || mine.size() != exact.size() || surface.size() != exact.size())
+  {
+    std::printf("%s: no output or a size mismatch\n", c.Mesh.c_str());
+    return true;
+  }
+  long long exactCount = 0, mineCount = 0, fn = 0, fp = 0, surfaceIn = 0, surfaceOut = 0;
+  for (size_t i = 0; i < exact.size(); ++i)
+  {
+    exactCount += exact[i] != 0;
+    mineCount += mine[i] != 0;
+    fn += exact[i] && !mine[i];
+    fp += mine[i] && !exact[i];
+    surfaceIn += surface[i] && exact[i];
+    surfaceOut += surface[i] && !exact[i];
+  }
+  char dims[32];
+  std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
+  const bool bad = fn != 0 || fp > exactCount / 100 || exactCount == 0 || surfaceOut != 0;
+  std::printf("%-20s %-14s %-4c %9lld %9lld %6lld %6lld %8.1f%%%s\n", c.Mesh.c_str(), dims,
+    "xyz"[c.Axis], exactCount, mineCount, fn, fp,
+    exactCount ? 100.0 * surfaceIn / exactCount : 0.0, bad ? "  <-- FAIL" : "");
+  if (surfaceOut != 0)
+  {
+    std::printf("  %lld exact surface voxels are not conservative voxels\n", surfaceOut);
+  }
+  return bad;
+}
+}
+
+int TestSlicemapConservative(int argc, char* argv[])
+{
+  const std::vector<Case> cases = MakeCases(argc, argv);
+  if (cases.empty())
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetModeToConservative();
   int failures = 0;
   std::printf("%-20s %-14s %-4s %9s %9s %6s %6s %9s %s\n", "mesh", "dims", "axis", "exact", "gpu",
     "FN", "FP", "surface%", "(of the conservative shell a 1-axis surface covers)");
   for (const Case& c : cases)
   {
-    gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-    gpu->SetSlicingAxis(c.Axis);
-    gpu->SetModelBounds(c.Bounds[0], c.Bounds[1], c.Bounds[2], c.Bounds[3], c.Bounds[4], c.Bounds[5]);
-    gpu->GetGPUVoxelizer()->SetTileSizeLimit(c.TileLimit);
-    gpu->SetInputData(c.Data);
-    gpu->Update();
-    const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
-    double bounds[6];
-    gpu->GetGridBounds(bounds);
-    const std::vector<unsigned char> exact = SlicemapTest::Exact(c.Data, gpu, bounds);
-    exactSurface->SetInputData(c.Data);
-    exactSurface->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-    exactSurface->SetSlicingAxis(c.Axis);
-    exactSurface->SetModelBounds(bounds);
-    exactSurface->Update();
-    const std::vector<unsigned char> surface = SlicemapTest::Occupancy(exactSurface->GetOutput());
-    if (mine.empty() || mine.size() != exact.size() || surface.size() != exact.size())
-    {
-      std::printf("%s: no output or a size mismatch\n", c.Mesh.c_str());
-      ++failures;
-      continue;
-    }
-    long long exactCount = 0, mineCount = 0, fn = 0, fp = 0, surfaceIn = 0, surfaceOut = 0;
-    for (size_t i = 0; i < exact.size(); ++i)
-    {
-      exactCount += exact[i] != 0;
-      mineCount += mine[i] != 0;
-      fn += exact[i] && !mine[i];
-      fp += mine[i] && !exact[i];
-      surfaceIn += surface[i] && exact[i];
-      surfaceOut += surface[i] && !exact[i];
-    }
-    char dims[32];
-    std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
-    const bool bad = fn != 0 || fp > exactCount / 100 || exactCount == 0 || surfaceOut != 0;
-    std::printf("%-20s %-14s %-4c %9lld %9lld %6lld %6lld %8.1f%%%s\n", c.Mesh.c_str(), dims,
-      "xyz"[c.Axis], exactCount, mineCount, fn, fp,
-      exactCount ? 100.0 * surfaceIn / exactCount : 0.0, bad ? "  <-- FAIL" : "");
-    if (surfaceOut != 0)
-    {
-      std::printf("  %lld exact surface voxels are not conservative voxels\n", surfaceOut);
-    }
-    failures += bad;
+    failures += RunCase(gpu, c);
   }
   if (failures)
   {

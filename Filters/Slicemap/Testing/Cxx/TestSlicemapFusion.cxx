@@ -78,24 +78,11 @@ long long Differ(const std::vector<unsigned char>& a, const std::vector<unsigned
   }
   return a.size() == b.size() ? n : -1;
 }
-}
 
-int TestSlicemapFusion(int argc, char* argv[])
+// 1. GPU against exact, fused. Returns the number of failed cases.
+int CompareFusedWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* bunny, vtkPolyData* armadillo,
+  vtkPolyData* lion, vtkPolyData* sphere, vtkPolyData* torus)
 {
-  const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
-  const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
-  const auto lion = SlicemapTest::ReadCGALMesh(argc, argv, "lion");
-  const auto holes = SlicemapTest::ReadCGALMesh(argc, argv, "holes");
-  if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
-    lion->GetNumberOfCells() == 0 || holes->GetNumberOfCells() == 0)
-  {
-    return EXIT_FAILURE;
-  }
-  const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
-  const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 5);
-  int failures = 0;
-
-  // 1. GPU against exact, fused.
   struct Case
   {
     const char* Name;
@@ -112,8 +99,7 @@ int TestSlicemapFusion(int argc, char* argv[])
     { "sphere", sphere, { 33, 47, 61 }, V },
     { "torus", torus, { 64, 64, 64 }, S },
   };
-  vtkNew<vtkSlicemapVoxelizer> gpu;
-  gpu->FuseAxesOn();
+  int failures = 0;
   std::printf("%-10s %-10s %-8s %9s %9s %7s %5s\n", "mesh", "dims", "mode", "exact", "gpu",
     "differ", "ties");
   for (const Case& c : cases)
@@ -130,8 +116,13 @@ int TestSlicemapFusion(int argc, char* argv[])
       static_cast<long long>(r.Ties), bad ? "  <-- FAIL" : "");
     failures += bad;
   }
+  return failures;
+}
 
-  // 2. Open and non-manifold edges.
+// 2. Open and non-manifold edges. Returns the number of failed meshes.
+int CheckOpenEdges(vtkPolyData* bunny, vtkPolyData* armadillo, vtkPolyData* sphere,
+  vtkPolyData* holes, vtkPolyData* lion)
+{
   vtkNew<vtkCubeSource> cubeSource; // 24 points: faces do not share points
   vtkNew<vtkTriangleFilter> cube;
   cube->SetInputConnection(cubeSource->GetOutputPort());
@@ -148,6 +139,7 @@ int TestSlicemapFusion(int argc, char* argv[])
   vtkNew<vtkSlicemapExactVoxelizer> check;
   check->SetModeToSolid();
   check->SetDimensions(8, 8, 8);
+  int failures = 0;
   std::printf("\n%-14s %10s %12s\n", "mesh", "open edges", "non-manifold");
   for (const Closed& c : checks)
   {
@@ -161,15 +153,26 @@ int TestSlicemapFusion(int argc, char* argv[])
       static_cast<long long>(check->GetNumberOfNonManifoldEdges()), bad ? "  <-- FAIL" : "");
     failures += bad;
   }
+  return failures;
+}
 
-  // 3. Robustness of the vote.
-  vtkObject::GlobalWarningDisplayOff();
+// The bounds of the exact voxelizer's 64^3 grid on `mesh`.
+void GridBounds64(vtkPolyData* mesh, double bounds[6])
+{
   vtkNew<vtkSlicemapExactVoxelizer> grid;
-  grid->SetInputData(bunny);
+  grid->SetInputData(mesh);
   grid->SetDimensions(64, 64, 64);
   grid->Update();
-  double bounds[6];
   grid->GetGridBounds(bounds);
+}
+
+// 3. Robustness of the vote on the punctured bunny (checked) and on holes.off
+// (printed). Returns the number of failed checks.
+int CheckVoteRobustness(vtkSlicemapVoxelizer* gpu, vtkPolyData* bunny, vtkPolyData* holes)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  double bounds[6];
+  GridBounds64(bunny, bounds);
   const std::vector<unsigned char> intact = ExactSolid(bunny, 2, false, bounds);
   const auto punctured = Punctured(bunny, 100, 3);
   long long single = 0;
@@ -187,14 +190,13 @@ int TestSlicemapFusion(int argc, char* argv[])
   std::printf("\nbunny00 minus 100 triangles, 64^3 solid, voxels unlike the intact bunny: "
               "single axis %.1f (mean of x, y, z), vote %lld (exact), %lld (GPU)\n",
     single / 3.0, voted, gpuVoted);
+  int failures = 0;
   if (!(voted * 10 <= single / 3) || single == 0 || gpuVoted < 0 || gpuVoted > voted + 10)
   {
     std::printf("  <-- FAIL: the vote is not robust\n");
     ++failures;
   }
-  grid->SetInputData(holes);
-  grid->Update();
-  grid->GetGridBounds(bounds);
+  GridBounds64(holes, bounds);
   const std::vector<unsigned char> vote = ExactSolid(holes, 2, true, bounds);
   std::printf("holes.off 64^3 solid: vote sets %lld voxels; voxels unlike the vote:",
     static_cast<long long>(Differ(vote, std::vector<unsigned char>(vote.size(), 0))));
@@ -204,6 +206,28 @@ int TestSlicemapFusion(int argc, char* argv[])
   }
   std::printf("\n");
   vtkObject::GlobalWarningDisplayOn();
+  return failures;
+}
+}
+
+int TestSlicemapFusion(int argc, char* argv[])
+{
+  const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  const auto armadillo = SlicemapTest::ReadCGALMesh(argc, argv, "armadillo");
+  const auto lion = SlicemapTest::ReadCGALMesh(argc, argv, "lion");
+  const auto holes = SlicemapTest::ReadCGALMesh(argc, argv, "holes");
+  if (bunny->GetNumberOfCells() == 0 || armadillo->GetNumberOfCells() == 0 ||
+    lion->GetNumberOfCells() == 0 || holes->GetNumberOfCells() == 0)
+  {
+    return EXIT_FAILURE;
+  }
+  const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
+  const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 5);
+  vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->FuseAxesOn();
+  int failures = CompareFusedWithExact(gpu, bunny, armadillo, lion, sphere, torus);
+  failures += CheckOpenEdges(bunny, armadillo, sphere, holes, lion);
+  failures += CheckVoteRobustness(gpu, bunny, holes);
   if (failures)
   {
     std::printf("%d check(s) failed\n", failures);

@@ -93,27 +93,17 @@ struct Job
   int Axis;
   int Mode;
 };
-}
 
-int TestSlicemapResources(int, char*[])
+// 250 jobs of varying sizes, axes and modes (seed 42), now and then a wide
+// image or more than 1024 slices (two passes, all render targets).
+std::vector<Job> MakeJobs()
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(24);
-  sphere->SetPhiResolution(12);
-  sphere->Update();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(42);
   auto next = [&](int lo, int hi) {
     random->Next();
     return static_cast<int>(random->GetRangeValue(lo, hi + 1)) % (hi + 1);
   };
-  int failures = 0;
-
-  // 250 jobs of varying sizes, axes and modes, now and then a wide image or
-  // more than 1024 slices (two passes, all render targets); run 4 times over.
-  // The first round fills what is kept on purpose or cached by the GL driver
-  // (render targets at their largest size, compiled shader variants); the
-  // next 750 voxelizations must not grow anything.
   std::vector<Job> jobs;
   for (int i = 1; i <= 250; ++i)
   {
@@ -121,31 +111,48 @@ int TestSlicemapResources(int, char*[])
                        next(4, 48) + (i % 89 == 0 ? 1100 : 0) },
       next(0, 2), next(0, 1) });
   }
+  return jobs;
+}
+
+// One round of every job in `filter`, adding to `occupied`; returns 1 (and
+// stops) at the first empty volume.
+int RunRound(vtkSlicemapVoxelizer* filter, const std::vector<Job>& jobs, long long& occupied)
+{
+  for (size_t j = 0; j < jobs.size(); ++j)
+  {
+    const Job& job = jobs[j];
+    filter->SetDimensions(job.Dims[0], job.Dims[1], job.Dims[2]);
+    filter->SetSlicingAxis(job.Axis);
+    filter->SetMode(job.Mode);
+    filter->SetGeneratePackedSlicemap(j % 2);
+    filter->Update();
+    occupied += filter->GetNumberOfOccupiedVoxels();
+    if (filter->GetNumberOfOccupiedVoxels() == 0)
+    {
+      std::printf("job %d gave an empty volume  <-- FAIL\n", static_cast<int>(j));
+      return 1;
+    }
+  }
+  return 0;
+}
+
+// The jobs run 4 times over in one filter. The first round fills what is kept
+// on purpose or cached by the GL driver (render targets at their largest
+// size, compiled shader variants); the next 750 voxelizations must not grow
+// anything. Returns the number of failures.
+int CheckRepeatedJobs(vtkSphereSource* sphere, long long& occupied)
+{
+  const std::vector<Job> jobs = MakeJobs();
   vtkNew<vtkSlicemapVoxelizer> filter;
   filter->SetInputConnection(sphere->GetOutputPort());
   const double start = ResidentMiB();
   std::vector<double> resident;
   GLObjects warmObjects;
-  long long occupied = 0;
+  int failures = 0;
   const int rounds = 4;
   for (int round = 0; round < rounds; ++round)
   {
-    for (size_t j = 0; j < jobs.size(); ++j)
-    {
-      const Job& job = jobs[j];
-      filter->SetDimensions(job.Dims[0], job.Dims[1], job.Dims[2]);
-      filter->SetSlicingAxis(job.Axis);
-      filter->SetMode(job.Mode);
-      filter->SetGeneratePackedSlicemap(j % 2);
-      filter->Update();
-      occupied += filter->GetNumberOfOccupiedVoxels();
-      if (filter->GetNumberOfOccupiedVoxels() == 0)
-      {
-        std::printf("job %d gave an empty volume  <-- FAIL\n", static_cast<int>(j));
-        ++failures;
-        break;
-      }
-    }
+    failures += RunRound(filter, jobs, occupied);
     resident.push_back(ResidentMiB());
     if (round == 0)
     {
@@ -172,8 +179,14 @@ int TestSlicemapResources(int, char*[])
     std::printf("GL objects leaked  <-- FAIL\n");
     ++failures;
   }
+  return failures;
+}
 
-  // filters that own (create and destroy) their GL context
+// 40 filters that own (create and destroy) their GL context. Returns the
+// number of failures.
+int CheckOwnedContexts(vtkSphereSource* sphere)
+{
+  int failures = 0;
   double contextsWarm = 0.0;
   const int filters = 40;
   for (int i = 1; i <= filters; ++i)
@@ -202,5 +215,18 @@ int TestSlicemapResources(int, char*[])
     std::printf("resident memory grew with each context  <-- FAIL\n");
     ++failures;
   }
+  return failures;
+}
+}
+
+int TestSlicemapResources(int, char*[])
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(12);
+  sphere->Update();
+  long long occupied = 0;
+  int failures = CheckRepeatedJobs(sphere, occupied);
+  failures += CheckOwnedContexts(sphere);
   return failures || occupied == 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -87,6 +87,143 @@ std::vector<unsigned char> Grab(vtkRenderWindow* window)
   return std::vector<unsigned char>(
     rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
 }
+
+using Results = std::vector<std::vector<unsigned int>>;
+
+// The reference: one filter owning its window, all jobs sequentially.
+Results ReferenceResults(vtkSphereSource* sphere, const std::vector<Job>& jobs)
+{
+  Results expected;
+  vtkNew<vtkSlicemapVoxelizer> owner;
+  owner->SetInputConnection(sphere->GetOutputPort());
+  for (const Job& job : jobs)
+  {
+    expected.push_back(Run(owner, job));
+    Expect(!expected.back().empty(), "the reference filter voxelizes");
+  }
+  return expected;
+}
+
+// two filters in one window that VTK also renders into
+void CheckSharedWindow(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  vtkNew<vtkSlicemapEGLRenderWindow> window;
+  window->SetSize(160, 120);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  renderer->SetBackground(0.2, 0.3, 0.4);
+  window->AddRenderer(renderer);
+  const std::vector<unsigned char> before = Grab(window);
+  vtkSmartPointer<vtkSlicemapVoxelizer> a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
+  vtkNew<vtkSlicemapVoxelizer> b;
+  a->SetRenderWindow(window);
+  b->SetRenderWindow(window);
+  a->SetInputConnection(sphere->GetOutputPort());
+  b->SetInputConnection(sphere->GetOutputPort());
+  for (size_t j = 0; j < jobs.size(); ++j)
+  {
+    Expect(Run(j % 2 ? b.Get() : a.Get(), jobs[j]) == expected[j],
+      "shared window, job " + std::to_string(j));
+  }
+  const std::vector<unsigned char> after = Grab(window);
+  Expect(!before.empty() && before == after, "VTK renders the shared window as before");
+  a = nullptr; // its GL objects go, b's stay
+  Expect(Run(b, jobs[3]) == expected[3], "the other filter after one sharing it is destroyed");
+}
+
+// a shared window destroyed before the filter: the filter makes its own
+void CheckSharedWindowDestroyedFirst(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetInputConnection(sphere->GetOutputPort());
+  {
+    vtkNew<vtkSlicemapEGLRenderWindow> window;
+    filter->SetRenderWindow(window);
+    Expect(Run(filter, jobs[7]) == expected[7], "in a shared window");
+  }
+  Expect(filter->GetRenderWindow() == nullptr, "the filter does not keep a shared window");
+  Expect(Run(filter, jobs[8]) == expected[8], "after the shared window is gone");
+}
+
+// owned contexts: destroying one leaves the other working
+void CheckOwnedContexts(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  auto a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
+  vtkNew<vtkSlicemapVoxelizer> b;
+  a->SetInputConnection(sphere->GetOutputPort());
+  b->SetInputConnection(sphere->GetOutputPort());
+  Expect(Run(a, jobs[0]) == expected[0] && Run(b, jobs[1]) == expected[1], "two owners");
+  a = nullptr;
+  Expect(Run(b, jobs[2]) == expected[2], "an owner after another owner is destroyed");
+}
+
+// four threads, each its own filter, all jobs each, at once
+void CheckConcurrentThreads(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  const int numThreads = 4;
+  std::vector<std::vector<std::vector<unsigned int>>> results(numThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < numThreads; ++t)
+  {
+    threads.emplace_back([&, t]() {
+      vtkNew<vtkSlicemapVoxelizer> filter;
+      filter->SetInputData(sphere->GetOutput());
+      for (size_t j = 0; j < jobs.size(); ++j)
+      {
+        results[t].push_back(Run(filter, jobs[(j + 3 * t) % jobs.size()]));
+      }
+    });
+  }
+  for (auto& thread : threads)
+  {
+    thread.join();
+  }
+  for (int t = 0; t < numThreads; ++t)
+  {
+    for (size_t j = 0; j < jobs.size(); ++j)
+    {
+      Expect(results[t][j] == expected[(j + 3 * t) % jobs.size()],
+        "thread " + std::to_string(t) + ", job " + std::to_string(j));
+    }
+  }
+}
+
+// one filter updated from one thread, then another, then this one
+void CheckThreadAfterThread(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetInputData(sphere->GetOutput());
+  std::vector<unsigned int> first, second;
+  std::thread([&]() { first = Run(filter, jobs[4]); }).join();
+  std::thread([&]() { second = Run(filter, jobs[5]); }).join();
+  Expect(first == expected[4] && second == expected[5], "one filter from several threads");
+  Expect(Run(filter, jobs[6]) == expected[6], "and back in the main thread");
+}
+
+// a shared window current in this thread cannot be used from another one
+void CheckWindowCurrentElsewhere(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+{
+  vtkNew<vtkSlicemapEGLRenderWindow> window;
+  window->Initialize();
+  window->MakeCurrent();
+  vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetRenderWindow(window);
+  filter->SetInputData(sphere->GetOutput());
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->GetGPUVoxelizer()->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  std::vector<unsigned int> result;
+  std::thread([&]() { result = Run(filter, jobs[0]); }).join();
+  Expect(result.empty(), "a window current in another thread is refused");
+  const std::string error = observer->GetErrorMessage();
+  Expect(error.find("current in another thread") != std::string::npos,
+    "with a clear error: '" + error + "'");
+  Expect(Run(filter, jobs[0]) == expected[0], "the owning thread still voxelizes in it");
+}
 }
 
 int TestSlicemapSharing(int, char*[])
@@ -96,133 +233,13 @@ int TestSlicemapSharing(int, char*[])
   sphere->SetPhiResolution(24);
   sphere->Update();
   const std::vector<Job> jobs = Jobs();
-
-  // reference: one filter owning its window, sequentially
-  std::vector<std::vector<unsigned int>> expected;
-  {
-    vtkNew<vtkSlicemapVoxelizer> owner;
-    owner->SetInputConnection(sphere->GetOutputPort());
-    for (const Job& job : jobs)
-    {
-      expected.push_back(Run(owner, job));
-      Expect(!expected.back().empty(), "the reference filter voxelizes");
-    }
-  }
-
-  {
-    // two filters in one window that VTK also renders into
-    vtkNew<vtkSlicemapEGLRenderWindow> window;
-    window->SetSize(160, 120);
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    renderer->AddActor(actor);
-    renderer->SetBackground(0.2, 0.3, 0.4);
-    window->AddRenderer(renderer);
-    const std::vector<unsigned char> before = Grab(window);
-    vtkSmartPointer<vtkSlicemapVoxelizer> a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
-    vtkNew<vtkSlicemapVoxelizer> b;
-    a->SetRenderWindow(window);
-    b->SetRenderWindow(window);
-    a->SetInputConnection(sphere->GetOutputPort());
-    b->SetInputConnection(sphere->GetOutputPort());
-    for (size_t j = 0; j < jobs.size(); ++j)
-    {
-      Expect(Run(j % 2 ? b.Get() : a.Get(), jobs[j]) == expected[j],
-        "shared window, job " + std::to_string(j));
-    }
-    const std::vector<unsigned char> after = Grab(window);
-    Expect(!before.empty() && before == after, "VTK renders the shared window as before");
-    a = nullptr; // its GL objects go, b's stay
-    Expect(Run(b, jobs[3]) == expected[3], "the other filter after one sharing it is destroyed");
-  }
-
-  {
-    // a shared window destroyed before the filter: the filter makes its own
-    vtkNew<vtkSlicemapVoxelizer> filter;
-    filter->SetInputConnection(sphere->GetOutputPort());
-    {
-      vtkNew<vtkSlicemapEGLRenderWindow> window;
-      filter->SetRenderWindow(window);
-      Expect(Run(filter, jobs[7]) == expected[7], "in a shared window");
-    }
-    Expect(filter->GetRenderWindow() == nullptr, "the filter does not keep a shared window");
-    Expect(Run(filter, jobs[8]) == expected[8], "after the shared window is gone");
-  }
-
-  {
-    // owned contexts: destroying one leaves the other working
-    auto a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
-    vtkNew<vtkSlicemapVoxelizer> b;
-    a->SetInputConnection(sphere->GetOutputPort());
-    b->SetInputConnection(sphere->GetOutputPort());
-    Expect(Run(a, jobs[0]) == expected[0] && Run(b, jobs[1]) == expected[1], "two owners");
-    a = nullptr;
-    Expect(Run(b, jobs[2]) == expected[2], "an owner after another owner is destroyed");
-  }
-
-  {
-    // four threads, each its own filter, all jobs each, at once
-    const int numThreads = 4;
-    std::vector<std::vector<std::vector<unsigned int>>> results(numThreads);
-    std::vector<std::thread> threads;
-    for (int t = 0; t < numThreads; ++t)
-    {
-      threads.emplace_back([&, t]() {
-        vtkNew<vtkSlicemapVoxelizer> filter;
-        filter->SetInputData(sphere->GetOutput());
-        for (size_t j = 0; j < jobs.size(); ++j)
-        {
-          results[t].push_back(Run(filter, jobs[(j + 3 * t) % jobs.size()]));
-        }
-      });
-    }
-    for (auto& thread : threads)
-    {
-      thread.join();
-    }
-    for (int t = 0; t < numThreads; ++t)
-    {
-      for (size_t j = 0; j < jobs.size(); ++j)
-      {
-        Expect(results[t][j] == expected[(j + 3 * t) % jobs.size()],
-          "thread " + std::to_string(t) + ", job " + std::to_string(j));
-      }
-    }
-  }
-
-  {
-    // one filter updated from one thread, then another, then this one
-    vtkNew<vtkSlicemapVoxelizer> filter;
-    filter->SetInputData(sphere->GetOutput());
-    std::vector<unsigned int> first, second;
-    std::thread([&]() { first = Run(filter, jobs[4]); }).join();
-    std::thread([&]() { second = Run(filter, jobs[5]); }).join();
-    Expect(first == expected[4] && second == expected[5], "one filter from several threads");
-    Expect(Run(filter, jobs[6]) == expected[6], "and back in the main thread");
-  }
-
-  {
-    // a shared window current in this thread cannot be used from another one
-    vtkNew<vtkSlicemapEGLRenderWindow> window;
-    window->Initialize();
-    window->MakeCurrent();
-    vtkNew<vtkSlicemapVoxelizer> filter;
-    filter->SetRenderWindow(window);
-    filter->SetInputData(sphere->GetOutput());
-    vtkNew<vtkTest::ErrorObserver> observer;
-    filter->GetGPUVoxelizer()->AddObserver(vtkCommand::ErrorEvent, observer);
-    filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-    std::vector<unsigned int> result;
-    std::thread([&]() { result = Run(filter, jobs[0]); }).join();
-    Expect(result.empty(), "a window current in another thread is refused");
-    const std::string error = observer->GetErrorMessage();
-    Expect(error.find("current in another thread") != std::string::npos,
-      "with a clear error: '" + error + "'");
-    Expect(Run(filter, jobs[0]) == expected[0], "the owning thread still voxelizes in it");
-  }
+  const Results expected = ReferenceResults(sphere, jobs);
+  CheckSharedWindow(sphere, jobs, expected);
+  CheckSharedWindowDestroyedFirst(sphere, jobs, expected);
+  CheckOwnedContexts(sphere, jobs, expected);
+  CheckConcurrentThreads(sphere, jobs, expected);
+  CheckThreadAfterThread(sphere, jobs, expected);
+  CheckWindowCurrentElsewhere(sphere, jobs, expected);
   std::printf("%d failure(s)\n", failures);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -123,9 +123,8 @@ struct Case
   int Axis;
   double Bounds[6];
 };
-}
 
-int TestSlicemapStability(int, char*[])
+std::vector<Case> MakeCases()
 {
   const auto sphere = SlicemapTest::MakeSphere(1.0, 24);
   const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 32), 3);
@@ -172,10 +171,101 @@ int TestSlicemapStability(int, char*[])
   add("17000x1x2 (two tiles)", sphere, 17000, 1, 2, 2, none);
   add("512x3x40", torus, 512, 3, 40, 1, none);
   add("3x700x5", sphere, 3, 700, 5, 0, none);
+  return cases;
+}
 
+// Conservative mode: the GPU's false negatives and false positives against the
+// exact reference on the GPU's grid.
+void CountConservativeErrors(vtkSlicemapVoxelizer* gpu, const Case& c, long long& fn, long long& fp)
+{
+  double bounds[6];
+  gpu->GetGridBounds(bounds);
+  const auto exact = SlicemapTest::Exact(c.Mesh, gpu, bounds);
+  const auto mine = SlicemapTest::Occupancy(gpu->GetOutput());
+  for (size_t i = 0; i < exact.size() && i < mine.size(); ++i)
+  {
+    fn += exact[i] && !mine[i];
+    fp += mine[i] && !exact[i];
+  }
+}
+
+// Adaptive grid: the largest difference of the GPU's column ranges from the
+// exact reference's own, in uniform slices; `tolerance` gets its bound.
+double ColumnRangeError(vtkSlicemapVoxelizer* gpu, const Case& c, int mode, double& tolerance)
+{
+  double bounds[6];
+  gpu->GetGridBounds(bounds);
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputData(c.Mesh);
+  exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  exact->SetSlicingAxis(c.Axis);
+  exact->SetMode(mode);
+  exact->SetGridTypeToAdaptive();
+  exact->CheckClosedOff();
+  exact->SetModelBounds(bounds);
+  exact->Update();
+  const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
+  double error = 0;
+  for (const char* name : { "ColumnNear", "ColumnFar" })
+  {
+    vtkDataArray* mine = gpu->GetOutput()->GetFieldData()->GetArray(name);
+    vtkDataArray* theirs = exact->GetOutput()->GetFieldData()->GetArray(name);
+    for (vtkIdType i = 0; mine && theirs && i < mine->GetNumberOfTuples(); ++i)
+    {
+      error = std::max(error, std::abs(mine->GetTuple1(i) - theirs->GetTuple1(i)) / spacing);
+    }
+  }
+  const double magnitude = std::max(std::abs(bounds[2 * c.Axis]), std::abs(bounds[2 * c.Axis + 1]));
+  tolerance = std::max(64.0 * 0x1p-24 * *std::max_element(c.Dims, c.Dims + 3),
+    16.0 * 0x1p-52 * magnitude / spacing);
+  return error;
+}
+
+// One row of the table: `c` in mode 0..4 (surface, solid, conservative,
+// adaptive surface, adaptive solid). Returns whether it failed.
+bool RunMode(vtkSlicemapVoxelizer* gpu, const Case& c, int mode)
+{
+  static const char* const modes[] = { "surface", "solid", "conserv.", "a-surf", "a-solid" };
+  const bool adaptive = mode >= 3;
+  gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+  gpu->SetSlicingAxis(c.Axis);
+  gpu->SetMode(adaptive ? mode - 3 : mode);
+  gpu->SetGridType(
+    adaptive ? vtkSlicemapVoxelizer::ADAPTIVE_GRID : vtkSlicemapVoxelizer::UNIFORM_GRID);
+  gpu->SetModelBounds(c.Bounds);
+  // conservative: a false positive must be excused by a 1/200-voxel move
+  const bool conservative = mode == vtkSlicemapVoxelizer::CONSERVATIVE;
+  SlicemapTest::Comparison r =
+    SlicemapTest::CompareWithExact(gpu, c.Mesh, conservative ? 0.005 : 0.01);
+  long long fn = 0, fp = 0;
+  bool bad = r.Disagreements < 0 || r.NonTies() != 0;
+  if (conservative && r.Disagreements > 0)
+  {
+    CountConservativeErrors(gpu, c, fn, fp);
+    bad = bad || fn != 0;
+  }
+  if (adaptive && r.Disagreements >= 0)
+  {
+    double tolerance = 0;
+    const double error = ColumnRangeError(gpu, c, mode - 3, tolerance);
+    fp = static_cast<long long>(std::llround(1e6 * error));
+    bad = bad || !(error <= tolerance);
+  }
+  char dims[32];
+  std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
+  std::printf("%-24s %-12s %-4c %-8s %8lld %8lld %7lld %5lld %5lld%s\n", c.Name.c_str(), dims,
+    "xyz"[c.Axis], modes[mode], static_cast<long long>(r.ExactOccupied),
+    static_cast<long long>(r.GPUOccupied), static_cast<long long>(r.Disagreements),
+    mode == 2 ? fn : static_cast<long long>(r.Ties), fp, bad ? "  <-- FAIL" : "");
+  return bad;
+}
+}
+
+int TestSlicemapStability(int, char*[])
+{
+  const std::vector<Case> cases = MakeCases();
   vtkNew<vtkSlicemapVoxelizer> gpu;
   gpu->CheckClosedOff(); // the duplicated cases are non-manifold on purpose
-  const char* modes[] = { "surface", "solid", "conserv.", "a-surf", "a-solid" };
   int failures = 0;
   std::printf("%-24s %-12s %-4s %-8s %8s %8s %7s %5s %5s\n", "case", "dims", "axis", "mode",
     "exact", "gpu", "differ", "ties", "FP");
@@ -183,71 +273,7 @@ int TestSlicemapStability(int, char*[])
   {
     for (int mode = 0; mode < 5; ++mode)
     {
-      const bool adaptive = mode >= 3;
-      gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-      gpu->SetSlicingAxis(c.Axis);
-      gpu->SetMode(adaptive ? mode - 3 : mode);
-      gpu->SetGridType(adaptive ? vtkSlicemapVoxelizer::ADAPTIVE_GRID
-                                : vtkSlicemapVoxelizer::UNIFORM_GRID);
-      gpu->SetModelBounds(c.Bounds);
-      // conservative: a false positive must be excused by a 1/200-voxel move
-      const bool conservative = mode == vtkSlicemapVoxelizer::CONSERVATIVE;
-      SlicemapTest::Comparison r =
-        SlicemapTest::CompareWithExact(gpu, c.Mesh, conservative ? 0.005 : 0.01);
-      long long fn = 0, fp = 0;
-      bool bad = r.Disagreements < 0 || r.NonTies() != 0;
-      if (conservative && r.Disagreements > 0)
-      {
-        double bounds[6];
-        gpu->GetGridBounds(bounds);
-        const auto exact = SlicemapTest::Exact(c.Mesh, gpu, bounds);
-        const auto mine = SlicemapTest::Occupancy(gpu->GetOutput());
-        for (size_t i = 0; i < exact.size() && i < mine.size(); ++i)
-        {
-          fn += exact[i] && !mine[i];
-          fp += mine[i] && !exact[i];
-        }
-        bad = bad || fn != 0;
-      }
-      if (adaptive && r.Disagreements >= 0)
-      {
-        // the GPU's column ranges against the exact reference's own
-        double bounds[6];
-        gpu->GetGridBounds(bounds);
-        vtkNew<vtkSlicemapExactVoxelizer> exact;
-        exact->SetInputData(c.Mesh);
-        exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
-        exact->SetSlicingAxis(c.Axis);
-        exact->SetMode(mode - 3);
-        exact->SetGridTypeToAdaptive();
-        exact->CheckClosedOff();
-        exact->SetModelBounds(bounds);
-        exact->Update();
-        const double spacing = (bounds[2 * c.Axis + 1] - bounds[2 * c.Axis]) / c.Dims[c.Axis];
-        double error = 0;
-        for (const char* name : { "ColumnNear", "ColumnFar" })
-        {
-          vtkDataArray* mine = gpu->GetOutput()->GetFieldData()->GetArray(name);
-          vtkDataArray* theirs = exact->GetOutput()->GetFieldData()->GetArray(name);
-          for (vtkIdType i = 0; mine && theirs && i < mine->GetNumberOfTuples(); ++i)
-          {
-            error = std::max(error, std::abs(mine->GetTuple1(i) - theirs->GetTuple1(i)) / spacing);
-          }
-        }
-        fp = static_cast<long long>(std::llround(1e6 * error));
-        const double magnitude =
-          std::max(std::abs(bounds[2 * c.Axis]), std::abs(bounds[2 * c.Axis + 1]));
-        const double tolerance = std::max(64.0 * 0x1p-24 * *std::max_element(c.Dims, c.Dims + 3),
-          16.0 * 0x1p-52 * magnitude / spacing);
-        bad = bad || !(error <= tolerance);
-      }
-      char dims[32];
-      std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
-      std::printf("%-24s %-12s %-4c %-8s %8lld %8lld %7lld %5lld %5lld%s\n", c.Name.c_str(), dims,
-        "xyz"[c.Axis], modes[mode], static_cast<long long>(r.ExactOccupied),
-        static_cast<long long>(r.GPUOccupied), static_cast<long long>(r.Disagreements),
-        mode == 2 ? fn : static_cast<long long>(r.Ties), fp, bad ? "  <-- FAIL" : "");
-      failures += bad;
+      failures += RunMode(gpu, c, mode);
     }
   }
   if (failures)

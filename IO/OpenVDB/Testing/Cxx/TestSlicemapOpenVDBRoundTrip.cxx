@@ -120,23 +120,17 @@ std::string WriteError(vtkImageData* image, const std::string& file)
   Expect(writer->Write() == 0, file + ": Write() reports failure");
   return observer->GetErrorMessage();
 }
-}
 
-int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
+// Voxelized real meshes: the GPU's solid bunny on an odd grid with clipping
+// user bounds (the volume touches the border), the exact surface of the lion
+// with default bounds. False when a mesh could not be read.
+bool CheckVoxelizedMeshes(int argc, char* argv[], const std::string& dir)
 {
-  char* tempDir =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
-  const std::string dir = tempDir;
-  delete[] tempDir;
-
-  // Voxelized real meshes: the GPU's solid bunny on an odd grid with
-  // clipping user bounds (the volume touches the border), the exact surface
-  // of the lion with default bounds.
   vtkSmartPointer<vtkPolyData> bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
   vtkSmartPointer<vtkPolyData> lion = SlicemapTest::ReadCGALMesh(argc, argv, "lion");
   if (!bunny || !lion)
   {
-    return EXIT_FAILURE;
+    return false;
   }
   vtkNew<vtkSlicemapVoxelizer> gpu;
   gpu->SetInputData(bunny);
@@ -164,10 +158,15 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
     RoundTrip(image, dir + "/" + name + "-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID,
       occupied, name + " fog");
   }
+  return true;
+}
 
-  // Synthetic: a shifted extent, uneven spacing, a far origin, random shorts
-  // (a third of them 0, some negative), an empty slab at the border.
-  vtkNew<vtkImageData> synthetic;
+// Synthetic: a shifted extent, uneven spacing, a far origin, random shorts
+// (seed 5; a third of them 0, some negative), an empty slab at the border.
+// `nonzero` gets the number of values that are not 0.
+vtkSmartPointer<vtkImageData> MakeSynthetic(vtkIdType& nonzero)
+{
+  auto synthetic = vtkSmartPointer<vtkImageData>::New();
   synthetic->SetExtent(-3, 20, 5, 17, 2, 9);
   synthetic->SetSpacing(0.25, 0.5, 1.5);
   synthetic->SetOrigin(-10.125, 3.3, 1e6 + 0.1);
@@ -176,7 +175,7 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
   values->SetNumberOfTuples(synthetic->GetNumberOfPoints());
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(5);
-  vtkIdType nonzero = 0;
+  nonzero = 0;
   for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
   {
     random->Next();
@@ -190,74 +189,93 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
     nonzero += v != 0;
   }
   synthetic->GetPointData()->SetScalars(values);
-  RoundTrip(synthetic, dir + "/synthetic-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID, nonzero,
-    "synthetic fog");
+  return synthetic;
+}
 
-  // A rotated image: world positions survive through an affine map.
+// A rotated copy of `synthetic`: world positions survive through an affine map.
+void CheckRotated(vtkImageData* synthetic, const std::string& dir)
+{
   vtkNew<vtkImageData> rotated;
   rotated->DeepCopy(synthetic);
   const double c = 0.6, s = 0.8;
   const double direction[9] = { c, -s, 0, s, c, 0, 0, 0, 1 };
   rotated->SetDirectionMatrix(direction);
+  const std::string path = dir + "/rotated.vdb";
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(rotated);
+  writer->SetGridTypeToFog();
+  Expect(writer->Write() == 1, "rotated: written");
+  vtkNew<vtkSlicemapOpenVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* back = reader->GetOutput();
+  double worst = 0;
+  for (vtkIdType i = 0; i < rotated->GetNumberOfPoints(); i += 97)
   {
-    const std::string path = dir + "/rotated.vdb";
-    vtkNew<vtkSlicemapOpenVDBWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(rotated);
-    writer->SetGridTypeToFog();
-    Expect(writer->Write() == 1, "rotated: written");
-    vtkNew<vtkSlicemapOpenVDBReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    vtkImageData* back = reader->GetOutput();
-    double worst = 0;
-    for (vtkIdType i = 0; i < rotated->GetNumberOfPoints(); i += 97)
+    double p0[3], p1[3];
+    rotated->GetPoint(i, p0);
+    back->GetPoint(i, p1);
+    for (int a = 0; a < 3; ++a)
     {
-      double p0[3], p1[3];
-      rotated->GetPoint(i, p0);
-      back->GetPoint(i, p1);
-      for (int a = 0; a < 3; ++a)
-      {
-        worst = std::max(worst, std::fabs(p0[a] - p1[a]) / (1.0 + std::fabs(p0[a])));
-      }
+      worst = std::max(worst, std::fabs(p0[a] - p1[a]) / (1.0 + std::fabs(p0[a])));
     }
-    Expect(worst < 1e-14, "rotated: world positions within 1e-14 relative, got " +
-        std::to_string(worst));
-    Expect(back->GetPointData()->GetScalars() &&
-        std::memcmp(back->GetPointData()->GetScalars()->GetVoidPointer(0),
-          values->GetVoidPointer(0), values->GetNumberOfTuples() * sizeof(short)) == 0,
-      "rotated: every value");
   }
+  Expect(worst < 1e-14, "rotated: world positions within 1e-14 relative, got " +
+      std::to_string(worst));
+  vtkDataArray* values = synthetic->GetPointData()->GetScalars();
+  Expect(back->GetPointData()->GetScalars() &&
+      std::memcmp(back->GetPointData()->GetScalars()->GetVoidPointer(0),
+        values->GetVoidPointer(0), values->GetNumberOfTuples() * sizeof(short)) == 0,
+    "rotated: every value");
+}
 
-  // Bad input: clear errors, no crash, nothing half-read.
+// Bad input: clear errors, no crash, nothing half-read or half-written.
+void CheckBadInput(vtkImageData* synthetic, const std::string& dir)
+{
   Expect(Contains(ReadError(dir + "/no-such-file.vdb"), "no-such-file.vdb"), "missing file");
-  {
-    const std::string text = dir + "/not-a-vdb.vdb";
-    std::ofstream(text) << "this is not an OpenVDB file\n";
-    Expect(Contains(ReadError(text), "Cannot read"), "not an OpenVDB file");
-  }
+  const std::string text = dir + "/not-a-vdb.vdb";
+  std::ofstream(text) << "this is not an OpenVDB file\n";
+  Expect(Contains(ReadError(text), "Cannot read"), "not an OpenVDB file");
   Expect(Contains(ReadError(dir + "/synthetic-fog.vdb", "nope"), "no grid named 'nope'"),
     "unknown grid name lists the grids");
+  vtkNew<vtkImageData> vectors;
+  vectors->SetDimensions(4, 4, 4);
+  vtkNew<vtkFloatArray> v3;
+  v3->SetName("v");
+  v3->SetNumberOfComponents(3);
+  v3->SetNumberOfTuples(64);
+  v3->Fill(1.0);
+  vectors->GetPointData()->SetScalars(v3);
+  Expect(Contains(WriteError(vectors, dir + "/vectors.vdb"), "3 components"),
+    "multi-component array refused");
+  vtkNew<vtkImageData> flat;
+  flat->DeepCopy(synthetic);
+  flat->SetSpacing(1, 0, 1);
+  Expect(Contains(WriteError(flat, dir + "/flat.vdb"), "spacing"), "zero spacing refused");
+  vtkNew<vtkImageData> bare;
+  bare->SetDimensions(4, 4, 4);
+  Expect(Contains(WriteError(bare, dir + "/bare.vdb"), "no point scalars"), "no scalars");
+  Expect(Contains(WriteError(synthetic, dir + "/no-such-folder/x.vdb"), "Cannot write"),
+    "unwritable path");
+}
+}
+
+int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
+{
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  const std::string dir = tempDir;
+  delete[] tempDir;
+  if (!CheckVoxelizedMeshes(argc, argv, dir))
   {
-    vtkNew<vtkImageData> vectors;
-    vectors->SetDimensions(4, 4, 4);
-    vtkNew<vtkFloatArray> v3;
-    v3->SetName("v");
-    v3->SetNumberOfComponents(3);
-    v3->SetNumberOfTuples(64);
-    v3->Fill(1.0);
-    vectors->GetPointData()->SetScalars(v3);
-    Expect(Contains(WriteError(vectors, dir + "/vectors.vdb"), "3 components"),
-      "multi-component array refused");
-    vtkNew<vtkImageData> flat;
-    flat->DeepCopy(synthetic);
-    flat->SetSpacing(1, 0, 1);
-    Expect(Contains(WriteError(flat, dir + "/flat.vdb"), "spacing"), "zero spacing refused");
-    vtkNew<vtkImageData> bare;
-    bare->SetDimensions(4, 4, 4);
-    Expect(Contains(WriteError(bare, dir + "/bare.vdb"), "no point scalars"), "no scalars");
-    Expect(Contains(WriteError(synthetic, dir + "/no-such-folder/x.vdb"), "Cannot write"),
-      "unwritable path");
+    return EXIT_FAILURE;
   }
+  vtkIdType nonzero = 0;
+  const vtkSmartPointer<vtkImageData> synthetic = MakeSynthetic(nonzero);
+  RoundTrip(synthetic, dir + "/synthetic-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID, nonzero,
+    "synthetic fog");
+  CheckRotated(synthetic, dir);
+  CheckBadInput(synthetic, dir);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
