@@ -219,18 +219,15 @@ vtkSmartPointer<vtkPolyData> AsFilled(vtkPolyData* mesh)
   return filled;
 }
 
-// The GPU (already updated) against the reference, ties excused as in
-// SlicemapTest::CompareWithExact.
-SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh)
+// The grid of `gpu` (already updated): its dims, bounds, axis, and on the
+// adaptive grid its column ranges.
+Grid GridOf(vtkSlicemapVoxelizer* gpu)
 {
-  SlicemapTest::Comparison result;
-  const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
   Grid grid;
   std::copy(gpu->GetDimensions(), gpu->GetDimensions() + 3, grid.Dims);
   gpu->GetGridBounds(grid.Bounds);
   grid.Axis = gpu->GetSlicingAxis();
-  const bool adaptive = gpu->GetGridType() == vtkSlicemapVoxelizer::ADAPTIVE_GRID;
-  if (adaptive)
+  if (gpu->GetGridType() == vtkSlicemapVoxelizer::ADAPTIVE_GRID)
   {
     vtkDataArray* n = gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear");
     vtkDataArray* f = gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar");
@@ -240,6 +237,62 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
       grid.Far.push_back(f->GetTuple1(c));
     }
   }
+  return grid;
+}
+
+// `grid` moved by `sign` * TieFraction of a voxel along `axis`; on the
+// adaptive grid a move along the slicing axis moves each column's slices by
+// that fraction of its own slice.
+Grid MovedGrid(const Grid& grid, int axis, double sign)
+{
+  Grid moved = grid;
+  if (!grid.Near.empty() && axis == grid.Axis)
+  {
+    for (size_t c = 0; c < moved.Near.size(); ++c)
+    {
+      const double delta = sign * TieFraction * (grid.Far[c] - grid.Near[c]) / grid.Dims[axis];
+      moved.Near[c] += delta;
+      moved.Far[c] += delta;
+    }
+    return moved;
+  }
+  const double voxel = (grid.Bounds[2 * axis + 1] - grid.Bounds[2 * axis]) / grid.Dims[axis];
+  moved.Bounds[2 * axis] += sign * TieFraction * voxel;
+  moved.Bounds[2 * axis + 1] += sign * TieFraction * voxel;
+  return moved;
+}
+
+// Of the `differing` voxels of `mine`, the number the reference on a grid
+// moved along one axis (6 moves) agrees with.
+vtkIdType CountTies(vtkPolyData* mesh, const Grid& grid, bool nonzero, bool fused,
+  const std::vector<unsigned char>& mine, const std::vector<size_t>& differing)
+{
+  std::vector<bool> excused(differing.size(), false);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double sign : { -1.0, 1.0 })
+    {
+      const std::vector<unsigned char> other =
+        Reference(mesh, MovedGrid(grid, axis, sign), nonzero, fused);
+      for (size_t d = 0; d < differing.size(); ++d)
+      {
+        if ((other[differing[d]] != 0) == (mine[differing[d]] != 0))
+        {
+          excused[d] = true;
+        }
+      }
+    }
+  }
+  return static_cast<vtkIdType>(std::count(excused.begin(), excused.end(), true));
+}
+
+// The GPU (already updated) against the reference, ties excused as in
+// SlicemapTest::CompareWithExact.
+SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPolyData* mesh)
+{
+  SlicemapTest::Comparison result;
+  const std::vector<unsigned char> mine = SlicemapTest::Occupancy(gpu->GetOutput());
+  const Grid grid = GridOf(gpu);
   const bool nonzero = gpu->GetFillRule() == vtkSlicemapVoxelizer::NONZERO;
   const bool fused = gpu->GetFuseAxes() != 0;
   const std::vector<unsigned char> exact =
@@ -261,37 +314,9 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
     }
   }
   result.Disagreements = static_cast<vtkIdType>(differing.size());
-  std::vector<char> excused(differing.size(), 0);
-  for (int axis = 0; axis < 3 && !differing.empty(); ++axis)
+  if (!differing.empty())
   {
-    for (double sign : { -1.0, 1.0 })
-    {
-      Grid moved = grid;
-      const double voxel = (grid.Bounds[2 * axis + 1] - grid.Bounds[2 * axis]) / grid.Dims[axis];
-      if (adaptive && axis == grid.Axis)
-      {
-        for (size_t c = 0; c < moved.Near.size(); ++c)
-        {
-          const double delta = sign * TieFraction * (grid.Far[c] - grid.Near[c]) / grid.Dims[axis];
-          moved.Near[c] += delta;
-          moved.Far[c] += delta;
-        }
-      }
-      else
-      {
-        moved.Bounds[2 * axis] += sign * TieFraction * voxel;
-        moved.Bounds[2 * axis + 1] += sign * TieFraction * voxel;
-      }
-      const std::vector<unsigned char> other = Reference(mesh, moved, nonzero, fused);
-      for (size_t d = 0; d < differing.size(); ++d)
-      {
-        excused[d] |= (other[differing[d]] != 0) == (mine[differing[d]] != 0);
-      }
-    }
-  }
-  for (char e : excused)
-  {
-    result.Ties += e;
+    result.Ties = CountTies(mesh, grid, nonzero, fused, mine, differing);
   }
   return result;
 }
