@@ -295,8 +295,10 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
   const Grid grid = GridOf(gpu);
   const bool nonzero = gpu->GetFillRule() == vtkSlicemapVoxelizer::NONZERO;
   const bool fused = gpu->GetFuseAxes() != 0;
-  const std::vector<unsigned char> exact =
-    Reference(nonzero ? AsFilled(mesh).Get() : mesh, grid, nonzero, fused);
+  // the moved grids' references (ties) voxelize the same mesh as this one
+  const vtkSmartPointer<vtkPolyData> filled =
+    nonzero ? AsFilled(mesh) : vtkSmartPointer<vtkPolyData>(mesh);
+  const std::vector<unsigned char> exact = Reference(filled, grid, nonzero, fused);
   result.Voxels = static_cast<vtkIdType>(mine.size());
   if (exact.size() != mine.size())
   {
@@ -316,7 +318,7 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
   result.Disagreements = static_cast<vtkIdType>(differing.size());
   if (!differing.empty())
   {
-    result.Ties = CountTies(mesh, grid, nonzero, fused, mine, differing);
+    result.Ties = CountTies(filled, grid, nonzero, fused, mine, differing);
   }
   return result;
 }
