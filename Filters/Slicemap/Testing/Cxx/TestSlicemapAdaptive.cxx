@@ -145,7 +145,8 @@ double RangeError(vtkFieldData* gpuFields, vtkFieldData* exactFields, double spa
 }
 
 // Voxels set in one volume and not the other; -1 when the sizes differ.
-vtkIdType CountDiffering(const std::vector<unsigned char>& own, const std::vector<unsigned char>& mine)
+vtkIdType CountDiffering(
+  const std::vector<unsigned char>& own, const std::vector<unsigned char>& mine)
 {
   vtkIdType differ = own.size() == mine.size() ? 0 : -1;
   for (size_t i = 0; differ >= 0 && i < own.size(); ++i)
@@ -250,9 +251,10 @@ bool RunCase(vtkSlicemapVoxelizer* gpu, const Case& c)
   const bool bad = !volumeOk || r.Disagreements < 0 || r.NonTies() != 0 || r.ExactOccupied == 0 ||
     rangeError < 0 || rangeError > RangeUlps * *std::max_element(c.Dims, c.Dims + 3) ||
     ownDiffer < 0 || !gridOk;
+  const bool solid = c.Mode == vtkSlicemapVoxelizer::SOLID;
   std::printf("%-10s %-14s %-4c %-8s %12.3g %10lld %10lld %8lld %6lld %10lld %8.3f%%%s\n",
-    c.Mesh.c_str(), dims, "xyz"[c.Axis], c.Mode == vtkSlicemapVoxelizer::SOLID ? "solid" : "surface",
-    rangeError, static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
+    c.Mesh.c_str(), dims, "xyz"[c.Axis], solid ? "solid" : "surface", rangeError,
+    static_cast<long long>(r.ExactOccupied), static_cast<long long>(r.GPUOccupied),
     static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
     static_cast<long long>(ownDiffer), 100.0 * volumeError,
     bad ? (gridOk ? "  <-- FAIL" : "  <-- FAIL (grid)") : "");
@@ -314,8 +316,9 @@ int CheckUniformVolume(vtkSlicemapVoxelizer* gpu)
   gpu->Update();
   double uniformBounds[6];
   gpu->GetGridBounds(uniformBounds);
-  const double voxel = (uniformBounds[1] - uniformBounds[0]) * (uniformBounds[3] - uniformBounds[2]) *
-    (uniformBounds[5] - uniformBounds[4]) / (16.0 * 16 * 16);
+  const double voxel = (uniformBounds[1] - uniformBounds[0]) *
+    (uniformBounds[3] - uniformBounds[2]) * (uniformBounds[5] - uniformBounds[4]) /
+    (16.0 * 16 * 16);
   if (std::abs(gpu->GetSolidVolume() - voxel * gpu->GetNumberOfOccupiedVoxels()) >
     1e-12 * gpu->GetSolidVolume())
   {

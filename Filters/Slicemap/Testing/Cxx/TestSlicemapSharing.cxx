@@ -105,7 +105,8 @@ Results ReferenceResults(vtkSphereSource* sphere, const std::vector<Job>& jobs)
 }
 
 // two filters in one window that VTK also renders into
-void CheckSharedWindow(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckSharedWindow(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapEGLRenderWindow> window;
   window->SetSize(160, 120);
@@ -136,7 +137,8 @@ void CheckSharedWindow(vtkSphereSource* sphere, const std::vector<Job>& jobs, co
 }
 
 // a shared window destroyed before the filter: the filter makes its own
-void CheckSharedWindowDestroyedFirst(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckSharedWindowDestroyedFirst(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
   filter->SetInputConnection(sphere->GetOutputPort());
@@ -150,7 +152,8 @@ void CheckSharedWindowDestroyedFirst(vtkSphereSource* sphere, const std::vector<
 }
 
 // owned contexts: destroying one leaves the other working
-void CheckOwnedContexts(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckOwnedContexts(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   auto a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
   vtkNew<vtkSlicemapVoxelizer> b;
@@ -162,7 +165,8 @@ void CheckOwnedContexts(vtkSphereSource* sphere, const std::vector<Job>& jobs, c
 }
 
 // four threads, each its own filter, all jobs each, at once
-void CheckConcurrentThreads(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckConcurrentThreads(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   const int numThreads = 4;
   std::vector<std::vector<std::vector<unsigned int>>> results(numThreads);
@@ -193,7 +197,8 @@ void CheckConcurrentThreads(vtkSphereSource* sphere, const std::vector<Job>& job
 }
 
 // one filter updated from one thread, then another, then this one
-void CheckThreadAfterThread(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckThreadAfterThread(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
   filter->SetInputData(sphere->GetOutput());
@@ -205,7 +210,8 @@ void CheckThreadAfterThread(vtkSphereSource* sphere, const std::vector<Job>& job
 }
 
 // a shared window current in this thread cannot be used from another one
-void CheckWindowCurrentElsewhere(vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
+void CheckWindowCurrentElsewhere(
+  vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapEGLRenderWindow> window;
   window->Initialize();

@@ -157,7 +157,8 @@ std::vector<Case> MakeCases()
   add("sheet 1 voxel", Box(-0.7, 0.6, -0.5, 0.55, 3 * v, 4 * v), 32, 32, 32, 2, unit);
   add("sheet 0.3 voxel", Box(-0.7, 0.6, -0.5, 0.55, 3.2 * v, 3.5 * v), 32, 32, 32, 2, unit);
   add("sheet 0.3 voxel, x", Box(-0.7, 0.6, -0.5, 0.55, 3.2 * v, 3.5 * v), 32, 32, 32, 0, unit);
-  add("faces on slice faces", Box(-8 * v, 5 * v, -3 * v, 7 * v, -4 * v, 6 * v), 32, 32, 32, 2, unit);
+  add(
+    "faces on slice faces", Box(-8 * v, 5 * v, -3 * v, 7 * v, -4 * v, 6 * v), 32, 32, 32, 2, unit);
   add("faces on centers", Box(-7.5 * v, 4.5 * v, -2.5 * v, 6.5 * v, -3.5 * v, 5.5 * v), 32, 32, 32,
     2, unit);
   add("faces on centers, y", Box(-7.5 * v, 4.5 * v, -2.5 * v, 6.5 * v, -3.5 * v, 5.5 * v), 32, 32,
