@@ -1,7 +1,8 @@
 # slicemap_add_python_tests(<module> <test>...): each <test>.py of the calling
 # folder as the ctest test "<module>Python-<test>", run by Debian's interpreter
 # (vtk_add_test_python assumes vtkpython) against the build tree's slicemap
-# package, with the test meshes and the output folder in the environment.
+# package and the shared test helpers (Testing/Python), with the test meshes and
+# the output folder in the environment.
 function (slicemap_add_python_tests module)
   foreach (test IN LISTS ARGN)
     set(name "${module}Python-${test}")
@@ -9,7 +10,7 @@ function (slicemap_add_python_tests module)
       COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
     set_tests_properties("${name}" PROPERTIES
       LABELS "${module}"
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION};SLICEMAP_TEST_DATA=${CMAKE_BINARY_DIR}/Data;SLICEMAP_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}:${Slicemap_SOURCE_DIR}/Testing/Python;SLICEMAP_TEST_DATA=${CMAKE_BINARY_DIR}/Data;SLICEMAP_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
       FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;instance(s)? still around")
   endforeach ()
 endfunction ()

@@ -23,4 +23,5 @@ add_test(NAME Slicemap::Install-PipInstall
     "${Slicemap_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary"
     "${CMAKE_BINARY_DIR}/Testing/pip-build" "${CMAKE_BINARY_DIR}/Data/meshes/bunny00.off")
 set_tests_properties(Slicemap::Install-PipInstall PROPERTIES
-  LABELS "Slicemap::Install" TIMEOUT 1200 SKIP_RETURN_CODE 77)
+  LABELS "Slicemap::Install" TIMEOUT 1200 SKIP_RETURN_CODE 77
+  ENVIRONMENT "PYTHONPATH=${Slicemap_SOURCE_DIR}/Testing/Python") # its helpers

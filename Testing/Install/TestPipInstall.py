@@ -7,10 +7,10 @@ import os
 import shutil
 import subprocess
 import sys
-import urllib.request
+
+from slicemap_testing import require_pypi
 
 SOURCE, WORK, BUILD_DIR, MESH = sys.argv[1:5]
-SKIP = 77
 
 
 def run(*args, env=None, timeout=1200):
@@ -21,11 +21,7 @@ def run(*args, env=None, timeout=1200):
 
 
 def main():
-    try:
-        urllib.request.urlopen("https://pypi.org/simple/scikit-build-core/", timeout=15).close()
-    except Exception as error:  # noqa: BLE001 - any network failure means skip
-        print(f"SKIP: PyPI is unreachable ({error}); pip cannot get scikit-build-core")
-        return SKIP
+    require_pypi("scikit-build-core", "pip cannot get scikit-build-core")
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
     env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
     env["CMAKE_BUILD_PARALLEL_LEVEL"] = "2"

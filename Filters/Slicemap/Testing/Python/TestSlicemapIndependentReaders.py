@@ -11,7 +11,6 @@ import json
 import os
 import subprocess
 import sys
-import urllib.request
 
 import numpy
 
@@ -19,8 +18,8 @@ import slicemap
 from slicemap.arrays import volume_array
 from slicemap.formats import write_volume
 from slicemap.scenes import read_mesh
+from slicemap_testing import require_pypi
 
-SKIP = 77
 OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", "/tmp")
 VENV = os.path.join(OUTPUT, "venv-independent-readers")
 PACKAGES = ("nibabel>=5,<6", "SimpleITK>=2.3,<3")
@@ -106,11 +105,7 @@ def check(report, world, count, dims):
 
 
 def main():
-    try:
-        urllib.request.urlopen("https://pypi.org/simple/nibabel/", timeout=15).close()
-    except Exception as error:  # noqa: BLE001 - any network failure means skip
-        print(f"SKIP: PyPI is unreachable ({error}); nibabel and SimpleITK come from there")
-        return SKIP
+    require_pypi("nibabel", "nibabel and SimpleITK come from there")
     python = venv_python()
     image = volume()
     occupancy = volume_array(image)
