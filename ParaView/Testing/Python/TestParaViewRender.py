@@ -8,12 +8,14 @@ import ctypes
 import os
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot,
-                             Show, Threshold)
+from paraview.simple import GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline",
-                        "TestParaViewRender.png")
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASELINE = os.path.join(HERE, "..", "Data", "Baseline", "TestParaViewRender.png")
+# The example's view of the voxels (Examples/ParaView/gui_voxelize.py): tested here.
+sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "ParaView"))
+from gui_voxelize import show_occupied  # noqa: E402
 
 
 def render(plugin, mesh, picture):
@@ -21,21 +23,11 @@ def render(plugin, mesh, picture):
     reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
     voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid",  # noqa: F821
                       Backend="GPU")
-    inside = Threshold(Input=voxels, Scalars=["POINTS", "Occupancy"],
-                       LowerThreshold=1, UpperThreshold=1)
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
-    shown = Show(inside, view)
-    ColorBy(shown, None)
-    shown.Representation = "Surface With Edges"
-    shown.DiffuseColor = [0.85, 0.55, 0.3]
-    shown.EdgeColor = [0.45, 0.27, 0.12]
-    view.CameraPosition = [1.2, 0.7, 2.2]
-    view.CameraFocalPoint = [0, 0, 0]
-    view.CameraViewUp = [0, 1, 0]
-    view.ResetCamera()
+    show_occupied(voxels, view)
     Render(view)
     SaveScreenshot(picture, view, ImageResolution=[400, 320])
 
