@@ -349,8 +349,9 @@ int TestSlicemapAdaptive(int argc, char* argv[])
     failures += RunCase(gpu, c);
   }
   gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
+  const auto sphere = SlicemapTest::MakeSphere(1.0, 40); // as in the cases
   std::string fine;
-  failures += CheckRefusals(gpu, SlicemapTest::MakeSphere(1.0, 40), fine);
+  failures += CheckRefusals(gpu, sphere, fine);
   failures += CheckUniformVolume(gpu);
   if (!fine.empty() || SlicemapTest::CountOccupied(gpu->GetOutput()) == 0)
   {
