@@ -25,21 +25,27 @@ int smFittedSliceBefore(vec2 range, float z, float bias, int slices)
   if (!(far > near)) return t > near ? slices : 0;
   return int(clamp(floor((t - near) / (far - near) * float(slices)), 0.0, float(slices)));
 }
+// the words of layer 'layer' of the column 'col' (channel c: slices
+// layer * 128 + c * 32 ..), their bits of slices at or past 'slice' cleared
+uvec4 smLayerBefore(usampler2DArray map, ivec2 col, int layer, int slice)
+{
+  uvec4 t = texelFetch(map, ivec3(col, layer), 0);
+  for (int c = 0; c < 4; ++c)
+  {
+    int left = slice - layer * 128 - c * 32; // the word's slices before 'slice'
+    if (left <= 0) t[c] = 0u;
+    else if (left < 32) t[c] &= (1u << uint(left)) - 1u;
+  }
+  return t;
+}
 // set bits of the column 'col' in slices [0, slice)
 uint smCount(usampler2DArray map, ivec2 col, int slice)
 {
   uint n = 0u;
   for (int layer = 0; layer * 128 < slice; ++layer)
   {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
-    for (int c = 0; c < 4; ++c)
-    {
-      int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      n += smPopCount(w);
-    }
+    uvec4 t = smLayerBefore(map, col, layer, slice);
+    n += smPopCount(t.x) + smPopCount(t.y) + smPopCount(t.z) + smPopCount(t.w);
   }
   return n;
 }
@@ -51,18 +57,14 @@ float smFilledDepth(usampler2DArray map, ivec2 col, int slice, float invNear, fl
   float depth = 0.0;
   for (int layer = 0; layer * 128 < slice; ++layer)
   {
-    uvec4 t = texelFetch(map, ivec3(col, layer), 0);
+    uvec4 t = smLayerBefore(map, col, layer, slice);
     for (int c = 0; c < 4; ++c)
     {
       int lo = layer * 128 + c * 32;
-      if (lo >= slice) break;
-      uint w = t[c];
-      if (slice - lo < 32) w &= (1u << uint(slice - lo)) - 1u;
-      while (w != 0u)
+      for (uint w = t[c]; w != 0u; w &= w - 1u)
       {
         float k = float(lo + int(smPopCount((w & (~w + 1u)) - 1u)));
         depth += 1.0 / (invNear - (k + 1.0) * invStep) - 1.0 / (invNear - k * invStep);
-        w &= w - 1u;
       }
     }
   }
