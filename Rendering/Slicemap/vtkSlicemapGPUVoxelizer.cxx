@@ -272,6 +272,25 @@ struct vtkSlicemapGPUVoxelizer::Internals
     glFinish();
   }
 
+  // Draw all triangles over one tile appending their signed crossings to
+  // the crossing buffer; the number of crossings (VTK_INT_MAX or more: too
+  // many to count).
+  vtkIdType DrawCrossings(
+    RenderTarget& target, vtkShaderProgram* program, const Tile& tile, vtkIdType numTriangles)
+  {
+    // room for a few crossings a column; a draw that overflows is redrawn
+    vtkIdType count = 4 * static_cast<vtkIdType>(tile.Width) * tile.Height;
+    do
+    {
+      this->Crossings.Prepare(std::max<vtkIdType>(count, 1 << 12));
+      program->SetUniformi("capacity",
+        static_cast<int>(std::min<vtkIdType>(this->Crossings.Capacity(), VTK_INT_MAX)));
+      DrawTile(target, program, tile, numTriangles);
+      count = this->Crossings.Count();
+    } while (count > this->Crossings.Capacity() && count < VTK_INT_MAX);
+    return count;
+  }
+
   // One pass of slices over one tile into the slicemap targets, drawn in its
   // `part` only (tile coordinates).
   bool DrawPass(RenderTarget& target, vtkShaderProgram* program, const Tile& tile,
@@ -443,9 +462,37 @@ bool vtkSlicemapGPUVoxelizer::MakeCurrent()
   return true;
 }
 
-bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
-  const unsigned int* triangles, vtkIdType numTriangles, const std::string& variant,
-  vtkShaderProgram*& program, int& tileSize, int& targetsPerPass)
+struct vtkSlicemapGPUVoxelizer::RenderRequest
+{
+  const float* Points;           // xyz triples, column space
+  vtkIdType NumberOfPoints;
+  const unsigned int* Triangles; // 3 point indices a triangle
+  vtkIdType NumberOfTriangles;
+  int Dimensions[3];             // nu, nv, ns
+  int Mode;
+  const float* Ranges; // adaptive grid: each column's (near, far); null: uniform
+};
+
+struct vtkSlicemapGPUVoxelizer::DrawSetup
+{
+  vtkShaderProgram* Program = nullptr; // bound, the geometry uploaded
+  int TileSize = 0;                    // largest tile side
+  int TargetsPerPass = 0;
+};
+
+// The tiles (and, but for the winding draws, the slice passes) that meet the
+// output's box, cut from the whole image's tiling so that every bit is drawn
+// as without a window.
+struct vtkSlicemapGPUVoxelizer::PassPlan
+{
+  vtkShaderProgram* Program;
+  RenderTarget& Target;
+  std::vector<Tile> Tiles;
+  std::vector<SlicePass> Passes;
+};
+
+bool vtkSlicemapGPUVoxelizer::Prepare(
+  const RenderRequest& request, const std::string& variant, DrawSetup& setup)
 {
   Internals& in = *this->Internal;
   const double t0 = vtkTimerLog::GetUniversalTime();
@@ -455,29 +502,30 @@ bool vtkSlicemapGPUVoxelizer::Prepare(const float* points, vtkIdType numPoints,
   }
   const TargetLimits limits = QueryTargetLimits();
   this->MaximumTileSize = limits.MaximumTileSize;
-  tileSize = this->MaximumTileSize;
+  setup.TileSize = this->MaximumTileSize;
   if (this->TileSizeLimit > 0)
   {
-    tileSize = std::min(tileSize, this->TileSizeLimit);
+    setup.TileSize = std::min(setup.TileSize, this->TileSizeLimit);
   }
-  targetsPerPass = limits.TargetsPerPass;
-  if (tileSize <= 0 || targetsPerPass <= 0)
+  setup.TargetsPerPass = limits.TargetsPerPass;
+  if (setup.TileSize <= 0 || setup.TargetsPerPass <= 0)
   {
     vtkErrorMacro("The OpenGL context reports no usable render targets.");
     return false;
   }
   std::string error;
-  program = ReadyProgram(in.Window, ShaderSource(vtkSlicemapVoxelizeVS),
+  setup.Program = ReadyProgram(in.Window, ShaderSource(vtkSlicemapVoxelizeVS),
     ShaderSource(vtkSlicemapVoxelizeGS, variant), ShaderSource(vtkSlicemapVoxelizeFS, variant),
     ShaderFiles, error);
-  if (!program)
+  if (!setup.Program)
   {
     vtkErrorMacro("Could not voxelize: " << error << ".");
     return false;
   }
   const double t1 = vtkTimerLog::GetUniversalTime();
   this->ContextSeconds = t1 - t0;
-  in.Upload(program, points, numPoints, triangles, numTriangles);
+  in.Upload(setup.Program, request.Points, request.NumberOfPoints, request.Triangles,
+    request.NumberOfTriangles);
   this->UploadSeconds = vtkTimerLog::GetUniversalTime() - t1;
   return true;
 }
@@ -558,7 +606,8 @@ bool vtkSlicemapGPUVoxelizer::Voxelize(const float* points, vtkIdType numPoints,
   TileOutput output;
   output.Planes = planes;
   output.Window = window;
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
+  return this->Render(
+    { points, numPoints, triangles, numTriangles, { nu, nv, ns }, mode, nullptr }, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::VoxelizeTiles(const float* points, vtkIdType numPoints,
@@ -572,7 +621,8 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeTiles(const float* points, vtkIdType numPo
   }
   TileOutput output;
   output.Sink = sink;
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, nullptr, output);
+  return this->Render(
+    { points, numPoints, triangles, numTriangles, { nu, nv, ns }, mode, nullptr }, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::Progress(double done)
@@ -598,7 +648,8 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
   }
   TileOutput output;
   output.Planes = planes;
-  return this->Render(points, numPoints, triangles, numTriangles, nu, nv, ns, mode, ranges, output);
+  return this->Render(
+    { points, numPoints, triangles, numTriangles, { nu, nv, ns }, mode, ranges }, output);
 }
 
 bool vtkSlicemapGPUVoxelizer::StartWork()
@@ -634,16 +685,16 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
     ranges[2 * i] = NoCrossing;
     ranges[2 * i + 1] = -NoCrossing;
   }
-  vtkShaderProgram* program = nullptr;
-  int tileSize = 0, targetsPerPass = 0;
-  if (numTriangles == 0 ||
-    !this->Prepare(points, numPoints, triangles, numTriangles, Variant(false, false, true), program,
-      tileSize, targetsPerPass))
+  // no slices: the range pass has the surface pass's coverage
+  const RenderRequest request{ points, numPoints, triangles, numTriangles, { nu, nv, 0 }, SURFACE,
+    nullptr };
+  DrawSetup setup;
+  if (numTriangles == 0 || !this->Prepare(request, Variant(false, false, true), setup))
   {
     return numTriangles == 0;
   }
   RenderTarget target(in.Window, in.FBO, Combine::Min);
-  const std::vector<Tile> tiles = Tiles(nu, nv, tileSize, 8.0, MaxTargetBytes);
+  const std::vector<Tile> tiles = Tiles(nu, nv, setup.TileSize, 8.0, MaxTargetBytes);
   in.EnsureRangeTexture(1, tiles[0].Width, tiles[0].Height);
   glBindTexture(GL_TEXTURE_2D, 0);
   std::string error;
@@ -653,7 +704,7 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
     const double r0 = vtkTimerLog::GetUniversalTime();
     const float far[4] = { NoCrossing, NoCrossing, 0.0f, 0.0f };
     target.Clear(far);
-    Internals::DrawTile(target, program, tiles[i], numTriangles);
+    Internals::DrawTile(target, setup.Program, tiles[i], numTriangles);
     const double r1 = vtkTimerLog::GetUniversalTime();
     this->RenderSeconds += r1 - r0;
     in.ReadRanges(target, tiles[i], nu, ranges);
@@ -668,99 +719,114 @@ bool vtkSlicemapGPUVoxelizer::ComputeColumnRanges(const float* points, vtkIdType
 }
 
 void vtkSlicemapGPUVoxelizer::SetModeUniforms(
-  vtkShaderProgram* program, int mode, int nu, int nv, int ns)
+  vtkShaderProgram* program, const RenderRequest& request)
 {
-  if (mode == CONSERVATIVE)
+  if (request.Mode == CONSERVATIVE)
   {
     // float rounding of column coordinates grows with the grid's size
-    const double largest = std::max({ nu, nv, ns });
+    const int* d = request.Dimensions;
+    const double largest = std::max({ d[0], d[1], d[2] });
     program->SetUniformf("eps", static_cast<float>(ConservativeMargin + 8.0 * largest * 0x1p-24));
   }
   else
   {
-    program->SetUniformi("solid", mode == SOLID ? 1 : 0);
+    program->SetUniformi("solid", request.Mode == SOLID ? 1 : 0);
   }
 }
 
-bool vtkSlicemapGPUVoxelizer::Render(const float* points, vtkIdType numPoints,
-  const unsigned int* triangles, vtkIdType numTriangles, int nu, int nv, int ns, int mode,
-  const float* ranges, TileOutput& output)
+bool vtkSlicemapGPUVoxelizer::Render(const RenderRequest& request, TileOutput& output)
 {
   std::lock_guard<std::recursive_mutex> lock(GetGraphicsMutex());
+  const int* d = request.Dimensions;
+  if (!this->StartWork() || !this->StartOutput(d[0], d[1], d[2], output))
+  {
+    return false;
+  }
+  const bool nonzero = request.Mode == SOLID && this->FillRule == NONZERO;
+  const std::string variant =
+    Variant(request.Mode == CONSERVATIVE, request.Ranges != nullptr, false, nonzero);
+  DrawSetup setup;
+  if (request.NumberOfTriangles == 0 || (nonzero && !this->CheckWindingSupport()) ||
+    !this->Prepare(request, variant, setup))
+  {
+    return request.NumberOfTriangles == 0; // a sink gets no tile: every column is empty
+  }
+  return nonzero ? this->RenderWinding(request, setup, output)
+                 : this->RenderPasses(request, setup, output);
+}
+
+bool vtkSlicemapGPUVoxelizer::RenderPasses(
+  const RenderRequest& request, const DrawSetup& setup, TileOutput& output)
+{
   Internals& in = *this->Internal;
-  if (!this->StartWork())
-  {
-    return false;
-  }
-  if (!this->StartOutput(nu, nv, ns, output))
-  {
-    return false;
-  }
-  const bool adaptive = ranges != nullptr;
-  const bool nonzero = mode == SOLID && this->FillRule == NONZERO;
-  vtkShaderProgram* program = nullptr;
-  int tileSize = 0, targetsPerPass = 0;
-  if (numTriangles == 0 || (nonzero && !this->CheckWindingSupport()) ||
-    !this->Prepare(points, numPoints, triangles, numTriangles,
-      Variant(mode == CONSERVATIVE, adaptive, false, nonzero), program, tileSize, targetsPerPass))
-  {
-    return numTriangles == 0; // a sink gets no tile: every column is empty
-  }
-  if (nonzero)
-  {
-    return this->RenderWinding(program, numTriangles, tileSize, nu, nv, ns, ranges, output);
-  }
-  this->SetModeUniforms(program, mode, nu, nv, ns);
-  const std::vector<SlicePass> allPasses = SlicePasses(ns, targetsPerPass);
+  const int* d = request.Dimensions;
+  this->SetModeUniforms(setup.Program, request);
+  const std::vector<SlicePass> allPasses = SlicePasses(d[2], setup.TargetsPerPass);
   // Keep the render targets within MaxTargetBytes (and a sink's tiles within
   // its words): smaller tiles, more of them.
-  const std::vector<Tile> allTiles = OutputTiles(
-    nu, nv, tileSize, 16.0 * allPasses[0].Targets, output.WordsPerColumn, output.TileWordLimit());
+  const std::vector<Tile> allTiles = OutputTiles(d[0], d[1], setup.TileSize,
+    16.0 * allPasses[0].Targets, output.WordsPerColumn, output.TileWordLimit());
   in.EnsureTextures(allTiles[0].Width, allTiles[0].Height, allPasses[0].Targets);
+  const bool adaptive = request.Ranges != nullptr;
   ScopedTextureUnit rangeUnit(adaptive ? in.Window.Get() : nullptr);
   if (adaptive &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
+    !this->BindColumnRanges(
+      setup.Program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, d[2]))
   {
     return false;
   }
-  RenderTarget target(in.Window, in.FBO, mode == SOLID ? Combine::Xor : Combine::Or);
+  RenderTarget target(in.Window, in.FBO, request.Mode == SOLID ? Combine::Xor : Combine::Or);
   const int* box = output.Box;
-  const std::vector<Tile> tiles = TilesMeeting(allTiles, box); // drawn as in the whole
-  const std::vector<SlicePass> passes = PassesMeeting(allPasses, box[4], box[5]);
-  const double steps = static_cast<double>(tiles.size() * passes.size());
+  const PassPlan plan{ setup.Program, target, TilesMeeting(allTiles, box),
+    PassesMeeting(allPasses, box[4], box[5]) };
   std::string error;
   bool ok = true;
-  for (size_t i = 0; i < tiles.size() && ok; ++i)
+  for (size_t i = 0; i < plan.Tiles.size() && ok; ++i)
   {
-    const Tile part = Overlap(tiles[i], box); // the window's part of the tile
-    if (adaptive)
-    {
-      in.UploadTileRanges(ranges, nu, tiles[i]);
-    }
-    uint32_t* planes = nullptr;
-    const Tile destination = output.Begin(tiles[i], planes);
-    for (size_t p = 0; p < passes.size() && ok; ++p)
-    {
-      const double r0 = vtkTimerLog::GetUniversalTime();
-      ok = in.DrawPass(target, program, tiles[i], part, passes[p], numTriangles, error);
-      const double r1 = vtkTimerLog::GetUniversalTime();
-      this->RenderSeconds += r1 - r0;
-      if (ok)
-      {
-        in.ReadPass(target, part, destination, passes[p], output.RowLength, output.PlaneSize,
-          output.WordsPerColumn, planes);
-        this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
-        ok = RenderTarget::CheckError("voxelizing", error) &&
-          this->Progress((i * passes.size() + p + 1) / steps);
-      }
-    }
-    ok = ok && output.Finish(tiles[i], error);
+    ok = this->RenderTile(request, plan, i, output, error);
   }
   if (!ok && !this->AbortExecute)
   {
     vtkErrorMacro("Could not voxelize: " << error << ".");
   }
   return ok;
+}
+
+bool vtkSlicemapGPUVoxelizer::RenderTile(const RenderRequest& request, const PassPlan& plan,
+  size_t tileIndex, TileOutput& output, std::string& error)
+{
+  Internals& in = *this->Internal;
+  const Tile& tile = plan.Tiles[tileIndex];
+  const Tile part = Overlap(tile, output.Box); // the window's part of the tile
+  if (request.Ranges)
+  {
+    in.UploadTileRanges(request.Ranges, request.Dimensions[0], tile);
+  }
+  uint32_t* planes = nullptr;
+  const Tile destination = output.Begin(tile, planes);
+  const double steps = static_cast<double>(plan.Tiles.size() * plan.Passes.size());
+  for (size_t p = 0; p < plan.Passes.size(); ++p)
+  {
+    const SlicePass& pass = plan.Passes[p];
+    const double r0 = vtkTimerLog::GetUniversalTime();
+    const bool drawn =
+      in.DrawPass(plan.Target, plan.Program, tile, part, pass, request.NumberOfTriangles, error);
+    const double r1 = vtkTimerLog::GetUniversalTime();
+    this->RenderSeconds += r1 - r0;
+    if (!drawn)
+    {
+      return false;
+    }
+    in.ReadPass(plan.Target, part, destination, pass, output.RowLength, output.PlaneSize,
+      output.WordsPerColumn, planes);
+    this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
+    if (!RenderTarget::CheckError("voxelizing", error) ||
+      !this->Progress((tileIndex * plan.Passes.size() + p + 1) / steps))
+    {
+      return false;
+    }
+  }
+  return output.Finish(tile, error);
 }
 
 double vtkSlicemapGPUVoxelizer::GetTileBytes(int nu, int nv, int ns, vtkIdType maximumTileWords)
@@ -807,62 +873,31 @@ bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
   return true;
 }
 
-bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles,
-  int tileSize, int nu, int nv, int ns, const float* ranges, TileOutput& output)
+bool vtkSlicemapGPUVoxelizer::RenderWinding(
+  const RenderRequest& request, const DrawSetup& setup, TileOutput& output)
 {
   Internals& in = *this->Internal;
+  const int* d = request.Dimensions;
   RenderTarget target(in.Window, in.FBO, Combine::Replace);
-  program->SetUniformi("solid", 1);
-  program->SetUniformf("sliceShift", 0.0f);
-  program->SetUniformi("passSlices", ns);
+  setup.Program->SetUniformi("solid", 1);
+  setup.Program->SetUniformf("sliceShift", 0.0f);
+  setup.Program->SetUniformi("passSlices", d[2]);
   const std::vector<Tile> allTiles =
-    OutputTiles(nu, nv, tileSize, 0.0, output.WordsPerColumn, output.TileWordLimit());
-  ScopedTextureUnit rangeUnit(ranges ? in.Window.Get() : nullptr);
-  if (ranges &&
-    !this->BindColumnRanges(program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, ns))
+    OutputTiles(d[0], d[1], setup.TileSize, 0.0, output.WordsPerColumn, output.TileWordLimit());
+  ScopedTextureUnit rangeUnit(request.Ranges ? in.Window.Get() : nullptr);
+  if (request.Ranges &&
+    !this->BindColumnRanges(
+      setup.Program, rangeUnit.Unit, allTiles[0].Width, allTiles[0].Height, d[2]))
   {
     return false;
   }
   // the window's columns: whole columns (every crossing counts), its tiles only
-  const int* box = output.Box;
-  const std::vector<Tile> tiles = TilesMeeting(allTiles, box);
+  const PassPlan plan{ setup.Program, target, TilesMeeting(allTiles, output.Box), {} };
   std::string error;
   bool ok = target.AttachNone(allTiles[0].Width, allTiles[0].Height, error);
-  for (size_t i = 0; i < tiles.size() && ok; ++i)
+  for (size_t i = 0; i < plan.Tiles.size() && ok; ++i)
   {
-    if (ranges)
-    {
-      in.UploadTileRanges(ranges, nu, tiles[i]);
-    }
-    const Tile part = Overlap(tiles[i], box);
-    target.Restrict(part.X, part.Y, part.Width, part.Height);
-    const double r0 = vtkTimerLog::GetUniversalTime();
-    // room for a few crossings a column; a draw that overflows is redrawn
-    vtkIdType count = 4 * static_cast<vtkIdType>(tiles[i].Width) * tiles[i].Height;
-    do
-    {
-      in.Crossings.Prepare(std::max<vtkIdType>(count, 1 << 12));
-      program->SetUniformi("capacity", static_cast<int>(std::min<vtkIdType>(
-                                         in.Crossings.Capacity(), VTK_INT_MAX)));
-      Internals::DrawTile(target, program, tiles[i], numTriangles);
-      count = in.Crossings.Count();
-    } while (count > in.Crossings.Capacity() && count < VTK_INT_MAX);
-    const double r1 = vtkTimerLog::GetUniversalTime();
-    this->RenderSeconds += r1 - r0;
-    const uint32_t* crossings = in.Crossings.Map(count);
-    ok = crossings != nullptr && count < VTK_INT_MAX;
-    if (ok)
-    {
-      uint32_t* planes = nullptr;
-      const Tile destination = output.Begin(tiles[i], planes);
-      AddWindingBits(crossings, count, tiles[i], destination, output.RowLength, ns,
-        output.PlaneSize, in.CrossingOrder, planes);
-    }
-    in.Crossings.Unmap();
-    ok = ok && output.Finish(tiles[i], error);
-    this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
-    ok = ok && RenderTarget::CheckError("summing signed crossings", error);
-    ok = ok && this->Progress((i + 1.0) / tiles.size());
+    ok = this->RenderWindingTile(request, plan, i, output, error);
   }
   in.Crossings.Unbind();
   if (!ok && !this->AbortExecute)
@@ -871,6 +906,38 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(vtkShaderProgram* program, vtkIdType
       << (error.empty() ? "the crossing buffer could not be read" : error) << ".");
   }
   return ok;
+}
+
+bool vtkSlicemapGPUVoxelizer::RenderWindingTile(const RenderRequest& request,
+  const PassPlan& plan, size_t tileIndex, TileOutput& output, std::string& error)
+{
+  Internals& in = *this->Internal;
+  const Tile& tile = plan.Tiles[tileIndex];
+  if (request.Ranges)
+  {
+    in.UploadTileRanges(request.Ranges, request.Dimensions[0], tile);
+  }
+  const Tile part = Overlap(tile, output.Box);
+  plan.Target.Restrict(part.X, part.Y, part.Width, part.Height);
+  const double r0 = vtkTimerLog::GetUniversalTime();
+  const vtkIdType count =
+    in.DrawCrossings(plan.Target, plan.Program, tile, request.NumberOfTriangles);
+  const double r1 = vtkTimerLog::GetUniversalTime();
+  this->RenderSeconds += r1 - r0;
+  const uint32_t* crossings = in.Crossings.Map(count);
+  bool ok = crossings != nullptr && count < VTK_INT_MAX;
+  if (ok)
+  {
+    uint32_t* planes = nullptr;
+    const Tile destination = output.Begin(tile, planes);
+    AddWindingBits(crossings, count, tile, destination, output.RowLength,
+      request.Dimensions[2], output.PlaneSize, in.CrossingOrder, planes);
+  }
+  in.Crossings.Unmap();
+  ok = ok && output.Finish(tile, error);
+  this->ReadbackSeconds += vtkTimerLog::GetUniversalTime() - r1;
+  ok = ok && RenderTarget::CheckError("summing signed crossings", error);
+  return ok && this->Progress((tileIndex + 1.0) / plan.Tiles.size());
 }
 
 bool vtkSlicemapGPUVoxelizer::BindColumnRanges(

@@ -251,30 +251,45 @@ private:
   vtkSlicemapGPUVoxelizer(const vtkSlicemapGPUVoxelizer&) = delete;
   void operator=(const vtkSlicemapGPUVoxelizer&) = delete;
 
+  // One request of Voxelize(), VoxelizeTiles(), VoxelizeAdaptive() or
+  // ComputeColumnRanges(): the triangles (column space), the grid, the mode.
+  struct RenderRequest;
+  // What Prepare() readied: the program, the tile size, the targets a pass.
+  struct DrawSetup;
+  // The tiles and slice passes a uniform or adaptive render draws, its target.
+  struct PassPlan;
+  // Where finished tiles go: the whole image's planes or a sink.
+  struct TileOutput;
+
   // Context current with OpenGL 3.3; false (with an error) if not.
   bool MakeCurrent();
   // Context, limits, the program of this shader variant, geometry uploaded.
-  bool Prepare(const float* points, vtkIdType numPoints, const unsigned int* triangles,
-    vtkIdType numTriangles, const std::string& variant, vtkShaderProgram*& program, int& tileSize,
-    int& targetsPerPass);
+  bool Prepare(const RenderRequest& request, const std::string& variant, DrawSetup& setup);
   // Reset the stage times; false (with an error) when there is no window.
   bool StartWork();
-  // Where finished tiles go: the whole image's planes or a sink.
-  struct TileOutput;
-  bool Render(const float* points, vtkIdType numPoints, const unsigned int* triangles,
-    vtkIdType numTriangles, int nu, int nv, int ns, int mode, const float* ranges,
-    TileOutput& output);
+  // The request into `output`: the checks and set-up, then the slice passes
+  // or (nonzero solid) the winding draws.
+  bool Render(const RenderRequest& request, TileOutput& output);
   // Positive sizes and a window (output.Window, or the whole image) inside
   // them, then output.Start(); false (with an error) if not.
   bool StartOutput(int nu, int nv, int ns, TileOutput& output);
   // Invoke ProgressEvent with `done`; false when an observer aborted.
   bool Progress(double done);
-  void SetModeUniforms(vtkShaderProgram* program, int mode, int nu, int nv, int ns);
+  void SetModeUniforms(vtkShaderProgram* program, const RenderRequest& request);
+  // Surface, conservative and parity solid: every slice pass over every tile.
+  bool RenderPasses(const RenderRequest& request, const DrawSetup& setup, TileOutput& output);
+  // Tile `tileIndex` of the plan: each slice pass drawn, read back into
+  // `output`, then the tile finished; false (with `error`) on failure or abort.
+  bool RenderTile(const RenderRequest& request, const PassPlan& plan, size_t tileIndex,
+    TileOutput& output, std::string& error);
   // Context current with OpenGL 4.3 (nonzero); false (with an error) if not.
   bool CheckWindingSupport();
   // Nonzero solid: one draw a tile appending signed crossings, summed on the CPU.
-  bool RenderWinding(vtkShaderProgram* program, vtkIdType numTriangles, int tileSize, int nu,
-    int nv, int ns, const float* ranges, TileOutput& output);
+  bool RenderWinding(const RenderRequest& request, const DrawSetup& setup, TileOutput& output);
+  // Tile `tileIndex` of the plan: its crossings drawn, summed into `output`,
+  // the tile finished; false (with `error`) on failure or abort.
+  bool RenderWindingTile(const RenderRequest& request, const PassPlan& plan, size_t tileIndex,
+    TileOutput& output, std::string& error);
   // The adaptive pass reads the columns' ranges from texture unit `unit`.
   bool BindColumnRanges(vtkShaderProgram* program, int unit, int tileWidth, int tileHeight, int ns);
 
