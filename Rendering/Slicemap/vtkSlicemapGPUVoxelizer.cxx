@@ -950,10 +950,7 @@ bool vtkSlicemapGPUVoxelizer::BindColumnRanges(
   }
   Internals& in = *this->Internal;
   in.EnsureRangeTexture(0, tileWidth, tileHeight);
-  in.Window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + unit);
-  glBindTexture(GL_TEXTURE_2D, in.RangeTextures[0]);
-  program->SetUniformi("columnRanges", unit);
-  program->SetUniformf("totalSlices", static_cast<float>(ns));
+  BindColumnRangeTexture(in.Window, program, unit, in.RangeTextures[0], ns);
   return true;
 }
 

@@ -482,6 +482,31 @@ std::string CheckBakeLimits(const TargetLimits& limits, int width, int height, i
   }
   return std::string();
 }
+
+// Each group of the geometry drawn into its texture, pass by pass (the bake
+// program ready, its uniforms but the pass's set).
+bool BakeGroups(RenderTarget& target, vtkShaderProgram* bake, const GeometryBuffer& geometry,
+  const std::vector<unsigned int>& textures, const std::vector<SlicePass>& passes, int width,
+  int height, std::string& error)
+{
+  for (size_t g = 0; g < geometry.Groups.size(); ++g)
+  {
+    for (const SlicePass& pass : passes)
+    {
+      if (!target.AttachLayers(
+            textures[g], pass.FirstSlice / SlicesPerTarget, pass.Targets, error))
+      {
+        return false;
+      }
+      target.Clear();
+      bake->SetUniformf("sliceShift", static_cast<float>(pass.FirstSlice));
+      bake->SetUniformi("passSlices", pass.Slices);
+      target.DrawTriangles(width, height, geometry.Groups[g].FirstTriangle * 3,
+        geometry.Groups[g].NumberOfTriangles * 3);
+    }
+  }
+  return true;
+}
 }
 
 ScopedTextureUnit::ScopedTextureUnit(vtkOpenGLRenderWindow* window)
@@ -541,6 +566,15 @@ bool BakeRanges(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry,
   return RenderTarget::CheckError("computing the columns' depth ranges", error);
 }
 
+void BindColumnRangeTexture(vtkOpenGLRenderWindow* window, vtkShaderProgram* program, int unit,
+  unsigned int texture, int slices)
+{
+  window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + unit);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  program->SetUniformi("columnRanges", unit);
+  program->SetUniformf("totalSlices", static_cast<float>(slices));
+}
+
 bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double worldToColumn[16],
   int width, int height, int slices, bool solid, const std::vector<unsigned int>& textures,
   std::string& error, unsigned int ranges)
@@ -575,34 +609,15 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
       error = "no texture unit is free for the columns' depth ranges";
       return false;
     }
-    win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
-    glBindTexture(GL_TEXTURE_2D, ranges);
-    bake->SetUniformi("columnRanges", rangeUnit.Unit);
-    bake->SetUniformf("totalSlices", static_cast<float>(slices));
+    BindColumnRangeTexture(win, bake, rangeUnit.Unit, ranges, slices);
   }
   BindPositions(geometry, bake);
   const float tileSize[2] = { static_cast<float>(width), static_cast<float>(height) };
   bake->SetUniform2f("tileSize", tileSize);
   bake->SetUniformi("solid", solid ? 1 : 0);
   SetWorldToColumn(bake, geometry, worldToColumn);
-  const std::vector<SlicePass> passes = SlicePasses(slices, limits.TargetsPerPass);
-  for (size_t g = 0; g < geometry.Groups.size(); ++g)
-  {
-    for (const SlicePass& pass : passes)
-    {
-      if (!target.AttachLayers(
-            textures[g], pass.FirstSlice / SlicesPerTarget, pass.Targets, error))
-      {
-        return false;
-      }
-      target.Clear();
-      bake->SetUniformf("sliceShift", static_cast<float>(pass.FirstSlice));
-      bake->SetUniformi("passSlices", pass.Slices);
-      target.DrawTriangles(width, height, geometry.Groups[g].FirstTriangle * 3,
-        geometry.Groups[g].NumberOfTriangles * 3);
-    }
-  }
-  return true;
+  return BakeGroups(target, bake, geometry, textures,
+    SlicePasses(slices, limits.TargetsPerPass), width, height, error);
 }
 
 vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* ren,

@@ -142,6 +142,11 @@ struct ScopedTextureUnit
 /// A GL_TEXTURE_2D of GL_RG32F, width x height: each column's (near, -far).
 unsigned int CreateRangeTexture(int width, int height);
 
+/// The columns' (near, -far) `texture` bound on texture unit `unit` (left
+/// active) as the fitted fragment shader's columnRanges, of `slices` slices.
+void BindColumnRangeTexture(vtkOpenGLRenderWindow* window, vtkShaderProgram* program, int unit,
+  unsigned int texture, int slices);
+
 /**
  * Voxelize the geometry's groups into their textures (textures[g] for
  * geometry.Groups[g]): world to column space by the projective row-major
