@@ -748,9 +748,8 @@ bool ChunkedFor(vtkIdType n, const Progress& progress, const Body& body)
 int TileRows(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
 {
   const vtkIdType rowWords = grid.WordsPerColumn() * grid.NU();
-  return maximumTileWords <= 0
-    ? grid.NV()
-    : static_cast<int>(std::min<vtkIdType>(grid.NV(), std::max<vtkIdType>(1, maximumTileWords / rowWords)));
+  const vtkIdType rows = maximumTileWords <= 0 ? grid.NV() : maximumTileWords / rowWords;
+  return static_cast<int>(std::min<vtkIdType>(grid.NV(), std::max<vtkIdType>(1, rows)));
 }
 
 // The triangles (3 point ids each) of each band of `rows` rows along v: those
@@ -946,9 +945,8 @@ bool vtkSlicemapExactVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
 bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
 {
-  if (this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh))
+  if (this->TilesWhole())
   {
-    // the three axes' votes, or a point-in-mesh test that needs the whole mesh
     return this->Superclass::ComputeSlicemapTiles(points, triangles, grid, sink);
   }
   // Bands of whole rows, each computed as a block with the triangles it needs.
@@ -959,7 +957,7 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
   double origin[3], spacing[3];
   grid.GetImageGeometry(extent, origin, spacing);
   const double start = this->ProgressStart, span = this->ProgressSpan;
-  vtkIdType odd = -1;
+  vtkIdType odd = 0; // of solid mode's bands; an empty band has none
   std::vector<uint32_t> words;
   for (size_t b = 0; b < bands.size(); ++b)
   {
@@ -976,7 +974,7 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
     {
       return false;
     }
-    odd = this->NumberOfOddColumns < 0 ? odd : std::max<vtkIdType>(odd, 0) + this->NumberOfOddColumns;
+    odd += bands[b].empty() ? 0 : std::max<vtkIdType>(this->NumberOfOddColumns, 0);
     block.ClearPadding(words.data());
     std::string error;
     if (!sink->AddTile(0, extent[2 * av], block.NU(), block.NV(), words.data(), error))
@@ -985,7 +983,7 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
       return false;
     }
   }
-  this->NumberOfOddColumns = odd;
+  this->NumberOfOddColumns = this->Mode == SOLID ? odd : -1;
   this->WarnIfOpen(static_cast<vtkIdType>(grid.NU()) * grid.NV());
   return true;
 }
@@ -994,11 +992,16 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
 double vtkSlicemapExactVoxelizer::TileBytesHeld(
   const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
 {
-  if (this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh))
-  {
-    return this->Superclass::TileBytesHeld(grid, maximumTileWords);
-  }
-  return 4.0 * grid.WordsPerColumn() * grid.NU() * TileRows(grid, maximumTileWords);
+  return this->TilesWhole()
+    ? this->Superclass::TileBytesHeld(grid, maximumTileWords)
+    : 4.0 * grid.WordsPerColumn() * grid.NU() * TileRows(grid, maximumTileWords);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSlicemapExactVoxelizer::TilesWhole() const
+{
+  // the three axes' votes, or a point-in-mesh test that needs the whole mesh
+  return this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh);
 }
 
 //------------------------------------------------------------------------------

@@ -147,6 +147,8 @@ protected:
   bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
   double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
+  // Whether tiles are cut from the whole slicemap (FuseAxes, UseSideOfTriangleMesh).
+  bool TilesWhole() const;
 
   // ComputeSlicemap without the warning for an open mesh (NumberOfOddColumns).
   bool ComputeBlockWords(vtkPoints* points, const std::vector<vtkIdType>& triangles,

@@ -138,17 +138,21 @@ void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis
   }
 }
 
-// bunny00 without its first 200 triangles: tiles warn once, naming every column.
+// bunny00 without the triangles of its top (z) on a grid reaching past it along
+// z: the last rows that hold triangles have odd columns and the rows above none.
+// Tiles warn once, naming every column, and count the odd columns of a dense
+// update.
 void CheckOpenMeshWarning(vtkPolyData* bunny)
 {
   vtkNew<vtkCellArray> polys;
   const vtkIdType* ids = nullptr;
   vtkIdType n = 0;
+  const double top = bunny->GetBounds()[5] - 0.05;
   auto iter = vtk::TakeSmartPointer(bunny->GetPolys()->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
   {
     iter->GetCurrentCell(n, ids);
-    if (iter->GetCurrentCellId() >= 200)
+    if (bunny->GetPoint(ids[0])[2] < top)
     {
       polys->InsertNextCell(n, ids);
     }
@@ -156,29 +160,42 @@ void CheckOpenMeshWarning(vtkPolyData* bunny)
   vtkNew<vtkPolyData> open;
   open->SetPoints(bunny->GetPoints());
   open->SetPolys(polys);
-  CollectingSink sink;
-  sink.MaximumTileWords = 45 * 2; // one row: 45 columns (y) of 37 slices (x) a row of z
-  vtkNew<vtkSlicemapExactVoxelizer> tiled;
-  Configure(tiled, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
-  tiled->CheckClosedOff();
-  tiled->SetTileSink(&sink);
-  vtkNew<vtkTest::ErrorObserver> warnings;
-  tiled->AddObserver(vtkCommand::WarningEvent, warnings);
-  tiled->Update();
-  const std::string message = warnings->GetWarningMessage();
-  int openWarnings = 0; // the observer concatenates the messages
-  for (size_t at = message.find("not closed"); at != std::string::npos;
-       at = message.find("not closed", at + 1))
+  vtkNew<vtkSlicemapExactVoxelizer> dense;
+  Configure(dense, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
+  dense->SetModelBounds(-0.6, 0.6, -0.6, 0.6, -0.6, 0.6);
+  dense->CheckClosedOff();
+  dense->Update();
+  for (int rows : { 1, 10 }) // a row: 45 columns (y) of 37 slices (x), 2 words each
   {
-    ++openWarnings;
+    CollectingSink sink;
+    sink.MaximumTileWords = 45 * 2 * rows;
+    vtkNew<vtkSlicemapExactVoxelizer> tiled;
+    Configure(tiled, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
+    tiled->SetModelBounds(-0.6, 0.6, -0.6, 0.6, -0.6, 0.6);
+    tiled->CheckClosedOff();
+    tiled->SetTileSink(&sink);
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    tiled->AddObserver(vtkCommand::WarningEvent, warnings);
+    tiled->Update();
+    const std::string message = warnings->GetWarningMessage();
+    int openWarnings = 0; // the observer concatenates the messages
+    for (size_t at = message.find("not closed"); at != std::string::npos;
+         at = message.find("not closed", at + 1))
+    {
+      ++openWarnings;
+    }
+    const std::string what = "open mesh, " + std::to_string(rows) + " rows a band: ";
+    std::printf("%s%d tiles, %lld odd columns (dense %lld), %d warnings\n", what.c_str(),
+      sink.Tiles, static_cast<long long>(tiled->GetNumberOfOddColumns()),
+      static_cast<long long>(dense->GetNumberOfOddColumns()), openWarnings);
+    Expect(sink.Tiles == (70 + rows - 1) / rows && dense->GetNumberOfOddColumns() > 0 &&
+        tiled->GetNumberOfOddColumns() == dense->GetNumberOfOddColumns(),
+      what + "the dense update's odd columns");
+    Expect(openWarnings == 1 &&
+        message.find(std::to_string(tiled->GetNumberOfOddColumns()) + " of 3150 columns") !=
+          std::string::npos,
+      what + "one warning for the whole grid: " + message);
   }
-  std::printf("open mesh: %d tiles, %lld odd columns, %d warnings\n", sink.Tiles,
-    static_cast<long long>(tiled->GetNumberOfOddColumns()), openWarnings);
-  Expect(sink.Tiles == 70 && tiled->GetNumberOfOddColumns() > 0, "open mesh: odd columns found");
-  Expect(openWarnings == 1 &&
-      message.find(std::to_string(tiled->GetNumberOfOddColumns()) + " of 3150 columns") !=
-        std::string::npos,
-    "open mesh: one warning for the whole grid: " + message);
 }
 }
 
