@@ -125,8 +125,8 @@ struct ConservativeMarker
 
   // OR the voxels that triangle `p` (bounding box lo, hi) touches: through `filter`
   // when given (no test for a triangle inside one or two voxels, 2-D tests for one
-  // inside a slab of voxels) and it proves the triangle not degenerate, else by
-  // exact predicates alone.
+  // inside a slab of voxels, degenerate or not, 3-D tests for one it proves not
+  // degenerate), else by exact predicates alone.
   void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3],
     Filter* filter) const
   {

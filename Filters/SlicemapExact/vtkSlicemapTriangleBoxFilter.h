@@ -94,6 +94,7 @@ private:
 
   void Scale(const double v[3][3], double scale[3]) const;
   double AddEdgeAxes(int b, const double v[3][3], const double scale[3]);
+  static int Side(const Axis& axis, double boxMin, double boxMax);
   static Result Compare(const Axis& axis, double boxMin, double boxMax);
   static void BoxProjection(
     const double a[3], const double lo[3], const double hi[3], double& min, double& max);
@@ -131,16 +132,27 @@ inline void vtkSlicemapTriangleBoxFilter::BoxProjection(int i, int j, const doub
 }
 
 //------------------------------------------------------------------------------
+// +1 when the box [boxMin, boxMax] on the axis certainly lies beyond the
+// triangle's [TMin, TMax], -1 when before it, 0 otherwise (closed sets:
+// touching overlaps).
+inline int vtkSlicemapTriangleBoxFilter::Side(const Axis& axis, double boxMin, double boxMax)
+{
+  if (axis.TMax - boxMin < -axis.Margin)
+  {
+    return 1;
+  }
+  return axis.TMin - boxMax > axis.Margin ? -1 : 0;
+}
+
+//------------------------------------------------------------------------------
 inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::Compare(
   const Axis& axis, double boxMin, double boxMax)
 {
-  // separated iff TMax < boxMin or TMin > boxMax (closed sets: touching overlaps)
-  const double below = axis.TMax - boxMin, above = axis.TMin - boxMax;
-  if (below < -axis.Margin || above > axis.Margin)
+  if (Side(axis, boxMin, boxMax) != 0)
   {
     return Disjoint;
   }
-  if (below > axis.Margin && above < -axis.Margin)
+  if (axis.TMax - boxMin > axis.Margin && axis.TMin - boxMax < -axis.Margin)
   {
     return Overlap;
   }
@@ -150,14 +162,10 @@ inline vtkSlicemapTriangleBoxFilter::Result vtkSlicemapTriangleBoxFilter::Compar
 //------------------------------------------------------------------------------
 inline int vtkSlicemapTriangleBoxFilter::PlaneSide(const double lo[3], const double hi[3]) const
 {
-  // Compare's two Disjoint conditions, told apart
+  // the very decision of TestAcross's plane test: it rejects the box iff this is not 0
   double boxMin, boxMax;
   BoxProjection(this->Plane.A, lo, hi, boxMin, boxMax);
-  if (this->Plane.TMax - boxMin < -this->Plane.Margin)
-  {
-    return 1;
-  }
-  return this->Plane.TMin - boxMax > this->Plane.Margin ? -1 : 0;
+  return Side(this->Plane, boxMin, boxMax);
 }
 
 //------------------------------------------------------------------------------

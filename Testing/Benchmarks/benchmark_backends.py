@@ -102,8 +102,10 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
     small = read_mesh(os.path.join(args.data, "bunny00.off"))
-    scenes = [("bunny00", small, 128), ("bunny00", small, 256),
-              ("bunny00 x16 (Loop 2)", bunny(args.data), 256), ("cube, rotated", rotated_cube(), 512)]
+    # name, mesh, n, whether CGAL alone runs too (minutes for the cube's large triangles)
+    scenes = [("bunny00", small, 128, True), ("bunny00", small, 256, True),
+              ("bunny00 x16 (Loop 2)", bunny(args.data), 256, True),
+              ("cube, rotated", rotated_cube(), 512, False)]
     renderer = gl_renderer()[0]
     print(f"# Backends, {time.strftime('%Y-%m-%d')}")
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {renderer}; "
@@ -119,10 +121,10 @@ def main():
     unfiltered = slicemap.vtkSlicemapExactVoxelizer()
     unfiltered.SetUseConservativeFilter(False)
     run(gpu, small, 16, "solid")  # the GL context and shaders, untimed
-    for name, mesh, n in scenes:
+    for name, mesh, n, with_unfiltered in scenes:
         for mode in ("solid", "conservative"):
             methods = {"gpu": gpu, "exact": exact}
-            if mode == "conservative" and mesh.GetNumberOfPolys() > 12:
+            if mode == "conservative" and with_unfiltered:
                 methods["unfiltered"] = unfiltered
             rows = median_rows(methods, mesh, n, mode, args.repeat)
             reference = rows["exact"][1]
