@@ -41,7 +41,7 @@ def check_file(path, ext):
             check_ply(f.read())
     elif ext == ".stl":
         with open(path, "rb") as f:
-            check_stl(f.read())
+            check_stl(f)
     elif ext == ".obj":
         with open(path, "rb") as f:
             check_obj(f.read())
@@ -70,24 +70,39 @@ def check_obj(data):
                              "numbers (NaN or infinite coordinates are refused)")
 
 
-def check_stl(data):
-    """A binary STL must hold the 50 bytes of each triangle its header declares."""
-    stripped = data.lstrip()
-    head = stripped[:512]
+def _stl_head(f):
+    """The first 84 bytes of `f`, and its first 512 bytes after leading whitespace."""
+    start = f.read(84)
+    head = start.lstrip()
+    while len(head) < 512:
+        more = f.read(4096)
+        if not more:
+            break
+        head = head + more if head else more.lstrip()
+    return start, head[:512]
+
+
+def check_stl(f):
+    """A binary STL must hold the 50 bytes of each triangle its header declares.
+
+    Reads only the header of the open file `f`, not the triangles: the check
+    costs the same for any size of file."""
+    size = os.fstat(f.fileno()).st_size
+    start, head = _stl_head(f)
     looks_ascii = head[:5].lower() == b"solid" and all(
         32 <= c < 127 or c in (9, 10, 13) for c in head)
-    if len(data) >= 84:
-        (count,) = struct.unpack_from("<I", data, 80)
+    if size >= 84:
+        (count,) = struct.unpack_from("<I", start, 80)
         expected = 84 + 50 * count
-        if len(data) >= expected and not (looks_ascii and b"facet" in head):
+        if size >= expected and not (looks_ascii and b"facet" in head):
             return
         if not looks_ascii:
             raise MeshCheckError(
                 f"binary STL declares {count} triangles ({expected} bytes) but the file has "
-                f"{len(data)} bytes: truncated or not an STL file")
+                f"{size} bytes: truncated or not an STL file")
     if not looks_ascii:
         raise MeshCheckError(
-            f"not an STL file: {len(data)} bytes, neither ASCII ('solid ...') nor a binary "
+            f"not an STL file: {size} bytes, neither ASCII ('solid ...') nor a binary "
             "STL (84-byte header and 50 bytes a triangle)")
 
 
