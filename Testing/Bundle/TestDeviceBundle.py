@@ -126,4 +126,4 @@ class TestDeviceBundle(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1])
+    unittest.main(argv=sys.argv[:1] + sys.argv[3:])  # after SOURCE and BUILD: tests to run

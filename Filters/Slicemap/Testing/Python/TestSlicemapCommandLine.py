@@ -403,4 +403,4 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         self.assertEqual(os.listdir(self.dir), [])
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1])
+    unittest.main()

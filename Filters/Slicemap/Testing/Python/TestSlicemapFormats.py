@@ -14,7 +14,6 @@
 """
 import json
 import os
-import sys
 import unittest
 
 import numpy
@@ -170,4 +169,4 @@ class TestFormats(TemporaryDirectoryTestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1])
+    unittest.main()

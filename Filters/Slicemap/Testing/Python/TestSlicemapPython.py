@@ -1,5 +1,4 @@
 """The wrapped filters from Debian's Python: import next to vtk, voxelize, compare with exact."""
-import sys
 import unittest
 
 import vtk  # noqa: F401  (the package must coexist with the full vtk import)
@@ -65,4 +64,4 @@ class TestSlicemapPython(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1])
+    unittest.main()

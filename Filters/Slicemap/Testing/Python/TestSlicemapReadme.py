@@ -29,7 +29,6 @@ GitHub, on the last non-blank line before its opening fence):
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -267,4 +266,4 @@ class TestRules(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    unittest.main(verbosity=2)
