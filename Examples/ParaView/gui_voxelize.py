@@ -1,12 +1,21 @@
 """For the ParaView GUI (paraview --script=gui_voxelize.py, the plugin on
 PV_PLUGIN_PATH as build-paraview/bin/paraview sets it): open the mesh named
-by $SLICEMAP_MESH, voxelize it solid and show the occupied voxels; the Voxelize filter stays selected, so its properties fill the panel.
+by $SLICEMAP_MESH, voxelize it solid and show the occupied voxels; the Voxelize
+filter stays selected, so its properties fill the panel.
 scripts/paraview-screenshot.sh takes docs/paraview-gui.png of it."""
 import os
 
 import paraview.simple as simple
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, Hide, OpenDataFile, Render,
-                             SetActiveSource, Show, Threshold)
+from paraview.simple import (
+    ColorBy,
+    GetActiveViewOrCreate,
+    Hide,
+    OpenDataFile,
+    Render,
+    SetActiveSource,
+    Show,
+    Threshold,
+)
 
 
 def show_occupied(voxels, view):

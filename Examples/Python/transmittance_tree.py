@@ -2,7 +2,8 @@
 and of a grass patch: thousands of half-transparent leaf quads or blades whose
 soft, layered shadows come from slicemaps built from the sun.
 
-    /usr/bin/python3 Examples/Python/transmittance_tree.py [--leaves N] [-o tree.png] [--grass grass.png]
+    /usr/bin/python3 Examples/Python/transmittance_tree.py [--leaves N] [-o tree.png] \
+        [--grass grass.png]
 """
 import argparse
 

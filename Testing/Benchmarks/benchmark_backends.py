@@ -28,13 +28,12 @@ import time
 
 import numpy as np
 import vtk
+from benchmark_fill import bunny  # the script's folder is on sys.path
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
 from slicemap.pipeline import choose_backend, gl_renderer
 from slicemap.scenes import read_mesh
-
-from benchmark_fill import bunny  # the script's folder is on sys.path
 
 
 def run(voxelizer, mesh, n, mode):

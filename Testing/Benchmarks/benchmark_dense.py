@@ -86,7 +86,9 @@ def main():
     print("| build | first s | again s | held s | first: " + " / ".join(STAGES) + " |")
     print("|---|---|---|---|---|")
     for build in builds:
-        median = lambda key, stage="voxelize": statistics.median(r[key][stage] for r in runs[build])
+        def median(key, stage="voxelize", build=build):
+            return statistics.median(r[key][stage] for r in runs[build])
+
         stages = " / ".join(f"{median('first', s):.3f}" for s in STAGES)
         print(f"| {build} | {median('first'):.3f} | {median('again'):.3f} | "
               f"{median('held'):.3f} | {stages} |")

@@ -23,12 +23,11 @@ import time
 
 import numpy as np
 import vtk
+from benchmark_voxelize import gl_renderer  # the script's folder is on sys.path
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
 from slicemap.scenes import read_mesh
-
-from benchmark_voxelize import gl_renderer  # the script's folder is on sys.path
 
 
 def bunny(data):

@@ -142,7 +142,8 @@ def main():
         extra = "| | | | |"
         if counts:
             samples, fragments, triangles, casters, culled, near = counts
-            extra = f"| {samples:,} | {fragments:,} | {triangles:,} | {culled} / {casters} | {near} |"
+            extra = (f"| {samples:,} | {fragments:,} | {triangles:,} | {culled} / {casters} "
+                     f"| {near} |")
         print(f"| {name} | {still:.3f} | {moving:.3f} | {still / plain[1]:.2f} | "
               f"{still / smap[1]:.2f} {extra}")
     all_pixels, shadowed, differing, total = agreement(args)

@@ -84,8 +84,9 @@ def run_levelset(mesh, n, path):
     the slicemap grid of the same n."""
     import numpy as np
     import pyopenvdb as vdb
-    import slicemap
     from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    import slicemap
 
     probe = slicemap.vtkSlicemapVoxelizer()  # the same bounds (padding) as the slicemap rows
     probe.SetInputData(mesh)

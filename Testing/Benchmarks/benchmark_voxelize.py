@@ -163,18 +163,16 @@ def main():
         triangles = mesh.GetNumberOfPolys()
         for n in args.sizes:
             rows = {}
-            methods = [("gpu", lambda: run_slicemap(slicemap.vtkSlicemapVoxelizer, mesh, n, mode,
-                                                    keep))]
+            methods = [("gpu", slicemap.vtkSlicemapVoxelizer)]
             if n <= args.exact_max:
-                methods.append(("exact", lambda: run_slicemap(slicemap.vtkSlicemapExactVoxelizer,
-                                                              mesh, n, mode, keep)))
+                methods.append(("exact", slicemap.vtkSlicemapExactVoxelizer))
             bounds = None
-            for method, call in methods:
+            for method, voxelizer in methods:
                 times, peak = [], 0.0
                 for _ in range(args.repeat):
                     before = rss_mib("VmRSS")
                     reset_peak()
-                    seconds, stages, volume, bounds = call()
+                    seconds, stages, volume, bounds = run_slicemap(voxelizer, mesh, n, mode, keep)
                     peak = max(peak, rss_mib("VmHWM") - before)
                     times.append(seconds)
                 rows[method] = (statistics.median(times), stages, volume, peak, times)

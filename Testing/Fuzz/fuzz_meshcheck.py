@@ -20,8 +20,9 @@ import atheris
 with atheris.instrument_imports(include=["slicemap.meshcheck"]):
     import slicemap.meshcheck  # noqa: F401
 
-from slicemap.scenes import MeshError, read_mesh  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkObject  # noqa: E402
+
+from slicemap.scenes import MeshError, read_mesh  # noqa: E402
 
 
 def main():

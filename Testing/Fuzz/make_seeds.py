@@ -18,7 +18,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "Filters", "Slicemap", "Testing", "Python"))
 from TestSlicemapBadFiles import ABSURD_COUNTS, write_mesh  # noqa: E402
-
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
 
 EXTS = (".off", ".ply", ".stl", ".obj")

@@ -12,7 +12,9 @@ a pipeline of proxies use the plugin's filters instead (``LoadPlugin``, then
 ``Voxelize``).
 """
 # The GL implementation and the modules our classes derive from must be
-# loaded first, as `import vtk` does.
+# loaded first, as `import vtk` does; then ours, in the order they depend on
+# each other.
+# isort: off
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
@@ -30,6 +32,7 @@ from .vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer  # noqa: F401
 from .vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer  # noqa: F401
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
 from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
+# isort: on
 
 __all__ = [
     "vtkSlicemapAutoVoxelizer",

@@ -11,11 +11,17 @@ import os
 import sys
 
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkPlaneSource, vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow)
+from vtkmodules.vtkRenderingCore import (
+    vtkActor,
+    vtkLight,
+    vtkPolyDataMapper,
+    vtkRenderer,
+    vtkRenderWindow,
+)
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 from slicemap_paraview import vtkSlicemapTransmittancePass
+
 from TestParaViewRender import hold_display  # the script's folder is on sys.path
 
 BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline",

@@ -63,9 +63,8 @@ def _scalars(image):
 
 def describe(image, extra=None):
     """The sidecar's content for `image` (a dict that json can write)."""
-    from vtkmodules.util.numpy_support import get_numpy_array_type
-
     import numpy
+    from vtkmodules.util.numpy_support import get_numpy_array_type
 
     scalars = _scalars(image)
     dims = list(image.GetDimensions())
@@ -198,7 +197,7 @@ class AtomicFile:
         try:
             self.folder = tempfile.mkdtemp(prefix=".slicemap-", dir=directory)
         except OSError as error:
-            raise FormatError(f"{path}: cannot write in {directory}: {error.strerror}")
+            raise FormatError(f"{path}: cannot write in {directory}: {error.strerror}") from error
         self.temporary = os.path.join(self.folder, os.path.basename(path))
 
     def commit(self):
@@ -210,7 +209,7 @@ class AtomicFile:
             for name in companions + [os.path.basename(self.path)]:
                 os.replace(os.path.join(self.folder, name), os.path.join(directory, name))
         except OSError as error:
-            raise FormatError(f"{self.path}: cannot replace it: {error.strerror}")
+            raise FormatError(f"{self.path}: cannot replace it: {error.strerror}") from error
 
     def discard(self):
         shutil.rmtree(self.folder, ignore_errors=True)

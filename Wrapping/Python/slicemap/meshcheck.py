@@ -5,9 +5,11 @@ truncated file, its STL reader silently returns part of a truncated binary
 file, its OBJ reader reads 'nan' and 'inf' coordinates as other numbers, and
 its glTF reader crashes (SIGSEGV) on a buffer file that is missing or shorter
 than the JSON says, and reads a short data: URI as zeros, and its XML readers
-abort (std::bad_alloc) on a piece that declares absurd counts. These checks walk the file's declared structure and raise MeshCheckError
-naming what is wrong, so the readers only ever get files whose sizes and counts
-are consistent. They read the file once and keep no copy of it beyond that.
+abort (std::bad_alloc) on a piece that declares absurd counts. These checks
+walk the file's declared structure and raise MeshCheckError naming what is
+wrong, so the readers only ever get files whose sizes and counts are
+consistent. They read the file once (an STL file: its header only) and keep no
+copy of it beyond that.
 """
 import base64
 import json
@@ -269,7 +271,7 @@ def _walk_binary_lists(data, pos, order, element, wanted, vertices):
     except struct.error:
         if count == 0:
             return start
-        raise MeshCheckError(f"PLY element '{name}' is truncated after its first item")
+        raise MeshCheckError(f"PLY element '{name}' is truncated after its first item") from None
     stride = pos - start
     if count == 0:
         return start
@@ -404,7 +406,8 @@ def check_vtk_xml(path):
             try:
                 check_vtk_xml(piece)
             except MeshCheckError as error:
-                raise MeshCheckError(f"its piece {name.decode('utf-8', 'replace')}: {error}")
+                raise MeshCheckError(
+                    f"its piece {name.decode('utf-8', 'replace')}: {error}") from error
 
 
 GLTF_COMPONENT_BYTES = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
@@ -462,7 +465,7 @@ def _gltf_buffer_size(index, buffer, folder, binary):
         try:
             return len(base64.b64decode(uri.split(",", 1)[1], validate=True))
         except (IndexError, ValueError):
-            raise MeshCheckError(f"buffer {index}: its data: URI is not base64")
+            raise MeshCheckError(f"buffer {index}: its data: URI is not base64") from None
     path = os.path.join(folder, unquote(uri))
     if not os.path.isfile(path):
         raise MeshCheckError(f"buffer {index}: its file {uri} is missing")
@@ -476,7 +479,7 @@ def check_gltf(data, folder, binary=None):
     try:
         document = json.loads(data.decode("utf-8"))
     except (UnicodeDecodeError, ValueError) as error:
-        raise MeshCheckError(f"not glTF JSON ({error})")
+        raise MeshCheckError(f"not glTF JSON ({error})") from error
     if not isinstance(document, dict) or not isinstance(document.get("asset"), dict):
         raise MeshCheckError("not glTF JSON: no 'asset' object")
     sizes = []

@@ -1,4 +1,5 @@
 """Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals, vtkThresholdPoints
 from vtkmodules.vtkImagingCore import vtkImageConstantPad
 from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -8,7 +9,6 @@ from vtkmodules.vtkRenderingCore import (
     vtkRenderer,
     vtkWindowToImageFilter,
 )
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 
 class PictureError(RuntimeError):

@@ -1,20 +1,22 @@
 """Mesh input for Slicemap: readers by file extension and the built-in scene."""
 import os
 
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkParametricFunctionSource, vtkSphereSource
-from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkIOGeometry import vtkGLTFReader, vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataReader, vtkXMLPolyDataReader,
-                                 vtkXMLUnstructuredGridReader)
-
-from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkIOXML import (
+    vtkXMLMultiBlockDataReader,
+    vtkXMLPolyDataReader,
+    vtkXMLUnstructuredGridReader,
+)
 
 from .meshcheck import MeshCheckError, check_file
 from .pipeline import CapturedMessages, update
@@ -113,9 +115,9 @@ def read_mesh(path):
     try:
         check_file(path, ext)
     except MeshCheckError as error:
-        raise MeshError(f"{path}: cannot read it as {ext}: {error}")
+        raise MeshError(f"{path}: cannot read it as {ext}: {error}") from error
     except OSError as error:
-        raise MeshError(f"{path}: cannot open it: {error.strerror}")
+        raise MeshError(f"{path}: cannot open it: {error.strerror}") from error
     reader = READERS[ext]()
     reader.SetFileName(path)
     prefix = f"{path}: cannot read it as {ext}: "
