@@ -1,7 +1,9 @@
-"""README.md stays true: its fenced blocks run as a new user would run them.
+"""README.md, CONTRIBUTING.md and the user guide (docs/*.md) stay true: their
+fenced blocks run as a new user would run them.
 
-The rule, block by block (a block's *marker* is an HTML comment, invisible on
-GitHub, on the last non-blank line before its opening fence):
+The rule, page by page and block by block (a block's *marker* is an HTML
+comment, invisible on GitHub, on the last non-blank line before its opening
+fence):
 
 - ``sh`` (``bash``, ``shell``) blocks run in bash (``-e -o pipefail``) and
   ``python`` blocks in Debian's /usr/bin/python3, each in a fresh temporary
@@ -21,8 +23,9 @@ GitHub, on the last non-blank line before its opening fence):
   non-blank line after a block: the last JSON object the block prints must
   have KEY equal to VALUE (``~``: equal to the digits VALUE is written with,
   i.e. within half a unit of its last digit), and VALUE must be quoted in the
-  README within 15 lines of the block (thousands separators allowed), so the
-  prose cannot drift from what the command gives.
+  page within 15 lines of the block (thousands separators allowed), so the
+  prose cannot drift from what the command gives. An expect marker that does
+  not follow a block fails the test.
 - Any other block (an info string not listed, no marker) fails the test:
   say how it is to be checked.
 """
@@ -38,33 +41,46 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.normpath(os.path.join(HERE, "..", "..", "..", ".."))
-README = os.environ.get("SLICEMAP_README", os.path.join(SOURCE, "README.md"))  # for tests of the test
+# SLICEMAP_README: check this one page instead of README.md, CONTRIBUTING.md and docs/*.md
+# (for tests of the test).
+README = os.environ.get("SLICEMAP_README", "")
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 SHELLS = ("sh", "bash", "shell")
 MARKER = re.compile(r"<!--\s*readme-test:\s*(\w[\w-]*)\s*(.*?)\s*-->")
 NEARBY = 15
 
 
+def pages():
+    """The pages whose blocks are checked: README.md, CONTRIBUTING.md, then docs/*.md."""
+    if README:
+        return [README]
+    docs = os.path.join(SOURCE, "docs")
+    return [os.path.join(SOURCE, name) for name in ("README.md", "CONTRIBUTING.md")] + sorted(
+        os.path.join(docs, name) for name in os.listdir(docs) if name.endswith(".md"))
+
+
 class Block:
-    def __init__(self, info, lines, start, marker, expects):
+    def __init__(self, info, lines, start, marker, expects, page="README.md", expect_lines=()):
         self.info, self.lines, self.start = info, lines, start
-        self.marker, self.expects = marker, expects
+        self.marker, self.expects, self.page = marker, expects, page
+        self.expect_lines = list(expect_lines)  # the expect markers' line numbers (from 1)
 
     @property
     def text(self):
         return "\n".join(self.lines) + "\n"
 
     def __str__(self):
-        return f"README.md:{self.start} ```{self.info}"
+        return f"{self.page}:{self.start} ```{self.info}"
 
 
 def _marker(line):
-    match = MARKER.search(line)
+    """A marker line's (kind, argument); None for any other line (prose that quotes one too)."""
+    match = MARKER.fullmatch(line.strip())
     return (match.group(1), match.group(2)) if match else None
 
 
-def parse(lines):
-    """The fenced blocks of README's `lines`, with their markers and expectations."""
+def parse(lines, page="README.md"):
+    """The fenced blocks of a page's `lines`, with their markers and expectations."""
     blocks, i = [], 0
     while i < len(lines):
         fence = re.match(r"^(```+)\s*(\S*)", lines[i])
@@ -78,23 +94,32 @@ def parse(lines):
         marker = _marker(before)
         if marker and marker[0] == "expect":  # the block before's, not this one's
             marker = None
-        expects, j = [], end + 1
+        expects, expect_lines, j = [], [], end + 1
         while j < len(lines):
             after = _marker(lines[j])
             if after and after[0] == "expect":
                 expects.append(after[1])
+                expect_lines.append(j + 1)
             elif lines[j].strip():
                 break
             j += 1
         blocks.append(Block(fence.group(2).lower(), lines[start + 1:end], start + 1, marker,
-                            expects))
+                            expects, page, expect_lines))
         i = end + 1
     return blocks
 
 
-def _numbers_near(lines, start, span):
-    """The README text within `span` lines of `start`, thousands separators removed."""
-    text = "\n".join(lines[max(0, start - span):start + span])
+def orphan_expects(lines, blocks):
+    """Line numbers (from 1) of the expect markers that follow no block."""
+    attached = {n for block in blocks for n in block.expect_lines}
+    return [i + 1 for i, line in enumerate(lines)
+            if (_marker(line) or ("",))[0] == "expect" and i + 1 not in attached]
+
+
+def _numbers_near(lines, start, end, span):
+    """The page's text within `span` lines of the lines `start` to `end`, thousands
+    separators removed."""
+    text = "\n".join(lines[max(0, start - span):end + span])
     return re.sub(r"(?<=\d)[,\u202f\u2009 ](?=\d{3}\b)", "", text)
 
 
@@ -106,7 +131,7 @@ def check_expect(expect, result, prose):
         return f"cannot read the expectation {expect!r} (KEY=VALUE or KEY~VALUE)"
     key, how, written = match.groups()
     if not re.search(r"(?<![\d.])" + re.escape(written) + r"(?![\d])", prose):
-        return f"{written} (expected {key}) is not quoted in the README next to the block"
+        return f"{written} (expected {key}) is not quoted in the page next to the block"
     value = result
     for part in key.split("."):
         if not isinstance(value, dict) or part not in value:
@@ -121,7 +146,7 @@ def check_expect(expect, result, prose):
         unit = 10.0 ** (-len(re.sub(r"e.*", "", digits)) + (int(exponent.group(1))
                                                               if exponent else 0))
         ok = abs(float(value) - float(written)) <= 0.5 * unit * (1 + 1e-9)
-    return None if ok else f"{key} is {value}, the README says {written}"
+    return None if ok else f"{key} is {value}, the page says {written}"
 
 
 def last_json(stdout):
@@ -138,9 +163,12 @@ def last_json(stdout):
 class TestReadme(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        with open(README, encoding="utf-8") as f:
-            cls.lines = f.read().splitlines()
-        cls.blocks = parse(cls.lines)
+        cls.pages = {}
+        for path in pages():
+            with open(path, encoding="utf-8") as f:
+                lines = f.read().splitlines()
+            name = os.path.relpath(path, SOURCE) if not README else os.path.basename(path)
+            cls.pages[name] = (lines, parse(lines, name))
         cls.tmp = tempfile.TemporaryDirectory(prefix="slicemap-readme-")
         cls.bin = os.path.join(cls.tmp.name, "bin")
         os.makedirs(cls.bin)
@@ -182,7 +210,8 @@ class TestReadme(unittest.TestCase):
         if block.expects:
             result = last_json(run.stdout)
             self.assertIsNotNone(result, f"{block} printed no JSON to check:\n{run.stdout}")
-            prose = _numbers_near(self.lines, block.start, NEARBY)
+            prose = _numbers_near(self.pages[block.page][0], block.start,
+                                  block.start + len(block.lines), NEARBY)
             for expect in block.expects:
                 failure = check_expect(expect, result, prose)
                 self.assertIsNone(failure, f"{block}: {failure}")
@@ -237,12 +266,17 @@ class TestReadme(unittest.TestCase):
         self.assertTrue(DATA and os.path.isdir(os.path.join(DATA, "meshes")),
                         "SLICEMAP_TEST_DATA/meshes is missing")
         counts = {}
-        for block in self.blocks:
-            with self.subTest(block=str(block)):
-                kind = self._check(block)
-                counts[kind] = counts.get(kind, 0) + 1
-        print("README blocks:", counts)
-        self.assertGreaterEqual(counts.get("run", 0), 6, counts)
+        for name, (lines, blocks) in self.pages.items():
+            with self.subTest(page=name):
+                self.assertEqual(orphan_expects(lines, blocks), [],
+                                 f"{name}: expect markers (lines) that follow no block")
+            for block in blocks:
+                with self.subTest(block=str(block)):
+                    kind = self._check(block)
+                    counts[kind] = counts.get(kind, 0) + 1
+        print(f"blocks of {len(self.pages)} pages:", counts)
+        if not README:
+            self.assertGreaterEqual(counts.get("run", 0), 11, counts)
 
 class TestRules(unittest.TestCase):
     """The parser and the expectations, on a small README of their own."""
@@ -258,12 +292,15 @@ class TestRules(unittest.TestCase):
         self.assertEqual([(b.info, b.marker, b.expects) for b in blocks],
                          [("sh", ("skip", "installs packages"), []),
                           ("sh", None, ["occupied_voxels=1795080", "volume~0.0123"])])
-        prose = _numbers_near(text.splitlines(), 5, NEARBY)
+        prose = _numbers_near(text.splitlines(), 5, 6, NEARBY)
         self.assertIsNone(check_expect("occupied_voxels=1795080", {"occupied_voxels": 1795080},
                                        prose))
         self.assertIsNone(check_expect("volume~0.0123", {"volume": 0.01234}, prose))
-        self.assertIn("README says", check_expect("volume~0.0123", {"volume": 0.01236}, prose))
+        self.assertIn("page says", check_expect("volume~0.0123", {"volume": 0.01236}, prose))
         self.assertIn("not quoted", check_expect("volume~0.0124", {"volume": 0.0124}, prose))
+        self.assertEqual(orphan_expects(text.splitlines(), blocks), [])
+        stray = "<!-- readme-test: expect voxels=1 -->\n```sh\ntrue\n```\n"
+        self.assertEqual(orphan_expects(stray.splitlines(), parse(stray.splitlines())), [1])
 
 
 if __name__ == "__main__":
