@@ -170,7 +170,7 @@ class TestSlicemapPyVista(unittest.TestCase):
             self.smpv.volume(cube, allow_open="no")
 
     def test_readme_example(self):
-        # README's PyVista example, line for line (TestSlicemapReadme checks the excerpt)
+        # docs/pyvista.md's example, line for line (TestSlicemapReadme checks the excerpt)
         import pyvista as pv
         from pyvista import examples
         from slicemap.pyvista import voxelize, volume
