@@ -9,7 +9,7 @@ find_file(SLICEMAP_CGAL_DATA data.tar.gz
   PATH_SUFFIXES share/doc/libcgal-dev share/doc/libcgal-demo share/doc/cgal share/cgal
   NO_DEFAULT_PATH
   DOC "CGAL's data archive, data.tar.gz, with the test meshes (Debian package libcgal-demo)")
-set(slicemap_meshes lion bunny00 armadillo ChineseDragon-10kv holes elephant)
+set(slicemap_meshes lion bunny00 armadillo ChineseDragon-10kv holes elephant camel)
 set(slicemap_mesh_dir "${CMAKE_BINARY_DIR}/Data/meshes")
 if (NOT EXISTS "${SLICEMAP_CGAL_DATA}")
   message(FATAL_ERROR "The tests need CGAL's test meshes, data.tar.gz of the package "
@@ -17,11 +17,14 @@ if (NOT EXISTS "${SLICEMAP_CGAL_DATA}")
     "SLICEMAP_CGAL_DATA to that archive, or configure with -DBUILD_TESTING=OFF "
     "(SLICEMAP_CGAL_DATA is now '${SLICEMAP_CGAL_DATA}').")
 endif ()
+# the meshes not extracted yet (all of them in a new build folder)
 set(slicemap_members)
 foreach (mesh IN LISTS slicemap_meshes)
-  list(APPEND slicemap_members "data/meshes/${mesh}.off")
+  if (NOT EXISTS "${slicemap_mesh_dir}/${mesh}.off")
+    list(APPEND slicemap_members "data/meshes/${mesh}.off")
+  endif ()
 endforeach ()
-if (NOT EXISTS "${slicemap_mesh_dir}/bunny00.off")
+if (slicemap_members)
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Data/cgal")
   execute_process(
     COMMAND tar xzf "${SLICEMAP_CGAL_DATA}" -C "${CMAKE_BINARY_DIR}/Data/cgal" ${slicemap_members}
@@ -29,7 +32,7 @@ if (NOT EXISTS "${slicemap_mesh_dir}/bunny00.off")
   if (NOT slicemap_tar_result EQUAL 0)
     message(FATAL_ERROR "Could not extract CGAL's meshes from ${SLICEMAP_CGAL_DATA}")
   endif ()
-  file(RENAME "${CMAKE_BINARY_DIR}/Data/cgal/data/meshes" "${slicemap_mesh_dir}")
+  file(COPY "${CMAKE_BINARY_DIR}/Data/cgal/data/meshes/" DESTINATION "${slicemap_mesh_dir}")
   file(REMOVE_RECURSE "${CMAKE_BINARY_DIR}/Data/cgal")
 endif ()
 

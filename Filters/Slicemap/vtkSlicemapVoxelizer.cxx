@@ -178,7 +178,7 @@ bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
   }
   const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
     indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), planes, window);
+    CoreMode(this->ResolvedMode), planes, window);
   this->FinishGPUWork();
   return ok;
 }
@@ -199,7 +199,7 @@ bool vtkSlicemapVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
   }
   const bool ok = this->GPU->VoxelizeTiles(columnPoints.data(), points->GetNumberOfPoints(),
     indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), sink);
+    CoreMode(this->ResolvedMode), sink);
   this->FinishGPUWork();
   return ok;
 }
@@ -257,7 +257,7 @@ bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
   }
   const bool ok = this->GPU->VoxelizeAdaptive(columnPoints.data(), numPoints, indices.data(),
     numTriangles, grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE,
+    this->ResolvedMode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE,
     ranges.data(), planes);
   this->FinishGPUWork();
   return ok;

@@ -157,6 +157,7 @@ vtkSlicemapVoxelizerBase* vtkSlicemapAutoVoxelizer::ConfigureBackend(int backend
       vtkCommand::ErrorEvent, this, &vtkSlicemapAutoVoxelizer::IgnoreMessage);
   }
   filter->SetDimensions(this->Dimensions);
+  filter->SetLongestDimension(this->LongestDimension);
   filter->SetModelBounds(this->ModelBounds);
   filter->SetBoundsPadding(this->BoundsPadding);
   filter->SetMode(this->Mode);
@@ -235,6 +236,8 @@ void vtkSlicemapAutoVoxelizer::CopyStatistics(vtkSlicemapVoxelizerBase* backend)
   this->NumberOfTriangles = backend->GetNumberOfTriangles();
   this->NumberOfOccupiedVoxels = backend->GetNumberOfOccupiedVoxels();
   this->SolidVolume = backend->GetSolidVolume();
+  this->ResolvedMode = backend->GetResolvedMode();
+  backend->GetResolvedDimensions(this->ResolvedDimensions);
   backend->GetGridBounds(this->GridBounds);
   backend->GetComputedExtent(this->ComputedExtent);
   this->Stages.clear();

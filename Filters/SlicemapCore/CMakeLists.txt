@@ -3,7 +3,9 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapVoxelizerBase
   SOURCES
     vtkSlicemapComponents.cxx
+    vtkSlicemapGridResolution.cxx
     vtkSlicemapOccupancyAllocation.cxx
   PRIVATE_HEADERS
     vtkSlicemapComponents.h
+    vtkSlicemapGridResolution.h
     vtkSlicemapOccupancyAllocation.h)

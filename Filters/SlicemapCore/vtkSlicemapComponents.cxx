@@ -515,6 +515,22 @@ EdgeCounts CountEdges(
   return EdgeCounts{ open, nonManifold };
 }
 
+EdgeSurvey SurveyEdges(vtkPoints* points, const std::vector<vtkIdType>& triangles)
+{
+  // Most meshes share their points: closed by point ids is closed, no welding.
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  EdgeSurvey survey;
+  survey.Edges = CountEdges(triangles, nullptr, numPoints);
+  if (survey.Edges.Open > 0 || survey.Edges.NonManifold > 0)
+  {
+    // Weld by exact coordinates: readers and sources often duplicate points
+    // along seams and face borders (vtkCubeSource), which closes nothing.
+    survey.Welded = WeldedIds(points);
+    survey.Edges = CountEdges(triangles, &survey.Welded, numPoints);
+  }
+  return survey;
+}
+
 std::vector<vtkIdType> WeldedIds(vtkPoints* points)
 {
   const vtkIdType numPoints = points->GetNumberOfPoints();

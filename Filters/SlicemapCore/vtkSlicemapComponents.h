@@ -73,6 +73,18 @@ EdgeCounts CountEdges(
   const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, vtkIdType numPoints);
 
 /**
+ * The open and non-manifold edges as the filters count them: by point ids,
+ * or, when those leave some edge open or non-manifold, by the ids welded by
+ * coordinates (Welded; empty when the ids sufficed).
+ */
+struct EdgeSurvey
+{
+  EdgeCounts Edges;
+  std::vector<vtkIdType> Welded;
+};
+EdgeSurvey SurveyEdges(vtkPoints* points, const std::vector<vtkIdType>& triangles);
+
+/**
  * Point ids welded by exact coordinates: canonical[i] is the smallest id of
  * the points equal to point i.
  */

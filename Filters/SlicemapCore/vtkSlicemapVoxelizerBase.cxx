@@ -17,6 +17,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapGridResolution.h"
 #include "vtkSlicemapOccupancyAllocation.h"
 #include "vtkSlicemapTileSink.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -38,7 +39,9 @@
 
 vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 {
-  this->Dimensions[0] = this->Dimensions[1] = this->Dimensions[2] = 128;
+  // (0, 0, 0): LongestDimension voxels along the longest side of the bounds
+  this->Dimensions[0] = this->Dimensions[1] = this->Dimensions[2] = 0;
+  this->LongestDimension = 256;
   // min >= max: use the input's bounds, grown so nothing touches the border
   for (int i = 0; i < 3; ++i)
   {
@@ -46,8 +49,8 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
     this->ModelBounds[2 * i + 1] = -1.0;
   }
   this->BoundsPadding = 1.0;
-  this->Mode = SURFACE;
-  this->FillRule = PARITY;
+  this->Mode = AUTO_MODE;
+  this->FillRule = NONZERO;
   this->SlicingAxis = 2;
   this->GenerateOccupancy = 1;
   this->GeneratePackedSlicemap = 0;
@@ -107,9 +110,34 @@ const char* vtkSlicemapVoxelizerBase::GetFillRuleAsString()
   return this->FillRule == NONZERO ? "NonZero" : "Parity";
 }
 
+namespace
+{
+const char* ModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkSlicemapVoxelizerBase::SURFACE:
+      return "Surface";
+    case vtkSlicemapVoxelizerBase::SOLID:
+      return "Solid";
+    case vtkSlicemapVoxelizerBase::CONSERVATIVE:
+      return "Conservative";
+    case vtkSlicemapVoxelizerBase::AUTO_MODE:
+      return "Auto";
+    default:
+      return "";
+  }
+}
+}
+
 const char* vtkSlicemapVoxelizerBase::GetModeAsString()
 {
-  return this->Mode == SOLID ? "Solid" : (this->Mode == CONSERVATIVE ? "Conservative" : "Surface");
+  return ModeName(this->Mode);
+}
+
+const char* vtkSlicemapVoxelizerBase::GetResolvedModeAsString()
+{
+  return ModeName(this->ResolvedMode);
 }
 
 const char* vtkSlicemapVoxelizerBase::GetStageName(int i)
@@ -163,105 +191,13 @@ void vtkSlicemapVoxelizerBase::GetGridBounds(double bounds[6])
 bool vtkSlicemapVoxelizerBase::ResolveGrid(
   vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error)
 {
-  std::copy(this->Dimensions, this->Dimensions + 3, grid.Dims);
-  grid.Axis = this->SlicingAxis;
-  bool userBounds = false;
-  if (!this->CheckGridOptions(userBounds, error))
-  {
-    return false;
-  }
-  if (userBounds)
-  {
-    std::copy(this->ModelBounds, this->ModelBounds + 6, grid.Bounds);
-    return true;
-  }
-  return this->PadInputBounds(input, grid, error);
-}
-
-bool vtkSlicemapVoxelizerBase::CheckGridOptions(bool& userBounds, std::string& error) const
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    if (this->Dimensions[a] <= 0)
-    {
-      std::ostringstream msg;
-      msg << "Dimensions must be positive, got (" << this->Dimensions[0] << ", "
-          << this->Dimensions[1] << ", " << this->Dimensions[2] << ").";
-      error = msg.str();
-      return false;
-    }
-  }
-  int validAxes = 0;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!std::isfinite(this->ModelBounds[2 * a]) || !std::isfinite(this->ModelBounds[2 * a + 1]))
-    {
-      error = "ModelBounds must be finite.";
-      return false;
-    }
-    validAxes += this->ModelBounds[2 * a] < this->ModelBounds[2 * a + 1];
-  }
-  if (validAxes != 0 && validAxes != 3)
-  {
-    std::ostringstream msg;
-    msg << "ModelBounds (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
-        << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
-        << ", " << this->ModelBounds[5] << ") have min >= max on";
-    for (int a = 0; a < 3; ++a)
-    {
-      if (!(this->ModelBounds[2 * a] < this->ModelBounds[2 * a + 1]))
-      {
-        msg << " " << "xyz"[a];
-      }
-    }
-    msg << " only: give min < max on every axis, or min >= max on every axis to use the "
-           "input's bounds.";
-    error = msg.str();
-    return false;
-  }
-  userBounds = validAxes == 3;
-  return true;
-}
-
-bool vtkSlicemapVoxelizerBase::PadInputBounds(
-  vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error) const
-{
-  double bounds[6] = { 0, 1, 0, 1, 0, 1 };
-  if (input && input->GetNumberOfPoints() > 0)
-  {
-    input->GetPoints()->GetBounds(bounds);
-  }
-  // BoundsPadding voxels on each side; flat axes borrow the largest voxel size
-  double spacing[3];
-  double largest = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double extent = bounds[2 * a + 1] - bounds[2 * a];
-    const int n = grid.Dims[a];
-    const double usable = n - 2.0 * this->BoundsPadding;
-    spacing[a] = usable >= 1.0 ? extent / usable : 2.0 * extent / n;
-    largest = std::max(largest, spacing[a]);
-  }
-  if (!(largest > 0.0) || !std::isfinite(largest))
-  {
-    error = "The input's bounds have zero size (a single point); give ModelBounds.";
-    return false;
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    const double center = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
-    const double s = spacing[a] > 0.0 ? spacing[a] : largest;
-    const double half = 0.5 * s * grid.Dims[a];
-    grid.Bounds[2 * a] = center - half;
-    grid.Bounds[2 * a + 1] = center + half;
-    if (!(grid.Bounds[2 * a] < grid.Bounds[2 * a + 1]))
-    {
-      error = "The input's extent is too small for double precision at its position; give "
-              "ModelBounds.";
-      return false;
-    }
-  }
-  return true;
+  vtkSlicemapGridResolution::Options options;
+  options.Dimensions = this->Dimensions;
+  options.LongestDimension = this->LongestDimension;
+  options.ModelBounds = this->ModelBounds;
+  options.BoundsPadding = this->BoundsPadding;
+  options.SlicingAxis = this->SlicingAxis;
+  return vtkSlicemapGridResolution::Resolve(options, input, grid, error);
 }
 
 int vtkSlicemapVoxelizerBase::RequestInformation(
@@ -269,9 +205,19 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
 {
   vtkSlicemapGrid grid;
   std::string error;
+  // Dimensions from LongestDimension: the whole extent depends on the input's
+  // bounds, so the input is brought up to date first (a no-op when it is).
+  int producerPort = 0;
+  vtkAlgorithm* producer = this->GetNumberOfInputConnections(0) > 0
+    ? this->GetInputAlgorithm(0, 0, producerPort)
+    : nullptr;
+  if (producer && this->Dimensions[0] == 0 && this->Dimensions[1] == 0 && this->Dimensions[2] == 0)
+  {
+    producer->GetExecutive()->Update(producerPort);
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  // With default bounds the grid depends on the input's data; it is set again
-  // in RequestData once the input is up to date.
+  // With default bounds (and given Dimensions) the grid's origin and spacing
+  // depend on the input's data; they are set again in RequestData.
   if (!this->ResolveGrid(input, grid, error))
   {
     for (int a = 0; a < 3; ++a)
@@ -516,12 +462,11 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->ExtractTriangles(input, surface, triangles);
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
-  this->CheckSolidInput(surface->GetPoints(), triangles);
-  this->UpdateProgress(0.1);
-  if (this->NumberOfTriangles == 0)
+  if (!this->ResolveMode(surface->GetPoints(), triangles))
   {
-    vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
+    return 0;
   }
+  this->UpdateProgress(0.1);
   if (this->TileSink) // the extent is the whole grid's (see CanProduceSubExtent)
   {
     return this->StreamTiles(surface->GetPoints(), triangles, grid, extent, outputVector) &&
@@ -564,15 +509,57 @@ bool vtkSlicemapVoxelizerBase::FinishUpdate(double start)
   return true;
 }
 
-void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles)
+int vtkSlicemapVoxelizerBase::ModeForMesh(
+  bool hasTriangles, const vtkSlicemapComponents::EdgeSurvey& edges)
 {
-  if (this->Mode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
+  return hasTriangles && edges.Edges.Open == 0 ? SOLID : CONSERVATIVE;
+}
+
+bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdType>& triangles)
+{
+  if (this->NumberOfTriangles == 0)
+  {
+    vtkWarningMacro("The input has no polygons or strips: the volume is empty.");
+  }
+  if (this->Mode != AUTO_MODE)
+  {
+    this->ResolvedMode = this->Mode;
+    this->CheckSolidInput(points, triangles, nullptr);
+    return true;
+  }
+  const double start = vtkTimerLog::GetUniversalTime();
+  vtkSlicemapComponents::EdgeSurvey survey;
+  if (this->NumberOfTriangles > 0)
+  {
+    survey = vtkSlicemapComponents::SurveyEdges(points, triangles);
+    this->NumberOfOpenEdges = survey.Edges.Open;
+    this->NumberOfNonManifoldEdges = survey.Edges.NonManifold;
+  }
+  this->ResolvedMode = ModeForMesh(this->NumberOfTriangles > 0, survey);
+  this->AddStage("check", vtkTimerLog::GetUniversalTime() - start);
+  if (this->GridType == ADAPTIVE_GRID && this->ResolvedMode == CONSERVATIVE &&
+    this->NumberOfTriangles > 0)
+  {
+    vtkErrorMacro("Mode Auto chose conservative for this open mesh ("
+      << this->NumberOfOpenEdges
+      << " open edges), which the adaptive grid does not support: set Mode Surface or Solid, "
+         "or use the uniform grid.");
+    return false;
+  }
+  this->CheckSolidInput(points, triangles, &survey);
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
+  const vtkSlicemapComponents::EdgeSurvey* counted)
+{
+  if (this->ResolvedMode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
     this->NumberOfTriangles == 0)
   {
     return;
   }
   const double checkStart = vtkTimerLog::GetUniversalTime();
-  this->CheckSurface(points, triangles);
+  this->CheckSurface(points, triangles, counted);
   this->AddStage("check", vtkTimerLog::GetUniversalTime() - checkStart);
 }
 
@@ -587,6 +574,8 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
   this->SolidVolume = -1.0;
+  this->ResolvedMode = this->Mode;
+  std::fill(this->ResolvedDimensions, this->ResolvedDimensions + 3, 0);
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
   this->NumberOfInwardComponents = this->NumberOfReversedComponents = -1;
@@ -629,6 +618,7 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
     return false;
   }
   std::copy(grid.Bounds, grid.Bounds + 6, this->GridBounds);
+  std::copy(grid.Dims, grid.Dims + 3, this->ResolvedDimensions);
   if (points && points->GetNumberOfPoints() > 0)
   {
     this->WarnIfGridMissesInput(points, grid);
@@ -834,7 +824,7 @@ void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
   const std::vector<double>& farDepths)
 {
   this->NumberOfOccupiedVoxels = vtkSlicemapGrid::CountSetBits(words, grid.NumberOfPlaneWords());
-  if (this->Mode != SOLID)
+  if (this->ResolvedMode != SOLID)
   {
     return;
   }
@@ -986,7 +976,7 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("tiles", counter.Seconds);
   this->NumberOfOccupiedVoxels = counter.Occupied;
-  if (this->Mode == SOLID)
+  if (this->ResolvedMode == SOLID)
   {
     this->SolidVolume =
       grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2) * this->NumberOfOccupiedVoxels;
@@ -1093,7 +1083,7 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
     this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   }
   const double t0 = vtkTimerLog::GetUniversalTime();
-  const unsigned char needed = this->Mode == SOLID ? 2 : 1;
+  const unsigned char needed = this->ResolvedMode == SOLID ? 2 : 1;
   vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
@@ -1105,32 +1095,32 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
   return true;
 }
 
-void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles)
+void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points,
+  std::vector<vtkIdType>& triangles, const vtkSlicemapComponents::EdgeSurvey* counted)
 {
   // Parity needs the open edges only; nonzero the components and their
   // orientation as well, found in the same pass over the edges.
-  const bool nonZero = this->FillRule == NONZERO;
-  auto analyze = [&](const std::vector<vtkIdType>* canonical) {
-    vtkSlicemapComponents::Report report;
-    if (nonZero)
-    {
-      report = vtkSlicemapComponents::Analyze(points, triangles, canonical);
-    }
-    else
-    {
-      report.Edges =
-        vtkSlicemapComponents::CountEdges(triangles, canonical, points->GetNumberOfPoints());
-    }
-    return report;
-  };
-  // Most meshes share their points: closed by point ids is closed, no welding.
-  vtkSlicemapComponents::Report report = analyze(nullptr);
-  if (report.Edges.Open > 0 || report.Edges.NonManifold > 0)
+  vtkSlicemapComponents::Report report;
+  if (this->FillRule != NONZERO)
   {
-    // Weld by exact coordinates: readers and sources often duplicate points
-    // along seams and face borders (vtkCubeSource), which closes nothing.
-    const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(points);
-    report = analyze(&canonical);
+    report.Edges =
+      counted ? counted->Edges : vtkSlicemapComponents::SurveyEdges(points, triangles).Edges;
+  }
+  else if (counted)
+  {
+    // through the ids the edges were counted with
+    report = vtkSlicemapComponents::Analyze(
+      points, triangles, counted->Welded.empty() ? nullptr : &counted->Welded);
+  }
+  else
+  {
+    // Most meshes share their points: closed by point ids is closed, no welding.
+    report = vtkSlicemapComponents::Analyze(points, triangles, nullptr);
+    if (report.Edges.Open > 0 || report.Edges.NonManifold > 0)
+    {
+      const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(points);
+      report = vtkSlicemapComponents::Analyze(points, triangles, &canonical);
+    }
   }
   this->NumberOfOpenEdges = report.Edges.Open;
   this->NumberOfNonManifoldEdges = report.Edges.NonManifold;
@@ -1142,7 +1132,7 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
   }
-  if (nonZero)
+  if (this->FillRule == NONZERO)
   {
     this->NumberOfComponents = report.Components;
     this->NumberOfInconsistentComponents = report.Inconsistent;
@@ -1151,41 +1141,6 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
     vtkSlicemapComponents::Reverse(triangles, report);
     this->WarnOrientation();
   }
-}
-
-vtkIdType vtkSlicemapVoxelizerBase::CountOpenEdges(vtkPolyData* input)
-{
-  if (!input || !input->GetPoints() || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
-  {
-    return -1;
-  }
-  vtkSmartPointer<vtkPolyData> surface = Triangulated(input);
-  std::vector<vtkIdType> triangles;
-  const vtkIdType numPoints = surface->GetNumberOfPoints();
-  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
-  {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    iter->GetCurrentCell(npts, ids);
-    if (npts == 3 && std::all_of(ids, ids + 3, [numPoints](vtkIdType id) {
-          return id >= 0 && id < numPoints;
-        }))
-    {
-      triangles.insert(triangles.end(), ids, ids + 3);
-    }
-  }
-  if (triangles.empty())
-  {
-    return -1;
-  }
-  vtkIdType open = vtkSlicemapComponents::CountEdges(triangles, nullptr, numPoints).Open;
-  if (open > 0)
-  {
-    const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(surface->GetPoints());
-    open = vtkSlicemapComponents::CountEdges(triangles, &canonical, numPoints).Open;
-  }
-  return open;
 }
 
 void vtkSlicemapVoxelizerBase::WarnOrientation()
@@ -1255,12 +1210,16 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Dimensions: (" << this->Dimensions[0] << ", " << this->Dimensions[1] << ", "
      << this->Dimensions[2] << ")\n";
+  os << indent << "LongestDimension: " << this->LongestDimension << "\n";
+  os << indent << "ResolvedDimensions: (" << this->ResolvedDimensions[0] << ", "
+     << this->ResolvedDimensions[1] << ", " << this->ResolvedDimensions[2] << ")\n";
   os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
      << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
      << ", " << this->ModelBounds[5] << ")\n";
   os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
   os << indent << "TileSink: " << static_cast<void*>(this->TileSink) << "\n";
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
+  os << indent << "ResolvedMode: " << this->GetResolvedModeAsString() << "\n";
   os << indent << "FillRule: " << this->GetFillRuleAsString() << "\n";
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";
   os << indent << "GenerateOccupancy: " << this->GenerateOccupancy << "\n";

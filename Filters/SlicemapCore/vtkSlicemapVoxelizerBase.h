@@ -14,9 +14,9 @@
  *   through its center along the slicing axis) within the voxel's slice,
  *   [lower face, upper face).
  * - Solid: a voxel is set iff its center is inside, under FillRule. Parity
- *   (default, the paper's XOR): its column crosses the surface an odd number
+ *   (the paper's XOR): its column crosses the surface an odd number
  *   of times below the center (CGAL's Side_of_triangle_mesh for closed meshes
- *   without self-overlap). NonZero: the winding number of the surface around
+ *   without self-overlap). NonZero (default): the winding number of the surface around
  *   the center is not 0, counted along the column from signed crossings (+1
  *   where the column enters through a triangle facing against it, -1 where it
  *   leaves): the union of overlapping closed parts, while a cavity whose shell
@@ -99,6 +99,15 @@
  * stops it at the next one: the update then fails with an error naming the
  * abort, leaves the outputs empty and restores the GL state.
  *
+ * Defaults, the same for every entry point (C++, slicemap.simple,
+ * slicemap.pyvista, the command line, ParaView's Voxelize): Mode Auto (solid
+ * for a closed mesh, conservative for an open one, decided from the
+ * triangles of each update: see GetResolvedMode()), FillRule NonZero, and
+ * Dimensions from LongestDimension (256 voxels along the longest side of the
+ * bounds, cubic voxels: see GetResolvedDimensions()). Setting Dimensions,
+ * Mode or FillRule gives any other grid or mode (128^3, surface and parity
+ * were the filters' defaults before).
+ *
  * Subclasses implement ComputeSlicemap().
  *
  * @sa vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkVoxelModeller
@@ -121,6 +130,10 @@ class vtkPoints;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
+namespace vtkSlicemapComponents
+{
+struct EdgeSurvey;
+}
 class vtkSlicemapTileSink;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
@@ -141,13 +154,47 @@ public:
   static inline const int CONSERVATIVE = vtkSlicemapModes::CONSERVATIVE;
   ///@}
 
+  /**
+   * Mode Auto: the mode chosen from the mesh at each update (see Mode). A
+   * filter-level choice, resolved before a backend runs, so it is not one of
+   * vtkSlicemapModes (not named AUTO: vtkSlicemapAutoVoxelizer's Backend is).
+   */
+  static inline const int AUTO_MODE = vtkSlicemapModes::CONSERVATIVE + 1;
+
   ///@{
   /**
-   * Voxels along x, y and z (default 128 each). Each must be positive.
+   * Voxels along x, y and z. (0, 0, 0), the default: from LongestDimension
+   * and the bounds (see GetResolvedDimensions()). Otherwise each must be
+   * positive (any other value with a 0 or a negative one is refused).
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
+  void SetDimensionsToDefault() { this->SetDimensions(0, 0, 0); }
   ///@}
+
+  ///@{
+  /**
+   * While Dimensions are (0, 0, 0): the voxels along the longest side of the
+   * bounds the grid is sized from (default 256; >= 1), with cubic voxels:
+   * each other axis gets round(LongestDimension * extent / longest extent)
+   * voxels (half to even), at least 1. Those bounds are ModelBounds when
+   * given, else the input's points' bounds before BoundsPadding (so that the
+   * padding voxels come on top: a 256-voxel side gets 256 voxels over the
+   * grown bounds, the mesh spanning 254); bounds without size give
+   * LongestDimension on every axis. The whole extent then depends on the
+   * input's data: RequestInformation brings the input up to date first
+   * (updating what feeds it), so that pieces and writers see the right one.
+   */
+  vtkSetClampMacro(LongestDimension, int, 1, VTK_INT_MAX);
+  vtkGetMacro(LongestDimension, int);
+  ///@}
+
+  /**
+   * The dimensions the last update used: Dimensions, or those
+   * LongestDimension gave for its input; (0, 0, 0) before the first update
+   * and after one refused before its grid was known.
+   */
+  vtkGetVector3Macro(ResolvedDimensions, int);
 
   ///@{
   /**
@@ -178,15 +225,33 @@ public:
 
   ///@{
   /**
-   * Surface (OR of crossings, default), Solid (parity, for closed meshes) or
-   * Conservative (every voxel a triangle touches).
+   * Surface (OR of crossings), Solid (inside under FillRule, for closed
+   * meshes), Conservative (every voxel a triangle touches) or Auto (the
+   * default, AUTO_MODE): at each update, Solid when the input's triangles
+   * have no open edge (counted as GetNumberOfOpenEdges() counts them, on the
+   * triangles the update voxelizes), Conservative otherwise (a solid of an
+   * open mesh is undefined) and for an input without triangles. Auto with the
+   * adaptive grid refuses an open mesh (conservative mode needs the uniform
+   * grid). GetResolvedMode() tells which mode an update used.
    */
-  vtkSetClampMacro(Mode, int, SURFACE, CONSERVATIVE);
+  vtkSetClampMacro(Mode, int, SURFACE, AUTO_MODE);
   vtkGetMacro(Mode, int);
   void SetModeToSurface() { this->SetMode(SURFACE); }
   void SetModeToSolid() { this->SetMode(SOLID); }
   void SetModeToConservative() { this->SetMode(CONSERVATIVE); }
+  void SetModeToAuto() { this->SetMode(AUTO_MODE); }
   const char* GetModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The mode the last update voxelized in (SURFACE, SOLID or CONSERVATIVE):
+   * Mode, or the one Auto chose for its input; during an update, until the
+   * mesh is examined, Mode; -1 before the first update. As a string: "Solid",
+   * "Conservative", "Surface" ("Auto" while undecided, "" before any update).
+   */
+  vtkGetMacro(ResolvedMode, int);
+  const char* GetResolvedModeAsString();
   ///@}
 
   ///@{
@@ -199,9 +264,9 @@ public:
 
   ///@{
   /**
-   * Which voxel centres solid mode fills: PARITY (default; the paper's XOR: a
+   * Which voxel centres solid mode fills: PARITY (the paper's XOR: a
    * centre is inside when its column crosses the surface an odd number of
-   * times below it) or NONZERO (inside when the winding number of the mesh
+   * times below it) or NONZERO (default; inside when the winding number of the mesh
    * around the centre is not 0: the union of overlapping closed parts, a
    * cavity whose shell faces inward staying empty). Both agree on closed
    * meshes without self-overlap. Ignored by surface and conservative mode.
@@ -282,21 +347,13 @@ public:
 
   ///@{
   /**
-   * Edges of the last solid update's input (points welded by exact
+   * Edges of the last solid or Auto update's input (points welded by exact
    * coordinates; triangles with a repeated point ignored) shared by an odd
    * number of triangles, and by more than two. -1 when not checked.
    */
   vtkGetMacro(NumberOfOpenEdges, vtkIdType);
   vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
   ///@}
-
-  /**
-   * Open edges of `input` as GetNumberOfOpenEdges() counts them (polygons and
-   * strips triangulated, points welded by coordinates), without voxelizing:
-   * 0 for a closed surface, -1 when `input` has no triangles. For choosing a
-   * mode (the command line's default: closed gives a solid).
-   */
-  static vtkIdType CountOpenEdges(vtkPolyData* input);
 
   ///@{
   /**
@@ -496,9 +553,12 @@ protected:
    * Count open and non-manifold edges (welding points by coordinates when the
    * ids alone leave edges open; warn when CheckClosed); with FillRule NonZero
    * also the components and their orientation, reversing (in place) the closed
-   * components that face inward and do not lie inside the others.
+   * components that face inward and do not lie inside the others. `counted`:
+   * the edges as Mode Auto counted them on these triangles (not counted
+   * again), with the welded ids it used (empty: none needed).
    */
-  void CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles);
+  void CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles,
+    const vtkSlicemapComponents::EdgeSurvey* counted = nullptr);
 
   /// Warn of inconsistent and reversed components (after CheckSurface).
   void WarnOrientation();
@@ -515,9 +575,12 @@ protected:
   bool ResolveGrid(vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error);
 
   int Dimensions[3];
+  int LongestDimension;
+  int ResolvedDimensions[3] = { 0, 0, 0 };
   double ModelBounds[6];
   double BoundsPadding;
   int Mode;
+  int ResolvedMode = -1;
   int FillRule;
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;
@@ -553,7 +616,13 @@ private:
    */
   void ResetStatistics();
   bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
-  void CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles);
+  // ResolvedMode for these triangles (Mode Auto counts their edges), then
+  // the solid check; a warning when there are none; false (with an error)
+  // when the mode chosen cannot be used.
+  bool ResolveMode(vtkPoints* points, std::vector<vtkIdType>& triangles);
+  // The solid input's check (CheckSurface), timed as the "check" stage.
+  void CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
+    const vtkSlicemapComponents::EdgeSurvey* counted);
   bool CanProduceSubExtent() const;
   void RequestedExtent(
     const vtkSlicemapGrid& grid, vtkInformationVector* outputVector, int extent[6]) const;
@@ -582,14 +651,14 @@ private:
   void ReportAbort();
   ///@}
 
-  ///@{
   /**
-   * ResolveGrid's phases: the options alone (`userBounds` when ModelBounds
-   * are given on every axis), then the input's bounds grown by BoundsPadding.
+   * Mode Auto's rule, in one place: SOLID for a mesh without open edges
+   * (`edges`, as GetNumberOfOpenEdges() counts them; `hasTriangles` false
+   * for an input without any), CONSERVATIVE otherwise. The open-mesh rule of
+   * issue 24 (a winding solid for an open mesh that encloses a volume, a
+   * sheet kept conservative) plugs in here.
    */
-  bool CheckGridOptions(bool& userBounds, std::string& error) const;
-  bool PadInputBounds(vtkPolyData* input, vtkSlicemapGrid& grid, std::string& error) const;
-  ///@}
+  static int ModeForMesh(bool hasTriangles, const vtkSlicemapComponents::EdgeSurvey& edges);
 
   vtkSlicemapVoxelizerBase(const vtkSlicemapVoxelizerBase&) = delete;
   void operator=(const vtkSlicemapVoxelizerBase&) = delete;

@@ -857,7 +857,7 @@ bool vtkSlicemapExactVoxelizer::ComputeBlockWords(vtkPoints* points,
     return false;
   }
   this->NumberOfOddColumns = -1;
-  if (this->Mode == CONSERVATIVE)
+  if (this->ResolvedMode == CONSERVATIVE)
   {
     const double t0 = vtkTimerLog::GetUniversalTime();
     std::vector<double> xyz; // contiguous doubles: no virtual call a vertex
@@ -899,10 +899,10 @@ bool vtkSlicemapExactVoxelizer::UseSideOfTriangleMeshHere()
   {
     return false;
   }
-  if (this->Mode != SOLID)
+  if (this->ResolvedMode != SOLID)
   {
     vtkWarningMacro("UseSideOfTriangleMesh applies to solid mode only; ignored in "
-      << this->GetModeAsString() << " mode.");
+      << this->GetResolvedModeAsString() << " mode.");
     return false;
   }
   if (this->FillRule == NONZERO)
@@ -983,7 +983,7 @@ bool vtkSlicemapExactVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
       return false;
     }
   }
-  this->NumberOfOddColumns = this->Mode == SOLID ? odd : -1;
+  this->NumberOfOddColumns = this->ResolvedMode == SOLID ? odd : -1;
   this->WarnIfOpen(static_cast<vtkIdType>(grid.NU()) * grid.NV());
   return true;
 }
@@ -1001,7 +1001,9 @@ double vtkSlicemapExactVoxelizer::TileBytesHeld(
 bool vtkSlicemapExactVoxelizer::TilesWhole() const
 {
   // the three axes' votes, or a point-in-mesh test that needs the whole mesh
-  return this->FuseAxes || (this->Mode == SOLID && this->UseSideOfTriangleMesh);
+  // (Mode Auto may become solid: so counted while undecided, for the memory check)
+  const bool solid = this->ResolvedMode == SOLID || this->ResolvedMode == AUTO_MODE;
+  return this->FuseAxes || (solid && this->UseSideOfTriangleMesh);
 }
 
 //------------------------------------------------------------------------------
@@ -1032,7 +1034,7 @@ bool vtkSlicemapExactVoxelizer::ComputeByParity(vtkPoints* points,
   ParityVoxelizer vox;
   vox.P = &pts;
   vox.Tris = &triangles;
-  vox.SetGrid(grid, extent, this->Mode == SOLID, planes);
+  vox.SetGrid(grid, extent, this->ResolvedMode == SOLID, planes);
   const vtkIdType ntri = static_cast<vtkIdType>(triangles.size() / 3);
   vox.Info.resize(ntri);
   vtkSMPTools::For(0, ntri, 4096, [&](vtkIdType b, vtkIdType e) { vox.Classify(b, e); });

@@ -56,40 +56,60 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions" command="SetDimensions"
-                         number_of_elements="3" default_values="128 128 128">
-        <IntRangeDomain name="range" min="1 1 1" />
+                         number_of_elements="3" default_values="0 0 0">
+        <IntRangeDomain name="range" min="0 0 0" />
         <Documentation>
-          Voxels along x, y and z. Each must be positive.
+          Voxels along x, y and z, each positive; 0 0 0 (the default): Longest
+          Dimension voxels along the longest side of the bounds, cubic voxels.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LongestDimension" command="SetLongestDimension"
+                         number_of_elements="1" default_values="256">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>
+          With Dimensions 0 0 0: the voxels along the longest side of the
+          bounds (Model Bounds, else the input's before padding); the other
+          axes get as many as cubic voxels need, at least 1.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Mode" command="SetMode"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
+          <Entry value="3" text="Auto" />
           <Entry value="0" text="Surface" />
           <Entry value="1" text="Solid" />
           <Entry value="2" text="Conservative" />
         </EnumerationDomain>
         <Documentation>
-          Surface: a voxel is set iff the surface crosses its column within
-          the voxel's slice. Solid: iff its center is inside (closed meshes;
-          see Fill Rule). Conservative: iff some triangle touches its box.
+          Auto (the default): Solid for a closed mesh (no open edge),
+          Conservative for an open one. Surface: a voxel is set iff the
+          surface crosses its column within the voxel's slice. Solid: iff its
+          center is inside (closed meshes; see Fill Rule). Conservative: iff
+          some triangle touches its box.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FillRule" command="SetFillRule"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Parity" />
           <Entry value="1" text="NonZero" />
         </EnumerationDomain>
         <Documentation>
-          Solid mode only. Parity: a center is inside when its column crosses
-          the surface an odd number of times below it. NonZero: when the
-          winding number around it is not 0 (the union of overlapping closed
-          parts; inward-facing parts that lie in no other are reversed).
+          Solid mode (and Auto) only. NonZero (the default): a center is
+          inside when the winding number around it is not 0 (the union of
+          overlapping closed parts; inward-facing parts that lie in no other
+          are reversed). Parity: when its column crosses the surface an odd
+          number of times below it.
         </Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Mode" value="1" />
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Mode" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Mode" value="3" />
+            </Expression>
+          </PropertyWidgetDecorator>
         </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="GridType" command="SetGridType"
@@ -193,6 +213,19 @@
                          information_only="1">
         <SimpleIntInformationHelper />
         <Documentation>The backend of the last update: 1 GPU, 2 Exact (0 before any).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ResolvedMode" command="GetResolvedMode"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The mode of the last update (Auto decided): 0 Surface, 1 Solid,
+          2 Conservative (-1 before any).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ResolvedDimensions" command="GetResolvedDimensions"
+                         number_of_elements="3" information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>The voxels along x, y and z of the last update.</Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="NumberOfOccupiedVoxels" command="GetNumberOfOccupiedVoxels"
                             information_only="1">

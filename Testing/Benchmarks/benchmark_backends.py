@@ -41,6 +41,7 @@ def run(voxelizer, mesh, n, mode):
     voxelizer.SetInputData(mesh)
     voxelizer.SetDimensions(n, n, n)
     voxelizer.SetMode(slicemap.pipeline.MODES[mode])
+    voxelizer.SetFillRuleToParity()
     voxelizer.Modified()
     voxelizer.Update()
     volume = vtk_to_numpy(voxelizer.GetOutput().GetPointData().GetScalars()).astype(bool)

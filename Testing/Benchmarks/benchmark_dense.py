@@ -36,6 +36,7 @@ def worker(args):
     voxelizer.SetInputData(mesh)
     voxelizer.SetDimensions(args.n, args.n, args.n)
     voxelizer.SetMode(voxelizer.SOLID)
+    voxelizer.SetFillRuleToParity()
 
     def update():
         voxelizer.Modified()

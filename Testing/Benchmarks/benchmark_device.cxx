@@ -259,6 +259,7 @@ int main(int argc, char* argv[])
     return 1;
   }
   vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->SetRenderWindow(window);
   voxelizer->SetInputData(mesh);
   voxelizer->GenerateAdaptiveGridOff(); // a float point a voxel: 12 GiB at 1024^3

@@ -68,6 +68,7 @@ def run_slicemap(mesh, mode, n, path, exact=False):
     voxelizer.SetInputData(mesh)
     voxelizer.SetDimensions(n, n, n)
     voxelizer.SetMode(MODES[mode])
+    voxelizer.SetFillRuleToParity()
     writer = vtkSlicemapOpenVDBWriter()
     writer.SetInputConnection(voxelizer.GetOutputPort())
     writer.SetFileName(path)

@@ -54,6 +54,7 @@ def run_one(mesh_path, backend, mode, size, pieces):
             else slicemap.vtkSlicemapExactVoxelizer())
     filt.SetInputData(mesh)
     filt.SetMode({"surface": 0, "solid": 1, "conservative": 2}[mode])
+    filt.SetFillRuleToParity()
     filt.SetDimensions(8, 8, 8)
     filt.Update()  # the GL context and the shaders, outside the timing
     filt.SetDimensions(size, size, size)

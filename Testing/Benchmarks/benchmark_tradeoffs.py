@@ -29,7 +29,7 @@ import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
-from slicemap.cli import adaptive_volume
+from slicemap.volume import adaptive_volume
 from slicemap.pipeline import GRIDS, MODES
 from slicemap.scenes import read_mesh
 
@@ -57,6 +57,7 @@ def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1, adaptive=False):
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetMode(mode)
+    filt.SetFillRuleToParity()
     filt.SetFuseAxes(fuse)
     filt.SetGridType(GRIDS["adaptive" if adaptive else "uniform"])
     filt.GenerateAdaptiveGridOff()

@@ -25,7 +25,7 @@ import numpy as np
 import vtk
 
 import slicemap
-from slicemap.cli import adaptive_volume
+from slicemap.volume import adaptive_volume
 from slicemap.scenes import read_mesh
 
 MESHES = ("bunny00", "armadillo", "elephant")  # closed CGAL meshes
@@ -52,6 +52,7 @@ def solid_volume(mesh, dims, adaptive):
     filt.SetInputData(mesh)
     filt.SetDimensions(*dims)
     filt.SetModeToSolid()
+    filt.SetFillRuleToParity()
     filt.CheckClosedOff()
     filt.SetGridType(1 if adaptive else 0)
     filt.GenerateAdaptiveGridOff()

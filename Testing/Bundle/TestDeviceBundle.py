@@ -59,6 +59,7 @@ def python_counts():
     voxelizer = slicemap.vtkSlicemapVoxelizer()
     voxelizer.SetInputData(loop.GetOutput())
     voxelizer.GenerateAdaptiveGridOff()
+    voxelizer.SetFillRuleToParity()
     counts = {}
     for n in SIZES:
         for mode in MODES:

@@ -140,8 +140,8 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   exact->SetGridType(like->GetGridType());
   exact->SetColumnRanges(nearDepths, farDepths);
   exact->SetInputData(mesh);
-  exact->SetDimensions(like->GetDimensions());
-  exact->SetMode(like->GetMode());
+  exact->SetDimensions(like->GetResolvedDimensions()); // as `like` resolved them for `mesh`
+  exact->SetMode(like->GetResolvedMode());
   exact->SetFillRule(like->GetFillRule());
   exact->SetSlicingAxis(like->GetSlicingAxis());
   exact->SetFuseAxes(like->GetFuseAxes());
@@ -161,7 +161,7 @@ std::vector<unsigned char> ExactOnMovedGrid(vtkSlicemapVoxelizerBase* gpu, vtkPo
   const double bounds[6], vtkDataArray* nearDepths, vtkDataArray* farDepths, int axis,
   double sign, double tieFraction)
 {
-  const int* dims = gpu->GetDimensions();
+  const int* dims = gpu->GetResolvedDimensions();
   double moved[6];
   std::copy(bounds, bounds + 6, moved);
   if (!nearDepths || axis != gpu->GetSlicingAxis())

@@ -9,9 +9,11 @@ set(slicemap_python_files
   slicemap/meshcheck.py
   slicemap/picture.py
   slicemap/pipeline.py
+  slicemap/progress.py
   slicemap/pyvista.py
   slicemap/scenes.py
   slicemap/simple.py
+  slicemap/volume.py
   slicemap/effects.py)
 foreach (file IN LISTS slicemap_python_files)
   configure_file("${file}" "${CMAKE_BINARY_DIR}/${SLICEMAP_PYTHON_DESTINATION}/${file}" COPYONLY)

@@ -6,13 +6,14 @@ Backend Auto (the filter's default) where a case names none."""
 
 CASES = {
     "surface-y": {"Dimensions": [40, 48, 44], "Mode": "Surface", "SlicingAxis": "Y"},
-    "solid": {"Dimensions": [48, 48, 48], "Mode": "Solid"},
+    "solid": {"Dimensions": [48, 48, 48], "Mode": "Solid", "FillRule": "Parity"},
     "solid-nonzero-fused": {"Backend": "GPU", "Dimensions": [32, 36, 40], "Mode": "Solid",
                             "FillRule": "NonZero", "FuseAxes": 1},
     "conservative-padded": {"Dimensions": [24, 24, 24], "Mode": "Conservative",
                             "BoundsPadding": 2.5},
     "solid-adaptive-x": {"Backend": "GPU", "Dimensions": [32, 32, 24], "Mode": "Solid",
-                         "GridType": "Adaptive", "SlicingAxis": "X"},
+                         "FillRule": "Parity", "GridType": "Adaptive", "SlicingAxis": "X"},
     "exact-solid-bounds": {"Backend": "Exact", "Dimensions": [24, 28, 32], "Mode": "Solid",
+                           "FillRule": "Parity",
                            "ModelBounds": [-0.4, 0.3, -0.3, 0.45, -0.3, 0.35]},
 }

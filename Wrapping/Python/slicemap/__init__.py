@@ -16,8 +16,10 @@ Pure Python: ``slicemap.simple`` (ParaView-style functions such as
 (numpy views without copies), ``slicemap.formats`` (.vti, .vdb, .npy, .raw
 volumes by extension), ``slicemap.cli`` (the ``slicemap`` command),
 ``slicemap.pipeline`` (mode and grid names mapped to the filters' constants;
-``update``, which raises the filters' errors as exceptions) and
-``slicemap.scenes`` (``read_mesh``, the checked mesh reader).
+``update``, which raises the filters' errors as exceptions),
+``slicemap.volume`` (a closed mesh's volume with a guaranteed bracket),
+``slicemap.progress`` (a progress bar) and ``slicemap.scenes`` (``read_mesh``,
+the checked mesh reader).
 
 Render passes (set on a vtkRenderer): ``vtkSlicemapTransmittancePass``
 (transmittance shadows), ``vtkSlicemapRefractionPass`` (refraction and
@@ -45,13 +47,13 @@ Example
 
 The adaptive (deformed) grid spreads each column's slices between its near and
 far surface depth; output 2 is a vtkStructuredGrid at the true depths, and
-``slicemap.cli.adaptive_volume`` turns a solid one into a volume:
+``slicemap.volume.adaptive_volume`` turns a solid one into a volume:
 
 >>> vox.SetGridTypeToAdaptive()
 >>> vox.Update()
 >>> vox.GetAdaptiveOutput().GetNumberOfPoints()
 262144
->>> from slicemap.cli import adaptive_volume
+>>> from slicemap.volume import adaptive_volume
 >>> round(adaptive_volume(vox), 2)  # the source's 8 x 8 polyhedron, not 4/3 pi 0.5^3
 0.45
 """

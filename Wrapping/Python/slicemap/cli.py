@@ -9,11 +9,13 @@ voxelizer, one GL context) into DIR/NAME.EXT, NAME the input's name without
 its extension; each prints its --stats line; a file that fails is reported
 (stderr, naming it) and skipped, and the exit status is then 1.
 
-Without --mode a closed mesh (and the built-in default scene, voxelized when
-there is no INPUT) gives a solid, an open one a conservative surface; a solid
-fills by the nonzero rule unless --fill says otherwise. The mode and fill rule
-chosen are printed (stderr) and in --stats. ``--stats`` prints one JSON object
-on the last line of stdout.
+The defaults are the voxelizer's own (vtkSlicemapVoxelizerBase): without
+--mode the mode is chosen from the mesh (solid for a closed mesh and the
+built-in default scene, voxelized when there is no INPUT; conservative for an
+open one), a solid fills by the nonzero rule unless --fill says otherwise, and
+without --dims the grid has 256 voxels along the longest side of the bounds,
+cubic voxels. The mode and fill rule used are printed (stderr) and in --stats.
+``--stats`` prints one JSON object on the last line of stdout.
 
 Exit status, the same for every subcommand: 0 done; 1 the work failed (the
 input cannot be read or voxelized, an output cannot be written, no GL
@@ -35,12 +37,13 @@ import time
 from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, backend_of, check_bounds,
                        choose_backend, configure_voxelizer, create_voxelizer, gl_renderer,
                        update)
+from .progress import Progress
+from .volume import adaptive_volume, estimate_volume
 
 MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
 VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
 
 MAX_DIM = 1 << 20
-DEFAULT_LONGEST = 256
 # The intersecting-pairs check (CGAL, about 20 us a triangle) runs on solids
 # of at most this many triangles.
 OVERLAP_CHECK_TRIANGLES = 250_000
@@ -147,10 +150,10 @@ def build_parser():
                           "tight bounds, where a surface crossing exactly on the upper bound "
                           "is not set)")
     vox.add_argument("--mode", choices=list(MODES), default=None,
-                     help="surface (OR), solid (centres inside, see --fill) or conservative "
-                          "(every voxel a triangle touches); default solid for a closed mesh "
-                          "and the built-in scene, conservative for an open mesh")
-    vox.add_argument("--fill", choices=list(FILLS), default="nonzero",
+                     help="surface (OR), solid (centres inside, see --fill), conservative "
+                          "(every voxel a triangle touches) or auto (the default): solid for "
+                          "a closed mesh and the built-in scene, conservative for an open mesh")
+    vox.add_argument("--fill", choices=list(FILLS), default=None,
                      help="solid fill rule: nonzero (default; winding number not 0: the union "
                           "of overlapping closed parts) or parity (the paper's XOR: an odd "
                           "number of crossings; overlaps come out empty)")
@@ -168,7 +171,7 @@ def build_parser():
                      help="also render the volume to this PNG")
     vox.add_argument("--stats", action="store_true",
                      help="print a JSON object of counts and per-stage seconds last "
-                          "(open_edges: -1 where the mode does not count them, i.e. surface "
+                          "(open_edges: -1 where they are not counted, i.e. --mode surface "
                           "and conservative)")
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
     vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
@@ -195,23 +198,13 @@ def _add_volume_parser(sub):
                      help="estimate the volume of an open mesh anyway (refused otherwise): "
                           "its volume is undefined, so no bracket is guaranteed "
                           "(\"guaranteed\": false)")
-    vol.add_argument("--fill", choices=list(FILLS), default="nonzero",
+    vol.add_argument("--fill", choices=list(FILLS), default=None,
                      help="solid fill rule (default nonzero: the union of overlapping parts "
                           "counted once)")
     vol.add_argument("--stats", action="store_true",
                      help="make the JSON line (always volume, error_bound, lower, upper, "
                           "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
                           "uniform_volume, voxel_volume, per-run seconds")
-
-
-def adaptive_volume(filt):
-    """Volume inside from an updated solid voxelizer (GetSolidVolume()): on the
-    adaptive grid each column holds count_c solid slices of thickness
-    (far_c - near_c) / ns, times the column's cross-section area."""
-    volume = filt.GetSolidVolume()
-    if volume < 0:
-        raise UsageError("the volume needs a solid voxelization")
-    return volume
 
 
 # The filters' property names in their messages, as the options that set them.
@@ -240,82 +233,19 @@ def _run_voxelizer(filt):
     return warnings.messages
 
 
-def _voxelizer(backend, mesh, dims, mode, bounds=None, fill="parity", filt=None):
-    """A voxelizer of `backend` (a pipeline.BACKENDS name) for `mesh` on `dims`
-    voxels in `mode` (a MODES key), solids filled by `fill` (a FILLS key):
-    `filt` set anew if given (a batch reuses one, and the GL context it keeps)."""
+def _voxelizer(args, mesh, filt=None):
+    """A voxelizer of --backend for `mesh` with --dims (default: the
+    voxelizer's), --mode (default auto), --fill and --bounds: `filt` set anew
+    if given (a batch reuses one, and the GL context it keeps)."""
+    mode = args.mode or "auto"
     if filt is None:
-        filt = create_voxelizer(backend, dims, mode, fill, bounds)
+        filt = create_voxelizer(args.backend, args.dims, mode, args.fill, args.bounds)
     else:
-        configure_voxelizer(filt, dims, mode, fill, bounds)
+        configure_voxelizer(filt, args.dims, mode, args.fill, args.bounds)
+    if args.dims is None:
+        filt.SetDimensionsToDefault()
     filt.SetInputData(mesh)
     return filt
-
-
-def _uniform_volumes(mesh, dims, backend, fill, allow_open=True):
-    """The solid and conservative occupancy (bool arrays) on one grid, the
-    grid's bounds, the mesh's open edges and the voxelizing seconds. An open
-    mesh raises Failure after the solid run unless `allow_open`."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    volumes, bounds, seconds = {}, None, 0.0
-    for mode in ("solid", "conservative"):
-        filt = _voxelizer(backend, mesh, dims, mode, bounds, fill)
-        _run_voxelizer(filt)
-        volumes[mode] = vtk_to_numpy(filt.GetOutput().GetPointData().GetScalars()).astype(bool)
-        seconds += filt.GetStageSeconds("voxelize")
-        if bounds is None:
-            bounds = [0.0] * 6
-            filt.GetGridBounds(bounds)
-            open_edges = filt.GetNumberOfOpenEdges()
-            if open_edges > 0 and not allow_open:
-                raise Failure(f"the mesh has {open_edges} open or non-manifold edges: the "
-                              "volume of an open mesh is undefined and no bracket holds "
-                              "(--allow-open estimates it anyway, without a guarantee)")
-    return volumes, bounds, open_edges, seconds
-
-
-def estimate_volume(mesh, dims, backend="auto", grid="uniform", adaptive_dims=None,
-                    fill="nonzero", allow_open=True):
-    """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
-
-    The uniform estimate counts voxels whose center is inside (solid mode); the
-    adaptive one sums each column's solid slices, spread between its near and
-    far crossing. A uniform voxel that no triangle touches (conservative mode)
-    lies wholly inside or outside, so the true volume lies in [lower, upper]:
-    lower = solid voxels no triangle touches, upper = lower + every touched
-    voxel; error_bound = the larger distance from the estimate to either end.
-    That holds for closed meshes only ("guaranteed": open_edges == 0): an open
-    mesh has no inside, and its estimates need not even lie in the bracket
-    (with `allow_open` False it raises Failure instead). The adaptive estimate
-    uses `adaptive_dims` (default `dims`). Solids fill by `fill`: nonzero gives
-    the volume of the union of overlapping closed parts (vtkMassProperties counts
-    an overlap twice), parity drops the overlaps. Returns a dict.
-    """
-    import numpy as np
-
-    volumes, bounds, open_edges, seconds = _uniform_volumes(mesh, dims, backend, fill, allow_open)
-    voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / dims[a] for a in range(3)]))
-    inside, shell = volumes["solid"], volumes["conservative"]
-    uniform = float(inside.sum()) * voxel
-    estimate = uniform
-    adaptive_dims = list(adaptive_dims or dims)
-    if grid == "adaptive":
-        filt = _voxelizer(backend, mesh, adaptive_dims, "solid", bounds, fill)
-        filt.SetGridType(GRIDS["adaptive"])
-        filt.GenerateAdaptiveGridOff()
-        filt.CheckClosedOff()
-        _run_voxelizer(filt)
-        estimate = adaptive_volume(filt)
-        seconds += filt.GetStageSeconds("voxelize")
-    lower = float((inside & ~shell).sum()) * voxel
-    upper = lower + float(shell.sum()) * voxel
-    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
-            "lower": lower, "upper": upper, "guaranteed": open_edges == 0,
-            "uniform_volume": uniform, "voxel_volume": voxel,
-            "dims": list(dims), **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
-            "bounds": bounds, "open_edges": open_edges, "fill": fill,
-            "voxelize_seconds": seconds}
 
 
 def volume(args):
@@ -323,12 +253,9 @@ def volume(args):
 
     t0 = time.perf_counter()
     mesh = read_mesh(args.input)
-    dims = args.dims or default_dims(mesh.GetBounds())
-    # the adaptive default: the uniform grid's bits, on four times the columns
-    adaptive_dims = args.dims or [2 * dims[0], 2 * dims[1], max(1, dims[2] // 4)]
     try:
-        result = estimate_volume(mesh, dims, args.backend, args.grid, adaptive_dims,
-                                 fill=args.fill, allow_open=args.allow_open)
+        result = estimate_volume(mesh, args.dims, args.backend, args.grid, fill=args.fill,
+                                 allow_open=args.allow_open, run=_run_voxelizer, error=Failure)
     except Failure as error:
         raise Failure(f"{args.input}: {error}")
     if not result["guaranteed"]:
@@ -343,38 +270,6 @@ def volume(args):
     keys = ("volume", "error_bound", "lower", "upper", "guaranteed", "seconds")
     print(json.dumps(result if args.stats else {key: result[key] for key in keys}))
     return 0
-
-
-class Progress:
-    """A progress bar on stderr driven by VTK ProgressEvents."""
-
-    def __init__(self, label, enabled):
-        self.label = label
-        self.enabled = enabled and sys.stderr.isatty()
-        self.last = -1
-
-    def attach(self, algorithm):
-        """Observe `algorithm`'s progress; returns the observer's tag."""
-        return algorithm.AddObserver("ProgressEvent", self._update)
-
-    def _update(self, caller, event):
-        percent = int(100 * caller.GetProgress())
-        if self.enabled and percent != self.last:
-            self.last = percent
-            bar = "#" * (percent // 4)
-            sys.stderr.write(f"\r{self.label} [{bar:<25}] {percent:3d}%")
-            if percent >= 100:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
-def default_dims(bounds, longest=DEFAULT_LONGEST):
-    """Dims giving cubic voxels with `longest` of them along the longest side."""
-    extents = [max(bounds[2 * a + 1] - bounds[2 * a], 0.0) for a in range(3)]
-    top = max(extents)
-    if not (top > 0.0 and top < float("inf")):  # the filter names what is wrong
-        return [longest] * 3
-    return [max(1, int(round(longest * e / top))) for e in extents]
 
 
 def _check_overlap(bounds, mesh_bounds):
@@ -513,55 +408,43 @@ def voxelize_batch(args):
     return 1 if failed else 0
 
 
-def default_mode(mesh):
-    """The mode for a mesh without --mode: solid when it is closed (no open
-    edge), else conservative (a solid of an open mesh is undefined; the column
-    surface covers only part of the shell)."""
-    from . import vtkSlicemapVoxelizerBase
-
-    return "solid" if vtkSlicemapVoxelizerBase.CountOpenEdges(mesh) == 0 else "conservative"
+def _mode_and_fill(filt):
+    """The mode an updated voxelizer used (a MODES key: --mode, or the one
+    auto chose from the mesh) and its fill rule (a FILLS key)."""
+    return filt.GetResolvedModeAsString().lower(), filt.GetFillRuleAsString().lower()
 
 
-def _print_mode(args, mode):
-    """Say which mode and fill rule the run uses, and why (stderr)."""
-    if args.mode:
+def _print_mode(args, mode, fill):
+    """Say which mode and fill rule the run used, and why (stderr)."""
+    if args.mode and args.mode != "auto":
         how = "--mode"
     elif args.input is None:
         how = "default for the built-in scene"
     else:
         how = "default for " + ("a closed" if mode == "solid" else "an open") + " mesh"
-    fill = f", fill {args.fill}" if mode == "solid" else ""
+    fill = f", fill {fill}" if mode == "solid" else ""
     print(f"slicemap: mode {mode}{fill} ({how})", file=sys.stderr)
 
 
 def _read_input(args):
-    """The mesh (without INPUT the built-in scene), its mode and the seconds
-    reading took."""
+    """The mesh (without INPUT the built-in scene) and the seconds reading took."""
     from .scenes import default_scene, read_mesh
 
     t0 = time.perf_counter()
-    if args.input is None:
-        mesh, mode = default_scene(), args.mode or "solid"
-    else:
-        mesh = read_mesh(args.input)
-        mode = args.mode or default_mode(mesh)
+    mesh = default_scene() if args.input is None else read_mesh(args.input)
     seconds = time.perf_counter() - t0
-    if not args.quiet:
-        _print_mode(args, mode)
     _check_overlap(args.bounds, mesh.GetBounds())
-    return mesh, mode, seconds
+    return mesh, seconds
 
 
 def _axis(args):
     return args.axis if args.axes in (None, "xyz") else args.axes
 
 
-def _configure(args, mesh, mode, reused=None):
+def _configure(args, mesh, reused=None):
     """The voxelizer the options ask for, not yet updated; with `reused` (a
     dict) the one kept there from the previous call, set anew."""
-    dims = args.dims or default_dims(args.bounds or mesh.GetBounds())
-    filt = _voxelizer(args.backend, mesh, dims, mode, args.bounds, args.fill,
-                      (reused or {}).get("voxelizer"))
+    filt = _voxelizer(args, mesh, (reused or {}).get("voxelizer"))
     if reused is not None:
         reused["voxelizer"] = filt
     filt.SetBoundsPadding(args.padding)
@@ -596,19 +479,19 @@ def _write_outputs(args, dataset, output, picture, metadata):
     return seconds
 
 
-def _count_overlaps(mesh, mode, args, warnings, triangles):
+def _count_overlaps(mesh, mode, fill, args, warnings, triangles):
     """The intersecting triangle pairs of `mesh` (overlapping parts), with a
     warning (added to `warnings`) when there are any; for solids with --stats
-    or --fill parity, of at most OVERLAP_CHECK_TRIANGLES triangles; else None."""
+    or fill parity, of at most OVERLAP_CHECK_TRIANGLES triangles; else None."""
     if mode != "solid" or triangles > OVERLAP_CHECK_TRIANGLES or not (
-            args.stats or args.fill == "parity"):
+            args.stats or fill == "parity"):
         return None
     from . import vtkSlicemapSelfIntersections
 
     pairs = vtkSlicemapSelfIntersections.CountPairs(mesh)
     if pairs > 0:
         effect = ("parity leaves the overlaps empty (--fill nonzero fills them)"
-                  if args.fill == "parity" else "nonzero fills them as their union")
+                  if fill == "parity" else "nonzero fills them as their union")
         message = (f"{pairs} pairs of triangles intersect: the mesh overlaps itself (parts "
                    f"that are not booleaned); {effect}")
         warnings.messages.append(message)
@@ -616,8 +499,10 @@ def _count_overlaps(mesh, mode, args, warnings, triangles):
     return pairs
 
 
-def _stats(args, filt, mode, warnings, seconds, overlaps=None):
-    """The --stats object of an updated voxelizer; `seconds` adds to its stages."""
+def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
+    """The --stats object of an updated voxelizer (`mode_fill`: what
+    _mode_and_fill says of it); `seconds` adds to its stages."""
+    mode, fill = mode_fill
     image = filt.GetOutput()
     stages = {filt.GetStageName(i): filt.GetStageSeconds(i)
               for i in range(filt.GetNumberOfStages())}
@@ -636,7 +521,7 @@ def _stats(args, filt, mode, warnings, seconds, overlaps=None):
         # the renderer auto decided by; with gpu asked for, its context's (exact: not asked)
         "renderer": gl_renderer()[0] if args.backend != "exact" else None,
         "mode": mode,
-        "fill": args.fill if mode == "solid" else None,
+        "fill": fill if mode == "solid" else None,
         "axis": axis,
         "axes": "xyz" if args.axes == "xyz" else axis,
         "grid": args.grid,
@@ -688,8 +573,8 @@ def _voxelize(args, output, picture=None, reused=None):
     `reused` keeps the voxelizer for the next call (see _configure)."""
     from .pipeline import WarningCollector
 
-    mesh, mode, read_seconds = _read_input(args)
-    filt = _configure(args, mesh, mode, reused)
+    mesh, read_seconds = _read_input(args)
+    filt = _configure(args, mesh, reused)
     warnings = WarningCollector(filt)
     progress = Progress("voxelize", not args.quiet).attach(filt)
     sparse = _sparse_output(args, picture)
@@ -701,8 +586,11 @@ def _voxelize(args, output, picture=None, reused=None):
     finally:  # a reused voxelizer gets fresh observers next time
         warnings.remove()
         filt.RemoveObserver(progress)
+    mode, fill = _mode_and_fill(filt)
+    if not args.quiet:
+        _print_mode(args, mode, fill)
     t0 = time.perf_counter()
-    overlaps = _count_overlaps(mesh, mode, args, warnings, filt.GetNumberOfTriangles())
+    overlaps = _count_overlaps(mesh, mode, fill, args, warnings, filt.GetNumberOfTriangles())
     overlap_seconds = time.perf_counter() - t0
     if not sparse:
         dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
@@ -710,7 +598,7 @@ def _voxelize(args, output, picture=None, reused=None):
                                        {"mode": mode, "axis": args.axis,
                                         "backend": backend_of(filt)})
     if args.stats or args.json_line:
-        print(json.dumps(_stats(args, filt, mode, warnings,
+        print(json.dumps(_stats(args, filt, (mode, fill), warnings,
                                 {"read": read_seconds, "write": write_seconds,
                                  "overlaps": overlap_seconds}, overlaps)))
     return 0

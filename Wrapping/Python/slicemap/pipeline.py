@@ -1,8 +1,10 @@
 """What the pure-Python layer shares about the filters.
 
 - The option names users type, mapped to the wrapped classes' own constants
-  (``MODES``, ``FILLS``, ``GRIDS``, ``AXES``): one mapping for the command line and
-  ``slicemap.simple``.
+  (``MODES``, ``FILLS``, ``GRIDS``, ``AXES``): one mapping for the command line,
+  ``slicemap.simple`` and ``slicemap.pyvista``, with ``check_choice`` to check a
+  name against one of them. The defaults are the filters' own (see
+  vtkSlicemapVoxelizerBase): an option left unset is not set here.
 - ``update``: run a pipeline with VTK's error messages collected instead of
   printed, and raise them as a typed exception. The C++ filters validate
   their settings and inputs; Python only turns their messages into errors.
@@ -19,13 +21,23 @@ from vtkmodules.vtkCommonCore import VTK_STRING
 
 from . import vtkSlicemapVoxelizerBase as _Base
 
-MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.CONSERVATIVE}
+MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.CONSERVATIVE,
+         "auto": _Base.AUTO_MODE}  # auto: solid for a closed mesh, else conservative
 FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 BACKENDS = ("auto", "gpu", "exact")
 
 _renderer = None  # (renderer string, seconds the query took), once per process
+
+
+def check_choice(value, choices, name):
+    """`value` (a name of `choices`, in any case) in lower case; ValueError
+    naming `name` and the choices otherwise."""
+    if not isinstance(value, str) or value.lower() not in choices:
+        raise ValueError(f"{name} must be one of " + ", ".join(repr(c.capitalize() if len(c) > 1
+                         else c.upper()) for c in choices) + f", not {value!r}")
+    return value.lower()
 
 
 def gl_renderer():
@@ -86,9 +98,11 @@ def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=Non
         (llvmpipe, softpipe, swrast: there the exact backend is faster) or
         when no context can be made. ``backend_of`` tells which it chose.
     dims : 3 ints, optional
-        SetDimensions.
+        SetDimensions (default: the filter's, from LongestDimension).
     mode : a MODES key, optional
+        Default: the filter's (auto).
     fill : a FILLS key, optional
+        Default: the filter's (nonzero).
     bounds : 6 floats, optional
         SetModelBounds (check them with ``check_bounds`` first).
 

@@ -5,7 +5,9 @@ Import it explicitly (``import slicemap.pyvista``); ``import slicemap`` does not
 import pyvista. Both take any pyvista (or VTK) dataset, whose outer surface is
 voxelized, or a mesh file name; arguments are checked, and a ``TypeError`` or
 ``ValueError`` naming the argument raised, before any work. The work is
-``slicemap.simple.Voxelize`` and the CLI's ``estimate_volume``.
+``slicemap.simple.Voxelize`` and ``slicemap.volume.estimate_volume``; the
+defaults are the voxelizer's, as everywhere (256 voxels along the longest
+side, the mode from the mesh, nonzero).
 
 PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
 PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
@@ -20,9 +22,10 @@ from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import simple
-from .cli import Progress, default_dims, default_mode, estimate_volume
-from .pipeline import BACKENDS, FILLS, MODES, check_bounds, update
+from .pipeline import BACKENDS, FILLS, MODES, check_bounds, check_choice, update
+from .progress import Progress
 from .scenes import read_mesh
+from .volume import estimate_volume
 
 
 def _surface(mesh):
@@ -57,15 +60,16 @@ def _positive(value, name, kind):
 
 
 def _grid(surface, dims, spacing, bounds, padding):
-    """Dims, bounds and padding for the voxelizer: `spacing` becomes dims and
-    bounds that give exactly that voxel size (the padding included)."""
+    """Dims (None: the voxelizer's default), bounds and padding for the
+    voxelizer: `spacing` becomes dims and bounds that give exactly that voxel
+    size (the padding included)."""
     if dims is not None and spacing is not None:
         raise ValueError("give dims or spacing, not both")
     if dims is not None:
         return _positive(dims, "dims", numbers.Integral), bounds, padding
-    box = bounds or surface.GetBounds()
     if spacing is None:
-        return default_dims(box), bounds, padding
+        return None, bounds, padding
+    box = bounds or surface.GetBounds()
     spacing = [float(s) for s in _positive(spacing, "spacing", numbers.Real)]
     pad = 0 if bounds else padding
     dims, grown = [], []
@@ -77,7 +81,7 @@ def _grid(surface, dims, spacing, bounds, padding):
     return dims, grown, 0
 
 
-def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="auto",
+def voxelize(mesh, dims=None, spacing=None, mode=None, fill=None, backend="auto",
              bounds=None, padding=1, progress_bar=False):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -91,12 +95,12 @@ def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="
     spacing : float or sequence of 3 floats, optional
         The voxel size instead of ``dims``: the grid is centred on the mesh
         (or ``bounds``) and ``padding`` voxels larger on each side.
-    mode : {'solid', 'surface', 'conservative'}, optional
-        Default: solid for a closed mesh, conservative (every voxel a triangle
-        touches) for an open one, as the command line chooses.
-    fill : {'nonzero', 'parity'}
+    mode : {'auto', 'solid', 'surface', 'conservative'}, optional
+        Default auto: solid for a closed mesh, conservative (every voxel a
+        triangle touches) for an open one, as everywhere.
+    fill : {'nonzero', 'parity'}, optional
         The solid fill rule: the winding number is not 0 (the union of
-        overlapping closed parts), or an odd number of crossings.
+        overlapping closed parts; the default), or an odd number of crossings.
     backend : {'auto', 'gpu', 'exact'}
         auto: gpu on a hardware OpenGL renderer, exact (CGAL) on a software one.
     bounds : sequence of 6 floats, optional
@@ -140,13 +144,13 @@ def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="
     if not isinstance(progress_bar, bool):
         raise TypeError(f"progress_bar must be True or False, not {progress_bar!r}")
     if mode is not None:
-        simple._choice(mode, MODES, "mode")
-    simple._choice(fill, FILLS, "fill")
-    simple._choice(backend, BACKENDS, "backend")
+        check_choice(mode, MODES, "mode")
+    if fill is not None:
+        check_choice(fill, FILLS, "fill")
+    check_choice(backend, BACKENDS, "backend")
     surface = _surface(mesh)
     dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"),
                                   padding)
-    mode = (mode or default_mode(surface)).lower()
     voxelizer = simple.Voxelize(Input=surface, Dimensions=dims, ModelBounds=bounds,
                                 Mode=mode, FillRule=fill, Backend=backend,
                                 BoundsPadding=padding)
@@ -156,7 +160,7 @@ def voxelize(mesh, dims=None, spacing=None, mode=None, fill="nonzero", backend="
     return pv.wrap(image)
 
 
-def volume(mesh, dims=None, fill="nonzero", backend="auto", allow_open=False):
+def volume(mesh, dims=None, fill=None, backend="auto", allow_open=False):
     """The volume a closed mesh encloses, as ``slicemap volume`` computes it.
 
     Counts the solid voxels of a uniform grid; the voxels no triangle touches
@@ -168,7 +172,8 @@ def volume(mesh, dims=None, fill="nonzero", backend="auto", allow_open=False):
         As for ``voxelize``.
     dims : int or sequence of 3 ints, optional
         Default: 256 along the longest side.
-    fill : {'nonzero', 'parity'}
+    fill : {'nonzero', 'parity'}, optional
+        Default nonzero.
     backend : {'auto', 'gpu', 'exact'}
     allow_open : bool
         Estimate an open mesh too (its bracket is then not guaranteed);
@@ -190,11 +195,9 @@ def volume(mesh, dims=None, fill="nonzero", backend="auto", allow_open=False):
     True
     """
     surface = _surface(mesh)
-    dims = (default_dims(surface.GetBounds()) if dims is None
-            else _positive(dims, "dims", numbers.Integral))
-    simple._choice(fill, FILLS, "fill")
-    simple._choice(backend, BACKENDS, "backend")
+    dims = None if dims is None else _positive(dims, "dims", numbers.Integral)
+    fill = None if fill is None else check_choice(fill, FILLS, "fill")
+    check_choice(backend, BACKENDS, "backend")
     if not isinstance(allow_open, bool):
         raise TypeError(f"allow_open must be True or False, not {allow_open!r}")
-    return estimate_volume(surface, dims, backend.lower(), fill=fill.lower(),
-                           allow_open=allow_open)
+    return estimate_volume(surface, dims, backend.lower(), fill=fill, allow_open=allow_open)

@@ -44,7 +44,8 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import AXES, BACKENDS, FILLS, GRIDS, MODES, check_bounds, create_voxelizer, update
+from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, check_bounds, check_choice,
+                       create_voxelizer, update)
 from .scenes import READERS, MeshReader, default_scene
 
 VOLUME_READERS = (".vti", ".vdb")
@@ -96,13 +97,6 @@ def _input(Input, what):
         return producer.GetOutputPort(), producer
     raise TypeError(f"{what}: Input must be a VTK algorithm, output port, data object or "
                     f"file name, not {type(Input).__name__}")
-
-
-def _choice(value, choices, name):
-    if not isinstance(value, str) or value.lower() not in choices:
-        raise ValueError(f"{name} must be one of " + ", ".join(repr(c.capitalize() if len(c) > 1
-                         else c.upper()) for c in choices) + f", not {value!r}")
-    return value.lower()
 
 
 def _triple(value, name, kind, positive):
@@ -182,22 +176,28 @@ def DefaultScene():
     return _activate(_producer(default_scene()))
 
 
-def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
-             SlicingAxis="Z", Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform",
-             FuseAxes=False, BoundsPadding=1.0, FillRule="Parity"):
+def Voxelize(Input=None, Dimensions=None, ModelBounds=None, Mode=None, SlicingAxis="Z",
+             Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform", FuseAxes=False,
+             BoundsPadding=1.0, FillRule=None, LongestDimension=None):
     """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
     vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated;
     'Auto' (the default) picks one as slicemap.pipeline.create_voxelizer does.
+    Dimensions, Mode, FillRule and LongestDimension left out keep the
+    voxelizer's defaults (vtkSlicemapVoxelizerBase): 256 voxels along the
+    longest side, the mode from the mesh, nonzero.
 
     Parameters
     ----------
     Input : algorithm, output port, vtkPolyData or file name, optional
         The mesh; default the active source.
-    Dimensions : 3 positive ints
-        Voxels along x, y, z.
+    Dimensions : 3 positive ints, optional
+        Voxels along x, y, z; default LongestDimension voxels along the
+        longest side of the bounds, cubic voxels.
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
-    Mode : 'Surface', 'Solid' or 'Conservative'
+    Mode : 'Auto', 'Surface', 'Solid' or 'Conservative', optional
+        Default Auto: Solid for a closed mesh, Conservative for an open one
+        (GetResolvedMode() after an update tells which).
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'Auto', 'GPU' or 'Exact'
         Auto: GPU on a hardware OpenGL renderer, Exact on a software one
@@ -212,10 +212,12 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
         Voxelize along x, y and z and combine (OR; a 2-of-3 vote for solid).
     BoundsPadding : float >= 0
         Voxels added on each side of the input's bounds (without ModelBounds).
-    FillRule : 'Parity' or 'NonZero'
-        Which centres a solid fills: an odd number of crossings below them
-        (the paper's XOR; the default) or a winding number other than 0 (the
-        union of overlapping closed parts). Equal on clean closed meshes.
+    FillRule : 'NonZero' or 'Parity', optional
+        Which centres a solid fills: a winding number other than 0 (the
+        union of overlapping closed parts; the default) or an odd number of
+        crossings below them (the paper's XOR). Equal on clean closed meshes.
+    LongestDimension : positive int, optional
+        Without Dimensions: the voxels along the longest side (default 256).
 
     Returns
     -------
@@ -235,13 +237,16 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     True
     """
 
-    mode = _choice(Mode, MODES, "Mode")
-    fill = _choice(FillRule, FILLS, "FillRule")
-    axis = _choice(SlicingAxis, AXES, "SlicingAxis")
-    backend = _choice(Backend, BACKENDS, "Backend")
-    dims = _triple(Dimensions, "Dimensions", int, True)
+    mode = None if Mode is None else check_choice(Mode, MODES, "Mode")
+    fill = None if FillRule is None else check_choice(FillRule, FILLS, "FillRule")
+    axis = check_choice(SlicingAxis, AXES, "SlicingAxis")
+    backend = check_choice(Backend, BACKENDS, "Backend")
+    dims = None if Dimensions is None else _triple(Dimensions, "Dimensions", int, True)
+    if LongestDimension is not None and (isinstance(LongestDimension, bool) or not isinstance(
+            LongestDimension, numbers.Integral) or not LongestDimension > 0):
+        raise ValueError(f"LongestDimension must be a positive integer, not {LongestDimension!r}")
     bounds = check_bounds(ModelBounds, "ModelBounds")
-    grid = _choice(GridType, GRIDS, "GridType")
+    grid = check_choice(GridType, GRIDS, "GridType")
     if not isinstance(FuseAxes, (bool, int)):
         raise TypeError(f"FuseAxes must be True or False, not {FuseAxes!r}")
     if isinstance(BoundsPadding, bool) or not isinstance(BoundsPadding, numbers.Real):
@@ -249,14 +254,11 @@ def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Sur
     if not BoundsPadding >= 0:
         raise ValueError(f"BoundsPadding must be >= 0, not {BoundsPadding!r}")
     port, keep = _input(Input, "Voxelize")
-    filt = create_voxelizer(backend)
+    filt = create_voxelizer(backend, dims, mode, fill, bounds)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
-    filt.SetDimensions(*dims)
-    if bounds:
-        filt.SetModelBounds(*bounds)
-    filt.SetMode(MODES[mode])
-    filt.SetFillRule(FILLS[fill])
+    if LongestDimension is not None:
+        filt.SetLongestDimension(int(LongestDimension))
     filt.SetSlicingAxis(AXES[axis])
     filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
     filt.SetGridType(GRIDS[grid])
@@ -280,7 +282,7 @@ def SaveData(FileName, Input=None, GridType="Bool"):
     FileName by extension: .vti, .vdb (GridType 'Bool' or 'Fog'), .npy, .raw
     (+ FileName.json), .nii, .nii.gz, .mha or .mhd. See slicemap.formats.
     """
-    grid = _choice(GridType, ("bool", "fog"), "GridType")
+    grid = check_choice(GridType, ("bool", "fog"), "GridType")
     try:
         formats.extension(os.fspath(FileName))
     except formats.FormatError as error:

@@ -109,6 +109,7 @@ vtkSmartPointer<vtkSlicemapExactVoxelizer> ExactAdaptive(const Case& c, int mode
   const double bounds[6], vtkDataArray* nearDepths = nullptr, vtkDataArray* farDepths = nullptr)
 {
   auto exact = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+  exact->SetFillRuleToParity();
   exact->SetInputData(c.Data);
   exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
   exact->SetSlicingAxis(c.Axis);
@@ -338,6 +339,7 @@ int TestSlicemapAdaptive(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   gpu->SetGridTypeToAdaptive();
   gpu->CheckClosedOff();
   gpu->GeneratePackedSlicemapOn();

@@ -66,6 +66,8 @@ std::string ReadThrough(const std::string& path, std::string& filterWarning)
   reader->AddObserver(vtkCommand::WarningEvent, readerErrors);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, readerErrors);
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(reader->GetOutputPort());
   filter->SetDimensions(8, 8, 8);
   vtkNew<vtkTest::ErrorObserver> filterMessages;
@@ -83,6 +85,8 @@ void CheckEmptyInput()
 {
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputData(empty);
   filter->SetDimensions(8, 9, 10);
   const std::string warning = Run(filter, true);
@@ -103,6 +107,9 @@ void CheckNonFiniteCoordinates(vtkSphereSource* sphere)
     mesh->DeepCopy(sphere->GetOutput());
     mesh->GetPoints()->SetPoint(3, 0.0, bad, 0.0);
     vtkNew<vtkSlicemapVoxelizer> filter;
+    filter->SetDimensions(128, 128, 128);
+    filter->SetModeToSurface();
+    filter->SetFillRuleToParity();
     filter->SetInputData(mesh);
     const std::string error = Run(filter);
     Expect(Contains(error, "NaN or infinite"), "non-finite coordinates: '" + error + "'");
@@ -113,6 +120,8 @@ void CheckNonFiniteCoordinates(vtkSphereSource* sphere)
 void CheckNonPositiveDimensions(vtkSphereSource* sphere)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   filter->SetDimensions(16, 0, 16);
   const std::string error = Run(filter);
@@ -125,6 +134,8 @@ void CheckNonPositiveDimensions(vtkSphereSource* sphere)
 void CheckAbsurdDimensions(vtkSphereSource* sphere)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   filter->SetDimensions(1 << 20, 1 << 20, 1 << 20);
   const std::string error = Run(filter);
@@ -135,6 +146,8 @@ void CheckAbsurdDimensions(vtkSphereSource* sphere)
 void CheckInfiniteBounds(vtkSphereSource* sphere)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetDimensions(128, 128, 128);
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   filter->SetModelBounds(0, 1, 0, std::numeric_limits<double>::infinity(), 0, 1);
   Expect(Contains(Run(filter), "finite"), "infinite bounds");
@@ -152,6 +165,9 @@ void CheckLinesOnly()
   vtkIdType ids[2] = { 0, 1 };
   lines->InsertNextCell(VTK_LINE, 2, ids);
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetDimensions(128, 128, 128);
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputData(lines);
   const std::string warning = Run(filter, true);
   Expect(Contains(warning, "lines") || Contains(warning, "no polygons"),
@@ -181,6 +197,9 @@ void CheckBadOFFFiles(const std::string& tmp)
   vtkNew<vtkSlicemapOFFReader> reader;
   reader->SetFileName((tmp + "nan.off").c_str());
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetDimensions(128, 128, 128);
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(reader->GetOutputPort());
   const std::string error = Run(filter);
   Expect(Contains(error, "NaN or infinite"), "NaN in an OFF file: '" + error + "'");
@@ -225,6 +244,8 @@ void CheckFlatMeshes()
   square->InsertNextCell(VTK_TRIANGLE, 3, a);
   square->InsertNextCell(VTK_TRIANGLE, 3, b);
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetModeToSurface();
+  filter->SetFillRuleToParity();
   for (int axis = 0; axis < 3; ++axis)
   {
     for (const std::array<int, 3>& dims :
@@ -259,6 +280,7 @@ void CheckFlatMeshes()
 void CheckBadBounds(vtkSphereSource* sphere)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   filter->SetDimensions(8, 8, 8);
   filter->SetModelBounds(-1, 1, 2, 3, -1, 1);

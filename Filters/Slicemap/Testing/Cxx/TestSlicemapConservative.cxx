@@ -81,6 +81,7 @@ std::vector<Case> MakeCases(int argc, char* argv[])
 std::vector<unsigned char> ExactSurface(const Case& c, const double bounds[6])
 {
   vtkNew<vtkSlicemapExactVoxelizer> exactSurface;
+  exactSurface->SetFillRuleToParity();
   exactSurface->SetModeToSurface();
   exactSurface->SetInputData(c.Data);
   exactSurface->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
@@ -141,6 +142,7 @@ int TestSlicemapConservative(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   gpu->SetModeToConservative();
   int failures = 0;
   std::printf("%-20s %-14s %-4s %9s %9s %6s %6s %9s %s\n", "mesh", "dims", "axis", "exact", "gpu",

@@ -153,6 +153,7 @@ int TestSlicemapDeterminism(int argc, char* argv[])
   };
   int failures = 0;
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   for (const Case& c : cases)
   {
     // the grid of the original, kept for every reordering (bounds are the same anyway)
@@ -163,6 +164,7 @@ int TestSlicemapDeterminism(int argc, char* argv[])
     gpu->GetGridBounds(bounds);
     Configure(gpu.Get(), c.Dims, c.Axis, c.Mode, bounds);
     vtkNew<vtkSlicemapExactVoxelizer> exact;
+    exact->SetFillRuleToParity();
     Configure(exact.Get(), c.Dims, c.Axis, c.Mode, bounds);
     const std::vector<unsigned int> exactReference = Packed(exact, c.Mesh);
     long long set = 0;
@@ -183,7 +185,8 @@ int TestSlicemapDeterminism(int argc, char* argv[])
     gpu->Modified();
     expect(Packed(gpu, c.Mesh) == reference, "GPU run again");
     {
-      vtkNew<vtkSlicemapVoxelizer> fresh; // a new GL context
+      vtkNew<vtkSlicemapVoxelizer> fresh;
+      fresh->SetFillRuleToParity(); // a new GL context
       Configure(fresh.Get(), c.Dims, c.Axis, c.Mode, bounds);
       expect(Packed(fresh, c.Mesh) == reference, "GPU in a fresh filter");
     }

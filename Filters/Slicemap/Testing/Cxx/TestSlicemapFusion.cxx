@@ -59,6 +59,7 @@ vtkSmartPointer<vtkPolyData> Punctured(vtkPolyData* mesh, int holes, unsigned in
 std::vector<unsigned char> ExactSolid(vtkPolyData* mesh, int axis, bool fuse, const double bounds[6])
 {
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetFillRuleToParity();
   exact->SetInputData(mesh);
   exact->SetDimensions(64, 64, 64);
   exact->SetModeToSolid();
@@ -137,6 +138,7 @@ int CheckOpenEdges(vtkPolyData* bunny, vtkPolyData* armadillo, vtkPolyData* sphe
     { "sphere", sphere, false }, { "vtkCubeSource", cube->GetOutput(), false },
     { "holes", holes, true }, { "lion", lion, true } };
   vtkNew<vtkSlicemapExactVoxelizer> check;
+  check->SetFillRuleToParity();
   check->SetModeToSolid();
   check->SetDimensions(8, 8, 8);
   int failures = 0;
@@ -160,6 +162,8 @@ int CheckOpenEdges(vtkPolyData* bunny, vtkPolyData* armadillo, vtkPolyData* sphe
 void GridBounds64(vtkPolyData* mesh, double bounds[6])
 {
   vtkNew<vtkSlicemapExactVoxelizer> grid;
+  grid->SetModeToSurface();
+  grid->SetFillRuleToParity();
   grid->SetInputData(mesh);
   grid->SetDimensions(64, 64, 64);
   grid->Update();
@@ -224,6 +228,9 @@ int TestSlicemapFusion(int argc, char* argv[])
   const auto sphere = SlicemapTest::MakeSphere(1.0, 40);
   const auto torus = SlicemapTest::RandomlyPlaced(SlicemapTest::MakeTorus(1.0, 0.35, 48), 5);
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetDimensions(128, 128, 128);
+  gpu->SetModeToSurface();
+  gpu->SetFillRuleToParity();
   gpu->FuseAxesOn();
   int failures = CompareFusedWithExact(gpu, bunny, armadillo, lion, sphere, torus);
   failures += CheckOpenEdges(bunny, armadillo, sphere, holes, lion);

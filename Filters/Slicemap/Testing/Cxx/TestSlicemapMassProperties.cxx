@@ -25,6 +25,7 @@ int TestSlicemapMassProperties(int argc, char* argv[])
     { "torus", SlicemapTest::MakeTorus(1.0, 0.3, 64) },
   };
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   gpu->SetModeToSolid();
   int failures = 0;
   std::printf("%-10s %6s %14s %14s %10s %10s\n", "mesh", "n", "volume", "voxels", "error",

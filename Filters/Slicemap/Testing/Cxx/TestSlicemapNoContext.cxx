@@ -28,6 +28,8 @@ int TestSlicemapNoContext(int, char*[])
   };
   vtkNew<vtkSphereSource> sphere;
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetModeToSurface();
+  gpu->SetFillRuleToParity();
   gpu->SetInputConnection(sphere->GetOutputPort());
   gpu->SetDimensions(16, 16, 16);
   vtkNew<vtkTest::ErrorObserver> observer;
@@ -53,6 +55,8 @@ int TestSlicemapNoContext(int, char*[])
   expect(windowErrors->GetError(), "rendering without a context is an error, not a crash");
 
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetModeToSurface();
+  exact->SetFillRuleToParity();
   exact->SetInputConnection(sphere->GetOutputPort());
   exact->SetDimensions(16, 16, 16);
   exact->Update();

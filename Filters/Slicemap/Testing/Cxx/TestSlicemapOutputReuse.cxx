@@ -36,6 +36,7 @@ void Configure(Filter* filter, vtkPolyData* mesh, const Settings& s)
   filter->SetDimensions(s.Dims[0], s.Dims[1], s.Dims[2]);
   filter->SetSlicingAxis(s.Axis);
   filter->SetMode(s.Mode);
+  filter->SetFillRuleToParity();
 }
 
 // The volume of a new filter of the same backend and settings (piece p of 3

@@ -28,6 +28,7 @@ constexpr int NumberOfShapes = 150; // x 3 cases
 int TestSlicemapRandomShapes(int, char*[])
 {
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(20061);
   auto next = [&](double lo, double hi) {

@@ -144,6 +144,7 @@ int CheckRepeatedJobs(vtkSphereSource* sphere, long long& occupied)
 {
   const std::vector<Job> jobs = MakeJobs();
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   const double start = ResidentMiB();
   std::vector<double> resident;
@@ -192,6 +193,8 @@ int CheckOwnedContexts(vtkSphereSource* sphere)
   for (int i = 1; i <= filters; ++i)
   {
     vtkNew<vtkSlicemapVoxelizer> owner;
+    owner->SetModeToSurface();
+    owner->SetFillRuleToParity();
     owner->SetInputConnection(sphere->GetOutputPort());
     owner->SetDimensions(32, 32, 32);
     owner->Update();

@@ -95,6 +95,7 @@ Results ReferenceResults(vtkSphereSource* sphere, const std::vector<Job>& jobs)
 {
   Results expected;
   vtkNew<vtkSlicemapVoxelizer> owner;
+  owner->SetFillRuleToParity();
   owner->SetInputConnection(sphere->GetOutputPort());
   for (const Job& job : jobs)
   {
@@ -120,7 +121,11 @@ void CheckSharedWindow(
   window->AddRenderer(renderer);
   const std::vector<unsigned char> before = Grab(window);
   vtkSmartPointer<vtkSlicemapVoxelizer> a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
+  a->SetDimensions(128, 128, 128);
+  a->SetModeToSurface();
+  a->SetFillRuleToParity();
   vtkNew<vtkSlicemapVoxelizer> b;
+  b->SetFillRuleToParity();
   a->SetRenderWindow(window);
   b->SetRenderWindow(window);
   a->SetInputConnection(sphere->GetOutputPort());
@@ -141,6 +146,7 @@ void CheckSharedWindowDestroyedFirst(
   vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetFillRuleToParity();
   filter->SetInputConnection(sphere->GetOutputPort());
   {
     vtkNew<vtkSlicemapEGLRenderWindow> window;
@@ -156,7 +162,9 @@ void CheckOwnedContexts(
   vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   auto a = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
+  a->SetFillRuleToParity();
   vtkNew<vtkSlicemapVoxelizer> b;
+  b->SetFillRuleToParity();
   a->SetInputConnection(sphere->GetOutputPort());
   b->SetInputConnection(sphere->GetOutputPort());
   Expect(Run(a, jobs[0]) == expected[0] && Run(b, jobs[1]) == expected[1], "two owners");
@@ -175,6 +183,7 @@ void CheckConcurrentThreads(
   {
     threads.emplace_back([&, t]() {
       vtkNew<vtkSlicemapVoxelizer> filter;
+      filter->SetFillRuleToParity();
       filter->SetInputData(sphere->GetOutput());
       for (size_t j = 0; j < jobs.size(); ++j)
       {
@@ -201,6 +210,7 @@ void CheckThreadAfterThread(
   vtkSphereSource* sphere, const std::vector<Job>& jobs, const Results& expected)
 {
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetFillRuleToParity();
   filter->SetInputData(sphere->GetOutput());
   std::vector<unsigned int> first, second;
   std::thread([&]() { first = Run(filter, jobs[4]); }).join();
@@ -217,6 +227,7 @@ void CheckWindowCurrentElsewhere(
   window->Initialize();
   window->MakeCurrent();
   vtkNew<vtkSlicemapVoxelizer> filter;
+  filter->SetFillRuleToParity();
   filter->SetRenderWindow(window);
   filter->SetInputData(sphere->GetOutput());
   vtkNew<vtkTest::ErrorObserver> observer;

@@ -197,6 +197,7 @@ double ColumnRangeError(vtkSlicemapVoxelizer* gpu, const Case& c, int mode, doub
   double bounds[6];
   gpu->GetGridBounds(bounds);
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetFillRuleToParity();
   exact->SetInputData(c.Mesh);
   exact->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
   exact->SetSlicingAxis(c.Axis);
@@ -266,6 +267,7 @@ int TestSlicemapStability(int, char*[])
 {
   const std::vector<Case> cases = MakeCases();
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   gpu->CheckClosedOff(); // the duplicated cases are non-manifold on purpose
   int failures = 0;
   std::printf("%-24s %-12s %-4s %-8s %8s %8s %7s %5s %5s\n", "case", "dims", "axis", "mode",

@@ -314,7 +314,13 @@ int TestSlicemapStreaming(int argc, char* argv[])
   char* tempDir = vtkTestUtilities::GetArgOrEnvOrDefault(
     "-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetDimensions(128, 128, 128);
+  gpu->SetModeToSurface();
+  gpu->SetFillRuleToParity();
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetDimensions(128, 128, 128);
+  exact->SetModeToSurface();
+  exact->SetFillRuleToParity();
   for (vtkSlicemapVoxelizerBase* filter : { static_cast<vtkSlicemapVoxelizerBase*>(gpu),
          static_cast<vtkSlicemapVoxelizerBase*>(exact) })
   {

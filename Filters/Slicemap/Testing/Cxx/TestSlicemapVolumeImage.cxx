@@ -26,6 +26,7 @@ int TestSlicemapVolumeImage(int argc, char* argv[])
 
   // voxelize in the window that renders the result: the shared-window path
   vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->SetRenderWindow(window);
   voxelizer->SetInputData(bunny);
   voxelizer->SetDimensions(96, 96, 96);

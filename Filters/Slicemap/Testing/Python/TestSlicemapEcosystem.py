@@ -112,7 +112,7 @@ class TestNumpy(unittest.TestCase):
     def test_views_share_memory_with_vtk(self):
         mesh = slicemap.simple.OpenDataFile(ELEPHANT)
         exact = slicemap.simple.Voxelize(Input=mesh, Dimensions=[40, 50, 60], Mode="Solid",
-                                         Backend="Exact")
+                                         FillRule="Parity", Backend="Exact")
         image = slicemap.simple.Fetch(exact)
         scalars = image.GetPointData().GetScalars()
         view = volume_array(image)
@@ -132,7 +132,7 @@ class TestNumpy(unittest.TestCase):
         # The GPU on the same grid, through numpy: equal to the exact reference
         # but for ties (none on this grid).
         gpu = slicemap.simple.Fetch(slicemap.simple.Voxelize(
-            Input=mesh, Dimensions=[40, 50, 60], Mode="Solid"))
+            Input=mesh, Dimensions=[40, 50, 60], Mode="Solid", FillRule="Parity"))
         view[1, 2, 3] = volume_array(gpu)[1, 2, 3]
         self.assertEqual(int(numpy.count_nonzero(volume_array(gpu) != view)), 0)
 
@@ -143,7 +143,7 @@ class TestNumpy(unittest.TestCase):
             self.skipTest("pyvista is not installed (its wheels bring their own VTK, which "
                           "conflicts with Debian's); outputs are plain vtkImageData")
         image = slicemap.simple.Fetch(slicemap.simple.Voxelize(
-            Input=slicemap.simple.Sphere(), Dimensions=[8, 8, 8]))
+            Input=slicemap.simple.Sphere(), Dimensions=[8, 8, 8], Mode="Surface"))
         wrapped = pyvista.wrap(image)
         self.assertEqual(tuple(wrapped.dimensions), (8, 8, 8))
         self.assertTrue(numpy.array_equal(wrapped.point_data["Occupancy"],
@@ -187,7 +187,7 @@ class TestSimple(unittest.TestCase):
                           vox.GetSlicingAxis()), (MODES["conservative"], 1, 2.0, 0))
         self.assertGreater(Fetch(vox).GetNumberOfPoints(), 0)
         adaptive = Voxelize(Input=sphere, Dimensions=[16, 16, 16], Mode="Solid",
-                            GridType="Adaptive")
+                            FillRule="Parity", GridType="Adaptive")
         self.assertEqual(adaptive.GetGridType(), GRIDS["adaptive"])
         Fetch(adaptive)
         self.assertGreater(adaptive.GetAdaptiveOutput().GetNumberOfPoints(), 0)

@@ -2,6 +2,10 @@
 a nonzero solid and an open one a conservative surface; --fill parity|nonzero
 on overlapping parts (two spheres: the lens), a flipped part, the union volume.
 test_gpu_nonzero_equals_exact checks the GPU backend against the exact one.
+TestDefaults: one set of defaults (the filters'), the same dims and voxels
+through every entry point with no options: the CLI, slicemap.simple, the
+wrapped filters and ParaView's Voxelize as its XML sets it up
+(slicemap.pyvista in TestSlicemapPyVista, which runs in the PyVista venv).
 """
 import json
 import os
@@ -13,6 +17,10 @@ from slicemap_test_helpers import run_slicemap as slicemap
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
 HOLES = os.path.join(DATA, "meshes", "holes.off")
+CAMEL = os.path.join(DATA, "meshes", "camel.off")
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARAVIEW_XML = os.path.join(HERE, "..", "..", "..", "..", "ParaView", "Plugin",
+                            "SlicemapFilters.xml")
 
 
 def last_json(stdout):
@@ -196,6 +204,104 @@ class TestFillRule(TemporaryDirectoryTestCase):
         self.assertLess(abs(nonzero["volume"] - union), 0.01 * union)
         # parity drops the overlap (2.25)
         self.assertLess(results["parity"]["volume"], union - 2.0)
+
+
+
+def paraview_defaults():
+    """The default_values of Voxelize's properties in the ParaView XML, by name."""
+    import xml.etree.ElementTree as ElementTree
+
+    proxy = ElementTree.parse(PARAVIEW_XML).find(".//SourceProxy[@name='Voxelize']")
+    return {p.get("name"): [float(v) for v in p.get("default_values").split()]
+            for p in proxy if p.get("default_values") is not None}
+
+
+class TestDefaults(TemporaryDirectoryTestCase):
+    """The same mesh through each entry point, no options: the same grid, mode and voxels."""
+
+    def occupancy(self, image):
+        from slicemap.arrays import volume_array
+
+        return volume_array(image).copy()
+
+    def entry_points(self, path):
+        """{entry point: (dims, mode, fill, occupancy)}."""
+        from slicemap import vtkSlicemapAutoVoxelizer
+        from slicemap.formats import read_volume
+        from slicemap.scenes import read_mesh
+        from slicemap.simple import Fetch, Voxelize
+
+        results = {}
+        out = self.path("cli.vti")
+        code, stdout, stderr = slicemap("voxelize", path, "-o", out, "--stats")
+        self.assertEqual(code, 0, stderr)
+        stats = last_json(stdout)
+        results["cli"] = (tuple(stats["dims"]), stats["mode"], stats["fill"],
+                          self.occupancy(read_volume(out)))
+        mesh = read_mesh(path)
+        filters = {"simple": Voxelize(Input=path),
+                   "vtkSlicemapAutoVoxelizer": vtkSlicemapAutoVoxelizer()}
+        paraview = vtkSlicemapAutoVoxelizer()
+        xml = paraview_defaults()
+        paraview.SetDimensions(*[int(v) for v in xml["Dimensions"]])
+        paraview.SetLongestDimension(int(xml["LongestDimension"][0]))
+        paraview.SetMode(int(xml["Mode"][0]))
+        paraview.SetFillRule(int(xml["FillRule"][0]))
+        paraview.SetBackend(int(xml["Backend"][0]))
+        filters["paraview-xml"] = paraview
+        for name, filt in filters.items():
+            if name != "simple":
+                filt.SetInputData(mesh)
+            image = Fetch(filt)
+            mode = filt.GetResolvedModeAsString().lower()
+            results[name] = (tuple(filt.GetResolvedDimensions()), mode,
+                             filt.GetFillRuleAsString().lower() if mode == "solid" else None,
+                             self.occupancy(image))
+        return results
+
+    def check(self, path, mode, dims=None):
+        import numpy
+
+        results = self.entry_points(path)
+        reference = results["cli"]
+        for name, (got_dims, got_mode, fill, occupancy) in results.items():
+            with self.subTest(mesh=os.path.basename(path), entry=name):
+                self.assertEqual(got_dims, dims or reference[0])
+                self.assertEqual((got_mode, fill),
+                                 (mode, "nonzero" if mode == "solid" else None))
+                self.assertTrue(numpy.array_equal(occupancy, reference[3]))
+        return reference
+
+    def test_camel(self):
+        occupancy = self.check(CAMEL, "solid", (78, 250, 256))[3]
+        self.assertEqual(int(occupancy.sum()), 748275)
+
+    def test_generated_closed_and_open(self):
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+        for name, start, mode in (("closed", 0.0, "solid"), ("open", 25.0, "conservative")):
+            source = vtkSphereSource()
+            source.SetRadius(1.0)
+            source.SetCenter(0.2, 0.1, -0.3)
+            source.SetThetaResolution(20)
+            source.SetPhiResolution(14)
+            source.SetStartPhi(start)
+            source.Update()
+            path = self.path(f"{name}.stl")
+            write_stl(path, [source.GetOutput()])
+            self.check(path, mode)
+
+    def test_paraview_xml_defaults_are_the_filters(self):
+        from slicemap import vtkSlicemapAutoVoxelizer
+
+        xml = paraview_defaults()
+        filt = vtkSlicemapAutoVoxelizer()
+        self.assertEqual(xml["Dimensions"], list(filt.GetDimensions()))
+        self.assertEqual(xml["LongestDimension"], [filt.GetLongestDimension()])
+        self.assertEqual(xml["Mode"], [filt.GetMode()])
+        self.assertEqual(xml["Mode"], [filt.AUTO_MODE])
+        self.assertEqual(xml["FillRule"], [filt.GetFillRule()])
+        self.assertEqual(xml["BoundsPadding"], [filt.GetBoundsPadding()])
 
 
 if __name__ == "__main__":

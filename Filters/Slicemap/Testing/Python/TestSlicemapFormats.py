@@ -36,6 +36,7 @@ def exact_solid(mesh, bounds):
     vox.SetInputData(mesh)
     vox.SetDimensions(*DIMS)
     vox.SetModeToSolid()
+    vox.SetFillRuleToParity()
     vox.SetModelBounds(*bounds)
     vox.Update()
     return volume_array(vox.GetOutput()).copy()

@@ -78,6 +78,7 @@ def volume():
     vox.SetInputData(read_mesh(BUNNY))
     vox.SetDimensions(61, 53, 47)
     vox.SetModeToSolid()
+    vox.SetFillRuleToParity()
     vox.Update()
     return vox.GetOutput()
 

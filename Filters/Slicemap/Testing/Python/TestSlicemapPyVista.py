@@ -88,6 +88,29 @@ class TestSlicemapPyVista(unittest.TestCase):
             auto = self.smpv.voxelize(mesh, dims=dims, mode="conservative", bounds=bounds)
             self.assertEqual(auto.bounds, grid.bounds)
 
+    def test_defaults_as_every_entry_point(self):
+        """No options: the voxelizer's defaults, as slicemap.simple (and so the
+        CLI and ParaView, TestSlicemapFillRule) has them."""
+        from slicemap.arrays import volume_array
+        from slicemap.simple import Fetch, Voxelize
+
+        camel = os.path.join(DATA, "meshes", "camel.off")
+        sphere = pv.Sphere(radius=1.0, center=(0.2, 0.1, -0.3))
+        opened = sphere.clip(normal="z", origin=(0.2, 0.1, 0.4))  # open at the top
+        for name, mesh, mode in (("camel", camel, "Solid"), ("sphere", sphere, "Solid"),
+                                 ("opened", opened, "Conservative")):
+            with self.subTest(mesh=name):
+                grid = self.smpv.voxelize(mesh)
+                vox = Voxelize(Input=mesh)
+                image = Fetch(vox)
+                self.assertEqual(vox.GetResolvedModeAsString(), mode)
+                self.assertEqual(grid.dimensions, image.GetDimensions())
+                self.assertTrue(np.array_equal(
+                    np.asarray(grid["Occupancy"]), volume_array(image).ravel(order="F")))
+                if name == "camel":
+                    self.assertEqual(grid.dimensions, (78, 250, 256))
+                    self.assertEqual(int(grid["Occupancy"].sum()), 748275)
+
     def test_inputs_any_dataset_or_path(self):
         cube = pv.Cube(x_length=2.0, y_length=1.5, z_length=1.0)  # quads, closed
         solid = self.smpv.voxelize(cube, dims=24)
@@ -150,14 +173,15 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertEqual(bunny.n_cells, 75408)
         path = os.path.join(tempfile.mkdtemp(dir=OUTPUT), "ball.vdb")
         slicemap.simple.SaveData(path, Input=slicemap.simple.Voxelize(
-            Input=sphere, Dimensions=[16, 16, 16], Mode="Solid", Backend="Exact"))
+            Input=sphere, Dimensions=[16, 16, 16], Mode="Solid", FillRule="Parity",
+            Backend="Exact"))
         vdb = slicemap.vtkSlicemapOpenVDBReader()
         vdb.SetFileName(path)
         vdb.Update()
         self.assertIsInstance(pv.wrap(vdb.GetOutput()), pv.ImageData)
 
     def test_volume_as_the_command_line(self):
-        from slicemap.cli import estimate_volume
+        from slicemap.volume import estimate_volume
 
         cube = pv.Cube(x_length=2.0, y_length=1.5, z_length=1.0).triangulate()
         result = self.smpv.volume(cube, dims=32, backend="exact")

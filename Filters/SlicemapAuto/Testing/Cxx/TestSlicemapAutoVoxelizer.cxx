@@ -146,7 +146,13 @@ void CheckPieces(vtkPolyData* mesh)
   const Case solid = { "solid", vtkSlicemapVoxelizerBase::SOLID,
     vtkSlicemapVoxelizerBase::PARITY, 2, vtkSlicemapVoxelizerBase::UNIFORM_GRID };
   vtkNew<vtkSlicemapAutoVoxelizer> voxelizer;
+  voxelizer->SetDimensions(128, 128, 128);
+  voxelizer->SetModeToSurface();
+  voxelizer->SetFillRuleToParity();
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetDimensions(128, 128, 128);
+  exact->SetModeToSurface();
+  exact->SetFillRuleToParity();
   for (vtkSlicemapVoxelizerBase* filter : { static_cast<vtkSlicemapVoxelizerBase*>(voxelizer),
          static_cast<vtkSlicemapVoxelizerBase*>(exact) })
   {
@@ -183,6 +189,7 @@ void CheckPieces(vtkPolyData* mesh)
 void CheckMessages(vtkPolyData* mesh)
 {
   vtkNew<vtkSlicemapAutoVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->SetInputData(mesh);
   voxelizer->SetDimensions(16, 16, 16);
   vtkNew<vtkTest::ErrorObserver> observer;
@@ -212,6 +219,7 @@ void CheckMessages(vtkPolyData* mesh)
 void CheckProgress(vtkPolyData* mesh)
 {
   vtkNew<vtkSlicemapAutoVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->SetInputData(mesh);
   voxelizer->SetDimensions(64, 64, 64);
   voxelizer->SetModeToSolid();

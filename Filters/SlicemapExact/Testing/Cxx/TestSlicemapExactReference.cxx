@@ -22,6 +22,7 @@ vtkUnsignedCharArray* Solid(vtkSlicemapExactVoxelizer* exact, vtkPolyData* mesh,
   exact->SetDimensions(dims[0], dims[1], dims[2]);
   exact->SetSlicingAxis(axis);
   exact->SetModeToSolid();
+  exact->SetFillRuleToParity();
   exact->SetUseSideOfTriangleMesh(side);
   exact->Update();
   return vtkUnsignedCharArray::SafeDownCast(exact->GetOutput()->GetPointData()->GetScalars());

@@ -133,6 +133,7 @@ bool CheckVoxelizedMeshes(int argc, char* argv[], const std::string& dir)
     return false;
   }
   vtkNew<vtkSlicemapVoxelizer> gpu;
+  gpu->SetFillRuleToParity();
   gpu->SetInputData(bunny);
   gpu->SetDimensions(61, 47, 53);
   double b[6];
@@ -141,6 +142,7 @@ bool CheckVoxelizedMeshes(int argc, char* argv[], const std::string& dir)
   gpu->SetModeToSolid();
   gpu->Update();
   vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetFillRuleToParity();
   exact->SetInputData(lion);
   exact->SetDimensions(72, 40, 56);
   exact->SetModeToSurface();

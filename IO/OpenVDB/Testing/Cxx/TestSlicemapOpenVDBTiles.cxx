@@ -138,6 +138,7 @@ void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const 
           voxelizer->SetInputData(meshes[m]);
           voxelizer->SetDimensions(37, 45, 70);
           voxelizer->SetMode(mode);
+          voxelizer->SetFillRuleToParity();
           voxelizer->SetSlicingAxis(axis);
           CompareWrites(voxelizer, (mode + axis) % 2, dir,
             "mesh " + std::to_string(m) + (backend ? " exact " : " GPU ") + names[mode] +
@@ -154,6 +155,7 @@ void CheckMemory(const std::string& dir)
 {
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->SetInputData(empty);
   voxelizer->SetDimensions(65536, 65536, 64);
   voxelizer->SetModelBounds(0, 1, 0, 1, 0, 1);
@@ -201,6 +203,7 @@ struct ProgressLog
 void CheckProgressAndAbort(vtkPolyData* mesh, const std::string& dir)
 {
   vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->SetFillRuleToParity();
   voxelizer->GetGPUVoxelizer()->SetTileSizeLimit(20);
   voxelizer->SetInputData(mesh);
   voxelizer->SetDimensions(37, 45, 70);
@@ -261,6 +264,7 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
 
   // the writer's tile sink set on vtkSlicemapAutoVoxelizer reaches the backend it runs
   vtkNew<vtkSlicemapAutoVoxelizer> chosen;
+  chosen->SetFillRuleToParity();
   chosen->SetInputData(bunny);
   chosen->SetDimensions(40, 44, 36);
   chosen->SetModeToSolid();
