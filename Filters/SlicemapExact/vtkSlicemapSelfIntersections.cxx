@@ -49,15 +49,22 @@ struct Counter
 };
 
 // The triangles of `mesh` as a polygon soup; false when an id is out of range.
+// A mesh of triangles only is read as it is (the command line passes what its
+// reader gave the voxelizer: triangulated once there); other polygons and
+// strips go through vtkTriangleFilter.
 bool Soup(vtkPolyData* mesh, std::vector<Point3>& points,
   std::vector<std::array<std::size_t, 3>>& triangles)
 {
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(mesh);
-  triangulate->PassLinesOff();
-  triangulate->PassVertsOff();
-  triangulate->Update();
-  vtkPolyData* surface = triangulate->GetOutput();
+  vtkSmartPointer<vtkPolyData> surface = mesh;
+  if (mesh->GetNumberOfStrips() > 0 || !mesh->GetPolys() || mesh->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(mesh);
+    triangulate->PassLinesOff();
+    triangulate->PassVertsOff();
+    triangulate->Update();
+    surface = triangulate->GetOutput();
+  }
   const vtkIdType npts = surface->GetNumberOfPoints();
   points.resize(npts);
   for (vtkIdType i = 0; i < npts; ++i)

@@ -2,7 +2,8 @@
  * @class   vtkSlicemapSelfIntersections
  * @brief   Counts the pairs of triangles of a mesh that intersect (CGAL).
  *
- * CountPairs() triangulates the polygons and strips of a vtkPolyData, merges
+ * CountPairs() triangulates the polygons and strips of a vtkPolyData (a mesh
+ * of triangles only is taken as it is, not triangulated again), merges
  * points with equal coordinates, drops degenerate triangles
  * (CGAL::Polygon_mesh_processing::repair_polygon_soup), builds a surface mesh
  * from the soup and returns the number of face pairs that
