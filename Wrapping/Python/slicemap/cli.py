@@ -5,9 +5,10 @@ and ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptiv
 INPUT is a mesh (see slicemap.scenes.read_mesh); OUTPUT is .vti, .vdb, .npy,
 .raw, .nii, .nii.gz, .mha or .mhd (see slicemap.formats); .vts for --grid
 adaptive. With --output-dir every INPUT is voxelized in the one process (one
-voxelizer, one GL context) into DIR/NAME.EXT, NAME the input's name without
-its extension; each prints its --stats line; a file that fails is reported
-(stderr, naming it) and skipped, and the exit status is then 1.
+voxelizer, one GL context) into DIR/NAME.EXT (DIR and its parents created
+where missing), NAME the input's name without its extension; each prints its
+--stats line; a file that fails is reported (stderr, naming it) and skipped,
+and the exit status is then 1.
 
 The defaults are the voxelizer's own (vtkSlicemapVoxelizerBase): without
 --mode the mode is chosen from the mesh (solid for a closed mesh and the
@@ -131,7 +132,8 @@ def build_parser():
                           "adaptive a structured grid (.vts)")
     vox.add_argument("--output-dir", metavar="DIR", default=None,
                      help="batch: write each INPUT to DIR/NAME.EXT (NAME: the input's name "
-                          "without its extension), in one process; one --stats line a file")
+                          "without its extension), in one process; one --stats line a file; "
+                          "DIR and its parents are created where missing")
     vox.add_argument("--format", choices=VOLUME_FORMATS + ("vts",), default=None,
                      help="with --output-dir: the extension EXT of the outputs (default vti; "
                           "vts for --grid adaptive)")
@@ -367,6 +369,17 @@ def batch_outputs(inputs, folder, extension):
     return outputs
 
 
+def _make_folder(folder):
+    """Create --output-dir and its parents where they do not exist (as mkdir
+    -p); Failure when it is a file or cannot be made."""
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        raise Failure(f"--output-dir {folder}: a file, not a folder")
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as error:
+        raise Failure(f"--output-dir {folder}: cannot create it: {error.strerror}")
+
+
 def voxelize_batch(args):
     """Voxelize every INPUT into --output-dir with one voxelizer (one GL
     context); a failing file is reported and skipped (exit status 1)."""
@@ -385,8 +398,7 @@ def voxelize_batch(args):
         _check_arguments(args)
     except UsageError as error:
         raise UsageError(f"--format {extension}: {error}")
-    if not os.path.isdir(args.output_dir):
-        raise Failure(f"--output-dir {args.output_dir}: no such folder")
+    _make_folder(args.output_dir)
     args.json_line = True  # the --stats line, without --stats' overlap check
     failed, reused = 0, {}
     for path, output in outputs.items():

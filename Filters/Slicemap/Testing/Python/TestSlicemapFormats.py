@@ -143,6 +143,16 @@ class TestFormats(TemporaryDirectoryTestCase):
         self.assertEqual(lines[2]["occupied_voxels"], int(volume_array(alone).sum()))
         self.assertEqual(lines[1]["seconds"]["context"] < 0.05, True, lines[1]["seconds"])
 
+    def test_batch_creates_output_dir(self):
+        write_mesh(self.path("a.stl"), self.bunny)
+        out = self.path(os.path.join("new", "deeper"))
+        code, stdout, stderr = run_slicemap("voxelize", self.path("a.stl"), "--output-dir", out,
+                                            "--dims", "16", "16", "16", "--quiet")
+        self.assertEqual(code, 0, stderr)
+        self.assertEqual(os.listdir(out), ["a.vti"])
+        self.assertEqual(json.loads(stdout.splitlines()[-1])["output"],
+                         os.path.join(out, "a.vti"))
+
     def test_batch_refusals(self):
         for name in ("a.stl", "a.ply"):
             write_mesh(self.path(name), self.bunny)
@@ -159,7 +169,8 @@ class TestFormats(TemporaryDirectoryTestCase):
                  "2 inputs need --output-dir"),
                 ([self.path("a.stl"), "--output-dir", self.dir, "--format", "vts"],
                  "--grid adaptive"),
-                ([self.path("a.stl"), "--output-dir", self.path("none")], "no such folder")):
+                ([self.path("a.stl"), "--output-dir", self.path("a.ply")],
+                 "a file, not a folder")):
             with self.subTest(args=args[-2:]):
                 code, stdout, stderr = run_slicemap("voxelize", *args)
                 self.assertNotEqual(code, 0)
