@@ -10,6 +10,8 @@
 #include "SlicemapTestUtilities.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
@@ -127,8 +129,8 @@ void CheckLongestDimension()
       std::string::npos, "a zero among given Dimensions is refused");
 }
 
-// 256 voxels along the longest side of `mesh`, cubic voxels (the oracle).
-void LongestSide(vtkPolyData* mesh, int dims[3])
+// `longest` voxels along the longest side of `mesh`, cubic voxels (the oracle).
+void LongestSide(vtkPolyData* mesh, int dims[3], double longest = 256.0)
 {
   double bounds[6];
   mesh->GetBounds(bounds);
@@ -136,8 +138,53 @@ void LongestSide(vtkPolyData* mesh, int dims[3])
     std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
   for (int a = 0; a < 3; ++a)
   {
-    dims[a] = static_cast<int>(std::nearbyint(256.0 * (bounds[2 * a + 1] - bounds[2 * a]) / top));
+    dims[a] =
+      static_cast<int>(std::nearbyint(longest * (bounds[2 * a + 1] - bounds[2 * a]) / top));
   }
+}
+
+// From a source not yet updated, the whole extent is the input's already at
+// UpdateInformation (the input is brought up to date first), so that pieces
+// split the right grid: piece 1 of 2 is that box of the whole volume.
+void CheckPipelineInput()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(2.0);
+  sphere->SetCenter(1.0, 0.0, 0.0);
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputConnection(sphere->GetOutputPort());
+  exact->SetLongestDimension(40);
+  exact->UpdateInformation();
+  int whole[6];
+  exact->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  int dims[3];
+  sphere->Update();
+  LongestSide(sphere->GetOutput(), dims, 40.0);
+  Expect(whole[1] + 1 == dims[0] && whole[3] + 1 == dims[1] && whole[5] + 1 == dims[2],
+    "the whole extent from the input's bounds before its first update");
+  exact->UpdatePiece(1, 2, 0);
+  const std::vector<unsigned char> piece = SlicemapTest::Occupancy(exact->GetOutput());
+  int extent[6];
+  exact->GetOutput()->GetExtent(extent);
+  vtkNew<vtkSlicemapExactVoxelizer> all;
+  all->SetInputConnection(sphere->GetOutputPort());
+  all->SetLongestDimension(40);
+  all->Update();
+  const std::vector<unsigned char> volume = SlicemapTest::Occupancy(all->GetOutput());
+  const int* n = all->GetResolvedDimensions();
+  bool same = !piece.empty() && piece.size() < volume.size();
+  size_t p = 0;
+  for (int k = extent[4]; k <= extent[5] && same; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3] && same; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1] && same; ++i)
+      {
+        same = piece[p++] == volume[(static_cast<size_t>(k) * n[1] + j) * n[0] + i];
+      }
+    }
+  }
+  Expect(same, "piece 1 of 2 is its box of the whole volume");
 }
 
 // Auto chooses conservative for an open mesh, which the adaptive grid refuses.
@@ -181,6 +228,7 @@ int TestSlicemapDefaults(int argc, char* argv[])
   LongestSide(open->GetOutput(), dims);
   CheckMesh("open sphere", open->GetOutput(), dims, vtkSlicemapVoxelizerBase::CONSERVATIVE, -1);
   CheckLongestDimension();
+  CheckPipelineInput();
   CheckAdaptiveOpen(open->GetOutput());
   return SlicemapTest::Failures() == 0 ? 0 : 1;
 }
