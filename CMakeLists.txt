@@ -49,7 +49,8 @@ endif ()
 vtk_module_find_modules(slicemap_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${slicemap_module_files}
-  REQUEST_MODULES   Slicemap::CommonSlicemap Slicemap::RenderingSlicemap Slicemap::FiltersSlicemapCore
+  REQUEST_MODULES   Slicemap::CommonSlicemap Slicemap::RenderingSlicemapCore Slicemap::RenderingSlicemap
+                    Slicemap::FiltersSlicemapCore
                     Slicemap::FiltersSlicemap Slicemap::FiltersSlicemapExact Slicemap::FiltersSlicemapAuto
                     Slicemap::IOSlicemapGeometry Slicemap::IOSlicemapOpenVDB
   PROVIDES_MODULES  slicemap_modules

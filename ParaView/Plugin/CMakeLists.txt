@@ -3,6 +3,7 @@
 set(slicemap_root "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 set(slicemap_plugin_modules
     Slicemap::CommonSlicemap
+    Slicemap::RenderingSlicemapCore
     Slicemap::RenderingSlicemap
     Slicemap::FiltersSlicemapCore
     Slicemap::FiltersSlicemap
@@ -20,6 +21,7 @@ paraview_add_plugin(Slicemap
   MODULES ${slicemap_plugin_modules}
   MODULE_FILES
     "${slicemap_root}/Common/Slicemap/vtk.module"
+    "${slicemap_root}/Rendering/SlicemapCore/vtk.module"
     "${slicemap_root}/Rendering/Slicemap/vtk.module"
     "${slicemap_root}/Filters/SlicemapCore/vtk.module"
     "${slicemap_root}/Filters/Slicemap/vtk.module"

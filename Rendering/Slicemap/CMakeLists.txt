@@ -1,9 +1,6 @@
-find_package(OpenGL REQUIRED COMPONENTS EGL)
-find_package(X11 REQUIRED)
-
-# Shaders are GLSL files, turned into C strings at build time as VTK does for
-# its own (glsl/vtkSlicemapX.glsl -> const char* vtkSlicemapX in vtkSlicemapX.h).
-set(slicemap_shader_files
+# The passes' own shaders (slicemap_encode_shaders: Rendering/SlicemapCore);
+# they bake with the core's voxelizing shaders (vtkSlicemapRendering::Bake).
+slicemap_encode_shaders(slicemap_shader_sources slicemap_shader_headers
   glsl/vtkSlicemapBakeVS.glsl
   glsl/vtkSlicemapCount.glsl
   glsl/vtkSlicemapRefractionDec.glsl
@@ -16,42 +13,22 @@ set(slicemap_shader_files
   glsl/vtkSlicemapTransmittanceDec.glsl
   glsl/vtkSlicemapTransmittanceImpl.glsl
   glsl/vtkSlicemapTransmittanceQueryFS.glsl
-  glsl/vtkSlicemapTransmittanceQueryVS.glsl
-  glsl/vtkSlicemapVoxelizeFS.glsl
-  glsl/vtkSlicemapVoxelizeGS.glsl
-  glsl/vtkSlicemapVoxelizeVS.glsl)
-set(slicemap_shader_sources)
-set(slicemap_shader_headers)
-foreach (shader_file IN LISTS slicemap_shader_files)
-  vtk_encode_string(
-    INPUT         "${shader_file}"
-    HEADER_OUTPUT shader_header
-    SOURCE_OUTPUT shader_source)
-  list(APPEND slicemap_shader_sources "${shader_source}")
-  list(APPEND slicemap_shader_headers "${shader_header}")
-endforeach ()
+  glsl/vtkSlicemapTransmittanceQueryVS.glsl)
 
 vtk_module_add_module(Slicemap::RenderingSlicemap
   CLASSES
-    vtkSlicemapEGLRenderWindow
-    vtkSlicemapGPUVoxelizer
-    vtkSlicemapHeadlessFactory
-    vtkSlicemapOffscreenWindow
     vtkSlicemapRefractionPass
     vtkSlicemapShadowVolumePass
     vtkSlicemapTransmittancePass
   SOURCES
     vtkSlicemapDelegateFramebuffer.cxx
-    vtkSlicemapRenderTarget.cxx
+    vtkSlicemapGeometryBuffer.cxx
     vtkSlicemapRenderingInternals.cxx
     vtkSlicemapShadowVolumes.cxx
-    vtkSlicemapWinding.cxx
     ${slicemap_shader_sources}
   PRIVATE_HEADERS
     vtkSlicemapDelegateFramebuffer.h
-    vtkSlicemapRenderTarget.h
+    vtkSlicemapGeometryBuffer.h
     vtkSlicemapRenderingInternals.h
     vtkSlicemapShadowVolumes.h
-    vtkSlicemapWinding.h
     ${slicemap_shader_headers})
-vtk_module_link(Slicemap::RenderingSlicemap PRIVATE OpenGL::EGL X11::X11)

@@ -12,7 +12,7 @@ set_target_properties(benchmark_off_readers PROPERTIES
 # the tests, found its libraries in ../lib whether in build/ or in the bundle.
 add_executable(benchmark_device benchmark_device.cxx)
 target_link_libraries(benchmark_device PRIVATE
-  Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry Slicemap::RenderingSlicemap
+  Slicemap::FiltersSlicemap Slicemap::IOSlicemapGeometry Slicemap::RenderingSlicemapCore
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersModeling VTK::RenderingCore
   VTK::RenderingOpenGL2)
 set_target_properties(benchmark_device PROPERTIES

@@ -37,7 +37,7 @@ add_library(SlicemapRenderTestHelpers STATIC
 target_include_directories(SlicemapRenderTestHelpers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(SlicemapRenderTestHelpers
   PUBLIC
-    Slicemap::RenderingSlicemap
+    Slicemap::RenderingSlicemapCore
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::RenderingCore

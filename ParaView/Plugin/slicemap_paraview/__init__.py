@@ -17,9 +17,11 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from .vtkRenderingSlicemap import (  # noqa: F401
+from .vtkRenderingSlicemapCore import (  # noqa: F401
     vtkSlicemapGPUVoxelizer,
     vtkSlicemapOffscreenWindow,
+)
+from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapRefractionPass,
     vtkSlicemapShadowVolumePass,
     vtkSlicemapTransmittancePass,

@@ -20,7 +20,7 @@ def offscreen_window(width, height):
 
     Raises PictureError naming what is missing when no OpenGL context can be had.
     """
-    from .vtkRenderingSlicemap import vtkSlicemapOffscreenWindow
+    from .vtkRenderingSlicemapCore import vtkSlicemapOffscreenWindow
 
     window = vtkSlicemapOffscreenWindow.NewRenderWindow()
     if window is None:

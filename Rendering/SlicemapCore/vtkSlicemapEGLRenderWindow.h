@@ -24,11 +24,11 @@
 #define vtkSlicemapEGLRenderWindow_h
 
 #include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkRenderingSlicemapModule.h" // for export macro
+#include "vtkRenderingSlicemapCoreModule.h" // for export macro
 
 #include <string> // for std::string
 
-class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapEGLRenderWindow : public vtkGenericOpenGLRenderWindow
+class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapEGLRenderWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
   static vtkSlicemapEGLRenderWindow* New();

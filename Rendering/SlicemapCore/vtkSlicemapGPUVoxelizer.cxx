@@ -7,7 +7,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkSlicemapRenderTarget.h"
-#include "vtkSlicemapRenderingInternals.h"
+#include "vtkSlicemapShaders.h"
 #include "vtkSlicemapTileSink.h"
 #include "vtkSlicemapVoxelizeFS.h"
 #include "vtkSlicemapVoxelizeGS.h"

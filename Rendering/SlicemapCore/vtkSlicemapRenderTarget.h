@@ -1,4 +1,4 @@
-// Private to RenderingSlicemap (not installed): drawing slicemaps into GL
+// Private to RenderingSlicemapCore (not installed): drawing slicemaps into GL
 // render targets, for the GPU core and the render passes' baking alike.
 #ifndef vtkSlicemapRenderTarget_h
 #define vtkSlicemapRenderTarget_h

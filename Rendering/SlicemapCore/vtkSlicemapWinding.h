@@ -1,4 +1,4 @@
-// Private to RenderingSlicemap (not installed): the nonzero fill rule. The
+// Private to RenderingSlicemapCore (not installed): the nonzero fill rule. The
 // voxelizing shaders' NONZERO variant appends each fragment's signed crossing
 // to a GL buffer (CrossingBuffer); the columns' crossings are then summed on
 // the CPU into winding numbers and every slice whose winding is not 0 is set

@@ -49,7 +49,7 @@
 #define vtkSlicemapGPUVoxelizer_h
 
 #include "vtkObject.h"
-#include "vtkRenderingSlicemapModule.h" // for export macro
+#include "vtkRenderingSlicemapCoreModule.h" // for export macro
 #include "vtkSlicemapModes.h"            // for vtkSlicemapModes
 
 #include <cstdint> // for uint32_t
@@ -63,7 +63,7 @@ class vtkShaderProgram;
 class vtkSlicemapTileSink;
 class vtkWindow;
 
-class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapGPUVoxelizer : public vtkObject
+class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapGPUVoxelizer : public vtkObject
 {
 public:
   static vtkSlicemapGPUVoxelizer* New();

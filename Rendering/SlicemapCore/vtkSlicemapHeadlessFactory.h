@@ -23,9 +23,9 @@
 #define vtkSlicemapHeadlessFactory_h
 
 #include "vtkObjectFactory.h"
-#include "vtkRenderingSlicemapModule.h" // for export macro
+#include "vtkRenderingSlicemapCoreModule.h" // for export macro
 
-class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapHeadlessFactory : public vtkObjectFactory
+class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapHeadlessFactory : public vtkObjectFactory
 {
 public:
   static vtkSlicemapHeadlessFactory* New();

@@ -11,7 +11,7 @@
 #define vtkSlicemapOffscreenWindow_h
 
 #include "vtkObject.h"
-#include "vtkRenderingSlicemapModule.h" // for export macro
+#include "vtkRenderingSlicemapCoreModule.h" // for export macro
 #include "vtkSmartPointer.h"            // for return type
 #include "vtkWrappingHints.h"           // for VTK_NEWINSTANCE
 
@@ -19,7 +19,7 @@
 
 class vtkRenderWindow;
 
-class VTKRENDERINGSLICEMAP_EXPORT vtkSlicemapOffscreenWindow : public vtkObject
+class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapOffscreenWindow : public vtkObject
 {
 public:
   static vtkSlicemapOffscreenWindow* New();
