@@ -33,7 +33,8 @@ from .scenes import read_mesh
 from .vtkRenderingSlicemap import vtkSlicemapRefractionPass, vtkSlicemapTransmittancePass
 
 
-def _actor(polydata, color, opacity=1.0, ambient=0.25):
+def colored_actor(polydata, color, opacity=1.0, ambient=0.25):
+    """An actor of `polydata` in one `color` (RGB in 0 .. 1), diffuse 0.9."""
     mapper = vtkPolyDataMapper()
     mapper.SetInputData(polydata)
     mapper.ScalarVisibilityOff()
@@ -47,7 +48,8 @@ def _actor(polydata, color, opacity=1.0, ambient=0.25):
     return actor
 
 
-def _ground(half):
+def ground_plane(half):
+    """A square of side 2 x `half` in the plane z = 0, centred on the origin."""
     plane = vtkPlaneSource()
     plane.SetOrigin(-half, -half, 0.0)
     plane.SetPoint1(half, -half, 0.0)
@@ -214,7 +216,8 @@ def hair(seed=3, strands=4000, points=24, radius=0.5, length=1.0):
     return out
 
 
-def _sun(renderer, position, intensity=1.0):
+def add_sun(renderer, position, intensity=1.0):
+    """A directional scene light from `position` to the origin, added to `renderer`."""
     light = vtkLight()
     light.SetLightTypeToSceneLight()
     light.SetPositional(False)
@@ -250,10 +253,10 @@ def tree_scene(size=(800, 600), leaves=4000, seed=1, leaf_opacity=0.55, resoluti
     low sun: (renderer, window), not yet rendered."""
     branches, foliage = tree(seed=seed, leaves=leaves)
     renderer = vtkRenderer()
-    renderer.AddActor(_actor(_ground(5.0), (0.85, 0.82, 0.72)))
-    renderer.AddActor(_actor(branches, (0.42, 0.3, 0.2)))
-    renderer.AddActor(_actor(foliage, (0.3, 0.62, 0.25), opacity=leaf_opacity))
-    _sun(renderer, (2.0, 0.6, 2.6))
+    renderer.AddActor(colored_actor(ground_plane(5.0), (0.85, 0.82, 0.72)))
+    renderer.AddActor(colored_actor(branches, (0.42, 0.3, 0.2)))
+    renderer.AddActor(colored_actor(foliage, (0.3, 0.62, 0.25), opacity=leaf_opacity))
+    add_sun(renderer, (2.0, 0.6, 2.6))
     window = _setup(renderer, size, resolution, slices)
     camera = renderer.GetActiveCamera()
     camera.SetPosition(2.5, -11.0, 4.5)
@@ -267,10 +270,10 @@ def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolut
                 slices=256):
     """A grass patch over a ground plane under a grazing sun: (renderer, window)."""
     renderer = vtkRenderer()
-    renderer.AddActor(_actor(_ground(1.6), (0.7, 0.6, 0.45)))
-    renderer.AddActor(_actor(grass(seed=seed, blades=blades), (0.35, 0.65, 0.2),
-                             opacity=blade_opacity))
-    _sun(renderer, (-2.0, 1.0, 1.0))
+    renderer.AddActor(colored_actor(ground_plane(1.6), (0.7, 0.6, 0.45)))
+    renderer.AddActor(colored_actor(grass(seed=seed, blades=blades), (0.35, 0.65, 0.2),
+                                    opacity=blade_opacity))
+    add_sun(renderer, (-2.0, 1.0, 1.0))
     window = _setup(renderer, size, resolution, slices)
     camera = renderer.GetActiveCamera()
     camera.SetPosition(1.2, -3.2, 2.0)
@@ -294,16 +297,16 @@ def hair_scene(size=(800, 600), strands=4000, seed=3, hair_opacity=0.3, resoluti
     head.SetPhiResolution(48)
     head.Update()
     renderer = vtkRenderer()
-    renderer.AddActor(_actor(_ground(3.0), (0.82, 0.8, 0.74)))
+    renderer.AddActor(colored_actor(ground_plane(3.0), (0.82, 0.8, 0.74)))
     ground = renderer.GetActors().GetLastActor()
     ground.SetPosition(0.0, 0.0, -1.1)
-    renderer.AddActor(_actor(head.GetOutput(), (0.92, 0.74, 0.62)))
-    strands_actor = _actor(hair(seed=seed, strands=strands), (0.45, 0.28, 0.12),
-                           opacity=hair_opacity, ambient=0.2)
+    renderer.AddActor(colored_actor(head.GetOutput(), (0.92, 0.74, 0.62)))
+    strands_actor = colored_actor(hair(seed=seed, strands=strands), (0.45, 0.28, 0.12),
+                                  opacity=hair_opacity, ambient=0.2)
     strands_actor.GetProperty().SetLineWidth(1.5)
     strands_actor.GetProperty().SetSpecular(0.3)
     renderer.AddActor(strands_actor)
-    _sun(renderer, (2.0, -1.0, 1.6))
+    add_sun(renderer, (2.0, -1.0, 1.6))
     window = _setup(renderer, size, resolution, slices)
     renderer.GetPass().SetLineWidth(width)
     camera = renderer.GetActiveCamera()
@@ -371,14 +374,14 @@ def glass_scene(mesh_path, size=(800, 600), slices=512, absorption=(0.5, 1.5, 3.
     move.SetTransform(place)
     move.Update()
     renderer = vtkRenderer()
-    glass = _actor(move.GetOutput(), (0.9, 0.7, 0.3))
+    glass = colored_actor(move.GetOutput(), (0.9, 0.7, 0.3))
     renderer.AddActor(glass)
     wall = vtkPlaneSource()
     wall.SetOrigin(-1.6, -1.2, -1.0)
     wall.SetPoint1(1.6, -1.2, -1.0)
     wall.SetPoint2(-1.6, 1.2, -1.0)
     wall.Update()
-    wall_actor = _actor(wall.GetOutput(), (1.0, 1.0, 1.0), ambient=0.6)
+    wall_actor = colored_actor(wall.GetOutput(), (1.0, 1.0, 1.0), ambient=0.6)
     wall_actor.SetTexture(checkerboard_texture())
     renderer.AddActor(wall_actor)
     refraction = vtkSlicemapRefractionPass()

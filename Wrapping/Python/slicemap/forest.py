@@ -27,7 +27,7 @@ from vtkmodules.vtkRenderingOpenGL2 import (
     vtkShadowMapPass,
 )
 
-from .effects import _actor, _ground, _sun
+from .effects import add_sun, colored_actor, ground_plane
 from .picture import offscreen_window
 from .vtkRenderingSlicemap import vtkSlicemapShadowVolumePass
 
@@ -127,10 +127,11 @@ def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes"
     rng = random.Random(seed)
     half = 0.6 * rows
     renderer = vtkRenderer()
-    renderer.AddActor(_keys(_actor(_ground(half + 0.8), (0.78, 0.74, 0.6)), False, True))
+    ground = colored_actor(ground_plane(half + 0.8), (0.78, 0.74, 0.6))
+    renderer.AddActor(_keys(ground, False, True))
     shape = tree()
     for i in range(rows * rows):
-        actor = _actor(shape, (0.22 + 0.1 * rng.random(), 0.5 + 0.15 * rng.random(), 0.2))
+        actor = colored_actor(shape, (0.22 + 0.1 * rng.random(), 0.5 + 0.15 * rng.random(), 0.2))
         actor.SetPosition(-half + 1.2 * (i % rows) + 0.6 + rng.uniform(-0.3, 0.3),
                           -half + 1.2 * (i // rows) + 0.6 + rng.uniform(-0.3, 0.3), 0.0)
         s = rng.uniform(0.8, 1.25)
@@ -138,12 +139,12 @@ def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes"
         renderer.AddActor(_keys(actor, True, True))
     ball = balloon()
     for _ in range(balloons):
-        actor = _actor(ball, (0.85, 0.3 + 0.5 * rng.random(), 0.25))
+        actor = colored_actor(ball, (0.85, 0.3 + 0.5 * rng.random(), 0.25))
         actor.SetPosition(rng.uniform(-2 * half, 2 * half), rng.uniform(-2 * half, 2 * half),
                           rng.uniform(3.0, 6.0))
         renderer.AddActor(_keys(actor, True, False))
     # far off: vtkShadowMapPass places its light camera at the light's position
-    _sun(renderer, tuple(SUN_DISTANCE * c for c in SUN))
+    add_sun(renderer, tuple(SUN_DISTANCE * c for c in SUN))
     renderer.SetBackground(0.55, 0.68, 0.85)
     window = offscreen_window(*size)
     window.SetMultiSamples(0)
