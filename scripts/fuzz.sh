@@ -7,7 +7,7 @@
 #              checks and VTK's readers behind them (slicemap.scenes.read_mesh),
 #              driven by atheris (PyPI) in a venv
 # Seeds: Testing/Fuzz/make_seeds.py (the bad-file battery, the regression
-# files of Filters/Slicemap/Testing/Data/BadFiles, CGAL's test meshes).
+# files of Wrapping/Python/Testing/Data/BadFiles, CGAL's test meshes).
 #
 #   scripts/fuzz.sh [--seconds N (each target, default 240)] [--build-dir build] [TARGET...]
 #

@@ -4,7 +4,7 @@
 Each gets the bad-file battery of TestSlicemapBadFiles.py (a sphere written by
 VTK's writers, binary and ASCII, whole and cut at 3, 40 and 85 %; empty and
 garbage files; absurd counts; NaN and infinite coordinates), the regression
-files kept from earlier fuzzing (Filters/Slicemap/Testing/Data/BadFiles), and
+files kept from earlier fuzzing (Wrapping/Python/Testing/Data/BadFiles), and
 for OFF the heads of CGAL's test meshes.
 
     /usr/bin/python3 Testing/Fuzz/make_seeds.py OUT [--meshes build/Data/meshes]
@@ -16,7 +16,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "Filters", "Slicemap", "Testing", "Python"))
+sys.path.insert(0, os.path.join(ROOT, "Wrapping", "Python", "Testing", "Python"))
 from TestSlicemapBadFiles import ABSURD_COUNTS, write_mesh  # noqa: E402
 
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
@@ -59,7 +59,7 @@ def main():
     for ext in EXTS:
         os.makedirs(os.path.join(args.out, ext[1:]), exist_ok=True)
     seeds = list(battery(args.out))
-    kept = glob.glob(os.path.join(ROOT, "Filters", "Slicemap", "Testing", "Data", "BadFiles", "*"))
+    kept = glob.glob(os.path.join(ROOT, "Wrapping", "Python", "Testing", "Data", "BadFiles", "*"))
     for path in kept + sorted(glob.glob(os.path.join(args.meshes, "*.off"))):
         with open(path, "rb") as f:
             seeds.append((os.path.splitext(path)[1], os.path.basename(path), f.read(MESH_HEAD)))

@@ -28,3 +28,8 @@ if (NOT SKBUILD) # pip makes the `slicemap` command from pyproject.toml's entry 
   install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/slicemap-command"
     DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME slicemap)
 endif ()
+
+# The Python layer's tests (the package, the command, the formats, PyVista).
+if (BUILD_TESTING)
+  add_subdirectory(Testing/Python)
+endif ()
