@@ -23,12 +23,16 @@ vtk_module_add_module(Slicemap::RenderingSlicemap
   SOURCES
     vtkSlicemapDelegateFramebuffer.cxx
     vtkSlicemapGeometryBuffer.cxx
+    vtkSlicemapLightSpace.cxx
     vtkSlicemapRenderingInternals.cxx
     vtkSlicemapShadowVolumes.cxx
+    vtkSlicemapTransmittanceQuery.cxx
     ${slicemap_shader_sources}
   PRIVATE_HEADERS
     vtkSlicemapDelegateFramebuffer.h
     vtkSlicemapGeometryBuffer.h
+    vtkSlicemapLightSpace.h
     vtkSlicemapRenderingInternals.h
     vtkSlicemapShadowVolumes.h
+    vtkSlicemapTransmittanceQuery.h
     ${slicemap_shader_headers})

@@ -5,7 +5,6 @@
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
-#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -25,8 +24,7 @@
 #include "vtkSlicemapRenderingInternals.h"
 #include "vtkSlicemapTransmittanceDec.h"
 #include "vtkSlicemapTransmittanceImpl.h"
-#include "vtkSlicemapTransmittanceQueryFS.h"
-#include "vtkSlicemapTransmittanceQueryVS.h"
+#include "vtkSlicemapTransmittanceQuery.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
@@ -38,7 +36,6 @@
 #endif
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -48,53 +45,6 @@ namespace
 {
 using namespace vtkSlicemapRendering;
 using Pass = vtkSlicemapTransmittancePass;
-
-double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-void Cross(const double a[3], const double b[3], double out[3])
-{
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-bool Normalize(double v[3])
-{
-  const double n = std::sqrt(Dot(v, v));
-  if (!(n > 0))
-  {
-    return false;
-  }
-  v[0] /= n;
-  v[1] /= n;
-  v[2] /= n;
-  return true;
-}
-
-/// One shadowing light's slicemaps.
-struct LightMap;
-void DeleteTextures(LightMap& map);
-
-/// One shadowing light's slicemaps.
-struct LightMap
-{
-  vtkSmartPointer<vtkLight> Light;
-  int LightIndex = -1;       // among the renderer's switched-on lights (the shader's)
-  double WorldToColumn[16];  // row-major, world coordinates
-  bool Perspective = false;
-  double SliceLength = 0;    // orthographic: world length of one slice
-  double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
-  double Position[3] = { 0, 0, 0 };
-  double Direction[3] = { 0, 0, 1 }; // unit, from the light
-  std::vector<GLuint> Textures; // one 2D array a group
-  std::vector<int> Units;
-  GLuint Ranges = 0;  // AdaptiveSlices: each column's (near, -far)
-  bool Fitted = false; // baked with the ranges (the last Render()'s AdaptiveSlices)
-  int RangeUnit = -1;
-};
 
 /// Delete the map's textures (context current).
 void DeleteTextures(LightMap& map)
@@ -199,239 +149,6 @@ void GroupByOpacity(const std::vector<vtkActor*>& casters, const std::vector<dou
     groupOpacity.push_back(g.first);
   }
 }
-
-// ---- fitting a light's map to the casters ---------------------------------
-
-enum class Fit
-{
-  Fitted,
-  Missed,    // no caster in front of the light or within its cone
-  TooWide,   // a positional light sees the casters over more than 2 x 80 degrees
-  Degenerate // the light's position and focal point coincide
-};
-
-/// A light's frame (eye, unit right, up, direction) and the casters' bounding
-/// box corners in it, relative to the eye.
-struct LightFrame
-{
-  double Eye[3], Right[3], Up[3], Direction[3];
-  std::array<std::array<double, 3>, 8> Corners;
-};
-
-/// False when the light has no direction.
-bool MakeLightFrame(vtkLight* light, const double bounds[6], LightFrame& frame)
-{
-  double* e = frame.Eye;
-  double* d = frame.Direction;
-  double f[3];
-  light->GetTransformedPosition(e);
-  light->GetTransformedFocalPoint(f);
-  for (int k = 0; k < 3; ++k)
-  {
-    d[k] = f[k] - e[k];
-  }
-  if (!Normalize(d))
-  {
-    return false;
-  }
-  double up[3] = { 0, 0, 1 };
-  if (std::abs(d[2]) > 0.9)
-  {
-    up[0] = 1;
-    up[2] = 0;
-  }
-  Cross(d, up, frame.Right);
-  Normalize(frame.Right);
-  Cross(frame.Right, d, frame.Up);
-  for (int c = 0; c < 8; ++c)
-  {
-    const double p[3] = { bounds[(c & 1) ? 1 : 0] - e[0], bounds[(c & 2) ? 3 : 2] - e[1],
-      bounds[(c & 4) ? 5 : 4] - e[2] };
-    frame.Corners[c] = { Dot(frame.Right, p), Dot(frame.Up, p), Dot(d, p) };
-  }
-  return true;
-}
-
-/// An orthographic map (a directional light) around the casters' box: rows
-/// applied to (p - eye, 1).
-void FitOrthographic(const LightFrame& frame, int res, int ns, double rows[4][4], LightMap& map)
-{
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (const auto& c : frame.Corners)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], c[k]);
-      hi[k] = std::max(hi[k], c[k]);
-    }
-  }
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double pad = 1e-3 * diag + 1e-12;
-  const double extent = (std::max(hi[0] - lo[0], hi[1] - lo[1]) + 2 * pad) * (1.0 + 2.0 / res);
-  const double z0 = lo[2] - pad, z1 = hi[2] + pad;
-  const double scale = res / extent;
-  for (int k = 0; k < 3; ++k)
-  {
-    rows[0][k] = scale * frame.Right[k];
-    rows[1][k] = scale * frame.Up[k];
-    rows[2][k] = ns / (z1 - z0) * frame.Direction[k];
-  }
-  rows[0][3] = res / 2.0 - scale * 0.5 * (lo[0] + hi[0]);
-  rows[1][3] = res / 2.0 - scale * 0.5 * (lo[1] + hi[1]);
-  rows[2][3] = -ns / (z1 - z0) * z0;
-  rows[3][3] = 1;
-  map.SliceLength = (z1 - z0) / ns;
-}
-
-/// The casters' corners' tangents across the light's right and up axes.
-void TangentBounds(const LightFrame& frame, double lo[2], double hi[2])
-{
-  for (const auto& c : frame.Corners)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      lo[k] = std::min(lo[k], c[k] / c[2]);
-      hi[k] = std::max(hi[k], c[k] / c[2]);
-    }
-  }
-}
-
-/**
- * A perspective map's window on the casters (tangents lo .. hi across the
- * light's right and up axes, bounded by a spot light's cone) and its depth
- * range zNear .. zFar along the light's direction.
- */
-Fit PerspectiveWindow(
-  const LightFrame& frame, double cone, double lo[2], double hi[2], double& zNear, double& zFar)
-{
-  const bool spot = cone < 90.0;
-  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-  for (const auto& c : frame.Corners)
-  {
-    zmin = std::min(zmin, c[2]);
-    zmax = std::max(zmax, c[2]);
-  }
-  if (!(zmax > 0))
-  {
-    return Fit::Missed; // every caster behind the light
-  }
-  lo[0] = lo[1] = VTK_DOUBLE_MAX;
-  hi[0] = hi[1] = -VTK_DOUBLE_MAX;
-  const bool allInFront = zmin > 1e-6 * zmax;
-  if (allInFront)
-  {
-    TangentBounds(frame, lo, hi);
-  }
-  const double maxTangent = std::tan(vtkMath::RadiansFromDegrees(80.0));
-  if (spot)
-  {
-    const double t = std::tan(vtkMath::RadiansFromDegrees(std::max(cone, 0.5)));
-    for (int k = 0; k < 2; ++k)
-    {
-      lo[k] = allInFront ? std::max(lo[k], -t) : -t;
-      hi[k] = allInFront ? std::min(hi[k], t) : t;
-    }
-  }
-  if (!spot && (!allInFront || std::max({ -lo[0], -lo[1], hi[0], hi[1] }) > maxTangent))
-  {
-    return Fit::TooWide;
-  }
-  if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
-  {
-    return Fit::Missed; // the cone misses the casters
-  }
-  zNear = allInFront ? 0.999 * zmin : 1e-3 * zmax;
-  zFar = 1.001 * zmax;
-  return Fit::Fitted;
-}
-
-/// A perspective map (a positional or spot light): rows applied to (p - eye, 1).
-Fit FitPerspective(
-  const LightFrame& frame, double cone, int res, int ns, double rows[4][4], LightMap& map)
-{
-  double lo[2], hi[2], n = 0, f = 0;
-  const Fit fit = PerspectiveWindow(frame, cone, lo, hi, n, f);
-  if (fit != Fit::Fitted)
-  {
-    return fit;
-  }
-  const double* r = frame.Right;
-  const double* u = frame.Up;
-  const double* d = frame.Direction;
-  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 / res);
-  const double scale = res / extent;
-  const double ca = 0.5 * (lo[0] + hi[0]), cb = 0.5 * (lo[1] + hi[1]);
-  const double K = ns / (1.0 / n - 1.0 / f);
-  for (int k = 0; k < 3; ++k)
-  {
-    rows[0][k] = scale * (r[k] - ca * d[k]) + res / 2.0 * d[k];
-    rows[1][k] = scale * (u[k] - cb * d[k]) + res / 2.0 * d[k];
-    rows[2][k] = K / n * d[k];
-    rows[3][k] = d[k];
-  }
-  rows[2][3] = -K;
-  map.Perspective = true;
-  map.InvNear = 1.0 / n;
-  map.InvStep = (1.0 / n - 1.0 / f) / ns;
-  return Fit::Fitted;
-}
-
-/// The light's world-to-column map (res x res columns, ns slices) fitted to
-/// the casters' bounds.
-Fit FitLightMap(vtkLight* light, const double bounds[6], int res, int ns, LightMap& map)
-{
-  LightFrame frame;
-  if (!MakeLightFrame(light, bounds, frame))
-  {
-    return Fit::Degenerate;
-  }
-  double rows[4][4] = {}; // applied to (p - e, 1)
-  if (!light->GetPositional())
-  {
-    FitOrthographic(frame, res, ns, rows, map);
-  }
-  else
-  {
-    const Fit fit = FitPerspective(frame, light->GetConeAngle(), res, ns, rows, map);
-    if (fit != Fit::Fitted)
-    {
-      return fit;
-    }
-  }
-  // world = (p - e): fold the translation in
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      map.WorldToColumn[row * 4 + k] = rows[row][k];
-    }
-    map.WorldToColumn[row * 4 + 3] = rows[row][3] - Dot(rows[row], frame.Eye);
-  }
-  std::copy(frame.Eye, frame.Eye + 3, map.Position);
-  std::copy(frame.Direction, frame.Direction + 3, map.Direction);
-  return Fit::Fitted;
-}
-
-// ---- blocker counts -------------------------------------------------------
-
-/// Add one slicemap's counts (the query target's first channel, a point a
-/// pixel) to `total`, -1 for points off the map; false when a point was not drawn.
-bool AddCounts(const std::vector<float>& result, std::vector<int>& total, std::string& error)
-{
-  for (size_t i = 0; i < total.size(); ++i)
-  {
-    const float c = result[4 * i];
-    if (c < -1.5f)
-    {
-      error = "the blocker count of point " + std::to_string(i) + " was not rendered";
-      return false;
-    }
-    total[i] = (c < 0 || total[i] < 0) ? -1 : total[i] + static_cast<int>(c);
-  }
-  return true;
-}
 }
 
 struct vtkSlicemapTransmittancePass::Internals
@@ -449,9 +166,7 @@ struct vtkSlicemapTransmittancePass::Internals
   // slicemaps
   std::vector<LightMap> Lights;
   int TextureResolution = 0, TextureLayers = 0;
-  // queries
-  GLuint QueryVAO = 0, QueryVBO = 0, QueryFBO = 0, QueryTexture = 0;
-  int QuerySize[2] = { 0, 0 };
+  BlockerQuery Query; // ComputeBlockerCounts
   // shading
   std::string FragmentDeclaration, FragmentImplementation, ShaderKey;
   std::string LightCalls; // the smT<i> lines in FragmentImplementation
@@ -468,15 +183,6 @@ struct vtkSlicemapTransmittancePass::Internals
   void SetViewTransforms(vtkCamera* camera);
   void BindSlicemaps(vtkOpenGLRenderWindow* win);
   void UnbindSlicemaps(vtkOpenGLRenderWindow* win);
-
-  // ComputeBlockerCounts' steps
-  bool CountBlockers(vtkOpenGLRenderWindow* win, const LightMap& map, vtkPoints* points,
-    std::vector<int>& total, std::string& error);
-  void PrepareQuery(int width, int height);
-  void UploadQueryPoints(vtkShaderProgram* program, vtkPoints* points);
-  void SetQueryUniforms(vtkShaderProgram* program, const LightMap& map, int width, int height);
-  bool DrawQueries(vtkOpenGLRenderWindow* win, const LightMap& map, int unit, int width,
-    int height, std::vector<int>& total, std::string& error);
 
   void KeepTextures(std::vector<LightMap>& lights);
   std::string LightDeclarations(size_t j) const;
@@ -497,16 +203,7 @@ void vtkSlicemapTransmittancePass::Internals::Release()
 {
   this->ReleaseTextures();
   this->Geometry.Release();
-  if (this->QueryVAO)
-  {
-    glDeleteBuffers(1, &this->QueryVBO);
-    glDeleteVertexArrays(1, &this->QueryVAO);
-    glDeleteFramebuffers(1, &this->QueryFBO);
-  }
-  if (this->QueryTexture)
-  {
-    glDeleteTextures(1, &this->QueryTexture);
-  }
+  this->Query.Release();
   this->Forget();
 }
 
@@ -516,8 +213,7 @@ void vtkSlicemapTransmittancePass::Internals::Forget()
   this->Lights.clear();
   this->TextureResolution = this->TextureLayers = 0;
   this->Geometry.Forget();
-  this->QueryVAO = this->QueryVBO = this->QueryFBO = this->QueryTexture = 0;
-  this->QuerySize[0] = this->QuerySize[1] = 0;
+  this->Query.Forget();
 }
 
 // 1. Casters, grouped by opacity, uploaded (when they changed).
@@ -563,21 +259,25 @@ std::vector<LightMap> vtkSlicemapTransmittancePass::Internals::FitLights(
     LightMap map;
     map.Light = light;
     map.LightIndex = index;
-    const Fit fit = FitLightMap(
-      light, this->Geometry.Bounds, this->Self->Resolution, this->Self->NumberOfSlices, map);
-    if (fit == Fit::Degenerate)
+    double position[3], focalPoint[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focalPoint);
+    const LightFit fit = FitLightSpace(position, focalPoint, light->GetPositional() != 0,
+      light->GetConeAngle(), this->Geometry.Bounds, this->Self->Resolution,
+      this->Self->NumberOfSlices, map);
+    if (fit == LightFit::Degenerate)
     {
       vtkWarningWithObjectMacro(
         this->Self, "A light's position and focal point coincide: it casts no shadow.");
     }
-    else if (fit == Fit::TooWide)
+    else if (fit == LightFit::TooWide)
     {
       vtkWarningWithObjectMacro(this->Self,
         "A positional light sees its casters over more than 160 degrees (is it "
         "among them?): it casts no transmittance shadow. Use a spot light "
         "(cone angle below 90) or move it away.");
     }
-    else if (fit == Fit::Fitted)
+    else if (fit == LightFit::Fitted)
     {
       shadowOfLight.back() = static_cast<int>(lights.size());
       lights.push_back(map);
@@ -1051,7 +751,9 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   }
   std::vector<int> total;
   std::string error;
-  bool ok = in.CountBlockers(win, in.Lights[index], points, total, error) &&
+  const BlockerQuerySettings settings = { this->NumberOfSlices, this->Resolution, this->Bias,
+    in.Geometry.Center };
+  bool ok = in.Query.Count(win, in.Lights[index], settings, points, total, error) &&
     RenderTarget::CheckError("counting blockers", error);
   if (!ok)
   {
@@ -1061,151 +763,6 @@ bool vtkSlicemapTransmittancePass::ComputeBlockerCounts(
   {
     counts->SetValue(static_cast<vtkIdType>(i), total[i]);
   }
-  return ok;
-}
-
-// The counts of each point (`total`, summed over the light's groups): the
-// query program draws a point a pixel, once a group.
-bool vtkSlicemapTransmittancePass::Internals::CountBlockers(vtkOpenGLRenderWindow* win,
-  const LightMap& map, vtkPoints* points, std::vector<int>& total, std::string& error)
-{
-  vtkShaderProgram* program = ReadyProgram(win, ShaderSource(vtkSlicemapTransmittanceQueryVS),
-    std::string(), ShaderSource(vtkSlicemapTransmittanceQueryFS, vtkSlicemapCount),
-    "glsl/vtkSlicemapTransmittanceQueryVS.glsl, vtkSlicemapTransmittanceQueryFS.glsl", error);
-  if (!program)
-  {
-    return false;
-  }
-  const vtkIdType n = points->GetNumberOfPoints();
-  const int width = static_cast<int>(std::min<vtkIdType>(n, 1024));
-  const int height = static_cast<int>((n + width - 1) / width);
-  this->PrepareQuery(width, height);
-  this->UploadQueryPoints(program, points);
-  this->SetQueryUniforms(program, map, width, height);
-  vtkTextureUnitManager* units = win->GetTextureUnitManager();
-  const int unit = units->Allocate();
-  if (unit < 0)
-  {
-    error = "no texture unit is free for the blocker count";
-    glBindVertexArray(0);
-    return false;
-  }
-  program->SetUniformi("map", unit);
-  // the ranges on a unit of their own, even unfitted (samplers of two types
-  // must not share one)
-  ScopedTextureUnit rangeUnit(win);
-  if (rangeUnit.Unit < 0)
-  {
-    error = "no texture unit is free for the columns' depth ranges";
-    units->Free(unit);
-    glBindVertexArray(0);
-    return false;
-  }
-  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
-  glBindTexture(GL_TEXTURE_2D, map.Fitted ? map.Ranges : 0);
-  program->SetUniformi("ranges", rangeUnit.Unit);
-  program->SetUniformi("fitted", map.Fitted ? 1 : 0);
-  total.assign(static_cast<size_t>(n), 0);
-  const bool ok = this->DrawQueries(win, map, unit, width, height, total, error);
-  units->Free(unit);
-  win->GetState()->vtkglActiveTexture(GL_TEXTURE0 + rangeUnit.Unit);
-  return ok;
-}
-
-// The query's GL objects, and its float target of width x height pixels.
-void vtkSlicemapTransmittancePass::Internals::PrepareQuery(int width, int height)
-{
-  if (!this->QueryVAO)
-  {
-    glGenVertexArrays(1, &this->QueryVAO);
-    glGenBuffers(1, &this->QueryVBO);
-    glGenFramebuffers(1, &this->QueryFBO);
-  }
-  if (this->QuerySize[0] == width && this->QuerySize[1] == height)
-  {
-    return;
-  }
-  if (this->QueryTexture)
-  {
-    glDeleteTextures(1, &this->QueryTexture);
-  }
-  glGenTextures(1, &this->QueryTexture);
-  glBindTexture(GL_TEXTURE_2D, this->QueryTexture);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  this->QuerySize[0] = width;
-  this->QuerySize[1] = height;
-}
-
-// The points relative to the casters' center, as float, bound to the
-// program's `position` (the query's vertex array stays bound).
-void vtkSlicemapTransmittancePass::Internals::UploadQueryPoints(
-  vtkShaderProgram* program, vtkPoints* points)
-{
-  const vtkIdType n = points->GetNumberOfPoints();
-  std::vector<float> xyz(3 * n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    for (int k = 0; k < 3; ++k)
-    {
-      xyz[3 * i + k] = static_cast<float>(p[k] - this->Geometry.Center[k]);
-    }
-  }
-  glBindVertexArray(this->QueryVAO);
-  glBindBuffer(GL_ARRAY_BUFFER, this->QueryVBO);
-  glBufferData(GL_ARRAY_BUFFER, xyz.size() * sizeof(float), xyz.data(), GL_STREAM_DRAW);
-  const GLint location = glGetAttribLocation(program->GetHandle(), "position");
-  glEnableVertexAttribArray(location);
-  glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-}
-
-void vtkSlicemapTransmittancePass::Internals::SetQueryUniforms(
-  vtkShaderProgram* program, const LightMap& map, int width, int height)
-{
-  double centered[16];
-  std::copy(map.WorldToColumn, map.WorldToColumn + 16, centered);
-  for (int row = 0; row < 4; ++row)
-  {
-    centered[row * 4 + 3] += Dot(&map.WorldToColumn[row * 4], this->Geometry.Center);
-  }
-  float m[16];
-  ToGL(centered, m);
-  program->SetUniformMatrix4x4("worldToColumn", m);
-  program->SetUniformi("width", width);
-  program->SetUniformi("height", height);
-  program->SetUniformi("smSlices", this->Self->NumberOfSlices);
-  program->SetUniformi("smResolution", this->Self->Resolution);
-  program->SetUniformf("smBias", static_cast<float>(this->Self->Bias));
-}
-
-// Draw and read back the points' counts in each of the light's maps.
-bool vtkSlicemapTransmittancePass::Internals::DrawQueries(vtkOpenGLRenderWindow* win,
-  const LightMap& map, int unit, int width, int height, std::vector<int>& total,
-  std::string& error)
-{
-  RenderTarget target(win, this->QueryFBO, Combine::Replace);
-  if (!target.Attach(&this->QueryTexture, 1, error))
-  {
-    return false;
-  }
-  vtkOpenGLState* state = win->GetState();
-  std::vector<float> result(static_cast<size_t>(width) * height * 4);
-  bool ok = true;
-  for (size_t g = 0; g < map.Textures.size() && ok; ++g)
-  {
-    state->vtkglActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, map.Textures[g]);
-    const float clear[4] = { -2, -2, -2, -2 };
-    target.Clear(clear);
-    target.DrawPoints(width, height, static_cast<vtkIdType>(total.size()));
-    target.Read(0, 0, 0, width, height, GL_RGBA, GL_FLOAT, result.data());
-    ok = AddCounts(result, total, error);
-  }
-  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   return ok;
 }
 

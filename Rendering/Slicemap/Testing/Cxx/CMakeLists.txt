@@ -1,4 +1,5 @@
 vtk_add_test_cxx(vtkRenderingSlicemapCxxTests tests
+  TestSlicemapLightSpace.cxx,NO_VALID
   TestSlicemapRefractionImage.cxx
   TestSlicemapRenderPassResources.cxx,NO_VALID
   TestSlicemapShadowVolumeImage.cxx
