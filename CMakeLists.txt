@@ -143,6 +143,7 @@ if (BUILD_TESTING)
   # The C++ helpers the modules' tests link (SlicemapTestHelpers).
   add_subdirectory(Testing/Cxx)
   add_subdirectory(Testing/Install)
+  add_subdirectory(Testing/Documentation)
   if (SLICEMAP_WRAP_PYTHON)
     add_subdirectory(Testing/Bundle)
   endif ()
