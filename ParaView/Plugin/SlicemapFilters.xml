@@ -223,7 +223,8 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ResolvedDimensions" command="GetResolvedDimensions"
-                         number_of_elements="3" information_only="1">
+                         number_of_elements="3" default_values="0 0 0"
+                         information_only="1">
         <SimpleIntInformationHelper />
         <Documentation>The voxels along x, y and z of the last update.</Documentation>
       </IntVectorProperty>
