@@ -5,7 +5,15 @@ set(SLICEMAP_VTK_BUILD_DIR "${CMAKE_SOURCE_DIR}/../build" CACHE PATH
   "The VTK 9.1 build of Slicemap: its test meshes (Data/meshes) and its Python package")
 find_program(SLICEMAP_MPIEXEC NAMES mpiexec mpirun DOC "MPI's launcher (openmpi-bin)")
 set(slicemap_vtk_python /usr/bin/python3)
-set(slicemap_vtk_pythonpath "${SLICEMAP_VTK_BUILD_DIR}/lib/python3/dist-packages")
+# That build's package, where its own cache says it is (setup.sh: lib/python3.X/dist-packages):
+# never the copy installed in /usr/local, which may be older.
+load_cache("${SLICEMAP_VTK_BUILD_DIR}" READ_WITH_PREFIX slicemap_vtk_ SLICEMAP_PYTHON_DESTINATION)
+if (NOT slicemap_vtk_SLICEMAP_PYTHON_DESTINATION)
+  message(FATAL_ERROR "${SLICEMAP_VTK_BUILD_DIR} is not a VTK 9.1 build of Slicemap "
+    "(no SLICEMAP_PYTHON_DESTINATION in its CMakeCache.txt): run scripts/setup.sh first")
+endif ()
+set(slicemap_vtk_pythonpath
+  "${SLICEMAP_VTK_BUILD_DIR}/${slicemap_vtk_SLICEMAP_PYTHON_DESTINATION}")
 set(slicemap_mesh "${SLICEMAP_VTK_BUILD_DIR}/Data/meshes/bunny00.off")
 set(slicemap_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(slicemap_scripts "${CMAKE_CURRENT_SOURCE_DIR}/Python")

@@ -37,6 +37,18 @@ def last_backend(voxels):
     return voxels.SMProxy.GetProperty("LastBackend").GetElement(0)
 
 
+def resolved_defaults(voxels):
+    """The dims the default update used (256 along the longest side), after
+    checking that it chose the solid of this closed mesh."""
+    voxels.SMProxy.UpdatePropertyInformation()
+    dims = [voxels.SMProxy.GetProperty("ResolvedDimensions").GetElement(i) for i in range(3)]
+    mode = voxels.SMProxy.GetProperty("ResolvedMode").GetElement(0)
+    if max(dims) != 256 or mode != 1:
+        raise SystemExit(f"defaults: dims {dims} and mode {mode}, expected 256 along the "
+                         "longest side and 1 (Solid)")
+    return dims
+
+
 def main(plugin, mesh, output):
     LoadPlugin(plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
@@ -48,7 +60,7 @@ def main(plugin, mesh, output):
             backend.write(f"{last_backend(voxels)}\n")
         info = voxels.GetDataInformation()
         expected = 1
-        for n in case["Dimensions"]:
+        for n in case.get("Dimensions") or resolved_defaults(voxels):
             expected *= n
         if info.GetNumberOfPoints() != expected:
             raise SystemExit(f"{name}: {info.GetNumberOfPoints()} voxels, expected {expected}")

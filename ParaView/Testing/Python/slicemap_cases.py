@@ -2,9 +2,12 @@
 TestParaViewVoxelize.py (pvpython, the plugin's proxies) and
 TestParaViewMatchesVTK.py (Debian's python3, the VTK 9.1 build): the
 filter's properties by their ParaView names, enumerations by their entries.
-Backend Auto (the filter's default) where a case names none."""
+Backend Auto (the filter's default) where a case names none; "defaults" sets
+nothing, so both flavours run the filter's own defaults (Mode Auto, 256 voxels
+along the longest side, FillRule NonZero)."""
 
 CASES = {
+    "defaults": {},
     "surface-y": {"Dimensions": [40, 48, 44], "Mode": "Surface", "SlicingAxis": "Y"},
     "solid": {"Dimensions": [48, 48, 48], "Mode": "Solid", "FillRule": "Parity"},
     "solid-nonzero-fused": {"Backend": "GPU", "Dimensions": [32, 36, 40], "Mode": "Solid",
