@@ -36,7 +36,9 @@ targets=${targets:-"off ply stl obj"}
 work="$build/fuzz"
 venv=${SLICEMAP_FUZZ_VENV:-/tmp/slicemap-fuzz-venv}
 python=/usr/bin/python3
-export PYTHONPATH="$root/$build/lib/python3/dist-packages"
+# The build's Python package, where its cache says it is (setup.sh: lib/python3.X/dist-packages).
+dest=$(sed -n 's/^SLICEMAP_PYTHON_DESTINATION:[A-Z]*=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
+export PYTHONPATH="$root/$build/$dest"
 if [ ! -f "$build/IO/Geometry/vtkIOSlicemapGeometryModule.h" ] || [ ! -d "$PYTHONPATH/slicemap" ]; then
   echo "fuzz: $build is not a Slicemap build with Python (run scripts/setup.sh)" >&2
   exit 1

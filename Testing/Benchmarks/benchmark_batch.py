@@ -11,7 +11,7 @@ passes of the separate runs; the start-up row is the median of 10
 `python3 -c "import slicemap.cli, slicemap.scenes"` (the modules a run loads
 before it reads anything).
 
-    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 \\
+    PYTHONPATH=build/lib/python3.11/dist-packages xvfb-run -a /usr/bin/python3 \\
         Testing/Benchmarks/benchmark_batch.py --table docs/benchmark-batch.md
 """
 import argparse

@@ -9,7 +9,7 @@ TestSlicemapBadFiles.py, TestSlicemapOFFReader.cxx) and a few more, with what ea
 reader says; "must" is what the tests need (read it, or refuse it).
 
     cmake --build build --target benchmark_off_readers
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
+    PYTHONPATH=build/lib/python3.11/dist-packages /usr/bin/python3 \\
         Testing/Benchmarks/benchmark_off_readers.py --data build/Data/meshes \\
         > docs/benchmark-off-readers.md
 

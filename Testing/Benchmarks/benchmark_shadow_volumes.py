@@ -26,7 +26,7 @@ shadowed in one image only, and that fraction among the sunlit pixels
 shadowed in either; and the pixels that differ between culled/clamped and
 plain volumes.
 
-    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 \\
+    PYTHONPATH=build/lib/python3.11/dist-packages xvfb-run -a /usr/bin/python3 \\
         Testing/Benchmarks/benchmark_shadow_volumes.py
 """
 import argparse

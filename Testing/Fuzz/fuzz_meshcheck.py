@@ -7,7 +7,7 @@ A MeshError (a refusal naming the problem) is fine; any other exception, a
 crash of VTK's reader (abort, segfault) or a hang (-timeout) is a finding.
 Coverage feedback comes from meshcheck, the code under test.
 
-    PYTHONPATH=build/lib/python3/dist-packages VENV/bin/python \\
+    PYTHONPATH=build/lib/python3.11/dist-packages VENV/bin/python \\
         Testing/Fuzz/fuzz_meshcheck.py --format ply [libFuzzer options] CORPUS SEEDS
 
 scripts/fuzz.sh runs it; see there for the venv.
