@@ -1,3 +1,4 @@
 vtk_module_add_module(Slicemap::FiltersSlicemap
   CLASSES
+    vtkSlicemapGPUBackend
     vtkSlicemapVoxelizer)

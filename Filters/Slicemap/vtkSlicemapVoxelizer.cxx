@@ -1,273 +1,46 @@
 #include "vtkSlicemapVoxelizer.h"
 
-#include "vtkCommand.h"
-#include "vtkDataArrayRange.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
-#include "vtkRenderWindow.h"
-#include "vtkSMPTools.h"
-#include "vtkSlicemapGPUVoxelizer.h"
-#include "vtkSlicemapGrid.h"
-#include "vtkSlicemapOffscreenWindow.h"
-#include "vtkTimerLog.h"
-
-#include <algorithm>
-#include <limits>
+#include "vtkSlicemapGPUBackend.h"
 
 vtkStandardNewMacro(vtkSlicemapVoxelizer);
 
 vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
-  : GPU(vtkSmartPointer<vtkSlicemapGPUVoxelizer>::New())
+  : GPUBackend(vtkSmartPointer<vtkSlicemapGPUBackend>::New())
 {
-  // the core's progress per tile and pass becomes this filter's
-  this->GPU->AddObserver(vtkCommand::ProgressEvent, this, &vtkSlicemapVoxelizer::CoreProgress);
+  this->SetSlicemapBackend(this->GPUBackend);
 }
 
-void vtkSlicemapVoxelizer::CoreProgress(vtkObject*, unsigned long, void* done)
-{
-  if (!this->ReportProgress(*static_cast<double*>(done)))
-  {
-    this->GPU->AbortExecuteOn();
-  }
-}
-
-vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer()
-{
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  this->ReleaseGraphicsResources();
-  this->GPU->SetRenderWindow(nullptr);
-  this->RenderWindow = nullptr;
-  this->OwnedRenderWindow = nullptr; // an owned window is destroyed under the lock
-}
+vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer() = default;
 
 void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
 {
-  if (window == this->RenderWindow)
-  {
-    return;
-  }
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  this->ReleaseGraphicsResources();
-  this->RenderWindow = window;
-  this->OwnedRenderWindow = nullptr;
-  this->OwnsRenderWindow = false;
-  this->GPU->SetRenderWindow(window);
-  this->Modified();
+  this->GPUBackend->SetRenderWindow(window);
 }
 
 vtkRenderWindow* vtkSlicemapVoxelizer::GetRenderWindow()
 {
-  return this->RenderWindow;
+  return this->GPUBackend->GetRenderWindow();
 }
 
 vtkSlicemapGPUVoxelizer* vtkSlicemapVoxelizer::GetGPUVoxelizer()
 {
-  return this->GPU;
+  return this->GPUBackend->GetGPUVoxelizer();
 }
 
 void vtkSlicemapVoxelizer::ReleaseGraphicsResources()
 {
-  if (this->RenderWindow)
-  {
-    this->GPU->ReleaseGraphicsResources(this->RenderWindow);
-  }
+  this->GPUBackend->ReleaseGraphicsResources();
 }
 
-bool vtkSlicemapVoxelizer::PrepareGeometry(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
-  std::vector<float>& columnPoints, std::vector<unsigned int>& indices)
+vtkSlicemapGPUBackend* vtkSlicemapVoxelizer::GetGPUBackend()
 {
-  double windowSeconds = 0.0;
-  if (!this->RenderWindow)
-  {
-    const double t0 = vtkTimerLog::GetUniversalTime();
-    std::string error;
-    vtkSmartPointer<vtkRenderWindow> window = vtkSlicemapOffscreenWindow::Create(error);
-    if (!window)
-    {
-      vtkErrorMacro("Cannot voxelize on the GPU: " << error);
-      return false;
-    }
-    this->OwnedRenderWindow = window;
-    this->RenderWindow = window;
-    this->OwnsRenderWindow = true;
-    this->GPU->SetRenderWindow(window);
-    windowSeconds = vtkTimerLog::GetUniversalTime() - t0;
-  }
-  this->AddStage("context", windowSeconds, true);
-  this->GPU->SetFillRule(this->FillRule); // used in solid mode only
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  if (numPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
-  {
-    vtkErrorMacro("The GPU voxelizer takes at most 2^32 - 1 points, the input has " << numPoints
-                                                                                    << ".");
-    return false;
-  }
-
-  // Column space in double, then float: u, v in pixels, z in slices from the
-  // grid's corner, so precision does not depend on where the grid sits.
-  const double t1 = vtkTimerLog::GetUniversalTime();
-  const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
-  double scale[3], shift[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    scale[c] = 1.0 / grid.Spacing(axes[c]);
-    shift[c] = grid.Bounds[2 * axes[c]];
-  }
-  columnPoints.resize(3 * numPoints);
-  indices.assign(triangles.begin(), triangles.end());
-  auto coords = vtk::DataArrayTupleRange<3>(points->GetData());
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      const auto p = coords[i];
-      for (int c = 0; c < 3; ++c)
-      {
-        columnPoints[3 * i + c] =
-          static_cast<float>((static_cast<double>(p[axes[c]]) - shift[c]) * scale[c]);
-      }
-    }
-  });
-  this->AddStage("transform", vtkTimerLog::GetUniversalTime() - t1);
-  return true;
-}
-
-void vtkSlicemapVoxelizer::FinishGPUWork()
-{
-  if (this->OwnsRenderWindow && this->RenderWindow)
-  {
-    // leave no context current in this thread: the next update may come from another
-    this->RenderWindow->ReleaseCurrent();
-  }
-  this->AddStage("context", this->GPU->GetContextSeconds(), true);
-  this->AddStage("upload", this->GPU->GetUploadSeconds());
-  this->AddStage("render", this->GPU->GetRenderSeconds());
-  this->AddStage("readback", this->GPU->GetReadbackSeconds());
-}
-
-namespace
-{
-int CoreMode(int mode)
-{
-  return mode == vtkSlicemapModes::SOLID
-    ? vtkSlicemapGPUVoxelizer::SOLID
-    : (mode == vtkSlicemapModes::CONSERVATIVE ? vtkSlicemapGPUVoxelizer::CONSERVATIVE
-                                              : vtkSlicemapGPUVoxelizer::SURFACE);
-}
-}
-
-bool vtkSlicemapVoxelizer::ComputeSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
-  uint32_t* planes)
-{
-  // All GL work of the process is serialized (see vtkSlicemapGPUVoxelizer).
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  std::vector<float> columnPoints;
-  std::vector<unsigned int> indices;
-  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
-  {
-    return false;
-  }
-  // the block in column space: columns u, v and slices
-  const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
-  int window[6];
-  for (int c = 0; c < 3; ++c)
-  {
-    window[2 * c] = extent[2 * axes[c]];
-    window[2 * c + 1] = extent[2 * axes[c] + 1];
-  }
-  const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
-    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), planes, window);
-  this->FinishGPUWork();
-  return ok;
-}
-
-bool vtkSlicemapVoxelizer::ComputeSlicemapTiles(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
-{
-  if (this->FuseAxes)
-  {
-    return this->Superclass::ComputeSlicemapTiles(points, triangles, grid, sink);
-  }
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  std::vector<float> columnPoints;
-  std::vector<unsigned int> indices;
-  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
-  {
-    return false;
-  }
-  const bool ok = this->GPU->VoxelizeTiles(columnPoints.data(), points->GetNumberOfPoints(),
-    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), sink);
-  this->FinishGPUWork();
-  return ok;
-}
-
-double vtkSlicemapVoxelizer::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
-{
-  return this->FuseAxes
-    ? this->Superclass::TileBytesHeld(grid, maximumTileWords)
-    : vtkSlicemapGPUVoxelizer::GetTileBytes(grid.NU(), grid.NV(), grid.NS(), maximumTileWords);
-}
-
-bool vtkSlicemapVoxelizer::ComputeAdaptiveSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, bool computeRanges,
-  double* nearDepths, double* farDepths, uint32_t* planes)
-{
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  std::vector<float> columnPoints;
-  std::vector<unsigned int> indices;
-  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
-  {
-    return false;
-  }
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  const vtkIdType numTriangles = static_cast<vtkIdType>(indices.size() / 3);
-  const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
-  const double lower = grid.Bounds[2 * grid.Axis], spacing = grid.Spacing(grid.Axis);
-  // ranges in column space (slices of the uniform grid from its lower face)
-  std::vector<float> ranges(2 * numColumns);
-  if (computeRanges)
-  {
-    if (!this->GPU->ComputeColumnRanges(columnPoints.data(), numPoints, indices.data(),
-          numTriangles, grid.NU(), grid.NV(), ranges.data()))
-    {
-      this->FinishGPUWork();
-      return false;
-    }
-    this->AddStage("upload", this->GPU->GetUploadSeconds());
-    this->AddStage("ranges", this->GPU->GetRenderSeconds() + this->GPU->GetReadbackSeconds());
-    this->AddStage("context", this->GPU->GetContextSeconds(), true);
-    const double inf = std::numeric_limits<double>::infinity();
-    for (vtkIdType c = 0; c < numColumns; ++c)
-    {
-      const bool crossed = ranges[2 * c] <= ranges[2 * c + 1];
-      nearDepths[c] = crossed ? lower + ranges[2 * c] * spacing : inf;
-      farDepths[c] = crossed ? lower + ranges[2 * c + 1] * spacing : -inf;
-    }
-  }
-  else
-  {
-    for (vtkIdType c = 0; c < numColumns; ++c)
-    {
-      ranges[2 * c] = static_cast<float>((nearDepths[c] - lower) / spacing);
-      ranges[2 * c + 1] = static_cast<float>((farDepths[c] - lower) / spacing);
-    }
-  }
-  const bool ok = this->GPU->VoxelizeAdaptive(columnPoints.data(), numPoints, indices.data(),
-    numTriangles, grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == SOLID ? vtkSlicemapGPUVoxelizer::SOLID : vtkSlicemapGPUVoxelizer::SURFACE,
-    ranges.data(), planes);
-  this->FinishGPUWork();
-  return ok;
+  return this->GPUBackend;
 }
 
 void vtkSlicemapVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RenderWindow: " << this->RenderWindow.Get() << "\n";
-  os << indent << "OwnsRenderWindow: " << this->OwnsRenderWindow << "\n";
-  os << indent << "GPUVoxelizer:\n";
-  this->GPU->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "GPUBackend:\n";
+  this->GPUBackend->PrintSelf(os, indent.GetNextIndent());
 }

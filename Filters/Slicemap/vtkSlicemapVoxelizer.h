@@ -12,11 +12,16 @@
  * vtkSlicemapVoxelizerBase for options, output and voxel semantics, which the
  * exact reference (vtkSlicemapExactVoxelizer) shares.
  *
- * The filter uses the render window given with SetRenderWindow(), or owns a
- * hidden offscreen one, created on the first update and reused: a GLX window
- * when $DISPLAY opens, else a surfaceless EGL context, so it runs on servers
- * without a screen. Geometry is re-centred into grid coordinates in double
- * before the float upload, so far-from-origin input keeps its precision.
+ * The filter is vtkSlicemapVoxelizerBase over a vtkSlicemapGPUBackend of its
+ * own (GetGPUBackend()), whose window options it forwards. It uses the
+ * render window given with SetRenderWindow(), or owns a hidden offscreen
+ * one, created on the first update and reused: a GLX window when $DISPLAY
+ * opens, else a surfaceless EGL context, so it runs on servers without a
+ * screen; the first such window of a process is the renderer query's
+ * (vtkSlicemapGPUBackend::GetRendererString()), so the query and the
+ * voxelizer share one context. Geometry is re-centred into grid coordinates
+ * in double before the float upload, so far-from-origin input keeps its
+ * precision.
  *
  * Sharing and threads: several filters may share one render window (each
  * keeps its own GL objects in it; updates may interleave). GL work of all
@@ -31,7 +36,8 @@
  * whose exact value changes when the grid moves by about 1/100 voxel
  * (rasterizers snap vertices to 1/256 pixel and interpolate depth in float).
  *
- * @sa vtkSlicemapGPUVoxelizer vtkSlicemapExactVoxelizer vtkPolyDataToImageStencil
+ * @sa vtkSlicemapGPUBackend vtkSlicemapGPUVoxelizer vtkSlicemapExactVoxelizer
+ * vtkPolyDataToImageStencil
  */
 #ifndef vtkSlicemapVoxelizer_h
 #define vtkSlicemapVoxelizer_h
@@ -39,9 +45,9 @@
 #include "vtkFiltersSlicemapModule.h" // for export macro
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
-#include "vtkWeakPointer.h"  // for ivars
 
 class vtkRenderWindow;
+class vtkSlicemapGPUBackend;
 class vtkSlicemapGPUVoxelizer;
 
 class VTKFILTERSSLICEMAP_EXPORT vtkSlicemapVoxelizer : public vtkSlicemapVoxelizerBase
@@ -56,7 +62,7 @@ public:
    * Share a render window (its context is used and its GL state restored).
    * Without one the filter owns a hidden offscreen window. The filter does not
    * keep a shared window alive: when it is destroyed, the next update makes a
-   * hidden window of its own.
+   * hidden window of its own. (Its backend's, see vtkSlicemapGPUBackend.)
    */
   void SetRenderWindow(vtkRenderWindow* window);
   vtkRenderWindow* GetRenderWindow();
@@ -72,35 +78,16 @@ public:
    */
   void ReleaseGraphicsResources();
 
+  /**
+   * The backend this filter made and runs.
+   */
+  vtkSlicemapGPUBackend* GetGPUBackend();
+
 protected:
   vtkSlicemapVoxelizer();
   ~vtkSlicemapVoxelizer() override;
 
-  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
-    uint32_t* planes) override;
-  // Create the context if needed; points in float column space, indices.
-  bool PrepareGeometry(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, std::vector<float>& columnPoints,
-    std::vector<unsigned int>& indices);
-  void FinishGPUWork(); // stage times; release an owned context
-  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;
-  // The core's ProgressEvent: this filter's progress; abort the core on AbortExecute.
-  void CoreProgress(vtkObject* caller, unsigned long event, void* done);
-
-  // One axis: the GPU's tiles straight to the sink (FuseAxes: the base's whole slicemap).
-  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
-  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
-
-  // The window in use: weak, since a shared window that renders this filter's
-  // output would otherwise form a reference cycle (window -> renderer -> actor
-  // -> mapper -> ... -> this filter -> window) that nothing frees.
-  vtkWeakPointer<vtkRenderWindow> RenderWindow;
-  vtkSmartPointer<vtkRenderWindow> OwnedRenderWindow; // the hidden one this filter made
-  vtkSmartPointer<vtkSlicemapGPUVoxelizer> GPU;
-  bool OwnsRenderWindow = false;
+  vtkSmartPointer<vtkSlicemapGPUBackend> GPUBackend;
 
 private:
   vtkSlicemapVoxelizer(const vtkSlicemapVoxelizer&) = delete;

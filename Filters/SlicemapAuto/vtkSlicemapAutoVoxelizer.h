@@ -3,33 +3,34 @@
  * @brief   One voxelizer over both backends: the GPU filter or the exact one,
  *          chosen by Backend, by default from the OpenGL renderer.
  *
- * Backend GPU runs a vtkSlicemapVoxelizer, EXACT a vtkSlicemapExactVoxelizer,
+ * Backend GPU runs a vtkSlicemapGPUBackend, EXACT a vtkSlicemapExactBackend,
  * and AUTO (the default) picks EXACT on a software rasterizer (Mesa's
  * llvmpipe, softpipe, swrast: there the CGAL backend is faster, see
  * docs/benchmark-backends.md) or where no OpenGL context can be made, GPU
- * otherwise. The renderer is that of the hidden context the GPU filter would
- * make (vtkSlicemapOffscreenWindow), asked once per process
- * (GetRendererString()). The choice is made again at each update, so a
+ * otherwise. The renderer is that of the hidden context the GPU backend
+ * would make, asked once per process (GetRendererString()); that context is
+ * the one the GPU backend then uses (one context a process), or is dropped
+ * when the choice is EXACT. The choice is made again at each update, so a
  * changed Backend takes effect at the next one.
  *
- * Options, outputs, voxel semantics, streaming (update extents and pieces),
- * progress, AbortExecute, statistics and stage times are
- * vtkSlicemapVoxelizerBase's: the filter owns one internal voxelizer of each
- * backend, created on first use, gives the chosen one this filter's options,
- * a shallow copy of the input and the update extent requested of output 0,
- * updates it, and passes on its outputs (shallow copies), statistics, stage
- * times, progress and messages (errors and warnings become this filter's).
- * A tile sink (SetTileSink, as vtkSlicemapOpenVDBWriter sets it) goes to the
- * backend, so the writer streams tiles through this filter too. The
- * exact-only options UseSideOfTriangleMesh and UseConservativeFilter are
- * kept here and reach the exact backend; the GPU backend ignores them. The
- * GPU backend always owns its hidden window here (see
- * vtkSlicemapVoxelizer::SetRenderWindow for sharing one: use that filter).
+ * The filter is vtkSlicemapVoxelizerBase with both backend objects, made
+ * with it: each update sets the chosen one as its slicemap backend
+ * (GetSlicemapBackend() is then the one the last update ran; a backend set
+ * with SetSlicemapBackend() is replaced at the next update) and runs it as
+ * vtkSlicemapVoxelizer and vtkSlicemapExactVoxelizer run theirs, so
+ * options, outputs, voxel semantics, streaming (update extents and pieces),
+ * tile sinks, progress, AbortExecute, statistics, stage times and messages
+ * are this filter's own, with nothing copied. Options only one backend has
+ * are set on its object: GetExactBackend()->SetUseConservativeFilter(0),
+ * GetGPUBackend()->SetRenderWindow(window); UseSideOfTriangleMesh and
+ * UseConservativeFilter also have setters here, which set the exact
+ * backend's (for ParaView's properties). The backend that is not chosen
+ * ignores the other's options.
  *
  * This is the class ParaView's "Voxelize" filter wraps (property Backend).
  *
- * @sa vtkSlicemapVoxelizerBase vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer
- * vtkSmartVolumeMapper
+ * @sa vtkSlicemapVoxelizerBase vtkSlicemapGPUBackend vtkSlicemapExactBackend
+ * vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkSmartVolumeMapper
  */
 #ifndef vtkSlicemapAutoVoxelizer_h
 #define vtkSlicemapAutoVoxelizer_h
@@ -38,8 +39,8 @@
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
 
-class vtkSlicemapExactVoxelizer;
-class vtkSlicemapVoxelizer;
+class vtkSlicemapExactBackend;
+class vtkSlicemapGPUBackend;
 
 class VTKFILTERSSLICEMAPAUTO_EXPORT vtkSlicemapAutoVoxelizer : public vtkSlicemapVoxelizerBase
 {
@@ -57,9 +58,9 @@ public:
 
   ///@{
   /**
-   * Which voxelizer computes the volume: AUTO (default; see the class
-   * description), GPU (vtkSlicemapVoxelizer) or EXACT
-   * (vtkSlicemapExactVoxelizer).
+   * Which backend computes the volume: AUTO (default; see the class
+   * description), GPU (vtkSlicemapGPUBackend) or EXACT
+   * (vtkSlicemapExactBackend).
    */
   vtkSetClampMacro(Backend, int, AUTO, EXACT);
   vtkGetMacro(Backend, int);
@@ -83,14 +84,14 @@ public:
   /**
    * GPU or EXACT for a Backends value: AUTO gives EXACT on a software
    * renderer (IsSoftwareRenderer()) or without any OpenGL context, GPU
-   * otherwise. The Python layer's backend "auto" is this.
+   * otherwise. AUTO resolved to EXACT drops the renderer query's context
+   * (vtkSlicemapGPUBackend::ReleaseRendererQueryWindow()).
    */
   static int ChooseBackend(int backend);
 
   /**
-   * The OpenGL renderer string of the hidden context the GPU filter gets
-   * (vtkSlicemapOffscreenWindow), "" when none can be made. Asked once per
-   * process (it makes and drops a context), then remembered.
+   * The OpenGL renderer string of the hidden context the GPU backend gets,
+   * "" when none can be made: vtkSlicemapGPUBackend::GetRendererString().
    */
   static const char* GetRendererString();
 
@@ -107,55 +108,45 @@ public:
 
   ///@{
   /**
-   * The exact backend's options (see vtkSlicemapExactVoxelizer; defaults off
-   * and on as there). The GPU backend has no such options and ignores them.
+   * The backend objects (made with the filter, never nullptr): for the
+   * options only one of them has.
    */
-  vtkSetMacro(UseSideOfTriangleMesh, vtkTypeBool);
-  vtkGetMacro(UseSideOfTriangleMesh, vtkTypeBool);
-  vtkBooleanMacro(UseSideOfTriangleMesh, vtkTypeBool);
-  vtkSetMacro(UseConservativeFilter, vtkTypeBool);
-  vtkGetMacro(UseConservativeFilter, vtkTypeBool);
-  vtkBooleanMacro(UseConservativeFilter, vtkTypeBool);
+  vtkSlicemapGPUBackend* GetGPUBackend();
+  vtkSlicemapExactBackend* GetExactBackend();
+  ///@}
+
+  ///@{
+  /**
+   * The exact backend's options, set on GetExactBackend() (see
+   * vtkSlicemapExactBackend; defaults off and on as there). The GPU backend
+   * has no such options.
+   */
+  void SetUseSideOfTriangleMesh(vtkTypeBool use);
+  vtkTypeBool GetUseSideOfTriangleMesh();
+  void UseSideOfTriangleMeshOn() { this->SetUseSideOfTriangleMesh(1); }
+  void UseSideOfTriangleMeshOff() { this->SetUseSideOfTriangleMesh(0); }
+  void SetUseConservativeFilter(vtkTypeBool use);
+  vtkTypeBool GetUseConservativeFilter();
+  void UseConservativeFilterOn() { this->SetUseConservativeFilter(1); }
+  void UseConservativeFilterOff() { this->SetUseConservativeFilter(0); }
   ///@}
 
   /**
-   * The internal voxelizer the last update ran (nullptr before the first),
-   * for what only that backend reports (the GPU core's limits,
-   * vtkSlicemapExactVoxelizer::GetNumberOfOddColumns()). Read it; set
-   * options on this filter, since it overwrites the backend's at each update.
+   * This filter's modification time and both backends'.
    */
-  vtkSlicemapVoxelizerBase* GetLastVoxelizer();
+  vtkMTimeType GetMTime() override;
 
 protected:
   vtkSlicemapAutoVoxelizer();
   ~vtkSlicemapAutoVoxelizer() override;
 
+  // Choose the backend object, then the base's update with it.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  // Never called: RequestData delegates whole updates to a backend filter.
-  bool ComputeSlicemap(vtkPoints*, const std::vector<vtkIdType>&, const vtkSlicemapGrid&,
-    const int[6], uint32_t*) override;
-  bool ComputeAdaptiveSlicemap(vtkPoints*, const std::vector<vtkIdType>&, const vtkSlicemapGrid&,
-    bool, double*, double*, uint32_t*) override;
-
-  // The internal voxelizer of `backend` (GPU or EXACT) with this filter's options.
-  vtkSlicemapVoxelizerBase* ConfigureBackend(int backend);
-  // Update `backend` for output 0's requested extent; outputs and statistics copied here.
-  bool UpdateBackend(vtkSlicemapVoxelizerBase* backend, vtkPolyData* input,
-    vtkInformationVector* outputVector);
-  void CopyStatistics(vtkSlicemapVoxelizerBase* backend);
-  // The backend's ProgressEvent, ErrorEvent and WarningEvent as this filter's;
-  // AbortExecute passed on.
-  void ForwardProgress(vtkObject* caller, unsigned long event, void* callData);
-  void ForwardMessage(vtkObject* caller, unsigned long event, void* callData);
-  void IgnoreMessage(vtkObject* caller, unsigned long event, void* callData);
 
   int Backend = AUTO;
   int LastBackend = AUTO;
-  vtkTypeBool UseSideOfTriangleMesh = 0;
-  vtkTypeBool UseConservativeFilter = 1;
-  vtkSmartPointer<vtkSlicemapVoxelizer> GPUVoxelizer;
-  vtkSmartPointer<vtkSlicemapExactVoxelizer> ExactVoxelizer;
+  vtkSmartPointer<vtkSlicemapGPUBackend> GPUBackend;
+  vtkSmartPointer<vtkSlicemapExactBackend> ExactBackend;
 
 private:
   vtkSlicemapAutoVoxelizer(const vtkSlicemapAutoVoxelizer&) = delete;

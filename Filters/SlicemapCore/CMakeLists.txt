@@ -1,9 +1,12 @@
 vtk_module_add_module(Slicemap::FiltersSlicemapCore
   CLASSES
+    vtkSlicemapBackend
     vtkSlicemapVoxelizerBase
   SOURCES
     vtkSlicemapComponents.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapTileStreaming.cxx
   PRIVATE_HEADERS
     vtkSlicemapComponents.h
-    vtkSlicemapOccupancyAllocation.h)
+    vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapTileStreaming.h)

@@ -11,10 +11,12 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSlicemapBackend.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapOccupancyAllocation.h"
@@ -35,6 +37,8 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+
+vtkStandardNewMacro(vtkSlicemapVoxelizerBase);
 
 vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 {
@@ -59,6 +63,56 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 }
 
 vtkSlicemapVoxelizerBase::~vtkSlicemapVoxelizerBase() = default;
+
+// What a backend reports during a run (see RunBackend): this filter's.
+class vtkSlicemapVoxelizerBase::BackendHost : public vtkSlicemapBackend::Host
+{
+public:
+  explicit BackendHost(vtkSlicemapVoxelizerBase* filter)
+    : Filter(filter)
+  {
+  }
+  bool ReportProgress(double done) override { return this->Filter->ReportProgress(done); }
+  void AddStage(const char* name, double seconds, bool excludeFromTotal) override
+  {
+    this->Filter->AddStage(name, seconds, excludeFromTotal);
+  }
+  vtkObject* GetMessenger() override { return this->Filter; }
+
+private:
+  vtkSlicemapVoxelizerBase* Filter;
+};
+
+void vtkSlicemapVoxelizerBase::SetSlicemapBackend(vtkSlicemapBackend* backend)
+{
+  if (this->SlicemapBackend != backend)
+  {
+    this->SlicemapBackend = backend;
+    this->Modified();
+  }
+}
+
+vtkSlicemapBackend* vtkSlicemapVoxelizerBase::GetSlicemapBackend()
+{
+  return this->SlicemapBackend;
+}
+
+vtkMTimeType vtkSlicemapVoxelizerBase::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->SlicemapBackend ? std::max(own, this->SlicemapBackend->GetMTime()) : own;
+}
+
+bool vtkSlicemapVoxelizerBase::RunBackend(
+  const std::function<bool(vtkSlicemapBackend&)>& work)
+{
+  BackendHost host(this);
+  vtkSlicemapBackend* backend = this->SlicemapBackend; // kept alive by this filter during the run
+  backend->BeginRun(&host, this->Mode, this->FillRule);
+  const bool done = work(*backend);
+  backend->EndRun();
+  return done;
+}
 
 int vtkSlicemapVoxelizerBase::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -594,6 +648,12 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
 
 bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
 {
+  if (!this->SlicemapBackend)
+  {
+    vtkErrorMacro("No backend: give one with SetSlicemapBackend (a vtkSlicemapGPUBackend or a "
+                  "vtkSlicemapExactBackend), or use vtkSlicemapAutoVoxelizer.");
+    return false;
+  }
   // Refuse bad input before allocating anything.
   vtkPoints* points = input->GetPoints();
   if (points && points->GetNumberOfPoints() > 0 && !AllFinite(points))
@@ -795,7 +855,9 @@ bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
   const bool hasTriangles = !triangles.empty();
   if (this->GridType != ADAPTIVE_GRID)
   {
-    return !hasTriangles || this->ComputeFusedSlicemap(points, triangles, grid, extent, words);
+    return !hasTriangles || this->RunBackend([&](vtkSlicemapBackend&) {
+      return this->ComputeFusedSlicemap(points, triangles, grid, extent, words);
+    });
   }
   const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
   const double inf = std::numeric_limits<double>::infinity();
@@ -810,9 +872,10 @@ bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
       farDepths[c] = this->ColumnFar->GetTuple1(c);
     }
   }
-  if (hasTriangles &&
-    !this->ComputeAdaptiveSlicemap(
-      points, triangles, grid, !given, nearDepths.data(), farDepths.data(), words))
+  if (hasTriangles && !this->RunBackend([&](vtkSlicemapBackend& backend) {
+        return backend.ComputeAdaptiveSlicemap(
+          points, triangles, grid, !given, nearDepths.data(), farDepths.data(), words);
+      }))
   {
     return false;
   }
@@ -923,103 +986,6 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const in
   }
 }
 
-namespace
-{
-// Passes a backend's tiles on to the user's sink, counting their set bits and
-// the seconds the sink takes.
-class CountingSink : public vtkSlicemapTileSink
-{
-public:
-  CountingSink(vtkSlicemapTileSink* target, vtkIdType wordsPerColumn)
-    : Target(target)
-    , WordsPerColumn(wordsPerColumn)
-  {
-    this->MaximumTileWords = target->MaximumTileWords;
-  }
-  bool BeginGrid(const vtkSlicemapGrid& grid, std::string& error) override
-  {
-    return this->Target->BeginGrid(grid, error);
-  }
-  bool AddTile(
-    int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override
-  {
-    this->Occupied += vtkSlicemapGrid::CountSetBits(words, this->WordsPerColumn * width * height);
-    const double t0 = vtkTimerLog::GetUniversalTime();
-    const bool ok = this->Target->AddTile(u0, v0, width, height, words, error);
-    this->Seconds += vtkTimerLog::GetUniversalTime() - t0;
-    return ok;
-  }
-  vtkSlicemapTileSink* Target;
-  vtkIdType WordsPerColumn;
-  vtkIdType Occupied = 0;
-  double Seconds = 0.0;
-};
-}
-
-void vtkSlicemapVoxelizerBase::SetTileSink(vtkSlicemapTileSink* sink)
-{
-  if (this->TileSink != sink)
-  {
-    this->TileSink = sink;
-    this->Modified();
-  }
-}
-
-bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
-  vtkInformationVector* outputVector)
-{
-  this->SetOutputGeometry(grid, extent, outputVector);
-  CountingSink counter(this->TileSink, grid.WordsPerColumn());
-  std::string error;
-  if (!counter.BeginGrid(grid, error))
-  {
-    vtkErrorMacro("The tile sink refused the grid: " << error);
-    return false;
-  }
-  // no triangles, no tiles: every column is empty
-  if (!triangles.empty() && !this->ComputeSlicemapTiles(points, triangles, grid, &counter))
-  {
-    this->ReportAbort();
-    return false;
-  }
-  std::copy(extent, extent + 6, this->ComputedExtent);
-  this->AddStage("tiles", counter.Seconds);
-  this->NumberOfOccupiedVoxels = counter.Occupied;
-  if (this->Mode == SOLID)
-  {
-    this->SolidVolume =
-      grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2) * this->NumberOfOccupiedVoxels;
-  }
-  return true;
-}
-
-bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
-{
-  int whole[6];
-  double origin[3], spacing[3];
-  grid.GetImageGeometry(whole, origin, spacing);
-  std::vector<uint32_t> planes(grid.NumberOfPlaneWords(), 0u);
-  if (!this->ComputeFusedSlicemap(points, triangles, grid, whole, planes.data()))
-  {
-    return false;
-  }
-  grid.ClearPadding(planes.data());
-  std::string error;
-  if (!sink->AddTile(0, 0, grid.NU(), grid.NV(), planes.data(), error))
-  {
-    vtkErrorMacro("The tile sink failed: " << error);
-    return false;
-  }
-  return true;
-}
-
-double vtkSlicemapVoxelizerBase::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType)
-{
-  return 4.0 * static_cast<double>(grid.NumberOfPlaneWords());
-}
-
 void vtkSlicemapVoxelizerBase::ReportAbort()
 {
   if (this->GetAbortExecute())
@@ -1043,12 +1009,12 @@ bool vtkSlicemapVoxelizerBase::ComputeBlock(vtkPoints* points,
   grid.ColumnExtent(extent, columns);
   if (std::equal(columns, columns + 6, extent))
   {
-    return this->ComputeSlicemap(points, triangles, grid, extent, planes);
+    return this->SlicemapBackend->ComputeSlicemap(points, triangles, grid, extent, planes);
   }
   // whole columns of the block's (u, v), then its slices
   const vtkSlicemapGrid columnBlock = grid.SubGrid(columns);
   std::vector<uint32_t> columnPlanes(columnBlock.NumberOfPlaneWords(), 0u);
-  if (!this->ComputeSlicemap(points, triangles, grid, extent, columnPlanes.data()))
+  if (!this->SlicemapBackend->ComputeSlicemap(points, triangles, grid, extent, columnPlanes.data()))
   {
     return false;
   }

@@ -99,9 +99,28 @@
  * stops it at the next one: the update then fails with an error naming the
  * abort, leaves the outputs empty and restores the GL state.
  *
- * Subclasses implement ComputeSlicemap().
+ * Backends. The slicemap itself is computed by a backend object
+ * (vtkSlicemapBackend, SetSlicemapBackend()): this class does everything
+ * around it (grid, input checks, triangulation, FuseAxes, pieces, tiles,
+ * outputs, statistics) and is a complete filter given any backend:
  *
- * @sa vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkVoxelModeller
+ * @code
+ * vtkNew<vtkSlicemapVoxelizerBase> voxelizer;
+ * voxelizer->SetSlicemapBackend(vtkNew<vtkSlicemapExactBackend>());
+ * @endcode
+ *
+ * Without one an update fails with an error. The backend's progress, abort,
+ * stage times and messages are this filter's (see vtkSlicemapBackend::Host),
+ * and its modification time is part of this filter's. The subclasses are
+ * this filter with a backend of their own, made in their constructor, and
+ * that backend's options as their own: vtkSlicemapVoxelizer (a
+ * vtkSlicemapGPUBackend), vtkSlicemapExactVoxelizer (a
+ * vtkSlicemapExactBackend) and vtkSlicemapAutoVoxelizer (either, chosen at
+ * each update). They keep their own backend even when another is set with
+ * SetSlicemapBackend() (which they do not expect): their forwarded options
+ * then set the backend they made, not the one that runs.
+ *
+ * @sa vtkSlicemapBackend vtkSlicemapVoxelizer vtkSlicemapExactVoxelizer vtkVoxelModeller
  */
 #ifndef vtkSlicemapVoxelizerBase_h
 #define vtkSlicemapVoxelizerBase_h
@@ -111,13 +130,15 @@
 #include "vtkSlicemapModes.h" // for vtkSlicemapModes
 #include "vtkSmartPointer.h"  // for vtkSmartPointer
 
-#include <cstdint> // for uint32_t
-#include <string>  // for std::string
+#include <cstdint>    // for uint32_t
+#include <functional> // for std::function
+#include <string>     // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
 class vtkDataArray;
 class vtkPoints;
+class vtkSlicemapBackend;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
@@ -128,8 +149,23 @@ class vtkUnsignedIntArray;
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapVoxelizerBase : public vtkImageAlgorithm
 {
 public:
+  static vtkSlicemapVoxelizerBase* New();
   vtkTypeMacro(vtkSlicemapVoxelizerBase, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The backend that computes the slicemap (see the class description);
+   * none by default here, the subclasses' own in them. Kept alive by the filter.
+   */
+  void SetSlicemapBackend(vtkSlicemapBackend* backend);
+  vtkSlicemapBackend* GetSlicemapBackend();
+  ///@}
+
+  /**
+   * This filter's modification time and its backend's.
+   */
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /**
@@ -433,21 +469,6 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /**
-   * Fill `planes` (zeroed) with the packed slicemap of the triangles (3 point
-   * ids each) on `grid`, in Mode, for the voxels of `extent` (a block of the
-   * grid, see vtkSlicemapGrid::SubGrid()): `planes` has the layout of the
-   * block's whole columns, grid.SubGrid(columns) with
-   * grid.ColumnExtent(extent, columns); the slices of `extent` must be
-   * right, the others may hold anything (a backend computes what lies
-   * beneath a block's slices as it needs). Report progress through
-   * ReportProgress() and stop when it returns false (AbortExecute). Return
-   * false after reporting an error, or on abort. Stage times go through
-   * AddStage().
-   */
-  virtual bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) = 0;
-
-  /**
    * A backend's progress, `done` in [0, 1] of its slicemap (one axis's; the
    * base maps it into the update's progress and the axes of FuseAxes).
    * False when AbortExecute is set: the backend stops and returns false.
@@ -455,32 +476,9 @@ protected:
   bool ReportProgress(double done);
 
   /**
-   * The packed slicemap of ComputeFusedSlicemap(), tile by tile into `sink`
-   * (after its BeginGrid). This default computes it whole and sends one tile;
-   * backends that can tile override it, and TileBytesHeld().
-   */
-  virtual bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
-
-  /**
-   * Bytes ComputeSlicemapTiles() holds at once for tiles of at most
-   * `maximumTileWords` words (0: no limit): here the whole packed slicemap.
-   */
-  virtual double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
-
-  /**
-   * The adaptive slicemap (surface or solid): when `computeRanges`, first
-   * fill nearDepths and farDepths (grid.NU() * grid.NV() each, world
-   * coordinates) with each column's first and last crossing, +inf and -inf
-   * where none; then fill `planes` with the slices spread between them.
-   */
-  virtual bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
-    uint32_t* planes) = 0;
-
-  /**
-   * The block `extent` of the slicemap (layout grid.SubGrid(extent)):
-   * ComputeSlicemap() on the grid's axis, or on all three combined (FuseAxes).
+   * The block `extent` of the slicemap (layout grid.SubGrid(extent)): the
+   * backend's ComputeSlicemap() on the grid's axis, or on all three combined
+   * (FuseAxes).
    */
   bool ComputeFusedSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
@@ -541,6 +539,7 @@ protected:
   std::vector<std::pair<std::string, double>> Stages;
   double ExcludedSeconds = 0;
   vtkSlicemapTileSink* TileSink = nullptr;
+  vtkSmartPointer<vtkSlicemapBackend> SlicemapBackend;
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills
@@ -572,8 +571,25 @@ private:
   void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkUnsignedCharArray* occupancy, vtkInformationVector* outputVector);
+  ///@{
+  /**
+   * Tiles into the TileSink (vtkSlicemapTileStreaming.cxx): the whole grid
+   * through the backend's ComputeSlicemapTiles(), or (FuseAxes) the fused
+   * slicemap as one tile; TileBytesHeld() is what either holds at once.
+   */
   bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
+  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);
+  ///@}
+  class BackendHost;
+  /**
+   * `work` on the backend inside its run (vtkSlicemapBackend::BeginRun: this
+   * filter its host, with this Mode and FillRule); false when there is no
+   * backend (after an error) or `work` fails.
+   */
+  bool RunBackend(const std::function<bool(vtkSlicemapBackend&)>& work);
   // The update's last stage time and progress; true.
   bool FinishUpdate(double start);
   void SetOutputGeometry(

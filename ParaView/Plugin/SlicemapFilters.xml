@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- The voxelizer: vtkSlicemapAutoVoxelizer, vtkSlicemapVoxelizerBase's
-       options (see its Doxygen page for the exact semantics) and the backend:
-       the GPU filter, the exact CGAL one, or Auto. It replaces the two
+       options (see its Doxygen page for the exact semantics) and the backend
+       object it runs: the GPU one, the exact CGAL one, or Auto. It replaces the two
        proxies before it: Voxelize (GPU) and VoxelizeExact, now Voxelize with
        Backend Exact. VoxelizeExact is not kept as an alias: a derived proxy
        (base_proxyname) that overrides Backend's default crashes ParaView

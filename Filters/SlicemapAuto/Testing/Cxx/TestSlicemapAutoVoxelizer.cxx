@@ -22,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
+#include "vtkSlicemapBackend.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkTestErrorObserver.h"
@@ -112,7 +113,7 @@ void CheckBackends(vtkPolyData* mesh)
   vtkNew<vtkSlicemapAutoVoxelizer> voxelizer;
   Expect(voxelizer->GetBackend() == vtkSlicemapAutoVoxelizer::AUTO &&
       voxelizer->GetLastBackend() == vtkSlicemapAutoVoxelizer::AUTO &&
-      !voxelizer->GetLastVoxelizer(),
+      !voxelizer->GetSlicemapBackend(),
     "defaults: Backend AUTO, no last backend");
   for (int backend : { vtkSlicemapAutoVoxelizer::AUTO, vtkSlicemapAutoVoxelizer::GPU,
          vtkSlicemapAutoVoxelizer::EXACT })
@@ -134,8 +135,8 @@ void CheckBackends(vtkPolyData* mesh)
       {
         reference = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
       }
-      Expect(voxelizer->GetLastVoxelizer()->IsA(reference->GetClassName()),
-        std::string("GetLastVoxelizer ") + c.Name);
+      Expect(voxelizer->GetSlicemapBackend()->IsA(reference->GetSlicemapBackend()->GetClassName()),
+        std::string("GetSlicemapBackend ") + c.Name);
       ExpectSame(voxelizer, reference, mesh, c, voxelizer->GetBackendAsString());
     }
   }
