@@ -6,6 +6,10 @@ Filters (VTK-wrapped C++):
 - ``vtkSlicemapExactVoxelizer``: exact CGAL reference on the same grid.
 - ``vtkSlicemapAutoVoxelizer``: either of the two, chosen by ``SetBackend``
   (auto: exact on a software OpenGL renderer such as llvmpipe, GPU otherwise).
+- ``vtkSlicemapVoxelizerBase``: the filter itself, over any backend object
+  (``SetSlicemapBackend``): ``vtkSlicemapGPUBackend`` or
+  ``vtkSlicemapExactBackend``, the two filters above use (abstract:
+  ``vtkSlicemapBackend``).
 - ``vtkSlicemapSelfIntersections``: counts intersecting triangle pairs (CGAL).
 - ``vtkSlicemapOFFReader``: reader for CGAL's .off meshes.
 - ``vtkSlicemapOpenVDBWriter`` / ``vtkSlicemapOpenVDBReader``: volumes as
@@ -70,9 +74,9 @@ from .vtkRenderingSlicemap import (  # noqa: F401
     vtkSlicemapShadowVolumePass,
     vtkSlicemapTransmittancePass,
 )
-from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase  # noqa: F401
-from .vtkFiltersSlicemap import vtkSlicemapVoxelizer  # noqa: F401
-from .vtkFiltersSlicemapExact import vtkSlicemapExactVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapCore import vtkSlicemapBackend, vtkSlicemapVoxelizerBase  # noqa: F401
+from .vtkFiltersSlicemap import vtkSlicemapGPUBackend, vtkSlicemapVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapExact import vtkSlicemapExactBackend, vtkSlicemapExactVoxelizer  # noqa: F401
 from .vtkFiltersSlicemapExact import vtkSlicemapSelfIntersections  # noqa: F401
 from .vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer  # noqa: F401
 from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
@@ -87,7 +91,10 @@ __all__ = [
     "vtkSlicemapShadowVolumePass",
     "vtkSlicemapTransmittancePass",
     "vtkSlicemapAutoVoxelizer",
+    "vtkSlicemapBackend",
+    "vtkSlicemapExactBackend",
     "vtkSlicemapExactVoxelizer",
+    "vtkSlicemapGPUBackend",
     "vtkSlicemapSelfIntersections",
     "vtkSlicemapVoxelizer",
     "vtkSlicemapVoxelizerBase",

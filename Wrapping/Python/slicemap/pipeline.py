@@ -12,8 +12,9 @@
   every axis (the filters read min >= max everywhere as "use the input's
   bounds", so only the caller knows that such bounds were a mistake).
 - ``create_voxelizer``: the one place a backend name ("auto", "gpu",
-  "exact") becomes a filter; "auto" picks gpu on a hardware OpenGL renderer
-  and exact on a software one (``gl_renderer``, ``choose_backend``).
+  "exact") becomes a filter: a vtkSlicemapAutoVoxelizer with that Backend,
+  the class ParaView's Voxelize wraps; "auto" picks gpu on a hardware OpenGL
+  renderer and exact on a software one (``gl_renderer``, ``choose_backend``).
 """
 from vtkmodules.vtkCommonCore import VTK_STRING
 
@@ -67,12 +68,12 @@ def choose_backend(backend="auto"):
 def backend_of(voxelizer):
     """"gpu" or "exact": which backend a voxelizer computes with (for a
     vtkSlicemapAutoVoxelizer, the one its next update uses)."""
-    from . import vtkSlicemapAutoVoxelizer, vtkSlicemapExactVoxelizer
+    from . import vtkSlicemapAutoVoxelizer, vtkSlicemapExactBackend
 
     if isinstance(voxelizer, vtkSlicemapAutoVoxelizer):
         exact = voxelizer.GetResolvedBackend() == vtkSlicemapAutoVoxelizer.EXACT
         return "exact" if exact else "gpu"
-    return "exact" if isinstance(voxelizer, vtkSlicemapExactVoxelizer) else "gpu"
+    return "exact" if isinstance(voxelizer.GetSlicemapBackend(), vtkSlicemapExactBackend) else "gpu"
 
 
 def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=None):
@@ -81,10 +82,12 @@ def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=Non
     Parameters
     ----------
     backend : {"auto", "gpu", "exact"}
-        "gpu": vtkSlicemapVoxelizer; "exact": vtkSlicemapExactVoxelizer (CGAL);
+        The Backend of the vtkSlicemapAutoVoxelizer returned: "gpu" its
+        vtkSlicemapGPUBackend, "exact" its vtkSlicemapExactBackend (CGAL);
         "auto": gpu on a hardware OpenGL renderer, exact on a software one
         (llvmpipe, softpipe, swrast: there the exact backend is faster) or
-        when no context can be made. ``backend_of`` tells which it chose.
+        when no context can be made, decided at each update.
+        ``backend_of`` tells which it chooses.
     dims : 3 ints, optional
         SetDimensions.
     mode : a MODES key, optional
@@ -94,7 +97,7 @@ def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=Non
 
     Returns
     -------
-    vtkSlicemapVoxelizerBase
+    vtkSlicemapAutoVoxelizer
 
     Examples
     --------
@@ -103,11 +106,11 @@ def create_voxelizer(backend="auto", dims=None, mode=None, fill=None, bounds=Non
     >>> backend_of(voxelizer) == ("exact" if "llvmpipe" in gl_renderer()[0] else "gpu")
     True
     """
-    import slicemap
+    from . import vtkSlicemapAutoVoxelizer as Auto
 
-    chosen = choose_backend(backend)
-    voxelizer = (slicemap.vtkSlicemapVoxelizer if chosen == "gpu"
-                 else slicemap.vtkSlicemapExactVoxelizer)()
+    choose_backend(backend)  # checks the name; "auto" asks the renderer now, quietly
+    voxelizer = Auto()
+    voxelizer.SetBackend({"auto": Auto.AUTO, "gpu": Auto.GPU, "exact": Auto.EXACT}[backend])
     return configure_voxelizer(voxelizer, dims, mode, fill, bounds)
 
 

@@ -185,9 +185,9 @@ def DefaultScene():
 def Voxelize(Input=None, Dimensions=(128, 128, 128), ModelBounds=None, Mode="Surface",
              SlicingAxis="Z", Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform",
              FuseAxes=False, BoundsPadding=1.0, FillRule="Parity"):
-    """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
-    vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated;
-    'Auto' (the default) picks one as slicemap.pipeline.create_voxelizer does.
+    """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
+    connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
+    'Auto' (the default: it picks one at each update).
 
     Parameters
     ----------
