@@ -1,4 +1,5 @@
 vtk_add_test_cxx(vtkFiltersSlicemapAutoCxxTests tests
-  TestSlicemapAutoVoxelizer.cxx,NO_VALID)
+  TestSlicemapAutoVoxelizer.cxx,NO_VALID
+  TestSlicemapBackendObjects.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkFiltersSlicemapAutoCxxTests tests)
 slicemap_link_cxx_tests(vtkFiltersSlicemapAutoCxxTests)
