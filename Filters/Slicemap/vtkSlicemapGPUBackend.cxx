@@ -11,6 +11,7 @@
 #include "vtkSlicemapOffscreenWindow.h"
 #include "vtkTimerLog.h"
 
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -258,9 +259,8 @@ void vtkSlicemapGPUBackend::FinishGPUWork()
   this->AddStage("readback", this->GPU->GetReadbackSeconds());
 }
 
-bool vtkSlicemapGPUBackend::ComputeSlicemap(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
-  uint32_t* planes)
+bool vtkSlicemapGPUBackend::RunGPU(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const vtkSlicemapGrid& grid, const std::function<bool(const GPUGeometry&)>& draw)
 {
   // All GL work of the process is serialized (see vtkSlicemapGPUVoxelizer).
   std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
@@ -270,6 +270,17 @@ bool vtkSlicemapGPUBackend::ComputeSlicemap(vtkPoints* points,
   {
     return false;
   }
+  const GPUGeometry geometry = { columnPoints.data(), points->GetNumberOfPoints(), indices.data(),
+    static_cast<vtkIdType>(indices.size() / 3) };
+  const bool ok = draw(geometry);
+  this->FinishGPUWork();
+  return ok;
+}
+
+bool vtkSlicemapGPUBackend::ComputeSlicemap(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  uint32_t* planes)
+{
   // the block in column space: columns u, v and slices
   const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
   int window[6];
@@ -278,28 +289,23 @@ bool vtkSlicemapGPUBackend::ComputeSlicemap(vtkPoints* points,
     window[2 * c] = extent[2 * axes[c]];
     window[2 * c + 1] = extent[2 * axes[c] + 1];
   }
-  const bool ok = this->GPU->Voxelize(columnPoints.data(), points->GetNumberOfPoints(),
-    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), planes, window);
-  this->FinishGPUWork();
-  return ok;
+  return this->RunGPU(points, triangles, grid,
+    [&](const GPUGeometry& g)
+    {
+      return this->GPU->Voxelize(g.Points, g.NumberOfPoints, g.Triangles, g.NumberOfTriangles,
+        grid.NU(), grid.NV(), grid.NS(), CoreMode(this->Mode), planes, window);
+    });
 }
 
 bool vtkSlicemapGPUBackend::ComputeSlicemapTiles(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink)
 {
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  std::vector<float> columnPoints;
-  std::vector<unsigned int> indices;
-  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
-  {
-    return false;
-  }
-  const bool ok = this->GPU->VoxelizeTiles(columnPoints.data(), points->GetNumberOfPoints(),
-    indices.data(), static_cast<vtkIdType>(indices.size() / 3), grid.NU(), grid.NV(), grid.NS(),
-    CoreMode(this->Mode), sink);
-  this->FinishGPUWork();
-  return ok;
+  return this->RunGPU(points, triangles, grid,
+    [&](const GPUGeometry& g)
+    {
+      return this->GPU->VoxelizeTiles(g.Points, g.NumberOfPoints, g.Triangles, g.NumberOfTriangles,
+        grid.NU(), grid.NV(), grid.NS(), CoreMode(this->Mode), sink);
+    });
 }
 
 double vtkSlicemapGPUBackend::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords)
@@ -311,53 +317,45 @@ bool vtkSlicemapGPUBackend::ComputeAdaptiveSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, bool computeRanges,
   double* nearDepths, double* farDepths, uint32_t* planes)
 {
-  std::lock_guard<std::recursive_mutex> lock(vtkSlicemapGPUVoxelizer::GetGraphicsMutex());
-  std::vector<float> columnPoints;
-  std::vector<unsigned int> indices;
-  if (!this->PrepareGeometry(points, triangles, grid, columnPoints, indices))
-  {
-    return false;
-  }
-  const vtkIdType numPoints = points->GetNumberOfPoints();
-  const vtkIdType numTriangles = static_cast<vtkIdType>(indices.size() / 3);
   const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
   const double lower = grid.Bounds[2 * grid.Axis], spacing = grid.Spacing(grid.Axis);
   // ranges in column space (slices of the uniform grid from its lower face)
   std::vector<float> ranges(2 * numColumns);
-  if (computeRanges)
-  {
-    if (!this->GPU->ComputeColumnRanges(columnPoints.data(), numPoints, indices.data(),
-          numTriangles, grid.NU(), grid.NV(), ranges.data()))
+  return this->RunGPU(points, triangles, grid,
+    [&](const GPUGeometry& g)
     {
-      this->FinishGPUWork();
-      return false;
-    }
-    this->AddStage("upload", this->GPU->GetUploadSeconds());
-    this->AddStage("ranges", this->GPU->GetRenderSeconds() + this->GPU->GetReadbackSeconds());
-    this->AddStage("context", this->GPU->GetContextSeconds(), true);
-    const double inf = std::numeric_limits<double>::infinity();
-    for (vtkIdType c = 0; c < numColumns; ++c)
-    {
-      const bool crossed = ranges[2 * c] <= ranges[2 * c + 1];
-      nearDepths[c] = crossed ? lower + ranges[2 * c] * spacing : inf;
-      farDepths[c] = crossed ? lower + ranges[2 * c + 1] * spacing : -inf;
-    }
-  }
-  else
-  {
-    for (vtkIdType c = 0; c < numColumns; ++c)
-    {
-      ranges[2 * c] = static_cast<float>((nearDepths[c] - lower) / spacing);
-      ranges[2 * c + 1] = static_cast<float>((farDepths[c] - lower) / spacing);
-    }
-  }
-  const bool ok = this->GPU->VoxelizeAdaptive(columnPoints.data(), numPoints, indices.data(),
-    numTriangles, grid.NU(), grid.NV(), grid.NS(),
-    this->Mode == vtkSlicemapModes::SOLID ? vtkSlicemapGPUVoxelizer::SOLID
-                                          : vtkSlicemapGPUVoxelizer::SURFACE,
-    ranges.data(), planes);
-  this->FinishGPUWork();
-  return ok;
+      if (computeRanges)
+      {
+        if (!this->GPU->ComputeColumnRanges(g.Points, g.NumberOfPoints, g.Triangles,
+              g.NumberOfTriangles, grid.NU(), grid.NV(), ranges.data()))
+        {
+          return false;
+        }
+        this->AddStage("upload", this->GPU->GetUploadSeconds());
+        this->AddStage("ranges", this->GPU->GetRenderSeconds() + this->GPU->GetReadbackSeconds());
+        this->AddStage("context", this->GPU->GetContextSeconds(), true);
+        const double inf = std::numeric_limits<double>::infinity();
+        for (vtkIdType c = 0; c < numColumns; ++c)
+        {
+          const bool crossed = ranges[2 * c] <= ranges[2 * c + 1];
+          nearDepths[c] = crossed ? lower + ranges[2 * c] * spacing : inf;
+          farDepths[c] = crossed ? lower + ranges[2 * c + 1] * spacing : -inf;
+        }
+      }
+      else
+      {
+        for (vtkIdType c = 0; c < numColumns; ++c)
+        {
+          ranges[2 * c] = static_cast<float>((nearDepths[c] - lower) / spacing);
+          ranges[2 * c + 1] = static_cast<float>((farDepths[c] - lower) / spacing);
+        }
+      }
+      return this->GPU->VoxelizeAdaptive(g.Points, g.NumberOfPoints, g.Triangles,
+        g.NumberOfTriangles, grid.NU(), grid.NV(), grid.NS(),
+        this->Mode == vtkSlicemapModes::SOLID ? vtkSlicemapGPUVoxelizer::SOLID
+                                              : vtkSlicemapGPUVoxelizer::SURFACE,
+        ranges.data(), planes);
+    });
 }
 
 void vtkSlicemapGPUBackend::PrintSelf(ostream& os, vtkIndent indent)

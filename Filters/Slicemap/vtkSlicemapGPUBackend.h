@@ -33,7 +33,8 @@
 #include "vtkSmartPointer.h" // for ivars
 #include "vtkWeakPointer.h"  // for ivars
 
-#include <string> // for std::string
+#include <functional> // for std::function
+#include <string>     // for std::string
 
 class vtkRenderWindow;
 class vtkSlicemapGPUVoxelizer;
@@ -117,6 +118,18 @@ protected:
     std::vector<unsigned int>& indices);
   bool AcquireWindow();
   void FinishGPUWork(); // stage times; release an owned context
+  // The geometry the GPU core draws.
+  struct GPUGeometry
+  {
+    const float* Points;
+    vtkIdType NumberOfPoints;
+    const unsigned int* Triangles;
+    vtkIdType NumberOfTriangles;
+  };
+  // Under the graphics lock: a window, the geometry in column space, `draw`
+  // on it, then FinishGPUWork(); false when any fails.
+  bool RunGPU(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const std::function<bool(const GPUGeometry&)>& draw);
   // The core's ProgressEvent: the run's progress; abort the core when it says stop.
   void CoreProgress(vtkObject* caller, unsigned long event, void* done);
 

@@ -585,9 +585,9 @@ private:
   ///@}
   class BackendHost;
   /**
-   * `work` on the backend inside its run (vtkSlicemapBackend::BeginRun: this
-   * filter its host, with this Mode and FillRule); false when there is no
-   * backend (after an error) or `work` fails.
+   * `work` on the backend (ValidateInput() refuses an update without one)
+   * inside its run (vtkSlicemapBackend::BeginRun: this filter its host, with
+   * this Mode and FillRule); what `work` returns.
    */
   bool RunBackend(const std::function<bool(vtkSlicemapBackend&)>& work);
   // The update's last stage time and progress; true.
