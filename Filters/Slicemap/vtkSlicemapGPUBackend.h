@@ -77,7 +77,7 @@ public:
 
   /**
    * Seconds the renderer query took (making a context included, where it
-   * made one; 0 before it).
+   * made one); the query is made here if it was not yet.
    */
   static double GetRendererQuerySeconds();
 

@@ -1,7 +1,7 @@
 /**
  * @class   vtkSlicemapAutoVoxelizer
- * @brief   One voxelizer over both backends: the GPU filter or the exact one,
- *          chosen by Backend, by default from the OpenGL renderer.
+ * @brief   One voxelizer over both backend objects, the GPU's or the exact
+ *          one, chosen by Backend, by default from the OpenGL renderer.
  *
  * Backend GPU runs a vtkSlicemapGPUBackend, EXACT a vtkSlicemapExactBackend,
  * and AUTO (the default) picks EXACT on a software rasterizer (Mesa's
@@ -96,7 +96,8 @@ public:
   static const char* GetRendererString();
 
   /**
-   * Seconds the renderer query of GetRendererString() took (0 before it).
+   * Seconds the renderer query of GetRendererString() took (the query is
+   * made here if it was not yet).
    */
   static double GetRendererQuerySeconds();
 
