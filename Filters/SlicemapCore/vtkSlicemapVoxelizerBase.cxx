@@ -38,8 +38,6 @@
 #include <limits>
 #include <sstream>
 
-vtkStandardNewMacro(vtkSlicemapVoxelizerBase);
-
 vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 {
   this->Dimensions[0] = this->Dimensions[1] = this->Dimensions[2] = 128;
@@ -63,56 +61,6 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 }
 
 vtkSlicemapVoxelizerBase::~vtkSlicemapVoxelizerBase() = default;
-
-// What a backend reports during a run (see RunBackend): this filter's.
-class vtkSlicemapVoxelizerBase::BackendHost : public vtkSlicemapBackend::Host
-{
-public:
-  explicit BackendHost(vtkSlicemapVoxelizerBase* filter)
-    : Filter(filter)
-  {
-  }
-  bool ReportProgress(double done) override { return this->Filter->ReportProgress(done); }
-  void AddStage(const char* name, double seconds, bool excludeFromTotal) override
-  {
-    this->Filter->AddStage(name, seconds, excludeFromTotal);
-  }
-  vtkObject* GetMessenger() override { return this->Filter; }
-
-private:
-  vtkSlicemapVoxelizerBase* Filter;
-};
-
-void vtkSlicemapVoxelizerBase::SetSlicemapBackend(vtkSlicemapBackend* backend)
-{
-  if (this->SlicemapBackend != backend)
-  {
-    this->SlicemapBackend = backend;
-    this->Modified();
-  }
-}
-
-vtkSlicemapBackend* vtkSlicemapVoxelizerBase::GetSlicemapBackend()
-{
-  return this->SlicemapBackend;
-}
-
-vtkMTimeType vtkSlicemapVoxelizerBase::GetMTime()
-{
-  const vtkMTimeType own = this->Superclass::GetMTime();
-  return this->SlicemapBackend ? std::max(own, this->SlicemapBackend->GetMTime()) : own;
-}
-
-bool vtkSlicemapVoxelizerBase::RunBackend(
-  const std::function<bool(vtkSlicemapBackend&)>& work)
-{
-  BackendHost host(this);
-  vtkSlicemapBackend* backend = this->SlicemapBackend; // kept alive by this filter during the run
-  backend->BeginRun(&host, this->Mode, this->FillRule);
-  const bool done = work(*backend);
-  backend->EndRun();
-  return done;
-}
 
 int vtkSlicemapVoxelizerBase::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -408,6 +356,58 @@ void vtkSlicemapVoxelizerBase::RequestedExtent(
     extent[2 * a] = std::max(requested[2 * a], whole[2 * a]);
     extent[2 * a + 1] = std::min(requested[2 * a + 1], whole[2 * a + 1]);
   }
+}
+
+vtkStandardNewMacro(vtkSlicemapVoxelizerBase);
+
+// What a backend reports during a run (see RunBackend): this filter's.
+class vtkSlicemapVoxelizerBase::BackendHost : public vtkSlicemapBackend::Host
+{
+public:
+  explicit BackendHost(vtkSlicemapVoxelizerBase* filter)
+    : Filter(filter)
+  {
+  }
+  bool ReportProgress(double done) override { return this->Filter->ReportProgress(done); }
+  void AddStage(const char* name, double seconds, bool excludeFromTotal) override
+  {
+    this->Filter->AddStage(name, seconds, excludeFromTotal);
+  }
+  vtkObject* GetMessenger() override { return this->Filter; }
+
+private:
+  vtkSlicemapVoxelizerBase* Filter;
+};
+
+void vtkSlicemapVoxelizerBase::SetSlicemapBackend(vtkSlicemapBackend* backend)
+{
+  if (this->SlicemapBackend != backend)
+  {
+    this->SlicemapBackend = backend;
+    this->Modified();
+  }
+}
+
+vtkSlicemapBackend* vtkSlicemapVoxelizerBase::GetSlicemapBackend()
+{
+  return this->SlicemapBackend;
+}
+
+vtkMTimeType vtkSlicemapVoxelizerBase::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->SlicemapBackend ? std::max(own, this->SlicemapBackend->GetMTime()) : own;
+}
+
+bool vtkSlicemapVoxelizerBase::RunBackend(
+  const std::function<bool(vtkSlicemapBackend&)>& work)
+{
+  BackendHost host(this);
+  vtkSlicemapBackend* backend = this->SlicemapBackend; // kept alive by this filter during the run
+  backend->BeginRun(&host, this->Mode, this->FillRule);
+  const bool done = work(*backend);
+  backend->EndRun();
+  return done;
 }
 
 namespace
