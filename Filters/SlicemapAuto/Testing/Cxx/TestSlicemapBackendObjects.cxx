@@ -1,5 +1,7 @@
 // Backends as objects: vtkSlicemapVoxelizerBase runs any vtkSlicemapBackend.
 //
+// 0. The renderer query first: its hidden window is the one the first GPU
+//    backend below takes (one GL context for both).
 // 1. The base filter over a vtkSlicemapGPUBackend agrees with the exact
 //    reference off ties (SlicemapTest::CompareWithExact, in solid parity,
 //    solid nonzero, surface and conservative mode), and over a
@@ -215,6 +217,8 @@ void CheckOptionsAndErrors(vtkPolyData* mesh)
 int TestSlicemapBackendObjects(int argc, char* argv[])
 {
   vtkSmartPointer<vtkPolyData> bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  std::cout << "renderer \"" << vtkSlicemapGPUBackend::GetRendererString() << "\"\n";
+  Expect(vtkSlicemapGPUBackend::HasRendererQuery(), "the renderer query is not remembered");
   CheckBaseOverBackends(bunny);
   CheckAutoAgainstItsChoice(bunny);
   CheckOptionsAndErrors(bunny);
