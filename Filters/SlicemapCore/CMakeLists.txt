@@ -1,11 +1,14 @@
 vtk_module_add_module(Slicemap::FiltersSlicemapCore
   CLASSES
+    vtkSlicemapBackend
     vtkSlicemapVoxelizerBase
   SOURCES
     vtkSlicemapComponents.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapTileStreaming.cxx
   PRIVATE_HEADERS
     vtkSlicemapComponents.h
     vtkSlicemapGridResolution.h
-    vtkSlicemapOccupancyAllocation.h)
+    vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapTileStreaming.h)

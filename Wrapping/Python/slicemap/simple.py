@@ -179,12 +179,12 @@ def DefaultScene():
 def Voxelize(Input=None, Dimensions=None, ModelBounds=None, Mode=None, SlicingAxis="Z",
              Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform", FuseAxes=False,
              BoundsPadding=1.0, FillRule=None, LongestDimension=None):
-    """Voxelize a mesh: a vtkSlicemapVoxelizer (Backend 'GPU') or
-    vtkSlicemapExactVoxelizer ('Exact') connected to Input, not yet updated;
-    'Auto' (the default) picks one as slicemap.pipeline.create_voxelizer does.
-    Dimensions, Mode, FillRule and LongestDimension left out keep the
-    voxelizer's defaults (vtkSlicemapVoxelizerBase): 256 voxels along the
-    longest side, the mode from the mesh, nonzero.
+    """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
+    connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
+    'Auto' (the default: it picks one at each update). Dimensions, Mode,
+    FillRule and LongestDimension left out keep the voxelizer's defaults
+    (vtkSlicemapVoxelizerBase): 256 voxels along the longest side, the mode
+    from the mesh, nonzero.
 
     Parameters
     ----------
