@@ -41,8 +41,8 @@ def parse():
 def main():
     args = parse()
     LoadPlugin(args.plugin, ns=globals())
-    reader = SlicemapOFFReader(FileName=args.mesh)  # noqa: F821 (the plugin's)
-    voxels = Voxelize(Input=reader, Dimensions=args.dimensions, Mode=args.mode,  # noqa: F821
+    reader = SlicemapOFFReader(FileName=args.mesh)
+    voxels = Voxelize(Input=reader, Dimensions=args.dimensions, Mode=args.mode,
                       Backend=args.backend)
     start = time.perf_counter()
     SaveData(args.output, proxy=voxels)

@@ -29,9 +29,9 @@ import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
-from slicemap.volume import adaptive_volume
 from slicemap.pipeline import GRIDS, MODES
 from slicemap.scenes import read_mesh
+from slicemap.volume import adaptive_volume
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchmark_voxelize import gl_renderer, reset_peak, rss_mib  # noqa: E402

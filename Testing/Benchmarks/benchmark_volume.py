@@ -25,8 +25,8 @@ import numpy as np
 import vtk
 
 import slicemap
-from slicemap.volume import adaptive_volume
 from slicemap.scenes import read_mesh
+from slicemap.volume import adaptive_volume
 
 MESHES = ("bunny00", "armadillo", "elephant")  # closed CGAL meshes
 

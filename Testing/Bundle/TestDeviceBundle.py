@@ -48,9 +48,10 @@ def table_counts(stdout):
 
 def python_counts():
     """The same voxelizations through the build tree's Python package."""
+    from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
+
     import slicemap
     from slicemap.scenes import read_mesh
-    from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
 
     loop = vtkLoopSubdivisionFilter()
     loop.SetInputData(read_mesh(os.path.join(BUILD, "Data", "meshes", "bunny00.off")))

@@ -20,8 +20,8 @@ from gui_voxelize import show_occupied  # noqa: E402
 
 def render(plugin, mesh, picture):
     LoadPlugin(plugin, ns=globals())
-    reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
-    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid",  # noqa: F821
+    reader = SlicemapOFFReader(FileName=mesh)
+    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid",
                       Backend="GPU")
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0

@@ -51,10 +51,10 @@ def resolved_defaults(voxels):
 
 def main(plugin, mesh, output):
     LoadPlugin(plugin, ns=globals())
-    reader = SlicemapOFFReader(FileName=mesh)  # noqa: F821 (the plugin's)
+    reader = SlicemapOFFReader(FileName=mesh)
     solid = None
     for name, case in CASES.items():
-        voxels = Voxelize(Input=reader, **case)  # noqa: F821 (the plugin's)
+        voxels = Voxelize(Input=reader, **case)
         voxels.UpdatePipeline()
         with open(os.path.join(output, f"paraview-{name}.backend"), "w") as backend:
             backend.write(f"{last_backend(voxels)}\n")

@@ -67,24 +67,27 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
+from .vtkFiltersSlicemap import vtkSlicemapGPUBackend, vtkSlicemapVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer  # noqa: F401
+from .vtkFiltersSlicemapCore import vtkSlicemapBackend, vtkSlicemapVoxelizerBase  # noqa: F401
+from .vtkFiltersSlicemapExact import (  # noqa: F401
+    vtkSlicemapExactBackend,
+    vtkSlicemapExactVoxelizer,
+    vtkSlicemapSelfIntersections,  # noqa: F401
+)
+from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
+from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
+from .vtkRenderingSlicemap import (  # noqa: F401
+    vtkSlicemapRefractionPass,
+    vtkSlicemapShadowVolumePass,
+    vtkSlicemapTransmittancePass,
+)
 from .vtkRenderingSlicemapCore import (  # noqa: F401
     vtkSlicemapEGLRenderWindow,
     vtkSlicemapGPUVoxelizer,
     vtkSlicemapHeadlessFactory,
     vtkSlicemapOffscreenWindow,
 )
-from .vtkRenderingSlicemap import (  # noqa: F401
-    vtkSlicemapRefractionPass,
-    vtkSlicemapShadowVolumePass,
-    vtkSlicemapTransmittancePass,
-)
-from .vtkFiltersSlicemapCore import vtkSlicemapBackend, vtkSlicemapVoxelizerBase  # noqa: F401
-from .vtkFiltersSlicemap import vtkSlicemapGPUBackend, vtkSlicemapVoxelizer  # noqa: F401
-from .vtkFiltersSlicemapExact import vtkSlicemapExactBackend, vtkSlicemapExactVoxelizer  # noqa: F401
-from .vtkFiltersSlicemapExact import vtkSlicemapSelfIntersections  # noqa: F401
-from .vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer  # noqa: F401
-from .vtkIOSlicemapGeometry import vtkSlicemapOFFReader  # noqa: F401
-from .vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBReader, vtkSlicemapOpenVDBWriter  # noqa: F401
 
 __all__ = [
     "vtkSlicemapEGLRenderWindow",

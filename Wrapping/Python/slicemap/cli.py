@@ -35,9 +35,20 @@ import signal
 import sys
 import time
 
-from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, backend_of, check_bounds,
-                       choose_backend, configure_voxelizer, create_voxelizer, gl_renderer,
-                       update)
+from .pipeline import (
+    AXES,
+    BACKENDS,
+    FILLS,
+    GRIDS,
+    MODES,
+    backend_of,
+    check_bounds,
+    choose_backend,
+    configure_voxelizer,
+    create_voxelizer,
+    gl_renderer,
+    update,
+)
 from .progress import Progress
 from .volume import adaptive_volume, estimate_volume
 
@@ -95,7 +106,7 @@ def _positive_dim(text):
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"dimension '{text}' is not an integer")
+        raise argparse.ArgumentTypeError(f"dimension '{text}' is not an integer") from None
     if value <= 0:
         raise argparse.ArgumentTypeError(f"dimension {value} must be positive")
     if value > MAX_DIM:
@@ -107,7 +118,7 @@ def _finite(text):
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"bound '{text}' is not a number")
+        raise argparse.ArgumentTypeError(f"bound '{text}' is not a number") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise argparse.ArgumentTypeError(f"bound '{text}' is not finite")
     return value
@@ -218,7 +229,7 @@ def _voxelization_failed(message):
     """The Failure for a voxelizer's error message (the filters validate
     every setting; this only names the options the user typed)."""
     return Failure("voxelization failed: " + re.sub(
-        r"\b(%s)\b" % "|".join(_OPTIONS), lambda m: _OPTIONS[m.group(1)], message))
+        r"\b({})\b".format("|".join(_OPTIONS)), lambda m: _OPTIONS[m.group(1)], message))
 
 
 def _run_voxelizer(filt):
@@ -259,7 +270,7 @@ def volume(args):
         result = estimate_volume(mesh, args.dims, args.backend, args.grid, fill=args.fill,
                                  allow_open=args.allow_open, run=_run_voxelizer, error=Failure)
     except Failure as error:
-        raise Failure(f"{args.input}: {error}")
+        raise Failure(f"{args.input}: {error}") from error
     if not result["guaranteed"]:
         print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
               "volume of an open mesh is undefined; the estimate and its bracket are not "
@@ -302,7 +313,7 @@ def _check_arguments(args):
         try:
             extension(args.output)
         except FormatError as error:
-            raise UsageError(f"-o {error}")
+            raise UsageError(f"-o {error}") from error
     if not args.padding >= 0.0:  # the filter clamps it to 0
         raise UsageError(f"--padding {args.padding} must be >= 0")
     if args.picture and not args.picture.lower().endswith(".png"):
@@ -318,7 +329,7 @@ def _reserve(path, option):
     try:
         return AtomicFile(path)
     except FormatError as error:
-        raise Failure(f"{option} {error}")
+        raise Failure(f"{option} {error}") from error
 
 
 def voxelize(args):
@@ -377,7 +388,7 @@ def _make_folder(folder):
     try:
         os.makedirs(folder, exist_ok=True)
     except OSError as error:
-        raise Failure(f"--output-dir {folder}: cannot create it: {error.strerror}")
+        raise Failure(f"--output-dir {folder}: cannot create it: {error.strerror}") from error
 
 
 def voxelize_batch(args):
@@ -397,7 +408,7 @@ def voxelize_batch(args):
     try:
         _check_arguments(args)
     except UsageError as error:
-        raise UsageError(f"--format {extension}: {error}")
+        raise UsageError(f"--format {extension}: {error}") from error
     _make_folder(args.output_dir)
     args.json_line = True  # the --stats line, without --stats' overlap check
     failed, reused = 0, {}
@@ -483,7 +494,7 @@ def _write_outputs(args, dataset, output, picture, metadata):
         try:
             render_volume(dataset, picture.temporary)
         except PictureError as error:
-            raise Failure(f"--picture {args.picture}: {error}")
+            raise Failure(f"--picture {args.picture}: {error}") from error
         picture.commit()
     output.commit()
     if args.grid != "adaptive" and args.output.lower().endswith(".raw"):

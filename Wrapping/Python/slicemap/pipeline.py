@@ -49,9 +49,9 @@ def gl_renderer():
     makes too), then cached."""
     global _renderer
     if _renderer is None:
-        from . import vtkSlicemapAutoVoxelizer
-
         from vtkmodules.vtkCommonCore import vtkObject
+
+        from . import vtkSlicemapAutoVoxelizer
 
         shown = vtkObject.GetGlobalWarningDisplay()
         vtkObject.GlobalWarningDisplayOff()  # no context is an answer here, not a problem

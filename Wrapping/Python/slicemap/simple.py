@@ -44,8 +44,17 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkAlgorithmOutput, vtkTrivialProducer
 
 from . import formats
-from .pipeline import (AXES, BACKENDS, FILLS, GRIDS, MODES, check_bounds, check_choice,
-                       create_voxelizer, update)
+from .pipeline import (
+    AXES,
+    BACKENDS,
+    FILLS,
+    GRIDS,
+    MODES,
+    check_bounds,
+    check_choice,
+    create_voxelizer,
+    update,
+)
 from .scenes import READERS, MeshReader, default_scene
 
 VOLUME_READERS = (".vti", ".vdb")
@@ -105,7 +114,7 @@ def _triple(value, name, kind, positive):
     try:
         items = list(value)
     except TypeError:
-        raise TypeError(f"{name} must be a sequence of 3 numbers, not {type(value).__name__}")
+        raise TypeError(f"{name} must be a sequence of 3 numbers, not {type(value).__name__}") from None
     if len(items) != 3:
         raise ValueError(f"{name} must have 3 values, not {len(items)}")
     out = []
@@ -286,7 +295,7 @@ def SaveData(FileName, Input=None, GridType="Bool"):
     try:
         formats.extension(os.fspath(FileName))
     except formats.FormatError as error:
-        raise ValueError(str(error))
+        raise ValueError(str(error)) from error
     data = Fetch(Input)
     if not isinstance(data, vtkImageData):
         raise TypeError(f"SaveData writes volumes (vtkImageData), not {data.GetClassName()}")

@@ -1,15 +1,16 @@
 """The render passes from Python: the demo scenes (transmittance shadows of the
-tree, the grass and hair (lines as ribbons), refraction of a glass bunny) against image baselines (VTK's
-regression comparison), the refraction volume against vtkMassProperties, and
-the passes' options."""
+tree, the grass and hair (lines as ribbons), refraction of a glass bunny)
+against image baselines (VTK's regression comparison), the refraction volume
+against vtkMassProperties, and the passes' options."""
 import os
 import sys
 import unittest
 
 import vtk  # noqa: F401
+from vtkmodules.vtkTestingRendering import vtkTesting
+
 import slicemap
 from slicemap import effects
-from vtkmodules.vtkTestingRendering import vtkTesting
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")

@@ -9,8 +9,8 @@ import math
 import sys
 import unittest
 
-import vtk  # noqa: F401
 import numpy
+import vtk  # noqa: F401
 from vtkmodules.vtkCommonCore import vtkCommand
 
 import slicemap

@@ -175,6 +175,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_volume_adaptive(self):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
+
         from slicemap import vtkSlicemapOFFReader
 
         reader = vtkSlicemapOFFReader()
@@ -204,6 +205,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_volume(self):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
+
         from slicemap import vtkSlicemapOFFReader
 
         for name in ("bunny00", "armadillo"):

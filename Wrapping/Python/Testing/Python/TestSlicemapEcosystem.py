@@ -18,6 +18,7 @@ import slicemap.formats
 import slicemap.simple
 from slicemap.arrays import image_from_array, volume_array
 from slicemap.formats import FormatError, read_volume, write_volume
+
 from slicemap_test_helpers import TemporaryDirectoryTestCase
 from slicemap_test_helpers import run_slicemap as slicemap_cli
 

@@ -131,8 +131,8 @@ class TestFillRule(TemporaryDirectoryTestCase):
             counts[fill] = stats["occupied_voxels"]
         # the lens: empty under parity, filled under nonzero
         self.assertGreater(counts["nonzero"], counts["parity"] + 1000)
-        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
         from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
         reader = vtkXMLImageDataReader()
         reader.SetFileName(self.path("out.vti"))  # the nonzero run

@@ -22,6 +22,7 @@ import slicemap
 from slicemap.arrays import volume_array
 from slicemap.formats import read_volume
 from slicemap.scenes import read_mesh
+
 from slicemap_test_helpers import TemporaryDirectoryTestCase, run_slicemap, write_mesh
 
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")

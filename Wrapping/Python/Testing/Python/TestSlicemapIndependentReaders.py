@@ -18,6 +18,7 @@ import slicemap
 from slicemap.arrays import volume_array
 from slicemap.formats import write_volume
 from slicemap.scenes import read_mesh
+
 from slicemap_testing import require_pypi
 
 OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", "/tmp")

@@ -15,8 +15,9 @@ import tempfile  # noqa: E402
 import unittest  # noqa: E402
 
 import numpy as np  # noqa: E402
-import slicemap  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+import slicemap  # noqa: E402
 
 try:
     import pyvista as pv
@@ -197,7 +198,8 @@ class TestSlicemapPyVista(unittest.TestCase):
         # docs/pyvista.md's example, line for line (TestSlicemapReadme checks the excerpt)
         import pyvista as pv
         from pyvista import examples
-        from slicemap.pyvista import voxelize, volume
+
+        from slicemap.pyvista import volume, voxelize
 
         grid = voxelize(examples.load_nut(), dims=64)  # open: conservative; a pv.ImageData
         voxels = grid.threshold(0.5, scalars="Occupancy")  # then any pyvista filter

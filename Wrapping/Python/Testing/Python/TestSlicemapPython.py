@@ -2,8 +2,9 @@
 import unittest
 
 import vtk  # noqa: F401  (the package must coexist with the full vtk import)
-import slicemap
 from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import slicemap
 
 
 def sphere_mesh():

@@ -39,7 +39,7 @@ def write_off(path, polydata):
     with open(path, "w") as f:
         f.write(f"OFF\n{points.GetNumberOfPoints()} {polys.GetNumberOfCells()} 0\n")
         for i in range(points.GetNumberOfPoints()):
-            f.write("%r %r %r\n" % points.GetPoint(i))
+            f.write("{!r} {!r} {!r}\n".format(*points.GetPoint(i)))
         ids = polys.GetConnectivityArray()
         offsets = polys.GetOffsetsArray()
         for c in range(polys.GetNumberOfCells()):
@@ -105,8 +105,11 @@ def write_mesh(path, polydata, binary=True):
     from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
     from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
     from vtkmodules.vtkIOPLY import vtkPLYWriter
-    from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataWriter, vtkXMLPolyDataWriter,
-                                     vtkXMLUnstructuredGridWriter)
+    from vtkmodules.vtkIOXML import (
+        vtkXMLMultiBlockDataWriter,
+        vtkXMLPolyDataWriter,
+        vtkXMLUnstructuredGridWriter,
+    )
 
     ext = os.path.splitext(path)[1]
     if ext == ".off":
