@@ -3,6 +3,7 @@ PV_PLUGIN_PATH as build-paraview/bin/paraview sets it): open the mesh named
 by $SLICEMAP_MESH, voxelize it solid and show the occupied voxels; the Voxelize
 filter stays selected, so its properties fill the panel.
 scripts/paraview-screenshot.sh takes docs/paraview-gui.png of it."""
+
 import os
 
 import paraview.simple as simple
@@ -22,8 +23,9 @@ def show_occupied(voxels, view):
     """Show the occupied voxels of `voxels` (a Voxelize output) in `view` as
     surfaces with edges, from the front right; returns the Threshold that
     selects them. TestParaViewRender compares this view with its baseline."""
-    inside = Threshold(Input=voxels, Scalars=["POINTS", "Occupancy"],
-                       LowerThreshold=1, UpperThreshold=1)
+    inside = Threshold(
+        Input=voxels, Scalars=["POINTS", "Occupancy"], LowerThreshold=1, UpperThreshold=1
+    )
     shown = Show(inside, view)
     ColorBy(shown, None)
     shown.Representation = "Surface With Edges"

@@ -12,6 +12,7 @@ seconds (pvbatch runs the script on rank 0, the other ranks serve it; the
 save is collective, so they cover every piece). The plugin comes from
 --plugin, else $SLICEMAP_PARAVIEW_PLUGIN
 (which build-paraview/bin/pvbatch sets)."""
+
 import argparse
 import os
 import time
@@ -26,9 +27,13 @@ def parse():
     parser.add_argument("output", help="the volume to write (.pvti)")
     parser.add_argument("--dimensions", type=int, nargs=3, default=[128, 128, 128])
     parser.add_argument("--mode", default="Solid", choices=["Surface", "Solid", "Conservative"])
-    parser.add_argument("--backend", default="Auto", choices=["Auto", "GPU", "Exact"],
-                        help="the Voxelize filter's Backend (Auto: exact on a software "
-                             "OpenGL renderer such as llvmpipe, else GPU)")
+    parser.add_argument(
+        "--backend",
+        default="Auto",
+        choices=["Auto", "GPU", "Exact"],
+        help="the Voxelize filter's Backend (Auto: exact on a software "
+        "OpenGL renderer such as llvmpipe, else GPU)",
+    )
     parser.add_argument("--plugin", default=os.environ.get("SLICEMAP_PARAVIEW_PLUGIN"))
     args = parser.parse_args()
     if not args.output.endswith(".pvti"):
@@ -42,15 +47,19 @@ def main():
     args = parse()
     LoadPlugin(args.plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=args.mesh)
-    voxels = Voxelize(Input=reader, Dimensions=args.dimensions, Mode=args.mode,
-                      Backend=args.backend)
+    voxels = Voxelize(
+        Input=reader, Dimensions=args.dimensions, Mode=args.mode, Backend=args.backend
+    )
     start = time.perf_counter()
     SaveData(args.output, proxy=voxels)
     seconds = time.perf_counter() - start
     controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
     piece = voxels.GetClientSideObject().GetOutputDataObject(0)
-    print(f"rank {controller.GetLocalProcessId()} of {controller.GetNumberOfProcesses()}: "
-          f"extent {list(piece.GetExtent())}, {seconds:.2f} s", flush=True)
+    print(
+        f"rank {controller.GetLocalProcessId()} of {controller.GetNumberOfProcesses()}: "
+        f"extent {list(piece.GetExtent())}, {seconds:.2f} s",
+        flush=True,
+    )
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ thickness between them comes from the slicemap.
 Prints the volume the pass estimates from its slicemap next to
 vtkMassProperties' (they agree on closed meshes).
 """
+
 import argparse
 import os
 import sys
@@ -24,8 +25,10 @@ def default_mesh():
     """CGAL's bunny00 from the test data set-up (build/Data/meshes of this
     example's source tree, or $SLICEMAP_TEST_DATA/meshes), None without it."""
     here = os.path.dirname(os.path.abspath(__file__))
-    for data in (os.environ.get("SLICEMAP_TEST_DATA"),
-                 os.path.join(here, "..", "..", "build", "Data")):
+    for data in (
+        os.environ.get("SLICEMAP_TEST_DATA"),
+        os.path.join(here, "..", "..", "build", "Data"),
+    ):
         if data and os.path.isfile(os.path.join(data, "meshes", "bunny00.off")):
             return os.path.normpath(os.path.join(data, "meshes", "bunny00.off"))
     return None
@@ -33,23 +36,35 @@ def default_mesh():
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("mesh", nargs="?", default=None,
-                        help="a closed mesh (default: CGAL's bunny00.off of the build tree's "
-                             "test data, build/Data/meshes)")
+    parser.add_argument(
+        "mesh",
+        nargs="?",
+        default=None,
+        help="a closed mesh (default: CGAL's bunny00.off of the build tree's "
+        "test data, build/Data/meshes)",
+    )
     parser.add_argument("-o", "--output", default="refraction-bunny.png", help="the PNG written")
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600), help="image size")
     parser.add_argument("--slices", type=int, default=512, help="slices along the view")
-    parser.add_argument("--absorption", type=float, nargs=3, default=(0.5, 1.5, 3.0),
-                        help="Beer-Lambert coefficients (r g b) per unit of thickness")
+    parser.add_argument(
+        "--absorption",
+        type=float,
+        nargs=3,
+        default=(0.5, 1.5, 3.0),
+        help="Beer-Lambert coefficients (r g b) per unit of thickness",
+    )
     parser.add_argument("--ior", type=float, default=1.33, help="index of refraction")
     args = parser.parse_args()
     mesh = args.mesh or default_mesh()
     if mesh is None:
-        parser.error("no MESH given and no bunny00.off in build/Data/meshes of the source tree "
-                     "nor in $SLICEMAP_TEST_DATA/meshes: pass a closed mesh")
+        parser.error(
+            "no MESH given and no bunny00.off in build/Data/meshes of the source tree "
+            "nor in $SLICEMAP_TEST_DATA/meshes: pass a closed mesh"
+        )
     try:
-        renderer, window, glass = effects.glass_scene(mesh, tuple(args.size), args.slices,
-                                                      tuple(args.absorption), args.ior)
+        renderer, window, glass = effects.glass_scene(
+            mesh, tuple(args.size), args.slices, tuple(args.absorption), args.ior
+        )
     except MeshError as error:
         sys.exit(f"refraction_glass.py: error: {error}")
     refraction = renderer.GetPass()
@@ -59,8 +74,10 @@ def main():
     mass = vtkMassProperties()
     mass.SetInputData(glass.GetMapper().GetInput())
     mass.Update()
-    print(f"{args.output}: {refraction.GetNumberOfRefractiveTriangles()} triangles, "
-          f"slicemap volume {refraction.GetVolume():.6f}, vtkMassProperties {mass.GetVolume():.6f}")
+    print(
+        f"{args.output}: {refraction.GetNumberOfRefractiveTriangles()} triangles, "
+        f"slicemap volume {refraction.GetVolume():.6f}, vtkMassProperties {mass.GetVolume():.6f}"
+    )
     window.Finalize()
 
 

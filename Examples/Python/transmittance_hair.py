@@ -5,6 +5,7 @@ other, the head and the ground.
 
     /usr/bin/python3 Examples/Python/transmittance_hair.py [--strands N] [-o hair.png]
 """
+
 import argparse
 
 import slicemap  # noqa: F401  (loads the GL modules first)
@@ -14,8 +15,12 @@ from slicemap import effects
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--strands", type=int, default=4000)
-    parser.add_argument("--width", type=float, default=0.004,
-                        help="the ribbons' width in world units (the head's radius is 0.5)")
+    parser.add_argument(
+        "--width",
+        type=float,
+        default=0.004,
+        help="the ribbons' width in world units (the head's radius is 0.5)",
+    )
     parser.add_argument("-o", "--output", default="transmittance-hair.png")
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
     args = parser.parse_args()

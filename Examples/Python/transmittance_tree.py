@@ -5,6 +5,7 @@ soft, layered shadows come from slicemaps built from the sun.
     /usr/bin/python3 Examples/Python/transmittance_tree.py [--leaves N] [-o tree.png] \
         [--grass grass.png]
 """
+
 import argparse
 
 import slicemap  # noqa: F401  (loads the GL modules first)
@@ -19,8 +20,10 @@ def main():
     parser.add_argument("--grass", default="transmittance-grass.png")
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600))
     args = parser.parse_args()
-    for build, count, path in ((effects.tree_scene, args.leaves, args.output),
-                               (effects.grass_scene, args.blades, args.grass)):
+    for build, count, path in (
+        (effects.tree_scene, args.leaves, args.output),
+        (effects.grass_scene, args.blades, args.grass),
+    ):
         renderer, window = build(tuple(args.size), count)
         print(effects.render_shadows_png(renderer, window, path))
 

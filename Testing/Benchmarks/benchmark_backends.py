@@ -19,6 +19,7 @@ With CudaVox: a venv over Debian's VTK (``python3 -m venv --system-site-packages
 ``pip install CudaVox==1.7``, then ``pip uninstall numpy`` (its wheel is built for
 numpy 1, Debian's), and run the script with that venv's python, OMP_NUM_THREADS=2.
 """
+
 import argparse
 import os
 import platform
@@ -58,9 +59,19 @@ def cudavox(mesh, n, bounds):
     points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float32)
     faces = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
     t0 = time.perf_counter()
-    grid = CudaVox.run(faces, np.zeros((0, 4), np.int64), np.ones(len(faces), np.int64), points,
-                       np.array(bounds[0::2], np.float32), np.array(bounds[1::2], np.float32),
-                       np.array([n, n, n], np.int32), False, True, False, False)
+    grid = CudaVox.run(
+        faces,
+        np.zeros((0, 4), np.int64),
+        np.ones(len(faces), np.int64),
+        points,
+        np.array(bounds[0::2], np.float32),
+        np.array(bounds[1::2], np.float32),
+        np.array([n, n, n], np.int32),
+        False,
+        True,
+        False,
+        False,
+    )
     seconds = time.perf_counter() - t0
     return seconds, np.asarray(grid, bool).transpose(2, 1, 0).ravel()  # [x, y, z] -> x fastest
 
@@ -82,8 +93,10 @@ def rotated_cube():
 
 
 def missed_extra(volume, reference):
-    return (f"{int(np.count_nonzero(reference & ~volume))} missed, "
-            f"{int(np.count_nonzero(volume & ~reference))} extra")
+    return (
+        f"{int(np.count_nonzero(reference & ~volume))} missed, "
+        f"{int(np.count_nonzero(volume & ~reference))} extra"
+    )
 
 
 def median_rows(methods, mesh, n, mode, repeat):
@@ -103,18 +116,27 @@ def main():
     args = parser.parse_args()
     small = read_mesh(os.path.join(args.data, "bunny00.off"))
     # name, mesh, n, whether CGAL alone runs too (minutes for the cube's large triangles)
-    scenes = [("bunny00", small, 128, True), ("bunny00", small, 256, True),
-              ("bunny00 x16 (Loop 2)", bunny(args.data), 256, True),
-              ("cube, rotated", rotated_cube(), 512, False)]
+    scenes = [
+        ("bunny00", small, 128, True),
+        ("bunny00", small, 256, True),
+        ("bunny00 x16 (Loop 2)", bunny(args.data), 256, True),
+        ("cube, rotated", rotated_cube(), 512, False),
+    ]
     renderer = gl_renderer()[0]
     print(f"# Backends, {time.strftime('%Y-%m-%d')}")
-    print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {renderer}; "
-          f"auto picks: {choose_backend('auto')}")
-    print(f"median of {args.repeat} runs (methods alternating), seconds of the 'voxelize' stage; "
-          "conservative: voxels missed or added against the exact result; CudaVox: its CPU "
-          "path, forced, OMP_NUM_THREADS threads\n")
-    print("| scene | triangles | n | mode | gpu s | exact s | exact / gpu | exact, no filter s "
-          "| CudaVox CPU s | gpu vs exact | CudaVox vs exact |")
+    print(
+        f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {renderer}; "
+        f"auto picks: {choose_backend('auto')}"
+    )
+    print(
+        f"median of {args.repeat} runs (methods alternating), seconds of the 'voxelize' stage; "
+        "conservative: voxels missed or added against the exact result; CudaVox: its CPU "
+        "path, forced, OMP_NUM_THREADS threads\n"
+    )
+    print(
+        "| scene | triangles | n | mode | gpu s | exact s | exact / gpu | exact, no filter s "
+        "| CudaVox CPU s | gpu vs exact | CudaVox vs exact |"
+    )
     print("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|")
     gpu = slicemap.vtkSlicemapVoxelizer()
     exact = slicemap.vtkSlicemapExactVoxelizer()
@@ -140,9 +162,11 @@ def main():
                 if seconds is not None:
                     cells[1] = f"{seconds:.3f}"
                     cells[3] = missed_extra(volume, reference)
-            print(f"| {name} | {mesh.GetNumberOfPolys()} | {n} | {mode} | {rows['gpu'][0]:.3f} | "
-                  f"{rows['exact'][0]:.3f} | {rows['exact'][0] / rows['gpu'][0]:.2f}x | "
-                  f"{cells[0]} | {cells[1]} | {cells[2]} | {cells[3]} |")
+            print(
+                f"| {name} | {mesh.GetNumberOfPolys()} | {n} | {mode} | {rows['gpu'][0]:.3f} | "
+                f"{rows['exact'][0]:.3f} | {rows['exact'][0] / rows['gpu'][0]:.2f}x | "
+                f"{cells[0]} | {cells[1]} | {cells[2]} | {cells[3]} |"
+            )
             sys.stdout.flush()
 
 

@@ -14,6 +14,7 @@ before it reads anything).
     PYTHONPATH=build/lib/python3.11/dist-packages xvfb-run -a /usr/bin/python3 \\
         Testing/Benchmarks/benchmark_batch.py --table docs/benchmark-batch.md
 """
+
 import argparse
 import os
 import platform
@@ -94,13 +95,17 @@ def main():
         out = os.path.join(folder, "out")
         os.mkdir(out)
         startup = statistics.median(
-            timed([sys.executable, "-c", "import slicemap.cli, slicemap.scenes"])
-            for _ in range(10))
+            timed([sys.executable, "-c", "import slicemap.cli, slicemap.scenes"]) for _ in range(10)
+        )
         batch, separate = [], []
         for _ in range(args.repeats):
             batch.append(timed(slicemap + meshes + ["--output-dir", out] + common))
-            separate.append(sum(timed(slicemap + [mesh, "-o", os.path.join(out, f"{i}.vti")]
-                                      + common) for i, mesh in enumerate(meshes)))
+            separate.append(
+                sum(
+                    timed(slicemap + [mesh, "-o", os.path.join(out, f"{i}.vti")] + common)
+                    for i, mesh in enumerate(meshes)
+                )
+            )
     batch_s, separate_s = statistics.median(batch), statistics.median(separate)
     lines = [
         f"# Batch runs against separate runs, {time.strftime('%Y-%m-%d')}",
@@ -116,7 +121,7 @@ def main():
         f"{separate_s / args.count:.3f} | 1.0x |",
         f"| one `slicemap voxelize IN... --output-dir DIR` run | {batch_s:.2f} | "
         f"{batch_s / args.count:.3f} | {separate_s / batch_s:.1f}x |",
-        f"| start-up alone: `python3 -c \"import slicemap.cli, slicemap.scenes\"` | "
+        f'| start-up alone: `python3 -c "import slicemap.cli, slicemap.scenes"` | '
         f"{startup:.3f} | | |",
     ]
     print("\n".join(lines))

@@ -15,6 +15,7 @@ and the median GPU stages of the first update.
 
     xvfb-run -a /usr/bin/python3 Testing/Benchmarks/benchmark_dense.py --data build/Data/meshes
 """
+
 import argparse
 import glob
 import json
@@ -41,16 +42,26 @@ def worker(args):
     def update():
         voxelizer.Modified()
         voxelizer.Update()
-        return {voxelizer.GetStageName(i): voxelizer.GetStageSeconds(i)
-                for i in range(voxelizer.GetNumberOfStages())}
+        return {
+            voxelizer.GetStageName(i): voxelizer.GetStageSeconds(i)
+            for i in range(voxelizer.GetNumberOfStages())
+        }
 
     first = update()
     again = update()
     held = voxelizer.GetOutput().GetPointData().GetScalars()
     held_stages = update()
     assert voxelizer.GetOutput().GetPointData().GetScalars() is not held
-    print(json.dumps({"first": first, "again": again, "held": held_stages,
-                      "triangles": mesh.GetNumberOfCells()}))
+    print(
+        json.dumps(
+            {
+                "first": first,
+                "again": again,
+                "held": held_stages,
+                "triangles": mesh.GetNumberOfCells(),
+            }
+        )
+    )
 
 
 def python_path(build):
@@ -77,22 +88,41 @@ def main():
         for build in builds:
             env = dict(os.environ, PYTHONPATH=python_path(build))
             out = subprocess.run(
-                [sys.executable, __file__, "--worker", "--data", args.data, "--mesh", args.mesh,
-                 "--n", str(args.n)], env=env, check=True, capture_output=True, text=True)
+                [
+                    sys.executable,
+                    __file__,
+                    "--worker",
+                    "--data",
+                    args.data,
+                    "--mesh",
+                    args.mesh,
+                    "--n",
+                    str(args.n),
+                ],
+                env=env,
+                check=True,
+                capture_output=True,
+                text=True,
+            )
             runs[build].append(json.loads(out.stdout.splitlines()[-1]))
     load = os.getloadavg()[0]
     triangles = runs[builds[0]][0]["triangles"]
-    print(f"{args.mesh} ({triangles} triangles) solid {args.n}^3, GPU path, "
-          f"{platform.node()}, load {load:.1f}, median of {args.processes} processes\n")
+    print(
+        f"{args.mesh} ({triangles} triangles) solid {args.n}^3, GPU path, "
+        f"{platform.node()}, load {load:.1f}, median of {args.processes} processes\n"
+    )
     print("| build | first s | again s | held s | first: " + " / ".join(STAGES) + " |")
     print("|---|---|---|---|---|")
     for build in builds:
+
         def median(key, stage="voxelize", build=build):
             return statistics.median(r[key][stage] for r in runs[build])
 
         stages = " / ".join(f"{median('first', s):.3f}" for s in STAGES)
-        print(f"| {build} | {median('first'):.3f} | {median('again'):.3f} | "
-              f"{median('held'):.3f} | {stages} |")
+        print(
+            f"| {build} | {median('first'):.3f} | {median('again'):.3f} | "
+            f"{median('held'):.3f} | {stages} |"
+        )
 
 
 if __name__ == "__main__":

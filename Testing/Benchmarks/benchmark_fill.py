@@ -14,6 +14,7 @@ CPU) and the voxels where the two rules differ. Scenes:
 
     /usr/bin/python3 Testing/Benchmarks/benchmark_fill.py --data build/Data/meshes
 """
+
 import argparse
 import os
 import platform
@@ -78,8 +79,10 @@ def run(voxelizer, mesh, n, rule):
     voxelizer.SetFillRule(rule)
     voxelizer.Modified()
     voxelizer.Update()
-    stages = {voxelizer.GetStageName(i): voxelizer.GetStageSeconds(i)
-              for i in range(voxelizer.GetNumberOfStages())}
+    stages = {
+        voxelizer.GetStageName(i): voxelizer.GetStageSeconds(i)
+        for i in range(voxelizer.GetNumberOfStages())
+    }
     volume = vtk_to_numpy(voxelizer.GetOutput().GetPointData().GetScalars()).copy()
     return stages, volume
 
@@ -90,20 +93,26 @@ def main():
     parser.add_argument("--size", type=int, default=256)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--parts", type=int, default=1000)
-    parser.add_argument("--triangles", type=int, default=1000000,
-                        help="triangles of the parts scene, in all")
+    parser.add_argument(
+        "--triangles", type=int, default=1000000, help="triangles of the parts scene, in all"
+    )
     args = parser.parse_args()
 
-    scenes = [("bunny00 x16 (Loop 2)", 1, bunny(args.data), 1.1),
-              (f"{args.parts} overlapping parts", args.parts,
-               parts(args.parts, args.triangles), 3.0)]
+    scenes = [
+        ("bunny00 x16 (Loop 2)", 1, bunny(args.data), 1.1),
+        (f"{args.parts} overlapping parts", args.parts, parts(args.parts, args.triangles), 3.0),
+    ]
     print(f"# Fill rules on the GPU, {time.strftime('%Y-%m-%d')}")
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; GL renderer: {gl_renderer()}")
-    print(f"median of {args.repeat} runs (the rules alternating), seconds of the 'voxelize' "
-          f"stage at {args.size}^3; stages (of the last run): render / readback (nonzero: with "
-          "the CPU sum of the crossings)\n")
-    print("| scene | parts | triangles | parity s | nonzero s | nonzero / parity | goal | "
-          "parity stages | nonzero stages | voxels where they differ |")
+    print(
+        f"median of {args.repeat} runs (the rules alternating), seconds of the 'voxelize' "
+        f"stage at {args.size}^3; stages (of the last run): render / readback (nonzero: with "
+        "the CPU sum of the crossings)\n"
+    )
+    print(
+        "| scene | parts | triangles | parity s | nonzero s | nonzero / parity | goal | "
+        "parity stages | nonzero stages | voxels where they differ |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|---|---|---:|")
     voxelizer = slicemap.vtkSlicemapVoxelizer()
     run(voxelizer, scenes[0][2], 16, voxelizer.PARITY)  # the GL context and shaders, untimed
@@ -124,9 +133,11 @@ def main():
             return " / ".join(f"{stages.get(s, 0.0):.3f}" for s in ("render", "readback"))
 
         differ = int(np.count_nonzero(parity[2] != nonzero[2]))
-        print(f"| {name} | {count} | {mesh.GetNumberOfPolys()} | {parity[0]:.3f} | "
-              f"{nonzero[0]:.3f} | {ratio:.2f}x | {goal:.1f}x{'' if ratio <= goal else ' (missed)'}"
-              f" | {breakdown(parity[1])} | {breakdown(nonzero[1])} | {differ} |")
+        print(
+            f"| {name} | {count} | {mesh.GetNumberOfPolys()} | {parity[0]:.3f} | "
+            f"{nonzero[0]:.3f} | {ratio:.2f}x | {goal:.1f}x{'' if ratio <= goal else ' (missed)'}"
+            f" | {breakdown(parity[1])} | {breakdown(nonzero[1])} | {differ} |"
+        )
         sys.stdout.flush()
 
 

@@ -15,6 +15,7 @@ piece and the load average before and after.
         --mesh build/Data/meshes/bunny00.off --pvbatch build-paraview/bin/pvbatch \\
         --table docs/benchmark-pvbatch.md
 """
+
 import argparse
 import os
 import platform
@@ -31,17 +32,31 @@ RANK_LINE = re.compile(r"rank (\d+) of (\d+): extent \[([-\d, ]+)\], ([\d.]+) s"
 
 def run(args, ranks, backend, output):
     """(wall seconds, rank 0's voxelize-and-write seconds, its extent) of one run."""
-    command = ["mpiexec", "-n", str(ranks), "--oversubscribe", args.pvbatch, EXAMPLE, args.mesh,
-               output, "--dimensions", *map(str, args.dimensions), "--mode", args.mode,
-               "--backend", backend]
+    command = [
+        "mpiexec",
+        "-n",
+        str(ranks),
+        "--oversubscribe",
+        args.pvbatch,
+        EXAMPLE,
+        args.mesh,
+        output,
+        "--dimensions",
+        *map(str, args.dimensions),
+        "--mode",
+        args.mode,
+        "--backend",
+        backend,
+    ]
     environment = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     start = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True, env=environment, check=False)
     wall = time.perf_counter() - start
     found = RANK_LINE.findall(done.stdout)
     if done.returncode != 0 or [f[:2] for f in found] != [("0", str(ranks))]:
-        raise SystemExit(f"{' '.join(command)} failed ({done.returncode}):\n"
-                         f"{done.stdout}{done.stderr}")
+        raise SystemExit(
+            f"{' '.join(command)} failed ({done.returncode}):\n{done.stdout}{done.stderr}"
+        )
     return wall, float(found[0][3]), found[0][2]
 
 
@@ -58,8 +73,15 @@ def measure(args):
                     times[ranks][0].append(wall)
                     times[ranks][1].append(rank)
             for ranks in (1, 2):
-                rows.append((backend, ranks, statistics.median(times[ranks][0]),
-                             statistics.median(times[ranks][1]), extents[ranks]))
+                rows.append(
+                    (
+                        backend,
+                        ranks,
+                        statistics.median(times[ranks][0]),
+                        statistics.median(times[ranks][1]),
+                        extents[ranks],
+                    )
+                )
     return rows
 
 
@@ -81,8 +103,9 @@ def table(args, rows, load_before, load_after):
     for backend, ranks, wall, rank, extent in rows:
         serial = next(r for r in rows if r[0] == backend and r[1] == 1)
         z = "–".join(extent.split(", ")[4:6])
-        lines.append(f"| {backend} | {ranks} | {wall:.2f} | {rank:.2f} | {serial[3] / rank:.2f}x "
-                     f"| {z} |")
+        lines.append(
+            f"| {backend} | {ranks} | {wall:.2f} | {rank:.2f} | {serial[3] / rank:.2f}x | {z} |"
+        )
     return "\n".join(lines) + "\n"
 
 

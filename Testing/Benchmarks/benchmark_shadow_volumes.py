@@ -29,6 +29,7 @@ plain volumes.
     PYTHONPATH=build/lib/python3.11/dist-packages xvfb-run -a /usr/bin/python3 \\
         Testing/Benchmarks/benchmark_shadow_volumes.py
 """
+
 import argparse
 import math
 import os
@@ -58,8 +59,9 @@ def frame(window):
 
 
 def timings(args, options, turn):
-    renderer, window = forest.forest_scene(size=args.size, rows=args.rows,
-                                           balloons=args.balloons, **options)
+    renderer, window = forest.forest_scene(
+        size=args.size, rows=args.rows, balloons=args.balloons, **options
+    )
     sun = renderer.GetLights().GetItemAsObject(0)
     frame(window)  # warm-up: shaders, meshes, the receivers' slicemap
     seconds = []
@@ -72,9 +74,14 @@ def timings(args, options, turn):
     counts = None
     p = renderer.GetPass()
     if options["shadows"] == "volumes" and not turn:
-        counts = (p.GetShadowVolumeSamples(), p.GetShadowVolumeFragments(),
-                  p.GetNumberOfShadowVolumeTriangles(), p.GetNumberOfCasters(),
-                  p.GetNumberOfCulledCasters(), p.GetNumberOfNearClampedCasters())
+        counts = (
+            p.GetShadowVolumeSamples(),
+            p.GetShadowVolumeFragments(),
+            p.GetNumberOfShadowVolumeTriangles(),
+            p.GetNumberOfCasters(),
+            p.GetNumberOfCulledCasters(),
+            p.GetNumberOfNearClampedCasters(),
+        )
     window.Finalize()
     return statistics.median(seconds), counts
 
@@ -100,13 +107,16 @@ def agreement(args):
     sv, sm = darker(cc) & sunlit, darker(shadow_map) & sunlit
     disagree = numpy.count_nonzero(sv ^ sm)
     differing = numpy.count_nonzero((cc != plain).any(axis=1))
-    return (disagree / max(numpy.count_nonzero(sunlit), 1),
-            disagree / max(numpy.count_nonzero(sv | sm), 1), differing, sv.size)
+    return (
+        disagree / max(numpy.count_nonzero(sunlit), 1),
+        disagree / max(numpy.count_nonzero(sv | sm), 1),
+        differing,
+        sv.size,
+    )
 
 
 def picture(args, path):
-    renderer, window = forest.forest_scene(size=(960, 600), rows=args.rows,
-                                           balloons=args.balloons)
+    renderer, window = forest.forest_scene(size=(960, 600), rows=args.rows, balloons=args.balloons)
     window.Render()
     effects.write_png(window, path)
     window.Finalize()
@@ -131,26 +141,35 @@ def main():
         results.append((name, still, moving, counts))
     plain = next(r for r in results if r[0].startswith("volumes, plain"))
     smap = next(r for r in results if r[0].startswith("vtkShadowMapPass"))
-    print(f"{args.rows * args.rows} trees, {args.balloons} balloons, {args.size[0]}x{args.size[1]},"
-          f" median of {args.frames} frames; {platform.node()}, Mesa llvmpipe, "
-          f"{os.cpu_count()} shared cores, load average {load:.1f} at the start\n")
-    print("| method | s/frame, still sun | s/frame, turning sun | still: x plain volumes | "
-          "still: x shadow map | samples passed | fragment shader invocations | "
-          "volume triangles | culled / casters | volumes from receivers |")
+    print(
+        f"{args.rows * args.rows} trees, {args.balloons} balloons, {args.size[0]}x{args.size[1]},"
+        f" median of {args.frames} frames; {platform.node()}, Mesa llvmpipe, "
+        f"{os.cpu_count()} shared cores, load average {load:.1f} at the start\n"
+    )
+    print(
+        "| method | s/frame, still sun | s/frame, turning sun | still: x plain volumes | "
+        "still: x shadow map | samples passed | fragment shader invocations | "
+        "volume triangles | culled / casters | volumes from receivers |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name, still, moving, counts in results:
         extra = "| | | | |"
         if counts:
             samples, fragments, triangles, casters, culled, near = counts
-            extra = (f"| {samples:,} | {fragments:,} | {triangles:,} | {culled} / {casters} "
-                     f"| {near} |")
-        print(f"| {name} | {still:.3f} | {moving:.3f} | {still / plain[1]:.2f} | "
-              f"{still / smap[1]:.2f} {extra}")
+            extra = (
+                f"| {samples:,} | {fragments:,} | {triangles:,} | {culled} / {casters} | {near} |"
+            )
+        print(
+            f"| {name} | {still:.3f} | {moving:.3f} | {still / plain[1]:.2f} | "
+            f"{still / smap[1]:.2f} {extra}"
+        )
     all_pixels, shadowed, differing, total = agreement(args)
-    print(f"\nAgainst vtkShadowMapPass ({args.rows * args.rows} trees, no balloons): "
-          f"{100 * all_pixels:.2f}% of the sunlit pixels, {100 * shadowed:.1f}% of those "
-          f"shadowed in either image, are shadowed in one only. Culled + clamped vs plain "
-          f"volumes: {differing} of {total} pixels differ.")
+    print(
+        f"\nAgainst vtkShadowMapPass ({args.rows * args.rows} trees, no balloons): "
+        f"{100 * all_pixels:.2f}% of the sunlit pixels, {100 * shadowed:.1f}% of those "
+        f"shadowed in either image, are shadowed in one only. Culled + clamped vs plain "
+        f"volumes: {differing} of {total} pixels differ."
+    )
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ slice, or moved across the Bias threshold by their slice).
 
     /usr/bin/python3 Testing/Benchmarks/benchmark_shadows.py --data build/Data/meshes
 """
+
 import argparse
 import math
 import os
@@ -109,7 +110,8 @@ def build(method, meshes, size, resolution, slices):
 
 def measure(method, meshes, args):
     renderer, window, light, shadow_pass = build(
-        method, meshes, tuple(args.size), args.resolution, args.slices)
+        method, meshes, tuple(args.size), args.resolution, args.slices
+    )
     times, bake, shade = [], [], []
     for frame in range(args.frames + 2):
         a = math.radians(30 + frame)
@@ -155,8 +157,9 @@ def surface_points(mesh, count, seed):
         u, v = rng.random(), rng.random()
         if u + v > 1:
             u, v = 1 - u, 1 - v
-        points.InsertNextPoint([p[0][k] + u * (p[1][k] - p[0][k]) + v * (p[2][k] - p[0][k])
-                                for k in range(3)])
+        points.InsertNextPoint(
+            [p[0][k] + u * (p[1][k] - p[0][k]) + v * (p[2][k] - p[0][k]) for k in range(3)]
+        )
     return tri, points
 
 
@@ -176,18 +179,31 @@ def exact_blockers(tree, points, direction, size, to_column, bias):
     hits, cells = vtk.vtkPoints(), vtk.vtkIdList()
     for i in range(points.GetNumberOfPoints()):
         p = points.GetPoint(i)
-        tree.IntersectWithLine([p[k] - 10 * size * direction[k] for k in range(3)], p, 0.0,
-                               hits, cells)
-        on_ray.append(sum(math.dist(hits.GetPoint(h), p) > 1e-6 * size
-                          for h in range(hits.GetNumberOfPoints())))
+        tree.IntersectWithLine(
+            [p[k] - 10 * size * direction[k] for k in range(3)], p, 0.0, hits, cells
+        )
+        on_ray.append(
+            sum(
+                math.dist(hits.GetPoint(h), p) > 1e-6 * size
+                for h in range(hits.GetNumberOfPoints())
+            )
+        )
         u, v, z = column_space(to_column, p)
         q = to_world.MultiplyPoint((math.floor(u) + 0.5, math.floor(v) + 0.5, z, 1.0))
         q = [q[k] / q[3] for k in range(3)]
-        tree.IntersectWithLine([q[k] - 10 * size * direction[k] for k in range(3)],
-                               [q[k] + 10 * size * direction[k] for k in range(3)], 0.0,
-                               hits, cells)
-        on_column.append(sum(column_space(to_column, hits.GetPoint(h))[2] < z - bias
-                             for h in range(hits.GetNumberOfPoints())))
+        tree.IntersectWithLine(
+            [q[k] - 10 * size * direction[k] for k in range(3)],
+            [q[k] + 10 * size * direction[k] for k in range(3)],
+            0.0,
+            hits,
+            cells,
+        )
+        on_column.append(
+            sum(
+                column_space(to_column, hits.GetPoint(h))[2] < z - bias
+                for h in range(hits.GetNumberOfPoints())
+            )
+        )
     return on_ray, on_column
 
 
@@ -230,22 +246,30 @@ def accuracy(name, renderer, window, args):
             ray, column = exact_blockers(tree, points, d, size, to_column, shadow_pass.GetBias())
             on_map = [i for i in range(len(ray)) if counts.GetValue(i) >= 0]
             n = len(on_map)
-            wrong[fitted] = (sum(counts.GetValue(i) != ray[i] for i in on_map) / n,
-                             sum(counts.GetValue(i) != column[i] for i in on_map) / n,
-                             sum(ray[i] > 0 for i in on_map) / n)
+            wrong[fitted] = (
+                sum(counts.GetValue(i) != ray[i] for i in on_map) / n,
+                sum(counts.GetValue(i) != column[i] for i in on_map) / n,
+                sum(ray[i] > 0 for i in on_map) / n,
+            )
         rows.append((name, slices, wrong))
     return rows
 
 
 def print_accuracy(rows, args):
-    print(f"\nAccuracy: {args.points} receiver points on each scene's surfaces, "
-          f"{args.resolution}^2 maps, default Bias (1.5 slices)\n")
-    print("| scene | slices | shadowed points | wrong vs ray | wrong vs ray, fitted | "
-          "wrong vs column | wrong vs column, fitted |")
+    print(
+        f"\nAccuracy: {args.points} receiver points on each scene's surfaces, "
+        f"{args.resolution}^2 maps, default Bias (1.5 slices)\n"
+    )
+    print(
+        "| scene | slices | shadowed points | wrong vs ray | wrong vs ray, fitted | "
+        "wrong vs column | wrong vs column, fitted |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|")
     for name, slices, wrong in rows:
-        print(f"| {name} | {slices} | {wrong[False][2]:.1%} | {wrong[False][0]:.2%} | "
-              f"{wrong[True][0]:.2%} | {wrong[False][1]:.2%} | {wrong[True][1]:.2%} |")
+        print(
+            f"| {name} | {slices} | {wrong[False][2]:.1%} | {wrong[False][0]:.2%} | "
+            f"{wrong[True][0]:.2%} | {wrong[False][1]:.2%} | {wrong[True][1]:.2%} |"
+        )
 
 
 def accuracy_rows(meshes, args):
@@ -274,20 +298,32 @@ def main():
     parser.add_argument("--picture-prefix", default="", help="write each method's last frame")
     parser.add_argument("--points", type=int, default=4000, help="receiver points (accuracy)")
     parser.add_argument("--accuracy-slices", type=int, nargs="+", default=(64, 256))
-    parser.add_argument("--accuracy-subdivisions", type=int, default=0,
-                        help="Loop subdivisions of the accuracy table's bunny")
+    parser.add_argument(
+        "--accuracy-subdivisions",
+        type=int,
+        default=0,
+        help="Loop subdivisions of the accuracy table's bunny",
+    )
     args = parser.parse_args()
     load = os.getloadavg()[0]
     meshes = load_scene(os.path.join(args.data, args.mesh + ".off"), args.subdivisions)
     triangles = sum(m.GetNumberOfCells() for m in meshes)
-    methods = ["no shadows", "vtkShadowMapPass", "transmittance", "transmittance split",
-               "transmittance fitted", "transmittance fitted split"]
+    methods = [
+        "no shadows",
+        "vtkShadowMapPass",
+        "transmittance",
+        "transmittance split",
+        "transmittance fitted",
+        "transmittance fitted split",
+    ]
     results = {m: measure(m, meshes, args) for m in methods}
     reference = results["vtkShadowMapPass"][0]
-    print(f"Scene: {args.mesh} (Loop x{args.subdivisions}) + ground, {triangles} triangles; "
-          f"{args.size[0]}x{args.size[1]} window, {args.resolution}^2 maps, "
-          f"{args.slices} slices; {platform.node()}, {os.cpu_count()} CPUs, load average "
-          f"{load:.1f} at the start; seconds: median (min-max) of {args.frames} frames\n")
+    print(
+        f"Scene: {args.mesh} (Loop x{args.subdivisions}) + ground, {triangles} triangles; "
+        f"{args.size[0]}x{args.size[1]} window, {args.resolution}^2 maps, "
+        f"{args.slices} slices; {platform.node()}, {os.cpu_count()} CPUs, load average "
+        f"{load:.1f} at the start; seconds: median (min-max) of {args.frames} frames\n"
+    )
     print("| method | seconds a frame | vs vtkShadowMapPass | bake (slicemaps) | shade |")
     print("|---|---:|---:|---:|---:|")
     for m in (m for m in methods if not m.endswith("split")):
@@ -297,8 +333,10 @@ def main():
             bake = f"{results[m + ' split'][1]:.3f}"
             shade = f"{results[m + ' split'][2]:.3f}"
         low, high = results[m][3]
-        print(f"| {m} | {seconds:.3f} ({low:.3f}-{high:.3f}) | {seconds / reference:.2f}x | "
-              f"{bake} | {shade} |")
+        print(
+            f"| {m} | {seconds:.3f} ({low:.3f}-{high:.3f}) | {seconds / reference:.2f}x | "
+            f"{bake} | {shade} |"
+        )
     small = load_scene(os.path.join(args.data, args.mesh + ".off"), args.accuracy_subdivisions)
     print_accuracy(accuracy_rows(small, args), args)
 

@@ -16,6 +16,7 @@ process (``--worker``), so that one row's memory does not inflate the next.
 The mesh is bunny00 Loop-subdivided twice (as benchmark_voxelize.py does),
 unless --subdivisions says otherwise; --rows picks rows by name.
 """
+
 import argparse
 import json
 import os
@@ -73,8 +74,10 @@ def run_slicemap(mesh, mode, n, path, exact=False):
     writer.SetInputConnection(voxelizer.GetOutputPort())
     writer.SetFileName(path)
     update(writer, run=writer.Write)
-    stages = {voxelizer.GetStageName(i): round(voxelizer.GetStageSeconds(i), 2)
-              for i in range(voxelizer.GetNumberOfStages())}
+    stages = {
+        voxelizer.GetStageName(i): round(voxelizer.GetStageSeconds(i), 2)
+        for i in range(voxelizer.GetNumberOfStages())
+    }
     bounds = [0.0] * 6
     voxelizer.GetGridBounds(bounds)
     return writer.GetNumberOfActiveVoxels(), stages, bounds
@@ -97,8 +100,9 @@ def run_levelset(mesh, n, path):
     points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float32)
     triangles = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int32)
     transform = vdb.createLinearTransform(voxelSize=max(spacing))
-    grid = vdb.FloatGrid.createLevelSetFromPolygons(points, triangles=triangles,
-                                                   transform=transform)
+    grid = vdb.FloatGrid.createLevelSetFromPolygons(
+        points, triangles=triangles, transform=transform
+    )
     vdb.write(path, grids=[grid])
     return grid.activeVoxelCount(), {}, None
 
@@ -116,13 +120,25 @@ def worker(args):
         if args.worker == "levelset":
             active, stages, _ = run_levelset(mesh, args.n, path)
         else:
-            active, stages, _ = run_slicemap(mesh, args.mode, args.n, path,
-                                             exact=args.worker == "exact")
+            active, stages, _ = run_slicemap(
+                mesh, args.mode, args.n, path, exact=args.worker == "exact"
+            )
         seconds = time.perf_counter() - t0
         peak = rss_mib("VmHWM")
         size = os.path.getsize(path)
-    print(json.dumps({"seconds": seconds, "peak": peak, "before": before, "size": size,
-                      "active": active, "stages": stages, "triangles": triangles}))
+    print(
+        json.dumps(
+            {
+                "seconds": seconds,
+                "peak": peak,
+                "before": before,
+                "size": size,
+                "active": active,
+                "stages": stages,
+                "triangles": triangles,
+            }
+        )
+    )
 
 
 def main():
@@ -138,13 +154,25 @@ def main():
     if args.worker:
         return worker(args)
     rows = [row for row in ROWS if not args.rows or row[0] in args.rows]
-    print(f"machine: {platform.node()} ({os.cpu_count()} cores, shared), Mesa llvmpipe; "
-          f"bunny00, Loop x{args.subdivisions}; each row once, in its own process")
+    print(
+        f"machine: {platform.node()} ({os.cpu_count()} cores, shared), Mesa llvmpipe; "
+        f"bunny00, Loop x{args.subdivisions}; each row once, in its own process"
+    )
     print("| row | method | seconds | peak RSS MiB (before) | file MiB | active voxels | stages |")
     print("|---|---|---|---|---|---|---|")
     for name, method, mode, n in rows:
-        command = [sys.executable, __file__, "--data", args.data, "--worker", method,
-                   "--n", str(n), "--subdivisions", str(args.subdivisions)]
+        command = [
+            sys.executable,
+            __file__,
+            "--data",
+            args.data,
+            "--worker",
+            method,
+            "--n",
+            str(n),
+            "--subdivisions",
+            str(args.subdivisions),
+        ]
         command += ["--mode", mode] if mode else []
         command += ["--temp", args.temp] if args.temp else []
         done = subprocess.run(command, capture_output=True, text=True)
@@ -153,9 +181,13 @@ def main():
             continue
         r = json.loads(done.stdout.strip().splitlines()[-1])
         label = {"slicemap": "slicemap tiles", "exact": "exact tiles"}.get(
-            method, "meshToLevelSet (band 3)")
-        print(f"| {name} | {label} | {r['seconds']:.2f} | {r['peak']:.0f} ({r['before']:.0f}) "
-              f"| {r['size'] / 2**20:.1f} | {r['active']:,} | {r['stages']} |", flush=True)
+            method, "meshToLevelSet (band 3)"
+        )
+        print(
+            f"| {name} | {label} | {r['seconds']:.2f} | {r['peak']:.0f} ({r['before']:.0f}) "
+            f"| {r['size'] / 2**20:.1f} | {r['active']:,} | {r['stages']} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

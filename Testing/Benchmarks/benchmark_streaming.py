@@ -15,6 +15,7 @@ the whole's.
     xvfb-run -a /usr/bin/python3 Testing/Benchmarks/benchmark_streaming.py \\
         --data build/Data/meshes --table docs/benchmark-streaming.md
 """
+
 import argparse
 import json
 import os
@@ -39,7 +40,8 @@ def owned_voxels(image, size):
 
     x0, x1, y0, y1, z0, z1 = image.GetExtent()
     voxels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(
-        z1 - z0 + 1, y1 - y0 + 1, x1 - x0 + 1)
+        z1 - z0 + 1, y1 - y0 + 1, x1 - x0 + 1
+    )
     keep = [slice(None, None if hi == size - 1 else -1) for hi in (z1, y1, x1)]
     return int(voxels[tuple(keep)].sum(dtype="int64"))
 
@@ -50,8 +52,11 @@ def run_one(mesh_path, backend, mode, size, pieces):
     from slicemap.scenes import read_mesh
 
     mesh = read_mesh(mesh_path)
-    filt = (slicemap.vtkSlicemapVoxelizer() if backend == "gpu"
-            else slicemap.vtkSlicemapExactVoxelizer())
+    filt = (
+        slicemap.vtkSlicemapVoxelizer()
+        if backend == "gpu"
+        else slicemap.vtkSlicemapExactVoxelizer()
+    )
     filt.SetInputData(mesh)
     filt.SetMode({"surface": 0, "solid": 1, "conservative": 2}[mode])
     filt.SetFillRuleToParity()
@@ -70,16 +75,38 @@ def run_one(mesh_path, backend, mode, size, pieces):
         occupied += owned_voxels(filt.GetOutput(), size)
     seconds = sum(piece_seconds)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    print(json.dumps({"seconds": seconds, "peak_mib": peak - before, "occupied": occupied,
-                      "piece_seconds": piece_seconds}))
+    print(
+        json.dumps(
+            {
+                "seconds": seconds,
+                "peak_mib": peak - before,
+                "occupied": occupied,
+                "piece_seconds": piece_seconds,
+            }
+        )
+    )
 
 
 def measure(args, backend, mode, pieces):
     runs = []
     for _ in range(args.repeats):
-        out = subprocess.run([sys.executable, __file__, "--one", backend, mode, str(pieces),
-                              "--data", args.data, "--size", str(args.size)],
-                             capture_output=True, text=True, check=True)
+        out = subprocess.run(
+            [
+                sys.executable,
+                __file__,
+                "--one",
+                backend,
+                mode,
+                str(pieces),
+                "--data",
+                args.data,
+                "--size",
+                str(args.size),
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
     return {
         "seconds": statistics.median(r["seconds"] for r in runs),
@@ -98,8 +125,9 @@ def main():
     parser.add_argument("--backends", nargs="+", default=["gpu", "exact"])
     parser.add_argument("--modes", nargs="+", default=["surface", "solid"])
     parser.add_argument("--table", default=None, help="write the Markdown table here too")
-    parser.add_argument("--one", nargs=3, metavar=("BACKEND", "MODE", "PIECES"),
-                        help=argparse.SUPPRESS)
+    parser.add_argument(
+        "--one", nargs=3, metavar=("BACKEND", "MODE", "PIECES"), help=argparse.SUPPRESS
+    )
     args = parser.parse_args()
     mesh = os.path.join(args.data, "bunny00.off")
     if args.one:
@@ -130,7 +158,8 @@ def main():
                 f"{split['seconds'] / whole['seconds']:.2f} | {split['piece']:.3f} | "
                 f"{whole['peak_mib']:.0f} | {split['peak_mib']:.0f} | "
                 f"{split['peak_mib'] / max(whole['peak_mib'], 1e-9):.2f} | "
-                f"{'yes' if whole['occupied'] == split['occupied'] else 'NO'} |")
+                f"{'yes' if whole['occupied'] == split['occupied'] else 'NO'} |"
+            )
             print(lines[-1], flush=True)
     text = "\n".join(lines) + "\n"
     print(text)

@@ -18,6 +18,7 @@ excluded); memory is the peak RSS the run added (MiB).
     /usr/bin/python3 Testing/Benchmarks/benchmark_tradeoffs.py --data build/Data/meshes \\
         --table docs/tradeoffs.md --plot docs/tradeoffs.png
 """
+
 import argparse
 import os
 import platform
@@ -77,8 +78,15 @@ def run(cls, mesh, dims, mode, fuse, bounds=None, repeat=1, adaptive=False):
     return filt, statistics.median(times), memory, grid
 
 
-STYLES = {"surface": "o-", "surface xyz": "s-", "conservative": "^-", "solid": "o-",
-          "solid xyz": "s-", "solid adaptive": "d--", "solid adaptive 2Nx2NxN/4": "v:"}
+STYLES = {
+    "surface": "o-",
+    "surface xyz": "s-",
+    "conservative": "^-",
+    "solid": "o-",
+    "solid xyz": "s-",
+    "solid adaptive": "d--",
+    "solid adaptive 2Nx2NxN/4": "v:",
+}
 
 
 def plot(curves, mesh_names, sizes, path):
@@ -95,8 +103,15 @@ def plot(curves, mesh_names, sizes, path):
         ax = right if label.startswith("solid") else left
         xs = [p[0] for p in points]
         ys = [max(p[1], 1e-6) for p in points]
-        ax.plot(xs, ys, STYLES[label], color=colors[name], label=f"{label}, {name}",
-                alpha=0.85, markersize=4)
+        ax.plot(
+            xs,
+            ys,
+            STYLES[label],
+            color=colors[name],
+            label=f"{label}, {name}",
+            alpha=0.85,
+            markersize=4,
+        )
     left.set_title("surface modes: missed fraction of the exact conservative shell", fontsize=9)
     right.set_title("solid modes: volume error against the mesh volume", fontsize=9)
     for ax in (left, right):
@@ -165,33 +180,61 @@ def measure(meshes, args):
         true_volume = mass.GetVolume()
         for n in args.sizes:
             dims = (n, n, n)
-            _, _, _, bounds = run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE,
-                                  False)
-            shell = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE,
-                                  False, bounds)[0])
+            _, _, _, bounds = run(
+                slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE, False
+            )
+            shell = occupancy(
+                run(slicemap.vtkSlicemapExactVoxelizer, mesh, dims, CONSERVATIVE, False, bounds)[0]
+            )
             voxel = np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / n for a in range(3)])
             for label, mode, fuse, grid in RUNS:
                 grid_dims = (2 * n, 2 * n, max(1, n // 4)) if grid == 2 else dims
                 # the 2N x 2N x N/4 grid has the same bounds along z (empty columns only)
-                filt, seconds, memory, _ = run(slicemap.vtkSlicemapVoxelizer, mesh, grid_dims,
-                                               mode, fuse, bounds, args.repeat, grid > 0)
+                filt, seconds, memory, _ = run(
+                    slicemap.vtkSlicemapVoxelizer,
+                    mesh,
+                    grid_dims,
+                    mode,
+                    fuse,
+                    bounds,
+                    args.repeat,
+                    grid > 0,
+                )
                 mine = occupancy(filt)
                 if mode == SOLID:
-                    ref = occupancy(run(slicemap.vtkSlicemapExactVoxelizer, mesh, grid_dims, SOLID,
-                                        fuse, bounds, adaptive=grid > 0)[0])
+                    ref = occupancy(
+                        run(
+                            slicemap.vtkSlicemapExactVoxelizer,
+                            mesh,
+                            grid_dims,
+                            SOLID,
+                            fuse,
+                            bounds,
+                            adaptive=grid > 0,
+                        )[0]
+                    )
                 else:
                     ref = shell
                 fn = int((ref & ~mine).sum())
                 fp = int((mine & ~ref).sum())
                 iou = (mine & ref).sum() / max(1, (mine | ref).sum())
                 estimate = adaptive_volume(filt) if grid else mine.sum() * voxel
-                volume_error = (abs(estimate - true_volume) / true_volume
-                                if mode == SOLID else None)
+                volume_error = abs(estimate - true_volume) / true_volume if mode == SOLID else None
                 error = volume_error if mode == SOLID else fn / max(1, ref.sum())
-                rows.append((name, mesh.GetNumberOfCells(),
-                             f"{n}^3" + (f" ({'x'.join(map(str, grid_dims))})" if grid == 2
-                                         else ""), label, seconds, memory,
-                             iou, fn, fp, volume_error))
+                rows.append(
+                    (
+                        name,
+                        mesh.GetNumberOfCells(),
+                        f"{n}^3" + (f" ({'x'.join(map(str, grid_dims))})" if grid == 2 else ""),
+                        label,
+                        seconds,
+                        memory,
+                        iou,
+                        fn,
+                        fp,
+                        volume_error,
+                    )
+                )
                 curves.setdefault((name, label), []).append((seconds, error))
     return rows, curves
 
@@ -205,9 +248,11 @@ def report(rows, args):
         "|---|---:|---|---|---:|---:|---:|---:|---:|---:|",
     ]
     for name, tris, grid, label, seconds, memory, iou, fn, fp, verr in rows:
-        lines.append(f"| {name} | {tris} | {grid} | {label} | {seconds:.3f} | {memory:.0f} | "
-                     f"{iou:.4f} | {fn} | {fp} | "
-                     f"{'' if verr is None else f'{100 * verr:.3f}%'} |")
+        lines.append(
+            f"| {name} | {tris} | {grid} | {label} | {seconds:.3f} | {memory:.0f} | "
+            f"{iou:.4f} | {fn} | {fp} | "
+            f"{'' if verr is None else f'{100 * verr:.3f}%'} |"
+        )
     text = "\n".join(lines)
     print(text)
     if args.table:
@@ -223,8 +268,12 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--table", default=None, help="write the Markdown table here too")
     parser.add_argument("--plot", default=None, help="write the PNG plot here")
-    parser.add_argument("--replot", default=None, metavar="TABLE",
-                        help="only redraw --plot from a table this script wrote (no --data)")
+    parser.add_argument(
+        "--replot",
+        default=None,
+        metavar="TABLE",
+        help="only redraw --plot from a table this script wrote (no --data)",
+    )
     args = parser.parse_args()
     if args.replot:
         if not args.plot:

@@ -15,6 +15,7 @@ cancel by luck). Seconds are the median "voxelize" stage.
     /usr/bin/python3 Testing/Benchmarks/benchmark_volume.py --data build/Data/meshes \\
         --table docs/volume.md
 """
+
 import argparse
 import math
 import os
@@ -76,8 +77,11 @@ def main():
     layouts = [  # label, dims from N, adaptive
         ("uniform N^3", lambda n: (n, n, n), False),
         ("adaptive N^3", lambda n: (n, n, n), True),
-        ("adaptive 1.41N x 1.41N x N/2",
-         lambda n: (round(math.sqrt(2) * n), round(math.sqrt(2) * n), max(1, n // 2)), True),
+        (
+            "adaptive 1.41N x 1.41N x N/2",
+            lambda n: (round(math.sqrt(2) * n), round(math.sqrt(2) * n), max(1, n // 2)),
+            True,
+        ),
         ("adaptive 2N x 2N x N/4", lambda n: (2 * n, 2 * n, max(1, n // 4)), True),
     ]
     lines = [
@@ -113,15 +117,19 @@ def main():
                     ratios[label].append(uniform_rms / rms)
                     ratio = f"{uniform_rms / rms:.1f}x"
                 dims = "x".join(map(str, dims_of(n)))
-                lines.append(f"| {name} | {n}^3 | {label} ({dims}) | {100 * rms:.4f}% | "
-                             f"{100 * max(map(abs, errors)):.4f}% | "
-                             f"{statistics.median(seconds):.3f} | {ratio} |")
+                lines.append(
+                    f"| {name} | {n}^3 | {label} ({dims}) | {100 * rms:.4f}% | "
+                    f"{100 * max(map(abs, errors)):.4f}% | "
+                    f"{statistics.median(seconds):.3f} | {ratio} |"
+                )
                 print(lines[-1], flush=True)
     lines.append("")
     for label, values in ratios.items():
         geometric = math.exp(sum(map(math.log, values)) / len(values))
-        lines.append(f"{label}: uniform error / adaptive error, geometric mean over meshes and "
-                     f"sizes {geometric:.1f}x (min {min(values):.1f}x, max {max(values):.1f}x).")
+        lines.append(
+            f"{label}: uniform error / adaptive error, geometric mean over meshes and "
+            f"sizes {geometric:.1f}x (min {min(values):.1f}x, max {max(values):.1f}x)."
+        )
     text = "\n".join(lines)
     print(text)
     if args.table:

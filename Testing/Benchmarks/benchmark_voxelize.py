@@ -13,6 +13,7 @@ Memory: the process's peak RSS (VmHWM) is reset before each method
 (/proc/self/clear_refs) and read after it; the figure is peak minus the RSS
 before, in MiB.
 """
+
 import argparse
 import os
 import platform
@@ -115,19 +116,20 @@ def print_rows(name, triangles, n, rows):
         if method not in rows:
             continue
         seconds, stages, volume, peak, times = rows[method]
-        vs_stencil = (f"{rows['stencil'][0] / seconds:.1f}x" if "stencil" in rows
-                      else "-")
+        vs_stencil = f"{rows['stencil'][0] / seconds:.1f}x" if "stencil" in rows else "-"
         vs_exact = f"{rows['exact'][0] / seconds:.2f}x" if "exact" in rows else "-"
         breakdown = ""
         if method == "gpu":
-            breakdown = " / ".join(f"{stages.get(s, 0.0):.3f}" for s in
-                                   ("upload", "render", "readback", "unpack"))
-        differ = (str(int(np.count_nonzero(volume != reference)))
-                  if reference is not None else "-")
+            breakdown = " / ".join(
+                f"{stages.get(s, 0.0):.3f}" for s in ("upload", "render", "readback", "unpack")
+            )
+        differ = str(int(np.count_nonzero(volume != reference))) if reference is not None else "-"
         spread = f" ({min(times):.3f}-{max(times):.3f})" if len(times) > 1 else ""
-        print(f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f}{spread} | "
-              f"{vs_stencil}"
-              f" | {vs_exact} | {breakdown} | {peak:.0f} | {differ} |")
+        print(
+            f"| {name} | {triangles} | {n}^3 | {method} | {seconds:.3f}{spread} | "
+            f"{vs_stencil}"
+            f" | {vs_exact} | {breakdown} | {peak:.0f} | {differ} |"
+        )
         sys.stdout.flush()
 
 
@@ -137,24 +139,37 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[64, 128, 256, 512, 1024])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--mode", choices=["solid", "surface"], default="solid")
-    parser.add_argument("--stencil-max", type=int, default=512,
-                        help="largest resolution to run vtkPolyDataToImageStencil at")
+    parser.add_argument(
+        "--stencil-max",
+        type=int,
+        default=512,
+        help="largest resolution to run vtkPolyDataToImageStencil at",
+    )
     parser.add_argument("--exact-max", type=int, default=1024)
     args = parser.parse_args()
 
-    mode = slicemap.vtkSlicemapVoxelizer.SOLID if args.mode == "solid" else \
-        slicemap.vtkSlicemapVoxelizer.SURFACE
+    mode = (
+        slicemap.vtkSlicemapVoxelizer.SOLID
+        if args.mode == "solid"
+        else slicemap.vtkSlicemapVoxelizer.SURFACE
+    )
     meshes = [
         ("bunny00", load(os.path.join(args.data, "bunny00.off"), 0)),
         ("bunny00 x16 (Loop 2)", load(os.path.join(args.data, "bunny00.off"), 2)),
     ]
     print(f"# Voxelization benchmark ({args.mode}), {time.strftime('%Y-%m-%d')}")
-    print(f"machine: {platform.node()}, {os.cpu_count()} cores, load average "
-          f"{os.getloadavg()[0]:.1f} at the start; GL renderer: {gl_renderer()}")
-    print(f"median of {args.repeat} runs, seconds of the 'voxelize' stage; memory = peak RSS "
-          "added, MiB; differ = voxels unlike the exact reference\n")
-    print("| mesh | triangles | grid | method | seconds | vs stencil | vs exact | "
-          "GPU stages (upload / render / readback / unpack) | memory MiB | differ |")
+    print(
+        f"machine: {platform.node()}, {os.cpu_count()} cores, load average "
+        f"{os.getloadavg()[0]:.1f} at the start; GL renderer: {gl_renderer()}"
+    )
+    print(
+        f"median of {args.repeat} runs, seconds of the 'voxelize' stage; memory = peak RSS "
+        "added, MiB; differ = voxels unlike the exact reference\n"
+    )
+    print(
+        "| mesh | triangles | grid | method | seconds | vs stencil | vs exact | "
+        "GPU stages (upload / render / readback / unpack) | memory MiB | differ |"
+    )
     print("|---|---:|---|---|---:|---:|---:|---|---:|---:|")
     keep = {}
     # warm up: the GL context and shaders are built once, outside the timings

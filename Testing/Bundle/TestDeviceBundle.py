@@ -11,6 +11,7 @@ voxelizer (Debian's VTK) on the same mesh, modes and sizes.
 
     TestDeviceBundle.py SOURCE_DIR BUILD_DIR
 """
+
 import glob
 import os
 import re
@@ -26,11 +27,25 @@ SUBDIVISIONS = 1
 
 
 def run_bundle(bundle, platform, log_dir):
-    env = {"SLICEMAP_EGL_PLATFORM": platform, "LD_DEBUG": "libs",
-           "LD_DEBUG_OUTPUT": os.path.join(log_dir, platform)}
-    command = ["env", "-i", *(f"{k}={v}" for k, v in env.items()), os.path.join(bundle, "run.sh"),
-               "--sizes", *map(str, SIZES), "--modes", *MODES, "--repeat", "1",
-               "--subdivisions", str(SUBDIVISIONS)]
+    env = {
+        "SLICEMAP_EGL_PLATFORM": platform,
+        "LD_DEBUG": "libs",
+        "LD_DEBUG_OUTPUT": os.path.join(log_dir, platform),
+    }
+    command = [
+        "env",
+        "-i",
+        *(f"{k}={v}" for k, v in env.items()),
+        os.path.join(bundle, "run.sh"),
+        "--sizes",
+        *map(str, SIZES),
+        "--modes",
+        *MODES,
+        "--repeat",
+        "1",
+        "--subdivisions",
+        str(SUBDIVISIONS),
+    ]
     done = subprocess.run(command, capture_output=True, text=True, timeout=300)
     logs = ""
     for path in glob.glob(os.path.join(log_dir, platform + ".*")):
@@ -41,8 +56,11 @@ def run_bundle(bundle, platform, log_dir):
 
 def table_counts(stdout):
     """{(mode, n): occupied voxels} of the table's rows."""
-    rows = re.findall(r"^\| (\w+) \| (\d+)\^3 \| [\d.]+ \([\d.]+-[\d.]+\) \| [^|]+ \| (\d+) \|$",
-                      stdout, re.MULTILINE)
+    rows = re.findall(
+        r"^\| (\w+) \| (\d+)\^3 \| [\d.]+ \([\d.]+-[\d.]+\) \| [^|]+ \| (\d+) \|$",
+        stdout,
+        re.MULTILINE,
+    )
     return {(mode, int(n)): int(count) for mode, n, count in rows}
 
 
@@ -65,10 +83,14 @@ def python_counts():
     for n in SIZES:
         for mode in MODES:
             voxelizer.SetDimensions(n, n, n)
-            voxelizer.SetMode({"surface": voxelizer.SURFACE,
-                               "conservative": voxelizer.CONSERVATIVE}.get(mode, voxelizer.SOLID))
-            voxelizer.SetGridType(voxelizer.ADAPTIVE_GRID if mode == "adaptive"
-                                  else voxelizer.UNIFORM_GRID)
+            voxelizer.SetMode(
+                {"surface": voxelizer.SURFACE, "conservative": voxelizer.CONSERVATIVE}.get(
+                    mode, voxelizer.SOLID
+                )
+            )
+            voxelizer.SetGridType(
+                voxelizer.ADAPTIVE_GRID if mode == "adaptive" else voxelizer.UNIFORM_GRID
+            )
             voxelizer.Update()
             counts[(mode, n)] = voxelizer.GetNumberOfOccupiedVoxels()
     return counts
@@ -79,9 +101,19 @@ class TestDeviceBundle(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory(dir=os.path.join(BUILD, "Testing", "Temporary"))
         cls.bundle = os.path.join(cls.tmp.name, "bundle")
-        done = subprocess.run([os.path.join(SOURCE, "scripts", "device-bundle.sh"), "--no-build",
-                               "--build-dir", BUILD, "--output", cls.bundle],
-                              capture_output=True, text=True, timeout=120)
+        done = subprocess.run(
+            [
+                os.path.join(SOURCE, "scripts", "device-bundle.sh"),
+                "--no-build",
+                "--build-dir",
+                BUILD,
+                "--output",
+                cls.bundle,
+            ],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert done.returncode == 0, done.stdout + done.stderr
         cls.summary = done.stdout
         cls.expected = python_counts()
@@ -91,13 +123,23 @@ class TestDeviceBundle(unittest.TestCase):
         cls.tmp.cleanup()
 
     def test_size_and_contents(self):
-        size = sum(os.path.getsize(os.path.join(d, f))
-                   for d, _, files in os.walk(self.bundle) for f in files)
+        size = sum(
+            os.path.getsize(os.path.join(d, f))
+            for d, _, files in os.walk(self.bundle)
+            for f in files
+        )
         self.assertLessEqual(size, 50 * 2**20, self.summary)
         libraries = os.listdir(os.path.join(self.bundle, "lib"))
         self.assertIn("libvtkCommonCore-9.1.so.1", libraries)
-        for system in ("libc.so.6", "libGL.so.1", "libEGL.so.1", "libGLX.so.0",
-                       "libGLdispatch.so.0", "libOpenGL.so.0", "libstdc++.so.6"):
+        for system in (
+            "libc.so.6",
+            "libGL.so.1",
+            "libEGL.so.1",
+            "libGLX.so.0",
+            "libGLdispatch.so.0",
+            "libOpenGL.so.0",
+            "libstdc++.so.6",
+        ):
             self.assertNotIn(system, libraries)
 
     def check_run(self, platform):
@@ -109,14 +151,18 @@ class TestDeviceBundle(unittest.TestCase):
         self.assertRegex(done.stdout, r"renderer: llvmpipe")
         loaded = set(re.findall(r"calling init: (\S+)", logs))
         bundled = set(os.listdir(os.path.join(bundle, "lib")))
-        mine = [p for p in loaded
-                if "libvtk" in os.path.basename(p) or os.path.basename(p) in bundled]
+        mine = [
+            p for p in loaded if "libvtk" in os.path.basename(p) or os.path.basename(p) in bundled
+        ]
         self.assertTrue(any(p.endswith("libvtkCommonCore-9.1.so.1") for p in mine), sorted(loaded))
         outside = [p for p in mine if not os.path.realpath(p).startswith(bundle + "/")]
         self.assertEqual(outside, [], "VTK or bundled libraries loaded from outside the bundle")
         build_lib = os.path.realpath(os.path.join(BUILD, "lib")) + "/"
-        elsewhere = [p for p in loaded if p.startswith("/usr/local/") or
-                     os.path.realpath(p).startswith(build_lib)]
+        elsewhere = [
+            p
+            for p in loaded
+            if p.startswith("/usr/local/") or os.path.realpath(p).startswith(build_lib)
+        ]
         self.assertEqual(elsewhere, [], "libraries from /usr/local or the build tree")
         self.assertEqual(table_counts(done.stdout), self.expected, done.stdout)
 

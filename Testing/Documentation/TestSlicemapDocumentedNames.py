@@ -13,6 +13,7 @@ files of examples (``out.vti``) are prose, not names.
 
     SLICEMAP_SOURCE_DIR=. python3 Testing/Documentation/TestSlicemapDocumentedNames.py
 """
+
 import fnmatch
 import os
 import re
@@ -22,12 +23,37 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.environ.get("SLICEMAP_SOURCE_DIR", os.path.join(HERE, "..", ".."))
 DOCS = [os.path.join("docs", "architecture.md")]
 # Where names are looked up: the code and build files, not the prose.
-CODE_EXTENSIONS = (".h", ".cxx", ".py", ".glsl", ".cmake", ".in", ".xml", ".sh", ".toml",
-                   ".module", ".plugin")
+CODE_EXTENSIONS = (
+    ".h",
+    ".cxx",
+    ".py",
+    ".glsl",
+    ".cmake",
+    ".in",
+    ".xml",
+    ".sh",
+    ".toml",
+    ".module",
+    ".plugin",
+)
 CODE_NAMES = ("CMakeLists.txt", "slicemap-command")
 SOURCE_EXTENSIONS = CODE_EXTENSIONS + (".md", ".txt", ".png")
-SAMPLE_EXTENSIONS = (".vti", ".vtk", ".vtu", ".vtm", ".vdb", ".stl", ".ply", ".off", ".obj",
-                     ".mhd", ".zraw", ".raw", ".nii", ".nrrd")
+SAMPLE_EXTENSIONS = (
+    ".vti",
+    ".vtk",
+    ".vtu",
+    ".vtm",
+    ".vdb",
+    ".stl",
+    ".ply",
+    ".off",
+    ".obj",
+    ".mhd",
+    ".zraw",
+    ".raw",
+    ".nii",
+    ".nrrd",
+)
 # The doc's stand-ins for "any shader": glsl/vtkSlicemapX.glsl becomes vtkSlicemapX.h.
 PLACEHOLDERS = {"glsl/vtkSlicemapX.glsl", "vtkSlicemapX.h"}
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*$")
@@ -37,8 +63,12 @@ def tree_files(root):
     """The tree's files (relative paths), without build folders and hidden ones."""
     found = []
     for folder, subfolders, files in os.walk(root):
-        subfolders[:] = [d for d in subfolders if not d.startswith(".")
-                         and not os.path.exists(os.path.join(folder, d, "CMakeCache.txt"))]
+        subfolders[:] = [
+            d
+            for d in subfolders
+            if not d.startswith(".")
+            and not os.path.exists(os.path.join(folder, d, "CMakeCache.txt"))
+        ]
         found.extend(os.path.relpath(os.path.join(folder, f), root) for f in files)
     return sorted(found)
 
@@ -77,14 +107,18 @@ class Tree:
         of one (glsl/vtkSlicemapCount.glsl, vtkSlicemapGrid.h)."""
         path = path.rstrip("/")
         candidates = self.files + sorted(self.folders)
-        return any(fnmatch.fnmatchcase(c, path) or fnmatch.fnmatchcase(c, "*/" + path)
-                   for c in candidates)
+        return any(
+            fnmatch.fnmatchcase(c, path) or fnmatch.fnmatchcase(c, "*/" + path) for c in candidates
+        )
 
     def member_exists(self, owner, member, files):
         """`member` in the files of `owner` (a class: owner.h and owner*.cxx; a
         Python module: owner.py) when the tree has them; else anywhere."""
-        own = [text for f, text in self.code.items()
-               if re.fullmatch(re.escape(owner) + files, os.path.basename(f))]
+        own = [
+            text
+            for f, text in self.code.items()
+            if re.fullmatch(re.escape(owner) + files, os.path.basename(f))
+        ]
         if not own:
             return member in self.words
         return any(re.search(r"\b" + re.escape(member) + r"\b", text) for text in own)
@@ -133,8 +167,7 @@ class TestDocumentedNames(unittest.TestCase):
             with open(os.path.join(SOURCE, doc), encoding="utf-8") as f:
                 spans = quoted_spans(f.read())
             self.assertGreater(len(spans), 50, f"{doc}: too few quoted names to be the document")
-            problems = sorted({f"`{s}`: {why}" for s in spans
-                               for why in [problem(tree, s)] if why})
+            problems = sorted({f"`{s}`: {why}" for s in spans for why in [problem(tree, s)] if why})
             self.assertEqual(problems, [], f"{doc} quotes names that are not in the tree")
 
 

@@ -12,6 +12,7 @@ Coverage feedback comes from meshcheck, the code under test.
 
 scripts/fuzz.sh runs it; see there for the venv.
 """
+
 import os
 import sys
 
@@ -31,7 +32,7 @@ def main():
     if "--format" in args:
         at = args.index("--format")
         ext = "." + args[at + 1]
-        del args[at:at + 2]
+        del args[at : at + 2]
     if ext not in (".ply", ".stl", ".obj"):
         sys.exit("fuzz_meshcheck: --format is ply, stl or obj")
     path = f"/dev/shm/slicemap-fuzz-{os.getpid()}{ext}"

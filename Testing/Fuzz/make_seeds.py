@@ -9,6 +9,7 @@ for OFF the heads of CGAL's test meshes.
 
     /usr/bin/python3 Testing/Fuzz/make_seeds.py OUT [--meshes build/Data/meshes]
 """
+
 import argparse
 import glob
 import os
@@ -31,7 +32,7 @@ def battery(out):
     sphere.SetPhiResolution(12)
     sphere.Update()
     for ext in EXTS:
-        for binary in ((True, False) if ext in (".stl", ".ply") else (False,)):
+        for binary in (True, False) if ext in (".stl", ".ply") else (False,):
             path = os.path.join(out, f"sphere-{int(binary)}{ext}")
             write_mesh(path, sphere.GetOutput(), binary)
             with open(path, "rb") as f:
@@ -39,7 +40,7 @@ def battery(out):
             os.remove(path)
             yield ext, f"sphere-{int(binary)}", data
             for percent in (3, 40, 85):
-                yield ext, f"cut{percent}-{int(binary)}", data[:len(data) * percent // 100]
+                yield ext, f"cut{percent}-{int(binary)}", data[: len(data) * percent // 100]
             if not binary:
                 for bad in (b"nan", b"inf"):
                     yield ext, f"{bad.decode()}", data.replace(b"0.", bad + b" ", 1)

@@ -2,6 +2,7 @@
 (--system-site-packages): the build (scikit-build-core, CMake) must give a
 working `import slicemap` and `slicemap` command. Skipped (exit 77) only when
 PyPI, where pip gets scikit-build-core, cannot be reached."""
+
 import json
 import os
 import shutil
@@ -30,18 +31,34 @@ def main():
     run("/usr/bin/python3", "-m", "venv", "--system-site-packages", venv, env=env)
     python = os.path.join(venv, "bin", "python")
     # build-dir kept in the build tree: later runs rebuild incrementally.
-    run(python, "-m", "pip", "install", "--config-settings=build-dir=" + BUILD_DIR, SOURCE,
-        env=env)
-    where = run(python, "-c", "import slicemap, slicemap.simple\nprint(slicemap.__file__)",
-                env=env).strip()
+    run(python, "-m", "pip", "install", "--config-settings=build-dir=" + BUILD_DIR, SOURCE, env=env)
+    where = run(
+        python, "-c", "import slicemap, slicemap.simple\nprint(slicemap.__file__)", env=env
+    ).strip()
     if not where.startswith(venv):
         sys.exit(f"FAILED: slicemap imported from {where}, not from the venv {venv}")
     command = os.path.join(venv, "bin", "slicemap")
     counts = {}
     for backend in ("gpu", "exact"):
-        out = run(command, "voxelize", MESH, "-o", os.path.join(WORK, f"pip-{backend}.vdb"),
-                  "--dims", "97", "64", "80", "--mode", "solid", "--axis", "y",
-                  "--backend", backend, "--stats", env=env)
+        out = run(
+            command,
+            "voxelize",
+            MESH,
+            "-o",
+            os.path.join(WORK, f"pip-{backend}.vdb"),
+            "--dims",
+            "97",
+            "64",
+            "80",
+            "--mode",
+            "solid",
+            "--axis",
+            "y",
+            "--backend",
+            backend,
+            "--stats",
+            env=env,
+        )
         counts[backend] = json.loads(out.strip().splitlines()[-1])["occupied_voxels"]
     if counts["gpu"] != counts["exact"] or counts["gpu"] < 100000:
         sys.exit(f"FAILED: voxel counts {counts}")

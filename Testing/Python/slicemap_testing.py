@@ -1,6 +1,7 @@
 """Helpers the Python tests of several folders share. ctest puts this folder on
 PYTHONPATH (slicemap_add_python_tests in CMake/SlicemapTesting.cmake, and
 Testing/Install for the pip test)."""
+
 import sys
 import urllib.request
 

@@ -11,6 +11,7 @@ The filters are here too (``vtkSlicemapAutoVoxelizer`` and the backends); in
 a pipeline of proxies use the plugin's filters instead (``LoadPlugin``, then
 ``Voxelize``).
 """
+
 # The GL implementation and the modules our classes derive from must be
 # loaded first, as `import vtk` does; then ours, in the order they depend on
 # each other.

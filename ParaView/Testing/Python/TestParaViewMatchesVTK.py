@@ -6,6 +6,7 @@ origin, spacing, every point and field array; and the backend that ran in
 pvpython to be the one that ran here (Backend Auto: exact on llvmpipe).
 
 Usage: python3 TestParaViewMatchesVTK.py MESH OUTPUT_DIR"""
+
 import os
 import sys
 
@@ -40,16 +41,17 @@ def arrays(data):
     for kind, attributes in (("point", data.GetPointData()), ("field", data.GetFieldData())):
         for i in range(attributes.GetNumberOfArrays()):
             array = attributes.GetAbstractArray(i)
-            found[(kind, array.GetName())] = (array.GetDataTypeAsString(),
-                                             bytes(memoryview(array)))
+            found[(kind, array.GetName())] = (array.GetDataTypeAsString(), bytes(memoryview(array)))
     return found
 
 
 def compare(name, ours, theirs):
     for what in ("GetExtent", "GetOrigin", "GetSpacing"):
         if getattr(ours, what)() != getattr(theirs, what)():
-            raise SystemExit(f"{name}: {what[3:]} {getattr(theirs, what)()} from ParaView, "
-                             f"{getattr(ours, what)()} from VTK 9.1")
+            raise SystemExit(
+                f"{name}: {what[3:]} {getattr(theirs, what)()} from ParaView, "
+                f"{getattr(ours, what)()} from VTK 9.1"
+            )
     a, b = arrays(ours), arrays(theirs)
     if a.keys() != b.keys():
         raise SystemExit(f"{name}: arrays {sorted(b)} from ParaView, {sorted(a)} from VTK 9.1")
@@ -77,10 +79,13 @@ def main(mesh, output):
         with open(os.path.join(output, f"paraview-{name}.backend")) as backend:
             theirs = int(backend.read())
         if theirs != voxelizer.GetLastBackend():
-            raise SystemExit(f"{name}: backend {theirs} in ParaView, "
-                             f"{voxelizer.GetLastBackend()} in VTK 9.1")
-        print(f"{name}: the same {count} voxels set, {voxelizer.GetBackendAsString()} backend "
-              f"ran {'GPU' if theirs == vtkSlicemapAutoVoxelizer.GPU else 'Exact'} in both")
+            raise SystemExit(
+                f"{name}: backend {theirs} in ParaView, {voxelizer.GetLastBackend()} in VTK 9.1"
+            )
+        print(
+            f"{name}: the same {count} voxels set, {voxelizer.GetBackendAsString()} backend "
+            f"ran {'GPU' if theirs == vtkSlicemapAutoVoxelizer.GPU else 'Exact'} in both"
+        )
 
 
 if __name__ == "__main__":

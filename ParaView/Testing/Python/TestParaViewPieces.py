@@ -11,6 +11,7 @@ filter does not yet honour piece requests (VTK streaming), so the ranks
 repeat one another's work; the assembled volume is still checked first.
 
 Usage: python3 TestParaViewPieces.py SERIAL.pvti PIECES.pvti N"""
+
 import os
 import sys
 import xml.etree.ElementTree as ElementTree
@@ -33,8 +34,13 @@ def read(path, reader_class=vtkXMLPImageDataReader):
 def pieces_of(path):
     """(extent, source file) of each <Piece> of a .pvti."""
     pieces = ElementTree.parse(path).getroot().iter("Piece")
-    return [(tuple(int(v) for v in p.get("Extent").split()),
-             os.path.join(os.path.dirname(path), p.get("Source"))) for p in pieces]
+    return [
+        (
+            tuple(int(v) for v in p.get("Extent").split()),
+            os.path.join(os.path.dirname(path), p.get("Source")),
+        )
+        for p in pieces
+    ]
 
 
 def occupancy(image):
@@ -54,8 +60,9 @@ def points(extent):
 def check_volume(serial, pieces):
     for what in ("GetExtent", "GetOrigin", "GetSpacing"):
         if getattr(serial, what)() != getattr(pieces, what)():
-            raise SystemExit(f"{what[3:]}: {getattr(pieces, what)()} in pieces, "
-                             f"{getattr(serial, what)()} serial")
+            raise SystemExit(
+                f"{what[3:]}: {getattr(pieces, what)()} in pieces, {getattr(serial, what)()} serial"
+            )
     a = bytes(memoryview(serial.GetPointData().GetArray("Occupancy")))
     b = bytes(memoryview(pieces.GetPointData().GetArray("Occupancy")))
     if a != b:
@@ -67,16 +74,19 @@ def check_pieces(extents, whole, ranks):
     if len(extents) != ranks:
         raise SystemExit(f"{len(extents)} pieces in the .pvti, expected {ranks}")
     if all(e == whole for e in extents):
-        print(f"every piece is the whole extent {whole}: each rank voxelized everything "
-              "(the filter does not honour piece requests yet)")
+        print(
+            f"every piece is the whole extent {whole}: each rank voxelized everything "
+            "(the filter does not honour piece requests yet)"
+        )
         return False
     if len(set(extents)) != ranks or any(points(e) == 0 for e in extents):
         raise SystemExit(f"pieces {extents}: not {ranks} distinct non-empty extents")
     covered = numpy.zeros([whole[2 * a + 1] - whole[2 * a] + 1 for a in (2, 1, 0)], int)
     shared = numpy.zeros_like(covered, bool)  # on some piece's boundary layer
     for e in extents:
-        box = tuple(slice(e[2 * a] - whole[2 * a], e[2 * a + 1] - whole[2 * a] + 1)
-                    for a in (2, 1, 0))
+        box = tuple(
+            slice(e[2 * a] - whole[2 * a], e[2 * a + 1] - whole[2 * a] + 1) for a in (2, 1, 0)
+        )
         covered[box] += 1
         for axis, a in enumerate((2, 1, 0)):
             for face in (e[2 * a], e[2 * a + 1]):
@@ -84,8 +94,9 @@ def check_pieces(extents, whole, ranks):
                 layer[axis] = slice(face - whole[2 * a], face - whole[2 * a] + 1)
                 shared[tuple(layer)] = True
     if (covered == 0).any() or ((covered > 1) & ~shared).any():
-        raise SystemExit(f"pieces {extents} do not cover {whole}, or overlap beyond "
-                         "a shared boundary layer")
+        raise SystemExit(
+            f"pieces {extents} do not cover {whole}, or overlap beyond a shared boundary layer"
+        )
     return True
 
 
@@ -94,8 +105,10 @@ def check_piece_files(serial, pieces):
     whole, full = serial.GetExtent(), occupancy(serial)
     for extent, source in pieces:
         mine = occupancy(read(source, vtkXMLImageDataReader))
-        box = tuple(slice(extent[2 * a] - whole[2 * a], extent[2 * a + 1] - whole[2 * a] + 1)
-                    for a in (2, 1, 0))
+        box = tuple(
+            slice(extent[2 * a] - whole[2 * a], extent[2 * a + 1] - whole[2 * a] + 1)
+            for a in (2, 1, 0)
+        )
         if mine.shape != full[box].shape or (mine != full[box]).any():
             raise SystemExit(f"piece {extent} ({source}) differs from the serial volume there")
 

@@ -4,6 +4,7 @@ with Testing/Data/Baseline/TestParaViewRender.png by VTK's image regression
 test.
 
 Usage: pvpython TestParaViewRender.py PLUGIN MESH OUTPUT_DIR"""
+
 import ctypes
 import os
 import sys
@@ -21,8 +22,7 @@ from gui_voxelize import show_occupied  # noqa: E402
 def render(plugin, mesh, picture):
     LoadPlugin(plugin, ns=globals())
     reader = SlicemapOFFReader(FileName=mesh)
-    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid",
-                      Backend="GPU")
+    voxels = Voxelize(Input=reader, Dimensions=[40, 40, 32], Mode="Solid", Backend="GPU")
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0

@@ -7,6 +7,7 @@ Testing/Data/Baseline/TestParaViewRenderPass.png by VTK's image regression
 test; the pass must have found the light and the two opacity groups.
 
 Usage: pvpython TestParaViewRenderPass.py OUTPUT_DIR"""
+
 import os
 import sys
 
@@ -24,8 +25,13 @@ from slicemap_paraview import vtkSlicemapTransmittancePass
 
 from TestParaViewRender import hold_display  # the script's folder is on sys.path
 
-BASELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline",
-                        "TestParaViewRenderPass.png")
+BASELINE = os.path.join(
+    os.path.dirname(os.path.abspath(__file__)),
+    "..",
+    "Data",
+    "Baseline",
+    "TestParaViewRenderPass.png",
+)
 
 
 def actor(source, color, opacity=1.0):
@@ -89,8 +95,9 @@ def main(output):
     window.Render()
     found = (shadows.GetNumberOfShadowingLights(), shadows.GetNumberOfOpacityGroups())
     if found != (1, 2):
-        raise SystemExit(f"the pass found {found[0]} lights and {found[1]} opacity groups, "
-                         "expected 1 and 2")
+        raise SystemExit(
+            f"the pass found {found[0]} lights and {found[1]} opacity groups, expected 1 and 2"
+        )
     testing = vtkTesting()
     for arg in ("-V", BASELINE, "-T", output):
         testing.AddArgument(arg)

@@ -6,6 +6,7 @@ and check what ParaView itself reports of the result; then that .off and
 .vdb files open with the plugin's readers and .vdb is saved with its writer.
 
 Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
+
 import os
 import sys
 
@@ -26,8 +27,10 @@ def check_formats(mesh, voxels, output):
     if back.GetXMLName() != "SlicemapOpenVDBReader":
         raise SystemExit(f"{path} opened with {back.GetXMLName()}")
     ours, theirs = voxels.GetDataInformation(), back.GetDataInformation()
-    if (theirs.GetExtent() != ours.GetExtent() or
-            back.PointData["Occupancy"].GetRange() != (0.0, 1.0)):
+    if theirs.GetExtent() != ours.GetExtent() or back.PointData["Occupancy"].GetRange() != (
+        0.0,
+        1.0,
+    ):
         raise SystemExit(f"{path}: extent {theirs.GetExtent()} read back, {ours.GetExtent()} saved")
 
 
@@ -44,8 +47,10 @@ def resolved_defaults(voxels):
     dims = [voxels.SMProxy.GetProperty("ResolvedDimensions").GetElement(i) for i in range(3)]
     mode = voxels.SMProxy.GetProperty("ResolvedMode").GetElement(0)
     if max(dims) != 256 or mode != 1:
-        raise SystemExit(f"defaults: dims {dims} and mode {mode}, expected 256 along the "
-                         "longest side and 1 (Solid)")
+        raise SystemExit(
+            f"defaults: dims {dims} and mode {mode}, expected 256 along the "
+            "longest side and 1 (Solid)"
+        )
     return dims
 
 

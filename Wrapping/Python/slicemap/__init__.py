@@ -61,6 +61,7 @@ far surface depth; output 2 is a vtkStructuredGrid at the true depths, and
 >>> round(adaptive_volume(vox), 2)  # the source's 8 x 8 polyhedron, not 4/3 pi 0.5^3
 0.45
 """
+
 # The GL implementation and the modules our classes derive from must be
 # loaded first, as `import vtk` does.
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401

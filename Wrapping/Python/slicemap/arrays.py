@@ -7,6 +7,7 @@ writing through the view changes the VTK array. Outputs are plain
 ``vtkImageData``, which ``pyvista.wrap`` accepts as a ``pyvista.ImageData``
 (``UniformGrid`` in older releases).
 """
+
 import numpy
 from vtkmodules.util import numpy_support
 
@@ -48,8 +49,9 @@ def volume_array(image, name=None):
     data = image.GetPointData()
     array = data.GetScalars() if name is None else data.GetArray(name)
     if array is None:
-        raise KeyError(f"the image has no point array {name!r}" if name else
-                       "the image has no point scalars")
+        raise KeyError(
+            f"the image has no point array {name!r}" if name else "the image has no point scalars"
+        )
     dims = image.GetDimensions()
     view = numpy_support.vtk_to_numpy(array)
     components = array.GetNumberOfComponents()
@@ -59,8 +61,7 @@ def volume_array(image, name=None):
     return view.reshape((dims[2], dims[1], dims[0], components)).transpose(2, 1, 0, 3)
 
 
-def image_from_array(array, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0),
-                     name="Occupancy"):
+def image_from_array(array, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), name="Occupancy"):
     """A vtkImageData whose point scalars are `array` (shape (nx, ny, nz)),
     shared without a copy when `array` is Fortran-contiguous (as
     volume_array's views and numpy.load of our .npy files are); other

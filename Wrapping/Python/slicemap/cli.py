@@ -27,6 +27,7 @@ output extension the mode cannot write, a bad --padding, --bounds or
 next tile or pass (AbortExecute) and no output file is left (outputs are
 written through temporaries renamed only once complete).
 """
+
 import argparse
 import json
 import os
@@ -129,63 +130,124 @@ def build_parser():
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    vox = sub.add_parser("voxelize", help="voxelize meshes into volume files (.vti, .vdb, "
-                                          ".npy, .raw, .nii, .nii.gz, .mha, .mhd; .vts for "
-                                          "--grid adaptive)")
-    vox.add_argument("inputs", nargs="*", metavar="INPUT",
-                     help=MESH_FORMATS + " (any VTK dataset by its outer surface); omitted: "
-                          "the built-in default scene; several: with --output-dir")
-    vox.add_argument("-o", "--output", metavar="OUTPUT",
-                     help="volume to write, by extension: .vti (VTK XML image data), .vdb "
-                          "(OpenVDB grid), .npy (numpy, shape nx ny nz), .raw (bytes, x "
-                          "fastest, with an OUTPUT.json sidecar), .nii/.nii.gz (NIfTI, world "
-                          "= mesh coordinates as RAS) or .mha/.mhd (MetaImage); for --grid "
-                          "adaptive a structured grid (.vts)")
-    vox.add_argument("--output-dir", metavar="DIR", default=None,
-                     help="batch: write each INPUT to DIR/NAME.EXT (NAME: the input's name "
-                          "without its extension), in one process; one --stats line a file; "
-                          "DIR and its parents are created where missing")
-    vox.add_argument("--format", choices=VOLUME_FORMATS + ("vts",), default=None,
-                     help="with --output-dir: the extension EXT of the outputs (default vti; "
-                          "vts for --grid adaptive)")
-    vox.add_argument("--vdb-grid", choices=["bool", "fog"], default="bool",
-                     help="for .vdb: a BoolGrid (default) or a fog FloatGrid")
-    vox.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
-                     default=None,
-                     help="voxels along x, y, z (default: cubic voxels, 256 along the longest "
-                          "side of the bounds)")
-    vox.add_argument("--bounds", nargs=6, type=_finite, default=None,
-                     metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-                     help="grid bounds (default: the input's, grown by --padding voxels a "
-                          "side)")
-    vox.add_argument("--padding", type=float, default=1.0, metavar="VOXELS",
-                     help="voxels added on each side of the input's bounds (default 1; 0: "
-                          "tight bounds, where a surface crossing exactly on the upper bound "
-                          "is not set)")
-    vox.add_argument("--mode", choices=list(MODES), default=None,
-                     help="surface (OR), solid (centres inside, see --fill), conservative "
-                          "(every voxel a triangle touches) or auto (the default): solid for "
-                          "a closed mesh and the built-in scene, conservative for an open mesh")
-    vox.add_argument("--fill", choices=list(FILLS), default=None,
-                     help="solid fill rule: nonzero (default; winding number not 0: the union "
-                          "of overlapping closed parts) or parity (the paper's XOR: an odd "
-                          "number of crossings; overlaps come out empty)")
+    vox = sub.add_parser(
+        "voxelize",
+        help="voxelize meshes into volume files (.vti, .vdb, "
+        ".npy, .raw, .nii, .nii.gz, .mha, .mhd; .vts for "
+        "--grid adaptive)",
+    )
+    vox.add_argument(
+        "inputs",
+        nargs="*",
+        metavar="INPUT",
+        help=MESH_FORMATS + " (any VTK dataset by its outer surface); omitted: "
+        "the built-in default scene; several: with --output-dir",
+    )
+    vox.add_argument(
+        "-o",
+        "--output",
+        metavar="OUTPUT",
+        help="volume to write, by extension: .vti (VTK XML image data), .vdb "
+        "(OpenVDB grid), .npy (numpy, shape nx ny nz), .raw (bytes, x "
+        "fastest, with an OUTPUT.json sidecar), .nii/.nii.gz (NIfTI, world "
+        "= mesh coordinates as RAS) or .mha/.mhd (MetaImage); for --grid "
+        "adaptive a structured grid (.vts)",
+    )
+    vox.add_argument(
+        "--output-dir",
+        metavar="DIR",
+        default=None,
+        help="batch: write each INPUT to DIR/NAME.EXT (NAME: the input's name "
+        "without its extension), in one process; one --stats line a file; "
+        "DIR and its parents are created where missing",
+    )
+    vox.add_argument(
+        "--format",
+        choices=VOLUME_FORMATS + ("vts",),
+        default=None,
+        help="with --output-dir: the extension EXT of the outputs (default vti; "
+        "vts for --grid adaptive)",
+    )
+    vox.add_argument(
+        "--vdb-grid",
+        choices=["bool", "fog"],
+        default="bool",
+        help="for .vdb: a BoolGrid (default) or a fog FloatGrid",
+    )
+    vox.add_argument(
+        "--dims",
+        nargs=3,
+        type=_positive_dim,
+        metavar=("NX", "NY", "NZ"),
+        default=None,
+        help="voxels along x, y, z (default: cubic voxels, 256 along the longest "
+        "side of the bounds)",
+    )
+    vox.add_argument(
+        "--bounds",
+        nargs=6,
+        type=_finite,
+        default=None,
+        metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
+        help="grid bounds (default: the input's, grown by --padding voxels a side)",
+    )
+    vox.add_argument(
+        "--padding",
+        type=float,
+        default=1.0,
+        metavar="VOXELS",
+        help="voxels added on each side of the input's bounds (default 1; 0: "
+        "tight bounds, where a surface crossing exactly on the upper bound "
+        "is not set)",
+    )
+    vox.add_argument(
+        "--mode",
+        choices=list(MODES),
+        default=None,
+        help="surface (OR), solid (centres inside, see --fill), conservative "
+        "(every voxel a triangle touches) or auto (the default): solid for "
+        "a closed mesh and the built-in scene, conservative for an open mesh",
+    )
+    vox.add_argument(
+        "--fill",
+        choices=list(FILLS),
+        default=None,
+        help="solid fill rule: nonzero (default; winding number not 0: the union "
+        "of overlapping closed parts) or parity (the paper's XOR: an odd "
+        "number of crossings; overlaps come out empty)",
+    )
     vox.add_argument("--axis", choices=sorted(AXES), default="z", help="slicing axis")
-    vox.add_argument("--axes", choices=["x", "y", "z", "xyz"], default=None,
-                     help="xyz: voxelize along x, y and z and combine (OR for surface and "
-                          "conservative, 2-of-3 vote for solid); a single letter is --axis")
-    vox.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
-                     help="uniform, or adaptive: each column's slices spread between its own "
-                          "near and far surface depth (surface and solid mode; writes .vts)")
-    vox.add_argument("--backend", choices=list(BACKENDS), default="auto",
-                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
-                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
-    vox.add_argument("--picture", metavar="PNG", default=None,
-                     help="also render the volume to this PNG")
-    vox.add_argument("--stats", action="store_true",
-                     help="print a JSON object of counts and per-stage seconds last "
-                          "(open_edges: -1 where they are not counted, i.e. --mode surface "
-                          "and conservative)")
+    vox.add_argument(
+        "--axes",
+        choices=["x", "y", "z", "xyz"],
+        default=None,
+        help="xyz: voxelize along x, y and z and combine (OR for surface and "
+        "conservative, 2-of-3 vote for solid); a single letter is --axis",
+    )
+    vox.add_argument(
+        "--grid",
+        choices=sorted(GRIDS),
+        default="uniform",
+        help="uniform, or adaptive: each column's slices spread between its own "
+        "near and far surface depth (surface and solid mode; writes .vts)",
+    )
+    vox.add_argument(
+        "--backend",
+        choices=list(BACKENDS),
+        default="auto",
+        help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+        "a hardware OpenGL renderer, exact on a software one (llvmpipe)",
+    )
+    vox.add_argument(
+        "--picture", metavar="PNG", default=None, help="also render the volume to this PNG"
+    )
+    vox.add_argument(
+        "--stats",
+        action="store_true",
+        help="print a JSON object of counts and per-stage seconds last "
+        "(open_edges: -1 where they are not counted, i.e. --mode surface "
+        "and conservative)",
+    )
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
     vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
     _add_volume_parser(sub)
@@ -193,43 +255,73 @@ def build_parser():
 
 
 def _add_volume_parser(sub):
-    vol = sub.add_parser("volume", help="estimate a closed mesh's volume, with a bracket "
-                                        "guaranteed for closed meshes")
+    vol = sub.add_parser(
+        "volume",
+        help="estimate a closed mesh's volume, with a bracket guaranteed for closed meshes",
+    )
     vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
-    vol.add_argument("--dims", nargs=3, type=_positive_dim, metavar=("NX", "NY", "NZ"),
-                     default=None, help="voxels along x, y, z (default: 256 along the longest "
-                                        "side, cubic voxels)")
-    vol.add_argument("--grid", choices=sorted(GRIDS), default="uniform",
-                     help="uniform: count solid voxels; adaptive: each column's slices spread "
-                          "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
-                          "same bits, spent on columns); the bracket comes from the uniform "
-                          "grid")
-    vol.add_argument("--backend", choices=list(BACKENDS), default="auto",
-                     help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
-                          "a hardware OpenGL renderer, exact on a software one (llvmpipe)")
-    vol.add_argument("--allow-open", action="store_true",
-                     help="estimate the volume of an open mesh anyway (refused otherwise): "
-                          "its volume is undefined, so no bracket is guaranteed "
-                          "(\"guaranteed\": false)")
-    vol.add_argument("--fill", choices=list(FILLS), default=None,
-                     help="solid fill rule (default nonzero: the union of overlapping parts "
-                          "counted once)")
-    vol.add_argument("--stats", action="store_true",
-                     help="make the JSON line (always volume, error_bound, lower, upper, "
-                          "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
-                          "uniform_volume, voxel_volume, per-run seconds")
+    vol.add_argument(
+        "--dims",
+        nargs=3,
+        type=_positive_dim,
+        metavar=("NX", "NY", "NZ"),
+        default=None,
+        help="voxels along x, y, z (default: 256 along the longest side, cubic voxels)",
+    )
+    vol.add_argument(
+        "--grid",
+        choices=sorted(GRIDS),
+        default="uniform",
+        help="uniform: count solid voxels; adaptive: each column's slices spread "
+        "between its near and far depth, by default on 2NX x 2NY x NZ/4 (the "
+        "same bits, spent on columns); the bracket comes from the uniform "
+        "grid",
+    )
+    vol.add_argument(
+        "--backend",
+        choices=list(BACKENDS),
+        default="auto",
+        help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+        "a hardware OpenGL renderer, exact on a software one (llvmpipe)",
+    )
+    vol.add_argument(
+        "--allow-open",
+        action="store_true",
+        help="estimate the volume of an open mesh anyway (refused otherwise): "
+        "its volume is undefined, so no bracket is guaranteed "
+        '("guaranteed": false)',
+    )
+    vol.add_argument(
+        "--fill",
+        choices=list(FILLS),
+        default=None,
+        help="solid fill rule (default nonzero: the union of overlapping parts counted once)",
+    )
+    vol.add_argument(
+        "--stats",
+        action="store_true",
+        help="make the JSON line (always volume, error_bound, lower, upper, "
+        "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
+        "uniform_volume, voxel_volume, per-run seconds",
+    )
 
 
 # The filters' property names in their messages, as the options that set them.
-_OPTIONS = {"Dimensions": "--dims", "ModelBounds": "--bounds", "BoundsPadding": "--padding",
-            "FuseAxes": "--axes xyz"}
+_OPTIONS = {
+    "Dimensions": "--dims",
+    "ModelBounds": "--bounds",
+    "BoundsPadding": "--padding",
+    "FuseAxes": "--axes xyz",
+}
 
 
 def _voxelization_failed(message):
     """The Failure for a voxelizer's error message (the filters validate
     every setting; this only names the options the user typed)."""
-    return Failure("voxelization failed: " + re.sub(
-        r"\b({})\b".format("|".join(_OPTIONS)), lambda m: _OPTIONS[m.group(1)], message))
+    return Failure(
+        "voxelization failed: "
+        + re.sub(r"\b({})\b".format("|".join(_OPTIONS)), lambda m: _OPTIONS[m.group(1)], message)
+    )
 
 
 def _run_voxelizer(filt):
@@ -267,19 +359,36 @@ def volume(args):
     t0 = time.perf_counter()
     mesh = read_mesh(args.input)
     try:
-        result = estimate_volume(mesh, args.dims, args.backend, args.grid, fill=args.fill,
-                                 allow_open=args.allow_open, run=_run_voxelizer, error=Failure)
+        result = estimate_volume(
+            mesh,
+            args.dims,
+            args.backend,
+            args.grid,
+            fill=args.fill,
+            allow_open=args.allow_open,
+            run=_run_voxelizer,
+            error=Failure,
+        )
     except Failure as error:
         raise Failure(f"{args.input}: {error}") from error
     if not result["guaranteed"]:
-        print(f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
-              "volume of an open mesh is undefined; the estimate and its bracket are not "
-              "guaranteed", file=sys.stderr)
-    result.update(input=args.input, grid=args.grid, backend=choose_backend(args.backend),
-                  seconds=time.perf_counter() - t0)
+        print(
+            f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
+            "volume of an open mesh is undefined; the estimate and its bracket are not "
+            "guaranteed",
+            file=sys.stderr,
+        )
+    result.update(
+        input=args.input,
+        grid=args.grid,
+        backend=choose_backend(args.backend),
+        seconds=time.perf_counter() - t0,
+    )
     bracket = "guaranteed bracket" if result["guaranteed"] else "NOT guaranteed: open mesh"
-    print(f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
-          f"(in [{result['lower']:.6g}, {result['upper']:.6g}], {bracket})")
+    print(
+        f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
+        f"(in [{result['lower']:.6g}, {result['upper']:.6g}], {bracket})"
+    )
     keys = ("volume", "error_bound", "lower", "upper", "guaranteed", "seconds")
     print(json.dumps(result if args.stats else {key: result[key] for key in keys}))
     return 0
@@ -294,7 +403,8 @@ def _check_overlap(bounds, mesh_bounds):
         if lo > bounds[2 * axis + 1] or hi < bounds[2 * axis]:
             raise Failure(
                 f"--bounds miss the mesh on {name}: the mesh spans [{lo:g}, {hi:g}], the bounds "
-                f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty")
+                f"[{bounds[2 * axis]:g}, {bounds[2 * axis + 1]:g}]; the volume would be empty"
+            )
 
 
 def _check_arguments(args):
@@ -304,11 +414,15 @@ def _check_arguments(args):
 
     if args.grid == "adaptive":
         if not args.output.lower().endswith(".vts"):
-            raise UsageError(f"-o {args.output}: the adaptive grid is a structured grid: the "
-                             "output must end in .vts")
+            raise UsageError(
+                f"-o {args.output}: the adaptive grid is a structured grid: the "
+                "output must end in .vts"
+            )
     elif args.output.lower().endswith(".vts"):
-        raise UsageError(f"-o {args.output}: .vts is the adaptive grid's format (--grid "
-                         "adaptive); a uniform grid is written as one of .vti, .vdb, .npy, .raw")
+        raise UsageError(
+            f"-o {args.output}: .vts is the adaptive grid's format (--grid "
+            "adaptive); a uniform grid is written as one of .vti, .vdb, .npy, .raw"
+        )
     else:
         try:
             extension(args.output)
@@ -336,14 +450,18 @@ def voxelize(args):
     if args.output_dir is not None:
         return voxelize_batch(args)
     if args.format is not None:
-        raise UsageError("--format names the outputs of --output-dir; with -o the output's "
-                         "extension is its format")
+        raise UsageError(
+            "--format names the outputs of --output-dir; with -o the output's "
+            "extension is its format"
+        )
     if len(args.inputs) > 1:
-        raise UsageError(f"{len(args.inputs)} inputs need --output-dir DIR (one output a file)"
-                         "; -o writes one")
+        raise UsageError(
+            f"{len(args.inputs)} inputs need --output-dir DIR (one output a file); -o writes one"
+        )
     if args.output is None:
-        raise UsageError("the following arguments are required: -o/--output (or --output-dir "
-                         "DIR for a batch)")
+        raise UsageError(
+            "the following arguments are required: -o/--output (or --output-dir DIR for a batch)"
+        )
     args.input = args.inputs[0] if args.inputs else None
     _check_arguments(args)
     reserved = []
@@ -368,15 +486,19 @@ def batch_outputs(inputs, folder, extension):
         if path in outputs:
             raise UsageError(f"{path} is given twice")
         if output in owners:
-            raise UsageError(f"{owners[output]} and {path} would both be written to {output}: "
-                             "rename one, or voxelize them in separate runs")
+            raise UsageError(
+                f"{owners[output]} and {path} would both be written to {output}: "
+                "rename one, or voxelize them in separate runs"
+            )
         owners[output] = path
         outputs[path] = output
     sources = {os.path.realpath(path) for path in inputs}
     for output in outputs.values():
         if os.path.realpath(output) in sources:
-            raise UsageError(f"{output} is an input and would be overwritten: choose another "
-                             "--output-dir or --format")
+            raise UsageError(
+                f"{output} is an input and would be overwritten: choose another "
+                "--output-dir or --format"
+            )
     return outputs
 
 
@@ -398,8 +520,9 @@ def voxelize_batch(args):
     from .scenes import MeshError
 
     if args.output is not None or args.picture is not None:
-        raise UsageError("--output-dir names the outputs itself: -o and --picture are for a "
-                         "single INPUT")
+        raise UsageError(
+            "--output-dir names the outputs itself: -o and --picture are for a single INPUT"
+        )
     if not args.inputs:
         raise UsageError("--output-dir needs at least one INPUT")
     extension = args.format or ("vts" if args.grid == "adaptive" else "vti")
@@ -424,8 +547,11 @@ def voxelize_batch(args):
         except (Failure, FormatError, MeshError) as error:
             failed += 1
             text = str(error)
-            print(f"slicemap: error: {text if text.startswith(path) else f'{path}: {text}'} "
-                  "(skipped)", file=sys.stderr)
+            print(
+                f"slicemap: error: {text if text.startswith(path) else f'{path}: {text}'} "
+                "(skipped)",
+                file=sys.stderr,
+            )
     if failed:
         print(f"slicemap: {failed} of {len(outputs)} inputs failed", file=sys.stderr)
     return 1 if failed else 0
@@ -506,17 +632,25 @@ def _count_overlaps(mesh, mode, fill, args, warnings, triangles):
     """The intersecting triangle pairs of `mesh` (overlapping parts), with a
     warning (added to `warnings`) when there are any; for solids with --stats
     or fill parity, of at most OVERLAP_CHECK_TRIANGLES triangles; else None."""
-    if mode != "solid" or triangles > OVERLAP_CHECK_TRIANGLES or not (
-            args.stats or fill == "parity"):
+    if (
+        mode != "solid"
+        or triangles > OVERLAP_CHECK_TRIANGLES
+        or not (args.stats or fill == "parity")
+    ):
         return None
     from . import vtkSlicemapSelfIntersections
 
     pairs = vtkSlicemapSelfIntersections.CountPairs(mesh)
     if pairs > 0:
-        effect = ("parity leaves the overlaps empty (--fill nonzero fills them)"
-                  if fill == "parity" else "nonzero fills them as their union")
-        message = (f"{pairs} pairs of triangles intersect: the mesh overlaps itself (parts "
-                   f"that are not booleaned); {effect}")
+        effect = (
+            "parity leaves the overlaps empty (--fill nonzero fills them)"
+            if fill == "parity"
+            else "nonzero fills them as their union"
+        )
+        message = (
+            f"{pairs} pairs of triangles intersect: the mesh overlaps itself (parts "
+            f"that are not booleaned); {effect}"
+        )
         warnings.messages.append(message)
         print(f"slicemap: warning: {message}", file=sys.stderr)
     return pairs
@@ -527,8 +661,9 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
     _mode_and_fill says of it); `seconds` adds to its stages."""
     mode, fill = mode_fill
     image = filt.GetOutput()
-    stages = {filt.GetStageName(i): filt.GetStageSeconds(i)
-              for i in range(filt.GetNumberOfStages())}
+    stages = {
+        filt.GetStageName(i): filt.GetStageSeconds(i) for i in range(filt.GetNumberOfStages())
+    }
     stages.setdefault("context", 0.0)
     stages.update(seconds)
     if args.backend == "auto":
@@ -561,8 +696,9 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "spacing": list(image.GetSpacing()),
         "origin": list(image.GetOrigin()),
         "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
-        **({"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid"
-           else {}),
+        **(
+            {"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid" else {}
+        ),
         "seconds": stages,
     }
 
@@ -617,13 +753,26 @@ def _voxelize(args, output, picture=None, reused=None):
     overlap_seconds = time.perf_counter() - t0
     if not sparse:
         dataset = filt.GetAdaptiveOutput() if args.grid == "adaptive" else filt.GetOutput()
-        write_seconds = _write_outputs(args, dataset, output, picture,
-                                       {"mode": mode, "axis": args.axis,
-                                        "backend": backend_of(filt)})
+        write_seconds = _write_outputs(
+            args,
+            dataset,
+            output,
+            picture,
+            {"mode": mode, "axis": args.axis, "backend": backend_of(filt)},
+        )
     if args.stats or args.json_line:
-        print(json.dumps(_stats(args, filt, (mode, fill), warnings,
-                                {"read": read_seconds, "write": write_seconds,
-                                 "overlaps": overlap_seconds}, overlaps)))
+        print(
+            json.dumps(
+                _stats(
+                    args,
+                    filt,
+                    (mode, fill),
+                    warnings,
+                    {"read": read_seconds, "write": write_seconds, "overlaps": overlap_seconds},
+                    overlaps,
+                )
+            )
+        )
     return 0
 
 
@@ -632,8 +781,9 @@ def _parse(parser, argv):
     reported with the subcommand's usage (exit status 2), not the top level's."""
     args, unknown = parser.parse_known_args(argv)
     if unknown:
-        commands = next(action for action in parser._actions
-                        if isinstance(action, argparse._SubParsersAction))
+        commands = next(
+            action for action in parser._actions if isinstance(action, argparse._SubParsersAction)
+        )
         owner = commands.choices.get(args.command, parser)
         owner.error("unrecognized arguments: " + " ".join(unknown))
     return args

@@ -14,6 +14,7 @@ Example
 >>> effects.transmittance_pass(renderer).GetNumberOfShadowingLights()
 1
 """
+
 import math
 import random
 
@@ -62,7 +63,7 @@ def _quads(centers_normals_sizes, rng):
     """Quads (as polygons) centred at c, facing n, of side s, randomly spun."""
     points = vtkPoints()
     polys = vtkCellArray()
-    for (c, n, s) in centers_normals_sizes:
+    for c, n, s in centers_normals_sizes:
         # two unit vectors orthogonal to n
         a = (1.0, 0.0, 0.0) if abs(n[0]) < 0.9 else (0.0, 1.0, 0.0)
         u = _normalize(_cross(n, a))
@@ -72,7 +73,7 @@ def _quads(centers_normals_sizes, rng):
         e1 = [s * 0.5 * (cu * u[k] + su * v[k]) for k in range(3)]
         e2 = [s * 0.5 * (-su * u[k] + cu * v[k]) for k in range(3)]
         first = points.GetNumberOfPoints()
-        for (i, j) in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        for i, j in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
             points.InsertNextPoint([c[k] + i * e1[k] + j * e2[k] for k in range(3)])
         polys.InsertNextCell(4, [first, first + 1, first + 2, first + 3])
     out = vtkPolyData()
@@ -247,8 +248,9 @@ def transmittance_pass(renderer):
     return renderer.GetPass()
 
 
-def tree_scene(size=(800, 600), leaves=4000, seed=1, leaf_opacity=0.55, resolution=1024,
-               slices=256):
+def tree_scene(
+    size=(800, 600), leaves=4000, seed=1, leaf_opacity=0.55, resolution=1024, slices=256
+):
     """A tree of `leaves` half-transparent quads over a ground plane, lit by a
     low sun: (renderer, window), not yet rendered."""
     branches, foliage = tree(seed=seed, leaves=leaves)
@@ -266,13 +268,15 @@ def tree_scene(size=(800, 600), leaves=4000, seed=1, leaf_opacity=0.55, resoluti
     return renderer, window
 
 
-def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolution=1024,
-                slices=256):
+def grass_scene(
+    size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolution=1024, slices=256
+):
     """A grass patch over a ground plane under a grazing sun: (renderer, window)."""
     renderer = vtkRenderer()
     renderer.AddActor(colored_actor(ground_plane(1.6), (0.7, 0.6, 0.45)))
-    renderer.AddActor(colored_actor(grass(seed=seed, blades=blades), (0.35, 0.65, 0.2),
-                                    opacity=blade_opacity))
+    renderer.AddActor(
+        colored_actor(grass(seed=seed, blades=blades), (0.35, 0.65, 0.2), opacity=blade_opacity)
+    )
     add_sun(renderer, (-2.0, 1.0, 1.0))
     window = _setup(renderer, size, resolution, slices)
     camera = renderer.GetActiveCamera()
@@ -283,8 +287,15 @@ def grass_scene(size=(800, 600), blades=3000, seed=2, blade_opacity=0.4, resolut
     return renderer, window
 
 
-def hair_scene(size=(800, 600), strands=4000, seed=3, hair_opacity=0.3, resolution=1024,
-               slices=512, width=0.004):
+def hair_scene(
+    size=(800, 600),
+    strands=4000,
+    seed=3,
+    hair_opacity=0.3,
+    resolution=1024,
+    slices=512,
+    width=0.004,
+):
     """A head (a sphere) with ``strands`` of hair over a ground plane under a
     low sun: the strands are lines, cast as ribbons ``width`` wide (the
     pass's LineWidth) that shadow each other, the head and the ground:
@@ -301,8 +312,9 @@ def hair_scene(size=(800, 600), strands=4000, seed=3, hair_opacity=0.3, resoluti
     ground = renderer.GetActors().GetLastActor()
     ground.SetPosition(0.0, 0.0, -1.1)
     renderer.AddActor(colored_actor(head.GetOutput(), (0.92, 0.74, 0.62)))
-    strands_actor = colored_actor(hair(seed=seed, strands=strands), (0.45, 0.28, 0.12),
-                                  opacity=hair_opacity, ambient=0.2)
+    strands_actor = colored_actor(
+        hair(seed=seed, strands=strands), (0.45, 0.28, 0.12), opacity=hair_opacity, ambient=0.2
+    )
     strands_actor.GetProperty().SetLineWidth(1.5)
     strands_actor.GetProperty().SetSpecular(0.3)
     renderer.AddActor(strands_actor)
@@ -328,8 +340,10 @@ def render_shadows_png(renderer, window, path):
     window.Render()
     write_png(window, path)
     p = transmittance_pass(renderer)
-    summary = (f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
-               f"{p.GetNumberOfOpacityGroups()} opacity groups")
+    summary = (
+        f"{path}: {p.GetNumberOfCasterTriangles()} caster triangles, "
+        f"{p.GetNumberOfOpacityGroups()} opacity groups"
+    )
     window.Finalize()  # releases the pass's GL objects, its groups among them
     return summary
 

@@ -14,6 +14,7 @@ Example
 >>> renderer.GetPass().GetNumberOfCasters()
 16
 """
+
 import random
 
 from vtkmodules.vtkCommonCore import vtkInformation
@@ -116,8 +117,9 @@ def shadow_map_pass(resolution=2048):
     return camera
 
 
-def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes",
-                 culling=True, clamping=True):
+def forest_scene(
+    size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes", culling=True, clamping=True
+):
     """`rows` x `rows` trees on a ground patch and `balloons` balloons above,
     spread over twice the patch's width: (renderer, window), not yet
     rendered. `shadows` is "volumes" (vtkSlicemapShadowVolumePass with the
@@ -132,16 +134,22 @@ def forest_scene(size=(800, 600), rows=20, balloons=0, seed=3, shadows="volumes"
     shape = tree()
     for i in range(rows * rows):
         actor = colored_actor(shape, (0.22 + 0.1 * rng.random(), 0.5 + 0.15 * rng.random(), 0.2))
-        actor.SetPosition(-half + 1.2 * (i % rows) + 0.6 + rng.uniform(-0.3, 0.3),
-                          -half + 1.2 * (i // rows) + 0.6 + rng.uniform(-0.3, 0.3), 0.0)
+        actor.SetPosition(
+            -half + 1.2 * (i % rows) + 0.6 + rng.uniform(-0.3, 0.3),
+            -half + 1.2 * (i // rows) + 0.6 + rng.uniform(-0.3, 0.3),
+            0.0,
+        )
         s = rng.uniform(0.8, 1.25)
         actor.SetScale(s, s, s)
         renderer.AddActor(_keys(actor, True, True))
     ball = balloon()
     for _ in range(balloons):
         actor = colored_actor(ball, (0.85, 0.3 + 0.5 * rng.random(), 0.25))
-        actor.SetPosition(rng.uniform(-2 * half, 2 * half), rng.uniform(-2 * half, 2 * half),
-                          rng.uniform(3.0, 6.0))
+        actor.SetPosition(
+            rng.uniform(-2 * half, 2 * half),
+            rng.uniform(-2 * half, 2 * half),
+            rng.uniform(3.0, 6.0),
+        )
         renderer.AddActor(_keys(actor, True, False))
     # far off: vtkShadowMapPass places its light camera at the light's position
     add_sun(renderer, tuple(SUN_DISTANCE * c for c in SUN))

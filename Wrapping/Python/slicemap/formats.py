@@ -27,6 +27,7 @@ x fastest, as VTK stores it), its center at ``origin + (i, j, k) * spacing``.
 Writes go through a temporary folder next to the target, then renames: a
 failed write never leaves a partial file nor clobbers an existing one.
 """
+
 import json
 import os
 import shutil
@@ -74,8 +75,11 @@ def describe(image, extra=None):
         "dims": dims,
         "spacing": spacing,
         "origin": origin,
-        "bounds": [v for a in range(3) for v in (origin[a] - 0.5 * spacing[a],
-                                                 origin[a] + (dims[a] - 0.5) * spacing[a])],
+        "bounds": [
+            v
+            for a in range(3)
+            for v in (origin[a] - 0.5 * spacing[a], origin[a] + (dims[a] - 0.5) * spacing[a])
+        ],
         "array": scalars.GetName() or "",
         "dtype": numpy.dtype(get_numpy_array_type(scalars.GetDataType())).str,
         "components": scalars.GetNumberOfComponents(),
@@ -328,8 +332,10 @@ def _nifti_origin(reader, path):
     if matrix is None:
         return (0.0, 0.0, 0.0)
     if any(matrix.GetElement(r, c) != float(r == c) for r in range(3) for c in range(3)):
-        raise FormatError(f"{path}: the NIfTI volume is rotated or flipped; only axis-aligned "
-                          "volumes (as write_volume writes them) are read")
+        raise FormatError(
+            f"{path}: the NIfTI volume is rotated or flipped; only axis-aligned "
+            "volumes (as write_volume writes them) are read"
+        )
     return tuple(matrix.GetElement(r, 3) for r in range(3))
 
 
@@ -351,9 +357,15 @@ def read_volume(path, grid_name=None):
         reader = _vtk_volume_reader(path, ext, grid_name)
         reader.SetFileName(path)
         image = vtkImageData()
-        image.ShallowCopy(update(reader, error=FormatError, scalars=True,
-                                 prefix=f"{path}: cannot read it as {ext}: ",
-                                 fallback="no point scalars"))
+        image.ShallowCopy(
+            update(
+                reader,
+                error=FormatError,
+                scalars=True,
+                prefix=f"{path}: cannot read it as {ext}: ",
+                fallback="no point scalars",
+            )
+        )
         if ext in (".nii", ".nii.gz"):
             image.SetOrigin(_nifti_origin(reader, path))
         if ext not in (".vti", ".vdb"):  # the array name is not kept

@@ -11,6 +11,7 @@ wrong, so the readers only ever get files whose sizes and counts are
 consistent. They read the file once (an STL file: its header only) and keep no
 copy of it beyond that.
 """
+
 import base64
 import json
 import os
@@ -21,10 +22,22 @@ from urllib.parse import unquote
 import numpy
 
 PLY_TYPES = {
-    "char": "b", "int8": "b", "uchar": "B", "uint8": "B",
-    "short": "h", "int16": "h", "ushort": "H", "uint16": "H",
-    "int": "i", "int32": "i", "uint": "I", "uint32": "I",
-    "float": "f", "float32": "f", "double": "d", "float64": "d",
+    "char": "b",
+    "int8": "b",
+    "uchar": "B",
+    "uint8": "B",
+    "short": "h",
+    "int16": "h",
+    "ushort": "H",
+    "uint16": "H",
+    "int": "i",
+    "int32": "i",
+    "uint": "I",
+    "uint32": "I",
+    "float": "f",
+    "float32": "f",
+    "double": "d",
+    "float64": "d",
 }
 
 
@@ -56,8 +69,9 @@ def check_file(path, ext):
 
 _NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 # a vertex line that does not start with three numbers (nan, inf, words, too few)
-_BAD_VERTEX = re.compile(rb"^v[ \t](?![ \t]*%s[ \t]+%s[ \t]+%s(?:[ \t\r]|$))" % ((_NUMBER,) * 3),
-                         re.MULTILINE)
+_BAD_VERTEX = re.compile(
+    rb"^v[ \t](?![ \t]*%s[ \t]+%s[ \t]+%s(?:[ \t\r]|$))" % ((_NUMBER,) * 3), re.MULTILINE
+)
 
 
 def check_obj(data):
@@ -67,9 +81,11 @@ def check_obj(data):
     if bad:
         number = data.count(b"\n", 0, bad.start()) + 1
         end = data.find(b"\n", bad.start())
-        text = data[bad.start():end if end >= 0 else len(data)].decode("latin-1").strip()[:60]
-        raise MeshCheckError(f"line {number}: '{text}' is not a vertex of three finite "
-                             "numbers (NaN or infinite coordinates are refused)")
+        text = data[bad.start() : end if end >= 0 else len(data)].decode("latin-1").strip()[:60]
+        raise MeshCheckError(
+            f"line {number}: '{text}' is not a vertex of three finite "
+            "numbers (NaN or infinite coordinates are refused)"
+        )
 
 
 def _stl_head(f):
@@ -92,7 +108,8 @@ def check_stl(f):
     size = os.fstat(f.fileno()).st_size
     start, head = _stl_head(f)
     looks_ascii = head[:5].lower() == b"solid" and all(
-        32 <= c < 127 or c in (9, 10, 13) for c in head)
+        32 <= c < 127 or c in (9, 10, 13) for c in head
+    )
     if size >= 84:
         (count,) = struct.unpack_from("<I", start, 80)
         expected = 84 + 50 * count
@@ -101,11 +118,13 @@ def check_stl(f):
         if not looks_ascii:
             raise MeshCheckError(
                 f"binary STL declares {count} triangles ({expected} bytes) but the file has "
-                f"{size} bytes: truncated or not an STL file")
+                f"{size} bytes: truncated or not an STL file"
+            )
     if not looks_ascii:
         raise MeshCheckError(
             f"not an STL file: {size} bytes, neither ASCII ('solid ...') nor a binary "
-            "STL (84-byte header and 50 bytes a triangle)")
+            "STL (84-byte header and 50 bytes a triangle)"
+        )
 
 
 # VTK's PLY reader reads lines of at most this many bytes (fgets into 4096)
@@ -131,8 +150,9 @@ def _ply_lines(data, start, number):
         end = data.find(b"\n", start)
         end = len(data) if end < 0 else end
         if end - start > PLY_LINE_MAX:
-            raise MeshCheckError(f"PLY line {number} is longer than VTK's reader takes "
-                                 f"({PLY_LINE_MAX} bytes)")
+            raise MeshCheckError(
+                f"PLY line {number} is longer than VTK's reader takes ({PLY_LINE_MAX} bytes)"
+            )
         yield number, start, end
         start = end + 1
         number += 1
@@ -142,7 +162,7 @@ def _parse_ply_header(data):
     """The header as VTK's reader parses it, line by line up to 'end_header'."""
     lines = _ply_lines(data, 0, 1)
     first = next(lines, None)
-    if first is None or _vtk_words(data[first[1]:first[2]])[:1] != ["ply"]:
+    if first is None or _vtk_words(data[first[1] : first[2]])[:1] != ["ply"]:
         raise MeshCheckError("not a PLY file: it must start with 'ply' and have 'end_header'")
     fmt = None
     body = None
@@ -161,7 +181,10 @@ def _parse_ply_header(data):
             continue
         if words[0] == "format":
             if len(words) < 2 or words[1] not in (
-                    "ascii", "binary_little_endian", "binary_big_endian"):
+                "ascii",
+                "binary_little_endian",
+                "binary_big_endian",
+            ):
                 raise MeshCheckError(f"PLY header line {number}: unknown format '{raw}'")
             fmt = words[1]
         elif words[0] == "element":
@@ -203,8 +226,7 @@ def _add_ply_property(words, number, elements, indices):
     raw = " ".join(words)
     if not elements:
         raise MeshCheckError(f"PLY header line {number}: property before any element")
-    if len(words) == 5 and words[1] == "list" and words[2] in PLY_TYPES \
-            and words[3] in PLY_TYPES:
+    if len(words) == 5 and words[1] == "list" and words[2] in PLY_TYPES and words[3] in PLY_TYPES:
         if elements[-1][0] == "face" and words[4] in INDEX_LISTS:
             indices.append((len(elements) - 1, len(elements[-1][2])))
         elements[-1][2].append(("list", PLY_TYPES[words[3]], PLY_TYPES[words[2]]))
@@ -234,7 +256,8 @@ def check_ply(data):
             if pos + size > len(data):
                 raise MeshCheckError(
                     f"PLY element '{name}' needs {size} bytes for {count} items but only "
-                    f"{len(data) - pos} remain: the file is truncated")
+                    f"{len(data) - pos} remain: the file is truncated"
+                )
             pos += size
             continue
         pos = _walk_binary_lists(data, pos, order, (name, count, props), wanted, vertices)
@@ -248,8 +271,10 @@ def _check_indices(values, name, vertices):
         value = bad[0].item()
         if isinstance(value, float) and value.is_integer():
             value = int(value)
-        raise MeshCheckError(f"PLY element '{name}' refers to vertex {value} but the file "
-                             f"declares {vertices} vertices")
+        raise MeshCheckError(
+            f"PLY element '{name}' refers to vertex {value} but the file "
+            f"declares {vertices} vertices"
+        )
 
 
 def _walk_binary_lists(data, pos, order, element, wanted, vertices):
@@ -283,10 +308,15 @@ def _walk_binary_lists(data, pos, order, element, wanted, vertices):
                 offset += size
                 continue
             ctype, n, item = size
-            view = numpy.frombuffer(data, dtype=numpy.dtype(order + ctype), count=count,
-                                    offset=start + offset) if stride == struct.calcsize(ctype) \
-                else numpy.ndarray((count,), numpy.dtype(order + ctype), data, start + offset,
-                                   (stride,))
+            view = (
+                numpy.frombuffer(
+                    data, dtype=numpy.dtype(order + ctype), count=count, offset=start + offset
+                )
+                if stride == struct.calcsize(ctype)
+                else numpy.ndarray(
+                    (count,), numpy.dtype(order + ctype), data, start + offset, (stride,)
+                )
+            )
             if not numpy.all(view == n):
                 uniform = False
                 break
@@ -309,9 +339,17 @@ def _check_uniform_indices(data, start, order, element, sizes, stride, wanted, v
         ctype, n, item = size
         if number in wanted and n > 0:
             itemsize = struct.calcsize(item)
-            _check_indices(numpy.ndarray((count, n), numpy.dtype(order + item), data,
-                                         start + offset + struct.calcsize(ctype),
-                                         (stride, itemsize)), name, vertices)
+            _check_indices(
+                numpy.ndarray(
+                    (count, n),
+                    numpy.dtype(order + item),
+                    data,
+                    start + offset + struct.calcsize(ctype),
+                    (stride, itemsize),
+                ),
+                name,
+                vertices,
+            )
         offset += struct.calcsize(ctype) + n * struct.calcsize(item)
 
 
@@ -328,15 +366,18 @@ def _walk_items(data, pos, order, element, wanted, vertices):
                 (n,) = struct.unpack_from(order + ctype, data, pos)
                 if n < 0:
                     raise MeshCheckError(
-                        f"PLY element '{name}' item {index} has a negative list length {n}")
+                        f"PLY element '{name}' item {index} has a negative list length {n}"
+                    )
                 first = pos + struct.calcsize(ctype)
                 pos = first + n * struct.calcsize(item)
                 if number in wanted and pos <= len(data):
-                    _check_indices(numpy.frombuffer(data, numpy.dtype(order + item), n, first),
-                                   name, vertices)
+                    _check_indices(
+                        numpy.frombuffer(data, numpy.dtype(order + item), n, first), name, vertices
+                    )
             if pos > len(data):
                 raise MeshCheckError(
-                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
+                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated"
+                )
     return pos
 
 
@@ -350,8 +391,9 @@ def _check_ply_ascii(lines, data, elements, indices, vertices):
             line = next(lines, None)
             if line is None:
                 raise MeshCheckError(
-                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated")
-            _check_ascii_item(data[line[1]:line[2]], index, (name, props), wanted, vertices)
+                    f"PLY element '{name}' ends at item {index} of {count}: the file is truncated"
+                )
+            _check_ascii_item(data[line[1] : line[2]], index, (name, props), wanted, vertices)
 
 
 def _check_ascii_item(line, index, element, wanted, vertices):
@@ -368,14 +410,15 @@ def _check_ascii_item(line, index, element, wanted, vertices):
             if n < 0 or len(words) < need + 1 + n:
                 raise ValueError
             if prop in wanted:
-                listed += [float(w) for w in words[need + 1:need + 1 + n]]
+                listed += [float(w) for w in words[need + 1 : need + 1 + n]]
             need += 1 + n
     except (IndexError, ValueError):
         need = -1
     if need < 0 or len(words) < need:
         raise MeshCheckError(
             f"PLY element '{name}' item {index}: '{' '.join(words)[:60]}' "
-            "does not match the header's properties")
+            "does not match the header's properties"
+        )
     _check_indices(numpy.array(listed), name, vertices)
 
 
@@ -392,14 +435,15 @@ def check_vtk_xml(path):
     least one, and no value takes less than 1/DEFLATE_MOST of a byte."""
     with open(path, "rb") as f:
         data = f.read()
-    head = data[:data.find(b"<AppendedData")] if b"<AppendedData" in data else data
+    head = data[: data.find(b"<AppendedData")] if b"<AppendedData" in data else data
     for attributes in _PIECE.findall(head):
         for what, count in _COUNT.findall(attributes):
             values = int(count) * (3 if what == b"Points" else 1)
             if values > len(data) * DEFLATE_MOST:
                 raise MeshCheckError(
                     f"a piece declares {int(count)} {what.decode().lower()}, more than the "
-                    f"file's {len(data)} bytes can possibly hold (even compressed)")
+                    f"file's {len(data)} bytes can possibly hold (even compressed)"
+                )
     for name in _PIECE_FILE.findall(head):
         piece = os.path.join(os.path.dirname(path), name.decode("utf-8", "replace"))
         if piece.lower().endswith((".vtp", ".vtu")) and os.path.isfile(piece):
@@ -407,12 +451,20 @@ def check_vtk_xml(path):
                 check_vtk_xml(piece)
             except MeshCheckError as error:
                 raise MeshCheckError(
-                    f"its piece {name.decode('utf-8', 'replace')}: {error}") from error
+                    f"its piece {name.decode('utf-8', 'replace')}: {error}"
+                ) from error
 
 
 GLTF_COMPONENT_BYTES = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
-GLTF_TYPE_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9,
-                        "MAT4": 16}
+GLTF_TYPE_COMPONENTS = {
+    "SCALAR": 1,
+    "VEC2": 2,
+    "VEC3": 3,
+    "VEC4": 4,
+    "MAT2": 4,
+    "MAT3": 9,
+    "MAT4": 16,
+}
 
 
 def check_glb(data, folder):
@@ -424,8 +476,10 @@ def check_glb(data, folder):
     if version != 2:
         raise MeshCheckError(f"binary glTF version {version}; only version 2 is read")
     if length != len(data):
-        raise MeshCheckError(f"the header says {length} bytes but the file has {len(data)}: "
-                             "truncated or not a glTF file")
+        raise MeshCheckError(
+            f"the header says {length} bytes but the file has {len(data)}: "
+            "truncated or not a glTF file"
+        )
     json_length, kind = struct.unpack_from("<I4s", data, 12)
     if kind != b"JSON" or 20 + json_length > len(data):
         raise MeshCheckError("the first chunk is not a whole JSON chunk")
@@ -433,7 +487,7 @@ def check_glb(data, folder):
     if position + 8 <= len(data):
         bin_length, kind = struct.unpack_from("<I4s", data, position)
         if kind == b"BIN\0":
-            binary = data[position + 8:position + 8 + bin_length]
+            binary = data[position + 8 : position + 8 + bin_length]
     check_gltf(data[20:position], folder, binary)
 
 
@@ -487,8 +541,9 @@ def check_gltf(data, folder, binary=None):
         declared = _gltf_size(buffer, "byteLength", f"buffer {index}")
         actual = _gltf_buffer_size(index, buffer, folder, binary)
         if actual < declared:
-            raise MeshCheckError(f"buffer {index} declares {declared} bytes but has {actual}: "
-                                 "truncated")
+            raise MeshCheckError(
+                f"buffer {index} declares {declared} bytes but has {actual}: truncated"
+            )
         sizes.append(declared)
     views = []
     for index, view in enumerate(_gltf_list(document, "bufferViews")):
@@ -498,8 +553,7 @@ def check_gltf(data, folder, binary=None):
             raise MeshCheckError(f"{what}: buffer {buffer!r} does not exist")
         end = _gltf_size(view, "byteOffset", what) + _gltf_size(view, "byteLength", what)
         if end > sizes[buffer]:
-            raise MeshCheckError(f"{what} ends at byte {end}, past its buffer's "
-                                 f"{sizes[buffer]}")
+            raise MeshCheckError(f"{what} ends at byte {end}, past its buffer's {sizes[buffer]}")
         views.append(view)
     for index, accessor in enumerate(_gltf_list(document, "accessors")):
         _check_gltf_accessor(index, accessor, views)
@@ -507,8 +561,9 @@ def check_gltf(data, folder, binary=None):
 
 def _check_gltf_accessor(index, accessor, views):
     what = f"accessor {index}"
-    element = GLTF_COMPONENT_BYTES.get(accessor.get("componentType"), 0) * \
-        GLTF_TYPE_COMPONENTS.get(accessor.get("type"), 0)
+    element = GLTF_COMPONENT_BYTES.get(accessor.get("componentType"), 0) * GLTF_TYPE_COMPONENTS.get(
+        accessor.get("type"), 0
+    )
     if element == 0:
         raise MeshCheckError(f"{what}: unknown componentType or type")
     count = _gltf_size(accessor, "count", what)
@@ -518,8 +573,10 @@ def _check_gltf_accessor(index, accessor, views):
     if not isinstance(view, int) or not 0 <= view < len(views):
         raise MeshCheckError(f"{what}: buffer view {view!r} does not exist")
     stride = _gltf_size(views[view], "byteStride", f"buffer view {view}") or element
-    end = _gltf_size(accessor, "byteOffset", what) + (stride * (count - 1) + element
-                                                      if count else 0)
+    end = _gltf_size(accessor, "byteOffset", what) + (
+        stride * (count - 1) + element if count else 0
+    )
     if end > _gltf_size(views[view], "byteLength", f"buffer view {view}"):
-        raise MeshCheckError(f"{what}: {count} elements need {end} bytes of buffer view "
-                             f"{view}, which has fewer")
+        raise MeshCheckError(
+            f"{what}: {count} elements need {end} bytes of buffer view {view}, which has fewer"
+        )

@@ -1,4 +1,5 @@
 """Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
+
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataNormals, vtkThresholdPoints
 from vtkmodules.vtkImagingCore import vtkImageConstantPad
@@ -24,8 +25,10 @@ def offscreen_window(width, height):
 
     window = vtkSlicemapOffscreenWindow.NewRenderWindow()
     if window is None:
-        raise PictureError("no OpenGL context: no usable X display ($DISPLAY) and no EGL "
-                           "display (install Mesa's libegl1 and libgl1-mesa-dri)")
+        raise PictureError(
+            "no OpenGL context: no usable X display ($DISPLAY) and no EGL "
+            "display (install Mesa's libegl1 and libgl1-mesa-dri)"
+        )
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     return window
@@ -61,8 +64,9 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
         pad = vtkImageConstantPad()
         pad.SetInputData(image)
         extent = image.GetExtent()
-        pad.SetOutputWholeExtent(extent[0] - 1, extent[1] + 1, extent[2] - 1, extent[3] + 1,
-                                 extent[4] - 1, extent[5] + 1)
+        pad.SetOutputWholeExtent(
+            extent[0] - 1, extent[1] + 1, extent[2] - 1, extent[3] + 1, extent[4] - 1, extent[5] + 1
+        )
         pad.SetConstant(0)
         source = vtkFlyingEdges3D()
         source.SetInputConnection(pad.GetOutputPort())
@@ -98,10 +102,14 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     camera.OrthogonalizeViewUp()
     renderer.ResetCamera()
     try:
-        update(source, run=window.Render, error=PictureError,
-               prefix="drawing the volume failed: ")
+        update(source, run=window.Render, error=PictureError, prefix="drawing the volume failed: ")
         writer = png_writer(window, path)
-        update(writer, run=writer.Write, error=PictureError, prefix="writing failed: ",
-               fallback="write error")
+        update(
+            writer,
+            run=writer.Write,
+            error=PictureError,
+            prefix="writing failed: ",
+            fallback="write error",
+        )
     finally:
         window.Finalize()

@@ -18,12 +18,17 @@
   the class ParaView's Voxelize wraps; "auto" picks gpu on a hardware OpenGL
   renderer and exact on a software one (``gl_renderer``, ``choose_backend``).
 """
+
 from vtkmodules.vtkCommonCore import VTK_STRING
 
 from . import vtkSlicemapVoxelizerBase as _Base
 
-MODES = {"surface": _Base.SURFACE, "solid": _Base.SOLID, "conservative": _Base.CONSERVATIVE,
-         "auto": _Base.AUTO_MODE}  # auto: solid for a closed mesh, else conservative
+MODES = {
+    "surface": _Base.SURFACE,
+    "solid": _Base.SOLID,
+    "conservative": _Base.CONSERVATIVE,
+    "auto": _Base.AUTO_MODE,
+}  # auto: solid for a closed mesh, else conservative
 FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
@@ -36,8 +41,11 @@ def check_choice(value, choices, name):
     """`value` (a name of `choices`, in any case) in lower case; ValueError
     naming `name` and the choices otherwise."""
     if not isinstance(value, str) or value.lower() not in choices:
-        raise ValueError(f"{name} must be one of " + ", ".join(repr(c.capitalize() if len(c) > 1
-                         else c.upper()) for c in choices) + f", not {value!r}")
+        raise ValueError(
+            f"{name} must be one of "
+            + ", ".join(repr(c.capitalize() if len(c) > 1 else c.upper()) for c in choices)
+            + f", not {value!r}"
+        )
     return value.lower()
 
 
@@ -64,7 +72,7 @@ def gl_renderer():
 
 
 def choose_backend(backend="auto"):
-    """"gpu" or "exact" for a BACKENDS name: "auto" is exact on a software
+    """ "gpu" or "exact" for a BACKENDS name: "auto" is exact on a software
     renderer (Mesa's llvmpipe, softpipe, swrast) or without any OpenGL
     context, else gpu: vtkSlicemapAutoVoxelizer.ChooseBackend decides."""
     if backend not in BACKENDS:
@@ -78,7 +86,7 @@ def choose_backend(backend="auto"):
 
 
 def backend_of(voxelizer):
-    """"gpu" or "exact": which backend a voxelizer computes with (for a
+    """ "gpu" or "exact": which backend a voxelizer computes with (for a
     vtkSlicemapAutoVoxelizer, the one its next update uses)."""
     from . import vtkSlicemapAutoVoxelizer, vtkSlicemapExactBackend
 
@@ -208,8 +216,16 @@ def _name(algorithm):
     return type(algorithm).__name__ if name == "vtkPythonAlgorithm" else name
 
 
-def update(algorithm, port=0, error=RuntimeError, prefix="", run=None, scalars=False,
-           fallback="no output", name=False):
+def update(
+    algorithm,
+    port=0,
+    error=RuntimeError,
+    prefix="",
+    run=None,
+    scalars=False,
+    fallback="no output",
+    name=False,
+):
     """Update `algorithm` (or call `run`) and raise VTK's first error as `error`.
 
     The ErrorEvents of `algorithm`, of every algorithm upstream of it and of
@@ -258,8 +274,11 @@ def update(algorithm, port=0, error=RuntimeError, prefix="", run=None, scalars=F
         if collector.messages:
             raise error(prefix + (f"{_name(a)}: " if name else "") + collector.messages[0])
     output = algorithm.GetOutputDataObject(port) if algorithm.GetNumberOfOutputPorts() else None
-    if (result == 0 or algorithm.GetErrorCode() or
-            (scalars and (output is None or output.GetPointData().GetScalars() is None))):
+    if (
+        result == 0
+        or algorithm.GetErrorCode()
+        or (scalars and (output is None or output.GetPointData().GetScalars() is None))
+    ):
         raise error(prefix + fallback)
     return output
 
@@ -310,6 +329,8 @@ def check_bounds(bounds, option="ModelBounds", error=ValueError):
         raise error(f"{option} must have 6 values, not {len(bounds)}")
     for axis, name in enumerate("xyz"):
         if not bounds[2 * axis] < bounds[2 * axis + 1]:
-            raise error(f"{option}: {name}min {bounds[2 * axis]} must be less than {name}max "
-                        f"{bounds[2 * axis + 1]}")
+            raise error(
+                f"{option}: {name}min {bounds[2 * axis]} must be less than {name}max "
+                f"{bounds[2 * axis + 1]}"
+            )
     return bounds

@@ -1,5 +1,6 @@
 """A progress bar on stderr for VTK algorithms (the command line's and
 ``slicemap.pyvista``'s ``progress_bar``)."""
+
 import sys
 
 

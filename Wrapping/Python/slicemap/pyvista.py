@@ -13,6 +13,7 @@ PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
 PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
 made with ``--system-site-packages``.
 """
+
 import math
 import numbers
 import os
@@ -36,8 +37,9 @@ def _surface(mesh):
             raise FileNotFoundError(f"mesh: no such file: {path!r}")
         return read_mesh(path)
     if not isinstance(mesh, vtkDataSet):
-        raise TypeError(f"mesh must be a pyvista or VTK dataset or a file name, not "
-                        f"{type(mesh).__name__}")
+        raise TypeError(
+            f"mesh must be a pyvista or VTK dataset or a file name, not {type(mesh).__name__}"
+        )
     if mesh.GetNumberOfCells() == 0:
         raise ValueError("mesh has no cells")
     if isinstance(mesh, vtkPolyData):
@@ -50,10 +52,8 @@ def _surface(mesh):
 def _positive(value, name, kind):
     """One positive number of `kind` or three, as a list of 3."""
     values = list(value) if isinstance(value, (list, tuple)) else [value] * 3
-    if len(values) != 3 or not all(isinstance(v, kind) and not isinstance(v, bool)
-                                   for v in values):
-        raise TypeError(f"{name} must be a positive {kind.__name__} or 3 of them, "
-                        f"not {value!r}")
+    if len(values) != 3 or not all(isinstance(v, kind) and not isinstance(v, bool) for v in values):
+        raise TypeError(f"{name} must be a positive {kind.__name__} or 3 of them, not {value!r}")
     if not all(v > 0 and math.isfinite(v) for v in values):
         raise ValueError(f"{name} must be positive, not {value!r}")
     return values
@@ -81,8 +81,17 @@ def _grid(surface, dims, spacing, bounds, padding):
     return dims, grown, 0
 
 
-def voxelize(mesh, dims=None, spacing=None, mode=None, fill=None, backend="auto",
-             bounds=None, padding=1, progress_bar=False):
+def voxelize(
+    mesh,
+    dims=None,
+    spacing=None,
+    mode=None,
+    fill=None,
+    backend="auto",
+    bounds=None,
+    padding=1,
+    progress_bar=False,
+):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
     Parameters
@@ -149,11 +158,16 @@ def voxelize(mesh, dims=None, spacing=None, mode=None, fill=None, backend="auto"
         check_choice(fill, FILLS, "fill")
     check_choice(backend, BACKENDS, "backend")
     surface = _surface(mesh)
-    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"),
-                                  padding)
-    voxelizer = simple.Voxelize(Input=surface, Dimensions=dims, ModelBounds=bounds,
-                                Mode=mode, FillRule=fill, Backend=backend,
-                                BoundsPadding=padding)
+    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"), padding)
+    voxelizer = simple.Voxelize(
+        Input=surface,
+        Dimensions=dims,
+        ModelBounds=bounds,
+        Mode=mode,
+        FillRule=fill,
+        Backend=backend,
+        BoundsPadding=padding,
+    )
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

@@ -1,4 +1,5 @@
 """Mesh input for Slicemap: readers by file extension and the built-in scene."""
+
 import os
 
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
@@ -129,7 +130,8 @@ def read_mesh(path):
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise MeshError(
             f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
-            f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)")
+            f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)"
+        )
     return mesh
 
 

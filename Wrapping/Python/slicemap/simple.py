@@ -37,6 +37,7 @@ True
 >>> volume_array(Fetch()).shape
 (16, 16, 16)
 """
+
 import numbers
 import os
 
@@ -104,8 +105,10 @@ def _input(Input, what):
     if isinstance(Input, vtkDataObject):
         producer = _producer(Input)
         return producer.GetOutputPort(), producer
-    raise TypeError(f"{what}: Input must be a VTK algorithm, output port, data object or "
-                    f"file name, not {type(Input).__name__}")
+    raise TypeError(
+        f"{what}: Input must be a VTK algorithm, output port, data object or "
+        f"file name, not {type(Input).__name__}"
+    )
 
 
 def _triple(value, name, kind, positive):
@@ -114,7 +117,9 @@ def _triple(value, name, kind, positive):
     try:
         items = list(value)
     except TypeError:
-        raise TypeError(f"{name} must be a sequence of 3 numbers, not {type(value).__name__}") from None
+        raise TypeError(
+            f"{name} must be a sequence of 3 numbers, not {type(value).__name__}"
+        ) from None
     if len(items) != 3:
         raise ValueError(f"{name} must have 3 values, not {len(items)}")
     out = []
@@ -152,8 +157,10 @@ def OpenDataFile(FileName):
 
         reader = vtkSlicemapOpenVDBReader()
     else:
-        raise ValueError(f"{path}: unsupported extension {ext or '(none)'!r}; use one of "
-                         + ", ".join(sorted(list(READERS) + list(VOLUME_READERS))))
+        raise ValueError(
+            f"{path}: unsupported extension {ext or '(none)'!r}; use one of "
+            + ", ".join(sorted(list(READERS) + list(VOLUME_READERS)))
+        )
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: no such file")
     reader.SetFileName(path)
@@ -185,9 +192,20 @@ def DefaultScene():
     return _activate(_producer(default_scene()))
 
 
-def Voxelize(Input=None, Dimensions=None, ModelBounds=None, Mode=None, SlicingAxis="Z",
-             Backend="Auto", GeneratePackedSlicemap=False, GridType="Uniform", FuseAxes=False,
-             BoundsPadding=1.0, FillRule=None, LongestDimension=None):
+def Voxelize(
+    Input=None,
+    Dimensions=None,
+    ModelBounds=None,
+    Mode=None,
+    SlicingAxis="Z",
+    Backend="Auto",
+    GeneratePackedSlicemap=False,
+    GridType="Uniform",
+    FuseAxes=False,
+    BoundsPadding=1.0,
+    FillRule=None,
+    LongestDimension=None,
+):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
     'Auto' (the default: it picks one at each update). Dimensions, Mode,
@@ -251,8 +269,11 @@ def Voxelize(Input=None, Dimensions=None, ModelBounds=None, Mode=None, SlicingAx
     axis = check_choice(SlicingAxis, AXES, "SlicingAxis")
     backend = check_choice(Backend, BACKENDS, "Backend")
     dims = None if Dimensions is None else _triple(Dimensions, "Dimensions", int, True)
-    if LongestDimension is not None and (isinstance(LongestDimension, bool) or not isinstance(
-            LongestDimension, numbers.Integral) or not LongestDimension > 0):
+    if LongestDimension is not None and (
+        isinstance(LongestDimension, bool)
+        or not isinstance(LongestDimension, numbers.Integral)
+        or not LongestDimension > 0
+    ):
         raise ValueError(f"LongestDimension must be a positive integer, not {LongestDimension!r}")
     bounds = check_bounds(ModelBounds, "ModelBounds")
     grid = check_choice(GridType, GRIDS, "GridType")
@@ -312,5 +333,14 @@ def SaveScreenshot(FileName, Input=None, ImageResolution=(800, 600)):
     render_volume(data, os.fspath(FileName), size=tuple(int(v) for v in ImageResolution))
 
 
-__all__ = ["GetActiveSource", "SetActiveSource", "OpenDataFile", "Sphere", "DefaultScene",
-           "Voxelize", "Fetch", "SaveData", "SaveScreenshot"]
+__all__ = [
+    "GetActiveSource",
+    "SetActiveSource",
+    "OpenDataFile",
+    "Sphere",
+    "DefaultScene",
+    "Voxelize",
+    "Fetch",
+    "SaveData",
+    "SaveScreenshot",
+]

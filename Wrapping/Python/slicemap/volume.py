@@ -1,6 +1,7 @@
 """Volume estimation: the volume a closed mesh encloses, from its solid
 voxels, with a bracket guaranteed for closed meshes (``slicemap volume`` and
 ``slicemap.pyvista.volume``)."""
+
 from .pipeline import GRIDS, WarningCollector, create_voxelizer, update
 
 
@@ -46,14 +47,25 @@ def _uniform_volumes(mesh, dims, backend, fill, allow_open, run, error):
             fill = filt.GetFillRuleAsString().lower()
             open_edges = filt.GetNumberOfOpenEdges()
             if open_edges > 0 and not allow_open:
-                raise error(f"the mesh has {open_edges} open or non-manifold edges: the "
-                            "volume of an open mesh is undefined and no bracket holds "
-                            "(--allow-open estimates it anyway, without a guarantee)")
+                raise error(
+                    f"the mesh has {open_edges} open or non-manifold edges: the "
+                    "volume of an open mesh is undefined and no bracket holds "
+                    "(--allow-open estimates it anyway, without a guarantee)"
+                )
     return volumes, bounds, dims, fill, open_edges, seconds
 
 
-def estimate_volume(mesh, dims=None, backend="auto", grid="uniform", adaptive_dims=None,
-                    fill=None, allow_open=True, run=run_voxelizer, error=RuntimeError):
+def estimate_volume(
+    mesh,
+    dims=None,
+    backend="auto",
+    grid="uniform",
+    adaptive_dims=None,
+    fill=None,
+    allow_open=True,
+    run=run_voxelizer,
+    error=RuntimeError,
+):
     """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
 
     The uniform estimate counts voxels whose center is inside (solid mode); the
@@ -76,15 +88,20 @@ def estimate_volume(mesh, dims=None, backend="auto", grid="uniform", adaptive_di
     import numpy as np
 
     volumes, bounds, uniform_dims, fill, open_edges, seconds = _uniform_volumes(
-        mesh, dims, backend, fill, allow_open, run, error)
-    voxel = float(np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / uniform_dims[a]
-                           for a in range(3)]))
+        mesh, dims, backend, fill, allow_open, run, error
+    )
+    voxel = float(
+        np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / uniform_dims[a] for a in range(3)])
+    )
     inside, shell = volumes["solid"], volumes["conservative"]
     uniform = float(inside.sum()) * voxel
     estimate = uniform
     if adaptive_dims is None:
-        adaptive_dims = dims or [2 * uniform_dims[0], 2 * uniform_dims[1],
-                                 max(1, uniform_dims[2] // 4)]
+        adaptive_dims = dims or [
+            2 * uniform_dims[0],
+            2 * uniform_dims[1],
+            max(1, uniform_dims[2] // 4),
+        ]
     adaptive_dims = list(adaptive_dims)
     if grid == "adaptive":
         filt = create_voxelizer(backend, adaptive_dims, "solid", fill, bounds)
@@ -97,10 +114,18 @@ def estimate_volume(mesh, dims=None, backend="auto", grid="uniform", adaptive_di
         seconds += filt.GetStageSeconds("voxelize")
     lower = float((inside & ~shell).sum()) * voxel
     upper = lower + float(shell.sum()) * voxel
-    return {"volume": estimate, "error_bound": max(estimate - lower, upper - estimate, 0.0),
-            "lower": lower, "upper": upper, "guaranteed": open_edges == 0,
-            "uniform_volume": uniform, "voxel_volume": voxel,
-            "dims": uniform_dims,
-            **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
-            "bounds": bounds, "open_edges": open_edges, "fill": fill,
-            "voxelize_seconds": seconds}
+    return {
+        "volume": estimate,
+        "error_bound": max(estimate - lower, upper - estimate, 0.0),
+        "lower": lower,
+        "upper": upper,
+        "guaranteed": open_edges == 0,
+        "uniform_volume": uniform,
+        "voxel_volume": voxel,
+        "dims": uniform_dims,
+        **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
+        "bounds": bounds,
+        "open_edges": open_edges,
+        "fill": fill,
+        "voxelize_seconds": seconds,
+    }

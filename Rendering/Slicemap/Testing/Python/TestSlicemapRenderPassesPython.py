@@ -2,6 +2,7 @@
 tree, the grass and hair (lines as ribbons), refraction of a glass bunny)
 against image baselines (VTK's regression comparison), the refraction volume
 against vtkMassProperties, and the passes' options."""
+
 import os
 import sys
 import unittest
@@ -15,7 +16,9 @@ from slicemap import effects
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
 OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
-DATA = os.environ.get("SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build", "Data"))
+DATA = os.environ.get(
+    "SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build", "Data")
+)
 
 
 def compare(window, name, threshold=0.05):
@@ -29,8 +32,9 @@ def compare(window, name, threshold=0.05):
 
 class TestSlicemapRenderPassesPython(unittest.TestCase):
     def test_tree(self):
-        renderer, window = effects.tree_scene(size=(320, 240), leaves=1500, resolution=512,
-                                              slices=128)
+        renderer, window = effects.tree_scene(
+            size=(320, 240), leaves=1500, resolution=512, slices=128
+        )
         window.Render()
         p = effects.transmittance_pass(renderer)
         self.assertIsInstance(p, slicemap.vtkSlicemapTransmittancePass)
@@ -43,8 +47,9 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         window.Finalize()
 
     def test_hair(self):
-        renderer, window = effects.hair_scene(size=(320, 240), strands=1500, resolution=512,
-                                              slices=256, width=0.006)
+        renderer, window = effects.hair_scene(
+            size=(320, 240), strands=1500, resolution=512, slices=256, width=0.006
+        )
         window.Render()
         p = effects.transmittance_pass(renderer)
         self.assertEqual(p.GetLineWidth(), 0.006)
@@ -54,8 +59,9 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         window.Finalize()
 
     def test_grass(self):
-        renderer, window = effects.grass_scene(size=(320, 240), blades=1500, resolution=512,
-                                               slices=128)
+        renderer, window = effects.grass_scene(
+            size=(320, 240), blades=1500, resolution=512, slices=128
+        )
         window.Render()
         self.assertTrue(compare(window, "TestSlicemapTransmittanceGrass"))
         window.Finalize()
@@ -64,7 +70,8 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         from vtkmodules.vtkFiltersCore import vtkMassProperties
 
         renderer, window, glass = effects.glass_scene(
-            os.path.join(DATA, "meshes", "bunny00.off"), size=(320, 240), slices=256)
+            os.path.join(DATA, "meshes", "bunny00.off"), size=(320, 240), slices=256
+        )
         refraction = renderer.GetPass()
         self.assertIsInstance(refraction, slicemap.vtkSlicemapRefractionPass)
         refraction.ComputeVolumeOn()

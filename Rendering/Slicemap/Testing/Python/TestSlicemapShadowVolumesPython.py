@@ -5,6 +5,7 @@ at most those whose shadow's center lies off it, counted here from the sun's
 direction), an open caster reported by name, a
 positional light refused with a warning, slicemap.forest's example, and the
 options' ranges."""
+
 import math
 import sys
 import unittest
@@ -61,8 +62,11 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         self.assertEqual(numpy.count_nonzero((cc != plain).any(axis=1)), 0)
         p.SetShadowFactor(1.0)
         window.Render()
-        self.assertGreater(numpy.count_nonzero((forest.pixels(window) != plain).any(axis=1)),
-                           0.05 * len(cc), "the forest has shadows")
+        self.assertGreater(
+            numpy.count_nonzero((forest.pixels(window) != plain).any(axis=1)),
+            0.05 * len(cc),
+            "the forest has shadows",
+        )
         window.Finalize()
 
     def test_open_caster_is_reported(self):

@@ -6,6 +6,7 @@ outputs; a display that does not open.
 Each failure must exit non-zero with a message naming the problem, print no
 traceback, leave an existing output untouched and leave no temporary behind.
 """
+
 import json
 import os
 import re
@@ -29,11 +30,11 @@ ABSURD_COUNTS = {
     "vertices.off": "OFF\n1000000000000 1 0\n0 0 0\n",
     "faces.off": "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
     "vertices.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
-                    "property float y\nproperty float z\nend_header\n0 0 0\n",
+    "property float y\nproperty float z\nend_header\n0 0 0\n",
     "faces.ply": "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-                 "property float y\nproperty float z\n"
-                 "element face 4000000000\nproperty list uchar int vertex_indices\n"
-                 "end_header\n\x03\x00\x00\x00\x00",
+    "property float y\nproperty float z\n"
+    "element face 4000000000\nproperty list uchar int vertex_indices\n"
+    "end_header\n\x03\x00\x00\x00\x00",
 }
 
 # Files that once crashed a reader or the voxelizer (found by scripts/fuzz.sh,
@@ -52,9 +53,14 @@ REGRESSIONS = {
 
 def run_cli(args, env=None):
     """`python3 -m slicemap ARGS` -> (exit code, stderr)."""
-    done = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
-                          encoding="utf-8", errors="backslashreplace",
-                          env=env or os.environ.copy(), timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-m", "slicemap", *args],
+        capture_output=True,
+        encoding="utf-8",
+        errors="backslashreplace",
+        env=env or os.environ.copy(),
+        timeout=120,
+    )
     return done.returncode, done.stderr
 
 
@@ -92,19 +98,24 @@ class TestBadFiles(unittest.TestCase):
                 self.assertNotEqual(code, 0, f"should fail: {stderr}")
                 self.assertNotIn("Traceback", stderr)
                 alternatives = (message,) if isinstance(message, str) else message
-                self.assertTrue(any(m.lower() in stderr.lower() for m in alternatives),
-                                f"{alternatives} not in: {stderr}")
+                self.assertTrue(
+                    any(m.lower() in stderr.lower() for m in alternatives),
+                    f"{alternatives} not in: {stderr}",
+                )
         with open(self.existing, "rb") as f:
             self.assertEqual(f.read(), KEEP, "a failed run changed an existing output")
-        self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [],
-                         "a failed run left a temporary file")
+        self.assertEqual(
+            [f for f in os.listdir(self.dir) if f.startswith(".slicemap-")],
+            [],
+            "a failed run left a temporary file",
+        )
 
     def broken_files(self, ext):
         """Good files of `ext` (binary and ASCII where it has both) and the
         (path, expected messages) of their truncations, an empty file and
         garbage. Names carry the extension, so that a batch's outputs differ."""
         goods, cases = [], []
-        for binary in ((True, False) if ext in BINARY_AND_ASCII else (False,)):
+        for binary in (True, False) if ext in BINARY_AND_ASCII else (False,):
             kind = ("binary" if binary else "ascii") + ext.replace(".", "-")
             good = self.path(f"good-{kind}{ext}")
             write_mesh(good, self.sphere, binary)
@@ -114,11 +125,13 @@ class TestBadFiles(unittest.TestCase):
             for percent in (3, 40, 85):
                 cut = self.path(f"cut{percent}-{kind}{ext}")
                 with open(cut, "wb") as f:
-                    f.write(data[:len(data) * percent // 100])
+                    f.write(data[: len(data) * percent // 100])
                 # a cut at a line boundary of an OBJ face block is a smaller,
                 # valid OBJ (the format declares no counts): those may pass
                 if ext != ".obj" or percent < 50:
-                    cases.append((cut, "cannot read" if ext != ".obj" else ("cannot read", "no polygons")))
+                    cases.append(
+                        (cut, "cannot read" if ext != ".obj" else ("cannot read", "no polygons"))
+                    )
         empty = self.path(f"empty{ext.replace('.', '-')}{ext}")
         open(empty, "wb").close()
         cases.append((empty, "the file is empty"))
@@ -139,32 +152,58 @@ class TestBadFiles(unittest.TestCase):
         A reader crashing or hanging on any file fails the whole run."""
         out = self.path("batch-out")
         os.makedirs(out, exist_ok=True)
-        done = subprocess.run([sys.executable, "-m", "slicemap", "voxelize", *goods,
-                               *[path for path, _ in cases], "--output-dir", out, "--dims",
-                               "12", "12", "12", "--backend", "exact", "--quiet"],
-                              capture_output=True, encoding="utf-8", errors="backslashreplace",
-                              timeout=300)
+        done = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "slicemap",
+                "voxelize",
+                *goods,
+                *[path for path, _ in cases],
+                "--output-dir",
+                out,
+                "--dims",
+                "12",
+                "12",
+                "12",
+                "--backend",
+                "exact",
+                "--quiet",
+            ],
+            capture_output=True,
+            encoding="utf-8",
+            errors="backslashreplace",
+            timeout=300,
+        )
         self.assertEqual(done.returncode, 1 if cases else 0, done.stderr)
         self.assertNotIn("Traceback", done.stderr)
         lines = [line for line in done.stderr.splitlines() if line.startswith("slicemap: error: ")]
         for path, message in cases:
             with self.subTest(path=os.path.basename(path)):
-                line = next((line for line in lines if line.startswith(f"slicemap: error: {path}:")), "")
+                line = next(
+                    (line for line in lines if line.startswith(f"slicemap: error: {path}:")), ""
+                )
                 alternatives = (message,) if isinstance(message, str) else message
-                self.assertTrue(any(m.lower() in line.lower() for m in alternatives),
-                                f"{alternatives} not in the line of {path}:\n{done.stderr}")
+                self.assertTrue(
+                    any(m.lower() in line.lower() for m in alternatives),
+                    f"{alternatives} not in the line of {path}:\n{done.stderr}",
+                )
         self.assertEqual(len(done.stdout.splitlines()), len(goods), done.stdout)
         written = sorted(os.listdir(out))
-        self.assertEqual(written, sorted(os.path.splitext(os.path.basename(good))[0] + ".vti"
-                                         for good in goods), "outputs (and no temporaries)")
+        self.assertEqual(
+            written,
+            sorted(os.path.splitext(os.path.basename(good))[0] + ".vti" for good in goods),
+            "outputs (and no temporaries)",
+        )
 
     def test_each_format_empty_truncated_garbage(self):
         cases = []
         for ext in FORMATS[:5]:  # the surface formats, each file in a process of its own
             goods, broken = self.broken_files(ext)
             for good in goods:  # good files work: the truncations below are what breaks them
-                code, stderr = run_cli(["voxelize", good, "-o", good + ".vti", "--dims", "12",
-                                        "12", "12"])
+                code, stderr = run_cli(
+                    ["voxelize", good, "-o", good + ".vti", "--dims", "12", "12", "12"]
+                )
                 self.assertEqual(code, 0, f"{good}: {stderr}")
             cases += [([path], message) for path, message in broken]
         self.expect_failures(cases)
@@ -181,9 +220,11 @@ class TestBadFiles(unittest.TestCase):
     def write_absurd_counts(self, vtm):
         """Pieces declaring absurd counts (VTK 9.1's XML readers abort on
         them: std::bad_alloc; its legacy reader fails), next to sphere.*."""
-        for name, source, count in (("vtp-points-absurd.vtp", "sphere.vtp", "NumberOfPoints"),
-                                    ("points-absurd.vtu", "sphere.vtu", "NumberOfPoints"),
-                                    ("cells-absurd.vtu", "sphere.vtu", "NumberOfCells")):
+        for name, source, count in (
+            ("vtp-points-absurd.vtp", "sphere.vtp", "NumberOfPoints"),
+            ("points-absurd.vtu", "sphere.vtu", "NumberOfPoints"),
+            ("cells-absurd.vtu", "sphere.vtu", "NumberOfCells"),
+        ):
             with open(self.path(source)) as f:
                 text = f.read()
             with open(self.path(name), "w") as f:
@@ -191,8 +232,10 @@ class TestBadFiles(unittest.TestCase):
         with open(self.path("absurd-piece.vtm"), "w") as f:
             f.write(vtm.replace("sphere/sphere_1.vtu", "points-absurd.vtu"))
         with open(self.path("polygons-absurd.vtk"), "w") as f:
-            f.write("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
-                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n")
+            f.write(
+                "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n"
+            )
 
     def test_dataset_formats_broken_references(self):
         """Pieces and buffers that are missing or short, files of another
@@ -213,32 +256,46 @@ class TestBadFiles(unittest.TestCase):
         with open(piece, "rb") as f:
             data = f.read()
         with open(self.path("cut-piece.vtu"), "wb") as f:
-            f.write(data[:len(data) // 2])
+            f.write(data[: len(data) // 2])
         with open(self.path("short.bin"), "wb") as f:
-            f.write(buffer[:len(buffer) // 2])
-        texture = {"images": [{"uri": "missing.png"}], "textures": [{"source": 0}],
-                   "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]}
+            f.write(buffer[: len(buffer) // 2])
+        texture = {
+            "images": [{"uri": "missing.png"}],
+            "textures": [{"source": 0}],
+            "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        }
         variants = {
             "missing-piece.vtm": vtm.replace("sphere/sphere_1.vtu", "nowhere/piece.vtu"),
             "cut-piece.vtm": vtm.replace("sphere/sphere_1.vtu", "cut-piece.vtu"),
             "missing-buffer.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0], uri="none.bin")]),
             "short-buffer.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0], uri="short.bin")]),
-            "short-data-uri.gltf": dict(gltf, buffers=[dict(gltf["buffers"][0],
-                                                            uri="data:;base64,AAAA")]),
-            "view-past-buffer.gltf": dict(gltf, bufferViews=[dict(gltf["bufferViews"][0],
-                                                                  byteOffset=len(buffer))]
-                                          + gltf["bufferViews"][1:]),
-            "missing-image.gltf": dict(gltf, **texture, meshes=[{"primitives": [dict(
-                gltf["meshes"][0]["primitives"][0], material=0)]}]),
-            "lines.gltf": dict(gltf, meshes=[{"primitives": [dict(
-                gltf["meshes"][0]["primitives"][0], mode=1)]}]),
+            "short-data-uri.gltf": dict(
+                gltf, buffers=[dict(gltf["buffers"][0], uri="data:;base64,AAAA")]
+            ),
+            "view-past-buffer.gltf": dict(
+                gltf,
+                bufferViews=[dict(gltf["bufferViews"][0], byteOffset=len(buffer))]
+                + gltf["bufferViews"][1:],
+            ),
+            "missing-image.gltf": dict(
+                gltf,
+                **texture,
+                meshes=[{"primitives": [dict(gltf["meshes"][0]["primitives"][0], material=0)]}],
+            ),
+            "lines.gltf": dict(
+                gltf, meshes=[{"primitives": [dict(gltf["meshes"][0]["primitives"][0], mode=1)]}]
+            ),
         }
         for name, content in variants.items():
             with open(self.path(name), "w") as f:
                 f.write(content if isinstance(content, str) else json.dumps(content))
-        for name, source in (("grid-as.vtk", "sphere.vtu"), ("legacy-as.vtu", "sphere.vtk"),
-                             ("polydata-as.vtu", "sphere.vtp"), ("unstructured-as.vtm", "sphere.vtu"),
-                             ("json-as.glb", "sphere.gltf")):
+        for name, source in (
+            ("grid-as.vtk", "sphere.vtu"),
+            ("legacy-as.vtu", "sphere.vtk"),
+            ("polydata-as.vtu", "sphere.vtp"),
+            ("unstructured-as.vtm", "sphere.vtu"),
+            ("json-as.glb", "sphere.gltf"),
+        ):
             with open(self.path(source), "rb") as f, open(self.path(name), "wb") as g:
                 g.write(f.read())
         self.write_absurd_counts(vtm)
@@ -252,19 +309,34 @@ class TestBadFiles(unittest.TestCase):
         writer.SetFileName(self.path("image.vtk"))
         writer.SetInputData(image)
         writer.Write()
-        self.expect_batch([self.path("image.vtk")], [(self.path(name), message) for name, message in (
-            ("missing-piece.vtm", "error opening file"), ("cut-piece.vtm", "cannot read"),
-            ("missing-buffer.gltf", "none.bin is missing"), ("short-buffer.gltf", "truncated"),
-            ("short-data-uri.gltf", "truncated"), ("view-past-buffer.gltf", "past its buffer"),
-            ("missing-image.gltf", "cannot read"), ("lines.gltf", "no polygons"),
-            ("grid-as.vtk", "unrecognized file type"), ("legacy-as.vtu", "cannot read"),
-            ("polydata-as.vtu", "cannot read"), ("unstructured-as.vtm", "cannot read"),
-            ("json-as.glb", "not a binary glTF"), ("points-only.vtk", "no polygons"),
-            ("no-cells.vtu", "no polygons"),
-            ("vtp-points-absurd.vtp", "can possibly hold"), ("points-absurd.vtu", "can possibly hold"),
-            ("cells-absurd.vtu", "can possibly hold"),
-            ("absurd-piece.vtm", "its piece points-absurd.vtu"),
-            ("polygons-absurd.vtk", "cannot read"))])
+        self.expect_batch(
+            [self.path("image.vtk")],
+            [
+                (self.path(name), message)
+                for name, message in (
+                    ("missing-piece.vtm", "error opening file"),
+                    ("cut-piece.vtm", "cannot read"),
+                    ("missing-buffer.gltf", "none.bin is missing"),
+                    ("short-buffer.gltf", "truncated"),
+                    ("short-data-uri.gltf", "truncated"),
+                    ("view-past-buffer.gltf", "past its buffer"),
+                    ("missing-image.gltf", "cannot read"),
+                    ("lines.gltf", "no polygons"),
+                    ("grid-as.vtk", "unrecognized file type"),
+                    ("legacy-as.vtu", "cannot read"),
+                    ("polydata-as.vtu", "cannot read"),
+                    ("unstructured-as.vtm", "cannot read"),
+                    ("json-as.glb", "not a binary glTF"),
+                    ("points-only.vtk", "no polygons"),
+                    ("no-cells.vtu", "no polygons"),
+                    ("vtp-points-absurd.vtp", "can possibly hold"),
+                    ("points-absurd.vtu", "can possibly hold"),
+                    ("cells-absurd.vtu", "can possibly hold"),
+                    ("absurd-piece.vtm", "its piece points-absurd.vtu"),
+                    ("polygons-absurd.vtk", "cannot read"),
+                )
+            ],
+        )
 
     def test_absurd_counts(self):
         """Headers declaring more than the file can hold fail fast, without allocating."""
@@ -281,31 +353,43 @@ class TestBadFiles(unittest.TestCase):
 
     def test_fuzz_regressions(self):
         self.assertEqual(sorted(os.listdir(BAD_FILES)), sorted(REGRESSIONS))
-        cases = [([os.path.join(BAD_FILES, name)], message)
-                 for name, message in REGRESSIONS.items()]
+        cases = [
+            ([os.path.join(BAD_FILES, name)], message) for name, message in REGRESSIONS.items()
+        ]
         # the exact backend refuses point ids past the points too
-        cases.append(([os.path.join(BAD_FILES, "face-index-past-vertices.obj"), "--backend",
-                       "exact"], REGRESSIONS["face-index-past-vertices.obj"]))
+        cases.append(
+            (
+                [os.path.join(BAD_FILES, "face-index-past-vertices.obj"), "--backend", "exact"],
+                REGRESSIONS["face-index-past-vertices.obj"],
+            )
+        )
         self.expect_failures(cases)
 
     def test_face_indices_past_the_vertices(self):
         """VTK's PLY reader takes any face index (and crashes on some): refused,
         binary (every face a triangle, or of varying sizes) and ASCII."""
-        header = ("ply\nformat {}\nelement vertex 4\nproperty float x\nproperty float y\n"
-                  "property float z\nelement face {}\nproperty list uchar {} vertex_indices\n"
-                  "end_header\n")
+        header = (
+            "ply\nformat {}\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face {}\nproperty list uchar {} vertex_indices\n"
+            "end_header\n"
+        )
         points = struct.pack("<12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1)
         triangles = struct.pack("<B3iB3iB3iB3i", 3, 0, 1, 2, 3, 0, 1, 3, 3, 0, 2, 3, 3, 1, 2, 4)
         mixed = struct.pack("<B3iB4iB3i", 3, 0, 1, 2, 4, 0, 1, 3, 2, 3, 1, 2, -1)
         files = {
             "uniform.ply": header.format("binary_little_endian 1.0", 4, "int").encode()
-            + points + triangles,
+            + points
+            + triangles,
             "mixed.ply": header.format("binary_little_endian 1.0", 3, "int").encode()
-            + points + mixed,
-            "ascii.ply": (header.format("ascii 1.0", 2, "int") + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                          "3 0 1 2\n3 0 1 7\n").encode(),
+            + points
+            + mixed,
+            "ascii.ply": (
+                header.format("ascii 1.0", 2, "int") + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                "3 0 1 2\n3 0 1 7\n"
+            ).encode(),
             "float.ply": header.format("binary_little_endian 1.0", 1, "float").encode()
-            + points + struct.pack("<B3f", 3, 0, 1, float("nan")),
+            + points
+            + struct.pack("<B3f", 3, 0, 1, float("nan")),
         }
         cases = []
         for name, data in files.items():
@@ -322,9 +406,10 @@ class TestBadFiles(unittest.TestCase):
         # indices VTK's reader cannot find (it crashed on both)
         scalar = ascii.replace("property list uchar int", "property int").format("1 0 0")
         for name, text, message in (
-                ("scalar.ply", scalar, "'vertex_indices' must be a list"),
-                ("twice.ply", ascii.replace("element face", "element vertex"), "twice"),
-                ("no-z.ply", ascii.replace("property float z\n", ""), "no scalar property 'z'")):
+            ("scalar.ply", scalar, "'vertex_indices' must be a list"),
+            ("twice.ply", ascii.replace("element face", "element vertex"), "twice"),
+            ("no-z.ply", ascii.replace("property float z\n", ""), "no scalar property 'z'"),
+        ):
             with open(self.path(name), "w") as f:
                 f.write(text.format("1 0 0") if "{}" in text else text)
             cases.append(([self.path(name)], message))
@@ -346,7 +431,9 @@ class TestBadFiles(unittest.TestCase):
                     words[0] = bad
                     lines[start] = " ".join(words)
                 else:
-                    index = next(i for i, line in enumerate(lines) if line.strip().startswith(marker))
+                    index = next(
+                        i for i, line in enumerate(lines) if line.strip().startswith(marker)
+                    )
                     words = lines[index].split()
                     words[-3] = bad
                     lines[index] = " ".join(words)
@@ -386,8 +473,23 @@ class TestBadFiles(unittest.TestCase):
             f.write("OFF\n4 2 0\n0 0 0\n2 0 0\n0 1 0\n2 1 0\n3 0 1 2\n3 1 3 2\n")
         for backend in ("gpu", "exact"):
             out, png = self.path(f"flat-{backend}.vti"), self.path(f"flat-{backend}.png")
-            code, stderr = run_cli(["voxelize", flat, "-o", out, "--picture", png,
-                                    "--backend", backend, "--dims", "20", "10", "1", "--quiet"])
+            code, stderr = run_cli(
+                [
+                    "voxelize",
+                    flat,
+                    "-o",
+                    out,
+                    "--picture",
+                    png,
+                    "--backend",
+                    backend,
+                    "--dims",
+                    "20",
+                    "10",
+                    "1",
+                    "--quiet",
+                ]
+            )
             self.assertEqual(code, 0, stderr)
             self.assertNotIn("ERR", stderr)
             self.assertTrue(os.path.getsize(out) > 0 and os.path.getsize(png) > 0)
@@ -444,8 +546,9 @@ class TestBadFiles(unittest.TestCase):
         env = os.environ.copy()
         env["DISPLAY"] = ":7391"
         out, png = self.path("bogus.vti"), self.path("bogus.png")
-        code, stderr = run_cli(["voxelize", mesh, "-o", out, "--picture", png, "--dims", "16",
-                                "16", "16"], env)
+        code, stderr = run_cli(
+            ["voxelize", mesh, "-o", out, "--picture", png, "--dims", "16", "16", "16"], env
+        )
         self.assertEqual(code, 0, stderr)
         self.assertTrue(os.path.getsize(png) > 0)
         # neither a display nor EGL: the gpu backend (auto takes exact) and the picture
@@ -453,8 +556,10 @@ class TestBadFiles(unittest.TestCase):
         env.pop("DISPLAY")
         env["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent/egl_vendor.json"
         self.expect_failures([([mesh, "--backend", "gpu"], "no OpenGL context")], env)
-        self.expect_failures([([mesh, "--backend", "exact", "--picture", self.path("p.png")],
-                               "no OpenGL context")], env)
+        self.expect_failures(
+            [([mesh, "--backend", "exact", "--picture", self.path("p.png")], "no OpenGL context")],
+            env,
+        )
 
 
 if __name__ == "__main__":

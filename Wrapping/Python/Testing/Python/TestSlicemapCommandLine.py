@@ -1,4 +1,5 @@
 """The command line: the default scene, real meshes on both backends, bad input."""
+
 import json
 import os
 import sys
@@ -28,10 +29,12 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertGreater(stats["occupied_voxels"], 0)
         self.assertEqual(max(stats["dims"]), 256)
         # --backend auto (the default): exact on a software renderer, gpu on a hardware one
-        software = any(name in stats["renderer"].lower()
-                       for name in ("llvmpipe", "softpipe", "swrast"))
-        self.assertEqual((stats["backend_requested"], stats["backend"]),
-                         ("auto", "exact" if software else "gpu"))
+        software = any(
+            name in stats["renderer"].lower() for name in ("llvmpipe", "softpipe", "swrast")
+        )
+        self.assertEqual(
+            (stats["backend_requested"], stats["backend"]), ("auto", "exact" if software else "gpu")
+        )
         self.assertIn("renderer_query", stats["seconds"])
         self.assertTrue(os.path.getsize(out) > 0 and os.path.getsize(png) > 0)
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
@@ -40,9 +43,23 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         counts = {}
         for backend in ("gpu", "exact"):
             out = self.path(f"bunny-{backend}.vti")
-            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "97", "64",
-                                            "80", "--mode", "solid", "--axis", "y",
-                                            "--backend", backend, "--stats")
+            code, stdout, stderr = slicemap(
+                "voxelize",
+                BUNNY,
+                "-o",
+                out,
+                "--dims",
+                "97",
+                "64",
+                "80",
+                "--mode",
+                "solid",
+                "--axis",
+                "y",
+                "--backend",
+                backend,
+                "--stats",
+            )
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
             self.assertEqual(stats["dims"], [97, 64, 80])
@@ -53,17 +70,44 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_user_bounds_clip(self):
         out = self.path("clip.vti")
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32", "32",
-                                        "--bounds", "0", "1", "-1", "1", "-1", "1", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize",
+            BUNNY,
+            "-o",
+            out,
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--bounds",
+            "0",
+            "1",
+            "-1",
+            "1",
+            "-1",
+            "1",
+            "--stats",
+        )
         self.assertEqual(code, 0, stderr)
         self.assertEqual(last_json(stdout)["bounds"], [0, 1, -1, 1, -1, 1])
 
     def test_headless_without_display(self):
         env = os.environ.copy()
         env.pop("DISPLAY", None)
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("headless.vti"),
-                                        "--dims", "32", "32", "32", "--stats", "--backend",
-                                        "gpu", env=env)
+        code, stdout, stderr = slicemap(
+            "voxelize",
+            BUNNY,
+            "-o",
+            self.path("headless.vti"),
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--stats",
+            "--backend",
+            "gpu",
+            env=env,
+        )
         self.assertEqual(code, 0, stderr)
         self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
 
@@ -77,20 +121,35 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertIn("no OpenGL context", stderr)
         self.assertFalse(os.path.exists(out))
         # auto (the default) takes the exact backend when no context can be made, quietly
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32",
-                                        "32", "--stats", env=env)
+        code, stdout, stderr = slicemap(
+            "voxelize", BUNNY, "-o", out, "--dims", "32", "32", "32", "--stats", env=env
+        )
         self.assertEqual(code, 0, stderr)
         self.assertNotIn("WARN", stderr)
         stats = last_json(stdout)
-        self.assertEqual((stats["backend"], stats["backend_requested"], stats["renderer"]),
-                         ("exact", "auto", ""))
+        self.assertEqual(
+            (stats["backend"], stats["backend_requested"], stats["renderer"]), ("exact", "auto", "")
+        )
 
     def test_conservative_and_fused(self):
         counts = {}
         for mode, axes in (("surface", "z"), ("conservative", "z"), ("surface", "xyz")):
             out = self.path(f"bunny-{mode}-{axes}.vti")
-            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "64", "64",
-                                            "64", "--mode", mode, "--axes", axes, "--stats")
+            code, stdout, stderr = slicemap(
+                "voxelize",
+                BUNNY,
+                "-o",
+                out,
+                "--dims",
+                "64",
+                "64",
+                "64",
+                "--mode",
+                mode,
+                "--axes",
+                axes,
+                "--stats",
+            )
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
             self.assertEqual(stats["axes"], axes)
@@ -101,8 +160,19 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_open_mesh_warns(self):
         holes = os.path.join(DATA, "meshes", "holes.off")
-        code, stdout, stderr = slicemap("voxelize", holes, "-o", self.path("holes.vti"),
-                                        "--mode", "solid", "--dims", "32", "32", "32", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize",
+            holes,
+            "-o",
+            self.path("holes.vti"),
+            "--mode",
+            "solid",
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--stats",
+        )
         self.assertEqual(code, 0, stderr)
         self.assertIn("304 open edges", stderr)
         self.assertEqual(last_json(stdout)["open_edges"], 304)
@@ -114,9 +184,23 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         results = {}
         for backend in ("gpu", "exact"):
             out = self.path(f"adaptive-{backend}.vts")
-            code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--mode", "solid",
-                                            "--grid", "adaptive", "--dims", "40", "48", "36",
-                                            "--backend", backend, "--stats")
+            code, stdout, stderr = slicemap(
+                "voxelize",
+                BUNNY,
+                "-o",
+                out,
+                "--mode",
+                "solid",
+                "--grid",
+                "adaptive",
+                "--dims",
+                "40",
+                "48",
+                "36",
+                "--backend",
+                backend,
+                "--stats",
+            )
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
             self.assertEqual(stats["grid"], "adaptive")
@@ -138,14 +222,15 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         # GPU and exact backends agree (the GPU's ranges are floats: ties only)
         differ = int((results["gpu"][0] != results["exact"][0]).sum())
         self.assertLessEqual(differ, 2)
-        self.assertAlmostEqual(results["gpu"][1], results["exact"][1],
-                               delta=1e-4 * results["exact"][1])
+        self.assertAlmostEqual(
+            results["gpu"][1], results["exact"][1], delta=1e-4 * results["exact"][1]
+        )
         # refused: .vti output, conservative mode, fused axes
-        for extra, message, status in ((["-o", self.path("a.vti")], "must end in .vts", 2),
-                                       (["-o", self.path("a.vts"), "--mode", "conservative"],
-                                        "supports surface and solid", 1),
-                                       (["-o", self.path("a.vts"), "--axes", "xyz"],
-                                        "supports surface and solid", 1)):
+        for extra, message, status in (
+            (["-o", self.path("a.vti")], "must end in .vts", 2),
+            (["-o", self.path("a.vts"), "--mode", "conservative"], "supports surface and solid", 1),
+            (["-o", self.path("a.vts"), "--axes", "xyz"], "supports surface and solid", 1),
+        ):
             code, stdout, stderr = slicemap("voxelize", BUNNY, "--grid", "adaptive", *extra)
             self.assertEqual(code, status, stderr)
             self.assertIn(message, stderr)
@@ -157,19 +242,42 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         reader.SetFileName(BUNNY)
         reader.Update()
         tight = reader.GetOutput().GetBounds()
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("tight.vti"),
-                                        "--dims", "30", "31", "32", "--padding", "0", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize",
+            BUNNY,
+            "-o",
+            self.path("tight.vti"),
+            "--dims",
+            "30",
+            "31",
+            "32",
+            "--padding",
+            "0",
+            "--stats",
+        )
         self.assertEqual(code, 0, stderr)
         bounds = last_json(stdout)["bounds"]
         for mine, theirs in zip(bounds, tight):
             self.assertAlmostEqual(mine, theirs, delta=1e-12)
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("padded.vti"),
-                                        "--dims", "30", "31", "32", "--padding", "2", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize",
+            BUNNY,
+            "-o",
+            self.path("padded.vti"),
+            "--dims",
+            "30",
+            "31",
+            "32",
+            "--padding",
+            "2",
+            "--stats",
+        )
         self.assertEqual(code, 0, stderr)
         padded = last_json(stdout)["bounds"]
         self.assertAlmostEqual(padded[1] - padded[0], (tight[1] - tight[0]) * 30 / 26)
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", self.path("bad.vti"),
-                                        "--padding", "-1")
+        code, stdout, stderr = slicemap(
+            "voxelize", BUNNY, "-o", self.path("bad.vti"), "--padding", "-1"
+        )
         self.assertEqual(code, 2)
         self.assertIn("--padding -1.0 must be >= 0", stderr)
 
@@ -184,8 +292,9 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         mass.SetInputConnection(reader.GetOutputPort())
         mass.Update()
         true_volume = mass.GetVolume()
-        code, stdout, stderr = slicemap("volume", BUNNY, "--dims", "80", "80", "80", "--grid",
-                                        "adaptive", "--stats")
+        code, stdout, stderr = slicemap(
+            "volume", BUNNY, "--dims", "80", "80", "80", "--grid", "adaptive", "--stats"
+        )
         self.assertEqual(code, 0, stderr)
         result = last_json(stdout)
         self.assertEqual(result["grid"], "adaptive")
@@ -248,15 +357,21 @@ class TestCommandLine(TemporaryDirectoryTestCase):
             (["voxelize", truncated, "-o", existing], "cannot read"),
             (["voxelize", self.path("mesh.xyz"), "-o", existing], "unsupported format"),
             (["voxelize", BUNNY, "-o", existing, "--dims", "0", "4", "4"], "must be positive"),
-            (["voxelize", BUNNY, "-o", existing, "--bounds", "1", "0", "0", "1", "0", "1"],
-             "less than"),
-            (["voxelize", BUNNY, "-o", existing, "--bounds", "0", "nan", "0", "1", "0", "1"],
-             "not finite"),
+            (
+                ["voxelize", BUNNY, "-o", existing, "--bounds", "1", "0", "0", "1", "0", "1"],
+                "less than",
+            ),
+            (
+                ["voxelize", BUNNY, "-o", existing, "--bounds", "0", "nan", "0", "1", "0", "1"],
+                "not finite",
+            ),
             (["voxelize", BUNNY, "-o", existing, "--mode", "fluffy"], "invalid choice"),
             (["voxelize", BUNNY, "-o", self.path("no/such/dir/out.vti")], "does not exist"),
-            (["voxelize", BUNNY, "-o", self.path("out.png")], "must end in one of .vti, .vdb, .npy, .raw"),
-            (["voxelize", BUNNY, "-o", existing, "--dims", "2000000", "4", "4"],
-             "exceeds"),
+            (
+                ["voxelize", BUNNY, "-o", self.path("out.png")],
+                "must end in one of .vti, .vdb, .npy, .raw",
+            ),
+            (["voxelize", BUNNY, "-o", existing, "--dims", "2000000", "4", "4"], "exceeds"),
             (["voxelize", BUNNY, "-o", existing, "--dims", "20000", "20000", "20000"], "memory"),
         ]
         for args, message in cases:
@@ -267,7 +382,6 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         with open(existing) as f:
             self.assertEqual(f.read(), "keep me")
         self.assertEqual([f for f in os.listdir(self.dir) if f.startswith(".slicemap-")], [])
-
 
 
 class TestExitStatus(TemporaryDirectoryTestCase):
@@ -282,16 +396,22 @@ class TestExitStatus(TemporaryDirectoryTestCase):
             (["voxelize", BUNNY, "-o", out, *small, "--quiet"], 0, ""),
             (["voxelize", self.path("none.off"), "-o", out], 1, "no such file"),
             (["voxelize", BUNNY, "-o", self.path("none/out.vti")], 1, "does not exist"),
-            (["voxelize", BUNNY, "-o", out, "--bounds", "5", "6", "5", "6", "5", "6"], 1,
-             "miss the mesh"),
+            (
+                ["voxelize", BUNNY, "-o", out, "--bounds", "5", "6", "5", "6", "5", "6"],
+                1,
+                "miss the mesh",
+            ),
             (["voxelize", BUNNY, "-o", out, "--dims", "20000", "20000", "20000"], 1, "memory"),
             (["voxelize", BUNNY, "-o", out, "--bogus"], 2, "usage: slicemap voxelize"),
             (["voxelize", BUNNY, "-o", self.path("uni.vts")], 2, "--grid adaptive"),
             (["voxelize", BUNNY, "-o", self.path("x.txt")], 2, "must end in one of"),
             (["voxelize", BUNNY, "-o", out, "--padding", "-1"], 2, "--padding"),
             (["voxelize", BUNNY, "-o", out, "--picture", self.path("p.jpg")], 2, ".png"),
-            (["voxelize", BUNNY, "-o", out, "--bounds", "1", "0", "0", "1", "0", "1"], 2,
-             "less than"),
+            (
+                ["voxelize", BUNNY, "-o", out, "--bounds", "1", "0", "0", "1", "0", "1"],
+                2,
+                "less than",
+            ),
             (["voxelize", BUNNY, "-o", out, "--dims", "0", "4", "4"], 2, "must be positive"),
             (["voxelize", BUNNY, "-o", out, "--mode", "fluffy"], 2, "invalid choice"),
             (["volume", BUNNY, *small], 0, ""),
@@ -318,8 +438,9 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         self.assertEqual(len(lines), 2, stdout)
         self.assertRegex(lines[0], r"^volume \S+ \+- \S+ \(in \[\S+, \S+\], guaranteed")
         result = json.loads(lines[1])
-        self.assertEqual(sorted(result), ["error_bound", "guaranteed", "lower", "seconds",
-                                          "upper", "volume"])
+        self.assertEqual(
+            sorted(result), ["error_bound", "guaranteed", "lower", "seconds", "upper", "volume"]
+        )
         self.assertTrue(result["guaranteed"])
         self.assertLessEqual(result["lower"], result["upper"])
         code, stdout, stderr = slicemap("volume", BUNNY, "--dims", "32", "32", "32", "--stats")
@@ -330,8 +451,9 @@ class TestExitStatus(TemporaryDirectoryTestCase):
 
     def test_open_mesh_warned_once(self):
         lion = os.path.join(DATA, "meshes", "lion.off")
-        code, stdout, stderr = slicemap("volume", lion, "--dims", "32", "32", "32", "--grid",
-                                        "adaptive", "--allow-open")
+        code, stdout, stderr = slicemap(
+            "volume", lion, "--dims", "32", "32", "32", "--grid", "adaptive", "--allow-open"
+        )
         self.assertEqual(code, 0, stderr)
         self.assertEqual(stderr.count("open edges"), 1, stderr)
         self.assertNotIn("\x1b[", stderr)  # no raw VTK log line with colours
@@ -346,17 +468,25 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         read, write = os.pipe()
         os.close(read)  # the reader is gone before anything is written
         try:
-            run = subprocess.run([sys.executable, "-m", "slicemap", "volume", BUNNY, "--dims",
-                                  "16", "16", "16"], stdout=write, stderr=subprocess.PIPE,
-                                 text=True, timeout=300)
+            run = subprocess.run(
+                [sys.executable, "-m", "slicemap", "volume", BUNNY, "--dims", "16", "16", "16"],
+                stdout=write,
+                stderr=subprocess.PIPE,
+                text=True,
+                timeout=300,
+            )
         finally:
             os.close(write)
         self.assertEqual(run.returncode, 1, run.stderr)
         self.assertNotIn("Traceback", run.stderr)
         self.assertNotIn("BrokenPipe", run.stderr)
-        shell = subprocess.run(f"'{sys.executable}' -m slicemap volume '{BUNNY}' --dims 16 16 16"
-                               " | head -1", shell=True, capture_output=True, text=True,
-                               timeout=300)
+        shell = subprocess.run(
+            f"'{sys.executable}' -m slicemap volume '{BUNNY}' --dims 16 16 16 | head -1",
+            shell=True,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         self.assertTrue(shell.stdout.startswith("volume "), shell.stdout)
         self.assertNotIn("Traceback", shell.stderr)
 
@@ -373,10 +503,27 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         import time
 
         master, slave = pty.openpty()
-        run = subprocess.Popen([sys.executable, "-m", "slicemap", "voxelize", BUNNY, "-o",
-                                self.path("interrupted.vti"), "--backend", "exact", "--mode",
-                                "conservative", "--dims", "1200", "1200", "1200"],
-                               stdout=subprocess.DEVNULL, stderr=slave)
+        run = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "slicemap",
+                "voxelize",
+                BUNNY,
+                "-o",
+                self.path("interrupted.vti"),
+                "--backend",
+                "exact",
+                "--mode",
+                "conservative",
+                "--dims",
+                "1200",
+                "1200",
+                "1200",
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=slave,
+        )
         os.close(slave)
         seen, deadline = b"", time.monotonic() + 120
         try:
@@ -400,9 +547,13 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         self.assertEqual(run.returncode, 130, text)
         self.assertIn("slicemap: interrupted", text)
         self.assertNotIn("Traceback", text)
-        self.assertLess(max(int(p) for p in re.findall(r"(\d+)%", text)), 100,
-                        f"the voxelizer was not stopped: {text!r}")
+        self.assertLess(
+            max(int(p) for p in re.findall(r"(\d+)%", text)),
+            100,
+            f"the voxelizer was not stopped: {text!r}",
+        )
         self.assertEqual(os.listdir(self.dir), [])
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,6 +1,7 @@
 """Volumes outside VTK: the command line's .vdb/.npy/.raw outputs (read back
 against .vti, and by OpenVDB's own vdb_print), numpy views without copies,
 pyvista, and the runnable examples of slicemap.simple/arrays/formats."""
+
 import doctest
 import json
 import os
@@ -54,14 +55,20 @@ class TestFormats(TemporaryDirectoryTestCase):
         # exact reference on this grid) into every format, and the exact
         # reference into .vti.
         common = [BUNNY, "--dims", "97", "64", "80", "--mode", "solid", "--axis", "y", "--stats"]
-        code, stdout, stderr = slicemap_cli("voxelize", *common, "--backend", "exact",
-                                            "-o", self.path("exact.vti"))
+        code, stdout, stderr = slicemap_cli(
+            "voxelize", *common, "--backend", "exact", "-o", self.path("exact.vti")
+        )
         self.assertEqual(code, 0, stderr)
         exact_count = json.loads(stdout.strip().splitlines()[-1])["occupied_voxels"]
         exact = read_volume(self.path("exact.vti"))
         self.assertEqual(int(volume_array(exact).sum()), exact_count)
-        for name, extra in (("gpu.vdb", []), ("gpu-fog.vdb", ["--vdb-grid", "fog"]),
-                            ("gpu.npy", []), ("gpu.raw", []), ("gpu.vti", [])):
+        for name, extra in (
+            ("gpu.vdb", []),
+            ("gpu-fog.vdb", ["--vdb-grid", "fog"]),
+            ("gpu.npy", []),
+            ("gpu.raw", []),
+            ("gpu.vti", []),
+        ):
             code, stdout, stderr = slicemap_cli("voxelize", *common, *extra, "-o", self.path(name))
             self.assertEqual(code, 0, f"{name}: {stderr}")
             stats = json.loads(stdout.strip().splitlines()[-1])
@@ -112,28 +119,34 @@ class TestFormats(TemporaryDirectoryTestCase):
 class TestNumpy(unittest.TestCase):
     def test_views_share_memory_with_vtk(self):
         mesh = slicemap.simple.OpenDataFile(ELEPHANT)
-        exact = slicemap.simple.Voxelize(Input=mesh, Dimensions=[40, 50, 60], Mode="Solid",
-                                         FillRule="Parity", Backend="Exact")
+        exact = slicemap.simple.Voxelize(
+            Input=mesh, Dimensions=[40, 50, 60], Mode="Solid", FillRule="Parity", Backend="Exact"
+        )
         image = slicemap.simple.Fetch(exact)
         scalars = image.GetPointData().GetScalars()
         view = volume_array(image)
         self.assertEqual(view.shape, (40, 50, 60))
-        self.assertEqual(view.__array_interface__["data"][0],
-                         int(scalars.GetVoidPointer(0).split("_")[1], 16))
+        self.assertEqual(
+            view.__array_interface__["data"][0], int(scalars.GetVoidPointer(0).split("_")[1], 16)
+        )
         self.assertEqual(int(view.sum()), exact.GetNumberOfOccupiedVoxels())
         # [i, j, k] is VTK's point (i, j, k): compare with VTK's own indexing.
         rng = numpy.random.default_rng(5)
         for i, j, k in rng.integers(0, (40, 50, 60), size=(200, 3)):
-            self.assertEqual(view[i, j, k], image.GetScalarComponentAsDouble(int(i), int(j),
-                                                                             int(k), 0))
+            self.assertEqual(
+                view[i, j, k], image.GetScalarComponentAsDouble(int(i), int(j), int(k), 0)
+            )
         view[1, 2, 3] = 7  # writes go to VTK's array
         self.assertEqual(image.GetScalarComponentAsDouble(1, 2, 3, 0), 7)
         back = image_from_array(view, spacing=image.GetSpacing(), origin=image.GetOrigin())
         self.assertTrue(numpy.shares_memory(volume_array(back), view))
         # The GPU on the same grid, through numpy: equal to the exact reference
         # but for ties (none on this grid).
-        gpu = slicemap.simple.Fetch(slicemap.simple.Voxelize(
-            Input=mesh, Dimensions=[40, 50, 60], Mode="Solid", FillRule="Parity"))
+        gpu = slicemap.simple.Fetch(
+            slicemap.simple.Voxelize(
+                Input=mesh, Dimensions=[40, 50, 60], Mode="Solid", FillRule="Parity"
+            )
+        )
         view[1, 2, 3] = volume_array(gpu)[1, 2, 3]
         self.assertEqual(int(numpy.count_nonzero(volume_array(gpu) != view)), 0)
 
@@ -141,14 +154,20 @@ class TestNumpy(unittest.TestCase):
         try:
             import pyvista
         except ImportError:
-            self.skipTest("pyvista is not installed (its wheels bring their own VTK, which "
-                          "conflicts with Debian's); outputs are plain vtkImageData")
-        image = slicemap.simple.Fetch(slicemap.simple.Voxelize(
-            Input=slicemap.simple.Sphere(), Dimensions=[8, 8, 8], Mode="Surface"))
+            self.skipTest(
+                "pyvista is not installed (its wheels bring their own VTK, which "
+                "conflicts with Debian's); outputs are plain vtkImageData"
+            )
+        image = slicemap.simple.Fetch(
+            slicemap.simple.Voxelize(
+                Input=slicemap.simple.Sphere(), Dimensions=[8, 8, 8], Mode="Surface"
+            )
+        )
         wrapped = pyvista.wrap(image)
         self.assertEqual(tuple(wrapped.dimensions), (8, 8, 8))
-        self.assertTrue(numpy.array_equal(wrapped.point_data["Occupancy"],
-                                          volume_array(image).ravel(order="F")))
+        self.assertTrue(
+            numpy.array_equal(wrapped.point_data["Occupancy"], volume_array(image).ravel(order="F"))
+        )
 
 
 class TestSimple(unittest.TestCase):
@@ -182,23 +201,37 @@ class TestSimple(unittest.TestCase):
         from slicemap.simple import Fetch, Sphere, Voxelize
 
         sphere = Sphere(Radius=1.0, Resolution=24)
-        vox = Voxelize(Input=sphere, Dimensions=[16, 16, 16], Mode="Conservative",
-                       FuseAxes=True, BoundsPadding=2, SlicingAxis="X")
-        self.assertEqual((vox.GetMode(), vox.GetFuseAxes(), vox.GetBoundsPadding(),
-                          vox.GetSlicingAxis()), (MODES["conservative"], 1, 2.0, 0))
+        vox = Voxelize(
+            Input=sphere,
+            Dimensions=[16, 16, 16],
+            Mode="Conservative",
+            FuseAxes=True,
+            BoundsPadding=2,
+            SlicingAxis="X",
+        )
+        self.assertEqual(
+            (vox.GetMode(), vox.GetFuseAxes(), vox.GetBoundsPadding(), vox.GetSlicingAxis()),
+            (MODES["conservative"], 1, 2.0, 0),
+        )
         self.assertGreater(Fetch(vox).GetNumberOfPoints(), 0)
-        adaptive = Voxelize(Input=sphere, Dimensions=[16, 16, 16], Mode="Solid",
-                            FillRule="Parity", GridType="Adaptive")
+        adaptive = Voxelize(
+            Input=sphere,
+            Dimensions=[16, 16, 16],
+            Mode="Solid",
+            FillRule="Parity",
+            GridType="Adaptive",
+        )
         self.assertEqual(adaptive.GetGridType(), GRIDS["adaptive"])
         Fetch(adaptive)
         self.assertGreater(adaptive.GetAdaptiveOutput().GetNumberOfPoints(), 0)
         for keywords, error, message in (
-                ({"Dimensions": "abc"}, TypeError, "not a string"),
-                ({"Dimensions": [8, "8", 8]}, TypeError, "numbers"),
-                ({"GridType": "Deformed"}, ValueError, "GridType"),
-                ({"BoundsPadding": -1}, ValueError, "BoundsPadding"),
-                ({"BoundsPadding": "1"}, TypeError, "BoundsPadding"),
-                ({"FuseAxes": "yes"}, TypeError, "FuseAxes")):
+            ({"Dimensions": "abc"}, TypeError, "not a string"),
+            ({"Dimensions": [8, "8", 8]}, TypeError, "numbers"),
+            ({"GridType": "Deformed"}, ValueError, "GridType"),
+            ({"BoundsPadding": -1}, ValueError, "BoundsPadding"),
+            ({"BoundsPadding": "1"}, TypeError, "BoundsPadding"),
+            ({"FuseAxes": "yes"}, TypeError, "FuseAxes"),
+        ):
             with self.subTest(keywords=keywords):
                 with self.assertRaisesRegex(error, message):
                     Voxelize(Input=sphere, **keywords)
@@ -240,18 +273,27 @@ class TestHeadlessWindow(unittest.TestCase):
             "window.Render()\n"
             "grab = vtk.vtkWindowToImageFilter(); grab.SetInput(window); grab.Update()\n"
             "print(window.GetClassName(), slicemap.vtkSlicemapHeadlessFactory.IsInstalled(),\n"
-            "      grab.GetOutput().GetPointData().GetScalars().GetRange(0)[1])\n")
+            "      grab.GetOutput().GetPointData().GetScalars().GetRange(0)[1])\n"
+        )
         env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-        run = subprocess.run(["/usr/bin/python3", "-c", script], env=env, capture_output=True,
-                             text=True, timeout=300)
+        run = subprocess.run(
+            ["/usr/bin/python3", "-c", script], env=env, capture_output=True, text=True, timeout=300
+        )
         self.assertEqual(run.returncode, 0, run.stderr)
         name, installed, brightest = run.stdout.split()
         self.assertEqual((name, installed), ("vtkSlicemapEGLRenderWindow", "True"))
         self.assertGreater(float(brightest), 0)  # the sphere was drawn
         if os.environ.get("DISPLAY"):  # with a display nothing changes
-            run = subprocess.run(["/usr/bin/python3", "-c", "import vtk, slicemap\n"
-                                  "print(vtk.vtkRenderWindow().GetClassName())"],
-                                 capture_output=True, text=True, timeout=300)
+            run = subprocess.run(
+                [
+                    "/usr/bin/python3",
+                    "-c",
+                    "import vtk, slicemap\nprint(vtk.vtkRenderWindow().GetClassName())",
+                ],
+                capture_output=True,
+                text=True,
+                timeout=300,
+            )
             self.assertEqual(run.stdout.strip(), "vtkXOpenGLRenderWindow", run.stderr)
 
 

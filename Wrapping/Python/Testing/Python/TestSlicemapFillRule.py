@@ -7,6 +7,7 @@ through every entry point with no options: the CLI, slicemap.simple, the
 wrapped filters and ParaView's Voxelize as its XML sets it up
 (slicemap.pyvista in TestSlicemapPyVista, which runs in the PyVista venv).
 """
+
 import json
 import os
 import unittest
@@ -19,8 +20,9 @@ BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
 HOLES = os.path.join(DATA, "meshes", "holes.off")
 CAMEL = os.path.join(DATA, "meshes", "camel.off")
 HERE = os.path.dirname(os.path.abspath(__file__))
-PARAVIEW_XML = os.path.join(HERE, "..", "..", "..", "..", "ParaView", "Plugin",
-                            "SlicemapFilters.xml")
+PARAVIEW_XML = os.path.join(
+    HERE, "..", "..", "..", "..", "ParaView", "Plugin", "SlicemapFilters.xml"
+)
 
 
 def last_json(stdout):
@@ -76,8 +78,7 @@ def box(bounds):
 class TestFillRule(TemporaryDirectoryTestCase):
     def voxelize(self, path, *options):
         out = self.path("out.vti")
-        code, stdout, stderr = slicemap("voxelize", path, "-o", out, "--stats", "--quiet",
-                                        *options)
+        code, stdout, stderr = slicemap("voxelize", path, "-o", out, "--stats", "--quiet", *options)
         self.assertEqual(code, 0, stderr)
         return last_json(stdout), stderr
 
@@ -88,8 +89,9 @@ class TestFillRule(TemporaryDirectoryTestCase):
 
     def test_default_closed_mesh(self):
         out = self.path("bunny.vti")
-        code, stdout, stderr = slicemap("voxelize", BUNNY, "-o", out, "--dims", "32", "32",
-                                        "32", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize", BUNNY, "-o", out, "--dims", "32", "32", "32", "--stats"
+        )
         self.assertEqual(code, 0, stderr)
         stats = last_json(stdout)
         self.assertEqual((stats["mode"], stats["fill"]), ("solid", "nonzero"))
@@ -103,15 +105,17 @@ class TestFillRule(TemporaryDirectoryTestCase):
     def test_default_open_mesh(self):
         stats, stderr = self.voxelize(HOLES, "--dims", "32", "32", "32")
         self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
-        code, stdout, stderr = slicemap("voxelize", HOLES, "-o", self.path("h.vti"), "--dims",
-                                        "32", "32", "32")
+        code, stdout, stderr = slicemap(
+            "voxelize", HOLES, "-o", self.path("h.vti"), "--dims", "32", "32", "32"
+        )
         self.assertIn("mode conservative (default for an open mesh)", stderr)
         self.assertGreater(stats["occupied_voxels"], 0)
         self.assertIsNone(stats["self_intersections"])
 
     def test_default_scene(self):
-        code, stdout, stderr = slicemap("voxelize", "-o", self.path("scene.vti"), "--dims", "64",
-                                        "16", "32", "--stats")
+        code, stdout, stderr = slicemap(
+            "voxelize", "-o", self.path("scene.vti"), "--dims", "64", "16", "32", "--stats"
+        )
         self.assertEqual(code, 0, stderr)
         stats = last_json(stdout)
         self.assertEqual((stats["mode"], stats["fill"]), ("solid", "nonzero"))
@@ -122,8 +126,19 @@ class TestFillRule(TemporaryDirectoryTestCase):
         path = self.two_spheres()
         counts = {}
         for fill in ("parity", "nonzero"):
-            stats, stderr = self.voxelize(path, "--mode", "solid", "--fill", fill, "--backend",
-                                          "exact", "--dims", "64", "32", "32")
+            stats, stderr = self.voxelize(
+                path,
+                "--mode",
+                "solid",
+                "--fill",
+                fill,
+                "--backend",
+                "exact",
+                "--dims",
+                "64",
+                "32",
+                "32",
+            )
             self.assertEqual(stats["fill"], fill)
             self.assertGreater(stats["self_intersections"], 0)
             self.assertIn("pairs of triangles intersect", stderr)
@@ -146,13 +161,16 @@ class TestFillRule(TemporaryDirectoryTestCase):
     def test_gpu_nonzero_equals_exact(self):
         path = self.two_spheres()
         options = ("--mode", "solid", "--dims", "64", "32", "32")
-        gpu = {fill: self.voxelize(path, *options, "--fill", fill)[0]["occupied_voxels"]
-               for fill in ("parity", "nonzero")}
+        gpu = {
+            fill: self.voxelize(path, *options, "--fill", fill)[0]["occupied_voxels"]
+            for fill in ("parity", "nonzero")
+        }
         exact, _ = self.voxelize(path, *options, "--fill", "nonzero", "--backend", "exact")
         # equal off ties (counts only here: at most 0.1% of the voxels may be ties;
         # the property test compares voxel by voxel)
-        self.assertLessEqual(abs(gpu["nonzero"] - exact["occupied_voxels"]),
-                             0.001 * exact["occupied_voxels"])
+        self.assertLessEqual(
+            abs(gpu["nonzero"] - exact["occupied_voxels"]), 0.001 * exact["occupied_voxels"]
+        )
         self.assertGreater(gpu["nonzero"], gpu["parity"] + 1000)  # the lens
 
     def test_flipped_part_fills(self):
@@ -177,8 +195,9 @@ class TestFillRule(TemporaryDirectoryTestCase):
         path = self.two_spheres()
         counts = {}
         for fill in ("Parity", "NonZero"):
-            vox = Voxelize(Input=path, Dimensions=[48, 24, 24], Mode="Solid", Backend="Exact",
-                           FillRule=fill)
+            vox = Voxelize(
+                Input=path, Dimensions=[48, 24, 24], Mode="Solid", Backend="Exact", FillRule=fill
+            )
             Fetch(vox)
             self.assertEqual(vox.GetFillRuleAsString(), fill)
             counts[fill] = vox.GetNumberOfOccupiedVoxels()
@@ -192,8 +211,19 @@ class TestFillRule(TemporaryDirectoryTestCase):
         union = 8.0 + 2 * 2 * 1.5 - 1 * 1.5 * 1.5
         results = {}
         for fill in ("nonzero", "parity"):
-            code, stdout, stderr = slicemap("volume", path, "--dims", "60", "50", "40",
-                                            "--backend", "exact", "--fill", fill, "--stats")
+            code, stdout, stderr = slicemap(
+                "volume",
+                path,
+                "--dims",
+                "60",
+                "50",
+                "40",
+                "--backend",
+                "exact",
+                "--fill",
+                fill,
+                "--stats",
+            )
             self.assertEqual(code, 0, stderr)
             results[fill] = last_json(stdout)
             self.assertEqual(results[fill]["fill"], fill)
@@ -206,14 +236,16 @@ class TestFillRule(TemporaryDirectoryTestCase):
         self.assertLess(results["parity"]["volume"], union - 2.0)
 
 
-
 def paraview_defaults():
     """The default_values of Voxelize's properties in the ParaView XML, by name."""
     import xml.etree.ElementTree as ElementTree
 
     proxy = ElementTree.parse(PARAVIEW_XML).find(".//SourceProxy[@name='Voxelize']")
-    return {p.get("name"): [float(v) for v in p.get("default_values").split()]
-            for p in proxy if p.get("default_values") is not None}
+    return {
+        p.get("name"): [float(v) for v in p.get("default_values").split()]
+        for p in proxy
+        if p.get("default_values") is not None
+    }
 
 
 class TestDefaults(TemporaryDirectoryTestCase):
@@ -236,11 +268,17 @@ class TestDefaults(TemporaryDirectoryTestCase):
         code, stdout, stderr = slicemap("voxelize", path, "-o", out, "--stats")
         self.assertEqual(code, 0, stderr)
         stats = last_json(stdout)
-        results["cli"] = (tuple(stats["dims"]), stats["mode"], stats["fill"],
-                          self.occupancy(read_volume(out)))
+        results["cli"] = (
+            tuple(stats["dims"]),
+            stats["mode"],
+            stats["fill"],
+            self.occupancy(read_volume(out)),
+        )
         mesh = read_mesh(path)
-        filters = {"simple": Voxelize(Input=path),
-                   "vtkSlicemapAutoVoxelizer": vtkSlicemapAutoVoxelizer()}
+        filters = {
+            "simple": Voxelize(Input=path),
+            "vtkSlicemapAutoVoxelizer": vtkSlicemapAutoVoxelizer(),
+        }
         paraview = vtkSlicemapAutoVoxelizer()
         xml = paraview_defaults()
         paraview.SetDimensions(*[int(v) for v in xml["Dimensions"]])
@@ -254,9 +292,12 @@ class TestDefaults(TemporaryDirectoryTestCase):
                 filt.SetInputData(mesh)
             image = Fetch(filt)
             mode = filt.GetResolvedModeAsString().lower()
-            results[name] = (tuple(filt.GetResolvedDimensions()), mode,
-                             filt.GetFillRuleAsString().lower() if mode == "solid" else None,
-                             self.occupancy(image))
+            results[name] = (
+                tuple(filt.GetResolvedDimensions()),
+                mode,
+                filt.GetFillRuleAsString().lower() if mode == "solid" else None,
+                self.occupancy(image),
+            )
         return results
 
     def check(self, path, mode, dims=None):
@@ -267,8 +308,7 @@ class TestDefaults(TemporaryDirectoryTestCase):
         for name, (got_dims, got_mode, fill, occupancy) in results.items():
             with self.subTest(mesh=os.path.basename(path), entry=name):
                 self.assertEqual(got_dims, dims or reference[0])
-                self.assertEqual((got_mode, fill),
-                                 (mode, "nonzero" if mode == "solid" else None))
+                self.assertEqual((got_mode, fill), (mode, "nonzero" if mode == "solid" else None))
                 self.assertTrue(numpy.array_equal(occupancy, reference[3]))
         return reference
 

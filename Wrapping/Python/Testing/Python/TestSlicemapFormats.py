@@ -12,6 +12,7 @@
   as separate runs, one JSON line each, skips a bad file (exit status 1),
   refuses colliding outputs and outputs that are inputs before any work.
 """
+
 import json
 import os
 import unittest
@@ -49,24 +50,31 @@ class TestFormats(TemporaryDirectoryTestCase):
 
     def test_inputs_give_the_voxels_of_off_and_stl(self):
         bounds = list(self.bunny.GetBounds())
-        bounds = [b + (0.03 if i % 2 else -0.03) * (bounds[i | 1] - bounds[i & ~1])
-                  for i, b in enumerate(bounds)]
+        bounds = [
+            b + (0.03 if i % 2 else -0.03) * (bounds[i | 1] - bounds[i & ~1])
+            for i, b in enumerate(bounds)
+        ]
         reference = {".off": exact_solid(self.bunny, bounds)}
         write_mesh(self.path("bunny.stl"), self.bunny)
         reference[".stl"] = exact_solid(read_mesh(self.path("bunny.stl")), bounds)
         self.assertGreater(int(reference[".off"].sum()), 10000)
-        for name, kind, binary in (("bunny-binary.vtk", ".off", True),
-                                   ("bunny-ascii.vtk", ".off", False),
-                                   ("bunny.vtu", ".off", True), ("bunny.vtm", ".off", True),
-                                   ("bunny.glb", ".stl", True), ("bunny.gltf", ".stl", True)):
+        for name, kind, binary in (
+            ("bunny-binary.vtk", ".off", True),
+            ("bunny-ascii.vtk", ".off", False),
+            ("bunny.vtu", ".off", True),
+            ("bunny.vtm", ".off", True),
+            ("bunny.glb", ".stl", True),
+            ("bunny.gltf", ".stl", True),
+        ):
             with self.subTest(name=name):
                 write_mesh(self.path(name), self.bunny, binary)
                 mesh = read_mesh(self.path(name))
                 self.assertEqual(mesh.GetNumberOfPolys(), self.bunny.GetNumberOfPolys(), name)
                 voxels = exact_solid(mesh, bounds)
-                self.assertTrue(numpy.array_equal(voxels, reference[kind]),
-                                f"{name}: {int((voxels != reference[kind]).sum())} voxels "
-                                f"differ from {kind}")
+                self.assertTrue(
+                    numpy.array_equal(voxels, reference[kind]),
+                    f"{name}: {int((voxels != reference[kind]).sum())} voxels differ from {kind}",
+                )
 
     def test_volumetric_grid_by_its_outer_surface(self):
         from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -92,8 +100,16 @@ class TestFormats(TemporaryDirectoryTestCase):
         self.assertTrue(numpy.array_equal(exact_solid(surface, bounds), expected))
 
     def test_outputs_read_back_by_vtk(self):
-        common = [BUNNY, "--dims", *map(str, DIMS), "--mode", "solid", "--backend", "exact",
-                  "--quiet"]
+        common = [
+            BUNNY,
+            "--dims",
+            *map(str, DIMS),
+            "--mode",
+            "solid",
+            "--backend",
+            "exact",
+            "--quiet",
+        ]
         code, _, stderr = run_slicemap("voxelize", *common, "-o", self.path("ref.vti"))
         self.assertEqual(code, 0, stderr)
         reference = read_volume(self.path("ref.vti"))
@@ -109,12 +125,20 @@ class TestFormats(TemporaryDirectoryTestCase):
                 # spacing (its origin in full)
                 origin = 1e-6 if ext.startswith(".nii") else 1e-12
                 for a in range(3):
-                    self.assertLess(abs(back.GetOrigin()[a] - reference.GetOrigin()[a]),
-                                    origin * max(1.0, abs(reference.GetOrigin()[a])))
-                    self.assertLess(abs(back.GetSpacing()[a] - reference.GetSpacing()[a]),
-                                    1e-6 * reference.GetSpacing()[a])
-        self.assertEqual(sorted(os.listdir(self.dir)), sorted(
-            ["ref.vti", "bunny.nii", "bunny.nii.gz", "bunny.mha", "bunny.mhd", "bunny.zraw"]))
+                    self.assertLess(
+                        abs(back.GetOrigin()[a] - reference.GetOrigin()[a]),
+                        origin * max(1.0, abs(reference.GetOrigin()[a])),
+                    )
+                    self.assertLess(
+                        abs(back.GetSpacing()[a] - reference.GetSpacing()[a]),
+                        1e-6 * reference.GetSpacing()[a],
+                    )
+        self.assertEqual(
+            sorted(os.listdir(self.dir)),
+            sorted(
+                ["ref.vti", "bunny.nii", "bunny.nii.gz", "bunny.mha", "bunny.mhd", "bunny.zraw"]
+            ),
+        )
 
     def test_batch(self):
         names = ("a.stl", "b.ply", "c.obj")
@@ -124,19 +148,37 @@ class TestFormats(TemporaryDirectoryTestCase):
             f.write("ply\nformat ascii 1.0\nelement vertex 3\n")
         os.mkdir(self.path("out"))
         inputs = [self.path(n) for n in ("a.stl", "broken.ply", "b.ply", "c.obj")]
-        code, stdout, stderr = run_slicemap("voxelize", *inputs, "--output-dir",
-                                            self.path("out"), "--format", "vdb", "--dims",
-                                            "32", "32", "32", "--quiet")
+        code, stdout, stderr = run_slicemap(
+            "voxelize",
+            *inputs,
+            "--output-dir",
+            self.path("out"),
+            "--format",
+            "vdb",
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--quiet",
+        )
         self.assertEqual(code, 1, stderr)
-        self.assertIn(f"slicemap: error: {self.path('broken.ply')}: cannot read it as .ply",
-                      stderr)
+        self.assertIn(f"slicemap: error: {self.path('broken.ply')}: cannot read it as .ply", stderr)
         self.assertNotIn("Traceback", stderr)
         lines = [json.loads(line) for line in stdout.splitlines()]
         self.assertEqual([line["input"] for line in lines], [inputs[0]] + inputs[2:])
         self.assertEqual(sorted(os.listdir(self.path("out"))), ["a.vdb", "b.vdb", "c.vdb"])
         # the same volume as a run of its own (one context for all changes nothing)
-        code, _, stderr = run_slicemap("voxelize", self.path("c.obj"), "-o",
-                                       self.path("c.vdb"), "--dims", "32", "32", "32", "--quiet")
+        code, _, stderr = run_slicemap(
+            "voxelize",
+            self.path("c.obj"),
+            "-o",
+            self.path("c.vdb"),
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--quiet",
+        )
         self.assertEqual(code, 0, stderr)
         alone, batch = read_volume(self.path("c.vdb")), read_volume(self.path("out/c.vdb"))
         self.assertTrue(numpy.array_equal(volume_array(alone), volume_array(batch)))
@@ -146,12 +188,20 @@ class TestFormats(TemporaryDirectoryTestCase):
     def test_batch_creates_output_dir(self):
         write_mesh(self.path("a.stl"), self.bunny)
         out = self.path(os.path.join("new", "deeper"))
-        code, stdout, stderr = run_slicemap("voxelize", self.path("a.stl"), "--output-dir", out,
-                                            "--dims", "16", "16", "16", "--quiet")
+        code, stdout, stderr = run_slicemap(
+            "voxelize",
+            self.path("a.stl"),
+            "--output-dir",
+            out,
+            "--dims",
+            "16",
+            "16",
+            "16",
+            "--quiet",
+        )
         self.assertEqual(code, 0, stderr)
         self.assertEqual(os.listdir(out), ["a.vti"])
-        self.assertEqual(json.loads(stdout.splitlines()[-1])["output"],
-                         os.path.join(out, "a.vti"))
+        self.assertEqual(json.loads(stdout.splitlines()[-1])["output"], os.path.join(out, "a.vti"))
 
     def test_batch_refusals(self):
         for name in ("a.stl", "a.ply"):
@@ -159,18 +209,25 @@ class TestFormats(TemporaryDirectoryTestCase):
         with open(self.path("keep.vti"), "wb") as f:
             f.write(b"an input")
         for args, message in (
-                ([self.path("a.stl"), self.path("a.ply"), "--output-dir", self.dir],
-                 "would both be written to"),
-                ([self.path("keep.vti"), "--output-dir", self.dir],
-                 "is an input and would be overwritten"),
-                ([self.path("a.stl"), "--output-dir", self.dir, "-o", self.path("x.vti")],
-                 "-o and --picture are for a single INPUT"),
-                ([self.path("a.stl"), self.path("a.ply"), "-o", self.path("x.vti")],
-                 "2 inputs need --output-dir"),
-                ([self.path("a.stl"), "--output-dir", self.dir, "--format", "vts"],
-                 "--grid adaptive"),
-                ([self.path("a.stl"), "--output-dir", self.path("a.ply")],
-                 "a file, not a folder")):
+            (
+                [self.path("a.stl"), self.path("a.ply"), "--output-dir", self.dir],
+                "would both be written to",
+            ),
+            (
+                [self.path("keep.vti"), "--output-dir", self.dir],
+                "is an input and would be overwritten",
+            ),
+            (
+                [self.path("a.stl"), "--output-dir", self.dir, "-o", self.path("x.vti")],
+                "-o and --picture are for a single INPUT",
+            ),
+            (
+                [self.path("a.stl"), self.path("a.ply"), "-o", self.path("x.vti")],
+                "2 inputs need --output-dir",
+            ),
+            ([self.path("a.stl"), "--output-dir", self.dir, "--format", "vts"], "--grid adaptive"),
+            ([self.path("a.stl"), "--output-dir", self.path("a.ply")], "a file, not a folder"),
+        ):
             with self.subTest(args=args[-2:]):
                 code, stdout, stderr = run_slicemap("voxelize", *args)
                 self.assertNotEqual(code, 0)

@@ -7,6 +7,7 @@ and .mhd, must hold the same set voxels, each at its world position
 which is the mesh's frame; SimpleITK reports NIfTI in LPS, (-x, -y, z), and
 MetaImage as written. Exit status 77 (skipped) only when PyPI is unreachable.
 """
+
 import json
 import os
 import subprocess
@@ -96,9 +97,12 @@ def check(report, world, count, dims):
                 continue
             got = entry[reader]
             error = numpy.abs(numpy.array(got["world"]) - expected).max()
-            for what, ok in (("set voxels", got["count"] == count), ("dims", got["shape"] == dims),
-                             ("values", set(got["values"]) == {1}),
-                             (f"world positions (off by {error:.3g})", error <= tolerance)):
+            for what, ok in (
+                ("set voxels", got["count"] == count),
+                ("dims", got["shape"] == dims),
+                ("values", set(got["values"]) == {1}),
+                (f"world positions (off by {error:.3g})", error <= tolerance),
+            ):
                 if not ok:
                     failures.append(f"{os.path.basename(path)}, {reader}: {what}: {got}")
         if nifti and entry["nibabel"]["codes"] != [1, 2]:
@@ -121,13 +125,22 @@ def main():
     for path in files:
         write_volume(image, path)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
-    report = json.loads(run(python, "-c", READ, env=env, input=json.dumps(
-        {"files": files, "voxels": picks.tolist()})))
+    report = json.loads(
+        run(
+            python,
+            "-c",
+            READ,
+            env=env,
+            input=json.dumps({"files": files, "voxels": picks.tolist()}),
+        )
+    )
     failures = check(report, world, int(occupancy.sum()), list(image.GetDimensions()))
     if failures:
         sys.exit("FAILED:\n" + "\n".join(failures))
-    print(f"{len(files)} files, {int(occupancy.sum())} set voxels, {len(picks)} positions "
-          "checked by nibabel and SimpleITK")
+    print(
+        f"{len(files)} files, {int(occupancy.sum())} set voxels, {len(picks)} positions "
+        "checked by nibabel and SimpleITK"
+    )
     return 0
 
 

@@ -3,6 +3,7 @@ ctest fixture): voxelize on pyvista's bundled meshes (ant, airplane, nut) equals
 exact filter run directly, any dataset or a file as input, typed errors, pv.wrap of
 every filter output, volume() as the CLI computes it, and an off-screen screenshot
 against a baseline (VTK's regression-image comparison)."""
+
 import os
 import sys
 
@@ -27,8 +28,9 @@ except ImportError:
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
 OUTPUT = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
-DATA = os.environ.get("SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build",
-                                                         "Data"))
+DATA = os.environ.get(
+    "SLICEMAP_TEST_DATA", os.path.join(HERE, "..", "..", "..", "..", "build", "Data")
+)
 
 
 def why_skipped():
@@ -77,8 +79,9 @@ class TestSlicemapPyVista(unittest.TestCase):
             mesh = load()
             dims, bounds = (40, 33, 27), grown(mesh.bounds)
             for mode in ("conservative", "surface"):
-                grid = self.smpv.voxelize(mesh, dims=dims, mode=mode, backend="exact",
-                                          bounds=bounds)
+                grid = self.smpv.voxelize(
+                    mesh, dims=dims, mode=mode, backend="exact", bounds=bounds
+                )
                 self.assertIsInstance(grid, pv.ImageData)
                 self.assertEqual(grid.dimensions, dims)
                 got = np.asarray(grid["Occupancy"])
@@ -98,16 +101,22 @@ class TestSlicemapPyVista(unittest.TestCase):
         camel = os.path.join(DATA, "meshes", "camel.off")
         sphere = pv.Sphere(radius=1.0, center=(0.2, 0.1, -0.3))
         opened = sphere.clip(normal="z", origin=(0.2, 0.1, 0.4))  # open at the top
-        for name, mesh, mode in (("camel", camel, "Solid"), ("sphere", sphere, "Solid"),
-                                 ("opened", opened, "Conservative")):
+        for name, mesh, mode in (
+            ("camel", camel, "Solid"),
+            ("sphere", sphere, "Solid"),
+            ("opened", opened, "Conservative"),
+        ):
             with self.subTest(mesh=name):
                 grid = self.smpv.voxelize(mesh)
                 vox = Voxelize(Input=mesh)
                 image = Fetch(vox)
                 self.assertEqual(vox.GetResolvedModeAsString(), mode)
                 self.assertEqual(grid.dimensions, image.GetDimensions())
-                self.assertTrue(np.array_equal(
-                    np.asarray(grid["Occupancy"]), volume_array(image).ravel(order="F")))
+                self.assertTrue(
+                    np.array_equal(
+                        np.asarray(grid["Occupancy"]), volume_array(image).ravel(order="F")
+                    )
+                )
                 if name == "camel":
                     self.assertEqual(grid.dimensions, (78, 250, 256))
                     self.assertEqual(int(grid["Occupancy"].sum()), 748275)
@@ -130,19 +139,21 @@ class TestSlicemapPyVista(unittest.TestCase):
 
     def test_typed_errors_before_work(self):
         sphere = pv.Sphere()
-        cases = [(TypeError, "mesh", dict(mesh=42)),
-                 (FileNotFoundError, "mesh", dict(mesh="/nonexistent/x.stl")),
-                 (ValueError, "mesh", dict(mesh=pv.PolyData())),
-                 (TypeError, "dims", dict(mesh=sphere, dims="32")),
-                 (ValueError, "dims", dict(mesh=sphere, dims=(32, 0, 32))),
-                 (ValueError, "dims or spacing", dict(mesh=sphere, dims=8, spacing=0.1)),
-                 (ValueError, "spacing", dict(mesh=sphere, spacing=-1.0)),
-                 (ValueError, "mode", dict(mesh=sphere, mode="fluffy")),
-                 (ValueError, "fill", dict(mesh=sphere, fill="even")),
-                 (ValueError, "backend", dict(mesh=sphere, backend="cuda")),
-                 (ValueError, "bounds", dict(mesh=sphere, bounds=(1, 0, 0, 1, 0, 1))),
-                 (ValueError, "padding", dict(mesh=sphere, padding=-1)),
-                 (TypeError, "progress_bar", dict(mesh=sphere, progress_bar="yes"))]
+        cases = [
+            (TypeError, "mesh", dict(mesh=42)),
+            (FileNotFoundError, "mesh", dict(mesh="/nonexistent/x.stl")),
+            (ValueError, "mesh", dict(mesh=pv.PolyData())),
+            (TypeError, "dims", dict(mesh=sphere, dims="32")),
+            (ValueError, "dims", dict(mesh=sphere, dims=(32, 0, 32))),
+            (ValueError, "dims or spacing", dict(mesh=sphere, dims=8, spacing=0.1)),
+            (ValueError, "spacing", dict(mesh=sphere, spacing=-1.0)),
+            (ValueError, "mode", dict(mesh=sphere, mode="fluffy")),
+            (ValueError, "fill", dict(mesh=sphere, fill="even")),
+            (ValueError, "backend", dict(mesh=sphere, backend="cuda")),
+            (ValueError, "bounds", dict(mesh=sphere, bounds=(1, 0, 0, 1, 0, 1))),
+            (ValueError, "padding", dict(mesh=sphere, padding=-1)),
+            (TypeError, "progress_bar", dict(mesh=sphere, progress_bar="yes")),
+        ]
         for error, name, kwargs in cases:
             with self.assertRaises(error, msg=name) as caught:
                 self.smpv.voxelize(**kwargs)
@@ -173,9 +184,16 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertIsInstance(bunny, pv.PolyData)
         self.assertEqual(bunny.n_cells, 75408)
         path = os.path.join(tempfile.mkdtemp(dir=OUTPUT), "ball.vdb")
-        slicemap.simple.SaveData(path, Input=slicemap.simple.Voxelize(
-            Input=sphere, Dimensions=[16, 16, 16], Mode="Solid", FillRule="Parity",
-            Backend="Exact"))
+        slicemap.simple.SaveData(
+            path,
+            Input=slicemap.simple.Voxelize(
+                Input=sphere,
+                Dimensions=[16, 16, 16],
+                Mode="Solid",
+                FillRule="Parity",
+                Backend="Exact",
+            ),
+        )
         vdb = slicemap.vtkSlicemapOpenVDBReader()
         vdb.SetFileName(path)
         vdb.Update()
@@ -204,8 +222,10 @@ class TestSlicemapPyVista(unittest.TestCase):
         grid = voxelize(examples.load_nut(), dims=64)  # open: conservative; a pv.ImageData
         voxels = grid.threshold(0.5, scalars="Occupancy")  # then any pyvista filter
         ball = volume(pv.Sphere(radius=1.0, theta_resolution=64, phi_resolution=64), dims=64)
-        print(f"{voxels.n_cells} cells; sphere volume {ball['volume']:.3f} "
-              f"in [{ball['lower']:.3f}, {ball['upper']:.3f}]")
+        print(
+            f"{voxels.n_cells} cells; sphere volume {ball['volume']:.3f} "
+            f"in [{ball['lower']:.3f}, {ball['upper']:.3f}]"
+        )
         self.assertGreater(voxels.n_cells, 0)
         self.assertLess(ball["lower"], 4 / 3 * np.pi)
         self.assertGreater(ball["upper"], 4.1)
@@ -213,8 +233,9 @@ class TestSlicemapPyVista(unittest.TestCase):
     def test_screenshot_baseline(self):
         from vtkmodules.vtkTestingRendering import vtkTesting
 
-        grid = self.smpv.voxelize(examples.load_nut(), dims=48, mode="conservative",
-                                  backend="exact")
+        grid = self.smpv.voxelize(
+            examples.load_nut(), dims=48, mode="conservative", backend="exact"
+        )
         voxels = grid.threshold(0.5, scalars="Occupancy")
         plotter = pv.Plotter(off_screen=True, window_size=(300, 300))
         plotter.add_mesh(voxels, color="tan", show_edges=False)

@@ -1,4 +1,5 @@
 """The wrapped filters from Debian's Python: import next to vtk, voxelize, compare with exact."""
+
 import unittest
 
 import vtk  # noqa: F401  (the package must coexist with the full vtk import)
@@ -20,8 +21,10 @@ class TestSlicemapPython(unittest.TestCase):
     def test_solid_sphere_matches_exact(self):
         mesh = sphere_mesh()
         results = {}
-        for name, cls in (("gpu", slicemap.vtkSlicemapVoxelizer),
-                          ("exact", slicemap.vtkSlicemapExactVoxelizer)):
+        for name, cls in (
+            ("gpu", slicemap.vtkSlicemapVoxelizer),
+            ("exact", slicemap.vtkSlicemapExactVoxelizer),
+        ):
             f = cls()
             f.SetInputData(mesh)
             f.SetDimensions(40, 41, 42)

@@ -29,6 +29,7 @@ fence):
 - Any other block (an info string not listed, no marker) fails the test:
   say how it is to be checked.
 """
+
 import json
 import os
 import re
@@ -55,7 +56,8 @@ def pages():
         return [README]
     docs = os.path.join(SOURCE, "docs")
     return [os.path.join(SOURCE, name) for name in ("README.md", "CONTRIBUTING.md")] + sorted(
-        os.path.join(docs, name) for name in os.listdir(docs) if name.endswith(".md"))
+        os.path.join(docs, name) for name in os.listdir(docs) if name.endswith(".md")
+    )
 
 
 class Block:
@@ -102,8 +104,17 @@ def parse(lines, page="README.md"):
             elif lines[j].strip():
                 break
             j += 1
-        blocks.append(Block(fence.group(2).lower(), lines[start + 1:end], start + 1, marker,
-                            expects, page, expect_lines))
+        blocks.append(
+            Block(
+                fence.group(2).lower(),
+                lines[start + 1 : end],
+                start + 1,
+                marker,
+                expects,
+                page,
+                expect_lines,
+            )
+        )
         i = end + 1
     return blocks
 
@@ -111,14 +122,17 @@ def parse(lines, page="README.md"):
 def orphan_expects(lines, blocks):
     """Line numbers (from 1) of the expect markers that follow no block."""
     attached = {n for block in blocks for n in block.expect_lines}
-    return [i + 1 for i, line in enumerate(lines)
-            if (_marker(line) or ("",))[0] == "expect" and i + 1 not in attached]
+    return [
+        i + 1
+        for i, line in enumerate(lines)
+        if (_marker(line) or ("",))[0] == "expect" and i + 1 not in attached
+    ]
 
 
 def _numbers_near(lines, start, end, span):
     """The page's text within `span` lines of the lines `start` to `end`, thousands
     separators removed."""
-    text = "\n".join(lines[max(0, start - span):end + span])
+    text = "\n".join(lines[max(0, start - span) : end + span])
     return re.sub(r"(?<=\d)[,\u202f\u2009 ](?=\d{3}\b)", "", text)
 
 
@@ -137,13 +151,13 @@ def check_expect(expect, result, prose):
             return f"the block's JSON has no {key}: {result}"
         value = value[part]
     if how == "=":
-        ok = str(value) == written or (isinstance(value, (int, float)) and
-                                       float(written) == value)
+        ok = str(value) == written or (isinstance(value, (int, float)) and float(written) == value)
     else:
         digits = written.split(".")[1] if "." in written else ""
         exponent = re.search(r"e([+-]?\d+)$", written)
-        unit = 10.0 ** (-len(re.sub(r"e.*", "", digits)) + (int(exponent.group(1))
-                                                              if exponent else 0))
+        unit = 10.0 ** (
+            -len(re.sub(r"e.*", "", digits)) + (int(exponent.group(1)) if exponent else 0)
+        )
         ok = abs(float(value) - float(written)) <= 0.5 * unit * (1 + 1e-9)
     return None if ok else f"{key} is {value}, the page says {written}"
 
@@ -200,17 +214,23 @@ class TestReadme(unittest.TestCase):
                 f.write(block.text)
             command = ["/usr/bin/python3", "readme_block.py"]
         t0 = time.perf_counter()
-        run = subprocess.run(command, cwd=folder, env=env, capture_output=True, text=True,
-                             timeout=600)
+        run = subprocess.run(
+            command, cwd=folder, env=env, capture_output=True, text=True, timeout=600
+        )
         print(f"{block}: ran in {time.perf_counter() - t0:.1f} s, exit status {run.returncode}")
-        self.assertEqual(run.returncode, 0, f"{block} failed:\n{block.text}\nstdout:\n"
-                         f"{run.stdout[-3000:]}\nstderr:\n{run.stderr[-3000:]}")
+        self.assertEqual(
+            run.returncode,
+            0,
+            f"{block} failed:\n{block.text}\nstdout:\n"
+            f"{run.stdout[-3000:]}\nstderr:\n{run.stderr[-3000:]}",
+        )
         self.assertNotIn("Traceback", run.stderr, f"{block}")
         if block.expects:
             result = last_json(run.stdout)
             self.assertIsNotNone(result, f"{block} printed no JSON to check:\n{run.stdout}")
-            prose = _numbers_near(self.pages[block.page][0], block.start,
-                                  block.start + len(block.lines), NEARBY)
+            prose = _numbers_near(
+                self.pages[block.page][0], block.start, block.start + len(block.lines), NEARBY
+            )
             for expect in block.expects:
                 failure = check_expect(expect, result, prose)
                 self.assertIsNone(failure, f"{block}: {failure}")
@@ -230,14 +250,21 @@ class TestReadme(unittest.TestCase):
             if command:
                 name = command.group(1)
                 if name not in helps:
-                    run = subprocess.run([sys.executable, "-m", "slicemap", name, "--help"],
-                                         capture_output=True, text=True, timeout=120)
+                    run = subprocess.run(
+                        [sys.executable, "-m", "slicemap", name, "--help"],
+                        capture_output=True,
+                        text=True,
+                        timeout=120,
+                    )
                     self.assertEqual(run.returncode, 0, run.stderr)
                     helps[name] = run.stdout
             self.assertTrue(helps, f"{block}: a synopsis line before any 'slicemap COMMAND'")
             for option in re.findall(r"(?<![\w-])--?[a-z][\w-]*", line):
-                self.assertRegex(helps[name], r"(?<![\w-])" + re.escape(option) + r"\b",
-                                 f"{block}: {option} is not an option of slicemap {name}")
+                self.assertRegex(
+                    helps[name],
+                    r"(?<![\w-])" + re.escape(option) + r"\b",
+                    f"{block}: {option} is not an option of slicemap {name}",
+                )
 
     def _check(self, block):
         """Check one block by the rule of its marker or info string; its kind."""
@@ -257,18 +284,25 @@ class TestReadme(unittest.TestCase):
             self._run(block)
             kind = "run"
         else:
-            self.fail(f"{block}: no rule for this block: run it (```sh, ```python), or mark "
-                      "it <!-- readme-test: skip REASON --> or <!-- readme-test: excerpt PATH -->")
+            self.fail(
+                f"{block}: no rule for this block: run it (```sh, ```python), or mark "
+                "it <!-- readme-test: skip REASON --> or <!-- readme-test: excerpt PATH -->"
+            )
         return kind
 
     def test_every_block(self):
-        self.assertTrue(DATA and os.path.isdir(os.path.join(DATA, "meshes")),
-                        "SLICEMAP_TEST_DATA/meshes is missing")
+        self.assertTrue(
+            DATA and os.path.isdir(os.path.join(DATA, "meshes")),
+            "SLICEMAP_TEST_DATA/meshes is missing",
+        )
         counts = {}
         for name, (lines, blocks) in self.pages.items():
             with self.subTest(page=name):
-                self.assertEqual(orphan_expects(lines, blocks), [],
-                                 f"{name}: expect markers (lines) that follow no block")
+                self.assertEqual(
+                    orphan_expects(lines, blocks),
+                    [],
+                    f"{name}: expect markers (lines) that follow no block",
+                )
             for block in blocks:
                 with self.subTest(block=str(block)):
                     kind = self._check(block)
@@ -277,23 +311,31 @@ class TestReadme(unittest.TestCase):
         if not README:
             self.assertGreaterEqual(counts.get("run", 0), 11, counts)
 
+
 class TestRules(unittest.TestCase):
     """The parser and the expectations, on a small README of their own."""
 
     def test_parse_and_expect(self):
-        text = ("intro 1,795,080 voxels and volume 0.0123\n"
-                "<!-- readme-test: skip installs packages -->\n\n"
-                "```sh\nscripts/setup.sh\n```\n"
-                "```sh\nslicemap voxelize\n```\n"
-                "<!-- readme-test: expect occupied_voxels=1795080 -->\n"
-                "<!-- readme-test: expect volume~0.0123 -->\n")
+        text = (
+            "intro 1,795,080 voxels and volume 0.0123\n"
+            "<!-- readme-test: skip installs packages -->\n\n"
+            "```sh\nscripts/setup.sh\n```\n"
+            "```sh\nslicemap voxelize\n```\n"
+            "<!-- readme-test: expect occupied_voxels=1795080 -->\n"
+            "<!-- readme-test: expect volume~0.0123 -->\n"
+        )
         blocks = parse(text.splitlines())
-        self.assertEqual([(b.info, b.marker, b.expects) for b in blocks],
-                         [("sh", ("skip", "installs packages"), []),
-                          ("sh", None, ["occupied_voxels=1795080", "volume~0.0123"])])
+        self.assertEqual(
+            [(b.info, b.marker, b.expects) for b in blocks],
+            [
+                ("sh", ("skip", "installs packages"), []),
+                ("sh", None, ["occupied_voxels=1795080", "volume~0.0123"]),
+            ],
+        )
         prose = _numbers_near(text.splitlines(), 5, 6, NEARBY)
-        self.assertIsNone(check_expect("occupied_voxels=1795080", {"occupied_voxels": 1795080},
-                                       prose))
+        self.assertIsNone(
+            check_expect("occupied_voxels=1795080", {"occupied_voxels": 1795080}, prose)
+        )
         self.assertIsNone(check_expect("volume~0.0123", {"volume": 0.01234}, prose))
         self.assertIn("page says", check_expect("volume~0.0123", {"volume": 0.01236}, prose))
         self.assertIn("not quoted", check_expect("volume~0.0124", {"volume": 0.0124}, prose))

@@ -1,4 +1,5 @@
 """Helpers shared by the Python tests of this folder (not a test itself)."""
+
 import json
 import os
 import struct
@@ -10,8 +11,13 @@ import unittest
 
 def run_slicemap(*args, env=None):
     """Run `python3 -m slicemap ARGS`; return (exit code, stdout, stderr)."""
-    run = subprocess.run([sys.executable, "-m", "slicemap", *args], capture_output=True,
-                         text=True, env=env or os.environ.copy(), timeout=300)
+    run = subprocess.run(
+        [sys.executable, "-m", "slicemap", *args],
+        capture_output=True,
+        text=True,
+        env=env or os.environ.copy(),
+        timeout=300,
+    )
     return run.returncode, run.stdout, run.stderr
 
 
@@ -63,17 +69,27 @@ def gltf_document(polydata, buffer_uri=None):
     data = points.tobytes() + indices.tobytes()
     buffer = {"byteLength": len(data), **({"uri": buffer_uri} if buffer_uri else {})}
     document = {
-        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
         "nodes": [{"mesh": 0}],
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
         "buffers": [buffer],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": points.nbytes},
-                        {"buffer": 0, "byteOffset": points.nbytes, "byteLength": indices.nbytes}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "count": len(points),
-                       "type": "VEC3", "min": numpy.min(points, 0).tolist(),
-                       "max": numpy.max(points, 0).tolist()},
-                      {"bufferView": 1, "componentType": 5125, "count": len(indices),
-                       "type": "SCALAR"}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": points.nbytes},
+            {"buffer": 0, "byteOffset": points.nbytes, "byteLength": indices.nbytes},
+        ],
+        "accessors": [
+            {
+                "bufferView": 0,
+                "componentType": 5126,
+                "count": len(points),
+                "type": "VEC3",
+                "min": numpy.min(points, 0).tolist(),
+                "max": numpy.max(points, 0).tolist(),
+            },
+            {"bufferView": 1, "componentType": 5125, "count": len(indices), "type": "SCALAR"},
+        ],
     }
     return document, data
 
@@ -118,12 +134,19 @@ def write_mesh(path, polydata, binary=True):
     if ext in (".glb", ".gltf"):
         write_gltf(path, polydata)
         return
-    writer = {".stl": vtkSTLWriter, ".obj": vtkOBJWriter, ".ply": vtkPLYWriter,
-              ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter,
-              ".vtu": vtkXMLUnstructuredGridWriter, ".vtm": vtkXMLMultiBlockDataWriter}[ext]()
+    writer = {
+        ".stl": vtkSTLWriter,
+        ".obj": vtkOBJWriter,
+        ".ply": vtkPLYWriter,
+        ".vtp": vtkXMLPolyDataWriter,
+        ".vtk": vtkPolyDataWriter,
+        ".vtu": vtkXMLUnstructuredGridWriter,
+        ".vtm": vtkXMLMultiBlockDataWriter,
+    }[ext]()
     writer.SetFileName(path)
-    writer.SetInputData({".vtu": unstructured_grid, ".vtm": two_blocks}.get(
-        ext, lambda mesh: mesh)(polydata))
+    writer.SetInputData(
+        {".vtu": unstructured_grid, ".vtm": two_blocks}.get(ext, lambda mesh: mesh)(polydata)
+    )
     if ext in (".stl", ".ply", ".vtk"):
         (writer.SetFileTypeToBinary if binary else writer.SetFileTypeToASCII)()
     if ext in (".vtp", ".vtu"):
