@@ -29,8 +29,8 @@ const ByteExpansion Expansion;
 
 // Bit `bit` of a row of words to one 0/1 byte each. The restrict pointers let
 // the compiler vectorize it (an unsigned char store may alias the words).
-void ExpandBit(const uint32_t* __restrict src, unsigned int bit, vtkIdType count,
-  unsigned char* __restrict dst)
+void ExpandBit(
+  const uint32_t* __restrict src, unsigned int bit, vtkIdType count, unsigned char* __restrict dst)
 {
   for (vtkIdType u = 0; u < count; ++u)
   {
@@ -40,8 +40,8 @@ void ExpandBit(const uint32_t* __restrict src, unsigned int bit, vtkIdType count
 
 // Voxel (u, v, s) of a grid slicing along `axis` lands at u * su + v * sv +
 // s * ss of the x-fastest image.
-void ImageStrides(int axis, vtkIdType nu, vtkIdType nv, vtkIdType ns, vtkIdType& su,
-  vtkIdType& sv, vtkIdType& ss)
+void ImageStrides(
+  int axis, vtkIdType nu, vtkIdType nv, vtkIdType ns, vtkIdType& su, vtkIdType& sv, vtkIdType& ss)
 {
   if (axis == 2)
   {
@@ -69,26 +69,28 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   if (ss == 1)
   {
     // slices are contiguous in the image: expand each word to 32 bytes
-    vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
-      for (vtkIdType v = vBegin; v < vEnd; ++v)
+    vtkSMPTools::For(0, nv,
+      [&](vtkIdType vBegin, vtkIdType vEnd)
       {
-        for (vtkIdType u = 0; u < nu; ++u)
+        for (vtkIdType v = vBegin; v < vEnd; ++v)
         {
-          unsigned char* dst = voxels + v * sv + u * su;
-          for (vtkIdType w = 0; w < words; ++w)
+          for (vtkIdType u = 0; u < nu; ++u)
           {
-            const uint32_t word = planes[w * planeSize + v * nu + u];
-            uint64_t expanded[4];
-            for (int byte = 0; byte < 4; ++byte)
+            unsigned char* dst = voxels + v * sv + u * su;
+            for (vtkIdType w = 0; w < words; ++w)
             {
-              expanded[byte] = Expansion.Table[(word >> (8 * byte)) & 0xFFu];
+              const uint32_t word = planes[w * planeSize + v * nu + u];
+              uint64_t expanded[4];
+              for (int byte = 0; byte < 4; ++byte)
+              {
+                expanded[byte] = Expansion.Table[(word >> (8 * byte)) & 0xFFu];
+              }
+              const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
+              std::memcpy(dst + 32 * w, expanded, count);
             }
-            const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
-            std::memcpy(dst + 32 * w, expanded, count);
           }
         }
-      }
-    });
+      });
     return;
   }
 
@@ -99,29 +101,31 @@ void vtkSlicemapGrid::Unpack(const uint32_t* planes, unsigned char* voxels) cons
   constexpr vtkIdType RowsPerTile = 64;
   const vtkIdType rowTiles = (nv + RowsPerTile - 1) / RowsPerTile;
   const bool slicesInner = ss < sv;
-  vtkSMPTools::For(0, words * rowTiles, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
-    for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
+  vtkSMPTools::For(0, words * rowTiles,
+    [&](vtkIdType tileBegin, vtkIdType tileEnd)
     {
-      const vtkIdType w = tile / rowTiles;
-      const vtkIdType vBegin = (tile % rowTiles) * RowsPerTile;
-      const vtkIdType vEnd = std::min(nv, vBegin + RowsPerTile);
-      const unsigned int bits = static_cast<unsigned int>(std::min<vtkIdType>(32, ns - 32 * w));
-      const uint32_t* wordPlane = planes + w * planeSize;
-      unsigned char* firstSlice = voxels + 32 * w * ss;
-      const vtkIdType rows = vEnd - vBegin;
-      const vtkIdType outerCount = slicesInner ? rows : bits;
-      const vtkIdType innerCount = slicesInner ? bits : rows;
-      for (vtkIdType outer = 0; outer < outerCount; ++outer)
+      for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
       {
-        for (vtkIdType inner = 0; inner < innerCount; ++inner)
+        const vtkIdType w = tile / rowTiles;
+        const vtkIdType vBegin = (tile % rowTiles) * RowsPerTile;
+        const vtkIdType vEnd = std::min(nv, vBegin + RowsPerTile);
+        const unsigned int bits = static_cast<unsigned int>(std::min<vtkIdType>(32, ns - 32 * w));
+        const uint32_t* wordPlane = planes + w * planeSize;
+        unsigned char* firstSlice = voxels + 32 * w * ss;
+        const vtkIdType rows = vEnd - vBegin;
+        const vtkIdType outerCount = slicesInner ? rows : bits;
+        const vtkIdType innerCount = slicesInner ? bits : rows;
+        for (vtkIdType outer = 0; outer < outerCount; ++outer)
         {
-          const vtkIdType v = vBegin + (slicesInner ? outer : inner);
-          const unsigned int bit = static_cast<unsigned int>(slicesInner ? inner : outer);
-          ExpandBit(wordPlane + v * nu, bit, nu, firstSlice + v * sv + bit * ss);
+          for (vtkIdType inner = 0; inner < innerCount; ++inner)
+          {
+            const vtkIdType v = vBegin + (slicesInner ? outer : inner);
+            const unsigned int bit = static_cast<unsigned int>(slicesInner ? inner : outer);
+            ExpandBit(wordPlane + v * nu, bit, nu, firstSlice + v * sv + bit * ss);
+          }
         }
       }
-    }
-  });
+    });
 }
 
 void vtkSlicemapGrid::Pack(const unsigned char* voxels, uint32_t* planes) const
@@ -131,43 +135,47 @@ void vtkSlicemapGrid::Pack(const unsigned char* voxels, uint32_t* planes) const
   vtkIdType su, sv, ss;
   ImageStrides(this->Axis, nu, nv, ns, su, sv, ss);
   // each thread owns whole rows v: no two write the same word
-  vtkSMPTools::For(0, nv, [&](vtkIdType vBegin, vtkIdType vEnd) {
-    for (vtkIdType v = vBegin; v < vEnd; ++v)
+  vtkSMPTools::For(0, nv,
+    [&](vtkIdType vBegin, vtkIdType vEnd)
     {
-      for (vtkIdType w = 0; w * 32 < ns; ++w)
+      for (vtkIdType v = vBegin; v < vEnd; ++v)
       {
-        uint32_t* row = planes + w * planeSize + v * nu;
-        std::fill(row, row + nu, 0u);
-        const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
-        for (vtkIdType b = 0; b < count; ++b)
+        for (vtkIdType w = 0; w * 32 < ns; ++w)
         {
-          const unsigned char* src = voxels + v * sv + (32 * w + b) * ss;
-          for (vtkIdType u = 0; u < nu; ++u)
+          uint32_t* row = planes + w * planeSize + v * nu;
+          std::fill(row, row + nu, 0u);
+          const vtkIdType count = std::min<vtkIdType>(32, ns - 32 * w);
+          for (vtkIdType b = 0; b < count; ++b)
           {
-            row[u] |= static_cast<uint32_t>(src[u * su] != 0) << b;
+            const unsigned char* src = voxels + v * sv + (32 * w + b) * ss;
+            for (vtkIdType u = 0; u < nu; ++u)
+            {
+              row[u] |= static_cast<uint32_t>(src[u * su] != 0) << b;
+            }
           }
         }
       }
-    }
-  });
+    });
 }
 
 vtkIdType vtkSlicemapGrid::CountSetBits(const uint32_t* words, vtkIdType count)
 {
   std::atomic<vtkIdType> total(0);
-  vtkSMPTools::For(0, count, 1 << 16, [&](vtkIdType begin, vtkIdType end) {
-    uint64_t bits = 0;
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, count, 1 << 16,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      uint32_t x = words[i]; // the population count by halves, nibbles, bytes
-      x = x - ((x >> 1) & 0x55555555u);
-      x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
-      x = (x + (x >> 4)) & 0x0F0F0F0Fu;
-      x = x + (x >> 8);
-      bits += (x + (x >> 16)) & 0x3Fu;
-    }
-    total += static_cast<vtkIdType>(bits);
-  });
+      uint64_t bits = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        uint32_t x = words[i]; // the population count by halves, nibbles, bytes
+        x = x - ((x >> 1) & 0x55555555u);
+        x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+        x = (x + (x >> 4)) & 0x0F0F0F0Fu;
+        x = x + (x >> 8);
+        bits += (x + (x >> 16)) & 0x3Fu;
+      }
+      total += static_cast<vtkIdType>(bits);
+    });
   return total;
 }
 
@@ -215,18 +223,20 @@ void vtkSlicemapGrid::CopySlices(
   const vtkIdType skip = firstSlice / 32;
   const unsigned int shift = static_cast<unsigned int>(firstSlice % 32);
   // word w of the block: the bits of source words skip + w and skip + w + 1
-  vtkSMPTools::For(0, words, [&](vtkIdType wBegin, vtkIdType wEnd) {
-    for (vtkIdType w = wBegin; w < wEnd; ++w)
+  vtkSMPTools::For(0, words,
+    [&](vtkIdType wBegin, vtkIdType wEnd)
     {
-      const uint32_t* low = columns + (skip + w) * planeSize;
-      const uint32_t* high = skip + w + 1 < columnWords ? low + planeSize : nullptr;
-      uint32_t* dst = planes + w * planeSize;
-      for (vtkIdType i = 0; i < planeSize; ++i)
+      for (vtkIdType w = wBegin; w < wEnd; ++w)
       {
-        const uint32_t above = (shift && high) ? high[i] << (32 - shift) : 0u;
-        dst[i] = (low[i] >> shift) | above;
+        const uint32_t* low = columns + (skip + w) * planeSize;
+        const uint32_t* high = skip + w + 1 < columnWords ? low + planeSize : nullptr;
+        uint32_t* dst = planes + w * planeSize;
+        for (vtkIdType i = 0; i < planeSize; ++i)
+        {
+          const uint32_t above = (shift && high) ? high[i] << (32 - shift) : 0u;
+          dst[i] = (low[i] >> shift) | above;
+        }
       }
-    }
-  });
+    });
   this->ClearPadding(planes);
 }

@@ -15,7 +15,7 @@
 #define vtkSlicemapGrid_h
 
 #include "vtkCommonSlicemapModule.h" // for export macro
-#include "vtkType.h"                  // for vtkIdType
+#include "vtkType.h"                 // for vtkIdType
 
 #include <cstdint> // for uint32_t
 
@@ -26,8 +26,14 @@ public:
   double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
   int Axis = 2; // slicing axis: 0 x, 1 y, 2 z
 
-  double Spacing(int a) const { return (this->Bounds[2 * a + 1] - this->Bounds[2 * a]) / this->Dims[a]; }
-  double Center(int a, vtkIdType i) const { return this->Bounds[2 * a] + (i + 0.5) * this->Spacing(a); }
+  double Spacing(int a) const
+  {
+    return (this->Bounds[2 * a + 1] - this->Bounds[2 * a]) / this->Dims[a];
+  }
+  double Center(int a, vtkIdType i) const
+  {
+    return this->Bounds[2 * a] + (i + 0.5) * this->Spacing(a);
+  }
   int AxisU() const { return this->Axis == 0 ? 1 : 0; }
   int AxisV() const { return this->Axis == 2 ? 1 : 2; }
   int NU() const { return this->Dims[this->AxisU()]; }
@@ -100,8 +106,8 @@ public:
    * firstSlice + NS() - 1 of `columns`: the word planes of the same NU() x
    * NV() columns, `columnWords` words a column. Bits past NS() are zero.
    */
-  void CopySlices(const uint32_t* columns, vtkIdType columnWords, int firstSlice,
-    uint32_t* planes) const;
+  void CopySlices(
+    const uint32_t* columns, vtkIdType columnWords, int firstSlice, uint32_t* planes) const;
 };
 
 #endif

@@ -21,7 +21,7 @@
 #define vtkSlicemapTileSink_h
 
 #include "vtkCommonSlicemapModule.h" // for export macro
-#include "vtkType.h"                  // for vtkIdType
+#include "vtkType.h"                 // for vtkIdType
 
 #include <cstdint> // for uint32_t
 #include <string>  // for std::string

@@ -25,12 +25,14 @@ struct DisjointSets
   explicit DisjointSets(vtkIdType n)
     : Parent(new std::atomic<vtkIdType>[n])
   {
-    vtkSMPTools::For(0, n, [this](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
+    vtkSMPTools::For(0, n,
+      [this](vtkIdType b, vtkIdType e)
       {
-        this->Parent[i].store(i, std::memory_order_relaxed);
-      }
-    });
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          this->Parent[i].store(i, std::memory_order_relaxed);
+        }
+      });
   }
   vtkIdType Find(vtkIdType x) const
   {
@@ -80,7 +82,8 @@ void BucketEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkI
   vtkIdType numPoints, Make make, std::vector<vtkIdType>& offsets, std::vector<Record>& records)
 {
   const vtkIdType numTriangles = static_cast<vtkIdType>(triangles.size() / 3);
-  auto visit = [&](auto&& use) {
+  auto visit = [&](auto&& use)
+  {
     for (vtkIdType t = 0; t < numTriangles; ++t)
     {
       vtkIdType ids[3] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
@@ -107,15 +110,16 @@ void BucketEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkI
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   records.resize(offsets[numPoints]);
   std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
-  visit([&](vtkIdType lo, vtkIdType t, vtkIdType hi, int direction) {
-    records[cursor[lo]++] = make(t, hi, direction);
-  });
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
+  visit([&](vtkIdType lo, vtkIdType t, vtkIdType hi, int direction)
+    { records[cursor[lo]++] = make(t, hi, direction); });
+  vtkSMPTools::For(0, numPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      std::sort(records.begin() + offsets[p], records.begin() + offsets[p + 1]);
-    }
-  });
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        std::sort(records.begin() + offsets[p], records.begin() + offsets[p + 1]);
+      }
+    });
 }
 
 struct Component
@@ -142,12 +146,14 @@ struct Analysis
   {
     const vtkIdType n = this->Points->GetNumberOfPoints();
     this->XYZ.resize(3 * static_cast<size_t>(n));
-    vtkSMPTools::For(0, n, [this](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
+    vtkSMPTools::For(0, n,
+      [this](vtkIdType b, vtkIdType e)
       {
-        this->Points->GetPoint(i, this->XYZ.data() + 3 * i);
-      }
-    });
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          this->Points->GetPoint(i, this->XYZ.data() + 3 * i);
+        }
+      });
   }
 
   vtkIdType Id(vtkIdType t, int k) const
@@ -175,36 +181,38 @@ struct Analysis
   {
     vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, int>>> localFlags;
     std::atomic<vtkIdType> open(0), nonManifold(0);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(offsets.size()) - 1, [&](vtkIdType b, vtkIdType e) {
-      auto& flags = localFlags.Local();
-      vtkIdType localOpen = 0, localNonManifold = 0;
-      for (vtkIdType p = b; p < e; ++p)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(offsets.size()) - 1,
+      [&](vtkIdType b, vtkIdType e)
       {
-        const size_t end = static_cast<size_t>(offsets[p + 1]);
-        for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
+        auto& flags = localFlags.Local();
+        vtkIdType localOpen = 0, localNonManifold = 0;
+        for (vtkIdType p = b; p < e; ++p)
         {
-          size_t last = first;
-          int balance = 0;
-          for (; last < end && (uses[last] >> 1) == (uses[first] >> 1); ++last)
+          const size_t end = static_cast<size_t>(offsets[p + 1]);
+          for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
           {
-            balance += (uses[last] & 1) ? 1 : -1;
+            size_t last = first;
+            int balance = 0;
+            for (; last < end && (uses[last] >> 1) == (uses[first] >> 1); ++last)
+            {
+              balance += (uses[last] & 1) ? 1 : -1;
+            }
+            localNonManifold += last - first > 2;
+            if ((last - first) % 2 == 1)
+            {
+              ++localOpen;
+              flags.emplace_back(p, 1);
+            }
+            else if (balance != 0)
+            {
+              flags.emplace_back(p, 2);
+            }
+            first = last;
           }
-          localNonManifold += last - first > 2;
-          if ((last - first) % 2 == 1)
-          {
-            ++localOpen;
-            flags.emplace_back(p, 1);
-          }
-          else if (balance != 0)
-          {
-            flags.emplace_back(p, 2);
-          }
-          first = last;
         }
-      }
-      open += localOpen;
-      nonManifold += localNonManifold;
-    });
+        open += localOpen;
+        nonManifold += localNonManifold;
+      });
     this->Result.Edges = vtkSlicemapComponents::EdgeCounts{ open, nonManifold };
     std::vector<std::pair<vtkIdType, int>> flags;
     for (const auto& local : localFlags)
@@ -221,18 +229,21 @@ struct Analysis
   {
     const vtkIdType numPoints = this->Points->GetNumberOfPoints();
     DisjointSets sets(numPoints);
-    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType t = b; t < e; ++t)
+    vtkSMPTools::For(0, this->NumberOfTriangles,
+      [&](vtkIdType b, vtkIdType e)
       {
-        if (!this->Degenerate(t))
+        for (vtkIdType t = b; t < e; ++t)
         {
-          sets.Join(this->Id(t, 0), this->Id(t, 1));
-          sets.Join(this->Id(t, 0), this->Id(t, 2));
+          if (!this->Degenerate(t))
+          {
+            sets.Join(this->Id(t, 0), this->Id(t, 1));
+            sets.Join(this->Id(t, 0), this->Id(t, 2));
+          }
         }
-      }
-    });
+      });
     std::vector<vtkIdType> offsets, uses;
-    BucketEdges(this->Triangles, this->Canonical, numPoints,
+    BucketEdges(
+      this->Triangles, this->Canonical, numPoints,
       [](vtkIdType, vtkIdType hi, int direction) { return 2 * hi + (direction > 0); }, offsets,
       uses);
     const std::vector<std::pair<vtkIdType, int>> flags = this->CheckEdges(offsets, uses);
@@ -265,29 +276,31 @@ struct Analysis
   void Measure()
   {
     std::vector<double> terms(this->NumberOfTriangles, 0.0);
-    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType t = b; t < e; ++t)
+    vtkSMPTools::For(0, this->NumberOfTriangles,
+      [&](vtkIdType b, vtkIdType e)
       {
-        if (this->Label[t] < 0)
+        for (vtkIdType t = b; t < e; ++t)
         {
-          continue;
-        }
-        const Vec& r = this->Parts[this->Label[t]].Reference;
-        Vec x[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          x[k] = this->Point(t, k);
-          for (int i = 0; i < 3; ++i)
+          if (this->Label[t] < 0)
           {
-            x[k][i] -= r[i];
+            continue;
           }
+          const Vec& r = this->Parts[this->Label[t]].Reference;
+          Vec x[3];
+          for (int k = 0; k < 3; ++k)
+          {
+            x[k] = this->Point(t, k);
+            for (int i = 0; i < 3; ++i)
+            {
+              x[k][i] -= r[i];
+            }
+          }
+          terms[t] = (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+                       x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+                       x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+            6.0;
         }
-        terms[t] = (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
-                     x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
-                     x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
-          6.0;
-      }
-    });
+      });
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
       if (this->Label[t] < 0)
@@ -345,8 +358,9 @@ struct Analysis
     for (size_t c = 0; c < this->Parts.size(); ++c)
     {
       const double* b = this->Parts[c].Bounds;
-      if (static_cast<vtkIdType>(c) == self || !(b[0] <= p[0] && p[0] <= b[1] && b[2] <= p[1] &&
-                                                  p[1] <= b[3] && b[4] <= p[2] && p[2] <= b[5]))
+      if (static_cast<vtkIdType>(c) == self ||
+        !(b[0] <= p[0] && p[0] <= b[1] && b[2] <= p[1] && p[1] <= b[3] && b[4] <= p[2] &&
+          p[2] <= b[5]))
       {
         continue;
       }
@@ -448,8 +462,8 @@ namespace vtkSlicemapComponents
 Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   const std::vector<vtkIdType>* canonical)
 {
-  Analysis analysis{ points, triangles, canonical,
-    static_cast<vtkIdType>(triangles.size() / 3), {}, {}, {}, {} };
+  Analysis analysis{ points, triangles, canonical, static_cast<vtkIdType>(triangles.size() / 3), {},
+    {}, {}, {} };
   analysis.GatherPoints();
   analysis.Connect();
   analysis.Measure();
@@ -489,29 +503,32 @@ void Reverse(std::vector<vtkIdType>& triangles, const Report& report)
   }
 }
 
-EdgeCounts CountEdges(
-  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, vtkIdType numPoints)
+EdgeCounts CountEdges(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, vtkIdType numPoints)
 {
   std::vector<vtkIdType> offsets, others;
-  BucketEdges(triangles, canonical, numPoints, [](vtkIdType, vtkIdType hi, int) { return hi; },
-    offsets, others);
+  BucketEdges(
+    triangles, canonical, numPoints, [](vtkIdType, vtkIdType hi, int) { return hi; }, offsets,
+    others);
   std::atomic<vtkIdType> open(0), nonManifold(0);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType localOpen = 0, localNonManifold = 0;
-    for (vtkIdType p = begin; p < end; ++p)
+  vtkSMPTools::For(0, numPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
-      while (first != last)
+      vtkIdType localOpen = 0, localNonManifold = 0;
+      for (vtkIdType p = begin; p < end; ++p)
       {
-        auto run = std::upper_bound(first, last, *first);
-        localOpen += (run - first) % 2;
-        localNonManifold += run - first > 2;
-        first = run;
+        auto first = others.begin() + offsets[p], last = others.begin() + offsets[p + 1];
+        while (first != last)
+        {
+          auto run = std::upper_bound(first, last, *first);
+          localOpen += (run - first) % 2;
+          localNonManifold += run - first > 2;
+          first = run;
+        }
       }
-    }
-    open += localOpen;
-    nonManifold += localNonManifold;
-  });
+      open += localOpen;
+      nonManifold += localNonManifold;
+    });
   return EdgeCounts{ open, nonManifold };
 }
 
@@ -535,12 +552,14 @@ std::vector<vtkIdType> WeldedIds(vtkPoints* points)
 {
   const vtkIdType numPoints = points->GetNumberOfPoints();
   std::vector<std::array<double, 3>> xyz(numPoints);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, numPoints,
+    [&](vtkIdType b, vtkIdType e)
     {
-      points->GetPoint(i, xyz[i].data());
-    }
-  });
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        points->GetPoint(i, xyz[i].data());
+      }
+    });
   std::vector<vtkIdType> order(numPoints);
   std::iota(order.begin(), order.end(), vtkIdType(0));
   vtkSMPTools::Sort(order.begin(), order.end(),

@@ -44,11 +44,11 @@ struct EdgeCounts
 
 struct Report
 {
-  vtkIdType Components = 0;   // connected by shared points
-  vtkIdType Inconsistent = 0; // orientation disagrees across some edge
-  vtkIdType Inward = 0;       // closed, consistent, negative signed volume
-  vtkIdType Reversed = 0;     // inward, not inside the others: to be reversed
-  EdgeCounts Edges;           // as CountEdges() counts them
+  vtkIdType Components = 0;         // connected by shared points
+  vtkIdType Inconsistent = 0;       // orientation disagrees across some edge
+  vtkIdType Inward = 0;             // closed, consistent, negative signed volume
+  vtkIdType Reversed = 0;           // inward, not inside the others: to be reversed
+  EdgeCounts Edges;                 // as CountEdges() counts them
   std::vector<vtkIdType> ToReverse; // the triangles of the reversed components
 };
 
@@ -69,8 +69,8 @@ void Reverse(std::vector<vtkIdType>& triangles, const Report& report);
  * Only the open and non-manifold edges (what parity needs): the edge pass of
  * Analyze() without components.
  */
-EdgeCounts CountEdges(
-  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, vtkIdType numPoints);
+EdgeCounts CountEdges(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, vtkIdType numPoints);
 
 /**
  * The open and non-manifold edges as the filters count them: by point ids,

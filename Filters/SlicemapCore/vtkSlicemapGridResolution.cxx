@@ -116,7 +116,8 @@ bool vtkSlicemapGridResolution::CheckOptions(
     {
       if (!(bounds[2 * a] < bounds[2 * a + 1]))
       {
-        msg << " " << "xyz"[a];
+        msg << " "
+            << "xyz"[a];
       }
     }
     msg << " only: give min < max on every axis, or min >= max on every axis to use the "

@@ -30,10 +30,10 @@ namespace vtkSlicemapGridResolution
 /// The options a grid is resolved from (a voxelizer's, by pointer: not owned).
 struct Options
 {
-  const int* Dimensions = nullptr;      // 3; (0, 0, 0): from LongestDimension
-  int LongestDimension = 256;           // > 0
-  const double* ModelBounds = nullptr;  // 6; min >= max everywhere: the input's
-  double BoundsPadding = 1.0;           // voxels, >= 0
+  const int* Dimensions = nullptr;     // 3; (0, 0, 0): from LongestDimension
+  int LongestDimension = 256;          // > 0
+  const double* ModelBounds = nullptr; // 6; min >= max everywhere: the input's
+  double BoundsPadding = 1.0;          // voxels, >= 0
   int SlicingAxis = 2;
 };
 

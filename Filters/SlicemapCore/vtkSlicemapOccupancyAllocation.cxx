@@ -31,12 +31,14 @@ void vtkSlicemapOccupancyAllocation::Start(vtkIdType count)
   this->Array->SetNumberOfValues(count);
   unsigned char* bytes = this->Array->GetPointer(0);
   // 4096: the smallest page size of the platforms VTK runs on
-  this->PageToucher = std::thread([bytes, count]() {
-    for (vtkIdType i = 0; i < count; i += 4096)
+  this->PageToucher = std::thread(
+    [bytes, count]()
     {
-      bytes[i] = 0;
-    }
-  });
+      for (vtkIdType i = 0; i < count; i += 4096)
+      {
+        bytes[i] = 0;
+      }
+    });
 }
 
 vtkUnsignedCharArray* vtkSlicemapOccupancyAllocation::Finish()

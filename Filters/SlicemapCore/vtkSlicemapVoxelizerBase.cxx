@@ -345,8 +345,7 @@ vtkMTimeType vtkSlicemapVoxelizerBase::GetMTime()
   return this->SlicemapBackend ? std::max(own, this->SlicemapBackend->GetMTime()) : own;
 }
 
-bool vtkSlicemapVoxelizerBase::RunBackend(
-  const std::function<bool(vtkSlicemapBackend&)>& work)
+bool vtkSlicemapVoxelizerBase::RunBackend(const std::function<bool(vtkSlicemapBackend&)>& work)
 {
   BackendHost host(this);
   vtkSlicemapBackend* backend = this->SlicemapBackend; // kept alive by this filter during the run
@@ -369,17 +368,19 @@ template <typename Values, typename Predicate>
 bool AllOf(Values values, vtkIdType n, const Predicate& predicate)
 {
   std::atomic<bool> all(true);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    bool ok = true;
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      ok &= predicate(values[i], i);
-    }
-    if (!ok)
-    {
-      all = false;
-    }
-  });
+      bool ok = true;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        ok &= predicate(values[i], i);
+      }
+      if (!ok)
+      {
+        all = false;
+      }
+    });
   return all;
 }
 
@@ -389,8 +390,7 @@ bool OnCellArray(vtkCellArray* cells, bool offsets, const F& f)
 {
   if (cells->IsStorage64Bit())
   {
-    vtkTypeInt64Array* a =
-      offsets ? cells->GetOffsetsArray64() : cells->GetConnectivityArray64();
+    vtkTypeInt64Array* a = offsets ? cells->GetOffsetsArray64() : cells->GetConnectivityArray64();
     return f(a->GetPointer(0), a->GetNumberOfValues());
   }
   vtkTypeInt32Array* a = offsets ? cells->GetOffsetsArray32() : cells->GetConnectivityArray32();
@@ -400,9 +400,8 @@ bool OnCellArray(vtkCellArray* cells, bool offsets, const F& f)
 bool AllFinite(vtkPoints* points)
 {
   vtkDataArray* data = points->GetData();
-  auto finite = [](auto x, vtkIdType) {
-    return std::fabs(static_cast<double>(x)) <= std::numeric_limits<double>::max();
-  };
+  auto finite = [](auto x, vtkIdType)
+  { return std::fabs(static_cast<double>(x)) <= std::numeric_limits<double>::max(); };
   const vtkIdType n = data->GetNumberOfValues();
   if (auto* floats = vtkFloatArray::SafeDownCast(data))
   {
@@ -427,14 +426,16 @@ bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& bad
   }
   const auto limit = static_cast<std::uint64_t>(numberOfPoints);
   auto inRange = [limit](auto id, vtkIdType) { return static_cast<std::uint64_t>(id) < limit; };
-  return !OnCellArray(cells, false, [&](const auto* ids, vtkIdType n) {
-    if (AllOf(ids, n, inRange))
+  return !OnCellArray(cells, false,
+    [&](const auto* ids, vtkIdType n)
     {
-      return true;
-    }
-    badId = *std::find_if_not(ids, ids + n, [&](auto id) { return inRange(id, 0); });
-    return false;
-  });
+      if (AllOf(ids, n, inRange))
+      {
+        return true;
+      }
+      badId = *std::find_if_not(ids, ids + n, [&](auto id) { return inRange(id, 0); });
+      return false;
+    });
 }
 
 // `input` itself when it holds only triangles; otherwise its polygons and
@@ -444,9 +445,9 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
   {
-    onlyTriangles = OnCellArray(input->GetPolys(), true, [](const auto* offsets, vtkIdType n) {
-      return AllOf(offsets, n, [](auto offset, vtkIdType c) { return offset == 3 * c; });
-    });
+    onlyTriangles = OnCellArray(input->GetPolys(), true,
+      [](const auto* offsets, vtkIdType n)
+      { return AllOf(offsets, n, [](auto offset, vtkIdType c) { return offset == 3 * c; }); });
   }
   if (onlyTriangles)
   {
@@ -553,8 +554,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
 
   const double unpackStart = vtkTimerLog::GetUniversalTime();
   this->ComputeStatistics(block, words, nearDepths, farDepths);
-  this->FillOutputs(
-    grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
+  this->FillOutputs(grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
   return this->FinishUpdate(start);
@@ -797,10 +797,10 @@ void vtkSlicemapVoxelizerBase::WarnIfGridMissesInput(vtkPoints* points, const vt
   {
     if (inputBounds[2 * a] > grid.Bounds[2 * a + 1] || inputBounds[2 * a + 1] < grid.Bounds[2 * a])
     {
-      vtkWarningMacro("The grid's bounds miss the input on " << "xyz"[a] << ": the input spans ["
-                        << inputBounds[2 * a] << ", " << inputBounds[2 * a + 1] << "], the grid ["
-                        << grid.Bounds[2 * a] << ", " << grid.Bounds[2 * a + 1]
-                        << "]; the volume is empty.");
+      vtkWarningMacro("The grid's bounds miss the input on "
+        << "xyz"[a] << ": the input spans [" << inputBounds[2 * a] << ", " << inputBounds[2 * a + 1]
+        << "], the grid [" << grid.Bounds[2 * a] << ", " << grid.Bounds[2 * a + 1]
+        << "]; the volume is empty.");
       return;
     }
   }
@@ -825,12 +825,13 @@ void vtkSlicemapVoxelizerBase::ExtractTriangles(
   }
   // Triangulated gives triangles only, their point ids checked by ValidateInput:
   // the connectivity as it is, copied by threads
-  auto copy = [&](auto* connectivity) {
+  auto copy = [&](auto* connectivity)
+  {
     const auto* ids = connectivity->GetPointer(0);
     triangles.resize(static_cast<size_t>(connectivity->GetNumberOfValues()));
-    vtkSMPTools::For(0, connectivity->GetNumberOfValues(), [&](vtkIdType begin, vtkIdType end) {
-      std::copy(ids + begin, ids + end, triangles.begin() + begin);
-    });
+    vtkSMPTools::For(0, connectivity->GetNumberOfValues(),
+      [&](vtkIdType begin, vtkIdType end)
+      { std::copy(ids + begin, ids + end, triangles.begin() + begin); });
   };
   if (polys->IsStorage64Bit())
   {
@@ -849,9 +850,9 @@ bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
   const bool hasTriangles = !triangles.empty();
   if (this->GridType != ADAPTIVE_GRID)
   {
-    return !hasTriangles || this->RunBackend([&](vtkSlicemapBackend&) {
-      return this->ComputeFusedSlicemap(points, triangles, grid, extent, words);
-    });
+    return !hasTriangles ||
+      this->RunBackend([&](vtkSlicemapBackend&)
+        { return this->ComputeFusedSlicemap(points, triangles, grid, extent, words); });
   }
   const vtkIdType numColumns = static_cast<vtkIdType>(grid.NU()) * grid.NV();
   const double inf = std::numeric_limits<double>::infinity();
@@ -866,7 +867,10 @@ bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
       farDepths[c] = this->ColumnFar->GetTuple1(c);
     }
   }
-  if (hasTriangles && !this->RunBackend([&](vtkSlicemapBackend& backend) {
+  if (hasTriangles &&
+    !this->RunBackend(
+      [&](vtkSlicemapBackend& backend)
+      {
         return backend.ComputeAdaptiveSlicemap(
           points, triangles, grid, !given, nearDepths.data(), farDepths.data(), words);
       }))
@@ -886,9 +890,8 @@ bool vtkSlicemapVoxelizerBase::ComputePlanes(vtkPoints* points,
   return true;
 }
 
-void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid,
-  const uint32_t* words, const std::vector<double>& nearDepths,
-  const std::vector<double>& farDepths)
+void vtkSlicemapVoxelizerBase::ComputeStatistics(const vtkSlicemapGrid& grid, const uint32_t* words,
+  const std::vector<double>& nearDepths, const std::vector<double>& farDepths)
 {
   this->NumberOfOccupiedVoxels = vtkSlicemapGrid::CountSetBits(words, grid.NumberOfPlaneWords());
   if (this->ResolvedMode != SOLID)
@@ -944,7 +947,8 @@ void vtkSlicemapVoxelizerBase::FillOutputs(const vtkSlicemapGrid& grid, const in
   if (this->GenerateOccupancy)
   {
     const vtkSlicemapGrid block = grid.SubGrid(extent);
-    block.Unpack(reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
+    block.Unpack(
+      reinterpret_cast<const uint32_t*>(planes->GetPointer(0)), occupancy->GetPointer(0));
     output->GetPointData()->SetScalars(occupancy);
   }
   const bool adaptive = this->GridType == ADAPTIVE_GRID;
@@ -991,7 +995,8 @@ void vtkSlicemapVoxelizerBase::ReportAbort()
 
 bool vtkSlicemapVoxelizerBase::ReportProgress(double done)
 {
-  this->UpdateProgress(this->ProgressStart + this->ProgressSpan * std::min(std::max(done, 0.0), 1.0));
+  this->UpdateProgress(
+    this->ProgressStart + this->ProgressSpan * std::min(std::max(done, 0.0), 1.0));
   return !this->GetAbortExecute();
 }
 
@@ -1044,29 +1049,33 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
     const double t0 = vtkTimerLog::GetUniversalTime();
     axisBlock.ClearPadding(axisPlanes.data());
     axisBlock.Unpack(axisPlanes.data(), one.data());
-    vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
+    vtkSMPTools::For(0, numVoxels,
+      [&](vtkIdType b, vtkIdType e)
       {
-        votes[i] += one[i];
-      }
-    });
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          votes[i] += one[i];
+        }
+      });
     this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   }
   const double t0 = vtkTimerLog::GetUniversalTime();
   const unsigned char needed = this->ResolvedMode == SOLID ? 2 : 1;
-  vtkSMPTools::For(0, numVoxels, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, numVoxels,
+    [&](vtkIdType b, vtkIdType e)
     {
-      votes[i] = votes[i] >= needed ? 1 : 0;
-    }
-  });
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        votes[i] = votes[i] >= needed ? 1 : 0;
+      }
+    });
   block.Pack(votes.data(), planes);
   this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   return true;
 }
 
-void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points,
-  std::vector<vtkIdType>& triangles, const vtkSlicemapComponents::EdgeSurvey* counted)
+void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles,
+  const vtkSlicemapComponents::EdgeSurvey* counted)
 {
   // Parity needs the open edges only; nonzero the components and their
   // orientation as well, found in the same pass over the edges.
@@ -1142,32 +1151,34 @@ void vtkSlicemapVoxelizerBase::BuildAdaptiveGrid(const vtkSlicemapGrid& grid,
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(grid.NumberOfVoxels());
   float* xyz = static_cast<float*>(points->GetVoidPointer(0));
-  vtkSMPTools::For(0, grid.Dims[2], [&](vtkIdType kb, vtkIdType ke) {
-    int index[3];
-    double x[3];
-    for (vtkIdType k = kb; k < ke; ++k)
+  vtkSMPTools::For(0, grid.Dims[2],
+    [&](vtkIdType kb, vtkIdType ke)
     {
-      index[2] = static_cast<int>(k);
-      x[2] = grid.Center(2, k);
-      for (int j = 0; j < grid.Dims[1]; ++j)
+      int index[3];
+      double x[3];
+      for (vtkIdType k = kb; k < ke; ++k)
       {
-        index[1] = j;
-        x[1] = grid.Center(1, j);
-        for (int i = 0; i < grid.Dims[0]; ++i)
+        index[2] = static_cast<int>(k);
+        x[2] = grid.Center(2, k);
+        for (int j = 0; j < grid.Dims[1]; ++j)
         {
-          index[0] = i;
-          x[0] = grid.Center(0, i);
-          const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
-          const double n = nearDepths[column];
-          x[aa] = n + (index[aa] + 0.5) * (farDepths[column] - n) / ns;
-          float* p = xyz + 3 * ((k * ny + j) * nx + i);
-          p[0] = static_cast<float>(x[0]);
-          p[1] = static_cast<float>(x[1]);
-          p[2] = static_cast<float>(x[2]);
+          index[1] = j;
+          x[1] = grid.Center(1, j);
+          for (int i = 0; i < grid.Dims[0]; ++i)
+          {
+            index[0] = i;
+            x[0] = grid.Center(0, i);
+            const vtkIdType column = static_cast<vtkIdType>(index[av]) * nu + index[au];
+            const double n = nearDepths[column];
+            x[aa] = n + (index[aa] + 0.5) * (farDepths[column] - n) / ns;
+            float* p = xyz + 3 * ((k * ny + j) * nx + i);
+            p[0] = static_cast<float>(x[0]);
+            p[1] = static_cast<float>(x[1]);
+            p[2] = static_cast<float>(x[2]);
+          }
         }
       }
-    }
-  });
+    });
   output->SetPoints(points);
   if (occupancy)
   {
@@ -1184,8 +1195,8 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ResolvedDimensions: (" << this->ResolvedDimensions[0] << ", "
      << this->ResolvedDimensions[1] << ", " << this->ResolvedDimensions[2] << ")\n";
   os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
-     << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4]
-     << ", " << this->ModelBounds[5] << ")\n";
+     << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4] << ", "
+     << this->ModelBounds[5] << ")\n";
   os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
   os << indent << "TileSink: " << static_cast<void*>(this->TileSink) << "\n";
   os << indent << "Mode: " << this->GetModeAsString() << "\n";

@@ -62,8 +62,8 @@
  * volume inside is sum_c count_c h_c times the column's cross-section area.
  *
  * Bounds default to the input's bounds grown by one voxel on every side, so
- * nothing touches the border (BoundsPadding; 0 for tight bounds); user bounds clip what lies outside. All grid
- * arithmetic is done in double. Bad input (NaN or infinite coordinates,
+ * nothing touches the border (BoundsPadding; 0 for tight bounds); user bounds clip what lies
+ * outside. All grid arithmetic is done in double. Bad input (NaN or infinite coordinates,
  * non-positive dims, a grid larger than this machine's memory) is refused with
  * an error before anything is allocated; empty input gives an empty volume
  * and a warning.
@@ -142,8 +142,8 @@
 #include <cstdint>    // for uint32_t
 #include <functional> // for std::function
 #include <string>     // for std::string
-#include <utility> // for std::pair
-#include <vector>  // for std::vector
+#include <utility>    // for std::pair
+#include <vector>     // for std::vector
 
 class vtkDataArray;
 class vtkPoints;
@@ -397,15 +397,13 @@ public:
    * (triangles sharing a point, as vtkPolyDataConnectivityFilter connects
    * cells; points welded as for the open edges), counted
    * with FillRule NonZero only (parity ignores orientation, and its check
-   * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed equally often in
-   * each direction by the triangles using it (neighbours disagree on which
-   * side is out; the winding number is then undefined there). Inward: closed,
-   * consistent and of negative signed volume (facing into what it bounds).
-   * Reversed: the inward components that do not
-   * lie inside the others (the winding number of the other triangles is 0 at
-   * one of their six extreme vertices, lowest and highest along x, y, z:
-   * they lie in no other part, or only partly overlap one). Those are parts
-   * whose file faces inward, not cavities: they are reversed before
+   * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed
+   * equally often in each direction by the triangles using it (neighbours disagree on which side is
+   * out; the winding number is then undefined there). Inward: closed, consistent and of negative
+   * signed volume (facing into what it bounds). Reversed: the inward components that do not lie
+   * inside the others (the winding number of the other triangles is 0 at one of their six extreme
+   * vertices, lowest and highest along x, y, z: they lie in no other part, or only partly overlap
+   * one). Those are parts whose file faces inward, not cavities: they are reversed before
    * voxelizing, so a flipped STL still fills, while an inward shell wholly
    * inside an outward one stays a cavity. Both backends voxelize the same
    * reversed triangles.
@@ -511,7 +509,10 @@ public:
    * vtkSlicemapOpenVDBWriter sets this on the voxelizer it is connected to.
    */
   void SetTileSink(vtkSlicemapTileSink* sink);
-  vtkSlicemapTileSink* GetTileSink() { return this->TileSink; }
+  vtkSlicemapTileSink* GetTileSink()
+  {
+    return this->TileSink;
+  }
   ///@}
 #endif
 

@@ -127,8 +127,8 @@ struct ConservativeMarker
   // when given (no test for a triangle inside one or two voxels, 2-D tests for one
   // inside a slab of voxels, degenerate or not, 3-D tests for one it proves not
   // degenerate), else by exact predicates alone.
-  void Mark(const std::array<Point3, 3>& p, const double lo[3], const double hi[3],
-    Filter* filter) const
+  void Mark(
+    const std::array<Point3, 3>& p, const double lo[3], const double hi[3], Filter* filter) const
   {
     int first[3], last[3];
     bool inGrid = true;
@@ -137,8 +137,7 @@ struct ConservativeMarker
     for (int a = 0; a < 3; ++a)
     {
       Range(this->Faces[a], this->VoxelsPerUnit[a], lo[a], hi[a], first[a], last[a]);
-      const bool inside =
-        this->Faces[a][first[a]] <= lo[a] && hi[a] <= this->Faces[a][last[a] + 1];
+      const bool inside = this->Faces[a][first[a]] <= lo[a] && hi[a] <= this->Faces[a][last[a] + 1];
       inGrid = inGrid && inside;
       thin = inside && first[a] == last[a] ? a : thin;
       boxes *= last[a] - first[a] + 1;
@@ -168,8 +167,8 @@ struct ConservativeMarker
     }
     if (filter)
     {
-      const double v[3][3] = { { p[0].x(), p[0].y(), p[0].z() },
-        { p[1].x(), p[1].y(), p[1].z() }, { p[2].x(), p[2].y(), p[2].z() } };
+      const double v[3][3] = { { p[0].x(), p[0].y(), p[0].z() }, { p[1].x(), p[1].y(), p[1].z() },
+        { p[2].x(), p[2].y(), p[2].z() } };
       if (thin >= 0 && filter->SetEdgeAxes(thin, v))
       {
         this->MarkProjected(p, *filter, thin, first, last);
@@ -196,8 +195,8 @@ struct ConservativeMarker
   // meet the plane in few voxels (found by walking when the columns are long).
   // A row of columns, and a column of voxels, meets the triangle in one interval:
   // each loop ends at the first certain miss after a voxel set.
-  void MarkFiltered(const std::array<Point3, 3>& p, const Filter& filter,
-    const int first[3], const int last[3]) const
+  void MarkFiltered(const std::array<Point3, 3>& p, const Filter& filter, const int first[3],
+    const int last[3]) const
   {
     const int dominant = filter.DominantAxis();
     const bool walk = last[dominant] - first[dominant] >= WalkedColumn;
@@ -232,9 +231,8 @@ struct ConservativeMarker
 
   // Voxels [from, to] along c of a column (its other axes set in i, lo, hi)
   // that column's TestAlong(c) did not reject; whether one was set.
-  bool MarkAlong(const std::array<Point3, 3>& p, const Filter& filter,
-    std::optional<Shape>& shape, Filter::Result column, int c, int from, int to, int i[3],
-    double lo[3], double hi[3]) const
+  bool MarkAlong(const std::array<Point3, 3>& p, const Filter& filter, std::optional<Shape>& shape,
+    Filter::Result column, int c, int from, int to, int i[3], double lo[3], double hi[3]) const
   {
     bool hit = false;
     for (int s = from; s <= to; ++s)
@@ -262,7 +260,8 @@ struct ConservativeMarker
   bool PlaneInterval(const Filter& filter, int c, int first, int last, int i[3], double lo[3],
     double hi[3], int& from, int& to) const
   {
-    auto side = [&](int t) {
+    auto side = [&](int t)
+    {
       this->SetVoxel(c, t, i, lo, hi);
       return filter.PlaneSide(lo, hi);
     };
@@ -357,8 +356,8 @@ struct ConservativeMarker
   {
     for (const Point3& x : p)
     {
-      if (lo[0] <= x.x() && x.x() <= hi[0] && lo[1] <= x.y() && x.y() <= hi[1] &&
-        lo[2] <= x.z() && x.z() <= hi[2])
+      if (lo[0] <= x.x() && x.x() <= hi[0] && lo[1] <= x.y() && x.y() <= hi[1] && lo[2] <= x.z() &&
+        x.z() <= hi[2])
       {
         return true;
       }
@@ -435,41 +434,43 @@ bool vtkSlicemapExactConservative::Compute(const std::vector<double>& xyz,
   marker.MaxFaces(maxFace);
   const auto numberOfPoints = static_cast<std::uint64_t>(xyz.size() / 3);
   std::atomic<bool> idsInRange(true);
-  vtkSMPTools::For(first, last, 256, [&](vtkIdType begin, vtkIdType end) {
-    Filter filter(maxFace);
-    for (vtkIdType t = begin; t < end; ++t)
+  vtkSMPTools::For(first, last, 256,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (t + PrefetchDistance < end)
+      Filter filter(maxFace);
+      for (vtkIdType t = begin; t < end; ++t)
       {
-        // the points of a subdivided or merged mesh lie far apart in memory:
-        // their loads, not the tests, dominated (a third of the time)
+        if (t + PrefetchDistance < end)
+        {
+          // the points of a subdivided or merged mesh lie far apart in memory:
+          // their loads, not the tests, dominated (a third of the time)
+          for (int k = 0; k < 3; ++k)
+          {
+            __builtin_prefetch(xyz.data() + 3 * triangles[3 * (t + PrefetchDistance) + k]);
+          }
+        }
+        const vtkIdType* ids = triangles.data() + 3 * t;
+        if (static_cast<std::uint64_t>(ids[0]) >= numberOfPoints ||
+          static_cast<std::uint64_t>(ids[1]) >= numberOfPoints ||
+          static_cast<std::uint64_t>(ids[2]) >= numberOfPoints)
+        {
+          idsInRange = false;
+          continue;
+        }
+        std::array<Point3, 3> p;
+        double lo[3], hi[3];
         for (int k = 0; k < 3; ++k)
         {
-          __builtin_prefetch(xyz.data() + 3 * triangles[3 * (t + PrefetchDistance) + k]);
+          const double* x = xyz.data() + 3 * ids[k];
+          p[k] = Point3(x[0], x[1], x[2]);
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = k == 0 ? x[a] : std::min(lo[a], x[a]);
+            hi[a] = k == 0 ? x[a] : std::max(hi[a], x[a]);
+          }
         }
+        marker.Mark(p, lo, hi, useFilter ? &filter : nullptr);
       }
-      const vtkIdType* ids = triangles.data() + 3 * t;
-      if (static_cast<std::uint64_t>(ids[0]) >= numberOfPoints ||
-        static_cast<std::uint64_t>(ids[1]) >= numberOfPoints ||
-        static_cast<std::uint64_t>(ids[2]) >= numberOfPoints)
-      {
-        idsInRange = false;
-        continue;
-      }
-      std::array<Point3, 3> p;
-      double lo[3], hi[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* x = xyz.data() + 3 * ids[k];
-        p[k] = Point3(x[0], x[1], x[2]);
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = k == 0 ? x[a] : std::min(lo[a], x[a]);
-          hi[a] = k == 0 ? x[a] : std::max(hi[a], x[a]);
-        }
-      }
-      marker.Mark(p, lo, hi, useFilter ? &filter : nullptr);
-    }
-  });
+    });
   return idsInRange;
 }

@@ -31,8 +31,8 @@ void vtkSlicemapTriangleBoxFilter::Scale(const double v[3][3], double scale[3]) 
   // |q_k| + |v_k| for any box point q and vertex v: the scale of every error term
   for (int k = 0; k < 3; ++k)
   {
-    scale[k] = this->MaxFace[k] +
-      std::max({ std::fabs(v[0][k]), std::fabs(v[1][k]), std::fabs(v[2][k]) });
+    scale[k] =
+      this->MaxFace[k] + std::max({ std::fabs(v[0][k]), std::fabs(v[1][k]), std::fabs(v[2][k]) });
   }
 }
 
@@ -62,8 +62,7 @@ double vtkSlicemapTriangleBoxFilter::AddEdgeAxes(int b, const double v[3][3], co
     axis.TMin = std::min(tp, tr);
     axis.TMax = std::max(tp, tr);
     axis.Margin =
-      16 * Epsilon * (std::fabs(axis.A[b1]) * scale[b1] + std::fabs(axis.A[b2]) * scale[b2]) +
-      Tiny;
+      16 * Epsilon * (std::fabs(axis.A[b1]) * scale[b1] + std::fabs(axis.A[b2]) * scale[b2]) + Tiny;
     margins += axis.Margin;
   }
   return margins;

@@ -98,12 +98,12 @@ private:
   static Result Compare(const Axis& axis, double boxMin, double boxMax);
   static void BoxProjection(
     const double a[3], const double lo[3], const double hi[3], double& min, double& max);
-  static void BoxProjection(int i, int j, const double a[3], const double lo[3],
-    const double hi[3], double& min, double& max);
+  static void BoxProjection(int i, int j, const double a[3], const double lo[3], const double hi[3],
+    double& min, double& max);
 
   double MaxFace[3];
-  Axis Plane;     // the triangle normal, TMin = TMax = n . v0
-  Axis Edges[3][3];       // [b][i]: edge x box axis b, the non-null ones first
+  Axis Plane;              // the triangle normal, TMin = TMax = n . v0
+  Axis Edges[3][3];        // [b][i]: edge x box axis b, the non-null ones first
   int NumberOfEdgeAxes[3]; // of each box axis b
 };
 
@@ -124,8 +124,8 @@ inline void vtkSlicemapTriangleBoxFilter::BoxProjection(
 //------------------------------------------------------------------------------
 // The same for an axis a whose components other than i < j are 0: the same sums
 // (adding the zero term changes no rounding), a third fewer operations.
-inline void vtkSlicemapTriangleBoxFilter::BoxProjection(int i, int j, const double a[3],
-  const double lo[3], const double hi[3], double& min, double& max)
+inline void vtkSlicemapTriangleBoxFilter::BoxProjection(
+  int i, int j, const double a[3], const double lo[3], const double hi[3], double& min, double& max)
 {
   min = a[i] * (a[i] > 0 ? lo[i] : hi[i]) + a[j] * (a[j] > 0 ? lo[j] : hi[j]);
   max = a[i] * (a[i] > 0 ? hi[i] : lo[i]) + a[j] * (a[j] > 0 ? hi[j] : lo[j]);

@@ -218,8 +218,8 @@ bool CheckPath(const fs::path& path, fs::file_status& st, std::string& error)
 }
 
 // A pipe or device: size unknown, read until its end.
-bool ReadStream(std::ifstream& in, size_t maxBytes, std::unique_ptr<char[]>& buffer,
-  size_t& size, std::string& error)
+bool ReadStream(std::ifstream& in, size_t maxBytes, std::unique_ptr<char[]>& buffer, size_t& size,
+  std::string& error)
 {
   std::string data;
   char chunk[65536];
@@ -390,8 +390,8 @@ bool OFFParser::ReadHeader()
   this->S.SkipBlanks();
   if (!this->S.AtLineEnd() && this->S.Token() == "BINARY")
   {
-    return this->Fail("binary OFF files are not supported (header '" +
-      KeywordName(this->Keyword) + " BINARY'" + this->AtLine() + ")");
+    return this->Fail("binary OFF files are not supported (header '" + KeywordName(this->Keyword) +
+      " BINARY'" + this->AtLine() + ")");
   }
   return true;
 }
@@ -651,8 +651,8 @@ bool OFFParser::ReadFace(vtkIdType f, CellBuilder& verts, CellBuilder& lines, Ce
     st = this->S.ReadInt(idx);
     if (st == Tokenizer::END_OF_LINE)
     {
-      return this->Fail("truncated face " + std::to_string(f) + ": it lists " +
-        std::to_string(k) + " of its " + std::to_string(n) + " vertex indices" + this->AtLine());
+      return this->Fail("truncated face " + std::to_string(f) + ": it lists " + std::to_string(k) +
+        " of its " + std::to_string(n) + " vertex indices" + this->AtLine());
     }
     if (st != Tokenizer::OK)
     {

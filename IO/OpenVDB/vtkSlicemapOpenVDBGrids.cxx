@@ -89,8 +89,10 @@ void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
   grid.setTransform(TransformOf(image));
   grid.setGridClass(
     kind == vtkSlicemapOpenVDBGrids::FOG_GRID ? openvdb::GRID_FOG_VOLUME : openvdb::GRID_UNKNOWN);
-  grid.insertMeta(ExtentMinKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[0], extent[2], extent[4])));
-  grid.insertMeta(ExtentMaxKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
+  grid.insertMeta(
+    ExtentMinKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[0], extent[2], extent[4])));
+  grid.insertMeta(
+    ExtentMaxKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
   grid.insertMeta(ScalarTypeKey, openvdb::Int32Metadata(scalarType));
   openvdb::MetaMap fileMeta;
   fileMeta.insertMeta("creator", openvdb::StringMetadata("Slicemap"));
@@ -100,8 +102,8 @@ void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
 }
 
 // Inverse of TransformOf: exact for scale-and-translate maps.
-bool DescribeTransform(const openvdb::math::Transform& xform, vtkSlicemapOpenVDBGrids::Volume& volume,
-  std::string& error)
+bool DescribeTransform(const openvdb::math::Transform& xform,
+  vtkSlicemapOpenVDBGrids::Volume& volume, std::string& error)
 {
   if (!xform.isLinear())
   {
@@ -234,13 +236,15 @@ public:
     {
       vtkSMPThreadLocal<Blocks> found;
       const int rows = (v0 + height + 7) / 8 - v0 / 8;
-      vtkSMPTools::For(0, rows, [&](vtkIdType begin, vtkIdType end) {
-        Blocks& local = found.Local();
-        for (vtkIdType r = begin; r < end; ++r)
+      vtkSMPTools::For(0, rows,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          this->ScanRow(u0, v0, width, height, words, static_cast<int>(v0 / 8 + r) * 8, local);
-        }
-      });
+          Blocks& local = found.Local();
+          for (vtkIdType r = begin; r < end; ++r)
+          {
+            this->ScanRow(u0, v0, width, height, words, static_cast<int>(v0 / 8 + r) * 8, local);
+          }
+        });
       this->Insert(found);
       openvdb::tools::prune(this->Result->tree());
     }
@@ -288,8 +292,8 @@ private:
   }
 
   // The blocks of one row of blocks (columns v in [v, v + 8)) of a tile.
-  void ScanRow(int u0, int v0, int width, int height, const uint32_t* words, int vBlock,
-    Blocks& local) const
+  void ScanRow(
+    int u0, int v0, int width, int height, const uint32_t* words, int vBlock, Blocks& local) const
   {
     const vtkIdType planeSize = static_cast<vtkIdType>(width) * height;
     const vtkIdType wordsPerColumn = this->Grid.WordsPerColumn();
@@ -323,8 +327,8 @@ private:
 
   // The four blocks of slices of one word of an 8 x 8 block of columns;
   // `all` has the bytes set in every column.
-  void AddBlocks(const uint32_t column[8][8], uint32_t all, int uBlock, int vBlock, int w,
-    Blocks& local) const
+  void AddBlocks(
+    const uint32_t column[8][8], uint32_t all, int uBlock, int vBlock, int w, Blocks& local) const
   {
     for (int b = 0; b < 4; ++b)
     {
@@ -575,9 +579,10 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
     const void* data = scalars->GetVoidPointer(0);
     switch (scalars->GetDataType())
     {
-      vtkTemplateMacro(if (kind == FOG_GRID) {
-        grid = FromDense<openvdb::FloatGrid>(static_cast<const VTK_TT*>(data), box);
-      } else { grid = FromDense<openvdb::BoolGrid>(static_cast<const VTK_TT*>(data), box); });
+      vtkTemplateMacro(
+        if (kind == FOG_GRID) {
+          grid = FromDense<openvdb::FloatGrid>(static_cast<const VTK_TT*>(data), box);
+        } else { grid = FromDense<openvdb::BoolGrid>(static_cast<const VTK_TT*>(data), box); });
       default:
         error = std::string("unsupported array type ") + scalars->GetDataTypeAsString();
         return false;
@@ -593,8 +598,8 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
   return true;
 }
 
-bool Read(const std::string& fileName, const std::string& gridName, Volume& volume,
-  std::string& error)
+bool Read(
+  const std::string& fileName, const std::string& gridName, Volume& volume, std::string& error)
 {
   volume = Volume();
   try

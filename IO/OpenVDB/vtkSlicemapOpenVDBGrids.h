@@ -70,13 +70,13 @@ struct Volume
   double Origin[3] = { 0, 0, 0 };
   double Spacing[3] = { 1, 1, 1 };
   double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-  std::string Name;                ///< the grid's name, used as the array name
-  std::string GridType;            ///< OpenVDB's value type name ("bool", "float", ...)
-  int ScalarType = 0;              ///< VTK type of the array to produce
-  bool WrittenBySlicemap = false;  ///< the grid carries Slicemap's metadata
-  vtkIdType ActiveVoxels = 0;      ///< active voxels (tiles counted voxel by voxel)
+  std::string Name;                   ///< the grid's name, used as the array name
+  std::string GridType;               ///< OpenVDB's value type name ("bool", "float", ...)
+  int ScalarType = 0;                 ///< VTK type of the array to produce
+  bool WrittenBySlicemap = false;     ///< the grid carries Slicemap's metadata
+  vtkIdType ActiveVoxels = 0;         ///< active voxels (tiles counted voxel by voxel)
   std::vector<std::string> GridNames; ///< every grid in the file
-  std::shared_ptr<void> Grid;      ///< the loaded openvdb::GridBase
+  std::shared_ptr<void> Grid;         ///< the loaded openvdb::GridBase
 };
 
 /**
@@ -84,8 +84,8 @@ struct Volume
  * Supported value types: bool, float, double, int32, int64. Returns false
  * with `error` set.
  */
-bool Read(const std::string& fileName, const std::string& gridName, Volume& volume,
-  std::string& error);
+bool Read(
+  const std::string& fileName, const std::string& gridName, Volume& volume, std::string& error);
 
 /**
  * The values of the loaded grid over the extent, x fastest, as a new array

@@ -64,8 +64,8 @@ void DelegateFramebuffer::ReadyTargets(vtkOpenGLRenderWindow* win)
   this->DepthTexture->Resize(this->Width, this->Height);
 }
 
-int DelegateFramebuffer::Render(vtkOpenGLRenderWindow* win, vtkRenderer* ren,
-  vtkRenderPass* delegate, vtkProp** props, int count)
+int DelegateFramebuffer::Render(
+  vtkOpenGLRenderWindow* win, vtkRenderer* ren, vtkRenderPass* delegate, vtkProp** props, int count)
 {
   this->ReadyTargets(win);
   vtkRenderState scene(ren);

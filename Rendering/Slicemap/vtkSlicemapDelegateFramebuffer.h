@@ -60,8 +60,8 @@ public:
    * 9.1's camera pass restores the viewport it found, 1x1 on a window's
    * first frame), until Unbind() restores the bindings found.
    */
-  int Render(vtkOpenGLRenderWindow* win, vtkRenderer* ren, vtkRenderPass* delegate,
-    vtkProp** props, int count);
+  int Render(vtkOpenGLRenderWindow* win, vtkRenderer* ren, vtkRenderPass* delegate, vtkProp** props,
+    int count);
   void Unbind(vtkOpenGLRenderWindow* win);
 
   /**
@@ -73,7 +73,8 @@ public:
 
   /// The color and depth textures on texture units, named to `program` as
   /// its samplers `colorSampler` and `depthSampler`; DeactivateTextures() after.
-  void ActivateTextures(vtkShaderProgram* program, const char* colorSampler, const char* depthSampler);
+  void ActivateTextures(
+    vtkShaderProgram* program, const char* colorSampler, const char* depthSampler);
   void DeactivateTextures();
 
   /// The quad over the viewport with blending off and every fragment's depth

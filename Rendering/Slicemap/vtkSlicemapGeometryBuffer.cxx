@@ -88,7 +88,8 @@ std::vector<double> UploadSignature(const std::vector<vtkActor*>& actors,
 }
 
 // The points of pd moved by the matrix m, appended to `world` (xyz); `bounds` grown.
-void AppendWorldPoints(vtkPolyData* pd, vtkMatrix4x4* m, std::vector<double>& world, double bounds[6])
+void AppendWorldPoints(
+  vtkPolyData* pd, vtkMatrix4x4* m, std::vector<double>& world, double bounds[6])
 {
   const vtkIdType np = pd->GetNumberOfPoints();
   for (vtkIdType i = 0; i < np; ++i)
@@ -115,8 +116,7 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
   {
     inputs.push_back(CasterInput(actor));
   }
-  std::vector<double> signature =
-    UploadSignature(actors, inputs, groupOf, groupOpacity, lineWidth);
+  std::vector<double> signature = UploadSignature(actors, inputs, groupOf, groupOpacity, lineWidth);
   if (signature == this->Signature && this->VAO)
   {
     return;

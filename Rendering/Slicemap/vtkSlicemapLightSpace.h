@@ -18,9 +18,9 @@ enum class LightFit
 /// A light's column space: world to res x res columns of ns slices.
 struct LightSpace
 {
-  double WorldToColumn[16];  // row-major, world coordinates
+  double WorldToColumn[16]; // row-major, world coordinates
   bool Perspective = false;
-  double SliceLength = 0;    // orthographic: world length of one slice
+  double SliceLength = 0;          // orthographic: world length of one slice
   double InvNear = 0, InvStep = 0; // perspective depth of slice coordinates
   double Position[3] = { 0, 0, 0 };
   double Direction[3] = { 0, 0, 1 }; // unit, from the light

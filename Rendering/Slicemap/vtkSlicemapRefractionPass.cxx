@@ -39,8 +39,9 @@ using namespace vtkSlicemapRendering;
 namespace
 {
 // Where the composite program's code comes from, for its error message.
-const char* const CompositeFiles = "glsl/vtkSlicemapCount.glsl, vtkSlicemapRefractionDec.glsl and "
-                                   "vtkSlicemapRefractionImpl.glsl in VTK's full-screen-quad shader";
+const char* const CompositeFiles =
+  "glsl/vtkSlicemapCount.glsl, vtkSlicemapRefractionDec.glsl and "
+  "vtkSlicemapRefractionImpl.glsl in VTK's full-screen-quad shader";
 
 // The actors that refract: those CasterInput() takes (visible, with a
 // vtkPolyDataMapper and points), closed by the caller's word.
@@ -145,8 +146,8 @@ struct vtkSlicemapRefractionPass::Internals
   void FitSlicemap(vtkOpenGLRenderer* ren, int slices);
   bool BakeVolume(vtkOpenGLRenderWindow* win, std::string& error);
   bool RenderSurfaces(vtkOpenGLRenderWindow* win, std::string& error);
-  int RenderBackground(vtkOpenGLRenderWindow* win, const vtkRenderState* s,
-    vtkRenderPass* delegate, const std::vector<vtkActor*>& glass);
+  int RenderBackground(vtkOpenGLRenderWindow* win, const vtkRenderState* s, vtkRenderPass* delegate,
+    const std::vector<vtkActor*>& glass);
   vtkShaderProgram* BuildShaderCode(vtkOpenGLRenderWindow* win);
   void SetShaderParameters(
     vtkShaderProgram* program, vtkCamera* camera, const vtkSlicemapRefractionPass& pass);
@@ -209,7 +210,8 @@ void vtkSlicemapRefractionPass::Internals::ReadySurfaceTargets()
     glGenRenderbuffers(1, &this->SurfaceDepth);
     glGenTextures(2, this->Surfaces);
   }
-  if (this->SurfaceSize[0] == this->Background.Width && this->SurfaceSize[1] == this->Background.Height)
+  if (this->SurfaceSize[0] == this->Background.Width &&
+    this->SurfaceSize[1] == this->Background.Height)
   {
     return;
   }
@@ -218,12 +220,13 @@ void vtkSlicemapRefractionPass::Internals::ReadySurfaceTargets()
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexImage2D(
-      GL_TEXTURE_2D, 0, GL_RGBA32F, this->Background.Width, this->Background.Height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, this->Background.Width, this->Background.Height, 0,
+      GL_RGBA, GL_FLOAT, nullptr);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, this->SurfaceDepth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, this->Background.Width, this->Background.Height);
+  glRenderbufferStorage(
+    GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, this->Background.Width, this->Background.Height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   this->SurfaceSize[0] = this->Background.Width;
   this->SurfaceSize[1] = this->Background.Height;
@@ -284,7 +287,8 @@ bool vtkSlicemapRefractionPass::Internals::RenderSurfaces(
     target.Clear(none);
     glClearBufferfv(GL_DEPTH, 0, &depth);
     state->vtkglDepthFunc(side == 0 ? GL_LESS : GL_GREATER);
-    target.DrawTriangles(this->Background.Width, this->Background.Height, 0, this->Geometry.NumberOfTriangles * 3);
+    target.DrawTriangles(
+      this->Background.Width, this->Background.Height, 0, this->Geometry.NumberOfTriangles * 3);
   }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
   return ok && RenderTarget::CheckError("rendering the refractive surfaces", error);
@@ -328,7 +332,8 @@ void vtkSlicemapRefractionPass::Internals::SetShaderParameters(
   ToGL(this->WorldToClip, m);
   program->SetUniformMatrix4x4("rfWorldToClip", m);
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
-  const float origin[2] = { static_cast<float>(this->Background.X0), static_cast<float>(this->Background.Y0) };
+  const float origin[2] = { static_cast<float>(this->Background.X0),
+    static_cast<float>(this->Background.Y0) };
   program->SetUniform2f("rfSize", size);
   program->SetUniform2f("rfOrigin", origin);
   program->SetUniformi("rfSlices", this->Slices);
@@ -542,7 +547,8 @@ void vtkSlicemapRefractionPass::Render(const vtkRenderState* s)
     return;
   }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  auto renderWithoutRefraction = [&] {
+  auto renderWithoutRefraction = [&]
+  {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   };
@@ -588,7 +594,8 @@ void vtkSlicemapRefractionPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  vtkSlicemapRendering::ReleaseInWindow(w, this->Internal->Window, [&] { this->Internal->Release(w); });
+  vtkSlicemapRendering::ReleaseInWindow(
+    w, this->Internal->Window, [&] { this->Internal->Release(w); });
 }
 
 void vtkSlicemapRefractionPass::PrintSelf(ostream& os, vtkIndent indent)

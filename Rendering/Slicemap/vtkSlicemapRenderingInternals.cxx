@@ -64,8 +64,8 @@ void BindPositions(GeometryBuffer& geometry, vtkShaderProgram* program)
 
 // The bake program's transform: world to column space, for triangles
 // relative to the geometry's center.
-void SetWorldToColumn(vtkShaderProgram* program, const GeometryBuffer& geometry,
-  const double worldToColumn[16])
+void SetWorldToColumn(
+  vtkShaderProgram* program, const GeometryBuffer& geometry, const double worldToColumn[16])
 {
   double centered[16];
   std::copy(worldToColumn, worldToColumn + 16, centered);
@@ -89,7 +89,8 @@ std::string CheckBakeLimits(const TargetLimits& limits, int width, int height, i
     std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(slices);
   if (std::max(width, height) > limits.MaximumTileSize)
   {
-    return "a " + size + " slicemap is wider than this GL context's largest texture and viewport (" +
+    return "a " + size +
+      " slicemap is wider than this GL context's largest texture and viewport (" +
       std::to_string(limits.MaximumTileSize) + "): a pass samples each map as one texture";
   }
   if (layers > limits.MaximumLayers)
@@ -114,8 +115,7 @@ bool BakeGroups(RenderTarget& target, vtkShaderProgram* bake, const GeometryBuff
   {
     for (const SlicePass& pass : passes)
     {
-      if (!target.AttachLayers(
-            textures[g], pass.FirstSlice / SlicesPerTarget, pass.Targets, error))
+      if (!target.AttachLayers(textures[g], pass.FirstSlice / SlicesPerTarget, pass.Targets, error))
       {
         return false;
       }
@@ -187,11 +187,11 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
     return false;
   }
   static const std::string vertex = ShaderSource(vtkSlicemapBakeVS);
-  vtkShaderProgram* bake = ReadyProgram(win, vertex,
-    vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
-    ranges ? vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
-           : vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
-    "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl", error);
+  vtkShaderProgram* bake =
+    ReadyProgram(win, vertex, vtkSlicemapGPUVoxelizer::GetGeometryShaderSource(),
+      ranges ? vtkSlicemapGPUVoxelizer::GetFittedFragmentShaderSource()
+             : vtkSlicemapGPUVoxelizer::GetFragmentShaderSource(),
+      "glsl/vtkSlicemapBakeVS.glsl, vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl", error);
   if (!bake)
   {
     return false;
@@ -212,8 +212,8 @@ bool Bake(vtkOpenGLRenderWindow* win, GeometryBuffer& geometry, const double wor
   bake->SetUniform2f("tileSize", tileSize);
   bake->SetUniformi("solid", solid ? 1 : 0);
   SetWorldToColumn(bake, geometry, worldToColumn);
-  return BakeGroups(target, bake, geometry, textures,
-    SlicePasses(slices, limits.TargetsPerPass), width, height, error);
+  return BakeGroups(target, bake, geometry, textures, SlicePasses(slices, limits.TargetsPerPass),
+    width, height, error);
 }
 
 vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* ren,

@@ -116,4 +116,3 @@ void ReleaseInWindow(vtkWindow* w, vtkWeakPointer<vtkOpenGLRenderWindow>& curren
 }
 
 #endif
-

@@ -4,6 +4,7 @@
 #include "vtkActorCollection.h"
 #include "vtkCamera.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
@@ -17,7 +18,6 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
-#include "vtkInformationIntegerKey.h"
 #include "vtkSlicemapDelegateFramebuffer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapRenderingInternals.h"
@@ -157,7 +157,8 @@ struct vtkSlicemapShadowVolumePass::Internals
     const std::vector<vtkActor*>& receivers);
   bool CopyToWindow(vtkOpenGLRenderWindow* win);
   void DrawShadows(vtkSlicemapShadowVolumePass& pass, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
-    vtkLight* light, const std::vector<vtkActor*>& casters, const std::vector<vtkActor*>& receivers);
+    vtkLight* light, const std::vector<vtkActor*>& casters,
+    const std::vector<vtkActor*>& receivers);
   const WorldMesh& Mesh(vtkActor* actor);
   void KeepMeshes(const std::vector<vtkActor*>& casters, const std::vector<vtkActor*>& receivers);
   bool UpdateReceivers(vtkOpenGLRenderWindow* win, const std::vector<vtkActor*>& receivers,
@@ -166,8 +167,8 @@ struct vtkSlicemapShadowVolumePass::Internals
     const LightFrame& frame);
   bool CastVolume(vtkSlicemapShadowVolumePass& pass, vtkActor* caster, const LightFrame& frame);
   void Upload(vtkShaderProgram* program);
-  void MarkReceivers(vtkOpenGLRenderWindow* win, vtkRenderer* ren,
-    const std::vector<vtkActor*>& receivers);
+  void MarkReceivers(
+    vtkOpenGLRenderWindow* win, vtkRenderer* ren, const std::vector<vtkActor*>& receivers);
   void CountVolumes(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, vtkRenderer* ren,
     vtkSlicemapShadowVolumePass& pass);
   void Darken(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, double factor);
@@ -253,10 +254,10 @@ bool vtkSlicemapShadowVolumePass::Internals::CastVolume(
   const WorldMesh& mesh = this->Mesh(caster);
   if (!mesh.Closed)
   {
-    vtkErrorWithObjectMacro(&pass, "Caster " << caster << " is not a closed, consistently oriented "
-                                             << "surface (edge between its points "
-                                             << mesh.OpenEdge[0] << " and " << mesh.OpenEdge[1]
-                                             << "): it casts no shadow.");
+    vtkErrorWithObjectMacro(&pass,
+      "Caster " << caster << " is not a closed, consistently oriented "
+                << "surface (edge between its points " << mesh.OpenEdge[0] << " and "
+                << mesh.OpenEdge[1] << "): it casts no shadow.");
     return false;
   }
   ++pass.NumberOfCasters;
@@ -283,8 +284,8 @@ bool vtkSlicemapShadowVolumePass::Internals::CastVolume(
   return true;
 }
 
-void vtkSlicemapShadowVolumePass::Internals::BuildVolumes(vtkSlicemapShadowVolumePass& pass,
-  const std::vector<vtkActor*>& casters, const LightFrame& frame)
+void vtkSlicemapShadowVolumePass::Internals::BuildVolumes(
+  vtkSlicemapShadowVolumePass& pass, const std::vector<vtkActor*>& casters, const LightFrame& frame)
 {
   this->Vertices.assign(ViewportQuad, ViewportQuad + 24);
   for (vtkActor* caster : casters)
@@ -303,8 +304,8 @@ void vtkSlicemapShadowVolumePass::Internals::Upload(vtkShaderProgram* program)
   }
   glBindVertexArray(this->VAO);
   glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
-  glBufferData(GL_ARRAY_BUFFER, this->Vertices.size() * sizeof(float), this->Vertices.data(),
-    GL_STREAM_DRAW);
+  glBufferData(
+    GL_ARRAY_BUFFER, this->Vertices.size() * sizeof(float), this->Vertices.data(), GL_STREAM_DRAW);
   const GLint location = glGetAttribLocation(program->GetHandle(), "vertex");
   glEnableVertexAttribArray(location);
   glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -442,8 +443,8 @@ void vtkSlicemapShadowVolumePass::Internals::DrawShadows(vtkSlicemapShadowVolume
   }
   this->BuildVolumes(pass, casters, frame);
   std::string error;
-  vtkShaderProgram* program = vtkSlicemapRendering::ReadyProgram(win,
-    vtkSlicemapShadowVolumeVS, "", vtkSlicemapShadowVolumeFS, ProgramFiles, error);
+  vtkShaderProgram* program = vtkSlicemapRendering::ReadyProgram(
+    win, vtkSlicemapShadowVolumeVS, "", vtkSlicemapShadowVolumeFS, ProgramFiles, error);
   if (!program)
   {
     vtkErrorWithObjectMacro(&pass, << error);
@@ -486,7 +487,8 @@ void vtkSlicemapShadowVolumePass::Internals::RenderShadowed(vtkSlicemapShadowVol
   this->Scene.Unbind(win);
   if (!this->CopyToWindow(win))
   {
-    vtkErrorWithObjectMacro(&pass, "Could not build the copy program ("
+    vtkErrorWithObjectMacro(&pass,
+      "Could not build the copy program ("
         << "glsl/vtkSlicemapShadowVolumeCopyFS.glsl; the log above names the failing line).");
   }
 }
@@ -533,8 +535,8 @@ void vtkSlicemapShadowVolumePass::Render(const vtkRenderState* s)
   this->NumberOfCasters = this->NumberOfCulledCasters = this->NumberOfNearClampedCasters = 0;
   this->NumberOfShadowVolumeTriangles = 0;
   this->ShadowVolumeSamples = 0;
-  vtkOpenGLRenderWindow* win = vtkSlicemapRendering::StartRender(
-    this, this->DelegatePass, s, in.Window, [&] { in.Forget(); });
+  vtkOpenGLRenderWindow* win =
+    vtkSlicemapRendering::StartRender(this, this->DelegatePass, s, in.Window, [&] { in.Forget(); });
   if (!win)
   {
     return;
@@ -543,7 +545,8 @@ void vtkSlicemapShadowVolumePass::Render(const vtkRenderState* s)
   bool positional = false;
   vtkLight* light = ShadowLight(ren, positional);
   const std::vector<vtkActor*> casters = ActorsWithKey(ren, vtkSlicemapShadowVolumePass::CASTER());
-  const std::vector<vtkActor*> receivers = ActorsWithKey(ren, vtkSlicemapShadowVolumePass::RECEIVER());
+  const std::vector<vtkActor*> receivers =
+    ActorsWithKey(ren, vtkSlicemapShadowVolumePass::RECEIVER());
   in.KeepMeshes(casters, receivers);
   const bool gl33 =
     vtkSlicemapRendering::CheckOpenGL33(this, win, "Shadow volumes need", "no shadows drawn");
@@ -566,7 +569,8 @@ void vtkSlicemapShadowVolumePass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  vtkSlicemapRendering::ReleaseInWindow(w, this->Internal->Window, [&] { this->Internal->Release(w); });
+  vtkSlicemapRendering::ReleaseInWindow(
+    w, this->Internal->Window, [&] { this->Internal->Release(w); });
 }
 
 void vtkSlicemapShadowVolumePass::PrintSelf(ostream& os, vtkIndent indent)

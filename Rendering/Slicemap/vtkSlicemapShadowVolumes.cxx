@@ -150,8 +150,8 @@ void BuildWorldMesh(vtkPolyData* pd, vtkMatrix4x4* matrix, WorldMesh& mesh)
     {
       double p[4] = { 0, 0, 0, 1 };
       points->GetPoint(i, p);
-      const auto inserted = welded.emplace(std::array<double, 3>{ p[0], p[1], p[2] },
-        static_cast<vtkIdType>(mesh.Points.size() / 3));
+      const auto inserted = welded.emplace(
+        std::array<double, 3>{ p[0], p[1], p[2] }, static_cast<vtkIdType>(mesh.Points.size() / 3));
       remap[i] = inserted.first->second;
       if (inserted.second)
       {
@@ -213,8 +213,8 @@ void AddLightBounds(const LightFrame& frame, const std::vector<double>& points, 
 void ReceiverMap::Fit(const double bounds[6], int resolution, int slices)
 {
   const int cells[3] = { resolution, resolution, slices };
-  const double scale = std::max(
-    { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-300 });
+  const double scale =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-300 });
   for (int c = 0; c < 3; ++c)
   {
     // a flat extent (a ground seen straight down) still gets a positive size
@@ -292,11 +292,13 @@ bool ReceiverMap::DepthRange(const double uv[4], double from, double& near, doub
   // one column of margin around the rectangle, a slice before `from`: what
   // the conservative voxels and rounding could put just outside (clamped in
   // double first: a caster far off the grid must not overflow an int)
-  auto cell = [](double v, int n) { return static_cast<int>(std::max(-2.0, std::min(v, n + 1.0))); };
+  auto cell = [](double v, int n)
+  { return static_cast<int>(std::max(-2.0, std::min(v, n + 1.0))); };
   const int x0 = std::max(0, cell(std::floor((uv[0] - Origin[0]) / Spacing[0]), Width) - 1);
   const int x1 = std::min(Width - 1, cell(std::floor((uv[1] - Origin[0]) / Spacing[0]), Width) + 1);
   const int y0 = std::max(0, cell(std::floor((uv[2] - Origin[1]) / Spacing[1]), Height) - 1);
-  const int y1 = std::min(Height - 1, cell(std::floor((uv[3] - Origin[1]) / Spacing[1]), Height) + 1);
+  const int y1 =
+    std::min(Height - 1, cell(std::floor((uv[3] - Origin[1]) / Spacing[1]), Height) + 1);
   const int first = std::max(0, cell(std::floor((from - Origin[2]) / Spacing[2]), Slices) - 1);
   int lo = Slices, hi = -1;
   for (int y = y0; y <= y1 && first < Slices; ++y)
@@ -320,8 +322,8 @@ bool ReceiverMap::DepthRange(const double uv[4], double from, double& near, doub
   return true;
 }
 
-vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame,
-  const VolumeCuts& cuts, bool clamped, const double center[3], std::vector<float>& vertices)
+vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, const VolumeCuts& cuts,
+  bool clamped, const double center[3], std::vector<float>& vertices)
 {
   VolumeWriter out{ mesh, frame, center, vertices };
   const std::vector<Placement> levels = SideLevels(cuts, clamped);

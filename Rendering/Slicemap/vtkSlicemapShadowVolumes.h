@@ -112,8 +112,8 @@ struct VolumeCuts
  * moved along the light onto the cut planes, sharing the side faces'
  * vertices. Returns the triangles appended.
  */
-vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame,
-  const VolumeCuts& cuts, bool clamped, const double center[3], std::vector<float>& vertices);
+vtkIdType AppendShadowVolume(const WorldMesh& mesh, const LightFrame& frame, const VolumeCuts& cuts,
+  bool clamped, const double center[3], std::vector<float>& vertices);
 }
 
 #endif

@@ -14,8 +14,8 @@
 #include "vtkOpenGLState.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkProperty.h"
 #include "vtkPropCollection.h"
+#include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
@@ -78,10 +78,10 @@ void CollectCasters(vtkRenderer* ren, int mode, double blockerOpacity,
   {
     auto* actor = vtkActor::SafeDownCast(prop);
     vtkPolyData* pd = CasterInput(actor);
-    const double opacity = !pd ? 0.0
+    const double opacity = !pd   ? 0.0
       : mode == Pass::EXTINCTION ? 1.0
-      : blockerOpacity >= 0 ? blockerOpacity
-      : actor->GetProperty()->GetOpacity();
+      : blockerOpacity >= 0      ? blockerOpacity
+                                 : actor->GetProperty()->GetOpacity();
     if (pd && opacity > 0)
     {
       casters.push_back(actor);
@@ -262,9 +262,9 @@ std::vector<LightMap> vtkSlicemapTransmittancePass::Internals::FitLights(
     double position[3], focalPoint[3];
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focalPoint);
-    const LightFit fit = FitLightSpace(position, focalPoint, light->GetPositional() != 0,
-      light->GetConeAngle(), this->Geometry.Bounds, this->Self->Resolution,
-      this->Self->NumberOfSlices, map);
+    const LightFit fit =
+      FitLightSpace(position, focalPoint, light->GetPositional() != 0, light->GetConeAngle(),
+        this->Geometry.Bounds, this->Self->Resolution, this->Self->NumberOfSlices, map);
     if (fit == LightFit::Degenerate)
     {
       vtkWarningWithObjectMacro(
@@ -387,9 +387,8 @@ std::string vtkSlicemapTransmittancePass::Internals::LightDeclarations(size_t j)
   }
   dec << "float smLight" << n << "(vec4 vc)\n{\n"
       << "  return smTransmittance(vc, smLightMap(smTransform" << n << ", "
-      << (this->Lights[j].Perspective ? "true" : "false") << ", smSliceLength" << n
-      << ", smInvNear" << n << ", smInvStep" << n << ", smLightPositionVC" << n << ")" << maps
-      << ");\n}\n";
+      << (this->Lights[j].Perspective ? "true" : "false") << ", smSliceLength" << n << ", smInvNear"
+      << n << ", smInvStep" << n << ", smLightPositionVC" << n << ")" << maps << ");\n}\n";
   return dec.str();
 }
 
@@ -700,8 +699,7 @@ bool vtkSlicemapTransmittancePass::SetShaderParameters(
     program->SetUniform3f(("smLightPositionVC" + n).c_str(), in.LightPositionVC[j]);
     for (size_t g = 0; g < in.Lights[j].Units.size(); ++g)
     {
-      program->SetUniformi(
-        ("smMap" + n + "_" + std::to_string(g)).c_str(), in.Lights[j].Units[g]);
+      program->SetUniformi(("smMap" + n + "_" + std::to_string(g)).c_str(), in.Lights[j].Units[g]);
     }
     if (in.Lights[j].RangeUnit >= 0)
     {
@@ -772,7 +770,8 @@ void vtkSlicemapTransmittancePass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  vtkSlicemapRendering::ReleaseInWindow(w, this->Internal->Window, [&] { this->Internal->Release(); });
+  vtkSlicemapRendering::ReleaseInWindow(
+    w, this->Internal->Window, [&] { this->Internal->Release(); });
 }
 
 void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
@@ -781,8 +780,9 @@ void vtkSlicemapTransmittancePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
-  os << indent << "AttenuationMode: "
-     << (this->AttenuationMode == OPACITY ? "OPACITY" : "EXTINCTION") << "\n";
+  os << indent
+     << "AttenuationMode: " << (this->AttenuationMode == OPACITY ? "OPACITY" : "EXTINCTION")
+     << "\n";
   os << indent << "BlockerOpacity: " << this->BlockerOpacity << "\n";
   os << indent << "ExtinctionCoefficient: " << this->ExtinctionCoefficient << "\n";
   os << indent << "Bias: " << this->Bias << "\n";

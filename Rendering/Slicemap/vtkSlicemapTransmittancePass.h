@@ -26,8 +26,8 @@
  *
  * FilterRadius r > 0 averages the transmittance over a box of 2r - 1 columns
  * a side centered on the fragment, the end columns weighted by the
- * fragment's position (r = 1: bilinear between the 4 nearest columns). ComputeBlockerCounts() evaluates the
- * shader's own count for given points, for tests against exact ray casting.
+ * fragment's position (r = 1: bilinear between the 4 nearest columns). ComputeBlockerCounts()
+ * evaluates the shader's own count for given points, for tests against exact ray casting.
  *
  * Usage: renderer->SetPass(pass); the default delegate is a
  * vtkRenderStepsPass, so the renderer draws as usual otherwise. Lights:

@@ -21,7 +21,7 @@ namespace vtkSlicemapRendering
 struct LightMap : LightSpace
 {
   vtkSmartPointer<vtkLight> Light;
-  int LightIndex = -1;               // among the renderer's switched-on lights (the shader's)
+  int LightIndex = -1;                // among the renderer's switched-on lights (the shader's)
   std::vector<unsigned int> Textures; // one 2D array a group
   std::vector<int> Units;
   unsigned int Ranges = 0; // AdaptiveSlices: each column's (near, -far)
@@ -53,9 +53,8 @@ public:
    * point off the map), or false with `error` when GL cannot. The context
    * must be current.
    */
-  bool Count(vtkOpenGLRenderWindow* win, const LightMap& map,
-    const BlockerQuerySettings& settings, vtkPoints* points, std::vector<int>& total,
-    std::string& error);
+  bool Count(vtkOpenGLRenderWindow* win, const LightMap& map, const BlockerQuerySettings& settings,
+    vtkPoints* points, std::vector<int>& total, std::string& error);
   /// Delete the GL objects (context current), then Forget().
   void Release();
   /// Drop the GL objects' names without GL calls (their context is gone).

@@ -121,8 +121,8 @@ EGLDisplay OpenDevice(
 // restricts the choice to one platform, e.g. to test the device path on Mesa.
 EGLDisplay OpenDisplay(std::string& platform)
 {
-  auto getPlatformDisplay =
-    reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+    eglGetProcAddress("eglGetPlatformDisplayEXT"));
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   const std::string extensions = clientExtensions ? clientExtensions : "";
   const char* only = std::getenv("SLICEMAP_EGL_PLATFORM");
@@ -240,8 +240,8 @@ void vtkSlicemapEGLRenderWindow::Initialize()
   this->OwnContext = 1;
 #ifndef GLEW_OK
   // VTK >= 9.3 loads GL through glad with a symbol loader (untested here: Debian 12 has 9.1)
-  this->SetOpenGLSymbolLoader(
-    [](void*, const char* name) { return reinterpret_cast<VTKOpenGLAPIProc>(eglGetProcAddress(name)); },
+  this->SetOpenGLSymbolLoader([](void*, const char* name)
+    { return reinterpret_cast<VTKOpenGLAPIProc>(eglGetProcAddress(name)); },
     nullptr);
 #endif
   this->OpenGLInit();
@@ -332,8 +332,8 @@ void vtkSlicemapEGLRenderWindow::ReleaseCurrent()
 {
   if (this->IsCurrent())
   {
-    eglMakeCurrent(static_cast<EGLDisplay>(this->DisplayHandle), EGL_NO_SURFACE, EGL_NO_SURFACE,
-      EGL_NO_CONTEXT);
+    eglMakeCurrent(
+      static_cast<EGLDisplay>(this->DisplayHandle), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
 }
 

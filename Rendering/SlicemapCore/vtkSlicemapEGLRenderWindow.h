@@ -28,7 +28,8 @@
 
 #include <string> // for std::string
 
-class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapEGLRenderWindow : public vtkGenericOpenGLRenderWindow
+class VTKRENDERINGSLICEMAPCORE_EXPORT vtkSlicemapEGLRenderWindow
+  : public vtkGenericOpenGLRenderWindow
 {
 public:
   static vtkSlicemapEGLRenderWindow* New();

@@ -32,15 +32,15 @@ using namespace vtkSlicemapRendering;
 namespace
 {
 constexpr double ConservativeMargin = 1e-3; // box dilation, pixels and slices
-constexpr float NoCrossing = 3.0e38f; // range of a column no triangle crosses: (+big, -big)
+constexpr float NoCrossing = 3.0e38f;       // range of a column no triangle crosses: (+big, -big)
 constexpr double MaxTargetBytes = 1024.0 * 1024.0 * 1024.0; // GPU memory for render targets
 
 // The shaders' variant (glsl/vtkSlicemapVoxelizeGS.glsl, vtkSlicemapVoxelizeFS.glsl).
 std::string Variant(bool conservative, bool adaptive, bool ranges, bool nonzero = false)
 {
-  return std::string("#define CONSERVATIVE ") + (conservative ? "1" : "0") +
-    "\n#define ADAPTIVE " + (adaptive ? "1" : "0") + "\n#define RANGES " + (ranges ? "1" : "0") +
-    "\n#define NONZERO " + (nonzero ? "1" : "0") + "\n";
+  return std::string("#define CONSERVATIVE ") + (conservative ? "1" : "0") + "\n#define ADAPTIVE " +
+    (adaptive ? "1" : "0") + "\n#define RANGES " + (ranges ? "1" : "0") + "\n#define NONZERO " +
+    (nonzero ? "1" : "0") + "\n";
 }
 
 // The tiles of an nu x nv image whose targets take bytesPerPixel each, and
@@ -283,8 +283,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
     do
     {
       this->Crossings.Prepare(std::max<vtkIdType>(count, 1 << 12));
-      program->SetUniformi("capacity",
-        static_cast<int>(std::min<vtkIdType>(this->Crossings.Capacity(), VTK_INT_MAX)));
+      program->SetUniformi(
+        "capacity", static_cast<int>(std::min<vtkIdType>(this->Crossings.Capacity(), VTK_INT_MAX)));
       DrawTile(target, program, tile, numTriangles);
       count = this->Crossings.Count();
     } while (count > this->Crossings.Capacity() && count < VTK_INT_MAX);
@@ -293,8 +293,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
 
   // One pass of slices over one tile into the slicemap targets, drawn in its
   // `part` only (tile coordinates).
-  bool DrawPass(RenderTarget& target, vtkShaderProgram* program, const Tile& tile,
-    const Tile& part, const SlicePass& pass, vtkIdType numTriangles, std::string& error)
+  bool DrawPass(RenderTarget& target, vtkShaderProgram* program, const Tile& tile, const Tile& part,
+    const SlicePass& pass, vtkIdType numTriangles, std::string& error)
   {
     if (!target.Attach(this->Textures, pass.Targets, error))
     {
@@ -331,8 +331,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
         const uint32_t* src = this->Readback.data() + c;
         for (int y = 0; y < part.Height; ++y)
         {
-          uint32_t* dst = plane +
-            static_cast<vtkIdType>(destination.Y + part.Y + y) * rowLength + destination.X + part.X;
+          uint32_t* dst = plane + static_cast<vtkIdType>(destination.Y + part.Y + y) * rowLength +
+            destination.X + part.X;
           const uint32_t* row = src + static_cast<size_t>(y) * part.Width * 4;
           for (int x = 0; x < part.Width; ++x)
           {
@@ -351,7 +351,8 @@ struct vtkSlicemapGPUVoxelizer::Internals
     for (int y = 0; y < tile.Height; ++y)
     {
       const float* row = ranges + 2 * (static_cast<vtkIdType>(tile.Y + y) * nu + tile.X);
-      std::copy(row, row + 2 * tile.Width, this->TileRanges.data() + static_cast<size_t>(y) * tile.Width * 2);
+      std::copy(row, row + 2 * tile.Width,
+        this->TileRanges.data() + static_cast<size_t>(y) * tile.Width * 2);
     }
     glTexSubImage2D(
       GL_TEXTURE_2D, 0, 0, 0, tile.Width, tile.Height, GL_RG, GL_FLOAT, this->TileRanges.data());
@@ -402,8 +403,8 @@ void vtkSlicemapGPUVoxelizer::SetRenderWindow(vtkRenderWindow* window)
   auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
   if (window && !glWindow)
   {
-    vtkErrorMacro("The render window must be a vtkOpenGLRenderWindow, not a "
-      << window->GetClassName() << ".");
+    vtkErrorMacro(
+      "The render window must be a vtkOpenGLRenderWindow, not a " << window->GetClassName() << ".");
     return;
   }
   if (glWindow && glWindow == this->Internal->Window)
@@ -464,11 +465,11 @@ bool vtkSlicemapGPUVoxelizer::MakeCurrent()
 
 struct vtkSlicemapGPUVoxelizer::RenderRequest
 {
-  const float* Points;           // xyz triples, column space
+  const float* Points; // xyz triples, column space
   vtkIdType NumberOfPoints;
   const unsigned int* Triangles; // 3 point indices a triangle
   vtkIdType NumberOfTriangles;
-  int Dimensions[3];             // nu, nv, ns
+  int Dimensions[3]; // nu, nv, ns
   int Mode;
   const float* Ranges; // adaptive grid: each column's (near, far); null: uniform
 };
@@ -537,7 +538,7 @@ bool vtkSlicemapGPUVoxelizer::Prepare(
 struct vtkSlicemapGPUVoxelizer::TileOutput
 {
   uint32_t* Planes = nullptr;
-  const int* Window = nullptr; // u0, u1, v0, v1, s0, s1 of Voxelize(), or none
+  const int* Window = nullptr;          // u0, u1, v0, v1, s0, s1 of Voxelize(), or none
   int Box[6] = { 0, -1, 0, -1, 0, -1 }; // the columns and slices computed
   vtkIdType RowLength = 0;              // of the planes written
   vtkIdType PlaneSize = 0;
@@ -637,8 +638,8 @@ bool vtkSlicemapGPUVoxelizer::VoxelizeAdaptive(const float* points, vtkIdType nu
 {
   if (mode != SURFACE && mode != SOLID)
   {
-    vtkErrorMacro("The adaptive slicemap supports surface and solid mode, not mode " << mode
-                                                                                     << ".");
+    vtkErrorMacro(
+      "The adaptive slicemap supports surface and solid mode, not mode " << mode << ".");
     return false;
   }
   if (!ranges)
@@ -835,10 +836,10 @@ double vtkSlicemapGPUVoxelizer::GetTileBytes(int nu, int nv, int ns, vtkIdType m
   const vtkIdType wordsPerColumn = (ns + 31) / 32;
   const int targets = std::min(MaxTargetsPerPass, (ns + SlicesPerTarget - 1) / SlicesPerTarget);
   const Tile tile =
-    OutputTiles(nu, nv, std::max(nu, nv), 16.0 * targets, wordsPerColumn, maximumTileWords)
-      .front();
+    OutputTiles(nu, nv, std::max(nu, nv), 16.0 * targets, wordsPerColumn, maximumTileWords).front();
   // the tile's words, its targets (16 bytes a pixel each) and one target's readback
-  return static_cast<double>(tile.Width) * tile.Height * (4.0 * wordsPerColumn + 16.0 * targets + 16.0);
+  return static_cast<double>(tile.Width) * tile.Height *
+    (4.0 * wordsPerColumn + 16.0 * targets + 16.0);
 }
 
 bool vtkSlicemapGPUVoxelizer::StartOutput(int nu, int nv, int ns, TileOutput& output)
@@ -908,8 +909,8 @@ bool vtkSlicemapGPUVoxelizer::RenderWinding(
   return ok;
 }
 
-bool vtkSlicemapGPUVoxelizer::RenderWindingTile(const RenderRequest& request,
-  const PassPlan& plan, size_t tileIndex, TileOutput& output, std::string& error)
+bool vtkSlicemapGPUVoxelizer::RenderWindingTile(const RenderRequest& request, const PassPlan& plan,
+  size_t tileIndex, TileOutput& output, std::string& error)
 {
   Internals& in = *this->Internal;
   const Tile& tile = plan.Tiles[tileIndex];
@@ -930,8 +931,8 @@ bool vtkSlicemapGPUVoxelizer::RenderWindingTile(const RenderRequest& request,
   {
     uint32_t* planes = nullptr;
     const Tile destination = output.Begin(tile, planes);
-    AddWindingBits(crossings, count, tile, destination, output.RowLength,
-      request.Dimensions[2], output.PlaneSize, in.CrossingOrder, planes);
+    AddWindingBits(crossings, count, tile, destination, output.RowLength, request.Dimensions[2],
+      output.PlaneSize, in.CrossingOrder, planes);
   }
   in.Crossings.Unmap();
   ok = ok && output.Finish(tile, error);
@@ -970,19 +971,22 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkSlicemapGPUVoxelizer::GetGeometryShaderSource()
 {
-  static const std::string source = ShaderSource(vtkSlicemapVoxelizeGS, Variant(false, false, false));
+  static const std::string source =
+    ShaderSource(vtkSlicemapVoxelizeGS, Variant(false, false, false));
   return source.c_str();
 }
 
 const char* vtkSlicemapGPUVoxelizer::GetFragmentShaderSource()
 {
-  static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, false));
+  static const std::string source =
+    ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, false));
   return source.c_str();
 }
 
 const char* vtkSlicemapGPUVoxelizer::GetRangesFragmentShaderSource()
 {
-  static const std::string source = ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, true));
+  static const std::string source =
+    ShaderSource(vtkSlicemapVoxelizeFS, Variant(false, false, true));
   return source.c_str();
 }
 

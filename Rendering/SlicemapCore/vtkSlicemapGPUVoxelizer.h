@@ -50,7 +50,7 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingSlicemapCoreModule.h" // for export macro
-#include "vtkSlicemapModes.h"            // for vtkSlicemapModes
+#include "vtkSlicemapModes.h"               // for vtkSlicemapModes
 
 #include <cstdint> // for uint32_t
 #include <memory>  // for unique_ptr

@@ -72,8 +72,8 @@ vtkSmartPointer<vtkRenderWindow> vtkSlicemapOffscreenWindow::Create(std::string&
     error.clear();
     return egl;
   }
-  error += std::string("no OpenGL context: no usable X display ($DISPLAY) and ") + egl->GetLastError() +
-    ". Run under xvfb-run, or install Mesa's EGL (libegl1, libgl1-mesa-dri).";
+  error += std::string("no OpenGL context: no usable X display ($DISPLAY) and ") +
+    egl->GetLastError() + ". Run under xvfb-run, or install Mesa's EGL (libegl1, libgl1-mesa-dri).";
   return nullptr;
 }
 

@@ -12,8 +12,8 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingSlicemapCoreModule.h" // for export macro
-#include "vtkSmartPointer.h"            // for return type
-#include "vtkWrappingHints.h"           // for VTK_NEWINSTANCE
+#include "vtkSmartPointer.h"                // for return type
+#include "vtkWrappingHints.h"               // for VTK_NEWINSTANCE
 
 #include <string> // for std::string
 

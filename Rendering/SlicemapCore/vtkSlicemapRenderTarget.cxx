@@ -200,8 +200,8 @@ void RenderTarget::DrawPoints(int width, int height, vtkIdType count)
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
 }
 
-void RenderTarget::Read(int t, int x, int y, int width, int height, unsigned int format,
-  unsigned int type, void* out)
+void RenderTarget::Read(
+  int t, int x, int y, int width, int height, unsigned int format, unsigned int type, void* out)
 {
   this->State->vtkglReadBuffer(GL_COLOR_ATTACHMENT0 + t);
   glReadPixels(x, y, width, height, format, type, out);

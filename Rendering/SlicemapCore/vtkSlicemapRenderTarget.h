@@ -50,14 +50,15 @@ struct Tile
  * `maximumSide` pixels a side, halved (the larger side first) until
  * `bytesPerPixel` render-target bytes a pixel fit in `budget` bytes.
  */
-std::vector<Tile> Tiles(int width, int height, int maximumSide, double bytesPerPixel, double budget);
+std::vector<Tile> Tiles(
+  int width, int height, int maximumSide, double bytesPerPixel, double budget);
 
 /// How a render target combines the fragments of a pixel.
 enum class Combine
 {
-  Or,  // surface slicemaps: glLogicOp(GL_OR)
-  Xor, // solid slicemaps: glLogicOp(GL_XOR)
-  Min, // depth ranges: blending with GL_MIN
+  Or,     // surface slicemaps: glLogicOp(GL_OR)
+  Xor,    // solid slicemaps: glLogicOp(GL_XOR)
+  Min,    // depth ranges: blending with GL_MIN
   Replace // plain writes, no logic op or blending (float query targets)
 };
 
@@ -100,8 +101,8 @@ public:
   void DrawPoints(int width, int height, vtkIdType count);
 
   /// Read target `t`'s width x height texels from (x, y) (GL format and type).
-  void Read(int t, int x, int y, int width, int height, unsigned int format, unsigned int type,
-    void* out);
+  void Read(
+    int t, int x, int y, int width, int height, unsigned int format, unsigned int type, void* out);
 
   /// Clear and draw only the width x height rectangle at (x, y) of the
   /// viewport (the scissor test; restored with the rest of the state).

@@ -81,8 +81,8 @@ vtkIdType CrossingBuffer::Count()
 const uint32_t* CrossingBuffer::Map(vtkIdType count)
 {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Buffer);
-  const void* data = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0,
-    HeaderBytes + 8 * static_cast<GLsizeiptr>(count), GL_MAP_READ_BIT);
+  const void* data = glMapBufferRange(
+    GL_SHADER_STORAGE_BUFFER, 0, HeaderBytes + 8 * static_cast<GLsizeiptr>(count), GL_MAP_READ_BIT);
   return data ? static_cast<const uint32_t*>(data) + HeaderBytes / 4 : nullptr;
 }
 
@@ -121,9 +121,8 @@ void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile
   // counting sort of the crossings by column of the tile
   const vtkIdType columns = static_cast<vtkIdType>(tile.Width) * tile.Height;
   std::vector<vtkIdType> start(columns + 1, 0);
-  auto columnOf = [&](uint32_t pixel) {
-    return static_cast<vtkIdType>(pixel >> 16) * tile.Width + (pixel & 0xFFFFu);
-  };
+  auto columnOf = [&](uint32_t pixel)
+  { return static_cast<vtkIdType>(pixel >> 16) * tile.Width + (pixel & 0xFFFFu); };
   for (vtkIdType i = 0; i < count; ++i)
   {
     ++start[columnOf(crossings[2 * i]) + 1];
@@ -138,20 +137,22 @@ void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile
   {
     order[fill[columnOf(crossings[2 * i])]++] = crossings[2 * i + 1];
   }
-  vtkSMPTools::For(0, columns, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, columns,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      uint32_t* first = order.data() + start[c];
-      uint32_t* last = order.data() + start[c + 1];
-      if (first == last)
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        continue;
+        uint32_t* first = order.data() + start[c];
+        uint32_t* last = order.data() + start[c + 1];
+        if (first == last)
+        {
+          continue;
+        }
+        std::sort(first, last);
+        const vtkIdType x = c % tile.Width, y = c / tile.Width;
+        SweepColumn(
+          first, last, ns, planes, planeSize, (destination.Y + y) * nu + destination.X + x);
       }
-      std::sort(first, last);
-      const vtkIdType x = c % tile.Width, y = c / tile.Width;
-      SweepColumn(
-        first, last, ns, planes, planeSize, (destination.Y + y) * nu + destination.X + x);
-    }
-  });
+    });
 }
 }

@@ -61,7 +61,8 @@ bool ParseOptions(int argc, char* argv[], Options& options)
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto collect = [&](auto add) {
+    auto collect = [&](auto add)
+    {
       bool any = false;
       while (i + 1 < argc && argv[i + 1][0] != '-')
       {
@@ -269,11 +270,11 @@ int main(int argc, char* argv[])
   getloadavg(load, 1); // the machine's load: llvmpipe's figures move with it
   std::cout << "# Voxelizer benchmark (benchmark_device)\n\n"
             << DescribeContext(window) << "\n\n"
-            << std::thread::hardware_concurrency() << " CPU cores, load average "
-            << std::fixed << std::setprecision(1) << load[0] << " at the start\n\n"
+            << std::thread::hardware_concurrency() << " CPU cores, load average " << std::fixed
+            << std::setprecision(1) << load[0] << " at the start\n\n"
             << "mesh: " << options.Mesh << ", Loop-subdivided " << options.Subdivisions
-            << " times: " << mesh->GetNumberOfPolys() << " triangles; median of "
-            << options.Repeat << " runs (min-max) of the 'voxelize' stage, seconds; the other "
+            << " times: " << mesh->GetNumberOfPolys() << " triangles; median of " << options.Repeat
+            << " runs (min-max) of the 'voxelize' stage, seconds; the other "
             << "stages' medians as the voxelizer reports them (context creation excluded)\n\n"
             << "| mode | grid | voxelize s | stages s | occupied voxels |\n"
             << "|---|---|---:|---|---:|" << std::endl;

@@ -1,10 +1,10 @@
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
-#include "vtkAppendPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
@@ -124,22 +124,22 @@ vtkSmartPointer<vtkPolyData> RandomPrimitive(Random& random)
     shape = nullptr;
     if (random(0, 1) < 0.5)
     {
-    vtkNew<vtkSphereSource> sphere; // shares its poles and seam: closed as it is
-    sphere->SetThetaResolution(random.Integer(8, 48));
-    sphere->SetPhiResolution(random.Integer(6, 24));
-    sphere->Update();
-    shape = sphere->GetOutput();
+      vtkNew<vtkSphereSource> sphere; // shares its poles and seam: closed as it is
+      sphere->SetThetaResolution(random.Integer(8, 48));
+      sphere->SetPhiResolution(random.Integer(6, 24));
+      sphere->Update();
+      shape = sphere->GetOutput();
     }
     else
     {
-    vtkNew<vtkCubeSource> cube; // 24 points (per-face normals): weld them
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputConnection(cube->GetOutputPort());
-    vtkNew<vtkCleanPolyData> weld;
-    weld->SetInputConnection(triangles->GetOutputPort());
-    weld->PointMergingOn();
-    weld->Update();
-    shape = weld->GetOutput();
+      vtkNew<vtkCubeSource> cube; // 24 points (per-face normals): weld them
+      vtkNew<vtkTriangleFilter> triangles;
+      triangles->SetInputConnection(cube->GetOutputPort());
+      vtkNew<vtkCleanPolyData> weld;
+      weld->SetInputConnection(triangles->GetOutputPort());
+      weld->PointMergingOn();
+      weld->Update();
+      shape = weld->GetOutput();
     }
   }
   vtkNew<vtkTransform> transform;
@@ -292,7 +292,8 @@ vtkSmartPointer<vtkPolyData> RandomUnion(unsigned int seed)
   const double scale = std::pow(10.0, random(-2, 2));
   transform->PostMultiply();
   transform->Scale(scale, scale, scale);
-  transform->Translate(random(-100, 100) * scale, random(-100, 100) * scale, random(-100, 100) * scale);
+  transform->Translate(
+    random(-100, 100) * scale, random(-100, 100) * scale, random(-100, 100) * scale);
   vtkNew<vtkTransformPolyDataFilter> move;
   move->SetInputData(mesh);
   move->SetTransform(transform);

@@ -42,7 +42,8 @@ vtkSmartPointer<vtkUnsignedCharArray> Pixels(vtkRenderWindow* window)
   grab->ShouldRerenderOff();
   grab->ReadFrontBufferOff();
   grab->Update();
-  auto* pixels = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  auto* pixels =
+    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
   vtkSmartPointer<vtkUnsignedCharArray> copy = vtkSmartPointer<vtkUnsignedCharArray>::New();
   copy->DeepCopy(pixels);
   return copy;

@@ -97,7 +97,8 @@ vtkSmartPointer<vtkPolyData> RandomlyPlaced(vtkPolyData* mesh, unsigned int seed
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(seed);
-  auto next = [&](double lo, double hi) {
+  auto next = [&](double lo, double hi)
+  {
     random->Next();
     return random->GetRangeValue(lo, hi);
   };
@@ -158,8 +159,8 @@ namespace
 // along the slicing axis moves each column's slices by that fraction of its
 // own slice.
 std::vector<unsigned char> ExactOnMovedGrid(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh,
-  const double bounds[6], vtkDataArray* nearDepths, vtkDataArray* farDepths, int axis,
-  double sign, double tieFraction)
+  const double bounds[6], vtkDataArray* nearDepths, vtkDataArray* farDepths, int axis, double sign,
+  double tieFraction)
 {
   const int* dims = gpu->GetResolvedDimensions();
   double moved[6];
@@ -197,8 +198,8 @@ vtkIdType CountTies(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, const doub
   {
     for (double sign : { -1.0, 1.0 })
     {
-      const std::vector<unsigned char> other = ExactOnMovedGrid(
-        gpu, mesh, bounds, nearDepths, farDepths, axis, sign, tieFraction);
+      const std::vector<unsigned char> other =
+        ExactOnMovedGrid(gpu, mesh, bounds, nearDepths, farDepths, axis, sign, tieFraction);
       for (size_t d = 0; d < differing.size(); ++d)
       {
         const vtkIdType i = differing[d];
@@ -236,10 +237,10 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
   // are compared with the exact ranges separately); a depth tie is a crossing
   // within tieFraction of a slice of a face or center of its column.
   const bool adaptive = gpu->GetGridType() == vtkSlicemapVoxelizerBase::ADAPTIVE_GRID;
-  vtkDataArray* nearDepths = adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear")
-                                      : nullptr;
-  vtkDataArray* farDepths = adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar")
-                                     : nullptr;
+  vtkDataArray* nearDepths =
+    adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnNear") : nullptr;
+  vtkDataArray* farDepths =
+    adaptive ? gpu->GetOutput()->GetFieldData()->GetArray("ColumnFar") : nullptr;
   const std::vector<unsigned char> exact = Exact(mesh, gpu, bounds, nearDepths, farDepths);
   const unsigned char* mine = scalars->GetPointer(0);
   result.Voxels = scalars->GetNumberOfValues();
@@ -261,8 +262,7 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
   result.Disagreements = static_cast<vtkIdType>(differing.size());
   if (!differing.empty())
   {
-    result.Ties =
-      CountTies(gpu, mesh, bounds, nearDepths, farDepths, mine, differing, tieFraction);
+    result.Ties = CountTies(gpu, mesh, bounds, nearDepths, farDepths, mine, differing, tieFraction);
   }
   return result;
 }

@@ -140,8 +140,9 @@ void TestSingleBits()
       {
         alone = alone && (k == word || planes[k] == 0);
       }
-      Expect(alone, Name(g) + ": slice " + std::to_string(s) + " is word " +
-          std::to_string(word) + " bit " + std::to_string(s % 32) + " alone");
+      Expect(alone,
+        Name(g) + ": slice " + std::to_string(s) + " is word " + std::to_string(word) + " bit " +
+          std::to_string(s % 32) + " alone");
     }
   }
 }
@@ -191,8 +192,8 @@ void TestSubGrid()
   const vtkSlicemapGrid sub = g.SubGrid(block);
   Expect(sub.Dims[0] == 4 && sub.Dims[1] == 1 && sub.Dims[2] == 6 && sub.Axis == 1,
     "SubGrid: the extent's sizes, the same axis");
-  Expect(sub.Bounds[0] == 2 && sub.Bounds[1] == 6 && sub.Bounds[2] == -3 &&
-      sub.Bounds[3] == -2 && sub.Bounds[4] == 0 && sub.Bounds[5] == 3,
+  Expect(sub.Bounds[0] == 2 && sub.Bounds[1] == 6 && sub.Bounds[2] == -3 && sub.Bounds[3] == -2 &&
+      sub.Bounds[4] == 0 && sub.Bounds[5] == 3,
     "SubGrid: the extent's faces as bounds");
   int columns[6];
   g.ColumnExtent(block, columns);
@@ -213,8 +214,8 @@ void TestCopySlices(std::mt19937& random)
   }
   std::vector<uint32_t> columns(whole.NumberOfPlaneWords());
   whole.Pack(voxels.data(), columns.data());
-  const int cases[][2] = { { 0, 100 }, { 5, 40 }, { 31, 2 }, { 32, 32 }, { 33, 67 },
-    { 60, 33 }, { 95, 5 } };
+  const int cases[][2] = { { 0, 100 }, { 5, 40 }, { 31, 2 }, { 32, 32 }, { 33, 67 }, { 60, 33 },
+    { 95, 5 } };
   for (const auto& c : cases)
   {
     const int extent[6] = { 0, 2, 0, 1, c[0], c[0] + c[1] - 1 };
@@ -233,8 +234,8 @@ void TestCopySlices(std::mt19937& random)
         }
       }
     }
-    const std::string name = "CopySlices from " + std::to_string(c[0]) + ", " +
-      std::to_string(c[1]) + " slices";
+    const std::string name =
+      "CopySlices from " + std::to_string(c[0]) + ", " + std::to_string(c[1]) + " slices";
     Expect(same, name + ": the columns' bits");
     Expect(PaddingClear(block, planes.data()), name + ": padding 0");
   }

@@ -25,8 +25,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
-#include "vtkMassProperties.h"
 #include "vtkImageData.h"
+#include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -138,9 +138,9 @@ double RangeError(vtkFieldData* gpuFields, vtkFieldData* exactFields, double spa
   double rangeError = 0;
   for (vtkIdType i = 0; i < gpuNear->GetNumberOfTuples(); ++i)
   {
-    rangeError = std::max({ rangeError,
-      std::abs(gpuNear->GetTuple1(i) - exactNear->GetTuple1(i)) / spacing,
-      std::abs(gpuFar->GetTuple1(i) - exactFar->GetTuple1(i)) / spacing });
+    rangeError =
+      std::max({ rangeError, std::abs(gpuNear->GetTuple1(i) - exactNear->GetTuple1(i)) / spacing,
+        std::abs(gpuFar->GetTuple1(i) - exactFar->GetTuple1(i)) / spacing });
   }
   return rangeError;
 }
@@ -302,8 +302,8 @@ int CheckRefusals(vtkSlicemapVoxelizer* gpu, vtkPolyData* sphere, std::string& f
   {
     if (refusal.Text.find(refusal.Expected) == std::string::npos)
     {
-      std::printf("expected an error containing '%s', got '%s'\n", refusal.Expected,
-        refusal.Text.c_str());
+      std::printf(
+        "expected an error containing '%s', got '%s'\n", refusal.Expected, refusal.Text.c_str());
       ++failures;
     }
   }

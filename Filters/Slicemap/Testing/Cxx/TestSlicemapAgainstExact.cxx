@@ -142,8 +142,8 @@ int TestSlicemapAgainstExact(int argc, char* argv[])
   vtkNew<vtkSlicemapVoxelizer> gpu;
   gpu->SetFillRuleToParity(); // one context for every case
   int failures = 0;
-  std::printf("%-20s %-16s %-4s %-8s %10s %10s %8s %6s\n", "mesh", "dims", "axis", "mode",
-    "exact", "gpu", "differ", "ties");
+  std::printf("%-20s %-16s %-4s %-8s %10s %10s %8s %6s\n", "mesh", "dims", "axis", "mode", "exact",
+    "gpu", "differ", "ties");
   for (const Case& c : cases)
   {
     failures += RunCase(gpu, c);

@@ -5,15 +5,15 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkExecutive.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
-#include "vtkSTLReader.h"
-#include "vtkSlicemapOFFReader.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSlicemapOFFReader.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
@@ -100,8 +100,8 @@ void CheckEmptyInput()
 // NaN or infinite coordinates: refused, naming them
 void CheckNonFiniteCoordinates(vtkSphereSource* sphere)
 {
-  for (double bad : { std::numeric_limits<double>::quiet_NaN(),
-         std::numeric_limits<double>::infinity() })
+  for (double bad :
+    { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     vtkNew<vtkPolyData> mesh;
     mesh->DeepCopy(sphere->GetOutput());

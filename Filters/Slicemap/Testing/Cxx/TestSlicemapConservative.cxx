@@ -124,8 +124,8 @@ bool RunCase(vtkSlicemapVoxelizer* gpu, const Case& c)
   std::snprintf(dims, sizeof(dims), "%dx%dx%d", c.Dims[0], c.Dims[1], c.Dims[2]);
   const bool bad = fn != 0 || fp > exactCount / 100 || exactCount == 0 || surfaceOut != 0;
   std::printf("%-20s %-14s %-4c %9lld %9lld %6lld %6lld %8.1f%%%s\n", c.Mesh.c_str(), dims,
-    "xyz"[c.Axis], exactCount, mineCount, fn, fp,
-    exactCount ? 100.0 * surfaceIn / exactCount : 0.0, bad ? "  <-- FAIL" : "");
+    "xyz"[c.Axis], exactCount, mineCount, fn, fp, exactCount ? 100.0 * surfaceIn / exactCount : 0.0,
+    bad ? "  <-- FAIL" : "");
   if (surfaceOut != 0)
   {
     std::printf("  %lld exact surface voxels are not conservative voxels\n", surfaceOut);

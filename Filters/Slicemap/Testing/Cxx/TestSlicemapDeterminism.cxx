@@ -39,7 +39,8 @@ vtkSmartPointer<vtkPolyData> Reordered(vtkPolyData* mesh, int how, unsigned int 
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(seed);
-  auto shuffle = [&](std::vector<vtkIdType>& order) {
+  auto shuffle = [&](std::vector<vtkIdType>& order)
+  {
     for (size_t i = order.size(); i > 1; --i) // Fisher-Yates
     {
       random->Next();
@@ -105,8 +106,8 @@ std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter, vtkPolyData* 
   filter->GenerateOccupancyOff();
   filter->GeneratePackedSlicemapOn();
   filter->Update();
-  auto* words = vtkUnsignedIntArray::SafeDownCast(
-    filter->GetPackedOutput()->GetPointData()->GetScalars());
+  auto* words =
+    vtkUnsignedIntArray::SafeDownCast(filter->GetPackedOutput()->GetPointData()->GetScalars());
   if (!words)
   {
     return {};
@@ -174,7 +175,8 @@ int TestSlicemapDeterminism(int argc, char* argv[])
     }
     std::printf("%-20s %dx%dx%d axis %c %-7s: %lld voxels set\n", c.Name.c_str(), c.Dims[0],
       c.Dims[1], c.Dims[2], "xyz"[c.Axis], c.Mode == V ? "solid" : "surface", set);
-    auto expect = [&](bool same, const std::string& what) {
+    auto expect = [&](bool same, const std::string& what)
+    {
       if (!same)
       {
         std::printf("  %s: not bit-identical  <-- FAIL\n", what.c_str());

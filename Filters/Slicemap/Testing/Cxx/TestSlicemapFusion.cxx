@@ -56,7 +56,8 @@ vtkSmartPointer<vtkPolyData> Punctured(vtkPolyData* mesh, int holes, unsigned in
   return out;
 }
 
-std::vector<unsigned char> ExactSolid(vtkPolyData* mesh, int axis, bool fuse, const double bounds[6])
+std::vector<unsigned char> ExactSolid(
+  vtkPolyData* mesh, int axis, bool fuse, const double bounds[6])
 {
   vtkNew<vtkSlicemapExactVoxelizer> exact;
   exact->SetFillRuleToParity();
@@ -101,8 +102,8 @@ int CompareFusedWithExact(vtkSlicemapVoxelizer* gpu, vtkPolyData* bunny, vtkPoly
     { "torus", torus, { 64, 64, 64 }, S },
   };
   int failures = 0;
-  std::printf("%-10s %-10s %-8s %9s %9s %7s %5s\n", "mesh", "dims", "mode", "exact", "gpu",
-    "differ", "ties");
+  std::printf(
+    "%-10s %-10s %-8s %9s %9s %7s %5s\n", "mesh", "dims", "mode", "exact", "gpu", "differ", "ties");
   for (const Case& c : cases)
   {
     gpu->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);

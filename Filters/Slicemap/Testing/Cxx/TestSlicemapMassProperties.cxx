@@ -28,8 +28,7 @@ int TestSlicemapMassProperties(int argc, char* argv[])
   gpu->SetFillRuleToParity();
   gpu->SetModeToSolid();
   int failures = 0;
-  std::printf("%-10s %6s %14s %14s %10s %10s\n", "mesh", "n", "volume", "voxels", "error",
-    "bound");
+  std::printf("%-10s %6s %14s %14s %10s %10s\n", "mesh", "n", "volume", "voxels", "error", "bound");
   for (const Mesh& m : meshes)
   {
     vtkNew<vtkMassProperties> mass;
@@ -55,8 +54,8 @@ int TestSlicemapMassProperties(int argc, char* argv[])
       const double estimate = gpu->GetNumberOfOccupiedVoxels() * voxel;
       const double error = std::fabs(estimate - volume);
       const double bound = 0.5 * area * diagonal;
-      std::printf("%-10s %6d %14.6g %14.6g %10.3g %10.3g\n", m.Name, n, volume, estimate, error,
-        bound);
+      std::printf(
+        "%-10s %6d %14.6g %14.6g %10.3g %10.3g\n", m.Name, n, volume, estimate, error, bound);
       if (!(error <= bound))
       {
         std::printf("  FAILED\n");

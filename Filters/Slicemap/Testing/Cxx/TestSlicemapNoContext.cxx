@@ -19,7 +19,8 @@ int TestSlicemapNoContext(int, char*[])
   unsetenv("DISPLAY");
   setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json", 1);
   int failures = 0;
-  auto expect = [&](bool condition, const std::string& what) {
+  auto expect = [&](bool condition, const std::string& what)
+  {
     if (!condition)
     {
       std::printf("FAILED: %s\n", what.c_str());
@@ -41,13 +42,15 @@ int TestSlicemapNoContext(int, char*[])
     gpu->Modified();
     gpu->Update();
     const std::string error = observer->GetErrorMessage();
-    expect(error.find("no OpenGL context") != std::string::npos && error.find("xvfb-run") != std::string::npos,
+    expect(error.find("no OpenGL context") != std::string::npos &&
+        error.find("xvfb-run") != std::string::npos,
       "the GPU filter names the missing context and the fix: '" + error + "'");
     expect(gpu->GetNumberOfOccupiedVoxels() == 0, "no voxels without a context");
   }
   vtkNew<vtkSlicemapEGLRenderWindow> window;
   window->Initialize();
-  expect(!window->IsInitialized() && std::string(window->GetLastError()).find("EGL") != std::string::npos,
+  expect(!window->IsInitialized() &&
+      std::string(window->GetLastError()).find("EGL") != std::string::npos,
     std::string("the EGL window reports why: '") + window->GetLastError() + "'");
   vtkNew<vtkTest::ErrorObserver> windowErrors;
   window->AddObserver(vtkCommand::ErrorEvent, windowErrors);

@@ -91,18 +91,21 @@ Crossings ColumnCrossings(vtkPolyData* mesh, const Grid& grid)
         p[k][c] = (x[a[c]] - lo[c]) / h[c];
       }
     }
-    auto orient = [](const double* q, const double* r, double x, double y) {
-      return (r[0] - q[0]) * (y - q[1]) - (r[1] - q[1]) * (x - q[0]);
-    };
+    auto orient = [](const double* q, const double* r, double x, double y)
+    { return (r[0] - q[0]) * (y - q[1]) - (r[1] - q[1]) * (x - q[0]); };
     const double area = orient(p[0], p[1], p[2][0], p[2][1]);
     if (area == 0.0)
     {
       continue;
     }
-    const int i0 = std::max(0, static_cast<int>(std::ceil(std::min({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
-    const int i1 = std::min(nu - 1, static_cast<int>(std::floor(std::max({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
-    const int j1 = std::min(nv - 1, static_cast<int>(std::floor(std::max({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
+    const int i0 =
+      std::max(0, static_cast<int>(std::ceil(std::min({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
+    const int i1 =
+      std::min(nu - 1, static_cast<int>(std::floor(std::max({ p[0][0], p[1][0], p[2][0] }) - 0.5)));
+    const int j0 =
+      std::max(0, static_cast<int>(std::ceil(std::min({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
+    const int j1 =
+      std::min(nv - 1, static_cast<int>(std::floor(std::max({ p[0][1], p[1][1], p[2][1] }) - 0.5)));
     for (int j = j0; j <= j1; ++j)
     {
       for (int i = i0; i <= i1; ++i)
@@ -159,7 +162,9 @@ std::vector<unsigned char> ReferenceAxis(vtkPolyData* mesh, const Grid& grid, bo
         index[a[0]] = i;
         index[a[1]] = j;
         index[a[2]] = k;
-        out[index[0] + static_cast<size_t>(grid.Dims[0]) * (index[1] + static_cast<size_t>(grid.Dims[1]) * index[2])] =
+        out[index[0] +
+          static_cast<size_t>(grid.Dims[0]) *
+            (index[1] + static_cast<size_t>(grid.Dims[1]) * index[2])] =
           nonzero ? winding != 0 : (count % 2) != 0;
       }
     }
@@ -367,7 +372,8 @@ void CheckFixedCases(vtkSlicemapVoxelizer* gpu)
 {
   using SlicemapTest::Expect;
   vtkSmartPointer<vtkPolyData> sphere = SlicemapTest::MakeSphere(1.0, 24);
-  vtkSmartPointer<vtkPolyData> lens = Appended(Moved(sphere, -0.5, 1, false), Moved(sphere, 0.5, 1, false));
+  vtkSmartPointer<vtkPolyData> lens =
+    Appended(Moved(sphere, -0.5, 1, false), Moved(sphere, 0.5, 1, false));
   const int parity = vtkSlicemapVoxelizerBase::PARITY, nonzero = vtkSlicemapVoxelizerBase::NONZERO;
   Expect(SolidAt(gpu, lens, parity, 0.0) == 0, "parity: the two spheres' lens is empty");
   Expect(SolidAt(gpu, lens, nonzero, 0.0) == 1, "nonzero: the two spheres' lens is filled");
@@ -407,8 +413,8 @@ void CheckBuffersAndTiles()
     const SlicemapTest::Comparison r = CompareWithReference(gpu, shells);
     Expect(r.Disagreements >= 0 && r.NonTies() == 0 && r.ExactOccupied > 0,
       "nested shells " + std::to_string(c[0]) + "x" + std::to_string(c[1]) + "x" +
-        std::to_string(c[2]) + " (tiles " + std::to_string(c[3]) + "): " +
-        std::to_string(r.Disagreements) + " differ, " + std::to_string(r.Ties) + " ties");
+        std::to_string(c[2]) + " (tiles " + std::to_string(c[3]) +
+        "): " + std::to_string(r.Disagreements) + " differ, " + std::to_string(r.Ties) + " ties");
   }
 }
 
@@ -421,7 +427,7 @@ void ReportFailure(int seed, const SlicemapTest::SceneParts& parts, vtkPolyData*
               "differ (%lld ties)  <-- FAIL\n",
     seed, parts.Parts, parts.Flipped, parts.Cavities, parts.Nested,
     static_cast<long long>(scene->GetNumberOfCells()), dims[0], dims[1], dims[2],
-    "xyz"[gpu->GetSlicingAxis()], gpu->GetFuseAxes() ? " fused" : "",
+    "xyz"[gpu->GetSlicingAxis()], gpu -> GetFuseAxes() ? " fused" : "",
     gpu->GetGridType() ? " adaptive" : "", gpu->GetFillRule() ? "nonzero" : "parity",
     static_cast<long long>(r.Disagreements), static_cast<long long>(r.Ties),
     static_cast<long long>(e.Disagreements), static_cast<long long>(e.Ties));
@@ -456,7 +462,8 @@ int TestSlicemapNonZero(int, char*[])
   CheckBuffersAndTiles();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(20080);
-  auto next = [&](double lo, double hi) {
+  auto next = [&](double lo, double hi)
+  {
     random->Next();
     return random->GetRangeValue(lo, hi);
   };
@@ -478,8 +485,8 @@ int TestSlicemapNonZero(int, char*[])
     gpu->SetModelBounds(0, -1, 0, -1, 0, -1);
     gpu->SetSlicingAxis(static_cast<int>(next(0, 3)) % 3);
     gpu->SetMode(vtkSlicemapVoxelizer::SOLID);
-    gpu->SetGridType(s % 5 == 4 ? vtkSlicemapVoxelizer::ADAPTIVE_GRID
-                                : vtkSlicemapVoxelizer::UNIFORM_GRID);
+    gpu->SetGridType(
+      s % 5 == 4 ? vtkSlicemapVoxelizer::ADAPTIVE_GRID : vtkSlicemapVoxelizer::UNIFORM_GRID);
     gpu->SetFuseAxes(s % 7 == 3 && s % 5 != 4);
     std::vector<unsigned char> result[2];
     for (int rule = 0; rule < 2; ++rule)

@@ -31,7 +31,8 @@ int TestSlicemapRandomShapes(int, char*[])
   gpu->SetFillRuleToParity();
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(20061);
-  auto next = [&](double lo, double hi) {
+  auto next = [&](double lo, double hi)
+  {
     random->Next();
     return random->GetRangeValue(lo, hi);
   };

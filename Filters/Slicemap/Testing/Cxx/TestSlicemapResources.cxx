@@ -100,7 +100,8 @@ std::vector<Job> MakeJobs()
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(42);
-  auto next = [&](int lo, int hi) {
+  auto next = [&](int lo, int hi)
+  {
     random->Next();
     return static_cast<int>(random->GetRangeValue(lo, hi + 1)) % (hi + 1);
   };

@@ -66,8 +66,8 @@ std::vector<unsigned int> Run(vtkSlicemapVoxelizer* filter, const Job& job)
   filter->GenerateOccupancyOff();
   filter->GeneratePackedSlicemapOn();
   filter->Update();
-  auto* words = vtkUnsignedIntArray::SafeDownCast(
-    filter->GetPackedOutput()->GetPointData()->GetScalars());
+  auto* words =
+    vtkUnsignedIntArray::SafeDownCast(filter->GetPackedOutput()->GetPointData()->GetScalars());
   if (!words || filter->GetNumberOfOccupiedVoxels() == 0)
   {
     return {};
@@ -181,15 +181,17 @@ void CheckConcurrentThreads(
   std::vector<std::thread> threads;
   for (int t = 0; t < numThreads; ++t)
   {
-    threads.emplace_back([&, t]() {
-      vtkNew<vtkSlicemapVoxelizer> filter;
-      filter->SetFillRuleToParity();
-      filter->SetInputData(sphere->GetOutput());
-      for (size_t j = 0; j < jobs.size(); ++j)
+    threads.emplace_back(
+      [&, t]()
       {
-        results[t].push_back(Run(filter, jobs[(j + 3 * t) % jobs.size()]));
-      }
-    });
+        vtkNew<vtkSlicemapVoxelizer> filter;
+        filter->SetFillRuleToParity();
+        filter->SetInputData(sphere->GetOutput());
+        for (size_t j = 0; j < jobs.size(); ++j)
+        {
+          results[t].push_back(Run(filter, jobs[(j + 3 * t) % jobs.size()]));
+        }
+      });
   }
   for (auto& thread : threads)
   {

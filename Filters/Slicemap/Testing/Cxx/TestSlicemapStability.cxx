@@ -27,10 +27,10 @@
 #include "vtkCubeSource.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkSlicemapExactVoxelizer.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -131,7 +131,8 @@ std::vector<Case> MakeCases()
   const double none[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<Case> cases;
   auto add = [&](const std::string& name, vtkPolyData* mesh, int nx, int ny, int nz, int axis,
-               const double* bounds) {
+               const double* bounds)
+  {
     Case c{ name, mesh, { nx, ny, nz }, axis, {} };
     std::copy(bounds, bounds + 6, c.Bounds);
     cases.push_back(c);
@@ -218,8 +219,8 @@ double ColumnRangeError(vtkSlicemapVoxelizer* gpu, const Case& c, int mode, doub
     }
   }
   const double magnitude = std::max(std::abs(bounds[2 * c.Axis]), std::abs(bounds[2 * c.Axis + 1]));
-  tolerance = std::max(64.0 * 0x1p-24 * *std::max_element(c.Dims, c.Dims + 3),
-    16.0 * 0x1p-52 * magnitude / spacing);
+  tolerance = std::max(
+    64.0 * 0x1p-24 * *std::max_element(c.Dims, c.Dims + 3), 16.0 * 0x1p-52 * magnitude / spacing);
   return error;
 }
 

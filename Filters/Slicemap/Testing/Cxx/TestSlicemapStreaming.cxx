@@ -94,8 +94,8 @@ void CheckPieces(vtkSlicemapVoxelizerBase* filter)
       filter->GetOutput()->GetExtent(got);
       filter->GetComputedExtent(computed);
       const std::string what = "piece " + std::to_string(p) + " of " + std::to_string(pieces);
-      SlicemapTest::Expect(std::equal(expected, expected + 6, got) &&
-          std::equal(expected, expected + 6, computed),
+      SlicemapTest::Expect(
+        std::equal(expected, expected + 6, got) && std::equal(expected, expected + 6, computed),
         Label(filter, (what + ": not the translator's extent").c_str()));
       const long long differ = DifferInBox(whole, filter->GetOutput(), expected);
       SlicemapTest::Expect(differ == 0,
@@ -132,9 +132,10 @@ void CheckPieces(vtkSlicemapVoxelizerBase* filter)
     SlicemapTest::Expect(std::equal(box, box + 6, got), Label(filter, "not the slab's extent"));
     const long long differ = DifferInBox(whole, filter->GetOutput(), box);
     SlicemapTest::Expect(differ == 0,
-      Label(filter, ("slab " + std::to_string(slab[0]) + ".." + std::to_string(slab[1]) + ": " +
-                      std::to_string(differ) + " voxels differ")
-                      .c_str()));
+      Label(filter,
+        ("slab " + std::to_string(slab[0]) + ".." + std::to_string(slab[1]) + ": " +
+          std::to_string(differ) + " voxels differ")
+          .c_str()));
   }
 }
 
@@ -311,8 +312,8 @@ int TestSlicemapStreaming(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
-  char* tempDir = vtkTestUtilities::GetArgOrEnvOrDefault(
-    "-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
+  char* tempDir =
+    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", "Testing/Temporary");
   vtkNew<vtkSlicemapVoxelizer> gpu;
   gpu->SetDimensions(128, 128, 128);
   gpu->SetModeToSurface();
@@ -321,8 +322,8 @@ int TestSlicemapStreaming(int argc, char* argv[])
   exact->SetDimensions(128, 128, 128);
   exact->SetModeToSurface();
   exact->SetFillRuleToParity();
-  for (vtkSlicemapVoxelizerBase* filter : { static_cast<vtkSlicemapVoxelizerBase*>(gpu),
-         static_cast<vtkSlicemapVoxelizerBase*>(exact) })
+  for (vtkSlicemapVoxelizerBase* filter :
+    { static_cast<vtkSlicemapVoxelizerBase*>(gpu), static_cast<vtkSlicemapVoxelizerBase*>(exact) })
   {
     CheckModes(filter, bunny);
     CheckDownstream(filter, tempDir);

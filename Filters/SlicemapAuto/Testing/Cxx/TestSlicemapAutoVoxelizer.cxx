@@ -100,8 +100,8 @@ void CheckBackends(vtkPolyData* mesh)
       vtkSlicemapVoxelizerBase::UNIFORM_GRID },
     { "surface x", vtkSlicemapVoxelizerBase::SURFACE, vtkSlicemapVoxelizerBase::PARITY, 0,
       vtkSlicemapVoxelizerBase::UNIFORM_GRID },
-    { "conservative", vtkSlicemapVoxelizerBase::CONSERVATIVE, vtkSlicemapVoxelizerBase::PARITY,
-      2, vtkSlicemapVoxelizerBase::UNIFORM_GRID },
+    { "conservative", vtkSlicemapVoxelizerBase::CONSERVATIVE, vtkSlicemapVoxelizerBase::PARITY, 2,
+      vtkSlicemapVoxelizerBase::UNIFORM_GRID },
     { "solid adaptive", vtkSlicemapVoxelizerBase::SOLID, vtkSlicemapVoxelizerBase::PARITY, 2,
       vtkSlicemapVoxelizerBase::ADAPTIVE_GRID },
   };
@@ -144,8 +144,8 @@ void CheckBackends(vtkPolyData* mesh)
 
 void CheckPieces(vtkPolyData* mesh)
 {
-  const Case solid = { "solid", vtkSlicemapVoxelizerBase::SOLID,
-    vtkSlicemapVoxelizerBase::PARITY, 2, vtkSlicemapVoxelizerBase::UNIFORM_GRID };
+  const Case solid = { "solid", vtkSlicemapVoxelizerBase::SOLID, vtkSlicemapVoxelizerBase::PARITY,
+    2, vtkSlicemapVoxelizerBase::UNIFORM_GRID };
   vtkNew<vtkSlicemapAutoVoxelizer> voxelizer;
   voxelizer->SetDimensions(128, 128, 128);
   voxelizer->SetModeToSurface();
@@ -201,7 +201,8 @@ void CheckMessages(vtkPolyData* mesh)
   voxelizer->SetModeToConservative();
   voxelizer->SetGridTypeToAdaptive();
   voxelizer->Update();
-  Expect(observer->GetError() && observer->GetErrorMessage().find("onservative") != std::string::npos,
+  Expect(
+    observer->GetError() && observer->GetErrorMessage().find("onservative") != std::string::npos,
     "the backend's error is not this filter's: " + observer->GetErrorMessage());
   Expect(observer->GetErrorMessage().find("vtkSlicemapAutoVoxelizer") != std::string::npos,
     "the error does not name this filter: " + observer->GetErrorMessage());
@@ -232,16 +233,18 @@ void CheckProgress(vtkPolyData* mesh)
   } seen;
   vtkNew<vtkCallbackCommand> progress;
   progress->SetClientData(&seen);
-  progress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-    auto* s = static_cast<Seen*>(client);
-    auto* filter = static_cast<vtkAlgorithm*>(caller);
-    s->Last = filter->GetProgress();
-    ++s->Events;
-    if (s->Abort && s->Last > 0.1)
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
     {
-      filter->AbortExecuteOn();
-    }
-  });
+      auto* s = static_cast<Seen*>(client);
+      auto* filter = static_cast<vtkAlgorithm*>(caller);
+      s->Last = filter->GetProgress();
+      ++s->Events;
+      if (s->Abort && s->Last > 0.1)
+      {
+        filter->AbortExecuteOn();
+      }
+    });
   voxelizer->AddObserver(vtkCommand::ProgressEvent, progress);
   voxelizer->Update();
   Expect(seen.Events > 3 && seen.Last == 1.0, "progress does not reach 1 through this filter");

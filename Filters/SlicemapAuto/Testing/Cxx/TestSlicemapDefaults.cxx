@@ -11,13 +11,13 @@
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkSphereSource.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTestErrorObserver.h"
 
 #include <algorithm>
@@ -68,14 +68,14 @@ void ExpectDefaultOptions(vtkSlicemapVoxelizerBase* filter)
 }
 
 // Every filter with no option on `mesh`: `dims` and `mode`; the same voxels.
-void CheckMesh(const std::string& name, vtkPolyData* mesh, const int dims[3], int mode,
-  vtkIdType occupied)
+void CheckMesh(
+  const std::string& name, vtkPolyData* mesh, const int dims[3], int mode, vtkIdType occupied)
 {
   vtkNew<vtkSlicemapAutoVoxelizer> automatic;
   vtkNew<vtkSlicemapExactVoxelizer> exact;
   vtkNew<vtkSlicemapVoxelizer> gpu;
-  for (vtkSlicemapVoxelizerBase* filter : std::vector<vtkSlicemapVoxelizerBase*>{
-         automatic, exact, gpu })
+  for (vtkSlicemapVoxelizerBase* filter :
+    std::vector<vtkSlicemapVoxelizerBase*>{ automatic, exact, gpu })
   {
     ExpectDefaultOptions(filter);
   }
@@ -125,8 +125,9 @@ void CheckLongestDimension()
   exact->AddObserver(vtkCommand::ErrorEvent, errors);
   exact->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   exact->Update();
-  Expect(errors->GetError() && errors->GetErrorMessage().find("must be positive") !=
-      std::string::npos, "a zero among given Dimensions is refused");
+  Expect(
+    errors->GetError() && errors->GetErrorMessage().find("must be positive") != std::string::npos,
+    "a zero among given Dimensions is refused");
 }
 
 // `longest` voxels along the longest side of `mesh`, cubic voxels (the oracle).
@@ -138,8 +139,7 @@ void LongestSide(vtkPolyData* mesh, int dims[3], double longest = 256.0)
     std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
   for (int a = 0; a < 3; ++a)
   {
-    dims[a] =
-      static_cast<int>(std::nearbyint(longest * (bounds[2 * a + 1] - bounds[2 * a]) / top));
+    dims[a] = static_cast<int>(std::nearbyint(longest * (bounds[2 * a + 1] - bounds[2 * a]) / top));
   }
 }
 

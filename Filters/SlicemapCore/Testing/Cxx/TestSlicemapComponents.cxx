@@ -50,8 +50,8 @@ void ExpectReport(const Components::Report& r, vtkIdType components, vtkIdType i
   const std::string& what)
 {
   Expect(r.Components == components, what + ": " + std::to_string(r.Components) + " components");
-  Expect(r.Inconsistent == inconsistent,
-    what + ": " + std::to_string(r.Inconsistent) + " inconsistent");
+  Expect(
+    r.Inconsistent == inconsistent, what + ": " + std::to_string(r.Inconsistent) + " inconsistent");
   Expect(r.Inward == inward, what + ": " + std::to_string(r.Inward) + " inward");
   Expect(r.Reversed == reversed, what + ": " + std::to_string(r.Reversed) + " reversed");
   Expect(r.Edges.Open == open, what + ": " + std::to_string(r.Edges.Open) + " open edges");
@@ -70,8 +70,8 @@ void TestOutward()
   const double apart[3] = { 5, 0, 0 };
   AddTetra(points, triangles, Origin, 1, false);
   AddTetra(points, triangles, apart, 1, false);
-  ExpectReport(Components::Analyze(points, triangles, nullptr), 2, 0, 0, 0, 0, 0,
-    "two outward tetrahedra");
+  ExpectReport(
+    Components::Analyze(points, triangles, nullptr), 2, 0, 0, 0, 0, 0, "two outward tetrahedra");
   triangles.insert(triangles.end(), { 0, 0, 1 }); // degenerate: in no component
   ExpectReport(Components::Analyze(points, triangles, nullptr), 2, 0, 0, 0, 0, 0,
     "two outward tetrahedra and a degenerate triangle");
@@ -105,8 +105,8 @@ void TestCavity()
   AddTetra(points, triangles, outside, 1, true);
   const Components::Report r = Components::Analyze(points, triangles, nullptr);
   ExpectReport(r, 3, 0, 2, 1, 0, 0, "a cavity and an inward tetrahedron outside");
-  Expect(r.ToReverse == std::vector<vtkIdType>({ 8, 9, 10, 11 }),
-    "only the one outside is reversed");
+  Expect(
+    r.ToReverse == std::vector<vtkIdType>({ 8, 9, 10, 11 }), "only the one outside is reversed");
 }
 
 void TestInconsistentAndOpen()
@@ -138,8 +138,8 @@ void TestNonManifold()
   Expect(edges.Open == 7 && edges.NonManifold == 1,
     "three triangles on one edge: " + std::to_string(edges.Open) + " open, " +
       std::to_string(edges.NonManifold) + " non-manifold");
-  ExpectReport(Components::Analyze(points, fan, nullptr), 1, 0, 0, 0, 7, 1,
-    "three triangles on one edge");
+  ExpectReport(
+    Components::Analyze(points, fan, nullptr), 1, 0, 0, 0, 7, 1, "three triangles on one edge");
 }
 
 void TestWelding()

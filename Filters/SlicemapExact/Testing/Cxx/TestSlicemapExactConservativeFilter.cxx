@@ -128,7 +128,8 @@ int TestSlicemapExactConservativeFilter(int argc, char* argv[])
     dims, nullptr);
   for (unsigned int seed = 1; seed <= 3; ++seed)
   {
-    CompareFilter("hull " + std::to_string(seed), SlicemapTest::RandomConvexHull(seed), dims, nullptr);
+    CompareFilter(
+      "hull " + std::to_string(seed), SlicemapTest::RandomConvexHull(seed), dims, nullptr);
     CompareFilter("union " + std::to_string(seed), SlicemapTest::RandomUnion(seed), dims, nullptr);
   }
   // fine voxels: most triangles inside one voxel (no test), and bounds that cut

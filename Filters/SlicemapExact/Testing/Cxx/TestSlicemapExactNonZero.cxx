@@ -4,8 +4,8 @@
 //   Side_of_triangle_mesh (and parity) at every voxel centre, on every axis,
 //   fused and on the adaptive grid;
 // - where parts overlap (two spheres: the lens; nested shells with an
-//   inward-facing cavity and an island; overlapping boxes and tori) it equals an independent winding number,
-//   the sum of signed solid angles in double, at every centre off the surface;
+//   inward-facing cavity and an island; overlapping boxes and tori) it equals an independent
+//   winding number, the sum of signed solid angles in double, at every centre off the surface;
 // - a closed component facing inward and lying in no other is reversed
 //   (filled), an inward shell inside another stays a cavity.
 #include "SlicemapTestUtilities.h"
@@ -126,22 +126,23 @@ struct Agreement
 
 // The occupancy at `centers` against winding number != 0 of `reference`;
 // centres whose winding is not within 0.25 of an integer lie on the surface (ties).
-Agreement AgainstWinding(
-  vtkPolyData* reference, vtkPoints* centers, vtkDataArray* occupancy)
+Agreement AgainstWinding(vtkPolyData* reference, vtkPoints* centers, vtkDataArray* occupancy)
 {
   const vtkIdType n = centers->GetNumberOfPoints();
   const std::vector<Vec> corners = Corners(reference);
   std::vector<signed char> verdict(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
     {
-      Vec p;
-      centers->GetPoint(i, p.data());
-      const double w = WindingNumber(corners, p);
-      const double r = std::round(w);
-      verdict[i] = std::abs(w - r) > 0.25 ? -1 : (r != 0.0);
-    }
-  });
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        Vec p;
+        centers->GetPoint(i, p.data());
+        const double w = WindingNumber(corners, p);
+        const double r = std::round(w);
+        verdict[i] = std::abs(w - r) > 0.25 ? -1 : (r != 0.0);
+      }
+    });
   Agreement a;
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -308,7 +309,8 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
   // through the outer shell; a flipped ball in the cavity (in no other part:
   // reversed; its winding -1 is solid without the reversal too).
   const auto nested = Append({ sphere, Flipped(MakeSphere(0.6, 12)), MakeSphere(0.25, 8),
-    Moved(MakeSphere(0.35, 8), 0.95, 0.2, 0.0), Moved(Flipped(MakeSphere(0.1, 6)), 0.0, 0.0, 0.4) });
+    Moved(MakeSphere(0.35, 8), 0.95, 0.2, 0.0),
+    Moved(Flipped(MakeSphere(0.1, 6)), 0.0, 0.0, 0.4) });
   CheckOverlap("nested shells", nested, nested);
   Configure(exact, nested, 2, vtkSlicemapExactVoxelizer::NONZERO);
   Run(exact);
@@ -326,8 +328,8 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
   // Flipped closed components in no other, or partly overlapping an outward
   // one: reversed, so they fill.
   const auto small = MakeSphere(0.5, 8);
-  const auto flipped = Append({ Flipped(sphere), Moved(torus, 2.2, 0.0, 0.0),
-    Moved(Flipped(small), 2.2, 0.9, 0.0) });
+  const auto flipped =
+    Append({ Flipped(sphere), Moved(torus, 2.2, 0.0, 0.0), Moved(Flipped(small), 2.2, 0.9, 0.0) });
   const auto fixed = Append({ sphere, Moved(torus, 2.2, 0.0, 0.0), Moved(small, 2.2, 0.9, 0.0) });
   CheckOverlap("flipped ball", flipped, fixed);
   Configure(exact, flipped, 2, vtkSlicemapExactVoxelizer::NONZERO);

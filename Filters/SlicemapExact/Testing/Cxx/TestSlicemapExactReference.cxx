@@ -15,8 +15,8 @@
 
 namespace
 {
-vtkUnsignedCharArray* Solid(vtkSlicemapExactVoxelizer* exact, vtkPolyData* mesh, const int dims[3],
-  int axis, bool side)
+vtkUnsignedCharArray* Solid(
+  vtkSlicemapExactVoxelizer* exact, vtkPolyData* mesh, const int dims[3], int axis, bool side)
 {
   exact->SetInputData(mesh);
   exact->SetDimensions(dims[0], dims[1], dims[2]);

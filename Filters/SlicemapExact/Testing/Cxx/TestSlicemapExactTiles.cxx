@@ -80,15 +80,15 @@ public:
   bool TooLarge = false;
 };
 
-void Configure(vtkSlicemapExactVoxelizer* voxelizer, vtkPolyData* mesh, int mode, int axis,
-  bool nonzero)
+void Configure(
+  vtkSlicemapExactVoxelizer* voxelizer, vtkPolyData* mesh, int mode, int axis, bool nonzero)
 {
   voxelizer->SetInputData(mesh);
   voxelizer->SetDimensions(37, 45, 70);
   voxelizer->SetMode(mode);
   voxelizer->SetSlicingAxis(axis);
-  voxelizer->SetFillRule(nonzero ? vtkSlicemapExactVoxelizer::NONZERO
-                                 : vtkSlicemapExactVoxelizer::PARITY);
+  voxelizer->SetFillRule(
+    nonzero ? vtkSlicemapExactVoxelizer::NONZERO : vtkSlicemapExactVoxelizer::PARITY);
 }
 
 // One configuration: the dense update's packed words against the tiles' for
@@ -214,8 +214,9 @@ int TestSlicemapExactTiles(int argc, char* argv[])
     {
       for (int axis = 0; axis < 3; ++axis)
       {
-        CompareTiles(meshes[m], std::string(m ? "union " : "bunny00 ") + modes[mode] + " axis " +
-            std::to_string(axis), mode, axis, false);
+        CompareTiles(meshes[m],
+          std::string(m ? "union " : "bunny00 ") + modes[mode] + " axis " + std::to_string(axis),
+          mode, axis, false);
       }
     }
     CompareTiles(meshes[m], std::string(m ? "union" : "bunny00") + " solid nonzero",

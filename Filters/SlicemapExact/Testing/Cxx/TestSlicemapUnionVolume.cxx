@@ -22,8 +22,8 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -142,8 +142,8 @@ void CheckUnion(const std::string& name, vtkPolyData* a, vtkPolyData* b)
   append->Update();
   vtkPolyData* parts = append->GetOutput();
   double voxel, nonzero, parity, unused;
-  Voxels(parts, vtkSlicemapExactVoxelizer::SOLID, vtkSlicemapExactVoxelizer::NONZERO, voxel,
-    nonzero);
+  Voxels(
+    parts, vtkSlicemapExactVoxelizer::SOLID, vtkSlicemapExactVoxelizer::NONZERO, voxel, nonzero);
   Voxels(parts, vtkSlicemapExactVoxelizer::SOLID, vtkSlicemapExactVoxelizer::PARITY, voxel, parity);
   const vtkIdType shell = Voxels(parts, vtkSlicemapExactVoxelizer::CONSERVATIVE,
     vtkSlicemapExactVoxelizer::NONZERO, voxel, unused);

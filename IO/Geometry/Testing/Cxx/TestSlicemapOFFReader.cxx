@@ -104,16 +104,19 @@ void TestVariants(const std::string& tmp)
     { "plain", "OFF\n3 1 0\n" + tri + "3 0 1 2\n", 3, 0, 0, 1 },
     { "counts-on-header-line", "OFF 3 1 0\n" + tri + "3 0 1 2\n", 3, 0, 0, 1 },
     { "no-edge-count", "OFF\n3 1\n" + tri + "3 0 1 2\n", 3, 0, 0, 1 },
-    { "comments-crlf", "# c\r\nOFF # k\r\n\r\n3 1 0 # n\r\n0 0 0\r\n1 0 0 # v\r\n0 1 0.25\r\n"
-                       "# f\r\n3 0 1 2\r\n",
+    { "comments-crlf",
+      "# c\r\nOFF # k\r\n\r\n3 1 0 # n\r\n0 0 0\r\n1 0 0 # v\r\n0 1 0.25\r\n"
+      "# f\r\n3 0 1 2\r\n",
       3, 0, 0, 1 },
     { "cr", "OFF\r3 1 0\r0 0 0\r1 0 0\r0 1 0.25\r3 0 1 2", 3, 0, 0, 1 },
     { "bom", "\xEF\xBB\xBFOFF\n3 1 0\n" + tri + "3 0 1 2\n", 3, 0, 0, 1 },
-    { "coff-face-colour", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 1 0\n0 1 0.25 7\n"
-                          "3 0 1 2 1 0 0\n",
+    { "coff-face-colour",
+      "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 1 0\n0 1 0.25 7\n"
+      "3 0 1 2 1 0 0\n",
       3, 0, 0, 1 },
-    { "stcnoff", "STCNOFF\n3 1 0\n0 0 0 0 0 1 9 0.5 0.5\n1 0 0 0 0 1 9 0 0\n"
-                 "0 1 0.25 0 0 1 9 1 1\n3 0 1 2\n",
+    { "stcnoff",
+      "STCNOFF\n3 1 0\n0 0 0 0 0 1 9 0.5 0.5\n1 0 0 0 0 1 9 0 0\n"
+      "0 1 0.25 0 0 1 9 1 1\n3 0 1 2\n",
       3, 0, 0, 1 },
     { "cell-kinds", "OFF\n3 4 0\n" + tri + "1 0\n2 0 1\n3 0 1 2\n4 0 1 2 0\n", 3, 1, 1, 2 },
     { "points-only", "OFF\n3 0 0\n" + tri, 3, 0, 0, 0 },
@@ -153,7 +156,8 @@ std::vector<std::array<std::string, 3>> BadFiles()
     { "garbage", "this is not a mesh\n",
       "not an OFF file: expected a header keyword [ST][C][N]OFF, found 'this' at line 1" },
     { "binary-garbage", std::string("\x01\x02\xff\x00\x7f OFF", 10),
-      "found '?????" "' at line 1" }, // (split: "??'" is a trigraph)
+      "found '?????"
+      "' at line 1" }, // (split: "??'" is a trigraph)
     { "header-typo", "OFFF\n3 1 0\n", "found 'OFFF'" },
     { "4off", "4OFF\n3 1 0\n", "homogeneous 4D coordinates, 4OFF) is not supported" },
     { "noff", "nOFF\n3\n3 1 0\n", "(n-dimensional nOFF) is not supported" },

@@ -89,8 +89,8 @@ void TestIntegers()
 {
   ExpectInts("0 7 42", { 0, 7, 42 });
   ExpectInts("\t 007\v+5\f-3  ", { 7, 5, -3 });
-  ExpectInts("123456789012345678 9223372036854775807", { 123456789012345678LL,
-    std::numeric_limits<long long>::max() });
+  ExpectInts("123456789012345678 9223372036854775807",
+    { 123456789012345678LL, std::numeric_limits<long long>::max() });
   ExpectInts("-9223372036854775808", { std::numeric_limits<long long>::min() });
   ExpectInts("12", { 12 }); // the last token, no line end after it
   ExpectIntError("9223372036854775808", Tokenizer::OUT_OF_RANGE);
@@ -108,7 +108,7 @@ void TestDoubles()
   ExpectDouble("+.5", 0.5);
   ExpectDouble("+3", 3.0);
   ExpectDouble("1E2", 100.0);
-  ExpectDouble("0.1", 0.1); // correctly rounded, whatever the locale
+  ExpectDouble("0.1", 0.1);    // correctly rounded, whatever the locale
   ExpectDouble("1e-400", 0.0); // underflow reads as 0, as strtod gives
   ExpectDouble("-0", -0.0);
   ExpectDouble("nan", std::numeric_limits<double>::quiet_NaN());
@@ -176,9 +176,13 @@ void TestCommentsAndLines()
 void TestHelpers()
 {
   Check(Tokenizer::Printable("OFF") == "'OFF'", "Printable quotes");
-  Check(Tokenizer::Printable(std::string("a\0\x01\xff" "b", 5)) == "'a???b'",
+  Check(Tokenizer::Printable(std::string("a\0\x01\xff"
+                                         "b",
+          5)) == "'a???b'",
     "Printable shows unprintable bytes as '?': " +
-      Tokenizer::Printable(std::string("a\0\x01\xff" "b", 5)));
+      Tokenizer::Printable(std::string("a\0\x01\xff"
+                                       "b",
+        5)));
   const std::string longToken(40, 'x');
   Check(Tokenizer::Printable(longToken) == "'" + std::string(32, 'x') + "...'",
     "Printable truncates to 32 characters");

@@ -36,8 +36,8 @@ bool Contains(const std::string& text, const std::string& part)
 }
 
 // Write `image` and read it back; compare everything bit for bit.
-void RoundTrip(vtkImageData* image, const std::string& path, int gridType,
-  vtkIdType expectedActive, const std::string& what)
+void RoundTrip(vtkImageData* image, const std::string& path, int gridType, vtkIdType expectedActive,
+  const std::string& what)
 {
   vtkNew<vtkSlicemapOpenVDBWriter> writer;
   writer->SetFileName(path.c_str());
@@ -79,8 +79,8 @@ void RoundTrip(vtkImageData* image, const std::string& path, int gridType,
     return;
   }
   Expect(std::string(a0->GetName()) == a1->GetName(), what + ": array name " + a1->GetName());
-  Expect(a0->GetDataType() == a1->GetDataType(),
-    what + ": array type " + a1->GetDataTypeAsString());
+  Expect(
+    a0->GetDataType() == a1->GetDataType(), what + ": array type " + a1->GetDataTypeAsString());
   Expect(a0->GetNumberOfTuples() == a1->GetNumberOfTuples(), what + ": value count");
   if (a0->GetDataType() == a1->GetDataType() && a0->GetNumberOfTuples() == a1->GetNumberOfTuples())
   {
@@ -155,10 +155,10 @@ bool CheckVoxelizedMeshes(int argc, char* argv[], const std::string& dir)
     Expect(occupied > 1000 && occupied == filter->GetNumberOfOccupiedVoxels(),
       "voxelized volume is not trivial");
     const std::string name = filter == gpu.Get() ? "bunny-solid" : "lion-surface";
-    RoundTrip(image, dir + "/" + name + "-bool.vdb", vtkSlicemapOpenVDBWriter::BOOL_GRID,
-      occupied, name + " bool");
-    RoundTrip(image, dir + "/" + name + "-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID,
-      occupied, name + " fog");
+    RoundTrip(image, dir + "/" + name + "-bool.vdb", vtkSlicemapOpenVDBWriter::BOOL_GRID, occupied,
+      name + " bool");
+    RoundTrip(image, dir + "/" + name + "-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID, occupied,
+      name + " fog");
   }
   return true;
 }
@@ -223,12 +223,12 @@ void CheckRotated(vtkImageData* synthetic, const std::string& dir)
       worst = std::max(worst, std::fabs(p0[a] - p1[a]) / (1.0 + std::fabs(p0[a])));
     }
   }
-  Expect(worst < 1e-14, "rotated: world positions within 1e-14 relative, got " +
-      std::to_string(worst));
+  Expect(
+    worst < 1e-14, "rotated: world positions within 1e-14 relative, got " + std::to_string(worst));
   vtkDataArray* values = synthetic->GetPointData()->GetScalars();
   Expect(back->GetPointData()->GetScalars() &&
-      std::memcmp(back->GetPointData()->GetScalars()->GetVoidPointer(0),
-        values->GetVoidPointer(0), values->GetNumberOfTuples() * sizeof(short)) == 0,
+      std::memcmp(back->GetPointData()->GetScalars()->GetVoidPointer(0), values->GetVoidPointer(0),
+        values->GetNumberOfTuples() * sizeof(short)) == 0,
     "rotated: every value");
 }
 

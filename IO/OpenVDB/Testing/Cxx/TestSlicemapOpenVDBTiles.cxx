@@ -141,8 +141,8 @@ void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const 
           voxelizer->SetFillRuleToParity();
           voxelizer->SetSlicingAxis(axis);
           CompareWrites(voxelizer, (mode + axis) % 2, dir,
-            "mesh " + std::to_string(m) + (backend ? " exact " : " GPU ") + names[mode] +
-              " axis " + std::to_string(axis));
+            "mesh " + std::to_string(m) + (backend ? " exact " : " GPU ") + names[mode] + " axis " +
+              std::to_string(axis));
         }
       }
     }
@@ -219,8 +219,8 @@ void CheckProgressAndAbort(vtkPolyData* mesh, const std::string& dir)
   writer->SetInputConnection(voxelizer->GetOutputPort());
   writer->SetFileName(path.c_str());
   Expect(writer->Write() == 1, "streamed write with a progress observer");
-  const size_t tileEvents = static_cast<size_t>(std::count_if(log.Values.begin(),
-    log.Values.end(), [](double v) { return v > 0.1 && v < 1.0; }));
+  const size_t tileEvents = static_cast<size_t>(std::count_if(
+    log.Values.begin(), log.Values.end(), [](double v) { return v > 0.1 && v < 1.0; }));
   Expect(tileEvents >= 6 && std::is_sorted(log.Values.begin(), log.Values.end()) &&
       log.Values.back() == 1.0,
     "progress per tile, rising to 1: " + std::to_string(tileEvents) + " tile events");
@@ -233,7 +233,8 @@ void CheckProgressAndAbort(vtkPolyData* mesh, const std::string& dir)
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
   voxelizer->Modified();
   Expect(writer->Write() == 0, "an aborted stream fails the write");
-  Expect(log.Values.size() == 3, "no progress after the abort: " + std::to_string(log.Values.size()));
+  Expect(
+    log.Values.size() == 3, "no progress after the abort: " + std::to_string(log.Values.size()));
   Expect(errors->GetErrorMessage().find("aborted (AbortExecute)") != std::string::npos,
     "the error names the abort: " + errors->GetErrorMessage());
   Expect(!std::ifstream(path).good(), "an aborted write leaves no file");
@@ -269,8 +270,8 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
   chosen->SetDimensions(40, 44, 36);
   chosen->SetModeToSolid();
   CompareWrites(chosen, vtkSlicemapOpenVDBWriter::BOOL_GRID, dir,
-    std::string("auto backend (") + (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") +
-      ") solid");
+    std::string("auto backend (") +
+      (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") + ") solid");
 
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);

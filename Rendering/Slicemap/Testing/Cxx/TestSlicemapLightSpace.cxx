@@ -61,12 +61,12 @@ void TestDirectional()
   const double pad = 6e-3 + 1e-12;
   const double scale = res / ((4 + 2 * pad) * (1 + 2.0 / res));
   const double depth = 4 + 2 * pad; // z1 - z0
-  const double expected[16] = { 0, -scale, 0, res / 2.0, scale, 0, 0, res / 2.0, 0, 0,
-    -ns / depth, ns / depth * (10 - (6 - pad)), 0, 0, 0, 1 };
+  const double expected[16] = { 0, -scale, 0, res / 2.0, scale, 0, 0, res / 2.0, 0, 0, -ns / depth,
+    ns / depth * (10 - (6 - pad)), 0, 0, 0, 1 };
   for (int i = 0; i < 16; ++i)
   {
-    ExpectNear(space.WorldToColumn[i], expected[i],
-      "directional: WorldToColumn[" + std::to_string(i) + "]");
+    ExpectNear(
+      space.WorldToColumn[i], expected[i], "directional: WorldToColumn[" + std::to_string(i) + "]");
   }
   ExpectNear(space.SliceLength, depth / ns, "directional: SliceLength");
   for (int k = 0; k < 3; ++k)

@@ -29,8 +29,8 @@
 namespace
 {
 // A rectangle (origin and two corners) of one color in the renderer.
-void AddPlane(vtkRenderer* renderer, const double origin[3], const double p1[3],
-  const double p2[3], const double color[3], double ambient)
+void AddPlane(vtkRenderer* renderer, const double origin[3], const double p1[3], const double p2[3],
+  const double color[3], double ambient)
 {
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(origin[0], origin[1], origin[2]);
@@ -81,8 +81,8 @@ vtkSmartPointer<vtkPolyData> Centered(vtkPolyData* mesh)
 // The pass's volumes against vtkMassProperties, with a parallel camera
 // (twice: the window's first frame, then the second, which must show the
 // same picture) and a perspective one; the number of failed checks.
-int CheckVolumes(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSlicemapRefractionPass* pass, vtkPolyData* mesh)
+int CheckVolumes(vtkRenderWindow* window, vtkRenderer* renderer, vtkSlicemapRefractionPass* pass,
+  vtkPolyData* mesh)
 {
   vtkNew<vtkMassProperties> mass;
   mass->SetInputData(mesh);

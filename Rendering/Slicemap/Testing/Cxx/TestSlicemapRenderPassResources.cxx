@@ -11,6 +11,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -18,7 +19,6 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkInformation.h"
 #include "vtkSlicemapRefractionPass.h"
 #include "vtkSlicemapShadowVolumePass.h"
 #include "vtkSlicemapTransmittancePass.h"
@@ -111,8 +111,8 @@ int Outlived(const Watch& watch, int i, const char* how)
   const int alive = watch.Alive();
   if (alive && !reported++)
   {
-    std::printf("scene %d (%s)%s: %d of its objects outlive it (a reference cycle)  <-- FAIL\n",
-      i, KindNames[i % Kinds], how, alive);
+    std::printf("scene %d (%s)%s: %d of its objects outlive it (a reference cycle)  <-- FAIL\n", i,
+      KindNames[i % Kinds], how, alive);
   }
   return alive ? 1 : 0;
 }
@@ -243,8 +243,8 @@ int SharedWindow()
   endMiB = ResidentMiB();
   std::printf("%d scenes in one window: resident %.1f MiB after %d, %.1f MiB at the end "
               "(growth %.2f MiB%s)\n  GL objects after %d: %s\n  GL objects at the end: %s\n",
-    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB, ResidentNote, 2 * Kinds, Describe(warm).c_str(),
-    Describe(end).c_str());
+    Iterations, warmMiB, 2 * Kinds, endMiB, endMiB - warmMiB, ResidentNote, 2 * Kinds,
+    Describe(warm).c_str(), Describe(end).c_str());
   if (end != warm)
   {
     std::printf("live GL objects grew  <-- FAIL\n");

@@ -1,11 +1,10 @@
 // Shadow volumes, culled and clamped with the receivers' slicemap, against
 // the same pass without culling and clamping: the two images must be equal
 // to the bit, from two cameras (the kept triangles are the plain volumes'
-// own, see vtkSlicemapShadowVolumes::VolumeCuts), the culled casters exactly those whose shadow misses every
-// receiver (two balloons far off the ground, found from the light's
-// direction here), and the culled, clamped volumes must rasterize fewer
-// fragments. Then the image against its baseline. Scene: 3 x 3 cones
-// (casting and receiving) on a ground patch (receiving), four balloons
+// own, see vtkSlicemapShadowVolumes::VolumeCuts), the culled casters exactly those whose shadow
+// misses every receiver (two balloons far off the ground, found from the light's direction here),
+// and the culled, clamped volumes must rasterize fewer fragments. Then the image against its
+// baseline. Scene: 3 x 3 cones (casting and receiving) on a ground patch (receiving), four balloons
 // (casting only), a directional sun.
 #include "SlicemapRenderTestWindow.h"
 
@@ -119,7 +118,6 @@ void AddScene(vtkRenderer* renderer)
   sun->SetPosition(Sun[0], Sun[1], Sun[2]);
   sun->SetFocalPoint(0, 0, 0);
   renderer->AddLight(sun);
-
 }
 
 namespace
@@ -152,7 +150,8 @@ int CompareModes(vtkRenderWindow* window, vtkRenderer* renderer, vtkSlicemapShad
   window->Render();
   vtkSmartPointer<vtkUnsignedCharArray> culledClamped = SlicemapRenderTest::Pixels(window);
   cc = Counts(pass);
-  const bool culled = pass->GetNumberOfCasters() == 13 && pass->GetNumberOfCulledCasters() == expected;
+  const bool culled =
+    pass->GetNumberOfCasters() == 13 && pass->GetNumberOfCulledCasters() == expected;
   if (!culled)
   {
     std::cerr << "Expected 13 casters, " << expected << " of them culled, got "
@@ -184,8 +183,8 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
   const int expected = ExpectedCulled(Balloons, 4, BalloonRadius);
   if (expected != 2)
   {
-    std::cerr << "The scene should have 2 balloons to cull, the independent count says "
-              << expected << "\n";
+    std::cerr << "The scene should have 2 balloons to cull, the independent count says " << expected
+              << "\n";
     return EXIT_FAILURE;
   }
   // the baseline's camera last; a low one across the shadows' edges first
@@ -196,8 +195,8 @@ int TestSlicemapShadowVolumeImage(int argc, char* argv[])
     const int differing = CompareModes(window, renderer, pass, eye, expected, cc, plain);
     std::cout << "camera at " << eye[0] << ", " << eye[1] << ", " << eye[2]
               << ": volume samples passed " << cc.Samples << " (culled, clamped) vs "
-              << plain.Samples << " (plain); fragment shader invocations " << cc.Fragments
-              << " vs " << plain.Fragments << "; " << differing << " pixels differ\n";
+              << plain.Samples << " (plain); fragment shader invocations " << cc.Fragments << " vs "
+              << plain.Fragments << "; " << differing << " pixels differ\n";
     if (differing != 0)
     {
       std::cerr << "The culled, clamped volumes' image is not the plain volumes' one\n";

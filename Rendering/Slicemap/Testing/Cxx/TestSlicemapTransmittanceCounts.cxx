@@ -1,12 +1,11 @@
 // The blocker counts the transmittance shading uses, evaluated on the GPU by
 // the shader's own function (vtkSlicemapTransmittancePass::ComputeBlockerCounts),
 // against exact ray crossings (double-precision ray-triangle tests on a
-// vtkCellLocator's candidates; vtkOBBTree misses hits on large triangles) from the light to sample points on
-// CGAL's lion and bunny over a ground plane, for a directional and a spot
-// light. The shader counts the set bits in the slices before K = floor(z - Bias)
-// of the point's column; the exact count is the number of distinct slices
-// holding a crossing along that column before K (a surface slicemap merges
-// crossings within one slice: the quantization). Ties (excused): a crossing
+// vtkCellLocator's candidates; vtkOBBTree misses hits on large triangles) from the light to sample
+// points on CGAL's lion and bunny over a ground plane, for a directional and a spot light. The
+// shader counts the set bits in the slices before K = floor(z - Bias) of the point's column; the
+// exact count is the number of distinct slices holding a crossing along that column before K (a
+// surface slicemap merges crossings within one slice: the quantization). Ties (excused): a crossing
 // within 1/100 slice of a slice face, or a count that changes when the column
 // moves by 1/100 column. Then the same in extinction mode, where the slicemap
 // is solid and the shader counts filled slices: against the slices whose
@@ -28,11 +27,11 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellLocator.h"
-#include "vtkIdList.h"
-#include "vtkMath.h"
 #include "vtkCommand.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
@@ -43,8 +42,8 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkTestErrorObserver.h"
 #include "vtkSlicemapTransmittancePass.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
@@ -256,7 +255,8 @@ void SamplePoints(vtkMatrix4x4* inverse, int res, int ns, int samples, unsigned 
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(seed);
-  auto next = [&random]() {
+  auto next = [&random]()
+  {
     random->Next();
     return random->GetValue();
   };
@@ -332,9 +332,8 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
     const bool solid = pass->GetAttenuationMode() == vtkSlicemapTransmittancePass::EXTINCTION;
     const bool fitted = pass->GetAdaptiveSlices();
     const double z = cs[i];
-    auto expected = [solid, fitted, z, bias, ns](const std::vector<double>& c) {
-      return ExpectedCount(c, solid, fitted, z, bias, ns);
-    };
+    auto expected = [solid, fitted, z, bias, ns](const std::vector<double>& c)
+    { return ExpectedCount(c, solid, fitted, z, bias, ns); };
     const int exact = expected(crossings);
     const int gpu = counts->GetValue(i);
     blocked += exact > 0;
@@ -369,9 +368,9 @@ bool CheckLight(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window, int
       ++wrong;
     }
   }
-  std::cout << name << ": " << samples << " samples, " << agree << " agree, " << ties
-            << " ties, " << wrong << " wrong; " << blocked << " behind blockers, up to "
-            << maxCount << " blockers\n";
+  std::cout << name << ": " << samples << " samples, " << agree << " agree, " << ties << " ties, "
+            << wrong << " wrong; " << blocked << " behind blockers, up to " << maxCount
+            << " blockers\n";
   if (wrong > 0 || ties > samples / 50 || blocked < samples / 10 || maxCount < 4)
   {
     std::cerr << name << ": FAILED (wrong samples, too many ties, or too few blockers to "
@@ -397,12 +396,13 @@ bool CheckFitted(vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window,
 // Hair: `strands` polylines of `points` points each, rooted on the upper
 // part of a sphere (center c, radius r) and growing outwards, bent down by
 // gravity and noise (fixed seed).
-vtkSmartPointer<vtkPolyData> MakeHair(const double c[3], double r, int strands, int points,
-  unsigned int seed)
+vtkSmartPointer<vtkPolyData> MakeHair(
+  const double c[3], double r, int strands, int points, unsigned int seed)
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
   random->SetSeed(seed);
-  auto next = [&random]() {
+  auto next = [&random]()
+  {
     random->Next();
     return random->GetValue();
   };
@@ -462,13 +462,14 @@ vtkSmartPointer<vtkPolyData> MakeRibbons(
       }
       vtkMath::Cross(t, l, side);
       vtkMath::Normalize(side);
-      const vtkIdType left = xyz->InsertNextPoint(p[0] - 0.5 * width * side[0],
-        p[1] - 0.5 * width * side[1], p[2] - 0.5 * width * side[2]);
+      const vtkIdType left = xyz->InsertNextPoint(
+        p[0] - 0.5 * width * side[0], p[1] - 0.5 * width * side[1], p[2] - 0.5 * width * side[2]);
       xyz->InsertNextPoint(
         p[0] + 0.5 * width * side[0], p[1] + 0.5 * width * side[1], p[2] + 0.5 * width * side[2]);
       if (i + 1 < n)
       {
-        const vtkIdType a[3] = { left, left + 1, left + 2 }, b[3] = { left + 1, left + 3, left + 2 };
+        const vtkIdType a[3] = { left, left + 1, left + 2 },
+                        b[3] = { left + 1, left + 3, left + 2 };
         triangles->InsertNextCell(3, a);
         triangles->InsertNextCell(3, b);
       }
@@ -525,8 +526,8 @@ bool CheckHair(vtkRenderWindow* window)
   renderer->ResetCamera();
   window->Render();
   const vtkIdType ribbonTriangles = 2 * (hair->GetNumberOfPoints() - hair->GetNumberOfCells());
-  std::cout << "hair: " << pass->GetNumberOfCasterTriangles() << " triangles ("
-            << ribbonTriangles << " of ribbons)\n";
+  std::cout << "hair: " << pass->GetNumberOfCasterTriangles() << " triangles (" << ribbonTriangles
+            << " of ribbons)\n";
   bool ok = pass->GetNumberOfShadowingLights() == 2 &&
     pass->GetNumberOfCasterTriangles() == move->GetOutput()->GetNumberOfCells() + ribbonTriangles;
   for (int j = 0; j < 2 && ok; ++j)
@@ -569,8 +570,8 @@ vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* mesh, double x)
 // Extinction mode: a solid (XOR) slicemap of closed casters, the shader
 // counting filled slices, with the map's slices and fitted to each column;
 // the bunny alone (the lion and the ground are open), through `mapper`.
-bool CheckSolid(int argc, char* argv[], vtkSlicemapTransmittancePass* pass,
-  vtkRenderWindow* window, vtkPolyDataMapper* mapper)
+bool CheckSolid(int argc, char* argv[], vtkSlicemapTransmittancePass* pass, vtkRenderWindow* window,
+  vtkPolyDataMapper* mapper)
 {
   vtkSmartPointer<vtkPolyData> solid =
     Placed(SlicemapTest::ReadCGALMesh(argc, argv, "bunny00"), 0.0);

@@ -21,8 +21,8 @@
 
 namespace
 {
-void AddActor(vtkRenderer* renderer, vtkAlgorithm* source, double r, double g, double b,
-  double opacity)
+void AddActor(
+  vtkRenderer* renderer, vtkAlgorithm* source, double r, double g, double b, double opacity)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort());
