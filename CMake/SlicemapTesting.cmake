@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # slicemap_add_python_tests(<module> <test>...): each <test>.py of the calling
 # folder as the ctest test "<module>Python-<test>", run by Debian's interpreter
 # (vtk_add_test_python assumes vtkpython) against the build tree's slicemap

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Install the Debian packages named after LABEL that are not installed yet
 # (with sudo when not root); LABEL prefixes the message. Used by setup.sh and
 # setup-paraview.sh.

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Checks what CI and pre-commit check, on the files git tracks:
 # - C++ formatted by clang-format 14 with the repository's .clang-format
 #   (VTK's style);

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Build the voxelizer benchmark that travels to a machine without VTK: a
 # self-contained folder (at most 50 MiB) with
 #   bin/benchmark_device   Testing/Benchmarks/benchmark_device.cxx, stripped

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz what reads untrusted files, one target after another (one core):
 #   off        Testing/Fuzz/fuzz_off_reader.cxx: vtkSlicemapOFFReader and its
 #              tokenizer, built by Debian's clang with

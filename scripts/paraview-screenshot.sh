@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # docs/paraview-gui.png: the ParaView GUI under Xvfb with the Slicemap plugin,
 # Examples/ParaView/gui_voxelize.py applied to bunny00 (after
 # scripts/setup-paraview.sh). Xvfb keeps its screen in an XWD file

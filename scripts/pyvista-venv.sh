@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # scripts/pyvista-venv.sh DIR: a venv at DIR with PyVista 0.43.10 over Debian's
 # VTK 9.1 and numpy (--system-site-packages; --no-deps, since PyPI's pyvista
 # would pull a PyPI VTK wheel that does not match). platformdirs is pooch's one

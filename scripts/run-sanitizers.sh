@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Build Slicemap with AddressSanitizer + UndefinedBehaviorSanitizer (and
 # LeakSanitizer) in build-sanitize/ and run the C++ tests under them.
 #

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView flavour, beside the VTK 9.1 one (scripts/setup.sh first):
 # Debian 12's ParaView 5.11 (paraview, paraview-dev, python3-paraview), whose
 # python3-paraview conflicts with python3-vtk9, is downloaded as .debs and

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what Slicemap needs on Debian 12, builds it, and installs it into
 # /usr/local (libraries, the `slicemap` Python package for Debian's python3,
 # and the `slicemap` command). Safe to run again.

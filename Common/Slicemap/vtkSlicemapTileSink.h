@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapTileSink
  * @brief   Takes a packed slicemap tile by tile, so that the whole grid's words

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """For the ParaView GUI (paraview --script=gui_voxelize.py, the plugin on
 PV_PLUGIN_PATH as build-paraview/bin/paraview sets it): open the mesh named
 by $SLICEMAP_MESH, voxelize it solid and show the occupied voxels; the Voxelize

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Voxelize a mesh in pieces with the Slicemap ParaView plugin, one piece a
 rank, and write the volume as a .pvti (a .vti a piece, and the .pvti that
 puts them together, written by the first rank).

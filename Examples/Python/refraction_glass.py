@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Refraction and absorption from a solid slicemap along the view: CGAL's bunny
 (bunny00, closed; or any closed mesh) as a coloured glass in front of a
 checkered wall. The light enters at the front surface and leaves at the back

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Transmittance shadows of hair (the paper's other example): a head with a few
 thousand strands, each a vtkPolyData polyline that the transmittance pass casts
 as a thin ribbon facing the sun (LineWidth), so that the strands shadow each

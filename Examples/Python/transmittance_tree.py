@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Transmittance shadows of a procedural tree (as in Eisemann & Decoret's Figure 1)
 and of a grass patch: thousands of half-transparent leaf quads or blades whose
 soft, layered shadows come from slicemaps built from the sun.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapVoxelizer
  * @brief   Voxelizes polygonal data on the GPU with a slicemap, in one pass per 1024 slices.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapBackend
  * @brief   What computes a packed slicemap: the GPU's or the exact one.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkSlicemapGridResolution.h
  * @brief   Private: the grid a voxelizer's options give for an input (dimensions,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapOFFReader
  * @brief   Read Object File Format (.off) meshes, as written by CGAL and Geomview.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapOFFTokenizer
  * @brief   Line-oriented tokenizer of ASCII OFF files over an in-memory buffer

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The only translation unit of Slicemap that includes OpenVDB's headers.
 #include "vtkSlicemapOpenVDBGrids.h"
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapOpenVDBWriter
  * @brief   Write a volume's point scalars as a sparse OpenVDB grid (.vdb).

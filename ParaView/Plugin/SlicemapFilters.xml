@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The voxelizer: vtkSlicemapAutoVoxelizer, vtkSlicemapVoxelizerBase's
        options (see its Doxygen page for the exact semantics) and the backend

@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The OpenVDB writer, offered in File > Save Data for image data and by
        SaveData('x.vdb', ...). One file: under MPI the data is gathered on the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): what the render passes that
 // draw the scene through a delegate into a framebuffer of their own share
 // (vtkSlicemapShadowVolumePass, vtkSlicemapRefractionPass).

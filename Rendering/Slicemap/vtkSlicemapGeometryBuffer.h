@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): the scene's triangles kept
 // on the GPU for the render passes.
 #ifndef vtkSlicemapGeometryBuffer_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): a light's column space for
 // the transmittance pass, fitted to the casters' bounds. Pure geometry, no GL
 // (TestSlicemapLightSpace checks it without a context).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): for the render passes,
 // slicemap textures, baking the scene's triangles with the core's shaders
 // and the window a pass's GL objects live in.

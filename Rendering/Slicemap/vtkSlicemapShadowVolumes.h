@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): the CPU side of
 // vtkSlicemapShadowVolumePass. World triangles of a prop with coincident
 // points welded, the light's frame, the receivers' light-space slicemap read

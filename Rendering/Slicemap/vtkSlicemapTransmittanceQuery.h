@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemap (not installed): the transmittance pass's
 // slicemaps of a light, and the blocker counts read back from them
 // (vtkSlicemapTransmittancePass::ComputeBlockerCounts).

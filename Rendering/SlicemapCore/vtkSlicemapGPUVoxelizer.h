@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSlicemapGPUVoxelizer
  * @brief   GPU slicemap core: rasterizes triangles into a bit-packed column image.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSlicemapOffscreenWindow.h"
 
 #include "vtkAutoInit.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemapCore (not installed): drawing slicemaps into GL
 // render targets, for the GPU core and the render passes' baking alike.
 #ifndef vtkSlicemapRenderTarget_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemapCore (not installed): shader sources from the
 // glsl/ files and their programs, for the GPU core and the render passes
 // that bake with the core's shaders.

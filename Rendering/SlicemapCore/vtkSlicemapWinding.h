@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to RenderingSlicemapCore (not installed): the nonzero fill rule. The
 // voxelizing shaders' NONZERO variant appends each fragment's signed crossing
 // to a GL buffer (CrossingBuffer); the columns' crossings are then summed on

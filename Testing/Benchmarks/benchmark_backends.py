@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What --backend auto chooses between: the GPU slicemap and the exact CPU backend.
 
 Prints a Markdown table: median seconds of the "voxelize" stage (input polydata

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A folder of small meshes: one batch run (`slicemap voxelize *.stl
 --output-dir`, one process and one GL context) against one `slicemap
 voxelize` process a mesh, as a shell loop runs them.

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Dense output end to end: bunny00 solid at 1024^3 on the GPU path, input
 polydata to finished vtkImageData (the filter's "voxelize" stage: GL context
 creation excluded, reported apart), in fresh processes.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The voxelizer benchmark as one C++ program over the project's libraries, for
 // machines without VTK or Python's VTK (scripts/device-bundle.sh carries it
 // with its shared libraries; docs/benchmark-device.md has the results).

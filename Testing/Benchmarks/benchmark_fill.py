@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """GPU solid voxelization: the nonzero fill rule against parity, same grid, same run.
 
 Prints a Markdown table: median seconds of the "voxelize" stage (input polydata

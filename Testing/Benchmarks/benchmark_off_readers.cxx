@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Harness of benchmark_off_readers.py: read one .off file once with one reader and
 // print one tab-separated line:
 //   ok|fail <TAB> seconds <TAB> peak MiB added <TAB> points <TAB> cells <TAB> message

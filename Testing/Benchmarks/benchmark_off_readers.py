@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """OFF reading: vtkSlicemapOFFReader against CGAL's readers, speed and bad files.
 
 Prints two Markdown tables. Speed: CGAL's bunny00 Loop-subdivided twice (1.2M

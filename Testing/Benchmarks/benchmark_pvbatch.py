@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Distributed voxelization: `mpiexec -n R pvbatch voxelize_distributed.py`
 with 1 and with 2 ranks, each rank voxelizing and writing only its piece.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Shadow volumes culled and clamped with the receivers' slicemap
 (vtkSlicemapShadowVolumePass, CC shadow volumes) against the same volumes
 without culling or clamping, against VTK's vtkShadowMapPass and against no

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Frame time of transmittance shadows (vtkSlicemapTransmittancePass) against
 vtkShadowMapPass (opaque hard shadows) and no shadows, on the same scene, in one
 run; and the accuracy and cost of per-texel slice fitting (AdaptiveSlices).

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Sparse .vdb output at high resolution: the GPU slicemap and the exact
 backend (what --backend auto picks on a software renderer) written tile by
 tile into an OpenVDB grid (vtkSlicemapOpenVDBWriter fed by the voxelizer),

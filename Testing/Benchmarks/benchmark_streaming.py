@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Streaming: a volume voxelized whole against the same volume in pieces.
 
 bunny00 at N^3 (default 512) on each backend and mode, updated once whole

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Accuracy against speed: resolution x mode x mesh, GPU slicemap against the
 exact CGAL reference on the same grid.
 

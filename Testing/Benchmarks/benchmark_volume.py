@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Volume from the solid slicemap: uniform against adaptive (deformed) grids at
 the same bit budget, on CGAL's closed meshes.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Voxelization time against resolution: GPU slicemap, exact CGAL reference and
 vtkPolyDataToImageStencil on the same grid, in one run.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """scripts/device-bundle.sh makes a bundle that runs in a clean environment.
 
 The bundle is made from the build tree, then run.sh runs under `env -i` (no

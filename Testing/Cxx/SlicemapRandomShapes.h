@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Random closed meshes for the property tests, drawn from a seed: unions of
 // transformed spheres and boxes merged into one watertight surface (CGAL
 // corefinement with exact constructions), and convex hulls of random points.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by RenderingSlicemap's C++ tests: the hidden window they render
 // into, its pixels, and the comparison of its image with the test's baseline.
 #ifndef SlicemapRenderTestWindow_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Resident memory for the resource tests (header only): what a process holds
 // once freed heap is given back.
 #ifndef SlicemapTestResources_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the C++ tests: test meshes, and the GPU-against-exact comparison
 // with its tie rule.
 #ifndef SlicemapTestUtilities_h

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Every name docs/architecture.md quotes in backticks exists in the tree.
 
 A quoted span is checked when it looks like code: a module name

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Atheris (libFuzzer for Python) harness of the structural pre-checks of PLY,
 STL and OBJ files (slicemap.meshcheck) and of what they guard: each input is
 written to a file of the chosen format and read with slicemap.scenes.read_mesh,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer harness of vtkSlicemapOFFReader and its tokenizer (scripts/fuzz.sh
 // builds and runs it): each input is written to a file in /dev/shm and read
 // with CanReadFile() and the reader, the way a user's file is, so the whole

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Seed corpora of scripts/fuzz.sh: OUT/off, OUT/ply, OUT/stl, OUT/obj.
 
 Each gets the bad-file battery of TestSlicemapBadFiles.py (a sphere written by

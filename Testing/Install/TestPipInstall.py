@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`pip install .` into a virtual environment that sees Debian's VTK
 (--system-site-packages): the build (scikit-build-core, CMake) must give a
 working `import slicemap` and `slicemap` command. Skipped (exit 77) only when

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers the Python tests of several folders share. ctest puts this folder on
 PYTHONPATH (slicemap_add_python_tests in CMake/SlicemapTesting.cmake, and
 Testing/Install for the pip test)."""

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Voxelize a mesh (.off) solid on the GPU and with the exact CGAL reference,
 // write the GPU volume as OpenVDB, and print both voxel counts:
 //   VoxelizeMesh MESH.off NX NY NZ [OUTPUT.vdb]

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Slicemap's classes for ParaView's Python (pvpython, pvbatch): the modules
 the Slicemap plugin is built from, wrapped against ParaView's own VTK.
 

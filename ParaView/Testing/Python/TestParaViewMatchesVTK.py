@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Debian's python3 with the VTK 9.1 build: voxelize the mesh with each case
 of slicemap_cases through the wrapped vtkSlicemapAutoVoxelizer (the class
 of the plugin's Voxelize), and require the volume that pvpython wrote with

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Debian's python3 with VTK 9.1: the .pvti that `mpiexec -n N pvbatch
 Examples/ParaView/voxelize_distributed.py` wrote must hold the same volume
 as the one a single rank wrote, bit for bit, and (the point of running in

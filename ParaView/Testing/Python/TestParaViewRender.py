@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: a picture of the voxelized bunny as ParaView shows it (the
 plugin's Voxelize, then Threshold of Occupancy, shown as surfaces), compared
 with Testing/Data/Baseline/TestParaViewRender.png by VTK's image regression

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: Slicemap's transmittance shadows from ParaView's Python. A scene
 of ParaView's own VTK (a ground plane, an opaque sphere and a half-transparent
 box under one directional light) rendered with vtkSlicemapTransmittancePass

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: load the plugin, voxelize a mesh with each case of
 slicemap_cases through the Voxelize filter, write each volume as
 <output>/paraview-<case>.vti and the backend that ran (Last Backend) as

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The voxelizations both flavours run on the same mesh, for
 TestParaViewVoxelize.py (pvpython, the plugin's proxies) and
 TestParaViewMatchesVTK.py (Debian's python3, the VTK 9.1 build): the

@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapBakeVS.glsl: the render passes' slicemaps. Column space from
 // world coordinates relative to the geometry's center (the triangles are
 // uploaded re-centred, in float); then the core's geometry and fragment

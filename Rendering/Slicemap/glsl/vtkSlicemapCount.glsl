@@ -1,4 +1,6 @@
 // vtkSlicemapCount.glsl: reading slicemap columns in the render passes'
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // shaders (valid GLSL 1.50, VTK's polydata shaders, and 3.30). Slice s of a
 // column is bit s % 32 of channel (s / 32) % 4 of layer s / 128.
 uint smPopCount(uint x)

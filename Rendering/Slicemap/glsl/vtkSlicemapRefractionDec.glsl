@@ -1,4 +1,6 @@
 // vtkSlicemapRefractionDec.glsl: the refraction pass's composite (rfMode 0)
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // and per-pixel volume (rfMode 1) over the viewport, declarations: at
 // the FSQ::Decl tag of VTK's full-screen-quad fragment shader, after
 // vtkSlicemapCount.glsl (smPopCount).

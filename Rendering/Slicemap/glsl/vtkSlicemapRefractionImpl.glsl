@@ -1,4 +1,6 @@
 // vtkSlicemapRefractionImpl.glsl: the refraction pass's composite (rfMode 0)
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // and per-pixel volume (rfMode 1), body of main(): at the FSQ::Impl tag of
 // VTK's full-screen-quad fragment shader, after vtkSlicemapRefractionDec.glsl.
   ivec2 col = ivec2(floor(gl_FragCoord.xy - rfOrigin));

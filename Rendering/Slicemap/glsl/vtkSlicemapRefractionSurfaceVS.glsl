@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapRefractionSurfaceVS.glsl: the refraction pass's surface pass,
 // the refractive actors' triangles with their points' normals (the
 // geometry buffer's, world coordinates relative to its center) through the

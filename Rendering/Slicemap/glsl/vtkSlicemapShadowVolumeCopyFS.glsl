@@ -1,4 +1,6 @@
 //VTK::System::Dec
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapShadowVolumeCopyFS.glsl: the shadowed scene, drawn in the
 // pass's own framebuffer (it has the stencil the volumes count in), onto the
 // renderer's viewport: color and depth, with VTK's full-screen-quad vertex

@@ -1,4 +1,6 @@
 // vtkSlicemapTransmittanceDec.glsl: transmittance shadows in VTK's polydata
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // fragment shader, put by vtkSlicemapTransmittancePass in place of VTK's
 // Light::Dec tag (kept below, so that VTK's light declarations follow). In
 // place of the Slicemap::Dec tag the pass puts its #defines and then

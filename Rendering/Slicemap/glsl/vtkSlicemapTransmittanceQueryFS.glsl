@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapTransmittanceQueryFS.glsl: vtkSlicemapTransmittancePass's
 // blocker counts. Each query point's pixel gets (blockers in one slicemap,
 // column x, column y, slice), the count by the shading's own smCount(), or

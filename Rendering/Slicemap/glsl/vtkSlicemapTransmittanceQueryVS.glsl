@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapTransmittanceQueryVS.glsl: vtkSlicemapTransmittancePass's
 // blocker counts, one query point a pixel of a width x height target (point
 // i at pixel (i % width, i / width)), carrying its column-space position.

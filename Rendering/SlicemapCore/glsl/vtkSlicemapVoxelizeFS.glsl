@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapVoxelizeFS.glsl: each fragment writes a 1024-bit mask of its
 // column, slices 128 t .. 128 t + 127 to output t; the framebuffer's logic op
 // (OR for surface, XOR for solid) combines the masks of all its fragments.

@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapVoxelizeGS.glsl: each triangle drawn as the bounding rectangle
 // of the pixels it may cover, every vertex carrying the whole triangle
 // (p0, p1, p2): the fragment shader decides coverage from the unsnapped

@@ -1,4 +1,6 @@
 #version 330 core
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapVoxelizeVS.glsl: column-space vertices (x, y pixels, z slices)
 // moved to the tile; the geometry shader draws each triangle's pixel box.
 in vec3 position;

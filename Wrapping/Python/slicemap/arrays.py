@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """numpy access to Slicemap's volumes, without copies.
 
 A volume's point array becomes a numpy view of shape ``(nx, ny, nz)``

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]``,
 ``python3 -m slicemap voxelize INPUT... --output-dir DIR [--format EXT] [options]``
 and ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Scenes for the render passes: transmittance shadows of a procedural tree of
 leaf quads, of a grass patch and of hair (lines); refraction and absorption of a
 glass bunny.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A forest for shadow volumes: closed trees (a cone crown on a cylinder
 trunk) on a ground patch, optionally with balloons drifting above, lit by a
 low sun; shadows from ``vtkSlicemapShadowVolumePass`` (culled and clamped

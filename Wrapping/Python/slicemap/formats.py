@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Volume files by extension: .vti, .vdb, .npy, .raw (+ a .json sidecar),
 .nii, .nii.gz, .mha and .mhd (+ its .zraw data file).
 

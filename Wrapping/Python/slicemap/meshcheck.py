@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Structural checks of mesh files before VTK's readers see them.
 
 VTK 9.1's PLY reader frees invalid pointers (the process aborts) on a

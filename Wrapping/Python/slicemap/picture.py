@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Render an occupancy volume to a PNG (offscreen; EGL when there is no display)."""
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401

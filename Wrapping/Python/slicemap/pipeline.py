@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the pure-Python layer shares about the filters.
 
 - The option names users type, mapped to the wrapped classes' own constants

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A progress bar on stderr for VTK algorithms (the command line's and
 ``slicemap.pyvista``'s ``progress_bar``)."""
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """PyVista entry points: ``voxelize`` returns a ``pyvista.ImageData``, ``volume``
 the enclosed volume of a closed mesh.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ParaView-style scripting: functions that build VTK pipelines.
 
 As in ``paraview.simple``, each function takes keyword arguments named like

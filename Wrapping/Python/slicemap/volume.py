@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Volume estimation: the volume a closed mesh encloses, from its solid
 voxels, with a bracket guaranteed for closed meshes (``slicemap volume`` and
 ``slicemap.pyvista.volume``)."""

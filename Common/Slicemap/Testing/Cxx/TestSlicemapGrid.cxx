@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapGrid on its own: the bit layout of the packed word planes (each
 // voxel's bit where the header says, word boundaries at slices 31 | 32),
 // Pack and Unpack round trips along each axis on odd sizes, the padding past

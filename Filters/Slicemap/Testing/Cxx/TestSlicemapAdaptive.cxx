@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The adaptive (deformed) grid against the exact CGAL reference.
 //
 // 1. Column ranges: the GPU's near and far depths (float, column space)

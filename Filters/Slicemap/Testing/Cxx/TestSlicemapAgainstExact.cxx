@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // GPU slicemap against the exact CGAL reference on the same grid: real CGAL
 // meshes and generated shapes, cubic and non-cubic grids, more than 1024
 // slices (several passes), tiled images, both modes, all three axes.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input gets a clear error (or, for empty input, a warning and an empty
 // volume) before any allocation; nothing crashes. Files: every format empty,
 // truncated and garbage, through its reader into the filter; flat and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Conservative mode against the exact triangle-box reference (CGAL::do_intersect
 // of each triangle with each voxel's closed Iso_cuboid_3), on CGAL's meshes and
 // generated shapes, all three axes, several passes and tiles.

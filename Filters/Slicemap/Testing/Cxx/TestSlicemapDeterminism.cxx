@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Determinism: the same input gives a bit-identical packed slicemap run to
 // run, in a fresh filter (new GL context), and for any order of its triangles,
 // any numbering of its points and any rotation of each triangle's vertices,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Multi-axis fusion and the open-mesh check.
 //
 // 1. GPU FuseAxes (OR for surface, 2-of-3 vote for solid) against the exact

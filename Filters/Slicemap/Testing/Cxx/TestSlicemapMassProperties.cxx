@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Solid volumes against vtkMassProperties within the discretization bound:
 // the voxelized solid differs from the true one only in voxels the surface
 // passes through, all within half a voxel diagonal of the surface, so

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // No display and no GL context: the GPU filter fails with an error naming
 // what is missing and how to get it; nothing crashes, and the exact reference
 // still works in the same process. The test hides EGL from libglvnd before the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Property test of the nonzero fill rule: generated scenes of overlapping
 // closed parts that are not booleaned (SlicemapTest::RandomOverlappingScene:
 // spheres, boxes, tori, convex hulls, randomly placed and rotated, some

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Output reuse (vtkSlicemapOccupancyAllocation): an update refills the
 // previous update's Occupancy array in place only when no one but the output
 // holds it and its size fits, and every result equals a fresh filter's; an

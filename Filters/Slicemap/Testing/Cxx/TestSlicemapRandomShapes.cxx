@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Property test: random closed meshes voxelized by the GPU and by the exact
 // CGAL reference on random grids agree on every voxel outside ties.
 //

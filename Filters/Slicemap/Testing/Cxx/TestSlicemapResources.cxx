@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Resources: 1000 voxelizations in one process (sizes, axes and modes
 // varying) do not grow resident memory nor the GL objects of the context, and
 // 40 filters each creating and destroying their own GL context do not grow

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Sharing and threads (see vtkSlicemapVoxelizer):
 // - two filters sharing one render window interleave updates with results
 //   bit-identical to a filter owning its window, and VTK renders the window

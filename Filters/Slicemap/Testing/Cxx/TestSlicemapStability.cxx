@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical stability at the extremes, every case against the exact CGAL
 // reference in surface, solid and conservative mode:
 //  - far from the origin (offsets 1e6 and 1e8, small extents, double points);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK streaming (update extents, pieces) and interruption of both backends.
 //
 // 1. Pieces: the GPU and the exact filter, along x, y and z, in surface,

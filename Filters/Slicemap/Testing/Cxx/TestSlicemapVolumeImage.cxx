@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline: bunny00 voxelized solid at 96^3 on the GPU, its occupancy
 // contoured and rendered, compared with Testing/Data/Baseline.
 #include "SlicemapRenderTestWindow.h"

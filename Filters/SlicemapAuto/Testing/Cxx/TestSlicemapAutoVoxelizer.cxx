@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapAutoVoxelizer runs the backend it names, voxel for voxel.
 //
 // 1. Auto: the renderer decides (EXACT on Mesa's llvmpipe, softpipe, swrast or

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Backends as objects: vtkSlicemapVoxelizerBase runs any vtkSlicemapBackend.
 //
 // 0. The renderer query first: its hidden window is the one the first GPU

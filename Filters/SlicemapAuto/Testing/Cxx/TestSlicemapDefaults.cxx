@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The one set of defaults (vtkSlicemapVoxelizerBase): with no option set,
 // vtkSlicemapAutoVoxelizer, vtkSlicemapVoxelizer and vtkSlicemapExactVoxelizer
 // voxelize on 256 voxels along the longest side (cubic voxels), a closed mesh

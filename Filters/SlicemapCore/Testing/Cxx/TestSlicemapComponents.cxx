@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapComponents on small hand-built meshes of tetrahedra: components
 // by shared points, open, non-manifold and inconsistently oriented edges,
 // inward components reversed when they lie in no other and kept as cavities

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The conservative voxels of the floating-point filter (vtkSlicemapTriangleBoxFilter,
 // UseConservativeFilter on) equal those of CGAL's exact triangle-box test alone,
 // voxel for voxel: on CGAL meshes, random shapes, and triangle soups (fixed seeds)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact backend's nonzero fill rule (winding number from signed
 // crossings):
 // - on closed meshes whose parts do not overlap it equals CGAL's

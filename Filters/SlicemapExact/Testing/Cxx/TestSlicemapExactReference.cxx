@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact reference's fast column-crossing solid agrees with CGAL's
 // Side_of_triangle_mesh at every voxel center, on closed CGAL meshes and
 // generated shapes, along all three axes (no tolerance: both are exact).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact backend into a tile sink (vtkSlicemapExactVoxelizer::ComputeSlicemapTiles)
 // sends bands of whole rows within the sink's MaximumTileWords (at least a row),
 // every column once, whose words equal the packed slicemap of a dense update bit

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The nonzero solid's volume of overlapping closed parts (appended, not
 // booleaned) is the volume of their union: CGAL's
 // Polygon_mesh_processing::corefine_and_compute_union, then vtkMassProperties,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks for IO/Geometry's tests: each failed check is kept and all are
 // printed at the end, with the test's exit code.
 #ifndef SlicemapIOTestChecks_h

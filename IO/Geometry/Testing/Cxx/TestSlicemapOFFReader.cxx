@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSlicemapOFFReader on a real file (CGAL's bunny00.off), on the variants of
 // the format it reads (prefixed headers, counts on the header line, comments,
 // CR line ends, a byte order mark, faces of one and two vertices), and on the

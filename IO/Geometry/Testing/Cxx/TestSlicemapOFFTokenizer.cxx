@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The OFF reader's tokenizer on its own: integers and doubles (signs, exponents,
 // overflow, underflow, nan/inf, tokens that are not numbers), comments, every
 // line end, blank and comment lines, line numbers, the position after an error,

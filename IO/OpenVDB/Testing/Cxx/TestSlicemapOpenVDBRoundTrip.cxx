@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenVDB writer and reader: voxelized real meshes and synthetic volumes come
 // back as the same vtkImageData (extent, origin, spacing, direction, array
 // name, type and every value), in both grid types; bad input gives errors.

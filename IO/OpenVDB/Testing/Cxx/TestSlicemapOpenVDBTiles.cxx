@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The .vdb built from a voxelizer's packed tiles (vtkSlicemapOpenVDBWriter
 // fed by the voxelizer, StreamFromVoxelizer on) holds exactly the voxels of
 // the dense write of its occupancy: real and random meshes, every mode and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The transmittance pass's light fitting without GL: the column spaces of a
 // directional, a point and a spot light around known bounds, each number
 // checked against the fitting's rule (vtkSlicemapLightSpace.h), and the

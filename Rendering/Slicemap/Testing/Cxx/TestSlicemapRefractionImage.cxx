@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Refraction and absorption of CGAL's bunny (closed) in front of colored bars:
 // the volume the pass estimates from its solid slicemap along the view agrees
 // with vtkMassProperties (parallel camera: within the discretization bound

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Render-pass resources: a scene with each pass (transmittance shadows,
 // refraction, refraction as the transmittance pass's delegate, shadow
 // volumes) is built,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Shadow volumes, culled and clamped with the receivers' slicemap, against
 // the same pass without culling and clamping: the two images must be equal
 // to the bit, from two cameras (the kept triangles are the plain volumes'

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The blocker counts the transmittance shading uses, evaluated on the GPU by
 // the shader's own function (vtkSlicemapTransmittancePass::ComputeBlockerCounts),
 // against exact ray crossings (double-precision ray-triangle tests on a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Image baseline: transmittance shadows in an ordinary vtkRenderer scene. An
 // opaque sphere and three stacked half-transparent sheets over a ground plane,
 // lit by a directional light (orthographic slicemap) and a spot light

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The render passes from Python: the demo scenes (transmittance shadows of the
 tree, the grass and hair (lines as ribbons), refraction of a glass bunny)
 against image baselines (VTK's regression comparison), the refraction volume

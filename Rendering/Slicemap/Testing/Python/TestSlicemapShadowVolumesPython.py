@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSlicemapShadowVolumePass from Python: the forest scene (slicemap.forest)
 with culled, clamped volumes against plain ones (the same image to the
 bit, fewer fragments; the balloons culled at least those whose shadow lies far off the ground and

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The command line on the whole bad-input matrix: every supported format empty,
 truncated and garbage; NaN coordinates; meshes of lines or vertices only; flat
 meshes; bounds that miss the mesh or are inverted; unknown options; unwritable

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Volumes outside VTK: the command line's .vdb/.npy/.raw outputs (read back
 against .vti, and by OpenVDB's own vdb_print), numpy views without copies,
 pyvista, and the runnable examples of slicemap.simple/arrays/formats."""

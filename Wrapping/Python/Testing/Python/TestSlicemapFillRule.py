@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The command line's fill rules and defaults: without --mode a closed mesh gives
 a nonzero solid and an open one a conservative surface; --fill parity|nonzero
 on overlapping parts (two spheres: the lens), a flipped part, the union volume.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Everyday formats in and out, and batch runs.
 
 - Inputs: a real mesh (bunny00) written as legacy .vtk (binary and ASCII),

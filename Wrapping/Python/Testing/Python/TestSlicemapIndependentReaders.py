@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The NIfTI and MetaImage volumes as readers outside VTK see them: nibabel
 and SimpleITK, from PyPI in a virtual environment of their own (no system
 site packages, so no VTK), made on the first run under the test output folder

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """slicemap.pyvista in PyVista 0.43.10 (the venv of scripts/pyvista-venv.sh, made by the
 ctest fixture): voxelize on pyvista's bundled meshes (ant, airplane, nut) equals the
 exact filter run directly, any dataset or a file as input, typed errors, pv.wrap of

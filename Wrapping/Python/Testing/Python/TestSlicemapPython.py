@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The wrapped filters from Debian's Python: import next to vtk, voxelize, compare with exact."""
 
 import unittest

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
 """README.md, CONTRIBUTING.md and the user guide (docs/*.md) stay true: their
 fenced blocks run as a new user would run them.
 
