@@ -132,12 +132,27 @@ def build_parser():
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    _add_voxelize_parser(sub)
+    _add_volume_parser(sub)
+    return parser
+
+
+def _add_voxelize_parser(sub):
     vox = sub.add_parser(
         "voxelize",
         help="voxelize meshes into volume files (.vti, .vdb, "
         ".npy, .raw, .nii, .nii.gz, .mha, .mhd; .vts for "
         "--grid adaptive)",
     )
+    _add_voxelize_files(vox)
+    _add_voxelize_grid(vox)
+    _add_voxelize_method(vox)
+    _add_voxelize_report(vox)
+    vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
+
+
+def _add_voxelize_files(vox):
+    """The inputs, the outputs and their format."""
     vox.add_argument(
         "inputs",
         nargs="*",
@@ -176,14 +191,13 @@ def build_parser():
         default="bool",
         help="for .vdb: a BoolGrid (default) or a fog FloatGrid",
     )
-    vox.add_argument(
-        "--dims",
-        nargs=3,
-        type=_positive_dim,
-        metavar=("NX", "NY", "NZ"),
-        default=None,
-        help="voxels along x, y, z (default: cubic voxels, 256 along the longest "
-        "side of the bounds)",
+
+
+def _add_voxelize_grid(vox):
+    """The grid: its dimensions and bounds."""
+    _add_dims(
+        vox,
+        "voxels along x, y, z (default: cubic voxels, 256 along the longest side of the bounds)",
     )
     vox.add_argument(
         "--bounds",
@@ -202,6 +216,10 @@ def build_parser():
         "tight bounds, where a surface crossing exactly on the upper bound "
         "is not set)",
     )
+
+
+def _add_voxelize_method(vox):
+    """How the voxels are set: the mode, fill rule, axes, grid type and backend."""
     vox.add_argument(
         "--mode",
         choices=list(MODES),
@@ -233,13 +251,11 @@ def build_parser():
         help="uniform, or adaptive: each column's slices spread between its own "
         "near and far surface depth (surface and solid mode; writes .vts)",
     )
-    vox.add_argument(
-        "--backend",
-        choices=list(BACKENDS),
-        default="auto",
-        help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
-        "a hardware OpenGL renderer, exact on a software one (llvmpipe)",
-    )
+    _add_backend(vox)
+
+
+def _add_voxelize_report(vox):
+    """What is shown besides the output: a picture, statistics, progress."""
     vox.add_argument(
         "--picture", metavar="PNG", default=None, help="also render the volume to this PNG"
     )
@@ -251,9 +267,29 @@ def build_parser():
         "and conservative)",
     )
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
-    vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
-    _add_volume_parser(sub)
-    return parser
+
+
+def _add_dims(parser, help_text):
+    """The --dims option (voxels along x, y, z), `help_text` its help."""
+    parser.add_argument(
+        "--dims",
+        nargs=3,
+        type=_positive_dim,
+        metavar=("NX", "NY", "NZ"),
+        default=None,
+        help=help_text,
+    )
+
+
+def _add_backend(parser):
+    """The --backend option, the same for every subcommand."""
+    parser.add_argument(
+        "--backend",
+        choices=list(BACKENDS),
+        default="auto",
+        help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
+        "a hardware OpenGL renderer, exact on a software one (llvmpipe)",
+    )
 
 
 def _add_volume_parser(sub):
@@ -262,14 +298,7 @@ def _add_volume_parser(sub):
         help="estimate a closed mesh's volume, with a bracket guaranteed for closed meshes",
     )
     vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
-    vol.add_argument(
-        "--dims",
-        nargs=3,
-        type=_positive_dim,
-        metavar=("NX", "NY", "NZ"),
-        default=None,
-        help="voxels along x, y, z (default: 256 along the longest side, cubic voxels)",
-    )
+    _add_dims(vol, "voxels along x, y, z (default: 256 along the longest side, cubic voxels)")
     vol.add_argument(
         "--grid",
         choices=sorted(GRIDS),
@@ -279,13 +308,7 @@ def _add_volume_parser(sub):
         "same bits, spent on columns); the bracket comes from the uniform "
         "grid",
     )
-    vol.add_argument(
-        "--backend",
-        choices=list(BACKENDS),
-        default="auto",
-        help="gpu slicemap, the exact CGAL reference, or auto (default): gpu on "
-        "a hardware OpenGL renderer, exact on a software one (llvmpipe)",
-    )
+    _add_backend(vol)
     vol.add_argument(
         "--allow-open",
         action="store_true",
