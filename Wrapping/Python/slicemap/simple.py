@@ -265,11 +265,31 @@ def Voxelize(
     >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
     True
     """
+    mode, fill, axis, backend = _check_method(Mode, FillRule, SlicingAxis, Backend)
+    dims, bounds, options = _check_grid(
+        Dimensions, LongestDimension, ModelBounds, GridType, FuseAxes, BoundsPadding
+    )
+    port, keep = _input(Input, "Voxelize")
+    filt = create_voxelizer(backend, dims, mode, fill, bounds)
+    filt.SetInputConnection(port)
+    filt._slicemap_input = keep
+    return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))
 
+
+def _check_method(Mode, FillRule, SlicingAxis, Backend):
+    """Voxelize's Mode, FillRule, SlicingAxis and Backend checked (ValueError
+    naming the argument otherwise): (mode, fill, axis, backend) in lower
+    case, mode and fill None where left out."""
     mode = None if Mode is None else check_choice(Mode, MODES, "Mode")
     fill = None if FillRule is None else check_choice(FillRule, FILLS, "FillRule")
     axis = check_choice(SlicingAxis, AXES, "SlicingAxis")
-    backend = check_choice(Backend, BACKENDS, "Backend")
+    return mode, fill, axis, check_choice(Backend, BACKENDS, "Backend")
+
+
+def _check_grid(Dimensions, LongestDimension, ModelBounds, GridType, FuseAxes, BoundsPadding):
+    """Voxelize's grid arguments checked (TypeError or ValueError naming the
+    argument otherwise): dims and bounds (None where left out) and the
+    (LongestDimension, grid type, FuseAxes, BoundsPadding) of _set_options."""
     dims = None if Dimensions is None else _triple(Dimensions, "Dimensions", int, True)
     if LongestDimension is not None and (
         isinstance(LongestDimension, bool)
@@ -285,18 +305,19 @@ def Voxelize(
         raise TypeError(f"BoundsPadding must be a number of voxels, not {BoundsPadding!r}")
     if not BoundsPadding >= 0:
         raise ValueError(f"BoundsPadding must be >= 0, not {BoundsPadding!r}")
-    port, keep = _input(Input, "Voxelize")
-    filt = create_voxelizer(backend, dims, mode, fill, bounds)
-    filt.SetInputConnection(port)
-    filt._slicemap_input = keep
-    if LongestDimension is not None:
-        filt.SetLongestDimension(int(LongestDimension))
+    return dims, bounds, (LongestDimension, grid, FuseAxes, BoundsPadding)
+
+
+def _set_options(filt, axis, packed, longest, grid, fuse, padding):
+    """Set Voxelize's checked settings beyond create_voxelizer's on `filt`; returns it."""
+    if longest is not None:
+        filt.SetLongestDimension(int(longest))
     filt.SetSlicingAxis(AXES[axis])
-    filt.SetGeneratePackedSlicemap(bool(GeneratePackedSlicemap))
+    filt.SetGeneratePackedSlicemap(bool(packed))
     filt.SetGridType(GRIDS[grid])
-    filt.SetFuseAxes(bool(FuseAxes))
-    filt.SetBoundsPadding(float(BoundsPadding))
-    return _activate(filt)
+    filt.SetFuseAxes(bool(fuse))
+    filt.SetBoundsPadding(float(padding))
+    return filt
 
 
 def Fetch(Input=None, OutputPort=0):
