@@ -83,6 +83,32 @@ def _grid(surface, dims, spacing, bounds, padding):
     return dims, grown, 0
 
 
+def _voxelize_arguments(mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar):
+    """voxelize's arguments checked (TypeError or ValueError naming the
+    argument, FileNotFoundError for a missing mesh file) before any work, as
+    the keyword arguments of simple.Voxelize."""
+    if isinstance(padding, bool) or not isinstance(padding, numbers.Real) or not padding >= 0:
+        raise ValueError(f"padding must be a number of voxels >= 0, not {padding!r}")
+    if not isinstance(progress_bar, bool):
+        raise TypeError(f"progress_bar must be True or False, not {progress_bar!r}")
+    if mode is not None:
+        check_choice(mode, MODES, "mode")
+    if fill is not None:
+        check_choice(fill, FILLS, "fill")
+    check_choice(backend, BACKENDS, "backend")
+    surface = _surface(mesh)
+    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"), padding)
+    return {
+        "Input": surface,
+        "Dimensions": dims,
+        "ModelBounds": bounds,
+        "Mode": mode,
+        "FillRule": fill,
+        "Backend": backend,
+        "BoundsPadding": padding,
+    }
+
+
 def voxelize(
     mesh,
     dims=None,
@@ -150,26 +176,10 @@ def voxelize(
     >>> shell.n_cells > 0
     True
     """
-    if isinstance(padding, bool) or not isinstance(padding, numbers.Real) or not padding >= 0:
-        raise ValueError(f"padding must be a number of voxels >= 0, not {padding!r}")
-    if not isinstance(progress_bar, bool):
-        raise TypeError(f"progress_bar must be True or False, not {progress_bar!r}")
-    if mode is not None:
-        check_choice(mode, MODES, "mode")
-    if fill is not None:
-        check_choice(fill, FILLS, "fill")
-    check_choice(backend, BACKENDS, "backend")
-    surface = _surface(mesh)
-    dims, bounds, padding = _grid(surface, dims, spacing, check_bounds(bounds, "bounds"), padding)
-    voxelizer = simple.Voxelize(
-        Input=surface,
-        Dimensions=dims,
-        ModelBounds=bounds,
-        Mode=mode,
-        FillRule=fill,
-        Backend=backend,
-        BoundsPadding=padding,
+    arguments = _voxelize_arguments(
+        mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar
     )
+    voxelizer = simple.Voxelize(**arguments)
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)
