@@ -239,10 +239,8 @@ class TestBadFiles(unittest.TestCase):
                 "0 0 0 1 0 0 0 1 0\nPOLYGONS 4000000000 12000000000\n3 0 1 2\n"
             )
 
-    def test_dataset_formats_broken_references(self):
-        """Pieces and buffers that are missing or short, files of another
-        type, absurd counts, and datasets without polygons, in one batch; a
-        legacy image is voxelized by its outer surface."""
+    def write_broken_references(self):
+        """The files of test_dataset_formats_broken_references, in self.dir."""
         from vtkmodules.vtkCommonDataModel import vtkImageData
         from vtkmodules.vtkIOLegacy import vtkDataSetWriter
 
@@ -311,6 +309,12 @@ class TestBadFiles(unittest.TestCase):
         writer.SetFileName(self.path("image.vtk"))
         writer.SetInputData(image)
         writer.Write()
+
+    def test_dataset_formats_broken_references(self):
+        """Pieces and buffers that are missing or short, files of another
+        type, absurd counts, and datasets without polygons, in one batch; a
+        legacy image is voxelized by its outer surface."""
+        self.write_broken_references()
         self.expect_batch(
             [self.path("image.vtk")],
             [
