@@ -95,19 +95,11 @@ public:
    */
   static void ReleaseRendererQueryWindow();
 
-#ifndef __VTK_WRAP__
-  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;
-  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
-    uint32_t* planes) override;
   /**
-   * The GPU's tiles straight to the sink.
+   * The backend's overrides (see vtkSlicemapBackend); ComputeSlicemapTiles():
+   * the GPU's tiles straight to the sink.
    */
-  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
-  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
-#endif
+  vtkSlicemapBackendOverridesMacro();
 
 protected:
   vtkSlicemapGPUBackend();

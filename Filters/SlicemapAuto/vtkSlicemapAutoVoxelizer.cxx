@@ -68,25 +68,10 @@ vtkSlicemapExactBackend* vtkSlicemapAutoVoxelizer::GetExactBackend()
   return this->ExactBackend;
 }
 
-void vtkSlicemapAutoVoxelizer::SetUseSideOfTriangleMesh(vtkTypeBool use)
-{
-  this->ExactBackend->SetUseSideOfTriangleMesh(use);
-}
-
-vtkTypeBool vtkSlicemapAutoVoxelizer::GetUseSideOfTriangleMesh()
-{
-  return this->ExactBackend->GetUseSideOfTriangleMesh();
-}
-
-void vtkSlicemapAutoVoxelizer::SetUseConservativeFilter(vtkTypeBool use)
-{
-  this->ExactBackend->SetUseConservativeFilter(use);
-}
-
-vtkTypeBool vtkSlicemapAutoVoxelizer::GetUseConservativeFilter()
-{
-  return this->ExactBackend->GetUseConservativeFilter();
-}
+vtkSlicemapForwardBooleanDefinitionMacro(
+  vtkSlicemapAutoVoxelizer, ExactBackend, UseSideOfTriangleMesh);
+vtkSlicemapForwardBooleanDefinitionMacro(
+  vtkSlicemapAutoVoxelizer, ExactBackend, UseConservativeFilter);
 
 vtkMTimeType vtkSlicemapAutoVoxelizer::GetMTime()
 {

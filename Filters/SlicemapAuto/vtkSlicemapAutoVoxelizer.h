@@ -38,6 +38,7 @@
 #define vtkSlicemapAutoVoxelizer_h
 
 #include "vtkFiltersSlicemapAutoModule.h" // for export macro
+#include "vtkSlicemapBackend.h"           // for vtkSlicemapForwardBooleanMacro
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
 
@@ -124,14 +125,8 @@ public:
    * vtkSlicemapExactBackend; defaults off and on as there). The GPU backend
    * has no such options.
    */
-  void SetUseSideOfTriangleMesh(vtkTypeBool use);
-  vtkTypeBool GetUseSideOfTriangleMesh();
-  void UseSideOfTriangleMeshOn() { this->SetUseSideOfTriangleMesh(1); }
-  void UseSideOfTriangleMeshOff() { this->SetUseSideOfTriangleMesh(0); }
-  void SetUseConservativeFilter(vtkTypeBool use);
-  vtkTypeBool GetUseConservativeFilter();
-  void UseConservativeFilterOn() { this->SetUseConservativeFilter(1); }
-  void UseConservativeFilterOff() { this->SetUseConservativeFilter(0); }
+  vtkSlicemapForwardBooleanMacro(UseSideOfTriangleMesh);
+  vtkSlicemapForwardBooleanMacro(UseConservativeFilter);
   ///@}
 
   /**

@@ -43,6 +43,51 @@ class vtkPoints;
 class vtkSlicemapGrid;
 class vtkSlicemapTileSink;
 
+/**
+ * In a backend's public section: its overrides of ComputeSlicemap(),
+ * ComputeAdaptiveSlicemap(), ComputeSlicemapTiles() and TileBytesHeld(),
+ * documented here (a backend's header says what its versions do). Not
+ * wrapped, as they are not here.
+ */
+#ifdef __VTK_WRAP__
+#define vtkSlicemapBackendOverridesMacro()
+#else
+#define vtkSlicemapBackendOverridesMacro()                                                         \
+  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,                 \
+    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;                  \
+  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,         \
+    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,        \
+    uint32_t* planes) override;                                                                    \
+  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,            \
+    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;                              \
+  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override
+#endif
+
+/**
+ * A filter's vtkTypeBool option that is its backend's (document it in the
+ * filter's header): declares Set<name>() and Get<name>(), and <name>On()
+ * and <name>Off() with vtkBooleanMacro; vtkSlicemapForwardBooleanDefinitionMacro()
+ * in the filter's source defines the first two, forwarding to the backend.
+ */
+#define vtkSlicemapForwardBooleanMacro(name)                                                       \
+  void Set##name(vtkTypeBool use);                                                                 \
+  vtkTypeBool Get##name();                                                                         \
+  vtkBooleanMacro(name, vtkTypeBool)
+
+/**
+ * Defines thisClass::Set<name>() and Get<name>() declared by
+ * vtkSlicemapForwardBooleanMacro(), as its member `backend`'s.
+ */
+#define vtkSlicemapForwardBooleanDefinitionMacro(thisClass, backend, name)                         \
+  void thisClass::Set##name(vtkTypeBool use)                                                       \
+  {                                                                                                \
+    this->backend->Set##name(use);                                                                 \
+  }                                                                                                \
+  vtkTypeBool thisClass::Get##name()                                                               \
+  {                                                                                                \
+    return this->backend->Get##name();                                                             \
+  }
+
 class VTKFILTERSSLICEMAPCORE_EXPORT vtkSlicemapBackend : public vtkObject
 {
 public:

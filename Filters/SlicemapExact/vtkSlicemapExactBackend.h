@@ -137,23 +137,13 @@ public:
    */
   vtkGetMacro(NumberOfOddColumns, vtkIdType);
 
-#ifndef __VTK_WRAP__
-  bool ComputeSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes) override;
-
-  bool ComputeAdaptiveSlicemap(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, bool computeRanges, double* nearDepths, double* farDepths,
-    uint32_t* planes) override;
-
   /**
-   * Bands of whole rows of at most the sink's MaximumTileWords words (at
+   * The backend's overrides (see vtkSlicemapBackend); ComputeSlicemapTiles():
+   * bands of whole rows of at most the sink's MaximumTileWords words (at
    * least a row), each computed with the triangles that reach it;
    * UseSideOfTriangleMesh (solid) computes the whole slicemap.
    */
-  bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-    const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink) override;
-  double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords) override;
-#endif
+  vtkSlicemapBackendOverridesMacro();
 
 protected:
   vtkSlicemapExactBackend();

@@ -15,25 +15,10 @@ vtkSlicemapExactVoxelizer::vtkSlicemapExactVoxelizer()
 
 vtkSlicemapExactVoxelizer::~vtkSlicemapExactVoxelizer() = default;
 
-void vtkSlicemapExactVoxelizer::SetUseSideOfTriangleMesh(vtkTypeBool use)
-{
-  this->ExactBackend->SetUseSideOfTriangleMesh(use);
-}
-
-vtkTypeBool vtkSlicemapExactVoxelizer::GetUseSideOfTriangleMesh()
-{
-  return this->ExactBackend->GetUseSideOfTriangleMesh();
-}
-
-void vtkSlicemapExactVoxelizer::SetUseConservativeFilter(vtkTypeBool use)
-{
-  this->ExactBackend->SetUseConservativeFilter(use);
-}
-
-vtkTypeBool vtkSlicemapExactVoxelizer::GetUseConservativeFilter()
-{
-  return this->ExactBackend->GetUseConservativeFilter();
-}
+vtkSlicemapForwardBooleanDefinitionMacro(
+  vtkSlicemapExactVoxelizer, ExactBackend, UseSideOfTriangleMesh);
+vtkSlicemapForwardBooleanDefinitionMacro(
+  vtkSlicemapExactVoxelizer, ExactBackend, UseConservativeFilter);
 
 vtkIdType vtkSlicemapExactVoxelizer::GetNumberOfOddColumns()
 {

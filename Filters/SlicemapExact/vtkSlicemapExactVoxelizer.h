@@ -22,6 +22,7 @@
 #define vtkSlicemapExactVoxelizer_h
 
 #include "vtkFiltersSlicemapExactModule.h" // for export macro
+#include "vtkSlicemapBackend.h"            // for vtkSlicemapForwardBooleanMacro
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSmartPointer.h" // for ivars
 
@@ -41,10 +42,7 @@ public:
    * For validation on small grids; ignored, with a warning, in surface mode.
    * (The backend's, see vtkSlicemapExactBackend.)
    */
-  void SetUseSideOfTriangleMesh(vtkTypeBool use);
-  vtkTypeBool GetUseSideOfTriangleMesh();
-  void UseSideOfTriangleMeshOn() { this->SetUseSideOfTriangleMesh(1); }
-  void UseSideOfTriangleMeshOff() { this->SetUseSideOfTriangleMesh(0); }
+  vtkSlicemapForwardBooleanMacro(UseSideOfTriangleMesh);
   ///@}
 
   ///@{
@@ -55,10 +53,7 @@ public:
    * slower path kept as the check of the filter (same voxels either way).
    * (The backend's.)
    */
-  void SetUseConservativeFilter(vtkTypeBool use);
-  vtkTypeBool GetUseConservativeFilter();
-  void UseConservativeFilterOn() { this->SetUseConservativeFilter(1); }
-  void UseConservativeFilterOff() { this->SetUseConservativeFilter(0); }
+  vtkSlicemapForwardBooleanMacro(UseConservativeFilter);
   ///@}
 
   /**
