@@ -15,6 +15,11 @@ vtkSlicemapVoxelizer::vtkSlicemapVoxelizer()
 
 vtkSlicemapVoxelizer::~vtkSlicemapVoxelizer() = default;
 
+vtkSlicemapGPUBackend* vtkSlicemapVoxelizer::GetGPUBackend()
+{
+  return this->GPUBackend;
+}
+
 void vtkSlicemapVoxelizer::SetRenderWindow(vtkRenderWindow* window)
 {
   this->GPUBackend->SetRenderWindow(window);
@@ -33,11 +38,6 @@ vtkSlicemapGPUVoxelizer* vtkSlicemapVoxelizer::GetGPUVoxelizer()
 void vtkSlicemapVoxelizer::ReleaseGraphicsResources()
 {
   this->GPUBackend->ReleaseGraphicsResources();
-}
-
-vtkSlicemapGPUBackend* vtkSlicemapVoxelizer::GetGPUBackend()
-{
-  return this->GPUBackend;
 }
 
 void vtkSlicemapVoxelizer::PrintSelf(ostream& os, vtkIndent indent)

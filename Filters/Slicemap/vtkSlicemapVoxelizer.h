@@ -59,6 +59,11 @@ public:
   vtkTypeMacro(vtkSlicemapVoxelizer, vtkSlicemapVoxelizerBase);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * The backend this filter made and runs, whose options it forwards (below).
+   */
+  vtkSlicemapGPUBackend* GetGPUBackend();
+
   ///@{
   /**
    * Share a render window (its context is used and its GL state restored).
@@ -79,11 +84,6 @@ public:
    * Free the GL objects the filter made in its window.
    */
   void ReleaseGraphicsResources();
-
-  /**
-   * The backend this filter made and runs.
-   */
-  vtkSlicemapGPUBackend* GetGPUBackend();
 
 protected:
   vtkSlicemapVoxelizer();
