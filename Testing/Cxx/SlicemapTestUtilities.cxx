@@ -3,8 +3,10 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCleanPolyData.h"
+#include "vtkCommand.h"
 #include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMinimalStandardRandomSequence.h"
@@ -17,6 +19,7 @@
 #include "vtkSlicemapOFFReader.h"
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkSphereSource.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -221,6 +224,23 @@ vtkIdType CountTies(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, const doub
 }
 }
 
+std::vector<vtkIdType> CountDisagreements(
+  const unsigned char* exact, const unsigned char* mine, vtkIdType voxels, Comparison& result)
+{
+  std::vector<vtkIdType> differing;
+  for (vtkIdType i = 0; i < voxels; ++i)
+  {
+    result.ExactOccupied += exact[i] != 0;
+    result.GPUOccupied += mine[i] != 0;
+    if ((exact[i] != 0) != (mine[i] != 0))
+    {
+      differing.push_back(i);
+    }
+  }
+  result.Disagreements = static_cast<vtkIdType>(differing.size());
+  return differing;
+}
+
 Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, double tieFraction)
 {
   Comparison result;
@@ -251,17 +271,8 @@ Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, do
     result.Disagreements = -1;
     return result;
   }
-  std::vector<vtkIdType> differing;
-  for (vtkIdType i = 0; i < result.Voxels; ++i)
-  {
-    result.ExactOccupied += exact[i] != 0;
-    result.GPUOccupied += mine[i] != 0;
-    if ((exact[i] != 0) != (mine[i] != 0))
-    {
-      differing.push_back(i);
-    }
-  }
-  result.Disagreements = static_cast<vtkIdType>(differing.size());
+  const std::vector<vtkIdType> differing =
+    CountDisagreements(exact.data(), mine, result.Voxels, result);
   if (!differing.empty())
   {
     result.Ties = CountTies(gpu, mesh, bounds, nearDepths, farDepths, mine, differing, tieFraction);
@@ -286,5 +297,36 @@ void Expect(bool condition, const std::string& what)
 int Failures()
 {
   return failures;
+}
+
+void ConfigureCase(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, const Case& c)
+{
+  filter->SetInputData(mesh);
+  filter->SetDimensions(36, 40, 33);
+  filter->SetMode(c.Mode);
+  filter->SetFillRule(c.FillRule);
+  filter->SetSlicingAxis(c.Axis);
+}
+
+std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter)
+{
+  vtkDataArray* words = filter->GetPackedOutput()->GetPointData()->GetScalars();
+  std::vector<unsigned int> values;
+  for (vtkIdType i = 0; words && i < words->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(static_cast<unsigned int>(words->GetTuple1(i)));
+  }
+  return values;
+}
+
+std::string UpdateErrors(vtkAlgorithm* algorithm)
+{
+  vtkNew<vtkTest::ErrorObserver> observer;
+  algorithm->AddObserver(vtkCommand::ErrorEvent, observer);
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  algorithm->Update();
+  algorithm->RemoveObserver(observer);
+  algorithm->GetExecutive()->RemoveObserver(observer);
+  return observer->GetErrorMessage();
 }
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkImageData;
 class vtkPolyData;
@@ -55,6 +56,11 @@ struct Comparison
  */
 Comparison CompareWithExact(vtkSlicemapVoxelizerBase* gpu, vtkPolyData* mesh, double tieFraction);
 
+// Count the voxels set in `exact` and in `mine` (`voxels` each) into
+// `result`, and its Disagreements: the voxels where the two differ, returned.
+std::vector<vtkIdType> CountDisagreements(
+  const unsigned char* exact, const unsigned char* mine, vtkIdType voxels, Comparison& result);
+
 // The "Occupancy" scalars of a volume (empty when it has none).
 std::vector<unsigned char> Occupancy(vtkImageData* image);
 
@@ -65,6 +71,28 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
 
 // Number of voxels set in an "Occupancy" volume.
 vtkIdType CountOccupied(vtkImageData* image);
+
+// A case of the backend tests: Mode, FillRule, SlicingAxis and GridType
+// (vtkSlicemapVoxelizerBase's values; GridType uniform unless given).
+struct Case
+{
+  const char* Name;
+  int Mode;
+  int FillRule;
+  int Axis;
+  int GridType = 0;
+};
+
+// `filter` on `mesh` with the case's Mode, FillRule and SlicingAxis, on the
+// backend tests' grid of 36 x 40 x 33 voxels (GridType is the caller's).
+void ConfigureCase(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, const Case& c);
+
+// The words of a filter's packed slicemap output (empty when it has none).
+std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter);
+
+// Update `algorithm` with an error observer on it and on its executive: the
+// error messages it gave, one after the other ("" when none).
+std::string UpdateErrors(vtkAlgorithm* algorithm);
 }
 
 #endif

@@ -11,12 +11,10 @@
 #include "vtkImageData.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
-#include "vtkUnsignedIntArray.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -108,14 +106,7 @@ std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter, vtkPolyData* 
   filter->GenerateOccupancyOff();
   filter->GeneratePackedSlicemapOn();
   filter->Update();
-  auto* words =
-    vtkUnsignedIntArray::SafeDownCast(filter->GetPackedOutput()->GetPointData()->GetScalars());
-  if (!words)
-  {
-    return {};
-  }
-  return std::vector<unsigned int>(
-    words->GetPointer(0), words->GetPointer(0) + words->GetNumberOfValues());
+  return SlicemapTest::Packed(filter);
 }
 
 template <typename Filter>

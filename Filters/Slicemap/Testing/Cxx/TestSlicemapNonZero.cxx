@@ -272,7 +272,7 @@ Grid MovedGrid(const Grid& grid, int axis, double sign)
 // Of the `differing` voxels of `mine`, the number the reference on a grid
 // moved along one axis (6 moves) agrees with.
 vtkIdType CountTies(vtkPolyData* mesh, const Grid& grid, bool nonzero, bool fused,
-  const std::vector<unsigned char>& mine, const std::vector<size_t>& differing)
+  const std::vector<unsigned char>& mine, const std::vector<vtkIdType>& differing)
 {
   std::vector<bool> excused(differing.size(), false);
   for (int axis = 0; axis < 3; ++axis)
@@ -312,17 +312,8 @@ SlicemapTest::Comparison CompareWithReference(vtkSlicemapVoxelizer* gpu, vtkPoly
     result.Disagreements = -1;
     return result;
   }
-  std::vector<size_t> differing;
-  for (size_t v = 0; v < mine.size(); ++v)
-  {
-    result.ExactOccupied += exact[v] != 0;
-    result.GPUOccupied += mine[v] != 0;
-    if ((exact[v] != 0) != (mine[v] != 0))
-    {
-      differing.push_back(v);
-    }
-  }
-  result.Disagreements = static_cast<vtkIdType>(differing.size());
+  const std::vector<vtkIdType> differing =
+    SlicemapTest::CountDisagreements(exact.data(), mine.data(), result.Voxels, result);
   if (!differing.empty())
   {
     result.Ties = CountTies(filled, grid, nonzero, fused, mine, differing);

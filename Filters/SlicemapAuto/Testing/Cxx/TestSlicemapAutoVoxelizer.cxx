@@ -21,7 +21,6 @@
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapBackend.h"
@@ -35,37 +34,15 @@
 
 namespace
 {
+using SlicemapTest::Case;
 using SlicemapTest::Expect;
-
-struct Case
-{
-  const char* Name;
-  int Mode;
-  int FillRule;
-  int Axis;
-  int GridType;
-};
+using SlicemapTest::Packed;
 
 void Configure(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, const Case& c)
 {
-  filter->SetInputData(mesh);
-  filter->SetDimensions(36, 40, 33);
-  filter->SetMode(c.Mode);
-  filter->SetFillRule(c.FillRule);
-  filter->SetSlicingAxis(c.Axis);
+  SlicemapTest::ConfigureCase(filter, mesh, c);
   filter->SetGridType(c.GridType);
   filter->SetGeneratePackedSlicemap(c.GridType == vtkSlicemapVoxelizerBase::UNIFORM_GRID);
-}
-
-std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter)
-{
-  vtkDataArray* words = filter->GetPackedOutput()->GetPointData()->GetScalars();
-  std::vector<unsigned int> values;
-  for (vtkIdType i = 0; words && i < words->GetNumberOfTuples(); ++i)
-  {
-    values.push_back(static_cast<unsigned int>(words->GetTuple1(i)));
-  }
-  return values;
 }
 
 // `auto_` (already updated) against `reference`, a backend filter updated here.

@@ -17,17 +17,13 @@
 //    again); without a backend an update fails with an error naming the fix.
 #include "SlicemapTestUtilities.h"
 
-#include "vtkCommand.h"
-#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapExactBackend.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapGPUBackend.h"
-#include "vtkTestErrorObserver.h"
 
 #include <algorithm>
 #include <string>
@@ -35,17 +31,11 @@
 
 namespace
 {
+using SlicemapTest::Case;
 using SlicemapTest::Expect;
+using SlicemapTest::Packed;
 
 constexpr double TieFraction = 0.01; // as TestSlicemapAgainstExact
-
-struct Case
-{
-  const char* Name;
-  int Mode;
-  int FillRule;
-  int Axis;
-};
 
 const Case Cases[] = {
   { "solid", vtkSlicemapVoxelizerBase::SOLID, vtkSlicemapVoxelizerBase::PARITY, 2 },
@@ -54,31 +44,11 @@ const Case Cases[] = {
   { "conservative", vtkSlicemapVoxelizerBase::CONSERVATIVE, vtkSlicemapVoxelizerBase::PARITY, 2 },
 };
 
-void Configure(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh, const Case& c)
-{
-  filter->SetInputData(mesh);
-  filter->SetDimensions(36, 40, 33);
-  filter->SetMode(c.Mode);
-  filter->SetFillRule(c.FillRule);
-  filter->SetSlicingAxis(c.Axis);
-}
-
 vtkSmartPointer<vtkSlicemapVoxelizerBase> Over(vtkSlicemapBackend* backend)
 {
   auto filter = vtkSmartPointer<vtkSlicemapVoxelizerBase>::New();
   filter->SetSlicemapBackend(backend);
   return filter;
-}
-
-std::vector<unsigned int> Packed(vtkSlicemapVoxelizerBase* filter)
-{
-  vtkDataArray* words = filter->GetPackedOutput()->GetPointData()->GetScalars();
-  std::vector<unsigned int> values;
-  for (vtkIdType i = 0; words && i < words->GetNumberOfTuples(); ++i)
-  {
-    values.push_back(static_cast<unsigned int>(words->GetTuple1(i)));
-  }
-  return values;
 }
 
 // The voxels of `extent` cut from a whole volume (x fastest).
@@ -123,7 +93,7 @@ void CheckBaseOverBackends(vtkPolyData* mesh)
   {
     const std::string what = c.Name;
     vtkSmartPointer<vtkSlicemapVoxelizerBase> gpu = Over(vtkNew<vtkSlicemapGPUBackend>());
-    Configure(gpu, mesh, c);
+    SlicemapTest::ConfigureCase(gpu, mesh, c);
     const SlicemapTest::Comparison r = SlicemapTest::CompareWithExact(gpu, mesh, TieFraction);
     std::cout << what << ": exact " << r.ExactOccupied << ", gpu backend " << r.GPUOccupied
               << ", differ " << r.Disagreements << ", ties " << r.Ties << "\n";
@@ -136,7 +106,7 @@ void CheckBaseOverBackends(vtkPolyData* mesh)
     for (vtkSlicemapVoxelizerBase* filter :
       { exact.Get(), static_cast<vtkSlicemapVoxelizerBase*>(reference) })
     {
-      Configure(filter, mesh, c);
+      SlicemapTest::ConfigureCase(filter, mesh, c);
       filter->GeneratePackedSlicemapOn();
       filter->Update();
     }
@@ -159,7 +129,7 @@ void CheckAutoAgainstItsChoice(vtkPolyData* mesh)
     for (const Case& c : Cases)
     {
       const std::string what = std::string(voxelizer->GetBackendAsString()) + " " + c.Name;
-      Configure(voxelizer, mesh, c);
+      SlicemapTest::ConfigureCase(voxelizer, mesh, c);
       voxelizer->GeneratePackedSlicemapOn();
       voxelizer->Update();
       const bool gpu = voxelizer->GetLastBackend() == vtkSlicemapAutoVoxelizer::GPU;
@@ -177,7 +147,7 @@ void CheckAutoAgainstItsChoice(vtkPolyData* mesh)
         fresh = vtkSmartPointer<vtkSlicemapExactBackend>::New();
       }
       vtkSmartPointer<vtkSlicemapVoxelizerBase> explicit_ = Over(fresh);
-      Configure(explicit_, mesh, c);
+      SlicemapTest::ConfigureCase(explicit_, mesh, c);
       explicit_->GeneratePackedSlicemapOn();
       explicit_->Update();
       const std::vector<unsigned char> got = SlicemapTest::Occupancy(voxelizer->GetOutput());
@@ -192,7 +162,7 @@ void CheckOptionsAndErrors(vtkPolyData* mesh)
 {
   vtkNew<vtkSlicemapExactBackend> backend;
   vtkSmartPointer<vtkSlicemapVoxelizerBase> filter = Over(backend);
-  Configure(filter, mesh, Cases[3]);
+  SlicemapTest::ConfigureCase(filter, mesh, Cases[3]);
   filter->Update();
   const std::vector<unsigned char> filtered = SlicemapTest::Occupancy(filter->GetOutput());
   const vtkMTimeType updated = filter->GetOutput()->GetMTime();
@@ -205,13 +175,9 @@ void CheckOptionsAndErrors(vtkPolyData* mesh)
 
   vtkNew<vtkSlicemapVoxelizerBase> none;
   none->SetInputData(mesh);
-  vtkNew<vtkTest::ErrorObserver> observer;
-  none->AddObserver(vtkCommand::ErrorEvent, observer);
-  none->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  none->Update();
-  Expect(observer->GetError() &&
-      observer->GetErrorMessage().find("SetSlicemapBackend") != std::string::npos,
-    "no backend: the error does not name the fix: " + observer->GetErrorMessage());
+  const std::string errors = SlicemapTest::UpdateErrors(none);
+  Expect(errors.find("SetSlicemapBackend") != std::string::npos,
+    "no backend: the error does not name the fix: " + errors);
   Expect(SlicemapTest::CountOccupied(none->GetOutput()) == 0, "no backend, yet voxels");
 }
 }

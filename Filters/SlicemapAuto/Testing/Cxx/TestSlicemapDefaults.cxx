@@ -10,7 +10,6 @@
 // the command line's rule before), and Auto refused on the adaptive grid for
 // an open mesh.
 #include "SlicemapTestUtilities.h"
-#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -20,7 +19,6 @@
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTestErrorObserver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -123,12 +121,7 @@ void CheckLongestDimension()
   const Result given = Run(exact, box);
   Expect(given.Dims[0] == 7 && given.Dims[1] == 8 && given.Dims[2] == 9, "Dimensions given");
   exact->SetDimensions(0, 8, 9);
-  vtkNew<vtkTest::ErrorObserver> errors;
-  exact->AddObserver(vtkCommand::ErrorEvent, errors);
-  exact->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  exact->Update();
-  Expect(
-    errors->GetError() && errors->GetErrorMessage().find("must be positive") != std::string::npos,
+  Expect(SlicemapTest::UpdateErrors(exact).find("must be positive") != std::string::npos,
     "a zero among given Dimensions is refused");
 }
 
@@ -195,12 +188,8 @@ void CheckAdaptiveOpen(vtkPolyData* open)
   vtkNew<vtkSlicemapExactVoxelizer> exact;
   exact->SetGridTypeToAdaptive();
   exact->SetInputData(open);
-  vtkNew<vtkTest::ErrorObserver> errors;
-  exact->AddObserver(vtkCommand::ErrorEvent, errors);
-  exact->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  exact->Update();
-  Expect(errors->GetError() &&
-      errors->GetErrorMessage().find("Mode Auto chose conservative") != std::string::npos,
+  Expect(
+    SlicemapTest::UpdateErrors(exact).find("Mode Auto chose conservative") != std::string::npos,
     "adaptive grid, Auto, open mesh: refused");
 }
 }
