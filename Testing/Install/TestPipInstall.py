@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 
-from slicemap_testing import require_pypi
+from slicemap_testing import gpu_exact_arguments, require_pypi
 
 SOURCE, WORK, BUILD_DIR, MESH = sys.argv[1:5]
 
@@ -42,25 +42,8 @@ def main():
     command = os.path.join(venv, "bin", "slicemap")
     counts = {}
     for backend in ("gpu", "exact"):
-        out = run(
-            command,
-            "voxelize",
-            MESH,
-            "-o",
-            os.path.join(WORK, f"pip-{backend}.vdb"),
-            "--dims",
-            "97",
-            "64",
-            "80",
-            "--mode",
-            "solid",
-            "--axis",
-            "y",
-            "--backend",
-            backend,
-            "--stats",
-            env=env,
-        )
+        volume = os.path.join(WORK, f"pip-{backend}.vdb")
+        out = run(command, *gpu_exact_arguments(MESH, volume, backend), env=env)
         counts[backend] = json.loads(out.strip().splitlines()[-1])["occupied_voxels"]
     if counts["gpu"] != counts["exact"] or counts["gpu"] < 100000:
         sys.exit(f"FAILED: voxel counts {counts}")

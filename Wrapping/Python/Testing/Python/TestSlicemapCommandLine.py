@@ -9,6 +9,7 @@ import unittest
 
 from slicemap_test_helpers import TemporaryDirectoryTestCase
 from slicemap_test_helpers import run_slicemap as slicemap
+from slicemap_testing import gpu_exact_arguments
 
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
@@ -16,6 +17,25 @@ BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
 
 def last_json(stdout):
     return json.loads(stdout.strip().splitlines()[-1])
+
+
+def voxelize(mesh, out, dims, *options, env=None):
+    """`slicemap voxelize MESH -o OUT --dims NX NY NZ OPTIONS`."""
+    return slicemap("voxelize", mesh, "-o", out, "--dims", *map(str, dims), *options, env=env)
+
+
+def mesh_volume(path):
+    """The volume of the mesh at `path` (vtkMassProperties)."""
+    from vtkmodules.vtkFiltersCore import vtkMassProperties
+
+    from slicemap import vtkSlicemapOFFReader
+
+    reader = vtkSlicemapOFFReader()
+    reader.SetFileName(path)
+    mass = vtkMassProperties()
+    mass.SetInputConnection(reader.GetOutputPort())
+    mass.Update()
+    return mass.GetVolume()
 
 
 class TestCommandLine(TemporaryDirectoryTestCase):
@@ -45,23 +65,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         counts = {}
         for backend in ("gpu", "exact"):
             out = self.path(f"bunny-{backend}.vti")
-            code, stdout, stderr = slicemap(
-                "voxelize",
-                BUNNY,
-                "-o",
-                out,
-                "--dims",
-                "97",
-                "64",
-                "80",
-                "--mode",
-                "solid",
-                "--axis",
-                "y",
-                "--backend",
-                backend,
-                "--stats",
-            )
+            code, stdout, stderr = slicemap(*gpu_exact_arguments(BUNNY, out, backend))
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
             self.assertEqual(stats["dims"], [97, 64, 80])
@@ -72,43 +76,16 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_user_bounds_clip(self):
         out = self.path("clip.vti")
-        code, stdout, stderr = slicemap(
-            "voxelize",
-            BUNNY,
-            "-o",
-            out,
-            "--dims",
-            "32",
-            "32",
-            "32",
-            "--bounds",
-            "0",
-            "1",
-            "-1",
-            "1",
-            "-1",
-            "1",
-            "--stats",
-        )
+        bounds = ("0", "1", "-1", "1", "-1", "1")
+        code, stdout, stderr = voxelize(BUNNY, out, (32, 32, 32), "--bounds", *bounds, "--stats")
         self.assertEqual(code, 0, stderr)
         self.assertEqual(last_json(stdout)["bounds"], [0, 1, -1, 1, -1, 1])
 
     def test_headless_without_display(self):
         env = os.environ.copy()
         env.pop("DISPLAY", None)
-        code, stdout, stderr = slicemap(
-            "voxelize",
-            BUNNY,
-            "-o",
-            self.path("headless.vti"),
-            "--dims",
-            "32",
-            "32",
-            "32",
-            "--stats",
-            "--backend",
-            "gpu",
-            env=env,
+        code, stdout, stderr = voxelize(
+            BUNNY, self.path("headless.vti"), (32, 32, 32), "--stats", "--backend", "gpu", env=env
         )
         self.assertEqual(code, 0, stderr)
         self.assertGreater(last_json(stdout)["occupied_voxels"], 0)
@@ -123,9 +100,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertIn("no OpenGL context", stderr)
         self.assertFalse(os.path.exists(out))
         # auto (the default) takes the exact backend when no context can be made, quietly
-        code, stdout, stderr = slicemap(
-            "voxelize", BUNNY, "-o", out, "--dims", "32", "32", "32", "--stats", env=env
-        )
+        code, stdout, stderr = voxelize(BUNNY, out, (32, 32, 32), "--stats", env=env)
         self.assertEqual(code, 0, stderr)
         self.assertNotIn("WARN", stderr)
         stats = last_json(stdout)
@@ -137,20 +112,8 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         counts = {}
         for mode, axes in (("surface", "z"), ("conservative", "z"), ("surface", "xyz")):
             out = self.path(f"bunny-{mode}-{axes}.vti")
-            code, stdout, stderr = slicemap(
-                "voxelize",
-                BUNNY,
-                "-o",
-                out,
-                "--dims",
-                "64",
-                "64",
-                "64",
-                "--mode",
-                mode,
-                "--axes",
-                axes,
-                "--stats",
+            code, stdout, stderr = voxelize(
+                BUNNY, out, (64, 64, 64), "--mode", mode, "--axes", axes, "--stats"
             )
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
@@ -162,18 +125,8 @@ class TestCommandLine(TemporaryDirectoryTestCase):
 
     def test_open_mesh_warns(self):
         holes = os.path.join(DATA, "meshes", "holes.off")
-        code, stdout, stderr = slicemap(
-            "voxelize",
-            holes,
-            "-o",
-            self.path("holes.vti"),
-            "--mode",
-            "solid",
-            "--dims",
-            "32",
-            "32",
-            "32",
-            "--stats",
+        code, stdout, stderr = voxelize(
+            holes, self.path("holes.vti"), (32, 32, 32), "--mode", "solid", "--stats"
         )
         self.assertEqual(code, 0, stderr)
         self.assertIn("304 open edges", stderr)
@@ -186,23 +139,8 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         results = {}
         for backend in ("gpu", "exact"):
             out = self.path(f"adaptive-{backend}.vts")
-            code, stdout, stderr = slicemap(
-                "voxelize",
-                BUNNY,
-                "-o",
-                out,
-                "--mode",
-                "solid",
-                "--grid",
-                "adaptive",
-                "--dims",
-                "40",
-                "48",
-                "36",
-                "--backend",
-                backend,
-                "--stats",
-            )
+            options = ("--mode", "solid", "--grid", "adaptive", "--backend", backend, "--stats")
+            code, stdout, stderr = voxelize(BUNNY, out, (40, 48, 36), *options)
             self.assertEqual(code, 0, stderr)
             stats = last_json(stdout)
             self.assertEqual(stats["grid"], "adaptive")
@@ -244,35 +182,15 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         reader.SetFileName(BUNNY)
         reader.Update()
         tight = reader.GetOutput().GetBounds()
-        code, stdout, stderr = slicemap(
-            "voxelize",
-            BUNNY,
-            "-o",
-            self.path("tight.vti"),
-            "--dims",
-            "30",
-            "31",
-            "32",
-            "--padding",
-            "0",
-            "--stats",
+        code, stdout, stderr = voxelize(
+            BUNNY, self.path("tight.vti"), (30, 31, 32), "--padding", "0", "--stats"
         )
         self.assertEqual(code, 0, stderr)
         bounds = last_json(stdout)["bounds"]
         for mine, theirs in zip(bounds, tight):
             self.assertAlmostEqual(mine, theirs, delta=1e-12)
-        code, stdout, stderr = slicemap(
-            "voxelize",
-            BUNNY,
-            "-o",
-            self.path("padded.vti"),
-            "--dims",
-            "30",
-            "31",
-            "32",
-            "--padding",
-            "2",
-            "--stats",
+        code, stdout, stderr = voxelize(
+            BUNNY, self.path("padded.vti"), (30, 31, 32), "--padding", "2", "--stats"
         )
         self.assertEqual(code, 0, stderr)
         padded = last_json(stdout)["bounds"]
@@ -284,16 +202,7 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertIn("--padding -1.0 must be >= 0", stderr)
 
     def test_volume_adaptive(self):
-        from vtkmodules.vtkFiltersCore import vtkMassProperties
-
-        from slicemap import vtkSlicemapOFFReader
-
-        reader = vtkSlicemapOFFReader()
-        reader.SetFileName(BUNNY)
-        mass = vtkMassProperties()
-        mass.SetInputConnection(reader.GetOutputPort())
-        mass.Update()
-        true_volume = mass.GetVolume()
+        true_volume = mesh_volume(BUNNY)
         code, stdout, stderr = slicemap(
             "volume", BUNNY, "--dims", "80", "80", "80", "--grid", "adaptive", "--stats"
         )
@@ -315,18 +224,9 @@ class TestCommandLine(TemporaryDirectoryTestCase):
         self.assertLess(abs(result["volume"] - true_volume), 1e-3 * true_volume)
 
     def test_volume(self):
-        from vtkmodules.vtkFiltersCore import vtkMassProperties
-
-        from slicemap import vtkSlicemapOFFReader
-
         for name in ("bunny00", "armadillo"):
             path = os.path.join(DATA, "meshes", f"{name}.off")
-            reader = vtkSlicemapOFFReader()
-            reader.SetFileName(path)
-            mass = vtkMassProperties()
-            mass.SetInputConnection(reader.GetOutputPort())
-            mass.Update()
-            true_volume = mass.GetVolume()
+            true_volume = mesh_volume(path)
             code, stdout, stderr = slicemap("volume", path, "--dims", "96", "96", "96", "--stats")
             self.assertEqual(code, 0, stderr)
             result = last_json(stdout)
