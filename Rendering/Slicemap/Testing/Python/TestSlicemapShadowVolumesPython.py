@@ -19,6 +19,8 @@ from vtkmodules.vtkCommonCore import vtkCommand
 import slicemap
 from slicemap import forest
 
+from slicemap_testing import assert_doctests_pass
+
 
 def balloons_off_ground(renderer, half, radius=0.3):
     """Bounds on the balloons (the casters that do not receive) to cull: those
@@ -100,11 +102,7 @@ class TestSlicemapShadowVolumesPython(unittest.TestCase):
         window.Finalize()
 
     def test_forest_example(self):
-        import doctest
-
-        result = doctest.testmod(forest)
-        self.assertGreaterEqual(result.attempted, 3)
-        self.assertEqual(result.failed, 0)
+        assert_doctests_pass(self, forest, at_least=3)
 
     def test_options_are_clamped(self):
         p = slicemap.vtkSlicemapShadowVolumePass()

@@ -9,6 +9,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import slicemap
 
+from slicemap_testing import assert_doctests_pass
+
 
 def sphere_mesh():
     source = vtk.vtkSphereSource()
@@ -49,11 +51,7 @@ class TestSlicemapPython(unittest.TestCase):
         self.assertLessEqual(differ, occupied // 2000, f"{differ} voxels differ")
 
     def test_package_examples(self):
-        import doctest
-
-        result = doctest.testmod(slicemap)
-        self.assertGreater(result.attempted, 0)
-        self.assertEqual(result.failed, 0)
+        assert_doctests_pass(self, slicemap)
 
     def test_packed_output(self):
         f = slicemap.vtkSlicemapVoxelizer()
