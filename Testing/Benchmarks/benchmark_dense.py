@@ -66,6 +66,15 @@ def worker(args):
     )
 
 
+def worker_result(script, *args, env=None):
+    """Run `script` (a benchmark's __file__) again with `args` in a fresh
+    process, which must succeed; return the JSON of its last line of output."""
+    out = subprocess.run(
+        [sys.executable, script, *args], env=env, check=True, capture_output=True, text=True
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def python_path(build):
     found = glob.glob(os.path.join(build, "lib", "python3*", "dist-packages"))
     if not found:
@@ -89,24 +98,8 @@ def main():
     for _ in range(args.processes):
         for build in builds:
             env = dict(os.environ, PYTHONPATH=python_path(build))
-            out = subprocess.run(
-                [
-                    sys.executable,
-                    __file__,
-                    "--worker",
-                    "--data",
-                    args.data,
-                    "--mesh",
-                    args.mesh,
-                    "--n",
-                    str(args.n),
-                ],
-                env=env,
-                check=True,
-                capture_output=True,
-                text=True,
-            )
-            runs[build].append(json.loads(out.stdout.splitlines()[-1]))
+            worker_args = ["--worker", "--data", args.data, "--mesh", args.mesh, "--n", str(args.n)]
+            runs[build].append(worker_result(__file__, *worker_args, env=env))
     load = os.getloadavg()[0]
     triangles = runs[builds[0]][0]["triangles"]
     print(

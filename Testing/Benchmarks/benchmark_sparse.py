@@ -49,14 +49,6 @@ ROWS = [  # name, method, mode, n
 ]
 
 
-def rss_mib(field):
-    with open("/proc/self/status") as status:
-        for line in status:
-            if line.startswith(field + ":"):
-                return int(line.split()[1]) / 1024.0
-    return float("nan")
-
-
 def reset_peak():
     with open("/proc/self/clear_refs", "w") as refs:
         refs.write("5")
@@ -110,7 +102,7 @@ def run_levelset(mesh, n, path):
 
 
 def worker(args):
-    from benchmark_voxelize import load  # the script's folder is on sys.path
+    from benchmark_voxelize import load, rss_mib  # the script's folder is on sys.path
 
     mesh = load(os.path.join(args.data, "bunny00.off"), args.subdivisions)
     triangles = mesh.GetNumberOfPolys()

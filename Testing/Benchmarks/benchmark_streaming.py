@@ -24,9 +24,9 @@ import os
 import platform
 import resource
 import statistics
-import subprocess
-import sys
 import time
+
+from benchmark_dense import worker_result  # the script's folder is on sys.path
 
 
 def resident_mib():
@@ -92,24 +92,8 @@ def run_one(mesh_path, backend, mode, size, pieces):
 def measure(args, backend, mode, pieces):
     runs = []
     for _ in range(args.repeats):
-        out = subprocess.run(
-            [
-                sys.executable,
-                __file__,
-                "--one",
-                backend,
-                mode,
-                str(pieces),
-                "--data",
-                args.data,
-                "--size",
-                str(args.size),
-            ],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
+        one = ["--one", backend, mode, str(pieces), "--data", args.data, "--size", str(args.size)]
+        runs.append(worker_result(__file__, *one))
     return {
         "seconds": statistics.median(r["seconds"] for r in runs),
         "peak_mib": statistics.median(r["peak_mib"] for r in runs),
