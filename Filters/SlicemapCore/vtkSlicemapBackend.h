@@ -65,8 +65,8 @@ class vtkSlicemapTileSink;
 
 /**
  * A filter's vtkTypeBool option that is its backend's (document it in the
- * filter's header): declares Set<name>() and Get<name>(), and <name>On()
- * and <name>Off() with vtkBooleanMacro; vtkSlicemapForwardBooleanDefinitionMacro()
+ * filter's header): declares Set`name`() and Get`name`(), and `name`On()
+ * and `name`Off() with vtkBooleanMacro; vtkSlicemapForwardBooleanDefinitionMacro()
  * in the filter's source defines the first two, forwarding to the backend.
  */
 #define vtkSlicemapForwardBooleanMacro(name)                                                       \
@@ -75,7 +75,7 @@ class vtkSlicemapTileSink;
   vtkBooleanMacro(name, vtkTypeBool)
 
 /**
- * Defines thisClass::Set<name>() and Get<name>() declared by
+ * Defines thisClass::Set`name`() and Get`name`() declared by
  * vtkSlicemapForwardBooleanMacro(), as its member `backend`'s.
  */
 #define vtkSlicemapForwardBooleanDefinitionMacro(thisClass, backend, name)                         \
