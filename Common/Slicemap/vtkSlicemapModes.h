@@ -30,7 +30,8 @@ struct vtkSlicemapModes
   enum FillRules
   {
     PARITY = 0,
-    NONZERO = 1
+    NONZERO = 1,
+    WINDING = 2
   };
 };
 

@@ -111,7 +111,15 @@ vtkImageData* vtkSlicemapVoxelizerBase::GetPackedOutput()
 
 const char* vtkSlicemapVoxelizerBase::GetFillRuleAsString()
 {
-  return this->FillRule == NONZERO ? "NonZero" : "Parity";
+  switch (this->FillRule)
+  {
+    case NONZERO:
+      return "NonZero";
+    case WINDING:
+      return "Winding";
+    default:
+      return "Parity";
+  }
 }
 
 namespace

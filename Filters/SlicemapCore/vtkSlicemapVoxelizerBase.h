@@ -298,6 +298,7 @@ public:
    */
   static inline const int PARITY = vtkSlicemapModes::PARITY;
   static inline const int NONZERO = vtkSlicemapModes::NONZERO;
+  static inline const int WINDING = vtkSlicemapModes::WINDING;
   ///@}
 
   ///@{
@@ -313,10 +314,11 @@ public:
    * (GetSolidVolume()) is that of the union: vtkMassProperties of the same
    * mesh counts every overlap once per part.
    */
-  vtkSetClampMacro(FillRule, int, PARITY, NONZERO);
+  vtkSetClampMacro(FillRule, int, PARITY, WINDING);
   vtkGetMacro(FillRule, int);
   void SetFillRuleToParity() { this->SetFillRule(PARITY); }
   void SetFillRuleToNonZero() { this->SetFillRule(NONZERO); }
+  void SetFillRuleToWinding() { this->SetFillRule(WINDING); }
   const char* GetFillRuleAsString();
   ///@}
 
