@@ -1,5 +1,6 @@
 vtk_module_add_module(Slicemap::CommonSlicemap
   NOWRAP_CLASSES
+    vtkSlicemapBoundaryWinding
     vtkSlicemapGrid
     vtkSlicemapTileSink
   HEADERS

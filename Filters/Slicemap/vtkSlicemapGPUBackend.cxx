@@ -210,6 +210,7 @@ bool vtkSlicemapGPUBackend::PrepareGeometry(vtkPoints* points,
   }
   this->AddStage("context", windowSeconds, true);
   this->GPU->SetFillRule(this->FillRule); // used in solid mode only
+  this->GPU->SetBoundaryWinding(this->GetBoundaryWinding(), grid.Axis);
   const vtkIdType numPoints = points->GetNumberOfPoints();
   if (numPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
   {

@@ -3,11 +3,14 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBackend
     vtkSlicemapVoxelizerBase
   SOURCES
+    vtkSlicemapBoundaryCaps.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapTileStreaming.cxx
+    vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
+    vtkSlicemapBoundaryCaps.h
     vtkSlicemapComponents.h
     vtkSlicemapGridResolution.h
     vtkSlicemapOccupancyAllocation.h

@@ -13,16 +13,19 @@ vtkSlicemapBackend::vtkSlicemapBackend() = default;
 
 vtkSlicemapBackend::~vtkSlicemapBackend() = default;
 
-void vtkSlicemapBackend::BeginRun(Host* host, int mode, int fillRule)
+void vtkSlicemapBackend::BeginRun(
+  Host* host, int mode, int fillRule, const vtkSlicemapBoundaryWinding* boundary)
 {
   this->RunHost = host;
   this->Mode = mode;
-  this->FillRule = fillRule;
+  this->FillRule = fillRule == vtkSlicemapModes::WINDING ? vtkSlicemapModes::NONZERO : fillRule;
+  this->BoundaryWinding = fillRule == vtkSlicemapModes::WINDING ? boundary : nullptr;
 }
 
 void vtkSlicemapBackend::EndRun()
 {
   this->RunHost = nullptr;
+  this->BoundaryWinding = nullptr;
 }
 
 bool vtkSlicemapBackend::ReportProgress(double done)
@@ -78,4 +81,5 @@ void vtkSlicemapBackend::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "FillRule: " << this->FillRule << "\n";
   os << indent << "Host: " << static_cast<void*>(this->RunHost) << "\n";
+  os << indent << "BoundaryWinding: " << static_cast<const void*>(this->BoundaryWinding) << "\n";
 }

@@ -40,6 +40,7 @@
 #include <vector>  // for std::vector
 
 class vtkPoints;
+class vtkSlicemapBoundaryWinding;
 class vtkSlicemapGrid;
 class vtkSlicemapTileSink;
 
@@ -123,9 +124,12 @@ public:
   /**
    * The run of a filter: `host` (not owned) hears progress, stages and
    * messages until EndRun(); `mode` and `fillRule` are vtkSlicemapModes'.
-   * Neither modifies the backend.
+   * Neither modifies the backend. The WINDING rule runs as NONZERO (the
+   * triangles given are closed by caps) corrected at `boundary`'s samples:
+   * see vtkSlicemapBoundaryWinding, and GetBoundaryWinding() for backends.
    */
-  void BeginRun(Host* host, int mode, int fillRule);
+  void BeginRun(
+    Host* host, int mode, int fillRule, const vtkSlicemapBoundaryWinding* boundary = nullptr);
   void EndRun();
   ///@}
 
@@ -188,10 +192,22 @@ protected:
   ///@}
 
   int Mode = vtkSlicemapModes::SURFACE;
-  int FillRule = vtkSlicemapModes::PARITY;
+  int FillRule = vtkSlicemapModes::PARITY; // PARITY or NONZERO (WINDING runs as NONZERO)
+
+  /**
+   * The run's samples of the caps' winding number (FillRule WINDING), or
+   * nullptr: a NONZERO scan sets each sampled slice by
+   * vtkSlicemapBoundaryWinding::Inside() of its winding number instead of
+   * by winding != 0.
+   */
+  const vtkSlicemapBoundaryWinding* GetBoundaryWinding() const
+  {
+    return this->BoundaryWinding;
+  }
 
 private:
   Host* RunHost = nullptr;
+  const vtkSlicemapBoundaryWinding* BoundaryWinding = nullptr;
 
   vtkSlicemapBackend(const vtkSlicemapBackend&) = delete;
   void operator=(const vtkSlicemapBackend&) = delete;

@@ -19,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapBackend.h"
+#include "vtkSlicemapBoundaryWinding.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapGridResolution.h"
@@ -40,6 +41,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
 {
@@ -109,17 +111,30 @@ vtkImageData* vtkSlicemapVoxelizerBase::GetPackedOutput()
   return vtkImageData::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-const char* vtkSlicemapVoxelizerBase::GetFillRuleAsString()
+namespace
 {
-  switch (this->FillRule)
+const char* FillRuleName(int fillRule)
+{
+  switch (fillRule)
   {
-    case NONZERO:
+    case vtkSlicemapModes::NONZERO:
       return "NonZero";
-    case WINDING:
+    case vtkSlicemapModes::WINDING:
       return "Winding";
     default:
       return "Parity";
   }
+}
+}
+
+const char* vtkSlicemapVoxelizerBase::GetFillRuleAsString()
+{
+  return FillRuleName(this->FillRule);
+}
+
+const char* vtkSlicemapVoxelizerBase::GetResolvedFillRuleAsString()
+{
+  return this->ResolvedFillRule < 0 ? "" : FillRuleName(this->ResolvedFillRule);
 }
 
 namespace
@@ -363,7 +378,8 @@ bool vtkSlicemapVoxelizerBase::RunBackend(const std::function<bool(vtkSlicemapBa
   // mesh is surveyed) Auto counts as solid, which may hold the most (the exact backend's
   // Side_of_triangle_mesh path holds the whole slicemap).
   const int mode = this->ResolvedMode == AUTO_MODE ? SOLID : this->ResolvedMode;
-  backend->BeginRun(&host, mode, this->FillRule);
+  const int fillRule = this->ResolvedFillRule < 0 ? this->FillRule : this->ResolvedFillRule;
+  backend->BeginRun(&host, mode, fillRule, this->BoundaryWinding.get());
   const bool done = work(*backend);
   backend->EndRun();
   return done;
@@ -510,6 +526,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   }
   vtkSlicemapGrid grid;
   vtkSmartPointer<vtkPolyData> surface;
+  vtkSmartPointer<vtkPoints> points; // the surface's, or (winding) a copy with the caps' apexes
   std::vector<vtkIdType> triangles;
   if (!this->ValidateInput(input, grid))
   {
@@ -531,14 +548,16 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->ExtractTriangles(input, surface, triangles);
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
-  if (!this->ResolveMode(surface->GetPoints(), triangles))
+  points = surface->GetPoints();
+  if (!this->ResolveMode(points, triangles, grid, extent))
   {
+    this->ReportAbort();
     return 0;
   }
   this->UpdateProgress(0.1);
   if (this->TileSink) // the extent is the whole grid's (see CanProduceSubExtent)
   {
-    return this->StreamTiles(surface->GetPoints(), triangles, grid, extent, outputVector) &&
+    return this->StreamTiles(points, triangles, grid, extent, outputVector) &&
       this->FinishUpdate(start);
   }
 
@@ -553,8 +572,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
   std::fill(words, words + block.NumberOfPlaneWords(), 0u);
   std::vector<double> nearDepths, farDepths;
-  if (!this->ComputePlanes(
-        surface->GetPoints(), triangles, grid, extent, words, nearDepths, farDepths))
+  if (!this->ComputePlanes(points, triangles, grid, extent, words, nearDepths, farDepths))
   {
     this->ReportAbort();
     return 0;
@@ -577,13 +595,23 @@ bool vtkSlicemapVoxelizerBase::FinishUpdate(double start)
   return true;
 }
 
-int vtkSlicemapVoxelizerBase::ModeForMesh(
-  bool hasTriangles, const vtkSlicemapComponents::EdgeSurvey& edges)
+std::pair<int, int> vtkSlicemapVoxelizerBase::ModeForMesh(
+  bool hasTriangles, bool open, bool sheet, int fillRule)
 {
-  return hasTriangles && edges.Edges.Open == 0 ? SOLID : CONSERVATIVE;
+  if (!hasTriangles)
+  {
+    return { CONSERVATIVE, fillRule };
+  }
+  if (!open)
+  {
+    return { SOLID, fillRule };
+  }
+  return sheet || fillRule == PARITY ? std::make_pair(CONSERVATIVE, fillRule)
+                                     : std::make_pair(SOLID, WINDING);
 }
 
-bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdType>& triangles)
+bool vtkSlicemapVoxelizerBase::ResolveMode(vtkSmartPointer<vtkPoints>& points,
+  std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6])
 {
   if (this->NumberOfTriangles == 0)
   {
@@ -593,7 +621,7 @@ bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdT
   {
     this->ResolvedMode = this->Mode;
     this->CheckSolidInput(points, triangles, nullptr);
-    return true;
+    return this->PrepareWinding(points, triangles, grid, extent, nullptr);
   }
   const double start = vtkTimerLog::GetUniversalTime();
   vtkSlicemapComponents::EdgeSurvey survey;
@@ -603,8 +631,14 @@ bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdT
     this->NumberOfOpenEdges = survey.Edges.Open;
     this->NumberOfNonManifoldEdges = survey.Edges.NonManifold;
   }
-  this->ResolvedMode = ModeForMesh(this->NumberOfTriangles > 0, survey);
+  std::tie(this->ResolvedMode, this->ResolvedFillRule) =
+    ModeForMesh(this->NumberOfTriangles > 0, survey.Edges.Open > 0, false, this->FillRule);
   this->AddStage("check", vtkTimerLog::GetUniversalTime() - start);
+  this->CheckSolidInput(points, triangles, &survey);
+  if (!this->PrepareWinding(points, triangles, grid, extent, &survey))
+  {
+    return false;
+  }
   if (this->GridType == ADAPTIVE_GRID && this->ResolvedMode == CONSERVATIVE &&
     this->NumberOfTriangles > 0)
   {
@@ -614,14 +648,13 @@ bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdT
          "or use the uniform grid.");
     return false;
   }
-  this->CheckSolidInput(points, triangles, &survey);
   return true;
 }
 
 void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const vtkSlicemapComponents::EdgeSurvey* counted)
 {
-  if (this->ResolvedMode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
+  if (this->ResolvedMode != SOLID || !(this->CheckClosed || this->ResolvedFillRule != PARITY) ||
     this->NumberOfTriangles == 0)
   {
     return;
@@ -643,6 +676,10 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfOccupiedVoxels = 0;
   this->SolidVolume = -1.0;
   this->ResolvedMode = this->Mode;
+  this->ResolvedFillRule = this->FillRule;
+  this->NumberOfBoundaryLoops = this->NumberOfWindingSamples = -1;
+  this->CapAreaFraction = -1.0;
+  this->BoundaryWinding.reset();
   std::fill(this->ResolvedDimensions, this->ResolvedDimensions + 3, 0);
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
@@ -1090,7 +1127,7 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
   // Parity needs the open edges only; nonzero the components and their
   // orientation as well, found in the same pass over the edges.
   vtkSlicemapComponents::Report report;
-  if (this->FillRule != NONZERO)
+  if (this->ResolvedFillRule == PARITY)
   {
     report.Edges =
       counted ? counted->Edges : vtkSlicemapComponents::SurveyEdges(points, triangles).Edges;
@@ -1113,7 +1150,9 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
   }
   this->NumberOfOpenEdges = report.Edges.Open;
   this->NumberOfNonManifoldEdges = report.Edges.NonManifold;
-  if (this->CheckClosed && (report.Edges.Open > 0 || report.Edges.NonManifold > 0))
+  // (the winding rule is defined for open meshes: PrepareWinding reports their holes)
+  if (this->CheckClosed && this->ResolvedFillRule != WINDING &&
+    (report.Edges.Open > 0 || report.Edges.NonManifold > 0))
   {
     vtkWarningMacro("The input is not a closed manifold surface: "
       << report.Edges.Open << " open edges (shared by an odd number of triangles) and "
@@ -1121,7 +1160,7 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
   }
-  if (this->FillRule == NONZERO)
+  if (this->ResolvedFillRule != PARITY)
   {
     this->NumberOfComponents = report.Components;
     this->NumberOfInconsistentComponents = report.Inconsistent;
@@ -1212,6 +1251,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
   os << indent << "ResolvedMode: " << this->GetResolvedModeAsString() << "\n";
   os << indent << "FillRule: " << this->GetFillRuleAsString() << "\n";
+  os << indent << "ResolvedFillRule: " << this->GetResolvedFillRuleAsString() << "\n";
   os << indent << "SlicingAxis: " << this->SlicingAxis << "\n";
   os << indent << "GenerateOccupancy: " << this->GenerateOccupancy << "\n";
   os << indent << "GeneratePackedSlicemap: " << this->GeneratePackedSlicemap << "\n";
@@ -1228,6 +1268,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInwardComponents: " << this->NumberOfInwardComponents << "\n";
   os << indent << "NumberOfReversedComponents: " << this->NumberOfReversedComponents << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
+  os << indent << "NumberOfBoundaryLoops: " << this->NumberOfBoundaryLoops << "\n";
+  os << indent << "CapAreaFraction: " << this->CapAreaFraction << "\n";
+  os << indent << "NumberOfWindingSamples: " << this->NumberOfWindingSamples << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
   os << indent << "SolidVolume: " << this->SolidVolume << "\n";

@@ -143,6 +143,7 @@
 
 #include <cstdint>    // for uint32_t
 #include <functional> // for std::function
+#include <memory>     // for std::unique_ptr
 #include <string>     // for std::string
 #include <utility>    // for std::pair
 #include <vector>     // for std::vector
@@ -150,6 +151,7 @@
 class vtkDataArray;
 class vtkPoints;
 class vtkSlicemapBackend;
+class vtkSlicemapBoundaryWinding;
 class vtkStructuredGrid;
 class vtkPolyData;
 class vtkSlicemapGrid;
@@ -420,6 +422,34 @@ public:
 
   ///@{
   /**
+   * The fill rule the last update used: FillRule, or Winding where Mode Auto
+   * found an open mesh that encloses a volume (FillRule NonZero or Winding).
+   */
+  vtkGetMacro(ResolvedFillRule, int);
+  const char* GetResolvedFillRuleAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The holes of the last winding solid's input (FillRule Winding, given or
+   * resolved; -1 when not computed): the loops its open edges form (an
+   * edge a -> b used by more triangles listing a then b than b then a, after
+   * the orientation check), each closed by a fan cap around its centroid; the
+   * caps' area over the mesh's; and the voxel centres where the caps' own
+   * winding number was sampled because it could decide the inside test
+   * (near the holes; 0 far from small holes). A mesh whose caps have at least
+   * SHEET_CAP_AREA_FRACTION of its area is a sheet (a terrain, a single open
+   * patch: w is near 1/2 over much of the grid): Mode Auto keeps it a
+   * conservative surface.
+   */
+  vtkGetMacro(NumberOfBoundaryLoops, vtkIdType);
+  vtkGetMacro(CapAreaFraction, double);
+  vtkGetMacro(NumberOfWindingSamples, vtkIdType);
+  static constexpr double SHEET_CAP_AREA_FRACTION = 0.6;
+  ///@}
+
+  ///@{
+  /**
    * Slicing (column) axis: 0 x, 1 y, 2 z (default).
    */
   vtkSetClampMacro(SlicingAxis, int, 0, 2);
@@ -585,6 +615,7 @@ protected:
   int Mode;
   int ResolvedMode = -1;
   int FillRule;
+  int ResolvedFillRule = -1;
   int SlicingAxis;
   vtkTypeBool GenerateOccupancy;
   vtkTypeBool GeneratePackedSlicemap;
@@ -600,6 +631,10 @@ protected:
   vtkIdType NumberOfInconsistentComponents = -1;
   vtkIdType NumberOfInwardComponents = -1;
   vtkIdType NumberOfReversedComponents = -1;
+  vtkIdType NumberOfBoundaryLoops = -1;
+  double CapAreaFraction = -1.0;
+  vtkIdType NumberOfWindingSamples = -1;
+  std::unique_ptr<vtkSlicemapBoundaryWinding> BoundaryWinding; // this update's, or none
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
   double SolidVolume = -1.0;
@@ -620,10 +655,20 @@ private:
    */
   void ResetStatistics();
   bool ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid);
-  // ResolvedMode for these triangles (Mode Auto counts their edges), then
-  // the solid check; a warning when there are none; false (with an error)
+  // ResolvedMode and ResolvedFillRule for these triangles (Mode Auto counts
+  // their edges), then the solid check and the winding rule's caps
+  // (PrepareWinding); a warning when there are none; false (with an error)
   // when the mode chosen cannot be used.
-  bool ResolveMode(vtkPoints* points, std::vector<vtkIdType>& triangles);
+  bool ResolveMode(vtkSmartPointer<vtkPoints>& points, std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6]);
+  // The winding solid of an open mesh (vtkSlicemapWindingRule.cxx): its caps
+  // appended to `points` (a copy) and `triangles`, the caps' winding number
+  // sampled over `extent`; Mode Auto turns a sheet conservative. `counted`:
+  // the edges Mode Auto counted (their welded ids). False (with an error)
+  // when it cannot be used.
+  bool PrepareWinding(vtkSmartPointer<vtkPoints>& points, std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6],
+    const vtkSlicemapComponents::EdgeSurvey* counted);
   // The solid input's check (CheckSurface), timed as the "check" stage.
   void CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
     const vtkSlicemapComponents::EdgeSurvey* counted);
@@ -673,13 +718,14 @@ private:
   ///@}
 
   /**
-   * Mode Auto's rule, in one place: SOLID for a mesh without open edges
-   * (`edges`, as GetNumberOfOpenEdges() counts them; `hasTriangles` false
-   * for an input without any), CONSERVATIVE otherwise. The open-mesh rule of
-   * issue 24 (a winding solid for an open mesh that encloses a volume, a
-   * sheet kept conservative) plugs in here.
+   * Mode Auto's rule, in one place: the mode and fill rule for a mesh with or
+   * without open edges (as GetNumberOfOpenEdges() counts them) that is or
+   * is not a sheet, under FillRule `fillRule`. A closed mesh: SOLID with
+   * `fillRule`. An open one: SOLID with WINDING (the union of what its open
+   * surfaces enclose), unless it is a sheet or `fillRule` is PARITY (which
+   * has no solid for open meshes): CONSERVATIVE. No triangles: CONSERVATIVE.
    */
-  static int ModeForMesh(bool hasTriangles, const vtkSlicemapComponents::EdgeSurvey& edges);
+  static std::pair<int, int> ModeForMesh(bool hasTriangles, bool open, bool sheet, int fillRule);
 
   vtkSlicemapVoxelizerBase(const vtkSlicemapVoxelizerBase&) = delete;
   void operator=(const vtkSlicemapVoxelizerBase&) = delete;

@@ -4,6 +4,7 @@
 
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
+#include "vtkSlicemapBoundaryWinding.h"
 #include "vtkSlicemapExactSupport.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkTimerLog.h"
@@ -132,6 +133,10 @@ struct ParityVoxelizer
   int NU = 0, NV = 0, NS = 0;
   bool Solid = false;
   bool NonZero = false; // solid: winding number from signed crossings instead of parity
+  // nonzero: the winding rule's samples (whole-grid columns: the block's
+  // start at (U0, V0) along Axis), or nullptr
+  const vtkSlicemapBoundaryWinding* Boundary = nullptr;
+  int U0 = 0, V0 = 0, Axis = 2;
   // +1 when (u, v, axis) is a right-handed frame (axes z and x), -1 for y
   // ((x, z, y)): orientation_2 in (u, v) times this is the sign of the normal
   // along the axis.
@@ -157,6 +162,9 @@ struct ParityVoxelizer
     this->NU = extent[2 * au + 1] - u0 + 1;
     this->NV = extent[2 * av + 1] - v0 + 1;
     this->NS = grid.NS();
+    this->U0 = u0;
+    this->V0 = v0;
+    this->Axis = aa;
     this->Solid = solid;
     this->Handedness = aa == 1 ? -1 : 1;
     this->Planes = planes;
@@ -519,6 +527,51 @@ struct ParityVoxelizer
 };
 
 /**
+ * The winding rule (nonzero scan with samples): set each sampled slice of
+ * the band's columns by vtkSlicemapBoundaryWinding::Inside() of its winding
+ * number, the sum of the deltas of the column's crossings (`crossings`,
+ * sorted) at or below it.
+ */
+void CorrectBand(const ParityVoxelizer& vox, vtkIdType band, const std::vector<Crossing>& crossings)
+{
+  const int r0 = static_cast<int>(band) * vox.RowsPerBand;
+  const int r1 = std::min(r0 + vox.RowsPerBand, vox.NV);
+  const auto rows = vox.Boundary->Rows(vox.Axis, vox.V0 + r0, vox.V0 + r1);
+  for (const auto* first = rows.first; first != rows.second;)
+  {
+    const auto* last = first;
+    while (last != rows.second && last->Column == first->Column)
+    {
+      ++last;
+    }
+    int u, v;
+    vox.Boundary->ColumnUV(vox.Axis, first->Column, u, v);
+    u -= vox.U0;
+    v -= vox.V0;
+    if (u >= 0 && u < vox.NU)
+    {
+      const vtkIdType column = static_cast<vtkIdType>(v) * vox.NU + u;
+      auto crossing =
+        std::lower_bound(crossings.begin(), crossings.end(), Crossing{ column, 0, 0 });
+      int winding = 0;
+      vtkSlicemapBoundaryWinding::CorrectColumn(first, last, 0, vox.NS, vox.Planes + column,
+        static_cast<vtkIdType>(vox.NU) * vox.NV,
+        [&](int slice)
+        {
+          for (; crossing != crossings.end() && crossing->Column == column &&
+               crossing->Slice <= slice;
+               ++crossing)
+          {
+            winding += crossing->Delta;
+          }
+          return winding;
+        });
+    }
+    first = last;
+  }
+}
+
+/**
  * Pass 3 (nonzero): the winding number of each center of the columns of
  * bands [begin, end) is the sum of the deltas of the crossings below it;
  * set the centers where it is not 0. Count the columns whose total (crossings
@@ -553,6 +606,10 @@ void WindingScan(const ParityVoxelizer& vox, vtkIdType begin, vtkIdType end)
       }
     }
     vox.UnbalancedColumns[band] = unbalanced;
+    if (vox.Boundary)
+    {
+      CorrectBand(vox, band, crossings);
+    }
     std::vector<Crossing>().swap(crossings);
   }
 }
@@ -612,6 +669,7 @@ bool vtkSlicemapExactBackend::ComputeByParity(vtkPoints* points,
   vox.Bin();
   const vtkIdType nbands = static_cast<vtkIdType>(vox.BandOffsets.size()) - 1;
   vox.NonZero = vox.Solid && this->FillRule == vtkSlicemapModes::NONZERO;
+  vox.Boundary = vox.NonZero && !adaptive ? this->GetBoundaryWinding() : nullptr;
   if (vox.NonZero)
   {
     vox.BandCrossings.resize(nbands);

@@ -859,6 +859,13 @@ bool vtkSlicemapGPUVoxelizer::StartOutput(int nu, int nv, int ns, TileOutput& ou
   return false;
 }
 
+void vtkSlicemapGPUVoxelizer::SetBoundaryWinding(
+  const vtkSlicemapBoundaryWinding* boundary, int axis)
+{
+  this->BoundaryWinding = boundary;
+  this->BoundaryAxis = axis;
+}
+
 bool vtkSlicemapGPUVoxelizer::CheckWindingSupport()
 {
   if (!this->MakeCurrent())
@@ -934,7 +941,7 @@ bool vtkSlicemapGPUVoxelizer::RenderWindingTile(const RenderRequest& request, co
     uint32_t* planes = nullptr;
     const Tile destination = output.Begin(tile, planes);
     AddWindingBits(crossings, count, tile, destination, output.RowLength, request.Dimensions[2],
-      output.PlaneSize, in.CrossingOrder, planes);
+      output.PlaneSize, in.CrossingOrder, planes, this->BoundaryWinding, this->BoundaryAxis);
   }
   in.Crossings.Unmap();
   ok = ok && output.Finish(tile, error);
@@ -963,6 +970,7 @@ void vtkSlicemapGPUVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderWindow: " << this->Internal->Window.Get() << "\n";
   os << indent << "TileSizeLimit: " << this->TileSizeLimit << "\n";
   os << indent << "FillRule: " << (this->FillRule == NONZERO ? "NonZero" : "Parity") << "\n";
+  os << indent << "BoundaryWinding: " << static_cast<const void*>(this->BoundaryWinding) << "\n";
   os << indent << "AbortExecute: " << this->AbortExecute << "\n";
   os << indent << "MaximumTileSize: " << this->MaximumTileSize << "\n";
   os << indent << "ContextSeconds: " << this->ContextSeconds << "\n";

@@ -62,6 +62,7 @@
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkShaderProgram;
+class vtkSlicemapBoundaryWinding;
 class vtkSlicemapTileSink;
 class vtkWindow;
 
@@ -87,6 +88,16 @@ public:
   vtkSetClampMacro(FillRule, int, PARITY, NONZERO);
   vtkGetMacro(FillRule, int);
   ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * The winding rule (FillRule NONZERO with samples, see
+   * vtkSlicemapBoundaryWinding): the samples of the caps' winding number, whose
+   * columns along `axis` are the image's; nullptr (default) for the nonzero
+   * rule. Not owned: it must outlive the Voxelize() calls that use it.
+   */
+  void SetBoundaryWinding(const vtkSlicemapBoundaryWinding* boundary, int axis);
+#endif
 
   ///@{
   /**
@@ -247,6 +258,8 @@ protected:
   int MaximumTileSize = 0;
   int TileSizeLimit = 0;
   int FillRule = PARITY;
+  const vtkSlicemapBoundaryWinding* BoundaryWinding = nullptr;
+  int BoundaryAxis = 2;
   vtkTypeBool AbortExecute = 0;
 
 private:

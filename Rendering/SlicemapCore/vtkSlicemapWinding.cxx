@@ -3,6 +3,7 @@
 #include "vtkSlicemapWinding.h"
 
 #include "vtkSMPTools.h"
+#include "vtkSlicemapBoundaryWinding.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
 #else
@@ -30,6 +31,14 @@ void SetSlices(uint32_t* planes, vtkIdType planeSize, vtkIdType column, int firs
   }
 }
 
+// The signed crossing of a pair's second word (first slice << 1 | ccw):
+// counter-clockwise in (u, v), the normal points up the column, so going up
+// the column leaves the part there.
+int Delta(uint32_t crossing)
+{
+  return (crossing & 1u) ? -1 : 1;
+}
+
 // One column's crossings (first slice << 1 | ccw, sorted): its nonzero slices.
 void SweepColumn(const uint32_t* begin, const uint32_t* end, int ns, uint32_t* planes,
   vtkIdType planeSize, vtkIdType column)
@@ -40,9 +49,7 @@ void SweepColumn(const uint32_t* begin, const uint32_t* end, int ns, uint32_t* p
     const int slice = static_cast<int>(*c >> 1);
     for (; c != end && static_cast<int>(*c >> 1) == slice; ++c)
     {
-      // counter-clockwise in (u, v): the normal points up the column, so
-      // going up the column leaves the part there
-      winding += (*c & 1u) ? -1 : 1;
+      winding += Delta(*c);
     }
     const int next = c == end ? ns : static_cast<int>(*c >> 1);
     if (winding != 0)
@@ -116,9 +123,53 @@ void CrossingBuffer::Forget()
   this->Size = 0;
 }
 
+namespace
+{
+// The winding rule: the sampled slices of the tile's columns (crossings of
+// column c in order[start[c], start[c + 1]), sorted) set by Inside(). The
+// frame (u, v, axis) is left-handed for the y axis ((x, z, y)): there the
+// crossings' signs are the opposite of the mesh's winding number.
+void CorrectSamples(const vtkSlicemapBoundaryWinding& boundary, int axis, const Tile& tile,
+  const Tile& destination, vtkIdType nu, int ns, vtkIdType planeSize,
+  const std::vector<uint32_t>& order, const std::vector<vtkIdType>& start, uint32_t* planes)
+{
+  const auto rows = boundary.Rows(axis, tile.Y, tile.Y + tile.Height);
+  for (const auto* first = rows.first; first != rows.second;)
+  {
+    const auto* last = first;
+    while (last != rows.second && last->Column == first->Column)
+    {
+      ++last;
+    }
+    int u, v;
+    boundary.ColumnUV(axis, first->Column, u, v);
+    const int x = u - tile.X, y = v - tile.Y;
+    if (x >= 0 && x < tile.Width)
+    {
+      const vtkIdType c = static_cast<vtkIdType>(y) * tile.Width + x;
+      const uint32_t* crossing = order.data() + start[c];
+      const uint32_t* end = order.data() + start[c + 1];
+      const int handedness = axis == 1 ? -1 : 1;
+      int winding = 0;
+      vtkSlicemapBoundaryWinding::CorrectColumn(first, last, 0, ns,
+        planes + (destination.Y + y) * nu + destination.X + x, planeSize,
+        [&](int slice)
+        {
+          for (; crossing != end && static_cast<int>(*crossing >> 1) <= slice; ++crossing)
+          {
+            winding += handedness * Delta(*crossing);
+          }
+          return winding;
+        });
+    }
+    first = last;
+  }
+}
+}
+
 void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile,
   const Tile& destination, vtkIdType nu, int ns, vtkIdType planeSize, std::vector<uint32_t>& order,
-  uint32_t* planes)
+  uint32_t* planes, const vtkSlicemapBoundaryWinding* boundary, int axis)
 {
   // counting sort of the crossings by column of the tile
   const vtkIdType columns = static_cast<vtkIdType>(tile.Width) * tile.Height;
@@ -156,5 +207,9 @@ void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile
           first, last, ns, planes, planeSize, (destination.Y + y) * nu + destination.X + x);
       }
     });
+  if (boundary)
+  {
+    CorrectSamples(*boundary, axis, tile, destination, nu, ns, planeSize, order, start, planes);
+  }
 }
 }

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+class vtkSlicemapBoundaryWinding;
+
 namespace vtkSlicemapRendering
 {
 /**
@@ -56,12 +58,14 @@ private:
  * Set, in the word planes of an nu-wide image of ns-slice columns, every
  * slice of the tile's columns, placed at `destination`, whose winding number
  * (the sum of the signed crossings whose first slice is at or below it) is
- * not 0. `crossings`
- * holds `count` pairs as CrossingBuffer gives them; `order` is scratch.
+ * not 0; with `boundary` (the winding rule; its columns along `axis` are the
+ * image's), the sampled slices by vtkSlicemapBoundaryWinding::Inside()
+ * instead. `crossings` holds `count` pairs as CrossingBuffer gives them;
+ * `order` is scratch.
  */
 void AddWindingBits(const uint32_t* crossings, vtkIdType count, const Tile& tile,
   const Tile& destination, vtkIdType nu, int ns, vtkIdType planeSize, std::vector<uint32_t>& order,
-  uint32_t* planes);
+  uint32_t* planes, const vtkSlicemapBoundaryWinding* boundary, int axis);
 }
 
 #endif

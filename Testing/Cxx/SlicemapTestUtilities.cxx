@@ -148,7 +148,7 @@ std::vector<unsigned char> Exact(vtkPolyData* mesh, vtkSlicemapVoxelizerBase* li
   exact->SetInputData(mesh);
   exact->SetDimensions(like->GetResolvedDimensions()); // as `like` resolved them for `mesh`
   exact->SetMode(like->GetResolvedMode());
-  exact->SetFillRule(like->GetFillRule());
+  exact->SetFillRule(like->GetResolvedFillRule());
   exact->SetSlicingAxis(like->GetSlicingAxis());
   exact->SetFuseAxes(like->GetFuseAxes());
   exact->SetCheckClosed(like->GetCheckClosed());

@@ -585,7 +585,7 @@ def voxelize_batch(args):
 def _mode_and_fill(filt):
     """The mode an updated voxelizer used (a MODES key: --mode, or the one
     auto chose from the mesh) and its fill rule (a FILLS key)."""
-    return filt.GetResolvedModeAsString().lower(), filt.GetFillRuleAsString().lower()
+    return filt.GetResolvedModeAsString().lower(), filt.GetResolvedFillRuleAsString().lower()
 
 
 def _print_mode(args, mode, fill):

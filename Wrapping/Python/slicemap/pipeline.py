@@ -30,8 +30,12 @@ MODES = {
     "solid": _Base.SOLID,
     "conservative": _Base.CONSERVATIVE,
     "auto": _Base.AUTO_MODE,
-}  # auto: solid for a closed mesh, else conservative
-FILLS = {"parity": _Base.PARITY, "nonzero": _Base.NONZERO}  # FillRule of solid mode
+}  # auto: from the mesh (see vtkSlicemapVoxelizerBase::ModeForMesh)
+FILLS = {
+    "parity": _Base.PARITY,
+    "nonzero": _Base.NONZERO,
+    "winding": _Base.WINDING,
+}  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 BACKENDS = ("auto", "gpu", "exact")

@@ -3,16 +3,17 @@
 // The one set of defaults (vtkSlicemapVoxelizerBase): with no option set,
 // vtkSlicemapAutoVoxelizer, vtkSlicemapVoxelizer and vtkSlicemapExactVoxelizer
 // voxelize on 256 voxels along the longest side (cubic voxels), a closed mesh
-// as a nonzero solid and an open one conservatively; the same dims, mode and
-// voxels through each (the GPU up to ties), equal to those options set by
-// hand. CGAL's camel.off gives the command line's figure (748,275 voxels at
-// 78 x 250 x 256). Then LongestDimension and its rounding (half to even, as
-// the command line's rule before), and Auto refused on the adaptive grid for
-// an open mesh.
+// as a nonzero solid, an open one that encloses a volume as a winding solid
+// and a sheet conservatively; the same dims, mode and voxels through each
+// (the GPU up to ties), equal to those options set by hand. CGAL's camel.off
+// gives the command line's figure (748,275 voxels at 78 x 250 x 256). Then
+// LongestDimension and its rounding (half to even, as the command line's rule
+// before), and Auto refused on the adaptive grid for open meshes.
 #include "SlicemapTestUtilities.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapExactVoxelizer.h"
@@ -34,6 +35,7 @@ struct Result
 {
   int Dims[3];
   int Mode;
+  int FillRule;
   double Bounds[6];
   vtkIdType Occupied;
   std::vector<unsigned char> Occupancy;
@@ -46,6 +48,7 @@ Result Run(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh)
   Result r;
   filter->GetResolvedDimensions(r.Dims);
   r.Mode = filter->GetResolvedMode();
+  r.FillRule = filter->GetResolvedFillRule();
   filter->GetGridBounds(r.Bounds);
   r.Occupied = filter->GetNumberOfOccupiedVoxels();
   r.Occupancy = SlicemapTest::Occupancy(filter->GetOutput());
@@ -67,9 +70,10 @@ void ExpectDefaultOptions(vtkSlicemapVoxelizerBase* filter)
     std::string(filter->GetClassName()) + ": default Mode Auto, FillRule NonZero");
 }
 
-// Every filter with no option on `mesh`: `dims` and `mode`; the same voxels.
-void CheckMesh(
-  const std::string& name, vtkPolyData* mesh, const int dims[3], int mode, vtkIdType occupied)
+// Every filter with no option on `mesh`: `dims`, `mode` and `fillRule`; the
+// same voxels.
+void CheckMesh(const std::string& name, vtkPolyData* mesh, const int dims[3], int mode,
+  int fillRule, vtkIdType occupied)
 {
   vtkNew<vtkSlicemapAutoVoxelizer> automatic;
   vtkNew<vtkSlicemapExactVoxelizer> exact;
@@ -87,6 +91,7 @@ void CheckMesh(
     ranExact ? "exact" : "gpu");
   Expect(std::equal(dims, dims + 3, e.Dims), name + ": dims from LongestDimension");
   Expect(e.Mode == mode && a.Mode == mode, name + ": the mode Auto chose");
+  Expect(e.FillRule == fillRule && a.FillRule == fillRule, name + ": the fill rule Auto chose");
   Expect(occupied < 0 || e.Occupied == occupied, name + ": the command line's voxels");
   Expect(SameGrid(a, e), name + ": auto and exact on one grid");
   // auto = the backend it ran, bit for bit; the GPU = exact up to ties
@@ -99,7 +104,7 @@ void CheckMesh(
   vtkNew<vtkSlicemapExactVoxelizer> explicitly;
   explicitly->SetDimensions(e.Dims);
   explicitly->SetMode(mode);
-  explicitly->SetFillRuleToNonZero();
+  explicitly->SetFillRule(fillRule);
   const Result x = Run(explicitly, mesh);
   Expect(SameGrid(x, e) && x.Occupancy == e.Occupancy, name + ": the defaults set by hand");
 }
@@ -182,15 +187,20 @@ void CheckPipelineInput()
   Expect(same, "piece 1 of 2 is its box of the whole volume");
 }
 
-// Auto chooses conservative for an open mesh, which the adaptive grid refuses.
-void CheckAdaptiveOpen(vtkPolyData* open)
+// Auto chooses the winding rule for an open mesh and conservative for a
+// sheet, which the adaptive grid refuses.
+void CheckAdaptiveOpen(vtkPolyData* open, vtkPolyData* sheet)
 {
   vtkNew<vtkSlicemapExactVoxelizer> exact;
   exact->SetGridTypeToAdaptive();
   exact->SetInputData(open);
   Expect(
-    SlicemapTest::UpdateErrors(exact).find("Mode Auto chose conservative") != std::string::npos,
+    SlicemapTest::UpdateErrors(exact).find("FillRule Winding on an open mesh") != std::string::npos,
     "adaptive grid, Auto, open mesh: refused");
+  exact->SetInputData(sheet);
+  Expect(
+    SlicemapTest::UpdateErrors(exact).find("Mode Auto chose conservative") != std::string::npos,
+    "adaptive grid, Auto, sheet: refused");
 }
 }
 
@@ -198,7 +208,8 @@ int TestSlicemapDefaults(int argc, char* argv[])
 {
   vtkSmartPointer<vtkPolyData> camel = SlicemapTest::ReadCGALMesh(argc, argv, "camel");
   const int camelDims[3] = { 78, 250, 256 };
-  CheckMesh("camel", camel, camelDims, vtkSlicemapVoxelizerBase::SOLID, 748275);
+  const int nonzero = vtkSlicemapVoxelizerBase::NONZERO;
+  CheckMesh("camel", camel, camelDims, vtkSlicemapVoxelizerBase::SOLID, nonzero, 748275);
   // a generated closed shape, and the same sphere opened at its poles
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(1.0);
@@ -208,7 +219,7 @@ int TestSlicemapDefaults(int argc, char* argv[])
   sphere->Update();
   int dims[3];
   LongestSide(sphere->GetOutput(), dims);
-  CheckMesh("sphere", sphere->GetOutput(), dims, vtkSlicemapVoxelizerBase::SOLID, -1);
+  CheckMesh("sphere", sphere->GetOutput(), dims, vtkSlicemapVoxelizerBase::SOLID, nonzero, -1);
   vtkNew<vtkSphereSource> open;
   open->SetRadius(1.0);
   open->SetThetaResolution(24);
@@ -217,9 +228,17 @@ int TestSlicemapDefaults(int argc, char* argv[])
   open->SetEndPhi(160.0);
   open->Update();
   LongestSide(open->GetOutput(), dims);
-  CheckMesh("open sphere", open->GetOutput(), dims, vtkSlicemapVoxelizerBase::CONSERVATIVE, -1);
+  CheckMesh("open sphere", open->GetOutput(), dims, vtkSlicemapVoxelizerBase::SOLID,
+    vtkSlicemapVoxelizerBase::WINDING, -1);
+  // a sheet: a wavy patch (its cap, the patch's outline, has most of its area)
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(20, 12);
+  plane->SetNormal(0.2, 0.1, 1.0);
+  plane->Update();
+  LongestSide(plane->GetOutput(), dims);
+  CheckMesh("sheet", plane->GetOutput(), dims, vtkSlicemapVoxelizerBase::CONSERVATIVE, nonzero, -1);
   CheckLongestDimension();
   CheckPipelineInput();
-  CheckAdaptiveOpen(open->GetOutput());
+  CheckAdaptiveOpen(open->GetOutput(), plane->GetOutput());
   return SlicemapTest::Failures() == 0 ? 0 : 1;
 }

@@ -297,20 +297,20 @@ class TestDefaults(TemporaryDirectoryTestCase):
             results[name] = (
                 tuple(filt.GetResolvedDimensions()),
                 mode,
-                filt.GetFillRuleAsString().lower() if mode == "solid" else None,
+                filt.GetResolvedFillRuleAsString().lower() if mode == "solid" else None,
                 self.occupancy(image),
             )
         return results
 
-    def check(self, path, mode, dims=None):
+    def check(self, path, mode, dims=None, fill="nonzero"):
         import numpy
 
         results = self.entry_points(path)
         reference = results["cli"]
-        for name, (got_dims, got_mode, fill, occupancy) in results.items():
+        for name, (got_dims, got_mode, got_fill, occupancy) in results.items():
             with self.subTest(mesh=os.path.basename(path), entry=name):
                 self.assertEqual(got_dims, dims or reference[0])
-                self.assertEqual((got_mode, fill), (mode, "nonzero" if mode == "solid" else None))
+                self.assertEqual((got_mode, got_fill), (mode, fill if mode == "solid" else None))
                 self.assertTrue(numpy.array_equal(occupancy, reference[3]))
         return reference
 
@@ -321,7 +321,8 @@ class TestDefaults(TemporaryDirectoryTestCase):
     def test_generated_closed_and_open(self):
         from vtkmodules.vtkFiltersSources import vtkSphereSource
 
-        for name, start, mode in (("closed", 0.0, "solid"), ("open", 25.0, "conservative")):
+        # the open sphere encloses a volume: a winding solid
+        for name, start, fill in (("closed", 0.0, "nonzero"), ("open", 25.0, "winding")):
             source = vtkSphereSource()
             source.SetRadius(1.0)
             source.SetCenter(0.2, 0.1, -0.3)
@@ -331,7 +332,18 @@ class TestDefaults(TemporaryDirectoryTestCase):
             source.Update()
             path = self.path(f"{name}.stl")
             write_stl(path, [source.GetOutput()])
-            self.check(path, mode)
+            self.check(path, "solid", fill=fill)
+
+    def test_sheet(self):
+        from vtkmodules.vtkFiltersSources import vtkPlaneSource
+
+        source = vtkPlaneSource()  # a sheet encloses no volume: a conservative surface
+        source.SetResolution(16, 9)
+        source.SetNormal(0.3, 0.2, 1.0)
+        source.Update()
+        path = self.path("sheet.stl")
+        write_stl(path, [source.GetOutput()])
+        self.check(path, "conservative")
 
     def test_paraview_xml_defaults_are_the_filters(self):
         from slicemap import vtkSlicemapAutoVoxelizer

@@ -1,0 +1,553 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSlicemapBoundaryCaps.h"
+
+#include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSlicemapGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+namespace vtkSlicemapBoundaryCaps
+{
+namespace
+{
+constexpr double FourPi = 4.0 * 3.14159265358979323846;
+// Below 1/2 by more than this, a bound rules a sample out: the bounds are
+// computed in double, far from their own rounding.
+constexpr double Margin = 1e-9;
+
+double TriangleArea(const double a[3], const double b[3], const double c[3])
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+template <typename Real>
+Real SolidAngle(const double a[3], const double b[3], const double c[3], const double p[3])
+{
+  Real x[3], y[3], z[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    x[i] = static_cast<Real>(a[i]) - p[i];
+    y[i] = static_cast<Real>(b[i]) - p[i];
+    z[i] = static_cast<Real>(c[i]) - p[i];
+  }
+  const Real det = x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
+    x[2] * (y[0] * z[1] - y[1] * z[0]);
+  auto dot = [](const Real* u, const Real* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const Real lx = std::sqrt(dot(x, x)), ly = std::sqrt(dot(y, y)), lz = std::sqrt(dot(z, z));
+  const Real den = lx * ly * lz + dot(x, y) * lz + dot(y, z) * lx + dot(z, x) * ly;
+  return 2 * std::atan2(det, den);
+}
+
+// Open edges: a -> b as often as triangles list a then b more than b then a.
+std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical)
+{
+  struct Edge
+  {
+    vtkIdType Lo, Hi;
+    int Sign;
+  };
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  std::vector<Edge> edges;
+  edges.reserve(3 * n);
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    vtkIdType ids[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      ids[i] = canonical ? (*canonical)[triangles[3 * t + i]] : triangles[3 * t + i];
+    }
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    {
+      continue;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType x = ids[i], y = ids[(i + 1) % 3];
+      edges.push_back(x < y ? Edge{ x, y, 1 } : Edge{ y, x, -1 });
+    }
+  }
+  vtkSMPTools::Sort(edges.begin(), edges.end(),
+    [](const Edge& e, const Edge& f) { return e.Lo < f.Lo || (e.Lo == f.Lo && e.Hi < f.Hi); });
+  std::vector<std::pair<vtkIdType, vtkIdType>> open;
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    int net = 0;
+    for (; j < edges.size() && edges[j].Lo == edges[i].Lo && edges[j].Hi == edges[i].Hi; ++j)
+    {
+      net += edges[j].Sign;
+    }
+    for (; net > 0; --net)
+    {
+      open.emplace_back(edges[i].Lo, edges[i].Hi);
+    }
+    for (; net < 0; ++net)
+    {
+      open.emplace_back(edges[i].Hi, edges[i].Lo);
+    }
+    i = j;
+  }
+  return open;
+}
+
+// The open edges (sorted) as closed loops, each a list of edge indices: every
+// vertex has as many open edges in as out, so a walk returns to its start.
+std::vector<std::vector<size_t>> Loops(std::vector<std::pair<vtkIdType, vtkIdType>>& open)
+{
+  std::sort(open.begin(), open.end());
+  const size_t n = open.size();
+  std::vector<char> used(n, 0);
+  std::vector<size_t> cursor(n); // at each run of one start vertex: its next unused edge
+  for (size_t i = 0; i < n; ++i)
+  {
+    cursor[i] = i;
+  }
+  std::vector<std::vector<size_t>> loops;
+  for (size_t s = 0; s < n; ++s)
+  {
+    if (used[s])
+    {
+      continue;
+    }
+    std::vector<size_t> loop{ s };
+    used[s] = 1;
+    for (vtkIdType at = open[s].second; at != open[s].first;)
+    {
+      const auto run = std::lower_bound(open.begin(), open.end(), std::make_pair(at, vtkIdType(0)));
+      size_t& c = cursor[run - open.begin()];
+      while (c < n && open[c].first == at && used[c])
+      {
+        ++c;
+      }
+      if (c >= n || open[c].first != at)
+      {
+        break; // cannot happen for edges of triangles: the loop stays as walked
+      }
+      used[c] = 1;
+      loop.push_back(c);
+      at = open[c].second;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+double MeshArea(vtkPoints* points, const std::vector<vtkIdType>& triangles)
+{
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  vtkSMPThreadLocal<double> sums;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      double& sum = sums.Local();
+      double a[3], b[3], c[3];
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        points->GetPoint(triangles[3 * t], a);
+        points->GetPoint(triangles[3 * t + 1], b);
+        points->GetPoint(triangles[3 * t + 2], c);
+        sum += TriangleArea(a, b, c);
+      }
+    });
+  double total = 0.0;
+  for (double s : sums)
+  {
+    total += s;
+  }
+  return total;
+}
+}
+
+double TriangleWinding(const double a[3], const double b[3], const double c[3], const double p[3])
+{
+  return SolidAngle<double>(a, b, c, p) / FourPi;
+}
+
+Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical)
+{
+  Caps caps;
+  caps.MeshArea = MeshArea(points, triangles);
+  std::vector<std::pair<vtkIdType, vtkIdType>> open = OpenEdges(triangles, canonical);
+  caps.OpenEdges = static_cast<vtkIdType>(open.size());
+  const std::vector<std::vector<size_t>> loops = Loops(open);
+  caps.Loops = static_cast<vtkIdType>(loops.size());
+  const vtkIdType numberOfPoints = points->GetNumberOfPoints();
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    double apex[3] = { 0, 0, 0 }, x[3];
+    for (size_t e : loops[l])
+    {
+      points->GetPoint(open[e].first, x);
+      for (int i = 0; i < 3; ++i)
+      {
+        apex[i] += x[i] / static_cast<double>(loops[l].size());
+      }
+    }
+    caps.Apexes.insert(caps.Apexes.end(), apex, apex + 3);
+    for (size_t e : loops[l])
+    {
+      double a[3], b[3];
+      points->GetPoint(open[e].first, a);
+      points->GetPoint(open[e].second, b);
+      caps.Area += TriangleArea(b, a, apex);
+      caps.Triangles.insert(caps.Triangles.end(),
+        { open[e].second, open[e].first, numberOfPoints + static_cast<vtkIdType>(l) });
+    }
+  }
+  return caps;
+}
+
+namespace
+{
+/**
+ * A bounding-volume hierarchy of the cap triangles: each node's box and the
+ * area of its triangles, which bound the winding number of its triangles at
+ * distance d from the box by area / (4 pi d^2) (and by 1/2 a triangle).
+ */
+class CapTree
+{
+public:
+  CapTree(vtkPoints* points, const Caps& caps)
+  {
+    const vtkIdType numberOfPoints = points->GetNumberOfPoints();
+    const size_t n = caps.Triangles.size() / 3;
+    this->Coordinates.resize(9 * n);
+    for (size_t t = 0; t < n; ++t)
+    {
+      for (int v = 0; v < 3; ++v)
+      {
+        const vtkIdType id = caps.Triangles[3 * t + v];
+        double* x = &this->Coordinates[9 * t + 3 * v];
+        if (id < numberOfPoints)
+        {
+          points->GetPoint(id, x);
+        }
+        else
+        {
+          std::copy_n(&caps.Apexes[3 * (id - numberOfPoints)], 3, x);
+        }
+      }
+    }
+    std::vector<size_t> order(n);
+    for (size_t t = 0; t < n; ++t)
+    {
+      order[t] = t;
+    }
+    this->Nodes.reserve(2 * n / LeafSize + 2);
+    this->Nodes.emplace_back();
+    this->Split(order, 0, n, 0);
+    std::vector<double> sorted(9 * n);
+    for (size_t t = 0; t < n; ++t)
+    {
+      std::copy_n(&this->Coordinates[9 * order[t]], 9, &sorted[9 * t]);
+    }
+    this->Coordinates.swap(sorted);
+  }
+
+  /**
+   * An upper bound of |c| at the points of box [lo, hi]; +infinity when a
+   * leaf's box meets it (a finer box is needed), and as soon as it reaches
+   * `limit`, some value >= limit.
+   */
+  double BoxBound(const double lo[3], const double hi[3], double limit) const
+  {
+    double sum = 0.0;
+    std::vector<int> stack{ 0 };
+    while (!stack.empty())
+    {
+      const Node& node = this->Nodes[stack.back()];
+      stack.pop_back();
+      const double d2 = Distance2(node, lo, hi);
+      const double bound = d2 > 0 ? std::min(0.5 * node.Count, node.Area / (FourPi * d2)) : 0.0;
+      if (d2 > 0 && (node.Child < 0 || bound <= BoxAccept))
+      {
+        sum += bound;
+        if (sum >= limit)
+        {
+          return sum;
+        }
+      }
+      else if (node.Child < 0)
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+      else
+      {
+        stack.push_back(node.Child);
+        stack.push_back(node.Child + 1);
+      }
+    }
+    return sum;
+  }
+
+  /**
+   * c at p from the leaves near it, in Real; nodes whose bound is at most
+   * `accept` add their bound to `far` instead (accept 0: every triangle).
+   */
+  template <typename Real>
+  Real Winding(const double p[3], double accept, double& far) const
+  {
+    Real sum = 0;
+    far = 0.0;
+    std::vector<int> stack{ 0 };
+    while (!stack.empty())
+    {
+      const Node& node = this->Nodes[stack.back()];
+      stack.pop_back();
+      const double d2 = Distance2(node, p, p);
+      const double bound = d2 > 0 ? node.Area / (FourPi * d2) : 0.0;
+      if (d2 > 0 && bound <= accept)
+      {
+        far += bound;
+      }
+      else if (node.Child < 0)
+      {
+        for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
+        {
+          const double* x = &this->Coordinates[9 * t];
+          sum += SolidAngle<Real>(x, x + 3, x + 6, p);
+        }
+      }
+      else
+      {
+        stack.push_back(node.Child);
+        stack.push_back(node.Child + 1);
+      }
+    }
+    return sum / static_cast<Real>(FourPi);
+  }
+
+private:
+  static constexpr size_t LeafSize = 4;
+  // A box's nodes whose bound is at most this count by it; others split.
+  static constexpr double BoxAccept = 1.0 / 64;
+
+  struct Node
+  {
+    double Box[6];
+    double Area;
+    vtkIdType First, Count;
+    int Child; // first of two children; -1 for a leaf
+  };
+
+  static double Distance2(const Node& node, const double lo[3], const double hi[3])
+  {
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double gap = std::max({ 0.0, node.Box[2 * a] - hi[a], lo[a] - node.Box[2 * a + 1] });
+      d2 += gap * gap;
+    }
+    return d2;
+  }
+
+  // Node `index` for order[first, first + count): median split of the
+  // centroids along the longest side of its box.
+  void Split(std::vector<size_t>& order, size_t first, size_t count, int index)
+  {
+    Node node;
+    node.First = static_cast<vtkIdType>(first);
+    node.Count = static_cast<vtkIdType>(count);
+    node.Area = 0.0;
+    node.Child = -1;
+    for (int a = 0; a < 3; ++a)
+    {
+      node.Box[2 * a] = std::numeric_limits<double>::infinity();
+      node.Box[2 * a + 1] = -std::numeric_limits<double>::infinity();
+    }
+    for (size_t i = first; i < first + count; ++i)
+    {
+      const double* x = &this->Coordinates[9 * order[i]];
+      node.Area += TriangleArea(x, x + 3, x + 6);
+      for (int v = 0; v < 3; ++v)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          node.Box[2 * a] = std::min(node.Box[2 * a], x[3 * v + a]);
+          node.Box[2 * a + 1] = std::max(node.Box[2 * a + 1], x[3 * v + a]);
+        }
+      }
+    }
+    if (count > LeafSize)
+    {
+      int axis = 0;
+      for (int a = 1; a < 3; ++a)
+      {
+        if (node.Box[2 * a + 1] - node.Box[2 * a] > node.Box[2 * axis + 1] - node.Box[2 * axis])
+        {
+          axis = a;
+        }
+      }
+      auto centroid = [&](size_t t)
+      {
+        const double* x = &this->Coordinates[9 * t];
+        return x[axis] + x[3 + axis] + x[6 + axis];
+      };
+      const size_t half = count / 2;
+      std::nth_element(order.begin() + first, order.begin() + first + half,
+        order.begin() + first + count,
+        [&](size_t s, size_t t) { return centroid(s) < centroid(t); });
+      node.Child = static_cast<int>(this->Nodes.size());
+      this->Nodes.resize(this->Nodes.size() + 2);
+      this->Split(order, first, half, node.Child);
+      this->Split(order, first + half, count - half, node.Child + 1);
+    }
+    this->Nodes[index] = node;
+  }
+
+  std::vector<double> Coordinates; // 9 a triangle
+  std::vector<Node> Nodes;
+};
+}
+
+namespace
+{
+/**
+ * The samples of one block of centres, [lo, hi] in index space, split in
+ * octants while the caps' bound reaches 1/2.
+ */
+class BlockSampler
+{
+public:
+  BlockSampler(const CapTree& tree, const vtkSlicemapGrid& grid)
+    : Tree(tree)
+    , Grid(grid)
+  {
+  }
+
+  void Visit(const int lo[3], const int hi[3], std::vector<std::pair<vtkIdType, double>>& out) const
+  {
+    double plo[3], phi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      plo[a] = this->Grid.Center(a, lo[a]);
+      phi[a] = this->Grid.Center(a, hi[a]);
+    }
+    if (lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2])
+    {
+      double c = 0.0;
+      if (this->NeedsSample(plo, c))
+      {
+        const vtkIdType nx = this->Grid.Dims[0], ny = this->Grid.Dims[1];
+        out.emplace_back(lo[0] + nx * (lo[1] + ny * static_cast<vtkIdType>(lo[2])), c);
+      }
+      return;
+    }
+    if (this->Tree.BoxBound(plo, phi, 0.5 - Margin) < 0.5 - Margin)
+    {
+      return;
+    }
+    int mid[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      mid[a] = lo[a] + (hi[a] - lo[a]) / 2; // halves [lo, mid], [mid + 1, hi]
+    }
+    for (int octant = 0; octant < 8; ++octant)
+    {
+      int clo[3], chi[3];
+      bool empty = false;
+      for (int a = 0; a < 3; ++a)
+      {
+        const bool upper = (octant >> a) & 1;
+        clo[a] = upper ? mid[a] + 1 : lo[a];
+        chi[a] = upper ? hi[a] : mid[a];
+        empty |= clo[a] > chi[a];
+      }
+      if (!empty)
+      {
+        this->Visit(clo, chi, out);
+      }
+    }
+  }
+
+private:
+  // c at centre p, refined until |c| >= 1/2 is decided; true when it may be.
+  bool NeedsSample(const double p[3], double& c) const
+  {
+    double far = 0.0;
+    for (double accept : { 1e-3, 1e-6, 0.0 })
+    {
+      c = this->Tree.Winding<double>(p, accept, far);
+      if (std::fabs(c) + far < 0.5 - Margin)
+      {
+        return false;
+      }
+      if (far == 0.0)
+      {
+        break;
+      }
+    }
+    // |W - c| may be within rounding of 1/2: once more in long double
+    if (std::fabs(c - std::floor(c) - 0.5) < Margin)
+    {
+      c = static_cast<double>(this->Tree.Winding<long double>(p, 0.0, far));
+    }
+    return std::fabs(c) >= 0.5 - Margin;
+  }
+
+  const CapTree& Tree;
+  const vtkSlicemapGrid& Grid;
+};
+}
+
+std::vector<std::pair<vtkIdType, double>> Sample(vtkPoints* points, const Caps& caps,
+  const vtkSlicemapGrid& grid, const int extent[6], const std::function<bool()>& keepGoing)
+{
+  std::vector<std::pair<vtkIdType, double>> samples;
+  if (caps.Triangles.empty())
+  {
+    return samples;
+  }
+  const CapTree tree(points, caps);
+  const BlockSampler sampler(tree, grid);
+  constexpr int Block = 16;
+  int blocks[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    blocks[a] = (extent[2 * a + 1] - extent[2 * a] + Block) / Block;
+  }
+  const vtkIdType numBlocks = static_cast<vtkIdType>(blocks[0]) * blocks[1] * blocks[2];
+  vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, double>>> found;
+  std::atomic<bool> stop(false);
+  vtkSMPTools::For(0, numBlocks, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      auto& out = found.Local();
+      for (vtkIdType b = begin; b < end && !stop; ++b)
+      {
+        const vtkIdType index[3] = { b % blocks[0], (b / blocks[0]) % blocks[1],
+          b / (static_cast<vtkIdType>(blocks[0]) * blocks[1]) };
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = extent[2 * a] + static_cast<int>(index[a]) * Block;
+          hi[a] = std::min(lo[a] + Block - 1, extent[2 * a + 1]);
+        }
+        sampler.Visit(lo, hi, out);
+        if (!keepGoing())
+        {
+          stop = true;
+        }
+      }
+    });
+  for (auto& part : found)
+  {
+    samples.insert(samples.end(), part.begin(), part.end());
+  }
+  std::sort(samples.begin(), samples.end());
+  return samples;
+}
+}
