@@ -1,7 +1,8 @@
 #!/bin/sh
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 # SPDX-License-Identifier: BSD-3-Clause
-# Installs what Slicemap needs on Debian 12, builds it, and installs it into
+# Installs what Slicemap needs on Debian 12, builds it (with build/igl-venv,
+# PyPI's libigl for the winding tests), and installs it into
 # /usr/local (libraries, the `slicemap` Python package for Debian's python3,
 # and the `slicemap` command). Safe to run again.
 set -eu
@@ -34,6 +35,8 @@ cmake -S . -B "$BUILD_DIR" -G Ninja \
   -DPython3_EXECUTABLE=$PYTHON \
   -DSLICEMAP_PYTHON_DESTINATION="$PYTHON_DEST"
 cmake --build "$BUILD_DIR" -j "$JOBS"
+# libigl, the winding tests' reference: without PyPI those tests skip, saying so
+PYTHON=$PYTHON scripts/igl-venv.sh "$BUILD_DIR/igl-venv"
 $SUDO cmake --install "$BUILD_DIR"
 $SUDO ldconfig
 echo "setup: installed; try: slicemap voxelize -o slicemap-demo.vti --picture slicemap-demo.png"
