@@ -5,6 +5,7 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapBadFiles
   TestSlicemapReadme
   TestSlicemapFillRule
+  TestSlicemapWinding
   TestSlicemapPyVista
   TestSlicemapFormats)
 
@@ -27,3 +28,17 @@ set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapPyVista PROPERT
 slicemap_add_python_tests(Slicemap::FiltersSlicemap TestSlicemapIndependentReaders)
 set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapIndependentReaders PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# TestSlicemapWinding compares with PyPI's libigl in the venv of
+# scripts/igl-venv.sh (scripts/setup.sh makes it; this fixture when it is
+# missing); without PyPI the test skips with the reason.
+set(slicemap_igl_venv "${CMAKE_BINARY_DIR}/igl-venv")
+add_test(NAME Slicemap::IglVenv
+  COMMAND sh "${PROJECT_SOURCE_DIR}/scripts/igl-venv.sh" "${slicemap_igl_venv}")
+set_tests_properties(Slicemap::IglVenv PROPERTIES
+  FIXTURES_SETUP slicemap_igl
+  ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
+set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapWinding APPEND PROPERTY
+  ENVIRONMENT "SLICEMAP_IGL_VENV=${slicemap_igl_venv}")
+set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapWinding PROPERTIES
+  FIXTURES_REQUIRED slicemap_igl)
