@@ -1,4 +1,5 @@
 vtk_add_test_cxx(vtkFiltersSlicemapCoreCxxTests tests
+  TestSlicemapBoundaryCaps.cxx,NO_VALID,NO_DATA
   TestSlicemapComponents.cxx,NO_VALID,NO_DATA
   TestSlicemapGridResolution.cxx,NO_VALID,NO_DATA)
 vtk_test_cxx_executable(vtkFiltersSlicemapCoreCxxTests tests)
