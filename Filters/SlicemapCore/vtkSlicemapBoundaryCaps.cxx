@@ -11,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace vtkSlicemapBoundaryCaps
@@ -49,8 +50,8 @@ Real SolidAngle(const double a[3], const double b[3], const double c[3], const d
   return 2 * std::atan2(det, den);
 }
 
-// Open edges: a -> b as often as triangles list a then b more than b then a.
-std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
+// OpenEdges() for ids of 31 bits or more: (lower, higher, direction) records.
+std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdgesOfLargeIds(
   const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical)
 {
   struct Edge
@@ -98,6 +99,66 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
       open.emplace_back(edges[i].Hi, edges[i].Lo);
     }
     i = j;
+  }
+  return open;
+}
+
+// Open edges: a -> b as often as triangles list a then b more than b then a.
+// Each directed edge is one 64-bit key (lower id, higher id, direction bit)
+// when the ids fit in 31 bits, sorted in parallel.
+std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical)
+{
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  auto id = [&](vtkIdType i) { return canonical ? (*canonical)[triangles[i]] : triangles[i]; };
+  vtkIdType largest = 0;
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    largest = std::max(largest, id(i));
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> open;
+  if (largest >= (vtkIdType(1) << 31))
+  {
+    return OpenEdgesOfLargeIds(triangles, canonical);
+  }
+  std::vector<uint64_t> keys(3 * n, ~uint64_t(0)); // degenerate triangles: no keys
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const uint64_t ids[3] = { static_cast<uint64_t>(id(3 * t)),
+          static_cast<uint64_t>(id(3 * t + 1)), static_cast<uint64_t>(id(3 * t + 2)) };
+        if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+        {
+          continue;
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          const uint64_t x = ids[i], y = ids[(i + 1) % 3];
+          keys[3 * t + i] = x < y ? (x << 32 | y << 1) : (y << 32 | x << 1 | 1u);
+        }
+      }
+    });
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  for (size_t i = 0; i < keys.size() && keys[i] != ~uint64_t(0);)
+  {
+    const uint64_t edge = keys[i] >> 1;
+    int net = 0;
+    for (; i < keys.size() && keys[i] >> 1 == edge; ++i)
+    {
+      net += (keys[i] & 1u) ? -1 : 1;
+    }
+    const vtkIdType lo = static_cast<vtkIdType>(edge >> 31),
+                    hi = static_cast<vtkIdType>(edge & 0x7FFFFFFFu);
+    for (; net > 0; --net)
+    {
+      open.emplace_back(lo, hi);
+    }
+    for (; net < 0; ++net)
+    {
+      open.emplace_back(hi, lo);
+    }
   }
   return open;
 }
@@ -255,12 +316,19 @@ public:
       std::copy_n(&this->Coordinates[9 * order[t]], 9, &sorted[9 * t]);
     }
     this->Coordinates.swap(sorted);
+    this->Planes.resize(5 * n);
+    for (size_t t = 0; t < n; ++t)
+    {
+      TrianglePlane(&this->Coordinates[9 * t], &this->Planes[5 * t]);
+    }
   }
 
   /**
-   * An upper bound of |c| at the points of box [lo, hi]; +infinity when a
-   * leaf's box meets it (a finer box is needed), and as soon as it reaches
-   * `limit`, some value >= limit.
+   * An upper bound of |c| at the points of box [lo, hi]; as soon as it
+   * reaches `limit`, some value >= limit. A node at distance d > 0 counts
+   * area / (4 pi d^2) (or its children, while that is large); a leaf's
+   * triangles each count the least of that, 1/2, and the bound of a planar
+   * region of its area at the box's distance from its plane (DiscBound).
    */
   double BoxBound(const double lo[3], const double hi[3], double limit) const
   {
@@ -272,17 +340,13 @@ public:
       stack.pop_back();
       const double d2 = Distance2(node, lo, hi);
       const double bound = d2 > 0 ? std::min(0.5 * node.Count, node.Area / (FourPi * d2)) : 0.0;
-      if (d2 > 0 && (node.Child < 0 || bound <= BoxAccept))
+      if (node.Child < 0 || (d2 > 0 && bound <= BoxAccept))
       {
-        sum += bound;
+        sum += node.Child < 0 ? this->LeafBound(node, d2, lo, hi) : bound;
         if (sum >= limit)
         {
           return sum;
         }
-      }
-      else if (node.Child < 0)
-      {
-        return std::numeric_limits<double>::infinity();
       }
       else
       {
@@ -342,6 +406,61 @@ private:
     vtkIdType First, Count;
     int Child; // first of two children; -1 for a leaf
   };
+
+  /**
+   * The most |c| of a planar region of area `area` can be at distance h from
+   * its plane: that of a disc of that area centred below the point (the
+   * integrand h / r^3 of the solid angle decreases away from the foot), over
+   * 4 pi: (1 - h / sqrt(h^2 + area / pi)) / 2.
+   */
+  static double DiscBound(double area, double h)
+  {
+    return 0.5 * (1.0 - h / std::sqrt(h * h + area / 3.14159265358979323846));
+  }
+
+  // A triangle's unit normal, plane offset and area (5 values), or a zero
+  // normal and zero area for a degenerate one.
+  static void TrianglePlane(const double* x, double* plane)
+  {
+    const double u[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
+    const double v[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
+    double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n)
+    {
+      c = length > 0 ? c / length : 0.0;
+    }
+    std::copy(n, n + 3, plane);
+    plane[3] = n[0] * x[0] + n[1] * x[1] + n[2] * x[2];
+    plane[4] = 0.5 * length;
+  }
+
+  // The bound of the leaf's triangles at box [lo, hi], d2 from the leaf's box.
+  double LeafBound(const Node& node, double d2, const double lo[3], const double hi[3]) const
+  {
+    double sum = 0.0;
+    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
+    {
+      const double* plane = &this->Planes[5 * t];
+      // the box's distance from the plane: 0 when the plane cuts it
+      double centre = -plane[3], reach = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        centre += plane[a] * 0.5 * (lo[a] + hi[a]);
+        reach += std::fabs(plane[a]) * 0.5 * (hi[a] - lo[a]);
+      }
+      // (the plane's rounding is far below the margin of 1/2)
+      const double h = std::max(0.0, std::fabs(centre) - reach);
+      double bound = std::min(0.5, DiscBound(plane[4], h));
+      if (d2 > 0)
+      {
+        bound = std::min(bound, plane[4] / (FourPi * d2));
+      }
+      sum += bound;
+    }
+    return sum;
+  }
 
   static double Distance2(const Node& node, const double lo[3], const double hi[3])
   {
@@ -409,6 +528,7 @@ private:
   }
 
   std::vector<double> Coordinates; // 9 a triangle
+  std::vector<double> Planes;      // 5 a triangle: unit normal, offset, area
   std::vector<Node> Nodes;
 };
 }
@@ -477,8 +597,12 @@ private:
   // c at centre p, refined until |c| >= 1/2 is decided; true when it may be.
   bool NeedsSample(const double p[3], double& c) const
   {
+    if (this->Tree.BoxBound(p, p, 0.5 - Margin) < 0.5 - Margin)
+    {
+      return false; // the areas' bound suffices, no solid angle needed
+    }
     double far = 0.0;
-    for (double accept : { 1e-3, 1e-6, 0.0 })
+    for (double accept : { 1e-2, 1e-4, 0.0 })
     {
       c = this->Tree.Winding<double>(p, accept, far);
       if (std::fabs(c) + far < 0.5 - Margin)

@@ -680,6 +680,7 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfBoundaryLoops = this->NumberOfWindingSamples = -1;
   this->CapAreaFraction = -1.0;
   this->BoundaryWinding.reset();
+  this->WeldedIds.clear();
   std::fill(this->ResolvedDimensions, this->ResolvedDimensions + 3, 0);
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
@@ -1144,8 +1145,8 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
     report = vtkSlicemapComponents::Analyze(points, triangles, nullptr);
     if (report.Edges.Open > 0 || report.Edges.NonManifold > 0)
     {
-      const std::vector<vtkIdType> canonical = vtkSlicemapComponents::WeldedIds(points);
-      report = vtkSlicemapComponents::Analyze(points, triangles, &canonical);
+      this->WeldedIds = vtkSlicemapComponents::WeldedIds(points);
+      report = vtkSlicemapComponents::Analyze(points, triangles, &this->WeldedIds);
     }
   }
   this->NumberOfOpenEdges = report.Edges.Open;

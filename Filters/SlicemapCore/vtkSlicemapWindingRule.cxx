@@ -49,12 +49,11 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
     return true;
   }
   const double start = vtkTimerLog::GetUniversalTime();
-  // the open edges by the ids the edges were counted with (welded when the
+  // the open edges by the ids the check counted edges with (welded when the
   // point ids alone leave some open)
-  const vtkSlicemapComponents::EdgeSurvey survey =
-    counted ? *counted : vtkSlicemapComponents::SurveyEdges(points, triangles);
-  const vtkSlicemapBoundaryCaps::Caps caps = vtkSlicemapBoundaryCaps::Build(
-    points, triangles, survey.Welded.empty() ? nullptr : &survey.Welded);
+  const std::vector<vtkIdType>& welded = counted ? counted->Welded : this->WeldedIds;
+  const vtkSlicemapBoundaryCaps::Caps caps =
+    vtkSlicemapBoundaryCaps::Build(points, triangles, welded.empty() ? nullptr : &welded);
   this->NumberOfBoundaryLoops = caps.Loops;
   this->CapAreaFraction = caps.MeshArea > 0 ? caps.Area / caps.MeshArea : 0.0;
   const bool sheet = caps.Loops > 0 && this->CapAreaFraction >= SHEET_CAP_AREA_FRACTION;
