@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 
 namespace
@@ -241,4 +242,34 @@ void vtkSlicemapGrid::CopySlices(
       }
     });
   this->ClearPadding(planes);
+}
+
+float vtkSlicemapGrid::ColumnCoordinate(int a, double x) const
+{
+  const double lower = this->Bounds[2 * a], spacing = this->Spacing(a);
+  const float f = static_cast<float>((x - lower) * (1.0 / spacing));
+  // beyond 2^22 voxels float has no half voxels: nothing to keep
+  if (!(std::fabs(f) < 4194304.0f))
+  {
+    return f;
+  }
+  // the nearest center or face (in half voxels: odd for a center) and the
+  // float step at 2^(e - 1) <= |lattice| + 2 < 2^e: lattice +- step and its
+  // sums with lattice points below |lattice| + 2 are floats, exactly, and a
+  // float farther from the lattice point stays off it in those sums
+  const double half = std::nearbyint(2.0 * f);
+  const double lattice = 0.5 * half;
+  int e = 0;
+  std::frexp(std::fabs(lattice) + 2.0, &e);
+  const double step = std::ldexp(1.0, e - 24);
+  if (std::fabs(f - lattice) >= step)
+  {
+    return f;
+  }
+  // within a step: the lattice point itself or one step to x's side of it,
+  // as x compares with the point in double (Center(a, i): lower + (i + 0.5)
+  // * spacing, and a face lower + i * spacing, are this expression)
+  const double point = lower + lattice * spacing;
+  const int side = (x > point) - (x < point);
+  return static_cast<float>(lattice + side * step);
 }

@@ -36,6 +36,17 @@ public:
   {
     return this->Bounds[2 * a] + (i + 0.5) * this->Spacing(a);
   }
+  /**
+   * Column space: x on axis a in voxels from the lower bound (pixels across
+   * the columns, slices along them), as a float. Where x lies on a center or
+   * a face (Center(a, i), Bounds + i * Spacing, as the exact backend computes
+   * them), the result is that lattice point exactly; where x misses it but
+   * rounds onto it or next to it, the result is one step to x's side of it,
+   * a step that the GPU's float sums and differences with lattice points
+   * keep. So a vertex compares with centers and faces on the GPU as in double
+   * on the exact backend: axis-aligned faces on the lattice voxelize alike.
+   */
+  float ColumnCoordinate(int a, double x) const;
   int AxisU() const { return this->Axis == 0 ? 1 : 0; }
   int AxisV() const { return this->Axis == 2 ? 1 : 2; }
   int NU() const { return this->Dims[this->AxisU()]; }

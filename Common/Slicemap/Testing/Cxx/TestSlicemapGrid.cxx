@@ -10,6 +10,7 @@
 #include "vtkSlicemapGrid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
@@ -244,6 +245,41 @@ void TestCopySlices(std::mt19937& random)
 }
 }
 
+// Column space keeps each value's side of every center and face: on random
+// decimal grids, values on, one double and one float away from each lattice
+// point, in float arithmetic as the GPU does it: floor(f + 0.5) counts the
+// centers at or below x, floor(f) the faces above the first at or below it.
+void TestColumnCoordinate(std::mt19937& random)
+{
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    vtkSlicemapGrid g = MakeGrid(static_cast<int>(1 + random() % 3000), 1, 1, 2);
+    g.Bounds[0] = static_cast<int>(random() % 20001) / 1000.0 - 10.0;
+    g.Bounds[1] = g.Bounds[0] + static_cast<int>(1 + random() % 9999) / 1000.0;
+    const double spacing = g.Spacing(0);
+    for (int k = 0; k < 64; ++k)
+    {
+      const int i = static_cast<int>(random() % g.Dims[0]);
+      const bool center = (random() % 2) != 0;
+      const double point = center ? g.Center(0, i) : g.Bounds[0] + i * spacing;
+      const double values[5] = { point, std::nextafter(point, -1e300), std::nextafter(point, 1e300),
+        static_cast<float>(point), std::nextafterf(static_cast<float>(point), -1e30f) };
+      for (double x : values)
+      {
+        const volatile float f = g.ColumnCoordinate(0, x);
+        const volatile float shifted = f + (center ? 0.5f : 0.0f);
+        const int below = static_cast<int>(std::floor(shifted));
+        // the lattice points at or below x: i + 1 when x >= point, else i
+        const int expected = x >= point ? i + 1 : i;
+        Expect(below == (center ? expected : expected - 1),
+          std::string(center ? "center " : "face ") + std::to_string(i) + " of " + Name(g) +
+            ": x - point = " + std::to_string((x - point) / spacing) + " voxels, column " +
+            std::to_string(f));
+      }
+    }
+  }
+}
+
 int TestSlicemapGrid(int, char*[])
 {
   std::mt19937 random(20261221);
@@ -265,5 +301,6 @@ int TestSlicemapGrid(int, char*[])
   TestGeometry();
   TestSubGrid();
   TestCopySlices(random);
+  TestColumnCoordinate(random);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
