@@ -218,16 +218,11 @@ bool vtkSlicemapGPUBackend::PrepareGeometry(vtkPoints* points,
     return false;
   }
 
-  // Column space in double, then float: u, v in pixels, z in slices from the
-  // grid's corner, so precision does not depend on where the grid sits.
+  // Column space (vtkSlicemapGrid::ColumnCoordinate): u, v in pixels, z in
+  // slices from the grid's corner, so precision does not depend on where the
+  // grid sits, and a vertex compares with centers and faces as in double.
   const double t1 = vtkTimerLog::GetUniversalTime();
   const int axes[3] = { grid.AxisU(), grid.AxisV(), grid.Axis };
-  double scale[3], shift[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    scale[c] = 1.0 / grid.Spacing(axes[c]);
-    shift[c] = grid.Bounds[2 * axes[c]];
-  }
   columnPoints.resize(3 * numPoints);
   indices.assign(triangles.begin(), triangles.end());
   auto coords = vtk::DataArrayTupleRange<3>(points->GetData());
@@ -239,8 +234,7 @@ bool vtkSlicemapGPUBackend::PrepareGeometry(vtkPoints* points,
         const auto p = coords[i];
         for (int c = 0; c < 3; ++c)
         {
-          columnPoints[3 * i + c] =
-            static_cast<float>((static_cast<double>(p[axes[c]]) - shift[c]) * scale[c]);
+          columnPoints[3 * i + c] = grid.ColumnCoordinate(axes[c], static_cast<double>(p[axes[c]]));
         }
       }
     });
