@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkFiltersSlicemapCxxTests tests
   TestSlicemapAdaptive.cxx,NO_VALID
   TestSlicemapAgainstExact.cxx,NO_VALID
+  TestSlicemapAxisAlignedTies.cxx,NO_VALID
   TestSlicemapBadInput.cxx,NO_VALID
   TestSlicemapConservative.cxx,NO_VALID
   TestSlicemapDeterminism.cxx,NO_VALID
