@@ -246,30 +246,37 @@ void vtkSlicemapGrid::CopySlices(
 
 float vtkSlicemapGrid::ColumnCoordinate(int a, double x) const
 {
-  const double lower = this->Bounds[2 * a], spacing = this->Spacing(a);
-  const float f = static_cast<float>((x - lower) * (1.0 / spacing));
+  const double lower = this->Bounds[2 * a];
+  const float f =
+    static_cast<float>((x - lower) * this->Dims[a] / (this->Bounds[2 * a + 1] - lower));
   // beyond 2^22 voxels float has no half voxels: nothing to keep
   if (!(std::fabs(f) < 4194304.0f))
   {
     return f;
   }
-  // the nearest center or face (in half voxels: odd for a center) and the
-  // float step at 2^(e - 1) <= |lattice| + 2 < 2^e: lattice +- step and its
-  // sums with lattice points below |lattice| + 2 are floats, exactly, and a
-  // float farther from the lattice point stays off it in those sums
-  const double half = std::nearbyint(2.0 * f);
-  const double lattice = 0.5 * half;
+  // the nearest center or face (in half voxels: odd for a center)
+  const double twice = 2.0 * f;
+  const double lattice = 0.5 * static_cast<int>(twice + (twice < 0 ? -0.5 : 0.5));
+  // the float step at 2^(e - 1) <= |lattice| + 2 < 2^e: lattice +- step and
+  // its sums with lattice points below |lattice| + 2 are floats, exactly, and
+  // a float farther from the lattice point stays off it in those sums (most
+  // values are: the step is at most (|lattice| + 2) 2^-23)
+  const double distance = std::fabs(f - lattice);
+  if (distance >= (std::fabs(lattice) + 2.0) * 0x1p-23)
+  {
+    return f;
+  }
   int e = 0;
   std::frexp(std::fabs(lattice) + 2.0, &e);
   const double step = std::ldexp(1.0, e - 24);
-  if (std::fabs(f - lattice) >= step)
+  if (distance >= step)
   {
     return f;
   }
   // within a step: the lattice point itself or one step to x's side of it,
   // as x compares with the point in double (Center(a, i): lower + (i + 0.5)
   // * spacing, and a face lower + i * spacing, are this expression)
-  const double point = lower + lattice * spacing;
+  const double point = lower + lattice * this->Spacing(a);
   const int side = (x > point) - (x < point);
   return static_cast<float>(lattice + side * step);
 }
