@@ -54,6 +54,8 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
   const std::vector<vtkIdType>& welded = counted ? counted->Welded : this->WeldedIds;
   const vtkSlicemapBoundaryCaps::Caps caps =
     vtkSlicemapBoundaryCaps::Build(points, triangles, welded.empty() ? nullptr : &welded);
+  this->AddStage("caps", vtkTimerLog::GetUniversalTime() - start);
+  const double sampleStart = vtkTimerLog::GetUniversalTime();
   this->NumberOfBoundaryLoops = caps.Loops;
   this->CapAreaFraction = caps.MeshArea > 0 ? caps.Area / caps.MeshArea : 0.0;
   const bool sheet = caps.Loops > 0 && this->CapAreaFraction >= SHEET_CAP_AREA_FRACTION;
@@ -65,7 +67,7 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
       << caps.Loops << " holes take caps of " << static_cast<int>(100 * this->CapAreaFraction + 0.5)
       << "% of its area: it encloses no volume): Mode Auto keeps it a conservative surface. "
          "Set Mode Solid and FillRule Winding to fill what it encloses anyway.");
-    this->AddStage("winding", vtkTimerLog::GetUniversalTime() - start);
+    this->AddStage("winding", vtkTimerLog::GetUniversalTime() - sampleStart);
     return true;
   }
   if (sheet)
@@ -79,7 +81,7 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
   {
     // closed and consistent: the winding rule is the nonzero rule
     this->NumberOfWindingSamples = 0;
-    this->AddStage("winding", vtkTimerLog::GetUniversalTime() - start);
+    this->AddStage("winding", vtkTimerLog::GetUniversalTime() - sampleStart);
     return true;
   }
   if (this->GridType == ADAPTIVE_GRID)
@@ -101,6 +103,6 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
   this->NumberOfWindingSamples = static_cast<vtkIdType>(samples.size());
   points = WithApexes(points, caps.Apexes);
   triangles.insert(triangles.end(), caps.Triangles.begin(), caps.Triangles.end());
-  this->AddStage("winding", vtkTimerLog::GetUniversalTime() - start);
+  this->AddStage("winding", vtkTimerLog::GetUniversalTime() - sampleStart);
   return true;
 }

@@ -19,6 +19,7 @@
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkExtentTranslator.h"
@@ -29,11 +30,13 @@
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
 #include "vtkSlicemapVoxelizer.h"
+#include "vtkSphereSource.h"
 #include "vtkTestUtilities.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -162,6 +165,58 @@ void CheckModes(vtkSlicemapVoxelizerBase* filter, vtkPolyData* mesh)
   filter->SetFuseAxes(true);
   CheckPieces(filter);
   filter->SetFuseAxes(false);
+}
+
+// A sphere with a curved slot cut in its side (a hole whose cap is not flat,
+// so that some centres need samples of the caps' winding number).
+vtkSmartPointer<vtkPolyData> SlottedSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(18);
+  sphere->Update();
+  vtkPolyData* closed = sphere->GetOutput();
+  vtkNew<vtkCellArray> kept;
+  for (vtkIdType c = 0; c < closed->GetNumberOfCells(); ++c)
+  {
+    double bounds[6];
+    closed->GetCellBounds(c, bounds);
+    if (bounds[0] < 0.15 || std::fabs(bounds[4] + bounds[5]) > 0.3)
+    {
+      kept->InsertNextCell(closed->GetCell(c));
+    }
+  }
+  auto open = vtkSmartPointer<vtkPolyData>::New();
+  open->SetPoints(closed->GetPoints());
+  open->SetPolys(kept);
+  return open;
+}
+
+// The winding rule on an open mesh (its samples near the hole): pieces on
+// each axis, fused axes, and (GPU) 16-pixel tiles.
+void CheckWinding(vtkSlicemapVoxelizerBase* filter, vtkPolyData* open)
+{
+  filter->SetInputData(open);
+  filter->SetDimensions(31, 35, 23);
+  filter->SetModeToSolid();
+  filter->SetFillRuleToWinding();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    filter->SetSlicingAxis(axis);
+    CheckPieces(filter);
+    SlicemapTest::Expect(
+      filter->GetNumberOfWindingSamples() > 0, Label(filter, "the hole needs samples"));
+  }
+  filter->SetSlicingAxis(2);
+  filter->SetFuseAxes(true);
+  CheckPieces(filter);
+  filter->SetFuseAxes(false);
+  if (auto* gpu = vtkSlicemapVoxelizer::SafeDownCast(filter))
+  {
+    gpu->GetGPUVoxelizer()->SetTileSizeLimit(16);
+    CheckPieces(gpu);
+    gpu->GetGPUVoxelizer()->SetTileSizeLimit(0);
+  }
 }
 
 // GPU tiles and passes: 16-pixel tiles, 1100 slices (two passes of 1024).
@@ -324,9 +379,11 @@ int TestSlicemapStreaming(int argc, char* argv[])
   exact->SetDimensions(128, 128, 128);
   exact->SetModeToSurface();
   exact->SetFillRuleToParity();
+  const vtkSmartPointer<vtkPolyData> open = SlottedSphere();
   for (vtkSlicemapVoxelizerBase* filter :
     { static_cast<vtkSlicemapVoxelizerBase*>(gpu), static_cast<vtkSlicemapVoxelizerBase*>(exact) })
   {
+    CheckWinding(filter, open);
     CheckModes(filter, bunny);
     CheckDownstream(filter, tempDir);
     CheckWholeOutputs(filter);

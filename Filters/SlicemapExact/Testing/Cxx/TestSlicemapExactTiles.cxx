@@ -82,23 +82,24 @@ public:
   bool TooLarge = false;
 };
 
+constexpr int PARITY = vtkSlicemapExactVoxelizer::PARITY;
+
 void Configure(
-  vtkSlicemapExactVoxelizer* voxelizer, vtkPolyData* mesh, int mode, int axis, bool nonzero)
+  vtkSlicemapExactVoxelizer* voxelizer, vtkPolyData* mesh, int mode, int axis, int fillRule)
 {
   voxelizer->SetInputData(mesh);
   voxelizer->SetDimensions(37, 45, 70);
   voxelizer->SetMode(mode);
   voxelizer->SetSlicingAxis(axis);
-  voxelizer->SetFillRule(
-    nonzero ? vtkSlicemapExactVoxelizer::NONZERO : vtkSlicemapExactVoxelizer::PARITY);
+  voxelizer->SetFillRule(fillRule);
 }
 
 // One configuration: the dense update's packed words against the tiles' for
 // each band size; the words of one row are NU x WordsPerColumn.
-void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis, bool nonzero)
+void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis, int fillRule)
 {
   vtkNew<vtkSlicemapExactVoxelizer> dense;
-  Configure(dense, mesh, mode, axis, nonzero);
+  Configure(dense, mesh, mode, axis, fillRule);
   dense->GeneratePackedSlicemapOn();
   dense->Update();
   vtkDataArray* packed = dense->GetOutput(1)->GetPointData()->GetScalars();
@@ -117,7 +118,7 @@ void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis
     CollectingSink sink;
     sink.MaximumTileWords = limits[l];
     vtkNew<vtkSlicemapExactVoxelizer> tiled;
-    Configure(tiled, mesh, mode, axis, nonzero);
+    Configure(tiled, mesh, mode, axis, fillRule);
     tiled->SetTileSink(&sink);
     tiled->Update();
     vtkIdType differ = static_cast<vtkIdType>(sink.Words.size()) != packed->GetNumberOfValues();
@@ -140,11 +141,8 @@ void CompareTiles(vtkPolyData* mesh, const std::string& name, int mode, int axis
   }
 }
 
-// bunny00 without the triangles of its top (z) on a grid reaching past it along
-// z: the last rows that hold triangles have odd columns and the rows above none.
-// Tiles warn once, naming every column, and count the odd columns of a dense
-// update.
-void CheckOpenMeshWarning(vtkPolyData* bunny)
+// bunny00 without the triangles of its top (z).
+vtkSmartPointer<vtkPolyData> WithoutTop(vtkPolyData* bunny)
 {
   vtkNew<vtkCellArray> polys;
   const vtkIdType* ids = nullptr;
@@ -159,11 +157,19 @@ void CheckOpenMeshWarning(vtkPolyData* bunny)
       polys->InsertNextCell(n, ids);
     }
   }
-  vtkNew<vtkPolyData> open;
+  auto open = vtkSmartPointer<vtkPolyData>::New();
   open->SetPoints(bunny->GetPoints());
   open->SetPolys(polys);
+  return open;
+}
+
+// The open bunny on a grid reaching past it along z: the last rows that hold
+// triangles have odd columns and the rows above none. Tiles warn once, naming
+// every column, and count the odd columns of a dense update.
+void CheckOpenMeshWarning(vtkPolyData* open)
+{
   vtkNew<vtkSlicemapExactVoxelizer> dense;
-  Configure(dense, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
+  Configure(dense, open, vtkSlicemapExactVoxelizer::SOLID, 0, PARITY);
   dense->SetModelBounds(-0.6, 0.6, -0.6, 0.6, -0.6, 0.6);
   dense->CheckClosedOff();
   dense->Update();
@@ -172,7 +178,7 @@ void CheckOpenMeshWarning(vtkPolyData* bunny)
     CollectingSink sink;
     sink.MaximumTileWords = 45 * 2 * rows;
     vtkNew<vtkSlicemapExactVoxelizer> tiled;
-    Configure(tiled, open, vtkSlicemapExactVoxelizer::SOLID, 0, false);
+    Configure(tiled, open, vtkSlicemapExactVoxelizer::SOLID, 0, PARITY);
     tiled->SetModelBounds(-0.6, 0.6, -0.6, 0.6, -0.6, 0.6);
     tiled->CheckClosedOff();
     tiled->SetTileSink(&sink);
@@ -218,12 +224,19 @@ int TestSlicemapExactTiles(int argc, char* argv[])
       {
         CompareTiles(meshes[m],
           std::string(m ? "union " : "bunny00 ") + modes[mode] + " axis " + std::to_string(axis),
-          mode, axis, false);
+          mode, axis, PARITY);
       }
     }
     CompareTiles(meshes[m], std::string(m ? "union" : "bunny00") + " solid nonzero",
-      vtkSlicemapExactVoxelizer::SOLID, 1, true);
+      vtkSlicemapExactVoxelizer::SOLID, 1, vtkSlicemapExactVoxelizer::NONZERO);
   }
-  CheckOpenMeshWarning(bunny);
+  const vtkSmartPointer<vtkPolyData> open = WithoutTop(bunny);
+  // the winding rule's samples (near the hole) land in the right tiles
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    CompareTiles(open, "open bunny00 solid winding axis " + std::to_string(axis),
+      vtkSlicemapExactVoxelizer::SOLID, axis, vtkSlicemapExactVoxelizer::WINDING);
+  }
+  CheckOpenMeshWarning(open);
   return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
