@@ -236,6 +236,71 @@ double TriangleWinding(const double a[3], const double b[3], const double c[3], 
   return SolidAngle<double>(a, b, c, p) / FourPi;
 }
 
+namespace
+{
+/**
+ * Appends to `caps` a cap whose boundary is the reverse of the closed loop
+ * `loop` (point ids; apex ids from numberOfPoints): a fan around the
+ * centroid of a short loop; a long one gets a fan around the centroid of
+ * each run of RunLength edges, whose chords v_s -> apex -> v_e form a loop a
+ * quarter as long, capped the same way. Its triangles stay about as wide as
+ * long (a fan of a long loop is slivers from centre to rim, which no box
+ * hierarchy separates).
+ */
+void AddCap(vtkPoints* points, std::vector<vtkIdType> loop, Caps& caps)
+{
+  constexpr size_t RunLength = 8;
+  const vtkIdType numberOfPoints = points->GetNumberOfPoints();
+  auto point = [&](vtkIdType id, double x[3])
+  {
+    if (id < numberOfPoints)
+    {
+      points->GetPoint(id, x);
+      return;
+    }
+    std::copy_n(&caps.Apexes[3 * (id - numberOfPoints)], 3, x);
+  };
+  // a fan around the centroid of loop[s .. e] (indices mod n): edges s .. e - 1
+  auto fan = [&](size_t s, size_t e)
+  {
+    const size_t n = loop.size();
+    double apex[3] = { 0, 0, 0 }, x[3];
+    const size_t count = e - s + (e - s == n ? 0 : 1);
+    for (size_t i = s; i < s + count; ++i)
+    {
+      point(loop[i % n], x);
+      for (int a = 0; a < 3; ++a)
+      {
+        apex[a] += x[a] / static_cast<double>(count);
+      }
+    }
+    const vtkIdType apexId = numberOfPoints + static_cast<vtkIdType>(caps.Apexes.size() / 3);
+    caps.Apexes.insert(caps.Apexes.end(), apex, apex + 3);
+    for (size_t i = s; i < e; ++i)
+    {
+      double a[3], b[3];
+      point(loop[i % n], a);
+      point(loop[(i + 1) % n], b);
+      caps.Area += TriangleArea(b, a, apex);
+      caps.Triangles.insert(caps.Triangles.end(), { loop[(i + 1) % n], loop[i % n], apexId });
+    }
+    return apexId;
+  };
+  while (loop.size() > 2 * RunLength)
+  {
+    std::vector<vtkIdType> chords;
+    for (size_t s = 0; s < loop.size(); s += RunLength)
+    {
+      const size_t e = std::min(s + RunLength, loop.size());
+      chords.push_back(loop[s]);
+      chords.push_back(fan(s, e));
+    }
+    loop.swap(chords);
+  }
+  fan(0, loop.size());
+}
+}
+
 Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   const std::vector<vtkIdType>* canonical)
 {
@@ -245,28 +310,15 @@ Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   caps.OpenEdges = static_cast<vtkIdType>(open.size());
   const std::vector<std::vector<size_t>> loops = Loops(open);
   caps.Loops = static_cast<vtkIdType>(loops.size());
-  const vtkIdType numberOfPoints = points->GetNumberOfPoints();
-  for (size_t l = 0; l < loops.size(); ++l)
+  for (const std::vector<size_t>& edges : loops)
   {
-    double apex[3] = { 0, 0, 0 }, x[3];
-    for (size_t e : loops[l])
+    std::vector<vtkIdType> loop;
+    loop.reserve(edges.size());
+    for (size_t e : edges)
     {
-      points->GetPoint(open[e].first, x);
-      for (int i = 0; i < 3; ++i)
-      {
-        apex[i] += x[i] / static_cast<double>(loops[l].size());
-      }
+      loop.push_back(open[e].first);
     }
-    caps.Apexes.insert(caps.Apexes.end(), apex, apex + 3);
-    for (size_t e : loops[l])
-    {
-      double a[3], b[3];
-      points->GetPoint(open[e].first, a);
-      points->GetPoint(open[e].second, b);
-      caps.Area += TriangleArea(b, a, apex);
-      caps.Triangles.insert(caps.Triangles.end(),
-        { open[e].second, open[e].first, numberOfPoints + static_cast<vtkIdType>(l) });
-    }
+    AddCap(points, std::move(loop), caps);
   }
   return caps;
 }
@@ -339,7 +391,7 @@ public:
       const Node& node = this->Nodes[stack.back()];
       stack.pop_back();
       const double d2 = Distance2(node, lo, hi);
-      const double bound = d2 > 0 ? std::min(0.5 * node.Count, node.Area / (FourPi * d2)) : 0.0;
+      const double bound = NodeBound(node, d2, lo, hi);
       if (node.Child < 0 || (d2 > 0 && bound <= BoxAccept))
       {
         sum += node.Child < 0 ? this->LeafBound(node, d2, lo, hi) : bound;
@@ -372,7 +424,7 @@ public:
       const Node& node = this->Nodes[stack.back()];
       stack.pop_back();
       const double d2 = Distance2(node, p, p);
-      const double bound = d2 > 0 ? node.Area / (FourPi * d2) : 0.0;
+      const double bound = NodeBound(node, d2, p, p);
       if (d2 > 0 && bound <= accept)
       {
         far += bound;
@@ -405,7 +457,94 @@ private:
     double Area;
     vtkIdType First, Count;
     int Child; // first of two children; -1 for a leaf
+    // The plane the triangles lie near (caps of planar loops: on it): unit
+    // normal and offset, the farthest vertex from it (Slab) and the sum of
+    // area_t |n_t - n| over the triangles (TiltArea; negative when no plane
+    // fits).
+    double Normal[3], Offset, Slab, TiltArea;
   };
+
+  /**
+   * A node's bound at the points of box [lo, hi] (d2 from its box): the least
+   * of 1/2 a triangle, area / (4 pi d^2) and, near a plane, the sum of
+   * area_t h_t / (4 pi d^3): a triangle's solid angle is at most its area
+   * times its plane's distance h_t over d^3, and h_t <= h + Slab + |n_t - n| D
+   * (h, D: the box's farthest from the plane and from the node's box). Points
+   * in a cap's plane get ~0 from its far parts.
+   */
+  static double NodeBound(const Node& node, double d2, const double lo[3], const double hi[3])
+  {
+    if (!(d2 > 0))
+    {
+      return 0.5 * node.Count;
+    }
+    double bound = std::min(0.5 * node.Count, node.Area / (FourPi * d2));
+    if (node.TiltArea >= 0.0)
+    {
+      double centre = -node.Offset, reach = 0.0, far2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        centre += node.Normal[a] * 0.5 * (lo[a] + hi[a]);
+        reach += std::fabs(node.Normal[a]) * 0.5 * (hi[a] - lo[a]);
+        const double gap = std::max(hi[a] - node.Box[2 * a], node.Box[2 * a + 1] - lo[a]);
+        far2 += gap * gap;
+      }
+      const double h = std::fabs(centre) + reach + node.Slab;
+      bound = std::min(
+        bound, (node.Area * h + node.TiltArea * std::sqrt(far2)) / (FourPi * d2 * std::sqrt(d2)));
+    }
+    return bound;
+  }
+
+  // The node's plane (see Node) from the area vectors of its triangles
+  // (order[node.First, node.First + node.Count)).
+  void FitPlane(Node& node, const std::vector<size_t>& order) const
+  {
+    double sum[3] = { 0, 0, 0 };
+    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
+    {
+      const double* x = &this->Coordinates[9 * order[t]];
+      const double u[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
+      const double v[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
+      sum[0] += u[1] * v[2] - u[2] * v[1];
+      sum[1] += u[2] * v[0] - u[0] * v[2];
+      sum[2] += u[0] * v[1] - u[1] * v[0];
+    }
+    const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+    node.TiltArea = -1.0;
+    if (!(length > 0))
+    {
+      return;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      node.Normal[a] = sum[a] / length;
+    }
+    const double* first = &this->Coordinates[9 * order[node.First]];
+    node.Offset = node.Normal[0] * first[0] + node.Normal[1] * first[1] + node.Normal[2] * first[2];
+    node.Slab = 0.0;
+    double tilt = 0.0; // sum of area_t |n_t - n|
+    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
+    {
+      const double* x = &this->Coordinates[9 * order[t]];
+      for (int v = 0; v < 3; ++v)
+      {
+        const double* y = x + 3 * v;
+        node.Slab = std::max(node.Slab,
+          std::fabs(
+            node.Normal[0] * y[0] + node.Normal[1] * y[1] + node.Normal[2] * y[2] - node.Offset));
+      }
+      double plane[5];
+      TrianglePlane(x, plane);
+      if (plane[4] > 0)
+      {
+        const double dn[3] = { plane[0] - node.Normal[0], plane[1] - node.Normal[1],
+          plane[2] - node.Normal[2] };
+        tilt += plane[4] * std::sqrt(dn[0] * dn[0] + dn[1] * dn[1] + dn[2] * dn[2]);
+      }
+    }
+    node.TiltArea = tilt;
+  }
 
   /**
    * The most |c| of a planar region of area `area` can be at distance h from
@@ -500,6 +639,7 @@ private:
         }
       }
     }
+    this->FitPlane(node, order);
     if (count > LeafSize)
     {
       int axis = 0;
@@ -602,22 +742,25 @@ private:
       return false; // the areas' bound suffices, no solid angle needed
     }
     double far = 0.0;
-    for (double accept : { 1e-2, 1e-4, 0.0 })
+    // coarse to fine; far parts in the plane of p (a planar cap's) count ~0
+    // from 1e-12 on, so that the centres on a cap need no sum over all of it
+    for (double accept : { 1e-2, 1e-4, 1e-12, 0.0 })
     {
       c = this->Tree.Winding<double>(p, accept, far);
       if (std::fabs(c) + far < 0.5 - Margin)
       {
         return false;
       }
-      if (far == 0.0)
+      if (far < 0.1 * Margin)
       {
-        break;
+        break; // c within rounding: the long double pass below refines it
       }
     }
-    // |W - c| may be within rounding of 1/2: once more in long double
+    // |W - c| may be within rounding of 1/2: once more in long double (far
+    // parts of at most 1e-15 each only where they lie in the plane of p)
     if (std::fabs(c - std::floor(c) - 0.5) < Margin)
     {
-      c = static_cast<double>(this->Tree.Winding<long double>(p, 0.0, far));
+      c = static_cast<double>(this->Tree.Winding<long double>(p, 1e-15, far));
     }
     return std::fabs(c) >= 0.5 - Margin;
   }

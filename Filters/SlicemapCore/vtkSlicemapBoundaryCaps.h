@@ -12,7 +12,8 @@
  *
  * where the caps close every loop of open edges (an edge a -> b used by more
  * triangles listing a then b than b then a, as often as the difference) with
- * a fan around the loop's centroid, W_{M + caps} is the integer winding number
+ * fans (around the loop's centroid; a long loop: around the centroids of its
+ * runs of 8 edges, their chords closed the same way), W_{M + caps} is the integer winding number
  * of the closed mesh M + caps (what the nonzero rule's column scan gives) and
  * c the caps' generalized winding number: the sum of their triangles' signed
  * solid angles (Van Oosterom & Strackee) over 4 pi. A centre is inside iff
@@ -41,14 +42,14 @@ class vtkSlicemapGrid;
 
 namespace vtkSlicemapBoundaryCaps
 {
-/// The caps of a mesh: one fan a loop of open edges.
+/// The caps of a mesh: fans that close each loop of open edges.
 struct Caps
 {
   vtkIdType OpenEdges = 0;          // boundary edges (with multiplicity)
   vtkIdType Loops = 0;              // closed loops they form
-  std::vector<double> Apexes;       // each loop's centroid, 3 a loop
-  std::vector<vtkIdType> Triangles; // (b, a, apex) for each open edge a -> b; apex ids
-                                    // follow the mesh's points (numberOfPoints + loop)
+  std::vector<double> Apexes;       // the fans' apexes, 3 each
+  std::vector<vtkIdType> Triangles; // (b, a, apex) for each open edge a -> b and each chord
+                                    // of the fans; apex ids follow the mesh's points
   double Area = 0.0;                // of the cap triangles
   double MeshArea = 0.0;            // of the mesh's triangles
 };
