@@ -13,16 +13,17 @@ where missing), NAME the input's name without its extension; each prints its
 and the exit status is then 1.
 
 The defaults are the voxelizer's own (vtkSlicemapVoxelizerBase): without
---mode the mode is chosen from the mesh (solid for a closed mesh and the
-built-in default scene, voxelized when there is no INPUT; conservative for an
-open one), a solid fills by the nonzero rule unless --fill says otherwise, and
-without --dims the grid has 256 voxels along the longest side of the bounds,
+--mode the mode is chosen from the mesh (a nonzero solid for a closed mesh and
+the built-in default scene, voxelized when there is no INPUT; a winding solid
+for an open mesh that encloses a volume: holes, cracks, soups; a conservative
+surface for a sheet), a solid fills by the nonzero rule unless --fill says
+otherwise, and without --dims the grid has 256 voxels along the longest side of the bounds,
 cubic voxels. The mode and fill rule used are printed (stderr) and in --stats.
 ``--stats`` prints one JSON object on the last line of stdout.
 
 Exit status, the same for every subcommand: 0 done; 1 the work failed (the
 input cannot be read or voxelized, an output cannot be written, no GL
-context, an open mesh given to ``volume``); 2 a usage error, found from the
+context, an open mesh given to ``volume --fill parity|nonzero``); 2 a usage error, found from the
 arguments alone before any file is read (an unknown option or value, an
 output extension the mode cannot write, a bad --padding, --bounds or
 --picture); 130 interrupted (Ctrl-C, SIGINT): the voxelizer stops at its
@@ -55,6 +56,10 @@ from .pipeline import (
 from .progress import Progress
 from .volume import adaptive_volume, estimate_volume
 
+WINDING_HELP = (
+    "winding: generalized winding number > 1/2 (Jacobson et al. 2013): solids "
+    "of meshes with holes, cracks and soups; nonzero on closed meshes"
+)
 MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
 VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
 
@@ -225,16 +230,20 @@ def _add_voxelize_method(vox):
         choices=list(MODES),
         default=None,
         help="surface (OR), solid (centres inside, see --fill), conservative "
-        "(every voxel a triangle touches) or auto (the default): solid for "
-        "a closed mesh and the built-in scene, conservative for an open mesh",
+        "(every voxel a triangle touches) or auto (the default): a solid for "
+        "a closed mesh and the built-in scene, a winding solid for an open "
+        "mesh that encloses a volume, conservative for a sheet (an open "
+        "surface whose holes take at least 60%% of its area)",
     )
     vox.add_argument(
         "--fill",
         choices=list(FILLS),
         default=None,
-        help="solid fill rule: nonzero (default; winding number not 0: the union "
-        "of overlapping closed parts) or parity (the paper's XOR: an odd "
-        "number of crossings; overlaps come out empty)",
+        help="solid fill rule: nonzero (default for a closed mesh; winding number "
+        "not 0: the union of overlapping closed parts), parity (the paper's "
+        "XOR: an odd number of crossings; overlaps come out empty) or "
+        + WINDING_HELP
+        + " (the default for an open mesh)",
     )
     vox.add_argument("--axis", choices=sorted(AXES), default="z", help="slicing axis")
     vox.add_argument(
@@ -264,7 +273,8 @@ def _add_voxelize_report(vox):
         action="store_true",
         help="print a JSON object of counts and per-stage seconds last "
         "(open_edges: -1 where they are not counted, i.e. --mode surface "
-        "and conservative)",
+        "and conservative; boundary_loops, cap_area_fraction and "
+        "winding_samples: -1 where the winding rule did not run)",
     )
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -295,9 +305,10 @@ def _add_backend(parser):
 def _add_volume_parser(sub):
     vol = sub.add_parser(
         "volume",
-        help="estimate a closed mesh's volume, with a bracket guaranteed for closed meshes",
+        help="estimate a mesh's volume, with a bracket guaranteed for closed meshes "
+        "(an open one: its winding solid's, not guaranteed)",
     )
-    vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS + " (closed)")
+    vol.add_argument("input", metavar="INPUT", help=MESH_FORMATS)
     _add_dims(vol, "voxels along x, y, z (default: 256 along the longest side, cubic voxels)")
     vol.add_argument(
         "--grid",
@@ -312,22 +323,28 @@ def _add_volume_parser(sub):
     vol.add_argument(
         "--allow-open",
         action="store_true",
-        help="estimate the volume of an open mesh anyway (refused otherwise): "
-        "its volume is undefined, so no bracket is guaranteed "
-        '("guaranteed": false)',
+        help="with --fill parity or nonzero, estimate the volume of an open "
+        "mesh anyway (refused otherwise): those rules have no solid for it, "
+        'so no bracket is guaranteed ("guaranteed": false); the default fill '
+        "(winding) takes open meshes without it",
     )
     vol.add_argument(
         "--fill",
         choices=list(FILLS),
         default=None,
-        help="solid fill rule (default nonzero: the union of overlapping parts counted once)",
+        help="solid fill rule: winding (the default; "
+        + WINDING_HELP.split(": ", 1)[1]
+        + ", at no extra cost), nonzero (the union of overlapping closed parts "
+        "counted once) or parity (overlaps dropped); parity and nonzero "
+        "refuse an open mesh without --allow-open",
     )
     vol.add_argument(
         "--stats",
         action="store_true",
         help="make the JSON line (always volume, error_bound, lower, upper, "
-        "guaranteed, seconds) carry every detail: dims, bounds, open_edges, "
-        "uniform_volume, voxel_volume, per-run seconds",
+        "guaranteed, seconds; open_edges and boundary_loops too for an open "
+        "mesh) carry every detail: dims, bounds, fill, open_edges, "
+        "boundary_loops, uniform_volume, voxel_volume, per-run seconds",
     )
 
 
@@ -378,6 +395,15 @@ def _voxelizer(args, mesh, filt=None):
     return filt
 
 
+def _holes(result):
+    """An estimate_volume result's open edges in words ("" for a closed mesh)."""
+    if result["guaranteed"]:
+        return ""
+    loops = result["boundary_loops"]
+    around = f" in {loops} boundary loops" if loops >= 0 else ""
+    return f"an open mesh: {result['open_edges']} open edges{around}"
+
+
 def volume(args):
     from .scenes import read_mesh
 
@@ -396,11 +422,16 @@ def volume(args):
         )
     except Failure as error:
         raise Failure(f"{args.input}: {error}") from error
-    if not result["guaranteed"]:
+    holes = _holes(result)
+    if holes:
+        what = (
+            "the estimate is its winding solid's (generalized winding number > 1/2)"
+            if result["fill"] == "winding"
+            else f"its volume under --fill {result['fill']} is undefined"
+        )
         print(
-            f"slicemap: warning: {args.input} has {result['open_edges']} open edges: the "
-            "volume of an open mesh is undefined; the estimate and its bracket are not "
-            "guaranteed",
+            f"slicemap: warning: {args.input} has {holes}: {what}; the estimate and its "
+            "bracket are not guaranteed",
             file=sys.stderr,
         )
     result.update(
@@ -409,12 +440,14 @@ def volume(args):
         backend=choose_backend(args.backend),
         seconds=time.perf_counter() - t0,
     )
-    bracket = "guaranteed bracket" if result["guaranteed"] else "NOT guaranteed: open mesh"
+    bracket = "guaranteed bracket" if result["guaranteed"] else f"NOT guaranteed: {holes}"
     print(
         f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
         f"(in [{result['lower']:.6g}, {result['upper']:.6g}], {bracket})"
     )
     keys = ("volume", "error_bound", "lower", "upper", "guaranteed", "seconds")
+    if not result["guaranteed"]:  # the open edges named
+        keys += ("open_edges", "boundary_loops")
     print(json.dumps(result if args.stats else {key: result[key] for key in keys}))
     return 0
 
@@ -588,14 +621,25 @@ def _mode_and_fill(filt):
     return filt.GetResolvedModeAsString().lower(), filt.GetResolvedFillRuleAsString().lower()
 
 
-def _print_mode(args, mode, fill):
+def _mesh_kind(filt, mode, fill):
+    """What Mode Auto saw in the mesh of an updated voxelizer, in words."""
+    if filt.GetNumberOfTriangles() == 0:
+        return "a mesh without triangles"
+    if mode == "solid":
+        return "an open mesh that encloses a volume" if fill == "winding" else "a closed mesh"
+    if fill == "parity":  # parity has no solid for an open mesh
+        return "an open mesh under --fill parity"
+    return "a sheet (an open surface that encloses no volume)"
+
+
+def _print_mode(args, filt, mode, fill):
     """Say which mode and fill rule the run used, and why (stderr)."""
     if args.mode and args.mode != "auto":
         how = "--mode"
     elif args.input is None:
         how = "default for the built-in scene"
     else:
-        how = "default for " + ("a closed" if mode == "solid" else "an open") + " mesh"
+        how = "default for " + _mesh_kind(filt, mode, fill)
     fill = f", fill {fill}" if mode == "solid" else ""
     print(f"slicemap: mode {mode}{fill} ({how})", file=sys.stderr)
 
@@ -705,6 +749,7 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "renderer": gl_renderer()[0] if args.backend != "exact" else None,
         "mode": mode,
         "fill": fill if mode == "solid" else None,
+        "fill_requested": args.fill,
         "axis": axis,
         "axes": "xyz" if args.axes == "xyz" else axis,
         "grid": args.grid,
@@ -713,6 +758,10 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "inconsistent_components": filt.GetNumberOfInconsistentComponents(),
         "inward_components": filt.GetNumberOfInwardComponents(),
         "reversed_components": filt.GetNumberOfReversedComponents(),
+        # the winding rule's holes (-1 where not computed: not a winding solid)
+        "boundary_loops": filt.GetNumberOfBoundaryLoops(),
+        "cap_area_fraction": filt.GetCapAreaFraction(),
+        "winding_samples": filt.GetNumberOfWindingSamples(),
         "self_intersections": overlaps,
         "warnings": warnings.messages,
         "triangles": filt.GetNumberOfTriangles(),
@@ -772,7 +821,7 @@ def _voxelize(args, output, picture=None, reused=None):
         filt.RemoveObserver(progress)
     mode, fill = _mode_and_fill(filt)
     if not args.quiet:
-        _print_mode(args, mode, fill)
+        _print_mode(args, filt, mode, fill)
     t0 = time.perf_counter()
     overlaps = _count_overlaps(mesh, mode, fill, args, warnings, filt.GetNumberOfTriangles())
     overlap_seconds = time.perf_counter() - t0

@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Volume estimation: the volume a closed mesh encloses, from its solid
-voxels, with a bracket guaranteed for closed meshes (``slicemap volume`` and
+"""Volume estimation: the volume a mesh encloses, from its solid voxels (the
+winding rule by default: an open mesh's winding solid), with a bracket
+guaranteed for closed meshes (``slicemap volume`` and
 ``slicemap.pyvista.volume``)."""
 
 from .pipeline import GRIDS, WarningCollector, create_voxelizer, update
@@ -28,11 +29,24 @@ def run_voxelizer(filt, error=RuntimeError):
     return warnings.messages
 
 
+def _refuse_open(fill, open_edges, allow_open, error):
+    """Raise `error` for an open mesh under a rule that has no solid for it
+    (parity, nonzero) unless `allow_open`; winding takes it."""
+    if open_edges > 0 and fill != "winding" and not allow_open:
+        raise error(
+            f"the mesh has {open_edges} open or non-manifold edges: fill {fill} has "
+            "no solid for an open mesh and no bracket holds (--allow-open "
+            "estimates it anyway, without a guarantee; the default fill, "
+            "winding, gives its winding solid's volume)"
+        )
+
+
 def _uniform_volumes(mesh, dims, backend, fill, allow_open, run, error):
     """The solid and conservative occupancy (bool arrays) on one grid, the
     grid's bounds and dims, the fill rule (a FILLS key), the mesh's open edges
-    and the voxelizing seconds. An open mesh raises `error` after the solid
-    run unless `allow_open`."""
+    and boundary loops (-1 when not counted) and the voxelizing seconds. An
+    open mesh raises `error` after the solid run under fill parity or nonzero
+    unless `allow_open`."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     volumes, bounds, seconds = {}, None, 0.0
@@ -46,15 +60,11 @@ def _uniform_volumes(mesh, dims, backend, fill, allow_open, run, error):
             bounds = [0.0] * 6
             filt.GetGridBounds(bounds)
             dims = list(filt.GetResolvedDimensions())
-            fill = filt.GetFillRuleAsString().lower()
+            fill = filt.GetResolvedFillRuleAsString().lower()
             open_edges = filt.GetNumberOfOpenEdges()
-            if open_edges > 0 and not allow_open:
-                raise error(
-                    f"the mesh has {open_edges} open or non-manifold edges: the "
-                    "volume of an open mesh is undefined and no bracket holds "
-                    "(--allow-open estimates it anyway, without a guarantee)"
-                )
-    return volumes, bounds, dims, fill, open_edges, seconds
+            loops = filt.GetNumberOfBoundaryLoops()
+            _refuse_open(fill, open_edges, allow_open, error)
+    return volumes, bounds, dims, fill, (open_edges, loops), seconds
 
 
 def estimate_volume(
@@ -68,7 +78,7 @@ def estimate_volume(
     run=run_voxelizer,
     error=RuntimeError,
 ):
-    """Volume of a closed mesh from its solid slicemap, with a guaranteed bracket.
+    """Volume of a mesh from its solid slicemap, with a bracket guaranteed for closed meshes.
 
     The uniform estimate counts voxels whose center is inside (solid mode); the
     adaptive one sums each column's solid slices, spread between its near and
@@ -76,21 +86,27 @@ def estimate_volume(
     lies wholly inside or outside, so the true volume lies in [lower, upper]:
     lower = solid voxels no triangle touches, upper = lower + every touched
     voxel; error_bound = the larger distance from the estimate to either end.
-    That holds for closed meshes only ("guaranteed": open_edges == 0): an open
-    mesh has no inside, and its estimates need not even lie in the bracket
-    (with `allow_open` False it raises `error` instead). `dims` default to the
+    That holds for closed meshes only ("guaranteed": open_edges == 0). An open
+    mesh has no inside of its own: the winding rule gives its winding solid's
+    volume (where the generalized winding number exceeds 1/2; its holes are
+    crossed by the level set w = 1/2, which no triangle touches, so the
+    estimate need not lie in the bracket) with "guaranteed" False and its
+    open edges and boundary loops named; parity and nonzero have no solid for
+    it and raise `error` unless `allow_open`. `dims` default to the
     voxelizer's (LongestDimension along the longest side). The adaptive
     estimate uses `adaptive_dims`, by default `dims` when given, else the
     uniform grid's bits on four times the columns (2 NX x 2 NY x NZ / 4).
-    Solids fill by `fill` (default the voxelizer's, nonzero): nonzero gives
-    the volume of the union of overlapping closed parts (vtkMassProperties
-    counts an overlap twice), parity drops the overlaps. `run(filt)` updates a
-    voxelizer (raising on failure). Returns a dict.
+    Solids fill by `fill`, a FILLS key: 'winding' (the default: on a closed
+    mesh the nonzero rule bit for bit, at no extra cost; on an open one the
+    uniform grid only), 'nonzero' (the volume of the union of overlapping
+    closed parts; vtkMassProperties counts an overlap twice) or 'parity'
+    (drops the overlaps). `run(filt)` updates a voxelizer (raising on
+    failure). Returns a dict.
     """
     import numpy as np
 
-    volumes, bounds, uniform_dims, fill, open_edges, seconds = _uniform_volumes(
-        mesh, dims, backend, fill, allow_open, run, error
+    volumes, bounds, uniform_dims, fill, (open_edges, loops), seconds = _uniform_volumes(
+        mesh, dims, backend, fill or "winding", allow_open, run, error
     )
     voxel = float(
         np.prod([(bounds[2 * a + 1] - bounds[2 * a]) / uniform_dims[a] for a in range(3)])
@@ -106,6 +122,12 @@ def estimate_volume(
         ]
     adaptive_dims = list(adaptive_dims)
     if grid == "adaptive":
+        if fill == "winding" and open_edges > 0:
+            raise error(
+                f"the adaptive grid has no winding solid of an open mesh ({open_edges} "
+                "open edges): use the uniform grid (--grid uniform), or fill nonzero "
+                "with allow_open (--fill nonzero --allow-open)"
+            )
         filt = create_voxelizer(backend, adaptive_dims, "solid", fill, bounds)
         filt.SetInputData(mesh)
         filt.SetGridType(GRIDS["adaptive"])
@@ -128,6 +150,7 @@ def estimate_volume(
         **({"adaptive_dims": adaptive_dims} if grid == "adaptive" else {}),
         "bounds": bounds,
         "open_edges": open_edges,
+        "boundary_loops": loops,
         "fill": fill,
         "voxelize_seconds": seconds,
     }

@@ -318,8 +318,10 @@ class TestExitStatus(TemporaryDirectoryTestCase):
             (["voxelize", BUNNY, "-o", out, "--mode", "fluffy"], 2, "invalid choice"),
             (["volume", BUNNY, *small], 0, ""),
             (["volume", self.path("none.off")], 1, "no such file"),
-            (["volume", lion, *small], 1, "open"),
-            (["volume", lion, *small, "--allow-open"], 0, "not guaranteed"),
+            (["volume", lion, *small], 0, "winding solid"),  # open: not guaranteed
+            (["volume", lion, *small, "--fill", "nonzero"], 1, "open"),
+            (["volume", lion, *small, "--fill", "nonzero", "--allow-open"], 0, "not guaranteed"),
+            (["volume", lion, *small, "--grid", "adaptive"], 1, "--grid uniform"),
             (["volume", BUNNY, "--bogus"], 2, "usage: slicemap volume"),
             (["volume", BUNNY, "--dims", "a", "b", "c"], 2, "not an integer"),
             (["volume", BUNNY, "--grid", "deformed"], 2, "invalid choice"),
@@ -354,14 +356,27 @@ class TestExitStatus(TemporaryDirectoryTestCase):
     def test_open_mesh_warned_once(self):
         lion = os.path.join(DATA, "meshes", "lion.off")
         code, stdout, stderr = slicemap(
-            "volume", lion, "--dims", "32", "32", "32", "--grid", "adaptive", "--allow-open"
+            "volume",
+            lion,
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--grid",
+            "adaptive",
+            "--fill",
+            "nonzero",
+            "--allow-open",
         )
         self.assertEqual(code, 0, stderr)
         self.assertEqual(stderr.count("open edges"), 1, stderr)
         self.assertNotIn("\x1b[", stderr)  # no raw VTK log line with colours
         self.assertNotIn("Warning", stderr)
-        self.assertFalse(last_json(stdout)["guaranteed"])
-        self.assertIn("NOT guaranteed", stdout)
+        result = last_json(stdout)
+        self.assertFalse(result["guaranteed"])
+        self.assertEqual(result["open_edges"], 205)  # named without --stats
+        self.assertEqual(result["boundary_loops"], -1)  # nonzero: not counted
+        self.assertIn("NOT guaranteed: an open mesh: 205 open edges", stdout)
 
     def test_closed_stdout(self):
         """`slicemap volume ... | head -1`: no BrokenPipeError traceback."""

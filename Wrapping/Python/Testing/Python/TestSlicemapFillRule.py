@@ -1,8 +1,12 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The command line's fill rules and defaults: without --mode a closed mesh gives
-a nonzero solid and an open one a conservative surface; --fill parity|nonzero
-on overlapping parts (two spheres: the lens), a flipped part, the union volume.
+a nonzero solid, an open one that encloses a volume a winding solid and a sheet
+a conservative surface; --fill parity|nonzero on overlapping parts (two
+spheres: the lens), a flipped part, the union volume. TestWindingRule: --fill
+winding on a closed sphere (nonzero, bit for bit), a sphere with one polar hole
+(w > 1/2 is the polyhedron its planar cap closes: that one's nonzero solid, and
+its volume) and one with two (w summed over the triangles in numpy).
 test_gpu_nonzero_equals_exact checks the GPU backend against the exact one.
 TestDefaults: one set of defaults (the filters'), the same dims and voxels
 through every entry point with no options: the CLI, slicemap.simple, the
@@ -65,6 +69,86 @@ def sphere(center, radius=1.0, flip=False):
     return reverse.GetOutput()
 
 
+def open_sphere(start_phi, end_phi=180.0, resolution=24):
+    """A unit sphere around the origin from latitude `start_phi` to `end_phi`
+    (degrees): a polar hole where either stops short of 0 or 180."""
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    source = vtkSphereSource()
+    source.SetRadius(1.0)
+    source.SetStartPhi(start_phi)
+    source.SetEndPhi(end_phi)
+    source.SetThetaResolution(resolution)
+    source.SetPhiResolution(resolution)
+    source.Update()
+    return source.GetOutput()
+
+
+def capped(mesh):
+    """`mesh` (an open sphere) closed by fan caps: each open edge a -> b, as
+    its triangle lists it, gets the triangle (b, a, c), c the centre of a's
+    ring (every ring lies in a plane z = constant). Returns (the closed
+    polydata, its volume: the divergence theorem's sum of det(p, q, r) / 6)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    edges = {(t[i], t[(i + 1) % 3]) for t in cells for i in range(3)}
+    rows = [list(t) for t in cells]
+    centres = {}
+    for a, b in edges:
+        if (b, a) not in edges:
+            z = round(points[a, 2], 12)
+            if z not in centres:
+                centres[z] = len(points) + len(centres)
+            rows.append([b, a, centres[z]])
+    points = np.vstack([points] + [[(0.0, 0.0, z)] for z in centres])
+    triangles = np.array(rows)
+    p, q, r = (points[triangles[:, i]] for i in range(3))
+    volume = float(np.einsum("ij,ij->i", p, np.cross(q, r)).sum() / 6.0)
+    closed = vtkPolyData()
+    closed.SetPoints(vtkPoints())
+    for x in points:
+        closed.GetPoints().InsertNextPoint(*x)
+    closed.SetPolys(vtkCellArray())
+    for row in rows:
+        closed.GetPolys().InsertNextCell(3, [int(i) for i in row])
+    return closed, volume
+
+
+def winding_numbers(mesh, centres):
+    """The generalized winding number of `mesh` at each of `centres` (n x 3):
+    the triangles' signed solid angles (Van Oosterom and Strackee) over 4 pi."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    def dot(x, y):
+        return np.einsum("ij,ij->i", x, y)
+
+    points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    total = np.zeros(len(centres))
+    for triangle in cells:
+        a, b, c = (points[i] - centres for i in triangle)
+        la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
+        below = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb
+        total += 2 * np.arctan2(dot(a, np.cross(b, c)), below)
+    return total / (4 * np.pi)
+
+
+def read_occupancy(path):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).copy()
+
+
 def box(bounds):
     from vtkmodules.vtkFiltersCore import vtkTriangleFilter
     from vtkmodules.vtkFiltersSources import vtkCubeSource
@@ -105,14 +189,58 @@ class TestFillRule(TemporaryDirectoryTestCase):
         self.assertGreater(stats["occupied_voxels"], 0)
 
     def test_default_open_mesh(self):
-        stats, stderr = self.voxelize(HOLES, "--dims", "32", "32", "32")
+        path = self.path("open.stl")
+        write_stl(path, [open_sphere(25.0, 155.0)])
+        stats, stderr = self.voxelize(path, "--dims", "32", "32", "32")
+        self.assertEqual((stats["mode"], stats["fill"]), ("solid", "winding"))
+        self.assertIsNone(stats["fill_requested"])
+        code, stdout, stderr = slicemap(
+            "voxelize", path, "-o", self.path("h.vti"), "--dims", "32", "32", "32"
+        )
+        self.assertIn(
+            "mode solid, fill winding (default for an open mesh that encloses a volume)", stderr
+        )
+        self.assertGreater(stats["occupied_voxels"], 0)
+        self.assertEqual(stats["boundary_loops"], 2)
+        # holes.off is a sheet (its holes' caps have more than its area): conservative
+        stats, _ = self.voxelize(HOLES, "--dims", "32", "32", "32")
+        self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
+        self.assertGreaterEqual(stats["cap_area_fraction"], 0.6)
+        self.assertIsNone(stats["self_intersections"])
+        # parity has no solid for an open mesh: auto keeps it conservative
+        stats, _ = self.voxelize(path, "--dims", "32", "32", "32", "--fill", "parity")
         self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
         code, stdout, stderr = slicemap(
-            "voxelize", HOLES, "-o", self.path("h.vti"), "--dims", "32", "32", "32"
+            "voxelize",
+            path,
+            "-o",
+            self.path("h.vti"),
+            "--dims",
+            "32",
+            "32",
+            "32",
+            "--fill",
+            "parity",
         )
-        self.assertIn("mode conservative (default for an open mesh)", stderr)
-        self.assertGreater(stats["occupied_voxels"], 0)
-        self.assertIsNone(stats["self_intersections"])
+        self.assertIn("mode conservative (default for an open mesh under --fill parity)", stderr)
+
+    def test_default_sheet(self):
+        from vtkmodules.vtkFiltersSources import vtkPlaneSource
+
+        plane = vtkPlaneSource()
+        plane.SetResolution(8, 8)
+        plane.Update()
+        path = self.path("sheet.stl")
+        write_stl(path, [plane.GetOutput()])
+        code, stdout, stderr = slicemap(
+            "voxelize", path, "-o", self.path("s.vti"), "--dims", "16", "16", "16", "--stats"
+        )
+        self.assertEqual(code, 0, stderr)
+        stats = last_json(stdout)
+        self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
+        self.assertIn("mode conservative (default for a sheet", stderr)
+        self.assertEqual(stats["boundary_loops"], 1)
+        self.assertEqual(stats["cap_area_fraction"], 1.0)  # the cap is the plane itself
 
     def test_default_scene(self):
         code, stdout, stderr = slicemap(
@@ -360,3 +488,139 @@ class TestDefaults(TemporaryDirectoryTestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestWindingRule(TemporaryDirectoryTestCase):
+    """--fill winding: nonzero on closed meshes, the capped solid of open ones."""
+
+    OPTIONS = ("--dims", "40", "40", "40", "--backend", "exact", "--quiet", "--stats")
+
+    def run_fill(self, path, *fill):
+        out = self.path("out.vti")
+        code, stdout, stderr = slicemap("voxelize", path, "-o", out, *self.OPTIONS, *fill)
+        self.assertEqual(code, 0, stderr)
+        return last_json(stdout), read_occupancy(out)
+
+    def test_choices(self):
+        from slicemap.simple import Fetch, Voxelize
+
+        path = self.path("sphere.stl")
+        write_stl(path, [sphere((0, 0, 0))])
+        for command in (["voxelize", path, "-o", self.path("o.vti")], ["volume", path]):
+            with self.subTest(command=command[0]):
+                code, _, stderr = slicemap(*command, "--fill", "windng")
+                self.assertEqual(code, 2, stderr)
+                self.assertIn("invalid choice: 'windng'", stderr)
+                self.assertIn("'winding'", stderr)
+        code, help_text, stderr = slicemap("voxelize", "--help")
+        self.assertIn("generalized winding number > 1/2", " ".join(help_text.split()))
+        vox = Voxelize(Input=path, Dimensions=[16, 16, 16], Backend="Exact", FillRule="Winding")
+        Fetch(vox)
+        self.assertEqual(vox.GetResolvedFillRuleAsString(), "Winding")
+        with self.assertRaises(ValueError):
+            Voxelize(Input=path, FillRule="Windng")
+
+    def test_closed_sphere_is_nonzero(self):
+        import numpy as np
+
+        path = self.path("sphere.stl")
+        write_stl(path, [sphere((0.1, 0.2, -0.3))])
+        nonzero, nonzero_voxels = self.run_fill(path, "--fill", "nonzero")
+        winding, winding_voxels = self.run_fill(path, "--fill", "winding")
+        self.assertTrue(np.array_equal(winding_voxels, nonzero_voxels))  # bit for bit
+        self.assertEqual((winding["mode"], winding["fill"]), ("solid", "winding"))
+        self.assertEqual(winding["fill_requested"], "winding")
+        self.assertEqual(winding["open_edges"], 0)
+        self.assertEqual(winding["boundary_loops"], 0)
+        self.assertEqual(winding["winding_samples"], 0)
+        self.assertEqual(winding["cap_area_fraction"], 0.0)
+        # nonzero: the winding rule's statistics are not computed
+        self.assertEqual(nonzero["boundary_loops"], -1)
+        self.assertEqual(nonzero["winding_samples"], -1)
+        self.assertEqual(nonzero["cap_area_fraction"], -1.0)
+
+    def test_one_hole_is_the_capped_solid(self):
+        import numpy as np
+
+        mesh = open_sphere(40.0)  # one polar hole, a planar ring
+        path, closed_path = self.path("open.stl"), self.path("closed.stl")
+        write_stl(path, [mesh])
+        closed, _ = capped(mesh)
+        write_stl(closed_path, [closed])
+        stats, voxels = self.run_fill(path)  # no --fill: auto chose winding
+        self.assertEqual((stats["mode"], stats["fill"]), ("solid", "winding"))
+        self.assertIsNone(stats["fill_requested"])
+        self.assertEqual((stats["open_edges"], stats["boundary_loops"]), (24, 1))
+        self.assertGreater(stats["cap_area_fraction"], 0.0)
+        self.assertLess(stats["cap_area_fraction"], 0.6)  # not a sheet
+        # one planar cap: w = 1/2 on it, so w > 1/2 is the capped polyhedron
+        reference, reference_voxels = self.run_fill(closed_path, "--fill", "nonzero")
+        self.assertEqual(reference["open_edges"], 0)
+        self.assertTrue(np.array_equal(voxels, reference_voxels))
+
+    def test_two_holes_against_the_winding_number(self):
+        import numpy as np
+
+        mesh = open_sphere(40.0, 140.0)
+        path = self.path("open.stl")
+        write_stl(path, [mesh])
+        stats, voxels = self.run_fill(path)
+        self.assertEqual((stats["mode"], stats["fill"]), ("solid", "winding"))
+        self.assertEqual((stats["open_edges"], stats["boundary_loops"]), (48, 2))
+        self.assertGreater(stats["winding_samples"], 0)  # near the caps
+        # each cap sees the other: w > 1/2 is not the cut ball here
+        dims, origin, spacing = stats["dims"], stats["origin"], stats["spacing"]
+        axes = [origin[a] + spacing[a] * np.arange(dims[a]) for a in range(3)]
+        z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+        w = winding_numbers(mesh, np.column_stack([x.ravel(), y.ravel(), z.ravel()]))
+        self.assertGreater(np.abs(w - 0.5).min(), 1e-6)  # no ties
+        self.assertTrue(np.array_equal(voxels.astype(bool), w > 0.5))
+        explicit, explicit_voxels = self.run_fill(path, "--fill", "winding", "--mode", "solid")
+        self.assertTrue(np.array_equal(explicit_voxels, voxels))
+
+    def test_open_sphere_volume(self):
+        import math
+
+        mesh = open_sphere(40.0)
+        path, closed_path = self.path("open.stl"), self.path("closed.stl")
+        write_stl(path, [mesh])
+        closed, truth = capped(mesh)  # the exact volume of the capped polyhedron
+        write_stl(closed_path, [closed])
+        # the ball below z = cos(40 deg) in closed form holds the inscribed polyhedron
+        h = math.cos(math.radians(40.0))
+        ball = 4 * math.pi / 3 - math.pi * (1 - h) ** 2 * (2 + h) / 3
+        self.assertLess(truth, ball)
+        self.assertLess(ball - truth, 0.03 * ball)
+        options = ("--dims", "48", "48", "48", "--backend", "exact", "--stats")
+        code, stdout, stderr = slicemap("volume", path, *options)
+        self.assertEqual(code, 0, stderr)
+        self.assertIn("24 open edges in 1 boundary loops", stderr)
+        self.assertIn("winding solid", stderr)
+        self.assertIn("NOT guaranteed: an open mesh: 24 open edges in 1 boundary loops", stdout)
+        result = last_json(stdout)
+        self.assertFalse(result["guaranteed"])
+        self.assertEqual(
+            (result["fill"], result["open_edges"], result["boundary_loops"]), ("winding", 24, 1)
+        )
+        code, stdout, stderr = slicemap("volume", closed_path, *options)
+        self.assertEqual(code, 0, stderr)
+        bracket = last_json(stdout)  # the capped polyhedron's guaranteed bracket
+        self.assertTrue(bracket["guaranteed"])
+        self.assertLessEqual(bracket["lower"], truth)
+        self.assertGreaterEqual(bracket["upper"], truth)
+        self.assertEqual(result["volume"], bracket["volume"])  # the same voxels
+        self.assertLessEqual(abs(result["volume"] - truth), bracket["error_bound"])
+        self.assertLess(abs(result["volume"] - truth), 0.02 * truth)
+        # parity and nonzero have no solid for it: refused unless --allow-open
+        for fill in ("nonzero", "parity"):
+            code, stdout, stderr = slicemap("volume", path, *options, "--fill", fill)
+            self.assertEqual(code, 1, stderr)
+            self.assertIn("open or non-manifold edges", stderr)
+            code, stdout, stderr = slicemap(
+                "volume", path, *options, "--fill", fill, "--allow-open"
+            )
+            self.assertEqual(code, 0, stderr)
+            self.assertFalse(last_json(stdout)["guaranteed"])
+        code, stdout, stderr = slicemap("volume", path, *options, "--grid", "adaptive")
+        self.assertEqual(code, 1, stderr)
+        self.assertIn("--grid uniform", stderr)
