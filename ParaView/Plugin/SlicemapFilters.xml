@@ -21,8 +21,8 @@
         centers, with unsigned char point scalars "Occupancy" (1 set, 0 empty).
         Surface sets the voxels whose column (the line through the center along
         the slicing axis) the surface crosses within the voxel; Solid fills the
-        voxels whose center is inside a closed mesh (under the fill rule);
-        Conservative sets every voxel a triangle touches. By default the grid
+        voxels whose center is inside (under the fill rule: Winding for an
+        open mesh); Conservative sets every voxel a triangle touches. By default the grid
         covers the input's bounds grown by one voxel on each side.
       </Documentation>
       <OutputPort name="Occupancy" index="0" />
@@ -83,11 +83,14 @@
           <Entry value="2" text="Conservative" />
         </EnumerationDomain>
         <Documentation>
-          Auto (the default): Solid for a closed mesh (no open edge),
-          Conservative for an open one. Surface: a voxel is set iff the
-          surface crosses its column within the voxel's slice. Solid: iff its
-          center is inside (closed meshes; see Fill Rule). Conservative: iff
-          some triangle touches its box.
+          Auto (the default): Solid for a closed mesh (no open edge); Solid
+          with Fill Rule Winding for an open mesh that encloses a volume
+          (holes, cracks, soups; Conservative under Fill Rule Parity);
+          Conservative for a sheet (an open surface whose holes take at least
+          60% of its area). Surface: a voxel is set iff the surface crosses
+          its column within the voxel's slice. Solid: iff its center is
+          inside (see Fill Rule). Conservative: iff some triangle touches its
+          box.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FillRule" command="SetFillRule"
@@ -95,13 +98,18 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Parity" />
           <Entry value="1" text="NonZero" />
+          <Entry value="2" text="Winding" />
         </EnumerationDomain>
         <Documentation>
           Solid mode (and Auto) only. NonZero (the default): a center is
           inside when the winding number around it is not 0 (the union of
           overlapping closed parts; inward-facing parts that lie in no other
           are reversed). Parity: when its column crosses the surface an odd
-          number of times below it.
+          number of times below it. Winding: when the generalized winding
+          number around it exceeds 1/2 (Jacobson et al. 2013): solids of
+          meshes with holes, cracks and soups; NonZero on closed meshes, bit
+          for bit (open meshes: the uniform grid only). Auto uses Winding for
+          an open mesh unless this is Parity.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="CompositeDecorator">
@@ -224,6 +232,39 @@
           2 Conservative (-1 before any).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ResolvedFillRule" command="GetResolvedFillRule"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The fill rule of the last update (Auto decided: Winding for an open
+          mesh): 0 Parity, 1 NonZero, 2 Winding (-1 before any).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfBoundaryLoops" command="GetNumberOfBoundaryLoops"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          The loops the open edges form in the last winding solid's input, each
+          closed by a cap (-1 where the winding rule did not run).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="CapAreaFraction" command="GetCapAreaFraction"
+                            information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The caps' area over the mesh's (-1 where the winding rule did not
+          run); at least 0.6: a sheet, kept Conservative by Auto.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="NumberOfWindingSamples" command="GetNumberOfWindingSamples"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          The voxel centers near the holes where the caps' winding number was
+          sampled (0 on a closed mesh and far from small holes; -1 where the
+          winding rule did not run).
+        </Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="ResolvedDimensions" command="GetResolvedDimensions"
                          number_of_elements="3" default_values="0 0 0"
                          information_only="1">

@@ -1,7 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 # SPDX-License-Identifier: BSD-3-Clause
 """PyVista entry points: ``voxelize`` returns a ``pyvista.ImageData``, ``volume``
-the enclosed volume of a closed mesh.
+the enclosed volume of a mesh (an open one's winding solid, not guaranteed).
 
 Import it explicitly (``import slicemap.pyvista``); ``import slicemap`` does not
 import pyvista. Both take any pyvista (or VTK) dataset, whose outer surface is
@@ -9,7 +9,8 @@ voxelized, or a mesh file name; arguments are checked, and a ``TypeError`` or
 ``ValueError`` naming the argument raised, before any work. The work is
 ``slicemap.simple.Voxelize`` and ``slicemap.volume.estimate_volume``; the
 defaults are the voxelizer's, as everywhere (256 voxels along the longest
-side, the mode from the mesh, nonzero).
+side, the mode and fill rule from the mesh: nonzero for a closed one, winding
+for an open one).
 
 PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
 PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
@@ -133,11 +134,15 @@ def voxelize(
         The voxel size instead of ``dims``: the grid is centred on the mesh
         (or ``bounds``) and ``padding`` voxels larger on each side.
     mode : {'auto', 'solid', 'surface', 'conservative'}, optional
-        Default auto: solid for a closed mesh, conservative (every voxel a
-        triangle touches) for an open one, as everywhere.
-    fill : {'nonzero', 'parity'}, optional
+        Default auto: solid for a closed mesh; a winding solid for an open
+        mesh that encloses a volume (holes, cracks, soups); conservative
+        (every voxel a triangle touches) for a sheet, as everywhere.
+    fill : {'nonzero', 'parity', 'winding'}, optional
         The solid fill rule: the winding number is not 0 (the union of
-        overlapping closed parts; the default), or an odd number of crossings.
+        overlapping closed parts; the default for a closed mesh), an odd
+        number of crossings, or the generalized winding number is above 1/2
+        (Jacobson et al. 2013: solids of meshes with holes, cracks and soups;
+        nonzero on closed meshes; the default for an open mesh).
     backend : {'auto', 'gpu', 'exact'}
         auto: gpu on a hardware OpenGL renderer, exact (CGAL) on a software one.
     bounds : sequence of 6 floats, optional
@@ -161,7 +166,8 @@ def voxelize(
     FileNotFoundError
         ``mesh`` names no file.
     RuntimeError
-        The voxelizer's error (an open mesh in solid mode, too large a grid).
+        The voxelizer's error (too large a grid, an adaptive grid's winding
+        solid of an open mesh).
 
     Examples
     --------
@@ -187,10 +193,11 @@ def voxelize(
 
 
 def volume(mesh, dims=None, fill=None, backend="auto", allow_open=False):
-    """The volume a closed mesh encloses, as ``slicemap volume`` computes it.
+    """The volume a mesh encloses, as ``slicemap volume`` computes it.
 
     Counts the solid voxels of a uniform grid; the voxels no triangle touches
-    bracket the true volume (guaranteed for closed meshes).
+    bracket the true volume (guaranteed for closed meshes). An open mesh gets
+    its winding solid's volume, "guaranteed" False.
 
     Parameters
     ----------
@@ -198,18 +205,20 @@ def volume(mesh, dims=None, fill=None, backend="auto", allow_open=False):
         As for ``voxelize``.
     dims : int or sequence of 3 ints, optional
         Default: 256 along the longest side.
-    fill : {'nonzero', 'parity'}, optional
-        Default nonzero.
+    fill : {'winding', 'nonzero', 'parity'}, optional
+        Default winding (on a closed mesh the nonzero rule, bit for bit).
     backend : {'auto', 'gpu', 'exact'}
     allow_open : bool
-        Estimate an open mesh too (its bracket is then not guaranteed);
-        refused otherwise.
+        With fill 'nonzero' or 'parity', estimate an open mesh too (its
+        bracket is then not guaranteed); refused otherwise. The winding
+        rule takes open meshes without it.
 
     Returns
     -------
     dict
         "volume" (the estimate), "error_bound", "lower", "upper",
-        "guaranteed", "open_edges", "dims", "bounds", ... as the command
+        "guaranteed", "open_edges", "boundary_loops", "fill", "dims",
+        "bounds", ... as the command
         line's --stats.
 
     Examples

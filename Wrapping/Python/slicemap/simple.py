@@ -225,8 +225,10 @@ def Voxelize(
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
     Mode : 'Auto', 'Surface', 'Solid' or 'Conservative', optional
-        Default Auto: Solid for a closed mesh, Conservative for an open one
-        (GetResolvedMode() after an update tells which).
+        Default Auto: Solid for a closed mesh; Solid with FillRule Winding
+        for an open mesh that encloses a volume (Conservative under FillRule
+        'Parity'); Conservative for a sheet (GetResolvedMode() and
+        GetResolvedFillRule() after an update tell which).
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'Auto', 'GPU' or 'Exact'
         Auto: GPU on a hardware OpenGL renderer, Exact on a software one
@@ -241,10 +243,13 @@ def Voxelize(
         Voxelize along x, y and z and combine (OR; a 2-of-3 vote for solid).
     BoundsPadding : float >= 0
         Voxels added on each side of the input's bounds (without ModelBounds).
-    FillRule : 'NonZero' or 'Parity', optional
+    FillRule : 'NonZero', 'Parity' or 'Winding', optional
         Which centres a solid fills: a winding number other than 0 (the
-        union of overlapping closed parts; the default) or an odd number of
-        crossings below them (the paper's XOR). Equal on clean closed meshes.
+        union of overlapping closed parts; the default), an odd number of
+        crossings below them (the paper's XOR), or a generalized winding
+        number above 1/2 (Jacobson et al. 2013: solids of meshes with holes,
+        cracks and soups; NonZero on closed meshes, bit for bit). Equal on
+        clean closed meshes.
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
 
