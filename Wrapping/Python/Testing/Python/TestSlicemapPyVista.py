@@ -103,16 +103,19 @@ class TestSlicemapPyVista(unittest.TestCase):
         camel = os.path.join(DATA, "meshes", "camel.off")
         sphere = pv.Sphere(radius=1.0, center=(0.2, 0.1, -0.3))
         opened = sphere.clip(normal="z", origin=(0.2, 0.1, 0.4))  # open at the top
-        for name, mesh, mode in (
-            ("camel", camel, "Solid"),
-            ("sphere", sphere, "Solid"),
-            ("opened", opened, "Conservative"),
+        sheet = pv.Plane(i_resolution=8, j_resolution=8)  # encloses no volume
+        for name, mesh, mode, fill in (
+            ("camel", camel, "Solid", "NonZero"),
+            ("sphere", sphere, "Solid", "NonZero"),
+            ("opened", opened, "Solid", "Winding"),  # a winding solid
+            ("sheet", sheet, "Conservative", "NonZero"),
         ):
             with self.subTest(mesh=name):
                 grid = self.smpv.voxelize(mesh)
                 vox = Voxelize(Input=mesh)
                 image = Fetch(vox)
                 self.assertEqual(vox.GetResolvedModeAsString(), mode)
+                self.assertEqual(vox.GetResolvedFillRuleAsString(), fill)
                 self.assertEqual(grid.dimensions, image.GetDimensions())
                 self.assertTrue(
                     np.array_equal(
@@ -151,6 +154,7 @@ class TestSlicemapPyVista(unittest.TestCase):
             (ValueError, "spacing", dict(mesh=sphere, spacing=-1.0)),
             (ValueError, "mode", dict(mesh=sphere, mode="fluffy")),
             (ValueError, "fill", dict(mesh=sphere, fill="even")),
+            (ValueError, "fill", dict(mesh=sphere, fill="windng")),
             (ValueError, "backend", dict(mesh=sphere, backend="cuda")),
             (ValueError, "bounds", dict(mesh=sphere, bounds=(1, 0, 0, 1, 0, 1))),
             (ValueError, "padding", dict(mesh=sphere, padding=-1)),
@@ -213,6 +217,20 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertEqual(result["volume"], same["volume"])
         with self.assertRaises(TypeError):
             self.smpv.volume(cube, allow_open="no")
+        # the winding rule: nonzero on a closed mesh, bit for bit
+        winding = self.smpv.voxelize(cube, dims=24, fill="winding", backend="exact")
+        nonzero = self.smpv.voxelize(cube, dims=24, fill="nonzero", backend="exact")
+        self.assertTrue(np.array_equal(winding["Occupancy"], nonzero["Occupancy"]))
+        # an open mesh: its winding solid's volume, not guaranteed; nonzero refuses it
+        opened = pv.Sphere(radius=1.0).clip(normal="z", origin=(0, 0, 0.6))
+        result = self.smpv.volume(opened, dims=32, backend="exact")
+        self.assertFalse(result["guaranteed"])
+        self.assertEqual((result["fill"], result["boundary_loops"]), ("winding", 1))
+        self.assertGreater(result["open_edges"], 0)
+        with self.assertRaises(RuntimeError):
+            self.smpv.volume(opened, dims=32, fill="nonzero", backend="exact")
+        with self.assertRaises(ValueError):
+            self.smpv.volume(opened, fill="windng")
 
     def test_readme_example(self):
         # docs/pyvista.md's example, line for line (TestSlicemapReadme checks the excerpt)
@@ -221,7 +239,7 @@ class TestSlicemapPyVista(unittest.TestCase):
 
         from slicemap.pyvista import volume, voxelize
 
-        grid = voxelize(examples.load_nut(), dims=64)  # open: conservative; a pv.ImageData
+        grid = voxelize(examples.load_nut(), dims=64)  # closed: a nonzero solid; a pv.ImageData
         voxels = grid.threshold(0.5, scalars="Occupancy")  # then any pyvista filter
         ball = volume(pv.Sphere(radius=1.0, theta_resolution=64, phi_resolution=64), dims=64)
         print(
