@@ -67,6 +67,24 @@ def _uniform_volumes(mesh, dims, backend, fill, allow_open, run, error):
     return volumes, bounds, dims, fill, (open_edges, loops), seconds
 
 
+def _adaptive_estimate(mesh, dims, backend, fill, bounds, open_edges, run, error):
+    """The adaptive grid's solid volume and its voxelizing seconds; an open
+    mesh's winding solid needs the uniform grid (`error`)."""
+    if fill == "winding" and open_edges > 0:
+        raise error(
+            f"the adaptive grid has no winding solid of an open mesh ({open_edges} "
+            "open edges): use the uniform grid (--grid uniform), or fill nonzero "
+            "with allow_open (--fill nonzero --allow-open)"
+        )
+    filt = create_voxelizer(backend, dims, "solid", fill, bounds)
+    filt.SetInputData(mesh)
+    filt.SetGridType(GRIDS["adaptive"])
+    filt.GenerateAdaptiveGridOff()
+    filt.CheckClosedOff()
+    run(filt)
+    return adaptive_volume(filt, error), filt.GetStageSeconds("voxelize")
+
+
 def estimate_volume(
     mesh,
     dims=None,
@@ -122,20 +140,10 @@ def estimate_volume(
         ]
     adaptive_dims = list(adaptive_dims)
     if grid == "adaptive":
-        if fill == "winding" and open_edges > 0:
-            raise error(
-                f"the adaptive grid has no winding solid of an open mesh ({open_edges} "
-                "open edges): use the uniform grid (--grid uniform), or fill nonzero "
-                "with allow_open (--fill nonzero --allow-open)"
-            )
-        filt = create_voxelizer(backend, adaptive_dims, "solid", fill, bounds)
-        filt.SetInputData(mesh)
-        filt.SetGridType(GRIDS["adaptive"])
-        filt.GenerateAdaptiveGridOff()
-        filt.CheckClosedOff()
-        run(filt)
-        estimate = adaptive_volume(filt, error)
-        seconds += filt.GetStageSeconds("voxelize")
+        estimate, more = _adaptive_estimate(
+            mesh, adaptive_dims, backend, fill, bounds, open_edges, run, error
+        )
+        seconds += more
     lower = float((inside & ~shell).sum()) * voxel
     upper = lower + float(shell.sum()) * voxel
     return {
