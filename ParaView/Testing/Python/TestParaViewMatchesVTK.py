@@ -12,13 +12,14 @@ Usage: python3 TestParaViewMatchesVTK.py MESH OUTPUT_DIR"""
 import os
 import sys
 
+from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 from slicemap import pipeline
 from slicemap.vtkFiltersSlicemapAuto import vtkSlicemapAutoVoxelizer
 from slicemap.vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
-from slicemap_cases import CASES
+from slicemap_cases import CASES, RESOLVED_FILL_RULE, SPHERES
 
 
 def configure(voxelizer, properties):
@@ -68,7 +69,11 @@ def main(mesh, output):
     reader.SetFileName(mesh)
     for name, case in CASES.items():
         voxelizer = vtkSlicemapAutoVoxelizer()
-        voxelizer.SetInputConnection(reader.GetOutputPort())
+        source = reader
+        if name in SPHERES:
+            source = vtkSphereSource()
+            configure(source, SPHERES[name])
+        voxelizer.SetInputConnection(source.GetOutputPort())
         configure(voxelizer, case)
         # Through the same writer and reader, so the files' formatting of
         # the geometry cannot differ.
@@ -78,6 +83,11 @@ def main(mesh, output):
         writer.SetFileName(path)
         pipeline.update(writer, run=writer.Write)
         count = compare(name, read(path), read(os.path.join(output, f"paraview-{name}.vti")))
+        fill = RESOLVED_FILL_RULE.get(name, voxelizer.GetResolvedFillRule())
+        if voxelizer.GetResolvedFillRule() != fill:
+            raise SystemExit(
+                f"{name}: fill rule {voxelizer.GetResolvedFillRule()}, expected {fill}"
+            )
         with open(os.path.join(output, f"paraview-{name}.backend")) as backend:
             theirs = int(backend.read())
         if theirs != voxelizer.GetLastBackend():

@@ -12,9 +12,9 @@ Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import LoadPlugin, OpenDataFile, SaveData
+from paraview.simple import LoadPlugin, OpenDataFile, SaveData, Sphere
 
-from slicemap_cases import CASES
+from slicemap_cases import CASES, RESOLVED_FILL_RULE, SPHERES
 
 
 def check_formats(mesh, voxels, output):
@@ -42,16 +42,17 @@ def last_backend(voxels):
     return voxels.SMProxy.GetProperty("LastBackend").GetElement(0)
 
 
-def resolved_defaults(voxels):
+def resolved_defaults(name, voxels):
     """The dims the default update used (256 along the longest side), after
-    checking that it chose the solid of this closed mesh."""
+    checking that it chose a solid under the case's RESOLVED_FILL_RULE."""
     voxels.SMProxy.UpdatePropertyInformation()
     dims = [voxels.SMProxy.GetProperty("ResolvedDimensions").GetElement(i) for i in range(3)]
     mode = voxels.SMProxy.GetProperty("ResolvedMode").GetElement(0)
-    if max(dims) != 256 or mode != 1:
+    fill = voxels.SMProxy.GetProperty("ResolvedFillRule").GetElement(0)
+    if max(dims) != 256 or (mode, fill) != (1, RESOLVED_FILL_RULE[name]):
         raise SystemExit(
-            f"defaults: dims {dims} and mode {mode}, expected 256 along the "
-            "longest side and 1 (Solid)"
+            f"{name}: dims {dims}, mode {mode} and fill rule {fill}, expected 256 along "
+            f"the longest side, 1 (Solid) and {RESOLVED_FILL_RULE[name]}"
         )
     return dims
 
@@ -61,13 +62,14 @@ def main(plugin, mesh, output):
     reader = SlicemapOFFReader(FileName=mesh)
     solid = None
     for name, case in CASES.items():
-        voxels = Voxelize(Input=reader, **case)
+        source = Sphere(**SPHERES[name]) if name in SPHERES else reader
+        voxels = Voxelize(Input=source, **case)
         voxels.UpdatePipeline()
         with open(os.path.join(output, f"paraview-{name}.backend"), "w") as backend:
             backend.write(f"{last_backend(voxels)}\n")
         info = voxels.GetDataInformation()
         expected = 1
-        for n in case.get("Dimensions") or resolved_defaults(voxels):
+        for n in case.get("Dimensions") or resolved_defaults(name, voxels):
             expected *= n
         if info.GetNumberOfPoints() != expected:
             raise SystemExit(f"{name}: {info.GetNumberOfPoints()} voxels, expected {expected}")

@@ -6,10 +6,14 @@ TestParaViewMatchesVTK.py (Debian's python3, the VTK 9.1 build): the
 filter's properties by their ParaView names, enumerations by their entries.
 Backend Auto (the filter's default) where a case names none; "defaults" sets
 nothing, so both flavours run the filter's own defaults (Mode Auto, 256 voxels
-along the longest side, FillRule NonZero)."""
+along the longest side, FillRule NonZero). A case in SPHERES voxelizes that
+sphere source (vtkSphereSource, ParaView's Sphere) instead of the mesh;
+RESOLVED_FILL_RULE is what Mode Auto must choose in the cases without
+options (1 NonZero: the closed mesh; 2 Winding: the open sphere)."""
 
 CASES = {
     "defaults": {},
+    "open-sphere-defaults": {},
     "surface-y": {"Dimensions": [40, 48, 44], "Mode": "Surface", "SlicingAxis": "Y"},
     "solid": {"Dimensions": [48, 48, 48], "Mode": "Solid", "FillRule": "Parity"},
     "solid-nonzero-fused": {
@@ -40,3 +44,15 @@ CASES = {
         "ModelBounds": [-0.4, 0.3, -0.3, 0.45, -0.3, 0.35],
     },
 }
+
+# A sphere with two polar holes, with no options: Mode Auto's winding solid.
+SPHERES = {
+    "open-sphere-defaults": {
+        "Radius": 1.0,
+        "ThetaResolution": 32,
+        "PhiResolution": 16,
+        "StartPhi": 25.0,
+        "EndPhi": 155.0,
+    },
+}
+RESOLVED_FILL_RULE = {"defaults": 1, "open-sphere-defaults": 2}
