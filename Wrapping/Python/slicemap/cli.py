@@ -401,7 +401,7 @@ def _holes(result):
         return ""
     loops = result["boundary_loops"]
     around = f" in {loops} boundary loops" if loops >= 0 else ""
-    return f"an open mesh: {result['open_edges']} open edges{around}"
+    return f"{result['open_edges']} open edges{around}"
 
 
 def volume(args):
@@ -430,8 +430,8 @@ def volume(args):
             else f"its volume under --fill {result['fill']} is undefined"
         )
         print(
-            f"slicemap: warning: {args.input} has {holes}: {what}; the estimate and its "
-            "bracket are not guaranteed",
+            f"slicemap: warning: {args.input} is an open mesh ({holes}): {what}; the "
+            "estimate and its bracket are not guaranteed",
             file=sys.stderr,
         )
     result.update(
@@ -440,7 +440,9 @@ def volume(args):
         backend=choose_backend(args.backend),
         seconds=time.perf_counter() - t0,
     )
-    bracket = "guaranteed bracket" if result["guaranteed"] else f"NOT guaranteed: {holes}"
+    bracket = (
+        "guaranteed bracket" if result["guaranteed"] else f"NOT guaranteed: open mesh, {holes}"
+    )
     print(
         f"volume {result['volume']:.6g} +- {result['error_bound']:.3g} "
         f"(in [{result['lower']:.6g}, {result['upper']:.6g}], {bracket})"

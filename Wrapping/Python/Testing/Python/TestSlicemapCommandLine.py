@@ -376,7 +376,7 @@ class TestExitStatus(TemporaryDirectoryTestCase):
         self.assertFalse(result["guaranteed"])
         self.assertEqual(result["open_edges"], 205)  # named without --stats
         self.assertEqual(result["boundary_loops"], -1)  # nonzero: not counted
-        self.assertIn("NOT guaranteed: an open mesh: 205 open edges", stdout)
+        self.assertIn("NOT guaranteed: open mesh, 205 open edges", stdout)
 
     def test_closed_stdout(self):
         """`slicemap volume ... | head -1`: no BrokenPipeError traceback."""

@@ -596,7 +596,7 @@ class TestWindingRule(TemporaryDirectoryTestCase):
         self.assertEqual(code, 0, stderr)
         self.assertIn("24 open edges in 1 boundary loops", stderr)
         self.assertIn("winding solid", stderr)
-        self.assertIn("NOT guaranteed: an open mesh: 24 open edges in 1 boundary loops", stdout)
+        self.assertIn("NOT guaranteed: open mesh, 24 open edges in 1 boundary loops", stdout)
         result = last_json(stdout)
         self.assertFalse(result["guaranteed"])
         self.assertEqual(
