@@ -177,7 +177,8 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Solid mode: count open and non-manifold edges first and warn when
-          there are any (a solid is undefined for an open mesh).
+          there are any (a parity or nonzero solid is undefined for an open
+          mesh; Winding fills it and names its holes instead).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GeneratePackedSlicemap" command="SetGeneratePackedSlicemap"
