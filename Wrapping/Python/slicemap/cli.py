@@ -24,9 +24,10 @@ cubic voxels. The mode and fill rule used are printed (stderr) and in --stats.
 Exit status, the same for every subcommand: 0 done; 1 the work failed (the
 input cannot be read or voxelized, an output cannot be written, no GL
 context, an open mesh given to ``volume --fill parity|nonzero`` without
---allow-open); 2 a usage error, found from the arguments alone before any file is read (an unknown option or value, an
-output extension the mode cannot write, a bad --padding, --bounds or
---picture); 130 interrupted (Ctrl-C, SIGINT): the voxelizer stops at its
+--allow-open); 2 a usage error, found from the arguments alone before any
+file is read (an unknown option or value, an output extension the mode
+cannot write, a bad --padding, --bounds or --picture); 130 interrupted
+(Ctrl-C, SIGINT): the voxelizer stops at its
 next tile or pass (AbortExecute) and no output file is left (outputs are
 written through temporaries renamed only once complete).
 """
