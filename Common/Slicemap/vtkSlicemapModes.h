@@ -33,6 +33,9 @@ struct vtkSlicemapModes
     NONZERO = 1,
     WINDING = 2
   };
+  // Whether a fill rule depends on orientation (so the filter checks and
+  // repairs it before filling); parity does not.
+  static bool NeedsOrientation(int fillRule) { return fillRule != PARITY; }
 };
 
 #endif

@@ -10,6 +10,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numeric>
 
@@ -73,6 +74,66 @@ struct DisjointSets
   }
 };
 
+// Union-find over the triangles being oriented that keeps, per member, the
+// parity of its orientation relative to its parent (Link: 2 * parent + 1 when
+// they differ), so that a set's members are oriented alike once each takes its
+// parity to the root. Union by rank (shallow trees: serial, on meshes whose
+// triangles come in any order); joining two members of one set whose parities
+// disagree with the join marks the set's Conflict (it is not orientable).
+template <typename Index>
+struct OrientationSets
+{
+  std::vector<Index> Link;
+  std::vector<unsigned char> Rank;
+  std::vector<char> Conflict; // per root
+  explicit OrientationSets(size_t n)
+    : Link(n)
+    , Rank(n, 0)
+    , Conflict(n, 0)
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Link[i] = static_cast<Index>(2 * i);
+    }
+  }
+  // x's root and x's parity relative to it; x's path then points at the root.
+  std::pair<Index, Index> Find(Index x)
+  {
+    Index root = x, parity = 0;
+    while ((this->Link[root] >> 1) != root)
+    {
+      parity ^= this->Link[root] & 1;
+      root = this->Link[root] >> 1;
+    }
+    for (Index y = x, p = parity; (this->Link[y] >> 1) != root && y != root;)
+    {
+      const Index up = this->Link[y];
+      this->Link[y] = 2 * root + p;
+      p ^= up & 1;
+      y = up >> 1;
+    }
+    return { root, parity };
+  }
+  // a and b must differ in orientation iff `differ`.
+  void Join(Index a, Index b, Index differ)
+  {
+    std::pair<Index, Index> ra = this->Find(a), rb = this->Find(b);
+    const Index relative = ra.second ^ rb.second ^ differ;
+    if (ra.first == rb.first)
+    {
+      this->Conflict[ra.first] |= relative != 0;
+      return;
+    }
+    if (this->Rank[rb.first] > this->Rank[ra.first])
+    {
+      std::swap(ra, rb);
+    }
+    this->Rank[ra.first] += this->Rank[ra.first] == this->Rank[rb.first];
+    this->Link[rb.first] = 2 * ra.first + relative;
+    this->Conflict[ra.first] |= this->Conflict[rb.first];
+  }
+};
+
 // The edges of the non-degenerate triangles (point ids through `canonical`
 // when given), bucketed by their lower point id: bucket p is records[offsets[p]
 // .. offsets[p + 1]), each record made by make(triangle, higher id, +1 when the
@@ -127,7 +188,9 @@ void BucketEdges(const std::vector<vtkIdType>& triangles, const std::vector<vtkI
 struct Component
 {
   bool Open = false;
-  bool Inconsistent = false;
+  bool Inconsistent = false;  // as given
+  bool Unresolved = false;    // still inconsistent after the repair
+  bool NonOrientable = false; // some patch of it cannot be oriented
   double Volume = 0.0;
   Vec Reference{ { 0, 0, 0 } };
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
@@ -173,6 +236,11 @@ struct Analysis
     const double* x = this->XYZ.data() + 3 * this->Triangles[3 * t + k];
     return Vec{ { x[0], x[1], x[2] } };
   }
+
+  // Per triangle, 1 where the repair reverses it (Orient); empty when no
+  // component is inconsistent.
+  std::vector<char> Flip;
+  int Sign(vtkIdType t) const { return this->Flip.empty() || !this->Flip[t] ? 1 : -1; }
 
   // Per edge (records: the higher id times 2, plus 1 when the edge runs
   // from the lower id): flag (lower point, 1 open / 2 inconsistent) where it
@@ -273,11 +341,195 @@ struct Analysis
     }
   }
 
-  // Signed volumes of the components: the triangles' terms in
-  // parallel, summed per component in order (deterministic).
-  void Measure()
+  // Orient the triangles of the inconsistent components (see the header):
+  // Flip and the report's ToFlip where a triangle is reversed; the components
+  // NonOrientable and Unresolved as found. Only those components' triangles
+  // are bucketed again, with their indices: a consistent mesh pays nothing.
+  void Orient()
   {
-    std::vector<double> terms(this->NumberOfTriangles, 0.0);
+    std::vector<vtkIdType> members;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if (this->Label[t] >= 0 && this->Parts[this->Label[t]].Inconsistent)
+      {
+        members.push_back(t);
+      }
+    }
+    if (members.empty())
+    {
+      return;
+    }
+    // 32-bit indices where they fit: half the memory traffic
+    const vtkIdType count = static_cast<vtkIdType>(members.size());
+    if (count < (vtkIdType(1) << 30) && this->Points->GetNumberOfPoints() < (vtkIdType(1) << 31))
+    {
+      this->OrientWith<int32_t>(members);
+    }
+    else
+    {
+      this->OrientWith<vtkIdType>(members);
+    }
+  }
+
+  // Orient() with indices of type Index. The edge uses, by their lower point
+  // id (see BucketEdges): the higher id, and 2 * the triangle's index in
+  // `members` plus 1 when the edge runs from the lower id.
+  template <typename Index>
+  void OrientWith(const std::vector<vtkIdType>& members)
+  {
+    using Use = std::pair<Index, Index>;
+    const vtkIdType count = static_cast<vtkIdType>(members.size());
+    std::vector<vtkIdType> ids(3 * members.size());
+    vtkSMPTools::For(0, count,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType s = b; s < e; ++s)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            ids[3 * s + k] = this->Id(members[s], k);
+          }
+        }
+      });
+    std::vector<vtkIdType> offsets;
+    std::vector<Use> uses;
+    BucketEdges(
+      ids, nullptr, this->Points->GetNumberOfPoints(),
+      [](vtkIdType s, vtkIdType hi, int direction)
+      { return Use(static_cast<Index>(hi), static_cast<Index>(2 * s + (direction > 0))); },
+      offsets, uses);
+    OrientationSets<Index> sets(members.size());
+    std::vector<std::pair<size_t, size_t>> heavy;
+    JoinNeighbours(offsets, uses, sets, heavy);
+    const std::vector<signed char> state = this->Settle(members, sets);
+    this->Flip.assign(this->NumberOfTriangles, 0);
+    for (size_t s = 0; s < members.size(); ++s)
+    {
+      if (state[s])
+      {
+        this->Flip[members[s]] = 1;
+        this->Result.ToFlip.push_back(members[s]);
+      }
+    }
+    this->CheckRepaired(members, uses, heavy);
+  }
+
+  // Join the two triangles of each manifold edge (two uses; they must differ
+  // in orientation when both traverse it the same way). `heavy`: the runs of
+  // uses[] of the edges used an even number of times, four or more.
+  template <typename Index>
+  static void JoinNeighbours(const std::vector<vtkIdType>& offsets,
+    const std::vector<std::pair<Index, Index>>& uses, OrientationSets<Index>& sets,
+    std::vector<std::pair<size_t, size_t>>& heavy)
+  {
+    for (size_t p = 0; p + 1 < offsets.size(); ++p)
+    {
+      const size_t end = static_cast<size_t>(offsets[p + 1]);
+      for (size_t first = static_cast<size_t>(offsets[p]); first < end;)
+      {
+        size_t last = first + 1;
+        while (last < end && uses[last].first == uses[first].first)
+        {
+          ++last;
+        }
+        if (last - first == 2)
+        {
+          const Index a = uses[first].second, b = uses[first + 1].second;
+          sets.Join(a >> 1, b >> 1, ((a ^ b) & 1) ^ 1);
+        }
+        else if ((last - first) % 2 == 0)
+        {
+          heavy.emplace_back(first, last);
+        }
+        first = last;
+      }
+    }
+  }
+
+  // Per member, 1 where it is reversed: each patch (a set of `sets`) takes
+  // the orientation under which the larger area of it is as given (ties: the
+  // larger count, then its first triangle's), so a consistent patch keeps
+  // all; one that met itself flipped (a conflict) stays as given, and its
+  // component is non-orientable.
+  template <typename Index>
+  std::vector<signed char> Settle(
+    const std::vector<vtkIdType>& members, OrientationSets<Index>& sets)
+  {
+    struct Patch
+    {
+      double Area[2] = { 0, 0 };
+      vtkIdType Count[2] = { 0, 0 };
+      Index First = 0; // the parity of its first member
+      bool Conflict = false;
+    };
+    std::vector<Patch> patches;
+    std::vector<Index> patchOf(members.size(), -1); // by root
+    std::vector<signed char> state(members.size());
+    for (size_t s = 0; s < members.size(); ++s)
+    {
+      const std::pair<Index, Index> found = sets.Find(static_cast<Index>(s));
+      Index& patch = patchOf[found.first];
+      if (patch < 0)
+      {
+        patch = static_cast<Index>(patches.size());
+        patches.emplace_back();
+        patches.back().First = found.second;
+        patches.back().Conflict = sets.Conflict[found.first] != 0;
+        if (patches.back().Conflict)
+        {
+          Component& part = this->Parts[this->Label[members[s]]];
+          part.NonOrientable = part.Unresolved = true;
+        }
+      }
+      state[s] = static_cast<signed char>(found.second);
+      patches[patch].Area[found.second] += this->Areas[members[s]];
+      ++patches[patch].Count[found.second];
+    }
+    for (size_t s = 0; s < members.size(); ++s)
+    {
+      const Patch& patch = patches[patchOf[sets.Find(static_cast<Index>(s)).first]];
+      const Index keep = patch.First; // the parity kept as given ...
+      const Index other = keep ^ 1;   // ... unless more of it is reversed
+      const bool invert = patch.Area[other] > patch.Area[keep] ||
+        (patch.Area[other] == patch.Area[keep] && patch.Count[other] > patch.Count[keep]);
+      state[s] = patch.Conflict ? 0 : static_cast<signed char>(state[s] ^ keep ^ invert);
+    }
+    return state;
+  }
+
+  // The edges used an even number of times, four or more, under the repair
+  // (the others are balanced by it, or in a patch found non-orientable): a
+  // component stays Unresolved where one is still not traversed equally often
+  // each way.
+  template <typename Use>
+  void CheckRepaired(const std::vector<vtkIdType>& members, const std::vector<Use>& uses,
+    const std::vector<std::pair<size_t, size_t>>& heavy)
+  {
+    for (const auto& run : heavy)
+    {
+      int balance = 0;
+      for (size_t u = run.first; u < run.second; ++u)
+      {
+        const vtkIdType t = members[uses[u].second >> 1];
+        balance += ((uses[u].second & 1) ? 1 : -1) * this->Sign(t);
+      }
+      if (balance != 0)
+      {
+        this->Parts[this->Label[members[uses[run.first].second >> 1]]].Unresolved = true;
+      }
+    }
+  }
+
+  // Per triangle as given, in one parallel pass over the points: its signed
+  // volume term det(a - r, b - r, c - r) / 6 (r: its component's Reference)
+  // and, where its component is inconsistent (for Orient), its area.
+  std::vector<double> Terms, Areas;
+  void MeasureTriangles()
+  {
+    const bool orient = std::any_of(
+      this->Parts.begin(), this->Parts.end(), [](const Component& c) { return c.Inconsistent; });
+    this->Terms.assign(this->NumberOfTriangles, 0.0);
+    this->Areas.assign(orient ? this->NumberOfTriangles : 0, 0.0);
     vtkSMPTools::For(0, this->NumberOfTriangles,
       [&](vtkIdType b, vtkIdType e)
       {
@@ -287,29 +539,48 @@ struct Analysis
           {
             continue;
           }
-          const Vec& r = this->Parts[this->Label[t]].Reference;
+          const Component& part = this->Parts[this->Label[t]];
           Vec x[3];
           for (int k = 0; k < 3; ++k)
           {
             x[k] = this->Point(t, k);
             for (int i = 0; i < 3; ++i)
             {
-              x[k][i] -= r[i];
+              x[k][i] -= part.Reference[i];
             }
           }
-          terms[t] = (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
-                       x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
-                       x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+          this->Terms[t] = (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+                             x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+                             x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
             6.0;
+          if (orient && part.Inconsistent)
+          {
+            this->Areas[t] = Area(x);
+          }
         }
       });
+  }
+
+  static double Area(const Vec x[3])
+  {
+    const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+    const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+
+  // Signed volumes of the components as repaired (a reversed triangle's term
+  // negated exactly), summed per component in order (deterministic).
+  void Measure()
+  {
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
       if (this->Label[t] < 0)
       {
         continue;
       }
-      this->Parts[this->Label[t]].Volume += terms[t];
+      this->Parts[this->Label[t]].Volume += this->Sign(t) * this->Terms[t];
     }
   }
 
@@ -368,7 +639,7 @@ struct Analysis
       }
       for (vtkIdType k = this->Offsets[c]; k < this->Offsets[c + 1]; ++k)
       {
-        winding += this->Crossing(this->Members[k], p);
+        winding += this->Sign(this->Members[k]) * this->Crossing(this->Members[k], p);
       }
     }
     return winding;
@@ -468,6 +739,8 @@ Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     {}, {}, {} };
   analysis.GatherPoints();
   analysis.Connect();
+  analysis.MeasureTriangles();
+  analysis.Orient();
   analysis.Measure();
   Report& report = analysis.Result;
   report.Components = static_cast<vtkIdType>(analysis.Parts.size());
@@ -476,7 +749,9 @@ Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   {
     const Component& part = analysis.Parts[c];
     report.Inconsistent += part.Inconsistent;
-    if (part.Open || part.Inconsistent || !(part.Volume < 0.0))
+    report.Repaired += part.Inconsistent && !part.Unresolved;
+    report.NonOrientable += part.NonOrientable;
+    if (part.Open || part.Unresolved || !(part.Volume < 0.0))
     {
       continue;
     }
@@ -499,9 +774,12 @@ Report Analyze(vtkPoints* points, const std::vector<vtkIdType>& triangles,
 
 void Reverse(std::vector<vtkIdType>& triangles, const Report& report)
 {
-  for (vtkIdType t : report.ToReverse)
+  for (const std::vector<vtkIdType>* list : { &report.ToFlip, &report.ToReverse })
   {
-    std::swap(triangles[3 * t + 1], triangles[3 * t + 2]);
+    for (vtkIdType t : *list)
+    {
+      std::swap(triangles[3 * t + 1], triangles[3 * t + 2]);
+    }
   }
 }
 

@@ -621,7 +621,8 @@ bool vtkSlicemapVoxelizerBase::ResolveMode(vtkPoints* points, std::vector<vtkIdT
 void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const vtkSlicemapComponents::EdgeSurvey* counted)
 {
-  if (this->ResolvedMode != SOLID || !(this->CheckClosed || this->FillRule == NONZERO) ||
+  if (this->ResolvedMode != SOLID ||
+    !(this->CheckClosed || vtkSlicemapModes::NeedsOrientation(this->FillRule)) ||
     this->NumberOfTriangles == 0)
   {
     return;
@@ -647,6 +648,8 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
   this->NumberOfInwardComponents = this->NumberOfReversedComponents = -1;
+  this->NumberOfRepairedComponents = this->NumberOfNonOrientableComponents = -1;
+  this->NumberOfFlippedTriangles = -1;
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
@@ -1087,10 +1090,11 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
 void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const vtkSlicemapComponents::EdgeSurvey* counted)
 {
-  // Parity needs the open edges only; nonzero the components and their
-  // orientation as well, found in the same pass over the edges.
+  // Parity needs the open edges only; nonzero and winding the components and
+  // their orientation as well, found in the same pass over the edges.
+  const bool orient = vtkSlicemapModes::NeedsOrientation(this->FillRule);
   vtkSlicemapComponents::Report report;
-  if (this->FillRule != NONZERO)
+  if (!orient)
   {
     report.Edges =
       counted ? counted->Edges : vtkSlicemapComponents::SurveyEdges(points, triangles).Edges;
@@ -1121,10 +1125,13 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
   }
-  if (this->FillRule == NONZERO)
+  if (orient)
   {
     this->NumberOfComponents = report.Components;
     this->NumberOfInconsistentComponents = report.Inconsistent;
+    this->NumberOfRepairedComponents = report.Repaired;
+    this->NumberOfNonOrientableComponents = report.NonOrientable;
+    this->NumberOfFlippedTriangles = static_cast<vtkIdType>(report.ToFlip.size());
     this->NumberOfInwardComponents = report.Inward;
     this->NumberOfReversedComponents = report.Reversed;
     vtkSlicemapComponents::Reverse(triangles, report);
@@ -1137,9 +1144,21 @@ void vtkSlicemapVoxelizerBase::WarnOrientation()
   if (this->NumberOfInconsistentComponents > 0)
   {
     vtkWarningMacro(<< this->NumberOfInconsistentComponents << " of " << this->NumberOfComponents
-                    << " components are inconsistently oriented (neighbouring triangles "
-                       "disagree on which side is out): their winding number, and the "
-                       "nonzero solid, are undefined.");
+                    << " components were inconsistently oriented (neighbouring triangles "
+                       "disagreed on which side is out): "
+                    << this->NumberOfFlippedTriangles
+                    << " triangles flipped to agree with the majority of each (by area); "
+                    << this->NumberOfRepairedComponents << " consistent now.");
+  }
+  const vtkIdType unresolved =
+    this->NumberOfInconsistentComponents - this->NumberOfRepairedComponents;
+  if (unresolved > 0)
+  {
+    vtkWarningMacro(<< unresolved << " components stay inconsistently oriented ("
+                    << this->NumberOfNonOrientableComponents
+                    << " not orientable, like a Moebius strip; the others at edges of more "
+                       "than two triangles): left as given there, their winding number, and "
+                       "the solid, are undefined.");
   }
   if (this->NumberOfReversedComponents > 0)
   {
@@ -1225,6 +1244,10 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents
      << "\n";
+  os << indent << "NumberOfRepairedComponents: " << this->NumberOfRepairedComponents << "\n";
+  os << indent << "NumberOfNonOrientableComponents: " << this->NumberOfNonOrientableComponents
+     << "\n";
+  os << indent << "NumberOfFlippedTriangles: " << this->NumberOfFlippedTriangles << "\n";
   os << indent << "NumberOfInwardComponents: " << this->NumberOfInwardComponents << "\n";
   os << indent << "NumberOfReversedComponents: " << this->NumberOfReversedComponents << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";

@@ -41,9 +41,11 @@
  * welded by coordinates and edges shared by an odd number of triangles (open
  * edges: holes, cracks) or by more than two (non-manifold) are counted and
  * named in a warning; parity is undefined for an open mesh. With FillRule
- * NonZero its connected components are counted with their orientation
- * (GetNumberOfComponents() and the counts beside it): inconsistently oriented
- * ones are named in a warning, and a closed component that faces inward
+ * NonZero or Winding its connected components are counted with their
+ * orientation (GetNumberOfComponents() and the counts beside it):
+ * inconsistently oriented ones are made consistent (each patch takes the
+ * orientation of the majority of its area) and named in a warning, and a
+ * closed component that faces inward
  * everywhere and does not lie inside the others is reversed before voxelizing (a
  * flipped STL still fills; both backends see the reversed triangles), with a
  * warning.
@@ -309,7 +311,8 @@ public:
    * around the centre is not 0: the union of overlapping closed parts, a
    * cavity whose shell faces inward staying empty). Both agree on closed
    * meshes without self-overlap. Ignored by surface and conservative mode.
-   * NONZERO also reverses closed components that face inward and do not lie
+   * NONZERO also makes inconsistently oriented components consistent (see
+   * GetNumberOfFlippedTriangles()) and reverses closed components that face inward and do not lie
    * inside the others (see GetNumberOfReversedComponents()). The volume of a NONZERO solid
    * (GetSolidVolume()) is that of the union: vtkMassProperties of the same
    * mesh counts every overlap once per part.
@@ -399,21 +402,35 @@ public:
   /**
    * Orientation of the last solid update's input, by connected component
    * (triangles sharing a point, as vtkPolyDataConnectivityFilter connects
-   * cells; points welded as for the open edges), counted
-   * with FillRule NonZero only (parity ignores orientation, and its check
-   * stays the cheap open-edge count); -1 when not counted. Inconsistent: some edge is not traversed
-   * equally often in each direction by the triangles using it (neighbours disagree on which side is
-   * out; the winding number is then undefined there). Inward: closed, consistent and of negative
-   * signed volume (facing into what it bounds). Reversed: the inward components that do not lie
-   * inside the others (the winding number of the other triangles is 0 at one of their six extreme
-   * vertices, lowest and highest along x, y, z: they lie in no other part, or only partly overlap
-   * one). Those are parts whose file faces inward, not cavities: they are reversed before
+   * cells; points welded as for the open edges), counted with the fill
+   * rules that depend on orientation (NonZero and Winding: see
+   * vtkSlicemapModes::NeedsOrientation; parity ignores orientation, and its
+   * check stays the cheap open-edge count); -1 when not counted.
+   * Inconsistent (as given): some edge is not traversed equally often in each
+   * direction by the triangles using it (neighbours disagree on which side is
+   * out; the winding number is undefined there). Such a component is repaired
+   * before voxelizing (as vtkPolyDataNormals' Consistency): orientation
+   * propagates across the edges used by exactly two of its triangles, and each
+   * patch so connected takes the orientation of the larger share of its area
+   * as given, so a minority of flipped faces is turned back; FlippedTriangles
+   * counts the triangles reversed, RepairedComponents the inconsistent
+   * components consistent after it. NonOrientable: components with a patch
+   * that no flips make consistent (a Moebius-like strip), left as given.
+   * Inward (after the repair): closed, consistent and of negative signed
+   * volume (facing into what it bounds). Reversed: the inward components that
+   * do not lie inside the others (the winding number of the other triangles
+   * is 0 at one of their six extreme vertices, lowest and highest along x, y,
+   * z: they lie in no other part, or only partly overlap one). Those are parts
+   * whose file faces inward, not cavities: they are reversed before
    * voxelizing, so a flipped STL still fills, while an inward shell wholly
    * inside an outward one stays a cavity. Both backends voxelize the same
-   * reversed triangles.
+   * repaired and reversed triangles.
    */
   vtkGetMacro(NumberOfComponents, vtkIdType);
   vtkGetMacro(NumberOfInconsistentComponents, vtkIdType);
+  vtkGetMacro(NumberOfRepairedComponents, vtkIdType);
+  vtkGetMacro(NumberOfNonOrientableComponents, vtkIdType);
+  vtkGetMacro(NumberOfFlippedTriangles, vtkIdType);
   vtkGetMacro(NumberOfInwardComponents, vtkIdType);
   vtkGetMacro(NumberOfReversedComponents, vtkIdType);
   ///@}
@@ -555,15 +572,16 @@ protected:
   /**
    * Count open and non-manifold edges (welding points by coordinates when the
    * ids alone leave edges open; warn when CheckClosed); with FillRule NonZero
-   * also the components and their orientation, reversing (in place) the closed
-   * components that face inward and do not lie inside the others. `counted`:
+   * or Winding also the components and their orientation, repairing (in
+   * place) the inconsistent ones and reversing the closed components that face
+   * inward and do not lie inside the others. `counted`:
    * the edges as Mode Auto counted them on these triangles (not counted
    * again), with the welded ids it used (empty: none needed).
    */
   void CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles,
     const vtkSlicemapComponents::EdgeSurvey* counted = nullptr);
 
-  /// Warn of inconsistent and reversed components (after CheckSurface).
+  /// Warn of repaired, inconsistent and reversed components (after CheckSurface).
   void WarnOrientation();
 
   /**
@@ -598,6 +616,9 @@ protected:
   vtkIdType NumberOfNonManifoldEdges = -1;
   vtkIdType NumberOfComponents = -1;
   vtkIdType NumberOfInconsistentComponents = -1;
+  vtkIdType NumberOfRepairedComponents = -1;
+  vtkIdType NumberOfNonOrientableComponents = -1;
+  vtkIdType NumberOfFlippedTriangles = -1;
   vtkIdType NumberOfInwardComponents = -1;
   vtkIdType NumberOfReversedComponents = -1;
   vtkIdType NumberOfTriangles = 0;
