@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkFiltersSlicemapCoreCxxTests tests
   TestSlicemapComponents.cxx,NO_VALID,NO_DATA
-  TestSlicemapGridResolution.cxx,NO_VALID,NO_DATA)
+  TestSlicemapGridResolution.cxx,NO_VALID,NO_DATA
+  TestSlicemapOrientationRepair.cxx,NO_VALID,NO_DATA)
 vtk_test_cxx_executable(vtkFiltersSlicemapCoreCxxTests tests)
 # SlicemapTest::Expect (Testing/Cxx); no GL.
 target_link_libraries(vtkFiltersSlicemapCoreCxxTests PRIVATE SlicemapTestHelpers)

@@ -2,6 +2,7 @@ vtk_add_test_cxx(vtkFiltersSlicemapExactCxxTests tests
   TestSlicemapExactReference.cxx,NO_VALID
   TestSlicemapExactConservativeFilter.cxx,NO_VALID
   TestSlicemapExactNonZero.cxx,NO_VALID
+  TestSlicemapExactOrientation.cxx,NO_VALID
   TestSlicemapExactTiles.cxx,NO_VALID
   TestSlicemapUnionVolume.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkFiltersSlicemapExactCxxTests tests)
