@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The command line's fill rules and defaults: without --mode a closed mesh gives
 a nonzero solid and an open one a conservative surface; --fill parity|nonzero
-on overlapping parts (two spheres: the lens), a flipped part, the union volume.
+on overlapping parts (two spheres: the lens), a flipped part, a part with a
+quarter of its triangles flipped (made consistent), the union volume.
 test_gpu_nonzero_equals_exact checks the GPU backend against the exact one.
 TestDefaults: one set of defaults (the filters'), the same dims and voxels
 through every entry point with no options: the CLI, slicemap.simple, the
@@ -63,6 +64,24 @@ def sphere(center, radius=1.0, flip=False):
     reverse.ReverseCellsOn()
     reverse.Update()
     return reverse.GetOutput()
+
+
+def scrambled(mesh, every):
+    """`mesh` with every `every`-th triangle reversed; and how many were."""
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    polys = vtkCellArray()
+    flipped = 0
+    for c in range(mesh.GetNumberOfCells()):
+        ids = [mesh.GetCell(c).GetPointId(k) for k in range(3)]
+        if c % every == 0:
+            ids[1], ids[2] = ids[2], ids[1]
+            flipped += 1
+        polys.InsertNextCell(3, ids)
+    result = vtkPolyData()
+    result.SetPoints(mesh.GetPoints())
+    result.SetPolys(polys)
+    return result, flipped
 
 
 def box(bounds):
@@ -190,6 +209,31 @@ class TestFillRule(TemporaryDirectoryTestCase):
         parity, _ = self.voxelize(flipped, *options, "--fill", "parity")
         self.assertEqual(parity["reversed_components"], -1)  # parity: not counted
         self.assertEqual(parity["occupied_voxels"], b["occupied_voxels"])
+
+    def test_scrambled_part_fills(self):
+        # an STL is a soup: welded by coordinates, then made consistent
+        path, upright = self.path("scrambled.stl"), self.path("upright.stl")
+        part, flipped = scrambled(sphere((0, 0, 0)), 4)
+        write_stl(path, [part, sphere((3, 0, 0))])
+        write_stl(upright, [sphere((0, 0, 0)), sphere((3, 0, 0))])
+        options = ("--mode", "solid", "--backend", "exact", "--dims", "64", "24", "24")
+        a, stderr = self.voxelize(path, *options)
+        b, _ = self.voxelize(upright, *options)
+        self.assertEqual(a["components"], 2)
+        self.assertEqual(a["inconsistent_components"], 1)
+        self.assertEqual(a["repaired_components"], 1)
+        self.assertEqual(a["non_orientable_components"], 0)
+        self.assertEqual(a["flipped_triangles"], flipped)
+        self.assertIn(
+            f"1 of 2 components were inconsistently oriented (neighbouring triangles "
+            f"disagreed on which side is out): {flipped} triangles flipped to agree with the "
+            "majority of each",
+            stderr,
+        )
+        self.assertEqual(b["flipped_triangles"], 0)
+        self.assertEqual(a["occupied_voxels"], b["occupied_voxels"])
+        parity, _ = self.voxelize(path, *options, "--fill", "parity")
+        self.assertEqual(parity["flipped_triangles"], -1)  # parity: not counted
 
     def test_simple_fill_rule(self):
         from slicemap.simple import Fetch, Voxelize
