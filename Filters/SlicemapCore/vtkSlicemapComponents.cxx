@@ -77,9 +77,10 @@ struct DisjointSets
 // Union-find over the triangles being oriented that keeps, per member, the
 // parity of its orientation relative to its parent (Link: 2 * parent + 1 when
 // they differ), so that a set's members are oriented alike once each takes its
-// parity to the root. Union by rank (shallow trees: serial, on meshes whose
-// triangles come in any order); joining two members of one set whose parities
-// disagree with the join marks the set's Conflict (it is not orientable).
+// parity to the root. Union by rank keeps the trees shallow whatever the
+// triangles' order (it runs in one thread); joining two members of one set
+// whose parities disagree with the join marks the set's Conflict (it is not
+// orientable).
 template <typename Index>
 struct OrientationSets
 {
