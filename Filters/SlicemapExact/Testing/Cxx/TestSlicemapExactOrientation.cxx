@@ -3,8 +3,9 @@
 // The orientation repair end to end, exact backend: CGAL's bunny00 at 128^3
 // with 30% of its triangles flipped (fixed seed) gives the nonzero solid of
 // the unflipped mesh bit for bit, as given and as a soup (every triangle its
-// own points: welded first), with the flipped triangles counted; parity
-// neither counts nor needs it.
+// own points: welded first), with the flipped triangles counted; so does the
+// winding rule (equal to nonzero on a closed mesh); parity neither counts nor
+// needs it.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -99,9 +100,9 @@ int TestSlicemapExactOrientation(int argc, char* argv[])
         exact->GetNumberOfFlippedTriangles() == flipped &&
         exact->GetNumberOfReversedComponents() == 0,
       what + ": one component, repaired by flipping exactly the flipped triangles");
-    Solid(exact, scrambled, exact->WINDING);
-    Expect(exact->GetNumberOfFlippedTriangles() == flipped,
-      what + ": the winding fill rule repairs it as well");
+    Expect(Solid(exact, scrambled, exact->WINDING) == truth &&
+        exact->GetNumberOfFlippedTriangles() == flipped,
+      what + ": the winding fill rule repairs it as well (equal to nonzero: closed)");
     Solid(exact, scrambled, exact->PARITY);
     Expect(exact->GetNumberOfFlippedTriangles() == -1 &&
         exact->GetNumberOfInconsistentComponents() == -1,
