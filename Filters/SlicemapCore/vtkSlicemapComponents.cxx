@@ -348,6 +348,11 @@ struct Analysis
   // are bucketed again, with their indices: a consistent mesh pays nothing.
   void Orient()
   {
+    if (std::none_of(this->Parts.begin(), this->Parts.end(),
+          [](const Component& c) { return c.Inconsistent; }))
+    {
+      return;
+    }
     std::vector<vtkIdType> members;
     for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
     {
@@ -355,10 +360,6 @@ struct Analysis
       {
         members.push_back(t);
       }
-    }
-    if (members.empty())
-    {
-      return;
     }
     // 32-bit indices where they fit: half the memory traffic
     const vtkIdType count = static_cast<vtkIdType>(members.size());
