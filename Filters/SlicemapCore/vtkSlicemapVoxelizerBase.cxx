@@ -654,7 +654,8 @@ bool vtkSlicemapVoxelizerBase::ResolveMode(vtkSmartPointer<vtkPoints>& points,
 void vtkSlicemapVoxelizerBase::CheckSolidInput(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const vtkSlicemapComponents::EdgeSurvey* counted)
 {
-  if (this->ResolvedMode != SOLID || !(this->CheckClosed || this->ResolvedFillRule != PARITY) ||
+  if (this->ResolvedMode != SOLID ||
+    !(this->CheckClosed || vtkSlicemapModes::NeedsOrientation(this->ResolvedFillRule)) ||
     this->NumberOfTriangles == 0)
   {
     return;
@@ -685,6 +686,8 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
   this->NumberOfInwardComponents = this->NumberOfReversedComponents = -1;
+  this->NumberOfRepairedComponents = this->NumberOfNonOrientableComponents = -1;
+  this->NumberOfFlippedTriangles = -1;
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
@@ -1125,10 +1128,11 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
 void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkIdType>& triangles,
   const vtkSlicemapComponents::EdgeSurvey* counted)
 {
-  // Parity needs the open edges only; nonzero the components and their
-  // orientation as well, found in the same pass over the edges.
+  // Parity needs the open edges only; nonzero and winding the components and
+  // their orientation as well, found in the same pass over the edges.
+  const bool orient = vtkSlicemapModes::NeedsOrientation(this->ResolvedFillRule);
   vtkSlicemapComponents::Report report;
-  if (this->ResolvedFillRule == PARITY)
+  if (!orient)
   {
     report.Edges =
       counted ? counted->Edges : vtkSlicemapComponents::SurveyEdges(points, triangles).Edges;
@@ -1161,10 +1165,13 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
       << " non-manifold edges (more than two triangles). Solid parity is undefined where "
          "columns pass through holes; FuseAxes (2-of-3 vote) is the robust option.");
   }
-  if (this->ResolvedFillRule != PARITY)
+  if (orient)
   {
     this->NumberOfComponents = report.Components;
     this->NumberOfInconsistentComponents = report.Inconsistent;
+    this->NumberOfRepairedComponents = report.Repaired;
+    this->NumberOfNonOrientableComponents = report.NonOrientable;
+    this->NumberOfFlippedTriangles = static_cast<vtkIdType>(report.ToFlip.size());
     this->NumberOfInwardComponents = report.Inward;
     this->NumberOfReversedComponents = report.Reversed;
     vtkSlicemapComponents::Reverse(triangles, report);
@@ -1177,9 +1184,21 @@ void vtkSlicemapVoxelizerBase::WarnOrientation()
   if (this->NumberOfInconsistentComponents > 0)
   {
     vtkWarningMacro(<< this->NumberOfInconsistentComponents << " of " << this->NumberOfComponents
-                    << " components are inconsistently oriented (neighbouring triangles "
-                       "disagree on which side is out): their winding number, and the "
-                       "nonzero solid, are undefined.");
+                    << " components were inconsistently oriented (neighbouring triangles "
+                       "disagreed on which side is out): "
+                    << this->NumberOfFlippedTriangles
+                    << " triangles flipped to agree with the majority of each (by area); "
+                    << this->NumberOfRepairedComponents << " consistent now.");
+  }
+  const vtkIdType unresolved =
+    this->NumberOfInconsistentComponents - this->NumberOfRepairedComponents;
+  if (unresolved > 0)
+  {
+    vtkWarningMacro(<< unresolved << " components stay inconsistently oriented ("
+                    << this->NumberOfNonOrientableComponents
+                    << " not orientable, like a Moebius strip; the others at edges of more "
+                       "than two triangles): left as given there, their winding number, and "
+                       "the solid, are undefined.");
   }
   if (this->NumberOfReversedComponents > 0)
   {
@@ -1266,6 +1285,10 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents
      << "\n";
+  os << indent << "NumberOfRepairedComponents: " << this->NumberOfRepairedComponents << "\n";
+  os << indent << "NumberOfNonOrientableComponents: " << this->NumberOfNonOrientableComponents
+     << "\n";
+  os << indent << "NumberOfFlippedTriangles: " << this->NumberOfFlippedTriangles << "\n";
   os << indent << "NumberOfInwardComponents: " << this->NumberOfInwardComponents << "\n";
   os << indent << "NumberOfReversedComponents: " << this->NumberOfReversedComponents << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";

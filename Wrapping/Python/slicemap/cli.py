@@ -759,6 +759,9 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "open_edges": filt.GetNumberOfOpenEdges(),
         "components": filt.GetNumberOfComponents(),
         "inconsistent_components": filt.GetNumberOfInconsistentComponents(),
+        "repaired_components": filt.GetNumberOfRepairedComponents(),
+        "non_orientable_components": filt.GetNumberOfNonOrientableComponents(),
+        "flipped_triangles": filt.GetNumberOfFlippedTriangles(),
         "inward_components": filt.GetNumberOfInwardComponents(),
         "reversed_components": filt.GetNumberOfReversedComponents(),
         # the winding rule's holes (-1 where not computed: not a winding solid)

@@ -3,7 +3,8 @@
 """The command line's fill rules and defaults: without --mode a closed mesh gives
 a nonzero solid, an open one that encloses a volume a winding solid and a sheet
 a conservative surface; --fill parity|nonzero on overlapping parts (two
-spheres: the lens), a flipped part, the union volume. TestWindingRule: --fill
+spheres: the lens), a flipped part, a part with a quarter of its triangles
+flipped (made consistent), the union volume. TestWindingRule: --fill
 winding on a closed sphere (nonzero, bit for bit), a sphere with one polar hole
 (w > 1/2 is the polyhedron its planar cap closes: that one's nonzero solid, and
 its volume) and one with two (w summed over the triangles in numpy).
@@ -147,6 +148,24 @@ def read_occupancy(path):
     reader.SetFileName(path)
     reader.Update()
     return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).copy()
+
+
+def scrambled(mesh, every):
+    """`mesh` with every `every`-th triangle reversed; and how many were."""
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    polys = vtkCellArray()
+    flipped = 0
+    for c in range(mesh.GetNumberOfCells()):
+        ids = [mesh.GetCell(c).GetPointId(k) for k in range(3)]
+        if c % every == 0:
+            ids[1], ids[2] = ids[2], ids[1]
+            flipped += 1
+        polys.InsertNextCell(3, ids)
+    result = vtkPolyData()
+    result.SetPoints(mesh.GetPoints())
+    result.SetPolys(polys)
+    return result, flipped
 
 
 def box(bounds):
@@ -318,6 +337,31 @@ class TestFillRule(TemporaryDirectoryTestCase):
         parity, _ = self.voxelize(flipped, *options, "--fill", "parity")
         self.assertEqual(parity["reversed_components"], -1)  # parity: not counted
         self.assertEqual(parity["occupied_voxels"], b["occupied_voxels"])
+
+    def test_scrambled_part_fills(self):
+        # an STL is a soup: welded by coordinates, then made consistent
+        path, upright = self.path("scrambled.stl"), self.path("upright.stl")
+        part, flipped = scrambled(sphere((0, 0, 0)), 4)
+        write_stl(path, [part, sphere((3, 0, 0))])
+        write_stl(upright, [sphere((0, 0, 0)), sphere((3, 0, 0))])
+        options = ("--mode", "solid", "--backend", "exact", "--dims", "64", "24", "24")
+        a, stderr = self.voxelize(path, *options)
+        b, _ = self.voxelize(upright, *options)
+        self.assertEqual(a["components"], 2)
+        self.assertEqual(a["inconsistent_components"], 1)
+        self.assertEqual(a["repaired_components"], 1)
+        self.assertEqual(a["non_orientable_components"], 0)
+        self.assertEqual(a["flipped_triangles"], flipped)
+        self.assertIn(
+            f"1 of 2 components were inconsistently oriented (neighbouring triangles "
+            f"disagreed on which side is out): {flipped} triangles flipped to agree with the "
+            "majority of each",
+            stderr,
+        )
+        self.assertEqual(b["flipped_triangles"], 0)
+        self.assertEqual(a["occupied_voxels"], b["occupied_voxels"])
+        parity, _ = self.voxelize(path, *options, "--fill", "parity")
+        self.assertEqual(parity["flipped_triangles"], -1)  # parity: not counted
 
     def test_simple_fill_rule(self):
         from slicemap.simple import Fetch, Voxelize
