@@ -3,6 +3,7 @@
 #include "vtkSlicemapExactBackend.h"
 
 #include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapExactSupport.h"
 #include "vtkSlicemapGrid.h"
@@ -89,21 +90,43 @@ struct Crossing
   vtkIdType Column;
   int Slice;
   int Delta;
-  bool operator<(const Crossing& other) const
-  {
-    return this->Column < other.Column ||
-      (this->Column == other.Column && this->Slice < other.Slice);
-  }
 };
 
-// Set slices [first, last) of column (u, v) in packed planes.
-void SetSlices(uint32_t* planes, int nu, int nv, int u, int v, int first, int last)
+/**
+ * One column's crossings, sorted by slice: the slices whose winding number
+ * (the sum of the deltas of the crossings at or below them) is not 0 are to be
+ * set. Toggles the column's bit (in word planes of `planeSize` words) at each
+ * slice where that changes, so that parity's prefix XOR (ParityVoxelizer::Scan)
+ * sets them: one write a change, where setting the slices a word at a time
+ * missed the cache on every word (the planes' stride) and took 5x parity's
+ * time at 4096^3. Returns the column's total winding: not 0 for an open
+ * column, whose rest then stays set, like parity's.
+ */
+int SweepColumn(
+  const Crossing* begin, const Crossing* end, int ns, uint32_t* planes, vtkIdType planeSize)
 {
-  for (int k = first; k < last; ++k)
+  int winding = 0;
+  for (const Crossing* c = begin; c != end; ++c)
   {
-    planes[(static_cast<vtkIdType>(k >> 5) * nv + v) * nu + u] |= 1u << (k & 31);
+    const bool inside = winding != 0;
+    winding += c->Delta;
+    if (inside != (winding != 0) && c->Slice < ns)
+    {
+      planes[(c->Slice >> 5) * planeSize + c->Column] ^= 1u << (c->Slice & 31);
+    }
   }
+  return winding;
 }
+
+/**
+ * Nonzero, per thread: a band's crossings as its triangles give them, then
+ * by column (a counting sort: Start[c] is where column c's end up).
+ */
+struct BandScratch
+{
+  std::vector<Crossing> Crossings, ByColumn;
+  std::vector<vtkIdType> Start;
+};
 
 struct TriangleInfo
 {
@@ -140,10 +163,9 @@ struct ParityVoxelizer
   std::vector<vtkIdType> BandOffsets; // NumberOfBands + 1
   std::vector<vtkIdType> BandTriangles;
   uint32_t* Planes = nullptr;
-  mutable std::vector<unsigned char> Beyond; // solid: parity of crossings past the last center
-  mutable std::vector<vtkIdType> OddColumns; // solid: per row, columns of odd total parity
-  // nonzero: per band, the signed crossings of its rows (one thread a band)
-  mutable std::vector<std::vector<Crossing>> BandCrossings;
+  mutable std::vector<unsigned char> Beyond;      // solid: parity of crossings past the last center
+  mutable std::vector<vtkIdType> OddColumns;      // solid: per row, columns of odd total parity
+  mutable vtkSMPThreadLocal<BandScratch> Scratch; // nonzero
   mutable std::vector<vtkIdType> UnbalancedColumns; // nonzero: per band, total winding != 0
   std::atomic<bool> BadId{ false };
 
@@ -349,22 +371,73 @@ struct ParityVoxelizer
   }
 
   // Pass 2: crossings of the triangles of bands [begin, end).
+  // Nonzero: the signed crossings of each band are swept into toggles of its
+  // rows as soon as the band's triangles have given them (the band owns its
+  // rows).
   void Crossings(vtkIdType begin, vtkIdType end) const
   {
+    BandScratch& scratch = this->Scratch.Local();
     for (vtkIdType band = begin; band < end; ++band)
     {
       const int rowBegin = static_cast<int>(band) * this->RowsPerBand;
       const int rowEnd = std::min(this->NV, rowBegin + this->RowsPerBand) - 1;
+      scratch.Crossings.clear();
       for (vtkIdType k = this->BandOffsets[band]; k < this->BandOffsets[band + 1]; ++k)
       {
-        this->TriangleCrossings(this->BandTriangles[k], band, rowBegin, rowEnd);
+        this->TriangleCrossings(this->BandTriangles[k], rowBegin, rowEnd, scratch.Crossings);
+      }
+      if (this->NonZero && !this->RangesOnly)
+      {
+        this->UnbalancedColumns[band] = this->WindingScan(rowBegin, rowEnd, scratch);
       }
     }
   }
 
+  /**
+   * Nonzero, rows [rowBegin, rowEnd]: sort the crossings by column and slice
+   * and sweep each column into toggles. Returns the number of columns whose total
+   * (crossings beyond the grid included) is not 0: they prove the mesh open.
+   */
+  vtkIdType WindingScan(int rowBegin, int rowEnd, BandScratch& scratch) const
+  {
+    const vtkIdType first = static_cast<vtkIdType>(rowBegin) * this->NU;
+    const vtkIdType columns = static_cast<vtkIdType>(rowEnd - rowBegin + 1) * this->NU;
+    std::vector<vtkIdType>& start = scratch.Start;
+    start.assign(columns + 1, 0);
+    for (const Crossing& c : scratch.Crossings)
+    {
+      ++start[c.Column - first + 1];
+    }
+    for (vtkIdType c = 0; c < columns; ++c)
+    {
+      start[c + 1] += start[c];
+    }
+    scratch.ByColumn.resize(scratch.Crossings.size());
+    for (const Crossing& c : scratch.Crossings)
+    {
+      scratch.ByColumn[start[c.Column - first]++] = c;
+    }
+    const vtkIdType planeSize = static_cast<vtkIdType>(this->NU) * this->NV;
+    vtkIdType unbalanced = 0;
+    Crossing* end = scratch.ByColumn.data();
+    for (vtkIdType c = 0; c < columns; ++c)
+    {
+      Crossing* begin = end;
+      end = scratch.ByColumn.data() + start[c];
+      if (begin == end)
+      {
+        continue;
+      }
+      std::sort(begin, end, [](const Crossing& x, const Crossing& y) { return x.Slice < y.Slice; });
+      unbalanced += SweepColumn(begin, end, this->NS, this->Planes, planeSize) != 0 ? 1 : 0;
+    }
+    return unbalanced;
+  }
+
   // The crossings of triangle t with the columns of rows [rowBegin, rowEnd]
   // that it covers (point-in-triangle by the perturbed tie rule).
-  void TriangleCrossings(vtkIdType t, vtkIdType band, int rowBegin, int rowEnd) const
+  void TriangleCrossings(
+    vtkIdType t, int rowBegin, int rowEnd, std::vector<Crossing>& crossings) const
   {
     const vtkIdType* ids = this->Tris->data();
     const TriangleInfo& info = this->Info[t];
@@ -405,8 +478,7 @@ struct ParityVoxelizer
         if (this->NonZero)
         {
           // Going up the column, a triangle facing down is entered (+1).
-          this->BandCrossings[band].push_back(
-            { column, std::min(count, this->NS), -o * this->Handedness });
+          crossings.push_back({ column, std::min(count, this->NS), -o * this->Handedness });
           continue;
         }
         this->MarkCrossing(u, v, count);
@@ -519,62 +591,16 @@ struct ParityVoxelizer
 };
 
 /**
- * Pass 3 (nonzero): the winding number of each center of the columns of
- * bands [begin, end) is the sum of the deltas of the crossings below it;
- * set the centers where it is not 0. Count the columns whose total (crossings
- * beyond the grid included) is not 0: they prove the mesh open.
- */
-void WindingScan(const ParityVoxelizer& vox, vtkIdType begin, vtkIdType end)
-{
-  for (vtkIdType band = begin; band < end; ++band)
-  {
-    std::vector<Crossing>& crossings = vox.BandCrossings[band];
-    std::sort(crossings.begin(), crossings.end());
-    vtkIdType unbalanced = 0;
-    for (size_t i = 0; i < crossings.size();)
-    {
-      const vtkIdType column = crossings[i].Column;
-      const int u = static_cast<int>(column % vox.NU), v = static_cast<int>(column / vox.NU);
-      int winding = 0, from = 0;
-      for (; i < crossings.size() && crossings[i].Column == column; ++i)
-      {
-        if (winding != 0)
-        {
-          SetSlices(vox.Planes, vox.NU, vox.NV, u, v, from, crossings[i].Slice);
-        }
-        winding += crossings[i].Delta;
-        from = crossings[i].Slice;
-      }
-      if (winding != 0)
-      {
-        // an open column: like parity, the rest of the column keeps the total
-        SetSlices(vox.Planes, vox.NU, vox.NV, u, v, from, vox.NS);
-        ++unbalanced;
-      }
-    }
-    vox.UnbalancedColumns[band] = unbalanced;
-    std::vector<Crossing>().swap(crossings);
-  }
-}
-
-/**
- * Solid: turn the crossings into the filled centers (parity: prefix XOR of
- * the toggles; nonzero: the winding scan). Returns the columns that prove the
- * mesh open (odd, or unbalanced).
+ * Solid: turn the toggles into the filled centers by prefix XOR (parity: a
+ * toggle a crossing; nonzero: where the sweep found the winding number turn
+ * 0 or not 0). Returns the columns that prove the mesh open (odd, or
+ * unbalanced).
  */
 vtkIdType FillSolid(const ParityVoxelizer& vox)
 {
-  const std::vector<vtkIdType>* counts = &vox.OddColumns;
-  if (vox.NonZero)
-  {
-    const vtkIdType nbands = static_cast<vtkIdType>(vox.BandCrossings.size());
-    vtkSMPTools::For(0, nbands, 1, [&](vtkIdType b, vtkIdType e) { WindingScan(vox, b, e); });
-    counts = &vox.UnbalancedColumns;
-  }
-  else
-  {
-    vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
-  }
+  vtkSMPTools::For(0, vox.NV, [&](vtkIdType b, vtkIdType e) { vox.Scan(b, e); });
+  // nonzero: counted band by band by the sweep (crossings beyond the grid included)
+  const std::vector<vtkIdType>* counts = vox.NonZero ? &vox.UnbalancedColumns : &vox.OddColumns;
   vtkIdType total = 0;
   for (vtkIdType n : *counts)
   {
@@ -614,7 +640,6 @@ bool vtkSlicemapExactBackend::ComputeByParity(vtkPoints* points,
   vox.NonZero = vox.Solid && this->FillRule == vtkSlicemapModes::NONZERO;
   if (vox.NonZero)
   {
-    vox.BandCrossings.resize(nbands);
     vox.UnbalancedColumns.assign(nbands, 0);
   }
   double t1 = vtkTimerLog::GetUniversalTime();
