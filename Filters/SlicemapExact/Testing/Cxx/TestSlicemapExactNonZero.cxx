@@ -9,10 +9,14 @@
 //   inward-facing cavity and an island; overlapping boxes and tori) it equals an independent
 //   winding number, the sum of signed solid angles in double, at every centre off the surface;
 // - a closed component facing inward and lying in no other is reversed
-//   (filled), an inward shell inside another stays a cavity.
+//   (filled), an inward shell inside another stays a cavity;
+// - long columns (120 slices: several words, the last one partial) with many
+//   crossings and winding numbers up to 3 equal the winding number, on every
+//   axis; an open cup (columns with an unbalanced total) equals parity.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -272,6 +276,95 @@ void CheckClean(const std::string& name, vtkPolyData* mesh)
   }
 }
 
+// `mesh` without the triangles that have a point above z = `top` (open).
+vtkSmartPointer<vtkPolyData> CutAbove(vtkPolyData* mesh, double top)
+{
+  vtkNew<vtkCellArray> kept;
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    bool below = true;
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      below = below && mesh->GetPoint(ids[k])[2] <= top;
+    }
+    if (below)
+    {
+      kept->InsertNextCell(npts, ids);
+    }
+  }
+  auto cut = vtkSmartPointer<vtkPolyData>::New();
+  cut->SetPoints(mesh->GetPoints());
+  cut->SetPolys(kept);
+  return cut;
+}
+
+// Overlapping balls along the diagonal, smaller ones inside some (winding up
+// to 3).
+vtkSmartPointer<vtkPolyData> Stack()
+{
+  vtkNew<vtkAppendPolyData> append;
+  for (int k = 0; k < 8; ++k)
+  {
+    append->AddInputData(
+      Moved(SlicemapTest::MakeSphere(0.6, 6), 0.5 * k, 0.45 * k, 0.4 * k, 20.0 * k));
+    if (k % 3 == 1)
+    {
+      append->AddInputData(
+        Moved(SlicemapTest::MakeSphere(0.3, 5), 0.5 * k + 0.2, 0.45 * k, 0.4 * k + 0.2));
+    }
+  }
+  append->Update();
+  return append->GetOutput();
+}
+
+// Columns of 120 slices along each axis (10 rows: bands of 4 rows, the last
+// one partial): the stack against the winding number, the open cup against
+// parity (unbalanced columns where the column goes through its opening, z).
+void CheckLongColumns(vtkPolyData* stack, vtkPolyData* cup)
+{
+  vtkNew<vtkSlicemapExactVoxelizer> exact, parity;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    int dims[3][3] = { { 120, 12, 10 }, { 12, 120, 10 }, { 12, 10, 120 } }; // 10 rows
+    Configure(exact, stack, axis, vtkSlicemapExactVoxelizer::NONZERO);
+    exact->SetDimensions(dims[axis]);
+    Run(exact);
+    vtkImageData* image = exact->GetOutput();
+    vtkNew<vtkPoints> centers;
+    centers->SetNumberOfPoints(image->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+    {
+      centers->SetPoint(i, image->GetPoint(i));
+    }
+    const Agreement a = AgainstWinding(stack, centers, image->GetPointData()->GetScalars());
+    std::printf("long columns   axis %c: nonzero %6lld inside, %lld differ from the winding "
+                "number, %lld on the surface\n",
+      "xyz"[axis], static_cast<long long>(a.Inside), static_cast<long long>(a.Differ),
+      static_cast<long long>(a.Ties));
+    Expect(a.Differ == 0 && a.Inside > 0, "long columns: nonzero = winding");
+
+    Configure(exact, cup, axis, vtkSlicemapExactVoxelizer::NONZERO);
+    Configure(parity, cup, axis, vtkSlicemapExactVoxelizer::PARITY);
+    exact->SetDimensions(dims[axis]);
+    parity->SetDimensions(dims[axis]);
+    Run(exact);
+    Run(parity);
+    const auto bits = SlicemapTest::Occupancy(exact->GetOutput());
+    std::printf("open cup       axis %c: nonzero %6lld inside, %lld unbalanced columns\n",
+      "xyz"[axis], static_cast<long long>(exact->GetNumberOfOccupiedVoxels()),
+      static_cast<long long>(exact->GetNumberOfOddColumns()));
+    Expect(bits == SlicemapTest::Occupancy(parity->GetOutput()) && !bits.empty() &&
+        exact->GetNumberOfOccupiedVoxels() > 0,
+      "open cup: nonzero = parity");
+    Expect((axis < 2 || exact->GetNumberOfOddColumns() > 0) &&
+        exact->GetNumberOfOddColumns() == parity->GetNumberOfOddColumns(),
+      "open cup: the unbalanced columns are parity's odd ones");
+  }
+}
+
 // The regions of vtkPolyDataConnectivityFilter after merging coincident points.
 vtkIdType ConnectedRegions(vtkPolyData* mesh)
 {
@@ -340,6 +433,8 @@ int TestSlicemapExactNonZero(int argc, char* argv[])
       exact->GetNumberOfReversedComponents() == 2 &&
       exact->GetNumberOfInconsistentComponents() == 0,
     "flipped: 2 of 3 components inward and reversed");
+
+  CheckLongColumns(Stack(), CutAbove(MakeSphere(1.0, 12), 0.6));
 
   // Components are triangles sharing points, welded, as VTK's connectivity
   // filter finds them after merging coincident points; parts that touch at a
