@@ -97,10 +97,10 @@ struct Crossing
  * (the sum of the deltas of the crossings at or below them) is not 0 are to be
  * set. Toggles the column's bit (in word planes of `planeSize` words) at each
  * slice where that changes, so that parity's prefix XOR (ParityVoxelizer::Scan)
- * sets them: one write a change, where setting the slices a word at a time
- * missed the cache on every word (the planes' stride) and took 5x parity's
- * time at 4096^3. Returns the column's total winding: not 0 for an open
- * column, whose rest then stays set, like parity's.
+ * sets them: one write a change, where setting the slices, even a word at a
+ * time, missed the cache on every word (a column's words are a plane apart).
+ * Returns the column's total winding: not 0 for an open column, whose rest
+ * then stays set, like parity's.
  */
 int SweepColumn(
   const Crossing* begin, const Crossing* end, int ns, uint32_t* planes, vtkIdType planeSize)
@@ -120,7 +120,7 @@ int SweepColumn(
 
 /**
  * Nonzero, per thread: a band's crossings as its triangles give them, then
- * by column (a counting sort: Start[c] is where column c's end up).
+ * by column (a counting sort; Start: its offsets).
  */
 struct BandScratch
 {
