@@ -103,8 +103,10 @@ double Winding(const Mesh& mesh, const Caps::Caps& caps, const std::vector<vtkId
 void CheckCaps(const Mesh& mesh, const std::string& what)
 {
   const Caps::Caps caps = Caps::Build(mesh.Points, mesh.Triangles, nullptr);
+  // a triangle an open edge, and (long loops) one a chord of their runs' fans
   Expect(caps.Loops > 0 && caps.OpenEdges > 0 &&
-      caps.Triangles.size() == 3 * static_cast<size_t>(caps.OpenEdges),
+      caps.Triangles.size() >= 3 * static_cast<size_t>(caps.OpenEdges) &&
+      caps.Triangles.size() < 6 * static_cast<size_t>(caps.OpenEdges),
     what + ": " + std::to_string(caps.Loops) + " loops, " + std::to_string(caps.OpenEdges) +
       " open edges");
   std::mt19937 random(24);

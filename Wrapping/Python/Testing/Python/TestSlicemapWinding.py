@@ -71,16 +71,19 @@ def sphere(theta=24, phi=16):
 
 
 def torus(u=24, v=12):
-    function = vtk.vtkParametricTorus()
-    function.SetRingRadius(0.35)
-    function.SetCrossSectionRadius(0.15)
-    source = vtk.vtkParametricFunctionSource()
-    source.SetParametricFunction(function)
-    source.SetUResolution(u)
-    source.SetVResolution(v)
-    source.GenerateTextureCoordinatesOff()
-    source.GenerateNormalsOff()
-    return closed(source)
+    """A closed, consistently oriented torus (ring 0.35, tube 0.15) of u x v
+    quads, two triangles each (vtkParametricFunctionSource's seam, even
+    cleaned, leaves edges used twice the same way)."""
+    i, j = np.meshgrid(np.arange(u), np.arange(v), indexing="ij")
+    a, b = 2 * np.pi * i.ravel() / u, 2 * np.pi * j.ravel() / v
+    ring = 0.35 + 0.15 * np.cos(b)
+    V = np.stack([ring * np.cos(a), ring * np.sin(a), 0.15 * np.sin(b)], axis=1)
+    q00 = (i * v + j).ravel()
+    q10 = (((i + 1) % u) * v + j).ravel()
+    q01 = (i * v + (j + 1) % v).ravel()
+    q11 = (((i + 1) % u) * v + (j + 1) % v).ravel()
+    F = np.concatenate([np.stack([q00, q10, q11], 1), np.stack([q00, q11, q01], 1)])
+    return V, F.astype(np.int64)
 
 
 def box():
@@ -214,13 +217,8 @@ class TestDamaged(Winding):
         self.check_damaged("sphere", *sphere(48, 32), (28, 28, 28), cut_at=None)
         self.check_damaged("torus", *torus(32, 16), (30, 30, 16))
 
-    # Found by this test, not fixed yet: the sphere cut by triangle centroids at
-    # z = 0.1 or 0.15 (its loop zig-zags between two rings of points) gives 2 to 5
-    # voxels just below the cap outside where libigl has w = 0.51 to 0.53, on
-    # both backends and all axes; TestSlicemapBoundaryCaps (C++) finds the caps
-    # closed and the samples of c complete there, so the scan's W or the
-    # correction differs.
-    @unittest.expectedFailure
+    # A loop that zig-zags between two rings of points (the sphere cut by
+    # triangle centroids): the voxels just below its cap, w = 0.51 to 0.53.
     def test_sphere_cut_by_centroids(self):
         V, F = sphere(48, 32)
         bounds = grid_bounds(V)
@@ -228,9 +226,7 @@ class TestDamaged(Winding):
             with self.subTest(at=at, axis=axis):
                 self.check_scene(V, meshes.cut(V, F, at=at), (28, 28, 28), bounds, axis, "cut")
 
-    # Orientation repair (issue 24, "Deliver" 3) is not in the winding rule yet:
-    # 30% of the triangles flipped leave open edges whose caps give the wrong solid.
-    @unittest.expectedFailure
+    # 30% of the triangles flipped: repaired to the majority before the fill.
     def test_flipped(self):
         rng = np.random.default_rng(30)
         for name, (V, F) in (("bunny", bunny()), ("sphere", sphere(48, 32))):
