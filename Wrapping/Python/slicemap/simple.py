@@ -225,31 +225,26 @@ def Voxelize(
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
     Mode : 'Auto', 'Surface', 'Solid' or 'Conservative', optional
-        Default Auto: Solid for a closed mesh; Solid with FillRule Winding
-        for an open mesh that encloses a volume (Conservative under FillRule
-        'Parity'); Conservative for a sheet (GetResolvedMode() and
-        GetResolvedFillRule() after an update tell which).
+        Default Auto: Solid for a closed mesh, Solid with FillRule Winding for
+        an open one that encloses a volume (Conservative under 'Parity') and
+        Conservative for a sheet (see GetResolvedMode/GetResolvedFillRule()).
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'Auto', 'GPU' or 'Exact'
-        Auto: GPU on a hardware OpenGL renderer, Exact on a software one
-        (llvmpipe, softpipe, swrast), where the exact backend is faster.
+        Auto: GPU on a hardware OpenGL renderer, Exact (faster) on a software one.
     GeneratePackedSlicemap : bool
         Also produce the packed slicemap on output port 1.
     GridType : 'Uniform' or 'Adaptive'
-        Adaptive: each column's slices spread between its near and far
-        surface depth (surface and solid mode); GetAdaptiveOutput() is the
-        vtkStructuredGrid at the true depths.
+        Adaptive: each column's slices between its near and far surface depth
+        (GetAdaptiveOutput(): the vtkStructuredGrid at the true depths).
     FuseAxes : bool
-        Voxelize along x, y and z and combine (OR; a 2-of-3 vote for solid).
+        Along x, y and z, combined (OR; a 2-of-3 vote for solid).
     BoundsPadding : float >= 0
-        Voxels added on each side of the input's bounds (without ModelBounds).
+        Voxels added on each side of the input's bounds (no ModelBounds).
     FillRule : 'NonZero', 'Parity' or 'Winding', optional
-        Which centres a solid fills: a winding number other than 0 (the
-        union of overlapping closed parts; the default), an odd number of
-        crossings below them (the paper's XOR), or a generalized winding
-        number above 1/2 (Jacobson et al. 2013: solids of meshes with holes,
-        cracks and soups; NonZero on closed meshes, bit for bit). Equal on
-        clean closed meshes.
+        Which centres a solid fills: winding number not 0 (the union of
+        overlapping parts; default), odd crossings below (the paper's XOR),
+        or generalized winding number above 1/2 (meshes with holes, cracks
+        and soups; NonZero on closed meshes, bit for bit).
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
 
