@@ -259,7 +259,7 @@ class TestFillRule(TemporaryDirectoryTestCase):
         self.assertEqual((stats["mode"], stats["fill"]), ("conservative", None))
         self.assertIn("mode conservative (default for a sheet", stderr)
         self.assertEqual(stats["boundary_loops"], 1)
-        self.assertEqual(stats["cap_area_fraction"], 1.0)  # the cap is the plane itself
+        self.assertAlmostEqual(stats["cap_area_fraction"], 1.0, places=12)  # the cap: the plane
 
     def test_default_scene(self):
         code, stdout, stderr = slicemap(
