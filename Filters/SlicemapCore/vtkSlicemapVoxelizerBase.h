@@ -309,15 +309,20 @@ public:
   /**
    * Which voxel centres solid mode fills: PARITY (the paper's XOR: a
    * centre is inside when its column crosses the surface an odd number of
-   * times below it) or NONZERO (default; inside when the winding number of the mesh
+   * times below it), NONZERO (default; inside when the winding number of the mesh
    * around the centre is not 0: the union of overlapping closed parts, a
-   * cavity whose shell faces inward staying empty). Both agree on closed
-   * meshes without self-overlap. Ignored by surface and conservative mode.
-   * NONZERO also makes inconsistently oriented components consistent (see
-   * GetNumberOfFlippedTriangles()) and reverses closed components that face inward and do not lie
-   * inside the others (see GetNumberOfReversedComponents()). The volume of a NONZERO solid
-   * (GetSolidVolume()) is that of the union: vtkMassProperties of the same
-   * mesh counts every overlap once per part.
+   * cavity whose shell faces inward staying empty) or WINDING (inside when
+   * the generalized winding number w of Jacobson et al. 2013 has |w| > 1/2:
+   * the solid of a mesh with holes, cracks or soup; on a closed mesh exactly
+   * NONZERO, at no extra cost; see GetNumberOfBoundaryLoops() for how). All
+   * agree on closed meshes without self-overlap. Ignored by surface and
+   * conservative mode. NONZERO and WINDING also make inconsistently oriented
+   * components consistent (see GetNumberOfFlippedTriangles()) and reverse
+   * closed components that face inward and do not lie inside the others (see
+   * GetNumberOfReversedComponents()). WINDING on an open mesh needs the
+   * uniform grid. The volume of a NONZERO or WINDING solid (GetSolidVolume(),
+   * voxels times their volume) is that of the union: vtkMassProperties of the
+   * same mesh counts every overlap once per part.
    */
   vtkSetClampMacro(FillRule, int, PARITY, WINDING);
   vtkGetMacro(FillRule, int);
