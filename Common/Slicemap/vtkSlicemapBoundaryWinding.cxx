@@ -18,7 +18,6 @@ bool Before(
 void vtkSlicemapBoundaryWinding::SetSamples(
   const int dims[3], const std::vector<std::pair<vtkIdType, double>>& voxels)
 {
-  std::copy(dims, dims + 3, this->Dims);
   const vtkIdType nx = dims[0], ny = dims[1];
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -26,6 +25,7 @@ void vtkSlicemapBoundaryWinding::SetSamples(
     std::copy(dims, dims + 3, grid.Dims);
     grid.Axis = axis;
     const int au = grid.AxisU(), av = grid.AxisV();
+    this->NU[axis] = grid.NU();
     std::vector<Sample>& samples = this->ByAxis[axis];
     samples.resize(voxels.size());
     for (size_t s = 0; s < voxels.size(); ++s)
@@ -39,39 +39,19 @@ void vtkSlicemapBoundaryWinding::SetSamples(
 }
 
 std::pair<const vtkSlicemapBoundaryWinding::Sample*, const vtkSlicemapBoundaryWinding::Sample*>
-vtkSlicemapBoundaryWinding::Column(int axis, int u, int v) const
-{
-  vtkSlicemapGrid grid;
-  std::copy(this->Dims, this->Dims + 3, grid.Dims);
-  grid.Axis = axis;
-  const vtkIdType column = static_cast<vtkIdType>(v) * grid.NU() + u;
-  const std::vector<Sample>& samples = this->ByAxis[axis];
-  auto range = std::equal_range(samples.begin(), samples.end(), Sample{ column, 0, 0.0 },
-    [](const Sample& a, const Sample& b) { return a.Column < b.Column; });
-  return { samples.data() + (range.first - samples.begin()),
-    samples.data() + (range.second - samples.begin()) };
-}
-
-std::pair<const vtkSlicemapBoundaryWinding::Sample*, const vtkSlicemapBoundaryWinding::Sample*>
 vtkSlicemapBoundaryWinding::Rows(int axis, int v0, int v1) const
 {
-  vtkSlicemapGrid grid;
-  std::copy(this->Dims, this->Dims + 3, grid.Dims);
-  grid.Axis = axis;
   const std::vector<Sample>& samples = this->ByAxis[axis];
   auto column = [](const Sample& a, vtkIdType c) { return a.Column < c; };
   const auto first = std::lower_bound(
-    samples.begin(), samples.end(), static_cast<vtkIdType>(v0) * grid.NU(), column);
+    samples.begin(), samples.end(), static_cast<vtkIdType>(v0) * this->NU[axis], column);
   const auto last =
-    std::lower_bound(first, samples.end(), static_cast<vtkIdType>(v1) * grid.NU(), column);
+    std::lower_bound(first, samples.end(), static_cast<vtkIdType>(v1) * this->NU[axis], column);
   return { samples.data() + (first - samples.begin()), samples.data() + (last - samples.begin()) };
 }
 
 void vtkSlicemapBoundaryWinding::ColumnUV(int axis, vtkIdType column, int& u, int& v) const
 {
-  vtkSlicemapGrid grid;
-  std::copy(this->Dims, this->Dims + 3, grid.Dims);
-  grid.Axis = axis;
-  u = static_cast<int>(column % grid.NU());
-  v = static_cast<int>(column / grid.NU());
+  u = static_cast<int>(column % this->NU[axis]);
+  v = static_cast<int>(column / this->NU[axis]);
 }

@@ -55,12 +55,9 @@ public:
   void SetSamples(const int dims[3], const std::vector<std::pair<vtkIdType, double>>& voxels);
   vtkIdType GetNumberOfSamples() const { return static_cast<vtkIdType>(this->ByAxis[2].size()); }
 
-  /// The samples of column (u, v) along `axis`, by slice (an empty range when none).
-  std::pair<const Sample*, const Sample*> Column(int axis, int u, int v) const;
-
   /**
    * The samples of the columns of rows v in [v0, v1) along `axis`, by column
-   * then slice: for scans that visit the columns with samples but no crossing.
+   * then slice (a scan's rows, including columns with samples but no crossing).
    */
   std::pair<const Sample*, const Sample*> Rows(int axis, int v0, int v1) const;
 
@@ -91,7 +88,7 @@ public:
   }
 
 private:
-  int Dims[3] = { 0, 0, 0 };
+  int NU[3] = { 0, 0, 0 };       // columns of a row along each axis
   std::vector<Sample> ByAxis[3]; // by column, then slice, along each axis
 };
 

@@ -20,20 +20,12 @@ namespace
 // The mesh's points followed by the caps' apexes, in double.
 vtkSmartPointer<vtkPoints> WithApexes(vtkPoints* points, const std::vector<double>& apexes)
 {
-  const vtkIdType n = points->GetNumberOfPoints();
-  const vtkIdType added = static_cast<vtkIdType>(apexes.size() / 3);
   auto closed = vtkSmartPointer<vtkPoints>::New();
   closed->SetDataTypeToDouble();
-  closed->SetNumberOfPoints(n + added);
-  double x[3];
-  for (vtkIdType i = 0; i < n; ++i)
+  closed->GetData()->DeepCopy(points->GetData()); // converts float to double
+  for (size_t i = 0; i < apexes.size(); i += 3)
   {
-    points->GetPoint(i, x);
-    closed->SetPoint(i, x);
-  }
-  for (vtkIdType i = 0; i < added; ++i)
-  {
-    closed->SetPoint(n + i, &apexes[3 * i]);
+    closed->InsertNextPoint(&apexes[i]);
   }
   return closed;
 }
