@@ -51,8 +51,9 @@ Real SolidAngle(const double a[3], const double b[3], const double c[3], const d
 }
 
 // OpenEdges() for ids of 31 bits or more: (lower, higher, direction) records.
+template <typename Keep>
 std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdgesOfLargeIds(
-  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical)
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical, Keep keep)
 {
   struct Edge
   {
@@ -76,7 +77,10 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdgesOfLargeIds(
     for (int i = 0; i < 3; ++i)
     {
       const vtkIdType x = ids[i], y = ids[(i + 1) % 3];
-      edges.push_back(x < y ? Edge{ x, y, 1 } : Edge{ y, x, -1 });
+      if (keep(std::min(x, y)))
+      {
+        edges.push_back(x < y ? Edge{ x, y, 1 } : Edge{ y, x, -1 });
+      }
     }
   }
   vtkSMPTools::Sort(edges.begin(), edges.end(),
@@ -103,11 +107,12 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdgesOfLargeIds(
   return open;
 }
 
-// Open edges: a -> b as often as triangles list a then b more than b then a.
-// Each directed edge is one 64-bit key (lower id, higher id, direction bit)
-// when the ids fit in 31 bits, sorted in parallel.
-std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
-  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>* canonical)
+// Open edges: a -> b as often as triangles list a then b more than b then a;
+// only the edges whose lower id is in `candidates` (sorted; all edges when
+// null). Each directed edge is one 64-bit key (lower id, higher id,
+// direction bit) when the ids fit in 31 bits, sorted in parallel.
+std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, const std::vector<vtkIdType>* candidates)
 {
   const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
   auto id = [&](vtkIdType i) { return canonical ? (*canonical)[triangles[i]] : triangles[i]; };
@@ -116,32 +121,51 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(
   {
     largest = std::max(largest, id(i));
   }
-  std::vector<std::pair<vtkIdType, vtkIdType>> open;
+  std::vector<char> mask;
+  if (candidates)
+  {
+    mask.assign(largest + 1, 0);
+    for (vtkIdType p : *candidates)
+    {
+      mask[p] = 1;
+    }
+  }
+  auto keep = [&](vtkIdType lo) { return mask.empty() || mask[lo]; };
   if (largest >= (vtkIdType(1) << 31))
   {
-    return OpenEdgesOfLargeIds(triangles, canonical);
+    return OpenEdgesOfLargeIds(triangles, canonical, keep);
   }
-  std::vector<uint64_t> keys(3 * n, ~uint64_t(0)); // degenerate triangles: no keys
+  vtkSMPThreadLocal<std::vector<uint64_t>> localKeys;
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
+      std::vector<uint64_t>& local = localKeys.Local();
       for (vtkIdType t = begin; t < end; ++t)
       {
         const uint64_t ids[3] = { static_cast<uint64_t>(id(3 * t)),
           static_cast<uint64_t>(id(3 * t + 1)), static_cast<uint64_t>(id(3 * t + 2)) };
         if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
         {
-          continue;
+          continue; // degenerate triangles: no keys
         }
         for (int i = 0; i < 3; ++i)
         {
           const uint64_t x = ids[i], y = ids[(i + 1) % 3];
-          keys[3 * t + i] = x < y ? (x << 32 | y << 1) : (y << 32 | x << 1 | 1u);
+          if (keep(static_cast<vtkIdType>(std::min(x, y))))
+          {
+            local.push_back(x < y ? (x << 32 | y << 1) : (y << 32 | x << 1 | 1u));
+          }
         }
       }
     });
+  std::vector<uint64_t> keys;
+  for (const std::vector<uint64_t>& local : localKeys)
+  {
+    keys.insert(keys.end(), local.begin(), local.end());
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> open;
   vtkSMPTools::Sort(keys.begin(), keys.end());
-  for (size_t i = 0; i < keys.size() && keys[i] != ~uint64_t(0);)
+  for (size_t i = 0; i < keys.size();)
   {
     const uint64_t edge = keys[i] >> 1;
     int net = 0;
@@ -302,11 +326,12 @@ void AddCap(vtkPoints* points, std::vector<vtkIdType> loop, Caps& caps)
 }
 
 Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>* canonical)
+  const std::vector<vtkIdType>* canonical, const std::vector<vtkIdType>* boundaryPoints)
 {
   Caps caps;
   caps.MeshArea = MeshArea(points, triangles);
-  std::vector<std::pair<vtkIdType, vtkIdType>> open = OpenEdges(triangles, canonical);
+  std::vector<std::pair<vtkIdType, vtkIdType>> open =
+    OpenEdges(triangles, canonical, boundaryPoints);
   caps.OpenEdges = static_cast<vtkIdType>(open.size());
   const std::vector<std::vector<size_t>> loops = Loops(open);
   caps.Loops = static_cast<vtkIdType>(loops.size());
@@ -376,34 +401,73 @@ public:
   }
 
   /**
-   * An upper bound of |c| at the points of box [lo, hi]; as soon as it
+   * What a box's bound leaves to its sub-boxes: the nodes to look at again
+   * (Open) and the sum of the bounds of those that need not be (Fixed). A
+   * bound at a box holds at every box inside it, so a sub-box starts from
+   * its parent's frontier instead of from the root.
+   */
+  struct Frontier
+  {
+    std::vector<int> Open{ 0 };
+    double Fixed = 0.0;
+  };
+
+  /**
+   * An upper bound of |c| at the points of box [lo, hi], from the frontier
+   * `in` of a box that holds it (the root's: Frontier{}); as soon as it
    * reaches `limit`, some value >= limit. A node at distance d > 0 counts
    * area / (4 pi d^2) (or its children, while that is large); a leaf's
    * triangles each count the least of that, 1/2, and the bound of a planar
    * region of its area at the box's distance from its plane (DiscBound).
+   * The points are the centres lo + k step of the box (a lattice), not all
+   * of it: a cap between centres is as far as the centres nearest to it.
+   * `out` (when given) receives the frontier for the boxes inside this one.
    */
-  double BoxBound(const double lo[3], const double hi[3], double limit) const
+  double BoxBound(const double lo[3], const double hi[3], const double step[3], double limit,
+    const Frontier& in, Frontier* out) const
   {
-    double sum = 0.0;
-    std::vector<int> stack{ 0 };
+    double sum = in.Fixed;
+    std::vector<int> stack(in.Open);
+    if (out)
+    {
+      out->Open.clear();
+      out->Fixed = in.Fixed;
+    }
     while (!stack.empty())
     {
-      const Node& node = this->Nodes[stack.back()];
+      const int index = stack.back();
+      const Node& node = this->Nodes[index];
       stack.pop_back();
-      const double d2 = Distance2(node, lo, hi);
+      const double d2 = LatticeDistance2(node, lo, hi, step);
       const double bound = NodeBound(node, d2, lo, hi);
-      if (node.Child < 0 || (d2 > 0 && bound <= BoxAccept))
+      if (node.Child >= 0 && (d2 > 0 && bound <= BoxAccept))
       {
-        sum += node.Child < 0 ? this->LeafBound(node, d2, lo, hi) : bound;
-        if (sum >= limit)
+        sum += bound;
+        if (out)
         {
-          return sum;
+          out->Fixed += bound;
+        }
+      }
+      else if (node.Child < 0)
+      {
+        sum += this->LeafBound(node, d2, lo, hi);
+        if (out)
+        {
+          out->Open.push_back(index); // a smaller box may bound it by less
         }
       }
       else
       {
         stack.push_back(node.Child);
         stack.push_back(node.Child + 1);
+      }
+      if (sum >= limit)
+      {
+        if (out)
+        {
+          out->Open.insert(out->Open.end(), stack.begin(), stack.end());
+        }
+        return sum;
       }
     }
     return sum;
@@ -612,6 +676,32 @@ private:
     return d2;
   }
 
+  // The least squared distance from the node's box to the centres lo + k step
+  // in [lo, hi]: per axis (the centres are a product of the axes' centres),
+  // the gap from the node's side to the nearest centre outside it, 0 when a
+  // centre lies in it.
+  static double LatticeDistance2(
+    const Node& node, const double lo[3], const double hi[3], const double step[3])
+  {
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double b0 = node.Box[2 * a], b1 = node.Box[2 * a + 1];
+      double gap = std::max({ 0.0, b0 - hi[a], lo[a] - b1 });
+      if (gap == 0.0 && b0 > lo[a] && hi[a] > lo[a])
+      {
+        // the first centre at or above b0 (b0 <= hi: one exists)
+        const double above = lo[a] + std::ceil((b0 - lo[a]) / step[a]) * step[a];
+        if (above > b1)
+        {
+          gap = std::min(above - b1, b0 - (above - step[a]));
+        }
+      }
+      d2 += gap * gap;
+    }
+    return d2;
+  }
+
   // Node `index` for order[first, first + count): median split of the
   // centroids along the longest side of its box.
   void Split(std::vector<size_t>& order, size_t first, size_t count, int index)
@@ -686,9 +776,14 @@ public:
     : Tree(tree)
     , Grid(grid)
   {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Step[a] = grid.Spacing(a);
+    }
   }
 
-  void Visit(const int lo[3], const int hi[3], std::vector<std::pair<vtkIdType, double>>& out) const
+  void Visit(const int lo[3], const int hi[3], const CapTree::Frontier& frontier,
+    std::vector<std::pair<vtkIdType, double>>& out) const
   {
     double plo[3], phi[3];
     for (int a = 0; a < 3; ++a)
@@ -699,14 +794,15 @@ public:
     if (lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2])
     {
       double c = 0.0;
-      if (this->NeedsSample(plo, c))
+      if (this->NeedsSample(plo, frontier, c))
       {
         const vtkIdType nx = this->Grid.Dims[0], ny = this->Grid.Dims[1];
         out.emplace_back(lo[0] + nx * (lo[1] + ny * static_cast<vtkIdType>(lo[2])), c);
       }
       return;
     }
-    if (this->Tree.BoxBound(plo, phi, 0.5 - Margin) < 0.5 - Margin)
+    CapTree::Frontier inner;
+    if (this->Tree.BoxBound(plo, phi, this->Step, 0.5 - Margin, frontier, &inner) < 0.5 - Margin)
     {
       return;
     }
@@ -728,16 +824,16 @@ public:
       }
       if (!empty)
       {
-        this->Visit(clo, chi, out);
+        this->Visit(clo, chi, inner, out);
       }
     }
   }
 
 private:
   // c at centre p, refined until |c| >= 1/2 is decided; true when it may be.
-  bool NeedsSample(const double p[3], double& c) const
+  bool NeedsSample(const double p[3], const CapTree::Frontier& frontier, double& c) const
   {
-    if (this->Tree.BoxBound(p, p, 0.5 - Margin) < 0.5 - Margin)
+    if (this->Tree.BoxBound(p, p, this->Step, 0.5 - Margin, frontier, nullptr) < 0.5 - Margin)
     {
       return false; // the areas' bound suffices, no solid angle needed
     }
@@ -767,6 +863,7 @@ private:
 
   const CapTree& Tree;
   const vtkSlicemapGrid& Grid;
+  double Step[3]; // between centres
 };
 }
 
@@ -803,7 +900,7 @@ std::vector<std::pair<vtkIdType, double>> Sample(vtkPoints* points, const Caps& 
           lo[a] = extent[2 * a] + static_cast<int>(index[a]) * Block;
           hi[a] = std::min(lo[a] + Block - 1, extent[2 * a + 1]);
         }
-        sampler.Visit(lo, hi, out);
+        sampler.Visit(lo, hi, CapTree::Frontier{}, out);
         if (!keepGoing())
         {
           stop = true;

@@ -57,10 +57,13 @@ struct Caps
 /**
  * The caps of `triangles` (3 point ids each; ids through `canonical`, the ids
  * welded by coordinates, when given). Degenerate triangles (two equal ids)
- * have no edges.
+ * have no edges. `boundaryPoints` (when given: ids through
+ * `canonical`) holds the lower id of every edge that may be open (in any order), as
+ * vtkSlicemapComponents::Report::BoundaryPoints lists them; only those
+ * edges are looked at.
  */
 Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>* canonical);
+  const std::vector<vtkIdType>* canonical, const std::vector<vtkIdType>* boundaryPoints = nullptr);
 
 /**
  * c at each centre of `extent` (of `grid`) where |c| >= 1/2 may hold, as

@@ -244,9 +244,9 @@ struct Analysis
   int Sign(vtkIdType t) const { return this->Flip.empty() || !this->Flip[t] ? 1 : -1; }
 
   // Per edge (records: the higher id times 2, plus 1 when the edge runs
-  // from the lower id): flag (lower point, 1 open / 2 inconsistent) where it
-  // is used an odd number of times or unevenly; count the open and
-  // non-manifold edges.
+  // from the lower id): flag (lower point, 1 open / 2 inconsistent / 3
+  // non-manifold and even) where it is used an odd number of times, unevenly
+  // or by more than two triangles; count the open and non-manifold edges.
   std::vector<std::pair<vtkIdType, int>> CheckEdges(
     const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& uses)
   {
@@ -277,6 +277,10 @@ struct Analysis
             else if (balance != 0)
             {
               flags.emplace_back(p, 2);
+            }
+            else if (last - first > 2)
+            {
+              flags.emplace_back(p, 3);
             }
             first = last;
           }
@@ -338,8 +342,15 @@ struct Analysis
     for (const auto& flag : flags)
     {
       Component& part = this->Parts[index[sets.Find(flag.first)]];
-      (flag.second == 1 ? part.Open : part.Inconsistent) = true;
+      if (flag.second < 3)
+      {
+        (flag.second == 1 ? part.Open : part.Inconsistent) = true;
+      }
+      this->Result.BoundaryPoints.push_back(flag.first);
     }
+    std::vector<vtkIdType>& boundary = this->Result.BoundaryPoints;
+    vtkSMPTools::Sort(boundary.begin(), boundary.end());
+    boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
   }
 
   // Orient the triangles of the inconsistent components (see the header):

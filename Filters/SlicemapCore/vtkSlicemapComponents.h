@@ -67,6 +67,12 @@ struct Report
   EdgeCounts Edges;                 // as CountEdges() counts them
   std::vector<vtkIdType> ToFlip;    // triangles against the majority of their patch
   std::vector<vtkIdType> ToReverse; // the triangles of the reversed components
+  // The lower point ids (through `canonical`), sorted, of every edge that
+  // may be open once ToFlip and ToReverse are applied: used an odd number of
+  // times, unevenly, or by more than two triangles. (Repairs flip whole
+  // patches and components, so an edge of two triangles that agree stays
+  // closed.) What the winding rule's caps need instead of all the edges.
+  std::vector<vtkIdType> BoundaryPoints;
 };
 
 /**

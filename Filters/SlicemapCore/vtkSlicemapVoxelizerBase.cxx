@@ -682,6 +682,7 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->CapAreaFraction = -1.0;
   this->BoundaryWinding.reset();
   this->WeldedIds.clear();
+  this->BoundaryPoints.clear();
   std::fill(this->ResolvedDimensions, this->ResolvedDimensions + 3, 0);
   this->NumberOfOpenEdges = this->NumberOfNonManifoldEdges = -1;
   this->NumberOfComponents = this->NumberOfInconsistentComponents = -1;
@@ -1175,6 +1176,7 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
     this->NumberOfInwardComponents = report.Inward;
     this->NumberOfReversedComponents = report.Reversed;
     vtkSlicemapComponents::Reverse(triangles, report);
+    this->BoundaryPoints = std::move(report.BoundaryPoints);
     this->WarnOrientation();
   }
 }

@@ -661,7 +661,8 @@ protected:
   double CapAreaFraction = -1.0;
   vtkIdType NumberOfWindingSamples = -1;
   std::unique_ptr<vtkSlicemapBoundaryWinding> BoundaryWinding; // this update's, or none
-  std::vector<vtkIdType> WeldedIds; // the ids CheckSurface welded by coordinates, if it did
+  std::vector<vtkIdType> WeldedIds;      // the ids CheckSurface welded by coordinates, if it did
+  std::vector<vtkIdType> BoundaryPoints; // CheckSurface's: where the open edges may be
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfOccupiedVoxels = 0;
   double SolidVolume = -1.0;

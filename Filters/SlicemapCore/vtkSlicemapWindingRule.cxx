@@ -42,10 +42,11 @@ bool vtkSlicemapVoxelizerBase::PrepareWinding(vtkSmartPointer<vtkPoints>& points
   }
   const double start = vtkTimerLog::GetUniversalTime();
   // the open edges by the ids the check counted edges with (welded when the
-  // point ids alone leave some open)
+  // point ids alone leave some open), only where the check found edges that
+  // may be open (the winding rule's check always analyzes the components)
   const std::vector<vtkIdType>& welded = counted ? counted->Welded : this->WeldedIds;
-  const vtkSlicemapBoundaryCaps::Caps caps =
-    vtkSlicemapBoundaryCaps::Build(points, triangles, welded.empty() ? nullptr : &welded);
+  const vtkSlicemapBoundaryCaps::Caps caps = vtkSlicemapBoundaryCaps::Build(
+    points, triangles, welded.empty() ? nullptr : &welded, &this->BoundaryPoints);
   this->AddStage("caps", vtkTimerLog::GetUniversalTime() - start);
   const double sampleStart = vtkTimerLog::GetUniversalTime();
   this->NumberOfBoundaryLoops = caps.Loops;

@@ -4,7 +4,9 @@
 // zig-zag of triangles, a crack): the caps close the mesh, so w_mesh = W - c
 // with W an integer, to 1e-9 at random points (w_mesh and c as direct double
 // sums of the triangles' solid angles); and Sample returns every centre where
-// |c| >= 1/2, with c to 1e-9.
+// |c| >= 1/2, with c to 1e-9. The open edges found from the components
+// check's BoundaryPoints are all the open edges, on damaged, flipped and
+// non-manifold meshes.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -13,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSlicemapBoundaryCaps.h"
+#include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
@@ -154,10 +157,83 @@ void CheckCaps(const Mesh& mesh, const std::string& what)
     missing == 0, what + ": " + std::to_string(missing) + " centres with |c| >= 1/2 unsampled");
   Expect(off == 0, what + ": " + std::to_string(off) + " samples off the direct sum by > 1e-9");
 }
+
+// The caps from the BoundaryPoints of vtkSlicemapComponents::Analyze (after
+// its repair) equal those from all the edges of the repaired triangles.
+void CheckBoundaryPoints(const Mesh& mesh, const std::string& what)
+{
+  std::vector<vtkIdType> triangles = mesh.Triangles;
+  const vtkSlicemapComponents::Report report =
+    vtkSlicemapComponents::Analyze(mesh.Points, triangles, nullptr);
+  vtkSlicemapComponents::Reverse(triangles, report);
+  const Caps::Caps all = Caps::Build(mesh.Points, triangles, nullptr);
+  const Caps::Caps some = Caps::Build(mesh.Points, triangles, nullptr, &report.BoundaryPoints);
+  Expect(all.OpenEdges > 0 && some.OpenEdges == all.OpenEdges && some.Loops == all.Loops &&
+      some.Triangles == all.Triangles && some.Apexes == all.Apexes,
+    what + ": caps from " + std::to_string(report.BoundaryPoints.size()) + " boundary points: " +
+      std::to_string(some.OpenEdges) + " open edges, all edges: " + std::to_string(all.OpenEdges));
+}
+
+// `mesh` with a share of its triangles flipped (fixed seed).
+Mesh Flipped(const Mesh& mesh, double share, unsigned seed)
+{
+  Mesh out;
+  out.Points->DeepCopy(mesh.Points);
+  out.Triangles = mesh.Triangles;
+  std::mt19937 random(seed);
+  std::bernoulli_distribution flip(share);
+  for (size_t t = 0; t < out.Triangles.size(); t += 3)
+  {
+    if (flip(random))
+    {
+      std::swap(out.Triangles[t + 1], out.Triangles[t + 2]);
+    }
+  }
+  return out;
+}
 }
 
 int TestSlicemapBoundaryCaps(int, char*[])
 {
+  {
+    Mesh holes; // holes, flips, and edges of four triangles (a flipped copy of a part)
+    OpenSphere(holes, 24, 16, [](vtkIdType t, const double*) { return t % 29 == 0; });
+    CheckBoundaryPoints(holes, "holes");
+    const Mesh flipped = Flipped(holes, 0.3, 24);
+    CheckBoundaryPoints(flipped, "holes, 30% flipped");
+    Mesh doubled = Flipped(holes, 0.0, 0);
+    const size_t half = doubled.Triangles.size() / 2;
+    for (size_t t = 0; t < half; t += 3)
+    {
+      doubled.Triangles.insert(doubled.Triangles.end(),
+        { flipped.Triangles[t], flipped.Triangles[t + 2], flipped.Triangles[t + 1] });
+    }
+    CheckBoundaryPoints(doubled, "holes and a flipped copy of half");
+  }
+  {
+    // A tetrahedron (a, b, c, d) with the face (a, c, b) flipped, and two
+    // loose triangles along b -> a: edge ab is used a -> b twice and b -> a
+    // twice (balanced) until the repair turns the face back; then it is open
+    // twice. a and b have the largest ids: no other edge starts at a.
+    Mesh mesh;
+    const double x[6][3] = { { 0.5, -1, 0.5 }, { 0.5, -1, -0.5 }, { 0, 1, 0 }, { 0, 0, 1 },
+      { 0, 0, 0 }, { 1, 0, 0 } };
+    for (const double* p : x)
+    {
+      mesh.Points->InsertNextPoint(p);
+    }
+    enum : vtkIdType
+    {
+      X,
+      Y,
+      C,
+      D,
+      A,
+      B
+    };
+    mesh.Triangles = { A, B, C, A, B, D, A, D, C, B, C, D, X, B, A, Y, B, A };
+    CheckBoundaryPoints(mesh, "edge of four triangles, open once repaired");
+  }
   {
     Mesh mesh; // a cap and every 37th triangle removed
     OpenSphere(
