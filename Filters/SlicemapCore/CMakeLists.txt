@@ -4,6 +4,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapVoxelizerBase
   SOURCES
     vtkSlicemapBoundaryCaps.cxx
+    vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapOccupancyAllocation.cxx

@@ -1,5 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 // SPDX-License-Identifier: BSD-3-Clause
+// vtkSlicemapBoundaryCaps' caps: the open edges, their loops and the caps
+// that close them (Build); the sampling of their winding number is in
+// vtkSlicemapBoundaryCapsSampling.cxx.
 #include "vtkSlicemapBoundaryCaps.h"
 
 #include "vtkPoints.h"
@@ -9,20 +12,11 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace vtkSlicemapBoundaryCaps
 {
-namespace
-{
-constexpr double FourPi = 4.0 * 3.14159265358979323846;
-// Below 1/2 by more than this, a bound rules a sample out: the bounds are
-// computed in double, far from their own rounding.
-constexpr double Margin = 1e-9;
-
 double TriangleArea(const double a[3], const double b[3], const double c[3])
 {
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
@@ -32,23 +26,9 @@ double TriangleArea(const double a[3], const double b[3], const double c[3])
   return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
-template <typename Real>
-Real SolidAngle(const double a[3], const double b[3], const double c[3], const double p[3])
+namespace
 {
-  Real x[3], y[3], z[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    x[i] = static_cast<Real>(a[i]) - p[i];
-    y[i] = static_cast<Real>(b[i]) - p[i];
-    z[i] = static_cast<Real>(c[i]) - p[i];
-  }
-  const Real det = x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
-    x[2] * (y[0] * z[1] - y[1] * z[0]);
-  auto dot = [](const Real* u, const Real* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-  const Real lx = std::sqrt(dot(x, x)), ly = std::sqrt(dot(y, y)), lz = std::sqrt(dot(z, z));
-  const Real den = lx * ly * lz + dot(x, y) * lz + dot(y, z) * lx + dot(z, x) * ly;
-  return 2 * std::atan2(det, den);
-}
+constexpr double FourPi = 4.0 * 3.14159265358979323846;
 
 // OpenEdges() for ids of 31 bits or more: (lower, higher, direction) records.
 template <typename Keep>
@@ -107,36 +87,14 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdgesOfLargeIds(
   return open;
 }
 
-// Open edges: a -> b as often as triangles list a then b more than b then a;
-// only the edges whose lower id is in `candidates` (sorted; all edges when
-// null). Each directed edge is one 64-bit key (lower id, higher id,
-// direction bit) when the ids fit in 31 bits, sorted in parallel.
-std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(const std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>* canonical, const std::vector<vtkIdType>* candidates)
+// The directed edges of `triangles` (ids below 2^31, through `id`) whose
+// lower id `keep` accepts, each a 64-bit key: lower id, higher id, and a
+// direction bit set when the edge runs from the higher id.
+template <typename Id, typename Keep>
+std::vector<uint64_t> EdgeKeys(vtkIdType numberOfTriangles, Id id, Keep keep)
 {
-  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
-  auto id = [&](vtkIdType i) { return canonical ? (*canonical)[triangles[i]] : triangles[i]; };
-  vtkIdType largest = 0;
-  for (vtkIdType i = 0; i < 3 * n; ++i)
-  {
-    largest = std::max(largest, id(i));
-  }
-  std::vector<char> mask;
-  if (candidates)
-  {
-    mask.assign(largest + 1, 0);
-    for (vtkIdType p : *candidates)
-    {
-      mask[p] = 1;
-    }
-  }
-  auto keep = [&](vtkIdType lo) { return mask.empty() || mask[lo]; };
-  if (largest >= (vtkIdType(1) << 31))
-  {
-    return OpenEdgesOfLargeIds(triangles, canonical, keep);
-  }
   vtkSMPThreadLocal<std::vector<uint64_t>> localKeys;
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, numberOfTriangles,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<uint64_t>& local = localKeys.Local();
@@ -163,8 +121,36 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(const std::vector<vtkIdTy
   {
     keys.insert(keys.end(), local.begin(), local.end());
   }
-  std::vector<std::pair<vtkIdType, vtkIdType>> open;
+  return keys;
+}
+
+// Open edges: a -> b as often as triangles list a then b more than b then a;
+// only the edges whose lower id is in `candidates` (all edges when null).
+// The edges are 64-bit keys (EdgeKeys) when the ids fit in 31 bits, sorted
+// in parallel.
+std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, const std::vector<vtkIdType>* candidates)
+{
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  auto id = [&](vtkIdType i) { return canonical ? (*canonical)[triangles[i]] : triangles[i]; };
+  vtkIdType largest = 0;
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    largest = std::max(largest, id(i));
+  }
+  std::vector<char> mask(candidates ? largest + 1 : 0, 0);
+  for (vtkIdType p : candidates ? *candidates : std::vector<vtkIdType>())
+  {
+    mask[p] = 1;
+  }
+  auto keep = [&](vtkIdType lo) { return mask.empty() || mask[lo]; };
+  if (largest >= (vtkIdType(1) << 31))
+  {
+    return OpenEdgesOfLargeIds(triangles, canonical, keep);
+  }
+  std::vector<uint64_t> keys = EdgeKeys(n, id, keep);
   vtkSMPTools::Sort(keys.begin(), keys.end());
+  std::vector<std::pair<vtkIdType, vtkIdType>> open;
   for (size_t i = 0; i < keys.size();)
   {
     const uint64_t edge = keys[i] >> 1;
@@ -255,18 +241,77 @@ double MeshArea(vtkPoints* points, const std::vector<vtkIdType>& triangles)
 }
 }
 
-double TriangleWinding(const double a[3], const double b[3], const double c[3], const double p[3])
-{
-  return SolidAngle<double>(a, b, c, p) / FourPi;
-}
-
 namespace
 {
 /**
+ * The loop `x` (its points, in order) as a planar cap (see Caps::Planar),
+ * when it lies in a plane to within 1e-9 of its perimeter and winds once
+ * around its centroid with every edge turning the same way (star-shaped, so
+ * any fan of it covers its region once seen from outside its slab).
+ */
+bool PlanarLoop(const std::vector<std::array<double, 3>>& x, Caps::Planar& planar)
+{
+  const size_t n = x.size();
+  double m[3] = { 0, 0, 0 }, sum[3] = { 0, 0, 0 };
+  for (const auto& v : x)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      m[a] += v[a] / static_cast<double>(n);
+    }
+  }
+  std::vector<std::array<double, 3>> cross(n);
+  std::vector<double> dot(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const std::array<double, 3>& p = x[i];
+    const std::array<double, 3>& q = x[(i + 1) % n];
+    const double u[3] = { p[0] - m[0], p[1] - m[1], p[2] - m[2] };
+    const double v[3] = { q[0] - m[0], q[1] - m[1], q[2] - m[2] };
+    cross[i] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    dot[i] = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    for (int a = 0; a < 3; ++a)
+    {
+      sum[a] += cross[i][a];
+    }
+  }
+  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  if (!(length > 0))
+  {
+    return false;
+  }
+  double* normal = planar.Normal;
+  for (int a = 0; a < 3; ++a)
+  {
+    normal[a] = sum[a] / length;
+  }
+  planar.Offset = normal[0] * m[0] + normal[1] * m[1] + normal[2] * m[2];
+  planar.Slab = planar.Perimeter = planar.Area = 0.0;
+  double turn = 0.0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const std::array<double, 3>& p = x[i];
+    const std::array<double, 3>& q = x[(i + 1) % n];
+    planar.Slab = std::max(planar.Slab,
+      std::fabs(normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2] - planar.Offset));
+    planar.Perimeter += std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+      (q[2] - p[2]) * (q[2] - p[2]));
+    const double up = normal[0] * cross[i][0] + normal[1] * cross[i][1] + normal[2] * cross[i][2];
+    if (!(up > 0))
+    {
+      return false;
+    }
+    planar.Area += 0.5 * up;
+    turn += std::atan2(up, dot[i]);
+  }
+  return planar.Slab <= 1e-9 * planar.Perimeter && std::fabs(turn - 0.5 * FourPi) < 1e-6;
+}
+
+/**
  * Appends to `caps` a cap whose boundary is the reverse of the closed loop
- * `loop` (point ids; apex ids from numberOfPoints): a fan around the
- * centroid of a short loop; a long one gets a fan around the centroid of
- * each run of RunLength edges, whose chords v_s -> apex -> v_e form a loop a
+ * `loop` (point ids; apex ids from numberOfPoints): the loop's own triangle
+ * for a loop of three edges; a fan around the centroid of a short loop; a long one gets a fan
+ * around the centroid of each run of RunLength edges, whose chords v_s -> apex -> v_e form a loop a
  * quarter as long, capped the same way. Its triangles stay about as wide as
  * long (a fan of a long loop is slivers from centre to rim, which no box
  * hierarchy separates).
@@ -310,6 +355,27 @@ void AddCap(vtkPoints* points, std::vector<vtkIdType> loop, Caps& caps)
     }
     return apexId;
   };
+  if (loop.size() == 3)
+  {
+    // the hole of one triangle: that triangle is its cap, planar, so that
+    // |c| < 1/2 off its plane (a fan's would reach 1/2 in the slivers
+    // between its rounded apex and that plane)
+    double a[3], b[3], c[3];
+    point(loop[0], a);
+    point(loop[1], b);
+    point(loop[2], c);
+    caps.Area += TriangleArea(c, b, a);
+    caps.Triangles.insert(caps.Triangles.end(), { loop[2], loop[1], loop[0] });
+    return;
+  }
+  std::vector<std::array<double, 3>> rim(loop.size());
+  for (size_t i = 0; i < loop.size(); ++i)
+  {
+    point(loop[i], rim[i].data());
+  }
+  Caps::Planar planar;
+  const bool isPlanar = PlanarLoop(rim, planar);
+  planar.First = static_cast<vtkIdType>(caps.Triangles.size() / 3);
   while (loop.size() > 2 * RunLength)
   {
     std::vector<vtkIdType> chords;
@@ -322,6 +388,11 @@ void AddCap(vtkPoints* points, std::vector<vtkIdType> loop, Caps& caps)
     loop.swap(chords);
   }
   fan(0, loop.size());
+  if (isPlanar)
+  {
+    planar.Count = static_cast<vtkIdType>(caps.Triangles.size() / 3) - planar.First;
+    caps.PlanarCaps.push_back(planar);
+  }
 }
 }
 
@@ -346,572 +417,5 @@ Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     AddCap(points, std::move(loop), caps);
   }
   return caps;
-}
-
-namespace
-{
-/**
- * A bounding-volume hierarchy of the cap triangles: each node's box and the
- * area of its triangles, which bound the winding number of its triangles at
- * distance d from the box by area / (4 pi d^2) (and by 1/2 a triangle).
- */
-class CapTree
-{
-public:
-  CapTree(vtkPoints* points, const Caps& caps)
-  {
-    const vtkIdType numberOfPoints = points->GetNumberOfPoints();
-    const size_t n = caps.Triangles.size() / 3;
-    this->Coordinates.resize(9 * n);
-    for (size_t t = 0; t < n; ++t)
-    {
-      for (int v = 0; v < 3; ++v)
-      {
-        const vtkIdType id = caps.Triangles[3 * t + v];
-        double* x = &this->Coordinates[9 * t + 3 * v];
-        if (id < numberOfPoints)
-        {
-          points->GetPoint(id, x);
-        }
-        else
-        {
-          std::copy_n(&caps.Apexes[3 * (id - numberOfPoints)], 3, x);
-        }
-      }
-    }
-    std::vector<size_t> order(n);
-    for (size_t t = 0; t < n; ++t)
-    {
-      order[t] = t;
-    }
-    this->Nodes.reserve(2 * n / LeafSize + 2);
-    this->Nodes.emplace_back();
-    this->Split(order, 0, n, 0);
-    std::vector<double> sorted(9 * n);
-    for (size_t t = 0; t < n; ++t)
-    {
-      std::copy_n(&this->Coordinates[9 * order[t]], 9, &sorted[9 * t]);
-    }
-    this->Coordinates.swap(sorted);
-    this->Planes.resize(5 * n);
-    for (size_t t = 0; t < n; ++t)
-    {
-      TrianglePlane(&this->Coordinates[9 * t], &this->Planes[5 * t]);
-    }
-  }
-
-  /**
-   * What a box's bound leaves to its sub-boxes: the nodes to look at again
-   * (Open) and the sum of the bounds of those that need not be (Fixed). A
-   * bound at a box holds at every box inside it, so a sub-box starts from
-   * its parent's frontier instead of from the root.
-   */
-  struct Frontier
-  {
-    std::vector<int> Open{ 0 };
-    double Fixed = 0.0;
-  };
-
-  /**
-   * An upper bound of |c| at the points of box [lo, hi], from the frontier
-   * `in` of a box that holds it (the root's: Frontier{}); as soon as it
-   * reaches `limit`, some value >= limit. A node at distance d > 0 counts
-   * area / (4 pi d^2) (or its children, while that is large); a leaf's
-   * triangles each count the least of that, 1/2, and the bound of a planar
-   * region of its area at the box's distance from its plane (DiscBound).
-   * The points are the centres lo + k step of the box (a lattice), not all
-   * of it: a cap between centres is as far as the centres nearest to it.
-   * `out` (when given) receives the frontier for the boxes inside this one.
-   */
-  double BoxBound(const double lo[3], const double hi[3], const double step[3], double limit,
-    const Frontier& in, Frontier* out) const
-  {
-    double sum = in.Fixed;
-    std::vector<int> stack(in.Open);
-    if (out)
-    {
-      out->Open.clear();
-      out->Fixed = in.Fixed;
-    }
-    while (!stack.empty())
-    {
-      const int index = stack.back();
-      const Node& node = this->Nodes[index];
-      stack.pop_back();
-      const double d2 = LatticeDistance2(node, lo, hi, step);
-      const double bound = NodeBound(node, d2, lo, hi);
-      if (node.Child >= 0 && (d2 > 0 && bound <= BoxAccept))
-      {
-        sum += bound;
-        if (out)
-        {
-          out->Fixed += bound;
-        }
-      }
-      else if (node.Child < 0)
-      {
-        sum += this->LeafBound(node, d2, lo, hi);
-        if (out)
-        {
-          out->Open.push_back(index); // a smaller box may bound it by less
-        }
-      }
-      else
-      {
-        stack.push_back(node.Child);
-        stack.push_back(node.Child + 1);
-      }
-      if (sum >= limit)
-      {
-        if (out)
-        {
-          out->Open.insert(out->Open.end(), stack.begin(), stack.end());
-        }
-        return sum;
-      }
-    }
-    return sum;
-  }
-
-  /**
-   * c at p from the leaves near it, in Real; nodes whose bound is at most
-   * `accept` add their bound to `far` instead (accept 0: every triangle).
-   */
-  template <typename Real>
-  Real Winding(const double p[3], double accept, double& far) const
-  {
-    Real sum = 0;
-    far = 0.0;
-    std::vector<int> stack{ 0 };
-    while (!stack.empty())
-    {
-      const Node& node = this->Nodes[stack.back()];
-      stack.pop_back();
-      const double d2 = Distance2(node, p, p);
-      const double bound = NodeBound(node, d2, p, p);
-      if (d2 > 0 && bound <= accept)
-      {
-        far += bound;
-      }
-      else if (node.Child < 0)
-      {
-        for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
-        {
-          const double* x = &this->Coordinates[9 * t];
-          sum += SolidAngle<Real>(x, x + 3, x + 6, p);
-        }
-      }
-      else
-      {
-        stack.push_back(node.Child);
-        stack.push_back(node.Child + 1);
-      }
-    }
-    return sum / static_cast<Real>(FourPi);
-  }
-
-private:
-  static constexpr size_t LeafSize = 4;
-  // A box's nodes whose bound is at most this count by it; others split.
-  static constexpr double BoxAccept = 1.0 / 64;
-
-  struct Node
-  {
-    double Box[6];
-    double Area;
-    vtkIdType First, Count;
-    int Child; // first of two children; -1 for a leaf
-    // The plane the triangles lie near (caps of planar loops: on it): unit
-    // normal and offset, the farthest vertex from it (Slab) and the sum of
-    // area_t |n_t - n| over the triangles (TiltArea; negative when no plane
-    // fits).
-    double Normal[3], Offset, Slab, TiltArea;
-  };
-
-  /**
-   * A node's bound at the points of box [lo, hi] (d2 from its box): the least
-   * of 1/2 a triangle, area / (4 pi d^2) and, near a plane, the sum of
-   * area_t h_t / (4 pi d^3): a triangle's solid angle is at most its area
-   * times its plane's distance h_t over d^3, and h_t <= h + Slab + |n_t - n| D
-   * (h, D: the box's farthest from the plane and from the node's box). Points
-   * in a cap's plane get ~0 from its far parts.
-   */
-  static double NodeBound(const Node& node, double d2, const double lo[3], const double hi[3])
-  {
-    if (!(d2 > 0))
-    {
-      return 0.5 * node.Count;
-    }
-    double bound = std::min(0.5 * node.Count, node.Area / (FourPi * d2));
-    if (node.TiltArea >= 0.0)
-    {
-      double centre = -node.Offset, reach = 0.0, far2 = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        centre += node.Normal[a] * 0.5 * (lo[a] + hi[a]);
-        reach += std::fabs(node.Normal[a]) * 0.5 * (hi[a] - lo[a]);
-        const double gap = std::max(hi[a] - node.Box[2 * a], node.Box[2 * a + 1] - lo[a]);
-        far2 += gap * gap;
-      }
-      const double h = std::fabs(centre) + reach + node.Slab;
-      bound = std::min(
-        bound, (node.Area * h + node.TiltArea * std::sqrt(far2)) / (FourPi * d2 * std::sqrt(d2)));
-    }
-    return bound;
-  }
-
-  // The node's plane (see Node) from the area vectors of its triangles
-  // (order[node.First, node.First + node.Count)).
-  void FitPlane(Node& node, const std::vector<size_t>& order) const
-  {
-    double sum[3] = { 0, 0, 0 };
-    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
-    {
-      const double* x = &this->Coordinates[9 * order[t]];
-      const double u[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
-      const double v[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
-      sum[0] += u[1] * v[2] - u[2] * v[1];
-      sum[1] += u[2] * v[0] - u[0] * v[2];
-      sum[2] += u[0] * v[1] - u[1] * v[0];
-    }
-    const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-    node.TiltArea = -1.0;
-    if (!(length > 0))
-    {
-      return;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      node.Normal[a] = sum[a] / length;
-    }
-    const double* first = &this->Coordinates[9 * order[node.First]];
-    node.Offset = node.Normal[0] * first[0] + node.Normal[1] * first[1] + node.Normal[2] * first[2];
-    node.Slab = 0.0;
-    double tilt = 0.0; // sum of area_t |n_t - n|
-    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
-    {
-      const double* x = &this->Coordinates[9 * order[t]];
-      for (int v = 0; v < 3; ++v)
-      {
-        const double* y = x + 3 * v;
-        node.Slab = std::max(node.Slab,
-          std::fabs(
-            node.Normal[0] * y[0] + node.Normal[1] * y[1] + node.Normal[2] * y[2] - node.Offset));
-      }
-      double plane[5];
-      TrianglePlane(x, plane);
-      if (plane[4] > 0)
-      {
-        const double dn[3] = { plane[0] - node.Normal[0], plane[1] - node.Normal[1],
-          plane[2] - node.Normal[2] };
-        tilt += plane[4] * std::sqrt(dn[0] * dn[0] + dn[1] * dn[1] + dn[2] * dn[2]);
-      }
-    }
-    node.TiltArea = tilt;
-  }
-
-  /**
-   * The most |c| of a planar region of area `area` can be at distance h from
-   * its plane: that of a disc of that area centred below the point (the
-   * integrand h / r^3 of the solid angle decreases away from the foot), over
-   * 4 pi: (1 - h / sqrt(h^2 + area / pi)) / 2.
-   */
-  static double DiscBound(double area, double h)
-  {
-    return 0.5 * (1.0 - h / std::sqrt(h * h + area / 3.14159265358979323846));
-  }
-
-  // A triangle's unit normal, plane offset and area (5 values), or a zero
-  // normal and zero area for a degenerate one.
-  static void TrianglePlane(const double* x, double* plane)
-  {
-    const double u[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
-    const double v[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
-    double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (double& c : n)
-    {
-      c = length > 0 ? c / length : 0.0;
-    }
-    std::copy(n, n + 3, plane);
-    plane[3] = n[0] * x[0] + n[1] * x[1] + n[2] * x[2];
-    plane[4] = 0.5 * length;
-  }
-
-  // The bound of the leaf's triangles at box [lo, hi], d2 from the leaf's box.
-  double LeafBound(const Node& node, double d2, const double lo[3], const double hi[3]) const
-  {
-    double sum = 0.0;
-    for (vtkIdType t = node.First; t < node.First + node.Count; ++t)
-    {
-      const double* plane = &this->Planes[5 * t];
-      // the box's distance from the plane: 0 when the plane cuts it
-      double centre = -plane[3], reach = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        centre += plane[a] * 0.5 * (lo[a] + hi[a]);
-        reach += std::fabs(plane[a]) * 0.5 * (hi[a] - lo[a]);
-      }
-      // (the plane's rounding is far below the margin of 1/2)
-      const double h = std::max(0.0, std::fabs(centre) - reach);
-      double bound = std::min(0.5, DiscBound(plane[4], h));
-      if (d2 > 0)
-      {
-        bound = std::min(bound, plane[4] / (FourPi * d2));
-      }
-      sum += bound;
-    }
-    return sum;
-  }
-
-  static double Distance2(const Node& node, const double lo[3], const double hi[3])
-  {
-    double d2 = 0.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double gap = std::max({ 0.0, node.Box[2 * a] - hi[a], lo[a] - node.Box[2 * a + 1] });
-      d2 += gap * gap;
-    }
-    return d2;
-  }
-
-  // The least squared distance from the node's box to the centres lo + k step
-  // in [lo, hi]: per axis (the centres are a product of the axes' centres),
-  // the gap from the node's side to the nearest centre outside it, 0 when a
-  // centre lies in it.
-  static double LatticeDistance2(
-    const Node& node, const double lo[3], const double hi[3], const double step[3])
-  {
-    double d2 = 0.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double b0 = node.Box[2 * a], b1 = node.Box[2 * a + 1];
-      double gap = std::max({ 0.0, b0 - hi[a], lo[a] - b1 });
-      if (gap == 0.0 && b0 > lo[a] && hi[a] > lo[a])
-      {
-        // the first centre at or above b0 (b0 <= hi: one exists)
-        const double above = lo[a] + std::ceil((b0 - lo[a]) / step[a]) * step[a];
-        if (above > b1)
-        {
-          gap = std::min(above - b1, b0 - (above - step[a]));
-        }
-      }
-      d2 += gap * gap;
-    }
-    return d2;
-  }
-
-  // Node `index` for order[first, first + count): median split of the
-  // centroids along the longest side of its box.
-  void Split(std::vector<size_t>& order, size_t first, size_t count, int index)
-  {
-    Node node;
-    node.First = static_cast<vtkIdType>(first);
-    node.Count = static_cast<vtkIdType>(count);
-    node.Area = 0.0;
-    node.Child = -1;
-    for (int a = 0; a < 3; ++a)
-    {
-      node.Box[2 * a] = std::numeric_limits<double>::infinity();
-      node.Box[2 * a + 1] = -std::numeric_limits<double>::infinity();
-    }
-    for (size_t i = first; i < first + count; ++i)
-    {
-      const double* x = &this->Coordinates[9 * order[i]];
-      node.Area += TriangleArea(x, x + 3, x + 6);
-      for (int v = 0; v < 3; ++v)
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          node.Box[2 * a] = std::min(node.Box[2 * a], x[3 * v + a]);
-          node.Box[2 * a + 1] = std::max(node.Box[2 * a + 1], x[3 * v + a]);
-        }
-      }
-    }
-    this->FitPlane(node, order);
-    if (count > LeafSize)
-    {
-      int axis = 0;
-      for (int a = 1; a < 3; ++a)
-      {
-        if (node.Box[2 * a + 1] - node.Box[2 * a] > node.Box[2 * axis + 1] - node.Box[2 * axis])
-        {
-          axis = a;
-        }
-      }
-      auto centroid = [&](size_t t)
-      {
-        const double* x = &this->Coordinates[9 * t];
-        return x[axis] + x[3 + axis] + x[6 + axis];
-      };
-      const size_t half = count / 2;
-      std::nth_element(order.begin() + first, order.begin() + first + half,
-        order.begin() + first + count,
-        [&](size_t s, size_t t) { return centroid(s) < centroid(t); });
-      node.Child = static_cast<int>(this->Nodes.size());
-      this->Nodes.resize(this->Nodes.size() + 2);
-      this->Split(order, first, half, node.Child);
-      this->Split(order, first + half, count - half, node.Child + 1);
-    }
-    this->Nodes[index] = node;
-  }
-
-  std::vector<double> Coordinates; // 9 a triangle
-  std::vector<double> Planes;      // 5 a triangle: unit normal, offset, area
-  std::vector<Node> Nodes;
-};
-}
-
-namespace
-{
-/**
- * The samples of one block of centres, [lo, hi] in index space, split in
- * octants while the caps' bound reaches 1/2.
- */
-class BlockSampler
-{
-public:
-  BlockSampler(const CapTree& tree, const vtkSlicemapGrid& grid)
-    : Tree(tree)
-    , Grid(grid)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Step[a] = grid.Spacing(a);
-    }
-  }
-
-  void Visit(const int lo[3], const int hi[3], const CapTree::Frontier& frontier,
-    std::vector<std::pair<vtkIdType, double>>& out) const
-  {
-    double plo[3], phi[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      plo[a] = this->Grid.Center(a, lo[a]);
-      phi[a] = this->Grid.Center(a, hi[a]);
-    }
-    if (lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2])
-    {
-      double c = 0.0;
-      if (this->NeedsSample(plo, frontier, c))
-      {
-        const vtkIdType nx = this->Grid.Dims[0], ny = this->Grid.Dims[1];
-        out.emplace_back(lo[0] + nx * (lo[1] + ny * static_cast<vtkIdType>(lo[2])), c);
-      }
-      return;
-    }
-    CapTree::Frontier inner;
-    if (this->Tree.BoxBound(plo, phi, this->Step, 0.5 - Margin, frontier, &inner) < 0.5 - Margin)
-    {
-      return;
-    }
-    int mid[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      mid[a] = lo[a] + (hi[a] - lo[a]) / 2; // halves [lo, mid], [mid + 1, hi]
-    }
-    for (int octant = 0; octant < 8; ++octant)
-    {
-      int clo[3], chi[3];
-      bool empty = false;
-      for (int a = 0; a < 3; ++a)
-      {
-        const bool upper = (octant >> a) & 1;
-        clo[a] = upper ? mid[a] + 1 : lo[a];
-        chi[a] = upper ? hi[a] : mid[a];
-        empty |= clo[a] > chi[a];
-      }
-      if (!empty)
-      {
-        this->Visit(clo, chi, inner, out);
-      }
-    }
-  }
-
-private:
-  // c at centre p, refined until |c| >= 1/2 is decided; true when it may be.
-  bool NeedsSample(const double p[3], const CapTree::Frontier& frontier, double& c) const
-  {
-    if (this->Tree.BoxBound(p, p, this->Step, 0.5 - Margin, frontier, nullptr) < 0.5 - Margin)
-    {
-      return false; // the areas' bound suffices, no solid angle needed
-    }
-    double far = 0.0;
-    // coarse to fine; far parts in the plane of p (a planar cap's) count ~0
-    // from 1e-12 on, so that the centres on a cap need no sum over all of it
-    for (double accept : { 1e-2, 1e-4, 1e-12, 0.0 })
-    {
-      c = this->Tree.Winding<double>(p, accept, far);
-      if (std::fabs(c) + far < 0.5 - Margin)
-      {
-        return false;
-      }
-      if (far < 0.1 * Margin)
-      {
-        break; // c within rounding: the long double pass below refines it
-      }
-    }
-    // |W - c| may be within rounding of 1/2: once more in long double (far
-    // parts of at most 1e-15 each only where they lie in the plane of p)
-    if (std::fabs(c - std::floor(c) - 0.5) < Margin)
-    {
-      c = static_cast<double>(this->Tree.Winding<long double>(p, 1e-15, far));
-    }
-    return std::fabs(c) >= 0.5 - Margin;
-  }
-
-  const CapTree& Tree;
-  const vtkSlicemapGrid& Grid;
-  double Step[3]; // between centres
-};
-}
-
-std::vector<std::pair<vtkIdType, double>> Sample(vtkPoints* points, const Caps& caps,
-  const vtkSlicemapGrid& grid, const int extent[6], const std::function<bool()>& keepGoing)
-{
-  std::vector<std::pair<vtkIdType, double>> samples;
-  if (caps.Triangles.empty())
-  {
-    return samples;
-  }
-  const CapTree tree(points, caps);
-  const BlockSampler sampler(tree, grid);
-  constexpr int Block = 16;
-  int blocks[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    blocks[a] = (extent[2 * a + 1] - extent[2 * a] + Block) / Block;
-  }
-  const vtkIdType numBlocks = static_cast<vtkIdType>(blocks[0]) * blocks[1] * blocks[2];
-  vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, double>>> found;
-  std::atomic<bool> stop(false);
-  vtkSMPTools::For(0, numBlocks, 1,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      auto& out = found.Local();
-      for (vtkIdType b = begin; b < end && !stop; ++b)
-      {
-        const vtkIdType index[3] = { b % blocks[0], (b / blocks[0]) % blocks[1],
-          b / (static_cast<vtkIdType>(blocks[0]) * blocks[1]) };
-        int lo[3], hi[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = extent[2 * a] + static_cast<int>(index[a]) * Block;
-          hi[a] = std::min(lo[a] + Block - 1, extent[2 * a + 1]);
-        }
-        sampler.Visit(lo, hi, CapTree::Frontier{}, out);
-        if (!keepGoing())
-        {
-          stop = true;
-        }
-      }
-    });
-  for (auto& part : found)
-  {
-    samples.insert(samples.end(), part.begin(), part.end());
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples;
 }
 }

@@ -12,8 +12,9 @@
  *
  * where the caps close every loop of open edges (an edge a -> b used by more
  * triangles listing a then b than b then a, as often as the difference) with
- * fans (around the loop's centroid; a long loop: around the centroids of its
- * runs of 8 edges, their chords closed the same way), W_{M + caps} is the integer winding number
+ * its own triangle (a loop of three edges) or fans (around the loop's
+ * centroid; a long loop: around the centroids of its runs of 8 edges, their
+ * chords closed the same way), W_{M + caps} is the integer winding number
  * of the closed mesh M + caps (what the nonzero rule's column scan gives) and
  * c the caps' generalized winding number: the sum of their triangles' signed
  * solid angles (Van Oosterom & Strackee) over 4 pi. A centre is inside iff
@@ -49,9 +50,24 @@ struct Caps
   vtkIdType Loops = 0;              // closed loops they form
   std::vector<double> Apexes;       // the fans' apexes, 3 each
   std::vector<vtkIdType> Triangles; // (b, a, apex) for each open edge a -> b and each chord
-                                    // of the fans; apex ids follow the mesh's points
-  double Area = 0.0;                // of the cap triangles
-  double MeshArea = 0.0;            // of the mesh's triangles
+                                    // of the fans, (c, b, a) for a loop a -> b -> c -> a;
+                                    // apex ids follow the mesh's points
+  /**
+   * The cap of a planar loop that is star-shaped from its centroid (a hole in
+   * a planar face): Triangles' triangles [First, First + Count) lie within
+   * Slab of the plane (Normal, Offset); seen from outside that slab they have
+   * the winding number of a planar region of Area covered once, give or take
+   * Perimeter * Slab / (4 pi h^2) at distance h beyond the slab (the ribbon
+   * between the loop and its projection on the plane).
+   */
+  struct Planar
+  {
+    vtkIdType First, Count;
+    double Normal[3], Offset, Slab, Area, Perimeter;
+  };
+  std::vector<Planar> PlanarCaps;
+  double Area = 0.0;     // of the cap triangles
+  double MeshArea = 0.0; // of the mesh's triangles
 };
 
 /**
@@ -67,12 +83,17 @@ Caps Build(vtkPoints* points, const std::vector<vtkIdType>& triangles,
 
 /**
  * c at each centre of `extent` (of `grid`) where |c| >= 1/2 may hold, as
- * (voxel id i + nx (j + ny k) of the whole grid, c). `keepGoing` is called
+ * (voxel id i + nx (j + ny k) of the whole grid, c). Each c is within 1e-9
+ * or, farther from every half-integer, nearer to c than any half-integer
+ * is: what deciding |W - c| > 1/2 for an integer W needs. `keepGoing` is called
  * between blocks (from any thread); when it returns false the sampling stops
  * and returns what it has.
  */
 std::vector<std::pair<vtkIdType, double>> Sample(vtkPoints* points, const Caps& caps,
   const vtkSlicemapGrid& grid, const int extent[6], const std::function<bool()>& keepGoing);
+
+/// The area of triangle (a, b, c).
+double TriangleArea(const double a[3], const double b[3], const double c[3]);
 
 /// The signed solid angle of triangle (a, b, c) seen from p, over 4 pi.
 double TriangleWinding(const double a[3], const double b[3], const double c[3], const double p[3]);

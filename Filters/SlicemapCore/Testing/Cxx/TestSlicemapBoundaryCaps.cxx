@@ -4,7 +4,8 @@
 // zig-zag of triangles, a crack): the caps close the mesh, so w_mesh = W - c
 // with W an integer, to 1e-9 at random points (w_mesh and c as direct double
 // sums of the triangles' solid angles); and Sample returns every centre where
-// |c| >= 1/2, with c to 1e-9. The open edges found from the components
+// |c| >= 1/2, with c to 1e-9 or nearer to c than any half-integer (what
+// deciding |W - c| > 1/2 needs). The open edges found from the components
 // check's BoundaryPoints are all the open edges, on damaged, flipped and
 // non-manifold meshes.
 #include "SlicemapTestUtilities.h"
@@ -106,9 +107,10 @@ double Winding(const Mesh& mesh, const Caps::Caps& caps, const std::vector<vtkId
 void CheckCaps(const Mesh& mesh, const std::string& what)
 {
   const Caps::Caps caps = Caps::Build(mesh.Points, mesh.Triangles, nullptr);
-  // a triangle an open edge, and (long loops) one a chord of their runs' fans
+  // a triangle an open edge (a loop of three: one), and (long loops) one a
+  // chord of their runs' fans
   Expect(caps.Loops > 0 && caps.OpenEdges > 0 &&
-      caps.Triangles.size() >= 3 * static_cast<size_t>(caps.OpenEdges) &&
+      caps.Triangles.size() >= 3 * static_cast<size_t>(caps.OpenEdges - 2 * caps.Loops) &&
       caps.Triangles.size() < 6 * static_cast<size_t>(caps.OpenEdges),
     what + ": " + std::to_string(caps.Loops) + " loops, " + std::to_string(caps.OpenEdges) +
       " open edges");
@@ -149,13 +151,16 @@ void CheckCaps(const Mesh& mesh, const std::string& what)
         const double c = Winding(mesh, caps, caps.Triangles, p);
         const auto found = sampled.find(i + grid.Dims[0] * (j + grid.Dims[1] * k));
         missing += found == sampled.end() && std::abs(c) >= 0.5;
-        off += found != sampled.end() && std::abs(found->second - c) > 1e-9;
+        const double error = found == sampled.end() ? 0.0 : std::abs(found->second - c);
+        off += error > 1e-9 && error >= std::abs(c - std::floor(c) - 0.5);
       }
     }
   }
   Expect(
     missing == 0, what + ": " + std::to_string(missing) + " centres with |c| >= 1/2 unsampled");
-  Expect(off == 0, what + ": " + std::to_string(off) + " samples off the direct sum by > 1e-9");
+  Expect(off == 0,
+    what + ": " + std::to_string(off) +
+      " samples off the direct sum by > 1e-9 and across a half-integer");
 }
 
 // The caps from the BoundaryPoints of vtkSlicemapComponents::Analyze (after
