@@ -27,6 +27,7 @@ namespace
 const char* const ExtentMinKey = "slicemap_extent_min";
 const char* const ExtentMaxKey = "slicemap_extent_max";
 const char* const ScalarTypeKey = "slicemap_vtk_scalar_type";
+const char* const LabelTableKey = "slicemap_labels";
 
 openvdb::CoordBBox BoxOf(const int extent[6])
 {
@@ -80,9 +81,11 @@ openvdb::math::Transform::Ptr TransformOf(vtkImageData* image)
   return openvdb::math::Transform::createLinearTransform(m);
 }
 
-// Name, transform, class and Slicemap's metadata on `grid`, then the file.
+// Name, transform, class and Slicemap's metadata on `grid` (the label table
+// when there is one), then the file.
 void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
-  const std::string& gridName, int kind, vtkImageData* image, int scalarType)
+  const std::string& gridName, int kind, vtkImageData* image, int scalarType,
+  const std::string& labelTable)
 {
   openvdb::GridBase& grid = *written;
   int extent[6];
@@ -96,6 +99,10 @@ void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
   grid.insertMeta(
     ExtentMaxKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
   grid.insertMeta(ScalarTypeKey, openvdb::Int32Metadata(scalarType));
+  if (!labelTable.empty())
+  {
+    grid.insertMeta(LabelTableKey, openvdb::StringMetadata(labelTable));
+  }
   openvdb::MetaMap fileMeta;
   fileMeta.insertMeta("creator", openvdb::StringMetadata("Slicemap"));
   openvdb::io::File file(fileName);
@@ -536,10 +543,57 @@ bool DescribeExtent(const openvdb::GridBase& grid, const std::string& name,
 }
 }
 
+namespace
+{
+// A label grid holds int32 values: integer scalars, none negative nor past 2^31 - 1.
+bool CheckLabels(vtkDataArray* scalars, std::string& error)
+{
+  const int type = scalars->GetDataType();
+  if (type == VTK_FLOAT || type == VTK_DOUBLE)
+  {
+    error = std::string("a label grid holds integers, not ") + scalars->GetDataTypeAsString();
+    return false;
+  }
+  double range[2];
+  scalars->GetRange(range, 0);
+  if (scalars->GetNumberOfTuples() > 0 && (range[0] < 0.0 || range[1] > VTK_INT_MAX))
+  {
+    std::ostringstream text;
+    text << "labels in [" << range[0] << ", " << range[1] << "] do not fit a label grid's [0, "
+         << VTK_INT_MAX << "]";
+    error = text.str();
+    return false;
+  }
+  return true;
+}
+
+// The grid of `kind` holding `scalars` over `box`; null (with `error`) for a
+// type VTK's templates do not cover.
+openvdb::GridBase::Ptr Densify(
+  vtkDataArray* scalars, int kind, const openvdb::CoordBBox& box, std::string& error)
+{
+  openvdb::GridBase::Ptr grid;
+  const void* data = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(
+      if (kind == vtkSlicemapOpenVDBGrids::FOG_GRID) {
+        grid = FromDense<openvdb::FloatGrid>(static_cast<const VTK_TT*>(data), box);
+      } else if (kind == vtkSlicemapOpenVDBGrids::LABEL_GRID) {
+        grid = FromDense<openvdb::Int32Grid>(static_cast<const VTK_TT*>(data), box);
+      } else { grid = FromDense<openvdb::BoolGrid>(static_cast<const VTK_TT*>(data), box); });
+    default:
+      error = std::string("unsupported array type ") + scalars->GetDataTypeAsString();
+  }
+  return grid;
+}
+}
+
 namespace vtkSlicemapOpenVDBGrids
 {
 bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
-  const std::string& gridName, int kind, vtkIdType& activeVoxels, std::string& error)
+  const std::string& gridName, int kind, const std::string& labelTable, vtkIdType& activeVoxels,
+  std::string& error)
 {
   int extent[6];
   image->GetExtent(extent);
@@ -573,24 +627,20 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
       return false;
     }
   }
+  if (kind == LABEL_GRID && !CheckLabels(scalars, error))
+  {
+    return false;
+  }
   try
   {
     openvdb::initialize();
-    const openvdb::CoordBBox box = BoxOf(extent);
-    openvdb::GridBase::Ptr grid;
-    const void* data = scalars->GetVoidPointer(0);
-    switch (scalars->GetDataType())
+    openvdb::GridBase::Ptr grid = Densify(scalars, kind, BoxOf(extent), error);
+    if (!grid)
     {
-      vtkTemplateMacro(
-        if (kind == FOG_GRID) {
-          grid = FromDense<openvdb::FloatGrid>(static_cast<const VTK_TT*>(data), box);
-        } else { grid = FromDense<openvdb::BoolGrid>(static_cast<const VTK_TT*>(data), box); });
-      default:
-        error = std::string("unsupported array type ") + scalars->GetDataTypeAsString();
-        return false;
+      return false;
     }
     activeVoxels = static_cast<vtkIdType>(grid->activeVoxelCount());
-    Save(fileName, grid, gridName, kind, image, scalars->GetDataType());
+    Save(fileName, grid, gridName, kind, image, scalars->GetDataType(), labelTable);
   }
   catch (const std::exception& exception)
   {
@@ -622,6 +672,10 @@ bool Read(
       return false;
     }
     volume.ActiveVoxels = static_cast<vtkIdType>(grid->activeVoxelCount());
+    if (auto table = grid->getMetadata<openvdb::StringMetadata>(LabelTableKey))
+    {
+      volume.LabelTable = table->value();
+    }
     volume.Grid = grid;
   }
   catch (const std::exception& exception)
@@ -718,7 +772,7 @@ bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::
   {
     openvdb::tools::prune(built.Result->tree());
     activeVoxels = static_cast<vtkIdType>(built.Result->activeVoxelCount());
-    Save(fileName, built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR);
+    Save(fileName, built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR, "");
   }
   catch (const std::exception& exception)
   {

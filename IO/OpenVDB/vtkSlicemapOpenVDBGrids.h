@@ -15,7 +15,8 @@
  * A voxel is active iff its value is not 0. Grids carry metadata
  * "slicemap_extent_min", "slicemap_extent_max" (the image extent, so that an
  * empty border survives) and "slicemap_vtk_scalar_type" (the VTK type of the
- * written array, restored on reading).
+ * written array, restored on reading); a label grid also carries the label
+ * table as the JSON string "slicemap_labels".
  */
 #ifndef vtkSlicemapOpenVDBGrids_h
 #define vtkSlicemapOpenVDBGrids_h
@@ -36,15 +37,19 @@ namespace vtkSlicemapOpenVDBGrids
 enum GridKind
 {
   BOOL_GRID = 0, ///< openvdb::BoolGrid, value true where active
-  FOG_GRID = 1   ///< openvdb::FloatGrid of class fog volume, the value itself where active
+  FOG_GRID = 1,  ///< openvdb::FloatGrid of class fog volume, the value itself where active
+  LABEL_GRID = 2 ///< openvdb::Int32Grid, the (integer) value itself where active
 };
 
 /**
  * Write `scalars` (one component, one value a point of `image`) as one grid
- * named `gridName` into a new file. Returns false with `error` set.
+ * named `gridName` into a new file; `labelTable`, when not empty, becomes the
+ * grid's "slicemap_labels" metadata. A LABEL_GRID takes integer scalars in
+ * [0, 2^31). Returns false with `error` set.
  */
 bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
-  const std::string& gridName, int kind, vtkIdType& activeVoxels, std::string& error);
+  const std::string& gridName, int kind, const std::string& labelTable, vtkIdType& activeVoxels,
+  std::string& error);
 
 /**
  * A sink that builds a grid of `kind` from a voxelizer's packed slicemap
@@ -76,6 +81,7 @@ struct Volume
   std::string GridType;               ///< OpenVDB's value type name ("bool", "float", ...)
   int ScalarType = 0;                 ///< VTK type of the array to produce
   bool WrittenBySlicemap = false;     ///< the grid carries Slicemap's metadata
+  std::string LabelTable;             ///< its "slicemap_labels" metadata (JSON), or empty
   vtkIdType ActiveVoxels = 0;         ///< active voxels (tiles counted voxel by voxel)
   std::vector<std::string> GridNames; ///< every grid in the file
   std::shared_ptr<void> Grid;         ///< the loaded openvdb::GridBase

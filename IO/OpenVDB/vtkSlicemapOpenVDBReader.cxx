@@ -112,6 +112,11 @@ bool vtkSlicemapOpenVDBReader::GetWrittenBySlicemap()
   return this->Internal->Volume.WrittenBySlicemap;
 }
 
+const char* vtkSlicemapOpenVDBReader::GetLabelTable()
+{
+  return this->Internal->Volume.LabelTable.c_str();
+}
+
 void vtkSlicemapOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -65,6 +65,12 @@ public:
   bool GetWrittenBySlicemap();
   ///@}
 
+  /**
+   * After an update: the grid's label table, the JSON string a label grid of
+   * vtkSlicemapOpenVDBWriter carries as "slicemap_labels" ("" when none).
+   */
+  const char* GetLabelTable();
+
 protected:
   vtkSlicemapOpenVDBReader();
   ~vtkSlicemapOpenVDBReader() override;

@@ -29,6 +29,7 @@ vtkSlicemapOpenVDBWriter::~vtkSlicemapOpenVDBWriter()
 {
   this->SetFileName(nullptr);
   this->SetGridName(nullptr);
+  this->SetLabelTable(nullptr);
 }
 
 int vtkSlicemapOpenVDBWriter::FillInputPortInformation(int, vtkInformation* info)
@@ -70,8 +71,9 @@ void vtkSlicemapOpenVDBWriter::WriteData()
   std::string error;
   vtkIdType active = 0;
   this->UpdateProgress(0.0);
-  if (!vtkSlicemapOpenVDBGrids::Write(
-        this->FileName, image, scalars, name, this->GridType, active, error))
+  const bool labels = this->GridType == LABEL_GRID && this->LabelTable;
+  if (!vtkSlicemapOpenVDBGrids::Write(this->FileName, image, scalars, name, this->GridType,
+        labels ? this->LabelTable : "", active, error))
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
@@ -87,6 +89,10 @@ std::string vtkSlicemapOpenVDBWriter::ResolveGridName(const char* arrayName) con
   {
     return this->GridName;
   }
+  if (this->GridType == LABEL_GRID)
+  {
+    return "labels";
+  }
   if (arrayName && *arrayName)
   {
     return arrayName;
@@ -96,7 +102,9 @@ std::string vtkSlicemapOpenVDBWriter::ResolveGridName(const char* arrayName) con
 
 vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
 {
-  if (!this->StreamFromVoxelizer || this->GetNumberOfInputConnections(0) != 1)
+  // The tiles are bits: a label grid needs the voxelizer's dense Labels.
+  if (!this->StreamFromVoxelizer || this->GridType == LABEL_GRID ||
+    this->GetNumberOfInputConnections(0) != 1)
   {
     return nullptr;
   }
@@ -156,7 +164,9 @@ void vtkSlicemapOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "GridName: " << (this->GridName ? this->GridName : "(none)") << "\n";
-  os << indent << "GridType: " << (this->GridType == FOG_GRID ? "Fog" : "Bool") << "\n";
+  const char* types[] = { "Bool", "Fog", "Labels" };
+  os << indent << "GridType: " << types[this->GridType] << "\n";
+  os << indent << "LabelTable: " << (this->LabelTable ? this->LabelTable : "(none)") << "\n";
   os << indent << "StreamFromVoxelizer: " << this->StreamFromVoxelizer << "\n";
   os << indent << "TileMemoryLimit: " << this->TileMemoryLimit << "\n";
   os << indent << "NumberOfActiveVoxels: " << this->NumberOfActiveVoxels << "\n";

@@ -11,7 +11,12 @@
  * background is 0. The grid is either
  * - a BoolGrid (default): true where active, one bit a voxel, or
  * - a fog FloatGrid: the value itself (1.0 for occupancy) where active,
- *   grid class "fog volume", as renderers such as Blender and Houdini expect.
+ *   grid class "fog volume", as renderers such as Blender and Houdini expect,
+ *   or
+ * - a label grid: an Int32Grid of the (integer, non-negative) values, named
+ *   "labels" unless GridName says otherwise, with LabelTable (the label
+ *   table as JSON) as its string metadata "slicemap_labels". Written from
+ *   the dense input (a voxelizer's "Labels"), never from the voxelizer's tiles.
  *
  * The grid's transform carries the image's geometry: index (i, j, k) (the
  * image's structured point, extent indices) maps to origin + direction *
@@ -62,7 +67,8 @@ public:
   enum GridTypes
   {
     BOOL_GRID = 0,
-    FOG_GRID = 1
+    FOG_GRID = 1,
+    LABEL_GRID = 2
   };
 
   ///@{
@@ -75,18 +81,29 @@ public:
 
   ///@{
   /**
-   * BoolGrid (default) or fog FloatGrid.
+   * BoolGrid (default), fog FloatGrid or label Int32Grid.
    */
-  vtkSetClampMacro(GridType, int, BOOL_GRID, FOG_GRID);
+  vtkSetClampMacro(GridType, int, BOOL_GRID, LABEL_GRID);
   vtkGetMacro(GridType, int);
   void SetGridTypeToBool() { this->SetGridType(BOOL_GRID); }
   void SetGridTypeToFog() { this->SetGridType(FOG_GRID); }
+  void SetGridTypeToLabels() { this->SetGridType(LABEL_GRID); }
   ///@}
 
   ///@{
   /**
-   * The grid's name (default: none, meaning the array's name, or "density"
-   * for a fog grid of an unnamed array, "occupancy" for a bool one).
+   * The label grid's "slicemap_labels" metadata: a JSON string (default:
+   * none, no metadata). Used with LABEL_GRID only.
+   */
+  vtkSetStringMacro(LabelTable);
+  vtkGetStringMacro(LabelTable);
+  ///@}
+
+  ///@{
+  /**
+   * The grid's name (default: none, meaning "labels" for a label grid, else
+   * the array's name, or "density" for a fog grid of an unnamed array,
+   * "occupancy" for a bool one).
    */
   vtkSetStringMacro(GridName);
   vtkGetStringMacro(GridName);
@@ -138,6 +155,7 @@ protected:
 
   char* FileName = nullptr;
   char* GridName = nullptr;
+  char* LabelTable = nullptr;
   int GridType = BOOL_GRID;
   vtkTypeBool StreamFromVoxelizer = 1;
   int TileMemoryLimit = 512;

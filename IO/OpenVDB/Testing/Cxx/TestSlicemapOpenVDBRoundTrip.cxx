@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // OpenVDB writer and reader: voxelized real meshes and synthetic volumes come
 // back as the same vtkImageData (extent, origin, spacing, direction, array
-// name, type and every value), in both grid types; bad input gives errors.
+// name, type and every value), in every grid type; a label grid keeps its
+// table; bad input gives errors.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCommand.h"
@@ -19,8 +20,10 @@
 #include "vtkSlicemapOpenVDBReader.h"
 #include "vtkSlicemapOpenVDBWriter.h"
 #include "vtkSlicemapVoxelizer.h"
+#include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <cmath>
 #include <cstring>
@@ -234,6 +237,74 @@ void CheckRotated(vtkImageData* synthetic, const std::string& dir)
     "rotated: every value");
 }
 
+// A label grid: values above 255 in an Int32Grid named "labels", the array
+// type and the table back; a voxelizer's output written dense, not from its
+// tiles; float and negative labels refused.
+void CheckLabelGrid(vtkImageData* synthetic, const std::string& dir)
+{
+  vtkNew<vtkImageData> labels;
+  labels->CopyStructure(synthetic);
+  vtkNew<vtkUnsignedShortArray> values;
+  values->SetName("Labels");
+  values->SetNumberOfTuples(labels->GetNumberOfPoints());
+  vtkIdType nonzero = 0;
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    values->SetValue(i, static_cast<unsigned short>((i * 7) % 3 == 0 ? 0 : (i * 13) % 700));
+    nonzero += values->GetValue(i) != 0;
+  }
+  labels->GetPointData()->SetScalars(values);
+  const std::string path = dir + "/labels.vdb";
+  const std::string table = R"({"labels": [{"id": 1, "name": "a"}], "contested_voxels": 0})";
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(labels);
+  writer->SetGridTypeToLabels();
+  writer->SetLabelTable(table.c_str());
+  Expect(writer->Write() == 1 && writer->GetNumberOfActiveVoxels() == nonzero, "labels: written");
+  vtkNew<vtkSlicemapOpenVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkDataArray* back = reader->GetOutput()->GetPointData()->GetScalars();
+  Expect(std::string(reader->GetGridValueType()) == "int32", "labels: an int32 grid");
+  Expect(std::string(reader->GetLabelTable()) == table, "labels: the table as metadata");
+  Expect(back && std::string(back->GetName()) == "labels" &&
+      back->GetDataType() == VTK_UNSIGNED_SHORT &&
+      std::memcmp(back->GetVoidPointer(0), values->GetVoidPointer(0),
+        values->GetNumberOfTuples() * sizeof(unsigned short)) == 0,
+    "labels: named labels, unsigned short, every value");
+
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSlicemapExactVoxelizer> voxelizer;
+  voxelizer->SetInputConnection(sphere->GetOutputPort());
+  voxelizer->SetDimensions(20, 20, 20);
+  voxelizer->SetModeToSolid();
+  writer->SetInputConnection(voxelizer->GetOutputPort());
+  writer->SetFileName((dir + "/labels-voxelized.vdb").c_str());
+  Expect(writer->Write() == 1 &&
+      writer->GetNumberOfActiveVoxels() == voxelizer->GetNumberOfOccupiedVoxels() &&
+      voxelizer->GetOutput()->GetPointData()->GetScalars(),
+    "labels: a voxelizer's dense output written");
+
+  vtkNew<vtkSlicemapOpenVDBWriter> bad;
+  bad->SetGridTypeToLabels();
+  bad->SetFileName((dir + "/labels-bad.vdb").c_str());
+  vtkNew<vtkTest::ErrorObserver> observer;
+  bad->AddObserver(vtkCommand::ErrorEvent, observer);
+  bad->SetInputData(synthetic); // shorts, some negative
+  Expect(bad->Write() == 0 && Contains(observer->GetErrorMessage(), "do not fit"),
+    "labels: negative values refused");
+  vtkNew<vtkImageData> floats;
+  floats->CopyStructure(synthetic);
+  vtkNew<vtkFloatArray> f;
+  f->SetNumberOfTuples(floats->GetNumberOfPoints());
+  f->Fill(1.5);
+  floats->GetPointData()->SetScalars(f);
+  bad->SetInputData(floats);
+  Expect(bad->Write() == 0 && Contains(observer->GetErrorMessage(), "integers, not float"),
+    "labels: float values refused");
+}
+
 // Bad input: clear errors, no crash, nothing half-read or half-written.
 void CheckBadInput(vtkImageData* synthetic, const std::string& dir)
 {
@@ -280,6 +351,7 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
   RoundTrip(synthetic, dir + "/synthetic-fog.vdb", vtkSlicemapOpenVDBWriter::FOG_GRID, nonzero,
     "synthetic fog");
   CheckRotated(synthetic, dir);
+  CheckLabelGrid(synthetic, dir);
   CheckBadInput(synthetic, dir);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
