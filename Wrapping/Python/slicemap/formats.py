@@ -26,8 +26,20 @@ x fastest, as VTK stores it), its center at ``origin + (i, j, k) * spacing``.
   they are (ITK reads them unchanged); ``.mhd`` keeps its data in
   ``NAME.zraw`` beside it.
 
+Label volumes (a ``Labels`` point array, as the voxelizers make with a
+label source, and the label table in the field data: ``LabelIds``,
+``LabelNames``, ``LabelVoxelCounts``, ``LabelVolumes``, ``ContestedVoxels``)
+are written as ``Labels`` itself: .vti as is (the table in its field data);
+.nii/.nii.gz with the intent code NIFTI_INTENT_LABEL (1002), .mha/.mhd and
+.npy as the integer image, each with the table in a JSON sidecar
+``STEM.json`` beside it (see label_sidecar); .vdb as an Int32Grid named
+"labels" with the table as its JSON metadata "slicemap_labels"; the .raw
+sidecar gains the table.
+
 Writes go through a temporary folder next to the target, then renames: a
-failed write never leaves a partial file nor clobbers an existing one.
+failed write never leaves a partial file nor clobbers an existing one; a
+label sidecar never replaces a file that is not the sidecar of the same
+volume.
 """
 
 import json
@@ -36,6 +48,10 @@ import shutil
 import tempfile
 
 FORMATS = (".vti", ".vdb", ".npy", ".raw", ".nii", ".nii.gz", ".mha", ".mhd")
+LABELS = "Labels"  # the voxelizers' label array
+# The formats whose label table goes into a STEM.json sidecar.
+LABEL_SIDECAR_FORMATS = (".nii", ".nii.gz", ".mha", ".mhd", ".npy")
+NIFTI_INTENT_LABEL = 1002
 
 
 class FormatError(ValueError):
@@ -57,15 +73,81 @@ def sidecar_path(path):
     return path + ".json"
 
 
+def label_sidecar_path(path):
+    """The JSON label table written next to a label volume `path`:
+    STEM.json (out.nii.gz: out.json)."""
+    return path[: -len(extension(path))] + ".json"
+
+
 def _scalars(image):
-    scalars = image.GetPointData().GetScalars()
+    """The array a volume file holds: Labels where the image has them, else
+    the point scalars."""
+    scalars = image.GetPointData().GetArray(LABELS) or image.GetPointData().GetScalars()
     if scalars is None:
         raise FormatError("the volume has no point scalars to write")
     return scalars
 
 
-def describe(image, extra=None):
-    """The sidecar's content for `image` (a dict that json can write)."""
+def _has_labels(image):
+    return image.GetPointData().GetArray(LABELS) is not None
+
+
+def label_table(image):
+    """The label table of `image`'s field data as ``{"labels": [{"id",
+    "name", "voxels", "volume"}, ...], "contested_voxels": N}``, in label
+    order; None when the image has no LabelIds."""
+    fields = image.GetFieldData()
+    ids = fields.GetArray("LabelIds")
+    if ids is None:
+        return None
+    names = fields.GetAbstractArray("LabelNames")
+    counts = fields.GetArray("LabelVoxelCounts")
+    volumes = fields.GetArray("LabelVolumes")
+    contested = fields.GetArray("ContestedVoxels")
+    labels = [
+        {
+            "id": int(ids.GetValue(i)),
+            "name": names.GetValue(i) if names else f"label {int(ids.GetValue(i))}",
+            "voxels": int(counts.GetTuple1(i)) if counts else None,
+            "volume": volumes.GetTuple1(i) if volumes else None,
+        }
+        for i in range(ids.GetNumberOfTuples())
+    ]
+    return {
+        "labels": labels,
+        "contested_voxels": int(contested.GetTuple1(0)) if contested else None,
+    }
+
+
+def set_label_table(image, table):
+    """Put `table` (as label_table gives it) into `image`'s field data."""
+    from vtkmodules.vtkCommonCore import (
+        vtkDoubleArray,
+        vtkIdTypeArray,
+        vtkIntArray,
+        vtkStringArray,
+    )
+
+    labels = table.get("labels") or []
+    columns = (
+        (vtkIntArray, "LabelIds", [entry["id"] for entry in labels]),
+        (vtkStringArray, "LabelNames", [entry["name"] for entry in labels]),
+        (vtkIdTypeArray, "LabelVoxelCounts", [entry["voxels"] for entry in labels]),
+        (vtkDoubleArray, "LabelVolumes", [entry["volume"] for entry in labels]),
+        (vtkIdTypeArray, "ContestedVoxels", [table.get("contested_voxels")]),
+    )
+    for kind, name, values in columns:
+        if any(value is None for value in values):
+            continue
+        array = kind()
+        array.SetName(name)
+        for value in values:
+            array.InsertNextValue(value)
+        image.GetFieldData().AddArray(array)
+
+
+def _geometry(image):
+    """The grid and the written array of `image` (a dict that json can write)."""
     import numpy
     from vtkmodules.util.numpy_support import get_numpy_array_type
 
@@ -73,7 +155,7 @@ def describe(image, extra=None):
     dims = list(image.GetDimensions())
     spacing = list(image.GetSpacing())
     origin = list(image.GetOrigin())
-    info = {
+    return {
         "dims": dims,
         "spacing": spacing,
         "origin": origin,
@@ -85,11 +167,71 @@ def describe(image, extra=None):
         "array": scalars.GetName() or "",
         "dtype": numpy.dtype(get_numpy_array_type(scalars.GetDataType())).str,
         "components": scalars.GetNumberOfComponents(),
-        "order": "x fastest: value (i, j, k) at i + nx * (j + ny * k)",
-        "numpy": "numpy.fromfile(path, dtype).reshape(dims, order='F')",
     }
+
+
+def describe(image, extra=None):
+    """The .raw sidecar's content for `image` (a dict that json can write),
+    with the label table when the image has one."""
+    info = _geometry(image)
+    info["order"] = "x fastest: value (i, j, k) at i + nx * (j + ny * k)"
+    info["numpy"] = "numpy.fromfile(path, dtype).reshape(dims, order='F')"
+    info.update(label_table(image) or {})
     info.update(extra or {})
     return info
+
+
+def _written_table(image):
+    """The label table written with the label volume `image`: its field
+    data's, or without one the labels present, unnamed ("label N"), counted
+    from the array."""
+    import numpy
+
+    from .arrays import volume_array
+
+    table = label_table(image)
+    if table is not None:
+        return table
+    ids, counts = numpy.unique(volume_array(image, LABELS), return_counts=True)
+    voxel = float(numpy.prod(image.GetSpacing()))
+    labels = [
+        {"id": int(i), "name": f"label {int(i)}", "voxels": int(n), "volume": int(n) * voxel}
+        for i, n in zip(ids, counts)
+        if i != 0
+    ]
+    return {"labels": labels, "contested_voxels": None}
+
+
+def label_sidecar(image, path):
+    """The label sidecar of the label volume `image` written as `path`: which
+    volume it describes (``volume``, the file's name), its grid (as in the
+    .raw sidecar), ``background`` 0, and the table (``labels``: id, name,
+    voxels, volume; ``contested_voxels``)."""
+    info = {"volume": os.path.basename(path), **_geometry(image), "background": 0}
+    info.update(_written_table(image))
+    return info
+
+
+def _own_label_sidecar(path):
+    """The label sidecar of the volume `path` (a dict), or None when STEM.json
+    is missing, unreadable or another file's."""
+    try:
+        with open(label_sidecar_path(path)) as stream:
+            info = json.load(stream)
+    except (OSError, ValueError):
+        return None
+    return info if isinstance(info, dict) and info.get("volume") == os.path.basename(path) else None
+
+
+def check_label_sidecar(path):
+    """FormatError when writing labels to `path` would replace a file that is
+    not its own label sidecar (STEM.json of another volume, or the user's)."""
+    sidecar = label_sidecar_path(path)
+    if os.path.lexists(sidecar) and _own_label_sidecar(path) is None:
+        raise FormatError(
+            f"{path}: its label table goes to {sidecar}, which exists and is not the "
+            "label sidecar of this volume; move it or choose another output name"
+        )
 
 
 def _write_xml(writer, dataset, path):
@@ -123,7 +265,22 @@ def _write_vdb(image, path, grid_type):
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.SetGridType(writer.FOG_GRID if grid_type == "fog" else writer.BOOL_GRID)
+    if _has_labels(image):
+        writer.SetGridTypeToLabels()
+        writer.SetLabelTable(json.dumps(_written_table(image)))
     update(writer, run=writer.Write, error=FormatError, fallback=f"{path}: writing failed")
+
+
+def _label_image(image):
+    """`image`'s geometry with Labels as its one array, the active scalars
+    (the image the files other than .vti hold), the field data kept."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    labels = vtkImageData()
+    labels.CopyStructure(image)
+    labels.GetPointData().SetScalars(image.GetPointData().GetArray(LABELS))
+    labels.GetFieldData().ShallowCopy(image.GetFieldData())
+    return labels
 
 
 def _identity():
@@ -133,11 +290,16 @@ def _identity():
 
 
 def _write_nifti(image, path):
-    from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
+    from vtkmodules.vtkIOImage import vtkNIFTIImageHeader, vtkNIFTIImageWriter
 
     writer = vtkNIFTIImageWriter()
     writer.SetFileName(path)  # .nii.gz: gzip-compressed, by the name
     writer.SetInputData(image)
+    if _has_labels(image):  # a label map to 3D Slicer, ITK-SNAP, FSLeyes
+        header = vtkNIFTIImageHeader()
+        header.SetIntentCode(NIFTI_INTENT_LABEL)
+        header.SetIntentName(LABELS)
+        writer.SetNIFTIHeader(header)
     # VTK maps its data coordinates (origin + ijk * spacing) through these
     # into NIfTI's world: identity keeps the mesh's coordinates.
     writer.SetQFormMatrix(_identity())
@@ -245,11 +407,16 @@ def write_volume(image, path, grid_type="bool", metadata=None):
     metadata : dict, optional
         Extra entries for the .raw sidecar (mode, backend, ...).
 
+    A label volume (a ``Labels`` point array) is written as its labels, with
+    its table (see the module's description); the label sidecar STEM.json
+    is committed with the volume.
+
     Raises
     ------
     FormatError
-        Unknown extension, missing or unwritable folder, no scalars, or a
-        failed write; raised before anything is written where it can be.
+        Unknown extension, missing or unwritable folder, no scalars, a label
+        sidecar that would replace another file, or a failed write; raised
+        before anything is written where it can be.
 
     Examples
     --------
@@ -269,20 +436,26 @@ def write_volume(image, path, grid_type="bool", metadata=None):
     """
     ext = extension(path)
     with AtomicFile(path) as out:
-        write_volume_file(image, path, out.temporary, grid_type)
+        write_volume_file(image, path, out.temporary, grid_type)  # a label sidecar beside it
     if ext == ".raw":
         write_sidecar(image, path, metadata)
 
 
 def write_volume_file(image, path, target, grid_type="bool"):
     """Write `image` in the format of `path`'s extension into the file `target`,
-    as is (no temporary, no rename, no sidecar; a .mhd's data file goes beside
-    `target`, named after it): for callers that manage the file themselves,
-    like the command line."""
+    as is (no temporary, no rename, no .raw sidecar; a .mhd's data file and a
+    label volume's sidecar go beside `target`, named after it): for callers
+    that manage the file themselves, like the command line (an AtomicFile's
+    commit moves them with it)."""
     ext = extension(path)
     if grid_type not in ("bool", "fog"):
         raise FormatError(f"grid type '{grid_type}' is not 'bool' or 'fog'")
     _scalars(image)
+    if _has_labels(image) and ext != ".vti":
+        if ext in LABEL_SIDECAR_FORMATS:
+            check_label_sidecar(path)
+            _write_json(label_sidecar(image, path), label_sidecar_path(target))
+        image = _label_image(image)
     if ext == ".vti":
         _write_vti(image, target)
     elif ext == ".vdb":
@@ -297,13 +470,18 @@ def write_volume_file(image, path, target, grid_type="bool"):
         _write_raw(image, target)
 
 
+def _write_json(info, target):
+    with open(target, "w") as stream:
+        json.dump(info, stream, indent=1)
+        stream.write("\n")
+
+
 def write_sidecar(image, path, metadata=None):
     """Write the .json sidecar of the .raw volume `path` (atomically)."""
     info = describe(image, metadata)
 
-    with AtomicFile(sidecar_path(path)) as out, open(out.temporary, "w") as stream:
-        json.dump(info, stream, indent=1)
-        stream.write("\n")
+    with AtomicFile(sidecar_path(path)) as out:
+        _write_json(info, out.temporary)
 
 
 def _vtk_volume_reader(path, ext, grid_name):
@@ -346,7 +524,10 @@ def read_volume(path, grid_name=None):
     an axis-aligned .nii/.nii.gz) into vtkImageData.
 
     .npy files carry no geometry: spacing 1 and origin 0 unless a .json
-    sidecar is next to them. .raw needs its sidecar.
+    sidecar is next to them (NAME.npy.json, or the label sidecar STEM.json).
+    .raw needs its sidecar. A label volume comes back as Labels with its
+    table in the field data (from its label sidecar, the .vdb's metadata or
+    the .raw sidecar).
     """
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
@@ -372,6 +553,11 @@ def read_volume(path, grid_name=None):
             image.SetOrigin(_nifti_origin(reader, path))
         if ext not in (".vti", ".vdb"):  # the array name is not kept
             image.GetPointData().GetScalars().SetName("Occupancy")
+        if ext == ".vdb":
+            table = reader.GetLabelTable()
+            _restore_labels(image, json.loads(table) if table else None)
+        elif ext != ".vti":  # .vti keeps its field data
+            _restore_labels(image, _own_label_sidecar(path))
         return image
 
     import numpy
@@ -394,7 +580,20 @@ def read_volume(path, grid_name=None):
         if array.size != dims[0] * dims[1] * dims[2]:
             raise FormatError(f"{path}: {array.size} values, but the sidecar says dims {dims}")
         array = array.reshape(dims, order="F")
+    labels = _own_label_sidecar(path) if ext == ".npy" else None
+    info = info or labels
     spacing = info["spacing"] if info else (1.0, 1.0, 1.0)
     origin = info["origin"] if info else (0.0, 0.0, 0.0)
     name = info.get("array", "Occupancy") if info else "Occupancy"
-    return image_from_array(array, spacing=spacing, origin=origin, name=name or "Occupancy")
+    image = image_from_array(array, spacing=spacing, origin=origin, name=name or "Occupancy")
+    _restore_labels(image, labels or (info if info and "labels" in info else None))
+    return image
+
+
+def _restore_labels(image, table):
+    """A volume read with its label table (`table`, a sidecar's or the .vdb
+    metadata's; None: none): its array is Labels and the table its field data."""
+    if table is None:
+        return
+    image.GetPointData().GetScalars().SetName(LABELS)
+    set_label_table(image, table)

@@ -42,3 +42,18 @@ set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapWinding APPEND PRO
   ENVIRONMENT "SLICEMAP_IGL_VENV=${slicemap_igl_venv}")
 set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapWinding PROPERTIES
   FIXTURES_REQUIRED slicemap_igl)
+
+# TestSlicemapLabelFiles reads the label volumes back with PyPI's nibabel and
+# SimpleITK in the venv of scripts/readers-venv.sh, made by this fixture;
+# without PyPI those checks skip with the reason.
+set(slicemap_readers_venv "${CMAKE_BINARY_DIR}/readers-venv")
+slicemap_add_python_tests(Slicemap::FiltersSlicemap TestSlicemapLabelFiles)
+add_test(NAME Slicemap::ReadersVenv
+  COMMAND sh "${PROJECT_SOURCE_DIR}/scripts/readers-venv.sh" "${slicemap_readers_venv}")
+set_tests_properties(Slicemap::ReadersVenv PROPERTIES
+  FIXTURES_SETUP slicemap_readers
+  ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
+set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapLabelFiles APPEND PROPERTY
+  ENVIRONMENT "SLICEMAP_READERS_VENV=${slicemap_readers_venv}")
+set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapLabelFiles PROPERTIES
+  FIXTURES_REQUIRED slicemap_readers SKIP_RETURN_CODE 77)
