@@ -529,37 +529,46 @@ def read_volume(path, grid_name=None):
     table in the field data (from its label sidecar, the .vdb's metadata or
     the .raw sidecar).
     """
+    ext = extension(path)
+    if not os.path.isfile(path):
+        raise FormatError(f"{path}: no such file")
+    if ext in (".npy", ".raw"):
+        return _read_array_volume(path, ext)
+    return _read_vtk_volume(path, ext, grid_name)
+
+
+def _read_vtk_volume(path, ext, grid_name):
+    """A volume that a VTK reader (ours for .vdb) reads."""
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
     from .pipeline import update
 
-    ext = extension(path)
-    if not os.path.isfile(path):
-        raise FormatError(f"{path}: no such file")
-    if ext not in (".npy", ".raw"):
-        reader = _vtk_volume_reader(path, ext, grid_name)
-        reader.SetFileName(path)
-        image = vtkImageData()
-        image.ShallowCopy(
-            update(
-                reader,
-                error=FormatError,
-                scalars=True,
-                prefix=f"{path}: cannot read it as {ext}: ",
-                fallback="no point scalars",
-            )
+    reader = _vtk_volume_reader(path, ext, grid_name)
+    reader.SetFileName(path)
+    image = vtkImageData()
+    image.ShallowCopy(
+        update(
+            reader,
+            error=FormatError,
+            scalars=True,
+            prefix=f"{path}: cannot read it as {ext}: ",
+            fallback="no point scalars",
         )
-        if ext in (".nii", ".nii.gz"):
-            image.SetOrigin(_nifti_origin(reader, path))
-        if ext not in (".vti", ".vdb"):  # the array name is not kept
-            image.GetPointData().GetScalars().SetName("Occupancy")
-        if ext == ".vdb":
-            table = reader.GetLabelTable()
-            _restore_labels(image, json.loads(table) if table else None)
-        elif ext != ".vti":  # .vti keeps its field data
-            _restore_labels(image, _own_label_sidecar(path))
-        return image
+    )
+    if ext in (".nii", ".nii.gz"):
+        image.SetOrigin(_nifti_origin(reader, path))
+    if ext not in (".vti", ".vdb"):  # the array name is not kept
+        image.GetPointData().GetScalars().SetName("Occupancy")
+    if ext == ".vdb":
+        table = reader.GetLabelTable()
+        _restore_labels(image, json.loads(table) if table else None)
+    elif ext != ".vti":  # .vti keeps its field data
+        _restore_labels(image, _own_label_sidecar(path))
+    return image
 
+
+def _read_array_volume(path, ext):
+    """A .npy or .raw volume, with the geometry of its sidecar."""
     import numpy
 
     from .arrays import image_from_array
