@@ -54,15 +54,7 @@ def outer_surface(data):
     triangulated), a composite dataset's leaves all appended."""
     if data.IsA("vtkPolyData"):
         return data
-    leaves = []
-    if data.IsA("vtkCompositeDataSet"):
-        iterator = data.NewIterator()
-        iterator.InitTraversal()
-        while not iterator.IsDoneWithTraversal():
-            leaves.append(iterator.GetCurrentDataObject())
-            iterator.GoToNextItem()
-    else:
-        leaves.append(data)
+    leaves = [leaf for leaf, _ in _leaves(data)]
     parts = vtkAppendPolyData()
     for leaf in leaves:
         if leaf.IsA("vtkPolyData"):
@@ -91,7 +83,25 @@ def _read_dataset(reader, prefix):
     problems = captured.errors + (captured.warnings if legacy else [])
     if problems:
         raise MeshError(prefix + problems[0])
-    return outer_surface(output)
+    return output
+
+
+def _leaves(data):
+    """The leaves of a composite dataset in traversal order, each with its
+    block name (None where it has none); `data` itself when not composite."""
+    if not data.IsA("vtkCompositeDataSet"):
+        return [(data, None)]
+    from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
+
+    leaves = []
+    iterator = data.NewIterator()
+    iterator.InitTraversal()
+    while not iterator.IsDoneWithTraversal():
+        meta = iterator.GetCurrentMetaData() if iterator.HasCurrentMetaData() else None
+        name = meta.Get(vtkCompositeDataSet.NAME()) if meta is not None else None
+        leaves.append((iterator.GetCurrentDataObject(), name))
+        iterator.GoToNextItem()
+    return leaves
 
 
 def read_mesh(path):
@@ -103,6 +113,41 @@ def read_mesh(path):
     truncated or garbage files, missing pieces or buffers, and files without
     polygons.
     """
+    mesh = outer_surface(_read_file(path))
+    _require_polygons(path, mesh)
+    return mesh
+
+
+def read_parts(path, name=None):
+    """Read a mesh file as a vtkMultiBlockDataSet of parts, a leaf for each
+    leaf block of a .vtm, legacy multiblock .vtk or glTF file (its outer
+    surface, as read_mesh takes it; named by its block name where it has
+    one), one leaf, named `name`, for any other file: the input of a label
+    volume by block. Raises MeshError as read_mesh does."""
+    from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet, vtkMultiBlockDataSet
+
+    parts = vtkMultiBlockDataSet()
+    leaves = _leaves(_read_file(path))
+    for index, (leaf, leaf_name) in enumerate(leaves):
+        parts.SetBlock(index, outer_surface(leaf))
+        if leaf_name or (name and len(leaves) == 1):
+            parts.GetMetaData(index).Set(vtkCompositeDataSet.NAME(), leaf_name or name)
+    _require_polygons(path, outer_surface(parts))
+    return parts
+
+
+def _require_polygons(path, mesh):
+    """MeshError unless `mesh` (read from `path`) has something to voxelize."""
+    if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
+        raise MeshError(
+            f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
+            f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)"
+        )
+
+
+def _read_file(path):
+    """The data object a mesh file's reader gives (checked first: meshcheck,
+    then the reader's own errors); MeshError naming the file and the problem."""
     ext = os.path.splitext(path)[1].lower()
     if ext not in READERS:
         raise MeshError(
@@ -124,16 +169,10 @@ def read_mesh(path):
     reader = READERS[ext]()
     reader.SetFileName(path)
     prefix = f"{path}: cannot read it as {ext}: "
-    mesh = vtkPolyData()
     if ext in DATASET_FORMATS:
-        mesh.ShallowCopy(_read_dataset(reader, prefix))
-    else:
-        mesh.ShallowCopy(update(reader, error=MeshError, prefix=prefix, fallback="read error"))
-    if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
-        raise MeshError(
-            f"{path}: no polygons or triangle strips to voxelize ({mesh.GetNumberOfPoints()} "
-            f"points, {mesh.GetNumberOfLines()} lines, {mesh.GetNumberOfVerts()} vertices)"
-        )
+        return _read_dataset(reader, prefix)
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(update(reader, error=MeshError, prefix=prefix, fallback="read error"))
     return mesh
 
 
