@@ -1,8 +1,10 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
 # SPDX-License-Identifier: BSD-3-Clause
 """Command line: ``python3 -m slicemap voxelize INPUT -o OUTPUT [options]``,
-``python3 -m slicemap voxelize INPUT... --output-dir DIR [--format EXT] [options]``
-and ``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
+``python3 -m slicemap voxelize INPUT... --output-dir DIR [--format EXT] [options]``,
+``python3 -m slicemap voxelize INPUT... --labels -o OUTPUT [options]`` (a label
+volume, a label a file) and
+``python3 -m slicemap volume INPUT [--dims NX NY NZ] [--grid uniform|adaptive] [--stats]``.
 
 INPUT is a mesh (see slicemap.scenes.read_mesh); OUTPUT is .vti, .vdb, .npy,
 .raw, .nii, .nii.gz, .mha or .mhd (see slicemap.formats); .vts for --grid
@@ -63,6 +65,9 @@ WINDING_HELP = (
 )
 MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
 VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
+
+# --overlap's policies: the voxelizer's OVERLAP_* constants by name.
+OVERLAPS = ("last", "first", "smallest", "priority")
 
 MAX_DIM = 1 << 20
 # The intersecting-pairs check (CGAL, about 20 us a triangle) runs on solids
@@ -133,6 +138,28 @@ def _finite(text):
     return value
 
 
+def parse_overlap(text):
+    """--overlap's value: (policy, priorities), a name of OVERLAPS and the
+    labels of ``priority=L1,L2,...`` (highest first; [] for the others)."""
+    name, _, listed = text.partition("=")
+    if name not in OVERLAPS or (name == "priority") != bool(_):
+        raise argparse.ArgumentTypeError(
+            f"overlap '{text}' is not first, last, smallest or priority=L1,L2,..."
+        )
+    priorities = []
+    for item in listed.split(",") if listed else []:
+        if not item.strip().isdigit() or int(item) < 1:
+            raise argparse.ArgumentTypeError(
+                f"priority '{item}' is not a label (an integer >= 1) in '{text}'"
+            )
+        if int(item) in priorities:
+            raise argparse.ArgumentTypeError(f"label {int(item)} is listed twice in '{text}'")
+        priorities.append(int(item))
+    if name == "priority" and not priorities:
+        raise argparse.ArgumentTypeError("priority= needs labels, highest first: priority=2,1")
+    return name, priorities
+
+
 def build_parser():
     parser = argparse.ArgumentParser(
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
@@ -153,8 +180,10 @@ def _add_voxelize_parser(sub):
     _add_voxelize_files(vox)
     _add_voxelize_grid(vox)
     _add_voxelize_method(vox)
+    _add_voxelize_labels(vox)
     _add_voxelize_report(vox)
-    vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
+    # a batch prints the --stats line of every file; part_files: the INPUTs of one label volume
+    vox.set_defaults(json_line=False, part_files=None)
 
 
 def _add_voxelize_files(vox):
@@ -164,7 +193,8 @@ def _add_voxelize_files(vox):
         nargs="*",
         metavar="INPUT",
         help=MESH_FORMATS + " (any VTK dataset by its outer surface); omitted: "
-        "the built-in default scene; several: with --output-dir",
+        "the built-in default scene; several: with --output-dir, or --labels "
+        "into one label volume",
     )
     vox.add_argument(
         "-o",
@@ -264,6 +294,42 @@ def _add_voxelize_method(vox):
     _add_backend(vox)
 
 
+def _add_voxelize_labels(vox):
+    """A label volume: where the labels come from and who wins a shared voxel."""
+    vox.add_argument(
+        "--labels",
+        action="store_true",
+        help="write a label volume (Labels: 0 background, 1, 2, ... a part, "
+        "with its label table): a label a file for several INPUTs (named by "
+        "the file's name without its extension), a label a block for one "
+        ".vtm or glTF INPUT (named by the block's name)",
+    )
+    vox.add_argument(
+        "--label-array",
+        metavar="NAME",
+        default=None,
+        help="a label volume whose labels are the integer cell array NAME of "
+        "the mesh (0: not voxelized)",
+    )
+    vox.add_argument(
+        "--label-by",
+        choices=["component"],
+        default=None,
+        help="component: a label volume, a label for each connected component "
+        "(in the order of their first triangle)",
+    )
+    vox.add_argument(
+        "--overlap",
+        type=parse_overlap,
+        default=None,
+        metavar="first|last|smallest|priority=L1,L2,...",
+        help="the label of a voxel several parts take: last (default: the later "
+        "part), first, smallest (the part of least voxels: thin parts survive) "
+        "or priority=L1,L2,... (highest first; labels not listed rank below, "
+        "by last)",
+    )
+
+
 def _add_voxelize_report(vox):
     """What is shown besides the output: a picture, statistics, progress."""
     vox.add_argument(
@@ -275,7 +341,9 @@ def _add_voxelize_report(vox):
         help="print a JSON object of counts and per-stage seconds last "
         "(open_edges: -1 where they are not counted, i.e. --mode surface "
         "and conservative; boundary_loops, cap_area_fraction and "
-        "winding_samples: -1 where the winding rule did not run)",
+        "winding_samples: -1 where the winding rule did not run; labels "
+        "(id, name, voxels, volume) and contested_voxels: null without a "
+        "label volume)",
     )
     vox.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -496,6 +564,59 @@ def _check_arguments(args):
     check_bounds(args.bounds, "--bounds", UsageError)
 
 
+def _label_source(args):
+    """The voxelizer's LABELS_* constant (its name) the label options ask for; None without."""
+    if args.labels:
+        return "LABELS_BLOCKS"
+    if args.label_array is not None:
+        return "LABELS_CELL_ARRAY"
+    return "LABELS_COMPONENTS" if args.label_by else None
+
+
+def _check_labels(args):
+    """What the label options alone can tell: one source of labels, --overlap
+    with one, the uniform grid, INPUT files to label by file or block."""
+    given = [
+        option
+        for option, value in (
+            ("--labels", args.labels),
+            ("--label-array", args.label_array is not None),
+            ("--label-by", args.label_by),
+        )
+        if value
+    ]
+    if len(given) > 1:
+        raise UsageError(" and ".join(given) + ": choose one source of labels")
+    if args.overlap and not given:
+        raise UsageError(
+            "--overlap decides between labels: it needs --labels, --label-array or --label-by"
+        )
+    if given and args.grid == "adaptive":
+        raise UsageError(f"{given[0]}: label volumes are on the uniform grid, not --grid adaptive")
+    if args.label_array == "":
+        raise UsageError("--label-array needs the name of a cell array")
+    if args.labels and not args.inputs:
+        raise UsageError(
+            "--labels labels INPUT files (a label a file, or a block of one .vtm or "
+            "glTF file); the built-in scene by its parts: --label-by component"
+        )
+    if args.labels and len({os.path.realpath(path) for path in args.inputs}) < len(args.inputs):
+        raise UsageError("--labels: an INPUT is given twice (it would be two labels)")
+
+
+def _check_sidecar(args, option):
+    """Failure, before any work, when a label volume's sidecar would replace
+    a file that is not its own (see formats.check_label_sidecar)."""
+    from .formats import LABEL_SIDECAR_FORMATS, FormatError, check_label_sidecar, extension
+
+    if _label_source(args) is None or extension(args.output) not in LABEL_SIDECAR_FORMATS:
+        return
+    try:
+        check_label_sidecar(args.output)
+    except FormatError as error:
+        raise Failure(f"{option} {error}") from error
+
+
 def _reserve(path, option):
     """The AtomicFile of an output option, made up front: an unusable place
     fails before any work, with Failure naming the option."""
@@ -515,16 +636,20 @@ def voxelize(args):
             "--format names the outputs of --output-dir; with -o the output's "
             "extension is its format"
         )
-    if len(args.inputs) > 1:
+    _check_labels(args)
+    if len(args.inputs) > 1 and not args.labels:
         raise UsageError(
-            f"{len(args.inputs)} inputs need --output-dir DIR (one output a file); -o writes one"
+            f"{len(args.inputs)} inputs need --output-dir DIR (one output a file) or "
+            "--labels (one label volume, a label a file); -o writes one"
         )
     if args.output is None:
         raise UsageError(
             "the following arguments are required: -o/--output (or --output-dir DIR for a batch)"
         )
     args.input = args.inputs[0] if args.inputs else None
+    args.part_files = args.inputs if len(args.inputs) > 1 else None
     _check_arguments(args)
+    _check_sidecar(args, "-o")
     reserved = []
     try:
         reserved.append(_reserve(args.output, "-o"))
@@ -586,6 +711,7 @@ def voxelize_batch(args):
         )
     if not args.inputs:
         raise UsageError("--output-dir needs at least one INPUT")
+    _check_labels(args)
     extension = args.format or ("vts" if args.grid == "adaptive" else "vti")
     outputs = batch_outputs(args.inputs, args.output_dir, extension)
     args.output = next(iter(outputs.values()))
@@ -599,6 +725,7 @@ def voxelize_batch(args):
     for path, output in outputs.items():
         args.input, args.output = path, output
         try:
+            _check_sidecar(args, "--output-dir")
             reserved = _reserve(output, "--output-dir")
             try:
                 _voxelize(args, reserved, reused=reused)
@@ -648,14 +775,56 @@ def _print_mode(args, filt, mode, fill):
 
 
 def _read_input(args):
-    """The mesh (without INPUT the built-in scene) and the seconds reading took."""
+    """The mesh (without INPUT the built-in scene; with --labels a multiblock
+    of parts) and the seconds reading took."""
     from .scenes import default_scene, read_mesh
 
     t0 = time.perf_counter()
-    mesh = default_scene() if args.input is None else read_mesh(args.input)
+    if args.labels:
+        mesh = _read_parts(args.part_files or [args.input])
+    else:
+        mesh = default_scene() if args.input is None else read_mesh(args.input)
     seconds = time.perf_counter() - t0
-    _check_overlap(args.bounds, mesh.GetBounds())
+    bounds = [0.0] * 6
+    mesh.GetBounds(bounds)
+    _check_overlap(args.bounds, bounds)
     return mesh, seconds
+
+
+def _read_parts(files):
+    """The parts of a label volume by block: a block a file of several
+    `files` (named by its name without extension), else the blocks of the
+    one file (scenes.read_parts)."""
+    from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet, vtkMultiBlockDataSet
+
+    from .scenes import read_mesh, read_parts
+
+    def stem(path):
+        return os.path.splitext(os.path.basename(path))[0]
+
+    if len(files) == 1:
+        return read_parts(files[0], stem(files[0]))
+    parts = vtkMultiBlockDataSet()
+    for index, path in enumerate(files):
+        parts.SetBlock(index, read_mesh(path))
+        parts.GetMetaData(index).Set(vtkCompositeDataSet.NAME(), stem(path))
+    return parts
+
+
+def _configure_labels(filt, args):
+    """The label options given, set on `filt` (none given: nothing set)."""
+    source = _label_source(args)
+    if source is None:
+        return
+    filt.SetLabelSource(getattr(filt, source))
+    if args.label_array is not None:
+        filt.SetLabelArrayName(args.label_array)
+    if args.overlap:
+        policy, priorities = args.overlap
+        filt.SetOverlapPolicy(getattr(filt, "OVERLAP_" + policy.upper()))
+        filt.RemoveAllLabelPriorities()
+        for label in priorities:
+            filt.AddLabelPriority(label)
 
 
 def _axis(args):
@@ -672,6 +841,7 @@ def _configure(args, mesh, reused=None):
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
     filt.SetGridType(GRIDS[args.grid])
+    _configure_labels(filt, args)
     return filt
 
 
@@ -708,6 +878,7 @@ def _count_overlaps(mesh, mode, fill, args, warnings, triangles):
         mode != "solid"
         or triangles > OVERLAP_CHECK_TRIANGLES
         or not (args.stats or fill == "parity")
+        or _label_source(args) is not None  # parts overlap by design: contested_voxels
     ):
         return None
     from . import vtkSlicemapSelfIntersections
@@ -744,7 +915,7 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
     filt.GetGridBounds(bounds)
     axis = _axis(args)
     return {
-        "input": args.input or "default-scene",
+        "input": args.part_files or args.input or "default-scene",
         "output": args.output,
         "backend": backend_of(filt),
         "backend_requested": args.backend,
@@ -776,6 +947,7 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "spacing": list(image.GetSpacing()),
         "origin": list(image.GetOrigin()),
         "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
+        **_label_stats(image),
         **(
             {"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid" else {}
         ),
@@ -783,10 +955,24 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
     }
 
 
+def _label_stats(image):
+    """The --stats keys of the label table: labels (id, name, voxels,
+    volume) and contested_voxels; null without a label volume."""
+    from .formats import label_table
+
+    table = label_table(image) or {"labels": None, "contested_voxels": None}
+    return {"labels": table["labels"], "contested_voxels": table["contested_voxels"]}
+
+
 def _sparse_output(args, picture):
-    """A .vdb of the uniform grid without --picture is built from the
-    voxelizer's packed tiles, never the dense volume."""
-    return args.output.lower().endswith(".vdb") and args.grid == "uniform" and not picture
+    """A .vdb of the uniform grid without --picture or labels is built from
+    the voxelizer's packed tiles, never the dense volume."""
+    return (
+        args.output.lower().endswith(".vdb")
+        and args.grid == "uniform"
+        and not picture
+        and _label_source(args) is None
+    )
 
 
 def _write_tiles(args, filt, output):
