@@ -6,6 +6,8 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCaps.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapGridResolution.cxx
+    vtkSlicemapLabelOverlap.cxx
+    vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapWindingRule.cxx
@@ -13,5 +15,6 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCaps.h
     vtkSlicemapComponents.h
     vtkSlicemapGridResolution.h
+    vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
     vtkSlicemapTileStreaming.h)

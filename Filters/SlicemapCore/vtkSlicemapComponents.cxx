@@ -830,6 +830,35 @@ EdgeSurvey SurveyEdges(vtkPoints* points, const std::vector<vtkIdType>& triangle
   return survey;
 }
 
+std::vector<vtkIdType> TriangleComponents(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, vtkIdType numPoints)
+{
+  const auto numTriangles = static_cast<vtkIdType>(triangles.size() / 3);
+  auto id = [&](vtkIdType i) { return canonical ? (*canonical)[triangles[i]] : triangles[i]; };
+  DisjointSets sets(numPoints);
+  vtkSMPTools::For(0, numTriangles,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        sets.Join(id(3 * t), id(3 * t + 1));
+        sets.Join(id(3 * t), id(3 * t + 2));
+      }
+    });
+  std::vector<vtkIdType> index(numPoints, -1), component(numTriangles);
+  vtkIdType count = 0;
+  for (vtkIdType t = 0; t < numTriangles; ++t)
+  {
+    vtkIdType& part = index[sets.Find(id(3 * t))];
+    if (part < 0)
+    {
+      part = count++;
+    }
+    component[t] = part;
+  }
+  return component;
+}
+
 std::vector<vtkIdType> WeldedIds(vtkPoints* points)
 {
   const vtkIdType numPoints = points->GetNumberOfPoints();

@@ -104,6 +104,14 @@ struct EdgeSurvey
 EdgeSurvey SurveyEdges(vtkPoints* points, const std::vector<vtkIdType>& triangles);
 
 /**
+ * Each triangle's connected component (triangles sharing a point, ids
+ * through `canonical` when given; a degenerate triangle too), numbered from 0
+ * in order of first triangle: label volumes by component.
+ */
+std::vector<vtkIdType> TriangleComponents(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>* canonical, vtkIdType numPoints);
+
+/**
  * Point ids welded by exact coordinates: canonical[i] is the smallest id of
  * the points equal to point i.
  */

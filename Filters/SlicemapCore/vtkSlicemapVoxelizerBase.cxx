@@ -4,6 +4,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -67,11 +68,16 @@ vtkSlicemapVoxelizerBase::vtkSlicemapVoxelizerBase()
   this->SetNumberOfOutputPorts(3);
 }
 
-vtkSlicemapVoxelizerBase::~vtkSlicemapVoxelizerBase() = default;
+vtkSlicemapVoxelizerBase::~vtkSlicemapVoxelizerBase()
+{
+  this->SetLabelArrayName(nullptr);
+}
 
 int vtkSlicemapVoxelizerBase::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
 }
 
@@ -242,7 +248,7 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
   {
     producer->GetExecutive()->Update(producerPort);
   }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
   // With default bounds (and given Dimensions) the grid's origin and spacing
   // depend on the input's data; they are set again in RequestData.
   if (!this->ResolveGrid(input, grid, error))
@@ -466,7 +472,8 @@ bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& bad
 
 // `input` itself when it holds only triangles; otherwise its polygons and
 // strips through vtkTriangleFilter (lines and vertices dropped).
-vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
+vtkSmartPointer<vtkPolyData> Triangulated(
+  vtkPolyData* input, vtkDataArray* cellLabels, const char* carriedName)
 {
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
@@ -483,12 +490,37 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
   shallow->SetPoints(input->GetPoints());
   shallow->SetPolys(input->GetPolys());
   shallow->SetStrips(input->GetStrips());
+  if (cellLabels)
+  {
+    // the polygons' and strips' labels (after the vertices' and lines') carried through
+    vtkSmartPointer<vtkDataArray> carried;
+    carried.TakeReference(cellLabels->NewInstance());
+    carried->SetName(carriedName);
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    carried->InsertTuples(0, shallow->GetNumberOfCells(), first, cellLabels);
+    shallow->GetCellData()->AddArray(carried);
+  }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(shallow);
   triangulate->PassLinesOff();
   triangulate->PassVertsOff();
   triangulate->Update();
   return triangulate->GetOutput();
+}
+
+// Each triangle's label: `cellLabels` (of the input's cells) at its cell, or
+// (triangulated) carried through as LabelCellArray.
+void TriangleLabels(vtkPolyData* input, vtkPolyData* surface, vtkDataArray* cellLabels,
+  const char* carriedName, std::vector<vtkIdType>& labels)
+{
+  vtkDataArray* values =
+    surface == input ? cellLabels : surface->GetCellData()->GetArray(carriedName);
+  const vtkIdType first = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  labels.resize(static_cast<size_t>(surface->GetNumberOfPolys()));
+  for (size_t t = 0; t < labels.size(); ++t) // (GetTuple1 is not thread-safe)
+  {
+    labels[t] = static_cast<vtkIdType>(values->GetTuple1(first + static_cast<vtkIdType>(t)));
+  }
 }
 
 // Every output emptied (an update that fails leaves them so).
@@ -516,19 +548,19 @@ int vtkSlicemapVoxelizerBase::RequestData(
 {
   const double start = vtkTimerLog::GetUniversalTime();
   this->ResetStatistics();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   ClearOutputs(outputVector);
   if (!input)
   {
-    vtkErrorMacro("The input is not a vtkPolyData.");
+    vtkErrorMacro("The input is not a vtkPolyData or a vtkCompositeDataSet.");
     return 0;
   }
   vtkSlicemapGrid grid;
   vtkSmartPointer<vtkPolyData> surface;
   vtkSmartPointer<vtkPoints> points; // the surface's, or (winding) a copy with the caps' apexes
   std::vector<vtkIdType> triangles;
-  if (!this->ValidateInput(input, grid))
+  if (!this->ValidateInput(input, grid) || !this->ValidateLabels(input))
   {
     return 0;
   }
@@ -544,6 +576,16 @@ int vtkSlicemapVoxelizerBase::RequestData(
   if (!this->ValidateGridSize(block))
   {
     return 0;
+  }
+  if (this->LabelSource != LABELS_NONE)
+  {
+    if (!this->ComputeLabels(input, grid, extent, outputVector, occupancy))
+    {
+      this->ReportAbort();
+      ClearOutputs(outputVector);
+      return 0;
+    }
+    return this->FinishUpdate(start);
   }
   this->ExtractTriangles(input, surface, triangles);
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
@@ -675,6 +717,7 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->ComputedExtent[1] = this->ComputedExtent[3] = this->ComputedExtent[5] = -1;
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
+  this->NumberOfLabels = this->NumberOfContestedVoxels = 0;
   this->SolidVolume = -1.0;
   this->ResolvedMode = this->Mode;
   this->ResolvedFillRule = this->FillRule;
@@ -857,8 +900,9 @@ void vtkSlicemapVoxelizerBase::WarnIfGridMissesInput(vtkPoints* points, const vt
   }
 }
 
-void vtkSlicemapVoxelizerBase::ExtractTriangles(
-  vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles)
+void vtkSlicemapVoxelizerBase::ExtractTriangles(vtkPolyData* input,
+  vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles,
+  vtkDataArray* cellLabels, std::vector<vtkIdType>* triangleLabels)
 {
   // Triangulate: triangles as they are, other polygons and strips through
   // vtkTriangleFilter; lines and vertices are not surfaces.
@@ -868,11 +912,15 @@ void vtkSlicemapVoxelizerBase::ExtractTriangles(
                                 << input->GetNumberOfVerts() << " vertices: only polygons and "
                                 << "strips are voxelized.");
   }
-  surface = Triangulated(input);
+  surface = Triangulated(input, cellLabels, LabelCellArray);
   vtkCellArray* polys = surface->GetPolys();
   if (!polys)
   {
     return;
+  }
+  if (cellLabels)
+  {
+    TriangleLabels(input, surface, cellLabels, LabelCellArray, *triangleLabels);
   }
   // Triangulated gives triangles only, their point ids checked by ValidateInput:
   // the connectivity as it is, copied by threads
@@ -1295,6 +1343,12 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfBoundaryLoops: " << this->NumberOfBoundaryLoops << "\n";
   os << indent << "CapAreaFraction: " << this->CapAreaFraction << "\n";
   os << indent << "NumberOfWindingSamples: " << this->NumberOfWindingSamples << "\n";
+  os << indent << "LabelSource: " << this->LabelSource << "\n";
+  os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
+     << "\n";
+  os << indent << "OverlapPolicy: " << this->OverlapPolicy << "\n";
+  os << indent << "NumberOfLabels: " << this->NumberOfLabels << "\n";
+  os << indent << "NumberOfContestedVoxels: " << this->NumberOfContestedVoxels << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfOccupiedVoxels: " << this->NumberOfOccupiedVoxels << "\n";
   os << indent << "SolidVolume: " << this->SolidVolume << "\n";

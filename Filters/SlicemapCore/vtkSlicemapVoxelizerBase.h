@@ -4,8 +4,11 @@
  * @class   vtkSlicemapVoxelizerBase
  * @brief   Options, grid and output shared by the GPU and the exact voxelizers.
  *
- * Input: vtkPolyData. Polygons and triangle strips are triangulated; lines
- * and vertices are ignored with a warning. Output 0: vtkImageData whose points
+ * Input: vtkPolyData, or a vtkCompositeDataSet (vtkMultiBlockDataSet,
+ * vtkPartitionedDataSetCollection) whose leaves are appended (leaves other
+ * than vtkPolyData through vtkGeometryFilter: their outer surface); a label
+ * volume of the parts with LabelSource. Polygons and triangle strips are
+ * triangulated; lines and vertices are ignored with a warning. Output 0: vtkImageData whose points
  * are the voxel centers of the grid (see vtkSlicemapGrid), with unsigned char
  * point scalars "Occupancy" (0/1). Output 1, when GeneratePackedSlicemap is on:
  * the packed slicemap itself, one bit a voxel, as a vtkImageData of
@@ -150,7 +153,10 @@
 #include <utility>    // for std::pair
 #include <vector>     // for std::vector
 
+class vtkCompositeDataSet;
 class vtkDataArray;
+class vtkDataObject;
+class vtkIdTypeArray;
 class vtkPoints;
 class vtkSlicemapBackend;
 class vtkSlicemapBoundaryWinding;
@@ -161,6 +167,11 @@ namespace vtkSlicemapComponents
 {
 struct EdgeSurvey;
 }
+namespace vtkSlicemapLabelOverlap
+{
+struct Solid;
+}
+class vtkSlicemapOccupancyAllocation;
 class vtkSlicemapTileSink;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
@@ -472,6 +483,102 @@ public:
 
   ///@{
   /**
+   * Label sources (see LabelSource), defined in vtkSlicemapModes.
+   */
+  static inline const int LABELS_NONE = vtkSlicemapModes::LABELS_NONE;
+  static inline const int LABELS_BLOCKS = vtkSlicemapModes::LABELS_BLOCKS;
+  static inline const int LABELS_CELL_ARRAY = vtkSlicemapModes::LABELS_CELL_ARRAY;
+  static inline const int LABELS_COMPONENTS = vtkSlicemapModes::LABELS_COMPONENTS;
+  ///@}
+
+  ///@{
+  /**
+   * A label volume (default LABELS_NONE: Occupancy only). LABELS_BLOCKS:
+   * leaf i of a composite input (every leaf, empty ones too, in the order of
+   * vtkDataObjectTreeIterator) is label i + 1, named by its
+   * vtkCompositeDataSet::NAME(), else "block i+1". LABELS_CELL_ARRAY: the
+   * integer cell-data array LabelArrayName, values as they are (0: background,
+   * not voxelized; negative values and values past VTK_INT_MAX refused), named
+   * "NAME VALUE". LABELS_COMPONENTS: the connected components of the
+   * triangles (sharing a point, welded by coordinates as the solid check welds),
+   * label k for the k-th in order of first triangle, named "component k".
+   *
+   * Each label's voxels are those of its own triangles alone under Mode and
+   * FillRule, on the one grid: one backend run per label over the part of
+   * the extent its triangles' bounds reach, so a part's inward cavity is
+   * empty of that label only. Mode Auto is resolved per label (a closed part
+   * fills even where another part is open; an open part takes the winding
+   * rule, a sheet stays a conservative shell); GetResolvedMode() is Solid when
+   * some label was. Where labels overlap, OverlapPolicy decides. Output 0 then
+   * has the point array "Labels" as its active scalars (vtkUnsignedCharArray
+   * when the largest label is at most 255, vtkUnsignedShortArray to 65535,
+   * else vtkUnsignedIntArray; 0: background) and "Occupancy" (the union of
+   * the labels, 0/1) beside it, and the label table in field data, a tuple a
+   * label of the input (those with no voxels too), in label order: LabelIds
+   * (int), LabelNames (string), LabelVoxelCounts (vtkIdType: after the
+   * overlap policy, in the computed extent), LabelVolumes (double: counts
+   * times the voxel volume), and ContestedVoxels (one vtkIdType: voxels
+   * claimed by more than one label). Uniform grid only; not into a tile sink
+   * (a .vdb written from tiles); FuseAxes and pieces give the same Labels as
+   * a whole update.
+   */
+  vtkSetClampMacro(LabelSource, int, LABELS_NONE, LABELS_COMPONENTS);
+  vtkGetMacro(LabelSource, int);
+  void SetLabelSourceToNone() { this->SetLabelSource(LABELS_NONE); }
+  void SetLabelSourceToBlocks() { this->SetLabelSource(LABELS_BLOCKS); }
+  void SetLabelSourceToCellArray() { this->SetLabelSource(LABELS_CELL_ARRAY); }
+  void SetLabelSourceToComponents() { this->SetLabelSource(LABELS_COMPONENTS); }
+  ///@}
+
+  ///@{
+  /**
+   * The integer cell-data array of LABELS_CELL_ARRAY (default none).
+   */
+  vtkSetStringMacro(LabelArrayName);
+  vtkGetStringMacro(LabelArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Overlap policies (see OverlapPolicy), defined in vtkSlicemapModes.
+   */
+  static inline const int OVERLAP_LAST = vtkSlicemapModes::OVERLAP_LAST;
+  static inline const int OVERLAP_FIRST = vtkSlicemapModes::OVERLAP_FIRST;
+  static inline const int OVERLAP_SMALLEST = vtkSlicemapModes::OVERLAP_SMALLEST;
+  static inline const int OVERLAP_PRIORITY = vtkSlicemapModes::OVERLAP_PRIORITY;
+  ///@}
+
+  ///@{
+  /**
+   * Which label a voxel claimed by several labels gets: OVERLAP_LAST (default:
+   * the larger label id), OVERLAP_FIRST (the smaller), OVERLAP_SMALLEST (the
+   * label whose own solid, over the whole grid, has the fewest voxels: thin
+   * structures survive; equal counts as LAST), OVERLAP_PRIORITY (LabelPriority,
+   * highest first; labels not listed rank below the listed ones, among
+   * themselves as LAST; a listed label the input lacks is refused).
+   */
+  vtkSetClampMacro(OverlapPolicy, int, OVERLAP_LAST, OVERLAP_PRIORITY);
+  vtkGetMacro(OverlapPolicy, int);
+  void SetOverlapPolicyToLast() { this->SetOverlapPolicy(OVERLAP_LAST); }
+  void SetOverlapPolicyToFirst() { this->SetOverlapPolicy(OVERLAP_FIRST); }
+  void SetOverlapPolicyToSmallest() { this->SetOverlapPolicy(OVERLAP_SMALLEST); }
+  void SetOverlapPolicyToPriority() { this->SetOverlapPolicy(OVERLAP_PRIORITY); }
+  void SetLabelPriority(vtkIdTypeArray* labels);
+  void AddLabelPriority(vtkIdType label);
+  void RemoveAllLabelPriorities();
+  ///@}
+
+  ///@{
+  /**
+   * The label table's size and the voxels claimed by more than one label,
+   * from the last update (0 without labels).
+   */
+  vtkGetMacro(NumberOfLabels, vtkIdType);
+  vtkGetMacro(NumberOfContestedVoxels, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Slicing (column) axis: 0 x, 1 y, 2 z (default).
    */
   vtkSetClampMacro(SlicingAxis, int, 0, 2);
@@ -671,6 +778,12 @@ protected:
   vtkSlicemapTileSink* TileSink = nullptr;
   vtkSmartPointer<vtkSlicemapBackend> SlicemapBackend;
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int LabelSource = LABELS_NONE;
+  char* LabelArrayName = nullptr;
+  int OverlapPolicy = OVERLAP_LAST;
+  std::vector<vtkIdType> LabelPriority;
+  vtkIdType NumberOfLabels = 0;
+  vtkIdType NumberOfContestedVoxels = 0;
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills
 
@@ -707,8 +820,11 @@ private:
   bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
   bool ValidateGridSize(const vtkSlicemapGrid& block);
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
-  void ExtractTriangles(
-    vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
+  // The input's triangles; with `cellLabels` (an array of the input's cells)
+  // each triangle's value of it in `triangleLabels`.
+  void ExtractTriangles(vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface,
+    std::vector<vtkIdType>& triangles, vtkDataArray* cellLabels = nullptr,
+    std::vector<vtkIdType>* triangleLabels = nullptr);
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
     std::vector<double>& nearDepths, std::vector<double>& farDepths);
@@ -717,6 +833,38 @@ private:
   void FillOutputs(const vtkSlicemapGrid& grid, const int extent[6], vtkUnsignedIntArray* planes,
     const std::vector<double>& nearDepths, const std::vector<double>& farDepths,
     vtkUnsignedCharArray* occupancy, vtkInformationVector* outputVector);
+  ///@{
+  /**
+   * Label volumes (vtkSlicemapLabelRule.cxx). InputSurface: the input as one
+   * surface (a composite's leaves appended; with LABELS_BLOCKS each cell's
+   * leaf as the cell array LabelCellArray, and BlockNames); nullptr with an
+   * error when it is neither. ValidateLabels: the options labels cannot take.
+   * LabelTable: each cell's label array (none for components) and the
+   * table's ids and names. ComputeLabels: each label's voxels (ComputeLabel:
+   * one backend run over its own triangles' part of the extent) combined by
+   * OverlapPolicy into the outputs. False with an error when they fail.
+   */
+  static const char* const LabelCellArray;
+  vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input);
+  bool ValidateLabels(vtkPolyData* input);
+  bool LabelTable(vtkPolyData* input, vtkSmartPointer<vtkDataArray>& cellLabels,
+    std::vector<vtkIdType>& ids, std::vector<std::string>& names);
+  bool ComputeLabels(vtkPolyData* input, const vtkSlicemapGrid& grid, const int extent[6],
+    vtkInformationVector* outputVector, vtkSlicemapOccupancyAllocation& occupancy);
+  bool ComputeLabel(vtkSmartPointer<vtkPoints> points, std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], std::vector<uint32_t>& planes);
+  void ComponentLabels(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    std::vector<vtkIdType>& labels, std::vector<vtkIdType>& ids, std::vector<std::string>& names);
+  bool CheckPriority(const std::vector<vtkIdType>& ids);
+  bool ComputeSolids(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const std::vector<std::vector<vtkIdType>>& groups, const vtkSlicemapGrid& grid,
+    const int extent[6], std::vector<vtkSlicemapLabelOverlap::Solid>& solids);
+  void FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
+    const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+    const std::vector<std::string>& names, vtkInformationVector* outputVector,
+    vtkSlicemapOccupancyAllocation& occupancy);
+  std::vector<std::string> BlockNames;
+  ///@}
   ///@{
   /**
    * Tiles into the TileSink (vtkSlicemapTileStreaming.cxx): the whole grid

@@ -1,0 +1,546 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSlicemapVoxelizerBase's label volumes: composite inputs as one surface,
+// each triangle's label (blocks, a cell array, components), one backend run
+// per label over its own part of the extent, and the overlap policy
+// (vtkSlicemapLabelOverlap) into "Labels" and the label table.
+#include "vtkSlicemapVoxelizerBase.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkGeometryFilter.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapBoundaryWinding.h"
+#include "vtkSlicemapComponents.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkSlicemapLabelOverlap.h"
+#include "vtkSlicemapOccupancyAllocation.h"
+#include "vtkStringArray.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedIntArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <iterator>
+#include <sstream>
+
+const char* const vtkSlicemapVoxelizerBase::LabelCellArray = "vtkSlicemapBlockLabel";
+
+void vtkSlicemapVoxelizerBase::SetLabelPriority(vtkIdTypeArray* labels)
+{
+  this->LabelPriority.clear();
+  for (vtkIdType i = 0; labels && i < labels->GetNumberOfValues(); ++i)
+  {
+    this->LabelPriority.push_back(labels->GetValue(i));
+  }
+  this->Modified();
+}
+
+void vtkSlicemapVoxelizerBase::AddLabelPriority(vtkIdType label)
+{
+  this->LabelPriority.push_back(label);
+  this->Modified();
+}
+
+void vtkSlicemapVoxelizerBase::RemoveAllLabelPriorities()
+{
+  if (!this->LabelPriority.empty())
+  {
+    this->LabelPriority.clear();
+    this->Modified();
+  }
+}
+
+namespace
+{
+using Base = vtkSlicemapVoxelizerBase;
+
+// A shallow copy of `surface` with every cell labelled `label` (LabelCellArray).
+vtkSmartPointer<vtkPolyData> Labelled(vtkPolyData* surface, vtkIdType label, const char* name)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(surface);
+  vtkNew<vtkIdTypeArray> labels;
+  labels->SetName(name);
+  labels->SetNumberOfValues(surface->GetNumberOfCells());
+  labels->FillValue(label);
+  copy->GetCellData()->AddArray(labels);
+  return copy;
+}
+
+// A leaf's surface: itself, a dataset's outer surface, or none.
+vtkSmartPointer<vtkPolyData> LeafSurface(vtkDataObject* leaf)
+{
+  if (auto* poly = vtkPolyData::SafeDownCast(leaf))
+  {
+    return poly;
+  }
+  auto* dataset = vtkDataSet::SafeDownCast(leaf);
+  if (!dataset || dataset->GetNumberOfCells() == 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkGeometryFilter> outer;
+  outer->SetInputData(dataset);
+  outer->Update();
+  return outer->GetOutput();
+}
+}
+
+vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObject* input)
+{
+  this->BlockNames.clear();
+  const bool blocks = this->LabelSource == LABELS_BLOCKS;
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
+  {
+    auto* poly = vtkPolyData::SafeDownCast(input);
+    if (input && !poly)
+    {
+      vtkErrorMacro("The input is a " << input->GetClassName()
+                                      << ", not a vtkPolyData or a vtkCompositeDataSet.");
+    }
+    if (!poly || !blocks)
+    {
+      return poly;
+    }
+    this->BlockNames.emplace_back("block 1");
+    return Labelled(poly, 1, LabelCellArray);
+  }
+  vtkNew<vtkAppendPolyData> append;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  it->SkipEmptyNodesOff();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    const auto label = static_cast<vtkIdType>(this->BlockNames.size() + 1);
+    vtkInformation* meta = it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr;
+    this->BlockNames.emplace_back(meta && meta->Has(vtkCompositeDataSet::NAME())
+        ? meta->Get(vtkCompositeDataSet::NAME())
+        : "block " + std::to_string(label));
+    vtkSmartPointer<vtkPolyData> leaf = LeafSurface(it->GetCurrentDataObject());
+    if (leaf && leaf->GetNumberOfPoints() > 0)
+    {
+      append->AddInputData(blocks ? Labelled(leaf, label, LabelCellArray) : leaf);
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
+  append->Update();
+  return append->GetOutput();
+}
+
+namespace
+{
+// The names of the cell arrays of `input`, for an error.
+std::string CellArrayNames(vtkPolyData* input)
+{
+  std::ostringstream names;
+  vtkCellData* cells = input->GetCellData();
+  for (int i = 0; i < cells->GetNumberOfArrays(); ++i)
+  {
+    const char* name = cells->GetArrayName(i);
+    names << (i ? ", " : "") << (name ? name : "(unnamed)");
+  }
+  return cells->GetNumberOfArrays() ? names.str() : "none";
+}
+}
+
+bool vtkSlicemapVoxelizerBase::ValidateLabels(vtkPolyData* input)
+{
+  if (this->LabelSource == LABELS_NONE)
+  {
+    return true;
+  }
+  if (this->GridType == ADAPTIVE_GRID || this->TileSink)
+  {
+    vtkErrorMacro("Labels (LabelSource) need the uniform grid and a dense output: "
+      << (this->TileSink ? "not tiles into a sink (a .vdb written from tiles)"
+                         : "not GridType Adaptive")
+      << ".");
+    return false;
+  }
+  if (this->LabelSource != LABELS_CELL_ARRAY)
+  {
+    return true;
+  }
+  const char* name = this->LabelArrayName ? this->LabelArrayName : "";
+  vtkAbstractArray* array = input->GetCellData()->GetAbstractArray(name);
+  if (!array)
+  {
+    vtkErrorMacro("The label array '" << name << "' is not a cell array of the input; its cell "
+                                      << "arrays: " << CellArrayNames(input) << ".");
+    return false;
+  }
+  const int type = array->GetDataType();
+  if (!vtkDataArray::SafeDownCast(array) || type == VTK_FLOAT || type == VTK_DOUBLE ||
+    array->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The label array '" << name << "' is " << array->GetDataTypeAsString() << " with "
+                                      << array->GetNumberOfComponents()
+                                      << " components: labels need one integer component.");
+    return false;
+  }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::LabelTable(vtkPolyData* input,
+  vtkSmartPointer<vtkDataArray>& cellLabels, std::vector<vtkIdType>& ids,
+  std::vector<std::string>& names)
+{
+  if (this->LabelSource == LABELS_BLOCKS)
+  {
+    cellLabels = input->GetCellData()->GetArray(LabelCellArray);
+    for (size_t i = 0; i < this->BlockNames.size(); ++i)
+    {
+      ids.push_back(static_cast<vtkIdType>(i + 1));
+    }
+    names = this->BlockNames;
+    return true;
+  }
+  if (this->LabelSource != LABELS_CELL_ARRAY)
+  {
+    return true; // components: after triangulation
+  }
+  cellLabels = input->GetCellData()->GetArray(this->LabelArrayName);
+  for (vtkIdType c = 0; c < cellLabels->GetNumberOfTuples(); ++c)
+  {
+    const double value = cellLabels->GetTuple1(c);
+    if (value < 0 || value > VTK_INT_MAX)
+    {
+      vtkErrorMacro("The label array '" << this->LabelArrayName << "' has " << value << " at cell "
+                                        << c << ": labels are 0 (background) to " << VTK_INT_MAX
+                                        << ".");
+      return false;
+    }
+    ids.push_back(static_cast<vtkIdType>(value));
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (!ids.empty() && ids.front() == 0)
+  {
+    ids.erase(ids.begin());
+  }
+  for (vtkIdType id : ids)
+  {
+    names.push_back(std::string(this->LabelArrayName) + " " + std::to_string(id));
+  }
+  return true;
+}
+
+namespace
+{
+// Each label's triangles (indices), by the label's index in the ascending `ids`;
+// triangles of a label not in `ids` (0: background) are left out.
+std::vector<std::vector<vtkIdType>> Group(
+  const std::vector<vtkIdType>& labels, const std::vector<vtkIdType>& ids)
+{
+  std::vector<std::vector<vtkIdType>> groups(ids.size());
+  for (size_t t = 0; t < labels.size(); ++t)
+  {
+    auto it = std::lower_bound(ids.begin(), ids.end(), labels[t]);
+    if (it != ids.end() && *it == labels[t])
+    {
+      groups[it - ids.begin()].push_back(static_cast<vtkIdType>(t));
+    }
+  }
+  return groups;
+}
+
+// The triangles `group` of (points, triangles) with their own points only;
+// `map` (all -1, one entry a point) is left so.
+void Compact(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>& group, std::vector<vtkIdType>& map,
+  vtkSmartPointer<vtkPoints>& subPoints, std::vector<vtkIdType>& subTriangles)
+{
+  subPoints = vtkSmartPointer<vtkPoints>::New();
+  subPoints->SetDataType(points->GetDataType());
+  subTriangles.resize(3 * group.size());
+  std::vector<vtkIdType> used;
+  for (size_t g = 0; g < group.size(); ++g)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const vtkIdType id = triangles[3 * group[g] + c];
+      if (map[id] < 0)
+      {
+        map[id] = static_cast<vtkIdType>(used.size());
+        used.push_back(id);
+      }
+      subTriangles[3 * g + c] = map[id];
+    }
+  }
+  subPoints->SetNumberOfPoints(static_cast<vtkIdType>(used.size()));
+  for (size_t i = 0; i < used.size(); ++i)
+  {
+    subPoints->SetPoint(static_cast<vtkIdType>(i), points->GetPoint(used[i]));
+    map[used[i]] = -1;
+  }
+}
+
+// The voxels of `within` that the bounds of `points` reach, one voxel wider
+// on each side (conservative mode's closed boxes, the GPU's dilation).
+void BlockExtent(vtkPoints* points, const vtkSlicemapGrid& grid, const int within[6], int extent[6])
+{
+  double bounds[6];
+  points->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = std::floor((bounds[2 * a] - grid.Bounds[2 * a]) / grid.Spacing(a)) - 1;
+    const double hi = std::floor((bounds[2 * a + 1] - grid.Bounds[2 * a]) / grid.Spacing(a)) + 1;
+    extent[2 * a] = static_cast<int>(std::max<double>(lo, within[2 * a]));
+    extent[2 * a + 1] = static_cast<int>(std::min<double>(hi, within[2 * a + 1]));
+  }
+}
+
+bool EmptyExtent(const int extent[6])
+{
+  return extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
+}
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeLabel(vtkSmartPointer<vtkPoints> points,
+  std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+  std::vector<uint32_t>& planes)
+{
+  this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
+  this->ResolvedMode = this->Mode;
+  this->ResolvedFillRule = this->FillRule;
+  this->BoundaryWinding.reset();
+  this->WeldedIds.clear();
+  if (!this->ResolveMode(points, triangles, grid, extent))
+  {
+    return false;
+  }
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  planes.assign(static_cast<size_t>(block.NumberOfPlaneWords()), 0u);
+  if (!this->RunBackend([&](vtkSlicemapBackend&)
+        { return this->ComputeFusedSlicemap(points, triangles, grid, extent, planes.data()); }))
+  {
+    return false;
+  }
+  block.ClearPadding(planes.data());
+  return true;
+}
+
+namespace
+{
+// The label table in field data: ids, names, voxels after the policy, volumes, contested.
+void AddLabelTable(vtkFieldData* fields, const std::vector<vtkIdType>& ids,
+  const std::vector<std::string>& names, const std::vector<vtkIdType>& counts, double voxelVolume,
+  vtkIdType contested)
+{
+  vtkNew<vtkIntArray> idArray;
+  vtkNew<vtkStringArray> nameArray;
+  vtkNew<vtkIdTypeArray> countArray, contestedArray;
+  vtkNew<vtkDoubleArray> volumeArray;
+  idArray->SetName("LabelIds");
+  nameArray->SetName("LabelNames");
+  countArray->SetName("LabelVoxelCounts");
+  volumeArray->SetName("LabelVolumes");
+  contestedArray->SetName("ContestedVoxels");
+  for (size_t l = 0; l < ids.size(); ++l)
+  {
+    idArray->InsertNextValue(static_cast<int>(ids[l]));
+    nameArray->InsertNextValue(names[l]);
+    countArray->InsertNextValue(counts[l + 1]);
+    volumeArray->InsertNextValue(static_cast<double>(counts[l + 1]) * voxelVolume);
+  }
+  contestedArray->InsertNextValue(contested);
+  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{
+         idArray, nameArray, countArray, volumeArray, contestedArray })
+  {
+    fields->AddArray(array);
+  }
+}
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicemapGrid& grid,
+  const int extent[6], vtkInformationVector* outputVector,
+  vtkSlicemapOccupancyAllocation& occupancy)
+{
+  const double start = vtkTimerLog::GetUniversalTime();
+  vtkSmartPointer<vtkDataArray> cellLabels;
+  std::vector<vtkIdType> ids, labels, triangles;
+  std::vector<std::string> names;
+  vtkSmartPointer<vtkPolyData> surface;
+  if (!this->LabelTable(input, cellLabels, ids, names))
+  {
+    return false;
+  }
+  this->ExtractTriangles(input, surface, triangles, cellLabels, &labels);
+  if (this->LabelSource == LABELS_COMPONENTS)
+  {
+    this->ComponentLabels(surface->GetPoints(), triangles, labels, ids, names);
+  }
+  if (!this->CheckPriority(ids))
+  {
+    return false;
+  }
+  this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
+  std::vector<vtkSlicemapLabelOverlap::Solid> solids(ids.size());
+  if (!this->ComputeSolids(
+        surface->GetPoints(), triangles, Group(labels, ids), grid, extent, solids))
+  {
+    return false;
+  }
+  this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
+  this->NumberOfLabels = static_cast<vtkIdType>(ids.size());
+  std::vector<uint32_t> owner;
+  this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
+    vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority),
+    owner);
+  this->FillLabelOutputs(grid, extent, owner, ids, names, outputVector, occupancy);
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::ComponentLabels(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& labels,
+  std::vector<vtkIdType>& ids, std::vector<std::string>& names)
+{
+  // welded as the solid check welds: only when the point ids leave edges open
+  const vtkSlicemapComponents::EdgeSurvey survey =
+    vtkSlicemapComponents::SurveyEdges(points, triangles);
+  labels = vtkSlicemapComponents::TriangleComponents(
+    triangles, survey.Welded.empty() ? nullptr : &survey.Welded, points->GetNumberOfPoints());
+  const vtkIdType count = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
+  for (vtkIdType k = 1; k <= count; ++k)
+  {
+    ids.push_back(k);
+    names.push_back("component " + std::to_string(k));
+  }
+  for (vtkIdType& label : labels)
+  {
+    ++label;
+  }
+}
+
+bool vtkSlicemapVoxelizerBase::CheckPriority(const std::vector<vtkIdType>& ids)
+{
+  if (this->OverlapPolicy != OVERLAP_PRIORITY)
+  {
+    return true;
+  }
+  for (vtkIdType label : this->LabelPriority)
+  {
+    if (!std::binary_search(ids.begin(), ids.end(), label))
+    {
+      vtkErrorMacro("LabelPriority names label " << label << ", which the input does not have ("
+                                                 << ids.size() << " labels).");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const std::vector<std::vector<vtkIdType>>& groups,
+  const vtkSlicemapGrid& grid, const int extent[6],
+  std::vector<vtkSlicemapLabelOverlap::Solid>& solids)
+{
+  // OVERLAP_SMALLEST compares whole solids, so that pieces agree with the whole
+  int whole[6];
+  double origin[3], spacing[3];
+  grid.GetImageGeometry(whole, origin, spacing);
+  const int* within = this->OverlapPolicy == OVERLAP_SMALLEST ? whole : extent;
+  // the statistics each label's run sets, added up over the labels
+  vtkIdType Base::*const counted[] = { &Base::NumberOfOpenEdges, &Base::NumberOfNonManifoldEdges,
+    &Base::NumberOfComponents, &Base::NumberOfInconsistentComponents,
+    &Base::NumberOfRepairedComponents, &Base::NumberOfNonOrientableComponents,
+    &Base::NumberOfFlippedTriangles, &Base::NumberOfInwardComponents,
+    &Base::NumberOfReversedComponents, &Base::NumberOfBoundaryLoops,
+    &Base::NumberOfWindingSamples };
+  std::vector<vtkIdType> totals(std::size(counted), -1);
+  std::vector<vtkIdType> map(static_cast<size_t>(points->GetNumberOfPoints()), -1), subTriangles;
+  bool solid = false, winding = false;
+  for (size_t l = 0; l < groups.size(); ++l)
+  {
+    vtkSmartPointer<vtkPoints> subPoints;
+    Compact(points, triangles, groups[l], map, subPoints, subTriangles);
+    BlockExtent(subPoints, grid, within, solids[l].Extent);
+    if (groups[l].empty() || EmptyExtent(solids[l].Extent))
+    {
+      continue;
+    }
+    this->ProgressStart = 0.1 + 0.7 * l / groups.size();
+    this->ProgressSpan = 0.7 / groups.size();
+    for (vtkIdType Base::*member : counted)
+    {
+      this->*member = -1;
+    }
+    if (this->GetAbortExecute() ||
+      !this->ComputeLabel(subPoints, subTriangles, grid, solids[l].Extent, solids[l].Planes))
+    {
+      return false;
+    }
+    solids[l].Count = vtkSlicemapGrid::CountSetBits(
+      solids[l].Planes.data(), static_cast<vtkIdType>(solids[l].Planes.size()));
+    for (size_t m = 0; m < totals.size(); ++m)
+    {
+      if (this->*counted[m] >= 0)
+      {
+        totals[m] = std::max<vtkIdType>(totals[m], 0) + this->*counted[m];
+      }
+    }
+    solid |= this->ResolvedMode == SOLID;
+    winding |= this->ResolvedMode == SOLID && this->ResolvedFillRule == WINDING;
+  }
+  for (size_t m = 0; m < totals.size(); ++m)
+  {
+    this->*counted[m] = totals[m];
+  }
+  this->BoundaryWinding.reset();
+  this->ResolvedMode = this->Mode == AUTO_MODE ? (solid ? SOLID : CONSERVATIVE) : this->Mode;
+  this->ResolvedFillRule = winding ? WINDING : this->FillRule;
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
+  const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+  const std::vector<std::string>& names, vtkInformationVector* outputVector,
+  vtkSlicemapOccupancyAllocation& occupancy)
+{
+  const vtkSlicemapGrid block = grid.SubGrid(extent);
+  // the union as packed planes: Occupancy, the packed output and the statistics as without labels
+  std::vector<unsigned char> occupied(owner.size());
+  std::vector<vtkIdType> counts(ids.size() + 1, 0);
+  for (size_t i = 0; i < owner.size(); ++i)
+  {
+    occupied[i] = owner[i] != 0;
+    ++counts[owner[i]];
+  }
+  vtkNew<vtkUnsignedIntArray> planes;
+  planes->SetName("Slicemap");
+  planes->SetNumberOfValues(block.NumberOfPlaneWords());
+  uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
+  block.Pack(occupied.data(), words);
+  block.ClearPadding(words);
+  if (this->GenerateOccupancy)
+  {
+    occupancy.Start(block.NumberOfVoxels());
+  }
+  const std::vector<double> none;
+  this->ComputeStatistics(block, words, none, none);
+  this->FillOutputs(grid, extent, planes, none, none, occupancy.Finish(), outputVector);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkSmartPointer<vtkDataArray> labelArray = vtkSlicemapLabelOverlap::LabelArray(owner, ids);
+  output->GetPointData()->AddArray(labelArray);
+  output->GetPointData()->SetActiveScalars("Labels");
+  const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
+  AddLabelTable(
+    output->GetFieldData(), ids, names, counts, voxelVolume, this->NumberOfContestedVoxels);
+  std::copy(extent, extent + 6, this->ComputedExtent);
+}
