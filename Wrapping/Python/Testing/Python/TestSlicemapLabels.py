@@ -1,0 +1,368 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Label volumes (vtkSlicemapVoxelizerBase's LabelSource and OverlapPolicy).
+
+Every label is checked against the exact backend's run of that part alone on
+the same grid, combined here in numpy by the policy (independent of the C++
+painting): by block, by cell array, by component; each overlap policy and
+its contested voxels on overlapping spheres of fixed seeds; a part's inward
+cavity empty of that part only; surface, conservative and FuseAxes; pieces
+equal to the whole; the GPU backend equal to its own per-part runs and to the
+exact one off ties; a composite input without labels equal to its appended
+leaves; bad input refused with messages that say why.
+"""
+
+import os
+import unittest
+
+import numpy as np
+import vtk  # noqa: F401  (the package must coexist with the full vtk import)
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkIntArray
+from vtkmodules.vtkCommonDataModel import (
+    vtkCompositeDataSet,
+    vtkMultiBlockDataSet,
+    vtkPartitionedDataSet,
+    vtkPartitionedDataSetCollection,
+    vtkPolyData,
+)
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkReverseSense
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+
+import slicemap
+from slicemap.pipeline import update
+
+DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
+Base = slicemap.vtkSlicemapVoxelizerBase
+DIMS = (28, 24, 26)
+BOUNDS = (-2.0, 2.0, -1.8, 1.8, -1.9, 1.9)
+POLICIES = {
+    "last": Base.OVERLAP_LAST,
+    "first": Base.OVERLAP_FIRST,
+    "smallest": Base.OVERLAP_SMALLEST,
+    "priority": Base.OVERLAP_PRIORITY,
+}
+
+
+def sphere(center, radius, flip=False, resolution=20):
+    source = vtkSphereSource()
+    source.SetCenter(*center)
+    source.SetRadius(radius)
+    source.SetThetaResolution(resolution)
+    source.SetPhiResolution(resolution)
+    source.Update()
+    if not flip:
+        return source.GetOutput()
+    reverse = vtkReverseSense()
+    reverse.SetInputConnection(source.GetOutputPort())
+    reverse.Update()
+    return reverse.GetOutput()
+
+
+def cube(center, length):
+    source = vtkCubeSource()
+    source.SetCenter(*center)
+    source.SetXLength(length)
+    source.SetYLength(length * 0.8)
+    source.SetZLength(length * 1.2)
+    source.Update()
+    return source.GetOutput()
+
+
+def appended(parts):
+    append = vtkAppendPolyData()
+    for part in parts:
+        append.AddInputData(part)
+    append.Update()
+    return append.GetOutput()
+
+
+def multiblock(parts, names=()):
+    blocks = vtkMultiBlockDataSet()
+    for i, part in enumerate(parts):
+        blocks.SetBlock(i, part)
+        if i < len(names):
+            blocks.GetMetaData(i).Set(vtkCompositeDataSet.NAME(), names[i])
+    return blocks
+
+
+def random_parts(seed, count=4):
+    """Overlapping spheres and a box of fixed seeds, inside BOUNDS."""
+    rng = np.random.default_rng(seed)
+    parts = [
+        sphere(
+            rng.uniform(-0.7, 0.7, 3), rng.uniform(0.45, 0.95), resolution=int(rng.integers(12, 24))
+        )
+        for _ in range(count - 1)
+    ]
+    parts.insert(
+        int(rng.integers(0, count)), cube(rng.uniform(-0.5, 0.5, 3), rng.uniform(0.6, 1.2))
+    )
+    return parts
+
+
+def voxelizer(data, backend="exact", mode=None, fuse=False, **labels):
+    kind = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
+    v = kind()
+    v.SetInputData(data)
+    v.SetDimensions(*DIMS)
+    v.SetModelBounds(*BOUNDS)
+    if mode is not None:
+        v.SetMode(mode)
+    v.SetFuseAxes(fuse)
+    if "source" in labels:
+        v.SetLabelSource(labels["source"])
+    if "array" in labels:
+        v.SetLabelArrayName(labels["array"])
+    if "policy" in labels:
+        v.SetOverlapPolicy(labels["policy"])
+    for label in labels.get("priority", ()):
+        v.AddLabelPriority(label)
+    return v
+
+
+def scalars(image, name):
+    return vtk_to_numpy(image.GetPointData().GetArray(name)).copy()
+
+
+def own_solids(parts, **options):
+    """Each part alone on the grid (Occupancy, bool)."""
+    return [scalars(update(voxelizer(part, **options)), "Occupancy") > 0 for part in parts]
+
+
+def reference(solids, ids, policy, priority=()):
+    """The policy applied to the parts' own solids, in numpy."""
+    order = list(range(len(solids)))
+    if policy == "first":
+        order.reverse()
+    elif policy == "smallest":
+        order.sort(key=lambda i: -int(solids[i].sum()))  # stable: equal counts as last
+    elif policy == "priority":
+        rank = {label: place for place, label in enumerate(priority)}
+        order.sort(key=lambda i: -rank.get(ids[i], len(priority)))
+    labels = np.zeros(solids[0].shape, np.int64)
+    for i in order:
+        labels[solids[i]] = ids[i]
+    contested = int((np.sum(solids, axis=0) > 1).sum())
+    return labels, contested
+
+
+class TestLabels(unittest.TestCase):
+    def check(self, image, v, expected, contested):
+        labels = scalars(image, "Labels")
+        np.testing.assert_array_equal(labels, expected)
+        self.assertEqual(v.GetNumberOfContestedVoxels(), contested)
+        self.assertEqual(image.GetPointData().GetScalars().GetName(), "Labels")
+        np.testing.assert_array_equal(scalars(image, "Occupancy"), expected > 0)
+        fields = image.GetFieldData()
+        ids = vtk_to_numpy(fields.GetArray("LabelIds"))
+        counts = vtk_to_numpy(fields.GetArray("LabelVoxelCounts"))
+        np.testing.assert_array_equal(counts, [(expected == i).sum() for i in ids])
+        spacing = image.GetSpacing()
+        np.testing.assert_allclose(
+            vtk_to_numpy(fields.GetArray("LabelVolumes")), counts * np.prod(spacing)
+        )
+        self.assertEqual(vtk_to_numpy(fields.GetArray("ContestedVoxels"))[0], contested)
+        return labels
+
+    def test_policies_on_random_scenes(self):
+        for seed in (25, 26, 27):
+            parts = random_parts(seed)
+            solids = own_solids(parts)
+            ids = list(range(1, len(parts) + 1))
+            for name, policy in POLICIES.items():
+                priority = (3, 1) if name == "priority" else ()
+                with self.subTest(seed=seed, policy=name):
+                    v = voxelizer(
+                        multiblock(parts),
+                        source=Base.LABELS_BLOCKS,
+                        policy=policy,
+                        priority=priority,
+                    )
+                    image = update(v)
+                    expected, contested = reference(solids, ids, name, priority)
+                    self.assertGreater(contested, 0)  # the scene overlaps
+                    self.check(image, v, expected, contested)
+                    self.assertEqual(v.GetNumberOfLabels(), len(parts))
+
+    def test_block_names_and_partitioned_collection(self):
+        parts = [sphere((-0.8, 0, 0), 0.7), sphere((0.8, 0, 0), 0.7)]
+        v = voxelizer(multiblock(parts, ["heart"]), source=Base.LABELS_BLOCKS)
+        image = update(v)
+        names = image.GetFieldData().GetAbstractArray("LabelNames")
+        self.assertEqual([names.GetValue(i) for i in range(2)], ["heart", "block 2"])
+        collection = vtkPartitionedDataSetCollection()
+        for i, part in enumerate(parts):
+            partitioned = vtkPartitionedDataSet()
+            partitioned.SetPartition(0, part)
+            collection.SetPartitionedDataSet(i, partitioned)
+        other = update(voxelizer(collection, source=Base.LABELS_BLOCKS))
+        np.testing.assert_array_equal(scalars(other, "Labels"), scalars(image, "Labels"))
+        self.assertEqual(sorted(np.unique(scalars(image, "Labels"))), [0, 1, 2])
+
+    def test_composite_without_labels_is_the_appended_surface(self):
+        parts = random_parts(31)
+        whole = scalars(update(voxelizer(appended(parts))), "Occupancy")
+        for data in (multiblock(parts), multiblock([multiblock(parts[:2]), *parts[2:]])):
+            image = update(voxelizer(data))
+            np.testing.assert_array_equal(scalars(image, "Occupancy"), whole)
+            self.assertIsNone(image.GetPointData().GetArray("Labels"))
+
+    def test_cell_array(self):
+        parts = [sphere((-0.9, 0, 0), 0.8), sphere((0.3, 0, 0), 0.8), cube((1.2, 0, 0), 0.8)]
+        values = (7, 300, 0)  # 0: background, not voxelized
+        for part, value in zip(parts, values):
+            array = vtkIntArray()
+            array.SetName("MaterialId")
+            array.SetNumberOfValues(part.GetNumberOfCells())
+            array.Fill(value)
+            part.GetCellData().AddArray(array)
+        mesh = appended(parts)
+        v = voxelizer(mesh, source=Base.LABELS_CELL_ARRAY, array="MaterialId")
+        image = update(v)
+        solids = own_solids(parts[:2])
+        expected, contested = reference(solids, [7, 300], "last")
+        labels = self.check(image, v, expected, contested)
+        self.assertEqual(labels.dtype, np.uint16)  # 300 > 255
+        self.assertEqual(list(vtk_to_numpy(image.GetFieldData().GetArray("LabelIds"))), [7, 300])
+        names = image.GetFieldData().GetAbstractArray("LabelNames")
+        self.assertEqual(names.GetValue(1), "MaterialId 300")
+
+    def test_label_types(self):
+        part = sphere((0, 0, 0), 1.0)
+        for value, dtype in ((255, np.uint8), (256, np.uint16), (70000, np.uint32)):
+            array = vtkIntArray()
+            array.SetName("id")
+            array.SetNumberOfValues(part.GetNumberOfCells())
+            array.Fill(value)
+            part.GetCellData().AddArray(array)
+            labels = scalars(
+                update(voxelizer(part, source=Base.LABELS_CELL_ARRAY, array="id")), "Labels"
+            )
+            self.assertEqual(labels.dtype, dtype)
+            self.assertEqual(sorted(np.unique(labels)), [0, value])
+
+    def test_components_are_the_blocks(self):
+        parts = [sphere((-1.0, 0, 0), 0.6), cube((0.2, 0.1, 0), 0.9), sphere((1.1, 0, 0), 0.5)]
+        by_blocks = update(voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS))
+        v = voxelizer(appended(parts), source=Base.LABELS_COMPONENTS)
+        by_components = update(v)
+        np.testing.assert_array_equal(
+            scalars(by_components, "Labels"), scalars(by_blocks, "Labels")
+        )
+        self.assertEqual(v.GetNumberOfLabels(), 3)  # the cube welded by coordinates: one part
+
+    def test_cavity_is_empty_of_its_part_only(self):
+        shell = appended([sphere((0, 0, 0), 1.5), sphere((0, 0, 0), 0.9, flip=True)])
+        core = sphere((0, 0, 0), 0.5)
+        v = voxelizer(
+            multiblock([shell, core]), source=Base.LABELS_BLOCKS, policy=Base.OVERLAP_FIRST
+        )
+        image = update(v)
+        expected, contested = reference(own_solids([shell, core]), [1, 2], "first")
+        labels = self.check(image, v, expected, contested).reshape(DIMS[::-1])
+        self.assertEqual(contested, 0)
+        centre = [(d - 1) // 2 for d in DIMS[::-1]]
+        self.assertEqual(labels[tuple(centre)], 2)
+        self.assertGreater((labels == 1).sum(), 0)
+
+    def test_modes_and_fuse_axes(self):
+        parts = random_parts(40)
+        ids = list(range(1, len(parts) + 1))
+        for mode, fuse in ((Base.SURFACE, False), (Base.CONSERVATIVE, False), (Base.SOLID, True)):
+            with self.subTest(mode=mode, fuse=fuse):
+                solids = own_solids(parts, mode=mode, fuse=fuse)
+                v = voxelizer(multiblock(parts), mode=mode, fuse=fuse, source=Base.LABELS_BLOCKS)
+                expected, contested = reference(solids, ids, "last")
+                self.check(update(v), v, expected, contested)
+
+    def test_pieces_equal_the_whole(self):
+        parts = random_parts(41)
+        for policy in (Base.OVERLAP_LAST, Base.OVERLAP_SMALLEST):
+            v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS, policy=policy)
+            whole = scalars(update(v), "Labels").reshape(DIMS[::-1])
+            for piece in range(3):
+                v.UpdatePiece(piece, 3, 0)
+                image = v.GetOutput()
+                x0, x1, y0, y1, z0, z1 = image.GetExtent()
+                np.testing.assert_array_equal(
+                    scalars(image, "Labels").reshape(z1 - z0 + 1, y1 - y0 + 1, x1 - x0 + 1),
+                    whole[z0 : z1 + 1, y0 : y1 + 1, x0 : x1 + 1],
+                )
+
+    def test_gpu_equals_its_parts_and_exact_off_ties(self):
+        scenes = [random_parts(50), random_parts(51)]
+        bunny = slicemap.vtkSlicemapOFFReader()
+        bunny.SetFileName(os.path.join(DATA, "meshes", "bunny00.off"))
+        mesh = update(bunny)
+        center = np.array(mesh.GetCenter())
+        scale = 1.6 / max(mesh.GetLength(), 1e-12)
+        points = (vtk_to_numpy(mesh.GetPoints().GetData()) - center) * scale
+        near, far = vtkPolyData(), vtkPolyData()
+        for copy, shift in ((near, -0.35), (far, 0.35)):
+            copy.DeepCopy(mesh)
+            copy.GetPoints().SetData(numpy_to_vtk(points + [shift, 0, 0], deep=True))
+        scenes.append([near, far])
+        for i, parts in enumerate(scenes):
+            ids = list(range(1, len(parts) + 1))
+            gpu = update(voxelizer(multiblock(parts), backend="gpu", source=Base.LABELS_BLOCKS))
+            exact = update(voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS))
+            expected, _ = reference(own_solids(parts, backend="gpu"), ids, "last")
+            with self.subTest(scene=i):
+                np.testing.assert_array_equal(scalars(gpu, "Labels"), expected)
+                differ = (scalars(gpu, "Labels") != scalars(exact, "Labels")).sum()
+                self.assertLessEqual(differ, 0.001 * expected.size)  # ties only
+
+    def test_bad_input(self):
+        part = sphere((0, 0, 0), 1.0)
+        floats = vtkFloatArray()
+        floats.SetName("density")
+        floats.SetNumberOfValues(part.GetNumberOfCells())
+        floats.Fill(1.0)
+        part.GetCellData().AddArray(floats)
+        negative = vtkIntArray()
+        negative.SetName("signed")
+        negative.SetNumberOfValues(part.GetNumberOfCells())
+        negative.Fill(2)
+        negative.SetValue(5, -1)
+        part.GetCellData().AddArray(negative)
+        cases = [
+            ({"array": "MaterialId"}, "its cell arrays: density, signed"),
+            ({"array": "density"}, "'density' is float"),
+            ({"array": "signed"}, "has -1 at cell 5"),
+        ]
+        for options, message in cases:
+            with self.subTest(message=message):
+                v = voxelizer(part, source=Base.LABELS_CELL_ARRAY, **options)
+                with self.assertRaisesRegex(RuntimeError, message):
+                    update(v)
+        v = voxelizer(multiblock([part]), source=Base.LABELS_BLOCKS, policy=Base.OVERLAP_PRIORITY)
+        v.AddLabelPriority(4)
+        with self.assertRaisesRegex(RuntimeError, "LabelPriority names label 4"):
+            update(v)
+        v = voxelizer(part, source=Base.LABELS_BLOCKS)
+        v.SetGridTypeToAdaptive()
+        with self.assertRaisesRegex(RuntimeError, "not GridType Adaptive"):
+            update(v)
+
+    def test_empty_block_keeps_its_label(self):
+        parts = [sphere((0, 0, 0), 1.0), vtkPolyData(), None, sphere((0.5, 0, 0), 0.5)]
+        blocks = multiblock(parts)
+        v = voxelizer(blocks, source=Base.LABELS_BLOCKS)
+        image = update(v)
+        counts = vtk_to_numpy(image.GetFieldData().GetArray("LabelVoxelCounts"))
+        self.assertEqual(list(counts[1:3]), [0, 0])
+        self.assertGreater(counts[3], 0)
+        self.assertEqual(v.GetNumberOfLabels(), 4)
+
+    def test_tiles_are_refused(self):
+        v = voxelizer(multiblock([sphere((0, 0, 0), 1.0)]), source=Base.LABELS_BLOCKS)
+        writer = slicemap.vtkSlicemapOpenVDBWriter()
+        writer.SetInputConnection(v.GetOutputPort())
+        writer.SetFileName(os.path.join(os.environ.get("SLICEMAP_TEST_OUTPUT", "."), "labels.vdb"))
+        with self.assertRaisesRegex(RuntimeError, "not tiles into a sink"):
+            update(writer, run=writer.Write)
+
+
+if __name__ == "__main__":
+    unittest.main()
