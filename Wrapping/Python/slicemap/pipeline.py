@@ -15,6 +15,8 @@
 - ``check_bounds``: bounds a user gave explicitly must have min < max on
   every axis (the filters read min >= max everywhere as "use the input's
   bounds", so only the caller knows that such bounds were a mistake).
+- ``label_options`` / ``set_labels``: a label volume's source, array and
+  overlap policy ("priority=3,1,2") checked, then set on a voxelizer.
 - ``create_voxelizer``: the one place a backend name ("auto", "gpu",
   "exact") becomes a filter: a vtkSlicemapAutoVoxelizer with that Backend,
   the class ParaView's Voxelize wraps; "auto" picks gpu on a hardware OpenGL
@@ -37,6 +39,17 @@ FILLS = {
     "winding": _Base.WINDING,
 }  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
+LABELS = {
+    "blocks": _Base.LABELS_BLOCKS,
+    "array": _Base.LABELS_CELL_ARRAY,
+    "component": _Base.LABELS_COMPONENTS,
+}  # LabelSource
+OVERLAPS = {
+    "last": _Base.OVERLAP_LAST,
+    "first": _Base.OVERLAP_FIRST,
+    "smallest": _Base.OVERLAP_SMALLEST,
+    "priority": _Base.OVERLAP_PRIORITY,
+}  # OverlapPolicy; "priority=L1,L2,..." names the labels, highest first
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
 BACKENDS = ("auto", "gpu", "exact")
 
@@ -340,3 +353,53 @@ def check_bounds(bounds, option="ModelBounds", error=ValueError):
                 f"{bounds[2 * axis + 1]}"
             )
     return bounds
+
+
+def label_options(labels=None, array=None, overlap=None, names=("Labels", "LabelArray", "Overlap")):
+    """A label volume's options checked (ValueError or TypeError naming the
+    argument by `names`): (source or None, array name or None, policy or
+    None, priority list). `labels` True means "array" with an `array`, else
+    "blocks"; an `array` alone means "array"."""
+    if labels is None or labels is False:
+        labels = "array" if array is not None else None
+    elif labels is True:
+        labels = "array" if array is not None else "blocks"
+    source = None if labels is None else check_choice(labels, LABELS, names[0])
+    if array is not None and (source != "array" or not isinstance(array, str) or not array):
+        raise ValueError(
+            f"{names[1]} needs {names[0]}='array' and a cell array's name, not {array!r}"
+        )
+    if source == "array" and array is None:
+        raise ValueError(f"{names[0]}='array' needs {names[1]} (the cell array's name)")
+    if overlap is None:
+        return source, array, None, []
+    if source is None:
+        raise ValueError(f"{names[2]} needs {names[0]} (a label volume)")
+    if not isinstance(overlap, str):
+        raise TypeError(f"{names[2]} must be a string, not {overlap!r}")
+    policy, _, listed = overlap.partition("=")
+    policy = check_choice(policy.strip(), OVERLAPS, names[2])
+    try:
+        priority = [int(label) for label in listed.split(",")] if listed.strip() else []
+    except ValueError:
+        raise ValueError(f"{names[2]} 'priority=' takes labels (integers): {overlap!r}") from None
+    if (policy == "priority") != bool(priority):
+        raise ValueError(
+            f"{names[2]} 'priority=L1,L2,...' lists labels, highest first: {overlap!r}"
+        )
+    return source, array, policy, priority
+
+
+def set_labels(voxelizer, source, array, policy, priority):
+    """Set label_options' result on `voxelizer` (nothing for no source); returns it."""
+    if source is None:
+        return voxelizer
+    voxelizer.SetLabelSource(LABELS[source])
+    if array is not None:
+        voxelizer.SetLabelArrayName(array)
+    if policy is not None:
+        voxelizer.SetOverlapPolicy(OVERLAPS[policy])
+    voxelizer.RemoveAllLabelPriorities()
+    for label in priority:
+        voxelizer.AddLabelPriority(label)
+    return voxelizer

@@ -22,11 +22,20 @@ import numbers
 import os
 
 import pyvista as pv
-from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet, vtkDataSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import simple
-from .pipeline import BACKENDS, FILLS, MODES, check_bounds, check_choice, update
+from .pipeline import (
+    BACKENDS,
+    FILLS,
+    MODES,
+    check_bounds,
+    check_choice,
+    label_options,
+    set_labels,
+    update,
+)
 from .progress import Progress
 from .scenes import read_mesh
 from .volume import estimate_volume
@@ -39,6 +48,8 @@ def _surface(mesh):
         if not os.path.isfile(path):
             raise FileNotFoundError(f"mesh: no such file: {path!r}")
         return read_mesh(path)
+    if isinstance(mesh, vtkCompositeDataSet):
+        return mesh  # the voxelizer appends its leaves (their outer surfaces)
     if not isinstance(mesh, vtkDataSet):
         raise TypeError(
             f"mesh must be a pyvista or VTK dataset or a file name, not {type(mesh).__name__}"
@@ -120,14 +131,18 @@ def voxelize(
     bounds=None,
     padding=1,
     progress_bar=False,
+    labels=None,
+    label_array=None,
+    overlap=None,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
     Parameters
     ----------
-    mesh : pyvista.DataSet, vtkDataSet, str or os.PathLike
+    mesh : pyvista.DataSet, pyvista.MultiBlock, vtkDataObject, str or os.PathLike
         The mesh: a dataset of any type (its outer surface is voxelized,
-        triangulated) or a mesh file (.stl, .obj, .ply, .vtp, .off).
+        triangulated), a composite dataset (its leaves appended; by block
+        with ``labels=True``) or a mesh file (.stl, .obj, .ply, .vtp, .off).
     dims : int or sequence of 3 ints, optional
         Voxels along x, y, z. Default: 256 along the longest side, cubic voxels.
     spacing : float or sequence of 3 floats, optional
@@ -152,12 +167,21 @@ def voxelize(
         Voxels added on each side of the mesh's bounds (without ``bounds``).
     progress_bar : bool
         Show a progress bar on stderr (when it is a terminal).
+    labels : bool or {'blocks', 'array', 'component'}, optional
+        A label volume: True is 'blocks' (the leaves of a MultiBlock), or
+        'array' with ``label_array``.
+    label_array : str, optional
+        The integer cell array whose values are the labels (0: background).
+    overlap : {'last', 'first', 'smallest', 'priority=L1,L2,...'}, optional
+        Which label a voxel several labels claim gets (default 'last').
 
     Returns
     -------
     pyvista.ImageData
         One point a voxel (at its centre) with the uint8 point array
-        "Occupancy" (1 occupied, 0 empty).
+        "Occupancy" (1 occupied, 0 empty); with labels also "Labels" (the
+        active scalars) and the label table in ``field_data`` (LabelIds,
+        LabelNames, LabelVoxelCounts, LabelVolumes, ContestedVoxels).
 
     Raises
     ------
@@ -185,7 +209,8 @@ def voxelize(
     arguments = _voxelize_arguments(
         mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar
     )
-    voxelizer = simple.Voxelize(**arguments)
+    labels = label_options(labels, label_array, overlap, ("labels", "label_array", "overlap"))
+    voxelizer = set_labels(simple.Voxelize(**arguments), *labels)
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)
@@ -230,6 +255,8 @@ def volume(mesh, dims=None, fill=None, backend="auto", allow_open=False):
     True
     """
     surface = _surface(mesh)
+    if isinstance(surface, vtkCompositeDataSet):
+        raise TypeError("volume takes one mesh, not a composite dataset")
     dims = None if dims is None else _positive(dims, "dims", numbers.Integral)
     fill = None if fill is None else check_choice(fill, FILLS, "fill")
     check_choice(backend, BACKENDS, "backend")

@@ -56,6 +56,8 @@ from .pipeline import (
     check_bounds,
     check_choice,
     create_voxelizer,
+    label_options,
+    set_labels,
     update,
 )
 from .scenes import READERS, MeshReader, default_scene
@@ -207,6 +209,9 @@ def Voxelize(
     BoundsPadding=1.0,
     FillRule=None,
     LongestDimension=None,
+    Labels=None,
+    LabelArray=None,
+    Overlap=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
@@ -247,6 +252,14 @@ def Voxelize(
         and soups; NonZero on closed meshes, bit for bit).
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
+    Labels : 'blocks', 'array' or 'component', optional
+        A label volume ("Labels" point scalars, "Occupancy" beside them, the
+        label table in field data): by the leaves of a composite Input, by
+        the integer cell array LabelArray, or by connected component.
+    LabelArray : str, optional
+        The cell array of Labels='array' (given alone it implies it).
+    Overlap : 'last', 'first', 'smallest' or 'priority=L1,L2,...', optional
+        Which label a voxel claimed by several gets (default last).
 
     Returns
     -------
@@ -269,8 +282,9 @@ def Voxelize(
     dims, bounds, options = _check_grid(
         Dimensions, LongestDimension, ModelBounds, GridType, FuseAxes, BoundsPadding
     )
+    labels = label_options(Labels, LabelArray, Overlap)
     port, keep = _input(Input, "Voxelize")
-    filt = create_voxelizer(backend, dims, mode, fill, bounds)
+    filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))

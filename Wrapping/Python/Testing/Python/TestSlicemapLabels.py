@@ -363,6 +363,26 @@ class TestLabels(unittest.TestCase):
         with self.assertRaisesRegex(RuntimeError, "not tiles into a sink"):
             update(writer, run=writer.Write)
 
+    def test_simple_keywords(self):
+        from slicemap.simple import Fetch, Voxelize
+
+        parts = random_parts(60)
+        solids = own_solids(parts)
+        options = dict(Dimensions=DIMS, ModelBounds=BOUNDS, Backend="Exact")
+        image = Fetch(
+            Voxelize(Input=multiblock(parts), Labels="blocks", Overlap="priority=2,4", **options)
+        )
+        expected, _ = reference(solids, [1, 2, 3, 4], "priority", (2, 4))
+        np.testing.assert_array_equal(scalars(image, "Labels"), expected)
+        for kwargs, message in (
+            ({"Labels": "colour"}, "Labels must be one of"),
+            ({"Labels": "array"}, "needs LabelArray"),
+            ({"Overlap": "first"}, "Overlap needs Labels"),
+            ({"Labels": "blocks", "Overlap": "priority=a"}, "takes labels"),
+        ):
+            with self.subTest(kwargs=kwargs), self.assertRaisesRegex(ValueError, message):
+                Voxelize(Input=multiblock(parts), **kwargs)
+
 
 if __name__ == "__main__":
     unittest.main()

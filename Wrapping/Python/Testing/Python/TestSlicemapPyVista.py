@@ -142,6 +142,26 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertTrue(np.allclose(spaced.spacing, 0.1))
         self.assertEqual(spaced.dimensions, (24, 19, 14))
 
+    def test_labels_of_a_multiblock(self):
+        parts = pv.MultiBlock([pv.Sphere(center=(-0.3, 0, 0)), pv.Cube(center=(0.3, 0, 0))])
+        parts.set_block_name(1, "box")
+        bounds = (-1.0, 1.0, -0.7, 0.7, -0.7, 0.7)
+        grid = self.smpv.voxelize(parts, dims=24, bounds=bounds, backend="exact", labels=True)
+        self.assertEqual(grid.active_scalars_name, "Labels")
+        self.assertEqual(list(grid.field_data["LabelNames"]), ["Block-00", "box"])
+        # the later block wins (overlap 'last'); 'first' gives the sphere what they share
+        first = self.smpv.voxelize(
+            parts, dims=24, bounds=bounds, backend="exact", labels=True, overlap="first"
+        )
+        contested = int(grid.field_data["ContestedVoxels"][0])
+        self.assertGreater(contested, 0)
+        counts = grid.field_data["LabelVoxelCounts"]
+        self.assertEqual(int(first.field_data["LabelVoxelCounts"][0]), counts[0] + contested)
+        np.testing.assert_array_equal(grid["Occupancy"], grid["Labels"] > 0)
+        with self.assertRaises(ValueError) as caught:
+            self.smpv.voxelize(parts, labels=True, overlap="priority=")
+        self.assertIn("overlap", str(caught.exception))
+
     def test_typed_errors_before_work(self):
         sphere = pv.Sphere()
         cases = [
