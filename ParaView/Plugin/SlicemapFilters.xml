@@ -35,10 +35,14 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkCompositeDataSet" />
         </DataTypeDomain>
+        <InputArrayDomain name="label_arrays" attribute_type="cell"
+                          number_of_components="1" optional="1" />
         <Documentation>
-          The polygonal mesh or scene. Polygons and strips are triangulated;
-          lines and vertices are ignored.
+          The polygonal mesh or scene, or a multiblock (its blocks appended;
+          other datasets by their outer surface). Polygons and strips are
+          triangulated; lines and vertices are ignored.
         </Documentation>
       </InputProperty>
       <IntVectorProperty name="Backend" command="SetBackend"
@@ -220,6 +224,80 @@
           faster); off: CGAL for every box.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="LabelSource" command="SetLabelSource"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Blocks" />
+          <Entry value="2" text="Cell Array" />
+          <Entry value="3" text="Components" />
+        </EnumerationDomain>
+        <Documentation>
+          A label volume: "Labels" point scalars (0 background), "Occupancy"
+          beside them, the label table in field data. Blocks: block i of a
+          multiblock is label i + 1; Cell Array: the integer cell array Label
+          Array's values; Components: the connected components. Each label is
+          the solid (or surface) of its own triangles on the one grid.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName"
+                            number_of_elements="1">
+        <ArrayListDomain name="array_list" attribute_type="cell"
+                         input_domain_name="label_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="LabelSource" value="2" />
+        </Hints>
+        <Documentation>
+          Label Source Cell Array: the integer cell array whose values are the
+          labels (0: not voxelized; negative values and floats refused).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="OverlapPolicy" command="SetOverlapPolicy"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Last" />
+          <Entry value="1" text="First" />
+          <Entry value="2" text="Smallest" />
+          <Entry value="3" text="Priority" />
+        </EnumerationDomain>
+        <Documentation>
+          Which label a voxel claimed by several labels gets: the later
+          (Last), the earlier (First), the one whose own solid has the fewest
+          voxels (Smallest: thin parts survive), or the first listed in Label
+          Priority (Priority; labels not listed rank below, as Last).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="LabelPriority" command="AddLabelPriority"
+                            clean_command="RemoveAllLabelPriorities"
+                            repeat_command="1" number_of_elements_per_command="1"
+                            use_index="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="OverlapPolicy" value="3" />
+        </Hints>
+        <Documentation>Overlap Policy Priority: labels, highest first.</Documentation>
+      </IdTypeVectorProperty>
+      <PropertyGroup label="Labels">
+        <Property name="LabelSource" />
+        <Property name="LabelArrayName" />
+        <Property name="OverlapPolicy" />
+        <Property name="LabelPriority" />
+      </PropertyGroup>
+      <IdTypeVectorProperty name="NumberOfLabels" command="GetNumberOfLabels"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Labels in the last update's label table (0 without labels).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="NumberOfContestedVoxels" command="GetNumberOfContestedVoxels"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Voxels claimed by more than one label in the last update.</Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="LastBackend" command="GetLastBackend"
                          information_only="1">
         <SimpleIntInformationHelper />
