@@ -54,6 +54,8 @@ from .pipeline import (
     configure_voxelizer,
     create_voxelizer,
     gl_renderer,
+    label_options,
+    set_labels,
     update,
 )
 from .progress import Progress
@@ -65,9 +67,6 @@ WINDING_HELP = (
 )
 MESH_FORMATS = ".stl, .obj, .ply, .vtp, .off, .vtk, .vtu, .vtm, .glb or .gltf"
 VOLUME_FORMATS = ("vti", "vdb", "npy", "raw", "nii", "nii.gz", "mha", "mhd")
-
-# --overlap's policies: the voxelizer's OVERLAP_* constants by name.
-OVERLAPS = ("last", "first", "smallest", "priority")
 
 MAX_DIM = 1 << 20
 # The intersecting-pairs check (CGAL, about 20 us a triangle) runs on solids
@@ -138,28 +137,6 @@ def _finite(text):
     return value
 
 
-def parse_overlap(text):
-    """--overlap's value: (policy, priorities), a name of OVERLAPS and the
-    labels of ``priority=L1,L2,...`` (highest first; [] for the others)."""
-    name, _, listed = text.partition("=")
-    if name not in OVERLAPS or (name == "priority") != bool(_):
-        raise argparse.ArgumentTypeError(
-            f"overlap '{text}' is not first, last, smallest or priority=L1,L2,..."
-        )
-    priorities = []
-    for item in listed.split(",") if listed else []:
-        if not item.strip().isdigit() or int(item) < 1:
-            raise argparse.ArgumentTypeError(
-                f"priority '{item}' is not a label (an integer >= 1) in '{text}'"
-            )
-        if int(item) in priorities:
-            raise argparse.ArgumentTypeError(f"label {int(item)} is listed twice in '{text}'")
-        priorities.append(int(item))
-    if name == "priority" and not priorities:
-        raise argparse.ArgumentTypeError("priority= needs labels, highest first: priority=2,1")
-    return name, priorities
-
-
 def build_parser():
     parser = argparse.ArgumentParser(
         prog="slicemap", description="GPU scene voxelization with slicemaps (VTK filters)."
@@ -182,8 +159,9 @@ def _add_voxelize_parser(sub):
     _add_voxelize_method(vox)
     _add_voxelize_labels(vox)
     _add_voxelize_report(vox)
-    # a batch prints the --stats line of every file; part_files: the INPUTs of one label volume
-    vox.set_defaults(json_line=False, part_files=None)
+    # a batch prints the --stats line of every file; part_files: the INPUTs of one label
+    # volume; label_options: pipeline.label_options of the label flags (_check_labels)
+    vox.set_defaults(json_line=False, part_files=None, label_options=(None, None, None, []))
 
 
 def _add_voxelize_files(vox):
@@ -320,7 +298,6 @@ def _add_voxelize_labels(vox):
     )
     vox.add_argument(
         "--overlap",
-        type=parse_overlap,
         default=None,
         metavar="first|last|smallest|priority=L1,L2,...",
         help="the label of a voxel several parts take: last (default: the later "
@@ -565,12 +542,12 @@ def _check_arguments(args):
 
 
 def _label_source(args):
-    """The voxelizer's LABELS_* constant (its name) the label options ask for; None without."""
+    """The label source the options ask for (a pipeline.LABELS name); None without."""
     if args.labels:
-        return "LABELS_BLOCKS"
+        return "blocks"
     if args.label_array is not None:
-        return "LABELS_CELL_ARRAY"
-    return "LABELS_COMPONENTS" if args.label_by else None
+        return "array"
+    return "component" if args.label_by else None
 
 
 def _check_labels(args):
@@ -595,6 +572,7 @@ def _check_labels(args):
         raise UsageError(f"{given[0]}: label volumes are on the uniform grid, not --grid adaptive")
     if args.label_array == "":
         raise UsageError("--label-array needs the name of a cell array")
+    _check_label_options(args)
     if args.labels and not args.inputs:
         raise UsageError(
             "--labels labels INPUT files (a label a file, or a block of one .vtm or "
@@ -602,6 +580,26 @@ def _check_labels(args):
         )
     if args.labels and len({os.path.realpath(path) for path in args.inputs}) < len(args.inputs):
         raise UsageError("--labels: an INPUT is given twice (it would be two labels)")
+
+
+def _check_label_options(args):
+    """--label-array and --overlap parsed (pipeline.label_options) into
+    args.label_options; a priority list naming a label below 1 or one twice
+    is a usage error too."""
+    try:
+        args.label_options = label_options(
+            _label_source(args),
+            args.label_array,
+            args.overlap,
+            names=("--labels", "--label-array", "--overlap"),
+        )
+    except (TypeError, ValueError) as error:
+        raise UsageError(str(error)) from error
+    priority = args.label_options[3]
+    if any(label < 1 for label in priority) or len(set(priority)) < len(priority):
+        raise UsageError(
+            f"--overlap {args.overlap}: the labels are 1, 2, ..., each listed once, highest first"
+        )
 
 
 def _check_sidecar(args, option):
@@ -811,22 +809,6 @@ def _read_parts(files):
     return parts
 
 
-def _configure_labels(filt, args):
-    """The label options given, set on `filt` (none given: nothing set)."""
-    source = _label_source(args)
-    if source is None:
-        return
-    filt.SetLabelSource(getattr(filt, source))
-    if args.label_array is not None:
-        filt.SetLabelArrayName(args.label_array)
-    if args.overlap:
-        policy, priorities = args.overlap
-        filt.SetOverlapPolicy(getattr(filt, "OVERLAP_" + policy.upper()))
-        filt.RemoveAllLabelPriorities()
-        for label in priorities:
-            filt.AddLabelPriority(label)
-
-
 def _axis(args):
     return args.axis if args.axes in (None, "xyz") else args.axes
 
@@ -841,7 +823,7 @@ def _configure(args, mesh, reused=None):
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
     filt.SetGridType(GRIDS[args.grid])
-    _configure_labels(filt, args)
+    set_labels(filt, *args.label_options)  # none given: nothing set
     return filt
 
 
