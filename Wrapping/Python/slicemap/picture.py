@@ -63,8 +63,13 @@ def render_volume(image, path, size=(800, 600), azimuth=30.0, elevation=25.0):
     mapper = vtkPolyDataMapper()
     mapper.ScalarVisibilityOff()
     if image.IsA("vtkImageData"):
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+
+        occupancy = vtkImageData()  # the pad keeps only the active scalars (Labels, if any)
+        occupancy.ShallowCopy(image)
+        occupancy.GetPointData().SetActiveScalars("Occupancy")
         pad = vtkImageConstantPad()
-        pad.SetInputData(image)
+        pad.SetInputData(occupancy)
         extent = image.GetExtent()
         pad.SetOutputWholeExtent(
             extent[0] - 1, extent[1] + 1, extent[2] - 1, extent[3] + 1, extent[4] - 1, extent[5] + 1

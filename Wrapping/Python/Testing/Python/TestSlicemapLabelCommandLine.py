@@ -137,6 +137,35 @@ class TestLabelCommandLine(TemporaryDirectoryTestCase):
             sorted([*map(os.path.basename, self.files), "anatomy.vdb"]),
         )
 
+    def test_picture_draws_the_union(self):
+        from vtkmodules.vtkIOImage import vtkPNGReader
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+        from slicemap.picture import render_volume
+
+        out, picture = self.path("parts.vti"), self.path("parts.png")
+        code, _, err = run_slicemap(
+            "voxelize", *self.files, "--labels", "-o", out, *GRID, "--picture", picture
+        )
+        self.assertEqual(code, 0, err)
+        self.assertNotIn("ERR|", err)
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(out)
+        reader.Update()
+        union = vtk.vtkImageData()
+        union.ShallowCopy(reader.GetOutput())
+        union.GetPointData().RemoveArray("Labels")
+        render_volume(union, self.path("union.png"))
+        pixels = []
+        for path in (picture, self.path("union.png")):
+            png = vtkPNGReader()
+            png.SetFileName(path)
+            png.Update()
+            pixels.append(volume_array(png.GetOutput()).copy())
+        self.assertTrue(
+            numpy.array_equal(*pixels), "the picture of a label volume is its Occupancy's"
+        )
+
     def test_blocks_of_one_vtm(self):
         blocks = vtk.vtkMultiBlockDataSet()
         for index, (name, _, _) in enumerate(BALLS):
