@@ -28,7 +28,8 @@ input cannot be read or voxelized, an output cannot be written, no GL
 context, an open mesh given to ``volume --fill parity|nonzero`` without
 --allow-open); 2 a usage error, found from the arguments alone before any
 file is read (an unknown option or value, an output extension the mode
-cannot write, a bad --padding, --bounds or --picture); 130 interrupted
+cannot write, a bad --padding, --bounds or --picture, label options that
+do not go together or a bad --overlap); 130 interrupted
 (Ctrl-C, SIGINT): the voxelizer stops at its
 next tile or pass (AbortExecute) and no output file is left (outputs are
 written through temporaries renamed only once complete).
