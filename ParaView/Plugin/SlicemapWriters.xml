@@ -28,8 +28,11 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Bool" />
           <Entry value="1" text="Fog" />
+          <Entry value="2" text="Labels" />
         </EnumerationDomain>
-        <Documentation>Bool grid (one bit a voxel) or fog float grid.</Documentation>
+        <Documentation>Bool grid (one bit a voxel), fog float grid, or a label
+          Int32Grid named "labels" (of a label volume's Labels; its table as
+          metadata where the Python layer writes it).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="GridName" command="SetGridName"
                             number_of_elements="1" default_values="">
