@@ -370,7 +370,7 @@ void AddLabelTable(vtkFieldData* fields, const std::vector<vtkIdType>& ids,
 
 bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicemapGrid& grid,
   const int extent[6], vtkInformationVector* outputVector,
-  vtkSlicemapOccupancyAllocation& occupancy)
+  vtkSlicemapOccupancyAllocation& occupancy, double updateStart)
 {
   const double start = vtkTimerLog::GetUniversalTime();
   vtkSmartPointer<vtkDataArray> cellLabels;
@@ -395,6 +395,7 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   if (!this->ComputeSolids(
         surface->GetPoints(), triangles, Group(labels, ids), grid, extent, solids))
   {
+    this->ReportAbort();
     return false;
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
@@ -404,7 +405,7 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
     vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority),
     owner);
   this->FillLabelOutputs(grid, extent, owner, ids, names, outputVector, occupancy);
-  return true;
+  return this->FinishUpdate(updateStart);
 }
 
 void vtkSlicemapVoxelizerBase::ComponentLabels(vtkPoints* points,

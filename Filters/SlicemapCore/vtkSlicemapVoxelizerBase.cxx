@@ -577,15 +577,9 @@ int vtkSlicemapVoxelizerBase::RequestData(
   {
     return 0;
   }
-  if (this->LabelSource != LABELS_NONE)
+  if (this->LabelSource != LABELS_NONE) // a backend run a label (vtkSlicemapLabelRule.cxx)
   {
-    if (!this->ComputeLabels(input, grid, extent, outputVector, occupancy))
-    {
-      this->ReportAbort();
-      ClearOutputs(outputVector);
-      return 0;
-    }
-    return this->FinishUpdate(start);
+    return this->ComputeLabels(input, grid, extent, outputVector, occupancy, start);
   }
   this->ExtractTriangles(input, surface, triangles);
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);

@@ -842,7 +842,8 @@ private:
    * LabelTable: each cell's label array (none for components) and the
    * table's ids and names. ComputeLabels: each label's voxels (ComputeLabel:
    * one backend run over its own triangles' part of the extent) combined by
-   * OverlapPolicy into the outputs. False with an error when they fail.
+   * OverlapPolicy into the outputs, the update finished (FinishUpdate from
+   * `updateStart`). False with an error when they fail.
    */
   static const char* const LabelCellArray;
   vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input);
@@ -850,7 +851,8 @@ private:
   bool LabelTable(vtkPolyData* input, vtkSmartPointer<vtkDataArray>& cellLabels,
     std::vector<vtkIdType>& ids, std::vector<std::string>& names);
   bool ComputeLabels(vtkPolyData* input, const vtkSlicemapGrid& grid, const int extent[6],
-    vtkInformationVector* outputVector, vtkSlicemapOccupancyAllocation& occupancy);
+    vtkInformationVector* outputVector, vtkSlicemapOccupancyAllocation& occupancy,
+    double updateStart);
   bool ComputeLabel(vtkSmartPointer<vtkPoints> points, std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], std::vector<uint32_t>& planes);
   void ComponentLabels(vtkPoints* points, const std::vector<vtkIdType>& triangles,

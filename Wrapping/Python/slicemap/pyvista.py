@@ -33,7 +33,6 @@ from .pipeline import (
     check_bounds,
     check_choice,
     label_options,
-    set_labels,
     update,
 )
 from .progress import Progress
@@ -121,6 +120,16 @@ def _voxelize_arguments(mesh, dims, spacing, mode, fill, backend, bounds, paddin
     }
 
 
+def _label_arguments(labels, label_array, overlap):
+    """voxelize's label arguments checked (named as voxelize names them) before any
+    work, as the keyword arguments of simple.Voxelize."""
+    names = ("labels", "label_array", "overlap")
+    source, array, policy, priority = label_options(labels, label_array, overlap, names)
+    if policy == "priority":
+        policy += "=" + ",".join(str(label) for label in priority)
+    return {"Labels": source, "LabelArray": array, "Overlap": policy}
+
+
 def voxelize(
     mesh,
     dims=None,
@@ -139,49 +148,38 @@ def voxelize(
 
     Parameters
     ----------
-    mesh : pyvista.DataSet, pyvista.MultiBlock, vtkDataObject, str or os.PathLike
-        The mesh: a dataset of any type (its outer surface is voxelized,
-        triangulated), a composite dataset (its leaves appended; by block
-        with ``labels=True``) or a mesh file (.stl, .obj, .ply, .vtp, .off).
+    mesh : pyvista.DataSet or MultiBlock, vtkDataObject, str or os.PathLike
+        The mesh: a dataset of any type (its outer surface, triangulated), a MultiBlock
+        (its blocks appended) or a mesh file (.stl, .obj, .ply, .vtp, .off).
     dims : int or sequence of 3 ints, optional
         Voxels along x, y, z. Default: 256 along the longest side, cubic voxels.
     spacing : float or sequence of 3 floats, optional
-        The voxel size instead of ``dims``: the grid is centred on the mesh
-        (or ``bounds``) and ``padding`` voxels larger on each side.
+        The voxel size instead of ``dims``: the grid is centred on the mesh (or
+        ``bounds``) and ``padding`` voxels larger on each side.
     mode : {'auto', 'solid', 'surface', 'conservative'}, optional
-        Default auto: solid for a closed mesh; a winding solid for an open
-        mesh that encloses a volume (holes, cracks, soups); conservative
-        (every voxel a triangle touches) for a sheet, as everywhere.
+        Default auto: solid for a closed mesh; a winding solid for an open mesh that
+        encloses a volume (holes, cracks, soups); conservative for a sheet, as everywhere.
     fill : {'nonzero', 'parity', 'winding'}, optional
-        The solid fill rule: the winding number is not 0 (the union of
-        overlapping closed parts; the default for a closed mesh), an odd
-        number of crossings, or the generalized winding number is above 1/2
-        (Jacobson et al. 2013: solids of meshes with holes, cracks and soups;
-        nonzero on closed meshes; the default for an open mesh).
+        The solid fill rule: winding number not 0 (the union of overlapping closed parts;
+        default for a closed mesh), odd crossings, or generalized winding number above 1/2
+        (Jacobson et al. 2013: holes, cracks, soups; nonzero on closed meshes; default open).
     backend : {'auto', 'gpu', 'exact'}
         auto: gpu on a hardware OpenGL renderer, exact (CGAL) on a software one.
     bounds : sequence of 6 floats, optional
-        (xmin, xmax, ymin, ymax, zmin, zmax) of the grid; default the mesh's
-        grown by ``padding`` voxels.
+        (xmin, xmax, ymin, ymax, zmin, zmax) of the grid; default the mesh's, grown.
     padding : float
         Voxels added on each side of the mesh's bounds (without ``bounds``).
     progress_bar : bool
         Show a progress bar on stderr (when it is a terminal).
-    labels : bool or {'blocks', 'array', 'component'}, optional
-        A label volume: True is 'blocks' (the leaves of a MultiBlock), or
-        'array' with ``label_array``.
-    label_array : str, optional
-        The integer cell array whose values are the labels (0: background).
-    overlap : {'last', 'first', 'smallest', 'priority=L1,L2,...'}, optional
-        Which label a voxel several labels claim gets (default 'last').
+    labels, label_array, overlap : optional
+        A label volume ("Labels", the label table in ``field_data``): labels True or
+        'blocks' (a MultiBlock's), 'array' (the integer cell array ``label_array``) or
+        'component'; overlap 'last' (default), 'first', 'smallest' or 'priority=L1,L2,...'.
 
     Returns
     -------
     pyvista.ImageData
-        One point a voxel (at its centre) with the uint8 point array
-        "Occupancy" (1 occupied, 0 empty); with labels also "Labels" (the
-        active scalars) and the label table in ``field_data`` (LabelIds,
-        LabelNames, LabelVoxelCounts, LabelVolumes, ContestedVoxels).
+        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1).
 
     Raises
     ------
@@ -190,8 +188,7 @@ def voxelize(
     FileNotFoundError
         ``mesh`` names no file.
     RuntimeError
-        The voxelizer's error (too large a grid, an adaptive grid's winding
-        solid of an open mesh).
+        The voxelizer's error (too large a grid, an adaptive grid's winding solid).
 
     Examples
     --------
@@ -202,15 +199,13 @@ def voxelize(
     (32, 32, 32)
     >>> 13500 < int(grid['Occupancy'].sum()) < 14700
     True
-    >>> shell = grid.threshold(0.5, scalars='Occupancy')  # a pyvista filter
-    >>> shell.n_cells > 0
+    >>> grid.threshold(0.5, scalars='Occupancy').n_cells > 0  # a pyvista filter
     True
     """
     arguments = _voxelize_arguments(
         mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar
     )
-    labels = label_options(labels, label_array, overlap, ("labels", "label_array", "overlap"))
-    voxelizer = set_labels(simple.Voxelize(**arguments), *labels)
+    voxelizer = simple.Voxelize(**arguments, **_label_arguments(labels, label_array, overlap))
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

@@ -214,66 +214,54 @@ def Voxelize(
     Overlap=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
-    connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
-    'Auto' (the default: it picks one at each update). Dimensions, Mode,
-    FillRule and LongestDimension left out keep the voxelizer's defaults
-    (vtkSlicemapVoxelizerBase): 256 voxels along the longest side, the mode
-    from the mesh, nonzero.
+    connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or 'Auto' (the
+    default: it picks one at each update). Dimensions, Mode, FillRule and LongestDimension
+    left out keep the voxelizer's defaults: 256 along the longest side, Auto, NonZero.
 
     Parameters
     ----------
-    Input : algorithm, output port, vtkPolyData or file name, optional
-        The mesh; default the active source.
+    Input : algorithm, output port, vtkPolyData, composite dataset or file name, optional
+        The mesh (a composite's leaves appended); default the active source.
     Dimensions : 3 positive ints, optional
-        Voxels along x, y, z; default LongestDimension voxels along the
-        longest side of the bounds, cubic voxels.
+        Voxels along x, y, z; default LongestDimension along the longest side, cubic voxels.
     ModelBounds : 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
     Mode : 'Auto', 'Surface', 'Solid' or 'Conservative', optional
-        Default Auto: Solid for a closed mesh, Solid with FillRule Winding for
-        an open one that encloses a volume (Conservative under 'Parity') and
-        Conservative for a sheet (see GetResolvedMode/GetResolvedFillRule()).
+        Default Auto: Solid for a closed mesh, Solid with FillRule Winding for an open one
+        that encloses a volume (Conservative under 'Parity') and Conservative for a sheet.
     SlicingAxis : 'X', 'Y' or 'Z'
     Backend : 'Auto', 'GPU' or 'Exact'
         Auto: GPU on a hardware OpenGL renderer, Exact (faster) on a software one.
     GeneratePackedSlicemap : bool
         Also produce the packed slicemap on output port 1.
     GridType : 'Uniform' or 'Adaptive'
-        Adaptive: each column's slices between its near and far surface depth
-        (GetAdaptiveOutput(): the vtkStructuredGrid at the true depths).
+        Adaptive: each column's slices between its near and far surface depth (output 2).
     FuseAxes : bool
         Along x, y and z, combined (OR; a 2-of-3 vote for solid).
     BoundsPadding : float >= 0
         Voxels added on each side of the input's bounds (no ModelBounds).
     FillRule : 'NonZero', 'Parity' or 'Winding', optional
-        Which centres a solid fills: winding number not 0 (the union of
-        overlapping parts; default), odd crossings below (the paper's XOR),
-        or generalized winding number above 1/2 (meshes with holes, cracks
-        and soups; NonZero on closed meshes, bit for bit).
+        Which centres a solid fills: winding number not 0 (the union of overlapping
+        parts; default), odd crossings below (the paper's XOR), or generalized winding
+        number above 1/2 (meshes with holes, cracks and soups; NonZero on closed meshes).
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
-    Labels : 'blocks', 'array' or 'component', optional
-        A label volume ("Labels" point scalars, "Occupancy" beside them, the
-        label table in field data): by the leaves of a composite Input, by
-        the integer cell array LabelArray, or by connected component.
-    LabelArray : str, optional
-        The cell array of Labels='array' (given alone it implies it).
-    Overlap : 'last', 'first', 'smallest' or 'priority=L1,L2,...', optional
-        Which label a voxel claimed by several gets (default last).
+    Labels, LabelArray, Overlap : optional
+        A label volume ("Labels" scalars, the label table in field data): Labels 'blocks'
+        (a composite's leaves), 'array' (the integer cell array LabelArray) or 'component';
+        Overlap 'last' (default), 'first', 'smallest' or 'priority=L1,L2,...' (highest first).
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
-        Its output 0 is a vtkImageData with "Occupancy" point scalars; after
-        an update GetNumberOfOccupiedVoxels() and GetStageSeconds(name) report.
+        Its output 0 is a vtkImageData with "Occupancy" point scalars; after an update
+        GetNumberOfOccupiedVoxels() and GetStageSeconds(name) report.
 
     Examples
     --------
     >>> from slicemap.simple import Sphere, Voxelize, Fetch
-    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid',
-    ...                Backend='GPU')
-    >>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
-    ...                  Mode='Solid', Backend='Exact')
+    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24] * 3, Mode='Solid', Backend='GPU')
+    >>> exact = Voxelize(gpu.GetInputAlgorithm(), [24] * 3, Mode='Solid', Backend='Exact')
     >>> _ = Fetch(gpu), Fetch(exact)
     >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
     True
@@ -282,7 +270,7 @@ def Voxelize(
     dims, bounds, options = _check_grid(
         Dimensions, LongestDimension, ModelBounds, GridType, FuseAxes, BoundsPadding
     )
-    labels = label_options(Labels, LabelArray, Overlap)
+    labels = label_options(Labels, LabelArray, Overlap)  # checked before any work
     port, keep = _input(Input, "Voxelize")
     filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
     filt.SetInputConnection(port)
