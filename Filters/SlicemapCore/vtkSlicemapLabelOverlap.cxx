@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSlicemapLabelOverlap.h"
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapModes.h"
@@ -10,30 +11,53 @@
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
-#include <atomic>
 #include <numeric>
 
 namespace
 {
+// Resolve() with labels of ArrayT's type: per thread counts, contested last.
 template <typename ArrayT>
-vtkSmartPointer<vtkDataArray> Converted(
-  const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids)
+vtkIdType Resolved(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
 {
+  using vtkSlicemapLabelOverlap::CONTESTED;
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName("Labels");
   const auto n = static_cast<vtkIdType>(owner.size());
   array->SetNumberOfValues(n);
   auto* out = array->GetPointer(0);
   using Value = typename ArrayT::ValueType;
+  const size_t tally = ids.size() + 2;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> local;
   vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
+      std::vector<vtkIdType>& mine = local.Local();
+      mine.resize(tally, 0);
+      vtkIdType* count = mine.data();
+      vtkIdType contested = 0;
       for (vtkIdType i = b; i < e; ++i)
       {
-        out[i] = owner[i] ? static_cast<Value>(ids[owner[i] - 1]) : Value(0);
+        const uint32_t label = owner[i] & ~CONTESTED;
+        out[i] = label ? static_cast<Value>(ids[label - 1]) : Value(0);
+        occupied[i] = label != 0;
+        ++count[label];
+        contested += owner[i] >> 31;
       }
+      count[tally - 1] += contested;
     });
-  return array;
+  counts.assign(tally, 0);
+  for (auto it = local.begin(); it != local.end(); ++it)
+  {
+    for (size_t l = 0; l < tally; ++l)
+    {
+      counts[l] += (*it)[l];
+    }
+  }
+  const vtkIdType contested = counts.back();
+  counts.pop_back();
+  labels = array;
+  return contested;
 }
 }
 
@@ -71,13 +95,13 @@ std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   return order;
 }
 
-vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
+void Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
   const std::vector<size_t>& order, std::vector<uint32_t>& owner)
 {
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
   const vtkIdType nz = extent[5] - extent[4] + 1;
   owner.assign(static_cast<size_t>(nx * ny * nz), 0u);
-  std::vector<unsigned char> claims(owner.size(), 0), voxels;
+  std::vector<unsigned char> voxels;
   for (size_t l : order)
   {
     const Solid& solid = solids[l];
@@ -110,40 +134,27 @@ vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vec
             {
               if (in[i])
               {
-                owner[row + i] = value;
-                claims[row + i] = static_cast<unsigned char>(std::min(claims[row + i] + 1, 2));
+                owner[row + i] = value | (owner[row + i] ? CONTESTED : 0u);
               }
             }
           }
         }
       });
   }
-  std::atomic<vtkIdType> contested(0);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(claims.size()),
-    [&](vtkIdType b, vtkIdType e)
-    {
-      vtkIdType local = 0;
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        local += claims[i] > 1;
-      }
-      contested += local;
-    });
-  return contested;
 }
 
-vtkSmartPointer<vtkDataArray> LabelArray(
-  const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids)
+vtkIdType Resolve(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
 {
   const vtkIdType largest = ids.empty() ? 0 : ids.back();
   if (largest <= 255)
   {
-    return Converted<vtkUnsignedCharArray>(owner, ids);
+    return Resolved<vtkUnsignedCharArray>(owner, ids, occupied, counts, labels);
   }
   if (largest <= 65535)
   {
-    return Converted<vtkUnsignedShortArray>(owner, ids);
+    return Resolved<vtkUnsignedShortArray>(owner, ids, occupied, counts, labels);
   }
-  return Converted<vtkUnsignedIntArray>(owner, ids);
+  return Resolved<vtkUnsignedIntArray>(owner, ids, occupied, counts, labels);
 }
 }

@@ -41,20 +41,25 @@ struct Solid
 std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   const std::vector<Solid>& solids, const std::vector<vtkIdType>& priority);
 
+/// The flag of `owner` (see Paint) on a voxel more than one label claims.
+constexpr uint32_t CONTESTED = 0x80000000u;
+
 /**
  * Paint the solids in `order` over the voxels of `extent` (x fastest):
- * owner[i] is 1 + the index of the label that wins voxel i, 0 where none
- * claims it. Returns the voxels claimed by more than one label.
+ * owner[i] & ~CONTESTED is 1 + the index of the label that wins voxel i, 0
+ * where none claims it; CONTESTED is set where more than one label does.
  */
-vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
+void Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
   const std::vector<size_t>& order, std::vector<uint32_t>& owner);
 
 /**
- * The "Labels" array of `owner`: ids[owner - 1], 0 for 0, in the smallest
- * unsigned type that holds the largest id (unsigned char, short or int).
+ * From `owner`, in one pass: `labels` ("Labels": ids[label - 1], 0 for none, in
+ * the smallest unsigned type that holds the largest id: unsigned char, short
+ * or int), the union into `occupied` (0/1, one a voxel), the voxels each label
+ * won (counts[1 + index]; counts[0] the empty ones); returns the contested voxels.
  */
-vtkSmartPointer<vtkDataArray> LabelArray(
-  const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids);
+vtkIdType Resolve(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels);
 }
 
 #endif

@@ -400,11 +400,15 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->NumberOfLabels = static_cast<vtkIdType>(ids.size());
+  const double paintStart = vtkTimerLog::GetUniversalTime();
   std::vector<uint32_t> owner;
-  this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
+  vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
     vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority),
     owner);
+  this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
+  const double outputStart = vtkTimerLog::GetUniversalTime();
   this->FillLabelOutputs(grid, extent, owner, ids, names, outputVector, occupancy);
+  this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - outputStart);
   return this->FinishUpdate(updateStart);
 }
 
@@ -515,30 +519,32 @@ void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, con
   vtkSlicemapOccupancyAllocation& occupancy)
 {
   const vtkSlicemapGrid block = grid.SubGrid(extent);
-  // the union as packed planes: Occupancy, the packed output and the statistics as without labels
-  std::vector<unsigned char> occupied(owner.size());
-  std::vector<vtkIdType> counts(ids.size() + 1, 0);
-  for (size_t i = 0; i < owner.size(); ++i)
-  {
-    occupied[i] = owner[i] != 0;
-    ++counts[owner[i]];
-  }
-  vtkNew<vtkUnsignedIntArray> planes;
-  planes->SetName("Slicemap");
-  planes->SetNumberOfValues(block.NumberOfPlaneWords());
-  uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
-  block.Pack(occupied.data(), words);
-  block.ClearPadding(words);
+  // the union: Occupancy, and as packed planes the packed output and the statistics
+  std::vector<unsigned char> scratch;
   if (this->GenerateOccupancy)
   {
     occupancy.Start(block.NumberOfVoxels());
   }
+  vtkUnsignedCharArray* occupied = occupancy.Finish();
+  if (!occupied)
+  {
+    scratch.resize(owner.size());
+  }
+  std::vector<vtkIdType> counts;
+  vtkSmartPointer<vtkDataArray> labels;
+  this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Resolve(
+    owner, ids, occupied ? occupied->GetPointer(0) : scratch.data(), counts, labels);
+  vtkNew<vtkUnsignedIntArray> planes;
+  planes->SetName("Slicemap");
+  planes->SetNumberOfValues(block.NumberOfPlaneWords());
+  uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
+  block.Pack(occupied ? occupied->GetPointer(0) : scratch.data(), words);
+  block.ClearPadding(words);
   const std::vector<double> none;
   this->ComputeStatistics(block, words, none, none);
-  this->FillOutputs(grid, extent, planes, none, none, occupancy.Finish(), outputVector);
+  this->FillOutputs(grid, extent, planes, none, none, occupied, outputVector);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkSmartPointer<vtkDataArray> labelArray = vtkSlicemapLabelOverlap::LabelArray(owner, ids);
-  output->GetPointData()->AddArray(labelArray);
+  output->GetPointData()->AddArray(labels);
   output->GetPointData()->SetActiveScalars("Labels");
   const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
   AddLabelTable(
