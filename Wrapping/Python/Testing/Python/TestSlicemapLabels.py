@@ -276,6 +276,33 @@ class TestLabels(unittest.TestCase):
                 expected, contested = reference(solids, ids, "last")
                 self.check(update(v), v, expected, contested)
 
+    def test_auto_mode_per_label(self):
+        # a closed part fills, an open one takes the winding rule, a sheet stays a shell
+        from vtkmodules.vtkFiltersSources import vtkPlaneSource
+
+        closed = sphere((-0.9, 0, 0), 0.7)
+        holed = vtkPolyData()
+        holed.DeepCopy(sphere((0.6, 0, 0), 0.8))
+        for cell in range(holed.GetNumberOfCells()):
+            if holed.GetCell(cell).GetBounds()[5] > 0.7:
+                holed.DeleteCell(cell)
+        holed.RemoveDeletedCells()
+        plane = vtkPlaneSource()
+        plane.SetOrigin(-1.5, -1.5, 1.2)
+        plane.SetPoint1(1.5, -1.5, 1.2)
+        plane.SetPoint2(-1.5, 1.5, 1.2)
+        plane.Update()
+        parts = [closed, holed, plane.GetOutput()]
+        v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS)
+        image = update(v)
+        expected, contested = reference(own_solids(parts), [1, 2, 3], "last")
+        self.check(image, v, expected, contested)
+        self.assertEqual(v.GetResolvedModeAsString(), "Solid")
+        self.assertEqual(v.GetResolvedFillRuleAsString(), "Winding")
+        solid = own_solids([closed], mode=Base.SOLID)[0]
+        np.testing.assert_array_equal(expected == 1, solid)  # filled, not a shell
+        self.assertGreater(v.GetNumberOfBoundaryLoops(), 0)
+
     def test_pieces_equal_the_whole(self):
         parts = random_parts(41)
         for policy in (Base.OVERLAP_LAST, Base.OVERLAP_SMALLEST):
