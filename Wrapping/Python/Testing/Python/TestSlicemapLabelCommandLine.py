@@ -180,6 +180,12 @@ class TestLabelCommandLine(TemporaryDirectoryTestCase):
         got = volume_array(read_volume(self.path("parts.npy")), "Labels")
         self.assertEqual(int((got != expected).sum()), 0)
         self.check_table(stats, expected, [name.upper() for name, _, _ in BALLS])
+        # one file that is not composite: one label, named by the file
+        stats = self.voxelize(self.files[1], "--labels", "-o", self.path("one.npy"))
+        got = volume_array(read_volume(self.path("one.npy")), "Labels")
+        self.assertEqual(int((got != self.solids[1]).sum()), 0)
+        self.assertEqual([(e["id"], e["name"]) for e in stats["labels"]], [(1, BALLS[1][0])])
+        self.assertEqual(stats["contested_voxels"], 0)
 
     def test_label_array_and_components(self):
         parts = vtk.vtkAppendPolyData()
