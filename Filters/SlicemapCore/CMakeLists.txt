@@ -7,6 +7,8 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapGridResolution.cxx
+    vtkSlicemapLabelOverlap.cxx
+    vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapWindingRule.cxx
@@ -14,5 +16,6 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCaps.h
     vtkSlicemapComponents.h
     vtkSlicemapGridResolution.h
+    vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
     vtkSlicemapTileStreaming.h)

@@ -7,7 +7,9 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapFillRule
   TestSlicemapWinding
   TestSlicemapPyVista
-  TestSlicemapFormats)
+  TestSlicemapFormats
+  TestSlicemapLabels
+  TestSlicemapLabelCommandLine)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
 # (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
@@ -42,3 +44,18 @@ set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapWinding APPEND PRO
   ENVIRONMENT "SLICEMAP_IGL_VENV=${slicemap_igl_venv}")
 set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapWinding PROPERTIES
   FIXTURES_REQUIRED slicemap_igl)
+
+# TestSlicemapLabelFiles reads the label volumes back with PyPI's nibabel and
+# SimpleITK in the venv of scripts/readers-venv.sh, made by this fixture;
+# without PyPI those checks skip with the reason.
+set(slicemap_readers_venv "${CMAKE_BINARY_DIR}/readers-venv")
+slicemap_add_python_tests(Slicemap::FiltersSlicemap TestSlicemapLabelFiles)
+add_test(NAME Slicemap::ReadersVenv
+  COMMAND sh "${PROJECT_SOURCE_DIR}/scripts/readers-venv.sh" "${slicemap_readers_venv}")
+set_tests_properties(Slicemap::ReadersVenv PROPERTIES
+  FIXTURES_SETUP slicemap_readers
+  ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
+set_property(TEST Slicemap::FiltersSlicemapPython-TestSlicemapLabelFiles APPEND PROPERTY
+  ENVIRONMENT "SLICEMAP_READERS_VENV=${slicemap_readers_venv}")
+set_tests_properties(Slicemap::FiltersSlicemapPython-TestSlicemapLabelFiles PROPERTIES
+  FIXTURES_REQUIRED slicemap_readers SKIP_RETURN_CODE 77)
