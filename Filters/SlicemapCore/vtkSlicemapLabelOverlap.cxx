@@ -15,36 +15,83 @@
 
 namespace
 {
-// Resolve() with labels of ArrayT's type: per thread counts, contested last.
-template <typename ArrayT>
-vtkIdType Resolved(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
-  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
+// One solid painted over `extent`: its id where it is set, the claims counted to 2.
+template <typename Value>
+void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
+  const vtkSlicemapLabelOverlap::Solid& solid, Value id, Value* out, unsigned char* claims,
+  std::vector<unsigned char>& voxels)
 {
-  using vtkSlicemapLabelOverlap::CONTESTED;
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName("Labels");
-  const auto n = static_cast<vtkIdType>(owner.size());
-  array->SetNumberOfValues(n);
-  auto* out = array->GetPointer(0);
-  using Value = typename ArrayT::ValueType;
-  const size_t tally = ids.size() + 2;
+  int box[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    box[2 * a] = std::max(extent[2 * a], solid.Extent[2 * a]);
+    box[2 * a + 1] = std::min(extent[2 * a + 1], solid.Extent[2 * a + 1]);
+  }
+  if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || box[4] > box[5])
+  {
+    return;
+  }
+  const vtkSlicemapGrid block = grid.SubGrid(solid.Extent);
+  voxels.resize(static_cast<size_t>(block.NumberOfVoxels()));
+  block.Unpack(solid.Planes.data(), voxels.data());
+  const vtkIdType bx = block.Dims[0], by = block.Dims[1];
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  vtkSMPTools::For(box[4], box[5] + 1,
+    [&](vtkIdType kb, vtkIdType ke)
+    {
+      for (vtkIdType k = kb; k < ke; ++k)
+      {
+        for (vtkIdType j = box[2]; j <= box[3]; ++j)
+        {
+          const unsigned char* in = voxels.data() +
+            ((k - solid.Extent[4]) * by + (j - solid.Extent[2])) * bx - solid.Extent[0];
+          const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
+          for (vtkIdType i = box[0]; i <= box[1]; ++i)
+          {
+            if (in[i])
+            {
+              out[row + i] = id;
+              claims[row + i] = static_cast<unsigned char>(claims[row + i] ? 2 : 1);
+            }
+          }
+        }
+      }
+    });
+}
+
+// counts[1 + index] of each id in `out` (counts[0]: zeros), by threads; the contested voxels.
+template <typename Value>
+vtkIdType Tally(const Value* out, const unsigned char* claims, vtkIdType n,
+  const std::vector<vtkIdType>& ids, std::vector<vtkIdType>& counts)
+{
+  // id -> 1 + index: a table up to 65535, a search beyond
+  std::vector<uint32_t> table(ids.empty() || ids.back() > 65535 ? 0 : ids.back() + 1, 0);
+  for (size_t l = 0; l < ids.size() && !table.empty(); ++l)
+  {
+    table[ids[l]] = static_cast<uint32_t>(l + 1);
+  }
+  auto slot = [&](Value v) -> size_t
+  {
+    if (v == 0 || !table.empty())
+    {
+      return v == 0 ? 0 : table[v];
+    }
+    return 1 + (std::lower_bound(ids.begin(), ids.end(), static_cast<vtkIdType>(v)) - ids.begin());
+  };
+  const size_t tally = ids.size() + 2; // contested last
   vtkSMPThreadLocal<std::vector<vtkIdType>> local;
   vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
       std::vector<vtkIdType>& mine = local.Local();
       mine.resize(tally, 0);
-      vtkIdType* count = mine.data();
       vtkIdType contested = 0;
       for (vtkIdType i = b; i < e; ++i)
       {
-        const uint32_t label = owner[i] & ~CONTESTED;
-        out[i] = label ? static_cast<Value>(ids[label - 1]) : Value(0);
-        occupied[i] = label != 0;
-        ++count[label];
-        contested += owner[i] >> 31;
+        ++mine[slot(out[i])];
+        contested += claims[i] > 1;
       }
-      count[tally - 1] += contested;
+      mine[tally - 1] += contested;
     });
   counts.assign(tally, 0);
   for (auto it = local.begin(); it != local.end(); ++it)
@@ -56,8 +103,31 @@ vtkIdType Resolved(const std::vector<uint32_t>& owner, const std::vector<vtkIdTy
   }
   const vtkIdType contested = counts.back();
   counts.pop_back();
-  labels = array;
   return contested;
+}
+
+template <typename ArrayT>
+vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
+  const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<size_t>& order,
+  const std::vector<vtkIdType>& ids, unsigned char* claims, std::vector<vtkIdType>& counts,
+  vtkSmartPointer<vtkDataArray>& labels)
+{
+  using Value = typename ArrayT::ValueType;
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName("Labels");
+  const vtkIdType n = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  array->SetNumberOfValues(n);
+  Value* out = array->GetPointer(0);
+  vtkSMPTools::Fill(out, out + n, Value(0));
+  vtkSMPTools::Fill(claims, claims + n, static_cast<unsigned char>(0));
+  std::vector<unsigned char> voxels;
+  for (size_t l : order)
+  {
+    PaintSolid(grid, extent, solids[l], static_cast<Value>(ids[l]), out, claims, voxels);
+  }
+  labels = array;
+  return Tally(out, claims, n, ids, counts);
 }
 }
 
@@ -95,66 +165,19 @@ std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   return order;
 }
 
-void Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
-  const std::vector<size_t>& order, std::vector<uint32_t>& owner)
-{
-  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
-  const vtkIdType nz = extent[5] - extent[4] + 1;
-  owner.assign(static_cast<size_t>(nx * ny * nz), 0u);
-  std::vector<unsigned char> voxels;
-  for (size_t l : order)
-  {
-    const Solid& solid = solids[l];
-    int box[6];
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::max(extent[2 * a], solid.Extent[2 * a]);
-      box[2 * a + 1] = std::min(extent[2 * a + 1], solid.Extent[2 * a + 1]);
-    }
-    if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || box[4] > box[5])
-    {
-      continue;
-    }
-    const vtkSlicemapGrid block = grid.SubGrid(solid.Extent);
-    voxels.resize(static_cast<size_t>(block.NumberOfVoxels()));
-    block.Unpack(solid.Planes.data(), voxels.data());
-    const vtkIdType bx = block.Dims[0], by = block.Dims[1];
-    const auto value = static_cast<uint32_t>(l + 1);
-    vtkSMPTools::For(box[4], box[5] + 1,
-      [&](vtkIdType kb, vtkIdType ke)
-      {
-        for (vtkIdType k = kb; k < ke; ++k)
-        {
-          for (vtkIdType j = box[2]; j <= box[3]; ++j)
-          {
-            const unsigned char* in = voxels.data() +
-              ((k - solid.Extent[4]) * by + (j - solid.Extent[2])) * bx - solid.Extent[0];
-            const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
-            for (vtkIdType i = box[0]; i <= box[1]; ++i)
-            {
-              if (in[i])
-              {
-                owner[row + i] = value | (owner[row + i] ? CONTESTED : 0u);
-              }
-            }
-          }
-        }
-      });
-  }
-}
-
-vtkIdType Resolve(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
-  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
+vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
+  const std::vector<size_t>& order, const std::vector<vtkIdType>& ids, unsigned char* claims,
+  std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
 {
   const vtkIdType largest = ids.empty() ? 0 : ids.back();
   if (largest <= 255)
   {
-    return Resolved<vtkUnsignedCharArray>(owner, ids, occupied, counts, labels);
+    return PaintAs<vtkUnsignedCharArray>(grid, extent, solids, order, ids, claims, counts, labels);
   }
   if (largest <= 65535)
   {
-    return Resolved<vtkUnsignedShortArray>(owner, ids, occupied, counts, labels);
+    return PaintAs<vtkUnsignedShortArray>(grid, extent, solids, order, ids, claims, counts, labels);
   }
-  return Resolved<vtkUnsignedIntArray>(owner, ids, occupied, counts, labels);
+  return PaintAs<vtkUnsignedIntArray>(grid, extent, solids, order, ids, claims, counts, labels);
 }
 }

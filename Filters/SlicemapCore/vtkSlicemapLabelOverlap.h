@@ -7,7 +7,9 @@
  *
  * Each label's solid is a block of the grid (its packed planes, layout
  * grid.SubGrid(extent)); the policy becomes an order in which the solids are
- * painted, each over the ones before it, so the last painted wins a voxel.
+ * painted, each over the ones before it, so the last painted wins a voxel. The
+ * ids are painted into the output's own array, one pass over each solid's
+ * block, then one over the extent counts them.
  */
 #ifndef vtkSlicemapLabelOverlap_h
 #define vtkSlicemapLabelOverlap_h
@@ -41,25 +43,17 @@ struct Solid
 std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   const std::vector<Solid>& solids, const std::vector<vtkIdType>& priority);
 
-/// The flag of `owner` (see Paint) on a voxel more than one label claims.
-constexpr uint32_t CONTESTED = 0x80000000u;
-
 /**
- * Paint the solids in `order` over the voxels of `extent` (x fastest):
- * owner[i] & ~CONTESTED is 1 + the index of the label that wins voxel i, 0
- * where none claims it; CONTESTED is set where more than one label does.
+ * Paint the solids in `order` over the voxels of `extent` (x fastest), each
+ * over those before it: `labels` ("Labels": the winner's id, 0 where none
+ * claims a voxel, in the smallest unsigned type that holds the largest id:
+ * unsigned char, short or int), `claims` (one byte a voxel: 0, 1, or 2 where
+ * more than one label claims it), counts[1 + index] the voxels each label won
+ * (counts[0] the empty ones). Returns the voxels claimed more than once.
  */
-void Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
-  const std::vector<size_t>& order, std::vector<uint32_t>& owner);
-
-/**
- * From `owner`, in one pass: `labels` ("Labels": ids[label - 1], 0 for none, in
- * the smallest unsigned type that holds the largest id: unsigned char, short
- * or int), the union into `occupied` (0/1, one a voxel), the voxels each label
- * won (counts[1 + index]; counts[0] the empty ones); returns the contested voxels.
- */
-vtkIdType Resolve(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
-  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels);
+vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
+  const std::vector<size_t>& order, const std::vector<vtkIdType>& ids, unsigned char* claims,
+  std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels);
 }
 
 #endif

@@ -98,8 +98,16 @@ vtkSmartPointer<vtkPolyData> LeafSurface(vtkDataObject* leaf)
 }
 }
 
-vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObject* input)
+vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObject* input, bool keep)
 {
+  AppendedInput kept = std::move(this->Appended);
+  this->Appended = AppendedInput();
+  if (!keep && kept.Surface && input == kept.Of && input->GetMTime() == kept.Time &&
+    kept.LabelSource == this->LabelSource)
+  {
+    this->BlockNames = std::move(kept.BlockNames);
+    return kept.Surface;
+  }
   this->BlockNames.clear();
   const bool blocks = this->LabelSource == LABELS_BLOCKS;
   auto* composite = vtkCompositeDataSet::SafeDownCast(input);
@@ -140,6 +148,11 @@ vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObjec
     return vtkSmartPointer<vtkPolyData>::New();
   }
   append->Update();
+  if (keep)
+  {
+    this->Appended = { append->GetOutput(), input, input->GetMTime(), this->LabelSource,
+      this->BlockNames };
+  }
   return append->GetOutput();
 }
 
@@ -401,14 +414,8 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->NumberOfLabels = static_cast<vtkIdType>(ids.size());
   const double paintStart = vtkTimerLog::GetUniversalTime();
-  std::vector<uint32_t> owner;
-  vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
-    vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority),
-    owner);
+  this->FillLabelOutputs(grid, extent, solids, ids, names, outputVector, occupancy);
   this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
-  const double outputStart = vtkTimerLog::GetUniversalTime();
-  this->FillLabelOutputs(grid, extent, owner, ids, names, outputVector, occupancy);
-  this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - outputStart);
   return this->FinishUpdate(updateStart);
 }
 
@@ -514,12 +521,13 @@ bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
 }
 
 void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
-  const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+  const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
   const std::vector<std::string>& names, vtkInformationVector* outputVector,
   vtkSlicemapOccupancyAllocation& occupancy)
 {
   const vtkSlicemapGrid block = grid.SubGrid(extent);
-  // the union: Occupancy, and as packed planes the packed output and the statistics
+  // the claims (0, 1, 2) in Occupancy's array, then the union packed from them for the packed
+  // output and the statistics, and unpacked back into Occupancy as 0/1
   std::vector<unsigned char> scratch;
   if (this->GenerateOccupancy)
   {
@@ -528,17 +536,19 @@ void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, con
   vtkUnsignedCharArray* occupied = occupancy.Finish();
   if (!occupied)
   {
-    scratch.resize(owner.size());
+    scratch.resize(static_cast<size_t>(block.NumberOfVoxels()));
   }
+  unsigned char* claims = occupied ? occupied->GetPointer(0) : scratch.data();
   std::vector<vtkIdType> counts;
   vtkSmartPointer<vtkDataArray> labels;
-  this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Resolve(
-    owner, ids, occupied ? occupied->GetPointer(0) : scratch.data(), counts, labels);
+  this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
+    vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority), ids,
+    claims, counts, labels);
   vtkNew<vtkUnsignedIntArray> planes;
   planes->SetName("Slicemap");
   planes->SetNumberOfValues(block.NumberOfPlaneWords());
   uint32_t* words = reinterpret_cast<uint32_t*>(planes->GetPointer(0));
-  block.Pack(occupied ? occupied->GetPointer(0) : scratch.data(), words);
+  block.Pack(claims, words);
   block.ClearPadding(words);
   const std::vector<double> none;
   this->ComputeStatistics(block, words, none, none);

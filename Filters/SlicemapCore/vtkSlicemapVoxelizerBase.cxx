@@ -248,7 +248,8 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
   {
     producer->GetExecutive()->Update(producerPort);
   }
-  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkSmartPointer<vtkPolyData> input =
+    this->InputSurface(vtkDataObject::GetData(inputVector[0]), true);
   // With default bounds (and given Dimensions) the grid's origin and spacing
   // depend on the input's data; they are set again in RequestData.
   if (!this->ResolveGrid(input, grid, error))
@@ -548,7 +549,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
 {
   const double start = vtkTimerLog::GetUniversalTime();
   this->ResetStatistics();
-  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkSmartPointer<vtkPolyData> input =
+    this->InputSurface(vtkDataObject::GetData(inputVector[0]), false);
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   ClearOutputs(outputVector);
   if (!input)

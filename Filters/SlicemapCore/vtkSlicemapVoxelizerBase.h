@@ -838,15 +838,15 @@ private:
    * Label volumes (vtkSlicemapLabelRule.cxx). InputSurface: the input as one
    * surface (a composite's leaves appended; with LABELS_BLOCKS each cell's
    * leaf as the cell array LabelCellArray, and BlockNames); nullptr with an
-   * error when it is neither. ValidateLabels: the options labels cannot take.
-   * LabelTable: each cell's label array (none for components) and the
-   * table's ids and names. ComputeLabels: each label's voxels (ComputeLabel:
-   * one backend run over its own triangles' part of the extent) combined by
-   * OverlapPolicy into the outputs, the update finished (FinishUpdate from
-   * `updateStart`). False with an error when they fail.
+   * error when it is neither; a composite's appended surface is made once an update
+   * (`keep`: RequestInformation's, taken by RequestData). ValidateLabels: the options labels cannot
+   * take. LabelTable: each cell's label array (none for components) and the table's ids and names.
+   * ComputeLabels: each label's voxels (ComputeLabel: one backend run over its own triangles' part
+   * of the extent) combined by OverlapPolicy into the outputs, the update finished (FinishUpdate
+   * from `updateStart`). False with an error when they fail.
    */
   static const char* const LabelCellArray;
-  vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input);
+  vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input, bool keep);
   bool ValidateLabels(vtkPolyData* input);
   bool LabelTable(vtkPolyData* input, vtkSmartPointer<vtkDataArray>& cellLabels,
     std::vector<vtkIdType>& ids, std::vector<std::string>& names);
@@ -862,10 +862,18 @@ private:
     const std::vector<std::vector<vtkIdType>>& groups, const vtkSlicemapGrid& grid,
     const int extent[6], std::vector<vtkSlicemapLabelOverlap::Solid>& solids);
   void FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
-    const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
+    const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector,
     vtkSlicemapOccupancyAllocation& occupancy);
   std::vector<std::string> BlockNames;
+  struct AppendedInput
+  {
+    vtkSmartPointer<vtkPolyData> Surface;
+    vtkDataObject* Of = nullptr;
+    vtkMTimeType Time = 0;
+    int LabelSource = -1;
+    std::vector<std::string> BlockNames;
+  } Appended; // the surface InputSurface kept for the RequestData that follows
   ///@}
   ///@{
   /**
