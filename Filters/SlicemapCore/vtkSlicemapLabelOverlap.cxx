@@ -15,11 +15,58 @@
 
 namespace
 {
-// One solid painted over `extent`: its id where it is set, the claims counted to 2.
+// Where a label's voxels are counted: 1 + its index, from its id (a table up to
+// 65535, a search beyond); each thread's counts, contested last.
+struct Tallies
+{
+  const std::vector<vtkIdType>& Ids;
+  std::vector<uint32_t> Table;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> Local;
+  explicit Tallies(const std::vector<vtkIdType>& ids)
+    : Ids(ids)
+    , Table(ids.empty() || ids.back() > 65535 ? 0 : ids.back() + 1, 0)
+  {
+    for (size_t l = 0; l < ids.size() && !this->Table.empty(); ++l)
+    {
+      this->Table[ids[l]] = static_cast<uint32_t>(l + 1);
+    }
+  }
+  size_t Slot(vtkIdType id) const
+  {
+    return !this->Table.empty()
+      ? this->Table[id]
+      : 1 + (std::lower_bound(this->Ids.begin(), this->Ids.end(), id) - this->Ids.begin());
+  }
+  std::vector<vtkIdType>& Mine()
+  {
+    std::vector<vtkIdType>& mine = this->Local.Local();
+    mine.resize(this->Ids.size() + 2, 0);
+    return mine;
+  }
+  // counts[1 + index] (counts[0]: the voxels of `n` no label won); the contested voxels
+  vtkIdType Sum(vtkIdType n, std::vector<vtkIdType>& counts)
+  {
+    counts.assign(this->Ids.size() + 2, 0);
+    for (auto it = this->Local.begin(); it != this->Local.end(); ++it)
+    {
+      for (size_t l = 0; l < it->size(); ++l)
+      {
+        counts[l] += (*it)[l];
+      }
+    }
+    const vtkIdType contested = counts.back();
+    counts.pop_back();
+    counts[0] = n - std::accumulate(counts.begin() + 1, counts.end(), vtkIdType(0));
+    return contested;
+  }
+};
+
+// One solid (label `l`) painted over `extent`: its id where it is set, the
+// label it replaces uncounted, a voxel's second claim counted as contested.
 template <typename Value>
 void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
-  const vtkSlicemapLabelOverlap::Solid& solid, Value id, Value* out, unsigned char* claims,
-  std::vector<unsigned char>& voxels)
+  const vtkSlicemapLabelOverlap::Solid& solid, size_t l, Value* out, unsigned char* claims,
+  std::vector<unsigned char>& voxels, Tallies& tallies)
 {
   int box[6];
   for (int a = 0; a < 3; ++a)
@@ -36,9 +83,11 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
   block.Unpack(solid.Planes.data(), voxels.data());
   const vtkIdType bx = block.Dims[0], by = block.Dims[1];
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const auto id = static_cast<Value>(tallies.Ids[l]);
   vtkSMPTools::For(box[4], box[5] + 1,
     [&](vtkIdType kb, vtkIdType ke)
     {
+      std::vector<vtkIdType>& mine = tallies.Mine();
       for (vtkIdType k = kb; k < ke; ++k)
       {
         for (vtkIdType j = box[2]; j <= box[3]; ++j)
@@ -48,62 +97,22 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
           const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
           for (vtkIdType i = box[0]; i <= box[1]; ++i)
           {
-            if (in[i])
+            if (!in[i])
             {
-              out[row + i] = id;
-              claims[row + i] = static_cast<unsigned char>(claims[row + i] ? 2 : 1);
+              continue;
             }
+            if (out[row + i])
+            {
+              --mine[tallies.Slot(out[row + i])];
+              mine.back() += claims[row + i] == 1;
+            }
+            claims[row + i] = static_cast<unsigned char>(out[row + i] ? 2 : 1);
+            out[row + i] = id;
+            ++mine[l + 1];
           }
         }
       }
     });
-}
-
-// counts[1 + index] of each id in `out` (counts[0]: zeros), by threads; the contested voxels.
-template <typename Value>
-vtkIdType Tally(const Value* out, const unsigned char* claims, vtkIdType n,
-  const std::vector<vtkIdType>& ids, std::vector<vtkIdType>& counts)
-{
-  // id -> 1 + index: a table up to 65535, a search beyond
-  std::vector<uint32_t> table(ids.empty() || ids.back() > 65535 ? 0 : ids.back() + 1, 0);
-  for (size_t l = 0; l < ids.size() && !table.empty(); ++l)
-  {
-    table[ids[l]] = static_cast<uint32_t>(l + 1);
-  }
-  auto slot = [&](Value v) -> size_t
-  {
-    if (v == 0 || !table.empty())
-    {
-      return v == 0 ? 0 : table[v];
-    }
-    return 1 + (std::lower_bound(ids.begin(), ids.end(), static_cast<vtkIdType>(v)) - ids.begin());
-  };
-  const size_t tally = ids.size() + 2; // contested last
-  vtkSMPThreadLocal<std::vector<vtkIdType>> local;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      std::vector<vtkIdType>& mine = local.Local();
-      mine.resize(tally, 0);
-      vtkIdType contested = 0;
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        ++mine[slot(out[i])];
-        contested += claims[i] > 1;
-      }
-      mine[tally - 1] += contested;
-    });
-  counts.assign(tally, 0);
-  for (auto it = local.begin(); it != local.end(); ++it)
-  {
-    for (size_t l = 0; l < tally; ++l)
-    {
-      counts[l] += (*it)[l];
-    }
-  }
-  const vtkIdType contested = counts.back();
-  counts.pop_back();
-  return contested;
 }
 
 template <typename ArrayT>
@@ -122,12 +131,13 @@ vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
   vtkSMPTools::Fill(out, out + n, Value(0));
   vtkSMPTools::Fill(claims, claims + n, static_cast<unsigned char>(0));
   std::vector<unsigned char> voxels;
+  Tallies tallies(ids);
   for (size_t l : order)
   {
-    PaintSolid(grid, extent, solids[l], static_cast<Value>(ids[l]), out, claims, voxels);
+    PaintSolid(grid, extent, solids[l], l, out, claims, voxels, tallies);
   }
   labels = array;
-  return Tally(out, claims, n, ids, counts);
+  return tallies.Sum(n, counts);
 }
 }
 

@@ -549,8 +549,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
 {
   const double start = vtkTimerLog::GetUniversalTime();
   this->ResetStatistics();
-  vtkSmartPointer<vtkPolyData> input =
-    this->InputSurface(vtkDataObject::GetData(inputVector[0]), false);
+  auto input = this->InputSurface(vtkDataObject::GetData(inputVector[0]), false);
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   ClearOutputs(outputVector);
   if (!input)
