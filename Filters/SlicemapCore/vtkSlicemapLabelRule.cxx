@@ -480,10 +480,14 @@ bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
   bool solid = false, winding = false;
   for (size_t l = 0; l < groups.size(); ++l)
   {
+    if (groups[l].empty()) // a label without triangles: no voxels
+    {
+      continue;
+    }
     vtkSmartPointer<vtkPoints> subPoints;
     Compact(points, triangles, groups[l], map, subPoints, subTriangles);
     BlockExtent(subPoints, grid, within, solids[l].Extent);
-    if (groups[l].empty() || EmptyExtent(solids[l].Extent))
+    if (EmptyExtent(solids[l].Extent))
     {
       continue;
     }

@@ -228,6 +228,32 @@ class TestLabels(unittest.TestCase):
         names = image.GetFieldData().GetAbstractArray("LabelNames")
         self.assertEqual(names.GetValue(1), "MaterialId 300")
 
+    def test_cell_array_through_triangulation(self):
+        # quads and a vertex before them: labels follow their cells through vtkTriangleFilter
+        from vtkmodules.vtkCommonCore import vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkCellArray
+
+        vertex = vtkPolyData()
+        vertex_points = vtkPoints()
+        vertex_points.InsertNextPoint(0.0, 0.0, 0.0)
+        vertex.SetPoints(vertex_points)
+        cells = vtkCellArray()
+        cells.InsertNextCell(1, [0])
+        vertex.SetVerts(cells)
+        parts = [vertex, cube((-0.6, 0, 0), 1.0), sphere((0.6, 0, 0), 0.7)]
+        for part, value in zip(parts, (77, 5, 9)):
+            array = vtkIntArray()
+            array.SetName("MaterialId")
+            array.SetNumberOfValues(part.GetNumberOfCells())
+            array.Fill(value)
+            part.GetCellData().AddArray(array)
+        v = voxelizer(appended(parts), source=Base.LABELS_CELL_ARRAY, array="MaterialId")
+        image = update(v)
+        expected, contested = reference(own_solids(parts[1:]), [5, 9], "last")
+        self.check(image, v, expected, contested)
+        ids = vtk_to_numpy(image.GetFieldData().GetArray("LabelIds"))
+        self.assertEqual(list(ids), [5, 9, 77])  # 77: the vertex's, no voxels
+
     def test_label_types(self):
         part = sphere((0, 0, 0), 1.0)
         for value, dtype in ((255, np.uint8), (256, np.uint16), (70000, np.uint32)):
