@@ -853,9 +853,12 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     const double adaptive = this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid
       ? 12.0 * grid.NumberOfVoxels()
       : 0.0;
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive;
+    // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
+    const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
+         << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
