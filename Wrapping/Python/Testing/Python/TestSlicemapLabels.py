@@ -365,6 +365,14 @@ class TestLabels(unittest.TestCase):
                 np.testing.assert_array_equal(scalars(gpu, "Labels"), expected)
                 differ = (scalars(gpu, "Labels") != scalars(exact, "Labels")).sum()
                 self.assertLessEqual(differ, 0.001 * expected.size)  # ties only
+        parts = scenes[0]
+        for mode in (Base.SURFACE, Base.CONSERVATIVE):
+            with self.subTest(mode=mode):
+                gpu = voxelizer(multiblock(parts), "gpu", mode, source=Base.LABELS_BLOCKS)
+                expected, contested = reference(
+                    own_solids(parts, backend="gpu", mode=mode), [1, 2, 3, 4], "last"
+                )
+                self.check(update(gpu), gpu, expected, contested)
 
     def test_bad_input(self):
         part = sphere((0, 0, 0), 1.0)
