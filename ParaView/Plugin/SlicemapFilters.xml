@@ -273,7 +273,7 @@
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="LabelPriority" command="AddLabelPriority"
-                            clean_command="RemoveAllLabelPriorities"
+                            clean_command="RemoveAllLabelPriorities" number_of_elements="0"
                             repeat_command="1" number_of_elements_per_command="1"
                             use_index="0">
         <Hints>

@@ -331,8 +331,8 @@ class TestLabels(unittest.TestCase):
 
     def test_pieces_equal_the_whole(self):
         parts = random_parts(41)
-        for policy in (Base.OVERLAP_LAST, Base.OVERLAP_SMALLEST):
-            v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS, policy=policy)
+        for policy, fuse in ((Base.OVERLAP_LAST, False), (Base.OVERLAP_SMALLEST, True)):
+            v = voxelizer(multiblock(parts), fuse=fuse, source=Base.LABELS_BLOCKS, policy=policy)
             whole = scalars(update(v), "Labels").reshape(DIMS[::-1])
             for piece in range(3):
                 v.UpdatePiece(piece, 3, 0)
