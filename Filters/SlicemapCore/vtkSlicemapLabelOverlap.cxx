@@ -15,49 +15,129 @@
 
 namespace
 {
-// Resolve() with labels of ArrayT's type: per thread counts, contested last.
-template <typename ArrayT>
-vtkIdType Resolved(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
-  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
+// Where a label's voxels are counted: 1 + its index, from its id (a table up to
+// 65535, a search beyond); each thread's counts, contested last.
+struct Tallies
 {
-  using vtkSlicemapLabelOverlap::CONTESTED;
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName("Labels");
-  const auto n = static_cast<vtkIdType>(owner.size());
-  array->SetNumberOfValues(n);
-  auto* out = array->GetPointer(0);
-  using Value = typename ArrayT::ValueType;
-  const size_t tally = ids.size() + 2;
-  vtkSMPThreadLocal<std::vector<vtkIdType>> local;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      std::vector<vtkIdType>& mine = local.Local();
-      mine.resize(tally, 0);
-      vtkIdType* count = mine.data();
-      vtkIdType contested = 0;
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        const uint32_t label = owner[i] & ~CONTESTED;
-        out[i] = label ? static_cast<Value>(ids[label - 1]) : Value(0);
-        occupied[i] = label != 0;
-        ++count[label];
-        contested += owner[i] >> 31;
-      }
-      count[tally - 1] += contested;
-    });
-  counts.assign(tally, 0);
-  for (auto it = local.begin(); it != local.end(); ++it)
+  const std::vector<vtkIdType>& Ids;
+  std::vector<uint32_t> Table;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> Local;
+  explicit Tallies(const std::vector<vtkIdType>& ids)
+    : Ids(ids)
+    , Table(ids.empty() || ids.back() > 65535 ? 0 : ids.back() + 1, 0)
   {
-    for (size_t l = 0; l < tally; ++l)
+    for (size_t l = 0; l < ids.size() && !this->Table.empty(); ++l)
     {
-      counts[l] += (*it)[l];
+      this->Table[ids[l]] = static_cast<uint32_t>(l + 1);
     }
   }
-  const vtkIdType contested = counts.back();
-  counts.pop_back();
+  size_t Slot(vtkIdType id) const
+  {
+    return !this->Table.empty()
+      ? this->Table[id]
+      : 1 + (std::lower_bound(this->Ids.begin(), this->Ids.end(), id) - this->Ids.begin());
+  }
+  std::vector<vtkIdType>& Mine()
+  {
+    std::vector<vtkIdType>& mine = this->Local.Local();
+    mine.resize(this->Ids.size() + 2, 0);
+    return mine;
+  }
+  // counts[1 + index] (counts[0]: the voxels of `n` no label won); the contested voxels
+  vtkIdType Sum(vtkIdType n, std::vector<vtkIdType>& counts)
+  {
+    counts.assign(this->Ids.size() + 2, 0);
+    for (auto it = this->Local.begin(); it != this->Local.end(); ++it)
+    {
+      for (size_t l = 0; l < it->size(); ++l)
+      {
+        counts[l] += (*it)[l];
+      }
+    }
+    const vtkIdType contested = counts.back();
+    counts.pop_back();
+    counts[0] = n - std::accumulate(counts.begin() + 1, counts.end(), vtkIdType(0));
+    return contested;
+  }
+};
+
+// One solid (label `l`) painted over `extent`: its id where it is set, the
+// label it replaces uncounted, a voxel's second claim counted as contested.
+template <typename Value>
+void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
+  const vtkSlicemapLabelOverlap::Solid& solid, size_t l, Value* out, unsigned char* claims,
+  std::vector<unsigned char>& voxels, Tallies& tallies)
+{
+  int box[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    box[2 * a] = std::max(extent[2 * a], solid.Extent[2 * a]);
+    box[2 * a + 1] = std::min(extent[2 * a + 1], solid.Extent[2 * a + 1]);
+  }
+  if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || box[4] > box[5])
+  {
+    return;
+  }
+  const vtkSlicemapGrid block = grid.SubGrid(solid.Extent);
+  voxels.resize(static_cast<size_t>(block.NumberOfVoxels()));
+  block.Unpack(solid.Planes.data(), voxels.data());
+  const vtkIdType bx = block.Dims[0], by = block.Dims[1];
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const auto id = static_cast<Value>(tallies.Ids[l]);
+  vtkSMPTools::For(box[4], box[5] + 1,
+    [&](vtkIdType kb, vtkIdType ke)
+    {
+      std::vector<vtkIdType>& mine = tallies.Mine();
+      for (vtkIdType k = kb; k < ke; ++k)
+      {
+        for (vtkIdType j = box[2]; j <= box[3]; ++j)
+        {
+          const unsigned char* in = voxels.data() +
+            ((k - solid.Extent[4]) * by + (j - solid.Extent[2])) * bx - solid.Extent[0];
+          const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
+          for (vtkIdType i = box[0]; i <= box[1]; ++i)
+          {
+            if (!in[i])
+            {
+              continue;
+            }
+            if (out[row + i])
+            {
+              --mine[tallies.Slot(out[row + i])];
+              mine.back() += claims[row + i] == 1;
+            }
+            claims[row + i] = static_cast<unsigned char>(out[row + i] ? 2 : 1);
+            out[row + i] = id;
+            ++mine[l + 1];
+          }
+        }
+      }
+    });
+}
+
+template <typename ArrayT>
+vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
+  const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<size_t>& order,
+  const std::vector<vtkIdType>& ids, unsigned char* claims, std::vector<vtkIdType>& counts,
+  vtkSmartPointer<vtkDataArray>& labels)
+{
+  using Value = typename ArrayT::ValueType;
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName("Labels");
+  const vtkIdType n = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  array->SetNumberOfValues(n);
+  Value* out = array->GetPointer(0);
+  vtkSMPTools::Fill(out, out + n, Value(0));
+  vtkSMPTools::Fill(claims, claims + n, static_cast<unsigned char>(0));
+  std::vector<unsigned char> voxels;
+  Tallies tallies(ids);
+  for (size_t l : order)
+  {
+    PaintSolid(grid, extent, solids[l], l, out, claims, voxels, tallies);
+  }
   labels = array;
-  return contested;
+  return tallies.Sum(n, counts);
 }
 }
 
@@ -95,66 +175,19 @@ std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   return order;
 }
 
-void Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
-  const std::vector<size_t>& order, std::vector<uint32_t>& owner)
-{
-  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
-  const vtkIdType nz = extent[5] - extent[4] + 1;
-  owner.assign(static_cast<size_t>(nx * ny * nz), 0u);
-  std::vector<unsigned char> voxels;
-  for (size_t l : order)
-  {
-    const Solid& solid = solids[l];
-    int box[6];
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::max(extent[2 * a], solid.Extent[2 * a]);
-      box[2 * a + 1] = std::min(extent[2 * a + 1], solid.Extent[2 * a + 1]);
-    }
-    if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || box[4] > box[5])
-    {
-      continue;
-    }
-    const vtkSlicemapGrid block = grid.SubGrid(solid.Extent);
-    voxels.resize(static_cast<size_t>(block.NumberOfVoxels()));
-    block.Unpack(solid.Planes.data(), voxels.data());
-    const vtkIdType bx = block.Dims[0], by = block.Dims[1];
-    const auto value = static_cast<uint32_t>(l + 1);
-    vtkSMPTools::For(box[4], box[5] + 1,
-      [&](vtkIdType kb, vtkIdType ke)
-      {
-        for (vtkIdType k = kb; k < ke; ++k)
-        {
-          for (vtkIdType j = box[2]; j <= box[3]; ++j)
-          {
-            const unsigned char* in = voxels.data() +
-              ((k - solid.Extent[4]) * by + (j - solid.Extent[2])) * bx - solid.Extent[0];
-            const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
-            for (vtkIdType i = box[0]; i <= box[1]; ++i)
-            {
-              if (in[i])
-              {
-                owner[row + i] = value | (owner[row + i] ? CONTESTED : 0u);
-              }
-            }
-          }
-        }
-      });
-  }
-}
-
-vtkIdType Resolve(const std::vector<uint32_t>& owner, const std::vector<vtkIdType>& ids,
-  unsigned char* occupied, std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
+vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
+  const std::vector<size_t>& order, const std::vector<vtkIdType>& ids, unsigned char* claims,
+  std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
 {
   const vtkIdType largest = ids.empty() ? 0 : ids.back();
   if (largest <= 255)
   {
-    return Resolved<vtkUnsignedCharArray>(owner, ids, occupied, counts, labels);
+    return PaintAs<vtkUnsignedCharArray>(grid, extent, solids, order, ids, claims, counts, labels);
   }
   if (largest <= 65535)
   {
-    return Resolved<vtkUnsignedShortArray>(owner, ids, occupied, counts, labels);
+    return PaintAs<vtkUnsignedShortArray>(grid, extent, solids, order, ids, claims, counts, labels);
   }
-  return Resolved<vtkUnsignedIntArray>(owner, ids, occupied, counts, labels);
+  return PaintAs<vtkUnsignedIntArray>(grid, extent, solids, order, ids, claims, counts, labels);
 }
 }

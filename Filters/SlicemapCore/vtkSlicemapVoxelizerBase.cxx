@@ -248,7 +248,8 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
   {
     producer->GetExecutive()->Update(producerPort);
   }
-  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkSmartPointer<vtkPolyData> input =
+    this->InputSurface(vtkDataObject::GetData(inputVector[0]), true);
   // With default bounds (and given Dimensions) the grid's origin and spacing
   // depend on the input's data; they are set again in RequestData.
   if (!this->ResolveGrid(input, grid, error))
@@ -548,7 +549,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
 {
   const double start = vtkTimerLog::GetUniversalTime();
   this->ResetStatistics();
-  vtkSmartPointer<vtkPolyData> input = this->InputSurface(vtkDataObject::GetData(inputVector[0]));
+  auto input = this->InputSurface(vtkDataObject::GetData(inputVector[0]), false);
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   ClearOutputs(outputVector);
   if (!input)
@@ -853,9 +854,12 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     const double adaptive = this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid
       ? 12.0 * grid.NumberOfVoxels()
       : 0.0;
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive;
+    // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
+    const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
+         << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";

@@ -228,6 +228,32 @@ class TestLabels(unittest.TestCase):
         names = image.GetFieldData().GetAbstractArray("LabelNames")
         self.assertEqual(names.GetValue(1), "MaterialId 300")
 
+    def test_cell_array_through_triangulation(self):
+        # quads and a vertex before them: labels follow their cells through vtkTriangleFilter
+        from vtkmodules.vtkCommonCore import vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkCellArray
+
+        vertex = vtkPolyData()
+        vertex_points = vtkPoints()
+        vertex_points.InsertNextPoint(0.0, 0.0, 0.0)
+        vertex.SetPoints(vertex_points)
+        cells = vtkCellArray()
+        cells.InsertNextCell(1, [0])
+        vertex.SetVerts(cells)
+        parts = [vertex, cube((-0.6, 0, 0), 1.0), sphere((0.6, 0, 0), 0.7)]
+        for part, value in zip(parts, (77, 5, 9)):
+            array = vtkIntArray()
+            array.SetName("MaterialId")
+            array.SetNumberOfValues(part.GetNumberOfCells())
+            array.Fill(value)
+            part.GetCellData().AddArray(array)
+        v = voxelizer(appended(parts), source=Base.LABELS_CELL_ARRAY, array="MaterialId")
+        image = update(v)
+        expected, contested = reference(own_solids(parts[1:]), [5, 9], "last")
+        self.check(image, v, expected, contested)
+        ids = vtk_to_numpy(image.GetFieldData().GetArray("LabelIds"))
+        self.assertEqual(list(ids), [5, 9, 77])  # 77: the vertex's, no voxels
+
     def test_label_types(self):
         part = sphere((0, 0, 0), 1.0)
         for value, dtype in ((255, np.uint8), (256, np.uint16), (70000, np.uint32)):
@@ -305,8 +331,8 @@ class TestLabels(unittest.TestCase):
 
     def test_pieces_equal_the_whole(self):
         parts = random_parts(41)
-        for policy in (Base.OVERLAP_LAST, Base.OVERLAP_SMALLEST):
-            v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS, policy=policy)
+        for policy, fuse in ((Base.OVERLAP_LAST, False), (Base.OVERLAP_SMALLEST, True)):
+            v = voxelizer(multiblock(parts), fuse=fuse, source=Base.LABELS_BLOCKS, policy=policy)
             whole = scalars(update(v), "Labels").reshape(DIMS[::-1])
             for piece in range(3):
                 v.UpdatePiece(piece, 3, 0)
@@ -339,6 +365,14 @@ class TestLabels(unittest.TestCase):
                 np.testing.assert_array_equal(scalars(gpu, "Labels"), expected)
                 differ = (scalars(gpu, "Labels") != scalars(exact, "Labels")).sum()
                 self.assertLessEqual(differ, 0.001 * expected.size)  # ties only
+        parts = scenes[0]
+        for mode in (Base.SURFACE, Base.CONSERVATIVE):
+            with self.subTest(mode=mode):
+                gpu = voxelizer(multiblock(parts), "gpu", mode, source=Base.LABELS_BLOCKS)
+                expected, contested = reference(
+                    own_solids(parts, backend="gpu", mode=mode), [1, 2, 3, 4], "last"
+                )
+                self.check(update(gpu), gpu, expected, contested)
 
     def test_bad_input(self):
         part = sphere((0, 0, 0), 1.0)
