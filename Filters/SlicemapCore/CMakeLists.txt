@@ -6,8 +6,10 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCaps.cxx
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
+    vtkSlicemapAttributeRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
@@ -15,4 +17,5 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapComponents.h
     vtkSlicemapGridResolution.h
     vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapSurfaceAttributes.h
     vtkSlicemapTileStreaming.h)

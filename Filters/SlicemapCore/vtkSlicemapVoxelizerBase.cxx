@@ -4,10 +4,12 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -40,6 +42,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <tuple>
 
@@ -465,8 +468,9 @@ bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& bad
 }
 
 // `input` itself when it holds only triangles; otherwise its polygons and
-// strips through vtkTriangleFilter (lines and vertices dropped).
-vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
+// strips through vtkTriangleFilter (lines and vertices dropped), with the
+// input's cell id of each triangle as cell data `sourceCells` when named.
+vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input, const char* sourceCells)
 {
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
@@ -483,6 +487,16 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* input)
   shallow->SetPoints(input->GetPoints());
   shallow->SetPolys(input->GetPolys());
   shallow->SetStrips(input->GetStrips());
+  if (sourceCells)
+  {
+    // polygons then strips, after the vertices and lines
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(sourceCells);
+    ids->SetNumberOfValues(shallow->GetNumberOfCells());
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    std::iota(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues(), first);
+    shallow->GetCellData()->AddArray(ids);
+  }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(shallow);
   triangulate->PassLinesOff();
@@ -583,6 +597,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
   const double unpackStart = vtkTimerLog::GetUniversalTime();
   this->ComputeStatistics(block, words, nearDepths, farDepths);
   this->FillOutputs(grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
+  this->AddAttributes(
+    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
   return this->FinishUpdate(start);
@@ -739,7 +755,7 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     this->WarnIfGridMissesInput(points, grid);
   }
-  return true;
+  return this->ValidateAttributes(input);
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
@@ -869,7 +885,7 @@ void vtkSlicemapVoxelizerBase::ExtractTriangles(
                                 << input->GetNumberOfVerts() << " vertices: only polygons and "
                                 << "strips are voxelized.");
   }
-  surface = Triangulated(input);
+  surface = Triangulated(input, this->AttributeArrays.empty() ? nullptr : SOURCE_CELLS_ARRAY_NAME);
   vtkCellArray* polys = surface->GetPolys();
   if (!polys)
   {
@@ -1283,6 +1299,13 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateAdaptiveGrid: " << this->GenerateAdaptiveGrid << "\n";
   os << indent << "ColumnNear: " << this->ColumnNear.Get() << "\n";
   os << indent << "ColumnFar: " << this->ColumnFar.Get() << "\n";
+  os << indent << "AttributeArrays:";
+  for (const std::string& name : this->AttributeArrays)
+  {
+    os << " " << name;
+  }
+  os << "\n" << indent << "AttributeReduction: " << this->GetAttributeReductionAsString() << "\n";
+  os << indent << "AttributeFillValue: " << this->AttributeFillValue << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents

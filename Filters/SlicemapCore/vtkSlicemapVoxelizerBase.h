@@ -472,6 +472,53 @@ public:
 
   ///@{
   /**
+   * The reductions of AttributeReduction: the mean (default), the maximum or
+   * the minimum per component, or the mean weighted by the area of each
+   * triangle inside the voxel's box.
+   */
+  static inline const int ATTRIBUTE_MEAN = 0;
+  static inline const int ATTRIBUTE_MAX = 1;
+  static inline const int ATTRIBUTE_MIN = 2;
+  static inline const int ATTRIBUTE_AREA = 3;
+  ///@}
+
+  ///@{
+  /**
+   * Surface attributes (vtkSlicemapAttributeRule.cxx): point or cell data
+   * arrays of the input (colours, scalars, vectors) carried into the voxels
+   * of its conservative shell, those whose closed box some triangle touches,
+   * whatever Mode voxelizes (and independently of the backend: the shell is
+   * computed here, in double, as the exact backend's conservative mode
+   * defines it). Output 0 gets one point-data array per name, of the same
+   * name and components: unsigned char for unsigned char colours (3 or 4
+   * components, rounded), float otherwise. A voxel's value reduces those of
+   * the triangles touching it (AttributeReduction): a cell array gives each
+   * triangle its cell's tuple (the triangles of a polygon or strip share
+   * it); a point array its barycentric interpolation at the triangle's
+   * closest point to the voxel centre. Voxels off the shell get
+   * AttributeFillValue (default 0; rounded and clamped to [0, 255] for
+   * colours). A name is looked up in the point data first, then the cell
+   * data; a missing or non-numeric array is an error listing the arrays
+   * there are. Uniform grid only; not with a TileSink; pieces compute their
+   * extent's voxels only.
+   */
+  void AddAttributeArray(const char* name);
+  void RemoveAllAttributeArrays();
+  int GetNumberOfAttributeArrays();
+  const char* GetAttributeArray(int i);
+  vtkSetClampMacro(AttributeReduction, int, ATTRIBUTE_MEAN, ATTRIBUTE_AREA);
+  vtkGetMacro(AttributeReduction, int);
+  void SetAttributeReductionToMean() { this->SetAttributeReduction(ATTRIBUTE_MEAN); }
+  void SetAttributeReductionToMax() { this->SetAttributeReduction(ATTRIBUTE_MAX); }
+  void SetAttributeReductionToMin() { this->SetAttributeReduction(ATTRIBUTE_MIN); }
+  void SetAttributeReductionToArea() { this->SetAttributeReduction(ATTRIBUTE_AREA); }
+  const char* GetAttributeReductionAsString();
+  vtkSetMacro(AttributeFillValue, double);
+  vtkGetMacro(AttributeFillValue, double);
+  ///@}
+
+  ///@{
+  /**
    * Slicing (column) axis: 0 x, 1 y, 2 z (default).
    */
   vtkSetClampMacro(SlicingAxis, int, 0, 2);
@@ -671,6 +718,11 @@ protected:
   double ExcludedSeconds = 0;
   vtkSlicemapTileSink* TileSink = nullptr;
   vtkSmartPointer<vtkSlicemapBackend> SlicemapBackend;
+  std::vector<std::string> AttributeArrays;
+  // the cell data of ExtractTriangles' surface that names each triangle's input cell
+  static constexpr const char* SOURCE_CELLS_ARRAY_NAME = "vtkSlicemapSourceCells";
+  int AttributeReduction = ATTRIBUTE_MEAN;
+  double AttributeFillValue = 0.0;
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills
@@ -710,6 +762,18 @@ private:
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
   void ExtractTriangles(
     vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface, std::vector<vtkIdType>& triangles);
+  ///@{
+  /**
+   * Surface attributes (vtkSlicemapAttributeRule.cxx): the requested arrays
+   * and options checked (false with an error), and the arrays added to
+   * `output` over `extent` (the first NumberOfTriangles `triangles` of
+   * `surface`, ExtractTriangles' own).
+   */
+  bool ValidateAttributes(vtkPolyData* input);
+  void AddAttributes(vtkPolyData* input, vtkPolyData* surface,
+    const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
+    vtkImageData* output);
+  ///@}
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
     std::vector<double>& nearDepths, std::vector<double>& farDepths);

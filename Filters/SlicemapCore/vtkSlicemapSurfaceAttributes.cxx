@@ -1,0 +1,667 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSlicemapSurfaceAttributes.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSlicemapGrid.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+double Dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+void Subtract(const double a[3], const double b[3], double d[3])
+{
+  d[0] = a[0] - b[0];
+  d[1] = a[1] - b[1];
+  d[2] = a[2] - b[2];
+}
+
+void Cross(const double a[3], const double b[3], double c[3])
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// a / b, or 0 where b is not positive (a degenerate edge or triangle).
+double Ratio(double a, double b)
+{
+  return b > 0.0 ? a / b : 0.0;
+}
+
+// Relative margin of the separation tests: far above their rounding errors
+// (a few units of 1e-16 of the magnitudes involved), so that a box the triangle
+// touches is never rejected; a box it misses by less is kept (a near-tie).
+constexpr double RelativeMargin = 1e-12;
+
+// A triangle's separating axes (box normals, its normal, edge x box axis; the
+// null ones left out) and its projection [Min, Max] onto each, widened by
+// Margin: the closed boxes it touches pass every axis, those it misses by more
+// than the margin fail one. `maxFace[c]`: the largest |coordinate| of a face.
+struct SeparatingAxes
+{
+  SeparatingAxes(const double v[3][3], const double maxFace[3])
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Scale[c] =
+        maxFace[c] + std::max({ std::fabs(v[0][c]), std::fabs(v[1][c]), std::fabs(v[2][c]) });
+    }
+    for (int b = 0; b < 3; ++b)
+    {
+      double unit[3] = { 0.0, 0.0, 0.0 };
+      unit[b] = 1.0;
+      this->Add(unit, unit, v);
+    }
+    double e[3][3], normal[3], magnitude[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      Subtract(v[(j + 1) % 3], v[j], e[j]);
+    }
+    Cross(e[0], e[1], normal);
+    for (int c = 0; c < 3; ++c)
+    {
+      // the normal's products before they cancel: its error's scale
+      const int i = (c + 1) % 3, j = (c + 2) % 3;
+      magnitude[c] = std::fabs(e[0][i] * e[1][j]) + std::fabs(e[0][j] * e[1][i]);
+    }
+    this->Add(normal, magnitude, v);
+    for (int j = 0; j < 3; ++j)
+    {
+      const double axes[3][3] = { { 0.0, e[j][2], -e[j][1] }, { -e[j][2], 0.0, e[j][0] },
+        { e[j][1], -e[j][0], 0.0 } };
+      for (const auto& axis : axes)
+      {
+        const double absolute[3] = { std::fabs(axis[0]), std::fabs(axis[1]), std::fabs(axis[2]) };
+        this->Add(axis, absolute, v);
+      }
+    }
+  }
+
+  void Add(const double a[3], const double magnitude[3], const double v[3][3])
+  {
+    if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
+    {
+      return; // projects everything to 0: separates nothing
+    }
+    std::copy(a, a + 3, this->Axis[this->Count]);
+    const double p0 = Dot(a, v[0]), p1 = Dot(a, v[1]), p2 = Dot(a, v[2]);
+    const double margin = RelativeMargin * Dot(magnitude, this->Scale);
+    this->Min[this->Count] = std::min({ p0, p1, p2 }) - margin;
+    this->Max[this->Count] = std::max({ p0, p1, p2 }) + margin;
+    ++this->Count;
+  }
+
+  // Closed sets: a box that only touches the triangle overlaps it.
+  bool Touches(const double lo[3], const double hi[3]) const
+  {
+    for (int k = 0; k < this->Count; ++k)
+    {
+      const double* a = this->Axis[k];
+      double boxMin = 0.0, boxMax = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        boxMin += a[c] * (a[c] > 0.0 ? lo[c] : hi[c]);
+        boxMax += a[c] * (a[c] > 0.0 ? hi[c] : lo[c]);
+      }
+      if (this->Max[k] < boxMin || this->Min[k] > boxMax)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  double Scale[3];
+  double Axis[16][3];
+  double Min[16], Max[16];
+  int Count = 0;
+};
+
+// The barycentric coordinates w (of v[0], v[1], v[2]) of the point of triangle
+// v closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+void ClosestBarycentric(const double v[3][3], const double p[3], double w[3])
+{
+  double ab[3], ac[3], ap[3], bp[3], cp[3];
+  Subtract(v[1], v[0], ab);
+  Subtract(v[2], v[0], ac);
+  Subtract(p, v[0], ap);
+  Subtract(p, v[1], bp);
+  Subtract(p, v[2], cp);
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap), d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+  auto set = [w](double a, double b, double c)
+  {
+    w[0] = a;
+    w[1] = b;
+    w[2] = c;
+  };
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return set(1.0, 0.0, 0.0);
+  }
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return set(0.0, 1.0, 0.0);
+  }
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double t = Ratio(d1, d1 - d3);
+    return set(1.0 - t, t, 0.0);
+  }
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return set(0.0, 0.0, 1.0);
+  }
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double t = Ratio(d2, d2 - d6);
+    return set(1.0 - t, 0.0, t);
+  }
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    const double t = Ratio(d4 - d3, (d4 - d3) + (d5 - d6));
+    return set(0.0, 1.0 - t, t);
+  }
+  const double sum = va + vb + vc;
+  const double b = Ratio(vb, sum), c = Ratio(vc, sum);
+  set(1.0 - b - c, b, c);
+}
+
+// The area of the part of triangle v inside the closed box [lo, hi]: the
+// triangle clipped by the box's six planes (Sutherland-Hodgman; each plane
+// adds at most one corner).
+double ClippedArea(const double v[3][3], const double lo[3], const double hi[3])
+{
+  double polygon[2][9][3];
+  int n = 3;
+  std::copy(&v[0][0], &v[0][0] + 9, &polygon[0][0][0]);
+  int from = 0;
+  for (int plane = 0; plane < 6 && n > 0; ++plane)
+  {
+    const int a = plane / 2;
+    const double c = plane % 2 ? hi[a] : lo[a];
+    const double sign = plane % 2 ? -1.0 : 1.0; // inside: sign * (x - c) >= 0
+    const double(*in)[3] = polygon[from];
+    double(*out)[3] = polygon[1 - from];
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const double* p = in[i];
+      const double* q = in[(i + 1) % n];
+      const double dp = sign * (p[a] - c), dq = sign * (q[a] - c);
+      if (dp >= 0.0)
+      {
+        std::copy(p, p + 3, out[m++]);
+      }
+      if ((dp >= 0.0) != (dq >= 0.0))
+      {
+        const double t = dp / (dp - dq);
+        for (int k = 0; k < 3; ++k)
+        {
+          out[m][k] = p[k] + t * (q[k] - p[k]);
+        }
+        ++m;
+      }
+    }
+    n = m;
+    from = 1 - from;
+  }
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  const double(*p)[3] = polygon[from];
+  for (int i = 1; i + 1 < n; ++i)
+  {
+    double e1[3], e2[3], c[3];
+    Subtract(p[i], p[0], e1);
+    Subtract(p[i + 1], p[0], e2);
+    Cross(e1, e2, c);
+    sum[0] += c[0];
+    sum[1] += c[1];
+    sum[2] += c[2];
+  }
+  return 0.5 * std::sqrt(Dot(sum, sum));
+}
+
+// The names of the arrays of `data`, for an error message.
+std::string ArrayNames(vtkFieldData* data)
+{
+  std::string names;
+  for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+  {
+    const char* name = data->GetAbstractArray(i)->GetName();
+    names += (names.empty() ? "" : ", ") + std::string(name ? name : "(unnamed)");
+  }
+  return names.empty() ? "none" : names;
+}
+}
+
+bool vtkSlicemapSurfaceAttributes::SetArrays(
+  vtkPolyData* input, const std::vector<std::string>& names, std::string& error)
+{
+  this->Sources.clear();
+  for (const std::string& name : names)
+  {
+    vtkAbstractArray* array = input->GetPointData()->GetAbstractArray(name.c_str());
+    const bool onCells = array == nullptr;
+    array = onCells ? input->GetCellData()->GetAbstractArray(name.c_str()) : array;
+    std::ostringstream why;
+    auto* data = vtkDataArray::SafeDownCast(array);
+    const vtkIdType needed = onCells ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+    if (!array)
+    {
+      why << "the input has no point or cell array \"" << name
+          << "\"; point arrays: " << ArrayNames(input->GetPointData())
+          << "; cell arrays: " << ArrayNames(input->GetCellData());
+    }
+    else if (!data)
+    {
+      why << (onCells ? "cell" : "point") << " array \"" << name << "\" is a "
+          << array->GetClassName() << ": only numeric arrays can be carried into voxels";
+    }
+    else if (data->GetNumberOfTuples() < needed)
+    {
+      why << (onCells ? "cell" : "point") << " array \"" << name << "\" has "
+          << data->GetNumberOfTuples() << " tuples for " << needed
+          << (onCells ? " cells" : " points");
+    }
+    else if (name == "Occupancy")
+    {
+      why << "\"Occupancy\" is the output's own array: rename the input's";
+    }
+    if (!why.str().empty())
+    {
+      error = "Attribute " + why.str() + ".";
+      this->Sources.clear();
+      return false;
+    }
+    this->Sources.push_back(Source{ name, onCells,
+      data->GetDataType() == VTK_UNSIGNED_CHAR &&
+        (data->GetNumberOfComponents() == 3 || data->GetNumberOfComponents() == 4),
+      data->GetNumberOfComponents(), data, {} });
+  }
+  return true;
+}
+
+bool vtkSlicemapSurfaceAttributes::HasCellArrays() const
+{
+  return std::any_of(this->Sources.begin(), this->Sources.end(),
+    [](const Source& source) { return source.OnCells; });
+}
+
+void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdType* triangles,
+  vtkIdType numberOfTriangles, const vtkIdType* cells, vtkIdType firstCell)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  this->Points.resize(3 * static_cast<size_t>(n));
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        points->GetPoint(i, &this->Points[3 * i]);
+      }
+    });
+  // the arrays' tuples in double, read once
+  for (Source& source : this->Sources)
+  {
+    vtkDataArray* data = source.Data;
+    const int m = source.Components;
+    source.Values.resize(static_cast<size_t>(data->GetNumberOfTuples()) * m);
+    vtkSMPTools::For(0, data->GetNumberOfTuples(),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          data->GetTuple(i, &source.Values[i * m]);
+        }
+      });
+  }
+  this->Triangles = triangles;
+  this->NumberOfTriangles = numberOfTriangles;
+  this->Cells = cells;
+  this->FirstCell = firstCell;
+}
+
+// One Compute: the grid's faces, the extent, the slabs of its z slices and the
+// triangles reaching each, the reduction and the output arrays.
+class vtkSlicemapSurfaceAttributes::Walk
+{
+public:
+  Walk(const vtkSlicemapSurfaceAttributes& owner, const vtkSlicemapGrid& grid, const int extent[6],
+    int reduction, double fill)
+    : Owner(owner)
+    , Grid(grid)
+    , Reduction(reduction)
+    , Fill(fill)
+  {
+    std::copy(extent, extent + 6, this->Extent);
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Faces[a].resize(grid.Dims[a] + 1);
+      for (int k = 0; k <= grid.Dims[a]; ++k)
+      {
+        this->Faces[a][k] = grid.Bounds[2 * a] + k * grid.Spacing(a); // as the exact backend's
+      }
+      this->MaxFace[a] =
+        std::max(std::fabs(this->Faces[a].front()), std::fabs(this->Faces[a].back()));
+    }
+    for (const Source& source : owner.Sources)
+    {
+      this->Components += source.Components;
+      this->PointArrays = this->PointArrays || !source.OnCells;
+    }
+    this->Stride = 1 + this->Components * (reduction == AREA ? 2 : 1) + (reduction == AREA);
+    this->NX = extent[1] - extent[0] + 1;
+    this->NY = extent[3] - extent[2] + 1;
+  }
+
+  std::vector<vtkSmartPointer<vtkDataArray>> Run();
+
+private:
+  bool Range(vtkIdType t, double v[3][3], int first[3], int last[3]) const;
+  void Bucket(int depth);
+  void Slab(int s, std::vector<double>& buffer) const;
+  void Accumulate(vtkIdType t, const double v[3][3], const double centre[3], const double lo[3],
+    const double hi[3], double* acc) const;
+  void Finish(const double* acc, vtkIdType voxel) const;
+
+  const vtkSlicemapSurfaceAttributes& Owner;
+  const vtkSlicemapGrid& Grid;
+  int Extent[6];
+  int Reduction;
+  double Fill;
+  std::vector<double> Faces[3];
+  double MaxFace[3];
+  int Components = 0;
+  bool PointArrays = false;
+  int Stride = 1; // accumulator values a voxel: count, values[, weight, plain values]
+  vtkIdType NX, NY;
+  int Depth = 1;                     // z slices a slab
+  std::vector<vtkIdType> SlabStarts; // triangles of slab s: SlabTriangles[starts[s], starts[s+1])
+  std::vector<vtkIdType> SlabTriangles;
+  std::vector<float*> FloatOutputs; // per source: one of the two
+  std::vector<unsigned char*> ColourOutputs;
+};
+
+bool vtkSlicemapSurfaceAttributes::Walk::Range(
+  vtkIdType t, double v[3][3], int first[3], int last[3]) const
+{
+  const vtkIdType* ids = this->Owner.Triangles + 3 * t;
+  for (int j = 0; j < 3; ++j)
+  {
+    std::copy_n(&this->Owner.Points[3 * ids[j]], 3, v[j]);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = std::min({ v[0][a], v[1][a], v[2][a] });
+    const double hi = std::max({ v[0][a], v[1][a], v[2][a] });
+    // voxels k with face k <= hi and face k + 1 >= lo, from a guess made exact
+    const std::vector<double>& f = this->Faces[a];
+    const int n = this->Grid.Dims[a];
+    const double perUnit = 1.0 / this->Grid.Spacing(a);
+    auto guess = [&](double x)
+    {
+      const double k = (x - f[0]) * perUnit;
+      return k > 0.0 ? (k < n - 1 ? static_cast<int>(k) : n - 1) : 0;
+    };
+    int i = guess(lo), l = guess(hi);
+    while (i > 0 && f[i] >= lo)
+    {
+      --i;
+    }
+    while (i < n && !(f[i + 1] >= lo))
+    {
+      ++i;
+    }
+    while (l < n - 1 && f[l + 1] <= hi)
+    {
+      ++l;
+    }
+    while (l >= 0 && !(f[l] <= hi))
+    {
+      --l;
+    }
+    first[a] = std::max(i, this->Extent[2 * a]);
+    last[a] = std::min(l, this->Extent[2 * a + 1]);
+    if (first[a] > last[a])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void vtkSlicemapSurfaceAttributes::Walk::Bucket(int depth)
+{
+  this->Depth = depth;
+  const int slabs = (this->Extent[5] - this->Extent[4]) / depth + 1;
+  const vtkIdType n = this->Owner.NumberOfTriangles;
+  std::vector<int> span(2 * static_cast<size_t>(n), -1); // first and last slab, -1: none
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      double v[3][3];
+      int first[3], last[3];
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        if (this->Range(t, v, first, last))
+        {
+          span[2 * t] = (first[2] - this->Extent[4]) / depth;
+          span[2 * t + 1] = (last[2] - this->Extent[4]) / depth;
+        }
+      }
+    });
+  this->SlabStarts.assign(slabs + 1, 0);
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    for (int s = span[2 * t]; s >= 0 && s <= span[2 * t + 1]; ++s)
+    {
+      ++this->SlabStarts[s + 1];
+    }
+  }
+  for (int s = 0; s < slabs; ++s)
+  {
+    this->SlabStarts[s + 1] += this->SlabStarts[s];
+  }
+  this->SlabTriangles.resize(this->SlabStarts[slabs]);
+  std::vector<vtkIdType> next(this->SlabStarts.begin(), this->SlabStarts.end() - 1);
+  for (vtkIdType t = 0; t < n; ++t) // in triangle order: each slab's sums in that order
+  {
+    for (int s = span[2 * t]; s >= 0 && s <= span[2 * t + 1]; ++s)
+    {
+      this->SlabTriangles[next[s]++] = t;
+    }
+  }
+}
+
+void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[3][3],
+  const double centre[3], const double lo[3], const double hi[3], double* acc) const
+{
+  double w[3] = { 0.0, 0.0, 0.0 };
+  if (this->PointArrays)
+  {
+    ClosestBarycentric(v, centre, w);
+  }
+  const double weight = this->Reduction == AREA ? ClippedArea(v, lo, hi) : 1.0;
+  const bool first = acc[0] == 0.0;
+  acc[0] += 1.0;
+  const int n = this->Components;
+  if (this->Reduction == AREA)
+  {
+    acc[1 + 2 * n] += weight;
+  }
+  const vtkIdType* ids = this->Owner.Triangles + 3 * t;
+  const vtkIdType cell = this->Owner.Cells ? this->Owner.Cells[t] : this->Owner.FirstCell + t;
+  int c = 0;
+  for (const Source& source : this->Owner.Sources)
+  {
+    const int m = source.Components;
+    const double* values = source.Values.data();
+    for (int k = 0; k < m; ++k, ++c)
+    {
+      const double x = source.OnCells ? values[cell * m + k]
+                                      : w[0] * values[ids[0] * m + k] +
+          w[1] * values[ids[1] * m + k] + w[2] * values[ids[2] * m + k];
+      double& value = acc[1 + c];
+      switch (this->Reduction)
+      {
+        case MAX:
+          value = first ? x : std::max(value, x);
+          break;
+        case MIN:
+          value = first ? x : std::min(value, x);
+          break;
+        case AREA:
+          value += weight * x;
+          acc[1 + n + c] += x;
+          break;
+        default:
+          value += x;
+      }
+    }
+  }
+}
+
+void vtkSlicemapSurfaceAttributes::Walk::Finish(const double* acc, vtkIdType voxel) const
+{
+  const double count = acc[0];
+  const int n = this->Components;
+  // the area-weighted mean, or the plain one where the triangles meet the box in no area
+  const bool weighted = this->Reduction == AREA && acc[1 + 2 * n] > 0.0;
+  const double* sums = this->Reduction == AREA && !weighted ? acc + 1 + n : acc + 1;
+  const double divisor = weighted ? acc[1 + 2 * n] : count;
+  const bool averaged = this->Reduction == MEAN || this->Reduction == AREA;
+  int c = 0;
+  for (size_t s = 0; s < this->Owner.Sources.size(); ++s)
+  {
+    const int m = this->Owner.Sources[s].Components;
+    for (int k = 0; k < m; ++k, ++c)
+    {
+      const double x = count == 0.0 ? this->Fill : (averaged ? sums[c] / divisor : sums[c]);
+      if (unsigned char* colour = this->ColourOutputs[s])
+      {
+        // rounded, clamped (NaN: 0)
+        colour[voxel * m + k] = x > 0.0 ? static_cast<unsigned char>(std::min(x + 0.5, 255.0)) : 0;
+      }
+      else
+      {
+        this->FloatOutputs[s][voxel * m + k] = static_cast<float>(x);
+      }
+    }
+  }
+}
+
+void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, std::vector<double>& buffer) const
+{
+  const int k0 = this->Extent[4] + s * this->Depth;
+  const int k1 = std::min(k0 + this->Depth - 1, this->Extent[5]);
+  const vtkIdType slice = this->NX * this->NY;
+  buffer.assign(static_cast<size_t>(slice) * (k1 - k0 + 1) * this->Stride, 0.0);
+  double v[3][3];
+  int first[3], last[3];
+  for (vtkIdType i = this->SlabStarts[s]; i < this->SlabStarts[s + 1]; ++i)
+  {
+    const vtkIdType t = this->SlabTriangles[i];
+    this->Range(t, v, first, last);
+    const SeparatingAxes axes(v, this->MaxFace);
+    double lo[3], hi[3], centre[3];
+    for (int z = std::max(first[2], k0); z <= std::min(last[2], k1); ++z)
+    {
+      lo[2] = this->Faces[2][z];
+      hi[2] = this->Faces[2][z + 1];
+      centre[2] = this->Grid.Center(2, z);
+      for (int y = first[1]; y <= last[1]; ++y)
+      {
+        lo[1] = this->Faces[1][y];
+        hi[1] = this->Faces[1][y + 1];
+        centre[1] = this->Grid.Center(1, y);
+        for (int x = first[0]; x <= last[0]; ++x)
+        {
+          lo[0] = this->Faces[0][x];
+          hi[0] = this->Faces[0][x + 1];
+          if (axes.Touches(lo, hi))
+          {
+            centre[0] = this->Grid.Center(0, x);
+            const vtkIdType voxel =
+              ((z - k0) * this->NY + (y - this->Extent[2])) * this->NX + (x - this->Extent[0]);
+            this->Accumulate(t, v, centre, lo, hi, &buffer[voxel * this->Stride]);
+          }
+        }
+      }
+    }
+  }
+  const vtkIdType offset = (k0 - this->Extent[4]) * slice;
+  for (vtkIdType voxel = 0; voxel < slice * (k1 - k0 + 1); ++voxel)
+  {
+    this->Finish(&buffer[voxel * this->Stride], offset + voxel);
+  }
+}
+
+std::vector<vtkSmartPointer<vtkDataArray>> vtkSlicemapSurfaceAttributes::Walk::Run()
+{
+  const vtkIdType voxels = this->NX * this->NY * (this->Extent[5] - this->Extent[4] + 1);
+  std::vector<vtkSmartPointer<vtkDataArray>> arrays;
+  for (const Source& source : this->Owner.Sources)
+  {
+    vtkSmartPointer<vtkDataArray> array;
+    if (source.Colour)
+    {
+      auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      array = colour;
+      array->SetNumberOfComponents(source.Components);
+      array->SetNumberOfTuples(voxels);
+      this->ColourOutputs.push_back(colour->GetPointer(0));
+      this->FloatOutputs.push_back(nullptr);
+    }
+    else
+    {
+      auto floats = vtkSmartPointer<vtkFloatArray>::New();
+      array = floats;
+      array->SetNumberOfComponents(source.Components);
+      array->SetNumberOfTuples(voxels);
+      this->FloatOutputs.push_back(floats->GetPointer(0));
+      this->ColourOutputs.push_back(nullptr);
+    }
+    array->SetName(source.Name.c_str());
+    arrays.push_back(array);
+  }
+  // Slabs of a few slices: several a thread, for balance, each with few
+  // triangles reaching the next one (those are set up again there).
+  const int slices = this->Extent[5] - this->Extent[4] + 1;
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  this->Bucket(std::min(8, std::max(1, slices / (8 * threads))));
+  const int slabs = static_cast<int>(this->SlabStarts.size()) - 1;
+  vtkSMPThreadLocal<std::vector<double>> buffers;
+  vtkSMPTools::For(0, slabs, 1,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      std::vector<double>& buffer = buffers.Local();
+      for (vtkIdType s = b; s < e; ++s)
+      {
+        this->Slab(static_cast<int>(s), buffer);
+      }
+    });
+  return arrays;
+}
+
+std::vector<vtkSmartPointer<vtkDataArray>> vtkSlicemapSurfaceAttributes::Compute(
+  const vtkSlicemapGrid& grid, const int extent[6], int reduction, double fill) const
+{
+  return Walk(*this, grid, extent, reduction, fill).Run();
+}
