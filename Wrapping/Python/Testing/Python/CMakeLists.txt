@@ -7,7 +7,8 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapFillRule
   TestSlicemapWinding
   TestSlicemapPyVista
-  TestSlicemapFormats)
+  TestSlicemapFormats
+  TestSlicemapAttributes)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
 # (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
