@@ -24,6 +24,14 @@ double Dot(const double a[3], const double b[3])
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+// (not std::copy: a call to memmove for so few)
+void Copy(const double a[3], double b[3])
+{
+  b[0] = a[0];
+  b[1] = a[1];
+  b[2] = a[2];
+}
+
 void Subtract(const double a[3], const double b[3], double d[3])
 {
   d[0] = a[0] - b[0];
@@ -55,8 +63,9 @@ constexpr double RelativeMargin = 1e-12;
 // than the margin fail one. `maxFace[c]`: the largest |coordinate| of a face.
 struct SeparatingAxes
 {
-  SeparatingAxes(const double v[3][3], const double maxFace[3])
+  void Set(const double v[3][3], const double maxFace[3])
   {
+    this->Count = 0;
     for (int c = 0; c < 3; ++c)
     {
       this->Scale[c] =
@@ -99,7 +108,7 @@ struct SeparatingAxes
     {
       return; // projects everything to 0: separates nothing
     }
-    std::copy(a, a + 3, this->Axis[this->Count]);
+    Copy(a, this->Axis[this->Count]);
     const double p0 = Dot(a, v[0]), p1 = Dot(a, v[1]), p2 = Dot(a, v[2]);
     const double margin = RelativeMargin * Dot(magnitude, this->Scale);
     this->Min[this->Count] = std::min({ p0, p1, p2 }) - margin;
@@ -191,7 +200,10 @@ double ClippedArea(const double v[3][3], const double lo[3], const double hi[3])
 {
   double polygon[2][9][3];
   int n = 3;
-  std::copy(&v[0][0], &v[0][0] + 9, &polygon[0][0][0]);
+  for (int j = 0; j < 3; ++j)
+  {
+    Copy(v[j], polygon[0][j]);
+  }
   int from = 0;
   for (int plane = 0; plane < 6 && n > 0; ++plane)
   {
@@ -208,7 +220,7 @@ double ClippedArea(const double v[3][3], const double lo[3], const double hi[3])
       const double dp = sign * (p[a] - c), dq = sign * (q[a] - c);
       if (dp >= 0.0)
       {
-        std::copy(p, p + 3, out[m++]);
+        Copy(p, out[m++]);
       }
       if ((dp >= 0.0) != (dq >= 0.0))
       {
@@ -236,6 +248,16 @@ double ClippedArea(const double v[3][3], const double lo[3], const double hi[3])
     sum[2] += c[2];
   }
   return 0.5 * std::sqrt(Dot(sum, sum));
+}
+
+// Triangles ahead whose points are fetched into the cache: a subdivided or
+// merged mesh's points lie far apart in memory, and their loads dominated.
+constexpr vtkIdType PrefetchDistance = 16;
+
+// A colour component: rounded, clamped to [0, 255] (NaN: 0).
+unsigned char ToColour(double x)
+{
+  return x > 0.0 ? static_cast<unsigned char>(std::min(x + 0.5, 255.0)) : 0;
 }
 
 // The names of the arrays of `data`, for an error message.
@@ -354,10 +376,16 @@ public:
     for (int a = 0; a < 3; ++a)
     {
       this->Faces[a].resize(grid.Dims[a] + 1);
+      this->Centres[a].resize(grid.Dims[a]);
       for (int k = 0; k <= grid.Dims[a]; ++k)
       {
         this->Faces[a][k] = grid.Bounds[2 * a] + k * grid.Spacing(a); // as the exact backend's
+        if (k < grid.Dims[a])
+        {
+          this->Centres[a][k] = grid.Center(a, k);
+        }
       }
+      this->PerUnit[a] = 1.0 / grid.Spacing(a);
       this->MaxFace[a] =
         std::max(std::fabs(this->Faces[a].front()), std::fabs(this->Faces[a].back()));
     }
@@ -374,12 +402,29 @@ public:
   std::vector<vtkSmartPointer<vtkDataArray>> Run();
 
 private:
-  bool Range(vtkIdType t, double v[3][3], int first[3], int last[3]) const;
+  // A thread's accumulators of one slab's voxels, zero but where Touched says.
+  struct Accumulators
+  {
+    std::vector<double> Values;
+    std::vector<vtkIdType> Touched;
+  };
+  bool Range(vtkIdType t, double v[3][3], int first[3], int last[3], bool& all) const;
   void Bucket(int depth);
-  void Slab(int s, std::vector<double>& buffer) const;
+  void Slab(int s, Accumulators& accumulators) const;
   void Accumulate(vtkIdType t, const double v[3][3], const double centre[3], const double lo[3],
     const double hi[3], double* acc) const;
   void Finish(const double* acc, vtkIdType voxel) const;
+  vtkIdType CellOf(vtkIdType t) const
+  {
+    return this->Owner.Cells ? this->Owner.Cells[t] : this->Owner.FirstCell + t;
+  }
+  void Prefetch(vtkIdType t) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      __builtin_prefetch(this->Owner.Points.data() + 3 * this->Owner.Triangles[3 * t + k]);
+    }
+  }
 
   const vtkSlicemapSurfaceAttributes& Owner;
   const vtkSlicemapGrid& Grid;
@@ -387,6 +432,8 @@ private:
   int Reduction;
   double Fill;
   std::vector<double> Faces[3];
+  std::vector<double> Centres[3];
+  double PerUnit[3]; // voxels a unit of length
   double MaxFace[3];
   int Components = 0;
   bool PointArrays = false;
@@ -399,13 +446,18 @@ private:
   std::vector<unsigned char*> ColourOutputs;
 };
 
+// Triangle t's corners and the voxels of the extent its bounding box meets;
+// `all`: that box lies in the grid's and meets at most two voxels, which then
+// each hold a corner (the lowest and the highest along their axis): all touch.
 bool vtkSlicemapSurfaceAttributes::Walk::Range(
-  vtkIdType t, double v[3][3], int first[3], int last[3]) const
+  vtkIdType t, double v[3][3], int first[3], int last[3], bool& all) const
 {
+  int boxes = 1;
+  bool inGrid = true;
   const vtkIdType* ids = this->Owner.Triangles + 3 * t;
   for (int j = 0; j < 3; ++j)
   {
-    std::copy_n(&this->Owner.Points[3 * ids[j]], 3, v[j]);
+    Copy(&this->Owner.Points[3 * ids[j]], v[j]);
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -414,7 +466,7 @@ bool vtkSlicemapSurfaceAttributes::Walk::Range(
     // voxels k with face k <= hi and face k + 1 >= lo, from a guess made exact
     const std::vector<double>& f = this->Faces[a];
     const int n = this->Grid.Dims[a];
-    const double perUnit = 1.0 / this->Grid.Spacing(a);
+    const double perUnit = this->PerUnit[a];
     auto guess = [&](double x)
     {
       const double k = (x - f[0]) * perUnit;
@@ -437,6 +489,8 @@ bool vtkSlicemapSurfaceAttributes::Walk::Range(
     {
       --l;
     }
+    boxes *= l - i + 1;
+    inGrid = inGrid && f[0] <= lo && hi <= f[n];
     first[a] = std::max(i, this->Extent[2 * a]);
     last[a] = std::min(l, this->Extent[2 * a + 1]);
     if (first[a] > last[a])
@@ -444,6 +498,7 @@ bool vtkSlicemapSurfaceAttributes::Walk::Range(
       return false;
     }
   }
+  all = inGrid && boxes <= 2;
   return true;
 }
 
@@ -458,9 +513,14 @@ void vtkSlicemapSurfaceAttributes::Walk::Bucket(int depth)
     {
       double v[3][3];
       int first[3], last[3];
+      bool all;
       for (vtkIdType t = b; t < e; ++t)
       {
-        if (this->Range(t, v, first, last))
+        if (t + PrefetchDistance < e)
+        {
+          this->Prefetch(t + PrefetchDistance);
+        }
+        if (this->Range(t, v, first, last, all))
         {
           span[2 * t] = (first[2] - this->Extent[4]) / depth;
           span[2 * t + 1] = (last[2] - this->Extent[4]) / depth;
@@ -507,7 +567,7 @@ void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[
     acc[1 + 2 * n] += weight;
   }
   const vtkIdType* ids = this->Owner.Triangles + 3 * t;
-  const vtkIdType cell = this->Owner.Cells ? this->Owner.Cells[t] : this->Owner.FirstCell + t;
+  const vtkIdType cell = this->CellOf(t);
   int c = 0;
   for (const Source& source : this->Owner.Sources)
   {
@@ -540,12 +600,11 @@ void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[
 
 void vtkSlicemapSurfaceAttributes::Walk::Finish(const double* acc, vtkIdType voxel) const
 {
-  const double count = acc[0];
   const int n = this->Components;
   // the area-weighted mean, or the plain one where the triangles meet the box in no area
   const bool weighted = this->Reduction == AREA && acc[1 + 2 * n] > 0.0;
   const double* sums = this->Reduction == AREA && !weighted ? acc + 1 + n : acc + 1;
-  const double divisor = weighted ? acc[1 + 2 * n] : count;
+  const double divisor = weighted ? acc[1 + 2 * n] : acc[0];
   const bool averaged = this->Reduction == MEAN || this->Reduction == AREA;
   int c = 0;
   for (size_t s = 0; s < this->Owner.Sources.size(); ++s)
@@ -553,11 +612,10 @@ void vtkSlicemapSurfaceAttributes::Walk::Finish(const double* acc, vtkIdType vox
     const int m = this->Owner.Sources[s].Components;
     for (int k = 0; k < m; ++k, ++c)
     {
-      const double x = count == 0.0 ? this->Fill : (averaged ? sums[c] / divisor : sums[c]);
+      const double x = averaged ? sums[c] / divisor : sums[c];
       if (unsigned char* colour = this->ColourOutputs[s])
       {
-        // rounded, clamped (NaN: 0)
-        colour[voxel * m + k] = x > 0.0 ? static_cast<unsigned char>(std::min(x + 0.5, 255.0)) : 0;
+        colour[voxel * m + k] = ToColour(x);
       }
       else
       {
@@ -567,50 +625,72 @@ void vtkSlicemapSurfaceAttributes::Walk::Finish(const double* acc, vtkIdType vox
   }
 }
 
-void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, std::vector<double>& buffer) const
+void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, Accumulators& accumulators) const
 {
   const int k0 = this->Extent[4] + s * this->Depth;
   const int k1 = std::min(k0 + this->Depth - 1, this->Extent[5]);
-  const vtkIdType slice = this->NX * this->NY;
-  buffer.assign(static_cast<size_t>(slice) * (k1 - k0 + 1) * this->Stride, 0.0);
+  const size_t size = static_cast<size_t>(this->NX * this->NY) * this->Depth * this->Stride;
+  if (accumulators.Values.size() < size)
+  {
+    accumulators.Values.assign(size, 0.0);
+  }
+  double* values = accumulators.Values.data();
   double v[3][3];
   int first[3], last[3];
+  bool all;
   for (vtkIdType i = this->SlabStarts[s]; i < this->SlabStarts[s + 1]; ++i)
   {
+    if (i + PrefetchDistance < this->SlabStarts[s + 1])
+    {
+      this->Prefetch(this->SlabTriangles[i + PrefetchDistance]);
+    }
     const vtkIdType t = this->SlabTriangles[i];
-    this->Range(t, v, first, last);
-    const SeparatingAxes axes(v, this->MaxFace);
+    this->Range(t, v, first, last, all);
+    SeparatingAxes axes; // separates nothing: only where not all touch
+    if (!all)
+    {
+      axes.Set(v, this->MaxFace);
+    }
     double lo[3], hi[3], centre[3];
     for (int z = std::max(first[2], k0); z <= std::min(last[2], k1); ++z)
     {
       lo[2] = this->Faces[2][z];
       hi[2] = this->Faces[2][z + 1];
-      centre[2] = this->Grid.Center(2, z);
+      centre[2] = this->Centres[2][z];
       for (int y = first[1]; y <= last[1]; ++y)
       {
         lo[1] = this->Faces[1][y];
         hi[1] = this->Faces[1][y + 1];
-        centre[1] = this->Grid.Center(1, y);
+        centre[1] = this->Centres[1][y];
         for (int x = first[0]; x <= last[0]; ++x)
         {
           lo[0] = this->Faces[0][x];
           hi[0] = this->Faces[0][x + 1];
-          if (axes.Touches(lo, hi))
+          if (all || axes.Touches(lo, hi))
           {
-            centre[0] = this->Grid.Center(0, x);
+            centre[0] = this->Centres[0][x];
             const vtkIdType voxel =
               ((z - k0) * this->NY + (y - this->Extent[2])) * this->NX + (x - this->Extent[0]);
-            this->Accumulate(t, v, centre, lo, hi, &buffer[voxel * this->Stride]);
+            double* acc = values + voxel * this->Stride;
+            if (acc[0] == 0.0)
+            {
+              accumulators.Touched.push_back(voxel);
+            }
+            this->Accumulate(t, v, centre, lo, hi, acc);
           }
         }
       }
     }
   }
-  const vtkIdType offset = (k0 - this->Extent[4]) * slice;
-  for (vtkIdType voxel = 0; voxel < slice * (k1 - k0 + 1); ++voxel)
+  // the touched voxels' values (the others keep the fill value), their accumulators zeroed
+  const vtkIdType offset = (k0 - this->Extent[4]) * this->NX * this->NY;
+  for (vtkIdType voxel : accumulators.Touched)
   {
-    this->Finish(&buffer[voxel * this->Stride], offset + voxel);
+    double* acc = values + voxel * this->Stride;
+    this->Finish(acc, offset + voxel);
+    std::fill_n(acc, this->Stride, 0.0);
   }
+  accumulators.Touched.clear();
 }
 
 std::vector<vtkSmartPointer<vtkDataArray>> vtkSlicemapSurfaceAttributes::Walk::Run()
@@ -619,26 +699,40 @@ std::vector<vtkSmartPointer<vtkDataArray>> vtkSlicemapSurfaceAttributes::Walk::R
   std::vector<vtkSmartPointer<vtkDataArray>> arrays;
   for (const Source& source : this->Owner.Sources)
   {
+    auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    auto floats = vtkSmartPointer<vtkFloatArray>::New();
     vtkSmartPointer<vtkDataArray> array;
     if (source.Colour)
     {
-      auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
       array = colour;
-      array->SetNumberOfComponents(source.Components);
-      array->SetNumberOfTuples(voxels);
-      this->ColourOutputs.push_back(colour->GetPointer(0));
-      this->FloatOutputs.push_back(nullptr);
     }
     else
     {
-      auto floats = vtkSmartPointer<vtkFloatArray>::New();
       array = floats;
-      array->SetNumberOfComponents(source.Components);
-      array->SetNumberOfTuples(voxels);
-      this->FloatOutputs.push_back(floats->GetPointer(0));
-      this->ColourOutputs.push_back(nullptr);
     }
     array->SetName(source.Name.c_str());
+    array->SetNumberOfComponents(source.Components);
+    array->SetNumberOfTuples(voxels);
+    this->ColourOutputs.push_back(source.Colour ? colour->GetPointer(0) : nullptr);
+    this->FloatOutputs.push_back(source.Colour ? nullptr : floats->GetPointer(0));
+    // the fill value everywhere first: the slabs write the shell's voxels
+    const vtkIdType values = voxels * source.Components;
+    unsigned char* u = this->ColourOutputs.back();
+    float* f = this->FloatOutputs.back();
+    const unsigned char fillColour = ToColour(this->Fill);
+    const float fill = static_cast<float>(this->Fill);
+    vtkSMPTools::For(0, values,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        if (u)
+        {
+          std::fill(u + b, u + e, fillColour);
+        }
+        else
+        {
+          std::fill(f + b, f + e, fill);
+        }
+      });
     arrays.push_back(array);
   }
   // Slabs of a few slices: several a thread, for balance, each with few
@@ -647,14 +741,14 @@ std::vector<vtkSmartPointer<vtkDataArray>> vtkSlicemapSurfaceAttributes::Walk::R
   const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   this->Bucket(std::min(8, std::max(1, slices / (8 * threads))));
   const int slabs = static_cast<int>(this->SlabStarts.size()) - 1;
-  vtkSMPThreadLocal<std::vector<double>> buffers;
+  vtkSMPThreadLocal<Accumulators> accumulators;
   vtkSMPTools::For(0, slabs, 1,
     [&](vtkIdType b, vtkIdType e)
     {
-      std::vector<double>& buffer = buffers.Local();
+      Accumulators& local = accumulators.Local();
       for (vtkIdType s = b; s < e; ++s)
       {
-        this->Slab(static_cast<int>(s), buffer);
+        this->Slab(static_cast<int>(s), local);
       }
     });
   return arrays;

@@ -597,10 +597,10 @@ int vtkSlicemapVoxelizerBase::RequestData(
   const double unpackStart = vtkTimerLog::GetUniversalTime();
   this->ComputeStatistics(block, words, nearDepths, farDepths);
   this->FillOutputs(grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
-  this->AddAttributes(
-    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
+  this->AddAttributes(
+    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(start);
 }
 
