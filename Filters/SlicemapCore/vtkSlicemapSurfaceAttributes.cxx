@@ -308,7 +308,7 @@ bool vtkSlicemapSurfaceAttributes::SetArrays(
     }
     if (!why.str().empty())
     {
-      error = "Attribute " + why.str() + ".";
+      error = "Attributes: " + why.str() + ".";
       this->Sources.clear();
       return false;
     }

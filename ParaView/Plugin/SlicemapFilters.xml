@@ -171,6 +171,49 @@
           are not given (0: tight bounds).
         </Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="AttributeArrays" label="Attribute Arrays"
+                            command="AddAttributeArray"
+                            clean_command="RemoveAllAttributeArrays"
+                            repeat_command="1" number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>
+          Point or cell arrays of the input (colours, scalars, vectors) carried
+          into the voxels its surface touches (the conservative shell, whatever
+          the Mode, the same with either Backend), as point arrays of the same
+          names and components on the Occupancy output: unsigned char colours
+          stay unsigned char, other arrays become float. A cell array gives
+          each touching triangle its cell's value; a point array is
+          interpolated at the triangle's closest point to the voxel center.
+          Names are looked up in the point data first; a missing one is an
+          error listing the arrays there are.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="AttributeReduction" command="SetAttributeReduction"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean" />
+          <Entry value="1" text="Max" />
+          <Entry value="2" text="Min" />
+          <Entry value="3" text="Area" />
+        </EnumerationDomain>
+        <Documentation>
+          How the values of the triangles touching a voxel combine, per
+          component: their mean, maximum, minimum, or Area: the mean weighted
+          by the area of each triangle inside the voxel.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AttributeFillValue" command="SetAttributeFillValue"
+                            number_of_elements="1" default_values="0">
+        <Documentation>
+          The attribute arrays' value in the voxels off the shell (rounded and
+          clamped to 0..255 for colours).
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Surface Attributes">
+        <Property name="AttributeArrays" />
+        <Property name="AttributeReduction" />
+        <Property name="AttributeFillValue" />
+      </PropertyGroup>
       <IntVectorProperty name="CheckClosed" command="SetCheckClosed"
                          number_of_elements="1" default_values="1"
                          panel_visibility="advanced">

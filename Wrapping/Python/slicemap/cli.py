@@ -41,6 +41,7 @@ import sys
 import time
 
 from .pipeline import (
+    ATTRIBUTE_REDUCTIONS,
     AXES,
     BACKENDS,
     FILLS,
@@ -52,6 +53,7 @@ from .pipeline import (
     configure_voxelizer,
     create_voxelizer,
     gl_renderer,
+    set_attributes,
     update,
 )
 from .progress import Progress
@@ -153,6 +155,7 @@ def _add_voxelize_parser(sub):
     _add_voxelize_files(vox)
     _add_voxelize_grid(vox)
     _add_voxelize_method(vox)
+    _add_voxelize_attributes(vox)
     _add_voxelize_report(vox)
     vox.set_defaults(json_line=False)  # a batch prints the --stats line of every file
 
@@ -262,6 +265,40 @@ def _add_voxelize_method(vox):
         "near and far surface depth (surface and solid mode; writes .vts)",
     )
     _add_backend(vox)
+
+
+def _array_names(text):
+    names = [name for name in text.split(",") if name]
+    if not names:
+        raise argparse.ArgumentTypeError(f"{text!r} names no array")
+    return names
+
+
+def _add_voxelize_attributes(vox):
+    """The mesh's point or cell arrays carried into the shell voxels (.vti)."""
+    vox.add_argument(
+        "--attributes",
+        metavar="NAME[,NAME]",
+        type=_array_names,
+        default=None,
+        help="point or cell arrays of the mesh (colours, scalars, vectors) carried into the "
+        "voxels its surface touches (the conservative shell, in any --mode), as arrays of "
+        "the same names in the .vti output",
+    )
+    vox.add_argument(
+        "--attribute-reduction",
+        choices=list(ATTRIBUTE_REDUCTIONS),
+        default=None,
+        help="how the values of the triangles touching a voxel combine: mean (default), "
+        "max, min (per component) or area (mean weighted by each one's area in the voxel)",
+    )
+    vox.add_argument(
+        "--attribute-fill",
+        type=float,
+        default=None,
+        metavar="VALUE",
+        help="the attributes' value off the shell (default 0)",
+    )
 
 
 def _add_voxelize_report(vox):
@@ -494,6 +531,10 @@ def _check_arguments(args):
     if args.picture and not args.picture.lower().endswith(".png"):
         raise UsageError(f"--picture {args.picture}: the picture must end in .png")
     check_bounds(args.bounds, "--bounds", UsageError)
+    if (args.attributes or args.attribute_reduction or args.attribute_fill is not None) and (
+        args.grid == "adaptive" or not args.output.lower().endswith(".vti")
+    ):
+        raise UsageError(f"-o {args.output}: --attributes are written to .vti outputs only")
 
 
 def _reserve(path, option):
@@ -672,7 +713,10 @@ def _configure(args, mesh, reused=None):
     filt.SetSlicingAxis(AXES[_axis(args)])
     filt.SetFuseAxes(args.axes == "xyz")
     filt.SetGridType(GRIDS[args.grid])
-    return filt
+    options = ("--attributes", "--attribute-reduction", "--attribute-fill")
+    return set_attributes(
+        filt, args.attributes, args.attribute_reduction, args.attribute_fill, options
+    )
 
 
 def _write_outputs(args, dataset, output, picture, metadata):

@@ -3,10 +3,11 @@
 """What the pure-Python layer shares about the filters.
 
 - The option names users type, mapped to the wrapped classes' own constants
-  (``MODES``, ``FILLS``, ``GRIDS``, ``AXES``): one mapping for the command line,
-  ``slicemap.simple`` and ``slicemap.pyvista``, with ``check_choice`` to check a
-  name against one of them. The defaults are the filters' own (see
-  vtkSlicemapVoxelizerBase): an option left unset is not set here.
+  (``MODES``, ``FILLS``, ``GRIDS``, ``AXES``, ``ATTRIBUTE_REDUCTIONS``): one
+  mapping for the command line, ``slicemap.simple`` and ``slicemap.pyvista``,
+  with ``check_choice`` to check a name against one of them. The defaults
+  are the filters' own (see vtkSlicemapVoxelizerBase): an option left unset
+  is not set here.
 - ``update``: run a pipeline with VTK's error messages collected instead of
   printed, and raise them as a typed exception. The C++ filters validate
   their settings and inputs; Python only turns their messages into errors.
@@ -19,6 +20,8 @@
   "exact") becomes a filter: a vtkSlicemapAutoVoxelizer with that Backend,
   the class ParaView's Voxelize wraps; "auto" picks gpu on a hardware OpenGL
   renderer and exact on a software one (``gl_renderer``, ``choose_backend``).
+- ``set_attributes``: the surface attributes (array names, reduction, fill
+  value) checked and set, for every entry point.
 """
 
 from vtkmodules.vtkCommonCore import VTK_STRING
@@ -38,6 +41,12 @@ FILLS = {
 }  # FillRule of solid mode
 GRIDS = {"uniform": _Base.UNIFORM_GRID, "adaptive": _Base.ADAPTIVE_GRID}
 AXES = {"x": 0, "y": 1, "z": 2}  # SlicingAxis
+ATTRIBUTE_REDUCTIONS = {
+    "mean": _Base.ATTRIBUTE_MEAN,
+    "max": _Base.ATTRIBUTE_MAX,
+    "min": _Base.ATTRIBUTE_MIN,
+    "area": _Base.ATTRIBUTE_AREA,
+}  # AttributeReduction of the surface attributes
 BACKENDS = ("auto", "gpu", "exact")
 
 _renderer = None  # (renderer string, seconds the query took), once per process
@@ -152,6 +161,36 @@ def configure_voxelizer(voxelizer, dims=None, mode=None, fill=None, bounds=None)
         voxelizer.SetFillRule(FILLS[fill])
     if bounds is not None:
         voxelizer.SetModelBounds(*bounds)
+    return voxelizer
+
+
+def set_attributes(
+    voxelizer,
+    names=None,
+    reduction=None,
+    fill=None,
+    options=("Attributes", "AttributeReduction", "AttributeFill"),
+):
+    """Set the surface attributes on `voxelizer`: `names` (a string or a list
+    of strings: point or cell arrays of the input), `reduction` (an
+    ATTRIBUTE_REDUCTIONS name) and `fill` (a number), those given; ValueError
+    or TypeError naming the option (of `options`, the three's names)
+    otherwise. Returns it."""
+    names_option, reduction_option, fill_option = options
+    if names is not None:
+        names = [names] if isinstance(names, str) else list(names)
+        if not names or not all(isinstance(n, str) and n for n in names):
+            raise TypeError(f"{names_option} must name one or more arrays, not {names!r}")
+        voxelizer.RemoveAllAttributeArrays()
+        for name in names:
+            voxelizer.AddAttributeArray(name)
+    if reduction is not None:
+        reduction = check_choice(reduction, ATTRIBUTE_REDUCTIONS, reduction_option)
+        voxelizer.SetAttributeReduction(ATTRIBUTE_REDUCTIONS[reduction])
+    if fill is not None:
+        if isinstance(fill, bool) or not isinstance(fill, (int, float)):
+            raise TypeError(f"{fill_option} must be a number, not {fill!r}")
+        voxelizer.SetAttributeFillValue(float(fill))
     return voxelizer
 
 

@@ -26,7 +26,7 @@ from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 from . import simple
-from .pipeline import BACKENDS, FILLS, MODES, check_bounds, check_choice, update
+from .pipeline import BACKENDS, FILLS, MODES, check_bounds, check_choice, set_attributes, update
 from .progress import Progress
 from .scenes import read_mesh
 from .volume import estimate_volume
@@ -120,6 +120,9 @@ def voxelize(
     bounds=None,
     padding=1,
     progress_bar=False,
+    attributes=None,
+    attribute_reduction=None,
+    attribute_fill=None,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -152,6 +155,16 @@ def voxelize(
         Voxels added on each side of the mesh's bounds (without ``bounds``).
     progress_bar : bool
         Show a progress bar on stderr (when it is a terminal).
+    attributes : str or sequence of str, optional
+        Point or cell arrays of the mesh (colours, scalars, vectors) carried
+        into the voxels its surface touches (the conservative shell, in any
+        mode), as point arrays of the same names and components (uint8
+        colours stay uint8, others become float32).
+    attribute_reduction : {'mean', 'max', 'min', 'area'}, optional
+        How the values of the triangles touching a voxel combine (default
+        mean; area: weighted by each triangle's area inside the voxel).
+    attribute_fill : float, optional
+        The attributes' value off the shell (default 0).
 
     Returns
     -------
@@ -186,6 +199,8 @@ def voxelize(
         mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar
     )
     voxelizer = simple.Voxelize(**arguments)
+    names = ("attributes", "attribute_reduction", "attribute_fill")
+    set_attributes(voxelizer, attributes, attribute_reduction, attribute_fill, names)
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

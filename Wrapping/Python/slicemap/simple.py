@@ -56,6 +56,7 @@ from .pipeline import (
     check_bounds,
     check_choice,
     create_voxelizer,
+    set_attributes,
     update,
 )
 from .scenes import READERS, MeshReader, default_scene
@@ -207,6 +208,9 @@ def Voxelize(
     BoundsPadding=1.0,
     FillRule=None,
     LongestDimension=None,
+    Attributes=None,
+    AttributeReduction=None,
+    AttributeFill=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or
@@ -247,6 +251,16 @@ def Voxelize(
         and soups; NonZero on closed meshes, bit for bit).
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
+    Attributes : str or list of str, optional
+        Point or cell arrays of the mesh carried into the voxels its surface
+        touches (the conservative shell, in any Mode), as point arrays of the
+        same names and components (unsigned char colours stay unsigned char,
+        others become float).
+    AttributeReduction : 'Mean', 'Max', 'Min' or 'Area', optional
+        How the values of the triangles touching a voxel combine (default
+        Mean; Area: weighted by each triangle's area inside the voxel).
+    AttributeFill : float, optional
+        The attributes' value off the shell (default 0).
 
     Returns
     -------
@@ -271,6 +285,7 @@ def Voxelize(
     )
     port, keep = _input(Input, "Voxelize")
     filt = create_voxelizer(backend, dims, mode, fill, bounds)
+    set_attributes(filt, Attributes, AttributeReduction, AttributeFill)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))

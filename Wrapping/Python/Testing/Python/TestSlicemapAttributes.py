@@ -26,13 +26,23 @@ from vtkmodules.vtkCommonCore import vtkPoints, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 
-from slicemap import vtkSlicemapExactVoxelizer, vtkSlicemapVoxelizer
+from slicemap import vtkSlicemapAutoVoxelizer, vtkSlicemapExactVoxelizer, vtkSlicemapVoxelizer
 from slicemap.pipeline import update
 from slicemap.scenes import read_mesh
+
+from slicemap_test_helpers import TemporaryDirectoryTestCase, write_mesh
+from slicemap_test_helpers import run_slicemap as slicemap
 
 DATA = os.environ.get("SLICEMAP_TEST_DATA", "")
 ELEPHANT = os.path.join(DATA, "meshes", "elephant.off")
 BUNNY = os.path.join(DATA, "meshes", "bunny00.off")
+PARAVIEW_XML = os.path.join(
+    os.path.dirname(os.path.abspath(__file__)),
+    *[".."] * 4,
+    "ParaView",
+    "Plugin",
+    "SlicemapFilters.xml",
+)
 TOLERANCE = 1e-9  # relative to the coordinates' scale
 FILL = -7.0
 REDUCTIONS = ("Mean", "Max", "Min", "Area")
@@ -451,6 +461,119 @@ class TestAttributes(unittest.TestCase):
         append.Update()
         with self.assertRaisesRegex(RuntimeError, 'no point or cell array "Colour"'):
             voxelize(append.GetOutput(), ["Colour"])
+
+
+class TestEntryPoints(TemporaryDirectoryTestCase):
+    """slicemap.simple, the command line and ParaView's Voxelize set the same
+    attributes as the filter (slicemap.pyvista in TestSlicemapPyVista)."""
+
+    def expected(self, mesh, reduction, fill):
+        voxelizer = voxelize(mesh, ["Colour", "Height"], reduction, dims=(20, 14, 16))
+        voxelizer.SetAttributeFillValue(fill)
+        update(voxelizer)
+        return voxelizer.GetOutput()
+
+    def assert_same(self, image, expected):
+        for name in ("Occupancy", "Colour", "Height"):
+            np.testing.assert_array_equal(image_array(image, name), image_array(expected, name))
+
+    def test_simple(self):
+        from slicemap.simple import Fetch, Voxelize
+
+        mesh = real_mesh()
+        volume = Voxelize(
+            Input=mesh,
+            Dimensions=[20, 14, 16],
+            Backend="Exact",
+            Attributes=["Colour", "Height"],
+            AttributeReduction="Max",
+            AttributeFill=-1,
+        )
+        self.assert_same(Fetch(volume), self.expected(mesh, "Max", -1.0))
+        with self.assertRaisesRegex(TypeError, "Attributes must name one or more arrays"):
+            Voxelize(Input=mesh, Attributes=[])
+        with self.assertRaisesRegex(ValueError, "AttributeReduction must be one of"):
+            Voxelize(Input=mesh, Attributes="Colour", AttributeReduction="median")
+
+    def test_command_line(self):
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
+        from slicemap.formats import read_volume
+
+        mesh = real_mesh()
+        path = self.path("elephant.vtp")
+        write_mesh(path, mesh)
+        out = self.path("out.vti")
+        grid = ["--dims", "20", "14", "16", "--backend", "exact"]
+        options = ["--attributes", "Colour,Height", "--attribute-reduction", "area"]
+        code, _, stderr = slicemap(
+            "voxelize", path, "-o", out, *grid, *options, "--attribute-fill", "2.5"
+        )
+        self.assertEqual(code, 0, stderr)
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(out)
+        reader.Update()
+        self.assert_same(reader.GetOutput(), self.expected(mesh, "Area", 2.5))
+        self.assertEqual(read_volume(out).GetDimensions(), (20, 14, 16))
+        # formats without a place for the arrays, a missing array, a block without it
+        code, _, stderr = slicemap("voxelize", path, "-o", self.path("out.npy"), *options)
+        self.assertEqual(
+            (code, "--attributes are written to .vti outputs only" in stderr), (2, True)
+        )
+        code, _, stderr = slicemap(
+            "voxelize", path, "-o", self.path("missing.vti"), "--attributes", "Nope"
+        )
+        self.assertEqual(code, 1)
+        self.assertIn(
+            'no point or cell array "Nope"; point arrays: Colour; cell arrays: Height', stderr
+        )
+        self.assertFalse(os.path.exists(self.path("missing.vti")))
+        from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+        from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter
+
+        ball = vtkSphereSource()
+        ball.SetCenter(mesh.GetCenter())
+        ball.Update()
+        parts = vtkMultiBlockDataSet()
+        parts.SetBlock(0, mesh)
+        parts.SetBlock(1, ball.GetOutput())  # without the array
+        blocks = self.path("blocks.vtm")
+        writer = vtkXMLMultiBlockDataWriter()
+        writer.SetFileName(blocks)
+        writer.SetInputData(parts)
+        writer.Write()
+        code, _, stderr = slicemap(
+            "voxelize", blocks, "-o", self.path("blocks.vti"), "--attributes", "Colour"
+        )
+        self.assertEqual(code, 1, stderr)
+        self.assertIn('no point or cell array "Colour"', stderr)
+        self.assertFalse(os.path.exists(self.path("blocks.vti")))
+
+    def test_paraview_properties(self):
+        """Voxelize's attribute properties call the filter's own methods."""
+        import xml.etree.ElementTree as ElementTree
+
+        proxy = ElementTree.parse(PARAVIEW_XML).find(".//SourceProxy[@name='Voxelize']")
+        voxelizer = vtkSlicemapAutoVoxelizer()
+        properties = {p.get("name"): p for p in proxy if p.get("name", "").startswith("Attribute")}
+        self.assertEqual(
+            set(properties), {"AttributeArrays", "AttributeReduction", "AttributeFillValue"}
+        )
+        for element in properties.values():
+            for command in ("command", "clean_command"):
+                if element.get(command):
+                    self.assertTrue(hasattr(voxelizer, element.get(command)), element.get(command))
+        entries = properties["AttributeReduction"].findall(".//Entry")
+        self.assertEqual(
+            {e.get("text"): int(e.get("value")) for e in entries},
+            {
+                "Mean": voxelizer.ATTRIBUTE_MEAN,
+                "Max": voxelizer.ATTRIBUTE_MAX,
+                "Min": voxelizer.ATTRIBUTE_MIN,
+                "Area": voxelizer.ATTRIBUTE_AREA,
+            },
+        )
 
 
 if __name__ == "__main__":

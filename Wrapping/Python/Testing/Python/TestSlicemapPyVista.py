@@ -159,11 +159,40 @@ class TestSlicemapPyVista(unittest.TestCase):
             (ValueError, "bounds", dict(mesh=sphere, bounds=(1, 0, 0, 1, 0, 1))),
             (ValueError, "padding", dict(mesh=sphere, padding=-1)),
             (TypeError, "progress_bar", dict(mesh=sphere, progress_bar="yes")),
+            (TypeError, "attributes", dict(mesh=sphere, attributes=[1])),
+            (ValueError, "attribute_reduction", dict(mesh=sphere, attribute_reduction="mode")),
+            (TypeError, "attribute_fill", dict(mesh=sphere, attribute_fill="0")),
         ]
         for error, name, kwargs in cases:
             with self.assertRaises(error, msg=name) as caught:
                 self.smpv.voxelize(**kwargs)
             self.assertIn(name, str(caught.exception))
+
+    def test_attributes(self):
+        """A point array of the mesh carried into the shell: the filter's own."""
+        mesh = pv.Sphere()
+        mesh["Height"] = mesh.points[:, 2]
+        dims, bounds = (20, 18, 16), grown(mesh.bounds)
+        grid = self.smpv.voxelize(
+            mesh,
+            dims=dims,
+            bounds=bounds,
+            backend="exact",
+            attributes=["Height"],
+            attribute_reduction="max",
+            attribute_fill=-5.0,
+        )
+        exact = slicemap.vtkSlicemapExactVoxelizer()
+        exact.SetInputData(mesh)
+        exact.SetDimensions(*dims)
+        exact.SetModelBounds(*bounds)
+        exact.AddAttributeArray("Height")
+        exact.SetAttributeReductionToMax()
+        exact.SetAttributeFillValue(-5.0)
+        exact.Update()
+        want = vtk_to_numpy(exact.GetOutput().GetPointData().GetArray("Height"))
+        self.assertTrue(np.array_equal(np.asarray(grid["Height"]), want))
+        self.assertGreater(int((want > -5.0).sum()), 0)
 
     def test_wrap_every_filter_output(self):
         sphere = slicemap.simple.Sphere(Radius=1.0)
