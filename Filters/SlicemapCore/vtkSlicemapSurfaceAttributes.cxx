@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace
@@ -57,10 +58,12 @@ double Ratio(double a, double b)
 // touches is never rejected; a box it misses by less is kept (a near-tie).
 constexpr double RelativeMargin = 1e-12;
 
-// A triangle's separating axes (box normals, its normal, edge x box axis; the
-// null ones left out) and its projection [Min, Max] onto each, widened by
-// Margin: the closed boxes it touches pass every axis, those it misses by more
-// than the margin fail one. `maxFace[c]`: the largest |coordinate| of a face.
+// A triangle's separating axes but the box normals (its normal, edge x box
+// axis; the null ones left out) and its projection [Min, Max] onto each,
+// widened by Margin: the closed boxes it touches pass every axis, those it
+// misses by more than the margin fail one, or a box normal: the boxes visited
+// are those that meet the triangle's bounding box, which the box normals
+// alone cannot separate. `maxFace[c]`: the largest |coordinate| of a face.
 struct SeparatingAxes
 {
   void Set(const double v[3][3], const double maxFace[3])
@@ -70,12 +73,6 @@ struct SeparatingAxes
     {
       this->Scale[c] =
         maxFace[c] + std::max({ std::fabs(v[0][c]), std::fabs(v[1][c]), std::fabs(v[2][c]) });
-    }
-    for (int b = 0; b < 3; ++b)
-    {
-      double unit[3] = { 0.0, 0.0, 0.0 };
-      unit[b] = 1.0;
-      this->Add(unit, unit, v);
     }
     double e[3][3], normal[3], magnitude[3];
     for (int j = 0; j < 3; ++j)
@@ -137,8 +134,8 @@ struct SeparatingAxes
   }
 
   double Scale[3];
-  double Axis[16][3];
-  double Min[16], Max[16];
+  double Axis[10][3];
+  double Min[10], Max[10];
   int Count = 0;
 };
 
@@ -348,9 +345,11 @@ void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdTy
     vtkSMPTools::For(0, data->GetNumberOfTuples(),
       [&](vtkIdType b, vtkIdType e)
       {
+        std::vector<double> tuple(m);
         for (vtkIdType i = b; i < e; ++i)
         {
-          data->GetTuple(i, &source.Values[i * m]);
+          data->GetTuple(i, tuple.data());
+          std::copy(tuple.begin(), tuple.end(), source.Values.begin() + i * m);
         }
       });
   }
@@ -389,6 +388,8 @@ public:
       this->MaxFace[a] =
         std::max(std::fabs(this->Faces[a].front()), std::fabs(this->Faces[a].back()));
     }
+    this->PerFaceArea = std::min({ this->PerUnit[0] * this->PerUnit[1],
+      this->PerUnit[1] * this->PerUnit[2], this->PerUnit[0] * this->PerUnit[2] });
     for (const Source& source : owner.Sources)
     {
       this->Components += source.Components;
@@ -405,15 +406,15 @@ private:
   // A thread's accumulators of one slab's voxels, zero but where Touched says.
   struct Accumulators
   {
-    std::vector<double> Values;
+    std::vector<float> Values; // float: half the memory the walk visits at random
     std::vector<vtkIdType> Touched;
   };
   bool Range(vtkIdType t, double v[3][3], int first[3], int last[3], bool& all) const;
   void Bucket(int depth);
   void Slab(int s, Accumulators& accumulators) const;
   void Accumulate(vtkIdType t, const double v[3][3], const double centre[3], const double lo[3],
-    const double hi[3], double* acc) const;
-  void Finish(const double* acc, vtkIdType voxel) const;
+    const double hi[3], float* acc) const;
+  void Finish(const float* acc, vtkIdType voxel) const;
   vtkIdType CellOf(vtkIdType t) const
   {
     return this->Owner.Cells ? this->Owner.Cells[t] : this->Owner.FirstCell + t;
@@ -434,6 +435,7 @@ private:
   std::vector<double> Faces[3];
   std::vector<double> Centres[3];
   double PerUnit[3]; // voxels a unit of length
+  double PerFaceArea;
   double MaxFace[3];
   int Components = 0;
   bool PointArrays = false;
@@ -507,7 +509,8 @@ void vtkSlicemapSurfaceAttributes::Walk::Bucket(int depth)
   this->Depth = depth;
   const int slabs = (this->Extent[5] - this->Extent[4]) / depth + 1;
   const vtkIdType n = this->Owner.NumberOfTriangles;
-  std::vector<int> span(2 * static_cast<size_t>(n), -1); // first and last slab, -1: none
+  // first and last slab (-1: none) and first row of each triangle
+  std::vector<int> span(3 * static_cast<size_t>(n), -1);
   vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
@@ -522,45 +525,54 @@ void vtkSlicemapSurfaceAttributes::Walk::Bucket(int depth)
         }
         if (this->Range(t, v, first, last, all))
         {
-          span[2 * t] = (first[2] - this->Extent[4]) / depth;
-          span[2 * t + 1] = (last[2] - this->Extent[4]) / depth;
+          span[3 * t] = (first[2] - this->Extent[4]) / depth;
+          span[3 * t + 1] = (last[2] - this->Extent[4]) / depth;
+          span[3 * t + 2] = first[1] - this->Extent[2];
         }
       }
     });
-  this->SlabStarts.assign(slabs + 1, 0);
+  // A counting sort by (slab, first row, triangle): a slab's triangles sweep
+  // its rows, so that the accumulators they visit stay in the cache, in an
+  // order that does not depend on the threads.
+  const vtkIdType rows = this->NY;
+  std::vector<vtkIdType> starts(slabs * rows + 1, 0);
   for (vtkIdType t = 0; t < n; ++t)
   {
-    for (int s = span[2 * t]; s >= 0 && s <= span[2 * t + 1]; ++s)
+    for (int s = span[3 * t]; s >= 0 && s <= span[3 * t + 1]; ++s)
     {
-      ++this->SlabStarts[s + 1];
+      ++starts[s * rows + span[3 * t + 2] + 1];
     }
   }
-  for (int s = 0; s < slabs; ++s)
+  std::partial_sum(starts.begin(), starts.end(), starts.begin());
+  this->SlabTriangles.resize(starts.back());
+  std::vector<vtkIdType> next(starts.begin(), starts.end() - 1);
+  for (vtkIdType t = 0; t < n; ++t)
   {
-    this->SlabStarts[s + 1] += this->SlabStarts[s];
-  }
-  this->SlabTriangles.resize(this->SlabStarts[slabs]);
-  std::vector<vtkIdType> next(this->SlabStarts.begin(), this->SlabStarts.end() - 1);
-  for (vtkIdType t = 0; t < n; ++t) // in triangle order: each slab's sums in that order
-  {
-    for (int s = span[2 * t]; s >= 0 && s <= span[2 * t + 1]; ++s)
+    for (int s = span[3 * t]; s >= 0 && s <= span[3 * t + 1]; ++s)
     {
-      this->SlabTriangles[next[s]++] = t;
+      this->SlabTriangles[next[s * rows + span[3 * t + 2]]++] = t;
     }
+  }
+  this->SlabStarts.resize(slabs + 1);
+  for (int s = 0; s <= slabs; ++s)
+  {
+    this->SlabStarts[s] = starts[s * rows];
   }
 }
 
 void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[3][3],
-  const double centre[3], const double lo[3], const double hi[3], double* acc) const
+  const double centre[3], const double lo[3], const double hi[3], float* acc) const
 {
   double w[3] = { 0.0, 0.0, 0.0 };
   if (this->PointArrays)
   {
     ClosestBarycentric(v, centre, w);
   }
-  const double weight = this->Reduction == AREA ? ClippedArea(v, lo, hi) : 1.0;
-  const bool first = acc[0] == 0.0;
-  acc[0] += 1.0;
+  // in units of a voxel face's area, which float holds at any scale
+  const auto weight =
+    static_cast<float>(this->Reduction == AREA ? ClippedArea(v, lo, hi) * this->PerFaceArea : 1.0);
+  const bool first = acc[0] == 0.0F;
+  acc[0] += 1.0F;
   const int n = this->Components;
   if (this->Reduction == AREA)
   {
@@ -572,13 +584,13 @@ void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[
   for (const Source& source : this->Owner.Sources)
   {
     const int m = source.Components;
-    const double* values = source.Values.data();
+    const float* values = source.Values.data();
     for (int k = 0; k < m; ++k, ++c)
     {
-      const double x = source.OnCells ? values[cell * m + k]
-                                      : w[0] * values[ids[0] * m + k] +
-          w[1] * values[ids[1] * m + k] + w[2] * values[ids[2] * m + k];
-      double& value = acc[1 + c];
+      const auto x = static_cast<float>(source.OnCells ? values[cell * m + k]
+                                                       : w[0] * values[ids[0] * m + k] +
+            w[1] * values[ids[1] * m + k] + w[2] * values[ids[2] * m + k]);
+      float& value = acc[1 + c];
       switch (this->Reduction)
       {
         case MAX:
@@ -598,12 +610,12 @@ void vtkSlicemapSurfaceAttributes::Walk::Accumulate(vtkIdType t, const double v[
   }
 }
 
-void vtkSlicemapSurfaceAttributes::Walk::Finish(const double* acc, vtkIdType voxel) const
+void vtkSlicemapSurfaceAttributes::Walk::Finish(const float* acc, vtkIdType voxel) const
 {
   const int n = this->Components;
   // the area-weighted mean, or the plain one where the triangles meet the box in no area
-  const bool weighted = this->Reduction == AREA && acc[1 + 2 * n] > 0.0;
-  const double* sums = this->Reduction == AREA && !weighted ? acc + 1 + n : acc + 1;
+  const bool weighted = this->Reduction == AREA && acc[1 + 2 * n] > 0.0F;
+  const float* sums = this->Reduction == AREA && !weighted ? acc + 1 + n : acc + 1;
   const double divisor = weighted ? acc[1 + 2 * n] : acc[0];
   const bool averaged = this->Reduction == MEAN || this->Reduction == AREA;
   int c = 0;
@@ -632,9 +644,9 @@ void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, Accumulators& accumulators)
   const size_t size = static_cast<size_t>(this->NX * this->NY) * this->Depth * this->Stride;
   if (accumulators.Values.size() < size)
   {
-    accumulators.Values.assign(size, 0.0);
+    accumulators.Values.assign(size, 0.0F);
   }
-  double* values = accumulators.Values.data();
+  float* values = accumulators.Values.data();
   double v[3][3];
   int first[3], last[3];
   bool all;
@@ -643,6 +655,11 @@ void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, Accumulators& accumulators)
     if (i + PrefetchDistance < this->SlabStarts[s + 1])
     {
       this->Prefetch(this->SlabTriangles[i + PrefetchDistance]);
+    }
+    if (i + 2 * PrefetchDistance < this->SlabStarts[s + 1])
+    {
+      // the ids the prefetch above reads later: in row order, triangles jump about
+      __builtin_prefetch(this->Owner.Triangles + 3 * this->SlabTriangles[i + 2 * PrefetchDistance]);
     }
     const vtkIdType t = this->SlabTriangles[i];
     this->Range(t, v, first, last, all);
@@ -671,7 +688,7 @@ void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, Accumulators& accumulators)
             centre[0] = this->Centres[0][x];
             const vtkIdType voxel =
               ((z - k0) * this->NY + (y - this->Extent[2])) * this->NX + (x - this->Extent[0]);
-            double* acc = values + voxel * this->Stride;
+            float* acc = values + voxel * this->Stride;
             if (acc[0] == 0.0)
             {
               accumulators.Touched.push_back(voxel);
@@ -686,7 +703,7 @@ void vtkSlicemapSurfaceAttributes::Walk::Slab(int s, Accumulators& accumulators)
   const vtkIdType offset = (k0 - this->Extent[4]) * this->NX * this->NY;
   for (vtkIdType voxel : accumulators.Touched)
   {
-    double* acc = values + voxel * this->Stride;
+    float* acc = values + voxel * this->Stride;
     this->Finish(acc, offset + voxel);
     std::fill_n(acc, this->Stride, 0.0);
   }

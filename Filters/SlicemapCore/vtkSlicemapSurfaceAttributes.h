@@ -92,7 +92,7 @@ private:
     bool Colour;
     int Components;
     vtkSmartPointer<vtkDataArray> Data;
-    std::vector<double> Values; // Data's tuples (SetTriangles), components fastest
+    std::vector<float> Values; // Data's tuples (SetTriangles), components fastest
   };
   class Walk;
 

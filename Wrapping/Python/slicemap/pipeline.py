@@ -24,6 +24,8 @@
   value) checked and set, for every entry point.
 """
 
+import numbers
+
 from vtkmodules.vtkCommonCore import VTK_STRING
 
 from . import vtkSlicemapVoxelizerBase as _Base
@@ -188,7 +190,7 @@ def set_attributes(
         reduction = check_choice(reduction, ATTRIBUTE_REDUCTIONS, reduction_option)
         voxelizer.SetAttributeReduction(ATTRIBUTE_REDUCTIONS[reduction])
     if fill is not None:
-        if isinstance(fill, bool) or not isinstance(fill, (int, float)):
+        if isinstance(fill, bool) or not isinstance(fill, numbers.Real):
             raise TypeError(f"{fill_option} must be a number, not {fill!r}")
         voxelizer.SetAttributeFillValue(float(fill))
     return voxelizer
