@@ -195,6 +195,20 @@ void ClosestBarycentric(const double v[3][3], const double p[3], double w[3])
 // adds at most one corner).
 double ClippedArea(const double v[3][3], const double lo[3], const double hi[3])
 {
+  bool inside = true; // most triangles of a fine mesh: no clipping
+  for (int c = 0; c < 3; ++c)
+  {
+    inside = inside && std::min({ v[0][c], v[1][c], v[2][c] }) >= lo[c] &&
+      std::max({ v[0][c], v[1][c], v[2][c] }) <= hi[c];
+  }
+  if (inside)
+  {
+    double e1[3], e2[3], n[3];
+    Subtract(v[1], v[0], e1);
+    Subtract(v[2], v[0], e2);
+    Cross(e1, e2, n);
+    return 0.5 * std::sqrt(Dot(n, n));
+  }
   double polygon[2][9][3];
   int n = 3;
   for (int j = 0; j < 3; ++j)

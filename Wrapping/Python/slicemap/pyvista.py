@@ -15,6 +15,19 @@ for an open one).
 PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
 PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
 made with ``--system-site-packages``.
+
+Examples
+--------
+>>> import pyvista as pv
+>>> from slicemap.pyvista import voxelize
+>>> grid = voxelize(pv.Sphere(radius=1.0), dims=32, mode='solid')
+>>> grid.dimensions
+(32, 32, 32)
+>>> 13500 < int(grid['Occupancy'].sum()) < 14700
+True
+>>> shell = grid.threshold(0.5, scalars='Occupancy')  # a pyvista filter
+>>> shell.n_cells > 0
+True
 """
 
 import math
@@ -155,16 +168,9 @@ def voxelize(
         Voxels added on each side of the mesh's bounds (without ``bounds``).
     progress_bar : bool
         Show a progress bar on stderr (when it is a terminal).
-    attributes : str or sequence of str, optional
-        Point or cell arrays of the mesh (colours, scalars, vectors) carried
-        into the voxels its surface touches (the conservative shell, in any
-        mode), as point arrays of the same names and components (uint8
-        colours stay uint8, others become float32).
-    attribute_reduction : {'mean', 'max', 'min', 'area'}, optional
-        How the values of the triangles touching a voxel combine (default
-        mean; area: weighted by each triangle's area inside the voxel).
-    attribute_fill : float, optional
-        The attributes' value off the shell (default 0).
+    attributes, attribute_reduction, attribute_fill : optional
+        Point or cell arrays carried onto the voxels the surface touches:
+        names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
 
     Returns
     -------
@@ -182,18 +188,7 @@ def voxelize(
         The voxelizer's error (too large a grid, an adaptive grid's winding
         solid of an open mesh).
 
-    Examples
-    --------
-    >>> import pyvista as pv
-    >>> from slicemap.pyvista import voxelize
-    >>> grid = voxelize(pv.Sphere(radius=1.0), dims=32, mode='solid')
-    >>> grid.dimensions
-    (32, 32, 32)
-    >>> 13500 < int(grid['Occupancy'].sum()) < 14700
-    True
-    >>> shell = grid.threshold(0.5, scalars='Occupancy')  # a pyvista filter
-    >>> shell.n_cells > 0
-    True
+    Examples: the module's.
     """
     arguments = _voxelize_arguments(
         mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar

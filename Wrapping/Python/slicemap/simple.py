@@ -28,6 +28,16 @@ True
 >>> path = os.path.join(tempfile.mkdtemp(), 'ball.vdb')
 >>> SaveData(path, Input=volume, GridType='Fog')
 
+The GPU and the exact backend give the same voxels (ties apart):
+
+>>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid',
+...                Backend='GPU')
+>>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
+...                  Mode='Solid', Backend='Exact')
+>>> _ = Fetch(gpu), Fetch(exact)
+>>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
+True
+
 The active source threads through a script:
 
 >>> Sphere(Radius=0.5)                             # doctest: +ELLIPSIS
@@ -251,33 +261,17 @@ def Voxelize(
         and soups; NonZero on closed meshes, bit for bit).
     LongestDimension : positive int, optional
         Without Dimensions: the voxels along the longest side (default 256).
-    Attributes : str or list of str, optional
-        Point or cell arrays of the mesh carried into the voxels its surface
-        touches (the conservative shell, in any Mode), as point arrays of the
-        same names and components (unsigned char colours stay unsigned char,
-        others become float).
-    AttributeReduction : 'Mean', 'Max', 'Min' or 'Area', optional
-        How the values of the triangles touching a voxel combine (default
-        Mean; Area: weighted by each triangle's area inside the voxel).
-    AttributeFill : float, optional
-        The attributes' value off the shell (default 0).
+    Attributes, AttributeReduction, AttributeFill : optional
+        Point or cell arrays carried onto the voxels the surface touches:
+        names, 'Mean', 'Max', 'Min' or 'Area', the value elsewhere (0).
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
-        Its output 0 is a vtkImageData with "Occupancy" point scalars; after
-        an update GetNumberOfOccupiedVoxels() and GetStageSeconds(name) report.
+        Output 0: a vtkImageData with "Occupancy" point scalars (and the
+        attributes); GetNumberOfOccupiedVoxels(), GetStageSeconds(name).
 
-    Examples
-    --------
-    >>> from slicemap.simple import Sphere, Voxelize, Fetch
-    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid',
-    ...                Backend='GPU')
-    >>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
-    ...                  Mode='Solid', Backend='Exact')
-    >>> _ = Fetch(gpu), Fetch(exact)
-    >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
-    True
+    Examples: the module's (the backends agree).
     """
     mode, fill, axis, backend = _check_method(Mode, FillRule, SlicingAxis, Backend)
     dims, bounds, options = _check_grid(
