@@ -331,12 +331,6 @@ bool vtkSlicemapSurfaceAttributes::SetArrays(
   return true;
 }
 
-bool vtkSlicemapSurfaceAttributes::HasCellArrays() const
-{
-  return std::any_of(this->Sources.begin(), this->Sources.end(),
-    [](const Source& source) { return source.OnCells; });
-}
-
 void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdType* triangles,
   vtkIdType numberOfTriangles, const vtkIdType* cells, vtkIdType firstCell)
 {
@@ -350,7 +344,7 @@ void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdTy
         points->GetPoint(i, &this->Points[3 * i]);
       }
     });
-  // the arrays' tuples in double, read once
+  // the arrays' tuples as float (the outputs' precision), read once
   for (Source& source : this->Sources)
   {
     vtkDataArray* data = source.Data;

@@ -7,8 +7,9 @@
  *
  * A voxel is on the shell iff some triangle touches its closed box (the faces
  * Bounds + k * Spacing, as the exact backend's conservative mode places them):
- * the separating axis test (Akenine-Möller 2001: the box normals, the
- * triangle's normal and the nine edge-by-axis cross products) in double, with
+ * the separating axis test (Akenine-Möller 2001: the box normals, by visiting
+ * only the boxes that meet the triangle's bounding box, then the triangle's
+ * normal and the nine edge-by-axis cross products) in double, with
  * closed comparisons, so touching counts; it is complete for degenerate
  * triangles too (a segment's or a point's axes are among those). Each
  * comparison keeps a margin of 1e-12 of the magnitudes involved, far above its
@@ -25,9 +26,10 @@
  *
  * The work is a walk over the voxels of each triangle's bounding box, in slabs
  * of the output's z slices processed in parallel: each slab accumulates its own
- * triangles (those reaching its slices) into a buffer of its voxels, in
- * triangle order, then writes its finished voxels, so the result does not
- * depend on the number of threads.
+ * triangles (those reaching its slices, in the order of their first row, then
+ * of their ids) into float accumulators of its voxels, then writes the voxels
+ * they touched (the others keep the fill value), so the result does not depend
+ * on the number of threads.
  */
 #ifndef vtkSlicemapSurfaceAttributes_h
 #define vtkSlicemapSurfaceAttributes_h
@@ -62,9 +64,6 @@ public:
    * tuples than points or cells, or is named like the output's "Occupancy".
    */
   bool SetArrays(vtkPolyData* input, const std::vector<std::string>& names, std::string& error);
-
-  /// Whether a cell-data array was found (the triangles' cells are needed).
-  bool HasCellArrays() const;
 
   /**
    * The surface: `triangles` (3 point ids each, into `points`, whose first
