@@ -55,6 +55,7 @@ const char* vtkSlicemapVoxelizerBase::GetAttributeReductionAsString()
 
 bool vtkSlicemapVoxelizerBase::ValidateAttributes(vtkPolyData* input)
 {
+  this->AttributeBytesPerVoxel = 0.0;
   if (this->AttributeArrays.empty())
   {
     return true;
@@ -74,6 +75,7 @@ bool vtkSlicemapVoxelizerBase::ValidateAttributes(vtkPolyData* input)
     vtkErrorMacro(<< error);
     return false;
   }
+  this->AttributeBytesPerVoxel = attributes.BytesPerVoxel();
   return true;
 }
 

@@ -331,6 +331,16 @@ bool vtkSlicemapSurfaceAttributes::SetArrays(
   return true;
 }
 
+double vtkSlicemapSurfaceAttributes::BytesPerVoxel() const
+{
+  double bytes = 0.0;
+  for (const Source& source : this->Sources)
+  {
+    bytes += source.Components * (source.Colour ? 1.0 : 4.0);
+  }
+  return bytes;
+}
+
 void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdType* triangles,
   vtkIdType numberOfTriangles, const vtkIdType* cells, vtkIdType firstCell)
 {

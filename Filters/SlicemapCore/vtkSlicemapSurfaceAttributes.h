@@ -65,6 +65,9 @@ public:
    */
   bool SetArrays(vtkPolyData* input, const std::vector<std::string>& names, std::string& error);
 
+  /// Bytes a voxel of the output arrays takes (after SetArrays).
+  double BytesPerVoxel() const;
+
   /**
    * The surface: `triangles` (3 point ids each, into `points`, whose first
    * points are the input's) and, for cell data, each triangle's cell of the

@@ -832,10 +832,12 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     const double adaptive = this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid
       ? 12.0 * grid.NumberOfVoxels()
       : 0.0;
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive;
+    const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + attributes;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
          << (this->FuseAxes ? ", the three axes' volumes" : "")
+         << (attributes > 0.0 ? ", the attribute arrays" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
   }

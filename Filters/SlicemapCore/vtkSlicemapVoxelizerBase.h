@@ -723,6 +723,7 @@ protected:
   static constexpr const char* SOURCE_CELLS_ARRAY_NAME = "vtkSlicemapSourceCells";
   int AttributeReduction = ATTRIBUTE_MEAN;
   double AttributeFillValue = 0.0;
+  double AttributeBytesPerVoxel = 0.0; // the output arrays', for the memory check
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills

@@ -448,6 +448,10 @@ class TestAttributes(unittest.TestCase):
             with self.subTest(name):
                 with self.assertRaisesRegex(RuntimeError, ".*" + message.replace("(", r"\(")):
                     voxelize(mesh, [name])
+        # the memory check counts the arrays (800 bytes a voxel here: 800 GB)
+        add_array(mesh.GetCellData(), "Wide", np.zeros((60, 200)))
+        with self.assertRaisesRegex(RuntimeError, "MiB of memory are available.*attribute arrays"):
+            voxelize(mesh, ["Wide"], dims=(1000, 1000, 1000))
         with self.assertRaisesRegex(RuntimeError, "the adaptive grid's voxels are not boxes"):
             voxelize(mesh, ["Vector"], Mode=0, GridType=1)
         # a block without the array: an appended multiblock lacks it, named as missing
