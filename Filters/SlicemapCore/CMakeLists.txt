@@ -6,10 +6,12 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCaps.cxx
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
+    vtkSlicemapAttributeRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
@@ -18,4 +20,5 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapGridResolution.h
     vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapSurfaceAttributes.h
     vtkSlicemapTileStreaming.h)

@@ -416,6 +416,8 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   const double paintStart = vtkTimerLog::GetUniversalTime();
   this->FillLabelOutputs(grid, extent, solids, ids, names, outputVector, occupancy);
   this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
+  this->AddAttributes(
+    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(updateStart);
 }
 

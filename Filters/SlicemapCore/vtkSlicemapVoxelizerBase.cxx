@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -41,6 +42,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <tuple>
 
@@ -472,9 +474,11 @@ bool HasBadPointId(vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType& bad
 }
 
 // `input` itself when it holds only triangles; otherwise its polygons and
-// strips through vtkTriangleFilter (lines and vertices dropped).
+// strips through vtkTriangleFilter (lines and vertices dropped), with
+// `cellLabels` carried through as `carriedName`, and the input's cell id of
+// each triangle as cell data `sourceCells` when named.
 vtkSmartPointer<vtkPolyData> Triangulated(
-  vtkPolyData* input, vtkDataArray* cellLabels, const char* carriedName)
+  vtkPolyData* input, vtkDataArray* cellLabels, const char* carriedName, const char* sourceCells)
 {
   bool onlyTriangles = input->GetNumberOfStrips() == 0;
   if (onlyTriangles && input->GetPolys())
@@ -491,15 +495,23 @@ vtkSmartPointer<vtkPolyData> Triangulated(
   shallow->SetPoints(input->GetPoints());
   shallow->SetPolys(input->GetPolys());
   shallow->SetStrips(input->GetStrips());
+  // polygons then strips, after the vertices and lines
+  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
   if (cellLabels)
   {
-    // the polygons' and strips' labels (after the vertices' and lines') carried through
     vtkSmartPointer<vtkDataArray> carried;
     carried.TakeReference(cellLabels->NewInstance());
     carried->SetName(carriedName);
-    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
     carried->InsertTuples(0, shallow->GetNumberOfCells(), first, cellLabels);
     shallow->GetCellData()->AddArray(carried);
+  }
+  if (sourceCells)
+  {
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(sourceCells);
+    ids->SetNumberOfValues(shallow->GetNumberOfCells());
+    std::iota(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues(), first);
+    shallow->GetCellData()->AddArray(ids);
   }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(shallow);
@@ -622,6 +634,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->FillOutputs(grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
+  this->AddAttributes(
+    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(start);
 }
 
@@ -777,7 +791,7 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     this->WarnIfGridMissesInput(points, grid);
   }
-  return true;
+  return this->ValidateAttributes(input);
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
@@ -856,11 +870,13 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
       : 0.0;
     // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
     const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels;
+    const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
          << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
+         << (attributes > 0.0 ? ", the attribute arrays" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
   }
@@ -911,7 +927,8 @@ void vtkSlicemapVoxelizerBase::ExtractTriangles(vtkPolyData* input,
                                 << input->GetNumberOfVerts() << " vertices: only polygons and "
                                 << "strips are voxelized.");
   }
-  surface = Triangulated(input, cellLabels, LabelCellArray);
+  surface = Triangulated(input, cellLabels, LabelCellArray,
+    this->AttributeArrays.empty() ? nullptr : SOURCE_CELLS_ARRAY_NAME);
   vtkCellArray* polys = surface->GetPolys();
   if (!polys)
   {
@@ -1329,6 +1346,13 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateAdaptiveGrid: " << this->GenerateAdaptiveGrid << "\n";
   os << indent << "ColumnNear: " << this->ColumnNear.Get() << "\n";
   os << indent << "ColumnFar: " << this->ColumnFar.Get() << "\n";
+  os << indent << "AttributeArrays:";
+  for (const std::string& name : this->AttributeArrays)
+  {
+    os << " " << name;
+  }
+  os << "\n" << indent << "AttributeReduction: " << this->GetAttributeReductionAsString() << "\n";
+  os << indent << "AttributeFillValue: " << this->AttributeFillValue << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents

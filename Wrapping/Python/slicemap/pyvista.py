@@ -15,6 +15,19 @@ for an open one).
 PyVista 0.43 is the last one that runs on Debian 12's VTK 9.1 without pulling a
 PyPI VTK in: ``pip install --no-deps pyvista==0.43.10 scooby pooch`` in a venv
 made with ``--system-site-packages``.
+
+Examples
+--------
+>>> import pyvista as pv
+>>> from slicemap.pyvista import voxelize
+>>> grid = voxelize(pv.Sphere(radius=1.0), dims=32, mode='solid')
+>>> grid.dimensions
+(32, 32, 32)
+>>> 13500 < int(grid['Occupancy'].sum()) < 14700
+True
+>>> shell = grid.threshold(0.5, scalars='Occupancy')  # a pyvista filter
+>>> shell.n_cells > 0
+True
 """
 
 import math
@@ -33,6 +46,7 @@ from .pipeline import (
     check_bounds,
     check_choice,
     label_options,
+    set_attributes,
     update,
 )
 from .progress import Progress
@@ -143,6 +157,9 @@ def voxelize(
     labels=None,
     label_array=None,
     overlap=None,
+    attributes=None,
+    attribute_reduction=None,
+    attribute_fill=None,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -175,6 +192,9 @@ def voxelize(
         A label volume ("Labels", the label table in ``field_data``): labels True or
         'blocks' (a MultiBlock's), 'array' (the integer cell array ``label_array``) or
         'component'; overlap 'last' (default), 'first', 'smallest' or 'priority=L1,L2,...'.
+    attributes, attribute_reduction, attribute_fill : optional
+        Point or cell arrays carried onto the voxels the surface touches:
+        names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
 
     Returns
     -------
@@ -190,22 +210,14 @@ def voxelize(
     RuntimeError
         The voxelizer's error (too large a grid, an adaptive grid's winding solid).
 
-    Examples
-    --------
-    >>> import pyvista as pv
-    >>> from slicemap.pyvista import voxelize
-    >>> grid = voxelize(pv.Sphere(radius=1.0), dims=32, mode='solid')
-    >>> grid.dimensions
-    (32, 32, 32)
-    >>> 13500 < int(grid['Occupancy'].sum()) < 14700
-    True
-    >>> grid.threshold(0.5, scalars='Occupancy').n_cells > 0  # a pyvista filter
-    True
+    Examples: the module's.
     """
     arguments = _voxelize_arguments(
         mesh, dims, spacing, mode, fill, backend, bounds, padding, progress_bar
     )
     voxelizer = simple.Voxelize(**arguments, **_label_arguments(labels, label_array, overlap))
+    names = ("attributes", "attribute_reduction", "attribute_fill")
+    set_attributes(voxelizer, attributes, attribute_reduction, attribute_fill, names)
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

@@ -28,6 +28,16 @@ True
 >>> path = os.path.join(tempfile.mkdtemp(), 'ball.vdb')
 >>> SaveData(path, Input=volume, GridType='Fog')
 
+The GPU and the exact backend give the same voxels (ties apart):
+
+>>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24, 24, 24], Mode='Solid',
+...                Backend='GPU')
+>>> exact = Voxelize(Input=gpu.GetInputAlgorithm(), Dimensions=[24, 24, 24],
+...                  Mode='Solid', Backend='Exact')
+>>> _ = Fetch(gpu), Fetch(exact)
+>>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
+True
+
 The active source threads through a script:
 
 >>> Sphere(Radius=0.5)                             # doctest: +ELLIPSIS
@@ -57,6 +67,7 @@ from .pipeline import (
     check_choice,
     create_voxelizer,
     label_options,
+    set_attributes,
     set_labels,
     update,
 )
@@ -212,6 +223,9 @@ def Voxelize(
     Labels=None,
     LabelArray=None,
     Overlap=None,
+    Attributes=None,
+    AttributeReduction=None,
+    AttributeFill=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or 'Auto' (the
@@ -250,21 +264,17 @@ def Voxelize(
         A label volume ("Labels" scalars, the label table in field data): Labels 'blocks'
         (a composite's leaves), 'array' (the integer cell array LabelArray) or 'component';
         Overlap 'last' (default), 'first', 'smallest' or 'priority=L1,L2,...' (highest first).
+    Attributes, AttributeReduction, AttributeFill : optional
+        Point or cell arrays carried onto the voxels the surface touches:
+        names, 'Mean', 'Max', 'Min' or 'Area', the value elsewhere (0).
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
-        Its output 0 is a vtkImageData with "Occupancy" point scalars; after an update
-        GetNumberOfOccupiedVoxels() and GetStageSeconds(name) report.
+        Output 0: a vtkImageData with "Occupancy" point scalars (and the
+        attributes); GetNumberOfOccupiedVoxels(), GetStageSeconds(name).
 
-    Examples
-    --------
-    >>> from slicemap.simple import Sphere, Voxelize, Fetch
-    >>> gpu = Voxelize(Input=Sphere(Radius=1.0), Dimensions=[24] * 3, Mode='Solid', Backend='GPU')
-    >>> exact = Voxelize(gpu.GetInputAlgorithm(), [24] * 3, Mode='Solid', Backend='Exact')
-    >>> _ = Fetch(gpu), Fetch(exact)
-    >>> gpu.GetNumberOfOccupiedVoxels() == exact.GetNumberOfOccupiedVoxels()
-    True
+    Examples: the module's (the backends agree).
     """
     mode, fill, axis, backend = _check_method(Mode, FillRule, SlicingAxis, Backend)
     dims, bounds, options = _check_grid(
@@ -273,6 +283,7 @@ def Voxelize(
     labels = label_options(Labels, LabelArray, Overlap)  # checked before any work
     port, keep = _input(Input, "Voxelize")
     filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
+    set_attributes(filt, Attributes, AttributeReduction, AttributeFill)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))

@@ -9,7 +9,8 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapPyVista
   TestSlicemapFormats
   TestSlicemapLabels
-  TestSlicemapLabelCommandLine)
+  TestSlicemapLabelCommandLine
+  TestSlicemapAttributes)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
 # (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
