@@ -564,11 +564,6 @@ int vtkSlicemapVoxelizerBase::RequestData(
   auto input = this->InputSurface(vtkDataObject::GetData(inputVector[0]), false);
   vtkSlicemapOccupancyAllocation occupancy(vtkImageData::GetData(outputVector, 0));
   ClearOutputs(outputVector);
-  if (!input)
-  {
-    vtkErrorMacro("The input is not a vtkPolyData or a vtkCompositeDataSet.");
-    return 0;
-  }
   vtkSlicemapGrid grid;
   vtkSmartPointer<vtkPolyData> surface;
   vtkSmartPointer<vtkPoints> points; // the surface's, or (winding) a copy with the caps' apexes
@@ -745,6 +740,11 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
 
 bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid& grid)
 {
+  if (!input)
+  {
+    vtkErrorMacro("The input is not a vtkPolyData or a vtkCompositeDataSet.");
+    return false;
+  }
   if (!this->SlicemapBackend)
   {
     vtkErrorMacro("No backend: give one with SetSlicemapBackend (a vtkSlicemapGPUBackend or a "
