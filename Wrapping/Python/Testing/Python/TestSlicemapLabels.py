@@ -101,12 +101,12 @@ def random_parts(seed, count=4):
     return parts
 
 
-def voxelizer(data, backend="exact", mode=None, fuse=False, **labels):
+def voxelizer(data, backend="exact", mode=None, fuse=False, dims=DIMS, bounds=BOUNDS, **labels):
     kind = slicemap.vtkSlicemapVoxelizer if backend == "gpu" else slicemap.vtkSlicemapExactVoxelizer
     v = kind()
     v.SetInputData(data)
-    v.SetDimensions(*DIMS)
-    v.SetModelBounds(*BOUNDS)
+    v.SetDimensions(*dims)
+    v.SetModelBounds(*bounds)
     if mode is not None:
         v.SetMode(mode)
     v.SetFuseAxes(fuse)
