@@ -9,6 +9,7 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapPyVista
   TestSlicemapFormats
   TestSlicemapLabels
+  TestSlicemapLabelProperties
   TestSlicemapLabelCommandLine
   TestSlicemapAttributes)
 

@@ -1,0 +1,142 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Label volumes, property tests (issue 25's Tests).
+
+200 random scenes of fixed seeds (2 to 6 closed spheres, ellipsoids and boxes
+of random size, position and turn, some nested in another, some disjoint, the
+rest overlapping; some cut by the grid's faces) as blocks, with a random
+overlap policy (a random priority list), mode, FuseAxes and grid of 16 to 24
+voxels a side: the exact backend's Labels, label table and contested voxels
+equal the policy applied in numpy (TestSlicemapLabels.reference) to the exact
+runs of each part alone on the same grid, with 0 differences; 20 more scenes
+the same on the GPU backend against its own per-part runs.
+"""
+
+import time
+import unittest
+
+import numpy as np
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+
+from slicemap.pipeline import update
+
+import TestSlicemapLabels as labels_test
+
+Base = labels_test.Base
+SCENES = 200
+GPU_SCENES = 20
+MODES = {"solid": Base.SOLID, "surface": Base.SURFACE, "conservative": Base.CONSERVATIVE}
+HALF = 1.9  # the scenes' parts lie in [-HALF, HALF]^3
+
+
+def shape(rng, kind, center, size):
+    """A closed sphere, ellipsoid or box of radius about `size` turned at
+    random; its outer and inner radius (a ball that holds it, one it holds)."""
+    if kind == "box":
+        source = vtkCubeSource()
+        lengths = size * rng.uniform(0.9, 1.6, 3)
+        source.SetXLength(lengths[0])
+        source.SetYLength(lengths[1])
+        source.SetZLength(lengths[2])
+        outer, inner = 0.5 * np.linalg.norm(lengths), 0.5 * lengths.min()
+        scale = (1.0, 1.0, 1.0)
+    else:
+        source = vtkSphereSource()
+        source.SetRadius(1.0)
+        resolution = int(rng.integers(8, 16))
+        source.SetThetaResolution(resolution)
+        source.SetPhiResolution(resolution)
+        scale = size * (rng.uniform(0.6, 1.0, 3) if kind == "ellipsoid" else np.ones(3))
+        # the facets lie inside the ball through the vertices
+        outer, inner = scale.max(), scale.min() * np.cos(np.pi / resolution) ** 2
+    transform = vtkTransform()
+    transform.Translate(*center)
+    transform.RotateWXYZ(rng.uniform(0, 360), *rng.normal(size=3))
+    transform.Scale(*scale)
+    move = vtkTransformPolyDataFilter()
+    move.SetInputConnection(source.GetOutputPort())
+    move.SetTransform(transform)
+    move.Update()
+    return move.GetOutput(), outer, inner
+
+
+def random_scene(seed):
+    """2 to 6 parts: nested in an earlier one, disjoint from all, or free
+    (overlapping), then shuffled so that any of them may come first."""
+    rng = np.random.default_rng(seed)
+    parts, balls = [], []  # balls: (center, outer, inner)
+    for _ in range(int(rng.integers(2, 7))):
+        kind = rng.choice(["sphere", "ellipsoid", "box"])
+        relation = rng.choice(["nested", "disjoint", "free"], p=[0.3, 0.2, 0.5])
+        size = rng.uniform(0.35, 0.9)
+        center = rng.uniform(-0.8, 0.8, 3)  # free parts near the middle: they overlap
+        hosts = [ball for ball in balls if ball[2] > 0.45]  # room for a voxel or two
+        if relation == "nested" and hosts:
+            parent, _, parent_inner = hosts[int(rng.integers(len(hosts)))]
+            size = rng.uniform(0.45, 0.7) * parent_inner
+            # the inner part's outer ball (at most 1.6 * sqrt(3) / 2 of its size) fits
+            room = max(parent_inner - 1.4 * size, 0.0)
+            center = parent + rng.uniform(-1, 1, 3) * room / np.sqrt(3)
+        elif relation == "disjoint":
+            for _ in range(30):
+                center = rng.uniform(-HALF + size, HALF - size, 3)
+                if all(np.linalg.norm(center - c) > o + 1.4 * size for c, o, _ in balls):
+                    break
+        part, outer, inner = shape(rng, kind, center, size)
+        parts.append(part)
+        balls.append((center, outer, inner))
+    order = rng.permutation(len(parts))
+    parts = [parts[i] for i in order]
+    policy = str(rng.choice(list(labels_test.POLICIES)))
+    priority = ()
+    if policy == "priority":
+        listed = int(rng.integers(1, len(parts) + 1))
+        priority = tuple(int(i) for i in rng.permutation(len(parts))[:listed] + 1)
+    mode = str(rng.choice(list(MODES)))
+    fuse = bool(rng.random() < 0.25)
+    dims = tuple(int(d) for d in rng.integers(16, 25, 3))
+    # one scene in four cropped by the grid: parts cut by its faces
+    half = rng.uniform(1.3, 1.8) if rng.random() < 0.25 else 2.0
+    bounds = tuple(float(b) for b in np.ravel([[-half, half]] * 3) + rng.uniform(-0.05, 0.05, 6))
+    return parts, policy, priority, mode, fuse, dims, bounds
+
+
+class TestLabelProperties(unittest.TestCase):
+    check = labels_test.TestLabels.check
+
+    def scene_run(self, seed, backend):
+        parts, policy, priority, mode, fuse, dims, bounds = random_scene(seed)
+        options = dict(backend=backend, mode=MODES[mode], fuse=fuse, dims=dims, bounds=bounds)
+        solids = labels_test.own_solids(parts, **options)
+        ids = list(range(1, len(parts) + 1))
+        expected, contested = labels_test.reference(solids, ids, policy, priority)
+        v = labels_test.voxelizer(
+            labels_test.multiblock(parts),
+            source=Base.LABELS_BLOCKS,
+            policy=labels_test.POLICIES[policy],
+            priority=priority,
+            **options,
+        )
+        image = update(v)
+        scene = dict(policy=policy, priority=priority, mode=mode, fuse=fuse, dims=dims)
+        with self.subTest(seed=seed, **scene):
+            self.check(image, v, expected, contested)
+            self.assertEqual(v.GetNumberOfLabels(), len(parts))
+        return contested > 0
+
+    def test_random_scenes_exact(self):
+        start = time.perf_counter()
+        contested = sum(self.scene_run(seed, "exact") for seed in range(SCENES))
+        print(f"{SCENES} scenes in {time.perf_counter() - start:.1f} s, {contested} contested")
+        self.assertGreater(contested, SCENES // 4)  # the scenes do overlap
+        self.assertLess(contested, SCENES)  # and some do not
+
+    def test_random_scenes_gpu(self):
+        for seed in range(1000, 1000 + GPU_SCENES):
+            self.scene_run(seed, "gpu")
+
+
+if __name__ == "__main__":
+    unittest.main()
