@@ -9,13 +9,19 @@ overlap policy (a random priority list), mode, FuseAxes and grid of 16 to 24
 voxels a side: the exact backend's Labels, label table and contested voxels
 equal the policy applied in numpy (TestSlicemapLabels.reference) to the exact
 runs of each part alone on the same grid, with 0 differences; 20 more scenes
-the same on the GPU backend against its own per-part runs.
+the same on the GPU backend against its own per-part runs. 70,560 disjoint
+boxes (8,000 on the GPU) labelled by a cell array of distinct ids up to
+150,000 in every mode (solid on the GPU): unsigned int labels, each box the
+one voxel centre it holds, computed here from the lattice.
 """
 
 import time
 import unittest
 
 import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
@@ -103,6 +109,37 @@ def random_scene(seed):
     return parts, policy, priority, mode, fuse, dims, bounds
 
 
+def lattice_boxes(counts, spacing, half, values):
+    """Boxes of half size `half` centred on the voxel centres (2i+1) * spacing
+    of a lattice of `counts` boxes, as one surface of 12 triangles a box with
+    the cell array "PartId" (`values`, one a box with x fastest)."""
+    corners = np.array([[x, y, z] for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)]) * half
+    # outward triangles of a box on the corners above (index = x + 2y + 4z)
+    faces = [
+        (0, 4, 6), (0, 6, 2), (1, 3, 7), (1, 7, 5), (0, 1, 5), (0, 5, 4),
+        (2, 6, 7), (2, 7, 3), (0, 2, 3), (0, 3, 1), (4, 5, 7), (4, 7, 6),
+    ]  # fmt: skip
+    k, j, i = np.meshgrid(*[np.arange(n) for n in counts[::-1]], indexing="ij")
+    centres = (np.stack([i, j, k], axis=-1).reshape(-1, 3) * 2 + 1.5) * spacing
+    points = (centres[:, None, :] + corners[None]).reshape(-1, 3)
+    triangles = (np.arange(len(centres))[:, None, None] * 8 + np.array(faces)[None]).reshape(-1, 3)
+    mesh = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(points, deep=True))
+    mesh.SetPoints(vtk_points)
+    cells = vtkCellArray()
+    offsets = np.arange(0, 3 * len(triangles) + 1, 3, dtype=np.int64)
+    cells.SetData(
+        numpy_to_vtk(offsets, deep=True),
+        numpy_to_vtk(triangles.ravel().astype(np.int64), deep=True),
+    )
+    mesh.SetPolys(cells)
+    ids = numpy_to_vtk(np.repeat(np.asarray(values, np.int32), 12), deep=True)
+    ids.SetName("PartId")
+    mesh.GetCellData().AddArray(ids)
+    return mesh
+
+
 class TestLabelProperties(unittest.TestCase):
     check = labels_test.TestLabels.check
 
@@ -136,6 +173,44 @@ class TestLabelProperties(unittest.TestCase):
     def test_random_scenes_gpu(self):
         for seed in range(1000, 1000 + GPU_SCENES):
             self.scene_run(seed, "gpu")
+
+    def lattice_run(self, backend, modes, counts):
+        """Boxes on a lattice, each half a voxel wide around a voxel centre (inside that
+        voxel: its only voxel in every mode), labelled by distinct ids of fixed seed up to
+        150,000 in random order (past the table that counts up to 65,535)."""
+        spacing = 0.01
+        values = np.random.default_rng(70000).permutation(150000)[: np.prod(counts)] + 1
+        mesh = lattice_boxes(counts, spacing, 0.27 * spacing, values)
+        dims = tuple(2 * n + 2 for n in counts)
+        bounds = np.ravel([[0.0, d * spacing] for d in dims])
+        expected = np.zeros(dims[::-1], np.uint32)
+        expected[1:-1:2, 1:-1:2, 1:-1:2] = values.reshape(counts[::-1])
+        for mode in modes:
+            start = time.perf_counter()
+            v = labels_test.voxelizer(
+                mesh, backend, MODES[mode], dims=dims, bounds=bounds, source=Base.LABELS_CELL_ARRAY
+            )
+            v.SetLabelArrayName("PartId")
+            image = update(v)
+            print(f"{len(values)} parts, {backend} {mode}: {time.perf_counter() - start:.1f} s")
+            with self.subTest(backend=backend, mode=mode):
+                array = image.GetPointData().GetArray("Labels")
+                self.assertEqual(array.GetClassName(), "vtkUnsignedIntArray")
+                np.testing.assert_array_equal(vtk_to_numpy(array), expected.ravel())
+                fields = image.GetFieldData()
+                ids = vtk_to_numpy(fields.GetArray("LabelIds"))
+                np.testing.assert_array_equal(ids, np.sort(values))
+                counted = vtk_to_numpy(fields.GetArray("LabelVoxelCounts"))
+                np.testing.assert_array_equal(counted, np.ones(len(values)))
+                self.assertEqual(v.GetNumberOfContestedVoxels(), 0)
+                self.assertEqual(v.GetNumberOfLabels(), len(values))
+
+    def test_70000_parts_exact(self):
+        self.lattice_run("exact", MODES, (42, 42, 40))
+
+    def test_many_parts_gpu(self):
+        # 8,000 parts: 70,560 take 30 s under Xvfb's llvmpipe (17 s offscreen), one run a part
+        self.lattice_run("gpu", ["solid"], (20, 20, 20))
 
 
 if __name__ == "__main__":
