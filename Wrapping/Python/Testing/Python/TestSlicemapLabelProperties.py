@@ -12,7 +12,10 @@ runs of each part alone on the same grid, with 0 differences; 20 more scenes
 the same on the GPU backend against its own per-part runs. 70,560 disjoint
 boxes (8,000 on the GPU) labelled by a cell array of distinct ids up to
 150,000 in every mode (solid on the GPU): unsigned int labels, each box the
-one voxel centre it holds, computed here from the lattice.
+one voxel centre it holds, computed here from the lattice. Attributes carried
+in the same run as labels (blocks, a cell array with a background part,
+components) equal those of the run without labels, and the labels those of
+the run without attributes.
 """
 
 import time
@@ -35,6 +38,8 @@ SCENES = 200
 GPU_SCENES = 20
 MODES = {"solid": Base.SOLID, "surface": Base.SURFACE, "conservative": Base.CONSERVATIVE}
 HALF = 1.9  # the scenes' parts lie in [-HALF, HALF]^3
+ATTRIBUTES = ("Colour", "Vector", "Scalar")
+REDUCTIONS = ("Mean", "Max", "Min", "Area")
 
 
 def shape(rng, kind, center, size):
@@ -140,6 +145,26 @@ def lattice_boxes(counts, spacing, half, values):
     return mesh
 
 
+def with_attributes(part, rng, label=None):
+    """A copy of `part` with a random point colour and vector, a random cell
+    scalar and, when given, a cell array "PartId" of `label`."""
+    copy = vtkPolyData()
+    copy.DeepCopy(part)
+    points, cells = copy.GetNumberOfPoints(), copy.GetNumberOfCells()
+    arrays = [
+        (copy.GetPointData(), "Colour", rng.integers(0, 256, (points, 3), dtype=np.uint8)),
+        (copy.GetPointData(), "Vector", rng.normal(0.0, 1.0, (points, 3))),
+        (copy.GetCellData(), "Scalar", rng.uniform(-5.0, 5.0, cells)),
+    ]
+    if label is not None:
+        arrays.append((copy.GetCellData(), "PartId", np.full(cells, label, np.int32)))
+    for data, name, values in arrays:
+        array = numpy_to_vtk(values, deep=True)
+        array.SetName(name)
+        data.AddArray(array)
+    return copy
+
+
 class TestLabelProperties(unittest.TestCase):
     check = labels_test.TestLabels.check
 
@@ -211,6 +236,49 @@ class TestLabelProperties(unittest.TestCase):
     def test_many_parts_gpu(self):
         # 8,000 parts: 70,560 take 30 s under Xvfb's llvmpipe (17 s offscreen), one run a part
         self.lattice_run("gpu", ["solid"], (20, 20, 20))
+
+    def test_attributes_beside_labels(self):
+        for seed in range(300, 312):
+            rng = np.random.default_rng(seed)
+            parts, policy, _, mode, fuse, dims, bounds = random_scene(seed)
+            # PartId 0 (background) for the first part: its triangles still carry attributes
+            parts = [with_attributes(part, rng, label=i) for i, part in enumerate(parts)]
+            inputs = [
+                (labels_test.multiblock(parts), dict(source=Base.LABELS_BLOCKS)),
+                (labels_test.appended(parts), dict(source=Base.LABELS_CELL_ARRAY, array="PartId")),
+                (labels_test.appended(parts), dict(source=Base.LABELS_COMPONENTS)),
+            ]
+            options = dict(
+                backend="gpu" if seed % 3 == 0 else "exact",
+                mode=MODES[mode],
+                fuse=fuse,
+                dims=dims,
+                bounds=bounds,
+            )
+            for (data, labels), reduction in zip(inputs, rng.permutation(REDUCTIONS)):
+                labels["policy"] = labels_test.POLICIES[policy]
+                with self.subTest(seed=seed, labels=labels, reduction=reduction, **options):
+                    self.check_attributes(data, options, labels, reduction)
+
+    def check_attributes(self, data, options, labels, reduction):
+        """Attributes with labels equal those without; Labels equal those without attributes."""
+        images = []
+        for source, names in ((labels, ATTRIBUTES), ({}, ATTRIBUTES), (labels, ())):
+            v = labels_test.voxelizer(data, **options, **source)
+            for name in names:
+                v.AddAttributeArray(name)
+            getattr(v, "SetAttributeReductionTo" + reduction)()
+            v.SetAttributeFillValue(-3.0)
+            images.append(update(v))
+        with_labels, without, plain = images
+        for name in ATTRIBUTES:
+            np.testing.assert_array_equal(
+                labels_test.scalars(with_labels, name), labels_test.scalars(without, name)
+            )
+        self.assertGreater((labels_test.scalars(with_labels, "Scalar") != -3.0).sum(), 0)
+        labels = labels_test.scalars(with_labels, "Labels")
+        np.testing.assert_array_equal(labels, labels_test.scalars(plain, "Labels"))
+        self.assertGreater(labels.max(), 0)
 
 
 if __name__ == "__main__":
