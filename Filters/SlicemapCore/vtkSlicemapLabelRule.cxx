@@ -395,9 +395,16 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
     return false;
   }
   this->ExtractTriangles(input, surface, triangles, cellLabels, &labels);
+  // an input without points (an empty polydata, a composite of empty leaves) has no
+  // vtkPoints: an empty set, so that its labels have no voxels instead of a crash
+  vtkSmartPointer<vtkPoints> points = surface->GetPoints();
+  if (!points)
+  {
+    points = vtkSmartPointer<vtkPoints>::New();
+  }
   if (this->LabelSource == LABELS_COMPONENTS)
   {
-    this->ComponentLabels(surface->GetPoints(), triangles, labels, ids, names);
+    this->ComponentLabels(points, triangles, labels, ids, names);
   }
   if (!this->CheckPriority(ids))
   {
@@ -405,8 +412,7 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   }
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   std::vector<vtkSlicemapLabelOverlap::Solid> solids(ids.size());
-  if (!this->ComputeSolids(
-        surface->GetPoints(), triangles, Group(labels, ids), grid, extent, solids))
+  if (!this->ComputeSolids(points, triangles, Group(labels, ids), grid, extent, solids))
   {
     this->ReportAbort();
     return false;

@@ -416,6 +416,24 @@ class TestLabels(unittest.TestCase):
         self.assertGreater(counts[3], 0)
         self.assertEqual(v.GetNumberOfLabels(), 4)
 
+    def test_inputs_without_points(self):
+        # no vtkPoints at all: labels without voxels, not a crash (it was one)
+        empties = multiblock([vtkPolyData(), None])
+        cases = [
+            (vtkPolyData(), Base.LABELS_BLOCKS, 1),
+            (empties, Base.LABELS_BLOCKS, 2),
+            (vtkPolyData(), Base.LABELS_COMPONENTS, 0),
+            (empties, Base.LABELS_COMPONENTS, 0),
+        ]
+        for data, source, count in cases:
+            with self.subTest(input=data.GetClassName(), source=source):
+                v = voxelizer(data, source=source)
+                image = update(v)
+                self.assertEqual(scalars(image, "Labels").max(), 0)
+                self.assertEqual(v.GetNumberOfLabels(), count)
+                counts = image.GetFieldData().GetArray("LabelVoxelCounts")
+                self.assertEqual(list(vtk_to_numpy(counts)), [0] * count)
+
     def test_tiles_are_refused(self):
         v = voxelizer(multiblock([sphere((0, 0, 0), 1.0)]), source=Base.LABELS_BLOCKS)
         writer = slicemap.vtkSlicemapOpenVDBWriter()
