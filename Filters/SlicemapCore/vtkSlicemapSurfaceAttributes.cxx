@@ -271,13 +271,18 @@ unsigned char ToColour(double x)
   return x > 0.0 ? static_cast<unsigned char>(std::min(x + 0.5, 255.0)) : 0;
 }
 
-// The names of the arrays of `data`, for an error message.
+// The names of the arrays of `data`, for an error message; not the filter's
+// own (named vtkSlicemap..., such as the block labels of a composite input).
 std::string ArrayNames(vtkFieldData* data)
 {
   std::string names;
   for (int i = 0; i < data->GetNumberOfArrays(); ++i)
   {
     const char* name = data->GetAbstractArray(i)->GetName();
+    if (name && std::string(name).rfind("vtkSlicemap", 0) == 0)
+    {
+      continue;
+    }
     names += (names.empty() ? "" : ", ") + std::string(name ? name : "(unnamed)");
   }
   return names.empty() ? "none" : names;
