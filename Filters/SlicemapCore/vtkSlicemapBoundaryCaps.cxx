@@ -139,9 +139,9 @@ std::vector<std::pair<vtkIdType, vtkIdType>> OpenEdges(const std::vector<vtkIdTy
     largest = std::max(largest, id(i));
   }
   std::vector<char> mask(candidates ? largest + 1 : 0, 0);
-  for (vtkIdType p : candidates ? *candidates : std::vector<vtkIdType>())
+  for (size_t i = 0; candidates && i < candidates->size(); ++i)
   {
-    mask[p] = 1;
+    mask[(*candidates)[i]] = 1;
   }
   auto keep = [&](vtkIdType lo) { return mask.empty() || mask[lo]; };
   if (largest >= (vtkIdType(1) << 31))

@@ -210,7 +210,7 @@ public:
     {
       const Node& node = this->Nodes[stack.back()];
       stack.pop_back();
-      const double d2 = Distance2(node, p, p);
+      const double d2 = LatticeDistance2(node.Box, p, p, nullptr);
       const double bound = NodeBound(node, d2, p, p);
       if (d2 > 0 && bound <= accept)
       {
@@ -269,11 +269,10 @@ private:
     double bound = std::min(0.5 * node.Count, node.Area / (FourPi * d2));
     if (node.TiltArea >= 0.0)
     {
-      double centre = -node.Offset, reach = 0.0, far2 = 0.0;
+      double centre, reach, far2 = 0.0;
+      PlaneSpan(node.Normal, node.Offset, lo, hi, centre, reach);
       for (int a = 0; a < 3; ++a)
       {
-        centre += node.Normal[a] * 0.5 * (lo[a] + hi[a]);
-        reach += std::fabs(node.Normal[a]) * 0.5 * (hi[a] - lo[a]);
         const double gap = std::max(hi[a] - node.Box[2 * a], node.Box[2 * a + 1] - lo[a]);
         far2 += gap * gap;
       }
@@ -368,12 +367,8 @@ private:
   // none within it.
   static double PlanarBound(const Caps::Planar& planar, const double lo[3], const double hi[3])
   {
-    double centre = -planar.Offset, reach = 0.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      centre += planar.Normal[a] * 0.5 * (lo[a] + hi[a]);
-      reach += std::fabs(planar.Normal[a]) * 0.5 * (hi[a] - lo[a]);
-    }
+    double centre, reach;
+    PlaneSpan(planar.Normal, planar.Offset, lo, hi, centre, reach);
     const double h = std::fabs(centre) - reach - planar.Slab;
     if (!(h > 0))
     {
@@ -392,12 +387,8 @@ private:
     {
       const double* plane = &this->Planes[5 * t];
       // the box's distance from the plane: 0 when the plane cuts it
-      double centre = -plane[3], reach = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        centre += plane[a] * 0.5 * (lo[a] + hi[a]);
-        reach += std::fabs(plane[a]) * 0.5 * (hi[a] - lo[a]);
-      }
+      double centre, reach;
+      PlaneSpan(plane, plane[3], lo, hi, centre, reach);
       // (the plane's rounding is far below the margin of 1/2)
       const double h = std::max(0.0, std::fabs(centre) - reach);
       double bound = std::min(0.5, DiscBound(plane[4], h));
@@ -421,21 +412,24 @@ private:
     return sum;
   }
 
-  static double Distance2(const Node& node, const double lo[3], const double hi[3])
+  // The signed distance of box [lo, hi]'s centre from the plane (unit normal,
+  // offset) and the box's half extent along the normal.
+  static void PlaneSpan(const double normal[3], double offset, const double lo[3],
+    const double hi[3], double& centre, double& reach)
   {
-    double d2 = 0.0;
+    centre = -offset;
+    reach = 0.0;
     for (int a = 0; a < 3; ++a)
     {
-      const double gap = std::max({ 0.0, node.Box[2 * a] - hi[a], lo[a] - node.Box[2 * a + 1] });
-      d2 += gap * gap;
+      centre += normal[a] * 0.5 * (lo[a] + hi[a]);
+      reach += std::fabs(normal[a]) * 0.5 * (hi[a] - lo[a]);
     }
-    return d2;
   }
 
   // The least squared distance from a box (6 values) to the centres lo + k step
   // in [lo, hi]: per axis (the centres are a product of the axes' centres),
   // the gap from the node's side to the nearest centre outside it, 0 when a
-  // centre lies in it.
+  // centre lies in it. (A point, lo = hi, needs no step.)
   static double LatticeDistance2(
     const double box[6], const double lo[3], const double hi[3], const double step[3])
   {
@@ -478,20 +472,13 @@ private:
       return half;
     }
     // a planar cap sorts as one item, at the centroid of its first triangle
-    // here, its triangles in order of index
-    std::vector<double> key(this->PlanarCaps.size());
-    for (auto i = end; i != begin;)
-    {
-      --i;
-      if (this->GroupOf[*i] >= 0)
-      {
-        key[this->GroupOf[*i]] = centroid(*i);
-      }
-    }
+    // (Coordinates are in the caps' order until the tree is built), its
+    // triangles in order of index
     auto item = [&](size_t t)
     {
       const int g = this->GroupOf[t];
-      return std::make_tuple(g >= 0 ? key[g] : centroid(t), g, t);
+      return std::make_tuple(
+        centroid(g >= 0 ? static_cast<size_t>(this->PlanarCaps[g].First) : t), g, t);
     };
     std::sort(begin, end, [&](size_t s, size_t t) { return item(s) < item(t); });
     auto boundary = [&](size_t i) // a split before order[first + i] cuts no planar cap
