@@ -3,3 +3,14 @@
 #include "vtkSlicemapTileSink.h"
 
 vtkSlicemapTileSink::~vtkSlicemapTileSink() = default;
+
+bool vtkSlicemapTileSink::AcceptsLabels() const
+{
+  return false;
+}
+
+bool vtkSlicemapTileSink::AddLabels(const int[6], vtkDataArray*, std::string& error)
+{
+  error = "this sink takes packed tiles, not labels";
+  return false;
+}

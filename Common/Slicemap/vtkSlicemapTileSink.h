@@ -17,6 +17,11 @@
  * MaximumTileWords (0: no limit) bounds the words of one tile: a backend that
  * can split its work keeps each tile within it, which bounds its memory.
  *
+ * A label volume (vtkSlicemapVoxelizerBase::SetLabelSource) comes as values,
+ * not bits: a sink whose AcceptsLabels() is true gets BeginGrid(), then
+ * AddLabels() for each slab of the grid's image extent, in order, instead of
+ * tiles; a slab holds at most MaximumTileWords * 4 bytes of labels and claims.
+ *
  * @sa vtkSlicemapGrid vtkSlicemapVoxelizerBase
  */
 #ifndef vtkSlicemapTileSink_h
@@ -28,6 +33,7 @@
 #include <cstdint> // for uint32_t
 #include <string>  // for std::string
 
+class vtkDataArray;
 class vtkSlicemapGrid;
 
 class VTKCOMMONSLICEMAP_EXPORT vtkSlicemapTileSink
@@ -50,6 +56,19 @@ public:
    */
   virtual bool AddTile(
     int u0, int v0, int width, int height, const uint32_t* words, std::string& error) = 0;
+
+  /**
+   * Whether AddLabels() takes a label volume; false here.
+   */
+  virtual bool AcceptsLabels() const;
+
+  /**
+   * The labels of the voxels of `extent` (a slab of whole z-slices of the
+   * grid's image extent, grid.GetImageGeometry()): `labels` has one
+   * component, x fastest, 0 where no label is. Return false with `error` set
+   * to stop; this default refuses them.
+   */
+  virtual bool AddLabels(const int extent[6], vtkDataArray* labels, std::string& error);
 
   /**
    * Most words one tile may hold; 0 for no limit.

@@ -63,10 +63,12 @@ struct Tallies
 
 // One solid (label `l`) painted over `extent`: its id where it is set, the
 // label it replaces uncounted, a voxel's second claim counted as contested.
+// Its bits are read where they lie (no unpacked copy): a slab of a large
+// solid costs the slab's voxels only.
 template <typename Value>
 void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
   const vtkSlicemapLabelOverlap::Solid& solid, size_t l, Value* out, unsigned char* claims,
-  std::vector<unsigned char>& voxels, Tallies& tallies)
+  Tallies& tallies)
 {
   int box[6];
   for (int a = 0; a < 3; ++a)
@@ -78,10 +80,11 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
   {
     return;
   }
+  // the packed layout (vtkSlicemapGrid): slice l[axis] of column (l[u], l[v])
   const vtkSlicemapGrid block = grid.SubGrid(solid.Extent);
-  voxels.resize(static_cast<size_t>(block.NumberOfVoxels()));
-  block.Unpack(solid.Planes.data(), voxels.data());
-  const vtkIdType bx = block.Dims[0], by = block.Dims[1];
+  const int axis = block.Axis, au = block.AxisU(), av = block.AxisV();
+  const vtkIdType nu = block.NU(), planeSize = nu * block.NV();
+  const uint32_t* planes = solid.Planes.data();
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
   const auto id = static_cast<Value>(tallies.Ids[l]);
   vtkSMPTools::For(box[4], box[5] + 1,
@@ -92,12 +95,14 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
       {
         for (vtkIdType j = box[2]; j <= box[3]; ++j)
         {
-          const unsigned char* in = voxels.data() +
-            ((k - solid.Extent[4]) * by + (j - solid.Extent[2])) * bx - solid.Extent[0];
+          vtkIdType local[3] = { 0, j - solid.Extent[2], k - solid.Extent[4] };
           const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
           for (vtkIdType i = box[0]; i <= box[1]; ++i)
           {
-            if (!in[i])
+            local[0] = i - solid.Extent[0];
+            const vtkIdType slice = local[axis];
+            const uint32_t word = planes[(slice >> 5) * planeSize + local[av] * nu + local[au]];
+            if (!((word >> (slice & 31)) & 1u))
             {
               continue;
             }
@@ -130,11 +135,10 @@ vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
   Value* out = array->GetPointer(0);
   vtkSMPTools::Fill(out, out + n, Value(0));
   vtkSMPTools::Fill(claims, claims + n, static_cast<unsigned char>(0));
-  std::vector<unsigned char> voxels;
   Tallies tallies(ids);
   for (size_t l : order)
   {
-    PaintSolid(grid, extent, solids[l], l, out, claims, voxels, tallies);
+    PaintSolid(grid, extent, solids[l], l, out, claims, tallies);
   }
   labels = array;
   return tallies.Sum(n, counts);

@@ -8,8 +8,9 @@
  * Each label's solid is a block of the grid (its packed planes, layout
  * grid.SubGrid(extent)); the policy becomes an order in which the solids are
  * painted, each over the ones before it, so the last painted wins a voxel. The
- * ids are painted into the output's own array, one pass over each solid's
- * block, then one over the extent counts them.
+ * ids are painted into the output's own array, one pass over the part of
+ * each solid's block within the extent (its bits read in place), counting
+ * as it goes; Paint over slabs of the extent gives the whole's slab by slab.
  */
 #ifndef vtkSlicemapLabelOverlap_h
 #define vtkSlicemapLabelOverlap_h

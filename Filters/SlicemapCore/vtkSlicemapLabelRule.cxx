@@ -25,14 +25,17 @@
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapLabelOverlap.h"
 #include "vtkSlicemapOccupancyAllocation.h"
+#include "vtkSlicemapTileSink.h"
 #include "vtkStringArray.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedIntArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <iterator>
+#include <numeric>
 #include <sstream>
 
 const char* const vtkSlicemapVoxelizerBase::LabelCellArray = "vtkSlicemapBlockLabel";
@@ -178,12 +181,15 @@ bool vtkSlicemapVoxelizerBase::ValidateLabels(vtkPolyData* input)
   {
     return true;
   }
-  if (this->GridType == ADAPTIVE_GRID || this->TileSink)
+  if (this->GridType == ADAPTIVE_GRID)
   {
-    vtkErrorMacro("Labels (LabelSource) need the uniform grid and a dense output: "
-      << (this->TileSink ? "not tiles into a sink (a .vdb written from tiles)"
-                         : "not GridType Adaptive")
-      << ".");
+    vtkErrorMacro("Labels (LabelSource) need the uniform grid, not GridType Adaptive.");
+    return false;
+  }
+  if (this->TileSink && !this->TileSink->AcceptsLabels())
+  {
+    vtkErrorMacro("Labels (LabelSource) need a dense output or a tile sink that takes labels "
+                  "(a .vdb label grid); this tile sink takes packed bits only.");
     return false;
   }
   if (this->LabelSource != LABELS_CELL_ARRAY)
@@ -420,6 +426,12 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->NumberOfLabels = static_cast<vtkIdType>(ids.size());
   const double paintStart = vtkTimerLog::GetUniversalTime();
+  if (this->TileSink) // the extent is the whole grid's (see CanProduceSubExtent)
+  {
+    const bool sent = this->StreamLabels(grid, extent, solids, ids, names, outputVector);
+    this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
+    return sent && this->FinishUpdate(updateStart);
+  }
   this->FillLabelOutputs(grid, extent, solids, ids, names, outputVector, occupancy);
   this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
   this->AddAttributes(
@@ -572,4 +584,59 @@ void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, con
   AddLabelTable(
     output->GetFieldData(), ids, names, counts, voxelVolume, this->NumberOfContestedVoxels);
   std::copy(extent, extent + 6, this->ComputedExtent);
+}
+
+bool vtkSlicemapVoxelizerBase::StreamLabels(const vtkSlicemapGrid& grid, const int extent[6],
+  const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
+  const std::vector<std::string>& names, vtkInformationVector* outputVector)
+{
+  std::string error;
+  if (!this->TileSink->BeginGrid(grid, error))
+  {
+    vtkErrorMacro("The tile sink refused the grid: " << error);
+    return false;
+  }
+  // slabs of whole z-slices, 8 at least (an OpenVDB leaf's depth, so that no
+  // leaf spans two slabs), within the sink's bytes: up to 4 a label, 1 a claim
+  const vtkIdType slice = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (ids.empty() || ids.back() <= 255 ? 2 : 5);
+  const vtkIdType limit = 4 * this->TileSink->MaximumTileWords;
+  const int depth = limit > 0 ? static_cast<int>(std::max<vtkIdType>(1, limit / slice / 8) * 8)
+                              : extent[5] - extent[4] + 1;
+  const std::vector<size_t> order =
+    vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority);
+  std::vector<vtkIdType> counts(ids.size() + 1, 0), slabCounts;
+  std::vector<unsigned char> claims;
+  this->NumberOfContestedVoxels = 0;
+  for (int z = extent[4]; z <= extent[5]; z += depth)
+  {
+    const int slab[6] = { extent[0], extent[1], extent[2], extent[3], z,
+      std::min(extent[5], z + depth - 1) };
+    claims.resize(static_cast<size_t>(grid.SubGrid(slab).NumberOfVoxels()));
+    vtkSmartPointer<vtkDataArray> labels;
+    this->NumberOfContestedVoxels += vtkSlicemapLabelOverlap::Paint(
+      grid, slab, solids, order, ids, claims.data(), slabCounts, labels);
+    std::transform(
+      counts.begin(), counts.end(), slabCounts.begin(), counts.begin(), std::plus<vtkIdType>());
+    if (this->GetAbortExecute() || !this->TileSink->AddLabels(slab, labels, error))
+    {
+      if (!this->GetAbortExecute())
+      {
+        vtkErrorMacro("The tile sink refused the labels of slices " << slab[4] << " to " << slab[5]
+                                                                    << ": " << error);
+      }
+      return false;
+    }
+  }
+  this->SetOutputGeometry(grid, extent, outputVector);
+  this->NumberOfOccupiedVoxels = std::accumulate(counts.begin() + 1, counts.end(), vtkIdType(0));
+  const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
+  if (this->ResolvedMode == SOLID)
+  {
+    this->SolidVolume = voxelVolume * this->NumberOfOccupiedVoxels;
+  }
+  AddLabelTable(vtkImageData::GetData(outputVector, 0)->GetFieldData(), ids, names, counts,
+    voxelVolume, this->NumberOfContestedVoxels);
+  std::copy(extent, extent + 6, this->ComputedExtent);
+  return true;
 }

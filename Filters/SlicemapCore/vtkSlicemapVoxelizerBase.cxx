@@ -852,7 +852,18 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     this->FuseAxes ? 2.0 * grid.NumberOfVoxels() + 4.0 * grid.NumberOfPlaneWords() + 128.0 : 0.0;
   std::ostringstream what;
   double needed = 0.0;
-  if (this->TileSink)
+  if (this->TileSink && this->LabelSource != LABELS_NONE)
+  {
+    // the labels' packed solids (a grid's words at least), then one slab of
+    // labels and claims (see StreamLabels)
+    const double slab = this->TileSink->MaximumTileWords > 0
+      ? 4.0 * this->TileSink->MaximumTileWords
+      : 5.0 * grid.NumberOfVoxels();
+    needed = 4.0 * grid.NumberOfPlaneWords() + slab + fused;
+    what << "the labels' packed solids and a slab of labels (" << std::llround(slab / mib)
+         << " MiB), besides the sparse grid, which grows with the labels";
+  }
+  else if (this->TileSink)
   {
     const double tiles = this->TileBytesHeld(grid, this->TileSink->MaximumTileWords);
     needed = tiles + fused;

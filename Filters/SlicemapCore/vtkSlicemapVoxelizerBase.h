@@ -530,9 +530,11 @@ public:
    * (int), LabelNames (string), LabelVoxelCounts (vtkIdType: after the
    * overlap policy, in the computed extent), LabelVolumes (double: counts
    * times the voxel volume), and ContestedVoxels (one vtkIdType: voxels
-   * claimed by more than one label). Uniform grid only; not into a tile sink
-   * (a .vdb written from tiles); FuseAxes and pieces give the same Labels as
-   * a whole update.
+   * claimed by more than one label). Uniform grid only. Into a tile sink that
+   * AcceptsLabels() (a .vdb label grid written from tiles) the labels go in
+   * slabs of z-slices, never the whole dense volume (only each label's packed
+   * solid), and output 0 keeps only the geometry and the label table.
+   * FuseAxes, pieces and slabs give the same Labels as a whole update.
    */
   vtkSetClampMacro(LabelSource, int, LABELS_NONE, LABELS_COMPONENTS);
   vtkGetMacro(LabelSource, int);
@@ -712,7 +714,8 @@ public:
    * or UseSideOfTriangleMesh) holds one tile's words at a time, within the
    * sink's MaximumTileWords, so that neither the dense volume nor the whole
    * packed slicemap is allocated; otherwise the packed slicemap is computed,
-   * then handed over as one tile. The whole grid is sent: while a sink is set, output
+   * then handed over as one tile. Labels go as slabs of values instead
+   * (vtkSlicemapTileSink::AddLabels). The whole grid is sent: while a sink is set, output
    * 0 offers no sub-extents and an update extent is ignored. Progress and
    * AbortExecute work as without a sink (ProgressEvent after each GPU tile
    * pass; an abort fails the update before the next tile is sent).
@@ -908,8 +911,9 @@ private:
    * (`keep`: RequestInformation's, taken by RequestData). ValidateLabels: the options labels cannot
    * take. LabelTable: each cell's label array (none for components) and the table's ids and names.
    * ComputeLabels: each label's voxels (ComputeLabel: one backend run over its own triangles' part
-   * of the extent) combined by OverlapPolicy into the outputs, the update finished (FinishUpdate
-   * from `updateStart`). False with an error when they fail.
+   * of the extent) combined by OverlapPolicy into the outputs (FillLabelOutputs) or the TileSink
+   * (StreamLabels: slab by slab), the update finished (FinishUpdate from `updateStart`). False
+   * with an error when they fail.
    */
   static const char* const LabelCellArray;
   vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input, bool keep);
@@ -931,6 +935,9 @@ private:
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector,
     vtkSlicemapOccupancyAllocation& occupancy);
+  bool StreamLabels(const vtkSlicemapGrid& grid, const int extent[6],
+    const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
+    const std::vector<std::string>& names, vtkInformationVector* outputVector);
   std::vector<std::string> BlockNames;
   struct AppendedInput
   {

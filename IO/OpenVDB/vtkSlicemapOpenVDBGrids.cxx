@@ -589,6 +589,67 @@ openvdb::GridBase::Ptr Densify(
 }
 }
 
+namespace
+{
+// Dense VTK memory (x fastest) over `box` into `grid`, as FromDense.
+template <typename T>
+void CopyInto(T* data, const openvdb::CoordBBox& box, openvdb::Int32Grid& grid)
+{
+  openvdb::tools::Dense<T, openvdb::tools::LayoutXYZ> dense(box, data);
+  openvdb::tools::copyFromDense(dense, grid, 0);
+}
+
+// A label grid built from a voxelizer's slabs of labels (see NewTileGrid):
+// each slab copied into the one Int32Grid as the dense path copies the whole.
+class LabelGrid : public vtkSlicemapTileSink
+{
+public:
+  bool BeginGrid(const vtkSlicemapGrid& grid, std::string&) override
+  {
+    this->Grid = grid;
+    this->Result = openvdb::Int32Grid::create(0);
+    return true;
+  }
+
+  bool AddTile(int, int, int, int, const uint32_t*, std::string& error) override
+  {
+    error = "a label grid takes labels, not packed tiles";
+    return false;
+  }
+
+  bool AcceptsLabels() const override { return true; }
+
+  bool AddLabels(const int extent[6], vtkDataArray* labels, std::string& error) override
+  {
+    if (!this->Result || !CheckLabels(labels, error))
+    {
+      error = this->Result ? error : "no grid was begun";
+      return false;
+    }
+    try
+    {
+      const openvdb::CoordBBox box = BoxOf(extent);
+      void* data = labels->GetVoidPointer(0);
+      switch (labels->GetDataType())
+      {
+        vtkTemplateMacro(CopyInto(static_cast<VTK_TT*>(data), box, *this->Result));
+      }
+    }
+    catch (const std::exception& exception)
+    {
+      error = exception.what();
+      return false;
+    }
+    this->ScalarType = labels->GetDataType();
+    return true;
+  }
+
+  vtkSlicemapGrid Grid;
+  openvdb::Int32Grid::Ptr Result;
+  int ScalarType = VTK_UNSIGNED_CHAR;
+};
+}
+
 namespace vtkSlicemapOpenVDBGrids
 {
 bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
@@ -743,6 +804,10 @@ vtkSmartPointer<vtkDataArray> Values(const Volume& volume, std::string& error)
 std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind)
 {
   openvdb::initialize();
+  if (kind == LABEL_GRID)
+  {
+    return std::unique_ptr<vtkSlicemapTileSink>(new LabelGrid());
+  }
   if (kind == FOG_GRID)
   {
     return std::unique_ptr<vtkSlicemapTileSink>(new TileGrid<openvdb::FloatGrid>(kind));
@@ -752,9 +817,10 @@ std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind)
 
 namespace
 {
-template <typename GridT>
-bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::string& gridName,
-  vtkIdType& activeVoxels, std::string& error)
+template <typename BuiltT>
+bool WriteBuilt(BuiltT& built, int kind, int scalarType, const std::string& fileName,
+  const std::string& gridName, const std::string& labelTable, vtkIdType& activeVoxels,
+  std::string& error)
 {
   if (!built.Result)
   {
@@ -772,7 +838,7 @@ bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::
   {
     openvdb::tools::prune(built.Result->tree());
     activeVoxels = static_cast<vtkIdType>(built.Result->activeVoxelCount());
-    Save(fileName, built.Result, gridName, built.Kind, geometry, VTK_UNSIGNED_CHAR, "");
+    Save(fileName, built.Result, gridName, kind, geometry, scalarType, labelTable);
   }
   catch (const std::exception& exception)
   {
@@ -784,15 +850,23 @@ bool WriteBuilt(TileGrid<GridT>& built, const std::string& fileName, const std::
 }
 
 bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
-  const std::string& gridName, vtkIdType& activeVoxels, std::string& error)
+  const std::string& gridName, const std::string& labelTable, vtkIdType& activeVoxels,
+  std::string& error)
 {
+  if (auto* labels = dynamic_cast<LabelGrid*>(sink))
+  {
+    return WriteBuilt(
+      *labels, LABEL_GRID, labels->ScalarType, fileName, gridName, labelTable, activeVoxels, error);
+  }
   if (auto* fog = dynamic_cast<TileGrid<openvdb::FloatGrid>*>(sink))
   {
-    return WriteBuilt(*fog, fileName, gridName, activeVoxels, error);
+    return WriteBuilt(
+      *fog, fog->Kind, VTK_UNSIGNED_CHAR, fileName, gridName, "", activeVoxels, error);
   }
   if (auto* mask = dynamic_cast<TileGrid<openvdb::BoolGrid>*>(sink))
   {
-    return WriteBuilt(*mask, fileName, gridName, activeVoxels, error);
+    return WriteBuilt(
+      *mask, mask->Kind, VTK_UNSIGNED_CHAR, fileName, gridName, "", activeVoxels, error);
   }
   error = "the sink is not a grid of NewTileGrid()";
   return false;

@@ -56,17 +56,21 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
  * tiles (see vtkSlicemapTileSink), never holding the dense volume: each 8^3
  * block of set bits becomes a leaf whose value mask is filled a byte of
  * slices at a time, a block wholly set an active tile, and blocks of 128^3
- * (and larger) wholly set are pruned into tiles of the internal nodes.
+ * (and larger) wholly set are pruned into tiles of the internal nodes. A
+ * LABEL_GRID sink takes a label volume's slabs instead (AcceptsLabels()),
+ * each copied into the grid as Write() copies a dense one.
  */
 std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind);
 
 /**
  * Write the grid a NewTileGrid() sink built (every tile added) as `gridName`
  * into a new file, with the same transform and metadata as Write() gives the
- * grid's image. Returns false with `error` set.
+ * grid's image (`labelTable` as in Write(), for a LABEL_GRID sink). Returns
+ * false with `error` set.
  */
 bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
-  const std::string& gridName, vtkIdType& activeVoxels, std::string& error);
+  const std::string& gridName, const std::string& labelTable, vtkIdType& activeVoxels,
+  std::string& error);
 
 /**
  * A grid read from a file, described as a vtkImageData.

@@ -5,6 +5,7 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
@@ -13,6 +14,8 @@
 #include "vtkSlicemapTileSink.h"
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtk_jsoncpp.h"
 
 #include <memory>
 
@@ -71,9 +74,8 @@ void vtkSlicemapOpenVDBWriter::WriteData()
   std::string error;
   vtkIdType active = 0;
   this->UpdateProgress(0.0);
-  const bool labels = this->GridType == LABEL_GRID && this->LabelTable;
   if (!vtkSlicemapOpenVDBGrids::Write(this->FileName, image, scalars, name, this->GridType,
-        labels ? this->LabelTable : "", active, error))
+        this->ResolveLabelTable(image), active, error))
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
@@ -100,18 +102,61 @@ std::string vtkSlicemapOpenVDBWriter::ResolveGridName(const char* arrayName) con
   return this->GridType == FOG_GRID ? "density" : "occupancy";
 }
 
+std::string vtkSlicemapOpenVDBWriter::ResolveLabelTable(vtkImageData* image) const
+{
+  if (this->GridType != LABEL_GRID)
+  {
+    return std::string();
+  }
+  if (this->LabelTable)
+  {
+    return this->LabelTable;
+  }
+  // the voxelizer's table (vtkSlicemapVoxelizerBase::SetLabelSource)
+  vtkFieldData* fields = image ? image->GetFieldData() : nullptr;
+  vtkDataArray* ids = fields ? fields->GetArray("LabelIds") : nullptr;
+  if (!ids)
+  {
+    return std::string();
+  }
+  auto* names = vtkStringArray::SafeDownCast(fields->GetAbstractArray("LabelNames"));
+  vtkDataArray* counts = fields->GetArray("LabelVoxelCounts");
+  vtkDataArray* volumes = fields->GetArray("LabelVolumes");
+  vtkDataArray* contested = fields->GetArray("ContestedVoxels");
+  Json::Value table(Json::objectValue), labels(Json::arrayValue);
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    Json::Value label(Json::objectValue);
+    const auto id = static_cast<Json::Int64>(ids->GetTuple1(i));
+    label["id"] = id;
+    label["name"] = names ? names->GetValue(i) : "label " + std::to_string(id);
+    label["voxels"] =
+      counts ? Json::Value(static_cast<Json::Int64>(counts->GetTuple1(i))) : Json::Value();
+    label["volume"] = volumes ? Json::Value(volumes->GetTuple1(i)) : Json::Value();
+    labels.append(label);
+  }
+  table["labels"] = labels;
+  table["contested_voxels"] =
+    contested ? Json::Value(static_cast<Json::Int64>(contested->GetTuple1(0))) : Json::Value();
+  Json::StreamWriterBuilder builder;
+  builder["indentation"] = "";
+  return Json::writeString(builder, table);
+}
+
 vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
 {
-  // The tiles are bits: a label grid needs the voxelizer's dense Labels.
-  if (!this->StreamFromVoxelizer || this->GridType == LABEL_GRID ||
-    this->GetNumberOfInputConnections(0) != 1)
+  if (!this->StreamFromVoxelizer || this->GetNumberOfInputConnections(0) != 1)
   {
     return nullptr;
   }
   auto* voxelizer = vtkSlicemapVoxelizerBase::SafeDownCast(this->GetInputAlgorithm(0, 0));
   const int port = this->GetInputConnection(0, 0)->GetIndex();
+  // labels go to a label grid as slabs, bits to the others as tiles; the
+  // other pairings write the dense output
   return voxelizer && port <= 1 &&
-      voxelizer->GetGridType() == vtkSlicemapVoxelizerBase::UNIFORM_GRID
+      voxelizer->GetGridType() == vtkSlicemapVoxelizerBase::UNIFORM_GRID &&
+      (this->GridType == LABEL_GRID) ==
+        (voxelizer->GetLabelSource() != vtkSlicemapVoxelizerBase::LABELS_NONE)
     ? voxelizer
     : nullptr;
 }
@@ -147,8 +192,11 @@ int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return 0;
   }
-  if (!vtkSlicemapOpenVDBGrids::WriteTileGrid(
-        sink.get(), this->FileName, this->ResolveGridName("Occupancy"), active, error))
+  const bool labels = this->GridType == LABEL_GRID;
+  if (!vtkSlicemapOpenVDBGrids::WriteTileGrid(sink.get(), this->FileName,
+        this->ResolveGridName(labels ? "Labels" : "Occupancy"),
+        this->ResolveLabelTable(vtkImageData::SafeDownCast(voxelizer->GetOutputDataObject(0))),
+        active, error))
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);

@@ -15,8 +15,9 @@
  *   or
  * - a label grid: an Int32Grid of the (integer, non-negative) values, named
  *   "labels" unless GridName says otherwise, with LabelTable (the label
- *   table as JSON) as its string metadata "slicemap_labels". Written from
- *   the dense input (a voxelizer's "Labels"), never from the voxelizer's tiles.
+ *   table as JSON) as its string metadata "slicemap_labels". From a
+ *   voxelizer with a LabelSource it is built slab by slab from the labels
+ *   (vtkSlicemapTileSink::AddLabels), never the dense volume.
  *
  * The grid's transform carries the image's geometry: index (i, j, k) (the
  * image's structured point, extent indices) maps to origin + direction *
@@ -35,9 +36,13 @@
  * words (8^3 leaves filled a byte of slices at a time, wholly set 8^3 blocks
  * as active tiles, wholly set 128^3 blocks as internal-node tiles); with the
  * GPU filter on one axis and the exact backend (without FuseAxes) only a
- * tile's words (TileMemoryLimit) are held. The
+ * tile's words (TileMemoryLimit) are held. A label grid from a voxelizer
+ * with a LabelSource is built the same way from slabs of labels (at most
+ * TileMemoryLimit MiB of labels and claims at once, besides the labels'
+ * packed solids); a label grid from a voxelizer without labels, or a bool
+ * or fog grid from one with labels, writes its dense output instead. The
  * file has the same voxels, transform and metadata as a write of the
- * voxelizer's occupancy output. The voxelizer's outputs then hold no
+ * voxelizer's dense output. The voxelizer's outputs then hold no
  * scalars; it is marked modified, so its next update computes them again.
  *
  * Errors (no input, no or multi-component scalars, zero or non-finite
@@ -93,7 +98,10 @@ public:
   ///@{
   /**
    * The label grid's "slicemap_labels" metadata: a JSON string (default:
-   * none, no metadata). Used with LABEL_GRID only.
+   * none, meaning the label table in the written image's field data, as a
+   * voxelizer with a LabelSource makes it: {"labels": [{"id", "name",
+   * "voxels", "volume"}, ...], "contested_voxels": N}; no metadata without
+   * one). Used with LABEL_GRID only.
    */
   vtkSetStringMacro(LabelTable);
   vtkGetStringMacro(LabelTable);
@@ -152,6 +160,7 @@ protected:
   vtkSlicemapVoxelizerBase* GetTileSource();
   int WriteTiles(vtkSlicemapVoxelizerBase* voxelizer);
   std::string ResolveGridName(const char* arrayName) const;
+  std::string ResolveLabelTable(vtkImageData* image) const;
 
   char* FileName = nullptr;
   char* GridName = nullptr;

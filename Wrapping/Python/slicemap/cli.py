@@ -992,14 +992,9 @@ def _label_stats(image):
 
 
 def _sparse_output(args, picture):
-    """A .vdb of the uniform grid without --picture or labels is built from
-    the voxelizer's packed tiles, never the dense volume."""
-    return (
-        args.output.lower().endswith(".vdb")
-        and args.grid == "uniform"
-        and not picture
-        and _label_source(args) is None
-    )
+    """A .vdb of the uniform grid without --picture is built from the
+    voxelizer's packed tiles (labels: slabs of them), never the dense volume."""
+    return args.output.lower().endswith(".vdb") and args.grid == "uniform" and not picture
 
 
 def _write_tiles(args, filt, output):
@@ -1011,6 +1006,8 @@ def _write_tiles(args, filt, output):
     writer = vtkSlicemapOpenVDBWriter()
     writer.SetFileName(output.temporary)
     writer.SetGridType(writer.FOG_GRID if args.vdb_grid == "fog" else writer.BOOL_GRID)
+    if _label_source(args) is not None:
+        writer.SetGridTypeToLabels()  # the label table from the voxelizer's field data
     writer.SetInputConnection(filt.GetOutputPort())
     t0 = time.perf_counter()
     with _AbortOnInterrupt(filt):

@@ -5,20 +5,24 @@
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
 // and exact, bool and fog grids, the nonzero fill rule, vtkSlicemapAutoVoxelizer
-// (the sink passed to its backend); OpenVDB's vdb_print
+// (the sink passed to its backend), label grids from slabs of labels; OpenVDB's vdb_print
 // counts the same active voxels; the memory check judges the output asked for;
 // into tiles the voxelizer reports progress per tile and AbortExecute stops it.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCell.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataConnectivityFilter.h"
 #include "vtkSlicemapAutoVoxelizer.h"
 #include "vtkSlicemapExactVoxelizer.h"
 #include "vtkSlicemapGPUVoxelizer.h"
@@ -38,8 +42,10 @@ namespace
 {
 using SlicemapTest::Expect;
 
-// The values and active count of a written grid.
-std::vector<double> ReadBack(const std::string& path, vtkIdType& active)
+// The values, active count and label table (JSON) of a written grid, its
+// VTK type in `type`.
+std::vector<double> ReadBack(
+  const std::string& path, vtkIdType& active, std::string* table = nullptr, int* type = nullptr)
 {
   vtkNew<vtkSlicemapOpenVDBReader> reader;
   reader->SetFileName(path.c_str());
@@ -47,6 +53,11 @@ std::vector<double> ReadBack(const std::string& path, vtkIdType& active)
   active = reader->GetNumberOfActiveVoxels();
   std::vector<double> values;
   vtkDataArray* scalars = reader->GetOutput()->GetPointData()->GetScalars();
+  if (table)
+  {
+    *table = reader->GetLabelTable();
+    *type = scalars ? scalars->GetDataType() : -1;
+  }
   for (vtkIdType i = 0; scalars && i < scalars->GetNumberOfTuples(); ++i)
   {
     values.push_back(scalars->GetTuple1(i));
@@ -93,6 +104,7 @@ void CompareWrites(vtkSlicemapVoxelizerBase* voxelizer, int gridType, const std:
   vtkNew<vtkSlicemapOpenVDBWriter> writer;
   writer->SetInputConnection(voxelizer->GetOutputPort());
   writer->SetGridType(gridType);
+  writer->SetTileMemoryLimit(1); // labels: slabs of 8 slices on CheckLabels' grid
   writer->SetFileName(dense.c_str());
   writer->StreamFromVoxelizerOff();
   Expect(writer->Write() == 1, what + ": dense write");
@@ -104,8 +116,21 @@ void CompareWrites(vtkSlicemapVoxelizerBase* voxelizer, int gridType, const std:
     what + ": no dense volume allocated");
   Expect(voxelizer->GetNumberOfOccupiedVoxels() == occupied, what + ": occupied voxels counted");
   vtkIdType denseActive = 0, tilesActive = 0;
-  const std::vector<double> a = ReadBack(dense, denseActive), b = ReadBack(tiles, tilesActive);
+  std::string denseTable, tilesTable;
+  int denseType = 0, tilesType = 0;
+  const std::vector<double> a = ReadBack(dense, denseActive, &denseTable, &denseType),
+                            b = ReadBack(tiles, tilesActive, &tilesTable, &tilesType);
   Expect(!a.empty() && a == b, what + ": same voxels");
+  Expect(denseTable == tilesTable && denseType == tilesType,
+    what + ": same label table and type: " + tilesTable);
+  if (gridType == vtkSlicemapOpenVDBWriter::LABEL_GRID)
+  {
+    const std::string contested =
+      "\"contested_voxels\":" + std::to_string(voxelizer->GetNumberOfContestedVoxels());
+    Expect(tilesTable.find(contested) != std::string::npos &&
+        tilesTable.find("\"voxels\":") != std::string::npos,
+      what + ": the table of the voxelizer's labels (" + contested + ")");
+  }
   Expect(denseActive == occupied && tilesActive == occupied,
     what + ": active voxels " + std::to_string(tilesActive) + " == " + std::to_string(occupied));
   Expect(writer->GetNumberOfActiveVoxels() == occupied, what + ": writer's count");
@@ -147,6 +172,58 @@ void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const 
               std::to_string(axis));
         }
       }
+    }
+  }
+}
+
+// Labels into a label grid from slabs (of 8 slices here: a TileMemoryLimit of
+// 1 MiB) read back as the dense write of the voxelizer's Labels, with its
+// table and type, under every overlap policy, on both backends, for labels
+// of a cell array up to 1 + 137 * regions (unsigned short beyond 255).
+void CheckLabels(const std::string& dir)
+{
+  vtkNew<vtkPolyDataConnectivityFilter> regions;
+  regions->SetInputData(SlicemapTest::RandomOverlappingScene(5));
+  regions->SetExtractionModeToAllRegions();
+  regions->ColorRegionsOn();
+  regions->Update();
+  vtkNew<vtkPolyData> scene;
+  scene->ShallowCopy(regions->GetOutput());
+  // a cell's region: that of its first point (VTK 9.1 colours points only)
+  vtkDataArray* region = scene->GetPointData()->GetArray("RegionId");
+  vtkNew<vtkIntArray> part;
+  part->SetName("Part");
+  for (vtkIdType c = 0; c < scene->GetNumberOfCells(); ++c)
+  {
+    const int id = static_cast<int>(region->GetTuple1(scene->GetCell(c)->GetPointId(0)));
+    part->InsertNextValue(1 + 137 * id);
+  }
+  scene->GetCellData()->AddArray(part);
+  const char* policies[] = { "last", "first", "smallest", "priority" };
+  for (int backend = 0; backend < 2; ++backend)
+  {
+    for (int policy = 0; policy < 4; ++policy)
+    {
+      vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer;
+      if (backend == 0)
+      {
+        voxelizer = vtkSmartPointer<vtkSlicemapVoxelizer>::New();
+      }
+      else
+      {
+        voxelizer = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+      }
+      voxelizer->SetInputData(scene);
+      voxelizer->SetDimensions(190, 170, 61);
+      voxelizer->SetModeToSolid();
+      voxelizer->SetLabelSourceToCellArray();
+      voxelizer->SetLabelArrayName("Part");
+      voxelizer->SetOverlapPolicy(policy);
+      voxelizer->AddLabelPriority(1 + 137);
+      CompareWrites(voxelizer, vtkSlicemapOpenVDBWriter::LABEL_GRID, dir,
+        std::string(backend ? "exact" : "GPU") + " labels, overlap " + policies[policy]);
+      Expect(voxelizer->GetNumberOfContestedVoxels() > 0 && voxelizer->GetNumberOfLabels() > 2,
+        "the scene's parts overlap");
     }
   }
 }
@@ -275,6 +352,7 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
     std::string("auto backend (") +
       (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") + ") solid");
 
+  CheckLabels(dir);
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

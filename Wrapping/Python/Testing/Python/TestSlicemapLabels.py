@@ -434,13 +434,35 @@ class TestLabels(unittest.TestCase):
                 counts = image.GetFieldData().GetArray("LabelVoxelCounts")
                 self.assertEqual(list(vtk_to_numpy(counts)), [0] * count)
 
-    def test_tiles_are_refused(self):
-        v = voxelizer(multiblock([sphere((0, 0, 0), 1.0)]), source=Base.LABELS_BLOCKS)
-        writer = slicemap.vtkSlicemapOpenVDBWriter()
-        writer.SetInputConnection(v.GetOutputPort())
-        writer.SetFileName(os.path.join(os.environ.get("SLICEMAP_TEST_OUTPUT", "."), "labels.vdb"))
-        with self.assertRaisesRegex(RuntimeError, "not tiles into a sink"):
-            update(writer, run=writer.Write)
+    def test_vdb_from_slabs_and_dense(self):
+        """A label grid written from the voxelizer's slabs (1 MiB: 32 slices) holds its
+        dense Labels and table; a bool grid of a labelled voxelizer, its dense union."""
+        from slicemap.formats import label_table, read_volume
+
+        v = voxelizer(
+            multiblock(random_parts(11, 5)), source=Base.LABELS_BLOCKS, dims=(130, 120, 70)
+        )
+        dense = update(v)
+        labels, table = scalars(dense, "Labels"), label_table(dense)
+        folder = os.environ.get("SLICEMAP_TEST_OUTPUT", ".")
+        for grid in ("labels", "bool"):
+            with self.subTest(grid=grid):
+                path = os.path.join(folder, f"slabs-{grid}.vdb")
+                writer = slicemap.vtkSlicemapOpenVDBWriter()
+                writer.SetInputConnection(v.GetOutputPort())
+                writer.SetFileName(path)
+                writer.SetTileMemoryLimit(1)
+                if grid == "labels":
+                    writer.SetGridTypeToLabels()
+                update(writer, run=writer.Write)
+                back = read_volume(path)
+                if grid == "labels":
+                    self.assertIsNone(v.GetOutput().GetPointData().GetArray("Labels"))
+                    self.assertEqual(label_table(back), table)
+                    np.testing.assert_array_equal(scalars(back, "Labels"), labels)
+                else:
+                    np.testing.assert_array_equal(scalars(back, "Labels") != 0, labels != 0)
+                self.assertGreater(table["contested_voxels"], 0)
 
     def test_simple_keywords(self):
         from slicemap.simple import Fetch, Voxelize
