@@ -82,6 +82,7 @@ void vtkSlicemapOpenVDBWriter::WriteData()
     return;
   }
   this->NumberOfActiveVoxels = active;
+  this->Written = true;
   this->UpdateProgress(1.0);
 }
 
@@ -164,7 +165,22 @@ vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
 int vtkSlicemapOpenVDBWriter::Write()
 {
   vtkSlicemapVoxelizerBase* voxelizer = this->GetTileSource();
-  return voxelizer ? this->WriteTiles(voxelizer) : this->Superclass::Write();
+  if (voxelizer)
+  {
+    return this->WriteTiles(voxelizer);
+  }
+  // vtkWriter::Write() returns 1 when the input failed to update (WriteData
+  // never ran, no file): that is a failure too
+  this->Written = false;
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const int updated = this->Superclass::Write();
+  if (updated && !this->Written && this->GetErrorCode() == vtkErrorCode::NoError)
+  {
+    vtkErrorMacro("Cannot write " << (this->FileName ? this->FileName : "(no FileName)")
+                                  << ": the input failed to update.");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+  }
+  return updated && this->Written ? 1 : 0;
 }
 
 int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)

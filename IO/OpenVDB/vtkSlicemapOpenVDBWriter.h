@@ -138,7 +138,8 @@ public:
 
   /**
    * Write the file; from the voxelizer's tiles when StreamFromVoxelizer
-   * applies, else the input's scalars. 1 on success.
+   * applies, else the input's scalars. 1 on success; 0 when nothing was
+   * written (an input that failed to update included).
    */
   int Write() override;
 
@@ -169,6 +170,7 @@ protected:
   vtkTypeBool StreamFromVoxelizer = 1;
   int TileMemoryLimit = 512;
   vtkIdType NumberOfActiveVoxels = 0;
+  bool Written = false; // WriteData's file, for Write()
 
 private:
   vtkSlicemapOpenVDBWriter(const vtkSlicemapOpenVDBWriter&) = delete;

@@ -15,15 +15,23 @@ N and grid size, the median seconds (the "voxelize" stage) of --repeat runs of
 with the contested voxels. The issue's goals: labels at most 1.5x union, and
 10x faster than each + merge.
 
+With --vdb, the label volume into a .vdb label grid instead, each way in a
+process of its own (wall seconds of update and write, peak resident memory):
+from the dense Labels (StreamFromVoxelizer off) against from slabs of labels.
+
     PYTHONPATH=build/lib/python3.11/dist-packages python3 \\
         Testing/Benchmarks/benchmark_labels.py --parts 10 100 --sizes 128
 """
 
 import argparse
+import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
@@ -117,6 +125,49 @@ def row(r):
     )
 
 
+def write_vdb(args, parts, n, way):
+    """One .vdb label grid written `way` ("dense" or "slabs"): its seconds,
+    peak MiB, labelled voxels and file MiB."""
+    blocks = scene(parts, args.triangles)
+    labels = voxelizer(args.backend, blocks, n, labels=True)
+    with tempfile.TemporaryDirectory() as folder:
+        writer = slicemap.vtkSlicemapOpenVDBWriter()
+        writer.SetInputConnection(labels.GetOutputPort())
+        writer.SetFileName(os.path.join(folder, "labels.vdb"))
+        writer.SetGridTypeToLabels()
+        writer.SetStreamFromVoxelizer(way == "slabs")
+        start = time.perf_counter()
+        if not writer.Write():
+            raise SystemExit(f"{way}: the write failed")
+        seconds = time.perf_counter() - start
+        size = os.path.getsize(writer.GetFileName()) / 2**20
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {
+        "seconds": seconds,
+        "peak": peak,
+        "voxels": writer.GetNumberOfActiveVoxels(),
+        "mib": size,
+    }
+
+
+def vdb_row(args, parts, n):
+    """Both ways, each in a fresh process (so that peaks are their own)."""
+    runs = {}
+    for way in ("dense", "slabs"):
+        command = [sys.executable, __file__, "--one", way, "--parts", str(parts), "--sizes", str(n)]
+        command += ["--triangles", str(args.triangles), "--backend", args.backend]
+        done = subprocess.run(command, capture_output=True, text=True)
+        lines = done.stdout.strip().splitlines()
+        runs[way] = json.loads(lines[-1]) if done.returncode == 0 and lines else None
+    cells = [f"{parts}", f"{n}^3"]
+    for way in ("dense", "slabs"):
+        r = runs[way]
+        cells += [f"{r['seconds']:.2f}", f"{r['peak']:.0f}"] if r else ["refused", "-"]
+    r = runs["slabs"] or runs["dense"]
+    cells += [f"{r['voxels']}", f"{r['mib']:.1f}"] if r else ["-", "-"]
+    return "| " + " | ".join(cells) + " |"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--parts", type=int, nargs="+", default=[10, 100, 1000])
@@ -125,10 +176,26 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--merge-max", type=int, default=100, help="most parts to run one by one")
     parser.add_argument("--backend", choices=("exact", "gpu"), default="exact")
+    parser.add_argument("--vdb", action="store_true", help="into .vdb: dense against slabs")
+    parser.add_argument("--one", choices=("dense", "slabs"), help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.one:
+        print(json.dumps(write_vdb(args, args.parts[0], args.sizes[0], args.one)))
+        return
     uptime = subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
     print(f"# Label volumes, {time.strftime('%Y-%m-%d %H:%M %Z')}")
     print(f"machine: {platform.node()}, {os.cpu_count()} cores; load: {uptime}")
+    if args.vdb:
+        print(f"{args.backend} backend, solid, into a .vdb label grid, one run each way\n")
+        print(
+            "| parts | grid | from dense s | dense peak MiB | from slabs s | slabs peak MiB | "
+            "labelled voxels | file MiB |"
+        )
+        print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for parts in args.parts:
+            for n in args.sizes:
+                print(vdb_row(args, parts, n), flush=True)
+        return
     print(
         f"{args.backend} backend, solid, medians of {args.repeat} runs (voxelize stage); "
         "each + merge: one run, wall clock; same: labels equal the merge\n"

@@ -6,7 +6,8 @@
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
 // and exact, bool and fog grids, the nonzero fill rule, vtkSlicemapAutoVoxelizer
 // (the sink passed to its backend), label grids from slabs of labels; OpenVDB's vdb_print
-// counts the same active voxels; the memory check judges the output asked for;
+// counts the same active voxels; the memory check judges the output asked for
+// (a dense write of a refused volume fails);
 // into tiles the voxelizer reports progress per tile and AbortExecute stops it.
 #include "SlicemapRandomShapes.h"
 #include "SlicemapTestUtilities.h"
@@ -257,6 +258,15 @@ void CheckMemory(const std::string& dir)
   Expect(writer->GetNumberOfActiveVoxels() == 0 &&
       PrintedActiveVoxels(dir + "/SlicemapTilesLarge.vdb") == 0,
     "an empty 65536^2 x 64 grid");
+  // the dense write of the refused volume fails (vtkWriter alone would say 1)
+  const std::string refused = dir + "/SlicemapTilesRefused.vdb";
+  std::remove(refused.c_str());
+  writer->StreamFromVoxelizerOff();
+  writer->SetFileName(refused.c_str());
+  Expect(writer->Write() == 0 &&
+      errors->GetErrorMessage().find("the input failed to update") != std::string::npos,
+    "a dense write of a failed voxelizer fails: " + errors->GetErrorMessage());
+  Expect(!std::ifstream(refused).good(), "and leaves no file");
 }
 
 // The voxelizer's progress while it streams tiles, aborted at event AbortAt (0: never).
