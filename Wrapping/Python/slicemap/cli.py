@@ -348,7 +348,10 @@ def _add_voxelize_attributes(vox):
 def _add_voxelize_report(vox):
     """What is shown besides the output: a picture, statistics, progress."""
     vox.add_argument(
-        "--picture", metavar="PNG", default=None, help="also render the volume to this PNG"
+        "--picture",
+        metavar="PNG",
+        default=None,
+        help="also render the volume to this PNG (labels: each in its own colour)",
     )
     vox.add_argument(
         "--stats",

@@ -9,6 +9,7 @@ sidecar that would replace the user's file, a missing array and a priority
 list naming no label (exit status 1, no file written).
 """
 
+import colorsys
 import json
 import os
 import unittest
@@ -137,11 +138,14 @@ class TestLabelCommandLine(TemporaryDirectoryTestCase):
             sorted([*map(os.path.basename, self.files), "anatomy.vdb"]),
         )
 
-    def test_picture_draws_the_union(self):
+    def test_picture_colours_each_label(self):
+        """--picture draws each label's boundary in its colour (slicemap.picture's
+        LABEL_COLORS by id): every part shows in its own hue, which the picture
+        of the union alone (Labels removed) has nowhere."""
         from vtkmodules.vtkIOImage import vtkPNGReader
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
-        from slicemap.picture import render_volume
+        from slicemap.picture import LABEL_COLORS, render_volume
 
         out, picture = self.path("parts.vti"), self.path("parts.png")
         code, _, err = run_slicemap(
@@ -156,15 +160,35 @@ class TestLabelCommandLine(TemporaryDirectoryTestCase):
         union.ShallowCopy(reader.GetOutput())
         union.GetPointData().RemoveArray("Labels")
         render_volume(union, self.path("union.png"))
-        pixels = []
-        for path in (picture, self.path("union.png")):
+
+        def hsv(path):  # each pixel's hue (degrees) and saturation
             png = vtkPNGReader()
             png.SetFileName(path)
             png.Update()
-            pixels.append(volume_array(png.GetOutput()).copy())
-        self.assertTrue(
-            numpy.array_equal(*pixels), "the picture of a label volume is its Occupancy's"
-        )
+            rgb = volume_array(png.GetOutput()).reshape(-1, 3).astype(float) / 255.0
+            high, low = rgb.max(axis=1), rgb.min(axis=1)
+            span = numpy.maximum(high - low, 1e-9)
+            r, g, b = rgb.T
+            sector = numpy.select([high == r, high == g], [(g - b) / span % 6, (b - r) / span + 2])
+            hue = numpy.where((high == r) | (high == g), sector, (r - g) / span + 4) * 60.0
+            return hue, numpy.where(high > 0, (high - low) / numpy.maximum(high, 1e-9), 0.0)
+
+        # shading pales the colours and turns hues by up to 30 degrees (channels
+        # clip in the highlights); the background (blue-grey) stays below 0.36
+        pictures = {"labels": hsv(picture), "union": hsv(self.path("union.png"))}
+        for label, (name, _, _) in enumerate(BALLS, start=1):
+            color = LABEL_COLORS[label % len(LABEL_COLORS)]
+            wanted = colorsys.rgb_to_hsv(*color)[0] * 360.0
+            counts = {
+                key: int(
+                    ((abs((hue - wanted + 180.0) % 360.0 - 180.0) < 35.0) & (sat > 0.38)).sum()
+                )
+                for key, (hue, sat) in pictures.items()
+            }
+            with self.subTest(part=name, counts=counts):
+                self.assertGreater(counts["labels"], 300, "the part shows in its colour")
+                if label != 4:  # (orange: the union's own hue)
+                    self.assertLess(counts["union"], 30, "a colour the union's picture lacks")
 
     def test_blocks_of_one_vtm(self):
         blocks = vtk.vtkMultiBlockDataSet()
