@@ -179,19 +179,26 @@ std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   return order;
 }
 
+int LabelType(vtkIdType largest)
+{
+  return largest <= 255 ? VTK_UNSIGNED_CHAR
+                        : (largest <= 65535 ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_INT);
+}
+
 vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
   const std::vector<size_t>& order, const std::vector<vtkIdType>& ids, unsigned char* claims,
   std::vector<vtkIdType>& counts, vtkSmartPointer<vtkDataArray>& labels)
 {
-  const vtkIdType largest = ids.empty() ? 0 : ids.back();
-  if (largest <= 255)
+  switch (LabelType(ids.empty() ? 0 : ids.back()))
   {
-    return PaintAs<vtkUnsignedCharArray>(grid, extent, solids, order, ids, claims, counts, labels);
+    case VTK_UNSIGNED_CHAR:
+      return PaintAs<vtkUnsignedCharArray>(
+        grid, extent, solids, order, ids, claims, counts, labels);
+    case VTK_UNSIGNED_SHORT:
+      return PaintAs<vtkUnsignedShortArray>(
+        grid, extent, solids, order, ids, claims, counts, labels);
+    default:
+      return PaintAs<vtkUnsignedIntArray>(grid, extent, solids, order, ids, claims, counts, labels);
   }
-  if (largest <= 65535)
-  {
-    return PaintAs<vtkUnsignedShortArray>(grid, extent, solids, order, ids, claims, counts, labels);
-  }
-  return PaintAs<vtkUnsignedIntArray>(grid, extent, solids, order, ids, claims, counts, labels);
 }
 }

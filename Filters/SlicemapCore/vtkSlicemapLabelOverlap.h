@@ -45,6 +45,12 @@ std::vector<size_t> PaintOrder(int policy, const std::vector<vtkIdType>& ids,
   const std::vector<Solid>& solids, const std::vector<vtkIdType>& priority);
 
 /**
+ * The VTK type of "Labels" whose largest id is `largest`: VTK_UNSIGNED_CHAR
+ * up to 255, VTK_UNSIGNED_SHORT to 65535, else VTK_UNSIGNED_INT.
+ */
+int LabelType(vtkIdType largest);
+
+/**
  * Paint the solids in `order` over the voxels of `extent` (x fastest), each
  * over those before it: `labels` ("Labels": the winner's id, 0 where none
  * claims a voxel, in the smallest unsigned type that holds the largest id:

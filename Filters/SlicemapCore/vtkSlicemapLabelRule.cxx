@@ -640,3 +640,23 @@ bool vtkSlicemapVoxelizerBase::StreamLabels(const vtkSlicemapGrid& grid, const i
   std::copy(extent, extent + 6, this->ComputedExtent);
   return true;
 }
+
+int vtkSlicemapVoxelizerBase::AnnouncedScalarType(vtkPolyData* input)
+{
+  // the largest label where it is known before RequestData (components are
+  // counted there: announced as unsigned char)
+  double largest = 0.0;
+  if (this->LabelSource == LABELS_BLOCKS)
+  {
+    largest = static_cast<double>(this->BlockNames.size());
+  }
+  vtkDataArray* array = this->LabelSource == LABELS_CELL_ARRAY && input && this->LabelArrayName
+    ? input->GetCellData()->GetArray(this->LabelArrayName)
+    : nullptr;
+  if (array && array->GetNumberOfComponents() == 1 && array->GetNumberOfTuples() > 0)
+  {
+    largest = array->GetRange(0)[1];
+  }
+  return vtkSlicemapLabelOverlap::LabelType(
+    std::isfinite(largest) && largest > 0 ? static_cast<vtkIdType>(std::min(largest, 4e9)) : 0);
+}

@@ -268,7 +268,7 @@ int vtkSlicemapVoxelizerBase::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, this->AnnouncedScalarType(input), 1);
 
   vtkInformation* packedInfo = outputVector->GetInformationObject(1);
   int packedExtent[6] = { 0, grid.NU() - 1, 0, grid.NV() - 1, 0,

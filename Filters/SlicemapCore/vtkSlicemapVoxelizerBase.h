@@ -524,7 +524,9 @@ public:
    * some label was. Where labels overlap, OverlapPolicy decides. Output 0 then
    * has the point array "Labels" as its active scalars (vtkUnsignedCharArray
    * when the largest label is at most 255, vtkUnsignedShortArray to 65535,
-   * else vtkUnsignedIntArray; 0: background) and "Occupancy" (the union of
+   * else vtkUnsignedIntArray; 0: background; the type RequestInformation
+   * announces for blocks and cell arrays, unsigned char for components, which
+   * are counted in RequestData) and "Occupancy" (the union of
    * the labels, 0/1) beside it, and the label table in field data, a tuple a
    * label of the input (those with no voxels too), in label order: LabelIds
    * (int), LabelNames (string), LabelVoxelCounts (vtkIdType: after the
@@ -913,7 +915,8 @@ private:
    * ComputeLabels: each label's voxels (ComputeLabel: one backend run over its own triangles' part
    * of the extent) combined by OverlapPolicy into the outputs (FillLabelOutputs) or the TileSink
    * (StreamLabels: slab by slab), the update finished (FinishUpdate from `updateStart`). False
-   * with an error when they fail.
+   * with an error when they fail. AnnouncedScalarType: output 0's scalar type for
+   * RequestInformation (that of Labels by blocks or a cell array, else unsigned char).
    */
   static const char* const LabelCellArray;
   vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input, bool keep);
@@ -935,6 +938,7 @@ private:
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector,
     vtkSlicemapOccupancyAllocation& occupancy);
+  int AnnouncedScalarType(vtkPolyData* input);
   bool StreamLabels(const vtkSlicemapGrid& grid, const int extent[6],
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector);

@@ -21,6 +21,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkIntArray
 from vtkmodules.vtkCommonDataModel import (
     vtkCompositeDataSet,
+    vtkImageData,
     vtkMultiBlockDataSet,
     vtkPartitionedDataSet,
     vtkPartitionedDataSetCollection,
@@ -262,11 +263,15 @@ class TestLabels(unittest.TestCase):
             array.SetNumberOfValues(part.GetNumberOfCells())
             array.Fill(value)
             part.GetCellData().AddArray(array)
-            labels = scalars(
-                update(voxelizer(part, source=Base.LABELS_CELL_ARRAY, array="id")), "Labels"
-            )
+            v = voxelizer(part, source=Base.LABELS_CELL_ARRAY, array="id")
+            v.UpdateInformation()  # what downstream filters are told before the data
+            announced = vtkImageData.GetScalarType(v.GetOutputInformation(0))
+            labels = scalars(update(v), "Labels")
             self.assertEqual(labels.dtype, dtype)
             self.assertEqual(sorted(np.unique(labels)), [0, value])
+            self.assertEqual(
+                announced, v.GetOutput().GetPointData().GetArray("Labels").GetDataType()
+            )
 
     def test_components_are_the_blocks(self):
         parts = [sphere((-1.0, 0, 0), 0.6), cube((0.2, 0.1, 0), 0.9), sphere((1.1, 0, 0), 0.5)]
