@@ -72,7 +72,12 @@ bool vtkSlicemapVoxelizerBase::ValidateAttributes(vtkPolyData* input)
   std::string error;
   if (!attributes.SetArrays(input, this->AttributeArrays, error))
   {
-    vtkErrorMacro(<< error);
+    std::string blocks;
+    for (const std::string& name : this->AttributeArrays)
+    {
+      blocks += this->BlocksLacking(name.c_str());
+    }
+    vtkErrorMacro(<< error << blocks);
     return false;
   }
   this->AttributeBytesPerVoxel = attributes.BytesPerVoxel();

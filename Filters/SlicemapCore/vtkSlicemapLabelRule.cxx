@@ -82,6 +82,22 @@ vtkSmartPointer<vtkPolyData> Labelled(vtkPolyData* surface, vtkIdType label, con
   return copy;
 }
 
+// The names of the point and cell arrays of `leaf`.
+std::vector<std::string> ArrayNames(vtkPolyData* leaf)
+{
+  std::vector<std::string> names;
+  for (vtkFieldData* data : { static_cast<vtkFieldData*>(leaf->GetPointData()),
+         static_cast<vtkFieldData*>(leaf->GetCellData()) })
+  {
+    for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+    {
+      const char* name = data->GetArrayName(i);
+      names.emplace_back(name ? name : "");
+    }
+  }
+  return names;
+}
+
 // A leaf's surface: itself, a dataset's outer surface, or none.
 vtkSmartPointer<vtkPolyData> LeafSurface(vtkDataObject* leaf)
 {
@@ -109,9 +125,11 @@ vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObjec
     kept.LabelSource == this->LabelSource)
   {
     this->BlockNames = std::move(kept.BlockNames);
+    this->LeafArrays = std::move(kept.LeafArrays);
     return kept.Surface;
   }
   this->BlockNames.clear();
+  this->LeafArrays.clear();
   const bool blocks = this->LabelSource == LABELS_BLOCKS;
   auto* composite = vtkCompositeDataSet::SafeDownCast(input);
   if (!composite)
@@ -144,6 +162,7 @@ vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObjec
     if (leaf && leaf->GetNumberOfPoints() > 0)
     {
       append->AddInputData(blocks ? Labelled(leaf, label, LabelCellArray) : leaf);
+      this->LeafArrays.emplace_back(this->BlockNames.back(), ArrayNames(leaf));
     }
   }
   if (append->GetNumberOfInputConnections(0) == 0)
@@ -154,7 +173,7 @@ vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObjec
   if (keep)
   {
     this->Appended = { append->GetOutput(), input, input->GetMTime(), this->LabelSource,
-      this->BlockNames };
+      this->BlockNames, this->LeafArrays };
   }
   return append->GetOutput();
 }
@@ -173,6 +192,36 @@ std::string CellArrayNames(vtkPolyData* input)
   }
   return cells->GetNumberOfArrays() ? names.str() : "none";
 }
+}
+
+std::string vtkSlicemapVoxelizerBase::BlocksLacking(const char* name) const
+{
+  std::vector<std::string> with, without;
+  for (const auto& leaf : this->LeafArrays)
+  {
+    const bool has = std::find(leaf.second.begin(), leaf.second.end(), name) != leaf.second.end();
+    (has ? with : without).push_back(leaf.first);
+  }
+  if (with.empty() || without.empty())
+  {
+    return std::string();
+  }
+  auto list = [](const std::vector<std::string>& blocks)
+  {
+    std::ostringstream text;
+    for (size_t i = 0; i < blocks.size() && i < 5; ++i)
+    {
+      text << (i ? ", '" : "'") << blocks[i] << "'";
+    }
+    if (blocks.size() > 5)
+    {
+      text << " and " << blocks.size() - 5 << " more";
+    }
+    return text.str();
+  };
+  return " '" + std::string(name) + "' is on the blocks " + list(with) + " but not on " +
+    list(without) + ": the blocks are appended into one surface, which keeps only the arrays " +
+    "every block has.";
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateLabels(vtkPolyData* input)
@@ -201,7 +250,8 @@ bool vtkSlicemapVoxelizerBase::ValidateLabels(vtkPolyData* input)
   if (!array)
   {
     vtkErrorMacro("The label array '" << name << "' is not a cell array of the input; its cell "
-                                      << "arrays: " << CellArrayNames(input) << ".");
+                                      << "arrays: " << CellArrayNames(input) << "."
+                                      << this->BlocksLacking(name));
     return false;
   }
   const int type = array->GetDataType();

@@ -917,6 +917,8 @@ private:
    * (StreamLabels: slab by slab), the update finished (FinishUpdate from `updateStart`). False
    * with an error when they fail. AnnouncedScalarType: output 0's scalar type for
    * RequestInformation (that of Labels by blocks or a cell array, else unsigned char).
+   * BlocksLacking: for an error about array `name` missing from a composite input's
+   * surface, the blocks that have it and those that do not (empty when it is on none).
    */
   static const char* const LabelCellArray;
   vtkSmartPointer<vtkPolyData> InputSurface(vtkDataObject* input, bool keep);
@@ -942,7 +944,10 @@ private:
   bool StreamLabels(const vtkSlicemapGrid& grid, const int extent[6],
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector);
+  std::string BlocksLacking(const char* name) const;
   std::vector<std::string> BlockNames;
+  // a composite input's appended leaves: name, and its point and cell arrays' names
+  std::vector<std::pair<std::string, std::vector<std::string>>> LeafArrays;
   struct AppendedInput
   {
     vtkSmartPointer<vtkPolyData> Surface;
@@ -950,6 +955,7 @@ private:
     vtkMTimeType Time = 0;
     int LabelSource = -1;
     std::vector<std::string> BlockNames;
+    std::vector<std::pair<std::string, std::vector<std::string>>> LeafArrays;
   } Appended; // the surface InputSurface kept for the RequestData that follows
   ///@}
   ///@{

@@ -454,17 +454,22 @@ class TestAttributes(unittest.TestCase):
             voxelize(mesh, ["Wide"], dims=(1000, 1000, 1000))
         with self.assertRaisesRegex(RuntimeError, "the adaptive grid's voxels are not boxes"):
             voxelize(mesh, ["Vector"], Mode=0, GridType=1)
-        # a block without the array: an appended multiblock lacks it, named as missing
+        # a block without the array: the appended multiblock lacks it; the error
+        # names the blocks with and without it
+        from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet, vtkMultiBlockDataSet
+
         other = random_soup(6)
         other.GetPointData().RemoveArray("Colour")
-        from vtkmodules.vtkFiltersCore import vtkAppendPolyData
-
-        append = vtkAppendPolyData()
-        append.AddInputData(random_soup(5))
-        append.AddInputData(other)
-        append.Update()
-        with self.assertRaisesRegex(RuntimeError, 'no point or cell array "Colour"'):
-            voxelize(append.GetOutput(), ["Colour"])
+        blocks = vtkMultiBlockDataSet()
+        for index, (name, block) in enumerate((("hull", random_soup(5)), ("deck", other))):
+            blocks.SetBlock(index, block)
+            blocks.GetMetaData(index).Set(vtkCompositeDataSet.NAME(), name)
+        with self.assertRaisesRegex(
+            RuntimeError,
+            "no point or cell array \"Colour\".*'Colour' is on the blocks 'hull' but not on "
+            "'deck': the blocks are appended into one surface",
+        ):
+            voxelize(blocks, ["Colour"])
 
 
 class TestEntryPoints(TemporaryDirectoryTestCase):
