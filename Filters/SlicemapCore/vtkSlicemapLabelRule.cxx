@@ -10,6 +10,8 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
@@ -98,6 +100,30 @@ std::vector<std::string> ArrayNames(vtkPolyData* leaf)
   return names;
 }
 
+// The names of the leaves under `node` (see GetLeafNames), `path` its own.
+void LeafNames(vtkDataObject* node, const std::string& path, std::vector<std::string>& names)
+{
+  auto* tree = vtkDataObjectTree::SafeDownCast(node);
+  if (!tree)
+  {
+    names.push_back(path);
+    return;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->VisitOnlyLeavesOff();
+  it->TraverseSubTreeOff();
+  it->SkipEmptyNodesOff();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkInformation* meta = it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr;
+    const std::string name =
+      meta && meta->Has(vtkCompositeDataSet::NAME()) ? meta->Get(vtkCompositeDataSet::NAME()) : "";
+    LeafNames(it->GetCurrentDataObject(),
+      name.empty() ? path : (path.empty() ? name : path + "/" + name), names);
+  }
+}
+
 // A leaf's surface: itself, a dataset's outer surface, or none.
 vtkSmartPointer<vtkPolyData> LeafSurface(vtkDataObject* leaf)
 {
@@ -115,6 +141,20 @@ vtkSmartPointer<vtkPolyData> LeafSurface(vtkDataObject* leaf)
   outer->Update();
   return outer->GetOutput();
 }
+}
+
+void vtkSlicemapVoxelizerBase::GetLeafNames(vtkDataObject* input, vtkStringArray* names)
+{
+  std::vector<std::string> leaves;
+  if (input)
+  {
+    LeafNames(input, "", leaves);
+  }
+  names->Reset();
+  for (const std::string& name : leaves)
+  {
+    names->InsertNextValue(name);
+  }
 }
 
 vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObject* input, bool keep)
@@ -148,15 +188,17 @@ vtkSmartPointer<vtkPolyData> vtkSlicemapVoxelizerBase::InputSurface(vtkDataObjec
     return Labelled(poly, 1, LabelCellArray);
   }
   vtkNew<vtkAppendPolyData> append;
+  std::vector<std::string> names;
+  LeafNames(composite, "", names);
   vtkSmartPointer<vtkCompositeDataIterator> it;
   it.TakeReference(composite->NewIterator());
   it->SkipEmptyNodesOff();
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     const auto label = static_cast<vtkIdType>(this->BlockNames.size() + 1);
-    vtkInformation* meta = it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr;
-    this->BlockNames.emplace_back(meta && meta->Has(vtkCompositeDataSet::NAME())
-        ? meta->Get(vtkCompositeDataSet::NAME())
+    this->BlockNames.push_back(
+      label <= static_cast<vtkIdType>(names.size()) && !names[label - 1].empty()
+        ? names[label - 1]
         : "block " + std::to_string(label));
     vtkSmartPointer<vtkPolyData> leaf = LeafSurface(it->GetCurrentDataObject());
     if (leaf && leaf->GetNumberOfPoints() > 0)

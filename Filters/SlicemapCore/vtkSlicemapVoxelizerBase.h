@@ -173,6 +173,7 @@ struct Solid;
 }
 class vtkSlicemapOccupancyAllocation;
 class vtkSlicemapTileSink;
+class vtkStringArray;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
 
@@ -507,8 +508,8 @@ public:
   /**
    * A label volume (default LABELS_NONE: Occupancy only). LABELS_BLOCKS:
    * leaf i of a composite input (every leaf, empty ones too, in the order of
-   * vtkDataObjectTreeIterator) is label i + 1, named by its
-   * vtkCompositeDataSet::NAME(), else "block i+1". LABELS_CELL_ARRAY: the
+   * vtkDataObjectTreeIterator) is label i + 1, named as GetLeafNames() names
+   * it, else "block i+1". LABELS_CELL_ARRAY: the
    * integer cell-data array LabelArrayName, values as they are (0: background,
    * not voxelized; negative values and values past VTK_INT_MAX refused), named
    * "NAME VALUE". LABELS_COMPONENTS: the connected components of the
@@ -539,6 +540,14 @@ public:
    * FuseAxes, pieces and slabs give the same Labels as a whole update.
    */
   vtkSetClampMacro(LabelSource, int, LABELS_NONE, LABELS_COMPONENTS);
+  /**
+   * The names LABELS_BLOCKS gives the leaves of `input` (in traversal order,
+   * empty leaves too) into `names` (cleared): a leaf's vtkCompositeDataSet::NAME(),
+   * else the names of its named ancestors joined by "/" (vtkGLTFReader names
+   * nodes and meshes, not primitives: "Node_0/Mesh_0"), else "" (a label
+   * "block i+1"). A vtkPolyData input is one leaf.
+   */
+  static void GetLeafNames(vtkDataObject* input, vtkStringArray* names);
   vtkGetMacro(LabelSource, int);
   void SetLabelSourceToNone() { this->SetLabelSource(LABELS_NONE); }
   void SetLabelSourceToBlocks() { this->SetLabelSource(LABELS_BLOCKS); }

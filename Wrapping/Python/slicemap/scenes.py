@@ -121,17 +121,26 @@ def read_mesh(path):
 def read_parts(path, name=None):
     """Read a mesh file as a vtkMultiBlockDataSet of parts, a leaf for each
     leaf block of a .vtm, legacy multiblock .vtk or glTF file (its outer
-    surface, as read_mesh takes it; named by its block name where it has
-    one), one leaf, named `name`, for any other file: the input of a label
-    volume by block. Raises MeshError as read_mesh does."""
+    surface, as read_mesh takes it; named as a label by block names it,
+    vtkSlicemapVoxelizerBase.GetLeafNames: its block name, else its named
+    ancestors' such as a glTF node's), one leaf, named `name`, for any other
+    file: the input of a label volume by block. Raises MeshError as read_mesh
+    does."""
+    from vtkmodules.vtkCommonCore import vtkStringArray
     from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet, vtkMultiBlockDataSet
 
+    from .vtkFiltersSlicemapCore import vtkSlicemapVoxelizerBase
+
+    data = _read_file(path)
     parts = vtkMultiBlockDataSet()
-    leaves = _leaves(_read_file(path))
-    for index, (leaf, leaf_name) in enumerate(leaves):
+    leaves = _leaves(data)
+    names = vtkStringArray()
+    vtkSlicemapVoxelizerBase.GetLeafNames(data, names)
+    for index, (leaf, _) in enumerate(leaves):
         parts.SetBlock(index, outer_surface(leaf))
-        if leaf_name or (name and len(leaves) == 1):
-            parts.GetMetaData(index).Set(vtkCompositeDataSet.NAME(), leaf_name or name)
+        own = names.GetValue(index)
+        if own or (name and len(leaves) == 1):
+            parts.GetMetaData(index).Set(vtkCompositeDataSet.NAME(), own or name)
     _require_polygons(path, outer_surface(parts))
     return parts
 

@@ -190,6 +190,28 @@ class TestLabelCommandLine(TemporaryDirectoryTestCase):
                 if label != 4:  # (orange: the union's own hue)
                     self.assertLess(counts["union"], 30, "a colour the union's picture lacks")
 
+    def test_nodes_of_one_glb(self):
+        """Each node of a glTF file is a label (its translation applied), named by
+        the reader's node and mesh names."""
+        from slicemap_test_helpers import write_gltf
+
+        names = ("heart", "lungs")
+        shift = (0.3, 0.0, 0.0)
+        meshes = [self.meshes[name] for name in names]
+        write_gltf(self.path("parts.glb"), meshes, translations=[(0, 0, 0), shift])
+        stats = self.voxelize(self.path("parts.glb"), "--labels", "-o", self.path("parts.vti"))
+        moved = vtk.vtkTransformPolyDataFilter()
+        transform = vtk.vtkTransform()
+        transform.Translate(*shift)
+        moved.SetTransform(transform)
+        moved.SetInputData(self.meshes["lungs"])
+        moved.Update()
+        solids = [exact_solid(self.meshes["heart"]), exact_solid(moved.GetOutput())]
+        got = volume_array(read_volume(self.path("parts.vti")), "Labels")
+        # float32 positions: a voxel centre within rounding of a face may go either way
+        self.assertLess(int((got != apply_policy(solids, "last")).sum()), 5)
+        self.assertEqual([e["name"] for e in stats["labels"]], ["Node_0/Mesh_0", "Node_1/Mesh_1"])
+
     def test_blocks_of_one_vtm(self):
         blocks = vtk.vtkMultiBlockDataSet()
         for index, (name, _, _) in enumerate(BALLS):

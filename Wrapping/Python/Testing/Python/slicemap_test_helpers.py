@@ -56,57 +56,77 @@ def write_off(path, polydata):
             f.write("\n")
 
 
-def gltf_document(polydata, buffer_uri=None):
-    """A glTF 2.0 document of a triangle mesh (float32 positions, uint32
-    indices, one node, one buffer) and its buffer's bytes, written by hand:
-    VTK 9.1 has no glTF writer for data, only a scene exporter."""
+def gltf_document(polydata, buffer_uri=None, translations=None):
+    """A glTF 2.0 document of a triangle mesh, or of several (a list: a node
+    each, translated by `translations`), float32 positions and uint32
+    indices in one buffer, and that buffer's bytes, written by hand: VTK 9.1
+    has no glTF writer for data, only a scene exporter."""
     import numpy
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    points = vtk_to_numpy(polydata.GetPoints().GetData()).astype("<f4")
-    polys = polydata.GetPolys()
-    if polys.GetNumberOfCells() * 3 != polys.GetNumberOfConnectivityIds():
-        raise ValueError("gltf_document writes triangles only")
-    indices = vtk_to_numpy(polys.GetConnectivityArray()).astype("<u4")
-    data = points.tobytes() + indices.tobytes()
-    buffer = {"byteLength": len(data), **({"uri": buffer_uri} if buffer_uri else {})}
-    document = {
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
-        "buffers": [buffer],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": points.nbytes},
-            {"buffer": 0, "byteOffset": points.nbytes, "byteLength": indices.nbytes},
-        ],
-        "accessors": [
+    meshes = polydata if isinstance(polydata, (list, tuple)) else [polydata]
+    data, views, accessors, nodes = b"", [], [], []
+    for index, mesh in enumerate(meshes):
+        points = vtk_to_numpy(mesh.GetPoints().GetData()).astype("<f4")
+        polys = mesh.GetPolys()
+        if polys.GetNumberOfCells() * 3 != polys.GetNumberOfConnectivityIds():
+            raise ValueError("gltf_document writes triangles only")
+        indices = vtk_to_numpy(polys.GetConnectivityArray()).astype("<u4")
+        for array in (points, indices):
+            views.append({"buffer": 0, "byteOffset": len(data), "byteLength": array.nbytes})
+            data += array.tobytes()
+        accessors.append(
             {
-                "bufferView": 0,
+                "bufferView": 2 * index,
                 "componentType": 5126,
                 "count": len(points),
                 "type": "VEC3",
                 "min": numpy.min(points, 0).tolist(),
                 "max": numpy.max(points, 0).tolist(),
-            },
-            {"bufferView": 1, "componentType": 5125, "count": len(indices), "type": "SCALAR"},
+            }
+        )
+        accessors.append(
+            {
+                "bufferView": 2 * index + 1,
+                "componentType": 5125,
+                "count": len(indices),
+                "type": "SCALAR",
+            }
+        )
+        node = {"mesh": index}
+        if translations:
+            node["translation"] = list(translations[index])
+        nodes.append(node)
+    buffer = {"byteLength": len(data), **({"uri": buffer_uri} if buffer_uri else {})}
+    primitive = {"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}
+    document = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": list(range(len(meshes)))}],
+        "nodes": nodes,
+        "meshes": [
+            {"primitives": [dict(primitive, attributes={"POSITION": 2 * i}, indices=2 * i + 1)]}
+            for i in range(len(meshes))
         ],
+        "buffers": [buffer],
+        "bufferViews": views,
+        "accessors": accessors,
     }
     return document, data
 
 
-def write_gltf(path, polydata):
-    """Write a triangle mesh as .gltf (JSON + NAME.bin beside it) or .glb."""
+def write_gltf(path, polydata, translations=None):
+    """Write a triangle mesh (or several: see gltf_document) as .gltf (JSON +
+    NAME.bin beside it) or .glb."""
     if path.endswith(".gltf"):
         name = os.path.splitext(os.path.basename(path))[0] + ".bin"
-        document, data = gltf_document(polydata, name)
+        document, data = gltf_document(polydata, name, translations)
         with open(os.path.join(os.path.dirname(path), name), "wb") as f:
             f.write(data)
         with open(path, "w") as f:
             json.dump(document, f)
         return
-    document, data = gltf_document(polydata)
+    document, data = gltf_document(polydata, translations=translations)
     text = json.dumps(document).encode()
     text += b" " * (-len(text) % 4)
     data += b"\0" * (-len(data) % 4)
