@@ -1160,16 +1160,20 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
   const vtkSlicemapGrid block = grid.SubGrid(extent);
   const vtkIdType numVoxels = block.NumberOfVoxels();
   std::vector<unsigned char> votes(numVoxels, 0), one(numVoxels);
+  // each axis a third of the progress span (a label's, with labels)
+  const double start = this->ProgressStart, span = this->ProgressSpan;
   for (int axis = 0; axis < 3; ++axis)
   {
     vtkSlicemapGrid axisGrid = grid;
     axisGrid.Axis = axis;
     const vtkSlicemapGrid axisBlock = axisGrid.SubGrid(extent);
     std::vector<uint32_t> axisPlanes(axisBlock.NumberOfPlaneWords(), 0u);
-    this->ProgressStart = 0.1 + 0.7 * axis / 3.0;
-    this->ProgressSpan = 0.7 / 3.0;
+    this->ProgressStart = start + span * axis / 3.0;
+    this->ProgressSpan = span / 3.0;
     if (!this->ComputeBlock(points, triangles, axisGrid, extent, axisPlanes.data()))
     {
+      this->ProgressStart = start;
+      this->ProgressSpan = span;
       return false;
     }
     const double t0 = vtkTimerLog::GetUniversalTime();
@@ -1185,6 +1189,8 @@ bool vtkSlicemapVoxelizerBase::ComputeFusedSlicemap(vtkPoints* points,
       });
     this->AddStage("fuse", vtkTimerLog::GetUniversalTime() - t0);
   }
+  this->ProgressStart = start;
+  this->ProgressSpan = span;
   const double t0 = vtkTimerLog::GetUniversalTime();
   const unsigned char needed = this->ResolvedMode == SOLID ? 2 : 1;
   vtkSMPTools::For(0, numVoxels,

@@ -304,8 +304,17 @@ class TestLabels(unittest.TestCase):
             with self.subTest(mode=mode, fuse=fuse):
                 solids = own_solids(parts, mode=mode, fuse=fuse)
                 v = voxelizer(multiblock(parts), mode=mode, fuse=fuse, source=Base.LABELS_BLOCKS)
+                progress = []
+
+                def record(caller, _, progress=progress):
+                    progress.append(caller.GetProgress())
+
+                v.AddObserver("ProgressEvent", record)
                 expected, contested = reference(solids, ids, "last")
                 self.check(update(v), v, expected, contested)
+                # each label's runs (three axes fused) within its share: never back
+                self.assertEqual(progress, sorted(progress))
+                self.assertEqual(progress[-1], 1.0)
 
     def test_auto_mode_per_label(self):
         # a closed part fills, an open one takes the winding rule, a sheet stays a shell
