@@ -4,7 +4,11 @@
 #include "vtkSlicemapOpenVDBGrids.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkSMPThreadLocal.h"
@@ -12,6 +16,8 @@
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapTileSink.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtk_jsoncpp.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
@@ -19,6 +25,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -707,6 +714,92 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
   {
     error = exception.what();
     return false;
+  }
+  return true;
+}
+
+std::string LabelTableJSON(vtkFieldData* fields)
+{
+  vtkDataArray* ids = fields ? fields->GetArray("LabelIds") : nullptr;
+  if (!ids)
+  {
+    return std::string();
+  }
+  auto* names = vtkStringArray::SafeDownCast(fields->GetAbstractArray("LabelNames"));
+  vtkDataArray* counts = fields->GetArray("LabelVoxelCounts");
+  vtkDataArray* volumes = fields->GetArray("LabelVolumes");
+  vtkDataArray* contested = fields->GetArray("ContestedVoxels");
+  Json::Value table(Json::objectValue), labels(Json::arrayValue);
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    Json::Value label(Json::objectValue);
+    const auto id = static_cast<Json::Int64>(ids->GetTuple1(i));
+    label["id"] = id;
+    label["name"] = names ? names->GetValue(i) : "label " + std::to_string(id);
+    label["voxels"] =
+      counts ? Json::Value(static_cast<Json::Int64>(counts->GetTuple1(i))) : Json::Value();
+    label["volume"] = volumes ? Json::Value(volumes->GetTuple1(i)) : Json::Value();
+    labels.append(label);
+  }
+  table["labels"] = labels;
+  table["contested_voxels"] =
+    contested ? Json::Value(static_cast<Json::Int64>(contested->GetTuple1(0))) : Json::Value();
+  Json::StreamWriterBuilder builder;
+  builder["indentation"] = "";
+  return Json::writeString(builder, table);
+}
+
+bool AddLabelTable(const std::string& json, vtkFieldData* fields, std::string& error)
+{
+  Json::Value table;
+  std::string parseErrors;
+  Json::CharReaderBuilder builder;
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  if (!reader->parse(json.data(), json.data() + json.size(), &table, &parseErrors) ||
+    !table.isObject() || !table["labels"].isArray())
+  {
+    error = "its label table is not a JSON object with a \"labels\" list: " + parseErrors;
+    return false;
+  }
+  vtkNew<vtkIntArray> ids;
+  vtkNew<vtkStringArray> names;
+  vtkNew<vtkIdTypeArray> counts, contested;
+  vtkNew<vtkDoubleArray> volumes;
+  ids->SetName("LabelIds");
+  names->SetName("LabelNames");
+  counts->SetName("LabelVoxelCounts");
+  volumes->SetName("LabelVolumes");
+  contested->SetName("ContestedVoxels");
+  bool counted = true, measured = true;
+  for (const Json::Value& label : table["labels"])
+  {
+    if (!label.isObject() || !label["id"].isIntegral())
+    {
+      error = "a label of its label table has no integer \"id\"";
+      return false;
+    }
+    ids->InsertNextValue(label["id"].asInt());
+    names->InsertNextValue(
+      label["name"].isString() ? label["name"].asString() : "label " + label["id"].asString());
+    counted = counted && label["voxels"].isIntegral();
+    measured = measured && label["volume"].isNumeric();
+    counts->InsertNextValue(counted ? static_cast<vtkIdType>(label["voxels"].asInt64()) : 0);
+    volumes->InsertNextValue(measured ? label["volume"].asDouble() : 0.0);
+  }
+  fields->AddArray(ids);
+  fields->AddArray(names);
+  if (counted)
+  {
+    fields->AddArray(counts);
+  }
+  if (measured)
+  {
+    fields->AddArray(volumes);
+  }
+  if (table["contested_voxels"].isIntegral())
+  {
+    contested->InsertNextValue(static_cast<vtkIdType>(table["contested_voxels"].asInt64()));
+    fields->AddArray(contested);
   }
   return true;
 }

@@ -29,6 +29,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkImageData;
 class vtkSlicemapTileSink;
 
@@ -71,6 +72,20 @@ std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind);
 bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
   const std::string& gridName, const std::string& labelTable, vtkIdType& activeVoxels,
   std::string& error);
+
+/**
+ * The label table in `fields` (a label volume's field data: LabelIds,
+ * LabelNames, LabelVoxelCounts, LabelVolumes, ContestedVoxels) as the JSON a
+ * label grid's "slicemap_labels" holds: {"labels": [{"id", "name", "voxels",
+ * "volume"}, ...], "contested_voxels": N}; empty without LabelIds.
+ */
+std::string LabelTableJSON(vtkFieldData* fields);
+
+/**
+ * That JSON back into `fields` as those arrays (the columns it has). False
+ * with `error` set when it is not such a table.
+ */
+bool AddLabelTable(const std::string& json, vtkFieldData* fields, std::string& error);
 
 /**
  * A grid read from a file, described as a vtkImageData.

@@ -82,6 +82,16 @@ int vtkSlicemapOpenVDBReader::RequestData(
   output->SetSpacing(volume.Spacing);
   output->SetDirectionMatrix(volume.Direction);
   output->GetPointData()->SetScalars(values);
+  // a label grid: Labels and its table, as the voxelizer gave them
+  if (!volume.LabelTable.empty())
+  {
+    if (!vtkSlicemapOpenVDBGrids::AddLabelTable(volume.LabelTable, output->GetFieldData(), error))
+    {
+      vtkErrorMacro("Cannot read " << this->FileName << ": " << error);
+      return 0;
+    }
+    values->SetName("Labels");
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -12,10 +12,14 @@
  * metadata: the same vtkImageData comes back, bit for bit. For other files
  * the extent is the active voxels' bounding box and the array type follows
  * the grid's (bool as unsigned char 0/1, float, double, int32 as int, int64
- * as long long); inactive voxels read as the background value.
+ * as long long); inactive voxels read as the background value. A label grid
+ * with a label table ("slicemap_labels") reads as the voxelizer's label
+ * volume: scalars named "Labels" and the table in field data (LabelIds,
+ * LabelNames, LabelVoxelCounts, LabelVolumes, ContestedVoxels).
  *
  * Errors (missing or non-OpenVDB file, no such grid, unsupported value type,
- * a non-linear transform, an empty grid without a stored extent) are reported
+ * a non-linear transform, an empty grid without a stored extent, a label
+ * table that is not one) are reported
  * with vtkErrorMacro and leave the output empty.
  *
  * @sa vtkSlicemapOpenVDBWriter

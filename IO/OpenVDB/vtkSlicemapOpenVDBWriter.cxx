@@ -5,7 +5,6 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
-#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
@@ -14,8 +13,6 @@
 #include "vtkSlicemapTileSink.h"
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
-#include "vtk_jsoncpp.h"
 
 #include <memory>
 
@@ -114,34 +111,7 @@ std::string vtkSlicemapOpenVDBWriter::ResolveLabelTable(vtkImageData* image) con
     return this->LabelTable;
   }
   // the voxelizer's table (vtkSlicemapVoxelizerBase::SetLabelSource)
-  vtkFieldData* fields = image ? image->GetFieldData() : nullptr;
-  vtkDataArray* ids = fields ? fields->GetArray("LabelIds") : nullptr;
-  if (!ids)
-  {
-    return std::string();
-  }
-  auto* names = vtkStringArray::SafeDownCast(fields->GetAbstractArray("LabelNames"));
-  vtkDataArray* counts = fields->GetArray("LabelVoxelCounts");
-  vtkDataArray* volumes = fields->GetArray("LabelVolumes");
-  vtkDataArray* contested = fields->GetArray("ContestedVoxels");
-  Json::Value table(Json::objectValue), labels(Json::arrayValue);
-  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
-  {
-    Json::Value label(Json::objectValue);
-    const auto id = static_cast<Json::Int64>(ids->GetTuple1(i));
-    label["id"] = id;
-    label["name"] = names ? names->GetValue(i) : "label " + std::to_string(id);
-    label["voxels"] =
-      counts ? Json::Value(static_cast<Json::Int64>(counts->GetTuple1(i))) : Json::Value();
-    label["volume"] = volumes ? Json::Value(volumes->GetTuple1(i)) : Json::Value();
-    labels.append(label);
-  }
-  table["labels"] = labels;
-  table["contested_voxels"] =
-    contested ? Json::Value(static_cast<Json::Int64>(contested->GetTuple1(0))) : Json::Value();
-  Json::StreamWriterBuilder builder;
-  builder["indentation"] = "";
-  return Json::writeString(builder, table);
+  return image ? vtkSlicemapOpenVDBGrids::LabelTableJSON(image->GetFieldData()) : std::string();
 }
 
 vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()

@@ -31,8 +31,9 @@
           <Entry value="2" text="Labels" />
         </EnumerationDomain>
         <Documentation>Bool grid (one bit a voxel), fog float grid, or a label
-          Int32Grid named "labels" (of a label volume's Labels; its table as
-          metadata where the Python layer writes it).</Documentation>
+          Int32Grid named "labels" (of a label volume's Labels, with the label
+          table of the image's field data as the grid's metadata
+          "slicemap_labels").</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="GridName" command="SetGridName"
                             number_of_elements="1" default_values="">

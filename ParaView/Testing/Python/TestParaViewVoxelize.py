@@ -5,7 +5,8 @@ slicemap_cases through the Voxelize filter, write each volume as
 <output>/paraview-<case>.vti and the backend that ran (Last Backend) as
 <output>/paraview-<case>.backend (compared by TestParaViewMatchesVTK.py),
 and check what ParaView itself reports of the result; then that .off and
-.vdb files open with the plugin's readers and .vdb is saved with its writer.
+.vdb files open with the plugin's readers and .vdb is saved with its writer,
+a label volume as a label grid with its table.
 
 Usage: pvpython TestParaViewVoxelize.py PLUGIN MESH OUTPUT_DIR"""
 
@@ -34,6 +35,27 @@ def check_formats(mesh, voxels, output):
         1.0,
     ):
         raise SystemExit(f"{path}: extent {theirs.GetExtent()} read back, {ours.GetExtent()} saved")
+
+
+def check_label_grid(source, output):
+    """A label volume of two blocks saved as a label grid holds its Labels and,
+    as the grid's metadata, the table of its field data."""
+    from paraview import servermanager
+    from paraview.simple import GroupDatasets
+
+    parts = GroupDatasets(Input=[source, Sphere(Center=[0.2, 0.0, 0.0], Radius=0.3)])
+    voxels = Voxelize(Input=parts, Dimensions=[30, 28, 26], Mode="Solid", Backend="Exact")
+    voxels.LabelSource = "Blocks"
+    voxels.UpdatePipeline()
+    path = os.path.join(output, "paraview-labels.vdb")
+    SaveData(path, proxy=voxels, GridType="Labels")
+    back = OpenDataFile(path)
+    back.UpdatePipeline()
+    ids = servermanager.Fetch(back).GetFieldData().GetArray("LabelIds")
+    table = [ids.GetValue(i) for i in range(ids.GetNumberOfTuples())] if ids else None
+    ranges = back.PointData["Labels"].GetRange(), voxels.PointData["Labels"].GetRange()
+    if table != [1, 2] or ranges[0] != ranges[1]:
+        raise SystemExit(f"{path}: label ids {table}, Labels {ranges[0]} (saved {ranges[1]})")
 
 
 def last_backend(voxels):
@@ -83,6 +105,7 @@ def main(plugin, mesh, output):
         print(f"{name}: {count} of {expected} voxels set")
         solid = voxels if name == "solid" else solid
     check_formats(mesh, solid, output)
+    check_label_grid(reader, output)
 
 
 if __name__ == "__main__":

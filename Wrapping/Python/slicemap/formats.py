@@ -557,12 +557,8 @@ def _read_vtk_volume(path, ext, grid_name):
     )
     if ext in (".nii", ".nii.gz"):
         image.SetOrigin(_nifti_origin(reader, path))
-    if ext not in (".vti", ".vdb"):  # the array name is not kept
+    if ext not in (".vti", ".vdb"):  # those keep the array's name and the label table
         image.GetPointData().GetScalars().SetName("Occupancy")
-    if ext == ".vdb":
-        table = reader.GetLabelTable()
-        _restore_labels(image, json.loads(table) if table else None)
-    elif ext != ".vti":  # .vti keeps its field data
         _restore_labels(image, _own_label_sidecar(path))
     return image
 

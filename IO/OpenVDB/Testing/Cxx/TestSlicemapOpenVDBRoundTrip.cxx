@@ -8,6 +8,7 @@
 
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -21,6 +22,7 @@
 #include "vtkSlicemapOpenVDBWriter.h"
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkSphereSource.h"
+#include "vtkStringArray.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 #include "vtkUnsignedShortArray.h"
@@ -268,11 +270,30 @@ void CheckLabelGrid(vtkImageData* synthetic, const std::string& dir)
   vtkDataArray* back = reader->GetOutput()->GetPointData()->GetScalars();
   Expect(std::string(reader->GetGridValueType()) == "int32", "labels: an int32 grid");
   Expect(std::string(reader->GetLabelTable()) == table, "labels: the table as metadata");
-  Expect(back && std::string(back->GetName()) == "labels" &&
+  Expect(back && std::string(back->GetName()) == "Labels" &&
       back->GetDataType() == VTK_UNSIGNED_SHORT &&
       std::memcmp(back->GetVoidPointer(0), values->GetVoidPointer(0),
         values->GetNumberOfTuples() * sizeof(unsigned short)) == 0,
-    "labels: named labels, unsigned short, every value");
+    "labels: Labels (a table was written), unsigned short, every value");
+  vtkFieldData* fields = reader->GetOutput()->GetFieldData();
+  auto* names = vtkStringArray::SafeDownCast(fields->GetAbstractArray("LabelNames"));
+  vtkDataArray* ids = fields->GetArray("LabelIds");
+  vtkDataArray* contested = fields->GetArray("ContestedVoxels");
+  Expect(ids && ids->GetNumberOfTuples() == 1 && ids->GetTuple1(0) == 1 && names &&
+      names->GetValue(0) == "a" && contested && contested->GetTuple1(0) == 0 &&
+      !fields->GetArray("LabelVoxelCounts"),
+    "labels: the table in field data, the columns it has");
+  // a table that is not one fails the read
+  writer->SetLabelTable("[1, 2]");
+  Expect(writer->Write() == 1, "labels: any string is written");
+  vtkNew<vtkTest::ErrorObserver> badTable;
+  vtkNew<vtkSlicemapOpenVDBReader> rereader;
+  rereader->AddObserver(vtkCommand::ErrorEvent, badTable);
+  rereader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, badTable);
+  rereader->SetFileName(path.c_str());
+  rereader->Update();
+  Expect(badTable->GetErrorMessage().find("label table is not a JSON object") != std::string::npos,
+    "labels: a bad table is named: " + badTable->GetErrorMessage());
 
   vtkNew<vtkSphereSource> sphere;
   vtkNew<vtkSlicemapExactVoxelizer> voxelizer;
