@@ -11,7 +11,6 @@
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapGrid.h"
 #include "vtkSlicemapTileSink.h"
@@ -208,6 +207,11 @@ const BitSpread Spread;
 
 using LeafMask = openvdb::util::NodeMask<3>;
 
+// The width in voxels of a level-1 node (128 in the 5-4-3 trees), whose
+// children are the leaves: a wholly set cube of it is one tile of a level-2
+// node.
+constexpr int RegionWidth = openvdb::BoolTree::RootNodeType::ChildNodeType::ChildNodeType::DIM;
+
 // One 8^3 block of a tile: the leaf's origin (index space) and its mask.
 struct Block
 {
@@ -215,7 +219,7 @@ struct Block
   LeafMask Mask;
 };
 
-// The blocks one thread found: partly set (leaves) and wholly set (tiles).
+// The blocks of a square of a tile: partly set (leaves) and wholly set (tiles).
 struct Blocks
 {
   std::vector<Block> Leaves;
@@ -231,7 +235,8 @@ class TileGrid : public vtkSlicemapTileSink
 {
 public:
   using ValueT = typename GridT::ValueType;
-  using LeafT = typename GridT::TreeType::LeafNodeType;
+  using TreeT = typename GridT::TreeType;
+  using LeafT = typename TreeT::LeafNodeType;
 
   explicit TileGrid(int kind)
     : Kind(kind)
@@ -245,24 +250,33 @@ public:
     return true;
   }
 
+  // The tile in squares of 128 x 128 columns (a level-1 node's width), in
+  // parallel: each square builds a tree of its own, where a wholly set 128^3
+  // region is one tile (not 4,096 tiles of 8^3 added in turn by one
+  // accessor); the trees are then merged, their nodes moved.
   bool AddTile(
     int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override
   {
     try
     {
-      vtkSMPThreadLocal<Blocks> found;
-      const int rows = (v0 + height + 7) / 8 - v0 / 8;
-      vtkSMPTools::For(0, rows,
+      const int uFirst = u0 / RegionWidth, vFirst = v0 / RegionWidth;
+      const int uSquares = (u0 + width - 1) / RegionWidth - uFirst + 1;
+      const int vSquares = (v0 + height - 1) / RegionWidth - vFirst + 1;
+      std::vector<typename TreeT::Ptr> trees(static_cast<size_t>(uSquares) * vSquares);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(trees.size()),
         [&](vtkIdType begin, vtkIdType end)
         {
-          Blocks& local = found.Local();
-          for (vtkIdType r = begin; r < end; ++r)
+          for (vtkIdType i = begin; i < end; ++i)
           {
-            this->ScanRow(u0, v0, width, height, words, static_cast<int>(v0 / 8 + r) * 8, local);
+            const int uSquare = (uFirst + static_cast<int>(i % uSquares)) * RegionWidth;
+            const int vSquare = (vFirst + static_cast<int>(i / uSquares)) * RegionWidth;
+            trees[i] = this->BuildSquare(u0, v0, width, height, words, uSquare, vSquare);
           }
         });
-      this->Insert(found);
-      openvdb::tools::prune(this->Result->tree());
+      for (const auto& tree : trees)
+      {
+        this->Result->tree().merge(*tree, openvdb::MERGE_ACTIVE_STATES);
+      }
     }
     catch (const std::exception& exception)
     {
@@ -307,19 +321,22 @@ private:
     }
   }
 
-  // The blocks of one row of blocks (columns v in [v, v + 8)) of a tile.
-  void ScanRow(
-    int u0, int v0, int width, int height, const uint32_t* words, int vBlock, Blocks& local) const
+  // The blocks of one row of blocks (columns v in [vBlock, vBlock + 8)) of a
+  // tile, over its columns u in [uBegin, uEnd).
+  void ScanRow(int u0, int v0, int width, int height, const uint32_t* words, int vBlock, int uBegin,
+    int uEnd, Blocks& local) const
   {
     const vtkIdType planeSize = static_cast<vtkIdType>(width) * height;
     const vtkIdType wordsPerColumn = this->Grid.WordsPerColumn();
     const int vLo = std::max(vBlock, v0), vHi = std::min(vBlock + 8, v0 + height);
-    for (int uBlock = u0 / 8 * 8; uBlock < u0 + width; uBlock += 8)
+    // plane by plane, each plane's rows read in order (not column by column:
+    // a column's words lie a plane apart)
+    for (vtkIdType w = 0; w < wordsPerColumn; ++w)
     {
-      const int uLo = std::max(uBlock, u0), uHi = std::min(uBlock + 8, u0 + width);
-      const bool whole = uHi - uLo == 8 && vHi - vLo == 8;
-      for (vtkIdType w = 0; w < wordsPerColumn; ++w)
+      for (int uBlock = uBegin / 8 * 8; uBlock < uEnd; uBlock += 8)
       {
+        const int uLo = std::max(uBlock, uBegin), uHi = std::min(uBlock + 8, uEnd);
+        const bool whole = uHi - uLo == 8 && vHi - vLo == 8;
         uint32_t any = 0, all = ~0u;
         uint32_t column[8][8] = {};
         for (int v = vLo; v < vHi; ++v)
@@ -385,26 +402,53 @@ private:
     }
   }
 
-  // The threads' blocks into the tree: leaves OR-ed (a block a tile border
-  // crosses comes in parts), wholly set blocks as active tiles.
-  void Insert(vtkSMPThreadLocal<Blocks>& found)
+  // The tree of the tile's columns in the square [uSquare, uSquare + 128) x
+  // [vSquare, vSquare + 128): leaves OR-ed (a block a tile border crosses
+  // comes in parts), wholly set blocks as active tiles, 128^3 ones of them
+  // as one tile.
+  typename TreeT::Ptr BuildSquare(
+    int u0, int v0, int width, int height, const uint32_t* words, int uSquare, int vSquare) const
   {
-    typename GridT::Accessor access = this->Result->getAccessor();
-    for (Blocks& blocks : found)
+    Blocks blocks;
+    const int uBegin = std::max(uSquare, u0), uEnd = std::min(uSquare + RegionWidth, u0 + width);
+    const int vEnd = std::min(vSquare + RegionWidth, v0 + height);
+    for (int vBlock = std::max(vSquare, v0) / 8 * 8; vBlock < vEnd; vBlock += 8)
     {
-      for (const openvdb::Coord& origin : blocks.Full)
+      this->ScanRow(u0, v0, width, height, words, vBlock, uBegin, uEnd, blocks);
+    }
+    auto tree = std::make_shared<TreeT>(ValueT(0));
+    openvdb::tree::ValueAccessor<TreeT> access(*tree);
+    // wholly set blocks of each 128^3 region of the square, by its slices
+    const int axis = this->Grid.Axis;
+    std::vector<int> full(this->Grid.NS() / RegionWidth + 1, 0);
+    for (const openvdb::Coord& origin : blocks.Full)
+    {
+      ++full[origin[axis] / RegionWidth];
+    }
+    constexpr int blocksPerRegion = (RegionWidth / 8) * (RegionWidth / 8) * (RegionWidth / 8);
+    for (const openvdb::Coord& origin : blocks.Full)
+    {
+      int& count = full[origin[axis] / RegionWidth];
+      if (count < blocksPerRegion)
       {
         access.addTile(1, origin, ValueT(1), true);
       }
-      for (const Block& block : blocks.Leaves)
+      else if (count == blocksPerRegion) // the region's first block: its tile, once
       {
-        LeafT* leaf = access.touchLeaf(block.Origin);
-        LeafMask mask = leaf->getValueMask();
-        mask |= block.Mask;
-        leaf->setValueMask(mask);
-        SetValues(*leaf, block.Mask);
+        access.addTile(2, this->Index(uSquare, vSquare, origin[axis] / RegionWidth * RegionWidth),
+          ValueT(1), true);
+        ++count;
       }
     }
+    for (const Block& block : blocks.Leaves)
+    {
+      LeafT* leaf = access.touchLeaf(block.Origin);
+      LeafMask mask = leaf->getValueMask();
+      mask |= block.Mask;
+      leaf->setValueMask(mask);
+      SetValues(*leaf, block.Mask);
+    }
+    return tree;
   }
 
   // The value of every voxel a block set: true (a bool leaf's values are its

@@ -4,9 +4,9 @@
 // fed by the voxelizer, StreamFromVoxelizer on) holds exactly the voxels of
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
-// and exact, bool and fog grids, the nonzero fill rule, vtkSlicemapAutoVoxelizer
-// (the sink passed to its backend), label grids from slabs of labels; OpenVDB's vdb_print
-// counts the same active voxels; the memory check judges the output asked for
+// and exact, bool and fog grids, wholly set 128^3 regions, the nonzero fill rule,
+// vtkSlicemapAutoVoxelizer (the sink passed to its backend), label grids from slabs of labels;
+// OpenVDB's vdb_print counts the same active voxels; the memory check judges the output asked for
 // (a dense write of a refused volume fails);
 // into tiles the voxelizer reports progress per tile and AbortExecute stops it.
 #include "SlicemapRandomShapes.h"
@@ -16,6 +16,7 @@
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
@@ -32,6 +33,7 @@
 #include "vtkSlicemapVoxelizer.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -97,15 +99,16 @@ long long PrintedActiveVoxels(const std::string& path)
   return count;
 }
 
-// Write `voxelizer` dense and from its tiles; both must read back the same.
+// Write `voxelizer` dense and from its tiles (of at most `tileMiB` MiB);
+// both must read back the same.
 void CompareWrites(vtkSlicemapVoxelizerBase* voxelizer, int gridType, const std::string& dir,
-  const std::string& what)
+  const std::string& what, int tileMiB = 1)
 {
   const std::string dense = dir + "/SlicemapTilesDense.vdb", tiles = dir + "/SlicemapTiles.vdb";
   vtkNew<vtkSlicemapOpenVDBWriter> writer;
   writer->SetInputConnection(voxelizer->GetOutputPort());
   writer->SetGridType(gridType);
-  writer->SetTileMemoryLimit(1); // labels: slabs of 8 slices on CheckLabels' grid
+  writer->SetTileMemoryLimit(tileMiB); // 1: labels in slabs of 8 slices on CheckLabels' grid
   writer->SetFileName(dense.c_str());
   writer->StreamFromVoxelizerOff();
   Expect(writer->Write() == 1, what + ": dense write");
@@ -173,6 +176,33 @@ void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const 
               std::to_string(axis));
         }
       }
+    }
+  }
+}
+
+// A solid with wholly set 128^3 regions (one tile of a level-2 node each, when
+// a tile of columns holds the region) and regions that tiles of 1 MiB cut.
+void CheckLargeSolid(const std::string& dir)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(-1.0, 1.3, -1.2, 1.0, -0.9, 1.1);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cube->GetOutputPort());
+  for (const int tileMiB : { 1, 512 })
+  {
+    {
+      const int axis = tileMiB == 1 ? 0 : 1;
+      vtkNew<vtkSlicemapExactVoxelizer> voxelizer;
+      voxelizer->SetInputConnection(triangles->GetOutputPort());
+      voxelizer->SetDimensions(300, 290, 280);
+      voxelizer->SetModeToSolid();
+      voxelizer->SetSlicingAxis(axis);
+      CompareWrites(voxelizer,
+        tileMiB == 1 ? vtkSlicemapOpenVDBWriter::FOG_GRID : vtkSlicemapOpenVDBWriter::BOOL_GRID,
+        dir,
+        "300 x 290 x 280 box, axis " + std::to_string(axis) + ", tiles of " +
+          std::to_string(tileMiB) + " MiB",
+        tileMiB);
     }
   }
 }
@@ -362,6 +392,7 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
     std::string("auto backend (") +
       (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") + ") solid");
 
+  CheckLargeSolid(dir);
   CheckLabels(dir);
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);
