@@ -133,8 +133,9 @@ vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
     (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
   array->SetNumberOfValues(n);
   Value* out = array->GetPointer(0);
-  vtkSMPTools::Fill(out, out + n, Value(0));
-  vtkSMPTools::Fill(claims, claims + n, static_cast<unsigned char>(0));
+  // (memset: vtkSMPTools::Fill's per-value calls were most of the painting)
+  std::fill_n(out, n, Value(0));
+  std::fill_n(claims, n, static_cast<unsigned char>(0));
   Tallies tallies(ids);
   for (size_t l : order)
   {
