@@ -21,7 +21,9 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/Prune.h>
+#include <openvdb/tools/SignedFloodFill.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -98,8 +100,10 @@ void Save(const std::string& fileName, const openvdb::GridBase::Ptr& written,
   image->GetExtent(extent);
   grid.setName(gridName);
   grid.setTransform(TransformOf(image));
-  grid.setGridClass(
-    kind == vtkSlicemapOpenVDBGrids::FOG_GRID ? openvdb::GRID_FOG_VOLUME : openvdb::GRID_UNKNOWN);
+  grid.setGridClass(kind == vtkSlicemapOpenVDBGrids::FOG_GRID
+      ? openvdb::GRID_FOG_VOLUME
+      : (kind == vtkSlicemapOpenVDBGrids::LEVEL_SET ? openvdb::GRID_LEVEL_SET
+                                                    : openvdb::GRID_UNKNOWN));
   grid.insertMeta(
     ExtentMinKey, openvdb::Vec3IMetadata(openvdb::Vec3i(extent[0], extent[2], extent[4])));
   grid.insertMeta(
@@ -620,9 +624,85 @@ bool CheckLabels(vtkDataArray* scalars, std::string& error)
 
 // The grid of `kind` holding `scalars` over `box`; null (with `error`) for a
 // type VTK's templates do not cover.
+// Dense distances (x fastest over `box`) as a narrow-band level set of
+// `background`: the voxels nearer than it set active, block rows of 8^3 in
+// parallel, each into a tree of its own (merged, their nodes moved); then
+// the inactive voxels and tiles signed from the band (signedFloodFill).
+template <typename T>
+openvdb::FloatGrid::Ptr LevelSetFromDense(
+  const T* data, const openvdb::CoordBBox& box, float background)
+{
+  const openvdb::Coord size = box.dim();
+  const int rowsY = (size.y() + 7) / 8, rowsZ = (size.z() + 7) / 8;
+  std::vector<openvdb::FloatTree::Ptr> trees(static_cast<size_t>(rowsY) * rowsZ);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(trees.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        auto tree = std::make_shared<openvdb::FloatTree>(background);
+        openvdb::tree::ValueAccessor<openvdb::FloatTree> access(*tree);
+        const int y0 = static_cast<int>(r % rowsY) * 8, z0 = static_cast<int>(r / rowsY) * 8;
+        for (int z = z0; z < std::min(z0 + 8, size.z()); ++z)
+        {
+          for (int y = y0; y < std::min(y0 + 8, size.y()); ++y)
+          {
+            const T* row = data + (static_cast<vtkIdType>(z) * size.y() + y) * size.x();
+            for (int x = 0; x < size.x(); ++x)
+            {
+              if (std::fabs(row[x]) < background)
+              {
+                access.setValueOn(box.min().offsetBy(x, y, z), static_cast<float>(row[x]));
+              }
+            }
+          }
+        }
+        trees[r] = tree;
+      }
+    });
+  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
+  for (const auto& tree : trees)
+  {
+    grid->tree().merge(*tree, openvdb::MERGE_ACTIVE_STATES);
+  }
+  openvdb::tools::signedFloodFill(grid->tree());
+  openvdb::tools::pruneLevelSet(grid->tree());
+  return grid;
+}
+
+// A level set of `scalars`, its background their largest |value|.
+openvdb::GridBase::Ptr DensifyLevelSet(
+  vtkDataArray* scalars, const openvdb::CoordBBox& box, std::string& error)
+{
+  const std::string name = scalars->GetName() ? scalars->GetName() : "";
+  if (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE)
+  {
+    error = "a level set needs signed distances in a float or double array; '" + name + "' is " +
+      scalars->GetDataTypeAsString();
+    return nullptr;
+  }
+  double range[2];
+  scalars->GetRange(range);
+  const float background = static_cast<float>(std::max(std::fabs(range[0]), std::fabs(range[1])));
+  if (!(background > 0.0f) || !std::isfinite(background))
+  {
+    error = "a level set needs finite distances, not all 0; '" + name + "' ranges over [" +
+      std::to_string(range[0]) + ", " + std::to_string(range[1]) + "]";
+    return nullptr;
+  }
+  const void* data = scalars->GetVoidPointer(0);
+  return scalars->GetDataType() == VTK_FLOAT
+    ? LevelSetFromDense(static_cast<const float*>(data), box, background)
+    : LevelSetFromDense(static_cast<const double*>(data), box, background);
+}
+
 openvdb::GridBase::Ptr Densify(
   vtkDataArray* scalars, int kind, const openvdb::CoordBBox& box, std::string& error)
 {
+  if (kind == vtkSlicemapOpenVDBGrids::LEVEL_SET)
+  {
+    return DensifyLevelSet(scalars, box, error);
+  }
   openvdb::GridBase::Ptr grid;
   const void* data = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType())
@@ -741,6 +821,20 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
   }
   if (kind == LABEL_GRID && !CheckLabels(scalars, error))
   {
+    return false;
+  }
+  const double largest =
+    std::max({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  if (kind == LEVEL_SET &&
+    (std::fabs(std::fabs(spacing[0]) - largest) > 1e-9 * largest ||
+      std::fabs(std::fabs(spacing[1]) - largest) > 1e-9 * largest ||
+      std::fabs(std::fabs(spacing[2]) - largest) > 1e-9 * largest))
+  {
+    std::ostringstream text;
+    text << "a level set needs cubic voxels; the spacing is (" << spacing[0] << ", " << spacing[1]
+         << ", " << spacing[2] << ") (set the voxelizer's Spacing, or its "
+         << "dimensions in the proportions of the bounds)";
+    error = text.str();
     return false;
   }
   try

@@ -37,16 +37,21 @@ namespace vtkSlicemapOpenVDBGrids
 {
 enum GridKind
 {
-  BOOL_GRID = 0, ///< openvdb::BoolGrid, value true where active
-  FOG_GRID = 1,  ///< openvdb::FloatGrid of class fog volume, the value itself where active
-  LABEL_GRID = 2 ///< openvdb::Int32Grid, the (integer) value itself where active
+  BOOL_GRID = 0,  ///< openvdb::BoolGrid, value true where active
+  FOG_GRID = 1,   ///< openvdb::FloatGrid of class fog volume, the value itself where active
+  LABEL_GRID = 2, ///< openvdb::Int32Grid, the (integer) value itself where active
+  LEVEL_SET = 3   ///< openvdb::FloatGrid of class level set: a narrow band of distances
 };
 
 /**
  * Write `scalars` (one component, one value a point of `image`) as one grid
  * named `gridName` into a new file; `labelTable`, when not empty, becomes the
  * grid's "slicemap_labels" metadata. A LABEL_GRID takes integer scalars in
- * [0, 2^31). Returns false with `error` set.
+ * [0, 2^31). A LEVEL_SET takes signed distances (float or double, negative
+ * inside) on cubic voxels: its background is the largest |value| (the clamp
+ * of a narrow band), the voxels nearer than that are active, the others
+ * inactive at -background inside and +background outside (as OpenVDB's
+ * signedFloodFill sets them). Returns false with `error` set.
  */
 bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scalars,
   const std::string& gridName, int kind, const std::string& labelTable, vtkIdType& activeVoxels,

@@ -60,6 +60,12 @@ void vtkSlicemapOpenVDBWriter::WriteData()
     return;
   }
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, image);
+  if (this->GridType == LEVEL_SET_GRID &&
+    !(scalars && (scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE)))
+  {
+    vtkDataArray* distance = image->GetPointData()->GetArray("SignedDistance");
+    scalars = distance ? distance : scalars; // without one, the error names the scalars' type
+  }
   if (!scalars)
   {
     vtkErrorMacro("The image has no point scalars (or no array selected) to write to "
@@ -126,6 +132,7 @@ vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
   // other pairings write the dense output
   return voxelizer && port <= 1 &&
       voxelizer->GetGridType() == vtkSlicemapVoxelizerBase::UNIFORM_GRID &&
+      this->GridType != LEVEL_SET_GRID &&
       (this->GridType == LABEL_GRID) ==
         (voxelizer->GetLabelSource() != vtkSlicemapVoxelizerBase::LABELS_NONE)
     ? voxelizer
@@ -198,7 +205,7 @@ void vtkSlicemapOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "GridName: " << (this->GridName ? this->GridName : "(none)") << "\n";
-  const char* types[] = { "Bool", "Fog", "Labels" };
+  const char* types[] = { "Bool", "Fog", "Labels", "LevelSet" };
   os << indent << "GridType: " << types[this->GridType] << "\n";
   os << indent << "LabelTable: " << (this->LabelTable ? this->LabelTable : "(none)") << "\n";
   os << indent << "StreamFromVoxelizer: " << this->StreamFromVoxelizer << "\n";

@@ -17,7 +17,9 @@
  *   "labels" unless GridName says otherwise, with LabelTable (the label
  *   table as JSON) as its string metadata "slicemap_labels". From a
  *   voxelizer with a LabelSource it is built slab by slab from the labels
- *   (vtkSlicemapTileSink::AddLabels), never the dense volume.
+ *   (vtkSlicemapTileSink::AddLabels), never the dense volume, or
+ * - a level set: a FloatGrid of class level set of signed distances (see
+ *   SetGridType), the narrow band active, as OpenVDB's tools expect.
  *
  * The grid's transform carries the image's geometry: index (i, j, k) (the
  * image's structured point, extent indices) maps to origin + direction *
@@ -73,7 +75,8 @@ public:
   {
     BOOL_GRID = 0,
     FOG_GRID = 1,
-    LABEL_GRID = 2
+    LABEL_GRID = 2,
+    LEVEL_SET_GRID = 3
   };
 
   ///@{
@@ -86,13 +89,20 @@ public:
 
   ///@{
   /**
-   * BoolGrid (default), fog FloatGrid or label Int32Grid.
+   * BoolGrid (default), fog FloatGrid, label Int32Grid or level set (a
+   * FloatGrid of class level set from signed distances: the array to
+   * process when it is float or double, else the point array
+   * "SignedDistance", as a voxelizer's GenerateSignedDistance makes it; cubic
+   * voxels; background the largest |distance|, the band's clamp; the nearer
+   * voxels active, the others inactive at -background inside and +background
+   * outside). A level set is written from the dense volume.
    */
-  vtkSetClampMacro(GridType, int, BOOL_GRID, LABEL_GRID);
+  vtkSetClampMacro(GridType, int, BOOL_GRID, LEVEL_SET_GRID);
   vtkGetMacro(GridType, int);
   void SetGridTypeToBool() { this->SetGridType(BOOL_GRID); }
   void SetGridTypeToFog() { this->SetGridType(FOG_GRID); }
   void SetGridTypeToLabels() { this->SetGridType(LABEL_GRID); }
+  void SetGridTypeToLevelSet() { this->SetGridType(LEVEL_SET_GRID); }
   ///@}
 
   ///@{

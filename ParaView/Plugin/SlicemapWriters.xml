@@ -29,11 +29,13 @@
           <Entry value="0" text="Bool" />
           <Entry value="1" text="Fog" />
           <Entry value="2" text="Labels" />
+          <Entry value="3" text="LevelSet" />
         </EnumerationDomain>
-        <Documentation>Bool grid (one bit a voxel), fog float grid, or a label
+        <Documentation>Bool grid (one bit a voxel), fog float grid, a label
           Int32Grid named "labels" (of a label volume's Labels, with the label
           table of the image's field data as the grid's metadata
-          "slicemap_labels").</Documentation>
+          "slicemap_labels"), or a narrow-band level set of the image's
+          SignedDistance (cubic voxels; background the band's clamp).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="GridName" command="SetGridName"
                             number_of_elements="1" default_values="">

@@ -3,7 +3,7 @@
 // OpenVDB writer and reader: voxelized real meshes and synthetic volumes come
 // back as the same vtkImageData (extent, origin, spacing, direction, array
 // name, type and every value), in every grid type; a label grid keeps its
-// table; bad input gives errors.
+// table, a level set its band; bad input gives errors.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCommand.h"
@@ -25,9 +25,12 @@
 #include "vtkStringArray.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -103,6 +106,22 @@ void RoundTrip(vtkImageData* image, const std::string& path, int gridType, vtkId
   Expect(p0[0] == p1[0] && p0[1] == p1[1] && p0[2] == p1[2], what + ": world position of a point");
 }
 
+// What OpenVDB's vdb_print -l prints of `path` (empty without it).
+std::string VdbPrint(const std::string& path)
+{
+  std::string text;
+  if (FILE* pipe = popen(("vdb_print -l '" + path + "' 2>&1").c_str(), "r"))
+  {
+    char line[512];
+    while (std::fgets(line, sizeof(line), pipe))
+    {
+      text += line;
+    }
+    pclose(pipe);
+  }
+  return text;
+}
+
 std::string ReadError(const std::string& file, const char* grid = nullptr)
 {
   vtkNew<vtkSlicemapOpenVDBReader> reader;
@@ -116,11 +135,13 @@ std::string ReadError(const std::string& file, const char* grid = nullptr)
   return observer->GetErrorMessage();
 }
 
-std::string WriteError(vtkImageData* image, const std::string& file)
+std::string WriteError(
+  vtkImageData* image, const std::string& file, int gridType = vtkSlicemapOpenVDBWriter::BOOL_GRID)
 {
   vtkNew<vtkSlicemapOpenVDBWriter> writer;
   writer->SetFileName(file.c_str());
   writer->SetInputData(image);
+  writer->SetGridType(gridType);
   vtkNew<vtkTest::ErrorObserver> observer;
   writer->AddObserver(vtkCommand::ErrorEvent, observer);
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
@@ -327,6 +348,69 @@ void CheckLabelGrid(vtkImageData* synthetic, const std::string& dir)
 }
 
 // Bad input: clear errors, no crash, nothing half-read or half-written.
+// A narrow-band level set: the distances to a sphere on cubic voxels,
+// clamped to 3 voxels, come back bit for bit (the band active, the rest at
+// -/+ the clamp); beside an unsigned char Occupancy as the active scalars the
+// writer takes the SignedDistance array; OpenVDB's vdb_print sees a level set.
+void CheckLevelSet(const std::string& dir)
+{
+  const double h = 0.05;
+  const float band = static_cast<float>(3 * h);
+  vtkNew<vtkImageData> image;
+  image->SetExtent(-2, 37, 0, 39, 1, 40);
+  image->SetOrigin(-0.9, -1.0, -1.05);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkFloatArray> distance;
+  distance->SetName("SignedDistance");
+  distance->SetNumberOfTuples(image->GetNumberOfPoints());
+  vtkIdType inBand = 0;
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    image->GetPoint(i, p);
+    const float d = static_cast<float>(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 0.6);
+    distance->SetValue(i, std::max(-band, std::min(band, d)));
+    inBand += std::fabs(d) < band;
+  }
+  image->GetPointData()->SetScalars(distance);
+  const std::string path = dir + "/level-set.vdb";
+  RoundTrip(image, path, vtkSlicemapOpenVDBWriter::LEVEL_SET_GRID, inBand, "level set");
+  Expect(Contains(VdbPrint(path), "level set"), "vdb_print names the class: " + VdbPrint(path));
+
+  vtkNew<vtkImageData> both;
+  both->DeepCopy(image);
+  vtkNew<vtkUnsignedCharArray> occupancy;
+  occupancy->SetName("Occupancy");
+  occupancy->SetNumberOfTuples(both->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < both->GetNumberOfPoints(); ++i)
+  {
+    occupancy->SetValue(i, distance->GetValue(i) < 0 ? 1 : 0);
+  }
+  both->GetPointData()->AddArray(occupancy);
+  both->GetPointData()->SetActiveScalars("Occupancy");
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(both);
+  writer->SetGridTypeToLevelSet();
+  Expect(writer->Write() == 1 && writer->GetNumberOfActiveVoxels() == inBand,
+    "level set: SignedDistance beside the active Occupancy");
+
+  vtkNew<vtkImageData> stretched;
+  stretched->DeepCopy(image);
+  stretched->SetSpacing(h, h, 2 * h);
+  Expect(Contains(
+           WriteError(stretched, dir + "/stretched.vdb", vtkSlicemapOpenVDBWriter::LEVEL_SET_GRID),
+           "cubic voxels"),
+    "level set on non-cubic voxels refused");
+  stretched->GetPointData()->RemoveArray("SignedDistance");
+  stretched->GetPointData()->SetScalars(occupancy);
+  stretched->SetSpacing(h, h, h);
+  Expect(Contains(WriteError(
+                    stretched, dir + "/no-distance.vdb", vtkSlicemapOpenVDBWriter::LEVEL_SET_GRID),
+           "float or double"),
+    "level set of occupancy refused");
+}
+
 void CheckBadInput(vtkImageData* synthetic, const std::string& dir)
 {
   Expect(Contains(ReadError(dir + "/no-such-file.vdb"), "no-such-file.vdb"), "missing file");
@@ -373,6 +457,7 @@ int TestSlicemapOpenVDBRoundTrip(int argc, char* argv[])
     "synthetic fog");
   CheckRotated(synthetic, dir);
   CheckLabelGrid(synthetic, dir);
+  CheckLevelSet(dir);
   CheckBadInput(synthetic, dir);
   return SlicemapTest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
