@@ -14,3 +14,14 @@ bool vtkSlicemapTileSink::AddLabels(const int[6], vtkDataArray*, std::string& er
   error = "this sink takes packed tiles, not labels";
   return false;
 }
+
+const char* vtkSlicemapTileSink::ValuesName() const
+{
+  return nullptr;
+}
+
+bool vtkSlicemapTileSink::AddValues(const int[6], vtkDataArray*, double, std::string& error)
+{
+  error = "this sink takes packed tiles, not values";
+  return false;
+}

@@ -22,6 +22,12 @@
  * AddLabels() for each slab of the grid's image extent, in order, instead of
  * tiles; a slab holds at most MaximumTileWords * 4 bytes of labels and claims.
  *
+ * A sink that names a point array of the voxelizer's output in ValuesName()
+ * (SignedDistance, VolumeFraction) gets that array's values instead of bits:
+ * BeginGrid(), then AddValues() for the voxels of each tile's columns, in any
+ * order, each voxel once; the voxelizer keeps a tile's values and what they
+ * are computed from within MaximumTileWords * 4 bytes.
+ *
  * @sa vtkSlicemapGrid vtkSlicemapVoxelizerBase
  */
 #ifndef vtkSlicemapTileSink_h
@@ -69,6 +75,22 @@ public:
    * to stop; this default refuses them.
    */
   virtual bool AddLabels(const int extent[6], vtkDataArray* labels, std::string& error);
+
+  /**
+   * The point array whose values AddValues() takes, or null (this default)
+   * for packed tiles.
+   */
+  virtual const char* ValuesName() const;
+
+  /**
+   * The values of the voxels of `extent` (a box of the grid's image extent,
+   * grid.GetImageGeometry(); one component, x fastest); `clamp` is the value
+   * the array gives beyond what it resolves (a distance band's half-width; 0
+   * for fractions). Return false with `error` set to stop; this default
+   * refuses them.
+   */
+  virtual bool AddValues(
+    const int extent[6], vtkDataArray* values, double clamp, std::string& error);
 
   /**
    * Most words one tile may hold; 0 for no limit.

@@ -13,6 +13,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
+    vtkSlicemapValueStreaming.cxx
     vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
     vtkSlicemapBoundaryCaps.h
@@ -21,4 +22,5 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
     vtkSlicemapSurfaceAttributes.h
-    vtkSlicemapTileStreaming.h)
+    vtkSlicemapTileStreaming.h
+    vtkSlicemapValueStreaming.h)

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -624,17 +625,16 @@ bool CheckLabels(vtkDataArray* scalars, std::string& error)
 
 // The grid of `kind` holding `scalars` over `box`; null (with `error`) for a
 // type VTK's templates do not cover.
-// Dense distances (x fastest over `box`) as a narrow-band level set of
-// `background`: the voxels nearer than it set active, block rows of 8^3 in
-// parallel, each into a tree of its own (merged, their nodes moved); then
-// the inactive voxels and tiles signed from the band (signedFloodFill).
-template <typename T>
-openvdb::FloatGrid::Ptr LevelSetFromDense(
-  const T* data, const openvdb::CoordBBox& box, float background)
+// The voxels of dense `data` (x fastest over `box`) that `keep` takes, set
+// active in `grid` at their values: block rows of 8^3 in parallel, each into a
+// tree of its own, merged (their nodes moved).
+template <typename T, typename Keep>
+void AddActive(const T* data, const openvdb::CoordBBox& box, Keep keep, openvdb::FloatGrid& grid)
 {
   const openvdb::Coord size = box.dim();
   const int rowsY = (size.y() + 7) / 8, rowsZ = (size.z() + 7) / 8;
   std::vector<openvdb::FloatTree::Ptr> trees(static_cast<size_t>(rowsY) * rowsZ);
+  const float background = grid.background();
   vtkSMPTools::For(0, static_cast<vtkIdType>(trees.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -650,7 +650,7 @@ openvdb::FloatGrid::Ptr LevelSetFromDense(
             const T* row = data + (static_cast<vtkIdType>(z) * size.y() + y) * size.x();
             for (int x = 0; x < size.x(); ++x)
             {
-              if (std::fabs(row[x]) < background)
+              if (keep(row[x]))
               {
                 access.setValueOn(box.min().offsetBy(x, y, z), static_cast<float>(row[x]));
               }
@@ -660,13 +660,31 @@ openvdb::FloatGrid::Ptr LevelSetFromDense(
         trees[r] = tree;
       }
     });
-  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
   for (const auto& tree : trees)
   {
-    grid->tree().merge(*tree, openvdb::MERGE_ACTIVE_STATES);
+    grid.tree().merge(*tree, openvdb::MERGE_ACTIVE_STATES);
   }
-  openvdb::tools::signedFloodFill(grid->tree());
-  openvdb::tools::pruneLevelSet(grid->tree());
+}
+
+// The voxels nearer than the background of a narrow-band level set whose
+// band was added by AddActive: the others, inactive, at -background inside
+// and +background outside, by the band's signs.
+void FinishLevelSet(openvdb::FloatGrid& grid)
+{
+  openvdb::tools::signedFloodFill(grid.tree());
+  openvdb::tools::pruneLevelSet(grid.tree());
+}
+
+// Dense distances (x fastest over `box`) as a narrow-band level set of
+// `background`.
+template <typename T>
+openvdb::FloatGrid::Ptr LevelSetFromDense(
+  const T* data, const openvdb::CoordBBox& box, float background)
+{
+  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
+  AddActive(
+    data, box, [background](T value) { return std::fabs(value) < background; }, *grid);
+  FinishLevelSet(*grid);
   return grid;
 }
 
@@ -778,6 +796,77 @@ public:
   vtkSlicemapGrid Grid;
   openvdb::Int32Grid::Ptr Result;
   int ScalarType = VTK_UNSIGNED_CHAR;
+};
+
+// A level set or fog grid built from a voxelizer's values, box by box (see
+// NewTileGrid): a level set's voxels nearer than the band's clamp, a fog's
+// voxels not 0, as the dense path takes them.
+class ValueGrid : public vtkSlicemapTileSink
+{
+public:
+  ValueGrid(int kind, const std::string& name)
+    : Kind(kind)
+    , Name(name)
+  {
+  }
+
+  bool BeginGrid(const vtkSlicemapGrid& grid, std::string&) override
+  {
+    this->Grid = grid;
+    this->Result = nullptr;
+    return true;
+  }
+
+  bool AddTile(int, int, int, int, const uint32_t*, std::string& error) override
+  {
+    error = "a " + this->Name + " grid takes values, not packed tiles";
+    return false;
+  }
+
+  const char* ValuesName() const override { return this->Name.c_str(); }
+
+  bool AddValues(
+    const int extent[6], vtkDataArray* values, double clamp, std::string& error) override
+  {
+    const openvdb::CoordBBox box = BoxOf(extent);
+    if (!values || values->GetDataType() != VTK_FLOAT || values->GetNumberOfComponents() != 1 ||
+      values->GetNumberOfTuples() != static_cast<vtkIdType>(box.volume()))
+    {
+      error = "the values are not one float a voxel of the extent";
+      return false;
+    }
+    const bool levelSet = this->Kind == vtkSlicemapOpenVDBGrids::LEVEL_SET;
+    const auto background = static_cast<float>(levelSet ? clamp : 0.0);
+    try
+    {
+      if (!this->Result)
+      {
+        this->Result = openvdb::FloatGrid::create(background);
+      }
+      const float* data = static_cast<vtkFloatArray*>(values)->GetPointer(0);
+      if (levelSet)
+      {
+        AddActive(
+          data, box, [background](float v) { return std::fabs(v) < background; }, *this->Result);
+      }
+      else
+      {
+        AddActive(
+          data, box, [](float v) { return v != 0.0f; }, *this->Result);
+      }
+    }
+    catch (const std::exception& exception)
+    {
+      error = exception.what();
+      return false;
+    }
+    return true;
+  }
+
+  vtkSlicemapGrid Grid;
+  openvdb::FloatGrid::Ptr Result;
+  int Kind;
+  std::string Name;
 };
 }
 
@@ -1032,9 +1121,14 @@ vtkSmartPointer<vtkDataArray> Values(const Volume& volume, std::string& error)
   return values;
 }
 
-std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind)
+std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind, const std::string& valuesName)
 {
   openvdb::initialize();
+  if (kind == LEVEL_SET || (kind == FOG_GRID && !valuesName.empty()))
+  {
+    return std::unique_ptr<vtkSlicemapTileSink>(
+      new ValueGrid(kind, kind == LEVEL_SET ? "SignedDistance" : valuesName));
+  }
   if (kind == LABEL_GRID)
   {
     return std::unique_ptr<vtkSlicemapTileSink>(new LabelGrid());
@@ -1088,6 +1182,15 @@ bool WriteTileGrid(vtkSlicemapTileSink* sink, const std::string& fileName,
   {
     return WriteBuilt(
       *labels, LABEL_GRID, labels->ScalarType, fileName, gridName, labelTable, activeVoxels, error);
+  }
+  if (auto* values = dynamic_cast<ValueGrid*>(sink))
+  {
+    if (values->Result && values->Kind == LEVEL_SET)
+    {
+      FinishLevelSet(*values->Result);
+    }
+    return WriteBuilt(
+      *values, values->Kind, VTK_FLOAT, fileName, gridName, "", activeVoxels, error);
   }
   if (auto* fog = dynamic_cast<TileGrid<openvdb::FloatGrid>*>(sink))
   {

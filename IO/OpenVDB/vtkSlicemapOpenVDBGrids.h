@@ -62,11 +62,14 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
  * tiles (see vtkSlicemapTileSink), never holding the dense volume: each 8^3
  * block of set bits becomes a leaf whose value mask is filled a byte of
  * slices at a time, a block wholly set an active tile, and blocks of 128^3
- * (and larger) wholly set are pruned into tiles of the internal nodes. A
- * LABEL_GRID sink takes a label volume's slabs instead (AcceptsLabels()),
- * each copied into the grid as Write() copies a dense one.
+ * wholly set a tile of a level-2 node. A LABEL_GRID sink takes a label
+ * volume's slabs instead (AcceptsLabels()), each copied into the grid as
+ * Write() copies a dense one. A LEVEL_SET sink, and a FOG_GRID sink given
+ * `valuesName` (the voxelizer's VolumeFraction, say), take that array's values
+ * box by box (vtkSlicemapTileSink::ValuesName; SignedDistance for a level
+ * set) and keep the voxels Write() keeps of a dense array.
  */
-std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind);
+std::unique_ptr<vtkSlicemapTileSink> NewTileGrid(int kind, const std::string& valuesName = "");
 
 /**
  * Write the grid a NewTileGrid() sink built (every tile added) as `gridName`
