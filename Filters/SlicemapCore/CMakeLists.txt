@@ -7,12 +7,14 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapAttributeRule.cxx
+    vtkSlicemapFractionRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
+    vtkSlicemapVolumeFraction.cxx
     vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
     vtkSlicemapBoundaryCaps.h
@@ -21,4 +23,5 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
     vtkSlicemapSurfaceAttributes.h
-    vtkSlicemapTileStreaming.h)
+    vtkSlicemapTileStreaming.h
+    vtkSlicemapVolumeFraction.h)

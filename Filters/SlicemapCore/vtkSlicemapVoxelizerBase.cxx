@@ -598,6 +598,10 @@ int vtkSlicemapVoxelizerBase::RequestData(
     this->ReportAbort();
     return 0;
   }
+  if (!this->CheckFractionMesh(points, triangles))
+  {
+    return 0;
+  }
   this->UpdateProgress(0.1);
   if (this->TileSink) // the extent is the whole grid's (see CanProduceSubExtent)
   {
@@ -631,6 +635,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
   this->AddAttributes(
     input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
+  this->AddVolumeFraction(points, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(start);
 }
 
@@ -723,6 +728,8 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfOccupiedVoxels = 0;
   this->NumberOfLabels = this->NumberOfContestedVoxels = 0;
   this->SolidVolume = -1.0;
+  this->FractionVolume = -1.0;
+  this->NumberOfCrossingTriangles = -1;
   this->ResolvedMode = this->Mode;
   this->ResolvedFillRule = this->FillRule;
   this->NumberOfBoundaryLoops = this->NumberOfWindingSamples = -1;
@@ -791,7 +798,7 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     this->WarnIfGridMissesInput(points, grid);
   }
-  return this->ValidateAttributes(input);
+  return this->ValidateAttributes(input) && this->ValidateFraction();
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
@@ -882,12 +889,15 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
     const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
     const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes;
+    const double fraction = this->GenerateVolumeFraction ? 4.0 * grid.NumberOfVoxels() : 0.0;
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
+      fraction;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
          << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
          << (attributes > 0.0 ? ", the attribute arrays" : "")
+         << (fraction > 0.0 ? ", the volume fractions" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
   }
@@ -1370,6 +1380,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n" << indent << "AttributeReduction: " << this->GetAttributeReductionAsString() << "\n";
   os << indent << "AttributeFillValue: " << this->AttributeFillValue << "\n";
+  os << indent << "GenerateVolumeFraction: " << this->GenerateVolumeFraction << "\n";
+  os << indent << "FractionVolume: " << this->FractionVolume << "\n";
+  os << indent << "NumberOfCrossingTriangles: " << this->NumberOfCrossingTriangles << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents

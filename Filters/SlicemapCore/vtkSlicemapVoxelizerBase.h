@@ -639,6 +639,31 @@ public:
 
   ///@{
   /**
+   * Volume fractions (vtkSlicemapFractionRule.cxx; default off): output 0
+   * gains the float point-data array "VolumeFraction", the fraction of each
+   * voxel's closed box inside the solid under the fill rule (Parity, NonZero;
+   * Winding is NonZero on the closed meshes this takes), exact up to
+   * rounding: 0 or 1 exactly where no triangle meets the box, in [0, 1]
+   * everywhere. It is computed from the triangles alone (a sweep along z,
+   * see vtkSlicemapVolumeFraction), so every backend gives the same values;
+   * the solid's voxels are not used. Overlapping and self-intersecting parts
+   * are handled (the union under NonZero); coplanar overlapping faces are
+   * not. Solid mode (Mode Solid, or Auto on a closed mesh), uniform grid,
+   * closed meshes only: an open mesh, surface or conservative mode, the
+   * adaptive grid, a TileSink and labels are refused with an error. Pieces
+   * compute their extent's voxels. GetFractionVolume(): the fractions'
+   * sum times the voxel volume, in double (-1 when not computed);
+   * GetNumberOfCrossingTriangles(): the triangles found crossing others.
+   */
+  vtkSetMacro(GenerateVolumeFraction, vtkTypeBool);
+  vtkGetMacro(GenerateVolumeFraction, vtkTypeBool);
+  vtkBooleanMacro(GenerateVolumeFraction, vtkTypeBool);
+  vtkGetMacro(FractionVolume, double);
+  vtkGetMacro(NumberOfCrossingTriangles, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Slicing (column) axis: 0 x, 1 y, 2 z (default).
    */
   vtkSetClampMacro(SlicingAxis, int, 0, 2);
@@ -852,6 +877,9 @@ protected:
   std::vector<vtkIdType> LabelPriority;
   vtkIdType NumberOfLabels = 0;
   vtkIdType NumberOfContestedVoxels = 0;
+  vtkTypeBool GenerateVolumeFraction = 0;
+  double FractionVolume = -1.0;
+  vtkIdType NumberOfCrossingTriangles = -1;
   double ProgressStart = 0.0; // the span of the update's progress that
   double ProgressSpan = 1.0;  // ReportProgress() fills
 
@@ -904,6 +932,18 @@ private:
   void AddAttributes(vtkPolyData* input, vtkPolyData* surface,
     const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
     vtkImageData* output);
+  ///@}
+  ///@{
+  /**
+   * Volume fractions (vtkSlicemapFractionRule.cxx): the options checked
+   * before anything is allocated, the mesh checked once its mode is
+   * resolved (closed, solid), and the array added to `output` over `extent`
+   * (false with an error when refused).
+   */
+  bool ValidateFraction();
+  bool CheckFractionMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles);
+  void AddVolumeFraction(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], vtkImageData* output);
   ///@}
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
