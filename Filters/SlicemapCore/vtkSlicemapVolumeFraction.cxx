@@ -63,6 +63,21 @@ void ClipBy(const Poly& in, const Distance& d, Poly& out, const Snap& snap)
   }
 }
 
+// The slabs k (voxels [k, k + 1] along z) that a polygon's z range reaches:
+// kl .. ku; ku = kl - 1 for a polygon flat on a face.
+template <class Poly>
+void SlabRange(const Poly& poly, int& kl, int& ku)
+{
+  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
+  for (int k = 0; k < poly.Size; ++k)
+  {
+    zmin = std::min(zmin, poly.V[k].X[2]);
+    zmax = std::max(zmax, poly.V[k].X[2]);
+  }
+  kl = static_cast<int>(std::floor(zmin));
+  ku = std::max(kl, static_cast<int>(std::ceil(zmax))) - 1;
+}
+
 // `in` where sign * (x[axis] - value) <= 0; the cut vertices exactly on the plane.
 template <class Poly>
 void ClipAxis(const Poly& in, int axis, double value, double sign, Poly& out)
@@ -595,6 +610,7 @@ public:
 private:
   void AddTriangle(vtkIdType t, int j);
   void AddCrossed(const Piece& piece, vtkIdType t, int i, int j);
+  void Mark(const Piece& piece, int column);
   template <class Poly>
   void AddPiece(const Poly& piece, int column, int delta, double orientation);
   template <class Poly>
@@ -701,7 +717,11 @@ void vtkSlicemapVolumeFraction::Row::AddTriangle(vtkIdType t, int j)
     {
       continue;
     }
-    if (crossed)
+    if (orientation == 0.0)
+    {
+      this->Mark(piece, i - this->Extent[0]);
+    }
+    else if (crossed)
     {
       this->AddCrossed(piece, t, i, j);
     }
@@ -782,6 +802,25 @@ double vtkSlicemapVolumeFraction::Row::BelowPlane(
   return area * (m - offset) - moment;
 }
 
+// A piece of a vertical triangle: no volume below it, but the voxels it
+// crosses are on the shell (their values are not rounded).
+void vtkSlicemapVolumeFraction::Row::Mark(const Piece& piece, int column)
+{
+  int kl, ku;
+  SlabRange(piece, kl, ku);
+  const int first = std::max(kl, this->Extent[4]) - this->Extent[4];
+  const int last = std::min(ku, this->Extent[5]) - this->Extent[4];
+  for (int k = first; k <= last; ++k)
+  {
+    this->Touched[static_cast<size_t>(k) * this->NX + column] = 1;
+  }
+  if (first <= last)
+  {
+    this->Low = std::min(this->Low, first);
+    this->High = std::max(this->High, last);
+  }
+}
+
 template <class Poly>
 void vtkSlicemapVolumeFraction::Row::AddPiece(
   const Poly& piece, int column, int delta, double orientation)
@@ -790,14 +829,8 @@ void vtkSlicemapVolumeFraction::Row::AddPiece(
   {
     return;
   }
-  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-  for (int k = 0; k < piece.Size; ++k)
-  {
-    zmin = std::min(zmin, piece.V[k].X[2]);
-    zmax = std::max(zmax, piece.V[k].X[2]);
-  }
-  const int kl = static_cast<int>(std::floor(zmin));
-  const int ku = std::max(kl, static_cast<int>(std::ceil(zmax))) - 1; // kl - 1: flat on a face
+  int kl, ku;
+  SlabRange(piece, kl, ku);
   const int k0 = this->Extent[4], k1 = this->Extent[5];
   if (kl > k1)
   {
@@ -848,8 +881,7 @@ double vtkSlicemapVolumeFraction::Compute(const int extent[6], float* fractions)
         double b[6];
         Corners(this->Corner, t, c);
         Bounds(c, b);
-        const bool skip =
-          this->Sign[t] == 0 || b[4] >= extent[5] + 1 || b[1] <= extent[0] || b[0] >= extent[1] + 1;
+        const bool skip = b[4] >= extent[5] + 1 || b[1] <= extent[0] || b[0] >= extent[1] + 1;
         span[2 * t] = std::max(extent[2], static_cast<int>(std::floor(b[2])));
         span[2 * t + 1] = skip ? -1 : std::min(extent[3], static_cast<int>(std::ceil(b[3])) - 1);
       }
