@@ -6,7 +6,9 @@
 // within the discretization bound (the voxels a triangle touches, conservative
 // mode: every other voxel lies wholly inside or outside the union). Parity
 // misses the overlaps; vtkMassProperties of the appended parts counts them
-// twice.
+// twice. The nonzero solid's volume fractions (GenerateVolumeFraction: the
+// parts' triangles crossing each other cut where they cross) sum to the
+// union's volume to 1e-9, with no discretization bound.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
@@ -128,6 +130,20 @@ vtkIdType Voxels(vtkPolyData* mesh, int mode, int fill, double& voxel, double& s
   return exact->GetNumberOfOccupiedVoxels();
 }
 
+// The nonzero solid's volume from its fractions, on the grid of Voxels().
+double FractionVolume(vtkPolyData* mesh, vtkIdType& crossing)
+{
+  vtkNew<vtkSlicemapExactVoxelizer> exact;
+  exact->SetInputData(mesh);
+  exact->SetDimensions(64, 60, 56);
+  exact->SetModeToSolid();
+  exact->SetFillRuleToNonZero();
+  exact->GenerateVolumeFractionOn();
+  exact->Update();
+  crossing = exact->GetNumberOfCrossingTriangles();
+  return exact->GetFractionVolume();
+}
+
 void CheckUnion(const std::string& name, vtkPolyData* a, vtkPolyData* b)
 {
   Mesh ma = ToMesh(a), mb = ToMesh(b), merged;
@@ -156,6 +172,13 @@ void CheckUnion(const std::string& name, vtkPolyData* a, vtkPolyData* b)
     MassVolume(parts));
   Expect(std::abs(nonzero - unionVolume) <= bound, name + ": nonzero volume = union volume");
   Expect(std::abs(nonzero - unionVolume) < 0.02 * unionVolume, name + ": within 2%");
+  vtkIdType crossing = 0;
+  const double fractions = FractionVolume(parts, crossing);
+  std::printf("%-16s fractions %.12f, relative error %.2e, %lld triangles crossing others\n",
+    name.c_str(), fractions, (fractions - unionVolume) / unionVolume,
+    static_cast<long long>(crossing));
+  Expect(std::abs(fractions - unionVolume) <= 1e-9 * unionVolume && crossing > 0,
+    name + ": the fractions' volume = union volume to 1e-9");
   // parity: the union less the overlap, which vtkMassProperties counts twice
   const double overlap = MassVolume(parts) - unionVolume;
   Expect(std::abs(parity - (unionVolume - overlap)) <= bound && overlap > 0.05 * unionVolume,
