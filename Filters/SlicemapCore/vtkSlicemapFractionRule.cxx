@@ -5,6 +5,7 @@
 // on output 0.
 #include "vtkSlicemapVoxelizerBase.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -85,15 +86,26 @@ void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
     return;
   }
   const double start = vtkTimerLog::GetUniversalTime();
-  vtkNew<vtkFloatArray> fractions;
+  vtkSmartPointer<vtkDataArray> fractions;
+  if (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION)
+  {
+    fractions = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    fractions = vtkSmartPointer<vtkFloatArray>::New();
+  }
   fractions->SetName("VolumeFraction");
-  fractions->SetNumberOfValues(static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+  fractions->SetNumberOfTuples(static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
     (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1));
   vtkSlicemapVolumeFraction fraction;
   // on a closed mesh the winding rule is nonzero
   fraction.Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
     this->ResolvedFillRule == PARITY ? PARITY : NONZERO);
-  const double sum = fraction.Compute(extent, fractions->GetPointer(0));
+  auto* doubles = vtkDoubleArray::SafeDownCast(fractions);
+  const double sum = doubles
+    ? fraction.Compute(extent, doubles->GetPointer(0))
+    : fraction.Compute(extent, vtkFloatArray::SafeDownCast(fractions)->GetPointer(0));
   this->FractionVolume = sum * grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
   this->NumberOfCrossingTriangles = fraction.GetNumberOfCrossingTriangles();
   if (fraction.GetNumberOfOutOfRange() > 0)

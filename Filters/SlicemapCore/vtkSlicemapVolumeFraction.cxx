@@ -600,12 +600,13 @@ public:
     this->Step.resize(voxels + this->NX);
     this->Touched.resize(voxels);
     this->Column.resize(static_cast<size_t>(this->NX));
+    this->Last.resize(static_cast<size_t>(this->NX));
   }
 
   // Row j's fractions into `out` (the extent's array); their sum; the
   // voxels off [0, 1] beyond rounding into `outOfRange`.
-  double Run(
-    int j, const vtkIdType* first, const vtkIdType* last, float* out, vtkIdType& outOfRange);
+  template <class T>
+  double Run(int j, const vtkIdType* first, const vtkIdType* last, T* out, vtkIdType& outOfRange);
 
 private:
   void AddTriangle(vtkIdType t, int j);
@@ -624,6 +625,7 @@ private:
   std::vector<double> Step; // value(k) - value(k - 1), slice NZ a spare
   std::vector<unsigned char> Touched;
   std::vector<double> Column; // each column's running sum of steps
+  std::vector<double> Last;   // each column's last value
 };
 
 // Voxel v's fraction (`column` its column's running sum, updated).
@@ -641,8 +643,9 @@ double vtkSlicemapVolumeFraction::Row::Value(size_t v, double& column, vtkIdType
   return std::min(1.0, std::max(0.0, value));
 }
 
+template <class T>
 double vtkSlicemapVolumeFraction::Row::Run(
-  int j, const vtkIdType* first, const vtkIdType* last, float* out, vtkIdType& outOfRange)
+  int j, const vtkIdType* first, const vtkIdType* last, T* out, vtkIdType& outOfRange)
 {
   this->Low = this->NZ;
   this->High = -1;
@@ -652,24 +655,22 @@ double vtkSlicemapVolumeFraction::Row::Run(
   }
   const vtkIdType sliceSize =
     static_cast<vtkIdType>(this->NX) * (this->Extent[3] - this->Extent[2] + 1);
-  float* row = out + static_cast<vtkIdType>(j - this->Extent[2]) * this->NX;
+  T* row = out + static_cast<vtkIdType>(j - this->Extent[2]) * this->NX;
   std::fill(this->Column.begin(), this->Column.end(), 0.0);
+  std::fill(this->Last.begin(), this->Last.end(), 0.0);
   double sum = 0.0;
   for (int k = 0; k < this->NZ; ++k)
   {
-    float* slice = row + k * sliceSize;
-    if (k < this->Low)
-    {
-      std::fill(slice, slice + this->NX, 0.0f);
-      continue;
-    }
+    T* slice = row + k * sliceSize;
     for (int i = 0; i < this->NX; ++i)
     {
-      const size_t v = static_cast<size_t>(std::min(k, this->High)) * this->NX + i;
-      const double value = k <= this->High ? this->Value(v, this->Column[i], outOfRange)
-                                           : static_cast<double>(slice[i - sliceSize]);
-      slice[i] = static_cast<float>(value);
-      sum += value;
+      if (k >= this->Low && k <= this->High)
+      {
+        this->Last[i] =
+          this->Value(static_cast<size_t>(k) * this->NX + i, this->Column[i], outOfRange);
+      }
+      slice[i] = static_cast<T>(this->Last[i]);
+      sum += this->Last[i];
     }
   }
   // cleared for the next row
@@ -817,7 +818,7 @@ void vtkSlicemapVolumeFraction::Row::Mark(const Piece& piece, int column)
   if (first <= last)
   {
     this->Low = std::min(this->Low, first);
-    this->High = std::max(this->High, last);
+    this->High = std::max(this->High, std::min(ku + 1, this->Extent[5]) - this->Extent[4]);
   }
 }
 
@@ -867,6 +868,17 @@ void vtkSlicemapVolumeFraction::Row::AddPiece(
 }
 
 double vtkSlicemapVolumeFraction::Compute(const int extent[6], float* fractions)
+{
+  return this->ComputeInto(extent, fractions);
+}
+
+double vtkSlicemapVolumeFraction::Compute(const int extent[6], double* fractions)
+{
+  return this->ComputeInto(extent, fractions);
+}
+
+template <class T>
+double vtkSlicemapVolumeFraction::ComputeInto(const int extent[6], T* fractions)
 {
   // the triangles meeting each row of the extent, in order of their ids
   const int rows = extent[3] - extent[2] + 1;

@@ -75,6 +75,7 @@ public:
    * double (the solid's volume in voxels of that extent).
    */
   double Compute(const int extent[6], float* fractions);
+  double Compute(const int extent[6], double* fractions);
 
   /// Triangles found crossing others (Prepare).
   vtkIdType GetNumberOfCrossingTriangles() const { return this->NumberOfCrossing; }
@@ -85,6 +86,8 @@ public:
   class Row;
 
 private:
+  template <class T>
+  double ComputeInto(const int extent[6], T* fractions);
   void LayBuckets(const std::vector<double>& points);
   void Sort(const std::vector<double>& points, const vtkIdType* triangles);
   void BuildBuckets();

@@ -889,7 +889,10 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
     const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
     const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
-    const double fraction = this->GenerateVolumeFraction ? 4.0 * grid.NumberOfVoxels() : 0.0;
+    const double fraction = this->GenerateVolumeFraction
+      ? (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) *
+        grid.NumberOfVoxels()
+      : 0.0;
     needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
       fraction;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
@@ -1381,6 +1384,7 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << "\n" << indent << "AttributeReduction: " << this->GetAttributeReductionAsString() << "\n";
   os << indent << "AttributeFillValue: " << this->AttributeFillValue << "\n";
   os << indent << "GenerateVolumeFraction: " << this->GenerateVolumeFraction << "\n";
+  os << indent << "VolumeFractionPrecision: " << this->VolumeFractionPrecision << "\n";
   os << indent << "FractionVolume: " << this->FractionVolume << "\n";
   os << indent << "NumberOfCrossingTriangles: " << this->NumberOfCrossingTriangles << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";

@@ -653,11 +653,16 @@ public:
    * adaptive grid, a TileSink and labels are refused with an error. Pieces
    * compute their extent's voxels. GetFractionVolume(): the fractions'
    * sum times the voxel volume, in double (-1 when not computed);
+   * VolumeFractionPrecision: vtkAlgorithm::SINGLE_PRECISION (default, a
+   * float array) or DOUBLE_PRECISION (a double array, the values as computed);
    * GetNumberOfCrossingTriangles(): the triangles found crossing others.
    */
   vtkSetMacro(GenerateVolumeFraction, vtkTypeBool);
   vtkGetMacro(GenerateVolumeFraction, vtkTypeBool);
   vtkBooleanMacro(GenerateVolumeFraction, vtkTypeBool);
+  vtkSetClampMacro(
+    VolumeFractionPrecision, int, vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION);
+  vtkGetMacro(VolumeFractionPrecision, int);
   vtkGetMacro(FractionVolume, double);
   vtkGetMacro(NumberOfCrossingTriangles, vtkIdType);
   ///@}
@@ -878,6 +883,7 @@ protected:
   vtkIdType NumberOfLabels = 0;
   vtkIdType NumberOfContestedVoxels = 0;
   vtkTypeBool GenerateVolumeFraction = 0;
+  int VolumeFractionPrecision = vtkAlgorithm::SINGLE_PRECISION;
   double FractionVolume = -1.0;
   vtkIdType NumberOfCrossingTriangles = -1;
   double ProgressStart = 0.0; // the span of the update's progress that

@@ -1,0 +1,368 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the Slicemap developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Volume fractions (GenerateVolumeFraction) on CGAL's bunny00, armadillo and
+// elephant and on a rotated box, under both fill rules: their sum times the
+// voxel volume equals vtkMassProperties' volume to 1e-9 relative in double
+// (GetFractionVolume()) and to 1e-6 from the float array; every fraction lies
+// in [0, 1]; off the exact conservative shell each is exactly the voxel's
+// Occupancy (0 or 1); on a fixed-seed sample of shell voxels each equals an
+// independent clip of the mesh by the voxel's six planes (vtkClipClosedSurface,
+// then vtkMassProperties) to 1e-9. Ties: a box whose faces lie on voxel faces
+// gives only 0 and 1; a cube turned 45 degrees whose vertices lie on voxel
+// corners gives 0, 1/2 and 1, summing to its volume. Pieces equal the whole.
+// Bad input (surface and conservative mode, an open mesh, the adaptive grid,
+// labels) fails with an error naming the problem and leaves no array.
+#include "SlicemapTestUtilities.h"
+
+#include "vtkCleanPolyData.h"
+#include "vtkClipClosedSurface.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMassProperties.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSlicemapExactVoxelizer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using SlicemapTest::Expect;
+
+double MassVolume(vtkPolyData* mesh)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(mesh);
+  mass->Update();
+  return mass->GetVolume();
+}
+
+vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* mesh, vtkTransform* transform)
+{
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetTransform(transform);
+  move->SetInputData(mesh);
+  move->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  move->Update();
+  return move->GetOutput();
+}
+
+// A voxelizer of `mesh` on `dims`, bounds by default (or `bounds`).
+vtkSmartPointer<vtkSlicemapExactVoxelizer> Voxelizer(
+  vtkPolyData* mesh, int n, int mode, int fill, const double* bounds = nullptr)
+{
+  auto exact = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+  exact->SetInputData(mesh);
+  exact->SetDimensions(n, n + 3, n - 2);
+  if (bounds)
+  {
+    exact->SetModelBounds(bounds);
+    exact->SetDimensions(n, n, n);
+  }
+  exact->SetMode(mode);
+  exact->SetFillRule(fill);
+  exact->SetGenerateVolumeFraction(mode == vtkSlicemapExactVoxelizer::SOLID);
+  return exact;
+}
+
+// The VolumeFraction array of `image` (float or double) as doubles; empty without one.
+std::vector<double> Fractions(vtkImageData* image)
+{
+  vtkDataArray* array = image->GetPointData()->GetArray("VolumeFraction");
+  std::vector<double> values(array ? static_cast<size_t>(array->GetNumberOfTuples()) : 0);
+  for (size_t v = 0; v < values.size(); ++v)
+  {
+    values[v] = array->GetTuple1(static_cast<vtkIdType>(v));
+  }
+  return values;
+}
+
+double VoxelVolume(vtkSlicemapExactVoxelizer* exact, double spacing[3], double bounds[6])
+{
+  exact->GetGridBounds(bounds);
+  const int* dims = exact->GetResolvedDimensions();
+  for (int a = 0; a < 3; ++a)
+  {
+    spacing[a] = (bounds[2 * a + 1] - bounds[2 * a]) / dims[a];
+  }
+  return spacing[0] * spacing[1] * spacing[2];
+}
+
+// The fraction of voxel (i, j, k) by clipping `mesh` with its six planes,
+// the mesh moved so that the voxel's centre is the origin (so that
+// vtkMassProperties' sums stay small).
+double ClippedFraction(
+  vtkPolyData* mesh, const double bounds[6], const double spacing[3], int i, int j, int k)
+{
+  const int index[3] = { i, j, k };
+  double centre[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    centre[a] = bounds[2 * a] + (index[a] + 0.5) * spacing[a];
+  }
+  vtkNew<vtkTransform> shift;
+  shift->Translate(-centre[0], -centre[1], -centre[2]);
+  vtkNew<vtkPlaneCollection> planes;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (double side : { -1.0, 1.0 })
+    {
+      vtkNew<vtkPlane> plane;
+      double origin[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 0 };
+      origin[a] = side * 0.5 * spacing[a];
+      normal[a] = -side; // vtkClipClosedSurface keeps the side the normal points to
+      plane->SetOrigin(origin);
+      plane->SetNormal(normal);
+      planes->AddItem(plane);
+    }
+  }
+  vtkNew<vtkCleanPolyData> weld; // vtkClipClosedSurface follows edges by point ids
+  weld->SetInputData(Transformed(mesh, shift));
+  weld->PointMergingOn();
+  weld->SetTolerance(0.0);
+  vtkNew<vtkClipClosedSurface> clip;
+  clip->SetInputConnection(weld->GetOutputPort());
+  clip->SetClippingPlanes(planes);
+  clip->SetTolerance(1e-12);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(clip->GetOutputPort());
+  triangles->Update();
+  const double volume =
+    triangles->GetOutput()->GetNumberOfCells() > 0 ? MassVolume(triangles->GetOutput()) : 0.0;
+  return volume / (spacing[0] * spacing[1] * spacing[2]);
+}
+
+// The sum, range and off-shell values of `fractions` (of `exact`'s update).
+void CheckSum(const std::string& name, vtkPolyData* mesh, vtkSlicemapExactVoxelizer* exact,
+  const std::vector<double>& fractions, int n)
+{
+  double spacing[3], bounds[6];
+  const double voxel = VoxelVolume(exact, spacing, bounds);
+  const double mass = MassVolume(mesh);
+  // the float array's sum
+  auto single = Voxelizer(mesh, n, vtkSlicemapExactVoxelizer::SOLID, exact->GetFillRule());
+  single->Update();
+  double sum = 0.0;
+  bool inRange = true;
+  for (double f : Fractions(single->GetOutput()))
+  {
+    sum += f;
+  }
+  for (double f : fractions)
+  {
+    inRange = inRange && f >= 0.0 && f <= 1.0;
+  }
+  std::printf("%-24s vtkMassProperties %.12g, fractions %.12g (%.1e), float array %.1e, "
+              "voxel count %.1e, %lld crossing triangles, %.3f s\n",
+    name.c_str(), mass, exact->GetFractionVolume(), exact->GetFractionVolume() / mass - 1.0,
+    sum * voxel / mass - 1.0, exact->GetSolidVolume() / mass - 1.0,
+    static_cast<long long>(exact->GetNumberOfCrossingTriangles()),
+    exact->GetStageSeconds("fraction"));
+  Expect(std::abs(exact->GetFractionVolume() - mass) <= 1e-9 * mass, name + ": volume to 1e-9");
+  Expect(std::abs(sum * voxel - mass) <= 1e-6 * mass, name + ": float array's volume to 1e-6");
+  Expect(inRange, name + ": fractions in [0, 1]");
+  // off the exact conservative shell: exactly the voxel's occupancy
+  auto shell = Voxelizer(mesh, n, vtkSlicemapExactVoxelizer::CONSERVATIVE, exact->GetFillRule());
+  shell->Update();
+  const std::vector<unsigned char> onShell = SlicemapTest::Occupancy(shell->GetOutput());
+  const std::vector<unsigned char> solid = SlicemapTest::Occupancy(exact->GetOutput());
+  vtkIdType wrong = 0;
+  for (size_t v = 0; v < fractions.size(); ++v)
+  {
+    wrong += !onShell[v] && fractions[v] != solid[v];
+  }
+  Expect(wrong == 0 && onShell.size() == fractions.size(),
+    name + ": off the shell, fraction = Occupancy (" + std::to_string(wrong) + " differ)");
+}
+
+// A fixed-seed sample of partly filled voxels against ClippedFraction.
+void CheckClips(const std::string& name, vtkPolyData* mesh, vtkSlicemapExactVoxelizer* exact,
+  const std::vector<double>& fractions, int samples)
+{
+  double spacing[3], bounds[6];
+  VoxelVolume(exact, spacing, bounds);
+  const int* dims = exact->GetResolvedDimensions();
+  std::vector<vtkIdType> partial;
+  for (size_t v = 0; v < fractions.size(); ++v)
+  {
+    if (fractions[v] > 0.0 && fractions[v] < 1.0)
+    {
+      partial.push_back(static_cast<vtkIdType>(v));
+    }
+  }
+  std::mt19937 random(26);
+  std::shuffle(partial.begin(), partial.end(), random);
+  partial.resize(std::min<size_t>(partial.size(), samples));
+  double worst = 0.0;
+  for (vtkIdType v : partial)
+  {
+    const int i = static_cast<int>(v % dims[0]);
+    const int j = static_cast<int>((v / dims[0]) % dims[1]);
+    const int k = static_cast<int>(v / (static_cast<vtkIdType>(dims[0]) * dims[1]));
+    const double reference = ClippedFraction(mesh, bounds, spacing, i, j, k);
+    worst = std::max(worst, std::abs(reference - fractions[v]));
+  }
+  std::printf("%-24s %zu shell voxels against clips: largest difference %.2e\n", name.c_str(),
+    partial.size(), worst);
+  Expect(!partial.empty() && worst <= 1e-9, name + ": shell voxels equal their clips to 1e-9");
+}
+
+void CheckMesh(const std::string& name, vtkPolyData* mesh, int n, int samples)
+{
+  for (int fill : { vtkSlicemapExactVoxelizer::NONZERO, vtkSlicemapExactVoxelizer::PARITY })
+  {
+    auto exact = Voxelizer(mesh, n, vtkSlicemapExactVoxelizer::SOLID, fill);
+    exact->SetVolumeFractionPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    exact->Update();
+    const std::vector<double> fractions = Fractions(exact->GetOutput());
+    const std::string what = name + (fill == vtkSlicemapExactVoxelizer::PARITY ? " parity" : "");
+    CheckSum(what, mesh, exact, fractions, n);
+    if (fill == vtkSlicemapExactVoxelizer::NONZERO)
+    {
+      CheckClips(what, mesh, exact, fractions, samples);
+    }
+  }
+}
+}
+
+namespace
+{
+// Ties on an 8^3 grid over [-1, 1]^3 (voxels of 1/4): a box whose faces lie on
+// voxel faces, and a cube turned 45 degrees about z whose vertices lie on
+// voxel corners (the linear map (x, y) -> ((x - y) / 2, (x + y) / 2) of the
+// unit cube, exact in double: vertices (+-1/2, 0), (0, +-1/2)).
+void CheckTies()
+{
+  const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
+  vtkNew<vtkTransform> turn;
+  const double matrix[16] = { 0.5, -0.5, 0, 0, 0.5, 0.5, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  turn->SetMatrix(matrix);
+  const struct
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    double Volume;
+    std::vector<double> Values; // the only fractions allowed
+  } cases[] = {
+    { "box on voxel faces", SlicemapTest::MakeBox(1.0, 0.5, 1.5), 0.75, { 0.0, 1.0 } },
+    { "cube on voxel corners", Transformed(SlicemapTest::MakeBox(1.0, 1.0, 1.0), turn), 0.5,
+      { 0.0, 0.5, 1.0 } },
+  };
+  for (const auto& c : cases)
+  {
+    for (int fill : { vtkSlicemapExactVoxelizer::NONZERO, vtkSlicemapExactVoxelizer::PARITY })
+    {
+      auto exact = Voxelizer(c.Mesh, 8, vtkSlicemapExactVoxelizer::SOLID, fill, bounds);
+      exact->Update();
+      vtkIdType other = 0;
+      double sum = 0.0;
+      for (double f : Fractions(exact->GetOutput()))
+      {
+        sum += f;
+        other += std::none_of(c.Values.begin(), c.Values.end(),
+          [f](double allowed) { return std::abs(f - allowed) <= 1e-12; });
+      }
+      std::printf("%-24s volume %.15g (%.15g), %lld other values\n", c.Name,
+        exact->GetFractionVolume(), c.Volume, static_cast<long long>(other));
+      Expect(std::abs(exact->GetFractionVolume() - c.Volume) <= 1e-12 &&
+          std::abs(sum / 64.0 - c.Volume) <= 1e-6 && other == 0,
+        std::string(c.Name) + ": ties sum correctly");
+    }
+  }
+}
+
+// A piece (an update extent) equals the same voxels of the whole volume.
+void CheckPieces(vtkPolyData* mesh)
+{
+  auto whole = Voxelizer(mesh, 40, vtkSlicemapExactVoxelizer::SOLID, 1);
+  whole->Update();
+  const std::vector<double> all = Fractions(whole->GetOutput());
+  const int* dims = whole->GetResolvedDimensions();
+  const int extent[6] = { 3, 30, 10, 41, 7, 25 };
+  auto piece = Voxelizer(mesh, 40, vtkSlicemapExactVoxelizer::SOLID, 1);
+  piece->UpdateExtent(extent);
+  const std::vector<double> part = Fractions(piece->GetOutput());
+  bool same = part.size() == static_cast<size_t>(28 * 32 * 19);
+  size_t v = 0;
+  for (int k = extent[4]; same && k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1]; ++i)
+      {
+        same = same && part[v++] == all[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i];
+      }
+    }
+  }
+  Expect(same, "a piece's fractions equal the whole volume's");
+}
+
+// Each refused option: an error naming it, and no VolumeFraction array.
+void CheckRefusals(vtkPolyData* mesh, vtkPolyData* open)
+{
+  const struct
+  {
+    const char* What;
+    const char* Expected;
+    vtkPolyData* Mesh;
+    int Mode;
+    int Grid;
+    int Labels;
+  } cases[] = {
+    { "surface mode", "needs solid mode", mesh, vtkSlicemapExactVoxelizer::SURFACE, 0, 0 },
+    { "conservative mode", "needs solid mode", mesh, vtkSlicemapExactVoxelizer::CONSERVATIVE, 0,
+      0 },
+    { "an open mesh", "open edges", open, vtkSlicemapExactVoxelizer::SOLID, 0, 0 },
+    { "an open mesh, Mode Auto", "needs a closed mesh", open, vtkSlicemapExactVoxelizer::AUTO_MODE,
+      0, 0 },
+    { "the adaptive grid", "uniform grid", mesh, vtkSlicemapExactVoxelizer::SOLID, 1, 0 },
+    { "labels", "per label", mesh, vtkSlicemapExactVoxelizer::SOLID, 0,
+      vtkSlicemapExactVoxelizer::LABELS_COMPONENTS },
+  };
+  for (const auto& c : cases)
+  {
+    auto exact =
+      Voxelizer(c.Mesh, 24, vtkSlicemapExactVoxelizer::SOLID, vtkSlicemapExactVoxelizer::NONZERO);
+    exact->SetMode(c.Mode);
+    exact->SetGridType(c.Grid);
+    exact->SetLabelSource(c.Labels);
+    exact->GenerateVolumeFractionOn();
+    const std::string errors = SlicemapTest::UpdateErrors(exact);
+    const size_t message = errors.find("GenerateVolumeFraction");
+    std::printf("%-24s refused: %s\n", c.What,
+      errors.substr(message, errors.find('\n', message) - message).c_str());
+    Expect(errors.find(c.Expected) != std::string::npos &&
+        !exact->GetOutput()->GetPointData()->GetArray("VolumeFraction") &&
+        exact->GetFractionVolume() == -1.0,
+      std::string("refused: ") + c.What);
+  }
+}
+}
+
+int TestSlicemapVolumeFraction(int argc, char* argv[])
+{
+  const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
+  CheckMesh("bunny00", bunny, 64, 40);
+  CheckMesh("armadillo", SlicemapTest::ReadCGALMesh(argc, argv, "armadillo"), 48, 30);
+  CheckMesh("elephant", SlicemapTest::ReadCGALMesh(argc, argv, "elephant"), 48, 30);
+  vtkNew<vtkTransform> rotation;
+  rotation->RotateWXYZ(31.0, 1.0, 2.0, 3.0);
+  CheckMesh("rotated box", Transformed(SlicemapTest::MakeBox(1.0, 0.7, 0.4), rotation), 20, 30);
+  CheckTies();
+  CheckPieces(bunny);
+  CheckRefusals(bunny, SlicemapTest::ReadCGALMesh(argc, argv, "holes"));
+  return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
+}
