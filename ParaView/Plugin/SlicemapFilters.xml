@@ -218,6 +218,19 @@
         <Property name="AttributeReduction" />
         <Property name="AttributeFillValue" />
       </PropertyGroup>
+      <IntVectorProperty name="GenerateVolumeFraction" label="Volume Fraction"
+                         command="SetGenerateVolumeFraction"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also produce the float point array VolumeFraction on the Occupancy
+          output: the exact fraction of each voxel's box inside the solid
+          under the Fill Rule (0 and 1 exactly off the surface; the sum times
+          the voxel volume is the mesh's volume). Solid mode (or Auto on a
+          closed mesh), closed meshes, the uniform grid and no labels only:
+          anything else is refused with an error.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CheckClosed" command="SetCheckClosed"
                          number_of_elements="1" default_values="1"
                          panel_visibility="advanced">

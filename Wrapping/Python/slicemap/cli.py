@@ -58,6 +58,7 @@ from .pipeline import (
     gl_renderer,
     label_options,
     set_attributes,
+    set_fraction,
     set_labels,
     update,
 )
@@ -162,6 +163,7 @@ def _add_voxelize_parser(sub):
     _add_voxelize_method(vox)
     _add_voxelize_labels(vox)
     _add_voxelize_attributes(vox)
+    _add_voxelize_fraction(vox)
     _add_voxelize_report(vox)
     # a batch prints the --stats line of every file; part_files: the INPUTs of one label
     # volume; label_options: pipeline.label_options of the label flags (_check_labels)
@@ -345,6 +347,51 @@ def _add_voxelize_attributes(vox):
     )
 
 
+def _add_voxelize_fraction(vox):
+    """The exact volume fractions of a solid's voxels."""
+    vox.add_argument(
+        "--fraction",
+        action="store_true",
+        help="also compute the exact fraction of each voxel's box inside the solid (float32 "
+        "VolumeFraction, solid mode on closed meshes, --grid uniform): .vti keeps it beside "
+        "Occupancy, .npy, .raw, .nii, .nii.gz, .mha and .mhd hold the fractions instead of "
+        "the 0/1 voxels; not into .vdb yet",
+    )
+
+
+def _check_fraction(args):
+    """The outputs and options --fraction cannot take (the filter checks the mesh)."""
+    if not args.fraction:
+        return
+    if args.grid == "adaptive":
+        raise UsageError("--fraction needs --grid uniform: adaptive voxels are not boxes")
+    if args.mode in ("surface", "conservative"):
+        raise UsageError(f"--fraction needs --mode solid or auto, not {args.mode}")
+    if _label_source(args) is not None:
+        raise UsageError("--fraction is not defined per label yet: drop the label options")
+    if args.output.lower().endswith(".vdb"):
+        raise UsageError(
+            f"-o {args.output}: --fraction is not written into .vdb yet (a fog grid of the "
+            "fractions): write .vti, .nii, .nii.gz, .mha, .mhd, .npy or .raw"
+        )
+
+
+def _fraction_stats(args, filt, mesh):
+    """The --stats keys of the volumes: from the fractions (--fraction), from
+    the voxel count, and the mesh's own (vtkMassProperties); null where not
+    computed."""
+    if not args.fraction or not mesh.IsA("vtkPolyData"):
+        return {"fraction_volume": None, "mesh_volume": None}
+    from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
+
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(mesh)
+    mass = vtkMassProperties()
+    mass.SetInputConnection(triangles.GetOutputPort())
+    mass.Update()
+    return {"fraction_volume": filt.GetFractionVolume(), "mesh_volume": mass.GetVolume()}
+
+
 def _add_voxelize_report(vox):
     """What is shown besides the output: a picture, statistics, progress."""
     vox.add_argument(
@@ -357,7 +404,9 @@ def _add_voxelize_report(vox):
         "--stats",
         action="store_true",
         help="print a JSON object of counts and per-stage seconds last "
-        "(open_edges: -1 where they are not counted, i.e. --mode surface "
+        "(voxel_volume: the solid voxels' volume; fraction_volume and mesh_volume, "
+        "with --fraction: the volume from the fractions and vtkMassProperties'; "
+        "open_edges: -1 where they are not counted, i.e. --mode surface "
         "and conservative; boundary_loops, cap_area_fraction and "
         "winding_samples: -1 where the winding rule did not run; labels "
         "(id, name, voxels, volume) and contested_voxels: null without a "
@@ -584,6 +633,7 @@ def _check_arguments(args):
         args.grid == "adaptive" or not args.output.lower().endswith(".vti")
     ):
         raise UsageError(f"-o {args.output}: --attributes are written to .vti outputs only")
+    _check_fraction(args)
 
 
 def _label_source(args):
@@ -869,6 +919,7 @@ def _configure(args, mesh, reused=None):
     filt.SetFuseAxes(args.axes == "xyz")
     filt.SetGridType(GRIDS[args.grid])
     set_labels(filt, *args.label_options)  # none given: nothing set
+    set_fraction(filt, args.fraction)
     options = ("--attributes", "--attribute-reduction", "--attribute-fill")
     return set_attributes(
         filt, args.attributes, args.attribute_reduction, args.attribute_fill, options
@@ -929,9 +980,9 @@ def _count_overlaps(mesh, mode, fill, args, warnings, triangles):
     return pairs
 
 
-def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
+def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None, mesh=None):
     """The --stats object of an updated voxelizer (`mode_fill`: what
-    _mode_and_fill says of it); `seconds` adds to its stages."""
+    _mode_and_fill says of it, `mesh` its input); `seconds` adds to its stages."""
     mode, fill = mode_fill
     image = filt.GetOutput()
     stages = {
@@ -977,6 +1028,8 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "spacing": list(image.GetSpacing()),
         "origin": list(image.GetOrigin()),
         "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
+        "voxel_volume": filt.GetSolidVolume() if filt.GetSolidVolume() >= 0 else None,
+        **_fraction_stats(args, filt, mesh),
         **_label_stats(image),
         **(
             {"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid" else {}
@@ -1063,6 +1116,7 @@ def _voxelize(args, output, picture=None, reused=None):
                     warnings,
                     {"read": read_seconds, "write": write_seconds, "overlaps": overlap_seconds},
                     overlaps,
+                    mesh,
                 )
             )
         )

@@ -22,6 +22,7 @@
   "exact") becomes a filter: a vtkSlicemapAutoVoxelizer with that Backend,
   the class ParaView's Voxelize wraps; "auto" picks gpu on a hardware OpenGL
   renderer and exact on a software one (``gl_renderer``, ``choose_backend``).
+- ``set_fraction``: the exact volume fractions (``VolumeFraction``) on or off.
 - ``set_attributes``: the surface attributes (array names, reduction, fill
   value) checked and set, for every entry point.
 """
@@ -176,6 +177,21 @@ def configure_voxelizer(voxelizer, dims=None, mode=None, fill=None, bounds=None)
         voxelizer.SetFillRule(FILLS[fill])
     if bounds is not None:
         voxelizer.SetModelBounds(*bounds)
+    return voxelizer
+
+
+FRACTION = "VolumeFraction"  # the voxelizers' array of volume fractions
+
+
+def set_fraction(voxelizer, fraction=None, option="VolumeFraction"):
+    """Turn the exact volume fractions (GenerateVolumeFraction: the float
+    array ``VolumeFraction`` beside Occupancy, solid mode on closed meshes)
+    on or off on `voxelizer` when `fraction` (a bool) is given; TypeError
+    naming `option` otherwise. Returns it."""
+    if fraction is not None:
+        if not isinstance(fraction, (bool, int)) or fraction not in (0, 1):
+            raise TypeError(f"{option} must be True or False, not {fraction!r}")
+        voxelizer.SetGenerateVolumeFraction(bool(fraction))
     return voxelizer
 
 

@@ -47,6 +47,7 @@ from .pipeline import (
     check_choice,
     label_options,
     set_attributes,
+    set_fraction,
     update,
 )
 from .progress import Progress
@@ -160,6 +161,7 @@ def voxelize(
     attributes=None,
     attribute_reduction=None,
     attribute_fill=None,
+    fraction=False,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -195,11 +197,16 @@ def voxelize(
     attributes, attribute_reduction, attribute_fill : optional
         Point or cell arrays carried onto the voxels the surface touches:
         names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
+    fraction : bool
+        Also the float32 point array "VolumeFraction": the exact fraction of each voxel's
+        box inside the solid (solid mode on closed meshes; not with labels).
 
     Returns
     -------
     pyvista.ImageData
-        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1).
+        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1)
+        and, with ``fraction``, "VolumeFraction" (in [0, 1]; 0 and 1 exactly off the surface;
+        its sum times the voxel volume is the mesh's volume).
 
     Raises
     ------
@@ -218,6 +225,7 @@ def voxelize(
     voxelizer = simple.Voxelize(**arguments, **_label_arguments(labels, label_array, overlap))
     names = ("attributes", "attribute_reduction", "attribute_fill")
     set_attributes(voxelizer, attributes, attribute_reduction, attribute_fill, names)
+    set_fraction(voxelizer, fraction, "fraction")
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

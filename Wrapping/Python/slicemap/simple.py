@@ -68,6 +68,7 @@ from .pipeline import (
     create_voxelizer,
     label_options,
     set_attributes,
+    set_fraction,
     set_labels,
     update,
 )
@@ -226,6 +227,7 @@ def Voxelize(
     Attributes=None,
     AttributeReduction=None,
     AttributeFill=None,
+    VolumeFraction=False,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or 'Auto' (the
@@ -267,12 +269,16 @@ def Voxelize(
     Attributes, AttributeReduction, AttributeFill : optional
         Point or cell arrays carried onto the voxels the surface touches:
         names, 'Mean', 'Max', 'Min' or 'Area', the value elsewhere (0).
+    VolumeFraction : bool
+        Also the float point array "VolumeFraction": the exact fraction of each voxel's
+        box inside the solid (solid mode on closed meshes, uniform grid, no labels).
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
         Output 0: a vtkImageData with "Occupancy" point scalars (and the
-        attributes); GetNumberOfOccupiedVoxels(), GetStageSeconds(name).
+        attributes, VolumeFraction); GetNumberOfOccupiedVoxels(), GetFractionVolume(),
+        GetStageSeconds(name).
 
     Examples: the module's (the backends agree).
     """
@@ -284,6 +290,7 @@ def Voxelize(
     port, keep = _input(Input, "Voxelize")
     filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
     set_attributes(filt, Attributes, AttributeReduction, AttributeFill)
+    set_fraction(filt, VolumeFraction)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))

@@ -214,6 +214,24 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertTrue(np.array_equal(np.asarray(grid["Height"]), want))
         self.assertGreater(int((want > -5.0).sum()), 0)
 
+    def test_fraction(self):
+        """voxelize(..., fraction=True): the exact backend's VolumeFraction."""
+        mesh = pv.Sphere(radius=1.0, theta_resolution=24, phi_resolution=18)
+        bounds = grown(mesh.bounds)
+        grid = self.smpv.voxelize(mesh, dims=20, bounds=bounds, backend="exact", fraction=True)
+        exact = slicemap.vtkSlicemapExactVoxelizer()
+        exact.SetInputData(mesh)
+        exact.SetDimensions(20, 20, 20)
+        exact.SetModelBounds(*bounds)
+        exact.GenerateVolumeFractionOn()
+        exact.Update()
+        want = vtk_to_numpy(exact.GetOutput().GetPointData().GetArray("VolumeFraction"))
+        self.assertTrue(np.array_equal(np.asarray(grid["VolumeFraction"]), want))
+        voxel = float(np.prod(grid.spacing))
+        self.assertAlmostEqual(float(want.astype(float).sum()) * voxel / mesh.volume, 1.0, 6)
+        with self.assertRaisesRegex(TypeError, "fraction must be True or False"):
+            self.smpv.voxelize(mesh, dims=8, fraction="yes")
+
     def test_wrap_every_filter_output(self):
         sphere = slicemap.simple.Sphere(Radius=1.0)
         for cls in (slicemap.vtkSlicemapVoxelizer, slicemap.vtkSlicemapExactVoxelizer):
