@@ -101,7 +101,8 @@ void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
   vtkSlicemapVolumeFraction fraction;
   // on a closed mesh the winding rule is nonzero
   fraction.Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
-    this->ResolvedFillRule == PARITY ? PARITY : NONZERO);
+    this->ResolvedFillRule == PARITY ? PARITY : NONZERO,
+    this->WeldedIds.empty() ? nullptr : this->WeldedIds.data());
   auto* doubles = vtkDoubleArray::SafeDownCast(fractions);
   const double sum = doubles
     ? fraction.Compute(extent, doubles->GetPointer(0))

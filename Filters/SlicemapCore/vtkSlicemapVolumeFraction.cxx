@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 namespace
@@ -254,7 +255,8 @@ int vtkSlicemapVolumeFraction::Fill(int w) const
 }
 
 void vtkSlicemapVolumeFraction::Prepare(vtkPoints* points, const vtkIdType* triangles,
-  vtkIdType numberOfTriangles, const vtkSlicemapGrid& grid, int fillRule)
+  vtkIdType numberOfTriangles, const vtkSlicemapGrid& grid, int fillRule,
+  const vtkIdType* canonical)
 {
   this->NumberOfTriangles = numberOfTriangles;
   this->FillRule = fillRule;
@@ -291,6 +293,12 @@ void vtkSlicemapVolumeFraction::Prepare(vtkPoints* points, const vtkIdType* tria
     });
   this->BuildBuckets();
   this->FindCrossings();
+  this->Component.clear();
+  this->Origins.clear();
+  if (fillRule != vtkSlicemapModes::PARITY) // (parity's meshes may be oriented inconsistently)
+  {
+    this->FindComponents(canonical, n);
+  }
   this->ComputeBelow();
 }
 
@@ -464,8 +472,38 @@ int vtkSlicemapVolumeFraction::WindingBelow(const double p[3], vtkIdType self) c
   return w;
 }
 
+int vtkSlicemapVolumeFraction::CentroidWinding(vtkIdType t) const
+{
+  const double* c[3];
+  Corners(this->Corner, t, c);
+  double centroid[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    centroid[a] = (c[0][a] + c[1][a] + c[2][a]) / 3.0;
+  }
+  return this->WindingBelow(centroid, t);
+}
+
 void vtkSlicemapVolumeFraction::ComputeBelow()
 {
+  // nonzero: each closed component that no triangle crosses lies where the
+  // others' winding number is one constant, found by one ray from its first
+  // triangle; below a triangle it is that constant, plus the component's own
+  // +-1 where the triangle faces up (down for an inward component)
+  std::vector<int> environment;
+  if (this->FillRule != vtkSlicemapModes::PARITY)
+  {
+    environment.assign(this->Seeds.size(), 0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Seeds.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          const vtkIdType t = this->Seeds[c];
+          environment[c] = t < 0 ? 0 : this->CentroidWinding(t) - this->OwnWinding(t);
+        }
+      });
+  }
   vtkSMPTools::For(0, this->NumberOfTriangles,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -476,17 +514,98 @@ void vtkSlicemapVolumeFraction::ComputeBelow()
         {
           continue; // no projected area, or a w_below per cell
         }
-        const double* c[3];
-        Corners(this->Corner, t, c);
-        double centroid[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          centroid[a] = (c[0][a] + c[1][a] + c[2][a]) / 3.0;
-        }
-        const int w = this->WindingBelow(centroid, t);
+        const vtkIdType c = this->Component.empty() ? -1 : this->Component[t];
+        const int w = c >= 0 && this->Seeds[c] >= 0 ? environment[c] + this->OwnWinding(t)
+                                                    : this->CentroidWinding(t);
         this->Delta[t] = static_cast<int8_t>(this->Fill(w + this->Sign[t]) - this->Fill(w));
       }
     });
+}
+
+int vtkSlicemapVolumeFraction::OwnWinding(vtkIdType t) const
+{
+  const int orientation = this->Orientation[this->Component[t]];
+  return this->Sign[t] > 0 ? std::min(orientation, 0) : std::max(orientation, 0);
+}
+
+void vtkSlicemapVolumeFraction::FindComponents(const vtkIdType* canonical, vtkIdType numberOfPoints)
+{
+  // union-find over the (welded) points; then each component's orientation
+  // (the sign of its volume) and its seed: its first triangle that is not
+  // vertical, -1 when one of its triangles is crossed (each then casts its ray)
+  std::vector<vtkIdType> parent(static_cast<size_t>(numberOfPoints));
+  std::iota(parent.begin(), parent.end(), vtkIdType(0));
+  auto find = [&parent](vtkIdType p)
+  {
+    while (parent[p] != p)
+    {
+      p = parent[p] = parent[parent[p]];
+    }
+    return p;
+  };
+  auto id = [canonical](vtkIdType p) { return canonical ? canonical[p] : p; };
+  for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+  {
+    const vtkIdType a = find(id(this->PointIds[3 * t]));
+    for (int c = 1; c < 3; ++c)
+    {
+      const vtkIdType b = find(id(this->PointIds[3 * t + c]));
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<vtkIdType> number(static_cast<size_t>(numberOfPoints), -1);
+  std::vector<double> volume;
+  this->Component.resize(static_cast<size_t>(this->NumberOfTriangles));
+  this->Seeds.clear();
+  for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+  {
+    vtkIdType& c = number[find(id(this->PointIds[3 * t]))];
+    if (c < 0)
+    {
+      c = static_cast<vtkIdType>(this->Seeds.size());
+      this->Seeds.push_back(-1);
+      volume.push_back(0.0);
+      this->Origins.insert(
+        this->Origins.end(), this->Corner.begin() + 9 * t, this->Corner.begin() + 9 * t + 3);
+    }
+    this->Component[t] = c;
+    volume[c] += this->SignedVolume(t, this->Origins.data() + 3 * c);
+    if (this->Seeds[c] == -1 && this->Sign[t] != 0)
+    {
+      this->Seeds[c] = t;
+    }
+  }
+  this->Orientation.resize(volume.size());
+  for (size_t c = 0; c < volume.size(); ++c)
+  {
+    this->Orientation[c] = volume[c] < 0.0 ? -1 : 1;
+  }
+  for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+  {
+    if (this->CrossingStarts[t + 1] > this->CrossingStarts[t])
+    {
+      this->Seeds[this->Component[t]] = -2; // crossed
+    }
+  }
+  std::replace(this->Seeds.begin(), this->Seeds.end(), vtkIdType(-2), vtkIdType(-1));
+}
+
+double vtkSlicemapVolumeFraction::SignedVolume(vtkIdType t, const double* origin) const
+{
+  const double* c[3];
+  Corners(this->Corner, t, c);
+  double u[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      u[k][a] = c[k][a] - origin[a];
+    }
+  }
+  double n[3];
+  const double zero[3] = { 0, 0, 0 };
+  Cross(zero, u[1], u[2], n);
+  return Dot(u[0], n) / 6.0;
 }
 
 void vtkSlicemapVolumeFraction::FindCrossings()
@@ -917,13 +1036,19 @@ double vtkSlicemapVolumeFraction::ComputeInto(const int extent[6], T* fractions)
   }
   std::vector<double> sums(static_cast<size_t>(rows), 0.0);
   std::vector<vtkIdType> outOfRange(static_cast<size_t>(rows), 0);
+  // a row's buffers a thread, allocated once (not a chunk of rows)
+  vtkSMPThreadLocal<std::shared_ptr<Row>> local;
   vtkSMPTools::For(0, rows,
     [&](vtkIdType begin, vtkIdType end)
     {
-      Row row(*this, extent);
+      std::shared_ptr<Row>& row = local.Local();
+      if (!row)
+      {
+        row = std::make_shared<Row>(*this, extent);
+      }
       for (vtkIdType r = begin; r < end; ++r)
       {
-        sums[r] = row.Run(static_cast<int>(r) + extent[2], list.data() + starts[r],
+        sums[r] = row->Run(static_cast<int>(r) + extent[2], list.data() + starts[r],
           list.data() + starts[r + 1], fractions, outOfRange[r]);
       }
     });

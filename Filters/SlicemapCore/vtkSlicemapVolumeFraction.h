@@ -21,12 +21,18 @@
  * of its polygon integrates it exactly). The sum telescopes: ties (faces on
  * voxel faces, vertices on corners, pieces of zero area) need no rule.
  *
- * w_below, the winding number just below a triangle, is one ray count (signed
+ * w_below, the winding number just below a triangle, is a ray count (signed
  * crossings of the downward vertical ray from the triangle's centroid, the
  * candidates from a 2-D bucket grid of the triangles' projections, edges
  * owned by a top-left rule so that a ray through an edge or a vertex counts
  * each crossing once). It is constant over a triangle that no other
- * triangle crosses. Triangles that cross others (overlapping parts, a
+ * triangle crosses. Under nonzero (orientations made consistent by the
+ * voxelizer) one ray a connected component does: a closed component that no
+ * triangle crosses lies where the other components' winding number is one
+ * constant, and below each of its triangles w_below is that constant plus
+ * its own 0 or +-1 (by the triangle's facing and the sign of the
+ * component's volume). Parity, whose meshes may be oriented inconsistently,
+ * casts a ray a triangle. Triangles that cross others (overlapping parts, a
  * self-intersecting mesh: a pair test between the triangles of each bucket,
  * pairs that share a point id excluded) have their pieces cut by the planes
  * of the triangles crossing them, and each cell takes its own w_below by a
@@ -63,11 +69,13 @@ public:
   /**
    * The mesh (`numberOfTriangles` triangles of 3 ids into `points`), the
    * grid and the fill rule (vtkSlicemapModes::PARITY or NONZERO; WINDING is
-   * NONZERO on a closed mesh). Builds what every Compute() shares (the
-   * mesh is copied).
+   * NONZERO on a closed mesh). `canonical`: the point ids welded by
+   * coordinates (vtkSlicemapComponents::WeldedIds) when the mesh is closed
+   * only through them (nullptr: closed by its ids). Builds what every
+   * Compute() shares (the mesh is copied).
    */
   void Prepare(vtkPoints* points, const vtkIdType* triangles, vtkIdType numberOfTriangles,
-    const vtkSlicemapGrid& grid, int fillRule);
+    const vtkSlicemapGrid& grid, int fillRule, const vtkIdType* canonical = nullptr);
 
   /**
    * The fractions of the voxels of `extent` (inclusive voxel indices of the
@@ -92,6 +100,10 @@ private:
   void Sort(const std::vector<double>& points, const vtkIdType* triangles);
   void BuildBuckets();
   void ComputeBelow();
+  void FindComponents(const vtkIdType* canonical, vtkIdType numberOfPoints);
+  double SignedVolume(vtkIdType t, const double* origin) const;
+  int CentroidWinding(vtkIdType t) const;
+  int OwnWinding(vtkIdType t) const;
   void FindCrossings();
   void FindCrossingsIn(vtkIdType cell, std::vector<vtkIdType>& order,
     std::vector<std::pair<vtkIdType, vtkIdType>>& found) const;
@@ -108,6 +120,12 @@ private:
   int FillRule = 1;
   std::vector<int8_t> Sign;  // s of each triangle: -sign(n_z), 0 when vertical
   std::vector<int8_t> Delta; // f(w_below + s) - f(w_below), for triangles crossed by none
+  // nonzero: each triangle's component; each component's first corner, the
+  // sign of its volume and its seed triangle (-1: none, each casts its ray)
+  std::vector<vtkIdType> Component;
+  std::vector<double> Origins;
+  std::vector<int> Orientation;
+  std::vector<vtkIdType> Seeds;
   // the bucket grid over the triangles' projections
   double BucketOrigin[2] = { 0, 0 };
   double BucketSize[2] = { 1, 1 };

@@ -1236,6 +1236,7 @@ void vtkSlicemapVoxelizerBase::CheckSurface(vtkPoints* points, std::vector<vtkId
     // through the ids the edges were counted with
     report = vtkSlicemapComponents::Analyze(
       points, triangles, counted->Welded.empty() ? nullptr : &counted->Welded);
+    this->WeldedIds = counted->Welded;
   }
   else
   {
