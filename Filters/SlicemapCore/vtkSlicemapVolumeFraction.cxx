@@ -669,9 +669,8 @@ void vtkSlicemapVolumeFraction::FindCrossingsIn(vtkIdType cell, std::vector<vtkI
       const vtkIdType b = order[j];
       const float* bb = box + 6 * b;
       if (std::max(this->BucketSpan[4 * a], this->BucketSpan[4 * b]) != cx ||
-        std::max(this->BucketSpan[4 * a + 2], this->BucketSpan[4 * b + 2]) != cy ||
-        ba[0] > bb[1] || bb[0] > ba[1] || ba[2] > bb[3] || bb[2] > ba[3] ||
-        this->SharePoint(a, b))
+        std::max(this->BucketSpan[4 * a + 2], this->BucketSpan[4 * b + 2]) != cy || ba[0] > bb[1] ||
+        bb[0] > ba[1] || ba[2] > bb[3] || bb[2] > ba[3] || this->SharePoint(a, b))
       {
         continue; // (a pair is tested in the first bucket that lists both only)
       }
