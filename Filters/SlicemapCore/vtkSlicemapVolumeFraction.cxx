@@ -313,9 +313,13 @@ void vtkSlicemapVolumeFraction::LayBuckets(const std::vector<double>& points)
       hi[a] = std::max(hi[a], points[i + a]);
     }
   }
-  // about one bucket a triangle, square in voxel units
+  // square in voxel units, about ten triangles a bucket (fewer buckets a
+  // triangle: fewer entries and pair visits) where rays are cast a component,
+  // one where a triangle casts its own (parity: shorter candidate lists)
   const double wx = std::max(hi[0] - lo[0], 1e-9), wy = std::max(hi[1] - lo[1], 1e-9);
-  const double side = std::sqrt(wx * wy / std::max<double>(1.0, this->NumberOfTriangles));
+  const double perBucket = this->FillRule == vtkSlicemapModes::PARITY ? 1.0 : 0.1;
+  const double side =
+    std::sqrt(wx * wy / std::max<double>(1.0, perBucket * this->NumberOfTriangles));
   for (int a = 0; a < 2; ++a)
   {
     const double w = a == 0 ? wx : wy;
