@@ -7,6 +7,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapAttributeRule.cxx
+    vtkSlicemapFractionRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
@@ -14,6 +15,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapValueStreaming.cxx
+    vtkSlicemapVolumeFraction.cxx
     vtkSlicemapWindingRule.cxx
   PRIVATE_HEADERS
     vtkSlicemapBoundaryCaps.h
@@ -23,4 +25,5 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapOccupancyAllocation.h
     vtkSlicemapSurfaceAttributes.h
     vtkSlicemapTileStreaming.h
-    vtkSlicemapValueStreaming.h)
+    vtkSlicemapValueStreaming.h
+    vtkSlicemapVolumeFraction.h)
