@@ -30,10 +30,6 @@ bool vtkSlicemapVoxelizerBase::ValidateFraction()
   {
     why = "needs the uniform grid: the adaptive grid's voxels are not boxes of one grid";
   }
-  else if (this->TileSink)
-  {
-    why = "is not written into tiles yet (a .vdb fog grid): write a dense format";
-  }
   else if (this->LabelSource != LABELS_NONE)
   {
     why = "is not defined per label yet: voxelize without labels";

@@ -4,10 +4,14 @@
 
 #include "vtkSlicemapBackend.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapValueStreaming.h"
+#include "vtkSlicemapVolumeFraction.h"
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <cstring>
+#include <memory>
 #include <vector>
 
 vtkSlicemapTileStreaming::vtkSlicemapTileStreaming(
@@ -50,7 +54,12 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
   vtkInformationVector* outputVector)
 {
   this->SetOutputGeometry(grid, extent, outputVector);
-  vtkSlicemapTileStreaming counter(this->TileSink, grid.WordsPerColumn());
+  std::unique_ptr<vtkSlicemapValueStreaming> values;
+  if (!this->ValueStreaming(points, triangles, grid, values))
+  {
+    return false;
+  }
+  vtkSlicemapTileStreaming counter(values ? values.get() : this->TileSink, grid.WordsPerColumn());
   std::string error;
   if (!counter.BeginGrid(grid, error))
   {
@@ -63,6 +72,11 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
     this->ReportAbort();
     return false;
   }
+  if (values && !values->Finish(error))
+  {
+    vtkErrorMacro("The tile sink refused values: " << error);
+    return false;
+  }
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("tiles", counter.Seconds);
   this->NumberOfOccupiedVoxels = counter.Occupied;
@@ -72,6 +86,38 @@ bool vtkSlicemapVoxelizerBase::StreamTiles(vtkPoints* points,
       grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2) * this->NumberOfOccupiedVoxels;
   }
   return true;
+}
+
+bool vtkSlicemapVoxelizerBase::ValueStreaming(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
+  std::unique_ptr<vtkSlicemapValueStreaming>& streaming)
+{
+  const char* name = this->TileSink->ValuesName();
+  if (!name)
+  {
+    return true;
+  }
+  if (this->GenerateVolumeFraction && std::strcmp(name, "VolumeFraction") == 0)
+  {
+    auto fraction = std::make_shared<vtkSlicemapVolumeFraction>();
+    fraction->Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
+      this->ResolvedFillRule == PARITY ? PARITY : NONZERO,
+      this->WeldedIds.empty() ? nullptr : this->WeldedIds.data());
+    this->NumberOfCrossingTriangles = fraction->GetNumberOfCrossingTriangles();
+    const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
+    this->FractionVolume = 0.0;
+    streaming.reset(new vtkSlicemapValueStreaming(this->TileSink, 0.0,
+      [this, fraction, voxelVolume](const int extent[6], const unsigned char*, float* values)
+      {
+        this->FractionVolume += fraction->Compute(extent, values) * voxelVolume;
+        return true;
+      }));
+    return true;
+  }
+  vtkErrorMacro("The tile sink takes "
+    << name << ", which this filter is not set to generate (GenerateVolumeFraction for "
+    << "VolumeFraction, GenerateSignedDistance for SignedDistance).");
+  return false;
 }
 
 bool vtkSlicemapVoxelizerBase::ComputeSlicemapTiles(vtkPoints* points,

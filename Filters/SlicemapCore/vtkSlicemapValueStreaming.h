@@ -11,8 +11,11 @@
  * Each tile's columns (every slice) become an extent of the image; its words
  * are unpacked to one byte a voxel (the solid the values take their sign
  * from), `Compute` fills the extent's float values, and the sink gets them
- * with AddValues. Its MaximumTileWords is the sink's over ValueBytesFactor,
- * so that a tile's words, bytes and floats stay within the sink's budget.
+ * with AddValues. Columns no tile brought (a backend may leave out columns
+ * with no voxel set, where a surface may still pass) get theirs in
+ * Finish(), in rectangles of empty columns. Its MaximumTileWords is the
+ * sink's over ValueBytesFactor, so that a tile's words, bytes and floats stay
+ * within the sink's budget.
  *
  * Private to FiltersSlicemapCore.
  *
@@ -25,6 +28,7 @@
 #include "vtkSlicemapTileSink.h" // for vtkSlicemapTileSink
 
 #include <functional> // for std::function
+#include <vector>     // for std::vector
 
 class vtkFloatArray;
 
@@ -45,11 +49,20 @@ public:
   bool AddTile(
     int u0, int v0, int width, int height, const uint32_t* words, std::string& error) override;
 
+  /// The values of the columns no tile brought, after the last tile.
+  bool Finish(std::string& error);
+
 private:
+  // The image extent of columns [u0, u0 + width) x [v0, v0 + height), every slice.
+  void ColumnsExtent(int u0, int v0, int width, int height, int extent[6]) const;
+  bool AddColumns(
+    int u0, int v0, int width, int height, const unsigned char* occupancy, std::string& error);
+
   vtkSlicemapTileSink* Target;
   double Clamp;
   ComputeFunction Compute;
   vtkSlicemapGrid Grid;
+  std::vector<bool> Covered; // a column's values sent, u fastest
 };
 
 #endif

@@ -173,6 +173,7 @@ struct Solid;
 }
 class vtkSlicemapOccupancyAllocation;
 class vtkSlicemapTileSink;
+class vtkSlicemapValueStreaming;
 class vtkStringArray;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
@@ -650,7 +651,9 @@ public:
    * are handled (the union under NonZero); coplanar overlapping faces are
    * not. Solid mode (Mode Solid, or Auto on a closed mesh), uniform grid,
    * closed meshes only: an open mesh, surface or conservative mode, the
-   * adaptive grid, a TileSink and labels are refused with an error. Pieces
+   * adaptive grid and labels are refused with an error. A TileSink that
+   * takes VolumeFraction (a .vdb fog grid of fractions) gets them tile by
+   * tile; one that takes bits gets no fractions. Pieces
    * compute their extent's voxels. GetFractionVolume(): the fractions'
    * sum times the voxel volume, in double (-1 when not computed);
    * VolumeFractionPrecision: vtkAlgorithm::SINGLE_PRECISION (default, a
@@ -1021,6 +1024,14 @@ private:
    */
   bool StreamTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], vtkInformationVector* outputVector);
+  /**
+   * For a TileSink that takes values (vtkSlicemapTileSink::ValuesName:
+   * VolumeFraction, SignedDistance) the adapter that computes them tile by
+   * tile into `streaming`; null for one that takes bits. False, with an
+   * error, for values this filter is not set to generate.
+   */
+  bool ValueStreaming(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, std::unique_ptr<vtkSlicemapValueStreaming>& streaming);
   bool ComputeSlicemapTiles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, vtkSlicemapTileSink* sink);
   double TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType maximumTileWords);

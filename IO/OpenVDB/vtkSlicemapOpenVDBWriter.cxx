@@ -128,15 +128,37 @@ vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
   }
   auto* voxelizer = vtkSlicemapVoxelizerBase::SafeDownCast(this->GetInputAlgorithm(0, 0));
   const int port = this->GetInputConnection(0, 0)->GetIndex();
-  // labels go to a label grid as slabs, bits to the others as tiles; the
-  // other pairings write the dense output
-  return voxelizer && port <= 1 &&
-      voxelizer->GetGridType() == vtkSlicemapVoxelizerBase::UNIFORM_GRID &&
-      this->GridType != LEVEL_SET_GRID &&
-      (this->GridType == LABEL_GRID) ==
-        (voxelizer->GetLabelSource() != vtkSlicemapVoxelizerBase::LABELS_NONE)
-    ? voxelizer
+  if (!voxelizer || port > 1 || voxelizer->GetGridType() != vtkSlicemapVoxelizerBase::UNIFORM_GRID)
+  {
+    return nullptr;
+  }
+  // labels go to a label grid as slabs, fractions to a fog grid and distances
+  // to a level set box by box when the voxelizer makes them, bits to the
+  // others as tiles; the other pairings write the dense output
+  const std::string values = this->TileValuesName();
+  const bool labels = voxelizer->GetLabelSource() != vtkSlicemapVoxelizerBase::LABELS_NONE;
+  if (values == "VolumeFraction")
+  {
+    return voxelizer->GetGenerateVolumeFraction() && !labels ? voxelizer : nullptr;
+  }
+  if (this->GridType == LEVEL_SET_GRID)
+  {
+    return nullptr;
+  }
+  return (this->GridType == LABEL_GRID) == labels ? voxelizer : nullptr;
+}
+
+std::string vtkSlicemapOpenVDBWriter::TileValuesName()
+{
+  if (this->GridType == LEVEL_SET_GRID)
+  {
+    return "SignedDistance";
+  }
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  const char* name = this->GridType == FOG_GRID && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
+  return name && std::string(name) == "VolumeFraction" ? name : "";
 }
 
 int vtkSlicemapOpenVDBWriter::Write()
@@ -170,7 +192,9 @@ int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 0;
   }
-  std::unique_ptr<vtkSlicemapTileSink> sink = vtkSlicemapOpenVDBGrids::NewTileGrid(this->GridType);
+  const std::string values = this->TileValuesName();
+  std::unique_ptr<vtkSlicemapTileSink> sink =
+    vtkSlicemapOpenVDBGrids::NewTileGrid(this->GridType, values);
   sink->MaximumTileWords = static_cast<vtkIdType>(this->TileMemoryLimit) << 18; // 4-byte words
   this->UpdateProgress(0.0);
   voxelizer->SetTileSink(sink.get());
@@ -187,7 +211,7 @@ int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)
   }
   const bool labels = this->GridType == LABEL_GRID;
   if (!vtkSlicemapOpenVDBGrids::WriteTileGrid(sink.get(), this->FileName,
-        this->ResolveGridName(labels ? "Labels" : "Occupancy"),
+        this->ResolveGridName(labels ? "Labels" : (values.empty() ? "Occupancy" : values.c_str())),
         this->ResolveLabelTable(vtkImageData::SafeDownCast(voxelizer->GetOutputDataObject(0))),
         active, error))
   {

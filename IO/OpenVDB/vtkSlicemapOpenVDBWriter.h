@@ -169,6 +169,9 @@ protected:
 
   // The voxelizer the input comes from when its tiles are to be written, or null.
   vtkSlicemapVoxelizerBase* GetTileSource();
+  // The voxelizer's array a tile path writes instead of bits: SignedDistance
+  // for a level set, VolumeFraction for a fog grid of it; empty for bits.
+  std::string TileValuesName();
   int WriteTiles(vtkSlicemapVoxelizerBase* voxelizer);
   std::string ResolveGridName(const char* arrayName) const;
   std::string ResolveLabelTable(vtkImageData* image) const;

@@ -4,7 +4,8 @@
 // fed by the voxelizer, StreamFromVoxelizer on) holds exactly the voxels of
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
-// and exact, bool and fog grids, wholly set 128^3 regions, the nonzero fill rule,
+// and exact, bool and fog grids, wholly set 128^3 regions, fog grids of
+// volume fractions tile by tile, the nonzero fill rule,
 // vtkSlicemapAutoVoxelizer (the sink passed to its backend), label grids from slabs of labels;
 // OpenVDB's vdb_print counts the same active voxels; the memory check judges the output asked for
 // (a dense write of a refused volume fails);
@@ -36,6 +37,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -203,6 +205,81 @@ void CheckLargeSolid(const std::string& dir)
         "300 x 290 x 280 box, axis " + std::to_string(axis) + ", tiles of " +
           std::to_string(tileMiB) + " MiB",
         tileMiB);
+    }
+  }
+}
+
+// An array of values (`name`, GridType `gridType`) written from the
+// voxelizer tile by tile (tiles of 1 MiB, each a few columns) and from its
+// dense output: the same voxels, values (to 1e-12) and active count, that of
+// the dense array's voxels the grid keeps (`kept`).
+template <typename Keep>
+void CompareValueWrites(vtkSlicemapVoxelizerBase* voxelizer, const char* name, int gridType,
+  Keep kept, const std::string& dir, const std::string& what)
+{
+  const std::string dense = dir + "/SlicemapValuesDense.vdb", tiles = dir + "/SlicemapValues.vdb";
+  vtkNew<vtkSlicemapOpenVDBWriter> writer;
+  writer->SetInputConnection(voxelizer->GetOutputPort());
+  writer->SetGridType(gridType);
+  writer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  writer->SetTileMemoryLimit(1);
+  writer->SetFileName(dense.c_str());
+  writer->StreamFromVoxelizerOff();
+  Expect(writer->Write() == 1, what + ": dense write");
+  vtkDataArray* array = voxelizer->GetOutput()->GetPointData()->GetArray(name);
+  vtkIdType expected = 0;
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    expected += kept(array->GetTuple1(i));
+  }
+  writer->StreamFromVoxelizerOn();
+  writer->SetFileName(tiles.c_str());
+  Expect(writer->Write() == 1, what + ": write from tiles");
+  Expect(voxelizer->GetOutput()->GetPointData()->GetArray(name) == nullptr,
+    what + ": no dense volume allocated");
+  vtkIdType denseActive = 0, tilesActive = 0;
+  const std::vector<double> a = ReadBack(dense, denseActive), b = ReadBack(tiles, tilesActive);
+  // a tile's fractions are sums over the tile's extent, the dense volume's
+  // over the grid's: the same values up to rounding
+  bool same = !a.empty() && a.size() == b.size();
+  for (size_t i = 0; same && i < a.size(); ++i)
+  {
+    same = std::fabs(a[i] - b[i]) <= 1e-12;
+  }
+  Expect(same, what + ": same values");
+  Expect(denseActive == expected && tilesActive == expected,
+    what + ": active voxels " + std::to_string(tilesActive) + " == " + std::to_string(expected));
+}
+
+// Fractions into a fog grid tile by tile, on both backends and two axes (a
+// tile's columns along x too).
+void CheckFractions(vtkPolyData* bunny, const std::string& dir)
+{
+  for (int axis : { 0, 2 })
+  {
+    for (int backend = 0; backend < 2; ++backend)
+    {
+      vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer;
+      if (backend == 0)
+      {
+        vtkNew<vtkSlicemapVoxelizer> gpu;
+        gpu->GetGPUVoxelizer()->SetTileSizeLimit(20);
+        voxelizer = gpu;
+      }
+      else
+      {
+        voxelizer = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+      }
+      voxelizer->SetInputData(bunny);
+      voxelizer->SetDimensions(47, 45, 39);
+      voxelizer->SetModeToSolid();
+      voxelizer->SetSlicingAxis(axis);
+      voxelizer->GenerateVolumeFractionOn();
+      CompareValueWrites(
+        voxelizer, "VolumeFraction", vtkSlicemapOpenVDBWriter::FOG_GRID,
+        [](double v) { return v != 0.0; }, dir,
+        std::string("fractions, ") + (backend ? "exact" : "GPU") + ", axis " +
+          std::to_string(axis));
     }
   }
 }
@@ -393,6 +470,7 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
       (chosen->GetResolvedBackend() == chosen->GPU ? "GPU" : "exact") + ") solid");
 
   CheckLargeSolid(dir);
+  CheckFractions(bunny, dir);
   CheckLabels(dir);
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);
