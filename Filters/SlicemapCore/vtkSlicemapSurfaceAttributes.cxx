@@ -11,6 +11,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapTriangleGeometry.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -20,38 +21,7 @@
 
 namespace
 {
-double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-// (not std::copy: a call to memmove for so few)
-void Copy(const double a[3], double b[3])
-{
-  b[0] = a[0];
-  b[1] = a[1];
-  b[2] = a[2];
-}
-
-void Subtract(const double a[3], const double b[3], double d[3])
-{
-  d[0] = a[0] - b[0];
-  d[1] = a[1] - b[1];
-  d[2] = a[2] - b[2];
-}
-
-void Cross(const double a[3], const double b[3], double c[3])
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-// a / b, or 0 where b is not positive (a degenerate edge or triangle).
-double Ratio(double a, double b)
-{
-  return b > 0.0 ? a / b : 0.0;
-}
+using namespace vtkSlicemapTriangleGeometry;
 
 // Relative margin of the separation tests: far above their rounding errors
 // (a few units of 1e-16 of the magnitudes involved), so that a box the triangle
@@ -138,57 +108,6 @@ struct SeparatingAxes
   double Min[10], Max[10];
   int Count = 0;
 };
-
-// The barycentric coordinates w (of v[0], v[1], v[2]) of the point of triangle
-// v closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
-void ClosestBarycentric(const double v[3][3], const double p[3], double w[3])
-{
-  double ab[3], ac[3], ap[3], bp[3], cp[3];
-  Subtract(v[1], v[0], ab);
-  Subtract(v[2], v[0], ac);
-  Subtract(p, v[0], ap);
-  Subtract(p, v[1], bp);
-  Subtract(p, v[2], cp);
-  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap), d3 = Dot(ab, bp), d4 = Dot(ac, bp);
-  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
-  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-  auto set = [w](double a, double b, double c)
-  {
-    w[0] = a;
-    w[1] = b;
-    w[2] = c;
-  };
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return set(1.0, 0.0, 0.0);
-  }
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return set(0.0, 1.0, 0.0);
-  }
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double t = Ratio(d1, d1 - d3);
-    return set(1.0 - t, t, 0.0);
-  }
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return set(0.0, 0.0, 1.0);
-  }
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double t = Ratio(d2, d2 - d6);
-    return set(1.0 - t, 0.0, t);
-  }
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-  {
-    const double t = Ratio(d4 - d3, (d4 - d3) + (d5 - d6));
-    return set(0.0, 1.0 - t, t);
-  }
-  const double sum = va + vb + vc;
-  const double b = Ratio(vb, sum), c = Ratio(vc, sum);
-  set(1.0 - b - c, b, c);
-}
 
 // The area of the part of triangle v inside the closed box [lo, hi]: the
 // triangle clipped by the box's six planes (Sutherland-Hodgman; each plane
