@@ -7,10 +7,12 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapAttributeRule.cxx
+    vtkSlicemapDistanceRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapSignedDistance.cxx
     vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapWindingRule.cxx
@@ -20,5 +22,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapGridResolution.h
     vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapSignedDistance.h
     vtkSlicemapSurfaceAttributes.h
-    vtkSlicemapTileStreaming.h)
+    vtkSlicemapTileStreaming.h
+    vtkSlicemapTriangleGeometry.h)

@@ -593,7 +593,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   points = surface->GetPoints();
-  if (!this->ResolveMode(points, triangles, grid, extent))
+  if (!this->ResolveMode(points, triangles, grid, extent) || !this->CheckDistanceMode())
   {
     this->ReportAbort();
     return 0;
@@ -631,6 +631,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
   this->AddAttributes(
     input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
+  this->AddSignedDistance(
+    surface, triangles, grid, extent, words, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(start);
 }
 
@@ -722,6 +724,7 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
   this->NumberOfLabels = this->NumberOfContestedVoxels = 0;
+  this->NumberOfBandVoxels = 0;
   this->SolidVolume = -1.0;
   this->ResolvedMode = this->Mode;
   this->ResolvedFillRule = this->FillRule;
@@ -791,7 +794,7 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     this->WarnIfGridMissesInput(points, grid);
   }
-  return this->ValidateAttributes(input);
+  return this->ValidateAttributes(input) && this->ValidateDistance(grid);
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
@@ -882,12 +885,15 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
     const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
     const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes;
+    const double distance = this->DistanceBytesPerVoxel * grid.NumberOfVoxels();
+    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
+      distance;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
          << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
          << (attributes > 0.0 ? ", the attribute arrays" : "")
+         << (distance > 0.0 ? ", the signed distance" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
   }
@@ -1370,6 +1376,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n" << indent << "AttributeReduction: " << this->GetAttributeReductionAsString() << "\n";
   os << indent << "AttributeFillValue: " << this->AttributeFillValue << "\n";
+  os << indent << "GenerateSignedDistance: " << this->GenerateSignedDistance << "\n";
+  os << indent << "DistanceBand: " << this->DistanceBand << "\n";
+  os << indent << "NumberOfBandVoxels: " << this->NumberOfBandVoxels << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents

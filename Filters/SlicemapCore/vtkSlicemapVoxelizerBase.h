@@ -639,6 +639,40 @@ public:
 
   ///@{
   /**
+   * Signed distance (vtkSlicemapDistanceRule.cxx; default off): output 0
+   * gets the float point-data array "SignedDistance", the Euclidean distance
+   * in world units from each voxel centre to the nearest input triangle,
+   * negative exactly where Occupancy is set (its sign is the solid's, never
+   * recomputed; a centre on the surface is 0, -0 when inside). Exact (double,
+   * point-triangle) for every voxel nearer than DistanceBand * h, clamped to
+   * +/- DistanceBand * h beyond, h being the grid's largest spacing (its
+   * voxel size when cubic). DistanceBand (default 3 voxels) must be > 0 and
+   * at most the grid's diagonal in voxels of h; SetDistanceBandToAll()
+   * (an infinite band) gives the whole grid: exact within 3 voxels, beyond
+   * that the exact distance to a nearest triangle propagated from the
+   * neighbours (see vtkSlicemapSignedDistance). The sign needs a solid:
+   * Mode Surface and Conservative are refused, as is Mode Auto where it
+   * chooses conservative (an open sheet, or parity on an open mesh); an open
+   * mesh under the winding rule takes the winding solid's sign (the zero
+   * level then closes the holes as the winding solid does, while the distance
+   * is to the triangles only, not the caps). Uniform grid only; not with labels or a
+   * TileSink (refused with an error); pieces compute their extent's voxels,
+   * with the triangles of the whole input. NumberOfBandVoxels: the voxels of
+   * the last update nearer than the band's half-width (all, for the whole
+   * grid).
+   */
+  vtkSetMacro(GenerateSignedDistance, vtkTypeBool);
+  vtkGetMacro(GenerateSignedDistance, vtkTypeBool);
+  vtkBooleanMacro(GenerateSignedDistance, vtkTypeBool);
+  vtkSetMacro(DistanceBand, double);
+  vtkGetMacro(DistanceBand, double);
+  void SetDistanceBandToAll();
+  bool GetDistanceBandIsAll();
+  vtkGetMacro(NumberOfBandVoxels, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Slicing (column) axis: 0 x, 1 y, 2 z (default).
    */
   vtkSetClampMacro(SlicingAxis, int, 0, 2);
@@ -845,6 +879,10 @@ protected:
   int AttributeReduction = ATTRIBUTE_MEAN;
   double AttributeFillValue = 0.0;
   double AttributeBytesPerVoxel = 0.0; // the output arrays', for the memory check
+  vtkTypeBool GenerateSignedDistance = 0;
+  double DistanceBand = 3.0;
+  double DistanceBytesPerVoxel = 0.0; // its arrays', for the memory check
+  vtkIdType NumberOfBandVoxels = 0;
   int ComputedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int LabelSource = LABELS_NONE;
   char* LabelArrayName = nullptr;
@@ -904,6 +942,19 @@ private:
   void AddAttributes(vtkPolyData* input, vtkPolyData* surface,
     const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
     vtkImageData* output);
+  ///@}
+  ///@{
+  /**
+   * Signed distance (vtkSlicemapDistanceRule.cxx): the options checked
+   * against the grid (false with an error), the mode resolved checked
+   * (after ResolveMode), and the array added to `output` over `extent` with
+   * the sign of its Occupancy, else of the block's `words` (the first
+   * NumberOfTriangles `triangles` of `surface`).
+   */
+  bool ValidateDistance(const vtkSlicemapGrid& grid);
+  bool CheckDistanceMode();
+  void AddSignedDistance(vtkPolyData* surface, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, const int extent[6], const uint32_t* words, vtkImageData* output);
   ///@}
   bool ComputePlanes(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* words,
