@@ -218,6 +218,34 @@
         <Property name="AttributeReduction" />
         <Property name="AttributeFillValue" />
       </PropertyGroup>
+      <IntVectorProperty name="GenerateSignedDistance" label="Signed Distance"
+                         command="SetGenerateSignedDistance"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also the float point array SignedDistance on the Occupancy output:
+          the Euclidean distance from each voxel center to the surface, in
+          world units, negative exactly where Occupancy is set (the solid's
+          sign), exact within Distance Band voxels and clamped to that beyond.
+          Needs a solid: Mode Solid, or Auto on a closed mesh (Surface and
+          Conservative are refused); the uniform grid, no labels.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DistanceBand" label="Distance Band"
+                            command="SetDistanceBand"
+                            number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The half-width of the exact band, in voxels of the largest spacing
+          (default 3; more than 0, at most the grid's diagonal). The whole grid
+          (SetDistanceBandToAll) is set from Python or the command line
+          (--band all).
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Signed Distance">
+        <Property name="GenerateSignedDistance" />
+        <Property name="DistanceBand" />
+      </PropertyGroup>
       <IntVectorProperty name="CheckClosed" command="SetCheckClosed"
                          number_of_elements="1" default_values="1"
                          panel_visibility="advanced">

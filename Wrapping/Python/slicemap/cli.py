@@ -55,9 +55,11 @@ from .pipeline import (
     choose_backend,
     configure_voxelizer,
     create_voxelizer,
+    distance_band,
     gl_renderer,
     label_options,
     set_attributes,
+    set_distance,
     set_labels,
     update,
 )
@@ -162,6 +164,7 @@ def _add_voxelize_parser(sub):
     _add_voxelize_method(vox)
     _add_voxelize_labels(vox)
     _add_voxelize_attributes(vox)
+    _add_voxelize_distance(vox)
     _add_voxelize_report(vox)
     # a batch prints the --stats line of every file; part_files: the INPUTs of one label
     # volume; label_options: pipeline.label_options of the label flags (_check_labels)
@@ -342,6 +345,33 @@ def _add_voxelize_attributes(vox):
         default=None,
         metavar="VALUE",
         help="the attributes' value off the shell (default 0)",
+    )
+
+
+def _band(text):
+    try:
+        return distance_band(text if text.strip().lower() == "all" else float(text), "--band")
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from error
+
+
+def _add_voxelize_distance(vox):
+    """The signed distance of the voxel centres (a solid's sign)."""
+    vox.add_argument(
+        "--distance",
+        action="store_true",
+        help="the signed distance from each voxel centre to the surface (world units, negative "
+        "inside the solid), exact within --band voxels, clamped beyond; written as the "
+        "SignedDistance array (.vti, beside Occupancy) or as the volume itself (.npy, .raw, "
+        ".nii, .nii.gz, .mha, .mhd: float32)",
+    )
+    vox.add_argument(
+        "--band",
+        type=_band,
+        default=None,
+        metavar="K|all",
+        help="the exact band's half-width in voxels of the largest spacing (default 3), or "
+        "all: the whole grid",
     )
 
 
@@ -584,6 +614,32 @@ def _check_arguments(args):
         args.grid == "adaptive" or not args.output.lower().endswith(".vti")
     ):
         raise UsageError(f"-o {args.output}: --attributes are written to .vti outputs only")
+    _check_distance(args)
+
+
+def _check_distance(args):
+    """What the distance options alone can tell: --band with --distance, a
+    solid mode, the uniform grid, no labels, a dense output."""
+    if args.band is not None and not args.distance:
+        raise UsageError("--band is the signed distance's half-width: it needs --distance")
+    if not args.distance:
+        return
+    if args.mode in ("surface", "conservative"):
+        raise UsageError(
+            f"--distance --mode {args.mode}: a distance needs a sign, which only a solid gives: "
+            "use --mode solid (or no --mode on a closed mesh)"
+        )
+    if args.grid == "adaptive":
+        raise UsageError(
+            "--distance: the signed distance is on the uniform grid, not --grid adaptive"
+        )
+    if _label_source(args):
+        raise UsageError("--distance: label volumes have no one solid to take the sign from")
+    if args.output.lower().endswith(".vdb"):
+        raise UsageError(
+            f"-o {args.output}: --distance into .vdb (a level set) is not available yet: "
+            "write .vti, .nii, .nii.gz, .mha, .mhd, .npy or .raw"
+        )
 
 
 def _label_source(args):
@@ -870,9 +926,8 @@ def _configure(args, mesh, reused=None):
     filt.SetGridType(GRIDS[args.grid])
     set_labels(filt, *args.label_options)  # none given: nothing set
     options = ("--attributes", "--attribute-reduction", "--attribute-fill")
-    return set_attributes(
-        filt, args.attributes, args.attribute_reduction, args.attribute_fill, options
-    )
+    set_attributes(filt, args.attributes, args.attribute_reduction, args.attribute_fill, options)
+    return set_distance(filt, args.distance, args.band, ("--distance", "--band"))
 
 
 def _write_outputs(args, dataset, output, picture, metadata):
@@ -978,11 +1033,21 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None):
         "origin": list(image.GetOrigin()),
         "occupied_voxels": filt.GetNumberOfOccupiedVoxels(),
         **_label_stats(image),
+        **_distance_stats(filt),
         **(
             {"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid" else {}
         ),
         "seconds": stages,
     }
+
+
+def _distance_stats(filt):
+    """The --stats keys of the signed distance: its band (voxels; "all") and
+    the voxels nearer than its half-width; null without --distance."""
+    if not filt.GetGenerateSignedDistance():
+        return {"distance_band": None, "band_voxels": None}
+    band = "all" if filt.GetDistanceBandIsAll() else filt.GetDistanceBand()
+    return {"distance_band": band, "band_voxels": filt.GetNumberOfBandVoxels()}
 
 
 def _label_stats(image):

@@ -36,6 +36,12 @@ are written as ``Labels`` itself: .vti as is (the table in its field data);
 "labels" with the table as its JSON metadata "slicemap_labels"; the .raw
 sidecar gains the table.
 
+A signed-distance volume (a ``SignedDistance`` point array, as the
+voxelizers make with GenerateSignedDistance) keeps it beside Occupancy in
+.vti; the single-array formats (.npy, .raw, .nii, .nii.gz, .mha, .mhd) hold
+the distance itself (float32, world units, negative inside), the .raw
+sidecar naming it; .vdb is refused (the level set is not written yet).
+
 Writes go through a temporary folder next to the target, then renames: a
 failed write never leaves a partial file nor clobbers an existing one; a
 label sidecar never replaces a file that is not the sidecar of the same
@@ -49,6 +55,7 @@ import tempfile
 
 FORMATS = (".vti", ".vdb", ".npy", ".raw", ".nii", ".nii.gz", ".mha", ".mhd")
 LABELS = "Labels"  # the voxelizers' label array
+DISTANCE = "SignedDistance"  # the voxelizers' signed distance array
 # The formats whose label table goes into a STEM.json sidecar.
 LABEL_SIDECAR_FORMATS = (".nii", ".nii.gz", ".mha", ".mhd", ".npy")
 NIFTI_INTENT_LABEL = 1002
@@ -81,8 +88,9 @@ def label_sidecar_path(path):
 
 def _scalars(image):
     """The array a volume file holds: Labels where the image has them, else
-    the point scalars."""
-    scalars = image.GetPointData().GetArray(LABELS) or image.GetPointData().GetScalars()
+    SignedDistance where it has that, else the point scalars."""
+    data = image.GetPointData()
+    scalars = data.GetArray(LABELS) or data.GetArray(DISTANCE) or data.GetScalars()
     if scalars is None:
         raise FormatError("the volume has no point scalars to write")
     return scalars
@@ -271,16 +279,16 @@ def _write_vdb(image, path, grid_type):
     update(writer, run=writer.Write, error=FormatError, fallback=f"{path}: writing failed")
 
 
-def _label_image(image):
-    """`image`'s geometry with Labels as its one array, the active scalars
-    (the image the files other than .vti hold), the field data kept."""
+def _array_image(image, name):
+    """`image`'s geometry with its array `name` as its one array, the active
+    scalars (the image the files other than .vti hold), the field data kept."""
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
-    labels = vtkImageData()
-    labels.CopyStructure(image)
-    labels.GetPointData().SetScalars(image.GetPointData().GetArray(LABELS))
-    labels.GetFieldData().ShallowCopy(image.GetFieldData())
-    return labels
+    single = vtkImageData()
+    single.CopyStructure(image)
+    single.GetPointData().SetScalars(image.GetPointData().GetArray(name))
+    single.GetFieldData().ShallowCopy(image.GetFieldData())
+    return single
 
 
 def _identity():
@@ -455,7 +463,14 @@ def write_volume_file(image, path, target, grid_type="bool"):
         if ext in LABEL_SIDECAR_FORMATS:
             check_label_sidecar(path)
             _write_json(label_sidecar(image, path), label_sidecar_path(target))
-        image = _label_image(image)
+        image = _array_image(image, LABELS)
+    elif image.GetPointData().GetArray(DISTANCE) is not None and ext != ".vti":
+        if ext == ".vdb":
+            raise FormatError(
+                f"{path}: a signed distance into .vdb (a level set) is not written yet; "
+                "write .vti, .nii, .nii.gz, .mha, .mhd, .npy or .raw"
+            )
+        image = _array_image(image, DISTANCE)
     if ext == ".vti":
         _write_vti(image, target)
     elif ext == ".vdb":

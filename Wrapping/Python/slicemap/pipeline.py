@@ -26,6 +26,7 @@
   value) checked and set, for every entry point.
 """
 
+import math
 import numbers
 
 from vtkmodules.vtkCommonCore import VTK_STRING
@@ -206,6 +207,43 @@ def set_attributes(
         if isinstance(fill, bool) or not isinstance(fill, numbers.Real):
             raise TypeError(f"{fill_option} must be a number, not {fill!r}")
         voxelizer.SetAttributeFillValue(float(fill))
+    return voxelizer
+
+
+def distance_band(band, option="DistanceBand"):
+    """`band` (a number of voxels > 0, or "all" / infinity for the whole
+    grid) as the float SetDistanceBand takes; ValueError or TypeError naming
+    `option` otherwise."""
+    if isinstance(band, str) and band.strip().lower() == "all":
+        return math.inf
+    if isinstance(band, bool) or not isinstance(band, numbers.Real):
+        raise TypeError(f"{option} must be a number of voxels or 'all', not {band!r}")
+    if not band > 0:  # NaN too
+        raise ValueError(f"{option} {band!r} must be > 0 voxels (or 'all': the whole grid)")
+    return float(band)
+
+
+def set_distance(voxelizer, distance=None, band=None, options=("SignedDistance", "DistanceBand")):
+    """Ask `voxelizer` for the SignedDistance array (`distance` true) in a
+    band of `band` voxels (see distance_band), those given; ValueError or
+    TypeError naming the option (of `options`, the two's names) otherwise.
+    Returns it."""
+    distance_option, band_option = options
+    if distance is not None:
+        if not isinstance(distance, (bool, int)):
+            raise TypeError(f"{distance_option} must be True or False, not {distance!r}")
+        if distance and voxelizer.GetMode() in (_Base.SURFACE, _Base.CONSERVATIVE):
+            raise ValueError(
+                f"{distance_option}: a distance needs a sign, which only a solid gives: "
+                "use mode solid (or auto on a closed mesh)"
+            )
+        if distance and voxelizer.GetGridType() == _Base.ADAPTIVE_GRID:
+            raise ValueError(f"{distance_option}: the signed distance needs the uniform grid")
+        voxelizer.SetGenerateSignedDistance(bool(distance))
+    if band is not None:
+        if not voxelizer.GetGenerateSignedDistance():
+            raise ValueError(f"{band_option} is the signed distance's: it needs {distance_option}")
+        voxelizer.SetDistanceBand(distance_band(band, band_option))
     return voxelizer
 
 

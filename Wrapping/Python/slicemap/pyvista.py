@@ -47,6 +47,7 @@ from .pipeline import (
     check_choice,
     label_options,
     set_attributes,
+    set_distance,
     update,
 )
 from .progress import Progress
@@ -160,6 +161,8 @@ def voxelize(
     attributes=None,
     attribute_reduction=None,
     attribute_fill=None,
+    distance=False,
+    band=None,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -195,11 +198,19 @@ def voxelize(
     attributes, attribute_reduction, attribute_fill : optional
         Point or cell arrays carried onto the voxels the surface touches:
         names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
+    distance : bool
+        Also the float32 point array "SignedDistance": the distance from each voxel
+        centre to the surface (world units, negative inside: where Occupancy is 1),
+        exact within ``band`` voxels and clamped beyond; needs a solid mode.
+    band : float or 'all', optional
+        The exact band's half-width in voxels of the largest spacing (default 3),
+        or 'all': the whole grid.
 
     Returns
     -------
     pyvista.ImageData
-        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1).
+        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1)
+        (and "SignedDistance" with ``distance``).
 
     Raises
     ------
@@ -218,6 +229,7 @@ def voxelize(
     voxelizer = simple.Voxelize(**arguments, **_label_arguments(labels, label_array, overlap))
     names = ("attributes", "attribute_reduction", "attribute_fill")
     set_attributes(voxelizer, attributes, attribute_reduction, attribute_fill, names)
+    set_distance(voxelizer, distance, band, ("distance", "band"))
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

@@ -68,6 +68,7 @@ from .pipeline import (
     create_voxelizer,
     label_options,
     set_attributes,
+    set_distance,
     set_labels,
     update,
 )
@@ -226,6 +227,8 @@ def Voxelize(
     Attributes=None,
     AttributeReduction=None,
     AttributeFill=None,
+    SignedDistance=False,
+    DistanceBand=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or 'Auto' (the
@@ -267,12 +270,18 @@ def Voxelize(
     Attributes, AttributeReduction, AttributeFill : optional
         Point or cell arrays carried onto the voxels the surface touches:
         names, 'Mean', 'Max', 'Min' or 'Area', the value elsewhere (0).
+    SignedDistance : bool
+        Also the float array "SignedDistance": the distance from each voxel centre to
+        the surface (world units, negative where Occupancy is set), exact in a band.
+    DistanceBand : float or 'all', optional
+        The exact band's half-width in voxels of the largest spacing (default 3);
+        beyond it the distance is clamped. 'all': the whole grid.
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
         Output 0: a vtkImageData with "Occupancy" point scalars (and the
-        attributes); GetNumberOfOccupiedVoxels(), GetStageSeconds(name).
+        attributes, the signed distance); GetNumberOfOccupiedVoxels(), GetStageSeconds(name).
 
     Examples: the module's (the backends agree).
     """
@@ -284,6 +293,7 @@ def Voxelize(
     port, keep = _input(Input, "Voxelize")
     filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
     set_attributes(filt, Attributes, AttributeReduction, AttributeFill)
+    set_distance(filt, SignedDistance, DistanceBand)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))
