@@ -11,7 +11,8 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapLabels
   TestSlicemapLabelProperties
   TestSlicemapLabelCommandLine
-  TestSlicemapAttributes)
+  TestSlicemapAttributes
+  TestSlicemapDistance)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
 # (scripts/pyvista-venv.sh), made once under the build folder by this fixture;
