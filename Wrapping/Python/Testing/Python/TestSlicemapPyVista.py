@@ -214,6 +214,27 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertTrue(np.array_equal(np.asarray(grid["Height"]), want))
         self.assertGreater(int((want > -5.0).sum()), 0)
 
+    def test_distance(self):
+        mesh = pv.Sphere(radius=1.0, theta_resolution=32, phi_resolution=32)
+        dims, bounds = (20, 18, 16), grown(mesh.bounds)
+        grid = self.smpv.voxelize(
+            mesh, dims=dims, bounds=bounds, backend="exact", distance=True, band=2
+        )
+        exact = slicemap.vtkSlicemapExactVoxelizer()
+        exact.SetInputData(mesh)
+        exact.SetDimensions(*dims)
+        exact.SetModelBounds(*bounds)
+        exact.GenerateSignedDistanceOn()
+        exact.SetDistanceBand(2)
+        exact.Update()
+        want = vtk_to_numpy(exact.GetOutput().GetPointData().GetArray("SignedDistance"))
+        self.assertTrue(np.array_equal(np.asarray(grid["SignedDistance"]), want))
+        self.assertTrue(np.array_equal(np.signbit(want), np.asarray(grid["Occupancy"]) == 1))
+        with self.assertRaisesRegex(ValueError, "distance: a distance needs a sign"):
+            self.smpv.voxelize(mesh, dims=8, mode="surface", distance=True)
+        with self.assertRaisesRegex(ValueError, "band 0 must be > 0 voxels"):
+            self.smpv.voxelize(mesh, dims=8, distance=True, band=0)
+
     def test_wrap_every_filter_output(self):
         sphere = slicemap.simple.Sphere(Radius=1.0)
         for cls in (slicemap.vtkSlicemapVoxelizer, slicemap.vtkSlicemapExactVoxelizer):
