@@ -8,7 +8,7 @@
 // array is that rounded), the others are clamped to the band's half-width;
 // band edges and centres exactly on the surface of a box on a power-of-two
 // lattice; the whole grid (an upper bound, exact in the band, its error
-// measured); the same values for 1 and 4 threads and for a piece; bad
+// measured); the same values for any number of threads and for a piece; bad
 // options refused with an error and no array.
 #include "SlicemapTestUtilities.h"
 
@@ -272,21 +272,26 @@ void CheckWholeGrid(vtkPolyData* mesh)
   Expect(worst < 0.2, "whole grid: within 0.2 voxel of the exact distance");
 }
 
-// 1 and 4 threads, and a piece, give the whole update's values bit for bit.
+// The machine's threads and 1 (in this order: TBB keeps a limit of 1), and a
+// piece, give the whole update's values bit for bit.
 void CheckDeterminism(vtkPolyData* mesh)
 {
   std::vector<float> runs[2];
+  const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
   for (int i = 0; i < 2; ++i)
   {
-    vtkSMPTools::Initialize(i == 0 ? 1 : 4);
+    if (i == 1)
+    {
+      vtkSMPTools::Initialize(1);
+    }
     auto voxelizer = Voxelizer(mesh, 48, 3.0);
     voxelizer->Update();
     auto* a = vtkFloatArray::SafeDownCast(
       voxelizer->GetOutput()->GetPointData()->GetArray("SignedDistance"));
     runs[i].assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
   }
-  vtkSMPTools::Initialize(0);
-  Expect(runs[0] == runs[1], "the same distances for 1 and 4 threads");
+  std::printf("determinism: %d threads, then 1\n", threads);
+  Expect(runs[0] == runs[1], "the same distances for every number of threads");
   auto whole = Voxelizer(mesh, 48, 3.0);
   whole->Update();
   int dims[3];
