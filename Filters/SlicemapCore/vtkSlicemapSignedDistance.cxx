@@ -25,7 +25,7 @@ using namespace vtkSlicemapTriangleGeometry;
 constexpr vtkIdType ChunkTriangles = 16;
 constexpr double ChunkVoxels = 2.0;
 // The voxels a block has along each axis: its chunks are sorted once for them.
-constexpr int BlockVoxels = 4;
+constexpr int BlockSide = 4;
 
 // The bits of x spread three apart (x < 2^21): one axis of a Morton code.
 uint64_t Spread(uint64_t x)
@@ -46,20 +46,72 @@ struct Sphere
   double Radius;
 };
 
-// A triangle's bounds: its sphere, and its plane (unit normal, offset; 0 for
-// a degenerate triangle), whose distance is a lower bound as well.
+// A cylinder holding a piece of surface: centre, unit axis (0: none, a
+// sphere), lateral radius and half height. Far more of a flat piece's
+// neighbours are farther than a voxel's distance by this bound than by a
+// sphere's.
+struct Cylinder
+{
+  double Centre[3];
+  double Axis[3];
+  double Radius = 0.0;
+  double Half = 0.0;
+
+  // grown to hold point v
+  void Hold(const double v[3])
+  {
+    double u[3], w[3];
+    Subtract(v, this->Centre, u);
+    const double a = Dot(this->Axis, u);
+    for (int c = 0; c < 3; ++c)
+    {
+      w[c] = u[c] - a * this->Axis[c];
+    }
+    this->Radius = std::max(this->Radius, std::sqrt(Dot(w, w)));
+    this->Half = std::max(this->Half, std::fabs(a));
+  }
+
+  // the squared distance from p to the cylinder: a lower bound of its piece's
+  double Distance2(const double p[3]) const
+  {
+    double u[3], w[3];
+    Subtract(p, this->Centre, u);
+    const double a = Dot(this->Axis, u);
+    for (int c = 0; c < 3; ++c)
+    {
+      w[c] = u[c] - a * this->Axis[c];
+    }
+    const double along = std::max(0.0, std::fabs(a) - this->Half);
+    const double across = std::max(0.0, std::sqrt(Dot(w, w)) - this->Radius);
+    return along * along + across * across;
+  }
+};
+
+// The unit vector of n, or 0 for a null one.
+void Normalize(const double n[3], double unit[3])
+{
+  const double length = std::sqrt(Dot(n, n));
+  for (int c = 0; c < 3; ++c)
+  {
+    unit[c] = length > 0.0 ? n[c] / length : 0.0;
+  }
+}
+
+// A triangle's bounds: its sphere, and its cylinder (about its centroid,
+// along its normal, of no height).
 struct TriangleBounds
 {
   Sphere Ball;
-  double Normal[3];
-  double Offset;
+  Cylinder Shape;
 };
 
-// A chunk as a block sees it: its bound over the block's voxels, its sphere.
+// A chunk as a block sees it: its bound over the block's voxels, its sphere
+// and its cylinder.
 struct Candidate
 {
   double Bound;
   Sphere Ball;
+  const Cylinder* Shape;
   vtkIdType Chunk;
   bool operator<(const Candidate& other) const
   {
@@ -132,9 +184,11 @@ public:
 private:
   void Order();
   void MakeChunks();
+  void BoundChunk(vtkIdType c);
   bool Range(const Sphere& s, int a, int& first, int& last) const;
   void Bucket();
-  double BoxDistance(const Sphere& s, const int b[3]) const;
+  double BoxDistance(const Sphere& s, const int first[3], const int last[3]) const;
+  void BlockVoxels(const int b[3], int first[3], int last[3]) const;
   void Block(vtkIdType block, std::vector<Candidate>& order);
   bool Chunk(vtkIdType voxel, const double p[3], vtkIdType chunk, T& best);
   void Voxel(
@@ -163,7 +217,8 @@ private:
   std::vector<TriangleBounds> Bounds; // each ordered triangle's
   std::vector<vtkIdType> ChunkStart;  // chunk c: ordered triangles [start[c], start[c+1])
   std::vector<Sphere> ChunkSpheres;
-  vtkIdType Blocks[3];                // blocks of BlockVoxels^3 along x, y, z
+  std::vector<Cylinder> ChunkShapes;
+  vtkIdType Blocks[3];                // blocks of BlockSide^3 voxels along x, y, z
   std::vector<vtkIdType> BlockStarts; // block b's chunks: BlockChunks[starts[b], starts[b+1])
   std::vector<vtkIdType> BlockChunks;
   std::vector<vtkIdType> Nearest; // the whole grid's: each voxel's nearest chunk, or -1
@@ -224,12 +279,16 @@ void vtkSlicemapSignedDistance::Walk<T>::Order()
         Subtract(v + 3, v, e1);
         Subtract(v + 6, v, e2);
         Cross(e1, e2, normal);
-        const double length = std::sqrt(Dot(normal, normal));
+        Cylinder& shape = bounds.Shape;
+        Normalize(normal, shape.Axis);
         for (int a = 0; a < 3; ++a)
         {
-          bounds.Normal[a] = length > 0.0 ? normal[a] / length : 0.0;
+          shape.Centre[a] = (v[a] + v[3 + a] + v[6 + a]) / 3.0;
         }
-        bounds.Offset = Dot(bounds.Normal, v);
+        for (int j = 0; j < 3; ++j)
+        {
+          shape.Hold(v + 3 * j);
+        }
       }
     });
 }
@@ -267,36 +326,64 @@ void vtkSlicemapSignedDistance::Walk<T>::MakeChunks()
   this->ChunkStart.push_back(n);
   const vtkIdType chunks = static_cast<vtkIdType>(this->ChunkStart.size()) - 1;
   this->ChunkSpheres.resize(chunks);
+  this->ChunkShapes.resize(chunks);
   vtkSMPTools::For(0, chunks,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType c = b; c < e; ++c)
       {
-        Sphere& chunk = this->ChunkSpheres[c];
-        double clo[3], chi[3];
-        for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
-        {
-          const Sphere& s = this->Bounds[i].Ball;
-          for (int a = 0; a < 3; ++a)
-          {
-            const double l = s.Centre[a] - s.Radius, h = s.Centre[a] + s.Radius;
-            clo[a] = i == this->ChunkStart[c] ? l : std::min(clo[a], l);
-            chi[a] = i == this->ChunkStart[c] ? h : std::max(chi[a], h);
-          }
-        }
-        for (int a = 0; a < 3; ++a)
-        {
-          chunk.Centre[a] = 0.5 * (clo[a] + chi[a]);
-        }
-        chunk.Radius = 0.0;
-        for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
-        {
-          const Sphere& s = this->Bounds[i].Ball;
-          chunk.Radius =
-            std::max(chunk.Radius, std::sqrt(CentreDistance2(chunk, s.Centre)) + s.Radius);
-        }
+        this->BoundChunk(c);
       }
     });
+}
+
+// Chunk c's sphere (about its triangles' spheres' box) and cylinder (about
+// the sphere's centre, along the area-weighted normal).
+template <typename T>
+void vtkSlicemapSignedDistance::Walk<T>::BoundChunk(vtkIdType c)
+{
+  Sphere& chunk = this->ChunkSpheres[c];
+  double lo[3], hi[3];
+  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  {
+    const Sphere& s = this->Bounds[i].Ball;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double l = s.Centre[a] - s.Radius, h = s.Centre[a] + s.Radius;
+      lo[a] = i == this->ChunkStart[c] ? l : std::min(lo[a], l);
+      hi[a] = i == this->ChunkStart[c] ? h : std::max(hi[a], h);
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    chunk.Centre[a] = 0.5 * (lo[a] + hi[a]);
+  }
+  chunk.Radius = 0.0;
+  double normal[3] = { 0.0, 0.0, 0.0 };
+  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  {
+    const Sphere& s = this->Bounds[i].Ball;
+    chunk.Radius = std::max(chunk.Radius, std::sqrt(CentreDistance2(chunk, s.Centre)) + s.Radius);
+    const double(*v)[3] = this->Vertices(i);
+    double e1[3], e2[3], n[3];
+    Subtract(v[1], v[0], e1);
+    Subtract(v[2], v[0], e2);
+    Cross(e1, e2, n);
+    for (int a = 0; a < 3; ++a)
+    {
+      normal[a] += n[a]; // area-weighted
+    }
+  }
+  Cylinder& shape = this->ChunkShapes[c];
+  Copy(chunk.Centre, shape.Centre);
+  Normalize(normal, shape.Axis);
+  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      shape.Hold(this->Vertices(i)[j]);
+    }
+  }
 }
 
 // The voxels of the extent along axis a whose centres lie within r of the
@@ -322,7 +409,7 @@ void vtkSlicemapSignedDistance::Walk<T>::Bucket()
   const vtkIdType n[3] = { this->NX, this->NY, this->NZ };
   for (int a = 0; a < 3; ++a)
   {
-    this->Blocks[a] = (n[a] + BlockVoxels - 1) / BlockVoxels;
+    this->Blocks[a] = (n[a] + BlockSide - 1) / BlockSide;
   }
   const vtkIdType blocks = this->Blocks[0] * this->Blocks[1] * this->Blocks[2];
   auto visit = [&](vtkIdType c, auto&& add)
@@ -335,8 +422,8 @@ void vtkSlicemapSignedDistance::Walk<T>::Bucket()
       {
         return;
       }
-      first[a] = (first[a] - this->Extent[2 * a]) / BlockVoxels;
-      last[a] = (last[a] - this->Extent[2 * a]) / BlockVoxels;
+      first[a] = (first[a] - this->Extent[2 * a]) / BlockSide;
+      last[a] = (last[a] - this->Extent[2 * a]) / BlockSide;
     }
     const double reach = s.Radius + this->Reach;
     for (int k = first[2]; k <= last[2]; ++k)
@@ -346,7 +433,9 @@ void vtkSlicemapSignedDistance::Walk<T>::Bucket()
         for (int i = first[0]; i <= last[0]; ++i)
         {
           const int b[3] = { i, j, k };
-          if (this->BoxDistance(s, b) < reach)
+          int lo[3], hi[3];
+          this->BlockVoxels(b, lo, hi);
+          if (this->BoxDistance(s, lo, hi) < reach)
           {
             add((static_cast<vtkIdType>(k) * this->Blocks[1] + j) * this->Blocks[0] + i);
           }
@@ -393,17 +482,28 @@ void vtkSlicemapSignedDistance::Walk<T>::Bucket()
     });
 }
 
-// The distance from a chunk's sphere centre to the box of the centres of
-// block b's voxels (in the extent).
+// The voxels of block b: first[a] to last[a] along each axis.
 template <typename T>
-double vtkSlicemapSignedDistance::Walk<T>::BoxDistance(const Sphere& s, const int b[3]) const
+void vtkSlicemapSignedDistance::Walk<T>::BlockVoxels(
+  const int b[3], int first[3], int last[3]) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    first[a] = this->Extent[2 * a] + b[a] * BlockSide;
+    last[a] = std::min(first[a] + BlockSide - 1, this->Extent[2 * a + 1]);
+  }
+}
+
+// The distance from a sphere's centre to the box of the centres of the
+// voxels first[a] to last[a].
+template <typename T>
+double vtkSlicemapSignedDistance::Walk<T>::BoxDistance(
+  const Sphere& s, const int first[3], const int last[3]) const
 {
   double d2 = 0.0;
   for (int a = 0; a < 3; ++a)
   {
-    const int first = this->Extent[2 * a] + b[a] * BlockVoxels;
-    const int last = std::min(first + BlockVoxels - 1, this->Extent[2 * a + 1]);
-    const double lo = this->Centres[a][first], hi = this->Centres[a][last];
+    const double lo = this->Centres[a][first[a]], hi = this->Centres[a][last[a]];
     const double d =
       s.Centre[a] < lo ? lo - s.Centre[a] : (s.Centre[a] > hi ? s.Centre[a] - hi : 0.0);
     d2 += d * d;
@@ -412,7 +512,7 @@ double vtkSlicemapSignedDistance::Walk<T>::BoxDistance(const Sphere& s, const in
 }
 
 // The least of `best` and the distances from p to the triangles of `chunk`
-// that their bounds (sphere and plane) do not keep farther; true when one
+// that their bounds (sphere and cylinder) do not keep farther; true when one
 // was nearer.
 template <typename T>
 bool vtkSlicemapSignedDistance::Walk<T>::Chunk(
@@ -424,7 +524,7 @@ bool vtkSlicemapSignedDistance::Walk<T>::Chunk(
     const TriangleBounds& t = this->Bounds[i];
     const double b = static_cast<double>(best);
     const double tb = b + t.Ball.Radius;
-    if (CentreDistance2(t.Ball, p) >= tb * tb || std::fabs(Dot(t.Normal, p) - t.Offset) >= b)
+    if (CentreDistance2(t.Ball, p) >= tb * tb || t.Shape.Distance2(p) >= b * b)
     {
       continue;
     }
@@ -462,6 +562,7 @@ void vtkSlicemapSignedDistance::Walk<T>::Voxel(
     }
     const double bound = static_cast<double>(best) + candidate.Ball.Radius;
     if (candidate.Chunk != first && CentreDistance2(candidate.Ball, p) < bound * bound &&
+      candidate.Shape->Distance2(p) < static_cast<double>(best) * static_cast<double>(best) &&
       this->Chunk(voxel, p, candidate.Chunk, best))
     {
       seed = candidate.Chunk;
@@ -469,41 +570,60 @@ void vtkSlicemapSignedDistance::Walk<T>::Voxel(
   }
 }
 
-// The voxels of block `block`: its chunks sorted by their lower bound over
-// the block (the distance to the box of its voxel centres less the chunk's
-// radius), then each voxel, its predecessor's nearest chunk first.
+// The voxels of block `block`, in sub-blocks of 2^3: for each, the block's
+// chunks that can reach it sorted by their lower bound over it (the distance
+// to the box of its voxel centres less the chunk's radius), then each voxel,
+// its predecessor's nearest chunk first.
 template <typename T>
 void vtkSlicemapSignedDistance::Walk<T>::Block(vtkIdType block, std::vector<Candidate>& order)
 {
   const int b[3] = { static_cast<int>(block % this->Blocks[0]),
     static_cast<int>((block / this->Blocks[0]) % this->Blocks[1]),
     static_cast<int>(block / (this->Blocks[0] * this->Blocks[1])) };
-  order.clear();
-  for (vtkIdType i = this->BlockStarts[block]; i < this->BlockStarts[block + 1]; ++i)
-  {
-    const vtkIdType chunk = this->BlockChunks[i];
-    const Sphere& s = this->ChunkSpheres[chunk];
-    order.push_back({ std::max(0.0, this->BoxDistance(s, b) - s.Radius), s, chunk });
-  }
-  std::sort(order.begin(), order.end());
   int first[3], last[3];
-  for (int a = 0; a < 3; ++a)
+  this->BlockVoxels(b, first, last);
+  vtkIdType seed = this->BlockChunks[this->BlockStarts[block]];
+  int lo[3], hi[3];
+  for (lo[2] = first[2]; lo[2] <= last[2]; lo[2] += 2)
   {
-    first[a] = this->Extent[2 * a] + b[a] * BlockVoxels;
-    last[a] = std::min(first[a] + BlockVoxels - 1, this->Extent[2 * a + 1]);
-  }
-  vtkIdType seed = order.front().Chunk;
-  double p[3];
-  for (int z = first[2]; z <= last[2]; ++z)
-  {
-    p[2] = this->Centres[2][z];
-    for (int y = first[1]; y <= last[1]; ++y)
+    for (lo[1] = first[1]; lo[1] <= last[1]; lo[1] += 2)
     {
-      p[1] = this->Centres[1][y];
-      for (int x = first[0]; x <= last[0]; ++x)
+      for (lo[0] = first[0]; lo[0] <= last[0]; lo[0] += 2)
       {
-        p[0] = this->Centres[0][x];
-        this->Voxel(this->Index(x, y, z), p, order, seed);
+        for (int a = 0; a < 3; ++a)
+        {
+          hi[a] = std::min(lo[a] + 1, last[a]);
+        }
+        order.clear();
+        for (vtkIdType i = this->BlockStarts[block]; i < this->BlockStarts[block + 1]; ++i)
+        {
+          const vtkIdType chunk = this->BlockChunks[i];
+          const Sphere& s = this->ChunkSpheres[chunk];
+          const double bound = std::max(0.0, this->BoxDistance(s, lo, hi) - s.Radius);
+          if (bound < this->Reach)
+          {
+            order.push_back({ bound, s, &this->ChunkShapes[chunk], chunk });
+          }
+        }
+        if (order.empty())
+        {
+          continue;
+        }
+        std::sort(order.begin(), order.end());
+        double p[3];
+        for (int z = lo[2]; z <= hi[2]; ++z)
+        {
+          p[2] = this->Centres[2][z];
+          for (int y = lo[1]; y <= hi[1]; ++y)
+          {
+            p[1] = this->Centres[1][y];
+            for (int x = lo[0]; x <= hi[0]; ++x)
+            {
+              p[0] = this->Centres[0][x];
+              this->Voxel(this->Index(x, y, z), p, order, seed);
+            }
+          }
+        }
       }
     }
   }

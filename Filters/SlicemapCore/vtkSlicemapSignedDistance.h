@@ -15,19 +15,21 @@
  * exactly where the occupancy is set.
  *
  * The triangles, sorted along a Morton curve of their centroids, go in
- * chunks of neighbours (at most 16, spanning at most two voxels), each with a
- * bounding sphere; each triangle has its sphere and its plane, whose
- * distances bound its own from below. The voxels go in blocks of 4^3,
+ * chunks of neighbours (at most 16, spanning at most two voxels). Chunks and
+ * triangles have two bounds each, whose distances bound theirs from below: a
+ * sphere, and a cylinder along their (mean) normal, of their lateral radius
+ * and thickness, which keeps the flat neighbours of a voxel's nearest point
+ * out far better than a sphere does. The voxels go in blocks of 4^3,
  * processed in parallel, each writing its own voxels: a block lists the
- * chunks whose sphere grown by r reaches the box of its voxel centres, sorted
- * by their lower bound over that box (then by chunk). Each voxel of the block
- * starts from its predecessor's nearest chunk, then takes the chunks in that
- * order until their bound reaches its distance, skipping those whose sphere is
- * no nearer, and of the others the triangles whose bounds are nearer: an
- * exact point-triangle distance each. Every voxel sees the same chunks in the
- * same order whatever the threads, and keeps the least value (the float
- * output rounds it: rounding keeps the order), so the result does not depend
- * on the number of threads.
+ * chunks whose sphere grown by r reaches the box of its voxel centres; each
+ * 2^3 sub-block sorts those by their lower bound over its own box (then by
+ * chunk). Each voxel starts from its predecessor's nearest chunk, then takes
+ * the chunks in that order until their bound reaches its distance, skipping
+ * those whose bounds are no nearer, and of the others the triangles whose
+ * bounds are nearer: an exact point-triangle distance each. Every voxel sees
+ * the same chunks in the same order whatever the threads, and keeps the least
+ * value (the float output rounds it: rounding keeps the order), so the result
+ * does not depend on the number of threads.
  *
  * With an infinite band (the whole grid) the band of K = 3 is computed so,
  * keeping each voxel's nearest chunk; the other voxels then take the least
