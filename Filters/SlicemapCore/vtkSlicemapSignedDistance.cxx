@@ -105,6 +105,22 @@ struct TriangleBounds
   Cylinder Shape;
 };
 
+}
+
+// The triangles in Morton order and their chunks, for the grid of Key
+// (its bounds and voxel size): kept by the owner between Computes.
+struct vtkSlicemapSignedDistance::Prepared
+{
+  std::vector<double> Ordered;        // the triangles' corners, in Morton order
+  std::vector<TriangleBounds> Bounds; // each ordered triangle's
+  std::vector<vtkIdType> ChunkStart;  // chunk c: ordered triangles [start[c], start[c+1])
+  std::vector<Sphere> ChunkSpheres;
+  std::vector<Cylinder> ChunkShapes;
+  double Key[7] = { 0, 0, 0, 0, 0, 0, -1 };
+};
+
+namespace
+{
 // A chunk as a block sees it: its bound over the block's voxels, its sphere
 // and its cylinder.
 struct Candidate
@@ -128,6 +144,13 @@ double CentreDistance2(const Sphere& s, const double p[3])
 }
 }
 
+vtkSlicemapSignedDistance::vtkSlicemapSignedDistance()
+  : Cache(std::make_unique<Prepared>())
+{
+}
+
+vtkSlicemapSignedDistance::~vtkSlicemapSignedDistance() = default;
+
 double vtkSlicemapSignedDistance::VoxelSize(const vtkSlicemapGrid& grid)
 {
   return std::max({ grid.Spacing(0), grid.Spacing(1), grid.Spacing(2) });
@@ -148,6 +171,7 @@ void vtkSlicemapSignedDistance::SetTriangles(
     });
   this->Triangles = triangles;
   this->NumberOfTriangles = numberOfTriangles;
+  this->Cache = std::make_unique<Prepared>();
 }
 
 // One Compute: the triangles in Morton order and their chunks, the slabs
@@ -160,6 +184,7 @@ public:
     double band, T* distances)
     : Owner(owner)
     , Grid(grid)
+    , S(*owner.Cache)
     , Distances(distances)
   {
     std::copy(extent, extent + 6, this->Extent);
@@ -202,7 +227,7 @@ private:
   }
   const double (*Vertices(vtkIdType i) const)[3]
   {
-    return reinterpret_cast<const double(*)[3]>(this->Ordered.data() + 9 * i);
+    return reinterpret_cast<const double(*)[3]>(this->S.Ordered.data() + 9 * i);
   }
 
   const vtkSlicemapSignedDistance& Owner;
@@ -213,11 +238,7 @@ private:
   bool WholeGrid;
   double Reach; // r: the band's half-width
   vtkIdType NX, NY, NZ;
-  std::vector<double> Ordered;        // the triangles' corners, in Morton order
-  std::vector<TriangleBounds> Bounds; // each ordered triangle's
-  std::vector<vtkIdType> ChunkStart;  // chunk c: ordered triangles [start[c], start[c+1])
-  std::vector<Sphere> ChunkSpheres;
-  std::vector<Cylinder> ChunkShapes;
+  Prepared& S;                        // the owner's triangles in chunks, for this grid
   vtkIdType Blocks[3];                // blocks of BlockSide^3 voxels along x, y, z
   std::vector<vtkIdType> BlockStarts; // block b's chunks: BlockChunks[starts[b], starts[b+1])
   std::vector<vtkIdType> BlockChunks;
@@ -253,20 +274,20 @@ void vtkSlicemapSignedDistance::Walk<T>::Order()
       }
     });
   vtkSMPTools::Sort(keys.begin(), keys.end());
-  this->Ordered.resize(9 * static_cast<size_t>(n));
-  this->Bounds.resize(n);
+  this->S.Ordered.resize(9 * static_cast<size_t>(n));
+  this->S.Bounds.resize(n);
   vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType i = b; i < e; ++i)
       {
         const vtkIdType* ids = this->Owner.Triangles + 3 * keys[i].second;
-        double* v = this->Ordered.data() + 9 * i;
+        double* v = this->S.Ordered.data() + 9 * i;
         for (int j = 0; j < 3; ++j)
         {
           Copy(&this->Owner.Points[3 * ids[j]], v + 3 * j);
         }
-        TriangleBounds& bounds = this->Bounds[i];
+        TriangleBounds& bounds = this->S.Bounds[i];
         Sphere& s = bounds.Ball;
         for (int a = 0; a < 3; ++a)
         {
@@ -302,8 +323,8 @@ void vtkSlicemapSignedDistance::Walk<T>::MakeChunks()
   double lo[3], hi[3];
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const Sphere& s = this->Bounds[i].Ball;
-    bool fits = !this->ChunkStart.empty() && i - this->ChunkStart.back() < ChunkTriangles;
+    const Sphere& s = this->S.Bounds[i].Ball;
+    bool fits = !this->S.ChunkStart.empty() && i - this->S.ChunkStart.back() < ChunkTriangles;
     for (int a = 0; a < 3 && fits; ++a)
     {
       fits =
@@ -311,7 +332,7 @@ void vtkSlicemapSignedDistance::Walk<T>::MakeChunks()
     }
     if (!fits)
     {
-      this->ChunkStart.push_back(i);
+      this->S.ChunkStart.push_back(i);
       for (int a = 0; a < 3; ++a)
       {
         lo[a] = hi[a] = s.Centre[a];
@@ -323,10 +344,10 @@ void vtkSlicemapSignedDistance::Walk<T>::MakeChunks()
       hi[a] = std::max(hi[a], s.Centre[a] + s.Radius);
     }
   }
-  this->ChunkStart.push_back(n);
-  const vtkIdType chunks = static_cast<vtkIdType>(this->ChunkStart.size()) - 1;
-  this->ChunkSpheres.resize(chunks);
-  this->ChunkShapes.resize(chunks);
+  this->S.ChunkStart.push_back(n);
+  const vtkIdType chunks = static_cast<vtkIdType>(this->S.ChunkStart.size()) - 1;
+  this->S.ChunkSpheres.resize(chunks);
+  this->S.ChunkShapes.resize(chunks);
   vtkSMPTools::For(0, chunks,
     [&](vtkIdType b, vtkIdType e)
     {
@@ -342,16 +363,16 @@ void vtkSlicemapSignedDistance::Walk<T>::MakeChunks()
 template <typename T>
 void vtkSlicemapSignedDistance::Walk<T>::BoundChunk(vtkIdType c)
 {
-  Sphere& chunk = this->ChunkSpheres[c];
+  Sphere& chunk = this->S.ChunkSpheres[c];
   double lo[3], hi[3];
-  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  for (vtkIdType i = this->S.ChunkStart[c]; i < this->S.ChunkStart[c + 1]; ++i)
   {
-    const Sphere& s = this->Bounds[i].Ball;
+    const Sphere& s = this->S.Bounds[i].Ball;
     for (int a = 0; a < 3; ++a)
     {
       const double l = s.Centre[a] - s.Radius, h = s.Centre[a] + s.Radius;
-      lo[a] = i == this->ChunkStart[c] ? l : std::min(lo[a], l);
-      hi[a] = i == this->ChunkStart[c] ? h : std::max(hi[a], h);
+      lo[a] = i == this->S.ChunkStart[c] ? l : std::min(lo[a], l);
+      hi[a] = i == this->S.ChunkStart[c] ? h : std::max(hi[a], h);
     }
   }
   for (int a = 0; a < 3; ++a)
@@ -360,9 +381,9 @@ void vtkSlicemapSignedDistance::Walk<T>::BoundChunk(vtkIdType c)
   }
   chunk.Radius = 0.0;
   double normal[3] = { 0.0, 0.0, 0.0 };
-  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  for (vtkIdType i = this->S.ChunkStart[c]; i < this->S.ChunkStart[c + 1]; ++i)
   {
-    const Sphere& s = this->Bounds[i].Ball;
+    const Sphere& s = this->S.Bounds[i].Ball;
     chunk.Radius = std::max(chunk.Radius, std::sqrt(CentreDistance2(chunk, s.Centre)) + s.Radius);
     const double(*v)[3] = this->Vertices(i);
     double e1[3], e2[3], n[3];
@@ -374,10 +395,10 @@ void vtkSlicemapSignedDistance::Walk<T>::BoundChunk(vtkIdType c)
       normal[a] += n[a]; // area-weighted
     }
   }
-  Cylinder& shape = this->ChunkShapes[c];
+  Cylinder& shape = this->S.ChunkShapes[c];
   Copy(chunk.Centre, shape.Centre);
   Normalize(normal, shape.Axis);
-  for (vtkIdType i = this->ChunkStart[c]; i < this->ChunkStart[c + 1]; ++i)
+  for (vtkIdType i = this->S.ChunkStart[c]; i < this->S.ChunkStart[c + 1]; ++i)
   {
     for (int j = 0; j < 3; ++j)
     {
@@ -405,7 +426,7 @@ bool vtkSlicemapSignedDistance::Walk<T>::Range(const Sphere& s, int a, int& firs
 template <typename T>
 void vtkSlicemapSignedDistance::Walk<T>::Bucket()
 {
-  const vtkIdType chunks = static_cast<vtkIdType>(this->ChunkSpheres.size());
+  const vtkIdType chunks = static_cast<vtkIdType>(this->S.ChunkSpheres.size());
   const vtkIdType n[3] = { this->NX, this->NY, this->NZ };
   for (int a = 0; a < 3; ++a)
   {
@@ -414,7 +435,7 @@ void vtkSlicemapSignedDistance::Walk<T>::Bucket()
   const vtkIdType blocks = this->Blocks[0] * this->Blocks[1] * this->Blocks[2];
   auto visit = [&](vtkIdType c, auto&& add)
   {
-    const Sphere& s = this->ChunkSpheres[c];
+    const Sphere& s = this->S.ChunkSpheres[c];
     int first[3], last[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -519,9 +540,9 @@ bool vtkSlicemapSignedDistance::Walk<T>::Chunk(
   vtkIdType voxel, const double p[3], vtkIdType chunk, T& best)
 {
   bool nearer = false;
-  for (vtkIdType i = this->ChunkStart[chunk]; i < this->ChunkStart[chunk + 1]; ++i)
+  for (vtkIdType i = this->S.ChunkStart[chunk]; i < this->S.ChunkStart[chunk + 1]; ++i)
   {
-    const TriangleBounds& t = this->Bounds[i];
+    const TriangleBounds& t = this->S.Bounds[i];
     const double b = static_cast<double>(best);
     const double tb = b + t.Ball.Radius;
     if (CentreDistance2(t.Ball, p) >= tb * tb || t.Shape.Distance2(p) >= b * b)
@@ -598,11 +619,11 @@ void vtkSlicemapSignedDistance::Walk<T>::Block(vtkIdType block, std::vector<Cand
         for (vtkIdType i = this->BlockStarts[block]; i < this->BlockStarts[block + 1]; ++i)
         {
           const vtkIdType chunk = this->BlockChunks[i];
-          const Sphere& s = this->ChunkSpheres[chunk];
+          const Sphere& s = this->S.ChunkSpheres[chunk];
           const double bound = std::max(0.0, this->BoxDistance(s, lo, hi) - s.Radius);
           if (bound < this->Reach)
           {
-            order.push_back({ bound, s, &this->ChunkShapes[chunk], chunk });
+            order.push_back({ bound, s, &this->S.ChunkShapes[chunk], chunk });
           }
         }
         if (order.empty())
@@ -679,8 +700,16 @@ void vtkSlicemapSignedDistance::Walk<T>::Run()
   {
     this->Nearest.assign(voxels, -1);
   }
-  this->Order();
-  this->MakeChunks();
+  // (the triangles' order and chunks depend on the grid's bounds and voxel size only)
+  const double key[7] = { this->Grid.Bounds[0], this->Grid.Bounds[1], this->Grid.Bounds[2],
+    this->Grid.Bounds[3], this->Grid.Bounds[4], this->Grid.Bounds[5], VoxelSize(this->Grid) };
+  if (!std::equal(key, key + 7, this->S.Key))
+  {
+    this->Order();
+    this->S.ChunkStart.clear();
+    this->MakeChunks();
+    std::copy(key, key + 7, this->S.Key);
+  }
   this->Bucket();
   vtkSMPThreadLocal<std::vector<Candidate>> orders;
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->BlockStarts.size()) - 1,

@@ -45,6 +45,7 @@
 
 #include "vtkType.h" // for vtkIdType
 
+#include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
 class vtkPoints;
@@ -72,16 +73,23 @@ public:
    * `band` > 0 voxels (infinity: the whole grid). Returns the voxels whose
    * distance is less than the band's half-width (every voxel for the whole
    * grid). Triangles outside the extent grown by the band count too: a slab
-   * of a larger grid gets the values the whole grid would.
+   * of a larger grid gets the values the whole grid would. The triangles'
+   * order and chunks are kept for the next Compute on a grid of the same
+   * bounds and voxel size (a slab-wise caller sorts them once).
    */
   template <typename T>
   vtkIdType Compute(const vtkSlicemapGrid& grid, const int extent[6],
     const unsigned char* occupancy, double band, T* distances) const;
 
+  vtkSlicemapSignedDistance();
+  ~vtkSlicemapSignedDistance();
+
 private:
   template <typename T>
   class Walk;
-  std::vector<double> Points; // x, y, z a point
+  struct Prepared;
+  std::unique_ptr<Prepared> Cache; // the triangles' order and chunks of the last grid
+  std::vector<double> Points;      // x, y, z a point
   const vtkIdType* Triangles = nullptr;
   vtkIdType NumberOfTriangles = 0;
 };

@@ -8,7 +8,8 @@
 // array is that rounded), the others are clamped to the band's half-width;
 // band edges and centres exactly on the surface of a box on a power-of-two
 // lattice; the whole grid (an upper bound, exact in the band, its error
-// measured); the same values for any number of threads and for a piece; bad
+// measured); the same values for any number of threads, for a piece and for
+// z slabs computed by one object; bad
 // options refused with an error and no array.
 #include "SlicemapTestUtilities.h"
 
@@ -111,6 +112,28 @@ vtkSlicemapGrid GridOf(vtkSlicemapExactVoxelizer* voxelizer)
   return grid;
 }
 
+// The same object over z slabs of 5 slices (each with its slab's occupancy,
+// the triangles sorted once): the whole grid's values.
+void CheckSlabs(const std::string& name, const vtkSlicemapSignedDistance& distance,
+  const vtkSlicemapGrid& grid, const std::vector<unsigned char>& occupancy, double band,
+  const std::vector<double>& whole)
+{
+  const vtkIdType slice = static_cast<vtkIdType>(grid.Dims[0]) * grid.Dims[1];
+  vtkIdType differ = 0;
+  for (int z0 = 0; z0 < grid.Dims[2]; z0 += 5)
+  {
+    const int z1 = std::min(z0 + 4, grid.Dims[2] - 1);
+    const int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, z0, z1 };
+    std::vector<double> values((z1 - z0 + 1) * slice);
+    distance.Compute(grid, extent, occupancy.data() + z0 * slice, band, values.data());
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      differ += values[i] != whole[z0 * slice + i];
+    }
+  }
+  Expect(differ == 0, name + ": slabs give the whole grid's values");
+}
+
 // Every voxel of `image` against the reference: the sign, the band's values
 // (`exact`: vtkSlicemapSignedDistance's doubles) and the clamped ones.
 void CheckMesh(const std::string& name, vtkPolyData* mesh, int longest, double band)
@@ -136,6 +159,7 @@ void CheckMesh(const std::string& name, vtkPolyData* mesh, int longest, double b
   std::vector<double> exact(grid.NumberOfVoxels());
   const vtkIdType inBand = distance.Compute(grid, extent, occupancy.data(), band, exact.data());
   Expect(inBand == voxelizer->GetNumberOfBandVoxels(), name + ": the band's voxel count");
+  CheckSlabs(name, distance, grid, occupancy, band, exact);
   Reference reference(mesh);
   vtkIdType signs = 0, floats = 0, wrong = 0, clamped = 0, edges = 0, counted = 0;
   double worst = 0.0;
