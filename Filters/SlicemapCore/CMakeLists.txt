@@ -7,11 +7,13 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapBoundaryCapsSampling.cxx
     vtkSlicemapComponents.cxx
     vtkSlicemapAttributeRule.cxx
+    vtkSlicemapDistanceRule.cxx
     vtkSlicemapFractionRule.cxx
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
     vtkSlicemapOccupancyAllocation.cxx
+    vtkSlicemapSignedDistance.cxx
     vtkSlicemapSurfaceAttributes.cxx
     vtkSlicemapTileStreaming.cxx
     vtkSlicemapValueStreaming.cxx
@@ -23,7 +25,9 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapGridResolution.h
     vtkSlicemapLabelOverlap.h
     vtkSlicemapOccupancyAllocation.h
+    vtkSlicemapSignedDistance.h
     vtkSlicemapSurfaceAttributes.h
     vtkSlicemapTileStreaming.h
+    vtkSlicemapTriangleGeometry.h
     vtkSlicemapValueStreaming.h
     vtkSlicemapVolumeFraction.h)

@@ -4,6 +4,7 @@
 
 #include "vtkSlicemapBackend.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapSignedDistance.h"
 #include "vtkSlicemapValueStreaming.h"
 #include "vtkSlicemapVolumeFraction.h"
 #include "vtkSlicemapVoxelizerBase.h"
@@ -110,6 +111,23 @@ bool vtkSlicemapVoxelizerBase::ValueStreaming(vtkPoints* points,
       [this, fraction, voxelVolume](const int extent[6], const unsigned char*, float* values)
       {
         this->FractionVolume += fraction->Compute(extent, values) * voxelVolume;
+        return true;
+      }));
+    return true;
+  }
+  if (this->GenerateSignedDistance && std::strcmp(name, "SignedDistance") == 0)
+  {
+    // the input's triangles only: not the winding rule's caps after them
+    auto distance = std::make_shared<vtkSlicemapSignedDistance>();
+    distance->SetTriangles(points, triangles.data(), this->NumberOfTriangles);
+    const double band = this->DistanceBand;
+    this->NumberOfBandVoxels = 0;
+    streaming.reset(new vtkSlicemapValueStreaming(this->TileSink,
+      band * vtkSlicemapSignedDistance::VoxelSize(grid),
+      [this, distance, band, grid](
+        const int extent[6], const unsigned char* occupancy, float* values)
+      {
+        this->NumberOfBandVoxels += distance->Compute(grid, extent, occupancy, band, values);
         return true;
       }));
     return true;

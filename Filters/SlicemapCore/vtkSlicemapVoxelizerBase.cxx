@@ -593,7 +593,7 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   points = surface->GetPoints();
-  if (!this->ResolveMode(points, triangles, grid, extent))
+  if (!this->ResolveMode(points, triangles, grid, extent) || !this->CheckDistanceMode())
   {
     this->ReportAbort();
     return 0;
@@ -636,6 +636,8 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->AddAttributes(
     input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
   this->AddVolumeFraction(points, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
+  this->AddSignedDistance(
+    surface, triangles, grid, extent, words, vtkImageData::GetData(outputVector, 0));
   return this->FinishUpdate(start);
 }
 
@@ -727,6 +729,7 @@ void vtkSlicemapVoxelizerBase::ResetStatistics()
   this->NumberOfTriangles = 0;
   this->NumberOfOccupiedVoxels = 0;
   this->NumberOfLabels = this->NumberOfContestedVoxels = 0;
+  this->NumberOfBandVoxels = 0;
   this->SolidVolume = -1.0;
   this->FractionVolume = -1.0;
   this->NumberOfCrossingTriangles = -1;
@@ -798,7 +801,8 @@ bool vtkSlicemapVoxelizerBase::ValidateInput(vtkPolyData* input, vtkSlicemapGrid
   {
     this->WarnIfGridMissesInput(points, grid);
   }
-  return this->ValidateAttributes(input) && this->ValidateFraction();
+  return this->ValidateAttributes(input) && this->ValidateFraction() &&
+    this->ValidateDistance(grid);
 }
 
 bool vtkSlicemapVoxelizerBase::ValidateAdaptiveOptions(const vtkSlicemapGrid& grid)
@@ -893,14 +897,16 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
       ? (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) *
         grid.NumberOfVoxels()
       : 0.0;
+    const double distance = this->DistanceBytesPerVoxel * grid.NumberOfVoxels();
     needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
-      fraction;
+      fraction + distance;
     what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
          << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
          << (labels > 0.0 ? ", the labels" : "")
          << (this->FuseAxes ? ", the three axes' volumes" : "")
          << (attributes > 0.0 ? ", the attribute arrays" : "")
          << (fraction > 0.0 ? ", the volume fractions" : "")
+         << (distance > 0.0 ? ", the signed distance" : "")
          << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
          << "; a sparse output (.vdb) needs only a tile's";
   }
@@ -1388,6 +1394,9 @@ void vtkSlicemapVoxelizerBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeFractionPrecision: " << this->VolumeFractionPrecision << "\n";
   os << indent << "FractionVolume: " << this->FractionVolume << "\n";
   os << indent << "NumberOfCrossingTriangles: " << this->NumberOfCrossingTriangles << "\n";
+  os << indent << "GenerateSignedDistance: " << this->GenerateSignedDistance << "\n";
+  os << indent << "DistanceBand: " << this->DistanceBand << "\n";
+  os << indent << "NumberOfBandVoxels: " << this->NumberOfBandVoxels << "\n";
   os << indent << "NumberOfOpenEdges: " << this->NumberOfOpenEdges << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfInconsistentComponents: " << this->NumberOfInconsistentComponents

@@ -143,7 +143,7 @@ vtkSlicemapVoxelizerBase* vtkSlicemapOpenVDBWriter::GetTileSource()
   }
   if (this->GridType == LEVEL_SET_GRID)
   {
-    return nullptr;
+    return voxelizer->GetGenerateSignedDistance() && !labels ? voxelizer : nullptr;
   }
   return (this->GridType == LABEL_GRID) == labels ? voxelizer : nullptr;
 }

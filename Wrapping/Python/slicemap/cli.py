@@ -55,9 +55,11 @@ from .pipeline import (
     choose_backend,
     configure_voxelizer,
     create_voxelizer,
+    distance_band,
     gl_renderer,
     label_options,
     set_attributes,
+    set_distance,
     set_fraction,
     set_labels,
     update,
@@ -164,6 +166,7 @@ def _add_voxelize_parser(sub):
     _add_voxelize_labels(vox)
     _add_voxelize_attributes(vox)
     _add_voxelize_fraction(vox)
+    _add_voxelize_distance(vox)
     _add_voxelize_report(vox)
     # a batch prints the --stats line of every file; part_files: the INPUTs of one label
     # volume; label_options: pipeline.label_options of the label flags (_check_labels)
@@ -355,7 +358,7 @@ def _add_voxelize_fraction(vox):
         help="also compute the exact fraction of each voxel's box inside the solid (float32 "
         "VolumeFraction, solid mode on closed meshes, --grid uniform): .vti keeps it beside "
         "Occupancy, .npy, .raw, .nii, .nii.gz, .mha and .mhd hold the fractions instead of "
-        "the 0/1 voxels; not into .vdb yet",
+        "the 0/1 voxels, .vdb a fog grid of them",
     )
 
 
@@ -369,10 +372,10 @@ def _check_fraction(args):
         raise UsageError(f"--fraction needs --mode solid or auto, not {args.mode}")
     if _label_source(args) is not None:
         raise UsageError("--fraction is not defined per label yet: drop the label options")
-    if args.output.lower().endswith(".vdb"):
+    if args.distance and not args.output.lower().endswith(".vti"):
         raise UsageError(
-            f"-o {args.output}: --fraction is not written into .vdb yet (a fog grid of the "
-            "fractions): write .vti, .nii, .nii.gz, .mha, .mhd, .npy or .raw"
+            f"-o {args.output}: --fraction and --distance are two arrays, and this format "
+            "holds one: write .vti, or ask for one of them"
         )
 
 
@@ -390,6 +393,34 @@ def _fraction_stats(args, filt, mesh):
     mass.SetInputConnection(triangles.GetOutputPort())
     mass.Update()
     return {"fraction_volume": filt.GetFractionVolume(), "mesh_volume": mass.GetVolume()}
+
+
+def _band(text):
+    try:
+        return distance_band(text if text.strip().lower() == "all" else float(text), "--band")
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from error
+
+
+def _add_voxelize_distance(vox):
+    """The signed distance of the voxel centres (a solid's sign)."""
+    vox.add_argument(
+        "--distance",
+        action="store_true",
+        help="the signed distance from each voxel centre to the surface (world units, negative "
+        "inside the solid), exact within --band voxels, clamped beyond; written as the "
+        "SignedDistance array (.vti, beside Occupancy), as the volume itself (.npy, .raw, "
+        ".nii, .nii.gz, .mha, .mhd: float32) or as a narrow-band level set (.vdb, cubic "
+        "voxels)",
+    )
+    vox.add_argument(
+        "--band",
+        type=_band,
+        default=None,
+        metavar="K|all",
+        help="the exact band's half-width in voxels of the largest spacing (default 3), or "
+        "all: the whole grid",
+    )
 
 
 def _add_voxelize_report(vox):
@@ -634,6 +665,31 @@ def _check_arguments(args):
     ):
         raise UsageError(f"-o {args.output}: --attributes are written to .vti outputs only")
     _check_fraction(args)
+    _check_distance(args)
+
+
+def _check_distance(args):
+    """What the distance options alone can tell: --band with --distance, a
+    solid mode, the uniform grid, no labels, a dense output."""
+    if args.band is not None and not args.distance:
+        raise UsageError("--band is the signed distance's half-width: it needs --distance")
+    if not args.distance:
+        return
+    if args.mode in ("surface", "conservative"):
+        raise UsageError(
+            f"--distance --mode {args.mode}: a distance needs a sign, which only a solid gives: "
+            "use --mode solid (or no --mode on a closed mesh)"
+        )
+    if args.grid == "adaptive":
+        raise UsageError(
+            "--distance: the signed distance is on the uniform grid, not --grid adaptive"
+        )
+    if _label_source(args):
+        raise UsageError("--distance: label volumes have no one solid to take the sign from")
+    if args.output.lower().endswith(".vdb") and args.band == float("inf"):
+        raise UsageError(
+            f"-o {args.output}: a level set is a narrow band, not --band all: give --band K"
+        )
 
 
 def _label_source(args):
@@ -921,9 +977,8 @@ def _configure(args, mesh, reused=None):
     set_labels(filt, *args.label_options)  # none given: nothing set
     set_fraction(filt, args.fraction)
     options = ("--attributes", "--attribute-reduction", "--attribute-fill")
-    return set_attributes(
-        filt, args.attributes, args.attribute_reduction, args.attribute_fill, options
-    )
+    set_attributes(filt, args.attributes, args.attribute_reduction, args.attribute_fill, options)
+    return set_distance(filt, args.distance, args.band, ("--distance", "--band"))
 
 
 def _write_outputs(args, dataset, output, picture, metadata):
@@ -1031,11 +1086,21 @@ def _stats(args, filt, mode_fill, warnings, seconds, overlaps=None, mesh=None):
         "voxel_volume": filt.GetSolidVolume() if filt.GetSolidVolume() >= 0 else None,
         **_fraction_stats(args, filt, mesh),
         **_label_stats(image),
+        **_distance_stats(filt),
         **(
             {"volume": adaptive_volume(filt)} if args.grid == "adaptive" and mode == "solid" else {}
         ),
         "seconds": stages,
     }
+
+
+def _distance_stats(filt):
+    """The --stats keys of the signed distance: its band (voxels; "all") and
+    the voxels nearer than its half-width; null without --distance."""
+    if not filt.GetGenerateSignedDistance():
+        return {"distance_band": None, "band_voxels": None}
+    band = "all" if filt.GetDistanceBandIsAll() else filt.GetDistanceBand()
+    return {"distance_band": band, "band_voxels": filt.GetNumberOfBandVoxels()}
 
 
 def _label_stats(image):
@@ -1064,6 +1129,11 @@ def _write_tiles(args, filt, output):
     writer.SetGridType(writer.FOG_GRID if args.vdb_grid == "fog" else writer.BOOL_GRID)
     if _label_source(args) is not None:
         writer.SetGridTypeToLabels()  # the label table from the voxelizer's field data
+    elif args.distance:
+        writer.SetGridTypeToLevelSet()  # its SignedDistance, tile by tile
+    elif args.fraction:
+        writer.SetGridTypeToFog()
+        writer.SetInputArrayToProcess(0, 0, 0, 0, "VolumeFraction")
     writer.SetInputConnection(filt.GetOutputPort())
     t0 = time.perf_counter()
     with _AbortOnInterrupt(filt):

@@ -37,10 +37,12 @@ are written as ``Labels`` itself: .vti as is (the table in its field data);
 sidecar gains the table.
 
 A volume with volume fractions (a ``VolumeFraction`` point array, as the
-voxelizers make with GenerateVolumeFraction) is written as its fractions
-(float32) in the formats that hold one array (.npy, .raw, .nii, .nii.gz,
-.mha, .mhd); .vti keeps every array (Occupancy stays the active scalars);
-.vdb refuses it (a fog grid of the fractions is not written yet).
+voxelizers make with GenerateVolumeFraction) or a signed distance (a
+``SignedDistance`` array: GenerateSignedDistance) keeps it beside Occupancy
+in .vti; the formats that hold one array (.npy, .raw, .nii, .nii.gz, .mha,
+.mhd) hold it instead (float32; the distance in world units, negative
+inside; the .raw sidecar names it), one of the two at a time; .vdb holds
+the fractions as a fog grid and the distance as a narrow-band level set.
 
 Writes go through a temporary folder next to the target, then renames: a
 failed write never leaves a partial file nor clobbers an existing one; a
@@ -56,6 +58,7 @@ import tempfile
 FORMATS = (".vti", ".vdb", ".npy", ".raw", ".nii", ".nii.gz", ".mha", ".mhd")
 LABELS = "Labels"  # the voxelizers' label array
 FRACTION = "VolumeFraction"  # the voxelizers' volume fractions
+DISTANCE = "SignedDistance"  # the voxelizers' signed distance array
 # The formats whose label table goes into a STEM.json sidecar.
 LABEL_SIDECAR_FORMATS = (".nii", ".nii.gz", ".mha", ".mhd", ".npy")
 NIFTI_INTENT_LABEL = 1002
@@ -88,9 +91,14 @@ def label_sidecar_path(path):
 
 def _scalars(image):
     """The array a volume file holds: Labels where the image has them, else
-    VolumeFraction, else the point scalars."""
+    SignedDistance or VolumeFraction where it has one, else the point scalars."""
     data = image.GetPointData()
-    scalars = data.GetArray(LABELS) or data.GetArray(FRACTION) or data.GetScalars()
+    scalars = (
+        data.GetArray(LABELS)
+        or data.GetArray(DISTANCE)
+        or data.GetArray(FRACTION)
+        or data.GetScalars()
+    )
     if scalars is None:
         raise FormatError("the volume has no point scalars to write")
     return scalars
@@ -273,16 +281,34 @@ def _write_vdb(image, path, grid_type):
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.SetGridType(writer.FOG_GRID if grid_type == "fog" else writer.BOOL_GRID)
+    name = image.GetPointData().GetScalars().GetName()
+    if name == DISTANCE:
+        writer.SetGridTypeToLevelSet()
+    elif name == FRACTION:
+        writer.SetGridTypeToFog()
     if _has_labels(image):
         writer.SetGridTypeToLabels()
         writer.SetLabelTable(json.dumps(_written_table(image)))
     update(writer, run=writer.Write, error=FormatError, fallback=f"{path}: writing failed")
 
 
+def _values_image(image, path, ext):
+    """The image a format other than .vti holds: `image`'s SignedDistance or
+    VolumeFraction alone where it has one, else `image`."""
+    data = image.GetPointData()
+    present = [name for name in (DISTANCE, FRACTION) if data.GetArray(name) is not None]
+    if len(present) > 1:
+        raise FormatError(
+            f"{path}: {ext} holds one array and the volume has both {DISTANCE} and "
+            f"{FRACTION}: write .vti, or ask for one of them"
+        )
+    return _one_array_image(image, present[0]) if present else image
+
+
 def _one_array_image(image, name):
-    """`image`'s geometry with its array `name` (Labels, VolumeFraction) as
-    its one array, the active scalars (the image the files other than .vti
-    hold), the field data kept."""
+    """`image`'s geometry with its array `name` (Labels, VolumeFraction,
+    SignedDistance) as its one array, the active scalars (the image the files
+    other than .vti hold), the field data kept."""
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
     one = vtkImageData()
@@ -465,13 +491,8 @@ def write_volume_file(image, path, target, grid_type="bool"):
             check_label_sidecar(path)
             _write_json(label_sidecar(image, path), label_sidecar_path(target))
         image = _one_array_image(image, LABELS)
-    if image.GetPointData().GetArray(FRACTION) is not None and ext != ".vti":
-        if ext == ".vdb":
-            raise FormatError(
-                f"{path}: volume fractions are not written into .vdb yet (a fog grid of "
-                "them): write .vti, .nii, .nii.gz, .mha, .mhd, .npy or .raw"
-            )
-        image = _one_array_image(image, FRACTION)
+    elif ext != ".vti":
+        image = _values_image(image, path, ext)
     if ext == ".vti":
         _write_vti(image, target)
     elif ext == ".vdb":

@@ -47,6 +47,7 @@ from .pipeline import (
     check_choice,
     label_options,
     set_attributes,
+    set_distance,
     set_fraction,
     update,
 )
@@ -162,6 +163,8 @@ def voxelize(
     attribute_reduction=None,
     attribute_fill=None,
     fraction=False,
+    distance=False,
+    band=None,
 ):
     """Voxelize a mesh into a ``pyvista.ImageData``.
 
@@ -200,13 +203,21 @@ def voxelize(
     fraction : bool
         Also the float32 point array "VolumeFraction": the exact fraction of each voxel's
         box inside the solid (solid mode on closed meshes; not with labels).
+    distance : bool
+        Also the float32 point array "SignedDistance": the distance from each voxel
+        centre to the surface (world units, negative inside: where Occupancy is 1),
+        exact within ``band`` voxels and clamped beyond; needs a solid mode.
+    band : float or 'all', optional
+        The exact band's half-width in voxels of the largest spacing (default 3),
+        or 'all': the whole grid.
 
     Returns
     -------
     pyvista.ImageData
         One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1)
-        and, with ``fraction``, "VolumeFraction" (in [0, 1]; 0 and 1 exactly off the surface;
-        its sum times the voxel volume is the mesh's volume).
+        with ``fraction``, "VolumeFraction" (in [0, 1]; 0 and 1 exactly off the surface;
+        its sum times the voxel volume is the mesh's volume), and "SignedDistance" with
+        ``distance``.
 
     Raises
     ------
@@ -226,6 +237,7 @@ def voxelize(
     names = ("attributes", "attribute_reduction", "attribute_fill")
     set_attributes(voxelizer, attributes, attribute_reduction, attribute_fill, names)
     set_fraction(voxelizer, fraction, "fraction")
+    set_distance(voxelizer, distance, band, ("distance", "band"))
     if progress_bar:
         Progress("voxelize", True).attach(voxelizer)
     image = update(voxelizer, prefix="voxelize: ", scalars=True)

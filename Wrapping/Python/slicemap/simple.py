@@ -68,6 +68,7 @@ from .pipeline import (
     create_voxelizer,
     label_options,
     set_attributes,
+    set_distance,
     set_fraction,
     set_labels,
     update,
@@ -228,6 +229,8 @@ def Voxelize(
     AttributeReduction=None,
     AttributeFill=None,
     VolumeFraction=False,
+    SignedDistance=False,
+    DistanceBand=None,
 ):
     """Voxelize a mesh: a vtkSlicemapAutoVoxelizer (slicemap.pipeline.create_voxelizer)
     connected to Input, not yet updated, whose Backend is 'GPU', 'Exact' or 'Auto' (the
@@ -272,13 +275,19 @@ def Voxelize(
     VolumeFraction : bool
         Also the float point array "VolumeFraction": the exact fraction of each voxel's
         box inside the solid (solid mode on closed meshes, uniform grid, no labels).
+    SignedDistance : bool
+        Also the float array "SignedDistance": the distance from each voxel centre to
+        the surface (world units, negative where Occupancy is set), exact in a band.
+    DistanceBand : float or 'all', optional
+        The exact band's half-width in voxels of the largest spacing (default 3);
+        beyond it the distance is clamped. 'all': the whole grid.
 
     Returns
     -------
     vtkSlicemapVoxelizerBase
         Output 0: a vtkImageData with "Occupancy" point scalars (and the
-        attributes, VolumeFraction); GetNumberOfOccupiedVoxels(), GetFractionVolume(),
-        GetStageSeconds(name).
+        attributes, VolumeFraction, the signed distance); GetNumberOfOccupiedVoxels(),
+        GetFractionVolume(), GetStageSeconds(name).
 
     Examples: the module's (the backends agree).
     """
@@ -291,6 +300,7 @@ def Voxelize(
     filt = set_labels(create_voxelizer(backend, dims, mode, fill, bounds), *labels)
     set_attributes(filt, Attributes, AttributeReduction, AttributeFill)
     set_fraction(filt, VolumeFraction)
+    set_distance(filt, SignedDistance, DistanceBand)
     filt.SetInputConnection(port)
     filt._slicemap_input = keep
     return _activate(_set_options(filt, axis, GeneratePackedSlicemap, *options))

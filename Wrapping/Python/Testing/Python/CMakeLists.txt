@@ -12,6 +12,7 @@ slicemap_add_python_tests(Slicemap::FiltersSlicemap
   TestSlicemapLabelProperties
   TestSlicemapLabelCommandLine
   TestSlicemapAttributes
+  TestSlicemapDistance
   TestSlicemapVolumeFraction)
 
 # TestSlicemapPyVista runs in a venv with PyVista 0.43.10 over Debian's VTK
