@@ -912,20 +912,6 @@ bool Write(const std::string& fileName, vtkImageData* image, vtkDataArray* scala
   {
     return false;
   }
-  const double largest =
-    std::max({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
-  if (kind == LEVEL_SET &&
-    (std::fabs(std::fabs(spacing[0]) - largest) > 1e-9 * largest ||
-      std::fabs(std::fabs(spacing[1]) - largest) > 1e-9 * largest ||
-      std::fabs(std::fabs(spacing[2]) - largest) > 1e-9 * largest))
-  {
-    std::ostringstream text;
-    text << "a level set needs cubic voxels; the spacing is (" << spacing[0] << ", " << spacing[1]
-         << ", " << spacing[2] << ") (set the voxelizer's Spacing, or its "
-         << "dimensions in the proportions of the bounds)";
-    error = text.str();
-    return false;
-  }
   try
   {
     openvdb::initialize();

@@ -48,7 +48,7 @@ enum GridKind
  * named `gridName` into a new file; `labelTable`, when not empty, becomes the
  * grid's "slicemap_labels" metadata. A LABEL_GRID takes integer scalars in
  * [0, 2^31). A LEVEL_SET takes signed distances (float or double, negative
- * inside) on cubic voxels: its background is the largest |value| (the clamp
+ * inside): its background is the largest |value| (the clamp
  * of a narrow band), the voxels nearer than that are active, the others
  * inactive at -background inside and +background outside (as OpenVDB's
  * signedFloodFill sets them). Returns false with `error` set.

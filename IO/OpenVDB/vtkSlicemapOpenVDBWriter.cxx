@@ -14,6 +14,8 @@
 #include "vtkSlicemapVoxelizerBase.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 vtkStandardNewMacro(vtkSlicemapOpenVDBWriter);
@@ -85,6 +87,7 @@ void vtkSlicemapOpenVDBWriter::WriteData()
     return;
   }
   this->NumberOfActiveVoxels = active;
+  this->WarnIfNotUniform(image->GetSpacing());
   this->Written = true;
   this->UpdateProgress(1.0);
 }
@@ -220,8 +223,29 @@ int vtkSlicemapOpenVDBWriter::WriteTiles(vtkSlicemapVoxelizerBase* voxelizer)
     return 0;
   }
   this->NumberOfActiveVoxels = active;
+  if (auto* image = vtkImageData::SafeDownCast(voxelizer->GetOutputDataObject(0)))
+  {
+    this->WarnIfNotUniform(image->GetSpacing());
+  }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkSlicemapOpenVDBWriter::WarnIfNotUniform(const double spacing[3])
+{
+  const double largest =
+    std::max({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  for (int a = 0; this->GridType == LEVEL_SET_GRID && a < 3; ++a)
+  {
+    if (std::fabs(std::fabs(spacing[a]) - largest) > 1e-9 * largest)
+    {
+      vtkWarningMacro("The level set in " << this->FileName << " has voxels of (" << spacing[0]
+                                          << ", " << spacing[1] << ", " << spacing[2]
+                                          << "), not cubes: OpenVDB's tools that need uniform "
+                                             "voxels (level-set filters) will refuse it.");
+      return;
+    }
+  }
 }
 
 void vtkSlicemapOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -92,10 +92,14 @@ public:
    * BoolGrid (default), fog FloatGrid, label Int32Grid or level set (a
    * FloatGrid of class level set from signed distances: the array to
    * process when it is float or double, else the point array
-   * "SignedDistance", as a voxelizer's GenerateSignedDistance makes it; cubic
-   * voxels; background the largest |distance|, the band's clamp; the nearer
-   * voxels active, the others inactive at -background inside and +background
-   * outside). A level set is written from the dense volume.
+   * "SignedDistance", as a voxelizer's GenerateSignedDistance makes it;
+   * background the largest |distance|, the band's clamp; the nearer voxels
+   * active, the others inactive at -background inside and +background
+   * outside; a warning when the voxels are not cubes, which OpenVDB's
+   * level-set filters need). Fed by a voxelizer that generates
+   * SignedDistance, it is built tile by tile from the distances of each
+   * tile's columns; a fog grid of the array to process VolumeFraction, from a
+   * voxelizer that generates it, likewise.
    */
   vtkSetClampMacro(GridType, int, BOOL_GRID, LEVEL_SET_GRID);
   vtkGetMacro(GridType, int);
@@ -172,6 +176,8 @@ protected:
   // The voxelizer's array a tile path writes instead of bits: SignedDistance
   // for a level set, VolumeFraction for a fog grid of it; empty for bits.
   std::string TileValuesName();
+  // A warning when a level set's voxels are not cubes (`spacing`).
+  void WarnIfNotUniform(const double spacing[3]);
   int WriteTiles(vtkSlicemapVoxelizerBase* voxelizer);
   std::string ResolveGridName(const char* arrayName) const;
   std::string ResolveLabelTable(vtkImageData* image) const;

@@ -410,8 +410,7 @@ def _add_voxelize_distance(vox):
         help="the signed distance from each voxel centre to the surface (world units, negative "
         "inside the solid), exact within --band voxels, clamped beyond; written as the "
         "SignedDistance array (.vti, beside Occupancy), as the volume itself (.npy, .raw, "
-        ".nii, .nii.gz, .mha, .mhd: float32) or as a narrow-band level set (.vdb, cubic "
-        "voxels)",
+        ".nii, .nii.gz, .mha, .mhd: float32) or as a narrow-band OpenVDB level set (.vdb)",
     )
     vox.add_argument(
         "--band",

@@ -398,10 +398,14 @@ void CheckLevelSet(const std::string& dir)
   vtkNew<vtkImageData> stretched;
   stretched->DeepCopy(image);
   stretched->SetSpacing(h, h, 2 * h);
-  Expect(Contains(
-           WriteError(stretched, dir + "/stretched.vdb", vtkSlicemapOpenVDBWriter::LEVEL_SET_GRID),
-           "cubic voxels"),
-    "level set on non-cubic voxels refused");
+  vtkNew<vtkSlicemapOpenVDBWriter> warned;
+  warned->SetFileName((dir + "/stretched.vdb").c_str());
+  warned->SetInputData(stretched);
+  warned->SetGridTypeToLevelSet();
+  vtkNew<vtkTest::ErrorObserver> observer;
+  warned->AddObserver(vtkCommand::WarningEvent, observer);
+  Expect(warned->Write() == 1 && Contains(observer->GetWarningMessage(), "not cubes"),
+    "level set on non-cubic voxels written, with a warning");
   stretched->GetPointData()->RemoveArray("SignedDistance");
   stretched->GetPointData()->SetScalars(occupancy);
   stretched->SetSpacing(h, h, h);

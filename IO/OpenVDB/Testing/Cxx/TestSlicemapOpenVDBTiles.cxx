@@ -5,7 +5,8 @@
 // the dense write of its occupancy: real and random meshes, every mode and
 // slicing axis, GPU (with tiles of 20 columns, so that leaves straddle them)
 // and exact, bool and fog grids, wholly set 128^3 regions, fog grids of
-// volume fractions tile by tile, the nonzero fill rule,
+// volume fractions and level sets of signed distances tile by tile, the
+// nonzero fill rule,
 // vtkSlicemapAutoVoxelizer (the sink passed to its backend), label grids from slabs of labels;
 // OpenVDB's vdb_print counts the same active voxels; the memory check judges the output asked for
 // (a dense write of a refused volume fails);
@@ -284,6 +285,29 @@ void CheckFractions(vtkPolyData* bunny, const std::string& dir)
   }
 }
 
+// Distances into a narrow-band level set tile by tile: the band of K h
+// active, the rest signed by flood fill, as the dense write gives them.
+void CheckDistances(vtkPolyData* bunny, const std::string& dir)
+{
+  for (int axis : { 1, 2 })
+  {
+    vtkNew<vtkSlicemapExactVoxelizer> voxelizer;
+    voxelizer->SetInputData(bunny);
+    voxelizer->SetDimensions(41, 40, 33);
+    voxelizer->SetModeToSolid();
+    voxelizer->SetSlicingAxis(axis);
+    voxelizer->GenerateSignedDistanceOn();
+    voxelizer->SetDistanceBand(2.5);
+    voxelizer->Update();
+    const double* spacing = voxelizer->GetOutput()->GetSpacing();
+    const double clamp = static_cast<float>(2.5 * std::max({ spacing[0], spacing[1], spacing[2] }));
+    CompareValueWrites(
+      voxelizer, "SignedDistance", vtkSlicemapOpenVDBWriter::LEVEL_SET_GRID,
+      [clamp](double v) { return std::fabs(v) < clamp; }, dir,
+      "distances, axis " + std::to_string(axis));
+  }
+}
+
 // Labels into a label grid from slabs (of 8 slices here: a TileMemoryLimit of
 // 1 MiB) read back as the dense write of the voxelizer's Labels, with its
 // table and type, under every overlap policy, on both backends, for labels
@@ -471,6 +495,7 @@ int TestSlicemapOpenVDBTiles(int argc, char* argv[])
 
   CheckLargeSolid(dir);
   CheckFractions(bunny, dir);
+  CheckDistances(bunny, dir);
   CheckLabels(dir);
   CheckMemory(dir);
   CheckProgressAndAbort(bunny, dir);

@@ -21,6 +21,7 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import reference
 
 from slicemap import vtkSlicemapAutoVoxelizer, vtkSlicemapExactVoxelizer, vtkSlicemapVoxelizer
 from slicemap.pipeline import update
@@ -180,6 +181,47 @@ class TestEntryPoints(TemporaryDirectoryTestCase):
                     self.assertEqual((info["array"], info["dtype"]), ("SignedDistance", "<f4"))
                     np.testing.assert_array_equal(np.fromfile(out, "<f4"), distance)
 
+    def test_level_set(self):
+        """-o out.vdb --distance: an OpenVDB level set built tile by tile, its
+        background the band's K h, the dense distances in the band; OpenVDB's
+        own mesher (pyopenvdb's convertToPolygons, volumeToMesh) gives back a
+        surface within a voxel of the mesh."""
+        from vtkmodules.vtkCommonDataModel import vtkCellLocator
+
+        try:
+            import pyopenvdb
+        except ImportError:
+            self.skipTest("pyopenvdb (Debian's python3-openvdb) is not installed")
+        mesh = read_mesh(BUNNY)
+        bounds = mesh.GetBounds()
+        side = 1.1 * max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+        cube = []
+        for a in range(3):
+            middle = (bounds[2 * a] + bounds[2 * a + 1]) / 2
+            cube += [str(middle - side / 2), str(middle + side / 2)]
+        out = self.path("bunny.vdb")
+        code, _, stderr = slicemap(
+            "voxelize", BUNNY, "-o", out, "--dims", "48", "48", "48", "--bounds", *cube,
+            "--backend", "exact", "--distance", "--band", "3",
+        )  # fmt: skip
+        self.assertEqual(code, 0, stderr)
+        self.assertNotIn("not cubes", stderr)
+        grid = pyopenvdb.read(out, "SignedDistance")
+        self.assertEqual(grid.gridClass, pyopenvdb.GridClass.LEVEL_SET)
+        h = side / 48
+        self.assertAlmostEqual(grid.background / h, 3.0, 5)
+        points, _, _ = grid.convertToPolygons(0.0)
+        self.assertGreater(len(points), 1000)
+        locator = vtkCellLocator()
+        locator.SetDataSet(mesh)
+        locator.BuildLocator()
+        closest, cell, sub, dist2 = [0.0, 0.0, 0.0], reference(0), reference(0), reference(0.0)
+        far = 0.0
+        for p in points[:: max(1, len(points) // 2000)]:
+            locator.FindClosestPoint([float(x) for x in p], closest, cell, sub, dist2)
+            far = max(far, math.sqrt(dist2.get()))
+        self.assertLess(far, h, f"the level set's mesh is {far / h:.2f} voxels from the mesh")
+
     def test_command_line_whole_grid(self):
         out = self.path("all.npy")
         code, stdout, stderr = slicemap(
@@ -223,9 +265,11 @@ class TestEntryPoints(TemporaryDirectoryTestCase):
                 self.assertEqual(code, 2, stderr)
                 self.assertIn(message, stderr)
                 self.assertFalse(os.path.exists(out))
-        code, _, stderr = slicemap("voxelize", BUNNY, "-o", self.path("out.vdb"), "--distance")
+        code, _, stderr = slicemap(
+            "voxelize", BUNNY, "-o", self.path("out.vdb"), "--distance", "--band", "all"
+        )
         self.assertEqual(code, 2)
-        self.assertIn("--distance into .vdb (a level set) is not available yet", stderr)
+        self.assertIn("a level set is a narrow band, not --band all", stderr)
         code, _, stderr = slicemap(
             "voxelize", BUNNY, "-o", self.path("out.vts"), "--grid", "adaptive", "--distance"
         )

@@ -231,6 +231,7 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertAlmostEqual(float(want.astype(float).sum()) * voxel / mesh.volume, 1.0, 6)
         with self.assertRaisesRegex(TypeError, "fraction must be True or False"):
             self.smpv.voxelize(mesh, dims=8, fraction="yes")
+
     def test_distance(self):
         mesh = pv.Sphere(radius=1.0, theta_resolution=32, phi_resolution=32)
         dims, bounds = (20, 18, 16), grown(mesh.bounds)

@@ -122,12 +122,33 @@ class VolumeFractionTest(TemporaryDirectoryTestCase):
         self.assertIsNotNone(element)
         self.assertTrue(hasattr(voxelizer, element.get("command")))
 
+    def test_fog_grid(self):
+        """-o out.vdb --fraction: a fog grid of the fractions, built tile by
+        tile, the dense array's voxels and values."""
+        from slicemap.formats import read_volume
+
+        grid = ["--dims", "30", "29", "24", "--backend", "exact"]
+        code, _, stderr = slicemap_cli(
+            "voxelize", BUNNY, "-o", self.path("f.vdb"), *grid, "--fraction"
+        )
+        self.assertEqual(code, 0, stderr)
+        code, _, stderr = slicemap_cli(
+            "voxelize", BUNNY, "-o", self.path("f.vti"), *grid, "--fraction"
+        )
+        self.assertEqual(code, 0, stderr)
+        back = read_volume(self.path("f.vdb"))
+        dense = read_volume(self.path("f.vti")).GetPointData().GetArray("VolumeFraction")
+        self.assertEqual(back.GetPointData().GetScalars().GetName(), "VolumeFraction")
+        np.testing.assert_allclose(
+            vtk_to_numpy(back.GetPointData().GetScalars()), vtk_to_numpy(dense), atol=1e-12
+        )
+
     def test_refusals(self):
         cases = (
             (("--mode", "surface"), "needs --mode solid or auto"),
             (("--grid", "adaptive", "-o", self.path("a.vts")), "needs --grid uniform"),
             (("--label-by", "component"), "per label"),
-            (("-o", self.path("b.vdb")), "not written into .vdb yet"),
+            (("-o", self.path("b.npy"), "--distance"), "two arrays, and this format holds one"),
         )
         for options, message in cases:
             output = [] if "-o" in options else ["-o", self.path("b.vti")]
