@@ -593,13 +593,10 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   points = surface->GetPoints();
-  if (!this->ResolveMode(points, triangles, grid, extent) || !this->CheckDistanceMode())
+  if (!this->ResolveMode(points, triangles, grid, extent) || !this->CheckDistanceMode() ||
+    !this->CheckFractionMesh(points, triangles))
   {
     this->ReportAbort();
-    return 0;
-  }
-  if (!this->CheckFractionMesh(points, triangles))
-  {
     return 0;
   }
   this->UpdateProgress(0.1);
@@ -633,11 +630,10 @@ int vtkSlicemapVoxelizerBase::RequestData(
   this->FillOutputs(grid, extent, planes, nearDepths, farDepths, occupancy.Finish(), outputVector);
   std::copy(extent, extent + 6, this->ComputedExtent);
   this->AddStage("unpack", vtkTimerLog::GetUniversalTime() - unpackStart);
-  this->AddAttributes(
-    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
-  this->AddVolumeFraction(points, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
-  this->AddSignedDistance(
-    surface, triangles, grid, extent, words, vtkImageData::GetData(outputVector, 0));
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  this->AddAttributes(input, surface, triangles, grid, extent, output);
+  this->AddVolumeFraction(points, triangles, grid, extent, output);
+  this->AddSignedDistance(surface, triangles, grid, extent, words, output);
   return this->FinishUpdate(start);
 }
 
@@ -885,30 +881,7 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
   }
   else
   {
-    const double occupancy =
-      static_cast<double>(this->GenerateOccupancy ? grid.NumberOfVoxels() : 0);
-    const double adaptive = this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid
-      ? 12.0 * grid.NumberOfVoxels()
-      : 0.0;
-    // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
-    const double labels = this->LabelSource != LABELS_NONE ? 5.0 * grid.NumberOfVoxels() : 0.0;
-    const double attributes = this->AttributeBytesPerVoxel * grid.NumberOfVoxels();
-    const double fraction = this->GenerateVolumeFraction
-      ? (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) *
-        grid.NumberOfVoxels()
-      : 0.0;
-    const double distance = this->DistanceBytesPerVoxel * grid.NumberOfVoxels();
-    needed = occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
-      fraction + distance;
-    what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
-         << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
-         << (labels > 0.0 ? ", the labels" : "")
-         << (this->FuseAxes ? ", the three axes' volumes" : "")
-         << (attributes > 0.0 ? ", the attribute arrays" : "")
-         << (fraction > 0.0 ? ", the volume fractions" : "")
-         << (distance > 0.0 ? ", the signed distance" : "")
-         << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
-         << "; a sparse output (.vdb) needs only a tile's";
+    needed = this->DenseBytesNeeded(grid, fused, what);
   }
   vtksys::SystemInformation system;
   system.RunMemoryCheck();
@@ -926,6 +899,34 @@ bool vtkSlicemapVoxelizerBase::ValidateGridSize(const vtkSlicemapGrid& grid)
     return false;
   }
   return true;
+}
+
+double vtkSlicemapVoxelizerBase::DenseBytesNeeded(
+  const vtkSlicemapGrid& grid, double fused, std::ostream& what)
+{
+  const double mib = 1024.0 * 1024.0;
+  const double voxels = static_cast<double>(grid.NumberOfVoxels());
+  const double occupancy = this->GenerateOccupancy ? voxels : 0.0;
+  const double adaptive =
+    this->GridType == ADAPTIVE_GRID && this->GenerateAdaptiveGrid ? 12.0 * voxels : 0.0;
+  // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
+  const double labels = this->LabelSource != LABELS_NONE ? 5.0 * voxels : 0.0;
+  const double attributes = this->AttributeBytesPerVoxel * voxels;
+  const double fraction = this->GenerateVolumeFraction
+    ? (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) * voxels
+    : 0.0;
+  const double distance = this->DistanceBytesPerVoxel * voxels;
+  what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("
+       << std::llround(4.0 * grid.NumberOfPlaneWords() / mib) << " MiB)"
+       << (labels > 0.0 ? ", the labels" : "")
+       << (this->FuseAxes ? ", the three axes' volumes" : "")
+       << (attributes > 0.0 ? ", the attribute arrays" : "")
+       << (fraction > 0.0 ? ", the volume fractions" : "")
+       << (distance > 0.0 ? ", the signed distance" : "")
+       << (adaptive > 0.0 ? ", the adaptive grid's points" : "")
+       << "; a sparse output (.vdb) needs only a tile's";
+  return occupancy + 4.0 * grid.NumberOfPlaneWords() + fused + adaptive + labels + attributes +
+    fraction + distance;
 }
 
 void vtkSlicemapVoxelizerBase::WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid)

@@ -962,6 +962,9 @@ private:
     const vtkSlicemapGrid& grid, const int extent[6], uint32_t* planes);
   bool ValidateAdaptiveOptions(const vtkSlicemapGrid& grid);
   bool ValidateGridSize(const vtkSlicemapGrid& block);
+  // The bytes a dense update of `grid` holds at once (`fused`: FuseAxes'),
+  // what they are written to `what`.
+  double DenseBytesNeeded(const vtkSlicemapGrid& grid, double fused, std::ostream& what);
   void WarnIfGridMissesInput(vtkPoints* points, const vtkSlicemapGrid& grid);
   // The input's triangles; with `cellLabels` (an array of the input's cells)
   // each triangle's value of it in `triangleLabels`.

@@ -189,10 +189,9 @@ def voxelize(
         auto: gpu on a hardware OpenGL renderer, exact (CGAL) on a software one.
     bounds : sequence of 6 floats, optional
         (xmin, xmax, ymin, ymax, zmin, zmax) of the grid; default the mesh's, grown.
-    padding : float
-        Voxels added on each side of the mesh's bounds (without ``bounds``).
-    progress_bar : bool
-        Show a progress bar on stderr (when it is a terminal).
+    padding, progress_bar : float, bool
+        Voxels added on each side of the mesh's bounds (without ``bounds``); a progress
+        bar on stderr (when it is a terminal).
     labels, label_array, overlap : optional
         A label volume ("Labels", the label table in ``field_data``): labels True or
         'blocks' (a MultiBlock's), 'array' (the integer cell array ``label_array``) or
@@ -200,33 +199,17 @@ def voxelize(
     attributes, attribute_reduction, attribute_fill : optional
         Point or cell arrays carried onto the voxels the surface touches:
         names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
-    fraction : bool
-        Also the float32 point array "VolumeFraction": the exact fraction of each voxel's
-        box inside the solid (solid mode on closed meshes; not with labels).
-    distance : bool
-        Also the float32 point array "SignedDistance": the distance from each voxel
-        centre to the surface (world units, negative inside: where Occupancy is 1),
-        exact within ``band`` voxels and clamped beyond; needs a solid mode.
-    band : float or 'all', optional
-        The exact band's half-width in voxels of the largest spacing (default 3),
-        or 'all': the whole grid.
+    fraction, distance, band : optional
+        Also the float32 arrays "VolumeFraction" (the exact fraction of each voxel's box
+        inside the solid; closed meshes) and "SignedDistance" (world units, negative where
+        Occupancy is 1; exact within ``band`` voxels, default 3, or 'all'; a solid mode).
 
     Returns
     -------
-    pyvista.ImageData
-        One point a voxel (at its centre) with the uint8 point array "Occupancy" (0 or 1)
-        with ``fraction``, "VolumeFraction" (in [0, 1]; 0 and 1 exactly off the surface;
-        its sum times the voxel volume is the mesh's volume), and "SignedDistance" with
-        ``distance``.
+    pyvista.ImageData: a point a voxel (its centre), uint8 "Occupancy" and the arrays asked for.
 
-    Raises
-    ------
-    TypeError, ValueError
-        A bad argument, named, before any work.
-    FileNotFoundError
-        ``mesh`` names no file.
-    RuntimeError
-        The voxelizer's error (too large a grid, an adaptive grid's winding solid).
+    Raises TypeError, ValueError (a bad argument, before any work), FileNotFoundError,
+    RuntimeError (the voxelizer's error).
 
     Examples: the module's.
     """

@@ -241,53 +241,38 @@ def Voxelize(
     ----------
     Input : algorithm, output port, vtkPolyData, composite dataset or file name, optional
         The mesh (a composite's leaves appended); default the active source.
-    Dimensions : 3 positive ints, optional
-        Voxels along x, y, z; default LongestDimension along the longest side, cubic voxels.
-    ModelBounds : 6 floats, optional
-        (xmin, xmax, ymin, ymax, zmin, zmax); default the input's, grown by a voxel.
+    Dimensions, ModelBounds, LongestDimension : 3 positive ints, 6 floats, int, optional
+        Voxels along x, y, z (default LongestDimension, 256, along the longest side, cubic
+        voxels); (xmin, xmax, ymin, ymax, zmin, zmax) (default the input's, grown a voxel).
     Mode : 'Auto', 'Surface', 'Solid' or 'Conservative', optional
         Default Auto: Solid for a closed mesh, Solid with FillRule Winding for an open one
         that encloses a volume (Conservative under 'Parity') and Conservative for a sheet.
-    SlicingAxis : 'X', 'Y' or 'Z'
-    Backend : 'Auto', 'GPU' or 'Exact'
-        Auto: GPU on a hardware OpenGL renderer, Exact (faster) on a software one.
-    GeneratePackedSlicemap : bool
-        Also produce the packed slicemap on output port 1.
-    GridType : 'Uniform' or 'Adaptive'
-        Adaptive: each column's slices between its near and far surface depth (output 2).
-    FuseAxes : bool
-        Along x, y and z, combined (OR; a 2-of-3 vote for solid).
-    BoundsPadding : float >= 0
-        Voxels added on each side of the input's bounds (no ModelBounds).
+    SlicingAxis, Backend : 'X', 'Y' or 'Z'; 'Auto', 'GPU' or 'Exact'
+        Backend Auto: GPU on a hardware OpenGL renderer, Exact (faster) on a software one.
+    GeneratePackedSlicemap, GridType, FuseAxes, BoundsPadding : optional
+        The packed slicemap on output port 1; 'Uniform' or 'Adaptive' (each column's slices
+        between its near and far depth, output 2); x, y and z combined (OR; a 2-of-3 vote
+        for solid); the voxels added on each side of the input's bounds (no ModelBounds).
     FillRule : 'NonZero', 'Parity' or 'Winding', optional
         Which centres a solid fills: winding number not 0 (the union of overlapping
         parts; default), odd crossings below (the paper's XOR), or generalized winding
         number above 1/2 (meshes with holes, cracks and soups; NonZero on closed meshes).
-    LongestDimension : positive int, optional
-        Without Dimensions: the voxels along the longest side (default 256).
     Labels, LabelArray, Overlap : optional
-        A label volume ("Labels" scalars, the label table in field data): Labels 'blocks'
-        (a composite's leaves), 'array' (the integer cell array LabelArray) or 'component';
-        Overlap 'last' (default), 'first', 'smallest' or 'priority=L1,L2,...' (highest first).
+        "Labels" scalars (the table in field data) by 'blocks' (a composite's leaves),
+        'array' (the integer cell array LabelArray) or 'component'; Overlap 'last'
+        (default), 'first', 'smallest' or 'priority=L1,L2,...' (highest first).
     Attributes, AttributeReduction, AttributeFill : optional
-        Point or cell arrays carried onto the voxels the surface touches:
-        names, 'Mean', 'Max', 'Min' or 'Area', the value elsewhere (0).
-    VolumeFraction : bool
-        Also the float point array "VolumeFraction": the exact fraction of each voxel's
-        box inside the solid (solid mode on closed meshes, uniform grid, no labels).
-    SignedDistance : bool
-        Also the float array "SignedDistance": the distance from each voxel centre to
-        the surface (world units, negative where Occupancy is set), exact in a band.
-    DistanceBand : float or 'all', optional
-        The exact band's half-width in voxels of the largest spacing (default 3);
-        beyond it the distance is clamped. 'all': the whole grid.
+        Arrays carried onto the voxels the surface touches: names, 'Mean', 'Max', 'Min'
+        or 'Area', the value elsewhere (0).
+    VolumeFraction, SignedDistance, DistanceBand : optional
+        Also the float arrays "VolumeFraction" (the exact fraction of each voxel's box inside
+        the solid; closed meshes) and "SignedDistance" (world units, negative where
+        Occupancy is set; exact within DistanceBand voxels, default 3, or 'all').
 
     Returns
     -------
-    vtkSlicemapVoxelizerBase
-        Output 0: a vtkImageData with "Occupancy" point scalars (and the
-        attributes, VolumeFraction, the signed distance); GetNumberOfOccupiedVoxels(),
-        GetFractionVolume(), GetStageSeconds(name).
+    vtkSlicemapVoxelizerBase: output 0 with "Occupancy" point scalars and the arrays asked
+    for; GetNumberOfOccupiedVoxels(), GetFractionVolume(), GetStageSeconds(name).
 
     Examples: the module's (the backends agree).
     """

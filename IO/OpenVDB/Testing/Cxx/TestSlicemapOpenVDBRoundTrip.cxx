@@ -263,6 +263,9 @@ void CheckRotated(vtkImageData* synthetic, const std::string& dir)
 // A label grid: values above 255 in an Int32Grid named "labels", the array
 // type and the table back; a voxelizer's output written dense, not from its
 // tiles; float and negative labels refused.
+void CheckLabelGridErrors(
+  vtkImageData* synthetic, const std::string& dir, vtkSlicemapOpenVDBWriter* writer);
+
 void CheckLabelGrid(vtkImageData* synthetic, const std::string& dir)
 {
   vtkNew<vtkImageData> labels;
@@ -304,14 +307,21 @@ void CheckLabelGrid(vtkImageData* synthetic, const std::string& dir)
       names->GetValue(0) == "a" && contested && contested->GetTuple1(0) == 0 &&
       !fields->GetArray("LabelVoxelCounts"),
     "labels: the table in field data, the columns it has");
-  // a table that is not one fails the read
+  CheckLabelGridErrors(synthetic, dir, writer);
+}
+
+// A label grid's bad table fails its read; a voxelizer's dense output is
+// written; negative and float labels are refused.
+void CheckLabelGridErrors(
+  vtkImageData* synthetic, const std::string& dir, vtkSlicemapOpenVDBWriter* writer)
+{
   writer->SetLabelTable("[1, 2]");
   Expect(writer->Write() == 1, "labels: any string is written");
   vtkNew<vtkTest::ErrorObserver> badTable;
   vtkNew<vtkSlicemapOpenVDBReader> rereader;
   rereader->AddObserver(vtkCommand::ErrorEvent, badTable);
   rereader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, badTable);
-  rereader->SetFileName(path.c_str());
+  rereader->SetFileName(writer->GetFileName());
   rereader->Update();
   Expect(badTable->GetErrorMessage().find("label table is not a JSON object") != std::string::npos,
     "labels: a bad table is named: " + badTable->GetErrorMessage());
