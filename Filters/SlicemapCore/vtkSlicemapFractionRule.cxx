@@ -73,6 +73,17 @@ bool vtkSlicemapVoxelizerBase::CheckFractionMesh(
   return true;
 }
 
+void vtkSlicemapVoxelizerBase::PrepareFraction(vtkPoints* points,
+  const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid,
+  vtkSlicemapVolumeFraction& fraction)
+{
+  // on a closed mesh the winding rule is nonzero
+  fraction.Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
+    this->ResolvedFillRule == PARITY ? PARITY : NONZERO,
+    this->WeldedIds.empty() ? nullptr : this->WeldedIds.data());
+  this->NumberOfCrossingTriangles = fraction.GetNumberOfCrossingTriangles();
+}
+
 void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   vtkImageData* output)
@@ -95,16 +106,12 @@ void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
   fractions->SetNumberOfTuples(static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
     (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1));
   vtkSlicemapVolumeFraction fraction;
-  // on a closed mesh the winding rule is nonzero
-  fraction.Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
-    this->ResolvedFillRule == PARITY ? PARITY : NONZERO,
-    this->WeldedIds.empty() ? nullptr : this->WeldedIds.data());
+  this->PrepareFraction(points, triangles, grid, fraction);
   auto* doubles = vtkDoubleArray::SafeDownCast(fractions);
   const double sum = doubles
     ? fraction.Compute(extent, doubles->GetPointer(0))
     : fraction.Compute(extent, vtkFloatArray::SafeDownCast(fractions)->GetPointer(0));
   this->FractionVolume = sum * grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
-  this->NumberOfCrossingTriangles = fraction.GetNumberOfCrossingTriangles();
   if (fraction.GetNumberOfOutOfRange() > 0)
   {
     vtkWarningMacro(<< fraction.GetNumberOfOutOfRange()

@@ -159,16 +159,7 @@ double vtkSlicemapSignedDistance::VoxelSize(const vtkSlicemapGrid& grid)
 void vtkSlicemapSignedDistance::SetTriangles(
   vtkPoints* points, const vtkIdType* triangles, vtkIdType numberOfTriangles)
 {
-  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
-  this->Points.resize(3 * static_cast<size_t>(n));
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        points->GetPoint(i, &this->Points[3 * i]);
-      }
-    });
+  vtkSlicemapTriangleGeometry::CopyPoints(points, this->Points);
   this->Triangles = triangles;
   this->NumberOfTriangles = numberOfTriangles;
   this->Cache = std::make_unique<Prepared>();

@@ -268,16 +268,7 @@ double vtkSlicemapSurfaceAttributes::BytesPerVoxel() const
 void vtkSlicemapSurfaceAttributes::SetTriangles(vtkPoints* points, const vtkIdType* triangles,
   vtkIdType numberOfTriangles, const vtkIdType* cells, vtkIdType firstCell)
 {
-  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
-  this->Points.resize(3 * static_cast<size_t>(n));
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        points->GetPoint(i, &this->Points[3 * i]);
-      }
-    });
+  vtkSlicemapTriangleGeometry::CopyPoints(points, this->Points);
   // the arrays' tuples as float (the outputs' precision), read once
   for (Source& source : this->Sources)
   {

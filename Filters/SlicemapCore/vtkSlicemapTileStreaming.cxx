@@ -101,10 +101,7 @@ bool vtkSlicemapVoxelizerBase::ValueStreaming(vtkPoints* points,
   if (this->GenerateVolumeFraction && std::strcmp(name, "VolumeFraction") == 0)
   {
     auto fraction = std::make_shared<vtkSlicemapVolumeFraction>();
-    fraction->Prepare(points, triangles.data(), this->NumberOfTriangles, grid,
-      this->ResolvedFillRule == PARITY ? PARITY : NONZERO,
-      this->WeldedIds.empty() ? nullptr : this->WeldedIds.data());
-    this->NumberOfCrossingTriangles = fraction->GetNumberOfCrossingTriangles();
+    this->PrepareFraction(points, triangles, grid, *fraction);
     const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
     this->FractionVolume = 0.0;
     streaming.reset(new vtkSlicemapValueStreaming(this->TileSink, 0.0,

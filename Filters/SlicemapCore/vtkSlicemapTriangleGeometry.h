@@ -7,13 +7,34 @@
  *            (private to FiltersSlicemapCore: surface attributes, signed
  *            distance).
  *
- * Inline, on plain `double[3]`: they run in the inner loops of those passes.
+ * Inline, on plain `double[3]`: they run in the inner loops of those passes;
+ * CopyPoints gives both passes their points in double.
  */
 #ifndef vtkSlicemapTriangleGeometry_h
 #define vtkSlicemapTriangleGeometry_h
 
+#include "vtkPoints.h"   // for vtkPoints
+#include "vtkSMPTools.h" // for vtkSMPTools
+
+#include <vector> // for std::vector
+
 namespace vtkSlicemapTriangleGeometry
 {
+/// `points` (none: empty) as x, y, z a point in double, read in parallel.
+inline void CopyPoints(vtkPoints* points, std::vector<double>& xyz)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  xyz.resize(3 * static_cast<size_t>(n));
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        points->GetPoint(i, &xyz[3 * i]);
+      }
+    });
+}
+
 inline double Dot(const double a[3], const double b[3])
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

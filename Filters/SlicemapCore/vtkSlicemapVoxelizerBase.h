@@ -174,6 +174,7 @@ struct Solid;
 class vtkSlicemapOccupancyAllocation;
 class vtkSlicemapTileSink;
 class vtkSlicemapValueStreaming;
+class vtkSlicemapVolumeFraction;
 class vtkStringArray;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
@@ -994,6 +995,9 @@ private:
   bool CheckFractionMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles);
   void AddVolumeFraction(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], vtkImageData* output);
+  // `fraction` prepared for the update's triangles and fill rule (dense or tiles)
+  void PrepareFraction(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+    const vtkSlicemapGrid& grid, vtkSlicemapVolumeFraction& fraction);
   ///@}
   ///@{
   /**

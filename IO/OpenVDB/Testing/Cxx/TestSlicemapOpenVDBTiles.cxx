@@ -147,6 +147,19 @@ void CompareWrites(vtkSlicemapVoxelizerBase* voxelizer, int gridType, const std:
     what + ": the next update builds the dense output again");
 }
 
+// The GPU filter (tiles of 20 columns, so that leaves straddle them) or the
+// exact one.
+vtkSmartPointer<vtkSlicemapVoxelizerBase> NewVoxelizer(bool gpu)
+{
+  if (!gpu)
+  {
+    return vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+  }
+  vtkNew<vtkSlicemapVoxelizer> voxelizer;
+  voxelizer->GetGPUVoxelizer()->SetTileSizeLimit(20);
+  return voxelizer.Get();
+}
+
 void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const std::string& dir)
 {
   const char* names[] = { "surface", "solid", "conservative" };
@@ -158,17 +171,7 @@ void CheckMeshes(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes, const 
       {
         for (int axis = 0; axis < 3; ++axis)
         {
-          vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer;
-          if (backend == 0)
-          {
-            vtkNew<vtkSlicemapVoxelizer> gpu;
-            gpu->GetGPUVoxelizer()->SetTileSizeLimit(20);
-            voxelizer = gpu;
-          }
-          else
-          {
-            voxelizer = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
-          }
+          vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer = NewVoxelizer(backend == 0);
           voxelizer->SetInputData(meshes[m]);
           voxelizer->SetDimensions(37, 45, 70);
           voxelizer->SetMode(mode);
@@ -260,17 +263,7 @@ void CheckFractions(vtkPolyData* bunny, const std::string& dir)
   {
     for (int backend = 0; backend < 2; ++backend)
     {
-      vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer;
-      if (backend == 0)
-      {
-        vtkNew<vtkSlicemapVoxelizer> gpu;
-        gpu->GetGPUVoxelizer()->SetTileSizeLimit(20);
-        voxelizer = gpu;
-      }
-      else
-      {
-        voxelizer = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
-      }
+      vtkSmartPointer<vtkSlicemapVoxelizerBase> voxelizer = NewVoxelizer(backend == 0);
       voxelizer->SetInputData(bunny);
       voxelizer->SetDimensions(47, 45, 39);
       voxelizer->SetModeToSolid();
