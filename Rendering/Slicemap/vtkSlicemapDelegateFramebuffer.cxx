@@ -86,6 +86,10 @@ int DelegateFramebuffer::Render(
       this->DepthTexture->GetHandle(), 0);
   }
   this->Framebuffer->StartNonOrtho(this->Width, this->Height);
+  // The renderer's background and a cleared depth: a delegate without a
+  // camera pass of its own (ParaView's vtkPVDefaultPass, after the camera
+  // pass outside) would draw into what the framebuffer held.
+  ren->Clear();
   delegate->Render(&scene);
   state->vtkglViewport(0, 0, this->Width, this->Height);
   state->vtkglScissor(0, 0, this->Width, this->Height);

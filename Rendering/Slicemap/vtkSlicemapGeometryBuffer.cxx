@@ -4,10 +4,15 @@
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositePolyDataMapper2.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkSmartPointer.h"
 
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
@@ -48,20 +53,44 @@ void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>&
   }
 }
 
-vtkPolyData* CasterInput(vtkActor* actor)
+std::vector<vtkPolyData*> CasterInputs(vtkActor* actor)
 {
-  if (!actor || !actor->GetVisibility())
-  {
-    return nullptr;
-  }
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  std::vector<vtkPolyData*> inputs;
+  auto* mapper =
+    actor && actor->GetVisibility() ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
   if (!mapper)
   {
-    return nullptr;
+    return inputs;
   }
   mapper->Update();
-  vtkPolyData* pd = mapper->GetInput();
-  return pd && pd->GetNumberOfPoints() > 0 ? pd : nullptr;
+  vtkDataObject* input = mapper->GetInputDataObject(0, 0);
+  auto take = [&inputs](vtkDataObject* leaf)
+  {
+    auto* pd = vtkPolyData::SafeDownCast(leaf);
+    if (pd && pd->GetNumberOfPoints() > 0)
+    {
+      inputs.push_back(pd);
+    }
+  };
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
+  {
+    take(input);
+    return inputs;
+  }
+  auto* compositeMapper = vtkCompositePolyDataMapper2::SafeDownCast(mapper);
+  vtkCompositeDataDisplayAttributes* shown =
+    compositeMapper ? compositeMapper->GetCompositeDataDisplayAttributes() : nullptr;
+  vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataObject* leaf = it->GetCurrentDataObject();
+    if (!shown || !shown->HasBlockVisibility(leaf) || shown->GetBlockVisibility(leaf))
+    {
+      take(leaf);
+    }
+  }
+  return inputs;
 }
 
 namespace
@@ -69,19 +98,19 @@ namespace
 // What Update() uploads, to skip an unchanged scene: each caster (actor,
 // input time, group, matrix) and the groups' opacities.
 std::vector<double> UploadSignature(const std::vector<vtkActor*>& actors,
-  const std::vector<vtkPolyData*>& inputs, const std::vector<int>& groupOf,
+  const std::vector<std::vector<vtkPolyData*>>& inputs, const std::vector<int>& groupOf,
   const std::vector<double>& groupOpacity, double lineWidth)
 {
   std::vector<double> signature(1, lineWidth);
   for (size_t a = 0; a < actors.size(); ++a)
   {
-    if (!inputs[a])
-    {
-      continue;
-    }
     vtkMatrix4x4* m = actors[a]->GetMatrix();
     signature.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(actors[a])));
-    signature.push_back(static_cast<double>(inputs[a]->GetMTime()));
+    for (vtkPolyData* pd : inputs[a])
+    {
+      signature.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(pd)));
+      signature.push_back(static_cast<double>(pd->GetMTime()));
+    }
     signature.push_back(groupOf[a]);
     signature.insert(signature.end(), &m->Element[0][0], &m->Element[0][0] + 16);
   }
@@ -113,10 +142,10 @@ void AppendWorldPoints(
 void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vector<int>& groupOf,
   const std::vector<double>& groupOpacity, double lineWidth)
 {
-  std::vector<vtkPolyData*> inputs;
+  std::vector<std::vector<vtkPolyData*>> inputs;
   for (vtkActor* actor : actors)
   {
-    inputs.push_back(CasterInput(actor));
+    inputs.push_back(CasterInputs(actor));
   }
   std::vector<double> signature = UploadSignature(actors, inputs, groupOf, groupOpacity, lineWidth);
   if (signature == this->Signature && this->VAO)
@@ -133,12 +162,12 @@ void GeometryBuffer::Update(const std::vector<vtkActor*>& actors, const std::vec
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (size_t a = 0; a < actors.size(); ++a)
   {
-    if (inputs[a])
+    for (vtkPolyData* pd : inputs[a])
     {
       const vtkIdType base = static_cast<vtkIdType>(world.size() / 3);
-      AppendWorldPoints(inputs[a], actors[a]->GetMatrix(), world, bounds);
-      AppendTriangles(inputs[a], base, indices[groupOf[a]]);
-      this->AppendRibbons(inputs[a], base, world, ribbons[groupOf[a]]);
+      AppendWorldPoints(pd, actors[a]->GetMatrix(), world, bounds);
+      AppendTriangles(pd, base, indices[groupOf[a]]);
+      this->AppendRibbons(pd, base, world, ribbons[groupOf[a]]);
     }
   }
   // the ribbons' vertices after the meshes' points, placed by FaceRibbons

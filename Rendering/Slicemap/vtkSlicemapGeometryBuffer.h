@@ -91,9 +91,14 @@ private:
 /// `indices` (offset by `base`).
 void AppendTriangles(vtkPolyData* pd, vtkIdType base, std::vector<unsigned int>& indices);
 
-/// The actor's mapper input if it is a visible actor with a vtkPolyDataMapper
-/// and points (the mapper updated), else nullptr.
-vtkPolyData* CasterInput(vtkActor* actor);
+/**
+ * The polydata a visible actor with a vtkPolyDataMapper draws (the mapper
+ * updated): its input, or the visible polydata leaves of a composite input
+ * (vtkCompositePolyDataMapper2's, as ParaView's representations feed it:
+ * blocks its display attributes hide left out), those with points only;
+ * empty when it draws none.
+ */
+std::vector<vtkPolyData*> CasterInputs(vtkActor* actor);
 }
 
 #endif

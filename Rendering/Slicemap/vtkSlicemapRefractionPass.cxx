@@ -45,14 +45,14 @@ const char* const CompositeFiles =
   "glsl/vtkSlicemapCount.glsl, vtkSlicemapRefractionDec.glsl and "
   "vtkSlicemapRefractionImpl.glsl in VTK's full-screen-quad shader";
 
-// The actors that refract: those CasterInput() takes (visible, with a
+// The actors that refract: those CasterInputs() takes (visible, with a
 // vtkPolyDataMapper and points), closed by the caller's word.
 std::vector<vtkActor*> CollectClosedActors(const std::vector<vtkWeakPointer<vtkActor>>& actors)
 {
   std::vector<vtkActor*> glass;
   for (vtkActor* actor : actors)
   {
-    if (CasterInput(actor))
+    if (!CasterInputs(actor).empty())
     {
       glass.push_back(actor);
     }

@@ -244,6 +244,11 @@ vtkOpenGLRenderWindow* StartRender(vtkRenderPass* pass, vtkRenderPass* delegate,
     vtkWarningWithObjectMacro(pass, "No delegate pass: nothing is rendered.");
     return nullptr;
   }
+  if (s->GetRenderer()->GetSelector())
+  {
+    delegate->Render(s);
+    return nullptr;
+  }
   auto* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
   vtkOpenGLRenderWindow* win = UseRenderWindow(pass, ren, current, forget);
   if (!win)

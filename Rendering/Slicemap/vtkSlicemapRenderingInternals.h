@@ -79,7 +79,9 @@ vtkOpenGLRenderWindow* UseRenderWindow(vtkRenderPass* pass, vtkOpenGLRenderer* r
  * window to render into (UseRenderWindow() of the render state's renderer),
  * or nullptr after a warning of `pass` when there is no delegate (nothing is
  * rendered) or an error when the renderer is not a vtkOpenGLRenderer in a
- * vtkOpenGLRenderWindow.
+ * vtkOpenGLRenderWindow. A hardware selector's render (picking, ParaView's
+ * selections) is the delegate's alone: the effects would only change the
+ * colors that encode the ids, so it renders and nullptr is returned.
  */
 vtkOpenGLRenderWindow* StartRender(vtkRenderPass* pass, vtkRenderPass* delegate,
   const vtkRenderState* s, vtkWeakPointer<vtkOpenGLRenderWindow>& current,

@@ -27,6 +27,7 @@
 #include "vtkSlicemapShadowVolumeFS.h"
 #include "vtkSlicemapShadowVolumeVS.h"
 #include "vtkSlicemapShadowVolumes.h"
+#include "vtkSlicemapTransmittancePass.h"
 #include "vtkWeakPointer.h"
 #if __has_include("vtk_glad.h")
 #include "vtk_glad.h" // VTK >= 9.3
@@ -57,10 +58,16 @@ const char* const ProgramFiles =
 const unsigned int ReceiverBit = 0x80;
 
 // The light whose shadows are drawn: the first switched-on one that is not
-// positional (nullptr if none); `positional` tells whether one was skipped.
+// positional, among those carrying vtkSlicemapTransmittancePass::SHADOWING_LIGHT()
+// if some do (nullptr if none); `positional` tells whether one was skipped.
 vtkLight* ShadowLight(vtkRenderer* ren, bool& positional)
 {
-  positional = false;
+  auto keyed = [](vtkLight* light)
+  {
+    vtkInformation* info = light->GetInformation();
+    return info && info->Has(vtkSlicemapTransmittancePass::SHADOWING_LIGHT());
+  };
+  std::vector<vtkLight*> candidates, tagged;
   vtkCollectionSimpleIterator it;
   vtkLightCollection* lights = ren->GetLights();
   lights->InitTraversal(it);
@@ -68,17 +75,22 @@ vtkLight* ShadowLight(vtkRenderer* ren, bool& positional)
   {
     if (light->GetSwitch())
     {
-      if (!light->GetPositional())
-      {
-        return light;
-      }
-      positional = true;
+      (keyed(light) ? tagged : candidates).push_back(light);
     }
+  }
+  positional = false;
+  for (vtkLight* light : tagged.empty() ? candidates : tagged)
+  {
+    if (!light->GetPositional())
+    {
+      return light;
+    }
+    positional = true;
   }
   return nullptr;
 }
 
-// The renderer's actors that carry `key` (and that CasterInput() takes);
+// The renderer's actors that carry `key` (and that CasterInputs() takes);
 // all of them, not only the render state's: VTK's frustum culler leaves out
 // props outside the view, whose shadows may still fall into it.
 std::vector<vtkActor*> ActorsWithKey(vtkRenderer* ren, vtkInformationIntegerKey* key)
@@ -90,7 +102,7 @@ std::vector<vtkActor*> ActorsWithKey(vtkRenderer* ren, vtkInformationIntegerKey*
   while (vtkActor* actor = actors->GetNextActor(it))
   {
     vtkInformation* keys = actor->GetPropertyKeys();
-    if (keys && keys->Has(key) && vtkSlicemapRendering::CasterInput(actor))
+    if (keys && keys->Has(key) && !vtkSlicemapRendering::CasterInputs(actor).empty())
     {
       found.push_back(actor);
     }
@@ -114,10 +126,14 @@ bool HasExtension(const char* name)
 }
 
 // An actor's mesh is rebuilt when its input, the input's time or its matrix change.
-std::vector<double> MeshSignature(vtkActor* actor, vtkPolyData* pd)
+std::vector<double> MeshSignature(vtkActor* actor, const std::vector<vtkPolyData*>& inputs)
 {
-  std::vector<double> signature = { static_cast<double>(reinterpret_cast<uintptr_t>(pd)),
-    static_cast<double>(pd->GetMTime()) };
+  std::vector<double> signature;
+  for (vtkPolyData* pd : inputs)
+  {
+    signature.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(pd)));
+    signature.push_back(static_cast<double>(pd->GetMTime()));
+  }
   const double* m = actor->GetMatrix()->GetData();
   signature.insert(signature.end(), m, m + 16);
   return signature;
@@ -180,12 +196,12 @@ struct vtkSlicemapShadowVolumePass::Internals
 
 const WorldMesh& vtkSlicemapShadowVolumePass::Internals::Mesh(vtkActor* actor)
 {
-  vtkPolyData* pd = vtkSlicemapRendering::CasterInput(actor);
+  const std::vector<vtkPolyData*> inputs = vtkSlicemapRendering::CasterInputs(actor);
   CachedMesh& cached = this->Meshes[actor];
-  std::vector<double> signature = MeshSignature(actor, pd);
+  std::vector<double> signature = MeshSignature(actor, inputs);
   if (signature != cached.Signature)
   {
-    BuildWorldMesh(pd, actor->GetMatrix(), cached.Mesh);
+    BuildWorldMesh(inputs, actor->GetMatrix(), cached.Mesh);
     cached.Signature = std::move(signature);
   }
   return cached.Mesh;

@@ -7,7 +7,8 @@
  *
  * The pass draws the scene with its delegate, then the shadows of one
  * directional light (the renderer's first switched-on light that is not
- * positional) as stencil shadow volumes, counted **z-pass**: each volume
+ * positional, among those carrying vtkSlicemapTransmittancePass::SHADOWING_LIGHT()
+ * if some do) as stencil shadow volumes, counted **z-pass**: each volume
  * face in front of the visible surface adds 1 (facing the camera) or
  * subtracts 1 (facing away) in the stencil, so a pixel's count is nonzero
  * where its visible point lies inside a shadow volume. Receiver pixels with a

@@ -137,32 +137,35 @@ std::vector<Placement> SideLevels(const VolumeCuts& cuts, bool clamped)
 }
 }
 
-void BuildWorldMesh(vtkPolyData* pd, vtkMatrix4x4* matrix, WorldMesh& mesh)
+void BuildWorldMesh(const std::vector<vtkPolyData*>& inputs, vtkMatrix4x4* matrix, WorldMesh& mesh)
 {
-  std::vector<unsigned int> indices;
-  vtkSlicemapRendering::AppendTriangles(pd, 0, indices);
-  vtkPoints* points = pd->GetPoints();
   std::map<std::array<double, 3>, vtkIdType> welded;
-  std::vector<vtkIdType> remap(points->GetNumberOfPoints(), -1);
   mesh.Points.clear();
   mesh.Triangles.clear();
-  for (unsigned int i : indices)
+  for (vtkPolyData* pd : inputs)
   {
-    if (remap[i] < 0)
+    std::vector<unsigned int> indices;
+    vtkSlicemapRendering::AppendTriangles(pd, 0, indices);
+    vtkPoints* points = pd->GetPoints();
+    std::vector<vtkIdType> remap(points->GetNumberOfPoints(), -1);
+    for (unsigned int i : indices)
     {
-      double p[4] = { 0, 0, 0, 1 };
-      points->GetPoint(i, p);
-      const auto inserted = welded.emplace(
-        std::array<double, 3>{ p[0], p[1], p[2] }, static_cast<vtkIdType>(mesh.Points.size() / 3));
-      remap[i] = inserted.first->second;
-      if (inserted.second)
+      if (remap[i] < 0)
       {
-        double q[4];
-        matrix->MultiplyPoint(p, q);
-        mesh.Points.insert(mesh.Points.end(), { q[0] / q[3], q[1] / q[3], q[2] / q[3] });
+        double p[4] = { 0, 0, 0, 1 };
+        points->GetPoint(i, p);
+        const auto inserted = welded.emplace(std::array<double, 3>{ p[0], p[1], p[2] },
+          static_cast<vtkIdType>(mesh.Points.size() / 3));
+        remap[i] = inserted.first->second;
+        if (inserted.second)
+        {
+          double q[4];
+          matrix->MultiplyPoint(p, q);
+          mesh.Points.insert(mesh.Points.end(), { q[0] / q[3], q[1] / q[3], q[2] / q[3] });
+        }
       }
+      mesh.Triangles.push_back(remap[i]);
     }
-    mesh.Triangles.push_back(remap[i]);
   }
   EdgeBalance balance;
   for (size_t t = 0; t < mesh.Triangles.size(); t += 3)

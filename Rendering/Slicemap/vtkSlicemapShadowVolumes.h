@@ -31,9 +31,10 @@ struct WorldMesh
   vtkIdType OpenEdge[2] = { -1, -1 }; // the first edge that is not, when not closed
 };
 
-/// `pd`'s polygons and strips as triangles through `matrix` (row-major model
-/// to world, the actor's), welded and checked for closedness.
-void BuildWorldMesh(vtkPolyData* pd, vtkMatrix4x4* matrix, WorldMesh& mesh);
+/// The polygons and strips of `inputs` (an actor's, CasterInputs()) as
+/// triangles through `matrix` (row-major model to world, the actor's),
+/// welded across them and checked for closedness.
+void BuildWorldMesh(const std::vector<vtkPolyData*>& inputs, vtkMatrix4x4* matrix, WorldMesh& mesh);
 
 /// A directional light's frame: W the direction the light travels, U and V
 /// across it. A point's light depth is its dot product with W.

@@ -4,6 +4,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -65,21 +67,37 @@ void DeleteTextures(LightMap& map)
 
 // ---- casters --------------------------------------------------------------
 
+/// Whether the information (may be null) carries the key.
+bool Carries(vtkInformation* info, vtkInformationIntegerKey* key)
+{
+  return info && info->Has(key);
+}
+
 /**
  * Every visible actor with polydata that blocks light (the renderer's list,
- * not the culled one: props out of view still cast into it), and its opacity
- * in 1/64 steps.
+ * not the culled one: props out of view still cast into it), those carrying
+ * CASTER() only if some do, and its opacity in 1/64 steps.
  */
 void CollectCasters(vtkRenderer* ren, int mode, double blockerOpacity,
   std::vector<vtkActor*>& casters, std::vector<double>& opacities)
 {
+  std::vector<vtkActor*> candidates;
+  bool keyed = false;
   vtkPropCollection* props = ren->GetViewProps();
   vtkCollectionSimpleIterator pit;
   props->InitTraversal(pit);
   while (vtkProp* prop = props->GetNextProp(pit))
   {
     auto* actor = vtkActor::SafeDownCast(prop);
-    vtkPolyData* pd = CasterInput(actor);
+    if (!CasterInputs(actor).empty())
+    {
+      candidates.push_back(actor);
+      keyed = keyed || Carries(actor->GetPropertyKeys(), Pass::CASTER());
+    }
+  }
+  for (vtkActor* actor : candidates)
+  {
+    const bool pd = !keyed || Carries(actor->GetPropertyKeys(), Pass::CASTER());
     const double opacity = !pd   ? 0.0
       : mode == Pass::EXTINCTION ? 1.0
       : blockerOpacity >= 0      ? blockerOpacity
@@ -139,7 +157,11 @@ void GroupByOpacity(const std::vector<vtkActor*>& casters, const std::vector<dou
       groups.emplace_back(opacities[c], 0.0);
       it = groups.end() - 1;
     }
-    it->second += static_cast<double>(CasterInput(casters[c])->GetNumberOfCells()) + 1;
+    for (vtkPolyData* pd : CasterInputs(casters[c]))
+    {
+      it->second += static_cast<double>(pd->GetNumberOfCells());
+    }
+    it->second += 1;
     groupOf.push_back(static_cast<int>(it - groups.begin()));
   }
   while (groups.size() > static_cast<size_t>(Pass::MaximumNumberOfOpacityGroups))
@@ -243,6 +265,12 @@ std::vector<LightMap> vtkSlicemapTransmittancePass::Internals::FitLights(
   shadowOfLight.clear();
   vtkLightCollection* lightList = ren->GetLights();
   vtkCollectionSimpleIterator lit;
+  bool keyed = false;
+  lightList->InitTraversal(lit);
+  while (vtkLight* light = lightList->GetNextLight(lit))
+  {
+    keyed = keyed || (light->GetSwitch() && Carries(light->GetInformation(), SHADOWING_LIGHT()));
+  }
   lightList->InitTraversal(lit);
   int lightIndex = 0;
   while (vtkLight* light = lightList->GetNextLight(lit))
@@ -253,7 +281,9 @@ std::vector<LightMap> vtkSlicemapTransmittancePass::Internals::FitLights(
     }
     const int index = lightIndex++;
     shadowOfLight.push_back(-1);
-    if (!haveCasters || light->LightTypeIsHeadlight() ||
+    const bool casts =
+      keyed ? Carries(light->GetInformation(), SHADOWING_LIGHT()) : !light->LightTypeIsHeadlight();
+    if (!haveCasters || !casts ||
       lights.size() >= static_cast<size_t>(MaximumNumberOfShadowingLights))
     {
       continue;
@@ -521,6 +551,8 @@ void vtkSlicemapTransmittancePass::Internals::UnbindSlicemaps(vtkOpenGLRenderWin
 }
 
 vtkStandardNewMacro(vtkSlicemapTransmittancePass);
+vtkInformationKeyMacro(vtkSlicemapTransmittancePass, CASTER, Integer);
+vtkInformationKeyMacro(vtkSlicemapTransmittancePass, SHADOWING_LIGHT, Integer);
 
 vtkSlicemapTransmittancePass::vtkSlicemapTransmittancePass()
   : Internal(new Internals(this))

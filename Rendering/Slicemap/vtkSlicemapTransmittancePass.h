@@ -33,7 +33,9 @@
  *
  * Usage: renderer->SetPass(pass); the default delegate is a
  * vtkRenderStepsPass, so the renderer draws as usual otherwise. Lights:
- * every switched-on scene or camera light casts (headlights do not), up to 4.
+ * every switched-on scene or camera light casts (headlights do not), up to 4,
+ * or only those carrying SHADOWING_LIGHT() when one does. Casters: see
+ * CASTER() and the warning below.
  *
  * Ownership: the renderer owns its pass and the render window its
  * renderers, and VTK's mappers keep the vtkOpenGLRenderPass that last drew
@@ -68,6 +70,7 @@
 
 #include <memory> // for unique_ptr
 
+class vtkInformationIntegerKey;
 class vtkIntArray;
 class vtkLight;
 class vtkMatrix4x4;
@@ -91,6 +94,21 @@ public:
   static constexpr int MaximumNumberOfShadowingLights = 4;
   /// Most opacity groups (one slicemap each) in OPACITY mode.
   static constexpr int MaximumNumberOfOpacityGroups = 4;
+
+  /**
+   * A prop key (vtkProp::SetPropertyKeys): when some actor carries it, only
+   * the actors that do cast (a scene whose other actors are annotations, as
+   * ParaView's render view's are); without any, every caster does. The value
+   * is not read.
+   */
+  static vtkInformationIntegerKey* CASTER();
+  /**
+   * A light key (vtkLight::GetInformation()): when some switched-on light
+   * carries it, only the lights that do cast (a headlight too), up to
+   * MaximumNumberOfShadowingLights; vtkSlicemapShadowVolumePass takes the
+   * first such directional light. The value is not read.
+   */
+  static vtkInformationIntegerKey* SHADOWING_LIGHT();
 
   ///@{
   /**

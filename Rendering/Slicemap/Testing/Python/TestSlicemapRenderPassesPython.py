@@ -85,6 +85,71 @@ class TestSlicemapRenderPassesPython(unittest.TestCase):
         self.assertTrue(compare(window, "TestSlicemapRefractionBunny"))
         window.Finalize()
 
+    def test_composite_inputs_and_keys(self):
+        """Composite inputs (ParaView's representations feed their mapper a
+        multiblock) cast their visible blocks; CASTER() and SHADOWING_LIGHT()
+        narrow the casters and the lights to those marked."""
+        from vtkmodules.vtkCommonCore import vtkInformation
+        from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+        from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+        from vtkmodules.vtkRenderingCore import (
+            vtkActor,
+            vtkCompositeDataDisplayAttributes,
+            vtkLight,
+            vtkPolyDataMapper,
+            vtkRenderer,
+        )
+        from vtkmodules.vtkRenderingOpenGL2 import vtkCompositePolyDataMapper2
+
+        def mesh(source, center):
+            source.SetCenter(*center)
+            source.Update()
+            return source.GetOutput()
+
+        def actor(mapper, data):
+            mapper.SetInputDataObject(data)
+            shown = vtkActor()
+            shown.SetMapper(mapper)
+            return shown
+
+        shown, hidden = mesh(vtkSphereSource(), (0, 0, 0)), mesh(vtkSphereSource(), (2, 0, 0))
+        blocks = vtkMultiBlockDataSet()
+        blocks.SetBlock(0, shown)
+        blocks.SetBlock(1, hidden)
+        attributes = vtkCompositeDataDisplayAttributes()
+        attributes.SetBlockVisibility(hidden, False)
+        spheres = actor(vtkCompositePolyDataMapper2(), blocks)
+        spheres.GetMapper().SetCompositeDataDisplayAttributes(attributes)
+        cube = actor(vtkPolyDataMapper(), mesh(vtkCubeSource(), (0, 0, -2)))
+        renderer = vtkRenderer()
+        renderer.AddActor(spheres)
+        renderer.AddActor(cube)
+        lights = [vtkLight(), vtkLight()]
+        for light, position in zip(lights, ((0, 0, 5), (5, 0, 0))):
+            light.SetLightTypeToSceneLight()
+            light.SetPosition(*position)
+            renderer.AddLight(light)
+        p = slicemap.vtkSlicemapTransmittancePass()
+        p.SetResolution(64)
+        p.SetNumberOfSlices(32)
+        renderer.SetPass(p)
+        window = effects.offscreen_window(64, 64)
+        window.AddRenderer(renderer)
+        window.Render()
+        self.assertEqual(p.GetNumberOfCasterTriangles(), shown.GetNumberOfPolys() + 12)
+        self.assertEqual(p.GetNumberOfShadowingLights(), 2)
+
+        cube.SetPropertyKeys(vtkInformation())
+        cube.GetPropertyKeys().Set(slicemap.vtkSlicemapTransmittancePass.CASTER(), 1)
+        lights[1].SetInformation(vtkInformation())
+        lights[1].GetInformation().Set(slicemap.vtkSlicemapTransmittancePass.SHADOWING_LIGHT(), 1)
+        spheres.Modified()
+        window.Render()
+        self.assertEqual(p.GetNumberOfCasterTriangles(), 12)
+        self.assertEqual(p.GetNumberOfShadowingLights(), 1)
+        self.assertIs(p.GetShadowingLight(0), lights[1])
+        window.Finalize()
+
     def test_options_are_clamped(self):
         p = slicemap.vtkSlicemapTransmittancePass()
         p.SetNumberOfSlices(20000)
