@@ -1,6 +1,7 @@
 # The ParaView flavour: Slicemap's modules, from the same sources, built
 # against ParaView's own VTK, plus the "Slicemap" plugin (server-manager XML:
-# the Voxelize filters, the OFF and OpenVDB readers, the OpenVDB writer).
+# the Voxelize filters, the OFF and OpenVDB readers, the OpenVDB writer, the
+# "Render View (Slicemap)" of Views/).
 # A project of its own, since ParaView's VTK cannot be mixed with Debian's VTK
 # 9.1 in one build: scripts/setup-paraview.sh configures it against the
 # ParaView unpacked into a private prefix.
@@ -17,12 +18,13 @@ include(GNUInstallDirs)
 
 # Only the components a plugin needs: the whole ParaView would ask for Qt's
 # development files.
-find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 # ParaView's own VTK (VTK_DIR now points into ParaView's package), with the
 # modules Slicemap's modules use, so that their packages (GL, X11, GLEW) are found.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonTransforms
-  CommonMath CommonMisc FiltersCore IOCore RenderingCore RenderingOpenGL2 opengl
+  CommonMath CommonMisc FiltersCore FiltersGeometry IOCore ParallelCore RenderingCore
+  RenderingOpenGL2 opengl
   Python WrappingPythonCore)
 # Where the wrapped modules go in this build (package slicemap_paraview).
 set(SLICEMAP_PARAVIEW_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")

@@ -12,13 +12,16 @@ set(slicemap_plugin_modules
     Slicemap::IOSlicemapGeometry
     Slicemap::IOSlicemapOpenVDB
 )
+# The render view with the passes: ParaView's own module (RemotingViews)
+# under it, so it is in the plugin but not in the Python package below.
+set(slicemap_plugin_view_modules Slicemap::RemotingSlicemapViews)
 paraview_add_plugin(Slicemap
   REQUIRED_ON_SERVER
   # The panels show each property's <Documentation>; the Qt help pages would
   # need Qt's help tools besides.
   XML_DOCUMENTATION OFF
   VERSION "${PROJECT_VERSION}"
-  MODULES ${slicemap_plugin_modules}
+  MODULES ${slicemap_plugin_modules} ${slicemap_plugin_view_modules}
   MODULE_FILES
     "${slicemap_root}/Common/Slicemap/vtk.module"
     "${slicemap_root}/Rendering/SlicemapCore/vtk.module"
@@ -29,12 +32,14 @@ paraview_add_plugin(Slicemap
     "${slicemap_root}/Filters/SlicemapAuto/vtk.module"
     "${slicemap_root}/IO/Geometry/vtk.module"
     "${slicemap_root}/IO/OpenVDB/vtk.module"
+    "${slicemap_root}/ParaView/Views/vtk.module"
   # The modules' own tests belong to the VTK 9.1 build (they link its helpers).
   MODULE_ARGS
     TEST_DIRECTORY_NAME NONE
   SERVER_MANAGER_XML
     SlicemapFilters.xml
     SlicemapReaders.xml
+    SlicemapViews.xml
     SlicemapWriters.xml)
 
 # The same modules for pvpython and pvbatch's Python, against ParaView's VTK:

@@ -65,3 +65,20 @@ endforeach ()
 slicemap_paraview_test(Pieces FIXTURES_REQUIRED SlicemapParaViewPieces COMMAND
   "${slicemap_vtk_python}" "${slicemap_scripts}/TestParaViewPieces.py"
   "${slicemap_output}/pieces-1.pvti" "${slicemap_output}/pieces-2.pvti" 2)
+
+# The "Render View (Slicemap)": its effects against baselines (and shadows
+# off or a wrong colour failing them), selection, bad input, a state file
+# saved, then loaded back by a fresh pvpython.
+set(slicemap_view_test "${slicemap_scripts}/TestParaViewSlicemapView.py")
+slicemap_paraview_test(SlicemapView FIXTURES_SETUP SlicemapParaViewState COMMAND
+  "${slicemap_bin}/pvpython" "${slicemap_view_test}" "${SLICEMAP_PARAVIEW_PLUGIN}" "${slicemap_output}")
+slicemap_paraview_test(SlicemapViewState FIXTURES_REQUIRED SlicemapParaViewState COMMAND
+  "${slicemap_bin}/pvpython" "${slicemap_view_test}" "${SLICEMAP_PARAVIEW_PLUGIN}" "${slicemap_output}"
+  load-state)
+# The view under pvbatch with IceT: one rank and two give the baseline.
+foreach (ranks IN ITEMS 1 2)
+  slicemap_paraview_test(SlicemapView-pvbatch-${ranks} COMMAND
+    "${SLICEMAP_MPIEXEC}" -n ${ranks} --oversubscribe "${slicemap_bin}/pvbatch"
+    "${slicemap_scripts}/TestParaViewSlicemapViewParallel.py" "${SLICEMAP_PARAVIEW_PLUGIN}"
+    "${slicemap_output}")
+endforeach ()
