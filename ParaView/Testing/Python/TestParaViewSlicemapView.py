@@ -66,8 +66,7 @@ def check(condition, message):
 
 
 def clear():
-    """Delete the views and sources (ResetSession instead crashed pvpython 5.11
-    in an X error handler once a view had rendered shadow volumes)."""
+    """Delete the views and sources: every scene in one session, as in the GUI."""
     for view in simple.GetViews():
         simple.Delete(view)
     for source in list(simple.GetSources().values()):
@@ -211,7 +210,7 @@ def run(plugin, output, part):
 def main(plugin, output, part="all"):
     try:
         run(plugin, output, part)
-    except SystemExit as failure:  # said before ParaView's teardown, which may not return
+    except SystemExit as failure:  # said first: pvpython 5.11 crashes after a SystemExit
         print(failure, file=sys.stderr, flush=True)
         raise
 
