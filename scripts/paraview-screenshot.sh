@@ -28,7 +28,7 @@ import sys
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 from slicemap import effects
 branches, foliage = effects.tree(leaves=4000)
-for name, data in (("ground", effects.ground_plane(5.0)), ("branches", branches), ("foliage", foliage)):
+for name, data in (("ground", effects.ground_plane(2.5)), ("branches", branches), ("foliage", foliage)):
     writer = vtkXMLPolyDataWriter()
     writer.SetFileName(os.path.join(sys.argv[1], name + ".vtp"))
     writer.SetInputData(data)
