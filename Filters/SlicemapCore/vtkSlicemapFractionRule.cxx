@@ -6,14 +6,23 @@
 #include "vtkSlicemapVoxelizerBase.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkSlicemapComponents.h"
 #include "vtkSlicemapGrid.h"
+#include "vtkSlicemapLabelOverlap.h"
 #include "vtkSlicemapVolumeFraction.h"
 #include "vtkTimerLog.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <utility>
 
 bool vtkSlicemapVoxelizerBase::ValidateFraction()
 {
@@ -30,9 +39,10 @@ bool vtkSlicemapVoxelizerBase::ValidateFraction()
   {
     why = "needs the uniform grid: the adaptive grid's voxels are not boxes of one grid";
   }
-  else if (this->LabelSource != LABELS_NONE)
+  else if (this->LabelSource != LABELS_NONE && this->TileSink)
   {
-    why = "is not defined per label yet: voxelize without labels";
+    why = "with labels needs a dense output: a tile sink takes the labels or the fractions, "
+          "not both";
   }
   if (why)
   {
@@ -43,17 +53,19 @@ bool vtkSlicemapVoxelizerBase::ValidateFraction()
 }
 
 bool vtkSlicemapVoxelizerBase::CheckFractionMesh(
-  vtkPoints* points, const std::vector<vtkIdType>& triangles)
+  vtkPoints* points, const std::vector<vtkIdType>& triangles, vtkIdType label)
 {
   if (!this->GenerateVolumeFraction || this->NumberOfTriangles == 0)
   {
     return true;
   }
+  // labels: each label's part on its own
+  const std::string what = label > 0 ? "label " + std::to_string(label) + "'s part" : "the mesh";
   if (this->ResolvedMode != SOLID)
   {
-    vtkErrorMacro("GenerateVolumeFraction needs a closed mesh: Mode Auto found "
-      << this->NumberOfOpenEdges << " open edges and chose " << this->GetResolvedModeAsString()
-      << ", which has no volume.");
+    vtkErrorMacro("GenerateVolumeFraction needs a closed mesh: Mode Auto found, in "
+      << what << ", " << this->NumberOfOpenEdges << " open edges and chose "
+      << this->GetResolvedModeAsString() << ", which has no volume.");
     return false;
   }
   vtkIdType open = this->NumberOfOpenEdges;
@@ -63,8 +75,8 @@ bool vtkSlicemapVoxelizerBase::CheckFractionMesh(
   }
   if (open > 0)
   {
-    vtkErrorMacro("GenerateVolumeFraction needs a closed mesh; this one has "
-      << open
+    vtkErrorMacro("GenerateVolumeFraction needs a closed mesh; "
+      << what << " has " << open
       << " open edges. Parity and nonzero have no solid there, and the winding rule's "
          "boundary near a hole is the curved surface w = 1/2, not a polygon that a "
          "voxel's box can be clipped by exactly: close the holes first.");
@@ -84,6 +96,140 @@ void vtkSlicemapVoxelizerBase::PrepareFraction(vtkPoints* points,
   this->NumberOfCrossingTriangles = fraction.GetNumberOfCrossingTriangles();
 }
 
+namespace
+{
+// The fractions' array of `voxels` values (float or double), zeroed.
+vtkSmartPointer<vtkDataArray> NewFractions(int precision, vtkIdType voxels)
+{
+  vtkSmartPointer<vtkDataArray> fractions;
+  if (precision == vtkAlgorithm::DOUBLE_PRECISION)
+  {
+    fractions = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    fractions = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  fractions->SetName("VolumeFraction");
+  fractions->SetNumberOfTuples(voxels);
+  return fractions;
+}
+
+vtkIdType NumberOfVoxels(const int e[6])
+{
+  return static_cast<vtkIdType>(e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1);
+}
+
+// Voxel (i, j, k)'s index among the voxels of `e` (x fastest).
+vtkIdType VoxelIndex(const int e[6], int i, int j, int k)
+{
+  return (static_cast<vtkIdType>(k - e[4]) * (e[3] - e[2] + 1) + (j - e[2])) * (e[1] - e[0] + 1) +
+    (i - e[0]);
+}
+
+// The background voxels (label 0) a part's fractions reach: index, fraction.
+using Background = std::vector<std::pair<vtkIdType, double>>;
+
+// A part's fractions (`values`, over `sub` within `extent`) into `out` where
+// `labels` names the part (`id`), those of the background voxels it reaches
+// appended to `background`; returns the sum of the first (in row order).
+template <class L, class T>
+double Scatter(const L* labels, vtkIdType id, const int extent[6], const int sub[6],
+  const double* values, T* out, Background& background)
+{
+  const int nx = sub[1] - sub[0] + 1, ny = sub[3] - sub[2] + 1;
+  const vtkIdType rows = static_cast<vtkIdType>(ny) * (sub[5] - sub[4] + 1);
+  std::vector<double> sums(static_cast<size_t>(rows), 0.0);
+  vtkSMPThreadLocal<Background> found;
+  vtkSMPTools::For(0, rows,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      Background& local = found.Local();
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const vtkIdType first = VoxelIndex(
+          extent, sub[0], sub[2] + static_cast<int>(r % ny), sub[4] + static_cast<int>(r / ny));
+        const double* row = values + r * nx;
+        for (int i = 0; i < nx; ++i)
+        {
+          const auto label = static_cast<vtkIdType>(labels[first + i]);
+          if (label == id)
+          {
+            out[first + i] = static_cast<T>(row[i]);
+            sums[r] += row[i];
+          }
+          else if (label == 0 && row[i] > 0.0)
+          {
+            local.emplace_back(first + i, row[i]);
+          }
+        }
+      }
+    });
+  for (const Background& local : found)
+  {
+    background.insert(background.end(), local.begin(), local.end());
+  }
+  return std::accumulate(sums.begin(), sums.end(), 0.0);
+}
+
+// Scatter for the types of `labels` (unsigned char, short or int) and `fractions`.
+double ScatterArrays(vtkDataArray* labels, vtkIdType id, const int extent[6], const int sub[6],
+  const double* values, vtkDataArray* fractions, Background& background)
+{
+  const auto into = [&](auto* out)
+  {
+    void* pointer = labels->GetVoidPointer(0);
+    switch (labels->GetDataType())
+    {
+      case VTK_UNSIGNED_CHAR:
+        return Scatter(
+          static_cast<const unsigned char*>(pointer), id, extent, sub, values, out, background);
+      case VTK_UNSIGNED_SHORT:
+        return Scatter(
+          static_cast<const unsigned short*>(pointer), id, extent, sub, values, out, background);
+      default:
+        return Scatter(
+          static_cast<const unsigned int*>(pointer), id, extent, sub, values, out, background);
+    }
+  };
+  auto* doubles = vtkDoubleArray::SafeDownCast(fractions);
+  return doubles ? into(doubles->GetPointer(0))
+                 : into(vtkFloatArray::SafeDownCast(fractions)->GetPointer(0));
+}
+
+// The parts as one mesh (each oriented as its solid was voxelized).
+void WholeMesh(const std::vector<vtkSlicemapFractionPart>& parts, vtkPoints* points,
+  std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& welded)
+{
+  bool anyWelded = false;
+  for (const vtkSlicemapFractionPart& part : parts)
+  {
+    anyWelded |= !part.Welded.empty();
+  }
+  for (const vtkSlicemapFractionPart& part : parts)
+  {
+    if (!part.Points)
+    {
+      continue;
+    }
+    const vtkIdType offset = points->GetNumberOfPoints();
+    const vtkIdType n = part.Points->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->InsertNextPoint(part.Points->GetPoint(i));
+      if (anyWelded)
+      {
+        welded.push_back(offset + (part.Welded.empty() ? i : part.Welded[i]));
+      }
+    }
+    for (vtkIdType id : part.Triangles)
+    {
+      triangles.push_back(offset + id);
+    }
+  }
+}
+}
+
 void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   vtkImageData* output)
@@ -93,18 +239,8 @@ void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
     return;
   }
   const double start = vtkTimerLog::GetUniversalTime();
-  vtkSmartPointer<vtkDataArray> fractions;
-  if (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION)
-  {
-    fractions = vtkSmartPointer<vtkDoubleArray>::New();
-  }
-  else
-  {
-    fractions = vtkSmartPointer<vtkFloatArray>::New();
-  }
-  fractions->SetName("VolumeFraction");
-  fractions->SetNumberOfTuples(static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
-    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1));
+  vtkSmartPointer<vtkDataArray> fractions =
+    NewFractions(this->VolumeFractionPrecision, NumberOfVoxels(extent));
   vtkSlicemapVolumeFraction fraction;
   this->PrepareFraction(points, triangles, grid, fraction);
   auto* doubles = vtkDoubleArray::SafeDownCast(fractions);
@@ -112,12 +248,149 @@ void vtkSlicemapVoxelizerBase::AddVolumeFraction(vtkPoints* points,
     ? fraction.Compute(extent, doubles->GetPointer(0))
     : fraction.Compute(extent, vtkFloatArray::SafeDownCast(fractions)->GetPointer(0));
   this->FractionVolume = sum * grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
-  if (fraction.GetNumberOfOutOfRange() > 0)
+  this->WarnFractionRange(fraction.GetNumberOfOutOfRange());
+  output->GetPointData()->AddArray(fractions);
+  this->AddStage("fraction", vtkTimerLog::GetUniversalTime() - start);
+}
+
+void vtkSlicemapVoxelizerBase::WarnFractionRange(vtkIdType outOfRange)
+{
+  if (outOfRange > 0)
   {
-    vtkWarningMacro(<< fraction.GetNumberOfOutOfRange()
+    vtkWarningMacro(<< outOfRange
                     << " volume fractions were off [0, 1] by more than rounding (clamped): "
                        "the mesh has coplanar overlapping faces or is not closed.");
   }
+}
+
+bool vtkSlicemapVoxelizerBase::KeepFractionPart(
+  vtkPoints* points, const std::vector<vtkIdType>& triangles, vtkSlicemapFractionPart& part)
+{
+  if (!this->CheckFractionMesh(points, triangles, part.Label))
+  {
+    return false;
+  }
+  part.Points = points;
+  part.Triangles.assign(triangles.begin(), triangles.begin() + 3 * this->NumberOfTriangles);
+  part.Welded = this->WeldedIds;
+  return true;
+}
+
+void vtkSlicemapVoxelizerBase::AddLabelFractions(const std::vector<vtkSlicemapFractionPart>& parts,
+  const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const vtkSlicemapGrid& grid,
+  const int extent[6], vtkImageData* output)
+{
+  if (!this->GenerateVolumeFraction)
+  {
+    return;
+  }
+  const double start = vtkTimerLog::GetUniversalTime();
+  const double voxelVolume = grid.Spacing(0) * grid.Spacing(1) * grid.Spacing(2);
+  vtkSmartPointer<vtkDataArray> fractions =
+    NewFractions(this->VolumeFractionPrecision, NumberOfVoxels(extent));
+  fractions->Fill(0.0);
+  vtkDataArray* labels = output->GetPointData()->GetArray("Labels");
+  vtkNew<vtkDoubleArray> volumes;
+  volumes->SetName("LabelFractionVolumes");
+  std::vector<double> values;
+  Background background;
+  double sum = 0.0;
+  vtkIdType outOfRange = 0;
+  this->NumberOfCrossingTriangles = 0;
+  for (size_t l = 0; l < parts.size(); ++l)
+  {
+    // the part's fractions over its block within the extent (0 beyond it)
+    int sub[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      sub[2 * a] = std::max(solids[l].Extent[2 * a], extent[2 * a]);
+      sub[2 * a + 1] = std::min(solids[l].Extent[2 * a + 1], extent[2 * a + 1]);
+    }
+    double volume = 0.0;
+    if (parts[l].Points && !parts[l].Triangles.empty() && sub[0] <= sub[1] && sub[2] <= sub[3] &&
+      sub[4] <= sub[5])
+    {
+      vtkSlicemapVolumeFraction fraction;
+      fraction.Prepare(parts[l].Points, parts[l].Triangles.data(),
+        static_cast<vtkIdType>(parts[l].Triangles.size() / 3), grid, this->FractionFillRule(),
+        parts[l].Welded.empty() ? nullptr : parts[l].Welded.data());
+      values.resize(static_cast<size_t>(NumberOfVoxels(sub)));
+      volume = fraction.Compute(sub, values.data());
+      outOfRange += fraction.GetNumberOfOutOfRange();
+      this->NumberOfCrossingTriangles += fraction.GetNumberOfCrossingTriangles();
+      sum +=
+        ScatterArrays(labels, parts[l].Label, extent, sub, values.data(), fractions, background);
+    }
+    volumes->InsertNextValue(volume * voxelVolume);
+  }
+  sum += this->SettleBackground(parts, grid, extent, background, fractions);
+  this->FractionVolume = sum * voxelVolume;
+  this->WarnFractionRange(outOfRange);
   output->GetPointData()->AddArray(fractions);
+  output->GetFieldData()->AddArray(volumes);
   this->AddStage("fraction", vtkTimerLog::GetUniversalTime() - start);
+}
+
+double vtkSlicemapVoxelizerBase::SettleBackground(const std::vector<vtkSlicemapFractionPart>& parts,
+  const vtkSlicemapGrid& grid, const int extent[6],
+  std::vector<std::pair<vtkIdType, double>>& background, vtkDataArray* fractions)
+{
+  // A voxel with label 0 that one part reaches has that part's fraction (no
+  // other part's surface meets its box, which is then outside them all);
+  // those that several reach take the whole input's, computed over their bounds.
+  vtkSMPTools::Sort(background.begin(), background.end());
+  double sum = 0.0;
+  std::vector<vtkIdType> shared;
+  int box[6] = { extent[1], extent[0], extent[3], extent[2], extent[5], extent[4] };
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  for (size_t i = 0, j; i < background.size(); i = j)
+  {
+    for (j = i + 1; j < background.size() && background[j].first == background[i].first; ++j)
+    {
+    }
+    const vtkIdType v = background[i].first;
+    if (j == i + 1)
+    {
+      fractions->SetTuple1(v, background[i].second);
+      sum += background[i].second;
+      continue;
+    }
+    shared.push_back(v);
+    const int ijk[3] = { extent[0] + static_cast<int>(v % nx),
+      extent[2] + static_cast<int>(v / nx % ny), extent[4] + static_cast<int>(v / nx / ny) };
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], ijk[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], ijk[a]);
+    }
+  }
+  if (shared.empty())
+  {
+    return sum;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::vector<vtkIdType> triangles, welded;
+  WholeMesh(parts, points, triangles, welded);
+  vtkSlicemapVolumeFraction whole;
+  whole.Prepare(points, triangles.data(), static_cast<vtkIdType>(triangles.size() / 3), grid,
+    this->FractionFillRule(), welded.empty() ? nullptr : welded.data());
+  std::vector<double> values(static_cast<size_t>(NumberOfVoxels(box)));
+  whole.Compute(box, values.data());
+  for (vtkIdType v : shared)
+  {
+    const int i = extent[0] + static_cast<int>(v % nx);
+    const int j = extent[2] + static_cast<int>(v / nx % ny);
+    const int k = extent[4] + static_cast<int>(v / nx / ny);
+    const double value = values[VoxelIndex(box, i, j, k)];
+    fractions->SetTuple1(v, value);
+    sum += value;
+  }
+  return sum;
+}
+
+int vtkSlicemapVoxelizerBase::FractionFillRule() const
+{
+  // on a closed mesh the winding rule is nonzero
+  return this->FillRule == PARITY ? PARITY : NONZERO;
 }

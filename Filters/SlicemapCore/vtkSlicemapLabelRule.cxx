@@ -28,6 +28,7 @@
 #include "vtkSlicemapLabelOverlap.h"
 #include "vtkSlicemapOccupancyAllocation.h"
 #include "vtkSlicemapTileSink.h"
+#include "vtkSlicemapVolumeFraction.h"
 #include "vtkStringArray.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedIntArray.h"
@@ -510,7 +511,12 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   }
   this->AddStage("triangulate", vtkTimerLog::GetUniversalTime() - start);
   std::vector<vtkSlicemapLabelOverlap::Solid> solids(ids.size());
-  if (!this->ComputeSolids(points, triangles, Group(labels, ids), grid, extent, solids))
+  std::vector<vtkSlicemapFractionPart> parts(this->GenerateVolumeFraction ? ids.size() : 0);
+  for (size_t l = 0; l < parts.size(); ++l)
+  {
+    parts[l].Label = ids[l];
+  }
+  if (!this->ComputeSolids(points, triangles, Group(labels, ids), grid, extent, solids, parts))
   {
     this->ReportAbort();
     return false;
@@ -526,8 +532,9 @@ bool vtkSlicemapVoxelizerBase::ComputeLabels(vtkPolyData* input, const vtkSlicem
   }
   this->FillLabelOutputs(grid, extent, solids, ids, names, outputVector, occupancy);
   this->AddStage("paint", vtkTimerLog::GetUniversalTime() - paintStart);
-  this->AddAttributes(
-    input, surface, triangles, grid, extent, vtkImageData::GetData(outputVector, 0));
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  this->AddAttributes(input, surface, triangles, grid, extent, output);
+  this->AddLabelFractions(parts, solids, grid, extent, output);
   return this->FinishUpdate(updateStart);
 }
 
@@ -573,13 +580,14 @@ bool vtkSlicemapVoxelizerBase::CheckPriority(const std::vector<vtkIdType>& ids)
 bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const std::vector<std::vector<vtkIdType>>& groups,
   const vtkSlicemapGrid& grid, const int extent[6],
-  std::vector<vtkSlicemapLabelOverlap::Solid>& solids)
+  std::vector<vtkSlicemapLabelOverlap::Solid>& solids, std::vector<vtkSlicemapFractionPart>& parts)
 {
   // OVERLAP_SMALLEST compares whole solids, so that pieces agree with the whole
   int whole[6];
   double origin[3], spacing[3];
   grid.GetImageGeometry(whole, origin, spacing);
   const int* within = this->OverlapPolicy == OVERLAP_SMALLEST ? whole : extent;
+  // (`parts`: empty without fractions, else one a label)
   // the statistics each label's run sets, added up over the labels
   vtkIdType Base::*const counted[] = { &Base::NumberOfOpenEdges, &Base::NumberOfNonManifoldEdges,
     &Base::NumberOfComponents, &Base::NumberOfInconsistentComponents,
@@ -610,7 +618,8 @@ bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
       this->*member = -1;
     }
     if (this->GetAbortExecute() ||
-      !this->ComputeLabel(subPoints, subTriangles, grid, solids[l].Extent, solids[l].Planes))
+      !this->ComputeLabel(subPoints, subTriangles, grid, solids[l].Extent, solids[l].Planes) ||
+      (!parts.empty() && !this->KeepFractionPart(subPoints, subTriangles, parts[l])))
     {
       return false;
     }

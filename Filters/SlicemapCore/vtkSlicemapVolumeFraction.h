@@ -54,14 +54,29 @@
 #ifndef vtkSlicemapVolumeFraction_h
 #define vtkSlicemapVolumeFraction_h
 
-#include "vtkType.h" // for vtkIdType
+#include "vtkPoints.h"       // for vtkSmartPointer<vtkPoints>
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkType.h"         // for vtkIdType
 
 #include <cstdint> // for int8_t
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
-class vtkPoints;
 class vtkSlicemapGrid;
+
+/**
+ * One label's part for label volume fractions (vtkSlicemapFractionRule.cxx):
+ * its own points and triangles, oriented as its solid was voxelized, the
+ * point ids welded by coordinates where it is closed only through them
+ * (empty: closed by its ids), and its label id (0: no part, no triangles).
+ */
+struct vtkSlicemapFractionPart
+{
+  vtkIdType Label = 0;
+  vtkSmartPointer<vtkPoints> Points;
+  std::vector<vtkIdType> Triangles;
+  std::vector<vtkIdType> Welded;
+};
 
 class vtkSlicemapVolumeFraction
 {

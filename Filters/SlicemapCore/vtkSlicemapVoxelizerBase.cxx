@@ -912,8 +912,11 @@ double vtkSlicemapVoxelizerBase::DenseBytesNeeded(
   // labels: the Labels array (up to 4 bytes a voxel) and the claims (a byte)
   const double labels = this->LabelSource != LABELS_NONE ? 5.0 * voxels : 0.0;
   const double attributes = this->AttributeBytesPerVoxel * voxels;
+  // fractions: the array, and with labels a part's block of doubles (up to the grid)
   const double fraction = this->GenerateVolumeFraction
-    ? (this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) * voxels
+    ? ((this->VolumeFractionPrecision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) +
+        (this->LabelSource != LABELS_NONE ? 8.0 : 0.0)) *
+      voxels
     : 0.0;
   const double distance = this->DistanceBytesPerVoxel * voxels;
   what << "the dense volume (" << std::llround(occupancy / mib) << " MiB), the packed slicemap ("

@@ -175,6 +175,7 @@ class vtkSlicemapOccupancyAllocation;
 class vtkSlicemapTileSink;
 class vtkSlicemapValueStreaming;
 class vtkSlicemapVolumeFraction;
+struct vtkSlicemapFractionPart;
 class vtkStringArray;
 class vtkUnsignedCharArray;
 class vtkUnsignedIntArray;
@@ -651,11 +652,29 @@ public:
    * the solid's voxels are not used. Overlapping and self-intersecting parts
    * are handled (the union under NonZero); coplanar overlapping faces are
    * not. Solid mode (Mode Solid, or Auto on a closed mesh), uniform grid,
-   * closed meshes only: an open mesh, surface or conservative mode, the
-   * adaptive grid and labels are refused with an error. A TileSink that
+   * closed meshes only: an open mesh, surface or conservative mode and the
+   * adaptive grid are refused with an error. A TileSink that
    * takes VolumeFraction (a .vdb fog grid of fractions) gets them tile by
    * tile; one that takes bits gets no fractions. Pieces
-   * compute their extent's voxels. GetFractionVolume(): the fractions'
+   * compute their extent's voxels.
+   *
+   * With labels (LabelSource; each label's part closed, else refused naming
+   * it; a dense output, not a TileSink) VolumeFraction is the fraction of
+   * the voxel's label: of that label's own part (its own solid under the fill
+   * rule, the part alone, as Labels is) where Labels is not 0, so that a
+   * contested voxel has its winner's fraction, not the union's; where Labels
+   * is 0 (the centre in no part) that of the whole input, the array the same
+   * input gives without labels (the union of the parts under NonZero, and
+   * under Parity where they do not overlap). One label gives the unlabelled
+   * array; shell voxels outside every part keep their partial volume. Each
+   * part is swept alone over its block of the extent, so the cost is about
+   * one sweep of the whole mesh, plus one over the bounds of the label-0
+   * voxels that two parts reach, if any (a voxel only one part reaches has
+   * that part's fraction: its box meets no other part). The label table gains
+   * LabelFractionVolumes: each part's own volume within the extent, exact
+   * (parts overlapping or not), where LabelVolumes counts voxels.
+   *
+   * GetFractionVolume(): the fractions'
    * sum times the voxel volume, in double (-1 when not computed);
    * VolumeFractionPrecision: vtkAlgorithm::SINGLE_PRECISION (default, a
    * float array) or DOUBLE_PRECISION (a double array, the values as computed);
@@ -992,12 +1011,29 @@ private:
    * (false with an error when refused).
    */
   bool ValidateFraction();
-  bool CheckFractionMesh(vtkPoints* points, const std::vector<vtkIdType>& triangles);
+  bool CheckFractionMesh(
+    vtkPoints* points, const std::vector<vtkIdType>& triangles, vtkIdType label = 0);
   void AddVolumeFraction(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, const int extent[6], vtkImageData* output);
   // `fraction` prepared for the update's triangles and fill rule (dense or tiles)
   void PrepareFraction(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const vtkSlicemapGrid& grid, vtkSlicemapVolumeFraction& fraction);
+  // labels: each label's part checked and kept as ComputeLabel left it
+  // (`part`, its Label set), and the fractions of the label each voxel has
+  // (the whole input's where it has none) added with the table's
+  // LabelFractionVolumes
+  bool KeepFractionPart(
+    vtkPoints* points, const std::vector<vtkIdType>& triangles, vtkSlicemapFractionPart& part);
+  void AddLabelFractions(const std::vector<vtkSlicemapFractionPart>& parts,
+    const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const vtkSlicemapGrid& grid,
+    const int extent[6], vtkImageData* output);
+  // the background voxels (label 0) the parts reach (index, fraction; sorted
+  // here) into `fractions`: their sum
+  double SettleBackground(const std::vector<vtkSlicemapFractionPart>& parts,
+    const vtkSlicemapGrid& grid, const int extent[6],
+    std::vector<std::pair<vtkIdType, double>>& background, vtkDataArray* fractions);
+  int FractionFillRule() const;
+  void WarnFractionRange(vtkIdType outOfRange);
   ///@}
   ///@{
   /**
@@ -1051,7 +1087,8 @@ private:
   bool CheckPriority(const std::vector<vtkIdType>& ids);
   bool ComputeSolids(vtkPoints* points, const std::vector<vtkIdType>& triangles,
     const std::vector<std::vector<vtkIdType>>& groups, const vtkSlicemapGrid& grid,
-    const int extent[6], std::vector<vtkSlicemapLabelOverlap::Solid>& solids);
+    const int extent[6], std::vector<vtkSlicemapLabelOverlap::Solid>& solids,
+    std::vector<vtkSlicemapFractionPart>& parts);
   void FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector,

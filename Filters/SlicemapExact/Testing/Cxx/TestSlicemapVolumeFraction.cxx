@@ -10,16 +10,23 @@
 // then vtkMassProperties) to 1e-9. Ties: a box whose faces lie on voxel faces
 // gives only 0 and 1; a cube turned 45 degrees whose vertices lie on voxel
 // corners gives 0, 1/2 and 1, summing to its volume. Pieces equal the whole.
-// Bad input (surface and conservative mode, an open mesh, the adaptive grid,
-// labels) fails with an error naming the problem and leaves no array.
+// Labels (blocks): each voxel has the fraction of its label's own part (label
+// 0 the whole input's), under both fill rules and three overlap policies,
+// checked against each part voxelized alone and, on a sample, against clips
+// of the label's mesh; LabelFractionVolumes are the parts' volumes; disjoint
+// parts' fractions sum to each part's volume; pieces equal the whole.
+// Bad input (surface and conservative mode, an open mesh or label part, the
+// adaptive grid) fails with an error naming the problem and leaves no array.
 #include "SlicemapTestUtilities.h"
 
 #include "vtkCleanPolyData.h"
 #include "vtkClipClosedSurface.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMassProperties.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
@@ -329,8 +336,6 @@ void CheckRefusals(vtkPolyData* mesh, vtkPolyData* open)
     { "an open mesh, Mode Auto", "needs a closed mesh", open, vtkSlicemapExactVoxelizer::AUTO_MODE,
       0, 0 },
     { "the adaptive grid", "uniform grid", mesh, vtkSlicemapExactVoxelizer::SOLID, 1, 0 },
-    { "labels", "per label", mesh, vtkSlicemapExactVoxelizer::SOLID, 0,
-      vtkSlicemapExactVoxelizer::LABELS_COMPONENTS },
   };
   for (const auto& c : cases)
   {
@@ -352,6 +357,300 @@ void CheckRefusals(vtkPolyData* mesh, vtkPolyData* open)
 }
 }
 
+namespace
+{
+// Labels: the parts as blocks, on a grid over `bounds` shared by every run.
+vtkSmartPointer<vtkSlicemapExactVoxelizer> LabelVoxelizer(
+  vtkDataObject* input, int n, int fill, int policy, const double bounds[6])
+{
+  auto exact = vtkSmartPointer<vtkSlicemapExactVoxelizer>::New();
+  exact->SetInputData(input);
+  exact->SetModelBounds(bounds);
+  exact->SetDimensions(n, n + 3, n - 2);
+  exact->SetMode(vtkSlicemapExactVoxelizer::SOLID);
+  exact->SetFillRule(fill);
+  exact->SetLabelSource(vtkSlicemapExactVoxelizer::LABELS_BLOCKS);
+  exact->SetOverlapPolicy(policy);
+  exact->GenerateVolumeFractionOn();
+  exact->SetVolumeFractionPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  return exact;
+}
+
+std::vector<vtkIdType> LabelValues(vtkImageData* image)
+{
+  vtkDataArray* array = image->GetPointData()->GetArray("Labels");
+  std::vector<vtkIdType> values(static_cast<size_t>(array->GetNumberOfTuples()));
+  for (size_t v = 0; v < values.size(); ++v)
+  {
+    values[v] = static_cast<vtkIdType>(array->GetTuple1(static_cast<vtkIdType>(v)));
+  }
+  return values;
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> Blocks(const std::vector<vtkSmartPointer<vtkPolyData>>& parts)
+{
+  auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  for (size_t b = 0; b < parts.size(); ++b)
+  {
+    blocks->SetBlock(static_cast<unsigned int>(b), parts[b]);
+  }
+  return blocks;
+}
+
+// The unlabelled fractions of `input` (a part, or all of them) on the grid.
+std::vector<double> Unlabelled(vtkDataObject* input, int n, int fill, const double bounds[6])
+{
+  auto exact = LabelVoxelizer(input, n, fill, vtkSlicemapExactVoxelizer::OVERLAP_LAST, bounds);
+  exact->SetLabelSource(vtkSlicemapExactVoxelizer::LABELS_NONE);
+  exact->Update();
+  return Fractions(exact->GetOutput());
+}
+
+// A fixed-seed sample of partly filled labelled voxels against an
+// independent clip of their own label's mesh (ClippedFraction).
+void CheckLabelClips(const std::string& name,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& parts, vtkSlicemapExactVoxelizer* exact,
+  const std::vector<double>& fractions, const std::vector<vtkIdType>& labels, int samples)
+{
+  std::vector<vtkIdType> partial;
+  for (size_t v = 0; v < fractions.size(); ++v)
+  {
+    if (labels[v] > 0 && fractions[v] > 0.0 && fractions[v] < 1.0)
+    {
+      partial.push_back(static_cast<vtkIdType>(v));
+    }
+  }
+  std::mt19937 random(26);
+  std::shuffle(partial.begin(), partial.end(), random);
+  partial.resize(std::min<size_t>(partial.size(), samples));
+  double spacing[3], grid[6];
+  VoxelVolume(exact, spacing, grid);
+  const int* dims = exact->GetResolvedDimensions();
+  double clipped = 0.0;
+  for (vtkIdType v : partial)
+  {
+    const int i = static_cast<int>(v % dims[0]);
+    const int j = static_cast<int>((v / dims[0]) % dims[1]);
+    const int k = static_cast<int>(v / (static_cast<vtkIdType>(dims[0]) * dims[1]));
+    clipped = std::max(clipped,
+      std::abs(ClippedFraction(parts[labels[v] - 1], grid, spacing, i, j, k) - fractions[v]));
+  }
+  Expect(!partial.empty() && clipped <= 1e-9, name + ": labelled voxels equal their clips");
+}
+
+// Label fractions of `parts` (blocks 1, 2, ...): each voxel the fraction of
+// its label's part alone, those of label 0 the whole input's (to 1e-12, the
+// same triangles in another order); LabelFractionVolumes each part's
+// vtkMassProperties volume to 1e-9; all in [0, 1]; a fixed-seed sample of
+// partly filled labelled voxels against a clip of their label's mesh.
+void CheckLabelCase(const std::string& name, const std::vector<vtkSmartPointer<vtkPolyData>>& parts,
+  int n, int fill, int policy, int samples)
+{
+  const auto blocks = Blocks(parts);
+  double bounds[6];
+  blocks->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double pad = 0.05 * (bounds[2 * a + 1] - bounds[2 * a]);
+    bounds[2 * a] -= pad;
+    bounds[2 * a + 1] += pad;
+  }
+  auto exact = LabelVoxelizer(blocks, n, fill, policy, bounds);
+  exact->Update();
+  vtkImageData* image = exact->GetOutput();
+  const std::vector<double> fractions = Fractions(image);
+  const std::vector<vtkIdType> labels = LabelValues(image);
+  std::vector<std::vector<double>> alone;
+  for (const auto& part : parts)
+  {
+    alone.push_back(Unlabelled(part, n, fill, bounds));
+  }
+  const std::vector<double> whole = Unlabelled(blocks, n, fill, bounds);
+  double worst = 0.0, mass = 0.0, worstVolume = 0.0;
+  vtkIdType shared = 0, outOfRange = 0;
+  for (size_t v = 0; v < fractions.size(); ++v)
+  {
+    const double want = labels[v] > 0 ? alone[labels[v] - 1][v] : whole[v];
+    worst = std::max(worst, std::abs(fractions[v] - want));
+    outOfRange += !(fractions[v] >= 0.0 && fractions[v] <= 1.0);
+    vtkIdType reaching = 0;
+    for (const auto& part : alone)
+    {
+      reaching += part[v] > 0.0;
+    }
+    shared += labels[v] == 0 && reaching > 1;
+  }
+  vtkDataArray* volumes = image->GetFieldData()->GetArray("LabelFractionVolumes");
+  for (size_t l = 0; l < parts.size(); ++l)
+  {
+    const double part = MassVolume(parts[l]);
+    mass += part;
+    worstVolume = std::max(worstVolume, std::abs(volumes->GetTuple1(l) / part - 1.0));
+  }
+  std::printf("%-24s %lld contested, %lld label-0 voxels reached by two parts; largest "
+              "difference %.1e from each label's own fractions, part volumes %.1e, %.3f s\n",
+    name.c_str(), static_cast<long long>(exact->GetNumberOfContestedVoxels()),
+    static_cast<long long>(shared), worst, worstVolume, exact->GetStageSeconds("fraction"));
+  Expect(worst <= 1e-12, name + ": each voxel the fraction of its label (label 0: the whole's)");
+  Expect(outOfRange == 0, name + ": fractions in [0, 1]");
+  Expect(
+    volumes->GetNumberOfTuples() == static_cast<vtkIdType>(parts.size()) && worstVolume <= 1e-9,
+    name + ": LabelFractionVolumes are the parts' volumes to 1e-9");
+  CheckLabelClips(name, parts, exact, fractions, labels, samples);
+  if (policy == vtkSlicemapExactVoxelizer::OVERLAP_LAST)
+  {
+    Expect(exact->GetNumberOfContestedVoxels() > 0 && shared > 0,
+      name + ": the parts share voxels (contested, and label 0 reached by two)");
+  }
+}
+
+// Disjoint parts: the sum of each label's voxels and of the label-0 voxels
+// within its bounds (a voxel wider) is its volume, to 1e-9 in double and
+// 1e-6 from the float array; GetFractionVolume() the parts' total.
+void CheckDisjointLabels(const std::vector<vtkSmartPointer<vtkPolyData>>& parts, int n)
+{
+  const auto blocks = Blocks(parts);
+  double bounds[6];
+  blocks->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] -= 0.1;
+    bounds[2 * a + 1] += 0.1;
+  }
+  for (int precision : { vtkAlgorithm::DOUBLE_PRECISION, vtkAlgorithm::SINGLE_PRECISION })
+  {
+    auto exact = LabelVoxelizer(blocks, n, vtkSlicemapExactVoxelizer::NONZERO,
+      vtkSlicemapExactVoxelizer::OVERLAP_LAST, bounds);
+    exact->SetVolumeFractionPrecision(precision);
+    exact->Update();
+    const std::vector<double> fractions = Fractions(exact->GetOutput());
+    const std::vector<vtkIdType> labels = LabelValues(exact->GetOutput());
+    double spacing[3], grid[6];
+    const double voxel = VoxelVolume(exact, spacing, grid);
+    const int* dims = exact->GetResolvedDimensions();
+    const double tolerance = precision == vtkAlgorithm::DOUBLE_PRECISION ? 1e-9 : 1e-6;
+    double total = 0.0;
+    for (size_t l = 0; l < parts.size(); ++l)
+    {
+      double b[6];
+      parts[l]->GetBounds(b);
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = static_cast<int>(std::floor((b[2 * a] - grid[2 * a]) / spacing[a])) - 1;
+        hi[a] = static_cast<int>(std::floor((b[2 * a + 1] - grid[2 * a]) / spacing[a])) + 1;
+      }
+      double sum = 0.0;
+      for (size_t v = 0; v < fractions.size(); ++v)
+      {
+        const int ijk[3] = { static_cast<int>(v % dims[0]), static_cast<int>(v / dims[0] % dims[1]),
+          static_cast<int>(v / dims[0] / dims[1]) };
+        bool near = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          near = near && ijk[a] >= lo[a] && ijk[a] <= hi[a];
+        }
+        sum += labels[v] == static_cast<vtkIdType>(l + 1) || (labels[v] == 0 && near) ? fractions[v]
+                                                                                      : 0.0;
+      }
+      const double mass = MassVolume(parts[l]);
+      total += mass;
+      std::printf("disjoint label %zu (%s)      vtkMassProperties %.12g, fractions %.12g (%.1e)\n",
+        l + 1, precision == vtkAlgorithm::DOUBLE_PRECISION ? "double" : "float", mass, sum * voxel,
+        sum * voxel / mass - 1.0);
+      Expect(std::abs(sum * voxel - mass) <= tolerance * mass,
+        "disjoint labels: each label's fractions sum to its volume");
+    }
+    Expect(std::abs(exact->GetFractionVolume() - total) <= 1e-9 * total,
+      "disjoint labels: GetFractionVolume() is the parts' volume to 1e-9");
+  }
+}
+
+// A piece of a label volume equals the same voxels of the whole one (to
+// rounding: each part is swept over its block within the piece).
+void CheckLabelPieces(const std::vector<vtkSmartPointer<vtkPolyData>>& parts)
+{
+  const auto blocks = Blocks(parts);
+  double bounds[6];
+  blocks->GetBounds(bounds);
+  auto whole = LabelVoxelizer(blocks, 40, vtkSlicemapExactVoxelizer::NONZERO,
+    vtkSlicemapExactVoxelizer::OVERLAP_FIRST, bounds);
+  whole->Update();
+  const std::vector<double> all = Fractions(whole->GetOutput());
+  const int* dims = whole->GetResolvedDimensions();
+  const int extent[6] = { 3, 30, 10, 41, 7, 25 };
+  auto piece = LabelVoxelizer(blocks, 40, vtkSlicemapExactVoxelizer::NONZERO,
+    vtkSlicemapExactVoxelizer::OVERLAP_FIRST, bounds);
+  piece->UpdateExtent(extent);
+  const std::vector<double> part = Fractions(piece->GetOutput());
+  bool same = part.size() == static_cast<size_t>(28 * 32 * 19);
+  size_t v = 0;
+  for (int k = extent[4]; same && k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1]; ++i)
+      {
+        // (to rounding: a part's columns are summed from the piece's first slice)
+        same = same &&
+          std::abs(part[v++] - all[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i]) <= 1e-14;
+      }
+    }
+  }
+  Expect(same, "a piece's label fractions equal the whole volume's to 1e-14");
+}
+
+// A label whose part is open: an error naming it, and no array.
+void CheckLabelRefusal(vtkPolyData* mesh, vtkPolyData* open)
+{
+  const auto blocks = Blocks({ mesh, open });
+  double bounds[6];
+  blocks->GetBounds(bounds);
+  auto exact = LabelVoxelizer(blocks, 24, vtkSlicemapExactVoxelizer::NONZERO,
+    vtkSlicemapExactVoxelizer::OVERLAP_LAST, bounds);
+  const std::string errors = SlicemapTest::UpdateErrors(exact);
+  const size_t message = errors.find("GenerateVolumeFraction");
+  std::printf("%-24s refused: %s\n", "a label's open part",
+    message == std::string::npos
+      ? "(no error)"
+      : errors.substr(message, errors.find('\n', message) - message).c_str());
+  Expect(errors.find("label 2's part") != std::string::npos &&
+      !exact->GetOutput()->GetPointData()->GetArray("VolumeFraction") &&
+      exact->GetFractionVolume() == -1.0,
+    "refused: a label's open part");
+}
+
+void CheckLabels(vtkPolyData* bunny, vtkPolyData* open)
+{
+  double b[6];
+  bunny->GetBounds(b);
+  const double size = b[1] - b[0];
+  vtkNew<vtkTransform> overlap, apart;
+  overlap->Translate(b[1] - 0.2 * size, 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+  overlap->RotateWXYZ(31.0, 1.0, 2.0, 3.0);
+  apart->Translate(b[1] + 0.6 * size, b[2], b[4]);
+  apart->RotateWXYZ(31.0, 1.0, 2.0, 3.0);
+  const auto sphere = SlicemapTest::MakeSphere(0.35 * size, 24);
+  const auto box = SlicemapTest::MakeBox(0.4 * size, 0.3 * size, 0.25 * size);
+  const std::vector<vtkSmartPointer<vtkPolyData>> overlapping = { bunny,
+    Transformed(sphere, overlap) };
+  for (int fill : { vtkSlicemapExactVoxelizer::NONZERO, vtkSlicemapExactVoxelizer::PARITY })
+  {
+    for (int policy : { vtkSlicemapExactVoxelizer::OVERLAP_LAST,
+           vtkSlicemapExactVoxelizer::OVERLAP_FIRST, vtkSlicemapExactVoxelizer::OVERLAP_SMALLEST })
+    {
+      const char* policies[] = { "last", "first", "smallest" };
+      CheckLabelCase(std::string("labels ") +
+          (fill == vtkSlicemapExactVoxelizer::PARITY ? "parity " : "nonzero ") + policies[policy],
+        overlapping, 48, fill, policy, 20);
+    }
+  }
+  CheckDisjointLabels({ bunny, Transformed(box, apart) }, 56);
+  CheckLabelPieces(overlapping);
+  CheckLabelRefusal(bunny, open);
+}
+}
+
 int TestSlicemapVolumeFraction(int argc, char* argv[])
 {
   const auto bunny = SlicemapTest::ReadCGALMesh(argc, argv, "bunny00");
@@ -363,6 +662,8 @@ int TestSlicemapVolumeFraction(int argc, char* argv[])
   CheckMesh("rotated box", Transformed(SlicemapTest::MakeBox(1.0, 0.7, 0.4), rotation), 20, 30);
   CheckTies();
   CheckPieces(bunny);
-  CheckRefusals(bunny, SlicemapTest::ReadCGALMesh(argc, argv, "holes"));
+  const auto holes = SlicemapTest::ReadCGALMesh(argc, argv, "holes");
+  CheckRefusals(bunny, holes);
+  CheckLabels(bunny, holes);
   return SlicemapTest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
