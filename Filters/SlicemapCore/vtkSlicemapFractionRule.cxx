@@ -20,6 +20,7 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -292,7 +293,9 @@ void vtkSlicemapVoxelizerBase::AddLabelFractions(const std::vector<vtkSlicemapFr
   vtkDataArray* labels = output->GetPointData()->GetArray("Labels");
   vtkNew<vtkDoubleArray> volumes;
   volumes->SetName("LabelFractionVolumes");
-  std::vector<double> values;
+  // a part's block of fractions (Compute writes each value: not zeroed first)
+  std::unique_ptr<double[]> values;
+  vtkIdType allocated = 0;
   Background background;
   double sum = 0.0;
   vtkIdType outOfRange = 0;
@@ -314,12 +317,16 @@ void vtkSlicemapVoxelizerBase::AddLabelFractions(const std::vector<vtkSlicemapFr
       fraction.Prepare(parts[l].Points, parts[l].Triangles.data(),
         static_cast<vtkIdType>(parts[l].Triangles.size() / 3), grid, this->FractionFillRule(),
         parts[l].Welded.empty() ? nullptr : parts[l].Welded.data());
-      values.resize(static_cast<size_t>(NumberOfVoxels(sub)));
-      volume = fraction.Compute(sub, values.data());
+      if (NumberOfVoxels(sub) > allocated)
+      {
+        allocated = NumberOfVoxels(sub);
+        values.reset(new double[static_cast<size_t>(allocated)]);
+      }
+      volume = fraction.Compute(sub, values.get());
       outOfRange += fraction.GetNumberOfOutOfRange();
       this->NumberOfCrossingTriangles += fraction.GetNumberOfCrossingTriangles();
       sum +=
-        ScatterArrays(labels, parts[l].Label, extent, sub, values.data(), fractions, background);
+        ScatterArrays(labels, parts[l].Label, extent, sub, values.get(), fractions, background);
     }
     volumes->InsertNextValue(volume * voxelVolume);
   }
