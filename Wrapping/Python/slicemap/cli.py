@@ -358,7 +358,9 @@ def _add_voxelize_fraction(vox):
         help="also compute the exact fraction of each voxel's box inside the solid (float32 "
         "VolumeFraction, solid mode on closed meshes, --grid uniform): .vti keeps it beside "
         "Occupancy, .npy, .raw, .nii, .nii.gz, .mha and .mhd hold the fractions instead of "
-        "the 0/1 voxels, .vdb a fog grid of them",
+        "the 0/1 voxels, .vdb a fog grid of them; with labels (.vti only, each part closed) "
+        "the fraction inside the voxel's own label's part, and where Labels is 0 inside the "
+        "whole input, with each part's exact volume in the table (LabelFractionVolumes)",
     )
 
 
@@ -370,21 +372,24 @@ def _check_fraction(args):
         raise UsageError("--fraction needs --grid uniform: adaptive voxels are not boxes")
     if args.mode in ("surface", "conservative"):
         raise UsageError(f"--fraction needs --mode solid or auto, not {args.mode}")
-    if _label_source(args) is not None:
-        raise UsageError("--fraction is not defined per label yet: drop the label options")
-    if args.distance and not args.output.lower().endswith(".vti"):
+    labels = _label_source(args) is not None
+    if (args.distance or labels) and not args.output.lower().endswith(".vti"):
+        other = "--distance" if args.distance else "the labels"
         raise UsageError(
-            f"-o {args.output}: --fraction and --distance are two arrays, and this format "
+            f"-o {args.output}: --fraction and {other} are two arrays, and this format "
             "holds one: write .vti, or ask for one of them"
         )
 
 
 def _fraction_stats(args, filt, mesh):
     """The --stats keys of the volumes: from the fractions (--fraction), from
-    the voxel count, and the mesh's own (vtkMassProperties); null where not
+    the voxel count, and the mesh's own (vtkMassProperties, of one mesh: a
+    label volume's parts have theirs in the label table); null where not
     computed."""
-    if not args.fraction or not mesh.IsA("vtkPolyData"):
+    if not args.fraction:
         return {"fraction_volume": None, "mesh_volume": None}
+    if not mesh.IsA("vtkPolyData"):
+        return {"fraction_volume": filt.GetFractionVolume(), "mesh_volume": None}
     from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
 
     triangles = vtkTriangleFilter()
@@ -435,7 +440,8 @@ def _add_voxelize_report(vox):
         action="store_true",
         help="print a JSON object of counts and per-stage seconds last "
         "(voxel_volume: the solid voxels' volume; fraction_volume and mesh_volume, "
-        "with --fraction: the volume from the fractions and vtkMassProperties'; "
+        "with --fraction: the volume from the fractions and vtkMassProperties' (null "
+        "for labels, whose table gives each part's fraction_volume); "
         "open_edges: -1 where they are not counted, i.e. --mode surface "
         "and conservative; boundary_loops, cap_area_fraction and "
         "winding_samples: -1 where the winding rule did not run; labels "

@@ -111,7 +111,9 @@ def _has_labels(image):
 def label_table(image):
     """The label table of `image`'s field data as ``{"labels": [{"id",
     "name", "voxels", "volume"}, ...], "contested_voxels": N}``, in label
-    order; None when the image has no LabelIds."""
+    order, each entry with "fraction_volume" too where the volume has
+    fractions (LabelFractionVolumes: the part's exact volume); None when the
+    image has no LabelIds."""
     fields = image.GetFieldData()
     ids = fields.GetArray("LabelIds")
     if ids is None:
@@ -120,12 +122,14 @@ def label_table(image):
     counts = fields.GetArray("LabelVoxelCounts")
     volumes = fields.GetArray("LabelVolumes")
     contested = fields.GetArray("ContestedVoxels")
+    exact = fields.GetArray("LabelFractionVolumes")
     labels = [
         {
             "id": int(ids.GetValue(i)),
             "name": names.GetValue(i) if names else f"label {int(ids.GetValue(i))}",
             "voxels": int(counts.GetTuple1(i)) if counts else None,
             "volume": volumes.GetTuple1(i) if volumes else None,
+            **({"fraction_volume": exact.GetTuple1(i)} if exact else {}),
         }
         for i in range(ids.GetNumberOfTuples())
     ]
@@ -150,6 +154,11 @@ def set_label_table(image, table):
         (vtkStringArray, "LabelNames", [entry["name"] for entry in labels]),
         (vtkIdTypeArray, "LabelVoxelCounts", [entry["voxels"] for entry in labels]),
         (vtkDoubleArray, "LabelVolumes", [entry["volume"] for entry in labels]),
+        (
+            vtkDoubleArray,
+            "LabelFractionVolumes",
+            [entry.get("fraction_volume") for entry in labels],
+        ),
         (vtkIdTypeArray, "ContestedVoxels", [table.get("contested_voxels")]),
     )
     for kind, name, values in columns:

@@ -201,8 +201,10 @@ def voxelize(
         names, 'mean', 'max', 'min' or 'area', the value elsewhere (0).
     fraction, distance, band : optional
         Also the float32 arrays "VolumeFraction" (the exact fraction of each voxel's box
-        inside the solid; closed meshes) and "SignedDistance" (world units, negative where
-        Occupancy is 1; exact within ``band`` voxels, default 3, or 'all'; a solid mode).
+        inside the solid; closed meshes; with labels inside the voxel's own label's part,
+        where "Labels" is 0 inside the whole input) and "SignedDistance" (world units,
+        negative where Occupancy is 1; exact within ``band`` voxels, default 3, or 'all';
+        a solid mode).
 
     Returns
     -------

@@ -266,8 +266,9 @@ def Voxelize(
         or 'Area', the value elsewhere (0).
     VolumeFraction, SignedDistance, DistanceBand : optional
         Also the float arrays "VolumeFraction" (the exact fraction of each voxel's box inside
-        the solid; closed meshes) and "SignedDistance" (world units, negative where
-        Occupancy is set; exact within DistanceBand voxels, default 3, or 'all').
+        the solid; closed meshes; with Labels inside the voxel's own label's part, where
+        "Labels" is 0 inside the whole input) and "SignedDistance" (world units, negative
+        where Occupancy is set; exact within DistanceBand voxels, default 3, or 'all').
 
     Returns
     -------

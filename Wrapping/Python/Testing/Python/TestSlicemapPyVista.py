@@ -231,6 +231,21 @@ class TestSlicemapPyVista(unittest.TestCase):
         self.assertAlmostEqual(float(want.astype(float).sum()) * voxel / mesh.volume, 1.0, 6)
         with self.assertRaisesRegex(TypeError, "fraction must be True or False"):
             self.smpv.voxelize(mesh, dims=8, fraction="yes")
+        # with labels: the fraction of each voxel's own label's part, each part's volume
+        parts = pv.MultiBlock([mesh, pv.Sphere(radius=0.6, center=(0.9, 0, 0))])
+        both = (-1.2, 1.6, -1.2, 1.2, -1.2, 1.2)
+        grid = self.smpv.voxelize(
+            parts, dims=20, bounds=both, backend="exact", labels=True, fraction=True
+        )
+        exact.SetInputData(parts)
+        exact.SetModelBounds(*both)
+        exact.SetLabelSourceToBlocks()
+        exact.Update()
+        want = vtk_to_numpy(exact.GetOutput().GetPointData().GetArray("VolumeFraction"))
+        self.assertTrue(np.array_equal(np.asarray(grid["VolumeFraction"]), want))
+        volumes = grid.field_data["LabelFractionVolumes"]
+        for volume, part in zip(volumes, parts):
+            self.assertAlmostEqual(volume / part.volume, 1.0, 9)
 
     def test_distance(self):
         mesh = pv.Sphere(radius=1.0, theta_resolution=32, phi_resolution=32)

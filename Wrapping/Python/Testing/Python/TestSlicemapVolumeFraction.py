@@ -7,10 +7,14 @@ the command line's --fraction writes the fractions into .vti (beside
 Occupancy), .npy, .raw, .nii.gz and .mha, and --stats prints the volume from
 the fractions beside the voxel count's and vtkMassProperties'; slicemap.simple
 (VolumeFraction=True) and ParaView's Voxelize property call the same filter;
-bad input (surface mode, the adaptive grid, labels, .vdb, an open mesh, a
-non-bool) is refused with an error naming it and writes nothing. The
-numerical checks (volumes to 1e-9, clips, ties, unions) are the C++ tests'
-(TestSlicemapVolumeFraction, TestSlicemapUnionVolume).
+with labels (the bunny and an overlapping sphere as blocks, or as two INPUT
+files) both backends give the same Labels and fractions, the command line
+writes them into .vti with each part's exact volume in the table and --stats;
+bad input (surface mode, the adaptive grid, labels into a one-array format or
+.vdb, an open mesh, a non-bool) is refused with an error naming it and writes
+nothing. The numerical checks (volumes to 1e-9, clips, ties, unions, each
+label's own fractions) are the C++ tests' (TestSlicemapVolumeFraction,
+TestSlicemapUnionVolume).
 """
 
 import json
@@ -53,10 +57,29 @@ def mass_volume(mesh):
     return mass.GetVolume()
 
 
+def overlapping_sphere(mesh):
+    """A sphere overlapping `mesh` on its +x side (a closed vtkPolyData)."""
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    b = mesh.GetBounds()
+    size = b[1] - b[0]
+    sphere = vtkSphereSource()
+    sphere.SetCenter(b[1] - 0.2 * size, 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]))
+    sphere.SetRadius(0.35 * size)
+    sphere.SetThetaResolution(24)
+    sphere.SetPhiResolution(18)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(sphere.GetOutputPort())
+    triangles.Update()
+    return triangles.GetOutput()
+
+
 class VolumeFractionTest(TemporaryDirectoryTestCase):
     @classmethod
     def setUpClass(cls):
         cls.bunny = read_mesh(BUNNY)
+        cls.sphere = overlapping_sphere(cls.bunny)
 
     def run_voxelizer(self, cls, dims=(40, 38, 36), axis=2, fuse=False):
         voxelizer = cls()
@@ -78,6 +101,69 @@ class VolumeFractionTest(TemporaryDirectoryTestCase):
             gpu = self.run_voxelizer(vtkSlicemapVoxelizer, axis=axis, fuse=fuse)
             self.assertTrue(np.array_equal(fractions(gpu), want), (axis, fuse))
             self.assertEqual(gpu.GetFractionVolume(), exact.GetFractionVolume())
+
+    def test_labels_backends_identical(self):
+        """Blocks as labels: the same Labels and VolumeFraction from both
+        backends, and each part's exact volume in LabelFractionVolumes."""
+        from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+
+        blocks = vtkMultiBlockDataSet()
+        blocks.SetBlock(0, self.bunny)
+        blocks.SetBlock(1, self.sphere)
+        outputs = []
+        for cls in (vtkSlicemapExactVoxelizer, vtkSlicemapVoxelizer):
+            voxelizer = cls()
+            voxelizer.SetInputData(blocks)
+            voxelizer.SetDimensions(40, 38, 36)
+            voxelizer.SetModeToSolid()
+            voxelizer.SetLabelSourceToBlocks()
+            voxelizer.GenerateVolumeFractionOn()
+            voxelizer.Update()
+            outputs.append(voxelizer)
+        data = [v.GetOutput().GetPointData() for v in outputs]
+        labels = [vtk_to_numpy(d.GetArray("Labels")) for d in data]
+        got = [vtk_to_numpy(d.GetArray("VolumeFraction")) for d in data]
+        self.assertTrue(np.array_equal(labels[0], labels[1]))
+        self.assertTrue(np.array_equal(got[0], got[1]))
+        self.assertEqual(outputs[0].GetFractionVolume(), outputs[1].GetFractionVolume())
+        self.assertGreater(outputs[0].GetNumberOfContestedVoxels(), 0)
+        self.assertTrue(((got[0] >= 0) & (got[0] <= 1)).all())
+        volumes = outputs[0].GetOutput().GetFieldData().GetArray("LabelFractionVolumes")
+        for block, mesh in enumerate((self.bunny, self.sphere)):
+            self.assertAlmostEqual(volumes.GetTuple1(block) / mass_volume(mesh), 1.0, 9)
+
+    def test_labels_command_line(self):
+        """--labels over two INPUT files with --fraction into .vti: the
+        fractions beside Labels, each part's volume in the table and --stats."""
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+        sphere = self.path("sphere.vtp")
+        writer = vtkXMLPolyDataWriter()
+        writer.SetFileName(sphere)
+        writer.SetInputData(self.sphere)
+        writer.Write()
+        code, stdout, stderr = slicemap_cli(
+            "voxelize", BUNNY, sphere, "--labels", "-o", self.path("l.vti"),
+            "--dims", "32", "32", "32", "--mode", "solid", "--backend", "exact",
+            "--fraction", "--stats", "--quiet",
+        )  # fmt: skip
+        self.assertEqual(code, 0, stderr)
+        stats = json.loads(stdout.splitlines()[-1])
+        for entry, mesh in zip(stats["labels"], (self.bunny, self.sphere)):
+            self.assertAlmostEqual(entry["fraction_volume"] / mass_volume(mesh), 1.0, 9)
+        image = read_volume(self.path("l.vti"))
+        data = image.GetPointData()
+        self.assertEqual(data.GetScalars().GetName(), "Labels")
+        got = vtk_to_numpy(data.GetArray("VolumeFraction"))
+        labels = vtk_to_numpy(data.GetArray("Labels"))
+        self.assertTrue(((got >= 0) & (got <= 1)).all())
+        self.assertTrue((got[labels > 0] > 0).all())
+        self.assertGreater(int(((labels == 0) & (got > 0)).sum()), 0)  # the whole's shell
+        self.assertAlmostEqual(
+            stats["fraction_volume"],
+            float(got.astype(float).sum()) * np.prod(image.GetSpacing()),
+            5,
+        )
 
     def test_command_line_formats(self):
         outputs = ("b.vti", "b.npy", "b.raw", "b.nii.gz", "b.mha")
@@ -147,7 +233,8 @@ class VolumeFractionTest(TemporaryDirectoryTestCase):
         cases = (
             (("--mode", "surface"), "needs --mode solid or auto"),
             (("--grid", "adaptive", "-o", self.path("a.vts")), "needs --grid uniform"),
-            (("--label-by", "component"), "per label"),
+            (("--label-by", "component", "-o", self.path("c.nii")), "the labels are two arrays"),
+            (("--label-by", "component", "-o", self.path("c.vdb")), "the labels are two arrays"),
             (("-o", self.path("b.npy"), "--distance"), "two arrays, and this format holds one"),
         )
         for options, message in cases:
