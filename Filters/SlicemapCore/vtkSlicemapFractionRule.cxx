@@ -198,15 +198,13 @@ double ScatterArrays(vtkDataArray* labels, vtkIdType id, const int extent[6], co
                  : into(vtkFloatArray::SafeDownCast(fractions)->GetPointer(0));
 }
 
-// The parts as one mesh (each oriented as its solid was voxelized).
+// The parts as one mesh (each oriented as its solid was voxelized), and the
+// ids welded by coordinates where a part has them (else empty).
 void WholeMesh(const std::vector<vtkSlicemapFractionPart>& parts, vtkPoints* points,
   std::vector<vtkIdType>& triangles, std::vector<vtkIdType>& welded)
 {
-  bool anyWelded = false;
-  for (const vtkSlicemapFractionPart& part : parts)
-  {
-    anyWelded |= !part.Welded.empty();
-  }
+  const bool anyWelded = std::any_of(parts.begin(), parts.end(),
+    [](const vtkSlicemapFractionPart& part) { return !part.Welded.empty(); });
   for (const vtkSlicemapFractionPart& part : parts)
   {
     if (!part.Points)
@@ -228,6 +226,196 @@ void WholeMesh(const std::vector<vtkSlicemapFractionPart>& parts, vtkPoints* poi
       triangles.push_back(offset + id);
     }
   }
+}
+
+constexpr int TileColumns = 32; // the side of the tiles of columns swept for shared voxels
+
+// The tiles (x0, x1, y0, y1) that each triangle's bounds (x, y) reach:
+// TileColumns columns a tile from the extent's first voxel, negative before it.
+std::vector<int> TileSpans(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const vtkSlicemapGrid& grid, const int extent[6])
+{
+  const auto n = static_cast<vtkIdType>(triangles.size() / 3);
+  std::vector<int> span(static_cast<size_t>(4 * n));
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX },
+               hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+        for (int c = 0; c < 3; ++c)
+        {
+          double p[3];
+          points->GetPoint(triangles[3 * t + c], p);
+          for (int a = 0; a < 2; ++a)
+          {
+            const double x = (p[a] - grid.Bounds[2 * a]) / grid.Spacing(a) - extent[2 * a];
+            lo[a] = std::min(lo[a], x);
+            hi[a] = std::max(hi[a], x);
+          }
+        }
+        for (int a = 0; a < 2; ++a)
+        {
+          // (clamped far outside, where no tile of the extent is)
+          span[4 * t + 2 * a] = static_cast<int>(std::max(-1e6, std::floor(lo[a] / TileColumns)));
+          span[4 * t + 2 * a + 1] =
+            static_cast<int>(std::min(1e6, std::floor(hi[a] / TileColumns)));
+        }
+      }
+    });
+  return span;
+}
+
+// The triangles (3 ids each) that the whole input's fractions of the
+// `shared` voxels (indices into `extent`) need: those meeting a tile that has
+// some, and every triangle meeting the bounds (x, y) of those (their rays
+// cross no other), so that rays cast a triangle are exact there.
+std::vector<vtkIdType> NearTriangles(vtkPoints* points, const std::vector<vtkIdType>& triangles,
+  const vtkSlicemapGrid& grid, const int extent[6], const std::vector<vtkIdType>& shared)
+{
+  const std::vector<int> span = TileSpans(points, triangles, grid, extent);
+  const size_t n = triangles.size() / 3;
+  int lo[2] = { 0, 0 },
+      hi[2] = { (extent[1] - extent[0]) / TileColumns, (extent[3] - extent[2]) / TileColumns };
+  for (size_t t = 0; t < n; ++t)
+  {
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::min(lo[a], span[4 * t + 2 * a]);
+      hi[a] = std::max(hi[a], span[4 * t + 2 * a + 1]);
+    }
+  }
+  const vtkIdType width = hi[0] - lo[0] + 1;
+  std::vector<unsigned char> mask(static_cast<size_t>(width * (hi[1] - lo[1] + 1)), 0);
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  for (vtkIdType v : shared)
+  {
+    mask[(v / nx % ny / TileColumns - lo[1]) * width + v % nx / TileColumns - lo[0]] = 1;
+  }
+  // over the tiles of triangle t: whether one is `marked`, or mark them 2
+  const auto visit = [&](size_t t, unsigned char marked, bool mark)
+  {
+    bool found = false;
+    for (int y = span[4 * t + 2]; y <= span[4 * t + 3]; ++y)
+    {
+      for (int x = span[4 * t]; x <= span[4 * t + 1]; ++x)
+      {
+        unsigned char& m = mask[(y - lo[1]) * width + x - lo[0]];
+        found = found || (m != 0 && m <= marked);
+        m = mark && m == 0 ? 2 : m;
+      }
+    }
+    return found;
+  };
+  std::vector<size_t> first;
+  for (size_t t = 0; t < n; ++t)
+  {
+    if (visit(t, 1, false))
+    {
+      first.push_back(t);
+    }
+  }
+  for (size_t t : first)
+  {
+    visit(t, 0, true);
+  }
+  std::vector<vtkIdType> near;
+  for (size_t t = 0; t < n; ++t)
+  {
+    if (visit(t, 2, false))
+    {
+      near.insert(near.end(), triangles.begin() + 3 * t, triangles.begin() + 3 * t + 3);
+    }
+  }
+  return near;
+}
+// The whole input's fractions of the `shared` voxels (indices into `extent`)
+// into `fractions`, swept over their bounds. Returns their sum.
+double BoxFractions(vtkSlicemapVolumeFraction& whole, const int extent[6],
+  const std::vector<vtkIdType>& shared, vtkDataArray* fractions)
+{
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const auto voxel = [&](vtkIdType v, int ijk[3])
+  {
+    ijk[0] = extent[0] + static_cast<int>(v % nx);
+    ijk[1] = extent[2] + static_cast<int>(v / nx % ny);
+    ijk[2] = extent[4] + static_cast<int>(v / nx / ny);
+  };
+  int box[6] = { extent[1], extent[0], extent[3], extent[2], extent[5], extent[4] };
+  for (vtkIdType v : shared)
+  {
+    int ijk[3];
+    voxel(v, ijk);
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], ijk[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], ijk[a]);
+    }
+  }
+  std::vector<double> values(static_cast<size_t>(NumberOfVoxels(box)));
+  whole.Compute(box, values.data());
+  double sum = 0.0;
+  for (vtkIdType v : shared)
+  {
+    int ijk[3];
+    voxel(v, ijk);
+    const double value = values[VoxelIndex(box, ijk[0], ijk[1], ijk[2])];
+    fractions->SetTuple1(v, value);
+    sum += value;
+  }
+  return sum;
+}
+
+// The whole input's fractions of the `shared` voxels (indices into `extent`)
+// into `fractions`, swept tile by tile: the columns of each tile of 32 x 32
+// that has some, over their z range (the cost follows the voxels, not the
+// grid). Returns their sum.
+double TileFractions(vtkSlicemapVolumeFraction& whole, const int extent[6],
+  const std::vector<vtkIdType>& shared, vtkDataArray* fractions)
+{
+  constexpr int tile = TileColumns;
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const vtkIdType tilesX = (nx + tile - 1) / tile;
+  struct Voxel
+  {
+    vtkIdType Tile, Index;
+    int IJK[3];
+  };
+  std::vector<Voxel> voxels;
+  for (vtkIdType v : shared)
+  {
+    const int i = static_cast<int>(v % nx), j = static_cast<int>(v / nx % ny);
+    voxels.push_back({ j / tile * tilesX + i / tile, v,
+      { extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(v / nx / ny) } });
+  }
+  std::sort(voxels.begin(), voxels.end(),
+    [](const Voxel& a, const Voxel& b)
+    { return a.Tile < b.Tile || (a.Tile == b.Tile && a.Index < b.Index); });
+  std::vector<double> values;
+  double sum = 0.0;
+  for (size_t a = 0, b = 0; a < voxels.size(); a = b)
+  {
+    const int tx = static_cast<int>(voxels[a].Tile % tilesX) * tile + extent[0];
+    const int ty = static_cast<int>(voxels[a].Tile / tilesX) * tile + extent[2];
+    int box[6] = { tx, std::min(tx + tile - 1, extent[1]), ty, std::min(ty + tile - 1, extent[3]),
+      extent[5], extent[4] };
+    for (b = a; b < voxels.size() && voxels[b].Tile == voxels[a].Tile; ++b)
+    {
+      box[4] = std::min(box[4], voxels[b].IJK[2]);
+      box[5] = std::max(box[5], voxels[b].IJK[2]);
+    }
+    values.resize(static_cast<size_t>(NumberOfVoxels(box)));
+    whole.Compute(box, values.data());
+    for (size_t c = a; c < b; ++c)
+    {
+      const int* ijk = voxels[c].IJK;
+      const double value = values[VoxelIndex(box, ijk[0], ijk[1], ijk[2])];
+      fractions->SetTuple1(voxels[c].Index, value);
+      sum += value;
+    }
+  }
+  return sum;
 }
 }
 
@@ -344,12 +532,10 @@ double vtkSlicemapVoxelizerBase::SettleBackground(const std::vector<vtkSlicemapF
 {
   // A voxel with label 0 that one part reaches has that part's fraction (no
   // other part's surface meets its box, which is then outside them all);
-  // those that several reach take the whole input's, computed over their bounds.
+  // those that several reach take the whole input's.
   vtkSMPTools::Sort(background.begin(), background.end());
   double sum = 0.0;
   std::vector<vtkIdType> shared;
-  int box[6] = { extent[1], extent[0], extent[3], extent[2], extent[5], extent[4] };
-  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
   for (size_t i = 0, j; i < background.size(); i = j)
   {
     for (j = i + 1; j < background.size() && background[j].first == background[i].first; ++j)
@@ -363,13 +549,6 @@ double vtkSlicemapVoxelizerBase::SettleBackground(const std::vector<vtkSlicemapF
       continue;
     }
     shared.push_back(v);
-    const int ijk[3] = { extent[0] + static_cast<int>(v % nx),
-      extent[2] + static_cast<int>(v / nx % ny), extent[4] + static_cast<int>(v / nx / ny) };
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::min(box[2 * a], ijk[a]);
-      box[2 * a + 1] = std::max(box[2 * a + 1], ijk[a]);
-    }
   }
   if (shared.empty())
   {
@@ -379,21 +558,19 @@ double vtkSlicemapVoxelizerBase::SettleBackground(const std::vector<vtkSlicemapF
   points->SetDataTypeToDouble();
   std::vector<vtkIdType> triangles, welded;
   WholeMesh(parts, points, triangles, welded);
+  const std::vector<vtkIdType> near = NearTriangles(points, triangles, grid, extent, shared);
   vtkSlicemapVolumeFraction whole;
+  if (2 * near.size() <= triangles.size())
+  {
+    // the triangles near them (a ray each), tile by tile
+    whole.Prepare(points, near.data(), static_cast<vtkIdType>(near.size() / 3), grid,
+      this->FractionFillRule(), nullptr, true);
+    return sum + TileFractions(whole, extent, shared, fractions);
+  }
+  // most are near (a ray a component is cheaper): the whole input over their bounds
   whole.Prepare(points, triangles.data(), static_cast<vtkIdType>(triangles.size() / 3), grid,
     this->FractionFillRule(), welded.empty() ? nullptr : welded.data());
-  std::vector<double> values(static_cast<size_t>(NumberOfVoxels(box)));
-  whole.Compute(box, values.data());
-  for (vtkIdType v : shared)
-  {
-    const int i = extent[0] + static_cast<int>(v % nx);
-    const int j = extent[2] + static_cast<int>(v / nx % ny);
-    const int k = extent[4] + static_cast<int>(v / nx / ny);
-    const double value = values[VoxelIndex(box, i, j, k)];
-    fractions->SetTuple1(v, value);
-    sum += value;
-  }
-  return sum;
+  return sum + BoxFractions(whole, extent, shared, fractions);
 }
 
 int vtkSlicemapVoxelizerBase::FractionFillRule() const

@@ -256,10 +256,11 @@ int vtkSlicemapVolumeFraction::Fill(int w) const
 
 void vtkSlicemapVolumeFraction::Prepare(vtkPoints* points, const vtkIdType* triangles,
   vtkIdType numberOfTriangles, const vtkSlicemapGrid& grid, int fillRule,
-  const vtkIdType* canonical)
+  const vtkIdType* canonical, bool rayPerTriangle)
 {
   this->NumberOfTriangles = numberOfTriangles;
   this->FillRule = fillRule;
+  this->RayPerTriangle = rayPerTriangle || fillRule == vtkSlicemapModes::PARITY;
   const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
   std::vector<double> voxelPoints(static_cast<size_t>(3 * n));
   vtkSMPTools::For(0, n,
@@ -295,7 +296,8 @@ void vtkSlicemapVolumeFraction::Prepare(vtkPoints* points, const vtkIdType* tria
   this->FindCrossings();
   this->Component.clear();
   this->Origins.clear();
-  if (fillRule != vtkSlicemapModes::PARITY) // (parity's meshes may be oriented inconsistently)
+  this->Seeds.clear();
+  if (!this->RayPerTriangle) // (parity's meshes may be oriented inconsistently)
   {
     this->FindComponents(canonical, n);
   }
@@ -317,7 +319,7 @@ void vtkSlicemapVolumeFraction::LayBuckets(const std::vector<double>& points)
   // triangle: fewer entries and pair visits) where rays are cast a component,
   // one where a triangle casts its own (parity: shorter candidate lists)
   const double wx = std::max(hi[0] - lo[0], 1e-9), wy = std::max(hi[1] - lo[1], 1e-9);
-  const double perBucket = this->FillRule == vtkSlicemapModes::PARITY ? 1.0 : 0.1;
+  const double perBucket = this->RayPerTriangle ? 1.0 : 0.1;
   const double side =
     std::sqrt(wx * wy / std::max<double>(1.0, perBucket * this->NumberOfTriangles));
   for (int a = 0; a < 2; ++a)
@@ -495,7 +497,7 @@ void vtkSlicemapVolumeFraction::ComputeBelow()
   // triangle; below a triangle it is that constant, plus the component's own
   // +-1 where the triangle faces up (down for an inward component)
   std::vector<int> environment;
-  if (this->FillRule != vtkSlicemapModes::PARITY)
+  if (!this->Component.empty())
   {
     environment.assign(this->Seeds.size(), 0);
     vtkSMPTools::For(0, static_cast<vtkIdType>(this->Seeds.size()),

@@ -87,10 +87,15 @@ public:
    * NONZERO on a closed mesh). `canonical`: the point ids welded by
    * coordinates (vtkSlicemapComponents::WeldedIds) when the mesh is closed
    * only through them (nullptr: closed by its ids). Builds what every
-   * Compute() shares (the mesh is copied).
+   * Compute() shares (the mesh is copied). `rayPerTriangle`: each triangle
+   * casts its own ray under NonZero too (as under Parity), so that the
+   * triangles need not form closed components: Compute() is then exact in
+   * the columns where the triangles given include every triangle meeting
+   * the bounds (x, y) of those that meet the columns (a part of a mesh).
    */
   void Prepare(vtkPoints* points, const vtkIdType* triangles, vtkIdType numberOfTriangles,
-    const vtkSlicemapGrid& grid, int fillRule, const vtkIdType* canonical = nullptr);
+    const vtkSlicemapGrid& grid, int fillRule, const vtkIdType* canonical = nullptr,
+    bool rayPerTriangle = false);
 
   /**
    * The fractions of the voxels of `extent` (inclusive voxel indices of the
@@ -133,6 +138,7 @@ private:
   std::vector<vtkIdType> PointIds;
   vtkIdType NumberOfTriangles = 0;
   int FillRule = 1;
+  bool RayPerTriangle = false;
   std::vector<int8_t> Sign;  // s of each triangle: -sign(n_z), 0 when vertical
   std::vector<int8_t> Delta; // f(w_below + s) - f(w_below), for triangles crossed by none
   // nonzero: each triangle's component; each component's first corner, the

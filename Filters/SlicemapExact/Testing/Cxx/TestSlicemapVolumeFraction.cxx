@@ -645,6 +645,28 @@ void CheckLabels(vtkPolyData* bunny, vtkPolyData* open)
         overlapping, 48, fill, policy, 20);
     }
   }
+  // a small sphere on the bunny's +x tip: the label-0 voxels both reach lie
+  // in few of the 32 x 32 tiles of columns (swept with the triangles near them)
+  double tip[3] = { -VTK_DOUBLE_MAX, 0, 0 };
+  for (vtkIdType p = 0; p < bunny->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    bunny->GetPoint(p, x);
+    if (x[0] > tip[0])
+    {
+      std::copy(x, x + 3, tip);
+    }
+  }
+  vtkNew<vtkTransform> atTip;
+  atTip->Translate(tip);
+  const std::vector<vtkSmartPointer<vtkPolyData>> touching = { bunny,
+    Transformed(SlicemapTest::MakeSphere(0.08 * size, 24), atTip) };
+  for (int fill : { vtkSlicemapExactVoxelizer::NONZERO, vtkSlicemapExactVoxelizer::PARITY })
+  {
+    CheckLabelCase(std::string("labels at a tip ") +
+        (fill == vtkSlicemapExactVoxelizer::PARITY ? "parity" : "nonzero"),
+      touching, 120, fill, vtkSlicemapExactVoxelizer::OVERLAP_LAST, 20);
+  }
   CheckDisjointLabels({ bunny, Transformed(box, apart) }, 56);
   CheckLabelPieces(overlapping);
   CheckLabelRefusal(bunny, open);
