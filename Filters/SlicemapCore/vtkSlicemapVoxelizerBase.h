@@ -666,11 +666,13 @@ public:
    * is 0 (the centre in no part) that of the whole input, the array the same
    * input gives without labels (the union of the parts under NonZero, and
    * under Parity where they do not overlap). One label gives the unlabelled
-   * array; shell voxels outside every part keep their partial volume. Each
+   * array (to rounding); shell voxels outside every part keep their partial
+   * volume. Each
    * part is swept alone over its block of the extent, so the cost is about
-   * one sweep of the whole mesh, plus one over the bounds of the label-0
-   * voxels that two parts reach, if any (a voxel only one part reaches has
-   * that part's fraction: its box meets no other part). The label table gains
+   * one sweep of the whole mesh, plus one for the label-0 voxels that two
+   * parts reach, if any (of the triangles near them, or of the whole input
+   * over their bounds; a voxel only one part reaches has that part's
+   * fraction: its box meets no other part). The label table gains
    * LabelFractionVolumes: each part's own volume within the extent, exact
    * (parts overlapping or not), where LabelVolumes counts voxels.
    *

@@ -12,7 +12,11 @@ bunny of benchmark_fill.py (CGAL's bunny00 after two Loop subdivisions, 1.2M
 triangles) and bunny00 itself at --sizes. Convergence: the volume from the
 fractions (GetFractionVolume, double) and from the voxel count
 (GetSolidVolume) against vtkMassProperties, as the grid grows (bunny00,
-armadillo, elephant at 64^3 .. --largest^3).
+armadillo, elephant at 64^3 .. --largest^3). Labels: the fraction run of
+a label volume (blocks: GenerateVolumeFraction with LabelSource blocks)
+against the same blocks without labels, for one part (the 1.2M-triangle
+bunny), bunny00 with a small sphere on its tip, four bunny00 in a row whose
+tips touch and eight overlapping bunny00 (--labels-only: that table alone).
 
     /usr/bin/python3 Testing/Benchmarks/benchmark_fraction.py --data build/Data/meshes
 """
@@ -73,6 +77,73 @@ def speed(voxelizer, name, mesh, n, repeat):
     sys.stdout.flush()
 
 
+def label_inputs(big, small):
+    """The label table's inputs: name -> list of closed parts."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    b = small.GetBounds()
+    size = b[1] - b[0]
+
+    def moved(dx, dy, dz):
+        transform = vtkTransform()
+        transform.Translate(dx, dy, dz)
+        move = vtkTransformPolyDataFilter()
+        move.SetTransform(transform)
+        move.SetInputData(small)
+        move.Update()
+        return move.GetOutput()
+
+    points = vtk_to_numpy(small.GetPoints().GetData())
+    ball = vtkSphereSource()
+    ball.SetCenter(*points[points[:, 0].argmax()])
+    ball.SetRadius(0.08 * size)
+    ball.SetThetaResolution(32)
+    ball.SetPhiResolution(24)
+    ball.Update()
+    steps = [(0.5 * size * i, 0.4 * size * j, 0.3 * size * k) for i in (0, 1)
+             for j in (0, 1) for k in (0, 1)]  # fmt: skip
+    return {
+        "bunny00 x16 (Loop 2), one part": [big],
+        "bunny00 + a sphere on its tip": [small, ball.GetOutput()],
+        "4 bunny00 in a row, tips touching": [moved(0.9 * size * i, 0, 0) for i in range(4)],
+        "8 overlapping bunny00": [moved(*step) for step in steps],
+    }
+
+
+def label_speed(name, parts, n, repeat):
+    """One row of the label table: the fraction run with and without labels."""
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+
+    blocks = vtkMultiBlockDataSet()
+    for index, part in enumerate(parts):
+        blocks.SetBlock(index, part)
+    times = {False: [], True: []}
+    stage = {False: [], True: []}
+    for _ in range(repeat):
+        for labels in (False, True):  # alternating
+            voxelizer = slicemap.vtkSlicemapExactVoxelizer()
+            voxelizer.SetInputData(blocks)
+            voxelizer.SetDimensions(n, n, n)
+            voxelizer.SetModeToSolid()
+            voxelizer.SetLabelSource(voxelizer.LABELS_BLOCKS if labels else voxelizer.LABELS_NONE)
+            voxelizer.GenerateVolumeFractionOn()
+            voxelizer.Update()
+            times[labels].append(voxelizer.GetStageSeconds("voxelize"))
+            stage[labels].append(voxelizer.GetStageSeconds("fraction"))
+    median = {key: statistics.median(values) for key, values in times.items()}
+    fraction = {key: statistics.median(values) for key, values in stage.items()}
+    triangles = sum(part.GetNumberOfPolys() for part in parts)
+    print(
+        f"| {name} | {len(parts)} | {triangles:,} | {n}^3 | {median[False]:.3f} | "
+        f"{median[True]:.3f} | {fraction[False]:.3f} | {fraction[True]:.3f} | "
+        f"{median[True] / median[False]:.2f}x |"
+    )
+    sys.stdout.flush()
+
+
 def convergence(voxelizer, name, mesh, sizes):
     """The rows of the convergence table for one mesh."""
     mass = vtkMassProperties()
@@ -93,6 +164,7 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[256])
     parser.add_argument("--largest", type=int, default=512)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--labels-only", action="store_true", help="the label table alone")
     args = parser.parse_args()
 
     voxelizer = slicemap.vtkSlicemapExactVoxelizer()
@@ -105,6 +177,18 @@ def main():
         f"at the start; exact backend; median of {args.repeat} runs, seconds of the "
         "'voxelize' stage\n"
     )
+    if not args.labels_only:
+        tables(voxelizer, meshes, args)
+    print("| input | parts | triangles | grid | fractions s | with labels s | "
+          "fraction stage s | with labels s | labels / none |")  # fmt: skip
+    print("|---|---:|---:|---|---:|---:|---:|---:|---:|")
+    for name, parts in label_inputs(meshes["bunny00 x16 (Loop 2)"], meshes["bunny00"]).items():
+        for n in args.sizes:
+            label_speed(name, parts, n, args.repeat)
+
+
+def tables(voxelizer, meshes, args):
+    """The speed and convergence tables."""
     print("| mesh | triangles | grid | conservative s | solid s | solid + fractions s | "
           "fraction stage s | fractions / conservative (goal 2x) |")  # fmt: skip
     print("|---|---:|---|---:|---:|---:|---:|---:|")
@@ -118,6 +202,7 @@ def main():
     sizes = [n for n in (64, 128, 256, 512, 1024) if n <= args.largest]
     for name in ("bunny00", "armadillo", "elephant"):
         convergence(voxelizer, name, meshes[name], sizes)
+    print()
 
 
 if __name__ == "__main__":
