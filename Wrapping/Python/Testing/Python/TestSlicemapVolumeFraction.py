@@ -242,6 +242,21 @@ class VolumeFractionTest(TemporaryDirectoryTestCase):
             code, _, stderr = slicemap_cli("voxelize", BUNNY, *output, *options, "--fraction")
             self.assertEqual(code, 2, stderr)
             self.assertIn(message, stderr)
+        # the filter itself: labels and fractions into a tile sink (a .vdb from tiles)
+        from slicemap.pipeline import update
+        from slicemap.vtkIOSlicemapOpenVDB import vtkSlicemapOpenVDBWriter
+
+        voxelizer = vtkSlicemapExactVoxelizer()
+        voxelizer.SetInputData(self.bunny)
+        voxelizer.SetDimensions(24, 24, 24)
+        voxelizer.SetLabelSourceToComponents()
+        voxelizer.GenerateVolumeFractionOn()
+        writer = vtkSlicemapOpenVDBWriter()
+        writer.SetFileName(os.path.join(self.dir, "t.vdb"))
+        writer.SetGridTypeToLabels()
+        writer.SetInputConnection(voxelizer.GetOutputPort())
+        with self.assertRaisesRegex(RuntimeError, "with labels needs a dense output"):
+            update(writer, run=writer.Write)
         code, _, stderr = slicemap_cli(
             "voxelize", HOLES, "-o", self.path("h.nii"), "--mode", "solid", "--fraction"
         )
