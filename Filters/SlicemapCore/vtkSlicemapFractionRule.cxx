@@ -231,11 +231,14 @@ void WholeMesh(const std::vector<vtkSlicemapFractionPart>& parts, vtkPoints* poi
 constexpr int TileColumns = 32; // the side of the tiles of columns swept for shared voxels
 
 // The tiles (x0, x1, y0, y1) that each triangle's bounds (x, y) reach:
-// TileColumns columns a tile from the extent's first voxel, negative before it.
+// TileColumns columns a tile from the extent's first voxel, the tiles before
+// and after the extent's (-1 and one past its last) standing for all beyond.
 std::vector<int> TileSpans(vtkPoints* points, const std::vector<vtkIdType>& triangles,
   const vtkSlicemapGrid& grid, const int extent[6])
 {
   const auto n = static_cast<vtkIdType>(triangles.size() / 3);
+  const double last[2] = { std::floor((extent[1] - extent[0]) / double(TileColumns)) + 1,
+    std::floor((extent[3] - extent[2]) / double(TileColumns)) + 1 };
   std::vector<int> span(static_cast<size_t>(4 * n));
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
@@ -257,10 +260,10 @@ std::vector<int> TileSpans(vtkPoints* points, const std::vector<vtkIdType>& tria
         }
         for (int a = 0; a < 2; ++a)
         {
-          // (clamped far outside, where no tile of the extent is)
-          span[4 * t + 2 * a] = static_cast<int>(std::max(-1e6, std::floor(lo[a] / TileColumns)));
-          span[4 * t + 2 * a + 1] =
-            static_cast<int>(std::min(1e6, std::floor(hi[a] / TileColumns)));
+          const auto clamp = [&](double x)
+          { return static_cast<int>(std::min(last[a], std::max(-1.0, std::floor(x)))); };
+          span[4 * t + 2 * a] = clamp(lo[a] / TileColumns);
+          span[4 * t + 2 * a + 1] = clamp(hi[a] / TileColumns);
         }
       }
     });
@@ -276,16 +279,9 @@ std::vector<vtkIdType> NearTriangles(vtkPoints* points, const std::vector<vtkIdT
 {
   const std::vector<int> span = TileSpans(points, triangles, grid, extent);
   const size_t n = triangles.size() / 3;
-  int lo[2] = { 0, 0 },
-      hi[2] = { (extent[1] - extent[0]) / TileColumns, (extent[3] - extent[2]) / TileColumns };
-  for (size_t t = 0; t < n; ++t)
-  {
-    for (int a = 0; a < 2; ++a)
-    {
-      lo[a] = std::min(lo[a], span[4 * t + 2 * a]);
-      hi[a] = std::max(hi[a], span[4 * t + 2 * a + 1]);
-    }
-  }
+  const int lo[2] = { -1, -1 },
+            hi[2] = { (extent[1] - extent[0]) / TileColumns + 1,
+              (extent[3] - extent[2]) / TileColumns + 1 };
   const vtkIdType width = hi[0] - lo[0] + 1;
   std::vector<unsigned char> mask(static_cast<size_t>(width * (hi[1] - lo[1] + 1)), 0);
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
@@ -330,6 +326,7 @@ std::vector<vtkIdType> NearTriangles(vtkPoints* points, const std::vector<vtkIdT
   }
   return near;
 }
+
 // The whole input's fractions of the `shared` voxels (indices into `extent`)
 // into `fractions`, swept over their bounds. Returns their sum.
 double BoxFractions(vtkSlicemapVolumeFraction& whole, const int extent[6],

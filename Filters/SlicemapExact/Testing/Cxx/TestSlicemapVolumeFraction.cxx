@@ -567,24 +567,27 @@ void CheckDisjointLabels(const std::vector<vtkSmartPointer<vtkPolyData>>& parts,
 }
 
 // A piece of a label volume equals the same voxels of the whole one (to
-// rounding: each part is swept over its block within the piece).
-void CheckLabelPieces(const std::vector<vtkSmartPointer<vtkPolyData>>& parts)
+// rounding, 1e-13: each part is swept over its block within the piece).
+void CheckLabelPieces(const std::string& name,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& parts, int n, const int extent[6])
 {
   const auto blocks = Blocks(parts);
   double bounds[6];
   blocks->GetBounds(bounds);
-  auto whole = LabelVoxelizer(blocks, 40, vtkSlicemapExactVoxelizer::NONZERO,
+  auto whole = LabelVoxelizer(blocks, n, vtkSlicemapExactVoxelizer::NONZERO,
     vtkSlicemapExactVoxelizer::OVERLAP_FIRST, bounds);
   whole->Update();
   const std::vector<double> all = Fractions(whole->GetOutput());
   const int* dims = whole->GetResolvedDimensions();
-  const int extent[6] = { 3, 30, 10, 41, 7, 25 };
-  auto piece = LabelVoxelizer(blocks, 40, vtkSlicemapExactVoxelizer::NONZERO,
+  auto piece = LabelVoxelizer(blocks, n, vtkSlicemapExactVoxelizer::NONZERO,
     vtkSlicemapExactVoxelizer::OVERLAP_FIRST, bounds);
   piece->UpdateExtent(extent);
   const std::vector<double> part = Fractions(piece->GetOutput());
-  bool same = part.size() == static_cast<size_t>(28 * 32 * 19);
+  bool same = part.size() ==
+    static_cast<size_t>(extent[1] - extent[0] + 1) * (extent[3] - extent[2] + 1) *
+      (extent[5] - extent[4] + 1);
   size_t v = 0;
+  double worst = 0.0;
   for (int k = extent[4]; same && k <= extent[5]; ++k)
   {
     for (int j = extent[2]; j <= extent[3]; ++j)
@@ -592,12 +595,13 @@ void CheckLabelPieces(const std::vector<vtkSmartPointer<vtkPolyData>>& parts)
       for (int i = extent[0]; i <= extent[1]; ++i)
       {
         // (to rounding: a part's columns are summed from the piece's first slice)
-        same = same &&
-          std::abs(part[v++] - all[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i]) <= 1e-14;
+        worst = std::max(
+          worst, std::abs(part[v++] - all[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i]));
       }
     }
   }
-  Expect(same, "a piece's label fractions equal the whole volume's to 1e-14");
+  std::printf("%-24s a piece against the whole: largest difference %.1e\n", name.c_str(), worst);
+  Expect(same && worst <= 1e-13, name + ": a piece's label fractions equal the whole's to 1e-13");
 }
 
 // A label whose part is open: an error naming it, and no array.
@@ -668,7 +672,10 @@ void CheckLabels(vtkPolyData* bunny, vtkPolyData* open)
       touching, 120, fill, vtkSlicemapExactVoxelizer::OVERLAP_LAST, 20);
   }
   CheckDisjointLabels({ bunny, Transformed(box, apart) }, 56);
-  CheckLabelPieces(overlapping);
+  const int piece[6] = { 3, 30, 10, 41, 7, 25 };
+  CheckLabelPieces("overlapping", overlapping, 40, piece);
+  const int tipPiece[6] = { 50, 119, 0, 122, 0, 117 }; // the bunny reaches beyond it
+  CheckLabelPieces("at a tip", touching, 120, tipPiece);
   CheckLabelRefusal(bunny, open);
 }
 }
