@@ -54,14 +54,29 @@
 #ifndef vtkSlicemapVolumeFraction_h
 #define vtkSlicemapVolumeFraction_h
 
-#include "vtkType.h" // for vtkIdType
+#include "vtkPoints.h"       // for vtkSmartPointer<vtkPoints>
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkType.h"         // for vtkIdType
 
 #include <cstdint> // for int8_t
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
-class vtkPoints;
 class vtkSlicemapGrid;
+
+/**
+ * One label's part for label volume fractions (vtkSlicemapFractionRule.cxx):
+ * its own points and triangles, oriented as its solid was voxelized, the
+ * point ids welded by coordinates where it is closed only through them
+ * (empty: closed by its ids), and its label id (0: no part, no triangles).
+ */
+struct vtkSlicemapFractionPart
+{
+  vtkIdType Label = 0;
+  vtkSmartPointer<vtkPoints> Points;
+  std::vector<vtkIdType> Triangles;
+  std::vector<vtkIdType> Welded;
+};
 
 class vtkSlicemapVolumeFraction
 {
@@ -72,10 +87,15 @@ public:
    * NONZERO on a closed mesh). `canonical`: the point ids welded by
    * coordinates (vtkSlicemapComponents::WeldedIds) when the mesh is closed
    * only through them (nullptr: closed by its ids). Builds what every
-   * Compute() shares (the mesh is copied).
+   * Compute() shares (the mesh is copied). `rayPerTriangle`: each triangle
+   * casts its own ray under NonZero too (as under Parity), so that the
+   * triangles need not form closed components: Compute() is then exact in
+   * the columns where the triangles given include every triangle meeting
+   * the bounds (x, y) of those that meet the columns (a part of a mesh).
    */
   void Prepare(vtkPoints* points, const vtkIdType* triangles, vtkIdType numberOfTriangles,
-    const vtkSlicemapGrid& grid, int fillRule, const vtkIdType* canonical = nullptr);
+    const vtkSlicemapGrid& grid, int fillRule, const vtkIdType* canonical = nullptr,
+    bool rayPerTriangle = false);
 
   /**
    * The fractions of the voxels of `extent` (inclusive voxel indices of the
@@ -118,6 +138,7 @@ private:
   std::vector<vtkIdType> PointIds;
   vtkIdType NumberOfTriangles = 0;
   int FillRule = 1;
+  bool RayPerTriangle = false;
   std::vector<int8_t> Sign;  // s of each triangle: -sign(n_z), 0 when vertical
   std::vector<int8_t> Delta; // f(w_below + s) - f(w_below), for triangles crossed by none
   // nonzero: each triangle's component; each component's first corner, the
