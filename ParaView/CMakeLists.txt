@@ -52,7 +52,7 @@ get_filename_component(slicemap_paraview_bindir "${slicemap_paraview_libdir}/../
 set(SLICEMAP_PARAVIEW_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/Slicemap")
 set(SLICEMAP_PARAVIEW_PLUGIN "${SLICEMAP_PARAVIEW_PLUGIN_DIR}/Slicemap.so")
 set(SLICEMAP_PARAVIEW_PYTHONPATH "${CMAKE_BINARY_DIR}/${SLICEMAP_PARAVIEW_PYTHON_DESTINATION}")
-foreach (tool IN ITEMS pvpython pvbatch paraview)
+foreach (tool IN ITEMS pvpython pvbatch pvserver paraview)
   set(slicemap_paraview_tool "${tool}")
   configure_file(paraview-tool.sh.in "${CMAKE_BINARY_DIR}/bin/${tool}" @ONLY
     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE

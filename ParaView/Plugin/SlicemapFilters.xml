@@ -226,8 +226,11 @@
           Also produce the float point array VolumeFraction on the Occupancy
           output: the exact fraction of each voxel's box inside the solid
           under the Fill Rule (0 and 1 exactly off the surface; the sum times
-          the voxel volume is the mesh's volume). Solid mode (or Auto on a
-          closed mesh), closed meshes, the uniform grid and no labels only:
+          the voxel volume is the mesh's volume). With labels, a labelled
+          voxel's fraction is that of its own label's part, a label-0 voxel's
+          that of the whole input; the label table gains each part's exact
+          volume (LabelFractionVolumes). Solid mode (or Auto on a closed
+          mesh), closed meshes (every part closed) and the uniform grid only:
           anything else is refused with an error.
         </Documentation>
       </IntVectorProperty>
