@@ -42,7 +42,7 @@ paraview_plugin_build(
   PLUGINS              ${slicemap_plugins}
   TARGET               slicemap_paraview_plugins)
 
-# bin/pvpython, bin/pvbatch and bin/paraview: ParaView's executables from
+# bin/pvpython, bin/pvbatch, bin/pvserver and bin/paraview: ParaView's executables from
 # wherever its package lies (a private prefix needs its library folder on the
 # loader's path), with this build's plugin on PV_PLUGIN_PATH, so it loads
 # itself (the GUI; scripts call LoadPlugin), and the wrapped modules on

@@ -19,6 +19,7 @@ from paraview.simple import (
     LoadPlugin,
     Plane,
     Render,
+    ResetCamera,
     SaveScreenshot,
     Show,
 )
@@ -56,6 +57,9 @@ def shadow_scene(view, cylinder_color=(0.8, 0.35, 0.25), box_opacity=0.5):
     view.CameraPosition = [1.0, -5.0, 3.2]
     view.CameraFocalPoint = [0.0, 0.0, 0.4]
     view.CameraViewUp = [0.0, 0.0, 1.0]
+    # fitted along that direction, as pvpython's first Render() does to its
+    # first view only: every view of the scene then looks the same
+    ResetCamera(view)
     return displays
 
 

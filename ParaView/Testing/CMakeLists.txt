@@ -75,6 +75,12 @@ slicemap_paraview_test(SlicemapView FIXTURES_SETUP SlicemapParaViewState COMMAND
 slicemap_paraview_test(SlicemapViewState FIXTURES_REQUIRED SlicemapParaViewState COMMAND
   "${slicemap_bin}/pvpython" "${slicemap_view_test}" "${SLICEMAP_PARAVIEW_PLUGIN}" "${slicemap_output}"
   load-state)
+# The view in client-server: pvpython connected to a pvserver, rendered by the
+# client and by the server.
+slicemap_paraview_test(SlicemapView-client-server COMMAND
+  "${slicemap_vtk_python}" "${slicemap_scripts}/TestParaViewSlicemapViewClientServer.py"
+  "${slicemap_bin}/pvserver" "${slicemap_bin}/pvpython" "${SLICEMAP_PARAVIEW_PLUGIN}"
+  "${slicemap_output}")
 # The view under pvbatch with IceT: one rank and two give the baseline.
 foreach (ranks IN ITEMS 1 2)
   slicemap_paraview_test(SlicemapView-pvbatch-${ranks} COMMAND

@@ -138,8 +138,7 @@ struct vtkSlicemapRenderView::Internals
     std::vector<vtkLight*> Lights;
   };
   vtkRenderPass* Shadows = nullptr; // the last render's shadow pass, if any
-  const bool Serial = !vtkMultiProcessController::GetGlobalController() ||
-    vtkMultiProcessController::GetGlobalController()->GetNumberOfProcesses() < 2;
+  bool DataHere = true;             // serial, rendering where the data is
 
   std::vector<Display> Displays(vtkSlicemapRenderView* view);
   void Choose(vtkSlicemapRenderView* view, Roles& roles);
@@ -323,8 +322,9 @@ void vtkSlicemapRenderView::Internals::ChooseCaster(
   const bool lines = !volumes && view->Transmittance->GetLineWidth() > 0 && d.Drawn.Lines > 0;
   if (d.Actor && d.Drawn.Points == 0)
   {
-    // an empty piece is what a rank of a parallel run often holds
-    if (this->Serial || !this->Casters.empty())
+    // an empty piece is what a rank of a parallel run, or a client whose
+    // server renders, often holds
+    if (this->DataHere || !this->Casters.empty())
     {
       this->WarnOnce(view, d.Representation, "has no data: it casts no shadow");
     }
@@ -399,6 +399,10 @@ void vtkSlicemapRenderView::AboutToRenderOnLocalProcess(bool interactive)
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
   Internals& in = *this->Internal;
   in.Unmark();
+  vtkMultiProcessController* ranks = vtkMultiProcessController::GetGlobalController();
+  in.DataHere = (!ranks || ranks->GetNumberOfProcesses() < 2) &&
+    !(interactive ? this->GetUseDistributedRenderingForLODRender()
+                  : this->GetUseDistributedRenderingForRender());
   Internals::Roles roles;
   in.Choose(this, roles);
   in.ChooseLights(this, roles);
