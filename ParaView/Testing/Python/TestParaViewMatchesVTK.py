@@ -21,10 +21,15 @@ from slicemap.vtkIOSlicemapGeometry import vtkSlicemapOFFReader
 
 from slicemap_cases import CASES, RESOLVED_FILL_RULE, SPHERES
 
+# ParaView's names (from the labels) that are not their setters'
+SETTERS = {"VolumeFraction": "GenerateVolumeFraction", "SignedDistance": "GenerateSignedDistance"}
+
 
 def configure(voxelizer, properties):
-    """ParaView's property names are the setters' (enumerations: SetXToY)."""
+    """ParaView's property names are the setters' (enumerations: SetXToY),
+    but for SETTERS."""
     for key, value in properties.items():
+        key = SETTERS.get(key, key)
         if isinstance(value, str):
             getattr(voxelizer, f"Set{key}To{value}")()
         else:

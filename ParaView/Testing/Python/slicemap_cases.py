@@ -36,6 +36,13 @@ CASES = {
         "GridType": "Adaptive",
         "SlicingAxis": "X",
     },
+    "solid-fraction-distance": {
+        "Dimensions": [40, 40, 36],
+        "Mode": "Solid",
+        "VolumeFraction": 1,
+        "SignedDistance": 1,
+        "DistanceBand": 2.0,
+    },
     "exact-solid-bounds": {
         "Backend": "Exact",
         "Dimensions": [24, 28, 32],
