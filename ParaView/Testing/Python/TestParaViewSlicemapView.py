@@ -20,12 +20,10 @@ import sys
 
 import numpy
 from paraview import simple
-from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-from TestParaViewRender import hold_display  # the script's folder is on sys.path
+from TestParaViewRender import colors_match, hold_display, pixels  # the script's folder
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
@@ -44,20 +42,14 @@ def screenshot(view, output, name):
 
 
 def matches(picture, baseline, output):
-    """VTK's image regression test of the picture against Baseline/<baseline>.png."""
+    """VTK's image regression test of the picture against Baseline/<baseline>.png,
+    and its colours pixel by pixel (which VTK 9.2's comparison does not weigh)."""
     testing = vtkTesting()
-    for arg in ("-V", os.path.join(BASELINES, baseline + ".png"), "-T", output):
+    path = os.path.join(BASELINES, baseline + ".png")
+    for arg in ("-V", path, "-T", output):
         testing.AddArgument(arg)
-    return testing.RegressionTest(picture, THRESHOLD) == vtkTesting.PASSED
-
-
-def pixels(picture):
-    reader = vtkPNGReader()
-    reader.SetFileName(picture)
-    reader.Update()
-    width, height, _ = reader.GetOutput().GetDimensions()
-    values = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return values.reshape(height, width, -1)[..., :3].astype(float)
+    passed = testing.RegressionTest(picture, THRESHOLD) == vtkTesting.PASSED
+    return passed and colors_match(picture, path)
 
 
 def check(condition, message):

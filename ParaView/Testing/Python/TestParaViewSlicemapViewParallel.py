@@ -21,6 +21,8 @@ BASELINE = os.path.join(HERE, "..", "Data", "Baseline", "TestParaViewSlicemapVie
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "ParaView"))
 from slicemap_view import shadow_scene, slicemap_view  # noqa: E402
 
+from TestParaViewRender import colors_match  # noqa: E402  (the script's folder)
+
 
 def main(plugin, output):
     simple.LoadPlugin(plugin, ns=globals())
@@ -33,7 +35,9 @@ def main(plugin, output):
     testing = vtkTesting()
     for arg in ("-V", BASELINE, "-T", output):
         testing.AddArgument(arg)
-    if testing.RegressionTest(picture, 0.05) != vtkTesting.PASSED:
+    if testing.RegressionTest(picture, 0.05) != vtkTesting.PASSED or not colors_match(
+        picture, BASELINE
+    ):
         print(f"{picture} differs from {BASELINE}", file=sys.stderr, flush=True)
         raise SystemExit(1)
 
