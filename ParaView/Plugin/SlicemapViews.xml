@@ -182,6 +182,14 @@
         <SimpleIntInformationHelper />
         <Documentation>Lights that cast shadows in the last render (this rank's).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfOpacityGroups" command="GetNumberOfOpacityGroups"
+          information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The casters' opacity groups in the last transmittance render: displays of
+          like opacity share one (up to 4, the closest merged), each a slicemap a light.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfShadowCasters" command="GetNumberOfShadowCasters"
           information_only="1">
         <SimpleIntInformationHelper />

@@ -437,6 +437,13 @@ int vtkSlicemapRenderView::GetNumberOfShadowingLights()
                                         : (shadows ? 1 : 0);
 }
 
+int vtkSlicemapRenderView::GetNumberOfOpacityGroups()
+{
+  return this->Internal->Shadows == this->Transmittance
+    ? this->Transmittance->GetNumberOfOpacityGroups()
+    : 0;
+}
+
 void vtkSlicemapRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

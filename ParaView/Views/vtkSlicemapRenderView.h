@@ -145,10 +145,12 @@ public:
 
   ///@{
   /**
-   * The last render's figures (this rank's): lights with shadows, shadow
-   * casters (representations' actors), refractive actors.
+   * The last render's figures (this rank's): lights with shadows, casters'
+   * opacity groups, shadow casters (representations' actors), refractive actors.
    */
   int GetNumberOfShadowingLights();
+  /// Opacity groups of the casters (transmittance: one slicemap a light and group).
+  int GetNumberOfOpacityGroups();
   vtkGetMacro(NumberOfShadowCasters, int);
   vtkGetMacro(NumberOfRefractiveActors, int);
   ///@}

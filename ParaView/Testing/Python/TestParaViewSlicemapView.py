@@ -86,9 +86,16 @@ def test_effects(output):
         lights = view.GetProperty("NumberOfShadowingLights").GetElement(0)
         casters = view.GetProperty("NumberOfShadowCasters").GetElement(0)
         glass = view.GetProperty("NumberOfRefractiveActors").GetElement(0)
-        # volumes: the ground is open and the box translucent, so the cylinder alone casts
-        expected = {"transmittance": (1, 3, 0), "volumes": (1, 1, 0), "refraction": (1, 3, 1)}
-        check((lights, casters, glass) == expected[effect], f"{effect}: {lights, casters, glass}")
+        groups = view.GetProperty("NumberOfOpacityGroups").GetElement(0)
+        # volumes: the ground is open and the box translucent, so the cylinder alone
+        # casts; transmittance: the opaque displays and the half-transparent box
+        expected = {
+            "transmittance": (1, 2, 3, 0),
+            "volumes": (1, 0, 1, 0),
+            "refraction": (1, 2, 3, 1),
+        }
+        found = (lights, groups, casters, glass)
+        check(found == expected[effect], f"{effect}: {found}")
         check(matches(pictures[effect], baseline, output), f"{effect} differs from {baseline}")
     view, _ = scene("none")
     plain = screenshot(view, output, "slicemap-view-none")
