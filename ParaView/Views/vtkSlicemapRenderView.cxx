@@ -329,6 +329,12 @@ void vtkSlicemapRenderView::Internals::ChooseCaster(
       this->WarnOnce(view, d.Representation, "has no data: it casts no shadow");
     }
   }
+  else if (surface && d.Drawn.Polygons == 0 && d.Drawn.Lines > 0 && !lines)
+  {
+    this->WarnOnce(view, d.Representation,
+      volumes ? "draws lines only: it casts no shadow volume"
+              : "draws lines only: it casts no shadow unless ShadowLineWidth > 0");
+  }
   else if (!surface || (d.Drawn.Polygons == 0 && !lines))
   {
     this->WarnOnce(view, d.Representation,

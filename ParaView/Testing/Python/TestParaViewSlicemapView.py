@@ -10,7 +10,7 @@ under the casters. A state file with the view, saved here, loads back in
 another run with its properties and picture. A selection in the view picks
 what ParaView's render view picks. Bad input (a point cloud, a volume
 display, an empty dataset, an open refractive surface) gives warnings and a
-plain render.
+plain render. A line casts as a ribbon with ShadowLineWidth.
 
 Usage: pvpython TestParaViewSlicemapView.py PLUGIN OUTPUT_DIR [load-state]
 (load-state: load the state file the plain run saved, in a fresh session)"""
@@ -116,6 +116,30 @@ def test_effects(output):
     return pictures
 
 
+def test_lines(output):
+    """A line (a strand of hair) casts as a ribbon of ShadowLineWidth, and
+    nothing (with a warning) without one."""
+    messages = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(messages)
+    view, _ = scene("transmittance")
+    strand = simple.Line(Point1=[-1.6, -1.2, 1.4], Point2=[1.6, -1.2, 1.4], Resolution=32)
+    simple.Show(strand, view)
+    bare = pixels(screenshot(view, output, "slicemap-view-line-bare"))
+    view.UpdatePropertyInformation()
+    casters = view.GetProperty("NumberOfShadowCasters").GetElement(0)
+    vtkOutputWindow.SetInstance(previous)
+    check(casters == 3, f"{casters} casters with a line and no line width")
+    check("draws lines only" in messages.GetOutput(), "no warning of the line")
+    view.ShadowLineWidth = 0.15
+    ribbon = pixels(screenshot(view, output, "slicemap-view-line-ribbon"))
+    view.UpdatePropertyInformation()
+    casters = view.GetProperty("NumberOfShadowCasters").GetElement(0)
+    check(casters == 4, f"{casters} casters with a line width")
+    darker = ((bare - ribbon).sum(-1) > 60).sum()
+    check(darker > 100, f"the ribbon's shadow darkened {darker} pixels")
+
+
 def save_state(output):
     """A .pvsm of the view with options changed, for load_state() in another run."""
     view, _ = scene("transmittance")
@@ -201,6 +225,7 @@ def run(plugin, output, part):
         load_state(output)
         return
     test_effects(output)
+    test_lines(output)
     save_state(output)
     test_selection()
     test_bad_input(output)
