@@ -173,6 +173,13 @@ std::vector<vtkSlicemapRenderView::Internals::Display> vtkSlicemapRenderView::In
     actor = actor && actor->GetVisibility() ? actor : nullptr;
     displays.push_back({ display, actor, actor ? this->ShapeOf(actor) : Shape() });
   }
+  // the shapes of actors no longer shown go (a new actor may take a freed address)
+  for (auto it = this->Shapes.begin(); it != this->Shapes.end();)
+  {
+    const bool shown = std::any_of(
+      displays.begin(), displays.end(), [&](const Display& d) { return d.Actor == it->first; });
+    it = shown ? std::next(it) : this->Shapes.erase(it);
+  }
   return displays;
 }
 
