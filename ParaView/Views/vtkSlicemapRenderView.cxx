@@ -91,26 +91,32 @@ Shape MeasureShape(vtkDataObject* input)
   return shape;
 }
 
-// Set an integer key (its value is not read).
-void Mark(vtkInformation* info, vtkInformationIntegerKey* key)
-{
-  info->Set(key, 1);
-}
-
 bool Listed(
   const std::vector<vtkWeakPointer<vtkDataRepresentation>>& list, vtkDataRepresentation* r)
 {
   return std::find(list.begin(), list.end(), r) != list.end();
 }
 
-vtkInformation* KeysOf(vtkActor* actor)
+// Mark an actor's property keys or a light's information with `key` (the
+// value is not read), making the information object if there is none.
+void Mark(vtkActor* actor, vtkInformationIntegerKey* key)
 {
   if (!actor->GetPropertyKeys())
   {
     vtkNew<vtkInformation> keys;
     actor->SetPropertyKeys(keys);
   }
-  return actor->GetPropertyKeys();
+  actor->GetPropertyKeys()->Set(key, 1);
+}
+
+void Mark(vtkLight* light, vtkInformationIntegerKey* key)
+{
+  if (!light->GetInformation())
+  {
+    vtkNew<vtkInformation> info;
+    light->SetInformation(info);
+  }
+  light->GetInformation()->Set(key, 1);
 }
 }
 
@@ -384,23 +390,18 @@ void vtkSlicemapRenderView::Internals::MarkShadows(bool volumes, const Roles& ro
 {
   for (vtkActor* actor : roles.Casters)
   {
-    Mark(KeysOf(actor),
+    Mark(actor,
       volumes ? vtkSlicemapShadowVolumePass::CASTER() : vtkSlicemapTransmittancePass::CASTER());
     this->MarkedActors.emplace_back(actor);
   }
   for (vtkActor* actor : volumes ? roles.Receivers : std::vector<vtkActor*>())
   {
-    Mark(KeysOf(actor), vtkSlicemapShadowVolumePass::RECEIVER());
+    Mark(actor, vtkSlicemapShadowVolumePass::RECEIVER());
     this->MarkedActors.emplace_back(actor);
   }
   for (vtkLight* light : roles.Lights)
   {
-    if (!light->GetInformation())
-    {
-      vtkNew<vtkInformation> info;
-      light->SetInformation(info);
-    }
-    Mark(light->GetInformation(), vtkSlicemapTransmittancePass::SHADOWING_LIGHT());
+    Mark(light, vtkSlicemapTransmittancePass::SHADOWING_LIGHT());
     this->MarkedLights.emplace_back(light);
   }
 }

@@ -97,12 +97,12 @@ void CollectCasters(vtkRenderer* ren, int mode, double blockerOpacity,
   }
   for (vtkActor* actor : candidates)
   {
-    const bool pd = !keyed || Carries(actor->GetPropertyKeys(), Pass::CASTER());
-    const double opacity = !pd   ? 0.0
-      : mode == Pass::EXTINCTION ? 1.0
-      : blockerOpacity >= 0      ? blockerOpacity
-                                 : actor->GetProperty()->GetOpacity();
-    if (pd && opacity > 0)
+    const bool casts = !keyed || Carries(actor->GetPropertyKeys(), Pass::CASTER());
+    const double opacity = !casts ? 0.0
+      : mode == Pass::EXTINCTION  ? 1.0
+      : blockerOpacity >= 0       ? blockerOpacity
+                                  : actor->GetProperty()->GetOpacity();
+    if (casts && opacity > 0)
     {
       casters.push_back(actor);
       opacities.push_back(std::round(opacity * 64.0) / 64.0);

@@ -15,6 +15,7 @@ plain render. A line casts as a ribbon with ShadowLineWidth.
 Usage: pvpython TestParaViewSlicemapView.py PLUGIN OUTPUT_DIR [load-state]
 (load-state: load the state file the plain run saved, in a fresh session)"""
 
+import contextlib
 import os
 import sys
 
@@ -50,6 +51,18 @@ def matches(picture, baseline, output):
         testing.AddArgument(arg)
     passed = testing.RegressionTest(picture, THRESHOLD) == vtkTesting.PASSED
     return passed and colors_match(picture, path)
+
+
+@contextlib.contextmanager
+def captured_messages():
+    """VTK's warnings and errors while in the block, as a vtkStringOutputWindow."""
+    messages = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(messages)
+    try:
+        yield messages
+    finally:
+        vtkOutputWindow.SetInstance(previous)
 
 
 def check(condition, message):
@@ -119,16 +132,13 @@ def test_effects(output):
 def test_lines(output):
     """A line (a strand of hair) casts as a ribbon of ShadowLineWidth, and
     nothing (with a warning) without one."""
-    messages = vtkStringOutputWindow()
-    previous = vtkOutputWindow.GetInstance()
-    vtkOutputWindow.SetInstance(messages)
-    view, _ = scene("transmittance")
-    strand = simple.Line(Point1=[-1.6, -1.2, 1.4], Point2=[1.6, -1.2, 1.4], Resolution=32)
-    simple.Show(strand, view)
-    bare = pixels(screenshot(view, output, "slicemap-view-line-bare"))
-    view.UpdatePropertyInformation()
-    casters = view.GetProperty("NumberOfShadowCasters").GetElement(0)
-    vtkOutputWindow.SetInstance(previous)
+    with captured_messages() as messages:
+        view, _ = scene("transmittance")
+        strand = simple.Line(Point1=[-1.6, -1.2, 1.4], Point2=[1.6, -1.2, 1.4], Resolution=32)
+        simple.Show(strand, view)
+        bare = pixels(screenshot(view, output, "slicemap-view-line-bare"))
+        view.UpdatePropertyInformation()
+        casters = view.GetProperty("NumberOfShadowCasters").GetElement(0)
     check(casters == 3, f"{casters} casters with a line and no line width")
     check("draws lines only" in messages.GetOutput(), "no warning of the line")
     view.ShadowLineWidth = 0.15
@@ -197,21 +207,18 @@ def test_selection():
 def test_bad_input(output):
     """Points, a volume, an empty dataset and an open refractive surface:
     warnings naming them, and a render."""
-    messages = vtkStringOutputWindow()
-    previous = vtkOutputWindow.GetInstance()
-    vtkOutputWindow.SetInstance(messages)
-    view, (ground, _, _) = scene("refraction")
-    view.RefractiveRepresentations = [ground]
-    cloud = simple.Show(simple.PointSource(NumberOfPoints=200, Radius=0.5), view)
-    cloud.SetRepresentationType("Points")
-    wavelet = simple.Wavelet(WholeExtent=[0, 10, 0, 10, 0, 10])
-    simple.Show(wavelet, view).SetRepresentationType("Volume")
-    empty = simple.Clip(Input=simple.Sphere(), ClipType="Plane", Invert=0)
-    empty.ClipType.Origin = [0, 0, 100]
-    empty.ClipType.Normal = [0, 0, 1]
-    simple.Show(empty, view)
-    picture = screenshot(view, output, "slicemap-view-bad-input")
-    vtkOutputWindow.SetInstance(previous)
+    with captured_messages() as messages:
+        view, (ground, _, _) = scene("refraction")
+        view.RefractiveRepresentations = [ground]
+        cloud = simple.Show(simple.PointSource(NumberOfPoints=200, Radius=0.5), view)
+        cloud.SetRepresentationType("Points")
+        wavelet = simple.Wavelet(WholeExtent=[0, 10, 0, 10, 0, 10])
+        simple.Show(wavelet, view).SetRepresentationType("Volume")
+        empty = simple.Clip(Input=simple.Sphere(), ClipType="Plane", Invert=0)
+        empty.ClipType.Origin = [0, 0, 100]
+        empty.ClipType.Normal = [0, 0, 1]
+        simple.Show(empty, view)
+        picture = screenshot(view, output, "slicemap-view-bad-input")
     text = messages.GetOutput()
     for words in ("is not closed: it does not refract", "is no surface display", "has no data"):
         check(words in text, f"no warning '{words}' in: {text}")
