@@ -24,7 +24,10 @@ file(MAKE_DIRECTORY "${slicemap_output}")
 #   COMMAND <command>...)
 function (slicemap_paraview_test name)
   cmake_parse_arguments(PARSE_ARGV 1 test "" "FIXTURES_SETUP;FIXTURES_REQUIRED" "COMMAND")
-  add_test(NAME "SlicemapParaView::${name}" COMMAND ${test_COMMAND})
+  # with_display.py: a connection held for the whole test (xvfb-run's server
+  # resets when its last client leaves, refusing the next rank's window).
+  add_test(NAME "SlicemapParaView::${name}" COMMAND
+    "${slicemap_vtk_python}" "${slicemap_scripts}/with_display.py" ${test_COMMAND})
   set_tests_properties("SlicemapParaView::${name}" PROPERTIES
     LABELS "SlicemapParaView"
     FIXTURES_SETUP "${test_FIXTURES_SETUP}"

@@ -8,7 +8,6 @@ in green; this test checks that they fail).
 
 Usage: pvpython TestParaViewRender.py PLUGIN MESH OUTPUT_DIR"""
 
-import ctypes
 import os
 import sys
 
@@ -67,15 +66,7 @@ def colors_match(picture, baseline, tolerance=40, share=0.01):
     return (abs(ours - theirs).max(axis=-1) > tolerance).mean() <= share
 
 
-def hold_display():
-    """Keep a connection to the X server for the whole run: ParaView probes
-    OpenGL with a window it closes again, and an X server (xvfb-run's) resets
-    when its last client leaves, refusing the view's connection meanwhile."""
-    return ctypes.CDLL("libX11.so.6").XOpenDisplay(None)
-
-
 def main(plugin, mesh, output):
-    hold_display()
     picture = os.path.join(output, "TestParaViewRender.png")
     render(plugin, mesh, picture)
     testing = vtkTesting()

@@ -25,8 +25,6 @@ from vtkmodules.vtkTestingRendering import vtkTesting
 
 from slicemap_paraview import vtkSlicemapTransmittancePass
 
-from TestParaViewRender import hold_display  # the script's folder is on sys.path
-
 BASELINE = os.path.join(
     os.path.dirname(os.path.abspath(__file__)),
     "..",
@@ -92,7 +90,6 @@ def scene():
 
 
 def main(output):
-    hold_display()
     renderer, window, shadows = scene()
     window.Render()
     found = (shadows.GetNumberOfShadowingLights(), shadows.GetNumberOfOpacityGroups())

@@ -24,7 +24,7 @@ from paraview import simple
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-from TestParaViewRender import colors_match, hold_display, pixels  # the script's folder
+from TestParaViewRender import colors_match, pixels  # the script's folder
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINES = os.path.join(HERE, "..", "Data", "Baseline")
@@ -226,7 +226,6 @@ def test_bad_input(output):
 
 
 def run(plugin, output, part):
-    hold_display()
     simple.LoadPlugin(plugin, ns=globals())
     if part == "load-state":
         load_state(output)

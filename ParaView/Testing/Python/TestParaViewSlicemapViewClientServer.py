@@ -48,12 +48,9 @@ def client(port, plugin, output):
     from paraview import simple
     from TestParaViewSlicemapView import SIZE, check, matches, screenshot
 
-    from TestParaViewRender import hold_display  # the script's folder is on sys.path
-
     sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "ParaView"))
     from slicemap_view import shadow_scene, slicemap_view
 
-    hold_display()
     simple.Connect("localhost", int(port))
     simple.LoadPlugin(plugin, remote=False, ns=globals())
     simple.LoadPlugin(plugin, remote=True, ns=globals())
