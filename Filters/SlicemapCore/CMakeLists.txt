@@ -12,6 +12,7 @@ vtk_module_add_module(Slicemap::FiltersSlicemapCore
     vtkSlicemapGridResolution.cxx
     vtkSlicemapLabelOverlap.cxx
     vtkSlicemapLabelRule.cxx
+    vtkSlicemapLabelSolids.cxx
     vtkSlicemapOccupancyAllocation.cxx
     vtkSlicemapSignedDistance.cxx
     vtkSlicemapSurfaceAttributes.cxx

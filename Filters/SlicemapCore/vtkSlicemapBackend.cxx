@@ -62,6 +62,11 @@ double vtkSlicemapBackend::TileBytesHeld(const vtkSlicemapGrid& grid, vtkIdType)
   return 4.0 * static_cast<double>(grid.NumberOfPlaneWords());
 }
 
+vtkSlicemapBackend* vtkSlicemapBackend::NewConcurrentBackend()
+{
+  return nullptr;
+}
+
 bool vtkSlicemapBackend::SendWhole(
   const vtkSlicemapGrid& grid, uint32_t* planes, vtkSlicemapTileSink* sink, vtkObject* messenger)
 {

@@ -175,6 +175,14 @@ public:
    */
   static bool SendWhole(
     const vtkSlicemapGrid& grid, uint32_t* planes, vtkSlicemapTileSink* sink, vtkObject* messenger);
+
+  /**
+   * A new backend with this one's options (the caller's reference), for runs
+   * on another thread beside this one's (a label volume's small parts,
+   * vtkSlicemapVoxelizerBase), or nullptr where runs cannot go side by side.
+   * This default: nullptr (the GPU backend's, one OpenGL context).
+   */
+  virtual vtkSlicemapBackend* NewConcurrentBackend();
 #endif
 
 protected:

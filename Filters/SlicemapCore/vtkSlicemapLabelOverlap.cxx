@@ -61,14 +61,15 @@ struct Tallies
   }
 };
 
-// One solid (label `l`) painted over `extent`: its id where it is set, the
-// label it replaces uncounted, a voxel's second claim counted as contested.
-// Its bits are read where they lie (no unpacked copy): a slab of a large
-// solid costs the slab's voxels only.
+// One solid (label `l`) painted over the slices [kb, ke) of `extent`: its id
+// where it is set, the label it replaces uncounted (in `mine`, a thread's
+// tallies), a voxel's second claim counted as contested. Its bits are read
+// where they lie (no unpacked copy): a slab of a large solid costs the slab's
+// voxels only.
 template <typename Value>
 void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
-  const vtkSlicemapLabelOverlap::Solid& solid, size_t l, Value* out, unsigned char* claims,
-  Tallies& tallies)
+  const vtkSlicemapLabelOverlap::Solid& solid, size_t l, vtkIdType kb, vtkIdType ke, Value* out,
+  unsigned char* claims, const Tallies& tallies, std::vector<vtkIdType>& mine)
 {
   int box[6];
   for (int a = 0; a < 3; ++a)
@@ -76,7 +77,9 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
     box[2 * a] = std::max(extent[2 * a], solid.Extent[2 * a]);
     box[2 * a + 1] = std::min(extent[2 * a + 1], solid.Extent[2 * a + 1]);
   }
-  if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || box[4] > box[5])
+  kb = std::max<vtkIdType>(kb, box[4]);
+  ke = std::min<vtkIdType>(ke, box[5] + 1);
+  if (solid.Count == 0 || box[0] > box[1] || box[2] > box[3] || kb >= ke)
   {
     return;
   }
@@ -87,37 +90,32 @@ void PaintSolid(const vtkSlicemapGrid& grid, const int extent[6],
   const uint32_t* planes = solid.Planes.data();
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
   const auto id = static_cast<Value>(tallies.Ids[l]);
-  vtkSMPTools::For(box[4], box[5] + 1,
-    [&](vtkIdType kb, vtkIdType ke)
+  for (vtkIdType k = kb; k < ke; ++k)
+  {
+    for (vtkIdType j = box[2]; j <= box[3]; ++j)
     {
-      std::vector<vtkIdType>& mine = tallies.Mine();
-      for (vtkIdType k = kb; k < ke; ++k)
+      vtkIdType local[3] = { 0, j - solid.Extent[2], k - solid.Extent[4] };
+      const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
+      for (vtkIdType i = box[0]; i <= box[1]; ++i)
       {
-        for (vtkIdType j = box[2]; j <= box[3]; ++j)
+        local[0] = i - solid.Extent[0];
+        const vtkIdType slice = local[axis];
+        const uint32_t word = planes[(slice >> 5) * planeSize + local[av] * nu + local[au]];
+        if (!((word >> (slice & 31)) & 1u))
         {
-          vtkIdType local[3] = { 0, j - solid.Extent[2], k - solid.Extent[4] };
-          const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
-          for (vtkIdType i = box[0]; i <= box[1]; ++i)
-          {
-            local[0] = i - solid.Extent[0];
-            const vtkIdType slice = local[axis];
-            const uint32_t word = planes[(slice >> 5) * planeSize + local[av] * nu + local[au]];
-            if (!((word >> (slice & 31)) & 1u))
-            {
-              continue;
-            }
-            if (out[row + i])
-            {
-              --mine[tallies.Slot(out[row + i])];
-              mine.back() += claims[row + i] == 1;
-            }
-            claims[row + i] = static_cast<unsigned char>(out[row + i] ? 2 : 1);
-            out[row + i] = id;
-            ++mine[l + 1];
-          }
+          continue;
         }
+        if (out[row + i])
+        {
+          --mine[tallies.Slot(out[row + i])];
+          mine.back() += claims[row + i] == 1;
+        }
+        claims[row + i] = static_cast<unsigned char>(out[row + i] ? 2 : 1);
+        out[row + i] = id;
+        ++mine[l + 1];
       }
-    });
+    }
+  }
 }
 
 template <typename ArrayT>
@@ -133,14 +131,24 @@ vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
     (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
   array->SetNumberOfValues(n);
   Value* out = array->GetPointer(0);
-  // (memset: vtkSMPTools::Fill's per-value calls were most of the painting)
-  std::fill_n(out, n, Value(0));
-  std::fill_n(claims, n, static_cast<unsigned char>(0));
   Tallies tallies(ids);
-  for (size_t l : order)
-  {
-    PaintSolid(grid, extent, solids[l], l, out, claims, tallies);
-  }
+  // slabs of z-slices in parallel, each cleared, then painted by every solid
+  // in `order`: one loop, where a loop a solid paid a dispatch a solid (1000
+  // parts); memset-like fills, as vtkSMPTools::Fill's per-value calls were
+  // most of the painting
+  const vtkIdType slice = n / (extent[5] - extent[4] + 1);
+  vtkSMPTools::For(extent[4], extent[5] + 1,
+    [&](vtkIdType kb, vtkIdType ke)
+    {
+      const vtkIdType first = (kb - extent[4]) * slice, count = (ke - kb) * slice;
+      std::fill_n(out + first, count, Value(0));
+      std::fill_n(claims + first, count, static_cast<unsigned char>(0));
+      std::vector<vtkIdType>& mine = tallies.Mine();
+      for (size_t l : order)
+      {
+        PaintSolid(grid, extent, solids[l], l, kb, ke, out, claims, tallies, mine);
+      }
+    });
   labels = array;
   return tallies.Sum(n, counts);
 }

@@ -360,96 +360,42 @@ namespace
 std::vector<std::vector<vtkIdType>> Group(
   const std::vector<vtkIdType>& labels, const std::vector<vtkIdType>& ids)
 {
-  std::vector<std::vector<vtkIdType>> groups(ids.size());
+  // 1 + each id's index, by id: a table while the ids are at most a million,
+  // else a search (a search a triangle was a tenth of 1000 parts' update)
+  std::vector<vtkIdType> table(ids.empty() || ids.back() > (1 << 20) ? 0 : ids.back() + 1, 0);
+  for (size_t l = 0; l < ids.size() && !table.empty(); ++l)
+  {
+    table[ids[l]] = static_cast<vtkIdType>(l + 1);
+  }
+  auto slot = [&](vtkIdType label) -> vtkIdType
+  {
+    if (!table.empty())
+    {
+      return label >= 0 && label < static_cast<vtkIdType>(table.size()) ? table[label] : 0;
+    }
+    auto it = std::lower_bound(ids.begin(), ids.end(), label);
+    return it != ids.end() && *it == label ? 1 + (it - ids.begin()) : 0;
+  };
+  std::vector<vtkIdType> slots(labels.size()), sizes(ids.size() + 1, 0);
   for (size_t t = 0; t < labels.size(); ++t)
   {
-    auto it = std::lower_bound(ids.begin(), ids.end(), labels[t]);
-    if (it != ids.end() && *it == labels[t])
+    ++sizes[slots[t] = slot(labels[t])];
+  }
+  std::vector<std::vector<vtkIdType>> groups(ids.size());
+  for (size_t l = 0; l < ids.size(); ++l)
+  {
+    groups[l].reserve(static_cast<size_t>(sizes[l + 1]));
+  }
+  for (size_t t = 0; t < labels.size(); ++t)
+  {
+    if (slots[t] > 0)
     {
-      groups[it - ids.begin()].push_back(static_cast<vtkIdType>(t));
+      groups[slots[t] - 1].push_back(static_cast<vtkIdType>(t));
     }
   }
   return groups;
 }
 
-// The triangles `group` of (points, triangles) with their own points only;
-// `map` (all -1, one entry a point) is left so.
-void Compact(vtkPoints* points, const std::vector<vtkIdType>& triangles,
-  const std::vector<vtkIdType>& group, std::vector<vtkIdType>& map,
-  vtkSmartPointer<vtkPoints>& subPoints, std::vector<vtkIdType>& subTriangles)
-{
-  subPoints = vtkSmartPointer<vtkPoints>::New();
-  subPoints->SetDataType(points->GetDataType());
-  subTriangles.resize(3 * group.size());
-  std::vector<vtkIdType> used;
-  for (size_t g = 0; g < group.size(); ++g)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const vtkIdType id = triangles[3 * group[g] + c];
-      if (map[id] < 0)
-      {
-        map[id] = static_cast<vtkIdType>(used.size());
-        used.push_back(id);
-      }
-      subTriangles[3 * g + c] = map[id];
-    }
-  }
-  subPoints->SetNumberOfPoints(static_cast<vtkIdType>(used.size()));
-  for (size_t i = 0; i < used.size(); ++i)
-  {
-    subPoints->SetPoint(static_cast<vtkIdType>(i), points->GetPoint(used[i]));
-    map[used[i]] = -1;
-  }
-}
-
-// The voxels of `within` that the bounds of `points` reach, one voxel wider
-// on each side (conservative mode's closed boxes, the GPU's dilation).
-void BlockExtent(vtkPoints* points, const vtkSlicemapGrid& grid, const int within[6], int extent[6])
-{
-  double bounds[6];
-  points->GetBounds(bounds);
-  for (int a = 0; a < 3; ++a)
-  {
-    const double lo = std::floor((bounds[2 * a] - grid.Bounds[2 * a]) / grid.Spacing(a)) - 1;
-    const double hi = std::floor((bounds[2 * a + 1] - grid.Bounds[2 * a]) / grid.Spacing(a)) + 1;
-    extent[2 * a] = static_cast<int>(std::max<double>(lo, within[2 * a]));
-    extent[2 * a + 1] = static_cast<int>(std::min<double>(hi, within[2 * a + 1]));
-  }
-}
-
-bool EmptyExtent(const int extent[6])
-{
-  return extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
-}
-}
-
-bool vtkSlicemapVoxelizerBase::ComputeLabel(vtkSmartPointer<vtkPoints> points,
-  std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
-  std::vector<uint32_t>& planes)
-{
-  this->NumberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
-  this->ResolvedMode = this->Mode;
-  this->ResolvedFillRule = this->FillRule;
-  this->BoundaryWinding.reset();
-  this->WeldedIds.clear();
-  if (!this->ResolveMode(points, triangles, grid, extent))
-  {
-    return false;
-  }
-  const vtkSlicemapGrid block = grid.SubGrid(extent);
-  planes.assign(static_cast<size_t>(block.NumberOfPlaneWords()), 0u);
-  if (!this->RunBackend([&](vtkSlicemapBackend&)
-        { return this->ComputeFusedSlicemap(points, triangles, grid, extent, planes.data()); }))
-  {
-    return false;
-  }
-  block.ClearPadding(planes.data());
-  return true;
-}
-
-namespace
-{
 // The label table in field data: ids, names, voxels after the policy, volumes, contested.
 void AddLabelTable(vtkFieldData* fields, const std::vector<vtkIdType>& ids,
   const std::vector<std::string>& names, const std::vector<vtkIdType>& counts, double voxelVolume,
@@ -574,74 +520,6 @@ bool vtkSlicemapVoxelizerBase::CheckPriority(const std::vector<vtkIdType>& ids)
       return false;
     }
   }
-  return true;
-}
-
-bool vtkSlicemapVoxelizerBase::ComputeSolids(vtkPoints* points,
-  const std::vector<vtkIdType>& triangles, const std::vector<std::vector<vtkIdType>>& groups,
-  const vtkSlicemapGrid& grid, const int extent[6],
-  std::vector<vtkSlicemapLabelOverlap::Solid>& solids, std::vector<vtkSlicemapFractionPart>& parts)
-{
-  // OVERLAP_SMALLEST compares whole solids, so that pieces agree with the whole
-  int whole[6];
-  double origin[3], spacing[3];
-  grid.GetImageGeometry(whole, origin, spacing);
-  const int* within = this->OverlapPolicy == OVERLAP_SMALLEST ? whole : extent;
-  // (`parts`: empty without fractions, else one a label)
-  // the statistics each label's run sets, added up over the labels
-  vtkIdType Base::*const counted[] = { &Base::NumberOfOpenEdges, &Base::NumberOfNonManifoldEdges,
-    &Base::NumberOfComponents, &Base::NumberOfInconsistentComponents,
-    &Base::NumberOfRepairedComponents, &Base::NumberOfNonOrientableComponents,
-    &Base::NumberOfFlippedTriangles, &Base::NumberOfInwardComponents,
-    &Base::NumberOfReversedComponents, &Base::NumberOfBoundaryLoops,
-    &Base::NumberOfWindingSamples };
-  std::vector<vtkIdType> totals(std::size(counted), -1);
-  std::vector<vtkIdType> map(static_cast<size_t>(points->GetNumberOfPoints()), -1), subTriangles;
-  bool solid = false, winding = false;
-  for (size_t l = 0; l < groups.size(); ++l)
-  {
-    if (groups[l].empty()) // a label without triangles: no voxels
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkPoints> subPoints;
-    Compact(points, triangles, groups[l], map, subPoints, subTriangles);
-    BlockExtent(subPoints, grid, within, solids[l].Extent);
-    if (EmptyExtent(solids[l].Extent))
-    {
-      continue;
-    }
-    this->ProgressStart = 0.1 + 0.7 * l / groups.size();
-    this->ProgressSpan = 0.7 / groups.size();
-    for (vtkIdType Base::*member : counted)
-    {
-      this->*member = -1;
-    }
-    if (this->GetAbortExecute() ||
-      !this->ComputeLabel(subPoints, subTriangles, grid, solids[l].Extent, solids[l].Planes) ||
-      (!parts.empty() && !this->KeepFractionPart(subPoints, subTriangles, parts[l])))
-    {
-      return false;
-    }
-    solids[l].Count = vtkSlicemapGrid::CountSetBits(
-      solids[l].Planes.data(), static_cast<vtkIdType>(solids[l].Planes.size()));
-    for (size_t m = 0; m < totals.size(); ++m)
-    {
-      if (this->*counted[m] >= 0)
-      {
-        totals[m] = std::max<vtkIdType>(totals[m], 0) + this->*counted[m];
-      }
-    }
-    solid |= this->ResolvedMode == SOLID;
-    winding |= this->ResolvedMode == SOLID && this->ResolvedFillRule == WINDING;
-  }
-  for (size_t m = 0; m < totals.size(); ++m)
-  {
-    this->*counted[m] = totals[m];
-  }
-  this->BoundaryWinding.reset();
-  this->ResolvedMode = this->Mode == AUTO_MODE ? (solid ? SOLID : CONSERVATIVE) : this->Mode;
-  this->ResolvedFillRule = winding ? WINDING : this->FillRule;
   return true;
 }
 

@@ -766,7 +766,9 @@ public:
    * Seconds spent in each stage of the last update, in order. Every backend
    * reports "voxelize": everything from the input polydata to the finished
    * output, context creation excluded; the others are backend stages
-   * (for the GPU: context, upload, render, readback, unpack).
+   * (for the GPU: context, upload, render, readback, unpack). A label
+   * volume's small parts run side by side on the exact backend: their
+   * stages add up the seconds of every thread, and may exceed "voxelize".
    */
   int GetNumberOfStages() { return static_cast<int>(this->Stages.size()); }
   const char* GetStageName(int i);
@@ -1091,6 +1093,7 @@ private:
     const std::vector<std::vector<vtkIdType>>& groups, const vtkSlicemapGrid& grid,
     const int extent[6], std::vector<vtkSlicemapLabelOverlap::Solid>& solids,
     std::vector<vtkSlicemapFractionPart>& parts);
+  class LabelParts; // ComputeSolids' runs (vtkSlicemapLabelSolids.cxx)
   void FillLabelOutputs(const vtkSlicemapGrid& grid, const int extent[6],
     const std::vector<vtkSlicemapLabelOverlap::Solid>& solids, const std::vector<vtkIdType>& ids,
     const std::vector<std::string>& names, vtkInformationVector* outputVector,

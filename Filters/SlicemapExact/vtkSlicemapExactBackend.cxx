@@ -146,6 +146,15 @@ void vtkSlicemapExactBackend::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
+vtkSlicemapBackend* vtkSlicemapExactBackend::NewConcurrentBackend()
+{
+  vtkSlicemapExactBackend* backend = vtkSlicemapExactBackend::New();
+  backend->UseSideOfTriangleMesh = this->UseSideOfTriangleMesh;
+  backend->UseConservativeFilter = this->UseConservativeFilter;
+  return backend;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSlicemapExactBackend::ComputeSlicemap(vtkPoints* points,
   const std::vector<vtkIdType>& triangles, const vtkSlicemapGrid& grid, const int extent[6],
   uint32_t* planes)

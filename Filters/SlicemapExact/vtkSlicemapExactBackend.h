@@ -145,6 +145,11 @@ public:
    */
   vtkSlicemapBackendOverridesMacro();
 
+#ifndef __VTK_WRAP__
+  /// A new exact backend with this one's options: runs need no shared state.
+  vtkSlicemapBackend* NewConcurrentBackend() override;
+#endif
+
 protected:
   vtkSlicemapExactBackend();
   ~vtkSlicemapExactBackend() override;

@@ -186,6 +186,33 @@ class TestLabels(unittest.TestCase):
                     self.check(image, v, expected, contested)
                     self.assertEqual(v.GetNumberOfLabels(), len(parts))
 
+    def test_small_parts_side_by_side_and_large_in_turn(self):
+        # parts of at most 50,000 triangles run side by side on workers
+        # (vtkSlicemapLabelSolids.cxx), larger ones on the filter itself: both equal the
+        # parts' own solids, and a worker's warning (a part facing inward) reaches the
+        # filter's observers as the filter's
+        large = sphere((0.4, 0.1, 0.0), 1.1, resolution=170)
+        self.assertGreater(large.GetNumberOfPolys(), 50000)
+        small = [sphere((-0.9 + 0.45 * i, -0.6, 0.3), 0.5, flip=i == 2) for i in range(5)]
+        parts = small[:2] + [large] + small[2:]
+        solids = own_solids(parts)
+        v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS)
+        warnings = []
+
+        def keep(caller, event, text):
+            warnings.append(text)
+
+        keep.CallDataType = vtk.VTK_STRING
+        v.AddObserver(vtk.vtkCommand.WarningEvent, keep)
+        image = update(v)
+        expected, contested = reference(solids, list(range(1, 7)), "last")
+        self.check(image, v, expected, contested)
+        self.assertEqual(v.GetNumberOfComponents(), 6)
+        self.assertEqual(v.GetNumberOfReversedComponents(), 1)
+        address = f"0x{int(v.__this__.split('_')[1], 16):x}"
+        self.assertEqual(len(warnings), 1, warnings)
+        self.assertIn(f"vtkSlicemapExactVoxelizer ({address}): 1 closed components", warnings[0])
+
     def test_block_names_and_partitioned_collection(self):
         parts = [sphere((-0.8, 0, 0), 0.7), sphere((0.8, 0, 0), 0.7)]
         v = voxelizer(multiblock(parts, ["heart"]), source=Base.LABELS_BLOCKS)
