@@ -125,11 +125,17 @@ vtkIdType PaintAs(const vtkSlicemapGrid& grid, const int extent[6],
   vtkSmartPointer<vtkDataArray>& labels)
 {
   using Value = typename ArrayT::ValueType;
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName("Labels");
   const vtkIdType n = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
     (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  vtkSmartPointer<ArrayT> array = ArrayT::SafeDownCast(labels);
+  if (!array || array->GetReferenceCount() > 2 || array->GetNumberOfComponents() != 1 ||
+    array->GetSize() != n) // (2: `labels` and `array`)
+  {
+    array = vtkSmartPointer<ArrayT>::New();
+  }
+  array->SetName("Labels");
   array->SetNumberOfValues(n);
+  array->Modified();
   Value* out = array->GetPointer(0);
   Tallies tallies(ids);
   // slabs of z-slices in parallel, each cleared, then painted by every solid

@@ -57,6 +57,8 @@ int LabelType(vtkIdType largest);
  * unsigned char, short or int), `claims` (one byte a voxel: 0, 1, or 2 where
  * more than one label claims it), counts[1 + index] the voxels each label won
  * (counts[0] the empty ones). Returns the voxels claimed more than once.
+ * A `labels` given is refilled when its type and size fit and nothing else
+ * holds it (the previous update's: its pages are in memory already).
  */
 vtkIdType Paint(const vtkSlicemapGrid& grid, const int extent[6], const std::vector<Solid>& solids,
   const std::vector<size_t>& order, const std::vector<vtkIdType>& ids, unsigned char* claims,

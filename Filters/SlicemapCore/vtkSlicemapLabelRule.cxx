@@ -376,10 +376,12 @@ std::vector<std::vector<vtkIdType>> Group(
     auto it = std::lower_bound(ids.begin(), ids.end(), label);
     return it != ids.end() && *it == label ? 1 + (it - ids.begin()) : 0;
   };
-  std::vector<vtkIdType> slots(labels.size()), sizes(ids.size() + 1, 0);
-  for (size_t t = 0; t < labels.size(); ++t)
+  // sizes first, then the triangles (the slots found twice: a fresh array of
+  // them cost more in page faults)
+  std::vector<vtkIdType> sizes(ids.size() + 1, 0);
+  for (vtkIdType label : labels)
   {
-    ++sizes[slots[t] = slot(labels[t])];
+    ++sizes[slot(label)];
   }
   std::vector<std::vector<vtkIdType>> groups(ids.size());
   for (size_t l = 0; l < ids.size(); ++l)
@@ -388,9 +390,9 @@ std::vector<std::vector<vtkIdType>> Group(
   }
   for (size_t t = 0; t < labels.size(); ++t)
   {
-    if (slots[t] > 0)
+    if (const vtkIdType s = slot(labels[t]))
     {
-      groups[slots[t] - 1].push_back(static_cast<vtkIdType>(t));
+      groups[s - 1].push_back(static_cast<vtkIdType>(t));
     }
   }
   return groups;
@@ -543,7 +545,7 @@ void vtkSlicemapVoxelizerBase::FillLabelOutputs(const vtkSlicemapGrid& grid, con
   }
   unsigned char* claims = occupied ? occupied->GetPointer(0) : scratch.data();
   std::vector<vtkIdType> counts;
-  vtkSmartPointer<vtkDataArray> labels;
+  vtkSmartPointer<vtkDataArray> labels = occupancy.TakeLabels();
   this->NumberOfContestedVoxels = vtkSlicemapLabelOverlap::Paint(grid, extent, solids,
     vtkSlicemapLabelOverlap::PaintOrder(this->OverlapPolicy, ids, solids, this->LabelPriority), ids,
     claims, counts, labels);

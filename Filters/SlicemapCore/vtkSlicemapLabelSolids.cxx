@@ -363,7 +363,8 @@ private:
     }
     Base* filter = this->Filter;
     filter->BoundaryWinding.reset();
-    filter->ResolvedMode = filter->Mode == AUTO_MODE ? (solid ? SOLID : CONSERVATIVE) : filter->Mode;
+    filter->ResolvedMode =
+      filter->Mode == AUTO_MODE ? (solid ? SOLID : CONSERVATIVE) : filter->Mode;
     filter->ResolvedFillRule = winding ? WINDING : filter->FillRule;
   }
 

@@ -6,12 +6,19 @@
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <utility>
+
 vtkSlicemapOccupancyAllocation::vtkSlicemapOccupancyAllocation(vtkImageData* output)
 {
   auto* kept = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Occupancy"));
   if (kept && kept->GetReferenceCount() == 1)
   {
     this->Array = kept;
+  }
+  vtkDataArray* labels = output->GetPointData()->GetArray("Labels");
+  if (labels && labels->GetReferenceCount() == 1)
+  {
+    this->Labels = labels;
   }
 }
 
@@ -41,6 +48,11 @@ void vtkSlicemapOccupancyAllocation::Start(vtkIdType count)
         bytes[i] = 0;
       }
     });
+}
+
+vtkSmartPointer<vtkDataArray> vtkSlicemapOccupancyAllocation::TakeLabels()
+{
+  return std::move(this->Labels);
 }
 
 vtkUnsignedCharArray* vtkSlicemapOccupancyAllocation::Finish()

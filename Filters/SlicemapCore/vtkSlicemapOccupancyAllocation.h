@@ -14,7 +14,8 @@
  * - a fresh array has one byte a page written by a second thread while the
  *   slicemap is computed (on a GPU the CPU only waits meanwhile).
  * Finish() waits for that thread; the destructor too, so an update that
- * fails halfway leaves no thread behind.
+ * fails halfway leaves no thread behind. A label volume's "Labels" array is
+ * kept likewise, for vtkSlicemapLabelOverlap::Paint to refill (TakeLabels).
  */
 #ifndef vtkSlicemapOccupancyAllocation_h
 #define vtkSlicemapOccupancyAllocation_h
@@ -24,6 +25,7 @@
 
 #include <thread> // for std::thread
 
+class vtkDataArray;
 class vtkImageData;
 class vtkUnsignedCharArray;
 
@@ -40,12 +42,15 @@ public:
 
   /// The array of Start(), its pages in memory; nullptr without Start().
   vtkUnsignedCharArray* Finish();
+  /// The output's Labels array if it was unshared (then held only by the caller), else null.
+  vtkSmartPointer<vtkDataArray> TakeLabels();
 
   vtkSlicemapOccupancyAllocation(const vtkSlicemapOccupancyAllocation&) = delete;
   void operator=(const vtkSlicemapOccupancyAllocation&) = delete;
 
 private:
   vtkSmartPointer<vtkUnsignedCharArray> Array;
+  vtkSmartPointer<vtkDataArray> Labels;
   std::thread PageToucher;
 };
 

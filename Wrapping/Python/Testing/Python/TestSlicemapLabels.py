@@ -213,6 +213,28 @@ class TestLabels(unittest.TestCase):
         self.assertEqual(len(warnings), 1, warnings)
         self.assertIn(f"vtkSlicemapExactVoxelizer ({address}): 1 closed components", warnings[0])
 
+    def test_labels_array_refilled_only_when_unshared(self):
+        # as Occupancy (TestSlicemapOutputReuse): the previous update's Labels array is
+        # refilled in place when no one else holds it; one a caller holds keeps its values
+        parts = random_parts(25)
+        v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS)
+
+        def labels_of(policy):
+            v.SetOverlapPolicy(POLICIES[policy])
+            image = update(v)
+            fresh = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS, policy=POLICIES[policy])
+            np.testing.assert_array_equal(
+                scalars(image, "Labels"), scalars(update(fresh), "Labels")
+            )
+            return image.GetPointData().GetArray("Labels")
+
+        first = labels_of("last").__this__
+        self.assertEqual(labels_of("first").__this__, first)
+        held = labels_of("smallest")
+        kept = vtk_to_numpy(held).copy()
+        self.assertNotEqual(labels_of("last").__this__, held.__this__)
+        np.testing.assert_array_equal(vtk_to_numpy(held), kept)
+
     def test_block_names_and_partitioned_collection(self):
         parts = [sphere((-0.8, 0, 0), 0.7), sphere((0.8, 0, 0), 0.7)]
         v = voxelizer(multiblock(parts, ["heart"]), source=Base.LABELS_BLOCKS)
