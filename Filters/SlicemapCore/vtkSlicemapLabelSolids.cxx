@@ -158,10 +158,19 @@ private:
     std::string Text;
   };
 
-  // What one label's run left in its filter's members.
+  static constexpr vtkIdType Base::*Counted[] = { &Base::NumberOfOpenEdges,
+    &Base::NumberOfNonManifoldEdges, &Base::NumberOfComponents,
+    &Base::NumberOfInconsistentComponents, &Base::NumberOfRepairedComponents,
+    &Base::NumberOfNonOrientableComponents, &Base::NumberOfFlippedTriangles,
+    &Base::NumberOfInwardComponents, &Base::NumberOfReversedComponents,
+    &Base::NumberOfBoundaryLoops, &Base::NumberOfWindingSamples };
+
+  // What one label's run left in its filter's members (Ran: none for a label
+  // without triangles or voxels).
   struct PartRun
   {
-    std::array<vtkIdType, 11> Counts;
+    bool Ran = false;
+    std::array<vtkIdType, std::size(Counted)> Counts;
     bool Solid = false;
     bool Winding = false;
     double CapAreaFraction = -1.0;
@@ -196,13 +205,6 @@ private:
     }
   };
 
-  static constexpr vtkIdType Base::*Counted[] = { &Base::NumberOfOpenEdges,
-    &Base::NumberOfNonManifoldEdges, &Base::NumberOfComponents,
-    &Base::NumberOfInconsistentComponents, &Base::NumberOfRepairedComponents,
-    &Base::NumberOfNonOrientableComponents, &Base::NumberOfFlippedTriangles,
-    &Base::NumberOfInwardComponents, &Base::NumberOfReversedComponents,
-    &Base::NumberOfBoundaryLoops, &Base::NumberOfWindingSamples };
-
   // Label l on `runner` (this filter or a worker's), its statistics kept in Runs[l].
   bool Compute(Base* runner, size_t l, std::vector<vtkIdType>& map)
   {
@@ -228,6 +230,7 @@ private:
     solid.Count = vtkSlicemapGrid::CountSetBits(
       solid.Planes.data(), static_cast<vtkIdType>(solid.Planes.size()));
     PartRun& run = this->Runs[l];
+    run.Ran = true;
     std::transform(std::begin(Counted), std::end(Counted), run.Counts.begin(),
       [runner](vtkIdType Base::*member) { return runner->*member; });
     run.Solid = runner->ResolvedMode == SOLID;
@@ -343,6 +346,10 @@ private:
     bool solid = false, winding = false;
     for (const PartRun& run : this->Runs)
     {
+      if (!run.Ran)
+      {
+        continue;
+      }
       for (size_t m = 0; m < totals.size(); ++m)
       {
         if (run.Counts[m] >= 0)

@@ -196,7 +196,7 @@ class TestLabels(unittest.TestCase):
         small = [sphere((-0.9 + 0.45 * i, -0.6, 0.3), 0.5, flip=i == 2) for i in range(5)]
         parts = small[:2] + [large] + small[2:]
         solids = own_solids(parts)
-        v = voxelizer(multiblock(parts), source=Base.LABELS_BLOCKS)
+        v = voxelizer(multiblock(parts + [vtkPolyData()]), source=Base.LABELS_BLOCKS)
         warnings = []
 
         def keep(caller, event, text):
@@ -205,8 +205,18 @@ class TestLabels(unittest.TestCase):
         keep.CallDataType = vtk.VTK_STRING
         v.AddObserver(vtk.vtkCommand.WarningEvent, keep)
         image = update(v)
-        expected, contested = reference(solids, list(range(1, 7)), "last")
+        expected, contested = reference(solids + [np.zeros_like(solids[0])], range(1, 8), "last")
         self.check(image, v, expected, contested)
+        # the statistics: the parts' own added up (-1 where no part computed one), the
+        # empty block adding nothing
+        alone = [voxelizer(part) for part in parts]
+        for part in alone:
+            update(part)
+        for name in ("Components", "ReversedComponents", "OpenEdges", "BoundaryLoops"):
+            values = [getattr(part, f"GetNumberOf{name}")() for part in alone]
+            known = [value for value in values if value >= 0]
+            with self.subTest(statistic=name):
+                self.assertEqual(getattr(v, f"GetNumberOf{name}")(), sum(known) if known else -1)
         self.assertEqual(v.GetNumberOfComponents(), 6)
         self.assertEqual(v.GetNumberOfReversedComponents(), 1)
         address = f"0x{int(v.__this__.split('_')[1], 16):x}"
