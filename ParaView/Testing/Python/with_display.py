@@ -15,11 +15,25 @@ import ctypes
 import os
 import subprocess
 import sys
+import time
+
+
+def hold_display(tries=25, wait=0.2):
+    """A connection to the X server, tried again while it refuses (the previous
+    test's last client may just have left: the server is resetting)."""
+    x11 = ctypes.CDLL("libX11.so.6")
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    for _ in range(tries):
+        display = x11.XOpenDisplay(None)
+        if display:
+            return display
+        time.sleep(wait)
+    raise SystemExit(f"cannot connect to the X server DISPLAY={os.environ['DISPLAY']}")
 
 
 def main(command):
-    if os.environ.get("DISPLAY") and not ctypes.CDLL("libX11.so.6").XOpenDisplay(None):
-        raise SystemExit(f"cannot connect to the X server DISPLAY={os.environ['DISPLAY']}")
+    if os.environ.get("DISPLAY"):
+        hold_display()
     return subprocess.call(command)
 
 
