@@ -87,10 +87,13 @@ bool EmptyExtent(const int extent[6])
   return extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
 }
 
-// Parts of at most this many triangles run side by side, one a thread: the
-// loops inside a part then run serially (vtkSMPTools does not nest), where in
-// parallel each would pay a dispatch that a small part does not repay (1000
-// parts of 880 triangles ran 7% faster with TBB than serially, docs/benchmark-labels.md).
+// Parts run side by side, one a thread, when they are at most a thread's
+// share of all the triangles, or this many: the loops inside a part then run
+// serially (vtkSMPTools does not nest), which uses the threads better than
+// loops in parallel do (1000 parts of 880 triangles ran 7% faster with TBB
+// than serially; 10 parts of 100,000 side by side beat one solid of their
+// union, docs/benchmark-labels.md). A larger part would keep one thread
+// busy alone: it runs on its own, its loops in parallel.
 constexpr size_t SMALL_PART_TRIANGLES = 50000;
 
 // "vtkClass (0x...): ", as VTK's message macros begin the text of `object`'s messages.
@@ -125,13 +128,20 @@ public:
   // Every label's solid; false (its error sent) when one fails or on abort.
   bool ComputeAll()
   {
+    size_t total = 0;
+    for (const std::vector<vtkIdType>& group : this->Groups)
+    {
+      total += group.size();
+    }
+    const size_t threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const size_t limit = std::max(SMALL_PART_TRIANGLES, total / threads);
     std::vector<size_t> small, large;
     for (size_t l = 0; l < this->Groups.size(); ++l)
     {
       // a label without triangles has no voxels
       if (!this->Groups[l].empty())
       {
-        (this->Groups[l].size() <= SMALL_PART_TRIANGLES ? small : large).push_back(l);
+        (this->Groups[l].size() <= limit ? small : large).push_back(l);
       }
     }
     vtkSmartPointer<vtkSlicemapBackend> probe; // whether the backend's runs go side by side

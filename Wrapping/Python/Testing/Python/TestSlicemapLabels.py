@@ -187,8 +187,8 @@ class TestLabels(unittest.TestCase):
                     self.assertEqual(v.GetNumberOfLabels(), len(parts))
 
     def test_small_parts_side_by_side_and_large_in_turn(self):
-        # parts of at most 50,000 triangles run side by side on workers
-        # (vtkSlicemapLabelSolids.cxx), larger ones on the filter itself: both equal the
+        # parts of at most a thread's share of the triangles (or 50,000) run side by side
+        # on workers (vtkSlicemapLabelSolids.cxx), larger ones on the filter itself: both equal the
         # parts' own solids, and a worker's warning (a part facing inward) reaches the
         # filter's observers as the filter's
         large = sphere((0.4, 0.1, 0.0), 1.1, resolution=170)
