@@ -310,6 +310,10 @@ private:
   // The larger parts one after another on this filter (its loops in parallel).
   bool RunInTurn(const std::vector<size_t>& large)
   {
+    if (large.empty()) // (the map: a fresh array of a value a point, its pages faulted in)
+    {
+      return true;
+    }
     std::vector<vtkIdType> map(static_cast<size_t>(this->Points->GetNumberOfPoints()), -1);
     for (size_t l : large)
     {
